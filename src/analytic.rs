@@ -1,0 +1,127 @@
+//! The paper's simplified model in closed form, derived for this rig's conventions (SPEC §1–2).
+//!
+//! Linearised loop (paper eq. 1–2): `β̇ = −C(p)·s`, with `C(p) = ε + κ/p` (κ = k_i/H; positional
+//! κ = 0, integral ε = 0), sensor `s = G(p)·(β + u)`, `u = W_N/g`. Pitching about the rolling
+//! centre gives `W_N = −z_c·θ̈`, so `u = w·sin σt`, `w = z_c θ_m σ²/g`. Roll tilts the outer axis,
+//! so the correction torque precesses H in azimuth: `α̇ = (M/H)·sin φ ≈ −C·s·φ`. For sinusoids
+//! the constant part of a product is `½·Re(x̂·ŷ*)`, hence (complex amplitudes at p = iσ)
+//!
+//! `β̂ = −C G ŵ / (iσ + C G)`,  `(C s)^ = C G iσ ŵ / (iσ + C G)`,  `ω = −½·Re[(C s)^ · φ̂*]`,
+//!
+//! with `φ̂ = φ_m e^{iΔ}`. For positional correction and an ideal sensor (G = 1) this is the
+//! paper's estimate (eq. 5): `ω = −(A/2)·sin(Δ + γ₁)`, `A = ε z_c θ_m φ_m σ³ / (g √(ε²+σ²))`,
+//! `γ₁ = atan(σ/ε)`; and the tilt amplitude (eq. 3) `β_m = ε z_c θ_m σ² / (g √(ε²+σ²))`.
+//! Sign: with α clockwise from North and θ, φ as in SPEC §2, pitch and roll in phase give a
+//! negative (anticlockwise) drift.
+
+use crate::scenario::{Mode, Scenario, SensorKind};
+use crate::units::{G_M_S2, rad};
+use nalgebra::Complex;
+
+/// Parameters of the simplified model.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LoopModel {
+    /// ε = k/H (1/s).
+    pub eps_per_s: f64,
+    /// κ = k_i/H (1/s²).
+    pub kappa_per_s2: f64,
+    /// Optional second-order sensor (natural frequency rad/s, damping ratio).
+    pub sensor: Option<(f64, f64)>,
+}
+
+/// The rolling law.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Rolling {
+    pub offset_m: f64,
+    pub pitch_amp_rad: f64,
+    pub roll_amp_rad: f64,
+    pub freq_rad_s: f64,
+    pub roll_phase_rad: f64,
+}
+
+impl LoopModel {
+    /// The paper's model of a scenario: ideal sensor.
+    pub fn from_scenario(s: &Scenario) -> LoopModel {
+        let c = &s.correction;
+        let (eps, kappa) = match c.mode {
+            Mode::None => (0.0, 0.0),
+            Mode::Positional => (c.epsilon_per_s, 0.0),
+            Mode::IntegralPositional => (c.epsilon_per_s, c.integral_gain.per_s2()),
+            Mode::Integral => (0.0, c.integral_gain.per_s2()),
+        };
+        LoopModel { eps_per_s: eps, kappa_per_s2: kappa, sensor: None }
+    }
+
+    /// With the pendulum's second-order lag, when the scenario uses the pendulum.
+    pub fn with_sensor(self, kind: SensorKind, pendulum: (f64, f64)) -> LoopModel {
+        LoopModel { sensor: (kind == SensorKind::Pendulum).then_some(pendulum), ..self }
+    }
+
+    fn c(&self, p: Complex<f64>) -> Complex<f64> {
+        Complex::new(self.eps_per_s, 0.0) + Complex::new(self.kappa_per_s2, 0.0) / p
+    }
+
+    fn g(&self, p: Complex<f64>) -> Complex<f64> {
+        match self.sensor {
+            None => Complex::new(1.0, 0.0),
+            Some((wp, zeta)) => {
+                let wp2 = Complex::new(wp * wp, 0.0);
+                wp2 / (p * p + p * (2.0 * zeta * wp) + wp2)
+            }
+        }
+    }
+}
+
+impl Rolling {
+    pub fn from_scenario(s: &Scenario) -> Rolling {
+        let m = &s.motion;
+        Rolling {
+            offset_m: m.offset_m,
+            pitch_amp_rad: rad(m.pitch_amplitude_deg),
+            roll_amp_rad: rad(m.roll_amplitude_deg),
+            freq_rad_s: m.frequency_rad_s,
+            roll_phase_rad: rad(m.roll_phase_deg),
+        }
+    }
+
+    /// w = z_c θ_m σ²/g: amplitude of the apparent-vertical deflection W_N/g.
+    pub fn w(&self) -> f64 {
+        self.offset_m * self.pitch_amp_rad * self.freq_rad_s.powi(2) / G_M_S2
+    }
+}
+
+/// Constant drift rate of α (rad/s) of the linearised loop.
+pub fn drift_rad_s(m: &LoopModel, r: &Rolling) -> f64 {
+    if r.freq_rad_s <= 0.0 {
+        return 0.0;
+    }
+    let p = Complex::new(0.0, r.freq_rad_s);
+    let (c, g) = (m.c(p), m.g(p));
+    let cs = c * g * p * r.w() / (p + c * g);
+    let phi = Complex::from_polar(r.roll_amp_rad, r.roll_phase_rad);
+    -0.5 * (cs * phi.conj()).re
+}
+
+/// Amplitude of β at the rolling frequency (rad).
+pub fn tilt_amplitude_rad(m: &LoopModel, r: &Rolling) -> f64 {
+    if r.freq_rad_s <= 0.0 {
+        return 0.0;
+    }
+    let p = Complex::new(0.0, r.freq_rad_s);
+    let (c, g) = (m.c(p), m.g(p));
+    (c * g * r.w() / (p + c * g)).norm()
+}
+
+/// Paper eq. (5), positional correction, ideal sensor: `−(A/2)·sin(Δ + γ₁)` (rad/s).
+pub fn positional_drift_rad_s(eps_per_s: f64, r: &Rolling) -> f64 {
+    let (e, s) = (eps_per_s, r.freq_rad_s);
+    let a = e * r.offset_m * r.pitch_amp_rad * r.roll_amp_rad * s.powi(3) / (G_M_S2 * (e * e + s * s).sqrt());
+    let gamma1 = s.atan2(e);
+    -0.5 * a * (r.roll_phase_rad + gamma1).sin()
+}
+
+/// Paper eq. (3), positional correction: `ε z_c θ_m σ² / (g √(ε²+σ²))` (rad).
+pub fn positional_tilt_amplitude_rad(eps_per_s: f64, r: &Rolling) -> f64 {
+    let (e, s) = (eps_per_s, r.freq_rad_s);
+    e * r.offset_m * r.pitch_amp_rad * s * s / (G_M_S2 * (e * e + s * s).sqrt())
+}

@@ -1,0 +1,60 @@
+//! Horizontal-correction laws: the torque on the outer gimbal axis from the sensor reading.
+//!
+//! `M = −(k_i·∫s dt + k·s)` with `k = ε·H` (SPEC §1): positional `k_i = 0`, integral `k = 0`,
+//! integral-positional both. Divided by H this is the paper's eq. (1)–(2):
+//! `β̇ = −ε·s − (k_i/H)·∫s dt` (M about the outer axis precesses H in elevation).
+
+use crate::scenario::{Correction, Mode};
+use crate::units::EARTH_RADIUS_M;
+
+#[derive(Debug, Clone)]
+pub struct Controller {
+    pub mode: Mode,
+    /// k = ε·H (N·m/rad).
+    pub k_n_m_rad: f64,
+    /// k_i (N·m/(rad·s)).
+    pub ki_n_m_rad_s: f64,
+    /// k_i/H (1/s²).
+    pub ki_over_h_per_s2: f64,
+    /// ∫s dt (rad·s).
+    pub integral_rad_s: f64,
+    /// The last torque commanded (N·m).
+    pub torque_n_m: f64,
+}
+
+impl Controller {
+    pub fn new(c: &Correction, h_n_m_s: f64) -> Controller {
+        let (eps, kih) = match c.mode {
+            Mode::None => (0.0, 0.0),
+            Mode::Positional => (c.epsilon_per_s, 0.0),
+            Mode::IntegralPositional => (c.epsilon_per_s, c.integral_gain.per_s2()),
+            Mode::Integral => (0.0, c.integral_gain.per_s2()),
+        };
+        Controller {
+            mode: c.mode,
+            k_n_m_rad: eps * h_n_m_s,
+            ki_n_m_rad_s: kih * h_n_m_s,
+            ki_over_h_per_s2: kih,
+            integral_rad_s: 0.0,
+            torque_n_m: 0.0,
+        }
+    }
+
+    /// Advances the integrator by one step with reading `s` and returns the torque (N·m).
+    #[inline]
+    pub fn update(&mut self, s_rad: f64, dt_s: f64) -> f64 {
+        if self.mode.has_integrator() {
+            self.integral_rad_s += s_rad * dt_s;
+        }
+        self.torque_n_m = -(self.ki_n_m_rad_s * self.integral_rad_s + self.k_n_m_rad * s_rad);
+        self.torque_n_m
+    }
+
+    /// V̂_N = R·(k_i/H)·∫s dt (m/s): with Schuler tuning the integrator holds the torque that
+    /// turns H with the level frame, −H·V/R, so it measures the North speed.
+    pub fn velocity_estimate_m_s(&self) -> Option<f64> {
+        self.mode
+            .has_integrator()
+            .then(|| EARTH_RADIUS_M * self.ki_over_h_per_s2 * self.integral_rad_s)
+    }
+}

@@ -1,0 +1,158 @@
+//! Drift estimation: least-squares fits of the observed series over the estimation window.
+//!
+//! The drift is the constant component of dα/dt: the slope of a fit
+//! `α(t) ≈ c + ω·t + Σ_k (a_k sin ω_k t + b_k cos ω_k t)` over an integer number of rolling
+//! periods after `settle_s`; the harmonics (rolling frequency and its second harmonic, and the
+//! Schuler frequency when the window holds a full Schuler period) keep periodic motion from
+//! leaking into the slope. Time is centred on the window to keep the normal equations
+//! well conditioned.
+
+use nalgebra::{DMatrix, DVector};
+
+/// Result of a trend + harmonics fit.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TrendFit {
+    pub offset: f64,
+    /// Slope (units of y per second).
+    pub slope: f64,
+    /// (sin, cos) coefficients for each requested frequency.
+    pub harmonics: Vec<(f64, f64)>,
+    /// Peak-to-peak of y minus the fitted line (offset + slope·t), over the window.
+    pub detrended_p2p: f64,
+    pub n: usize,
+}
+
+impl TrendFit {
+    /// Amplitude of harmonic `k`.
+    pub fn amplitude(&self, k: usize) -> f64 {
+        let (a, b) = self.harmonics[k];
+        a.hypot(b)
+    }
+}
+
+/// Fits `y ≈ c + s·t + Σ a_k sin(ω_k t) + b_k cos(ω_k t)` over the samples with t in [t0, t1].
+/// Returns `None` with fewer samples than unknowns or a singular system.
+pub fn fit_trend(t: &[f64], y: &[f64], t0: f64, t1: f64, freqs_rad_s: &[f64]) -> Option<TrendFit> {
+    let p = 2 + 2 * freqs_rad_s.len();
+    let tm = 0.5 * (t0 + t1);
+    let mut ata = DMatrix::<f64>::zeros(p, p);
+    let mut aty = DVector::<f64>::zeros(p);
+    let mut row = vec![0.0; p];
+    let mut n = 0usize;
+    for (&ti, &yi) in t.iter().zip(y) {
+        if ti < t0 || ti > t1 {
+            continue;
+        }
+        n += 1;
+        row[0] = 1.0;
+        row[1] = ti - tm;
+        for (k, &w) in freqs_rad_s.iter().enumerate() {
+            let (s, c) = (w * ti).sin_cos();
+            row[2 + 2 * k] = s;
+            row[3 + 2 * k] = c;
+        }
+        for i in 0..p {
+            aty[i] += row[i] * yi;
+            for j in 0..=i {
+                ata[(i, j)] += row[i] * row[j];
+            }
+        }
+    }
+    if n < p {
+        return None;
+    }
+    for i in 0..p {
+        for j in 0..i {
+            ata[(j, i)] = ata[(i, j)];
+        }
+    }
+    let x = ata.cholesky()?.solve(&aty);
+    let slope = x[1];
+    let offset = x[0] - slope * tm;
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for (&ti, &yi) in t.iter().zip(y) {
+        if ti < t0 || ti > t1 {
+            continue;
+        }
+        let r = yi - (offset + slope * ti);
+        lo = lo.min(r);
+        hi = hi.max(r);
+    }
+    Some(TrendFit {
+        offset,
+        slope,
+        harmonics: (0..freqs_rad_s.len()).map(|k| (x[2 + 2 * k], x[3 + 2 * k])).collect(),
+        detrended_p2p: hi - lo,
+        n,
+    })
+}
+
+/// The estimation window: from `settle_s`, an integer number of rolling periods long when the
+/// deck rolls (as many as fit before `end_s`), else up to `end_s`.
+pub fn window(settle_s: f64, end_s: f64, period_s: Option<f64>) -> (f64, f64) {
+    match period_s {
+        Some(p) if end_s - settle_s >= p => {
+            let n = ((end_s - settle_s) / p + 1e-9).floor();
+            (settle_s, settle_s + n * p)
+        }
+        _ => (settle_s, end_s),
+    }
+}
+
+/// Drift, tilt amplitude and azimuth swing of one run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Estimates {
+    pub window_s: (f64, f64),
+    /// Constant component of dα/dt (rad/s).
+    pub drift_rad_s: f64,
+    /// Amplitude of β at the rolling frequency (rad); half peak-to-peak on a still deck.
+    pub tilt_amplitude_rad: f64,
+    /// Peak-to-peak of α about its fitted trend line (rad).
+    pub azimuth_swing_rad: f64,
+    /// Mean of β over the window (rad).
+    pub tilt_mean_rad: f64,
+}
+
+/// Estimates from observed samples of α and β.
+pub fn estimate(
+    t: &[f64],
+    alpha: &[f64],
+    beta: &[f64],
+    window_s: (f64, f64),
+    rolling_rad_s: Option<f64>,
+    schuler_rad_s: Option<f64>,
+) -> Option<Estimates> {
+    let (t0, t1) = window_s;
+    let mut freqs = Vec::new();
+    if let Some(w) = rolling_rad_s {
+        freqs.push(w);
+        freqs.push(2.0 * w);
+    }
+    if let Some(ws) = schuler_rad_s {
+        // Only separable from the trend when the window holds at least one Schuler period.
+        if (t1 - t0) * ws >= 2.0 * std::f64::consts::PI {
+            freqs.push(ws);
+        }
+    }
+    let fa = fit_trend(t, alpha, t0, t1, &freqs)?;
+    let fb = fit_trend(t, beta, t0, t1, &freqs)?;
+    let tilt_amplitude_rad = match rolling_rad_s {
+        Some(_) => fb.amplitude(0),
+        None => 0.5 * fb.detrended_p2p,
+    };
+    let n = fb.n as f64;
+    let tilt_mean_rad = t
+        .iter()
+        .zip(beta)
+        .filter(|(ti, _)| **ti >= t0 && **ti <= t1)
+        .map(|(_, b)| *b)
+        .sum::<f64>()
+        / n;
+    Some(Estimates {
+        window_s,
+        drift_rad_s: fa.slope,
+        tilt_amplitude_rad,
+        azimuth_swing_rad: fa.detrended_p2p,
+        tilt_mean_rad,
+    })
+}

@@ -1,0 +1,232 @@
+//! One experiment, the pipeline of named stages:
+//! scenario → motion → plant ⇄ correction → observe → record/report.
+//!
+//! Per step: read the sensor → correction torque → deck drive → `mj_step`. At the observation
+//! rate (`sim.record_hz`): `mj_kinematics` → observation → recording buffer → health check.
+//! Observation work never changes the dynamics, so `--no-record` gives identical numbers.
+
+use crate::analytic::{self, LoopModel, Rolling};
+use crate::correction::Controller;
+use crate::drift;
+use crate::error::RigError;
+use crate::motion::DeckMotion;
+use crate::observe::{Observation, Observer};
+use crate::plant::Plant;
+use crate::record::{Context, Recorder};
+use crate::report::{AnalyticSummary, ModelSummary, Summary};
+use crate::scenario::{Mode, Scenario};
+use crate::sensor::Sensor;
+use crate::units::{deg, deg_per_h, rad, schuler_period_s};
+use nalgebra::Rotation3;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// How to run (not what to simulate: that is the scenario).
+#[derive(Debug, Clone)]
+pub struct RunOptions {
+    /// Output directory for the recording and the summary; `None` writes nothing.
+    pub out_dir: Option<PathBuf>,
+    /// Write the rerun recording.
+    pub record: bool,
+}
+
+/// Observed time series at the observation rate.
+#[derive(Debug, Clone, Default)]
+pub struct Samples {
+    pub t_s: Vec<f64>,
+    pub alpha_rad: Vec<f64>,
+    pub beta_rad: Vec<f64>,
+    pub obs: Vec<Observation>,
+}
+
+impl Samples {
+    fn push(&mut self, o: &Observation) {
+        self.t_s.push(o.t_s);
+        self.alpha_rad.push(o.alpha_rad);
+        self.beta_rad.push(o.beta_rad);
+        self.obs.push(*o);
+    }
+}
+
+/// Result of a run.
+#[derive(Debug, Clone)]
+pub struct RunOutput {
+    pub summary: Summary,
+    pub samples: Samples,
+}
+
+/// The closed-form (paper) values for a scenario and its pendulum parameters.
+pub fn analytic_summary(s: &Scenario, pendulum: (f64, f64)) -> AnalyticSummary {
+    let loop_model = LoopModel::from_scenario(s);
+    let rolling = Rolling::from_scenario(s);
+    AnalyticSummary {
+        drift_deg_per_h: deg_per_h(analytic::drift_rad_s(&loop_model, &rolling)),
+        tilt_amplitude_deg: deg(analytic::tilt_amplitude_rad(&loop_model, &rolling)),
+        drift_with_sensor_lag_deg_per_h: (s.sensor.kind == crate::scenario::SensorKind::Pendulum).then(|| {
+            deg_per_h(analytic::drift_rad_s(&loop_model.with_sensor(s.sensor.kind, pendulum), &rolling))
+        }),
+    }
+}
+
+/// Writes `bytes` to `path` through a temporary file and a rename (never half-written).
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), RigError> {
+    let tmp = path.with_extension("partial");
+    std::fs::write(&tmp, bytes).map_err(|e| RigError::other(format!("{}: {e}", tmp.display())))?;
+    std::fs::rename(&tmp, path).map_err(|e| RigError::other(format!("{}: {e}", path.display())))
+}
+
+/// Runs one scenario.
+pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError> {
+    let wall = Instant::now();
+    let motion = DeckMotion::from_scenario(scenario);
+    let mut plant = Plant::new(scenario)?;
+    let sensor = Sensor::new(scenario.sensor.kind, &plant);
+    let mut controller = Controller::new(&scenario.correction, plant.gyro.h_n_m_s);
+    let analytic = analytic_summary(scenario, (plant.gyro.pendulum_freq_rad_s, plant.gyro.pendulum_damping_ratio));
+
+    let dt = plant.timestep_s;
+    let n_steps = (scenario.sim.duration_s / dt).round() as u64;
+    let obs_every = ((1.0 / (scenario.sim.record_hz * dt)).round() as u64).max(1);
+    let r_level = Rotation3::identity();
+    let heading = motion.heading_rad;
+    let max_tilt = rad(scenario.sim.max_tilt_deg);
+
+    if let Some(dir) = &opts.out_dir {
+        std::fs::create_dir_all(dir).map_err(|e| RigError::other(format!("{}: {e}", dir.display())))?;
+    }
+    plant.reset(&motion);
+    let mut observer = Observer::new();
+    let mut samples = Samples::default();
+    let first = observe(&mut observer, &mut plant, &r_level, heading, &sensor, &controller);
+    let ctx = Context { alpha0_rad: first.alpha_rad, analytic_drift_rad_s: analytic.drift_deg_per_h / deg_per_h(1.0) };
+    let mut recorder = match (&opts.out_dir, opts.record) {
+        (Some(dir), true) => {
+            let r = Recorder::create(dir, &scenario.name, ctx)?;
+            let toml_text = toml::to_string_pretty(scenario).unwrap_or_default();
+            r.log_text("context/scenario", &format!("# {}\n\n{}\n\n```toml\n{toml_text}```", scenario.name, scenario.description))?;
+            Some(r)
+        }
+        _ => None,
+    };
+    samples.push(&first);
+    if let Some(r) = recorder.as_mut() {
+        r.push(&first)?;
+    }
+
+    let mut steps = 0u64;
+    let mut divergence: Option<(f64, String)> = None;
+    for i in 0..n_steps {
+        let t = i as f64 * dt;
+        let s = sensor.read(&plant);
+        let torque = controller.update(s, dt);
+        plant.set_torques(torque, 0.0);
+        let now = motion.joints(t);
+        let mid = motion.joints(t + 0.5 * dt);
+        plant.drive_deck(&now, &mid.qdd);
+        plant.step();
+        steps += 1;
+        if steps % obs_every == 0 || steps == n_steps {
+            plant.wrap_spin();
+            if !plant.healthy() {
+                divergence = Some((plant.time_s(), "non-finite state or MuJoCo bad-acceleration warning".into()));
+                break;
+            }
+            let o = observe(&mut observer, &mut plant, &r_level, heading, &sensor, &controller);
+            samples.push(&o);
+            if let Some(r) = recorder.as_mut() {
+                r.push(&o)?;
+            }
+            if o.beta_rad.abs() > max_tilt {
+                divergence = Some((
+                    o.t_s,
+                    format!("|β| = {:.3}° exceeds sim.max_tilt_deg = {}", deg(o.beta_rad.abs()), scenario.sim.max_tilt_deg),
+                ));
+                break;
+            }
+        }
+    }
+
+    let sim_time = plant.time_s();
+    let period = motion.period_s();
+    let window = drift::window(scenario.sim.settle_s, sim_time, period);
+    let schuler = scenario.correction.mode.has_integrator().then(|| 2.0 * std::f64::consts::PI / schuler_period_s());
+    let est = if sim_time > scenario.sim.settle_s {
+        drift::estimate(
+            &samples.t_s,
+            &samples.alpha_rad,
+            &samples.beta_rad,
+            window,
+            period.map(|p| 2.0 * std::f64::consts::PI / p),
+            schuler,
+        )
+    } else {
+        None
+    };
+    let g = plant.gyro;
+    let mut summary = Summary {
+        scenario: scenario.name.clone(),
+        mode: scenario.correction.mode.as_str().into(),
+        sensor: format!("{:?}", scenario.sensor.kind).to_lowercase(),
+        sim_time_s: sim_time,
+        steps,
+        wall_time_s: 0.0,
+        timestep_s: dt,
+        drift_deg_per_h: est.map(|e| deg_per_h(e.drift_rad_s)),
+        tilt_amplitude_deg: est.map(|e| deg(e.tilt_amplitude_rad)),
+        azimuth_swing_deg: est.map(|e| deg(e.azimuth_swing_rad)),
+        tilt_mean_deg: est.map(|e| deg(e.tilt_mean_rad)),
+        velocity_estimate_m_s: controller.velocity_estimate_m_s(),
+        true_speed_m_s: scenario.vehicle.speed_m_s,
+        estimation_window_s: est.map(|e| [e.window_s.0, e.window_s.1]),
+        analytic,
+        model: ModelSummary {
+            h_n_m_s: g.h_n_m_s,
+            rotor_speed_rad_s: g.rotor_speed_rad_s,
+            nutation_rad_s: g.nutation_rad_s,
+            nutation_dt: g.nutation_rad_s * dt,
+            pendulum_freq_rad_s: g.pendulum_freq_rad_s,
+            pendulum_damping_ratio: g.pendulum_damping_ratio,
+            outer_damping_n_m_s_rad: g.outer_damping_n_m_s_rad,
+            inner_damping_n_m_s_rad: g.inner_damping_n_m_s_rad,
+        },
+        diverged: divergence.is_some(),
+        diverged_at_s: divergence.as_ref().map(|d| d.0),
+        divergence_reason: divergence.map(|d| d.1),
+        interrupted: false,
+        recording: None,
+    };
+    if let Some(r) = recorder {
+        summary.wall_time_s = wall.elapsed().as_secs_f64();
+        r.log_text("context/summary", &format!("```\n{}```", summary.table()))?;
+        summary.recording = Some(r.finish()?.display().to_string());
+    }
+    summary.wall_time_s = wall.elapsed().as_secs_f64();
+    if let Some(dir) = &opts.out_dir {
+        let json = serde_json::to_string_pretty(&summary).expect("summary serialises");
+        write_atomic(&dir.join(format!("{}.json", scenario.name)), json.as_bytes())?;
+    }
+    Ok(RunOutput { summary, samples })
+}
+
+fn observe(
+    observer: &mut Observer,
+    plant: &mut Plant,
+    r_level: &Rotation3<f64>,
+    heading: f64,
+    sensor: &Sensor,
+    controller: &Controller,
+) -> Observation {
+    let mut o = observer.observe(plant, r_level, heading);
+    let (ideal, _) = sensor.read_both(plant);
+    o.ideal_rad = ideal;
+    o.sensor_rad = sensor.read(plant);
+    o.torque_n_m = controller.torque_n_m;
+    o.integral_rad_s = controller.integral_rad_s;
+    o.velocity_estimate_m_s = controller.velocity_estimate_m_s().unwrap_or(f64::NAN);
+    o
+}
+
+/// Whether a mode name is known (for CLI messages).
+pub fn mode_names() -> String {
+    Mode::ALL.iter().map(|m| m.as_str()).collect::<Vec<_>>().join(" | ")
+}

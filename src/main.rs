@@ -1,0 +1,90 @@
+//! `rig`: the command line. It only parses and dispatches to the library.
+
+use clap::{Parser, Subcommand};
+use gyro_rig::error::{EXIT_DIVERGED, RigError};
+use gyro_rig::experiment::{self, RunOptions};
+use gyro_rig::scenario::{self, Mode, Scenario};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(name = "rig", version, about = "Directional-gyro test rig on a rolling deck (MuJoCo)")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run a scenario: the paper's case for --mode, or --scenario FILE.
+    Run {
+        /// Correction mode of the paper's scenario: none | positional | integral-positional | integral.
+        #[arg(long, conflicts_with = "scenario")]
+        mode: Option<String>,
+        /// Scenario file (TOML).
+        #[arg(long)]
+        scenario: Option<PathBuf>,
+        /// Override a scenario key: --set motion.roll_phase_deg=90 (repeatable).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        sets: Vec<String>,
+        /// Output directory for the recording and the summary.
+        #[arg(long, default_value = "out")]
+        out: PathBuf,
+        /// Print the summary as one JSON object on stdout, nothing else.
+        #[arg(long)]
+        json: bool,
+        /// Do not write the rerun recording.
+        #[arg(long)]
+        no_record: bool,
+    },
+    /// Validate a scenario file without running it.
+    Check {
+        file: PathBuf,
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        sets: Vec<String>,
+    },
+}
+
+fn load(mode: Option<String>, file: Option<PathBuf>, sets: &[String]) -> Result<Scenario, RigError> {
+    match (mode, file) {
+        (_, Some(f)) => Scenario::load(&f, sets),
+        (m, None) => {
+            let m = m.unwrap_or_else(|| "integral".into());
+            let mode = Mode::parse(&m).ok_or_else(|| {
+                RigError::input(format!("--mode {m:?}: unknown mode (allowed: {})", experiment::mode_names()))
+            })?;
+            let (name, text) = scenario::builtin_for_mode(mode)?;
+            let mut s = Scenario::from_toml(text, &format!("built-in scenario {name}"), sets)?;
+            if s.correction.mode != mode && matches!(mode, Mode::None) {
+                s.correction.mode = mode;
+            }
+            Ok(s)
+        }
+    }
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Run { mode, scenario, sets, out, json, no_record } => load(mode, scenario, &sets).and_then(|s| {
+            let out = experiment::run(&s, &RunOptions { out_dir: Some(out), record: !no_record })?;
+            if json {
+                println!("{}", serde_json::to_string(&out.summary).expect("summary serialises"));
+            } else {
+                print!("{}", out.summary.table());
+            }
+            Ok(if out.summary.diverged { EXIT_DIVERGED } else { 0 })
+        }),
+        Command::Check { file, sets } => Scenario::load(&file, &sets).map(|s| {
+            println!("{}: ok ({}, mode {})", file.display(), s.name, s.correction.mode.as_str());
+            0
+        }),
+    };
+    match result {
+        Ok(code) => ExitCode::from(code as u8),
+        Err(e) => {
+            eprintln!("rig: {e}");
+            ExitCode::from(e.exit_code() as u8)
+        }
+    }
+}

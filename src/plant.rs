@@ -1,0 +1,383 @@
+//! The plant: the MuJoCo model (immutable after set-up) and its data (the mutable state).
+//!
+//! `Plant::new` loads the MJCF, applies the scenario's instrument parameters and offset, and
+//! resolves every name once; the hot loop then touches only indices.
+
+use crate::error::RigError;
+use crate::motion::{self, DeckMotion, DeckState, N_DECK};
+use crate::scenario::{Integrator, Scenario};
+use mujoco_rs::prelude::*;
+use nalgebra::{Rotation3, Vector3};
+
+/// The built-in model, `models/directional_gyro.xml`, embedded in the binary.
+pub const BUILTIN_MODEL: &str = include_str!("../models/directional_gyro.xml");
+/// Display name of the built-in model in messages.
+pub const BUILTIN_MODEL_NAME: &str = "models/directional_gyro.xml";
+
+/// Bandwidth of the deck's PD tracking term (rad/s). The feed-forward term carries the motion;
+/// PD only removes the O(dt³) residue of holding the acceleration over a step.
+const DECK_PD_BANDWIDTH_RAD_S: f64 = 20.0;
+
+const DECK_JOINTS: [&str; N_DECK] = ["east", "north", "up", "yaw", "pitch", "roll"];
+const DECK_DRIVES: [&str; N_DECK] = ["drive_east", "drive_north", "drive_up", "drive_yaw", "drive_pitch", "drive_roll"];
+
+/// Indices into MuJoCo's arrays, resolved by name once.
+#[derive(Debug, Clone)]
+pub struct Ids {
+    pub deck_qpos: [usize; N_DECK],
+    pub deck_dof: [usize; N_DECK],
+    pub deck_act: [usize; N_DECK],
+    pub outer_qpos: usize,
+    pub outer_dof: usize,
+    pub inner_qpos: usize,
+    pub inner_dof: usize,
+    pub spin_qpos: usize,
+    pub spin_dof: usize,
+    pub pendulum_qpos: usize,
+    pub pendulum_dof: usize,
+    pub spin_act: usize,
+    pub correction_act: usize,
+    pub latitude_act: usize,
+    pub deck_body: usize,
+    pub instrument_body: usize,
+    pub outer_body: usize,
+    pub housing_body: usize,
+    pub rotor_body: usize,
+    pub pendulum_body: usize,
+    /// sensordata address of the accelerometer (3 values, housing frame).
+    pub accel_adr: usize,
+    /// sensordata address of the pendulum's joint angle.
+    pub pendulum_adr: usize,
+}
+
+/// Instrument parameters as the rig uses them (after scenario overrides).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GyroParams {
+    pub rotor_speed_rad_s: f64,
+    /// Rotor inertia about the spin axis (kg·m²).
+    pub rotor_spin_inertia_kg_m2: f64,
+    /// H = J·Ω (N·m·s).
+    pub h_n_m_s: f64,
+    /// Inertia about the inner axis of housing + rotor + pendulum, at zero gimbal angles.
+    pub inner_inertia_kg_m2: f64,
+    /// Inertia about the outer axis of outer gimbal + housing + rotor + pendulum.
+    pub outer_inertia_kg_m2: f64,
+    /// Nutation frequency H/√(I_inner·I_outer) (rad/s).
+    pub nutation_rad_s: f64,
+    pub outer_damping_n_m_s_rad: f64,
+    pub inner_damping_n_m_s_rad: f64,
+    pub pendulum_length_m: f64,
+    pub pendulum_mass_kg: f64,
+    /// Pendulum natural frequency √(m·g·l/I_pivot) (rad/s).
+    pub pendulum_freq_rad_s: f64,
+    pub pendulum_damping_ratio: f64,
+}
+
+/// MuJoCo model + data of the rig, with resolved indices and the instrument's parameters.
+pub struct Plant {
+    pub data: MjData<Box<MjModel>>,
+    pub ids: Ids,
+    pub gyro: GyroParams,
+    /// Armature of each deck joint (the feed-forward gain).
+    deck_armature: [f64; N_DECK],
+    pub timestep_s: f64,
+}
+
+fn find(model: &MjModel, kind: MjtObjBase, what: &str, name: &str, origin: &str) -> Result<usize, RigError> {
+    model
+        .name_to_id(kind, name)
+        .ok_or_else(|| RigError::input(format!("model {origin}: no {what} named \"{name}\" (the rig needs it)")))
+}
+
+impl Plant {
+    /// Loads the scenario's model and applies its parameters.
+    pub fn new(scenario: &Scenario) -> Result<Plant, RigError> {
+        let (model, origin) = match &scenario.sim.model_path {
+            Some(path) => (
+                MjModel::from_xml(path).map_err(|e| RigError::input(format!("model {path}: {e}")))?,
+                path.clone(),
+            ),
+            None => (
+                MjModel::from_xml_string(BUILTIN_MODEL)
+                    .map_err(|e| RigError::input(format!("model {BUILTIN_MODEL_NAME}: {e}")))?,
+                BUILTIN_MODEL_NAME.to_string(),
+            ),
+        };
+        let mut model = Box::new(model);
+        let ids = Self::resolve(&model, &origin)?;
+        let gyro = Self::configure(&mut model, &ids, scenario, &origin)?;
+        let mut deck_armature = [0.0; N_DECK];
+        for (k, &dof) in ids.deck_dof.iter().enumerate() {
+            deck_armature[k] = model.dof_armature()[dof];
+            if deck_armature[k] < 1e6 {
+                return Err(RigError::input(format!(
+                    "model {origin}: deck joint \"{}\" has armature {} — the exact deck drive needs ≥ 1e6 (SPEC §3.1)",
+                    DECK_JOINTS[k], deck_armature[k]
+                )));
+            }
+        }
+        let timestep_s = model.opt().timestep;
+        let data = MjData::new(model);
+        Ok(Plant { data, ids, gyro, deck_armature, timestep_s })
+    }
+
+    fn resolve(m: &MjModel, origin: &str) -> Result<Ids, RigError> {
+        use mujoco_rs::mujoco_c::_mjtObjBase::*;
+        let joint = |n: &str| find(m, mjOBJ_JOINT, "joint", n, origin);
+        let act = |n: &str| find(m, mjOBJ_ACTUATOR, "actuator", n, origin);
+        let body = |n: &str| find(m, mjOBJ_BODY, "body", n, origin);
+        let sensor = |n: &str| find(m, mjOBJ_SENSOR, "sensor", n, origin);
+        let qadr = |j: usize| m.jnt_qposadr()[j] as usize;
+        let dadr = |j: usize| m.jnt_dofadr()[j] as usize;
+        let mut deck_qpos = [0; N_DECK];
+        let mut deck_dof = [0; N_DECK];
+        let mut deck_act = [0; N_DECK];
+        for k in 0..N_DECK {
+            let j = joint(DECK_JOINTS[k])?;
+            deck_qpos[k] = qadr(j);
+            deck_dof[k] = dadr(j);
+            deck_act[k] = act(DECK_DRIVES[k])?;
+        }
+        let outer = joint("outer")?;
+        let inner = joint("inner")?;
+        let spin = joint("spin")?;
+        let pend = joint("pendulum")?;
+        let accel = sensor("accel")?;
+        let pend_sensor = sensor("pendulum_angle")?;
+        Ok(Ids {
+            deck_qpos,
+            deck_dof,
+            deck_act,
+            outer_qpos: qadr(outer),
+            outer_dof: dadr(outer),
+            inner_qpos: qadr(inner),
+            inner_dof: dadr(inner),
+            spin_qpos: qadr(spin),
+            spin_dof: dadr(spin),
+            pendulum_qpos: qadr(pend),
+            pendulum_dof: dadr(pend),
+            spin_act: act("spin_motor")?,
+            correction_act: act("correction_motor")?,
+            latitude_act: act("latitude_motor")?,
+            deck_body: body("deck")?,
+            instrument_body: body("instrument")?,
+            outer_body: body("outer_gimbal")?,
+            housing_body: body("housing")?,
+            rotor_body: body("rotor")?,
+            pendulum_body: body("pendulum")?,
+            accel_adr: m.sensor_adr()[accel] as usize,
+            pendulum_adr: m.sensor_adr()[pend_sensor] as usize,
+        })
+    }
+
+    /// Moment of inertia of a body about a unit axis given in the body frame (at its CoM).
+    fn inertia_about(m: &MjModel, body: usize, axis_body: Vector3<f64>) -> f64 {
+        let q = m.body_iquat()[body];
+        let iq = nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(q[0], q[1], q[2], q[3]));
+        let a = iq.inverse() * axis_body;
+        let d = m.body_inertia()[body];
+        d[0] * a.x * a.x + d[1] * a.y * a.y + d[2] * a.z * a.z
+    }
+
+    /// Applies timestep, integrator, offset and the `[gyro]` overrides to the model.
+    fn configure(m: &mut MjModel, ids: &Ids, s: &Scenario, origin: &str) -> Result<GyroParams, RigError> {
+        m.opt_mut().timestep = s.sim.timestep_s;
+        m.opt_mut().integrator = match s.sim.integrator {
+            Integrator::Rk4 => MjtIntegrator::mjINT_RK4 as i32,
+            Integrator::Implicit => MjtIntegrator::mjINT_IMPLICIT as i32,
+        };
+        // Instrument offset z_c along the deck normal; the mast geom is redrawn to match.
+        m.body_pos_mut()[ids.instrument_body] = [0.0, 0.0, s.motion.offset_m];
+        if let Some(mast) = m.name_to_id(MjtObjBase::mjOBJ_GEOM, "mast") {
+            let top = s.motion.offset_m - 0.1 * s.motion.offset_m.signum();
+            m.geom_pos_mut()[mast] = [0.0, 0.0, top / 2.0];
+            m.geom_size_mut()[mast][1] = (top / 2.0).abs().max(1e-3);
+        }
+
+        let g = &s.gyro;
+        if let Some(c) = g.outer_damping_n_m_s_rad {
+            m.dof_damping_mut()[ids.outer_dof] = c;
+        }
+        if let Some(c) = g.inner_damping_n_m_s_rad {
+            m.dof_damping_mut()[ids.inner_dof] = c;
+        }
+        // Pendulum: a bob of mass m at arm l (body_ipos) on a hinge ∥ the inner axis.
+        // ω_p = √(m·g·l / I_pivot), damping c = 2·ζ·ω_p·I_pivot.
+        let pb = ids.pendulum_body;
+        let g_m_s2 = -m.opt().gravity[2];
+        let pendulum = |m: &MjModel| {
+            let mass = m.body_mass()[pb];
+            let p = m.body_ipos()[pb];
+            let len = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
+            let pivot = mass * len * len
+                + Self::inertia_about(m, pb, Vector3::x())
+                + m.dof_armature()[ids.pendulum_dof];
+            let freq = (mass * g_m_s2 * len / pivot).sqrt();
+            (mass, len, pivot, freq)
+        };
+        let (_, _, pivot0, freq0) = pendulum(m);
+        let zeta_model = m.dof_damping()[ids.pendulum_dof] / (2.0 * freq0 * pivot0);
+        if let Some(l) = g.pendulum_length_m {
+            m.body_ipos_mut()[pb] = [0.0, 0.0, -l];
+        }
+        let (pend_mass, pend_len, pend_pivot_inertia, pend_freq) = pendulum(m);
+        let pend_zeta = g.pendulum_damping_ratio.unwrap_or(zeta_model);
+        m.dof_damping_mut()[ids.pendulum_dof] = 2.0 * pend_zeta * pend_freq * pend_pivot_inertia;
+
+        let rotor_speed = match g.rotor_speed_rad_s {
+            Some(w) => w,
+            None => {
+                let id = m.name_to_id(MjtObjBase::mjOBJ_NUMERIC, "rotor_speed_rad_s").ok_or_else(|| {
+                    RigError::input(format!(
+                        "model {origin}: no <numeric name=\"rotor_speed_rad_s\"> and no gyro.rotor_speed_rad_s in the scenario"
+                    ))
+                })?;
+                m.numeric_data()[m.numeric_adr()[id] as usize]
+            }
+        };
+        let j_spin = Self::inertia_about(m, ids.rotor_body, Vector3::y()) + m.dof_armature()[ids.spin_dof];
+        let h = j_spin * rotor_speed;
+        let x = Vector3::x();
+        let z = Vector3::z();
+        let inner_inertia = Self::inertia_about(m, ids.housing_body, x)
+            + Self::inertia_about(m, ids.rotor_body, x)
+            + pend_pivot_inertia
+            + m.dof_armature()[ids.inner_dof];
+        let outer_inertia = Self::inertia_about(m, ids.outer_body, z)
+            + Self::inertia_about(m, ids.housing_body, z)
+            + Self::inertia_about(m, ids.rotor_body, z)
+            + Self::inertia_about(m, pb, z)
+            + m.dof_armature()[ids.outer_dof];
+        Ok(GyroParams {
+            rotor_speed_rad_s: rotor_speed,
+            rotor_spin_inertia_kg_m2: j_spin,
+            h_n_m_s: h,
+            inner_inertia_kg_m2: inner_inertia,
+            outer_inertia_kg_m2: outer_inertia,
+            nutation_rad_s: h / (inner_inertia * outer_inertia).sqrt(),
+            outer_damping_n_m_s_rad: m.dof_damping()[ids.outer_dof],
+            inner_damping_n_m_s_rad: m.dof_damping()[ids.inner_dof],
+            pendulum_length_m: pend_len,
+            pendulum_mass_kg: pend_mass,
+            pendulum_freq_rad_s: pend_freq,
+            pendulum_damping_ratio: pend_zeta,
+        })
+    }
+
+    pub fn model(&self) -> &MjModel {
+        self.data.model()
+    }
+
+    /// Simulated time (s).
+    pub fn time_s(&self) -> f64 {
+        self.data.time()
+    }
+
+    /// Places the deck on its trajectory at t = 0 and the gimbals so that H points North and
+    /// level, with no inertial angular velocity across H (no initial nutation); spins the rotor.
+    pub fn reset(&mut self, motion: &DeckMotion) {
+        self.data.reset();
+        let deck = motion.joints(0.0);
+        let ids = self.ids.clone();
+        {
+            let qpos = self.data.qpos_mut();
+            for k in 0..N_DECK {
+                qpos[ids.deck_qpos[k]] = deck.q[k];
+            }
+        }
+        {
+            let qvel = self.data.qvel_mut();
+            for k in 0..N_DECK {
+                qvel[ids.deck_dof[k]] = deck.qd[k];
+            }
+        }
+        let r_deck = motion::deck_rotation(deck.q[motion::YAW], deck.q[motion::PITCH], deck.q[motion::ROLL]);
+        let w_deck = motion::deck_angular_velocity(&deck.q, &deck.qd);
+        // North in the deck frame; housing y = Rz(q_o)·Rx(q_i)·ŷ = (−sin q_o cos q_i, cos q_o cos q_i, sin q_i).
+        let v = r_deck.inverse() * Vector3::y();
+        let q_i = v.z.clamp(-1.0, 1.0).asin();
+        let q_o = (-v.x).atan2(v.y);
+        // Gimbal rates that cancel the deck's angular velocity across H:
+        // e1 = inner axis (⟂ H), e2 = H × e1; ω·e1 = 0, ω·e2 = 0.
+        let r_outer = r_deck * Rotation3::from_axis_angle(&Vector3::z_axis(), q_o);
+        let z_o = r_outer * Vector3::z();
+        let e1 = r_outer * Vector3::x();
+        let h = Vector3::y();
+        let e2 = h.cross(&e1);
+        let qd_o = -w_deck.dot(&e2) / z_o.dot(&e2);
+        let qd_i = -w_deck.dot(&e1);
+        let spin = self.gyro.rotor_speed_rad_s;
+        {
+            let qpos = self.data.qpos_mut();
+            qpos[ids.outer_qpos] = q_o;
+            qpos[ids.inner_qpos] = q_i;
+        }
+        {
+            let qvel = self.data.qvel_mut();
+            qvel[ids.outer_dof] = qd_o;
+            qvel[ids.inner_dof] = qd_i;
+            qvel[ids.spin_dof] = spin;
+        }
+        self.data.ctrl_mut()[ids.spin_act] = spin;
+        self.data.forward();
+    }
+
+    /// Writes the deck drive: armature·q̈ (feed-forward, at mid-step) + PD on the tracking
+    /// error at the start of the step, for every deck joint.
+    #[inline]
+    pub fn drive_deck(&mut self, now: &DeckState, mid_qdd: &[f64; N_DECK]) {
+        let kp = DECK_PD_BANDWIDTH_RAD_S * DECK_PD_BANDWIDTH_RAD_S;
+        let kd = 2.0 * DECK_PD_BANDWIDTH_RAD_S;
+        let mut tau = [0.0; N_DECK];
+        {
+            let qpos = self.data.qpos();
+            let qvel = self.data.qvel();
+            for k in 0..N_DECK {
+                let e = now.q[k] - qpos[self.ids.deck_qpos[k]];
+                let ed = now.qd[k] - qvel[self.ids.deck_dof[k]];
+                tau[k] = self.deck_armature[k] * (mid_qdd[k] + kp * e + kd * ed);
+            }
+        }
+        let ctrl = self.data.ctrl_mut();
+        for k in 0..N_DECK {
+            ctrl[self.ids.deck_act[k]] = tau[k];
+        }
+    }
+
+    /// Sets the correction torque on the outer axis and the compensation torque on the inner.
+    #[inline]
+    pub fn set_torques(&mut self, outer_n_m: f64, inner_n_m: f64) {
+        let ctrl = self.data.ctrl_mut();
+        ctrl[self.ids.correction_act] = outer_n_m;
+        ctrl[self.ids.latitude_act] = inner_n_m;
+    }
+
+    /// One MuJoCo step.
+    #[inline]
+    pub fn step(&mut self) {
+        self.data.step();
+    }
+
+    /// Whether the state is finite and MuJoCo raised no bad-acceleration warning.
+    pub fn healthy(&self) -> bool {
+        let d = self.data.ffi();
+        if d.warning[MjtWarning::mjWARN_BADQACC as usize].number > 0 {
+            return false;
+        }
+        self.data.qpos().iter().all(|v| v.is_finite()) && self.data.qvel().iter().all(|v| v.is_finite())
+    }
+
+    /// Keeps the rotor's spin angle in (−π, π] (the rotor is axisymmetric; this only keeps the
+    /// number small for long runs).
+    pub fn wrap_spin(&mut self) {
+        let i = self.ids.spin_qpos;
+        let q = &mut self.data.qpos_mut()[i];
+        *q = crate::units::wrap_pi(*q);
+    }
+
+    /// Deck joint positions.
+    pub fn deck_q(&self) -> [f64; N_DECK] {
+        let qpos = self.data.qpos();
+        std::array::from_fn(|k| qpos[self.ids.deck_qpos[k]])
+    }
+}

@@ -1,0 +1,112 @@
+//! The run summary (SPEC §5): JSON for machines, a table for people.
+
+use serde::Serialize;
+
+/// Closed-form values of the paper's simplified model for the same scenario.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct AnalyticSummary {
+    pub drift_deg_per_h: f64,
+    pub tilt_amplitude_deg: f64,
+    /// The same with the pendulum's second-order lag (pendulum sensor only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub drift_with_sensor_lag_deg_per_h: Option<f64>,
+}
+
+/// Instrument parameters as simulated.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct ModelSummary {
+    pub h_n_m_s: f64,
+    pub rotor_speed_rad_s: f64,
+    pub nutation_rad_s: f64,
+    pub nutation_dt: f64,
+    pub pendulum_freq_rad_s: f64,
+    pub pendulum_damping_ratio: f64,
+    pub outer_damping_n_m_s_rad: f64,
+    pub inner_damping_n_m_s_rad: f64,
+}
+
+/// Summary of one run. Fields may be added, none removed or renamed (SPEC §5).
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct Summary {
+    pub scenario: String,
+    pub mode: String,
+    pub sensor: String,
+    pub sim_time_s: f64,
+    pub steps: u64,
+    pub wall_time_s: f64,
+    pub timestep_s: f64,
+    pub drift_deg_per_h: Option<f64>,
+    pub tilt_amplitude_deg: Option<f64>,
+    pub azimuth_swing_deg: Option<f64>,
+    pub tilt_mean_deg: Option<f64>,
+    pub velocity_estimate_m_s: Option<f64>,
+    pub true_speed_m_s: f64,
+    pub estimation_window_s: Option<[f64; 2]>,
+    pub analytic: AnalyticSummary,
+    pub model: ModelSummary,
+    pub diverged: bool,
+    pub diverged_at_s: Option<f64>,
+    pub divergence_reason: Option<String>,
+    pub interrupted: bool,
+    pub recording: Option<String>,
+}
+
+fn opt(v: Option<f64>, digits: usize) -> String {
+    match v {
+        Some(x) => format!("{x:.digits$}"),
+        None => "—".into(),
+    }
+}
+
+impl Summary {
+    /// The human-readable table printed by `rig run`.
+    pub fn table(&self) -> String {
+        let mut s = String::new();
+        let pct = |m: Option<f64>, a: f64| match m {
+            Some(m) if a != 0.0 => format!("{:+.1}%", 100.0 * (m - a) / a.abs()),
+            _ => String::new(),
+        };
+        s += &format!("scenario  {}  (mode {}, sensor {})\n", self.scenario, self.mode, self.sensor);
+        s += &format!(
+            "simulated {:.1} s in {} steps of {} s, wall {:.2} s ({:.0}× real time)\n",
+            self.sim_time_s,
+            self.steps,
+            self.timestep_s,
+            self.wall_time_s,
+            self.sim_time_s / self.wall_time_s.max(1e-9)
+        );
+        s += &format!("{:<24} {:>14} {:>14} {:>8}\n", "quantity", "multibody", "closed form", "diff");
+        s += &format!(
+            "{:<24} {:>14} {:>14.4} {:>8}\n",
+            "drift (deg/h)",
+            opt(self.drift_deg_per_h, 4),
+            self.analytic.drift_deg_per_h,
+            pct(self.drift_deg_per_h, self.analytic.drift_deg_per_h)
+        );
+        s += &format!(
+            "{:<24} {:>14} {:>14.5} {:>8}\n",
+            "tilt amplitude (deg)",
+            opt(self.tilt_amplitude_deg, 5),
+            self.analytic.tilt_amplitude_deg,
+            pct(self.tilt_amplitude_deg, self.analytic.tilt_amplitude_deg)
+        );
+        s += &format!("{:<24} {:>14}\n", "azimuth swing (deg)", opt(self.azimuth_swing_deg, 5));
+        if let Some(v) = self.velocity_estimate_m_s {
+            s += &format!("{:<24} {:>14.3} {:>14.3}\n", "velocity (m/s)", v, self.true_speed_m_s);
+        }
+        if self.diverged {
+            s += &format!(
+                "DIVERGED at t = {} s: {}\n",
+                opt(self.diverged_at_s, 3),
+                self.divergence_reason.as_deref().unwrap_or("")
+            );
+        }
+        if self.interrupted {
+            s += "INTERRUPTED: partial results\n";
+        }
+        if let Some(r) = &self.recording {
+            s += &format!("recording {r}\n");
+        }
+        s
+    }
+}

@@ -1,0 +1,390 @@
+//! Scenario files (TOML): what to simulate. Every key has a default; unknown keys are errors.
+//!
+//! Angles are given in degrees in the file (keys end in `_deg`); [`crate::units`] converts.
+//! `--set KEY=VALUE` overrides are applied to the parsed TOML document before it is checked,
+//! so they obey exactly the same rules as keys written in the file.
+
+use crate::error::RigError;
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+/// A complete, validated description of one experiment.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct Scenario {
+    pub name: String,
+    pub description: String,
+    pub sim: Sim,
+    pub correction: Correction,
+    pub sensor: Sensor,
+    pub motion: Motion,
+    pub vehicle: Vehicle,
+    pub gyro: Gyro,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct Sim {
+    /// Simulated time (s).
+    pub duration_s: f64,
+    /// MuJoCo timestep (s).
+    pub timestep_s: f64,
+    pub integrator: Integrator,
+    /// Rate of observation samples (drift fit) and of scalar logging (Hz).
+    pub record_hz: f64,
+    /// Initial interval excluded from drift and amplitude estimates (s).
+    pub settle_s: f64,
+    /// Bound on |β| (deg) beyond which the run is declared diverged.
+    pub max_tilt_deg: f64,
+    /// MJCF file to load instead of the built-in `models/directional_gyro.xml`.
+    pub model_path: Option<String>,
+}
+
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+pub enum Integrator {
+    Rk4,
+    Implicit,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct Correction {
+    pub mode: Mode,
+    /// ε = k/H, the specific correction rate (1/s).
+    pub epsilon_per_s: f64,
+    /// k_i/H: "schuler" (g/R) or a number in 1/s².
+    pub integral_gain: IntegralGain,
+}
+
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Hash)]
+#[serde(rename_all = "kebab-case")]
+pub enum Mode {
+    None,
+    Positional,
+    IntegralPositional,
+    Integral,
+}
+
+impl Mode {
+    pub const ALL: [Mode; 4] = [Mode::None, Mode::Positional, Mode::IntegralPositional, Mode::Integral];
+
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Mode::None => "none",
+            Mode::Positional => "positional",
+            Mode::IntegralPositional => "integral-positional",
+            Mode::Integral => "integral",
+        }
+    }
+
+    pub fn parse(s: &str) -> Option<Mode> {
+        Mode::ALL.into_iter().find(|m| m.as_str() == s)
+    }
+
+    /// Whether the loop has an integrator (and so a velocity estimate).
+    pub fn has_integrator(self) -> bool {
+        matches!(self, Mode::IntegralPositional | Mode::Integral)
+    }
+}
+
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
+#[serde(untagged)]
+pub enum IntegralGain {
+    Named(SchulerTag),
+    PerS2(f64),
+}
+
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+pub enum SchulerTag {
+    Schuler,
+}
+
+impl IntegralGain {
+    /// k_i/H in 1/s².
+    pub fn per_s2(self) -> f64 {
+        match self {
+            IntegralGain::Named(SchulerTag::Schuler) => crate::units::G_M_S2 / crate::units::EARTH_RADIUS_M,
+            IntegralGain::PerS2(v) => v,
+        }
+    }
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct Sensor {
+    pub kind: SensorKind,
+}
+
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+pub enum SensorKind {
+    /// The MJCF pendulum's joint angle (a physical sensor with its own dynamics).
+    Pendulum,
+    /// Apparent vertical from the accelerometer site at the gimbal centre.
+    Ideal,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct Motion {
+    /// θ_m, pitch amplitude (deg), positive bow up.
+    pub pitch_amplitude_deg: f64,
+    /// φ_m, roll amplitude (deg), positive starboard down.
+    pub roll_amplitude_deg: f64,
+    /// σ, rolling frequency (rad/s), shared by pitch, roll and heave.
+    pub frequency_rad_s: f64,
+    /// Δ, roll phase relative to pitch (deg).
+    pub roll_phase_deg: f64,
+    /// z_c, height of the gimbal centre above the rolling centre along the deck normal (m).
+    pub offset_m: f64,
+    /// ψ, heading (deg, clockwise from North).
+    pub heading_deg: f64,
+    /// Heave amplitude of the rolling centre (m), at σ.
+    pub heave_amplitude_m: f64,
+    /// Heave phase relative to pitch (deg).
+    pub heave_phase_deg: f64,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct Vehicle {
+    /// Initial speed over ground along the heading (m/s).
+    pub speed_m_s: f64,
+    pub latitude_deg: f64,
+    pub earth_rotation: bool,
+}
+
+/// Instrument parameters; `None` keeps the value in the MJCF model.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq, Default)]
+#[serde(deny_unknown_fields, default)]
+pub struct Gyro {
+    /// Ω, rotor speed relative to the housing (rad/s); model default 2500.
+    pub rotor_speed_rad_s: Option<f64>,
+    /// Viscous damping of the outer gimbal bearing (N·m·s/rad); model default 2e-4.
+    pub outer_damping_n_m_s_rad: Option<f64>,
+    /// Viscous damping of the inner gimbal bearing (N·m·s/rad); model default 2e-4.
+    pub inner_damping_n_m_s_rad: Option<f64>,
+    /// Pendulum arm length (pivot to bob centre of mass, m); model default 0.0025.
+    pub pendulum_length_m: Option<f64>,
+    /// Pendulum damping ratio ζ; model default 0.7.
+    pub pendulum_damping_ratio: Option<f64>,
+}
+
+impl Default for Scenario {
+    fn default() -> Self {
+        Scenario {
+            name: "scenario".into(),
+            description: String::new(),
+            sim: Sim::default(),
+            correction: Correction::default(),
+            sensor: Sensor::default(),
+            motion: Motion::default(),
+            vehicle: Vehicle::default(),
+            gyro: Gyro::default(),
+        }
+    }
+}
+
+impl Default for Sim {
+    fn default() -> Self {
+        Sim {
+            duration_s: 300.0,
+            timestep_s: 0.002,
+            integrator: Integrator::Rk4,
+            record_hz: 50.0,
+            settle_s: 30.0,
+            max_tilt_deg: 10.0,
+            model_path: None,
+        }
+    }
+}
+
+impl Default for Correction {
+    fn default() -> Self {
+        Correction {
+            mode: Mode::Positional,
+            epsilon_per_s: 0.1,
+            integral_gain: IntegralGain::Named(SchulerTag::Schuler),
+        }
+    }
+}
+
+impl Default for Sensor {
+    fn default() -> Self {
+        Sensor { kind: SensorKind::Ideal }
+    }
+}
+
+impl Default for Motion {
+    fn default() -> Self {
+        Motion {
+            pitch_amplitude_deg: crate::units::deg(0.05),
+            roll_amplitude_deg: crate::units::deg(0.05),
+            frequency_rad_s: 1.0,
+            roll_phase_deg: 0.0,
+            offset_m: 2.0,
+            heading_deg: 0.0,
+            heave_amplitude_m: 0.0,
+            heave_phase_deg: 0.0,
+        }
+    }
+}
+
+impl Default for Vehicle {
+    fn default() -> Self {
+        Vehicle { speed_m_s: 0.0, latitude_deg: 0.0, earth_rotation: false }
+    }
+}
+
+/// Built-in scenario files, embedded so `rig run --mode …` works from any directory.
+pub const BUILTIN: &[(&str, &str)] = &[
+    ("paper-positional-phase0", include_str!("../scenarios/paper-positional-phase0.toml")),
+    ("paper-positional-phase90", include_str!("../scenarios/paper-positional-phase90.toml")),
+];
+
+/// The paper's scenario for a correction mode (`rig run --mode`).
+pub fn builtin_for_mode(mode: Mode) -> Result<(&'static str, &'static str), RigError> {
+    let name = match mode {
+        Mode::Positional | Mode::None => "paper-positional-phase0",
+        // Until the integral modes land, the main job runs the positional paper case.
+        Mode::IntegralPositional | Mode::Integral => "paper-positional-phase0",
+    };
+    BUILTIN
+        .iter()
+        .find(|(n, _)| *n == name)
+        .copied()
+        .ok_or_else(|| RigError::input(format!("no built-in scenario named {name}")))
+}
+
+impl Scenario {
+    /// Reads, overrides and validates a scenario file.
+    pub fn load(path: &Path, sets: &[String]) -> Result<Scenario, RigError> {
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| RigError::input(format!("{}: cannot read scenario: {e}", path.display())))?;
+        Scenario::from_toml(&text, &path.display().to_string(), sets)
+    }
+
+    /// Parses TOML text (`origin` names it in messages), applies `--set` overrides, validates.
+    pub fn from_toml(text: &str, origin: &str, sets: &[String]) -> Result<Scenario, RigError> {
+        let mut doc: toml::Table = text
+            .parse()
+            .map_err(|e: toml::de::Error| RigError::input(format!("{origin}: malformed TOML: {e}")))?;
+        for set in sets {
+            apply_set(&mut doc, set)?;
+        }
+        let scenario: Scenario = serde_path_to_error::deserialize(toml::Value::Table(doc)).map_err(|e| {
+            let path = e.path().to_string();
+            let inner = e.into_inner();
+            RigError::input(format!("{origin}: key {path}: {}", inner.message().trim()))
+        })?;
+        scenario.validate().map_err(|e| RigError::input(format!("{origin}: {e}")))?;
+        Ok(scenario)
+    }
+
+    /// Checks values against their allowed ranges; the message names key, value and range.
+    pub fn validate(&self) -> Result<(), String> {
+        fn finite(key: &str, v: f64) -> Result<f64, String> {
+            if v.is_finite() { Ok(v) } else { Err(format!("{key} = {v} is not a finite number")) }
+        }
+        fn positive(key: &str, v: f64) -> Result<(), String> {
+            if finite(key, v)? > 0.0 { Ok(()) } else { Err(format!("{key} = {v} must be > 0")) }
+        }
+        fn non_negative(key: &str, v: f64) -> Result<(), String> {
+            if finite(key, v)? >= 0.0 { Ok(()) } else { Err(format!("{key} = {v} must be ≥ 0")) }
+        }
+        let s = &self.sim;
+        positive("sim.duration_s", s.duration_s)?;
+        positive("sim.timestep_s", s.timestep_s)?;
+        if s.timestep_s > s.duration_s {
+            return Err(format!("sim.timestep_s = {} exceeds sim.duration_s = {}", s.timestep_s, s.duration_s));
+        }
+        positive("sim.record_hz", s.record_hz)?;
+        if 1.0 / s.record_hz < s.timestep_s {
+            return Err(format!(
+                "sim.record_hz = {} is faster than the timestep allows (at most {} Hz for sim.timestep_s = {})",
+                s.record_hz,
+                1.0 / s.timestep_s,
+                s.timestep_s
+            ));
+        }
+        non_negative("sim.settle_s", s.settle_s)?;
+        if s.settle_s >= s.duration_s {
+            return Err(format!(
+                "sim.settle_s = {} must be < sim.duration_s = {} (nothing would be left to estimate)",
+                s.settle_s, s.duration_s
+            ));
+        }
+        positive("sim.max_tilt_deg", s.max_tilt_deg)?;
+        let c = &self.correction;
+        non_negative("correction.epsilon_per_s", c.epsilon_per_s)?;
+        non_negative("correction.integral_gain", c.integral_gain.per_s2())?;
+        let m = &self.motion;
+        non_negative("motion.pitch_amplitude_deg", m.pitch_amplitude_deg)?;
+        non_negative("motion.roll_amplitude_deg", m.roll_amplitude_deg)?;
+        if m.pitch_amplitude_deg >= 80.0 || m.roll_amplitude_deg >= 80.0 {
+            return Err("motion.pitch_amplitude_deg and motion.roll_amplitude_deg must be < 80".into());
+        }
+        non_negative("motion.frequency_rad_s", m.frequency_rad_s)?;
+        finite("motion.roll_phase_deg", m.roll_phase_deg)?;
+        finite("motion.offset_m", m.offset_m)?;
+        finite("motion.heading_deg", m.heading_deg)?;
+        non_negative("motion.heave_amplitude_m", m.heave_amplitude_m)?;
+        finite("motion.heave_phase_deg", m.heave_phase_deg)?;
+        let v = &self.vehicle;
+        finite("vehicle.speed_m_s", v.speed_m_s)?;
+        let lat = finite("vehicle.latitude_deg", v.latitude_deg)?;
+        if !(-90.0..=90.0).contains(&lat) {
+            return Err(format!("vehicle.latitude_deg = {lat} must be within [-90, 90]"));
+        }
+        let g = &self.gyro;
+        if let Some(x) = g.rotor_speed_rad_s {
+            positive("gyro.rotor_speed_rad_s", x)?;
+        }
+        if let Some(x) = g.outer_damping_n_m_s_rad {
+            non_negative("gyro.outer_damping_n_m_s_rad", x)?;
+        }
+        if let Some(x) = g.inner_damping_n_m_s_rad {
+            non_negative("gyro.inner_damping_n_m_s_rad", x)?;
+        }
+        if let Some(x) = g.pendulum_length_m {
+            positive("gyro.pendulum_length_m", x)?;
+        }
+        if let Some(x) = g.pendulum_damping_ratio {
+            non_negative("gyro.pendulum_damping_ratio", x)?;
+        }
+        Ok(())
+    }
+}
+
+/// Applies one `KEY=VALUE` override (`motion.roll_phase_deg=90`) to a TOML document.
+/// VALUE is read as a TOML value (number, boolean, string, array); a bare word is a string.
+pub fn apply_set(doc: &mut toml::Table, set: &str) -> Result<(), RigError> {
+    let (key, raw) = set
+        .split_once('=')
+        .ok_or_else(|| RigError::input(format!("--set {set:?}: expected KEY=VALUE, e.g. motion.roll_phase_deg=90")))?;
+    let key = key.trim();
+    let raw = raw.trim();
+    let parts: Vec<&str> = key.split('.').collect();
+    if key.is_empty() || parts.iter().any(|p| p.is_empty() || !p.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')) {
+        return Err(RigError::input(format!("--set {set:?}: {key:?} is not a key like section.name")));
+    }
+    if raw.is_empty() {
+        return Err(RigError::input(format!("--set {set:?}: missing value after '='")));
+    }
+    let value = match format!("v = {raw}").parse::<toml::Table>() {
+        Ok(mut t) => t.remove("v").expect("parsed key v"),
+        Err(_) => toml::Value::String(raw.to_string()),
+    };
+    let (last, sections) = parts.split_last().expect("non-empty key");
+    let mut table = doc;
+    for sec in sections {
+        let entry = table.entry(sec.to_string()).or_insert_with(|| toml::Value::Table(toml::Table::new()));
+        table = entry
+            .as_table_mut()
+            .ok_or_else(|| RigError::input(format!("--set {set:?}: {sec} is not a section")))?;
+    }
+    table.insert(last.to_string(), value);
+    Ok(())
+}
