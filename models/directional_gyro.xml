@@ -46,8 +46,10 @@
     <default class="deck_joint">
       <joint armature="1e10" damping="0"/>
     </default>
+    <!-- Its gear equals the armature, so the control is the commanded acceleration
+         (m/s², rad/s²) and stays far below MuJoCo's 1e10 limit on control values. -->
     <default class="deck_drive">
-      <motor gear="1"/>
+      <motor gear="1e10"/>
     </default>
   </default>
 
@@ -158,7 +160,8 @@
   </worldbody>
 
   <actuator>
-    <!-- Deck drive: the rig writes armature·q̈_desired + PD(error) every step. -->
+    <!-- Deck drive: torque = gear·ctrl = armature·(q̈_desired + PD(error)); the rig writes the
+         bracket every step. -->
     <motor name="drive_east" joint="east" class="deck_drive"/>
     <motor name="drive_north" joint="north" class="deck_drive"/>
     <motor name="drive_up" joint="up" class="deck_drive"/>

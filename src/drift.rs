@@ -156,3 +156,33 @@ pub fn estimate(
         tilt_mean_rad,
     })
 }
+
+/// The frequency in [lo, hi] (rad/s, `n` grid points) at which a sinusoid fitted over
+/// [t0, t1] has the largest amplitude.
+pub fn dominant_frequency(t: &[f64], y: &[f64], t0: f64, t1: f64, lo: f64, hi: f64, n: usize) -> Option<f64> {
+    let mut best: Option<(f64, f64)> = None;
+    for k in 0..n {
+        let w = lo + (hi - lo) * k as f64 / (n.max(2) - 1) as f64;
+        let amp = fit_trend(t, y, t0, t1, &[w])?.amplitude(0);
+        if best.is_none_or(|(_, a)| amp > a) {
+            best = Some((w, amp));
+        }
+    }
+    best.map(|(w, _)| w)
+}
+
+/// Exponential growth rate (1/s, negative for decay) of an oscillation at `freq_rad_s`:
+/// its amplitude is fitted in consecutive windows of `window_s` (with a local line removed)
+/// and ln(amplitude) regressed on the window centres over [t0, t1].
+pub fn growth_rate(t: &[f64], y: &[f64], t0: f64, t1: f64, freq_rad_s: f64, window_s: f64) -> Option<f64> {
+    let mut centres = Vec::new();
+    let mut log_amp = Vec::new();
+    let mut a = t0;
+    while a + window_s <= t1 + 1e-12 {
+        let f = fit_trend(t, y, a, a + window_s, &[freq_rad_s])?;
+        centres.push(a + 0.5 * window_s);
+        log_amp.push(f.amplitude(0).ln());
+        a += window_s;
+    }
+    Some(fit_trend(&centres, &log_amp, t0, t1, &[])?.slope)
+}

@@ -9,7 +9,7 @@ use crate::analytic::{self, LoopModel, Rolling};
 use crate::correction::Controller;
 use crate::drift;
 use crate::error::RigError;
-use crate::motion::DeckMotion;
+use crate::motion::{DeckMotion, N_DECK, YAW};
 use crate::observe::{Observation, Observer};
 use crate::plant::Plant;
 use crate::record::{Context, Recorder};
@@ -114,6 +114,8 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError
     }
 
     let mut steps = 0u64;
+    // Largest deck tracking error seen at observation times (rad for hinges, m for slides).
+    let (mut track_rad, mut track_m) = (0.0f64, 0.0f64);
     let mut divergence: Option<(f64, String)> = None;
     for i in 0..n_steps {
         let t = i as f64 * dt;
@@ -131,7 +133,15 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError
                 divergence = Some((plant.time_s(), "non-finite state or MuJoCo bad-acceleration warning".into()));
                 break;
             }
-            let o = observe(&mut observer, &mut plant, &r_level, heading, &sensor, &controller);
+            let mut o = observe(&mut observer, &mut plant, &r_level, heading, &sensor, &controller);
+            let t_now = plant.time_s();
+            o.true_speed_m_s = motion.north_speed_m_s(t_now);
+            let want = motion.joints(t_now);
+            let got = plant.deck_q();
+            for k in 0..N_DECK {
+                let e = (want.q[k] - got[k]).abs();
+                if k < YAW { track_m = track_m.max(e) } else { track_rad = track_rad.max(e) }
+            }
             samples.push(&o);
             if let Some(r) = recorder.as_mut() {
                 r.push(&o)?;
@@ -176,7 +186,9 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError
         azimuth_swing_deg: est.map(|e| deg(e.azimuth_swing_rad)),
         tilt_mean_deg: est.map(|e| deg(e.tilt_mean_rad)),
         velocity_estimate_m_s: controller.velocity_estimate_m_s(),
-        true_speed_m_s: scenario.vehicle.speed_m_s,
+        true_speed_m_s: motion.north_speed_m_s(sim_time),
+        deck_tracking_error_rad: track_rad,
+        deck_tracking_error_m: track_m,
         estimation_window_s: est.map(|e| [e.window_s.0, e.window_s.1]),
         analytic,
         model: ModelSummary {

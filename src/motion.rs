@@ -46,6 +46,33 @@ impl Harmonic {
     }
 }
 
+/// Speed along the heading: initial speed plus piecewise-constant accelerations.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct SpeedProfile {
+    pub initial_speed_m_s: f64,
+    /// (start time, acceleration) sorted by time; each lasts until the next.
+    pub segments: Vec<(f64, f64)>,
+}
+
+impl SpeedProfile {
+    /// (distance, speed, acceleration) along the track at `t`.
+    pub fn eval(&self, t: f64) -> (f64, f64, f64) {
+        let (mut s, mut v, mut a, mut t_prev) = (0.0, self.initial_speed_m_s, 0.0, 0.0);
+        for &(ts, acc) in &self.segments {
+            if ts > t {
+                break;
+            }
+            let dt = ts - t_prev;
+            s += v * dt + 0.5 * a * dt * dt;
+            v += a * dt;
+            a = acc;
+            t_prev = ts;
+        }
+        let dt = t - t_prev;
+        (s + v * dt + 0.5 * a * dt * dt, v + a * dt, a)
+    }
+}
+
 /// The deck motion law of a scenario.
 #[derive(Debug, Clone, PartialEq)]
 pub struct DeckMotion {
@@ -53,6 +80,7 @@ pub struct DeckMotion {
     pub roll: Harmonic,
     pub heave: Harmonic,
     pub heading_rad: f64,
+    pub speed: SpeedProfile,
     /// Gimbal centre above the rolling centre, along the deck normal (m).
     pub offset_m: f64,
 }
@@ -66,6 +94,10 @@ impl DeckMotion {
             roll: Harmonic { amplitude: rad(m.roll_amplitude_deg), freq_rad_s: sigma, phase_rad: rad(m.roll_phase_deg) },
             heave: Harmonic { amplitude: m.heave_amplitude_m, freq_rad_s: sigma, phase_rad: rad(m.heave_phase_deg) },
             heading_rad: rad(m.heading_deg),
+            speed: SpeedProfile {
+                initial_speed_m_s: s.vehicle.speed_m_s,
+                segments: s.vehicle.profile.iter().map(|g| (g.t_s, g.accel_m_s2)).collect(),
+            },
             offset_m: m.offset_m,
         }
     }
@@ -77,12 +109,26 @@ impl DeckMotion {
             .then(|| 2.0 * std::f64::consts::PI / w)
     }
 
+    /// True North speed of the rolling centre at `t` (m/s).
+    pub fn north_speed_m_s(&self, t: f64) -> f64 {
+        self.speed.eval(t).1 * self.heading_rad.cos()
+    }
+
     /// Desired deck joint state at time `t`.
     pub fn joints(&self, t: f64) -> DeckState {
         let mut s = DeckState::default();
         let (th, thd, thdd) = self.pitch.eval(t);
         let (ph, phd, phdd) = self.roll.eval(t);
         let (z, zd, zdd) = self.heave.eval(t);
+        // Track along the heading (flat-Earth translation of the rolling centre).
+        let (d, v, a) = self.speed.eval(t);
+        let (se, ce) = self.heading_rad.sin_cos();
+        s.q[EAST] = d * se;
+        s.qd[EAST] = v * se;
+        s.qdd[EAST] = a * se;
+        s.q[NORTH] = d * ce;
+        s.qd[NORTH] = v * ce;
+        s.qdd[NORTH] = a * ce;
         s.q[UP] = z;
         s.qd[UP] = zd;
         s.qdd[UP] = zdd;

@@ -16,7 +16,7 @@ pub const BUILTIN_MODEL_NAME: &str = "models/directional_gyro.xml";
 
 /// Bandwidth of the deck's PD tracking term (rad/s). The feed-forward term carries the motion;
 /// PD only removes the O(dt³) residue of holding the acceleration over a step.
-const DECK_PD_BANDWIDTH_RAD_S: f64 = 20.0;
+const DECK_PD_BANDWIDTH_RAD_S: f64 = 100.0;
 
 const DECK_JOINTS: [&str; N_DECK] = ["east", "north", "up", "yaw", "pitch", "roll"];
 const DECK_DRIVES: [&str; N_DECK] = ["drive_east", "drive_north", "drive_up", "drive_yaw", "drive_pitch", "drive_roll"];
@@ -78,9 +78,12 @@ pub struct Plant {
     pub data: MjData<Box<MjModel>>,
     pub ids: Ids,
     pub gyro: GyroParams,
-    /// Armature of each deck joint (the feed-forward gain).
-    deck_armature: [f64; N_DECK],
+    /// Armature over drive gear of each deck joint: the drive's control is this times the
+    /// commanded acceleration (1 when gear = armature, as in the built-in model).
+    deck_ctrl_per_accel: [f64; N_DECK],
     pub timestep_s: f64,
+    /// Initial housing rate about the inner axis (rad/s), from the scenario.
+    nutation_kick_rad_s: f64,
 }
 
 fn find(model: &MjModel, kind: MjtObjBase, what: &str, name: &str, origin: &str) -> Result<usize, RigError> {
@@ -106,19 +109,24 @@ impl Plant {
         let mut model = Box::new(model);
         let ids = Self::resolve(&model, &origin)?;
         let gyro = Self::configure(&mut model, &ids, scenario, &origin)?;
-        let mut deck_armature = [0.0; N_DECK];
+        let mut deck_ctrl_per_accel = [0.0; N_DECK];
         for (k, &dof) in ids.deck_dof.iter().enumerate() {
-            deck_armature[k] = model.dof_armature()[dof];
-            if deck_armature[k] < 1e6 {
+            let armature = model.dof_armature()[dof];
+            if armature < 1e6 {
                 return Err(RigError::input(format!(
-                    "model {origin}: deck joint \"{}\" has armature {} — the exact deck drive needs ≥ 1e6 (SPEC §3.1)",
-                    DECK_JOINTS[k], deck_armature[k]
+                    "model {origin}: deck joint \"{}\" has armature {armature} — the exact deck drive needs ≥ 1e6 (SPEC §3.1)",
+                    DECK_JOINTS[k]
                 )));
             }
+            let gear = model.actuator_gear()[ids.deck_act[k]][0];
+            if gear <= 0.0 {
+                return Err(RigError::input(format!("model {origin}: actuator \"{}\" needs a positive gear", DECK_DRIVES[k])));
+            }
+            deck_ctrl_per_accel[k] = armature / gear;
         }
         let timestep_s = model.opt().timestep;
         let data = MjData::new(model);
-        Ok(Plant { data, ids, gyro, deck_armature, timestep_s })
+        Ok(Plant { data, ids, gyro, deck_ctrl_per_accel, timestep_s, nutation_kick_rad_s: scenario.gyro.nutation_kick_rad_s })
     }
 
     fn resolve(m: &MjModel, origin: &str) -> Result<Ids, RigError> {
@@ -305,7 +313,7 @@ impl Plant {
         let h = Vector3::y();
         let e2 = h.cross(&e1);
         let qd_o = -w_deck.dot(&e2) / z_o.dot(&e2);
-        let qd_i = -w_deck.dot(&e1);
+        let qd_i = -w_deck.dot(&e1) + self.nutation_kick_rad_s;
         let spin = self.gyro.rotor_speed_rad_s;
         {
             let qpos = self.data.qpos_mut();
@@ -322,8 +330,8 @@ impl Plant {
         self.data.forward();
     }
 
-    /// Writes the deck drive: armature·q̈ (feed-forward, at mid-step) + PD on the tracking
-    /// error at the start of the step, for every deck joint.
+    /// Writes the deck drive: torque armature·(q̈ (feed-forward, at mid-step) + PD on the
+    /// tracking error at the start of the step), for every deck joint.
     #[inline]
     pub fn drive_deck(&mut self, now: &DeckState, mid_qdd: &[f64; N_DECK]) {
         let kp = DECK_PD_BANDWIDTH_RAD_S * DECK_PD_BANDWIDTH_RAD_S;
@@ -335,7 +343,7 @@ impl Plant {
             for k in 0..N_DECK {
                 let e = now.q[k] - qpos[self.ids.deck_qpos[k]];
                 let ed = now.qd[k] - qvel[self.ids.deck_dof[k]];
-                tau[k] = self.deck_armature[k] * (mid_qdd[k] + kp * e + kd * ed);
+                tau[k] = self.deck_ctrl_per_accel[k] * (mid_qdd[k] + kp * e + kd * ed);
             }
         }
         let ctrl = self.data.ctrl_mut();

@@ -121,3 +121,36 @@ impl Recorder {
         Ok(self.path)
     }
 }
+
+/// What a recording holds, read back through rerun's own decoder.
+#[derive(Debug, Clone, Default)]
+pub struct RrdContents {
+    /// Rows per entity path, temporal data only.
+    pub temporal_rows: std::collections::BTreeMap<String, usize>,
+    /// Entity paths with static data.
+    pub static_entities: std::collections::BTreeSet<String>,
+    /// Messages decoded.
+    pub messages: usize,
+}
+
+/// Decodes every message of an `.rrd` file; fails on any decoding error.
+pub fn read_back(path: &Path) -> Result<RrdContents, String> {
+    use rerun::external::re_log_encoding::DecoderApp;
+    use rerun::log::{Chunk, LogMsg};
+    let file = std::fs::File::open(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut out = RrdContents::default();
+    for msg in DecoderApp::decode_lazy(std::io::BufReader::new(file)) {
+        let msg = msg.map_err(|e| format!("{}: {e}", path.display()))?;
+        out.messages += 1;
+        if let LogMsg::ArrowMsg(_, arrow) = msg {
+            let chunk = Chunk::from_arrow_msg(&arrow).map_err(|e| format!("{}: {e}", path.display()))?;
+            let entity = chunk.entity_path().to_string();
+            if chunk.is_static() {
+                out.static_entities.insert(entity);
+            } else {
+                *out.temporal_rows.entry(entity).or_default() += chunk.num_rows();
+            }
+        }
+    }
+    Ok(out)
+}

@@ -40,7 +40,12 @@ pub struct Summary {
     pub azimuth_swing_deg: Option<f64>,
     pub tilt_mean_deg: Option<f64>,
     pub velocity_estimate_m_s: Option<f64>,
+    /// True North speed at the end of the run (m/s).
     pub true_speed_m_s: f64,
+    /// Largest |desired − actual| deck hinge angle at observation times (rad).
+    pub deck_tracking_error_rad: f64,
+    /// Largest |desired − actual| deck slide position at observation times (m).
+    pub deck_tracking_error_m: f64,
     pub estimation_window_s: Option<[f64; 2]>,
     pub analytic: AnalyticSummary,
     pub model: ModelSummary,

@@ -154,6 +154,17 @@ pub struct Vehicle {
     pub speed_m_s: f64,
     pub latitude_deg: f64,
     pub earth_rotation: bool,
+    /// Speed profile: from each segment's `t_s` until the next one's, a constant acceleration
+    /// along the heading `accel_m_s2` (before the first segment: none).
+    pub profile: Vec<AccelSegment>,
+}
+
+/// One segment of the speed profile.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct AccelSegment {
+    pub t_s: f64,
+    pub accel_m_s2: f64,
 }
 
 /// Instrument parameters; `None` keeps the value in the MJCF model.
@@ -170,6 +181,9 @@ pub struct Gyro {
     pub pendulum_length_m: Option<f64>,
     /// Pendulum damping ratio ζ; model default 0.7.
     pub pendulum_damping_ratio: Option<f64>,
+    /// Initial inertial rate of the housing about the inner axis (rad/s), to excite nutation;
+    /// default 0 (the rig starts the gimbals with no rate across H).
+    pub nutation_kick_rad_s: f64,
 }
 
 impl Default for Scenario {
@@ -234,7 +248,7 @@ impl Default for Motion {
 
 impl Default for Vehicle {
     fn default() -> Self {
-        Vehicle { speed_m_s: 0.0, latitude_deg: 0.0, earth_rotation: false }
+        Vehicle { speed_m_s: 0.0, latitude_deg: 0.0, earth_rotation: false, profile: Vec::new() }
     }
 }
 
@@ -338,6 +352,17 @@ impl Scenario {
         if !(-90.0..=90.0).contains(&lat) {
             return Err(format!("vehicle.latitude_deg = {lat} must be within [-90, 90]"));
         }
+        let mut last_t = f64::NEG_INFINITY;
+        for (i, seg) in v.profile.iter().enumerate() {
+            let t = finite(&format!("vehicle.profile[{i}].t_s"), seg.t_s)?;
+            finite(&format!("vehicle.profile[{i}].accel_m_s2"), seg.accel_m_s2)?;
+            if t < 0.0 || t <= last_t {
+                return Err(format!(
+                    "vehicle.profile[{i}].t_s = {t} must be ≥ 0 and later than the previous segment's"
+                ));
+            }
+            last_t = t;
+        }
         let g = &self.gyro;
         if let Some(x) = g.rotor_speed_rad_s {
             positive("gyro.rotor_speed_rad_s", x)?;
@@ -354,6 +379,7 @@ impl Scenario {
         if let Some(x) = g.pendulum_damping_ratio {
             non_negative("gyro.pendulum_damping_ratio", x)?;
         }
+        finite("gyro.nutation_kick_rad_s", g.nutation_kick_rad_s)?;
         Ok(())
     }
 }

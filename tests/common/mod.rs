@@ -1,0 +1,34 @@
+//! Helpers shared by the integration tests.
+#![allow(dead_code)]
+
+use gyro_rig::experiment::{self, RunOptions, RunOutput};
+use gyro_rig::scenario::Scenario;
+use std::path::PathBuf;
+
+pub fn repo(path: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(path)
+}
+
+/// Loads `scenarios/<name>.toml` with overrides.
+pub fn scenario(name: &str, sets: &[&str]) -> Scenario {
+    let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+    Scenario::load(&repo(&format!("scenarios/{name}.toml")), &sets).expect("scenario loads")
+}
+
+/// Runs without writing anything.
+pub fn run(s: &Scenario) -> RunOutput {
+    experiment::run(s, &RunOptions { out_dir: None, record: false }).expect("run completes")
+}
+
+/// Relative difference |a − b| / |b|.
+pub fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs()
+}
+
+/// A fresh, empty output directory under target/.
+pub fn out_dir(name: &str) -> PathBuf {
+    let d = repo(&format!("target/test-out/{name}"));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}

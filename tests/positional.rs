@@ -1,0 +1,157 @@
+//! Regression tests of the positional-correction rig against the paper (SPEC §1, issue 2).
+//! Closed forms: Δ = 0: 5.20 deg/h, Δ = 90°: 0.520 deg/h, tilt amplitude 0.058°.
+
+mod common;
+use common::{rel, run, scenario};
+use gyro_rig::analytic;
+use gyro_rig::drift;
+
+/// Paper, Δ = 0. Tolerance 10% (issue 2): the multibody model adds bearing damping, gimbal
+/// kinematics and a one-sample sensor delay that the closed form leaves out.
+#[test]
+fn positional_phase0_drift_matches_paper_and_sign() {
+    let out = run(&scenario("paper-positional-phase0", &[]));
+    let s = &out.summary;
+    let drift = s.drift_deg_per_h.unwrap();
+    println!("phase0: drift {drift} deg/h, closed form {}", s.analytic.drift_deg_per_h);
+    assert!(rel(drift.abs(), 5.20) < 0.10, "|drift| {drift} not within 10% of 5.20 deg/h");
+    // Sign: the closed form under the rig's conventions (SPEC §2) predicts a negative drift.
+    assert!(s.analytic.drift_deg_per_h < 0.0);
+    assert_eq!(drift.signum(), s.analytic.drift_deg_per_h.signum(), "sign of drift differs from closed form");
+    // Tilt amplitude, 10% (issue 2), paper eq. (3): 0.058°.
+    let tilt = s.tilt_amplitude_deg.unwrap();
+    assert!(rel(tilt, 0.058) < 0.10, "tilt amplitude {tilt}° not within 10% of 0.058°");
+    assert!(!s.diverged);
+}
+
+/// Paper, Δ = 90°: a small difference of large terms; tolerance 15% (issue 2).
+#[test]
+fn positional_phase90_drift_matches_paper_and_sign() {
+    let out = run(&scenario("paper-positional-phase90", &[]));
+    let s = &out.summary;
+    let drift = s.drift_deg_per_h.unwrap();
+    println!("phase90: drift {drift} deg/h, closed form {}", s.analytic.drift_deg_per_h);
+    assert!(rel(drift.abs(), 0.520) < 0.15, "|drift| {drift} not within 15% of 0.520 deg/h");
+    assert_eq!(drift.signum(), s.analytic.drift_deg_per_h.signum());
+    let tilt = s.tilt_amplitude_deg.unwrap();
+    assert!(rel(tilt, 0.058) < 0.10, "tilt amplitude {tilt}°");
+}
+
+/// The deck follows the prescribed law with the gyro active: every step observed
+/// (record_hz = 1/dt), hinge error < 1e-9 rad (SPEC §3.1: the 1e10 armature makes the
+/// gyro's reaction accelerations ~1e-10 of the drive's).
+#[test]
+fn deck_tracks_prescribed_motion_within_1e_9_rad() {
+    let out = run(&scenario("paper-positional-phase0", &["sim.duration_s=60", "sim.record_hz=500", "sim.settle_s=10"]));
+    let e = out.summary.deck_tracking_error_rad;
+    println!("deck tracking error {e:e} rad, {:e} m", out.summary.deck_tracking_error_m);
+    assert!(e < 1e-9, "deck hinge tracking error {e:e} rad");
+    assert!(out.summary.deck_tracking_error_m < 1e-9);
+    assert!(out.samples.t_s.len() >= 30_000);
+}
+
+/// A constant acceleration a along the rotor axis (North), correction off, level still deck:
+/// the pendulum settles at atan(a/g) from the vertical; the accelerometer's apparent vertical
+/// gives the same. 1e-4 relative (issue 2); the pendulum (ζ = 0.7, ω_p = 61 rad/s) has settled
+/// to e^{−42·4} after 4 s, so only the equilibrium is measured.
+#[test]
+fn constant_acceleration_deflects_pendulum_by_atan_a_over_g() {
+    let a = 2.0;
+    let sc = scenario(
+        "paper-positional-phase0",
+        &[
+            "correction.mode=none",
+            "sensor.kind=pendulum",
+            "motion.pitch_amplitude_deg=0",
+            "motion.roll_amplitude_deg=0",
+            "sim.duration_s=5",
+            "sim.settle_s=1",
+            "vehicle.profile=[{t_s = 0.0, accel_m_s2 = 2.0}]",
+        ],
+    );
+    let out = run(&sc);
+    let o = out.samples.obs.last().unwrap();
+    let want = (a / gyro_rig::units::G_M_S2).atan();
+    let pend = o.pendulum_rad - o.beta_rad;
+    let ideal = o.ideal_rad - o.beta_rad;
+    println!("pendulum {pend}, ideal {ideal}, atan(a/g) {want}");
+    assert!(rel(pend, want) < 1e-4, "pendulum deflection {pend} vs atan(a/g) = {want}");
+    assert!(rel(ideal, want) < 1e-4, "apparent vertical {ideal} vs atan(a/g) = {want}");
+}
+
+/// Nutation under positional correction (SPEC §3.2). Still deck, ideal sensor, dt = 1 ms,
+/// a kick of 0.02 rad/s about the inner axis. The envelope's growth rate is measured from
+/// 0.4 s windows over 5–35 s.
+fn nutation_rate(sets: &[&str]) -> (f64, f64, f64) {
+    let mut all = vec![
+        "motion.pitch_amplitude_deg=0",
+        "motion.roll_amplitude_deg=0",
+        "sim.duration_s=35",
+        "sim.settle_s=5",
+        "sim.timestep_s=0.001",
+        "sim.record_hz=1000",
+        "gyro.nutation_kick_rad_s=0.02",
+    ];
+    all.extend_from_slice(sets);
+    let sc = scenario("paper-positional-phase0", &all);
+    let out = run(&sc);
+    let g = out.summary.model.clone();
+    let (t, b) = (&out.samples.t_s, &out.samples.beta_rad);
+    let w = drift::dominant_frequency(t, b, 5.0, 6.0, 0.9 * g.nutation_rad_s, 1.1 * g.nutation_rad_s, 201).unwrap();
+    let rate = drift::growth_rate(t, b, 5.0, 35.0, w, 0.4).unwrap();
+    (rate, w, g.nutation_rad_s)
+}
+
+/// Without bearing damping the nutation pair grows at +ε/2 (linearised: s³ + ω_n² s + ε ω_n² = 0).
+/// Tolerance 20% (issue 2). The one-sample sensor delay τ = 1.5·dt scales the rate by
+/// cos(ω_n τ) = 0.98 at dt = 1 ms, well inside it.
+#[test]
+fn nutation_grows_at_half_epsilon_without_damping() {
+    let (rate, w, wn) = nutation_rate(&["gyro.outer_damping_n_m_s_rad=0", "gyro.inner_damping_n_m_s_rad=0"]);
+    println!("undamped nutation: growth {rate} 1/s at {w} rad/s (ω_n model {wn})");
+    assert!(rel(rate, 0.05) < 0.20, "growth rate {rate} not within 20% of ε/2 = 0.05");
+}
+
+/// With the model's bearing damping (2e-4 N·m·s/rad) the nutation decays, at the rate of the
+/// damped cubic's nutation root (within 20%).
+#[test]
+fn nutation_decays_with_model_damping() {
+    let (rate, w, _) = nutation_rate(&[]);
+    let sc = scenario("paper-positional-phase0", &[]);
+    let plant = gyro_rig::plant::Plant::new(&sc).unwrap();
+    let g = plant.gyro;
+    let roots = analytic::gimbal_roots(
+        g.h_n_m_s,
+        g.inner_inertia_kg_m2,
+        g.outer_inertia_kg_m2,
+        g.inner_damping_n_m_s_rad,
+        g.outer_damping_n_m_s_rad,
+        sc.correction.epsilon_per_s * g.h_n_m_s,
+    );
+    let (want, freq) = analytic::nutation_growth(&roots);
+    println!("damped nutation: rate {rate} 1/s at {w} rad/s; linear theory {want} at {freq}");
+    assert!(rate < 0.0, "nutation does not decay: {rate}");
+    assert!(rel(rate, want) < 0.20, "decay {rate} vs cubic's root {want}");
+}
+
+/// The general closed form reduces to the paper's eq. (5) and (3) for positional correction.
+#[test]
+fn closed_form_matches_paper_numbers() {
+    let sc = scenario("paper-positional-phase0", &[]);
+    let m = analytic::LoopModel::from_scenario(&sc);
+    let mut r = analytic::Rolling::from_scenario(&sc);
+    let d0 = gyro_rig::units::deg_per_h(analytic::drift_rad_s(&m, &r));
+    assert!(rel(d0.abs(), 5.204) < 1e-3, "{d0}");
+    r.roll_phase_rad = std::f64::consts::FRAC_PI_2;
+    let d90 = gyro_rig::units::deg_per_h(analytic::drift_rad_s(&m, &r));
+    assert!(rel(d90.abs(), 0.5204) < 1e-3, "{d90}");
+    for k in 0..24 {
+        r.roll_phase_rad = k as f64 * std::f64::consts::PI / 12.0;
+        let a = analytic::drift_rad_s(&m, &r);
+        let b = analytic::positional_drift_rad_s(0.1, &r);
+        assert!((a - b).abs() < 1e-15, "general vs eq. (5) at Δ = {}: {a} {b}", r.roll_phase_rad);
+    }
+    let tilt = analytic::tilt_amplitude_rad(&m, &r);
+    assert!(rel(tilt, 1.013e-3) < 5e-3, "{tilt}");
+    assert!(rel(tilt, analytic::positional_tilt_amplitude_rad(0.1, &r)) < 1e-12);
+}
