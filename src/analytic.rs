@@ -153,3 +153,22 @@ pub fn nutation_growth(roots: &[Complex<f64>; 3]) -> (f64, f64) {
     let r = roots.iter().max_by(|a, b| a.im.abs().total_cmp(&b.im.abs())).expect("three roots");
     (r.re, r.im.abs())
 }
+
+/// Apparent drift of a DG from Earth's rotation: the level frame turns about the vertical at
+/// Ω_E·sin(latitude) (anticlockwise seen from above in the north), so α, measured clockwise from
+/// North, grows at +Ω_E·sin(latitude) (rad/s).
+pub fn earth_rate_drift_rad_s(earth_rotation: bool, latitude_rad: f64) -> f64 {
+    if earth_rotation { crate::units::EARTH_RATE_RAD_S * latitude_rad.sin() } else { 0.0 }
+}
+
+/// Schuler period 2π·√(R/g) (s).
+pub fn schuler_period_s() -> f64 {
+    crate::units::schuler_period_s()
+}
+
+/// Tilt of the positional loop on a vehicle moving North at V: the level frame turns at V/R,
+/// the loop holds `s = V/(R·ε)`; with s = β on a steady course, β = V/(R·ε) (rad). (Paper:
+/// β_ск = −V/(Rε), with the opposite sign convention for β.)
+pub fn positional_velocity_tilt_rad(speed_north_m_s: f64, eps_per_s: f64) -> f64 {
+    speed_north_m_s / (crate::units::EARTH_RADIUS_M * eps_per_s)
+}

@@ -50,6 +50,14 @@ impl Controller {
         self.torque_n_m
     }
 
+    /// Starts the integrator aligned with a known North speed (V̂_N = V), as an instrument
+    /// initialised with the vehicle's speed; no effect without an integrator.
+    pub fn align_velocity(&mut self, north_speed_m_s: f64) {
+        if self.mode.has_integrator() && self.ki_over_h_per_s2 > 0.0 {
+            self.integral_rad_s = north_speed_m_s / (EARTH_RADIUS_M * self.ki_over_h_per_s2);
+        }
+    }
+
     /// V̂_N = R·(k_i/H)·∫s dt (m/s): with Schuler tuning the integrator holds the torque that
     /// turns H with the level frame, −H·V/R, so it measures the North speed.
     pub fn velocity_estimate_m_s(&self) -> Option<f64> {

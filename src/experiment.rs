@@ -16,7 +16,7 @@ use crate::record::{Context, Recorder};
 use crate::report::{AnalyticSummary, ModelSummary, Summary};
 use crate::scenario::{Mode, Scenario};
 use crate::sensor::Sensor;
-use crate::units::{deg, deg_per_h, rad, schuler_period_s};
+use crate::units::{EARTH_RATE_RAD_S, deg, deg_per_h, rad, schuler_period_s};
 use nalgebra::Rotation3;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -59,11 +59,14 @@ pub struct RunOutput {
 pub fn analytic_summary(s: &Scenario, pendulum: (f64, f64)) -> AnalyticSummary {
     let loop_model = LoopModel::from_scenario(s);
     let rolling = Rolling::from_scenario(s);
+    let earth = analytic::earth_rate_drift_rad_s(s.vehicle.earth_rotation, rad(s.vehicle.latitude_deg));
+    let earth_seen = if s.correction.latitude_compensation { 0.0 } else { earth };
     AnalyticSummary {
-        drift_deg_per_h: deg_per_h(analytic::drift_rad_s(&loop_model, &rolling)),
+        drift_deg_per_h: deg_per_h(analytic::drift_rad_s(&loop_model, &rolling) + earth_seen),
+        earth_rate_drift_deg_per_h: deg_per_h(earth),
         tilt_amplitude_deg: deg(analytic::tilt_amplitude_rad(&loop_model, &rolling)),
         drift_with_sensor_lag_deg_per_h: (s.sensor.kind == crate::scenario::SensorKind::Pendulum).then(|| {
-            deg_per_h(analytic::drift_rad_s(&loop_model.with_sensor(s.sensor.kind, pendulum), &rolling))
+            deg_per_h(analytic::drift_rad_s(&loop_model.with_sensor(s.sensor.kind, pendulum), &rolling) + earth_seen)
         }),
     }
 }
@@ -87,14 +90,29 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError
     let dt = plant.timestep_s;
     let n_steps = (scenario.sim.duration_s / dt).round() as u64;
     let obs_every = ((1.0 / (scenario.sim.record_hz * dt)).round() as u64).max(1);
-    let r_level = Rotation3::identity();
     let heading = motion.heading_rad;
+    let level0 = motion.level(0.0);
+    plant.set_gravity(&level0.gravity_m_s2);
+    controller.align_velocity(motion.north_speed_m_s(0.0));
+    // Latitude compensation: H must turn with the level frame about the vertical at
+    // Ω_E·sin(lat); a torque −H·Ω_E·sin(lat) about the inner (≈ East) axis precesses it so.
+    let earth_vertical_rate = if scenario.vehicle.earth_rotation {
+        EARTH_RATE_RAD_S * rad(scenario.vehicle.latitude_deg).sin()
+    } else {
+        0.0
+    };
+    let latitude_torque = if scenario.correction.latitude_compensation {
+        -plant.gyro.h_n_m_s * earth_vertical_rate
+    } else {
+        0.0
+    };
     let max_tilt = rad(scenario.sim.max_tilt_deg);
 
     if let Some(dir) = &opts.out_dir {
         std::fs::create_dir_all(dir).map_err(|e| RigError::other(format!("{}: {e}", dir.display())))?;
     }
     plant.reset(&motion);
+    let r_level = level0.r_level;
     let mut observer = Observer::new();
     let mut samples = Samples::default();
     let first = observe(&mut observer, &mut plant, &r_level, heading, &sensor, &controller);
@@ -121,7 +139,10 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError
         let t = i as f64 * dt;
         let s = sensor.read(&plant);
         let torque = controller.update(s, dt);
-        plant.set_torques(torque, 0.0);
+        plant.set_torques(torque, latitude_torque);
+        if motion.earth.is_some() {
+            plant.set_gravity(&motion.level(t + 0.5 * dt).gravity_m_s2);
+        }
         let now = motion.joints(t);
         let mid = motion.joints(t + 0.5 * dt);
         plant.drive_deck(&now, &mid.qdd);
@@ -133,8 +154,12 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError
                 divergence = Some((plant.time_s(), "non-finite state or MuJoCo bad-acceleration warning".into()));
                 break;
             }
+            // Time as steps·dt: MuJoCo's accumulated d.time carries rounding (~N·ulp(t)) that
+            // would show up as tracking error on fast-moving slides.
+            let t_now = steps as f64 * dt;
+            let r_level = motion.level(t_now).r_level;
             let mut o = observe(&mut observer, &mut plant, &r_level, heading, &sensor, &controller);
-            let t_now = plant.time_s();
+            o.t_s = t_now;
             o.true_speed_m_s = motion.north_speed_m_s(t_now);
             let want = motion.joints(t_now);
             let got = plant.deck_q();
@@ -156,7 +181,7 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError
         }
     }
 
-    let sim_time = plant.time_s();
+    let sim_time = steps as f64 * dt;
     let period = motion.period_s();
     let window = drift::window(scenario.sim.settle_s, sim_time, period);
     let schuler = scenario.correction.mode.has_integrator().then(|| 2.0 * std::f64::consts::PI / schuler_period_s());
@@ -185,6 +210,11 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError
         tilt_amplitude_deg: est.map(|e| deg(e.tilt_amplitude_rad)),
         azimuth_swing_deg: est.map(|e| deg(e.azimuth_swing_rad)),
         tilt_mean_deg: est.map(|e| deg(e.tilt_mean_rad)),
+        // The compensation torque precesses α at −H·Ω_v/H = −Ω_v; add it back.
+        drift_without_compensation_deg_per_h: est.map(|e| {
+            deg_per_h(e.drift_rad_s + if latitude_torque != 0.0 { earth_vertical_rate } else { 0.0 })
+        }),
+        velocity_error_m_s: controller.velocity_estimate_m_s().map(|v| v - motion.north_speed_m_s(sim_time)),
         velocity_estimate_m_s: controller.velocity_estimate_m_s(),
         true_speed_m_s: motion.north_speed_m_s(sim_time),
         deck_tracking_error_rad: track_rad,

@@ -6,8 +6,8 @@
 //! about the bow axis (SPEC §2). Paper's law: `θ = θ_m sin σt`, `φ = φ_m sin(σt + Δ)`.
 
 use crate::scenario::Scenario;
-use crate::units::rad;
-use nalgebra::{Rotation3, Vector3};
+use crate::units::{EARTH_RADIUS_M, EARTH_RATE_RAD_S, G_M_S2, rad};
+use nalgebra::{Matrix3, Rotation3, Vector3};
 
 /// Number of driven deck joints.
 pub const N_DECK: usize = 6;
@@ -81,6 +81,9 @@ pub struct DeckMotion {
     pub heave: Harmonic,
     pub heading_rad: f64,
     pub speed: SpeedProfile,
+    /// The curved, rotating Earth; `None` when the vehicle never moves and the Earth does not
+    /// rotate (the level frame is then the inertial world for all t).
+    pub earth: Option<Earth>,
     /// Gimbal centre above the rolling centre, along the deck normal (m).
     pub offset_m: f64,
 }
@@ -99,7 +102,23 @@ impl DeckMotion {
                 segments: s.vehicle.profile.iter().map(|g| (g.t_s, g.accel_m_s2)).collect(),
             },
             offset_m: m.offset_m,
+            earth: None,
         }
+        .with_earth(s)
+    }
+
+    fn with_earth(mut self, s: &Scenario) -> DeckMotion {
+        let v = &s.vehicle;
+        let moves = v.speed_m_s != 0.0 || v.profile.iter().any(|g| g.accel_m_s2 != 0.0);
+        if moves || v.earth_rotation {
+            self.earth = Some(Earth {
+                radius_m: EARTH_RADIUS_M,
+                g_m_s2: G_M_S2,
+                omega_rad_s: if v.earth_rotation { EARTH_RATE_RAD_S } else { 0.0 },
+                lat0_rad: rad(v.latitude_deg),
+            });
+        }
+        self
     }
 
     /// Rolling period 2π/σ (s), or `None` for a still deck.
@@ -109,13 +128,95 @@ impl DeckMotion {
             .then(|| 2.0 * std::f64::consts::PI / w)
     }
 
-    /// True North speed of the rolling centre at `t` (m/s).
+    /// True North speed of the rolling centre over the ground at `t` (m/s).
     pub fn north_speed_m_s(&self, t: f64) -> f64 {
         self.speed.eval(t).1 * self.heading_rad.cos()
     }
 
     /// Desired deck joint state at time `t`.
     pub fn joints(&self, t: f64) -> DeckState {
+        match &self.earth {
+            None => self.joints_flat(t),
+            Some(e) => self.joints_earth(e, t),
+        }
+    }
+
+    /// Attitude of the deck relative to the level frame, `Rz(−ψ)·Rx(θ)·Ry(φ)`, at `t`.
+    pub fn relative_attitude(&self, t: f64) -> Rotation3<f64> {
+        deck_rotation(self.heading_rad, self.pitch.eval(t).0, self.roll.eval(t).0)
+    }
+
+    /// The level frame at `t`: identity on a still, flat world.
+    pub fn level(&self, t: f64) -> Level {
+        match &self.earth {
+            None => Level::default(),
+            Some(e) => e.level(&self.track(t)),
+        }
+    }
+
+    /// Latitude, longitude change and their rates along the track at `t` (rhumb line at ψ).
+    fn track(&self, t: f64) -> Track {
+        let e = self.earth.as_ref().expect("track needs the Earth");
+        let (d, v, a) = self.speed.eval(t);
+        let (sp, cp) = self.heading_rad.sin_cos();
+        let r = e.radius_m;
+        let lat = e.lat0_rad + d * cp / r;
+        let lat_d = v * cp / r;
+        let lat_dd = a * cp / r;
+        let cl = lat.cos();
+        // Longitude: ℓ̇ = V sinψ / (R cos λ); for cos ψ ≠ 0 the rhumb line integrates in closed form.
+        let lon = if cp.abs() > 1e-12 {
+            let merc = |l: f64| (std::f64::consts::FRAC_PI_4 + 0.5 * l).tan().ln();
+            sp / cp * (merc(lat) - merc(e.lat0_rad))
+        } else {
+            d * sp / (r * cl)
+        };
+        let lon_d = v * sp / (r * cl);
+        let lon_dd = a * sp / (r * cl) + v * sp * lat.sin() * lat_d / (r * cl * cl);
+        Track { t, lat, lat_d, lat_dd, lon, lon_d, lon_dd }
+    }
+
+    /// On the curved (rotating) Earth: slides from the closed-form inertial trajectory of the
+    /// rolling centre; hinges from the composed attitude `R = R_level·R_rel` decomposed into
+    /// the chain's angles q, with `q̇ = J⁻¹ω` and `q̈ = J⁻¹(ω̇ − J̇q̇)`, J the chain's axes in
+    /// the world, ω and ω̇ the deck's angular velocity and acceleration in closed form.
+    fn joints_earth(&self, e: &Earth, t: f64) -> DeckState {
+        let mut s = DeckState::default();
+        let level = e.level(&self.track(t));
+        let (z, zd, zdd) = self.heave.eval(t);
+        let up = level.r_level * Vector3::z();
+        let p = level.position_m + up * z;
+        let v = level.velocity_m_s + up * zd + level.up_rate * z;
+        // h·d²(Up)/dt² (~h·1e-8 m/s²) is left out.
+        let a = level.acceleration_m_s2 + up * zdd + level.up_rate * (2.0 * zd);
+        for k in 0..3 {
+            s.q[EAST + k] = p[k];
+            s.qd[EAST + k] = v[k];
+            s.qdd[EAST + k] = a[k];
+        }
+        let (th, thd, thdd) = self.pitch.eval(t);
+        let (ph, phd, phdd) = self.roll.eval(t);
+        let q_rel = [self.heading_rad, th, ph];
+        let (w_rel, wd_rel) = chain_rates(&q_rel, &[0.0, thd, phd], &[0.0, thdd, phdd]);
+        let r_rel = deck_rotation(q_rel[0], q_rel[1], q_rel[2]);
+        let r = level.r_level * r_rel;
+        let w_rel_w = level.r_level * w_rel;
+        let w = level.omega_rad_s + w_rel_w;
+        let wd = level.omega_dot_rad_s2 + level.omega_rad_s.cross(&w_rel_w) + level.r_level * wd_rel;
+        let q = chain_angles(&r);
+        let j = chain_jacobian(&q);
+        let j_inv = j.try_inverse().expect("hinge chain away from pitch = ±90°");
+        let qd = j_inv * w;
+        let qdd = j_inv * (wd - chain_jdot_qd(&q, &[qd.x, qd.y, qd.z]));
+        for k in 0..3 {
+            s.q[YAW + k] = q[k];
+            s.qd[YAW + k] = qd[k];
+            s.qdd[YAW + k] = qdd[k];
+        }
+        s
+    }
+
+    fn joints_flat(&self, t: f64) -> DeckState {
         let mut s = DeckState::default();
         let (th, thd, thdd) = self.pitch.eval(t);
         let (ph, phd, phdd) = self.roll.eval(t);
@@ -161,4 +262,157 @@ pub fn deck_angular_velocity(q: &[f64; N_DECK], qd: &[f64; N_DECK]) -> Vector3<f
 /// by finite-free closed form: p = p_rc + R(t)·(0, 0, z_c).
 pub fn gimbal_centre_position(q: &[f64; N_DECK], offset_m: f64) -> Vector3<f64> {
     Vector3::new(q[EAST], q[NORTH], q[UP]) + deck_rotation(q[YAW], q[PITCH], q[ROLL]) * Vector3::new(0.0, 0.0, offset_m)
+}
+
+/// The chain's joint axes in the world for angles q = (yaw, pitch, roll): columns
+/// `−ẑ`, `Rz(−a)·x̂`, `Rz(−a)·Rx(b)·ŷ` (ω = J·q̇).
+pub fn chain_jacobian(q: &[f64; 3]) -> Matrix3<f64> {
+    let r_yaw = Rotation3::from_axis_angle(&Vector3::z_axis(), -q[0]);
+    let r_pitch = r_yaw * Rotation3::from_axis_angle(&Vector3::x_axis(), q[1]);
+    Matrix3::from_columns(&[-Vector3::z(), r_yaw * Vector3::x(), r_pitch * Vector3::y()])
+}
+
+/// J̇·q̇ of the chain: the pitch axis turns with the yaw rate, the roll axis with yaw + pitch.
+pub fn chain_jdot_qd(q: &[f64; 3], qd: &[f64; 3]) -> Vector3<f64> {
+    let j = chain_jacobian(q);
+    let (j1, j2, j3) = (j.column(0).into_owned(), j.column(1).into_owned(), j.column(2).into_owned());
+    let w_yaw = j1 * qd[0];
+    let w_pitch = w_yaw + j2 * qd[1];
+    w_yaw.cross(&j2) * qd[1] + w_pitch.cross(&j3) * qd[2]
+}
+
+/// Angular velocity and acceleration (world) of the chain's last body.
+pub fn chain_rates(q: &[f64; 3], qd: &[f64; 3], qdd: &[f64; 3]) -> (Vector3<f64>, Vector3<f64>) {
+    let j = chain_jacobian(q);
+    let qd_v = Vector3::new(qd[0], qd[1], qd[2]);
+    let qdd_v = Vector3::new(qdd[0], qdd[1], qdd[2]);
+    (j * qd_v, j * qdd_v + chain_jdot_qd(q, qd))
+}
+
+/// Angles (yaw, pitch, roll) of the hinge chain for a world attitude `R = Rz(−a)·Rx(b)·Ry(c)`:
+/// the third row of R is (−cos b sin c, sin b, cos b cos c), the second column
+/// (sin a cos b, cos a cos b, sin b).
+pub fn chain_angles(r: &Rotation3<f64>) -> [f64; 3] {
+    let m = r.matrix();
+    let b = m[(2, 1)].clamp(-1.0, 1.0).asin();
+    let c = (-m[(2, 0)]).atan2(m[(2, 2)]);
+    let a = m[(0, 1)].atan2(m[(1, 1)]);
+    [a, b, c]
+}
+
+/// The spherical Earth the vehicle moves on, in MuJoCo's inertial world. At t = 0 the world
+/// frame is the level frame (ENU) at the start point, the Earth's centre at (0, 0, −R).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Earth {
+    pub radius_m: f64,
+    /// Plumb-line gravity magnitude at rest on the Earth (m/s²).
+    pub g_m_s2: f64,
+    /// Earth's rotation rate (0 when off).
+    pub omega_rad_s: f64,
+    pub lat0_rad: f64,
+}
+
+/// Position on the track: latitude, longitude from the start, and rates.
+#[derive(Debug, Clone, Copy)]
+struct Track {
+    t: f64,
+    lat: f64,
+    lat_d: f64,
+    lat_dd: f64,
+    lon: f64,
+    lon_d: f64,
+    lon_dd: f64,
+}
+
+/// The level frame at one instant, in world coordinates.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Level {
+    /// Columns: East, North, Up of the local level frame.
+    pub r_level: Rotation3<f64>,
+    /// Gravity to set in MuJoCo (m/s²): plumb line −g·Up plus the centripetal acceleration of
+    /// an Earth-fixed point, so that at rest on the rotating Earth the specific force is g·Up.
+    pub gravity_m_s2: Vector3<f64>,
+    /// Rolling centre relative to its start (m), velocity, acceleration (inertial).
+    pub position_m: Vector3<f64>,
+    pub velocity_m_s: Vector3<f64>,
+    pub acceleration_m_s2: Vector3<f64>,
+    /// d(Up)/dt (1/s).
+    pub up_rate: Vector3<f64>,
+    /// Angular velocity of the level frame (world, rad/s) and its derivative (rad/s²).
+    pub omega_rad_s: Vector3<f64>,
+    pub omega_dot_rad_s2: Vector3<f64>,
+}
+
+impl Default for Level {
+    fn default() -> Self {
+        Level {
+            r_level: Rotation3::identity(),
+            gravity_m_s2: Vector3::new(0.0, 0.0, -G_M_S2),
+            position_m: Vector3::zeros(),
+            velocity_m_s: Vector3::zeros(),
+            acceleration_m_s2: Vector3::zeros(),
+            up_rate: Vector3::zeros(),
+            omega_rad_s: Vector3::zeros(),
+            omega_dot_rad_s2: Vector3::zeros(),
+        }
+    }
+}
+
+impl Earth {
+    /// Earth-frame unit vectors (East, North, Up) at latitude λ and longitude ℓ.
+    fn enu(lat: f64, lon: f64) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>) {
+        let (sl, cl) = lat.sin_cos();
+        let (so, co) = lon.sin_cos();
+        (
+            Vector3::new(-so, co, 0.0),
+            Vector3::new(-sl * co, -sl * so, cl),
+            Vector3::new(cl * co, cl * so, sl),
+        )
+    }
+
+    /// Earth frame → world at t = 0 (rows: East, North, Up at the start point).
+    fn m0(&self) -> Matrix3<f64> {
+        let (e, n, u) = Self::enu(self.lat0_rad, 0.0);
+        Matrix3::from_rows(&[e.transpose(), n.transpose(), u.transpose()])
+    }
+
+    fn level(&self, k: &Track) -> Level {
+        let r = self.radius_m;
+        let (e, n, u) = Self::enu(k.lat, k.lon);
+        let cl = k.lat.cos();
+        let sl = k.lat.sin();
+        let (so, co) = k.lon.sin_cos();
+        // P_E = R·u(λ, ℓ); u_λ = n, u_ℓ = cos λ·e, u_λλ = −u, u_λℓ = −sin λ·e,
+        // u_ℓℓ = −cos λ·(cos ℓ, sin ℓ, 0).
+        let p_e = u * r;
+        let pd_e = (n * k.lat_d + e * (cl * k.lon_d)) * r;
+        let u_ll = Vector3::new(-cl * co, -cl * so, 0.0);
+        let pdd_e = (-u * k.lat_d.powi(2) - e * (2.0 * sl * k.lat_d * k.lon_d) + u_ll * k.lon_d.powi(2)
+            + n * k.lat_dd
+            + e * (cl * k.lon_dd))
+            * r;
+        let w = Vector3::new(0.0, 0.0, self.omega_rad_s);
+        let rot = Rotation3::from_axis_angle(&Vector3::z_axis(), self.omega_rad_s * k.t);
+        let m0 = self.m0();
+        let to_world = |v: Vector3<f64>| m0 * (rot * v);
+        let p0_e = Self::enu(self.lat0_rad, 0.0).2 * r;
+        let centripetal = w.cross(&w.cross(&p_e));
+        let r_level = Rotation3::from_matrix_unchecked(m0 * rot.matrix() * Matrix3::from_columns(&[e, n, u]));
+        Level {
+            r_level,
+            gravity_m_s2: to_world(-u * self.g_m_s2 + centripetal),
+            // Difference taken in the Earth frame (rotated) to keep it small and exact at t = 0.
+            position_m: m0 * (rot * p_e - p0_e),
+            velocity_m_s: to_world(w.cross(&p_e) + pd_e),
+            acceleration_m_s2: to_world(centripetal + w.cross(&pd_e) * 2.0 + pdd_e),
+            up_rate: to_world(w.cross(&u) + n * k.lat_d + e * (cl * k.lon_d)),
+            // Level frame relative to the Earth turns at ℓ̇ about the pole and −λ̇ about East:
+            // ω_L = Ω + ℓ̇·ẑ − λ̇·e; d/dt in the world adds Ω × (·), and ė = −(cos ℓ, sin ℓ, 0)·ℓ̇.
+            omega_rad_s: to_world(w + Vector3::z() * k.lon_d - e * k.lat_d),
+            omega_dot_rad_s2: to_world(
+                w.cross(&(Vector3::z() * k.lon_d - e * k.lat_d)) + Vector3::z() * k.lon_dd - e * k.lat_dd
+                    + Vector3::new(co, so, 0.0) * (k.lat_d * k.lon_d),
+            ),
+        }
+    }
 }

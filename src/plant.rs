@@ -360,6 +360,12 @@ impl Plant {
         ctrl[self.ids.latitude_act] = inner_n_m;
     }
 
+    /// Sets MuJoCo's (uniform) gravity vector, world frame (m/s²).
+    #[inline]
+    pub fn set_gravity(&mut self, g: &Vector3<f64>) {
+        self.data.model_opt_mut().gravity = [g.x, g.y, g.z];
+    }
+
     /// One MuJoCo step.
     #[inline]
     pub fn step(&mut self) {

@@ -7,6 +7,9 @@ use serde::Serialize;
 pub struct AnalyticSummary {
     pub drift_deg_per_h: f64,
     pub tilt_amplitude_deg: f64,
+    /// Apparent drift from the level frame's turn about the vertical, Ω_E·sin(lat) (deg/h),
+    /// included in `drift_deg_per_h` unless latitude compensation is on.
+    pub earth_rate_drift_deg_per_h: f64,
     /// The same with the pendulum's second-order lag (pendulum sensor only).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub drift_with_sensor_lag_deg_per_h: Option<f64>,
@@ -39,6 +42,11 @@ pub struct Summary {
     pub tilt_amplitude_deg: Option<f64>,
     pub azimuth_swing_deg: Option<f64>,
     pub tilt_mean_deg: Option<f64>,
+    /// Drift with the latitude-compensation torque's precession removed (deg/h): what the
+    /// instrument would show without compensation. Equal to the drift when it is off.
+    pub drift_without_compensation_deg_per_h: Option<f64>,
+    /// Velocity estimate minus true North speed at the end (m/s), integral modes.
+    pub velocity_error_m_s: Option<f64>,
     pub velocity_estimate_m_s: Option<f64>,
     /// True North speed at the end of the run (m/s).
     pub true_speed_m_s: f64,

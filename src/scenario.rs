@@ -55,6 +55,9 @@ pub struct Correction {
     pub epsilon_per_s: f64,
     /// k_i/H: "schuler" (g/R) or a number in 1/s².
     pub integral_gain: IntegralGain,
+    /// Latitude compensation: a constant torque −H·Ω_E·sin(latitude) on the inner axis, so H
+    /// follows the level frame's turn about the vertical (the usual DG latitude nut).
+    pub latitude_compensation: bool,
 }
 
 #[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Hash)]
@@ -221,6 +224,7 @@ impl Default for Correction {
             mode: Mode::Positional,
             epsilon_per_s: 0.1,
             integral_gain: IntegralGain::Named(SchulerTag::Schuler),
+            latitude_compensation: false,
         }
     }
 }

@@ -1,0 +1,86 @@
+//! The deck trajectory's closed forms are self-consistent: rates are the derivatives of the
+//! positions (checked against 5-point finite differences), on the flat world and on the
+//! curved, rotating Earth.
+
+mod common;
+use common::scenario;
+use gyro_rig::motion::{DeckMotion, N_DECK};
+
+/// 5-point central differences of the joint positions with step h.
+fn stencil(m: &DeckMotion, t: f64, h: f64) -> ([f64; N_DECK], [f64; N_DECK]) {
+    let q = |dt: f64| m.joints(t + dt).q;
+    let (m2, m1, p1, p2, c) = (q(-2.0 * h), q(-h), q(h), q(2.0 * h), q(0.0));
+    let mut qd = [0.0; N_DECK];
+    let mut qdd = [0.0; N_DECK];
+    for k in 0..N_DECK {
+        qd[k] = (m2[k] - 8.0 * m1[k] + 8.0 * p1[k] - p2[k]) / (12.0 * h);
+        qdd[k] = (-m2[k] + 16.0 * m1[k] - 30.0 * c[k] + 16.0 * p1[k] - p2[k]) / (12.0 * h * h);
+    }
+    (qd, qdd)
+}
+
+fn check(m: &DeckMotion, times: &[f64], h: f64, tol_qd: f64, tol_qdd: f64) {
+    for &t in times {
+        let s = m.joints(t);
+        let (qd, qdd) = stencil(m, t, h);
+        for k in 0..N_DECK {
+            assert!((s.qd[k] - qd[k]).abs() < tol_qd, "joint {k} at t = {t}: qd {} vs stencil {}", s.qd[k], qd[k]);
+            assert!((s.qdd[k] - qdd[k]).abs() < tol_qdd, "joint {k} at t = {t}: qdd {} vs stencil {}", s.qdd[k], qdd[k]);
+        }
+    }
+}
+
+/// Tolerances: the 5-point stencil at h = 0.1 s has truncation ~h⁴·q⁽⁵⁾/30 ≈ 2e-7 rad/s in q̇
+/// and ~h⁴·q⁽⁶⁾/90 ≈ 6e-8 rad/s² in q̈ for
+/// the rolling (q⁽⁶⁾ ≈ 0.05 rad/s⁶); the slide positions are differences of Earth-radius-sized
+/// vectors (ulp ≈ 1e-9 m), so rounding ≈ 5·1e-9/h² = 5e-7 m/s² — hence h = 0.1 s, not smaller.
+#[test]
+fn earth_trajectory_rates_are_derivatives_of_positions() {
+    let cases: &[&[&str]] = &[
+        &["vehicle.earth_rotation=true", "vehicle.latitude_deg=45"],
+        &["vehicle.speed_m_s=100", "vehicle.latitude_deg=30", "motion.heading_deg=40"],
+        &[
+            "vehicle.speed_m_s=50",
+            "vehicle.earth_rotation=true",
+            "vehicle.latitude_deg=-60",
+            "motion.heading_deg=200",
+        ],
+    ];
+    for sets in cases {
+        let m = DeckMotion::from_scenario(&scenario("paper-positional-phase0", sets));
+        assert!(m.earth.is_some());
+        println!("case {sets:?}");
+        check(&m, &[0.3, 17.0, 250.0], 0.1, 1e-6, 2e-6);
+    }
+}
+
+#[test]
+fn flat_trajectory_rates_are_derivatives_of_positions() {
+    let m = DeckMotion::from_scenario(&scenario(
+        "paper-positional-phase0",
+        &["motion.heave_amplitude_m=0.3", "motion.roll_phase_deg=30"],
+    ));
+    assert!(m.earth.is_none());
+    // Flat world: positions are small, h = 10 ms: truncation ~1e-10, rounding ~1e-12.
+    check(&m, &[0.3, 17.0, 250.0], 0.01, 1e-9, 1e-8);
+}
+
+/// With the Earth modelled but motionless (no rotation, speed 0 — forced through the Earth
+/// path by a zero-length acceleration segment), the Earth path gives the flat path's joints.
+#[test]
+fn earth_path_reduces_to_flat_path() {
+    let flat = DeckMotion::from_scenario(&scenario("paper-positional-phase0", &["motion.roll_phase_deg=60"]));
+    let earth = DeckMotion::from_scenario(&scenario(
+        "paper-positional-phase0",
+        &["motion.roll_phase_deg=60", "vehicle.profile=[{t_s = 1e9, accel_m_s2 = 1.0}]"],
+    ));
+    assert!(earth.earth.is_some());
+    for t in [0.0, 1.3, 77.0] {
+        let (a, b) = (flat.joints(t), earth.joints(t));
+        for k in 0..N_DECK {
+            assert!((a.q[k] - b.q[k]).abs() < 1e-12, "q[{k}]");
+            assert!((a.qd[k] - b.qd[k]).abs() < 1e-12, "qd[{k}]");
+            assert!((a.qdd[k] - b.qdd[k]).abs() < 1e-12, "qdd[{k}]");
+        }
+    }
+}
