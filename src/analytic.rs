@@ -102,6 +102,19 @@ pub fn drift_rad_s(m: &LoopModel, r: &Rolling) -> f64 {
     -0.5 * (cs * phi.conj()).re
 }
 
+/// Peak-to-peak of α's oscillation at 2σ (rad): `α̇ = −C·s·φ` has the 2σ part
+/// `½·Re[(C s)^·φ̂·e^{2iσt}]`, so the swing is `|(C s)^|·φ_m/(2σ)`. Bearing damping, left out
+/// here, adds to it in the multibody model.
+pub fn azimuth_swing_rad(m: &LoopModel, r: &Rolling) -> f64 {
+    if r.freq_rad_s <= 0.0 {
+        return 0.0;
+    }
+    let p = Complex::new(0.0, r.freq_rad_s);
+    let (c, g) = (m.c(p), m.g(p));
+    let cs = c * g * p * r.w() / (p + c * g);
+    cs.norm() * r.roll_amp_rad / (2.0 * r.freq_rad_s)
+}
+
 /// Amplitude of β at the rolling frequency (rad).
 pub fn tilt_amplitude_rad(m: &LoopModel, r: &Rolling) -> f64 {
     if r.freq_rad_s <= 0.0 {

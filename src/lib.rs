@@ -5,6 +5,7 @@
 //! [`experiment`] runs the pipeline.
 
 pub mod analytic;
+pub mod compare;
 pub mod correction;
 pub mod drift;
 pub mod error;
@@ -16,6 +17,7 @@ pub mod record;
 pub mod report;
 pub mod scenario;
 pub mod sensor;
+pub mod simplified;
 pub mod units;
 
 pub use error::RigError;

@@ -2,6 +2,7 @@
 
 use clap::{Parser, Subcommand};
 use gyro_rig::error::{EXIT_DIVERGED, RigError};
+use gyro_rig::compare;
 use gyro_rig::experiment::{self, RunOptions};
 use gyro_rig::scenario::{self, Mode, Scenario};
 use std::path::PathBuf;
@@ -36,6 +37,23 @@ enum Command {
         /// Do not write the rerun recording.
         #[arg(long)]
         no_record: bool,
+    },
+    /// Closed form, simplified equations and multibody side by side.
+    Compare {
+        #[arg(long)]
+        scenario: PathBuf,
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        sets: Vec<String>,
+        /// One JSON object with keys closed_form, simplified, multibody.
+        #[arg(long)]
+        json: bool,
+    },
+    /// The paper's closed forms for a scenario, instantly.
+    Analytic {
+        #[arg(long)]
+        scenario: PathBuf,
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        sets: Vec<String>,
     },
     /// Validate a scenario file without running it.
     Check {
@@ -74,6 +92,21 @@ fn main() -> ExitCode {
                 print!("{}", out.summary.table());
             }
             Ok(if out.summary.diverged { EXIT_DIVERGED } else { 0 })
+        }),
+        Command::Compare { scenario, sets, json } => Scenario::load(&scenario, &sets).and_then(|s| {
+            let c = compare::compare(&s)?;
+            if json {
+                let mut v = serde_json::to_value(&c).expect("comparison serialises");
+                v.as_object_mut().map(|o| o.remove("multibody_summary"));
+                println!("{v}");
+            } else {
+                print!("{}", c.table());
+            }
+            Ok(if c.multibody_summary.diverged { EXIT_DIVERGED } else { 0 })
+        }),
+        Command::Analytic { scenario, sets } => Scenario::load(&scenario, &sets).map(|s| {
+            println!("{}", serde_json::to_string_pretty(&compare::analytic_report(&s)).expect("json"));
+            0
         }),
         Command::Check { file, sets } => Scenario::load(&file, &sets).map(|s| {
             println!("{}: ok ({}, mode {})", file.display(), s.name, s.correction.mode.as_str());

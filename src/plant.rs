@@ -84,6 +84,8 @@ pub struct Plant {
     pub timestep_s: f64,
     /// Initial housing rate about the inner axis (rad/s), from the scenario.
     nutation_kick_rad_s: f64,
+    /// Initial elevation of H (rad), from the scenario.
+    initial_tilt_rad: f64,
 }
 
 fn find(model: &MjModel, kind: MjtObjBase, what: &str, name: &str, origin: &str) -> Result<usize, RigError> {
@@ -126,7 +128,9 @@ impl Plant {
         }
         let timestep_s = model.opt().timestep;
         let data = MjData::new(model);
-        Ok(Plant { data, ids, gyro, deck_ctrl_per_accel, timestep_s, nutation_kick_rad_s: scenario.gyro.nutation_kick_rad_s })
+        Ok(Plant { data, ids, gyro, deck_ctrl_per_accel, timestep_s, nutation_kick_rad_s: scenario.gyro.nutation_kick_rad_s,
+            initial_tilt_rad: crate::units::rad(scenario.gyro.initial_tilt_deg),
+        })
     }
 
     fn resolve(m: &MjModel, origin: &str) -> Result<Ids, RigError> {
@@ -281,8 +285,9 @@ impl Plant {
         self.data.time()
     }
 
-    /// Places the deck on its trajectory at t = 0 and the gimbals so that H points North and
-    /// level, with no inertial angular velocity across H (no initial nutation); spins the rotor.
+    /// Places the deck on its trajectory at t = 0 and the gimbals so that H points North,
+    /// elevated by `gyro.initial_tilt_deg` (level by default), with no inertial angular velocity
+    /// across H (no initial nutation); spins the rotor. At t = 0 the world is the level frame.
     pub fn reset(&mut self, motion: &DeckMotion) {
         self.data.reset();
         let deck = motion.joints(0.0);
@@ -301,8 +306,10 @@ impl Plant {
         }
         let r_deck = motion::deck_rotation(deck.q[motion::YAW], deck.q[motion::PITCH], deck.q[motion::ROLL]);
         let w_deck = motion::deck_angular_velocity(&deck.q, &deck.qd);
-        // North in the deck frame; housing y = Rz(q_o)·Rx(q_i)·ŷ = (−sin q_o cos q_i, cos q_o cos q_i, sin q_i).
-        let v = r_deck.inverse() * Vector3::y();
+        // Target H in the deck frame; housing y = Rz(q_o)·Rx(q_i)·ŷ = (−sin q_o cos q_i, cos q_o cos q_i, sin q_i).
+        let (sb, cb) = self.initial_tilt_rad.sin_cos();
+        let h = Vector3::new(0.0, cb, sb);
+        let v = r_deck.inverse() * h;
         let q_i = v.z.clamp(-1.0, 1.0).asin();
         let q_o = (-v.x).atan2(v.y);
         // Gimbal rates that cancel the deck's angular velocity across H:
@@ -310,7 +317,6 @@ impl Plant {
         let r_outer = r_deck * Rotation3::from_axis_angle(&Vector3::z_axis(), q_o);
         let z_o = r_outer * Vector3::z();
         let e1 = r_outer * Vector3::x();
-        let h = Vector3::y();
         let e2 = h.cross(&e1);
         let qd_o = -w_deck.dot(&e2) / z_o.dot(&e2);
         let qd_i = -w_deck.dot(&e1) + self.nutation_kick_rad_s;

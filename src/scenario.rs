@@ -187,6 +187,9 @@ pub struct Gyro {
     /// Initial inertial rate of the housing about the inner axis (rad/s), to excite nutation;
     /// default 0 (the rig starts the gimbals with no rate across H).
     pub nutation_kick_rad_s: f64,
+    /// Initial elevation of H above the level plane (deg), e.g. to start a free Schuler
+    /// oscillation; default 0.
+    pub initial_tilt_deg: f64,
 }
 
 impl Default for Scenario {
@@ -260,14 +263,16 @@ impl Default for Vehicle {
 pub const BUILTIN: &[(&str, &str)] = &[
     ("paper-positional-phase0", include_str!("../scenarios/paper-positional-phase0.toml")),
     ("paper-positional-phase90", include_str!("../scenarios/paper-positional-phase90.toml")),
+    ("paper-integral", include_str!("../scenarios/paper-integral.toml")),
+    ("paper-integral-positional-phase90", include_str!("../scenarios/paper-integral-positional-phase90.toml")),
 ];
 
 /// The paper's scenario for a correction mode (`rig run --mode`).
 pub fn builtin_for_mode(mode: Mode) -> Result<(&'static str, &'static str), RigError> {
     let name = match mode {
         Mode::Positional | Mode::None => "paper-positional-phase0",
-        // Until the integral modes land, the main job runs the positional paper case.
-        Mode::IntegralPositional | Mode::Integral => "paper-positional-phase0",
+        Mode::IntegralPositional => "paper-integral-positional-phase90",
+        Mode::Integral => "paper-integral",
     };
     BUILTIN
         .iter()
@@ -384,6 +389,9 @@ impl Scenario {
             non_negative("gyro.pendulum_damping_ratio", x)?;
         }
         finite("gyro.nutation_kick_rad_s", g.nutation_kick_rad_s)?;
+        if !(finite("gyro.initial_tilt_deg", g.initial_tilt_deg)?.abs() < 45.0) {
+            return Err(format!("gyro.initial_tilt_deg = {} must be within (-45, 45)", g.initial_tilt_deg));
+        }
         Ok(())
     }
 }

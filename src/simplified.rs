@@ -1,0 +1,119 @@
+//! The paper's simplified equations (eq. 1–2, with the transport rate), integrated with RK4.
+//!
+//! State `x = (α, β, I)`, `I = ∫s dt`. With the correction torque per unit H
+//! `m = M/H = −(ε·s + κ·I)` acting about the deck normal `n` (level frame, H ≈ North):
+//!
+//! - `β̇ = m·n_U + V_N/R` — the torque erects H; the level frame turns at V_N/R about East
+//!   (paper eq. 2: β̇ = −(k/H)·s + V/R);
+//! - `α̇ = m·n_E + Ω_E·sin(lat)` — the part of the torque about the tilted outer axis that lies
+//!   across H precesses it in azimuth (paper eq. 1, α̇ ≈ β̇_corr·φ for small roll), plus the
+//!   level frame's turn about the vertical (removed by latitude compensation);
+//! - `İ = s`, with the ideal sensor `s = β + W_N/g` (`W_N` the North acceleration of the gimbal
+//!   centre from the same motion law as the multibody run).
+//!
+//! It leaves out everything the multibody model adds: nutation, bearing damping, pendulum
+//! dynamics, the sensor's sampling delay, finite gimbal angles.
+
+use crate::analytic::LoopModel;
+use crate::drift::{self, Estimates};
+use crate::motion::{DeckMotion, chain_rates, deck_rotation};
+use crate::scenario::Scenario;
+use crate::units::{EARTH_RADIUS_M, EARTH_RATE_RAD_S, G_M_S2, rad, schuler_period_s};
+use nalgebra::Vector3;
+
+/// Integration step of the simplified model (s): RK4 at σ·dt = 0.01 for σ = 1 rad/s has a
+/// relative error ~(σ·dt)⁴/120 ≈ 1e-10; capped so fast rolling still gets ≥ 100 steps per period.
+pub const DT_S: f64 = 0.01;
+
+/// Result of a simplified-model run.
+#[derive(Debug, Clone)]
+pub struct SimplifiedOutput {
+    pub t_s: Vec<f64>,
+    pub alpha_rad: Vec<f64>,
+    pub beta_rad: Vec<f64>,
+    pub estimates: Option<Estimates>,
+    pub velocity_estimate_m_s: Option<f64>,
+    pub steps: u64,
+}
+
+struct Model<'a> {
+    motion: &'a DeckMotion,
+    eps: f64,
+    kappa: f64,
+    earth_vertical_rad_s: f64,
+}
+
+impl Model<'_> {
+    /// North acceleration of the gimbal centre in the level frame and the deck normal.
+    fn drive(&self, t: f64) -> (f64, Vector3<f64>) {
+        let m = self.motion;
+        let (th, thd, thdd) = m.pitch.eval(t);
+        let (ph, phd, phdd) = m.roll.eval(t);
+        let q = [m.heading_rad, th, ph];
+        let (w, wd) = chain_rates(&q, &[0.0, thd, phd], &[0.0, thdd, phdd]);
+        let r = deck_rotation(q[0], q[1], q[2]);
+        let arm = r * Vector3::new(0.0, 0.0, m.offset_m);
+        // a = ω̇ × r + ω × (ω × r) for the offset arm, plus the vehicle's acceleration.
+        let (_, _, a_track) = m.speed.eval(t);
+        let a_north = (wd.cross(&arm) + w.cross(&w.cross(&arm))).y + a_track * m.heading_rad.cos();
+        (a_north, r * Vector3::z())
+    }
+
+    fn rhs(&self, t: f64, x: &Vector3<f64>) -> Vector3<f64> {
+        let (a_north, n) = self.drive(t);
+        let s = x.y + a_north / G_M_S2;
+        let m = -(self.eps * s + self.kappa * x.z);
+        let v_north = self.motion.north_speed_m_s(t);
+        Vector3::new(m * n.x + self.earth_vertical_rad_s, m * n.z + v_north / EARTH_RADIUS_M, s)
+    }
+}
+
+/// Runs the simplified model of a scenario over its duration.
+pub fn run(s: &Scenario) -> SimplifiedOutput {
+    let motion = DeckMotion::from_scenario(s);
+    let lm = LoopModel::from_scenario(s);
+    let earth_vertical = if s.vehicle.earth_rotation && !s.correction.latitude_compensation {
+        EARTH_RATE_RAD_S * rad(s.vehicle.latitude_deg).sin()
+    } else {
+        0.0
+    };
+    let model = Model { motion: &motion, eps: lm.eps_per_s, kappa: lm.kappa_per_s2, earth_vertical_rad_s: earth_vertical };
+    let dt = match motion.period_s() {
+        Some(p) => DT_S.min(p / 100.0),
+        None => DT_S,
+    };
+    let n = (s.sim.duration_s / dt).round() as u64;
+    let every = ((1.0 / (s.sim.record_hz * dt)).round() as u64).max(1);
+    // Same initial state as the multibody rig: H level and North, the integrator aligned with
+    // the initial North speed, tilted by gyro.initial_tilt_deg.
+    let v0 = motion.north_speed_m_s(0.0);
+    let i0 = if lm.kappa_per_s2 > 0.0 { v0 / (EARTH_RADIUS_M * lm.kappa_per_s2) } else { 0.0 };
+    let mut x = Vector3::new(0.0, rad(s.gyro.initial_tilt_deg), i0);
+    let (mut t_s, mut alpha, mut beta) = (vec![0.0], vec![x.x], vec![x.y]);
+    for i in 0..n {
+        let t = i as f64 * dt;
+        let k1 = model.rhs(t, &x);
+        let k2 = model.rhs(t + 0.5 * dt, &(x + k1 * (0.5 * dt)));
+        let k3 = model.rhs(t + 0.5 * dt, &(x + k2 * (0.5 * dt)));
+        let k4 = model.rhs(t + dt, &(x + k3 * dt));
+        x += (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (dt / 6.0);
+        if (i + 1) % every == 0 {
+            t_s.push((i + 1) as f64 * dt);
+            alpha.push(x.x);
+            beta.push(x.y);
+        }
+    }
+    let end = n as f64 * dt;
+    let period = motion.period_s();
+    let window = drift::window(s.sim.settle_s, end, period);
+    let schuler = s.correction.mode.has_integrator().then(|| 2.0 * std::f64::consts::PI / schuler_period_s());
+    let estimates = drift::estimate(&t_s, &alpha, &beta, window, period.map(|p| 2.0 * std::f64::consts::PI / p), schuler);
+    SimplifiedOutput {
+        t_s,
+        alpha_rad: alpha,
+        beta_rad: beta,
+        estimates,
+        velocity_estimate_m_s: s.correction.mode.has_integrator().then(|| EARTH_RADIUS_M * lm.kappa_per_s2 * x.z),
+        steps: n,
+    }
+}

@@ -1,0 +1,139 @@
+//! Integral and integral-positional correction, Schuler tuning, the moving vehicle on the
+//! curved, rotating Earth (issue 3). Closed forms and reasoning: SPEC §1, src/analytic.rs.
+
+mod common;
+use common::{rel, run, scenario};
+use gyro_rig::units::{EARTH_RATE_RAD_S, G_M_S2, deg_per_h, schuler_period_s};
+
+/// Integral correction (Schuler-tuned, ε = 0) on the paper's rolling, two Schuler periods:
+/// the constant drift almost vanishes (positional gives ≈ 5 deg/h) and the azimuth error
+/// swings within the paper's 0.05° (issue 3 bound: 0.06°). Closed form: ≈ 1e-4 deg/h.
+fn integral_case(phase_deg: f64) {
+    let set = format!("motion.roll_phase_deg={phase_deg}");
+    let out = run(&scenario("paper-integral", &[&set]));
+    let s = &out.summary;
+    let drift = s.drift_deg_per_h.unwrap();
+    let swing = s.azimuth_swing_deg.unwrap();
+    println!("integral Δ = {phase_deg}: drift {drift} deg/h, swing {swing}°, closed form {}", s.analytic.drift_deg_per_h);
+    assert!(s.sim_time_s >= 2.0 * schuler_period_s(), "needs two Schuler periods");
+    assert!(drift.abs() < 0.05, "integral drift {drift} deg/h");
+    assert!(swing <= 0.06, "azimuth swing {swing}°");
+    assert!(!s.diverged);
+}
+
+#[test]
+fn integral_drift_vanishes_phase0() {
+    integral_case(0.0);
+}
+
+#[test]
+fn integral_drift_vanishes_phase90() {
+    integral_case(90.0);
+}
+
+/// Free Schuler oscillation: still deck, integral loop, H started 0.01° above the level.
+/// Linearised: β̈ = −(k_i/H)·β, so the period is 2π√(R/g) = 84.39 min. Measured from the
+/// zero crossings of β over 1.3 periods; 1% (issue 3). dt = 4 ms: only the slow mode is
+/// excited, and the 6 ms sensor delay is 1e-5 of a Schuler period.
+#[test]
+fn free_schuler_oscillation_period() {
+    let t_s = schuler_period_s();
+    let dur = format!("sim.duration_s={}", 1.3 * t_s);
+    let out = run(&scenario(
+        "paper-integral",
+        &[
+            "motion.pitch_amplitude_deg=0",
+            "motion.roll_amplitude_deg=0",
+            "gyro.initial_tilt_deg=0.01",
+            "sim.timestep_s=0.004",
+            "sim.record_hz=1",
+            &dur,
+        ],
+    ));
+    let (t, b) = (&out.samples.t_s, &out.samples.beta_rad);
+    let mut crossings = Vec::new();
+    for i in 1..t.len() {
+        if b[i - 1] != 0.0 && b[i - 1].signum() != b[i].signum() {
+            crossings.push(t[i - 1] + (t[i] - t[i - 1]) * b[i - 1] / (b[i - 1] - b[i]));
+        }
+    }
+    assert!(crossings.len() >= 3, "crossings {crossings:?}");
+    let n = crossings.len() - 1;
+    let period = 2.0 * (crossings[n] - crossings[0]) / n as f64;
+    let amp = b.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    println!("Schuler period {period} s (theory {t_s}), amplitude {amp} rad");
+    assert!(rel(period, t_s) < 0.01, "period {period} vs {t_s}");
+    // The oscillation keeps its amplitude (0.01° = 1.745e-4 rad) within 5%: no damping of
+    // the slow mode beyond the bearings' (c·β̇ with β̇ ~ 2e-7 rad/s is negligible).
+    assert!(rel(amp, 1.745e-4) < 0.05, "amplitude {amp}");
+}
+
+/// Acceleration 0 → 100 m/s North in 60 s. Positional loop: s = β + a/g and β̇ = −ε s give
+/// β = −(a/g)(1 − e^{−εt}): the tilt follows the apparent vertical (10% during the
+/// acceleration, issue 3; checked from t = 10 s, where the 1.5·dt sensor delay is negligible).
+/// Integral loop (Schuler): β̈ = −(g/R)β − (k_i/H)(a/g) + a/R = −(g/R)β — unperturbed, so its
+/// peak tilt stays below 1/20 of the positional one.
+#[test]
+fn maneuver_positional_follows_apparent_vertical_integral_does_not() {
+    let pos = run(&scenario("acceleration-maneuver-positional", &[]));
+    let a = 100.0 / 60.0;
+    let eps = 0.1;
+    let mut peak_pos = 0.0f64;
+    for o in &pos.samples.obs {
+        peak_pos = peak_pos.max(o.beta_rad.abs());
+        if o.t_s >= 10.0 && o.t_s <= 60.0 {
+            let want = (a / G_M_S2) * (1.0 - (-eps * o.t_s).exp());
+            assert!(rel(o.beta_rad.abs(), want) < 0.10, "t = {}: |β| {} vs {want}", o.t_s, o.beta_rad.abs());
+        }
+    }
+    let int = run(&scenario("acceleration-maneuver-integral", &[]));
+    let peak_int = int.samples.obs.iter().fold(0.0f64, |m, o| m.max(o.beta_rad.abs()));
+    println!("peak tilt: positional {peak_pos} rad, integral {peak_int} rad");
+    assert!(peak_int < peak_pos / 20.0, "integral peak tilt {peak_int} vs positional {peak_pos}");
+
+    // Velocity from the integrator, V̂_N = R·(k_i/H)·∫s dt, within 2% of the true speed at the
+    // end of the acceleration and at the end of the run.
+    let at = |t: f64| int.samples.obs.iter().min_by(|x, y| (x.t_s - t).abs().total_cmp(&(y.t_s - t).abs())).unwrap();
+    for t in [60.0, int.summary.sim_time_s] {
+        let o = at(t);
+        println!("t = {}: V̂ = {} m/s, V = {} m/s", o.t_s, o.velocity_estimate_m_s, o.true_speed_m_s);
+        assert!(rel(o.velocity_estimate_m_s, o.true_speed_m_s) < 0.02);
+    }
+    let s = &int.summary;
+    assert!(rel(s.velocity_estimate_m_s.unwrap(), s.true_speed_m_s) < 0.02);
+}
+
+/// Integral-positional at V = 100 m/s. The paper's text claims 5.2 deg/h at Δ = 90°
+/// ("positional dominates"). For σ ≫ √(g/R) the loop responds like positional correction:
+/// closed form −5.20 (Δ = 0) and −0.520 (Δ = 90°). The multibody result agrees with the
+/// closed form (10% / 15% as for positional, same reasons) — the paper's 5.2 at Δ = 90° is
+/// not confirmed: the rig finds a tenth of it.
+#[test]
+fn integral_positional_behaves_like_positional() {
+    let p0 = run(&scenario("paper-integral-positional-phase0", &[]));
+    let p90 = run(&scenario("paper-integral-positional-phase90", &[]));
+    let (d0, d90) = (p0.summary.drift_deg_per_h.unwrap(), p90.summary.drift_deg_per_h.unwrap());
+    println!("integral-positional: Δ = 0: {d0}, Δ = 90°: {d90} deg/h");
+    assert!(rel(d0, p0.summary.analytic.drift_deg_per_h) < 0.10);
+    assert!(rel(d90, p90.summary.analytic.drift_deg_per_h) < 0.15);
+    assert!(rel(d0.abs(), 5.2) < 0.10, "Δ = 0 is the paper's 5.2 deg/h");
+    assert!(d90.abs() < 0.2 * 5.2, "Δ = 90° is far below the paper's stated 5.2 deg/h: {d90}");
+    // The integrator holds the turning level frame's torque: V̂ within 2% of 100 m/s.
+    assert!(rel(p90.summary.velocity_estimate_m_s.unwrap(), 100.0) < 0.02);
+}
+
+/// Earth's rotation at 45° N, still deck: the level frame turns about the vertical at
+/// Ω_E·sin 45° = 10.64 deg/h, the DG's apparent drift (2%, issue 3); the latitude
+/// compensation torque −H·Ω_E·sin(lat) on the inner axis removes it (< 0.05 deg/h).
+#[test]
+fn earth_rate_apparent_drift_and_compensation() {
+    let want = deg_per_h(EARTH_RATE_RAD_S * 45f64.to_radians().sin());
+    let off = run(&scenario("earth-rate-45N", &[]));
+    let on = run(&scenario("earth-rate-45N", &["correction.latitude_compensation=true"]));
+    let (d_off, d_on) = (off.summary.drift_deg_per_h.unwrap(), on.summary.drift_deg_per_h.unwrap());
+    println!("earth rate: uncompensated {d_off}, compensated {d_on} deg/h (Ω sin 45° = {want})");
+    assert!(rel(d_off, want) < 0.02);
+    assert!(d_on.abs() < 0.05);
+    // The compensated run also reports what the instrument would show without it.
+    assert!(rel(on.summary.drift_without_compensation_deg_per_h.unwrap(), want) < 0.02);
+}
