@@ -61,7 +61,7 @@ pub fn simplified_row(s: &Scenario) -> ModelRow {
 
 /// Runs all three models; the multibody run writes nothing.
 pub fn compare(s: &Scenario) -> Result<Comparison, RigError> {
-    let mb = experiment::run(s, &RunOptions { out_dir: None, record: false })?;
+    let mb = experiment::run(s, &RunOptions { out_dir: None, record: false, progress: false })?;
     let ms = &mb.summary;
     Ok(Comparison {
         scenario: s.name.clone(),

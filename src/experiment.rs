@@ -28,6 +28,23 @@ pub struct RunOptions {
     pub out_dir: Option<PathBuf>,
     /// Write the rerun recording.
     pub record: bool,
+    /// Show a progress bar on stderr (only drawn when stderr is a terminal).
+    pub progress: bool,
+}
+
+/// A progress bar on stderr, or `None` when not wanted or stderr is not a terminal.
+pub fn progress_bar(len: u64, unit: &str, wanted: bool) -> Option<indicatif::ProgressBar> {
+    use std::io::IsTerminal;
+    if !wanted || !std::io::stderr().is_terminal() {
+        return None;
+    }
+    let bar = indicatif::ProgressBar::new(len);
+    let style = indicatif::ProgressStyle::with_template(&format!(
+        "{{bar:40.cyan/blue}} {{pos}}/{{len}} {unit} ({{per_sec}}, ETA {{eta}})"
+    ))
+    .expect("valid template");
+    bar.set_style(style);
+    Some(bar)
 }
 
 /// Observed time series at the observation rate.
@@ -131,6 +148,8 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError
         r.push(&first)?;
     }
 
+    let bar = progress_bar(scenario.sim.duration_s.ceil() as u64, "s simulated", opts.progress);
+    let bar_every = ((1.0 / dt).round() as u64).max(1);
     let mut steps = 0u64;
     // Largest deck tracking error seen at observation times (rad for hinges, m for slides).
     let (mut track_rad, mut track_m) = (0.0f64, 0.0f64);
@@ -148,6 +167,11 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError
         plant.drive_deck(&now, &mid.qdd);
         plant.step();
         steps += 1;
+        if let Some(b) = &bar
+            && steps % bar_every == 0
+        {
+            b.set_position(steps / bar_every);
+        }
         if steps % obs_every == 0 || steps == n_steps {
             plant.wrap_spin();
             if !plant.healthy() {
@@ -181,6 +205,9 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError
         }
     }
 
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
     let sim_time = steps as f64 * dt;
     let period = motion.period_s();
     let window = drift::window(scenario.sim.settle_s, sim_time, period);
@@ -244,10 +271,42 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError
     }
     summary.wall_time_s = wall.elapsed().as_secs_f64();
     if let Some(dir) = &opts.out_dir {
+        write_plots(dir, scenario, &samples, ctx.alpha0_rad, ctx.analytic_drift_rad_s)?;
         let json = serde_json::to_string_pretty(&summary).expect("summary serialises");
         write_atomic(&dir.join(format!("{}.json", scenario.name)), json.as_bytes())?;
     }
     Ok(RunOutput { summary, samples })
+}
+
+/// `<name>-azimuth.png/.svg` (α − α₀ with the closed-form line ω·t) and `<name>-tilt.png/.svg`,
+/// in the spirit of the paper's Fig. 2 and 3; at most ~4000 points per curve.
+fn write_plots(dir: &Path, s: &Scenario, samples: &Samples, alpha0: f64, analytic_rad_s: f64) -> Result<(), RigError> {
+    use crate::plot::{PALETTE, Series, Style, xy_chart};
+    let every = (samples.t_s.len() / 4000).max(1);
+    let pick = |f: &dyn Fn(usize) -> f64| -> Vec<(f64, f64)> {
+        (0..samples.t_s.len()).step_by(every).map(|i| (samples.t_s[i], f(i))).collect()
+    };
+    let alpha = pick(&|i| deg(samples.alpha_rad[i] - alpha0));
+    let line = pick(&|i| deg(analytic_rad_s * samples.t_s[i]));
+    let beta = pick(&|i| deg(samples.beta_rad[i]));
+    xy_chart(
+        &dir.join(format!("{}-azimuth", s.name)),
+        &format!("{}: azimuth of H", s.name),
+        "time (s)",
+        "α − α₀ (deg)",
+        &[
+            Series { label: "multibody α − α₀", points: &alpha, color: PALETTE[0], style: Style::Line },
+            Series { label: "closed-form drift ω·t", points: &line, color: PALETTE[3], style: Style::Dashed },
+        ],
+    )?;
+    xy_chart(
+        &dir.join(format!("{}-tilt", s.name)),
+        &format!("{}: tilt of H", s.name),
+        "time (s)",
+        "β (deg)",
+        &[Series { label: "multibody β", points: &beta, color: PALETTE[0], style: Style::Line }],
+    )?;
+    Ok(())
 }
 
 fn observe(

@@ -13,11 +13,13 @@ pub mod experiment;
 pub mod motion;
 pub mod observe;
 pub mod plant;
+pub mod plot;
 pub mod record;
 pub mod report;
 pub mod scenario;
 pub mod sensor;
 pub mod simplified;
+pub mod sweep;
 pub mod units;
 
 pub use error::RigError;

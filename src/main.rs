@@ -1,10 +1,11 @@
 //! `rig`: the command line. It only parses and dispatches to the library.
 
-use clap::{Parser, Subcommand};
+use clap::{Args, Parser, Subcommand};
 use gyro_rig::error::{EXIT_DIVERGED, RigError};
 use gyro_rig::compare;
 use gyro_rig::experiment::{self, RunOptions};
 use gyro_rig::scenario::{self, Mode, Scenario};
+use gyro_rig::sweep::{self, Param, SweepResult, SweepSpec};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -55,12 +56,118 @@ enum Command {
         #[arg(long = "set", value_name = "KEY=VALUE")]
         sets: Vec<String>,
     },
+    /// Sweep one or two scenario keys: multibody, simplified and closed form at every point.
+    Sweep(SweepArgs),
     /// Validate a scenario file without running it.
     Check {
         file: PathBuf,
         #[arg(long = "set", value_name = "KEY=VALUE")]
         sets: Vec<String>,
     },
+}
+
+#[derive(Args)]
+#[command(args_conflicts_with_subcommands = true)]
+struct SweepArgs {
+    #[command(subcommand)]
+    command: Option<SweepCommand>,
+    /// Base scenario file (TOML).
+    #[arg(long)]
+    scenario: Option<PathBuf>,
+    /// Override a key of the base scenario (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    sets: Vec<String>,
+    /// A key to sweep, as in --set (once or twice; each followed by its --values).
+    #[arg(long = "param", value_name = "KEY")]
+    params: Vec<String>,
+    /// start:stop:step or a comma list, for the --param before it.
+    #[arg(long = "values", value_name = "SPEC", allow_hyphen_values = true)]
+    values: Vec<String>,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    jobs: Option<usize>,
+    /// Run only every N-th point, starting at the I-th (1-based): I/N.
+    #[arg(long)]
+    shard: Option<String>,
+    /// Output directory for sweep.csv, sweep.json and the plots.
+    #[arg(long, default_value = "out/sweep")]
+    out: PathBuf,
+    /// Also write a rerun recording for every point (in OUT/points/).
+    #[arg(long)]
+    record: bool,
+    /// Print the result as one JSON object on stdout.
+    #[arg(long)]
+    json: bool,
+}
+
+#[derive(Subcommand)]
+enum SweepCommand {
+    /// Join shard outputs (directories with sweep.json) into one result with the plots.
+    Merge {
+        dirs: Vec<PathBuf>,
+        #[arg(long, default_value = "out/sweep")]
+        out: PathBuf,
+    },
+}
+
+fn print_sweep(r: &SweepResult, json: bool) {
+    if json {
+        println!("{}", serde_json::to_string(r).expect("sweep serialises"));
+        return;
+    }
+    let keys: Vec<&str> = r.params.iter().map(|p| p.key.as_str()).collect();
+    println!("sweep of {} over {} ({} of {} points)", r.scenario, keys.join(" × "), r.rows.len(), r.total_points);
+    println!("{:>6} {:>24} {:>12} {:>12} {:>12}  status", "index", "values", "multibody", "simplified", "closed form");
+    let f = |v: Option<f64>| v.map(|x| format!("{x:.4}")).unwrap_or_else(|| "—".into());
+    for row in &r.rows {
+        println!(
+            "{:>6} {:>24} {:>12} {:>12} {:>12}  {}",
+            row.index,
+            row.values.join(", "),
+            f(row.drift_multibody_deg_per_h),
+            f(row.drift_simplified_deg_per_h),
+            f(row.drift_closed_form_deg_per_h),
+            row.status
+        );
+    }
+}
+
+fn sweep_cmd(a: SweepArgs) -> Result<i32, RigError> {
+    if let Some(SweepCommand::Merge { dirs, out }) = a.command {
+        let parts = dirs.iter().map(|d| SweepResult::read(d)).collect::<Result<Vec<_>, _>>()?;
+        let merged = SweepResult::merge(parts)?;
+        merged.write(&out, &merged.spec())?;
+        print_sweep(&merged, a.json);
+        return Ok(0);
+    }
+    let file = a.scenario.ok_or_else(|| RigError::input("sweep: --scenario FILE is required"))?;
+    if a.params.len() != a.values.len() {
+        return Err(RigError::input(format!(
+            "sweep: {} --param but {} --values: give one --values SPEC after each --param KEY",
+            a.params.len(),
+            a.values.len()
+        )));
+    }
+    let params = a
+        .params
+        .iter()
+        .zip(&a.values)
+        .map(|(k, v)| Ok(Param { key: k.clone(), values: sweep::parse_values(k, v)? }))
+        .collect::<Result<Vec<_>, RigError>>()?;
+    let base_toml = std::fs::read_to_string(&file)
+        .map_err(|e| RigError::input(format!("{}: cannot read scenario: {e}", file.display())))?;
+    let spec = SweepSpec { base_toml, origin: file.display().to_string(), base_sets: a.sets, params };
+    spec.check()?;
+    let shard = a.shard.as_deref().map(sweep::parse_shard).transpose()?;
+    let jobs = a.jobs.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1));
+    if jobs == 0 {
+        return Err(RigError::input("--jobs 0: need at least one worker thread"));
+    }
+    let points_dir = a.out.join("points");
+    let result = sweep::run(&spec, jobs, shard, a.record.then_some(points_dir.as_path()), !a.json);
+    result.write(&a.out, &spec)?;
+    print_sweep(&result, a.json);
+    Ok(0)
 }
 
 fn load(mode: Option<String>, file: Option<PathBuf>, sets: &[String]) -> Result<Scenario, RigError> {
@@ -85,7 +192,8 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Run { mode, scenario, sets, out, json, no_record } => load(mode, scenario, &sets).and_then(|s| {
-            let out = experiment::run(&s, &RunOptions { out_dir: Some(out), record: !no_record })?;
+            let opts = RunOptions { out_dir: Some(out), record: !no_record, progress: !json };
+            let out = experiment::run(&s, &opts)?;
             if json {
                 println!("{}", serde_json::to_string(&out.summary).expect("summary serialises"));
             } else {
@@ -108,6 +216,7 @@ fn main() -> ExitCode {
             println!("{}", serde_json::to_string_pretty(&compare::analytic_report(&s)).expect("json"));
             0
         }),
+        Command::Sweep(a) => sweep_cmd(a),
         Command::Check { file, sets } => Scenario::load(&file, &sets).map(|s| {
             println!("{}: ok ({}, mode {})", file.display(), s.name, s.correction.mode.as_str());
             0

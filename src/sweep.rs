@@ -1,0 +1,389 @@
+//! Parameter sweeps: one or two scenario keys over lists of values, every point run with the
+//! multibody model, the simplified equations and the closed form; parallel on threads (each
+//! point its own MuJoCo model and data), shardable across a cluster, mergeable.
+//!
+//! Results depend only on the points, never on `--jobs` or the shard: rows are keyed by the
+//! point's index in the full grid (first parameter outermost).
+
+use crate::compare;
+use crate::error::RigError;
+use crate::experiment::{self, RunOptions, write_atomic};
+use crate::plot::{self, PALETTE, Series, Style};
+use crate::scenario::Scenario;
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+/// One swept key and its values (as TOML literals, e.g. `15`, `"pendulum"`).
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+pub struct Param {
+    pub key: String,
+    pub values: Vec<String>,
+}
+
+impl Param {
+    /// Numeric values, when every value is a number.
+    pub fn numeric(&self) -> Option<Vec<f64>> {
+        self.values.iter().map(|v| v.parse::<f64>().ok()).collect()
+    }
+}
+
+/// `start:stop:step` (inclusive of stop within 1e-9 of a step) or a comma list.
+pub fn parse_values(key: &str, spec: &str) -> Result<Vec<String>, RigError> {
+    let bad = |why: String| RigError::input(format!("--values {spec:?} for {key}: {why}"));
+    let parts: Vec<&str> = spec.split(':').collect();
+    if parts.len() == 3 {
+        let num = |s: &str| s.trim().parse::<f64>().map_err(|_| bad(format!("{s:?} is not a number")));
+        let (a, b, step) = (num(parts[0])?, num(parts[1])?, num(parts[2])?);
+        if !(a.is_finite() && b.is_finite() && step.is_finite()) || step <= 0.0 || b < a {
+            return Err(bad("expected start:stop:step with finite start ≤ stop and step > 0".into()));
+        }
+        let n = ((b - a) / step + 1e-9).floor() as usize;
+        if n > 100_000 {
+            return Err(bad(format!("{} points is more than 100000", n + 1)));
+        }
+        // Values are formatted exactly (shortest round-trip) so rows are reproducible.
+        return Ok((0..=n).map(|i| format!("{}", a + i as f64 * step)).collect());
+    }
+    if parts.len() != 1 {
+        return Err(bad("expected start:stop:step or a comma list".into()));
+    }
+    let vals: Vec<String> = spec.split(',').map(|v| v.trim().to_string()).collect();
+    if vals.iter().any(|v| v.is_empty()) {
+        return Err(bad("empty value in the list".into()));
+    }
+    Ok(vals)
+}
+
+/// One point's results.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+pub struct Row {
+    pub index: usize,
+    pub values: Vec<String>,
+    /// `ok`, `diverged at T s: …`, or `error: …`.
+    pub status: String,
+    pub drift_multibody_deg_per_h: Option<f64>,
+    pub drift_simplified_deg_per_h: Option<f64>,
+    pub drift_closed_form_deg_per_h: Option<f64>,
+    pub tilt_multibody_deg: Option<f64>,
+    pub tilt_simplified_deg: Option<f64>,
+    pub tilt_closed_form_deg: Option<f64>,
+    pub azimuth_swing_multibody_deg: Option<f64>,
+    pub steps: u64,
+    pub wall_time_s: f64,
+}
+
+/// A whole sweep (or a shard of one).
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+pub struct SweepResult {
+    pub scenario: String,
+    /// The base scenario's TOML text and the `--set` overrides applied to every point.
+    pub base_toml: String,
+    pub base_sets: Vec<String>,
+    pub params: Vec<Param>,
+    /// Total points in the full grid (all shards).
+    pub total_points: usize,
+    pub rows: Vec<Row>,
+}
+
+/// What to sweep.
+#[derive(Debug, Clone)]
+pub struct SweepSpec {
+    pub base_toml: String,
+    pub origin: String,
+    pub base_sets: Vec<String>,
+    pub params: Vec<Param>,
+}
+
+impl SweepSpec {
+    /// Number of points of the full grid.
+    pub fn len(&self) -> usize {
+        self.params.iter().map(|p| p.values.len()).product()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Values of point `index` (first parameter outermost).
+    pub fn point(&self, mut index: usize) -> Vec<String> {
+        let mut out = vec![String::new(); self.params.len()];
+        for (k, p) in self.params.iter().enumerate().rev() {
+            out[k] = p.values[index % p.values.len()].clone();
+            index /= p.values.len();
+        }
+        out
+    }
+
+    /// The scenario of a point.
+    pub fn scenario(&self, values: &[String]) -> Result<Scenario, RigError> {
+        let mut sets = self.base_sets.clone();
+        sets.extend(self.params.iter().zip(values).map(|(p, v)| format!("{}={v}", p.key)));
+        Scenario::from_toml(&self.base_toml, &self.origin, &sets)
+    }
+
+    /// Checks the base scenario and every parameter's first value (bad input: exit 2).
+    pub fn check(&self) -> Result<Scenario, RigError> {
+        if self.params.is_empty() || self.params.len() > 2 {
+            return Err(RigError::input("sweep: give one or two --param KEY --values SPEC pairs"));
+        }
+        let base = Scenario::from_toml(&self.base_toml, &self.origin, &self.base_sets)?;
+        self.scenario(&self.point(0))?;
+        Ok(base)
+    }
+}
+
+fn run_point(spec: &SweepSpec, index: usize, record_dir: Option<&Path>) -> Row {
+    let values = spec.point(index);
+    let mut row = Row {
+        index,
+        values: values.clone(),
+        status: "ok".into(),
+        drift_multibody_deg_per_h: None,
+        drift_simplified_deg_per_h: None,
+        drift_closed_form_deg_per_h: None,
+        tilt_multibody_deg: None,
+        tilt_simplified_deg: None,
+        tilt_closed_form_deg: None,
+        azimuth_swing_multibody_deg: None,
+        steps: 0,
+        wall_time_s: 0.0,
+    };
+    let mut sc = match spec.scenario(&values) {
+        Ok(s) => s,
+        Err(e) => {
+            row.status = format!("error: {e}");
+            return row;
+        }
+    };
+    sc.name = format!("{}-p{index:04}", sc.name);
+    let cf = compare::closed_form(&sc);
+    let ode = compare::simplified_row(&sc);
+    row.drift_closed_form_deg_per_h = cf.drift_deg_per_h;
+    row.tilt_closed_form_deg = cf.tilt_amplitude_deg;
+    row.drift_simplified_deg_per_h = ode.drift_deg_per_h;
+    row.tilt_simplified_deg = ode.tilt_amplitude_deg;
+    let opts = RunOptions { out_dir: record_dir.map(Path::to_path_buf), record: record_dir.is_some(), progress: false };
+    match experiment::run(&sc, &opts) {
+        Ok(out) => {
+            let s = out.summary;
+            row.drift_multibody_deg_per_h = s.drift_deg_per_h;
+            row.tilt_multibody_deg = s.tilt_amplitude_deg;
+            row.azimuth_swing_multibody_deg = s.azimuth_swing_deg;
+            row.steps = s.steps;
+            row.wall_time_s = s.wall_time_s;
+            if s.diverged {
+                row.status = format!(
+                    "diverged at {} s: {}",
+                    s.diverged_at_s.unwrap_or(f64::NAN),
+                    s.divergence_reason.unwrap_or_default()
+                );
+            }
+        }
+        Err(e) => row.status = format!("error: {e}"),
+    }
+    row
+}
+
+/// Runs the points of `shard` (`(i, n)`: every n-th point starting at i−1; all when `None`)
+/// on `jobs` threads.
+pub fn run(spec: &SweepSpec, jobs: usize, shard: Option<(usize, usize)>, record_dir: Option<&Path>, progress: bool) -> SweepResult {
+    let base = Scenario::from_toml(&spec.base_toml, &spec.origin, &spec.base_sets).map(|s| s.name).unwrap_or_default();
+    let indices: Vec<usize> = (0..spec.len())
+        .filter(|i| match shard {
+            Some((k, n)) => i % n == k - 1,
+            None => true,
+        })
+        .collect();
+    let next = AtomicUsize::new(0);
+    let rows = Mutex::new(vec![None; indices.len()]);
+    let bar = crate::experiment::progress_bar(indices.len() as u64, "points", progress);
+    std::thread::scope(|scope| {
+        for _ in 0..jobs.max(1).min(indices.len().max(1)) {
+            scope.spawn(|| {
+                loop {
+                    let k = next.fetch_add(1, Ordering::SeqCst);
+                    let Some(&index) = indices.get(k) else { break };
+                    let row = run_point(spec, index, record_dir);
+                    rows.lock().expect("no panics while holding the lock")[k] = Some(row);
+                    if let Some(b) = &bar {
+                        b.inc(1);
+                    }
+                }
+            });
+        }
+    });
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    SweepResult {
+        scenario: base,
+        base_toml: spec.base_toml.clone(),
+        base_sets: spec.base_sets.clone(),
+        params: spec.params.clone(),
+        total_points: spec.len(),
+        rows: rows.into_inner().expect("lock").into_iter().map(|r| r.expect("every point ran")).collect(),
+    }
+}
+
+fn opt(v: Option<f64>) -> String {
+    v.map(|x| format!("{x}")).unwrap_or_default()
+}
+
+fn csv_field(s: &str) -> String {
+    if s.contains([',', '"', '\n']) { format!("\"{}\"", s.replace('"', "\"\"")) } else { s.to_string() }
+}
+
+impl SweepResult {
+    /// `sweep.csv`: one row per point.
+    pub fn csv(&self) -> String {
+        let mut out = String::from("index");
+        for p in &self.params {
+            out += &format!(",{}", p.key);
+        }
+        out += ",status,drift_multibody_deg_per_h,drift_simplified_deg_per_h,drift_closed_form_deg_per_h,\
+tilt_multibody_deg,tilt_simplified_deg,tilt_closed_form_deg,azimuth_swing_multibody_deg,steps,wall_time_s\n";
+        for r in &self.rows {
+            out += &format!("{}", r.index);
+            for v in &r.values {
+                out += &format!(",{}", csv_field(v));
+            }
+            out += &format!(
+                ",{},{},{},{},{},{},{},{},{},{}\n",
+                csv_field(&r.status),
+                opt(r.drift_multibody_deg_per_h),
+                opt(r.drift_simplified_deg_per_h),
+                opt(r.drift_closed_form_deg_per_h),
+                opt(r.tilt_multibody_deg),
+                opt(r.tilt_simplified_deg),
+                opt(r.tilt_closed_form_deg),
+                opt(r.azimuth_swing_multibody_deg),
+                r.steps,
+                r.wall_time_s
+            );
+        }
+        out
+    }
+
+    /// Joins shard results of the same sweep; rows sorted by index.
+    pub fn merge(parts: Vec<SweepResult>) -> Result<SweepResult, RigError> {
+        let mut it = parts.into_iter();
+        let mut all = it.next().ok_or_else(|| RigError::input("sweep merge: no results given"))?;
+        for p in it {
+            if p.base_toml != all.base_toml || p.base_sets != all.base_sets || p.params != all.params {
+                return Err(RigError::input(format!(
+                    "sweep merge: results of different sweeps ({} vs {}): scenario, --set or parameters differ",
+                    all.scenario, p.scenario
+                )));
+            }
+            all.rows.extend(p.rows);
+        }
+        all.rows.sort_by_key(|r| r.index);
+        for w in all.rows.windows(2) {
+            if w[0].index == w[1].index {
+                return Err(RigError::input(format!("sweep merge: point {} appears twice", w[0].index)));
+            }
+        }
+        Ok(all)
+    }
+
+    /// Writes `sweep.csv`, `sweep.json` and the plots into `dir`; returns the plot paths.
+    pub fn write(&self, dir: &Path, spec: &SweepSpec) -> Result<Vec<PathBuf>, RigError> {
+        std::fs::create_dir_all(dir).map_err(|e| RigError::other(format!("{}: {e}", dir.display())))?;
+        write_atomic(&dir.join("sweep.csv"), self.csv().as_bytes())?;
+        let json = serde_json::to_string_pretty(self).expect("sweep serialises");
+        write_atomic(&dir.join("sweep.json"), json.as_bytes())?;
+        self.plots(dir, spec)
+    }
+
+    fn plots(&self, dir: &Path, spec: &SweepSpec) -> Result<Vec<PathBuf>, RigError> {
+        let nums: Option<Vec<Vec<f64>>> = self.params.iter().map(Param::numeric).collect();
+        let Some(nums) = nums else { return Ok(Vec::new()) };
+        let value = |r: &Row, k: usize| r.values[k].parse::<f64>().unwrap_or(f64::NAN);
+        if self.params.len() == 1 {
+            let key = &self.params[0].key;
+            let (lo, hi) = nums[0].iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| (a.min(x), b.max(x)));
+            // The closed form as a dense curve over the parameter's range.
+            let curve: Vec<(f64, f64)> = (0..=200)
+                .filter_map(|i| {
+                    let x = lo + (hi - lo) * i as f64 / 200.0;
+                    let sc = spec.scenario(&[format!("{x}")]).ok()?;
+                    Some((x, compare::closed_form(&sc).drift_deg_per_h?))
+                })
+                .collect();
+            let pts = |f: fn(&Row) -> Option<f64>| -> Vec<(f64, f64)> {
+                self.rows.iter().filter_map(|r| Some((value(r, 0), f(r)?))).collect()
+            };
+            let mb = pts(|r| r.drift_multibody_deg_per_h);
+            let ode = pts(|r| r.drift_simplified_deg_per_h);
+            plot::xy_chart(
+                &dir.join("sweep-drift"),
+                &format!("{}: drift vs {key}", self.scenario),
+                key,
+                "drift (deg/h)",
+                &[
+                    Series { label: "closed form", points: &curve, color: PALETTE[0], style: Style::Line },
+                    Series { label: "simplified ODE", points: &ode, color: PALETTE[2], style: Style::Dashed },
+                    Series { label: "multibody (MuJoCo)", points: &mb, color: PALETTE[3], style: Style::Markers },
+                ],
+            )
+        } else {
+            let (xs, ys) = (&nums[1], &nums[0]);
+            let grid = |f: fn(&Row) -> Option<f64>| -> Vec<Vec<f64>> {
+                let mut z = vec![vec![f64::NAN; xs.len()]; ys.len()];
+                for r in &self.rows {
+                    let (j, i) = (r.index / xs.len(), r.index % xs.len());
+                    z[j][i] = f(r).unwrap_or(f64::NAN);
+                }
+                z
+            };
+            let (kx, ky) = (&self.params[1].key, &self.params[0].key);
+            let mut out = plot::heat_map(
+                &dir.join("sweep-drift-multibody"),
+                &format!("{}: multibody drift (deg/h)", self.scenario),
+                (kx, ky, "drift (deg/h)"),
+                xs,
+                ys,
+                &grid(|r| r.drift_multibody_deg_per_h),
+            )?;
+            out.extend(plot::heat_map(
+                &dir.join("sweep-drift-closed-form"),
+                &format!("{}: closed-form drift (deg/h)", self.scenario),
+                (kx, ky, "drift (deg/h)"),
+                xs,
+                ys,
+                &grid(|r| r.drift_closed_form_deg_per_h),
+            )?);
+            Ok(out)
+        }
+    }
+
+    /// Reads `sweep.json` from a result directory.
+    pub fn read(dir: &Path) -> Result<SweepResult, RigError> {
+        let path = dir.join("sweep.json");
+        let text = std::fs::read_to_string(&path).map_err(|e| RigError::input(format!("{}: {e}", path.display())))?;
+        serde_json::from_str(&text).map_err(|e| RigError::input(format!("{}: not a sweep result: {e}", path.display())))
+    }
+
+    /// The spec that produced this result (for plots after a merge).
+    pub fn spec(&self) -> SweepSpec {
+        SweepSpec {
+            base_toml: self.base_toml.clone(),
+            origin: format!("sweep base scenario {}", self.scenario),
+            base_sets: self.base_sets.clone(),
+            params: self.params.clone(),
+        }
+    }
+}
+
+/// `I/N` (1-based) → (I, N).
+pub fn parse_shard(s: &str) -> Result<(usize, usize), RigError> {
+    let bad = || RigError::input(format!("--shard {s:?}: expected I/N with 1 ≤ I ≤ N, e.g. 2/4"));
+    let (i, n) = s.split_once('/').ok_or_else(bad)?;
+    let (i, n): (usize, usize) = (i.trim().parse().map_err(|_| bad())?, n.trim().parse().map_err(|_| bad())?);
+    if n == 0 || i == 0 || i > n {
+        return Err(bad());
+    }
+    Ok((i, n))
+}
