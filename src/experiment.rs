@@ -12,7 +12,7 @@ use crate::error::RigError;
 use crate::motion::{DeckMotion, N_DECK, YAW};
 use crate::observe::{Observation, Observer};
 use crate::plant::Plant;
-use crate::record::{Context, Recorder};
+use crate::record::{Context, Live, Recorder};
 use crate::report::{AnalyticSummary, ModelSummary, Summary};
 use crate::scenario::{Mode, Scenario};
 use crate::sensor::Sensor;
@@ -22,12 +22,14 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 /// How to run (not what to simulate: that is the scenario).
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Default)]
 pub struct RunOptions {
     /// Output directory for the recording and the summary; `None` writes nothing.
     pub out_dir: Option<PathBuf>,
     /// Write the rerun recording.
     pub record: bool,
+    /// Also stream the recording to a live viewer.
+    pub live: Option<Live>,
 }
 
 /// Observed time series at the observation rate.
@@ -99,18 +101,15 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError
     let mut samples = Samples::default();
     let first = observe(&mut observer, &mut plant, &r_level, heading, &sensor, &controller);
     let ctx = Context { alpha0_rad: first.alpha_rad, analytic_drift_rad_s: analytic.drift_deg_per_h / deg_per_h(1.0) };
-    let mut recorder = match (&opts.out_dir, opts.record) {
-        (Some(dir), true) => {
-            let r = Recorder::create(dir, &scenario.name, ctx)?;
-            let toml_text = toml::to_string_pretty(scenario).unwrap_or_default();
-            r.log_text("context/scenario", &format!("# {}\n\n{}\n\n```toml\n{toml_text}```", scenario.name, scenario.description))?;
-            Some(r)
-        }
-        _ => None,
+    let file_dir = opts.out_dir.as_deref().filter(|_| opts.record);
+    let mut recorder = match (file_dir, &opts.live) {
+        (None, None) => None,
+        (dir, live) => Some(Recorder::create(scenario, &plant, ctx, dir, live.as_ref())?),
     };
     samples.push(&first);
     if let Some(r) = recorder.as_mut() {
         r.push(&first)?;
+        r.push_frame(&plant, &first)?;
     }
 
     let mut steps = 0u64;
@@ -145,6 +144,7 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError
             samples.push(&o);
             if let Some(r) = recorder.as_mut() {
                 r.push(&o)?;
+                r.push_frame(&plant, &o)?;
             }
             if o.beta_rad.abs() > max_tilt {
                 divergence = Some((
@@ -210,7 +210,7 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError
     if let Some(r) = recorder {
         summary.wall_time_s = wall.elapsed().as_secs_f64();
         r.log_text("context/summary", &format!("```\n{}```", summary.table()))?;
-        summary.recording = Some(r.finish()?.display().to_string());
+        summary.recording = r.finish()?.map(|p| p.display().to_string());
     }
     summary.wall_time_s = wall.elapsed().as_secs_f64();
     if let Some(dir) = &opts.out_dir {

@@ -5,6 +5,7 @@
 //! [`experiment`] runs the pipeline.
 
 pub mod analytic;
+pub mod blueprint;
 pub mod correction;
 pub mod drift;
 pub mod error;
@@ -15,6 +16,7 @@ pub mod plant;
 pub mod record;
 pub mod report;
 pub mod scenario;
+pub mod scene;
 pub mod sensor;
 pub mod units;
 

@@ -3,6 +3,7 @@
 use clap::{Parser, Subcommand};
 use gyro_rig::error::{EXIT_DIVERGED, RigError};
 use gyro_rig::experiment::{self, RunOptions};
+use gyro_rig::record::Live;
 use gyro_rig::scenario::{self, Mode, Scenario};
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -36,6 +37,15 @@ enum Command {
         /// Do not write the rerun recording.
         #[arg(long)]
         no_record: bool,
+        /// Override sim.record_hz (scalar logging and observation rate, Hz).
+        #[arg(long, value_name = "HZ")]
+        record_hz: Option<f64>,
+        /// Stream to a rerun viewer, spawning one (`rerun` on PATH) if none is listening.
+        #[arg(long, conflicts_with = "connect")]
+        spawn: bool,
+        /// Stream to a running rerun viewer, e.g. rerun+http://127.0.0.1:9876/proxy.
+        #[arg(long, value_name = "URL")]
+        connect: Option<String>,
     },
     /// Validate a scenario file without running it.
     Check {
@@ -66,15 +76,24 @@ fn load(mode: Option<String>, file: Option<PathBuf>, sets: &[String]) -> Result<
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Run { mode, scenario, sets, out, json, no_record } => load(mode, scenario, &sets).and_then(|s| {
-            let out = experiment::run(&s, &RunOptions { out_dir: Some(out), record: !no_record })?;
-            if json {
-                println!("{}", serde_json::to_string(&out.summary).expect("summary serialises"));
-            } else {
-                print!("{}", out.summary.table());
-            }
-            Ok(if out.summary.diverged { EXIT_DIVERGED } else { 0 })
-        }),
+        Command::Run { mode, scenario, mut sets, out, json, no_record, record_hz, spawn, connect } => {
+            // --record-hz is sim.record_hz: validated with the scenario like any key.
+            sets.extend(record_hz.map(|hz| format!("sim.record_hz={hz:?}")));
+            let live = match (spawn, connect) {
+                (true, _) => Some(Live::Spawn { executable: None }),
+                (false, Some(url)) => Some(Live::Connect(url)),
+                _ => None,
+            };
+            load(mode, scenario, &sets).and_then(|s| {
+                let out = experiment::run(&s, &RunOptions { out_dir: Some(out), record: !no_record, live })?;
+                if json {
+                    println!("{}", serde_json::to_string(&out.summary).expect("summary serialises"));
+                } else {
+                    print!("{}", out.summary.table());
+                }
+                Ok(if out.summary.diverged { EXIT_DIVERGED } else { 0 })
+            })
+        }
         Command::Check { file, sets } => Scenario::load(&file, &sets).map(|s| {
             println!("{}: ok ({}, mode {})", file.display(), s.name, s.correction.mode.as_str());
             0

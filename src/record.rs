@@ -1,23 +1,59 @@
-//! The rerun recording: scalar series on the `sim_time` timeline, sent in columnar chunks so
-//! that logging costs little per sample, plus static context (scenario, parameters, summary).
+//! The rerun recording a user opens: scalar plots and the rig in 3-D on the `sim_time`
+//! timeline, plus static context (scenario, model parameters, summary) and a default layout
+//! ([`crate::blueprint`]).
 //!
-//! The file is written as `<name>.rrd.partial` and renamed to `<name>.rrd` when closed, so a
-//! finished recording is never half-written; a diverged run still closes (and keeps) its file.
+//! Everything over time is buffered and sent in columnar chunks (`send_columns`), so logging
+//! costs little per sample: scalars at `sim.record_hz`, body poses and arrows at
+//! `sim.transform_hz` (every k-th scalar sample, k = round(record_hz / transform_hz)), the
+//! closed-form drift line at 1 Hz (a straight line: the viewer draws it exactly between points).
+//!
+//! Sinks: the `.rrd` file (written as `<name>.rrd.partial`, renamed to `<name>.rrd` when
+//! closed, so a finished file is never half-written; a diverged run still closes and keeps it),
+//! and optionally a live viewer (`--spawn`, `--connect URL`), both fed through one multi-sink.
 
 use crate::error::RigError;
 use crate::observe::Observation;
+use crate::plant::Plant;
+use crate::scenario::{Scenario, SensorKind};
+use crate::scene::{self, Scene, Shape};
 use crate::units::deg;
+use rerun::sink::LogSink;
 use rerun::{RecordingStream, RecordingStreamBuilder};
 use std::path::{Path, PathBuf};
+use std::time::Duration;
 
-/// Samples per chunk sent to the stream (≈ 20 s of simulated time at 50 Hz).
+/// Samples per chunk sent to the stream (20 s of simulated time at 50 Hz).
 const CHUNK: usize = 1000;
+/// Interval of the closed-form drift line's points (s of simulated time).
+pub const ANALYTIC_LINE_EVERY_S: f64 = 1.0;
+/// How long closing waits for a live viewer to take the last data.
+const LIVE_FLUSH_TIMEOUT: Duration = Duration::from_secs(10);
 
-/// One scalar series: entity path (units in the name) and how to get it from an observation.
-struct Series {
-    path: &'static str,
-    get: fn(&Observation, &Context) -> f64,
-    values: Vec<f64>,
+/// Entity subtrees under `plots/`: one time-series view each (one unit per subtree).
+pub mod plot {
+    pub const AZIMUTH: &str = "azimuth";
+    pub const TILT: &str = "tilt";
+    pub const GIMBAL: &str = "gimbal";
+    pub const SENSOR: &str = "sensor";
+    pub const TORQUE: &str = "torque";
+    pub const VELOCITY: &str = "velocity";
+    pub const DECK: &str = "deck";
+}
+
+/// Entity of α − α₀ (deg).
+pub const ALPHA_PATH: &str = "plots/azimuth/alpha_minus_alpha0_deg";
+/// Entity of the closed-form drift line ω_analytic·t (deg), on the same plot as α − α₀.
+pub const ANALYTIC_PATH: &str = "plots/azimuth/analytic_drift_line_deg";
+/// Entity of β (deg).
+pub const BETA_PATH: &str = "plots/tilt/beta_deg";
+
+/// Live viewing besides (or instead of) the file.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Live {
+    /// Spawn a viewer (`rerun` from PATH, or `executable`) and stream to it.
+    Spawn { executable: Option<String> },
+    /// Stream to a running viewer at a gRPC proxy URL, e.g. `rerun+http://127.0.0.1:9876/proxy`.
+    Connect(String),
 }
 
 /// Per-run constants the series need.
@@ -28,107 +64,475 @@ pub struct Context {
     pub analytic_drift_rad_s: f64,
 }
 
-fn series() -> Vec<Series> {
-    fn s(path: &'static str, get: fn(&Observation, &Context) -> f64) -> Series {
-        Series { path, get, values: Vec::with_capacity(CHUNK) }
+/// One line of a plot: series name, colour, value from an observation.
+struct Line {
+    name: String,
+    rgb: [u8; 3],
+    get: fn(&Observation, &Context) -> f64,
+}
+
+/// One entity: one or more lines sharing the time column (one row per sample, one scalar
+/// instance per line: less overhead per value than an entity per line).
+struct Group {
+    path: String,
+    lines: Vec<Line>,
+    values: Vec<f64>,
+}
+
+fn groups(sensor: SensorKind) -> Vec<Group> {
+    fn line(name: &str, rgb: [u8; 3], get: fn(&Observation, &Context) -> f64) -> Line {
+        Line { name: name.to_string(), rgb, get }
     }
+    fn g(plot: &str, leaf: &str, lines: Vec<Line>) -> Group {
+        let n = lines.len();
+        Group { path: format!("plots/{plot}/{leaf}"), lines, values: Vec::with_capacity(CHUNK * n) }
+    }
+    let (pend, ideal) = match sensor {
+        SensorKind::Pendulum => ("pendulum (in loop)", "apparent vertical (accelerometer)"),
+        SensorKind::Ideal => ("pendulum", "apparent vertical (accelerometer, in loop)"),
+    };
+    use plot::*;
     vec![
-        s("azimuth/alpha_minus_alpha0_deg", |o, c| deg(o.alpha_rad - c.alpha0_rad)),
-        s("azimuth/analytic_drift_line_deg", |o, c| deg(c.analytic_drift_rad_s * o.t_s)),
-        s("tilt/beta_deg", |o, _| deg(o.beta_rad)),
-        s("gimbal/outer_deg", |o, _| deg(o.outer_rad)),
-        s("gimbal/inner_deg", |o, _| deg(o.inner_rad)),
-        s("sensor/pendulum_deg", |o, _| deg(o.pendulum_rad)),
-        s("sensor/ideal_deg", |o, _| deg(o.ideal_rad)),
-        s("sensor/reading_deg", |o, _| deg(o.sensor_rad)),
-        s("correction/torque_n_m", |o, _| o.torque_n_m),
-        s("correction/integral_rad_s", |o, _| o.integral_rad_s),
-        s("velocity/estimate_m_s", |o, _| o.velocity_estimate_m_s),
-        s("velocity/true_m_s", |o, _| o.true_speed_m_s),
-        s("deck/pitch_deg", |o, _| deg(o.pitch_rad)),
-        s("deck/roll_deg", |o, _| deg(o.roll_rad)),
-        s("heading/reading_deg", |o, _| deg(o.heading_reading_rad)),
-        s("heading/error_deg", |o, _| deg(o.heading_error_rad)),
+        g(AZIMUTH, "alpha_minus_alpha0_deg", vec![line("α − α₀ (multibody)", [40, 120, 230], |o, c| deg(o.alpha_rad - c.alpha0_rad))]),
+        g(TILT, "beta_deg", vec![line("β (multibody)", [230, 120, 30], |o, _| deg(o.beta_rad))]),
+        g(GIMBAL, "angles_deg", vec![
+            line("outer gimbal (about deck normal) = heading indication", [200, 160, 50], |o, _| deg(o.outer_rad)),
+            line("inner gimbal (housing)", [90, 115, 155], |o, _| deg(o.inner_rad)),
+            line("heading error: indication − true heading", [100, 60, 160], |o, _| deg(o.heading_error_rad)),
+        ]),
+        g(SENSOR, "tilt_reading_deg", vec![
+            line(pend, [220, 60, 60], |o, _| deg(o.pendulum_rad)),
+            line(ideal, [60, 190, 230], |o, _| deg(o.ideal_rad)),
+        ]),
+        g(TORQUE, "correction_n_m", vec![line("correction torque M (outer axis)", [150, 80, 200], |o, _| o.torque_n_m)]),
+        // The integrator state ∫s dt is shown in physical units: V̂_N = R·(k_i/H)·∫s dt is the
+        // same series times a constant (NaN without an integrator), so it is logged once.
+        g(VELOCITY, "north_m_s", vec![
+            line("integrator state as V̂_N = R·(k_i/H)·∫s dt", [40, 160, 90], |o, _| o.velocity_estimate_m_s),
+            line("true V_N", [30, 30, 30], |o, _| o.true_speed_m_s),
+        ]),
+        g(DECK, "attitude_deg", vec![
+            line("pitch θ (bow up)", [70, 130, 180], |o, _| deg(o.pitch_rad)),
+            line("roll φ (starboard down)", [180, 90, 70], |o, _| deg(o.roll_rad)),
+        ]),
     ]
 }
 
-/// Writes a run to an `.rrd` file.
+/// Buffered 3-D frames.
+struct Frames {
+    /// A frame every `every`-th scalar sample.
+    every: usize,
+    seen: usize,
+    times: Vec<f64>,
+    /// (scene body, translations, rotations: xyzw quaternion, or hinge angle in [0]) of the
+    /// moving bodies.
+    bodies: Vec<(scene::SceneBody, Vec<[f32; 3]>, Vec<[f32; 4]>)>,
+    arrows_path: String,
+    arrow_vectors: Vec<[f32; 3]>,
+}
+
+/// The recording of one run.
 pub struct Recorder {
     stream: RecordingStream,
-    partial: PathBuf,
-    path: PathBuf,
+    /// (partial, final) file paths when writing a file.
+    file: Option<(PathBuf, PathBuf)>,
+    live: bool,
     times: Vec<f64>,
-    series: Vec<Series>,
+    groups: Vec<Group>,
+    analytic_times: Vec<f64>,
+    analytic_next_s: f64,
+    analytic_last_t_s: f64,
+    last_t_s: f64,
+    frames: Frames,
     ctx: Context,
 }
 
-impl Recorder {
-    /// Opens `<dir>/<name>.rrd.partial`.
-    pub fn create(dir: &Path, name: &str, ctx: Context) -> Result<Recorder, RigError> {
+fn rec_err(e: impl std::fmt::Display) -> RigError {
+    RigError::other(format!("recording: {e}"))
+}
+
+/// Sets up the sinks: the file under `dir` (if any) and the live viewer (if any).
+fn open_stream(
+    name: &str,
+    dir: Option<&Path>,
+    live: Option<&Live>,
+    blueprint: rerun::blueprint::Blueprint,
+) -> Result<(RecordingStream, Option<(PathBuf, PathBuf)>), RigError> {
+    use rerun::external::re_uri::RedapUri;
+    let mut sinks: Vec<Box<dyn LogSink>> = Vec::new();
+    let mut file = None;
+    if let Some(dir) = dir {
         let path = dir.join(format!("{name}.rrd"));
         let partial = dir.join(format!("{name}.rrd.partial"));
-        let stream = RecordingStreamBuilder::new("gyro-rig")
-            .save(&partial)
+        let sink = rerun::sink::FileSink::new(&partial)
             .map_err(|e| RigError::other(format!("{}: cannot create recording: {e}", partial.display())))?;
-        Ok(Recorder { stream, partial, path, times: Vec::with_capacity(CHUNK), series: series(), ctx })
+        sinks.push(Box::new(sink));
+        file = Some((partial, path));
+    }
+    let grpc = |url: &str, what: &str| -> Result<Box<dyn LogSink>, RigError> {
+        match url.parse::<RedapUri>() {
+            Ok(RedapUri::Proxy(uri)) => Ok(Box::new(rerun::sink::GrpcSink::new(uri))),
+            Ok(_) => Err(RigError::input(format!(
+                "{what} {url:?}: not a viewer proxy URL (expected e.g. rerun+http://127.0.0.1:9876/proxy)"
+            ))),
+            Err(e) => Err(RigError::input(format!(
+                "{what} {url:?}: {e} (expected e.g. rerun+http://127.0.0.1:9876/proxy)"
+            ))),
+        }
+    };
+    match live {
+        None => {}
+        Some(Live::Connect(url)) => sinks.push(grpc(url, "--connect")?),
+        Some(Live::Spawn { executable }) => {
+            let opts = rerun::SpawnOptions { executable_path: executable.clone(), ..Default::default() };
+            let info = rerun::spawn(&opts).map_err(|e| {
+                RigError::input(format!(
+                    "--spawn: cannot start the rerun viewer: {e}\n(install the matching viewer with `pip install rerun-sdk==0.36.3`, or use --connect URL)"
+                ))
+            })?;
+            sinks.push(grpc(&format!("rerun+http://127.0.0.1:{}/proxy", info.port), "--spawn")?);
+        }
+    }
+    let stream = RecordingStreamBuilder::new("gyro-rig")
+        .recording_name(name)
+        .with_blueprint(blueprint)
+        .set_sinks(sinks)
+        .map_err(rec_err)?;
+    Ok((stream, file))
+}
+
+impl Recorder {
+    /// Opens the sinks (file `<dir>/<name>.rrd.partial` if `dir` is given; a live viewer if
+    /// `live` is) and logs the static context: layout, scenario, model parameters, the rig's
+    /// geometry and the plots' styles. Needs current kinematics (call after the first
+    /// observation).
+    pub fn create(
+        scenario: &Scenario,
+        plant: &Plant,
+        ctx: Context,
+        dir: Option<&Path>,
+        live: Option<&Live>,
+    ) -> Result<Recorder, RigError> {
+        let scene = Scene::new(plant);
+        let (stream, file) =
+            open_stream(&scenario.name, dir, live, crate::blueprint::default_blueprint(&scene.instrument_path))?;
+        let every = ((scenario.sim.record_hz / scenario.sim.transform_hz).round() as usize).max(1);
+        let frames = Frames {
+            every,
+            seen: 0,
+            times: Vec::with_capacity(CHUNK),
+            bodies: scene.bodies.iter().filter(|b| b.dynamic).map(|b| (b.clone(), Vec::new(), Vec::new())).collect(),
+            arrows_path: scene.arrows_path.clone(),
+            arrow_vectors: Vec::new(),
+        };
+        let r = Recorder {
+            stream,
+            file,
+            live: live.is_some(),
+            times: Vec::with_capacity(CHUNK),
+            groups: groups(scenario.sensor.kind),
+            analytic_times: Vec::new(),
+            analytic_next_s: 0.0,
+            analytic_last_t_s: f64::NEG_INFINITY,
+            last_t_s: f64::NEG_INFINITY,
+            frames,
+            ctx,
+        };
+        let toml_text = toml::to_string_pretty(scenario).unwrap_or_default();
+        r.log_text("context/scenario", &format!("# {}\n\n{}\n\n```toml\n{toml_text}```", scenario.name, scenario.description))?;
+        r.log_text("context/model", &model_markdown(scenario, plant, &scene, every))?;
+        r.log_styles(ctx)?;
+        r.log_scene(plant, &scene)?;
+        Ok(r)
     }
 
     /// Logs a text document as static context.
     pub fn log_text(&self, path: &str, markdown: &str) -> Result<(), RigError> {
-        self.stream
-            .log_static(path, &rerun::TextDocument::from_markdown(markdown))
-            .map_err(|e| RigError::other(format!("recording: {e}")))
+        self.stream.log_static(path, &rerun::TextDocument::from_markdown(markdown)).map_err(rec_err)
     }
 
-    /// Buffers one sample; sends a chunk when full.
+    fn log_styles(&self, ctx: Context) -> Result<(), RigError> {
+        for g in &self.groups {
+            let style = rerun::SeriesLines::new()
+                .with_names(g.lines.iter().map(|l| l.name.clone()))
+                .with_colors(g.lines.iter().map(|l| rerun::Color::from_rgb(l.rgb[0], l.rgb[1], l.rgb[2])))
+                .with_widths(g.lines.iter().map(|_| 1.5f32));
+            self.stream.log_static(g.path.as_str(), &style).map_err(rec_err)?;
+        }
+        let drift_deg_h = crate::units::deg_per_h(ctx.analytic_drift_rad_s);
+        self.stream
+            .log_static(
+                ANALYTIC_PATH,
+                &rerun::SeriesLines::new()
+                    .with_names([format!("closed form ω·t, ω = {drift_deg_h:.3} deg/h")])
+                    .with_colors([rerun::Color::from_rgb(20, 20, 20)])
+                    .with_widths([2.5f32]),
+            )
+            .map_err(rec_err)
+    }
+
+    /// Static geometry: view coordinates, geoms per body, static body poses, the H arrow.
+    fn log_scene(&self, plant: &Plant, scene: &Scene) -> Result<(), RigError> {
+        let s = &self.stream;
+        s.log_static(scene::ROOT, &rerun::ViewCoordinates::RIGHT_HAND_Z_UP()).map_err(rec_err)?;
+        for b in scene.bodies.iter().filter(|b| !b.dynamic) {
+            let (p, q) = Scene::relative_pose(plant, b.body, b.parent);
+            s.log_static(
+                b.path.as_str(),
+                &rerun::Transform3D::from_translation_rotation(
+                    [p.x as f32, p.y as f32, p.z as f32],
+                    rerun::Quaternion::from_xyzw(scene::xyzw(&q)),
+                ),
+            )
+            .map_err(rec_err)?;
+        }
+        for b in scene.bodies.iter() {
+            if let Some((_, _, pos)) = b.hinge {
+                s.log_static(b.path.as_str(), &rerun::Transform3D::update_fields().with_translation(pos)).map_err(rec_err)?;
+            }
+        }
+        let (geoms, skipped) = scene::geoms(plant.model());
+        if !skipped.is_empty() {
+            eprintln!("rig: recording: geoms not drawn (plane/mesh/hfield not supported): {}", skipped.join(", "));
+        }
+        for g in &geoms {
+            let Some(body) = scene.bodies.iter().find(|b| b.body == g.body) else { continue };
+            let path = format!("{}/geoms/{}", body.path, g.name);
+            let color = rerun::Color::from_unmultiplied_rgba(g.rgba[0], g.rgba[1], g.rgba[2], g.rgba[3]);
+            let quat = rerun::Quaternion::from_xyzw(g.quat_xyzw);
+            let solid = rerun::FillMode::Solid;
+            let res = match g.shape {
+                Shape::Box { half } => s.log_static(
+                    path.as_str(),
+                    &rerun::Boxes3D::from_centers_and_half_sizes([g.center], [half])
+                        .with_quaternions([quat])
+                        .with_colors([color])
+                        .with_fill_mode(solid),
+                ),
+                Shape::Cylinder { radius, length } => s.log_static(
+                    path.as_str(),
+                    &rerun::Cylinders3D::from_lengths_and_radii([length], [radius])
+                        .with_centers([g.center])
+                        .with_quaternions([quat])
+                        .with_colors([color])
+                        .with_fill_mode(solid),
+                ),
+                Shape::Capsule { radius, length } => s.log_static(
+                    path.as_str(),
+                    &rerun::Capsules3D::from_lengths_and_radii([length], [radius])
+                        .with_translations([g.center])
+                        .with_quaternions([quat])
+                        .with_colors([color])
+                        .with_fill_mode(solid),
+                ),
+                Shape::Ellipsoid { half } => s.log_static(
+                    path.as_str(),
+                    &rerun::Ellipsoids3D::from_centers_and_half_sizes([g.center], [half])
+                        .with_quaternions([quat])
+                        .with_colors([color])
+                        .with_fill_mode(solid),
+                ),
+            };
+            res.map_err(rec_err)?;
+        }
+        if let Some(h) = &scene.housing_path {
+            s.log_static(
+                format!("{h}/H").as_str(),
+                &rerun::Arrows3D::from_vectors([[0.0, Scene::h_arrow_m(), 0.0]])
+                    .with_colors([rerun::Color::from_rgb(255, 80, 60)])
+                    .with_labels(["H (rotor axis)"]),
+            )
+            .map_err(rec_err)?;
+        }
+        let (labels, colors) = Scene::arrow_styles();
+        s.log_static(
+            scene.arrows_path.as_str(),
+            &rerun::Arrows3D::update_fields()
+                .with_labels(labels)
+                .with_colors(colors.map(|c| rerun::Color::from_unmultiplied_rgba(c[0], c[1], c[2], c[3]))),
+        )
+        .map_err(rec_err)
+    }
+
+    /// Buffers one scalar sample; sends a chunk when full.
     pub fn push(&mut self, o: &Observation) -> Result<(), RigError> {
         self.times.push(o.t_s);
-        for s in &mut self.series {
-            s.values.push((s.get)(o, &self.ctx));
+        self.last_t_s = o.t_s;
+        for g in &mut self.groups {
+            for l in &g.lines {
+                g.values.push((l.get)(o, &self.ctx));
+            }
         }
-        if self.times.len() >= CHUNK { self.flush_chunk() } else { Ok(()) }
+        if o.t_s >= self.analytic_next_s - 1e-9 {
+            self.analytic_times.push(o.t_s);
+            self.analytic_last_t_s = o.t_s;
+            self.analytic_next_s += ANALYTIC_LINE_EVERY_S;
+        }
+        if self.times.len() >= CHUNK { self.flush_scalars() } else { Ok(()) }
     }
 
-    fn flush_chunk(&mut self) -> Result<(), RigError> {
-        if self.times.is_empty() {
+    /// Buffers a 3-D frame (body poses, arrows) on every k-th call; call it after [`Self::push`]
+    /// for every observation, with current kinematics.
+    pub fn push_frame(&mut self, plant: &Plant, o: &Observation) -> Result<(), RigError> {
+        let f = &mut self.frames;
+        f.seen += 1;
+        if (f.seen - 1) % f.every != 0 {
             return Ok(());
         }
-        let times = std::mem::take(&mut self.times);
-        for s in &mut self.series {
-            let values = std::mem::take(&mut s.values);
-            let col = rerun::TimeColumn::new_duration_secs("sim_time", times.iter().copied());
-            let cols = rerun::Scalars::new(values)
-                .columns_of_unit_batches()
-                .map_err(|e| RigError::other(format!("recording: {e}")))?;
-            self.stream
-                .send_columns(s.path, [col], cols)
-                .map_err(|e| RigError::other(format!("recording: {e}")))?;
-            s.values.reserve(CHUNK);
+        f.times.push(o.t_s);
+        for (b, tr, rot) in &mut f.bodies {
+            match b.hinge {
+                Some((_, qadr, _)) => rot.push([plant.data.qpos()[qadr] as f32, 0.0, 0.0, 0.0]),
+                None => {
+                    let (p, q) = Scene::relative_pose(plant, b.body, b.parent);
+                    tr.push([p.x as f32, p.y as f32, p.z as f32]);
+                    rot.push(scene::xyzw(&q));
+                }
+            }
         }
-        self.times.reserve(CHUNK);
-        Ok(())
+        f.arrow_vectors.extend(Scene::arrows(plant, o.alpha_rad, self.ctx.alpha0_rad, o.beta_rad));
+        if f.times.len() >= CHUNK { self.flush_frames() } else { Ok(()) }
     }
 
-    /// Sends what is buffered, flushes and closes the file, renames it into place.
-    pub fn finish(mut self) -> Result<PathBuf, RigError> {
-        self.flush_chunk()?;
-        self.stream
-            .flush_blocking()
-            .map_err(|e| RigError::other(format!("recording: {e}")))?;
-        drop(self.stream);
-        std::fs::rename(&self.partial, &self.path)
-            .map_err(|e| RigError::other(format!("{}: cannot rename recording: {e}", self.path.display())))?;
-        Ok(self.path)
+    fn flush_scalars(&mut self) -> Result<(), RigError> {
+        if !self.times.is_empty() {
+            let times = std::mem::take(&mut self.times);
+            for g in &mut self.groups {
+                let values = std::mem::take(&mut g.values);
+                let n = g.lines.len();
+                let col = rerun::TimeColumn::new_duration_secs("sim_time", times.iter().copied());
+                let cols = rerun::Scalars::new(values).columns(std::iter::repeat_n(n, times.len())).map_err(rec_err)?;
+                self.stream.send_columns(g.path.as_str(), [col], cols).map_err(rec_err)?;
+                g.values.reserve(CHUNK * n);
+            }
+            self.times.reserve(CHUNK);
+        }
+        self.flush_analytic()
     }
+
+    fn flush_analytic(&mut self) -> Result<(), RigError> {
+        if self.analytic_times.is_empty() {
+            return Ok(());
+        }
+        let times = std::mem::take(&mut self.analytic_times);
+        let w = self.ctx.analytic_drift_rad_s;
+        let values: Vec<f64> = times.iter().map(|t| deg(w * t)).collect();
+        let col = rerun::TimeColumn::new_duration_secs("sim_time", times.iter().copied());
+        let cols = rerun::Scalars::new(values).columns_of_unit_batches().map_err(rec_err)?;
+        self.stream.send_columns(ANALYTIC_PATH, [col], cols).map_err(rec_err)
+    }
+
+    fn flush_frames(&mut self) -> Result<(), RigError> {
+        let f = &mut self.frames;
+        if f.times.is_empty() {
+            return Ok(());
+        }
+        let times = std::mem::take(&mut f.times);
+        let time_col = || rerun::TimeColumn::new_duration_secs("sim_time", times.iter().copied());
+        for (b, tr, rot) in &mut f.bodies {
+            let tr = std::mem::take(tr);
+            let rot = std::mem::take(rot);
+            let t = match b.hinge {
+                // The translation of a hinged body is constant: logged once, statically.
+                Some((axis, _, _)) => rerun::Transform3D::update_fields().with_many_rotation_axis_angle(
+                    rot.into_iter().map(|r| rerun::RotationAxisAngle::new(axis, rerun::Angle::from_radians(r[0]))),
+                ),
+                None => rerun::Transform3D::update_fields()
+                    .with_many_translation(tr)
+                    .with_many_quaternion(rot.into_iter().map(rerun::Quaternion::from_xyzw)),
+            };
+            let cols = t.columns_of_unit_batches().map_err(rec_err)?;
+            self.stream.send_columns(b.path.as_str(), [time_col()], cols).map_err(rec_err)?;
+        }
+        let per_frame = f.arrow_vectors.len() / times.len();
+        let cols = rerun::Arrows3D::update_fields()
+            .with_vectors(std::mem::take(&mut f.arrow_vectors))
+            .columns(std::iter::repeat_n(per_frame, times.len()))
+            .map_err(rec_err)?;
+        self.stream.send_columns(f.arrows_path.as_str(), [time_col()], cols).map_err(rec_err)
+    }
+
+    /// Sends what is buffered (and the drift line's point at the last time), flushes and
+    /// closes the sinks, renames the file into place; returns the file's path if one was written.
+    pub fn finish(mut self) -> Result<Option<PathBuf>, RigError> {
+        // The line's last point at the last sample time, so the two curves end together.
+        if self.last_t_s > self.analytic_last_t_s + 1e-9 {
+            self.analytic_times.push(self.last_t_s);
+        }
+        self.flush_scalars()?;
+        self.flush_frames()?;
+        if self.live {
+            // A live viewer that went away must not lose the file: warn, keep going.
+            if let Err(e) = self.stream.flush_with_timeout(LIVE_FLUSH_TIMEOUT) {
+                eprintln!("rig: warning: the live viewer did not take all data: {e}");
+            }
+        } else {
+            self.stream.flush_blocking().map_err(rec_err)?;
+        }
+        drop(self.stream);
+        match self.file {
+            Some((partial, path)) => {
+                std::fs::rename(&partial, &path)
+                    .map_err(|e| RigError::other(format!("{}: cannot rename recording: {e}", path.display())))?;
+                Ok(Some(path))
+            }
+            None => Ok(None),
+        }
+    }
+}
+
+/// The model parameters as a markdown table.
+fn model_markdown(s: &Scenario, plant: &Plant, _scene: &Scene, frame_every: usize) -> String {
+    let g = &plant.gyro;
+    let rows: Vec<(&str, String)> = vec![
+        ("model", s.sim.model_path.clone().unwrap_or_else(|| crate::plant::BUILTIN_MODEL_NAME.to_string())),
+        ("timestep (s)", format!("{}", plant.timestep_s)),
+        ("integrator", format!("{:?}", s.sim.integrator).to_lowercase()),
+        ("rotor speed Ω (rad/s)", format!("{:.1}", g.rotor_speed_rad_s)),
+        ("rotor spin inertia J (kg·m²)", format!("{:.4e}", g.rotor_spin_inertia_kg_m2)),
+        ("angular momentum H = J·Ω (N·m·s)", format!("{:.5}", g.h_n_m_s)),
+        ("inertia about inner axis (kg·m²)", format!("{:.4e}", g.inner_inertia_kg_m2)),
+        ("inertia about outer axis (kg·m²)", format!("{:.4e}", g.outer_inertia_kg_m2)),
+        ("nutation ω_n (rad/s)", format!("{:.2}", g.nutation_rad_s)),
+        ("ω_n·dt", format!("{:.3}", g.nutation_rad_s * plant.timestep_s)),
+        ("outer bearing damping (N·m·s/rad)", format!("{:.3e}", g.outer_damping_n_m_s_rad)),
+        ("inner bearing damping (N·m·s/rad)", format!("{:.3e}", g.inner_damping_n_m_s_rad)),
+        ("pendulum length (m)", format!("{:.4}", g.pendulum_length_m)),
+        ("pendulum mass (kg)", format!("{:.4}", g.pendulum_mass_kg)),
+        ("pendulum frequency ω_p (rad/s)", format!("{:.2}", g.pendulum_freq_rad_s)),
+        ("pendulum damping ratio ζ", format!("{:.3}", g.pendulum_damping_ratio)),
+        ("correction", format!("{} , ε = {} 1/s", s.correction.mode.as_str(), s.correction.epsilon_per_s)),
+        ("sensor in loop", format!("{:?}", s.sensor.kind).to_lowercase()),
+        ("instrument offset z_c (m)", format!("{}", s.motion.offset_m)),
+        ("scalars logged at (Hz)", format!("{}", s.sim.record_hz)),
+        ("3-D frames logged at (Hz)", format!("{}", s.sim.record_hz / frame_every as f64)),
+    ];
+    let mut md = String::from("# Model parameters (as simulated)\n\n| quantity | value |\n| --- | --- |\n");
+    for (k, v) in rows {
+        md += &format!("| {k} | {v} |\n");
+    }
+    md += &format!(
+        "\n3-D: bodies drawn from the MJCF geoms under `{}`; the rotor's spin is not drawn \
+         (it aliases at any display rate). Arrows labelled ×{} have their small angles multiplied \
+         by {} for display only.\n",
+        scene::ROOT,
+        scene::DISPLAY_GAIN,
+        scene::DISPLAY_GAIN
+    );
+    md
 }
 
 /// What a recording holds, read back through rerun's own decoder.
 #[derive(Debug, Clone, Default)]
 pub struct RrdContents {
-    /// Rows per entity path, temporal data only.
+    /// Rows per entity path, temporal data of the recording store only.
     pub temporal_rows: std::collections::BTreeMap<String, usize>,
-    /// Entity paths with static data.
+    /// Entity paths with static data (recording store).
     pub static_entities: std::collections::BTreeSet<String>,
+    /// Entity paths in blueprint stores (the layout).
+    pub blueprint_entities: std::collections::BTreeSet<String>,
+    /// Scalar rows per entity: (sim_time in s, one value per line), in file order.
+    pub scalars: std::collections::BTreeMap<String, Vec<(f64, Vec<f64>)>>,
     /// Messages decoded.
     pub messages: usize,
 }
@@ -138,17 +542,30 @@ pub fn read_back(path: &Path) -> Result<RrdContents, String> {
     use rerun::external::re_log_encoding::DecoderApp;
     use rerun::log::{Chunk, LogMsg};
     let file = std::fs::File::open(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let scalar_component = rerun::Scalars::descriptor_scalars().component;
+    let sim_time = rerun::TimelineName::from_static_str("sim_time");
     let mut out = RrdContents::default();
     for msg in DecoderApp::decode_lazy(std::io::BufReader::new(file)) {
         let msg = msg.map_err(|e| format!("{}: {e}", path.display()))?;
         out.messages += 1;
-        if let LogMsg::ArrowMsg(_, arrow) = msg {
+        if let LogMsg::ArrowMsg(store, arrow) = msg {
             let chunk = Chunk::from_arrow_msg(&arrow).map_err(|e| format!("{}: {e}", path.display()))?;
             let entity = chunk.entity_path().to_string();
-            if chunk.is_static() {
+            let entity = entity.trim_start_matches('/').to_string();
+            if store.kind() == rerun::StoreKind::Blueprint {
+                out.blueprint_entities.insert(entity);
+            } else if chunk.is_static() {
                 out.static_entities.insert(entity);
             } else {
-                *out.temporal_rows.entry(entity).or_default() += chunk.num_rows();
+                *out.temporal_rows.entry(entity.clone()).or_default() += chunk.num_rows();
+                if let Some(times) = chunk.timelines().get(&sim_time) {
+                    let times = times.times_raw().to_vec();
+                    let rows: Vec<Vec<f64>> = chunk.iter_slices::<f64>(scalar_component).map(|s| s.to_vec()).collect();
+                    if !rows.is_empty() {
+                        let e = out.scalars.entry(entity).or_default();
+                        e.extend(times.iter().zip(rows).map(|(&ns, v)| (ns as f64 * 1e-9, v)));
+                    }
+                }
             }
         }
     }

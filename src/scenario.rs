@@ -32,6 +32,9 @@ pub struct Sim {
     pub integrator: Integrator,
     /// Rate of observation samples (drift fit) and of scalar logging (Hz).
     pub record_hz: f64,
+    /// Rate of 3-D transforms in the recording (Hz, ≤ record_hz; rounded so that every
+    /// k-th observation sample is also a transform frame, k = round(record_hz / transform_hz)).
+    pub transform_hz: f64,
     /// Initial interval excluded from drift and amplitude estimates (s).
     pub settle_s: f64,
     /// Bound on |β| (deg) beyond which the run is declared diverged.
@@ -208,6 +211,7 @@ impl Default for Sim {
             timestep_s: 0.002,
             integrator: Integrator::Rk4,
             record_hz: 50.0,
+            transform_hz: 25.0,
             settle_s: 30.0,
             max_tilt_deg: 10.0,
             model_path: None,
@@ -322,6 +326,10 @@ impl Scenario {
                 1.0 / s.timestep_s,
                 s.timestep_s
             ));
+        }
+        positive("sim.transform_hz", s.transform_hz)?;
+        if s.transform_hz > s.record_hz {
+            return Err(format!("sim.transform_hz = {} must be ≤ sim.record_hz = {}", s.transform_hz, s.record_hz));
         }
         non_negative("sim.settle_s", s.settle_s)?;
         if s.settle_s >= s.duration_s {

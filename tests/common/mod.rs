@@ -17,7 +17,7 @@ pub fn scenario(name: &str, sets: &[&str]) -> Scenario {
 
 /// Runs without writing anything.
 pub fn run(s: &Scenario) -> RunOutput {
-    experiment::run(s, &RunOptions { out_dir: None, record: false }).expect("run completes")
+    experiment::run(s, &RunOptions { out_dir: None, record: false, ..Default::default() }).expect("run completes")
 }
 
 /// Relative difference |a − b| / |b|.
