@@ -160,15 +160,6 @@ fn open_stream(
 ) -> Result<(RecordingStream, Option<(PathBuf, PathBuf)>), RigError> {
     use rerun::external::re_uri::RedapUri;
     let mut sinks: Vec<Box<dyn LogSink>> = Vec::new();
-    let mut file = None;
-    if let Some(dir) = dir {
-        let path = dir.join(format!("{name}.rrd"));
-        let partial = dir.join(format!("{name}.rrd.partial"));
-        let sink = rerun::sink::FileSink::new(&partial)
-            .map_err(|e| RigError::other(format!("{}: cannot create recording: {e}", partial.display())))?;
-        sinks.push(Box::new(sink));
-        file = Some((partial, path));
-    }
     let grpc = |url: &str, what: &str| -> Result<Box<dyn LogSink>, RigError> {
         match url.parse::<RedapUri>() {
             Ok(RedapUri::Proxy(uri)) => Ok(Box::new(rerun::sink::GrpcSink::new(uri))),
@@ -192,6 +183,16 @@ fn open_stream(
             })?;
             sinks.push(grpc(&format!("rerun+http://127.0.0.1:{}/proxy", info.port), "--spawn")?);
         }
+    }
+    // The file last: a viewer that cannot be reached leaves nothing on disk.
+    let mut file = None;
+    if let Some(dir) = dir {
+        let path = dir.join(format!("{name}.rrd"));
+        let partial = dir.join(format!("{name}.rrd.partial"));
+        let sink = rerun::sink::FileSink::new(&partial)
+            .map_err(|e| RigError::other(format!("{}: cannot create recording: {e}", partial.display())))?;
+        sinks.push(Box::new(sink));
+        file = Some((partial, path));
     }
     let stream = RecordingStreamBuilder::new("gyro-rig")
         .recording_name(name)

@@ -1,0 +1,191 @@
+//! The rerun recording (issue 5), read back through rerun's own decoder (`record::read_back`):
+//! entity paths, sample counts, the logged drift against the summary, the 3-D transforms,
+//! the layout, and the live-viewer error paths. Runs are short (≤ 60 s simulated, dt 2 ms).
+
+mod common;
+use common::{out_dir, scenario};
+use gyro_rig::drift;
+use gyro_rig::experiment::{self, RunOptions, RunOutput};
+use gyro_rig::record::{self, Live, RrdContents};
+use gyro_rig::units::{deg, rad};
+use std::path::PathBuf;
+
+const DURATION_S: f64 = 60.0;
+const RECORD_HZ: f64 = 50.0;
+const TRANSFORM_HZ: f64 = 25.0;
+
+/// Paper case Δ = 0 for 60 s, settle 20 s, recorded; returns the run and the decoded file.
+fn recorded_run(name: &str) -> (RunOutput, RrdContents, PathBuf) {
+    let s = scenario(
+        "paper-positional-phase0",
+        &["sim.duration_s=60", "sim.settle_s=20", "sim.record_hz=50", "sim.transform_hz=25"],
+    );
+    let dir = out_dir(name);
+    let out = experiment::run(&s, &RunOptions { out_dir: Some(dir.clone()), record: true, live: None }).expect("run");
+    let path = PathBuf::from(out.summary.recording.clone().expect("recording written"));
+    assert_eq!(path, dir.join("paper-positional-phase0.rrd"));
+    assert!(!dir.join("paper-positional-phase0.rrd.partial").exists(), "partial file left behind");
+    let rrd = record::read_back(&path).expect("rerun decodes the file");
+    (out, rrd, path)
+}
+
+const SCALAR_ENTITIES: [&str; 7] = [
+    "plots/azimuth/alpha_minus_alpha0_deg",
+    "plots/tilt/beta_deg",
+    "plots/gimbal/angles_deg",
+    "plots/sensor/tilt_reading_deg",
+    "plots/torque/correction_n_m",
+    "plots/velocity/north_m_s",
+    "plots/deck/attitude_deg",
+];
+const MOVING_BODIES: [&str; 4] = [
+    "rig/deck",
+    "rig/deck/instrument/outer_gimbal",
+    "rig/deck/instrument/outer_gimbal/housing",
+    "rig/deck/instrument/outer_gimbal/housing/pendulum",
+];
+
+#[test]
+fn recording_holds_plots_rig_context_and_layout_at_their_rates() {
+    let (_, rrd, _) = recorded_run("recording-contents");
+    // Scalars: one row per observation, t = 0 included: 60 s × 50 Hz + 1. "Within one sample"
+    // (issue 5): the only freedom is the t = 0 sample and a final sample off the grid.
+    let want_scalars = DURATION_S * RECORD_HZ;
+    for e in SCALAR_ENTITIES {
+        let n = *rrd.temporal_rows.get(e).unwrap_or_else(|| panic!("no temporal data at {e}: {:?}", rrd.temporal_rows.keys()));
+        assert!((n as f64 - want_scalars).abs() <= 1.0, "{e}: {n} rows, want {want_scalars} ± 1");
+        assert!(rrd.static_entities.contains(e), "{e}: no static series style");
+    }
+    // The lines per entity: (α − α₀), (β), (outer, inner, heading error), (pendulum, apparent
+    // vertical), (torque), (V̂, V), (pitch, roll).
+    let widths: Vec<usize> = SCALAR_ENTITIES.iter().map(|e| rrd.scalars[*e][0].1.len()).collect();
+    assert_eq!(widths, [1, 1, 3, 2, 1, 2, 2]);
+    // The closed-form line: every 1 s plus t = 0: 61 points.
+    let line = &rrd.scalars[record::ANALYTIC_PATH];
+    assert!((line.len() as f64 - (DURATION_S / record::ANALYTIC_LINE_EVERY_S + 1.0)).abs() <= 1.0, "{} line points", line.len());
+
+    // 3-D: every moving body posed at 25 Hz (60 s × 25 Hz, ± 1 for t = 0), and the arrows.
+    let want_frames = DURATION_S * TRANSFORM_HZ;
+    for e in MOVING_BODIES.iter().copied().chain(["rig/deck/instrument/arrows"]) {
+        let n = *rrd.temporal_rows.get(e).unwrap_or_else(|| panic!("no transforms at {e}: {:?}", rrd.temporal_rows.keys()));
+        assert!((n as f64 - want_frames).abs() <= 1.0, "{e}: {n} frames, want {want_frames} ± 1");
+    }
+    // Geometry from the MJCF geoms (static), the fixed bodies' poses, view coordinates.
+    for e in [
+        "rig",
+        "rig/deck/geoms/deck_plate",
+        "rig/deck/geoms/mast",
+        "rig/deck/instrument",
+        "rig/deck/instrument/geoms/case_base",
+        "rig/deck/instrument/outer_gimbal/geoms/outer_side_e",
+        "rig/deck/instrument/outer_gimbal/housing/geoms/housing_case",
+        "rig/deck/instrument/outer_gimbal/housing/H",
+        "rig/deck/instrument/outer_gimbal/housing/rotor",
+        "rig/deck/instrument/outer_gimbal/housing/rotor/geoms/rotor_disc",
+        "rig/deck/instrument/outer_gimbal/housing/pendulum/geoms/pendulum_bob",
+        "context/scenario",
+        "context/model",
+        "context/summary",
+    ] {
+        assert!(rrd.static_entities.contains(e), "no static entity {e}: {:?}", rrd.static_entities);
+    }
+    // Nothing is logged outside the documented trees.
+    for e in rrd.temporal_rows.keys().chain(&rrd.static_entities) {
+        assert!(["plots/", "rig", "context/", "__properties"].iter().any(|p| e.starts_with(p)), "unexpected entity {e}");
+    }
+    // The default layout travels in the file as a blueprint store.
+    assert!(rrd.blueprint_entities.contains("viewport"), "no blueprint viewport: {:?}", rrd.blueprint_entities);
+    assert!(rrd.blueprint_entities.iter().filter(|e| e.starts_with("view/")).count() >= 3);
+}
+
+#[test]
+fn logged_azimuth_is_the_runs_samples_and_its_trend_is_the_summary_drift() {
+    let (out, rrd, _) = recorded_run("recording-drift");
+    let s = &out.summary;
+    let alpha = &rrd.scalars[record::ALPHA_PATH];
+    let alpha0 = out.samples.alpha_rad[0];
+    // The file holds exactly the run's samples: same times (ns resolution of the timeline:
+    // 1e-9 s) and values (f64 degrees: 1e-12 deg is ~1e4 ulps at 0.1°, far above rounding).
+    assert_eq!(alpha.len(), out.samples.t_s.len());
+    for ((t, v), (t_run, a_run)) in alpha.iter().zip(out.samples.t_s.iter().zip(&out.samples.alpha_rad)) {
+        assert!((t - t_run).abs() < 1e-9, "time {t} vs {t_run}");
+        assert!((v[0] - deg(a_run - alpha0)).abs() < 1e-12, "α − α₀ at {t}: {} vs {}", v[0], deg(a_run - alpha0));
+    }
+
+    // What is comparable with the summary's drift × time: drift is the slope of the trend
+    // fitted to α over the estimation window (drift::estimate: line + rolling harmonics σ, 2σ),
+    // not α itself — α(t) = trend + a periodic swing, and at 60 s the swing is ~15% of ω·t.
+    // So fit the *logged* α − α₀ with the same window and frequencies and compare the fitted
+    // line's rise ω_file·t_last with drift × t_last. Issue 5 asks for 1%; since the file holds
+    // the same numbers (checked above), the only difference is deg↔rad rounding, so 1e-9
+    // relative is asserted (well inside 1%).
+    // Times: the run's f64 times, shown above to equal the file's (which the timeline stores
+    // in whole ns); using the ns-rounded ones could move a sample across a window edge
+    // (t = 20 s is 20.000000000000004 in the run) and change the fit by ~1e-7.
+    let t = out.samples.t_s.clone();
+    let a: Vec<f64> = alpha.iter().map(|(_, v)| rad(v[0])).collect();
+    let w = s.estimation_window_s.expect("window");
+    let sigma = 1.0; // motion.frequency_rad_s of the paper scenario
+    let fit = drift::fit_trend(&t, &a, w[0], w[1], &[sigma, 2.0 * sigma]).expect("fit");
+    let t_last = *t.last().unwrap();
+    let drift_deg_per_h = s.drift_deg_per_h.unwrap();
+    let rise_file_deg = deg(fit.slope) * t_last;
+    let rise_summary_deg = drift_deg_per_h / 3600.0 * t_last;
+    println!("fitted rise {rise_file_deg}°, summary drift × t {rise_summary_deg}° at t = {t_last} s");
+    assert!(
+        (rise_file_deg - rise_summary_deg).abs() <= 1e-9 * rise_summary_deg.abs(),
+        "logged trend {rise_file_deg}° vs summary drift × t {rise_summary_deg}°"
+    );
+    // And the last logged value is that trend line plus the swing: its distance from the
+    // fitted line is at most the swing (peak-to-peak of α about the line, which bounds
+    // |residual| because least-squares residuals with an offset term straddle zero).
+    let last = alpha.last().unwrap().1[0];
+    let line_at_last = deg(fit.offset + fit.slope * t_last);
+    let swing = s.azimuth_swing_deg.unwrap();
+    assert!((last - line_at_last).abs() <= swing, "last α − α₀ {last}° is {}° from the trend line (swing {swing}°)", last - line_at_last);
+
+    // The closed-form line ends at the last sample time with ω_analytic·t (exact closed form;
+    // 1e-9 relative covers f64 rounding of rate × time).
+    let (t_line, v_line) = rrd.scalars[record::ANALYTIC_PATH].last().unwrap().clone();
+    assert!((t_line - t_last).abs() < 1e-9, "line ends at {t_line}, samples at {t_last}");
+    let want = s.analytic.drift_deg_per_h / 3600.0 * t_last;
+    assert!((v_line[0] - want).abs() <= 1e-9 * want.abs(), "line {} vs ω_analytic·t {want}", v_line[0]);
+}
+
+#[test]
+fn spawn_without_a_viewer_fails_with_a_clear_input_error_and_writes_nothing() {
+    let s = scenario("paper-positional-phase0", &["sim.duration_s=1", "sim.settle_s=0.5"]);
+    let dir = out_dir("recording-spawn-fails");
+    let opts = RunOptions {
+        out_dir: Some(dir.clone()),
+        record: true,
+        live: Some(Live::Spawn { executable: Some("/nonexistent/rerun".into()) }),
+    };
+    let err = experiment::run(&s, &opts).expect_err("spawning a missing viewer must fail");
+    let msg = err.to_string();
+    println!("{msg}");
+    assert!(msg.contains("--spawn") && msg.contains("cannot start the rerun viewer"), "{msg}");
+    assert!(msg.contains("pip install rerun-sdk==0.36.3"), "{msg}");
+    assert_eq!(err.exit_code(), 2);
+    assert!(!dir.join("paper-positional-phase0.rrd").exists() && !dir.join("paper-positional-phase0.rrd.partial").exists());
+}
+
+#[test]
+fn connect_with_a_malformed_url_is_an_input_error() {
+    let s = scenario("paper-positional-phase0", &["sim.duration_s=1", "sim.settle_s=0.5"]);
+    let opts = RunOptions { out_dir: Some(out_dir("recording-bad-url")), record: true, live: Some(Live::Connect("localhost:9876".into())) };
+    let err = experiment::run(&s, &opts).expect_err("malformed URL");
+    println!("{err}");
+    assert!(err.to_string().contains("--connect \"localhost:9876\""), "{err}");
+    assert_eq!(err.exit_code(), 2);
+}
+
+#[test]
+fn transform_rate_above_scalar_rate_is_rejected_naming_both_keys() {
+    let s = gyro_rig::scenario::Scenario::load(
+        &common::repo("scenarios/paper-positional-phase0.toml"),
+        &["sim.transform_hz=100".into()],
+    );
+    let msg = s.expect_err("transform_hz > record_hz").to_string();
+    assert!(msg.contains("sim.transform_hz = 100") && msg.contains("sim.record_hz = 50"), "{msg}");
+}
