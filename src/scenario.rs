@@ -32,8 +32,8 @@ pub struct Sim {
     pub integrator: Integrator,
     /// Rate of observation samples (drift fit) and of scalar logging (Hz).
     pub record_hz: f64,
-    /// Rate of 3-D transforms in the recording (Hz, ≤ record_hz; rounded so that every
-    /// k-th observation sample is also a transform frame, k = round(record_hz / transform_hz)).
+    /// Rate of 3-D transforms in the recording (Hz): every k-th observation sample is also a
+    /// transform frame, k = max(1, round(record_hz / transform_hz)), so it is capped at record_hz.
     pub transform_hz: f64,
     /// Initial interval excluded from drift and amplitude estimates (s).
     pub settle_s: f64,
@@ -328,9 +328,6 @@ impl Scenario {
             ));
         }
         positive("sim.transform_hz", s.transform_hz)?;
-        if s.transform_hz > s.record_hz {
-            return Err(format!("sim.transform_hz = {} must be ≤ sim.record_hz = {}", s.transform_hz, s.record_hz));
-        }
         non_negative("sim.settle_s", s.settle_s)?;
         if s.settle_s >= s.duration_s {
             return Err(format!(

@@ -180,14 +180,21 @@ fn connect_with_a_malformed_url_is_an_input_error() {
     assert_eq!(err.exit_code(), 2);
 }
 
+/// `--record-hz 10` (below the default transform_hz = 25) works: frames are capped at the
+/// scalar rate (every sample is a frame). 10 s × 10 Hz, ± 1 for t = 0.
 #[test]
-fn transform_rate_above_scalar_rate_is_rejected_naming_both_keys() {
-    let s = gyro_rig::scenario::Scenario::load(
-        &common::repo("scenarios/paper-positional-phase0.toml"),
-        &["sim.transform_hz=100".into()],
-    );
-    let msg = s.expect_err("transform_hz > record_hz").to_string();
-    assert!(msg.contains("sim.transform_hz = 100") && msg.contains("sim.record_hz = 50"), "{msg}");
+fn transform_rate_is_capped_at_the_scalar_rate() {
+    let s = scenario("paper-positional-phase0", &["sim.duration_s=10", "sim.settle_s=1", "sim.record_hz=10"]);
+    let dir = out_dir("recording-capped");
+    let out = experiment::run(&s, &RunOptions { out_dir: Some(dir), record: true, live: None }).expect("run");
+    let rrd = record::read_back(std::path::Path::new(&out.summary.recording.unwrap())).unwrap();
+    for e in [MOVING_BODIES[0], SCALAR_ENTITIES[0]] {
+        let n = rrd.temporal_rows[e] as f64;
+        assert!((n - 100.0).abs() <= 1.0, "{e}: {n} rows at 10 Hz for 10 s");
+    }
+    let bad = gyro_rig::scenario::Scenario::load(&common::repo("scenarios/paper-positional-phase0.toml"), &["sim.transform_hz=0".into()]);
+    let msg = bad.expect_err("transform_hz = 0").to_string();
+    assert!(msg.contains("sim.transform_hz = 0 must be > 0"), "{msg}");
 }
 
 /// Issue 5: a one-hour run at the default rates is ≤ 50 MB. Two short runs (20 s and 60 s,
