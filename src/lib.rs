@@ -5,6 +5,7 @@
 //! [`experiment`] runs the pipeline.
 
 pub mod analytic;
+pub mod blueprint;
 pub mod compare;
 pub mod correction;
 pub mod drift;
@@ -17,6 +18,7 @@ pub mod plot;
 pub mod record;
 pub mod report;
 pub mod scenario;
+pub mod scene;
 pub mod sensor;
 pub mod simplified;
 pub mod sweep;

@@ -164,7 +164,7 @@ fn run_point(spec: &SweepSpec, index: usize, record_dir: Option<&Path>) -> Row {
     row.tilt_closed_form_deg = cf.tilt_amplitude_deg;
     row.drift_simplified_deg_per_h = ode.drift_deg_per_h;
     row.tilt_simplified_deg = ode.tilt_amplitude_deg;
-    let opts = RunOptions { out_dir: record_dir.map(Path::to_path_buf), record: record_dir.is_some(), progress: false };
+    let opts = RunOptions { out_dir: record_dir.map(Path::to_path_buf), record: record_dir.is_some(), ..RunOptions::default() };
     match experiment::run(&sc, &opts) {
         Ok(out) => {
             let s = out.summary;
