@@ -117,6 +117,7 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError
     // Largest deck tracking error seen at observation times (rad for hinges, m for slides).
     let (mut track_rad, mut track_m) = (0.0f64, 0.0f64);
     let mut divergence: Option<(f64, String)> = None;
+    let mut interrupted = false;
     for i in 0..n_steps {
         let t = i as f64 * dt;
         let s = sensor.read(&plant);
@@ -151,6 +152,11 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError
                     o.t_s,
                     format!("|β| = {:.3}° exceeds sim.max_tilt_deg = {}", deg(o.beta_rad.abs()), scenario.sim.max_tilt_deg),
                 ));
+                break;
+            }
+            // SIGINT / SIGTERM (crate::interrupt): stop here, keep what ran.
+            if crate::interrupt::requested().is_some() {
+                interrupted = true;
                 break;
             }
         }
@@ -204,7 +210,7 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError
         diverged: divergence.is_some(),
         diverged_at_s: divergence.as_ref().map(|d| d.0),
         divergence_reason: divergence.map(|d| d.1),
-        interrupted: false,
+        interrupted,
         recording: None,
     };
     if let Some(r) = recorder {

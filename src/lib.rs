@@ -9,6 +9,7 @@ pub mod correction;
 pub mod drift;
 pub mod error;
 pub mod experiment;
+pub mod interrupt;
 pub mod motion;
 pub mod observe;
 pub mod plant;

@@ -3,6 +3,8 @@
 use clap::{Parser, Subcommand};
 use gyro_rig::error::{EXIT_DIVERGED, RigError};
 use gyro_rig::experiment::{self, RunOptions};
+use gyro_rig::interrupt;
+use gyro_rig::plant::Plant;
 use gyro_rig::scenario::{self, Mode, Scenario};
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -45,20 +47,22 @@ enum Command {
     },
 }
 
-fn load(mode: Option<String>, file: Option<PathBuf>, sets: &[String]) -> Result<Scenario, RigError> {
+/// The scenario and its origin (file name or built-in name) for messages.
+fn load(mode: Option<String>, file: Option<PathBuf>, sets: &[String]) -> Result<(Scenario, String), RigError> {
     match (mode, file) {
-        (_, Some(f)) => Scenario::load(&f, sets),
+        (_, Some(f)) => Ok((Scenario::load(&f, sets)?, f.display().to_string())),
         (m, None) => {
             let m = m.unwrap_or_else(|| "integral".into());
             let mode = Mode::parse(&m).ok_or_else(|| {
                 RigError::input(format!("--mode {m:?}: unknown mode (allowed: {})", experiment::mode_names()))
             })?;
             let (name, text) = scenario::builtin_for_mode(mode)?;
-            let mut s = Scenario::from_toml(text, &format!("built-in scenario {name}"), sets)?;
+            let origin = format!("built-in scenario {name}");
+            let mut s = Scenario::from_toml(text, &origin, sets)?;
             if s.correction.mode != mode && matches!(mode, Mode::None) {
                 s.correction.mode = mode;
             }
-            Ok(s)
+            Ok((s, origin))
         }
     }
 }
@@ -66,18 +70,47 @@ fn load(mode: Option<String>, file: Option<PathBuf>, sets: &[String]) -> Result<
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Run { mode, scenario, sets, out, json, no_record } => load(mode, scenario, &sets).and_then(|s| {
-            let out = experiment::run(&s, &RunOptions { out_dir: Some(out), record: !no_record })?;
+        Command::Run { mode, scenario, sets, out, json, no_record } => load(mode, scenario, &sets).and_then(|(s, origin)| {
+            interrupt::install()?;
+            let run = experiment::run(&s, &RunOptions { out_dir: Some(out.clone()), record: !no_record })
+                .map_err(|e| scenario::with_origin(&origin, e))?;
+            let sum = &run.summary;
             if json {
-                println!("{}", serde_json::to_string(&out.summary).expect("summary serialises"));
+                println!("{}", serde_json::to_string(sum).expect("summary serialises"));
             } else {
-                print!("{}", out.summary.table());
+                print!("{}", sum.table());
             }
-            Ok(if out.summary.diverged { EXIT_DIVERGED } else { 0 })
+            let kept = out.join(format!("{}.json", s.name)).display().to_string();
+            if sum.diverged {
+                eprintln!(
+                    "rig: simulation diverged at t = {} s: {}; partial results kept in {kept}",
+                    sum.diverged_at_s.unwrap_or(sum.sim_time_s),
+                    sum.divergence_reason.as_deref().unwrap_or("unknown reason")
+                );
+                Ok(EXIT_DIVERGED)
+            } else if sum.interrupted {
+                let sig = interrupt::requested().unwrap_or(0);
+                eprintln!(
+                    "rig: interrupted by {} at t = {} s; partial results written to {kept}",
+                    interrupt::signal_name(sig),
+                    sum.sim_time_s
+                );
+                Ok(interrupt::exit_code().unwrap_or(interrupt::EXIT_SIGINT))
+            } else {
+                Ok(0)
+            }
         }),
-        Command::Check { file, sets } => Scenario::load(&file, &sets).map(|s| {
-            println!("{}: ok ({}, mode {})", file.display(), s.name, s.correction.mode.as_str());
-            0
+        // Validates the file and everything that depends on the model (MJCF, timestep bound).
+        Command::Check { file, sets } => Scenario::load(&file, &sets).and_then(|s| {
+            let origin = file.display().to_string();
+            let plant = Plant::new(&s).map_err(|e| scenario::with_origin(&origin, e))?;
+            println!(
+                "{origin}: ok ({}, mode {}, ω_n·dt = {:.3})",
+                s.name,
+                s.correction.mode.as_str(),
+                plant.gyro.nutation_rad_s * plant.timestep_s
+            );
+            Ok(0)
         }),
     };
     match result {

@@ -109,6 +109,17 @@ impl Plant {
         let mut model = Box::new(model);
         let ids = Self::resolve(&model, &origin)?;
         let gyro = Self::configure(&mut model, &ids, scenario, &origin)?;
+        // The timestep must resolve the model's fastest modes (scenario::MAX_OMEGA_DT).
+        let spin_gear = model.actuator_gear()[ids.spin_act][0];
+        let spin_servo = model.actuator_gainprm()[ids.spin_act][0] * spin_gear * spin_gear / gyro.rotor_spin_inertia_kg_m2;
+        scenario
+            .check_timestep(&[
+                ("rotor's nutation ω_n", gyro.nutation_rad_s),
+                ("pendulum's frequency ω_p", gyro.pendulum_freq_rad_s),
+                ("spin servo's rate kv/J", spin_servo),
+                ("deck drive's PD bandwidth", DECK_PD_BANDWIDTH_RAD_S),
+            ])
+            .map_err(RigError::input)?;
         let mut deck_ctrl_per_accel = [0.0; N_DECK];
         for (k, &dof) in ids.deck_dof.iter().enumerate() {
             let armature = model.dof_armature()[dof];

@@ -282,16 +282,16 @@ impl Scenario {
 
     /// Parses TOML text (`origin` names it in messages), applies `--set` overrides, validates.
     pub fn from_toml(text: &str, origin: &str, sets: &[String]) -> Result<Scenario, RigError> {
-        let mut doc: toml::Table = text
-            .parse()
-            .map_err(|e: toml::de::Error| RigError::input(format!("{origin}: malformed TOML: {e}")))?;
+        let mut doc: toml::Table =
+            text.parse().map_err(|e: toml::de::Error| RigError::input(toml_syntax_message(origin, text, &e)))?;
         for set in sets {
             apply_set(&mut doc, set)?;
         }
         let scenario: Scenario = serde_path_to_error::deserialize(toml::Value::Table(doc)).map_err(|e| {
             let path = e.path().to_string();
             let inner = e.into_inner();
-            RigError::input(format!("{origin}: key {path}: {}", inner.message().trim()))
+            let from_set = set_for_path(sets, &path).map(|s| format!(" (from --set {s:?})")).unwrap_or_default();
+            RigError::input(format!("{origin}: key {path}{from_set}: {}", inner.message().trim()))
         })?;
         scenario.validate().map_err(|e| RigError::input(format!("{origin}: {e}")))?;
         Ok(scenario)
@@ -308,6 +308,7 @@ impl Scenario {
         fn non_negative(key: &str, v: f64) -> Result<(), String> {
             if finite(key, v)? >= 0.0 { Ok(()) } else { Err(format!("{key} = {v} must be ≥ 0")) }
         }
+        check_name(&self.name)?;
         let s = &self.sim;
         positive("sim.duration_s", s.duration_s)?;
         positive("sim.timestep_s", s.timestep_s)?;
@@ -330,6 +331,14 @@ impl Scenario {
                 s.settle_s, s.duration_s
             ));
         }
+        let samples = s.duration_s * s.record_hz;
+        if samples > MAX_SAMPLES {
+            return Err(format!(
+                "sim.duration_s × sim.record_hz = {} × {} = {samples:.3e} observation samples exceeds {MAX_SAMPLES:e} \
+                 (each sample is kept in memory, ≈ 200 bytes): shorten the run or lower sim.record_hz",
+                s.duration_s, s.record_hz
+            ));
+        }
         positive("sim.max_tilt_deg", s.max_tilt_deg)?;
         let c = &self.correction;
         non_negative("correction.epsilon_per_s", c.epsilon_per_s)?;
@@ -337,8 +346,10 @@ impl Scenario {
         let m = &self.motion;
         non_negative("motion.pitch_amplitude_deg", m.pitch_amplitude_deg)?;
         non_negative("motion.roll_amplitude_deg", m.roll_amplitude_deg)?;
-        if m.pitch_amplitude_deg >= 80.0 || m.roll_amplitude_deg >= 80.0 {
-            return Err("motion.pitch_amplitude_deg and motion.roll_amplitude_deg must be < 80".into());
+        for (key, v) in [("motion.pitch_amplitude_deg", m.pitch_amplitude_deg), ("motion.roll_amplitude_deg", m.roll_amplitude_deg)] {
+            if v >= 80.0 {
+                return Err(format!("{key} = {v} must be within [0, 80) (the deck angles' gimbal-lock margin)"));
+            }
         }
         non_negative("motion.frequency_rad_s", m.frequency_rad_s)?;
         finite("motion.roll_phase_deg", m.roll_phase_deg)?;
@@ -381,6 +392,103 @@ impl Scenario {
         }
         finite("gyro.nutation_kick_rad_s", g.nutation_kick_rad_s)?;
         Ok(())
+    }
+
+    /// Checks that the timestep resolves the fastest mode of the loop: `ω·dt ≤ MAX_OMEGA_DT`
+    /// for every `(name, ω in rad/s)` in `model_modes` (from the loaded model: nutation,
+    /// pendulum, servos) and for the scenario's own rates (rolling σ, correction ε, √(k_i/H)).
+    /// The message names the key, its value, the bound and the largest safe timestep.
+    pub fn check_timestep(&self, model_modes: &[(&str, f64)]) -> Result<(), String> {
+        let c = &self.correction;
+        let mut modes: Vec<(&str, f64)> = model_modes.to_vec();
+        modes.push(("rolling frequency σ (motion.frequency_rad_s)", self.motion.frequency_rad_s));
+        if c.mode != Mode::None {
+            modes.push(("correction rate ε (correction.epsilon_per_s)", c.epsilon_per_s));
+        }
+        if c.mode.has_integrator() {
+            modes.push(("integral loop √(k_i/H) (correction.integral_gain)", c.integral_gain.per_s2().sqrt()));
+        }
+        let dt = self.sim.timestep_s;
+        let (name, w) = modes
+            .into_iter()
+            .filter(|(_, w)| w.is_finite())
+            .fold(("", 0.0f64), |best, m| if m.1 > best.1 { m } else { best });
+        if w * dt > MAX_OMEGA_DT {
+            let safe = MAX_OMEGA_DT / w;
+            // Rounded down to two significant digits, so the suggestion itself passes.
+            let scale = 10f64.powf(safe.log10().floor() - 1.0);
+            let suggest = (safe / scale).floor() * scale;
+            return Err(format!(
+                "sim.timestep_s = {dt} is too coarse for the {name} = {w:.4} rad/s: ω·dt = {:.3} exceeds {MAX_OMEGA_DT} \
+                 (RK4 accuracy bound); the largest safe timestep is {safe:.4e} s, e.g. sim.timestep_s = {suggest:.2e}",
+                w * dt
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Upper bound on ω·dt for the fastest mode of the loop (nutation by default).
+///
+/// RK4 on an undamped oscillator ẍ = −ω²x multiplies the amplitude per step by
+/// |R(iω·dt)| = √(1 − x⁶/72 + x⁸/576) ≈ 1 − x⁶/144 (x = ω·dt) and advances the phase with a
+/// relative frequency error ≈ x⁴/120; it is unstable above x = 2√2 ≈ 2.83. At x = 0.5 the
+/// amplitude error is 1.1e-4 per step and the frequency error 5e-4, a numerical damping rate
+/// ω·x⁵/144 = 0.027 1/s for the 125 rad/s nutation: 5% of the model's bearing damping
+/// (≈ 0.5 1/s), with a 5.7× margin to the stability limit for the angle-dependent rise of the
+/// nutation frequency. At the rig's default (x = 0.25) these are 64× smaller; tests/trust.rs
+/// measures the drift's change between x = 0.25 and 0.125 (< 1%).
+pub const MAX_OMEGA_DT: f64 = 0.5;
+
+/// Upper bound on `sim.duration_s × sim.record_hz`: every observation is kept in memory for
+/// the estimates (≈ 200 bytes each, so 1e7 samples ≈ 2 GB).
+pub const MAX_SAMPLES: f64 = 1e7;
+
+/// The scenario name is the output file stem: one path component of safe characters.
+fn check_name(name: &str) -> Result<(), String> {
+    let ok = !name.is_empty()
+        && name.len() <= 100
+        && !name.starts_with('.')
+        && name.chars().all(|c| c.is_ascii_alphanumeric() || matches!(c, '_' | '-' | '.'));
+    if ok {
+        Ok(())
+    } else {
+        Err(format!(
+            "name = {name:?} must be 1–100 characters of A–Z, a–z, 0–9, '_', '-', '.', not starting with '.' \
+             (it names the output files)"
+        ))
+    }
+}
+
+/// "origin:line:column: malformed TOML …" from the toml crate's error and its byte span.
+fn toml_syntax_message(origin: &str, text: &str, e: &toml::de::Error) -> String {
+    let msg = e.message().trim();
+    match e.span() {
+        Some(span) => {
+            let start = span.start.min(text.len());
+            let before = text.get(..start).unwrap_or(text);
+            let line = before.matches('\n').count() + 1;
+            let column = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+            format!("{origin}:{line}:{column}: malformed TOML (line {line}, column {column}): {msg}")
+        }
+        None => format!("{origin}: malformed TOML: {msg}"),
+    }
+}
+
+/// The `--set` argument whose key is, contains or lies under `path` (for messages).
+fn set_for_path<'a>(sets: &'a [String], path: &str) -> Option<&'a str> {
+    sets.iter().rev().map(String::as_str).find(|s| {
+        let key = s.split_once('=').map_or(*s, |(k, _)| k).trim();
+        !key.is_empty()
+            && (key == path || path.starts_with(&format!("{key}.")) || key.starts_with(&format!("{path}.")))
+    })
+}
+
+/// Prefixes a bad-input message with the scenario's origin (file name); other errors pass.
+pub fn with_origin(origin: &str, e: RigError) -> RigError {
+    match e {
+        RigError::Input(m) => RigError::Input(format!("{origin}: {m}")),
+        other => other,
     }
 }
 
