@@ -83,7 +83,7 @@ fn main() -> ExitCode {
             let kept = out.join(format!("{}.json", s.name)).display().to_string();
             if sum.diverged {
                 eprintln!(
-                    "rig: simulation diverged at t = {} s: {}; partial results kept in {kept}",
+                    "rig: simulation diverged at t = {:.3} s: {}; partial results kept in {kept}",
                     sum.diverged_at_s.unwrap_or(sum.sim_time_s),
                     sum.divergence_reason.as_deref().unwrap_or("unknown reason")
                 );
@@ -91,7 +91,7 @@ fn main() -> ExitCode {
             } else if sum.interrupted {
                 let sig = interrupt::requested().unwrap_or(0);
                 eprintln!(
-                    "rig: interrupted by {} at t = {} s; partial results written to {kept}",
+                    "rig: interrupted by {} at t = {:.3} s; partial results written to {kept}",
                     interrupt::signal_name(sig),
                     sum.sim_time_s
                 );

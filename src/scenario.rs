@@ -285,7 +285,7 @@ impl Scenario {
         let mut doc: toml::Table =
             text.parse().map_err(|e: toml::de::Error| RigError::input(toml_syntax_message(origin, text, &e)))?;
         for set in sets {
-            apply_set(&mut doc, set)?;
+            apply_set(&mut doc, set).map_err(|e| with_origin(origin, e))?;
         }
         let scenario: Scenario = serde_path_to_error::deserialize(toml::Value::Table(doc)).map_err(|e| {
             let path = e.path().to_string();
@@ -419,7 +419,7 @@ impl Scenario {
             let scale = 10f64.powf(safe.log10().floor() - 1.0);
             let suggest = (safe / scale).floor() * scale;
             return Err(format!(
-                "sim.timestep_s = {dt} is too coarse for the {name} = {w:.4} rad/s: ω·dt = {:.3} exceeds {MAX_OMEGA_DT} \
+                "sim.timestep_s = {dt} is too coarse for the {name} = {w:.4} rad/s: ω·dt = {:.4} exceeds {MAX_OMEGA_DT} \
                  (RK4 accuracy bound); the largest safe timestep is {safe:.4e} s, e.g. sim.timestep_s = {suggest:.2e}",
                 w * dt
             ));

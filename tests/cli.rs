@@ -1,0 +1,285 @@
+//! The command line through the real binary (issue 7): bad input → exit 2 and nothing written;
+//! divergence → exit 3 with partial results; SIGINT/SIGTERM → clean stop with partial results;
+//! an existing output is not clobbered by bad input; repeated runs give identical numbers.
+
+mod common;
+use common::{out_dir, repo};
+use gyro_rig::record;
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+use std::time::{Duration, Instant};
+
+const RIG: &str = env!("CARGO_BIN_EXE_rig");
+
+fn rig(args: &[&str]) -> Output {
+    Command::new(RIG).args(args).output().expect("rig starts")
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn phase0() -> String {
+    repo("scenarios/paper-positional-phase0.toml").display().to_string()
+}
+
+/// Names of the files in a directory (sorted).
+fn listing(dir: &Path) -> Vec<String> {
+    let mut v: Vec<String> =
+        std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
+    v.sort();
+    v
+}
+
+fn read_json(path: &Path) -> Value {
+    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
+/// A scenario file in a scratch directory.
+fn write_scenario(dir: &Path, file: &str, text: &str) -> String {
+    let p = dir.join(file);
+    std::fs::write(&p, text).unwrap();
+    p.display().to_string()
+}
+
+/// One bad-input case: scenario text, extra arguments, fragments the message must contain.
+struct Bad {
+    what: &'static str,
+    toml: &'static str,
+    sets: &'static [&'static str],
+    want: &'static [&'static str],
+}
+
+const BAD: &[Bad] = &[
+    Bad { what: "malformed TOML", toml: "name = \"x\"\n[sim]\nduration_s = = 3\n", sets: &[], want: &["bad.toml:3:14", "line 3, column 14", "malformed TOML"] },
+    Bad { what: "unknown key", toml: "[sim]\nduraton_s = 3.0\n", sets: &[], want: &["bad.toml", "sim.duraton_s", "unknown field", "duration_s"] },
+    Bad { what: "wrong type", toml: "[sim]\nduration_s = \"long\"\n", sets: &[], want: &["sim.duration_s", "\"long\"", "expected f64"] },
+    Bad { what: "non-finite number", toml: "[motion]\nroll_phase_deg = nan\n", sets: &[], want: &["motion.roll_phase_deg = NaN", "finite"] },
+    Bad { what: "infinite duration", toml: "[sim]\nduration_s = inf\n", sets: &[], want: &["sim.duration_s = inf", "finite"] },
+    Bad { what: "timestep = 0", toml: "[sim]\ntimestep_s = 0.0\n", sets: &[], want: &["sim.timestep_s = 0", "> 0"] },
+    Bad { what: "timestep < 0", toml: "[sim]\ntimestep_s = -0.001\n", sets: &[], want: &["sim.timestep_s = -0.001", "> 0"] },
+    Bad { what: "duration ≤ 0", toml: "[sim]\nduration_s = 0\n", sets: &[], want: &["sim.duration_s = 0", "> 0"] },
+    Bad { what: "negative amplitude", toml: "[motion]\npitch_amplitude_deg = -2.0\n", sets: &[], want: &["motion.pitch_amplitude_deg = -2", "≥ 0"] },
+    Bad { what: "settle ≥ duration", toml: "[sim]\nduration_s = 60.0\nsettle_s = 60.0\n", sets: &[], want: &["sim.settle_s = 60", "< sim.duration_s = 60"] },
+    Bad { what: "coarse timestep", toml: "[sim]\ntimestep_s = 0.01\n", sets: &[], want: &["sim.timestep_s = 0.01", "nutation", "ω·dt = 1.251 exceeds 0.5", "largest safe timestep"] },
+    Bad { what: "unknown mode", toml: "[correction]\nmode = \"psitional\"\n", sets: &[], want: &["correction.mode", "psitional", "positional"] },
+    Bad { what: "unknown sensor", toml: "[sensor]\nkind = \"laser\"\n", sets: &[], want: &["sensor.kind", "laser", "pendulum"] },
+    Bad { what: "missing MJCF", toml: "[sim]\nmodel_path = \"no/such/model.xml\"\n", sets: &[], want: &["model no/such/model.xml", "Error opening file"] },
+    Bad { what: "bad --set syntax", toml: "", sets: &["--set", "motion.roll_phase_deg"], want: &["--set \"motion.roll_phase_deg\"", "KEY=VALUE"] },
+    Bad { what: "bad --set key", toml: "", sets: &["--set", "motion.rol_phase_deg=90"], want: &["motion.rol_phase_deg", "--set", "unknown field"] },
+    Bad { what: "bad --set value", toml: "", sets: &["--set", "sim.record_hz=-5"], want: &["sim.record_hz = -5", "> 0"] },
+    Bad { what: "unsafe name", toml: "name = \"../elsewhere\"\n", sets: &[], want: &["name = \"../elsewhere\"", "output files"] },
+];
+
+/// Every bad input of issue 7 exits 2 with a message naming the file, key, value and range,
+/// and creates nothing: the output directory does not even appear.
+#[test]
+fn bad_input_exits_2_names_key_and_writes_nothing() {
+    let scratch = out_dir("cli-bad-input");
+    for b in BAD {
+        let file = write_scenario(&scratch, "bad.toml", b.toml);
+        let out = scratch.join("out");
+        let mut args = vec!["run", "--scenario", &file, "--out", out.to_str().unwrap()];
+        args.extend_from_slice(b.sets);
+        let o = rig(&args);
+        let err = stderr(&o);
+        println!("{}: {}", b.what, err.trim());
+        assert_eq!(o.status.code(), Some(2), "{}: exit code; stderr: {err}", b.what);
+        assert!(err.contains("bad.toml"), "{}: message does not name the file: {err}", b.what);
+        for w in b.want {
+            assert!(err.contains(w), "{}: message lacks {w:?}: {err}", b.what);
+        }
+        assert!(o.stdout.is_empty(), "{}: stdout not empty", b.what);
+        assert!(!out.exists(), "{}: the output directory was created", b.what);
+    }
+}
+
+/// An invalid MJCF file: MuJoCo's own parser message is passed on, exit 2.
+#[test]
+fn invalid_mjcf_passes_mujoco_message_on() {
+    let scratch = out_dir("cli-bad-mjcf");
+    let xml = scratch.join("broken.xml");
+    std::fs::write(&xml, "<mujoco><worldbody><body></mujoco>\n").unwrap();
+    let file = write_scenario(&scratch, "s.toml", &format!("[sim]\nmodel_path = {:?}\n", xml.display().to_string()));
+    let o = rig(&["check", &file]);
+    let err = stderr(&o);
+    println!("{err}");
+    assert_eq!(o.status.code(), Some(2));
+    assert!(err.contains("s.toml") && err.contains("broken.xml") && err.contains("XML"), "{err}");
+}
+
+/// `--mode` with an unknown name: exit 2, the allowed names listed.
+#[test]
+fn unknown_mode_on_command_line_exits_2() {
+    let scratch = out_dir("cli-bad-mode");
+    let out = scratch.join("out");
+    let o = rig(&["run", "--mode", "gyrocompass", "--out", out.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("integral-positional"), "{}", stderr(&o));
+    assert!(!out.exists());
+}
+
+/// `rig check` validates the model-dependent timestep bound too, and its suggested timestep
+/// passes.
+#[test]
+fn check_enforces_nutation_timestep_bound_and_suggestion_passes() {
+    for f in ["paper-positional-phase0", "paper-positional-phase90"] {
+        let o = rig(&["check", &repo(&format!("scenarios/{f}.toml")).display().to_string()]);
+        assert_eq!(o.status.code(), Some(0), "{f}: {}", stderr(&o));
+    }
+    // A faster rotor (Ω = 5000 rad/s → ω_n ≈ 250 rad/s) at the default 2 ms: ω_n·dt ≈ 0.5004.
+    let o = rig(&["check", &phase0(), "--set", "gyro.rotor_speed_rad_s=5000"]);
+    let err = stderr(&o);
+    println!("{err}");
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    let suggested = err.split("sim.timestep_s = ").last().unwrap().trim();
+    let o = rig(&["check", &phase0(), "--set", "gyro.rotor_speed_rad_s=5000", "--set", &format!("sim.timestep_s={suggested}")]);
+    assert_eq!(o.status.code(), Some(0), "suggested timestep {suggested} fails: {}", stderr(&o));
+}
+
+/// Bad input leaves existing outputs of the same name byte-identical and adds no file.
+#[test]
+fn bad_input_does_not_touch_existing_outputs() {
+    let dir = out_dir("cli-no-clobber");
+    let json = dir.join("paper-positional-phase0.json");
+    let rrd = dir.join("paper-positional-phase0.rrd");
+    std::fs::write(&json, b"{\"previous\": true}").unwrap();
+    std::fs::write(&rrd, b"previous recording").unwrap();
+    let before = listing(&dir);
+    for sets in [["--set", "sim.timestep_s=0.02"], ["--set", "sim.settle_s=1e9"], ["--set", "sim.model_path=missing.xml"]] {
+        let p = phase0();
+        let mut args = vec!["run", "--scenario", p.as_str(), "--out", dir.to_str().unwrap()];
+        args.extend_from_slice(&sets);
+        let o = rig(&args);
+        assert_eq!(o.status.code(), Some(2), "{sets:?}: {}", stderr(&o));
+    }
+    assert_eq!(listing(&dir), before);
+    assert_eq!(std::fs::read(&json).unwrap(), b"{\"previous\": true}");
+    assert_eq!(std::fs::read(&rrd).unwrap(), b"previous recording");
+}
+
+/// The physical divergence of SPEC §3.2: positional correction (the paper's ε = 0.1 1/s) with
+/// frictionless gimbal bearings makes the nutation grow at +ε/2. A rate kick k = 0.05 rad/s
+/// about the inner axis starts it at β₀ = k/ω_n; with sim.max_tilt_deg = 1 the run must stop
+/// near t = ln(β_max/β₀)/(ε/2) ≈ 76 s, with exit 3, a message with the simulated time, and a
+/// kept, decodable recording and summary marked diverged.
+#[test]
+fn undamped_nutation_under_positional_correction_diverges_with_exit_3() {
+    let dir = out_dir("cli-diverge");
+    let o = rig(&[
+        "run", "--scenario", &phase0(), "--out", dir.to_str().unwrap(), "--json",
+        "--set", "name=diverge",
+        "--set", "motion.pitch_amplitude_deg=0", "--set", "motion.roll_amplitude_deg=0",
+        "--set", "gyro.outer_damping_n_m_s_rad=0", "--set", "gyro.inner_damping_n_m_s_rad=0",
+        "--set", "gyro.nutation_kick_rad_s=0.05", "--set", "sim.max_tilt_deg=1", "--set", "sim.settle_s=5",
+    ]);
+    let err = stderr(&o);
+    println!("{err}");
+    assert_eq!(o.status.code(), Some(3), "{err}");
+    // stdout: exactly the summary JSON (SPEC §5), equal to the file written.
+    let printed: Value = serde_json::from_slice(&o.stdout).expect("stdout is one JSON object");
+    let s = read_json(&dir.join("diverge.json"));
+    assert_eq!(printed, s);
+    assert_eq!(s["diverged"], true);
+    assert_eq!(s["interrupted"], false);
+    let t = s["diverged_at_s"].as_f64().unwrap();
+    assert!(err.contains(&format!("diverged at t = {t:.3} s")), "{err}");
+    assert!(s["divergence_reason"].as_str().unwrap().contains("sim.max_tilt_deg"));
+    let wn = s["model"]["nutation_rad_s"].as_f64().unwrap();
+    let predicted = (1f64.to_radians() / (0.05 / wn)).ln() / 0.05;
+    println!("diverged at {t} s, linear theory {predicted} s");
+    // 20% (issue 2's tolerance for the growth rate): the controller's one-sample delay
+    // τ = 1.5·dt scales the rate by cos(ω_n τ) = 0.93 at dt = 2 ms, and near 1° the growth
+    // is no longer exactly linear.
+    assert!((t - predicted).abs() < 0.2 * predicted, "diverged at {t} s, predicted {predicted} s");
+    assert!(s["sim_time_s"].as_f64().unwrap() < 300.0);
+    let rrd = PathBuf::from(s["recording"].as_str().unwrap());
+    let contents = record::read_back(&rrd).expect("recording decodes");
+    let rows = contents.temporal_rows["/tilt/beta_deg"];
+    // One row per observation at 50 Hz up to t, plus the initial one.
+    assert_eq!(rows, (t * 50.0).round() as usize + 1, "rows {rows}");
+    assert_eq!(listing(&dir), vec!["diverge.json", "diverge.rrd"], "temporary files left");
+}
+
+/// Starts a long run, waits until it is stepping, sends `sig` after ~1 s, and checks the clean
+/// stop: exit 128 + sig, summary with interrupted = true and partial estimates, the recording
+/// flushed, renamed and decodable, no temporary file left.
+fn interrupt_with(sig: i32, name: &str) {
+    let dir = out_dir(name);
+    let child = Command::new(RIG)
+        .args([
+            "run", "--scenario", &phase0(), "--out", dir.to_str().unwrap(),
+            "--set", &format!("name={name}"), "--set", "sim.duration_s=100000", "--set", "sim.settle_s=5",
+        ])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let partial = dir.join(format!("{name}.rrd.partial"));
+    let start = Instant::now();
+    while !partial.exists() {
+        assert!(start.elapsed() < Duration::from_secs(30), "run did not start");
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    std::thread::sleep(Duration::from_secs(1));
+    // SAFETY: kill(2) on our own child's pid.
+    assert_eq!(unsafe { libc::kill(child.id() as i32, sig) }, 0);
+    let o = child.wait_with_output().unwrap();
+    let err = stderr(&o);
+    println!("{err}");
+    assert_eq!(o.status.code(), Some(128 + sig), "{err}");
+    let s = read_json(&dir.join(format!("{name}.json")));
+    assert_eq!(s["interrupted"], true);
+    assert_eq!(s["diverged"], false);
+    let t = s["sim_time_s"].as_f64().unwrap();
+    assert!(t > 5.0 && t < 100000.0, "sim_time_s {t}");
+    assert!(err.contains(&format!("at t = {t:.3} s")), "{err}");
+    // Partial estimates over what ran (≥ 1 s of wall time is ≫ the 5 s settle at ~180× real time).
+    assert!(s["drift_deg_per_h"].as_f64().is_some(), "no partial drift estimate");
+    assert!(s["tilt_amplitude_deg"].as_f64().is_some());
+    let rrd = dir.join(format!("{name}.rrd"));
+    assert_eq!(s["recording"].as_str().unwrap(), rrd.display().to_string());
+    let contents = record::read_back(&rrd).expect("recording decodes");
+    let rows = contents.temporal_rows["/tilt/beta_deg"];
+    assert_eq!(rows, (t * 50.0).round() as usize + 1, "recording not flushed to the stop: {rows} rows");
+    assert!(contents.static_entities.contains("/context/summary"));
+    assert_eq!(listing(&dir), vec![format!("{name}.json"), format!("{name}.rrd")], "temporary files left");
+}
+
+#[test]
+fn sigint_stops_cleanly_with_partial_results() {
+    interrupt_with(libc::SIGINT, "cli-sigint");
+}
+
+#[test]
+fn sigterm_stops_cleanly_with_partial_results() {
+    interrupt_with(libc::SIGTERM, "cli-sigterm");
+}
+
+/// Determinism: two runs of the same scenario in separate processes print byte-identical
+/// summaries once wall_time_s is removed (MuJoCo steps single-threaded on the same inputs;
+/// the rig uses no clock, random number or thread in the dynamics).
+#[test]
+fn repeated_runs_give_byte_identical_summary_numbers() {
+    let dir = out_dir("cli-determinism");
+    let mut texts = Vec::new();
+    for k in 0..2 {
+        let out = dir.join(format!("run{k}"));
+        let o = rig(&[
+            "run", "--scenario", &phase0(), "--out", out.to_str().unwrap(), "--json", "--no-record",
+            "--set", "sim.duration_s=120", "--set", "sensor.kind=pendulum",
+        ]);
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        let mut v: Value = serde_json::from_slice(&o.stdout).unwrap();
+        assert!(v["wall_time_s"].as_f64().unwrap() > 0.0);
+        v.as_object_mut().unwrap().remove("wall_time_s");
+        // The file written holds the same numbers.
+        let mut f = read_json(&out.join("paper-positional-phase0.json"));
+        f.as_object_mut().unwrap().remove("wall_time_s");
+        assert_eq!(f, v);
+        texts.push(serde_json::to_string(&v).unwrap());
+    }
+    println!("{}", texts[0]);
+    assert_eq!(texts[0], texts[1], "summaries differ between identical runs");
+}
