@@ -1,0 +1,242 @@
+//! Numerical verification (issue 7): each test is named for the law it checks.
+
+mod common;
+use common::{out_dir, rel, run, scenario};
+use gyro_rig::drift;
+use gyro_rig::motion::DeckMotion;
+use gyro_rig::plant::{BUILTIN_MODEL, Plant};
+use mujoco_rs::prelude::*;
+use nalgebra::{Matrix3, Vector3};
+
+/// Still deck, correction on, no vehicle motion, no Earth rate: nothing can turn H in azimuth
+/// on average, so the measured drift must vanish. Bound 0.001 deg/h (issue 7) over 600 s, for
+/// both sensors. A nutation kick (0.05 rad/s about the inner axis) gives the correction loop
+/// something to do: without it H stays exactly level and the test would be trivial.
+#[test]
+fn still_deck_with_correction_has_no_drift() {
+    for sensor in ["ideal", "pendulum"] {
+        let out = run(&scenario(
+            "paper-positional-phase0",
+            &[
+                "motion.pitch_amplitude_deg=0",
+                "motion.roll_amplitude_deg=0",
+                "sim.duration_s=600",
+                "gyro.nutation_kick_rad_s=0.05",
+                "sim.settle_s=5",
+                &format!("sensor.kind={sensor}"),
+            ],
+        ));
+        let s = &out.summary;
+        let drift = s.drift_deg_per_h.unwrap();
+        println!(
+            "still deck, {sensor} sensor: drift {drift:e} deg/h, azimuth swing {:e}°, tilt amplitude {:e}°",
+            s.azimuth_swing_deg.unwrap(),
+            s.tilt_amplitude_deg.unwrap()
+        );
+        // The kick's nutation is still alive in the window (it decays at ≈ 0.5 1/s; settle_s = 5
+        // keeps ~8% of it): the estimate is not taken on an exact fixed point.
+        assert!(s.azimuth_swing_deg.unwrap() > 1e-4);
+        assert!(!s.diverged);
+        assert!(drift.abs() < 1e-3, "{sensor}: still-deck drift {drift} deg/h");
+    }
+}
+
+/// What the free gyro conserves, computed from MjData body by body.
+#[derive(Debug, Clone, Copy)]
+struct Invariants {
+    /// Angular momentum of outer gimbal + housing + rotor + pendulum about the gimbal centre,
+    /// along the outer axis (N·m·s).
+    l_axis: f64,
+    /// |L| of the same system (N·m·s), the scale for l_axis.
+    l_norm: f64,
+    /// Kinetic energy of the gimbal bodies + their gravity potential relative to the gimbal
+    /// centre (J).
+    energy_j: f64,
+    /// The rotor's absolute spin rate about its symmetry axis (rad/s).
+    spin_rad_s: f64,
+}
+
+fn invariants(plant: &mut Plant) -> Invariants {
+    plant.data.forward();
+    let ids = plant.ids.clone();
+    let bodies = [ids.outer_body, ids.housing_body, ids.rotor_body, ids.pendulum_body];
+    let m = plant.model();
+    let mass: Vec<f64> = bodies.iter().map(|&b| m.body_mass()[b]).collect();
+    let inertia: Vec<[f64; 3]> = bodies.iter().map(|&b| m.body_inertia()[b]).collect();
+    let g = -m.opt().gravity[2];
+    let d = &plant.data;
+    let centre = Vector3::from(d.xpos()[ids.instrument_body]);
+    let r_inst = Matrix3::from_row_slice(&d.xmat()[ids.instrument_body]);
+    let axis = r_inst * Vector3::z(); // outer gimbal axis (deck normal)
+    let (mut l, mut energy) = (Vector3::zeros(), 0.0);
+    for (k, &b) in bodies.iter().enumerate() {
+        // 6D velocity at the body's centre of mass, in its principal-inertia frame.
+        let v6 = d.object_velocity(MjtObjBase::mjOBJ_BODY, b, true);
+        let (w, v) = (Vector3::new(v6[0], v6[1], v6[2]), Vector3::new(v6[3], v6[4], v6[5]));
+        let r = Matrix3::from_row_slice(&d.ximat()[b]);
+        let i = Vector3::from(inertia[k]);
+        let com = Vector3::from(d.xipos()[b]);
+        l += r * i.component_mul(&w) + mass[k] * (com - centre).cross(&(r * v));
+        energy += 0.5 * mass[k] * v.norm_squared() + 0.5 * w.dot(&i.component_mul(&w)) + mass[k] * g * (com.z - centre.z);
+    }
+    let r_rotor = Matrix3::from_row_slice(&d.xmat()[ids.rotor_body]);
+    let spin_axis = r_rotor * Vector3::y();
+    let v6 = d.object_velocity(MjtObjBase::mjOBJ_BODY, ids.rotor_body, false);
+    let spin = Vector3::new(v6[0], v6[1], v6[2]).dot(&spin_axis);
+    Invariants { l_axis: l.dot(&axis), l_norm: l.norm(), energy_j: energy, spin_rad_s: spin }
+}
+
+/// Free gyro: no correction, frictionless bearings, undamped pendulum, spin servo removed
+/// (kv = 0: it would exchange energy with the rotor), still deck. The only external torques on
+/// the gimbal system are the bearing reactions perpendicular to the outer axis and gravity on
+/// the pendulum bob, which is horizontal because the outer axis is vertical: so the angular
+/// momentum about the gimbal centre along the outer axis is conserved exactly (the transverse
+/// components are not: the deck's bearings carry them), and so is the energy (kinetic +
+/// gravity potential; the 1e10-armature deck moves by < 1e-12 rad, its work is ~1e-17 J).
+/// The rotor's absolute spin about its symmetry axis is conserved too (axisymmetric, no axial
+/// torque). Runs 60 s at `dt` and returns the largest relative changes seen (every 0.1 s):
+/// (axial momentum / |L|, energy, spin).
+///
+/// Initial state: H tilted 0.3 rad, gimbal rates 0.2 and 0.3 rad/s, pendulum at 0.1 rad, so
+/// that nutation, precession and pendulum swing all exchange momentum and energy.
+fn free_gyro(dt: f64) -> (f64, f64, f64) {
+    let dir = out_dir(&format!("trust-free-gyro-{dt}"));
+    let servo = r#"<velocity name="spin_motor" joint="spin" kv="2e-3"/>"#;
+    assert!(BUILTIN_MODEL.contains(servo), "built-in model's spin servo changed");
+    let xml = dir.join("free_gyro.xml");
+    std::fs::write(&xml, BUILTIN_MODEL.replace(servo, r#"<velocity name="spin_motor" joint="spin" kv="0"/>"#)).unwrap();
+    let sc = scenario(
+        "paper-positional-phase0",
+        &[
+            "correction.mode=none",
+            "motion.pitch_amplitude_deg=0",
+            "motion.roll_amplitude_deg=0",
+            "gyro.outer_damping_n_m_s_rad=0",
+            "gyro.inner_damping_n_m_s_rad=0",
+            "gyro.pendulum_damping_ratio=0",
+            &format!("sim.timestep_s={dt}"),
+            &format!("sim.model_path={:?}", xml.display().to_string()),
+        ],
+    );
+    let motion = DeckMotion::from_scenario(&sc);
+    let mut plant = Plant::new(&sc).unwrap();
+    plant.reset(&motion);
+    let ids = plant.ids.clone();
+    {
+        let qpos = plant.data.qpos_mut();
+        qpos[ids.inner_qpos] = 0.3;
+        qpos[ids.pendulum_qpos] = 0.1;
+    }
+    {
+        let qvel = plant.data.qvel_mut();
+        qvel[ids.inner_dof] = 0.2;
+        qvel[ids.outer_dof] = 0.3;
+    }
+    plant.data.ctrl_mut()[ids.spin_act] = 0.0;
+    let start = invariants(&mut plant);
+    println!("initial: {start:?}");
+    let dt = plant.timestep_s;
+    let n = (60.0 / dt).round() as u64;
+    let (mut dl, mut de, mut ds) = (0.0f64, 0.0f64, 0.0f64);
+    for i in 0..n {
+        let t = i as f64 * dt;
+        plant.set_torques(0.0, 0.0);
+        plant.drive_deck(&motion.joints(t), &motion.joints(t + 0.5 * dt).qdd);
+        plant.step();
+        if (i + 1) % ((0.1 / dt).round() as u64) == 0 {
+            let now = invariants(&mut plant);
+            dl = dl.max((now.l_axis - start.l_axis).abs() / start.l_norm);
+            de = de.max(rel(now.energy_j, start.energy_j));
+            ds = ds.max(rel(now.spin_rad_s, start.spin_rad_s));
+        }
+    }
+    let end = invariants(&mut plant);
+    println!("after 60 s: {end:?}");
+    println!("max relative change over 60 s at dt = {dt} s: L_axis {dl:e} (of |L|), energy {de:e}, spin {ds:e}");
+    assert!(plant.healthy());
+    // The motion is not trivial: the axial momentum is a sizeable part of |L| and the
+    // gimbals really moved.
+    assert!(start.l_axis.abs() > 0.1 * start.l_norm, "{start:?}");
+    assert!((plant.data.qpos()[ids.inner_qpos] - 0.3).abs() > 1e-3);
+    (dl, de, ds)
+}
+
+/// The conservation laws above to 1e-8 relative over 60 s (issue 7), at dt = 1 ms
+/// (ω_n·dt = 0.125). RK4's global error falls as dt⁴; measured at the rig's default 2 ms the
+/// axial momentum is off by 1.9e-8 of |L| (above the bound), so halving dt gives ≈ 16× less,
+/// ≈ 1e-9. The 2 ms run is also used to check that what is measured is truncation error
+/// converging at (at least nearly) RK4's order: halving dt must shrink every error by > 8×
+/// (2³: one order of slack for the pre-asymptotic regime), not roundoff or a modelling leak,
+/// which would not shrink.
+#[test]
+fn free_gyro_conserves_axial_angular_momentum_energy_and_spin() {
+    let coarse = free_gyro(0.002);
+    let (dl, de, ds) = free_gyro(0.001);
+    assert!(dl < 1e-8, "axial angular momentum changed by {dl:e} of |L|");
+    assert!(de < 1e-8, "energy changed by {de:e}");
+    assert!(ds < 1e-8, "rotor spin changed by {ds:e}");
+    let ratios = (coarse.0 / dl, coarse.1 / de, coarse.2 / ds);
+    println!("error ratios 2 ms / 1 ms: {ratios:?}");
+    assert!(ratios.0 > 8.0 && ratios.1 > 8.0 && ratios.2 > 8.0, "not converging at RK4's order: {ratios:?}");
+}
+
+/// Timestep convergence: the paper's Δ = 0 drift changes by < 1% from dt = 2 ms to 1 ms
+/// (issue 7). Also dt = 3.9 ms, ω_n·dt = 0.488, just inside scenario::MAX_OMEGA_DT = 0.5.
+#[test]
+fn paper_drift_converges_in_timestep() {
+    let drift = |dt: &str| {
+        let out = run(&scenario("paper-positional-phase0", &[&format!("sim.timestep_s={dt}")]));
+        (out.summary.drift_deg_per_h.unwrap(), out.summary.model.nutation_dt)
+    };
+    let (d1, x1) = drift("0.001");
+    let (d2, x2) = drift("0.002");
+    let (d4, x4) = drift("0.0039");
+    println!(
+        "drift at dt 1 ms (ω_n·dt {x1:.3}): {d1}, 2 ms ({x2:.3}): {d2} (rel {:e}), 3.9 ms ({x4:.3}): {d4} (rel {:e})",
+        rel(d2, d1),
+        rel(d4, d1)
+    );
+    assert!(rel(d2, d1) < 0.01, "drift {d2} at 2 ms vs {d1} at 1 ms");
+    // At the bound itself the drift must still be within the same 1%: the bound is safe.
+    assert!(rel(d4, d1) < 0.01, "drift {d4} at 3.9 ms (ω_n·dt = {x4}) vs {d1} at 1 ms");
+}
+
+/// The drift estimator on synthetic signals sampled like the rig (50 Hz): a known slope plus
+/// oscillations at the frequencies it fits (σ, 2σ; and the Schuler frequency in integral
+/// modes). Least squares with the exact model recovers the slope up to rounding: 1e-6
+/// relative (issue 7).
+#[test]
+fn drift_estimator_recovers_known_slope() {
+    let sigma = 1.0;
+    let slope = -2.523e-5; // rad/s = −5.20 deg/h
+    let fs = 50.0;
+    let period = 2.0 * std::f64::consts::PI / sigma;
+    // Rolling case: 300 s, settle 30 s.
+    let t: Vec<f64> = (0..=(300.0 * fs) as usize).map(|k| k as f64 / fs).collect();
+    let alpha: Vec<f64> = t
+        .iter()
+        .map(|&t| 0.7 + slope * t + 4e-4 * (sigma * t + 0.3).sin() + 1.5e-4 * (2.0 * sigma * t - 1.1).cos())
+        .collect();
+    let beta: Vec<f64> = t.iter().map(|&t| 1.0e-3 * (sigma * t - 0.5).sin() + 2e-5).collect();
+    let w = drift::window(30.0, 300.0, Some(period));
+    let e = drift::estimate(&t, &alpha, &beta, w, Some(sigma), None).unwrap();
+    println!("rolling: slope {} vs {slope}: rel {:e}; tilt {} vs 1e-3", e.drift_rad_s, rel(e.drift_rad_s, slope), e.tilt_amplitude_rad);
+    assert!(rel(e.drift_rad_s, slope) < 1e-6);
+    assert!(rel(e.tilt_amplitude_rad, 1.0e-3) < 1e-6);
+
+    // Integral mode: a Schuler oscillation of 0.05° on top, 12 000 s (> 2 Schuler periods).
+    let ws = 2.0 * std::f64::consts::PI / gyro_rig::units::schuler_period_s();
+    let t: Vec<f64> = (0..=(12_000.0 * fs) as usize).map(|k| k as f64 / fs).collect();
+    let slope = 1.0e-7;
+    let alpha: Vec<f64> =
+        t.iter().map(|&t| -0.2 + slope * t + 8.7e-4 * (ws * t + 0.9).sin() + 4e-4 * (sigma * t).sin()).collect();
+    let beta = vec![0.0; t.len()];
+    let w = drift::window(30.0, 12_000.0, Some(period));
+    let e = drift::estimate(&t, &alpha, &beta, w, Some(sigma), Some(ws)).unwrap();
+    println!("schuler: slope {} vs {slope}: rel {:e}", e.drift_rad_s, rel(e.drift_rad_s, slope));
+    assert!(rel(e.drift_rad_s, slope) < 1e-6);
+    // And the plain trend fit, no harmonics, on a pure line.
+    let y: Vec<f64> = t.iter().map(|&t| 3.0 - 4.0e-6 * t).collect();
+    let f = drift::fit_trend(&t, &y, 0.0, 12_000.0, &[]).unwrap();
+    assert!(rel(f.slope, -4.0e-6) < 1e-6 && rel(f.offset, 3.0) < 1e-9);
+}
