@@ -340,6 +340,11 @@ impl Scenario {
             ));
         }
         positive("sim.max_tilt_deg", s.max_tilt_deg)?;
+        if let Some(p) = &s.model_path {
+            if p.is_empty() || p.contains('\0') {
+                return Err(format!("sim.model_path = {p:?} must be a non-empty file path without NUL characters"));
+            }
+        }
         let c = &self.correction;
         non_negative("correction.epsilon_per_s", c.epsilon_per_s)?;
         non_negative("correction.integral_gain", c.integral_gain.per_s2())?;
@@ -409,10 +414,10 @@ impl Scenario {
             modes.push(("integral loop √(k_i/H) (correction.integral_gain)", c.integral_gain.per_s2().sqrt()));
         }
         let dt = self.sim.timestep_s;
-        let (name, w) = modes
-            .into_iter()
-            .filter(|(_, w)| w.is_finite())
-            .fold(("", 0.0f64), |best, m| if m.1 > best.1 { m } else { best });
+        if let Some((name, w)) = modes.iter().find(|(_, w)| !w.is_finite()) {
+            return Err(format!("the {name} = {w} rad/s is not finite: check the [gyro] and model parameters"));
+        }
+        let (name, w) = modes.into_iter().fold(("", 0.0f64), |best, m| if m.1 > best.1 { m } else { best });
         if w * dt > MAX_OMEGA_DT {
             let safe = MAX_OMEGA_DT / w;
             // Rounded down to two significant digits, so the suggestion itself passes.

@@ -62,7 +62,7 @@ const BAD: &[Bad] = &[
     Bad { what: "duration ≤ 0", toml: "[sim]\nduration_s = 0\n", sets: &[], want: &["sim.duration_s = 0", "> 0"] },
     Bad { what: "negative amplitude", toml: "[motion]\npitch_amplitude_deg = -2.0\n", sets: &[], want: &["motion.pitch_amplitude_deg = -2", "≥ 0"] },
     Bad { what: "settle ≥ duration", toml: "[sim]\nduration_s = 60.0\nsettle_s = 60.0\n", sets: &[], want: &["sim.settle_s = 60", "< sim.duration_s = 60"] },
-    Bad { what: "coarse timestep", toml: "[sim]\ntimestep_s = 0.01\n", sets: &[], want: &["sim.timestep_s = 0.01", "nutation", "ω·dt = 1.251 exceeds 0.5", "largest safe timestep"] },
+    Bad { what: "coarse timestep", toml: "[sim]\ntimestep_s = 0.01\n", sets: &[], want: &["sim.timestep_s = 0.01", "nutation", "ω·dt = 1.2510 exceeds 0.5", "largest safe timestep"] },
     Bad { what: "unknown mode", toml: "[correction]\nmode = \"psitional\"\n", sets: &[], want: &["correction.mode", "psitional", "positional"] },
     Bad { what: "unknown sensor", toml: "[sensor]\nkind = \"laser\"\n", sets: &[], want: &["sensor.kind", "laser", "pendulum"] },
     Bad { what: "missing MJCF", toml: "[sim]\nmodel_path = \"no/such/model.xml\"\n", sets: &[], want: &["model no/such/model.xml", "Error opening file"] },
