@@ -4,6 +4,8 @@ use clap::{Args, Parser, Subcommand};
 use gyro_rig::error::{EXIT_DIVERGED, RigError};
 use gyro_rig::compare;
 use gyro_rig::experiment::{self, RunOptions};
+use gyro_rig::interrupt;
+use gyro_rig::plant::Plant;
 use gyro_rig::record::Live;
 use gyro_rig::scenario::{self, Mode, Scenario};
 use gyro_rig::sweep::{self, Param, SweepResult, SweepSpec};
@@ -180,21 +182,51 @@ fn sweep_cmd(a: SweepArgs) -> Result<i32, RigError> {
     Ok(0)
 }
 
-fn load(mode: Option<String>, file: Option<PathBuf>, sets: &[String]) -> Result<Scenario, RigError> {
+/// The scenario and its origin (file name or built-in name) for messages.
+fn load(mode: Option<String>, file: Option<PathBuf>, sets: &[String]) -> Result<(Scenario, String), RigError> {
     match (mode, file) {
-        (_, Some(f)) => Scenario::load(&f, sets),
+        (_, Some(f)) => Ok((Scenario::load(&f, sets)?, f.display().to_string())),
         (m, None) => {
             let m = m.unwrap_or_else(|| "integral".into());
             let mode = Mode::parse(&m).ok_or_else(|| {
                 RigError::input(format!("--mode {m:?}: unknown mode (allowed: {})", experiment::mode_names()))
             })?;
             let (name, text) = scenario::builtin_for_mode(mode)?;
-            let mut s = Scenario::from_toml(text, &format!("built-in scenario {name}"), sets)?;
+            let origin = format!("built-in scenario {name}");
+            let mut s = Scenario::from_toml(text, &origin, sets)?;
             if s.correction.mode != mode && matches!(mode, Mode::None) {
                 s.correction.mode = mode;
             }
-            Ok(s)
+            Ok((s, origin))
         }
+    }
+}
+
+/// Prints a run's summary; the exit code says how it ended (SPEC §5).
+fn finish_run(sum: &gyro_rig::report::Summary, json: bool, out: &std::path::Path, name: &str) -> i32 {
+    if json {
+        println!("{}", serde_json::to_string(sum).expect("summary serialises"));
+    } else {
+        print!("{}", sum.table());
+    }
+    let kept = out.join(format!("{name}.json")).display().to_string();
+    if sum.diverged {
+        eprintln!(
+            "rig: simulation diverged at t = {:.3} s: {}; partial results kept in {kept}",
+            sum.diverged_at_s.unwrap_or(sum.sim_time_s),
+            sum.divergence_reason.as_deref().unwrap_or("unknown reason")
+        );
+        EXIT_DIVERGED
+    } else if sum.interrupted {
+        let sig = interrupt::requested().unwrap_or(0);
+        eprintln!(
+            "rig: interrupted by {} at t = {:.3} s; partial results written to {kept}",
+            interrupt::signal_name(sig),
+            sum.sim_time_s
+        );
+        interrupt::exit_code().unwrap_or(interrupt::EXIT_SIGINT)
+    } else {
+        0
     }
 }
 
@@ -209,19 +241,17 @@ fn main() -> ExitCode {
                 (false, Some(url)) => Some(Live::Connect(url)),
                 _ => None,
             };
-            load(mode, scenario, &sets).and_then(|s| {
-                let opts = RunOptions { out_dir: Some(out), record: !no_record, live, progress: !json };
-                let out = experiment::run(&s, &opts)?;
-                if json {
-                    println!("{}", serde_json::to_string(&out.summary).expect("summary serialises"));
-                } else {
-                    print!("{}", out.summary.table());
-                }
-                Ok(if out.summary.diverged { EXIT_DIVERGED } else { 0 })
+            load(mode, scenario, &sets).and_then(|(s, origin)| {
+                interrupt::install()?;
+                let opts = RunOptions { out_dir: Some(out.clone()), record: !no_record, live, progress: !json };
+                let run = experiment::run(&s, &opts).map_err(|e| scenario::with_origin(&origin, e))?;
+                Ok(finish_run(&run.summary, json, &out, &s.name))
             })
         }
         Command::Compare { scenario, sets, json } => Scenario::load(&scenario, &sets).and_then(|s| {
-            let c = compare::compare(&s)?;
+            interrupt::install()?;
+            let origin = scenario.display().to_string();
+            let c = compare::compare(&s).map_err(|e| scenario::with_origin(&origin, e))?;
             if json {
                 let mut v = serde_json::to_value(&c).expect("comparison serialises");
                 v.as_object_mut().map(|o| o.remove("multibody_summary"));
@@ -236,9 +266,17 @@ fn main() -> ExitCode {
             0
         }),
         Command::Sweep(a) => sweep_cmd(a),
-        Command::Check { file, sets } => Scenario::load(&file, &sets).map(|s| {
-            println!("{}: ok ({}, mode {})", file.display(), s.name, s.correction.mode.as_str());
-            0
+        // Validates the file and everything that depends on the model (MJCF, timestep bound).
+        Command::Check { file, sets } => Scenario::load(&file, &sets).and_then(|s| {
+            let origin = file.display().to_string();
+            let plant = Plant::new(&s).map_err(|e| scenario::with_origin(&origin, e))?;
+            println!(
+                "{origin}: ok ({}, mode {}, ω_n·dt = {:.3})",
+                s.name,
+                s.correction.mode.as_str(),
+                plant.gyro.nutation_rad_s * plant.timestep_s
+            );
+            Ok(0)
         }),
     };
     match result {

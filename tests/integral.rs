@@ -33,7 +33,8 @@ fn integral_drift_vanishes_phase90() {
 
 /// Free Schuler oscillation: still deck, integral loop, H started 0.01° above the level.
 /// Linearised: β̈ = −(k_i/H)·β, so the period is 2π√(R/g) = 84.39 min. Measured from the
-/// zero crossings of β over 1.3 periods; 1% (issue 3). dt = 4 ms: only the slow mode is
+/// zero crossings of β over 1.3 periods; 1% (issue 3). dt = 3.9 ms (ω_n·dt = 0.49, inside the
+/// rig's bound 0.5): only the slow mode is
 /// excited, and the 6 ms sensor delay is 1e-5 of a Schuler period.
 #[test]
 fn free_schuler_oscillation_period() {
@@ -45,7 +46,7 @@ fn free_schuler_oscillation_period() {
             "motion.pitch_amplitude_deg=0",
             "motion.roll_amplitude_deg=0",
             "gyro.initial_tilt_deg=0.01",
-            "sim.timestep_s=0.004",
+            "sim.timestep_s=0.0039",
             "sim.record_hz=1",
             &dur,
         ],
