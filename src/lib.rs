@@ -5,6 +5,7 @@
 //! [`experiment`] runs the pipeline.
 
 pub mod analytic;
+pub mod bench;
 pub mod correction;
 pub mod drift;
 pub mod error;

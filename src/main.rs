@@ -37,6 +37,26 @@ enum Command {
         #[arg(long)]
         no_record: bool,
     },
+    /// Benchmark the rig against the bare MuJoCo step (issue 8).
+    Bench {
+        /// Scenario file (TOML); default: the paper's positional Δ = 0 case.
+        #[arg(long)]
+        scenario: Option<PathBuf>,
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        sets: Vec<String>,
+        /// Print the report as one JSON object on stdout, nothing else.
+        #[arg(long)]
+        json: bool,
+        /// Repetitions (the median is reported).
+        #[arg(long, default_value_t = gyro_rig::bench::DEFAULT_REPS)]
+        reps: usize,
+        /// Simulated time per variant and repetition (s).
+        #[arg(long, default_value_t = gyro_rig::bench::DEFAULT_DURATION_S)]
+        duration_s: f64,
+        /// Skip the two-threads line.
+        #[arg(long)]
+        no_parallel: bool,
+    },
     /// Validate a scenario file without running it.
     Check {
         file: PathBuf,
@@ -75,6 +95,18 @@ fn main() -> ExitCode {
             }
             Ok(if out.summary.diverged { EXIT_DIVERGED } else { 0 })
         }),
+        Command::Bench { scenario, sets, json, reps, duration_s, no_parallel } => {
+            load(Some("positional".into()), scenario, &sets).and_then(|s| {
+                let opts = gyro_rig::bench::BenchOptions { reps, duration_s, parallel: !no_parallel };
+                let r = gyro_rig::bench::run(&s, &opts)?;
+                if json {
+                    println!("{}", serde_json::to_string(&r).expect("bench report serialises"));
+                } else {
+                    print!("{}", r.table());
+                }
+                Ok(0)
+            })
+        }
         Command::Check { file, sets } => Scenario::load(&file, &sets).map(|s| {
             println!("{}: ok ({}, mode {})", file.display(), s.name, s.correction.mode.as_str());
             0

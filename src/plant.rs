@@ -194,6 +194,7 @@ impl Plant {
             Integrator::Rk4 => MjtIntegrator::mjINT_RK4 as i32,
             Integrator::Implicit => MjtIntegrator::mjINT_IMPLICIT as i32,
         };
+        crate::bench::disable_noop_stages(m);
         // Instrument offset z_c along the deck normal; the mast geom is redrawn to match.
         m.body_pos_mut()[ids.instrument_body] = [0.0, 0.0, s.motion.offset_m];
         if let Some(mast) = m.name_to_id(MjtObjBase::mjOBJ_GEOM, "mast") {
