@@ -197,9 +197,17 @@ pub fn rig_loop(s: &Scenario, record: bool) -> Result<Timing, RigError> {
 /// Why (d) is missing, while it is.
 pub const SIMPLIFIED_MISSING: &str = "the simplified-ODE model (module `simplified`) is not in this build";
 
-/// (d) The simplified-ODE model of the same scenario, over the same simulated time.
-/// `None` while the model is not part of the crate. When it lands this is the one call to
-/// wire: time `simplified::run(s)` (or its equivalent) and return its steps and sim time.
+/// (d) The simplified-ODE model of the same scenario, over the same simulated time (it has its
+/// own, larger step, so (d) is compared per simulated second, not per step).
+/// `None` while the model is not part of the crate. When `crate::simplified` lands (the lead's
+/// work-in-progress has `pub fn run(&Scenario) -> SimplifiedOutput` with a `steps` field), the
+/// body becomes:
+/// ```text
+/// let clock = Clock::start();
+/// let out = crate::simplified::run(s);
+/// let (wall_s, cpu_s) = clock.stop();
+/// Some(Ok(Timing { steps: out.steps, sim_s: s.sim.duration_s, wall_s, cpu_s }))
+/// ```
 pub fn simplified_loop(_s: &Scenario) -> Option<Result<Timing, RigError>> {
     None
 }
@@ -318,14 +326,15 @@ pub struct BenchReport {
     /// `null` while the simplified model is missing (see `simplified_missing`).
     pub simplified: Option<VariantReport>,
     pub simplified_missing: Option<String>,
-    /// b/a: median over repetitions of the per-repetition ratio of process-CPU µs per step
+    /// b/a: median over repetitions of the per-repetition ratio of process-CPU time per
+    /// simulated second (= per step: (a) and (b) step the same steps)
     /// (CPU time, so that other users of the shared machine do not enter the ratio; it counts
     /// every thread of the process, rerun's too, so it is never lower than the wall ratio
     /// would be on an idle machine).
     pub ratio_rig_over_bare: f64,
     /// c/a, likewise.
     pub ratio_recording_over_bare: f64,
-    /// d/a, likewise (`null` while d is missing).
+    /// d/a per simulated second (`null` while d is missing).
     pub ratio_simplified_over_bare: Option<f64>,
     /// b/a and c/a from wall time (sensitive to the machine's other load).
     pub ratio_rig_over_bare_wall: f64,
@@ -379,11 +388,13 @@ pub fn run(scenario: &Scenario, opts: &BenchOptions) -> Result<BenchReport, RigE
             par.push(two_runs(&s)?);
         }
     }
-    let ratio = |k: usize| {
-        median(&(0..opts.reps).map(|r| t[k][r].cpu_us_per_step() / t[0][r].cpu_us_per_step()).collect::<Vec<_>>())
-    };
+    // Per simulated second: for (b) and (c) — same steps, same sim time as (a) — this is the
+    // ratio of µs per step; for (d), whose step differs, it is the ratio that means something.
+    let cpu_per_sim = |x: &Timing| x.cpu_s / x.sim_s;
+    let wall_per_sim = |x: &Timing| x.wall_s / x.sim_s;
+    let ratio = |k: usize| median(&(0..opts.reps).map(|r| cpu_per_sim(&t[k][r]) / cpu_per_sim(&t[0][r])).collect::<Vec<_>>());
     let ratio_wall =
-        |k: usize| median(&(0..opts.reps).map(|r| t[k][r].us_per_step() / t[0][r].us_per_step()).collect::<Vec<_>>());
+        |k: usize| median(&(0..opts.reps).map(|r| wall_per_sim(&t[k][r]) / wall_per_sim(&t[0][r])).collect::<Vec<_>>());
     let (bare, rig, recording) = (VariantReport::from(&t[0]), VariantReport::from(&t[1]), VariantReport::from(&t[2]));
     let have_simplified = t[3].len() == opts.reps;
     let simplified = have_simplified.then(|| VariantReport::from(&t[3]));
@@ -457,7 +468,9 @@ impl BenchReport {
             self.ratio_recording_over_bare_wall,
         );
         match (&self.simplified, self.ratio_simplified_over_bare) {
-            (Some(v), Some(r)) => out += &row("(d) simplified ODE", v, r, v.us_per_step / self.bare.us_per_step),
+            (Some(v), Some(r)) => {
+                out += &row("(d) simplified ODE (own step)", v, r, self.bare.sim_s_per_wall_s / v.sim_s_per_wall_s)
+            }
             _ => out += &format!("{:<34} missing: {}\n", "(d) simplified ODE", self.simplified_missing.as_deref().unwrap_or("")),
         }
         out += &format!(
