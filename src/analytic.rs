@@ -102,6 +102,19 @@ pub fn drift_rad_s(m: &LoopModel, r: &Rolling) -> f64 {
     -0.5 * (cs * phi.conj()).re
 }
 
+/// Peak-to-peak of α's oscillation at 2σ (rad): `α̇ = −C·s·φ` has the 2σ part
+/// `½·Re[(C s)^·φ̂·e^{2iσt}]`, so the swing is `|(C s)^|·φ_m/(2σ)`. Bearing damping, left out
+/// here, adds to it in the multibody model.
+pub fn azimuth_swing_rad(m: &LoopModel, r: &Rolling) -> f64 {
+    if r.freq_rad_s <= 0.0 {
+        return 0.0;
+    }
+    let p = Complex::new(0.0, r.freq_rad_s);
+    let (c, g) = (m.c(p), m.g(p));
+    let cs = c * g * p * r.w() / (p + c * g);
+    cs.norm() * r.roll_amp_rad / (2.0 * r.freq_rad_s)
+}
+
 /// Amplitude of β at the rolling frequency (rad).
 pub fn tilt_amplitude_rad(m: &LoopModel, r: &Rolling) -> f64 {
     if r.freq_rad_s <= 0.0 {
@@ -152,4 +165,23 @@ pub fn gimbal_roots(
 pub fn nutation_growth(roots: &[Complex<f64>; 3]) -> (f64, f64) {
     let r = roots.iter().max_by(|a, b| a.im.abs().total_cmp(&b.im.abs())).expect("three roots");
     (r.re, r.im.abs())
+}
+
+/// Apparent drift of a DG from Earth's rotation: the level frame turns about the vertical at
+/// Ω_E·sin(latitude) (anticlockwise seen from above in the north), so α, measured clockwise from
+/// North, grows at +Ω_E·sin(latitude) (rad/s).
+pub fn earth_rate_drift_rad_s(earth_rotation: bool, latitude_rad: f64) -> f64 {
+    if earth_rotation { crate::units::EARTH_RATE_RAD_S * latitude_rad.sin() } else { 0.0 }
+}
+
+/// Schuler period 2π·√(R/g) (s).
+pub fn schuler_period_s() -> f64 {
+    crate::units::schuler_period_s()
+}
+
+/// Tilt of the positional loop on a vehicle moving North at V: the level frame turns at V/R,
+/// the loop holds `s = V/(R·ε)`; with s = β on a steady course, β = V/(R·ε) (rad). (Paper:
+/// β_ск = −V/(Rε), with the opposite sign convention for β.)
+pub fn positional_velocity_tilt_rad(speed_north_m_s: f64, eps_per_s: f64) -> f64 {
+    speed_north_m_s / (crate::units::EARTH_RADIUS_M * eps_per_s)
 }

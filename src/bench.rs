@@ -7,8 +7,8 @@
 //! - (b) **rig**: [`experiment::run`] without recording and without an output directory;
 //! - (c) **recording**: [`experiment::run`] writing the `.rrd` and summary at the scenario's
 //!   `record_hz` into a temporary directory (removed afterwards);
-//! - (d) **simplified**: the simplified-ODE model of the same scenario ([`simplified_loop`]);
-//!   reported as missing while that model is not part of the crate.
+//! - (d) **simplified**: the simplified-ODE model of the same scenario ([`simplified_loop`]),
+//!   compared per simulated second (its step is its own).
 //!
 //! The variants are interleaved inside every repetition (and their order rotates from one
 //! repetition to the next) so that a slow drift of the shared machine's load hits all of them
@@ -195,21 +195,17 @@ pub fn rig_loop(s: &Scenario, record: bool) -> Result<Timing, RigError> {
 }
 
 /// Why (d) is missing, while it is.
-pub const SIMPLIFIED_MISSING: &str = "the simplified-ODE model (module `simplified`) is not in this build";
+pub const SIMPLIFIED_MISSING: &str = "the simplified-ODE model did not run";
 
-/// (d) The simplified-ODE model of the same scenario, over the same simulated time (it has its
-/// own, larger step, so (d) is compared per simulated second, not per step).
-/// `None` while the model is not part of the crate. When `crate::simplified` lands (the lead's
-/// work-in-progress has `pub fn run(&Scenario) -> SimplifiedOutput` with a `steps` field), the
-/// body becomes:
-/// ```text
-/// let clock = Clock::start();
-/// let out = crate::simplified::run(s);
-/// let (wall_s, cpu_s) = clock.stop();
-/// Some(Ok(Timing { steps: out.steps, sim_s: s.sim.duration_s, wall_s, cpu_s }))
-/// ```
-pub fn simplified_loop(_s: &Scenario) -> Option<Result<Timing, RigError>> {
-    None
+/// (d) The simplified-ODE model of the same scenario ([`crate::simplified::run`]), over the
+/// same simulated time. It has its own, larger step, so (d) is compared per simulated second,
+/// not per step. `Option` so that a build without the model reports (d) as missing.
+pub fn simplified_loop(s: &Scenario) -> Option<Result<Timing, RigError>> {
+    let clock = Clock::start();
+    let out = crate::simplified::run(s);
+    let (wall_s, cpu_s) = clock.stop();
+    // simplified::run integrates round(duration / dt) steps of its dt: the duration, to rounding.
+    Some(Ok(Timing { steps: out.steps, sim_s: s.sim.duration_s, wall_s, cpu_s }))
 }
 
 /// Two independent (b) runs, one after the other and then on two threads: (sequential, parallel)

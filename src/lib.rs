@@ -6,6 +6,7 @@
 
 pub mod analytic;
 pub mod bench;
+pub mod compare;
 pub mod correction;
 pub mod drift;
 pub mod error;
@@ -17,6 +18,7 @@ pub mod record;
 pub mod report;
 pub mod scenario;
 pub mod sensor;
+pub mod simplified;
 pub mod units;
 
 pub use error::RigError;
