@@ -70,11 +70,13 @@ pub struct BenchOptions {
     pub duration_s: f64,
     /// Also time two runs on two threads against two sequential runs.
     pub parallel: bool,
+    /// Also measure the rig loop against duration and timestep ([`scaling`]).
+    pub scaling: bool,
 }
 
 impl Default for BenchOptions {
     fn default() -> Self {
-        BenchOptions { reps: DEFAULT_REPS, duration_s: DEFAULT_DURATION_S, parallel: true }
+        BenchOptions { reps: DEFAULT_REPS, duration_s: DEFAULT_DURATION_S, parallel: true, scaling: false }
     }
 }
 
@@ -236,6 +238,51 @@ pub fn load_average() -> f64 {
         .unwrap_or(f64::NAN)
 }
 
+/// One row of the scaling note: the rig loop (b) at one duration and timestep.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct ScalingRow {
+    pub duration_s: f64,
+    pub timestep_s: f64,
+    pub steps: u64,
+    /// Medians over the repetitions.
+    pub wall_s: f64,
+    pub cpu_s: f64,
+    pub cpu_us_per_step: f64,
+}
+
+/// Wall and CPU time of the rig loop (b) against simulated duration (×1, ×2, ×4 at the
+/// scenario's timestep) and against timestep (×½, ×1, ×2 at the base duration): both should
+/// be linear in the number of steps. Repetitions interleave the rows.
+pub fn scaling(s: &Scenario, reps: usize) -> Result<Vec<ScalingRow>, RigError> {
+    let (d, dt) = (s.sim.duration_s, s.sim.timestep_s);
+    let grid = [(d, dt), (2.0 * d, dt), (4.0 * d, dt), (d, 0.5 * dt), (d, 2.0 * dt)];
+    let mut cases = Vec::new();
+    for &(dur, step) in &grid {
+        let mut c = with_duration(s, dur)?;
+        c.sim.timestep_s = step;
+        c.validate().map_err(|e| RigError::input(format!("rig bench --scaling: timestep {step} s: {e}")))?;
+        cases.push(c);
+    }
+    let mut t: Vec<Vec<Timing>> = vec![Vec::new(); cases.len()];
+    for _ in 0..reps.max(1) {
+        for (k, c) in cases.iter().enumerate() {
+            t[k].push(rig_loop(c, false)?);
+        }
+    }
+    Ok(cases
+        .iter()
+        .zip(&t)
+        .map(|(c, t)| ScalingRow {
+            duration_s: c.sim.duration_s,
+            timestep_s: c.sim.timestep_s,
+            steps: t[0].steps,
+            wall_s: median(&t.iter().map(|x| x.wall_s).collect::<Vec<_>>()),
+            cpu_s: median(&t.iter().map(|x| x.cpu_s).collect::<Vec<_>>()),
+            cpu_us_per_step: median(&t.iter().map(Timing::cpu_us_per_step).collect::<Vec<_>>()),
+        })
+        .collect())
+}
+
 /// Median of a non-empty list (mean of the middle two for an even count).
 pub fn median(v: &[f64]) -> f64 {
     let mut v = v.to_vec();
@@ -339,6 +386,8 @@ pub struct BenchReport {
     pub load_average: [f64; 2],
     pub parallel: Option<ParallelReport>,
     pub budget: BudgetReport,
+    /// `rig bench --scaling` only.
+    pub scaling: Option<Vec<ScalingRow>>,
 }
 
 /// The scenario with its duration replaced, validated like a `--set sim.duration_s=…`.
@@ -404,7 +453,9 @@ pub fn run(scenario: &Scenario, opts: &BenchOptions) -> Result<BenchReport, RigE
     let (rb, cb) = (ratio(1), ratio(2));
     let projected = recording.cpu_us_per_step * 1e-6 * (INTEGRAL_RUN_SIM_S / s.sim.timestep_s).round();
     let plant = Plant::new(&s)?;
+    let scaling = if opts.scaling { Some(scaling(&s, opts.reps)?) } else { None };
     Ok(BenchReport {
+        scaling,
         scenario: s.name.clone(),
         integrator: format!("{:?}", s.sim.integrator).to_lowercase(),
         timestep_s: s.sim.timestep_s,
@@ -500,6 +551,17 @@ impl BenchReport {
         if let (Some(p), Some(x)) = (&self.parallel, b.two_job_ok) {
             out += &format!("; 2-job speed-up {:.2} ≥ {} {}", p.speedup, b.two_job_speedup_min, ok(x));
         }
-        out + "\n"
+        out += "\n";
+        if let Some(rows) = &self.scaling {
+            out += "\nscaling of the rig loop (b), median wall and CPU time:\n";
+            out += &format!("{:>12} {:>12} {:>10} {:>10} {:>10} {:>12}\n", "sim s", "dt s", "steps", "wall s", "CPU s", "CPU µs/step");
+            for r in rows {
+                out += &format!(
+                    "{:>12} {:>12} {:>10} {:>10.3} {:>10.3} {:>12.3}\n",
+                    r.duration_s, r.timestep_s, r.steps, r.wall_s, r.cpu_s, r.cpu_us_per_step
+                );
+            }
+        }
+        out
     }
 }

@@ -57,6 +57,9 @@ enum Command {
         /// Skip the two-threads line.
         #[arg(long)]
         no_parallel: bool,
+        /// Also measure wall time against simulated duration and timestep.
+        #[arg(long)]
+        scaling: bool,
     },
     /// Closed form, simplified equations and multibody side by side.
     Compare {
@@ -113,9 +116,9 @@ fn main() -> ExitCode {
             }
             Ok(if out.summary.diverged { EXIT_DIVERGED } else { 0 })
         }),
-        Command::Bench { scenario, sets, json, reps, duration_s, no_parallel } => {
+        Command::Bench { scenario, sets, json, reps, duration_s, no_parallel, scaling } => {
             load(Some("positional".into()), scenario, &sets).and_then(|s| {
-                let opts = gyro_rig::bench::BenchOptions { reps, duration_s, parallel: !no_parallel };
+                let opts = gyro_rig::bench::BenchOptions { reps, duration_s, parallel: !no_parallel, scaling };
                 let r = gyro_rig::bench::run(&s, &opts)?;
                 if json {
                     println!("{}", serde_json::to_string(&r).expect("bench report serialises"));
