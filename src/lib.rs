@@ -6,6 +6,7 @@
 
 pub mod analytic;
 pub mod bench;
+pub mod blueprint;
 pub mod compare;
 pub mod correction;
 pub mod drift;
@@ -14,11 +15,14 @@ pub mod experiment;
 pub mod motion;
 pub mod observe;
 pub mod plant;
+pub mod plot;
 pub mod record;
 pub mod report;
 pub mod scenario;
+pub mod scene;
 pub mod sensor;
 pub mod simplified;
+pub mod sweep;
 pub mod units;
 
 pub use error::RigError;

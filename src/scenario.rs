@@ -32,6 +32,9 @@ pub struct Sim {
     pub integrator: Integrator,
     /// Rate of observation samples (drift fit) and of scalar logging (Hz).
     pub record_hz: f64,
+    /// Rate of 3-D transforms in the recording (Hz): every k-th observation sample is also a
+    /// transform frame, k = max(1, round(record_hz / transform_hz)), so it is capped at record_hz.
+    pub transform_hz: f64,
     /// Initial interval excluded from drift and amplitude estimates (s).
     pub settle_s: f64,
     /// Bound on |β| (deg) beyond which the run is declared diverged.
@@ -214,6 +217,7 @@ impl Default for Sim {
             timestep_s: 0.002,
             integrator: Integrator::Rk4,
             record_hz: 50.0,
+            transform_hz: 25.0,
             settle_s: 30.0,
             max_tilt_deg: 10.0,
             model_path: None,
@@ -332,6 +336,7 @@ impl Scenario {
                 s.timestep_s
             ));
         }
+        positive("sim.transform_hz", s.transform_hz)?;
         non_negative("sim.settle_s", s.settle_s)?;
         if s.settle_s >= s.duration_s {
             return Err(format!(
