@@ -51,6 +51,29 @@ enum Command {
         #[arg(long, value_name = "URL")]
         connect: Option<String>,
     },
+    /// Benchmark the rig against the bare MuJoCo step (issue 8).
+    Bench {
+        /// Scenario file (TOML); default: the paper's positional Δ = 0 case.
+        #[arg(long)]
+        scenario: Option<PathBuf>,
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        sets: Vec<String>,
+        /// Print the report as one JSON object on stdout, nothing else.
+        #[arg(long)]
+        json: bool,
+        /// Repetitions (the median is reported).
+        #[arg(long, default_value_t = gyro_rig::bench::DEFAULT_REPS)]
+        reps: usize,
+        /// Simulated time per variant and repetition (s).
+        #[arg(long, default_value_t = gyro_rig::bench::DEFAULT_DURATION_S)]
+        duration_s: f64,
+        /// Skip the two-threads line.
+        #[arg(long)]
+        no_parallel: bool,
+        /// Also measure wall time against simulated duration and timestep.
+        #[arg(long)]
+        scaling: bool,
+    },
     /// Closed form, simplified equations and multibody side by side.
     Compare {
         #[arg(long)]
@@ -246,6 +269,18 @@ fn main() -> ExitCode {
                 let opts = RunOptions { out_dir: Some(out.clone()), record: !no_record, live, progress: !json };
                 let run = experiment::run(&s, &opts).map_err(|e| scenario::with_origin(&origin, e))?;
                 Ok(finish_run(&run.summary, json, &out, &s.name))
+            })
+        }
+        Command::Bench { scenario, sets, json, reps, duration_s, no_parallel, scaling } => {
+            load(Some("positional".into()), scenario, &sets).and_then(|(s, origin)| {
+                let opts = gyro_rig::bench::BenchOptions { reps, duration_s, parallel: !no_parallel, scaling };
+                let r = gyro_rig::bench::run(&s, &opts).map_err(|e| scenario::with_origin(&origin, e))?;
+                if json {
+                    println!("{}", serde_json::to_string(&r).expect("bench report serialises"));
+                } else {
+                    print!("{}", r.table());
+                }
+                Ok(0)
             })
         }
         Command::Compare { scenario, sets, json } => Scenario::load(&scenario, &sets).and_then(|s| {
