@@ -159,12 +159,12 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError
         let s = sensor.read(&plant);
         let torque = controller.update(s, dt);
         plant.set_torques(torque, latitude_torque);
+        // Deck drive and gravity from the trajectory at mid-step (held over the RK4 step).
+        let (mid, gravity) = motion.joints_and_gravity(t + 0.5 * dt);
         if motion.earth.is_some() {
-            plant.set_gravity(&motion.level(t + 0.5 * dt).gravity_m_s2);
+            plant.set_gravity(&gravity);
         }
-        let now = motion.joints(t);
-        let mid = motion.joints(t + 0.5 * dt);
-        plant.drive_deck(&now, &mid.qdd);
+        plant.drive_deck(&mid, 0.5 * dt);
         plant.step();
         steps += 1;
         if let Some(b) = &bar

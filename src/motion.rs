@@ -111,12 +111,12 @@ impl DeckMotion {
         let v = &s.vehicle;
         let moves = v.speed_m_s != 0.0 || v.profile.iter().any(|g| g.accel_m_s2 != 0.0);
         if moves || v.earth_rotation {
-            self.earth = Some(Earth {
-                radius_m: EARTH_RADIUS_M,
-                g_m_s2: G_M_S2,
-                omega_rad_s: if v.earth_rotation { EARTH_RATE_RAD_S } else { 0.0 },
-                lat0_rad: rad(v.latitude_deg),
-            });
+            self.earth = Some(Earth::new(
+                EARTH_RADIUS_M,
+                G_M_S2,
+                if v.earth_rotation { EARTH_RATE_RAD_S } else { 0.0 },
+                rad(v.latitude_deg),
+            ));
         }
         self
     }
@@ -135,9 +135,17 @@ impl DeckMotion {
 
     /// Desired deck joint state at time `t`.
     pub fn joints(&self, t: f64) -> DeckState {
+        self.joints_and_gravity(t).0
+    }
+
+    /// Desired deck joint state and MuJoCo's gravity vector at `t`, sharing the level frame.
+    pub fn joints_and_gravity(&self, t: f64) -> (DeckState, Vector3<f64>) {
         match &self.earth {
-            None => self.joints_flat(t),
-            Some(e) => self.joints_earth(e, t),
+            None => (self.joints_flat(t), Level::default().gravity_m_s2),
+            Some(e) => {
+                let level = e.level(&self.track(t));
+                (self.joints_earth(&level, t), level.gravity_m_s2)
+            }
         }
     }
 
@@ -165,7 +173,9 @@ impl DeckMotion {
         let lat_dd = a * cp / r;
         let cl = lat.cos();
         // Longitude: ℓ̇ = V sinψ / (R cos λ); for cos ψ ≠ 0 the rhumb line integrates in closed form.
-        let lon = if cp.abs() > 1e-12 {
+        let lon = if sp == 0.0 {
+            0.0
+        } else if cp.abs() > 1e-12 {
             let merc = |l: f64| (std::f64::consts::FRAC_PI_4 + 0.5 * l).tan().ln();
             sp / cp * (merc(lat) - merc(e.lat0_rad))
         } else {
@@ -180,9 +190,8 @@ impl DeckMotion {
     /// rolling centre; hinges from the composed attitude `R = R_level·R_rel` decomposed into
     /// the chain's angles q, with `q̇ = J⁻¹ω` and `q̈ = J⁻¹(ω̇ − J̇q̇)`, J the chain's axes in
     /// the world, ω and ω̇ the deck's angular velocity and acceleration in closed form.
-    fn joints_earth(&self, e: &Earth, t: f64) -> DeckState {
+    fn joints_earth(&self, level: &Level, t: f64) -> DeckState {
         let mut s = DeckState::default();
-        let level = e.level(&self.track(t));
         let (z, zd, zdd) = self.heave.eval(t);
         let up = level.r_level * Vector3::z();
         let p = level.position_m + up * z;
@@ -207,7 +216,7 @@ impl DeckMotion {
         let j = chain_jacobian(&q);
         let j_inv = j.try_inverse().expect("hinge chain away from pitch = ±90°");
         let qd = j_inv * w;
-        let qdd = j_inv * (wd - chain_jdot_qd(&q, &[qd.x, qd.y, qd.z]));
+        let qdd = j_inv * (wd - chain_jdot_qd(&j, &[qd.x, qd.y, qd.z]));
         for k in 0..3 {
             s.q[YAW + k] = q[k];
             s.qd[YAW + k] = qd[k];
@@ -246,9 +255,13 @@ impl DeckMotion {
 
 /// Deck attitude `Rz(−ψ)·Rx(θ)·Ry(φ)` from the three hinge angles of the chain.
 pub fn deck_rotation(yaw: f64, pitch: f64, roll: f64) -> Rotation3<f64> {
-    Rotation3::from_axis_angle(&Vector3::z_axis(), -yaw)
-        * Rotation3::from_axis_angle(&Vector3::x_axis(), pitch)
-        * Rotation3::from_axis_angle(&Vector3::y_axis(), roll)
+    let (sa, ca) = yaw.sin_cos();
+    let (sb, cb) = pitch.sin_cos();
+    let (sc, cc) = roll.sin_cos();
+    let rz = Matrix3::new(ca, sa, 0.0, -sa, ca, 0.0, 0.0, 0.0, 1.0);
+    let rx = Matrix3::new(1.0, 0.0, 0.0, 0.0, cb, -sb, 0.0, sb, cb);
+    let ry = Matrix3::new(cc, 0.0, sc, 0.0, 1.0, 0.0, -sc, 0.0, cc);
+    Rotation3::from_matrix_unchecked(rz * rx * ry)
 }
 
 /// Angular velocity of the deck in the world frame for hinge angles and rates of the chain.
@@ -267,14 +280,15 @@ pub fn gimbal_centre_position(q: &[f64; N_DECK], offset_m: f64) -> Vector3<f64> 
 /// The chain's joint axes in the world for angles q = (yaw, pitch, roll): columns
 /// `−ẑ`, `Rz(−a)·x̂`, `Rz(−a)·Rx(b)·ŷ` (ω = J·q̇).
 pub fn chain_jacobian(q: &[f64; 3]) -> Matrix3<f64> {
-    let r_yaw = Rotation3::from_axis_angle(&Vector3::z_axis(), -q[0]);
-    let r_pitch = r_yaw * Rotation3::from_axis_angle(&Vector3::x_axis(), q[1]);
-    Matrix3::from_columns(&[-Vector3::z(), r_yaw * Vector3::x(), r_pitch * Vector3::y()])
+    // Rz(−a)·x̂ = (cos a, −sin a, 0); Rz(−a)·Rx(b)·ŷ = (sin a cos b, cos a cos b, sin b).
+    let (sa, ca) = q[0].sin_cos();
+    let (sb, cb) = q[1].sin_cos();
+    Matrix3::from_columns(&[-Vector3::z(), Vector3::new(ca, -sa, 0.0), Vector3::new(sa * cb, ca * cb, sb)])
 }
 
-/// J̇·q̇ of the chain: the pitch axis turns with the yaw rate, the roll axis with yaw + pitch.
-pub fn chain_jdot_qd(q: &[f64; 3], qd: &[f64; 3]) -> Vector3<f64> {
-    let j = chain_jacobian(q);
+/// J̇·q̇ of the chain (J from [`chain_jacobian`]): the pitch axis turns with the yaw rate, the
+/// roll axis with yaw + pitch.
+pub fn chain_jdot_qd(j: &Matrix3<f64>, qd: &[f64; 3]) -> Vector3<f64> {
     let (j1, j2, j3) = (j.column(0).into_owned(), j.column(1).into_owned(), j.column(2).into_owned());
     let w_yaw = j1 * qd[0];
     let w_pitch = w_yaw + j2 * qd[1];
@@ -286,7 +300,7 @@ pub fn chain_rates(q: &[f64; 3], qd: &[f64; 3], qdd: &[f64; 3]) -> (Vector3<f64>
     let j = chain_jacobian(q);
     let qd_v = Vector3::new(qd[0], qd[1], qd[2]);
     let qdd_v = Vector3::new(qdd[0], qdd[1], qdd[2]);
-    (j * qd_v, j * qdd_v + chain_jdot_qd(q, qd))
+    (j * qd_v, j * qdd_v + chain_jdot_qd(&j, qd))
 }
 
 /// Angles (yaw, pitch, roll) of the hinge chain for a world attitude `R = Rz(−a)·Rx(b)·Ry(c)`:
@@ -310,6 +324,10 @@ pub struct Earth {
     /// Earth's rotation rate (0 when off).
     pub omega_rad_s: f64,
     pub lat0_rad: f64,
+    /// Earth frame → world at t = 0 (rows: East, North, Up at the start point).
+    m0: Matrix3<f64>,
+    /// Start point in the Earth frame (m).
+    p0_e: Vector3<f64>,
 }
 
 /// Position on the track: latitude, longitude from the start, and rates.
@@ -370,10 +388,10 @@ impl Earth {
         )
     }
 
-    /// Earth frame → world at t = 0 (rows: East, North, Up at the start point).
-    fn m0(&self) -> Matrix3<f64> {
-        let (e, n, u) = Self::enu(self.lat0_rad, 0.0);
-        Matrix3::from_rows(&[e.transpose(), n.transpose(), u.transpose()])
+    pub fn new(radius_m: f64, g_m_s2: f64, omega_rad_s: f64, lat0_rad: f64) -> Earth {
+        let (e, n, u) = Self::enu(lat0_rad, 0.0);
+        let m0 = Matrix3::from_rows(&[e.transpose(), n.transpose(), u.transpose()]);
+        Earth { radius_m, g_m_s2, omega_rad_s, lat0_rad, m0, p0_e: u * radius_m }
     }
 
     fn level(&self, k: &Track) -> Level {
@@ -392,10 +410,11 @@ impl Earth {
             + e * (cl * k.lon_dd))
             * r;
         let w = Vector3::new(0.0, 0.0, self.omega_rad_s);
-        let rot = Rotation3::from_axis_angle(&Vector3::z_axis(), self.omega_rad_s * k.t);
-        let m0 = self.m0();
+        let (sw, cw) = (self.omega_rad_s * k.t).sin_cos();
+        let rot = Rotation3::from_matrix_unchecked(Matrix3::new(cw, -sw, 0.0, sw, cw, 0.0, 0.0, 0.0, 1.0));
+        let m0 = self.m0;
         let to_world = |v: Vector3<f64>| m0 * (rot * v);
-        let p0_e = Self::enu(self.lat0_rad, 0.0).2 * r;
+        let p0_e = self.p0_e;
         let centripetal = w.cross(&w.cross(&p_e));
         let r_level = Rotation3::from_matrix_unchecked(m0 * rot.matrix() * Matrix3::from_columns(&[e, n, u]));
         Level {

@@ -348,20 +348,25 @@ impl Plant {
         self.data.forward();
     }
 
-    /// Writes the deck drive: torque armature·(q̈ (feed-forward, at mid-step) + PD on the
-    /// tracking error at the start of the step), for every deck joint.
+    /// Writes the deck drive for the step [t, t + dt] from the desired state at mid-step
+    /// `t + h`, h = dt/2: torque armature·(q̈_des(t+h) + kp·e + kd·ė), where e, ė are the
+    /// errors the deck would have at mid-step under the feed-forward alone,
+    /// `e = q_des(t+h) − (q + q̇h + ½q̈_des h²)`, `ė = q̇_des(t+h) − (q̇ + q̈_des h)` — one
+    /// trajectory evaluation per step, and exact wherever the acceleration is smooth.
     #[inline]
-    pub fn drive_deck(&mut self, now: &DeckState, mid_qdd: &[f64; N_DECK]) {
+    pub fn drive_deck(&mut self, mid: &DeckState, half_dt_s: f64) {
         let kp = DECK_PD_BANDWIDTH_RAD_S * DECK_PD_BANDWIDTH_RAD_S;
         let kd = 2.0 * DECK_PD_BANDWIDTH_RAD_S;
+        let h = half_dt_s;
         let mut tau = [0.0; N_DECK];
         {
             let qpos = self.data.qpos();
             let qvel = self.data.qvel();
             for k in 0..N_DECK {
-                let e = now.q[k] - qpos[self.ids.deck_qpos[k]];
-                let ed = now.qd[k] - qvel[self.ids.deck_dof[k]];
-                tau[k] = self.deck_ctrl_per_accel[k] * (mid_qdd[k] + kp * e + kd * ed);
+                let (q, qd, a) = (qpos[self.ids.deck_qpos[k]], qvel[self.ids.deck_dof[k]], mid.qdd[k]);
+                let e = mid.q[k] - (q + qd * h + 0.5 * a * h * h);
+                let ed = mid.qd[k] - (qd + a * h);
+                tau[k] = self.deck_ctrl_per_accel[k] * (a + kp * e + kd * ed);
             }
         }
         let ctrl = self.data.ctrl_mut();

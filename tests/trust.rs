@@ -141,7 +141,7 @@ fn free_gyro(dt: f64) -> (f64, f64, f64) {
     for i in 0..n {
         let t = i as f64 * dt;
         plant.set_torques(0.0, 0.0);
-        plant.drive_deck(&motion.joints(t), &motion.joints(t + 0.5 * dt).qdd);
+        plant.drive_deck(&motion.joints(t + 0.5 * dt), 0.5 * dt);
         plant.step();
         if (i + 1) % ((0.1 / dt).round() as u64) == 0 {
             let now = invariants(&mut plant);
