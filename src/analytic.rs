@@ -90,39 +90,34 @@ impl Rolling {
     }
 }
 
-/// Constant drift rate of α (rad/s) of the linearised loop.
-pub fn drift_rad_s(m: &LoopModel, r: &Rolling) -> f64 {
+/// Complex amplitudes at p = iσ of the tilt response β̂ and of the correction rate (C s)^
+/// (= −M/H), or `None` on a still deck.
+fn responses(m: &LoopModel, r: &Rolling) -> Option<(Complex<f64>, Complex<f64>)> {
     if r.freq_rad_s <= 0.0 {
-        return 0.0;
+        return None;
     }
     let p = Complex::new(0.0, r.freq_rad_s);
     let (c, g) = (m.c(p), m.g(p));
+    let beta = -c * g * r.w() / (p + c * g);
     let cs = c * g * p * r.w() / (p + c * g);
-    let phi = Complex::from_polar(r.roll_amp_rad, r.roll_phase_rad);
-    -0.5 * (cs * phi.conj()).re
+    Some((beta, cs))
+}
+
+/// Constant drift rate of α (rad/s) of the linearised loop: `−½·Re[(C s)^·φ̂*]`.
+pub fn drift_rad_s(m: &LoopModel, r: &Rolling) -> f64 {
+    responses(m, r).map_or(0.0, |(_, cs)| -0.5 * (cs * Complex::from_polar(r.roll_amp_rad, r.roll_phase_rad).conj()).re)
 }
 
 /// Peak-to-peak of α's oscillation at 2σ (rad): `α̇ = −C·s·φ` has the 2σ part
 /// `½·Re[(C s)^·φ̂·e^{2iσt}]`, so the swing is `|(C s)^|·φ_m/(2σ)`. Bearing damping, left out
 /// here, adds to it in the multibody model.
 pub fn azimuth_swing_rad(m: &LoopModel, r: &Rolling) -> f64 {
-    if r.freq_rad_s <= 0.0 {
-        return 0.0;
-    }
-    let p = Complex::new(0.0, r.freq_rad_s);
-    let (c, g) = (m.c(p), m.g(p));
-    let cs = c * g * p * r.w() / (p + c * g);
-    cs.norm() * r.roll_amp_rad / (2.0 * r.freq_rad_s)
+    responses(m, r).map_or(0.0, |(_, cs)| cs.norm() * r.roll_amp_rad / (2.0 * r.freq_rad_s))
 }
 
-/// Amplitude of β at the rolling frequency (rad).
+/// Amplitude of β at the rolling frequency (rad), paper eq. (3) generalised: `|β̂|`.
 pub fn tilt_amplitude_rad(m: &LoopModel, r: &Rolling) -> f64 {
-    if r.freq_rad_s <= 0.0 {
-        return 0.0;
-    }
-    let p = Complex::new(0.0, r.freq_rad_s);
-    let (c, g) = (m.c(p), m.g(p));
-    (c * g * r.w() / (p + c * g)).norm()
+    responses(m, r).map_or(0.0, |(beta, _)| beta.norm())
 }
 
 /// Paper eq. (5), positional correction, ideal sensor: `−(A/2)·sin(Δ + γ₁)` (rad/s).

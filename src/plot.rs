@@ -106,20 +106,37 @@ fn draw_xy<DB: DrawingBackend>(
     area.present().map_err(|e| e.to_string())
 }
 
-/// Writes `<stem>.png` and `<stem>.svg` of an x–y chart; returns both paths.
-pub fn xy_chart(stem: &Path, title: &str, x_label: &str, y_label: &str, series: &[Series]) -> Result<Vec<PathBuf>, RigError> {
+/// A figure that can be drawn on any plotters backend.
+trait Figure {
+    fn draw<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> Result<(), String>;
+}
+
+/// Writes `<stem>.png` and `<stem>.svg` of a figure; returns both paths.
+fn write_png_svg(stem: &Path, size: (u32, u32), fig: &impl Figure) -> Result<Vec<PathBuf>, RigError> {
     register_font();
     let png = stem.with_extension("png");
     let svg = stem.with_extension("svg");
-    {
-        let area = BitMapBackend::new(&png, (1000, 600)).into_drawing_area();
-        draw_xy(&area, title, x_label, y_label, series).map_err(|e| err(&png, e))?;
-    }
-    {
-        let area = SVGBackend::new(&svg, (1000, 600)).into_drawing_area();
-        draw_xy(&area, title, x_label, y_label, series).map_err(|e| err(&svg, e))?;
-    }
+    fig.draw(&BitMapBackend::new(&png, size).into_drawing_area()).map_err(|e| err(&png, e))?;
+    fig.draw(&SVGBackend::new(&svg, size).into_drawing_area()).map_err(|e| err(&svg, e))?;
     Ok(vec![png, svg])
+}
+
+struct XyFigure<'a> {
+    title: &'a str,
+    x_label: &'a str,
+    y_label: &'a str,
+    series: &'a [Series<'a>],
+}
+
+impl Figure for XyFigure<'_> {
+    fn draw<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> Result<(), String> {
+        draw_xy(area, self.title, self.x_label, self.y_label, self.series)
+    }
+}
+
+/// Writes `<stem>.png` and `<stem>.svg` of an x–y chart; returns both paths.
+pub fn xy_chart(stem: &Path, title: &str, x_label: &str, y_label: &str, series: &[Series]) -> Result<Vec<PathBuf>, RigError> {
+    write_png_svg(stem, (1000, 600), &XyFigure { title, x_label, y_label, series })
 }
 
 fn color_map(v: f64) -> RGBColor {
@@ -189,6 +206,20 @@ fn draw_heat<DB: DrawingBackend>(
     area.present().map_err(|e| e.to_string())
 }
 
+struct HeatFigure<'a> {
+    title: &'a str,
+    labels: (&'a str, &'a str, &'a str),
+    xs: &'a [f64],
+    ys: &'a [f64],
+    z: &'a [Vec<f64>],
+}
+
+impl Figure for HeatFigure<'_> {
+    fn draw<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> Result<(), String> {
+        draw_heat(area, self.title, self.labels, self.xs, self.ys, self.z)
+    }
+}
+
 /// Writes `<stem>.png` and `<stem>.svg` of a heat map `z[j][i]` over `xs[i]`, `ys[j]`.
 pub fn heat_map(
     stem: &Path,
@@ -198,16 +229,5 @@ pub fn heat_map(
     ys: &[f64],
     z: &[Vec<f64>],
 ) -> Result<Vec<PathBuf>, RigError> {
-    register_font();
-    let png = stem.with_extension("png");
-    let svg = stem.with_extension("svg");
-    {
-        let area = BitMapBackend::new(&png, (1000, 700)).into_drawing_area();
-        draw_heat(&area, title, labels, xs, ys, z).map_err(|e| err(&png, e))?;
-    }
-    {
-        let area = SVGBackend::new(&svg, (1000, 700)).into_drawing_area();
-        draw_heat(&area, title, labels, xs, ys, z).map_err(|e| err(&svg, e))?;
-    }
-    Ok(vec![png, svg])
+    write_png_svg(stem, (1000, 700), &HeatFigure { title, labels, xs, ys, z })
 }

@@ -339,22 +339,21 @@ tilt_multibody_deg,tilt_simplified_deg,tilt_closed_form_deg,azimuth_swing_multib
                 z
             };
             let (kx, ky) = (&self.params[1].key, &self.params[0].key);
-            let mut out = plot::heat_map(
-                &dir.join("sweep-drift-multibody"),
-                &format!("{}: multibody drift (deg/h)", self.scenario),
-                (kx, ky, "drift (deg/h)"),
-                xs,
-                ys,
-                &grid(|r| r.drift_multibody_deg_per_h),
-            )?;
-            out.extend(plot::heat_map(
-                &dir.join("sweep-drift-closed-form"),
-                &format!("{}: closed-form drift (deg/h)", self.scenario),
-                (kx, ky, "drift (deg/h)"),
-                xs,
-                ys,
-                &grid(|r| r.drift_closed_form_deg_per_h),
-            )?);
+            let maps: [(&str, &str, fn(&Row) -> Option<f64>); 2] = [
+                ("multibody", "multibody", |r| r.drift_multibody_deg_per_h),
+                ("closed-form", "closed-form", |r| r.drift_closed_form_deg_per_h),
+            ];
+            let mut out = Vec::new();
+            for (file, what, get) in maps {
+                out.extend(plot::heat_map(
+                    &dir.join(format!("sweep-drift-{file}")),
+                    &format!("{}: {what} drift (deg/h)", self.scenario),
+                    (kx, ky, "drift (deg/h)"),
+                    xs,
+                    ys,
+                    &grid(get),
+                )?);
+            }
             Ok(out)
         }
     }
