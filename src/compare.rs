@@ -5,6 +5,7 @@ use crate::analytic::{self, LoopModel, Rolling};
 use crate::error::RigError;
 use crate::experiment::{self, RunOptions};
 use crate::scenario::{Mode, Scenario};
+use crate::report::pct;
 use crate::simplified;
 use crate::units::{deg, deg_per_h, rad, schuler_period_s};
 use serde::Serialize;
@@ -80,16 +81,6 @@ pub fn compare(s: &Scenario) -> Result<Comparison, RigError> {
 
 fn cell(v: Option<f64>) -> String {
     v.map(|x| format!("{x:.5}")).unwrap_or_else(|| "—".into())
-}
-
-/// Difference of `a` from the reference `b` in percent; blank when `b` is below 1% of `|a|`
-/// (a percentage of a near-zero reference says nothing: read the columns instead).
-fn pct(a: Option<f64>, b: Option<f64>) -> String {
-    match (a, b) {
-        (Some(a), Some(b)) if b != 0.0 && b.abs() >= 0.01 * a.abs() => format!("{:+.1}%", 100.0 * (a - b) / b.abs()),
-        (Some(a), Some(_)) if a != 0.0 => "≫".into(),
-        _ => "".into(),
-    }
 }
 
 impl Comparison {

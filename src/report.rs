@@ -64,6 +64,16 @@ pub struct Summary {
     pub recording: Option<String>,
 }
 
+/// Difference of `a` from the reference `b` in percent; "≫" when `b` is below 1% of `|a|`
+/// (a percentage of a near-zero reference says nothing: read the columns instead).
+pub fn pct(a: Option<f64>, b: Option<f64>) -> String {
+    match (a, b) {
+        (Some(a), Some(b)) if b != 0.0 && b.abs() >= 0.01 * a.abs() => format!("{:+.1}%", 100.0 * (a - b) / b.abs()),
+        (Some(a), Some(_)) if a != 0.0 => "≫".into(),
+        _ => String::new(),
+    }
+}
+
 fn opt(v: Option<f64>, digits: usize) -> String {
     match v {
         Some(x) => format!("{x:.digits$}"),
@@ -75,10 +85,7 @@ impl Summary {
     /// The human-readable table printed by `rig run`.
     pub fn table(&self) -> String {
         let mut s = String::new();
-        let pct = |m: Option<f64>, a: f64| match m {
-            Some(m) if a != 0.0 => format!("{:+.1}%", 100.0 * (m - a) / a.abs()),
-            _ => String::new(),
-        };
+        let pct = |m: Option<f64>, a: f64| pct(m, Some(a));
         s += &format!("scenario  {}  (mode {}, sensor {})\n", self.scenario, self.mode, self.sensor);
         s += &format!(
             "simulated {:.1} s in {} steps of {} s, wall {:.2} s ({:.0}× real time)\n",
