@@ -333,7 +333,3 @@ fn observe(
     o
 }
 
-/// Whether a mode name is known (for CLI messages).
-pub fn mode_names() -> String {
-    Mode::ALL.iter().map(|m| m.as_str()).collect::<Vec<_>>().join(" | ")
-}

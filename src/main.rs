@@ -7,7 +7,7 @@ use gyro_rig::experiment::{self, RunOptions};
 use gyro_rig::interrupt;
 use gyro_rig::plant::Plant;
 use gyro_rig::record::Live;
-use gyro_rig::scenario::{self, Mode, Scenario};
+use gyro_rig::scenario::{self, Scenario};
 use gyro_rig::sweep::{self, Param, SweepResult, SweepSpec};
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -209,19 +209,7 @@ fn sweep_cmd(a: SweepArgs) -> Result<i32, RigError> {
 fn load(mode: Option<String>, file: Option<PathBuf>, sets: &[String]) -> Result<(Scenario, String), RigError> {
     match (mode, file) {
         (_, Some(f)) => Ok((Scenario::load(&f, sets)?, f.display().to_string())),
-        (m, None) => {
-            let m = m.unwrap_or_else(|| "integral".into());
-            let mode = Mode::parse(&m).ok_or_else(|| {
-                RigError::input(format!("--mode {m:?}: unknown mode (allowed: {})", experiment::mode_names()))
-            })?;
-            let (name, text) = scenario::builtin_for_mode(mode)?;
-            let origin = format!("built-in scenario {name}");
-            let mut s = Scenario::from_toml(text, &origin, sets)?;
-            if s.correction.mode != mode && matches!(mode, Mode::None) {
-                s.correction.mode = mode;
-            }
-            Ok((s, origin))
-        }
+        (m, None) => scenario::paper_scenario(m.as_deref().unwrap_or("integral"), sets),
     }
 }
 

@@ -285,6 +285,24 @@ pub fn builtin_for_mode(mode: Mode) -> Result<(&'static str, &'static str), RigE
         .ok_or_else(|| RigError::input(format!("no built-in scenario named {name}")))
 }
 
+/// The paper's scenario for a mode name (`rig run --mode`), with overrides, and its origin
+/// for messages. `none` runs the positional case's deck with the correction off, named
+/// `paper-none-phase0` so it does not overwrite the positional results.
+pub fn paper_scenario(mode_name: &str, sets: &[String]) -> Result<(Scenario, String), RigError> {
+    let mode = Mode::parse(mode_name).ok_or_else(|| {
+        let allowed: Vec<&str> = Mode::ALL.iter().map(|m| m.as_str()).collect();
+        RigError::input(format!("--mode {mode_name:?}: unknown mode (allowed: {})", allowed.join(" | ")))
+    })?;
+    let (name, text) = builtin_for_mode(mode)?;
+    let origin = format!("built-in scenario {name}");
+    let mut pre = Vec::new();
+    if mode == Mode::None {
+        pre = vec!["correction.mode=none".to_string(), "name=paper-none-phase0".to_string()];
+    }
+    pre.extend_from_slice(sets);
+    Ok((Scenario::from_toml(text, &origin, &pre)?, origin))
+}
+
 impl Scenario {
     /// Reads, overrides and validates a scenario file.
     pub fn load(path: &Path, sets: &[String]) -> Result<Scenario, RigError> {
