@@ -14,7 +14,7 @@ use crate::observe::{Observation, Observer};
 use crate::plant::Plant;
 use crate::record::{Context, Live, Recorder};
 use crate::report::{AnalyticSummary, ModelSummary, Summary};
-use crate::scenario::{Mode, Scenario};
+use crate::scenario::Scenario;
 use crate::sensor::Sensor;
 use crate::units::{EARTH_RATE_RAD_S, deg, deg_per_h, rad, schuler_period_s};
 use nalgebra::Rotation3;
