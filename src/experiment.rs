@@ -285,12 +285,13 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError
 }
 
 /// `<name>-azimuth.png/.svg` (α − α₀ with the closed-form line ω·t) and `<name>-tilt.png/.svg`,
-/// in the spirit of the paper's Fig. 2 and 3; at most ~4000 points per curve.
+/// in the spirit of the paper's Fig. 2 and 3; long runs are reduced to the min/max envelope
+/// of 2000 bins (plain decimation would alias the rolling oscillation).
 fn write_plots(dir: &Path, s: &Scenario, samples: &Samples, alpha0: f64, analytic_rad_s: f64) -> Result<(), RigError> {
-    use crate::plot::{PALETTE, Series, Style, xy_chart};
-    let every = (samples.t_s.len() / 4000).max(1);
+    use crate::plot::{PALETTE, Series, Style, min_max_envelope, xy_chart};
     let pick = |f: &dyn Fn(usize) -> f64| -> Vec<(f64, f64)> {
-        (0..samples.t_s.len()).step_by(every).map(|i| (samples.t_s[i], f(i))).collect()
+        let pts: Vec<(f64, f64)> = (0..samples.t_s.len()).map(|i| (samples.t_s[i], f(i))).collect();
+        min_max_envelope(&pts, 2000)
     };
     let alpha = pick(&|i| deg(samples.alpha_rad[i] - alpha0));
     let line = pick(&|i| deg(analytic_rad_s * samples.t_s[i]));

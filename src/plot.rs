@@ -38,6 +38,22 @@ pub struct Series<'a> {
     pub style: Style,
 }
 
+/// Reduces a long series to at most `2·bins` points: per bin, its minimum and maximum in the
+/// order they occur, so the drawn line covers the series' envelope without aliasing.
+pub fn min_max_envelope(points: &[(f64, f64)], bins: usize) -> Vec<(f64, f64)> {
+    if points.len() <= 2 * bins {
+        return points.to_vec();
+    }
+    let per = points.len().div_ceil(bins);
+    let mut out = Vec::with_capacity(2 * bins);
+    for chunk in points.chunks(per) {
+        let lo = chunk.iter().copied().min_by(|a, b| a.1.total_cmp(&b.1)).expect("non-empty chunk");
+        let hi = chunk.iter().copied().max_by(|a, b| a.1.total_cmp(&b.1)).expect("non-empty chunk");
+        if lo.0 <= hi.0 { out.extend([lo, hi]) } else { out.extend([hi, lo]) }
+    }
+    out
+}
+
 fn err(path: &Path, e: impl std::fmt::Display) -> RigError {
     RigError::other(format!("{}: plot: {e}", path.display()))
 }
