@@ -155,3 +155,28 @@ fn closed_form_matches_paper_numbers() {
     assert!(rel(tilt, 1.013e-3) < 5e-3, "{tilt}");
     assert!(rel(tilt, analytic::positional_tilt_amplitude_rad(0.1, &r)) < 1e-12);
 }
+
+/// Issue 2's "done when", through the binary: `rig run --scenario … --json` prints exactly one
+/// JSON object whose drift is within 10% of 5.20 deg/h and whose recording is a valid .rrd
+/// (decoded by rerun's own decoder, with the tilt series at 50 Hz over 300 s).
+#[test]
+fn cli_run_json_prints_one_object_and_a_valid_recording() {
+    let dir = common::out_dir("cli-run-json");
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_rig"))
+        .args(["run", "--scenario"])
+        .arg(common::repo("scenarios/paper-positional-phase0.toml"))
+        .args(["--json", "--out"])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert_eq!(text.trim().lines().count(), 1, "stdout must be one JSON object: {text}");
+    let v: serde_json::Value = serde_json::from_str(text.trim()).unwrap();
+    let drift = v["drift_deg_per_h"].as_f64().unwrap();
+    assert!(rel(drift.abs(), 5.20) < 0.10, "{drift}");
+    let rrd = std::path::PathBuf::from(v["recording"].as_str().unwrap());
+    let contents = gyro_rig::record::read_back(&rrd).expect("valid .rrd");
+    let rows = contents.temporal_rows["plots/tilt/beta_deg"];
+    assert_eq!(rows, 300 * 50 + 1, "one row per observation at 50 Hz plus t = 0");
+}
