@@ -182,7 +182,7 @@ fn temp_out_dir(tag: &str) -> Result<PathBuf, RigError> {
 /// recording and summary at the scenario's rates into a temporary directory (removed after).
 pub fn rig_loop(s: &Scenario, record: bool) -> Result<Timing, RigError> {
     let dir = if record { Some(temp_out_dir("rec")?) } else { None };
-    let opts = RunOptions { out_dir: dir.clone(), record, live: None, progress: false };
+    let opts = RunOptions { out_dir: dir.clone(), record, live: None, progress: false, plots: false };
     let clock = Clock::start();
     let out = experiment::run(s, &opts);
     let (wall_s, cpu_s) = clock.stop();

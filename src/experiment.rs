@@ -32,6 +32,8 @@ pub struct RunOptions {
     pub live: Option<Live>,
     /// Show a progress bar on stderr (only drawn when stderr is a terminal).
     pub progress: bool,
+    /// Write `<name>-azimuth` and `<name>-tilt` PNG/SVG plots into `out_dir`.
+    pub plots: bool,
 }
 
 /// A progress bar on stderr, or `None` when not wanted or stderr is not a terminal.
@@ -277,7 +279,9 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError
     }
     summary.wall_time_s = wall.elapsed().as_secs_f64();
     if let Some(dir) = &opts.out_dir {
-        write_plots(dir, scenario, &samples, ctx.alpha0_rad, ctx.analytic_drift_rad_s)?;
+        if opts.plots {
+            write_plots(dir, scenario, &samples, ctx.alpha0_rad, ctx.analytic_drift_rad_s)?;
+        }
         let json = serde_json::to_string_pretty(&summary).expect("summary serialises");
         write_atomic(&dir.join(format!("{}.json", scenario.name)), json.as_bytes())?;
     }

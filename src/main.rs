@@ -41,6 +41,9 @@ enum Command {
         /// Do not write the rerun recording.
         #[arg(long)]
         no_record: bool,
+        /// Do not write the azimuth/tilt PNG and SVG plots.
+        #[arg(long)]
+        no_plots: bool,
         /// Override sim.record_hz (scalar logging and observation rate, Hz).
         #[arg(long, value_name = "HZ")]
         record_hz: Option<f64>,
@@ -244,7 +247,7 @@ fn finish_run(sum: &gyro_rig::report::Summary, json: bool, out: &std::path::Path
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Run { mode, scenario, mut sets, out, json, no_record, record_hz, spawn, connect } => {
+        Command::Run { mode, scenario, mut sets, out, json, no_record, no_plots, record_hz, spawn, connect } => {
             // --record-hz is sim.record_hz: validated with the scenario like any key.
             sets.extend(record_hz.map(|hz| format!("sim.record_hz={hz:?}")));
             let live = match (spawn, connect) {
@@ -254,7 +257,8 @@ fn main() -> ExitCode {
             };
             load(mode, scenario, &sets).and_then(|(s, origin)| {
                 interrupt::install()?;
-                let opts = RunOptions { out_dir: Some(out.clone()), record: !no_record, live, progress: !json };
+                let opts =
+                    RunOptions { out_dir: Some(out.clone()), record: !no_record, live, progress: !json, plots: !no_plots };
                 let run = experiment::run(&s, &opts).map_err(|e| scenario::with_origin(&origin, e))?;
                 Ok(finish_run(&run.summary, json, &out, &s.name))
             })

@@ -62,7 +62,7 @@ fn bare_and_rig_loops_step_the_same_steps() {
     let a = bench::bare_loop(&s).unwrap();
     let b = bench::rig_loop(&s, false).unwrap();
     let c = bench::rig_loop(&s, true).unwrap();
-    let run = experiment::run(&s, &RunOptions { out_dir: None, record: false, live: None, progress: false }).unwrap();
+    let run = experiment::run(&s, &RunOptions::default()).unwrap();
     assert_eq!(a.steps, 15_500);
     assert_eq!(a.steps, b.steps);
     assert_eq!(a.steps, c.steps);
