@@ -111,6 +111,8 @@ pub struct Estimates {
     pub azimuth_swing_rad: f64,
     /// Mean of β over the window (rad).
     pub tilt_mean_rad: f64,
+    /// Amplitude of β at the Schuler frequency (rad), when the window holds a Schuler period.
+    pub schuler_tilt_amplitude_rad: Option<f64>,
 }
 
 /// Estimates from observed samples of α and β.
@@ -128,9 +130,11 @@ pub fn estimate(
         freqs.push(w);
         freqs.push(2.0 * w);
     }
+    let mut schuler_index = None;
     if let Some(ws) = schuler_rad_s {
         // Only separable from the trend when the window holds at least one Schuler period.
         if (t1 - t0) * ws >= 2.0 * std::f64::consts::PI {
+            schuler_index = Some(freqs.len());
             freqs.push(ws);
         }
     }
@@ -154,6 +158,7 @@ pub fn estimate(
         tilt_amplitude_rad,
         azimuth_swing_rad: fa.detrended_p2p,
         tilt_mean_rad,
+        schuler_tilt_amplitude_rad: schuler_index.map(|k| fb.amplitude(k)),
     })
 }
 

@@ -245,6 +245,7 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError
         tilt_amplitude_deg: est.map(|e| deg(e.tilt_amplitude_rad)),
         azimuth_swing_deg: est.map(|e| deg(e.azimuth_swing_rad)),
         tilt_mean_deg: est.map(|e| deg(e.tilt_mean_rad)),
+        schuler_tilt_amplitude_deg: est.and_then(|e| e.schuler_tilt_amplitude_rad.map(deg)),
         // The compensation torque precesses α at −H·Ω_v/H = −Ω_v; add it back.
         drift_without_compensation_deg_per_h: est.map(|e| {
             deg_per_h(e.drift_rad_s + if latitude_torque != 0.0 { earth_vertical_rate } else { 0.0 })

@@ -42,6 +42,8 @@ pub struct Summary {
     pub tilt_amplitude_deg: Option<f64>,
     pub azimuth_swing_deg: Option<f64>,
     pub tilt_mean_deg: Option<f64>,
+    /// Amplitude of β's Schuler-period oscillation (deg), integral modes over ≥ 1 period.
+    pub schuler_tilt_amplitude_deg: Option<f64>,
     /// Drift with the latitude-compensation torque's precession removed (deg/h): what the
     /// instrument would show without compensation. Equal to the drift when it is off.
     pub drift_without_compensation_deg_per_h: Option<f64>,
@@ -111,6 +113,9 @@ impl Summary {
             pct(self.tilt_amplitude_deg, self.analytic.tilt_amplitude_deg)
         );
         s += &format!("{:<24} {:>14}\n", "azimuth swing (deg)", opt(self.azimuth_swing_deg, 5));
+        if self.schuler_tilt_amplitude_deg.is_some() {
+            s += &format!("{:<24} {:>14}\n", "Schuler tilt ampl. (deg)", opt(self.schuler_tilt_amplitude_deg, 6));
+        }
         if let Some(v) = self.velocity_estimate_m_s {
             s += &format!("{:<24} {:>14.3} {:>14.3}\n", "velocity (m/s)", v, self.true_speed_m_s);
         }

@@ -19,6 +19,8 @@ fn integral_case(phase_deg: f64) {
     assert!(drift.abs() < 0.05, "integral drift {drift} deg/h");
     assert!(swing <= 0.06, "azimuth swing {swing}°");
     assert!(!s.diverged);
+    // The summary reports the Schuler-period tilt oscillation (fitted over the window).
+    assert!(s.schuler_tilt_amplitude_deg.is_some_and(|a| a.is_finite()), "{:?}", s.schuler_tilt_amplitude_deg);
 }
 
 #[test]
@@ -67,6 +69,9 @@ fn free_schuler_oscillation_period() {
     // The oscillation keeps its amplitude (0.01° = 1.745e-4 rad) within 5%: no damping of
     // the slow mode beyond the bearings' (c·β̇ with β̇ ~ 2e-7 rad/s is negligible).
     assert!(rel(amp, 1.745e-4) < 0.05, "amplitude {amp}");
+    // The summary's fitted Schuler amplitude is the same oscillation (0.01°), within 5%.
+    let fitted = out.summary.schuler_tilt_amplitude_deg.unwrap();
+    assert!(rel(fitted, 0.01) < 0.05, "fitted Schuler amplitude {fitted}°");
 }
 
 /// Acceleration 0 → 100 m/s North in 60 s. Positional loop: s = β + a/g and β̇ = −ε s give
