@@ -240,3 +240,34 @@ fn drift_estimator_recovers_known_slope() {
     let f = drift::fit_trend(&t, &y, 0.0, 12_000.0, &[]).unwrap();
     assert!(rel(f.slope, -4.0e-6) < 1e-6 && rel(f.offset, 3.0) < 1e-9);
 }
+
+/// Gimbal rectification (a multibody effect the simplified equations lack): on the paper's
+/// rolling a free gyro (no correction) tilts steadily. The housing, swung about the spin axis
+/// by the roll through the pitched Cardan geometry, needs a torque whose constant part tilts H:
+/// β̇ = b ∝ I_y·θ_m·φ_m·σ²/H. Checked laws, each from two 200-s runs (b = fitted mean tilt
+/// over [10, 200] s divided by the window's mean time; tolerances cover the 2nd-order terms):
+/// b ∝ 1/H (2× rotor speed → ½ b, 5%), b ∝ θ_m (2× → 2b, 5%), b independent of bearing
+/// damping (2%), and the positional loop holds the offset β = b/ε (10%).
+#[test]
+fn gimbal_rectification_tilts_a_free_gyro_as_a_constant_moment() {
+    let tilt_rate = |sets: &[&str]| {
+        let mut all = vec!["correction.mode=none", "sim.duration_s=200", "sim.settle_s=10", "sim.timestep_s=0.0019"];
+        all.extend_from_slice(sets);
+        let out = common::run(&common::scenario("paper-positional-phase0", &all));
+        // β(t) ≈ b·t: the window mean of β over [10, 200] s is b·105 s.
+        out.summary.tilt_mean_deg.unwrap().to_radians() / 105.0
+    };
+    let b = tilt_rate(&[]);
+    println!("free-gyro tilt rate b = {b:e} rad/s");
+    assert!(b.abs() > 1e-6, "no rectified tilt: {b:e}");
+    let b_h2 = tilt_rate(&["gyro.rotor_speed_rad_s=5000"]);
+    assert!(common::rel(b_h2, b / 2.0) < 0.05, "H doubled: {b_h2:e} vs {:e}", b / 2.0);
+    let b_th2 = tilt_rate(&["motion.pitch_amplitude_deg=5.7295780"]);
+    assert!(common::rel(b_th2, 2.0 * b) < 0.05, "θ_m doubled: {b_th2:e} vs {:e}", 2.0 * b);
+    let b_nodamp = tilt_rate(&["gyro.outer_damping_n_m_s_rad=0", "gyro.inner_damping_n_m_s_rad=0"]);
+    assert!(common::rel(b_nodamp, b) < 0.02, "damping off: {b_nodamp:e} vs {b:e}");
+    let pos = common::run(&common::scenario("paper-positional-phase0", &[]));
+    let offset = pos.summary.tilt_mean_deg.unwrap().to_radians();
+    println!("positional tilt offset {offset:e} rad vs b/ε = {:e}", b / 0.1);
+    assert!(common::rel(offset, b / 0.1) < 0.10);
+}
