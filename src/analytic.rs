@@ -180,3 +180,23 @@ pub fn schuler_period_s() -> f64 {
 pub fn positional_velocity_tilt_rad(speed_north_m_s: f64, eps_per_s: f64) -> f64 {
     speed_north_m_s / (crate::units::EARTH_RADIUS_M * eps_per_s)
 }
+
+/// Gimbal rectification (a multibody effect outside the paper's model): the constant tilt rate
+/// of a free gyro on the rolling deck, leading order in θ_m·φ_m (rad/s):
+///
+/// `β̇ = −(θ_m φ_m σ / 2H)·(I_s·σ·cos Δ + c_i·sin Δ)`.
+///
+/// - Inertia term: the roll swings the housing about H (its angle about H ≈ φ), which takes a
+///   torque I_s·φ̈ along H from the outer gimbal. The outer gimbal, free about its own axis
+///   (the deck normal, whose component along H is −θ), can pass no torque about that axis, so
+///   the housing also receives I_s·φ̈·θ across H, about its vertical axis: β̇ = ⟨I_s φ̈ θ⟩/H.
+/// - Damping term: the inner bearing's torque c_i·θ̇ acts about the inner axis, which the roll
+///   tilts by φ out of the horizontal: β̇ = −c_i·⟨θ̇ φ⟩/H. (The outer bearing's relative rate
+///   is d(θφ)/dt, with no constant part.)
+///
+/// Positional correction holds the offset β = β̇/ε; a Schuler-tuned integral loop turns it into
+/// a Schuler oscillation of amplitude β̇/√(g/R) (see README, "Where the models part").
+pub fn rectification_tilt_rate_rad_s(housing_spin_inertia_kg_m2: f64, c_inner: f64, h_n_m_s: f64, r: &Rolling) -> f64 {
+    let (s, d) = (r.freq_rad_s, r.roll_phase_rad);
+    -(r.pitch_amp_rad * r.roll_amp_rad * s / (2.0 * h_n_m_s)) * (housing_spin_inertia_kg_m2 * s * d.cos() + c_inner * d.sin())
+}

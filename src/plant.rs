@@ -64,6 +64,8 @@ pub struct GyroParams {
     pub outer_inertia_kg_m2: f64,
     /// Nutation frequency H/√(I_inner·I_outer) (rad/s).
     pub nutation_rad_s: f64,
+    /// Housing inertia about the spin axis (kg·m²): what the roll swings about H.
+    pub housing_spin_inertia_kg_m2: f64,
     pub outer_damping_n_m_s_rad: f64,
     pub inner_damping_n_m_s_rad: f64,
     pub pendulum_length_m: f64,
@@ -279,6 +281,7 @@ impl Plant {
             inner_inertia_kg_m2: inner_inertia,
             outer_inertia_kg_m2: outer_inertia,
             nutation_rad_s: h / (inner_inertia * outer_inertia).sqrt(),
+            housing_spin_inertia_kg_m2: Self::inertia_about(m, ids.housing_body, Vector3::y()),
             outer_damping_n_m_s_rad: m.dof_damping()[ids.outer_dof],
             inner_damping_n_m_s_rad: m.dof_damping()[ids.inner_dof],
             pendulum_length_m: pend_len,

@@ -271,3 +271,35 @@ fn gimbal_rectification_tilts_a_free_gyro_as_a_constant_moment() {
     println!("positional tilt offset {offset:e} rad vs b/ε = {:e}", b / 0.1);
     assert!(common::rel(offset, b / 0.1) < 0.10);
 }
+
+/// The rectified tilt rate against its leading-order closed form
+/// `−(θ_m φ_m σ/2H)(I_s σ cos Δ + c_i sin Δ)` (src/analytic.rs) at eight roll phases. The
+/// damping term is exact to leading order; the inertia term leaves out the rotor's and the
+/// pendulum's transverse inertia and the finite gimbal angles (second order). Tolerance: 15% of
+/// the closed form's amplitude √(A² + B²).
+#[test]
+fn gimbal_rectification_matches_its_closed_form_at_every_phase() {
+    let s0 = common::scenario("paper-positional-phase0", &[]);
+    let g = gyro_rig::plant::Plant::new(&s0).unwrap().gyro;
+    let r0 = gyro_rig::analytic::Rolling::from_scenario(&s0);
+    let scale = r0.pitch_amp_rad * r0.roll_amp_rad * r0.freq_rad_s / (2.0 * g.h_n_m_s);
+    let amplitude = scale * (g.housing_spin_inertia_kg_m2 * r0.freq_rad_s).hypot(g.inner_damping_n_m_s_rad);
+    for k in 0..8 {
+        let phase = 45.0 * k as f64;
+        let set = format!("motion.roll_phase_deg={phase}");
+        let sc = common::scenario(
+            "paper-positional-phase0",
+            &["correction.mode=none", "sim.duration_s=200", "sim.settle_s=10", "sim.timestep_s=0.0019", &set],
+        );
+        let out = common::run(&sc);
+        let b = out.summary.tilt_mean_deg.unwrap().to_radians() / 105.0;
+        let want = gyro_rig::analytic::rectification_tilt_rate_rad_s(
+            g.housing_spin_inertia_kg_m2,
+            g.inner_damping_n_m_s_rad,
+            g.h_n_m_s,
+            &gyro_rig::analytic::Rolling::from_scenario(&sc),
+        );
+        println!("Δ = {phase}°: multibody {b:e}, closed form {want:e} rad/s");
+        assert!((b - want).abs() < 0.15 * amplitude, "Δ = {phase}°: {b:e} vs {want:e}");
+    }
+}
