@@ -169,6 +169,16 @@ pub fn earth_rate_drift_rad_s(earth_rotation: bool, latitude_rad: f64) -> f64 {
     if earth_rotation { crate::units::EARTH_RATE_RAD_S * latitude_rad.sin() } else { 0.0 }
 }
 
+/// The Earth-rate apparent drift of a scenario (rad/s), zero when the Earth does not turn.
+pub fn scenario_earth_rate_rad_s(s: &Scenario) -> f64 {
+    earth_rate_drift_rad_s(s.vehicle.earth_rotation, rad(s.vehicle.latitude_deg))
+}
+
+/// The part of it the instrument shows: none with latitude compensation.
+pub fn scenario_earth_rate_seen_rad_s(s: &Scenario) -> f64 {
+    if s.correction.latitude_compensation { 0.0 } else { scenario_earth_rate_rad_s(s) }
+}
+
 /// Schuler period 2π·√(R/g) (s).
 pub fn schuler_period_s() -> f64 {
     crate::units::schuler_period_s()

@@ -34,10 +34,8 @@ pub struct Comparison {
 pub fn closed_form(s: &Scenario) -> ModelRow {
     let m = LoopModel::from_scenario(s);
     let r = Rolling::from_scenario(s);
-    let earth = analytic::earth_rate_drift_rad_s(s.vehicle.earth_rotation, rad(s.vehicle.latitude_deg));
-    let earth_seen = if s.correction.latitude_compensation { 0.0 } else { earth };
     ModelRow {
-        drift_deg_per_h: Some(deg_per_h(analytic::drift_rad_s(&m, &r) + earth_seen)),
+        drift_deg_per_h: Some(deg_per_h(analytic::drift_rad_s(&m, &r) + analytic::scenario_earth_rate_seen_rad_s(s))),
         tilt_amplitude_deg: Some(deg(analytic::tilt_amplitude_rad(&m, &r))),
         azimuth_swing_deg: Some(deg(analytic::azimuth_swing_rad(&m, &r))),
         // With the integrator aligned and Schuler-tuned, V̂_N follows the true North speed.
@@ -134,8 +132,7 @@ pub fn analytic_report(s: &Scenario) -> serde_json::Value {
                 / (crate::units::G_M_S2 * (e * e + sg * sg).sqrt()))),
         "positional_velocity_tilt_deg": (positional && e > 0.0).then(|| deg(
             analytic::positional_velocity_tilt_rad(s.vehicle.speed_m_s * rad(s.motion.heading_deg).cos(), e))),
-        "earth_rate_drift_deg_per_h": deg_per_h(analytic::earth_rate_drift_rad_s(
-            s.vehicle.earth_rotation, rad(s.vehicle.latitude_deg))),
+        "earth_rate_drift_deg_per_h": deg_per_h(analytic::scenario_earth_rate_rad_s(s)),
         "schuler_period_s": schuler_period_s(),
         "schuler_period_min": schuler_period_s() / 60.0,
         "velocity_estimate_m_s": row.velocity_estimate_m_s,

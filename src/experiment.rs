@@ -16,7 +16,7 @@ use crate::record::{Context, Live, Recorder};
 use crate::report::{AnalyticSummary, ModelSummary, Summary};
 use crate::scenario::Scenario;
 use crate::sensor::Sensor;
-use crate::units::{EARTH_RATE_RAD_S, deg, deg_per_h, rad, schuler_period_s};
+use crate::units::{deg, deg_per_h, rad, schuler_period_s};
 use nalgebra::Rotation3;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -80,8 +80,8 @@ pub struct RunOutput {
 pub fn analytic_summary(s: &Scenario, pendulum: (f64, f64)) -> AnalyticSummary {
     let loop_model = LoopModel::from_scenario(s);
     let rolling = Rolling::from_scenario(s);
-    let earth = analytic::earth_rate_drift_rad_s(s.vehicle.earth_rotation, rad(s.vehicle.latitude_deg));
-    let earth_seen = if s.correction.latitude_compensation { 0.0 } else { earth };
+    let earth = analytic::scenario_earth_rate_rad_s(s);
+    let earth_seen = analytic::scenario_earth_rate_seen_rad_s(s);
     AnalyticSummary {
         drift_deg_per_h: deg_per_h(analytic::drift_rad_s(&loop_model, &rolling) + earth_seen),
         earth_rate_drift_deg_per_h: deg_per_h(earth),
@@ -117,11 +117,7 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError
     controller.align_velocity(motion.north_speed_m_s(0.0));
     // Latitude compensation: H must turn with the level frame about the vertical at
     // Ω_E·sin(lat); a torque −H·Ω_E·sin(lat) about the inner (≈ East) axis precesses it so.
-    let earth_vertical_rate = if scenario.vehicle.earth_rotation {
-        EARTH_RATE_RAD_S * rad(scenario.vehicle.latitude_deg).sin()
-    } else {
-        0.0
-    };
+    let earth_vertical_rate = analytic::scenario_earth_rate_rad_s(scenario);
     let latitude_torque = if scenario.correction.latitude_compensation {
         -plant.gyro.h_n_m_s * earth_vertical_rate
     } else {

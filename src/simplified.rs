@@ -18,7 +18,7 @@ use crate::analytic::LoopModel;
 use crate::drift::{self, Estimates};
 use crate::motion::{DeckMotion, chain_rates, deck_rotation};
 use crate::scenario::Scenario;
-use crate::units::{EARTH_RADIUS_M, EARTH_RATE_RAD_S, G_M_S2, rad, schuler_period_s};
+use crate::units::{EARTH_RADIUS_M, G_M_S2, rad, schuler_period_s};
 use nalgebra::Vector3;
 
 /// Integration step of the simplified model (s): RK4 at σ·dt = 0.01 for σ = 1 rad/s has a
@@ -72,11 +72,7 @@ impl Model<'_> {
 pub fn run(s: &Scenario) -> SimplifiedOutput {
     let motion = DeckMotion::from_scenario(s);
     let lm = LoopModel::from_scenario(s);
-    let earth_vertical = if s.vehicle.earth_rotation && !s.correction.latitude_compensation {
-        EARTH_RATE_RAD_S * rad(s.vehicle.latitude_deg).sin()
-    } else {
-        0.0
-    };
+    let earth_vertical = crate::analytic::scenario_earth_rate_seen_rad_s(s);
     let model = Model { motion: &motion, eps: lm.eps_per_s, kappa: lm.kappa_per_s2, earth_vertical_rad_s: earth_vertical };
     let dt = match motion.period_s() {
         Some(p) => DT_S.min(p / 100.0),
