@@ -3,7 +3,7 @@
 
   Frames. MuJoCo's world is inertial; at t = 0 it coincides with the local level frame,
   ENU: x East, y North, z Up. The rig drives the deck chain below exactly along a prescribed
-  trajectory (SPEC §3.1): every deck joint has a very large armature (1e10) and is driven by a
+  trajectory (docs/physics.md#exact-deck-motion): every deck joint has a very large armature (1e10) and is driven by a
   feed-forward motor torque armature·q̈_desired plus a small PD term, so the gyro's reactions
   cannot move the deck and every child body feels the true accelerations (a mocap body would
   not: mocap bodies carry no velocity).
@@ -99,7 +99,7 @@
               <!-- Outer gimbal: axis = deck normal. Mass 0.2 kg, inertia about its axis 2e-4
                    kg·m² (a 0.14 m aluminium ring frame). Bearing damping 2e-4 N·m·s/rad: viscous
                    friction of a precision ball-bearing pair with pick-offs; it is what keeps the
-                   nutation stable under positional correction (SPEC §3.2: without it the
+                   nutation stable under positional correction (docs/physics.md#nutation-and-bearing-damping: without it the
                    nutation pair grows at +ε/2). -->
               <body name="outer_gimbal" pos="0 0 0">
                 <joint name="outer" type="hinge" axis="0 0 1" damping="2e-4"/>

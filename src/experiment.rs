@@ -1,22 +1,28 @@
-//! One experiment, the pipeline of named stages:
-//! scenario → motion → plant ⇄ correction → observe → record/report.
+//! One experiment as a pipeline of named stages, each a short function (as MuJoCo's
+//! `mj_forward` is a list of stages):
 //!
-//! Per step: read the sensor → correction torque → deck drive → `mj_step`. At the observation
-//! rate (`sim.record_hz`): `mj_kinematics` → observation → recording buffer → health check.
-//! Observation work never changes the dynamics, so `--no-record` gives identical numbers.
+//! [`set_up`] → [`advance`] (per step: [`control`] → [`drive`] → `mj_step`; at the observation
+//! rate: [`observe_sample`]) → [`estimate`] → [`summarise`] → [`write`].
+//!
+//! The immutable inputs are the scenario and the configured `MjModel`; everything that changes
+//! lives in [`Rig`] (with MuJoCo's `MjData` inside the plant). Observation work never changes the
+//! dynamics, so `--no-record` gives identical numbers.
 
-use crate::analytic::{self, LoopModel, Rolling};
-use crate::correction::Controller;
-use crate::drift;
-use crate::error::RigError;
+use crate::base::error::RigError;
+use crate::base::units::{deg, deg_per_h, rad};
+use crate::config::scenario::{Scenario, SensorKind};
+use crate::estimate::drift::{self, Estimates};
 use crate::motion::{DeckMotion, N_DECK, YAW};
-use crate::observe::{Observation, Observer};
-use crate::plant::Plant;
-use crate::record::{Context, Live, Recorder};
-use crate::report::{AnalyticSummary, ModelSummary, Summary};
-use crate::scenario::Scenario;
-use crate::sensor::Sensor;
-use crate::units::{deg, deg_per_h, rad, schuler_period_s};
+use crate::output::files::write_atomic;
+use crate::output::progress::progress_bar;
+use crate::output::record::{Context, Live, Recorder};
+use crate::output::report::{AnalyticSummary, ModelSummary, Summary};
+use crate::physics::correction::Controller;
+use crate::physics::messages;
+use crate::physics::observe::{Observation, Observer};
+use crate::physics::plant::Plant;
+use crate::physics::sensor::Sensor;
+use crate::theory::analytic::{self, LoopModel, Rolling};
 use nalgebra::Rotation3;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -34,21 +40,6 @@ pub struct RunOptions {
     pub progress: bool,
     /// Write `<name>-azimuth` and `<name>-tilt` PNG/SVG plots into `out_dir`.
     pub plots: bool,
-}
-
-/// A progress bar on stderr, or `None` when not wanted or stderr is not a terminal.
-pub fn progress_bar(len: u64, unit: &str, wanted: bool) -> Option<indicatif::ProgressBar> {
-    use std::io::IsTerminal;
-    if !wanted || !std::io::stderr().is_terminal() {
-        return None;
-    }
-    let bar = indicatif::ProgressBar::new(len);
-    let style = indicatif::ProgressStyle::with_template(&format!(
-        "{{bar:40.cyan/blue}} {{pos}}/{{len}} {unit} ({{per_sec}}, ETA {{eta}})"
-    ))
-    .expect("valid template");
-    bar.set_style(style);
-    Some(bar)
 }
 
 /// Observed time series at the observation rate.
@@ -80,28 +71,68 @@ pub struct RunOutput {
 pub fn analytic_summary(s: &Scenario, pendulum: (f64, f64)) -> AnalyticSummary {
     let loop_model = LoopModel::from_scenario(s);
     let rolling = Rolling::from_scenario(s);
-    let earth = analytic::scenario_earth_rate_rad_s(s);
-    let earth_seen = analytic::scenario_earth_rate_seen_rad_s(s);
     AnalyticSummary {
-        drift_deg_per_h: deg_per_h(analytic::drift_rad_s(&loop_model, &rolling) + earth_seen),
-        earth_rate_drift_deg_per_h: deg_per_h(earth),
+        drift_deg_per_h: deg_per_h(analytic::scenario_drift_rad_s(s, &loop_model)),
+        earth_rate_drift_deg_per_h: deg_per_h(analytic::scenario_earth_rate_rad_s(s)),
         tilt_amplitude_deg: deg(analytic::tilt_amplitude_rad(&loop_model, &rolling)),
-        drift_with_sensor_lag_deg_per_h: (s.sensor.kind == crate::scenario::SensorKind::Pendulum).then(|| {
-            deg_per_h(analytic::drift_rad_s(&loop_model.with_sensor(s.sensor.kind, pendulum), &rolling) + earth_seen)
-        }),
+        drift_with_sensor_lag_deg_per_h: (s.sensor.kind == SensorKind::Pendulum)
+            .then(|| deg_per_h(analytic::scenario_drift_rad_s(s, &loop_model.with_sensor(s.sensor.kind, pendulum)))),
     }
 }
 
-/// Writes `bytes` to `path` through a temporary file and a rename (never half-written).
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), RigError> {
-    let tmp = path.with_extension("partial");
-    std::fs::write(&tmp, bytes).map_err(|e| RigError::other(format!("{}: {e}", tmp.display())))?;
-    std::fs::rename(&tmp, path).map_err(|e| RigError::other(format!("{}: {e}", path.display())))
+/// Why a run stopped before its end.
+#[derive(Debug, Clone, PartialEq)]
+enum Stop {
+    /// Diverged at a time (s), for a reason.
+    Diverged(f64, String),
+    /// SIGINT or SIGTERM.
+    Interrupted,
 }
 
-/// Runs one scenario.
+/// Everything of one run that changes while it runs (MuJoCo's data inside the plant).
+pub struct Rig<'a> {
+    scenario: &'a Scenario,
+    motion: DeckMotion,
+    plant: Plant,
+    sensor: Sensor,
+    controller: Controller,
+    observer: Observer,
+    recorder: Option<Recorder>,
+    analytic: AnalyticSummary,
+    ctx: Context,
+    samples: Samples,
+    /// Timestep (s), number of steps to take, and steps between observation samples.
+    dt_s: f64,
+    n_steps: u64,
+    obs_every: u64,
+    /// Level frame's turn about the vertical Ω_E·sin(lat) (rad/s) and the torque on the inner
+    /// axis that compensates it (N·m; 0 without latitude compensation).
+    earth_vertical_rate_rad_s: f64,
+    latitude_torque_n_m: f64,
+    max_tilt_rad: f64,
+    steps: u64,
+    /// Largest deck tracking error seen at observation times (rad for hinges, m for slides).
+    track_rad: f64,
+    track_m: f64,
+    stop: Option<Stop>,
+    /// Warnings raised during the run (MuJoCo's among them), for the summary.
+    warnings: Vec<String>,
+}
+
+/// Runs one scenario: the pipeline of stages.
 pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError> {
     let wall = Instant::now();
+    let mut rig = set_up(scenario, opts)?;
+    advance(&mut rig, opts.progress)?;
+    let est = estimate(&rig);
+    let summary = summarise(&rig, est.as_ref());
+    write(rig, summary, opts, wall)
+}
+
+/// Stage 1, set up: the deck trajectory, the plant on it at t = 0, sensor, controller, the
+/// closed forms, the first observation and the recording's static context.
+pub fn set_up<'a>(scenario: &'a Scenario, opts: &RunOptions) -> Result<Rig<'a>, RigError> {
+    messages::take(); // a fresh list: nothing left over from an earlier run on this thread
     let motion = DeckMotion::from_scenario(scenario);
     let mut plant = Plant::new(scenario)?;
     let sensor = Sensor::new(scenario.sensor.kind, &plant);
@@ -111,7 +142,6 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError
     let dt = plant.timestep_s;
     let n_steps = (scenario.sim.duration_s / dt).round() as u64;
     let obs_every = ((1.0 / (scenario.sim.record_hz * dt)).round() as u64).max(1);
-    let heading = motion.heading_rad;
     let level0 = motion.level(0.0);
     plant.set_gravity(&level0.gravity_m_s2);
     controller.align_velocity(motion.north_speed_m_s(0.0));
@@ -123,120 +153,161 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError
     } else {
         0.0
     };
-    let max_tilt = rad(scenario.sim.max_tilt_deg);
-
     if let Some(dir) = &opts.out_dir {
         std::fs::create_dir_all(dir).map_err(|e| RigError::other(format!("{}: {e}", dir.display())))?;
     }
     plant.reset(&motion);
     let r_level = level0.r_level;
     let mut observer = Observer::new();
-    let mut samples = Samples::default();
-    let first = observe(&mut observer, &mut plant, &r_level, heading, &sensor, &controller);
+    let first = observe(&mut observer, &mut plant, &r_level, motion.heading_rad, &sensor, &controller);
     let ctx = Context { alpha0_rad: first.alpha_rad, analytic_drift_rad_s: analytic.drift_deg_per_h / deg_per_h(1.0) };
     let file_dir = opts.out_dir.as_deref().filter(|_| opts.record);
-    let mut recorder = match (file_dir, &opts.live) {
+    let recorder = match (file_dir, &opts.live) {
         (None, None) => None,
         (dir, live) => Some(Recorder::create(scenario, &plant, ctx, dir, live.as_ref())?),
     };
-    samples.push(&first);
-    if let Some(r) = recorder.as_mut() {
-        r.push(&first)?;
-        r.push_frame(&plant, &first, &r_level)?;
-    }
+    let mut rig = Rig {
+        scenario,
+        motion,
+        plant,
+        sensor,
+        controller,
+        observer,
+        recorder,
+        analytic,
+        ctx,
+        samples: Samples::default(),
+        dt_s: dt,
+        n_steps,
+        obs_every,
+        earth_vertical_rate_rad_s: earth_vertical_rate,
+        latitude_torque_n_m: latitude_torque,
+        max_tilt_rad: rad(scenario.sim.max_tilt_deg),
+        steps: 0,
+        track_rad: 0.0,
+        track_m: 0.0,
+        stop: None,
+        warnings: Vec::new(),
+    };
+    keep(&mut rig, &first, &r_level)?;
+    Ok(rig)
+}
 
-    let bar = progress_bar(scenario.sim.duration_s.ceil() as u64, "s simulated", opts.progress);
+/// Stage 2, advance: steps the plant to the end of the run, observing at the observation
+/// rate, until the end, a divergence or an interrupt.
+pub fn advance(rig: &mut Rig, progress: bool) -> Result<(), RigError> {
+    let dt = rig.dt_s;
+    let bar = progress_bar(rig.scenario.sim.duration_s.ceil() as u64, "s simulated", progress);
     let bar_every = ((1.0 / dt).round() as u64).max(1);
-    let mut steps = 0u64;
-    // Largest deck tracking error seen at observation times (rad for hinges, m for slides).
-    let (mut track_rad, mut track_m) = (0.0f64, 0.0f64);
-    let mut divergence: Option<(f64, String)> = None;
-    let mut interrupted = false;
-    for i in 0..n_steps {
+    for i in 0..rig.n_steps {
         let t = i as f64 * dt;
-        let s = sensor.read(&plant);
-        let torque = controller.update(s, dt);
-        plant.set_torques(torque, latitude_torque);
-        // Deck drive and gravity from the trajectory at mid-step (held over the RK4 step).
-        let (mid, gravity) = motion.joints_and_gravity(t + 0.5 * dt);
-        if motion.earth.is_some() {
-            plant.set_gravity(&gravity);
-        }
-        plant.drive_deck(&mid, 0.5 * dt);
-        plant.step();
-        steps += 1;
+        control(rig, dt);
+        drive(rig, t, dt);
+        rig.plant.step();
+        rig.steps += 1;
         if let Some(b) = &bar
-            && steps % bar_every == 0
+            && rig.steps % bar_every == 0
         {
-            b.set_position(steps / bar_every);
+            b.set_position(rig.steps / bar_every);
         }
-        if steps % obs_every == 0 || steps == n_steps {
-            plant.wrap_spin();
-            if !plant.healthy() {
-                divergence = Some((plant.time_s(), "non-finite state or MuJoCo bad-acceleration warning".into()));
-                break;
-            }
-            // Time as steps·dt: MuJoCo's accumulated d.time carries rounding (~N·ulp(t)) that
-            // would show up as tracking error on fast-moving slides.
-            let t_now = steps as f64 * dt;
-            let r_level = motion.level(t_now).r_level;
-            let mut o = observe(&mut observer, &mut plant, &r_level, heading, &sensor, &controller);
-            o.t_s = t_now;
-            o.true_speed_m_s = motion.north_speed_m_s(t_now);
-            let want = motion.joints(t_now);
-            let got = plant.deck_q();
-            for k in 0..N_DECK {
-                let e = (want.q[k] - got[k]).abs();
-                if k < YAW { track_m = track_m.max(e) } else { track_rad = track_rad.max(e) }
-            }
-            samples.push(&o);
-            if let Some(r) = recorder.as_mut() {
-                r.push(&o)?;
-                r.push_frame(&plant, &o, &r_level)?;
-            }
-            if o.beta_rad.abs() > max_tilt {
-                divergence = Some((
-                    o.t_s,
-                    format!("|β| = {:.3}° exceeds sim.max_tilt_deg = {}", deg(o.beta_rad.abs()), scenario.sim.max_tilt_deg),
-                ));
-                break;
-            }
-            // SIGINT / SIGTERM (crate::interrupt): stop here, keep what ran.
-            if crate::interrupt::requested().is_some() {
-                interrupted = true;
-                break;
-            }
+        if (rig.steps % rig.obs_every == 0 || rig.steps == rig.n_steps) && observe_sample(rig)?.is_some() {
+            break;
         }
     }
-
     if let Some(b) = bar {
         b.finish_and_clear();
     }
-    let sim_time = steps as f64 * dt;
-    let period = motion.period_s();
-    let window = drift::window(scenario.sim.settle_s, sim_time, period);
-    let schuler = scenario.correction.mode.has_integrator().then(|| 2.0 * std::f64::consts::PI / schuler_period_s());
-    let est = if sim_time > scenario.sim.settle_s {
-        drift::estimate(
-            &samples.t_s,
-            &samples.alpha_rad,
-            &samples.beta_rad,
-            window,
-            period.map(|p| 2.0 * std::f64::consts::PI / p),
-            schuler,
-        )
-    } else {
-        None
+    rig.warnings.extend(messages::take());
+    Ok(())
+}
+
+/// Per step: the sensor reading → the correction law → torques on the gimbal axes.
+#[inline]
+fn control(rig: &mut Rig, dt: f64) {
+    let s = rig.sensor.read(&rig.plant);
+    let torque = rig.controller.update(s, dt);
+    rig.plant.set_torques(torque, rig.latitude_torque_n_m);
+}
+
+/// Per step: deck drive and gravity from the trajectory at mid-step (held over the RK4 step).
+#[inline]
+fn drive(rig: &mut Rig, t: f64, dt: f64) {
+    let (mid, gravity) = rig.motion.joints_and_gravity(t + 0.5 * dt);
+    if rig.motion.earth.is_some() {
+        rig.plant.set_gravity(&gravity);
+    }
+    rig.plant.drive_deck(&mid, 0.5 * dt);
+}
+
+/// At the observation rate: health check, observation, deck tracking, the sample kept and
+/// recorded, the tilt bound and the interrupt flag. Returns why the run stops, if it does.
+fn observe_sample(rig: &mut Rig) -> Result<Option<Stop>, RigError> {
+    rig.plant.wrap_spin();
+    if !rig.plant.healthy() {
+        let stop = Stop::Diverged(rig.plant.time_s(), "non-finite state or MuJoCo bad-acceleration warning".into());
+        rig.stop = Some(stop);
+        return Ok(rig.stop.clone());
+    }
+    // Time as steps·dt: MuJoCo's accumulated d.time carries rounding (~N·ulp(t)) that
+    // would show up as tracking error on fast-moving slides.
+    let t_now = rig.steps as f64 * rig.dt_s;
+    let r_level = rig.motion.level(t_now).r_level;
+    let mut o = observe(&mut rig.observer, &mut rig.plant, &r_level, rig.motion.heading_rad, &rig.sensor, &rig.controller);
+    o.t_s = t_now;
+    o.true_speed_m_s = rig.motion.north_speed_m_s(t_now);
+    let want = rig.motion.joints(t_now);
+    let got = rig.plant.deck_q();
+    for k in 0..N_DECK {
+        let e = (want.q[k] - got[k]).abs();
+        if k < YAW { rig.track_m = rig.track_m.max(e) } else { rig.track_rad = rig.track_rad.max(e) }
+    }
+    keep(rig, &o, &r_level)?;
+    if o.beta_rad.abs() > rig.max_tilt_rad {
+        let why = format!("|β| = {:.3}° exceeds sim.max_tilt_deg = {}", deg(o.beta_rad.abs()), rig.scenario.sim.max_tilt_deg);
+        rig.stop = Some(Stop::Diverged(o.t_s, why));
+    } else if crate::base::interrupt::requested().is_some() {
+        // SIGINT / SIGTERM (crate::base::interrupt): stop here, keep what ran.
+        rig.stop = Some(Stop::Interrupted);
+    }
+    Ok(rig.stop.clone())
+}
+
+/// Keeps an observation: in the samples and, when recording, in the recording.
+fn keep(rig: &mut Rig, o: &Observation, r_level: &Rotation3<f64>) -> Result<(), RigError> {
+    rig.samples.push(o);
+    if let Some(r) = rig.recorder.as_mut() {
+        r.push(o)?;
+        r.push_frame(&rig.plant, o, r_level)?;
+    }
+    Ok(())
+}
+
+/// Stage 3, estimate: drift, amplitudes and swing from the kept samples.
+pub fn estimate(rig: &Rig) -> Option<Estimates> {
+    let s = &rig.samples;
+    let end_s = rig.steps as f64 * rig.dt_s;
+    let integral = rig.scenario.correction.mode.has_integrator();
+    drift::estimate_run(&s.t_s, &s.alpha_rad, &s.beta_rad, rig.scenario.sim.settle_s, end_s, rig.motion.period_s(), integral)
+}
+
+/// Stage 4, summarise: the run's summary (wall time and recording path filled in by [`write`]).
+pub fn summarise(rig: &Rig, est: Option<&Estimates>) -> Summary {
+    let scenario = rig.scenario;
+    let sim_time = rig.steps as f64 * rig.dt_s;
+    let g = rig.plant.gyro;
+    let compensated = rig.latitude_torque_n_m != 0.0;
+    let (diverged_at_s, divergence_reason) = match &rig.stop {
+        Some(Stop::Diverged(t, why)) => (Some(*t), Some(why.clone())),
+        _ => (None, None),
     };
-    let g = plant.gyro;
-    let mut summary = Summary {
+    Summary {
         scenario: scenario.name.clone(),
         mode: scenario.correction.mode.as_str().into(),
         sensor: format!("{:?}", scenario.sensor.kind).to_lowercase(),
         sim_time_s: sim_time,
-        steps,
+        steps: rig.steps,
         wall_time_s: 0.0,
-        timestep_s: dt,
+        timestep_s: rig.dt_s,
         drift_deg_per_h: est.map(|e| deg_per_h(e.drift_rad_s)),
         tilt_amplitude_deg: est.map(|e| deg(e.tilt_amplitude_rad)),
         azimuth_swing_deg: est.map(|e| deg(e.azimuth_swing_rad)),
@@ -244,32 +315,39 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError
         schuler_tilt_amplitude_deg: est.and_then(|e| e.schuler_tilt_amplitude_rad.map(deg)),
         // The compensation torque precesses α at −H·Ω_v/H = −Ω_v; add it back.
         drift_without_compensation_deg_per_h: est.map(|e| {
-            deg_per_h(e.drift_rad_s + if latitude_torque != 0.0 { earth_vertical_rate } else { 0.0 })
+            deg_per_h(e.drift_rad_s + if compensated { rig.earth_vertical_rate_rad_s } else { 0.0 })
         }),
-        velocity_error_m_s: controller.velocity_estimate_m_s().map(|v| v - motion.north_speed_m_s(sim_time)),
-        velocity_estimate_m_s: controller.velocity_estimate_m_s(),
-        true_speed_m_s: motion.north_speed_m_s(sim_time),
-        deck_tracking_error_rad: track_rad,
-        deck_tracking_error_m: track_m,
+        velocity_error_m_s: rig.controller.velocity_estimate_m_s().map(|v| v - rig.motion.north_speed_m_s(sim_time)),
+        velocity_estimate_m_s: rig.controller.velocity_estimate_m_s(),
+        true_speed_m_s: rig.motion.north_speed_m_s(sim_time),
+        deck_tracking_error_rad: rig.track_rad,
+        deck_tracking_error_m: rig.track_m,
         estimation_window_s: est.map(|e| [e.window_s.0, e.window_s.1]),
-        analytic,
+        analytic: rig.analytic.clone(),
         model: ModelSummary {
             h_n_m_s: g.h_n_m_s,
             rotor_speed_rad_s: g.rotor_speed_rad_s,
             nutation_rad_s: g.nutation_rad_s,
-            nutation_dt: g.nutation_rad_s * dt,
+            nutation_dt: g.nutation_rad_s * rig.dt_s,
             pendulum_freq_rad_s: g.pendulum_freq_rad_s,
             pendulum_damping_ratio: g.pendulum_damping_ratio,
             outer_damping_n_m_s_rad: g.outer_damping_n_m_s_rad,
             inner_damping_n_m_s_rad: g.inner_damping_n_m_s_rad,
         },
-        diverged: divergence.is_some(),
-        diverged_at_s: divergence.as_ref().map(|d| d.0),
-        divergence_reason: divergence.map(|d| d.1),
-        interrupted,
+        diverged: diverged_at_s.is_some(),
+        diverged_at_s,
+        divergence_reason,
+        interrupted: rig.stop == Some(Stop::Interrupted),
         recording: None,
-    };
-    if let Some(r) = recorder {
+        warnings: rig.warnings.clone(),
+    }
+}
+
+/// Stage 5, write: closes the recording (with the summary table in it), the plots and the
+/// summary JSON.
+pub fn write(rig: Rig, mut summary: Summary, opts: &RunOptions, wall: Instant) -> Result<RunOutput, RigError> {
+    let scenario = rig.scenario;
+    if let Some(r) = rig.recorder {
         summary.wall_time_s = wall.elapsed().as_secs_f64();
         r.log_text("context/summary", &format!("```\n{}```", summary.table()))?;
         summary.recording = r.finish()?.map(|p| p.display().to_string());
@@ -277,19 +355,19 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError
     summary.wall_time_s = wall.elapsed().as_secs_f64();
     if let Some(dir) = &opts.out_dir {
         if opts.plots {
-            write_plots(dir, scenario, &samples, ctx.alpha0_rad, ctx.analytic_drift_rad_s)?;
+            write_plots(dir, scenario, &rig.samples, rig.ctx.alpha0_rad, rig.ctx.analytic_drift_rad_s)?;
         }
         let json = serde_json::to_string_pretty(&summary).expect("summary serialises");
         write_atomic(&dir.join(format!("{}.json", scenario.name)), json.as_bytes())?;
     }
-    Ok(RunOutput { summary, samples })
+    Ok(RunOutput { summary, samples: rig.samples })
 }
 
 /// `<name>-azimuth.png/.svg` (α − α₀ with the closed-form line ω·t) and `<name>-tilt.png/.svg`,
 /// in the spirit of the paper's Fig. 2 and 3; long runs are reduced to the min/max envelope
 /// of 2000 bins (plain decimation would alias the rolling oscillation).
 fn write_plots(dir: &Path, s: &Scenario, samples: &Samples, alpha0: f64, analytic_rad_s: f64) -> Result<(), RigError> {
-    use crate::plot::{PALETTE, Series, Style, min_max_envelope, xy_chart};
+    use crate::output::plot::{PALETTE, Series, Style, min_max_envelope, xy_chart};
     let pick = |f: &dyn Fn(usize) -> f64| -> Vec<(f64, f64)> {
         let pts: Vec<(f64, f64)> = (0..samples.t_s.len()).map(|i| (samples.t_s[i], f(i))).collect();
         min_max_envelope(&pts, 2000)

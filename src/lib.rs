@@ -1,29 +1,33 @@
 //! gyro-rig: a MuJoCo test rig for a directional gyroscope with horizontal correction on a
-//! rolling deck. Data flows one way:
-//! [`scenario`] → [`motion`] → [`plant`] ⇄ [`correction`] (via [`sensor`]) → [`observe`] →
-//! [`drift`] → [`record`] / [`report`]; [`analytic`] holds the paper's closed forms and
-//! [`experiment`] runs the pipeline.
+//! rolling deck.
+//!
+//! The crate is cut into layers; a module imports only from layers below its own, never
+//! sideways into a layer above, so there is no import cycle:
+//!
+//! ```text
+//!  tools/      compare · sweep · bench          commands built on whole experiments
+//!  experiment  the pipeline: set up → advance → observe → estimate → summarise → write
+//!  output/     record · scene · blueprint · paths · plot · report · files · progress
+//!  physics/    plant (MuJoCo) · sensor · correction · observe · stages
+//!  theory/     analytic (closed forms) · simplified (the paper's ODE) · gains — no MuJoCo
+//!  estimate/   drift: least-squares fits of observed series
+//!  motion/     the prescribed deck and vehicle trajectory over the Earth
+//!  config/     scenario: the TOML description of one experiment, validated
+//!  base/       units · error · interrupt
+//! ```
+//!
+//! `MjModel` is configured once in [`physics::plant::Plant::new`] and not changed afterwards
+//! except for the gravity vector of a moving, curved-Earth run (the one per-step model input,
+//! see [`physics::plant::Plant::set_gravity`]); everything else that changes is `MjData`.
 
-pub mod analytic;
-pub mod bench;
-pub mod blueprint;
-pub mod compare;
-pub mod correction;
-pub mod drift;
-pub mod error;
+pub mod base;
+pub mod config;
+pub mod estimate;
 pub mod experiment;
-pub mod interrupt;
 pub mod motion;
-pub mod observe;
-pub mod plant;
-pub mod plot;
-pub mod record;
-pub mod report;
-pub mod scenario;
-pub mod scene;
-pub mod sensor;
-pub mod simplified;
-pub mod sweep;
-pub mod units;
+pub mod output;
+pub mod physics;
+pub mod theory;
+pub mod tools;
 
-pub use error::RigError;
+pub use base::error::RigError;

@@ -1,14 +1,14 @@
 //! `rig`: the command line. It only parses and dispatches to the library.
 
 use clap::{Args, Parser, Subcommand};
-use gyro_rig::error::{EXIT_DIVERGED, RigError};
-use gyro_rig::compare;
+use gyro_rig::base::error::{EXIT_DIVERGED, RigError};
+use gyro_rig::tools::compare;
 use gyro_rig::experiment::{self, RunOptions};
-use gyro_rig::interrupt;
-use gyro_rig::plant::Plant;
-use gyro_rig::record::Live;
-use gyro_rig::scenario::{self, Scenario};
-use gyro_rig::sweep::{self, Param, SweepResult, SweepSpec};
+use gyro_rig::base::interrupt;
+use gyro_rig::physics::plant::Plant;
+use gyro_rig::output::record::Live;
+use gyro_rig::config::scenario::{self, Scenario};
+use gyro_rig::tools::sweep::{self, Param, SweepResult, SweepSpec};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -54,7 +54,7 @@ enum Command {
         #[arg(long, value_name = "URL")]
         connect: Option<String>,
     },
-    /// Benchmark the rig against the bare MuJoCo step (issue 8).
+    /// Benchmark the rig against the bare MuJoCo step.
     Bench {
         /// Scenario file (TOML); default: the paper's positional Δ = 0 case.
         #[arg(long)]
@@ -65,10 +65,10 @@ enum Command {
         #[arg(long)]
         json: bool,
         /// Repetitions (the median is reported).
-        #[arg(long, default_value_t = gyro_rig::bench::DEFAULT_REPS)]
+        #[arg(long, default_value_t = gyro_rig::tools::bench::DEFAULT_REPS)]
         reps: usize,
         /// Simulated time per variant and repetition (s).
-        #[arg(long, default_value_t = gyro_rig::bench::DEFAULT_DURATION_S)]
+        #[arg(long, default_value_t = gyro_rig::tools::bench::DEFAULT_DURATION_S)]
         duration_s: f64,
         /// Skip the two-threads line.
         #[arg(long)]
@@ -216,8 +216,8 @@ fn load(mode: Option<String>, file: Option<PathBuf>, sets: &[String]) -> Result<
     }
 }
 
-/// Prints a run's summary; the exit code says how it ended (SPEC §5).
-fn finish_run(sum: &gyro_rig::report::Summary, json: bool, out: &std::path::Path, name: &str) -> i32 {
+/// Prints a run's summary; the exit code says how it ended (docs/cli.md#exit-codes).
+fn finish_run(sum: &gyro_rig::output::report::Summary, json: bool, out: &std::path::Path, name: &str) -> i32 {
     if json {
         println!("{}", serde_json::to_string(sum).expect("summary serialises"));
     } else {
@@ -265,8 +265,8 @@ fn main() -> ExitCode {
         }
         Command::Bench { scenario, sets, json, reps, duration_s, no_parallel, scaling } => {
             load(Some("positional".into()), scenario, &sets).and_then(|(s, origin)| {
-                let opts = gyro_rig::bench::BenchOptions { reps, duration_s, parallel: !no_parallel, scaling };
-                let r = gyro_rig::bench::run(&s, &opts).map_err(|e| scenario::with_origin(&origin, e))?;
+                let opts = gyro_rig::tools::bench::BenchOptions { reps, duration_s, parallel: !no_parallel, scaling };
+                let r = gyro_rig::tools::bench::run(&s, &opts).map_err(|e| scenario::with_origin(&origin, e))?;
                 if json {
                     println!("{}", serde_json::to_string(&r).expect("bench report serialises"));
                 } else {

@@ -1,11 +1,10 @@
-//! Correctness of `rig bench` (issue 8): what it measures and what it reports. No timing
+//! Correctness of `rig bench`: what it measures and what it reports. No timing
 //! assertions — speed is judged by the benchmark's own ratios, never by a timed test.
 
 mod common;
 use common::scenario;
-use gyro_rig::bench::{self, BenchOptions};
+use gyro_rig::tools::bench::{self, BenchOptions};
 use gyro_rig::experiment::{self, RunOptions};
-use mujoco_rs::prelude::*;
 use serde_json::Value;
 
 /// Shortest run the paper scenario allows: its settle_s is 30 s and must be < duration_s.
@@ -89,24 +88,3 @@ fn bench_rejects_bad_duration() {
     assert!(bench::run(&base, &BenchOptions { reps: 0, ..Default::default() }).is_err());
 }
 
-/// The speed flags are set only where they are exact no-ops: springs off when nothing has
-/// stiffness (the built-in model), kept on as soon as a joint has a spring.
-#[test]
-fn noop_stages_are_disabled_only_when_they_are_noops() {
-    use mujoco_rs::mujoco_c::mjtDisableBit::{mjDSBL_CLAMPCTRL, mjDSBL_SPRING};
-    let spring = mjDSBL_SPRING as i32;
-    let clamp = mjDSBL_CLAMPCTRL as i32;
-    let mut m = MjModel::from_xml_string(gyro_rig::plant::BUILTIN_MODEL).unwrap();
-    bench::disable_noop_stages(&mut m);
-    assert_ne!(m.opt().disableflags & spring, 0, "built-in model has no springs: spring stage should be off");
-    assert_ne!(m.opt().disableflags & clamp, 0, "built-in model has no ctrl limits: clamping should be off");
-
-    let with_spring = gyro_rig::plant::BUILTIN_MODEL.replace(
-        r#"<joint name="outer" type="hinge" axis="0 0 1" damping="2e-4"/>"#,
-        r#"<joint name="outer" type="hinge" axis="0 0 1" damping="2e-4" stiffness="1e-3"/>"#,
-    );
-    assert_ne!(with_spring, gyro_rig::plant::BUILTIN_MODEL, "the test's edit must hit the model");
-    let mut m = MjModel::from_xml_string(&with_spring).unwrap();
-    bench::disable_noop_stages(&mut m);
-    assert_eq!(m.opt().disableflags & spring, 0, "a model with a spring must keep the spring stage");
-}

@@ -1,10 +1,10 @@
-//! The command line through the real binary (issue 7): bad input → exit 2 and nothing written;
+//! The command line through the real binary: bad input → exit 2 and nothing written;
 //! divergence → exit 3 with partial results; SIGINT/SIGTERM → clean stop with partial results;
 //! an existing output is not clobbered by bad input; repeated runs give identical numbers.
 
 mod common;
 use common::{out_dir, repo};
-use gyro_rig::record;
+use gyro_rig::output::record;
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
@@ -82,7 +82,7 @@ const BAD: &[Bad] = &[
     Bad { what: "unsafe name", toml: "name = \"../elsewhere\"\n", sets: &[], want: &["name = \"../elsewhere\"", "output files"] },
 ];
 
-/// Every bad input of issue 7 exits 2 with a message naming the file, key, value and range,
+/// Every bad input exits 2 with a message naming the file, key, value and range,
 /// and creates nothing: the output directory does not even appear.
 #[test]
 fn bad_input_exits_2_names_key_and_writes_nothing() {
@@ -169,7 +169,7 @@ fn bad_input_does_not_touch_existing_outputs() {
     assert_eq!(std::fs::read(&rrd).unwrap(), b"previous recording");
 }
 
-/// The physical divergence of SPEC §3.2: positional correction (the paper's ε = 0.1 1/s) with
+/// The physical divergence of docs/physics.md#nutation-and-bearing-damping: positional correction (the paper's ε = 0.1 1/s) with
 /// frictionless gimbal bearings makes the nutation grow at +ε/2. A rate kick k = 0.05 rad/s
 /// about the inner axis starts it at β₀ = k/ω_n; with sim.max_tilt_deg = 1 the run must stop
 /// near t = ln(β_max/β₀)/(ε/2) ≈ 76 s, with exit 3, a message with the simulated time, and a
@@ -187,7 +187,7 @@ fn undamped_nutation_under_positional_correction_diverges_with_exit_3() {
     let err = stderr(&o);
     println!("{err}");
     assert_eq!(o.status.code(), Some(3), "{err}");
-    // stdout: exactly the summary JSON (SPEC §5), equal to the file written.
+    // stdout: exactly the summary JSON (docs/cli.md#summary-json), equal to the file written.
     let printed: Value = serde_json::from_slice(&o.stdout).expect("stdout is one JSON object");
     let s = read_json(&dir.join("diverge.json"));
     assert_eq!(printed, s);
@@ -199,7 +199,7 @@ fn undamped_nutation_under_positional_correction_diverges_with_exit_3() {
     let wn = s["model"]["nutation_rad_s"].as_f64().unwrap();
     let predicted = (1f64.to_radians() / (0.05 / wn)).ln() / 0.05;
     println!("diverged at {t} s, linear theory {predicted} s");
-    // 20% (issue 2's tolerance for the growth rate): the controller's one-sample delay
+    // 20% (as for the growth rate in tests/positional.rs): the controller's one-sample delay
     // τ = 1.5·dt scales the rate by cos(ω_n τ) = 0.93 at dt = 2 ms, and near 1° the growth
     // is no longer exactly linear.
     assert!((t - predicted).abs() < 0.2 * predicted, "diverged at {t} s, predicted {predicted} s");

@@ -1,38 +1,13 @@
 //! The paper's closed forms, its simplified equations and the multibody model held side by
-//! side (issue 4).
+//! side.
 
 mod common;
 use common::{rel, run, scenario};
-use gyro_rig::compare;
-use gyro_rig::units::schuler_period_s;
+use gyro_rig::tools::compare;
 
-/// Schuler period 2π√(R/g) = 84.4 min (±0.1%, issue 4) with R = 6371 km, g = 9.81.
-#[test]
-fn schuler_period_is_84_4_min() {
-    let minutes = schuler_period_s() / 60.0;
-    assert!(rel(minutes, 84.4) < 1e-3, "{minutes} min");
-}
 
-/// The simplified ODE (paper eq. 1–2, RK4) reproduces the closed-form drift within 2% for
-/// positional correction at Δ = 0, 45°, 90°, 135°, and the tilt amplitude within 2% (issue 4).
-/// The ODE keeps the exact deck-normal projections (sin φ·cos θ …) and the exact W_N the
-/// closed form linearises; those second-order terms are ~θ_m² = 0.25%.
-#[test]
-fn simplified_ode_matches_closed_form() {
-    for phase in [0.0, 45.0, 90.0, 135.0] {
-        let set = format!("motion.roll_phase_deg={phase}");
-        let s = scenario("paper-positional-phase0", &[&set]);
-        let cf = compare::closed_form(&s);
-        let ode = compare::simplified_row(&s);
-        let (d_cf, d_ode) = (cf.drift_deg_per_h.unwrap(), ode.drift_deg_per_h.unwrap());
-        let (t_cf, t_ode) = (cf.tilt_amplitude_deg.unwrap(), ode.tilt_amplitude_deg.unwrap());
-        println!("Δ = {phase}: drift closed {d_cf}, ODE {d_ode}; tilt closed {t_cf}, ODE {t_ode}");
-        assert!(rel(d_ode, d_cf) < 0.02, "Δ = {phase}: drift ODE {d_ode} vs closed form {d_cf}");
-        assert!(rel(t_ode, t_cf) < 0.02, "Δ = {phase}: tilt ODE {t_ode} vs closed form {t_cf}");
-    }
-}
 
-/// Multibody against closed form within 10% (issue 4) for positional Δ = 0 at the paper's
+/// Multibody against closed form within 10% (the unmodelled terms of tests/positional.rs) for positional Δ = 0 at the paper's
 /// parameters and at a second set: ε = 0.2 1/s, σ = 0.7 rad/s, z_c = 3.5 m, amplitudes 0.04 rad.
 #[test]
 fn multibody_matches_closed_form_two_parameter_sets() {
@@ -72,7 +47,7 @@ fn compare_rows_are_consistent() {
     }
 }
 
-/// Issue 4's "done when", through the binary: `rig compare --json` is one JSON object with
+/// `rig compare` and `rig analytic` through the binary: `rig compare --json` is one JSON object with
 /// keys closed_form, simplified, multibody, each holding drift and tilt amplitude; the table
 /// form names the three models; `rig analytic` prints the closed forms (Schuler period).
 #[test]

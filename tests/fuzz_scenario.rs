@@ -1,10 +1,10 @@
-//! Fuzzing the front door (issue 7): the scenario parser, the `--set` parser and the model
+//! Fuzzing the front door: the scenario parser, the `--set` parser and the model
 //! loader never panic on any input; they return either a scenario that passes its own
 //! validation or a clean bad-input error (exit code 2) that names the origin.
 
-use gyro_rig::error::RigError;
-use gyro_rig::plant::Plant;
-use gyro_rig::scenario::{Gyro, Scenario, Sim, apply_set};
+use gyro_rig::base::error::RigError;
+use gyro_rig::physics::plant::Plant;
+use gyro_rig::config::scenario::{Gyro, Scenario, Sim, apply_set};
 
 const ORIGIN: &str = "fuzz.toml";
 

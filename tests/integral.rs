@@ -1,13 +1,13 @@
 //! Integral and integral-positional correction, Schuler tuning, the moving vehicle on the
-//! curved, rotating Earth (issue 3). Closed forms and reasoning: SPEC §1, src/analytic.rs.
+//! curved, rotating Earth. Closed forms and reasoning: docs/physics.md, src/theory/analytic.rs.
 
 mod common;
 use common::{rel, run, scenario};
-use gyro_rig::units::{EARTH_RATE_RAD_S, G_M_S2, deg_per_h, schuler_period_s};
+use gyro_rig::base::units::{EARTH_RATE_RAD_S, G_M_S2, deg_per_h, schuler_period_s};
 
 /// Integral correction (Schuler-tuned, ε = 0) on the paper's rolling, two Schuler periods:
 /// the constant drift almost vanishes (positional gives ≈ 5 deg/h) and the azimuth error
-/// swings within the paper's 0.05° (issue 3 bound: 0.06°). Closed form: ≈ 1e-4 deg/h.
+/// swings within the paper's 0.05° (bound 0.06°: the paper's figure read off its plot). Closed form: ≈ 1e-4 deg/h.
 fn integral_case(phase_deg: f64) {
     let set = format!("motion.roll_phase_deg={phase_deg}");
     let out = run(&scenario("paper-integral", &[&set]));
@@ -35,7 +35,7 @@ fn integral_drift_vanishes_phase90() {
 
 /// Free Schuler oscillation: still deck, integral loop, H started 0.01° above the level.
 /// Linearised: β̈ = −(k_i/H)·β, so the period is 2π√(R/g) = 84.39 min. Measured from the
-/// zero crossings of β over 1.3 periods; 1% (issue 3). dt = 3.9 ms (ω_n·dt = 0.49, inside the
+/// zero crossings of β over 1.3 periods; 1%, far above the resolution of the crossings (one 20-ms sample in a 5064-s period). dt = 3.9 ms (ω_n·dt = 0.49, inside the
 /// rig's bound 0.5): only the slow mode is
 /// excited, and the 6 ms sensor delay is 1e-5 of a Schuler period.
 #[test]
@@ -76,7 +76,7 @@ fn free_schuler_oscillation_period() {
 
 /// Acceleration 0 → 100 m/s North in 60 s. Positional loop: s = β + a/g and β̇ = −ε s give
 /// β = −(a/g)(1 − e^{−εt}): the tilt follows the apparent vertical (10% during the
-/// acceleration, issue 3; checked from t = 10 s, where the 1.5·dt sensor delay is negligible).
+/// acceleration; checked from t = 10 s, where the 1.5·dt sensor delay is negligible).
 /// Integral loop (Schuler): β̈ = −(g/R)β − (k_i/H)(a/g) + a/R = −(g/R)β — unperturbed, so its
 /// peak tilt stays below 1/20 of the positional one.
 #[test]
@@ -129,8 +129,7 @@ fn integral_positional_behaves_like_positional() {
 }
 
 /// Earth's rotation at 45° N, still deck: the level frame turns about the vertical at
-/// Ω_E·sin 45° = 10.64 deg/h, the DG's apparent drift (2%, issue 3); the latitude
-/// compensation torque −H·Ω_E·sin(lat) on the inner axis removes it (< 0.05 deg/h).
+/// Ω_E·sin 45° = 10.64 deg/h, the DG's apparent drift (within 2%); the latitude compensation torque −H·Ω_E·sin(lat) on the inner axis removes it (< 0.05 deg/h).
 #[test]
 fn earth_rate_apparent_drift_and_compensation() {
     let want = deg_per_h(EARTH_RATE_RAD_S * 45f64.to_radians().sin());

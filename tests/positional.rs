@@ -1,12 +1,12 @@
-//! Regression tests of the positional-correction rig against the paper (SPEC §1, issue 2).
+//! Regression tests of the positional-correction rig against the paper (docs/physics.md#closed-forms).
 //! Closed forms: Δ = 0: 5.20 deg/h, Δ = 90°: 0.520 deg/h, tilt amplitude 0.058°.
 
 mod common;
 use common::{rel, run, scenario};
-use gyro_rig::analytic;
-use gyro_rig::drift;
+use gyro_rig::theory::analytic;
+use gyro_rig::estimate::drift;
 
-/// Paper, Δ = 0. Tolerance 10% (issue 2): the multibody model adds bearing damping, gimbal
+/// Paper, Δ = 0. Tolerance 10%: the multibody model adds bearing damping, gimbal
 /// kinematics and a one-sample sensor delay that the closed form leaves out.
 #[test]
 fn positional_phase0_drift_matches_paper_and_sign() {
@@ -15,16 +15,16 @@ fn positional_phase0_drift_matches_paper_and_sign() {
     let drift = s.drift_deg_per_h.unwrap();
     println!("phase0: drift {drift} deg/h, closed form {}", s.analytic.drift_deg_per_h);
     assert!(rel(drift.abs(), 5.20) < 0.10, "|drift| {drift} not within 10% of 5.20 deg/h");
-    // Sign: the closed form under the rig's conventions (SPEC §2) predicts a negative drift.
+    // Sign: the closed form under the rig's conventions (docs/conventions.md) predicts a negative drift.
     assert!(s.analytic.drift_deg_per_h < 0.0);
     assert_eq!(drift.signum(), s.analytic.drift_deg_per_h.signum(), "sign of drift differs from closed form");
-    // Tilt amplitude, 10% (issue 2), paper eq. (3): 0.058°.
+    // Tilt amplitude, 10% (the same unmodelled terms), paper eq. (3): 0.058°.
     let tilt = s.tilt_amplitude_deg.unwrap();
     assert!(rel(tilt, 0.058) < 0.10, "tilt amplitude {tilt}° not within 10% of 0.058°");
     assert!(!s.diverged);
 }
 
-/// Paper, Δ = 90°: a small difference of large terms; tolerance 15% (issue 2).
+/// Paper, Δ = 90°: a small difference of large terms, so the unmodelled terms weigh more; tolerance 15%.
 #[test]
 fn positional_phase90_drift_matches_paper_and_sign() {
     let out = run(&scenario("paper-positional-phase90", &[]));
@@ -38,7 +38,7 @@ fn positional_phase90_drift_matches_paper_and_sign() {
 }
 
 /// The deck follows the prescribed law with the gyro active: every step observed
-/// (record_hz = 1/dt), hinge error < 1e-9 rad (SPEC §3.1: the 1e10 armature makes the
+/// (record_hz = 1/dt), hinge error < 1e-9 rad (docs/physics.md#exact-deck-motion: the 1e10 armature makes the
 /// gyro's reaction accelerations ~1e-10 of the drive's).
 #[test]
 fn deck_tracks_prescribed_motion_within_1e_9_rad() {
@@ -52,7 +52,7 @@ fn deck_tracks_prescribed_motion_within_1e_9_rad() {
 
 /// A constant acceleration a along the rotor axis (North), correction off, level still deck:
 /// the pendulum settles at atan(a/g) from the vertical; the accelerometer's apparent vertical
-/// gives the same. 1e-4 relative (issue 2); the pendulum (ζ = 0.7, ω_p = 61 rad/s) has settled
+/// gives the same. 1e-4 relative (the deck drive tracks to 1e-10 and the pendulum sits at its equilibrium); the pendulum (ζ = 0.7, ω_p = 61 rad/s) has settled
 /// to e^{−42·4} after 4 s, so only the equilibrium is measured.
 #[test]
 fn constant_acceleration_deflects_pendulum_by_atan_a_over_g() {
@@ -71,7 +71,7 @@ fn constant_acceleration_deflects_pendulum_by_atan_a_over_g() {
     );
     let out = run(&sc);
     let o = out.samples.obs.last().unwrap();
-    let want = (a / gyro_rig::units::G_M_S2).atan();
+    let want = (a / gyro_rig::base::units::G_M_S2).atan();
     let pend = o.pendulum_rad - o.beta_rad;
     let ideal = o.ideal_rad - o.beta_rad;
     println!("pendulum {pend}, ideal {ideal}, atan(a/g) {want}");
@@ -79,7 +79,7 @@ fn constant_acceleration_deflects_pendulum_by_atan_a_over_g() {
     assert!(rel(ideal, want) < 1e-4, "apparent vertical {ideal} vs atan(a/g) = {want}");
 }
 
-/// Nutation under positional correction (SPEC §3.2). Still deck, ideal sensor, dt = 1 ms,
+/// Nutation under positional correction (docs/physics.md#nutation-and-bearing-damping). Still deck, ideal sensor, dt = 1 ms,
 /// a kick of 0.02 rad/s about the inner axis. The envelope's growth rate is measured from
 /// 0.4 s windows over 5–35 s.
 fn nutation_rate(sets: &[&str]) -> (f64, f64, f64) {
@@ -103,7 +103,7 @@ fn nutation_rate(sets: &[&str]) -> (f64, f64, f64) {
 }
 
 /// Without bearing damping the nutation pair grows at +ε/2 (linearised: s³ + ω_n² s + ε ω_n² = 0).
-/// Tolerance 20% (issue 2). The one-sample sensor delay τ = 1.5·dt scales the rate by
+/// Tolerance 20%: the growth rate is fitted to a 30-s envelope, which scatters by a few %. The one-sample sensor delay τ = 1.5·dt scales the rate by
 /// cos(ω_n τ) = 0.98 at dt = 1 ms, well inside it.
 #[test]
 fn nutation_grows_at_half_epsilon_without_damping() {
@@ -118,7 +118,7 @@ fn nutation_grows_at_half_epsilon_without_damping() {
 fn nutation_decays_with_model_damping() {
     let (rate, w, _) = nutation_rate(&[]);
     let sc = scenario("paper-positional-phase0", &[]);
-    let plant = gyro_rig::plant::Plant::new(&sc).unwrap();
+    let plant = gyro_rig::physics::plant::Plant::new(&sc).unwrap();
     let g = plant.gyro;
     let roots = analytic::gimbal_roots(
         g.h_n_m_s,
@@ -134,29 +134,8 @@ fn nutation_decays_with_model_damping() {
     assert!(rel(rate, want) < 0.20, "decay {rate} vs cubic's root {want}");
 }
 
-/// The general closed form reduces to the paper's eq. (5) and (3) for positional correction.
-#[test]
-fn closed_form_matches_paper_numbers() {
-    let sc = scenario("paper-positional-phase0", &[]);
-    let m = analytic::LoopModel::from_scenario(&sc);
-    let mut r = analytic::Rolling::from_scenario(&sc);
-    let d0 = gyro_rig::units::deg_per_h(analytic::drift_rad_s(&m, &r));
-    assert!(rel(d0.abs(), 5.204) < 1e-3, "{d0}");
-    r.roll_phase_rad = std::f64::consts::FRAC_PI_2;
-    let d90 = gyro_rig::units::deg_per_h(analytic::drift_rad_s(&m, &r));
-    assert!(rel(d90.abs(), 0.5204) < 1e-3, "{d90}");
-    for k in 0..24 {
-        r.roll_phase_rad = k as f64 * std::f64::consts::PI / 12.0;
-        let a = analytic::drift_rad_s(&m, &r);
-        let b = analytic::positional_drift_rad_s(0.1, &r);
-        assert!((a - b).abs() < 1e-15, "general vs eq. (5) at Δ = {}: {a} {b}", r.roll_phase_rad);
-    }
-    let tilt = analytic::tilt_amplitude_rad(&m, &r);
-    assert!(rel(tilt, 1.013e-3) < 5e-3, "{tilt}");
-    assert!(rel(tilt, analytic::positional_tilt_amplitude_rad(0.1, &r)) < 1e-12);
-}
 
-/// Issue 2's "done when", through the binary: `rig run --scenario … --json` prints exactly one
+/// The main job's contract, through the binary: `rig run --scenario … --json` prints exactly one
 /// JSON object whose drift is within 10% of 5.20 deg/h and whose recording is a valid .rrd
 /// (decoded by rerun's own decoder, with the tilt series at 50 Hz over 300 s).
 #[test]
@@ -176,7 +155,7 @@ fn cli_run_json_prints_one_object_and_a_valid_recording() {
     let drift = v["drift_deg_per_h"].as_f64().unwrap();
     assert!(rel(drift.abs(), 5.20) < 0.10, "{drift}");
     let rrd = std::path::PathBuf::from(v["recording"].as_str().unwrap());
-    let contents = gyro_rig::record::read_back(&rrd).expect("valid .rrd");
+    let contents = gyro_rig::output::record::read_back(&rrd).expect("valid .rrd");
     let rows = contents.temporal_rows["plots/tilt/beta_deg"];
     assert_eq!(rows, 300 * 50 + 1, "one row per observation at 50 Hz plus t = 0");
 }

@@ -1,13 +1,13 @@
-//! The rerun recording (issue 5), read back through rerun's own decoder (`record::read_back`):
+//! The rerun recording, read back through rerun's own decoder (`record::read_back`):
 //! entity paths, sample counts, the logged drift against the summary, the 3-D transforms,
 //! the layout, and the live-viewer error paths. Runs are short (≤ 60 s simulated, dt 2 ms).
 
 mod common;
 use common::{out_dir, scenario};
-use gyro_rig::drift;
+use gyro_rig::estimate::drift;
 use gyro_rig::experiment::{self, RunOptions, RunOutput};
-use gyro_rig::record::{self, Live, RrdContents};
-use gyro_rig::units::{deg, rad};
+use gyro_rig::output::record::{self, Live, RrdContents};
+use gyro_rig::base::units::{deg, rad};
 use std::path::PathBuf;
 
 const DURATION_S: f64 = 60.0;
@@ -49,7 +49,7 @@ const MOVING_BODIES: [&str; 4] = [
 fn recording_holds_plots_rig_context_and_layout_at_their_rates() {
     let (_, rrd, _) = recorded_run("recording-contents");
     // Scalars: one row per observation, t = 0 included: 60 s × 50 Hz + 1. "Within one sample"
-    // (issue 5): the only freedom is the t = 0 sample and a final sample off the grid.
+    // (one sample per 1/record_hz): the only freedom is the t = 0 sample and a final sample off the grid.
     let want_scalars = DURATION_S * RECORD_HZ;
     for e in SCALAR_ENTITIES {
         let n = *rrd.temporal_rows.get(e).unwrap_or_else(|| panic!("no temporal data at {e}: {:?}", rrd.temporal_rows.keys()));
@@ -61,7 +61,7 @@ fn recording_holds_plots_rig_context_and_layout_at_their_rates() {
     let widths: Vec<usize> = SCALAR_ENTITIES.iter().map(|e| rrd.scalars[*e][0].1.len()).collect();
     assert_eq!(widths, [1, 1, 3, 2, 1, 2, 2]);
     // The closed-form line: every 1 s plus t = 0: 61 points.
-    let line = &rrd.scalars[record::ANALYTIC_PATH];
+    let line = &rrd.scalars[gyro_rig::output::paths::ANALYTIC_PATH];
     assert!((line.len() as f64 - (DURATION_S / record::ANALYTIC_LINE_EVERY_S + 1.0)).abs() <= 1.0, "{} line points", line.len());
 
     // 3-D: every moving body posed at 25 Hz (60 s × 25 Hz, ± 1 for t = 0), and the arrows.
@@ -102,7 +102,7 @@ fn recording_holds_plots_rig_context_and_layout_at_their_rates() {
 fn logged_azimuth_is_the_runs_samples_and_its_trend_is_the_summary_drift() {
     let (out, rrd, _) = recorded_run("recording-drift");
     let s = &out.summary;
-    let alpha = &rrd.scalars[record::ALPHA_PATH];
+    let alpha = &rrd.scalars[gyro_rig::output::paths::ALPHA_PATH];
     let alpha0 = out.samples.alpha_rad[0];
     // The file holds exactly the run's samples: same times (ns resolution of the timeline:
     // 1e-9 s) and values (f64 degrees: 1e-12 deg is ~1e4 ulps at 0.1°, far above rounding).
@@ -116,7 +116,7 @@ fn logged_azimuth_is_the_runs_samples_and_its_trend_is_the_summary_drift() {
     // fitted to α over the estimation window (drift::estimate: line + rolling harmonics σ, 2σ),
     // not α itself — α(t) = trend + a periodic swing, and at 60 s the swing is ~15% of ω·t.
     // So fit the *logged* α − α₀ with the same window and frequencies and compare the fitted
-    // line's rise ω_file·t_last with drift × t_last. Issue 5 asks for 1%; since the file holds
+    // line's rise ω_file·t_last with drift × t_last. A plot read off by eye needs 1%; since the file holds
     // the same numbers (checked above), the only difference is deg↔rad rounding, so 1e-9
     // relative is asserted (well inside 1%).
     // Times: the run's f64 times, shown above to equal the file's (which the timeline stores
@@ -146,7 +146,7 @@ fn logged_azimuth_is_the_runs_samples_and_its_trend_is_the_summary_drift() {
 
     // The closed-form line ends at the last sample time with ω_analytic·t (exact closed form;
     // 1e-9 relative covers f64 rounding of rate × time).
-    let (t_line, v_line) = rrd.scalars[record::ANALYTIC_PATH].last().unwrap().clone();
+    let (t_line, v_line) = rrd.scalars[gyro_rig::output::paths::ANALYTIC_PATH].last().unwrap().clone();
     assert!((t_line - t_last).abs() < 1e-9, "line ends at {t_line}, samples at {t_last}");
     let want = s.analytic.drift_deg_per_h / 3600.0 * t_last;
     assert!((v_line[0] - want).abs() <= 1e-9 * want.abs(), "line {} vs ω_analytic·t {want}", v_line[0]);
@@ -193,12 +193,12 @@ fn transform_rate_is_capped_at_the_scalar_rate() {
         let n = rrd.temporal_rows[e] as f64;
         assert!((n - 100.0).abs() <= 1.0, "{e}: {n} rows at 10 Hz for 10 s");
     }
-    let bad = gyro_rig::scenario::Scenario::load(&common::repo("scenarios/paper-positional-phase0.toml"), &["sim.transform_hz=0".into()]);
+    let bad = gyro_rig::config::scenario::Scenario::load(&common::repo("scenarios/paper-positional-phase0.toml"), &["sim.transform_hz=0".into()]);
     let msg = bad.expect_err("transform_hz = 0").to_string();
     assert!(msg.contains("sim.transform_hz = 0 must be > 0"), "{msg}");
 }
 
-/// Issue 5: a one-hour run at the default rates is ≤ 50 MB. Two short runs (20 s and 60 s,
+/// A one-hour run at the default rates is ≤ 50 MB (a recording one can mail and open on a laptop). Two short runs (20 s and 60 s,
 /// whole 20-s chunks of 1000 samples) give the file's growth per simulated second, which is
 /// constant (fixed logging rates, one chunk per 1000 samples); one hour is extrapolated from it.
 /// Integral mode is the worst case: its velocity/integrator line is not constant (positional

@@ -1,9 +1,9 @@
 //! Parameter sweeps: deterministic in --jobs, shardable and mergeable, plots written, failing
-//! points reported in their rows (issue 6).
+//! points reported in their rows.
 
 mod common;
 use common::{out_dir, repo};
-use gyro_rig::sweep::{self, Param, SweepResult, SweepSpec};
+use gyro_rig::tools::sweep::{self, Param, SweepResult, SweepSpec};
 
 fn spec(params: Vec<Param>) -> SweepSpec {
     let path = repo("scenarios/paper-positional-phase0.toml");
@@ -24,19 +24,6 @@ fn rows_without_wall_time(r: &SweepResult) -> Vec<String> {
     r.csv().lines().map(|l| l.rsplit_once(',').unwrap().0.to_string()).collect()
 }
 
-#[test]
-fn values_spec_parses_ranges_and_lists() {
-    assert_eq!(sweep::parse_values("k", "0:360:90").unwrap(), ["0", "90", "180", "270", "360"]);
-    assert_eq!(sweep::parse_values("k", "0:1:0.25").unwrap().len(), 5);
-    assert_eq!(sweep::parse_values("k", "ideal, pendulum").unwrap(), ["ideal", "pendulum"]);
-    for bad in ["0:1:0", "1:0:0.1", "a:1:1", "0:1", "1,,2"] {
-        assert!(sweep::parse_values("k", bad).is_err(), "{bad}");
-    }
-    assert_eq!(sweep::parse_shard("2/3").unwrap(), (2, 3));
-    for bad in ["0/2", "3/2", "1", "x/2"] {
-        assert!(sweep::parse_shard(bad).is_err(), "{bad}");
-    }
-}
 
 /// Results do not depend on the number of threads: each point has its own MuJoCo model and
 /// data and nothing is shared, so the rows are byte-identical apart from wall time.

@@ -1,15 +1,14 @@
-//! Numerical verification (issue 7): each test is named for the law it checks.
+//! Numerical verification: each test is named for the law it checks.
 
 mod common;
 use common::{out_dir, rel, run, scenario};
-use gyro_rig::drift;
 use gyro_rig::motion::DeckMotion;
-use gyro_rig::plant::{BUILTIN_MODEL, Plant};
+use gyro_rig::physics::plant::{BUILTIN_MODEL, Plant};
 use mujoco_rs::prelude::*;
 use nalgebra::{Matrix3, Vector3};
 
 /// Still deck, correction on, no vehicle motion, no Earth rate: nothing can turn H in azimuth
-/// on average, so the measured drift must vanish. Bound 0.001 deg/h (issue 7) over 600 s, for
+/// on average, so the measured drift must vanish. Bound 0.001 deg/h (1e-4 of the paper's rolling drift) over 600 s, for
 /// both sensors. A nutation kick (0.05 rad/s about the inner axis) gives the correction loop
 /// something to do: without it H stays exactly level and the test would be trivial.
 #[test]
@@ -161,7 +160,7 @@ fn free_gyro(dt: f64) -> (f64, f64, f64) {
     (dl, de, ds)
 }
 
-/// The conservation laws above to 1e-8 relative over 60 s (issue 7), at dt = 1 ms
+/// The conservation laws above to 1e-8 relative over 60 s, at dt = 1 ms
 /// (ω_n·dt = 0.125). RK4's global error falls as dt⁴; measured at the rig's default 2 ms the
 /// axial momentum is off by 1.9e-8 of |L| (above the bound), so halving dt gives ≈ 16× less,
 /// ≈ 1e-9. The 2 ms run is also used to check that what is measured is truncation error
@@ -180,8 +179,8 @@ fn free_gyro_conserves_axial_angular_momentum_energy_and_spin() {
     assert!(ratios.0 > 8.0 && ratios.1 > 8.0 && ratios.2 > 8.0, "not converging at RK4's order: {ratios:?}");
 }
 
-/// Timestep convergence: the paper's Δ = 0 drift changes by < 1% from dt = 2 ms to 1 ms
-/// (issue 7). Also dt = 3.9 ms, ω_n·dt = 0.488, just inside scenario::MAX_OMEGA_DT = 0.5.
+/// Timestep convergence: the paper's Δ = 0 drift changes by < 1% from dt = 2 ms to 1 ms.
+/// Also dt = 3.9 ms, ω_n·dt = 0.488, just inside scenario::MAX_OMEGA_DT = 0.5.
 #[test]
 fn paper_drift_converges_in_timestep() {
     let drift = |dt: &str| {
@@ -201,45 +200,6 @@ fn paper_drift_converges_in_timestep() {
     assert!(rel(d4, d1) < 0.01, "drift {d4} at 3.9 ms (ω_n·dt = {x4}) vs {d1} at 1 ms");
 }
 
-/// The drift estimator on synthetic signals sampled like the rig (50 Hz): a known slope plus
-/// oscillations at the frequencies it fits (σ, 2σ; and the Schuler frequency in integral
-/// modes). Least squares with the exact model recovers the slope up to rounding: 1e-6
-/// relative (issue 7).
-#[test]
-fn drift_estimator_recovers_known_slope() {
-    let sigma = 1.0;
-    let slope = -2.523e-5; // rad/s = −5.20 deg/h
-    let fs = 50.0;
-    let period = 2.0 * std::f64::consts::PI / sigma;
-    // Rolling case: 300 s, settle 30 s.
-    let t: Vec<f64> = (0..=(300.0 * fs) as usize).map(|k| k as f64 / fs).collect();
-    let alpha: Vec<f64> = t
-        .iter()
-        .map(|&t| 0.7 + slope * t + 4e-4 * (sigma * t + 0.3).sin() + 1.5e-4 * (2.0 * sigma * t - 1.1).cos())
-        .collect();
-    let beta: Vec<f64> = t.iter().map(|&t| 1.0e-3 * (sigma * t - 0.5).sin() + 2e-5).collect();
-    let w = drift::window(30.0, 300.0, Some(period));
-    let e = drift::estimate(&t, &alpha, &beta, w, Some(sigma), None).unwrap();
-    println!("rolling: slope {} vs {slope}: rel {:e}; tilt {} vs 1e-3", e.drift_rad_s, rel(e.drift_rad_s, slope), e.tilt_amplitude_rad);
-    assert!(rel(e.drift_rad_s, slope) < 1e-6);
-    assert!(rel(e.tilt_amplitude_rad, 1.0e-3) < 1e-6);
-
-    // Integral mode: a Schuler oscillation of 0.05° on top, 12 000 s (> 2 Schuler periods).
-    let ws = 2.0 * std::f64::consts::PI / gyro_rig::units::schuler_period_s();
-    let t: Vec<f64> = (0..=(12_000.0 * fs) as usize).map(|k| k as f64 / fs).collect();
-    let slope = 1.0e-7;
-    let alpha: Vec<f64> =
-        t.iter().map(|&t| -0.2 + slope * t + 8.7e-4 * (ws * t + 0.9).sin() + 4e-4 * (sigma * t).sin()).collect();
-    let beta = vec![0.0; t.len()];
-    let w = drift::window(30.0, 12_000.0, Some(period));
-    let e = drift::estimate(&t, &alpha, &beta, w, Some(sigma), Some(ws)).unwrap();
-    println!("schuler: slope {} vs {slope}: rel {:e}", e.drift_rad_s, rel(e.drift_rad_s, slope));
-    assert!(rel(e.drift_rad_s, slope) < 1e-6);
-    // And the plain trend fit, no harmonics, on a pure line.
-    let y: Vec<f64> = t.iter().map(|&t| 3.0 - 4.0e-6 * t).collect();
-    let f = drift::fit_trend(&t, &y, 0.0, 12_000.0, &[]).unwrap();
-    assert!(rel(f.slope, -4.0e-6) < 1e-6 && rel(f.offset, 3.0) < 1e-9);
-}
 
 /// Gimbal rectification (a multibody effect the simplified equations lack): on the paper's
 /// rolling a free gyro (no correction) tilts steadily. The housing, swung about the spin axis
@@ -280,8 +240,8 @@ fn gimbal_rectification_tilts_a_free_gyro_as_a_constant_moment() {
 #[test]
 fn gimbal_rectification_matches_its_closed_form_at_every_phase() {
     let s0 = common::scenario("paper-positional-phase0", &[]);
-    let g = gyro_rig::plant::Plant::new(&s0).unwrap().gyro;
-    let r0 = gyro_rig::analytic::Rolling::from_scenario(&s0);
+    let g = gyro_rig::physics::plant::Plant::new(&s0).unwrap().gyro;
+    let r0 = gyro_rig::theory::analytic::Rolling::from_scenario(&s0);
     let scale = r0.pitch_amp_rad * r0.roll_amp_rad * r0.freq_rad_s / (2.0 * g.h_n_m_s);
     let amplitude = scale * (g.housing_spin_inertia_kg_m2 * r0.freq_rad_s).hypot(g.inner_damping_n_m_s_rad);
     for k in 0..8 {
@@ -293,11 +253,11 @@ fn gimbal_rectification_matches_its_closed_form_at_every_phase() {
         );
         let out = common::run(&sc);
         let b = out.summary.tilt_mean_deg.unwrap().to_radians() / 105.0;
-        let want = gyro_rig::analytic::rectification_tilt_rate_rad_s(
+        let want = gyro_rig::theory::analytic::rectification_tilt_rate_rad_s(
             g.housing_spin_inertia_kg_m2,
             g.inner_damping_n_m_s_rad,
             g.h_n_m_s,
-            &gyro_rig::analytic::Rolling::from_scenario(&sc),
+            &gyro_rig::theory::analytic::Rolling::from_scenario(&sc),
         );
         println!("Δ = {phase}°: multibody {b:e}, closed form {want:e} rad/s");
         assert!((b - want).abs() < 0.15 * amplitude, "Δ = {phase}°: {b:e} vs {want:e}");

@@ -2,7 +2,7 @@
 #![allow(dead_code)]
 
 use gyro_rig::experiment::{self, RunOptions, RunOutput};
-use gyro_rig::scenario::Scenario;
+use gyro_rig::config::scenario::Scenario;
 use std::path::PathBuf;
 
 pub fn repo(path: &str) -> PathBuf {

@@ -1,4 +1,4 @@
-//! The paper's simplified model in closed form, derived for this rig's conventions (SPEC §1–2).
+//! The paper's simplified model in closed form, derived for this rig's conventions (docs/physics.md#closed-forms).
 //!
 //! Linearised loop (paper eq. 1–2): `β̇ = −C(p)·s`, with `C(p) = ε + κ/p` (κ = k_i/H; positional
 //! κ = 0, integral ε = 0), sensor `s = G(p)·(β + u)`, `u = W_N/g`. Pitching about the rolling
@@ -11,11 +11,11 @@
 //! with `φ̂ = φ_m e^{iΔ}`. For positional correction and an ideal sensor (G = 1) this is the
 //! paper's estimate (eq. 5): `ω = −(A/2)·sin(Δ + γ₁)`, `A = ε z_c θ_m φ_m σ³ / (g √(ε²+σ²))`,
 //! `γ₁ = atan(σ/ε)`; and the tilt amplitude (eq. 3) `β_m = ε z_c θ_m σ² / (g √(ε²+σ²))`.
-//! Sign: with α clockwise from North and θ, φ as in SPEC §2, pitch and roll in phase give a
+//! Sign: with α clockwise from North and θ, φ as in docs/conventions.md, pitch and roll in phase give a
 //! negative (anticlockwise) drift.
 
-use crate::scenario::{Mode, Scenario, SensorKind};
-use crate::units::{G_M_S2, rad};
+use crate::config::scenario::{Scenario, SensorKind};
+use crate::base::units::{G_M_S2, rad};
 use nalgebra::Complex;
 
 /// Parameters of the simplified model.
@@ -42,13 +42,7 @@ pub struct Rolling {
 impl LoopModel {
     /// The paper's model of a scenario: ideal sensor.
     pub fn from_scenario(s: &Scenario) -> LoopModel {
-        let c = &s.correction;
-        let (eps, kappa) = match c.mode {
-            Mode::None => (0.0, 0.0),
-            Mode::Positional => (c.epsilon_per_s, 0.0),
-            Mode::IntegralPositional => (c.epsilon_per_s, c.integral_gain.per_s2()),
-            Mode::Integral => (0.0, c.integral_gain.per_s2()),
-        };
+        let (eps, kappa) = crate::theory::gains::specific_gains(&s.correction);
         LoopModel { eps_per_s: eps, kappa_per_s2: kappa, sensor: None }
     }
 
@@ -122,10 +116,19 @@ pub fn tilt_amplitude_rad(m: &LoopModel, r: &Rolling) -> f64 {
 
 /// Paper eq. (5), positional correction, ideal sensor: `−(A/2)·sin(Δ + γ₁)` (rad/s).
 pub fn positional_drift_rad_s(eps_per_s: f64, r: &Rolling) -> f64 {
+    let a = positional_drift_amplitude_rad_s(eps_per_s, r);
+    -0.5 * a * (r.roll_phase_rad + positional_phase_rad(eps_per_s, r)).sin()
+}
+
+/// The amplitude A of paper eq. (5): `A = ε z_c θ_m φ_m σ³ / (g √(ε²+σ²))` (rad/s).
+pub fn positional_drift_amplitude_rad_s(eps_per_s: f64, r: &Rolling) -> f64 {
     let (e, s) = (eps_per_s, r.freq_rad_s);
-    let a = e * r.offset_m * r.pitch_amp_rad * r.roll_amp_rad * s.powi(3) / (G_M_S2 * (e * e + s * s).sqrt());
-    let gamma1 = s.atan2(e);
-    -0.5 * a * (r.roll_phase_rad + gamma1).sin()
+    e * r.offset_m * r.pitch_amp_rad * r.roll_amp_rad * s.powi(3) / (G_M_S2 * (e * e + s * s).sqrt())
+}
+
+/// The phase γ₁ = atan(σ/ε) of paper eq. (5) (rad).
+pub fn positional_phase_rad(eps_per_s: f64, r: &Rolling) -> f64 {
+    r.freq_rad_s.atan2(eps_per_s)
 }
 
 /// Paper eq. (3), positional correction: `ε z_c θ_m σ² / (g √(ε²+σ²))` (rad).
@@ -135,7 +138,7 @@ pub fn positional_tilt_amplitude_rad(eps_per_s: f64, r: &Rolling) -> f64 {
 }
 
 /// Roots of the linearised gimbal dynamics with positional correction on the outer axis and
-/// viscous bearing damping (SPEC §3.2). Small angles, H along the rotor axis:
+/// viscous bearing damping (docs/physics.md#nutation-and-bearing-damping). Small angles, H along the rotor axis:
 /// `I_i b̈ + c_i ḃ − H ȧ = 0`, `I_o ä + c_o ȧ + H ḃ = −k b`  ⇒
 /// `I_o I_i s³ + (I_o c_i + I_i c_o) s² + (c_o c_i + H²) s + k H = 0`.
 /// Without damping: `s³ + ω_n² s + ε ω_n² = 0`, slow root ≈ −ε, nutation pair at Re = +ε/2.
@@ -166,7 +169,7 @@ pub fn nutation_growth(roots: &[Complex<f64>; 3]) -> (f64, f64) {
 /// Ω_E·sin(latitude) (anticlockwise seen from above in the north), so α, measured clockwise from
 /// North, grows at +Ω_E·sin(latitude) (rad/s).
 pub fn earth_rate_drift_rad_s(earth_rotation: bool, latitude_rad: f64) -> f64 {
-    if earth_rotation { crate::units::EARTH_RATE_RAD_S * latitude_rad.sin() } else { 0.0 }
+    if earth_rotation { crate::base::units::EARTH_RATE_RAD_S * latitude_rad.sin() } else { 0.0 }
 }
 
 /// The Earth-rate apparent drift of a scenario (rad/s), zero when the Earth does not turn.
@@ -179,16 +182,22 @@ pub fn scenario_earth_rate_seen_rad_s(s: &Scenario) -> f64 {
     if s.correction.latitude_compensation { 0.0 } else { scenario_earth_rate_rad_s(s) }
 }
 
+/// The drift a scenario's instrument shows in the closed form (rad/s): the rolling term of
+/// the loop model `m` plus the Earth-rate apparent drift it sees.
+pub fn scenario_drift_rad_s(s: &Scenario, m: &LoopModel) -> f64 {
+    drift_rad_s(m, &Rolling::from_scenario(s)) + scenario_earth_rate_seen_rad_s(s)
+}
+
 /// Schuler period 2π·√(R/g) (s).
 pub fn schuler_period_s() -> f64 {
-    crate::units::schuler_period_s()
+    crate::base::units::schuler_period_s()
 }
 
 /// Tilt of the positional loop on a vehicle moving North at V: the level frame turns at V/R,
 /// the loop holds `s = V/(R·ε)`; with s = β on a steady course, β = V/(R·ε) (rad). (Paper:
 /// β_ск = −V/(Rε), with the opposite sign convention for β.)
 pub fn positional_velocity_tilt_rad(speed_north_m_s: f64, eps_per_s: f64) -> f64 {
-    speed_north_m_s / (crate::units::EARTH_RADIUS_M * eps_per_s)
+    speed_north_m_s / (crate::base::units::EARTH_RADIUS_M * eps_per_s)
 }
 
 /// Gimbal rectification (a multibody effect outside the paper's model): the constant tilt rate
@@ -209,4 +218,42 @@ pub fn positional_velocity_tilt_rad(speed_north_m_s: f64, eps_per_s: f64) -> f64
 pub fn rectification_tilt_rate_rad_s(housing_spin_inertia_kg_m2: f64, c_inner: f64, h_n_m_s: f64, r: &Rolling) -> f64 {
     let (s, d) = (r.freq_rad_s, r.roll_phase_rad);
     -(r.pitch_amp_rad * r.roll_amp_rad * s / (2.0 * h_n_m_s)) * (housing_spin_inertia_kg_m2 * s * d.cos() + c_inner * d.sin())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::base::units::deg_per_h;
+    
+    fn rel(a: f64, b: f64) -> f64 {
+        (a - b).abs() / b.abs()
+    }
+    
+    /// The paper's positional case, Δ = 0, as shipped.
+    fn paper_positional() -> Scenario {
+        let text = include_str!("../../scenarios/paper-positional-phase0.toml");
+        Scenario::from_toml(text, "paper-positional-phase0", &[]).unwrap()
+    }
+
+    /// The general closed form reduces to the paper's eq. (5) and (3) for positional correction.
+    #[test]
+    fn closed_form_matches_paper_numbers() {
+        let sc = paper_positional();
+        let m = LoopModel::from_scenario(&sc);
+        let mut r = Rolling::from_scenario(&sc);
+        let d0 = deg_per_h(drift_rad_s(&m, &r));
+        assert!(rel(d0.abs(), 5.204) < 1e-3, "{d0}");
+        r.roll_phase_rad = std::f64::consts::FRAC_PI_2;
+        let d90 = deg_per_h(drift_rad_s(&m, &r));
+        assert!(rel(d90.abs(), 0.5204) < 1e-3, "{d90}");
+        for k in 0..24 {
+            r.roll_phase_rad = k as f64 * std::f64::consts::PI / 12.0;
+            let a = drift_rad_s(&m, &r);
+            let b = positional_drift_rad_s(0.1, &r);
+            assert!((a - b).abs() < 1e-15, "general vs eq. (5) at Δ = {}: {a} {b}", r.roll_phase_rad);
+        }
+        let tilt = tilt_amplitude_rad(&m, &r);
+        assert!(rel(tilt, 1.013e-3) < 5e-3, "{tilt}");
+        assert!(rel(tilt, positional_tilt_amplitude_rad(0.1, &r)) < 1e-12);
+    }
 }

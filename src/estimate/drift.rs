@@ -162,6 +162,29 @@ pub fn estimate(
     })
 }
 
+/// Estimates of a run that ended at `end_s`: the window from `settle_s` over whole rolling
+/// periods ([`window`]), the rolling harmonics σ and 2σ when the deck rolls, and the Schuler
+/// frequency when the loop has an integrator (fitted only if the window holds a Schuler
+/// period, see [`estimate`]). `None` when the run ended before `settle_s` or the fit is
+/// singular. The one rule shared by the multibody run and the simplified ODE.
+pub fn estimate_run(
+    t: &[f64],
+    alpha: &[f64],
+    beta: &[f64],
+    settle_s: f64,
+    end_s: f64,
+    rolling_period_s: Option<f64>,
+    with_integrator: bool,
+) -> Option<Estimates> {
+    if end_s <= settle_s {
+        return None;
+    }
+    let two_pi = 2.0 * std::f64::consts::PI;
+    let window_s = window(settle_s, end_s, rolling_period_s);
+    let schuler = with_integrator.then(|| two_pi / crate::base::units::schuler_period_s());
+    estimate(t, alpha, beta, window_s, rolling_period_s.map(|p| two_pi / p), schuler)
+}
+
 /// The frequency in [lo, hi] (rad/s, `n` grid points) at which a sinusoid fitted over
 /// [t0, t1] has the largest amplitude.
 pub fn dominant_frequency(t: &[f64], y: &[f64], t0: f64, t1: f64, lo: f64, hi: f64, n: usize) -> Option<f64> {
@@ -190,4 +213,53 @@ pub fn growth_rate(t: &[f64], y: &[f64], t0: f64, t1: f64, freq_rad_s: f64, wind
         a += window_s;
     }
     Some(fit_trend(&centres, &log_amp, t0, t1, &[])?.slope)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    
+    fn rel(a: f64, b: f64) -> f64 {
+        (a - b).abs() / b.abs()
+    }
+
+    /// The drift estimator on synthetic signals sampled like the rig (50 Hz): a known slope plus
+    /// oscillations at the frequencies it fits (σ, 2σ; and the Schuler frequency in integral
+    /// modes). Least squares with the exact model recovers the slope up to rounding: 1e-6
+    /// relative (round-off of the normal equations is ~1e-12).
+    #[test]
+    fn drift_estimator_recovers_known_slope() {
+        let sigma = 1.0;
+        let slope = -2.523e-5; // rad/s = −5.20 deg/h
+        let fs = 50.0;
+        let period = 2.0 * std::f64::consts::PI / sigma;
+        // Rolling case: 300 s, settle 30 s.
+        let t: Vec<f64> = (0..=(300.0 * fs) as usize).map(|k| k as f64 / fs).collect();
+        let alpha: Vec<f64> = t
+            .iter()
+            .map(|&t| 0.7 + slope * t + 4e-4 * (sigma * t + 0.3).sin() + 1.5e-4 * (2.0 * sigma * t - 1.1).cos())
+            .collect();
+        let beta: Vec<f64> = t.iter().map(|&t| 1.0e-3 * (sigma * t - 0.5).sin() + 2e-5).collect();
+        let w = window(30.0, 300.0, Some(period));
+        let e = estimate(&t, &alpha, &beta, w, Some(sigma), None).unwrap();
+        println!("rolling: slope {} vs {slope}: rel {:e}; tilt {} vs 1e-3", e.drift_rad_s, rel(e.drift_rad_s, slope), e.tilt_amplitude_rad);
+        assert!(rel(e.drift_rad_s, slope) < 1e-6);
+        assert!(rel(e.tilt_amplitude_rad, 1.0e-3) < 1e-6);
+
+        // Integral mode: a Schuler oscillation of 0.05° on top, 12 000 s (> 2 Schuler periods).
+        let ws = 2.0 * std::f64::consts::PI / crate::base::units::schuler_period_s();
+        let t: Vec<f64> = (0..=(12_000.0 * fs) as usize).map(|k| k as f64 / fs).collect();
+        let slope = 1.0e-7;
+        let alpha: Vec<f64> =
+            t.iter().map(|&t| -0.2 + slope * t + 8.7e-4 * (ws * t + 0.9).sin() + 4e-4 * (sigma * t).sin()).collect();
+        let beta = vec![0.0; t.len()];
+        let w = window(30.0, 12_000.0, Some(period));
+        let e = estimate(&t, &alpha, &beta, w, Some(sigma), Some(ws)).unwrap();
+        println!("schuler: slope {} vs {slope}: rel {:e}", e.drift_rad_s, rel(e.drift_rad_s, slope));
+        assert!(rel(e.drift_rad_s, slope) < 1e-6);
+        // And the plain trend fit, no harmonics, on a pure line.
+        let y: Vec<f64> = t.iter().map(|&t| 3.0 - 4.0e-6 * t).collect();
+        let f = fit_trend(&t, &y, 0.0, 12_000.0, &[]).unwrap();
+        assert!(rel(f.slope, -4.0e-6) < 1e-6 && rel(f.offset, 3.0) < 1e-9);
+    }
 }

@@ -1,13 +1,13 @@
 //! Three models of one scenario side by side: the paper's closed form, its simplified
 //! equations integrated in time, and the full multibody run (`rig compare`, `rig analytic`).
 
-use crate::analytic::{self, LoopModel, Rolling};
-use crate::error::RigError;
+use crate::theory::analytic::{self, LoopModel, Rolling};
+use crate::base::error::RigError;
 use crate::experiment::{self, RunOptions};
-use crate::scenario::{Mode, Scenario};
-use crate::report::pct;
-use crate::simplified;
-use crate::units::{deg, deg_per_h, rad, schuler_period_s};
+use crate::config::scenario::{Mode, Scenario};
+use crate::output::report::pct;
+use crate::theory::simplified;
+use crate::base::units::{deg, deg_per_h, rad, schuler_period_s};
 use serde::Serialize;
 
 /// The quantities every model gives.
@@ -27,7 +27,7 @@ pub struct Comparison {
     pub closed_form: ModelRow,
     pub simplified: ModelRow,
     pub multibody: ModelRow,
-    pub multibody_summary: crate::report::Summary,
+    pub multibody_summary: crate::output::report::Summary,
 }
 
 /// Closed-form values of a scenario (paper's model: ideal sensor).
@@ -35,7 +35,7 @@ pub fn closed_form(s: &Scenario) -> ModelRow {
     let m = LoopModel::from_scenario(s);
     let r = Rolling::from_scenario(s);
     ModelRow {
-        drift_deg_per_h: Some(deg_per_h(analytic::drift_rad_s(&m, &r) + analytic::scenario_earth_rate_seen_rad_s(s))),
+        drift_deg_per_h: Some(deg_per_h(analytic::scenario_drift_rad_s(s, &m))),
         tilt_amplitude_deg: Some(deg(analytic::tilt_amplitude_rad(&m, &r))),
         azimuth_swing_deg: Some(deg(analytic::azimuth_swing_rad(&m, &r))),
         // With the integrator aligned and Schuler-tuned, V̂_N follows the true North speed.
@@ -126,10 +126,9 @@ pub fn analytic_report(s: &Scenario) -> serde_json::Value {
         "drift_deg_per_h": row.drift_deg_per_h,
         "tilt_amplitude_deg": row.tilt_amplitude_deg,
         "azimuth_swing_deg": row.azimuth_swing_deg,
-        "gamma1_deg": (positional && sg > 0.0).then(|| deg(sg.atan2(e))),
-        "drift_amplitude_a_deg_per_h": (positional && sg > 0.0).then(|| deg_per_h(
-            e * r.offset_m * r.pitch_amp_rad * r.roll_amp_rad * sg.powi(3)
-                / (crate::units::G_M_S2 * (e * e + sg * sg).sqrt()))),
+        "gamma1_deg": (positional && sg > 0.0).then(|| deg(analytic::positional_phase_rad(e, &r))),
+        "drift_amplitude_a_deg_per_h": (positional && sg > 0.0)
+            .then(|| deg_per_h(analytic::positional_drift_amplitude_rad_s(e, &r))),
         "positional_velocity_tilt_deg": (positional && e > 0.0).then(|| deg(
             analytic::positional_velocity_tilt_rad(s.vehicle.speed_m_s * rad(s.motion.heading_deg).cos(), e))),
         "earth_rate_drift_deg_per_h": deg_per_h(analytic::scenario_earth_rate_rad_s(s)),

@@ -1,4 +1,4 @@
-//! The run summary (SPEC §5): JSON for machines, a table for people.
+//! The run summary (docs/cli.md#summary-json): JSON for machines, a table for people.
 
 use serde::Serialize;
 
@@ -28,7 +28,7 @@ pub struct ModelSummary {
     pub inner_damping_n_m_s_rad: f64,
 }
 
-/// Summary of one run. Fields may be added, none removed or renamed (SPEC §5).
+/// Summary of one run. Fields may be added, none removed or renamed: scripts depend on them.
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct Summary {
     pub scenario: String,
@@ -64,6 +64,8 @@ pub struct Summary {
     pub divergence_reason: Option<String>,
     pub interrupted: bool,
     pub recording: Option<String>,
+    /// Warnings about the run (MuJoCo's own among them), oldest first; empty when all is well.
+    pub warnings: Vec<String>,
 }
 
 /// Difference of `a` from the reference `b` in percent; "≫" when `b` is below 1% of `|a|`

@@ -11,7 +11,7 @@
 //! Exit code of an interrupted run: 128 + the signal number, the shell's convention —
 //! 130 for SIGINT, 143 for SIGTERM ([`exit_code`]).
 
-use crate::error::RigError;
+use crate::base::error::RigError;
 use std::sync::atomic::{AtomicI32, Ordering};
 
 /// The first signal received (0: none).

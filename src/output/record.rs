@@ -1,6 +1,6 @@
 //! The rerun recording a user opens: scalar plots and the rig in 3-D on the `sim_time`
 //! timeline, plus static context (scenario, model parameters, summary) and a default layout
-//! ([`crate::blueprint`]).
+//! ([`crate::output::blueprint`]).
 //!
 //! Everything over time is buffered and sent in columnar chunks (`send_columns`), so logging
 //! costs little per sample: scalars at `sim.record_hz`, body poses and arrows at
@@ -11,12 +11,13 @@
 //! closed, so a finished file is never half-written; a diverged run still closes and keeps it),
 //! and optionally a live viewer (`--spawn`, `--connect URL`), both fed through one multi-sink.
 
-use crate::error::RigError;
-use crate::observe::Observation;
-use crate::plant::Plant;
-use crate::scenario::{Scenario, SensorKind};
-use crate::scene::{self, Scene, Shape};
-use crate::units::deg;
+use crate::base::error::RigError;
+use crate::physics::observe::Observation;
+use crate::physics::plant::Plant;
+use crate::config::scenario::{Scenario, SensorKind};
+use crate::output::scene::{self, Scene, Shape};
+use crate::base::units::deg;
+use crate::output::paths::{ANALYTIC_PATH, plot};
 use rerun::sink::LogSink;
 use rerun::{RecordingStream, RecordingStreamBuilder};
 use std::path::{Path, PathBuf};
@@ -28,24 +29,6 @@ const CHUNK: usize = 1000;
 pub const ANALYTIC_LINE_EVERY_S: f64 = 1.0;
 /// How long closing waits for a live viewer to take the last data.
 const LIVE_FLUSH_TIMEOUT: Duration = Duration::from_secs(10);
-
-/// Entity subtrees under `plots/`: one time-series view each (one unit per subtree).
-pub mod plot {
-    pub const AZIMUTH: &str = "azimuth";
-    pub const TILT: &str = "tilt";
-    pub const GIMBAL: &str = "gimbal";
-    pub const SENSOR: &str = "sensor";
-    pub const TORQUE: &str = "torque";
-    pub const VELOCITY: &str = "velocity";
-    pub const DECK: &str = "deck";
-}
-
-/// Entity of α − α₀ (deg).
-pub const ALPHA_PATH: &str = "plots/azimuth/alpha_minus_alpha0_deg";
-/// Entity of the closed-form drift line ω_analytic·t (deg), on the same plot as α − α₀.
-pub const ANALYTIC_PATH: &str = "plots/azimuth/analytic_drift_line_deg";
-/// Entity of β (deg).
-pub const BETA_PATH: &str = "plots/tilt/beta_deg";
 
 /// Live viewing besides (or instead of) the file.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -216,7 +199,7 @@ impl Recorder {
     ) -> Result<Recorder, RigError> {
         let scene = Scene::new(plant);
         let (stream, file) =
-            open_stream(&scenario.name, dir, live, crate::blueprint::default_blueprint(&scene.instrument_path))?;
+            open_stream(&scenario.name, dir, live, crate::output::blueprint::default_blueprint(&scene.instrument_path))?;
         let every = ((scenario.sim.record_hz / scenario.sim.transform_hz).round() as usize).max(1);
         let frames = Frames {
             every,
@@ -260,7 +243,7 @@ impl Recorder {
                 .with_widths(g.lines.iter().map(|_| 1.5f32));
             self.stream.log_static(g.path.as_str(), &style).map_err(rec_err)?;
         }
-        let drift_deg_h = crate::units::deg_per_h(ctx.analytic_drift_rad_s);
+        let drift_deg_h = crate::base::units::deg_per_h(ctx.analytic_drift_rad_s);
         self.stream
             .log_static(
                 ANALYTIC_PATH,
@@ -489,7 +472,7 @@ impl Recorder {
 fn model_markdown(s: &Scenario, plant: &Plant, _scene: &Scene, frame_every: usize) -> String {
     let g = &plant.gyro;
     let rows: Vec<(&str, String)> = vec![
-        ("model", s.sim.model_path.clone().unwrap_or_else(|| crate::plant::BUILTIN_MODEL_NAME.to_string())),
+        ("model", s.sim.model_path.clone().unwrap_or_else(|| crate::physics::plant::BUILTIN_MODEL_NAME.to_string())),
         ("timestep (s)", format!("{}", plant.timestep_s)),
         ("integrator", format!("{:?}", s.sim.integrator).to_lowercase()),
         ("rotor speed Ω (rad/s)", format!("{:.1}", g.rotor_speed_rad_s)),

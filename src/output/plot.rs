@@ -1,14 +1,14 @@
 //! Static plots (PNG and SVG, through `plotters`): time series of single runs, drift curves
 //! and heat maps of sweeps. The font (DejaVu Sans) ships with the crate.
 
-use crate::error::RigError;
+use crate::base::error::RigError;
 use plotters::coord::Shift;
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use std::path::{Path, PathBuf};
 use std::sync::Once;
 
-const FONT: &[u8] = include_bytes!("../assets/fonts/DejaVuSans.ttf");
+const FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
 static REGISTER: Once = Once::new();
 
 fn register_font() {

@@ -1,5 +1,5 @@
 //! `rig bench`: the rig's cost against MuJoCo's own step, measured in one process and one run,
-//! on the same model, timestep and integrator (issue 8).
+//! on the same model, timestep and integrator.
 //!
 //! Variants, each over the same scenario and the same number of steps:
 //! - (a) **bare**: `mj_step` only, on a `Plant` built from the scenario and reset, with no
@@ -18,45 +18,24 @@
 //! bounds of the rig's overhead. An extra line runs two independent (b) runs sequentially and
 //! then on two threads, for the sweep speed-up.
 
-use crate::error::RigError;
+use crate::base::error::RigError;
 use crate::experiment::{self, RunOptions};
 use crate::motion::DeckMotion;
-use crate::plant::Plant;
-use crate::scenario::Scenario;
-use mujoco_rs::prelude::MjModel;
+use crate::physics::plant::Plant;
+use crate::config::scenario::Scenario;
 use serde::Serialize;
 use std::path::PathBuf;
 use std::time::Instant;
-
-/// Disables MuJoCo stages that are exact no-ops for the model, measured to save time (issue 8):
-/// springs (mjDSBL_SPRING, −1.4 % of a step's instructions) when no joint, tendon or flex has
-/// stiffness, and control clamping (mjDSBL_CLAMPCTRL, −0.2 %) when no actuator is ctrl-limited.
-/// Skipping a stage that adds zero leaves every result bit-for-bit the same (checked on the
-/// paper cases' summaries). Called by `Plant::configure`.
-pub fn disable_noop_stages(m: &mut MjModel) {
-    use mujoco_rs::mujoco_c::mjtDisableBit::{mjDSBL_CLAMPCTRL, mjDSBL_SPRING};
-    let zero = |v: &[f64]| v.iter().all(|&k| k == 0.0);
-    let no_springs = zero(m.jnt_stiffness())
-        && m.jnt_stiffnesspoly().iter().all(|p| zero(p))
-        && zero(m.tendon_stiffness())
-        && m.tendon_stiffnesspoly().iter().all(|p| zero(p))
-        && m.ffi().nflex == 0;
-    if no_springs {
-        m.opt_mut().disableflags |= mjDSBL_SPRING as i32;
-    }
-    if m.actuator_ctrllimited().iter().all(|&l| !l) {
-        m.opt_mut().disableflags |= mjDSBL_CLAMPCTRL as i32;
-    }
-}
 
 /// Default simulated time per variant and repetition (s): 30 000 steps at dt = 2 ms.
 pub const DEFAULT_DURATION_S: f64 = 60.0;
 /// Default number of repetitions.
 pub const DEFAULT_REPS: usize = 5;
-/// Simulated time of `rig run --mode integral`: two Schuler periods, 2 × 5064 s (issue 8).
+/// Simulated time of `rig run --mode integral`: two Schuler periods, 2 × 5064 s.
 pub const INTEGRAL_RUN_SIM_S: f64 = 10_128.0;
 
-/// Budget of issue 8.
+/// The speed budget the rig is held to: the rig loop within 10% of the bare step, recording
+/// within 25%, the main job under a minute, two sweep jobs at ≥ 1.8× one.
 pub const BUDGET_RIG_OVER_BARE: f64 = 1.10;
 pub const BUDGET_RECORDING_OVER_BARE: f64 = 1.25;
 pub const BUDGET_INTEGRAL_RUN_WALL_S: f64 = 60.0;
@@ -199,12 +178,12 @@ pub fn rig_loop(s: &Scenario, record: bool) -> Result<Timing, RigError> {
 /// Why (d) is missing, while it is.
 pub const SIMPLIFIED_MISSING: &str = "the simplified-ODE model did not run";
 
-/// (d) The simplified-ODE model of the same scenario ([`crate::simplified::run`]), over the
+/// (d) The simplified-ODE model of the same scenario ([`crate::theory::simplified::run`]), over the
 /// same simulated time. It has its own, larger step, so (d) is compared per simulated second,
 /// not per step. `Option` so that a build without the model reports (d) as missing.
 pub fn simplified_loop(s: &Scenario) -> Option<Result<Timing, RigError>> {
     let clock = Clock::start();
-    let out = crate::simplified::run(s);
+    let out = crate::theory::simplified::run(s);
     let (wall_s, cpu_s) = clock.stop();
     // simplified::run integrates round(duration / dt) steps of its dt: the duration, to rounding.
     Some(Ok(Timing { steps: out.steps, sim_s: s.sim.duration_s, wall_s, cpu_s }))
@@ -336,7 +315,7 @@ pub struct ParallelReport {
     pub speedup: f64,
 }
 
-/// Issue 8's budget and whether this measurement meets it.
+/// The speed budget and whether this measurement meets it.
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct BudgetReport {
     pub rig_over_bare_max: f64,
@@ -398,6 +377,45 @@ pub fn with_duration(s: &Scenario, duration_s: f64) -> Result<Scenario, RigError
     Ok(s)
 }
 
+/// Number of timed variants: bare, rig, recording, simplified.
+const VARIANTS: usize = 4;
+
+/// The raw timings of every repetition.
+struct Measured {
+    /// Per variant, one timing per repetition (the simplified one may be missing).
+    t: [Vec<Timing>; VARIANTS],
+    /// Set-up time per repetition (s).
+    setup: Vec<f64>,
+    /// (sequential, parallel) wall time of two runs per repetition (s).
+    par: Vec<(f64, f64)>,
+}
+
+/// Times the variants, interleaved inside every repetition with a rotating order.
+fn measure(s: &Scenario, opts: &BenchOptions) -> Result<Measured, RigError> {
+    let mut t: [Vec<Timing>; VARIANTS] = Default::default();
+    let mut setup = Vec::new();
+    let mut par: Vec<(f64, f64)> = Vec::new();
+    for rep in 0..opts.reps {
+        for k in 0..VARIANTS {
+            match (rep + k) % VARIANTS {
+                0 => t[0].push(bare_loop(s)?),
+                1 => t[1].push(rig_loop(s, false)?),
+                2 => t[2].push(rig_loop(s, true)?),
+                _ => {
+                    if let Some(r) = simplified_loop(s) {
+                        t[3].push(r?);
+                    }
+                }
+            }
+        }
+        setup.push(setup_time(s)?);
+        if opts.parallel {
+            par.push(two_runs(s)?);
+        }
+    }
+    Ok(Measured { t, setup, par })
+}
+
 /// Runs the benchmark on a scenario (its duration replaced by `opts.duration_s`).
 pub fn run(scenario: &Scenario, opts: &BenchOptions) -> Result<BenchReport, RigError> {
     if opts.reps == 0 {
@@ -411,28 +429,7 @@ pub fn run(scenario: &Scenario, opts: &BenchOptions) -> Result<BenchReport, RigE
     warm.sim.duration_s = (warm.sim.timestep_s * 1000.0).min(warm.sim.duration_s);
     bare_loop(&warm)?;
 
-    const VARIANTS: usize = 4;
-    let mut t: [Vec<Timing>; VARIANTS] = Default::default();
-    let mut setup = Vec::new();
-    let mut par: Vec<(f64, f64)> = Vec::new();
-    for rep in 0..opts.reps {
-        for k in 0..VARIANTS {
-            match (rep + k) % VARIANTS {
-                0 => t[0].push(bare_loop(&s)?),
-                1 => t[1].push(rig_loop(&s, false)?),
-                2 => t[2].push(rig_loop(&s, true)?),
-                _ => {
-                    if let Some(r) = simplified_loop(&s) {
-                        t[3].push(r?);
-                    }
-                }
-            }
-        }
-        setup.push(setup_time(&s)?);
-        if opts.parallel {
-            par.push(two_runs(&s)?);
-        }
-    }
+    let Measured { t, setup, par } = measure(&s, opts)?;
     // Per simulated second: for (b) and (c) — same steps, same sim time as (a) — this is the
     // ratio of µs per step; for (d), whose step differs, it is the ratio that means something.
     let cpu_per_sim = |x: &Timing| x.cpu_s / x.sim_s;

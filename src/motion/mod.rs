@@ -3,10 +3,10 @@
 //! Joint order everywhere in the rig: `[east, north, up, yaw, pitch, roll]` (the MJCF chain).
 //! Attitude of the deck in the level frame (ENU): `R = Rz(−ψ)·Rx(θ)·Ry(φ)` — heading ψ
 //! clockwise from North, pitch θ bow up about the ship's starboard axis, roll φ starboard down
-//! about the bow axis (SPEC §2). Paper's law: `θ = θ_m sin σt`, `φ = φ_m sin(σt + Δ)`.
+//! about the bow axis (docs/conventions.md#angles-and-signs). Paper's law: `θ = θ_m sin σt`, `φ = φ_m sin(σt + Δ)`.
 
-use crate::scenario::Scenario;
-use crate::units::{EARTH_RADIUS_M, EARTH_RATE_RAD_S, G_M_S2, rad};
+use crate::config::scenario::Scenario;
+use crate::base::units::{EARTH_RADIUS_M, EARTH_RATE_RAD_S, G_M_S2, rad};
 use nalgebra::{Matrix3, Rotation3, Vector3};
 
 /// Number of driven deck joints.
@@ -435,3 +435,6 @@ impl Earth {
         }
     }
 }
+
+#[cfg(test)]
+mod tests;

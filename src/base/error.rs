@@ -1,4 +1,4 @@
-//! Errors that reach the user, with the exit code each maps to (SPEC §5).
+//! Errors that reach the user, with the exit code each maps to (docs/cli.md#exit-codes).
 
 use std::fmt;
 

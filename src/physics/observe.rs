@@ -4,8 +4,8 @@
 //! above the level plane (asin h_U). Computed from MuJoCo's body poses after `mj_kinematics`,
 //! so they belong to the current state, not to the start of the last step.
 
-use crate::plant::Plant;
-use crate::units::wrap_pi;
+use crate::physics::plant::Plant;
+use crate::base::units::wrap_pi;
 use nalgebra::{Rotation3, Vector3};
 
 /// Everything a user looks at, at one instant.

@@ -14,11 +14,12 @@
 //! It leaves out everything the multibody model adds: nutation, bearing damping, pendulum
 //! dynamics, the sensor's sampling delay, finite gimbal angles.
 
-use crate::analytic::LoopModel;
-use crate::drift::{self, Estimates};
+use crate::theory::analytic::LoopModel;
+use crate::estimate::drift::{self, Estimates};
 use crate::motion::{DeckMotion, chain_rates, deck_rotation};
-use crate::scenario::Scenario;
-use crate::units::{EARTH_RADIUS_M, G_M_S2, rad, schuler_period_s};
+use crate::config::scenario::Scenario;
+use crate::base::units::{EARTH_RADIUS_M, G_M_S2, rad};
+use crate::theory::gains::{integral_for_velocity_rad_s, velocity_from_integral_m_s};
 use nalgebra::Vector3;
 
 /// Integration step of the simplified model (s): RK4 at σ·dt = 0.01 for σ = 1 rad/s has a
@@ -72,7 +73,7 @@ impl Model<'_> {
 pub fn run(s: &Scenario) -> SimplifiedOutput {
     let motion = DeckMotion::from_scenario(s);
     let lm = LoopModel::from_scenario(s);
-    let earth_vertical = crate::analytic::scenario_earth_rate_seen_rad_s(s);
+    let earth_vertical = crate::theory::analytic::scenario_earth_rate_seen_rad_s(s);
     let model = Model { motion: &motion, eps: lm.eps_per_s, kappa: lm.kappa_per_s2, earth_vertical_rad_s: earth_vertical };
     let dt = match motion.period_s() {
         Some(p) => DT_S.min(p / 100.0),
@@ -83,7 +84,7 @@ pub fn run(s: &Scenario) -> SimplifiedOutput {
     // Same initial state as the multibody rig: H level and North, the integrator aligned with
     // the initial North speed, tilted by gyro.initial_tilt_deg.
     let v0 = motion.north_speed_m_s(0.0);
-    let i0 = if lm.kappa_per_s2 > 0.0 { v0 / (EARTH_RADIUS_M * lm.kappa_per_s2) } else { 0.0 };
+    let i0 = integral_for_velocity_rad_s(lm.kappa_per_s2, v0);
     let mut x = Vector3::new(0.0, rad(s.gyro.initial_tilt_deg), i0);
     let (mut t_s, mut alpha, mut beta) = (vec![0.0], vec![x.x], vec![x.y]);
     for i in 0..n {
@@ -100,16 +101,44 @@ pub fn run(s: &Scenario) -> SimplifiedOutput {
         }
     }
     let end = n as f64 * dt;
-    let period = motion.period_s();
-    let window = drift::window(s.sim.settle_s, end, period);
-    let schuler = s.correction.mode.has_integrator().then(|| 2.0 * std::f64::consts::PI / schuler_period_s());
-    let estimates = drift::estimate(&t_s, &alpha, &beta, window, period.map(|p| 2.0 * std::f64::consts::PI / p), schuler);
+    let integral = s.correction.mode.has_integrator();
+    let estimates = drift::estimate_run(&t_s, &alpha, &beta, s.sim.settle_s, end, motion.period_s(), integral);
     SimplifiedOutput {
         t_s,
         alpha_rad: alpha,
         beta_rad: beta,
         estimates,
-        velocity_estimate_m_s: s.correction.mode.has_integrator().then(|| EARTH_RADIUS_M * lm.kappa_per_s2 * x.z),
+        velocity_estimate_m_s: integral.then(|| velocity_from_integral_m_s(lm.kappa_per_s2, x.z)),
         steps: n,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::theory::analytic;
+
+    fn rel(a: f64, b: f64) -> f64 {
+        (a - b).abs() / b.abs()
+    }
+
+    /// The simplified ODE (paper eq. 1–2, RK4) reproduces the closed-form drift within 2% for
+    /// positional correction at Δ = 0, 45°, 90°, 135°, and the tilt amplitude within 2%.
+    /// The ODE keeps the exact deck-normal projections (sin φ·cos θ …) and the exact W_N the
+    /// closed form linearises; those second-order terms are ~θ_m² = 0.25%.
+    #[test]
+    fn simplified_ode_matches_closed_form() {
+        let text = include_str!("../../scenarios/paper-positional-phase0.toml");
+        for phase in [0.0, 45.0, 90.0, 135.0] {
+            let s = Scenario::from_toml(text, "paper-positional-phase0", &[format!("motion.roll_phase_deg={phase}")]).unwrap();
+            let m = LoopModel::from_scenario(&s);
+            let d_cf = analytic::scenario_drift_rad_s(&s, &m);
+            let t_cf = analytic::tilt_amplitude_rad(&m, &analytic::Rolling::from_scenario(&s));
+            let e = run(&s).estimates.unwrap();
+            let (d_ode, t_ode) = (e.drift_rad_s, e.tilt_amplitude_rad);
+            println!("Δ = {phase}: drift closed {d_cf}, ODE {d_ode}; tilt closed {t_cf}, ODE {t_ode}");
+            assert!(rel(d_ode, d_cf) < 0.02, "Δ = {phase}: drift ODE {d_ode} vs closed form {d_cf}");
+            assert!(rel(t_ode, t_cf) < 0.02, "Δ = {phase}: tilt ODE {t_ode} vs closed form {t_cf}");
+        }
     }
 }

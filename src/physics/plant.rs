@@ -1,16 +1,17 @@
-//! The plant: the MuJoCo model (immutable after set-up) and its data (the mutable state).
+//! The plant: the MuJoCo model (configured once at set-up; afterwards only its gravity vector
+//! changes, on a moving curved-Earth run) and its data (the mutable state).
 //!
 //! `Plant::new` loads the MJCF, applies the scenario's instrument parameters and offset, and
 //! resolves every name once; the hot loop then touches only indices.
 
-use crate::error::RigError;
+use crate::base::error::RigError;
 use crate::motion::{self, DeckMotion, DeckState, N_DECK};
-use crate::scenario::{Integrator, Scenario};
+use crate::config::scenario::{Integrator, Scenario};
 use mujoco_rs::prelude::*;
 use nalgebra::{Rotation3, Vector3};
 
 /// The built-in model, `models/directional_gyro.xml`, embedded in the binary.
-pub const BUILTIN_MODEL: &str = include_str!("../models/directional_gyro.xml");
+pub const BUILTIN_MODEL: &str = include_str!("../../models/directional_gyro.xml");
 /// Display name of the built-in model in messages.
 pub const BUILTIN_MODEL_NAME: &str = "models/directional_gyro.xml";
 
@@ -99,6 +100,7 @@ fn find(model: &MjModel, kind: MjtObjBase, what: &str, name: &str, origin: &str)
 impl Plant {
     /// Loads the scenario's model and applies its parameters.
     pub fn new(scenario: &Scenario) -> Result<Plant, RigError> {
+        crate::physics::messages::install();
         let (model, origin) = match &scenario.sim.model_path {
             Some(path) => (
                 MjModel::from_xml(path).map_err(|e| RigError::input(format!("model {path}: {e}")))?,
@@ -129,7 +131,7 @@ impl Plant {
             let armature = model.dof_armature()[dof];
             if armature < 1e6 {
                 return Err(RigError::input(format!(
-                    "model {origin}: deck joint \"{}\" has armature {armature} — the exact deck drive needs ≥ 1e6 (SPEC §3.1)",
+                    "model {origin}: deck joint \"{}\" has armature {armature} — the exact deck drive needs ≥ 1e6 so that the gyro's reaction cannot move the deck (docs/physics.md#exact-deck-motion)",
                     DECK_JOINTS[k]
                 )));
             }
@@ -142,7 +144,7 @@ impl Plant {
         let timestep_s = model.opt().timestep;
         let data = MjData::new(model);
         Ok(Plant { data, ids, gyro, deck_ctrl_per_accel, timestep_s, nutation_kick_rad_s: scenario.gyro.nutation_kick_rad_s,
-            initial_tilt_rad: crate::units::rad(scenario.gyro.initial_tilt_deg),
+            initial_tilt_rad: crate::base::units::rad(scenario.gyro.initial_tilt_deg),
         })
     }
 
@@ -211,7 +213,7 @@ impl Plant {
             Integrator::Rk4 => MjtIntegrator::mjINT_RK4 as i32,
             Integrator::Implicit => MjtIntegrator::mjINT_IMPLICIT as i32,
         };
-        crate::bench::disable_noop_stages(m);
+        crate::physics::stages::disable_noop_stages(m);
         // Instrument offset z_c along the deck normal; the mast geom is redrawn to match.
         m.body_pos_mut()[ids.instrument_body] = [0.0, 0.0, s.motion.offset_m];
         if let Some(mast) = m.name_to_id(MjtObjBase::mjOBJ_GEOM, "mast") {
@@ -412,7 +414,7 @@ impl Plant {
     pub fn wrap_spin(&mut self) {
         let i = self.ids.spin_qpos;
         let q = &mut self.data.qpos_mut()[i];
-        *q = crate::units::wrap_pi(*q);
+        *q = crate::base::units::wrap_pi(*q);
     }
 
     /// Deck joint positions.

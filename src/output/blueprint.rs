@@ -2,7 +2,7 @@
 //! left, the rig in 3-D (world) above the instrument seen from its case; right, α − α₀ with
 //! the closed-form drift line, β, and tabs with the other plots and the context documents.
 
-use crate::record::plot;
+use crate::output::paths::plot;
 use rerun::blueprint::{Blueprint, Horizontal, Spatial3DView, Tabs, TextDocumentView, TimeSeriesView, Vertical};
 
 /// The layout; `instrument_path` is the entity of the instrument case (the second 3-D view's

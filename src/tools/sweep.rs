@@ -5,11 +5,12 @@
 //! Results depend only on the points, never on `--jobs` or the shard: rows are keyed by the
 //! point's index in the full grid (first parameter outermost).
 
-use crate::compare;
-use crate::error::RigError;
-use crate::experiment::{self, RunOptions, write_atomic};
-use crate::plot::{self, PALETTE, Series, Style};
-use crate::scenario::Scenario;
+use crate::tools::compare;
+use crate::base::error::RigError;
+use crate::experiment::{self, RunOptions};
+use crate::output::files::write_atomic;
+use crate::output::plot::{self, PALETTE, Series, Style};
+use crate::config::scenario::Scenario;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
@@ -198,7 +199,7 @@ pub fn run(spec: &SweepSpec, jobs: usize, shard: Option<(usize, usize)>, record_
         .collect();
     let next = AtomicUsize::new(0);
     let rows = Mutex::new(vec![None; indices.len()]);
-    let bar = crate::experiment::progress_bar(indices.len() as u64, "points", progress);
+    let bar = crate::output::progress::progress_bar(indices.len() as u64, "points", progress);
     std::thread::scope(|scope| {
         for _ in 0..jobs.max(1).min(indices.len().max(1)) {
             scope.spawn(|| {
@@ -385,4 +386,24 @@ pub fn parse_shard(s: &str) -> Result<(usize, usize), RigError> {
         return Err(bad());
     }
     Ok((i, n))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Value lists and ranges, and shard specs, parse; malformed ones are refused.
+    #[test]
+    fn values_spec_parses_ranges_and_lists() {
+        assert_eq!(parse_values("k", "0:360:90").unwrap(), ["0", "90", "180", "270", "360"]);
+        assert_eq!(parse_values("k", "0:1:0.25").unwrap().len(), 5);
+        assert_eq!(parse_values("k", "ideal, pendulum").unwrap(), ["ideal", "pendulum"]);
+        for bad in ["0:1:0", "1:0:0.1", "a:1:1", "0:1", "1,,2"] {
+            assert!(parse_values("k", bad).is_err(), "{bad}");
+        }
+        assert_eq!(parse_shard("2/3").unwrap(), (2, 3));
+        for bad in ["0/2", "3/2", "1", "x/2"] {
+            assert!(parse_shard(bad).is_err(), "{bad}");
+        }
+    }
 }

@@ -1,10 +1,10 @@
 //! Scenario files (TOML): what to simulate. Every key has a default; unknown keys are errors.
 //!
-//! Angles are given in degrees in the file (keys end in `_deg`); [`crate::units`] converts.
+//! Angles are given in degrees in the file (keys end in `_deg`); [`crate::base::units`] converts.
 //! `--set KEY=VALUE` overrides are applied to the parsed TOML document before it is checked,
 //! so they obey exactly the same rules as keys written in the file.
 
-use crate::error::RigError;
+use crate::base::error::RigError;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
@@ -111,7 +111,7 @@ impl IntegralGain {
     /// k_i/H in 1/s².
     pub fn per_s2(self) -> f64 {
         match self {
-            IntegralGain::Named(SchulerTag::Schuler) => crate::units::G_M_S2 / crate::units::EARTH_RADIUS_M,
+            IntegralGain::Named(SchulerTag::Schuler) => crate::base::units::G_M_S2 / crate::base::units::EARTH_RADIUS_M,
             IntegralGain::PerS2(v) => v,
         }
     }
@@ -245,8 +245,8 @@ impl Default for Sensor {
 impl Default for Motion {
     fn default() -> Self {
         Motion {
-            pitch_amplitude_deg: crate::units::deg(0.05),
-            roll_amplitude_deg: crate::units::deg(0.05),
+            pitch_amplitude_deg: crate::base::units::deg(0.05),
+            roll_amplitude_deg: crate::base::units::deg(0.05),
             frequency_rad_s: 1.0,
             roll_phase_deg: 0.0,
             offset_m: 2.0,
@@ -265,10 +265,10 @@ impl Default for Vehicle {
 
 /// Built-in scenario files, embedded so `rig run --mode …` works from any directory.
 pub const BUILTIN: &[(&str, &str)] = &[
-    ("paper-positional-phase0", include_str!("../scenarios/paper-positional-phase0.toml")),
-    ("paper-positional-phase90", include_str!("../scenarios/paper-positional-phase90.toml")),
-    ("paper-integral", include_str!("../scenarios/paper-integral.toml")),
-    ("paper-integral-positional-phase90", include_str!("../scenarios/paper-integral-positional-phase90.toml")),
+    ("paper-positional-phase0", include_str!("../../scenarios/paper-positional-phase0.toml")),
+    ("paper-positional-phase90", include_str!("../../scenarios/paper-positional-phase90.toml")),
+    ("paper-integral", include_str!("../../scenarios/paper-integral.toml")),
+    ("paper-integral-positional-phase90", include_str!("../../scenarios/paper-integral-positional-phase90.toml")),
 ];
 
 /// The paper's scenario for a correction mode (`rig run --mode`).
@@ -330,17 +330,64 @@ impl Scenario {
 
     /// Checks values against their allowed ranges; the message names key, value and range.
     pub fn validate(&self) -> Result<(), String> {
-        fn finite(key: &str, v: f64) -> Result<f64, String> {
-            if v.is_finite() { Ok(v) } else { Err(format!("{key} = {v} is not a finite number")) }
-        }
-        fn positive(key: &str, v: f64) -> Result<(), String> {
-            if finite(key, v)? > 0.0 { Ok(()) } else { Err(format!("{key} = {v} must be > 0")) }
-        }
-        fn non_negative(key: &str, v: f64) -> Result<(), String> {
-            if finite(key, v)? >= 0.0 { Ok(()) } else { Err(format!("{key} = {v} must be ≥ 0")) }
-        }
         check_name(&self.name)?;
-        let s = &self.sim;
+        self.sim.validate()?;
+        self.correction.validate()?;
+        self.motion.validate()?;
+        self.vehicle.validate()?;
+        self.gyro.validate()
+    }
+
+    /// Checks that the timestep resolves the fastest mode of the loop: `ω·dt ≤ MAX_OMEGA_DT`
+    /// for every `(name, ω in rad/s)` in `model_modes` (from the loaded model: nutation,
+    /// pendulum, servos) and for the scenario's own rates (rolling σ, correction ε, √(k_i/H)).
+    /// The message names the key, its value, the bound and the largest safe timestep.
+    pub fn check_timestep(&self, model_modes: &[(&str, f64)]) -> Result<(), String> {
+        let c = &self.correction;
+        let mut modes: Vec<(&str, f64)> = model_modes.to_vec();
+        modes.push(("rolling frequency σ (motion.frequency_rad_s)", self.motion.frequency_rad_s));
+        if c.mode != Mode::None {
+            modes.push(("correction rate ε (correction.epsilon_per_s)", c.epsilon_per_s));
+        }
+        if c.mode.has_integrator() {
+            modes.push(("integral loop √(k_i/H) (correction.integral_gain)", c.integral_gain.per_s2().sqrt()));
+        }
+        let dt = self.sim.timestep_s;
+        if let Some((name, w)) = modes.iter().find(|(_, w)| !w.is_finite()) {
+            return Err(format!("the {name} = {w} rad/s is not finite: check the [gyro] and model parameters"));
+        }
+        let (name, w) = modes.into_iter().fold(("", 0.0f64), |best, m| if m.1 > best.1 { m } else { best });
+        if w * dt > MAX_OMEGA_DT {
+            let safe = MAX_OMEGA_DT / w;
+            // Rounded down to two significant digits, so the suggestion itself passes.
+            let scale = 10f64.powf(safe.log10().floor() - 1.0);
+            let suggest = (safe / scale).floor() * scale;
+            return Err(format!(
+                "sim.timestep_s = {dt} is too coarse for the {name} = {w:.4} rad/s: ω·dt = {:.4} exceeds {MAX_OMEGA_DT} \
+                 (RK4 accuracy bound); the largest safe timestep is {safe:.4e} s, e.g. sim.timestep_s = {suggest:.2e}",
+                w * dt
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// `v` itself when finite, else a message naming the key.
+fn finite(key: &str, v: f64) -> Result<f64, String> {
+    if v.is_finite() { Ok(v) } else { Err(format!("{key} = {v} is not a finite number")) }
+}
+
+fn positive(key: &str, v: f64) -> Result<(), String> {
+    if finite(key, v)? > 0.0 { Ok(()) } else { Err(format!("{key} = {v} must be > 0")) }
+}
+
+fn non_negative(key: &str, v: f64) -> Result<(), String> {
+    if finite(key, v)? >= 0.0 { Ok(()) } else { Err(format!("{key} = {v} must be ≥ 0")) }
+}
+
+impl Sim {
+    fn validate(&self) -> Result<(), String> {
+        let s = self;
         positive("sim.duration_s", s.duration_s)?;
         positive("sim.timestep_s", s.timestep_s)?;
         if s.timestep_s > s.duration_s {
@@ -377,10 +424,20 @@ impl Scenario {
                 return Err(format!("sim.model_path = {p:?} must be a non-empty file path without NUL characters"));
             }
         }
-        let c = &self.correction;
-        non_negative("correction.epsilon_per_s", c.epsilon_per_s)?;
-        non_negative("correction.integral_gain", c.integral_gain.per_s2())?;
-        let m = &self.motion;
+        Ok(())
+    }
+}
+
+impl Correction {
+    fn validate(&self) -> Result<(), String> {
+        non_negative("correction.epsilon_per_s", self.epsilon_per_s)?;
+        non_negative("correction.integral_gain", self.integral_gain.per_s2())
+    }
+}
+
+impl Motion {
+    fn validate(&self) -> Result<(), String> {
+        let m = self;
         non_negative("motion.pitch_amplitude_deg", m.pitch_amplitude_deg)?;
         non_negative("motion.roll_amplitude_deg", m.roll_amplitude_deg)?;
         for (key, v) in [("motion.pitch_amplitude_deg", m.pitch_amplitude_deg), ("motion.roll_amplitude_deg", m.roll_amplitude_deg)] {
@@ -394,14 +451,19 @@ impl Scenario {
         finite("motion.heading_deg", m.heading_deg)?;
         non_negative("motion.heave_amplitude_m", m.heave_amplitude_m)?;
         finite("motion.heave_phase_deg", m.heave_phase_deg)?;
-        let v = &self.vehicle;
-        finite("vehicle.speed_m_s", v.speed_m_s)?;
-        let lat = finite("vehicle.latitude_deg", v.latitude_deg)?;
+        Ok(())
+    }
+}
+
+impl Vehicle {
+    fn validate(&self) -> Result<(), String> {
+        finite("vehicle.speed_m_s", self.speed_m_s)?;
+        let lat = finite("vehicle.latitude_deg", self.latitude_deg)?;
         if !(-90.0..=90.0).contains(&lat) {
             return Err(format!("vehicle.latitude_deg = {lat} must be within [-90, 90]"));
         }
         let mut last_t = f64::NEG_INFINITY;
-        for (i, seg) in v.profile.iter().enumerate() {
+        for (i, seg) in self.profile.iter().enumerate() {
             let t = finite(&format!("vehicle.profile[{i}].t_s"), seg.t_s)?;
             finite(&format!("vehicle.profile[{i}].accel_m_s2"), seg.accel_m_s2)?;
             if t < 0.0 || t <= last_t {
@@ -411,7 +473,13 @@ impl Scenario {
             }
             last_t = t;
         }
-        let g = &self.gyro;
+        Ok(())
+    }
+}
+
+impl Gyro {
+    fn validate(&self) -> Result<(), String> {
+        let g = self;
         if let Some(x) = g.rotor_speed_rad_s {
             positive("gyro.rotor_speed_rad_s", x)?;
         }
@@ -430,39 +498,6 @@ impl Scenario {
         finite("gyro.nutation_kick_rad_s", g.nutation_kick_rad_s)?;
         if !(finite("gyro.initial_tilt_deg", g.initial_tilt_deg)?.abs() < 45.0) {
             return Err(format!("gyro.initial_tilt_deg = {} must be within (-45, 45)", g.initial_tilt_deg));
-        }
-        Ok(())
-    }
-
-    /// Checks that the timestep resolves the fastest mode of the loop: `ω·dt ≤ MAX_OMEGA_DT`
-    /// for every `(name, ω in rad/s)` in `model_modes` (from the loaded model: nutation,
-    /// pendulum, servos) and for the scenario's own rates (rolling σ, correction ε, √(k_i/H)).
-    /// The message names the key, its value, the bound and the largest safe timestep.
-    pub fn check_timestep(&self, model_modes: &[(&str, f64)]) -> Result<(), String> {
-        let c = &self.correction;
-        let mut modes: Vec<(&str, f64)> = model_modes.to_vec();
-        modes.push(("rolling frequency σ (motion.frequency_rad_s)", self.motion.frequency_rad_s));
-        if c.mode != Mode::None {
-            modes.push(("correction rate ε (correction.epsilon_per_s)", c.epsilon_per_s));
-        }
-        if c.mode.has_integrator() {
-            modes.push(("integral loop √(k_i/H) (correction.integral_gain)", c.integral_gain.per_s2().sqrt()));
-        }
-        let dt = self.sim.timestep_s;
-        if let Some((name, w)) = modes.iter().find(|(_, w)| !w.is_finite()) {
-            return Err(format!("the {name} = {w} rad/s is not finite: check the [gyro] and model parameters"));
-        }
-        let (name, w) = modes.into_iter().fold(("", 0.0f64), |best, m| if m.1 > best.1 { m } else { best });
-        if w * dt > MAX_OMEGA_DT {
-            let safe = MAX_OMEGA_DT / w;
-            // Rounded down to two significant digits, so the suggestion itself passes.
-            let scale = 10f64.powf(safe.log10().floor() - 1.0);
-            let suggest = (safe / scale).floor() * scale;
-            return Err(format!(
-                "sim.timestep_s = {dt} is too coarse for the {name} = {w:.4} rad/s: ω·dt = {:.4} exceeds {MAX_OMEGA_DT} \
-                 (RK4 accuracy bound); the largest safe timestep is {safe:.4e} s, e.g. sim.timestep_s = {suggest:.2e}",
-                w * dt
-            ));
         }
         Ok(())
     }

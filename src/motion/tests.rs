@@ -2,9 +2,16 @@
 //! positions (checked against 5-point finite differences), on the flat world and on the
 //! curved, rotating Earth.
 
-mod common;
-use common::scenario;
-use gyro_rig::motion::{DeckMotion, N_DECK};
+use super::{DeckMotion, N_DECK};
+use crate::config::scenario::Scenario;
+
+/// A shipped scenario with overrides.
+fn scenario(name: &str, sets: &[&str]) -> Scenario {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("scenarios/{name}.toml"));
+    let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+    Scenario::load(&path, &sets).unwrap()
+}
+
 
 /// 5-point central differences of the joint positions with step h.
 fn stencil(m: &DeckMotion, t: f64, h: f64) -> ([f64; N_DECK], [f64; N_DECK]) {

@@ -1,11 +1,11 @@
 //! Horizontal-correction laws: the torque on the outer gimbal axis from the sensor reading.
 //!
-//! `M = −(k_i·∫s dt + k·s)` with `k = ε·H` (SPEC §1): positional `k_i = 0`, integral `k = 0`,
+//! `M = −(k_i·∫s dt + k·s)` with `k = ε·H` (docs/physics.md#the-correction-loop): positional `k_i = 0`, integral `k = 0`,
 //! integral-positional both. Divided by H this is the paper's eq. (1)–(2):
 //! `β̇ = −ε·s − (k_i/H)·∫s dt` (M about the outer axis precesses H in elevation).
 
-use crate::scenario::{Correction, Mode};
-use crate::units::EARTH_RADIUS_M;
+use crate::config::scenario::{Correction, Mode};
+use crate::theory::gains::{integral_for_velocity_rad_s, specific_gains, velocity_from_integral_m_s};
 
 #[derive(Debug, Clone)]
 pub struct Controller {
@@ -24,12 +24,7 @@ pub struct Controller {
 
 impl Controller {
     pub fn new(c: &Correction, h_n_m_s: f64) -> Controller {
-        let (eps, kih) = match c.mode {
-            Mode::None => (0.0, 0.0),
-            Mode::Positional => (c.epsilon_per_s, 0.0),
-            Mode::IntegralPositional => (c.epsilon_per_s, c.integral_gain.per_s2()),
-            Mode::Integral => (0.0, c.integral_gain.per_s2()),
-        };
+        let (eps, kih) = specific_gains(c);
         Controller {
             mode: c.mode,
             k_n_m_rad: eps * h_n_m_s,
@@ -54,15 +49,14 @@ impl Controller {
     /// initialised with the vehicle's speed; no effect without an integrator.
     pub fn align_velocity(&mut self, north_speed_m_s: f64) {
         if self.mode.has_integrator() && self.ki_over_h_per_s2 > 0.0 {
-            self.integral_rad_s = north_speed_m_s / (EARTH_RADIUS_M * self.ki_over_h_per_s2);
+            self.integral_rad_s = integral_for_velocity_rad_s(self.ki_over_h_per_s2, north_speed_m_s);
         }
     }
 
-    /// V̂_N = R·(k_i/H)·∫s dt (m/s): with Schuler tuning the integrator holds the torque that
-    /// turns H with the level frame, −H·V/R, so it measures the North speed.
+    /// V̂_N = R·(k_i/H)·∫s dt (m/s), [`velocity_from_integral_m_s`].
     pub fn velocity_estimate_m_s(&self) -> Option<f64> {
         self.mode
             .has_integrator()
-            .then(|| EARTH_RADIUS_M * self.ki_over_h_per_s2 * self.integral_rad_s)
+            .then(|| velocity_from_integral_m_s(self.ki_over_h_per_s2, self.integral_rad_s))
     }
 }

@@ -14,7 +14,7 @@
 //! by [`DISPLAY_GAIN`] so the sub-degree motions are visible. `H` at true scale is a static
 //! arrow on the housing (`…/housing/H`), which turns with it.
 
-use crate::plant::Plant;
+use crate::physics::plant::Plant;
 use mujoco_rs::prelude::*;
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 

@@ -1,12 +1,12 @@
-//! Horizon sensors: the tilt `s` of H above the apparent horizontal (SPEC §1: s = β − δ,
+//! Horizon sensors: the tilt `s` of H above the apparent horizontal (docs/conventions.md#the-sensor-reading: the paper's s = β − δ,
 //! here δ = −W_N/g is the elevation of the apparent horizon along H, so s = β + W_N/g).
 //!
 //! Both sensors read MuJoCo's sensor array, which `mj_step` fills at the start of a step:
 //! the controller is a sampled-data loop with one sample of latency (the torque applied over
 //! [t, t+dt] uses s(t − dt)); the lag 1.5·dt vanishes as dt → 0 (timestep-convergence test).
 
-use crate::plant::Plant;
-use crate::scenario::SensorKind;
+use crate::physics::plant::Plant;
+use crate::config::scenario::SensorKind;
 
 /// Reads the configured sensor from the plant.
 #[derive(Debug, Clone, Copy)]

@@ -1,0 +1,3 @@
+//! What to simulate: scenario files and `--set` overrides, validated against their ranges.
+
+pub mod scenario;

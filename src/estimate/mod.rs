@@ -1,0 +1,3 @@
+//! Estimates from observed time series (multibody or simplified alike).
+
+pub mod drift;

@@ -1,0 +1,11 @@
+//! What a user looks at: the rerun recording and its layout, plots, the summary and its table,
+//! result files, the progress bar.
+
+pub mod blueprint;
+pub mod files;
+pub mod paths;
+pub mod plot;
+pub mod progress;
+pub mod record;
+pub mod report;
+pub mod scene;

@@ -1,0 +1,52 @@
+//! MuJoCo pipeline switches: stages of `mj_step` that add nothing for a given model are
+//! turned off once, when the plant is configured.
+
+use mujoco_rs::prelude::MjModel;
+
+/// Disables MuJoCo stages that are exact no-ops for the model, measured to save time:
+/// springs (mjDSBL_SPRING, −1.4 % of a step's instructions) when no joint, tendon or flex has
+/// stiffness, and control clamping (mjDSBL_CLAMPCTRL, −0.2 %) when no actuator is ctrl-limited.
+/// Skipping a stage that adds zero leaves every result bit-for-bit the same (checked on the
+/// paper cases' summaries). Called when the plant is configured.
+pub fn disable_noop_stages(m: &mut MjModel) {
+    use mujoco_rs::mujoco_c::mjtDisableBit::{mjDSBL_CLAMPCTRL, mjDSBL_SPRING};
+    let zero = |v: &[f64]| v.iter().all(|&k| k == 0.0);
+    let no_springs = zero(m.jnt_stiffness())
+        && m.jnt_stiffnesspoly().iter().all(|p| zero(p))
+        && zero(m.tendon_stiffness())
+        && m.tendon_stiffnesspoly().iter().all(|p| zero(p))
+        && m.ffi().nflex == 0;
+    if no_springs {
+        m.opt_mut().disableflags |= mjDSBL_SPRING as i32;
+    }
+    if m.actuator_ctrllimited().iter().all(|&l| !l) {
+        m.opt_mut().disableflags |= mjDSBL_CLAMPCTRL as i32;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The speed flags are set only where they are exact no-ops: springs off when nothing has
+    /// stiffness (the built-in model), kept on as soon as a joint has a spring.
+    #[test]
+    fn noop_stages_are_disabled_only_when_they_are_noops() {
+        use mujoco_rs::mujoco_c::mjtDisableBit::{mjDSBL_CLAMPCTRL, mjDSBL_SPRING};
+        let spring = mjDSBL_SPRING as i32;
+        let clamp = mjDSBL_CLAMPCTRL as i32;
+        let mut m = MjModel::from_xml_string(crate::physics::plant::BUILTIN_MODEL).unwrap();
+        disable_noop_stages(&mut m);
+        assert_ne!(m.opt().disableflags & spring, 0, "built-in model has no springs: spring stage should be off");
+        assert_ne!(m.opt().disableflags & clamp, 0, "built-in model has no ctrl limits: clamping should be off");
+
+        let with_spring = crate::physics::plant::BUILTIN_MODEL.replace(
+            r#"<joint name="outer" type="hinge" axis="0 0 1" damping="2e-4"/>"#,
+            r#"<joint name="outer" type="hinge" axis="0 0 1" damping="2e-4" stiffness="1e-3"/>"#,
+        );
+        assert_ne!(with_spring, crate::physics::plant::BUILTIN_MODEL, "the test's edit must hit the model");
+        let mut m = MjModel::from_xml_string(&with_spring).unwrap();
+        disable_noop_stages(&mut m);
+        assert_eq!(m.opt().disableflags & spring, 0, "a model with a spring must keep the spring stage");
+    }
+}

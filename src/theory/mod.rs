@@ -1,0 +1,6 @@
+//! The paper's simplified model: closed forms and its equations integrated in time. Nothing
+//! here touches MuJoCo; the multibody model is held against these.
+
+pub mod analytic;
+pub mod gains;
+pub mod simplified;

@@ -1,0 +1,5 @@
+//! Commands built on whole experiments: three-model comparison, parameter sweeps, the benchmark.
+
+pub mod bench;
+pub mod compare;
+pub mod sweep;
