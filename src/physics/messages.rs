@@ -20,12 +20,17 @@ static INSTALL: Once = Once::new();
 const MAX_KEPT: usize = 100;
 
 fn handler(msg: &MjLogMessage) {
+    use mujoco_rs::mujoco_c::mjtLogLevel::{mjLOG_ERROR, mjLOG_WARNING};
+    let level = msg.level();
+    // Info and debug messages (e.g. compile timings) are MuJoCo's diagnostics, not the user's.
+    if level != mjLOG_WARNING && level != mjLOG_ERROR {
+        return;
+    }
     let mut text = msg.subject().trim().to_string();
     if let Some(body) = msg.body().map(str::trim).filter(|b| !b.is_empty()) {
         text = format!("{text}: {body}");
     }
-    let level = msg.level();
-    let kind = if level == mujoco_rs::mujoco_c::mjtLogLevel::mjLOG_ERROR { "error" } else { "warning" };
+    let kind = if level == mjLOG_ERROR { "error" } else { "warning" };
     eprintln!("rig: MuJoCo {kind}: {text}");
     KEPT.with(|k| {
         let mut k = k.borrow_mut();
@@ -46,4 +51,22 @@ pub fn install() {
 /// The messages raised on this thread since the last call, oldest first.
 pub fn take() -> Vec<String> {
     KEPT.with(|k| std::mem::take(&mut *k.borrow_mut()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A warning raised through MuJoCo reaches the rig's list (and stderr), and no log file is
+    /// written in the working directory.
+    #[test]
+    fn mujoco_warnings_are_kept_and_no_log_file_is_written() {
+        install();
+        take();
+        mujoco_rs::prelude::log_warning("a test warning from the rig");
+        let kept = take();
+        assert_eq!(kept, ["MuJoCo warning: a test warning from the rig"], "{kept:?}");
+        assert!(take().is_empty(), "take() empties the list");
+        assert!(!std::path::Path::new("MUJOCO_LOG.TXT").exists(), "MuJoCo wrote its own log file");
+    }
 }
