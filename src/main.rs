@@ -119,7 +119,7 @@ struct SweepArgs {
     #[arg(long = "param", value_name = "KEY")]
     params: Vec<String>,
     /// start:stop:step or a comma list, for the --param before it.
-    #[arg(long = "values", value_name = "SPEC", allow_hyphen_values = true)]
+    #[arg(long = "values", value_name = "VALUES", allow_hyphen_values = true)]
     values: Vec<String>,
     /// Worker threads (default: all cores).
     #[arg(long)]
@@ -181,7 +181,7 @@ fn sweep_cmd(a: SweepArgs) -> Result<i32, RigError> {
     let file = a.scenario.ok_or_else(|| RigError::input("sweep: --scenario FILE is required"))?;
     if a.params.len() != a.values.len() {
         return Err(RigError::input(format!(
-            "sweep: {} --param but {} --values: give one --values SPEC after each --param KEY",
+            "sweep: {} --param but {} --values: give one --values VALUES after each --param KEY",
             a.params.len(),
             a.values.len()
         )));

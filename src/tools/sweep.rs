@@ -127,7 +127,7 @@ impl SweepSpec {
     /// Checks the base scenario and every parameter's first value (bad input: exit 2).
     pub fn check(&self) -> Result<Scenario, RigError> {
         if self.params.is_empty() || self.params.len() > 2 {
-            return Err(RigError::input("sweep: give one or two --param KEY --values SPEC pairs"));
+            return Err(RigError::input("sweep: give one or two --param KEY --values VALUES pairs"));
         }
         let base = Scenario::from_toml(&self.base_toml, &self.origin, &self.base_sets)?;
         self.scenario(&self.point(0))?;
