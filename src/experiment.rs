@@ -350,7 +350,9 @@ pub fn write(rig: Rig, mut summary: Summary, opts: &RunOptions, wall: Instant) -
     if let Some(r) = rig.recorder {
         summary.wall_time_s = wall.elapsed().as_secs_f64();
         r.log_text("context/summary", &format!("```\n{}```", summary.table()))?;
-        summary.recording = r.finish()?.map(|p| p.display().to_string());
+        let (path, live_warnings) = r.finish()?;
+        summary.recording = path.map(|p| p.display().to_string());
+        summary.warnings.extend(live_warnings);
     }
     summary.wall_time_s = wall.elapsed().as_secs_f64();
     if let Some(dir) = &opts.out_dir {

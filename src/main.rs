@@ -251,7 +251,7 @@ fn main() -> ExitCode {
             // --record-hz is sim.record_hz: validated with the scenario like any key.
             sets.extend(record_hz.map(|hz| format!("sim.record_hz={hz:?}")));
             let live = match (spawn, connect) {
-                (true, _) => Some(Live::Spawn { executable: None }),
+                (true, _) => Some(Live::Spawn { executable: None, port: None }),
                 (false, Some(url)) => Some(Live::Connect(url)),
                 _ => None,
             };

@@ -152,6 +152,11 @@ fn logged_azimuth_is_the_runs_samples_and_its_trend_is_the_summary_drift() {
     assert!((v_line[0] - want).abs() <= 1e-9 * want.abs(), "line {} vs ω_analytic·t {want}", v_line[0]);
 }
 
+/// A TCP port nothing listens on (bound and released).
+fn free_port() -> u16 {
+    std::net::TcpListener::bind("127.0.0.1:0").unwrap().local_addr().unwrap().port()
+}
+
 #[test]
 fn spawn_without_a_viewer_fails_with_a_clear_input_error_and_writes_nothing() {
     let s = scenario("paper-positional-phase0", &["sim.duration_s=1", "sim.settle_s=0.5"]);
@@ -159,7 +164,9 @@ fn spawn_without_a_viewer_fails_with_a_clear_input_error_and_writes_nothing() {
     let opts = RunOptions {
         out_dir: Some(dir.clone()),
         record: true,
-        live: Some(Live::Spawn { executable: Some("/nonexistent/rerun".into()) }),
+        // A port of its own: a viewer someone runs on the default port would otherwise be
+        // taken for the spawned one.
+        live: Some(Live::Spawn { executable: Some("/nonexistent/rerun".into()), port: Some(free_port()) }),
         ..Default::default()
     };
     let err = experiment::run(&s, &opts).expect_err("spawning a missing viewer must fail");

@@ -27,16 +27,132 @@ use std::time::Duration;
 const CHUNK: usize = 1000;
 /// Interval of the closed-form drift line's points (s of simulated time).
 pub const ANALYTIC_LINE_EVERY_S: f64 = 1.0;
-/// How long closing waits for a live viewer to take the last data.
-const LIVE_FLUSH_TIMEOUT: Duration = Duration::from_secs(10);
-
 /// Live viewing besides (or instead of) the file.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum Live {
-    /// Spawn a viewer (`rerun` from PATH, or `executable`) and stream to it.
-    Spawn { executable: Option<String> },
+    /// Spawn a viewer (`rerun` from PATH, or `executable`) on `port` (default
+    /// [`DEFAULT_VIEWER_PORT`]) and stream to it; a viewer already listening there is used.
+    Spawn { executable: Option<String>, port: Option<u16> },
     /// Stream to a running viewer at a gRPC proxy URL, e.g. `rerun+http://127.0.0.1:9876/proxy`.
     Connect(String),
+}
+
+/// rerun's default viewer port.
+pub const DEFAULT_VIEWER_PORT: u16 = 9876;
+
+/// A live viewer may hold up a run by at most this much in total: the connection check, the
+/// wait for a spawned viewer to listen and the final flush each have their own bound below.
+/// How long the connection check waits for a viewer's TCP port.
+const LIVE_CONNECT_TIMEOUT: Duration = Duration::from_secs(1);
+/// How long `--spawn` waits for the spawned viewer to listen on its port.
+const SPAWN_BIND_TIMEOUT: Duration = Duration::from_secs(5);
+/// How long closing waits for a live viewer to take the last data (after an interrupt: the
+/// shorter bound, the user asked to stop).
+const LIVE_FLUSH_TIMEOUT: Duration = Duration::from_secs(3);
+const LIVE_FLUSH_TIMEOUT_INTERRUPTED: Duration = Duration::from_millis(500);
+/// Messages queued for a live viewer; when it does not keep up, newer ones are dropped (the
+/// file gets everything).
+const LIVE_QUEUE: usize = 512;
+
+enum LiveCmd {
+    Log(rerun::log::LogMsg),
+    Flush(std::sync::mpsc::SyncSender<Result<(), rerun::sink::SinkFlushError>>),
+}
+
+/// A live-viewer sink that never blocks the run: messages go through a bounded queue to a
+/// thread that owns rerun's gRPC sink (whose send and drop block while a viewer is
+/// unreachable); a full queue drops the message and counts it; a flush waits a bounded time
+/// and gives up early on SIGINT/SIGTERM. The thread is never joined: if the viewer never
+/// answers it is left behind and ends with the process.
+struct LiveSink {
+    tx: std::sync::mpsc::SyncSender<LiveCmd>,
+    dropped: std::sync::Arc<std::sync::atomic::AtomicU64>,
+}
+
+impl LiveSink {
+    fn new(inner: Box<dyn LogSink>) -> (LiveSink, std::sync::Arc<std::sync::atomic::AtomicU64>) {
+        let (tx, rx) = std::sync::mpsc::sync_channel::<LiveCmd>(LIVE_QUEUE);
+        let spawned = std::thread::Builder::new().name("rig-live-viewer".into()).spawn(move || {
+            for cmd in rx {
+                match cmd {
+                    LiveCmd::Log(m) => inner.send(m),
+                    LiveCmd::Flush(done) => {
+                        let _ = done.try_send(inner.flush_blocking(LIVE_FLUSH_TIMEOUT));
+                    }
+                }
+            }
+            // Dropping rerun's gRPC sink may block for ever on a dead viewer: do it here, off
+            // the run's threads.
+            drop(inner);
+        });
+        if let Err(e) = spawned {
+            eprintln!("rig: warning: cannot start the live-viewer thread ({e}); live view off");
+        }
+        let dropped = std::sync::Arc::new(std::sync::atomic::AtomicU64::new(0));
+        (LiveSink { tx, dropped: dropped.clone() }, dropped)
+    }
+}
+
+impl LogSink for LiveSink {
+    fn send(&self, msg: rerun::log::LogMsg) {
+        if self.tx.try_send(LiveCmd::Log(msg)).is_err() {
+            self.dropped.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        }
+    }
+
+    fn flush_blocking(&self, timeout: Duration) -> Result<(), rerun::sink::SinkFlushError> {
+        use rerun::sink::SinkFlushError;
+        use std::sync::mpsc::RecvTimeoutError;
+        let signalled_before = crate::base::interrupt::requested().is_some();
+        let bound = if signalled_before { LIVE_FLUSH_TIMEOUT_INTERRUPTED } else { LIVE_FLUSH_TIMEOUT };
+        let deadline = std::time::Instant::now() + timeout.min(bound);
+        let (done_tx, done_rx) = std::sync::mpsc::sync_channel(1);
+        if self.tx.try_send(LiveCmd::Flush(done_tx)).is_err() {
+            return Err(SinkFlushError::failed("the viewer does not keep up (queue full)"));
+        }
+        loop {
+            match done_rx.recv_timeout(Duration::from_millis(50)) {
+                Ok(r) => return r,
+                Err(RecvTimeoutError::Disconnected) => return Err(SinkFlushError::failed("the live-viewer thread ended")),
+                Err(RecvTimeoutError::Timeout) => {
+                    let signalled = !signalled_before && crate::base::interrupt::requested().is_some();
+                    if signalled || std::time::Instant::now() >= deadline {
+                        return Err(SinkFlushError::Timeout);
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// Whether something accepts TCP connections at a proxy URL's host and port (within
+/// [`LIVE_CONNECT_TIMEOUT`]); the reason when not.
+fn reachable(uri: &rerun::external::re_uri::ProxyUri) -> Result<(), String> {
+    use std::net::ToSocketAddrs;
+    let hostport = format!("{}:{}", uri.origin.host, uri.origin.port);
+    let addrs: Vec<_> = hostport.to_socket_addrs().map_err(|e| format!("{hostport}: {e}"))?.collect();
+    let mut why = format!("{hostport}: no address");
+    for a in addrs {
+        match std::net::TcpStream::connect_timeout(&a, LIVE_CONNECT_TIMEOUT) {
+            Ok(_) => return Ok(()),
+            Err(e) => why = format!("{a}: {e}"),
+        }
+    }
+    Err(why)
+}
+
+/// Waits up to [`SPAWN_BIND_TIMEOUT`] for a spawned viewer to listen on `port`; gives up early
+/// on SIGINT/SIGTERM.
+fn wait_for_viewer(port: u16) -> bool {
+    let addr = std::net::SocketAddr::from(([127, 0, 0, 1], port));
+    let start = std::time::Instant::now();
+    while start.elapsed() < SPAWN_BIND_TIMEOUT && crate::base::interrupt::requested().is_none() {
+        if std::net::TcpStream::connect_timeout(&addr, Duration::from_millis(200)).is_ok() {
+            return true;
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    }
+    false
 }
 
 /// Per-run constants the series need.
@@ -119,7 +235,10 @@ pub struct Recorder {
     stream: RecordingStream,
     /// (partial, final) file paths when writing a file.
     file: Option<(PathBuf, PathBuf)>,
-    live: bool,
+    /// The live viewer's URL and the count of messages it did not take.
+    live: Option<(String, std::sync::Arc<std::sync::atomic::AtomicU64>)>,
+    /// Warnings about the live view, for the summary.
+    warnings: Vec<String>,
     times: Vec<f64>,
     groups: Vec<Group>,
     analytic_times: Vec<f64>,
@@ -134,18 +253,25 @@ fn rec_err(e: impl std::fmt::Display) -> RigError {
     RigError::other(format!("recording: {e}"))
 }
 
-/// Sets up the sinks: the file under `dir` (if any) and the live viewer (if any).
-fn open_stream(
-    name: &str,
-    dir: Option<&Path>,
-    live: Option<&Live>,
-    blueprint: rerun::blueprint::Blueprint,
-) -> Result<(RecordingStream, Option<(PathBuf, PathBuf)>), RigError> {
-    use rerun::external::re_uri::RedapUri;
+/// The sinks of a recording.
+struct Opened {
+    stream: RecordingStream,
+    file: Option<(PathBuf, PathBuf)>,
+    /// The live viewer's URL and the count of messages it did not take.
+    live: Option<(String, std::sync::Arc<std::sync::atomic::AtomicU64>)>,
+    warnings: Vec<String>,
+}
+
+/// Sets up the sinks: the file under `dir` (if any) and the live viewer (if any). A malformed
+/// URL or a viewer that cannot be started is bad input; a viewer that is not listening costs a
+/// warning and the run goes on without it.
+fn open_stream(name: &str, dir: Option<&Path>, live: Option<&Live>, blueprint: rerun::blueprint::Blueprint) -> Result<Opened, RigError> {
+    use rerun::external::re_uri::{ProxyUri, RedapUri};
     let mut sinks: Vec<Box<dyn LogSink>> = Vec::new();
-    let grpc = |url: &str, what: &str| -> Result<Box<dyn LogSink>, RigError> {
+    let mut warnings = Vec::new();
+    let parse = |url: &str, what: &str| -> Result<ProxyUri, RigError> {
         match url.parse::<RedapUri>() {
-            Ok(RedapUri::Proxy(uri)) => Ok(Box::new(rerun::sink::GrpcSink::new(uri))),
+            Ok(RedapUri::Proxy(uri)) => Ok(uri),
             Ok(_) => Err(RigError::input(format!(
                 "{what} {url:?}: not a viewer proxy URL (expected e.g. rerun+http://127.0.0.1:9876/proxy)"
             ))),
@@ -154,18 +280,51 @@ fn open_stream(
             ))),
         }
     };
-    match live {
-        None => {}
-        Some(Live::Connect(url)) => sinks.push(grpc(url, "--connect")?),
-        Some(Live::Spawn { executable }) => {
-            let opts = rerun::SpawnOptions { executable_path: executable.clone(), ..Default::default() };
+    let target = match live {
+        None => None,
+        Some(Live::Connect(url)) => {
+            let uri = parse(url, "--connect")?;
+            match reachable(&uri) {
+                Ok(()) => Some((url.clone(), uri)),
+                Err(why) => {
+                    warnings.push(format!("live viewer: --connect {url}: not reachable ({why}); running without a live view"));
+                    None
+                }
+            }
+        }
+        Some(Live::Spawn { executable, port }) => {
+            let port = port.unwrap_or(DEFAULT_VIEWER_PORT);
+            let opts = rerun::SpawnOptions {
+                executable_path: executable.clone(),
+                port,
+                wait_for_bind: false,
+                ..Default::default()
+            };
             let info = rerun::spawn(&opts).map_err(|e| {
                 RigError::input(format!(
                     "--spawn: cannot start the rerun viewer: {e}\n(install the matching viewer with `pip install rerun-sdk==0.36.3`, or use --connect URL)"
                 ))
             })?;
-            sinks.push(grpc(&format!("rerun+http://127.0.0.1:{}/proxy", info.port), "--spawn")?);
+            let url = format!("rerun+http://127.0.0.1:{}/proxy", info.port);
+            if wait_for_viewer(info.port) {
+                Some((url.clone(), parse(&url, "--spawn")?))
+            } else {
+                warnings.push(format!(
+                    "live viewer: --spawn: the viewer did not listen on port {} within {} s (no display?); running without a live view",
+                    info.port,
+                    SPAWN_BIND_TIMEOUT.as_secs()
+                ));
+                None
+            }
         }
+    };
+    let live = target.map(|(url, uri)| {
+        let (sink, dropped) = LiveSink::new(Box::new(rerun::sink::GrpcSink::new(uri)));
+        sinks.push(Box::new(sink));
+        (url, dropped)
+    });
+    for w in &warnings {
+        eprintln!("rig: warning: {w}");
     }
     // The file last: a viewer that cannot be reached leaves nothing on disk.
     let mut file = None;
@@ -182,7 +341,7 @@ fn open_stream(
         .with_blueprint(blueprint)
         .set_sinks(sinks)
         .map_err(rec_err)?;
-    Ok((stream, file))
+    Ok(Opened { stream, file, live, warnings })
 }
 
 impl Recorder {
@@ -198,7 +357,7 @@ impl Recorder {
         live: Option<&Live>,
     ) -> Result<Recorder, RigError> {
         let scene = Scene::new(plant);
-        let (stream, file) =
+        let Opened { stream, file, live, warnings } =
             open_stream(&scenario.name, dir, live, crate::output::blueprint::default_blueprint(&scene.instrument_path))?;
         let every = ((scenario.sim.record_hz / scenario.sim.transform_hz).round() as usize).max(1);
         let frames = Frames {
@@ -212,7 +371,8 @@ impl Recorder {
         let r = Recorder {
             stream,
             file,
-            live: live.is_some(),
+            live,
+            warnings,
             times: Vec::with_capacity(CHUNK),
             groups: groups(scenario.sensor.kind),
             analytic_times: Vec::new(),
@@ -440,30 +600,40 @@ impl Recorder {
     }
 
     /// Sends what is buffered (and the drift line's point at the last time), flushes and
-    /// closes the sinks, renames the file into place; returns the file's path if one was written.
-    pub fn finish(mut self) -> Result<Option<PathBuf>, RigError> {
+    /// closes the sinks, renames the file into place; returns the file's path if one was
+    /// written, and warnings about the live view (a viewer that did not take everything costs
+    /// at most the live flush bound, never the file).
+    pub fn finish(mut self) -> Result<(Option<PathBuf>, Vec<String>), RigError> {
         // The line's last point at the last sample time, so the two curves end together.
         if self.last_t_s > self.analytic_last_t_s + 1e-9 {
             self.analytic_times.push(self.last_t_s);
         }
         self.flush_scalars()?;
         self.flush_frames()?;
-        if self.live {
-            // A live viewer that went away must not lose the file: warn, keep going.
-            if let Err(e) = self.stream.flush_with_timeout(LIVE_FLUSH_TIMEOUT) {
-                eprintln!("rig: warning: the live viewer did not take all data: {e}");
+        let flushed = self.stream.flush_blocking();
+        let mut warnings = std::mem::take(&mut self.warnings);
+        let earlier = warnings.len();
+        if let Some((url, dropped)) = &self.live {
+            let dropped = dropped.load(std::sync::atomic::Ordering::Relaxed);
+            if let Err(e) = &flushed {
+                warnings.push(format!("live viewer {url}: did not take all data ({e}); the file is complete"));
+            } else if dropped > 0 {
+                warnings.push(format!("live viewer {url}: too slow, {dropped} messages not shown; the file is complete"));
+            }
+            for w in warnings.iter().skip(earlier) {
+                eprintln!("rig: warning: {w}");
             }
         } else {
-            self.stream.flush_blocking().map_err(rec_err)?;
+            flushed.map_err(rec_err)?;
         }
         drop(self.stream);
         match self.file {
             Some((partial, path)) => {
                 std::fs::rename(&partial, &path)
                     .map_err(|e| RigError::other(format!("{}: cannot rename recording: {e}", path.display())))?;
-                Ok(Some(path))
+                Ok((Some(path), warnings))
             }
-            None => Ok(None),
+            None => Ok((None, warnings)),
         }
     }
 }
