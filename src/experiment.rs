@@ -77,6 +77,8 @@ pub fn analytic_summary(s: &Scenario, pendulum: (f64, f64)) -> AnalyticSummary {
         tilt_amplitude_deg: deg(analytic::tilt_amplitude_rad(&loop_model, &rolling)),
         drift_with_sensor_lag_deg_per_h: (s.sensor.kind == SensorKind::Pendulum)
             .then(|| deg_per_h(analytic::scenario_drift_rad_s(s, &loop_model.with_sensor(s.sensor.kind, pendulum)))),
+        tilt_amplitude_with_sensor_lag_deg: (s.sensor.kind == SensorKind::Pendulum)
+            .then(|| deg(analytic::tilt_amplitude_rad(&loop_model.with_sensor(s.sensor.kind, pendulum), &rolling))),
     }
 }
 

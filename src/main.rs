@@ -216,6 +216,29 @@ fn load(mode: Option<String>, file: Option<PathBuf>, sets: &[String]) -> Result<
     }
 }
 
+/// The exit code of a command whose numbers come from one run (docs/cli.md#exit-codes): 3 when
+/// it diverged, 130/143 when interrupted, else 0; says so on stderr. Never 0 on partial numbers.
+fn partial_exit(what: &str, sum: &gyro_rig::output::report::Summary) -> i32 {
+    if sum.diverged {
+        eprintln!(
+            "rig: {what}: simulation diverged at t = {:.3} s: {}; the numbers are partial",
+            sum.diverged_at_s.unwrap_or(sum.sim_time_s),
+            sum.divergence_reason.as_deref().unwrap_or("unknown reason")
+        );
+        EXIT_DIVERGED
+    } else if sum.interrupted {
+        let sig = interrupt::requested().unwrap_or(0);
+        eprintln!(
+            "rig: {what}: interrupted by {} at t = {:.3} s; the numbers are partial",
+            interrupt::signal_name(sig),
+            sum.sim_time_s
+        );
+        interrupt::exit_code().unwrap_or(interrupt::EXIT_SIGINT)
+    } else {
+        0
+    }
+}
+
 /// Prints a run's summary; the exit code says how it ended (docs/cli.md#exit-codes).
 fn finish_run(sum: &gyro_rig::output::report::Summary, json: bool, out: &std::path::Path, name: &str) -> i32 {
     if json {
@@ -286,7 +309,7 @@ fn main() -> ExitCode {
             } else {
                 print!("{}", c.table());
             }
-            Ok(if c.multibody_summary.diverged { EXIT_DIVERGED } else { 0 })
+            Ok(partial_exit("compare", &c.multibody_summary))
         }),
         Command::Analytic { scenario, sets } => Scenario::load(&scenario, &sets).map(|s| {
             println!("{}", serde_json::to_string_pretty(&compare::analytic_report(&s)).expect("json"));

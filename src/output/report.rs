@@ -13,6 +13,9 @@ pub struct AnalyticSummary {
     /// The same with the pendulum's second-order lag (pendulum sensor only).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub drift_with_sensor_lag_deg_per_h: Option<f64>,
+    /// Amplitude of β at σ with the pendulum's second-order lag (pendulum sensor only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tilt_amplitude_with_sensor_lag_deg: Option<f64>,
 }
 
 /// Instrument parameters as simulated.
@@ -68,28 +71,61 @@ pub struct Summary {
     pub warnings: Vec<String>,
 }
 
-/// Difference of `a` from the reference `b` in percent; "≫" when `b` is below 1% of `|a|`
-/// (a percentage of a near-zero reference says nothing: read the columns instead).
+/// The one mark of a table cell that does not apply (a quantity the run or model cannot give).
+pub const NA: &str = "—";
+
+/// A number for a table: 5 significant digits, in scientific notation when its magnitude is
+/// below 1e-3 or at least 1e5 (fixed digits would print a small value as 0.00000); [`NA`]
+/// when absent or not finite.
+pub fn num(v: Option<f64>) -> String {
+    match v {
+        Some(x) if x == 0.0 => "0".into(),
+        Some(x) if x.is_finite() && (x.abs() < 1e-3 || x.abs() >= 1e5) => format!("{x:.4e}"),
+        Some(x) if x.is_finite() => {
+            let digits = (4 - x.abs().log10().floor() as i32).clamp(0, 8) as usize;
+            format!("{x:.digits$}")
+        }
+        _ => NA.into(),
+    }
+}
+
+/// Difference `a − b` (model minus reference), [`NA`] when either is missing.
+pub fn diff(a: Option<f64>, b: Option<f64>) -> String {
+    match (a, b) {
+        (Some(a), Some(b)) => num(Some(a - b)),
+        _ => NA.into(),
+    }
+}
+
+/// Relative difference `(a − b)/|b|` in percent: negative when `a` is below `b` whatever the
+/// sign of `b`. [`NA`] when `|b|` is below 1% of `|a|` or zero: a percentage of a near-zero
+/// reference says nothing (read the difference column instead).
 pub fn pct(a: Option<f64>, b: Option<f64>) -> String {
     match (a, b) {
         (Some(a), Some(b)) if b != 0.0 && b.abs() >= 0.01 * a.abs() => format!("{:+.1}%", 100.0 * (a - b) / b.abs()),
-        (Some(a), Some(_)) if a != 0.0 => "≫".into(),
-        _ => String::new(),
+        _ => NA.into(),
     }
 }
 
-fn opt(v: Option<f64>, digits: usize) -> String {
-    match v {
-        Some(x) => format!("{x:.digits$}"),
-        None => "—".into(),
-    }
-}
+/// The legend of the difference columns, printed under every table that has them.
+pub const DIFF_LEGEND: &str = "mb − cf: multibody minus closed form, same unit; (mb − cf)/|cf| < 0: multibody below it";
 
 impl Summary {
+    /// The closed-form reference a run is compared with: with the pendulum's lag for a
+    /// pendulum-sensor run (the drift and the tilt amplitude), else the ideal-sensor closed form.
+    pub fn reference(&self) -> (f64, f64, &'static str) {
+        let a = &self.analytic;
+        match (a.drift_with_sensor_lag_deg_per_h, a.tilt_amplitude_with_sensor_lag_deg) {
+            (Some(d), Some(t)) => (d, t, "closed form with the pendulum's lag"),
+            (Some(d), None) => (d, a.tilt_amplitude_deg, "closed form with the pendulum's lag"),
+            _ => (a.drift_deg_per_h, a.tilt_amplitude_deg, "closed form, ideal sensor"),
+        }
+    }
+
     /// The human-readable table printed by `rig run`.
     pub fn table(&self) -> String {
         let mut s = String::new();
-        let pct = |m: Option<f64>, a: f64| pct(m, Some(a));
+        let (drift_ref, tilt_ref, ref_name) = self.reference();
         s += &format!("scenario  {}  (mode {}, sensor {})\n", self.scenario, self.mode, self.sensor);
         s += &format!(
             "simulated {:.1} s in {} steps of {} s, wall {:.2} s ({:.0}× real time)\n",
@@ -99,41 +135,66 @@ impl Summary {
             self.wall_time_s,
             self.sim_time_s / self.wall_time_s.max(1e-9)
         );
-        s += &format!("{:<24} {:>14} {:>14} {:>8}\n", "quantity", "multibody", "closed form", "diff");
-        s += &format!(
-            "{:<24} {:>14} {:>14.4} {:>8}\n",
-            "drift (deg/h)",
-            opt(self.drift_deg_per_h, 4),
-            self.analytic.drift_deg_per_h,
-            pct(self.drift_deg_per_h, self.analytic.drift_deg_per_h)
-        );
-        s += &format!(
-            "{:<24} {:>14} {:>14.5} {:>8}\n",
-            "tilt amplitude (deg)",
-            opt(self.tilt_amplitude_deg, 5),
-            self.analytic.tilt_amplitude_deg,
-            pct(self.tilt_amplitude_deg, self.analytic.tilt_amplitude_deg)
-        );
-        s += &format!("{:<24} {:>14}\n", "azimuth swing (deg)", opt(self.azimuth_swing_deg, 5));
+        let row = |name: &str, mb: Option<f64>, cf: Option<f64>| {
+            format!("{name:<26} {:>12} {:>12} {:>12} {:>13}\n", num(mb), num(cf), diff(mb, cf), pct(mb, cf))
+        };
+        s += &format!("{:<26} {:>12} {:>12} {:>12} {:>13}\n", "quantity", "multibody", "closed form", "mb − cf", "(mb − cf)/|cf|");
+        s += &row("drift (deg/h)", self.drift_deg_per_h, Some(drift_ref));
+        s += &row("tilt amplitude (deg)", self.tilt_amplitude_deg, Some(tilt_ref));
+        s += &row("azimuth swing (deg)", self.azimuth_swing_deg, None);
         if self.schuler_tilt_amplitude_deg.is_some() {
-            s += &format!("{:<24} {:>14}\n", "Schuler tilt ampl. (deg)", opt(self.schuler_tilt_amplitude_deg, 6));
+            s += &row("Schuler tilt ampl. (deg)", self.schuler_tilt_amplitude_deg, None);
         }
         if let Some(v) = self.velocity_estimate_m_s {
-            s += &format!("{:<24} {:>14.3} {:>14.3}\n", "velocity (m/s)", v, self.true_speed_m_s);
+            s += &row("velocity V̂_N (m/s)", Some(v), None);
+            s += &format!("{:<26} {:>12}\n", "true V_N (m/s)", num(Some(self.true_speed_m_s)));
+        }
+        s += &format!("reference: {ref_name}\n{DIFF_LEGEND}; {NA}: not applicable\n");
+        for w in &self.warnings {
+            s += &format!("warning: {w}\n");
         }
         if self.diverged {
             s += &format!(
-                "DIVERGED at t = {} s: {}\n",
-                opt(self.diverged_at_s, 3),
+                "DIVERGED at t = {} s: {}: partial results\n",
+                num(self.diverged_at_s),
                 self.divergence_reason.as_deref().unwrap_or("")
             );
         }
         if self.interrupted {
-            s += "INTERRUPTED: partial results\n";
+            s += &format!("INTERRUPTED at t = {} s: partial results, not the scenario's numbers\n", num(Some(self.sim_time_s)));
         }
         if let Some(r) = &self.recording {
             s += &format!("recording {r}\n");
         }
         s
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Small and large magnitudes go to scientific notation, others keep 5 significant digits;
+    /// absent and non-finite values are the one not-applicable mark.
+    #[test]
+    fn numbers_are_formatted_for_tables() {
+        assert_eq!(num(Some(-5.21502)), "-5.2150");
+        assert_eq!(num(Some(0.058371)), "0.058371");
+        assert_eq!(num(Some(0.00013)), "1.3000e-4");
+        assert_eq!(num(Some(123456.0)), "1.2346e5");
+        assert_eq!(num(Some(0.0)), "0");
+        assert_eq!(num(None), NA);
+        assert_eq!(num(Some(f64::NAN)), NA);
+    }
+
+    /// The relative difference is negative when the model is below the reference, also for a
+    /// negative reference; a near-zero reference gives the not-applicable mark.
+    #[test]
+    fn relative_difference_sign_follows_model_minus_reference() {
+        assert_eq!(pct(Some(-5.3), Some(-5.0)), "-6.0%");
+        assert_eq!(pct(Some(-4.7), Some(-5.0)), "+6.0%");
+        assert_eq!(pct(Some(1.0), Some(0.001)), NA);
+        assert_eq!(diff(Some(1.5), Some(1.0)), "0.50000");
+        assert_eq!(diff(None, Some(1.0)), NA);
     }
 }

@@ -5,7 +5,7 @@ use crate::theory::analytic::{self, LoopModel, Rolling};
 use crate::base::error::RigError;
 use crate::experiment::{self, RunOptions};
 use crate::config::scenario::{Mode, Scenario};
-use crate::output::report::pct;
+use crate::output::report::{DIFF_LEGEND, NA, diff, num, pct};
 use crate::theory::simplified;
 use crate::base::units::{deg, deg_per_h, rad, schuler_period_s};
 use serde::Serialize;
@@ -27,6 +27,17 @@ pub struct Comparison {
     pub closed_form: ModelRow,
     pub simplified: ModelRow,
     pub multibody: ModelRow,
+    /// The closed form with the pendulum's second-order lag (drift and tilt amplitude), the
+    /// reference the multibody run is compared with when the sensor is the pendulum; else
+    /// absent.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub closed_form_with_sensor_lag: Option<ModelRow>,
+    /// The multibody run stopped on SIGINT/SIGTERM: its numbers are partial.
+    pub interrupted: bool,
+    /// The multibody run diverged: its numbers are partial.
+    pub diverged: bool,
+    /// The multibody run's warnings (quality flags, MuJoCo, live view).
+    pub warnings: Vec<String>,
     pub multibody_summary: crate::output::report::Summary,
 }
 
@@ -62,10 +73,17 @@ pub fn simplified_row(s: &Scenario) -> ModelRow {
 pub fn compare(s: &Scenario) -> Result<Comparison, RigError> {
     let mb = experiment::run(s, &RunOptions::default())?;
     let ms = &mb.summary;
+    let closed = closed_form(s);
+    let lagged = ms.analytic.drift_with_sensor_lag_deg_per_h.map(|d| ModelRow {
+        drift_deg_per_h: Some(d),
+        tilt_amplitude_deg: ms.analytic.tilt_amplitude_with_sensor_lag_deg,
+        azimuth_swing_deg: None,
+        velocity_estimate_m_s: closed.velocity_estimate_m_s,
+    });
     Ok(Comparison {
         scenario: s.name.clone(),
         mode: s.correction.mode.as_str().into(),
-        closed_form: closed_form(s),
+        closed_form: closed,
         simplified: simplified_row(s),
         multibody: ModelRow {
             drift_deg_per_h: ms.drift_deg_per_h,
@@ -73,21 +91,23 @@ pub fn compare(s: &Scenario) -> Result<Comparison, RigError> {
             azimuth_swing_deg: ms.azimuth_swing_deg,
             velocity_estimate_m_s: ms.velocity_estimate_m_s,
         },
+        closed_form_with_sensor_lag: lagged,
+        interrupted: ms.interrupted,
+        diverged: ms.diverged,
+        warnings: ms.warnings.clone(),
         multibody_summary: mb.summary,
     })
 }
 
-fn cell(v: Option<f64>) -> String {
-    v.map(|x| format!("{x:.5}")).unwrap_or_else(|| "—".into())
-}
-
 impl Comparison {
-    /// The three-way table.
+    /// The three-way table: the models' values, then simplified and multibody minus the
+    /// closed form (the lag-corrected one for a pendulum sensor, where it exists) and the
+    /// multibody's relative difference; marks a partial multibody run.
     pub fn table(&self) -> String {
         let mut out = format!("scenario {} (mode {})\n", self.scenario, self.mode);
         out += &format!(
-            "{:<22} {:>12} {:>12} {:>12} {:>10} {:>10}\n",
-            "quantity", "closed form", "simplified", "multibody", "simp/cf", "mb/cf"
+            "{:<22} {:>12} {:>12} {:>12} {:>12} {:>12} {:>14}\n",
+            "quantity", "closed form", "simplified", "multibody", "simp − cf", "mb − cf", "(mb − cf)/|cf|"
         );
         let rows: [(&str, fn(&ModelRow) -> Option<f64>); 4] = [
             ("drift (deg/h)", |r| r.drift_deg_per_h),
@@ -96,17 +116,43 @@ impl Comparison {
             ("velocity (m/s)", |r| r.velocity_estimate_m_s),
         ];
         for (name, get) in rows {
-            let (c, s, m) = (get(&self.closed_form), get(&self.simplified), get(&self.multibody));
+            let (s, m) = (get(&self.simplified), get(&self.multibody));
+            // The multibody's reference: lag-corrected where that model gives the quantity.
+            let c = self.closed_form_with_sensor_lag.as_ref().and_then(get).or(get(&self.closed_form));
             if c.is_none() && s.is_none() && m.is_none() {
                 continue;
             }
             out += &format!(
-                "{name:<22} {:>12} {:>12} {:>12} {:>10} {:>10}\n",
-                cell(c),
-                cell(s),
-                cell(m),
-                pct(s, c),
+                "{name:<22} {:>12} {:>12} {:>12} {:>12} {:>12} {:>14}\n",
+                num(c),
+                num(s),
+                num(m),
+                diff(s, c),
+                diff(m, c),
                 pct(m, c)
+            );
+        }
+        let reference = if self.closed_form_with_sensor_lag.is_some() {
+            "closed form with the pendulum's lag (drift, tilt)"
+        } else {
+            "closed form, ideal sensor"
+        };
+        out += &format!("reference: {reference}\n{DIFF_LEGEND}; simp − cf likewise; {NA}: not applicable\n");
+        for w in &self.warnings {
+            out += &format!("warning: {w}\n");
+        }
+        let ms = &self.multibody_summary;
+        if self.diverged {
+            out += &format!(
+                "DIVERGED at t = {} s: {}: the multibody column is partial\n",
+                num(ms.diverged_at_s),
+                ms.divergence_reason.as_deref().unwrap_or("")
+            );
+        }
+        if self.interrupted {
+            out += &format!(
+                "INTERRUPTED at t = {} s: the multibody column is partial, not the scenario's numbers\n",
+                num(Some(ms.sim_time_s))
             );
         }
         out
