@@ -136,6 +136,9 @@ struct SweepArgs {
     /// Print the result as one JSON object on stdout.
     #[arg(long)]
     json: bool,
+    /// Keep the finished points of OUT/sweep.json (same sweep) and run only the others.
+    #[arg(long)]
+    resume: bool,
 }
 
 #[derive(Subcommand)]
@@ -145,7 +148,46 @@ enum SweepCommand {
         dirs: Vec<PathBuf>,
         #[arg(long, default_value = "out/sweep")]
         out: PathBuf,
+        /// Write the merged result even when points are missing (it is marked partial).
+        #[arg(long)]
+        allow_partial: bool,
     },
+}
+
+/// Checks before any computation that an output directory can be created and written
+/// (bad input, exit 2, naming the path).
+fn check_out_dir(flag: &str, dir: &std::path::Path) -> Result<(), RigError> {
+    let bad = |e: std::io::Error| RigError::input(format!("{flag} {}: cannot write there: {e}", dir.display()));
+    std::fs::create_dir_all(dir).map_err(bad)?;
+    let probe = dir.join(format!(".rig-write-check-{}", std::process::id()));
+    std::fs::write(&probe, b"").map_err(bad)?;
+    std::fs::remove_file(&probe).map_err(bad)
+}
+
+/// Exit code and stderr lines of a sweep that ran: 130/143 when interrupted, 3 when points
+/// diverged, 1 when points failed, else 0.
+fn sweep_exit(r: &SweepResult, out: &std::path::Path) -> i32 {
+    let listed = |f: &dyn Fn(&sweep::Row) -> bool| -> Vec<usize> { r.rows.iter().filter(|x| f(x)).map(|x| x.index).collect() };
+    let diverged = listed(&|x| x.status.starts_with("diverged"));
+    let failed = listed(&|x| x.status.starts_with("error"));
+    if let Some(sig) = interrupt::requested() {
+        let done = r.rows.iter().filter(|x| sweep::is_done(x)).count();
+        eprintln!(
+            "rig: sweep interrupted by {}: {done} points done, kept in {} with their status; run the same command with --resume to finish",
+            interrupt::signal_name(sig),
+            out.join("sweep.csv").display()
+        );
+        return interrupt::exit_code().unwrap_or(interrupt::EXIT_SIGINT);
+    }
+    if !failed.is_empty() {
+        eprintln!("rig: sweep: {} points failed (status error): {}", failed.len(), sweep::ranges(&failed));
+        return 1;
+    }
+    if !diverged.is_empty() {
+        eprintln!("rig: sweep: {} points diverged (their numbers are partial): {}", diverged.len(), sweep::ranges(&diverged));
+        return EXIT_DIVERGED;
+    }
+    0
 }
 
 fn print_sweep(r: &SweepResult, json: bool) {
@@ -154,9 +196,14 @@ fn print_sweep(r: &SweepResult, json: bool) {
         return;
     }
     let keys: Vec<&str> = r.params.iter().map(|p| p.key.as_str()).collect();
-    println!("sweep of {} over {} ({} of {} points)", r.scenario, keys.join(" × "), r.rows.len(), r.total_points);
+    let done = r.rows.iter().filter(|x| sweep::is_done(x)).count();
+    println!("sweep of {} over {} ({done} of {} points done)", r.scenario, keys.join(" × "), r.total_points);
+    if r.partial {
+        println!("PARTIAL: points not done: {}", sweep::ranges(&sweep::missing_points(&r.rows, r.total_points)));
+    }
+    println!("drift (deg/h); {}: not applicable", gyro_rig::output::report::NA);
     println!("{:>6} {:>24} {:>12} {:>12} {:>12}  status", "index", "values", "multibody", "simplified", "closed form");
-    let f = |v: Option<f64>| v.map(|x| format!("{x:.4}")).unwrap_or_else(|| "—".into());
+    let f = |v: Option<f64>| gyro_rig::output::report::num(v);
     for row in &r.rows {
         println!(
             "{:>6} {:>24} {:>12} {:>12} {:>12}  {}",
@@ -171,9 +218,10 @@ fn print_sweep(r: &SweepResult, json: bool) {
 }
 
 fn sweep_cmd(a: SweepArgs) -> Result<i32, RigError> {
-    if let Some(SweepCommand::Merge { dirs, out }) = a.command {
+    if let Some(SweepCommand::Merge { dirs, out, allow_partial }) = a.command {
         let parts = dirs.iter().map(|d| SweepResult::read(d)).collect::<Result<Vec<_>, _>>()?;
-        let merged = SweepResult::merge(parts)?;
+        let merged = SweepResult::merge_checked(parts, allow_partial)?;
+        check_out_dir("sweep merge --out", &out)?;
         merged.write(&out, &merged.spec())?;
         print_sweep(&merged, a.json);
         return Ok(0);
@@ -201,11 +249,39 @@ fn sweep_cmd(a: SweepArgs) -> Result<i32, RigError> {
     if jobs == 0 {
         return Err(RigError::input("--jobs 0: need at least one worker thread"));
     }
+    let done = if a.resume { resumable(&a.out, &spec)? } else { Vec::new() };
+    check_out_dir("--out", &a.out)?;
+    interrupt::install()?;
     let points_dir = a.out.join("points");
-    let result = sweep::run(&spec, jobs, shard, a.record.then_some(points_dir.as_path()), !a.json);
+    let settings = sweep::Settings {
+        jobs,
+        shard,
+        record_dir: a.record.then_some(points_dir.as_path()),
+        progress: !a.json,
+        done,
+        checkpoint: Some(&a.out),
+    };
+    let result = sweep::run_with(&spec, &settings);
     result.write(&a.out, &spec)?;
     print_sweep(&result, a.json);
-    Ok(0)
+    Ok(sweep_exit(&result, &a.out))
+}
+
+/// The finished rows of OUT/sweep.json for `--resume`; refuses a different sweep (naming what
+/// differs). No file yet: nothing to resume, every point runs.
+fn resumable(out: &std::path::Path, spec: &SweepSpec) -> Result<Vec<sweep::Row>, RigError> {
+    if !out.join("sweep.json").exists() {
+        return Ok(Vec::new());
+    }
+    let old = SweepResult::read(out)?;
+    let fresh = spec.result(old.scenario.clone(), Vec::new(), true);
+    if let Some(why) = sweep::difference(&old, &fresh) {
+        return Err(RigError::input(format!(
+            "--resume: {} holds a different sweep: {why}",
+            out.join("sweep.json").display()
+        )));
+    }
+    Ok(old.rows.into_iter().filter(sweep::is_done).collect())
 }
 
 /// The scenario and its origin (file name or built-in name) for messages.
@@ -268,6 +344,10 @@ fn finish_run(sum: &gyro_rig::output::report::Summary, json: bool, out: &std::pa
 }
 
 fn main() -> ExitCode {
+    // Output piped into a reader that stops early (`rig sweep … | head`): end quietly as
+    // other command-line tools do (SIGPIPE), not with a panic.
+    // SAFETY: restoring a signal's default disposition before any thread is started.
+    unsafe { libc::signal(libc::SIGPIPE, libc::SIG_DFL) };
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Run { mode, scenario, mut sets, out, json, no_record, no_plots, record_hz, spawn, connect } => {

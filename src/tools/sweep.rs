@@ -86,6 +86,10 @@ pub struct SweepResult {
     /// Total points in the full grid (all shards).
     pub total_points: usize,
     pub rows: Vec<Row>,
+    /// Not every point asked for has finished (interrupted, or a merge with
+    /// `--allow-partial`): rows with status `ok` or `diverged …` are done, the rest are not.
+    #[serde(default)]
+    pub partial: bool,
 }
 
 /// What to sweep.
@@ -124,13 +128,33 @@ impl SweepSpec {
         Scenario::from_toml(&self.base_toml, &self.origin, &sets)
     }
 
-    /// Checks the base scenario and every parameter's first value (bad input: exit 2).
+    /// A result of this sweep holding `rows`.
+    pub fn result(&self, scenario: String, rows: Vec<Row>, partial: bool) -> SweepResult {
+        SweepResult {
+            scenario,
+            base_toml: self.base_toml.clone(),
+            base_sets: self.base_sets.clone(),
+            params: self.params.clone(),
+            total_points: self.len(),
+            rows,
+            partial,
+        }
+    }
+
+    /// Checks the base scenario and every point's scenario (bad input: exit 2).
     pub fn check(&self) -> Result<Scenario, RigError> {
         if self.params.is_empty() || self.params.len() > 2 {
             return Err(RigError::input("sweep: give one or two --param KEY --values VALUES pairs"));
         }
         let base = Scenario::from_toml(&self.base_toml, &self.origin, &self.base_sets)?;
-        self.scenario(&self.point(0))?;
+        // Every point, before any is computed: a bad value is bad input (exit 2), not a
+        // failed row found hours later.
+        for index in 0..self.len() {
+            self.scenario(&self.point(index)).map_err(|e| match e {
+                RigError::Input(m) => RigError::input(format!("sweep point {index} ({}): {m}", self.point(index).join(", "))),
+                other => other,
+            })?;
+        }
         Ok(base)
     }
 }
@@ -180,6 +204,8 @@ fn run_point(spec: &SweepSpec, index: usize, record_dir: Option<&Path>) -> Row {
                     s.diverged_at_s.unwrap_or(f64::NAN),
                     s.divergence_reason.unwrap_or_default()
                 );
+            } else if s.interrupted {
+                row.status = format!("{INTERRUPTED} at {} s", s.sim_time_s);
             }
         }
         Err(e) => row.status = format!("error: {e}"),
@@ -187,27 +213,86 @@ fn run_point(spec: &SweepSpec, index: usize, record_dir: Option<&Path>) -> Row {
     row
 }
 
+/// Status of a point stopped by SIGINT/SIGTERM (its numbers are partial: not done).
+pub const INTERRUPTED: &str = "interrupted";
+
+/// Whether a row is finished work: `ok` or diverged (a divergence is a result); interrupted
+/// and failed points are run again by `--resume`.
+pub fn is_done(row: &Row) -> bool {
+    row.status == "ok" || row.status.starts_with("diverged")
+}
+
+/// How to run a sweep (not what: that is the [`SweepSpec`]).
+#[derive(Debug, Clone, Default)]
+pub struct Settings<'a> {
+    /// Worker threads (at least 1).
+    pub jobs: usize,
+    /// `(i, n)`: every n-th point starting at i−1; all when `None`.
+    pub shard: Option<(usize, usize)>,
+    /// Write each point's recording and summary here.
+    pub record_dir: Option<&'a Path>,
+    pub progress: bool,
+    /// Rows already done (`--resume`): kept, their points not run again.
+    pub done: Vec<Row>,
+    /// Write `sweep.csv` and `sweep.json` here as points finish (at most every
+    /// [`CHECKPOINT_EVERY_S`]), so a killed sweep keeps its finished points.
+    pub checkpoint: Option<&'a Path>,
+}
+
+/// Least interval between checkpoint writes (s of wall time).
+pub const CHECKPOINT_EVERY_S: f64 = 2.0;
+
 /// Runs the points of `shard` (`(i, n)`: every n-th point starting at i−1; all when `None`)
 /// on `jobs` threads.
 pub fn run(spec: &SweepSpec, jobs: usize, shard: Option<(usize, usize)>, record_dir: Option<&Path>, progress: bool) -> SweepResult {
+    run_with(spec, &Settings { jobs, shard, record_dir, progress, ..Settings::default() })
+}
+
+/// Runs the points of the shard not already done, on threads. On SIGINT/SIGTERM
+/// ([`crate::base::interrupt`]) no new point starts, running points stop at their next
+/// observation and are kept with status `interrupted at T s`; the result is `partial`.
+pub fn run_with(spec: &SweepSpec, set: &Settings) -> SweepResult {
     let base = Scenario::from_toml(&spec.base_toml, &spec.origin, &spec.base_sets).map(|s| s.name).unwrap_or_default();
+    let done: std::collections::BTreeMap<usize, Row> =
+        set.done.iter().filter(|r| is_done(r)).map(|r| (r.index, r.clone())).collect();
     let indices: Vec<usize> = (0..spec.len())
-        .filter(|i| match shard {
+        .filter(|i| match set.shard {
             Some((k, n)) => i % n == k - 1,
             None => true,
         })
+        .filter(|i| !done.contains_key(i))
         .collect();
     let next = AtomicUsize::new(0);
     let rows = Mutex::new(vec![None; indices.len()]);
-    let bar = crate::output::progress::progress_bar(indices.len() as u64, "points", progress);
+    let last_checkpoint = Mutex::new(std::time::Instant::now());
+    let bar = crate::output::progress::progress_bar(indices.len() as u64, "points", set.progress);
+    let collect = |rows: &[Option<Row>]| -> SweepResult {
+        let mut all: Vec<Row> = done.values().cloned().chain(rows.iter().flatten().cloned()).collect();
+        all.sort_by_key(|r| r.index);
+        let partial = rows.iter().any(|r| r.as_ref().is_none_or(|r| !is_done(r)));
+        spec.result(base.clone(), all, partial)
+    };
     std::thread::scope(|scope| {
-        for _ in 0..jobs.max(1).min(indices.len().max(1)) {
+        for _ in 0..set.jobs.max(1).min(indices.len().max(1)) {
             scope.spawn(|| {
                 loop {
+                    if crate::base::interrupt::requested().is_some() {
+                        break;
+                    }
                     let k = next.fetch_add(1, Ordering::SeqCst);
                     let Some(&index) = indices.get(k) else { break };
-                    let row = run_point(spec, index, record_dir);
-                    rows.lock().expect("no panics while holding the lock")[k] = Some(row);
+                    let row = run_point(spec, index, set.record_dir);
+                    let mut guard = rows.lock().expect("no panics while holding the lock");
+                    guard[k] = Some(row);
+                    if let Some(dir) = set.checkpoint {
+                        let mut last = last_checkpoint.lock().expect("no panics while holding the lock");
+                        if last.elapsed().as_secs_f64() >= CHECKPOINT_EVERY_S {
+                            // Best effort: the final write reports errors.
+                            let _ = collect(&guard).write_tables(dir);
+                            *last = std::time::Instant::now();
+                        }
+                    }
+                    drop(guard);
                     if let Some(b) = &bar {
                         b.inc(1);
                     }
@@ -218,14 +303,66 @@ pub fn run(spec: &SweepSpec, jobs: usize, shard: Option<(usize, usize)>, record_
     if let Some(b) = bar {
         b.finish_and_clear();
     }
-    SweepResult {
-        scenario: base,
-        base_toml: spec.base_toml.clone(),
-        base_sets: spec.base_sets.clone(),
-        params: spec.params.clone(),
-        total_points: spec.len(),
-        rows: rows.into_inner().expect("lock").into_iter().map(|r| r.expect("every point ran")).collect(),
+    collect(&rows.into_inner().expect("lock"))
+}
+
+/// Indices `0..total` missing from `rows` (or not done), as compact ranges: `3, 5-8`.
+pub fn missing_points(rows: &[Row], total: usize) -> Vec<usize> {
+    let done: std::collections::BTreeSet<usize> = rows.iter().filter(|r| is_done(r)).map(|r| r.index).collect();
+    (0..total).filter(|i| !done.contains(i)).collect()
+}
+
+/// `[0, 1, 2, 5, 7, 8]` → `0-2, 5, 7-8`.
+pub fn ranges(indices: &[usize]) -> String {
+    let mut out: Vec<String> = Vec::new();
+    let mut i = 0;
+    while i < indices.len() {
+        let mut j = i;
+        while j + 1 < indices.len() && indices[j + 1] == indices[j] + 1 {
+            j += 1;
+        }
+        out.push(if j > i { format!("{}-{}", indices[i], indices[j]) } else { format!("{}", indices[i]) });
+        i = j + 1;
     }
+    out.join(", ")
+}
+
+/// Why two sweeps' descriptions differ: the key or value that does, or `None` if they match.
+pub fn difference(a: &SweepResult, b: &SweepResult) -> Option<String> {
+    if a.params.len() != b.params.len() {
+        return Some(format!("{} swept parameters vs {}", a.params.len(), b.params.len()));
+    }
+    for (k, (p, q)) in a.params.iter().zip(&b.params).enumerate() {
+        if p.key != q.key {
+            return Some(format!("parameter {}: --param {} vs --param {}", k + 1, p.key, q.key));
+        }
+        if p.values != q.values {
+            let at = p.values.iter().zip(&q.values).position(|(x, y)| x != y);
+            return Some(match at {
+                Some(i) => format!("--values of {}: value {i} is {} vs {}", p.key, p.values[i], q.values[i]),
+                None => format!("--values of {}: {} values vs {}", p.key, p.values.len(), q.values.len()),
+            });
+        }
+    }
+    if a.base_sets != b.base_sets {
+        let only = |x: &[String], y: &[String]| x.iter().filter(|s| !y.contains(s)).cloned().collect::<Vec<_>>().join(" ");
+        return Some(format!(
+            "--set differs: [{}] vs [{}]",
+            only(&a.base_sets, &b.base_sets),
+            only(&b.base_sets, &a.base_sets)
+        ));
+    }
+    if a.base_toml != b.base_toml {
+        let (la, lb): (Vec<&str>, Vec<&str>) = (a.base_toml.lines().collect(), b.base_toml.lines().collect());
+        let n = (0..la.len().max(lb.len())).find(|&i| la.get(i) != lb.get(i)).unwrap_or(0);
+        return Some(format!(
+            "base scenario differs at line {}: {:?} vs {:?}",
+            n + 1,
+            la.get(n).copied().unwrap_or("(end of file)"),
+            lb.get(n).copied().unwrap_or("(end of file)")
+        ));
+    }
+    (a.total_points != b.total_points).then(|| format!("total_points {} vs {}", a.total_points, b.total_points))
 }
 
 fn opt(v: Option<f64>) -> String {
@@ -267,14 +404,16 @@ tilt_multibody_deg,tilt_simplified_deg,tilt_closed_form_deg,azimuth_swing_multib
         out
     }
 
-    /// Joins shard results of the same sweep; rows sorted by index.
-    pub fn merge(parts: Vec<SweepResult>) -> Result<SweepResult, RigError> {
+    /// Joins shard results of the same sweep; rows sorted by index. Refuses results of
+    /// different sweeps (naming what differs), a point given twice, and (unless
+    /// `allow_partial`) missing or unfinished points, naming their indices.
+    pub fn merge_checked(parts: Vec<SweepResult>, allow_partial: bool) -> Result<SweepResult, RigError> {
         let mut it = parts.into_iter();
         let mut all = it.next().ok_or_else(|| RigError::input("sweep merge: no results given"))?;
         for p in it {
-            if p.base_toml != all.base_toml || p.base_sets != all.base_sets || p.params != all.params {
+            if let Some(why) = difference(&all, &p) {
                 return Err(RigError::input(format!(
-                    "sweep merge: results of different sweeps ({} vs {}): scenario, --set or parameters differ",
+                    "sweep merge: results of different sweeps ({} vs {}): {why}",
                     all.scenario, p.scenario
                 )));
             }
@@ -286,15 +425,37 @@ tilt_multibody_deg,tilt_simplified_deg,tilt_closed_form_deg,azimuth_swing_multib
                 return Err(RigError::input(format!("sweep merge: point {} appears twice", w[0].index)));
             }
         }
+        let missing = missing_points(&all.rows, all.total_points);
+        if !missing.is_empty() && !allow_partial {
+            return Err(RigError::input(format!(
+                "sweep merge: {} of {} points missing or unfinished: {} (a shard left out or interrupted? \
+                 run it, or `rig sweep --resume` it, or merge with --allow-partial)",
+                missing.len(),
+                all.total_points,
+                ranges(&missing)
+            )));
+        }
+        all.partial = !missing.is_empty();
         Ok(all)
+    }
+
+    /// [`Self::merge_checked`] allowing missing points.
+    pub fn merge(parts: Vec<SweepResult>) -> Result<SweepResult, RigError> {
+        Self::merge_checked(parts, true)
+    }
+
+    /// Writes `sweep.csv` and `sweep.json` into `dir` (a checkpoint; [`Self::write`] adds the
+    /// plots).
+    pub fn write_tables(&self, dir: &Path) -> Result<(), RigError> {
+        std::fs::create_dir_all(dir).map_err(|e| RigError::other(format!("{}: {e}", dir.display())))?;
+        write_atomic(&dir.join("sweep.csv"), self.csv().as_bytes())?;
+        let json = serde_json::to_string_pretty(self).expect("sweep serialises");
+        write_atomic(&dir.join("sweep.json"), json.as_bytes())
     }
 
     /// Writes `sweep.csv`, `sweep.json` and the plots into `dir`; returns the plot paths.
     pub fn write(&self, dir: &Path, spec: &SweepSpec) -> Result<Vec<PathBuf>, RigError> {
-        std::fs::create_dir_all(dir).map_err(|e| RigError::other(format!("{}: {e}", dir.display())))?;
-        write_atomic(&dir.join("sweep.csv"), self.csv().as_bytes())?;
-        let json = serde_json::to_string_pretty(self).expect("sweep serialises");
-        write_atomic(&dir.join("sweep.json"), json.as_bytes())?;
+        self.write_tables(dir)?;
         self.plots(dir, spec)
     }
 
