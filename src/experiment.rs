@@ -156,7 +156,7 @@ pub fn set_up<'a>(scenario: &'a Scenario, opts: &RunOptions) -> Result<Rig<'a>, 
         0.0
     };
     if let Some(dir) = &opts.out_dir {
-        std::fs::create_dir_all(dir).map_err(|e| RigError::other(format!("{}: {e}", dir.display())))?;
+        crate::output::files::prepare_dir(dir)?;
     }
     plant.reset(&motion);
     let r_level = level0.r_level;

@@ -155,13 +155,12 @@ enum SweepCommand {
 }
 
 /// Checks before any computation that an output directory can be created and written
-/// (bad input, exit 2, naming the path).
+/// (bad input, exit 2, naming the flag and the path).
 fn check_out_dir(flag: &str, dir: &std::path::Path) -> Result<(), RigError> {
-    let bad = |e: std::io::Error| RigError::input(format!("{flag} {}: cannot write there: {e}", dir.display()));
-    std::fs::create_dir_all(dir).map_err(bad)?;
-    let probe = dir.join(format!(".rig-write-check-{}", std::process::id()));
-    std::fs::write(&probe, b"").map_err(bad)?;
-    std::fs::remove_file(&probe).map_err(bad)
+    gyro_rig::output::files::prepare_dir(dir).map_err(|e| match e {
+        RigError::Input(m) => RigError::input(format!("{flag}: {m}")),
+        other => other,
+    })
 }
 
 /// Exit code and stderr lines of a sweep that ran: 130/143 when interrupted, 3 when points
@@ -350,15 +349,22 @@ fn main() -> ExitCode {
     unsafe { libc::signal(libc::SIGPIPE, libc::SIG_DFL) };
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Run { mode, scenario, mut sets, out, json, no_record, no_plots, record_hz, spawn, connect } => {
-            // --record-hz is sim.record_hz: validated with the scenario like any key.
-            sets.extend(record_hz.map(|hz| format!("sim.record_hz={hz:?}")));
+        Command::Run { mode, scenario, sets, out, json, no_record, no_plots, record_hz, spawn, connect } => {
+            // --record-hz replaces sim.record_hz and is validated with the scenario; a message
+            // names the flag, not a --set the user never typed.
+            let with_record_hz = |(mut s, origin): (Scenario, String)| -> Result<(Scenario, String), RigError> {
+                if let Some(hz) = record_hz {
+                    s.sim.record_hz = hz;
+                    s.validate().map_err(|e| RigError::input(format!("--record-hz {hz}: {e}")))?;
+                }
+                Ok((s, origin))
+            };
             let live = match (spawn, connect) {
                 (true, _) => Some(Live::Spawn { executable: None, port: None }),
                 (false, Some(url)) => Some(Live::Connect(url)),
                 _ => None,
             };
-            load(mode, scenario, &sets).and_then(|(s, origin)| {
+            load(mode, scenario, &sets).and_then(with_record_hz).and_then(|(s, origin)| {
                 interrupt::install()?;
                 let opts =
                     RunOptions { out_dir: Some(out.clone()), record: !no_record, live, progress: !json, plots: !no_plots };

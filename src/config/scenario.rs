@@ -322,7 +322,7 @@ impl Scenario {
             let path = e.path().to_string();
             let inner = e.into_inner();
             let from_set = set_for_path(sets, &path).map(|s| format!(" (from --set {s:?})")).unwrap_or_default();
-            RigError::input(format!("{origin}: key {path}{from_set}: {}", inner.message().trim()))
+            RigError::input(format!("{origin}: key {path}{from_set}: {}", plain_type_message(inner.message().trim())))
         })?;
         scenario.validate().map_err(|e| RigError::input(format!("{origin}: {e}")))?;
         Ok(scenario)
@@ -550,6 +550,21 @@ fn toml_syntax_message(origin: &str, text: &str, e: &toml::de::Error) -> String 
     }
 }
 
+/// serde's "invalid type: string \"abc\", expected f64" in plain words: "expected a number,
+/// got the text \"abc\"". Other messages pass unchanged.
+fn plain_type_message(msg: &str) -> String {
+    let Some(rest) = msg.strip_prefix("invalid type: ") else { return msg.to_string() };
+    let Some((got, want)) = rest.rsplit_once(", expected ") else { return msg.to_string() };
+    let want = match want {
+        "f64" | "f32" => "a number",
+        "u64" | "u32" | "usize" | "i64" | "i32" => "a whole number",
+        "a boolean" | "bool" => "true or false",
+        w => w,
+    };
+    let got = got.replacen("string ", "the text ", 1).replacen("boolean ", "", 1).replacen("floating point ", "the number ", 1);
+    format!("expected {want}, got {got}")
+}
+
 /// The `--set` argument whose key is, contains or lies under `path` (for messages).
 fn set_for_path<'a>(sets: &'a [String], path: &str) -> Option<&'a str> {
     sets.iter().rev().map(String::as_str).find(|s| {
@@ -584,7 +599,17 @@ pub fn apply_set(doc: &mut toml::Table, set: &str) -> Result<(), RigError> {
     }
     let value = match format!("v = {raw}").parse::<toml::Table>() {
         Ok(mut t) => t.remove("v").expect("parsed key v"),
-        Err(_) => toml::Value::String(raw.to_string()),
+        // Not TOML but a number to Rust: a float TOML does not take (1e400, or an integer
+        // beyond 64 bits). Out of a 64-bit float's range is said so; else it is that float.
+        Err(_) => match raw.parse::<f64>() {
+            Ok(v) if !v.is_finite() => {
+                return Err(RigError::input(format!(
+                    "--set {set:?}: {raw} is out of range: numbers must be finite and below 1.8e308 in magnitude"
+                )));
+            }
+            Ok(v) => toml::Value::Float(v),
+            Err(_) => toml::Value::String(raw.to_string()),
+        },
     };
     let (last, sections) = parts.split_last().expect("non-empty key");
     let mut table = doc;

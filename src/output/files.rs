@@ -9,3 +9,13 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), RigError> {
     std::fs::write(&tmp, bytes).map_err(|e| RigError::other(format!("{}: {e}", tmp.display())))?;
     std::fs::rename(&tmp, path).map_err(|e| RigError::other(format!("{}: {e}", path.display())))
 }
+
+/// Creates `dir` if needed and checks that a file can be written in it, before any
+/// computation: a directory that cannot be written is bad input (exit 2) naming the path.
+pub fn prepare_dir(dir: &Path) -> Result<(), RigError> {
+    let bad = |e: std::io::Error| RigError::input(format!("output directory {}: cannot write there: {e}", dir.display()));
+    std::fs::create_dir_all(dir).map_err(bad)?;
+    let probe = dir.join(format!(".rig-write-check-{}", std::process::id()));
+    std::fs::write(&probe, b"").map_err(bad)?;
+    std::fs::remove_file(&probe).map_err(bad)
+}
