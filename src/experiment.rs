@@ -359,7 +359,7 @@ pub fn write(rig: Rig, mut summary: Summary, opts: &RunOptions, wall: Instant) -
     summary.wall_time_s = wall.elapsed().as_secs_f64();
     if let Some(dir) = &opts.out_dir {
         if opts.plots {
-            write_plots(dir, scenario, &rig.samples, rig.ctx.alpha0_rad, rig.ctx.analytic_drift_rad_s)?;
+            write_plots(dir, scenario, &rig.samples, rig.ctx.alpha0_rad, &summary)?;
         }
         let json = serde_json::to_string_pretty(&summary).expect("summary serialises");
         write_atomic(&dir.join(format!("{}.json", scenario.name)), json.as_bytes())?;
@@ -368,33 +368,58 @@ pub fn write(rig: Rig, mut summary: Summary, opts: &RunOptions, wall: Instant) -
 }
 
 /// `<name>-azimuth.png/.svg` (α − α₀ with the closed-form line ω·t) and `<name>-tilt.png/.svg`,
-/// in the spirit of the paper's Fig. 2 and 3; long runs are reduced to the min/max envelope
-/// of 2000 bins (plain decimation would alias the rolling oscillation).
-fn write_plots(dir: &Path, s: &Scenario, samples: &Samples, alpha0: f64, analytic_rad_s: f64) -> Result<(), RigError> {
-    use crate::output::plot::{PALETTE, Series, Style, min_max_envelope, xy_chart};
-    let pick = |f: &dyn Fn(usize) -> f64| -> Vec<(f64, f64)> {
+/// in the spirit of the paper's Fig. 2 and 3, each with the summary's numbers in its header.
+/// A long run is drawn as the filled min/max band of 2000 time bins (plain decimation would
+/// alias the rolling oscillation).
+fn write_plots(dir: &Path, s: &Scenario, samples: &Samples, alpha0: f64, sum: &Summary) -> Result<(), RigError> {
+    use crate::output::plot::{PALETTE, Series, Style, min_max_band, xy_chart_with_notes};
+    use crate::output::report::num;
+    const BINS: usize = 2000;
+    let series = |f: &dyn Fn(usize) -> f64| -> (Vec<(f64, f64)>, Style) {
         let pts: Vec<(f64, f64)> = (0..samples.t_s.len()).map(|i| (samples.t_s[i], f(i))).collect();
-        min_max_envelope(&pts, 2000)
+        match min_max_band(&pts, BINS) {
+            Some(band) => (band, Style::Band),
+            None => (pts, Style::Line),
+        }
     };
-    let alpha = pick(&|i| deg(samples.alpha_rad[i] - alpha0));
-    let line = pick(&|i| deg(analytic_rad_s * samples.t_s[i]));
-    let beta = pick(&|i| deg(samples.beta_rad[i]));
-    xy_chart(
+    let (drift_ref, tilt_ref, ref_name) = sum.reference();
+    let (t_first, t_last) = (samples.t_s.first().copied().unwrap_or(0.0), samples.t_s.last().copied().unwrap_or(0.0));
+    let (alpha, alpha_style) = series(&|i| deg(samples.alpha_rad[i] - alpha0));
+    // ω·t is a straight line: its two ends draw it exactly.
+    let w_deg_s = drift_ref / 3600.0;
+    let line = [(t_first, w_deg_s * t_first), (t_last, w_deg_s * t_last)];
+    let (beta, beta_style) = series(&|i| deg(samples.beta_rad[i]));
+    let window = sum.estimation_window_s.map(|[a, b]| format!("fitted over {a:.0}–{b:.0} s")).unwrap_or_else(|| "no estimate".into());
+    let state = if sum.interrupted { " — INTERRUPTED, partial" } else if sum.diverged { " — DIVERGED, partial" } else { "" };
+    let band_or_line = |st: Style| if st == Style::Band { " (min/max band)" } else { "" };
+    let alpha_label = format!("multibody α − α₀{}", band_or_line(alpha_style));
+    xy_chart_with_notes(
         &dir.join(format!("{}-azimuth", s.name)),
-        &format!("{}: azimuth of H", s.name),
+        &format!("{}: azimuth of H{state}", s.name),
+        &[format!(
+            "drift: multibody {} deg/h ({window}) · closed form {} deg/h ({ref_name})",
+            num(sum.drift_deg_per_h),
+            num(Some(drift_ref))
+        )],
         "time (s)",
         "α − α₀ (deg)",
         &[
-            Series { label: "multibody α − α₀", points: &alpha, color: PALETTE[0], style: Style::Line },
+            Series { label: &alpha_label, points: &alpha, color: PALETTE[0], style: alpha_style },
             Series { label: "closed-form drift ω·t", points: &line, color: PALETTE[3], style: Style::Dashed },
         ],
     )?;
-    xy_chart(
+    let beta_label = format!("multibody β{}", band_or_line(beta_style));
+    xy_chart_with_notes(
         &dir.join(format!("{}-tilt", s.name)),
-        &format!("{}: tilt of H", s.name),
+        &format!("{}: tilt of H{state}", s.name),
+        &[format!(
+            "amplitude at σ: multibody {}° ({window}) · closed form {}° ({ref_name})",
+            num(sum.tilt_amplitude_deg),
+            num(Some(tilt_ref))
+        )],
         "time (s)",
         "β (deg)",
-        &[Series { label: "multibody β", points: &beta, color: PALETTE[0], style: Style::Line }],
+        &[Series { label: &beta_label, points: &beta, color: PALETTE[0], style: beta_style }],
     )?;
     Ok(())
 }

@@ -116,9 +116,9 @@ impl Summary {
     pub fn reference(&self) -> (f64, f64, &'static str) {
         let a = &self.analytic;
         match (a.drift_with_sensor_lag_deg_per_h, a.tilt_amplitude_with_sensor_lag_deg) {
-            (Some(d), Some(t)) => (d, t, "closed form with the pendulum's lag"),
-            (Some(d), None) => (d, a.tilt_amplitude_deg, "closed form with the pendulum's lag"),
-            _ => (a.drift_deg_per_h, a.tilt_amplitude_deg, "closed form, ideal sensor"),
+            (Some(d), Some(t)) => (d, t, "with the pendulum's lag"),
+            (Some(d), None) => (d, a.tilt_amplitude_deg, "with the pendulum's lag"),
+            _ => (a.drift_deg_per_h, a.tilt_amplitude_deg, "ideal sensor"),
         }
     }
 
@@ -149,7 +149,7 @@ impl Summary {
             s += &row("velocity V̂_N (m/s)", Some(v), None);
             s += &format!("{:<26} {:>12}\n", "true V_N (m/s)", num(Some(self.true_speed_m_s)));
         }
-        s += &format!("reference: {ref_name}\n{DIFF_LEGEND}; {NA}: not applicable\n");
+        s += &format!("reference: closed form, {ref_name}\n{DIFF_LEGEND}; {NA}: not applicable\n");
         for w in &self.warnings {
             s += &format!("warning: {w}\n");
         }

@@ -501,19 +501,25 @@ tilt_multibody_deg,tilt_simplified_deg,tilt_closed_form_deg,azimuth_swing_multib
                 z
             };
             let (kx, ky) = (&self.params[1].key, &self.params[0].key);
-            let maps: [(&str, &str, fn(&Row) -> Option<f64>); 2] = [
-                ("multibody", "multibody", |r| r.drift_multibody_deg_per_h),
-                ("closed-form", "closed-form", |r| r.drift_closed_form_deg_per_h),
+            // The difference map is centred on zero (white: the models agree); grey cells are
+            // points without a value (diverged, failed or not run).
+            let maps: [(&str, &str, &str, plot::HeatScale, fn(&Row) -> Option<f64>); 3] = [
+                ("multibody", "multibody drift", "drift (deg/h)", plot::HeatScale::Range, |r| r.drift_multibody_deg_per_h),
+                ("closed-form", "closed-form drift", "drift (deg/h)", plot::HeatScale::Range, |r| r.drift_closed_form_deg_per_h),
+                ("difference", "drift: multibody − closed form", "mb − cf (deg/h)", plot::HeatScale::Centered, |r| {
+                    Some(r.drift_multibody_deg_per_h? - r.drift_closed_form_deg_per_h?)
+                }),
             ];
+            let note = if self.partial { vec!["PARTIAL: grey cells were not run".to_string()] } else { Vec::new() };
             let mut out = Vec::new();
-            for (file, what, get) in maps {
-                out.extend(plot::heat_map(
+            for (file, what, unit, scale, get) in maps {
+                out.extend(plot::heat_map_scaled(
                     &dir.join(format!("sweep-drift-{file}")),
-                    &format!("{}: {what} drift (deg/h)", self.scenario),
-                    (kx, ky, "drift (deg/h)"),
-                    xs,
-                    ys,
-                    &grid(get),
+                    &format!("{}: {what} (deg/h)", self.scenario),
+                    &note,
+                    (kx, ky, unit),
+                    (xs, ys, &grid(get)),
+                    scale,
                 )?);
             }
             Ok(out)
