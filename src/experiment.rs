@@ -121,14 +121,80 @@ pub struct Rig<'a> {
     warnings: Vec<String>,
 }
 
+/// How a run was asked for, for its provenance and the overwrite check.
+#[derive(Debug, Clone, Default)]
+pub struct Invocation {
+    /// The scenario file or built-in scenario, as given.
+    pub origin: Option<String>,
+    /// `--set` overrides (and `--record-hz`) as typed.
+    pub overrides: Vec<String>,
+    /// Replace the results of a different run under the same name (`--force`).
+    pub overwrite: bool,
+}
+
 /// Runs one scenario: the pipeline of stages.
 pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError> {
+    run_as(scenario, opts, &Invocation::default())
+}
+
+/// [`run`], recording how it was asked for in the summary's provenance.
+pub fn run_as(scenario: &Scenario, opts: &RunOptions, how: &Invocation) -> Result<RunOutput, RigError> {
     let wall = Instant::now();
+    if let Some(dir) = &opts.out_dir {
+        check_overwrite(dir, scenario, how.overwrite)?;
+    }
     let mut rig = set_up(scenario, opts)?;
     advance(&mut rig, opts.progress)?;
     let est = estimate(&rig);
-    let summary = summarise(&rig, est.as_ref());
+    let mut summary = summarise(&rig, est.as_ref());
+    summary.provenance.origin = how.origin.clone();
+    summary.provenance.overrides = how.overrides.clone();
     write(rig, summary, opts, wall)
+}
+
+/// The resolved scenario's TOML and its hash (what tells two runs apart).
+pub fn scenario_hash(s: &Scenario) -> (String, String) {
+    let text = toml::to_string(s).expect("a scenario serialises");
+    let hash = format!("{:016x}", crate::output::report::fnv1a64(text.as_bytes()));
+    (text, hash)
+}
+
+/// Provenance of a run of `s`: versions, source revision, the resolved scenario and its hash
+/// (origin and overrides are filled in by [`run_as`]).
+pub fn provenance(s: &Scenario) -> crate::output::report::Provenance {
+    let (_, hash) = scenario_hash(s);
+    // SAFETY: mj_versionString returns a pointer to a static NUL-terminated string.
+    let mujoco = unsafe { std::ffi::CStr::from_ptr(mujoco_rs::mujoco_c::mj_versionString()) };
+    crate::output::report::Provenance {
+        rig_version: env!("CARGO_PKG_VERSION").into(),
+        mujoco_version: mujoco.to_string_lossy().into_owned(),
+        source_revision: option_env!("RIG_SOURCE_REVISION").map(String::from),
+        origin: None,
+        overrides: Vec::new(),
+        scenario_hash: hash,
+        scenario: serde_json::to_value(s).expect("a scenario serialises"),
+    }
+}
+
+/// No run silently replaces the results of a different run: when `<dir>/<name>.json` holds a
+/// summary whose scenario hash differs from this run's, refuse (bad input, nothing written)
+/// unless `overwrite`. A summary without a hash (older rig) is replaced.
+fn check_overwrite(dir: &Path, s: &Scenario, overwrite: bool) -> Result<(), RigError> {
+    let path = dir.join(format!("{}.json", s.name));
+    let Ok(text) = std::fs::read_to_string(&path) else { return Ok(()) };
+    let old: serde_json::Value = serde_json::from_str(&text).unwrap_or_default();
+    let Some(old_hash) = old.pointer("/provenance/scenario_hash").and_then(|v| v.as_str()) else { return Ok(()) };
+    let (_, hash) = scenario_hash(s);
+    if overwrite || old_hash == hash {
+        return Ok(());
+    }
+    let old_sets = old.pointer("/provenance/overrides").map(|v| v.to_string()).unwrap_or_else(|| "[]".into());
+    Err(RigError::input(format!(
+        "{} holds the results of a different run of {} (scenario hash {old_hash}, overrides {old_sets}; this run: {hash}): \
+         not replaced. Use another --out, --set name=NEW, or --force to replace it",
+        path.display(),
+        s.name
+    )))
 }
 
 /// Stage 1, set up: the deck trajectory, the plant on it at t = 0, sensor, controller, the
@@ -341,8 +407,22 @@ pub fn summarise(rig: &Rig, est: Option<&Estimates>) -> Summary {
         divergence_reason,
         interrupted: rig.stop == Some(Stop::Interrupted),
         recording: None,
-        warnings: rig.warnings.clone(),
+        warnings: rig.warnings.iter().cloned().chain(quality_flags(rig, est)).collect(),
+        provenance: provenance(scenario),
     }
+}
+
+/// The quality flags of a run's estimates (crate::estimate::quality).
+fn quality_flags(rig: &Rig, est: Option<&Estimates>) -> Vec<String> {
+    let s = rig.scenario;
+    crate::estimate::quality::warnings(&crate::estimate::quality::Inputs {
+        window_s: est.map(|e| e.window_s),
+        rolling_period_s: rig.motion.period_s(),
+        schuler_period_s: s.correction.mode.has_integrator().then(crate::base::units::schuler_period_s),
+        samples_per_s: 1.0 / (rig.obs_every as f64 * rig.dt_s),
+        deck_amplitude_rad: rad(s.motion.pitch_amplitude_deg.abs().max(s.motion.roll_amplitude_deg.abs())),
+        manoeuvre: s.vehicle.profile.iter().any(|seg| seg.accel_m_s2 != 0.0),
+    })
 }
 
 /// Stage 5, write: closes the recording (with the summary table in it), the plots and the

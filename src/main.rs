@@ -53,6 +53,9 @@ enum Command {
         /// Stream to a running rerun viewer, e.g. rerun+http://127.0.0.1:9876/proxy.
         #[arg(long, value_name = "URL")]
         connect: Option<String>,
+        /// Replace the results of a different run of the same name in --out.
+        #[arg(long)]
+        force: bool,
     },
     /// Benchmark the rig against the bare MuJoCo step.
     Bench {
@@ -101,6 +104,9 @@ enum Command {
         file: PathBuf,
         #[arg(long = "set", value_name = "KEY=VALUE")]
         sets: Vec<String>,
+        /// Also print the resolved scenario (every key, after overrides and defaults) as TOML.
+        #[arg(long)]
+        print: bool,
     },
 }
 
@@ -139,6 +145,9 @@ struct SweepArgs {
     /// Keep the finished points of OUT/sweep.json (same sweep) and run only the others.
     #[arg(long)]
     resume: bool,
+    /// Replace a different sweep's results in --out.
+    #[arg(long)]
+    force: bool,
 }
 
 #[derive(Subcommand)]
@@ -248,7 +257,7 @@ fn sweep_cmd(a: SweepArgs) -> Result<i32, RigError> {
     if jobs == 0 {
         return Err(RigError::input("--jobs 0: need at least one worker thread"));
     }
-    let done = if a.resume { resumable(&a.out, &spec)? } else { Vec::new() };
+    let done = if a.resume { resumable(&a.out, &spec)? } else { not_a_different_sweep(&a.out, &spec, a.force)? };
     check_out_dir("--out", &a.out)?;
     interrupt::install()?;
     let points_dir = a.out.join("points");
@@ -264,6 +273,22 @@ fn sweep_cmd(a: SweepArgs) -> Result<i32, RigError> {
     result.write(&a.out, &spec)?;
     print_sweep(&result, a.json);
     Ok(sweep_exit(&result, &a.out))
+}
+
+/// No sweep silently replaces a different sweep's results: refuses (exit 2) when OUT/sweep.json
+/// holds another sweep, unless `force`. Returns no rows: every point runs.
+fn not_a_different_sweep(out: &std::path::Path, spec: &SweepSpec, force: bool) -> Result<Vec<sweep::Row>, RigError> {
+    if force || !out.join("sweep.json").exists() {
+        return Ok(Vec::new());
+    }
+    let Ok(old) = SweepResult::read(out) else { return Ok(Vec::new()) };
+    match sweep::difference(&old, &spec.result(old.scenario.clone(), Vec::new(), true)) {
+        Some(why) => Err(RigError::input(format!(
+            "--out {} holds a different sweep ({why}): not replaced. Use another --out, or --force to replace it",
+            out.display()
+        ))),
+        None => Ok(Vec::new()),
+    }
 }
 
 /// The finished rows of OUT/sweep.json for `--resume`; refuses a different sweep (naming what
@@ -349,7 +374,7 @@ fn main() -> ExitCode {
     unsafe { libc::signal(libc::SIGPIPE, libc::SIG_DFL) };
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Run { mode, scenario, sets, out, json, no_record, no_plots, record_hz, spawn, connect } => {
+        Command::Run { mode, scenario, sets, out, json, no_record, no_plots, record_hz, spawn, connect, force } => {
             // --record-hz replaces sim.record_hz and is validated with the scenario; a message
             // names the flag, not a --set the user never typed.
             let with_record_hz = |(mut s, origin): (Scenario, String)| -> Result<(Scenario, String), RigError> {
@@ -368,7 +393,12 @@ fn main() -> ExitCode {
                 interrupt::install()?;
                 let opts =
                     RunOptions { out_dir: Some(out.clone()), record: !no_record, live, progress: !json, plots: !no_plots };
-                let run = experiment::run(&s, &opts).map_err(|e| scenario::with_origin(&origin, e))?;
+                let how = experiment::Invocation {
+                    origin: Some(origin.clone()),
+                    overrides: sets.iter().cloned().chain(record_hz.map(|hz| format!("--record-hz {hz}"))).collect(),
+                    overwrite: force,
+                };
+                let run = experiment::run_as(&s, &opts, &how).map_err(|e| scenario::with_origin(&origin, e))?;
                 Ok(finish_run(&run.summary, json, &out, &s.name))
             })
         }
@@ -403,7 +433,7 @@ fn main() -> ExitCode {
         }),
         Command::Sweep(a) => sweep_cmd(a),
         // Validates the file and everything that depends on the model (MJCF, timestep bound).
-        Command::Check { file, sets } => Scenario::load(&file, &sets).and_then(|s| {
+        Command::Check { file, sets, print } => Scenario::load(&file, &sets).and_then(|s| {
             let origin = file.display().to_string();
             let plant = Plant::new(&s).map_err(|e| scenario::with_origin(&origin, e))?;
             println!(
@@ -412,6 +442,10 @@ fn main() -> ExitCode {
                 s.correction.mode.as_str(),
                 plant.gyro.nutation_rad_s * plant.timestep_s
             );
+            if print {
+                let (text, hash) = experiment::scenario_hash(&s);
+                println!("# resolved scenario (scenario hash {hash})\n{text}");
+            }
             Ok(0)
         }),
     };

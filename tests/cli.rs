@@ -64,7 +64,7 @@ struct Bad {
 const BAD: &[Bad] = &[
     Bad { what: "malformed TOML", toml: "name = \"x\"\n[sim]\nduration_s = = 3\n", sets: &[], want: &["bad.toml:3:14", "line 3, column 14", "malformed TOML"] },
     Bad { what: "unknown key", toml: "[sim]\nduraton_s = 3.0\n", sets: &[], want: &["bad.toml", "sim.duraton_s", "unknown field", "duration_s"] },
-    Bad { what: "wrong type", toml: "[sim]\nduration_s = \"long\"\n", sets: &[], want: &["sim.duration_s", "\"long\"", "expected f64"] },
+    Bad { what: "wrong type", toml: "[sim]\nduration_s = \"long\"\n", sets: &[], want: &["sim.duration_s", "\"long\"", "expected a number"] },
     Bad { what: "non-finite number", toml: "[motion]\nroll_phase_deg = nan\n", sets: &[], want: &["motion.roll_phase_deg = NaN", "finite"] },
     Bad { what: "infinite duration", toml: "[sim]\nduration_s = inf\n", sets: &[], want: &["sim.duration_s = inf", "finite"] },
     Bad { what: "timestep = 0", toml: "[sim]\ntimestep_s = 0.0\n", sets: &[], want: &["sim.timestep_s = 0", "> 0"] },

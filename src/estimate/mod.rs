@@ -1,3 +1,4 @@
 //! Estimates from observed time series (multibody or simplified alike).
 
 pub mod drift;
+pub mod quality;

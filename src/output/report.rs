@@ -31,6 +31,31 @@ pub struct ModelSummary {
     pub inner_damping_n_m_s_rad: f64,
 }
 
+/// What was run and by what: enough to tell two results apart and to run one again.
+#[derive(Debug, Clone, Serialize, PartialEq, Default)]
+pub struct Provenance {
+    /// The rig's version (Cargo.toml).
+    pub rig_version: String,
+    /// MuJoCo's version, as the linked library reports it.
+    pub mujoco_version: String,
+    /// `git rev-parse HEAD` of the source at build time (the commit; changes not yet
+    /// committed are not marked), null when built outside a git checkout.
+    pub source_revision: Option<String>,
+    /// The scenario file, or the built-in scenario, as given on the command line.
+    pub origin: Option<String>,
+    /// The `--set KEY=VALUE` overrides (and `--record-hz`) as typed, in order.
+    pub overrides: Vec<String>,
+    /// FNV-1a 64-bit hash (hex) of the resolved scenario's TOML: equal hashes, same run.
+    pub scenario_hash: String,
+    /// The resolved scenario: every key, after overrides and defaults.
+    pub scenario: serde_json::Value,
+}
+
+/// FNV-1a, 64 bit (a stable hash for naming and comparing scenarios, not for security).
+pub fn fnv1a64(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, &b| (h ^ b as u64).wrapping_mul(0x0100_0000_01b3))
+}
+
 /// Summary of one run. Fields may be added, none removed or renamed: scripts depend on them.
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct Summary {
@@ -69,6 +94,8 @@ pub struct Summary {
     pub recording: Option<String>,
     /// Warnings about the run (MuJoCo's own among them), oldest first; empty when all is well.
     pub warnings: Vec<String>,
+    /// What was run (docs/cli.md#provenance).
+    pub provenance: Provenance,
 }
 
 /// The one mark of a table cell that does not apply (a quantity the run or model cannot give).
@@ -176,6 +203,13 @@ mod tests {
 
     /// Small and large magnitudes go to scientific notation, others keep 5 significant digits;
     /// absent and non-finite values are the one not-applicable mark.
+    #[test]
+    fn fnv1a64_matches_reference_vectors() {
+        // Reference values of FNV-1a 64 (the empty string and "a").
+        assert_eq!(fnv1a64(b""), 0xcbf29ce484222325);
+        assert_eq!(fnv1a64(b"a"), 0xaf63dc4c8601ec8c);
+    }
+
     #[test]
     fn numbers_are_formatted_for_tables() {
         assert_eq!(num(Some(-5.21502)), "-5.2150");
