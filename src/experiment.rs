@@ -451,7 +451,7 @@ pub fn write(rig: Rig, mut summary: Summary, opts: &RunOptions, wall: Instant) -
 /// in the spirit of the paper's Fig. 2 and 3, each with the summary's numbers in its header.
 /// A long run is drawn as the filled min/max band of 2000 time bins (plain decimation would
 /// alias the rolling oscillation).
-fn write_plots(dir: &Path, s: &Scenario, samples: &Samples, alpha0: f64, sum: &Summary) -> Result<(), RigError> {
+pub fn write_plots(dir: &Path, s: &Scenario, samples: &Samples, alpha0: f64, sum: &Summary) -> Result<(), RigError> {
     use crate::output::plot::{PALETTE, Series, Style, min_max_band, xy_chart_with_notes};
     use crate::output::report::num;
     const BINS: usize = 2000;

@@ -234,10 +234,19 @@ fn draw_xy<DB: DrawingBackend>(
                 .draw_series(finite.into_iter().map(|p| Circle::new(p, 4, color.filled())))
                 .map(|_| ())
                 .map_err(|e| e.to_string())?,
-            Style::Band => chart
-                .draw_series(finite.chunks_exact(2).map(|b| Rectangle::new([b[0], b[1]], color.mix(0.75).filled())))
-                .map(|_| ())
-                .map_err(|e| e.to_string())?,
+            Style::Band => {
+                chart
+                    .draw_series(finite.chunks_exact(2).map(|b| Rectangle::new([b[0], b[1]], color.mix(0.75).filled())))
+                    .map_err(|e| e.to_string())?;
+                // The edges, 1 px wide, so a band thinner than a pixel still shows as a line.
+                let mid = |b: &[(f64, f64)]| 0.5 * (b[0].0 + b[1].0);
+                for edge in [0, 1] {
+                    let pts: Vec<(f64, f64)> = finite.chunks_exact(2).map(|b| (mid(b), b[edge].1)).collect();
+                    chart
+                        .draw_series(pts.windows(2).map(|w| PathElement::new(vec![w[0], w[1]], color.stroke_width(1))))
+                        .map_err(|e| e.to_string())?;
+                }
+            }
         }
     }
     area.present().map_err(|e| e.to_string())
