@@ -102,6 +102,37 @@ enum Command {
         #[arg(long = "set", value_name = "KEY=VALUE")]
         sets: Vec<String>,
     },
+    /// Print a shell completion script, e.g. `rig completions bash > ~/.local/share/bash-completion/completions/rig`.
+    Completions {
+        /// The shell to complete for.
+        shell: clap_complete::Shell,
+    },
+    /// Print the manual page (roff), e.g. `rig man > rig.1 && man ./rig.1`.
+    Man {
+        /// Write rig.1 and one page per subcommand (rig-run.1, …) into this directory instead.
+        #[arg(long, value_name = "DIR")]
+        out_dir: Option<PathBuf>,
+    },
+}
+
+/// `rig completions SHELL` and `rig man`: generated from the definitions above.
+fn shell_integration(command: Command) -> Result<i32, RigError> {
+    use clap::CommandFactory;
+    let io = |what: &str, e: std::io::Error| RigError::other(format!("{what}: {e}"));
+    match command {
+        Command::Completions { shell } => {
+            clap_complete::generate(shell, &mut Cli::command(), "rig", &mut std::io::stdout());
+        }
+        Command::Man { out_dir: None } => {
+            clap_mangen::Man::new(Cli::command()).render(&mut std::io::stdout()).map_err(|e| io("man", e))?;
+        }
+        Command::Man { out_dir: Some(dir) } => {
+            std::fs::create_dir_all(&dir).map_err(|e| io(&dir.display().to_string(), e))?;
+            clap_mangen::generate_to(Cli::command(), &dir).map_err(|e| io(&dir.display().to_string(), e))?;
+        }
+        _ => unreachable!("only completions and man"),
+    }
+    Ok(0)
 }
 
 #[derive(Args)]
@@ -293,6 +324,7 @@ fn main() -> ExitCode {
             0
         }),
         Command::Sweep(a) => sweep_cmd(a),
+        c @ (Command::Completions { .. } | Command::Man { .. }) => shell_integration(c),
         // Validates the file and everything that depends on the model (MJCF, timestep bound).
         Command::Check { file, sets } => Scenario::load(&file, &sets).and_then(|s| {
             let origin = file.display().to_string();

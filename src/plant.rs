@@ -90,6 +90,50 @@ pub struct Plant {
     initial_tilt_rad: f64,
 }
 
+/// Size of the buffer MuJoCo writes a load error into: its messages name the element, line
+/// and file (a long path makes them long); mujoco-rs's own buffer keeps only 99 characters.
+const MODEL_ERROR_BUF_LEN: usize = 8192;
+
+/// Loads the MJCF file at `path` (None: the built-in model) and compiles it. On failure the
+/// error is MuJoCo's complete message, read from `mj_loadXML` with a large buffer.
+pub fn load_model(path: Option<&str>) -> Result<MjModel, String> {
+    let loaded = match path {
+        Some(p) => MjModel::from_xml(p),
+        None => MjModel::from_xml_string(BUILTIN_MODEL),
+    };
+    // Only a failed load is repeated, with the large buffer (parsing is deterministic).
+    loaded.map_err(|e| full_load_error(path).unwrap_or_else(|| e.to_string()))
+}
+
+/// MuJoCo's message for a model that does not load, from `mj_loadXML` itself with a
+/// [`MODEL_ERROR_BUF_LEN`] buffer; `None` if it loads after all or gives no message.
+fn full_load_error(path: Option<&str>) -> Option<String> {
+    use mujoco_rs::mujoco_c::{mj_deleteModel, mj_loadXML};
+    use mujoco_rs::wrappers::MjVfs;
+    use std::ffi::{CStr, CString, c_char, c_int};
+    // The built-in model is loaded from memory through a virtual file, as mujoco-rs does.
+    let mut vfs = MjVfs::new();
+    let (file, vfs_ptr) = match path {
+        Some(p) => (CString::new(p).ok()?, std::ptr::null()),
+        None => {
+            vfs.add_from_buffer("model.xml", BUILTIN_MODEL.as_bytes()).ok()?;
+            (CString::new("model.xml").expect("no NUL"), vfs.ffi() as *const _)
+        }
+    };
+    let mut buf: Vec<c_char> = vec![0; MODEL_ERROR_BUF_LEN];
+    // SAFETY: `file` is NUL-terminated, `vfs_ptr` is null or points at `vfs` (alive until the
+    // end of this function), and MuJoCo writes at most `buf.len()` bytes, NUL-terminated.
+    let model = unsafe { mj_loadXML(file.as_ptr(), vfs_ptr, buf.as_mut_ptr(), buf.len() as c_int) };
+    if !model.is_null() {
+        // SAFETY: a model MuJoCo just allocated and nothing else refers to.
+        unsafe { mj_deleteModel(model) };
+        return None;
+    }
+    // SAFETY: zero-initialised and NUL-terminated by MuJoCo (its last byte is never written).
+    let msg = unsafe { CStr::from_ptr(buf.as_ptr()) }.to_string_lossy().trim().to_string();
+    (!msg.is_empty()).then_some(msg)
+}
+
 fn find(model: &MjModel, kind: MjtObjBase, what: &str, name: &str, origin: &str) -> Result<usize, RigError> {
     model
         .name_to_id(kind, name)
@@ -99,17 +143,9 @@ fn find(model: &MjModel, kind: MjtObjBase, what: &str, name: &str, origin: &str)
 impl Plant {
     /// Loads the scenario's model and applies its parameters.
     pub fn new(scenario: &Scenario) -> Result<Plant, RigError> {
-        let (model, origin) = match &scenario.sim.model_path {
-            Some(path) => (
-                MjModel::from_xml(path).map_err(|e| RigError::input(format!("model {path}: {e}")))?,
-                path.clone(),
-            ),
-            None => (
-                MjModel::from_xml_string(BUILTIN_MODEL)
-                    .map_err(|e| RigError::input(format!("model {BUILTIN_MODEL_NAME}: {e}")))?,
-                BUILTIN_MODEL_NAME.to_string(),
-            ),
-        };
+        let path = scenario.sim.model_path.as_deref();
+        let origin = path.unwrap_or(BUILTIN_MODEL_NAME).to_string();
+        let model = load_model(path).map_err(|e| RigError::input(format!("model {origin}: {e}")))?;
         let mut model = Box::new(model);
         let ids = Self::resolve(&model, &origin)?;
         let gyro = Self::configure(&mut model, &ids, scenario, &origin)?;

@@ -156,7 +156,7 @@ fn open_stream(
     name: &str,
     dir: Option<&Path>,
     live: Option<&Live>,
-    blueprint: rerun::blueprint::Blueprint,
+    layout: &crate::blueprint::Layout,
 ) -> Result<(RecordingStream, Option<(PathBuf, PathBuf)>), RigError> {
     use rerun::external::re_uri::RedapUri;
     let mut sinks: Vec<Box<dyn LogSink>> = Vec::new();
@@ -194,11 +194,9 @@ fn open_stream(
         sinks.push(Box::new(sink));
         file = Some((partial, path));
     }
-    let stream = RecordingStreamBuilder::new("gyro-rig")
-        .recording_name(name)
-        .with_blueprint(blueprint)
-        .set_sinks(sinks)
-        .map_err(rec_err)?;
+    let stream =
+        RecordingStreamBuilder::new(crate::blueprint::APP_ID).recording_name(name).set_sinks(sinks).map_err(rec_err)?;
+    layout.send(&stream).map_err(rec_err)?;
     Ok((stream, file))
 }
 
@@ -215,8 +213,15 @@ impl Recorder {
         live: Option<&Live>,
     ) -> Result<Recorder, RigError> {
         let scene = Scene::new(plant);
-        let (stream, file) =
-            open_stream(&scenario.name, dir, live, crate::blueprint::default_blueprint(&scene.instrument_path))?;
+        let layout = crate::blueprint::default_blueprint(&crate::blueprint::LayoutInput {
+            instrument_path: &scene.instrument_path,
+            world_excludes: [Some(scene.arrows_path.clone()), scene.housing_path.as_ref().map(|h| format!("{h}/H"))]
+                .into_iter()
+                .flatten()
+                .collect(),
+            duration_s: scenario.sim.duration_s,
+        });
+        let (stream, file) = open_stream(&scenario.name, dir, live, &layout)?;
         let every = ((scenario.sim.record_hz / scenario.sim.transform_hz).round() as usize).max(1);
         let frames = Frames {
             every,

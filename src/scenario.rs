@@ -331,28 +331,28 @@ impl Scenario {
     /// Checks values against their allowed ranges; the message names key, value and range.
     pub fn validate(&self) -> Result<(), String> {
         fn finite(key: &str, v: f64) -> Result<f64, String> {
-            if v.is_finite() { Ok(v) } else { Err(format!("{key} = {v} is not a finite number")) }
+            if v.is_finite() { Ok(v) } else { Err(format!("{key} = {} is not a finite number", num(v))) }
         }
         fn positive(key: &str, v: f64) -> Result<(), String> {
-            if finite(key, v)? > 0.0 { Ok(()) } else { Err(format!("{key} = {v} must be > 0")) }
+            if finite(key, v)? > 0.0 { Ok(()) } else { Err(format!("{key} = {} must be > 0", num(v))) }
         }
         fn non_negative(key: &str, v: f64) -> Result<(), String> {
-            if finite(key, v)? >= 0.0 { Ok(()) } else { Err(format!("{key} = {v} must be ≥ 0")) }
+            if finite(key, v)? >= 0.0 { Ok(()) } else { Err(format!("{key} = {} must be ≥ 0", num(v))) }
         }
         check_name(&self.name)?;
         let s = &self.sim;
         positive("sim.duration_s", s.duration_s)?;
         positive("sim.timestep_s", s.timestep_s)?;
         if s.timestep_s > s.duration_s {
-            return Err(format!("sim.timestep_s = {} exceeds sim.duration_s = {}", s.timestep_s, s.duration_s));
+            return Err(format!("sim.timestep_s = {} exceeds sim.duration_s = {}", num(s.timestep_s), num(s.duration_s)));
         }
         positive("sim.record_hz", s.record_hz)?;
         if 1.0 / s.record_hz < s.timestep_s {
             return Err(format!(
                 "sim.record_hz = {} is faster than the timestep allows (at most {} Hz for sim.timestep_s = {})",
-                s.record_hz,
-                1.0 / s.timestep_s,
-                s.timestep_s
+                num(s.record_hz),
+                num(1.0 / s.timestep_s),
+                num(s.timestep_s)
             ));
         }
         positive("sim.transform_hz", s.transform_hz)?;
@@ -360,7 +360,8 @@ impl Scenario {
         if s.settle_s >= s.duration_s {
             return Err(format!(
                 "sim.settle_s = {} must be < sim.duration_s = {} (nothing would be left to estimate)",
-                s.settle_s, s.duration_s
+                num(s.settle_s),
+                num(s.duration_s)
             ));
         }
         let samples = s.duration_s * s.record_hz;
@@ -368,7 +369,8 @@ impl Scenario {
             return Err(format!(
                 "sim.duration_s × sim.record_hz = {} × {} = {samples:.3e} observation samples exceeds {MAX_SAMPLES:e} \
                  (each sample is kept in memory, ≈ 200 bytes): shorten the run or lower sim.record_hz",
-                s.duration_s, s.record_hz
+                num(s.duration_s),
+                num(s.record_hz)
             ));
         }
         positive("sim.max_tilt_deg", s.max_tilt_deg)?;
@@ -385,7 +387,7 @@ impl Scenario {
         non_negative("motion.roll_amplitude_deg", m.roll_amplitude_deg)?;
         for (key, v) in [("motion.pitch_amplitude_deg", m.pitch_amplitude_deg), ("motion.roll_amplitude_deg", m.roll_amplitude_deg)] {
             if v >= 80.0 {
-                return Err(format!("{key} = {v} must be within [0, 80) (the deck angles' gimbal-lock margin)"));
+                return Err(format!("{key} = {} must be within [0, 80) (the deck angles' gimbal-lock margin)", num(v)));
             }
         }
         non_negative("motion.frequency_rad_s", m.frequency_rad_s)?;
@@ -398,7 +400,7 @@ impl Scenario {
         finite("vehicle.speed_m_s", v.speed_m_s)?;
         let lat = finite("vehicle.latitude_deg", v.latitude_deg)?;
         if !(-90.0..=90.0).contains(&lat) {
-            return Err(format!("vehicle.latitude_deg = {lat} must be within [-90, 90]"));
+            return Err(format!("vehicle.latitude_deg = {} must be within [-90, 90]", num(lat)));
         }
         let mut last_t = f64::NEG_INFINITY;
         for (i, seg) in v.profile.iter().enumerate() {
@@ -406,7 +408,8 @@ impl Scenario {
             finite(&format!("vehicle.profile[{i}].accel_m_s2"), seg.accel_m_s2)?;
             if t < 0.0 || t <= last_t {
                 return Err(format!(
-                    "vehicle.profile[{i}].t_s = {t} must be ≥ 0 and later than the previous segment's"
+                    "vehicle.profile[{i}].t_s = {} must be ≥ 0 and later than the previous segment's",
+                    num(t)
                 ));
             }
             last_t = t;
@@ -429,7 +432,7 @@ impl Scenario {
         }
         finite("gyro.nutation_kick_rad_s", g.nutation_kick_rad_s)?;
         if !(finite("gyro.initial_tilt_deg", g.initial_tilt_deg)?.abs() < 45.0) {
-            return Err(format!("gyro.initial_tilt_deg = {} must be within (-45, 45)", g.initial_tilt_deg));
+            return Err(format!("gyro.initial_tilt_deg = {} must be within (-45, 45)", num(g.initial_tilt_deg)));
         }
         Ok(())
     }
@@ -450,7 +453,7 @@ impl Scenario {
         }
         let dt = self.sim.timestep_s;
         if let Some((name, w)) = modes.iter().find(|(_, w)| !w.is_finite()) {
-            return Err(format!("the {name} = {w} rad/s is not finite: check the [gyro] and model parameters"));
+            return Err(format!("the {name} = {} rad/s is not finite: check the [gyro] and model parameters", num(*w)));
         }
         let (name, w) = modes.into_iter().fold(("", 0.0f64), |best, m| if m.1 > best.1 { m } else { best });
         if w * dt > MAX_OMEGA_DT {
@@ -459,13 +462,27 @@ impl Scenario {
             let scale = 10f64.powf(safe.log10().floor() - 1.0);
             let suggest = (safe / scale).floor() * scale;
             return Err(format!(
-                "sim.timestep_s = {dt} is too coarse for the {name} = {w:.4} rad/s: ω·dt = {:.4} exceeds {MAX_OMEGA_DT} \
+                "sim.timestep_s = {} is too coarse for the {name} = {} rad/s: ω·dt = {} exceeds {MAX_OMEGA_DT} \
                  (RK4 accuracy bound); the largest safe timestep is {safe:.4e} s, e.g. sim.timestep_s = {suggest:.2e}",
-                w * dt
+                num(dt),
+                fixed(w, 4),
+                fixed(w * dt, 4)
             ));
         }
         Ok(())
     }
+}
+
+/// A number for a message, compact at any magnitude: as Rust writes it (the shortest form that
+/// reads back to the same value: `0.002`, `2500`, `2.8648`) within 1e-4 ≤ |v| < 1e6, in
+/// exponent form outside (`1e300`, `-2.5e-9`), so that no value prints hundreds of digits.
+pub fn num(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() || (1e-4..1e6).contains(&v.abs()) { format!("{v}") } else { format!("{v:e}") }
+}
+
+/// `v` with `decimals` decimals below 1e6 in magnitude, else as [`num`].
+pub fn fixed(v: f64, decimals: usize) -> String {
+    if v.abs() < 1e6 { format!("{v:.decimals$}") } else { num(v) }
 }
 
 /// Upper bound on ω·dt for the fastest mode of the loop (nutation by default).
@@ -561,4 +578,33 @@ pub fn apply_set(doc: &mut toml::Table, set: &str) -> Result<(), RigError> {
     }
     table.insert(last.to_string(), value);
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_in_messages_are_compact() {
+        assert_eq!(num(1e300), "1e300");
+        assert_eq!(num(-2.5e-9), "-2.5e-9");
+        assert_eq!(num(1.23456789e8), "1.23456789e8");
+        assert_eq!(num(0.002), "0.002");
+        assert_eq!(num(2500.0), "2500");
+        assert_eq!(num(2.8648), "2.8648");
+        assert_eq!(num(0.0), "0");
+        assert_eq!(num(f64::INFINITY), "inf");
+        assert_eq!(fixed(1.251, 4), "1.2510");
+        assert_eq!(fixed(3e20, 4), "3e20");
+    }
+
+    #[test]
+    fn a_huge_value_gives_a_short_message() {
+        let e = Scenario::from_toml("[sim]\nduration_s = 1e300\n", "t.toml", &[]).unwrap_err().to_string();
+        assert!(e.contains("sim.duration_s × sim.record_hz = 1e300 × 50"), "{e}");
+        // The message is one sentence, not a number of 300 digits.
+        assert!(e.len() < 300, "{} characters: {e}", e.len());
+        let e = Scenario::from_toml("[sim]\ntimestep_s = 1e300\n", "t.toml", &[]).unwrap_err().to_string();
+        assert!(e.contains("sim.timestep_s = 1e300 exceeds sim.duration_s = 300"), "{e}");
+    }
 }
