@@ -31,15 +31,15 @@ pub const TIMELINE: &str = "sim_time";
 /// last tick label is not clipped.
 const TIME_AXIS_MARGIN: f64 = 0.02;
 
-/// World camera (m, level frame at the rolling centre, z up): from the port quarter, above
-/// the deck, looking at the middle of the mast, so the whole deck (3 m × 6 m) and the
-/// instrument 2 m up are in view.
-const WORLD_EYE_M: [f32; 3] = [-3.4, -4.0, 2.9];
-const WORLD_TARGET_M: [f32; 3] = [0.0, 0.2, 0.9];
+/// World camera (m, level frame at the rolling centre, z up): from the starboard side, a little
+/// aft and above the deck, looking at the middle of the mast, so the whole deck (3 m × 6 m,
+/// bow to the right) and the instrument 2 m up are in view.
+const WORLD_EYE_M: [f32; 3] = [5.4, -0.9, 3.1];
+const WORLD_TARGET_M: [f32; 3] = [0.0, 0.3, 0.7];
 /// Instrument camera (m, case frame): 0.27 m from the gimbal centre, from the starboard
 /// quarter and a little above, so the ±0.075 m gimbal fills the view and the arrows (H along
 /// the bow axis, the apparent vertical along the deck normal) and their labels stand apart.
-const INSTRUMENT_EYE_M: [f32; 3] = [0.2, -0.15, 0.09];
+const INSTRUMENT_EYE_M: [f32; 3] = [0.21, -0.13, 0.11];
 
 /// A view or a container of the layout.
 enum Part {
@@ -132,7 +132,7 @@ pub fn default_blueprint(input: &LayoutInput) -> Layout {
     let d = input.duration_s;
     let world = spatial("rig (world, z up)", "/rig", &input.world_excludes, WORLD_EYE_M, WORLD_TARGET_M);
     let instrument =
-        spatial("instrument, seen from its case", input.instrument_path, &[], INSTRUMENT_EYE_M, [0.0; 3]);
+        spatial("instrument, seen from its case (red: H, true scale)", input.instrument_path, &[], INSTRUMENT_EYE_M, [0.0; 3]);
     let others = container(
         Tabs,
         vec![

@@ -109,7 +109,7 @@ fn groups(sensor: SensorKind) -> Vec<Group> {
         // same series times a constant (NaN without an integrator), so it is logged once.
         g(VELOCITY, "north_m_s", vec![
             line("integrator state as V̂_N = R·(k_i/H)·∫s dt", [40, 160, 90], |o, _| o.velocity_estimate_m_s),
-            line("true V_N", [30, 30, 30], |o, _| o.true_speed_m_s),
+            line("true V_N", [220, 220, 220], |o, _| o.true_speed_m_s),
         ]),
         g(DECK, "attitude_deg", vec![
             line("pitch θ (bow up)", [70, 130, 180], |o, _| deg(o.pitch_rad)),
@@ -271,7 +271,8 @@ impl Recorder {
                 ANALYTIC_PATH,
                 &rerun::SeriesLines::new()
                     .with_names([format!("closed form ω·t, ω = {drift_deg_h:.3} deg/h")])
-                    .with_colors([rerun::Color::from_rgb(20, 20, 20)])
+                    // Light grey: visible on the viewer's dark background, beside the blue α.
+                    .with_colors([rerun::Color::from_rgb(220, 220, 220)])
                     .with_widths([2.5f32]),
             )
             .map_err(rec_err)
@@ -345,9 +346,10 @@ impl Recorder {
         if let Some(h) = &scene.housing_path {
             s.log_static(
                 format!("{h}/H").as_str(),
+                // No label: it would lie on the label of the ×20 H arrow beside it; the
+                // instrument view's title names it.
                 &rerun::Arrows3D::from_vectors([[0.0, Scene::h_arrow_m(), 0.0]])
-                    .with_colors([rerun::Color::from_rgb(255, 80, 60)])
-                    .with_labels(["H (rotor axis)"]),
+                    .with_colors([rerun::Color::from_rgb(255, 80, 60)]),
             )
             .map_err(rec_err)?;
         }
