@@ -39,3 +39,30 @@ pub fn wrap_pi(a: f64) -> f64 {
     let r = (a + std::f64::consts::PI).rem_euclid(two_pi) - std::f64::consts::PI;
     if r <= -std::f64::consts::PI { r + two_pi } else { r }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::PI;
+
+    /// Wrapping lands in (−π, π] and changes an angle only by whole turns.
+    #[test]
+    fn wrap_pi_lands_in_half_open_interval() {
+        for k in -40..=40 {
+            let a = 0.37 * k as f64;
+            let w = wrap_pi(a);
+            assert!(w > -PI && w <= PI, "{a} → {w}");
+            let turns = (a - w) / (2.0 * PI);
+            // Whole turns to within the round-off of |a| ≤ 15 rad.
+            assert!((turns - turns.round()).abs() < 1e-12, "{a} → {w}");
+        }
+        assert_eq!(wrap_pi(PI), PI);
+        assert_eq!(wrap_pi(-PI), PI);
+    }
+
+    /// 1 deg/h is π/180/3600 rad/s.
+    #[test]
+    fn rate_conversion() {
+        assert!((deg_per_h(PI / 180.0 / 3600.0) - 1.0).abs() < 1e-12);
+    }
+}

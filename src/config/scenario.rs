@@ -597,3 +597,51 @@ pub fn apply_set(doc: &mut toml::Table, set: &str) -> Result<(), RigError> {
     table.insert(last.to_string(), value);
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn load(text: &str, sets: &[&str]) -> Result<Scenario, RigError> {
+        let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+        Scenario::from_toml(text, "test.toml", &sets)
+    }
+
+    /// An empty file is the documented defaults; `--set` reaches nested keys and takes TOML
+    /// values, a bare word as a string.
+    #[test]
+    fn defaults_and_overrides() {
+        assert_eq!(load("", &[]).unwrap(), Scenario::default());
+        let s = load("", &["motion.roll_phase_deg=90", "sensor.kind=pendulum", "correction.integral_gain=2e-6"]).unwrap();
+        assert_eq!(s.motion.roll_phase_deg, 90.0);
+        assert_eq!(s.sensor.kind, SensorKind::Pendulum);
+        assert_eq!(s.correction.integral_gain, IntegralGain::PerS2(2e-6));
+    }
+
+    /// Bad input names the origin, the key and the allowed range.
+    #[test]
+    fn messages_name_key_and_range() {
+        let e = load("[vehicle]\nlatitude_deg = 95\n", &[]).unwrap_err().to_string();
+        assert!(e.contains("test.toml") && e.contains("vehicle.latitude_deg = 95") && e.contains("[-90, 90]"), "{e}");
+        let e = load("", &["motion.pitch_amplitude_deg=85"]).unwrap_err().to_string();
+        assert!(e.contains("motion.pitch_amplitude_deg") && e.contains("[0, 80)"), "{e}");
+        let e = load("[sim]\nduration = 3\n", &[]).unwrap_err().to_string();
+        assert!(e.contains("duration"), "unknown key named: {e}");
+        let e = load("[sim\n", &[]).unwrap_err().to_string();
+        assert!(e.contains("test.toml:1:"), "line of a syntax error: {e}");
+        for bad in ["noequals", "=3", "a..b=1", "sim.duration_s="] {
+            assert!(load("", &[bad]).is_err(), "{bad}");
+        }
+    }
+
+    /// The name is a safe file stem.
+    #[test]
+    fn names_are_file_stems() {
+        for ok in ["paper-integral", "a.b_c-1"] {
+            assert!(check_name(ok).is_ok(), "{ok}");
+        }
+        for bad in ["", ".hidden", "a/b", "a b", &"x".repeat(101)] {
+            assert!(check_name(bad).is_err(), "{bad:?}");
+        }
+    }
+}

@@ -248,3 +248,21 @@ pub fn heat_map(
 ) -> Result<Vec<PathBuf>, RigError> {
     write_png_svg(stem, (1000, 700), &HeatFigure { title, labels, xs, ys, z })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The envelope keeps every bin's extremes, in time order, and passes short series through.
+    #[test]
+    fn envelope_keeps_extremes() {
+        let pts: Vec<(f64, f64)> = (0..10_000).map(|i| (i as f64, (i as f64 * 0.37).sin())).collect();
+        let env = min_max_envelope(&pts, 100);
+        assert!(env.len() <= 200);
+        assert!(env.windows(2).all(|w| w[0].0 <= w[1].0), "time order");
+        let (lo, hi) = env.iter().fold((f64::MAX, f64::MIN), |(l, h), p| (l.min(p.1), h.max(p.1)));
+        let (tlo, thi) = pts.iter().fold((f64::MAX, f64::MIN), |(l, h), p| (l.min(p.1), h.max(p.1)));
+        assert_eq!((lo, hi), (tlo, thi));
+        assert_eq!(min_max_envelope(&pts[..50], 100), pts[..50].to_vec());
+    }
+}

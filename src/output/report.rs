@@ -137,3 +137,17 @@ impl Summary {
         s
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Percentages are of the reference's magnitude, and absent for a near-zero reference.
+    #[test]
+    fn percentages() {
+        assert_eq!(pct(Some(-5.215), Some(-5.204)), "-0.2%");
+        assert_eq!(pct(Some(1.1), Some(1.0)), "+10.0%");
+        assert_eq!(pct(Some(0.0087), Some(0.0)), "≫");
+        assert_eq!(pct(None, Some(1.0)), "");
+    }
+}

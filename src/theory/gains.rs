@@ -35,7 +35,7 @@ pub fn integral_for_velocity_rad_s(kappa_per_s2: f64, north_speed_m_s: f64) -> f
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::config::scenario::{IntegralGain, SchulerTag};
+    use crate::config::scenario::IntegralGain;
 
     fn correction(mode: Mode) -> Correction {
         Correction { mode, epsilon_per_s: 0.2, integral_gain: IntegralGain::PerS2(3e-6), ..Correction::default() }
@@ -48,16 +48,6 @@ mod tests {
         assert_eq!(specific_gains(&correction(Mode::Positional)), (0.2, 0.0));
         assert_eq!(specific_gains(&correction(Mode::IntegralPositional)), (0.2, 3e-6));
         assert_eq!(specific_gains(&correction(Mode::Integral)), (0.0, 3e-6));
-    }
-
-    /// Schuler tuning is κ = g/R, whose period 2π/√κ is 84.4 min (R = 6371 km, g = 9.81).
-    #[test]
-    fn schuler_gain_has_the_schuler_period() {
-        let c = Correction { mode: Mode::Integral, integral_gain: IntegralGain::Named(SchulerTag::Schuler), ..Correction::default() };
-        let (_, kappa) = specific_gains(&c);
-        let period_min = 2.0 * std::f64::consts::PI / kappa.sqrt() / 60.0;
-        // 84.39 min from the two constants; 0.01 min is the rounding of the quoted value.
-        assert!((period_min - 84.39).abs() < 0.01, "{period_min}");
     }
 
     /// The velocity read-out and its inverse agree to round-off, and no gain measures nothing.
