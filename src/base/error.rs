@@ -1,0 +1,40 @@
+//! Errors that reach the user, with the exit code each maps to (docs/cli.md#exit-codes).
+
+use std::fmt;
+
+#[derive(Debug)]
+pub enum RigError {
+    /// Bad input (scenario, `--set`, model, command line): exit code 2, nothing written.
+    Input(String),
+    /// Anything else that stops the rig (I/O while writing results, …): exit code 1.
+    Other(String),
+}
+
+impl RigError {
+    pub fn input(msg: impl Into<String>) -> Self {
+        RigError::Input(msg.into())
+    }
+    pub fn other(msg: impl Into<String>) -> Self {
+        RigError::Other(msg.into())
+    }
+    pub fn exit_code(&self) -> i32 {
+        match self {
+            RigError::Input(_) => 2,
+            RigError::Other(_) => 1,
+        }
+    }
+}
+
+impl fmt::Display for RigError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            RigError::Input(m) => write!(f, "bad input: {m}"),
+            RigError::Other(m) => write!(f, "error: {m}"),
+        }
+    }
+}
+
+impl std::error::Error for RigError {}
+
+/// Exit code of a run that diverged (partial results kept).
+pub const EXIT_DIVERGED: i32 = 3;

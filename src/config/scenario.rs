@@ -1,0 +1,690 @@
+//! Scenario files (TOML): what to simulate. Every key has a default; unknown keys are errors.
+//!
+//! Angles are given in degrees in the file (keys end in `_deg`); [`crate::base::units`] converts.
+//! `--set KEY=VALUE` overrides are applied to the parsed TOML document before it is checked,
+//! so they obey exactly the same rules as keys written in the file.
+
+use crate::base::error::RigError;
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+/// A complete, validated description of one experiment.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct Scenario {
+    pub name: String,
+    pub description: String,
+    pub sim: Sim,
+    pub correction: Correction,
+    pub sensor: Sensor,
+    pub motion: Motion,
+    pub vehicle: Vehicle,
+    pub gyro: Gyro,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct Sim {
+    /// Simulated time (s).
+    pub duration_s: f64,
+    /// MuJoCo timestep (s).
+    pub timestep_s: f64,
+    pub integrator: Integrator,
+    /// Rate of observation samples (drift fit) and of scalar logging (Hz).
+    pub record_hz: f64,
+    /// Rate of 3-D transforms in the recording (Hz): every k-th observation sample is also a
+    /// transform frame, k = max(1, round(record_hz / transform_hz)), so it is capped at record_hz.
+    pub transform_hz: f64,
+    /// Initial interval excluded from drift and amplitude estimates (s).
+    pub settle_s: f64,
+    /// Bound on |β| (deg) beyond which the run is declared diverged.
+    pub max_tilt_deg: f64,
+    /// MJCF file to load instead of the built-in `models/directional_gyro.xml`.
+    pub model_path: Option<String>,
+}
+
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+pub enum Integrator {
+    Rk4,
+    Implicit,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct Correction {
+    pub mode: Mode,
+    /// ε = k/H, the specific correction rate (1/s).
+    pub epsilon_per_s: f64,
+    /// k_i/H: "schuler" (g/R) or a number in 1/s².
+    pub integral_gain: IntegralGain,
+    /// Latitude compensation: a constant torque −H·Ω_E·sin(latitude) on the inner axis, so H
+    /// follows the level frame's turn about the vertical (the usual DG latitude nut).
+    pub latitude_compensation: bool,
+}
+
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Hash)]
+#[serde(rename_all = "kebab-case")]
+pub enum Mode {
+    None,
+    Positional,
+    IntegralPositional,
+    Integral,
+}
+
+impl Mode {
+    pub const ALL: [Mode; 4] = [Mode::None, Mode::Positional, Mode::IntegralPositional, Mode::Integral];
+
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Mode::None => "none",
+            Mode::Positional => "positional",
+            Mode::IntegralPositional => "integral-positional",
+            Mode::Integral => "integral",
+        }
+    }
+
+    pub fn parse(s: &str) -> Option<Mode> {
+        Mode::ALL.into_iter().find(|m| m.as_str() == s)
+    }
+
+    /// Whether the loop has an integrator (and so a velocity estimate).
+    pub fn has_integrator(self) -> bool {
+        matches!(self, Mode::IntegralPositional | Mode::Integral)
+    }
+}
+
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
+#[serde(untagged)]
+pub enum IntegralGain {
+    Named(SchulerTag),
+    PerS2(f64),
+}
+
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+pub enum SchulerTag {
+    Schuler,
+}
+
+impl IntegralGain {
+    /// k_i/H in 1/s².
+    pub fn per_s2(self) -> f64 {
+        match self {
+            IntegralGain::Named(SchulerTag::Schuler) => crate::base::units::G_M_S2 / crate::base::units::EARTH_RADIUS_M,
+            IntegralGain::PerS2(v) => v,
+        }
+    }
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct Sensor {
+    pub kind: SensorKind,
+}
+
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+pub enum SensorKind {
+    /// The MJCF pendulum's joint angle (a physical sensor with its own dynamics).
+    Pendulum,
+    /// Apparent vertical from the accelerometer site at the gimbal centre.
+    Ideal,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct Motion {
+    /// θ_m, pitch amplitude (deg), positive bow up.
+    pub pitch_amplitude_deg: f64,
+    /// φ_m, roll amplitude (deg), positive starboard down.
+    pub roll_amplitude_deg: f64,
+    /// σ, rolling frequency (rad/s), shared by pitch, roll and heave.
+    pub frequency_rad_s: f64,
+    /// Δ, roll phase relative to pitch (deg).
+    pub roll_phase_deg: f64,
+    /// z_c, height of the gimbal centre above the rolling centre along the deck normal (m).
+    pub offset_m: f64,
+    /// ψ, heading (deg, clockwise from North).
+    pub heading_deg: f64,
+    /// Heave amplitude of the rolling centre (m), at σ.
+    pub heave_amplitude_m: f64,
+    /// Heave phase relative to pitch (deg).
+    pub heave_phase_deg: f64,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct Vehicle {
+    /// Initial speed over ground along the heading (m/s).
+    pub speed_m_s: f64,
+    pub latitude_deg: f64,
+    pub earth_rotation: bool,
+    /// Speed profile: from each segment's `t_s` until the next one's, a constant acceleration
+    /// along the heading `accel_m_s2` (before the first segment: none).
+    pub profile: Vec<AccelSegment>,
+}
+
+/// One segment of the speed profile.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct AccelSegment {
+    pub t_s: f64,
+    pub accel_m_s2: f64,
+}
+
+/// Instrument parameters; `None` keeps the value in the MJCF model.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq, Default)]
+#[serde(deny_unknown_fields, default)]
+pub struct Gyro {
+    /// Ω, rotor speed relative to the housing (rad/s); model default 2500.
+    pub rotor_speed_rad_s: Option<f64>,
+    /// Viscous damping of the outer gimbal bearing (N·m·s/rad); model default 2e-4.
+    pub outer_damping_n_m_s_rad: Option<f64>,
+    /// Viscous damping of the inner gimbal bearing (N·m·s/rad); model default 2e-4.
+    pub inner_damping_n_m_s_rad: Option<f64>,
+    /// Pendulum arm length (pivot to bob centre of mass, m); model default 0.0025.
+    pub pendulum_length_m: Option<f64>,
+    /// Pendulum damping ratio ζ; model default 0.7.
+    pub pendulum_damping_ratio: Option<f64>,
+    /// Initial inertial rate of the housing about the inner axis (rad/s), to excite nutation;
+    /// default 0 (the rig starts the gimbals with no rate across H).
+    pub nutation_kick_rad_s: f64,
+    /// Initial elevation of H above the level plane (deg), e.g. to start a free Schuler
+    /// oscillation; default 0.
+    pub initial_tilt_deg: f64,
+}
+
+impl Default for Scenario {
+    fn default() -> Self {
+        Scenario {
+            name: "scenario".into(),
+            description: String::new(),
+            sim: Sim::default(),
+            correction: Correction::default(),
+            sensor: Sensor::default(),
+            motion: Motion::default(),
+            vehicle: Vehicle::default(),
+            gyro: Gyro::default(),
+        }
+    }
+}
+
+impl Default for Sim {
+    fn default() -> Self {
+        Sim {
+            duration_s: 300.0,
+            timestep_s: 0.002,
+            integrator: Integrator::Rk4,
+            record_hz: 50.0,
+            transform_hz: 25.0,
+            settle_s: 30.0,
+            max_tilt_deg: 10.0,
+            model_path: None,
+        }
+    }
+}
+
+impl Default for Correction {
+    fn default() -> Self {
+        Correction {
+            mode: Mode::Positional,
+            epsilon_per_s: 0.1,
+            integral_gain: IntegralGain::Named(SchulerTag::Schuler),
+            latitude_compensation: false,
+        }
+    }
+}
+
+impl Default for Sensor {
+    fn default() -> Self {
+        Sensor { kind: SensorKind::Ideal }
+    }
+}
+
+impl Default for Motion {
+    fn default() -> Self {
+        Motion {
+            pitch_amplitude_deg: crate::base::units::deg(0.05),
+            roll_amplitude_deg: crate::base::units::deg(0.05),
+            frequency_rad_s: 1.0,
+            roll_phase_deg: 0.0,
+            offset_m: 2.0,
+            heading_deg: 0.0,
+            heave_amplitude_m: 0.0,
+            heave_phase_deg: 0.0,
+        }
+    }
+}
+
+impl Default for Vehicle {
+    fn default() -> Self {
+        Vehicle { speed_m_s: 0.0, latitude_deg: 0.0, earth_rotation: false, profile: Vec::new() }
+    }
+}
+
+/// Built-in scenario files, embedded so `rig run --mode …` works from any directory.
+pub const BUILTIN: &[(&str, &str)] = &[
+    ("paper-positional-phase0", include_str!("../../scenarios/paper-positional-phase0.toml")),
+    ("paper-positional-phase90", include_str!("../../scenarios/paper-positional-phase90.toml")),
+    ("paper-integral", include_str!("../../scenarios/paper-integral.toml")),
+    ("paper-integral-positional-phase90", include_str!("../../scenarios/paper-integral-positional-phase90.toml")),
+];
+
+/// The paper's scenario for a correction mode (`rig run --mode`).
+pub fn builtin_for_mode(mode: Mode) -> Result<(&'static str, &'static str), RigError> {
+    let name = match mode {
+        Mode::Positional | Mode::None => "paper-positional-phase0",
+        Mode::IntegralPositional => "paper-integral-positional-phase90",
+        Mode::Integral => "paper-integral",
+    };
+    BUILTIN
+        .iter()
+        .find(|(n, _)| *n == name)
+        .copied()
+        .ok_or_else(|| RigError::input(format!("no built-in scenario named {name}")))
+}
+
+/// The paper's scenario for a mode name (`rig run --mode`), with overrides, and its origin
+/// for messages. `none` runs the positional case's deck with the correction off, named
+/// `paper-none-phase0` so it does not overwrite the positional results.
+pub fn paper_scenario(mode_name: &str, sets: &[String]) -> Result<(Scenario, String), RigError> {
+    let mode = Mode::parse(mode_name).ok_or_else(|| {
+        let allowed: Vec<&str> = Mode::ALL.iter().map(|m| m.as_str()).collect();
+        RigError::input(format!("--mode {mode_name:?}: unknown mode (allowed: {})", allowed.join(" | ")))
+    })?;
+    let (name, text) = builtin_for_mode(mode)?;
+    let origin = format!("built-in scenario {name}");
+    let mut pre = Vec::new();
+    if mode == Mode::None {
+        pre = vec!["correction.mode=none".to_string(), "name=paper-none-phase0".to_string()];
+    }
+    pre.extend_from_slice(sets);
+    Ok((Scenario::from_toml(text, &origin, &pre)?, origin))
+}
+
+impl Scenario {
+    /// Reads, overrides and validates a scenario file.
+    pub fn load(path: &Path, sets: &[String]) -> Result<Scenario, RigError> {
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| RigError::input(format!("{}: cannot read scenario: {e}", path.display())))?;
+        Scenario::from_toml(&text, &path.display().to_string(), sets)
+    }
+
+    /// Parses TOML text (`origin` names it in messages), applies `--set` overrides, validates.
+    pub fn from_toml(text: &str, origin: &str, sets: &[String]) -> Result<Scenario, RigError> {
+        let mut doc: toml::Table =
+            text.parse().map_err(|e: toml::de::Error| RigError::input(toml_syntax_message(origin, text, &e)))?;
+        for set in sets {
+            apply_set(&mut doc, set).map_err(|e| with_origin(origin, e))?;
+        }
+        let scenario: Scenario = serde_path_to_error::deserialize(toml::Value::Table(doc)).map_err(|e| {
+            let path = e.path().to_string();
+            let inner = e.into_inner();
+            let from_set = set_for_path(sets, &path).map(|s| format!(" (from --set {s:?})")).unwrap_or_default();
+            RigError::input(format!("{origin}: key {path}{from_set}: {}", inner.message().trim()))
+        })?;
+        scenario.validate().map_err(|e| RigError::input(format!("{origin}: {e}")))?;
+        Ok(scenario)
+    }
+
+    /// Checks values against their allowed ranges; the message names key, value and range.
+    pub fn validate(&self) -> Result<(), String> {
+        check_name(&self.name)?;
+        self.sim.validate()?;
+        self.correction.validate()?;
+        self.motion.validate()?;
+        self.vehicle.validate()?;
+        self.gyro.validate()
+    }
+
+    /// Checks that the timestep resolves the fastest mode of the loop: `ω·dt ≤ MAX_OMEGA_DT`
+    /// for every `(name, ω in rad/s)` in `model_modes` (from the loaded model: nutation,
+    /// pendulum, servos) and for the scenario's own rates (rolling σ, correction ε, √(k_i/H)).
+    /// The message names the key, its value, the bound and the largest safe timestep.
+    pub fn check_timestep(&self, model_modes: &[(&str, f64)]) -> Result<(), String> {
+        let c = &self.correction;
+        let mut modes: Vec<(&str, f64)> = model_modes.to_vec();
+        modes.push(("rolling frequency σ (motion.frequency_rad_s)", self.motion.frequency_rad_s));
+        if c.mode != Mode::None {
+            modes.push(("correction rate ε (correction.epsilon_per_s)", c.epsilon_per_s));
+        }
+        if c.mode.has_integrator() {
+            modes.push(("integral loop √(k_i/H) (correction.integral_gain)", c.integral_gain.per_s2().sqrt()));
+        }
+        let dt = self.sim.timestep_s;
+        if let Some((name, w)) = modes.iter().find(|(_, w)| !w.is_finite()) {
+            return Err(format!("the {name} = {} rad/s is not finite: check the [gyro] and model parameters", num(*w)));
+        }
+        let (name, w) = modes.into_iter().fold(("", 0.0f64), |best, m| if m.1 > best.1 { m } else { best });
+        if w * dt > MAX_OMEGA_DT {
+            let safe = MAX_OMEGA_DT / w;
+            // Rounded down to two significant digits, so the suggestion itself passes.
+            let scale = 10f64.powf(safe.log10().floor() - 1.0);
+            let suggest = (safe / scale).floor() * scale;
+            return Err(format!(
+                "sim.timestep_s = {} is too coarse for the {name} = {} rad/s: ω·dt = {} exceeds {MAX_OMEGA_DT} \
+                 (RK4 accuracy bound); the largest safe timestep is {safe:.4e} s, e.g. sim.timestep_s = {suggest:.2e}",
+                num(dt),
+                fixed(w, 4),
+                fixed(w * dt, 4)
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// `v` itself when finite, else a message naming the key.
+fn finite(key: &str, v: f64) -> Result<f64, String> {
+    if v.is_finite() { Ok(v) } else { Err(format!("{key} = {} is not a finite number", num(v))) }
+}
+
+fn positive(key: &str, v: f64) -> Result<(), String> {
+    if finite(key, v)? > 0.0 { Ok(()) } else { Err(format!("{key} = {} must be > 0", num(v))) }
+}
+
+fn non_negative(key: &str, v: f64) -> Result<(), String> {
+    if finite(key, v)? >= 0.0 { Ok(()) } else { Err(format!("{key} = {} must be ≥ 0", num(v))) }
+}
+
+impl Sim {
+    fn validate(&self) -> Result<(), String> {
+        let s = self;
+        positive("sim.duration_s", s.duration_s)?;
+        positive("sim.timestep_s", s.timestep_s)?;
+        if s.timestep_s > s.duration_s {
+            return Err(format!("sim.timestep_s = {} exceeds sim.duration_s = {}", num(s.timestep_s), num(s.duration_s)));
+        }
+        positive("sim.record_hz", s.record_hz)?;
+        if 1.0 / s.record_hz < s.timestep_s {
+            return Err(format!(
+                "sim.record_hz = {} is faster than the timestep allows (at most {} Hz for sim.timestep_s = {})",
+                num(s.record_hz),
+                num(1.0 / s.timestep_s),
+                num(s.timestep_s)
+            ));
+        }
+        positive("sim.transform_hz", s.transform_hz)?;
+        non_negative("sim.settle_s", s.settle_s)?;
+        if s.settle_s >= s.duration_s {
+            return Err(format!(
+                "sim.settle_s = {} must be < sim.duration_s = {} (nothing would be left to estimate)",
+                num(s.settle_s),
+                num(s.duration_s)
+            ));
+        }
+        let samples = s.duration_s * s.record_hz;
+        if samples > MAX_SAMPLES {
+            return Err(format!(
+                "sim.duration_s × sim.record_hz = {} × {} = {samples:.3e} observation samples exceeds {MAX_SAMPLES:e} \
+                 (each sample is kept in memory, ≈ 200 bytes): shorten the run or lower sim.record_hz",
+                num(s.duration_s),
+                num(s.record_hz)
+            ));
+        }
+        positive("sim.max_tilt_deg", s.max_tilt_deg)?;
+        if let Some(p) = &s.model_path {
+            if p.is_empty() || p.contains('\0') {
+                return Err(format!("sim.model_path = {p:?} must be a non-empty file path without NUL characters"));
+            }
+        }
+        Ok(())
+    }
+}
+
+impl Correction {
+    fn validate(&self) -> Result<(), String> {
+        non_negative("correction.epsilon_per_s", self.epsilon_per_s)?;
+        non_negative("correction.integral_gain", self.integral_gain.per_s2())
+    }
+}
+
+impl Motion {
+    fn validate(&self) -> Result<(), String> {
+        let m = self;
+        non_negative("motion.pitch_amplitude_deg", m.pitch_amplitude_deg)?;
+        non_negative("motion.roll_amplitude_deg", m.roll_amplitude_deg)?;
+        for (key, v) in [("motion.pitch_amplitude_deg", m.pitch_amplitude_deg), ("motion.roll_amplitude_deg", m.roll_amplitude_deg)] {
+            if v >= 80.0 {
+                return Err(format!("{key} = {} must be within [0, 80) (the deck angles' gimbal-lock margin)", num(v)));
+            }
+        }
+        non_negative("motion.frequency_rad_s", m.frequency_rad_s)?;
+        finite("motion.roll_phase_deg", m.roll_phase_deg)?;
+        finite("motion.offset_m", m.offset_m)?;
+        finite("motion.heading_deg", m.heading_deg)?;
+        non_negative("motion.heave_amplitude_m", m.heave_amplitude_m)?;
+        finite("motion.heave_phase_deg", m.heave_phase_deg)?;
+        Ok(())
+    }
+}
+
+impl Vehicle {
+    fn validate(&self) -> Result<(), String> {
+        finite("vehicle.speed_m_s", self.speed_m_s)?;
+        let lat = finite("vehicle.latitude_deg", self.latitude_deg)?;
+        if !(-90.0..=90.0).contains(&lat) {
+            return Err(format!("vehicle.latitude_deg = {} must be within [-90, 90]", num(lat)));
+        }
+        let mut last_t = f64::NEG_INFINITY;
+        for (i, seg) in self.profile.iter().enumerate() {
+            let t = finite(&format!("vehicle.profile[{i}].t_s"), seg.t_s)?;
+            finite(&format!("vehicle.profile[{i}].accel_m_s2"), seg.accel_m_s2)?;
+            if t < 0.0 || t <= last_t {
+                return Err(format!(
+                    "vehicle.profile[{i}].t_s = {} must be ≥ 0 and later than the previous segment's",
+                    num(t)
+                ));
+            }
+            last_t = t;
+        }
+        Ok(())
+    }
+}
+
+impl Gyro {
+    fn validate(&self) -> Result<(), String> {
+        let g = self;
+        if let Some(x) = g.rotor_speed_rad_s {
+            positive("gyro.rotor_speed_rad_s", x)?;
+        }
+        if let Some(x) = g.outer_damping_n_m_s_rad {
+            non_negative("gyro.outer_damping_n_m_s_rad", x)?;
+        }
+        if let Some(x) = g.inner_damping_n_m_s_rad {
+            non_negative("gyro.inner_damping_n_m_s_rad", x)?;
+        }
+        if let Some(x) = g.pendulum_length_m {
+            positive("gyro.pendulum_length_m", x)?;
+        }
+        if let Some(x) = g.pendulum_damping_ratio {
+            non_negative("gyro.pendulum_damping_ratio", x)?;
+        }
+        finite("gyro.nutation_kick_rad_s", g.nutation_kick_rad_s)?;
+        if !(finite("gyro.initial_tilt_deg", g.initial_tilt_deg)?.abs() < 45.0) {
+            return Err(format!("gyro.initial_tilt_deg = {} must be within (-45, 45)", num(g.initial_tilt_deg)));
+        }
+        Ok(())
+    }
+}
+
+/// A number for a message, compact at any magnitude: as Rust writes it (the shortest form that
+/// reads back to the same value: `0.002`, `2500`, `2.8648`) within 1e-4 ≤ |v| < 1e6, in
+/// exponent form outside (`1e300`, `-2.5e-9`), so that no value prints hundreds of digits.
+pub fn num(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() || (1e-4..1e6).contains(&v.abs()) { format!("{v}") } else { format!("{v:e}") }
+}
+
+/// `v` with `decimals` decimals below 1e6 in magnitude, else as [`num`].
+pub fn fixed(v: f64, decimals: usize) -> String {
+    if v.abs() < 1e6 { format!("{v:.decimals$}") } else { num(v) }
+}
+
+/// Upper bound on ω·dt for the fastest mode of the loop (nutation by default).
+///
+/// RK4 on an undamped oscillator ẍ = −ω²x multiplies the amplitude per step by
+/// |R(iω·dt)| = √(1 − x⁶/72 + x⁸/576) ≈ 1 − x⁶/144 (x = ω·dt) and advances the phase with a
+/// relative frequency error ≈ x⁴/120; it is unstable above x = 2√2 ≈ 2.83. At x = 0.5 the
+/// amplitude error is 1.1e-4 per step and the frequency error 5e-4, a numerical damping rate
+/// ω·x⁵/144 = 0.027 1/s for the 125 rad/s nutation: 5% of the model's bearing damping
+/// (≈ 0.5 1/s), with a 5.7× margin to the stability limit for the angle-dependent rise of the
+/// nutation frequency. At the rig's default (x = 0.25) these are 64× smaller; tests/trust.rs
+/// measures the drift's change between x = 0.25 and 0.125 (< 1%).
+pub const MAX_OMEGA_DT: f64 = 0.5;
+
+/// Upper bound on `sim.duration_s × sim.record_hz`: every observation is kept in memory for
+/// the estimates (≈ 200 bytes each, so 1e7 samples ≈ 2 GB).
+pub const MAX_SAMPLES: f64 = 1e7;
+
+/// The scenario name is the output file stem: one path component of safe characters.
+fn check_name(name: &str) -> Result<(), String> {
+    let ok = !name.is_empty()
+        && name.len() <= 100
+        && !name.starts_with('.')
+        && name.chars().all(|c| c.is_ascii_alphanumeric() || matches!(c, '_' | '-' | '.'));
+    if ok {
+        Ok(())
+    } else {
+        Err(format!(
+            "name = {name:?} must be 1–100 characters of A–Z, a–z, 0–9, '_', '-', '.', not starting with '.' \
+             (it names the output files)"
+        ))
+    }
+}
+
+/// "origin:line:column: malformed TOML …" from the toml crate's error and its byte span.
+fn toml_syntax_message(origin: &str, text: &str, e: &toml::de::Error) -> String {
+    let msg = e.message().trim();
+    match e.span() {
+        Some(span) => {
+            let start = span.start.min(text.len());
+            let before = text.get(..start).unwrap_or(text);
+            let line = before.matches('\n').count() + 1;
+            let column = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+            format!("{origin}:{line}:{column}: malformed TOML (line {line}, column {column}): {msg}")
+        }
+        None => format!("{origin}: malformed TOML: {msg}"),
+    }
+}
+
+/// The `--set` argument whose key is, contains or lies under `path` (for messages).
+fn set_for_path<'a>(sets: &'a [String], path: &str) -> Option<&'a str> {
+    sets.iter().rev().map(String::as_str).find(|s| {
+        let key = s.split_once('=').map_or(*s, |(k, _)| k).trim();
+        !key.is_empty()
+            && (key == path || path.starts_with(&format!("{key}.")) || key.starts_with(&format!("{path}.")))
+    })
+}
+
+/// Prefixes a bad-input message with the scenario's origin (file name); other errors pass.
+pub fn with_origin(origin: &str, e: RigError) -> RigError {
+    match e {
+        RigError::Input(m) => RigError::Input(format!("{origin}: {m}")),
+        other => other,
+    }
+}
+
+/// Applies one `KEY=VALUE` override (`motion.roll_phase_deg=90`) to a TOML document.
+/// VALUE is read as a TOML value (number, boolean, string, array); a bare word is a string.
+pub fn apply_set(doc: &mut toml::Table, set: &str) -> Result<(), RigError> {
+    let (key, raw) = set
+        .split_once('=')
+        .ok_or_else(|| RigError::input(format!("--set {set:?}: expected KEY=VALUE, e.g. motion.roll_phase_deg=90")))?;
+    let key = key.trim();
+    let raw = raw.trim();
+    let parts: Vec<&str> = key.split('.').collect();
+    if key.is_empty() || parts.iter().any(|p| p.is_empty() || !p.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')) {
+        return Err(RigError::input(format!("--set {set:?}: {key:?} is not a key like section.name")));
+    }
+    if raw.is_empty() {
+        return Err(RigError::input(format!("--set {set:?}: missing value after '='")));
+    }
+    let value = match format!("v = {raw}").parse::<toml::Table>() {
+        Ok(mut t) => t.remove("v").expect("parsed key v"),
+        Err(_) => toml::Value::String(raw.to_string()),
+    };
+    let (last, sections) = parts.split_last().expect("non-empty key");
+    let mut table = doc;
+    for sec in sections {
+        let entry = table.entry(sec.to_string()).or_insert_with(|| toml::Value::Table(toml::Table::new()));
+        table = entry
+            .as_table_mut()
+            .ok_or_else(|| RigError::input(format!("--set {set:?}: {sec} is not a section")))?;
+    }
+    table.insert(last.to_string(), value);
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn load(text: &str, sets: &[&str]) -> Result<Scenario, RigError> {
+        let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+        Scenario::from_toml(text, "test.toml", &sets)
+    }
+
+    /// An empty file is the documented defaults; `--set` reaches nested keys and takes TOML
+    /// values, a bare word as a string.
+    #[test]
+    fn defaults_and_overrides() {
+        assert_eq!(load("", &[]).unwrap(), Scenario::default());
+        let s = load("", &["motion.roll_phase_deg=90", "sensor.kind=pendulum", "correction.integral_gain=2e-6"]).unwrap();
+        assert_eq!(s.motion.roll_phase_deg, 90.0);
+        assert_eq!(s.sensor.kind, SensorKind::Pendulum);
+        assert_eq!(s.correction.integral_gain, IntegralGain::PerS2(2e-6));
+    }
+
+    /// Bad input names the origin, the key and the allowed range.
+    #[test]
+    fn messages_name_key_and_range() {
+        let e = load("[vehicle]\nlatitude_deg = 95\n", &[]).unwrap_err().to_string();
+        assert!(e.contains("test.toml") && e.contains("vehicle.latitude_deg = 95") && e.contains("[-90, 90]"), "{e}");
+        let e = load("", &["motion.pitch_amplitude_deg=85"]).unwrap_err().to_string();
+        assert!(e.contains("motion.pitch_amplitude_deg") && e.contains("[0, 80)"), "{e}");
+        let e = load("[sim]\nduration = 3\n", &[]).unwrap_err().to_string();
+        assert!(e.contains("duration"), "unknown key named: {e}");
+        let e = load("[sim\n", &[]).unwrap_err().to_string();
+        assert!(e.contains("test.toml:1:"), "line of a syntax error: {e}");
+        for bad in ["noequals", "=3", "a..b=1", "sim.duration_s="] {
+            assert!(load("", &[bad]).is_err(), "{bad}");
+        }
+    }
+
+    /// The name is a safe file stem.
+    #[test]
+    fn names_are_file_stems() {
+        for ok in ["paper-integral", "a.b_c-1"] {
+            assert!(check_name(ok).is_ok(), "{ok}");
+        }
+        for bad in ["", ".hidden", "a/b", "a b", &"x".repeat(101)] {
+            assert!(check_name(bad).is_err(), "{bad:?}");
+        }
+    }
+
+    #[test]
+    fn numbers_in_messages_are_compact() {
+        assert_eq!(num(1e300), "1e300");
+        assert_eq!(num(-2.5e-9), "-2.5e-9");
+        assert_eq!(num(1.23456789e8), "1.23456789e8");
+        assert_eq!(num(0.002), "0.002");
+        assert_eq!(num(2500.0), "2500");
+        assert_eq!(num(2.8648), "2.8648");
+        assert_eq!(num(0.0), "0");
+        assert_eq!(num(f64::INFINITY), "inf");
+        assert_eq!(fixed(1.251, 4), "1.2510");
+        assert_eq!(fixed(3e20, 4), "3e20");
+    }
+
+    /// A huge value gives a one-line message, not a number of 300 digits.
+    #[test]
+    fn a_huge_value_gives_a_short_message() {
+        let e = load("[sim]\nduration_s = 1e300\n", &[]).unwrap_err().to_string();
+        assert!(e.contains("sim.duration_s × sim.record_hz = 1e300 × 50"), "{e}");
+        assert!(e.len() < 300, "{} characters: {e}", e.len());
+        let e = load("[sim]\ntimestep_s = 1e300\n", &[]).unwrap_err().to_string();
+        assert!(e.contains("sim.timestep_s = 1e300 exceeds sim.duration_s = 300"), "{e}");
+        let e = Scenario::default().check_timestep(&[("rotor's nutation ω_n", 1e300)]).unwrap_err();
+        assert!(e.contains("ω_n = 1e300 rad/s: ω·dt = 2e297 exceeds 0.5"), "{e}");
+    }
+}

@@ -1,0 +1,265 @@
+//! Drift estimation: least-squares fits of the observed series over the estimation window.
+//!
+//! The drift is the constant component of dα/dt: the slope of a fit
+//! `α(t) ≈ c + ω·t + Σ_k (a_k sin ω_k t + b_k cos ω_k t)` over an integer number of rolling
+//! periods after `settle_s`; the harmonics (rolling frequency and its second harmonic, and the
+//! Schuler frequency when the window holds a full Schuler period) keep periodic motion from
+//! leaking into the slope. Time is centred on the window to keep the normal equations
+//! well conditioned.
+
+use nalgebra::{DMatrix, DVector};
+
+/// Result of a trend + harmonics fit.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TrendFit {
+    pub offset: f64,
+    /// Slope (units of y per second).
+    pub slope: f64,
+    /// (sin, cos) coefficients for each requested frequency.
+    pub harmonics: Vec<(f64, f64)>,
+    /// Peak-to-peak of y minus the fitted line (offset + slope·t), over the window.
+    pub detrended_p2p: f64,
+    pub n: usize,
+}
+
+impl TrendFit {
+    /// Amplitude of harmonic `k`.
+    pub fn amplitude(&self, k: usize) -> f64 {
+        let (a, b) = self.harmonics[k];
+        a.hypot(b)
+    }
+}
+
+/// Fits `y ≈ c + s·t + Σ a_k sin(ω_k t) + b_k cos(ω_k t)` over the samples with t in [t0, t1].
+/// Returns `None` with fewer samples than unknowns or a singular system.
+pub fn fit_trend(t: &[f64], y: &[f64], t0: f64, t1: f64, freqs_rad_s: &[f64]) -> Option<TrendFit> {
+    let p = 2 + 2 * freqs_rad_s.len();
+    let tm = 0.5 * (t0 + t1);
+    let mut ata = DMatrix::<f64>::zeros(p, p);
+    let mut aty = DVector::<f64>::zeros(p);
+    let mut row = vec![0.0; p];
+    let mut n = 0usize;
+    for (&ti, &yi) in t.iter().zip(y) {
+        if ti < t0 || ti > t1 {
+            continue;
+        }
+        n += 1;
+        row[0] = 1.0;
+        row[1] = ti - tm;
+        for (k, &w) in freqs_rad_s.iter().enumerate() {
+            let (s, c) = (w * ti).sin_cos();
+            row[2 + 2 * k] = s;
+            row[3 + 2 * k] = c;
+        }
+        for i in 0..p {
+            aty[i] += row[i] * yi;
+            for j in 0..=i {
+                ata[(i, j)] += row[i] * row[j];
+            }
+        }
+    }
+    if n < p {
+        return None;
+    }
+    for i in 0..p {
+        for j in 0..i {
+            ata[(j, i)] = ata[(i, j)];
+        }
+    }
+    let x = ata.cholesky()?.solve(&aty);
+    let slope = x[1];
+    let offset = x[0] - slope * tm;
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for (&ti, &yi) in t.iter().zip(y) {
+        if ti < t0 || ti > t1 {
+            continue;
+        }
+        let r = yi - (offset + slope * ti);
+        lo = lo.min(r);
+        hi = hi.max(r);
+    }
+    Some(TrendFit {
+        offset,
+        slope,
+        harmonics: (0..freqs_rad_s.len()).map(|k| (x[2 + 2 * k], x[3 + 2 * k])).collect(),
+        detrended_p2p: hi - lo,
+        n,
+    })
+}
+
+/// The estimation window: from `settle_s`, an integer number of rolling periods long when the
+/// deck rolls (as many as fit before `end_s`), else up to `end_s`.
+pub fn window(settle_s: f64, end_s: f64, period_s: Option<f64>) -> (f64, f64) {
+    match period_s {
+        Some(p) if end_s - settle_s >= p => {
+            let n = ((end_s - settle_s) / p + 1e-9).floor();
+            (settle_s, settle_s + n * p)
+        }
+        _ => (settle_s, end_s),
+    }
+}
+
+/// Drift, tilt amplitude and azimuth swing of one run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Estimates {
+    pub window_s: (f64, f64),
+    /// Constant component of dα/dt (rad/s).
+    pub drift_rad_s: f64,
+    /// Amplitude of β at the rolling frequency (rad); half peak-to-peak on a still deck.
+    pub tilt_amplitude_rad: f64,
+    /// Peak-to-peak of α about its fitted trend line (rad).
+    pub azimuth_swing_rad: f64,
+    /// Mean of β over the window (rad).
+    pub tilt_mean_rad: f64,
+    /// Amplitude of β at the Schuler frequency (rad), when the window holds a Schuler period.
+    pub schuler_tilt_amplitude_rad: Option<f64>,
+}
+
+/// Estimates from observed samples of α and β.
+pub fn estimate(
+    t: &[f64],
+    alpha: &[f64],
+    beta: &[f64],
+    window_s: (f64, f64),
+    rolling_rad_s: Option<f64>,
+    schuler_rad_s: Option<f64>,
+) -> Option<Estimates> {
+    let (t0, t1) = window_s;
+    let mut freqs = Vec::new();
+    if let Some(w) = rolling_rad_s {
+        freqs.push(w);
+        freqs.push(2.0 * w);
+    }
+    let mut schuler_index = None;
+    if let Some(ws) = schuler_rad_s {
+        // Only separable from the trend when the window holds at least one Schuler period.
+        if (t1 - t0) * ws >= 2.0 * std::f64::consts::PI {
+            schuler_index = Some(freqs.len());
+            freqs.push(ws);
+        }
+    }
+    let fa = fit_trend(t, alpha, t0, t1, &freqs)?;
+    let fb = fit_trend(t, beta, t0, t1, &freqs)?;
+    let tilt_amplitude_rad = match rolling_rad_s {
+        Some(_) => fb.amplitude(0),
+        None => 0.5 * fb.detrended_p2p,
+    };
+    let n = fb.n as f64;
+    let tilt_mean_rad = t
+        .iter()
+        .zip(beta)
+        .filter(|(ti, _)| **ti >= t0 && **ti <= t1)
+        .map(|(_, b)| *b)
+        .sum::<f64>()
+        / n;
+    Some(Estimates {
+        window_s,
+        drift_rad_s: fa.slope,
+        tilt_amplitude_rad,
+        azimuth_swing_rad: fa.detrended_p2p,
+        tilt_mean_rad,
+        schuler_tilt_amplitude_rad: schuler_index.map(|k| fb.amplitude(k)),
+    })
+}
+
+/// Estimates of a run that ended at `end_s`: the window from `settle_s` over whole rolling
+/// periods ([`window`]), the rolling harmonics σ and 2σ when the deck rolls, and the Schuler
+/// frequency when the loop has an integrator (fitted only if the window holds a Schuler
+/// period, see [`estimate`]). `None` when the run ended before `settle_s` or the fit is
+/// singular. The one rule shared by the multibody run and the simplified ODE.
+pub fn estimate_run(
+    t: &[f64],
+    alpha: &[f64],
+    beta: &[f64],
+    settle_s: f64,
+    end_s: f64,
+    rolling_period_s: Option<f64>,
+    with_integrator: bool,
+) -> Option<Estimates> {
+    if end_s <= settle_s {
+        return None;
+    }
+    let two_pi = 2.0 * std::f64::consts::PI;
+    let window_s = window(settle_s, end_s, rolling_period_s);
+    let schuler = with_integrator.then(|| two_pi / crate::base::units::schuler_period_s());
+    estimate(t, alpha, beta, window_s, rolling_period_s.map(|p| two_pi / p), schuler)
+}
+
+/// The frequency in [lo, hi] (rad/s, `n` grid points) at which a sinusoid fitted over
+/// [t0, t1] has the largest amplitude.
+pub fn dominant_frequency(t: &[f64], y: &[f64], t0: f64, t1: f64, lo: f64, hi: f64, n: usize) -> Option<f64> {
+    let mut best: Option<(f64, f64)> = None;
+    for k in 0..n {
+        let w = lo + (hi - lo) * k as f64 / (n.max(2) - 1) as f64;
+        let amp = fit_trend(t, y, t0, t1, &[w])?.amplitude(0);
+        if best.is_none_or(|(_, a)| amp > a) {
+            best = Some((w, amp));
+        }
+    }
+    best.map(|(w, _)| w)
+}
+
+/// Exponential growth rate (1/s, negative for decay) of an oscillation at `freq_rad_s`:
+/// its amplitude is fitted in consecutive windows of `window_s` (with a local line removed)
+/// and ln(amplitude) regressed on the window centres over [t0, t1].
+pub fn growth_rate(t: &[f64], y: &[f64], t0: f64, t1: f64, freq_rad_s: f64, window_s: f64) -> Option<f64> {
+    let mut centres = Vec::new();
+    let mut log_amp = Vec::new();
+    let mut a = t0;
+    while a + window_s <= t1 + 1e-12 {
+        let f = fit_trend(t, y, a, a + window_s, &[freq_rad_s])?;
+        centres.push(a + 0.5 * window_s);
+        log_amp.push(f.amplitude(0).ln());
+        a += window_s;
+    }
+    Some(fit_trend(&centres, &log_amp, t0, t1, &[])?.slope)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    
+    fn rel(a: f64, b: f64) -> f64 {
+        (a - b).abs() / b.abs()
+    }
+
+    /// The drift estimator on synthetic signals sampled like the rig (50 Hz): a known slope plus
+    /// oscillations at the frequencies it fits (σ, 2σ; and the Schuler frequency in integral
+    /// modes). Least squares with the exact model recovers the slope up to rounding: 1e-6
+    /// relative (round-off of the normal equations is ~1e-12).
+    #[test]
+    fn drift_estimator_recovers_known_slope() {
+        let sigma = 1.0;
+        let slope = -2.523e-5; // rad/s = −5.20 deg/h
+        let fs = 50.0;
+        let period = 2.0 * std::f64::consts::PI / sigma;
+        // Rolling case: 300 s, settle 30 s.
+        let t: Vec<f64> = (0..=(300.0 * fs) as usize).map(|k| k as f64 / fs).collect();
+        let alpha: Vec<f64> = t
+            .iter()
+            .map(|&t| 0.7 + slope * t + 4e-4 * (sigma * t + 0.3).sin() + 1.5e-4 * (2.0 * sigma * t - 1.1).cos())
+            .collect();
+        let beta: Vec<f64> = t.iter().map(|&t| 1.0e-3 * (sigma * t - 0.5).sin() + 2e-5).collect();
+        let w = window(30.0, 300.0, Some(period));
+        let e = estimate(&t, &alpha, &beta, w, Some(sigma), None).unwrap();
+        println!("rolling: slope {} vs {slope}: rel {:e}; tilt {} vs 1e-3", e.drift_rad_s, rel(e.drift_rad_s, slope), e.tilt_amplitude_rad);
+        assert!(rel(e.drift_rad_s, slope) < 1e-6);
+        assert!(rel(e.tilt_amplitude_rad, 1.0e-3) < 1e-6);
+
+        // Integral mode: a Schuler oscillation of 0.05° on top, 12 000 s (> 2 Schuler periods).
+        let ws = 2.0 * std::f64::consts::PI / crate::base::units::schuler_period_s();
+        let t: Vec<f64> = (0..=(12_000.0 * fs) as usize).map(|k| k as f64 / fs).collect();
+        let slope = 1.0e-7;
+        let alpha: Vec<f64> =
+            t.iter().map(|&t| -0.2 + slope * t + 8.7e-4 * (ws * t + 0.9).sin() + 4e-4 * (sigma * t).sin()).collect();
+        let beta = vec![0.0; t.len()];
+        let w = window(30.0, 12_000.0, Some(period));
+        let e = estimate(&t, &alpha, &beta, w, Some(sigma), Some(ws)).unwrap();
+        println!("schuler: slope {} vs {slope}: rel {:e}", e.drift_rad_s, rel(e.drift_rad_s, slope));
+        assert!(rel(e.drift_rad_s, slope) < 1e-6);
+        // And the plain trend fit, no harmonics, on a pure line.
+        let y: Vec<f64> = t.iter().map(|&t| 3.0 - 4.0e-6 * t).collect();
+        let f = fit_trend(&t, &y, 0.0, 12_000.0, &[]).unwrap();
+        assert!(rel(f.slope, -4.0e-6) < 1e-6 && rel(f.offset, 3.0) < 1e-9);
+    }
+}

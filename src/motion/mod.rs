@@ -1,0 +1,440 @@
+//! The deck's prescribed trajectory: pitch, roll, heave and heading about the rolling centre.
+//!
+//! Joint order everywhere in the rig: `[east, north, up, yaw, pitch, roll]` (the MJCF chain).
+//! Attitude of the deck in the level frame (ENU): `R = Rz(−ψ)·Rx(θ)·Ry(φ)` — heading ψ
+//! clockwise from North, pitch θ bow up about the ship's starboard axis, roll φ starboard down
+//! about the bow axis (docs/conventions.md#angles-and-signs). Paper's law: `θ = θ_m sin σt`, `φ = φ_m sin(σt + Δ)`.
+
+use crate::config::scenario::Scenario;
+use crate::base::units::{EARTH_RADIUS_M, EARTH_RATE_RAD_S, G_M_S2, rad};
+use nalgebra::{Matrix3, Rotation3, Vector3};
+
+/// Number of driven deck joints.
+pub const N_DECK: usize = 6;
+pub const EAST: usize = 0;
+pub const NORTH: usize = 1;
+pub const UP: usize = 2;
+pub const YAW: usize = 3;
+pub const PITCH: usize = 4;
+pub const ROLL: usize = 5;
+
+/// Desired joint positions, velocities and accelerations of the deck chain at one instant.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct DeckState {
+    pub q: [f64; N_DECK],
+    pub qd: [f64; N_DECK],
+    pub qdd: [f64; N_DECK],
+}
+
+/// A sinusoid `a·sin(σt + φ0)` with its derivatives.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Harmonic {
+    pub amplitude: f64,
+    pub freq_rad_s: f64,
+    pub phase_rad: f64,
+}
+
+impl Harmonic {
+    /// (value, first derivative, second derivative) at `t`.
+    #[inline]
+    pub fn eval(&self, t: f64) -> (f64, f64, f64) {
+        let arg = self.freq_rad_s * t + self.phase_rad;
+        let (s, c) = arg.sin_cos();
+        let a = self.amplitude;
+        let w = self.freq_rad_s;
+        (a * s, a * w * c, -a * w * w * s)
+    }
+}
+
+/// Speed along the heading: initial speed plus piecewise-constant accelerations.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct SpeedProfile {
+    pub initial_speed_m_s: f64,
+    /// (start time, acceleration) sorted by time; each lasts until the next.
+    pub segments: Vec<(f64, f64)>,
+}
+
+impl SpeedProfile {
+    /// (distance, speed, acceleration) along the track at `t`.
+    pub fn eval(&self, t: f64) -> (f64, f64, f64) {
+        let (mut s, mut v, mut a, mut t_prev) = (0.0, self.initial_speed_m_s, 0.0, 0.0);
+        for &(ts, acc) in &self.segments {
+            if ts > t {
+                break;
+            }
+            let dt = ts - t_prev;
+            s += v * dt + 0.5 * a * dt * dt;
+            v += a * dt;
+            a = acc;
+            t_prev = ts;
+        }
+        let dt = t - t_prev;
+        (s + v * dt + 0.5 * a * dt * dt, v + a * dt, a)
+    }
+}
+
+/// The deck motion law of a scenario.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DeckMotion {
+    pub pitch: Harmonic,
+    pub roll: Harmonic,
+    pub heave: Harmonic,
+    pub heading_rad: f64,
+    pub speed: SpeedProfile,
+    /// The curved, rotating Earth; `None` when the vehicle never moves and the Earth does not
+    /// rotate (the level frame is then the inertial world for all t).
+    pub earth: Option<Earth>,
+    /// Gimbal centre above the rolling centre, along the deck normal (m).
+    pub offset_m: f64,
+}
+
+impl DeckMotion {
+    pub fn from_scenario(s: &Scenario) -> DeckMotion {
+        let m = &s.motion;
+        let sigma = m.frequency_rad_s;
+        DeckMotion {
+            pitch: Harmonic { amplitude: rad(m.pitch_amplitude_deg), freq_rad_s: sigma, phase_rad: 0.0 },
+            roll: Harmonic { amplitude: rad(m.roll_amplitude_deg), freq_rad_s: sigma, phase_rad: rad(m.roll_phase_deg) },
+            heave: Harmonic { amplitude: m.heave_amplitude_m, freq_rad_s: sigma, phase_rad: rad(m.heave_phase_deg) },
+            heading_rad: rad(m.heading_deg),
+            speed: SpeedProfile {
+                initial_speed_m_s: s.vehicle.speed_m_s,
+                segments: s.vehicle.profile.iter().map(|g| (g.t_s, g.accel_m_s2)).collect(),
+            },
+            offset_m: m.offset_m,
+            earth: None,
+        }
+        .with_earth(s)
+    }
+
+    fn with_earth(mut self, s: &Scenario) -> DeckMotion {
+        let v = &s.vehicle;
+        let moves = v.speed_m_s != 0.0 || v.profile.iter().any(|g| g.accel_m_s2 != 0.0);
+        if moves || v.earth_rotation {
+            self.earth = Some(Earth::new(
+                EARTH_RADIUS_M,
+                G_M_S2,
+                if v.earth_rotation { EARTH_RATE_RAD_S } else { 0.0 },
+                rad(v.latitude_deg),
+            ));
+        }
+        self
+    }
+
+    /// Rolling period 2π/σ (s), or `None` for a still deck.
+    pub fn period_s(&self) -> Option<f64> {
+        let w = self.pitch.freq_rad_s;
+        (w > 0.0 && (self.pitch.amplitude > 0.0 || self.roll.amplitude > 0.0 || self.heave.amplitude > 0.0))
+            .then(|| 2.0 * std::f64::consts::PI / w)
+    }
+
+    /// True North speed of the rolling centre over the ground at `t` (m/s).
+    pub fn north_speed_m_s(&self, t: f64) -> f64 {
+        self.speed.eval(t).1 * self.heading_rad.cos()
+    }
+
+    /// Desired deck joint state at time `t`.
+    pub fn joints(&self, t: f64) -> DeckState {
+        self.joints_and_gravity(t).0
+    }
+
+    /// Desired deck joint state and MuJoCo's gravity vector at `t`, sharing the level frame.
+    pub fn joints_and_gravity(&self, t: f64) -> (DeckState, Vector3<f64>) {
+        match &self.earth {
+            None => (self.joints_flat(t), Level::default().gravity_m_s2),
+            Some(e) => {
+                let level = e.level(&self.track(t));
+                (self.joints_earth(&level, t), level.gravity_m_s2)
+            }
+        }
+    }
+
+    /// Attitude of the deck relative to the level frame, `Rz(−ψ)·Rx(θ)·Ry(φ)`, at `t`.
+    pub fn relative_attitude(&self, t: f64) -> Rotation3<f64> {
+        deck_rotation(self.heading_rad, self.pitch.eval(t).0, self.roll.eval(t).0)
+    }
+
+    /// The level frame at `t`: identity on a still, flat world.
+    pub fn level(&self, t: f64) -> Level {
+        match &self.earth {
+            None => Level::default(),
+            Some(e) => e.level(&self.track(t)),
+        }
+    }
+
+    /// Latitude, longitude change and their rates along the track at `t` (rhumb line at ψ).
+    fn track(&self, t: f64) -> Track {
+        let e = self.earth.as_ref().expect("track needs the Earth");
+        let (d, v, a) = self.speed.eval(t);
+        let (sp, cp) = self.heading_rad.sin_cos();
+        let r = e.radius_m;
+        let lat = e.lat0_rad + d * cp / r;
+        let lat_d = v * cp / r;
+        let lat_dd = a * cp / r;
+        let cl = lat.cos();
+        // Longitude: ℓ̇ = V sinψ / (R cos λ); for cos ψ ≠ 0 the rhumb line integrates in closed form.
+        let lon = if sp == 0.0 {
+            0.0
+        } else if cp.abs() > 1e-12 {
+            let merc = |l: f64| (std::f64::consts::FRAC_PI_4 + 0.5 * l).tan().ln();
+            sp / cp * (merc(lat) - merc(e.lat0_rad))
+        } else {
+            d * sp / (r * cl)
+        };
+        let lon_d = v * sp / (r * cl);
+        let lon_dd = a * sp / (r * cl) + v * sp * lat.sin() * lat_d / (r * cl * cl);
+        Track { t, lat, lat_d, lat_dd, lon, lon_d, lon_dd }
+    }
+
+    /// On the curved (rotating) Earth: slides from the closed-form inertial trajectory of the
+    /// rolling centre; hinges from the composed attitude `R = R_level·R_rel` decomposed into
+    /// the chain's angles q, with `q̇ = J⁻¹ω` and `q̈ = J⁻¹(ω̇ − J̇q̇)`, J the chain's axes in
+    /// the world, ω and ω̇ the deck's angular velocity and acceleration in closed form.
+    fn joints_earth(&self, level: &Level, t: f64) -> DeckState {
+        let mut s = DeckState::default();
+        let (z, zd, zdd) = self.heave.eval(t);
+        let up = level.r_level * Vector3::z();
+        let p = level.position_m + up * z;
+        let v = level.velocity_m_s + up * zd + level.up_rate * z;
+        // h·d²(Up)/dt² (~h·1e-8 m/s²) is left out.
+        let a = level.acceleration_m_s2 + up * zdd + level.up_rate * (2.0 * zd);
+        for k in 0..3 {
+            s.q[EAST + k] = p[k];
+            s.qd[EAST + k] = v[k];
+            s.qdd[EAST + k] = a[k];
+        }
+        let (th, thd, thdd) = self.pitch.eval(t);
+        let (ph, phd, phdd) = self.roll.eval(t);
+        let q_rel = [self.heading_rad, th, ph];
+        let (w_rel, wd_rel) = chain_rates(&q_rel, &[0.0, thd, phd], &[0.0, thdd, phdd]);
+        let r_rel = deck_rotation(q_rel[0], q_rel[1], q_rel[2]);
+        let r = level.r_level * r_rel;
+        let w_rel_w = level.r_level * w_rel;
+        let w = level.omega_rad_s + w_rel_w;
+        let wd = level.omega_dot_rad_s2 + level.omega_rad_s.cross(&w_rel_w) + level.r_level * wd_rel;
+        let q = chain_angles(&r);
+        let j = chain_jacobian(&q);
+        let j_inv = j.try_inverse().expect("hinge chain away from pitch = ±90°");
+        let qd = j_inv * w;
+        let qdd = j_inv * (wd - chain_jdot_qd(&j, &[qd.x, qd.y, qd.z]));
+        for k in 0..3 {
+            s.q[YAW + k] = q[k];
+            s.qd[YAW + k] = qd[k];
+            s.qdd[YAW + k] = qdd[k];
+        }
+        s
+    }
+
+    fn joints_flat(&self, t: f64) -> DeckState {
+        let mut s = DeckState::default();
+        let (th, thd, thdd) = self.pitch.eval(t);
+        let (ph, phd, phdd) = self.roll.eval(t);
+        let (z, zd, zdd) = self.heave.eval(t);
+        // Track along the heading (flat-Earth translation of the rolling centre).
+        let (d, v, a) = self.speed.eval(t);
+        let (se, ce) = self.heading_rad.sin_cos();
+        s.q[EAST] = d * se;
+        s.qd[EAST] = v * se;
+        s.qdd[EAST] = a * se;
+        s.q[NORTH] = d * ce;
+        s.qd[NORTH] = v * ce;
+        s.qdd[NORTH] = a * ce;
+        s.q[UP] = z;
+        s.qd[UP] = zd;
+        s.qdd[UP] = zdd;
+        s.q[YAW] = self.heading_rad;
+        s.q[PITCH] = th;
+        s.qd[PITCH] = thd;
+        s.qdd[PITCH] = thdd;
+        s.q[ROLL] = ph;
+        s.qd[ROLL] = phd;
+        s.qdd[ROLL] = phdd;
+        s
+    }
+}
+
+/// Deck attitude `Rz(−ψ)·Rx(θ)·Ry(φ)` from the three hinge angles of the chain.
+pub fn deck_rotation(yaw: f64, pitch: f64, roll: f64) -> Rotation3<f64> {
+    let (sa, ca) = yaw.sin_cos();
+    let (sb, cb) = pitch.sin_cos();
+    let (sc, cc) = roll.sin_cos();
+    let rz = Matrix3::new(ca, sa, 0.0, -sa, ca, 0.0, 0.0, 0.0, 1.0);
+    let rx = Matrix3::new(1.0, 0.0, 0.0, 0.0, cb, -sb, 0.0, sb, cb);
+    let ry = Matrix3::new(cc, 0.0, sc, 0.0, 1.0, 0.0, -sc, 0.0, cc);
+    Rotation3::from_matrix_unchecked(rz * rx * ry)
+}
+
+/// Angular velocity of the deck in the world frame for hinge angles and rates of the chain.
+pub fn deck_angular_velocity(q: &[f64; N_DECK], qd: &[f64; N_DECK]) -> Vector3<f64> {
+    let r_yaw = Rotation3::from_axis_angle(&Vector3::z_axis(), -q[YAW]);
+    let r_pitch = r_yaw * Rotation3::from_axis_angle(&Vector3::x_axis(), q[PITCH]);
+    -Vector3::z() * qd[YAW] + r_yaw * Vector3::x() * qd[PITCH] + r_pitch * Vector3::y() * qd[ROLL]
+}
+
+/// Position of the gimbal centre relative to the world origin, its velocity and acceleration,
+/// by finite-free closed form: p = p_rc + R(t)·(0, 0, z_c).
+pub fn gimbal_centre_position(q: &[f64; N_DECK], offset_m: f64) -> Vector3<f64> {
+    Vector3::new(q[EAST], q[NORTH], q[UP]) + deck_rotation(q[YAW], q[PITCH], q[ROLL]) * Vector3::new(0.0, 0.0, offset_m)
+}
+
+/// The chain's joint axes in the world for angles q = (yaw, pitch, roll): columns
+/// `−ẑ`, `Rz(−a)·x̂`, `Rz(−a)·Rx(b)·ŷ` (ω = J·q̇).
+pub fn chain_jacobian(q: &[f64; 3]) -> Matrix3<f64> {
+    // Rz(−a)·x̂ = (cos a, −sin a, 0); Rz(−a)·Rx(b)·ŷ = (sin a cos b, cos a cos b, sin b).
+    let (sa, ca) = q[0].sin_cos();
+    let (sb, cb) = q[1].sin_cos();
+    Matrix3::from_columns(&[-Vector3::z(), Vector3::new(ca, -sa, 0.0), Vector3::new(sa * cb, ca * cb, sb)])
+}
+
+/// J̇·q̇ of the chain (J from [`chain_jacobian`]): the pitch axis turns with the yaw rate, the
+/// roll axis with yaw + pitch.
+pub fn chain_jdot_qd(j: &Matrix3<f64>, qd: &[f64; 3]) -> Vector3<f64> {
+    let (j1, j2, j3) = (j.column(0).into_owned(), j.column(1).into_owned(), j.column(2).into_owned());
+    let w_yaw = j1 * qd[0];
+    let w_pitch = w_yaw + j2 * qd[1];
+    w_yaw.cross(&j2) * qd[1] + w_pitch.cross(&j3) * qd[2]
+}
+
+/// Angular velocity and acceleration (world) of the chain's last body.
+pub fn chain_rates(q: &[f64; 3], qd: &[f64; 3], qdd: &[f64; 3]) -> (Vector3<f64>, Vector3<f64>) {
+    let j = chain_jacobian(q);
+    let qd_v = Vector3::new(qd[0], qd[1], qd[2]);
+    let qdd_v = Vector3::new(qdd[0], qdd[1], qdd[2]);
+    (j * qd_v, j * qdd_v + chain_jdot_qd(&j, qd))
+}
+
+/// Angles (yaw, pitch, roll) of the hinge chain for a world attitude `R = Rz(−a)·Rx(b)·Ry(c)`:
+/// the third row of R is (−cos b sin c, sin b, cos b cos c), the second column
+/// (sin a cos b, cos a cos b, sin b).
+pub fn chain_angles(r: &Rotation3<f64>) -> [f64; 3] {
+    let m = r.matrix();
+    let b = m[(2, 1)].clamp(-1.0, 1.0).asin();
+    let c = (-m[(2, 0)]).atan2(m[(2, 2)]);
+    let a = m[(0, 1)].atan2(m[(1, 1)]);
+    [a, b, c]
+}
+
+/// The spherical Earth the vehicle moves on, in MuJoCo's inertial world. At t = 0 the world
+/// frame is the level frame (ENU) at the start point, the Earth's centre at (0, 0, −R).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Earth {
+    pub radius_m: f64,
+    /// Plumb-line gravity magnitude at rest on the Earth (m/s²).
+    pub g_m_s2: f64,
+    /// Earth's rotation rate (0 when off).
+    pub omega_rad_s: f64,
+    pub lat0_rad: f64,
+    /// Earth frame → world at t = 0 (rows: East, North, Up at the start point).
+    m0: Matrix3<f64>,
+    /// Start point in the Earth frame (m).
+    p0_e: Vector3<f64>,
+}
+
+/// Position on the track: latitude, longitude from the start, and rates.
+#[derive(Debug, Clone, Copy)]
+struct Track {
+    t: f64,
+    lat: f64,
+    lat_d: f64,
+    lat_dd: f64,
+    lon: f64,
+    lon_d: f64,
+    lon_dd: f64,
+}
+
+/// The level frame at one instant, in world coordinates.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Level {
+    /// Columns: East, North, Up of the local level frame.
+    pub r_level: Rotation3<f64>,
+    /// Gravity to set in MuJoCo (m/s²): plumb line −g·Up plus the centripetal acceleration of
+    /// an Earth-fixed point, so that at rest on the rotating Earth the specific force is g·Up.
+    pub gravity_m_s2: Vector3<f64>,
+    /// Rolling centre relative to its start (m), velocity, acceleration (inertial).
+    pub position_m: Vector3<f64>,
+    pub velocity_m_s: Vector3<f64>,
+    pub acceleration_m_s2: Vector3<f64>,
+    /// d(Up)/dt (1/s).
+    pub up_rate: Vector3<f64>,
+    /// Angular velocity of the level frame (world, rad/s) and its derivative (rad/s²).
+    pub omega_rad_s: Vector3<f64>,
+    pub omega_dot_rad_s2: Vector3<f64>,
+}
+
+impl Default for Level {
+    fn default() -> Self {
+        Level {
+            r_level: Rotation3::identity(),
+            gravity_m_s2: Vector3::new(0.0, 0.0, -G_M_S2),
+            position_m: Vector3::zeros(),
+            velocity_m_s: Vector3::zeros(),
+            acceleration_m_s2: Vector3::zeros(),
+            up_rate: Vector3::zeros(),
+            omega_rad_s: Vector3::zeros(),
+            omega_dot_rad_s2: Vector3::zeros(),
+        }
+    }
+}
+
+impl Earth {
+    /// Earth-frame unit vectors (East, North, Up) at latitude λ and longitude ℓ.
+    fn enu(lat: f64, lon: f64) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>) {
+        let (sl, cl) = lat.sin_cos();
+        let (so, co) = lon.sin_cos();
+        (
+            Vector3::new(-so, co, 0.0),
+            Vector3::new(-sl * co, -sl * so, cl),
+            Vector3::new(cl * co, cl * so, sl),
+        )
+    }
+
+    pub fn new(radius_m: f64, g_m_s2: f64, omega_rad_s: f64, lat0_rad: f64) -> Earth {
+        let (e, n, u) = Self::enu(lat0_rad, 0.0);
+        let m0 = Matrix3::from_rows(&[e.transpose(), n.transpose(), u.transpose()]);
+        Earth { radius_m, g_m_s2, omega_rad_s, lat0_rad, m0, p0_e: u * radius_m }
+    }
+
+    fn level(&self, k: &Track) -> Level {
+        let r = self.radius_m;
+        let (e, n, u) = Self::enu(k.lat, k.lon);
+        let cl = k.lat.cos();
+        let sl = k.lat.sin();
+        let (so, co) = k.lon.sin_cos();
+        // P_E = R·u(λ, ℓ); u_λ = n, u_ℓ = cos λ·e, u_λλ = −u, u_λℓ = −sin λ·e,
+        // u_ℓℓ = −cos λ·(cos ℓ, sin ℓ, 0).
+        let p_e = u * r;
+        let pd_e = (n * k.lat_d + e * (cl * k.lon_d)) * r;
+        let u_ll = Vector3::new(-cl * co, -cl * so, 0.0);
+        let pdd_e = (-u * k.lat_d.powi(2) - e * (2.0 * sl * k.lat_d * k.lon_d) + u_ll * k.lon_d.powi(2)
+            + n * k.lat_dd
+            + e * (cl * k.lon_dd))
+            * r;
+        let w = Vector3::new(0.0, 0.0, self.omega_rad_s);
+        let (sw, cw) = (self.omega_rad_s * k.t).sin_cos();
+        let rot = Rotation3::from_matrix_unchecked(Matrix3::new(cw, -sw, 0.0, sw, cw, 0.0, 0.0, 0.0, 1.0));
+        let m0 = self.m0;
+        let to_world = |v: Vector3<f64>| m0 * (rot * v);
+        let p0_e = self.p0_e;
+        let centripetal = w.cross(&w.cross(&p_e));
+        let r_level = Rotation3::from_matrix_unchecked(m0 * rot.matrix() * Matrix3::from_columns(&[e, n, u]));
+        Level {
+            r_level,
+            gravity_m_s2: to_world(-u * self.g_m_s2 + centripetal),
+            // Difference taken in the Earth frame (rotated) to keep it small and exact at t = 0.
+            position_m: m0 * (rot * p_e - p0_e),
+            velocity_m_s: to_world(w.cross(&p_e) + pd_e),
+            acceleration_m_s2: to_world(centripetal + w.cross(&pd_e) * 2.0 + pdd_e),
+            up_rate: to_world(w.cross(&u) + n * k.lat_d + e * (cl * k.lon_d)),
+            // Level frame relative to the Earth turns at ℓ̇ about the pole and −λ̇ about East:
+            // ω_L = Ω + ℓ̇·ẑ − λ̇·e; d/dt in the world adds Ω × (·), and ė = −(cos ℓ, sin ℓ, 0)·ℓ̇.
+            omega_rad_s: to_world(w + Vector3::z() * k.lon_d - e * k.lat_d),
+            omega_dot_rad_s2: to_world(
+                w.cross(&(Vector3::z() * k.lon_d - e * k.lat_d)) + Vector3::z() * k.lon_dd - e * k.lat_dd
+                    + Vector3::new(co, so, 0.0) * (k.lat_d * k.lon_d),
+            ),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,93 @@
+//! Observation: the direction of H and the gimbal angles, expressed in the level frame.
+//!
+//! α = azimuth of H, clockwise from North (atan2(h_E, h_N)), unwrapped; β = elevation of H
+//! above the level plane (asin h_U). Computed from MuJoCo's body poses after `mj_kinematics`,
+//! so they belong to the current state, not to the start of the last step.
+
+use crate::physics::plant::Plant;
+use crate::base::units::wrap_pi;
+use nalgebra::{Rotation3, Vector3};
+
+/// Everything a user looks at, at one instant.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Observation {
+    pub t_s: f64,
+    /// α (rad), unwrapped.
+    pub alpha_rad: f64,
+    /// β (rad).
+    pub beta_rad: f64,
+    pub outer_rad: f64,
+    pub inner_rad: f64,
+    /// Pendulum joint angle (rad).
+    pub pendulum_rad: f64,
+    /// Apparent-vertical tilt from the accelerometer (rad).
+    pub ideal_rad: f64,
+    /// Reading used by the controller (rad).
+    pub sensor_rad: f64,
+    pub torque_n_m: f64,
+    pub integral_rad_s: f64,
+    pub velocity_estimate_m_s: f64,
+    pub true_speed_m_s: f64,
+    /// The DG's heading indication: outer-gimbal angle relative to the deck (rad).
+    pub heading_reading_rad: f64,
+    /// Indication minus true heading (rad).
+    pub heading_error_rad: f64,
+    pub pitch_rad: f64,
+    pub roll_rad: f64,
+    /// H unit vector in the level frame.
+    pub h_level: [f64; 3],
+}
+
+/// Turns plant state into observations; keeps α continuous across ±π.
+#[derive(Debug, Clone, Default)]
+pub struct Observer {
+    last_alpha_rad: Option<f64>,
+}
+
+impl Observer {
+    pub fn new() -> Observer {
+        Observer::default()
+    }
+
+    /// Unit vector of H (the housing's y axis) in the world frame. Needs current kinematics.
+    pub fn h_world(plant: &Plant) -> Vector3<f64> {
+        let m = plant.data.xmat()[plant.ids.housing_body];
+        // xmat is row-major; column 1 is the body's y axis in world coordinates.
+        Vector3::new(m[1], m[4], m[7])
+    }
+
+    /// Azimuth (clockwise from North) and elevation of a unit vector in the level frame.
+    pub fn azimuth_elevation(h: &Vector3<f64>) -> (f64, f64) {
+        (h.x.atan2(h.y), h.z.clamp(-1.0, 1.0).asin())
+    }
+
+    /// Observes the plant; `r_level` is the level frame's attitude in the world.
+    /// Calls `mj_kinematics` (positions only), which leaves sensors and dynamics untouched.
+    pub fn observe(&mut self, plant: &mut Plant, r_level: &Rotation3<f64>, heading_rad: f64) -> Observation {
+        plant.data.kinematics();
+        let h = r_level.inverse() * Self::h_world(plant);
+        let (az, el) = Self::azimuth_elevation(&h);
+        let alpha = match self.last_alpha_rad {
+            Some(prev) => prev + wrap_pi(az - prev),
+            None => az,
+        };
+        self.last_alpha_rad = Some(alpha);
+        let qpos = plant.data.qpos();
+        let ids = &plant.ids;
+        let outer = qpos[ids.outer_qpos];
+        Observation {
+            t_s: plant.time_s(),
+            alpha_rad: alpha,
+            beta_rad: el,
+            outer_rad: outer,
+            inner_rad: qpos[ids.inner_qpos],
+            pendulum_rad: qpos[ids.pendulum_qpos],
+            heading_reading_rad: outer,
+            heading_error_rad: wrap_pi(outer - heading_rad),
+            pitch_rad: qpos[ids.deck_qpos[crate::motion::PITCH]],
+            roll_rad: qpos[ids.deck_qpos[crate::motion::ROLL]],
+            h_level: [h.x, h.y, h.z],
+            ..Observation::default()
+        }
+    }
+}

@@ -1,0 +1,144 @@
+//! The paper's simplified equations (eq. 1–2, with the transport rate), integrated with RK4.
+//!
+//! State `x = (α, β, I)`, `I = ∫s dt`. With the correction torque per unit H
+//! `m = M/H = −(ε·s + κ·I)` acting about the deck normal `n` (level frame, H ≈ North):
+//!
+//! - `β̇ = m·n_U + V_N/R` — the torque erects H; the level frame turns at V_N/R about East
+//!   (paper eq. 2: β̇ = −(k/H)·s + V/R);
+//! - `α̇ = m·n_E + Ω_E·sin(lat)` — the part of the torque about the tilted outer axis that lies
+//!   across H precesses it in azimuth (paper eq. 1, α̇ ≈ β̇_corr·φ for small roll), plus the
+//!   level frame's turn about the vertical (removed by latitude compensation);
+//! - `İ = s`, with the ideal sensor `s = β + W_N/g` (`W_N` the North acceleration of the gimbal
+//!   centre from the same motion law as the multibody run).
+//!
+//! It leaves out everything the multibody model adds: nutation, bearing damping, pendulum
+//! dynamics, the sensor's sampling delay, finite gimbal angles.
+
+use crate::theory::analytic::LoopModel;
+use crate::estimate::drift::{self, Estimates};
+use crate::motion::{DeckMotion, chain_rates, deck_rotation};
+use crate::config::scenario::Scenario;
+use crate::base::units::{EARTH_RADIUS_M, G_M_S2, rad};
+use crate::theory::gains::{integral_for_velocity_rad_s, velocity_from_integral_m_s};
+use nalgebra::Vector3;
+
+/// Integration step of the simplified model (s): RK4 at σ·dt = 0.01 for σ = 1 rad/s has a
+/// relative error ~(σ·dt)⁴/120 ≈ 1e-10; capped so fast rolling still gets ≥ 100 steps per period.
+pub const DT_S: f64 = 0.01;
+
+/// Result of a simplified-model run.
+#[derive(Debug, Clone)]
+pub struct SimplifiedOutput {
+    pub t_s: Vec<f64>,
+    pub alpha_rad: Vec<f64>,
+    pub beta_rad: Vec<f64>,
+    pub estimates: Option<Estimates>,
+    pub velocity_estimate_m_s: Option<f64>,
+    pub steps: u64,
+}
+
+struct Model<'a> {
+    motion: &'a DeckMotion,
+    eps: f64,
+    kappa: f64,
+    earth_vertical_rad_s: f64,
+}
+
+impl Model<'_> {
+    /// North acceleration of the gimbal centre in the level frame and the deck normal.
+    fn drive(&self, t: f64) -> (f64, Vector3<f64>) {
+        let m = self.motion;
+        let (th, thd, thdd) = m.pitch.eval(t);
+        let (ph, phd, phdd) = m.roll.eval(t);
+        let q = [m.heading_rad, th, ph];
+        let (w, wd) = chain_rates(&q, &[0.0, thd, phd], &[0.0, thdd, phdd]);
+        let r = deck_rotation(q[0], q[1], q[2]);
+        let arm = r * Vector3::new(0.0, 0.0, m.offset_m);
+        // a = ω̇ × r + ω × (ω × r) for the offset arm, plus the vehicle's acceleration.
+        let (_, _, a_track) = m.speed.eval(t);
+        let a_north = (wd.cross(&arm) + w.cross(&w.cross(&arm))).y + a_track * m.heading_rad.cos();
+        (a_north, r * Vector3::z())
+    }
+
+    fn rhs(&self, t: f64, x: &Vector3<f64>) -> Vector3<f64> {
+        let (a_north, n) = self.drive(t);
+        let s = x.y + a_north / G_M_S2;
+        let m = -(self.eps * s + self.kappa * x.z);
+        let v_north = self.motion.north_speed_m_s(t);
+        Vector3::new(m * n.x + self.earth_vertical_rad_s, m * n.z + v_north / EARTH_RADIUS_M, s)
+    }
+}
+
+/// Runs the simplified model of a scenario over its duration.
+pub fn run(s: &Scenario) -> SimplifiedOutput {
+    let motion = DeckMotion::from_scenario(s);
+    let lm = LoopModel::from_scenario(s);
+    let earth_vertical = crate::theory::analytic::scenario_earth_rate_seen_rad_s(s);
+    let model = Model { motion: &motion, eps: lm.eps_per_s, kappa: lm.kappa_per_s2, earth_vertical_rad_s: earth_vertical };
+    let dt = match motion.period_s() {
+        Some(p) => DT_S.min(p / 100.0),
+        None => DT_S,
+    };
+    let n = (s.sim.duration_s / dt).round() as u64;
+    let every = ((1.0 / (s.sim.record_hz * dt)).round() as u64).max(1);
+    // Same initial state as the multibody rig: H level and North, the integrator aligned with
+    // the initial North speed, tilted by gyro.initial_tilt_deg.
+    let v0 = motion.north_speed_m_s(0.0);
+    let i0 = integral_for_velocity_rad_s(lm.kappa_per_s2, v0);
+    let mut x = Vector3::new(0.0, rad(s.gyro.initial_tilt_deg), i0);
+    let (mut t_s, mut alpha, mut beta) = (vec![0.0], vec![x.x], vec![x.y]);
+    for i in 0..n {
+        let t = i as f64 * dt;
+        let k1 = model.rhs(t, &x);
+        let k2 = model.rhs(t + 0.5 * dt, &(x + k1 * (0.5 * dt)));
+        let k3 = model.rhs(t + 0.5 * dt, &(x + k2 * (0.5 * dt)));
+        let k4 = model.rhs(t + dt, &(x + k3 * dt));
+        x += (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (dt / 6.0);
+        if (i + 1) % every == 0 {
+            t_s.push((i + 1) as f64 * dt);
+            alpha.push(x.x);
+            beta.push(x.y);
+        }
+    }
+    let end = n as f64 * dt;
+    let integral = s.correction.mode.has_integrator();
+    let estimates = drift::estimate_run(&t_s, &alpha, &beta, s.sim.settle_s, end, motion.period_s(), integral);
+    SimplifiedOutput {
+        t_s,
+        alpha_rad: alpha,
+        beta_rad: beta,
+        estimates,
+        velocity_estimate_m_s: integral.then(|| velocity_from_integral_m_s(lm.kappa_per_s2, x.z)),
+        steps: n,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::theory::analytic;
+
+    fn rel(a: f64, b: f64) -> f64 {
+        (a - b).abs() / b.abs()
+    }
+
+    /// The simplified ODE (paper eq. 1–2, RK4) reproduces the closed-form drift within 2% for
+    /// positional correction at Δ = 0, 45°, 90°, 135°, and the tilt amplitude within 2%.
+    /// The ODE keeps the exact deck-normal projections (sin φ·cos θ …) and the exact W_N the
+    /// closed form linearises; those second-order terms are ~θ_m² = 0.25%.
+    #[test]
+    fn simplified_ode_matches_closed_form() {
+        let text = include_str!("../../scenarios/paper-positional-phase0.toml");
+        for phase in [0.0, 45.0, 90.0, 135.0] {
+            let s = Scenario::from_toml(text, "paper-positional-phase0", &[format!("motion.roll_phase_deg={phase}")]).unwrap();
+            let m = LoopModel::from_scenario(&s);
+            let d_cf = analytic::scenario_drift_rad_s(&s, &m);
+            let t_cf = analytic::tilt_amplitude_rad(&m, &analytic::Rolling::from_scenario(&s));
+            let e = run(&s).estimates.unwrap();
+            let (d_ode, t_ode) = (e.drift_rad_s, e.tilt_amplitude_rad);
+            println!("Δ = {phase}: drift closed {d_cf}, ODE {d_ode}; tilt closed {t_cf}, ODE {t_ode}");
+            assert!(rel(d_ode, d_cf) < 0.02, "Δ = {phase}: drift ODE {d_ode} vs closed form {d_cf}");
+            assert!(rel(t_ode, t_cf) < 0.02, "Δ = {phase}: tilt ODE {t_ode} vs closed form {t_cf}");
+        }
+    }
+}
