@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs `rig` so that it runs without this checkout:
 #
-#   ./install.sh PREFIX        e.g. ./install.sh ~/.local   (then ~/.local/bin on PATH)
+#   ./install.sh PREFIX             e.g. ./install.sh ~/.local   (then ~/.local/bin on PATH)
+#   ./install.sh --no-build PREFIX  install target/release/rig as it is
 #
 # puts PREFIX/bin/rig and the MuJoCo library in PREFIX/lib. The binary's first run-time
 # search path is <its directory>/../lib (see build.rs), so PREFIX/bin/rig loads
@@ -11,8 +12,13 @@
 # Written for bash 3.2 (macOS's /bin/bash) and later.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+build=1
+if [ "${1:-}" = "--no-build" ]; then
+  build=0
+  shift
+fi
 if [ $# -ne 1 ] || [ -z "$1" ] || [ "${1#-}" != "$1" ]; then
-  echo "usage: install.sh PREFIX   (installs PREFIX/bin/rig and PREFIX/lib/<MuJoCo library>)" >&2
+  echo "usage: install.sh [--no-build] PREFIX   (installs PREFIX/bin/rig and PREFIX/lib/<MuJoCo library>)" >&2
   exit 2
 fi
 mkdir -p "$1"
@@ -24,7 +30,10 @@ case "$(uname -s)" in
   *) lib=libmujoco.so.3.17.0 ;;
 esac
 [ -f "$src/$lib" ] || { echo "install.sh: $src/$lib missing: run ./setup.sh first" >&2; exit 1; }
-(cd "$here" && cargo build --release --bin rig)
+if [ "$build" = 1 ]; then
+  (cd "$here" && cargo build --release --bin rig)
+fi
+[ -x "$here/target/release/rig" ] || { echo "install.sh: $here/target/release/rig missing: run cargo build --release" >&2; exit 1; }
 mkdir -p "$prefix/bin" "$prefix/lib/$(dirname "$lib")"
 # Copy to a temporary name, then rename: a running `rig` is not overwritten in place.
 cp "$here/target/release/rig" "$prefix/bin/.rig.tmp" && mv -f "$prefix/bin/.rig.tmp" "$prefix/bin/rig"

@@ -118,21 +118,23 @@ enum Command {
 /// `rig completions SHELL` and `rig man`: generated from the definitions above.
 fn shell_integration(command: Command) -> Result<i32, RigError> {
     use clap::CommandFactory;
+    use std::io::Write;
     let io = |what: &str, e: std::io::Error| RigError::other(format!("{what}: {e}"));
+    let mut text = Vec::new();
     match command {
-        Command::Completions { shell } => {
-            clap_complete::generate(shell, &mut Cli::command(), "rig", &mut std::io::stdout());
-        }
-        Command::Man { out_dir: None } => {
-            clap_mangen::Man::new(Cli::command()).render(&mut std::io::stdout()).map_err(|e| io("man", e))?;
-        }
+        Command::Completions { shell } => clap_complete::generate(shell, &mut Cli::command(), "rig", &mut text),
+        Command::Man { out_dir: None } => clap_mangen::Man::new(Cli::command()).render(&mut text).map_err(|e| io("man", e))?,
         Command::Man { out_dir: Some(dir) } => {
             std::fs::create_dir_all(&dir).map_err(|e| io(&dir.display().to_string(), e))?;
             clap_mangen::generate_to(Cli::command(), &dir).map_err(|e| io(&dir.display().to_string(), e))?;
         }
         _ => unreachable!("only completions and man"),
     }
-    Ok(0)
+    // A reader that stops early (`rig man | head`) is not an error.
+    match std::io::stdout().write_all(&text) {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(io("stdout", e)),
+        _ => Ok(0),
+    }
 }
 
 #[derive(Args)]

@@ -293,7 +293,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn ids_are_uuids_that_read_back() {
+    fn ids_are_distinct_uuids() {
         let mut ids = Ids { prefix: 0x0123_4567_89ab_cdef, n: 0 };
         let a = ids.next();
         let b = ids.next();
