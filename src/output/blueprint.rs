@@ -300,4 +300,29 @@ mod tests {
         assert_ne!(a.bytes, b.bytes);
         assert_eq!(hyphenated(&a), "01234567-89ab-4def-8000-000000000001");
     }
+
+    /// The layout's entities: the viewport, the panels, 7 time series with their time axis
+    /// and range, 2 cameras, 3 text documents, and every view listed in some container.
+    #[test]
+    fn layout_has_axes_cameras_and_panels() {
+        use rerun::log::Chunk;
+        let input = LayoutInput { instrument_path: "rig/deck/instrument", world_excludes: vec!["rig/x".into()], duration_s: 300.0 };
+        let msgs = default_blueprint(&input).root.to_messages().unwrap();
+        let mut entities = Vec::new();
+        for m in &msgs {
+            if let LogMsg::ArrowMsg(store, arrow) = m {
+                assert_eq!(store.kind(), rerun::StoreKind::Blueprint);
+                entities.push(Chunk::from_arrow_msg(arrow).unwrap().entity_path().to_string().trim_start_matches('/').to_string());
+            }
+        }
+        let count = |suffix: &str| entities.iter().filter(|e| e.starts_with("view/") && e.ends_with(suffix)).count();
+        assert_eq!(count("/TimeAxis"), 7, "{entities:?}");
+        assert_eq!(count("/VisibleTimeRanges"), 7);
+        assert_eq!(count("/EyeControls3D"), 2);
+        assert_eq!(count("/ViewContents"), 7 + 2 + 3);
+        for e in ["viewport", "blueprint_panel", "selection_panel", "time_panel"] {
+            assert!(entities.iter().any(|x| x == e), "no {e}: {entities:?}");
+        }
+        assert_eq!(entities.iter().filter(|e| e.starts_with("container/")).count(), 4, "{entities:?}");
+    }
 }
