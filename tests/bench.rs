@@ -20,7 +20,7 @@ fn positive_finite(v: &Value, what: &str) -> f64 {
 /// top-level ratio keys the issue names.
 #[test]
 fn bench_json_has_required_keys_with_positive_finite_values() {
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_rig"))
+    let out = common::rig_cmd()
         .args(["bench", "--json", "--reps", "1", "--duration-s", &SHORT_S.to_string()])
         .output()
         .expect("rig runs");
@@ -80,7 +80,7 @@ fn bench_rejects_bad_duration() {
     assert!(bench::with_duration(&base, f64::NAN).is_err());
     // settle_s = 30 s: a 20 s run would leave nothing to estimate.
     assert!(bench::with_duration(&base, 20.0).is_err());
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_rig"))
+    let out = common::rig_cmd()
         .args(["bench", "--duration-s", "-1"])
         .output()
         .expect("rig runs");

@@ -3,17 +3,15 @@
 //! an existing output is not clobbered by bad input; repeated runs give identical numbers.
 
 mod common;
-use common::{out_dir, repo};
+use common::{out_dir, read_json, repo};
 use gyro_rig::output::record;
 use serde_json::Value;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output, Stdio};
+use std::process::{Output, Stdio};
 use std::time::{Duration, Instant};
 
-const RIG: &str = env!("CARGO_BIN_EXE_rig");
-
 fn rig(args: &[&str]) -> Output {
-    Command::new(RIG).args(args).output().expect("rig starts")
+    common::rig_cmd().args(args).output().expect("rig starts")
 }
 
 fn stderr(o: &Output) -> String {
@@ -40,10 +38,6 @@ fn run_outputs(name: &str) -> Vec<String> {
         .collect();
     v.sort();
     v
-}
-
-fn read_json(path: &Path) -> Value {
-    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
 }
 
 /// A scenario file in a scratch directory.
@@ -217,7 +211,7 @@ fn undamped_nutation_under_positional_correction_diverges_with_exit_3() {
 /// flushed, renamed and decodable, no temporary file left.
 fn interrupt_with(sig: i32, name: &str) {
     let dir = out_dir(name);
-    let child = Command::new(RIG)
+    let child = common::rig_cmd()
         .args([
             "run", "--scenario", &phase0(), "--out", dir.to_str().unwrap(),
             "--set", &format!("name={name}"), "--set", "sim.duration_s=100000", "--set", "sim.settle_s=5",

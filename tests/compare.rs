@@ -52,20 +52,19 @@ fn compare_rows_are_consistent() {
 /// form names the three models; `rig analytic` prints the closed forms (Schuler period).
 #[test]
 fn cli_compare_and_analytic() {
-    let rig = env!("CARGO_BIN_EXE_rig");
     let scen = common::repo("scenarios/paper-positional-phase90.toml");
     let short = ["--set", "sim.duration_s=100", "--set", "sim.settle_s=10"];
-    let out = std::process::Command::new(rig).args(["compare", "--scenario"]).arg(&scen).args(short).arg("--json").output().unwrap();
+    let out = common::rig_cmd().args(["compare", "--scenario"]).arg(&scen).args(short).arg("--json").output().unwrap();
     assert!(out.status.success());
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("one JSON object");
     for k in ["closed_form", "simplified", "multibody"] {
         assert!(v[k]["drift_deg_per_h"].is_number() && v[k]["tilt_amplitude_deg"].is_number(), "{k}: {v}");
     }
     assert!(rel(v["closed_form"]["drift_deg_per_h"].as_f64().unwrap(), -0.5204) < 1e-3);
-    let out = std::process::Command::new(rig).args(["compare", "--scenario"]).arg(&scen).args(short).output().unwrap();
+    let out = common::rig_cmd().args(["compare", "--scenario"]).arg(&scen).args(short).output().unwrap();
     let table = String::from_utf8(out.stdout).unwrap();
     assert!(table.contains("closed form") && table.contains("simplified") && table.contains("multibody"), "{table}");
-    let out = std::process::Command::new(rig).args(["analytic", "--scenario"]).arg(&scen).output().unwrap();
+    let out = common::rig_cmd().args(["analytic", "--scenario"]).arg(&scen).output().unwrap();
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert!(rel(v["schuler_period_min"].as_f64().unwrap(), 84.39) < 1e-3);
     assert!(rel(v["gamma1_deg"].as_f64().unwrap(), 84.29) < 1e-3, "γ₁ = atan(σ/ε) = 84.29°");

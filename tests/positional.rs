@@ -141,7 +141,7 @@ fn nutation_decays_with_model_damping() {
 #[test]
 fn cli_run_json_prints_one_object_and_a_valid_recording() {
     let dir = common::out_dir("cli-run-json");
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_rig"))
+    let out = common::rig_cmd()
         .args(["run", "--scenario"])
         .arg(common::repo("scenarios/paper-positional-phase0.toml"))
         .args(["--json", "--out"])

@@ -82,10 +82,9 @@ fn assert_svg(path: &std::path::Path) {
 /// for a 2-D grid; `rig sweep merge` rebuilds them from shard directories.
 #[test]
 fn cli_writes_csv_json_and_plots() {
-    let rig = env!("CARGO_BIN_EXE_rig");
     let scen = repo("scenarios/paper-positional-phase0.toml");
     let d1 = out_dir("sweep-1d");
-    let st = std::process::Command::new(rig)
+    let st = common::rig_cmd()
         .args(["sweep", "--scenario"])
         .arg(&scen)
         .args(["--set", "sim.duration_s=40", "--set", "sim.settle_s=5"])
@@ -102,7 +101,7 @@ fn cli_writes_csv_json_and_plots() {
 
     let (sa, sb, merged) = (out_dir("sweep-2d-a"), out_dir("sweep-2d-b"), out_dir("sweep-2d-merged"));
     for (shard, dir) in [("1/2", &sa), ("2/2", &sb)] {
-        let st = std::process::Command::new(rig)
+        let st = common::rig_cmd()
             .args(["sweep", "--scenario"])
             .arg(&scen)
             .args(["--set", "sim.duration_s=40", "--set", "sim.settle_s=5"])
@@ -115,7 +114,7 @@ fn cli_writes_csv_json_and_plots() {
         let v: serde_json::Value = serde_json::from_slice(&st.stdout).expect("--json prints one JSON object");
         assert_eq!(v["rows"].as_array().unwrap().len(), 2);
     }
-    let st = std::process::Command::new(rig).args(["sweep", "merge"]).arg(&sa).arg(&sb).arg("--out").arg(&merged).status().unwrap();
+    let st = common::rig_cmd().args(["sweep", "merge"]).arg(&sa).arg(&sb).arg("--out").arg(&merged).status().unwrap();
     assert!(st.success());
     assert_eq!(std::fs::read_to_string(merged.join("sweep.csv")).unwrap().lines().count(), 5);
     assert_png(&merged.join("sweep-drift-multibody.png"));
@@ -127,7 +126,7 @@ fn cli_writes_csv_json_and_plots() {
 #[test]
 fn run_writes_azimuth_and_tilt_plots() {
     let d = out_dir("run-plots");
-    let st = std::process::Command::new(env!("CARGO_BIN_EXE_rig"))
+    let st = common::rig_cmd()
         .args(["run", "--scenario"])
         .arg(repo("scenarios/paper-positional-phase0.toml"))
         .args(["--set", "sim.duration_s=40", "--set", "sim.settle_s=5", "--no-record", "--json", "--out"])

@@ -32,3 +32,13 @@ pub fn out_dir(name: &str) -> PathBuf {
     std::fs::create_dir_all(&d).unwrap();
     d
 }
+
+/// The `rig` binary of this build, ready for arguments.
+pub fn rig_cmd() -> std::process::Command {
+    std::process::Command::new(env!("CARGO_BIN_EXE_rig"))
+}
+
+/// A JSON file, parsed.
+pub fn read_json(path: &std::path::Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
