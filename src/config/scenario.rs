@@ -343,14 +343,14 @@ impl Scenario {
     /// pendulum, servos) and for the scenario's own rates (rolling σ, correction ε, √(k_i/H)).
     /// The message names the key, its value, the bound and the largest safe timestep.
     pub fn check_timestep(&self, model_modes: &[(&str, f64)]) -> Result<(), String> {
-        let c = &self.correction;
+        let (eps, kappa) = self.correction.specific_gains();
         let mut modes: Vec<(&str, f64)> = model_modes.to_vec();
         modes.push(("rolling frequency σ (motion.frequency_rad_s)", self.motion.frequency_rad_s));
-        if c.mode != Mode::None {
-            modes.push(("correction rate ε (correction.epsilon_per_s)", c.epsilon_per_s));
+        if eps > 0.0 {
+            modes.push(("correction rate ε (correction.epsilon_per_s)", eps));
         }
-        if c.mode.has_integrator() {
-            modes.push(("integral loop √(k_i/H) (correction.integral_gain)", c.integral_gain.per_s2().sqrt()));
+        if kappa > 0.0 {
+            modes.push(("integral loop √(k_i/H) (correction.integral_gain)", kappa.sqrt()));
         }
         let dt = self.sim.timestep_s;
         if let Some((name, w)) = modes.iter().find(|(_, w)| !w.is_finite()) {
@@ -429,6 +429,17 @@ impl Sim {
 }
 
 impl Correction {
+    /// (ε, κ): the law's specific gains ε = k/H (1/s) and κ = k_i/H (1/s²) — positional κ = 0,
+    /// integral ε = 0, integral-positional both, none neither (docs/physics.md#the-correction-loop).
+    pub fn specific_gains(&self) -> (f64, f64) {
+        match self.mode {
+            Mode::None => (0.0, 0.0),
+            Mode::Positional => (self.epsilon_per_s, 0.0),
+            Mode::IntegralPositional => (self.epsilon_per_s, self.integral_gain.per_s2()),
+            Mode::Integral => (0.0, self.integral_gain.per_s2()),
+        }
+    }
+
     fn validate(&self) -> Result<(), String> {
         non_negative("correction.epsilon_per_s", self.epsilon_per_s)?;
         non_negative("correction.integral_gain", self.integral_gain.per_s2())
@@ -632,6 +643,17 @@ mod tests {
         for bad in ["noequals", "=3", "a..b=1", "sim.duration_s="] {
             assert!(load("", &[bad]).is_err(), "{bad}");
         }
+    }
+
+    /// The timestep bound counts only the rates the law uses: ε is no mode of the integral
+    /// loop (k = 0), so a large epsilon_per_s does not reject it; the positional loop is bound.
+    #[test]
+    fn timestep_bound_counts_the_laws_own_rates() {
+        let integral = load("", &["correction.mode=integral", "correction.epsilon_per_s=300"]).unwrap();
+        assert!(integral.check_timestep(&[]).is_ok());
+        let positional = load("", &["correction.epsilon_per_s=300"]).unwrap();
+        let e = positional.check_timestep(&[]).unwrap_err();
+        assert!(e.contains("correction.epsilon_per_s") && e.contains("sim.timestep_s"), "{e}");
     }
 
     /// The name is a safe file stem.

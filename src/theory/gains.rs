@@ -8,16 +8,12 @@
 //! −H·V_N/R, so it measures the North speed: `V̂_N = R·κ·∫s dt` (see `docs/physics.md`).
 
 use crate::base::units::EARTH_RADIUS_M;
-use crate::config::scenario::{Correction, Mode};
+use crate::config::scenario::Correction;
 
-/// (ε, κ) of a scenario's correction: ε = k/H in 1/s, κ = k_i/H in 1/s².
+/// (ε, κ) of a scenario's correction: ε = k/H in 1/s, κ = k_i/H in 1/s² (the mapping lives
+/// with the keys, [`Correction::specific_gains`]).
 pub fn specific_gains(c: &Correction) -> (f64, f64) {
-    match c.mode {
-        Mode::None => (0.0, 0.0),
-        Mode::Positional => (c.epsilon_per_s, 0.0),
-        Mode::IntegralPositional => (c.epsilon_per_s, c.integral_gain.per_s2()),
-        Mode::Integral => (0.0, c.integral_gain.per_s2()),
-    }
+    c.specific_gains()
 }
 
 /// North speed measured by an integrator state `∫s dt` (rad·s): `V̂_N = R·κ·∫s dt` (m/s).
@@ -35,7 +31,7 @@ pub fn integral_for_velocity_rad_s(kappa_per_s2: f64, north_speed_m_s: f64) -> f
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::config::scenario::IntegralGain;
+    use crate::config::scenario::{IntegralGain, Mode};
 
     fn correction(mode: Mode) -> Correction {
         Correction { mode, epsilon_per_s: 0.2, integral_gain: IntegralGain::PerS2(3e-6), ..Correction::default() }
