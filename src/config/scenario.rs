@@ -526,9 +526,9 @@ pub fn num(v: f64) -> String {
     if v == 0.0 || !v.is_finite() || (1e-4..1e6).contains(&v.abs()) { format!("{v}") } else { format!("{v:e}") }
 }
 
-/// `v` with `decimals` decimals below 1e6 in magnitude, else as [`num`].
+/// `v` with `decimals` decimals below 1e6 in magnitude, else in exponent form with as many.
 pub fn fixed(v: f64, decimals: usize) -> String {
-    if v.abs() < 1e6 { format!("{v:.decimals$}") } else { num(v) }
+    if v.abs() < 1e6 || !v.is_finite() { format!("{v:.decimals$}") } else { format!("{v:.decimals$e}") }
 }
 
 /// Upper bound on ω·dt for the fastest mode of the loop (nutation by default).
@@ -695,7 +695,7 @@ mod tests {
         assert_eq!(num(0.0), "0");
         assert_eq!(num(f64::INFINITY), "inf");
         assert_eq!(fixed(1.251, 4), "1.2510");
-        assert_eq!(fixed(3e20, 4), "3e20");
+        assert_eq!(fixed(3.00004e20, 4), "3.0000e20");
     }
 
     /// A huge value gives a one-line message, not a number of 300 digits.
@@ -707,6 +707,6 @@ mod tests {
         let e = load("[sim]\ntimestep_s = 1e300\n", &[]).unwrap_err().to_string();
         assert!(e.contains("sim.timestep_s = 1e300 exceeds sim.duration_s = 300"), "{e}");
         let e = Scenario::default().check_timestep(&[("rotor's nutation ω_n", 1e300)]).unwrap_err();
-        assert!(e.contains("ω_n = 1e300 rad/s: ω·dt = 2e297 exceeds 0.5"), "{e}");
+        assert!(e.contains("ω_n = 1.0000e300 rad/s: ω·dt = 2.0000e297 exceeds 0.5"), "{e}");
     }
 }
