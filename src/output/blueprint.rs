@@ -31,11 +31,16 @@ pub const TIMELINE: &str = "sim_time";
 /// last tick label is not clipped.
 const TIME_AXIS_MARGIN: f64 = 0.02;
 
-/// World camera (m, level frame at the rolling centre, z up): from the starboard side, a little
-/// aft and above the deck, looking at the middle of the mast, so the whole deck (3 m × 6 m,
-/// bow to the right) and the instrument 2 m up are in view.
-const WORLD_EYE_M: [f32; 3] = [5.4, -0.9, 3.1];
-const WORLD_TARGET_M: [f32; 3] = [0.0, 0.3, 0.7];
+/// World camera (m, level frame at the rolling centre, z up), for an instrument `offset_m`
+/// above the rolling centre: from the starboard side, a little aft and above the deck,
+/// looking at a third of the way up the mast, so the whole deck (3 m × 6 m, bow to the
+/// right) and the instrument are in view; moved back in proportion for masts above 3 m.
+fn world_camera(offset_m: f64) -> ([f32; 3], [f32; 3]) {
+    let scale = (offset_m.abs() / 3.0).max(1.0) as f32;
+    let target = [0.0, 0.3, 0.35 * offset_m as f32];
+    let eye = [target[0] + 5.4 * scale, target[1] - 1.2 * scale, target[2] + 2.4 * scale];
+    (eye, target)
+}
 /// Instrument camera (m, case frame): 0.27 m from the gimbal centre, from the starboard
 /// quarter and a little above, so the ±0.075 m gimbal fills the view and the arrows (H along
 /// the bow axis, the apparent vertical along the deck normal) and their labels stand apart.
@@ -69,6 +74,8 @@ pub struct LayoutInput<'a> {
     pub world_excludes: Vec<String>,
     /// Simulated duration (s): the time axes span [0, duration].
     pub duration_s: f64,
+    /// Height of the gimbal centre above the rolling centre (m), to frame the world view.
+    pub offset_m: f64,
 }
 
 fn time_series(title: &str, subtree: &str, duration_s: f64, legend: bpc::Corner2D) -> Part {
@@ -130,7 +137,8 @@ pub fn default_blueprint(input: &LayoutInput) -> Layout {
     use bpc::ContainerKind::{Horizontal, Tabs, Vertical};
     use bpc::Corner2D::{LeftBottom, RightTop};
     let d = input.duration_s;
-    let world = spatial("rig (world, z up)", "/rig", &input.world_excludes, WORLD_EYE_M, WORLD_TARGET_M);
+    let (eye, target) = world_camera(input.offset_m);
+    let world = spatial("rig (world, z up)", "/rig", &input.world_excludes, eye, target);
     let instrument =
         spatial("instrument, seen from its case (red: H, true scale)", input.instrument_path, &[], INSTRUMENT_EYE_M, [0.0; 3]);
     let others = container(
@@ -306,7 +314,7 @@ mod tests {
     #[test]
     fn layout_has_axes_cameras_and_panels() {
         use rerun::log::Chunk;
-        let input = LayoutInput { instrument_path: "rig/deck/instrument", world_excludes: vec!["rig/x".into()], duration_s: 300.0 };
+        let input = LayoutInput { instrument_path: "rig/deck/instrument", world_excludes: vec!["rig/x".into()], duration_s: 300.0, offset_m: 2.0 };
         let msgs = default_blueprint(&input).root.to_messages().unwrap();
         let mut entities = Vec::new();
         for m in &msgs {

@@ -203,6 +203,7 @@ impl Recorder {
                 .flatten()
                 .collect(),
             duration_s: scenario.sim.duration_s,
+            offset_m: scenario.motion.offset_m,
         });
         let (stream, file) = open_stream(&scenario.name, dir, live, &layout)?;
         let every = ((scenario.sim.record_hz / scenario.sim.transform_hz).round() as usize).max(1);
