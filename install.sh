@@ -2,7 +2,8 @@
 # Installs `rig` so that it runs without this checkout:
 #
 #   ./install.sh PREFIX             e.g. ./install.sh ~/.local   (then ~/.local/bin on PATH)
-#   ./install.sh --no-build PREFIX  install target/release/rig as it is
+#   ./install.sh --no-build PREFIX  install target/release/rig as it is (under $CARGO_TARGET_DIR
+#                                   if that is set)
 #
 # puts PREFIX/bin/rig and the MuJoCo library in PREFIX/lib. The binary's first run-time
 # search path is <its directory>/../lib (see build.rs), so PREFIX/bin/rig loads
@@ -33,10 +34,11 @@ esac
 if [ "$build" = 1 ]; then
   (cd "$here" && cargo build --release --bin rig)
 fi
-[ -x "$here/target/release/rig" ] || { echo "install.sh: $here/target/release/rig missing: run cargo build --release" >&2; exit 1; }
+binary="${CARGO_TARGET_DIR:-$here/target}/release/rig"
+[ -x "$binary" ] || { echo "install.sh: $binary missing: run cargo build --release" >&2; exit 1; }
 mkdir -p "$prefix/bin" "$prefix/lib/$(dirname "$lib")"
 # Copy to a temporary name, then rename: a running `rig` is not overwritten in place.
-cp "$here/target/release/rig" "$prefix/bin/.rig.tmp" && mv -f "$prefix/bin/.rig.tmp" "$prefix/bin/rig"
+cp "$binary" "$prefix/bin/.rig.tmp" && mv -f "$prefix/bin/.rig.tmp" "$prefix/bin/rig"
 cp "$src/$lib" "$prefix/lib/$lib.tmp" && mv -f "$prefix/lib/$lib.tmp" "$prefix/lib/$lib"
 echo "install.sh: installed $prefix/bin/rig (MuJoCo in $prefix/lib)" >&2
 case ":$PATH:" in
