@@ -98,6 +98,7 @@ const MODEL_ERROR_BUF_LEN: usize = 8192;
 /// Loads the MJCF file at `path` (None: the built-in model) and compiles it. On failure the
 /// error is MuJoCo's complete message, read from `mj_loadXML` with a large buffer.
 pub fn load_model(path: Option<&str>) -> Result<MjModel, String> {
+    crate::physics::messages::install();
     let loaded = match path {
         Some(p) => MjModel::from_xml(p),
         None => MjModel::from_xml_string(BUILTIN_MODEL),
@@ -144,7 +145,6 @@ fn find(model: &MjModel, kind: MjtObjBase, what: &str, name: &str, origin: &str)
 impl Plant {
     /// Loads the scenario's model and applies its parameters.
     pub fn new(scenario: &Scenario) -> Result<Plant, RigError> {
-        crate::physics::messages::install();
         let path = scenario.sim.model_path.as_deref();
         let origin = path.unwrap_or(BUILTIN_MODEL_NAME).to_string();
         let model = load_model(path).map_err(|e| RigError::input(format!("model {origin}: {e}")))?;
