@@ -41,6 +41,7 @@ fn world_camera(offset_m: f64) -> ([f32; 3], [f32; 3]) {
     let eye = [target[0] + 5.4 * scale, target[1] - 1.2 * scale, target[2] + 2.4 * scale];
     (eye, target)
 }
+
 /// Instrument camera (m, case frame): 0.27 m from the gimbal centre, from the starboard
 /// quarter and a little above, so the ±0.075 m gimbal fills the view and the arrows (H along
 /// the bow axis, the apparent vertical along the deck normal) and their labels stand apart.
