@@ -343,18 +343,18 @@ impl Scenario {
     /// pendulum, servos) and for the scenario's own rates (rolling σ, correction ε, √(k_i/H)).
     /// The message names the key, its value, the bound and the largest safe timestep.
     pub fn check_timestep(&self, model_modes: &[(&str, f64)]) -> Result<(), String> {
-        let c = &self.correction;
+        let (eps, kappa) = self.correction.specific_gains();
         let mut modes: Vec<(&str, f64)> = model_modes.to_vec();
         modes.push(("rolling frequency σ (motion.frequency_rad_s)", self.motion.frequency_rad_s));
-        if c.mode != Mode::None {
-            modes.push(("correction rate ε (correction.epsilon_per_s)", c.epsilon_per_s));
+        if eps > 0.0 {
+            modes.push(("correction rate ε (correction.epsilon_per_s)", eps));
         }
-        if c.mode.has_integrator() {
-            modes.push(("integral loop √(k_i/H) (correction.integral_gain)", c.integral_gain.per_s2().sqrt()));
+        if kappa > 0.0 {
+            modes.push(("integral loop √(k_i/H) (correction.integral_gain)", kappa.sqrt()));
         }
         let dt = self.sim.timestep_s;
         if let Some((name, w)) = modes.iter().find(|(_, w)| !w.is_finite()) {
-            return Err(format!("the {name} = {w} rad/s is not finite: check the [gyro] and model parameters"));
+            return Err(format!("the {name} = {} rad/s is not finite: check the [gyro] and model parameters", num(*w)));
         }
         let (name, w) = modes.into_iter().fold(("", 0.0f64), |best, m| if m.1 > best.1 { m } else { best });
         if w * dt > MAX_OMEGA_DT {
@@ -363,9 +363,11 @@ impl Scenario {
             let scale = 10f64.powf(safe.log10().floor() - 1.0);
             let suggest = (safe / scale).floor() * scale;
             return Err(format!(
-                "sim.timestep_s = {dt} is too coarse for the {name} = {w:.4} rad/s: ω·dt = {:.4} exceeds {MAX_OMEGA_DT} \
+                "sim.timestep_s = {} is too coarse for the {name} = {} rad/s: ω·dt = {} exceeds {MAX_OMEGA_DT} \
                  (RK4 accuracy bound); the largest safe timestep is {safe:.4e} s, e.g. sim.timestep_s = {suggest:.2e}",
-                w * dt
+                num(dt),
+                fixed(w, 4),
+                fixed(w * dt, 4)
             ));
         }
         Ok(())
@@ -374,15 +376,15 @@ impl Scenario {
 
 /// `v` itself when finite, else a message naming the key.
 fn finite(key: &str, v: f64) -> Result<f64, String> {
-    if v.is_finite() { Ok(v) } else { Err(format!("{key} = {v} is not a finite number")) }
+    if v.is_finite() { Ok(v) } else { Err(format!("{key} = {} is not a finite number", num(v))) }
 }
 
 fn positive(key: &str, v: f64) -> Result<(), String> {
-    if finite(key, v)? > 0.0 { Ok(()) } else { Err(format!("{key} = {v} must be > 0")) }
+    if finite(key, v)? > 0.0 { Ok(()) } else { Err(format!("{key} = {} must be > 0", num(v))) }
 }
 
 fn non_negative(key: &str, v: f64) -> Result<(), String> {
-    if finite(key, v)? >= 0.0 { Ok(()) } else { Err(format!("{key} = {v} must be ≥ 0")) }
+    if finite(key, v)? >= 0.0 { Ok(()) } else { Err(format!("{key} = {} must be ≥ 0", num(v))) }
 }
 
 impl Sim {
@@ -391,15 +393,15 @@ impl Sim {
         positive("sim.duration_s", s.duration_s)?;
         positive("sim.timestep_s", s.timestep_s)?;
         if s.timestep_s > s.duration_s {
-            return Err(format!("sim.timestep_s = {} exceeds sim.duration_s = {}", s.timestep_s, s.duration_s));
+            return Err(format!("sim.timestep_s = {} exceeds sim.duration_s = {}", num(s.timestep_s), num(s.duration_s)));
         }
         positive("sim.record_hz", s.record_hz)?;
         if 1.0 / s.record_hz < s.timestep_s {
             return Err(format!(
                 "sim.record_hz = {} is faster than the timestep allows (at most {} Hz for sim.timestep_s = {})",
-                s.record_hz,
-                1.0 / s.timestep_s,
-                s.timestep_s
+                num(s.record_hz),
+                num(1.0 / s.timestep_s),
+                num(s.timestep_s)
             ));
         }
         positive("sim.transform_hz", s.transform_hz)?;
@@ -407,7 +409,8 @@ impl Sim {
         if s.settle_s >= s.duration_s {
             return Err(format!(
                 "sim.settle_s = {} must be < sim.duration_s = {} (nothing would be left to estimate)",
-                s.settle_s, s.duration_s
+                num(s.settle_s),
+                num(s.duration_s)
             ));
         }
         let samples = s.duration_s * s.record_hz;
@@ -415,7 +418,8 @@ impl Sim {
             return Err(format!(
                 "sim.duration_s × sim.record_hz = {} × {} = {samples:.3e} observation samples exceeds {MAX_SAMPLES:e} \
                  (each sample is kept in memory, ≈ 200 bytes): shorten the run or lower sim.record_hz",
-                s.duration_s, s.record_hz
+                num(s.duration_s),
+                num(s.record_hz)
             ));
         }
         positive("sim.max_tilt_deg", s.max_tilt_deg)?;
@@ -429,6 +433,17 @@ impl Sim {
 }
 
 impl Correction {
+    /// (ε, κ): the law's specific gains ε = k/H (1/s) and κ = k_i/H (1/s²) — positional κ = 0,
+    /// integral ε = 0, integral-positional both, none neither (docs/physics.md#the-correction-loop).
+    pub fn specific_gains(&self) -> (f64, f64) {
+        match self.mode {
+            Mode::None => (0.0, 0.0),
+            Mode::Positional => (self.epsilon_per_s, 0.0),
+            Mode::IntegralPositional => (self.epsilon_per_s, self.integral_gain.per_s2()),
+            Mode::Integral => (0.0, self.integral_gain.per_s2()),
+        }
+    }
+
     fn validate(&self) -> Result<(), String> {
         non_negative("correction.epsilon_per_s", self.epsilon_per_s)?;
         non_negative("correction.integral_gain", self.integral_gain.per_s2())
@@ -442,7 +457,7 @@ impl Motion {
         non_negative("motion.roll_amplitude_deg", m.roll_amplitude_deg)?;
         for (key, v) in [("motion.pitch_amplitude_deg", m.pitch_amplitude_deg), ("motion.roll_amplitude_deg", m.roll_amplitude_deg)] {
             if v >= 80.0 {
-                return Err(format!("{key} = {v} must be within [0, 80) (the deck angles' gimbal-lock margin)"));
+                return Err(format!("{key} = {} must be within [0, 80) (the deck angles' gimbal-lock margin)", num(v)));
             }
         }
         non_negative("motion.frequency_rad_s", m.frequency_rad_s)?;
@@ -460,7 +475,7 @@ impl Vehicle {
         finite("vehicle.speed_m_s", self.speed_m_s)?;
         let lat = finite("vehicle.latitude_deg", self.latitude_deg)?;
         if !(-90.0..=90.0).contains(&lat) {
-            return Err(format!("vehicle.latitude_deg = {lat} must be within [-90, 90]"));
+            return Err(format!("vehicle.latitude_deg = {} must be within [-90, 90]", num(lat)));
         }
         let mut last_t = f64::NEG_INFINITY;
         for (i, seg) in self.profile.iter().enumerate() {
@@ -468,7 +483,8 @@ impl Vehicle {
             finite(&format!("vehicle.profile[{i}].accel_m_s2"), seg.accel_m_s2)?;
             if t < 0.0 || t <= last_t {
                 return Err(format!(
-                    "vehicle.profile[{i}].t_s = {t} must be ≥ 0 and later than the previous segment's"
+                    "vehicle.profile[{i}].t_s = {} must be ≥ 0 and later than the previous segment's",
+                    num(t)
                 ));
             }
             last_t = t;
@@ -497,10 +513,22 @@ impl Gyro {
         }
         finite("gyro.nutation_kick_rad_s", g.nutation_kick_rad_s)?;
         if !(finite("gyro.initial_tilt_deg", g.initial_tilt_deg)?.abs() < 45.0) {
-            return Err(format!("gyro.initial_tilt_deg = {} must be within (-45, 45)", g.initial_tilt_deg));
+            return Err(format!("gyro.initial_tilt_deg = {} must be within (-45, 45)", num(g.initial_tilt_deg)));
         }
         Ok(())
     }
+}
+
+/// A number for a message, compact at any magnitude: as Rust writes it (the shortest form that
+/// reads back to the same value: `0.002`, `2500`, `2.8648`) within 1e-4 ≤ |v| < 1e6, in
+/// exponent form outside (`1e300`, `-2.5e-9`), so that no value prints hundreds of digits.
+pub fn num(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() || (1e-4..1e6).contains(&v.abs()) { format!("{v}") } else { format!("{v:e}") }
+}
+
+/// `v` with `decimals` decimals below 1e6 in magnitude, else in exponent form with as many.
+pub fn fixed(v: f64, decimals: usize) -> String {
+    if v.abs() < 1e6 || !v.is_finite() { format!("{v:.decimals$}") } else { format!("{v:.decimals$e}") }
 }
 
 /// Upper bound on ω·dt for the fastest mode of the loop (nutation by default).
@@ -621,4 +649,89 @@ pub fn apply_set(doc: &mut toml::Table, set: &str) -> Result<(), RigError> {
     }
     table.insert(last.to_string(), value);
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn load(text: &str, sets: &[&str]) -> Result<Scenario, RigError> {
+        let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+        Scenario::from_toml(text, "test.toml", &sets)
+    }
+
+    /// An empty file is the documented defaults; `--set` reaches nested keys and takes TOML
+    /// values, a bare word as a string.
+    #[test]
+    fn defaults_and_overrides() {
+        assert_eq!(load("", &[]).unwrap(), Scenario::default());
+        let s = load("", &["motion.roll_phase_deg=90", "sensor.kind=pendulum", "correction.integral_gain=2e-6"]).unwrap();
+        assert_eq!(s.motion.roll_phase_deg, 90.0);
+        assert_eq!(s.sensor.kind, SensorKind::Pendulum);
+        assert_eq!(s.correction.integral_gain, IntegralGain::PerS2(2e-6));
+    }
+
+    /// Bad input names the origin, the key and the allowed range.
+    #[test]
+    fn messages_name_key_and_range() {
+        let e = load("[vehicle]\nlatitude_deg = 95\n", &[]).unwrap_err().to_string();
+        assert!(e.contains("test.toml") && e.contains("vehicle.latitude_deg = 95") && e.contains("[-90, 90]"), "{e}");
+        let e = load("", &["motion.pitch_amplitude_deg=85"]).unwrap_err().to_string();
+        assert!(e.contains("motion.pitch_amplitude_deg") && e.contains("[0, 80)"), "{e}");
+        let e = load("[sim]\nduration = 3\n", &[]).unwrap_err().to_string();
+        assert!(e.contains("duration"), "unknown key named: {e}");
+        let e = load("[sim\n", &[]).unwrap_err().to_string();
+        assert!(e.contains("test.toml:1:"), "line of a syntax error: {e}");
+        for bad in ["noequals", "=3", "a..b=1", "sim.duration_s="] {
+            assert!(load("", &[bad]).is_err(), "{bad}");
+        }
+    }
+
+    /// The timestep bound counts only the rates the law uses: ε is no mode of the integral
+    /// loop (k = 0), so a large epsilon_per_s does not reject it; the positional loop is bound.
+    #[test]
+    fn timestep_bound_counts_the_laws_own_rates() {
+        let integral = load("", &["correction.mode=integral", "correction.epsilon_per_s=300"]).unwrap();
+        assert!(integral.check_timestep(&[]).is_ok());
+        let positional = load("", &["correction.epsilon_per_s=300"]).unwrap();
+        let e = positional.check_timestep(&[]).unwrap_err();
+        assert!(e.contains("correction.epsilon_per_s") && e.contains("sim.timestep_s"), "{e}");
+    }
+
+    /// The name is a safe file stem.
+    #[test]
+    fn names_are_file_stems() {
+        for ok in ["paper-integral", "a.b_c-1"] {
+            assert!(check_name(ok).is_ok(), "{ok}");
+        }
+        for bad in ["", ".hidden", "a/b", "a b", &"x".repeat(101)] {
+            assert!(check_name(bad).is_err(), "{bad:?}");
+        }
+    }
+
+    #[test]
+    fn numbers_in_messages_are_compact() {
+        assert_eq!(num(1e300), "1e300");
+        assert_eq!(num(-2.5e-9), "-2.5e-9");
+        assert_eq!(num(1.23456789e8), "1.23456789e8");
+        assert_eq!(num(0.002), "0.002");
+        assert_eq!(num(2500.0), "2500");
+        assert_eq!(num(2.8648), "2.8648");
+        assert_eq!(num(0.0), "0");
+        assert_eq!(num(f64::INFINITY), "inf");
+        assert_eq!(fixed(1.251, 4), "1.2510");
+        assert_eq!(fixed(3.00004e20, 4), "3.0000e20");
+    }
+
+    /// A huge value gives a one-line message, not a number of 300 digits.
+    #[test]
+    fn a_huge_value_gives_a_short_message() {
+        let e = load("[sim]\nduration_s = 1e300\n", &[]).unwrap_err().to_string();
+        assert!(e.contains("sim.duration_s × sim.record_hz = 1e300 × 50"), "{e}");
+        assert!(e.len() < 300, "{} characters: {e}", e.len());
+        let e = load("[sim]\ntimestep_s = 1e300\n", &[]).unwrap_err().to_string();
+        assert!(e.contains("sim.timestep_s = 1e300 exceeds sim.duration_s = 300"), "{e}");
+        let e = Scenario::default().check_timestep(&[("rotor's nutation ω_n", 1e300)]).unwrap_err();
+        assert!(e.contains("ω_n = 1.0000e300 rad/s: ω·dt = 2.0000e297 exceeds 0.5"), "{e}");
+    }
 }

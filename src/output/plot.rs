@@ -442,4 +442,17 @@ mod tests {
         assert_eq!(tick(-0.0004), "-4.00e-4");
         assert_eq!(tick(1.5e6), "1.50e6");
     }
+
+    /// The envelope keeps every bin's extremes, in time order, and passes short series through.
+    #[test]
+    fn envelope_keeps_extremes() {
+        let pts: Vec<(f64, f64)> = (0..10_000).map(|i| (i as f64, (i as f64 * 0.37).sin())).collect();
+        let env = min_max_envelope(&pts, 100);
+        assert!(env.len() <= 200);
+        assert!(env.windows(2).all(|w| w[0].0 <= w[1].0), "time order");
+        let (lo, hi) = env.iter().fold((f64::MAX, f64::MIN), |(l, h), p| (l.min(p.1), h.max(p.1)));
+        let (tlo, thi) = pts.iter().fold((f64::MAX, f64::MIN), |(l, h), p| (l.min(p.1), h.max(p.1)));
+        assert_eq!((lo, hi), (tlo, thi));
+        assert_eq!(min_max_envelope(&pts[..50], 100), pts[..50].to_vec());
+    }
 }

@@ -208,7 +208,7 @@ fn groups(sensor: SensorKind) -> Vec<Group> {
         // same series times a constant (NaN without an integrator), so it is logged once.
         g(VELOCITY, "north_m_s", vec![
             line("integrator state as V̂_N = R·(k_i/H)·∫s dt", [40, 160, 90], |o, _| o.velocity_estimate_m_s),
-            line("true V_N", [30, 30, 30], |o, _| o.true_speed_m_s),
+            line("true V_N", [220, 220, 220], |o, _| o.true_speed_m_s),
         ]),
         g(DECK, "attitude_deg", vec![
             line("pitch θ (bow up)", [70, 130, 180], |o, _| deg(o.pitch_rad)),
@@ -265,7 +265,12 @@ struct Opened {
 /// Sets up the sinks: the file under `dir` (if any) and the live viewer (if any). A malformed
 /// URL or a viewer that cannot be started is bad input; a viewer that is not listening costs a
 /// warning and the run goes on without it.
-fn open_stream(name: &str, dir: Option<&Path>, live: Option<&Live>, blueprint: rerun::blueprint::Blueprint) -> Result<Opened, RigError> {
+fn open_stream(
+    name: &str,
+    dir: Option<&Path>,
+    live: Option<&Live>,
+    layout: &crate::output::blueprint::Layout,
+) -> Result<Opened, RigError> {
     use rerun::external::re_uri::{ProxyUri, RedapUri};
     let mut sinks: Vec<Box<dyn LogSink>> = Vec::new();
     let mut warnings = Vec::new();
@@ -336,11 +341,9 @@ fn open_stream(name: &str, dir: Option<&Path>, live: Option<&Live>, blueprint: r
         sinks.push(Box::new(sink));
         file = Some((partial, path));
     }
-    let stream = RecordingStreamBuilder::new("gyro-rig")
-        .recording_name(name)
-        .with_blueprint(blueprint)
-        .set_sinks(sinks)
-        .map_err(rec_err)?;
+    let stream =
+        RecordingStreamBuilder::new(crate::output::blueprint::APP_ID).recording_name(name).set_sinks(sinks).map_err(rec_err)?;
+    layout.send(&stream).map_err(rec_err)?;
     Ok(Opened { stream, file, live, warnings })
 }
 
@@ -357,8 +360,16 @@ impl Recorder {
         live: Option<&Live>,
     ) -> Result<Recorder, RigError> {
         let scene = Scene::new(plant);
-        let Opened { stream, file, live, warnings } =
-            open_stream(&scenario.name, dir, live, crate::output::blueprint::default_blueprint(&scene.instrument_path))?;
+        let layout = crate::output::blueprint::default_blueprint(&crate::output::blueprint::LayoutInput {
+            instrument_path: &scene.instrument_path,
+            world_excludes: [Some(scene.arrows_path.clone()), scene.housing_path.as_ref().map(|h| format!("{h}/H"))]
+                .into_iter()
+                .flatten()
+                .collect(),
+            duration_s: scenario.sim.duration_s,
+            offset_m: scenario.motion.offset_m,
+        });
+        let Opened { stream, file, live, warnings } = open_stream(&scenario.name, dir, live, &layout)?;
         let every = ((scenario.sim.record_hz / scenario.sim.transform_hz).round() as usize).max(1);
         let frames = Frames {
             every,
@@ -409,7 +420,8 @@ impl Recorder {
                 ANALYTIC_PATH,
                 &rerun::SeriesLines::new()
                     .with_names([format!("closed form ω·t, ω = {drift_deg_h:.3} deg/h")])
-                    .with_colors([rerun::Color::from_rgb(20, 20, 20)])
+                    // Light grey: visible on the viewer's dark background, beside the blue α.
+                    .with_colors([rerun::Color::from_rgb(220, 220, 220)])
                     .with_widths([2.5f32]),
             )
             .map_err(rec_err)
@@ -483,9 +495,10 @@ impl Recorder {
         if let Some(h) = &scene.housing_path {
             s.log_static(
                 format!("{h}/H").as_str(),
+                // No label: it would lie on the label of the ×20 H arrow beside it; the
+                // instrument view's title names it.
                 &rerun::Arrows3D::from_vectors([[0.0, Scene::h_arrow_m(), 0.0]])
-                    .with_colors([rerun::Color::from_rgb(255, 80, 60)])
-                    .with_labels(["H (rotor axis)"]),
+                    .with_colors([rerun::Color::from_rgb(255, 80, 60)]),
             )
             .map_err(rec_err)?;
         }

@@ -201,8 +201,6 @@ impl Summary {
 mod tests {
     use super::*;
 
-    /// Small and large magnitudes go to scientific notation, others keep 5 significant digits;
-    /// absent and non-finite values are the one not-applicable mark.
     #[test]
     fn fnv1a64_matches_reference_vectors() {
         // Reference values of FNV-1a 64 (the empty string and "a").
@@ -210,6 +208,8 @@ mod tests {
         assert_eq!(fnv1a64(b"a"), 0xaf63dc4c8601ec8c);
     }
 
+    /// Small and large magnitudes go to scientific notation, others keep 5 significant digits;
+    /// absent and non-finite values are the one not-applicable mark.
     #[test]
     fn numbers_are_formatted_for_tables() {
         assert_eq!(num(Some(-5.21502)), "-5.2150");
