@@ -221,11 +221,16 @@ fn sweep_exit(r: &SweepResult, out: &std::path::Path) -> i32 {
         return interrupt::exit_code().unwrap_or(interrupt::EXIT_SIGINT);
     }
     if !failed.is_empty() {
-        eprintln!("rig: sweep: {} points failed (status error): {}", failed.len(), sweep::ranges(&failed));
+        eprintln!("rig: sweep: {} of {} points failed (status error): {}", failed.len(), r.rows.len(), sweep::ranges(&failed));
         return 1;
     }
     if !diverged.is_empty() {
-        eprintln!("rig: sweep: {} points diverged (their numbers are partial): {}", diverged.len(), sweep::ranges(&diverged));
+        eprintln!(
+            "rig: sweep: {} of {} points diverged (their numbers are partial): {}",
+            diverged.len(),
+            r.rows.len(),
+            sweep::ranges(&diverged)
+        );
         return EXIT_DIVERGED;
     }
     0

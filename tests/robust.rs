@@ -423,3 +423,44 @@ fn provenance_recorded_and_different_runs_not_overwritten() {
     let back = gyro_rig::config::scenario::Scenario::from_toml(toml_part, "printed", &[]).unwrap();
     assert_eq!(back, scenario("paper-positional-phase0", &["motion.roll_phase_deg=45"]));
 }
+
+/// SIGTERM while a silent viewer holds the stream: the run still stops at its next
+/// observation, waits at most the short flush bound for the viewer, writes its partial
+/// results and exits 143.
+#[test]
+fn sigterm_is_honoured_with_a_stuck_viewer() {
+    let listener = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
+    let url = format!("rerun+http://127.0.0.1:{}/proxy", listener.local_addr().unwrap().port());
+    let dir = out_dir("robust-viewer-sigterm");
+    let child = spawn(&[
+        "run", "--mode", "positional", "--set", "sim.duration_s=3000", "--connect", &url, "--out", dir.to_str().unwrap(),
+    ]);
+    std::thread::sleep(Duration::from_millis(1500));
+    let t = Instant::now();
+    signal(&child, libc::SIGTERM);
+    let o = wait_at_most(child, Duration::from_secs(30));
+    let took = t.elapsed().as_secs_f64();
+    println!("stopped {took:.2} s after SIGTERM: {}", stderr(&o));
+    assert_eq!(o.status.code(), Some(143), "{}", stderr(&o));
+    assert!(took < VIEWER_EXTRA_S, "took {took:.2} s to stop");
+    let j = read_json(&dir.join("paper-positional-phase0.json"));
+    assert_eq!(j["interrupted"], true);
+    record::read_back(&dir.join("paper-positional-phase0.rrd")).expect("the recording is complete");
+    drop(listener);
+}
+
+/// A sweep with a diverging point exits 3 and names the point on stderr; the rows are written.
+#[test]
+fn sweep_with_diverged_points_exits_3_and_says_which() {
+    let dir = out_dir("robust-sweep-diverged");
+    let o = rig(&[
+        "sweep", "--scenario", &phase0(), "--set", "sim.duration_s=12", "--set", "sim.settle_s=2",
+        "--param", "sim.max_tilt_deg", "--values", "10,0.001", "--out", dir.to_str().unwrap(),
+    ]);
+    println!("{}", stderr(&o));
+    assert_eq!(o.status.code(), Some(3), "{}", stderr(&o));
+    assert!(stderr(&o).contains("1 of 2 points diverged") && stderr(&o).contains("partial): 1"), "{}", stderr(&o));
+    let j = read_json(&dir.join("sweep.json"));
+    assert_eq!(j["rows"][0]["status"], "ok");
+    assert!(j["rows"][1]["status"].as_str().unwrap().starts_with("diverged at"));
+}
