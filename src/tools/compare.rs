@@ -101,12 +101,16 @@ pub fn compare(s: &Scenario) -> Result<Comparison, RigError> {
 
 impl Comparison {
     /// The three-way table: the models' values, then simplified and multibody minus the
-    /// closed form (the lag-corrected one for a pendulum sensor, where it exists) and the
-    /// multibody's relative difference; marks a partial multibody run.
+    /// closed form and the multibody's relative difference; marks a partial multibody run.
+    /// For a pendulum sensor a `cf, lag` column holds the closed form with the pendulum's lag,
+    /// the multibody's reference; the simplified equations (ideal sensor, like the paper's
+    /// closed form) are still compared with the ideal closed form.
     pub fn table(&self) -> String {
+        let lag = self.closed_form_with_sensor_lag.as_ref();
         let mut out = format!("scenario {} (mode {})\n", self.scenario, self.mode);
+        let lag_head = if lag.is_some() { format!(" {:>12}", "cf, lag") } else { String::new() };
         out += &format!(
-            "{:<22} {:>12} {:>12} {:>12} {:>12} {:>12} {:>14}\n",
+            "{:<22} {:>12}{lag_head} {:>12} {:>12} {:>12} {:>12} {:>14}\n",
             "quantity", "closed form", "simplified", "multibody", "simp − cf", "mb − cf", "(mb − cf)/|cf|"
         );
         let rows: [(&str, fn(&ModelRow) -> Option<f64>); 4] = [
@@ -116,28 +120,29 @@ impl Comparison {
             ("velocity (m/s)", |r| r.velocity_estimate_m_s),
         ];
         for (name, get) in rows {
-            let (s, m) = (get(&self.simplified), get(&self.multibody));
+            let (c, s, m) = (get(&self.closed_form), get(&self.simplified), get(&self.multibody));
             // The multibody's reference: lag-corrected where that model gives the quantity.
-            let c = self.closed_form_with_sensor_lag.as_ref().and_then(get).or(get(&self.closed_form));
+            let c_mb = lag.and_then(get).or(c);
             if c.is_none() && s.is_none() && m.is_none() {
                 continue;
             }
+            let lag_cell = if lag.is_some() { format!(" {:>12}", num(lag.and_then(get))) } else { String::new() };
             out += &format!(
-                "{name:<22} {:>12} {:>12} {:>12} {:>12} {:>12} {:>14}\n",
+                "{name:<22} {:>12}{lag_cell} {:>12} {:>12} {:>12} {:>12} {:>14}\n",
                 num(c),
                 num(s),
                 num(m),
                 diff(s, c),
-                diff(m, c),
-                pct(m, c)
+                diff(m, c_mb),
+                pct(m, c_mb)
             );
         }
-        let reference = if self.closed_form_with_sensor_lag.is_some() {
-            "closed form with the pendulum's lag (drift, tilt)"
+        if lag.is_some() {
+            out += "reference: mb − cf against cf, lag (the closed form with the pendulum's lag) where it is given; simp − cf against the ideal closed form\n";
         } else {
-            "closed form, ideal sensor"
-        };
-        out += &format!("reference: {reference}\n{DIFF_LEGEND}; simp − cf likewise; {NA}: not applicable\n");
+            out += "reference: closed form, ideal sensor\n";
+        }
+        out += &format!("{DIFF_LEGEND}; simp − cf likewise; {NA}: not applicable\n");
         for w in &self.warnings {
             out += &format!("warning: {w}\n");
         }
