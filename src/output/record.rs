@@ -628,10 +628,11 @@ impl Recorder {
         let earlier = warnings.len();
         if let Some((url, dropped)) = &self.live {
             let dropped = dropped.load(std::sync::atomic::Ordering::Relaxed);
+            let file = if self.file.is_some() { "; the file is complete" } else { "" };
             if let Err(e) = &flushed {
-                warnings.push(format!("live viewer {url}: did not take all data ({e}); the file is complete"));
+                warnings.push(format!("live viewer {url}: did not take all data ({e}){file}"));
             } else if dropped > 0 {
-                warnings.push(format!("live viewer {url}: too slow, {dropped} messages not shown; the file is complete"));
+                warnings.push(format!("live viewer {url}: too slow, {dropped} messages not shown{file}"));
             }
             for w in warnings.iter().skip(earlier) {
                 eprintln!("rig: warning: {w}");
