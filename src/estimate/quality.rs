@@ -26,7 +26,7 @@ pub const MIN_PERIODS: f64 = 2.0;
 /// than 4 (Nyquist); 10 keep its amplitude error small.
 pub const MIN_SAMPLES_PER_PERIOD: f64 = 10.0;
 /// Largest relative error of the small-angle linearisation the closed form may carry: the
-/// first neglected term of sin a ≈ a is a²/6 of it (docs/physics.md#closed-forms).
+/// first neglected term of sin a ≈ a is a²/6 of it (docs/physics.md#small-angle-validity).
 pub const MAX_LINEARISATION_ERROR: f64 = 0.01;
 
 /// The warnings for a run (empty when every estimate can be trusted).
