@@ -20,9 +20,9 @@ use crate::output::report::{AnalyticSummary, ModelSummary, Summary};
 use crate::physics::correction::Controller;
 use crate::physics::messages;
 use crate::physics::observe::{Observation, Observer};
-use crate::physics::plant::Plant;
+use crate::physics::plant::{GyroParams, Plant};
 use crate::physics::sensor::Sensor;
-use crate::theory::analytic::{self, LoopModel, Rolling};
+use crate::theory::analytic::{self, Instrument, LoopModel, Rolling};
 use nalgebra::Rotation3;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -67,17 +67,72 @@ pub struct RunOutput {
     pub samples: Samples,
 }
 
-/// The closed-form (paper) values for a scenario and its pendulum parameters.
-pub fn analytic_summary(s: &Scenario, pendulum: (f64, f64)) -> AnalyticSummary {
+/// The instrument's parameters the closed forms of the multibody effects need.
+pub fn instrument(g: &GyroParams) -> Instrument {
+    Instrument {
+        h_n_m_s: g.h_n_m_s,
+        housing_spin_inertia_kg_m2: g.housing_spin_inertia_kg_m2,
+        rotor_spin_inertia_kg_m2: g.rotor_spin_inertia_kg_m2,
+        spin_servo_kv_n_m_s_rad: g.spin_servo_kv_n_m_s_rad,
+        pendulum_mass_kg: g.pendulum_mass_kg,
+        pendulum_length_m: g.pendulum_length_m,
+        inner_damping_n_m_s_rad: g.inner_damping_n_m_s_rad,
+    }
+}
+
+/// The closed-form values for a scenario on the simulated instrument `g`: the paper's model
+/// (ideal sensor; with the pendulum's lag as a second figure), and the multibody effects
+/// (rectification and what the loop makes of it over the planned estimation window, the
+/// gimbal error).
+pub fn analytic_summary(s: &Scenario, g: &GyroParams) -> AnalyticSummary {
     let loop_model = LoopModel::from_scenario(s);
     let rolling = Rolling::from_scenario(s);
+    let pendulum = (g.pendulum_freq_rad_s, g.pendulum_damping_ratio);
+    let b = analytic::rectification_tilt_rate_rad_s(&instrument(g), &rolling);
+    let motion = DeckMotion::from_scenario(s);
+    let window = drift::window(s.sim.settle_s, s.sim.duration_s, motion.period_s());
+    let v_north = motion.north_speed_m_s(s.sim.duration_s);
+    let bias = analytic::bias_response(&loop_model, b, rad(s.gyro.initial_tilt_deg), v_north, window, s.correction.mode);
+    let corrected = loop_model.eps_per_s > 0.0 || loop_model.kappa_per_s2 > 0.0;
+    let (ge_mean, ge_amp) = analytic::gimbal_error_exact_rad(&rolling);
+    let (ge_mean_s, ge_amp_s) = analytic::gimbal_error_small_angle_rad(&rolling);
     AnalyticSummary {
         drift_deg_per_h: deg_per_h(analytic::scenario_drift_rad_s(s, &loop_model)),
         earth_rate_drift_deg_per_h: deg_per_h(analytic::scenario_earth_rate_rad_s(s)),
         tilt_amplitude_deg: deg(analytic::tilt_amplitude_rad(&loop_model, &rolling)),
         drift_with_sensor_lag_deg_per_h: (s.sensor.kind == SensorKind::Pendulum)
             .then(|| deg_per_h(analytic::scenario_drift_rad_s(s, &loop_model.with_sensor(s.sensor.kind, pendulum)))),
+        tilt_rate_deg_per_h: deg_per_h(b),
+        tilt_mean_deg: corrected.then(|| deg(bias.tilt_mean_rad)),
+        velocity_estimate_m_s: bias.velocity_estimate_m_s,
+        velocity_limit_m_s: bias.velocity_limit_m_s,
+        velocity_time_constant_s: s
+            .correction
+            .mode
+            .has_integrator()
+            .then(|| analytic::integral_time_constant_s(&loop_model))
+            .flatten(),
+        schuler_tilt_amplitude_deg: bias.schuler_tilt_amplitude_rad.map(deg),
+        gimbal_error_mean_deg: deg(ge_mean),
+        gimbal_error_amplitude_deg: deg(ge_amp),
+        gimbal_error_small_angle_mean_deg: deg(ge_mean_s),
+        gimbal_error_small_angle_amplitude_deg: deg(ge_amp_s),
     }
+}
+
+/// Mean and half peak-to-peak of the observed gimbal error over the estimation window (rad).
+fn gimbal_error_stats(samples: &Samples, window_s: (f64, f64)) -> Option<(f64, f64)> {
+    let e: Vec<f64> = samples
+        .obs
+        .iter()
+        .filter(|o| o.t_s >= window_s.0 && o.t_s <= window_s.1)
+        .map(|o| o.gimbal_error_rad)
+        .collect();
+    if e.is_empty() {
+        return None;
+    }
+    let (lo, hi) = e.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &x| (l.min(x), h.max(x)));
+    Some((e.iter().sum::<f64>() / e.len() as f64, 0.5 * (hi - lo)))
 }
 
 /// Why a run stopped before its end.
@@ -137,7 +192,7 @@ pub fn set_up<'a>(scenario: &'a Scenario, opts: &RunOptions) -> Result<Rig<'a>, 
     let mut plant = Plant::new(scenario)?;
     let sensor = Sensor::new(scenario.sensor.kind, &plant);
     let mut controller = Controller::new(&scenario.correction, plant.gyro.h_n_m_s);
-    let analytic = analytic_summary(scenario, (plant.gyro.pendulum_freq_rad_s, plant.gyro.pendulum_damping_ratio));
+    let analytic = analytic_summary(scenario, &plant.gyro);
 
     let dt = plant.timestep_s;
     let n_steps = (scenario.sim.duration_s / dt).round() as u64;
@@ -146,7 +201,8 @@ pub fn set_up<'a>(scenario: &'a Scenario, opts: &RunOptions) -> Result<Rig<'a>, 
     plant.set_gravity(&level0.gravity_m_s2);
     controller.align_velocity(motion.north_speed_m_s(0.0));
     // Latitude compensation: H must turn with the level frame about the vertical at
-    // Ω_E·sin(lat); a torque −H·Ω_E·sin(lat) about the inner (≈ East) axis precesses it so.
+    // Ω_v = Ω_E·sin(lat) + V_E·tan(lat)/R; a torque −H·Ω_v about the inner (≈ East) axis
+    // precesses it so.
     let earth_vertical_rate = analytic::scenario_earth_rate_rad_s(scenario);
     let latitude_torque = if scenario.correction.latitude_compensation {
         -plant.gyro.h_n_m_s * earth_vertical_rate
@@ -296,6 +352,7 @@ pub fn summarise(rig: &Rig, est: Option<&Estimates>) -> Summary {
     let sim_time = rig.steps as f64 * rig.dt_s;
     let g = rig.plant.gyro;
     let compensated = rig.latitude_torque_n_m != 0.0;
+    let gimbal = est.and_then(|e| gimbal_error_stats(&rig.samples, e.window_s));
     let (diverged_at_s, divergence_reason) = match &rig.stop {
         Some(Stop::Diverged(t, why)) => (Some(*t), Some(why.clone())),
         _ => (None, None),
@@ -312,6 +369,9 @@ pub fn summarise(rig: &Rig, est: Option<&Estimates>) -> Summary {
         tilt_amplitude_deg: est.map(|e| deg(e.tilt_amplitude_rad)),
         azimuth_swing_deg: est.map(|e| deg(e.azimuth_swing_rad)),
         tilt_mean_deg: est.map(|e| deg(e.tilt_mean_rad)),
+        tilt_rate_deg_per_h: est.map(|e| deg_per_h(e.tilt_rate_rad_s)),
+        gimbal_error_mean_deg: gimbal.map(|g| deg(g.0)),
+        gimbal_error_amplitude_deg: gimbal.map(|g| deg(g.1)),
         schuler_tilt_amplitude_deg: est.and_then(|e| e.schuler_tilt_amplitude_rad.map(deg)),
         // The compensation torque precesses α at −H·Ω_v/H = −Ω_v; add it back.
         drift_without_compensation_deg_per_h: est.map(|e| {

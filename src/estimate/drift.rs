@@ -111,6 +111,8 @@ pub struct Estimates {
     pub azimuth_swing_rad: f64,
     /// Mean of β over the window (rad).
     pub tilt_mean_rad: f64,
+    /// Slope of β's fitted trend over the window (rad/s), the rolling harmonics fitted alongside.
+    pub tilt_rate_rad_s: f64,
     /// Amplitude of β at the Schuler frequency (rad), when the window holds a Schuler period.
     pub schuler_tilt_amplitude_rad: Option<f64>,
 }
@@ -158,6 +160,7 @@ pub fn estimate(
         tilt_amplitude_rad,
         azimuth_swing_rad: fa.detrended_p2p,
         tilt_mean_rad,
+        tilt_rate_rad_s: fb.slope,
         schuler_tilt_amplitude_rad: schuler_index.map(|k| fb.amplitude(k)),
     })
 }

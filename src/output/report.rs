@@ -13,6 +13,25 @@ pub struct AnalyticSummary {
     /// The same with the pendulum's second-order lag (pendulum sensor only).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub drift_with_sensor_lag_deg_per_h: Option<f64>,
+    /// Gimbal rectification: the free gyro's tilt rate b on this deck (deg/h), from the
+    /// simulated instrument's inertias, pendulum, spin servo and inner-bearing damping.
+    pub tilt_rate_deg_per_h: f64,
+    /// Mean β over the estimation window that b (and, without an integrator, V_N/R) leaves in
+    /// the loop (deg): b/ε for positional correction once settled; `null` without correction.
+    pub tilt_mean_deg: Option<f64>,
+    /// Integral modes: V̂_N at the end of the run with the bias b (m/s); it tends to
+    /// `velocity_limit_m_s` = V_N + R·b with time constant `velocity_time_constant_s` ≈ ε/κ.
+    pub velocity_estimate_m_s: Option<f64>,
+    pub velocity_limit_m_s: Option<f64>,
+    pub velocity_time_constant_s: Option<f64>,
+    /// Integral mode: amplitude of the Schuler oscillation of β, √(β₀² + (b/ω_s)²) (deg).
+    pub schuler_tilt_amplitude_deg: Option<f64>,
+    /// Gimbal (Cardan) error with H level and North: mean and half peak-to-peak over a rolling
+    /// period from the exact gimbal kinematics (deg), and the small-angle form of the same.
+    pub gimbal_error_mean_deg: f64,
+    pub gimbal_error_amplitude_deg: f64,
+    pub gimbal_error_small_angle_mean_deg: f64,
+    pub gimbal_error_small_angle_amplitude_deg: f64,
 }
 
 /// Instrument parameters as simulated.
@@ -42,6 +61,12 @@ pub struct Summary {
     pub tilt_amplitude_deg: Option<f64>,
     pub azimuth_swing_deg: Option<f64>,
     pub tilt_mean_deg: Option<f64>,
+    /// Slope of β over the estimation window (deg/h), rolling harmonics fitted alongside.
+    pub tilt_rate_deg_per_h: Option<f64>,
+    /// Gimbal (Cardan) error e = outer-gimbal heading minus the heading a level instrument
+    /// with the same H shows: mean and half peak-to-peak over the estimation window (deg).
+    pub gimbal_error_mean_deg: Option<f64>,
+    pub gimbal_error_amplitude_deg: Option<f64>,
     /// Amplitude of β's Schuler-period oscillation (deg), integral modes over ≥ 1 period.
     pub schuler_tilt_amplitude_deg: Option<f64>,
     /// Drift with the latitude-compensation torque's precession removed (deg/h): what the

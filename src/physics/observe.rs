@@ -32,6 +32,9 @@ pub struct Observation {
     pub heading_reading_rad: f64,
     /// Indication minus true heading (rad).
     pub heading_error_rad: f64,
+    /// Gimbal (Cardan) error (rad): the indication minus the heading a level instrument with
+    /// the same H shows, ψ − α; the drift of H is left out (docs/physics.md#gimbal-error).
+    pub gimbal_error_rad: f64,
     pub pitch_rad: f64,
     pub roll_rad: f64,
     /// H unit vector in the level frame.
@@ -84,6 +87,7 @@ impl Observer {
             pendulum_rad: qpos[ids.pendulum_qpos],
             heading_reading_rad: outer,
             heading_error_rad: wrap_pi(outer - heading_rad),
+            gimbal_error_rad: wrap_pi(outer - (heading_rad - az)),
             pitch_rad: qpos[ids.deck_qpos[crate::motion::PITCH]],
             roll_rad: qpos[ids.deck_qpos[crate::motion::ROLL]],
             h_level: [h.x, h.y, h.z],

@@ -74,6 +74,8 @@ pub struct GyroParams {
     /// Pendulum natural frequency √(m·g·l/I_pivot) (rad/s).
     pub pendulum_freq_rad_s: f64,
     pub pendulum_damping_ratio: f64,
+    /// Spin servo's velocity gain kv = gain·gear² (N·m·s/rad).
+    pub spin_servo_kv_n_m_s_rad: f64,
 }
 
 /// MuJoCo model + data of the rig, with resolved indices and the instrument's parameters.
@@ -290,6 +292,7 @@ impl Plant {
             pendulum_mass_kg: pend_mass,
             pendulum_freq_rad_s: pend_freq,
             pendulum_damping_ratio: pend_zeta,
+            spin_servo_kv_n_m_s_rad: m.actuator_gainprm()[ids.spin_act][0] * m.actuator_gear()[ids.spin_act][0].powi(2),
         })
     }
 

@@ -1,22 +1,31 @@
-//! The paper's simplified model in closed form, derived for this rig's conventions (docs/physics.md#closed-forms).
+//! The paper's simplified model in closed form, derived for this rig's conventions
+//! (docs/physics.md#closed-forms), at any heading, plus the multibody effects the rig adds to it
+//! in closed form: gimbal rectification, the velocity bias it leaves in an integrating loop,
+//! the turn of the level frame about the vertical, and the Cardan (gimbal) error.
 //!
 //! Linearised loop (paper eq. 1–2): `β̇ = −C(p)·s`, with `C(p) = ε + κ/p` (κ = k_i/H; positional
-//! κ = 0, integral ε = 0), sensor `s = G(p)·(β + u)`, `u = W_N/g`. Pitching about the rolling
-//! centre gives `W_N = −z_c·θ̈`, so `u = w·sin σt`, `w = z_c θ_m σ²/g`. Roll tilts the outer axis,
-//! so the correction torque precesses H in azimuth: `α̇ = (M/H)·sin φ ≈ −C·s·φ`. For sinusoids
-//! the constant part of a product is `½·Re(x̂·ŷ*)`, hence (complex amplitudes at p = iσ)
+//! κ = 0, integral ε = 0), sensor `s = G(p)·(β + u)`, `u = W_N/g`. At heading ψ the deck's small
+//! tilt is the rotation vector θ·starboard + φ·bow; for H North its components are
+//! `θ' = θ cos ψ + φ sin ψ` about East (across H) and `φ' = φ cos ψ − θ sin ψ` about North
+//! (about H). The gimbal centre, z_c above the rolling centre, moves North by −z_c·θ', so
+//! `u = −z_c θ̈'/g`; the deck normal leans East by φ', so the correction torque precesses H
+//! in azimuth: `α̇ = (M/H)·φ'`. For sinusoids the constant part of a product is `½·Re(x̂·ŷ*)`,
+//! hence (complex amplitudes at p = iσ)
 //!
-//! `β̂ = −C G ŵ / (iσ + C G)`,  `(C s)^ = C G iσ ŵ / (iσ + C G)`,  `ω = −½·Re[(C s)^ · φ̂*]`,
+//! `β̂ = −C G û / (iσ + C G)`,  `(C s)^ = C G iσ û / (iσ + C G)`,  `ω = −½·Re[(C s)^ · φ̂'*]`,
 //!
-//! with `φ̂ = φ_m e^{iΔ}`. For positional correction and an ideal sensor (G = 1) this is the
-//! paper's estimate (eq. 5): `ω = −(A/2)·sin(Δ + γ₁)`, `A = ε z_c θ_m φ_m σ³ / (g √(ε²+σ²))`,
-//! `γ₁ = atan(σ/ε)`; and the tilt amplitude (eq. 3) `β_m = ε z_c θ_m σ² / (g √(ε²+σ²))`.
-//! Sign: with α clockwise from North and θ, φ as in docs/conventions.md, pitch and roll in phase give a
-//! negative (anticlockwise) drift.
+//! with `θ̂ = θ_m`, `φ̂ = φ_m e^{iΔ}`, `û = z_c σ² θ̂'/g`. Heading North (θ' = θ, φ' = φ), positional
+//! correction and an ideal sensor (G = 1) give the paper's estimate (eq. 5):
+//! `ω = −(A/2)·sin(Δ + γ₁)`, `A = ε z_c θ_m φ_m σ³ / (g √(ε²+σ²))`, `γ₁ = atan(σ/ε)`; and the
+//! tilt amplitude (eq. 3) `β_m = ε z_c θ_m σ² / (g √(ε²+σ²))`. Heading East the roles of pitch
+//! and roll swap and the sign of the drift flips; at intercardinal headings a term
+//! `∝ sin 2ψ·(φ_m² − θ_m²)` appears. Sign: with α clockwise from North and θ, φ as in
+//! docs/conventions.md, pitch and roll in phase heading North give a negative (anticlockwise)
+//! drift.
 
-use crate::config::scenario::{Scenario, SensorKind};
-use crate::base::units::{G_M_S2, rad};
-use nalgebra::Complex;
+use crate::base::units::{EARTH_RADIUS_M, EARTH_RATE_RAD_S, G_M_S2, rad};
+use crate::config::scenario::{Mode, Scenario, SensorKind};
+use nalgebra::{Complex, Vector3};
 
 /// Parameters of the simplified model.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -29,14 +38,39 @@ pub struct LoopModel {
     pub sensor: Option<(f64, f64)>,
 }
 
-/// The rolling law.
+/// One harmonic of the rolling law: pitch θ_m·sin σt, roll φ_m·sin(σt + Δ), at heading ψ.
+/// A deck moving at several frequencies is a sum of these: products of different frequencies
+/// have no constant part, so its drift is the sum of [`drift_rad_s`] over its harmonics.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Rolling {
+    /// z_c, gimbal centre above the rolling centre (m).
     pub offset_m: f64,
     pub pitch_amp_rad: f64,
     pub roll_amp_rad: f64,
     pub freq_rad_s: f64,
+    /// Δ, roll phase relative to pitch (rad).
     pub roll_phase_rad: f64,
+    /// ψ, heading clockwise from North (rad); H points North.
+    pub heading_rad: f64,
+}
+
+/// The instrument's parameters that the multibody effects depend on (all SI). Filled from
+/// the simulated model (`physics::plant::GyroParams`) by the experiment.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Instrument {
+    /// H = J·Ω (N·m·s).
+    pub h_n_m_s: f64,
+    /// Housing (inner gimbal) inertia about the spin axis (kg·m²).
+    pub housing_spin_inertia_kg_m2: f64,
+    /// Rotor inertia about the spin axis J (kg·m²).
+    pub rotor_spin_inertia_kg_m2: f64,
+    /// Spin servo's velocity gain kv (N·m·s/rad); 0 leaves the rotor free about its axis.
+    pub spin_servo_kv_n_m_s_rad: f64,
+    /// Pendulum bob mass m (kg) and arm l (m) below the gimbal centre.
+    pub pendulum_mass_kg: f64,
+    pub pendulum_length_m: f64,
+    /// Inner-bearing viscous damping c_i (N·m·s/rad).
+    pub inner_damping_n_m_s_rad: f64,
 }
 
 impl LoopModel {
@@ -75,12 +109,40 @@ impl Rolling {
             roll_amp_rad: rad(m.roll_amplitude_deg),
             freq_rad_s: m.frequency_rad_s,
             roll_phase_rad: rad(m.roll_phase_deg),
+            heading_rad: rad(m.heading_deg),
         }
     }
 
-    /// w = z_c θ_m σ²/g: amplitude of the apparent-vertical deflection W_N/g.
+    /// θ̂ = θ_m: complex amplitude of the pitch (rad).
+    pub fn pitch_hat(&self) -> Complex<f64> {
+        Complex::new(self.pitch_amp_rad, 0.0)
+    }
+
+    /// φ̂ = φ_m·e^{iΔ}: complex amplitude of the roll (rad).
+    pub fn roll_hat(&self) -> Complex<f64> {
+        Complex::from_polar(self.roll_amp_rad, self.roll_phase_rad)
+    }
+
+    /// θ̂' = θ̂ cos ψ + φ̂ sin ψ: the deck's tilt about the level axis across H (East).
+    pub fn across_h_hat(&self) -> Complex<f64> {
+        let (s, c) = self.heading_rad.sin_cos();
+        self.pitch_hat() * c + self.roll_hat() * s
+    }
+
+    /// φ̂' = φ̂ cos ψ − θ̂ sin ψ: the deck's tilt about H (North); the East lean of the deck normal.
+    pub fn about_h_hat(&self) -> Complex<f64> {
+        let (s, c) = self.heading_rad.sin_cos();
+        self.roll_hat() * c - self.pitch_hat() * s
+    }
+
+    /// û = z_c σ² θ̂'/g: complex amplitude of the apparent-vertical deflection W_N/g along H.
+    pub fn u_hat(&self) -> Complex<f64> {
+        self.across_h_hat() * (self.offset_m * self.freq_rad_s.powi(2) / G_M_S2)
+    }
+
+    /// w = |û|: amplitude of W_N/g (z_c θ_m σ²/g heading North).
     pub fn w(&self) -> f64 {
-        self.offset_m * self.pitch_amp_rad * self.freq_rad_s.powi(2) / G_M_S2
+        self.u_hat().norm()
     }
 }
 
@@ -91,22 +153,37 @@ fn responses(m: &LoopModel, r: &Rolling) -> Option<(Complex<f64>, Complex<f64>)>
         return None;
     }
     let p = Complex::new(0.0, r.freq_rad_s);
-    let (c, g) = (m.c(p), m.g(p));
-    let beta = -c * g * r.w() / (p + c * g);
-    let cs = c * g * p * r.w() / (p + c * g);
+    let (c, g, u) = (m.c(p), m.g(p), r.u_hat());
+    let beta = -c * g * u / (p + c * g);
+    let cs = c * g * p * u / (p + c * g);
     Some((beta, cs))
 }
 
-/// Constant drift rate of α (rad/s) of the linearised loop: `−½·Re[(C s)^·φ̂*]`.
+/// Constant drift rate of α (rad/s) of the linearised loop for one harmonic of the rolling:
+/// `−½·Re[(C s)^·φ̂'*]` (docs/physics.md#closed-forms). The one formula for the drift: callers
+/// with several harmonics sum it over them.
 pub fn drift_rad_s(m: &LoopModel, r: &Rolling) -> f64 {
-    responses(m, r).map_or(0.0, |(_, cs)| -0.5 * (cs * Complex::from_polar(r.roll_amp_rad, r.roll_phase_rad).conj()).re)
+    responses(m, r).map_or(0.0, |(_, cs)| -0.5 * (cs * r.about_h_hat().conj()).re)
 }
 
-/// Peak-to-peak of α's oscillation at 2σ (rad): `α̇ = −C·s·φ` has the 2σ part
-/// `½·Re[(C s)^·φ̂·e^{2iσt}]`, so the swing is `|(C s)^|·φ_m/(2σ)`. Bearing damping, left out
+/// Upper bound of |[`drift_rad_s`]| over heading and phase for the harmonic's amplitudes:
+/// `½·|T(iσ)|·(z_c σ²/g)·(θ_m² + φ_m²)/2`, with T = C G iσ/(iσ + C G) the loop's transfer from
+/// u to C·s (|θ̂'|·|φ̂'| ≤ (θ_m² + φ_m²)/2). The scale for errors of the drift near its zeros.
+pub fn drift_bound_rad_s(m: &LoopModel, r: &Rolling) -> f64 {
+    if r.freq_rad_s <= 0.0 {
+        return 0.0;
+    }
+    let p = Complex::new(0.0, r.freq_rad_s);
+    let cg = m.c(p) * m.g(p);
+    let t = (cg * p / (p + cg)).norm();
+    0.25 * t * r.offset_m * r.freq_rad_s.powi(2) / G_M_S2 * (r.pitch_amp_rad.powi(2) + r.roll_amp_rad.powi(2))
+}
+
+/// Peak-to-peak of α's oscillation at 2σ (rad): `α̇ = −C·s·φ'` has the 2σ part
+/// `½·Re[(C s)^·φ̂'·e^{2iσt}]`, so the swing is `|(C s)^|·|φ̂'|/(2σ)`. Bearing damping, left out
 /// here, adds to it in the multibody model.
 pub fn azimuth_swing_rad(m: &LoopModel, r: &Rolling) -> f64 {
-    responses(m, r).map_or(0.0, |(_, cs)| cs.norm() * r.roll_amp_rad / (2.0 * r.freq_rad_s))
+    responses(m, r).map_or(0.0, |(_, cs)| cs.norm() * r.about_h_hat().norm() / (2.0 * r.freq_rad_s))
 }
 
 /// Amplitude of β at the rolling frequency (rad), paper eq. (3) generalised: `|β̂|`.
@@ -114,7 +191,7 @@ pub fn tilt_amplitude_rad(m: &LoopModel, r: &Rolling) -> f64 {
     responses(m, r).map_or(0.0, |(beta, _)| beta.norm())
 }
 
-/// Paper eq. (5), positional correction, ideal sensor: `−(A/2)·sin(Δ + γ₁)` (rad/s).
+/// Paper eq. (5), positional correction, ideal sensor, heading North: `−(A/2)·sin(Δ + γ₁)` (rad/s).
 pub fn positional_drift_rad_s(eps_per_s: f64, r: &Rolling) -> f64 {
     let a = positional_drift_amplitude_rad_s(eps_per_s, r);
     -0.5 * a * (r.roll_phase_rad + positional_phase_rad(eps_per_s, r)).sin()
@@ -131,7 +208,7 @@ pub fn positional_phase_rad(eps_per_s: f64, r: &Rolling) -> f64 {
     r.freq_rad_s.atan2(eps_per_s)
 }
 
-/// Paper eq. (3), positional correction: `ε z_c θ_m σ² / (g √(ε²+σ²))` (rad).
+/// Paper eq. (3), positional correction, heading North: `ε z_c θ_m σ² / (g √(ε²+σ²))` (rad).
 pub fn positional_tilt_amplitude_rad(eps_per_s: f64, r: &Rolling) -> f64 {
     let (e, s) = (eps_per_s, r.freq_rad_s);
     e * r.offset_m * r.pitch_amp_rad * s * s / (G_M_S2 * (e * e + s * s).sqrt())
@@ -165,16 +242,27 @@ pub fn nutation_growth(roots: &[Complex<f64>; 3]) -> (f64, f64) {
     (r.re, r.im.abs())
 }
 
-/// Apparent drift of a DG from Earth's rotation: the level frame turns about the vertical at
-/// Ω_E·sin(latitude) (anticlockwise seen from above in the north), so α, measured clockwise from
-/// North, grows at +Ω_E·sin(latitude) (rad/s).
-pub fn earth_rate_drift_rad_s(earth_rotation: bool, latitude_rad: f64) -> f64 {
-    if earth_rotation { crate::base::units::EARTH_RATE_RAD_S * latitude_rad.sin() } else { 0.0 }
+/// Turn of the level frame about the local vertical (rad/s), the apparent drift of a DG that
+/// keeps its azimuth in space (docs/physics.md#earth-rate): the Earth's rate
+/// `Ω_E·sin(lat)` (when it turns) plus the transport rate of a vehicle moving East at V_E over
+/// the sphere, `V_E·tan(lat)/R`. Anticlockwise seen from above in the north, so α, clockwise
+/// from North, grows at this rate.
+pub fn level_vertical_rate_rad_s(earth_rotation: bool, latitude_rad: f64, east_speed_m_s: f64) -> f64 {
+    let earth = if earth_rotation { EARTH_RATE_RAD_S * latitude_rad.sin() } else { 0.0 };
+    earth + east_speed_m_s * latitude_rad.tan() / EARTH_RADIUS_M
 }
 
-/// The Earth-rate apparent drift of a scenario (rad/s), zero when the Earth does not turn.
+/// The Earth's part alone, `Ω_E·sin(latitude)` (rad/s), zero when the Earth does not turn.
+pub fn earth_rate_drift_rad_s(earth_rotation: bool, latitude_rad: f64) -> f64 {
+    level_vertical_rate_rad_s(earth_rotation, latitude_rad, 0.0)
+}
+
+/// The level frame's vertical rate of a scenario (rad/s): Earth rate plus transport at the
+/// start speed's East component. Exact for a constant speed along a parallel (heading East or
+/// West keeps the latitude), the start value otherwise.
 pub fn scenario_earth_rate_rad_s(s: &Scenario) -> f64 {
-    earth_rate_drift_rad_s(s.vehicle.earth_rotation, rad(s.vehicle.latitude_deg))
+    let east = s.vehicle.speed_m_s * rad(s.motion.heading_deg).sin();
+    level_vertical_rate_rad_s(s.vehicle.earth_rotation, rad(s.vehicle.latitude_deg), east)
 }
 
 /// The part of it the instrument shows: none with latitude compensation.
@@ -183,7 +271,7 @@ pub fn scenario_earth_rate_seen_rad_s(s: &Scenario) -> f64 {
 }
 
 /// The drift a scenario's instrument shows in the closed form (rad/s): the rolling term of
-/// the loop model `m` plus the Earth-rate apparent drift it sees.
+/// the loop model `m` plus the level frame's vertical rate it sees.
 pub fn scenario_drift_rad_s(s: &Scenario, m: &LoopModel) -> f64 {
     drift_rad_s(m, &Rolling::from_scenario(s)) + scenario_earth_rate_seen_rad_s(s)
 }
@@ -197,45 +285,145 @@ pub fn schuler_period_s() -> f64 {
 /// the loop holds `s = V/(R·ε)`; with s = β on a steady course, β = V/(R·ε) (rad). (Paper:
 /// β_ск = −V/(Rε), with the opposite sign convention for β.)
 pub fn positional_velocity_tilt_rad(speed_north_m_s: f64, eps_per_s: f64) -> f64 {
-    speed_north_m_s / (crate::base::units::EARTH_RADIUS_M * eps_per_s)
+    speed_north_m_s / (EARTH_RADIUS_M * eps_per_s)
 }
 
 /// Gimbal rectification (a multibody effect outside the paper's model): the constant tilt rate
-/// of a free gyro on the rolling deck, leading order in θ_m·φ_m (rad/s):
+/// b of a free gyro on the rolling deck, to second order in the deck angles (rad/s),
+/// docs/physics.md#gimbal-rectification:
 ///
-/// `β̇ = −(θ_m φ_m σ / 2H)·(I_s·σ·cos Δ + c_i·sin Δ)`.
+/// `H·b = ½·Re[θ̂'*·(P(σ) − σ²·(I_s + J_eff))·φ̂'] − ½·c_i·σ·Im[θ̂'*·φ̂']`,
+/// `P(σ) = (m l/g)·(g + z_c σ²)²`,  `J_eff = J·kv/(kv + iσJ)`.
 ///
-/// - Inertia term: the roll swings the housing about H (its angle about H ≈ φ), which takes a
-///   torque I_s·φ̈ along H from the outer gimbal. The outer gimbal, free about its own axis
-///   (the deck normal, whose component along H is −θ), can pass no torque about that axis, so
-///   the housing also receives I_s·φ̈·θ across H, about its vertical axis: β̇ = ⟨I_s φ̈ θ⟩/H.
-/// - Damping term: the inner bearing's torque c_i·θ̇ acts about the inner axis, which the roll
-///   tilts by φ out of the horizontal: β̇ = −c_i·⟨θ̇ φ⟩/H. (The outer bearing's relative rate
-///   is d(θφ)/dt, with no constant part.)
-///
-/// Positional correction holds the offset β = β̇/ε; a Schuler-tuned integral loop turns it into
-/// a Schuler oscillation of amplitude β̇/√(g/R) (see README, "Where the models part").
-pub fn rectification_tilt_rate_rad_s(housing_spin_inertia_kg_m2: f64, c_inner: f64, h_n_m_s: f64, r: &Rolling) -> f64 {
-    let (s, d) = (r.freq_rad_s, r.roll_phase_rad);
-    -(r.pitch_amp_rad * r.roll_amp_rad * s / (2.0 * h_n_m_s)) * (housing_spin_inertia_kg_m2 * s * d.cos() + c_inner * d.sin())
+/// The roll about H (φ') swings the housing about the spin axis. That takes a torque along H
+/// from the outer gimbal: the housing's inertia I_s, the rotor dragged round with it through
+/// the spin servo (J_eff: J for a stiff servo, 0 for a free rotor), less the pendulum's
+/// restoring pendulosity m·l·(g + z_c σ²) (gravity and the gimbal centre's East acceleration
+/// z_c·φ̈' on the bob). The outer gimbal, free about the deck normal (which leans by −θ' along
+/// H), passes no torque about its own axis on average, so the torque along H comes with a part
+/// θ'·τ_H about the vertical across H; the bob's own force, with the pendulum following the
+/// apparent vertical, adds m l z_c σ²(1 + z_c σ²/g)·⟨θ'φ'⟩ about the vertical (together the
+/// square in P). The inner bearing, turning at −θ̇', puts c_i·θ̇' on an axis the roll tilts by
+/// φ'. Heading North θ' = θ, φ' = φ and the inertia and pendulum terms go as cos Δ, the
+/// damping term as sin Δ.
+pub fn rectification_tilt_rate_rad_s(ins: &Instrument, r: &Rolling) -> f64 {
+    let sg = r.freq_rad_s;
+    if sg <= 0.0 || ins.h_n_m_s == 0.0 {
+        return 0.0;
+    }
+    let (j, kv) = (ins.rotor_spin_inertia_kg_m2, ins.spin_servo_kv_n_m_s_rad);
+    let j_eff = Complex::new(j * kv, 0.0) / Complex::new(kv, sg * j);
+    let pend = ins.pendulum_mass_kg * ins.pendulum_length_m / G_M_S2 * (G_M_S2 + r.offset_m * sg * sg).powi(2);
+    let k = Complex::new(pend - sg * sg * ins.housing_spin_inertia_kg_m2, 0.0) - j_eff * (sg * sg);
+    let cross = r.across_h_hat().conj() * r.about_h_hat();
+    (0.5 * (cross * k).re - 0.5 * ins.inner_damping_n_m_s_rad * sg * cross.im) / ins.h_n_m_s
+}
+
+/// The state (β, x) of the loop `β̇ = −ε β − κ x + d`, `ẋ = β` at time t, from β(0) = β₀,
+/// x(0) = 0, for a constant tilt rate d (rad/s): x is the integrator's departure from its
+/// initial value. Exact (matrix exponential of the augmented linear system), every mode.
+pub fn constant_rate_response(m: &LoopModel, d_rad_s: f64, beta0_rad: f64, t_s: f64) -> (f64, f64) {
+    let a = nalgebra::Matrix3::new(-m.eps_per_s, -m.kappa_per_s2, d_rad_s, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+    let x = (a * t_s).exp() * Vector3::new(beta0_rad, 0.0, 1.0);
+    (x.x, x.y)
+}
+
+/// The slow time constant of an integral-positional loop (s): the roots of s² + ε s + κ = 0
+/// are ≈ −ε and ≈ −κ/ε, so an integrator bias settles over ≈ ε/κ (18 h for ε = 0.1 1/s and
+/// Schuler tuning); `None` without both gains.
+pub fn integral_time_constant_s(m: &LoopModel) -> Option<f64> {
+    let (e, k) = (m.eps_per_s, m.kappa_per_s2);
+    (e > 0.0 && k > 0.0).then(|| {
+        let disc = e * e - 4.0 * k;
+        if disc > 0.0 { 2.0 / (e - disc.sqrt()) } else { 2.0 / e }
+    })
+}
+
+/// What a constant tilt rate b (rectification) does to a loop whose integrator was aligned
+/// with the vehicle's speed, over an estimation window [t0, t1] (s), with initial tilt β₀ and
+/// North speed V_N (constant; the level frame's turn V_N/R is a tilt rate too, cancelled by the
+/// aligned integrator in integral modes).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BiasResponse {
+    /// Mean β over the window (rad).
+    pub tilt_mean_rad: f64,
+    /// Integral modes: V̂_N at t1 (m/s), `V_N + R·κ·x(t1)`.
+    pub velocity_estimate_m_s: Option<f64>,
+    /// Integral modes with ε > 0: the limit V̂_N → V_N + R·b.
+    pub velocity_limit_m_s: Option<f64>,
+    /// Integral mode (ε = 0): amplitude √(β₀² + (b/ω_s)²) of the Schuler oscillation (rad).
+    pub schuler_tilt_amplitude_rad: Option<f64>,
+}
+
+pub fn bias_response(m: &LoopModel, b_rad_s: f64, beta0_rad: f64, north_speed_m_s: f64, window_s: (f64, f64), mode: Mode) -> BiasResponse {
+    let integral = mode.has_integrator() && m.kappa_per_s2 > 0.0;
+    let d = if integral { b_rad_s } else { b_rad_s + north_speed_m_s / EARTH_RADIUS_M };
+    let (t0, t1) = window_s;
+    let (_, x0) = constant_rate_response(m, d, beta0_rad, t0);
+    let (_, x1) = constant_rate_response(m, d, beta0_rad, t1);
+    BiasResponse {
+        tilt_mean_rad: (x1 - x0) / (t1 - t0),
+        velocity_estimate_m_s: integral.then(|| north_speed_m_s + EARTH_RADIUS_M * m.kappa_per_s2 * x1),
+        velocity_limit_m_s: (integral && m.eps_per_s > 0.0).then(|| north_speed_m_s + EARTH_RADIUS_M * b_rad_s),
+        schuler_tilt_amplitude_rad: (integral && m.eps_per_s == 0.0)
+            .then(|| beta0_rad.hypot(b_rad_s / m.kappa_per_s2.sqrt())),
+    }
+}
+
+/// Cardan (gimbal) error, exact: the heading the outer gimbal indicates minus the heading a
+/// level instrument with the same H indicates (rad), for H level at azimuth α_H and the deck at
+/// heading ψ, pitch θ, roll φ (docs/physics.md#gimbal-error). With h_d = R_deckᵀ·h the housing
+/// axis in deck coordinates, the outer gimbal stands at q_o = atan2(−h_d,x, h_d,y); the level
+/// instrument reads ψ − α_H.
+pub fn gimbal_error_rad(heading_rad: f64, pitch_rad: f64, roll_rad: f64, h_azimuth_rad: f64) -> f64 {
+    let h = Vector3::new(h_azimuth_rad.sin(), h_azimuth_rad.cos(), 0.0);
+    let hd = crate::motion::deck_rotation(heading_rad, pitch_rad, roll_rad).inverse() * h;
+    crate::base::units::wrap_pi((-hd.x).atan2(hd.y) - (heading_rad - h_azimuth_rad))
+}
+
+/// Mean and amplitude (half peak-to-peak) of the gimbal error over one rolling period, from
+/// the exact kinematics [`gimbal_error_rad`] with H level and North (rad).
+pub fn gimbal_error_exact_rad(r: &Rolling) -> (f64, f64) {
+    let n = 3600;
+    let (mut sum, mut lo, mut hi) = (0.0, f64::INFINITY, f64::NEG_INFINITY);
+    for k in 0..n {
+        let ph = 2.0 * std::f64::consts::PI * k as f64 / n as f64;
+        let e = gimbal_error_rad(r.heading_rad, r.pitch_amp_rad * ph.sin(), r.roll_amp_rad * (ph + r.roll_phase_rad).sin(), 0.0);
+        sum += e;
+        lo = lo.min(e);
+        hi = hi.max(e);
+    }
+    (sum / n as f64, 0.5 * (hi - lo))
+}
+
+/// Small-angle gimbal error: `e = −½·(θ'φ' + θφ)` (the symmetric Cardan term of the tilt
+/// about and across H, plus the yaw ½θφ that the pitch-then-roll chain adds), so its mean is
+/// `−¼·Re(θ̂'*φ̂' + θ̂*φ̂)` and its 2σ amplitude `¼·|θ̂'φ̂' + θ̂φ̂|` (rad).
+pub fn gimbal_error_small_angle_rad(r: &Rolling) -> (f64, f64) {
+    let (a, b) = (r.across_h_hat(), r.about_h_hat());
+    let (t, p) = (r.pitch_hat(), r.roll_hat());
+    (-0.25 * (a.conj() * b + t.conj() * p).re, 0.25 * (a * b + t * p).norm())
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::base::units::deg_per_h;
-    
+
     fn rel(a: f64, b: f64) -> f64 {
         (a - b).abs() / b.abs()
     }
-    
+
     /// The paper's positional case, Δ = 0, as shipped.
     fn paper_positional() -> Scenario {
         let text = include_str!("../../scenarios/paper-positional-phase0.toml");
         Scenario::from_toml(text, "paper-positional-phase0", &[]).unwrap()
     }
 
-    /// The general closed form reduces to the paper's eq. (5) and (3) for positional correction.
+    /// Heading North, the complex-amplitude closed form is the paper's eq. (5) and (3): the
+    /// paper's printed estimates (5.2 and 0.52 deg/h to the digits it gives, 0.058° tilt) and
+    /// the real formula −(A/2)·sin(Δ + γ₁) at 24 phases (two different expressions of one
+    /// derivation: they agree to round-off).
     #[test]
     fn closed_form_matches_paper_numbers() {
         let sc = paper_positional();
@@ -254,6 +442,51 @@ mod tests {
         }
         let tilt = tilt_amplitude_rad(&m, &r);
         assert!(rel(tilt, 1.013e-3) < 5e-3, "{tilt}");
-        assert!(rel(tilt, positional_tilt_amplitude_rad(0.1, &r)) < 1e-12);
+    }
+
+    /// The constant-rate response against its hand solutions: positional β = (d/ε)(1 − e^{−εt}),
+    /// integral (ε = 0) β = (d/ω) sin ωt, x = (d/κ)(1 − cos ωt); integral-positional x → d/κ.
+    /// The matrix exponential is accurate to ~1e-12 relative here.
+    #[test]
+    fn constant_rate_response_matches_hand_solutions() {
+        let d = -4.6e-6;
+        let pos = LoopModel { eps_per_s: 0.1, kappa_per_s2: 0.0, sensor: None };
+        for t in [1.0, 10.0, 100.0] {
+            let (b, _) = constant_rate_response(&pos, d, 0.0, t);
+            assert!(rel(b, d / 0.1 * (1.0 - (-0.1 * t).exp())) < 1e-9, "positional t = {t}: {b}");
+        }
+        let k = G_M_S2 / EARTH_RADIUS_M;
+        let w = k.sqrt();
+        let int = LoopModel { eps_per_s: 0.0, kappa_per_s2: k, sensor: None };
+        for t in [300.0, 1700.0, 4000.0] {
+            let (b, x) = constant_rate_response(&int, d, 0.0, t);
+            assert!((b - d / w * (w * t).sin()).abs() < 1e-9 * (d / w).abs(), "integral t = {t}: {b}");
+            assert!((x - d / k * (1.0 - (w * t).cos())).abs() < 1e-9 * (d / k).abs(), "integral t = {t}: {x}");
+        }
+        let ip = LoopModel { eps_per_s: 0.1, kappa_per_s2: k, sensor: None };
+        let tau = integral_time_constant_s(&ip).unwrap();
+        // The slow root is κ/ε·(1 + κ/ε² + …): τ = ε/κ − 1/ε + …, 1.5e-4 below ε/κ here.
+        assert!(rel(tau, 0.1 / k) < 3e-4, "τ = {tau} vs ε/κ = {}", 0.1 / k);
+        let (_, x) = constant_rate_response(&ip, d, 0.0, 20.0 * tau);
+        assert!(rel(x, d / k) < 1e-6, "x(∞) = {x} vs d/κ = {}", d / k);
+    }
+
+    /// The small-angle gimbal error against the exact Cardan kinematics, at 1° amplitudes and
+    /// eight headings: the next terms are 4th order, ~θ_m² = 3e-4 of the result; bound 2e-3 of
+    /// the amplitude scale θ_m·φ_m/2.
+    #[test]
+    fn gimbal_error_small_angle_matches_exact() {
+        let mut r = Rolling::from_scenario(&paper_positional());
+        r.pitch_amp_rad = rad(1.0);
+        r.roll_amp_rad = rad(0.7);
+        r.roll_phase_rad = rad(30.0);
+        let scale = 0.5 * r.pitch_amp_rad * r.roll_amp_rad;
+        for k in 0..8 {
+            r.heading_rad = rad(45.0 * k as f64 + 10.0);
+            let (m_x, a_x) = gimbal_error_exact_rad(&r);
+            let (m_s, a_s) = gimbal_error_small_angle_rad(&r);
+            assert!((m_x - m_s).abs() < 2e-3 * scale, "ψ = {}: mean {m_x:e} vs {m_s:e}", r.heading_rad);
+            assert!((a_x - a_s).abs() < 2e-3 * scale, "ψ = {}: amplitude {a_x:e} vs {a_s:e}", r.heading_rad);
+        }
     }
 }

@@ -122,23 +122,42 @@ mod tests {
         (a - b).abs() / b.abs()
     }
 
-    /// The simplified ODE (paper eq. 1–2, RK4) reproduces the closed-form drift within 2% for
-    /// positional correction at Δ = 0, 45°, 90°, 135°, and the tilt amplitude within 2%.
-    /// The ODE keeps the exact deck-normal projections (sin φ·cos θ …) and the exact W_N the
-    /// closed form linearises; those second-order terms are ~θ_m² = 0.25%.
+    /// The simplified ODE (paper eq. 1–2, RK4, exact deck kinematics and W_N) against the
+    /// heading-aware closed form, positional correction, at headings 0, 45°, 90°, 200°, phases
+    /// 0, 90°, 135° and unequal amplitudes (2.9° pitch, 1.7° roll: the intercardinal
+    /// (φ_m² − θ_m²)·sin 2ψ term is on). Error measured on the amplitude scale
+    /// S = `drift_bound_rad_s` of the drift: largest 8.8e-4·S (ψ = 45°, Δ = 0: the
+    /// second-order terms the closed form drops, ~θ_m²/2 = 1.3e-3); bound 3e-3·S, 3× that. Tilt
+    /// amplitude: largest 0.25% off; bound 0.8%.
     #[test]
-    fn simplified_ode_matches_closed_form() {
+    fn simplified_ode_matches_closed_form_at_any_heading() {
         let text = include_str!("../../scenarios/paper-positional-phase0.toml");
-        for phase in [0.0, 45.0, 90.0, 135.0] {
-            let s = Scenario::from_toml(text, "paper-positional-phase0", &[format!("motion.roll_phase_deg={phase}")]).unwrap();
-            let m = LoopModel::from_scenario(&s);
-            let d_cf = analytic::scenario_drift_rad_s(&s, &m);
-            let t_cf = analytic::tilt_amplitude_rad(&m, &analytic::Rolling::from_scenario(&s));
-            let e = run(&s).estimates.unwrap();
-            let (d_ode, t_ode) = (e.drift_rad_s, e.tilt_amplitude_rad);
-            println!("Δ = {phase}: drift closed {d_cf}, ODE {d_ode}; tilt closed {t_cf}, ODE {t_ode}");
-            assert!(rel(d_ode, d_cf) < 0.02, "Δ = {phase}: drift ODE {d_ode} vs closed form {d_cf}");
-            assert!(rel(t_ode, t_cf) < 0.02, "Δ = {phase}: tilt ODE {t_ode} vs closed form {t_cf}");
+        let mut worst: f64 = 0.0;
+        for heading in [0.0, 45.0, 90.0, 200.0] {
+            for phase in [0.0, 90.0, 135.0] {
+                let sets = [
+                    format!("motion.roll_phase_deg={phase}"),
+                    format!("motion.heading_deg={heading}"),
+                    "motion.roll_amplitude_deg=1.7".to_string(),
+                    "sim.duration_s=130".to_string(),
+                ];
+                let s = Scenario::from_toml(text, "paper-positional-phase0", &sets).unwrap();
+                let m = LoopModel::from_scenario(&s);
+                let r = analytic::Rolling::from_scenario(&s);
+                let d_cf = analytic::scenario_drift_rad_s(&s, &m);
+                let t_cf = analytic::tilt_amplitude_rad(&m, &r);
+                let scale = analytic::drift_bound_rad_s(&m, &r);
+                let e = run(&s).estimates.unwrap();
+                let (d_ode, t_ode) = (e.drift_rad_s, e.tilt_amplitude_rad);
+                let err = (d_ode - d_cf).abs() / scale;
+                worst = worst.max(err);
+                println!("ψ = {heading}, Δ = {phase}: drift closed {d_cf:e}, ODE {d_ode:e} ({err:.2e} of scale); tilt closed {t_cf:e}, ODE {t_ode:e}");
+                assert!(err < 3e-3, "ψ = {heading}, Δ = {phase}: drift ODE {d_ode} vs closed form {d_cf}");
+                if t_cf > 1e-6 {
+                    assert!(rel(t_ode, t_cf) < 0.008, "ψ = {heading}, Δ = {phase}: tilt ODE {t_ode} vs closed form {t_cf}");
+                }
+            }
         }
+        println!("largest drift error {worst:.2e} of the scale");
     }
 }
