@@ -2,6 +2,8 @@
 
 mod common;
 use common::{out_dir, rel, run, scenario};
+#[allow(unused_imports)]
+use common::run_all;
 use gyro_rig::motion::DeckMotion;
 use gyro_rig::physics::plant::{BUILTIN_MODEL, Plant};
 use mujoco_rs::prelude::*;
@@ -202,64 +204,67 @@ fn paper_drift_converges_in_timestep() {
 
 
 /// Gimbal rectification (a multibody effect the simplified equations lack): on the paper's
-/// rolling a free gyro (no correction) tilts steadily. The housing, swung about the spin axis
-/// by the roll through the pitched Cardan geometry, needs a torque whose constant part tilts H:
-/// β̇ = b ∝ I_y·θ_m·φ_m·σ²/H. Checked laws, each from two 200-s runs (b = fitted mean tilt
-/// over [10, 200] s divided by the window's mean time; tolerances cover the 2nd-order terms):
-/// b ∝ 1/H (2× rotor speed → ½ b, 5%), b ∝ θ_m (2× → 2b, 5%), b independent of bearing
-/// damping (2%), and the positional loop holds the offset β = b/ε (10%).
+/// rolling a free gyro (no correction) tilts steadily, b = slope of β. Scaling laws, each from
+/// two 120-s runs: b ∝ 1/H (2× rotor speed → ½ b), b ∝ θ_m (2× → 2b), b independent of the
+/// bearing damping at Δ = 0 (the damping term goes as sin Δ), and the positional loop holds
+/// the offset β = b/ε. Tolerances: 3× the deviation measured (printed).
 #[test]
 fn gimbal_rectification_tilts_a_free_gyro_as_a_constant_moment() {
-    let tilt_rate = |sets: &[&str]| {
-        let mut all = vec!["correction.mode=none", "sim.duration_s=200", "sim.settle_s=10", "sim.timestep_s=0.0019"];
+    let free = |sets: &[&str]| {
+        let mut all = vec!["correction.mode=none", "sim.duration_s=120", "sim.settle_s=10", "sim.timestep_s=0.0019"];
         all.extend_from_slice(sets);
-        let out = common::run(&common::scenario("paper-positional-phase0", &all));
-        // β(t) ≈ b·t: the window mean of β over [10, 200] s is b·105 s.
-        out.summary.tilt_mean_deg.unwrap().to_radians() / 105.0
+        common::scenario("paper-positional-phase0", &all)
     };
-    let b = tilt_rate(&[]);
-    println!("free-gyro tilt rate b = {b:e} rad/s");
-    assert!(b.abs() > 1e-6, "no rectified tilt: {b:e}");
-    let b_h2 = tilt_rate(&["gyro.rotor_speed_rad_s=5000"]);
-    assert!(common::rel(b_h2, b / 2.0) < 0.05, "H doubled: {b_h2:e} vs {:e}", b / 2.0);
-    let b_th2 = tilt_rate(&["motion.pitch_amplitude_deg=5.7295780"]);
-    assert!(common::rel(b_th2, 2.0 * b) < 0.05, "θ_m doubled: {b_th2:e} vs {:e}", 2.0 * b);
-    let b_nodamp = tilt_rate(&["gyro.outer_damping_n_m_s_rad=0", "gyro.inner_damping_n_m_s_rad=0"]);
-    assert!(common::rel(b_nodamp, b) < 0.02, "damping off: {b_nodamp:e} vs {b:e}");
-    let pos = common::run(&common::scenario("paper-positional-phase0", &[]));
-    let offset = pos.summary.tilt_mean_deg.unwrap().to_radians();
-    println!("positional tilt offset {offset:e} rad vs b/ε = {:e}", b / 0.1);
-    assert!(common::rel(offset, b / 0.1) < 0.10);
+    let scs = [
+        free(&[]),
+        free(&["gyro.rotor_speed_rad_s=5000"]),
+        free(&["motion.pitch_amplitude_deg=5.7295780"]),
+        free(&["gyro.outer_damping_n_m_s_rad=0", "gyro.inner_damping_n_m_s_rad=0"]),
+        common::scenario("paper-positional-phase0", &["sim.timestep_s=0.0019"]),
+    ];
+    let outs = common::run_all(&scs);
+    let b: Vec<f64> = outs.iter().map(|o| o.summary.tilt_rate_deg_per_h.unwrap().to_radians() / 3600.0).collect();
+    let offset = outs[4].summary.tilt_mean_deg.unwrap().to_radians();
+    let (e_h, e_th, e_damp, e_off) = (rel(b[1], b[0] / 2.0), rel(b[2], 2.0 * b[0]), rel(b[3], b[0]), rel(offset, b[0] / 0.1));
+    println!("free-gyro tilt rate b = {:e} rad/s; H doubled {:e} ({e_h:.2e}), θ_m doubled {:e} ({e_th:.2e}), damping off {:e} ({e_damp:.2e}); positional offset {offset:e} vs b/ε ({e_off:.2e})", b[0], b[1], b[2], b[3]);
+    assert!(b[0].abs() > 1e-6, "no rectified tilt: {:e}", b[0]);
+    // Measured: 1/H 5.5e-5, θ_m 6.9e-3 (θ_m² terms at 5.7°), damping 7.3e-5 (the damping term
+    // goes as sin Δ = 0), offset b/ε 6.1e-2 (the loop's own tilt response at σ, which the
+    // free-gyro rate leaves out, adds second-order torques). Bounds 3× those.
+    assert!(e_h < 2e-4, "H doubled: {:e} vs {:e}", b[1], b[0] / 2.0);
+    assert!(e_th < 2e-2, "θ_m doubled: {:e} vs {:e}", b[2], 2.0 * b[0]);
+    assert!(e_damp < 2.5e-4, "damping off: {:e} vs {:e}", b[3], b[0]);
+    assert!(e_off < 0.18, "positional offset {offset:e} vs b/ε = {:e}", b[0] / 0.1);
 }
 
-/// The rectified tilt rate against its leading-order closed form
-/// `−(θ_m φ_m σ/2H)(I_s σ cos Δ + c_i sin Δ)` (src/analytic.rs) at eight roll phases. The
-/// damping term is exact to leading order; the inertia term leaves out the rotor's and the
-/// pendulum's transverse inertia and the finite gimbal angles (second order). Tolerance: 15% of
-/// the closed form's amplitude √(A² + B²).
+/// The rectified tilt rate against its closed form (src/theory/analytic.rs,
+/// docs/physics.md#gimbal-rectification) at eight roll phases, paper rolling. Error on the
+/// closed form's amplitude over phase, √(A² + B²) (A, B: the cos Δ and sin Δ coefficients):
+/// 3× the largest measured (printed).
 #[test]
 fn gimbal_rectification_matches_its_closed_form_at_every_phase() {
     let s0 = common::scenario("paper-positional-phase0", &[]);
-    let g = gyro_rig::physics::plant::Plant::new(&s0).unwrap().gyro;
+    let ins = gyro_rig::experiment::instrument(&gyro_rig::physics::plant::Plant::new(&s0).unwrap().gyro);
     let r0 = gyro_rig::theory::analytic::Rolling::from_scenario(&s0);
-    let scale = r0.pitch_amp_rad * r0.roll_amp_rad * r0.freq_rad_s / (2.0 * g.h_n_m_s);
-    let amplitude = scale * (g.housing_spin_inertia_kg_m2 * r0.freq_rad_s).hypot(g.inner_damping_n_m_s_rad);
-    for k in 0..8 {
-        let phase = 45.0 * k as f64;
-        let set = format!("motion.roll_phase_deg={phase}");
-        let sc = common::scenario(
-            "paper-positional-phase0",
-            &["correction.mode=none", "sim.duration_s=200", "sim.settle_s=10", "sim.timestep_s=0.0019", &set],
-        );
-        let out = common::run(&sc);
-        let b = out.summary.tilt_mean_deg.unwrap().to_radians() / 105.0;
-        let want = gyro_rig::theory::analytic::rectification_tilt_rate_rad_s(
-            g.housing_spin_inertia_kg_m2,
-            g.inner_damping_n_m_s_rad,
-            g.h_n_m_s,
-            &gyro_rig::theory::analytic::Rolling::from_scenario(&sc),
-        );
-        println!("Δ = {phase}°: multibody {b:e}, closed form {want:e} rad/s");
-        assert!((b - want).abs() < 0.15 * amplitude, "Δ = {phase}°: {b:e} vs {want:e}");
+    let at = |d: f64| gyro_rig::theory::analytic::rectification_tilt_rate_rad_s(&ins, &gyro_rig::theory::analytic::Rolling { roll_phase_rad: d, ..r0 });
+    let amplitude = at(0.0).hypot(at(std::f64::consts::FRAC_PI_2));
+    let scs: Vec<_> = (0..8)
+        .map(|k| {
+            let set = format!("motion.roll_phase_deg={}", 45.0 * k as f64);
+            common::scenario("paper-positional-phase0", &["correction.mode=none", "sim.duration_s=60", "sim.settle_s=10", &set])
+        })
+        .collect();
+    let outs = common::run_all(&scs);
+    let mut worst: f64 = 0.0;
+    for (k, out) in outs.iter().enumerate() {
+        let b = out.summary.tilt_rate_deg_per_h.unwrap().to_radians() / 3600.0;
+        let want = out.summary.analytic.tilt_rate_deg_per_h.to_radians() / 3600.0;
+        let e = (b - want).abs() / amplitude;
+        worst = worst.max(e);
+        println!("Δ = {}°: multibody {b:e}, closed form {want:e} rad/s ({e:.2e} of the amplitude)", 45 * k);
     }
+    println!("largest error {worst:.2e} of the amplitude {amplitude:e} rad/s");
+    // Measured largest 7.5e-4 of the amplitude (Δ = 90°, 270°: higher-order terms in the deck
+    // angles); bound 2.2e-3, 3× that.
+    assert!(worst < 2.2e-3, "{worst:e}");
 }

@@ -32,3 +32,33 @@ pub fn out_dir(name: &str) -> PathBuf {
     std::fs::create_dir_all(&d).unwrap();
     d
 }
+
+/// Runs scenarios on up to two threads (this machine has two cores), results in input order.
+pub fn run_all(scenarios: &[Scenario]) -> Vec<RunOutput> {
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let slots: Vec<std::sync::Mutex<Option<RunOutput>>> = scenarios.iter().map(|_| std::sync::Mutex::new(None)).collect();
+    std::thread::scope(|sc| {
+        for _ in 0..2 {
+            sc.spawn(|| loop {
+                let i = next.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
+                if i >= scenarios.len() {
+                    break;
+                }
+                *slots[i].lock().unwrap() = Some(run(&scenarios[i]));
+            });
+        }
+    });
+    slots.into_iter().map(|m| m.into_inner().unwrap().expect("ran")).collect()
+}
+
+/// The built-in model with the spin servo's gain replaced (kv in N·m·s/rad), written under
+/// target/; returns the path for `sim.model_path`.
+pub fn model_with_spin_servo(kv: f64) -> String {
+    let servo = r#"<velocity name="spin_motor" joint="spin" kv="2e-3"/>"#;
+    let model = gyro_rig::physics::plant::BUILTIN_MODEL;
+    assert!(model.contains(servo), "built-in model's spin servo changed");
+    let dir = out_dir(&format!("model-kv-{kv}"));
+    let path = dir.join("directional_gyro.xml");
+    std::fs::write(&path, model.replace(servo, &format!(r#"<velocity name="spin_motor" joint="spin" kv="{kv}"/>"#))).unwrap();
+    path.display().to_string()
+}
