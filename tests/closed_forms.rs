@@ -220,3 +220,26 @@ fn gimbal_error_matches_exact_cardan_kinematics() {
     assert!(worst_x < 0.05, "exact: {worst_x:e}");
     assert!(worst_s < 0.15, "small-angle: {worst_s:e}");
 }
+
+/// Transport rate: eastbound at 100 m/s along the 45° N parallel with the Earth turning, the
+/// level frame turns about the vertical at Ω_E·sin 45° + V_E·tan 45°/R = 10.6356 + 3.2376 deg/h;
+/// the closed form includes both, and the latitude compensation (which uses it) removes it.
+#[test]
+fn eastbound_drift_includes_transport_rate_and_compensation_removes_it() {
+    let sets = ["vehicle.speed_m_s=100", "motion.heading_deg=90", "sim.duration_s=300"];
+    let off = scenario("earth-rate-45N", &sets);
+    let mut with = sets.to_vec();
+    with.push("correction.latitude_compensation=true");
+    let on = scenario("earth-rate-45N", &with);
+    let outs = run_all(&[off, on]);
+    let (s_off, s_on) = (&outs[0].summary, &outs[1].summary);
+    let (d_off, d_on, cf) = (s_off.drift_deg_per_h.unwrap(), s_on.drift_deg_per_h.unwrap(), s_off.analytic.drift_deg_per_h);
+    println!("eastbound 45° N: multibody {d_off} deg/h, closed form {cf} (Earth part {}); compensated {d_on}", gyro_rig::base::units::deg_per_h(analytic::earth_rate_drift_rad_s(true, 45f64.to_radians())));
+    // What the compensation leaves: the steady tilt's coupling −ω_N·β̄ (0.0167 deg/h here).
+    let coupling = gyro_rig::base::units::deg_per_h(analytic::scenario_tilt_coupling_rad_s(&scenario("earth-rate-45N", &sets)));
+    println!("tilt coupling closed form {coupling} deg/h; errors {:e}, {:e} deg/h", d_off - cf, d_on - coupling);
+    // Measured: −1.2e-4 deg/h (9e-6 of 13.89) uncompensated, 3.4e-5 deg/h compensated
+    // (terms of order b/ε·ω_N and the estimator); bounds 4e-4 and 1.1e-4 deg/h, 3× those.
+    assert!((d_off - cf).abs() < 4e-4, "{d_off} vs {cf}");
+    assert!((d_on - coupling).abs() < 1.1e-4, "compensated {d_on} vs {coupling}");
+}

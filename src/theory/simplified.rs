@@ -42,6 +42,8 @@ struct Model<'a> {
     eps: f64,
     kappa: f64,
     earth_vertical_rad_s: f64,
+    /// A constant tilt rate added to β̇ (rad/s): 0 for the paper's equations.
+    tilt_rate_rad_s: f64,
 }
 
 impl Model<'_> {
@@ -65,16 +67,22 @@ impl Model<'_> {
         let s = x.y + a_north / G_M_S2;
         let m = -(self.eps * s + self.kappa * x.z);
         let v_north = self.motion.north_speed_m_s(t);
-        Vector3::new(m * n.x + self.earth_vertical_rad_s, m * n.z + v_north / EARTH_RADIUS_M, s)
+        Vector3::new(m * n.x + self.earth_vertical_rad_s, m * n.z + v_north / EARTH_RADIUS_M + self.tilt_rate_rad_s, s)
     }
 }
 
 /// Runs the simplified model of a scenario over its duration.
 pub fn run(s: &Scenario) -> SimplifiedOutput {
+    run_with_tilt_rate(s, 0.0)
+}
+
+/// The same with a constant tilt rate b added to β̇ (rad/s), e.g. the multibody model's gimbal
+/// rectification, to see what the loop makes of it.
+pub fn run_with_tilt_rate(s: &Scenario, tilt_rate_rad_s: f64) -> SimplifiedOutput {
     let motion = DeckMotion::from_scenario(s);
     let lm = LoopModel::from_scenario(s);
     let earth_vertical = crate::theory::analytic::scenario_earth_rate_seen_rad_s(s);
-    let model = Model { motion: &motion, eps: lm.eps_per_s, kappa: lm.kappa_per_s2, earth_vertical_rad_s: earth_vertical };
+    let model = Model { motion: &motion, eps: lm.eps_per_s, kappa: lm.kappa_per_s2, earth_vertical_rad_s: earth_vertical, tilt_rate_rad_s };
     let dt = match motion.period_s() {
         Some(p) => DT_S.min(p / 100.0),
         None => DT_S,
