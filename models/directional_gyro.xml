@@ -19,8 +19,11 @@
                → rotor       (hinge "spin" about the bow axis: H = J·Ω points North)
                + pendulum    (hinge "pendulum" on the housing, parallel to the inner axis)
 
-  All gimbal bodies are balanced: their centres of mass lie on the gimbal centre, so gravity
-  and the deck's accelerations put no torque on the gimbal axes. Contacts are off.
+  The outer gimbal, housing and rotor have their centres of mass on the gimbal centre; the
+  pendulum bob does not (it hangs l below it), so about the spin axis the housing carries the
+  bob's pendulosity m·l·(g + z_c·σ²), and the roll swings housing and rotor about H. These
+  torques, passed through the Cardan geometry, tilt a free gyro at a constant rate (gimbal
+  rectification, docs/physics.md#gimbal-rectification). Contacts are off.
   Units: SI (m, kg, s, rad). Every inertial below is explicit; geoms are for display only.
 -->
 <mujoco model="directional_gyro">
@@ -142,8 +145,10 @@
                        North–Up plane of H. Its joint angle (axis −x) is the reading
                        s = tilt of H above the apparent horizontal. ω_p = √(m·g·l/I) = 60.7 rad/s
                        (10 Hz, a fast liquid-damped pendulum); damping 5.65e-7 N·m·s/rad gives
-                       ζ = 0.7. The pivot is on the gimbal centre, so its weight makes no torque
-                       about the gimbal axes; its damping reaction is < 1e-9 N·m. -->
+                       ζ = 0.7. The pivot is on the gimbal centre, but the bob hangs below it:
+                       rolled about H its weight and the deck's acceleration make a torque
+                       about the spin axis (pendulosity m·l·(g + z_c σ²), part of the gimbal
+                       rectification); its damping reaction is < 1e-9 N·m. -->
                   <body name="pendulum" pos="0 0 0">
                     <joint name="pendulum" type="hinge" axis="-1 0 0" damping="5.65e-7"/>
                     <inertial pos="0 0 -0.0025" mass="0.001" diaginertia="4e-10 4e-10 4e-10"/>
