@@ -62,3 +62,13 @@ pub fn model_with_spin_servo(kv: f64) -> String {
     std::fs::write(&path, model.replace(servo, &format!(r#"<velocity name="spin_motor" joint="spin" kv="{kv}"/>"#))).unwrap();
     path.display().to_string()
 }
+
+/// The `rig` binary of this build, ready for arguments.
+pub fn rig_cmd() -> std::process::Command {
+    std::process::Command::new(env!("CARGO_BIN_EXE_rig"))
+}
+
+/// A JSON file, parsed.
+pub fn read_json(path: &std::path::Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
