@@ -19,8 +19,12 @@ fn integral_case(phase_deg: f64) {
     assert!(drift.abs() < 0.05, "integral drift {drift} deg/h");
     assert!(swing <= 0.06, "azimuth swing {swing}°");
     assert!(!s.diverged);
-    // The summary reports the Schuler-period tilt oscillation (fitted over the window).
-    assert!(s.schuler_tilt_amplitude_deg.is_some_and(|a| a.is_finite()), "{:?}", s.schuler_tilt_amplitude_deg);
+    // The Schuler-period tilt oscillation against its closed form |b|/ω_s (the rectification
+    // rate b of the complete formula, docs/physics.md#gimbal-rectification). Bound 3%: 3× the
+    // largest difference measured (printed; README's 0.2137° against 0.2129° at Δ = 0 is 0.4%).
+    let (fit, cf) = (s.schuler_tilt_amplitude_deg.unwrap(), s.analytic.schuler_tilt_amplitude_deg.unwrap());
+    println!("Δ = {phase_deg}: Schuler tilt amplitude {fit}° vs closed form {cf}° ({:+.2}%)", 100.0 * (fit - cf) / cf);
+    assert!(rel(fit, cf) < 0.03, "Schuler tilt amplitude {fit}° vs closed form {cf}°");
 }
 
 #[test]
@@ -120,8 +124,10 @@ fn integral_positional_behaves_like_positional() {
     let p90 = run(&scenario("paper-integral-positional-phase90", &[]));
     let (d0, d90) = (p0.summary.drift_deg_per_h.unwrap(), p90.summary.drift_deg_per_h.unwrap());
     println!("integral-positional: Δ = 0: {d0}, Δ = 90°: {d90} deg/h");
-    assert!(rel(d0, p0.summary.analytic.drift_deg_per_h) < 0.10);
-    assert!(rel(d90, p90.summary.analytic.drift_deg_per_h) < 0.15);
+    // Measured 0.2% (Δ = 0) and 2.6% (Δ = 90°, where the sensor's sample delay matters most);
+    // bounds 3× those.
+    assert!(rel(d0, p0.summary.analytic.drift_deg_per_h) < 0.006);
+    assert!(rel(d90, p90.summary.analytic.drift_deg_per_h) < 0.08);
     assert!(rel(d0.abs(), 5.2) < 0.10, "Δ = 0 is the paper's 5.2 deg/h");
     assert!(d90.abs() < 0.2 * 5.2, "Δ = 90° is far below the paper's stated 5.2 deg/h: {d90}");
     // The integrator holds the turning level frame's torque: V̂ within 2% of 100 m/s.
