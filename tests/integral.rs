@@ -16,15 +16,18 @@ fn integral_case(phase_deg: f64) {
     let swing = s.azimuth_swing_deg.unwrap();
     println!("integral Δ = {phase_deg}: drift {drift} deg/h, swing {swing}°, closed form {}", s.analytic.drift_deg_per_h);
     assert!(s.sim_time_s >= 2.0 * schuler_period_s(), "needs two Schuler periods");
-    assert!(drift.abs() < 0.05, "integral drift {drift} deg/h");
+    // Measured −0.0087 (Δ = 0) and +0.0042 deg/h (Δ = 90°) against a closed form of ≤ 1e-4:
+    // 600× below the positional drift; bound 0.027 deg/h, 3× the larger.
+    assert!(drift.abs() < 0.027, "integral drift {drift} deg/h");
     assert!(swing <= 0.06, "azimuth swing {swing}°");
     assert!(!s.diverged);
     // The Schuler-period tilt oscillation against its closed form |b|/ω_s (the rectification
-    // rate b of the complete formula, docs/physics.md#gimbal-rectification). Bound 3%: 3× the
-    // largest difference measured (printed; README's 0.2137° against 0.2129° at Δ = 0 is 0.4%).
+    // rate b of the complete formula, docs/physics.md#gimbal-rectification): measured +0.36%
+    // (Δ = 0, 0.2137° against 0.2129°) and +0.45% (Δ = 90°, 0.2321° against 0.2311°); bound
+    // 1.4%, 3× the larger.
     let (fit, cf) = (s.schuler_tilt_amplitude_deg.unwrap(), s.analytic.schuler_tilt_amplitude_deg.unwrap());
     println!("Δ = {phase_deg}: Schuler tilt amplitude {fit}° vs closed form {cf}° ({:+.2}%)", 100.0 * (fit - cf) / cf);
-    assert!(rel(fit, cf) < 0.03, "Schuler tilt amplitude {fit}° vs closed form {cf}°");
+    assert!(rel(fit, cf) < 0.014, "Schuler tilt amplitude {fit}° vs closed form {cf}°");
 }
 
 #[test]

@@ -6,35 +6,41 @@ use common::{rel, run, scenario};
 use gyro_rig::theory::analytic;
 use gyro_rig::estimate::drift;
 
-/// Paper, Δ = 0. Tolerance 10%: the multibody model adds bearing damping, gimbal
-/// kinematics and a one-sample sensor delay that the closed form leaves out.
+/// Paper, Δ = 0: the paper's estimate 5.2 deg/h, given to two digits (±1%), and the closed
+/// form −5.2044 (measured 0.21% off: the multibody model adds bearing damping, gimbal
+/// kinematics and the sensor's sample delay; bound 0.6%).
 #[test]
 fn positional_phase0_drift_matches_paper_and_sign() {
     let out = run(&scenario("paper-positional-phase0", &[]));
     let s = &out.summary;
     let drift = s.drift_deg_per_h.unwrap();
     println!("phase0: drift {drift} deg/h, closed form {}", s.analytic.drift_deg_per_h);
-    assert!(rel(drift.abs(), 5.20) < 0.10, "|drift| {drift} not within 10% of 5.20 deg/h");
+    assert!(rel(drift.abs(), 5.2) < 0.01, "|drift| {drift} not within the paper's two digits of 5.2 deg/h");
+    assert!(rel(drift, s.analytic.drift_deg_per_h) < 0.006, "drift {drift} vs closed form {}", s.analytic.drift_deg_per_h);
     // Sign: the closed form under the rig's conventions (docs/conventions.md) predicts a negative drift.
     assert!(s.analytic.drift_deg_per_h < 0.0);
     assert_eq!(drift.signum(), s.analytic.drift_deg_per_h.signum(), "sign of drift differs from closed form");
-    // Tilt amplitude, 10% (the same unmodelled terms), paper eq. (3): 0.058°.
+    // Tilt amplitude against paper eq. (3): measured 0.44% above 0.05812°; bound 1.3%.
     let tilt = s.tilt_amplitude_deg.unwrap();
-    assert!(rel(tilt, 0.058) < 0.10, "tilt amplitude {tilt}° not within 10% of 0.058°");
+    assert!(rel(tilt, s.analytic.tilt_amplitude_deg) < 0.013, "tilt amplitude {tilt}° vs {}", s.analytic.tilt_amplitude_deg);
     assert!(!s.diverged);
 }
 
-/// Paper, Δ = 90°: a small difference of large terms, so the unmodelled terms weigh more; tolerance 15%.
+/// Paper, Δ = 90°: the paper's 0.5 deg/h is one digit (±10%); against the closed form −0.5204
+/// the multibody is 2.6% off (a small difference of large terms, where the sensor's sample
+/// delay shows); bound 8%.
 #[test]
 fn positional_phase90_drift_matches_paper_and_sign() {
     let out = run(&scenario("paper-positional-phase90", &[]));
     let s = &out.summary;
     let drift = s.drift_deg_per_h.unwrap();
     println!("phase90: drift {drift} deg/h, closed form {}", s.analytic.drift_deg_per_h);
-    assert!(rel(drift.abs(), 0.520) < 0.15, "|drift| {drift} not within 15% of 0.520 deg/h");
+    assert!(rel(drift.abs(), 0.5) < 0.10, "|drift| {drift} not within the paper's one digit of 0.5 deg/h");
+    assert!(rel(drift, s.analytic.drift_deg_per_h) < 0.08, "drift {drift} vs closed form {}", s.analytic.drift_deg_per_h);
     assert_eq!(drift.signum(), s.analytic.drift_deg_per_h.signum());
     let tilt = s.tilt_amplitude_deg.unwrap();
-    assert!(rel(tilt, 0.058) < 0.10, "tilt amplitude {tilt}°");
+    // Measured 0.19% above the closed form; bound 0.6%.
+    assert!(rel(tilt, s.analytic.tilt_amplitude_deg) < 0.006, "tilt amplitude {tilt}° vs {}", s.analytic.tilt_amplitude_deg);
 }
 
 /// The deck follows the prescribed law with the gyro active: every step observed
@@ -103,17 +109,17 @@ fn nutation_rate(sets: &[&str]) -> (f64, f64, f64) {
 }
 
 /// Without bearing damping the nutation pair grows at +ε/2 (linearised: s³ + ω_n² s + ε ω_n² = 0).
-/// Tolerance 20%: the growth rate is fitted to a 30-s envelope, which scatters by a few %. The one-sample sensor delay τ = 1.5·dt scales the rate by
-/// cos(ω_n τ) = 0.98 at dt = 1 ms, well inside it.
+/// Measured 0.0486 1/s, 2.9% below ε/2 = 0.05 (the sensor's sample delay τ scales the rate by
+/// cos(ω_n τ), 0.98 at dt = 1 ms, and the envelope is fitted over 30 s); bound 9%, 3× that.
 #[test]
 fn nutation_grows_at_half_epsilon_without_damping() {
     let (rate, w, wn) = nutation_rate(&["gyro.outer_damping_n_m_s_rad=0", "gyro.inner_damping_n_m_s_rad=0"]);
     println!("undamped nutation: growth {rate} 1/s at {w} rad/s (ω_n model {wn})");
-    assert!(rel(rate, 0.05) < 0.20, "growth rate {rate} not within 20% of ε/2 = 0.05");
+    assert!(rel(rate, 0.05) < 0.09, "growth rate {rate} not within 9% of ε/2 = 0.05");
 }
 
 /// With the model's bearing damping (2e-4 N·m·s/rad) the nutation decays, at the rate of the
-/// damped cubic's nutation root (within 20%).
+/// damped cubic's nutation root: measured −0.4672 against −0.4658 1/s (0.3%); bound 1%.
 #[test]
 fn nutation_decays_with_model_damping() {
     let (rate, w, _) = nutation_rate(&[]);
@@ -131,7 +137,7 @@ fn nutation_decays_with_model_damping() {
     let (want, freq) = analytic::nutation_growth(&roots);
     println!("damped nutation: rate {rate} 1/s at {w} rad/s; linear theory {want} at {freq}");
     assert!(rate < 0.0, "nutation does not decay: {rate}");
-    assert!(rel(rate, want) < 0.20, "decay {rate} vs cubic's root {want}");
+    assert!(rel(rate, want) < 0.01, "decay {rate} vs cubic's root {want}");
 }
 
 

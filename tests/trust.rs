@@ -2,16 +2,14 @@
 
 mod common;
 use common::{out_dir, rel, run, scenario};
-#[allow(unused_imports)]
-use common::run_all;
 use gyro_rig::motion::DeckMotion;
 use gyro_rig::physics::plant::{BUILTIN_MODEL, Plant};
 use mujoco_rs::prelude::*;
 use nalgebra::{Matrix3, Vector3};
 
 /// Still deck, correction on, no vehicle motion, no Earth rate: nothing can turn H in azimuth
-/// on average, so the measured drift must vanish. Bound 0.001 deg/h (1e-4 of the paper's rolling drift) over 600 s, for
-/// both sensors. A nutation kick (0.05 rad/s about the inner axis) gives the correction loop
+/// on average, so the measured drift must vanish: measured 8.9e-7 deg/h over 600 s (the
+/// decaying nutation's leak into the fitted slope), bound 2.7e-6 deg/h, for both sensors. A nutation kick (0.05 rad/s about the inner axis) gives the correction loop
 /// something to do: without it H stays exactly level and the test would be trivial.
 #[test]
 fn still_deck_with_correction_has_no_drift() {
@@ -38,7 +36,7 @@ fn still_deck_with_correction_has_no_drift() {
         // keeps ~8% of it): the estimate is not taken on an exact fixed point.
         assert!(s.azimuth_swing_deg.unwrap() > 1e-4);
         assert!(!s.diverged);
-        assert!(drift.abs() < 1e-3, "{sensor}: still-deck drift {drift} deg/h");
+        assert!(drift.abs() < 2.7e-6, "{sensor}: still-deck drift {drift} deg/h");
     }
 }
 
@@ -173,9 +171,10 @@ fn free_gyro(dt: f64) -> (f64, f64, f64) {
 fn free_gyro_conserves_axial_angular_momentum_energy_and_spin() {
     let coarse = free_gyro(0.002);
     let (dl, de, ds) = free_gyro(0.001);
-    assert!(dl < 1e-8, "axial angular momentum changed by {dl:e} of |L|");
-    assert!(de < 1e-8, "energy changed by {de:e}");
-    assert!(ds < 1e-8, "rotor spin changed by {ds:e}");
+    // Measured at 1 ms: 6.6e-10, 3.6e-12, 5.9e-10; bounds 3× those.
+    assert!(dl < 2e-9, "axial angular momentum changed by {dl:e} of |L|");
+    assert!(de < 1.2e-11, "energy changed by {de:e}");
+    assert!(ds < 1.8e-9, "rotor spin changed by {ds:e}");
     let ratios = (coarse.0 / dl, coarse.1 / de, coarse.2 / ds);
     println!("error ratios 2 ms / 1 ms: {ratios:?}");
     assert!(ratios.0 > 8.0 && ratios.1 > 8.0 && ratios.2 > 8.0, "not converging at RK4's order: {ratios:?}");
