@@ -5,9 +5,10 @@
 //!
 //! - `β̇ = m·n_U + V_N/R` — the torque erects H; the level frame turns at V_N/R about East
 //!   (paper eq. 2: β̇ = −(k/H)·s + V/R);
-//! - `α̇ = m·n_E + Ω_E·sin(lat)` — the part of the torque about the tilted outer axis that lies
+//! - `α̇ = m·n_E + Ω_v` — the part of the torque about the tilted outer axis that lies
 //!   across H precesses it in azimuth (paper eq. 1, α̇ ≈ β̇_corr·φ for small roll), plus the
-//!   level frame's turn about the vertical (removed by latitude compensation);
+//!   level frame's turn about the vertical, Ω_E·sin(lat) + V_E·tan(lat)/R (removed by latitude
+//!   compensation);
 //! - `İ = s`, with the ideal sensor `s = β + W_N/g` (`W_N` the North acceleration of the gimbal
 //!   centre from the same motion law as the multibody run).
 //!
