@@ -140,8 +140,19 @@ impl Summary {
             pct(self.tilt_amplitude_deg, self.analytic.tilt_amplitude_deg)
         );
         s += &format!("{:<24} {:>14}\n", "azimuth swing (deg)", opt(self.azimuth_swing_deg, 5));
+        let row = |s: &mut String, name: &str, m: Option<f64>, a: Option<f64>, d: usize| {
+            *s += &format!("{:<24} {:>14} {:>14} {:>8}\n", name, opt(m, d), opt(a, d), pct(m, a.unwrap_or(0.0)));
+        };
+        match self.analytic.tilt_mean_deg {
+            Some(a) => row(&mut s, "tilt mean (deg)", self.tilt_mean_deg, Some(a), 6),
+            None => row(&mut s, "tilt rate (deg/h)", self.tilt_rate_deg_per_h, Some(self.analytic.tilt_rate_deg_per_h), 5),
+        }
         if self.schuler_tilt_amplitude_deg.is_some() {
-            s += &format!("{:<24} {:>14}\n", "Schuler tilt ampl. (deg)", opt(self.schuler_tilt_amplitude_deg, 6));
+            row(&mut s, "Schuler tilt ampl. (deg)", self.schuler_tilt_amplitude_deg, self.analytic.schuler_tilt_amplitude_deg, 6);
+        }
+        if self.gimbal_error_amplitude_deg.is_some_and(|g| g > 0.0) {
+            row(&mut s, "gimbal error mean (deg)", self.gimbal_error_mean_deg, Some(self.analytic.gimbal_error_mean_deg), 5);
+            row(&mut s, "gimbal error ampl. (deg)", self.gimbal_error_amplitude_deg, Some(self.analytic.gimbal_error_amplitude_deg), 5);
         }
         if let Some(v) = self.velocity_estimate_m_s {
             s += &format!("{:<24} {:>14.3} {:>14.3}\n", "velocity (m/s)", v, self.true_speed_m_s);

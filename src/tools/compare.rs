@@ -135,5 +135,8 @@ pub fn analytic_report(s: &Scenario) -> serde_json::Value {
         "schuler_period_s": schuler_period_s(),
         "schuler_period_min": schuler_period_s() / 60.0,
         "velocity_estimate_m_s": row.velocity_estimate_m_s,
+        // The closed forms of the multibody effects on the simulated instrument (rectification,
+        // what the loop makes of it, the gimbal error); absent when the model does not load.
+        "multibody_effects": crate::physics::plant::Plant::new(s).ok().map(|p| experiment::analytic_summary(s, &p.gyro)),
     })
 }
