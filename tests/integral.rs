@@ -42,7 +42,8 @@ fn integral_drift_vanishes_phase90() {
 
 /// Free Schuler oscillation: still deck, integral loop, H started 0.01° above the level.
 /// Linearised: β̈ = −(k_i/H)·β, so the period is 2π√(R/g) = 84.39 min. Measured from the
-/// zero crossings of β over 1.3 periods; 1%, far above the resolution of the crossings (one 20-ms sample in a 5064-s period). dt = 3.9 ms (ω_n·dt = 0.49, inside the
+/// zero crossings of β over 1.3 periods: measured 8.0e-6 off (5063.52 against 5063.48 s), bound
+/// 2.4e-5, 3× that. dt = 3.9 ms (ω_n·dt = 0.49, inside the
 /// rig's bound 0.5): only the slow mode is
 /// excited, and the 6 ms sensor delay is 1e-5 of a Schuler period.
 #[test]
@@ -72,18 +73,23 @@ fn free_schuler_oscillation_period() {
     let period = 2.0 * (crossings[n] - crossings[0]) / n as f64;
     let amp = b.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     println!("Schuler period {period} s (theory {t_s}), amplitude {amp} rad");
-    assert!(rel(period, t_s) < 0.01, "period {period} vs {t_s}");
-    // The oscillation keeps its amplitude (0.01° = 1.745e-4 rad) within 5%: no damping of
-    // the slow mode beyond the bearings' (c·β̇ with β̇ ~ 2e-7 rad/s is negligible).
-    assert!(rel(amp, 1.745e-4) < 0.05, "amplitude {amp}");
-    // The summary's fitted Schuler amplitude is the same oscillation (0.01°), within 5%.
+    assert!(rel(period, t_s) < 2.4e-5, "period {period} vs {t_s}");
+    // The oscillation keeps its amplitude, the initial 0.01°: no damping of the slow mode
+    // beyond the bearings' (c·β̇ with β̇ ~ 2e-7 rad/s is negligible). Measured 1.5e-5 above
+    // (RK4 and the sensor delay; the 1-s samples catch the peak to ~2e-7); bound 4.6e-5.
+    let want = 0.01f64.to_radians();
+    assert!(rel(amp, want) < 4.6e-5, "amplitude {amp} vs {want}");
+    // The summary's fitted Schuler amplitude against its closed form √(β₀² + (b/ω_s)²) (b = 0
+    // on a still deck): measured 4.2e-6; bound 1.3e-5, 3× that.
     let fitted = out.summary.schuler_tilt_amplitude_deg.unwrap();
-    assert!(rel(fitted, 0.01) < 0.05, "fitted Schuler amplitude {fitted}°");
+    let cf = out.summary.analytic.schuler_tilt_amplitude_deg.unwrap();
+    println!("fitted Schuler amplitude {fitted}° vs closed form {cf}° ({:e})", rel(fitted, cf));
+    assert!(rel(fitted, cf) < 1.3e-5, "fitted Schuler amplitude {fitted}° vs {cf}°");
 }
 
 /// Acceleration 0 → 100 m/s North in 60 s. Positional loop: s = β + a/g and β̇ = −ε s give
-/// β = −(a/g)(1 − e^{−εt}): the tilt follows the apparent vertical (10% during the
-/// acceleration; checked from t = 10 s, where the 1.5·dt sensor delay is negligible).
+/// β = −(a/g)(1 − e^{−εt}): the tilt follows the apparent vertical (checked from t = 10 s,
+/// where the 1.5·dt sensor delay is negligible).
 /// Integral loop (Schuler): β̈ = −(g/R)β − (k_i/H)(a/g) + a/R = −(g/R)β — unperturbed, so its
 /// peak tilt stays below 1/20 of the positional one.
 #[test]
@@ -91,14 +97,18 @@ fn maneuver_positional_follows_apparent_vertical_integral_does_not() {
     let pos = run(&scenario("acceleration-maneuver-positional", &[]));
     let a = 100.0 / 60.0;
     let eps = 0.1;
-    let mut peak_pos = 0.0f64;
+    let (mut peak_pos, mut worst) = (0.0f64, 0.0f64);
     for o in &pos.samples.obs {
         peak_pos = peak_pos.max(o.beta_rad.abs());
         if o.t_s >= 10.0 && o.t_s <= 60.0 {
             let want = (a / G_M_S2) * (1.0 - (-eps * o.t_s).exp());
-            assert!(rel(o.beta_rad.abs(), want) < 0.10, "t = {}: |β| {} vs {want}", o.t_s, o.beta_rad.abs());
+            worst = worst.max(rel(o.beta_rad.abs(), want));
         }
     }
+    println!("positional tilt against (a/g)(1 − e^(−εt)) over 10–60 s: largest {worst:e}");
+    // Measured 1.0e-2 (the sensor reads atan(a/g), not a/g: 0.6% at 0.17 g, and the deck's
+    // own pitch-free arm terms); bound 3e-2, 3× that.
+    assert!(worst < 0.03, "positional tilt off (a/g)(1 − e^(−εt)) by {worst:e}");
     let int = run(&scenario("acceleration-maneuver-integral", &[]));
     let peak_int = int.samples.obs.iter().fold(0.0f64, |m, o| m.max(o.beta_rad.abs()));
     println!("peak tilt: positional {peak_pos} rad, integral {peak_int} rad");
