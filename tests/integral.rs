@@ -106,8 +106,8 @@ fn maneuver_positional_follows_apparent_vertical_integral_does_not() {
         }
     }
     println!("positional tilt against (a/g)(1 − e^(−εt)) over 10–60 s: largest {worst:e}");
-    // Measured 1.0e-2 (the sensor reads atan(a/g), not a/g: 0.6% at 0.17 g, and the deck's
-    // own pitch-free arm terms); bound 3e-2, 3× that.
+    // Measured 1.0e-2: the sensor reads atan(a/g), not a/g, 0.95% less at a/g = 0.17; bound
+    // 3e-2, 3× that.
     assert!(worst < 0.03, "positional tilt off (a/g)(1 − e^(−εt)) by {worst:e}");
     let int = run(&scenario("acceleration-maneuver-integral", &[]));
     let peak_int = int.samples.obs.iter().fold(0.0f64, |m, o| m.max(o.beta_rad.abs()));
