@@ -284,3 +284,42 @@ fn integrator_velocity_settles_at_v_plus_r_b() {
     // rate slightly); bound 0.8%, 3× that.
     assert!((v_mb - v_cf).abs() < 0.008 * rb.abs(), "multibody {v_mb} vs closed form {v_cf}");
 }
+
+/// The rectification closed form at other headings, with unequal amplitudes and a roll phase:
+/// it takes the tilts across and about H, θ' = θ cos ψ + φ sin ψ and φ' = φ cos ψ − θ sin ψ.
+/// Free gyro, σ = 1 rad/s, θ_m = 2.9°, φ_m = 1.7°, Δ = 40°, headings 30, 90, 135, 250°. Error on
+/// the amplitude scale (θ_m² + φ_m²)/2·|terms|, as for the phase test.
+#[test]
+fn rectification_follows_heading() {
+    let headings = [30.0, 90.0, 135.0, 250.0];
+    let scs: Vec<_> = headings
+        .iter()
+        .map(|h| {
+            let set = format!("motion.heading_deg={h}");
+            scenario(
+                "paper-positional-phase0",
+                &["correction.mode=none", "sim.duration_s=60", "sim.settle_s=10", "motion.roll_amplitude_deg=1.7", "motion.roll_phase_deg=40", &set],
+            )
+        })
+        .collect();
+    let outs = run_all(&scs);
+    let ins = instrument(&Plant::new(&scs[0]).unwrap().gyro);
+    let mut worst: f64 = 0.0;
+    for (sc, out) in scs.iter().zip(&outs) {
+        let r = Rolling::from_scenario(sc);
+        let (sg, kv) = (r.freq_rad_s, ins.spin_servo_kv_n_m_s_rad);
+        let pend = ins.pendulum_mass_kg * ins.pendulum_length_m / 9.81 * (9.81 + r.offset_m * sg * sg).powi(2);
+        let j = if kv > 0.0 { ins.rotor_spin_inertia_kg_m2 } else { 0.0 };
+        let scale = gyro_rig::base::units::deg_per_h(
+            0.25 * (r.pitch_amp_rad.powi(2) + r.roll_amp_rad.powi(2)) / ins.h_n_m_s
+                * ((sg * sg * (ins.housing_spin_inertia_kg_m2 + j) - pend).abs() + ins.inner_damping_n_m_s_rad * sg),
+        );
+        let (mb, cf) = (out.summary.tilt_rate_deg_per_h.unwrap(), out.summary.analytic.tilt_rate_deg_per_h);
+        let e = (mb - cf).abs() / scale;
+        worst = worst.max(e);
+        println!("ψ = {}: multibody {mb:+.5} deg/h, closed form {cf:+.5} ({e:.1e} of the scale {scale:.4})", sc.motion.heading_deg);
+    }
+    println!("largest error {worst:.2e} of the scale");
+    // Measured largest 4.8e-4 of the scale (ψ = 135°); bound 1.5e-3, 3× that.
+    assert!(worst < 1.5e-3, "{worst:e}");
+}
