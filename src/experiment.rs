@@ -103,7 +103,7 @@ pub fn analytic_summary(s: &Scenario, g: &GyroParams) -> AnalyticSummary {
         drift_with_sensor_lag_deg_per_h: (s.sensor.kind == SensorKind::Pendulum)
             .then(|| deg_per_h(analytic::scenario_drift_rad_s(s, &loop_model.with_sensor(s.sensor.kind, pendulum)))),
         tilt_rate_deg_per_h: deg_per_h(b),
-        tilt_mean_deg: corrected.then(|| deg(bias.tilt_mean_rad)),
+        tilt_mean_deg: corrected.then(|| deg(bias.tilt_mean_rad + analytic::scenario_steady_tilt_rad(s))),
         velocity_estimate_m_s: bias.velocity_estimate_m_s,
         velocity_limit_m_s: bias.velocity_limit_m_s,
         velocity_time_constant_s: s

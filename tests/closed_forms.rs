@@ -238,6 +238,11 @@ fn eastbound_drift_includes_transport_rate_and_compensation_removes_it() {
     // What the compensation leaves: the steady tilt's coupling −ω_N·β̄ (0.0167 deg/h here).
     let coupling = gyro_rig::base::units::deg_per_h(analytic::scenario_tilt_coupling_rad_s(&scenario("earth-rate-45N", &sets)));
     println!("tilt coupling closed form {coupling} deg/h; errors {:e}, {:e} deg/h", d_off - cf, d_on - coupling);
+    // The steady tilt −a_N/g behind it, in the summary's closed-form mean tilt: measured
+    // 0.87% off (−0.06879° against −0.06940°); bound 2.6%, 3× that.
+    let (tm, tc) = (s_off.tilt_mean_deg.unwrap(), s_off.analytic.tilt_mean_deg.unwrap());
+    println!("mean tilt: multibody {tm:e}°, closed form {tc:e}° ({:e})", rel(tm, tc));
+    assert!(rel(tm, tc) < 0.026, "mean tilt {tm} vs {tc}");
     // Measured: −1.2e-4 deg/h (9e-6 of 13.89) uncompensated, 3.4e-5 deg/h compensated
     // (terms of order b/ε·ω_N and the estimator); bounds 4e-4 and 1.1e-4 deg/h, 3× those.
     assert!((d_off - cf).abs() < 4e-4, "{d_off} vs {cf}");

@@ -270,13 +270,12 @@ pub fn scenario_earth_rate_seen_rad_s(s: &Scenario) -> f64 {
     if s.correction.latitude_compensation { 0.0 } else { scenario_earth_rate_rad_s(s) }
 }
 
-/// Azimuth rate from the steady tilt a corrected loop holds on an East–West course (rad/s):
-/// moving East at V_E along a parallel, the gimbal centre accelerates North at
-/// `a_N = V_E²·tan(lat)/R + 2·Ω_E·sin(lat)·V_E` (the parallel's curvature and Coriolis), the
-/// loop holds s = 0, so β̄ = −a_N/g; the level frame turns about North (along H) at
-/// `ω_N = Ω_E·cos(lat) + V_E/R`, which swings a tilted H in azimuth: `α̇ = −ω_N·β̄`
-/// (docs/physics.md#earth-rate). Zero without correction, heading North or South, or at rest.
-pub fn scenario_tilt_coupling_rad_s(s: &Scenario) -> f64 {
+/// The steady tilt a corrected loop holds on an East–West course (rad): moving East at V_E
+/// along a parallel, the gimbal centre accelerates North at
+/// `a_N = V_E²·tan(lat)/R + 2·Ω_E·sin(lat)·V_E` (the parallel's curvature and Coriolis); the loop
+/// holds s = β + a_N/g at zero, so `β̄ = −a_N/g` (docs/physics.md#earth-rate). Zero without
+/// correction, heading North or South, or at rest.
+pub fn scenario_steady_tilt_rad(s: &Scenario) -> f64 {
     let (eps, kappa) = crate::theory::gains::specific_gains(&s.correction);
     if eps == 0.0 && kappa == 0.0 {
         return 0.0;
@@ -284,9 +283,16 @@ pub fn scenario_tilt_coupling_rad_s(s: &Scenario) -> f64 {
     let lat = rad(s.vehicle.latitude_deg);
     let v_e = s.vehicle.speed_m_s * rad(s.motion.heading_deg).sin();
     let omega = if s.vehicle.earth_rotation { EARTH_RATE_RAD_S } else { 0.0 };
-    let a_n = v_e * v_e * lat.tan() / EARTH_RADIUS_M + 2.0 * omega * lat.sin() * v_e;
-    let w_n = omega * lat.cos() + v_e / EARTH_RADIUS_M;
-    w_n * a_n / G_M_S2
+    -(v_e * v_e * lat.tan() / EARTH_RADIUS_M + 2.0 * omega * lat.sin() * v_e) / G_M_S2
+}
+
+/// Azimuth rate from that steady tilt (rad/s): the level frame turns about North (along H) at
+/// `ω_N = Ω_E·cos(lat) + V_E/R`, which swings a tilted H in azimuth: `α̇ = −ω_N·β̄`.
+pub fn scenario_tilt_coupling_rad_s(s: &Scenario) -> f64 {
+    let lat = rad(s.vehicle.latitude_deg);
+    let v_e = s.vehicle.speed_m_s * rad(s.motion.heading_deg).sin();
+    let omega = if s.vehicle.earth_rotation { EARTH_RATE_RAD_S } else { 0.0 };
+    -(omega * lat.cos() + v_e / EARTH_RADIUS_M) * scenario_steady_tilt_rad(s)
 }
 
 /// The drift a scenario's instrument shows in the closed form (rad/s): the rolling term of
