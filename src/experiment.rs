@@ -92,7 +92,13 @@ pub fn analytic_summary(s: &Scenario, g: &GyroParams) -> AnalyticSummary {
     let motion = DeckMotion::from_scenario(s);
     let window = drift::window(s.sim.settle_s, s.sim.duration_s, motion.period_s());
     let v_north = motion.north_speed_m_s(s.sim.duration_s);
-    let bias = analytic::bias_response(&loop_model, b, rad(s.gyro.initial_tilt_deg), v_north, window, s.correction.mode);
+    // Started level with the integrator aligned, the loop's free transient starts at the
+    // initial tilt less the forced response's start values; V̂ at the end adds the forced part.
+    let (beta_f0, x_f0) = analytic::forced_response_at(&loop_model, &rolling, 0.0);
+    let start = (rad(s.gyro.initial_tilt_deg) - beta_f0, -x_f0);
+    let bias = analytic::bias_response(&loop_model, b, start, v_north, window, s.correction.mode);
+    let (_, x_f1) = analytic::forced_response_at(&loop_model, &rolling, s.sim.duration_s);
+    let v_forced = crate::theory::gains::velocity_from_integral_m_s(loop_model.kappa_per_s2, x_f1);
     let corrected = loop_model.eps_per_s > 0.0 || loop_model.kappa_per_s2 > 0.0;
     let (ge_mean, ge_amp) = analytic::gimbal_error_exact_rad(&rolling);
     let (ge_mean_s, ge_amp_s) = analytic::gimbal_error_small_angle_rad(&rolling);
@@ -104,7 +110,7 @@ pub fn analytic_summary(s: &Scenario, g: &GyroParams) -> AnalyticSummary {
             .then(|| deg_per_h(analytic::scenario_drift_rad_s(s, &loop_model.with_sensor(s.sensor.kind, pendulum)))),
         tilt_rate_deg_per_h: deg_per_h(b),
         tilt_mean_deg: corrected.then(|| deg(bias.tilt_mean_rad + analytic::scenario_steady_tilt_rad(s))),
-        velocity_estimate_m_s: bias.velocity_estimate_m_s,
+        velocity_estimate_m_s: bias.velocity_estimate_m_s.map(|v| v + v_forced),
         velocity_limit_m_s: bias.velocity_limit_m_s,
         velocity_time_constant_s: s
             .correction

@@ -252,42 +252,38 @@ fn eastbound_drift_includes_transport_rate_and_compensation_removes_it() {
 /// An integrating loop with the rectification bias b settles at V̂ → V + R·b over the slow
 /// time constant ≈ ε/κ. κ = 1e-3 1/s² (τ = 89 s instead of Schuler tuning's 18 h, so that a
 /// run reaches the limit). The simplified ODE on a still deck with b added, run to 22τ,
-/// against the limit; the multibody run on the paper's rolling (b from its own gimbals), V̂
-/// averaged over its last two rolling periods (with this κ the read-out also oscillates at σ
-/// by R·κ·|ŝ|/σ ≈ 65 m/s), at 7.9τ, against V + R·b·(1 − e^{−t/τ}).
+/// against the limit; the multibody run on the paper's rolling (b from its own gimbals) at
+/// 7.9τ against the closed form's V̂ at its end (the limit's transient plus the read-out's
+/// forced oscillation at σ, R·κ·Im(x̂ e^{iσt}), ±65 m/s with this κ); and the paper's
+/// Schuler-tuned case at 600 s, early on the 18-h transient.
 #[test]
 fn integrator_velocity_settles_at_v_plus_r_b() {
     let sets = ["correction.integral_gain=1e-3", "sim.duration_s=700", "sim.settle_s=100"];
-    let sc = scenario("paper-integral-positional-phase90", &sets);
-    let out = &run_all(std::slice::from_ref(&sc))[0];
-    let a = &out.summary.analytic;
+    let scs = [scenario("paper-integral-positional-phase90", &sets), scenario("paper-integral-positional-phase90", &[])];
+    let outs = run_all(&scs);
+    let a = &outs[0].summary.analytic;
     let b = a.tilt_rate_deg_per_h.to_radians() / 3600.0;
-    let (tau, limit, v_cf) = (a.velocity_time_constant_s.unwrap(), a.velocity_limit_m_s.unwrap(), a.velocity_estimate_m_s.unwrap());
+    let (tau, limit) = (a.velocity_time_constant_s.unwrap(), a.velocity_limit_m_s.unwrap());
     let still = scenario(
         "paper-integral-positional-phase90",
         &["correction.integral_gain=1e-3", "sim.duration_s=2000", "sim.settle_s=100", "motion.pitch_amplitude_deg=0", "motion.roll_amplitude_deg=0"],
     );
     let v_ode = gyro_rig::theory::simplified::run_with_tilt_rate(&still, b).velocity_estimate_m_s.unwrap();
-    let t_end = out.summary.sim_time_s;
-    let last: Vec<f64> = out
-        .samples
-        .obs
-        .iter()
-        .filter(|o| o.t_s > t_end - 4.0 * std::f64::consts::PI)
-        .map(|o| o.velocity_estimate_m_s)
-        .collect();
-    let v_mb = last.iter().sum::<f64>() / last.len() as f64;
     let rb = limit - 100.0;
-    println!(
-        "b = {b:e} rad/s, τ = {tau:.1} s, R·b = {rb:.3} m/s; ODE at 22τ {v_ode:.4}; closed form at {t_end} s {v_cf:.4}, multibody (mean of the last two periods) {v_mb:.4} ({:+.2}% of R·b)",
-        100.0 * (v_mb - v_cf) / rb.abs()
-    );
+    println!("b = {b:e} rad/s, τ = {tau:.1} s, R·b = {rb:.3} m/s; ODE at 22τ {v_ode:.4}, limit {limit:.4}");
     // The ODE reaches the limit to e^{−22}: measured 1e-12 of R·b; bound 1e-6 (its RK4 and
     // the integrator's sampled sum).
     assert!((v_ode - limit).abs() < 1e-6 * rb.abs(), "ODE {v_ode} vs limit {limit}");
-    // Multibody: measured −0.27% of R·b (the loop's tilt response at σ changes the effective
-    // rate slightly); bound 0.8%, 3× that.
-    assert!((v_mb - v_cf).abs() < 0.008 * rb.abs(), "multibody {v_mb} vs closed form {v_cf}");
+    for out in &outs {
+        let s = &out.summary;
+        let (v_mb, v_cf) = (s.velocity_estimate_m_s.unwrap(), s.analytic.velocity_estimate_m_s.unwrap());
+        let shift = (s.analytic.velocity_limit_m_s.unwrap() - 100.0).abs();
+        println!("κ = {:?}: V̂ at {} s multibody {v_mb:.4}, closed form {v_cf:.4} ({:+.2e} of R·b)", s.analytic.velocity_time_constant_s, s.sim_time_s, (v_mb - v_cf) / shift);
+        // Measured −5.5e-3 of R·b (κ = 1e-3: 125.46 against 125.64 m/s, the sensor delay's
+        // phase on the ±65 m/s oscillation) and −1.7e-4 (Schuler: 99.809 against 99.814);
+        // bound 1.7e-2, 3× the larger.
+        assert!((v_mb - v_cf).abs() < 1.7e-2 * shift, "multibody {v_mb} vs closed form {v_cf}");
+    }
 }
 
 /// The rectification closed form at other headings, with unequal amplitudes and a roll phase:

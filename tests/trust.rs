@@ -206,7 +206,7 @@ fn paper_drift_converges_in_timestep() {
 /// rolling a free gyro (no correction) tilts steadily, b = slope of β. Scaling laws, each from
 /// two 120-s runs: b ∝ 1/H (2× rotor speed → ½ b), b ∝ θ_m (2× → 2b), b independent of the
 /// bearing damping at Δ = 0 (the damping term goes as sin Δ), and the positional loop holds
-/// the offset β = b/ε. Tolerances: 3× the deviation measured (printed).
+/// the offset β = b/ε (the closed form's window mean, `analytic.tilt_mean_deg`). Tolerances: 3× the deviation measured (printed).
 #[test]
 fn gimbal_rectification_tilts_a_free_gyro_as_a_constant_moment() {
     let free = |sets: &[&str]| {
@@ -224,16 +224,18 @@ fn gimbal_rectification_tilts_a_free_gyro_as_a_constant_moment() {
     let outs = common::run_all(&scs);
     let b: Vec<f64> = outs.iter().map(|o| o.summary.tilt_rate_deg_per_h.unwrap().to_radians() / 3600.0).collect();
     let offset = outs[4].summary.tilt_mean_deg.unwrap().to_radians();
-    let (e_h, e_th, e_damp, e_off) = (rel(b[1], b[0] / 2.0), rel(b[2], 2.0 * b[0]), rel(b[3], b[0]), rel(offset, b[0] / 0.1));
-    println!("free-gyro tilt rate b = {:e} rad/s; H doubled {:e} ({e_h:.2e}), θ_m doubled {:e} ({e_th:.2e}), damping off {:e} ({e_damp:.2e}); positional offset {offset:e} vs b/ε ({e_off:.2e})", b[0], b[1], b[2], b[3]);
+    let offset_cf = outs[4].summary.analytic.tilt_mean_deg.unwrap().to_radians();
+    let (e_h, e_th, e_damp, e_off) = (rel(b[1], b[0] / 2.0), rel(b[2], 2.0 * b[0]), rel(b[3], b[0]), rel(offset, offset_cf));
+    println!("free-gyro tilt rate b = {:e} rad/s; H doubled {:e} ({e_h:.2e}), θ_m doubled {:e} ({e_th:.2e}), damping off {:e} ({e_damp:.2e}); positional offset {offset:e} vs closed form {offset_cf:e} ({e_off:.2e})", b[0], b[1], b[2], b[3]);
     assert!(b[0].abs() > 1e-6, "no rectified tilt: {:e}", b[0]);
     // Measured: 1/H 5.5e-5, θ_m 6.9e-3 (θ_m² terms at 5.7°), damping 7.3e-5 (the damping term
-    // goes as sin Δ = 0), offset b/ε 6.1e-2 (the loop's own tilt response at σ, which the
-    // free-gyro rate leaves out, adds second-order torques). Bounds 3× those.
+    // goes as sin Δ = 0), offset 2.1e-2 against the closed form (b/ε with the loop's start
+    // transient over the window; the remaining 2% is a torque ∝ z_c/H, independent of the
+    // bearing damping, that the free-gyro rate leaves out). Bounds 3× those.
     assert!(e_h < 2e-4, "H doubled: {:e} vs {:e}", b[1], b[0] / 2.0);
     assert!(e_th < 2e-2, "θ_m doubled: {:e} vs {:e}", b[2], 2.0 * b[0]);
     assert!(e_damp < 2.5e-4, "damping off: {:e} vs {:e}", b[3], b[0]);
-    assert!(e_off < 0.18, "positional offset {offset:e} vs b/ε = {:e}", b[0] / 0.1);
+    assert!(e_off < 0.063, "positional offset {offset:e} vs closed form {offset_cf:e}");
 }
 
 /// The rectified tilt rate against its closed form (src/theory/analytic.rs,

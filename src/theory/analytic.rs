@@ -191,6 +191,19 @@ pub fn tilt_amplitude_rad(m: &LoopModel, r: &Rolling) -> f64 {
     responses(m, r).map_or(0.0, |(beta, _)| beta.norm())
 }
 
+/// The forced (periodic) response at time t: β_f(t) = Im(β̂ e^{iσt}) and the integrator's
+/// x_f(t) = Im(x̂ e^{iσt}), x̂ = ŝ/(iσ) = (β̂ + û)/(iσ) (rad, rad·s). A loop started level with
+/// its integrator aligned has the free transient from (−β_f(0), −x_f(0)) on top of it, which
+/// shifts the mean tilt of an early window and the integrator's level.
+pub fn forced_response_at(m: &LoopModel, r: &Rolling, t_s: f64) -> (f64, f64) {
+    responses(m, r).map_or((0.0, 0.0), |(beta, _)| {
+        let p = Complex::new(0.0, r.freq_rad_s);
+        let e = Complex::from_polar(1.0, r.freq_rad_s * t_s);
+        let x = (beta + r.u_hat() * m.g(p)) / p;
+        ((beta * e).im, (x * e).im)
+    })
+}
+
 /// Paper eq. (5), positional correction, ideal sensor, heading North: `−(A/2)·sin(Δ + γ₁)` (rad/s).
 pub fn positional_drift_rad_s(eps_per_s: f64, r: &Rolling) -> f64 {
     let a = positional_drift_amplitude_rad_s(eps_per_s, r);
@@ -349,8 +362,13 @@ pub fn rectification_tilt_rate_rad_s(ins: &Instrument, r: &Rolling) -> f64 {
 /// x(0) = 0, for a constant tilt rate d (rad/s): x is the integrator's departure from its
 /// initial value. Exact (matrix exponential of the augmented linear system), every mode.
 pub fn constant_rate_response(m: &LoopModel, d_rad_s: f64, beta0_rad: f64, t_s: f64) -> (f64, f64) {
+    constant_rate_response_from(m, d_rad_s, (beta0_rad, 0.0), t_s)
+}
+
+/// The same from a general initial state (β₀, x₀).
+pub fn constant_rate_response_from(m: &LoopModel, d_rad_s: f64, start: (f64, f64), t_s: f64) -> (f64, f64) {
     let a = nalgebra::Matrix3::new(-m.eps_per_s, -m.kappa_per_s2, d_rad_s, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0);
-    let x = (a * t_s).exp() * Vector3::new(beta0_rad, 0.0, 1.0);
+    let x = (a * t_s).exp() * Vector3::new(start.0, start.1, 1.0);
     (x.x, x.y)
 }
 
@@ -381,12 +399,15 @@ pub struct BiasResponse {
     pub schuler_tilt_amplitude_rad: Option<f64>,
 }
 
-pub fn bias_response(m: &LoopModel, b_rad_s: f64, beta0_rad: f64, north_speed_m_s: f64, window_s: (f64, f64), mode: Mode) -> BiasResponse {
+/// With `start` = (β₀, x₀) the free transient's initial state (the initial tilt, less the
+/// forced response's start values, [`forced_response_at`]).
+pub fn bias_response(m: &LoopModel, b_rad_s: f64, start: (f64, f64), north_speed_m_s: f64, window_s: (f64, f64), mode: Mode) -> BiasResponse {
+    let beta0_rad = start.0;
     let integral = mode.has_integrator() && m.kappa_per_s2 > 0.0;
     let d = if integral { b_rad_s } else { b_rad_s + north_speed_m_s / EARTH_RADIUS_M };
     let (t0, t1) = window_s;
-    let (_, x0) = constant_rate_response(m, d, beta0_rad, t0);
-    let (_, x1) = constant_rate_response(m, d, beta0_rad, t1);
+    let (_, x0) = constant_rate_response_from(m, d, start, t0);
+    let (_, x1) = constant_rate_response_from(m, d, start, t1);
     BiasResponse {
         tilt_mean_rad: (x1 - x0) / (t1 - t0),
         velocity_estimate_m_s: integral.then(|| north_speed_m_s + EARTH_RADIUS_M * m.kappa_per_s2 * x1),
