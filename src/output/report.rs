@@ -7,8 +7,9 @@ use serde::Serialize;
 pub struct AnalyticSummary {
     pub drift_deg_per_h: f64,
     pub tilt_amplitude_deg: f64,
-    /// Apparent drift from the level frame's turn about the vertical, Ω_E·sin(lat) (deg/h),
-    /// included in `drift_deg_per_h` unless latitude compensation is on.
+    /// Apparent drift from the level frame's turn about the vertical (deg/h),
+    /// Ω_E·sin(lat) + V_E·tan(lat)/R, included in `drift_deg_per_h` unless latitude
+    /// compensation is on.
     pub earth_rate_drift_deg_per_h: f64,
     /// The same with the pendulum's second-order lag (pendulum sensor only).
     #[serde(skip_serializing_if = "Option::is_none")]
