@@ -20,8 +20,8 @@ use crate::output::report::{AnalyticSummary, ModelSummary, Summary};
 use crate::physics::correction::Controller;
 use crate::physics::messages;
 use crate::physics::observe::{Observation, Observer};
-use crate::physics::plant::Plant;
-use crate::physics::sensor::Sensor;
+use crate::physics::plant::{Engine, Plant};
+use crate::physics::sensor::{MidStepHold, Sensor};
 use crate::theory::analytic::{self, LoopModel, Rolling};
 use nalgebra::Rotation3;
 use std::path::{Path, PathBuf};
@@ -95,6 +95,8 @@ pub struct Rig<'a> {
     motion: DeckMotion,
     plant: Plant,
     sensor: Sensor,
+    /// The reading held over each step (mid-step extrapolation).
+    hold: MidStepHold,
     controller: Controller,
     observer: Observer,
     recorder: Option<Recorder>,
@@ -121,8 +123,14 @@ pub struct Rig<'a> {
 
 /// Runs one scenario: the pipeline of stages.
 pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError> {
+    run_with_engine(scenario, opts, Engine::Lean)
+}
+
+/// [`run`] on a chosen engine configuration (`rig bench` times the reference against the
+/// rig's own).
+pub fn run_with_engine(scenario: &Scenario, opts: &RunOptions, engine: Engine) -> Result<RunOutput, RigError> {
     let wall = Instant::now();
-    let mut rig = set_up(scenario, opts)?;
+    let mut rig = set_up(scenario, opts, engine)?;
     advance(&mut rig, opts.progress)?;
     let est = estimate(&rig);
     let summary = summarise(&rig, est.as_ref());
@@ -131,10 +139,10 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError
 
 /// Stage 1, set up: the deck trajectory, the plant on it at t = 0, sensor, controller, the
 /// closed forms, the first observation and the recording's static context.
-pub fn set_up<'a>(scenario: &'a Scenario, opts: &RunOptions) -> Result<Rig<'a>, RigError> {
+pub fn set_up<'a>(scenario: &'a Scenario, opts: &RunOptions, engine: Engine) -> Result<Rig<'a>, RigError> {
     messages::take(); // a fresh list: nothing left over from an earlier run on this thread
     let motion = DeckMotion::from_scenario(scenario);
-    let mut plant = Plant::new(scenario)?;
+    let mut plant = Plant::with_engine(scenario, engine)?;
     let sensor = Sensor::new(scenario.sensor.kind, &plant);
     let mut controller = Controller::new(&scenario.correction, plant.gyro.h_n_m_s);
     let analytic = analytic_summary(scenario, (plant.gyro.pendulum_freq_rad_s, plant.gyro.pendulum_damping_ratio));
@@ -159,7 +167,7 @@ pub fn set_up<'a>(scenario: &'a Scenario, opts: &RunOptions) -> Result<Rig<'a>, 
     plant.reset(&motion);
     let r_level = level0.r_level;
     let mut observer = Observer::new();
-    let first = observe(&mut observer, &mut plant, &r_level, motion.heading_rad, &sensor, &controller);
+    let first = observe(&mut observer, &mut plant, &motion, 0.0, &sensor, &controller);
     let ctx = Context { alpha0_rad: first.alpha_rad, analytic_drift_rad_s: analytic.drift_deg_per_h / deg_per_h(1.0) };
     let file_dir = opts.out_dir.as_deref().filter(|_| opts.record);
     let recorder = match (file_dir, &opts.live) {
@@ -171,6 +179,7 @@ pub fn set_up<'a>(scenario: &'a Scenario, opts: &RunOptions) -> Result<Rig<'a>, 
         motion,
         plant,
         sensor,
+        hold: MidStepHold::default(),
         controller,
         observer,
         recorder,
@@ -201,7 +210,7 @@ pub fn advance(rig: &mut Rig, progress: bool) -> Result<(), RigError> {
     let bar_every = ((1.0 / dt).round() as u64).max(1);
     for i in 0..rig.n_steps {
         let t = i as f64 * dt;
-        control(rig, dt);
+        control(rig, t, dt);
         drive(rig, t, dt);
         rig.plant.step();
         rig.steps += 1;
@@ -221,10 +230,18 @@ pub fn advance(rig: &mut Rig, progress: bool) -> Result<(), RigError> {
     Ok(())
 }
 
-/// Per step: the sensor reading → the correction law → torques on the gimbal axes.
+/// Per step: the sensor reading at the current state (time `t`, from the trajectory there) →
+/// held at its mid-step value → the correction law → torques on the gimbal axes. The
+/// reference engine reads MuJoCo's `sensordata` of the last step instead, unheld.
 #[inline]
-fn control(rig: &mut Rig, dt: f64) {
-    let s = rig.sensor.read(&rig.plant);
+fn control(rig: &mut Rig, t: f64, dt: f64) {
+    let s = match rig.plant.engine {
+        Engine::Lean => {
+            let (now, gravity) = rig.motion.joints_and_gravity(t);
+            rig.hold.hold(rig.sensor.read(&rig.plant, &now, &gravity))
+        }
+        Engine::Reference => rig.sensor.stale_reading(&rig.plant),
+    };
     let torque = rig.controller.update(s, dt);
     rig.plant.set_torques(torque, rig.latitude_torque_n_m);
 }
@@ -252,7 +269,7 @@ fn observe_sample(rig: &mut Rig) -> Result<Option<Stop>, RigError> {
     // would show up as tracking error on fast-moving slides.
     let t_now = rig.steps as f64 * rig.dt_s;
     let r_level = rig.motion.level(t_now).r_level;
-    let mut o = observe(&mut rig.observer, &mut rig.plant, &r_level, rig.motion.heading_rad, &rig.sensor, &rig.controller);
+    let mut o = observe(&mut rig.observer, &mut rig.plant, &rig.motion, t_now, &rig.sensor, &rig.controller);
     o.t_s = t_now;
     o.true_speed_m_s = rig.motion.north_speed_m_s(t_now);
     let want = rig.motion.joints(t_now);
@@ -395,18 +412,22 @@ fn write_plots(dir: &Path, s: &Scenario, samples: &Samples, alpha0: f64, analyti
     Ok(())
 }
 
+/// The observation at time `t`: H and the gimbals ([`Observer::observe`]), both sensor readings
+/// at the current state, the controller's state.
 fn observe(
     observer: &mut Observer,
     plant: &mut Plant,
-    r_level: &Rotation3<f64>,
-    heading: f64,
+    motion: &DeckMotion,
+    t: f64,
     sensor: &Sensor,
     controller: &Controller,
 ) -> Observation {
-    let mut o = observer.observe(plant, r_level, heading);
-    let (ideal, _) = sensor.read_both(plant);
-    o.ideal_rad = ideal;
-    o.sensor_rad = sensor.read(plant);
+    let (deck, gravity) = motion.joints_and_gravity(t);
+    let mut o = observer.observe(plant, &motion.level(t).r_level, motion.heading_rad);
+    let f = sensor.specific_force_world(&deck, &gravity);
+    o.specific_force_world = [f.x, f.y, f.z];
+    o.ideal_rad = sensor.ideal(plant, &deck, &gravity);
+    o.sensor_rad = sensor.read(plant, &deck, &gravity);
     o.torque_n_m = controller.torque_n_m;
     o.integral_rad_s = controller.integral_rad_s;
     o.velocity_estimate_m_s = controller.velocity_estimate_m_s().unwrap_or(f64::NAN);

@@ -276,7 +276,7 @@ impl Recorder {
                 s.log_static(b.path.as_str(), &rerun::Transform3D::update_fields().with_translation(pos)).map_err(rec_err)?;
             }
         }
-        let (geoms, skipped) = scene::geoms(plant.model());
+        let (geoms, skipped) = scene::geoms(plant.display_model());
         if !skipped.is_empty() {
             eprintln!("rig: recording: geoms not drawn (plane/mesh/hfield not supported): {}", skipped.join(", "));
         }
@@ -377,7 +377,7 @@ impl Recorder {
                 }
             }
         }
-        f.arrow_vectors.extend(Scene::arrows(plant, o.alpha_rad, self.ctx.alpha0_rad, o.beta_rad, &disp));
+        f.arrow_vectors.extend(Scene::arrows(plant, o, self.ctx.alpha0_rad, &disp));
         if f.times.len() >= CHUNK { self.flush_frames() } else { Ok(()) }
     }
 

@@ -14,6 +14,7 @@
 //! by [`DISPLAY_GAIN`] so the sub-degree motions are visible. `H` at true scale is a static
 //! arrow on the housing (`…/housing/H`), which turns with it.
 
+use crate::physics::observe::Observation;
 use crate::physics::plant::Plant;
 use mujoco_rs::prelude::*;
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
@@ -59,9 +60,9 @@ fn body_name(m: &MjModel, b: usize) -> String {
 }
 
 impl Scene {
-    /// Builds the entity tree from the model.
+    /// Builds the entity tree from the model the recording draws (display geoms included).
     pub fn new(plant: &Plant) -> Scene {
-        let m = plant.model();
+        let m = plant.display_model();
         let nbody = m.ffi().nbody as usize;
         let mut has_geom = vec![false; nbody];
         for &b in m.geom_bodyid() {
@@ -129,20 +130,11 @@ impl Scene {
     /// Arrow vectors in the instrument-case frame, from the gimbal centre, current kinematics:
     /// [apparent vertical (tilt ×gain), H (angles ×gain)] (the true-scale apparent vertical
     /// differs from the vertical by < 1°: invisible, so not logged).
-    /// `alpha0_rad` is the initial azimuth, `alpha_rad`/`beta_rad` the observed direction of H.
-    pub fn arrows(plant: &Plant, alpha_rad: f64, alpha0_rad: f64, beta_rad: f64, disp: &DisplayFrame) -> [[f32; 3]; 2] {
-        let d = &plant.data;
-        let h = plant.ids.housing_body;
-        let r = d.xmat()[h];
-        let a = plant.ids.accel_adr;
-        let sd = d.sensordata();
-        let f_b = Vector3::new(sd[a], sd[a + 1], sd[a + 2]);
-        // xmat is row-major: world = R · body.
-        let f = Vector3::new(
-            r[0] * f_b.x + r[1] * f_b.y + r[2] * f_b.z,
-            r[3] * f_b.x + r[4] * f_b.y + r[5] * f_b.z,
-            r[6] * f_b.x + r[7] * f_b.y + r[8] * f_b.z,
-        );
+    /// `alpha0_rad` is the initial azimuth; `o` gives the observed direction of H and the
+    /// specific force at the gimbal centre.
+    pub fn arrows(plant: &Plant, o: &Observation, alpha0_rad: f64, disp: &DisplayFrame) -> [[f32; 3]; 2] {
+        let (alpha_rad, beta_rad) = (o.alpha_rad, o.beta_rad);
+        let f = Vector3::from(o.specific_force_world);
         // Exaggerate in the level frame (α, β are level-frame angles), then back to the world.
         let up = disp.level.inverse() * if f.norm() > 0.0 { f.normalize() } else { Vector3::z() };
         let up_x = disp.level * Vector3::new(DISPLAY_GAIN * up.x, DISPLAY_GAIN * up.y, up.z).normalize();

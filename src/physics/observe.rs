@@ -20,10 +20,12 @@ pub struct Observation {
     pub inner_rad: f64,
     /// Pendulum joint angle (rad).
     pub pendulum_rad: f64,
-    /// Apparent-vertical tilt from the accelerometer (rad).
+    /// Apparent-vertical tilt at the gimbal centre (the ideal sensor's reading, rad).
     pub ideal_rad: f64,
-    /// Reading used by the controller (rad).
+    /// Reading of the controller's sensor at this state (rad).
     pub sensor_rad: f64,
+    /// Specific force at the gimbal centre, world frame (m/s²): the apparent vertical.
+    pub specific_force_world: [f64; 3],
     pub torque_n_m: f64,
     pub integral_rad_s: f64,
     pub velocity_estimate_m_s: f64,

@@ -76,9 +76,27 @@ pub struct GyroParams {
     pub pendulum_damping_ratio: f64,
 }
 
+/// How much of MuJoCo's work the plant does per step.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub enum Engine {
+    /// The rig's configuration: the model is stepped without its display-only geoms
+    /// (`mjs_discardVisual`: every geom here is contact-free and every body has an explicit
+    /// inertial, so the dynamics are unchanged) and without MuJoCo's sensor stage (the
+    /// controller computes its reading from the current state, `physics::sensor`).
+    #[default]
+    Lean,
+    /// The earlier configuration, kept as the benchmark's reference: the whole MJCF, geoms and
+    /// sensor stage included, the controller reading `sensordata` from the last step.
+    Reference,
+}
+
 /// MuJoCo model + data of the rig, with resolved indices and the instrument's parameters.
 pub struct Plant {
     pub data: MjData<Box<MjModel>>,
+    /// The whole model as loaded (display geoms included) with the same scenario parameters:
+    /// what the recording draws. `None` when it is the stepped model itself.
+    display: Option<Box<MjModel>>,
+    pub engine: Engine,
     pub ids: Ids,
     pub gyro: GyroParams,
     /// Armature over drive gear of each deck joint: the drive's control is this times the
@@ -98,8 +116,13 @@ fn find(model: &MjModel, kind: MjtObjBase, what: &str, name: &str, origin: &str)
 }
 
 impl Plant {
-    /// Loads the scenario's model and applies its parameters.
+    /// Loads the scenario's model and applies its parameters, for the rig's [`Engine::Lean`].
     pub fn new(scenario: &Scenario) -> Result<Plant, RigError> {
+        Self::with_engine(scenario, Engine::Lean)
+    }
+
+    /// Loads the scenario's model and applies its parameters, for an engine configuration.
+    pub fn with_engine(scenario: &Scenario, engine: Engine) -> Result<Plant, RigError> {
         crate::physics::messages::install();
         let (model, origin) = match &scenario.sim.model_path {
             Some(path) => (
@@ -115,6 +138,16 @@ impl Plant {
         let mut model = Box::new(model);
         let ids = Self::resolve(&model, &origin)?;
         let gyro = Self::configure(&mut model, &ids, scenario, &origin)?;
+        let (model, display) = match engine {
+            Engine::Reference => (model, None),
+            Engine::Lean => {
+                let mut lean = Box::new(Self::without_display_geoms(scenario, &origin)?);
+                let lean_ids = Self::resolve(&lean, &origin)?;
+                Self::configure(&mut lean, &lean_ids, scenario, &origin)?;
+                crate::physics::stages::disable_sensor_stage(&mut lean);
+                (lean, Some(model))
+            }
+        };
         // The timestep must resolve the model's fastest modes (scenario::MAX_OMEGA_DT).
         let spin_gear = model.actuator_gear()[ids.spin_act][0];
         let spin_servo = model.actuator_gainprm()[ids.spin_act][0] * spin_gear * spin_gear / gyro.rotor_spin_inertia_kg_m2;
@@ -143,9 +176,23 @@ impl Plant {
         }
         let timestep_s = model.opt().timestep;
         let data = MjData::new(model);
-        Ok(Plant { data, ids, gyro, deck_ctrl_per_accel, timestep_s, nutation_kick_rad_s: scenario.gyro.nutation_kick_rad_s,
+        Ok(Plant { data, display, engine, ids, gyro, deck_ctrl_per_accel, timestep_s, nutation_kick_rad_s: scenario.gyro.nutation_kick_rad_s,
             initial_tilt_rad: crate::base::units::rad(scenario.gyro.initial_tilt_deg),
         })
+    }
+
+    /// The scenario's model compiled without its display-only elements (`mjs_discardVisual`:
+    /// materials, textures and the geoms that take no part in contacts). Bodies, joints,
+    /// actuators, sites and sensors keep their indices, so [`Ids`] resolve to the same numbers.
+    fn without_display_geoms(scenario: &Scenario, origin: &str) -> Result<MjModel, RigError> {
+        let spec = match &scenario.sim.model_path {
+            Some(path) => MjSpec::from_xml(path),
+            None => MjSpec::from_xml_string(BUILTIN_MODEL),
+        };
+        let fail = |e: MjEditError| RigError::input(format!("model {origin}: {e}"));
+        let mut spec = spec.map_err(fail)?;
+        spec.discard_visual().map_err(fail)?;
+        spec.compile().map_err(fail)
     }
 
     fn resolve(m: &MjModel, origin: &str) -> Result<Ids, RigError> {
@@ -295,6 +342,23 @@ impl Plant {
 
     pub fn model(&self) -> &MjModel {
         self.data.model()
+    }
+
+    /// The model the recording draws: the whole MJCF, display geoms included, configured like
+    /// the stepped model (bodies have the same indices in both).
+    pub fn display_model(&self) -> &MjModel {
+        self.display.as_deref().unwrap_or_else(|| self.data.model())
+    }
+
+    /// `mj_forward` with MuJoCo's sensor stage on, whatever the engine: fills `sensordata` for
+    /// the current state (validation of the rig's own sensor reading). Leaves qpos and qvel
+    /// untouched.
+    pub fn forward_with_sensors(&mut self) {
+        use mujoco_rs::mujoco_c::mjtDisableBit::mjDSBL_SENSOR;
+        let flags = self.data.model().opt().disableflags;
+        self.data.model_opt_mut().disableflags = flags & !(mjDSBL_SENSOR as i32);
+        self.data.forward();
+        self.data.model_opt_mut().disableflags = flags;
     }
 
     /// Simulated time (s).

@@ -24,6 +24,15 @@ pub fn disable_noop_stages(m: &mut MjModel) {
     }
 }
 
+/// Turns off MuJoCo's sensor stage (mjDSBL_SENSOR): the rig's controller computes its reading
+/// from the current state (`physics::sensor`), so `mj_step` need not evaluate the MJCF sensors
+/// (nor the accelerometer's extra pass `mj_rnePostConstraint`). The sensors stay in the model,
+/// for validation through `Plant::forward_with_sensors`.
+pub fn disable_sensor_stage(m: &mut MjModel) {
+    use mujoco_rs::mujoco_c::mjtDisableBit::mjDSBL_SENSOR;
+    m.opt_mut().disableflags |= mjDSBL_SENSOR as i32;
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
