@@ -123,7 +123,7 @@ pub struct Rig<'a> {
 
 /// Runs one scenario: the pipeline of stages.
 pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError> {
-    run_with_engine(scenario, opts, Engine::Lean)
+    run_with_engine(scenario, opts, Engine::LEAN)
 }
 
 /// [`run`] on a chosen engine configuration (`rig bench` times the reference against the
@@ -235,12 +235,11 @@ pub fn advance(rig: &mut Rig, progress: bool) -> Result<(), RigError> {
 /// reference engine reads MuJoCo's `sensordata` of the last step instead, unheld.
 #[inline]
 fn control(rig: &mut Rig, t: f64, dt: f64) {
-    let s = match rig.plant.engine {
-        Engine::Lean => {
-            let (now, gravity) = rig.motion.joints_and_gravity(t);
-            rig.hold.hold(rig.sensor.read(&rig.plant, &now, &gravity))
-        }
-        Engine::Reference => rig.sensor.stale_reading(&rig.plant),
+    let s = if rig.plant.engine.stale_sensor {
+        rig.sensor.stale_reading(&rig.plant)
+    } else {
+        let (now, gravity) = rig.motion.joints_and_gravity(t);
+        rig.hold.hold(rig.sensor.read(&rig.plant, &now, &gravity))
     };
     let torque = rig.controller.update(s, dt);
     rig.plant.set_torques(torque, rig.latitude_torque_n_m);

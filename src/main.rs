@@ -76,6 +76,14 @@ enum Command {
         /// Also measure wall time against simulated duration and timestep.
         #[arg(long)]
         scaling: bool,
+        /// Also measure the accuracy/cost frontier: drift error at Δ = 0 and 90° against RK4 at
+        /// 0.5 ms, for RK4 and implicit at several timesteps (about a minute).
+        #[arg(long)]
+        frontier: bool,
+        /// Simulated time of the main job's speed-up runs (s); default: --duration-s. The main
+        /// job itself is 10200 s.
+        #[arg(long, value_name = "S")]
+        speedup_duration_s: Option<f64>,
     },
     /// Closed form, simplified equations and multibody side by side.
     Compare {
@@ -263,9 +271,16 @@ fn main() -> ExitCode {
                 Ok(finish_run(&run.summary, json, &out, &s.name))
             })
         }
-        Command::Bench { scenario, sets, json, reps, duration_s, no_parallel, scaling } => {
+        Command::Bench { scenario, sets, json, reps, duration_s, no_parallel, scaling, frontier, speedup_duration_s } => {
             load(Some("positional".into()), scenario, &sets).and_then(|(s, origin)| {
-                let opts = gyro_rig::tools::bench::BenchOptions { reps, duration_s, parallel: !no_parallel, scaling };
+                let opts = gyro_rig::tools::bench::BenchOptions {
+                    reps,
+                    duration_s,
+                    parallel: !no_parallel,
+                    scaling,
+                    frontier,
+                    speedup_duration_s,
+                };
                 let r = gyro_rig::tools::bench::run(&s, &opts).map_err(|e| scenario::with_origin(&origin, e))?;
                 if json {
                     println!("{}", serde_json::to_string(&r).expect("bench report serialises"));

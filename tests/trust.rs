@@ -179,25 +179,32 @@ fn free_gyro_conserves_axial_angular_momentum_energy_and_spin() {
     assert!(ratios.0 > 8.0 && ratios.1 > 8.0 && ratios.2 > 8.0, "not converging at RK4's order: {ratios:?}");
 }
 
-/// Timestep convergence: the paper's Δ = 0 drift changes by < 1% from dt = 2 ms to 1 ms.
-/// Also dt = 3.9 ms, ω_n·dt = 0.488, just inside scenario::MAX_OMEGA_DT = 0.5.
+/// Timestep convergence of the paper's drift at Δ = 0 and Δ = 90° (where the drift is a small
+/// difference of large terms and any sensor latency shows): dt = 1, 2 and 3.9 ms, the last at
+/// ω_n·dt = 0.488, just inside scenario::MAX_OMEGA_DT = 0.5. The controller reads the sensor at
+/// the current state and holds its mid-step value, so what remains is RK4's own error.
+/// Measured (300 s runs), relative to 1 ms: Δ = 0: 9.8e-7 (2 ms), 4.6e-6 (3.9 ms);
+/// Δ = 90°: 1.9e-6 (2 ms), 9.8e-6 (3.9 ms). Each bound is about 3× its measured value; a
+/// sensor one step stale would move Δ = 90° by 3% over this range.
 #[test]
 fn paper_drift_converges_in_timestep() {
-    let drift = |dt: &str| {
-        let out = run(&scenario("paper-positional-phase0", &[&format!("sim.timestep_s={dt}")]));
+    let drift = |phase: &str, dt: &str| {
+        let out = run(&scenario(&format!("paper-positional-phase{phase}"), &[&format!("sim.timestep_s={dt}")]));
         (out.summary.drift_deg_per_h.unwrap(), out.summary.model.nutation_dt)
     };
-    let (d1, x1) = drift("0.001");
-    let (d2, x2) = drift("0.002");
-    let (d4, x4) = drift("0.0039");
-    println!(
-        "drift at dt 1 ms (ω_n·dt {x1:.3}): {d1}, 2 ms ({x2:.3}): {d2} (rel {:e}), 3.9 ms ({x4:.3}): {d4} (rel {:e})",
-        rel(d2, d1),
-        rel(d4, d1)
-    );
-    assert!(rel(d2, d1) < 0.01, "drift {d2} at 2 ms vs {d1} at 1 ms");
-    // At the bound itself the drift must still be within the same 1%: the bound is safe.
-    assert!(rel(d4, d1) < 0.01, "drift {d4} at 3.9 ms (ω_n·dt = {x4}) vs {d1} at 1 ms");
+    for (phase, tol2, tol4) in [("0", 3e-6, 1.5e-5), ("90", 6e-6, 3e-5)] {
+        let (d1, x1) = drift(phase, "0.001");
+        let (d2, x2) = drift(phase, "0.002");
+        let (d4, x4) = drift(phase, "0.0039");
+        println!(
+            "Δ = {phase}: drift at dt 1 ms (ω_n·dt {x1:.3}): {d1}, 2 ms ({x2:.3}): {d2} (rel {:e}), 3.9 ms ({x4:.3}): {d4} (rel {:e})",
+            rel(d2, d1),
+            rel(d4, d1)
+        );
+        assert!(rel(d2, d1) < tol2, "Δ = {phase}: drift {d2} at 2 ms vs {d1} at 1 ms");
+        // At the bound itself: the bound is safe for the drift.
+        assert!(rel(d4, d1) < tol4, "Δ = {phase}: drift {d4} at 3.9 ms (ω_n·dt = {x4}) vs {d1} at 1 ms");
+    }
 }
 
 

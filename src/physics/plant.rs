@@ -76,18 +76,37 @@ pub struct GyroParams {
     pub pendulum_damping_ratio: f64,
 }
 
-/// How much of MuJoCo's work the plant does per step.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
-pub enum Engine {
-    /// The rig's configuration: the model is stepped without its display-only geoms
-    /// (`mjs_discardVisual`: every geom here is contact-free and every body has an explicit
-    /// inertial, so the dynamics are unchanged) and without MuJoCo's sensor stage (the
-    /// controller computes its reading from the current state, `physics::sensor`).
-    #[default]
-    Lean,
-    /// The earlier configuration, kept as the benchmark's reference: the whole MJCF, geoms and
-    /// sensor stage included, the controller reading `sensordata` from the last step.
-    Reference,
+/// How the plant is built and stepped. [`Engine::LEAN`] is the rig's; [`Engine::REFERENCE`] the
+/// earlier configuration, kept as the benchmark's baseline. Each switch on its own leaves the
+/// physics unchanged except `stale_sensor` (tests/bench.rs compares the summaries).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Engine {
+    /// Step the whole MJCF, display geoms included. Off: the model is compiled without its
+    /// display-only elements (`mjs_discardVisual`: every geom here is contact-free and every
+    /// body has an explicit inertial, so the dynamics are the same); the recording still draws
+    /// the whole model ([`Plant::display_model`]).
+    pub display_geoms: bool,
+    /// Run MuJoCo's sensor stage in every `mj_step`. Off: the controller computes its reading
+    /// from the current state (`physics::sensor`) and the MJCF sensors serve validation only.
+    pub sensor_stage: bool,
+    /// The controller reads `sensordata` as the last `mj_step` left it (the state at the start
+    /// of that step: 1.5·dt old over the next step) instead of the current state. Needs
+    /// `sensor_stage`.
+    pub stale_sensor: bool,
+    /// Refuse a timestep beyond the ω·dt bound (`Scenario::check_timestep`). Off only for the
+    /// benchmark's accuracy frontier, which shows what lies past the bound.
+    pub timestep_bound: bool,
+}
+
+impl Engine {
+    pub const LEAN: Engine = Engine { display_geoms: false, sensor_stage: false, stale_sensor: false, timestep_bound: true };
+    pub const REFERENCE: Engine = Engine { display_geoms: true, sensor_stage: true, stale_sensor: true, timestep_bound: true };
+}
+
+impl Default for Engine {
+    fn default() -> Engine {
+        Engine::LEAN
+    }
 }
 
 /// MuJoCo model + data of the rig, with resolved indices and the instrument's parameters.
@@ -116,9 +135,9 @@ fn find(model: &MjModel, kind: MjtObjBase, what: &str, name: &str, origin: &str)
 }
 
 impl Plant {
-    /// Loads the scenario's model and applies its parameters, for the rig's [`Engine::Lean`].
+    /// Loads the scenario's model and applies its parameters, for the rig's [`Engine::LEAN`].
     pub fn new(scenario: &Scenario) -> Result<Plant, RigError> {
-        Self::with_engine(scenario, Engine::Lean)
+        Self::with_engine(scenario, Engine::LEAN)
     }
 
     /// Loads the scenario's model and applies its parameters, for an engine configuration.
@@ -138,27 +157,30 @@ impl Plant {
         let mut model = Box::new(model);
         let ids = Self::resolve(&model, &origin)?;
         let gyro = Self::configure(&mut model, &ids, scenario, &origin)?;
-        let (model, display) = match engine {
-            Engine::Reference => (model, None),
-            Engine::Lean => {
-                let mut lean = Box::new(Self::without_display_geoms(scenario, &origin)?);
-                let lean_ids = Self::resolve(&lean, &origin)?;
-                Self::configure(&mut lean, &lean_ids, scenario, &origin)?;
-                crate::physics::stages::disable_sensor_stage(&mut lean);
-                (lean, Some(model))
-            }
+        let (mut model, display) = if engine.display_geoms {
+            (model, None)
+        } else {
+            let mut lean = Box::new(Self::without_display_geoms(scenario, &origin)?);
+            let lean_ids = Self::resolve(&lean, &origin)?;
+            Self::configure(&mut lean, &lean_ids, scenario, &origin)?;
+            (lean, Some(model))
         };
+        if !engine.sensor_stage {
+            crate::physics::stages::disable_sensor_stage(&mut model);
+        }
         // The timestep must resolve the model's fastest modes (scenario::MAX_OMEGA_DT).
         let spin_gear = model.actuator_gear()[ids.spin_act][0];
         let spin_servo = model.actuator_gainprm()[ids.spin_act][0] * spin_gear * spin_gear / gyro.rotor_spin_inertia_kg_m2;
-        scenario
-            .check_timestep(&[
-                ("rotor's nutation ω_n", gyro.nutation_rad_s),
-                ("pendulum's frequency ω_p", gyro.pendulum_freq_rad_s),
-                ("spin servo's rate kv/J", spin_servo),
-                ("deck drive's PD bandwidth", DECK_PD_BANDWIDTH_RAD_S),
-            ])
-            .map_err(RigError::input)?;
+        if engine.timestep_bound {
+            scenario
+                .check_timestep(&[
+                    ("rotor's nutation ω_n", gyro.nutation_rad_s),
+                    ("pendulum's frequency ω_p", gyro.pendulum_freq_rad_s),
+                    ("spin servo's rate kv/J", spin_servo),
+                    ("deck drive's PD bandwidth", DECK_PD_BANDWIDTH_RAD_S),
+                ])
+                .map_err(RigError::input)?;
+        }
         let mut deck_ctrl_per_accel = [0.0; N_DECK];
         for (k, &dof) in ids.deck_dof.iter().enumerate() {
             let armature = model.dof_armature()[dof];

@@ -114,8 +114,8 @@ impl Sensor {
     }
 
     /// The configured reading from MuJoCo's `sensordata` as the last `mj_step` left it (the
-    /// state at the start of that step): the [`crate::physics::plant::Engine::Reference`]
-    /// configuration, one step stale.
+    /// state at the start of that step): the `stale_sensor` configuration of
+    /// [`crate::physics::plant::Engine`], one step stale.
     pub fn stale_reading(&self, plant: &Plant) -> f64 {
         match self.kind {
             SensorKind::Pendulum => plant.data.sensordata()[plant.ids.pendulum_adr],

@@ -17,12 +17,23 @@
 //! loading and summary included; (a) times only its stepping loop, so the ratios are upper
 //! bounds of the rig's overhead. An extra line runs two independent (b) runs sequentially and
 //! then on two threads, for the sweep speed-up.
+//!
+//! Two comparisons with other configurations, in the same run:
+//! - **speed-up against the reference** ([`speedup`]): the main job's scenario (`paper-integral`)
+//!   in the earlier configuration ([`Engine::REFERENCE`]: the whole MJCF with geoms and sensor
+//!   stage, RK4 at 2.5 ms, the controller reading last step's `sensordata`) against the rig's
+//!   default ([`Engine::LEAN`] at the scenario's shipped timestep), both recording, with both
+//!   drifts;
+//! - **the accuracy/cost frontier** (`--frontier`, [`frontier`]): the drift at Δ = 0 and 90°
+//!   against a converged reference (RK4, dt = 0.5 ms) for RK4 and the implicit integrator at
+//!   several timesteps, with the CPU cost per simulated second; the shipped timesteps are the
+//!   largest that keep both errors ≤ 0.3% inside the ω·dt bound.
 
 use crate::base::error::RigError;
 use crate::experiment::{self, RunOptions};
 use crate::motion::DeckMotion;
-use crate::physics::plant::Plant;
-use crate::config::scenario::Scenario;
+use crate::physics::plant::{Engine, Plant};
+use crate::config::scenario::{Integrator, Scenario};
 use serde::Serialize;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -51,11 +62,23 @@ pub struct BenchOptions {
     pub parallel: bool,
     /// Also measure the rig loop against duration and timestep ([`scaling`]).
     pub scaling: bool,
+    /// Also measure the accuracy/cost frontier ([`frontier`]; about a minute of CPU).
+    pub frontier: bool,
+    /// Simulated time of the speed-up runs (s); `None`: `duration_s`. The main job's own
+    /// length is 10 200 s.
+    pub speedup_duration_s: Option<f64>,
 }
 
 impl Default for BenchOptions {
     fn default() -> Self {
-        BenchOptions { reps: DEFAULT_REPS, duration_s: DEFAULT_DURATION_S, parallel: true, scaling: false }
+        BenchOptions {
+            reps: DEFAULT_REPS,
+            duration_s: DEFAULT_DURATION_S,
+            parallel: true,
+            scaling: false,
+            frontier: false,
+            speedup_duration_s: None,
+        }
     }
 }
 
@@ -160,19 +183,26 @@ fn temp_out_dir(tag: &str) -> Result<PathBuf, RigError> {
 /// (b) with `record = false`: the rig loop with no output at all; (c) with `record = true`:
 /// recording and summary at the scenario's rates into a temporary directory (removed after).
 pub fn rig_loop(s: &Scenario, record: bool) -> Result<Timing, RigError> {
+    let (t, sum) = timed_run(s, record, Engine::LEAN)?;
+    if sum.diverged {
+        return Err(RigError::other(format!("bench: the rig loop of {} diverged at {:?} s", s.name, sum.diverged_at_s)));
+    }
+    Ok(t)
+}
+
+/// One timed `experiment::run` on an engine configuration, with its summary (recording, when
+/// asked, into a temporary directory removed afterwards).
+pub fn timed_run(s: &Scenario, record: bool, engine: Engine) -> Result<(Timing, crate::output::report::Summary), RigError> {
     let dir = if record { Some(temp_out_dir("rec")?) } else { None };
     let opts = RunOptions { out_dir: dir.clone(), record, live: None, progress: false, plots: false };
     let clock = Clock::start();
-    let out = experiment::run(s, &opts);
+    let out = experiment::run_with_engine(s, &opts, engine);
     let (wall_s, cpu_s) = clock.stop();
     if let Some(d) = &dir {
         let _ = std::fs::remove_dir_all(d);
     }
     let sum = out?.summary;
-    if sum.diverged {
-        return Err(RigError::other(format!("bench: the rig loop of {} diverged at {:?} s", s.name, sum.diverged_at_s)));
-    }
-    Ok(Timing { steps: sum.steps, sim_s: sum.sim_time_s, wall_s, cpu_s })
+    Ok((Timing { steps: sum.steps, sim_s: sum.sim_time_s, wall_s, cpu_s }, sum))
 }
 
 /// Why (d) is missing, while it is.
@@ -189,24 +219,29 @@ pub fn simplified_loop(s: &Scenario) -> Option<Result<Timing, RigError>> {
     Some(Ok(Timing { steps: out.steps, sim_s: s.sim.duration_s, wall_s, cpu_s }))
 }
 
-/// Two independent (b) runs, one after the other and then on two threads: (sequential, parallel)
-/// wall time (s).
-pub fn two_runs(s: &Scenario) -> Result<(f64, f64), RigError> {
+/// `n` independent (b) runs, one after the other and then on `n` threads (as `rig sweep
+/// --jobs n` runs its points): (sequential, parallel) wall time (s).
+pub fn n_runs(s: &Scenario, n: usize) -> Result<(f64, f64), RigError> {
     let t = Instant::now();
-    rig_loop(s, false)?;
-    rig_loop(s, false)?;
+    for _ in 0..n {
+        rig_loop(s, false)?;
+    }
     let seq = t.elapsed().as_secs_f64();
     let t = Instant::now();
-    let (r1, r2) = std::thread::scope(|sc| {
-        let h1 = sc.spawn(|| rig_loop(s, false));
-        let h2 = sc.spawn(|| rig_loop(s, false));
-        (h1.join(), h2.join())
+    let results: Vec<_> = std::thread::scope(|sc| {
+        let handles: Vec<_> = (0..n).map(|_| sc.spawn(|| rig_loop(s, false))).collect();
+        handles.into_iter().map(|h| h.join()).collect()
     });
     let par = t.elapsed().as_secs_f64();
-    for r in [r1, r2] {
+    for r in results {
         r.map_err(|_| RigError::other("bench: a parallel run panicked"))??;
     }
     Ok((seq, par))
+}
+
+/// Threads of the parallel line: the machine's cores (at least 2).
+pub fn parallel_jobs() -> usize {
+    std::thread::available_parallelism().map(|n| n.get()).unwrap_or(2).max(2)
 }
 
 /// The machine's 1-minute load average (NaN where /proc/loadavg is unreadable).
@@ -304,15 +339,20 @@ impl VariantReport {
     }
 }
 
-/// The sweep proxy: two runs on two threads against the same two runs in sequence.
+/// The sweep proxy: N runs on N threads (N = the machine's cores) against the same N runs in
+/// sequence.
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct ParallelReport {
     pub threads: usize,
     pub runs: usize,
     pub sequential_wall_s: f64,
     pub parallel_wall_s: f64,
-    /// sequential / parallel (median over repetitions); 2 is perfect scaling.
+    /// sequential / parallel (median over repetitions); N is perfect scaling.
     pub speedup: f64,
+    /// speedup / N (the goal is ≥ 0.9 on idle cores).
+    pub efficiency: f64,
+    /// 1-minute load average before the parallel runs (other users' work shares the cores).
+    pub load_average: f64,
 }
 
 /// The speed budget and whether this measurement meets it.
@@ -365,6 +405,13 @@ pub struct BenchReport {
     pub load_average: [f64; 2],
     pub parallel: Option<ParallelReport>,
     pub budget: BudgetReport,
+    /// c/b: what recording adds to the rig loop (CPU).
+    pub ratio_recording_over_rig: f64,
+    /// The main job's reference configuration over the rig's default, wall time ([`speedup`]).
+    pub speedup_vs_reference: f64,
+    pub speedup: SpeedupReport,
+    /// `rig bench --frontier` only.
+    pub frontier: Option<FrontierReport>,
     /// `rig bench --scaling` only.
     pub scaling: Option<Vec<ScalingRow>>,
 }
@@ -386,8 +433,10 @@ struct Measured {
     t: [Vec<Timing>; VARIANTS],
     /// Set-up time per repetition (s).
     setup: Vec<f64>,
-    /// (sequential, parallel) wall time of two runs per repetition (s).
+    /// (sequential, parallel) wall time of N runs per repetition (s).
     par: Vec<(f64, f64)>,
+    /// Load average before the first parallel line.
+    par_load: f64,
 }
 
 /// Times the variants, interleaved inside every repetition with a rotating order.
@@ -395,6 +444,7 @@ fn measure(s: &Scenario, opts: &BenchOptions) -> Result<Measured, RigError> {
     let mut t: [Vec<Timing>; VARIANTS] = Default::default();
     let mut setup = Vec::new();
     let mut par: Vec<(f64, f64)> = Vec::new();
+    let par_load = load_average();
     for rep in 0..opts.reps {
         for k in 0..VARIANTS {
             match (rep + k) % VARIANTS {
@@ -410,10 +460,10 @@ fn measure(s: &Scenario, opts: &BenchOptions) -> Result<Measured, RigError> {
         }
         setup.push(setup_time(s)?);
         if opts.parallel {
-            par.push(two_runs(s)?);
+            par.push(n_runs(s, parallel_jobs())?);
         }
     }
-    Ok(Measured { t, setup, par })
+    Ok(Measured { t, setup, par, par_load })
 }
 
 /// Runs the benchmark on a scenario (its duration replaced by `opts.duration_s`).
@@ -423,66 +473,322 @@ pub fn run(scenario: &Scenario, opts: &BenchOptions) -> Result<BenchReport, RigE
     }
     let s = with_duration(scenario, opts.duration_s)?;
     let load0 = load_average();
-    // Warm-up: page in the library and the model once before timing anything.
-    // (1000 steps; the bare loop needs no validated scenario: settle_s does not apply to it.)
+    warm_up(&s)?;
+    let m = measure(&s, opts)?;
+    let speedup = speedup(&main_job_scenario(opts.speedup_duration_s.unwrap_or(opts.duration_s))?, opts.reps)?;
+    let frontier = if opts.frontier { Some(frontier(scenario, &FRONTIER_GRID, FRONTIER_REFERENCE_DT_S)?) } else { None };
+    let scaling = if opts.scaling { Some(scaling(&s, opts.reps)?) } else { None };
+    report(&s, opts, &m, [load0, load_average()], speedup, frontier, scaling)
+}
+
+/// Pages in the library and the model once before timing anything (1000 bare steps; the bare
+/// loop needs no validated scenario: settle_s does not apply to it).
+fn warm_up(s: &Scenario) -> Result<(), RigError> {
     let mut warm = s.clone();
     warm.sim.duration_s = (warm.sim.timestep_s * 1000.0).min(warm.sim.duration_s);
-    bare_loop(&warm)?;
+    bare_loop(&warm).map(|_| ())
+}
 
-    let Measured { t, setup, par } = measure(&s, opts)?;
-    // Per simulated second: for (b) and (c) — same steps, same sim time as (a) — this is the
-    // ratio of µs per step; for (d), whose step differs, it is the ratio that means something.
-    let cpu_per_sim = |x: &Timing| x.cpu_s / x.sim_s;
-    let wall_per_sim = |x: &Timing| x.wall_s / x.sim_s;
-    let ratio = |k: usize| median(&(0..opts.reps).map(|r| cpu_per_sim(&t[k][r]) / cpu_per_sim(&t[0][r])).collect::<Vec<_>>());
-    let ratio_wall =
-        |k: usize| median(&(0..opts.reps).map(|r| wall_per_sim(&t[k][r]) / wall_per_sim(&t[0][r])).collect::<Vec<_>>());
-    let (bare, rig, recording) = (VariantReport::from(&t[0]), VariantReport::from(&t[1]), VariantReport::from(&t[2]));
-    let have_simplified = t[3].len() == opts.reps;
-    let simplified = have_simplified.then(|| VariantReport::from(&t[3]));
-    let parallel = (!par.is_empty()).then(|| ParallelReport {
-        threads: 2,
-        runs: 2,
+/// Per-repetition ratios of variant `k` to the bare loop (a): median of CPU (or wall) time per
+/// simulated second. For (b) and (c) — same steps, same sim time as (a) — this is the ratio of
+/// µs per step; for (d), whose step differs, it is the ratio that means something.
+fn ratio_to_bare(t: &[Vec<Timing>], k: usize, reps: usize, wall: bool) -> f64 {
+    let per_sim = |x: &Timing| if wall { x.wall_s / x.sim_s } else { x.cpu_s / x.sim_s };
+    median(&(0..reps).map(|r| per_sim(&t[k][r]) / per_sim(&t[0][r])).collect::<Vec<_>>())
+}
+
+fn parallel_report(par: &[(f64, f64)], load: f64) -> Option<ParallelReport> {
+    let n = parallel_jobs();
+    let speedup = (!par.is_empty()).then(|| median(&par.iter().map(|p| p.0 / p.1).collect::<Vec<_>>()))?;
+    Some(ParallelReport {
+        threads: n,
+        runs: n,
         sequential_wall_s: median(&par.iter().map(|p| p.0).collect::<Vec<_>>()),
         parallel_wall_s: median(&par.iter().map(|p| p.1).collect::<Vec<_>>()),
-        speedup: median(&par.iter().map(|p| p.0 / p.1).collect::<Vec<_>>()),
-    });
-    let (rb, cb) = (ratio(1), ratio(2));
+        speedup,
+        efficiency: speedup / n as f64,
+        load_average: load,
+    })
+}
+
+fn budget_report(rb: f64, cb: f64, projected: f64, parallel: Option<&ParallelReport>) -> BudgetReport {
+    BudgetReport {
+        rig_over_bare_max: BUDGET_RIG_OVER_BARE,
+        recording_over_bare_max: BUDGET_RECORDING_OVER_BARE,
+        integral_run_projected_wall_s: projected,
+        integral_run_wall_max_s: BUDGET_INTEGRAL_RUN_WALL_S,
+        two_job_speedup_min: BUDGET_TWO_JOB_SPEEDUP,
+        rig_ok: rb <= BUDGET_RIG_OVER_BARE,
+        recording_ok: cb <= BUDGET_RECORDING_OVER_BARE,
+        integral_run_ok: projected < BUDGET_INTEGRAL_RUN_WALL_S,
+        two_job_ok: parallel.map(|p| p.speedup >= BUDGET_TWO_JOB_SPEEDUP * p.threads as f64 / 2.0),
+    }
+}
+
+/// Assembles the report from the measurements.
+fn report(
+    s: &Scenario,
+    opts: &BenchOptions,
+    m: &Measured,
+    load_average: [f64; 2],
+    speedup: SpeedupReport,
+    frontier: Option<FrontierReport>,
+    scaling: Option<Vec<ScalingRow>>,
+) -> Result<BenchReport, RigError> {
+    let (t, reps) = (&m.t, opts.reps);
+    let (bare, rig, recording) = (VariantReport::from(&t[0]), VariantReport::from(&t[1]), VariantReport::from(&t[2]));
+    let have_simplified = t[3].len() == reps;
+    let parallel = parallel_report(&m.par, m.par_load);
+    let (rb, cb) = (ratio_to_bare(t, 1, reps, false), ratio_to_bare(t, 2, reps, false));
     let projected = recording.cpu_us_per_step * 1e-6 * (INTEGRAL_RUN_SIM_S / s.sim.timestep_s).round();
-    let plant = Plant::new(&s)?;
-    let scaling = if opts.scaling { Some(scaling(&s, opts.reps)?) } else { None };
+    let plant = Plant::new(s)?;
     Ok(BenchReport {
-        scaling,
         scenario: s.name.clone(),
         integrator: format!("{:?}", s.sim.integrator).to_lowercase(),
         timestep_s: s.sim.timestep_s,
         nutation_dt: plant.gyro.nutation_rad_s * s.sim.timestep_s,
         duration_s: s.sim.duration_s,
-        reps: opts.reps,
-        setup_s: median(&setup),
-        budget: BudgetReport {
-            rig_over_bare_max: BUDGET_RIG_OVER_BARE,
-            recording_over_bare_max: BUDGET_RECORDING_OVER_BARE,
-            integral_run_projected_wall_s: projected,
-            integral_run_wall_max_s: BUDGET_INTEGRAL_RUN_WALL_S,
-            two_job_speedup_min: BUDGET_TWO_JOB_SPEEDUP,
-            rig_ok: rb <= BUDGET_RIG_OVER_BARE,
-            recording_ok: cb <= BUDGET_RECORDING_OVER_BARE,
-            integral_run_ok: projected < BUDGET_INTEGRAL_RUN_WALL_S,
-            two_job_ok: parallel.as_ref().map(|p| p.speedup >= BUDGET_TWO_JOB_SPEEDUP),
-        },
+        reps,
+        setup_s: median(&m.setup),
+        budget: budget_report(rb, cb, projected, parallel.as_ref()),
+        simplified: have_simplified.then(|| VariantReport::from(&t[3])),
+        simplified_missing: (!have_simplified).then(|| SIMPLIFIED_MISSING.to_string()),
         bare,
         rig,
         recording,
-        simplified,
-        simplified_missing: (!have_simplified).then(|| SIMPLIFIED_MISSING.to_string()),
         ratio_rig_over_bare: rb,
         ratio_recording_over_bare: cb,
-        ratio_simplified_over_bare: have_simplified.then(|| ratio(3)),
-        ratio_rig_over_bare_wall: ratio_wall(1),
-        ratio_recording_over_bare_wall: ratio_wall(2),
-        load_average: [load0, load_average()],
+        ratio_recording_over_rig: cb / rb,
+        ratio_simplified_over_bare: have_simplified.then(|| ratio_to_bare(t, 3, reps, false)),
+        ratio_rig_over_bare_wall: ratio_to_bare(t, 1, reps, true),
+        ratio_recording_over_bare_wall: ratio_to_bare(t, 2, reps, true),
+        load_average,
         parallel,
+        speedup_vs_reference: speedup.speedup_wall,
+        speedup,
+        frontier,
+        scaling,
+    })
+}
+
+/// Timestep of the reference configuration of the main job (s).
+pub const REFERENCE_TIMESTEP_S: f64 = 0.0025;
+/// The accuracy the shipped timesteps keep: drift within 0.3% of the converged value.
+pub const DRIFT_TOLERANCE_REL: f64 = 0.003;
+/// Where the drift is near zero, equal drifts means within this (deg/h).
+pub const DRIFT_TOLERANCE_ABS_DEG_PER_H: f64 = 0.002;
+/// The speed-up the rig aims at against the reference.
+pub const GOAL_SPEEDUP: f64 = 2.0;
+
+/// One configuration of the main job, timed.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct ConfigReport {
+    /// What differs: model, sensor stage, sensor reading.
+    pub configuration: String,
+    pub timestep_s: f64,
+    pub steps: u64,
+    /// Medians over the repetitions.
+    pub wall_s: f64,
+    pub cpu_s: f64,
+    pub drift_deg_per_h: Option<f64>,
+}
+
+/// The main job in the reference configuration against the rig's default, side by side.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct SpeedupReport {
+    pub scenario: String,
+    pub duration_s: f64,
+    pub reference: ConfigReport,
+    pub new: ConfigReport,
+    /// Reference wall time / new wall time: median of the per-repetition ratios.
+    pub speedup_wall: f64,
+    /// The same from process-CPU time.
+    pub speedup_cpu: f64,
+    /// new − reference drift (deg/h) and relative to the reference.
+    pub drift_diff_deg_per_h: Option<f64>,
+    pub drift_diff_rel: Option<f64>,
+    /// Within 0.3%, or within 0.002 deg/h.
+    pub drift_equal: bool,
+    /// speedup_wall ≥ 2 with equal drifts.
+    pub goal_met: bool,
+}
+
+/// `paper-integral` (what `rig run --mode integral` runs) over `duration_s`.
+pub fn main_job_scenario(duration_s: f64) -> Result<Scenario, RigError> {
+    let (s, _) = crate::config::scenario::paper_scenario("integral", &[])?;
+    with_duration(&s, duration_s)
+}
+
+/// Whether two drifts are equal to the benchmark's accuracy: 0.3%, or 0.002 deg/h near zero.
+pub fn drifts_equal(a_deg_per_h: f64, b_deg_per_h: f64) -> bool {
+    let d = (a_deg_per_h - b_deg_per_h).abs();
+    d <= DRIFT_TOLERANCE_ABS_DEG_PER_H || d <= DRIFT_TOLERANCE_REL * b_deg_per_h.abs()
+}
+
+/// Times the main job in the reference configuration ([`Engine::REFERENCE`], RK4 at 2.5 ms)
+/// and in the rig's ([`Engine::LEAN`] at the scenario's timestep), both recording as `rig run`
+/// does, interleaved over `reps` repetitions with alternating order.
+pub fn speedup(main: &Scenario, reps: usize) -> Result<SpeedupReport, RigError> {
+    let mut reference = main.clone();
+    reference.sim.timestep_s = REFERENCE_TIMESTEP_S;
+    reference.sim.integrator = Integrator::Rk4;
+    let mut t: [Vec<Timing>; 2] = Default::default();
+    let mut drift: [Option<f64>; 2] = [None, None];
+    for rep in 0..reps.max(1) {
+        for k in [rep % 2, 1 - rep % 2] {
+            let (scn, engine) = if k == 0 { (&reference, Engine::REFERENCE) } else { (main, Engine::LEAN) };
+            let (timing, sum) = timed_run(scn, true, engine)?;
+            t[k].push(timing);
+            drift[k] = sum.drift_deg_per_h;
+        }
+    }
+    let config = |k: usize, what: &str, dt: f64| ConfigReport {
+        configuration: what.to_string(),
+        timestep_s: dt,
+        steps: t[k][0].steps,
+        wall_s: median(&t[k].iter().map(|x| x.wall_s).collect::<Vec<_>>()),
+        cpu_s: median(&t[k].iter().map(|x| x.cpu_s).collect::<Vec<_>>()),
+        drift_deg_per_h: drift[k],
+    };
+    let ratio = |f: &dyn Fn(&Timing) -> f64| median(&(0..t[0].len()).map(|r| f(&t[0][r]) / f(&t[1][r])).collect::<Vec<_>>());
+    let (speedup_wall, speedup_cpu) = (ratio(&|x| x.wall_s), ratio(&|x| x.cpu_s));
+    let diff = drift[1].zip(drift[0]).map(|(n, r)| n - r);
+    let drift_equal = drift[1].zip(drift[0]).is_some_and(|(n, r)| drifts_equal(n, r));
+    Ok(SpeedupReport {
+        scenario: main.name.clone(),
+        duration_s: main.sim.duration_s,
+        reference: config(0, "whole MJCF (geoms, sensor stage), controller on last step's sensordata", reference.sim.timestep_s),
+        new: config(1, "no display geoms, no sensor stage, sensor at the current state held at mid-step", main.sim.timestep_s),
+        speedup_wall,
+        speedup_cpu,
+        drift_diff_deg_per_h: diff,
+        drift_diff_rel: diff.zip(drift[0]).map(|(d, r)| d / r.abs()),
+        drift_equal,
+        goal_met: drift_equal && speedup_wall >= GOAL_SPEEDUP,
+    })
+}
+
+/// Timesteps of the frontier: RK4 inside the ω·dt bound (up to 3.9 ms, ω_n·dt = 0.49) and past
+/// it (5–8 ms, the bound lifted to show what limits), and the implicit integrator, the only
+/// other one that stays stable (docs/physics.md#integrators-and-timestep).
+pub const FRONTIER_GRID: [(Integrator, f64); 11] = [
+    (Integrator::Rk4, 0.001),
+    (Integrator::Rk4, 0.002),
+    (Integrator::Rk4, 0.0025),
+    (Integrator::Rk4, 0.003),
+    (Integrator::Rk4, 0.0039),
+    (Integrator::Rk4, 0.005),
+    (Integrator::Rk4, 0.006),
+    (Integrator::Rk4, 0.008),
+    (Integrator::Implicit, 0.0005),
+    (Integrator::Implicit, 0.001),
+    (Integrator::Implicit, 0.002),
+];
+/// The converged reference of the frontier: RK4 at 0.5 ms.
+pub const FRONTIER_REFERENCE_DT_S: f64 = 0.0005;
+/// Roll phases of the frontier (deg): in phase, and the lag-sensitive quadrature.
+pub const FRONTIER_PHASES_DEG: [f64; 2] = [0.0, 90.0];
+
+/// One point of the frontier.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct FrontierPoint {
+    pub integrator: String,
+    pub timestep_s: f64,
+    pub nutation_dt: f64,
+    /// ω·dt ≤ 0.5 for every mode of the loop (`rig run` accepts it).
+    pub within_bound: bool,
+    /// At Δ = 0 and 90° (`null` if the run diverged).
+    pub drift_deg_per_h: [Option<f64>; 2],
+    /// |drift − reference| / |reference| at Δ = 0 and 90°.
+    pub drift_error_rel: [Option<f64>; 2],
+    /// Process-CPU seconds per simulated second (mean of the two runs).
+    pub cpu_s_per_sim_s: f64,
+    /// "ok" or why the run stopped.
+    pub status: String,
+}
+
+/// The accuracy/cost frontier of a scenario.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct FrontierReport {
+    pub scenario: String,
+    pub duration_s: f64,
+    pub phases_deg: [f64; 2],
+    pub reference_timestep_s: f64,
+    pub reference_drift_deg_per_h: [f64; 2],
+    pub reference_cpu_s_per_sim_s: f64,
+    pub tolerance_rel: f64,
+    pub points: Vec<FrontierPoint>,
+    /// The largest RK4 timestep inside the bound with both errors within the tolerance.
+    pub chosen_timestep_s: Option<f64>,
+    /// What stops a larger timestep: the bound, or the accuracy.
+    pub limited_by: String,
+}
+
+/// Both phases of a scenario on one integrator and timestep: (drifts, CPU s per sim s, status).
+fn frontier_runs(s: &Scenario, integrator: Integrator, dt: f64) -> Result<([Option<f64>; 2], f64, String), RigError> {
+    let mut drift = [None, None];
+    let mut cpu = 0.0;
+    let mut status = "ok".to_string();
+    for (k, phase) in FRONTIER_PHASES_DEG.iter().enumerate() {
+        let mut c = s.clone();
+        c.sim.timestep_s = dt;
+        c.sim.integrator = integrator;
+        c.motion.roll_phase_deg = *phase;
+        let (t, sum) = timed_run(&c, false, Engine { timestep_bound: false, ..Engine::LEAN })?;
+        cpu += 0.5 * t.cpu_s / t.sim_s;
+        if sum.diverged {
+            status = format!("diverged at {:.1} s (Δ = {phase}°)", sum.diverged_at_s.unwrap_or(f64::NAN));
+        } else {
+            drift[k] = sum.drift_deg_per_h;
+        }
+    }
+    Ok((drift, cpu, status))
+}
+
+/// The accuracy/cost frontier of `s` (over its own duration) on `grid`, against RK4 at
+/// `reference_dt_s`.
+pub fn frontier(s: &Scenario, grid: &[(Integrator, f64)], reference_dt_s: f64) -> Result<FrontierReport, RigError> {
+    let (ref_drift, ref_cpu, ref_status) = frontier_runs(s, Integrator::Rk4, reference_dt_s)?;
+    let reference = match ref_drift {
+        [Some(a), Some(b)] => [a, b],
+        _ => return Err(RigError::other(format!("bench --frontier: the reference run failed: {ref_status}"))),
+    };
+    let plant = Plant::new(s)?;
+    let mut points = Vec::new();
+    for &(integrator, dt) in grid {
+        let (drift, cpu, status) = frontier_runs(s, integrator, dt)?;
+        let mut c = s.clone();
+        c.sim.timestep_s = dt;
+        points.push(FrontierPoint {
+            integrator: format!("{integrator:?}").to_lowercase(),
+            timestep_s: dt,
+            nutation_dt: plant.gyro.nutation_rad_s * dt,
+            within_bound: Plant::new(&c).is_ok(),
+            drift_error_rel: std::array::from_fn(|k| drift[k].map(|d| (d - reference[k]).abs() / reference[k].abs())),
+            drift_deg_per_h: drift,
+            cpu_s_per_sim_s: cpu,
+            status,
+        });
+    }
+    let good = |p: &FrontierPoint| p.integrator == "rk4" && p.drift_error_rel.iter().all(|e| e.is_some_and(|e| e <= DRIFT_TOLERANCE_REL));
+    let chosen = points.iter().filter(|p| p.within_bound && good(p)).map(|p| p.timestep_s).reduce(f64::max);
+    let past = points.iter().filter(|p| !p.within_bound && good(p)).map(|p| p.timestep_s).reduce(f64::max);
+    let limited_by = match (chosen, past) {
+        (Some(_), Some(p)) => format!("the ω·dt ≤ 0.5 bound: past it RK4 still meets the tolerance up to {} ms", 1e3 * p),
+        (Some(_), None) => "the accuracy: the next timestep misses the tolerance".to_string(),
+        (None, _) => "the accuracy: no RK4 timestep of the grid meets the tolerance".to_string(),
+    };
+    Ok(FrontierReport {
+        scenario: s.name.clone(),
+        duration_s: s.sim.duration_s,
+        phases_deg: FRONTIER_PHASES_DEG,
+        reference_timestep_s: reference_dt_s,
+        reference_drift_deg_per_h: reference,
+        reference_cpu_s_per_sim_s: ref_cpu,
+        tolerance_rel: DRIFT_TOLERANCE_REL,
+        points,
+        chosen_timestep_s: chosen,
+        limited_by,
     })
 }
 
@@ -526,10 +832,11 @@ impl BenchReport {
         );
         if let Some(p) = &self.parallel {
             out += &format!(
-                "2 runs: sequential {:.3} s, on 2 threads {:.3} s → speed-up {:.2}×\n",
-                p.sequential_wall_s, p.parallel_wall_s, p.speedup
+                "{} runs: sequential {:.3} s, on {} threads {:.3} s → speed-up {:.2}× ({:.2} of {}×; load average {:.2} before)\n",
+                p.runs, p.sequential_wall_s, p.threads, p.parallel_wall_s, p.speedup, p.efficiency, p.threads, p.load_average
             );
         }
+        out += &format!("recording over the rig loop (c/b, CPU): {:.3}\n", self.ratio_recording_over_rig);
         let b = &self.budget;
         let ok = |x: bool| if x { "ok" } else { "OVER" };
         out += &format!(
@@ -546,9 +853,13 @@ impl BenchReport {
             ok(b.integral_run_ok)
         );
         if let (Some(p), Some(x)) = (&self.parallel, b.two_job_ok) {
-            out += &format!("; 2-job speed-up {:.2} ≥ {} {}", p.speedup, b.two_job_speedup_min, ok(x));
+            out += &format!("; {}-job speed-up {:.2} ≥ {:.1} {}", p.threads, p.speedup, b.two_job_speedup_min * p.threads as f64 / 2.0, ok(x));
         }
         out += "\n";
+        out += &self.speedup.table();
+        if let Some(f) = &self.frontier {
+            out += &f.table();
+        }
         if let Some(rows) = &self.scaling {
             out += "\nscaling of the rig loop (b), median wall and CPU time:\n";
             out += &format!("{:>12} {:>12} {:>10} {:>10} {:>10} {:>12}\n", "sim s", "dt s", "steps", "wall s", "CPU s", "CPU µs/step");
@@ -559,6 +870,83 @@ impl BenchReport {
                 );
             }
         }
+        out
+    }
+}
+
+/// "−5.2124" or "—".
+fn opt(x: Option<f64>, prec: usize) -> String {
+    x.map(|v| format!("{v:.prec$}")).unwrap_or_else(|| "—".to_string())
+}
+
+impl SpeedupReport {
+    /// The speed-up lines of the human table.
+    pub fn table(&self) -> String {
+        let row = |name: &str, c: &ConfigReport| {
+            format!(
+                "  {name:<10} dt {:>6} ms  {:>9} steps  wall {:>8.3} s  CPU {:>8.3} s  drift {} deg/h  ({})\n",
+                1e3 * c.timestep_s,
+                c.steps,
+                c.wall_s,
+                c.cpu_s,
+                opt(c.drift_deg_per_h, 5),
+                c.configuration
+            )
+        };
+        let mut out = format!("\nspeed-up of the main job ({}, {} s simulated, recording):\n", self.scenario, self.duration_s);
+        out += &row("reference", &self.reference);
+        out += &row("rig", &self.new);
+        out += &format!(
+            "  speedup_vs_reference {:.2}× wall, {:.2}× CPU; drift difference {} deg/h ({}) — drifts {}; goal ≥ {GOAL_SPEEDUP}× with equal drifts: {}\n",
+            self.speedup_wall,
+            self.speedup_cpu,
+            opt(self.drift_diff_deg_per_h, 5),
+            self.drift_diff_rel.map(|r| format!("{:+.3}%", 100.0 * r)).unwrap_or_else(|| "—".into()),
+            if self.drift_equal { "equal" } else { "DIFFER" },
+            if self.goal_met { "met" } else { "not met" }
+        );
+        out
+    }
+}
+
+impl FrontierReport {
+    /// The frontier table.
+    pub fn table(&self) -> String {
+        let mut out = format!(
+            "\naccuracy/cost frontier ({}, {} s per run, Δ = 0 and 90°; reference RK4 at {} ms: {:.5} / {:.5} deg/h, {:.4} CPU s per sim s):\n",
+            self.scenario,
+            self.duration_s,
+            1e3 * self.reference_timestep_s,
+            self.reference_drift_deg_per_h[0],
+            self.reference_drift_deg_per_h[1],
+            self.reference_cpu_s_per_sim_s
+        );
+        out += &format!(
+            "{:<9} {:>7} {:>7} {:>7} {:>11} {:>11} {:>10} {:>10} {:>12}  status\n",
+            "integr.", "dt ms", "ω_n·dt", "bound", "drift Δ=0", "drift Δ=90", "err Δ=0", "err Δ=90", "CPU s/sim s"
+        );
+        let pct = |e: Option<f64>| e.map(|e| format!("{:.4}%", 100.0 * e)).unwrap_or_else(|| "—".into());
+        for p in &self.points {
+            out += &format!(
+                "{:<9} {:>7} {:>7.3} {:>7} {:>11} {:>11} {:>10} {:>10} {:>12.4}  {}\n",
+                p.integrator,
+                1e3 * p.timestep_s,
+                p.nutation_dt,
+                if p.within_bound { "inside" } else { "past" },
+                opt(p.drift_deg_per_h[0], 5),
+                opt(p.drift_deg_per_h[1], 5),
+                pct(p.drift_error_rel[0]),
+                pct(p.drift_error_rel[1]),
+                p.cpu_s_per_sim_s,
+                p.status
+            );
+        }
+        out += &format!(
+            "largest RK4 timestep inside the bound with both errors ≤ {}%: {}; limited by {}\n",
+            100.0 * self.tolerance_rel,
+            self.chosen_timestep_s.map(|d| format!("{} ms", 1e3 * d)).unwrap_or_else(|| "none".into()),
+            self.limited_by
+        );
         out
     }
 }
