@@ -9,6 +9,8 @@ use serde_json::Value;
 
 /// Shortest run the paper scenario allows: its settle_s is 30 s and must be < duration_s.
 const SHORT_S: f64 = 31.0;
+/// Steps of a SHORT_S run at the shipped paper timestep, 3.9 ms: round(31 / 0.0039).
+const SHORT_STEPS: u64 = 7_949;
 
 fn positive_finite(v: &Value, what: &str) -> f64 {
     let x = v.as_f64().unwrap_or_else(|| panic!("{what} is not a number: {v}"));
@@ -34,7 +36,7 @@ fn bench_json_has_required_keys_with_positive_finite_values() {
         positive_finite(&j[v]["us_per_step"], &format!("{v}.us_per_step"));
         positive_finite(&j[v]["cpu_us_per_step"], &format!("{v}.cpu_us_per_step"));
         positive_finite(&j[v]["sim_s_per_wall_s"], &format!("{v}.sim_s_per_wall_s"));
-        assert_eq!(j[v]["steps"].as_u64(), Some(15_500), "{v}: 31 s at dt = 2 ms");
+        assert_eq!(j[v]["steps"].as_u64(), Some(SHORT_STEPS), "{v}: 31 s at dt = 3.9 ms");
     }
     // (d) is either measured like the others or reported missing with a reason — never faked.
     match &j["simplified"] {
@@ -48,6 +50,17 @@ fn bench_json_has_required_keys_with_positive_finite_values() {
         }
     }
     positive_finite(&j["parallel"]["speedup"], "parallel.speedup");
+    positive_finite(&j["parallel"]["efficiency"], "parallel.efficiency");
+    positive_finite(&j["ratio_recording_over_rig"], "ratio_recording_over_rig");
+    // The main job in the reference configuration against the rig's: both timed, both drifts.
+    positive_finite(&j["speedup_vs_reference"], "speedup_vs_reference");
+    assert_eq!(j["speedup"]["scenario"], "paper-integral", "the reference is the main job's scenario");
+    assert_eq!(j["speedup"]["reference"]["timestep_s"].as_f64(), Some(0.0025), "reference: RK4 at 2.5 ms");
+    for k in ["reference", "new"] {
+        positive_finite(&j["speedup"][k]["wall_s"], &format!("speedup.{k}.wall_s"));
+        assert!(j["speedup"][k]["drift_deg_per_h"].as_f64().is_some_and(f64::is_finite), "speedup.{k} drift");
+    }
+    assert!(j["frontier"].is_null(), "the frontier only with --frontier (it takes a minute)");
     positive_finite(&j["budget"]["integral_run_projected_wall_s"], "budget.integral_run_projected_wall_s");
     assert_eq!(j["scenario"], "paper-positional-phase0", "default scenario is the paper's positional Δ = 0 case");
     assert_eq!(j["duration_s"].as_f64(), Some(SHORT_S));
@@ -62,14 +75,14 @@ fn bare_and_rig_loops_step_the_same_steps() {
     let b = bench::rig_loop(&s, false).unwrap();
     let c = bench::rig_loop(&s, true).unwrap();
     let run = experiment::run(&s, &RunOptions::default()).unwrap();
-    assert_eq!(a.steps, 15_500);
+    assert_eq!(a.steps, SHORT_STEPS);
     assert_eq!(a.steps, b.steps);
     assert_eq!(a.steps, c.steps);
     assert_eq!(a.steps, run.summary.steps);
-    // Same sim time: all accumulate the same 15 500 MuJoCo steps of 2 ms, so they agree to
-    // rounding (≈ 1e-12 s); a single step more or less would differ by 2e-3 s.
+    // Same sim time: all accumulate the same 7 949 MuJoCo steps of 3.9 ms, so they agree to
+    // rounding (≈ 1e-12 s); a single step more or less would differ by 3.9e-3 s.
     assert!((a.sim_s - b.sim_s).abs() < 1e-9 && (a.sim_s - c.sim_s).abs() < 1e-9, "{} {} {}", a.sim_s, b.sim_s, c.sim_s);
-    assert!((a.sim_s - SHORT_S).abs() < 1e-6, "sim time {}", a.sim_s);
+    assert!((a.sim_s - SHORT_STEPS as f64 * 0.0039).abs() < 1e-9, "sim time {}", a.sim_s);
 }
 
 /// The bench honours --duration-s and refuses a duration the scenario cannot run (exit 2).
@@ -88,3 +101,51 @@ fn bench_rejects_bad_duration() {
     assert!(bench::run(&base, &BenchOptions { reps: 0, ..Default::default() }).is_err());
 }
 
+/// Each engine switch that should not touch the physics does not: stepping the model without
+/// its display geoms, and without MuJoCo's sensor stage, give the same summary to the last bit
+/// (geoms carry no mass here and take no part in contacts; the sensor stage only writes
+/// `sensordata`, which the lean controller does not read). The stale sensor does change it.
+#[test]
+fn engine_switches_leave_the_summary_unchanged() {
+    use gyro_rig::physics::plant::Engine;
+    let s = scenario("paper-positional-phase90", &["sim.duration_s=45", "sim.settle_s=10"]);
+    let summary = |engine: Engine| {
+        let out = experiment::run_with_engine(&s, &RunOptions::default(), engine).expect("run");
+        let mut j = serde_json::to_value(&out.summary).unwrap();
+        j["wall_time_s"] = Value::Null;
+        j
+    };
+    let lean = summary(Engine::LEAN);
+    assert!(lean["drift_deg_per_h"].as_f64().is_some(), "the run estimates a drift");
+    let with_geoms = summary(Engine { display_geoms: true, ..Engine::LEAN });
+    assert_eq!(lean, with_geoms, "display geoms changed the physics");
+    let with_sensors = summary(Engine { sensor_stage: true, ..Engine::LEAN });
+    assert_eq!(lean, with_sensors, "the sensor stage changed the physics");
+    // The reference differs from the lean engine only through its stale reading.
+    let reference = summary(Engine::REFERENCE);
+    let stale_lean_model = summary(Engine { display_geoms: false, ..Engine::REFERENCE });
+    assert_eq!(reference, stale_lean_model, "display geoms changed the reference's physics");
+    assert_ne!(reference["drift_deg_per_h"], lean["drift_deg_per_h"], "the stale reading must change the drift");
+}
+
+/// The frontier on a small grid: the reference point, one RK4 timestep inside the ω·dt bound and
+/// one past it, each with finite drifts, errors and cost; the chosen timestep is inside the bound.
+#[test]
+fn frontier_reports_errors_costs_and_the_bound() {
+    use gyro_rig::config::scenario::Integrator;
+    let s = scenario("paper-positional-phase0", &["sim.duration_s=30", "sim.settle_s=10"]);
+    let f = bench::frontier(&s, &[(Integrator::Rk4, 0.002), (Integrator::Rk4, 0.005)], 0.001).expect("frontier");
+    assert_eq!(f.points.len(), 2);
+    assert!(f.reference_drift_deg_per_h.iter().all(|d| d.is_finite() && *d < 0.0), "{:?}", f.reference_drift_deg_per_h);
+    assert!(f.points[0].within_bound && !f.points[1].within_bound, "2 ms is inside ω_n·dt ≤ 0.5, 5 ms past it");
+    for p in &f.points {
+        assert!(p.cpu_s_per_sim_s > 0.0 && p.cpu_s_per_sim_s.is_finite());
+        for e in p.drift_error_rel {
+            let e = e.expect("RK4 stays stable at 2 and 5 ms (its limit is ω·dt = 2.83)");
+            assert!(e.is_finite() && e >= 0.0);
+        }
+    }
+    if let Some(dt) = f.chosen_timestep_s {
+        assert_eq!(dt, 0.002, "the chosen timestep must lie inside the bound");
+    }
+}

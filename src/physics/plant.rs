@@ -23,7 +23,7 @@ const DECK_JOINTS: [&str; N_DECK] = ["east", "north", "up", "yaw", "pitch", "rol
 const DECK_DRIVES: [&str; N_DECK] = ["drive_east", "drive_north", "drive_up", "drive_yaw", "drive_pitch", "drive_roll"];
 
 /// Indices into MuJoCo's arrays, resolved by name once.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Ids {
     pub deck_qpos: [usize; N_DECK],
     pub deck_dof: [usize; N_DECK],
@@ -162,6 +162,11 @@ impl Plant {
         } else {
             let mut lean = Box::new(Self::without_display_geoms(scenario, &origin)?);
             let lean_ids = Self::resolve(&lean, &origin)?;
+            if lean_ids != ids {
+                return Err(RigError::input(format!(
+                    "model {origin}: removing the display geoms renumbered the rig's bodies, joints or sensors"
+                )));
+            }
             Self::configure(&mut lean, &lean_ids, scenario, &origin)?;
             (lean, Some(model))
         };

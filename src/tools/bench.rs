@@ -669,9 +669,10 @@ pub fn speedup(main: &Scenario, reps: usize) -> Result<SpeedupReport, RigError> 
 }
 
 /// Timesteps of the frontier: RK4 inside the ω·dt bound (up to 3.9 ms, ω_n·dt = 0.49) and past
-/// it (5–8 ms, the bound lifted to show what limits), and the implicit integrator, the only
-/// other one that stays stable (docs/physics.md#integrators-and-timestep).
-pub const FRONTIER_GRID: [(Integrator, f64); 11] = [
+/// it (5–16 ms, the bound lifted to show what limits; RK4's stability limit ω·dt = 2.83 is at
+/// 22 ms), and the implicit integrator, the only other one that stays stable
+/// (docs/physics.md#integrators-and-timestep).
+pub const FRONTIER_GRID: [(Integrator, f64); 13] = [
     (Integrator::Rk4, 0.001),
     (Integrator::Rk4, 0.002),
     (Integrator::Rk4, 0.0025),
@@ -680,6 +681,8 @@ pub const FRONTIER_GRID: [(Integrator, f64); 11] = [
     (Integrator::Rk4, 0.005),
     (Integrator::Rk4, 0.006),
     (Integrator::Rk4, 0.008),
+    (Integrator::Rk4, 0.012),
+    (Integrator::Rk4, 0.016),
     (Integrator::Implicit, 0.0005),
     (Integrator::Implicit, 0.001),
     (Integrator::Implicit, 0.002),
