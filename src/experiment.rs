@@ -167,7 +167,8 @@ pub fn set_up<'a>(scenario: &'a Scenario, opts: &RunOptions, engine: Engine) -> 
     plant.reset(&motion);
     let r_level = level0.r_level;
     let mut observer = Observer::new();
-    let first = observe(&mut observer, &mut plant, &motion, 0.0, &sensor, &controller);
+    let (deck0, gravity0) = motion.joints_and_gravity(0.0);
+    let first = observe(&mut observer, &mut plant, &motion, &r_level, (&deck0, &gravity0), &sensor, &controller);
     let ctx = Context { alpha0_rad: first.alpha_rad, analytic_drift_rad_s: analytic.drift_deg_per_h / deg_per_h(1.0) };
     let file_dir = opts.out_dir.as_deref().filter(|_| opts.record);
     let recorder = match (file_dir, &opts.live) {
@@ -268,10 +269,10 @@ fn observe_sample(rig: &mut Rig) -> Result<Option<Stop>, RigError> {
     // would show up as tracking error on fast-moving slides.
     let t_now = rig.steps as f64 * rig.dt_s;
     let r_level = rig.motion.level(t_now).r_level;
-    let mut o = observe(&mut rig.observer, &mut rig.plant, &rig.motion, t_now, &rig.sensor, &rig.controller);
+    let (want, gravity) = rig.motion.joints_and_gravity(t_now);
+    let mut o = observe(&mut rig.observer, &mut rig.plant, &rig.motion, &r_level, (&want, &gravity), &rig.sensor, &rig.controller);
     o.t_s = t_now;
     o.true_speed_m_s = rig.motion.north_speed_m_s(t_now);
-    let want = rig.motion.joints(t_now);
     let got = rig.plant.deck_q();
     for k in 0..N_DECK {
         let e = (want.q[k] - got[k]).abs();
@@ -411,22 +412,26 @@ fn write_plots(dir: &Path, s: &Scenario, samples: &Samples, alpha0: f64, analyti
     Ok(())
 }
 
-/// The observation at time `t`: H and the gimbals ([`Observer::observe`]), both sensor readings
-/// at the current state, the controller's state.
+/// The observation at the current state: H and the gimbals ([`Observer::observe`]), both sensor
+/// readings, the controller's state; `r_level`, the deck state and gravity are the
+/// trajectory's at the current time.
 fn observe(
     observer: &mut Observer,
     plant: &mut Plant,
     motion: &DeckMotion,
-    t: f64,
+    r_level: &Rotation3<f64>,
+    (deck, gravity): (&crate::motion::DeckState, &nalgebra::Vector3<f64>),
     sensor: &Sensor,
     controller: &Controller,
 ) -> Observation {
-    let (deck, gravity) = motion.joints_and_gravity(t);
-    let mut o = observer.observe(plant, &motion.level(t).r_level, motion.heading_rad);
-    let f = sensor.specific_force_world(&deck, &gravity);
+    let mut o = observer.observe(plant, r_level, motion.heading_rad);
+    let f = sensor.specific_force_world(deck, gravity);
     o.specific_force_world = [f.x, f.y, f.z];
-    o.ideal_rad = sensor.ideal(plant, &deck, &gravity);
-    o.sensor_rad = sensor.read(plant, &deck, &gravity);
+    o.ideal_rad = crate::physics::sensor::tilt_above_normal_plane(&sensor.spin_axis_world(plant), &f);
+    o.sensor_rad = match sensor.kind {
+        SensorKind::Ideal => o.ideal_rad,
+        SensorKind::Pendulum => sensor.pendulum(plant),
+    };
     o.torque_n_m = controller.torque_n_m;
     o.integral_rad_s = controller.integral_rad_s;
     o.velocity_estimate_m_s = controller.velocity_estimate_m_s().unwrap_or(f64::NAN);

@@ -9,8 +9,8 @@ use serde_json::Value;
 
 /// Shortest run the paper scenario allows: its settle_s is 30 s and must be < duration_s.
 const SHORT_S: f64 = 31.0;
-/// Steps of a SHORT_S run at the shipped paper timestep, 3.9 ms: round(31 / 0.0039).
-const SHORT_STEPS: u64 = 7_949;
+/// Steps of a SHORT_S run at the shipped paper timestep, 1/300 s.
+const SHORT_STEPS: u64 = 9_300;
 
 fn positive_finite(v: &Value, what: &str) -> f64 {
     let x = v.as_f64().unwrap_or_else(|| panic!("{what} is not a number: {v}"));
@@ -36,7 +36,7 @@ fn bench_json_has_required_keys_with_positive_finite_values() {
         positive_finite(&j[v]["us_per_step"], &format!("{v}.us_per_step"));
         positive_finite(&j[v]["cpu_us_per_step"], &format!("{v}.cpu_us_per_step"));
         positive_finite(&j[v]["sim_s_per_wall_s"], &format!("{v}.sim_s_per_wall_s"));
-        assert_eq!(j[v]["steps"].as_u64(), Some(SHORT_STEPS), "{v}: 31 s at dt = 3.9 ms");
+        assert_eq!(j[v]["steps"].as_u64(), Some(SHORT_STEPS), "{v}: 31 s at dt = 1/300 s");
     }
     // (d) is either measured like the others or reported missing with a reason — never faked.
     match &j["simplified"] {
@@ -79,10 +79,10 @@ fn bare_and_rig_loops_step_the_same_steps() {
     assert_eq!(a.steps, b.steps);
     assert_eq!(a.steps, c.steps);
     assert_eq!(a.steps, run.summary.steps);
-    // Same sim time: all accumulate the same 7 949 MuJoCo steps of 3.9 ms, so they agree to
-    // rounding (≈ 1e-12 s); a single step more or less would differ by 3.9e-3 s.
+    // Same sim time: all accumulate the same 9 300 MuJoCo steps of 1/300 s, so they agree to
+    // rounding (≈ 1e-12 s); a single step more or less would differ by 3.3e-3 s.
     assert!((a.sim_s - b.sim_s).abs() < 1e-9 && (a.sim_s - c.sim_s).abs() < 1e-9, "{} {} {}", a.sim_s, b.sim_s, c.sim_s);
-    assert!((a.sim_s - SHORT_STEPS as f64 * 0.0039).abs() < 1e-9, "sim time {}", a.sim_s);
+    assert!((a.sim_s - SHORT_S).abs() < 1e-9, "sim time {}", a.sim_s);
 }
 
 /// The bench honours --duration-s and refuses a duration the scenario cannot run (exit 2).

@@ -183,6 +183,9 @@ fn undamped_nutation_under_positional_correction_diverges_with_exit_3() {
         "--set", "motion.pitch_amplitude_deg=0", "--set", "motion.roll_amplitude_deg=0",
         "--set", "gyro.outer_damping_n_m_s_rad=0", "--set", "gyro.inner_damping_n_m_s_rad=0",
         "--set", "gyro.nutation_kick_rad_s=0.05", "--set", "sim.max_tilt_deg=1", "--set", "sim.settle_s=5",
+        // 2 ms: RK4's numerical damping of the nutation, ω·(ω·dt)⁵/144, is 0.0008 1/s here
+        // (0.010 1/s at the shipped 1/300 s, a fifth of the growth this test times).
+        "--set", "sim.timestep_s=0.002",
     ]);
     let err = stderr(&o);
     println!("{err}");

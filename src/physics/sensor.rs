@@ -22,6 +22,9 @@ use nalgebra::{Rotation3, Unit, UnitQuaternion, Vector3};
 #[derive(Debug, Clone, Copy)]
 pub struct Sensor {
     pub kind: SensorKind,
+    /// The built-in chain: no fixed rotations, outer axis ẑ, inner axis x̂ — H in the deck frame
+    /// is then (−sin q_o cos q_i, cos q_o cos q_i, sin q_i), as in `Plant::reset`.
+    plain_gimbals: bool,
     /// Fixed rotations of the chain deck → instrument → outer gimbal (body frames) and
     /// outer gimbal → housing, and the two gimbal joint axes, from the model.
     deck_to_outer: UnitQuaternion<f64>,
@@ -50,12 +53,20 @@ impl Sensor {
             let a = m.jnt_axis()[j];
             Unit::new_normalize(Vector3::new(a[0], a[1], a[2]))
         };
+        let deck_to_outer = quat(&m.body_quat()[ids.instrument_body]) * quat(&m.body_quat()[ids.outer_body]);
+        let outer_to_housing = quat(&m.body_quat()[ids.housing_body]);
+        let (outer_axis, inner_axis) = (axis(ids.outer_qpos), axis(ids.inner_qpos));
+        let identity = |q: &UnitQuaternion<f64>| q.angle() == 0.0;
         Sensor {
             kind,
-            deck_to_outer: quat(&m.body_quat()[ids.instrument_body]) * quat(&m.body_quat()[ids.outer_body]),
-            outer_to_housing: quat(&m.body_quat()[ids.housing_body]),
-            outer_axis: axis(ids.outer_qpos),
-            inner_axis: axis(ids.inner_qpos),
+            plain_gimbals: identity(&deck_to_outer)
+                && identity(&outer_to_housing)
+                && *outer_axis == Vector3::z()
+                && *inner_axis == Vector3::x(),
+            deck_to_outer,
+            outer_to_housing,
+            outer_axis,
+            inner_axis,
             deck_qpos: [ids.deck_qpos[YAW], ids.deck_qpos[PITCH], ids.deck_qpos[ROLL]],
             outer_qpos: ids.outer_qpos,
             inner_qpos: ids.inner_qpos,
@@ -92,6 +103,11 @@ impl Sensor {
     pub fn spin_axis_world(&self, plant: &Plant) -> Vector3<f64> {
         let q = plant.data.qpos();
         let r_deck = motion::deck_rotation(q[self.deck_qpos[0]], q[self.deck_qpos[1]], q[self.deck_qpos[2]]);
+        if self.plain_gimbals {
+            let (so, co) = q[self.outer_qpos].sin_cos();
+            let (si, ci) = q[self.inner_qpos].sin_cos();
+            return r_deck * Vector3::new(-so * ci, co * ci, si);
+        }
         let r_housing = self.deck_to_outer
             * UnitQuaternion::from_axis_angle(&self.outer_axis, q[self.outer_qpos])
             * self.outer_to_housing
@@ -225,7 +241,11 @@ mod tests {
             plant.drive_deck(&deck, 0.0);
             plant.forward_with_sensors();
             let (mine, mujoco) = (sensor.ideal(&plant, &deck, &gravity), Sensor::accelerometer_reading(&plant));
-            let h_err = (sensor.spin_axis_world(&plant) - Observer::h_world(&plant)).norm();
+            assert!(sensor.plain_gimbals, "the built-in chain takes the closed form");
+            let general = Sensor { plain_gimbals: false, ..sensor };
+            let h_err = (sensor.spin_axis_world(&plant) - Observer::h_world(&plant))
+                .norm()
+                .max((general.spin_axis_world(&plant) - Observer::h_world(&plant)).norm());
             println!("ideal: rig {mine:.15e}, accelerometer {mujoco:.15e}, diff {:e}; |ΔH| {h_err:e}", mine - mujoco);
             worst = (worst.0.max((mine - mujoco).abs()), worst.1.max(h_err));
             assert!(mine.abs() > 1e-3, "the state must tilt the apparent vertical: {mine}");

@@ -668,15 +668,18 @@ pub fn speedup(main: &Scenario, reps: usize) -> Result<SpeedupReport, RigError> 
     })
 }
 
-/// Timesteps of the frontier: RK4 inside the ω·dt bound (up to 3.9 ms, ω_n·dt = 0.49) and past
+/// Timesteps of the frontier: RK4 inside the ω·dt bound (up to 3.9 ms, ω_n·dt = 0.49; 1/300 s and
+/// 1/260 s are the shipped ones, a whole number of steps per 50-Hz and 10-Hz sample) and past
 /// it (5–16 ms, the bound lifted to show what limits; RK4's stability limit ω·dt = 2.83 is at
 /// 22 ms), and the implicit integrator, the only other one that stays stable
 /// (docs/physics.md#integrators-and-timestep).
-pub const FRONTIER_GRID: [(Integrator, f64); 13] = [
+pub const FRONTIER_GRID: [(Integrator, f64); 15] = [
     (Integrator::Rk4, 0.001),
     (Integrator::Rk4, 0.002),
     (Integrator::Rk4, 0.0025),
     (Integrator::Rk4, 0.003),
+    (Integrator::Rk4, 1.0 / 300.0),
+    (Integrator::Rk4, 1.0 / 260.0),
     (Integrator::Rk4, 0.0039),
     (Integrator::Rk4, 0.005),
     (Integrator::Rk4, 0.006),
