@@ -42,7 +42,8 @@ fn positional_phase90_drift_matches_paper_and_sign() {
 /// gyro's reaction accelerations ~1e-10 of the drive's).
 #[test]
 fn deck_tracks_prescribed_motion_within_1e_9_rad() {
-    let out = run(&scenario("paper-positional-phase0", &["sim.duration_s=60", "sim.record_hz=500", "sim.settle_s=10"]));
+    // 500 Hz needs dt ≤ 2 ms (the shipped 1/300 s allows 300 Hz).
+    let out = run(&scenario("paper-positional-phase0", &["sim.duration_s=60", "sim.timestep_s=0.002", "sim.record_hz=500", "sim.settle_s=10"]));
     let e = out.summary.deck_tracking_error_rad;
     println!("deck tracking error {e:e} rad, {:e} m", out.summary.deck_tracking_error_m);
     assert!(e < 1e-9, "deck hinge tracking error {e:e} rad");

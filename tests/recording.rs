@@ -199,8 +199,8 @@ fn transform_rate_is_capped_at_the_scalar_rate() {
 }
 
 /// A one-hour run at the default rates is ≤ 50 MB (a recording one can mail and open on a laptop). Two short runs (20 s and 60 s,
-/// whole 20-s chunks of 1000 samples) give the file's growth per simulated second, which is
-/// constant (fixed logging rates, one chunk per 1000 samples); one hour is extrapolated from it.
+/// one chunk per entity each) give the file's growth per simulated second, which is
+/// constant (fixed logging rates, one chunk per 5000 samples); one hour is extrapolated from it.
 /// Integral mode is the worst case: its velocity/integrator line is not constant (positional
 /// logs NaN there, which compresses away). Measured directly: a 3600-s integral run wrote
 /// 47.0 MB; this extrapolation gave 47.2 MB (printed).

@@ -23,8 +23,11 @@ use rerun::{RecordingStream, RecordingStreamBuilder};
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
-/// Samples per chunk sent to the stream (20 s of simulated time at 50 Hz).
-const CHUNK: usize = 1000;
+/// Samples per chunk sent to the stream (100 s of simulated time at 50 Hz, about half a second
+/// of wall time for a live viewer). Rerun's encoder costs about a million instructions per chunk
+/// whatever its size (schema, validation, the file's manifest), as much as ten MuJoCo steps:
+/// with 1000-sample chunks that was 4% of a run's CPU at 50 Hz; 5000 cuts it five-fold.
+const CHUNK: usize = 5000;
 /// Interval of the closed-form drift line's points (s of simulated time).
 pub const ANALYTIC_LINE_EVERY_S: f64 = 1.0;
 /// How long closing waits for a live viewer to take the last data.
