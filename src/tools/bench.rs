@@ -890,7 +890,7 @@ impl SpeedupReport {
     pub fn table(&self) -> String {
         let row = |name: &str, c: &ConfigReport| {
             format!(
-                "  {name:<10} dt {:>6} ms  {:>9} steps  wall {:>8.3} s  CPU {:>8.3} s  drift {} deg/h  ({})\n",
+                "  {name:<10} dt {:>6.4} ms  {:>9} steps  wall {:>8.3} s  CPU {:>8.3} s  drift {} deg/h  ({})\n",
                 1e3 * c.timestep_s,
                 c.steps,
                 c.wall_s,
@@ -934,7 +934,7 @@ impl FrontierReport {
         let pct = |e: Option<f64>| e.map(|e| format!("{:.4}%", 100.0 * e)).unwrap_or_else(|| "—".into());
         for p in &self.points {
             out += &format!(
-                "{:<9} {:>7} {:>7.3} {:>7} {:>11} {:>11} {:>10} {:>10} {:>12.4}  {}\n",
+                "{:<9} {:>7.4} {:>7.3} {:>7} {:>11} {:>11} {:>10} {:>10} {:>12.4}  {}\n",
                 p.integrator,
                 1e3 * p.timestep_s,
                 p.nutation_dt,
