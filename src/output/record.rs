@@ -74,8 +74,8 @@ fn groups(sensor: SensorKind) -> Vec<Group> {
         Group { path: format!("plots/{plot}/{leaf}"), lines, values: Vec::with_capacity(CHUNK * n) }
     }
     let (pend, ideal) = match sensor {
-        SensorKind::Pendulum => ("pendulum (in loop)", "apparent vertical (accelerometer)"),
-        SensorKind::Ideal => ("pendulum", "apparent vertical (accelerometer, in loop)"),
+        SensorKind::Pendulum => ("pendulum (in loop)", "apparent vertical (ideal sensor)"),
+        SensorKind::Ideal => ("pendulum", "apparent vertical (ideal sensor, in loop)"),
     };
     use plot::*;
     vec![
