@@ -198,7 +198,7 @@ impl Plant {
         } else {
             let mut lean = Box::new(Self::without_display_geoms(scenario, &origin)?);
             let lean_ids = Self::resolve(&lean, &origin)?;
-            if lean_ids != ids {
+            if lean_ids != ids || lean.ffi().nbody != model.ffi().nbody {
                 return Err(RigError::input(format!(
                     "model {origin}: removing the display geoms renumbered the rig's bodies, joints or sensors"
                 )));
