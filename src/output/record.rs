@@ -23,8 +23,11 @@ use rerun::{RecordingStream, RecordingStreamBuilder};
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
-/// Samples per chunk sent to the stream (20 s of simulated time at 50 Hz).
-const CHUNK: usize = 1000;
+/// Samples per chunk sent to the stream (100 s of simulated time at 50 Hz, about half a second
+/// of wall time for a live viewer). Rerun's encoder costs about a million instructions per chunk
+/// whatever its size (schema, validation, the file's manifest), as much as ten MuJoCo steps:
+/// with 1000-sample chunks that was 4% of a run's CPU at 50 Hz; 5000 cuts it five-fold.
+const CHUNK: usize = 5000;
 /// Interval of the closed-form drift line's points (s of simulated time).
 pub const ANALYTIC_LINE_EVERY_S: f64 = 1.0;
 /// Live viewing besides (or instead of) the file.
@@ -187,8 +190,8 @@ fn groups(sensor: SensorKind) -> Vec<Group> {
         Group { path: format!("plots/{plot}/{leaf}"), lines, values: Vec::with_capacity(CHUNK * n) }
     }
     let (pend, ideal) = match sensor {
-        SensorKind::Pendulum => ("pendulum (in loop)", "apparent vertical (accelerometer)"),
-        SensorKind::Ideal => ("pendulum", "apparent vertical (accelerometer, in loop)"),
+        SensorKind::Pendulum => ("pendulum (in loop)", "apparent vertical (ideal sensor)"),
+        SensorKind::Ideal => ("pendulum", "apparent vertical (ideal sensor, in loop)"),
     };
     use plot::*;
     vec![
@@ -448,7 +451,7 @@ impl Recorder {
                 s.log_static(b.path.as_str(), &rerun::Transform3D::update_fields().with_translation(pos)).map_err(rec_err)?;
             }
         }
-        let (geoms, skipped) = scene::geoms(plant.model());
+        let (geoms, skipped) = scene::geoms(plant.display_model());
         if !skipped.is_empty() {
             eprintln!("rig: recording: geoms not drawn (plane/mesh/hfield not supported): {}", skipped.join(", "));
         }
@@ -550,7 +553,7 @@ impl Recorder {
                 }
             }
         }
-        f.arrow_vectors.extend(Scene::arrows(plant, o.alpha_rad, self.ctx.alpha0_rad, o.beta_rad, &disp));
+        f.arrow_vectors.extend(Scene::arrows(plant, o, self.ctx.alpha0_rad, &disp));
         if f.times.len() >= CHUNK { self.flush_frames() } else { Ok(()) }
     }
 
