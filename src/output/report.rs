@@ -142,6 +142,20 @@ pub fn num(v: Option<f64>) -> String {
     }
 }
 
+/// A timestep for people: milliseconds to 4 significant digits without trailing zeros, and the
+/// fraction `1/N s` when the step is one (`3.846 ms (1/260 s)`, `2 ms`).
+pub fn timestep_text(dt_s: f64) -> String {
+    let ms = format!("{:.4}", dt_s * 1e3);
+    let ms = ms.trim_end_matches('0').trim_end_matches('.');
+    let per_s = 1.0 / dt_s;
+    let whole = per_s.round();
+    if whole >= 2.0 && (per_s - whole).abs() < 1e-9 * per_s && (dt_s * 1e3 * 1e4).fract().abs() > 1e-6 {
+        format!("{ms} ms (1/{whole} s)")
+    } else {
+        format!("{ms} ms")
+    }
+}
+
 /// Difference `a − b` (model minus reference), [`NA`] when either is missing.
 pub fn diff(a: Option<f64>, b: Option<f64>) -> String {
     match (a, b) {
@@ -181,10 +195,10 @@ impl Summary {
         let (drift_ref, tilt_ref, ref_name) = self.reference();
         s += &format!("scenario  {}  (mode {}, sensor {})\n", self.scenario, self.mode, self.sensor);
         s += &format!(
-            "simulated {:.1} s in {} steps of {} s, wall {:.2} s ({:.0}× real time)\n",
+            "simulated {:.1} s in {} steps of {}, wall {:.2} s ({:.0}× real time)\n",
             self.sim_time_s,
             self.steps,
-            self.timestep_s,
+            timestep_text(self.timestep_s),
             self.wall_time_s,
             self.sim_time_s / self.wall_time_s.max(1e-9)
         );
@@ -234,6 +248,15 @@ impl Summary {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Timesteps read as milliseconds, with the fraction when the decimal is rounded.
+    #[test]
+    fn timesteps_for_people() {
+        assert_eq!(timestep_text(0.002), "2 ms");
+        assert_eq!(timestep_text(0.0025), "2.5 ms");
+        assert_eq!(timestep_text(1.0 / 260.0), "3.8462 ms (1/260 s)");
+        assert_eq!(timestep_text(1.0 / 300.0), "3.3333 ms (1/300 s)");
+    }
 
     #[test]
     fn fnv1a64_matches_reference_vectors() {
