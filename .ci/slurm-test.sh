@@ -1,0 +1,166 @@
+#!/usr/bin/env bash
+# The README's Slurm recipe, run for real on a single-node cluster started just for it.
+#
+# 1. Installs Debian's slurm-wlm and munge with apt-get when they are missing (needs root).
+# 2. In a temporary directory: a munge key and munged on a private socket; a slurm.conf for this
+#    host alone (proctrack/linuxproc, task/none, no accounting, no cgroups) on private ports;
+#    slurmctld and slurmd in the foreground of background jobs.
+# 3. Submits the README's job array (`sbatch --array`, each task `rig sweep --shard I/N` into
+#    its own directory), waits for it, and runs `rig sweep merge` on the shard directories.
+# 4. Runs the same sweep locally in one process and compares:
+#    - the merged sweep.csv with the local one byte for byte in every column except
+#      wall_time_s (the only field that depends on the machine's load);
+#    - the merged rows with the shards' own rows byte for byte, wall time included (the merge
+#      copies values, it must not re-round them).
+# 5. Tears everything down (daemons stopped by their process ids, the directory removed) and
+#    exits non-zero on any mismatch or failure.
+#
+# Environment: RIG (the rig binary; default target/release/rig, built when missing),
+# SLURM_TEST_PORT (slurmctld's port, slurmd uses the next one; default 16817),
+# SLURM_TEST_KEEP=1 keeps the temporary directory for inspection.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+repo=$(pwd)
+say() { echo "slurm-test: $*" >&2; }
+fail() { say "FAIL: $*"; exit 1; }
+
+# ---- 1. packages -------------------------------------------------------------------------
+PATH=$PATH:/usr/sbin:/sbin
+need=()
+for bin in sbatch squeue slurmctld slurmd; do command -v "$bin" >/dev/null || need+=(slurm-wlm); done
+for bin in munged mungekey; do command -v "$bin" >/dev/null || [ -x "/usr/sbin/$bin" ] || need+=(munge); done
+if [ ${#need[@]} -gt 0 ]; then
+    [ "$(id -u)" = 0 ] || fail "slurm-wlm and munge are not installed and this is not root (apt-get needs root)"
+    say "installing slurm-wlm munge (apt-get)"
+    apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends slurm-wlm munge >/dev/null
+fi
+
+rig=${RIG:-$repo/target/release/rig}
+if [ ! -x "$rig" ]; then
+    say "building $rig (cargo build --release)"
+    cargo build --release --bin rig
+fi
+rig=$(cd "$(dirname "$rig")" && pwd)/$(basename "$rig")
+
+# ---- 2. a single-node cluster in a temporary directory -------------------------------------
+tmp=$(mktemp -d /tmp/gyro-rig-slurm.XXXXXX)
+chmod 0755 "$tmp"
+pids=()
+cleanup() {
+    local rc=$?
+    for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done
+    for p in "${pids[@]}"; do wait "$p" 2>/dev/null || true; done
+    if [ "${SLURM_TEST_KEEP:-0}" = 1 ]; then say "kept $tmp"; else rm -rf "$tmp"; fi
+    [ $rc = 0 ] && say "PASS" || say "exit $rc"
+    exit $rc
+}
+trap cleanup EXIT
+trap 'exit 130' INT
+trap 'exit 143' TERM
+
+node=$(hostname -s)
+cpus=$(nproc)
+port=${SLURM_TEST_PORT:-16817}
+user=$(id -un)
+mkdir -p "$tmp"/{munge,state,spool,log,work,bin}
+# rig on PATH for the jobs, as on a cluster with a shared filesystem (see README).
+ln -s "$rig" "$tmp/bin/rig"
+chmod 0711 "$tmp/munge"
+
+mungekey --create --keyfile="$tmp/munge/munge.key" --force
+chmod 0600 "$tmp/munge/munge.key"
+# --force: the key and socket live under /tmp, which munged would otherwise reject.
+munged --force --socket="$tmp/munge/munge.sock" --key-file="$tmp/munge/munge.key" \
+    --pid-file="$tmp/munge/munged.pid" --log-file="$tmp/log/munged.log" --seed-file="$tmp/munge/seed" \
+    --foreground >"$tmp/log/munged.out" 2>&1 &
+pids+=($!)
+for _ in $(seq 50); do [ -S "$tmp/munge/munge.sock" ] && break; sleep 0.1; done
+[ -S "$tmp/munge/munge.sock" ] || fail "munged did not start: $(cat "$tmp/log/munged.log" 2>/dev/null)"
+
+cat >"$tmp/slurm.conf" <<EOF
+ClusterName=gyro-rig-test
+SlurmctldHost=$node
+SlurmctldPort=$port
+SlurmdPort=$((port + 1))
+SlurmUser=$user
+SlurmdUser=$user
+AuthType=auth/munge
+CredType=cred/munge
+AuthInfo=socket=$tmp/munge/munge.sock
+StateSaveLocation=$tmp/state
+SlurmdSpoolDir=$tmp/spool
+SlurmctldPidFile=$tmp/slurmctld.pid
+SlurmdPidFile=$tmp/slurmd.pid
+SlurmctldLogFile=$tmp/log/slurmctld.log
+SlurmdLogFile=$tmp/log/slurmd.log
+ProctrackType=proctrack/linuxproc
+TaskPlugin=task/none
+JobAcctGatherType=jobacct_gather/none
+AccountingStorageType=accounting_storage/none
+SchedulerType=sched/backfill
+SelectType=select/cons_tres
+SelectTypeParameters=CR_CPU
+MpiDefault=none
+ReturnToService=2
+NodeName=$node CPUs=$cpus State=UNKNOWN
+PartitionName=test Nodes=$node Default=YES MaxTime=INFINITE State=UP
+EOF
+export SLURM_CONF=$tmp/slurm.conf
+
+slurmctld -D -i >"$tmp/log/slurmctld.out" 2>&1 &
+pids+=($!)
+slurmd -D -N "$node" >"$tmp/log/slurmd.out" 2>&1 &
+pids+=($!)
+up=0
+for _ in $(seq 100); do
+    if sinfo -h -N -o '%t' 2>/dev/null | grep -qE '^(idle|mix|alloc)'; then up=1; break; fi
+    sleep 0.2
+done
+if [ $up != 1 ]; then
+    tail -n 20 "$tmp"/log/* >&2 || true
+    fail "the single-node cluster did not come up (node state: $(sinfo -h -N -o '%t' 2>&1))"
+fi
+say "cluster up: node $node, $cpus CPUs, slurmctld on port $port"
+
+# ---- 3. the README's job array -------------------------------------------------------------
+# A tiny sweep: 6 points of 20 simulated seconds on 3 shards.
+scenario=$repo/scenarios/paper-positional-phase0.toml
+sweep_args=(--scenario "$scenario" --set sim.duration_s=20 --set sim.settle_s=5
+    --param motion.roll_phase_deg --values 0:300:60)
+shards=3
+cd "$tmp/work"
+cat >sweep-array.sh <<EOF
+#!/bin/bash
+#SBATCH --array=1-$shards
+#SBATCH --cpus-per-task=1
+#SBATCH --output=$tmp/log/task-%A_%a.out
+export PATH=$tmp/bin:\$PATH
+rig sweep ${sweep_args[*]} \\
+  --jobs "\$SLURM_CPUS_PER_TASK" --shard "\$SLURM_ARRAY_TASK_ID/\$SLURM_ARRAY_TASK_COUNT" --out "sweep/shard-\$SLURM_ARRAY_TASK_ID"
+EOF
+job=$(timeout 300 sbatch --parsable --wait sweep-array.sh) || {
+    tail -n 20 "$tmp"/log/* >&2 || true
+    fail "the job array failed (sbatch --wait: job ${job:-?})"
+}
+say "job array $job done"
+for i in $(seq "$shards"); do
+    [ -f "sweep/shard-$i/sweep.json" ] || { cat "$tmp"/log/task-* >&2 || true; fail "shard $i wrote no sweep.json"; }
+done
+"$rig" sweep merge sweep/shard-* --out sweep/all >/dev/null
+
+# ---- 4. against a local sweep ---------------------------------------------------------------
+"$rig" sweep "${sweep_args[@]}" --jobs 1 --out local >/dev/null
+header=$(head -n 1 local/sweep.csv)
+[ "${header##*,}" = wall_time_s ] || fail "sweep.csv's last column is ${header##*,}, not wall_time_s"
+without_wall() { sed 's/,[^,]*$//' "$1"; }
+if ! diff <(without_wall local/sweep.csv) <(without_wall sweep/all/sweep.csv) >&2; then
+    fail "merged sweep.csv differs from the local sweep's (above)"
+fi
+if ! diff <(tail -q -n +2 sweep/shard-*/sweep.csv | sort -t, -k1,1n) <(tail -n +2 sweep/all/sweep.csv) >&2; then
+    fail "merged rows differ from the shards' rows (above)"
+fi
+rows=$(($(wc -l <sweep/all/sweep.csv) - 1))
+[ "$rows" = 6 ] || fail "merged sweep has $rows rows, expected 6"
+grep -q '"statistics"' sweep/all/sweep.json || fail "merged sweep.json has no statistics"
+say "merged sweep.csv ($rows rows from $shards array tasks) equals the local sweep"
