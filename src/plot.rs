@@ -248,3 +248,81 @@ pub fn heat_map(
 ) -> Result<Vec<PathBuf>, RigError> {
     write_png_svg(stem, (1000, 700), &HeatFigure { title, labels, xs, ys, z })
 }
+
+/// A vertical marker line on a histogram.
+#[derive(Debug, Clone)]
+pub struct Marker<'a> {
+    pub label: &'a str,
+    pub x: f64,
+    pub color: RGBColor,
+    pub style: Style,
+}
+
+fn draw_histogram<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    title: &str,
+    x_label: &str,
+    values: &[f64],
+    markers: &[Marker],
+) -> Result<(), String> {
+    area.fill(&WHITE).map_err(|e| e.to_string())?;
+    let finite: Vec<f64> = values.iter().copied().filter(|v| v.is_finite()).collect();
+    let (x0, x1) = range(finite.iter().copied().chain(markers.iter().map(|m| m.x)));
+    // √n bins (at least 3) over the data's own range; markers may lie outside it.
+    let bins = ((finite.len() as f64).sqrt().ceil() as usize).max(3);
+    let (lo, hi) = range(finite.iter().copied());
+    let width = (hi - lo) / bins as f64;
+    let mut counts = vec![0usize; bins];
+    for v in &finite {
+        counts[(((v - lo) / width) as usize).min(bins - 1)] += 1;
+    }
+    let top = counts.iter().copied().max().unwrap_or(1).max(1) as f64 * 1.15;
+    let mut chart = chart(area, title, (x0.min(lo), x1.max(hi)), (0.0, top), x_label, "points")?;
+    chart
+        .draw_series(counts.iter().enumerate().map(|(k, &c)| {
+            let a = lo + width * k as f64;
+            Rectangle::new([(a, 0.0), (a + width, c as f64)], PALETTE[0].mix(0.6).filled())
+        }))
+        .map_err(|e| e.to_string())?
+        .label(format!("multibody, {} points", finite.len()))
+        .legend(|(x, y)| Rectangle::new([(x, y - 5), (x + 20, y + 5)], PALETTE[0].mix(0.6).filled()));
+    for m in markers {
+        let color = m.color;
+        let line = vec![(m.x, 0.0), (m.x, top)];
+        let anno = match m.style {
+            Style::Dashed => chart.draw_series(DashedLineSeries::new(line, 8, 5, color.stroke_width(2))),
+            _ => chart.draw_series(LineSeries::new(line, color.stroke_width(2))),
+        }
+        .map_err(|e| e.to_string())?;
+        if !m.label.is_empty() {
+            anno.label(m.label).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2)));
+        }
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font(("sans-serif", 14))
+        .draw()
+        .map_err(|e| e.to_string())?;
+    area.present().map_err(|e| e.to_string())
+}
+
+struct HistogramFigure<'a> {
+    title: &'a str,
+    x_label: &'a str,
+    values: &'a [f64],
+    markers: &'a [Marker<'a>],
+}
+
+impl Figure for HistogramFigure<'_> {
+    fn draw<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> Result<(), String> {
+        draw_histogram(area, self.title, self.x_label, self.values, self.markers)
+    }
+}
+
+/// Writes `<stem>.png` and `<stem>.svg` of a histogram of `values` (√n bins) with vertical
+/// marker lines; returns both paths.
+pub fn histogram(stem: &Path, title: &str, x_label: &str, values: &[f64], markers: &[Marker]) -> Result<Vec<PathBuf>, RigError> {
+    write_png_svg(stem, (1000, 600), &HistogramFigure { title, x_label, values, markers })
+}

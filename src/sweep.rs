@@ -11,6 +11,7 @@ use crate::experiment::{self, RunOptions, write_atomic};
 use crate::plot::{self, PALETTE, Series, Style};
 use crate::scenario::Scenario;
 use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -85,6 +86,149 @@ pub struct SweepResult {
     /// Total points in the full grid (all shards).
     pub total_points: usize,
     pub rows: Vec<Row>,
+    /// Per output over the rows with status `ok` (e.g. `drift_multibody_deg_per_h`): mean,
+    /// sample standard deviation and the Student-t 95% interval of the mean. Recomputed from
+    /// the rows by [`SweepResult::merge`], in index order, so a merged sweep carries the same
+    /// bits as one run in a single process.
+    #[serde(default)]
+    pub statistics: BTreeMap<String, Statistic>,
+}
+
+/// Sample statistics of one output over the points of a sweep.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
+pub struct Statistic {
+    pub mean: f64,
+    /// Sample standard deviation (divisor n − 1); `None` for a single point.
+    pub std: Option<f64>,
+    /// 95% confidence interval of the mean, `mean ∓ t₀.₉₇₅(n−1)·std/√n` (Student-t: the points
+    /// are independent draws, e.g. over `motion.seed`, of an output with unknown variance);
+    /// `None` for a single point.
+    pub ci95: Option<[f64; 2]>,
+    pub n: usize,
+}
+
+impl Statistic {
+    /// Statistics of `values` in the order given (sums run in that order), `None` when empty.
+    pub fn of(values: &[f64]) -> Option<Statistic> {
+        let n = values.len();
+        if n == 0 {
+            return None;
+        }
+        let mean = values.iter().sum::<f64>() / n as f64;
+        if n == 1 {
+            return Some(Statistic { mean, std: None, ci95: None, n });
+        }
+        let var = values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1) as f64;
+        let std = var.sqrt();
+        let half = student_t_quantile(0.975, (n - 1) as f64) * std / (n as f64).sqrt();
+        Some(Statistic { mean, std: Some(std), ci95: Some([mean - half, mean + half]), n })
+    }
+}
+
+/// The outputs of a row that get statistics, by their CSV/JSON names.
+pub const OUTPUTS: [(&str, fn(&Row) -> Option<f64>); 7] = [
+    ("drift_multibody_deg_per_h", |r| r.drift_multibody_deg_per_h),
+    ("drift_simplified_deg_per_h", |r| r.drift_simplified_deg_per_h),
+    ("drift_closed_form_deg_per_h", |r| r.drift_closed_form_deg_per_h),
+    ("tilt_multibody_deg", |r| r.tilt_multibody_deg),
+    ("tilt_simplified_deg", |r| r.tilt_simplified_deg),
+    ("tilt_closed_form_deg", |r| r.tilt_closed_form_deg),
+    ("azimuth_swing_multibody_deg", |r| r.azimuth_swing_multibody_deg),
+];
+
+/// Statistics of every output over the `ok` rows, in the rows' order.
+pub fn statistics(rows: &[Row]) -> BTreeMap<String, Statistic> {
+    OUTPUTS
+        .iter()
+        .filter_map(|(name, get)| {
+            let v: Vec<f64> = rows.iter().filter(|r| r.status == "ok").filter_map(get).filter(|x| x.is_finite()).collect();
+            Some((name.to_string(), Statistic::of(&v)?))
+        })
+        .collect()
+}
+
+/// ln Γ(x) for x > 0 (Lanczos, g = 7, 9 terms: relative error < 1e-15).
+fn ln_gamma(x: f64) -> f64 {
+    const C: [f64; 9] = [
+        0.999_999_999_999_809_9,
+        676.520_368_121_885_1,
+        -1_259.139_216_722_402_8,
+        771.323_428_777_653_1,
+        -176.615_029_162_140_6,
+        12.507_343_278_686_905,
+        -0.138_571_095_265_720_12,
+        9.984_369_578_019_572e-6,
+        1.505_632_735_149_311_6e-7,
+    ];
+    if x < 0.5 {
+        let pi = std::f64::consts::PI;
+        return (pi / (pi * x).sin()).ln() - ln_gamma(1.0 - x);
+    }
+    let x = x - 1.0;
+    let mut a = C[0];
+    for (k, c) in C.iter().enumerate().skip(1) {
+        a += c / (x + k as f64);
+    }
+    let t = x + 7.5;
+    0.5 * (2.0 * std::f64::consts::PI).ln() + (x + 0.5) * t.ln() - t + a.ln()
+}
+
+/// Regularised incomplete beta I_x(a, b) by its continued fraction (modified Lentz).
+fn incomplete_beta(x: f64, a: f64, b: f64) -> f64 {
+    if x <= 0.0 {
+        return 0.0;
+    }
+    if x >= 1.0 {
+        return 1.0;
+    }
+    // The fraction converges fast for x < (a+1)/(a+b+2); use the symmetry otherwise.
+    if x > (a + 1.0) / (a + b + 2.0) {
+        return 1.0 - incomplete_beta(1.0 - x, b, a);
+    }
+    let front = (ln_gamma(a + b) - ln_gamma(a) - ln_gamma(b) + a * x.ln() + b * (1.0 - x).ln()).exp() / a;
+    let tiny = 1e-300;
+    let (mut c, mut d) = (1.0, 1.0 - (a + b) * x / (a + 1.0));
+    d = if d.abs() < tiny { tiny } else { d };
+    d = 1.0 / d;
+    let mut f = d;
+    for m in 1..500 {
+        let m = m as f64;
+        for num in [
+            m * (b - m) * x / ((a + 2.0 * m - 1.0) * (a + 2.0 * m)),
+            -(a + m) * (a + b + m) * x / ((a + 2.0 * m) * (a + 2.0 * m + 1.0)),
+        ] {
+            d = 1.0 + num * d;
+            d = if d.abs() < tiny { tiny } else { d };
+            c = 1.0 + num / c;
+            c = if c.abs() < tiny { tiny } else { c };
+            d = 1.0 / d;
+            f *= c * d;
+        }
+        if (c * d - 1.0).abs() < 1e-16 {
+            break;
+        }
+    }
+    front * f
+}
+
+/// Student-t distribution function with `nu` degrees of freedom.
+fn student_t_cdf(t: f64, nu: f64) -> f64 {
+    let tail = 0.5 * incomplete_beta(nu / (nu + t * t), 0.5 * nu, 0.5);
+    if t >= 0.0 { 1.0 - tail } else { tail }
+}
+
+/// The `p` quantile (0.5 < p < 1) of Student's t with `nu` degrees of freedom, by bisection
+/// of the distribution function to 1e-12 relative.
+pub fn student_t_quantile(p: f64, nu: f64) -> f64 {
+    let (mut lo, mut hi) = (0.0, 1.0);
+    while student_t_cdf(hi, nu) < p {
+        hi *= 2.0;
+    }
+    while hi - lo > 1e-12 * hi {
+        let mid = 0.5 * (lo + hi);
+        if student_t_cdf(mid, nu) < p { lo = mid } else { hi = mid }
+    }
+    0.5 * (lo + hi)
 }
 
 /// What to sweep.
@@ -217,13 +361,15 @@ pub fn run(spec: &SweepSpec, jobs: usize, shard: Option<(usize, usize)>, record_
     if let Some(b) = bar {
         b.finish_and_clear();
     }
+    let rows: Vec<Row> = rows.into_inner().expect("lock").into_iter().map(|r| r.expect("every point ran")).collect();
     SweepResult {
         scenario: base,
         base_toml: spec.base_toml.clone(),
         base_sets: spec.base_sets.clone(),
         params: spec.params.clone(),
         total_points: spec.len(),
-        rows: rows.into_inner().expect("lock").into_iter().map(|r| r.expect("every point ran")).collect(),
+        statistics: statistics(&rows),
+        rows,
     }
 }
 
@@ -285,6 +431,7 @@ tilt_multibody_deg,tilt_simplified_deg,tilt_closed_form_deg,azimuth_swing_multib
                 return Err(RigError::input(format!("sweep merge: point {} appears twice", w[0].index)));
             }
         }
+        all.statistics = statistics(&all.rows);
         Ok(all)
     }
 
@@ -297,7 +444,40 @@ tilt_multibody_deg,tilt_simplified_deg,tilt_closed_form_deg,azimuth_swing_multib
         self.plots(dir, spec)
     }
 
+    /// `sweep-histogram.png/.svg`: the multibody drift over the `ok` points, with the mean,
+    /// its 95% interval and the mean closed form (needs two points).
+    fn histogram(&self, dir: &Path) -> Result<Vec<PathBuf>, RigError> {
+        let key = "drift_multibody_deg_per_h";
+        let Some(st) = self.statistics.get(key).filter(|s| s.n >= 2) else { return Ok(Vec::new()) };
+        let values: Vec<f64> = self.rows.iter().filter(|r| r.status == "ok").filter_map(|r| r.drift_multibody_deg_per_h).collect();
+        let mean = format!("mean {:.4}", st.mean);
+        let ci = st.ci95.map(|[lo, hi]| (lo, hi, format!("95% interval of the mean [{lo:.4}, {hi:.4}]")));
+        let cf = self.statistics.get("drift_closed_form_deg_per_h").map(|c| (c.mean, format!("closed form, mean {:.4}", c.mean)));
+        let mut markers = vec![plot::Marker { label: &mean, x: st.mean, color: PALETTE[3], style: Style::Line }];
+        if let Some((lo, hi, label)) = &ci {
+            markers.push(plot::Marker { label, x: *lo, color: PALETTE[3], style: Style::Dashed });
+            markers.push(plot::Marker { label: "", x: *hi, color: PALETTE[3], style: Style::Dashed });
+        }
+        if let Some((x, label)) = &cf {
+            markers.push(plot::Marker { label, x: *x, color: PALETTE[2], style: Style::Dashed });
+        }
+        let keys: Vec<&str> = self.params.iter().map(|p| p.key.as_str()).collect();
+        plot::histogram(
+            &dir.join("sweep-histogram"),
+            &format!("{}: multibody drift over {} ({} points)", self.scenario, keys.join(" × "), st.n),
+            "drift (deg/h)",
+            &values,
+            &markers,
+        )
+    }
+
     fn plots(&self, dir: &Path, spec: &SweepSpec) -> Result<Vec<PathBuf>, RigError> {
+        let mut out = self.histogram(dir)?;
+        out.extend(self.curves(dir, spec)?);
+        Ok(out)
+    }
+
+    fn curves(&self, dir: &Path, spec: &SweepSpec) -> Result<Vec<PathBuf>, RigError> {
         let nums: Option<Vec<Vec<f64>>> = self.params.iter().map(Param::numeric).collect();
         let Some(nums) = nums else { return Ok(Vec::new()) };
         let value = |r: &Row, k: usize| r.values[k].parse::<f64>().unwrap_or(f64::NAN);
@@ -385,4 +565,109 @@ pub fn parse_shard(s: &str) -> Result<(usize, usize), RigError> {
         return Err(bad());
     }
     Ok((i, n))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Against closed forms (ν = 1: tan(π(p − ½)); ν = 2: (2p − 1)/√(2p(1 − p))) and the
+    /// tabulated t₀.₉₇₅ (10 significant digits); bisection stops at 1e-12 relative.
+    #[test]
+    fn student_t_quantiles() {
+        let p: f64 = 0.975;
+        let exact1 = (std::f64::consts::PI * (p - 0.5)).tan();
+        let exact2 = (2.0 * p - 1.0) / (2.0 * p * (1.0 - p)).sqrt();
+        assert!((student_t_quantile(p, 1.0) / exact1 - 1.0).abs() < 1e-10);
+        assert!((student_t_quantile(p, 2.0) / exact2 - 1.0).abs() < 1e-10);
+        for (nu, table) in [(3.0, 3.182446305), (4.0, 2.776445105), (10.0, 2.228138852), (30.0, 2.042272456), (1000.0, 1.962339081)] {
+            let t = student_t_quantile(p, nu);
+            assert!((t - table).abs() < 2e-9, "ν = {nu}: {t} against {table}");
+        }
+    }
+
+    #[test]
+    fn statistic_of_a_sample() {
+        // 1..=5: mean 3, sample variance 2.5, t₀.₉₇₅(4) = 2.776445105.
+        let s = Statistic::of(&[1.0, 2.0, 3.0, 4.0, 5.0]).unwrap();
+        assert_eq!((s.mean, s.n), (3.0, 5));
+        assert!((s.std.unwrap() - 2.5f64.sqrt()).abs() < 1e-15);
+        let half = 2.776445105 * 2.5f64.sqrt() / 5f64.sqrt();
+        let [lo, hi] = s.ci95.unwrap();
+        assert!((lo - (3.0 - half)).abs() < 1e-8 && (hi - (3.0 + half)).abs() < 1e-8, "{lo} {hi}");
+        let one = Statistic::of(&[7.0]).unwrap();
+        assert_eq!((one.mean, one.std, one.ci95, one.n), (7.0, None, None, 1));
+        assert!(Statistic::of(&[]).is_none());
+    }
+
+    fn row(index: usize, drift: Option<f64>, status: &str) -> Row {
+        Row {
+            index,
+            values: vec![format!("{index}")],
+            status: status.into(),
+            drift_multibody_deg_per_h: drift,
+            drift_simplified_deg_per_h: drift.map(|d| d * 1.01),
+            drift_closed_form_deg_per_h: Some(-5.2),
+            tilt_multibody_deg: drift.map(|d| d.abs().sqrt()),
+            tilt_simplified_deg: None,
+            tilt_closed_form_deg: Some(0.058),
+            azimuth_swing_multibody_deg: drift.map(|d| d / 3.0),
+            steps: 1000,
+            wall_time_s: 0.1 * index as f64,
+        }
+    }
+
+    /// Only `ok` rows count; an output missing from every row has no entry.
+    #[test]
+    fn statistics_skip_failed_rows() {
+        let rows = vec![row(0, Some(-5.0), "ok"), row(1, Some(99.0), "diverged at 3 s: x"), row(2, Some(-5.5), "ok")];
+        let st = statistics(&rows);
+        assert_eq!(st["drift_multibody_deg_per_h"].n, 2);
+        assert_eq!(st["drift_multibody_deg_per_h"].mean, -5.25);
+        assert!(!st.contains_key("tilt_simplified_deg"));
+    }
+
+    /// sweep.json read back gives the same bits (serde_json's `float_roundtrip`: its default
+    /// parser may be off by one ulp): 2000 rows of full-precision values from a fixed-seed
+    /// generator (outputs of the size a sweep gives; wall time over the whole f64 range),
+    /// through the JSON of a sweep, to identical CSV bytes and statistics.
+    #[test]
+    fn sweep_json_round_trips_every_bit() {
+        let mut x: u64 = 0x9E37_79B9_7F4A_7C15;
+        let mut next = move || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            x
+        };
+        let u = |b: u64| (b >> 11) as f64 / (1u64 << 53) as f64;
+        let rows: Vec<Row> = (0..2000)
+            .map(|i| {
+                let mut r = row(i, Some(20.0 * u(next()) - 10.0), "ok");
+                r.drift_simplified_deg_per_h = Some(20.0 * u(next()) - 10.0);
+                r.drift_closed_form_deg_per_h = Some(-u(next()) * 1e-3);
+                r.tilt_multibody_deg = Some(u(next()) * 1e-5);
+                r.azimuth_swing_multibody_deg = Some(u(next()) * 0.1);
+                let w = f64::from_bits(next()).abs();
+                r.wall_time_s = if w.is_finite() { w } else { 0.5 };
+                r
+            })
+            .collect();
+        let sweep = SweepResult {
+            scenario: "s".into(),
+            base_toml: String::new(),
+            base_sets: Vec::new(),
+            params: vec![Param { key: "k".into(), values: Vec::new() }],
+            total_points: rows.len(),
+            statistics: statistics(&rows),
+            rows,
+        };
+        let back: SweepResult = serde_json::from_str(&serde_json::to_string_pretty(&sweep).unwrap()).unwrap();
+        assert_eq!(back.csv(), sweep.csv());
+        for (a, b) in back.rows.iter().zip(&sweep.rows) {
+            assert_eq!(a.drift_multibody_deg_per_h.map(f64::to_bits), b.drift_multibody_deg_per_h.map(f64::to_bits));
+            assert_eq!(a.tilt_multibody_deg.map(f64::to_bits), b.tilt_multibody_deg.map(f64::to_bits));
+        }
+        assert_eq!(serde_json::to_string(&back.statistics).unwrap(), serde_json::to_string(&sweep.statistics).unwrap());
+    }
 }
