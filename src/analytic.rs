@@ -73,6 +73,7 @@ impl LoopModel {
 }
 
 impl Rolling {
+    /// The single-harmonic keys of a scenario (see [`Rolling::components`] for any motion).
     pub fn from_scenario(s: &Scenario) -> Rolling {
         let m = &s.motion;
         Rolling {
@@ -82,6 +83,39 @@ impl Rolling {
             freq_rad_s: m.frequency_rad_s,
             roll_phase_rad: rad(m.roll_phase_deg),
         }
+    }
+
+    /// The motion of a scenario as one [`Rolling`] per distinct frequency, for superposition.
+    /// Harmonics at the same frequency are one sinusoid: their pitch and roll phasors
+    /// `θ_m e^{i p_θ}`, `φ_m e^{i p_φ}` are added first; the roll phase of the sum is taken
+    /// relative to its pitch (a time shift changes no constant part). A component without
+    /// pitch keeps its roll phase relative to t = 0 (its drift is zero anyway).
+    pub fn components(s: &Scenario) -> Vec<Rolling> {
+        if s.motion.harmonics.is_empty() {
+            return vec![Rolling::from_scenario(s)];
+        }
+        let mut groups: Vec<(f64, Complex<f64>, Complex<f64>)> = Vec::new();
+        for h in s.motion.components() {
+            let pitch = Complex::from_polar(rad(h.pitch_amplitude_deg), rad(h.pitch_phase_deg));
+            let roll = Complex::from_polar(rad(h.roll_amplitude_deg), rad(h.roll_phase_deg));
+            match groups.iter_mut().find(|g| crate::motion::same_frequency(g.0, h.frequency_rad_s)) {
+                Some(g) => {
+                    g.1 += pitch;
+                    g.2 += roll;
+                }
+                None => groups.push((h.frequency_rad_s, pitch, roll)),
+            }
+        }
+        groups
+            .into_iter()
+            .map(|(w, pitch, roll)| Rolling {
+                offset_m: s.motion.offset_m,
+                pitch_amp_rad: pitch.norm(),
+                roll_amp_rad: roll.norm(),
+                freq_rad_s: w,
+                roll_phase_rad: roll.arg() - if pitch.norm() > 0.0 { pitch.arg() } else { 0.0 },
+            })
+            .collect()
     }
 
     /// w = z_c θ_m σ²/g: amplitude of the apparent-vertical deflection W_N/g.
@@ -106,6 +140,23 @@ fn responses(m: &LoopModel, r: &Rolling) -> Option<(Complex<f64>, Complex<f64>)>
 /// Constant drift rate of α (rad/s) of the linearised loop: `−½·Re[(C s)^·φ̂*]`.
 pub fn drift_rad_s(m: &LoopModel, r: &Rolling) -> f64 {
     responses(m, r).map_or(0.0, |(_, cs)| -0.5 * (cs * Complex::from_polar(r.roll_amp_rad, r.roll_phase_rad).conj()).re)
+}
+
+/// Constant drift of a motion made of several frequencies (rad/s): the sum of each
+/// component's [`drift_rad_s`]. The loop is linear, so s and the torque are sums over the
+/// components; in `⟨C·s·φ⟩` a product of components at σ_i ≠ σ_j oscillates at σ_i ± σ_j and
+/// averages out over whole common periods, leaving each component's own constant part.
+pub fn superposed_drift_rad_s(m: &LoopModel, parts: &[Rolling]) -> f64 {
+    parts.iter().map(|r| drift_rad_s(m, r)).sum()
+}
+
+/// Tilt amplitude of several frequencies (rad): the root-sum-square `√Σ|β̂_k|²` of each
+/// component's [`tilt_amplitude_rad`] (one component: its amplitude).
+pub fn superposed_tilt_amplitude_rad(m: &LoopModel, parts: &[Rolling]) -> f64 {
+    match parts {
+        [one] => tilt_amplitude_rad(m, one),
+        _ => parts.iter().map(|r| tilt_amplitude_rad(m, r).powi(2)).sum::<f64>().sqrt(),
+    }
 }
 
 /// Peak-to-peak of α's oscillation at 2σ (rad): `α̇ = −C·s·φ` has the 2σ part
@@ -209,4 +260,54 @@ pub fn positional_velocity_tilt_rad(speed_north_m_s: f64, eps_per_s: f64) -> f64
 pub fn rectification_tilt_rate_rad_s(housing_spin_inertia_kg_m2: f64, c_inner: f64, h_n_m_s: f64, r: &Rolling) -> f64 {
     let (s, d) = (r.freq_rad_s, r.roll_phase_rad);
     -(r.pitch_amp_rad * r.roll_amp_rad * s / (2.0 * h_n_m_s)) * (housing_spin_inertia_kg_m2 * s * d.cos() + c_inner * d.sin())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scenario(motion: &str) -> Scenario {
+        Scenario::from_toml(&format!("[motion]\n{motion}"), "test", &[]).unwrap()
+    }
+
+    /// Harmonics at one frequency are one sinusoid: pitch 2° + 1° in phase and roll 1° at 30°
+    /// + 1° at 30° are the single harmonic θ_m = 3°, φ_m = 2°, Δ = 30°; shifting both by the
+    /// same phase (a time shift) changes nothing.
+    #[test]
+    fn harmonics_at_one_frequency_add_as_phasors() {
+        let single = Rolling::from_scenario(&scenario(
+            "pitch_amplitude_deg = 3.0\nroll_amplitude_deg = 2.0\nroll_phase_deg = 30.0\nfrequency_rad_s = 0.8",
+        ));
+        let split = scenario(
+            "[[motion.harmonics]]\nfrequency_rad_s = 0.8\npitch_amplitude_deg = 2.0\nroll_amplitude_deg = 1.0\nroll_phase_deg = 30.0\n\
+             [[motion.harmonics]]\nfrequency_rad_s = 0.8\npitch_amplitude_deg = 1.0\nroll_amplitude_deg = 1.0\nroll_phase_deg = 30.0",
+        );
+        let shifted = scenario(
+            "[[motion.harmonics]]\nfrequency_rad_s = 0.8\npitch_amplitude_deg = 3.0\nroll_amplitude_deg = 2.0\npitch_phase_deg = 100.0\nroll_phase_deg = 130.0",
+        );
+        let m = LoopModel { eps_per_s: 0.1, kappa_per_s2: 0.0, sensor: None };
+        for s in [split, shifted] {
+            let parts = Rolling::components(&s);
+            assert_eq!(parts.len(), 1);
+            let r = parts[0];
+            assert!((r.pitch_amp_rad - single.pitch_amp_rad).abs() < 1e-15);
+            assert!((r.roll_amp_rad - single.roll_amp_rad).abs() < 1e-15);
+            assert!((r.roll_phase_rad - single.roll_phase_rad).abs() < 1e-14);
+            let (a, b) = (superposed_drift_rad_s(&m, &parts), drift_rad_s(&m, &single));
+            assert!((a - b).abs() < 1e-14 * b.abs(), "{a} {b}");
+        }
+    }
+
+    /// Distinct frequencies stay separate components, each with its own relative phase.
+    #[test]
+    fn distinct_frequencies_are_separate_components() {
+        let s = scenario(
+            "[[motion.harmonics]]\nfrequency_rad_s = 1.0\npitch_amplitude_deg = 2.0\nroll_amplitude_deg = 1.0\nroll_phase_deg = 30.0\n\
+             [[motion.harmonics]]\nfrequency_rad_s = 0.5\npitch_amplitude_deg = 4.0\nroll_amplitude_deg = 3.0\npitch_phase_deg = 40.0\nroll_phase_deg = 10.0",
+        );
+        let parts = Rolling::components(&s);
+        assert_eq!(parts.len(), 2);
+        assert!((parts[1].roll_phase_rad - rad(-30.0)).abs() < 1e-14);
+        assert!((parts[1].pitch_amp_rad - rad(4.0)).abs() < 1e-15);
+    }
 }

@@ -33,11 +33,15 @@ pub struct Comparison {
 /// Closed-form values of a scenario (paper's model: ideal sensor).
 pub fn closed_form(s: &Scenario) -> ModelRow {
     let m = LoopModel::from_scenario(s);
-    let r = Rolling::from_scenario(s);
+    let parts = Rolling::components(s);
     ModelRow {
-        drift_deg_per_h: Some(deg_per_h(analytic::drift_rad_s(&m, &r) + analytic::scenario_earth_rate_seen_rad_s(s))),
-        tilt_amplitude_deg: Some(deg(analytic::tilt_amplitude_rad(&m, &r))),
-        azimuth_swing_deg: Some(deg(analytic::azimuth_swing_rad(&m, &r))),
+        drift_deg_per_h: Some(deg_per_h(analytic::superposed_drift_rad_s(&m, &parts) + analytic::scenario_earth_rate_seen_rad_s(s))),
+        tilt_amplitude_deg: Some(deg(analytic::superposed_tilt_amplitude_rad(&m, &parts))),
+        // The peak-to-peak of a sum of oscillations has no closed form; one component only.
+        azimuth_swing_deg: match parts.as_slice() {
+            [one] => Some(deg(analytic::azimuth_swing_rad(&m, one))),
+            _ => None,
+        },
         // With the integrator aligned and Schuler-tuned, V̂_N follows the true North speed.
         velocity_estimate_m_s: s
             .correction
@@ -119,7 +123,8 @@ pub fn analytic_report(s: &Scenario) -> serde_json::Value {
     let r = Rolling::from_scenario(s);
     let row = closed_form(s);
     let (e, sg) = (m.eps_per_s, r.freq_rad_s);
-    let positional = s.correction.mode == Mode::Positional;
+    // γ₁ and A belong to the single-harmonic form of eq. (5).
+    let positional = s.correction.mode == Mode::Positional && s.motion.harmonics.is_empty();
     serde_json::json!({
         "scenario": s.name,
         "mode": s.correction.mode.as_str(),
@@ -130,7 +135,7 @@ pub fn analytic_report(s: &Scenario) -> serde_json::Value {
         "drift_amplitude_a_deg_per_h": (positional && sg > 0.0).then(|| deg_per_h(
             e * r.offset_m * r.pitch_amp_rad * r.roll_amp_rad * sg.powi(3)
                 / (crate::units::G_M_S2 * (e * e + sg * sg).sqrt()))),
-        "positional_velocity_tilt_deg": (positional && e > 0.0).then(|| deg(
+        "positional_velocity_tilt_deg": (s.correction.mode == Mode::Positional && e > 0.0).then(|| deg(
             analytic::positional_velocity_tilt_rad(s.vehicle.speed_m_s * rad(s.motion.heading_deg).cos(), e))),
         "earth_rate_drift_deg_per_h": deg_per_h(analytic::scenario_earth_rate_rad_s(s)),
         "schuler_period_s": schuler_period_s(),

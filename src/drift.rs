@@ -115,7 +115,7 @@ pub struct Estimates {
     pub schuler_tilt_amplitude_rad: Option<f64>,
 }
 
-/// Estimates from observed samples of α and β.
+/// Estimates from observed samples of α and β, deck rolling at one frequency (or still).
 pub fn estimate(
     t: &[f64],
     alpha: &[f64],
@@ -124,12 +124,51 @@ pub fn estimate(
     rolling_rad_s: Option<f64>,
     schuler_rad_s: Option<f64>,
 ) -> Option<Estimates> {
-    let (t0, t1) = window_s;
-    let mut freqs = Vec::new();
-    if let Some(w) = rolling_rad_s {
-        freqs.push(w);
-        freqs.push(2.0 * w);
+    estimate_with(t, alpha, beta, window_s, rolling_rad_s.as_slice(), schuler_rad_s)
+}
+
+/// The frequencies fitted beside the trend for a deck moving at `motion_rad_s`: each ω_k and
+/// 2ω_k, and for every pair ω_i + ω_j and |ω_i − ω_j| (the products in α̇ = −C·s·φ), each
+/// once (1e-9 relative), leaving out those slower than one cycle per window (they cannot be
+/// told from the trend). One frequency σ gives `[σ, 2σ]`.
+pub fn fit_frequencies(motion_rad_s: &[f64], window_len_s: f64) -> Vec<f64> {
+    let mut out: Vec<f64> = Vec::new();
+    let mut add = |w: f64| {
+        if w * window_len_s >= 2.0 * std::f64::consts::PI && !out.iter().any(|&x| (x - w).abs() <= 1e-9 * x.max(w)) {
+            out.push(w);
+        }
+    };
+    for &w in motion_rad_s {
+        add(w);
+        add(2.0 * w);
     }
+    for (i, &a) in motion_rad_s.iter().enumerate() {
+        for &b in &motion_rad_s[i + 1..] {
+            add(a + b);
+            add((a - b).abs());
+        }
+    }
+    out
+}
+
+/// Estimates from observed samples of α and β, deck moving at the frequencies `motion_rad_s`
+/// (empty: still deck, or motion without known frequencies). With several, the tilt
+/// amplitude is the root-sum-square of β's amplitudes at the motion frequencies.
+pub fn estimate_with(
+    t: &[f64],
+    alpha: &[f64],
+    beta: &[f64],
+    window_s: (f64, f64),
+    motion_rad_s: &[f64],
+    schuler_rad_s: Option<f64>,
+) -> Option<Estimates> {
+    let (t0, t1) = window_s;
+    let mut freqs = if motion_rad_s.len() == 1 {
+        // One frequency: σ and 2σ whatever the window (the window is whole periods).
+        vec![motion_rad_s[0], 2.0 * motion_rad_s[0]]
+    } else {
+        fit_frequencies(motion_rad_s, t1 - t0)
+    };
     let mut schuler_index = None;
     if let Some(ws) = schuler_rad_s {
         // Only separable from the trend when the window holds at least one Schuler period.
@@ -140,9 +179,15 @@ pub fn estimate(
     }
     let fa = fit_trend(t, alpha, t0, t1, &freqs)?;
     let fb = fit_trend(t, beta, t0, t1, &freqs)?;
-    let tilt_amplitude_rad = match rolling_rad_s {
-        Some(_) => fb.amplitude(0),
-        None => 0.5 * fb.detrended_p2p,
+    let tilt_amplitude_rad = match motion_rad_s.len() {
+        0 => 0.5 * fb.detrended_p2p,
+        1 => fb.amplitude(0),
+        _ => motion_rad_s
+            .iter()
+            .filter_map(|&w| freqs.iter().position(|&f| (f - w).abs() <= 1e-9 * f.max(w)))
+            .map(|k| fb.amplitude(k).powi(2))
+            .sum::<f64>()
+            .sqrt(),
     };
     let n = fb.n as f64;
     let tilt_mean_rad = t
@@ -190,4 +235,37 @@ pub fn growth_rate(t: &[f64], y: &[f64], t0: f64, t1: f64, freq_rad_s: f64, wind
         a += window_s;
     }
     Some(fit_trend(&centres, &log_amp, t0, t1, &[])?.slope)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fit_frequencies_cover_harmonics_and_products_once() {
+        assert_eq!(fit_frequencies(&[1.0], 100.0), vec![1.0, 2.0]);
+        // 1 and 0.5: 1, 2, 0.5, (1 again), 1.5, (0.5 again).
+        assert_eq!(fit_frequencies(&[1.0, 0.5], 100.0), vec![1.0, 2.0, 0.5, 1.5]);
+        // A difference slower than one cycle per window is left to the trend.
+        assert_eq!(fit_frequencies(&[1.0, 1.01], 100.0), vec![1.0, 2.0, 1.01, 2.02, 2.01]);
+    }
+
+    /// A slope under two incommensurate oscillations and their products, over a window that is
+    /// not a common period: recovered to rounding when the product frequencies are fitted.
+    #[test]
+    fn slope_under_two_frequencies() {
+        let (w1, w2) = (1.0, 2f64.sqrt() / 2.0);
+        let t: Vec<f64> = (0..15_000).map(|i| i as f64 * 0.02).collect();
+        let y: Vec<f64> = t
+            .iter()
+            .map(|&t| 1e-5 * t + 3e-4 * (w1 * t).sin() + 2e-4 * (w2 * t + 0.4).cos() + 1e-4 * ((w1 + w2) * t).sin() + 5e-5 * ((w1 - w2) * t).cos())
+            .collect();
+        let e = estimate_with(&t, &y, &y, (10.0, 290.0), &[w1, w2], None).unwrap();
+        assert!((e.drift_rad_s - 1e-5).abs() < 1e-13, "{}", e.drift_rad_s);
+        // Without the products, they leak into the slope.
+        let f = fit_trend(&t, &y, 10.0, 290.0, &[w1, w2, 2.0 * w1, 2.0 * w2]).unwrap();
+        assert!((f.slope - 1e-5).abs() > 1e-10, "{}", f.slope);
+        // Tilt: root-sum-square of the amplitudes at the motion frequencies.
+        assert!((e.tilt_amplitude_rad - (3e-4f64).hypot(2e-4)).abs() < 1e-12);
+    }
 }

@@ -79,15 +79,15 @@ pub struct RunOutput {
 /// The closed-form (paper) values for a scenario and its pendulum parameters.
 pub fn analytic_summary(s: &Scenario, pendulum: (f64, f64)) -> AnalyticSummary {
     let loop_model = LoopModel::from_scenario(s);
-    let rolling = Rolling::from_scenario(s);
+    let rolling = Rolling::components(s);
     let earth = analytic::scenario_earth_rate_rad_s(s);
     let earth_seen = analytic::scenario_earth_rate_seen_rad_s(s);
     AnalyticSummary {
-        drift_deg_per_h: deg_per_h(analytic::drift_rad_s(&loop_model, &rolling) + earth_seen),
+        drift_deg_per_h: deg_per_h(analytic::superposed_drift_rad_s(&loop_model, &rolling) + earth_seen),
         earth_rate_drift_deg_per_h: deg_per_h(earth),
-        tilt_amplitude_deg: deg(analytic::tilt_amplitude_rad(&loop_model, &rolling)),
+        tilt_amplitude_deg: deg(analytic::superposed_tilt_amplitude_rad(&loop_model, &rolling)),
         drift_with_sensor_lag_deg_per_h: (s.sensor.kind == crate::scenario::SensorKind::Pendulum).then(|| {
-            deg_per_h(analytic::drift_rad_s(&loop_model.with_sensor(s.sensor.kind, pendulum), &rolling) + earth_seen)
+            deg_per_h(analytic::superposed_drift_rad_s(&loop_model.with_sensor(s.sensor.kind, pendulum), &rolling) + earth_seen)
         }),
     }
 }
@@ -217,12 +217,12 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError
     let window = drift::window(scenario.sim.settle_s, sim_time, period);
     let schuler = scenario.correction.mode.has_integrator().then(|| 2.0 * std::f64::consts::PI / schuler_period_s());
     let est = if sim_time > scenario.sim.settle_s {
-        drift::estimate(
+        drift::estimate_with(
             &samples.t_s,
             &samples.alpha_rad,
             &samples.beta_rad,
             window,
-            period.map(|p| 2.0 * std::f64::consts::PI / p),
+            &motion.frequencies_rad_s(),
             schuler,
         )
     } else {

@@ -46,6 +46,30 @@ impl Harmonic {
     }
 }
 
+/// One deck coordinate (pitch, roll or heave) against time: a sum of harmonics.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Signal {
+    pub harmonics: Vec<Harmonic>,
+}
+
+impl Signal {
+    /// (value, first derivative, second derivative) at `t`: the sum over the harmonics.
+    #[inline]
+    pub fn eval(&self, t: f64) -> (f64, f64, f64) {
+        let mut out = (0.0, 0.0, 0.0);
+        for h in &self.harmonics {
+            let (x, v, a) = h.eval(t);
+            out = (out.0 + x, out.1 + v, out.2 + a);
+        }
+        out
+    }
+
+    /// Whether it moves at all.
+    pub fn is_still(&self) -> bool {
+        self.harmonics.iter().all(|h| h.amplitude == 0.0 || h.freq_rad_s == 0.0)
+    }
+}
+
 /// Speed along the heading: initial speed plus piecewise-constant accelerations.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct SpeedProfile {
@@ -76,9 +100,9 @@ impl SpeedProfile {
 /// The deck motion law of a scenario.
 #[derive(Debug, Clone, PartialEq)]
 pub struct DeckMotion {
-    pub pitch: Harmonic,
-    pub roll: Harmonic,
-    pub heave: Harmonic,
+    pub pitch: Signal,
+    pub roll: Signal,
+    pub heave: Signal,
     pub heading_rad: f64,
     pub speed: SpeedProfile,
     /// The curved, rotating Earth; `None` when the vehicle never moves and the Earth does not
@@ -91,11 +115,20 @@ pub struct DeckMotion {
 impl DeckMotion {
     pub fn from_scenario(s: &Scenario) -> DeckMotion {
         let m = &s.motion;
-        let sigma = m.frequency_rad_s;
+        let parts = m.components();
+        let signal = |f: &dyn Fn(&crate::scenario::MotionHarmonic) -> (f64, f64)| Signal {
+            harmonics: parts
+                .iter()
+                .map(|h| {
+                    let (amplitude, phase_rad) = f(h);
+                    Harmonic { amplitude, freq_rad_s: h.frequency_rad_s, phase_rad }
+                })
+                .collect(),
+        };
         DeckMotion {
-            pitch: Harmonic { amplitude: rad(m.pitch_amplitude_deg), freq_rad_s: sigma, phase_rad: 0.0 },
-            roll: Harmonic { amplitude: rad(m.roll_amplitude_deg), freq_rad_s: sigma, phase_rad: rad(m.roll_phase_deg) },
-            heave: Harmonic { amplitude: m.heave_amplitude_m, freq_rad_s: sigma, phase_rad: rad(m.heave_phase_deg) },
+            pitch: signal(&|h| (rad(h.pitch_amplitude_deg), rad(h.pitch_phase_deg))),
+            roll: signal(&|h| (rad(h.roll_amplitude_deg), rad(h.roll_phase_deg))),
+            heave: signal(&|h| (h.heave_amplitude_m, rad(h.heave_phase_deg))),
             heading_rad: rad(m.heading_deg),
             speed: SpeedProfile {
                 initial_speed_m_s: s.vehicle.speed_m_s,
@@ -121,11 +154,24 @@ impl DeckMotion {
         self
     }
 
-    /// Rolling period 2π/σ (s), or `None` for a still deck.
+    /// The distinct frequencies of the deck's motion (rad/s), in the order first given; empty
+    /// for a still deck. One harmonic: `[σ]`.
+    pub fn frequencies_rad_s(&self) -> Vec<f64> {
+        let mut out: Vec<f64> = Vec::new();
+        for sig in [&self.pitch, &self.roll, &self.heave] {
+            for h in &sig.harmonics {
+                if h.amplitude > 0.0 && h.freq_rad_s > 0.0 && !out.iter().any(|&w| same_frequency(w, h.freq_rad_s)) {
+                    out.push(h.freq_rad_s);
+                }
+            }
+        }
+        out
+    }
+
+    /// The period over which the whole motion repeats (s): 2π/σ for one harmonic, the
+    /// common period of several ([`common_period_s`]); `None` for a still deck.
     pub fn period_s(&self) -> Option<f64> {
-        let w = self.pitch.freq_rad_s;
-        (w > 0.0 && (self.pitch.amplitude > 0.0 || self.roll.amplitude > 0.0 || self.heave.amplitude > 0.0))
-            .then(|| 2.0 * std::f64::consts::PI / w)
+        common_period_s(&self.frequencies_rad_s())
     }
 
     /// True North speed of the rolling centre over the ground at `t` (m/s).
@@ -251,6 +297,39 @@ impl DeckMotion {
         s.qdd[ROLL] = phdd;
         s
     }
+}
+
+/// Frequencies equal to 1e-9 relative: one component of the motion.
+pub fn same_frequency(a: f64, b: f64) -> bool {
+    (a - b).abs() <= 1e-9 * a.abs().max(b.abs())
+}
+
+/// Largest multiple of the slowest period searched for a common period.
+pub const MAX_PERIOD_MULTIPLE: u32 = 64;
+
+/// The shortest T = m·2π/ω_min (m ≤ [`MAX_PERIOD_MULTIPLE`]) over which every frequency
+/// completes a whole number of cycles (to 1e-6 of a cycle), so that every product of two
+/// components (at ω_i ± ω_j) also averages out over T. Frequencies without such a common
+/// period (incommensurate, or a ratio with a denominator above the bound) give the slowest
+/// period 2π/ω_min: the drift fit then relies on the fitted harmonics to keep the others
+/// from leaking into the slope (see `drift::fit_frequencies`). `None` when empty.
+pub fn common_period_s(freqs_rad_s: &[f64]) -> Option<f64> {
+    let w_min = freqs_rad_s.iter().copied().fold(f64::INFINITY, f64::min);
+    if !(w_min.is_finite() && w_min > 0.0) {
+        return None;
+    }
+    let base = 2.0 * std::f64::consts::PI / w_min;
+    for m in 1..=MAX_PERIOD_MULTIPLE {
+        let t = base * m as f64;
+        let whole = freqs_rad_s.iter().all(|&w| {
+            let cycles = w * t / (2.0 * std::f64::consts::PI);
+            (cycles - cycles.round()).abs() < 1e-6
+        });
+        if whole {
+            return Some(t);
+        }
+    }
+    Some(base)
 }
 
 /// Deck attitude `Rz(−ψ)·Rx(θ)·Ry(φ)` from the three hinge angles of the chain.
@@ -433,5 +512,39 @@ impl Earth {
                     + Vector3::new(co, so, 0.0) * (k.lat_d * k.lon_d),
             ),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::PI;
+
+    #[test]
+    fn common_period_of_commensurate_and_incommensurate_frequencies() {
+        assert_eq!(common_period_s(&[]), None);
+        assert_eq!(common_period_s(&[1.0]), Some(2.0 * PI));
+        // 1 and 0.5 rad/s: 4π; 1 and 0.6 (5:3): 10π; 0.3, 0.5, 0.7: 20π.
+        for (f, want) in [(vec![1.0, 0.5], 4.0 * PI), (vec![0.6, 1.0], 10.0 * PI), (vec![0.3, 0.5, 0.7], 20.0 * PI)] {
+            let t = common_period_s(&f).unwrap();
+            assert!((t - want).abs() < 1e-12 * want, "{f:?}: {t}");
+        }
+        // 1 and √2: no common period within 64 slow periods; the slowest period is used.
+        let t = common_period_s(&[1.0, 2f64.sqrt()]).unwrap();
+        assert!((t - 2.0 * PI).abs() < 1e-12);
+    }
+
+    #[test]
+    fn signal_sums_its_harmonics() {
+        let a = Harmonic { amplitude: 0.1, freq_rad_s: 1.0, phase_rad: 0.3 };
+        let b = Harmonic { amplitude: 0.05, freq_rad_s: 0.5, phase_rad: -1.0 };
+        let s = Signal { harmonics: vec![a, b] };
+        for t in [0.0, 1.7, 33.0] {
+            let (x, v, acc) = s.eval(t);
+            let (xa, va, aa) = a.eval(t);
+            let (xb, vb, ab) = b.eval(t);
+            assert_eq!((x, v, acc), (xa + xb, va + vb, aa + ab));
+        }
+        assert!(Signal::default().is_still());
     }
 }

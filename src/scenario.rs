@@ -132,7 +132,10 @@ pub enum SensorKind {
     Ideal,
 }
 
-#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+/// The deck's motion: one harmonic given by the single-harmonic keys, or a sum of harmonics
+/// (`[[motion.harmonics]]`). The two forms exclude each other (checked on the TOML document,
+/// see [`SINGLE_HARMONIC_KEYS`]); use [`Motion::components`] rather than the single keys.
+#[derive(Debug, Clone, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields, default)]
 pub struct Motion {
     /// θ_m, pitch amplitude (deg), positive bow up.
@@ -151,6 +154,98 @@ pub struct Motion {
     pub heave_amplitude_m: f64,
     /// Heave phase relative to pitch (deg).
     pub heave_phase_deg: f64,
+    /// A sum of harmonics instead of the single-harmonic keys; empty: the single harmonic.
+    pub harmonics: Vec<MotionHarmonic>,
+}
+
+/// One harmonic of the deck motion: `θ = θ_m sin(σt + p_θ)`, `φ = φ_m sin(σt + p_φ)`,
+/// heave `z = z_m sin(σt + p_z)`, phases relative to t = 0. Every key but the frequency
+/// defaults to 0.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Default)]
+#[serde(deny_unknown_fields)]
+pub struct MotionHarmonic {
+    /// σ (rad/s), > 0; required.
+    pub frequency_rad_s: f64,
+    #[serde(default)]
+    pub pitch_amplitude_deg: f64,
+    #[serde(default)]
+    pub roll_amplitude_deg: f64,
+    #[serde(default)]
+    pub pitch_phase_deg: f64,
+    #[serde(default)]
+    pub roll_phase_deg: f64,
+    #[serde(default)]
+    pub heave_amplitude_m: f64,
+    #[serde(default)]
+    pub heave_phase_deg: f64,
+}
+
+/// The single-harmonic keys of `[motion]`, which `[[motion.harmonics]]` replaces.
+pub const SINGLE_HARMONIC_KEYS: [&str; 6] =
+    ["pitch_amplitude_deg", "roll_amplitude_deg", "frequency_rad_s", "roll_phase_deg", "heave_amplitude_m", "heave_phase_deg"];
+
+impl Motion {
+    /// The motion as a list of harmonics: `harmonics`, or the one harmonic of the single keys
+    /// (pitch phase 0, roll phase Δ).
+    pub fn components(&self) -> Vec<MotionHarmonic> {
+        if !self.harmonics.is_empty() {
+            return self.harmonics.clone();
+        }
+        vec![MotionHarmonic {
+            frequency_rad_s: self.frequency_rad_s,
+            pitch_amplitude_deg: self.pitch_amplitude_deg,
+            roll_amplitude_deg: self.roll_amplitude_deg,
+            pitch_phase_deg: 0.0,
+            roll_phase_deg: self.roll_phase_deg,
+            heave_amplitude_m: self.heave_amplitude_m,
+            heave_phase_deg: self.heave_phase_deg,
+        }]
+    }
+}
+
+/// Written back without the single-harmonic keys when harmonics are given, so a serialised
+/// scenario parses again.
+impl Serialize for Motion {
+    fn serialize<S: serde::Serializer>(&self, ser: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let mut st = ser.serialize_struct("Motion", 9)?;
+        let single = self.harmonics.is_empty();
+        for (key, v) in [
+            ("pitch_amplitude_deg", self.pitch_amplitude_deg),
+            ("roll_amplitude_deg", self.roll_amplitude_deg),
+            ("frequency_rad_s", self.frequency_rad_s),
+            ("roll_phase_deg", self.roll_phase_deg),
+        ] {
+            if single { st.serialize_field(key, &v)? } else { st.skip_field(key)? }
+        }
+        st.serialize_field("offset_m", &self.offset_m)?;
+        st.serialize_field("heading_deg", &self.heading_deg)?;
+        for (key, v) in [("heave_amplitude_m", self.heave_amplitude_m), ("heave_phase_deg", self.heave_phase_deg)] {
+            if single { st.serialize_field(key, &v)? } else { st.skip_field(key)? }
+        }
+        if single { st.skip_field("harmonics")? } else { st.serialize_field("harmonics", &self.harmonics)? }
+        st.end()
+    }
+}
+
+/// Refuses `[[motion.harmonics]]` together with single-harmonic keys (names the keys).
+fn check_motion_form(doc: &toml::Table) -> Result<(), String> {
+    let Some(motion) = doc.get("motion").and_then(toml::Value::as_table) else { return Ok(()) };
+    if !motion.contains_key("harmonics") {
+        return Ok(());
+    }
+    let mixed: Vec<String> =
+        SINGLE_HARMONIC_KEYS.iter().filter(|k| motion.contains_key(**k)).map(|k| format!("motion.{k}")).collect();
+    if mixed.is_empty() {
+        return Ok(());
+    }
+    Err(format!(
+        "motion.harmonics cannot be combined with the single-harmonic key{} {}: give either \
+         [[motion.harmonics]] entries (frequency_rad_s, pitch_/roll_amplitude_deg, pitch_/roll_phase_deg, \
+         heave_amplitude_m, heave_phase_deg) or the single-harmonic keys",
+        if mixed.len() > 1 { "s" } else { "" },
+        mixed.join(", ")
+    ))
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
@@ -253,6 +348,7 @@ impl Default for Motion {
             heading_deg: 0.0,
             heave_amplitude_m: 0.0,
             heave_phase_deg: 0.0,
+            harmonics: Vec::new(),
         }
     }
 }
@@ -318,6 +414,7 @@ impl Scenario {
         for set in sets {
             apply_set(&mut doc, set).map_err(|e| with_origin(origin, e))?;
         }
+        check_motion_form(&doc).map_err(|e| RigError::input(format!("{origin}: {e}")))?;
         let scenario: Scenario = serde_path_to_error::deserialize(toml::Value::Table(doc)).map_err(|e| {
             let path = e.path().to_string();
             let inner = e.into_inner();
@@ -390,6 +487,29 @@ impl Scenario {
         }
         non_negative("motion.frequency_rad_s", m.frequency_rad_s)?;
         finite("motion.roll_phase_deg", m.roll_phase_deg)?;
+        if m.harmonics.len() > MAX_HARMONICS {
+            return Err(format!("motion.harmonics has {} entries, more than {MAX_HARMONICS}", m.harmonics.len()));
+        }
+        let (mut pitch_sum, mut roll_sum) = (0.0, 0.0);
+        for (i, h) in m.harmonics.iter().enumerate() {
+            let key = |k: &str| format!("motion.harmonics[{i}].{k}");
+            positive(&key("frequency_rad_s"), h.frequency_rad_s)?;
+            non_negative(&key("pitch_amplitude_deg"), h.pitch_amplitude_deg)?;
+            non_negative(&key("roll_amplitude_deg"), h.roll_amplitude_deg)?;
+            non_negative(&key("heave_amplitude_m"), h.heave_amplitude_m)?;
+            finite(&key("pitch_phase_deg"), h.pitch_phase_deg)?;
+            finite(&key("roll_phase_deg"), h.roll_phase_deg)?;
+            finite(&key("heave_phase_deg"), h.heave_phase_deg)?;
+            pitch_sum += h.pitch_amplitude_deg;
+            roll_sum += h.roll_amplitude_deg;
+        }
+        for (key, v) in [("pitch_amplitude_deg", pitch_sum), ("roll_amplitude_deg", roll_sum)] {
+            if v >= 80.0 {
+                return Err(format!(
+                    "motion.harmonics: the {key} values sum to {v}, which must be below 80 (the deck angles' gimbal-lock margin)"
+                ));
+            }
+        }
         finite("motion.offset_m", m.offset_m)?;
         finite("motion.heading_deg", m.heading_deg)?;
         non_negative("motion.heave_amplitude_m", m.heave_amplitude_m)?;
@@ -441,7 +561,12 @@ impl Scenario {
     pub fn check_timestep(&self, model_modes: &[(&str, f64)]) -> Result<(), String> {
         let c = &self.correction;
         let mut modes: Vec<(&str, f64)> = model_modes.to_vec();
-        modes.push(("rolling frequency σ (motion.frequency_rad_s)", self.motion.frequency_rad_s));
+        if self.motion.harmonics.is_empty() {
+            modes.push(("rolling frequency σ (motion.frequency_rad_s)", self.motion.frequency_rad_s));
+        } else {
+            let w = self.motion.harmonics.iter().map(|h| h.frequency_rad_s).fold(0.0, f64::max);
+            modes.push(("fastest harmonic (motion.harmonics[].frequency_rad_s)", w));
+        }
         if c.mode != Mode::None {
             modes.push(("correction rate ε (correction.epsilon_per_s)", c.epsilon_per_s));
         }
@@ -479,6 +604,9 @@ impl Scenario {
 /// nutation frequency. At the rig's default (x = 0.25) these are 64× smaller; tests/trust.rs
 /// measures the drift's change between x = 0.25 and 0.125 (< 1%).
 pub const MAX_OMEGA_DT: f64 = 0.5;
+
+/// Upper bound on the number of `[[motion.harmonics]]` entries (each costs a sine per step).
+pub const MAX_HARMONICS: usize = 1000;
 
 /// Upper bound on `sim.duration_s × sim.record_hz`: every observation is kept in memory for
 /// the estimates (≈ 200 bytes each, so 1e7 samples ≈ 2 GB).

@@ -74,8 +74,9 @@ pub fn run(s: &Scenario) -> SimplifiedOutput {
     let lm = LoopModel::from_scenario(s);
     let earth_vertical = crate::analytic::scenario_earth_rate_seen_rad_s(s);
     let model = Model { motion: &motion, eps: lm.eps_per_s, kappa: lm.kappa_per_s2, earth_vertical_rad_s: earth_vertical };
-    let dt = match motion.period_s() {
-        Some(p) => DT_S.min(p / 100.0),
+    // The fastest component's period sets the step.
+    let dt = match motion.frequencies_rad_s().iter().copied().reduce(f64::max) {
+        Some(w) => DT_S.min(2.0 * std::f64::consts::PI / w / 100.0),
         None => DT_S,
     };
     let n = (s.sim.duration_s / dt).round() as u64;
@@ -103,7 +104,7 @@ pub fn run(s: &Scenario) -> SimplifiedOutput {
     let period = motion.period_s();
     let window = drift::window(s.sim.settle_s, end, period);
     let schuler = s.correction.mode.has_integrator().then(|| 2.0 * std::f64::consts::PI / schuler_period_s());
-    let estimates = drift::estimate(&t_s, &alpha, &beta, window, period.map(|p| 2.0 * std::f64::consts::PI / p), schuler);
+    let estimates = drift::estimate_with(&t_s, &alpha, &beta, window, &motion.frequencies_rad_s(), schuler);
     SimplifiedOutput {
         t_s,
         alpha_rad: alpha,
