@@ -3,7 +3,7 @@
 
 mod common;
 use common::{rel, repo, run, scenario};
-use gyro_rig::scenario::Scenario;
+use gyro_rig::config::scenario::Scenario;
 use std::process::Command;
 
 const H1: &str = "{frequency_rad_s = 1.0, pitch_amplitude_deg = 2.864789, roll_amplitude_deg = 2.864789, roll_phase_deg = 30.0}";
@@ -30,9 +30,9 @@ fn drifts(s: &Scenario) -> (f64, f64) {
 fn two_harmonic_drift_is_the_sum_of_closed_forms() {
     let s = scenario("two-harmonic-positional", &[]);
     assert_eq!(s.motion.harmonics.len(), 2);
-    let parts = gyro_rig::analytic::Rolling::components(&s);
-    let m = gyro_rig::analytic::LoopModel::from_scenario(&s);
-    let each: Vec<f64> = parts.iter().map(|r| gyro_rig::units::deg_per_h(gyro_rig::analytic::drift_rad_s(&m, r))).collect();
+    let parts = gyro_rig::theory::analytic::Rolling::components(&s);
+    let m = gyro_rig::theory::analytic::LoopModel::from_scenario(&s);
+    let each: Vec<f64> = parts.iter().map(|r| gyro_rig::base::units::deg_per_h(gyro_rig::theory::analytic::drift_rad_s(&m, r))).collect();
     // Both harmonics matter: the slower one carries more than a fifth of the sum, so a model
     // that dropped either would miss by far more than the tolerance.
     assert!(each.iter().all(|d| d.abs() > 0.2 * each.iter().sum::<f64>().abs()), "{each:?}");

@@ -1,10 +1,10 @@
 //! Scenario files (TOML): what to simulate. Every key has a default; unknown keys are errors.
 //!
-//! Angles are given in degrees in the file (keys end in `_deg`); [`crate::units`] converts.
+//! Angles are given in degrees in the file (keys end in `_deg`); [`crate::base::units`] converts.
 //! `--set KEY=VALUE` overrides are applied to the parsed TOML document before it is checked,
 //! so they obey exactly the same rules as keys written in the file.
 
-use crate::error::RigError;
+use crate::base::error::RigError;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
@@ -111,7 +111,7 @@ impl IntegralGain {
     /// k_i/H in 1/s².
     pub fn per_s2(self) -> f64 {
         match self {
-            IntegralGain::Named(SchulerTag::Schuler) => crate::units::G_M_S2 / crate::units::EARTH_RADIUS_M,
+            IntegralGain::Named(SchulerTag::Schuler) => crate::base::units::G_M_S2 / crate::base::units::EARTH_RADIUS_M,
             IntegralGain::PerS2(v) => v,
         }
     }
@@ -340,8 +340,8 @@ impl Default for Sensor {
 impl Default for Motion {
     fn default() -> Self {
         Motion {
-            pitch_amplitude_deg: crate::units::deg(0.05),
-            roll_amplitude_deg: crate::units::deg(0.05),
+            pitch_amplitude_deg: crate::base::units::deg(0.05),
+            roll_amplitude_deg: crate::base::units::deg(0.05),
             frequency_rad_s: 1.0,
             roll_phase_deg: 0.0,
             offset_m: 2.0,
@@ -361,10 +361,10 @@ impl Default for Vehicle {
 
 /// Built-in scenario files, embedded so `rig run --mode …` works from any directory.
 pub const BUILTIN: &[(&str, &str)] = &[
-    ("paper-positional-phase0", include_str!("../scenarios/paper-positional-phase0.toml")),
-    ("paper-positional-phase90", include_str!("../scenarios/paper-positional-phase90.toml")),
-    ("paper-integral", include_str!("../scenarios/paper-integral.toml")),
-    ("paper-integral-positional-phase90", include_str!("../scenarios/paper-integral-positional-phase90.toml")),
+    ("paper-positional-phase0", include_str!("../../scenarios/paper-positional-phase0.toml")),
+    ("paper-positional-phase90", include_str!("../../scenarios/paper-positional-phase90.toml")),
+    ("paper-integral", include_str!("../../scenarios/paper-integral.toml")),
+    ("paper-integral-positional-phase90", include_str!("../../scenarios/paper-integral-positional-phase90.toml")),
 ];
 
 /// The paper's scenario for a correction mode (`rig run --mode`).
@@ -427,131 +427,12 @@ impl Scenario {
 
     /// Checks values against their allowed ranges; the message names key, value and range.
     pub fn validate(&self) -> Result<(), String> {
-        fn finite(key: &str, v: f64) -> Result<f64, String> {
-            if v.is_finite() { Ok(v) } else { Err(format!("{key} = {v} is not a finite number")) }
-        }
-        fn positive(key: &str, v: f64) -> Result<(), String> {
-            if finite(key, v)? > 0.0 { Ok(()) } else { Err(format!("{key} = {v} must be > 0")) }
-        }
-        fn non_negative(key: &str, v: f64) -> Result<(), String> {
-            if finite(key, v)? >= 0.0 { Ok(()) } else { Err(format!("{key} = {v} must be ≥ 0")) }
-        }
         check_name(&self.name)?;
-        let s = &self.sim;
-        positive("sim.duration_s", s.duration_s)?;
-        positive("sim.timestep_s", s.timestep_s)?;
-        if s.timestep_s > s.duration_s {
-            return Err(format!("sim.timestep_s = {} exceeds sim.duration_s = {}", s.timestep_s, s.duration_s));
-        }
-        positive("sim.record_hz", s.record_hz)?;
-        if 1.0 / s.record_hz < s.timestep_s {
-            return Err(format!(
-                "sim.record_hz = {} is faster than the timestep allows (at most {} Hz for sim.timestep_s = {})",
-                s.record_hz,
-                1.0 / s.timestep_s,
-                s.timestep_s
-            ));
-        }
-        positive("sim.transform_hz", s.transform_hz)?;
-        non_negative("sim.settle_s", s.settle_s)?;
-        if s.settle_s >= s.duration_s {
-            return Err(format!(
-                "sim.settle_s = {} must be < sim.duration_s = {} (nothing would be left to estimate)",
-                s.settle_s, s.duration_s
-            ));
-        }
-        let samples = s.duration_s * s.record_hz;
-        if samples > MAX_SAMPLES {
-            return Err(format!(
-                "sim.duration_s × sim.record_hz = {} × {} = {samples:.3e} observation samples exceeds {MAX_SAMPLES:e} \
-                 (each sample is kept in memory, ≈ 200 bytes): shorten the run or lower sim.record_hz",
-                s.duration_s, s.record_hz
-            ));
-        }
-        positive("sim.max_tilt_deg", s.max_tilt_deg)?;
-        if let Some(p) = &s.model_path {
-            if p.is_empty() || p.contains('\0') {
-                return Err(format!("sim.model_path = {p:?} must be a non-empty file path without NUL characters"));
-            }
-        }
-        let c = &self.correction;
-        non_negative("correction.epsilon_per_s", c.epsilon_per_s)?;
-        non_negative("correction.integral_gain", c.integral_gain.per_s2())?;
-        let m = &self.motion;
-        non_negative("motion.pitch_amplitude_deg", m.pitch_amplitude_deg)?;
-        non_negative("motion.roll_amplitude_deg", m.roll_amplitude_deg)?;
-        for (key, v) in [("motion.pitch_amplitude_deg", m.pitch_amplitude_deg), ("motion.roll_amplitude_deg", m.roll_amplitude_deg)] {
-            if v >= 80.0 {
-                return Err(format!("{key} = {v} must be within [0, 80) (the deck angles' gimbal-lock margin)"));
-            }
-        }
-        non_negative("motion.frequency_rad_s", m.frequency_rad_s)?;
-        finite("motion.roll_phase_deg", m.roll_phase_deg)?;
-        if m.harmonics.len() > MAX_HARMONICS {
-            return Err(format!("motion.harmonics has {} entries, more than {MAX_HARMONICS}", m.harmonics.len()));
-        }
-        let (mut pitch_sum, mut roll_sum) = (0.0, 0.0);
-        for (i, h) in m.harmonics.iter().enumerate() {
-            let key = |k: &str| format!("motion.harmonics[{i}].{k}");
-            positive(&key("frequency_rad_s"), h.frequency_rad_s)?;
-            non_negative(&key("pitch_amplitude_deg"), h.pitch_amplitude_deg)?;
-            non_negative(&key("roll_amplitude_deg"), h.roll_amplitude_deg)?;
-            non_negative(&key("heave_amplitude_m"), h.heave_amplitude_m)?;
-            finite(&key("pitch_phase_deg"), h.pitch_phase_deg)?;
-            finite(&key("roll_phase_deg"), h.roll_phase_deg)?;
-            finite(&key("heave_phase_deg"), h.heave_phase_deg)?;
-            pitch_sum += h.pitch_amplitude_deg;
-            roll_sum += h.roll_amplitude_deg;
-        }
-        for (key, v) in [("pitch_amplitude_deg", pitch_sum), ("roll_amplitude_deg", roll_sum)] {
-            if v >= 80.0 {
-                return Err(format!(
-                    "motion.harmonics: the {key} values sum to {v}, which must be below 80 (the deck angles' gimbal-lock margin)"
-                ));
-            }
-        }
-        finite("motion.offset_m", m.offset_m)?;
-        finite("motion.heading_deg", m.heading_deg)?;
-        non_negative("motion.heave_amplitude_m", m.heave_amplitude_m)?;
-        finite("motion.heave_phase_deg", m.heave_phase_deg)?;
-        let v = &self.vehicle;
-        finite("vehicle.speed_m_s", v.speed_m_s)?;
-        let lat = finite("vehicle.latitude_deg", v.latitude_deg)?;
-        if !(-90.0..=90.0).contains(&lat) {
-            return Err(format!("vehicle.latitude_deg = {lat} must be within [-90, 90]"));
-        }
-        let mut last_t = f64::NEG_INFINITY;
-        for (i, seg) in v.profile.iter().enumerate() {
-            let t = finite(&format!("vehicle.profile[{i}].t_s"), seg.t_s)?;
-            finite(&format!("vehicle.profile[{i}].accel_m_s2"), seg.accel_m_s2)?;
-            if t < 0.0 || t <= last_t {
-                return Err(format!(
-                    "vehicle.profile[{i}].t_s = {t} must be ≥ 0 and later than the previous segment's"
-                ));
-            }
-            last_t = t;
-        }
-        let g = &self.gyro;
-        if let Some(x) = g.rotor_speed_rad_s {
-            positive("gyro.rotor_speed_rad_s", x)?;
-        }
-        if let Some(x) = g.outer_damping_n_m_s_rad {
-            non_negative("gyro.outer_damping_n_m_s_rad", x)?;
-        }
-        if let Some(x) = g.inner_damping_n_m_s_rad {
-            non_negative("gyro.inner_damping_n_m_s_rad", x)?;
-        }
-        if let Some(x) = g.pendulum_length_m {
-            positive("gyro.pendulum_length_m", x)?;
-        }
-        if let Some(x) = g.pendulum_damping_ratio {
-            non_negative("gyro.pendulum_damping_ratio", x)?;
-        }
-        finite("gyro.nutation_kick_rad_s", g.nutation_kick_rad_s)?;
-        if !(finite("gyro.initial_tilt_deg", g.initial_tilt_deg)?.abs() < 45.0) {
-            return Err(format!("gyro.initial_tilt_deg = {} must be within (-45, 45)", g.initial_tilt_deg));
-        }
-        Ok(())
+        self.sim.validate()?;
+        self.correction.validate()?;
+        self.motion.validate()?;
+        self.vehicle.validate()?;
+        self.gyro.validate()
     }
 
     /// Checks that the timestep resolves the fastest mode of the loop: `ω·dt ≤ MAX_OMEGA_DT`
@@ -588,6 +469,160 @@ impl Scenario {
                  (RK4 accuracy bound); the largest safe timestep is {safe:.4e} s, e.g. sim.timestep_s = {suggest:.2e}",
                 w * dt
             ));
+        }
+        Ok(())
+    }
+}
+
+/// `v` itself when finite, else a message naming the key.
+fn finite(key: &str, v: f64) -> Result<f64, String> {
+    if v.is_finite() { Ok(v) } else { Err(format!("{key} = {v} is not a finite number")) }
+}
+
+fn positive(key: &str, v: f64) -> Result<(), String> {
+    if finite(key, v)? > 0.0 { Ok(()) } else { Err(format!("{key} = {v} must be > 0")) }
+}
+
+fn non_negative(key: &str, v: f64) -> Result<(), String> {
+    if finite(key, v)? >= 0.0 { Ok(()) } else { Err(format!("{key} = {v} must be ≥ 0")) }
+}
+
+impl Sim {
+    fn validate(&self) -> Result<(), String> {
+        let s = self;
+        positive("sim.duration_s", s.duration_s)?;
+        positive("sim.timestep_s", s.timestep_s)?;
+        if s.timestep_s > s.duration_s {
+            return Err(format!("sim.timestep_s = {} exceeds sim.duration_s = {}", s.timestep_s, s.duration_s));
+        }
+        positive("sim.record_hz", s.record_hz)?;
+        if 1.0 / s.record_hz < s.timestep_s {
+            return Err(format!(
+                "sim.record_hz = {} is faster than the timestep allows (at most {} Hz for sim.timestep_s = {})",
+                s.record_hz,
+                1.0 / s.timestep_s,
+                s.timestep_s
+            ));
+        }
+        positive("sim.transform_hz", s.transform_hz)?;
+        non_negative("sim.settle_s", s.settle_s)?;
+        if s.settle_s >= s.duration_s {
+            return Err(format!(
+                "sim.settle_s = {} must be < sim.duration_s = {} (nothing would be left to estimate)",
+                s.settle_s, s.duration_s
+            ));
+        }
+        let samples = s.duration_s * s.record_hz;
+        if samples > MAX_SAMPLES {
+            return Err(format!(
+                "sim.duration_s × sim.record_hz = {} × {} = {samples:.3e} observation samples exceeds {MAX_SAMPLES:e} \
+                 (each sample is kept in memory, ≈ 200 bytes): shorten the run or lower sim.record_hz",
+                s.duration_s, s.record_hz
+            ));
+        }
+        positive("sim.max_tilt_deg", s.max_tilt_deg)?;
+        if let Some(p) = &s.model_path {
+            if p.is_empty() || p.contains('\0') {
+                return Err(format!("sim.model_path = {p:?} must be a non-empty file path without NUL characters"));
+            }
+        }
+        Ok(())
+    }
+}
+
+impl Correction {
+    fn validate(&self) -> Result<(), String> {
+        non_negative("correction.epsilon_per_s", self.epsilon_per_s)?;
+        non_negative("correction.integral_gain", self.integral_gain.per_s2())
+    }
+}
+
+impl Motion {
+    fn validate(&self) -> Result<(), String> {
+        let m = self;
+        non_negative("motion.pitch_amplitude_deg", m.pitch_amplitude_deg)?;
+        non_negative("motion.roll_amplitude_deg", m.roll_amplitude_deg)?;
+        for (key, v) in [("motion.pitch_amplitude_deg", m.pitch_amplitude_deg), ("motion.roll_amplitude_deg", m.roll_amplitude_deg)] {
+            if v >= 80.0 {
+                return Err(format!("{key} = {v} must be within [0, 80) (the deck angles' gimbal-lock margin)"));
+            }
+        }
+        non_negative("motion.frequency_rad_s", m.frequency_rad_s)?;
+        finite("motion.roll_phase_deg", m.roll_phase_deg)?;
+        if m.harmonics.len() > MAX_HARMONICS {
+            return Err(format!("motion.harmonics has {} entries, more than {MAX_HARMONICS}", m.harmonics.len()));
+        }
+        let (mut pitch_sum, mut roll_sum) = (0.0, 0.0);
+        for (i, h) in m.harmonics.iter().enumerate() {
+            let key = |k: &str| format!("motion.harmonics[{i}].{k}");
+            positive(&key("frequency_rad_s"), h.frequency_rad_s)?;
+            non_negative(&key("pitch_amplitude_deg"), h.pitch_amplitude_deg)?;
+            non_negative(&key("roll_amplitude_deg"), h.roll_amplitude_deg)?;
+            non_negative(&key("heave_amplitude_m"), h.heave_amplitude_m)?;
+            finite(&key("pitch_phase_deg"), h.pitch_phase_deg)?;
+            finite(&key("roll_phase_deg"), h.roll_phase_deg)?;
+            finite(&key("heave_phase_deg"), h.heave_phase_deg)?;
+            pitch_sum += h.pitch_amplitude_deg;
+            roll_sum += h.roll_amplitude_deg;
+        }
+        for (key, v) in [("pitch_amplitude_deg", pitch_sum), ("roll_amplitude_deg", roll_sum)] {
+            if v >= 80.0 {
+                return Err(format!(
+                    "motion.harmonics: the {key} values sum to {v}, which must be below 80 (the deck angles' gimbal-lock margin)"
+                ));
+            }
+        }
+        finite("motion.offset_m", m.offset_m)?;
+        finite("motion.heading_deg", m.heading_deg)?;
+        non_negative("motion.heave_amplitude_m", m.heave_amplitude_m)?;
+        finite("motion.heave_phase_deg", m.heave_phase_deg)?;
+        Ok(())
+    }
+}
+
+impl Vehicle {
+    fn validate(&self) -> Result<(), String> {
+        finite("vehicle.speed_m_s", self.speed_m_s)?;
+        let lat = finite("vehicle.latitude_deg", self.latitude_deg)?;
+        if !(-90.0..=90.0).contains(&lat) {
+            return Err(format!("vehicle.latitude_deg = {lat} must be within [-90, 90]"));
+        }
+        let mut last_t = f64::NEG_INFINITY;
+        for (i, seg) in self.profile.iter().enumerate() {
+            let t = finite(&format!("vehicle.profile[{i}].t_s"), seg.t_s)?;
+            finite(&format!("vehicle.profile[{i}].accel_m_s2"), seg.accel_m_s2)?;
+            if t < 0.0 || t <= last_t {
+                return Err(format!(
+                    "vehicle.profile[{i}].t_s = {t} must be ≥ 0 and later than the previous segment's"
+                ));
+            }
+            last_t = t;
+        }
+        Ok(())
+    }
+}
+
+impl Gyro {
+    fn validate(&self) -> Result<(), String> {
+        let g = self;
+        if let Some(x) = g.rotor_speed_rad_s {
+            positive("gyro.rotor_speed_rad_s", x)?;
+        }
+        if let Some(x) = g.outer_damping_n_m_s_rad {
+            non_negative("gyro.outer_damping_n_m_s_rad", x)?;
+        }
+        if let Some(x) = g.inner_damping_n_m_s_rad {
+            non_negative("gyro.inner_damping_n_m_s_rad", x)?;
+        }
+        if let Some(x) = g.pendulum_length_m {
+            positive("gyro.pendulum_length_m", x)?;
+        }
+        if let Some(x) = g.pendulum_damping_ratio {
+            non_negative("gyro.pendulum_damping_ratio", x)?;
+        }
+        finite("gyro.nutation_kick_rad_s", g.nutation_kick_rad_s)?;
+        if !(finite("gyro.initial_tilt_deg", g.initial_tilt_deg)?.abs() < 45.0) {
+            return Err(format!("gyro.initial_tilt_deg = {} must be within (-45, 45)", g.initial_tilt_deg));
         }
         Ok(())
     }

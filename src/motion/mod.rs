@@ -3,10 +3,10 @@
 //! Joint order everywhere in the rig: `[east, north, up, yaw, pitch, roll]` (the MJCF chain).
 //! Attitude of the deck in the level frame (ENU): `R = Rz(−ψ)·Rx(θ)·Ry(φ)` — heading ψ
 //! clockwise from North, pitch θ bow up about the ship's starboard axis, roll φ starboard down
-//! about the bow axis (SPEC §2). Paper's law: `θ = θ_m sin σt`, `φ = φ_m sin(σt + Δ)`.
+//! about the bow axis (docs/conventions.md#angles-and-signs). Paper's law: `θ = θ_m sin σt`, `φ = φ_m sin(σt + Δ)`.
 
-use crate::scenario::Scenario;
-use crate::units::{EARTH_RADIUS_M, EARTH_RATE_RAD_S, G_M_S2, rad};
+use crate::config::scenario::Scenario;
+use crate::base::units::{EARTH_RADIUS_M, EARTH_RATE_RAD_S, G_M_S2, rad};
 use nalgebra::{Matrix3, Rotation3, Vector3};
 
 /// Number of driven deck joints.
@@ -116,7 +116,7 @@ impl DeckMotion {
     pub fn from_scenario(s: &Scenario) -> DeckMotion {
         let m = &s.motion;
         let parts = m.components();
-        let signal = |f: &dyn Fn(&crate::scenario::MotionHarmonic) -> (f64, f64)| Signal {
+        let signal = |f: &dyn Fn(&crate::config::scenario::MotionHarmonic) -> (f64, f64)| Signal {
             harmonics: parts
                 .iter()
                 .map(|h| {
@@ -516,35 +516,4 @@ impl Earth {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use std::f64::consts::PI;
-
-    #[test]
-    fn common_period_of_commensurate_and_incommensurate_frequencies() {
-        assert_eq!(common_period_s(&[]), None);
-        assert_eq!(common_period_s(&[1.0]), Some(2.0 * PI));
-        // 1 and 0.5 rad/s: 4π; 1 and 0.6 (5:3): 10π; 0.3, 0.5, 0.7: 20π.
-        for (f, want) in [(vec![1.0, 0.5], 4.0 * PI), (vec![0.6, 1.0], 10.0 * PI), (vec![0.3, 0.5, 0.7], 20.0 * PI)] {
-            let t = common_period_s(&f).unwrap();
-            assert!((t - want).abs() < 1e-12 * want, "{f:?}: {t}");
-        }
-        // 1 and √2: no common period within 64 slow periods; the slowest period is used.
-        let t = common_period_s(&[1.0, 2f64.sqrt()]).unwrap();
-        assert!((t - 2.0 * PI).abs() < 1e-12);
-    }
-
-    #[test]
-    fn signal_sums_its_harmonics() {
-        let a = Harmonic { amplitude: 0.1, freq_rad_s: 1.0, phase_rad: 0.3 };
-        let b = Harmonic { amplitude: 0.05, freq_rad_s: 0.5, phase_rad: -1.0 };
-        let s = Signal { harmonics: vec![a, b] };
-        for t in [0.0, 1.7, 33.0] {
-            let (x, v, acc) = s.eval(t);
-            let (xa, va, aa) = a.eval(t);
-            let (xb, vb, ab) = b.eval(t);
-            assert_eq!((x, v, acc), (xa + xb, va + vb, aa + ab));
-        }
-        assert!(Signal::default().is_still());
-    }
-}
+mod tests;

@@ -2,9 +2,17 @@
 //! positions (checked against 5-point finite differences), on the flat world and on the
 //! curved, rotating Earth.
 
-mod common;
-use common::scenario;
-use gyro_rig::motion::{DeckMotion, N_DECK};
+use super::{DeckMotion, Harmonic, N_DECK, Signal, common_period_s};
+use std::f64::consts::PI;
+use crate::config::scenario::Scenario;
+
+/// A shipped scenario with overrides.
+fn scenario(name: &str, sets: &[&str]) -> Scenario {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("scenarios/{name}.toml"));
+    let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+    Scenario::load(&path, &sets).unwrap()
+}
+
 
 /// 5-point central differences of the joint positions with step h.
 fn stencil(m: &DeckMotion, t: f64, h: f64) -> ([f64; N_DECK], [f64; N_DECK]) {
@@ -83,4 +91,32 @@ fn earth_path_reduces_to_flat_path() {
             assert!((a.qdd[k] - b.qdd[k]).abs() < 1e-12, "qdd[{k}]");
         }
     }
+}
+
+#[test]
+fn common_period_of_commensurate_and_incommensurate_frequencies() {
+    assert_eq!(common_period_s(&[]), None);
+    assert_eq!(common_period_s(&[1.0]), Some(2.0 * PI));
+    // 1 and 0.5 rad/s: 4π; 1 and 0.6 (5:3): 10π; 0.3, 0.5, 0.7: 20π.
+    for (f, want) in [(vec![1.0, 0.5], 4.0 * PI), (vec![0.6, 1.0], 10.0 * PI), (vec![0.3, 0.5, 0.7], 20.0 * PI)] {
+        let t = common_period_s(&f).unwrap();
+        assert!((t - want).abs() < 1e-12 * want, "{f:?}: {t}");
+    }
+    // 1 and √2: no common period within 64 slow periods; the slowest period is used.
+    let t = common_period_s(&[1.0, 2f64.sqrt()]).unwrap();
+    assert!((t - 2.0 * PI).abs() < 1e-12);
+}
+
+#[test]
+fn signal_sums_its_harmonics() {
+    let a = Harmonic { amplitude: 0.1, freq_rad_s: 1.0, phase_rad: 0.3 };
+    let b = Harmonic { amplitude: 0.05, freq_rad_s: 0.5, phase_rad: -1.0 };
+    let s = Signal { harmonics: vec![a, b] };
+    for t in [0.0, 1.7, 33.0] {
+        let (x, v, acc) = s.eval(t);
+        let (xa, va, aa) = a.eval(t);
+        let (xb, vb, ab) = b.eval(t);
+        assert_eq!((x, v, acc), (xa + xb, va + vb, aa + ab));
+    }
+    assert!(Signal::default().is_still());
 }

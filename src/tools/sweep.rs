@@ -5,11 +5,12 @@
 //! Results depend only on the points, never on `--jobs` or the shard: rows are keyed by the
 //! point's index in the full grid (first parameter outermost).
 
-use crate::compare;
-use crate::error::RigError;
-use crate::experiment::{self, RunOptions, write_atomic};
-use crate::plot::{self, PALETTE, Series, Style};
-use crate::scenario::Scenario;
+use crate::tools::compare;
+use crate::base::error::RigError;
+use crate::experiment::{self, RunOptions};
+use crate::output::files::write_atomic;
+use crate::output::plot::{self, PALETTE, Series, Style};
+use crate::config::scenario::Scenario;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -270,7 +271,7 @@ impl SweepSpec {
     /// Checks the base scenario and every parameter's first value (bad input: exit 2).
     pub fn check(&self) -> Result<Scenario, RigError> {
         if self.params.is_empty() || self.params.len() > 2 {
-            return Err(RigError::input("sweep: give one or two --param KEY --values SPEC pairs"));
+            return Err(RigError::input("sweep: give one or two --param KEY --values VALUES pairs"));
         }
         let base = Scenario::from_toml(&self.base_toml, &self.origin, &self.base_sets)?;
         self.scenario(&self.point(0))?;
@@ -342,7 +343,7 @@ pub fn run(spec: &SweepSpec, jobs: usize, shard: Option<(usize, usize)>, record_
         .collect();
     let next = AtomicUsize::new(0);
     let rows = Mutex::new(vec![None; indices.len()]);
-    let bar = crate::experiment::progress_bar(indices.len() as u64, "points", progress);
+    let bar = crate::output::progress::progress_bar(indices.len() as u64, "points", progress);
     std::thread::scope(|scope| {
         for _ in 0..jobs.max(1).min(indices.len().max(1)) {
             scope.spawn(|| {
@@ -669,5 +670,19 @@ mod tests {
             assert_eq!(a.tilt_multibody_deg.map(f64::to_bits), b.tilt_multibody_deg.map(f64::to_bits));
         }
         assert_eq!(serde_json::to_string(&back.statistics).unwrap(), serde_json::to_string(&sweep.statistics).unwrap());
+    }
+    /// Value lists and ranges, and shard specs, parse; malformed ones are refused.
+    #[test]
+    fn values_spec_parses_ranges_and_lists() {
+        assert_eq!(parse_values("k", "0:360:90").unwrap(), ["0", "90", "180", "270", "360"]);
+        assert_eq!(parse_values("k", "0:1:0.25").unwrap().len(), 5);
+        assert_eq!(parse_values("k", "ideal, pendulum").unwrap(), ["ideal", "pendulum"]);
+        for bad in ["0:1:0", "1:0:0.1", "a:1:1", "0:1", "1,,2"] {
+            assert!(parse_values("k", bad).is_err(), "{bad}");
+        }
+        assert_eq!(parse_shard("2/3").unwrap(), (2, 3));
+        for bad in ["0/2", "3/2", "1", "x/2"] {
+            assert!(parse_shard(bad).is_err(), "{bad}");
+        }
     }
 }
