@@ -159,7 +159,7 @@ pub fn set_up<'a>(scenario: &'a Scenario, opts: &RunOptions) -> Result<Rig<'a>, 
     plant.reset(&motion);
     let r_level = level0.r_level;
     let mut observer = Observer::new();
-    let first = observe(&mut observer, &mut plant, &r_level, motion.heading_rad, &sensor, &controller);
+    let first = observe(&mut observer, &mut plant, &r_level, motion.heading_at(0.0).0, &sensor, &controller);
     let ctx = Context { alpha0_rad: first.alpha_rad, analytic_drift_rad_s: analytic.drift_deg_per_h / deg_per_h(1.0) };
     let file_dir = opts.out_dir.as_deref().filter(|_| opts.record);
     let recorder = match (file_dir, &opts.live) {
@@ -252,7 +252,7 @@ fn observe_sample(rig: &mut Rig) -> Result<Option<Stop>, RigError> {
     // would show up as tracking error on fast-moving slides.
     let t_now = rig.steps as f64 * rig.dt_s;
     let r_level = rig.motion.level(t_now).r_level;
-    let mut o = observe(&mut rig.observer, &mut rig.plant, &r_level, rig.motion.heading_rad, &rig.sensor, &rig.controller);
+    let mut o = observe(&mut rig.observer, &mut rig.plant, &r_level, rig.motion.heading_at(t_now).0, &rig.sensor, &rig.controller);
     o.t_s = t_now;
     o.true_speed_m_s = rig.motion.north_speed_m_s(t_now);
     let want = rig.motion.joints(t_now);
@@ -287,7 +287,7 @@ pub fn estimate(rig: &Rig) -> Option<Estimates> {
     let s = &rig.samples;
     let end_s = rig.steps as f64 * rig.dt_s;
     let integral = rig.scenario.correction.mode.has_integrator();
-    drift::estimate_run(&s.t_s, &s.alpha_rad, &s.beta_rad, rig.scenario.sim.settle_s, end_s, &rig.motion.frequencies_rad_s(), integral)
+    drift::estimate_run(&s.t_s, &s.alpha_rad, &s.beta_rad, rig.scenario.sim.settle_s, end_s, &rig.motion.frequencies_rad_s(), rig.motion.is_recorded(), integral)
 }
 
 /// Stage 4, summarise: the run's summary (wall time and recording path filled in by [`write`]).

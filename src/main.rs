@@ -96,6 +96,20 @@ enum Command {
     },
     /// Sweep one or two scenario keys: multibody, simplified and closed form at every point.
     Sweep(SweepArgs),
+    /// Write a scenario's deck motion as a CSV (t_s,pitch_deg,roll_deg,heave_m), the format
+    /// motion.file reads, from 0 to sim.duration_s.
+    Motion {
+        #[arg(long)]
+        scenario: PathBuf,
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        sets: Vec<String>,
+        /// Samples per second.
+        #[arg(long, default_value_t = 20.0)]
+        rate_hz: f64,
+        /// Output file (default: standard output).
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
     /// Validate a scenario file without running it.
     Check {
         file: PathBuf,
@@ -293,6 +307,17 @@ fn main() -> ExitCode {
             0
         }),
         Command::Sweep(a) => sweep_cmd(a),
+        Command::Motion { scenario, sets, rate_hz, out } => Scenario::load(&scenario, &sets).and_then(|s| {
+            if !(rate_hz.is_finite() && rate_hz > 0.0 && rate_hz <= 1e4) {
+                return Err(RigError::input(format!("--rate-hz {rate_hz}: must be within (0, 10000]")));
+            }
+            let text = gyro_rig::motion::DeckMotion::from_scenario(&s).csv(s.sim.duration_s, rate_hz);
+            match out {
+                Some(p) => gyro_rig::output::files::write_atomic(&p, text.as_bytes())?,
+                None => print!("{text}"),
+            }
+            Ok(0)
+        }),
         // Validates the file and everything that depends on the model (MJCF, timestep bound).
         Command::Check { file, sets } => Scenario::load(&file, &sets).and_then(|s| {
             let origin = file.display().to_string();

@@ -75,3 +75,97 @@ fn harmonics_and_single_keys_do_not_mix() {
     let text = toml::to_string(&s).unwrap();
     assert_eq!(Scenario::from_toml(&text, "round trip", &[]).unwrap(), s);
 }
+
+/// Writes the CSV of `scenario`'s motion (20 Hz, the project's own `DeckMotion::csv`, as
+/// `rig motion` does) and a scenario replaying it (`motion.file` relative to the scenario's
+/// directory) into a fresh directory; returns the replay scenario loaded.
+fn replay_of(name: &str, dir_name: &str, sets: &[&str]) -> (Scenario, Scenario) {
+    let original = scenario(name, sets);
+    let dir = common::out_dir(dir_name);
+    let csv = gyro_rig::motion::DeckMotion::from_scenario(&original).csv(original.sim.duration_s, 20.0);
+    std::fs::write(dir.join("motion.csv"), csv).unwrap();
+    let mut toml_text = toml::to_string(&original).unwrap();
+    let doc: toml::Table = toml_text.parse().unwrap();
+    let mut doc = doc;
+    let motion = doc.get_mut("motion").unwrap().as_table_mut().unwrap();
+    for k in gyro_rig::config::scenario::SINGLE_HARMONIC_KEYS.iter().chain(&["harmonics"]) {
+        motion.remove(*k);
+    }
+    motion.insert("file".into(), toml::Value::String("motion.csv".into()));
+    toml_text = toml::to_string(&doc).unwrap();
+    std::fs::write(dir.join("replay.toml"), &toml_text).unwrap();
+    let replay = Scenario::load(&dir.join("replay.toml"), &[]).expect("replay scenario loads");
+    (original, replay)
+}
+
+/// The two-harmonic motion written to a CSV and replayed through `motion.file` gives the same
+/// multibody drift. Measured: −6.71523 against −6.71471 deg/h (7.8e-5 relative: the splines'
+/// acceleration error at 20 samples per second, (σh)²/12 = 2e-4 for σ = 1 rad/s, less on the
+/// slower harmonic); bound 2.5e-4, 3×. Its closed form, from the cross-spectrum of the
+/// recorded pitch and roll, against the sum of the harmonics' closed forms: −6.62737 against
+/// −6.62496 (3.6e-4: the Hann window's leakage over a window that is not whole periods of the
+/// motion); bound 1.1e-3.
+#[test]
+fn recorded_csv_replays_to_the_same_drift() {
+    let (original, replay) = replay_of("two-harmonic-positional", "replay-two-harmonic", &[]);
+    assert!(replay.motion.recorded.is_some() && replay.motion.harmonics.is_empty());
+    let (mb0, cf0) = drifts(&original);
+    let out = run(&replay);
+    let (mb1, cf1) = (out.summary.drift_deg_per_h.unwrap(), out.summary.analytic.drift_deg_per_h);
+    println!("replay: multibody {mb1:.5} against {mb0:.5} ({:.2e}); closed form {cf1:.5} against {cf0:.5} ({:.2e})", rel(mb1, mb0), rel(cf1, cf0));
+    assert!(rel(mb1, mb0) < 2.5e-4, "replayed {mb1} against harmonic {mb0}");
+    assert!(rel(cf1, cf0) < 1.1e-3, "spectrum closed form {cf1} against summed harmonics {cf0}");
+}
+
+/// The recorded motion's rates and accelerations are the derivatives of its positions:
+/// 5-point stencils (h = 10 ms) of the deck joints against the spline's q̇ and q̈, at and
+/// between samples, with a recorded heading too. Measured: 6.4e-11 rad/s in q̇ (rounding of
+/// the stencil), 3.6e-6 rad/s² in q̈ (the spline's q̈ is continuous but piecewise linear, and
+/// a stencil straddling a sample sees the jump of q‴ there); bounds 2e-10 and 1e-5, 3×.
+#[test]
+fn recorded_motion_rates_are_derivatives_of_positions() {
+    let dir = common::out_dir("recorded-rates");
+    let mut csv = String::from("t_s,pitch_deg,roll_deg,heave_m,heading_deg\n");
+    for i in 0..=1300 {
+        let t = i as f64 * 0.05;
+        csv += &format!("{t},{},{},{},{}\n", 3.0 * (0.9 * t).sin(), 2.0 * (0.6 * t + 1.0).sin(), 0.3 * (0.7 * t).cos(), 10.0 + 4.0 * (0.2 * t).sin());
+    }
+    std::fs::write(dir.join("m.csv"), csv).unwrap();
+    std::fs::write(dir.join("s.toml"), "[sim]\nduration_s = 60\n[motion]\nfile = \"m.csv\"\n").unwrap();
+    let s = Scenario::load(&dir.join("s.toml"), &[]).unwrap();
+    let m = gyro_rig::motion::DeckMotion::from_scenario(&s);
+    assert!((m.heading_rad - 10f64.to_radians()).abs() < 1e-12);
+    let h = 0.01;
+    let (mut e1, mut e2) = (0.0f64, 0.0f64);
+    for t in [3.0, 17.02, 33.333, 50.05] {
+        let q = |dt: f64| m.joints(t + dt).q;
+        let (m2, m1, p1, p2, c) = (q(-2.0 * h), q(-h), q(h), q(2.0 * h), q(0.0));
+        let st = m.joints(t);
+        for k in 0..gyro_rig::motion::N_DECK {
+            let qd = (m2[k] - 8.0 * m1[k] + 8.0 * p1[k] - p2[k]) / (12.0 * h);
+            let qdd = (-m2[k] + 16.0 * m1[k] - 30.0 * c[k] + 16.0 * p1[k] - p2[k]) / (12.0 * h * h);
+            e1 = e1.max((st.qd[k] - qd).abs());
+            e2 = e2.max((st.qdd[k] - qdd).abs());
+            assert!((st.qd[k] - qd).abs() < 2e-10, "joint {k} at {t}: q̇ {} against {qd}", st.qd[k]);
+            assert!((st.qdd[k] - qdd).abs() < 1e-5, "joint {k} at {t}: q̈ {} against {qdd}", st.qdd[k]);
+        }
+    }
+    println!("largest stencil differences: q̇ {e1:.2e}, q̈ {e2:.2e}");
+}
+
+/// A bad recorded file is bad input: exit 2, the file, line and value named.
+#[test]
+fn bad_motion_file_is_bad_input() {
+    let dir = common::out_dir("bad-motion-file");
+    std::fs::write(dir.join("m.csv"), "t_s,pitch_deg,roll_deg\n0,1,1\n0.1,1,nan\n").unwrap();
+    std::fs::write(dir.join("s.toml"), "[sim]\nduration_s = 60\n[motion]\nfile = \"m.csv\"\n").unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_rig")).arg("check").arg(dir.join("s.toml")).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("s.toml") && err.contains("m.csv:3: roll_deg = NaN is not a finite number"), "{err}");
+    // The file together with harmonic keys is refused, naming them.
+    std::fs::write(dir.join("s.toml"), "[sim]\nduration_s = 60\n[motion]\nfile = \"m.csv\"\nroll_phase_deg = 5\n").unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_rig")).arg("check").arg(dir.join("s.toml")).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("motion.file (a recorded motion) cannot be combined with motion.roll_phase_deg"));
+}

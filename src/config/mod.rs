@@ -1,3 +1,4 @@
 //! What to simulate: scenario files and `--set` overrides, validated against their ranges.
 
+pub mod motion_file;
 pub mod scenario;

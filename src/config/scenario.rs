@@ -156,6 +156,12 @@ pub struct Motion {
     pub heave_phase_deg: f64,
     /// A sum of harmonics instead of the single-harmonic keys; empty: the single harmonic.
     pub harmonics: Vec<MotionHarmonic>,
+    /// A recorded motion instead (CSV `t_s,pitch_deg,roll_deg[,heave_m][,heading_deg]`, see
+    /// [`crate::config::motion_file`]), relative to the scenario file's directory; default none.
+    pub file: Option<String>,
+    /// The file's contents, read and checked when the scenario is loaded.
+    #[serde(skip)]
+    pub recorded: Option<std::sync::Arc<crate::config::motion_file::RecordedMotion>>,
 }
 
 /// One harmonic of the deck motion: `θ = θ_m sin(σt + p_θ)`, `φ = φ_m sin(σt + p_φ)`,
@@ -186,8 +192,11 @@ pub const SINGLE_HARMONIC_KEYS: [&str; 6] =
 
 impl Motion {
     /// The motion as a list of harmonics: `harmonics`, or the one harmonic of the single keys
-    /// (pitch phase 0, roll phase Δ).
+    /// (pitch phase 0, roll phase Δ); empty for a recorded motion (`file`).
     pub fn components(&self) -> Vec<MotionHarmonic> {
+        if self.file.is_some() {
+            return Vec::new();
+        }
         if !self.harmonics.is_empty() {
             return self.harmonics.clone();
         }
@@ -208,8 +217,8 @@ impl Motion {
 impl Serialize for Motion {
     fn serialize<S: serde::Serializer>(&self, ser: S) -> Result<S::Ok, S::Error> {
         use serde::ser::SerializeStruct;
-        let mut st = ser.serialize_struct("Motion", 9)?;
-        let single = self.harmonics.is_empty();
+        let mut st = ser.serialize_struct("Motion", 10)?;
+        let single = self.harmonics.is_empty() && self.file.is_none();
         for (key, v) in [
             ("pitch_amplitude_deg", self.pitch_amplitude_deg),
             ("roll_amplitude_deg", self.roll_amplitude_deg),
@@ -223,14 +232,33 @@ impl Serialize for Motion {
         for (key, v) in [("heave_amplitude_m", self.heave_amplitude_m), ("heave_phase_deg", self.heave_phase_deg)] {
             if single { st.serialize_field(key, &v)? } else { st.skip_field(key)? }
         }
-        if single { st.skip_field("harmonics")? } else { st.serialize_field("harmonics", &self.harmonics)? }
+        if self.harmonics.is_empty() { st.skip_field("harmonics")? } else { st.serialize_field("harmonics", &self.harmonics)? }
+        match &self.file {
+            Some(f) => st.serialize_field("file", f)?,
+            None => st.skip_field("file")?,
+        }
         st.end()
     }
 }
 
-/// Refuses `[[motion.harmonics]]` together with single-harmonic keys (names the keys).
+/// Refuses `[[motion.harmonics]]` or `motion.file` together with single-harmonic keys, and
+/// the two together (names the keys).
 fn check_motion_form(doc: &toml::Table) -> Result<(), String> {
     let Some(motion) = doc.get("motion").and_then(toml::Value::as_table) else { return Ok(()) };
+    if motion.contains_key("file") {
+        let mut mixed: Vec<String> =
+            SINGLE_HARMONIC_KEYS.iter().filter(|k| motion.contains_key(**k)).map(|k| format!("motion.{k}")).collect();
+        if motion.contains_key("harmonics") {
+            mixed.push("motion.harmonics".into());
+        }
+        if !mixed.is_empty() {
+            return Err(format!(
+                "motion.file (a recorded motion) cannot be combined with {}: the file gives pitch, roll and heave",
+                mixed.join(", ")
+            ));
+        }
+        return Ok(());
+    }
     if !motion.contains_key("harmonics") {
         return Ok(());
     }
@@ -349,6 +377,8 @@ impl Default for Motion {
             heave_amplitude_m: 0.0,
             heave_phase_deg: 0.0,
             harmonics: Vec::new(),
+            file: None,
+            recorded: None,
         }
     }
 }
@@ -421,8 +451,40 @@ impl Scenario {
             let from_set = set_for_path(sets, &path).map(|s| format!(" (from --set {s:?})")).unwrap_or_default();
             RigError::input(format!("{origin}: key {path}{from_set}: {}", inner.message().trim()))
         })?;
+        let mut scenario = scenario;
         scenario.validate().map_err(|e| RigError::input(format!("{origin}: {e}")))?;
+        scenario.load_motion_file(origin).map_err(|e| RigError::input(format!("{origin}: {e}")))?;
         Ok(scenario)
+    }
+
+    /// Reads `motion.file`, relative to the directory of the scenario file `origin` (the
+    /// working directory when `origin` is not a file), into `motion.recorded`.
+    fn load_motion_file(&mut self, origin: &str) -> Result<(), String> {
+        let Some(file) = &self.motion.file else { return Ok(()) };
+        if file.is_empty() || file.contains('\0') {
+            return Err(format!("motion.file = {file:?} must be a non-empty file path without NUL characters"));
+        }
+        let origin = Path::new(origin);
+        let base = if origin.is_file() { origin.parent().unwrap_or(Path::new("")) } else { Path::new("") };
+        let rec = crate::config::motion_file::RecordedMotion::load(&base.join(file), self.sim.duration_s)
+            .map_err(|e| format!("motion.file = {file:?}: {e}"))?;
+        if rec.heading_deg.is_some() {
+            if self.motion.heading_deg != 0.0 {
+                return Err(format!(
+                    "motion.heading_deg = {} and the heading_deg column of motion.file = {file:?}: give the heading once",
+                    self.motion.heading_deg
+                ));
+            }
+            let v = &self.vehicle;
+            if v.speed_m_s != 0.0 || !v.profile.is_empty() {
+                return Err(format!(
+                    "motion.file = {file:?} has a heading_deg column: a recorded heading needs a vehicle that stays \
+                     in place (vehicle.speed_m_s = 0, no vehicle.profile); the track along a changing heading is not modelled"
+                ));
+            }
+        }
+        self.motion.recorded = Some(std::sync::Arc::new(rec));
+        Ok(())
     }
 
     /// Checks values against their allowed ranges; the message names key, value and range.

@@ -124,7 +124,7 @@ pub fn estimate(
     rolling_rad_s: Option<f64>,
     schuler_rad_s: Option<f64>,
 ) -> Option<Estimates> {
-    estimate_with(t, alpha, beta, window_s, rolling_rad_s.as_slice(), schuler_rad_s)
+    estimate_with(t, alpha, beta, window_s, rolling_rad_s.as_slice(), false, schuler_rad_s)
 }
 
 /// The frequencies fitted beside the trend for a deck moving at `motion_rad_s`: each ω_k and
@@ -153,13 +153,15 @@ pub fn fit_frequencies(motion_rad_s: &[f64], window_len_s: f64) -> Vec<f64> {
 
 /// Estimates from observed samples of α and β, deck moving at the frequencies `motion_rad_s`
 /// (empty: still deck, or motion without known frequencies). With several, the tilt
-/// amplitude is the root-sum-square of β's amplitudes at the motion frequencies.
+/// amplitude is the root-sum-square of β's amplitudes at the motion frequencies; for a
+/// `recorded` motion (no frequencies given), √2 × the RMS of β about its trend.
 pub fn estimate_with(
     t: &[f64],
     alpha: &[f64],
     beta: &[f64],
     window_s: (f64, f64),
     motion_rad_s: &[f64],
+    recorded: bool,
     schuler_rad_s: Option<f64>,
 ) -> Option<Estimates> {
     let (t0, t1) = window_s;
@@ -180,6 +182,18 @@ pub fn estimate_with(
     let fa = fit_trend(t, alpha, t0, t1, &freqs)?;
     let fb = fit_trend(t, beta, t0, t1, &freqs)?;
     let tilt_amplitude_rad = match motion_rad_s.len() {
+        // A recorded motion (frequencies unknown): √2 × the RMS of β about its trend, which
+        // is the root-sum-square of the amplitudes for any sum of sinusoids.
+        0 if recorded => {
+            let (mut sum, mut n) = (0.0, 0usize);
+            for (&ti, &bi) in t.iter().zip(beta) {
+                if ti >= t0 && ti <= t1 {
+                    sum += (bi - (fb.offset + fb.slope * ti)).powi(2);
+                    n += 1;
+                }
+            }
+            (2.0 * sum / n.max(1) as f64).sqrt()
+        }
         0 => 0.5 * fb.detrended_p2p,
         1 => fb.amplitude(0),
         _ => motion_rad_s
@@ -209,7 +223,7 @@ pub fn estimate_with(
 
 /// Estimates of a run that ended at `end_s`, the deck moving at the frequencies `motion_rad_s`:
 /// the window from `settle_s` over whole common periods of the motion ([`window`],
-/// [`crate::motion::common_period_s`]), the frequencies of [`estimate_with`], and the Schuler
+/// [`crate::motion::common_period_s`]), the frequencies of [`estimate_with`] (`recorded`: a motion from a file), and the Schuler
 /// frequency when the loop has an integrator (fitted only if the window holds a Schuler
 /// period). `None` when the run ended before `settle_s` or the fit is
 /// singular. The one rule shared by the multibody run and the simplified ODE.
@@ -220,6 +234,7 @@ pub fn estimate_run(
     settle_s: f64,
     end_s: f64,
     motion_rad_s: &[f64],
+    recorded: bool,
     with_integrator: bool,
 ) -> Option<Estimates> {
     if end_s <= settle_s {
@@ -228,7 +243,7 @@ pub fn estimate_run(
     let two_pi = 2.0 * std::f64::consts::PI;
     let window_s = window(settle_s, end_s, crate::motion::common_period_s(motion_rad_s));
     let schuler = with_integrator.then(|| two_pi / crate::base::units::schuler_period_s());
-    estimate_with(t, alpha, beta, window_s, motion_rad_s, schuler)
+    estimate_with(t, alpha, beta, window_s, motion_rad_s, recorded, schuler)
 }
 
 /// The frequency in [lo, hi] (rad/s, `n` grid points) at which a sinusoid fitted over
@@ -284,7 +299,7 @@ mod tests {
             .iter()
             .map(|&t| 1e-5 * t + 3e-4 * (w1 * t).sin() + 2e-4 * (w2 * t + 0.4).cos() + 1e-4 * ((w1 + w2) * t).sin() + 5e-5 * ((w1 - w2) * t).cos())
             .collect();
-        let e = estimate_with(&t, &y, &y, (10.0, 290.0), &[w1, w2], None).unwrap();
+        let e = estimate_with(&t, &y, &y, (10.0, 290.0), &[w1, w2], false, None).unwrap();
         assert!((e.drift_rad_s - 1e-5).abs() < 1e-13, "{}", e.drift_rad_s);
         // Without the products, they leak into the slope.
         let f = fit_trend(&t, &y, 10.0, 290.0, &[w1, w2, 2.0 * w1, 2.0 * w2]).unwrap();

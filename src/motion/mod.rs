@@ -7,7 +7,9 @@
 
 use crate::config::scenario::Scenario;
 use crate::base::units::{EARTH_RADIUS_M, EARTH_RATE_RAD_S, G_M_S2, rad};
+use crate::config::motion_file::{RecordedMotion, Spline};
 use nalgebra::{Matrix3, Rotation3, Vector3};
+use std::sync::Arc;
 
 /// Number of driven deck joints.
 pub const N_DECK: usize = 6;
@@ -46,14 +48,46 @@ impl Harmonic {
     }
 }
 
-/// One deck coordinate (pitch, roll or heave) against time: a sum of harmonics.
+/// One deck coordinate (pitch, roll, heave or heading) against time: a sum of harmonics plus,
+/// for a recorded motion, a spline through the recorded samples.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Signal {
     pub harmonics: Vec<Harmonic>,
+    pub recorded: Option<Recorded>,
+}
+
+/// A column of a recorded motion, scaled to rig units (rad, m).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Recorded {
+    pub data: Arc<RecordedMotion>,
+    pub column: Column,
+    pub scale: f64,
+}
+
+/// Which column of a recorded motion.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Column {
+    Pitch,
+    Roll,
+    Heave,
+    Heading,
+}
+
+impl Recorded {
+    /// The column's spline, when the file has the column.
+    fn spline(&self) -> Option<&Spline> {
+        match self.column {
+            Column::Pitch => Some(&self.data.pitch_deg),
+            Column::Roll => Some(&self.data.roll_deg),
+            Column::Heave => self.data.heave_m.as_ref(),
+            Column::Heading => self.data.heading_deg.as_ref(),
+        }
+    }
 }
 
 impl Signal {
-    /// (value, first derivative, second derivative) at `t`: the sum over the harmonics.
+    /// (value, first derivative, second derivative) at `t`: the sum over the harmonics and
+    /// the recorded spline's value and derivatives.
     #[inline]
     pub fn eval(&self, t: f64) -> (f64, f64, f64) {
         let mut out = (0.0, 0.0, 0.0);
@@ -61,12 +95,23 @@ impl Signal {
             let (x, v, a) = h.eval(t);
             out = (out.0 + x, out.1 + v, out.2 + a);
         }
+        if let Some(r) = &self.recorded
+            && let Some(sp) = r.spline()
+        {
+            let (x, v, a) = sp.eval(t);
+            out = (out.0 + r.scale * x, out.1 + r.scale * v, out.2 + r.scale * a);
+        }
         out
     }
 
     /// Whether it moves at all.
     pub fn is_still(&self) -> bool {
         self.harmonics.iter().all(|h| h.amplitude == 0.0 || h.freq_rad_s == 0.0)
+            && self.recorded.as_ref().is_none_or(|r| r.spline().is_none())
+    }
+
+    fn recorded_column(data: &Option<Arc<RecordedMotion>>, column: Column, scale: f64) -> Option<Recorded> {
+        data.as_ref().map(|d| Recorded { data: d.clone(), column, scale })
     }
 }
 
@@ -103,7 +148,10 @@ pub struct DeckMotion {
     pub pitch: Signal,
     pub roll: Signal,
     pub heave: Signal,
+    /// Heading ψ (rad), constant; with a recorded heading, its value at t = 0.
     pub heading_rad: f64,
+    /// A recorded heading (rad) against time; `None`: ψ = `heading_rad` throughout.
+    pub heading: Option<Signal>,
     pub speed: SpeedProfile,
     /// The curved, rotating Earth; `None` when the vehicle never moves and the Earth does not
     /// rotate (the level frame is then the inertial world for all t).
@@ -116,7 +164,7 @@ impl DeckMotion {
     pub fn from_scenario(s: &Scenario) -> DeckMotion {
         let m = &s.motion;
         let parts = m.components();
-        let signal = |f: &dyn Fn(&crate::config::scenario::MotionHarmonic) -> (f64, f64)| Signal {
+        let signal = |f: &dyn Fn(&crate::config::scenario::MotionHarmonic) -> (f64, f64), column: Column, scale: f64| Signal {
             harmonics: parts
                 .iter()
                 .map(|h| {
@@ -124,12 +172,19 @@ impl DeckMotion {
                     Harmonic { amplitude, freq_rad_s: h.frequency_rad_s, phase_rad }
                 })
                 .collect(),
+            recorded: Signal::recorded_column(&m.recorded, column, scale),
         };
+        let heading = m
+            .recorded
+            .as_ref()
+            .filter(|r| r.heading_deg.is_some())
+            .map(|_| Signal { harmonics: Vec::new(), recorded: Signal::recorded_column(&m.recorded, Column::Heading, rad(1.0)) });
         DeckMotion {
-            pitch: signal(&|h| (rad(h.pitch_amplitude_deg), rad(h.pitch_phase_deg))),
-            roll: signal(&|h| (rad(h.roll_amplitude_deg), rad(h.roll_phase_deg))),
-            heave: signal(&|h| (h.heave_amplitude_m, rad(h.heave_phase_deg))),
-            heading_rad: rad(m.heading_deg),
+            pitch: signal(&|h| (rad(h.pitch_amplitude_deg), rad(h.pitch_phase_deg)), Column::Pitch, rad(1.0)),
+            roll: signal(&|h| (rad(h.roll_amplitude_deg), rad(h.roll_phase_deg)), Column::Roll, rad(1.0)),
+            heave: signal(&|h| (h.heave_amplitude_m, rad(h.heave_phase_deg)), Column::Heave, 1.0),
+            heading_rad: heading.as_ref().map_or(rad(m.heading_deg), |h| h.eval(0.0).0),
+            heading,
             speed: SpeedProfile {
                 initial_speed_m_s: s.vehicle.speed_m_s,
                 segments: s.vehicle.profile.iter().map(|g| (g.t_s, g.accel_m_s2)).collect(),
@@ -152,6 +207,39 @@ impl DeckMotion {
             ));
         }
         self
+    }
+
+    /// The motion sampled at `rate_hz` from 0 to at least `duration_s` as the CSV that
+    /// `motion.file` reads: `t_s,pitch_deg,roll_deg,heave_m` (and `heading_deg` when the
+    /// heading is recorded), numbers in shortest round-trip form.
+    pub fn csv(&self, duration_s: f64, rate_hz: f64) -> String {
+        let n = (duration_s * rate_hz).ceil() as usize;
+        let with_heading = self.heading.is_some();
+        let mut out = String::from(if with_heading { "t_s,pitch_deg,roll_deg,heave_m,heading_deg\n" } else { "t_s,pitch_deg,roll_deg,heave_m\n" });
+        for i in 0..=n {
+            let t = i as f64 / rate_hz;
+            let d = crate::base::units::deg;
+            out += &format!("{t},{},{},{}", d(self.pitch.eval(t).0), d(self.roll.eval(t).0), self.heave.eval(t).0);
+            if with_heading {
+                out += &format!(",{}", d(self.heading_at(t).0));
+            }
+            out.push('\n');
+        }
+        out
+    }
+
+    /// Whether the motion comes from a recorded file (its frequencies are then unknown).
+    pub fn is_recorded(&self) -> bool {
+        self.pitch.recorded.is_some()
+    }
+
+    /// Heading ψ, ψ̇, ψ̈ at `t` (rad, rad/s, rad/s²).
+    #[inline]
+    pub fn heading_at(&self, t: f64) -> (f64, f64, f64) {
+        match &self.heading {
+            None => (self.heading_rad, 0.0, 0.0),
+            Some(h) => h.eval(t),
+        }
     }
 
     /// The distinct frequencies of the deck's motion (rad/s), in the order first given; empty
@@ -197,7 +285,7 @@ impl DeckMotion {
 
     /// Attitude of the deck relative to the level frame, `Rz(−ψ)·Rx(θ)·Ry(φ)`, at `t`.
     pub fn relative_attitude(&self, t: f64) -> Rotation3<f64> {
-        deck_rotation(self.heading_rad, self.pitch.eval(t).0, self.roll.eval(t).0)
+        deck_rotation(self.heading_at(t).0, self.pitch.eval(t).0, self.roll.eval(t).0)
     }
 
     /// The level frame at `t`: identity on a still, flat world.
@@ -251,8 +339,9 @@ impl DeckMotion {
         }
         let (th, thd, thdd) = self.pitch.eval(t);
         let (ph, phd, phdd) = self.roll.eval(t);
-        let q_rel = [self.heading_rad, th, ph];
-        let (w_rel, wd_rel) = chain_rates(&q_rel, &[0.0, thd, phd], &[0.0, thdd, phdd]);
+        let (psi, psid, psidd) = self.heading_at(t);
+        let q_rel = [psi, th, ph];
+        let (w_rel, wd_rel) = chain_rates(&q_rel, &[psid, thd, phd], &[psidd, thdd, phdd]);
         let r_rel = deck_rotation(q_rel[0], q_rel[1], q_rel[2]);
         let r = level.r_level * r_rel;
         let w_rel_w = level.r_level * w_rel;
@@ -288,7 +377,10 @@ impl DeckMotion {
         s.q[UP] = z;
         s.qd[UP] = zd;
         s.qdd[UP] = zdd;
-        s.q[YAW] = self.heading_rad;
+        let (psi, psid, psidd) = self.heading_at(t);
+        s.q[YAW] = psi;
+        s.qd[YAW] = psid;
+        s.qdd[YAW] = psidd;
         s.q[PITCH] = th;
         s.qd[PITCH] = thd;
         s.qdd[PITCH] = thdd;

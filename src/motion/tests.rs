@@ -111,7 +111,7 @@ fn common_period_of_commensurate_and_incommensurate_frequencies() {
 fn signal_sums_its_harmonics() {
     let a = Harmonic { amplitude: 0.1, freq_rad_s: 1.0, phase_rad: 0.3 };
     let b = Harmonic { amplitude: 0.05, freq_rad_s: 0.5, phase_rad: -1.0 };
-    let s = Signal { harmonics: vec![a, b] };
+    let s = Signal { harmonics: vec![a, b], recorded: None };
     for t in [0.0, 1.7, 33.0] {
         let (x, v, acc) = s.eval(t);
         let (xa, va, aa) = a.eval(t);

@@ -50,8 +50,9 @@ impl Model<'_> {
         let m = self.motion;
         let (th, thd, thdd) = m.pitch.eval(t);
         let (ph, phd, phdd) = m.roll.eval(t);
-        let q = [m.heading_rad, th, ph];
-        let (w, wd) = chain_rates(&q, &[0.0, thd, phd], &[0.0, thdd, phdd]);
+        let (psi, psid, psidd) = m.heading_at(t);
+        let q = [psi, th, ph];
+        let (w, wd) = chain_rates(&q, &[psid, thd, phd], &[psidd, thdd, phdd]);
         let r = deck_rotation(q[0], q[1], q[2]);
         let arm = r * Vector3::new(0.0, 0.0, m.offset_m);
         // a = ω̇ × r + ω × (ω × r) for the offset arm, plus the vehicle's acceleration.
@@ -103,7 +104,7 @@ pub fn run(s: &Scenario) -> SimplifiedOutput {
     }
     let end = n as f64 * dt;
     let integral = s.correction.mode.has_integrator();
-    let estimates = drift::estimate_run(&t_s, &alpha, &beta, s.sim.settle_s, end, &motion.frequencies_rad_s(), integral);
+    let estimates = drift::estimate_run(&t_s, &alpha, &beta, s.sim.settle_s, end, &motion.frequencies_rad_s(), motion.is_recorded(), integral);
     SimplifiedOutput {
         t_s,
         alpha_rad: alpha,
