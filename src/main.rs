@@ -311,7 +311,8 @@ fn main() -> ExitCode {
             if !(rate_hz.is_finite() && rate_hz > 0.0 && rate_hz <= 1e4) {
                 return Err(RigError::input(format!("--rate-hz {rate_hz}: must be within (0, 10000]")));
             }
-            let text = gyro_rig::motion::DeckMotion::from_scenario(&s).csv(s.sim.duration_s, rate_hz);
+            let note = format!("deck motion of scenario {}, written by `rig motion` at {rate_hz} Hz", s.name);
+            let text = gyro_rig::motion::DeckMotion::from_scenario(&s).csv(s.sim.duration_s, rate_hz, Some(&note));
             match out {
                 Some(p) => gyro_rig::output::files::write_atomic(&p, text.as_bytes())?,
                 None => print!("{text}"),

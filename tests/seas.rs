@@ -70,10 +70,21 @@ fn harmonics_and_single_keys_do_not_mix() {
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("motion.harmonics") && err.contains("motion.roll_phase_deg") && err.contains("motion.pitch_amplitude_deg"), "{err}");
-    // Written back, a harmonic scenario parses again (no single-harmonic keys in it).
-    let s = scenario("two-harmonic-positional", &[]);
-    let text = toml::to_string(&s).unwrap();
-    assert_eq!(Scenario::from_toml(&text, "round trip", &[]).unwrap(), s);
+    // Likewise a spectrum with a single-harmonic key.
+    let out = Command::new(env!("CARGO_BIN_EXE_rig"))
+        .arg("check")
+        .arg(repo("scenarios/sea-state-moderate.toml"))
+        .args(["--set", "motion.frequency_rad_s=2"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("motion.spectrum (an irregular sea) cannot be combined with motion.frequency_rad_s"));
+    // Written back, harmonic and spectral scenarios parse again (no single-harmonic keys).
+    for name in ["two-harmonic-positional", "sea-state-moderate"] {
+        let s = scenario(name, &[]);
+        let text = toml::to_string(&s).unwrap();
+        assert_eq!(Scenario::from_toml(&text, "round trip", &[]).unwrap(), s);
+    }
 }
 
 /// Writes the CSV of `scenario`'s motion (20 Hz, the project's own `DeckMotion::csv`, as
@@ -82,7 +93,7 @@ fn harmonics_and_single_keys_do_not_mix() {
 fn replay_of(name: &str, dir_name: &str, sets: &[&str]) -> (Scenario, Scenario) {
     let original = scenario(name, sets);
     let dir = common::out_dir(dir_name);
-    let csv = gyro_rig::motion::DeckMotion::from_scenario(&original).csv(original.sim.duration_s, 20.0);
+    let csv = gyro_rig::motion::DeckMotion::from_scenario(&original).csv(original.sim.duration_s, 20.0, None);
     std::fs::write(dir.join("motion.csv"), csv).unwrap();
     let mut toml_text = toml::to_string(&original).unwrap();
     let doc: toml::Table = toml_text.parse().unwrap();
@@ -168,4 +179,52 @@ fn bad_motion_file_is_bad_input() {
     let out = Command::new(env!("CARGO_BIN_EXE_rig")).arg("check").arg(dir.join("s.toml")).output().unwrap();
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("motion.file (a recorded motion) cannot be combined with motion.roll_phase_deg"));
+}
+
+/// Monte-Carlo over seeds of an irregular sea (the moderate sea state cut to 16 harmonics,
+/// whose repeat period is 64 s, and 160 s, to keep the test short): `statistics` over three
+/// seeds; the
+/// closed form (the sum over the spectrum's components, i.e. the drift its pitch–roll
+/// cross-spectrum gives) is the same for every seed, since the wave-slope response ties each
+/// component's roll to its pitch; the multibody drifts differ between seeds and their mean
+/// stands next to it. Measured: 14.4595 / 14.5221 / 14.4699 deg/h against 14.4586 (mean
+/// 14.4838, +0.17%; seeds within 0.44%); bounds 0.5% and 1.3%, 3×.
+#[test]
+fn sea_state_seeds_give_statistics_next_to_the_cross_spectrum() {
+    use gyro_rig::tools::sweep::{self, Param, SweepSpec};
+    let path = repo("scenarios/sea-state-moderate.toml");
+    let spec = SweepSpec {
+        base_toml: std::fs::read_to_string(&path).unwrap(),
+        origin: path.display().to_string(),
+        base_sets: vec!["motion.spectrum.harmonics=16".into(), "sim.duration_s=160".into()],
+        params: vec![Param { key: "motion.seed".into(), values: vec!["1".into(), "2".into(), "3".into()] }],
+    };
+    let r = sweep::run(&spec, 2, None, None, false);
+    assert!(r.rows.iter().all(|row| row.status == "ok"), "{:?}", r.rows);
+    let mb = &r.statistics["drift_multibody_deg_per_h"];
+    let cf = &r.statistics["drift_closed_form_deg_per_h"];
+    assert_eq!((mb.n, cf.n), (3, 3));
+    assert_eq!(cf.std, Some(0.0), "closed form independent of the phases");
+    let drifts: Vec<f64> = r.rows.iter().map(|row| row.drift_multibody_deg_per_h.unwrap()).collect();
+    assert!(drifts.windows(2).any(|w| w[0] != w[1]), "seeds give different seas: {drifts:?}");
+    println!("seeds: {drifts:?}, mean {:.4} ± {:?}, closed form {:.4}", mb.mean, mb.ci95, cf.mean);
+    assert!(rel(mb.mean, cf.mean) < 5e-3, "multibody mean {} against {}", mb.mean, cf.mean);
+    for d in drifts {
+        assert!(rel(d, cf.mean) < 1.3e-2, "seed drift {d} against {}", cf.mean);
+    }
+}
+
+/// The shipped recorded-motion CSV is the one the rig writes for the two-harmonic scenario
+/// (`rig motion --rate-hz 10`), so it can be regenerated; every new scenario passes
+/// `rig check` (keys, ranges, the file, the model and the timestep bound).
+#[test]
+fn shipped_sea_scenarios_check_and_the_csv_is_generated() {
+    let s = scenario("two-harmonic-positional", &[]);
+    let note = "deck motion of scenario two-harmonic-positional, written by `rig motion` at 10 Hz";
+    let csv = gyro_rig::motion::DeckMotion::from_scenario(&s).csv(s.sim.duration_s, 10.0, Some(note));
+    assert!(std::fs::read_to_string(repo("scenarios/recorded-two-harmonic.csv")).unwrap() == csv, "regenerate the CSV");
+    for name in ["two-harmonic-positional", "recorded-two-harmonic", "sea-state-moderate", "sea-state-rough"] {
+        let out = Command::new(env!("CARGO_BIN_EXE_rig")).arg("check").arg(repo(&format!("scenarios/{name}.toml"))).output().unwrap();
+        assert!(out.status.success(), "{name}: {}", String::from_utf8_lossy(&out.stderr));
+    }
 }

@@ -2,3 +2,4 @@
 
 pub mod motion_file;
 pub mod scenario;
+pub mod spectrum;

@@ -4,7 +4,7 @@
 //! Columns (a header line names them, in any order): `t_s`, `pitch_deg`, `roll_deg`, and
 //! optionally `heave_m` and `heading_deg`. Times strictly increasing, no gaps (no interval
 //! longer than [`MAX_GAP_RATIO`] × the median interval), every value finite, the file covering
-//! [0, `sim.duration_s`].
+//! [0, `sim.duration_s`]. Blank lines and lines starting with `#` are skipped.
 //!
 //! Interpolation: a cubic spline through every sample, with end slopes from the cubic through
 //! the first (last) four samples. Its value, rate and acceleration are one piecewise cubic and

@@ -159,6 +159,11 @@ pub struct Motion {
     /// A recorded motion instead (CSV `t_s,pitch_deg,roll_deg[,heave_m][,heading_deg]`, see
     /// [`crate::config::motion_file`]), relative to the scenario file's directory; default none.
     pub file: Option<String>,
+    /// An irregular sea instead: a wave spectrum realised as harmonics
+    /// ([`crate::config::spectrum`]); default none.
+    pub spectrum: Option<crate::config::spectrum::Spectrum>,
+    /// Seed of the spectrum's random phases; default 1.
+    pub seed: u64,
     /// The file's contents, read and checked when the scenario is loaded.
     #[serde(skip)]
     pub recorded: Option<std::sync::Arc<crate::config::motion_file::RecordedMotion>>,
@@ -197,6 +202,9 @@ impl Motion {
         if self.file.is_some() {
             return Vec::new();
         }
+        if let Some(sp) = &self.spectrum {
+            return sp.realise(self.seed);
+        }
         if !self.harmonics.is_empty() {
             return self.harmonics.clone();
         }
@@ -217,8 +225,8 @@ impl Motion {
 impl Serialize for Motion {
     fn serialize<S: serde::Serializer>(&self, ser: S) -> Result<S::Ok, S::Error> {
         use serde::ser::SerializeStruct;
-        let mut st = ser.serialize_struct("Motion", 10)?;
-        let single = self.harmonics.is_empty() && self.file.is_none();
+        let mut st = ser.serialize_struct("Motion", 12)?;
+        let single = self.harmonics.is_empty() && self.file.is_none() && self.spectrum.is_none();
         for (key, v) in [
             ("pitch_amplitude_deg", self.pitch_amplitude_deg),
             ("roll_amplitude_deg", self.roll_amplitude_deg),
@@ -237,6 +245,11 @@ impl Serialize for Motion {
             Some(f) => st.serialize_field("file", f)?,
             None => st.skip_field("file")?,
         }
+        match &self.spectrum {
+            Some(sp) => st.serialize_field("spectrum", sp)?,
+            None => st.skip_field("spectrum")?,
+        }
+        st.serialize_field("seed", &self.seed)?;
         st.end()
     }
 }
@@ -245,6 +258,22 @@ impl Serialize for Motion {
 /// the two together (names the keys).
 fn check_motion_form(doc: &toml::Table) -> Result<(), String> {
     let Some(motion) = doc.get("motion").and_then(toml::Value::as_table) else { return Ok(()) };
+    if motion.contains_key("spectrum") {
+        let mut mixed: Vec<String> =
+            SINGLE_HARMONIC_KEYS.iter().filter(|k| motion.contains_key(**k)).map(|k| format!("motion.{k}")).collect();
+        for k in ["harmonics", "file"] {
+            if motion.contains_key(k) {
+                mixed.push(format!("motion.{k}"));
+            }
+        }
+        if !mixed.is_empty() {
+            return Err(format!(
+                "motion.spectrum (an irregular sea) cannot be combined with {}: the spectrum gives pitch, roll and heave",
+                mixed.join(", ")
+            ));
+        }
+        return Ok(());
+    }
     if motion.contains_key("file") {
         let mut mixed: Vec<String> =
             SINGLE_HARMONIC_KEYS.iter().filter(|k| motion.contains_key(**k)).map(|k| format!("motion.{k}")).collect();
@@ -378,6 +407,8 @@ impl Default for Motion {
             heave_phase_deg: 0.0,
             harmonics: Vec::new(),
             file: None,
+            spectrum: None,
+            seed: 1,
             recorded: None,
         }
     }
@@ -504,7 +535,10 @@ impl Scenario {
     pub fn check_timestep(&self, model_modes: &[(&str, f64)]) -> Result<(), String> {
         let (eps, kappa) = self.correction.specific_gains();
         let mut modes: Vec<(&str, f64)> = model_modes.to_vec();
-        if self.motion.harmonics.is_empty() {
+        if self.motion.spectrum.is_some() {
+            let w = self.motion.components().iter().map(|h| h.frequency_rad_s).fold(0.0, f64::max);
+            modes.push(("fastest spectral component (motion.spectrum.max_frequency_ratio / peak_period_s)", w));
+        } else if self.motion.harmonics.is_empty() {
             modes.push(("rolling frequency σ (motion.frequency_rad_s)", self.motion.frequency_rad_s));
         } else {
             let w = self.motion.harmonics.iter().map(|h| h.frequency_rad_s).fold(0.0, f64::max);
@@ -622,6 +656,9 @@ impl Motion {
         }
         non_negative("motion.frequency_rad_s", m.frequency_rad_s)?;
         finite("motion.roll_phase_deg", m.roll_phase_deg)?;
+        if let Some(sp) = &m.spectrum {
+            sp.validate()?;
+        }
         if m.harmonics.len() > MAX_HARMONICS {
             return Err(format!("motion.harmonics has {} entries, more than {MAX_HARMONICS}", m.harmonics.len()));
         }

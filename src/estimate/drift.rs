@@ -151,10 +151,15 @@ pub fn fit_frequencies(motion_rad_s: &[f64], window_len_s: f64) -> Vec<f64> {
     out
 }
 
+/// Most motion components whose harmonics and products are fitted beside the trend; beyond
+/// (a realised spectrum) the window's whole common periods alone keep them out of the slope.
+pub const MAX_FITTED_COMPONENTS: usize = 6;
+
 /// Estimates from observed samples of α and β, deck moving at the frequencies `motion_rad_s`
 /// (empty: still deck, or motion without known frequencies). With several, the tilt
 /// amplitude is the root-sum-square of β's amplitudes at the motion frequencies; for a
-/// `recorded` motion (no frequencies given), √2 × the RMS of β about its trend.
+/// `recorded` motion (no frequencies given) or more than [`MAX_FITTED_COMPONENTS`], √2 × the
+/// RMS of β about its trend (the root-sum-square of the amplitudes of any sum of sinusoids).
 pub fn estimate_with(
     t: &[f64],
     alpha: &[f64],
@@ -165,9 +170,14 @@ pub fn estimate_with(
     schuler_rad_s: Option<f64>,
 ) -> Option<Estimates> {
     let (t0, t1) = window_s;
+    let many = motion_rad_s.len() > MAX_FITTED_COMPONENTS;
     let mut freqs = if motion_rad_s.len() == 1 {
         // One frequency: σ and 2σ whatever the window (the window is whole periods).
         vec![motion_rad_s[0], 2.0 * motion_rad_s[0]]
+    } else if many {
+        // A spectrum: the window spans whole common periods, over which every component and
+        // every product of two averages out; fitting them all would cost O(N²) unknowns.
+        Vec::new()
     } else {
         fit_frequencies(motion_rad_s, t1 - t0)
     };
@@ -184,7 +194,7 @@ pub fn estimate_with(
     let tilt_amplitude_rad = match motion_rad_s.len() {
         // A recorded motion (frequencies unknown): √2 × the RMS of β about its trend, which
         // is the root-sum-square of the amplitudes for any sum of sinusoids.
-        0 if recorded => {
+        _ if recorded || many => {
             let (mut sum, mut n) = (0.0, 0usize);
             for (&ti, &bi) in t.iter().zip(beta) {
                 if ti >= t0 && ti <= t1 {

@@ -212,10 +212,12 @@ impl DeckMotion {
     /// The motion sampled at `rate_hz` from 0 to at least `duration_s` as the CSV that
     /// `motion.file` reads: `t_s,pitch_deg,roll_deg,heave_m` (and `heading_deg` when the
     /// heading is recorded), numbers in shortest round-trip form.
-    pub fn csv(&self, duration_s: f64, rate_hz: f64) -> String {
+    /// `comment` (if any) goes first, as a `#` line.
+    pub fn csv(&self, duration_s: f64, rate_hz: f64, comment: Option<&str>) -> String {
         let n = (duration_s * rate_hz).ceil() as usize;
         let with_heading = self.heading.is_some();
-        let mut out = String::from(if with_heading { "t_s,pitch_deg,roll_deg,heave_m,heading_deg\n" } else { "t_s,pitch_deg,roll_deg,heave_m\n" });
+        let mut out = comment.map(|c| format!("# {c}\n")).unwrap_or_default();
+        out += if with_heading { "t_s,pitch_deg,roll_deg,heave_m,heading_deg\n" } else { "t_s,pitch_deg,roll_deg,heave_m\n" };
         for i in 0..=n {
             let t = i as f64 / rate_hz;
             let d = crate::base::units::deg;
@@ -397,7 +399,7 @@ pub fn same_frequency(a: f64, b: f64) -> bool {
 }
 
 /// Largest multiple of the slowest period searched for a common period.
-pub const MAX_PERIOD_MULTIPLE: u32 = 64;
+pub const MAX_PERIOD_MULTIPLE: u32 = 1024;
 
 /// The shortest T = m·2π/ω_min (m ≤ [`MAX_PERIOD_MULTIPLE`]) over which every frequency
 /// completes a whole number of cycles (to 1e-6 of a cycle), so that every product of two

@@ -102,7 +102,7 @@ fn common_period_of_commensurate_and_incommensurate_frequencies() {
         let t = common_period_s(&f).unwrap();
         assert!((t - want).abs() < 1e-12 * want, "{f:?}: {t}");
     }
-    // 1 and √2: no common period within 64 slow periods; the slowest period is used.
+    // 1 and √2: no common period within 1024 slow periods; the slowest period is used.
     let t = common_period_s(&[1.0, 2f64.sqrt()]).unwrap();
     assert!((t - 2.0 * PI).abs() < 1e-12);
 }

@@ -88,7 +88,7 @@ impl Rolling {
         if let Some(rec) = &s.motion.recorded {
             return recorded_components(s, rec);
         }
-        if s.motion.harmonics.is_empty() {
+        if s.motion.harmonics.is_empty() && s.motion.spectrum.is_none() {
             return vec![Rolling::from_scenario(s)];
         }
         let mut groups: Vec<(f64, Complex<f64>, Complex<f64>)> = Vec::new();

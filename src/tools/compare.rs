@@ -124,7 +124,7 @@ pub fn analytic_report(s: &Scenario) -> serde_json::Value {
     let row = closed_form(s);
     let (e, sg) = (m.eps_per_s, r.freq_rad_s);
     // γ₁ and A belong to the single-harmonic form of eq. (5).
-    let positional = s.correction.mode == Mode::Positional && s.motion.harmonics.is_empty() && s.motion.file.is_none();
+    let positional = s.correction.mode == Mode::Positional && s.motion.harmonics.is_empty() && s.motion.file.is_none() && s.motion.spectrum.is_none();
     serde_json::json!({
         "scenario": s.name,
         "mode": s.correction.mode.as_str(),
