@@ -15,7 +15,8 @@
 # 5. Tears everything down (daemons stopped by their process ids, the directory removed) and
 #    exits non-zero on any mismatch or failure.
 #
-# Environment: RIG (the rig binary; default target/release/rig, built when missing),
+# Environment: RIG (a rig binary to use instead of installing target/release/rig, which is
+# built when missing, with ./install.sh into the temporary directory),
 # SLURM_TEST_PORT (slurmctld's port, slurmd uses the next one; default 16817),
 # SLURM_TEST_KEEP=1 keeps the temporary directory for inspection.
 set -euo pipefail
@@ -63,9 +64,14 @@ node=$(hostname -s)
 cpus=$(nproc)
 port=${SLURM_TEST_PORT:-16817}
 user=$(id -un)
-mkdir -p "$tmp"/{munge,state,spool,log,work,bin}
-# rig on PATH for the jobs, as on a cluster with a shared filesystem (see README).
-ln -s "$rig" "$tmp/bin/rig"
+mkdir -p "$tmp"/{munge,state,spool,log,work,prefix/bin}
+# rig on PATH for the jobs as the README says: installed into a prefix (./install.sh), or, when
+# RIG names another binary (a test double), that binary linked into the prefix.
+if [ -n "${RIG:-}" ]; then
+    ln -s "$rig" "$tmp/prefix/bin/rig"
+else
+    ./install.sh --no-build "$tmp/prefix" >"$tmp/log/install.log" 2>&1 || { cat "$tmp/log/install.log" >&2; fail "install.sh failed"; }
+fi
 chmod 0711 "$tmp/munge"
 
 mungekey --create --keyfile="$tmp/munge/munge.key" --force
@@ -135,7 +141,7 @@ cat >sweep-array.sh <<EOF
 #SBATCH --array=1-$shards
 #SBATCH --cpus-per-task=1
 #SBATCH --output=$tmp/log/task-%A_%a.out
-export PATH=$tmp/bin:\$PATH
+export PATH="$tmp/prefix/bin:\$PATH"          # ./install.sh $tmp/prefix
 rig sweep ${sweep_args[*]} \\
   --jobs "\$SLURM_CPUS_PER_TASK" --shard "\$SLURM_ARRAY_TASK_ID/\$SLURM_ARRAY_TASK_COUNT" --out "sweep/shard-\$SLURM_ARRAY_TASK_ID"
 EOF
