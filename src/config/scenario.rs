@@ -662,6 +662,18 @@ impl Motion {
         finite("motion.roll_phase_deg", m.roll_phase_deg)?;
         if let Some(sp) = &m.spectrum {
             sp.validate()?;
+            let parts = sp.realise(m.seed);
+            for (key, v) in [
+                ("pitch", parts.iter().map(|h| h.pitch_amplitude_deg).sum::<f64>()),
+                ("roll", parts.iter().map(|h| h.roll_amplitude_deg).sum::<f64>()),
+            ] {
+                if v >= 80.0 {
+                    return Err(format!(
+                        "motion.spectrum: the realised {key} amplitudes sum to {v:.1}°, which must be below 80 (the deck angles' \
+                         gimbal-lock margin): lower significant_height_m or the significant amplitudes"
+                    ));
+                }
+            }
         }
         if m.harmonics.len() > MAX_HARMONICS {
             return Err(format!("motion.harmonics has {} entries, more than {MAX_HARMONICS}", m.harmonics.len()));

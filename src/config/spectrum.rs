@@ -49,6 +49,12 @@ pub struct Spectrum {
     pub peakedness: Option<f64>,
     /// χ, direction the waves come from relative to the bow, clockwise (deg); default 45.
     pub encounter_heading_deg: f64,
+    /// Significant roll amplitude 2√m₀ of the realised roll (deg): when given, the roll of every
+    /// component is scaled to it (a response amplitude operator flat in frequency, in place of
+    /// the wave slope's); default none.
+    pub significant_roll_deg: Option<f64>,
+    /// Likewise for pitch (deg); default none.
+    pub significant_pitch_deg: Option<f64>,
     /// N, number of harmonics; default 64.
     pub harmonics: usize,
     /// Lowest component frequency / ω_p; default 0.5.
@@ -65,6 +71,8 @@ impl Default for Spectrum {
             peak_period_s: 8.0,
             peakedness: None,
             encounter_heading_deg: 45.0,
+            significant_roll_deg: None,
+            significant_pitch_deg: None,
             harmonics: 64,
             min_frequency_ratio: 0.5,
             max_frequency_ratio: 2.5,
@@ -123,7 +131,7 @@ impl Spectrum {
         let chi = self.encounter_heading_deg.to_radians();
         let (sc, cc) = chi.sin_cos();
         let mut rng = SplitMix64(seed);
-        (0..self.harmonics)
+        let mut out: Vec<MotionHarmonic> = (0..self.harmonics)
             .map(|i| {
                 let w = (i0 + i) as f64 * dw;
                 let a = (2.0 * self.density(w) * dw).sqrt();
@@ -142,7 +150,18 @@ impl Spectrum {
                     heave_phase_deg: phase + 90.0,
                 }
             })
-            .collect()
+            .collect();
+        // Significant amplitude 2√m₀, m₀ = Σ a²/2 over the components.
+        let significant = |a: &mut dyn Iterator<Item = f64>| 2.0 * (a.map(|x| x * x / 2.0).sum::<f64>()).sqrt();
+        if let Some(want) = self.significant_roll_deg {
+            let k = want / significant(&mut out.iter().map(|h| h.roll_amplitude_deg));
+            out.iter_mut().for_each(|h| h.roll_amplitude_deg *= k);
+        }
+        if let Some(want) = self.significant_pitch_deg {
+            let k = want / significant(&mut out.iter().map(|h| h.pitch_amplitude_deg));
+            out.iter_mut().for_each(|h| h.pitch_amplitude_deg *= k);
+        }
+        out
     }
 
     /// Checks the values; the message names key, value and allowed range.
@@ -164,6 +183,20 @@ impl Spectrum {
         }
         if !self.encounter_heading_deg.is_finite() {
             return Err(format!("{} = {} is not a finite number", key("encounter_heading_deg"), self.encounter_heading_deg));
+        }
+        let (sc, cc) = self.encounter_heading_deg.to_radians().sin_cos();
+        for (k, v, axis) in [("significant_roll_deg", self.significant_roll_deg, sc), ("significant_pitch_deg", self.significant_pitch_deg, cc)] {
+            let Some(v) = v else { continue };
+            if !(v.is_finite() && v >= 0.0 && v < 40.0) {
+                return Err(format!("{} = {v} must be within [0, 40)", key(k)));
+            }
+            if axis.abs() < 1e-9 {
+                return Err(format!(
+                    "{} = {v}: with motion.spectrum.encounter_heading_deg = {} the wave-slope model gives no motion on that axis to scale",
+                    key(k),
+                    self.encounter_heading_deg
+                ));
+            }
         }
         if self.harmonics == 0 || self.harmonics > MAX_SPECTRUM_HARMONICS {
             return Err(format!("{} = {} must be within [1, {MAX_SPECTRUM_HARMONICS}]", key("harmonics"), self.harmonics));
@@ -251,5 +284,13 @@ mod tests {
         assert!(head.iter().all(|h| h.roll_amplitude_deg.abs() < 1e-12 && h.pitch_amplitude_deg > 0.0));
         let beam = Spectrum { encounter_heading_deg: 90.0, ..Spectrum::default() }.realise(1);
         assert!(beam.iter().all(|h| h.pitch_amplitude_deg.abs() < 1e-9 && h.roll_amplitude_deg > 0.0));
+        // Given significant amplitudes replace the slope's scale, keeping the spectrum's shape.
+        let scaled = Spectrum { significant_roll_deg: Some(6.0), significant_pitch_deg: Some(2.0), ..Spectrum::default() }.realise(1);
+        let sig = |f: &dyn Fn(&MotionHarmonic) -> f64| 2.0 * scaled.iter().map(|h| f(h).powi(2) / 2.0).sum::<f64>().sqrt();
+        assert!((sig(&|h| h.roll_amplitude_deg) - 6.0).abs() < 1e-12 && (sig(&|h| h.pitch_amplitude_deg) - 2.0).abs() < 1e-12);
+        let ratio = scaled[10].roll_amplitude_deg / a[10].roll_amplitude_deg;
+        assert!(scaled.iter().zip(&a).all(|(x, y)| (x.roll_amplitude_deg / y.roll_amplitude_deg / ratio - 1.0).abs() < 1e-12));
+        let bad = Spectrum { encounter_heading_deg: 0.0, significant_roll_deg: Some(3.0), ..Spectrum::default() };
+        assert!(bad.validate().unwrap_err().contains("no motion on that axis"));
     }
 }
