@@ -115,6 +115,93 @@ impl Signal {
     }
 }
 
+/// Pitch, roll and heave made of harmonics at the same frequencies, evaluated together: one
+/// `sin_cos(ωt)` per frequency serves the three, each harmonic `a·sin(ωt + p)` kept as
+/// `a cos p·sin ωt + a sin p·cos ωt` (the same numbers as [`Signal::eval`] to rounding).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Bank {
+    freqs: Vec<f64>,
+    /// When the frequencies are (i₀ + k)·Δω (a realised spectrum): (Δω, i₀); the phasors
+    /// e^{iω_k t} then follow from two `sin_cos` by repeated multiplication (64 products of
+    /// unit complex numbers add ~1e-14 to them).
+    grid: Option<(f64, usize)>,
+    /// Per frequency, per coordinate (pitch, roll, heave): (a cos p, a sin p).
+    coef: Vec<[(f64, f64); 3]>,
+}
+
+impl Bank {
+    /// From three signals with the same frequencies in the same order; `None` otherwise (or
+    /// for a recorded motion).
+    fn new(sigs: [&Signal; 3]) -> Option<Bank> {
+        if sigs.iter().any(|s| s.recorded.is_some()) {
+            return None;
+        }
+        let n = sigs[0].harmonics.len();
+        if sigs.iter().any(|s| s.harmonics.len() != n) {
+            return None;
+        }
+        let freqs: Vec<f64> = sigs[0].harmonics.iter().map(|h| h.freq_rad_s).collect();
+        if sigs.iter().any(|s| s.harmonics.iter().zip(&freqs).any(|(h, &w)| h.freq_rad_s != w)) {
+            return None;
+        }
+        let coef = (0..n)
+            .map(|k| {
+                let c = |s: &Signal| {
+                    let h = &s.harmonics[k];
+                    let (sp, cp) = h.phase_rad.sin_cos();
+                    (h.amplitude * cp, h.amplitude * sp)
+                };
+                [c(sigs[0]), c(sigs[1]), c(sigs[2])]
+            })
+            .collect();
+        let grid = (n >= 3).then(|| {
+            let dw = freqs[1] - freqs[0];
+            let i0 = (freqs[0] / dw).round();
+            let on_grid = dw > 0.0
+                && i0 >= 1.0
+                && freqs.iter().enumerate().all(|(k, &w)| (w - (i0 + k as f64) * dw).abs() <= 1e-12 * w);
+            on_grid.then_some((dw, i0 as usize))
+        });
+        Some(Bank { freqs, coef, grid: grid.flatten() })
+    }
+
+    /// Whether the frequencies lie on a grid (i₀ + k)·Δω.
+    pub fn on_grid(&self) -> bool {
+        self.grid.is_some()
+    }
+
+    /// (value, rate, acceleration) of pitch, roll and heave at `t`.
+    #[inline]
+    fn eval(&self, t: f64) -> [(f64, f64, f64); 3] {
+        let mut out = [(0.0, 0.0, 0.0); 3];
+        let (mut zs, mut zc, step) = match self.grid {
+            Some((dw, i0)) => {
+                let (s0, c0) = (i0 as f64 * dw * t).sin_cos();
+                (s0, c0, Some((dw * t).sin_cos()))
+            }
+            None => (0.0, 0.0, None),
+        };
+        for (w, c) in self.freqs.iter().zip(&self.coef) {
+            let (s, co) = match step {
+                Some((ss, sc)) => {
+                    let here = (zs, zc);
+                    (zs, zc) = (zs * sc + zc * ss, zc * sc - zs * ss);
+                    here
+                }
+                None => (w * t).sin_cos(),
+            };
+            for j in 0..3 {
+                let (a, b) = c[j];
+                let x = a * s + b * co;
+                out[j].0 += x;
+                out[j].1 += w * (a * co - b * s);
+                out[j].2 -= w * w * x;
+            }
+        }
+        out
+    }
+}
+
 /// Speed along the heading: initial speed plus piecewise-constant accelerations.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct SpeedProfile {
@@ -152,6 +239,9 @@ pub struct DeckMotion {
     pub heading_rad: f64,
     /// A recorded heading (rad) against time; `None`: ψ = `heading_rad` throughout.
     pub heading: Option<Signal>,
+    /// Pitch, roll and heave evaluated together when they share frequencies (built from the
+    /// three signals; the per-step path).
+    pub bank: Option<Bank>,
     pub speed: SpeedProfile,
     /// The curved, rotating Earth; `None` when the vehicle never moves and the Earth does not
     /// rotate (the level frame is then the inertial world for all t).
@@ -185,6 +275,7 @@ impl DeckMotion {
             heave: signal(&|h| (h.heave_amplitude_m, rad(h.heave_phase_deg)), Column::Heave, 1.0),
             heading_rad: heading.as_ref().map_or(rad(m.heading_deg), |h| h.eval(0.0).0),
             heading,
+            bank: None,
             speed: SpeedProfile {
                 initial_speed_m_s: s.vehicle.speed_m_s,
                 segments: s.vehicle.profile.iter().map(|g| (g.t_s, g.accel_m_s2)).collect(),
@@ -193,6 +284,24 @@ impl DeckMotion {
             earth: None,
         }
         .with_earth(s)
+        .with_bank()
+    }
+
+    fn with_bank(mut self) -> DeckMotion {
+        // One harmonic keeps the plain path (bit for bit as before); several share trig.
+        if self.pitch.harmonics.len() > 1 {
+            self.bank = Bank::new([&self.pitch, &self.roll, &self.heave]);
+        }
+        self
+    }
+
+    /// (value, rate, acceleration) of pitch, roll and heave at `t`.
+    #[inline]
+    pub fn coordinates(&self, t: f64) -> [(f64, f64, f64); 3] {
+        match &self.bank {
+            Some(b) => b.eval(t),
+            None => [self.pitch.eval(t), self.roll.eval(t), self.heave.eval(t)],
+        }
     }
 
     fn with_earth(mut self, s: &Scenario) -> DeckMotion {
@@ -328,7 +437,7 @@ impl DeckMotion {
     /// the world, ω and ω̇ the deck's angular velocity and acceleration in closed form.
     fn joints_earth(&self, level: &Level, t: f64) -> DeckState {
         let mut s = DeckState::default();
-        let (z, zd, zdd) = self.heave.eval(t);
+        let [(th, thd, thdd), (ph, phd, phdd), (z, zd, zdd)] = self.coordinates(t);
         let up = level.r_level * Vector3::z();
         let p = level.position_m + up * z;
         let v = level.velocity_m_s + up * zd + level.up_rate * z;
@@ -339,8 +448,6 @@ impl DeckMotion {
             s.qd[EAST + k] = v[k];
             s.qdd[EAST + k] = a[k];
         }
-        let (th, thd, thdd) = self.pitch.eval(t);
-        let (ph, phd, phdd) = self.roll.eval(t);
         let (psi, psid, psidd) = self.heading_at(t);
         let q_rel = [psi, th, ph];
         let (w_rel, wd_rel) = chain_rates(&q_rel, &[psid, thd, phd], &[psidd, thdd, phdd]);
@@ -364,9 +471,7 @@ impl DeckMotion {
 
     fn joints_flat(&self, t: f64) -> DeckState {
         let mut s = DeckState::default();
-        let (th, thd, thdd) = self.pitch.eval(t);
-        let (ph, phd, phdd) = self.roll.eval(t);
-        let (z, zd, zdd) = self.heave.eval(t);
+        let [(th, thd, thdd), (ph, phd, phdd), (z, zd, zdd)] = self.coordinates(t);
         // Track along the heading (flat-Earth translation of the rolling centre).
         let (d, v, a) = self.speed.eval(t);
         let (se, ce) = self.heading_rad.sin_cos();

@@ -120,3 +120,22 @@ fn signal_sums_its_harmonics() {
     }
     assert!(Signal::default().is_still());
 }
+
+/// The shared-trig path (phasors by recurrence on the spectrum's grid) gives the per-signal
+/// sums to 1e-12 of their scale (measured ~1e-14), for a realised sea.
+#[test]
+fn bank_matches_the_signals() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/sea-state-moderate.toml");
+    let s = Scenario::load(&path, &[]).unwrap();
+    let m = DeckMotion::from_scenario(&s);
+    assert!(m.bank.as_ref().is_some_and(|b| b.on_grid()));
+    for t in [0.0, 0.77, 123.4, 555.5] {
+        let b = m.coordinates(t);
+        for (k, sig) in [&m.pitch, &m.roll, &m.heave].into_iter().enumerate() {
+            let (x, v, a) = sig.eval(t);
+            let scale = 1.0 + x.abs() + v.abs() + a.abs();
+            let e = (b[k].0 - x).abs().max((b[k].1 - v).abs()).max((b[k].2 - a).abs()) / scale;
+            assert!(e < 1e-12, "{k} at {t}: {e:e}");
+        }
+    }
+}
