@@ -222,7 +222,15 @@ fn shipped_sea_scenarios_check_and_the_csv_is_generated() {
     let s = scenario("two-harmonic-positional", &[]);
     let note = "deck motion of scenario two-harmonic-positional, written by `rig motion` at 10 Hz";
     let csv = gyro_rig::motion::DeckMotion::from_scenario(&s).csv(s.sim.duration_s, 10.0, Some(note));
-    assert!(std::fs::read_to_string(repo("scenarios/recorded-two-harmonic.csv")).unwrap() == csv, "regenerate the CSV");
+    let shipped = std::fs::read_to_string(repo("scenarios/recorded-two-harmonic.csv")).unwrap();
+    assert!(shipped == csv, "regenerate the CSV");
+    // The command line writes the same bytes.
+    let out = Command::new(env!("CARGO_BIN_EXE_rig"))
+        .args(["motion", "--rate-hz", "10", "--scenario"])
+        .arg(repo("scenarios/two-harmonic-positional.toml"))
+        .output()
+        .unwrap();
+    assert!(out.status.success() && out.stdout == shipped.as_bytes(), "{}", String::from_utf8_lossy(&out.stderr));
     for name in ["two-harmonic-positional", "recorded-two-harmonic", "sea-state-moderate", "sea-state-rough"] {
         let out = Command::new(env!("CARGO_BIN_EXE_rig")).arg("check").arg(repo(&format!("scenarios/{name}.toml"))).output().unwrap();
         assert!(out.status.success(), "{name}: {}", String::from_utf8_lossy(&out.stderr));
