@@ -236,3 +236,37 @@ fn shipped_sea_scenarios_check_and_the_csv_is_generated() {
         assert!(out.status.success(), "{name}: {}", String::from_utf8_lossy(&out.stderr));
     }
 }
+
+/// The directional gyro's heading indication in a turn on a banked deck: a recorded motion
+/// turning the deck through 360° (heading column, 2°/s) at a constant 12° roll, vehicle in
+/// place. The indication minus the true heading is H's own azimuth change −α plus the gimbal
+/// error of the closed form (`tan(ψ̂ − α) = cos φ·tan(ψ − α)` for a level H, ±0.63° at 45°
+/// off H; with H's elevation β, a further ≈ sin φ·β), α and β measured. Measured: the
+/// outer-gimbal reading matches to 8e-13° (the formula is the gimbal's exact kinematics;
+/// without the β term it is off by 0.018°, sin 12°·0.086°); bound 3e-12°, 3×.
+#[test]
+fn turn_on_a_banked_deck_shows_the_gimbal_error() {
+    let dir = common::out_dir("banked-turn");
+    let mut csv = String::from("t_s,pitch_deg,roll_deg,heading_deg\n");
+    for i in 0..=4000 {
+        let t = i as f64 * 0.05;
+        csv += &format!("{t},0,12,{}\n", 2.0 * t);
+    }
+    std::fs::write(dir.join("turn.csv"), csv).unwrap();
+    std::fs::write(dir.join("turn.toml"), "name = \"banked-turn\"\n[sim]\nduration_s = 190\nsettle_s = 10\n[motion]\nfile = \"turn.csv\"\n").unwrap();
+    let s = Scenario::load(&dir.join("turn.toml"), &[]).unwrap();
+    let out = run(&s);
+    let (mut worst, mut peak) = (0.0f64, 0.0f64);
+    for o in out.samples.obs.iter().filter(|o| o.t_s >= 10.0) {
+        let psi = (2.0 * o.t_s).to_radians();
+        // Indication minus true heading: H's own azimuth change, plus the gimbal error.
+        let want = gyro_rig::theory::analytic::gimbal_heading_error_rad(psi, 12f64.to_radians(), o.alpha_rad, o.beta_rad) - o.alpha_rad;
+        let got = o.heading_error_rad;
+        worst = worst.max((got - want).abs());
+
+        peak = peak.max(want.abs());
+    }
+    println!("banked turn: peak gimbal error {:.4}°, largest deviation {:.2e}°", peak.to_degrees(), worst.to_degrees());
+    assert!(peak.to_degrees() > 0.6);
+    assert!(worst.to_degrees() < 3e-12, "{}", worst.to_degrees());
+}

@@ -112,7 +112,8 @@ impl Spline {
     }
 
     /// Estimated RMS error of the interpolated second derivative relative to its RMS, from
-    /// the spline through every other sample (see the module notes); 0 for a straight line.
+    /// the spline through every other sample (see the module notes); 0 for a straight line or
+    /// a constant (accelerations below 1e-9 of the values' scale over a sampling interval²).
     pub fn relative_accel_error(&self) -> Option<f64> {
         let even: Vec<usize> = (0..self.t.len()).step_by(2).collect();
         if even.len() < 4 {
@@ -133,7 +134,12 @@ impl Spline {
         }
         let acc_rms = (acc2 / self.m.len() as f64).sqrt();
         let err_rms = (err2 / n.max(1) as f64).sqrt();
-        Some(if acc_rms > 0.0 { err_rms / acc_rms } else { 0.0 })
+        // Accelerations at the rounding level of the values (a constant column) count as none.
+        let mut dts: Vec<f64> = self.t.windows(2).map(|w| w[1] - w[0]).collect();
+        dts.sort_by(f64::total_cmp);
+        let h = dts[dts.len() / 2];
+        let floor = 1e-9 * self.y.iter().fold(0.0f64, |a, y| a.max(y.abs())) / (h * h);
+        Some(if acc_rms > floor { err_rms / acc_rms } else { 0.0 })
     }
 }
 

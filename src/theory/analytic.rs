@@ -221,6 +221,24 @@ fn fft(z: &mut [Complex<f64>]) {
     }
 }
 
+/// The directional gyro's indication on a banked deck (gimbal error, kinematics only): with H
+/// at azimuth α and elevation β, the deck at heading ψ rolled by φ (pitch 0), the outer gimbal
+/// turns about the deck normal to the projection of H on the deck plane (the inner axis,
+/// n × H, is that projection turned by 90° in the plane). In the deck's axes, forward f and
+/// starboard s = cos φ·s₀ − sin φ·Up, `H·f = cos β cos(ψ − α)` and
+/// `−H·s = cos φ cos β sin(ψ − α) + sin φ sin β`, so the indication relative to H is
+/// `ψ̂ − α = atan2(cos φ cos β sin(ψ − α) + sin φ sin β, cos β cos(ψ − α))`. Level H: the
+/// classic `tan(ψ̂ − α) = cos φ·tan(ψ − α)`, error ≈ −(φ²/4)·sin 2(ψ − α), zero on the cardinal
+/// headings relative to H and largest 45° between them; a tilt of H adds ≈ sin φ·β/cos(ψ − α).
+/// Returns `(ψ̂ − α) − (ψ − α)` wrapped to (−π, π] (rad).
+pub fn gimbal_heading_error_rad(heading_rad: f64, roll_rad: f64, h_azimuth_rad: f64, h_elevation_rad: f64) -> f64 {
+    let rel = heading_rad - h_azimuth_rad;
+    let (sb, cb) = h_elevation_rad.sin_cos();
+    let shown = (roll_rad.cos() * cb * rel.sin() + roll_rad.sin() * sb).atan2(cb * rel.cos());
+    let e = shown - rel;
+    (e + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI) - std::f64::consts::PI
+}
+
 /// Constant drift of a motion made of several frequencies (rad/s): the sum of each
 /// component's [`drift_rad_s`]. The loop is linear, so s and the torque are sums over the
 /// components; in `⟨C·s·φ⟩` a product of components at σ_i ≠ σ_j oscillates at σ_i ± σ_j and
