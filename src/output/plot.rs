@@ -286,6 +286,13 @@ fn draw_histogram<DB: DrawingBackend>(
         .map_err(|e| e.to_string())?
         .label(format!("multibody, {} points", finite.len()))
         .legend(|(x, y)| Rectangle::new([(x, y - 5), (x + 20, y + 5)], PALETTE[0].mix(0.6).filled()));
+    // Bin edges, so neighbouring bars stay apart.
+    chart
+        .draw_series(counts.iter().enumerate().filter(|(_, c)| **c > 0).map(|(k, &c)| {
+            let a = lo + width * k as f64;
+            Rectangle::new([(a, 0.0), (a + width, c as f64)], WHITE.stroke_width(2))
+        }))
+        .map_err(|e| e.to_string())?;
     for m in markers {
         let color = m.color;
         let line = vec![(m.x, 0.0), (m.x, top)];
