@@ -7,12 +7,32 @@ use serde::Serialize;
 pub struct AnalyticSummary {
     pub drift_deg_per_h: f64,
     pub tilt_amplitude_deg: f64,
-    /// Apparent drift from the level frame's turn about the vertical, Ω_E·sin(lat) (deg/h),
-    /// included in `drift_deg_per_h` unless latitude compensation is on.
+    /// Apparent drift from the level frame's turn about the vertical (deg/h),
+    /// Ω_E·sin(lat) + V_E·tan(lat)/R, included in `drift_deg_per_h` unless latitude
+    /// compensation is on.
     pub earth_rate_drift_deg_per_h: f64,
     /// The same with the pendulum's second-order lag (pendulum sensor only).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub drift_with_sensor_lag_deg_per_h: Option<f64>,
+    /// Gimbal rectification: the free gyro's tilt rate b on this deck (deg/h), from the
+    /// simulated instrument's inertias, pendulum, spin servo and inner-bearing damping.
+    pub tilt_rate_deg_per_h: f64,
+    /// Mean β over the estimation window that b (and, without an integrator, V_N/R) leaves in
+    /// the loop (deg): b/ε for positional correction once settled; `null` without correction.
+    pub tilt_mean_deg: Option<f64>,
+    /// Integral modes: V̂_N at the end of the run with the bias b (m/s); it tends to
+    /// `velocity_limit_m_s` = V_N + R·b with time constant `velocity_time_constant_s` ≈ ε/κ.
+    pub velocity_estimate_m_s: Option<f64>,
+    pub velocity_limit_m_s: Option<f64>,
+    pub velocity_time_constant_s: Option<f64>,
+    /// Integral mode: amplitude of the Schuler oscillation of β, √(β₀² + (b/ω_s)²) (deg).
+    pub schuler_tilt_amplitude_deg: Option<f64>,
+    /// Gimbal (Cardan) error with H level and North: mean and half peak-to-peak over a rolling
+    /// period from the exact gimbal kinematics (deg), and the small-angle form of the same.
+    pub gimbal_error_mean_deg: f64,
+    pub gimbal_error_amplitude_deg: f64,
+    pub gimbal_error_small_angle_mean_deg: f64,
+    pub gimbal_error_small_angle_amplitude_deg: f64,
 }
 
 /// Instrument parameters as simulated.
@@ -42,6 +62,12 @@ pub struct Summary {
     pub tilt_amplitude_deg: Option<f64>,
     pub azimuth_swing_deg: Option<f64>,
     pub tilt_mean_deg: Option<f64>,
+    /// Slope of β over the estimation window (deg/h), rolling harmonics fitted alongside.
+    pub tilt_rate_deg_per_h: Option<f64>,
+    /// Gimbal (Cardan) error e = outer-gimbal heading minus the heading a level instrument
+    /// with the same H shows: mean and half peak-to-peak over the estimation window (deg).
+    pub gimbal_error_mean_deg: Option<f64>,
+    pub gimbal_error_amplitude_deg: Option<f64>,
     /// Amplitude of β's Schuler-period oscillation (deg), integral modes over ≥ 1 period.
     pub schuler_tilt_amplitude_deg: Option<f64>,
     /// Drift with the latitude-compensation torque's precession removed (deg/h): what the
@@ -115,8 +141,19 @@ impl Summary {
             pct(self.tilt_amplitude_deg, self.analytic.tilt_amplitude_deg)
         );
         s += &format!("{:<24} {:>14}\n", "azimuth swing (deg)", opt(self.azimuth_swing_deg, 5));
+        let row = |s: &mut String, name: &str, m: Option<f64>, a: Option<f64>, d: usize| {
+            *s += &format!("{:<24} {:>14} {:>14} {:>8}\n", name, opt(m, d), opt(a, d), pct(m, a.unwrap_or(0.0)));
+        };
+        match self.analytic.tilt_mean_deg {
+            Some(a) => row(&mut s, "tilt mean (deg)", self.tilt_mean_deg, Some(a), 6),
+            None => row(&mut s, "tilt rate (deg/h)", self.tilt_rate_deg_per_h, Some(self.analytic.tilt_rate_deg_per_h), 5),
+        }
         if self.schuler_tilt_amplitude_deg.is_some() {
-            s += &format!("{:<24} {:>14}\n", "Schuler tilt ampl. (deg)", opt(self.schuler_tilt_amplitude_deg, 6));
+            row(&mut s, "Schuler tilt ampl. (deg)", self.schuler_tilt_amplitude_deg, self.analytic.schuler_tilt_amplitude_deg, 6);
+        }
+        if self.gimbal_error_amplitude_deg.is_some_and(|g| g > 0.0) {
+            row(&mut s, "gimbal error mean (deg)", self.gimbal_error_mean_deg, Some(self.analytic.gimbal_error_mean_deg).filter(|v| v.is_finite()), 5);
+            row(&mut s, "gimbal error ampl. (deg)", self.gimbal_error_amplitude_deg, Some(self.analytic.gimbal_error_amplitude_deg).filter(|v| v.is_finite()), 5);
         }
         if let Some(v) = self.velocity_estimate_m_s {
             s += &format!("{:<24} {:>14.3} {:>14.3}\n", "velocity (m/s)", v, self.true_speed_m_s);
