@@ -20,8 +20,8 @@ use crate::output::report::{AnalyticSummary, ModelSummary, Summary};
 use crate::physics::correction::Controller;
 use crate::physics::messages;
 use crate::physics::observe::{Observation, Observer};
-use crate::physics::plant::{GyroParams, Plant};
-use crate::physics::sensor::Sensor;
+use crate::physics::plant::{Engine, GyroParams, Plant};
+use crate::physics::sensor::{MidStepHold, Sensor};
 use crate::theory::analytic::{self, Instrument, LoopModel, Rolling};
 use nalgebra::Rotation3;
 use std::path::{Path, PathBuf};
@@ -165,6 +165,8 @@ pub struct Rig<'a> {
     motion: DeckMotion,
     plant: Plant,
     sensor: Sensor,
+    /// The reading held over each step (mid-step extrapolation).
+    hold: MidStepHold,
     controller: Controller,
     observer: Observer,
     recorder: Option<Recorder>,
@@ -191,8 +193,14 @@ pub struct Rig<'a> {
 
 /// Runs one scenario: the pipeline of stages.
 pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError> {
+    run_with_engine(scenario, opts, Engine::LEAN)
+}
+
+/// [`run`] on a chosen engine configuration (`rig bench` times the reference against the
+/// rig's own).
+pub fn run_with_engine(scenario: &Scenario, opts: &RunOptions, engine: Engine) -> Result<RunOutput, RigError> {
     let wall = Instant::now();
-    let mut rig = set_up(scenario, opts)?;
+    let mut rig = set_up(scenario, opts, engine)?;
     advance(&mut rig, opts.progress)?;
     let est = estimate(&rig);
     let summary = summarise(&rig, est.as_ref());
@@ -201,10 +209,10 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError
 
 /// Stage 1, set up: the deck trajectory, the plant on it at t = 0, sensor, controller, the
 /// closed forms, the first observation and the recording's static context.
-pub fn set_up<'a>(scenario: &'a Scenario, opts: &RunOptions) -> Result<Rig<'a>, RigError> {
+pub fn set_up<'a>(scenario: &'a Scenario, opts: &RunOptions, engine: Engine) -> Result<Rig<'a>, RigError> {
     messages::take(); // a fresh list: nothing left over from an earlier run on this thread
     let motion = DeckMotion::from_scenario(scenario);
-    let mut plant = Plant::new(scenario)?;
+    let mut plant = Plant::with_engine(scenario, engine)?;
     let sensor = Sensor::new(scenario.sensor.kind, &plant);
     let mut controller = Controller::new(&scenario.correction, plant.gyro.h_n_m_s);
     let analytic = analytic_summary(scenario, &plant.gyro);
@@ -230,7 +238,8 @@ pub fn set_up<'a>(scenario: &'a Scenario, opts: &RunOptions) -> Result<Rig<'a>, 
     plant.reset(&motion);
     let r_level = level0.r_level;
     let mut observer = Observer::new();
-    let first = observe(&mut observer, &mut plant, &r_level, motion.heading_at(0.0).0, &sensor, &controller);
+    let (deck0, gravity0) = motion.joints_and_gravity(0.0);
+    let first = observe(&mut observer, &mut plant, &motion, &r_level, (&deck0, &gravity0), &sensor, &controller);
     let ctx = Context { alpha0_rad: first.alpha_rad, analytic_drift_rad_s: analytic.drift_deg_per_h / deg_per_h(1.0) };
     let file_dir = opts.out_dir.as_deref().filter(|_| opts.record);
     let recorder = match (file_dir, &opts.live) {
@@ -242,6 +251,7 @@ pub fn set_up<'a>(scenario: &'a Scenario, opts: &RunOptions) -> Result<Rig<'a>, 
         motion,
         plant,
         sensor,
+        hold: MidStepHold::default(),
         controller,
         observer,
         recorder,
@@ -272,7 +282,7 @@ pub fn advance(rig: &mut Rig, progress: bool) -> Result<(), RigError> {
     let bar_every = ((1.0 / dt).round() as u64).max(1);
     for i in 0..rig.n_steps {
         let t = i as f64 * dt;
-        control(rig, dt);
+        control(rig, t, dt);
         drive(rig, t, dt);
         rig.plant.step();
         rig.steps += 1;
@@ -292,10 +302,17 @@ pub fn advance(rig: &mut Rig, progress: bool) -> Result<(), RigError> {
     Ok(())
 }
 
-/// Per step: the sensor reading → the correction law → torques on the gimbal axes.
+/// Per step: the sensor reading at the current state (time `t`, from the trajectory there) →
+/// held at its mid-step value → the correction law → torques on the gimbal axes. The
+/// reference engine reads MuJoCo's `sensordata` of the last step instead, unheld.
 #[inline]
-fn control(rig: &mut Rig, dt: f64) {
-    let s = rig.sensor.read(&rig.plant);
+fn control(rig: &mut Rig, t: f64, dt: f64) {
+    let s = if rig.plant.engine.stale_sensor {
+        rig.sensor.stale_reading(&rig.plant)
+    } else {
+        let (now, gravity) = rig.motion.joints_and_gravity(t);
+        rig.hold.hold(rig.sensor.read(&rig.plant, &now, &gravity))
+    };
     let torque = rig.controller.update(s, dt);
     rig.plant.set_torques(torque, rig.latitude_torque_n_m);
 }
@@ -323,10 +340,10 @@ fn observe_sample(rig: &mut Rig) -> Result<Option<Stop>, RigError> {
     // would show up as tracking error on fast-moving slides.
     let t_now = rig.steps as f64 * rig.dt_s;
     let r_level = rig.motion.level(t_now).r_level;
-    let mut o = observe(&mut rig.observer, &mut rig.plant, &r_level, rig.motion.heading_at(t_now).0, &rig.sensor, &rig.controller);
+    let (want, gravity) = rig.motion.joints_and_gravity(t_now);
+    let mut o = observe(&mut rig.observer, &mut rig.plant, &rig.motion, &r_level, (&want, &gravity), &rig.sensor, &rig.controller);
     o.t_s = t_now;
     o.true_speed_m_s = rig.motion.north_speed_m_s(t_now);
-    let want = rig.motion.joints(t_now);
     let got = rig.plant.deck_q();
     for k in 0..N_DECK {
         let e = (want.q[k] - got[k]).abs();
@@ -470,18 +487,28 @@ fn write_plots(dir: &Path, s: &Scenario, samples: &Samples, alpha0: f64, analyti
     Ok(())
 }
 
+/// The observation at the current state: H and the gimbals ([`Observer::observe`]), both sensor
+/// readings, the controller's state; `r_level`, the deck state and gravity are the
+/// trajectory's at the current time.
 fn observe(
     observer: &mut Observer,
     plant: &mut Plant,
+    motion: &DeckMotion,
     r_level: &Rotation3<f64>,
-    heading: f64,
+    (deck, gravity): (&crate::motion::DeckState, &nalgebra::Vector3<f64>),
     sensor: &Sensor,
     controller: &Controller,
 ) -> Observation {
+    // The heading at this instant (a recorded heading changes; otherwise constant).
+    let heading = motion.heading_at(plant.time_s()).0;
     let mut o = observer.observe(plant, r_level, heading);
-    let (ideal, _) = sensor.read_both(plant);
-    o.ideal_rad = ideal;
-    o.sensor_rad = sensor.read(plant);
+    let f = sensor.specific_force_world(deck, gravity);
+    o.specific_force_world = [f.x, f.y, f.z];
+    o.ideal_rad = crate::physics::sensor::tilt_above_normal_plane(&sensor.spin_axis_world(plant), &f);
+    o.sensor_rad = match sensor.kind {
+        SensorKind::Ideal => o.ideal_rad,
+        SensorKind::Pendulum => sensor.pendulum(plant),
+    };
     o.torque_n_m = controller.torque_n_m;
     o.integral_rad_s = controller.integral_rad_s;
     o.velocity_estimate_m_s = controller.velocity_estimate_m_s().unwrap_or(f64::NAN);

@@ -242,8 +242,9 @@ fn shipped_sea_scenarios_check_and_the_csv_is_generated() {
 /// place. The indication minus the true heading is H's own azimuth change −α plus the gimbal
 /// error of the closed form (`tan(ψ̂ − α) = cos φ·tan(ψ − α)` for a level H, ±0.63° at 45°
 /// off H; with H's elevation β, a further ≈ sin φ·β), α and β measured. Measured: the
-/// outer-gimbal reading matches to 8e-13° (the formula is the gimbal's exact kinematics;
-/// without the β term it is off by 0.018°, sin 12°·0.086°); bound 3e-12°, 3×.
+/// outer-gimbal reading matches to 3.6e-10° (the formula is the gimbal's exact kinematics; the
+/// rest is the observation taking the heading at MuJoCo's accumulated clock, ~1e-11 s off the
+/// sample time here; without the β term it is off by 0.018°, sin 12°·0.086°); bound 1.1e-9°, 3×.
 #[test]
 fn turn_on_a_banked_deck_shows_the_gimbal_error() {
     let dir = common::out_dir("banked-turn");
@@ -268,5 +269,5 @@ fn turn_on_a_banked_deck_shows_the_gimbal_error() {
     }
     println!("banked turn: peak gimbal error {:.4}°, largest deviation {:.2e}°", peak.to_degrees(), worst.to_degrees());
     assert!(peak.to_degrees() > 0.6);
-    assert!(worst.to_degrees() < 3e-12, "{}", worst.to_degrees());
+    assert!(worst.to_degrees() < 1.1e-9, "{}", worst.to_degrees());
 }
