@@ -87,25 +87,34 @@ pub fn instrument(g: &GyroParams) -> Instrument {
 pub fn analytic_summary(s: &Scenario, g: &GyroParams) -> AnalyticSummary {
     let loop_model = LoopModel::from_scenario(s);
     let rolling = Rolling::from_scenario(s);
+    // Several harmonics: the bilinear terms (drift, rectification, small-angle mean gimbal
+    // error) sum over the components; the forced response's start values and the exact gimbal
+    // error belong to one harmonic (and are left out, or NaN, for several).
+    let parts = Rolling::components(s);
+    let single = parts.len() == 1;
     let pendulum = (g.pendulum_freq_rad_s, g.pendulum_damping_ratio);
-    let b = analytic::rectification_tilt_rate_rad_s(&instrument(g), &rolling);
+    let b: f64 = parts.iter().map(|r| analytic::rectification_tilt_rate_rad_s(&instrument(g), r)).sum();
     let motion = DeckMotion::from_scenario(s);
     let window = drift::window(s.sim.settle_s, s.sim.duration_s, motion.period_s());
     let v_north = motion.north_speed_m_s(s.sim.duration_s);
     // Started level with the integrator aligned, the loop's free transient starts at the
     // initial tilt less the forced response's start values; V̂ at the end adds the forced part.
-    let (beta_f0, x_f0) = analytic::forced_response_at(&loop_model, &rolling, 0.0);
+    let (beta_f0, x_f0) = if single { analytic::forced_response_at(&loop_model, &rolling, 0.0) } else { (0.0, 0.0) };
     let start = (rad(s.gyro.initial_tilt_deg) - beta_f0, -x_f0);
     let bias = analytic::bias_response(&loop_model, b, start, v_north, window, s.correction.mode);
-    let (_, x_f1) = analytic::forced_response_at(&loop_model, &rolling, s.sim.duration_s);
+    let (_, x_f1) = if single { analytic::forced_response_at(&loop_model, &rolling, s.sim.duration_s) } else { (0.0, 0.0) };
     let v_forced = crate::theory::gains::velocity_from_integral_m_s(loop_model.kappa_per_s2, x_f1);
     let corrected = loop_model.eps_per_s > 0.0 || loop_model.kappa_per_s2 > 0.0;
-    let (ge_mean, ge_amp) = analytic::gimbal_error_exact_rad(&rolling);
-    let (ge_mean_s, ge_amp_s) = analytic::gimbal_error_small_angle_rad(&rolling);
+    let (ge_mean, ge_amp) = if single { analytic::gimbal_error_exact_rad(&rolling) } else { (f64::NAN, f64::NAN) };
+    let (ge_mean_s, ge_amp_s) = if single {
+        analytic::gimbal_error_small_angle_rad(&rolling)
+    } else {
+        (parts.iter().map(|r| analytic::gimbal_error_small_angle_rad(r).0).sum(), f64::NAN)
+    };
     AnalyticSummary {
         drift_deg_per_h: deg_per_h(analytic::scenario_drift_rad_s(s, &loop_model)),
         earth_rate_drift_deg_per_h: deg_per_h(analytic::scenario_earth_rate_rad_s(s)),
-        tilt_amplitude_deg: deg(analytic::tilt_amplitude_rad(&loop_model, &rolling)),
+        tilt_amplitude_deg: deg(analytic::superposed_tilt_amplitude_rad(&loop_model, &parts)),
         drift_with_sensor_lag_deg_per_h: (s.sensor.kind == SensorKind::Pendulum)
             .then(|| deg_per_h(analytic::scenario_drift_rad_s(s, &loop_model.with_sensor(s.sensor.kind, pendulum)))),
         tilt_amplitude_with_sensor_lag_deg: (s.sensor.kind == SensorKind::Pendulum)
@@ -438,7 +447,7 @@ pub fn estimate(rig: &Rig) -> Option<Estimates> {
     let s = &rig.samples;
     let end_s = rig.steps as f64 * rig.dt_s;
     let integral = rig.scenario.correction.mode.has_integrator();
-    drift::estimate_run(&s.t_s, &s.alpha_rad, &s.beta_rad, rig.scenario.sim.settle_s, end_s, rig.motion.period_s(), integral)
+    drift::estimate_run(&s.t_s, &s.alpha_rad, &s.beta_rad, rig.scenario.sim.settle_s, end_s, &rig.motion.frequencies_rad_s(), rig.motion.is_recorded(), integral)
 }
 
 /// Stage 4, summarise: the run's summary (wall time and recording path filled in by [`write`]).
@@ -603,7 +612,9 @@ fn observe(
     sensor: &Sensor,
     controller: &Controller,
 ) -> Observation {
-    let mut o = observer.observe(plant, r_level, motion.heading_rad);
+    // The heading at this instant (a recorded heading changes; otherwise constant).
+    let heading = motion.heading_at(plant.time_s()).0;
+    let mut o = observer.observe(plant, r_level, heading);
     let f = sensor.specific_force_world(deck, gravity);
     o.specific_force_world = [f.x, f.y, f.z];
     o.ideal_rad = crate::physics::sensor::tilt_above_normal_plane(&sensor.spin_axis_world(plant), &f);

@@ -7,7 +7,9 @@
 
 use crate::config::scenario::Scenario;
 use crate::base::units::{EARTH_RADIUS_M, EARTH_RATE_RAD_S, G_M_S2, rad};
+use crate::config::motion_file::{RecordedMotion, Spline};
 use nalgebra::{Matrix3, Rotation3, Vector3};
+use std::sync::Arc;
 
 /// Number of driven deck joints.
 pub const N_DECK: usize = 6;
@@ -46,6 +48,160 @@ impl Harmonic {
     }
 }
 
+/// One deck coordinate (pitch, roll, heave or heading) against time: a sum of harmonics plus,
+/// for a recorded motion, a spline through the recorded samples.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Signal {
+    pub harmonics: Vec<Harmonic>,
+    pub recorded: Option<Recorded>,
+}
+
+/// A column of a recorded motion, scaled to rig units (rad, m).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Recorded {
+    pub data: Arc<RecordedMotion>,
+    pub column: Column,
+    pub scale: f64,
+}
+
+/// Which column of a recorded motion.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Column {
+    Pitch,
+    Roll,
+    Heave,
+    Heading,
+}
+
+impl Recorded {
+    /// The column's spline, when the file has the column.
+    fn spline(&self) -> Option<&Spline> {
+        match self.column {
+            Column::Pitch => Some(&self.data.pitch_deg),
+            Column::Roll => Some(&self.data.roll_deg),
+            Column::Heave => self.data.heave_m.as_ref(),
+            Column::Heading => self.data.heading_deg.as_ref(),
+        }
+    }
+}
+
+impl Signal {
+    /// (value, first derivative, second derivative) at `t`: the sum over the harmonics and
+    /// the recorded spline's value and derivatives.
+    #[inline]
+    pub fn eval(&self, t: f64) -> (f64, f64, f64) {
+        let mut out = (0.0, 0.0, 0.0);
+        for h in &self.harmonics {
+            let (x, v, a) = h.eval(t);
+            out = (out.0 + x, out.1 + v, out.2 + a);
+        }
+        if let Some(r) = &self.recorded
+            && let Some(sp) = r.spline()
+        {
+            let (x, v, a) = sp.eval(t);
+            out = (out.0 + r.scale * x, out.1 + r.scale * v, out.2 + r.scale * a);
+        }
+        out
+    }
+
+    /// Whether it moves at all.
+    pub fn is_still(&self) -> bool {
+        self.harmonics.iter().all(|h| h.amplitude == 0.0 || h.freq_rad_s == 0.0)
+            && self.recorded.as_ref().is_none_or(|r| r.spline().is_none())
+    }
+
+    fn recorded_column(data: &Option<Arc<RecordedMotion>>, column: Column, scale: f64) -> Option<Recorded> {
+        data.as_ref().map(|d| Recorded { data: d.clone(), column, scale })
+    }
+}
+
+/// Pitch, roll and heave made of harmonics at the same frequencies, evaluated together: one
+/// `sin_cos(ωt)` per frequency serves the three, each harmonic `a·sin(ωt + p)` kept as
+/// `a cos p·sin ωt + a sin p·cos ωt` (the same numbers as [`Signal::eval`] to rounding).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Bank {
+    freqs: Vec<f64>,
+    /// When the frequencies are (i₀ + k)·Δω (a realised spectrum): (Δω, i₀); the phasors
+    /// e^{iω_k t} then follow from two `sin_cos` by repeated multiplication (64 products of
+    /// unit complex numbers add ~1e-14 to them).
+    grid: Option<(f64, usize)>,
+    /// Per frequency, per coordinate (pitch, roll, heave): (a cos p, a sin p).
+    coef: Vec<[(f64, f64); 3]>,
+}
+
+impl Bank {
+    /// From three signals with the same frequencies in the same order; `None` otherwise (or
+    /// for a recorded motion).
+    fn new(sigs: [&Signal; 3]) -> Option<Bank> {
+        if sigs.iter().any(|s| s.recorded.is_some()) {
+            return None;
+        }
+        let n = sigs[0].harmonics.len();
+        if sigs.iter().any(|s| s.harmonics.len() != n) {
+            return None;
+        }
+        let freqs: Vec<f64> = sigs[0].harmonics.iter().map(|h| h.freq_rad_s).collect();
+        if sigs.iter().any(|s| s.harmonics.iter().zip(&freqs).any(|(h, &w)| h.freq_rad_s != w)) {
+            return None;
+        }
+        let coef = (0..n)
+            .map(|k| {
+                let c = |s: &Signal| {
+                    let h = &s.harmonics[k];
+                    let (sp, cp) = h.phase_rad.sin_cos();
+                    (h.amplitude * cp, h.amplitude * sp)
+                };
+                [c(sigs[0]), c(sigs[1]), c(sigs[2])]
+            })
+            .collect();
+        let grid = (n >= 3).then(|| {
+            let dw = freqs[1] - freqs[0];
+            let i0 = (freqs[0] / dw).round();
+            let on_grid = dw > 0.0
+                && i0 >= 1.0
+                && freqs.iter().enumerate().all(|(k, &w)| (w - (i0 + k as f64) * dw).abs() <= 1e-12 * w);
+            on_grid.then_some((dw, i0 as usize))
+        });
+        Some(Bank { freqs, coef, grid: grid.flatten() })
+    }
+
+    /// Whether the frequencies lie on a grid (i₀ + k)·Δω.
+    pub fn on_grid(&self) -> bool {
+        self.grid.is_some()
+    }
+
+    /// (value, rate, acceleration) of pitch, roll and heave at `t`.
+    #[inline]
+    fn eval(&self, t: f64) -> [(f64, f64, f64); 3] {
+        let mut out = [(0.0, 0.0, 0.0); 3];
+        let (mut zs, mut zc, step) = match self.grid {
+            Some((dw, i0)) => {
+                let (s0, c0) = (i0 as f64 * dw * t).sin_cos();
+                (s0, c0, Some((dw * t).sin_cos()))
+            }
+            None => (0.0, 0.0, None),
+        };
+        for (w, c) in self.freqs.iter().zip(&self.coef) {
+            let (s, co) = match step {
+                Some((ss, sc)) => {
+                    let here = (zs, zc);
+                    (zs, zc) = (zs * sc + zc * ss, zc * sc - zs * ss);
+                    here
+                }
+                None => (w * t).sin_cos(),
+            };
+            for j in 0..3 {
+                let (a, b) = c[j];
+                let x = a * s + b * co;
+                out[j].0 += x;
+                out[j].1 += w * (a * co - b * s);
+                out[j].2 -= w * w * x;
+            }
+        }
+        out
+    }
+}
+
 /// Speed along the heading: initial speed plus piecewise-constant accelerations.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct SpeedProfile {
@@ -76,10 +232,16 @@ impl SpeedProfile {
 /// The deck motion law of a scenario.
 #[derive(Debug, Clone, PartialEq)]
 pub struct DeckMotion {
-    pub pitch: Harmonic,
-    pub roll: Harmonic,
-    pub heave: Harmonic,
+    pub pitch: Signal,
+    pub roll: Signal,
+    pub heave: Signal,
+    /// Heading ψ (rad), constant; with a recorded heading, its value at t = 0.
     pub heading_rad: f64,
+    /// A recorded heading (rad) against time; `None`: ψ = `heading_rad` throughout.
+    pub heading: Option<Signal>,
+    /// Pitch, roll and heave evaluated together when they share frequencies (built from the
+    /// three signals; the per-step path).
+    pub bank: Option<Bank>,
     pub speed: SpeedProfile,
     /// The curved, rotating Earth; `None` when the vehicle never moves and the Earth does not
     /// rotate (the level frame is then the inertial world for all t).
@@ -91,12 +253,29 @@ pub struct DeckMotion {
 impl DeckMotion {
     pub fn from_scenario(s: &Scenario) -> DeckMotion {
         let m = &s.motion;
-        let sigma = m.frequency_rad_s;
+        let parts = m.components();
+        let signal = |f: &dyn Fn(&crate::config::scenario::MotionHarmonic) -> (f64, f64), column: Column, scale: f64| Signal {
+            harmonics: parts
+                .iter()
+                .map(|h| {
+                    let (amplitude, phase_rad) = f(h);
+                    Harmonic { amplitude, freq_rad_s: h.frequency_rad_s, phase_rad }
+                })
+                .collect(),
+            recorded: Signal::recorded_column(&m.recorded, column, scale),
+        };
+        let heading = m
+            .recorded
+            .as_ref()
+            .filter(|r| r.heading_deg.is_some())
+            .map(|_| Signal { harmonics: Vec::new(), recorded: Signal::recorded_column(&m.recorded, Column::Heading, rad(1.0)) });
         DeckMotion {
-            pitch: Harmonic { amplitude: rad(m.pitch_amplitude_deg), freq_rad_s: sigma, phase_rad: 0.0 },
-            roll: Harmonic { amplitude: rad(m.roll_amplitude_deg), freq_rad_s: sigma, phase_rad: rad(m.roll_phase_deg) },
-            heave: Harmonic { amplitude: m.heave_amplitude_m, freq_rad_s: sigma, phase_rad: rad(m.heave_phase_deg) },
-            heading_rad: rad(m.heading_deg),
+            pitch: signal(&|h| (rad(h.pitch_amplitude_deg), rad(h.pitch_phase_deg)), Column::Pitch, rad(1.0)),
+            roll: signal(&|h| (rad(h.roll_amplitude_deg), rad(h.roll_phase_deg)), Column::Roll, rad(1.0)),
+            heave: signal(&|h| (h.heave_amplitude_m, rad(h.heave_phase_deg)), Column::Heave, 1.0),
+            heading_rad: heading.as_ref().map_or(rad(m.heading_deg), |h| h.eval(0.0).0),
+            heading,
+            bank: None,
             speed: SpeedProfile {
                 initial_speed_m_s: s.vehicle.speed_m_s,
                 segments: s.vehicle.profile.iter().map(|g| (g.t_s, g.accel_m_s2)).collect(),
@@ -105,6 +284,24 @@ impl DeckMotion {
             earth: None,
         }
         .with_earth(s)
+        .with_bank()
+    }
+
+    fn with_bank(mut self) -> DeckMotion {
+        // One harmonic keeps the plain path (bit for bit as before); several share trig.
+        if self.pitch.harmonics.len() > 1 {
+            self.bank = Bank::new([&self.pitch, &self.roll, &self.heave]);
+        }
+        self
+    }
+
+    /// (value, rate, acceleration) of pitch, roll and heave at `t`.
+    #[inline]
+    pub fn coordinates(&self, t: f64) -> [(f64, f64, f64); 3] {
+        match &self.bank {
+            Some(b) => b.eval(t),
+            None => [self.pitch.eval(t), self.roll.eval(t), self.heave.eval(t)],
+        }
     }
 
     fn with_earth(mut self, s: &Scenario) -> DeckMotion {
@@ -121,11 +318,59 @@ impl DeckMotion {
         self
     }
 
-    /// Rolling period 2π/σ (s), or `None` for a still deck.
+    /// The motion sampled at `rate_hz` from 0 to at least `duration_s` as the CSV that
+    /// `motion.file` reads: `t_s,pitch_deg,roll_deg,heave_m` (and `heading_deg` when the
+    /// heading is recorded), numbers in shortest round-trip form.
+    /// `comment` (if any) goes first, as a `#` line.
+    pub fn csv(&self, duration_s: f64, rate_hz: f64, comment: Option<&str>) -> String {
+        let n = (duration_s * rate_hz).ceil() as usize;
+        let with_heading = self.heading.is_some();
+        let mut out = comment.map(|c| format!("# {c}\n")).unwrap_or_default();
+        out += if with_heading { "t_s,pitch_deg,roll_deg,heave_m,heading_deg\n" } else { "t_s,pitch_deg,roll_deg,heave_m\n" };
+        for i in 0..=n {
+            let t = i as f64 / rate_hz;
+            let d = crate::base::units::deg;
+            out += &format!("{t},{},{},{}", d(self.pitch.eval(t).0), d(self.roll.eval(t).0), self.heave.eval(t).0);
+            if with_heading {
+                out += &format!(",{}", d(self.heading_at(t).0));
+            }
+            out.push('\n');
+        }
+        out
+    }
+
+    /// Whether the motion comes from a recorded file (its frequencies are then unknown).
+    pub fn is_recorded(&self) -> bool {
+        self.pitch.recorded.is_some()
+    }
+
+    /// Heading ψ, ψ̇, ψ̈ at `t` (rad, rad/s, rad/s²).
+    #[inline]
+    pub fn heading_at(&self, t: f64) -> (f64, f64, f64) {
+        match &self.heading {
+            None => (self.heading_rad, 0.0, 0.0),
+            Some(h) => h.eval(t),
+        }
+    }
+
+    /// The distinct frequencies of the deck's motion (rad/s), in the order first given; empty
+    /// for a still deck. One harmonic: `[σ]`.
+    pub fn frequencies_rad_s(&self) -> Vec<f64> {
+        let mut out: Vec<f64> = Vec::new();
+        for sig in [&self.pitch, &self.roll, &self.heave] {
+            for h in &sig.harmonics {
+                if h.amplitude > 0.0 && h.freq_rad_s > 0.0 && !out.iter().any(|&w| same_frequency(w, h.freq_rad_s)) {
+                    out.push(h.freq_rad_s);
+                }
+            }
+        }
+        out
+    }
+
+    /// The period over which the whole motion repeats (s): 2π/σ for one harmonic, the
+    /// common period of several ([`common_period_s`]); `None` for a still deck.
     pub fn period_s(&self) -> Option<f64> {
-        let w = self.pitch.freq_rad_s;
-        (w > 0.0 && (self.pitch.amplitude > 0.0 || self.roll.amplitude > 0.0 || self.heave.amplitude > 0.0))
-            .then(|| 2.0 * std::f64::consts::PI / w)
+        common_period_s(&self.frequencies_rad_s())
     }
 
     /// True North speed of the rolling centre over the ground at `t` (m/s).
@@ -151,7 +396,7 @@ impl DeckMotion {
 
     /// Attitude of the deck relative to the level frame, `Rz(−ψ)·Rx(θ)·Ry(φ)`, at `t`.
     pub fn relative_attitude(&self, t: f64) -> Rotation3<f64> {
-        deck_rotation(self.heading_rad, self.pitch.eval(t).0, self.roll.eval(t).0)
+        deck_rotation(self.heading_at(t).0, self.pitch.eval(t).0, self.roll.eval(t).0)
     }
 
     /// The level frame at `t`: identity on a still, flat world.
@@ -192,7 +437,7 @@ impl DeckMotion {
     /// the world, ω and ω̇ the deck's angular velocity and acceleration in closed form.
     fn joints_earth(&self, level: &Level, t: f64) -> DeckState {
         let mut s = DeckState::default();
-        let (z, zd, zdd) = self.heave.eval(t);
+        let [(th, thd, thdd), (ph, phd, phdd), (z, zd, zdd)] = self.coordinates(t);
         let up = level.r_level * Vector3::z();
         let p = level.position_m + up * z;
         let v = level.velocity_m_s + up * zd + level.up_rate * z;
@@ -203,10 +448,9 @@ impl DeckMotion {
             s.qd[EAST + k] = v[k];
             s.qdd[EAST + k] = a[k];
         }
-        let (th, thd, thdd) = self.pitch.eval(t);
-        let (ph, phd, phdd) = self.roll.eval(t);
-        let q_rel = [self.heading_rad, th, ph];
-        let (w_rel, wd_rel) = chain_rates(&q_rel, &[0.0, thd, phd], &[0.0, thdd, phdd]);
+        let (psi, psid, psidd) = self.heading_at(t);
+        let q_rel = [psi, th, ph];
+        let (w_rel, wd_rel) = chain_rates(&q_rel, &[psid, thd, phd], &[psidd, thdd, phdd]);
         let r_rel = deck_rotation(q_rel[0], q_rel[1], q_rel[2]);
         let r = level.r_level * r_rel;
         let w_rel_w = level.r_level * w_rel;
@@ -227,9 +471,7 @@ impl DeckMotion {
 
     fn joints_flat(&self, t: f64) -> DeckState {
         let mut s = DeckState::default();
-        let (th, thd, thdd) = self.pitch.eval(t);
-        let (ph, phd, phdd) = self.roll.eval(t);
-        let (z, zd, zdd) = self.heave.eval(t);
+        let [(th, thd, thdd), (ph, phd, phdd), (z, zd, zdd)] = self.coordinates(t);
         // Track along the heading (flat-Earth translation of the rolling centre).
         let (d, v, a) = self.speed.eval(t);
         let (se, ce) = self.heading_rad.sin_cos();
@@ -242,7 +484,10 @@ impl DeckMotion {
         s.q[UP] = z;
         s.qd[UP] = zd;
         s.qdd[UP] = zdd;
-        s.q[YAW] = self.heading_rad;
+        let (psi, psid, psidd) = self.heading_at(t);
+        s.q[YAW] = psi;
+        s.qd[YAW] = psid;
+        s.qdd[YAW] = psidd;
         s.q[PITCH] = th;
         s.qd[PITCH] = thd;
         s.qdd[PITCH] = thdd;
@@ -251,6 +496,39 @@ impl DeckMotion {
         s.qdd[ROLL] = phdd;
         s
     }
+}
+
+/// Frequencies equal to 1e-9 relative: one component of the motion.
+pub fn same_frequency(a: f64, b: f64) -> bool {
+    (a - b).abs() <= 1e-9 * a.abs().max(b.abs())
+}
+
+/// Largest multiple of the slowest period searched for a common period.
+pub const MAX_PERIOD_MULTIPLE: u32 = 1024;
+
+/// The shortest T = m·2π/ω_min (m ≤ [`MAX_PERIOD_MULTIPLE`]) over which every frequency
+/// completes a whole number of cycles (to 1e-6 of a cycle), so that every product of two
+/// components (at ω_i ± ω_j) also averages out over T. Frequencies without such a common
+/// period (incommensurate, or a ratio with a denominator above the bound) give the slowest
+/// period 2π/ω_min: the drift fit then relies on the fitted harmonics to keep the others
+/// from leaking into the slope (see `drift::fit_frequencies`). `None` when empty.
+pub fn common_period_s(freqs_rad_s: &[f64]) -> Option<f64> {
+    let w_min = freqs_rad_s.iter().copied().fold(f64::INFINITY, f64::min);
+    if !(w_min.is_finite() && w_min > 0.0) {
+        return None;
+    }
+    let base = 2.0 * std::f64::consts::PI / w_min;
+    for m in 1..=MAX_PERIOD_MULTIPLE {
+        let t = base * m as f64;
+        let whole = freqs_rad_s.iter().all(|&w| {
+            let cycles = w * t / (2.0 * std::f64::consts::PI);
+            (cycles - cycles.round()).abs() < 1e-6
+        });
+        if whole {
+            return Some(t);
+        }
+    }
+    Some(base)
 }
 
 /// Deck attitude `Rz(−ψ)·Rx(θ)·Ry(φ)` from the three hinge angles of the chain.

@@ -2,7 +2,8 @@
 //! positions (checked against 5-point finite differences), on the flat world and on the
 //! curved, rotating Earth.
 
-use super::{DeckMotion, N_DECK};
+use super::{DeckMotion, Harmonic, N_DECK, Signal, common_period_s};
+use std::f64::consts::PI;
 use crate::config::scenario::Scenario;
 
 /// A shipped scenario with overrides.
@@ -88,6 +89,53 @@ fn earth_path_reduces_to_flat_path() {
             assert!((a.q[k] - b.q[k]).abs() < 1e-12, "q[{k}]");
             assert!((a.qd[k] - b.qd[k]).abs() < 1e-12, "qd[{k}]");
             assert!((a.qdd[k] - b.qdd[k]).abs() < 1e-12, "qdd[{k}]");
+        }
+    }
+}
+
+#[test]
+fn common_period_of_commensurate_and_incommensurate_frequencies() {
+    assert_eq!(common_period_s(&[]), None);
+    assert_eq!(common_period_s(&[1.0]), Some(2.0 * PI));
+    // 1 and 0.5 rad/s: 4π; 1 and 0.6 (5:3): 10π; 0.3, 0.5, 0.7: 20π.
+    for (f, want) in [(vec![1.0, 0.5], 4.0 * PI), (vec![0.6, 1.0], 10.0 * PI), (vec![0.3, 0.5, 0.7], 20.0 * PI)] {
+        let t = common_period_s(&f).unwrap();
+        assert!((t - want).abs() < 1e-12 * want, "{f:?}: {t}");
+    }
+    // 1 and √2: no common period within 1024 slow periods; the slowest period is used.
+    let t = common_period_s(&[1.0, 2f64.sqrt()]).unwrap();
+    assert!((t - 2.0 * PI).abs() < 1e-12);
+}
+
+#[test]
+fn signal_sums_its_harmonics() {
+    let a = Harmonic { amplitude: 0.1, freq_rad_s: 1.0, phase_rad: 0.3 };
+    let b = Harmonic { amplitude: 0.05, freq_rad_s: 0.5, phase_rad: -1.0 };
+    let s = Signal { harmonics: vec![a, b], recorded: None };
+    for t in [0.0, 1.7, 33.0] {
+        let (x, v, acc) = s.eval(t);
+        let (xa, va, aa) = a.eval(t);
+        let (xb, vb, ab) = b.eval(t);
+        assert_eq!((x, v, acc), (xa + xb, va + vb, aa + ab));
+    }
+    assert!(Signal::default().is_still());
+}
+
+/// The shared-trig path (phasors by recurrence on the spectrum's grid) gives the per-signal
+/// sums to 1e-12 of their scale (measured ~1e-14), for a realised sea.
+#[test]
+fn bank_matches_the_signals() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/sea-state-moderate.toml");
+    let s = Scenario::load(&path, &[]).unwrap();
+    let m = DeckMotion::from_scenario(&s);
+    assert!(m.bank.as_ref().is_some_and(|b| b.on_grid()));
+    for t in [0.0, 0.77, 123.4, 555.5] {
+        let b = m.coordinates(t);
+        for (k, sig) in [&m.pitch, &m.roll, &m.heave].into_iter().enumerate() {
+            let (x, v, a) = sig.eval(t);
+            let scale = 1.0 + x.abs() + v.abs() + a.abs();
+            let e = (b[k].0 - x).abs().max((b[k].1 - v).abs()).max((b[k].2 - a).abs()) / scale;
+            assert!(e < 1e-12, "{k} at {t}: {e:e}");
         }
     }
 }

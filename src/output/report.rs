@@ -217,8 +217,8 @@ impl Summary {
             s += &row("Schuler tilt ampl. (deg)", self.schuler_tilt_amplitude_deg, self.analytic.schuler_tilt_amplitude_deg);
         }
         if self.gimbal_error_amplitude_deg.is_some_and(|g| g > 0.0) {
-            s += &row("gimbal error mean (deg)", self.gimbal_error_mean_deg, Some(self.analytic.gimbal_error_mean_deg));
-            s += &row("gimbal error ampl. (deg)", self.gimbal_error_amplitude_deg, Some(self.analytic.gimbal_error_amplitude_deg));
+            s += &row("gimbal error mean (deg)", self.gimbal_error_mean_deg, Some(self.analytic.gimbal_error_mean_deg).filter(|v| v.is_finite()));
+            s += &row("gimbal error ampl. (deg)", self.gimbal_error_amplitude_deg, Some(self.analytic.gimbal_error_amplitude_deg).filter(|v| v.is_finite()));
         }
         if let Some(v) = self.velocity_estimate_m_s {
             s += &row("velocity V̂_N (m/s)", Some(v), self.analytic.velocity_estimate_m_s);

@@ -101,6 +101,7 @@ impl LoopModel {
 }
 
 impl Rolling {
+    /// The single-harmonic keys of a scenario (see [`Rolling::components`] for any motion).
     pub fn from_scenario(s: &Scenario) -> Rolling {
         let m = &s.motion;
         Rolling {
@@ -111,6 +112,43 @@ impl Rolling {
             roll_phase_rad: rad(m.roll_phase_deg),
             heading_rad: rad(m.heading_deg),
         }
+    }
+
+    /// The motion of a scenario as one [`Rolling`] per distinct frequency, for superposition.
+    /// Harmonics at the same frequency are one sinusoid: their pitch and roll phasors
+    /// `θ_m e^{i p_θ}`, `φ_m e^{i p_φ}` are added first; the roll phase of the sum is taken
+    /// relative to its pitch (a time shift changes no constant part). A component without
+    /// pitch keeps its roll phase relative to t = 0 (its drift is zero anyway).
+    pub fn components(s: &Scenario) -> Vec<Rolling> {
+        if let Some(rec) = &s.motion.recorded {
+            return recorded_components(s, rec);
+        }
+        if s.motion.harmonics.is_empty() && s.motion.spectrum.is_none() {
+            return vec![Rolling::from_scenario(s)];
+        }
+        let mut groups: Vec<(f64, Complex<f64>, Complex<f64>)> = Vec::new();
+        for h in s.motion.components() {
+            let pitch = Complex::from_polar(rad(h.pitch_amplitude_deg), rad(h.pitch_phase_deg));
+            let roll = Complex::from_polar(rad(h.roll_amplitude_deg), rad(h.roll_phase_deg));
+            match groups.iter_mut().find(|g| crate::motion::same_frequency(g.0, h.frequency_rad_s)) {
+                Some(g) => {
+                    g.1 += pitch;
+                    g.2 += roll;
+                }
+                None => groups.push((h.frequency_rad_s, pitch, roll)),
+            }
+        }
+        groups
+            .into_iter()
+            .map(|(w, pitch, roll)| Rolling {
+                offset_m: s.motion.offset_m,
+                pitch_amp_rad: pitch.norm(),
+                roll_amp_rad: roll.norm(),
+                freq_rad_s: w,
+                roll_phase_rad: roll.arg() - if pitch.norm() > 0.0 { pitch.arg() } else { 0.0 },
+                heading_rad: rad(s.motion.heading_deg),
+            })
+            .collect()
     }
 
     /// θ̂ = θ_m: complex amplitude of the pitch (rad).
@@ -164,6 +202,124 @@ fn responses(m: &LoopModel, r: &Rolling) -> Option<(Complex<f64>, Complex<f64>)>
 /// with several harmonics sum it over them.
 pub fn drift_rad_s(m: &LoopModel, r: &Rolling) -> f64 {
     responses(m, r).map_or(0.0, |(_, cs)| -0.5 * (cs * r.about_h_hat().conj()).re)
+}
+
+/// A recorded motion as one [`Rolling`] per bin of its spectrum over the estimation window
+/// [`sim.settle_s`, `sim.duration_s`]: pitch and roll resampled every
+/// [`RECORDED_SPECTRUM_DT_S`] (or the file's interval if finer), mean removed, Hann window,
+/// zero-padded FFT. Bin k gets the complex amplitudes `θ̂_k = c·X_k`, `φ̂_k = c·Y_k` with
+/// `c = 2/√(N·Σw²)`: by Parseval, `Σ_k ½·Re(θ̂_k φ̂_k*)` is then the window-weighted mean
+/// `Σw²θφ / Σw²` of the product, so the sum of the bins' closed forms is the drift the
+/// cross-spectrum of pitch and roll gives (each bin weighted by the loop's smooth response).
+fn recorded_components(s: &Scenario, rec: &crate::config::motion_file::RecordedMotion) -> Vec<Rolling> {
+    let (t0, t1) = (s.sim.settle_s, s.sim.duration_s);
+    let dt = RECORDED_SPECTRUM_DT_S.min(rec.median_dt_s);
+    let n = ((t1 - t0) / dt).floor() as usize + 1;
+    if n < 8 {
+        return Vec::new();
+    }
+    let sample = |sp: &crate::config::motion_file::Spline| -> Vec<f64> {
+        let v: Vec<f64> = (0..n).map(|i| rad(sp.eval(t0 + i as f64 * dt).0)).collect();
+        let mean = v.iter().sum::<f64>() / n as f64;
+        v.into_iter().map(|x| x - mean).collect()
+    };
+    let (pitch, roll) = (sample(&rec.pitch_deg), sample(&rec.roll_deg));
+    let w: Vec<f64> = (0..n).map(|i| 0.5 - 0.5 * (2.0 * std::f64::consts::PI * i as f64 / (n - 1) as f64).cos()).collect();
+    let len = n.next_power_of_two() * 2;
+    let windowed = |x: &[f64]| -> Vec<Complex<f64>> {
+        let mut z = vec![Complex::new(0.0, 0.0); len];
+        for i in 0..n {
+            z[i] = Complex::new(x[i] * w[i], 0.0);
+        }
+        fft(&mut z);
+        z
+    };
+    let (px, rx) = (windowed(&pitch), windowed(&roll));
+    let c = 2.0 / (len as f64 * w.iter().map(|x| x * x).sum::<f64>()).sqrt();
+    (1..len / 2)
+        .map(|k| {
+            let (p, r) = (px[k] * c, rx[k] * c);
+            Rolling {
+                offset_m: s.motion.offset_m,
+                pitch_amp_rad: p.norm(),
+                roll_amp_rad: r.norm(),
+                freq_rad_s: 2.0 * std::f64::consts::PI * k as f64 / (len as f64 * dt),
+                roll_phase_rad: r.arg() - p.arg(),
+                heading_rad: rad(s.motion.heading_deg),
+            }
+        })
+        .collect()
+}
+
+/// Resampling interval of a recorded motion's spectrum (s): Nyquist 31 rad/s, at least 20
+/// samples per period for deck motion up to 3 rad/s.
+pub const RECORDED_SPECTRUM_DT_S: f64 = 0.1;
+
+/// In-place radix-2 FFT, `X_k = Σ x_n e^{−2πikn/N}` (N a power of two).
+fn fft(z: &mut [Complex<f64>]) {
+    let n = z.len();
+    let mut j = 0;
+    for i in 1..n {
+        let mut bit = n >> 1;
+        while j & bit != 0 {
+            j ^= bit;
+            bit >>= 1;
+        }
+        j |= bit;
+        if i < j {
+            z.swap(i, j);
+        }
+    }
+    let mut size = 2;
+    while size <= n {
+        let step = Complex::from_polar(1.0, -2.0 * std::f64::consts::PI / size as f64);
+        for start in (0..n).step_by(size) {
+            let mut tw = Complex::new(1.0, 0.0);
+            for k in 0..size / 2 {
+                let a = z[start + k];
+                let b = z[start + k + size / 2] * tw;
+                z[start + k] = a + b;
+                z[start + k + size / 2] = a - b;
+                tw *= step;
+            }
+        }
+        size *= 2;
+    }
+}
+
+/// The directional gyro's indication on a banked deck (gimbal error, kinematics only): with H
+/// at azimuth α and elevation β, the deck at heading ψ rolled by φ (pitch 0), the outer gimbal
+/// turns about the deck normal to the projection of H on the deck plane (the inner axis,
+/// n × H, is that projection turned by 90° in the plane). In the deck's axes, forward f and
+/// starboard s = cos φ·s₀ − sin φ·Up, `H·f = cos β cos(ψ − α)` and
+/// `−H·s = cos φ cos β sin(ψ − α) + sin φ sin β`, so the indication relative to H is
+/// `ψ̂ − α = atan2(cos φ cos β sin(ψ − α) + sin φ sin β, cos β cos(ψ − α))`. Level H: the
+/// classic `tan(ψ̂ − α) = cos φ·tan(ψ − α)`, error ≈ −(φ²/4)·sin 2(ψ − α), zero on the cardinal
+/// headings relative to H and largest 45° between them; a tilt of H adds ≈ sin φ·β/cos(ψ − α).
+/// Returns `(ψ̂ − α) − (ψ − α)` wrapped to (−π, π] (rad).
+pub fn gimbal_heading_error_rad(heading_rad: f64, roll_rad: f64, h_azimuth_rad: f64, h_elevation_rad: f64) -> f64 {
+    let rel = heading_rad - h_azimuth_rad;
+    let (sb, cb) = h_elevation_rad.sin_cos();
+    let shown = (roll_rad.cos() * cb * rel.sin() + roll_rad.sin() * sb).atan2(cb * rel.cos());
+    let e = shown - rel;
+    (e + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI) - std::f64::consts::PI
+}
+
+/// Constant drift of a motion made of several frequencies (rad/s): the sum of each
+/// component's [`drift_rad_s`]. The loop is linear, so s and the torque are sums over the
+/// components; in `⟨C·s·φ⟩` a product of components at σ_i ≠ σ_j oscillates at σ_i ± σ_j and
+/// averages out over whole common periods, leaving each component's own constant part.
+pub fn superposed_drift_rad_s(m: &LoopModel, parts: &[Rolling]) -> f64 {
+    parts.iter().map(|r| drift_rad_s(m, r)).sum()
+}
+
+/// Tilt amplitude of several frequencies (rad): the root-sum-square `√Σ|β̂_k|²` of each
+/// component's [`tilt_amplitude_rad`] (one component: its amplitude).
+pub fn superposed_tilt_amplitude_rad(m: &LoopModel, parts: &[Rolling]) -> f64 {
+    match parts {
+        [one] => tilt_amplitude_rad(m, one),
+        _ => parts.iter().map(|r| tilt_amplitude_rad(m, r).powi(2)).sum::<f64>().sqrt(),
+    }
 }
 
 /// Upper bound of |[`drift_rad_s`]| over heading and phase for the harmonic's amplitudes:
@@ -309,10 +465,10 @@ pub fn scenario_tilt_coupling_rad_s(s: &Scenario) -> f64 {
 }
 
 /// The drift a scenario's instrument shows in the closed form (rad/s): the rolling term of
-/// the loop model `m`, the level frame's vertical rate it sees, and the steady tilt's coupling
-/// on an East–West course.
+/// the loop model `m` (summed over the motion's frequencies, [`superposed_drift_rad_s`]), the
+/// level frame's vertical rate it sees, and the steady tilt's coupling on an East–West course.
 pub fn scenario_drift_rad_s(s: &Scenario, m: &LoopModel) -> f64 {
-    drift_rad_s(m, &Rolling::from_scenario(s)) + scenario_earth_rate_seen_rad_s(s) + scenario_tilt_coupling_rad_s(s)
+    superposed_drift_rad_s(m, &Rolling::components(s)) + scenario_earth_rate_seen_rad_s(s) + scenario_tilt_coupling_rad_s(s)
 }
 
 /// Schuler period 2π·√(R/g) (s).
@@ -455,6 +611,52 @@ pub fn gimbal_error_small_angle_rad(r: &Rolling) -> (f64, f64) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn scenario(motion: &str) -> Scenario {
+        Scenario::from_toml(&format!("[motion]\n{motion}"), "test", &[]).unwrap()
+    }
+
+    /// Harmonics at one frequency are one sinusoid: pitch 2° + 1° in phase and roll 1° at 30°
+    /// + 1° at 30° are the single harmonic θ_m = 3°, φ_m = 2°, Δ = 30°; shifting both by the
+    /// same phase (a time shift) changes nothing.
+    #[test]
+    fn harmonics_at_one_frequency_add_as_phasors() {
+        let single = Rolling::from_scenario(&scenario(
+            "pitch_amplitude_deg = 3.0\nroll_amplitude_deg = 2.0\nroll_phase_deg = 30.0\nfrequency_rad_s = 0.8",
+        ));
+        let split = scenario(
+            "[[motion.harmonics]]\nfrequency_rad_s = 0.8\npitch_amplitude_deg = 2.0\nroll_amplitude_deg = 1.0\nroll_phase_deg = 30.0\n\
+             [[motion.harmonics]]\nfrequency_rad_s = 0.8\npitch_amplitude_deg = 1.0\nroll_amplitude_deg = 1.0\nroll_phase_deg = 30.0",
+        );
+        let shifted = scenario(
+            "[[motion.harmonics]]\nfrequency_rad_s = 0.8\npitch_amplitude_deg = 3.0\nroll_amplitude_deg = 2.0\npitch_phase_deg = 100.0\nroll_phase_deg = 130.0",
+        );
+        let m = LoopModel { eps_per_s: 0.1, kappa_per_s2: 0.0, sensor: None };
+        for s in [split, shifted] {
+            let parts = Rolling::components(&s);
+            assert_eq!(parts.len(), 1);
+            let r = parts[0];
+            assert!((r.pitch_amp_rad - single.pitch_amp_rad).abs() < 1e-15);
+            assert!((r.roll_amp_rad - single.roll_amp_rad).abs() < 1e-15);
+            assert!((r.roll_phase_rad - single.roll_phase_rad).abs() < 1e-14);
+            let (a, b) = (superposed_drift_rad_s(&m, &parts), drift_rad_s(&m, &single));
+            assert!((a - b).abs() < 1e-14 * b.abs(), "{a} {b}");
+        }
+    }
+
+    /// Distinct frequencies stay separate components, each with its own relative phase.
+    #[test]
+    fn distinct_frequencies_are_separate_components() {
+        let s = scenario(
+            "[[motion.harmonics]]\nfrequency_rad_s = 1.0\npitch_amplitude_deg = 2.0\nroll_amplitude_deg = 1.0\nroll_phase_deg = 30.0\n\
+             [[motion.harmonics]]\nfrequency_rad_s = 0.5\npitch_amplitude_deg = 4.0\nroll_amplitude_deg = 3.0\npitch_phase_deg = 40.0\nroll_phase_deg = 10.0",
+        );
+        let parts = Rolling::components(&s);
+        assert_eq!(parts.len(), 2);
+        assert!((parts[1].roll_phase_rad - rad(-30.0)).abs() < 1e-14);
+        assert!((parts[1].pitch_amp_rad - rad(4.0)).abs() < 1e-15);
+    }
+
     use crate::base::units::deg_per_h;
 
     fn rel(a: f64, b: f64) -> f64 {

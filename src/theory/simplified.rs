@@ -53,8 +53,9 @@ impl Model<'_> {
         let m = self.motion;
         let (th, thd, thdd) = m.pitch.eval(t);
         let (ph, phd, phdd) = m.roll.eval(t);
-        let q = [m.heading_rad, th, ph];
-        let (w, wd) = chain_rates(&q, &[0.0, thd, phd], &[0.0, thdd, phdd]);
+        let (psi, psid, psidd) = m.heading_at(t);
+        let q = [psi, th, ph];
+        let (w, wd) = chain_rates(&q, &[psid, thd, phd], &[psidd, thdd, phdd]);
         let r = deck_rotation(q[0], q[1], q[2]);
         let arm = r * Vector3::new(0.0, 0.0, m.offset_m);
         // a = ω̇ × r + ω × (ω × r) for the offset arm, plus the vehicle's acceleration.
@@ -84,8 +85,9 @@ pub fn run_with_tilt_rate(s: &Scenario, tilt_rate_rad_s: f64) -> SimplifiedOutpu
     let lm = LoopModel::from_scenario(s);
     let earth_vertical = crate::theory::analytic::scenario_earth_rate_seen_rad_s(s);
     let model = Model { motion: &motion, eps: lm.eps_per_s, kappa: lm.kappa_per_s2, earth_vertical_rad_s: earth_vertical, tilt_rate_rad_s };
-    let dt = match motion.period_s() {
-        Some(p) => DT_S.min(p / 100.0),
+    // The fastest component's period sets the step.
+    let dt = match motion.frequencies_rad_s().iter().copied().reduce(f64::max) {
+        Some(w) => DT_S.min(2.0 * std::f64::consts::PI / w / 100.0),
         None => DT_S,
     };
     let n = (s.sim.duration_s / dt).round() as u64;
@@ -111,7 +113,7 @@ pub fn run_with_tilt_rate(s: &Scenario, tilt_rate_rad_s: f64) -> SimplifiedOutpu
     }
     let end = n as f64 * dt;
     let integral = s.correction.mode.has_integrator();
-    let estimates = drift::estimate_run(&t_s, &alpha, &beta, s.sim.settle_s, end, motion.period_s(), integral);
+    let estimates = drift::estimate_run(&t_s, &alpha, &beta, s.sim.settle_s, end, &motion.frequencies_rad_s(), motion.is_recorded(), integral);
     SimplifiedOutput {
         t_s,
         alpha_rad: alpha,

@@ -44,11 +44,15 @@ pub struct Comparison {
 /// Closed-form values of a scenario (paper's model: ideal sensor).
 pub fn closed_form(s: &Scenario) -> ModelRow {
     let m = LoopModel::from_scenario(s);
-    let r = Rolling::from_scenario(s);
+    let parts = Rolling::components(s);
     ModelRow {
         drift_deg_per_h: Some(deg_per_h(analytic::scenario_drift_rad_s(s, &m))),
-        tilt_amplitude_deg: Some(deg(analytic::tilt_amplitude_rad(&m, &r))),
-        azimuth_swing_deg: Some(deg(analytic::azimuth_swing_rad(&m, &r))),
+        tilt_amplitude_deg: Some(deg(analytic::superposed_tilt_amplitude_rad(&m, &parts))),
+        // The peak-to-peak of a sum of oscillations has no closed form; one component only.
+        azimuth_swing_deg: match parts.as_slice() {
+            [one] => Some(deg(analytic::azimuth_swing_rad(&m, one))),
+            _ => None,
+        },
         // With the integrator aligned and Schuler-tuned, V̂_N follows the true North speed.
         velocity_estimate_m_s: s
             .correction
@@ -170,7 +174,8 @@ pub fn analytic_report(s: &Scenario) -> serde_json::Value {
     let r = Rolling::from_scenario(s);
     let row = closed_form(s);
     let (e, sg) = (m.eps_per_s, r.freq_rad_s);
-    let positional = s.correction.mode == Mode::Positional;
+    // γ₁ and A belong to the single-harmonic form of eq. (5).
+    let positional = s.correction.mode == Mode::Positional && s.motion.harmonics.is_empty() && s.motion.file.is_none() && s.motion.spectrum.is_none();
     serde_json::json!({
         "scenario": s.name,
         "mode": s.correction.mode.as_str(),
@@ -180,7 +185,7 @@ pub fn analytic_report(s: &Scenario) -> serde_json::Value {
         "gamma1_deg": (positional && sg > 0.0).then(|| deg(analytic::positional_phase_rad(e, &r))),
         "drift_amplitude_a_deg_per_h": (positional && sg > 0.0)
             .then(|| deg_per_h(analytic::positional_drift_amplitude_rad_s(e, &r))),
-        "positional_velocity_tilt_deg": (positional && e > 0.0).then(|| deg(
+        "positional_velocity_tilt_deg": (s.correction.mode == Mode::Positional && e > 0.0).then(|| deg(
             analytic::positional_velocity_tilt_rad(s.vehicle.speed_m_s * rad(s.motion.heading_deg).cos(), e))),
         "earth_rate_drift_deg_per_h": deg_per_h(analytic::scenario_earth_rate_rad_s(s)),
         "schuler_period_s": schuler_period_s(),
