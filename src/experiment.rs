@@ -12,12 +12,13 @@ use crate::base::error::RigError;
 use crate::base::units::{deg, deg_per_h, rad};
 use crate::config::scenario::{Scenario, SensorKind};
 use crate::estimate::drift::{self, Estimates};
-use crate::motion::{DeckMotion, N_DECK, YAW};
+use crate::motion::{DeckMotion, DeckState, N_DECK, YAW};
 use crate::output::files::write_atomic;
 use crate::output::progress::progress_bar;
 use crate::output::record::{Context, Live, Recorder};
 use crate::output::report::{AnalyticSummary, ModelSummary, Summary};
-use crate::physics::correction::Controller;
+use crate::physics::controller::DigitalController;
+use crate::physics::correction::{CorrectionLaw, LinearLaw};
 use crate::physics::messages;
 use crate::physics::observe::{Observation, Observer};
 use crate::physics::plant::Plant;
@@ -95,7 +96,7 @@ pub struct Rig<'a> {
     motion: DeckMotion,
     plant: Plant,
     sensor: Sensor,
-    controller: Controller,
+    controller: DigitalController,
     observer: Observer,
     recorder: Option<Recorder>,
     analytic: AnalyticSummary,
@@ -119,10 +120,18 @@ pub struct Rig<'a> {
     warnings: Vec<String>,
 }
 
-/// Runs one scenario: the pipeline of stages.
+/// Runs one scenario with its built-in correction law (`correction.mode`): the pipeline of stages.
 pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError> {
+    run_with_law(scenario, opts, None)
+}
+
+/// Runs one scenario with a correction law of the caller's (`None`: the built-in law of
+/// `correction.mode`), through the same pipeline: the digital layer, the recording, the
+/// estimates and the summary (whose `mode` is then the law's name; the closed forms stay those
+/// of `correction.mode`).
+pub fn run_with_law(scenario: &Scenario, opts: &RunOptions, law: Option<Box<dyn CorrectionLaw>>) -> Result<RunOutput, RigError> {
     let wall = Instant::now();
-    let mut rig = set_up(scenario, opts)?;
+    let mut rig = set_up_with_law(scenario, opts, law)?;
     advance(&mut rig, opts.progress)?;
     let est = estimate(&rig);
     let summary = summarise(&rig, est.as_ref());
@@ -132,11 +141,22 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError
 /// Stage 1, set up: the deck trajectory, the plant on it at t = 0, sensor, controller, the
 /// closed forms, the first observation and the recording's static context.
 pub fn set_up<'a>(scenario: &'a Scenario, opts: &RunOptions) -> Result<Rig<'a>, RigError> {
+    set_up_with_law(scenario, opts, None)
+}
+
+/// [`set_up`] with a caller's correction law (`None`: the built-in one).
+pub fn set_up_with_law<'a>(
+    scenario: &'a Scenario,
+    opts: &RunOptions,
+    law: Option<Box<dyn CorrectionLaw>>,
+) -> Result<Rig<'a>, RigError> {
     messages::take(); // a fresh list: nothing left over from an earlier run on this thread
     let motion = DeckMotion::from_scenario(scenario);
     let mut plant = Plant::new(scenario)?;
     let sensor = Sensor::new(scenario.sensor.kind, &plant);
-    let mut controller = Controller::new(&scenario.correction, plant.gyro.h_n_m_s);
+    let h = plant.gyro.h_n_m_s;
+    let law = law.unwrap_or_else(|| Box::new(LinearLaw::new(&scenario.correction, h)));
+    let mut controller = DigitalController::new(law, scenario, h);
     let analytic = analytic_summary(scenario, (plant.gyro.pendulum_freq_rad_s, plant.gyro.pendulum_damping_ratio));
 
     let dt = plant.timestep_s;
@@ -201,8 +221,9 @@ pub fn advance(rig: &mut Rig, progress: bool) -> Result<(), RigError> {
     let bar_every = ((1.0 / dt).round() as u64).max(1);
     for i in 0..rig.n_steps {
         let t = i as f64 * dt;
-        control(rig, dt);
-        drive(rig, t, dt);
+        let (mid, gravity) = rig.motion.joints_and_gravity(t + 0.5 * dt);
+        control(rig, t, dt, &mid);
+        drive(rig, &mid, &gravity, dt);
         rig.plant.step();
         rig.steps += 1;
         if let Some(b) = &bar
@@ -221,22 +242,22 @@ pub fn advance(rig: &mut Rig, progress: bool) -> Result<(), RigError> {
     Ok(())
 }
 
-/// Per step: the sensor reading → the correction law → torques on the gimbal axes.
+/// Per step: the sensor reading → the digital layer and the correction law → torques on the
+/// gimbal axes (the law sees the deck's state at mid-step).
 #[inline]
-fn control(rig: &mut Rig, dt: f64) {
+fn control(rig: &mut Rig, t: f64, dt: f64, mid: &DeckState) {
     let s = rig.sensor.read(&rig.plant);
-    let torque = rig.controller.update(s, dt);
-    rig.plant.set_torques(torque, rig.latitude_torque_n_m);
+    let torques = rig.controller.update(t, dt, s, mid);
+    rig.plant.set_torques(torques.outer_n_m, torques.inner_n_m + rig.latitude_torque_n_m);
 }
 
 /// Per step: deck drive and gravity from the trajectory at mid-step (held over the RK4 step).
 #[inline]
-fn drive(rig: &mut Rig, t: f64, dt: f64) {
-    let (mid, gravity) = rig.motion.joints_and_gravity(t + 0.5 * dt);
+fn drive(rig: &mut Rig, mid: &DeckState, gravity: &nalgebra::Vector3<f64>, dt: f64) {
     if rig.motion.earth.is_some() {
-        rig.plant.set_gravity(&gravity);
+        rig.plant.set_gravity(gravity);
     }
-    rig.plant.drive_deck(&mid, 0.5 * dt);
+    rig.plant.drive_deck(mid, 0.5 * dt);
 }
 
 /// At the observation rate: health check, observation, deck tracking, the sample kept and
@@ -302,7 +323,7 @@ pub fn summarise(rig: &Rig, est: Option<&Estimates>) -> Summary {
     };
     Summary {
         scenario: scenario.name.clone(),
-        mode: scenario.correction.mode.as_str().into(),
+        mode: rig.controller.law().name().into(),
         sensor: format!("{:?}", scenario.sensor.kind).to_lowercase(),
         sim_time_s: sim_time,
         steps: rig.steps,
@@ -317,8 +338,8 @@ pub fn summarise(rig: &Rig, est: Option<&Estimates>) -> Summary {
         drift_without_compensation_deg_per_h: est.map(|e| {
             deg_per_h(e.drift_rad_s + if compensated { rig.earth_vertical_rate_rad_s } else { 0.0 })
         }),
-        velocity_error_m_s: rig.controller.velocity_estimate_m_s().map(|v| v - rig.motion.north_speed_m_s(sim_time)),
-        velocity_estimate_m_s: rig.controller.velocity_estimate_m_s(),
+        velocity_error_m_s: rig.controller.law().velocity_estimate_m_s().map(|v| v - rig.motion.north_speed_m_s(sim_time)),
+        velocity_estimate_m_s: rig.controller.law().velocity_estimate_m_s(),
         true_speed_m_s: rig.motion.north_speed_m_s(sim_time),
         deck_tracking_error_rad: rig.track_rad,
         deck_tracking_error_m: rig.track_m,
@@ -401,15 +422,16 @@ fn observe(
     r_level: &Rotation3<f64>,
     heading: f64,
     sensor: &Sensor,
-    controller: &Controller,
+    controller: &DigitalController,
 ) -> Observation {
     let mut o = observer.observe(plant, r_level, heading);
     let (ideal, _) = sensor.read_both(plant);
     o.ideal_rad = ideal;
-    o.sensor_rad = sensor.read(plant);
-    o.torque_n_m = controller.torque_n_m;
-    o.integral_rad_s = controller.integral_rad_s;
-    o.velocity_estimate_m_s = controller.velocity_estimate_m_s().unwrap_or(f64::NAN);
+    // With bias, noise or resolution the law's input differs from the sensor: show the former.
+    o.sensor_rad = if controller.alters_reading() { controller.last_reading_rad } else { sensor.read(plant) };
+    o.torque_n_m = controller.held.outer_n_m;
+    o.integral_rad_s = controller.law().integral_rad_s().unwrap_or(0.0);
+    o.velocity_estimate_m_s = controller.law().velocity_estimate_m_s().unwrap_or(f64::NAN);
     o
 }
 

@@ -61,6 +61,11 @@ pub struct Correction {
     /// Latitude compensation: a constant torque −H·Ω_E·sin(latitude) on the inner axis, so H
     /// follows the level frame's turn about the vertical (the usual DG latitude nut).
     pub latitude_compensation: bool,
+    /// Sample rate of the digital controller (Hz): the reading is sampled and the torque held
+    /// (zero-order hold) between samples; absent: every step. At most 1/sim.timestep_s.
+    pub sample_hz: Option<f64>,
+    /// Limit on the magnitude of each commanded torque (N·m); absent: none.
+    pub max_torque_n_m: Option<f64>,
 }
 
 #[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Hash)]
@@ -121,6 +126,14 @@ impl IntegralGain {
 #[serde(deny_unknown_fields, default)]
 pub struct Sensor {
     pub kind: SensorKind,
+    /// Null offset b (deg): the sensor reads s − b, so the loop holds H at a tilt b; default 0.
+    pub bias_deg: f64,
+    /// White noise added to each sample, RMS (deg); default 0.
+    pub noise_deg_rms: f64,
+    /// Quantisation step of the reading (deg); default 0 (none).
+    pub resolution_deg: f64,
+    /// Seed of the noise generator: the same seed gives the same run; default 0.
+    pub seed: u64,
 }
 
 #[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq)]
@@ -193,6 +206,16 @@ pub struct Gyro {
     /// Initial elevation of H above the level plane (deg), e.g. to start a free Schuler
     /// oscillation; default 0.
     pub initial_tilt_deg: f64,
+    /// The rotor's centre of mass moved along the spin axis (towards +H) by this much (m):
+    /// a pendulous rotor; default 0.
+    pub rotor_offset_along_spin_m: f64,
+    /// The housing's (inner gimbal's) centre of mass moved along its own z axis — the deck
+    /// normal when the gimbal angles are zero — by this much (m); default 0.
+    pub housing_offset_along_normal_m: f64,
+    /// Coulomb (dry) friction torque of the outer gimbal bearing (N·m); default 0.
+    pub outer_friction_n_m: f64,
+    /// Coulomb (dry) friction torque of the inner gimbal bearing (N·m); default 0.
+    pub inner_friction_n_m: f64,
 }
 
 impl Default for Scenario {
@@ -232,13 +255,15 @@ impl Default for Correction {
             epsilon_per_s: 0.1,
             integral_gain: IntegralGain::Named(SchulerTag::Schuler),
             latitude_compensation: false,
+            sample_hz: None,
+            max_torque_n_m: None,
         }
     }
 }
 
 impl Default for Sensor {
     fn default() -> Self {
-        Sensor { kind: SensorKind::Ideal }
+        Sensor { kind: SensorKind::Ideal, bias_deg: 0.0, noise_deg_rms: 0.0, resolution_deg: 0.0, seed: 0 }
     }
 }
 
@@ -332,7 +357,8 @@ impl Scenario {
     pub fn validate(&self) -> Result<(), String> {
         check_name(&self.name)?;
         self.sim.validate()?;
-        self.correction.validate()?;
+        self.correction.validate(self.sim.timestep_s)?;
+        self.sensor.validate()?;
         self.motion.validate()?;
         self.vehicle.validate()?;
         self.gyro.validate()
@@ -429,9 +455,38 @@ impl Sim {
 }
 
 impl Correction {
-    fn validate(&self) -> Result<(), String> {
+    fn validate(&self, timestep_s: f64) -> Result<(), String> {
         non_negative("correction.epsilon_per_s", self.epsilon_per_s)?;
-        non_negative("correction.integral_gain", self.integral_gain.per_s2())
+        non_negative("correction.integral_gain", self.integral_gain.per_s2())?;
+        if let Some(hz) = self.sample_hz {
+            positive("correction.sample_hz", hz)?;
+            if hz * timestep_s > 1.0 + 1e-9 {
+                return Err(format!(
+                    "correction.sample_hz = {hz} must be within (0, {}] (at most one sample per step of sim.timestep_s = {timestep_s})",
+                    1.0 / timestep_s
+                ));
+            }
+        }
+        if let Some(m) = self.max_torque_n_m {
+            positive("correction.max_torque_n_m", m)?;
+        }
+        Ok(())
+    }
+}
+
+impl Sensor {
+    fn validate(&self) -> Result<(), String> {
+        if !(finite("sensor.bias_deg", self.bias_deg)?.abs() < 10.0) {
+            return Err(format!("sensor.bias_deg = {} must be within (-10, 10)", self.bias_deg));
+        }
+        non_negative("sensor.noise_deg_rms", self.noise_deg_rms)?;
+        non_negative("sensor.resolution_deg", self.resolution_deg)?;
+        for (key, v) in [("sensor.noise_deg_rms", self.noise_deg_rms), ("sensor.resolution_deg", self.resolution_deg)] {
+            if v >= 10.0 {
+                return Err(format!("{key} = {v} must be within [0, 10)"));
+            }
+        }
+        Ok(())
     }
 }
 
@@ -499,6 +554,16 @@ impl Gyro {
         if !(finite("gyro.initial_tilt_deg", g.initial_tilt_deg)?.abs() < 45.0) {
             return Err(format!("gyro.initial_tilt_deg = {} must be within (-45, 45)", g.initial_tilt_deg));
         }
+        for (key, v) in [
+            ("gyro.rotor_offset_along_spin_m", g.rotor_offset_along_spin_m),
+            ("gyro.housing_offset_along_normal_m", g.housing_offset_along_normal_m),
+        ] {
+            if !(finite(key, v)?.abs() <= 0.01) {
+                return Err(format!("{key} = {v} must be within [-0.01, 0.01] (a small unbalance of a body a few cm across)"));
+            }
+        }
+        non_negative("gyro.outer_friction_n_m", g.outer_friction_n_m)?;
+        non_negative("gyro.inner_friction_n_m", g.inner_friction_n_m)?;
         Ok(())
     }
 }

@@ -1,6 +1,7 @@
-//! The multibody instrument: the MuJoCo plant, the horizon sensor, the correction law and the
-//! observation of the state.
+//! The multibody instrument: the MuJoCo plant, the horizon sensor, the correction law, its
+//! digital controller and the observation of the state.
 
+pub mod controller;
 pub mod correction;
 pub mod messages;
 pub mod observe;

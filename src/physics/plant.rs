@@ -229,6 +229,7 @@ impl Plant {
         if let Some(c) = g.inner_damping_n_m_s_rad {
             m.dof_damping_mut()[ids.inner_dof] = c;
         }
+        Self::apply_imperfections(m, ids, g);
         // Pendulum: a bob of mass m at arm l (body_ipos) on a hinge ∥ the inner axis.
         // ω_p = √(m·g·l / I_pivot), damping c = 2·ζ·ω_p·I_pivot.
         let pb = ids.pendulum_body;
@@ -291,6 +292,26 @@ impl Plant {
             pendulum_freq_rad_s: pend_freq,
             pendulum_damping_ratio: pend_zeta,
         })
+    }
+
+    /// The instrument's imperfections (`[gyro]` keys, docs/physics.md#instrument-imperfections):
+    /// centre-of-mass offsets of the rotor (along its spin axis y) and of the housing (along its
+    /// z), and Coulomb friction of the gimbal bearings. MuJoCo's friction loss is a constraint,
+    /// so the constraint and friction-loss stages are switched on only when a friction is set:
+    /// the frictionless model keeps its cost.
+    fn apply_imperfections(m: &mut MjModel, ids: &Ids, g: &crate::config::scenario::Gyro) {
+        use mujoco_rs::mujoco_c::mjtDisableBit::{mjDSBL_CONSTRAINT, mjDSBL_FRICTIONLOSS};
+        if g.rotor_offset_along_spin_m != 0.0 {
+            m.body_ipos_mut()[ids.rotor_body][1] += g.rotor_offset_along_spin_m;
+        }
+        if g.housing_offset_along_normal_m != 0.0 {
+            m.body_ipos_mut()[ids.housing_body][2] += g.housing_offset_along_normal_m;
+        }
+        if g.outer_friction_n_m > 0.0 || g.inner_friction_n_m > 0.0 {
+            m.dof_frictionloss_mut()[ids.outer_dof] = g.outer_friction_n_m;
+            m.dof_frictionloss_mut()[ids.inner_dof] = g.inner_friction_n_m;
+            m.opt_mut().disableflags &= !(mjDSBL_CONSTRAINT as i32 | mjDSBL_FRICTIONLOSS as i32);
+        }
     }
 
     pub fn model(&self) -> &MjModel {

@@ -27,6 +27,9 @@ pub struct LoopModel {
     pub kappa_per_s2: f64,
     /// Optional second-order sensor (natural frequency rad/s, damping ratio).
     pub sensor: Option<(f64, f64)>,
+    /// Pure delay in the loop (s): T/2 for a controller sampling at period T with a zero-order
+    /// hold (docs/physics.md#the-digital-controller); 0 in the paper's model.
+    pub delay_s: f64,
 }
 
 /// The rolling law.
@@ -43,7 +46,7 @@ impl LoopModel {
     /// The paper's model of a scenario: ideal sensor.
     pub fn from_scenario(s: &Scenario) -> LoopModel {
         let (eps, kappa) = crate::theory::gains::specific_gains(&s.correction);
-        LoopModel { eps_per_s: eps, kappa_per_s2: kappa, sensor: None }
+        LoopModel { eps_per_s: eps, kappa_per_s2: kappa, sensor: None, delay_s: 0.0 }
     }
 
     /// With the pendulum's second-order lag, when the scenario uses the pendulum.
@@ -51,11 +54,20 @@ impl LoopModel {
         LoopModel { sensor: (kind == SensorKind::Pendulum).then_some(pendulum), ..self }
     }
 
+    /// With a zero-order hold of period T: the delay T/2, `e^{−pT/2}` in the loop.
+    pub fn with_sample_hold(self, period_s: f64) -> LoopModel {
+        LoopModel { delay_s: 0.5 * period_s, ..self }
+    }
+
     fn c(&self, p: Complex<f64>) -> Complex<f64> {
         Complex::new(self.eps_per_s, 0.0) + Complex::new(self.kappa_per_s2, 0.0) / p
     }
 
     fn g(&self, p: Complex<f64>) -> Complex<f64> {
+        (-p * self.delay_s).exp() * self.sensor_g(p)
+    }
+
+    fn sensor_g(&self, p: Complex<f64>) -> Complex<f64> {
         match self.sensor {
             None => Complex::new(1.0, 0.0),
             Some((wp, zeta)) => {
@@ -218,6 +230,47 @@ pub fn positional_velocity_tilt_rad(speed_north_m_s: f64, eps_per_s: f64) -> f64
 pub fn rectification_tilt_rate_rad_s(housing_spin_inertia_kg_m2: f64, c_inner: f64, h_n_m_s: f64, r: &Rolling) -> f64 {
     let (s, d) = (r.freq_rad_s, r.roll_phase_rad);
     -(r.pitch_amp_rad * r.roll_amp_rad * s / (2.0 * h_n_m_s)) * (housing_spin_inertia_kg_m2 * s * d.cos() + c_inner * d.sin())
+}
+
+/// Instrument imperfections (docs/physics.md#instrument-imperfections), heading North,
+/// leading order.
+///
+/// A rotor whose centre of mass sits `offset_m` along H (towards +H): its weight m·g makes a
+/// torque −m·g·l about East, which turns H anticlockwise: `α̇ = −m·g·l/H` (rad/s). The deck's
+/// rolling changes it only at relative order w²·ε²/(2(ε² + σ²)) (5e-7 for the paper's case).
+pub fn rotor_offset_drift_rad_s(rotor_mass_kg: f64, offset_m: f64, h_n_m_s: f64) -> f64 {
+    -rotor_mass_kg * G_M_S2 * offset_m / h_n_m_s
+}
+
+/// Dead band of positional correction with Coulomb friction `M_f` in the outer bearing: a torque
+/// about the outer axis below M_f is held by the stuck bearing and precesses nothing, so the
+/// loop stops where ε·H·|s| = M_f: `|β| = M_f/(ε·H)` (rad), on a still deck.
+pub fn outer_friction_dead_band_rad(friction_n_m: f64, eps_per_s: f64, h_n_m_s: f64) -> f64 {
+    friction_n_m / (eps_per_s * h_n_m_s)
+}
+
+/// Mean tilt rate (rad/s) of a free gyro whose housing's centre of mass sits `offset_m` along
+/// its own z axis (mass m_h), on the rolling deck: the pendulous housing's torque −m_h·d·(z_h × f)
+/// projected on the gimbal axes has the constant part
+/// `β̇ = −m_h·d·(g + z_c·σ²)·θ_m·φ_m·cos Δ/(2H)`.
+pub fn housing_offset_tilt_rate_rad_s(housing_mass_kg: f64, offset_m: f64, h_n_m_s: f64, r: &Rolling) -> f64 {
+    -housing_mass_kg * offset_m * (G_M_S2 + r.offset_m * r.freq_rad_s.powi(2)) * r.pitch_amp_rad * r.roll_amp_rad
+        * r.roll_phase_rad.cos()
+        / (2.0 * h_n_m_s)
+}
+
+/// Drift (rad/s) of a pendulous housing held at a mean apparent tilt ⟨s⟩ (rad): its weight's
+/// torque about the inner axis m_h·g·d·s turns H in azimuth, `α̇ = m_h·g·d·⟨s⟩/H`.
+pub fn housing_offset_drift_rad_s(housing_mass_kg: f64, offset_m: f64, h_n_m_s: f64, mean_tilt_rad: f64) -> f64 {
+    housing_mass_kg * G_M_S2 * offset_m * mean_tilt_rad / h_n_m_s
+}
+
+/// Mean tilt rate (rad/s) from Coulomb friction `M_f` in the inner bearing on the rolling deck:
+/// the bearing turns at ≈ θ̇, so its torque is the square wave M_f·sign(θ̇), whose first
+/// harmonic (4/π)·M_f replaces c_i·σ·θ_m in the damping term of
+/// [`rectification_tilt_rate_rad_s`]: `β̇ = −(2/π)·M_f·φ_m·sin Δ/H`.
+pub fn inner_friction_tilt_rate_rad_s(friction_n_m: f64, h_n_m_s: f64, r: &Rolling) -> f64 {
+    -(2.0 / std::f64::consts::PI) * friction_n_m * r.roll_amp_rad * r.roll_phase_rad.sin() / h_n_m_s
 }
 
 #[cfg(test)]
