@@ -301,16 +301,33 @@ impl Plant {
     /// the frictionless model keeps its cost.
     fn apply_imperfections(m: &mut MjModel, ids: &Ids, g: &crate::config::scenario::Gyro) {
         use mujoco_rs::mujoco_c::mjtDisableBit::{mjDSBL_CONSTRAINT, mjDSBL_FRICTIONLOSS};
-        if g.rotor_offset_along_spin_m != 0.0 {
-            m.body_ipos_mut()[ids.rotor_body][1] += g.rotor_offset_along_spin_m;
-        }
-        if g.housing_offset_along_normal_m != 0.0 {
-            m.body_ipos_mut()[ids.housing_body][2] += g.housing_offset_along_normal_m;
-        }
+        // Moving a centre of mass off the body origin: MuJoCo skips the inertial frame of a
+        // body compiled with it on the origin (body_sameframe), so that flag is cleared too.
+        let offset = |m: &mut MjModel, body: usize, axis: usize, by: f64| {
+            if by != 0.0 {
+                m.body_ipos_mut()[body][axis] += by;
+                // SAFETY: `body` is a valid body index of this model (resolved by name).
+                unsafe { *m.ffi_mut().body_sameframe.add(body) = 0 };
+            }
+        };
+        offset(m, ids.rotor_body, 1, g.rotor_offset_along_spin_m);
+        offset(m, ids.housing_body, 2, g.housing_offset_along_normal_m);
         if g.outer_friction_n_m > 0.0 || g.inner_friction_n_m > 0.0 {
-            m.dof_frictionloss_mut()[ids.outer_dof] = g.outer_friction_n_m;
-            m.dof_frictionloss_mut()[ids.inner_dof] = g.inner_friction_n_m;
+            for (dof, f) in [(ids.outer_dof, g.outer_friction_n_m), (ids.inner_dof, g.inner_friction_n_m)] {
+                m.dof_frictionloss_mut()[dof] = f;
+                // Near-hard friction: MuJoCo's friction is a soft constraint, and a stuck outer
+                // bearing creeps at a rate set by its impedance (default 0.9) and time constant
+                // (0.02 s); 0.99999 and 0.01 s (≥ 2·dt for the RK4 step at the default
+                // timestep) keep the creep through the dead band small (docs/physics.md#coulomb-friction).
+                m.dof_solimp_mut()[dof][..2].copy_from_slice(&[0.99999, 0.99999]);
+                m.dof_solref_mut()[dof][0] = 0.01;
+            }
             m.opt_mut().disableflags &= !(mjDSBL_CONSTRAINT as i32 | mjDSBL_FRICTIONLOSS as i32);
+            // The solver's stopping test is scaled by the model's mean inertia, which the deck's
+            // 1e10 armature inflates by 13 orders of magnitude: it would stop before its first
+            // iteration and apply no friction. Tolerance 0 lets Newton run to its exact
+            // solution (one or two iterations for these two friction rows).
+            m.opt_mut().tolerance = 0.0;
         }
     }
 

@@ -252,9 +252,9 @@ pub fn outer_friction_dead_band_rad(friction_n_m: f64, eps_per_s: f64, h_n_m_s: 
 /// Mean tilt rate (rad/s) of a free gyro whose housing's centre of mass sits `offset_m` along
 /// its own z axis (mass m_h), on the rolling deck: the pendulous housing's torque −m_h·d·(z_h × f)
 /// projected on the gimbal axes has the constant part
-/// `β̇ = −m_h·d·(g + z_c·σ²)·θ_m·φ_m·cos Δ/(2H)`.
+/// `β̇ = −m_h·d·(g + 2·z_c·σ²)·θ_m·φ_m·cos Δ/(2H)`.
 pub fn housing_offset_tilt_rate_rad_s(housing_mass_kg: f64, offset_m: f64, h_n_m_s: f64, r: &Rolling) -> f64 {
-    -housing_mass_kg * offset_m * (G_M_S2 + r.offset_m * r.freq_rad_s.powi(2)) * r.pitch_amp_rad * r.roll_amp_rad
+    -housing_mass_kg * offset_m * (G_M_S2 + 2.0 * r.offset_m * r.freq_rad_s.powi(2)) * r.pitch_amp_rad * r.roll_amp_rad
         * r.roll_phase_rad.cos()
         / (2.0 * h_n_m_s)
 }

@@ -1,0 +1,226 @@
+//! The instrument on the rig: a correction law of the user's own (the relay example), the
+//! digital controller (sensor bias, sample-and-hold), and the instrument's imperfections
+//! (pendulous rotor and housing, Coulomb friction in the gimbal bearings), each against its
+//! closed form (docs/physics.md#instrument-imperfections, #the-digital-controller).
+
+mod common;
+
+#[path = "../examples/relay.rs"]
+#[allow(dead_code)]
+mod relay;
+
+use common::rel;
+use gyro_rig::base::units::{deg, deg_per_h, rad};
+use gyro_rig::estimate::drift::fit_trend;
+use gyro_rig::experiment::{self, RunOptions};
+use gyro_rig::physics::plant::Plant;
+use gyro_rig::theory::analytic::{self, LoopModel, Rolling};
+
+const STILL: [&str; 2] = ["motion.pitch_amplitude_deg=0", "motion.roll_amplitude_deg=0"];
+
+fn with(base: &[&str], more: &[&str]) -> Vec<String> {
+    base.iter().chain(more).map(|s| s.to_string()).collect()
+}
+
+fn scenario(name: &str, sets: &[String]) -> gyro_rig::config::scenario::Scenario {
+    let v: Vec<&str> = sets.iter().map(String::as_str).collect();
+    common::scenario(name, &v)
+}
+
+/// Mass of a body of the loaded model (kg).
+fn body_mass(s: &gyro_rig::config::scenario::Scenario, body: &str) -> f64 {
+    let p = Plant::new(s).unwrap();
+    let ids = &p.ids;
+    let id = match body {
+        "rotor" => ids.rotor_body,
+        "housing" => ids.housing_body,
+        _ => unreachable!(),
+    };
+    p.model().body_mass()[id]
+}
+
+/// Slope of β (rad/s) over [t0, end] of a run's samples.
+fn tilt_rate(out: &experiment::RunOutput, t0: f64) -> f64 {
+    let s = &out.samples;
+    let t1 = *s.t_s.last().unwrap();
+    fit_trend(&s.t_s, &s.beta_rad, t0, t1, &[1.0, 2.0]).unwrap().slope
+}
+
+/// The relay example's law runs through the pipeline (summary and recording): on a still deck
+/// it erects H from 1° at its 2°/min to the edge of its 0.1° dead band, and when the deck turns
+/// faster than the cut-out rate it leaves H alone.
+#[test]
+fn relay_example_erects_and_cuts_out() {
+    let s = scenario("relay-erection", &with(&STILL, &["sim.duration_s=60", "sim.settle_s=50"]));
+    let out_dir = common::out_dir("relay");
+    let opts = RunOptions { out_dir: Some(out_dir.clone()), record: true, ..RunOptions::default() };
+    let run = experiment::run_with_law(&s, &opts, Some(Box::new(relay::RelayLaw::typical()))).unwrap();
+    assert_eq!(run.summary.mode, "relay");
+    assert!(out_dir.join("relay-erection.rrd").is_file() && out_dir.join("relay-erection.json").is_file());
+    let beta = |r: &experiment::RunOutput, t: f64| {
+        let k = r.samples.t_s.iter().position(|&x| x >= t).unwrap();
+        deg(r.samples.beta_rad[k])
+    };
+    // Erection at 2°/min: at 15 s, 1° − 0.5° = 0.5°; the on-off torque needs no settling, so
+    // the 0.5·10⁻³° left is the first step's reading latency.
+    let b15 = beta(&run, 15.0);
+    println!("relay: β(15 s) = {b15:.5}°, β(60 s) = {:.5}°", beta(&run, 59.9));
+    assert!((b15 - 0.5).abs() < 2e-3, "{b15}");
+    // It stops where the reading enters the dead band, β = 0.1°: measured 0.0010° inside it
+    // (the nutation the torque's switching-off leaves, and the reading's latency); bound 0.003°.
+    let b_end = beta(&run, 59.9);
+    assert!((b_end - 0.1).abs() < 3e-3, "{b_end}");
+
+    // Roll in quadrature: the deck turns at a constant θ_m·σ = 0.05 rad/s = 2.9°/s.
+    let rolling = scenario("relay-erection", &["motion.roll_phase_deg=90".into(), "sim.duration_s=60".into(), "sim.settle_s=30".into()]);
+    let cut = relay::RelayLaw { cutout_rate_rad_s: rad(2.0), ..relay::RelayLaw::typical() };
+    let r_cut = experiment::run_with_law(&rolling, &RunOptions::default(), Some(Box::new(cut))).unwrap();
+    let r_on = experiment::run_with_law(&rolling, &RunOptions::default(), Some(Box::new(relay::RelayLaw::typical()))).unwrap();
+    let (b_cut, b_on) = (beta(&r_cut, 59.9), beta(&r_on, 59.9));
+    println!("relay on rolling deck: cut out {b_cut:.4}°, erecting {b_on:.4}°");
+    // Cut out, H stays at 1° but for the free gyro's rectification (≈ 5e-6 rad/s · 60 s = 0.02°).
+    assert!((b_cut - 1.0).abs() < 0.05, "{b_cut}");
+    // Below the cut-out it erects: 2°/min for 60 s would take it past the dead band.
+    assert!(b_on < 0.3, "{b_on}");
+}
+
+/// A sensor bias b on a still deck: positional correction nulls the reading s − b, so H holds
+/// a mean tilt b. The window starts 3 loop time constants in (e^{−3} of the approach left, which
+/// averages to 0.55% of b over the 90-s window; measured −0.55%): 3% is the acceptance bound.
+#[test]
+fn sensor_bias_gives_mean_tilt() {
+    let s = scenario("paper-positional-phase0", &with(&STILL, &["sensor.bias_deg=0.1", "sim.duration_s=120"]));
+    let tilt = common::run(&s).summary.tilt_mean_deg.unwrap();
+    println!("bias 0.1°: tilt_mean_deg {tilt:.6}");
+    assert!(rel(tilt, 0.1) < 0.03, "{tilt}");
+}
+
+/// Noise is deterministic for a seed, changes with the seed, and does not move the mean tilt.
+#[test]
+fn sensor_noise_is_seeded() {
+    let base = with(&STILL, &["sensor.noise_deg_rms=0.05", "sim.duration_s=60"]);
+    let a = common::run(&scenario("paper-positional-phase0", &base)).summary;
+    let b = common::run(&scenario("paper-positional-phase0", &base)).summary;
+    let c = common::run(&scenario("paper-positional-phase0", &[&base[..], &["sensor.seed=1".to_string()]].concat())).summary;
+    assert_eq!(a.tilt_mean_deg, b.tilt_mean_deg);
+    assert_eq!(a.drift_deg_per_h, b.drift_deg_per_h);
+    assert_ne!(a.tilt_mean_deg, c.tilt_mean_deg);
+    // White noise of 0.05° per 2-ms sample through the 10-s loop: β's RMS is
+    // 0.05°·√(ε·dt/2) = 5e-4°, and its mean over 30 s of a 10-s correlation time is ≈ 1e-4°.
+    println!("noise: tilt_mean {:?} {:?}", a.tilt_mean_deg, c.tilt_mean_deg);
+    assert!(a.tilt_mean_deg.unwrap().abs() < 5e-4 && c.tilt_mean_deg.unwrap().abs() < 5e-4);
+}
+
+/// Sampling with a zero-order hold delays the torque by T/2 on average. At Δ = 90° the drift
+/// is ∝ cos(γ₁ + lag) with γ₁ = 84.3°, so a 10-Hz controller (lag σT/2 = 0.05 rad) halves it
+/// nearly; the change from every-step control is compared with the closed form's e^{−pT/2}.
+#[test]
+fn drift_sensitivity_to_sample_rate() {
+    let base = scenario("paper-positional-phase90", &[]);
+    let sampled = scenario("paper-positional-phase90", &["correction.sample_hz=10".into()]);
+    let d0 = common::run(&base).summary.drift_deg_per_h.unwrap();
+    let d1 = common::run(&sampled).summary.drift_deg_per_h.unwrap();
+    let m = LoopModel::from_scenario(&base);
+    let r = Rolling::from_scenario(&base);
+    let c0 = deg_per_h(analytic::drift_rad_s(&m, &r));
+    let c1 = deg_per_h(analytic::drift_rad_s(&m.with_sample_hold(0.1), &r));
+    println!("sample 10 Hz: multibody {d0:.5} → {d1:.5} (Δ {:.5}); closed form {c0:.5} → {c1:.5} (Δ {:.5})", d1 - d0, c1 - c0);
+    // Measured 1.9% apart (the hold is a delay only to first order in σT); 3× that.
+    assert!(rel(d1 - d0, c1 - c0) < 0.06, "multibody Δ {} closed form Δ {}", d1 - d0, c1 - c0);
+}
+
+/// A rotor whose centre of mass is l = 1 µm along H: on a still deck under positional
+/// correction the drift is −m·g·l/H (measured to 4e-9 relative; 3% is the acceptance bound),
+/// and on the paper's rolling it adds to the rolling drift (its rolling terms are of relative
+/// order 5e-7).
+#[test]
+fn rotor_offset_along_spin_drifts_mgl_over_h() {
+    let s = scenario("paper-positional-phase0", &with(&STILL, &["gyro.rotor_offset_along_spin_m=1e-6", "sim.duration_s=120"]));
+    let m = body_mass(&s, "rotor");
+    let out = common::run(&s).summary;
+    let cf = deg_per_h(analytic::rotor_offset_drift_rad_s(m, 1e-6, out.model.h_n_m_s));
+    let d = out.drift_deg_per_h.unwrap();
+    println!("rotor offset 1 µm: drift {d:.6} deg/h, closed form −m·g·l/H = {cf:.6}");
+    assert!(rel(d, cf) < 0.03, "{d} vs {cf}");
+
+    let rolling = scenario("paper-positional-phase0", &["gyro.rotor_offset_along_spin_m=1e-6".into()]);
+    let plain = scenario("paper-positional-phase0", &[]);
+    let extra = common::run(&rolling).summary.drift_deg_per_h.unwrap() - common::run(&plain).summary.drift_deg_per_h.unwrap();
+    println!("rotor offset under rolling: extra drift {extra:.6} deg/h vs {cf:.6}");
+    // Measured 8.6e-5 apart (the rolling's finite-angle terms); 3× that.
+    assert!(rel(extra, cf) < 3e-4, "{extra} vs {cf}");
+}
+
+/// A pendulous housing (centre of mass d = 1 mm along its z): on the rolling deck (Δ = 0) the
+/// positional loop holds the extra tilt β̇/ε of its mean tilt rate, and it turns the mean tilt
+/// into a drift m_h·g·d·⟨s⟩/H. At Δ = 90° the tilt term vanishes (cos Δ).
+#[test]
+fn housing_offset_tilts_and_drifts() {
+    let d_m = 1e-3;
+    let set = format!("gyro.housing_offset_along_normal_m={d_m}");
+    let mut rates = Vec::new();
+    for phase in [0.0, 90.0] {
+        let ph = format!("motion.roll_phase_deg={phase}");
+        let plain = common::run(&scenario("paper-positional-phase0", &[ph.clone()])).summary;
+        let s = scenario("paper-positional-phase0", &[ph, set.clone()]);
+        let m_h = body_mass(&s, "housing");
+        let off = common::run(&s).summary;
+        let h = off.model.h_n_m_s;
+        let r = Rolling::from_scenario(&s);
+        let eps = s.correction.epsilon_per_s;
+        let tilt_cf = deg(analytic::housing_offset_tilt_rate_rad_s(m_h, d_m, h, &r) / eps);
+        let tilt = off.tilt_mean_deg.unwrap() - plain.tilt_mean_deg.unwrap();
+        let drift_cf = deg_per_h(analytic::housing_offset_drift_rad_s(m_h, d_m, h, rad(off.tilt_mean_deg.unwrap())));
+        let drift = off.drift_deg_per_h.unwrap() - plain.drift_deg_per_h.unwrap();
+        println!("housing offset, Δ = {phase}: extra tilt {tilt:.6}° (closed form {tilt_cf:.6}°), extra drift {drift:.5} (closed form {drift_cf:.5}) deg/h");
+        rates.push((tilt, tilt_cf, drift, drift_cf));
+    }
+    // Measured at Δ = 0: tilt 0.08%, drift 0.11% from the closed forms (leading order in
+    // the deck amplitudes); 0.5% is about 3× that.
+    let (tilt, tilt_cf, drift, drift_cf) = rates[0];
+    assert!(rel(tilt, tilt_cf) < 5e-3, "{tilt} vs {tilt_cf}");
+    assert!(rel(drift, drift_cf) < 5e-3, "{drift} vs {drift_cf}");
+    // At Δ = 90° the extra tilt measured 0.02% of the Δ = 0 value; bound 1%. (The drift there,
+    // −0.285 deg/h against −0.317 from the mean tilt alone, is left untested: terms of the
+    // housing's azimuth swing at σ, not in the closed form, make up the 10%.)
+    let (tilt90, _, _, _) = rates[1];
+    assert!(tilt90.abs() < 0.01 * tilt_cf.abs(), "{tilt90}");
+}
+
+/// Coulomb friction M_f in the outer bearing: a torque below M_f is held by the stuck bearing,
+/// so positional correction from 0.3° stops at the dead band β = M_f/(ε·H). Measured at 60 s
+/// (6 time constants: the approach leaves +1%, MuJoCo's soft friction creeps −0.3%).
+#[test]
+fn outer_friction_dead_band() {
+    for mf in [5e-6, 1e-5] {
+        let s = scenario(
+            "paper-positional-phase0",
+            &with(&STILL, &[&format!("gyro.outer_friction_n_m={mf}"), "gyro.initial_tilt_deg=0.3", "sim.duration_s=60", "sim.settle_s=50"]),
+        );
+        let out = common::run(&s);
+        let beta = deg(*out.samples.beta_rad.last().unwrap());
+        let band = deg(analytic::outer_friction_dead_band_rad(mf, s.correction.epsilon_per_s, out.summary.model.h_n_m_s));
+        println!("outer friction {mf}: β(60 s) = {beta:.5}°, dead band M_f/(εH) = {band:.5}°");
+        assert!(rel(beta, band) < 0.03, "{beta} vs {band}");
+    }
+}
+
+/// Coulomb friction M_f in the inner bearing on the rolling deck, free gyro (no correction):
+/// the mean tilt rate −(2/π)·M_f·φ_m·sin Δ/H, measured as the change of β's slope against the
+/// frictionless gyro, at Δ = 90° (full) and Δ = 0 (none).
+#[test]
+fn inner_friction_tilt_rate() {
+    let mf = 2e-6;
+    for phase in [90.0, 0.0] {
+        let base = ["correction.mode=none".to_string(), format!("motion.roll_phase_deg={phase}"), "sim.duration_s=120".into()];
+        let plain = common::run(&scenario("paper-positional-phase0", &base));
+        let s = scenario("paper-positional-phase0", &[&base[..], &[format!("gyro.inner_friction_n_m={mf}")]].concat());
+        let fric = common::run(&s);
+        let rate = tilt_rate(&fric, 30.0) - tilt_rate(&plain, 30.0);
+        let cf = analytic::inner_friction_tilt_rate_rad_s(mf, fric.summary.model.h_n_m_s, &Rolling::from_scenario(&s));
+        println!("inner friction {mf}, Δ = {phase}: tilt rate {rate:.4e} rad/s, closed form {cf:.4e}");
+        let scale = analytic::inner_friction_tilt_rate_rad_s(mf, fric.summary.model.h_n_m_s, &Rolling { roll_phase_rad: rad(90.0), ..Rolling::from_scenario(&s) });
+        // Measured within 0.02% (Δ = 90°) and 0.4% (Δ = 0) of the Δ = 90° rate; bound 1.5%.
+        assert!((rate - cf).abs() < 0.015 * scale.abs(), "{rate} vs {cf}");
+    }
+}
