@@ -330,6 +330,7 @@ pub fn summarise(rig: &Rig, est: Option<&Estimates>) -> Summary {
         wall_time_s: 0.0,
         timestep_s: rig.dt_s,
         drift_deg_per_h: est.map(|e| deg_per_h(e.drift_rad_s)),
+        drift_std_error_deg_per_h: est.map(|e| deg_per_h(e.drift_std_error_rad_s)),
         tilt_amplitude_deg: est.map(|e| deg(e.tilt_amplitude_rad)),
         azimuth_swing_deg: est.map(|e| deg(e.azimuth_swing_rad)),
         tilt_mean_deg: est.map(|e| deg(e.tilt_mean_rad)),

@@ -96,9 +96,13 @@ enum Command {
     },
     /// Sweep one or two scenario keys: multibody, simplified and closed form at every point.
     Sweep(SweepArgs),
-    /// Validate a scenario file without running it.
+    /// Validate a scenario file without running it, or (--model) an MJCF against the rig's contract.
     Check {
-        file: PathBuf,
+        #[arg(required_unless_present = "model")]
+        file: Option<PathBuf>,
+        /// An MJCF file to check against the contract (docs/model.md): every missing or wrong element is named.
+        #[arg(long, value_name = "FILE.xml")]
+        model: Option<PathBuf>,
         #[arg(long = "set", value_name = "KEY=VALUE")]
         sets: Vec<String>,
     },
@@ -244,6 +248,21 @@ fn finish_run(sum: &gyro_rig::output::report::Summary, json: bool, out: &std::pa
     }
 }
 
+/// `rig check --model FILE.xml`: loads the MJCF and lists every breach of the contract.
+fn check_model(path: &std::path::Path) -> Result<i32, RigError> {
+    let origin = path.display().to_string();
+    let m = mujoco_rs::prelude::MjModel::from_xml(path).map_err(|e| RigError::input(format!("model {origin}: {e}")))?;
+    let problems = Plant::contract_problems(&m);
+    if problems.is_empty() {
+        println!("{origin}: ok (meets the rig's model contract)");
+        return Ok(0);
+    }
+    Err(RigError::input(format!(
+        "model {origin} does not meet the rig's contract (docs/model.md):\n  - {}",
+        problems.join("\n  - ")
+    )))
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
@@ -294,7 +313,11 @@ fn main() -> ExitCode {
         }),
         Command::Sweep(a) => sweep_cmd(a),
         // Validates the file and everything that depends on the model (MJCF, timestep bound).
-        Command::Check { file, sets } => Scenario::load(&file, &sets).and_then(|s| {
+        Command::Check { file: None, model: Some(model), .. } => check_model(&model),
+        Command::Check { file, model, mut sets } => {
+            let file = file.expect("clap requires FILE without --model");
+            sets.extend(model.map(|m| format!("sim.model_path={:?}", m.display().to_string())));
+            Scenario::load(&file, &sets).and_then(|s| {
             let origin = file.display().to_string();
             let plant = Plant::new(&s).map_err(|e| scenario::with_origin(&origin, e))?;
             println!(
@@ -304,7 +327,8 @@ fn main() -> ExitCode {
                 plant.gyro.nutation_rad_s * plant.timestep_s
             );
             Ok(0)
-        }),
+        })
+        }
     };
     match result {
         Ok(code) => ExitCode::from(code as u8),

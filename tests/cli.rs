@@ -75,7 +75,7 @@ const BAD: &[Bad] = &[
     Bad { what: "coarse timestep", toml: "[sim]\ntimestep_s = 0.01\n", sets: &[], want: &["sim.timestep_s = 0.01", "nutation", "ω·dt = 1.2510 exceeds 0.5", "largest safe timestep"] },
     Bad { what: "unknown mode", toml: "[correction]\nmode = \"psitional\"\n", sets: &[], want: &["correction.mode", "psitional", "positional"] },
     Bad { what: "unknown sensor", toml: "[sensor]\nkind = \"laser\"\n", sets: &[], want: &["sensor.kind", "laser", "pendulum"] },
-    Bad { what: "missing MJCF", toml: "[sim]\nmodel_path = \"no/such/model.xml\"\n", sets: &[], want: &["model no/such/model.xml", "Error opening file"] },
+    Bad { what: "missing MJCF", toml: "[sim]\nmodel_path = \"no/such/model.xml\"\n", sets: &[], want: &["no/such/model.xml", "Error opening file"] },
     Bad { what: "bad --set syntax", toml: "", sets: &["--set", "motion.roll_phase_deg"], want: &["--set \"motion.roll_phase_deg\"", "KEY=VALUE"] },
     Bad { what: "bad --set key", toml: "", sets: &["--set", "motion.rol_phase_deg=90"], want: &["motion.rol_phase_deg", "--set", "unknown field"] },
     Bad { what: "bad --set value", toml: "", sets: &["--set", "sim.record_hz=-5"], want: &["sim.record_hz = -5", "> 0"] },

@@ -224,3 +224,37 @@ fn inner_friction_tilt_rate() {
         assert!((rate - cf).abs() < 0.015 * scale.abs(), "{rate} vs {cf}");
     }
 }
+
+/// `rig check --model` names every element a model lacks or gets wrong (here a renamed inner
+/// joint and a spin axis turned), exit code 2; the built-in model passes.
+#[test]
+fn check_model_names_missing_and_wrong_elements() {
+    let rig = env!("CARGO_BIN_EXE_rig");
+    let ok = std::process::Command::new(rig).args(["check", "--model"]).arg(common::repo("models/directional_gyro.xml")).output().unwrap();
+    assert!(ok.status.success(), "{}", String::from_utf8_lossy(&ok.stderr));
+    let xml = std::fs::read_to_string(common::repo("models/directional_gyro.xml")).unwrap();
+    let broken = xml
+        .replace(r#"<joint name="inner" type="hinge""#, r#"<joint name="inner_axis" type="hinge""#)
+        .replace(r#"joint="inner""#, r#"joint="inner_axis""#)
+        .replace(r#"<joint name="spin" type="hinge" axis="0 1 0""#, r#"<joint name="spin" type="hinge" axis="0 0 1""#);
+    let dir = common::out_dir("check-model");
+    let path = dir.join("broken.xml");
+    std::fs::write(&path, broken).unwrap();
+    let bad = std::process::Command::new(rig).args(["check", "--model"]).arg(&path).output().unwrap();
+    let err = String::from_utf8_lossy(&bad.stderr);
+    assert_eq!(bad.status.code(), Some(2), "{err}");
+    assert!(err.contains(r#"no joint named "inner""#), "{err}");
+    assert!(err.contains(r#"joint "spin" has axis (0, 0, 1)"#), "{err}");
+}
+
+/// A relative `sim.model_path` in a scenario file is found next to the file, wherever the
+/// command runs from.
+#[test]
+fn model_path_is_relative_to_the_scenario_file() {
+    let dir = common::out_dir("model-path");
+    std::fs::create_dir_all(dir.join("sub")).unwrap();
+    std::fs::copy(common::repo("models/directional_gyro.xml"), dir.join("sub/gyro.xml")).unwrap();
+    std::fs::write(dir.join("sub/s.toml"), "[sim]\nmodel_path = \"gyro.xml\"\n").unwrap();
+    let s = gyro_rig::config::scenario::Scenario::load(&dir.join("sub/s.toml"), &[]).unwrap();
+    assert!(Plant::new(&s).is_ok(), "{:?}", s.sim.model_path);
+}

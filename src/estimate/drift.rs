@@ -15,6 +15,10 @@ pub struct TrendFit {
     pub offset: f64,
     /// Slope (units of y per second).
     pub slope: f64,
+    /// Standard error of the slope from the residuals, `√(s²·[(AᵀA)⁻¹]₁₁)` with
+    /// `s² = Σr²/(n − p)`: exact for independent residuals; the residuals of a run are
+    /// correlated from sample to sample, so for a run it is a lower bound (docs/cli.md).
+    pub slope_std_error: f64,
     /// (sin, cos) coefficients for each requested frequency.
     pub harmonics: Vec<(f64, f64)>,
     /// Peak-to-peak of y minus the fitted line (offset + slope·t), over the window.
@@ -66,10 +70,12 @@ pub fn fit_trend(t: &[f64], y: &[f64], t0: f64, t1: f64, freqs_rad_s: &[f64]) ->
             ata[(j, i)] = ata[(i, j)];
         }
     }
-    let x = ata.cholesky()?.solve(&aty);
+    let chol = ata.cholesky()?;
+    let x = chol.solve(&aty);
     let slope = x[1];
     let offset = x[0] - slope * tm;
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    let mut sum_r2 = 0.0;
     for (&ti, &yi) in t.iter().zip(y) {
         if ti < t0 || ti > t1 {
             continue;
@@ -77,10 +83,22 @@ pub fn fit_trend(t: &[f64], y: &[f64], t0: f64, t1: f64, freqs_rad_s: &[f64]) ->
         let r = yi - (offset + slope * ti);
         lo = lo.min(r);
         hi = hi.max(r);
+        let mut full = x[0] + x[1] * (ti - tm);
+        for (k, &w) in freqs_rad_s.iter().enumerate() {
+            let (sn, cs) = (w * ti).sin_cos();
+            full += x[2 + 2 * k] * sn + x[3 + 2 * k] * cs;
+        }
+        sum_r2 += (yi - full).powi(2);
     }
+    let mut e1 = DVector::<f64>::zeros(p);
+    e1[1] = 1.0;
+    let slope_var_factor = chol.solve(&e1)[1];
+    let dof = (n - p).max(1) as f64;
+    let slope_std_error = (sum_r2 / dof * slope_var_factor).max(0.0).sqrt();
     Some(TrendFit {
         offset,
         slope,
+        slope_std_error,
         harmonics: (0..freqs_rad_s.len()).map(|k| (x[2 + 2 * k], x[3 + 2 * k])).collect(),
         detrended_p2p: hi - lo,
         n,
@@ -105,6 +123,8 @@ pub struct Estimates {
     pub window_s: (f64, f64),
     /// Constant component of dα/dt (rad/s).
     pub drift_rad_s: f64,
+    /// Standard error of `drift_rad_s` (rad/s), [`TrendFit::slope_std_error`].
+    pub drift_std_error_rad_s: f64,
     /// Amplitude of β at the rolling frequency (rad); half peak-to-peak on a still deck.
     pub tilt_amplitude_rad: f64,
     /// Peak-to-peak of α about its fitted trend line (rad).
@@ -155,6 +175,7 @@ pub fn estimate(
     Some(Estimates {
         window_s,
         drift_rad_s: fa.slope,
+        drift_std_error_rad_s: fa.slope_std_error,
         tilt_amplitude_rad,
         azimuth_swing_rad: fa.detrended_p2p,
         tilt_mean_rad,
@@ -261,5 +282,35 @@ mod tests {
         let y: Vec<f64> = t.iter().map(|&t| 3.0 - 4.0e-6 * t).collect();
         let f = fit_trend(&t, &y, 0.0, 12_000.0, &[]).unwrap();
         assert!(rel(f.slope, -4.0e-6) < 1e-6 && rel(f.offset, 3.0) < 1e-9);
+    }
+
+    /// On a line plus white noise the standard error matches the scatter of the slope over
+    /// independent realisations: 400 realisations of 600 samples; the spread of their slopes
+    /// is known to ±3.5% (1/√(2·400)), the mean reported error to ±0.3%; bound 12%, 3× that.
+    #[test]
+    fn slope_std_error_matches_scatter() {
+        let mut state = 12345u64;
+        let mut normal = || {
+            // Box–Muller on a 64-bit LCG (Knuth's MMIX constants): enough for a test.
+            let mut u = || {
+                state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+                ((state >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+            };
+            let (a, b) = (u(), u());
+            (-2.0 * a.ln()).sqrt() * (2.0 * std::f64::consts::PI * b).cos()
+        };
+        let t: Vec<f64> = (0..600).map(|k| k as f64 * 0.1).collect();
+        let (mut slopes, mut errors) = (Vec::new(), Vec::new());
+        for _ in 0..400 {
+            let y: Vec<f64> = t.iter().map(|&t| 1.0 + 0.01 * t + 0.3 * (1.0 * t).sin() + 0.05 * normal()).collect();
+            let f = fit_trend(&t, &y, 0.0, 60.0, &[1.0]).unwrap();
+            slopes.push(f.slope);
+            errors.push(f.slope_std_error);
+        }
+        let mean = slopes.iter().sum::<f64>() / slopes.len() as f64;
+        let spread = (slopes.iter().map(|s| (s - mean).powi(2)).sum::<f64>() / (slopes.len() - 1) as f64).sqrt();
+        let reported = errors.iter().sum::<f64>() / errors.len() as f64;
+        println!("slope spread {spread:e}, mean reported standard error {reported:e}");
+        assert!(rel(reported, spread) < 0.12, "{reported} vs {spread}");
     }
 }

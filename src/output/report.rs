@@ -39,6 +39,9 @@ pub struct Summary {
     pub wall_time_s: f64,
     pub timestep_s: f64,
     pub drift_deg_per_h: Option<f64>,
+    /// Standard error of the fitted drift (deg/h): from the fit's residuals, a lower bound
+    /// since they are correlated from sample to sample (docs/cli.md#summary-json).
+    pub drift_std_error_deg_per_h: Option<f64>,
     pub tilt_amplitude_deg: Option<f64>,
     pub azimuth_swing_deg: Option<f64>,
     pub tilt_mean_deg: Option<f64>,

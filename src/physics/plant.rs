@@ -197,6 +197,80 @@ impl Plant {
         })
     }
 
+    /// Every way a model breaks the rig's contract (docs/model.md#the-contract-a-model-must-meet),
+    /// one message each, naming the element: missing joints, actuators, bodies and sensors,
+    /// joints of the wrong type or axis, deck joints without the drive's armature, deck drives
+    /// without a positive gear, an accelerometer of the wrong kind. Empty when it meets it.
+    pub fn contract_problems(m: &MjModel) -> Vec<String> {
+        use mujoco_rs::mujoco_c::_mjtObjBase::*;
+        let mut out = Vec::new();
+        let id = |kind, name: &str| m.name_to_id(kind, name);
+        let axis_ok = |j: usize, want: [f64; 3], either_sign: bool| {
+            let a = m.jnt_axis()[j];
+            let dot = a[0] * want[0] + a[1] * want[1] + a[2] * want[2];
+            (if either_sign { dot.abs() } else { dot }) > 1.0 - 1e-9
+        };
+        let hinge = mujoco_rs::mujoco_c::mjtJoint::mjJNT_HINGE as i32;
+        let slide = mujoco_rs::mujoco_c::mjtJoint::mjJNT_SLIDE as i32;
+        // (name, type, axis in the parent body's frame, either sign allowed)
+        let joints: [(&str, i32, [f64; 3], bool); 10] = [
+            ("east", slide, [1.0, 0.0, 0.0], false),
+            ("north", slide, [0.0, 1.0, 0.0], false),
+            ("up", slide, [0.0, 0.0, 1.0], false),
+            ("yaw", hinge, [0.0, 0.0, -1.0], false),
+            ("pitch", hinge, [1.0, 0.0, 0.0], false),
+            ("roll", hinge, [0.0, 1.0, 0.0], false),
+            ("outer", hinge, [0.0, 0.0, 1.0], false),
+            ("inner", hinge, [1.0, 0.0, 0.0], false),
+            ("spin", hinge, [0.0, 1.0, 0.0], false),
+            ("pendulum", hinge, [1.0, 0.0, 0.0], true),
+        ];
+        for (k, (name, ty, axis, either)) in joints.iter().enumerate() {
+            let Some(j) = id(mjOBJ_JOINT, name) else {
+                out.push(format!("no joint named \"{name}\""));
+                continue;
+            };
+            let kind = if *ty == hinge { "hinge" } else { "slide" };
+            if m.jnt_type()[j] as i32 != *ty {
+                out.push(format!("joint \"{name}\" must be a {kind}"));
+            } else if !axis_ok(j, *axis, *either) {
+                let a = m.jnt_axis()[j];
+                out.push(format!("joint \"{name}\" has axis ({}, {}, {}); the rig needs ({}, {}, {}){}", a[0], a[1], a[2], axis[0], axis[1], axis[2], if *either { " or its opposite" } else { "" }));
+            }
+            if k < N_DECK {
+                let arm = m.dof_armature()[m.jnt_dofadr()[j] as usize];
+                if arm < 1e6 {
+                    out.push(format!("deck joint \"{name}\" has armature {arm}; the exact deck drive needs ≥ 1e6"));
+                }
+            }
+        }
+        for (k, name) in DECK_DRIVES.iter().chain(&["spin_motor", "correction_motor", "latitude_motor"]).enumerate() {
+            match id(mjOBJ_ACTUATOR, name) {
+                None => out.push(format!("no actuator named \"{name}\"")),
+                Some(a) if k < N_DECK && m.actuator_gear()[a][0] <= 0.0 => {
+                    out.push(format!("actuator \"{name}\" needs a positive gear"))
+                }
+                Some(_) => {}
+            }
+        }
+        for name in ["deck", "instrument", "outer_gimbal", "housing", "rotor", "pendulum"] {
+            if id(mjOBJ_BODY, name).is_none() {
+                out.push(format!("no body named \"{name}\""));
+            }
+        }
+        match id(mjOBJ_SENSOR, "accel") {
+            None => out.push("no sensor named \"accel\"".into()),
+            Some(sn) if m.sensor_type()[sn] as i32 != mujoco_rs::mujoco_c::mjtSensor::mjSENS_ACCELEROMETER as i32 => {
+                out.push("sensor \"accel\" must be an accelerometer".into())
+            }
+            Some(_) => {}
+        }
+        if id(mjOBJ_SENSOR, "pendulum_angle").is_none() {
+            out.push("no sensor named \"pendulum_angle\"".into());
+        }
+        out
+    }
+
     /// Moment of inertia of a body about a unit axis given in the body frame (at its CoM).
     fn inertia_about(m: &MjModel, body: usize, axis_body: Vector3<f64>) -> f64 {
         let q = m.body_iquat()[body];
