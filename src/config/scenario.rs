@@ -379,14 +379,14 @@ impl Scenario {
     /// pendulum, servos) and for the scenario's own rates (rolling σ, correction ε, √(k_i/H)).
     /// The message names the key, its value, the bound and the largest safe timestep.
     pub fn check_timestep(&self, model_modes: &[(&str, f64)]) -> Result<(), String> {
-        let c = &self.correction;
+        let (eps, kappa) = self.correction.specific_gains();
         let mut modes: Vec<(&str, f64)> = model_modes.to_vec();
         modes.push(("rolling frequency σ (motion.frequency_rad_s)", self.motion.frequency_rad_s));
-        if c.mode != Mode::None {
-            modes.push(("correction rate ε (correction.epsilon_per_s)", c.epsilon_per_s));
+        if eps > 0.0 {
+            modes.push(("correction rate ε (correction.epsilon_per_s)", eps));
         }
-        if c.mode.has_integrator() {
-            modes.push(("integral loop √(k_i/H) (correction.integral_gain)", c.integral_gain.per_s2().sqrt()));
+        if kappa > 0.0 {
+            modes.push(("integral loop √(k_i/H) (correction.integral_gain)", kappa.sqrt()));
         }
         let dt = self.sim.timestep_s;
         if let Some((name, w)) = modes.iter().find(|(_, w)| !w.is_finite()) {
@@ -465,6 +465,17 @@ impl Sim {
 }
 
 impl Correction {
+    /// (ε, κ): the law's specific gains ε = k/H (1/s) and κ = k_i/H (1/s²) — positional κ = 0,
+    /// integral ε = 0, integral-positional both, none neither (docs/physics.md#the-correction-loop).
+    pub fn specific_gains(&self) -> (f64, f64) {
+        match self.mode {
+            Mode::None => (0.0, 0.0),
+            Mode::Positional => (self.epsilon_per_s, 0.0),
+            Mode::IntegralPositional => (self.epsilon_per_s, self.integral_gain.per_s2()),
+            Mode::Integral => (0.0, self.integral_gain.per_s2()),
+        }
+    }
+
     fn validate(&self, timestep_s: f64) -> Result<(), String> {
         non_negative("correction.epsilon_per_s", self.epsilon_per_s)?;
         non_negative("correction.integral_gain", self.integral_gain.per_s2())?;
@@ -671,4 +682,63 @@ pub fn apply_set(doc: &mut toml::Table, set: &str) -> Result<(), RigError> {
     }
     table.insert(last.to_string(), value);
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn load(text: &str, sets: &[&str]) -> Result<Scenario, RigError> {
+        let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+        Scenario::from_toml(text, "test.toml", &sets)
+    }
+
+    /// An empty file is the documented defaults; `--set` reaches nested keys and takes TOML
+    /// values, a bare word as a string.
+    #[test]
+    fn defaults_and_overrides() {
+        assert_eq!(load("", &[]).unwrap(), Scenario::default());
+        let s = load("", &["motion.roll_phase_deg=90", "sensor.kind=pendulum", "correction.integral_gain=2e-6"]).unwrap();
+        assert_eq!(s.motion.roll_phase_deg, 90.0);
+        assert_eq!(s.sensor.kind, SensorKind::Pendulum);
+        assert_eq!(s.correction.integral_gain, IntegralGain::PerS2(2e-6));
+    }
+
+    /// Bad input names the origin, the key and the allowed range.
+    #[test]
+    fn messages_name_key_and_range() {
+        let e = load("[vehicle]\nlatitude_deg = 95\n", &[]).unwrap_err().to_string();
+        assert!(e.contains("test.toml") && e.contains("vehicle.latitude_deg = 95") && e.contains("[-90, 90]"), "{e}");
+        let e = load("", &["motion.pitch_amplitude_deg=85"]).unwrap_err().to_string();
+        assert!(e.contains("motion.pitch_amplitude_deg") && e.contains("[0, 80)"), "{e}");
+        let e = load("[sim]\nduration = 3\n", &[]).unwrap_err().to_string();
+        assert!(e.contains("duration"), "unknown key named: {e}");
+        let e = load("[sim\n", &[]).unwrap_err().to_string();
+        assert!(e.contains("test.toml:1:"), "line of a syntax error: {e}");
+        for bad in ["noequals", "=3", "a..b=1", "sim.duration_s="] {
+            assert!(load("", &[bad]).is_err(), "{bad}");
+        }
+    }
+
+    /// The timestep bound counts only the rates the law uses: ε is no mode of the integral
+    /// loop (k = 0), so a large epsilon_per_s does not reject it; the positional loop is bound.
+    #[test]
+    fn timestep_bound_counts_the_laws_own_rates() {
+        let integral = load("", &["correction.mode=integral", "correction.epsilon_per_s=300"]).unwrap();
+        assert!(integral.check_timestep(&[]).is_ok());
+        let positional = load("", &["correction.epsilon_per_s=300"]).unwrap();
+        let e = positional.check_timestep(&[]).unwrap_err();
+        assert!(e.contains("correction.epsilon_per_s") && e.contains("sim.timestep_s"), "{e}");
+    }
+
+    /// The name is a safe file stem.
+    #[test]
+    fn names_are_file_stems() {
+        for ok in ["paper-integral", "a.b_c-1"] {
+            assert!(check_name(ok).is_ok(), "{ok}");
+        }
+        for bad in ["", ".hidden", "a/b", "a b", &"x".repeat(101)] {
+            assert!(check_name(bad).is_err(), "{bad:?}");
+        }
+    }
 }
