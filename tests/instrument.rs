@@ -258,3 +258,20 @@ fn model_path_is_relative_to_the_scenario_file() {
     let s = gyro_rig::config::scenario::Scenario::load(&dir.join("sub/s.toml"), &[]).unwrap();
     assert!(Plant::new(&s).is_ok(), "{:?}", s.sim.model_path);
 }
+
+/// The second shipped model, the heavier marine DG (H = 0.766 N·m·s, 15× the built-in), on the
+/// paper's rolling with positional correction: the rig reads its H from the file, and the
+/// drift and tilt amplitude follow the closed form, which does not depend on H. Measured
+/// +0.07% (drift) and +0.27% (tilt) from the closed form; bounds 3× that.
+#[test]
+fn marine_model_regression() {
+    let s = common::scenario("marine-positional-phase0", &[]);
+    let out = common::run(&s).summary;
+    let h = out.model.h_n_m_s;
+    assert!((h - 3.0625e-4 * 2500.0).abs() < 1e-12, "H = {h}");
+    let (d, dc) = (out.drift_deg_per_h.unwrap(), out.analytic.drift_deg_per_h);
+    let (a, ac) = (out.tilt_amplitude_deg.unwrap(), out.analytic.tilt_amplitude_deg);
+    println!("marine DG: H {h}, ω_n {:.1}; drift {d:.4} vs {dc:.4}, tilt {a:.5} vs {ac:.5}", out.model.nutation_rad_s);
+    assert!(rel(d, dc) < 2.5e-3, "{d} vs {dc}");
+    assert!(rel(a, ac) < 1e-2, "{a} vs {ac}");
+}
