@@ -8,7 +8,7 @@
 //!  tools/      compare · sweep · bench          commands built on whole experiments
 //!  experiment  the pipeline: set up → advance → observe → estimate → summarise → write
 //!  output/     record · scene · blueprint · paths · plot · report · files · progress
-//!  physics/    plant (MuJoCo) · sensor · correction · observe · stages
+//!  physics/    plant (MuJoCo) · sensor · correction · controller · observe · stages
 //!  theory/     analytic (closed forms) · simplified (the paper's ODE) · gains — no MuJoCo
 //!  estimate/   drift: least-squares fits of observed series
 //!  motion/     the prescribed deck and vehicle trajectory over the Earth
