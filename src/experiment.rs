@@ -18,6 +18,7 @@ use crate::output::progress::progress_bar;
 use crate::output::record::{Context, Live, Recorder};
 use crate::output::report::{AnalyticSummary, ModelSummary, Summary};
 use crate::physics::controller::DigitalController;
+use crate::physics::spin_drive::InductionMotor;
 use crate::physics::correction::{CorrectionLaw, LinearLaw};
 use crate::physics::messages;
 use crate::physics::observe::{Observation, Observer};
@@ -97,6 +98,8 @@ pub struct Rig<'a> {
     plant: Plant,
     sensor: Sensor,
     controller: DigitalController,
+    /// The slip-type spin motor, when the scenario has one (else the model's servo).
+    spin_motor: Option<InductionMotor>,
     observer: Observer,
     recorder: Option<Recorder>,
     analytic: AnalyticSummary,
@@ -155,6 +158,7 @@ pub fn set_up_with_law<'a>(
     let mut plant = Plant::new(scenario)?;
     let sensor = Sensor::new(scenario.sensor.kind, &plant);
     let h = plant.gyro.h_n_m_s;
+    let plant_rotor_speed = plant.gyro.rotor_speed_rad_s;
     let law = law.unwrap_or_else(|| Box::new(LinearLaw::new(&scenario.correction, h)));
     let mut controller = DigitalController::new(law, scenario, h);
     let analytic = analytic_summary(scenario, (plant.gyro.pendulum_freq_rad_s, plant.gyro.pendulum_damping_ratio));
@@ -192,6 +196,7 @@ pub fn set_up_with_law<'a>(
         plant,
         sensor,
         controller,
+        spin_motor: InductionMotor::from_scenario(&scenario.gyro, plant_rotor_speed),
         observer,
         recorder,
         analytic,
@@ -249,6 +254,9 @@ fn control(rig: &mut Rig, t: f64, dt: f64, mid: &DeckState) {
     let s = rig.sensor.read(&rig.plant);
     let torques = rig.controller.update(t, dt, s, mid);
     rig.plant.set_torques(torques.outer_n_m, torques.inner_n_m + rig.latitude_torque_n_m);
+    if let Some(motor) = &rig.spin_motor {
+        motor.apply(&mut rig.plant);
+    }
 }
 
 /// Per step: deck drive and gravity from the trajectory at mid-step (held over the RK4 step).

@@ -19,6 +19,7 @@ fn key_paths() -> Vec<String> {
             inner_damping_n_m_s_rad: Some(2e-4),
             pendulum_length_m: Some(0.0025),
             pendulum_damping_ratio: Some(0.7),
+            spin_servo_kv_n_m_s_rad: Some(2e-3),
             ..Gyro::default()
         },
         ..Scenario::default()

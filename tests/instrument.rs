@@ -275,3 +275,55 @@ fn marine_model_regression() {
     assert!(rel(d, dc) < 2.5e-3, "{d} vs {dc}");
     assert!(rel(a, ac) < 1e-2, "{a} vs {ac}");
 }
+
+/// The spin drive's stiffness enters the gimbal rectification: a stiff servo makes the rotor
+/// follow the housing's roll about H (its inertia J adds to the housing's), a soft one does
+/// not, and one with rate kv/J ≈ σ acts as a damping along H. Free gyro; the change of β's
+/// slope between two stiffnesses against the closed form's change, at Δ = 0 (kv/J = 100 and
+/// 0.1 rad/s) and Δ = 90° (100 and 1 rad/s).
+#[test]
+fn spin_drive_stiffness_in_rectification() {
+    for (phase, stiff, soft) in [(0.0, 2e-3, 2e-6), (90.0, 2e-3, 2e-5)] {
+        let run = |kv: f64| {
+            let s = scenario(
+                "paper-positional-phase0",
+                &["correction.mode=none".into(), "sim.duration_s=120".into(), format!("motion.roll_phase_deg={phase}"), format!("gyro.spin_servo_kv_n_m_s_rad={kv}")],
+            );
+            let out = common::run(&s);
+            let g = out.summary.model.h_n_m_s;
+            let j = g / out.summary.model.rotor_speed_rad_s;
+            (tilt_rate(&out, 30.0), analytic::spin_drive_rectification_rate_rad_s(j, kv, g, &Rolling::from_scenario(&s)))
+        };
+        let ((m1, c1), (m2, c2)) = (run(stiff), run(soft));
+        println!("spin drive, Δ = {phase}: kv {stiff} → {soft}: tilt rate change {:.4e} rad/s, closed form {:.4e}", m1 - m2, c1 - c2);
+        // Measured 0.03% apart at both phases; bound 0.1%.
+        assert!(rel(m1 - m2, c1 - c2) < 1e-3, "{} vs {}", m1 - m2, c1 - c2);
+    }
+}
+
+/// The slip-type spin motor (Kloss's curve, T_k = 0.01 N·m at s_k = 0.25): near synchronous
+/// speed a servo of stiffness 2·T_k/(s_k·Ω) = 3.2e-5 N·m·s/rad (kv/J = 1.6 rad/s, comparable
+/// with σ), so its rectification is that closed form's, against the stiff model servo, and the
+/// same as a servo of that stiffness. Free gyro, Δ = 45° (both terms).
+#[test]
+fn induction_spin_motor_acts_as_its_stiffness() {
+    let base = ["correction.mode=none".to_string(), "sim.duration_s=120".into(), "motion.roll_phase_deg=45".into()];
+    let run = |more: &[&str]| {
+        let s = scenario("paper-positional-phase0", &[&base[..], &more.iter().map(|m| m.to_string()).collect::<Vec<_>>()].concat());
+        let out = common::run(&s);
+        (tilt_rate(&out, 30.0), out.summary.model, Rolling::from_scenario(&s))
+    };
+    let (induction, model, r) = run(&["gyro.spin_motor=induction"]);
+    let (servo_same, _, _) = run(&["gyro.spin_servo_kv_n_m_s_rad=3.2e-5"]);
+    let (stiff, _, _) = run(&[]);
+    let j = model.h_n_m_s / model.rotor_speed_rad_s;
+    let h = model.h_n_m_s;
+    let cf = analytic::spin_drive_rectification_rate_rad_s(j, 3.2e-5, h, &r) - analytic::spin_drive_rectification_rate_rad_s(j, 2e-3, h, &r);
+    println!("induction motor: tilt rate {induction:.5e}, servo of its stiffness {servo_same:.5e}, stiff servo {stiff:.5e}; change {:.4e} vs closed form {cf:.4e}", induction - stiff);
+    // The slip stays ~1e-8 (no drag on the spin bearing), where the curve is linear to 1e-8:
+    // the motor and the equivalent servo agree (measured: to all six printed digits); bound
+    // 1e-4 of the rate. The change against the stiff servo: measured 0.14% from the closed
+    // form; bound 0.5%.
+    assert!((induction - servo_same).abs() < 1e-4 * stiff.abs(), "{induction} vs {servo_same}");
+    assert!(rel(induction - stiff, cf) < 5e-3, "{} vs {cf}", induction - stiff);
+}

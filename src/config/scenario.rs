@@ -187,7 +187,7 @@ pub struct AccelSegment {
 }
 
 /// Instrument parameters; `None` keeps the value in the MJCF model.
-#[derive(Debug, Clone, Serialize, Deserialize, PartialEq, Default)]
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields, default)]
 pub struct Gyro {
     /// Ω, rotor speed relative to the housing (rad/s); model default 2500.
@@ -216,6 +216,48 @@ pub struct Gyro {
     pub outer_friction_n_m: f64,
     /// Coulomb (dry) friction torque of the inner gimbal bearing (N·m); default 0.
     pub inner_friction_n_m: f64,
+    /// Stiffness kv of the spin drive, a velocity servo (N·m·s/rad): torque kv·(Ω − ω_rel);
+    /// model default 2e-3 (J/kv = 10 ms).
+    pub spin_servo_kv_n_m_s_rad: Option<f64>,
+    /// The spin drive: the model's velocity servo, or a slip-type (induction) motor with Kloss's
+    /// torque–speed curve; default servo.
+    pub spin_motor: SpinMotorKind,
+    /// Breakdown torque T_k of the induction motor (N·m); default 0.01.
+    pub spin_motor_breakdown_torque_n_m: f64,
+    /// Slip s_k at the breakdown torque; default 0.25.
+    pub spin_motor_breakdown_slip: f64,
+}
+
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum SpinMotorKind {
+    /// The model's `spin_motor` velocity servo.
+    #[default]
+    Servo,
+    /// Kloss's torque–speed curve, synchronous at Ω.
+    Induction,
+}
+
+impl Default for Gyro {
+    fn default() -> Self {
+        Gyro {
+            rotor_speed_rad_s: None,
+            outer_damping_n_m_s_rad: None,
+            inner_damping_n_m_s_rad: None,
+            pendulum_length_m: None,
+            pendulum_damping_ratio: None,
+            nutation_kick_rad_s: 0.0,
+            initial_tilt_deg: 0.0,
+            rotor_offset_along_spin_m: 0.0,
+            housing_offset_along_normal_m: 0.0,
+            outer_friction_n_m: 0.0,
+            inner_friction_n_m: 0.0,
+            spin_servo_kv_n_m_s_rad: None,
+            spin_motor: SpinMotorKind::Servo,
+            spin_motor_breakdown_torque_n_m: 0.01,
+            spin_motor_breakdown_slip: 0.25,
+        }
+    }
 }
 
 impl Default for Scenario {
@@ -585,6 +627,19 @@ impl Gyro {
         }
         non_negative("gyro.outer_friction_n_m", g.outer_friction_n_m)?;
         non_negative("gyro.inner_friction_n_m", g.inner_friction_n_m)?;
+        if let Some(kv) = g.spin_servo_kv_n_m_s_rad {
+            positive("gyro.spin_servo_kv_n_m_s_rad", kv)?;
+            if g.spin_motor == SpinMotorKind::Induction {
+                return Err(format!(
+                    "gyro.spin_servo_kv_n_m_s_rad = {kv} is for the servo; with gyro.spin_motor = \"induction\" the stiffness is 2·T_k/(s_k·Ω) from gyro.spin_motor_breakdown_torque_n_m and gyro.spin_motor_breakdown_slip"
+                ));
+            }
+        }
+        positive("gyro.spin_motor_breakdown_torque_n_m", g.spin_motor_breakdown_torque_n_m)?;
+        let sk = g.spin_motor_breakdown_slip;
+        if !(finite("gyro.spin_motor_breakdown_slip", sk)? > 0.0 && sk <= 1.0) {
+            return Err(format!("gyro.spin_motor_breakdown_slip = {sk} must be within (0, 1]"));
+        }
         Ok(())
     }
 }

@@ -7,4 +7,5 @@ pub mod messages;
 pub mod observe;
 pub mod plant;
 pub mod sensor;
+pub mod spin_drive;
 pub mod stages;

@@ -338,6 +338,16 @@ impl Plant {
                 m.numeric_data()[m.numeric_adr()[id] as usize]
             }
         };
+        if let Some(motor) = crate::physics::spin_drive::InductionMotor::from_scenario(g, rotor_speed) {
+            // The induction motor drives through the velocity actuator with its stiffness as kv
+            // (crate::physics::spin_drive), which the timestep bound then sees.
+            let kv = motor.stiffness_n_m_s_rad();
+            // SAFETY: plain parameters of a valid actuator index.
+            unsafe {
+                m.actuator_gainprm_mut()[ids.spin_act][0] = kv;
+                m.actuator_biasprm_mut()[ids.spin_act][2] = -kv;
+            }
+        }
         let j_spin = Self::inertia_about(m, ids.rotor_body, Vector3::y()) + m.dof_armature()[ids.spin_dof];
         let h = j_spin * rotor_speed;
         let x = Vector3::x();
@@ -385,6 +395,14 @@ impl Plant {
             }
         };
         offset(m, ids.rotor_body, 1, g.rotor_offset_along_spin_m);
+        if let Some(kv) = g.spin_servo_kv_n_m_s_rad {
+            // A velocity servo is gain kv, bias −kv·ω (MuJoCo's <velocity> actuator).
+            // SAFETY: plain parameters of a valid actuator index; no derived quantity depends on them.
+            unsafe {
+                m.actuator_gainprm_mut()[ids.spin_act][0] = kv;
+                m.actuator_biasprm_mut()[ids.spin_act][2] = -kv;
+            }
+        }
         offset(m, ids.housing_body, 2, g.housing_offset_along_normal_m);
         if g.outer_friction_n_m > 0.0 || g.inner_friction_n_m > 0.0 {
             for (dof, f) in [(ids.outer_dof, g.outer_friction_n_m), (ids.inner_dof, g.inner_friction_n_m)] {

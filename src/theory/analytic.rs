@@ -273,6 +273,19 @@ pub fn inner_friction_tilt_rate_rad_s(friction_n_m: f64, h_n_m_s: f64, r: &Rolli
     -(2.0 / std::f64::consts::PI) * friction_n_m * r.roll_amp_rad * r.roll_phase_rad.sin() / h_n_m_s
 }
 
+/// The spin drive's part of the gimbal rectification (rad/s): the roll turns the housing about
+/// H at φ̇, and a drive of stiffness kv (rate a = kv/J) makes the rotor follow with
+/// J·a/(a + p): the torque along H the outer gimbal supplies becomes (I_s + J·a/(a + p))·φ̈.
+/// Its in-phase part adds J·a²/(a² + σ²) to I_s in [`rectification_tilt_rate_rad_s`]'s inertia
+/// term, its quadrature part acts as a damping J·a·σ²/(a² + σ²) along H in the damping term:
+/// `β̇ = −(θ_m φ_m σ/2H)·J·(a²·σ·cos Δ + a·σ²·sin Δ)/(a² + σ²)`.
+pub fn spin_drive_rectification_rate_rad_s(rotor_j_kg_m2: f64, kv_n_m_s_rad: f64, h_n_m_s: f64, r: &Rolling) -> f64 {
+    let (s, d) = (r.freq_rad_s, r.roll_phase_rad);
+    let a = kv_n_m_s_rad / rotor_j_kg_m2;
+    -(r.pitch_amp_rad * r.roll_amp_rad * s / (2.0 * h_n_m_s)) * rotor_j_kg_m2 * (a * a * s * d.cos() + a * s * s * d.sin())
+        / (a * a + s * s)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
