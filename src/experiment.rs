@@ -161,7 +161,13 @@ pub fn set_up_with_law<'a>(
     let plant_rotor_speed = plant.gyro.rotor_speed_rad_s;
     let law = law.unwrap_or_else(|| Box::new(LinearLaw::new(&scenario.correction, h)));
     let mut controller = DigitalController::new(law, scenario, h);
-    let analytic = analytic_summary(scenario, (plant.gyro.pendulum_freq_rad_s, plant.gyro.pendulum_damping_ratio));
+    let mut analytic = analytic_summary(scenario, (plant.gyro.pendulum_freq_rad_s, plant.gyro.pendulum_damping_ratio));
+    // A pendulous rotor adds its −m·g·l/H (which needs the model's rotor mass) to the closed form.
+    let rotor_mass = plant.model().body_mass()[plant.ids.rotor_body];
+    let l = scenario.gyro.rotor_offset_along_spin_m;
+    if l != 0.0 {
+        analytic.drift_deg_per_h += deg_per_h(analytic::rotor_offset_drift_rad_s(rotor_mass, l, h));
+    }
 
     let dt = plant.timestep_s;
     let n_steps = (scenario.sim.duration_s / dt).round() as u64;
