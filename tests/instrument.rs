@@ -1,7 +1,8 @@
 //! The instrument on the rig: a correction law of the user's own (the relay example), the
-//! digital controller (sensor bias, sample-and-hold), and the instrument's imperfections
-//! (pendulous rotor and housing, Coulomb friction in the gimbal bearings), each against its
-//! closed form (docs/physics.md#instrument-imperfections, #the-digital-controller).
+//! digital controller (sensor bias and noise, sample-and-hold), the instrument's imperfections
+//! (pendulous rotor and housing, Coulomb friction in the gimbal bearings, the spin drive), each
+//! against its closed form (docs/physics.md#the-digital-controller, #instrument-imperfections,
+//! #the-spin-drive), and models of the user's own (`rig check --model`, the marine DG).
 
 mod common;
 
@@ -105,10 +106,11 @@ fn sensor_noise_is_seeded() {
     assert_eq!(a.tilt_mean_deg, b.tilt_mean_deg);
     assert_eq!(a.drift_deg_per_h, b.drift_deg_per_h);
     assert_ne!(a.tilt_mean_deg, c.tilt_mean_deg);
-    // White noise of 0.05° per 2-ms sample through the 10-s loop: β's RMS is
-    // 0.05°·√(ε·dt/2) = 5e-4°, and its mean over 30 s of a 10-s correlation time is ≈ 1e-4°.
+    // White noise of 0.05° per 2-ms sample through the loop (correlation time 1/ε = 10 s): β's
+    // RMS is 0.05°·√(ε·dt/2) = 5e-4°, and the standard deviation of its mean over the 30-s
+    // window 5e-4°·√(2·10/30) = 4e-4°; bound 1.5e-3°, 3.6 of those (and 1/30 of the noise).
     println!("noise: tilt_mean {:?} {:?}", a.tilt_mean_deg, c.tilt_mean_deg);
-    assert!(a.tilt_mean_deg.unwrap().abs() < 5e-4 && c.tilt_mean_deg.unwrap().abs() < 5e-4);
+    assert!(a.tilt_mean_deg.unwrap().abs() < 1.5e-3 && c.tilt_mean_deg.unwrap().abs() < 1.5e-3);
 }
 
 /// Sampling with a zero-order hold delays the torque by T/2 on average. At Δ = 90° the drift
