@@ -106,6 +106,39 @@ enum Command {
         #[arg(long = "set", value_name = "KEY=VALUE")]
         sets: Vec<String>,
     },
+    /// Print a shell completion script, e.g. `rig completions bash > ~/.local/share/bash-completion/completions/rig`.
+    Completions {
+        /// The shell to complete for.
+        shell: clap_complete::Shell,
+    },
+    /// Print the manual page (roff), e.g. `rig man > rig.1 && man ./rig.1`.
+    Man {
+        /// Write rig.1 and one page per subcommand (rig-run.1, …) into this directory instead.
+        #[arg(long, value_name = "DIR")]
+        out_dir: Option<PathBuf>,
+    },
+}
+
+/// `rig completions SHELL` and `rig man`: generated from the definitions above.
+fn shell_integration(command: Command) -> Result<i32, RigError> {
+    use clap::CommandFactory;
+    use std::io::Write;
+    let io = |what: &str, e: std::io::Error| RigError::other(format!("{what}: {e}"));
+    let mut text = Vec::new();
+    match command {
+        Command::Completions { shell } => clap_complete::generate(shell, &mut Cli::command(), "rig", &mut text),
+        Command::Man { out_dir: None } => clap_mangen::Man::new(Cli::command()).render(&mut text).map_err(|e| io("man", e))?,
+        Command::Man { out_dir: Some(dir) } => {
+            std::fs::create_dir_all(&dir).map_err(|e| io(&dir.display().to_string(), e))?;
+            clap_mangen::generate_to(Cli::command(), &dir).map_err(|e| io(&dir.display().to_string(), e))?;
+        }
+        _ => unreachable!("only completions and man"),
+    }
+    // A reader that stops early (`rig man | head`) is not an error.
+    match std::io::stdout().write_all(&text) {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(io("stdout", e)),
+        _ => Ok(0),
+    }
 }
 
 #[derive(Args)]
@@ -251,7 +284,7 @@ fn finish_run(sum: &gyro_rig::output::report::Summary, json: bool, out: &std::pa
 /// `rig check --model FILE.xml`: loads the MJCF and lists every breach of the contract.
 fn check_model(path: &std::path::Path) -> Result<i32, RigError> {
     let origin = path.display().to_string();
-    let m = mujoco_rs::prelude::MjModel::from_xml(path).map_err(|e| RigError::input(format!("model {origin}: {e}")))?;
+    let m = gyro_rig::physics::plant::load_model(Some(&origin)).map_err(|e| RigError::input(format!("model {origin}: {e}")))?;
     let problems = Plant::contract_problems(&m);
     if problems.is_empty() {
         println!("{origin}: ok (meets the rig's model contract)");
@@ -312,6 +345,7 @@ fn main() -> ExitCode {
             0
         }),
         Command::Sweep(a) => sweep_cmd(a),
+        c @ (Command::Completions { .. } | Command::Man { .. }) => shell_integration(c),
         // Validates the file and everything that depends on the model (MJCF, timestep bound).
         Command::Check { file: None, model: Some(model), .. } => check_model(&model),
         Command::Check { file, model, mut sets } => {
