@@ -329,3 +329,29 @@ fn induction_spin_motor_acts_as_its_stiffness() {
     assert!((induction - servo_same).abs() < 1e-4 * stiff.abs(), "{induction} vs {servo_same}");
     assert!(rel(induction - stiff, cf) < 5e-3, "{} vs {cf}", induction - stiff);
 }
+
+/// The torque limit and the sensor's resolution in the loop, on a still deck from 0.3°:
+/// positional correction limited to M_max erects at M_max/H until ε·H·|s| falls below M_max;
+/// a reading rounded to q stops the loop where it rounds to zero, |s| < q/2.
+#[test]
+fn torque_limit_and_resolution() {
+    let limited = scenario("paper-positional-phase0", &with(&STILL, &["gyro.initial_tilt_deg=0.3", "correction.max_torque_n_m=1e-6", "sim.duration_s=60", "sim.settle_s=50"]));
+    let out = common::run(&limited);
+    let k = out.samples.t_s.iter().position(|&t| t >= 20.0).unwrap();
+    let h = out.summary.model.h_n_m_s;
+    // At 20 s: 0.3° − (M_max/H)·20 s = 0.3° − 0.0229° (the unlimited law would be at 0.3°·e^{−2}).
+    let want = 0.3 - deg(1e-6 / h * 20.0);
+    let got = deg(out.samples.beta_rad[k]);
+    println!("torque limit: β(20 s) = {got:.5}°, 0.3° − (M_max/H)·t = {want:.5}°");
+    // The limit holds from the first step (ε·H·s = 2.6e-5 ≫ 1e-6): only the nutation the
+    // start leaves (≈ 1e-5°) separates them; bound 1e-4°.
+    assert!((got - want).abs() < 1e-4, "{got} vs {want}");
+
+    let rounded = scenario("paper-positional-phase0", &with(&STILL, &["gyro.initial_tilt_deg=0.3", "sensor.resolution_deg=0.1", "sim.duration_s=60", "sim.settle_s=50"]));
+    let out = common::run(&rounded);
+    let end = deg(*out.samples.beta_rad.last().unwrap());
+    println!("resolution 0.1°: β(60 s) = {end:.5}° (stops below q/2 = 0.05°)");
+    // It stops once the reading rounds to zero: measured 2.8e-4° inside q/2 (the gimbals'
+    // transient when the torque drops from ε·H·q/2 to nothing, as in the relay test); bound 1e-3°.
+    assert!(end < 0.05 && end > 0.05 - 1e-3, "{end}");
+}

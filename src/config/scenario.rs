@@ -376,16 +376,21 @@ impl Scenario {
         let text = std::fs::read_to_string(path)
             .map_err(|e| RigError::input(format!("{}: cannot read scenario: {e}", path.display())))?;
         let mut s = Scenario::from_toml(&text, &path.display().to_string(), sets)?;
-        // A relative sim.model_path written in the file is relative to the file's directory;
-        // one given with --set is relative to the working directory, like any argument.
-        if let Some(model) = s.sim.model_path.as_mut()
+        s.resolve_model_path(path, sets);
+        Ok(s)
+    }
+
+    /// A relative `sim.model_path` written in the scenario file `path` is relative to the
+    /// file's directory; one given with `--set` (in `sets`) is relative to the working
+    /// directory, like any command-line argument.
+    pub fn resolve_model_path(&mut self, path: &Path, sets: &[String]) {
+        if let Some(model) = self.sim.model_path.as_mut()
             && set_for_path(sets, "sim.model_path").is_none()
             && Path::new(model.as_str()).is_relative()
         {
             let dir = path.parent().unwrap_or(Path::new(""));
             *model = dir.join(model.as_str()).display().to_string();
         }
-        Ok(s)
     }
 
     /// Parses TOML text (`origin` names it in messages), applies `--set` overrides, validates.

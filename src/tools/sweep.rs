@@ -121,7 +121,10 @@ impl SweepSpec {
     pub fn scenario(&self, values: &[String]) -> Result<Scenario, RigError> {
         let mut sets = self.base_sets.clone();
         sets.extend(self.params.iter().zip(values).map(|(p, v)| format!("{}={v}", p.key)));
-        Scenario::from_toml(&self.base_toml, &self.origin, &sets)
+        let mut s = Scenario::from_toml(&self.base_toml, &self.origin, &sets)?;
+        // The origin is the base scenario's file: a model path in it is relative to it.
+        s.resolve_model_path(std::path::Path::new(&self.origin), &sets);
+        Ok(s)
     }
 
     /// Checks the base scenario and every parameter's first value (bad input: exit 2).
