@@ -82,6 +82,18 @@ pub fn analytic_summary(s: &Scenario, pendulum: (f64, f64)) -> AnalyticSummary {
     }
 }
 
+/// The closed forms of a run: [`analytic_summary`] with the loaded model's pendulum, plus a
+/// pendulous rotor's −m·g·l/H (which needs the model's rotor mass) when the scenario has one.
+fn closed_forms(scenario: &Scenario, plant: &Plant) -> AnalyticSummary {
+    let mut a = analytic_summary(scenario, (plant.gyro.pendulum_freq_rad_s, plant.gyro.pendulum_damping_ratio));
+    let l = scenario.gyro.rotor_offset_along_spin_m;
+    if l != 0.0 {
+        let rotor_mass = plant.model().body_mass()[plant.ids.rotor_body];
+        a.drift_deg_per_h += deg_per_h(analytic::rotor_offset_drift_rad_s(rotor_mass, l, plant.gyro.h_n_m_s));
+    }
+    a
+}
+
 /// Why a run stopped before its end.
 #[derive(Debug, Clone, PartialEq)]
 enum Stop {
@@ -161,13 +173,7 @@ pub fn set_up_with_law<'a>(
     let plant_rotor_speed = plant.gyro.rotor_speed_rad_s;
     let law = law.unwrap_or_else(|| Box::new(LinearLaw::new(&scenario.correction, h)));
     let mut controller = DigitalController::new(law, scenario, h);
-    let mut analytic = analytic_summary(scenario, (plant.gyro.pendulum_freq_rad_s, plant.gyro.pendulum_damping_ratio));
-    // A pendulous rotor adds its −m·g·l/H (which needs the model's rotor mass) to the closed form.
-    let rotor_mass = plant.model().body_mass()[plant.ids.rotor_body];
-    let l = scenario.gyro.rotor_offset_along_spin_m;
-    if l != 0.0 {
-        analytic.drift_deg_per_h += deg_per_h(analytic::rotor_offset_drift_rad_s(rotor_mass, l, h));
-    }
+    let analytic = closed_forms(scenario, &plant);
 
     let dt = plant.timestep_s;
     let n_steps = (scenario.sim.duration_s / dt).round() as u64;

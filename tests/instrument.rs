@@ -268,6 +268,8 @@ fn model_path_is_relative_to_the_scenario_file() {
 #[test]
 fn marine_model_regression() {
     let s = common::scenario("marine-positional-phase0", &[]);
+    let model = gyro_rig::physics::plant::load_model(s.sim.model_path.as_deref()).unwrap();
+    assert_eq!(Plant::contract_problems(&model), Vec::<String>::new());
     let out = common::run(&s).summary;
     let h = out.model.h_n_m_s;
     assert!((h - 3.0625e-4 * 2500.0).abs() < 1e-12, "H = {h}");
