@@ -68,7 +68,8 @@ fn relay_example_erects_and_cuts_out() {
     println!("relay: β(15 s) = {b15:.5}°, β(60 s) = {:.5}°", beta(&run, 59.9));
     assert!((b15 - 0.5).abs() < 2e-3, "{b15}");
     // It stops where the reading enters the dead band, β = 0.1°: measured 0.0010° inside it
-    // (the nutation the torque's switching-off leaves, and the reading's latency); bound 0.003°.
+    // (the relay chatters at the edge while the nutation carries β across it, as the
+    // resolution test shows); bound 0.003°.
     let b_end = beta(&run, 59.9);
     assert!((b_end - 0.1).abs() < 3e-3, "{b_end}");
 
@@ -353,7 +354,8 @@ fn torque_limit_and_resolution() {
     let out = common::run(&rounded);
     let end = deg(*out.samples.beta_rad.last().unwrap());
     println!("resolution 0.1°: β(60 s) = {end:.5}° (stops below q/2 = 0.05°)");
-    // It stops once the reading rounds to zero: measured 2.8e-4° inside q/2 (the gimbals'
-    // transient when the torque drops from ε·H·q/2 to nothing, as in the relay test); bound 1e-3°.
+    // It stops once the reading rounds to zero: measured 2.8e-4° inside q/2 — at the edge the
+    // nutation (20 Hz, 5e-5° here) carries β back and forth across it, and every switch-on
+    // precesses H a little further until the nutation has decayed; bound 1e-3°.
     assert!(end < 0.05 && end > 0.05 - 1e-3, "{end}");
 }
