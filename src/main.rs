@@ -283,12 +283,18 @@ fn finish_run(sum: &gyro_rig::output::report::Summary, json: bool, out: &std::pa
 
 /// `rig check --model FILE.xml`: loads the MJCF and lists every breach of the contract.
 fn check_model(path: &std::path::Path) -> Result<i32, RigError> {
+    model_contract(path)?;
+    println!("{}: ok (meets the rig's model contract)", path.display());
+    Ok(0)
+}
+
+/// Loads an MJCF and checks the rig's contract: bad input naming every missing or wrong element.
+fn model_contract(path: &std::path::Path) -> Result<(), RigError> {
     let origin = path.display().to_string();
     let m = gyro_rig::physics::plant::load_model(Some(&origin)).map_err(|e| RigError::input(format!("model {origin}: {e}")))?;
     let problems = Plant::contract_problems(&m);
     if problems.is_empty() {
-        println!("{origin}: ok (meets the rig's model contract)");
-        return Ok(0);
+        return Ok(());
     }
     Err(RigError::input(format!(
         "model {origin} does not meet the rig's contract (docs/model.md):\n  - {}",
@@ -350,8 +356,10 @@ fn main() -> ExitCode {
         Command::Check { file: None, model: Some(model), .. } => check_model(&model),
         Command::Check { file, model, mut sets } => {
             let file = file.expect("clap requires FILE without --model");
+            // The model's contract first, so that every breach is named, not just the first.
+            let contract = model.as_deref().map(model_contract).transpose();
             sets.extend(model.map(|m| format!("sim.model_path={:?}", m.display().to_string())));
-            Scenario::load(&file, &sets).and_then(|s| {
+            contract.and_then(|_| Scenario::load(&file, &sets)).and_then(|s| {
             let origin = file.display().to_string();
             let plant = Plant::new(&s).map_err(|e| scenario::with_origin(&origin, e))?;
             println!(
