@@ -22,8 +22,8 @@ use crate::physics::spin_drive::InductionMotor;
 use crate::physics::correction::{CorrectionLaw, LinearLaw};
 use crate::physics::messages;
 use crate::physics::observe::{Observation, Observer};
-use crate::physics::plant::{GyroParams, Plant};
-use crate::physics::sensor::Sensor;
+use crate::physics::plant::{Engine, GyroParams, Plant};
+use crate::physics::sensor::{MidStepHold, Sensor};
 use crate::theory::analytic::{self, Instrument, LoopModel, Rolling};
 use nalgebra::Rotation3;
 use std::path::{Path, PathBuf};
@@ -170,6 +170,8 @@ pub struct Rig<'a> {
     motion: DeckMotion,
     plant: Plant,
     sensor: Sensor,
+    /// The reading held over each step (mid-step extrapolation).
+    hold: MidStepHold,
     controller: DigitalController,
     /// The slip-type spin motor, when the scenario has one (else the model's servo).
     spin_motor: Option<InductionMotor>,
@@ -198,7 +200,13 @@ pub struct Rig<'a> {
 
 /// Runs one scenario with its built-in correction law (`correction.mode`): the pipeline of stages.
 pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError> {
-    run_with_law(scenario, opts, None)
+    run_with_engine(scenario, opts, Engine::LEAN)
+}
+
+/// [`run`] on a chosen engine configuration (`rig bench` times the reference against the
+/// rig's own).
+pub fn run_with_engine(scenario: &Scenario, opts: &RunOptions, engine: Engine) -> Result<RunOutput, RigError> {
+    run_engine_law(scenario, opts, engine, None)
 }
 
 /// Runs one scenario with a correction law of the caller's (`None`: the built-in law of
@@ -206,8 +214,17 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError
 /// estimates and the summary (whose `mode` is then the law's name; the closed forms stay those
 /// of `correction.mode`).
 pub fn run_with_law(scenario: &Scenario, opts: &RunOptions, law: Option<Box<dyn CorrectionLaw>>) -> Result<RunOutput, RigError> {
+    run_engine_law(scenario, opts, Engine::LEAN, law)
+}
+
+fn run_engine_law(
+    scenario: &Scenario,
+    opts: &RunOptions,
+    engine: Engine,
+    law: Option<Box<dyn CorrectionLaw>>,
+) -> Result<RunOutput, RigError> {
     let wall = Instant::now();
-    let mut rig = set_up_with_law(scenario, opts, law)?;
+    let mut rig = set_up_with_law(scenario, opts, engine, law)?;
     advance(&mut rig, opts.progress)?;
     let est = estimate(&rig);
     let summary = summarise(&rig, est.as_ref());
@@ -216,19 +233,20 @@ pub fn run_with_law(scenario: &Scenario, opts: &RunOptions, law: Option<Box<dyn 
 
 /// Stage 1, set up: the deck trajectory, the plant on it at t = 0, sensor, controller, the
 /// closed forms, the first observation and the recording's static context.
-pub fn set_up<'a>(scenario: &'a Scenario, opts: &RunOptions) -> Result<Rig<'a>, RigError> {
-    set_up_with_law(scenario, opts, None)
+pub fn set_up<'a>(scenario: &'a Scenario, opts: &RunOptions, engine: Engine) -> Result<Rig<'a>, RigError> {
+    set_up_with_law(scenario, opts, engine, None)
 }
 
 /// [`set_up`] with a caller's correction law (`None`: the built-in one).
 pub fn set_up_with_law<'a>(
     scenario: &'a Scenario,
     opts: &RunOptions,
+    engine: Engine,
     law: Option<Box<dyn CorrectionLaw>>,
 ) -> Result<Rig<'a>, RigError> {
     messages::take(); // a fresh list: nothing left over from an earlier run on this thread
     let motion = DeckMotion::from_scenario(scenario);
-    let mut plant = Plant::new(scenario)?;
+    let mut plant = Plant::with_engine(scenario, engine)?;
     let sensor = Sensor::new(scenario.sensor.kind, &plant);
     let h = plant.gyro.h_n_m_s;
     let plant_rotor_speed = plant.gyro.rotor_speed_rad_s;
@@ -257,7 +275,8 @@ pub fn set_up_with_law<'a>(
     plant.reset(&motion);
     let r_level = level0.r_level;
     let mut observer = Observer::new();
-    let first = observe(&mut observer, &mut plant, &r_level, motion.heading_rad, &sensor, &controller);
+    let (deck0, gravity0) = motion.joints_and_gravity(0.0);
+    let first = observe(&mut observer, &mut plant, &motion, &r_level, (&deck0, &gravity0), &sensor, &controller);
     let ctx = Context { alpha0_rad: first.alpha_rad, analytic_drift_rad_s: analytic.drift_deg_per_h / deg_per_h(1.0) };
     let file_dir = opts.out_dir.as_deref().filter(|_| opts.record);
     let recorder = match (file_dir, &opts.live) {
@@ -269,6 +288,7 @@ pub fn set_up_with_law<'a>(
         motion,
         plant,
         sensor,
+        hold: MidStepHold::default(),
         controller,
         spin_motor: InductionMotor::from_scenario(&scenario.gyro, plant_rotor_speed),
         observer,
@@ -321,11 +341,18 @@ pub fn advance(rig: &mut Rig, progress: bool) -> Result<(), RigError> {
     Ok(())
 }
 
-/// Per step: the sensor reading → the digital layer and the correction law → torques on the
-/// gimbal axes (the law sees the deck's state at mid-step).
+/// Per step: the sensor reading at the current state (time `t`, from the trajectory there) →
+/// held at its mid-step value → the digital layer and the correction law → torques on the
+/// gimbal axes (the law sees the deck's state at mid-step). The reference engine reads
+/// MuJoCo's `sensordata` of the last step instead, unheld.
 #[inline]
 fn control(rig: &mut Rig, t: f64, dt: f64, mid: &DeckState) {
-    let s = rig.sensor.read(&rig.plant);
+    let s = if rig.plant.engine.stale_sensor {
+        rig.sensor.stale_reading(&rig.plant)
+    } else {
+        let (now, gravity) = rig.motion.joints_and_gravity(t);
+        rig.hold.hold(rig.sensor.read(&rig.plant, &now, &gravity))
+    };
     let torques = rig.controller.update(t, dt, s, mid);
     rig.plant.set_torques(torques.outer_n_m, torques.inner_n_m + rig.latitude_torque_n_m);
     if let Some(motor) = &rig.spin_motor {
@@ -355,10 +382,10 @@ fn observe_sample(rig: &mut Rig) -> Result<Option<Stop>, RigError> {
     // would show up as tracking error on fast-moving slides.
     let t_now = rig.steps as f64 * rig.dt_s;
     let r_level = rig.motion.level(t_now).r_level;
-    let mut o = observe(&mut rig.observer, &mut rig.plant, &r_level, rig.motion.heading_rad, &rig.sensor, &rig.controller);
+    let (want, gravity) = rig.motion.joints_and_gravity(t_now);
+    let mut o = observe(&mut rig.observer, &mut rig.plant, &rig.motion, &r_level, (&want, &gravity), &rig.sensor, &rig.controller);
     o.t_s = t_now;
     o.true_speed_m_s = rig.motion.north_speed_m_s(t_now);
-    let want = rig.motion.joints(t_now);
     let got = rig.plant.deck_q();
     for k in 0..N_DECK {
         let e = (want.q[k] - got[k]).abs();
@@ -503,19 +530,31 @@ fn write_plots(dir: &Path, s: &Scenario, samples: &Samples, alpha0: f64, analyti
     Ok(())
 }
 
+/// The observation at the current state: H and the gimbals ([`Observer::observe`]), both sensor
+/// readings, the controller's state; `r_level`, the deck state and gravity are the
+/// trajectory's at the current time.
 fn observe(
     observer: &mut Observer,
     plant: &mut Plant,
+    motion: &DeckMotion,
     r_level: &Rotation3<f64>,
-    heading: f64,
+    (deck, gravity): (&crate::motion::DeckState, &nalgebra::Vector3<f64>),
     sensor: &Sensor,
     controller: &DigitalController,
 ) -> Observation {
-    let mut o = observer.observe(plant, r_level, heading);
-    let (ideal, _) = sensor.read_both(plant);
-    o.ideal_rad = ideal;
+    let mut o = observer.observe(plant, r_level, motion.heading_rad);
+    let f = sensor.specific_force_world(deck, gravity);
+    o.specific_force_world = [f.x, f.y, f.z];
+    o.ideal_rad = crate::physics::sensor::tilt_above_normal_plane(&sensor.spin_axis_world(plant), &f);
     // With bias, noise or resolution the law's input differs from the sensor: show the former.
-    o.sensor_rad = if controller.alters_reading() { controller.last_reading_rad } else { sensor.read(plant) };
+    o.sensor_rad = if controller.alters_reading() {
+        controller.last_reading_rad
+    } else {
+        match sensor.kind {
+            SensorKind::Ideal => o.ideal_rad,
+            SensorKind::Pendulum => sensor.pendulum(plant),
+        }
+    };
     o.torque_n_m = controller.held.outer_n_m;
     o.integral_rad_s = controller.law().integral_rad_s().unwrap_or(0.0);
     o.velocity_estimate_m_s = controller.law().velocity_estimate_m_s().unwrap_or(f64::NAN);

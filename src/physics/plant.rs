@@ -23,7 +23,7 @@ const DECK_JOINTS: [&str; N_DECK] = ["east", "north", "up", "yaw", "pitch", "rol
 const DECK_DRIVES: [&str; N_DECK] = ["drive_east", "drive_north", "drive_up", "drive_yaw", "drive_pitch", "drive_roll"];
 
 /// Indices into MuJoCo's arrays, resolved by name once.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Ids {
     pub deck_qpos: [usize; N_DECK],
     pub deck_dof: [usize; N_DECK],
@@ -78,9 +78,46 @@ pub struct GyroParams {
     pub spin_servo_kv_n_m_s_rad: f64,
 }
 
+/// How the plant is built and stepped. [`Engine::LEAN`] is the rig's; [`Engine::REFERENCE`] the
+/// earlier configuration, kept as the benchmark's baseline. Each switch on its own leaves the
+/// physics unchanged except `stale_sensor` (tests/bench.rs compares the summaries).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Engine {
+    /// Step the whole MJCF, display geoms included. Off: the model is compiled without its
+    /// display-only elements (`mjs_discardVisual`: every geom here is contact-free and every
+    /// body has an explicit inertial, so the dynamics are the same); the recording still draws
+    /// the whole model ([`Plant::display_model`]).
+    pub display_geoms: bool,
+    /// Run MuJoCo's sensor stage in every `mj_step`. Off: the controller computes its reading
+    /// from the current state (`physics::sensor`) and the MJCF sensors serve validation only.
+    pub sensor_stage: bool,
+    /// The controller reads `sensordata` as the last `mj_step` left it (the state at the start
+    /// of that step: 1.5·dt old over the next step) instead of the current state. Needs
+    /// `sensor_stage`.
+    pub stale_sensor: bool,
+    /// Refuse a timestep beyond the ω·dt bound (`Scenario::check_timestep`). Off only for the
+    /// benchmark's accuracy frontier, which shows what lies past the bound.
+    pub timestep_bound: bool,
+}
+
+impl Engine {
+    pub const LEAN: Engine = Engine { display_geoms: false, sensor_stage: false, stale_sensor: false, timestep_bound: true };
+    pub const REFERENCE: Engine = Engine { display_geoms: true, sensor_stage: true, stale_sensor: true, timestep_bound: true };
+}
+
+impl Default for Engine {
+    fn default() -> Engine {
+        Engine::LEAN
+    }
+}
+
 /// MuJoCo model + data of the rig, with resolved indices and the instrument's parameters.
 pub struct Plant {
     pub data: MjData<Box<MjModel>>,
+    /// The whole model as loaded (display geoms included) with the same scenario parameters:
+    /// what the recording draws. `None` when it is the stepped model itself.
+    display: Option<Box<MjModel>>,
+    pub engine: Engine,
     pub ids: Ids,
     pub gyro: GyroParams,
     /// Armature over drive gear of each deck joint: the drive's control is this times the
@@ -145,25 +182,48 @@ fn find(model: &MjModel, kind: MjtObjBase, what: &str, name: &str, origin: &str)
 }
 
 impl Plant {
-    /// Loads the scenario's model and applies its parameters.
+    /// Loads the scenario's model and applies its parameters, for the rig's [`Engine::LEAN`].
     pub fn new(scenario: &Scenario) -> Result<Plant, RigError> {
+        Self::with_engine(scenario, Engine::LEAN)
+    }
+
+    /// Loads the scenario's model and applies its parameters, for an engine configuration.
+    pub fn with_engine(scenario: &Scenario, engine: Engine) -> Result<Plant, RigError> {
         let path = scenario.sim.model_path.as_deref();
         let origin = path.unwrap_or(BUILTIN_MODEL_NAME).to_string();
         let model = load_model(path).map_err(|e| RigError::input(format!("model {origin}: {e}")))?;
         let mut model = Box::new(model);
         let ids = Self::resolve(&model, &origin)?;
         let gyro = Self::configure(&mut model, &ids, scenario, &origin)?;
+        let (mut model, display) = if engine.display_geoms {
+            (model, None)
+        } else {
+            let mut lean = Box::new(Self::without_display_geoms(scenario, &origin)?);
+            let lean_ids = Self::resolve(&lean, &origin)?;
+            if lean_ids != ids || lean.ffi().nbody != model.ffi().nbody {
+                return Err(RigError::input(format!(
+                    "model {origin}: removing the display geoms renumbered the rig's bodies, joints or sensors"
+                )));
+            }
+            Self::configure(&mut lean, &lean_ids, scenario, &origin)?;
+            (lean, Some(model))
+        };
+        if !engine.sensor_stage {
+            crate::physics::stages::disable_sensor_stage(&mut model);
+        }
         // The timestep must resolve the model's fastest modes (scenario::MAX_OMEGA_DT).
         let spin_gear = model.actuator_gear()[ids.spin_act][0];
         let spin_servo = model.actuator_gainprm()[ids.spin_act][0] * spin_gear * spin_gear / gyro.rotor_spin_inertia_kg_m2;
-        scenario
-            .check_timestep(&[
-                ("rotor's nutation ω_n", gyro.nutation_rad_s),
-                ("pendulum's frequency ω_p", gyro.pendulum_freq_rad_s),
-                ("spin servo's rate kv/J", spin_servo),
-                ("deck drive's PD bandwidth", DECK_PD_BANDWIDTH_RAD_S),
-            ])
-            .map_err(RigError::input)?;
+        if engine.timestep_bound {
+            scenario
+                .check_timestep(&[
+                    ("rotor's nutation ω_n", gyro.nutation_rad_s),
+                    ("pendulum's frequency ω_p", gyro.pendulum_freq_rad_s),
+                    ("spin servo's rate kv/J", spin_servo),
+                    ("deck drive's PD bandwidth", DECK_PD_BANDWIDTH_RAD_S),
+                ])
+                .map_err(RigError::input)?;
+        }
         let mut deck_ctrl_per_accel = [0.0; N_DECK];
         for (k, &dof) in ids.deck_dof.iter().enumerate() {
             let armature = model.dof_armature()[dof];
@@ -181,9 +241,23 @@ impl Plant {
         }
         let timestep_s = model.opt().timestep;
         let data = MjData::new(model);
-        Ok(Plant { data, ids, gyro, deck_ctrl_per_accel, timestep_s, nutation_kick_rad_s: scenario.gyro.nutation_kick_rad_s,
+        Ok(Plant { data, display, engine, ids, gyro, deck_ctrl_per_accel, timestep_s, nutation_kick_rad_s: scenario.gyro.nutation_kick_rad_s,
             initial_tilt_rad: crate::base::units::rad(scenario.gyro.initial_tilt_deg),
         })
+    }
+
+    /// The scenario's model compiled without its display-only elements (`mjs_discardVisual`:
+    /// materials, textures and the geoms that take no part in contacts). Bodies, joints,
+    /// actuators, sites and sensors keep their indices, so [`Ids`] resolve to the same numbers.
+    fn without_display_geoms(scenario: &Scenario, origin: &str) -> Result<MjModel, RigError> {
+        let spec = match &scenario.sim.model_path {
+            Some(path) => MjSpec::from_xml(path),
+            None => MjSpec::from_xml_string(BUILTIN_MODEL),
+        };
+        let fail = |e: MjEditError| RigError::input(format!("model {origin}: {e}"));
+        let mut spec = spec.map_err(fail)?;
+        spec.discard_visual().map_err(fail)?;
+        spec.compile().map_err(fail)
     }
 
     fn resolve(m: &MjModel, origin: &str) -> Result<Ids, RigError> {
@@ -464,6 +538,23 @@ impl Plant {
 
     pub fn model(&self) -> &MjModel {
         self.data.model()
+    }
+
+    /// The model the recording draws: the whole MJCF, display geoms included, configured like
+    /// the stepped model (bodies have the same indices in both).
+    pub fn display_model(&self) -> &MjModel {
+        self.display.as_deref().unwrap_or_else(|| self.data.model())
+    }
+
+    /// `mj_forward` with MuJoCo's sensor stage on, whatever the engine: fills `sensordata` for
+    /// the current state (validation of the rig's own sensor reading). Leaves qpos and qvel
+    /// untouched.
+    pub fn forward_with_sensors(&mut self) {
+        use mujoco_rs::mujoco_c::mjtDisableBit::mjDSBL_SENSOR;
+        let flags = self.data.model().opt().disableflags;
+        self.data.model_opt_mut().disableflags = flags & !(mjDSBL_SENSOR as i32);
+        self.data.forward();
+        self.data.model_opt_mut().disableflags = flags;
     }
 
     /// Simulated time (s).
