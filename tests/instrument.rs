@@ -67,11 +67,11 @@ fn relay_example_erects_and_cuts_out() {
     let b15 = beta(&run, 15.0);
     println!("relay: β(15 s) = {b15:.5}°, β(60 s) = {:.5}°", beta(&run, 59.9));
     assert!((b15 - 0.5).abs() < 2e-3, "{b15}");
-    // It stops where the reading enters the dead band, β = 0.1°: measured 0.0010° inside it
+    // It stops where the reading enters the dead band, β = 0.1°: measured 0.0015° inside it
     // (the relay chatters at the edge while the nutation carries β across it, as the
-    // resolution test shows); bound 0.003°.
+    // resolution test shows); bound 0.005°.
     let b_end = beta(&run, 59.9);
-    assert!((b_end - 0.1).abs() < 3e-3, "{b_end}");
+    assert!((b_end - 0.1).abs() < 5e-3, "{b_end}");
 
     // Roll in quadrature: the deck turns at a constant θ_m·σ = 0.05 rad/s = 2.9°/s.
     let rolling = scenario("relay-erection", &["motion.roll_phase_deg=90".into(), "sim.duration_s=60".into(), "sim.settle_s=30".into()]);
@@ -114,9 +114,11 @@ fn sensor_noise_is_seeded() {
     assert!(a.tilt_mean_deg.unwrap().abs() < 1.5e-3 && c.tilt_mean_deg.unwrap().abs() < 1.5e-3);
 }
 
-/// Sampling with a zero-order hold delays the torque by T/2 on average. At Δ = 90° the drift
-/// is ∝ cos(γ₁ + lag) with γ₁ = 84.3°, so a 10-Hz controller (lag σT/2 = 0.05 rad) halves it
-/// nearly; the change from every-step control is compared with the closed form's e^{−pT/2}.
+/// Sampling with a zero-order hold delays the torque by T/2 on average. The every-step loop
+/// already holds each reading over its step (read at mid-step), so the sampled loop's extra
+/// delay is (T − dt)/2: `with_sample_hold(T − dt)`. At Δ = 90° the drift is ∝ cos(γ₁ + lag),
+/// γ₁ = 84.3°, so a 10-Hz controller (extra lag 0.049 rad) nearly halves it; the change from
+/// every-step control is compared with the closed form's.
 #[test]
 fn drift_sensitivity_to_sample_rate() {
     let base = scenario("paper-positional-phase90", &[]);
@@ -126,7 +128,7 @@ fn drift_sensitivity_to_sample_rate() {
     let m = LoopModel::from_scenario(&base);
     let r = Rolling::from_scenario(&base);
     let c0 = deg_per_h(analytic::drift_rad_s(&m, &r));
-    let c1 = deg_per_h(analytic::drift_rad_s(&m.with_sample_hold(0.1), &r));
+    let c1 = deg_per_h(analytic::drift_rad_s(&m.with_sample_hold(0.1 - base.sim.timestep_s), &r));
     println!("sample 10 Hz: multibody {d0:.5} → {d1:.5} (Δ {:.5}); closed form {c0:.5} → {c1:.5} (Δ {:.5})", d1 - d0, c1 - c0);
     // Measured 1.9% apart (the hold is a delay only to first order in σT); 3× that.
     assert!(rel(d1 - d0, c1 - c0) < 0.06, "multibody Δ {} closed form Δ {}", d1 - d0, c1 - c0);
@@ -265,7 +267,8 @@ fn model_path_is_relative_to_the_scenario_file() {
 /// The second shipped model, the heavier marine DG (H = 0.766 N·m·s, 15× the built-in), on the
 /// paper's rolling with positional correction: the rig reads its H from the file, and the
 /// drift and tilt amplitude follow the closed form, which does not depend on H. Measured
-/// +0.07% (drift) and +0.27% (tilt) from the closed form; bounds 3× that.
+/// +0.02% (drift) and +0.24% (tilt) from the closed form; bounds 0.25% and 1% (about 3× the
+/// aviation DG's +0.07% and 0.3%, the larger of the two instruments).
 #[test]
 fn marine_model_regression() {
     let s = common::scenario("marine-positional-phase0", &[]);
@@ -354,8 +357,8 @@ fn torque_limit_and_resolution() {
     let out = common::run(&rounded);
     let end = deg(*out.samples.beta_rad.last().unwrap());
     println!("resolution 0.1°: β(60 s) = {end:.5}° (stops below q/2 = 0.05°)");
-    // It stops once the reading rounds to zero: measured 2.8e-4° inside q/2 — at the edge the
+    // It stops once the reading rounds to zero: measured 5.6e-4° inside q/2 — at the edge the
     // nutation (20 Hz, 5e-5° here) carries β back and forth across it, and every switch-on
-    // precesses H a little further until the nutation has decayed; bound 1e-3°.
-    assert!(end < 0.05 && end > 0.05 - 1e-3, "{end}");
+    // precesses H a little further until the nutation has decayed; bound 2e-3°.
+    assert!(end < 0.05 && end > 0.05 - 2e-3, "{end}");
 }
