@@ -117,7 +117,7 @@ fn sensor_noise_is_seeded() {
 /// Sampling with a zero-order hold delays the torque by T/2 on average. The every-step loop
 /// already holds each reading over its step (read at mid-step), so the sampled loop's extra
 /// delay is (T − dt)/2: `with_sample_hold(T − dt)`. At Δ = 90° the drift is ∝ cos(γ₁ + lag),
-/// γ₁ = 84.3°, so a 10-Hz controller (extra lag 0.049 rad) nearly halves it; the change from
+/// γ₁ = 84.3°, so a 10-Hz controller (extra lag 0.048 rad at dt = 1/300 s) nearly halves it; the change from
 /// every-step control is compared with the closed form's.
 #[test]
 fn drift_sensitivity_to_sample_rate() {
@@ -130,8 +130,8 @@ fn drift_sensitivity_to_sample_rate() {
     let c0 = deg_per_h(analytic::drift_rad_s(&m, &r));
     let c1 = deg_per_h(analytic::drift_rad_s(&m.with_sample_hold(0.1 - base.sim.timestep_s), &r));
     println!("sample 10 Hz: multibody {d0:.5} → {d1:.5} (Δ {:.5}); closed form {c0:.5} → {c1:.5} (Δ {:.5})", d1 - d0, c1 - c0);
-    // Measured 1.9% apart (the hold is a delay only to first order in σT); 3× that.
-    assert!(rel(d1 - d0, c1 - c0) < 0.06, "multibody Δ {} closed form Δ {}", d1 - d0, c1 - c0);
+    // Measured 0.54% apart (the hold is a delay only to first order in σT); bound 2%, 3× that.
+    assert!(rel(d1 - d0, c1 - c0) < 0.02, "multibody Δ {} closed form Δ {}", d1 - d0, c1 - c0);
 }
 
 /// A rotor whose centre of mass is l = 1 µm along H: on a still deck under positional
