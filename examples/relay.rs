@@ -8,8 +8,11 @@
 //!
 //! ```sh
 //! cargo run --release --example relay                      # scenarios/relay-erection.toml
-//! cargo run --release --example relay -- FILE.toml [KEY=VALUE ...]
+//! cargo run --release --example relay -- FILE.toml [KEY=VALUE ...] [--force]
 //! ```
+//!
+//! (`--force` replaces the results of a different run of the same name in `out/`, as
+//! `rig run --force`.)
 //!
 //! It runs through the rig's pipeline (`experiment::run_with_law`): the scenario's digital
 //! layer (sample rate, sensor errors, torque limit), the recording, the plots and the summary,
@@ -69,7 +72,9 @@ impl CorrectionLaw for RelayLaw {
 }
 
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
+    let mut args: Vec<String> = std::env::args().skip(1).collect();
+    let force = args.iter().any(|a| a == "--force");
+    args.retain(|a| a != "--force");
     let default = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("scenarios/relay-erection.toml");
     let path = args.first().map(PathBuf::from).unwrap_or(default);
     let sets: Vec<String> = args.iter().skip(1).cloned().collect();
@@ -82,7 +87,8 @@ fn main() -> ExitCode {
             law.dead_band_rad.to_degrees(),
             law.cutout_rate_rad_s.to_degrees()
         );
-        experiment::run_with_law(&scenario, &opts, Some(Box::new(law)))
+        let how = experiment::Invocation { origin: Some(path.display().to_string()), overrides: sets.clone(), overwrite: force };
+        experiment::run_as_with_law(&scenario, &opts, &how, Some(Box::new(law)))
     });
     match result {
         Ok(run) => {

@@ -110,6 +110,8 @@ pub fn analytic_summary(s: &Scenario, g: &GyroParams) -> AnalyticSummary {
         tilt_amplitude_deg: deg(analytic::tilt_amplitude_rad(&loop_model, &rolling)),
         drift_with_sensor_lag_deg_per_h: (s.sensor.kind == SensorKind::Pendulum)
             .then(|| deg_per_h(analytic::scenario_drift_rad_s(s, &loop_model.with_sensor(s.sensor.kind, pendulum)))),
+        tilt_amplitude_with_sensor_lag_deg: (s.sensor.kind == SensorKind::Pendulum)
+            .then(|| deg(analytic::tilt_amplitude_rad(&loop_model.with_sensor(s.sensor.kind, pendulum), &rolling))),
         tilt_rate_deg_per_h: deg_per_h(b),
         tilt_mean_deg: corrected.then(|| deg(bias.tilt_mean_rad + analytic::scenario_steady_tilt_rad(s))),
         velocity_estimate_m_s: bias.velocity_estimate_m_s.map(|v| v + v_forced),
@@ -198,15 +200,31 @@ pub struct Rig<'a> {
     warnings: Vec<String>,
 }
 
+/// How a run was asked for, for its provenance and the overwrite check.
+#[derive(Debug, Clone, Default)]
+pub struct Invocation {
+    /// The scenario file or built-in scenario, as given.
+    pub origin: Option<String>,
+    /// `--set` overrides (and `--record-hz`) as typed.
+    pub overrides: Vec<String>,
+    /// Replace the results of a different run under the same name (`--force`).
+    pub overwrite: bool,
+}
+
 /// Runs one scenario with its built-in correction law (`correction.mode`): the pipeline of stages.
 pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError> {
-    run_with_engine(scenario, opts, Engine::LEAN)
+    run_as(scenario, opts, &Invocation::default())
 }
 
 /// [`run`] on a chosen engine configuration (`rig bench` times the reference against the
 /// rig's own).
 pub fn run_with_engine(scenario: &Scenario, opts: &RunOptions, engine: Engine) -> Result<RunOutput, RigError> {
-    run_engine_law(scenario, opts, engine, None)
+    run_full(scenario, opts, engine, &Invocation::default(), None)
+}
+
+/// [`run`], recording how it was asked for in the summary's provenance.
+pub fn run_as(scenario: &Scenario, opts: &RunOptions, how: &Invocation) -> Result<RunOutput, RigError> {
+    run_full(scenario, opts, Engine::LEAN, how, None)
 }
 
 /// Runs one scenario with a correction law of the caller's (`None`: the built-in law of
@@ -214,21 +232,83 @@ pub fn run_with_engine(scenario: &Scenario, opts: &RunOptions, engine: Engine) -
 /// estimates and the summary (whose `mode` is then the law's name; the closed forms stay those
 /// of `correction.mode`).
 pub fn run_with_law(scenario: &Scenario, opts: &RunOptions, law: Option<Box<dyn CorrectionLaw>>) -> Result<RunOutput, RigError> {
-    run_engine_law(scenario, opts, Engine::LEAN, law)
+    run_full(scenario, opts, Engine::LEAN, &Invocation::default(), law)
 }
 
-fn run_engine_law(
+/// [`run_with_law`], recording how it was asked for (and whether it may replace a different
+/// run's results, `how.overwrite`) as [`run_as`] does.
+pub fn run_as_with_law(
+    scenario: &Scenario,
+    opts: &RunOptions,
+    how: &Invocation,
+    law: Option<Box<dyn CorrectionLaw>>,
+) -> Result<RunOutput, RigError> {
+    run_full(scenario, opts, Engine::LEAN, how, law)
+}
+
+fn run_full(
     scenario: &Scenario,
     opts: &RunOptions,
     engine: Engine,
+    how: &Invocation,
     law: Option<Box<dyn CorrectionLaw>>,
 ) -> Result<RunOutput, RigError> {
     let wall = Instant::now();
+    if let Some(dir) = &opts.out_dir {
+        check_overwrite(dir, scenario, how.overwrite)?;
+    }
     let mut rig = set_up_with_law(scenario, opts, engine, law)?;
     advance(&mut rig, opts.progress)?;
     let est = estimate(&rig);
-    let summary = summarise(&rig, est.as_ref());
+    let mut summary = summarise(&rig, est.as_ref());
+    summary.provenance.origin = how.origin.clone();
+    summary.provenance.overrides = how.overrides.clone();
     write(rig, summary, opts, wall)
+}
+
+/// The resolved scenario's TOML and its hash (what tells two runs apart).
+pub fn scenario_hash(s: &Scenario) -> (String, String) {
+    let text = toml::to_string(s).expect("a scenario serialises");
+    let hash = format!("{:016x}", crate::output::report::fnv1a64(text.as_bytes()));
+    (text, hash)
+}
+
+/// Provenance of a run of `s`: versions, source revision, the resolved scenario and its hash
+/// (origin and overrides are filled in by [`run_as`]).
+pub fn provenance(s: &Scenario) -> crate::output::report::Provenance {
+    let (_, hash) = scenario_hash(s);
+    // SAFETY: mj_versionString returns a pointer to a static NUL-terminated string.
+    let mujoco = unsafe { std::ffi::CStr::from_ptr(mujoco_rs::mujoco_c::mj_versionString()) };
+    crate::output::report::Provenance {
+        rig_version: env!("CARGO_PKG_VERSION").into(),
+        mujoco_version: mujoco.to_string_lossy().into_owned(),
+        source_revision: option_env!("RIG_SOURCE_REVISION").map(String::from),
+        origin: None,
+        overrides: Vec::new(),
+        scenario_hash: hash,
+        scenario: serde_json::to_value(s).expect("a scenario serialises"),
+    }
+}
+
+/// No run silently replaces the results of a different run: when `<dir>/<name>.json` holds a
+/// summary whose scenario hash differs from this run's, refuse (bad input, nothing written)
+/// unless `overwrite`. A summary without a hash (older rig) is replaced.
+fn check_overwrite(dir: &Path, s: &Scenario, overwrite: bool) -> Result<(), RigError> {
+    let path = dir.join(format!("{}.json", s.name));
+    let Ok(text) = std::fs::read_to_string(&path) else { return Ok(()) };
+    let old: serde_json::Value = serde_json::from_str(&text).unwrap_or_default();
+    let Some(old_hash) = old.pointer("/provenance/scenario_hash").and_then(|v| v.as_str()) else { return Ok(()) };
+    let (_, hash) = scenario_hash(s);
+    if overwrite || old_hash == hash {
+        return Ok(());
+    }
+    let old_sets = old.pointer("/provenance/overrides").map(|v| v.to_string()).unwrap_or_else(|| "[]".into());
+    Err(RigError::input(format!(
+        "{} holds the results of a different run of {} (scenario hash {old_hash}, overrides {old_sets}; this run: {hash}): \
+         not replaced. Use another --out, --set name=NEW, or --force to replace it",
+        path.display(),
+        s.name
+    )))
 }
 
 /// Stage 1, set up: the deck trajectory, the plant on it at t = 0, sensor, controller, the
@@ -270,7 +350,7 @@ pub fn set_up_with_law<'a>(
         0.0
     };
     if let Some(dir) = &opts.out_dir {
-        std::fs::create_dir_all(dir).map_err(|e| RigError::other(format!("{}: {e}", dir.display())))?;
+        crate::output::files::prepare_dir(dir)?;
     }
     plant.reset(&motion);
     let r_level = level0.r_level;
@@ -474,8 +554,22 @@ pub fn summarise(rig: &Rig, est: Option<&Estimates>) -> Summary {
         divergence_reason,
         interrupted: rig.stop == Some(Stop::Interrupted),
         recording: None,
-        warnings: rig.warnings.clone(),
+        warnings: rig.warnings.iter().cloned().chain(quality_flags(rig, est)).collect(),
+        provenance: provenance(scenario),
     }
+}
+
+/// The quality flags of a run's estimates (crate::estimate::quality).
+fn quality_flags(rig: &Rig, est: Option<&Estimates>) -> Vec<String> {
+    let s = rig.scenario;
+    crate::estimate::quality::warnings(&crate::estimate::quality::Inputs {
+        window_s: est.map(|e| e.window_s),
+        rolling_period_s: rig.motion.period_s(),
+        schuler_period_s: s.correction.mode.has_integrator().then(crate::base::units::schuler_period_s),
+        samples_per_s: 1.0 / (rig.obs_every as f64 * rig.dt_s),
+        deck_amplitude_rad: rad(s.motion.pitch_amplitude_deg.abs().max(s.motion.roll_amplitude_deg.abs())),
+        manoeuvre: s.vehicle.profile.iter().any(|seg| seg.accel_m_s2 != 0.0),
+    })
 }
 
 /// Stage 5, write: closes the recording (with the summary table in it), the plots and the
@@ -485,12 +579,14 @@ pub fn write(rig: Rig, mut summary: Summary, opts: &RunOptions, wall: Instant) -
     if let Some(r) = rig.recorder {
         summary.wall_time_s = wall.elapsed().as_secs_f64();
         r.log_text("context/summary", &format!("```\n{}```", summary.table()))?;
-        summary.recording = r.finish()?.map(|p| p.display().to_string());
+        let (path, live_warnings) = r.finish()?;
+        summary.recording = path.map(|p| p.display().to_string());
+        summary.warnings.extend(live_warnings);
     }
     summary.wall_time_s = wall.elapsed().as_secs_f64();
     if let Some(dir) = &opts.out_dir {
         if opts.plots {
-            write_plots(dir, scenario, &rig.samples, rig.ctx.alpha0_rad, rig.ctx.analytic_drift_rad_s)?;
+            write_plots(dir, scenario, &rig.samples, rig.ctx.alpha0_rad, &summary)?;
         }
         let json = serde_json::to_string_pretty(&summary).expect("summary serialises");
         write_atomic(&dir.join(format!("{}.json", scenario.name)), json.as_bytes())?;
@@ -499,33 +595,58 @@ pub fn write(rig: Rig, mut summary: Summary, opts: &RunOptions, wall: Instant) -
 }
 
 /// `<name>-azimuth.png/.svg` (α − α₀ with the closed-form line ω·t) and `<name>-tilt.png/.svg`,
-/// in the spirit of the paper's Fig. 2 and 3; long runs are reduced to the min/max envelope
-/// of 2000 bins (plain decimation would alias the rolling oscillation).
-fn write_plots(dir: &Path, s: &Scenario, samples: &Samples, alpha0: f64, analytic_rad_s: f64) -> Result<(), RigError> {
-    use crate::output::plot::{PALETTE, Series, Style, min_max_envelope, xy_chart};
-    let pick = |f: &dyn Fn(usize) -> f64| -> Vec<(f64, f64)> {
+/// in the spirit of the paper's Fig. 2 and 3, each with the summary's numbers in its header.
+/// A long run is drawn as the filled min/max band of 2000 time bins (plain decimation would
+/// alias the rolling oscillation).
+pub fn write_plots(dir: &Path, s: &Scenario, samples: &Samples, alpha0: f64, sum: &Summary) -> Result<(), RigError> {
+    use crate::output::plot::{PALETTE, Series, Style, min_max_band, xy_chart_with_notes};
+    use crate::output::report::num;
+    const BINS: usize = 2000;
+    let series = |f: &dyn Fn(usize) -> f64| -> (Vec<(f64, f64)>, Style) {
         let pts: Vec<(f64, f64)> = (0..samples.t_s.len()).map(|i| (samples.t_s[i], f(i))).collect();
-        min_max_envelope(&pts, 2000)
+        match min_max_band(&pts, BINS) {
+            Some(band) => (band, Style::Band),
+            None => (pts, Style::Line),
+        }
     };
-    let alpha = pick(&|i| deg(samples.alpha_rad[i] - alpha0));
-    let line = pick(&|i| deg(analytic_rad_s * samples.t_s[i]));
-    let beta = pick(&|i| deg(samples.beta_rad[i]));
-    xy_chart(
+    let (drift_ref, tilt_ref, ref_name) = sum.reference();
+    let (t_first, t_last) = (samples.t_s.first().copied().unwrap_or(0.0), samples.t_s.last().copied().unwrap_or(0.0));
+    let (alpha, alpha_style) = series(&|i| deg(samples.alpha_rad[i] - alpha0));
+    // ω·t is a straight line: its two ends draw it exactly.
+    let w_deg_s = drift_ref / 3600.0;
+    let line = [(t_first, w_deg_s * t_first), (t_last, w_deg_s * t_last)];
+    let (beta, beta_style) = series(&|i| deg(samples.beta_rad[i]));
+    let window = sum.estimation_window_s.map(|[a, b]| format!("fitted over {a:.0}–{b:.0} s")).unwrap_or_else(|| "no estimate".into());
+    let state = if sum.interrupted { " — INTERRUPTED, partial" } else if sum.diverged { " — DIVERGED, partial" } else { "" };
+    let band_or_line = |st: Style| if st == Style::Band { " (min/max band)" } else { "" };
+    let alpha_label = format!("multibody α − α₀{}", band_or_line(alpha_style));
+    xy_chart_with_notes(
         &dir.join(format!("{}-azimuth", s.name)),
-        &format!("{}: azimuth of H", s.name),
+        &format!("{}: azimuth of H{state}", s.name),
+        &[format!(
+            "drift: multibody {} deg/h ({window}) · closed form {} deg/h ({ref_name})",
+            num(sum.drift_deg_per_h),
+            num(Some(drift_ref))
+        )],
         "time (s)",
         "α − α₀ (deg)",
         &[
-            Series { label: "multibody α − α₀", points: &alpha, color: PALETTE[0], style: Style::Line },
+            Series { label: &alpha_label, points: &alpha, color: PALETTE[0], style: alpha_style },
             Series { label: "closed-form drift ω·t", points: &line, color: PALETTE[3], style: Style::Dashed },
         ],
     )?;
-    xy_chart(
+    let beta_label = format!("multibody β{}", band_or_line(beta_style));
+    xy_chart_with_notes(
         &dir.join(format!("{}-tilt", s.name)),
-        &format!("{}: tilt of H", s.name),
+        &format!("{}: tilt of H{state}", s.name),
+        &[format!(
+            "amplitude at σ: multibody {}° ({window}) · closed form {}° ({ref_name})",
+            num(sum.tilt_amplitude_deg),
+            num(Some(tilt_ref))
+        )],
         "time (s)",
         "β (deg)",
-        &[Series { label: "multibody β", points: &beta, color: PALETTE[0], style: Style::Line }],
+        &[Series { label: &beta_label, points: &beta, color: PALETTE[0], style: beta_style }],
     )?;
     Ok(())
 }

@@ -53,6 +53,9 @@ enum Command {
         /// Stream to a running rerun viewer, e.g. rerun+http://127.0.0.1:9876/proxy.
         #[arg(long, value_name = "URL")]
         connect: Option<String>,
+        /// Replace the results of a different run of the same name in --out.
+        #[arg(long)]
+        force: bool,
     },
     /// Benchmark the rig against the bare MuJoCo step.
     Bench {
@@ -113,6 +116,9 @@ enum Command {
         model: Option<PathBuf>,
         #[arg(long = "set", value_name = "KEY=VALUE")]
         sets: Vec<String>,
+        /// Also print the resolved scenario (every key, after overrides and defaults) as TOML.
+        #[arg(long)]
+        print: bool,
     },
     /// Print a shell completion script, e.g. `rig completions bash > ~/.local/share/bash-completion/completions/rig`.
     Completions {
@@ -181,6 +187,12 @@ struct SweepArgs {
     /// Print the result as one JSON object on stdout.
     #[arg(long)]
     json: bool,
+    /// Keep the finished points of OUT/sweep.json (same sweep) and run only the others.
+    #[arg(long)]
+    resume: bool,
+    /// Replace a different sweep's results in --out.
+    #[arg(long)]
+    force: bool,
 }
 
 #[derive(Subcommand)]
@@ -190,7 +202,50 @@ enum SweepCommand {
         dirs: Vec<PathBuf>,
         #[arg(long, default_value = "out/sweep")]
         out: PathBuf,
+        /// Write the merged result even when points are missing (it is marked partial).
+        #[arg(long)]
+        allow_partial: bool,
     },
+}
+
+/// Checks before any computation that an output directory can be created and written
+/// (bad input, exit 2, naming the flag and the path).
+fn check_out_dir(flag: &str, dir: &std::path::Path) -> Result<(), RigError> {
+    gyro_rig::output::files::prepare_dir(dir).map_err(|e| match e {
+        RigError::Input(m) => RigError::input(format!("{flag}: {m}")),
+        other => other,
+    })
+}
+
+/// Exit code and stderr lines of a sweep that ran: 130/143 when interrupted, 3 when points
+/// diverged, 1 when points failed, else 0.
+fn sweep_exit(r: &SweepResult, out: &std::path::Path) -> i32 {
+    let listed = |f: &dyn Fn(&sweep::Row) -> bool| -> Vec<usize> { r.rows.iter().filter(|x| f(x)).map(|x| x.index).collect() };
+    let diverged = listed(&|x| x.status.starts_with("diverged"));
+    let failed = listed(&|x| x.status.starts_with("error"));
+    if let Some(sig) = interrupt::requested() {
+        let done = r.rows.iter().filter(|x| sweep::is_done(x)).count();
+        eprintln!(
+            "rig: sweep interrupted by {}: {done} points done, kept in {} with their status; run the same command with --resume to finish",
+            interrupt::signal_name(sig),
+            out.join("sweep.csv").display()
+        );
+        return interrupt::exit_code().unwrap_or(interrupt::EXIT_SIGINT);
+    }
+    if !failed.is_empty() {
+        eprintln!("rig: sweep: {} of {} points failed (status error): {}", failed.len(), r.rows.len(), sweep::ranges(&failed));
+        return 1;
+    }
+    if !diverged.is_empty() {
+        eprintln!(
+            "rig: sweep: {} of {} points diverged (their numbers are partial): {}",
+            diverged.len(),
+            r.rows.len(),
+            sweep::ranges(&diverged)
+        );
+        return EXIT_DIVERGED;
+    }
+    0
 }
 
 fn print_sweep(r: &SweepResult, json: bool) {
@@ -199,9 +254,14 @@ fn print_sweep(r: &SweepResult, json: bool) {
         return;
     }
     let keys: Vec<&str> = r.params.iter().map(|p| p.key.as_str()).collect();
-    println!("sweep of {} over {} ({} of {} points)", r.scenario, keys.join(" × "), r.rows.len(), r.total_points);
+    let done = r.rows.iter().filter(|x| sweep::is_done(x)).count();
+    println!("sweep of {} over {} ({done} of {} points done)", r.scenario, keys.join(" × "), r.total_points);
+    if r.partial {
+        println!("PARTIAL: points not done: {}", sweep::ranges(&sweep::missing_points(&r.rows, r.total_points)));
+    }
+    println!("drift (deg/h); {}: not applicable", gyro_rig::output::report::NA);
     println!("{:>6} {:>24} {:>12} {:>12} {:>12}  status", "index", "values", "multibody", "simplified", "closed form");
-    let f = |v: Option<f64>| v.map(|x| format!("{x:.4}")).unwrap_or_else(|| "—".into());
+    let f = |v: Option<f64>| gyro_rig::output::report::num(v);
     for row in &r.rows {
         println!(
             "{:>6} {:>24} {:>12} {:>12} {:>12}  {}",
@@ -216,9 +276,10 @@ fn print_sweep(r: &SweepResult, json: bool) {
 }
 
 fn sweep_cmd(a: SweepArgs) -> Result<i32, RigError> {
-    if let Some(SweepCommand::Merge { dirs, out }) = a.command {
+    if let Some(SweepCommand::Merge { dirs, out, allow_partial }) = a.command {
         let parts = dirs.iter().map(|d| SweepResult::read(d)).collect::<Result<Vec<_>, _>>()?;
-        let merged = SweepResult::merge(parts)?;
+        let merged = SweepResult::merge_checked(parts, allow_partial)?;
+        check_out_dir("sweep merge --out", &out)?;
         merged.write(&out, &merged.spec())?;
         print_sweep(&merged, a.json);
         return Ok(0);
@@ -246,11 +307,55 @@ fn sweep_cmd(a: SweepArgs) -> Result<i32, RigError> {
     if jobs == 0 {
         return Err(RigError::input("--jobs 0: need at least one worker thread"));
     }
+    let done = if a.resume { resumable(&a.out, &spec)? } else { not_a_different_sweep(&a.out, &spec, a.force)? };
+    check_out_dir("--out", &a.out)?;
+    interrupt::install()?;
     let points_dir = a.out.join("points");
-    let result = sweep::run(&spec, jobs, shard, a.record.then_some(points_dir.as_path()), !a.json);
+    let settings = sweep::Settings {
+        jobs,
+        shard,
+        record_dir: a.record.then_some(points_dir.as_path()),
+        progress: !a.json,
+        done,
+        checkpoint: Some(&a.out),
+    };
+    let result = sweep::run_with(&spec, &settings);
     result.write(&a.out, &spec)?;
     print_sweep(&result, a.json);
-    Ok(0)
+    Ok(sweep_exit(&result, &a.out))
+}
+
+/// No sweep silently replaces a different sweep's results: refuses (exit 2) when OUT/sweep.json
+/// holds another sweep, unless `force`. Returns no rows: every point runs.
+fn not_a_different_sweep(out: &std::path::Path, spec: &SweepSpec, force: bool) -> Result<Vec<sweep::Row>, RigError> {
+    if force || !out.join("sweep.json").exists() {
+        return Ok(Vec::new());
+    }
+    let Ok(old) = SweepResult::read(out) else { return Ok(Vec::new()) };
+    match sweep::difference(&old, &spec.result(old.scenario.clone(), Vec::new(), true)) {
+        Some(why) => Err(RigError::input(format!(
+            "--out {} holds a different sweep ({why}): not replaced. Use another --out, or --force to replace it",
+            out.display()
+        ))),
+        None => Ok(Vec::new()),
+    }
+}
+
+/// The finished rows of OUT/sweep.json for `--resume`; refuses a different sweep (naming what
+/// differs). No file yet: nothing to resume, every point runs.
+fn resumable(out: &std::path::Path, spec: &SweepSpec) -> Result<Vec<sweep::Row>, RigError> {
+    if !out.join("sweep.json").exists() {
+        return Ok(Vec::new());
+    }
+    let old = SweepResult::read(out)?;
+    let fresh = spec.result(old.scenario.clone(), Vec::new(), true);
+    if let Some(why) = sweep::difference(&old, &fresh) {
+        return Err(RigError::input(format!(
+            "--resume: {} holds a different sweep: {why}",
+            out.join("sweep.json").display()
+        )));
+    }
+    Ok(old.rows.into_iter().filter(sweep::is_done).collect())
 }
 
 /// The scenario and its origin (file name or built-in name) for messages.
@@ -258,6 +363,29 @@ fn load(mode: Option<String>, file: Option<PathBuf>, sets: &[String]) -> Result<
     match (mode, file) {
         (_, Some(f)) => Ok((Scenario::load(&f, sets)?, f.display().to_string())),
         (m, None) => scenario::paper_scenario(m.as_deref().unwrap_or("integral"), sets),
+    }
+}
+
+/// The exit code of a command whose numbers come from one run (docs/cli.md#exit-codes): 3 when
+/// it diverged, 130/143 when interrupted, else 0; says so on stderr. Never 0 on partial numbers.
+fn partial_exit(what: &str, sum: &gyro_rig::output::report::Summary) -> i32 {
+    if sum.diverged {
+        eprintln!(
+            "rig: {what}: simulation diverged at t = {:.3} s: {}; the numbers are partial",
+            sum.diverged_at_s.unwrap_or(sum.sim_time_s),
+            sum.divergence_reason.as_deref().unwrap_or("unknown reason")
+        );
+        EXIT_DIVERGED
+    } else if sum.interrupted {
+        let sig = interrupt::requested().unwrap_or(0);
+        eprintln!(
+            "rig: {what}: interrupted by {} at t = {:.3} s; the numbers are partial",
+            interrupt::signal_name(sig),
+            sum.sim_time_s
+        );
+        interrupt::exit_code().unwrap_or(interrupt::EXIT_SIGINT)
+    } else {
+        0
     }
 }
 
@@ -311,21 +439,37 @@ fn model_contract(path: &std::path::Path) -> Result<(), RigError> {
 }
 
 fn main() -> ExitCode {
+    // Output piped into a reader that stops early (`rig sweep … | head`): end quietly as
+    // other command-line tools do (SIGPIPE), not with a panic.
+    // SAFETY: restoring a signal's default disposition before any thread is started.
+    unsafe { libc::signal(libc::SIGPIPE, libc::SIG_DFL) };
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Run { mode, scenario, mut sets, out, json, no_record, no_plots, record_hz, spawn, connect } => {
-            // --record-hz is sim.record_hz: validated with the scenario like any key.
-            sets.extend(record_hz.map(|hz| format!("sim.record_hz={hz:?}")));
+        Command::Run { mode, scenario, sets, out, json, no_record, no_plots, record_hz, spawn, connect, force } => {
+            // --record-hz replaces sim.record_hz and is validated with the scenario; a message
+            // names the flag, not a --set the user never typed.
+            let with_record_hz = |(mut s, origin): (Scenario, String)| -> Result<(Scenario, String), RigError> {
+                if let Some(hz) = record_hz {
+                    s.sim.record_hz = hz;
+                    s.validate().map_err(|e| RigError::input(format!("--record-hz {hz}: {e}")))?;
+                }
+                Ok((s, origin))
+            };
             let live = match (spawn, connect) {
-                (true, _) => Some(Live::Spawn { executable: None }),
+                (true, _) => Some(Live::Spawn { executable: None, port: None }),
                 (false, Some(url)) => Some(Live::Connect(url)),
                 _ => None,
             };
-            load(mode, scenario, &sets).and_then(|(s, origin)| {
+            load(mode, scenario, &sets).and_then(with_record_hz).and_then(|(s, origin)| {
                 interrupt::install()?;
                 let opts =
                     RunOptions { out_dir: Some(out.clone()), record: !no_record, live, progress: !json, plots: !no_plots };
-                let run = experiment::run(&s, &opts).map_err(|e| scenario::with_origin(&origin, e))?;
+                let how = experiment::Invocation {
+                    origin: Some(origin.clone()),
+                    overrides: sets.iter().cloned().chain(record_hz.map(|hz| format!("--record-hz {hz}"))).collect(),
+                    overwrite: force,
+                };
+                let run = experiment::run_as(&s, &opts, &how).map_err(|e| scenario::with_origin(&origin, e))?;
                 Ok(finish_run(&run.summary, json, &out, &s.name))
             })
         }
@@ -359,7 +503,7 @@ fn main() -> ExitCode {
             } else {
                 print!("{}", c.table());
             }
-            Ok(if c.multibody_summary.diverged { EXIT_DIVERGED } else { 0 })
+            Ok(partial_exit("compare", &c.multibody_summary))
         }),
         Command::Analytic { scenario, sets } => Scenario::load(&scenario, &sets).map(|s| {
             println!("{}", serde_json::to_string_pretty(&compare::analytic_report(&s)).expect("json"));
@@ -369,7 +513,7 @@ fn main() -> ExitCode {
         c @ (Command::Completions { .. } | Command::Man { .. }) => shell_integration(c),
         // Validates the file and everything that depends on the model (MJCF, timestep bound).
         Command::Check { file: None, model: Some(model), .. } => check_model(&model),
-        Command::Check { file, model, mut sets } => {
+        Command::Check { file, model, mut sets, print } => {
             let file = file.expect("clap requires FILE without --model");
             // The model's contract first, so that every breach is named, not just the first.
             let contract = model.as_deref().map(model_contract).transpose();
@@ -383,6 +527,10 @@ fn main() -> ExitCode {
                 s.correction.mode.as_str(),
                 plant.gyro.nutation_rad_s * plant.timestep_s
             );
+            if print {
+                let (text, hash) = experiment::scenario_hash(&s);
+                println!("# resolved scenario (scenario hash {hash})\n{text}");
+            }
             Ok(0)
         })
         }

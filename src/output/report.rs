@@ -14,6 +14,9 @@ pub struct AnalyticSummary {
     /// The same with the pendulum's second-order lag (pendulum sensor only).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub drift_with_sensor_lag_deg_per_h: Option<f64>,
+    /// Amplitude of β at σ with the pendulum's second-order lag (pendulum sensor only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tilt_amplitude_with_sensor_lag_deg: Option<f64>,
     /// Gimbal rectification: the free gyro's tilt rate b on this deck (deg/h), from the
     /// simulated instrument's inertias, pendulum, spin servo and inner-bearing damping.
     pub tilt_rate_deg_per_h: f64,
@@ -46,6 +49,31 @@ pub struct ModelSummary {
     pub pendulum_damping_ratio: f64,
     pub outer_damping_n_m_s_rad: f64,
     pub inner_damping_n_m_s_rad: f64,
+}
+
+/// What was run and by what: enough to tell two results apart and to run one again.
+#[derive(Debug, Clone, Serialize, PartialEq, Default)]
+pub struct Provenance {
+    /// The rig's version (Cargo.toml).
+    pub rig_version: String,
+    /// MuJoCo's version, as the linked library reports it.
+    pub mujoco_version: String,
+    /// `git rev-parse HEAD` of the source at build time (the commit; changes not yet
+    /// committed are not marked), null when built outside a git checkout.
+    pub source_revision: Option<String>,
+    /// The scenario file, or the built-in scenario, as given on the command line.
+    pub origin: Option<String>,
+    /// The `--set KEY=VALUE` overrides (and `--record-hz`) as typed, in order.
+    pub overrides: Vec<String>,
+    /// FNV-1a 64-bit hash (hex) of the resolved scenario's TOML: equal hashes, same run.
+    pub scenario_hash: String,
+    /// The resolved scenario: every key, after overrides and defaults.
+    pub scenario: serde_json::Value,
+}
+
+/// FNV-1a, 64 bit (a stable hash for naming and comparing scenarios, not for security).
+pub fn fnv1a64(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, &b| (h ^ b as u64).wrapping_mul(0x0100_0000_01b3))
 }
 
 /// Summary of one run. Fields may be added, none removed or renamed: scripts depend on them.
@@ -95,30 +123,65 @@ pub struct Summary {
     pub recording: Option<String>,
     /// Warnings about the run (MuJoCo's own among them), oldest first; empty when all is well.
     pub warnings: Vec<String>,
+    /// What was run (docs/cli.md#provenance).
+    pub provenance: Provenance,
 }
 
-/// Difference of `a` from the reference `b` in percent; "≫" when `b` is below 1% of `|a|`
-/// (a percentage of a near-zero reference says nothing: read the columns instead).
+/// The one mark of a table cell that does not apply (a quantity the run or model cannot give).
+pub const NA: &str = "—";
+
+/// A number for a table: 5 significant digits, in scientific notation when its magnitude is
+/// below 1e-3 or at least 1e5 (fixed digits would print a small value as 0.00000); [`NA`]
+/// when absent or not finite.
+pub fn num(v: Option<f64>) -> String {
+    match v {
+        Some(x) if x == 0.0 => "0".into(),
+        Some(x) if x.is_finite() && (x.abs() < 1e-3 || x.abs() >= 1e5) => format!("{x:.4e}"),
+        Some(x) if x.is_finite() => {
+            let digits = (4 - x.abs().log10().floor() as i32).clamp(0, 8) as usize;
+            format!("{x:.digits$}")
+        }
+        _ => NA.into(),
+    }
+}
+
+/// Difference `a − b` (model minus reference), [`NA`] when either is missing.
+pub fn diff(a: Option<f64>, b: Option<f64>) -> String {
+    match (a, b) {
+        (Some(a), Some(b)) => num(Some(a - b)),
+        _ => NA.into(),
+    }
+}
+
+/// Relative difference `(a − b)/|b|` in percent: negative when `a` is below `b` whatever the
+/// sign of `b`. [`NA`] when `|b|` is below 1% of `|a|` or zero: a percentage of a near-zero
+/// reference says nothing (read the difference column instead).
 pub fn pct(a: Option<f64>, b: Option<f64>) -> String {
     match (a, b) {
         (Some(a), Some(b)) if b != 0.0 && b.abs() >= 0.01 * a.abs() => format!("{:+.1}%", 100.0 * (a - b) / b.abs()),
-        (Some(a), Some(_)) if a != 0.0 => "≫".into(),
-        _ => String::new(),
+        _ => NA.into(),
     }
 }
 
-fn opt(v: Option<f64>, digits: usize) -> String {
-    match v {
-        Some(x) => format!("{x:.digits$}"),
-        None => "—".into(),
-    }
-}
+/// The legend of the difference columns, printed under every table that has them.
+pub const DIFF_LEGEND: &str = "mb − cf: multibody minus closed form, same unit; (mb − cf)/|cf| < 0: multibody below it";
 
 impl Summary {
+    /// The closed-form reference a run is compared with: with the pendulum's lag for a
+    /// pendulum-sensor run (the drift and the tilt amplitude), else the ideal-sensor closed form.
+    pub fn reference(&self) -> (f64, f64, &'static str) {
+        let a = &self.analytic;
+        match (a.drift_with_sensor_lag_deg_per_h, a.tilt_amplitude_with_sensor_lag_deg) {
+            (Some(d), Some(t)) => (d, t, "with the pendulum's lag"),
+            (Some(d), None) => (d, a.tilt_amplitude_deg, "with the pendulum's lag"),
+            _ => (a.drift_deg_per_h, a.tilt_amplitude_deg, "ideal sensor"),
+        }
+    }
+
     /// The human-readable table printed by `rig run`.
     pub fn table(&self) -> String {
         let mut s = String::new();
-        let pct = |m: Option<f64>, a: f64| pct(m, Some(a));
+        let (drift_ref, tilt_ref, ref_name) = self.reference();
         s += &format!("scenario  {}  (mode {}, sensor {})\n", self.scenario, self.mode, self.sensor);
         s += &format!(
             "simulated {:.1} s in {} steps of {} s, wall {:.2} s ({:.0}× real time)\n",
@@ -128,48 +191,41 @@ impl Summary {
             self.wall_time_s,
             self.sim_time_s / self.wall_time_s.max(1e-9)
         );
-        s += &format!("{:<24} {:>14} {:>14} {:>8}\n", "quantity", "multibody", "closed form", "diff");
-        s += &format!(
-            "{:<24} {:>14} {:>14.4} {:>8}\n",
-            "drift (deg/h)",
-            opt(self.drift_deg_per_h, 4),
-            self.analytic.drift_deg_per_h,
-            pct(self.drift_deg_per_h, self.analytic.drift_deg_per_h)
-        );
-        s += &format!(
-            "{:<24} {:>14} {:>14.5} {:>8}\n",
-            "tilt amplitude (deg)",
-            opt(self.tilt_amplitude_deg, 5),
-            self.analytic.tilt_amplitude_deg,
-            pct(self.tilt_amplitude_deg, self.analytic.tilt_amplitude_deg)
-        );
-        s += &format!("{:<24} {:>14}\n", "azimuth swing (deg)", opt(self.azimuth_swing_deg, 5));
-        let row = |s: &mut String, name: &str, m: Option<f64>, a: Option<f64>, d: usize| {
-            *s += &format!("{:<24} {:>14} {:>14} {:>8}\n", name, opt(m, d), opt(a, d), pct(m, a.unwrap_or(0.0)));
+        let row = |name: &str, mb: Option<f64>, cf: Option<f64>| {
+            format!("{name:<26} {:>12} {:>12} {:>12} {:>13}\n", num(mb), num(cf), diff(mb, cf), pct(mb, cf))
         };
+        s += &format!("{:<26} {:>12} {:>12} {:>12} {:>13}\n", "quantity", "multibody", "closed form", "mb − cf", "(mb − cf)/|cf|");
+        s += &row("drift (deg/h)", self.drift_deg_per_h, Some(drift_ref));
+        s += &row("tilt amplitude (deg)", self.tilt_amplitude_deg, Some(tilt_ref));
+        s += &row("azimuth swing (deg)", self.azimuth_swing_deg, None);
         match self.analytic.tilt_mean_deg {
-            Some(a) => row(&mut s, "tilt mean (deg)", self.tilt_mean_deg, Some(a), 6),
-            None => row(&mut s, "tilt rate (deg/h)", self.tilt_rate_deg_per_h, Some(self.analytic.tilt_rate_deg_per_h), 5),
+            Some(a) => s += &row("tilt mean (deg)", self.tilt_mean_deg, Some(a)),
+            None => s += &row("tilt rate (deg/h)", self.tilt_rate_deg_per_h, Some(self.analytic.tilt_rate_deg_per_h)),
         }
         if self.schuler_tilt_amplitude_deg.is_some() {
-            row(&mut s, "Schuler tilt ampl. (deg)", self.schuler_tilt_amplitude_deg, self.analytic.schuler_tilt_amplitude_deg, 6);
+            s += &row("Schuler tilt ampl. (deg)", self.schuler_tilt_amplitude_deg, self.analytic.schuler_tilt_amplitude_deg);
         }
         if self.gimbal_error_amplitude_deg.is_some_and(|g| g > 0.0) {
-            row(&mut s, "gimbal error mean (deg)", self.gimbal_error_mean_deg, Some(self.analytic.gimbal_error_mean_deg), 5);
-            row(&mut s, "gimbal error ampl. (deg)", self.gimbal_error_amplitude_deg, Some(self.analytic.gimbal_error_amplitude_deg), 5);
+            s += &row("gimbal error mean (deg)", self.gimbal_error_mean_deg, Some(self.analytic.gimbal_error_mean_deg));
+            s += &row("gimbal error ampl. (deg)", self.gimbal_error_amplitude_deg, Some(self.analytic.gimbal_error_amplitude_deg));
         }
         if let Some(v) = self.velocity_estimate_m_s {
-            s += &format!("{:<24} {:>14.3} {:>14.3}\n", "velocity (m/s)", v, self.true_speed_m_s);
+            s += &row("velocity V̂_N (m/s)", Some(v), self.analytic.velocity_estimate_m_s);
+            s += &format!("{:<26} {:>12}\n", "true V_N (m/s)", num(Some(self.true_speed_m_s)));
+        }
+        s += &format!("reference: closed form, {ref_name}\n{DIFF_LEGEND}; {NA}: not applicable\n");
+        for w in &self.warnings {
+            s += &format!("warning: {w}\n");
         }
         if self.diverged {
             s += &format!(
-                "DIVERGED at t = {} s: {}\n",
-                opt(self.diverged_at_s, 3),
+                "DIVERGED at t = {} s: {}: partial results\n",
+                num(self.diverged_at_s),
                 self.divergence_reason.as_deref().unwrap_or("")
             );
         }
         if self.interrupted {
-            s += "INTERRUPTED: partial results\n";
+            s += &format!("INTERRUPTED at t = {} s: partial results, not the scenario's numbers\n", num(Some(self.sim_time_s)));
         }
         if let Some(r) = &self.recording {
             s += &format!("recording {r}\n");
@@ -182,12 +238,34 @@ impl Summary {
 mod tests {
     use super::*;
 
-    /// Percentages are of the reference's magnitude, and absent for a near-zero reference.
     #[test]
-    fn percentages() {
-        assert_eq!(pct(Some(-5.215), Some(-5.204)), "-0.2%");
-        assert_eq!(pct(Some(1.1), Some(1.0)), "+10.0%");
-        assert_eq!(pct(Some(0.0087), Some(0.0)), "≫");
-        assert_eq!(pct(None, Some(1.0)), "");
+    fn fnv1a64_matches_reference_vectors() {
+        // Reference values of FNV-1a 64 (the empty string and "a").
+        assert_eq!(fnv1a64(b""), 0xcbf29ce484222325);
+        assert_eq!(fnv1a64(b"a"), 0xaf63dc4c8601ec8c);
+    }
+
+    /// Small and large magnitudes go to scientific notation, others keep 5 significant digits;
+    /// absent and non-finite values are the one not-applicable mark.
+    #[test]
+    fn numbers_are_formatted_for_tables() {
+        assert_eq!(num(Some(-5.21502)), "-5.2150");
+        assert_eq!(num(Some(0.058371)), "0.058371");
+        assert_eq!(num(Some(0.00013)), "1.3000e-4");
+        assert_eq!(num(Some(123456.0)), "1.2346e5");
+        assert_eq!(num(Some(0.0)), "0");
+        assert_eq!(num(None), NA);
+        assert_eq!(num(Some(f64::NAN)), NA);
+    }
+
+    /// The relative difference is negative when the model is below the reference, also for a
+    /// negative reference; a near-zero reference gives the not-applicable mark.
+    #[test]
+    fn relative_difference_sign_follows_model_minus_reference() {
+        assert_eq!(pct(Some(-5.3), Some(-5.0)), "-6.0%");
+        assert_eq!(pct(Some(-4.7), Some(-5.0)), "+6.0%");
+        assert_eq!(pct(Some(1.0), Some(0.001)), NA);
+        assert_eq!(diff(Some(1.5), Some(1.0)), "0.50000");
+        assert_eq!(diff(None, Some(1.0)), NA);
     }
 }
