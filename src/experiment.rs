@@ -12,12 +12,14 @@ use crate::base::error::RigError;
 use crate::base::units::{deg, deg_per_h, rad};
 use crate::config::scenario::{Scenario, SensorKind};
 use crate::estimate::drift::{self, Estimates};
-use crate::motion::{DeckMotion, N_DECK, YAW};
+use crate::motion::{DeckMotion, DeckState, N_DECK, YAW};
 use crate::output::files::write_atomic;
 use crate::output::progress::progress_bar;
 use crate::output::record::{Context, Live, Recorder};
 use crate::output::report::{AnalyticSummary, ModelSummary, Summary};
-use crate::physics::correction::Controller;
+use crate::physics::controller::DigitalController;
+use crate::physics::spin_drive::InductionMotor;
+use crate::physics::correction::{CorrectionLaw, LinearLaw};
 use crate::physics::messages;
 use crate::physics::observe::{Observation, Observer};
 use crate::physics::plant::{Engine, GyroParams, Plant};
@@ -137,6 +139,18 @@ pub fn analytic_summary(s: &Scenario, g: &GyroParams) -> AnalyticSummary {
     }
 }
 
+/// The closed forms of a run: [`analytic_summary`] with the loaded model's pendulum, plus a
+/// pendulous rotor's −m·g·l/H (which needs the model's rotor mass) when the scenario has one.
+fn closed_forms(scenario: &Scenario, plant: &Plant) -> AnalyticSummary {
+    let mut a = analytic_summary(scenario, &plant.gyro);
+    let l = scenario.gyro.rotor_offset_along_spin_m;
+    if l != 0.0 {
+        let rotor_mass = plant.model().body_mass()[plant.ids.rotor_body];
+        a.drift_deg_per_h += deg_per_h(analytic::rotor_offset_drift_rad_s(rotor_mass, l, plant.gyro.h_n_m_s));
+    }
+    a
+}
+
 /// Mean and half peak-to-peak of the observed gimbal error over the estimation window (rad).
 fn gimbal_error_stats(samples: &Samples, window_s: (f64, f64)) -> Option<(f64, f64)> {
     let e: Vec<f64> = samples
@@ -169,7 +183,9 @@ pub struct Rig<'a> {
     sensor: Sensor,
     /// The reading held over each step (mid-step extrapolation).
     hold: MidStepHold,
-    controller: Controller,
+    controller: DigitalController,
+    /// The slip-type spin motor, when the scenario has one (else the model's servo).
+    spin_motor: Option<InductionMotor>,
     observer: Observer,
     recorder: Option<Recorder>,
     analytic: AnalyticSummary,
@@ -204,7 +220,7 @@ pub struct Invocation {
     pub overwrite: bool,
 }
 
-/// Runs one scenario: the pipeline of stages.
+/// Runs one scenario with its built-in correction law (`correction.mode`): the pipeline of stages.
 pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError> {
     run_as(scenario, opts, &Invocation::default())
 }
@@ -212,20 +228,45 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError
 /// [`run`] on a chosen engine configuration (`rig bench` times the reference against the
 /// rig's own).
 pub fn run_with_engine(scenario: &Scenario, opts: &RunOptions, engine: Engine) -> Result<RunOutput, RigError> {
-    run_full(scenario, opts, engine, &Invocation::default())
+    run_full(scenario, opts, engine, &Invocation::default(), None)
 }
 
 /// [`run`], recording how it was asked for in the summary's provenance.
 pub fn run_as(scenario: &Scenario, opts: &RunOptions, how: &Invocation) -> Result<RunOutput, RigError> {
-    run_full(scenario, opts, Engine::LEAN, how)
+    run_full(scenario, opts, Engine::LEAN, how, None)
 }
 
-fn run_full(scenario: &Scenario, opts: &RunOptions, engine: Engine, how: &Invocation) -> Result<RunOutput, RigError> {
+/// Runs one scenario with a correction law of the caller's (`None`: the built-in law of
+/// `correction.mode`), through the same pipeline: the digital layer, the recording, the
+/// estimates and the summary (whose `mode` is then the law's name; the closed forms stay those
+/// of `correction.mode`).
+pub fn run_with_law(scenario: &Scenario, opts: &RunOptions, law: Option<Box<dyn CorrectionLaw>>) -> Result<RunOutput, RigError> {
+    run_full(scenario, opts, Engine::LEAN, &Invocation::default(), law)
+}
+
+/// [`run_with_law`], recording how it was asked for (and whether it may replace a different
+/// run's results, `how.overwrite`) as [`run_as`] does.
+pub fn run_as_with_law(
+    scenario: &Scenario,
+    opts: &RunOptions,
+    how: &Invocation,
+    law: Option<Box<dyn CorrectionLaw>>,
+) -> Result<RunOutput, RigError> {
+    run_full(scenario, opts, Engine::LEAN, how, law)
+}
+
+fn run_full(
+    scenario: &Scenario,
+    opts: &RunOptions,
+    engine: Engine,
+    how: &Invocation,
+    law: Option<Box<dyn CorrectionLaw>>,
+) -> Result<RunOutput, RigError> {
     let wall = Instant::now();
     if let Some(dir) = &opts.out_dir {
         check_overwrite(dir, scenario, how.overwrite)?;
     }
-    let mut rig = set_up(scenario, opts, engine)?;
+    let mut rig = set_up_with_law(scenario, opts, engine, law)?;
     advance(&mut rig, opts.progress)?;
     let est = estimate(&rig);
     let mut summary = summarise(&rig, est.as_ref());
@@ -282,12 +323,25 @@ fn check_overwrite(dir: &Path, s: &Scenario, overwrite: bool) -> Result<(), RigE
 /// Stage 1, set up: the deck trajectory, the plant on it at t = 0, sensor, controller, the
 /// closed forms, the first observation and the recording's static context.
 pub fn set_up<'a>(scenario: &'a Scenario, opts: &RunOptions, engine: Engine) -> Result<Rig<'a>, RigError> {
+    set_up_with_law(scenario, opts, engine, None)
+}
+
+/// [`set_up`] with a caller's correction law (`None`: the built-in one).
+pub fn set_up_with_law<'a>(
+    scenario: &'a Scenario,
+    opts: &RunOptions,
+    engine: Engine,
+    law: Option<Box<dyn CorrectionLaw>>,
+) -> Result<Rig<'a>, RigError> {
     messages::take(); // a fresh list: nothing left over from an earlier run on this thread
     let motion = DeckMotion::from_scenario(scenario);
     let mut plant = Plant::with_engine(scenario, engine)?;
     let sensor = Sensor::new(scenario.sensor.kind, &plant);
-    let mut controller = Controller::new(&scenario.correction, plant.gyro.h_n_m_s);
-    let analytic = analytic_summary(scenario, &plant.gyro);
+    let h = plant.gyro.h_n_m_s;
+    let plant_rotor_speed = plant.gyro.rotor_speed_rad_s;
+    let law = law.unwrap_or_else(|| Box::new(LinearLaw::new(&scenario.correction, h)));
+    let mut controller = DigitalController::new(law, scenario, h);
+    let analytic = closed_forms(scenario, &plant);
 
     let dt = plant.timestep_s;
     let n_steps = (scenario.sim.duration_s / dt).round() as u64;
@@ -325,6 +379,7 @@ pub fn set_up<'a>(scenario: &'a Scenario, opts: &RunOptions, engine: Engine) -> 
         sensor,
         hold: MidStepHold::default(),
         controller,
+        spin_motor: InductionMotor::from_scenario(&scenario.gyro, plant_rotor_speed),
         observer,
         recorder,
         analytic,
@@ -354,8 +409,9 @@ pub fn advance(rig: &mut Rig, progress: bool) -> Result<(), RigError> {
     let bar_every = ((1.0 / dt).round() as u64).max(1);
     for i in 0..rig.n_steps {
         let t = i as f64 * dt;
-        control(rig, t, dt);
-        drive(rig, t, dt);
+        let (mid, gravity) = rig.motion.joints_and_gravity(t + 0.5 * dt);
+        control(rig, t, dt, &mid);
+        drive(rig, &mid, &gravity, dt);
         rig.plant.step();
         rig.steps += 1;
         if let Some(b) = &bar
@@ -375,28 +431,31 @@ pub fn advance(rig: &mut Rig, progress: bool) -> Result<(), RigError> {
 }
 
 /// Per step: the sensor reading at the current state (time `t`, from the trajectory there) →
-/// held at its mid-step value → the correction law → torques on the gimbal axes. The
-/// reference engine reads MuJoCo's `sensordata` of the last step instead, unheld.
+/// held at its mid-step value → the digital layer and the correction law → torques on the
+/// gimbal axes (the law sees the deck's state at mid-step). The reference engine reads
+/// MuJoCo's `sensordata` of the last step instead, unheld.
 #[inline]
-fn control(rig: &mut Rig, t: f64, dt: f64) {
+fn control(rig: &mut Rig, t: f64, dt: f64, mid: &DeckState) {
     let s = if rig.plant.engine.stale_sensor {
         rig.sensor.stale_reading(&rig.plant)
     } else {
         let (now, gravity) = rig.motion.joints_and_gravity(t);
         rig.hold.hold(rig.sensor.read(&rig.plant, &now, &gravity))
     };
-    let torque = rig.controller.update(s, dt);
-    rig.plant.set_torques(torque, rig.latitude_torque_n_m);
+    let torques = rig.controller.update(t, dt, s, mid);
+    rig.plant.set_torques(torques.outer_n_m, torques.inner_n_m + rig.latitude_torque_n_m);
+    if let Some(motor) = &rig.spin_motor {
+        motor.apply(&mut rig.plant);
+    }
 }
 
 /// Per step: deck drive and gravity from the trajectory at mid-step (held over the RK4 step).
 #[inline]
-fn drive(rig: &mut Rig, t: f64, dt: f64) {
-    let (mid, gravity) = rig.motion.joints_and_gravity(t + 0.5 * dt);
+fn drive(rig: &mut Rig, mid: &DeckState, gravity: &nalgebra::Vector3<f64>, dt: f64) {
     if rig.motion.earth.is_some() {
-        rig.plant.set_gravity(&gravity);
+        rig.plant.set_gravity(gravity);
     }
-    rig.plant.drive_deck(&mid, 0.5 * dt);
+    rig.plant.drive_deck(mid, 0.5 * dt);
 }
 
 /// At the observation rate: health check, observation, deck tracking, the sample kept and
@@ -463,13 +522,14 @@ pub fn summarise(rig: &Rig, est: Option<&Estimates>) -> Summary {
     };
     Summary {
         scenario: scenario.name.clone(),
-        mode: scenario.correction.mode.as_str().into(),
+        mode: rig.controller.law().name().into(),
         sensor: format!("{:?}", scenario.sensor.kind).to_lowercase(),
         sim_time_s: sim_time,
         steps: rig.steps,
         wall_time_s: 0.0,
         timestep_s: rig.dt_s,
         drift_deg_per_h: est.map(|e| deg_per_h(e.drift_rad_s)),
+        drift_std_error_deg_per_h: est.map(|e| deg_per_h(e.drift_std_error_rad_s)),
         tilt_amplitude_deg: est.map(|e| deg(e.tilt_amplitude_rad)),
         azimuth_swing_deg: est.map(|e| deg(e.azimuth_swing_rad)),
         tilt_mean_deg: est.map(|e| deg(e.tilt_mean_rad)),
@@ -481,8 +541,8 @@ pub fn summarise(rig: &Rig, est: Option<&Estimates>) -> Summary {
         drift_without_compensation_deg_per_h: est.map(|e| {
             deg_per_h(e.drift_rad_s + if compensated { rig.earth_vertical_rate_rad_s } else { 0.0 })
         }),
-        velocity_error_m_s: rig.controller.velocity_estimate_m_s().map(|v| v - rig.motion.north_speed_m_s(sim_time)),
-        velocity_estimate_m_s: rig.controller.velocity_estimate_m_s(),
+        velocity_error_m_s: rig.controller.law().velocity_estimate_m_s().map(|v| v - rig.motion.north_speed_m_s(sim_time)),
+        velocity_estimate_m_s: rig.controller.law().velocity_estimate_m_s(),
         true_speed_m_s: rig.motion.north_speed_m_s(sim_time),
         deck_tracking_error_rad: rig.track_rad,
         deck_tracking_error_m: rig.track_m,
@@ -610,7 +670,7 @@ fn observe(
     r_level: &Rotation3<f64>,
     (deck, gravity): (&crate::motion::DeckState, &nalgebra::Vector3<f64>),
     sensor: &Sensor,
-    controller: &Controller,
+    controller: &DigitalController,
 ) -> Observation {
     // The heading at this instant (a recorded heading changes; otherwise constant).
     let heading = motion.heading_at(plant.time_s()).0;
@@ -618,13 +678,18 @@ fn observe(
     let f = sensor.specific_force_world(deck, gravity);
     o.specific_force_world = [f.x, f.y, f.z];
     o.ideal_rad = crate::physics::sensor::tilt_above_normal_plane(&sensor.spin_axis_world(plant), &f);
-    o.sensor_rad = match sensor.kind {
-        SensorKind::Ideal => o.ideal_rad,
-        SensorKind::Pendulum => sensor.pendulum(plant),
+    // With bias, noise or resolution the law's input differs from the sensor: show the former.
+    o.sensor_rad = if controller.alters_reading() {
+        controller.last_reading_rad
+    } else {
+        match sensor.kind {
+            SensorKind::Ideal => o.ideal_rad,
+            SensorKind::Pendulum => sensor.pendulum(plant),
+        }
     };
-    o.torque_n_m = controller.torque_n_m;
-    o.integral_rad_s = controller.integral_rad_s;
-    o.velocity_estimate_m_s = controller.velocity_estimate_m_s().unwrap_or(f64::NAN);
+    o.torque_n_m = controller.held.outer_n_m;
+    o.integral_rad_s = controller.law().integral_rad_s().unwrap_or(0.0);
+    o.velocity_estimate_m_s = controller.law().velocity_estimate_m_s().unwrap_or(f64::NAN);
     o
 }
 

@@ -121,9 +121,13 @@ enum Command {
         #[arg(long)]
         out: Option<PathBuf>,
     },
-    /// Validate a scenario file without running it.
+    /// Validate a scenario file without running it, or (--model) an MJCF against the rig's contract.
     Check {
-        file: PathBuf,
+        #[arg(required_unless_present = "model")]
+        file: Option<PathBuf>,
+        /// An MJCF file to check against the contract (docs/model.md): every missing or wrong element is named.
+        #[arg(long, value_name = "FILE.xml")]
+        model: Option<PathBuf>,
         #[arg(long = "set", value_name = "KEY=VALUE")]
         sets: Vec<String>,
         /// Also print the resolved scenario (every key, after overrides and defaults) as TOML.
@@ -427,6 +431,27 @@ fn finish_run(sum: &gyro_rig::output::report::Summary, json: bool, out: &std::pa
     }
 }
 
+/// `rig check --model FILE.xml`: loads the MJCF and lists every breach of the contract.
+fn check_model(path: &std::path::Path) -> Result<i32, RigError> {
+    model_contract(path)?;
+    println!("{}: ok (meets the rig's model contract)", path.display());
+    Ok(0)
+}
+
+/// Loads an MJCF and checks the rig's contract: bad input naming every missing or wrong element.
+fn model_contract(path: &std::path::Path) -> Result<(), RigError> {
+    let origin = path.display().to_string();
+    let m = gyro_rig::physics::plant::load_model(Some(&origin)).map_err(|e| RigError::input(format!("model {origin}: {e}")))?;
+    let problems = Plant::contract_problems(&m);
+    if problems.is_empty() {
+        return Ok(());
+    }
+    Err(RigError::input(format!(
+        "model {origin} does not meet the rig's contract (docs/model.md):\n  - {}",
+        problems.join("\n  - ")
+    )))
+}
+
 fn main() -> ExitCode {
     // Output piped into a reader that stops early (`rig sweep … | head`): end quietly as
     // other command-line tools do (SIGPIPE), not with a panic.
@@ -513,7 +538,13 @@ fn main() -> ExitCode {
         }),
         c @ (Command::Completions { .. } | Command::Man { .. }) => shell_integration(c),
         // Validates the file and everything that depends on the model (MJCF, timestep bound).
-        Command::Check { file, sets, print } => Scenario::load(&file, &sets).and_then(|s| {
+        Command::Check { file: None, model: Some(model), .. } => check_model(&model),
+        Command::Check { file, model, mut sets, print } => {
+            let file = file.expect("clap requires FILE without --model");
+            // The model's contract first, so that every breach is named, not just the first.
+            let contract = model.as_deref().map(model_contract).transpose();
+            sets.extend(model.map(|m| format!("sim.model_path={:?}", m.display().to_string())));
+            contract.and_then(|_| Scenario::load(&file, &sets)).and_then(|s| {
             let origin = file.display().to_string();
             let plant = Plant::new(&s).map_err(|e| scenario::with_origin(&origin, e))?;
             println!(
@@ -527,7 +558,8 @@ fn main() -> ExitCode {
                 println!("# resolved scenario (scenario hash {hash})\n{text}");
             }
             Ok(0)
-        }),
+        })
+        }
     };
     match result {
         Ok(code) => ExitCode::from(code as u8),

@@ -61,6 +61,11 @@ pub struct Correction {
     /// Latitude compensation: a constant torque −H·Ω_E·sin(latitude) on the inner axis, so H
     /// follows the level frame's turn about the vertical (the usual DG latitude nut).
     pub latitude_compensation: bool,
+    /// Sample rate of the digital controller (Hz): the reading is sampled and the torque held
+    /// (zero-order hold) between samples; absent: every step. At most 1/sim.timestep_s.
+    pub sample_hz: Option<f64>,
+    /// Limit on the magnitude of each commanded torque (N·m); absent: none.
+    pub max_torque_n_m: Option<f64>,
 }
 
 #[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Hash)]
@@ -121,6 +126,14 @@ impl IntegralGain {
 #[serde(deny_unknown_fields, default)]
 pub struct Sensor {
     pub kind: SensorKind,
+    /// Null offset b (deg): the sensor reads s − b, so the loop holds H at a tilt b; default 0.
+    pub bias_deg: f64,
+    /// White noise added to each sample, RMS (deg); default 0.
+    pub noise_deg_rms: f64,
+    /// Quantisation step of the reading (deg); default 0 (none).
+    pub resolution_deg: f64,
+    /// Seed of the noise generator: the same seed gives the same run; default 0.
+    pub seed: u64,
 }
 
 #[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq)]
@@ -326,7 +339,7 @@ pub struct AccelSegment {
 }
 
 /// Instrument parameters; `None` keeps the value in the MJCF model.
-#[derive(Debug, Clone, Serialize, Deserialize, PartialEq, Default)]
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields, default)]
 pub struct Gyro {
     /// Ω, rotor speed relative to the housing (rad/s); model default 2500.
@@ -345,6 +358,58 @@ pub struct Gyro {
     /// Initial elevation of H above the level plane (deg), e.g. to start a free Schuler
     /// oscillation; default 0.
     pub initial_tilt_deg: f64,
+    /// The rotor's centre of mass moved along the spin axis (towards +H) by this much (m):
+    /// a pendulous rotor; default 0.
+    pub rotor_offset_along_spin_m: f64,
+    /// The housing's (inner gimbal's) centre of mass moved along its own z axis — the deck
+    /// normal when the gimbal angles are zero — by this much (m); default 0.
+    pub housing_offset_along_normal_m: f64,
+    /// Coulomb (dry) friction torque of the outer gimbal bearing (N·m); default 0.
+    pub outer_friction_n_m: f64,
+    /// Coulomb (dry) friction torque of the inner gimbal bearing (N·m); default 0.
+    pub inner_friction_n_m: f64,
+    /// Stiffness kv of the spin drive, a velocity servo (N·m·s/rad): torque kv·(Ω − ω_rel);
+    /// model default 2e-3 (J/kv = 10 ms).
+    pub spin_servo_kv_n_m_s_rad: Option<f64>,
+    /// The spin drive: the model's velocity servo, or a slip-type (induction) motor with Kloss's
+    /// torque–speed curve; default servo.
+    pub spin_motor: SpinMotorKind,
+    /// Breakdown torque T_k of the induction motor (N·m); default 0.01.
+    pub spin_motor_breakdown_torque_n_m: f64,
+    /// Slip s_k at the breakdown torque; default 0.25.
+    pub spin_motor_breakdown_slip: f64,
+}
+
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum SpinMotorKind {
+    /// The model's `spin_motor` velocity servo.
+    #[default]
+    Servo,
+    /// Kloss's torque–speed curve, synchronous at Ω.
+    Induction,
+}
+
+impl Default for Gyro {
+    fn default() -> Self {
+        Gyro {
+            rotor_speed_rad_s: None,
+            outer_damping_n_m_s_rad: None,
+            inner_damping_n_m_s_rad: None,
+            pendulum_length_m: None,
+            pendulum_damping_ratio: None,
+            nutation_kick_rad_s: 0.0,
+            initial_tilt_deg: 0.0,
+            rotor_offset_along_spin_m: 0.0,
+            housing_offset_along_normal_m: 0.0,
+            outer_friction_n_m: 0.0,
+            inner_friction_n_m: 0.0,
+            spin_servo_kv_n_m_s_rad: None,
+            spin_motor: SpinMotorKind::Servo,
+            spin_motor_breakdown_torque_n_m: 0.01,
+            spin_motor_breakdown_slip: 0.25,
+        }
+    }
 }
 
 impl Default for Scenario {
@@ -384,13 +449,15 @@ impl Default for Correction {
             epsilon_per_s: 0.1,
             integral_gain: IntegralGain::Named(SchulerTag::Schuler),
             latitude_compensation: false,
+            sample_hz: None,
+            max_torque_n_m: None,
         }
     }
 }
 
 impl Default for Sensor {
     fn default() -> Self {
-        Sensor { kind: SensorKind::Ideal }
+        Sensor { kind: SensorKind::Ideal, bias_deg: 0.0, noise_deg_rms: 0.0, resolution_deg: 0.0, seed: 0 }
     }
 }
 
@@ -465,7 +532,22 @@ impl Scenario {
     pub fn load(path: &Path, sets: &[String]) -> Result<Scenario, RigError> {
         let text = std::fs::read_to_string(path)
             .map_err(|e| RigError::input(format!("{}: cannot read scenario: {e}", path.display())))?;
-        Scenario::from_toml(&text, &path.display().to_string(), sets)
+        let mut s = Scenario::from_toml(&text, &path.display().to_string(), sets)?;
+        s.resolve_model_path(path, sets);
+        Ok(s)
+    }
+
+    /// A relative `sim.model_path` written in the scenario file `path` is relative to the
+    /// file's directory; one given with `--set` (in `sets`) is relative to the working
+    /// directory, like any command-line argument.
+    pub fn resolve_model_path(&mut self, path: &Path, sets: &[String]) {
+        if let Some(model) = self.sim.model_path.as_mut()
+            && set_for_path(sets, "sim.model_path").is_none()
+            && Path::new(model.as_str()).is_relative()
+        {
+            let dir = path.parent().unwrap_or(Path::new(""));
+            *model = dir.join(model.as_str()).display().to_string();
+        }
     }
 
     /// Parses TOML text (`origin` names it in messages), applies `--set` overrides, validates.
@@ -522,7 +604,8 @@ impl Scenario {
     pub fn validate(&self) -> Result<(), String> {
         check_name(&self.name)?;
         self.sim.validate()?;
-        self.correction.validate()?;
+        self.correction.validate(self.sim.timestep_s)?;
+        self.sensor.validate()?;
         self.motion.validate()?;
         self.vehicle.validate()?;
         self.gyro.validate()
@@ -642,9 +725,38 @@ impl Correction {
         }
     }
 
-    fn validate(&self) -> Result<(), String> {
+    fn validate(&self, timestep_s: f64) -> Result<(), String> {
         non_negative("correction.epsilon_per_s", self.epsilon_per_s)?;
-        non_negative("correction.integral_gain", self.integral_gain.per_s2())
+        non_negative("correction.integral_gain", self.integral_gain.per_s2())?;
+        if let Some(hz) = self.sample_hz {
+            positive("correction.sample_hz", hz)?;
+            if hz * timestep_s > 1.0 + 1e-9 {
+                return Err(format!(
+                    "correction.sample_hz = {hz} must be within (0, {}] (at most one sample per step of sim.timestep_s = {timestep_s})",
+                    1.0 / timestep_s
+                ));
+            }
+        }
+        if let Some(m) = self.max_torque_n_m {
+            positive("correction.max_torque_n_m", m)?;
+        }
+        Ok(())
+    }
+}
+
+impl Sensor {
+    fn validate(&self) -> Result<(), String> {
+        if !(finite("sensor.bias_deg", self.bias_deg)?.abs() < 10.0) {
+            return Err(format!("sensor.bias_deg = {} must be within (-10, 10)", self.bias_deg));
+        }
+        non_negative("sensor.noise_deg_rms", self.noise_deg_rms)?;
+        non_negative("sensor.resolution_deg", self.resolution_deg)?;
+        for (key, v) in [("sensor.noise_deg_rms", self.noise_deg_rms), ("sensor.resolution_deg", self.resolution_deg)] {
+            if v >= 10.0 {
+                return Err(format!("{key} = {v} must be within [0, 10)"));
+            }
+        }
+        Ok(())
     }
 }
 
@@ -750,6 +862,29 @@ impl Gyro {
         finite("gyro.nutation_kick_rad_s", g.nutation_kick_rad_s)?;
         if !(finite("gyro.initial_tilt_deg", g.initial_tilt_deg)?.abs() < 45.0) {
             return Err(format!("gyro.initial_tilt_deg = {} must be within (-45, 45)", num(g.initial_tilt_deg)));
+        }
+        for (key, v) in [
+            ("gyro.rotor_offset_along_spin_m", g.rotor_offset_along_spin_m),
+            ("gyro.housing_offset_along_normal_m", g.housing_offset_along_normal_m),
+        ] {
+            if !(finite(key, v)?.abs() <= 0.01) {
+                return Err(format!("{key} = {v} must be within [-0.01, 0.01] (a small unbalance of a body a few cm across)"));
+            }
+        }
+        non_negative("gyro.outer_friction_n_m", g.outer_friction_n_m)?;
+        non_negative("gyro.inner_friction_n_m", g.inner_friction_n_m)?;
+        if let Some(kv) = g.spin_servo_kv_n_m_s_rad {
+            positive("gyro.spin_servo_kv_n_m_s_rad", kv)?;
+            if g.spin_motor == SpinMotorKind::Induction {
+                return Err(format!(
+                    "gyro.spin_servo_kv_n_m_s_rad = {kv} is for the servo; with gyro.spin_motor = \"induction\" the stiffness is 2·T_k/(s_k·Ω) from gyro.spin_motor_breakdown_torque_n_m and gyro.spin_motor_breakdown_slip"
+                ));
+            }
+        }
+        positive("gyro.spin_motor_breakdown_torque_n_m", g.spin_motor_breakdown_torque_n_m)?;
+        let sk = g.spin_motor_breakdown_slip;
+        if !(finite("gyro.spin_motor_breakdown_slip", sk)? > 0.0 && sk <= 1.0) {
+            return Err(format!("gyro.spin_motor_breakdown_slip = {sk} must be within (0, 1]"));
         }
         Ok(())
     }

@@ -309,6 +309,80 @@ impl Plant {
         })
     }
 
+    /// Every way a model breaks the rig's contract (docs/model.md#the-contract-a-model-must-meet),
+    /// one message each, naming the element: missing joints, actuators, bodies and sensors,
+    /// joints of the wrong type or axis, deck joints without the drive's armature, deck drives
+    /// without a positive gear, an accelerometer of the wrong kind. Empty when it meets it.
+    pub fn contract_problems(m: &MjModel) -> Vec<String> {
+        use mujoco_rs::mujoco_c::_mjtObjBase::*;
+        let mut out = Vec::new();
+        let id = |kind, name: &str| m.name_to_id(kind, name);
+        let axis_ok = |j: usize, want: [f64; 3], either_sign: bool| {
+            let a = m.jnt_axis()[j];
+            let dot = a[0] * want[0] + a[1] * want[1] + a[2] * want[2];
+            (if either_sign { dot.abs() } else { dot }) > 1.0 - 1e-9
+        };
+        let hinge = mujoco_rs::mujoco_c::mjtJoint::mjJNT_HINGE as i32;
+        let slide = mujoco_rs::mujoco_c::mjtJoint::mjJNT_SLIDE as i32;
+        // (name, type, axis in the parent body's frame, either sign allowed)
+        let joints: [(&str, i32, [f64; 3], bool); 10] = [
+            ("east", slide, [1.0, 0.0, 0.0], false),
+            ("north", slide, [0.0, 1.0, 0.0], false),
+            ("up", slide, [0.0, 0.0, 1.0], false),
+            ("yaw", hinge, [0.0, 0.0, -1.0], false),
+            ("pitch", hinge, [1.0, 0.0, 0.0], false),
+            ("roll", hinge, [0.0, 1.0, 0.0], false),
+            ("outer", hinge, [0.0, 0.0, 1.0], false),
+            ("inner", hinge, [1.0, 0.0, 0.0], false),
+            ("spin", hinge, [0.0, 1.0, 0.0], false),
+            ("pendulum", hinge, [1.0, 0.0, 0.0], true),
+        ];
+        for (k, (name, ty, axis, either)) in joints.iter().enumerate() {
+            let Some(j) = id(mjOBJ_JOINT, name) else {
+                out.push(format!("no joint named \"{name}\""));
+                continue;
+            };
+            let kind = if *ty == hinge { "hinge" } else { "slide" };
+            if m.jnt_type()[j] as i32 != *ty {
+                out.push(format!("joint \"{name}\" must be a {kind}"));
+            } else if !axis_ok(j, *axis, *either) {
+                let a = m.jnt_axis()[j];
+                out.push(format!("joint \"{name}\" has axis ({}, {}, {}); the rig needs ({}, {}, {}){}", a[0], a[1], a[2], axis[0], axis[1], axis[2], if *either { " or its opposite" } else { "" }));
+            }
+            if k < N_DECK {
+                let arm = m.dof_armature()[m.jnt_dofadr()[j] as usize];
+                if arm < 1e6 {
+                    out.push(format!("deck joint \"{name}\" has armature {arm}; the exact deck drive needs ≥ 1e6"));
+                }
+            }
+        }
+        for (k, name) in DECK_DRIVES.iter().chain(&["spin_motor", "correction_motor", "latitude_motor"]).enumerate() {
+            match id(mjOBJ_ACTUATOR, name) {
+                None => out.push(format!("no actuator named \"{name}\"")),
+                Some(a) if k < N_DECK && m.actuator_gear()[a][0] <= 0.0 => {
+                    out.push(format!("actuator \"{name}\" needs a positive gear"))
+                }
+                Some(_) => {}
+            }
+        }
+        for name in ["deck", "instrument", "outer_gimbal", "housing", "rotor", "pendulum"] {
+            if id(mjOBJ_BODY, name).is_none() {
+                out.push(format!("no body named \"{name}\""));
+            }
+        }
+        match id(mjOBJ_SENSOR, "accel") {
+            None => out.push("no sensor named \"accel\"".into()),
+            Some(sn) if m.sensor_type()[sn] as i32 != mujoco_rs::mujoco_c::mjtSensor::mjSENS_ACCELEROMETER as i32 => {
+                out.push("sensor \"accel\" must be an accelerometer".into())
+            }
+            Some(_) => {}
+        }
+        if id(mjOBJ_SENSOR, "pendulum_angle").is_none() {
+            out.push("no sensor named \"pendulum_angle\"".into());
+        }
+        out
+    }
+
     /// Moment of inertia of a body about a unit axis given in the body frame (at its CoM).
     fn inertia_about(m: &MjModel, body: usize, axis_body: Vector3<f64>) -> f64 {
         let q = m.body_iquat()[body];
@@ -341,6 +415,7 @@ impl Plant {
         if let Some(c) = g.inner_damping_n_m_s_rad {
             m.dof_damping_mut()[ids.inner_dof] = c;
         }
+        Self::apply_imperfections(m, ids, g);
         // Pendulum: a bob of mass m at arm l (body_ipos) on a hinge ∥ the inner axis.
         // ω_p = √(m·g·l / I_pivot), damping c = 2·ζ·ω_p·I_pivot.
         let pb = ids.pendulum_body;
@@ -375,6 +450,16 @@ impl Plant {
                 m.numeric_data()[m.numeric_adr()[id] as usize]
             }
         };
+        if let Some(motor) = crate::physics::spin_drive::InductionMotor::from_scenario(g, rotor_speed) {
+            // The induction motor drives through the velocity actuator with its stiffness as kv
+            // (crate::physics::spin_drive), which the timestep bound then sees.
+            let kv = motor.stiffness_n_m_s_rad();
+            // SAFETY: plain parameters of a valid actuator index.
+            unsafe {
+                m.actuator_gainprm_mut()[ids.spin_act][0] = kv;
+                m.actuator_biasprm_mut()[ids.spin_act][2] = -kv;
+            }
+        }
         let j_spin = Self::inertia_about(m, ids.rotor_body, Vector3::y()) + m.dof_armature()[ids.spin_dof];
         let h = j_spin * rotor_speed;
         let x = Vector3::x();
@@ -404,6 +489,51 @@ impl Plant {
             pendulum_damping_ratio: pend_zeta,
             spin_servo_kv_n_m_s_rad: m.actuator_gainprm()[ids.spin_act][0] * m.actuator_gear()[ids.spin_act][0].powi(2),
         })
+    }
+
+    /// The instrument's imperfections (`[gyro]` keys, docs/physics.md#instrument-imperfections):
+    /// centre-of-mass offsets of the rotor (along its spin axis y) and of the housing (along its
+    /// z), and Coulomb friction of the gimbal bearings. MuJoCo's friction loss is a constraint,
+    /// so the constraint and friction-loss stages are switched on only when a friction is set:
+    /// the frictionless model keeps its cost.
+    fn apply_imperfections(m: &mut MjModel, ids: &Ids, g: &crate::config::scenario::Gyro) {
+        use mujoco_rs::mujoco_c::mjtDisableBit::{mjDSBL_CONSTRAINT, mjDSBL_FRICTIONLOSS};
+        // Moving a centre of mass off the body origin: MuJoCo skips the inertial frame of a
+        // body compiled with it on the origin (body_sameframe), so that flag is cleared too.
+        let offset = |m: &mut MjModel, body: usize, axis: usize, by: f64| {
+            if by != 0.0 {
+                m.body_ipos_mut()[body][axis] += by;
+                // SAFETY: `body` is a valid body index of this model (resolved by name).
+                unsafe { *m.ffi_mut().body_sameframe.add(body) = 0 };
+            }
+        };
+        offset(m, ids.rotor_body, 1, g.rotor_offset_along_spin_m);
+        if let Some(kv) = g.spin_servo_kv_n_m_s_rad {
+            // A velocity servo is gain kv, bias −kv·ω (MuJoCo's <velocity> actuator).
+            // SAFETY: plain parameters of a valid actuator index; no derived quantity depends on them.
+            unsafe {
+                m.actuator_gainprm_mut()[ids.spin_act][0] = kv;
+                m.actuator_biasprm_mut()[ids.spin_act][2] = -kv;
+            }
+        }
+        offset(m, ids.housing_body, 2, g.housing_offset_along_normal_m);
+        if g.outer_friction_n_m > 0.0 || g.inner_friction_n_m > 0.0 {
+            for (dof, f) in [(ids.outer_dof, g.outer_friction_n_m), (ids.inner_dof, g.inner_friction_n_m)] {
+                m.dof_frictionloss_mut()[dof] = f;
+                // Near-hard friction: MuJoCo's friction is a soft constraint, and a stuck outer
+                // bearing creeps at a rate set by its impedance (default 0.9) and time constant
+                // (0.02 s); 0.99999 and 0.01 s (≥ 2·dt for the RK4 step at the default
+                // timestep) keep the creep through the dead band small (docs/physics.md#coulomb-friction).
+                m.dof_solimp_mut()[dof][..2].copy_from_slice(&[0.99999, 0.99999]);
+                m.dof_solref_mut()[dof][0] = 0.01;
+            }
+            m.opt_mut().disableflags &= !(mjDSBL_CONSTRAINT as i32 | mjDSBL_FRICTIONLOSS as i32);
+            // The solver's stopping test is scaled by the model's mean inertia, which the deck's
+            // 1e10 armature inflates by 13 orders of magnitude: it would stop before its first
+            // iteration and apply no friction. Tolerance 0 lets Newton run to its exact
+            // solution (one or two iterations for these two friction rows).
+            m.opt_mut().tolerance = 0.0;
+        }
     }
 
     pub fn model(&self) -> &MjModel {

@@ -36,6 +36,9 @@ pub struct LoopModel {
     pub kappa_per_s2: f64,
     /// Optional second-order sensor (natural frequency rad/s, damping ratio).
     pub sensor: Option<(f64, f64)>,
+    /// Pure delay in the loop (s): T/2 for a controller sampling at period T with a zero-order
+    /// hold (docs/physics.md#the-digital-controller); 0 in the paper's model.
+    pub delay_s: f64,
 }
 
 /// One harmonic of the rolling law: pitch θ_m·sin σt, roll φ_m·sin(σt + Δ), at heading ψ.
@@ -77,7 +80,7 @@ impl LoopModel {
     /// The paper's model of a scenario: ideal sensor.
     pub fn from_scenario(s: &Scenario) -> LoopModel {
         let (eps, kappa) = crate::theory::gains::specific_gains(&s.correction);
-        LoopModel { eps_per_s: eps, kappa_per_s2: kappa, sensor: None }
+        LoopModel { eps_per_s: eps, kappa_per_s2: kappa, sensor: None, delay_s: 0.0 }
     }
 
     /// With the pendulum's second-order lag, when the scenario uses the pendulum.
@@ -85,11 +88,20 @@ impl LoopModel {
         LoopModel { sensor: (kind == SensorKind::Pendulum).then_some(pendulum), ..self }
     }
 
+    /// With a zero-order hold of period T: the delay T/2, `e^{−pT/2}` in the loop.
+    pub fn with_sample_hold(self, period_s: f64) -> LoopModel {
+        LoopModel { delay_s: 0.5 * period_s, ..self }
+    }
+
     fn c(&self, p: Complex<f64>) -> Complex<f64> {
         Complex::new(self.eps_per_s, 0.0) + Complex::new(self.kappa_per_s2, 0.0) / p
     }
 
     fn g(&self, p: Complex<f64>) -> Complex<f64> {
+        (-p * self.delay_s).exp() * self.sensor_g(p)
+    }
+
+    fn sensor_g(&self, p: Complex<f64>) -> Complex<f64> {
         match self.sensor {
             None => Complex::new(1.0, 0.0),
             Some((wp, zeta)) => {
@@ -608,6 +620,60 @@ pub fn gimbal_error_small_angle_rad(r: &Rolling) -> (f64, f64) {
     (-0.25 * (a.conj() * b + t.conj() * p).re, 0.25 * (a * b + t * p).norm())
 }
 
+/// Instrument imperfections (docs/physics.md#instrument-imperfections), heading North,
+/// leading order.
+///
+/// A rotor whose centre of mass sits `offset_m` along H (towards +H): its weight m·g makes a
+/// torque −m·g·l about East, which turns H anticlockwise: `α̇ = −m·g·l/H` (rad/s). The deck's
+/// rolling changes it only at relative order w²·ε²/(2(ε² + σ²)) (5e-7 for the paper's case).
+pub fn rotor_offset_drift_rad_s(rotor_mass_kg: f64, offset_m: f64, h_n_m_s: f64) -> f64 {
+    -rotor_mass_kg * G_M_S2 * offset_m / h_n_m_s
+}
+
+/// Dead band of positional correction with Coulomb friction `M_f` in the outer bearing: a torque
+/// about the outer axis below M_f is held by the stuck bearing and precesses nothing, so the
+/// loop stops where ε·H·|s| = M_f: `|β| = M_f/(ε·H)` (rad), on a still deck.
+pub fn outer_friction_dead_band_rad(friction_n_m: f64, eps_per_s: f64, h_n_m_s: f64) -> f64 {
+    friction_n_m / (eps_per_s * h_n_m_s)
+}
+
+/// Mean tilt rate (rad/s) of a free gyro whose housing's centre of mass sits `offset_m` along
+/// its own z axis (mass m_h), on the rolling deck: the pendulous housing's torque −m_h·d·(z_h × f)
+/// projected on the gimbal axes has the constant part
+/// `β̇ = −m_h·d·(g + 2·z_c·σ²)·θ_m·φ_m·cos Δ/(2H)`.
+pub fn housing_offset_tilt_rate_rad_s(housing_mass_kg: f64, offset_m: f64, h_n_m_s: f64, r: &Rolling) -> f64 {
+    -housing_mass_kg * offset_m * (G_M_S2 + 2.0 * r.offset_m * r.freq_rad_s.powi(2)) * r.pitch_amp_rad * r.roll_amp_rad
+        * r.roll_phase_rad.cos()
+        / (2.0 * h_n_m_s)
+}
+
+/// Drift (rad/s) of a pendulous housing held at a mean apparent tilt ⟨s⟩ (rad): its weight's
+/// torque about the inner axis m_h·g·d·s turns H in azimuth, `α̇ = m_h·g·d·⟨s⟩/H`.
+pub fn housing_offset_drift_rad_s(housing_mass_kg: f64, offset_m: f64, h_n_m_s: f64, mean_tilt_rad: f64) -> f64 {
+    housing_mass_kg * G_M_S2 * offset_m * mean_tilt_rad / h_n_m_s
+}
+
+/// Mean tilt rate (rad/s) from Coulomb friction `M_f` in the inner bearing on the rolling deck:
+/// the bearing turns at ≈ θ̇, so its torque is the square wave M_f·sign(θ̇), whose first
+/// harmonic (4/π)·M_f replaces c_i·σ·θ_m in the damping term of
+/// [`rectification_tilt_rate_rad_s`]: `β̇ = −(2/π)·M_f·φ_m·sin Δ/H`.
+pub fn inner_friction_tilt_rate_rad_s(friction_n_m: f64, h_n_m_s: f64, r: &Rolling) -> f64 {
+    -(2.0 / std::f64::consts::PI) * friction_n_m * r.roll_amp_rad * r.roll_phase_rad.sin() / h_n_m_s
+}
+
+/// The spin drive's part of the gimbal rectification (rad/s): the roll turns the housing about
+/// H at φ̇, and a drive of stiffness kv (rate a = kv/J) makes the rotor follow with
+/// J·a/(a + p): the torque along H the outer gimbal supplies becomes (I_s + J·a/(a + p))·φ̈.
+/// Its in-phase part adds J·a²/(a² + σ²) to I_s in [`rectification_tilt_rate_rad_s`]'s inertia
+/// term, its quadrature part acts as a damping J·a·σ²/(a² + σ²) along H in the damping term:
+/// `β̇ = −(θ_m φ_m σ/2H)·J·(a²·σ·cos Δ + a·σ²·sin Δ)/(a² + σ²)`.
+pub fn spin_drive_rectification_rate_rad_s(rotor_j_kg_m2: f64, kv_n_m_s_rad: f64, h_n_m_s: f64, r: &Rolling) -> f64 {
+    let (s, d) = (r.freq_rad_s, r.roll_phase_rad);
+    let a = kv_n_m_s_rad / rotor_j_kg_m2;
+    -(r.pitch_amp_rad * r.roll_amp_rad * s / (2.0 * h_n_m_s)) * rotor_j_kg_m2 * (a * a * s * d.cos() + a * s * s * d.sin())
+        / (a * a + s * s)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -631,7 +697,7 @@ mod tests {
         let shifted = scenario(
             "[[motion.harmonics]]\nfrequency_rad_s = 0.8\npitch_amplitude_deg = 3.0\nroll_amplitude_deg = 2.0\npitch_phase_deg = 100.0\nroll_phase_deg = 130.0",
         );
-        let m = LoopModel { eps_per_s: 0.1, kappa_per_s2: 0.0, sensor: None };
+        let m = LoopModel { eps_per_s: 0.1, kappa_per_s2: 0.0, sensor: None, delay_s: 0.0 };
         for s in [split, shifted] {
             let parts = Rolling::components(&s);
             assert_eq!(parts.len(), 1);
@@ -699,20 +765,20 @@ mod tests {
     #[test]
     fn constant_rate_response_matches_hand_solutions() {
         let d = -4.6e-6;
-        let pos = LoopModel { eps_per_s: 0.1, kappa_per_s2: 0.0, sensor: None };
+        let pos = LoopModel { eps_per_s: 0.1, kappa_per_s2: 0.0, sensor: None, delay_s: 0.0 };
         for t in [1.0, 10.0, 100.0] {
             let (b, _) = constant_rate_response(&pos, d, 0.0, t);
             assert!(rel(b, d / 0.1 * (1.0 - (-0.1 * t).exp())) < 1e-9, "positional t = {t}: {b}");
         }
         let k = G_M_S2 / EARTH_RADIUS_M;
         let w = k.sqrt();
-        let int = LoopModel { eps_per_s: 0.0, kappa_per_s2: k, sensor: None };
+        let int = LoopModel { eps_per_s: 0.0, kappa_per_s2: k, sensor: None, delay_s: 0.0 };
         for t in [300.0, 1700.0, 4000.0] {
             let (b, x) = constant_rate_response(&int, d, 0.0, t);
             assert!((b - d / w * (w * t).sin()).abs() < 1e-9 * (d / w).abs(), "integral t = {t}: {b}");
             assert!((x - d / k * (1.0 - (w * t).cos())).abs() < 1e-9 * (d / k).abs(), "integral t = {t}: {x}");
         }
-        let ip = LoopModel { eps_per_s: 0.1, kappa_per_s2: k, sensor: None };
+        let ip = LoopModel { eps_per_s: 0.1, kappa_per_s2: k, sensor: None, delay_s: 0.0 };
         let tau = integral_time_constant_s(&ip).unwrap();
         // The slow root is κ/ε·(1 + κ/ε² + …): τ = ε/κ − 1/ε + …, 1.5e-4 below ε/κ here.
         assert!(rel(tau, 0.1 / k) < 3e-4, "τ = {tau} vs ε/κ = {}", 0.1 / k);
