@@ -136,6 +136,10 @@ pub fn analytic_summary(s: &Scenario, g: &GyroParams) -> AnalyticSummary {
         gimbal_error_amplitude_deg: deg(ge_amp),
         gimbal_error_small_angle_mean_deg: deg(ge_mean_s),
         gimbal_error_small_angle_amplitude_deg: deg(ge_amp_s),
+        rotor_offset_drift_deg_per_h: None,
+        outer_friction_dead_band_deg: None,
+        inner_friction_tilt_rate_deg_per_h: None,
+        housing_offset_tilt_rate_deg_per_h: None,
     }
 }
 
@@ -143,10 +147,24 @@ pub fn analytic_summary(s: &Scenario, g: &GyroParams) -> AnalyticSummary {
 /// pendulous rotor's −m·g·l/H (which needs the model's rotor mass) when the scenario has one.
 fn closed_forms(scenario: &Scenario, plant: &Plant) -> AnalyticSummary {
     let mut a = analytic_summary(scenario, &plant.gyro);
-    let l = scenario.gyro.rotor_offset_along_spin_m;
-    if l != 0.0 {
-        let rotor_mass = plant.model().body_mass()[plant.ids.rotor_body];
-        a.drift_deg_per_h += deg_per_h(analytic::rotor_offset_drift_rad_s(rotor_mass, l, plant.gyro.h_n_m_s));
+    let (gy, h) = (&scenario.gyro, plant.gyro.h_n_m_s);
+    let mass = |body: usize| plant.model().body_mass()[body];
+    let rolling = Rolling::from_scenario(scenario);
+    if gy.rotor_offset_along_spin_m != 0.0 {
+        let drift = deg_per_h(analytic::rotor_offset_drift_rad_s(mass(plant.ids.rotor_body), gy.rotor_offset_along_spin_m, h));
+        a.drift_deg_per_h += drift;
+        a.rotor_offset_drift_deg_per_h = Some(drift);
+    }
+    let (eps, _) = scenario.correction.specific_gains();
+    if gy.outer_friction_n_m > 0.0 && eps > 0.0 {
+        a.outer_friction_dead_band_deg = Some(deg(analytic::outer_friction_dead_band_rad(gy.outer_friction_n_m, eps, h)));
+    }
+    if gy.inner_friction_n_m > 0.0 {
+        a.inner_friction_tilt_rate_deg_per_h = Some(deg_per_h(analytic::inner_friction_tilt_rate_rad_s(gy.inner_friction_n_m, h, &rolling)));
+    }
+    if gy.housing_offset_along_normal_m != 0.0 {
+        let rate = analytic::housing_offset_tilt_rate_rad_s(mass(plant.ids.housing_body), gy.housing_offset_along_normal_m, h, &rolling);
+        a.housing_offset_tilt_rate_deg_per_h = Some(deg_per_h(rate));
     }
     a
 }

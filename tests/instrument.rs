@@ -171,9 +171,11 @@ fn housing_offset_tilts_and_drifts() {
         let m_h = body_mass(&s, "housing");
         let off = common::run(&s).summary;
         let h = off.model.h_n_m_s;
-        let r = Rolling::from_scenario(&s);
         let eps = s.correction.epsilon_per_s;
-        let tilt_cf = deg(analytic::housing_offset_tilt_rate_rad_s(m_h, d_m, h, &r) / eps);
+        // The closed form the run reports in its summary's `analytic` (deg/h → rad/s), held by
+        // the positional loop as the extra tilt β̇/ε.
+        let reported = off.analytic.housing_offset_tilt_rate_deg_per_h.expect("the summary reports the housing's tilt rate");
+        let tilt_cf = deg(reported / deg_per_h(1.0) / eps);
         let tilt = off.tilt_mean_deg.unwrap() - plain.tilt_mean_deg.unwrap();
         let drift_cf = deg_per_h(analytic::housing_offset_drift_rad_s(m_h, d_m, h, rad(off.tilt_mean_deg.unwrap())));
         let drift = off.drift_deg_per_h.unwrap() - plain.drift_deg_per_h.unwrap();
@@ -204,7 +206,8 @@ fn outer_friction_dead_band() {
         );
         let out = common::run(&s);
         let beta = deg(*out.samples.beta_rad.last().unwrap());
-        let band = deg(analytic::outer_friction_dead_band_rad(mf, s.correction.epsilon_per_s, out.summary.model.h_n_m_s));
+        // The closed form the run reports in its summary's `analytic`.
+        let band = out.summary.analytic.outer_friction_dead_band_deg.expect("the summary reports the dead band");
         println!("outer friction {mf}: β(60 s) = {beta:.5}°, dead band M_f/(εH) = {band:.5}°");
         assert!(rel(beta, band) < 0.03, "{beta} vs {band}");
     }
@@ -222,7 +225,8 @@ fn inner_friction_tilt_rate() {
         let s = scenario("paper-positional-phase0", &[&base[..], &[format!("gyro.inner_friction_n_m={mf}")]].concat());
         let fric = common::run(&s);
         let rate = tilt_rate(&fric, 30.0) - tilt_rate(&plain, 30.0);
-        let cf = analytic::inner_friction_tilt_rate_rad_s(mf, fric.summary.model.h_n_m_s, &Rolling::from_scenario(&s));
+        // The closed form the run reports in its summary's `analytic` (deg/h → rad/s).
+        let cf = fric.summary.analytic.inner_friction_tilt_rate_deg_per_h.expect("the summary reports it") / deg_per_h(1.0);
         println!("inner friction {mf}, Δ = {phase}: tilt rate {rate:.4e} rad/s, closed form {cf:.4e}");
         let scale = analytic::inner_friction_tilt_rate_rad_s(mf, fric.summary.model.h_n_m_s, &Rolling { roll_phase_rad: rad(90.0), ..Rolling::from_scenario(&s) });
         // Measured within 0.02% (Δ = 90°) and 0.4% (Δ = 0) of the Δ = 90° rate; bound 1.5%.

@@ -36,6 +36,20 @@ pub struct AnalyticSummary {
     pub gimbal_error_amplitude_deg: f64,
     pub gimbal_error_small_angle_mean_deg: f64,
     pub gimbal_error_small_angle_amplitude_deg: f64,
+    /// Instrument imperfections set in `[gyro]` (absent when not set; heading North, the
+    /// closed forms of docs/physics.md#instrument-imperfections): a pendulous rotor's drift
+    /// −m·g·l/H (included in `drift_deg_per_h`), …
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub rotor_offset_drift_deg_per_h: Option<f64>,
+    /// … the positional loop's dead band M_f/(ε·H) from outer-bearing friction, …
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub outer_friction_dead_band_deg: Option<f64>,
+    /// … the tilt rate −(2/π)·M_f·φ_m·sin Δ/H from inner-bearing friction on the rolling deck, …
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub inner_friction_tilt_rate_deg_per_h: Option<f64>,
+    /// … and a pendulous housing's tilt rate −m_h·d·(g + 2·z_c·σ²)·θ_m·φ_m·cos Δ/(2H).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub housing_offset_tilt_rate_deg_per_h: Option<f64>,
 }
 
 /// Instrument parameters as simulated.
