@@ -404,11 +404,25 @@ fn partial_exit(what: &str, sum: &gyro_rig::output::report::Summary) -> i32 {
 }
 
 /// Prints a run's summary; the exit code says how it ended (docs/cli.md#exit-codes).
-fn finish_run(sum: &gyro_rig::output::report::Summary, json: bool, out: &std::path::Path, name: &str) -> i32 {
+fn finish_run(sum: &gyro_rig::output::report::Summary, json: bool, plots: bool, out: &std::path::Path, name: &str) -> i32 {
     if json {
         println!("{}", serde_json::to_string(sum).expect("summary serialises"));
     } else {
         print!("{}", sum.table());
+        // Everything else the run wrote, so that nothing appears that the user was not told of.
+        let mut files = vec![format!("{name}.json")];
+        if plots {
+            files.extend(["azimuth.png", "azimuth.svg", "tilt.png", "tilt.svg"].map(|e| format!("{name}-{e}")));
+        }
+        let written: Vec<String> = files
+            .iter()
+            .map(|f| out.join(f))
+            .filter(|p| p.exists())
+            .map(|p| p.display().to_string())
+            .collect();
+        if !written.is_empty() {
+            println!("files {}", written.join(", "));
+        }
     }
     let kept = out.join(format!("{name}.json")).display().to_string();
     if sum.diverged {
@@ -484,7 +498,7 @@ fn main() -> ExitCode {
                     overwrite: force,
                 };
                 let run = experiment::run_as(&s, &opts, &how).map_err(|e| scenario::with_origin(&origin, e))?;
-                Ok(finish_run(&run.summary, json, &out, &s.name))
+                Ok(finish_run(&run.summary, json, !no_plots, &out, &s.name))
             })
         }
         Command::Bench { scenario, sets, json, reps, duration_s, no_parallel, scaling, frontier, speedup_duration_s } => {

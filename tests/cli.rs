@@ -290,3 +290,37 @@ fn repeated_runs_give_byte_identical_summary_numbers() {
     println!("{}", texts[0]);
     assert_eq!(texts[0], texts[1], "summaries differ between identical runs");
 }
+
+/// A run started in an empty working directory leaves there exactly the files it reports
+/// (`recording …` and `files …` lines): no MuJoCo log, no stray temporary. The run uses the
+/// default output directory `out/` relative to that working directory, and an MJCF that makes
+/// MuJoCo warn would still leave nothing else (its warnings go through the rig's handler).
+#[test]
+fn run_in_empty_directory_leaves_only_the_files_it_reports() {
+    let cwd = out_dir("empty-cwd");
+    let o = common::rig_cmd()
+        .current_dir(&cwd)
+        .args(["run", "--mode", "positional", "--set", "sim.duration_s=40", "--set", "sim.settle_s=10"])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", stderr(&o));
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    let mut reported: Vec<String> = stdout
+        .lines()
+        .filter_map(|l| l.strip_prefix("recording ").or_else(|| l.strip_prefix("files ")))
+        .flat_map(|l| l.split(", ").map(str::to_string).collect::<Vec<_>>())
+        .collect();
+    reported.sort();
+    let mut found: Vec<String> = Vec::new();
+    for top in listing(&cwd) {
+        let p = cwd.join(&top);
+        if p.is_dir() {
+            found.extend(listing(&p).into_iter().map(|f| format!("{top}/{f}")));
+        } else {
+            found.push(top);
+        }
+    }
+    found.sort();
+    assert_eq!(found, reported, "files in the working directory vs files reported:\n{stdout}");
+    assert_eq!(found.len(), 6, "summary, recording and four plot files: {found:?}");
+}
