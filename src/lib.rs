@@ -13,7 +13,7 @@
 //!  estimate/   drift: least-squares fits of observed series
 //!  motion/     the prescribed deck and vehicle trajectory over the Earth
 //!  config/     scenario: the TOML description of one experiment, validated
-//!  base/       units · error · interrupt
+//!  base/       units · error · interrupt · rng
 //! ```
 //!
 //! `MjModel` is configured once in [`physics::plant::Plant::new`] and not changed afterwards

@@ -381,26 +381,28 @@ fn load(mode: Option<String>, file: Option<PathBuf>, sets: &[String]) -> Result<
 }
 
 /// The exit code of a command whose numbers come from one run (docs/cli.md#exit-codes): 3 when
-/// it diverged, 130/143 when interrupted, else 0; says so on stderr. Never 0 on partial numbers.
-fn partial_exit(what: &str, sum: &gyro_rig::output::report::Summary) -> i32 {
+/// it diverged, 130/143 when interrupted, else 0; says so on stderr as `rig: {what}… ; {tail}`.
+/// Never 0 on partial numbers.
+fn ending_exit(what: &str, tail: &str, sum: &gyro_rig::output::report::Summary) -> i32 {
     if sum.diverged {
         eprintln!(
-            "rig: {what}: simulation diverged at t = {:.3} s: {}; the numbers are partial",
+            "rig: {what}simulation diverged at t = {:.3} s: {}; {tail}",
             sum.diverged_at_s.unwrap_or(sum.sim_time_s),
             sum.divergence_reason.as_deref().unwrap_or("unknown reason")
         );
         EXIT_DIVERGED
     } else if sum.interrupted {
         let sig = interrupt::requested().unwrap_or(0);
-        eprintln!(
-            "rig: {what}: interrupted by {} at t = {:.3} s; the numbers are partial",
-            interrupt::signal_name(sig),
-            sum.sim_time_s
-        );
+        eprintln!("rig: {what}interrupted by {} at t = {:.3} s; {tail}", interrupt::signal_name(sig), sum.sim_time_s);
         interrupt::exit_code().unwrap_or(interrupt::EXIT_SIGINT)
     } else {
         0
     }
+}
+
+/// [`ending_exit`] for a command named `what` whose outputs are not files (e.g. `rig compare`).
+fn partial_exit(what: &str, sum: &gyro_rig::output::report::Summary) -> i32 {
+    ending_exit(&format!("{what}: "), "the numbers are partial", sum)
 }
 
 /// Prints a run's summary; the exit code says how it ended (docs/cli.md#exit-codes).
@@ -425,24 +427,7 @@ fn finish_run(sum: &gyro_rig::output::report::Summary, json: bool, plots: bool, 
         }
     }
     let kept = out.join(format!("{name}.json")).display().to_string();
-    if sum.diverged {
-        eprintln!(
-            "rig: simulation diverged at t = {:.3} s: {}; partial results kept in {kept}",
-            sum.diverged_at_s.unwrap_or(sum.sim_time_s),
-            sum.divergence_reason.as_deref().unwrap_or("unknown reason")
-        );
-        EXIT_DIVERGED
-    } else if sum.interrupted {
-        let sig = interrupt::requested().unwrap_or(0);
-        eprintln!(
-            "rig: interrupted by {} at t = {:.3} s; partial results written to {kept}",
-            interrupt::signal_name(sig),
-            sum.sim_time_s
-        );
-        interrupt::exit_code().unwrap_or(interrupt::EXIT_SIGINT)
-    } else {
-        0
-    }
+    ending_exit("", &format!("partial results kept in {kept}"), sum)
 }
 
 /// `rig check --model FILE.xml`: loads the MJCF and lists every breach of the contract.

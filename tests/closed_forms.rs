@@ -99,15 +99,11 @@ fn rectification_changes_sign_where_pendulosity_balances_inertia() {
     assert!(below > 0.0 && above < 0.0, "{below} {above}");
 }
 
-/// SplitMix64: a seeded generator, so the property test draws the same points every run.
-struct Rng(u64);
+/// A seeded generator (SplitMix64), so the property test draws the same points every run.
+struct Rng(gyro_rig::base::rng::SplitMix64);
 impl Rng {
     fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+        self.0.uniform()
     }
     fn range(&mut self, lo: f64, hi: f64) -> f64 {
         lo + (hi - lo) * self.next()
@@ -121,7 +117,7 @@ impl Rng {
 /// since many points lie near a zero of the drift.
 #[test]
 fn drift_and_tilt_follow_the_heading_aware_closed_form_at_random_points() {
-    let mut rng = Rng(0x5EED_2010);
+    let mut rng = Rng(gyro_rig::base::rng::SplitMix64::new(0x5EED_2010));
     let mut points = Vec::new();
     for k in 0..32 {
         let eps = rng.range(0.05, 0.3);

@@ -42,15 +42,11 @@ fn key_paths() -> Vec<String> {
 /// A small seeded generator (SplitMix64): deterministic cases, no extra dependency (a
 /// property-testing crate would change the dependency features of test builds and force a
 /// second full build of rerun).
-struct Gen(u64);
+struct Gen(gyro_rig::base::rng::SplitMix64);
 
 impl Gen {
     fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
+        self.0.next_u64()
     }
     fn below(&mut self, n: usize) -> usize {
         (self.next() % n as u64) as usize
@@ -149,7 +145,7 @@ fn check(case: &str, result: Result<Scenario, RigError>) {
 /// Arbitrary text as a scenario file.
 #[test]
 fn any_text_parses_or_fails_cleanly() {
-    let mut g = Gen(1);
+    let mut g = Gen(gyro_rig::base::rng::SplitMix64::new(1));
     for _ in 0..CASES {
         let text = g.text(200);
         check(&text, Scenario::from_toml(&text, ORIGIN, &[]));
@@ -160,7 +156,7 @@ fn any_text_parses_or_fails_cleanly() {
 #[test]
 fn schema_like_documents_parse_or_fail_cleanly() {
     let keys = key_paths();
-    let mut g = Gen(2);
+    let mut g = Gen(gyro_rig::base::rng::SplitMix64::new(2));
     for _ in 0..CASES {
         let text = document(&mut g, &keys);
         check(&text, Scenario::from_toml(&text, ORIGIN, &[]));
@@ -173,7 +169,7 @@ fn schema_like_documents_parse_or_fail_cleanly() {
 fn set_overrides_apply_or_fail_cleanly() {
     let keys = key_paths();
     let base = include_str!("../scenarios/paper-positional-phase0.toml");
-    let mut g = Gen(3);
+    let mut g = Gen(gyro_rig::base::rng::SplitMix64::new(3));
     for _ in 0..CASES {
         let sets: Vec<String> = (0..g.below(6))
             .map(|_| if g.below(5) < 4 { format!("{}={}", key_text(&mut g, &keys), value_text(&mut g)) } else { g.text(30) })

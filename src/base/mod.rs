@@ -3,4 +3,5 @@
 
 pub mod error;
 pub mod interrupt;
+pub mod rng;
 pub mod units;

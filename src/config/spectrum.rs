@@ -130,7 +130,7 @@ impl Spectrum {
         let (dw, i0) = self.grid();
         let chi = self.encounter_heading_deg.to_radians();
         let (sc, cc) = chi.sin_cos();
-        let mut rng = SplitMix64(seed);
+        let mut rng = crate::base::rng::SplitMix64::new(seed);
         let mut out: Vec<MotionHarmonic> = (0..self.harmonics)
             .map(|i| {
                 let w = (i0 + i) as f64 * dw;
@@ -219,24 +219,6 @@ fn signed(v: f64, phase_deg: f64) -> (f64, f64) {
     if v < 0.0 { (-v, phase_deg + 180.0) } else { (v, phase_deg) }
 }
 
-/// SplitMix64 (Steele, Lea & Flood 2014): a small, fixed, seedable generator, so a seed means
-/// the same sea on every machine.
-struct SplitMix64(u64);
-
-impl SplitMix64 {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in [0, 1).
-    fn uniform(&mut self) -> f64 {
-        (self.next() >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
 
 #[cfg(test)]
 mod tests {

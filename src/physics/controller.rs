@@ -12,41 +12,10 @@
 //! docs/physics.md#the-digital-controller.
 
 use crate::base::units::rad;
+pub use crate::base::rng::SplitMix64;
 use crate::config::scenario::Scenario;
 use crate::motion::DeckState;
 use crate::physics::correction::{CorrectionLaw, LawInput, Torques};
-
-/// SplitMix64 (Steele, Lea & Flood 2014): a small, fast generator with a 64-bit state, good
-/// enough for sensor noise and exactly reproducible for a seed.
-#[derive(Debug, Clone)]
-pub struct SplitMix64 {
-    state: u64,
-}
-
-impl SplitMix64 {
-    pub fn new(seed: u64) -> SplitMix64 {
-        SplitMix64 { state: seed }
-    }
-
-    pub fn next_u64(&mut self) -> u64 {
-        self.state = self.state.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.state;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in (0, 1): the top 53 bits, offset by half a unit so 0 never comes out.
-    pub fn uniform(&mut self) -> f64 {
-        ((self.next_u64() >> 11) as f64 + 0.5) * (1.0 / (1u64 << 53) as f64)
-    }
-
-    /// Standard normal by Box–Muller (one of the pair; the generator is cheap).
-    pub fn normal(&mut self) -> f64 {
-        let (u1, u2) = (self.uniform(), self.uniform());
-        (-2.0 * u1.ln()).sqrt() * (2.0 * std::f64::consts::PI * u2).cos()
-    }
-}
 
 /// The sensor's imperfections, in radians.
 #[derive(Debug, Clone)]
