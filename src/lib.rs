@@ -8,11 +8,13 @@
 //!  tools/      compare · sweep · bench          commands built on whole experiments
 //!  experiment  the pipeline: set up → advance → observe → estimate → summarise → write
 //!  output/     record · scene · blueprint · paths · plot · report · files · progress
-//!  physics/    plant (MuJoCo) · sensor · correction · controller · observe · stages
+//!  physics/    plant (MuJoCo) · sensor · correction · controller · spin_drive · observe ·
+//!              stages · messages
 //!  theory/     analytic (closed forms) · simplified (the paper's ODE) · gains — no MuJoCo
-//!  estimate/   drift: least-squares fits of observed series
+//!  estimate/   drift (least-squares fits of observed series) · quality (when not to trust them)
 //!  motion/     the prescribed deck and vehicle trajectory over the Earth
-//!  config/     scenario: the TOML description of one experiment, validated
+//!  config/     scenario (the TOML description of one experiment, validated) · spectrum ·
+//!              motion_file
 //!  base/       units · error · interrupt · rng
 //! ```
 //!
