@@ -451,6 +451,110 @@ fn model_contract(path: &std::path::Path) -> Result<(), RigError> {
     )))
 }
 
+/// `rig run`.
+#[allow(clippy::too_many_arguments)]
+fn run_cmd(
+    mode: Option<String>,
+    scenario: Option<PathBuf>,
+    sets: Vec<String>,
+    out: PathBuf,
+    json: bool,
+    (no_record, no_plots): (bool, bool),
+    record_hz: Option<f64>,
+    (spawn, connect): (bool, Option<String>),
+    force: bool,
+) -> Result<i32, RigError> {
+    // --record-hz replaces sim.record_hz and is validated with the scenario; a message
+    // names the flag, not a --set the user never typed.
+    let with_record_hz = |(mut s, origin): (Scenario, String)| -> Result<(Scenario, String), RigError> {
+        if let Some(hz) = record_hz {
+            s.sim.record_hz = hz;
+            s.validate().map_err(|e| RigError::input(format!("--record-hz {hz}: {e}")))?;
+        }
+        Ok((s, origin))
+    };
+    let live = match (spawn, connect) {
+        (true, _) => Some(Live::Spawn { executable: None, port: None }),
+        (false, Some(url)) => Some(Live::Connect(url)),
+        _ => None,
+    };
+    let (s, origin) = load(mode, scenario, &sets).and_then(with_record_hz)?;
+    interrupt::install()?;
+    let opts = RunOptions { out_dir: Some(out.clone()), record: !no_record, live, progress: !json, plots: !no_plots };
+    let how = experiment::Invocation {
+        origin: Some(origin.clone()),
+        overrides: sets.iter().cloned().chain(record_hz.map(|hz| format!("--record-hz {hz}"))).collect(),
+        overwrite: force,
+    };
+    let run = experiment::run_as(&s, &opts, &how).map_err(|e| scenario::with_origin(&origin, e))?;
+    Ok(finish_run(&run.summary, json, !no_plots, &out, &s.name))
+}
+
+/// `rig bench`.
+fn bench_cmd(scenario: Option<PathBuf>, sets: &[String], json: bool, opts: gyro_rig::tools::bench::BenchOptions) -> Result<i32, RigError> {
+    let (s, origin) = load(Some("positional".into()), scenario, sets)?;
+    let r = gyro_rig::tools::bench::run(&s, &opts).map_err(|e| scenario::with_origin(&origin, e))?;
+    if json {
+        println!("{}", serde_json::to_string(&r).expect("bench report serialises"));
+    } else {
+        print!("{}", r.table());
+    }
+    Ok(0)
+}
+
+/// `rig compare`.
+fn compare_cmd(scenario: &std::path::Path, sets: &[String], json: bool) -> Result<i32, RigError> {
+    let s = Scenario::load(scenario, sets)?;
+    interrupt::install()?;
+    let origin = scenario.display().to_string();
+    let c = compare::compare(&s).map_err(|e| scenario::with_origin(&origin, e))?;
+    if json {
+        let mut v = serde_json::to_value(&c).expect("comparison serialises");
+        v.as_object_mut().map(|o| o.remove("multibody_summary"));
+        println!("{v}");
+    } else {
+        print!("{}", c.table());
+    }
+    Ok(partial_exit("compare", &c.multibody_summary))
+}
+
+/// `rig motion`.
+fn motion_cmd(scenario: &std::path::Path, sets: &[String], rate_hz: f64, out: Option<PathBuf>) -> Result<i32, RigError> {
+    let s = Scenario::load(scenario, sets)?;
+    if !(rate_hz.is_finite() && rate_hz > 0.0 && rate_hz <= 1e4) {
+        return Err(RigError::input(format!("--rate-hz {rate_hz}: must be within (0, 10000]")));
+    }
+    let note = format!("deck motion of scenario {}, written by `rig motion` at {rate_hz} Hz", s.name);
+    let text = gyro_rig::motion::DeckMotion::from_scenario(&s).csv(s.sim.duration_s, rate_hz, Some(&note));
+    match out {
+        Some(p) => gyro_rig::output::files::write_atomic(&p, text.as_bytes())?,
+        None => print!("{text}"),
+    }
+    Ok(0)
+}
+
+/// `rig check FILE [--model M.xml] [--print]`: validates the file and everything that depends
+/// on the model (MJCF, timestep bound).
+fn check_cmd(file: PathBuf, model: Option<PathBuf>, mut sets: Vec<String>, print: bool) -> Result<i32, RigError> {
+    // The model's contract first, so that every breach is named, not just the first.
+    model.as_deref().map(model_contract).transpose()?;
+    sets.extend(model.map(|m| format!("sim.model_path={:?}", m.display().to_string())));
+    let s = Scenario::load(&file, &sets)?;
+    let origin = file.display().to_string();
+    let plant = Plant::new(&s).map_err(|e| scenario::with_origin(&origin, e))?;
+    println!(
+        "{origin}: ok ({}, mode {}, ω_n·dt = {:.3})",
+        s.name,
+        s.correction.mode.as_str(),
+        plant.gyro.nutation_rad_s * plant.timestep_s
+    );
+    if print {
+        let (text, hash) = experiment::scenario_hash(&s);
+        println!("# resolved scenario (scenario hash {hash})\n{text}");
+    }
+    Ok(0)
+}
+
 fn main() -> ExitCode {
     // Output piped into a reader that stops early (`rig sweep … | head`): end quietly as
     // other command-line tools do (SIGPIPE), not with a panic.
@@ -459,106 +563,23 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Run { mode, scenario, sets, out, json, no_record, no_plots, record_hz, spawn, connect, force } => {
-            // --record-hz replaces sim.record_hz and is validated with the scenario; a message
-            // names the flag, not a --set the user never typed.
-            let with_record_hz = |(mut s, origin): (Scenario, String)| -> Result<(Scenario, String), RigError> {
-                if let Some(hz) = record_hz {
-                    s.sim.record_hz = hz;
-                    s.validate().map_err(|e| RigError::input(format!("--record-hz {hz}: {e}")))?;
-                }
-                Ok((s, origin))
-            };
-            let live = match (spawn, connect) {
-                (true, _) => Some(Live::Spawn { executable: None, port: None }),
-                (false, Some(url)) => Some(Live::Connect(url)),
-                _ => None,
-            };
-            load(mode, scenario, &sets).and_then(with_record_hz).and_then(|(s, origin)| {
-                interrupt::install()?;
-                let opts =
-                    RunOptions { out_dir: Some(out.clone()), record: !no_record, live, progress: !json, plots: !no_plots };
-                let how = experiment::Invocation {
-                    origin: Some(origin.clone()),
-                    overrides: sets.iter().cloned().chain(record_hz.map(|hz| format!("--record-hz {hz}"))).collect(),
-                    overwrite: force,
-                };
-                let run = experiment::run_as(&s, &opts, &how).map_err(|e| scenario::with_origin(&origin, e))?;
-                Ok(finish_run(&run.summary, json, !no_plots, &out, &s.name))
-            })
+            run_cmd(mode, scenario, sets, out, json, (no_record, no_plots), record_hz, (spawn, connect), force)
         }
         Command::Bench { scenario, sets, json, reps, duration_s, no_parallel, scaling, frontier, speedup_duration_s } => {
-            load(Some("positional".into()), scenario, &sets).and_then(|(s, origin)| {
-                let opts = gyro_rig::tools::bench::BenchOptions {
-                    reps,
-                    duration_s,
-                    parallel: !no_parallel,
-                    scaling,
-                    frontier,
-                    speedup_duration_s,
-                };
-                let r = gyro_rig::tools::bench::run(&s, &opts).map_err(|e| scenario::with_origin(&origin, e))?;
-                if json {
-                    println!("{}", serde_json::to_string(&r).expect("bench report serialises"));
-                } else {
-                    print!("{}", r.table());
-                }
-                Ok(0)
-            })
+            let opts =
+                gyro_rig::tools::bench::BenchOptions { reps, duration_s, parallel: !no_parallel, scaling, frontier, speedup_duration_s };
+            bench_cmd(scenario, &sets, json, opts)
         }
-        Command::Compare { scenario, sets, json } => Scenario::load(&scenario, &sets).and_then(|s| {
-            interrupt::install()?;
-            let origin = scenario.display().to_string();
-            let c = compare::compare(&s).map_err(|e| scenario::with_origin(&origin, e))?;
-            if json {
-                let mut v = serde_json::to_value(&c).expect("comparison serialises");
-                v.as_object_mut().map(|o| o.remove("multibody_summary"));
-                println!("{v}");
-            } else {
-                print!("{}", c.table());
-            }
-            Ok(partial_exit("compare", &c.multibody_summary))
-        }),
+        Command::Compare { scenario, sets, json } => compare_cmd(&scenario, &sets, json),
         Command::Analytic { scenario, sets } => Scenario::load(&scenario, &sets).map(|s| {
             println!("{}", serde_json::to_string_pretty(&compare::analytic_report(&s)).expect("json"));
             0
         }),
         Command::Sweep(a) => sweep_cmd(a),
-        Command::Motion { scenario, sets, rate_hz, out } => Scenario::load(&scenario, &sets).and_then(|s| {
-            if !(rate_hz.is_finite() && rate_hz > 0.0 && rate_hz <= 1e4) {
-                return Err(RigError::input(format!("--rate-hz {rate_hz}: must be within (0, 10000]")));
-            }
-            let note = format!("deck motion of scenario {}, written by `rig motion` at {rate_hz} Hz", s.name);
-            let text = gyro_rig::motion::DeckMotion::from_scenario(&s).csv(s.sim.duration_s, rate_hz, Some(&note));
-            match out {
-                Some(p) => gyro_rig::output::files::write_atomic(&p, text.as_bytes())?,
-                None => print!("{text}"),
-            }
-            Ok(0)
-        }),
+        Command::Motion { scenario, sets, rate_hz, out } => motion_cmd(&scenario, &sets, rate_hz, out),
         c @ (Command::Completions { .. } | Command::Man { .. }) => shell_integration(c),
-        // Validates the file and everything that depends on the model (MJCF, timestep bound).
         Command::Check { file: None, model: Some(model), .. } => check_model(&model),
-        Command::Check { file, model, mut sets, print } => {
-            let file = file.expect("clap requires FILE without --model");
-            // The model's contract first, so that every breach is named, not just the first.
-            let contract = model.as_deref().map(model_contract).transpose();
-            sets.extend(model.map(|m| format!("sim.model_path={:?}", m.display().to_string())));
-            contract.and_then(|_| Scenario::load(&file, &sets)).and_then(|s| {
-            let origin = file.display().to_string();
-            let plant = Plant::new(&s).map_err(|e| scenario::with_origin(&origin, e))?;
-            println!(
-                "{origin}: ok ({}, mode {}, ω_n·dt = {:.3})",
-                s.name,
-                s.correction.mode.as_str(),
-                plant.gyro.nutation_rad_s * plant.timestep_s
-            );
-            if print {
-                let (text, hash) = experiment::scenario_hash(&s);
-                println!("# resolved scenario (scenario hash {hash})\n{text}");
-            }
-            Ok(0)
-        })
-        }
+        Command::Check { file, model, sets, print } => check_cmd(file.expect("clap requires FILE without --model"), model, sets, print),
     };
     match result {
         Ok(code) => ExitCode::from(code as u8),
