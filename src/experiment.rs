@@ -463,7 +463,7 @@ fn control(rig: &mut Rig, t: f64, dt: f64, mid: &DeckState) {
     let torques = rig.controller.update(t, dt, s, mid);
     rig.plant.set_torques(torques.outer_n_m, torques.inner_n_m + rig.latitude_torque_n_m);
     if let Some(motor) = &rig.spin_motor {
-        motor.apply(&mut rig.plant);
+        rig.plant.drive_spin(motor);
     }
 }
 

@@ -14,7 +14,7 @@
 //!  estimate/   drift (least-squares fits of observed series) · quality (when not to trust them)
 //!  motion/     the prescribed deck and vehicle trajectory over the Earth
 //!  config/     scenario (the TOML description of one experiment, validated) · spectrum ·
-//!              motion_file
+//!              motion_file · harmonic
 //!  base/       units · error · interrupt · rng
 //! ```
 //!

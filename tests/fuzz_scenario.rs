@@ -59,11 +59,11 @@ impl Gen {
     }
     /// Text of up to `n` characters: TOML punctuation, ASCII, and arbitrary Unicode scalars.
     fn text(&mut self, n: usize) -> String {
-        const SPECIAL: &[char] = &['[', ']', '{', '}', '=', '"', '\'', '.', ',', '#', '\n', '\\', ' ', '\t', '-', '+', '_'];
+        const TOML_PUNCTUATION: &[char] = &['[', ']', '{', '}', '=', '"', '\'', '.', ',', '#', '\n', '\\', ' ', '\t', '-', '+', '_'];
         let len = self.below(n + 1);
         (0..len)
             .map(|_| match self.below(4) {
-                0 => *self.pick(SPECIAL),
+                0 => *self.pick(TOML_PUNCTUATION),
                 1 | 2 => (b' ' + self.below(95) as u8) as char,
                 _ => char::from_u32(self.below(0x11_0000) as u32).unwrap_or('\u{FFFD}'),
             })

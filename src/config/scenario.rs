@@ -6,6 +6,7 @@
 
 use crate::base::error::RigError;
 use serde::{Deserialize, Serialize};
+pub use crate::config::harmonic::MotionHarmonic;
 use std::path::Path;
 
 /// A complete, validated description of one experiment.
@@ -180,28 +181,6 @@ pub struct Motion {
     /// The file's contents, read and checked when the scenario is loaded.
     #[serde(skip)]
     pub recorded: Option<std::sync::Arc<crate::config::motion_file::RecordedMotion>>,
-}
-
-/// One harmonic of the deck motion: `θ = θ_m sin(σt + p_θ)`, `φ = φ_m sin(σt + p_φ)`,
-/// heave `z = z_m sin(σt + p_z)`, phases relative to t = 0. Every key but the frequency
-/// defaults to 0.
-#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Default)]
-#[serde(deny_unknown_fields)]
-pub struct MotionHarmonic {
-    /// σ (rad/s), > 0; required.
-    pub frequency_rad_s: f64,
-    #[serde(default)]
-    pub pitch_amplitude_deg: f64,
-    #[serde(default)]
-    pub roll_amplitude_deg: f64,
-    #[serde(default)]
-    pub pitch_phase_deg: f64,
-    #[serde(default)]
-    pub roll_phase_deg: f64,
-    #[serde(default)]
-    pub heave_amplitude_m: f64,
-    #[serde(default)]
-    pub heave_phase_deg: f64,
 }
 
 /// The single-harmonic keys of `[motion]`, which `[[motion.harmonics]]` replaces.

@@ -24,7 +24,7 @@
 //! upper cut-off `max_frequency_ratio` part of the sea state.
 
 use crate::base::units::{G_M_S2, deg};
-use crate::config::scenario::MotionHarmonic;
+use crate::config::harmonic::MotionHarmonic;
 use serde::{Deserialize, Serialize};
 
 /// Which wave spectrum.

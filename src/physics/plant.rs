@@ -640,6 +640,14 @@ impl Plant {
         }
     }
 
+    /// Drives the rotor with an induction motor for the coming step (its curve at the current
+    /// spin rate, through the velocity actuator).
+    #[inline]
+    pub fn drive_spin(&mut self, motor: &crate::physics::spin_drive::InductionMotor) {
+        let u = motor.control(self.data.qvel()[self.ids.spin_dof]);
+        self.data.ctrl_mut()[self.ids.spin_act] = u;
+    }
+
     /// Sets the correction torque on the outer axis and the compensation torque on the inner.
     #[inline]
     pub fn set_torques(&mut self, outer_n_m: f64, inner_n_m: f64) {

@@ -11,7 +11,6 @@
 //! control `ω + T(ω)/kv` gives the force T(ω) at the step's start and, within the step, the
 //! curve's tangent — the exact slope at synchronous speed.
 
-use crate::physics::plant::Plant;
 
 /// Kloss's torque–speed curve.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -50,13 +49,12 @@ impl InductionMotor {
         2.0 * self.breakdown_torque_n_m / (self.breakdown_slip * self.sync_speed_rad_s)
     }
 
-    /// Writes the spin actuator's control for the coming step (the actuator's gain is the
-    /// stiffness, set at configuration).
+    /// The spin actuator's control for a rotor turning at `omega_rad_s` relative to the housing:
+    /// the velocity servo's set point that makes it deliver this motor's torque (the actuator's
+    /// gain is the stiffness, set at configuration).
     #[inline]
-    pub fn apply(&self, plant: &mut Plant) {
-        let omega = plant.data.qvel()[plant.ids.spin_dof];
-        let u = omega + self.torque_n_m(omega) / self.stiffness_n_m_s_rad();
-        plant.data.ctrl_mut()[plant.ids.spin_act] = u;
+    pub fn control(&self, omega_rad_s: f64) -> f64 {
+        omega_rad_s + self.torque_n_m(omega_rad_s) / self.stiffness_n_m_s_rad()
     }
 }
 
