@@ -114,8 +114,9 @@ fn maneuver_positional_follows_apparent_vertical_integral_does_not() {
     println!("peak tilt: positional {peak_pos} rad, integral {peak_int} rad");
     assert!(peak_int < peak_pos / 20.0, "integral peak tilt {peak_int} vs positional {peak_pos}");
 
-    // Velocity from the integrator, V̂_N = R·(k_i/H)·∫s dt, within 2% of the true speed at the
-    // end of the acceleration and at the end of the run.
+    // Velocity from the integrator, V̂_N = R·(k_i/H)·∫s dt, against the true speed at the end
+    // of the acceleration and at the end of the run: measured −0.94% (60 s) and −0.72% (600 s),
+    // the sensor reading atan(a/g) rather than a/g during the push; bound 2%, about 2× that.
     let at = |t: f64| int.samples.obs.iter().min_by(|x, y| (x.t_s - t).abs().total_cmp(&(y.t_s - t).abs())).unwrap();
     for t in [60.0, int.summary.sim_time_s] {
         let o = at(t);
@@ -129,7 +130,7 @@ fn maneuver_positional_follows_apparent_vertical_integral_does_not() {
 /// Integral-positional at V = 100 m/s. The paper's text claims 5.2 deg/h at Δ = 90°
 /// ("positional dominates"). For σ ≫ √(g/R) the loop responds like positional correction:
 /// closed form −5.20 (Δ = 0) and −0.520 (Δ = 90°). The multibody result agrees with the
-/// closed form (10% / 15% as for positional, same reasons) — the paper's 5.2 at Δ = 90° is
+/// closed form (bounds below) — the paper's 5.2 at Δ = 90° is
 /// not confirmed: the rig finds a tenth of it.
 #[test]
 fn integral_positional_behaves_like_positional() {
@@ -137,18 +138,22 @@ fn integral_positional_behaves_like_positional() {
     let p90 = run(&scenario("paper-integral-positional-phase90", &[]));
     let (d0, d90) = (p0.summary.drift_deg_per_h.unwrap(), p90.summary.drift_deg_per_h.unwrap());
     println!("integral-positional: Δ = 0: {d0}, Δ = 90°: {d90} deg/h");
-    // Measured 0.2% (Δ = 0) and 2.6% (Δ = 90°, where the sensor's sample delay matters most);
-    // bounds 3× those.
-    assert!(rel(d0, p0.summary.analytic.drift_deg_per_h) < 0.006);
-    assert!(rel(d90, p90.summary.analytic.drift_deg_per_h) < 0.08);
+    // Measured 0.16% (Δ = 0) and 0.61% (Δ = 90°, the small difference of large terms, where the
+    // unmodelled gimbal terms weigh most); bounds about 3× those.
+    assert!(rel(d0, p0.summary.analytic.drift_deg_per_h) < 0.005);
+    assert!(rel(d90, p90.summary.analytic.drift_deg_per_h) < 0.02);
     assert!(rel(d0.abs(), 5.2) < 0.10, "Δ = 0 is the paper's 5.2 deg/h");
     assert!(d90.abs() < 0.2 * 5.2, "Δ = 90° is far below the paper's stated 5.2 deg/h: {d90}");
-    // The integrator holds the turning level frame's torque: V̂ within 2% of 100 m/s.
-    assert!(rel(p90.summary.velocity_estimate_m_s.unwrap(), 100.0) < 0.02);
+    // The integrator holds the turning level frame's torque: V̂ measured 0.19% below 100 m/s
+    // (the rectification's slow bias, docs/physics.md); bound 0.6%, 3× that.
+    assert!(rel(p90.summary.velocity_estimate_m_s.unwrap(), 100.0) < 0.006);
 }
 
 /// Earth's rotation at 45° N, still deck: the level frame turns about the vertical at
-/// Ω_E·sin 45° = 10.64 deg/h, the DG's apparent drift (within 2%); the latitude compensation torque −H·Ω_E·sin(lat) on the inner axis removes it (< 0.05 deg/h).
+/// Ω_E·sin 45° = 10.64 deg/h, the DG's apparent drift; the latitude compensation torque
+/// −H·Ω_E·sin(lat) on the inner axis removes it. Measured: 1.2e-5 relative from Ω_E·sin 45°
+/// uncompensated, −1.0e-6 deg/h compensated (the loop's response to the turn of the level frame,
+/// left out of the closed form); bounds 4e-5 and 3e-6 deg/h, about 3× those.
 #[test]
 fn earth_rate_apparent_drift_and_compensation() {
     let want = deg_per_h(EARTH_RATE_RAD_S * 45f64.to_radians().sin());
@@ -156,8 +161,9 @@ fn earth_rate_apparent_drift_and_compensation() {
     let on = run(&scenario("earth-rate-45N", &["correction.latitude_compensation=true"]));
     let (d_off, d_on) = (off.summary.drift_deg_per_h.unwrap(), on.summary.drift_deg_per_h.unwrap());
     println!("earth rate: uncompensated {d_off}, compensated {d_on} deg/h (Ω sin 45° = {want})");
-    assert!(rel(d_off, want) < 0.02);
-    assert!(d_on.abs() < 0.05);
-    // The compensated run also reports what the instrument would show without it.
-    assert!(rel(on.summary.drift_without_compensation_deg_per_h.unwrap(), want) < 0.02);
+    assert!(rel(d_off, want) < 4e-5, "{d_off} vs {want}");
+    assert!(d_on.abs() < 3e-6, "{d_on}");
+    // The compensated run also reports what the instrument would show without it: the
+    // compensated drift plus Ω_E·sin 45°, so within the same 4e-5.
+    assert!(rel(on.summary.drift_without_compensation_deg_per_h.unwrap(), want) < 4e-5);
 }
