@@ -196,10 +196,10 @@ fn undamped_nutation_under_positional_correction_diverges_with_exit_3() {
     let wn = s["model"]["nutation_rad_s"].as_f64().unwrap();
     let predicted = (1f64.to_radians() / (0.05 / wn)).ln() / 0.05;
     println!("diverged at {t} s, linear theory {predicted} s");
-    // 20% (as for the growth rate in tests/positional.rs): the controller's one-sample delay
-    // τ = 1.5·dt scales the rate by cos(ω_n τ) = 0.93 at dt = 2 ms, and near 1° the growth
-    // is no longer exactly linear.
-    assert!((t - predicted).abs() < 0.2 * predicted, "diverged at {t} s, predicted {predicted} s");
+    // Measured 76.46 s against the linear theory's 75.53 s (+1.2%: near 1° the growth is no
+    // longer exactly linear, and the 20-ms observation grid places the crossing); bound 4%,
+    // about 3× that.
+    assert!((t - predicted).abs() < 0.04 * predicted, "diverged at {t} s, predicted {predicted} s");
     assert!(s["sim_time_s"].as_f64().unwrap() < 300.0);
     let rrd = PathBuf::from(s["recording"].as_str().unwrap());
     let contents = record::read_back(&rrd).expect("recording decodes");

@@ -143,7 +143,7 @@ fn nutation_decays_with_model_damping() {
 
 
 /// The main job's contract, through the binary: `rig run --scenario … --json` prints exactly one
-/// JSON object whose drift is within 10% of 5.20 deg/h and whose recording is a valid .rrd
+/// JSON object whose drift follows the reported closed form (−5.204 deg/h) and whose recording is a valid .rrd
 /// (decoded by rerun's own decoder, with the tilt series at 50 Hz over 300 s).
 #[test]
 fn cli_run_json_prints_one_object_and_a_valid_recording() {
@@ -160,7 +160,9 @@ fn cli_run_json_prints_one_object_and_a_valid_recording() {
     assert_eq!(text.trim().lines().count(), 1, "stdout must be one JSON object: {text}");
     let v: serde_json::Value = serde_json::from_str(text.trim()).unwrap();
     let drift = v["drift_deg_per_h"].as_f64().unwrap();
-    assert!(rel(drift.abs(), 5.20) < 0.10, "{drift}");
+    // Against the closed form the run reports: measured 0.15%; bound 0.5%, about 3× that.
+    let cf = v["analytic"]["drift_deg_per_h"].as_f64().unwrap();
+    assert!(rel(drift, cf) < 0.005, "{drift} vs closed form {cf}");
     let rrd = std::path::PathBuf::from(v["recording"].as_str().unwrap());
     let contents = gyro_rig::output::record::read_back(&rrd).expect("valid .rrd");
     let rows = contents.temporal_rows["plots/tilt/beta_deg"];
