@@ -16,7 +16,7 @@ use crate::motion::{DeckMotion, DeckState, N_DECK, YAW};
 use crate::output::files::write_atomic;
 use crate::output::progress::progress_bar;
 use crate::output::record::{Context, Live, Recorder};
-use crate::output::report::{AnalyticSummary, ModelSummary, Summary};
+use crate::output::report::{AnalyticSummary, ModelSummary, Summary, TurnAnalytic, TurnSummary};
 use crate::physics::controller::DigitalController;
 use crate::physics::spin_drive::InductionMotor;
 use crate::physics::correction::{CorrectionLaw, LinearLaw};
@@ -25,6 +25,7 @@ use crate::physics::observe::{Observation, Observer};
 use crate::physics::plant::{Engine, GyroParams, Plant};
 use crate::physics::sensor::{MidStepHold, Sensor};
 use crate::theory::analytic::{self, Instrument, LoopModel, Rolling};
+use crate::theory::turn::TurnPlan;
 use nalgebra::Rotation3;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -582,8 +583,62 @@ pub fn summarise(rig: &Rig, est: Option<&Estimates>) -> Summary {
         interrupted: rig.stop == Some(Stop::Interrupted),
         recording: None,
         warnings: rig.warnings.iter().cloned().chain(quality_flags(rig, est)).collect(),
+        turn: turn_summary(rig),
         provenance: provenance(scenario),
     }
+}
+
+/// The vehicle's longest turn ([`TurnPlan`]): multibody fits of α and β over its steady part
+/// with the turn's frequency and its second harmonic, the gimbal error's statistics there,
+/// the changes of ψ and α over the whole segment, and the steady turn's closed forms.
+fn turn_summary(rig: &Rig) -> Option<TurnSummary> {
+    let s = rig.scenario;
+    let (plan, analytic) = turn_closed_form(s, &rig.plant.gyro)?;
+    let smp = &rig.samples;
+    let end_s = rig.steps as f64 * rig.dt_s;
+    let window = plan.window_s.filter(|w| w.1 <= end_s + 0.5 * rig.dt_s);
+    let r = plan.turn.rate_rad_s.abs();
+    let fit = |y: &[f64]| window.and_then(|(a, b)| drift::fit_trend(&smp.t_s, y, a, b, &[r, 2.0 * r]));
+    let (alpha, beta) = (fit(&smp.alpha_rad), fit(&smp.beta_rad));
+    let gimbal = window.and_then(|w| gimbal_error_stats(smp, w));
+    // The sample nearest a time, when the run got there.
+    let at = |t: f64| (t <= end_s + 0.5 * rig.dt_s).then(|| smp.t_s.partition_point(|&x| x < t).min(smp.t_s.len() - 1));
+    let (i0, i1) = (at(plan.span_s.0), at(plan.span_s.1));
+    let change = |f: &dyn Fn(usize) -> f64| i0.zip(i1).map(|(a, b)| deg(f(b) - f(a)));
+    Some(TurnSummary {
+        segment: plan.segment,
+        span_s: [plan.span_s.0, plan.span_s.1],
+        turn_rate_deg_s: s.vehicle.profile[plan.segment].turn_rate_deg_s,
+        speed_m_s: plan.turn.speed_m_s,
+        bank_deg: deg(plan.turn.bank_rad),
+        deflection_deg: deg(plan.turn.deflection_rad()),
+        window_s: window.map(|(a, b)| [a, b]),
+        drift_deg_per_h: alpha.as_ref().map(|f| deg_per_h(f.slope)),
+        tilt_amplitude_deg: beta.as_ref().map(|f| deg(f.amplitude(0))),
+        tilt_mean_deg: beta.as_ref().zip(window).map(|(f, (a, b))| deg(f.offset + f.slope * 0.5 * (a + b))),
+        gimbal_error_mean_deg: gimbal.map(|g| deg(g.0)),
+        gimbal_error_amplitude_deg: gimbal.map(|g| deg(g.1)),
+        heading_change_deg: change(&|i| rig.motion.heading_at(smp.t_s[i]).0),
+        azimuth_change_deg: change(&|i| smp.alpha_rad[i]),
+        analytic,
+    })
+}
+
+/// The vehicle's longest turn and its steady-turn closed forms on the simulated instrument
+/// `g` (its outer bearing's damping, and the pendulum's lag when the sensor is the pendulum);
+/// `None` when the vehicle goes straight.
+pub fn turn_closed_form(s: &Scenario, g: &GyroParams) -> Option<(TurnPlan, TurnAnalytic)> {
+    let plan = TurnPlan::from_scenario(s, g.outer_damping_n_m_s_rad / g.h_n_m_s)?;
+    let lm = LoopModel::from_scenario(s).with_sensor(s.sensor.kind, (g.pendulum_freq_rad_s, g.pendulum_damping_ratio));
+    let cf = crate::theory::turn::steady_turn(&lm, &plan.turn)?;
+    let analytic = TurnAnalytic {
+        drift_deg_per_h: deg_per_h(cf.drift_rad_s),
+        tilt_amplitude_deg: deg(cf.tilt_amplitude_rad),
+        tilt_mean_deg: deg(cf.tilt_mean_rad),
+        gimbal_error_mean_deg: deg(cf.gimbal_error_mean_rad),
+        gimbal_error_amplitude_deg: deg(cf.gimbal_error_amplitude_rad),
+    };
+    Some((plan, analytic))
 }
 
 /// The quality flags of a run's estimates (crate::estimate::quality).
@@ -595,7 +650,7 @@ fn quality_flags(rig: &Rig, est: Option<&Estimates>) -> Vec<String> {
         schuler_period_s: s.correction.mode.has_integrator().then(crate::base::units::schuler_period_s),
         samples_per_s: 1.0 / (rig.obs_every as f64 * rig.dt_s),
         deck_amplitude_rad: rad(s.motion.pitch_amplitude_deg.abs().max(s.motion.roll_amplitude_deg.abs())),
-        manoeuvre: s.vehicle.profile.iter().any(|seg| seg.accel_m_s2 != 0.0),
+        manoeuvre: s.vehicle.profile.iter().any(|seg| seg.accel_m_s2 != 0.0 || seg.turn_rate_deg_s != 0.0),
     })
 }
 

@@ -74,6 +74,20 @@ const BAD: &[Bad] = &[
     Bad { what: "bad --set key", toml: "", sets: &["--set", "motion.rol_phase_deg=90"], want: &["motion.rol_phase_deg", "--set", "unknown field"] },
     Bad { what: "bad --set value", toml: "", sets: &["--set", "sim.record_hz=-5"], want: &["sim.record_hz = -5", "> 0"] },
     Bad { what: "unsafe name", toml: "name = \"../elsewhere\"\n", sets: &[], want: &["name = \"../elsewhere\"", "output files"] },
+    Bad {
+        what: "turn ramps overlap",
+        toml: "[vehicle]\nprofile = [{ t_s = 10.0, turn_rate_deg_s = 1.0 }, { t_s = 12.0 }]\n",
+        sets: &[],
+        want: &["vehicle.profile[1].t_s = 12", "vehicle.profile[0]", "vehicle.turn_ramp_s = 5", "t_s ≥ 15"],
+    },
+    Bad {
+        what: "bank beyond 60°",
+        toml: "[vehicle]\nspeed_m_s = 200.0\nprofile = [{ t_s = 10.0, turn_rate_deg_s = 5.0 }]\n",
+        sets: &[],
+        want: &["vehicle.profile[0].turn_rate_deg_s = 5", "200 m/s", "±60°", "vehicle.bank = \"none\""],
+    },
+    Bad { what: "turn ramp ≤ 0", toml: "[vehicle]\nturn_ramp_s = 0.0\n", sets: &[], want: &["vehicle.turn_ramp_s = 0", "> 0"] },
+    Bad { what: "unknown bank", toml: "[vehicle]\nbank = \"skid\"\n", sets: &[], want: &["vehicle.bank", "skid", "coordinated"] },
 ];
 
 /// Every bad input exits 2 with a message naming the file, key, value and range,

@@ -1,7 +1,9 @@
 //! The bottom layer: physical constants and unit conversions, errors and exit codes, and the
-//! interrupt flag. Imports nothing from the crate.
+//! interrupt flag, the seeded generator and the vehicle's speed and turn profile. Imports nothing
+//! from the crate above it.
 
 pub mod error;
+pub mod profile;
 pub mod interrupt;
 pub mod rng;
 pub mod units;

@@ -304,17 +304,83 @@ pub struct Vehicle {
     pub speed_m_s: f64,
     pub latitude_deg: f64,
     pub earth_rotation: bool,
-    /// Speed profile: from each segment's `t_s` until the next one's, a constant acceleration
-    /// along the heading `accel_m_s2` (before the first segment: none).
-    pub profile: Vec<AccelSegment>,
+    /// The profile: from each segment's `t_s` until the next one's, a constant acceleration
+    /// along the track `accel_m_s2` and the turn rate `turn_rate_deg_s` (before the first
+    /// segment: neither).
+    pub profile: Vec<ProfileSegment>,
+    /// Time over which a segment's new turn rate is reached, along a quintic smoothstep (s);
+    /// default 5. (Left out of the resolved scenario at its default, so results of runs
+    /// without turns keep their provenance.)
+    #[serde(skip_serializing_if = "is_default_turn_ramp")]
+    pub turn_ramp_s: f64,
+    /// How the deck rolls in a turn; default coordinated.
+    #[serde(skip_serializing_if = "is_default_bank")]
+    pub bank: BankMode,
 }
 
-/// One segment of the speed profile.
+/// Default of `vehicle.turn_ramp_s` (s): a few seconds, like a ship's rudder or an aircraft's
+/// roll-in.
+pub const DEFAULT_TURN_RAMP_S: f64 = 5.0;
+/// Largest coordinated bank the profile may ask for (deg): a load factor of 2.
+pub const MAX_BANK_DEG: f64 = 60.0;
+
+fn is_default_turn_ramp(v: &f64) -> bool {
+    *v == DEFAULT_TURN_RAMP_S
+}
+
+fn is_default_bank(b: &BankMode) -> bool {
+    *b == BankMode::default()
+}
+
+fn is_zero(v: &f64) -> bool {
+    *v == 0.0
+}
+
+/// The deck's roll in a turn.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum BankMode {
+    /// φ_b = atan(V·ψ̇/g) added to the roll: the deck normal follows the specific force of the
+    /// turn (an aircraft's coordinated turn).
+    #[default]
+    Coordinated,
+    /// No roll from the turn: a flat turn (a ship, to first order); the apparent vertical then
+    /// leans off the deck normal.
+    None,
+}
+
+/// One segment of the vehicle profile.
 #[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
-pub struct AccelSegment {
+pub struct ProfileSegment {
     pub t_s: f64,
+    /// Acceleration along the track (m/s²); default 0.
+    #[serde(default)]
     pub accel_m_s2: f64,
+    /// Turn rate, clockwise seen from above (deg/s); default 0 (straight).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub turn_rate_deg_s: f64,
+}
+
+impl Vehicle {
+    /// The speed profile (crate::base::profile).
+    pub fn speed_profile(&self) -> crate::base::profile::SpeedProfile {
+        crate::base::profile::SpeedProfile {
+            initial_speed_m_s: self.speed_m_s,
+            segments: self.profile.iter().map(|g| (g.t_s, g.accel_m_s2)).collect(),
+        }
+    }
+
+    /// The turn-rate profile (crate::base::profile).
+    pub fn turn_profile(&self) -> crate::base::profile::TurnProfile {
+        let segs: Vec<(f64, f64)> = self.profile.iter().map(|g| (g.t_s, crate::base::units::rad(g.turn_rate_deg_s))).collect();
+        crate::base::profile::TurnProfile::new(&segs, self.turn_ramp_s)
+    }
+
+    /// Whether the vehicle ever turns.
+    pub fn turns(&self) -> bool {
+        self.profile.iter().any(|g| g.turn_rate_deg_s != 0.0)
+    }
 }
 
 /// Instrument parameters; `None` keeps the value in the MJCF model.
@@ -462,7 +528,14 @@ impl Default for Motion {
 
 impl Default for Vehicle {
     fn default() -> Self {
-        Vehicle { speed_m_s: 0.0, latitude_deg: 0.0, earth_rotation: false, profile: Vec::new() }
+        Vehicle {
+            speed_m_s: 0.0,
+            latitude_deg: 0.0,
+            earth_rotation: false,
+            profile: Vec::new(),
+            turn_ramp_s: DEFAULT_TURN_RAMP_S,
+            bank: BankMode::default(),
+        }
     }
 }
 
@@ -570,8 +643,9 @@ impl Scenario {
             let v = &self.vehicle;
             if v.speed_m_s != 0.0 || !v.profile.is_empty() {
                 return Err(format!(
-                    "motion.file = {file:?} has a heading_deg column: a recorded heading needs a vehicle that stays \
-                     in place (vehicle.speed_m_s = 0, no vehicle.profile); the track along a changing heading is not modelled"
+                    "motion.file = {file:?} has a heading_deg column: a recorded heading turns the deck in place and \
+                     needs vehicle.speed_m_s = 0 and no vehicle.profile (a vehicle that turns along its track: \
+                     vehicle.profile with turn_rate_deg_s)"
                 ));
             }
         }
@@ -586,7 +660,7 @@ impl Scenario {
         self.correction.validate(self.sim.timestep_s)?;
         self.sensor.validate()?;
         self.motion.validate()?;
-        self.vehicle.validate()?;
+        self.vehicle.validate(self.sim.duration_s)?;
         self.gyro.validate()
     }
 
@@ -798,23 +872,73 @@ impl Motion {
 }
 
 impl Vehicle {
-    fn validate(&self) -> Result<(), String> {
+    fn validate(&self, duration_s: f64) -> Result<(), String> {
         finite("vehicle.speed_m_s", self.speed_m_s)?;
         let lat = finite("vehicle.latitude_deg", self.latitude_deg)?;
         if !(-90.0..=90.0).contains(&lat) {
             return Err(format!("vehicle.latitude_deg = {} must be within [-90, 90]", num(lat)));
         }
+        positive("vehicle.turn_ramp_s", self.turn_ramp_s)?;
         let mut last_t = f64::NEG_INFINITY;
+        let mut last_rate = 0.0;
         for (i, seg) in self.profile.iter().enumerate() {
             let t = finite(&format!("vehicle.profile[{i}].t_s"), seg.t_s)?;
             finite(&format!("vehicle.profile[{i}].accel_m_s2"), seg.accel_m_s2)?;
+            finite(&format!("vehicle.profile[{i}].turn_rate_deg_s"), seg.turn_rate_deg_s)?;
             if t < 0.0 || t <= last_t {
                 return Err(format!(
                     "vehicle.profile[{i}].t_s = {} must be ≥ 0 and later than the previous segment's",
                     num(t)
                 ));
             }
+            if i > 0 && self.profile[i - 1].turn_rate_deg_s != last_rate && t < last_t + self.turn_ramp_s {
+                return Err(format!(
+                    "vehicle.profile[{i}].t_s = {} starts before the turn-rate change of vehicle.profile[{}] (t_s = {}) has \
+                     ramped over vehicle.turn_ramp_s = {} s: start it at t_s ≥ {} or shorten the ramp",
+                    num(t),
+                    i - 1,
+                    num(last_t),
+                    num(self.turn_ramp_s),
+                    num(last_t + self.turn_ramp_s)
+                ));
+            }
+            if i > 0 {
+                last_rate = self.profile[i - 1].turn_rate_deg_s;
+            }
             last_t = t;
+        }
+        if self.turns() && self.bank == BankMode::Coordinated {
+            self.check_bank(duration_s)?;
+        }
+        Ok(())
+    }
+
+    /// The coordinated bank stays within ±[`MAX_BANK_DEG`]: |V·ψ̇| is checked at 64 points of
+    /// every piece between the profile's breakpoints (V is linear and ψ̇ monotone on a piece).
+    fn check_bank(&self, duration_s: f64) -> Result<(), String> {
+        let (speed, turn) = (self.speed_profile(), self.turn_profile());
+        let mut cuts = turn.breakpoints();
+        cuts.push(0.0);
+        cuts.push(duration_s);
+        cuts.retain(|&t| (0.0..=duration_s).contains(&t));
+        cuts.sort_by(f64::total_cmp);
+        for w in cuts.windows(2) {
+            for j in 0..=64 {
+                let t = w[0] + (w[1] - w[0]) * j as f64 / 64.0;
+                let (_, v, a) = speed.eval(t);
+                let bank = crate::base::units::deg(crate::base::profile::coordinated_bank(v, a, &turn.eval(t)).0);
+                if bank.abs() > MAX_BANK_DEG {
+                    let k = self.profile.iter().rposition(|g| g.t_s <= t).unwrap_or(0);
+                    return Err(format!(
+                        "vehicle.profile[{k}].turn_rate_deg_s = {} at {} m/s (t = {} s) needs a coordinated bank of {:.1}°, \
+                         beyond ±{MAX_BANK_DEG}°: turn slower, fly slower, or set vehicle.bank = \"none\"",
+                        num(self.profile[k].turn_rate_deg_s),
+                        num(v),
+                        num(t),
+                        bank
+                    ));
+                }
+            }
         }
         Ok(())
     }

@@ -202,32 +202,46 @@ impl Bank {
     }
 }
 
-/// Speed along the heading: initial speed plus piecewise-constant accelerations.
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct SpeedProfile {
-    pub initial_speed_m_s: f64,
-    /// (start time, acceleration) sorted by time; each lasts until the next.
-    pub segments: Vec<(f64, f64)>,
+pub use crate::base::profile::SpeedProfile;
+use crate::base::profile::{TurnProfile, coordinated_bank};
+
+/// A vehicle that turns along its track: the heading follows the turn-rate profile, the deck
+/// may bank with the turn, and on the curved Earth the track is integrated along the heading.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Turn {
+    pub profile: TurnProfile,
+    /// The deck rolls by the coordinated bank atan(V·ψ̇/g) (`vehicle.bank = "coordinated"`).
+    pub coordinated: bool,
+    /// The track's North distance and longitude at nodes (curved Earth only).
+    table: Option<TrackTable>,
 }
 
-impl SpeedProfile {
-    /// (distance, speed, acceleration) along the track at `t`.
-    pub fn eval(&self, t: f64) -> (f64, f64, f64) {
-        let (mut s, mut v, mut a, mut t_prev) = (0.0, self.initial_speed_m_s, 0.0, 0.0);
-        for &(ts, acc) in &self.segments {
-            if ts > t {
-                break;
-            }
-            let dt = ts - t_prev;
-            s += v * dt + 0.5 * a * dt * dt;
-            v += a * dt;
-            a = acc;
-            t_prev = ts;
-        }
-        let dt = t - t_prev;
-        (s + v * dt + 0.5 * a * dt * dt, v + a * dt, a)
-    }
+/// North distance n(t) = ∫V cos ψ dt and longitude ℓ(t) = ∫V sin ψ/(R cos λ) dt, λ = λ₀ + n/R,
+/// at nodes no farther apart than [`TRACK_NODE_S`] that include every breakpoint of the
+/// speed and turn profiles (the integrands are analytic between them); between nodes the
+/// same 8-point Gauss–Legendre step that built the table continues from the node below.
+#[derive(Debug, Clone, PartialEq)]
+struct TrackTable {
+    t_s: Vec<f64>,
+    north_m: Vec<f64>,
+    lon_rad: Vec<f64>,
 }
+
+/// Largest spacing of the track table's nodes (s); less when the heading turns faster than
+/// 0.5 rad per second, so that ψ changes by at most 0.5 rad over a Gauss–Legendre step.
+pub const TRACK_NODE_S: f64 = 1.0;
+
+/// Nodes and weights of 8-point Gauss–Legendre quadrature on [−1, 1] (exact to degree 15).
+const GAUSS_8: [(f64, f64); 8] = [
+    (-0.960_289_856_497_536_3, 0.101_228_536_290_376_26),
+    (-0.796_666_477_413_626_7, 0.222_381_034_453_374_47),
+    (-0.525_532_409_916_329_0, 0.313_706_645_877_887_27),
+    (-0.183_434_642_495_649_8, 0.362_683_783_378_361_96),
+    (0.183_434_642_495_649_8, 0.362_683_783_378_361_96),
+    (0.525_532_409_916_329_0, 0.313_706_645_877_887_27),
+    (0.796_666_477_413_626_7, 0.222_381_034_453_374_47),
+    (0.960_289_856_497_536_3, 0.101_228_536_290_376_26),
+];
 
 /// The deck motion law of a scenario.
 #[derive(Debug, Clone, PartialEq)]
@@ -243,6 +257,8 @@ pub struct DeckMotion {
     /// three signals; the per-step path).
     pub bank: Option<Bank>,
     pub speed: SpeedProfile,
+    /// Turns of the vehicle (`vehicle.profile` with turn rates); `None` when it goes straight.
+    pub turn: Option<Turn>,
     /// The curved, rotating Earth; `None` when the vehicle never moves and the Earth does not
     /// rotate (the level frame is then the inertial world for all t).
     pub earth: Option<Earth>,
@@ -276,15 +292,151 @@ impl DeckMotion {
             heading_rad: heading.as_ref().map_or(rad(m.heading_deg), |h| h.eval(0.0).0),
             heading,
             bank: None,
-            speed: SpeedProfile {
-                initial_speed_m_s: s.vehicle.speed_m_s,
-                segments: s.vehicle.profile.iter().map(|g| (g.t_s, g.accel_m_s2)).collect(),
-            },
+            speed: s.vehicle.speed_profile(),
+            turn: None,
             offset_m: m.offset_m,
             earth: None,
         }
         .with_earth(s)
+        .with_turn(s)
         .with_bank()
+    }
+
+    fn with_turn(mut self, s: &Scenario) -> DeckMotion {
+        if !s.vehicle.turns() {
+            return self;
+        }
+        let coordinated = s.vehicle.bank == crate::config::scenario::BankMode::Coordinated;
+        self.turn = Some(Turn { profile: s.vehicle.turn_profile(), coordinated, table: None });
+        if self.earth.is_some() {
+            let table = self.track_table(s.sim.duration_s);
+            if let Some(t) = self.turn.as_mut() {
+                t.table = Some(table);
+            }
+        }
+        self
+    }
+
+    /// Speed, acceleration along the track and [ψ, ψ̇, ψ̈, ψ⃛] (ψ absolute) at `t`.
+    #[inline]
+    fn course(&self, t: f64) -> (f64, f64, [f64; 4]) {
+        let (_, v, a) = self.speed.eval(t);
+        let mut psi = match &self.turn {
+            Some(turn) => turn.profile.eval(t),
+            None => [0.0; 4],
+        };
+        psi[0] += self.heading_rad;
+        (v, a, psi)
+    }
+
+    /// The deck's roll from the turn, φ_b, φ̇_b, φ̈_b (zero unless coordinated).
+    #[inline]
+    pub fn bank_at(&self, t: f64) -> (f64, f64, f64) {
+        match &self.turn {
+            Some(turn) if turn.coordinated => {
+                let (v, a, psi) = self.course(t);
+                coordinated_bank(v, a, &psi)
+            }
+            _ => (0.0, 0.0, 0.0),
+        }
+    }
+
+    /// From (t_a, n_a, ℓ_a) to t_b along the track: n by 8-point Gauss–Legendre of V cos ψ; ℓ
+    /// by the same nodes of V sin ψ/(R cos λ), with λ = λ₀ + n/R from the cubic Hermite of n
+    /// through both ends (its error ~h⁴·n⁗/384, below 1e-11 m for h = 1 s).
+    fn track_step(&self, (t_a, n_a, lon_a): (f64, f64, f64), t_b: f64) -> (f64, f64) {
+        let e = self.earth.as_ref().expect("track needs the Earth");
+        let h = t_b - t_a;
+        let ndot = |t: f64| {
+            let (v, _, psi) = self.course(t);
+            v * psi[0].cos()
+        };
+        let mut nodes = [(0.0, 0.0, 0.0); 8];
+        let mut n_b = n_a;
+        for (j, &(x, w)) in GAUSS_8.iter().enumerate() {
+            let tau = t_a + 0.5 * h * (1.0 + x);
+            let (v, _, psi) = self.course(tau);
+            let (sp, cp) = psi[0].sin_cos();
+            nodes[j] = (x, v * sp, w);
+            n_b += 0.5 * h * w * v * cp;
+        }
+        let (d_a, d_b) = (ndot(t_a), ndot(t_b));
+        let mut lon_b = lon_a;
+        for &(x, v_sin, w) in &nodes {
+            let u = 0.5 * (1.0 + x);
+            let (h00, h10, h01, h11) = (
+                (1.0 + 2.0 * u) * (1.0 - u) * (1.0 - u),
+                u * (1.0 - u) * (1.0 - u),
+                u * u * (3.0 - 2.0 * u),
+                u * u * (u - 1.0),
+            );
+            let n = h00 * n_a + h10 * h * d_a + h01 * n_b + h11 * h * d_b;
+            let lat = e.lat0_rad + n / e.radius_m;
+            lon_b += 0.5 * h * w * v_sin / (e.radius_m * lat.cos());
+        }
+        (n_b, lon_b)
+    }
+
+    /// The track table from 0 to `duration_s` (and one node beyond).
+    fn track_table(&self, duration_s: f64) -> TrackTable {
+        let fastest = self.turn.as_ref().map_or(0.0, |t| {
+            let mut r: f64 = 0.0;
+            for b in t.profile.breakpoints() {
+                r = r.max(t.profile.eval(b)[1].abs());
+            }
+            r
+        });
+        let spacing = TRACK_NODE_S / (fastest / 0.5).max(1.0);
+        let mut cuts: Vec<f64> = self.turn.as_ref().map_or(Vec::new(), |t| t.profile.breakpoints());
+        cuts.extend(self.speed.segments.iter().map(|&(t, _)| t));
+        cuts.retain(|&t| t > 0.0 && t < duration_s);
+        cuts.push(duration_s);
+        cuts.sort_by(f64::total_cmp);
+        let mut tab = TrackTable { t_s: vec![0.0], north_m: vec![0.0], lon_rad: vec![0.0] };
+        let mut from = 0.0;
+        for &cut in &cuts {
+            let n = ((cut - from) / spacing).ceil().max(1.0) as usize;
+            for i in 1..=n {
+                let t = if i == n { cut } else { from + (cut - from) * i as f64 / n as f64 };
+                let k = tab.t_s.len() - 1;
+                let (nb, lb) = self.track_step((tab.t_s[k], tab.north_m[k], tab.lon_rad[k]), t);
+                tab.t_s.push(t);
+                tab.north_m.push(nb);
+                tab.lon_rad.push(lb);
+            }
+            from = cut;
+        }
+        tab
+    }
+
+    /// North distance and longitude at `t` from the table: from the node at or below `t` in
+    /// steps no longer than the table's last spacing.
+    fn tracked(&self, tab: &TrackTable, t: f64) -> (f64, f64) {
+        let k = tab.t_s.partition_point(|&x| x <= t).saturating_sub(1);
+        let mut at = (tab.t_s[k], tab.north_m[k], tab.lon_rad[k]);
+        while t - at.0 > TRACK_NODE_S {
+            let next = at.0 + TRACK_NODE_S;
+            let (n, l) = self.track_step(at, next);
+            at = (next, n, l);
+        }
+        self.track_step(at, t)
+    }
+
+    /// The track at `t` of a vehicle that turns (curved Earth).
+    fn track_turning(&self, tab: &TrackTable, t: f64) -> Track {
+        let e = self.earth.as_ref().expect("track needs the Earth");
+        let (n, lon) = self.tracked(tab, t);
+        let (v, a, psi) = self.course(t);
+        let (sp, cp) = psi[0].sin_cos();
+        let r = e.radius_m;
+        let lat = e.lat0_rad + n / r;
+        let (sl, cl) = lat.sin_cos();
+        let lat_d = v * cp / r;
+        // d/dt(V cos ψ) = a cos ψ − V ψ̇ sin ψ; d/dt(V sin ψ/cos λ) adds V sin ψ·sin λ·λ̇/cos²λ.
+        let lat_dd = (a * cp - v * psi[1] * sp) / r;
+        let lon_d = v * sp / (r * cl);
+        let lon_dd = (a * sp + v * psi[1] * cp) / (r * cl) + v * sp * sl * lat_d / (r * cl * cl);
+        Track { t, lat, lat_d, lat_dd, lon, lon_d, lon_dd }
     }
 
     fn with_bank(mut self) -> DeckMotion {
@@ -295,13 +447,18 @@ impl DeckMotion {
         self
     }
 
-    /// (value, rate, acceleration) of pitch, roll and heave at `t`.
+    /// (value, rate, acceleration) of pitch, roll and heave at `t`. With a coordinated turn the roll includes the bank ([`DeckMotion::bank_at`]).
     #[inline]
     pub fn coordinates(&self, t: f64) -> [(f64, f64, f64); 3] {
-        match &self.bank {
+        let mut c = match &self.bank {
             Some(b) => b.eval(t),
             None => [self.pitch.eval(t), self.roll.eval(t), self.heave.eval(t)],
+        };
+        if self.turn.is_some() {
+            let (b, bd, bdd) = self.bank_at(t);
+            c[1] = (c[1].0 + b, c[1].1 + bd, c[1].2 + bdd);
         }
+        c
     }
 
     fn with_earth(mut self, s: &Scenario) -> DeckMotion {
@@ -320,17 +477,22 @@ impl DeckMotion {
 
     /// The motion sampled at `rate_hz` from 0 to at least `duration_s` as the CSV that
     /// `motion.file` reads: `t_s,pitch_deg,roll_deg,heave_m` (and `heading_deg` when the
-    /// heading is recorded), numbers in shortest round-trip form.
+    /// heading is recorded or the vehicle turns; the roll then includes the bank), numbers in
+    /// shortest round-trip form. A turning vehicle's file is the deck's attitude only: replayed,
+    /// it turns the deck in place, without the track's accelerations.
     /// `comment` (if any) goes first, as a `#` line.
     pub fn csv(&self, duration_s: f64, rate_hz: f64, comment: Option<&str>) -> String {
         let n = (duration_s * rate_hz).ceil() as usize;
-        let with_heading = self.heading.is_some();
+        let with_heading = self.heading.is_some() || self.turn.is_some();
         let mut out = comment.map(|c| format!("# {c}\n")).unwrap_or_default();
         out += if with_heading { "t_s,pitch_deg,roll_deg,heave_m,heading_deg\n" } else { "t_s,pitch_deg,roll_deg,heave_m\n" };
         for i in 0..=n {
             let t = i as f64 / rate_hz;
             let d = crate::base::units::deg;
-            out += &format!("{t},{},{},{}", d(self.pitch.eval(t).0), d(self.roll.eval(t).0), self.heave.eval(t).0);
+            // Signal by signal, as the file was always written (the shared-trig path of
+            // `coordinates` differs in the last bit); the bank only when the vehicle turns.
+            let roll = if self.turn.is_some() { self.roll.eval(t).0 + self.bank_at(t).0 } else { self.roll.eval(t).0 };
+            out += &format!("{t},{},{},{}", d(self.pitch.eval(t).0), d(roll), self.heave.eval(t).0);
             if with_heading {
                 out += &format!(",{}", d(self.heading_at(t).0));
             }
@@ -347,6 +509,10 @@ impl DeckMotion {
     /// Heading ψ, ψ̇, ψ̈ at `t` (rad, rad/s, rad/s²).
     #[inline]
     pub fn heading_at(&self, t: f64) -> (f64, f64, f64) {
+        if let Some(turn) = &self.turn {
+            let [psi, r, rd, _] = turn.profile.eval(t);
+            return (self.heading_rad + psi, r, rd);
+        }
         match &self.heading {
             None => (self.heading_rad, 0.0, 0.0),
             Some(h) => h.eval(t),
@@ -375,7 +541,14 @@ impl DeckMotion {
 
     /// True North speed of the rolling centre over the ground at `t` (m/s).
     pub fn north_speed_m_s(&self, t: f64) -> f64 {
-        self.speed.eval(t).1 * self.heading_rad.cos()
+        self.speed.eval(t).1 * self.heading_at(t).0.cos()
+    }
+
+    /// North acceleration of the rolling centre along its track at `t` (m/s², flat-Earth
+    /// kinematics): d/dt(V cos ψ) = a cos ψ − V ψ̇ sin ψ.
+    pub fn north_accel_m_s2(&self, t: f64) -> f64 {
+        let (v, a, psi) = self.course(t);
+        a * psi[0].cos() - v * psi[1] * psi[0].sin()
     }
 
     /// Desired deck joint state at time `t`.
@@ -396,7 +569,8 @@ impl DeckMotion {
 
     /// Attitude of the deck relative to the level frame, `Rz(−ψ)·Rx(θ)·Ry(φ)`, at `t`.
     pub fn relative_attitude(&self, t: f64) -> Rotation3<f64> {
-        deck_rotation(self.heading_at(t).0, self.pitch.eval(t).0, self.roll.eval(t).0)
+        let [(th, _, _), (ph, _, _), _] = self.coordinates(t);
+        deck_rotation(self.heading_at(t).0, th, ph)
     }
 
     /// The level frame at `t`: identity on a still, flat world.
@@ -409,6 +583,9 @@ impl DeckMotion {
 
     /// Latitude, longitude change and their rates along the track at `t` (rhumb line at ψ).
     fn track(&self, t: f64) -> Track {
+        if let Some(tab) = self.turn.as_ref().and_then(|t| t.table.as_ref()) {
+            return self.track_turning(tab, t);
+        }
         let e = self.earth.as_ref().expect("track needs the Earth");
         let (d, v, a) = self.speed.eval(t);
         let (sp, cp) = self.heading_rad.sin_cos();
@@ -456,7 +633,10 @@ impl DeckMotion {
         let w_rel_w = level.r_level * w_rel;
         let w = level.omega_rad_s + w_rel_w;
         let wd = level.omega_dot_rad_s2 + level.omega_rad_s.cross(&w_rel_w) + level.r_level * wd_rel;
-        let q = chain_angles(&r);
+        let mut q = chain_angles(&r);
+        // The yaw hinge turns without bound as the vehicle turns: keep its angle continuous,
+        // next to the heading relative to the level frame (the level frame's own yaw is small).
+        q[0] = psi + crate::base::units::wrap_pi(q[0] - psi);
         let j = chain_jacobian(&q);
         let j_inv = j.try_inverse().expect("hinge chain away from pitch = ±90°");
         let qd = j_inv * w;
@@ -473,6 +653,8 @@ impl DeckMotion {
         let mut s = DeckState::default();
         let [(th, thd, thdd), (ph, phd, phdd), (z, zd, zdd)] = self.coordinates(t);
         // Track along the heading (flat-Earth translation of the rolling centre).
+        // The flat world holds only vehicles that stay in place (a moving one is on the
+        // curved Earth), so the track is the start point; the heading may still turn.
         let (d, v, a) = self.speed.eval(t);
         let (se, ce) = self.heading_rad.sin_cos();
         s.q[EAST] = d * se;

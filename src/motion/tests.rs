@@ -139,3 +139,49 @@ fn bank_matches_the_signals() {
         }
     }
 }
+
+/// A vehicle turning along its track on the curved Earth (the track integrated along the
+/// heading, the coordinated bank in the roll): every joint's rate and acceleration are the
+/// derivatives of its position, inside a ramp, in the steady turn and after roll-out, turning
+/// both ways, accelerating and at latitude. Tolerances as for the straight tracks above, but at
+/// h = 0.05 s: inside a ramp of 5 deg/s over 5 s the slide's fifth derivative reaches
+/// V·Δr·S‴/T³ ≈ 1.7 m/s⁵, a truncation of 5.6e-6 m/s at h = 0.1 s and 3.5e-7 at 0.05 s; the
+/// rounding of q̈ grows to 5e-9/h² = 2e-6 m/s², hence 4e-6.
+#[test]
+fn turning_trajectory_rates_are_derivatives_of_positions() {
+    let cases: &[&[&str]] = &[
+        &["vehicle.speed_m_s=10", "vehicle.profile=[{t_s=5.0,turn_rate_deg_s=1.0},{t_s=300.0}]"],
+        &[
+            "vehicle.speed_m_s=40",
+            "vehicle.latitude_deg=50",
+            "vehicle.earth_rotation=true",
+            "motion.heading_deg=120",
+            "vehicle.profile=[{t_s=2.0,turn_rate_deg_s=-3.0,accel_m_s2=0.5},{t_s=200.0,turn_rate_deg_s=2.0}]",
+        ],
+    ];
+    for sets in cases {
+        let m = DeckMotion::from_scenario(&scenario("paper-positional-phase0", sets));
+        assert!(m.earth.is_some() && m.turn.is_some());
+        println!("case {sets:?}");
+        check(&m, &[0.3, 3.5, 6.0, 9.5, 150.0, 203.0, 250.0, 304.0], 0.05, 1e-6, 4e-6);
+    }
+}
+
+/// In a steady coordinated turn the specific force at the rolling centre is along the deck
+/// normal to the leading order of the curved Earth (V²/(R·g) ≈ 1.6e-6 at 10 m/s; the bound
+/// 1e-5 rad leaves room for the transport-rate terms): the bank is coordinated.
+#[test]
+fn coordinated_bank_aligns_the_deck_with_the_specific_force() {
+    let m = DeckMotion::from_scenario(&scenario(
+        "paper-positional-phase0",
+        &["motion.pitch_amplitude_deg=0", "motion.roll_amplitude_deg=0", "vehicle.speed_m_s=10", "vehicle.profile=[{t_s=5.0,turn_rate_deg_s=1.0}]"],
+    ));
+    for t in [30.0, 77.0, 200.0] {
+        let (s, gravity) = m.joints_and_gravity(t);
+        let f = nalgebra::Vector3::new(s.qdd[0], s.qdd[1], s.qdd[2]) - gravity;
+        let normal = super::deck_rotation(s.q[3], s.q[4], s.q[5]) * nalgebra::Vector3::z();
+        let lean = f.normalize().cross(&normal).norm();
+        assert!(lean < 1e-5, "t = {t}: specific force {lean:e} rad off the deck normal");
+        assert!(m.bank_at(t).0 > 0.017, "bank {}", m.bank_at(t).0);
+    }
+}

@@ -137,8 +137,55 @@ pub struct Summary {
     pub recording: Option<String>,
     /// Warnings about the run (MuJoCo's own among them), oldest first; empty when all is well.
     pub warnings: Vec<String>,
+    /// The vehicle's turn, when its profile turns (docs/cli.md#summary-json).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub turn: Option<TurnSummary>,
     /// What was run (docs/cli.md#provenance).
     pub provenance: Provenance,
+}
+
+/// The longest turn of the vehicle profile: multibody fits over its steady part (whole turns
+/// after the ramp and five loop time constants) next to the closed forms of the steady turn
+/// (docs/physics.md#turns).
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct TurnSummary {
+    /// Index of the segment in `vehicle.profile`.
+    pub segment: usize,
+    /// The segment from its start to the next one's (or the run's end) (s).
+    pub span_s: [f64; 2],
+    pub turn_rate_deg_s: f64,
+    /// Speed at the middle of the window (m/s).
+    pub speed_m_s: f64,
+    /// The deck's bank from the turn (deg): atan(V·ψ̇/g) when coordinated, 0 when flat.
+    pub bank_deg: f64,
+    /// The apparent vertical's lean V·ψ̇/g towards the turn's centre (deg).
+    pub deflection_deg: f64,
+    /// The fitted window (s); `null` when less than one whole turn is steady.
+    pub window_s: Option<[f64; 2]>,
+    /// Multibody: α's slope, β's amplitude at the turn's frequency, the gimbal error's mean
+    /// and half peak-to-peak, over the window.
+    pub drift_deg_per_h: Option<f64>,
+    pub tilt_amplitude_deg: Option<f64>,
+    /// Multibody: β's mean over the window (the fitted line at the window's middle) (deg).
+    pub tilt_mean_deg: Option<f64>,
+    pub gimbal_error_mean_deg: Option<f64>,
+    pub gimbal_error_amplitude_deg: Option<f64>,
+    /// Multibody: the change of the heading ψ and of H's azimuth α over the whole segment,
+    /// entry and exit included (deg): α's change is what the turn leaves on the instrument.
+    pub heading_change_deg: Option<f64>,
+    pub azimuth_change_deg: Option<f64>,
+    pub analytic: TurnAnalytic,
+}
+
+/// The closed forms of the steady turn (with the pendulum's lag when the sensor is the pendulum).
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct TurnAnalytic {
+    pub drift_deg_per_h: f64,
+    pub tilt_amplitude_deg: f64,
+    /// The outer bearing's drag over ε (positional), 0 with an integrator (deg).
+    pub tilt_mean_deg: f64,
+    pub gimbal_error_mean_deg: f64,
+    pub gimbal_error_amplitude_deg: f64,
 }
 
 /// The one mark of a table cell that does not apply (a quantity the run or model cannot give).
@@ -240,6 +287,23 @@ impl Summary {
         if let Some(v) = self.velocity_estimate_m_s {
             s += &row("velocity V̂_N (m/s)", Some(v), self.analytic.velocity_estimate_m_s);
             s += &format!("{:<26} {:>12}\n", "true V_N (m/s)", num(Some(self.true_speed_m_s)));
+        }
+        if let Some(t) = &self.turn {
+            s += &format!(
+                "turn: vehicle.profile[{}], {} deg/s at {} m/s, bank {}°, fitted {}\n",
+                t.segment,
+                num(Some(t.turn_rate_deg_s)),
+                num(Some(t.speed_m_s)),
+                num(Some(t.bank_deg)),
+                t.window_s.map_or(format!("{NA} (less than one steady turn)"), |[a, b]| format!("over {a:.0}–{b:.0} s"))
+            );
+            let a = &t.analytic;
+            s += &row("turn drift (deg/h)", t.drift_deg_per_h, Some(a.drift_deg_per_h));
+            s += &row("turn tilt ampl. (deg)", t.tilt_amplitude_deg, Some(a.tilt_amplitude_deg));
+            s += &row("turn tilt mean (deg)", t.tilt_mean_deg, Some(a.tilt_mean_deg).filter(|v| v.is_finite()));
+            s += &row("turn gimbal err. mean", t.gimbal_error_mean_deg, Some(a.gimbal_error_mean_deg));
+            s += &row("turn gimbal err. ampl.", t.gimbal_error_amplitude_deg, Some(a.gimbal_error_amplitude_deg));
+            s += &row("turn: α change (deg)", t.azimuth_change_deg, None);
         }
         s += &format!("reference: closed form, {ref_name}\n{DIFF_LEGEND}; {NA}: not applicable\n");
         for w in &self.warnings {

@@ -93,11 +93,11 @@ impl LoopModel {
         LoopModel { delay_s: 0.5 * period_s, ..self }
     }
 
-    fn c(&self, p: Complex<f64>) -> Complex<f64> {
+    pub(crate) fn c(&self, p: Complex<f64>) -> Complex<f64> {
         Complex::new(self.eps_per_s, 0.0) + Complex::new(self.kappa_per_s2, 0.0) / p
     }
 
-    fn g(&self, p: Complex<f64>) -> Complex<f64> {
+    pub(crate) fn g(&self, p: Complex<f64>) -> Complex<f64> {
         (-p * self.delay_s).exp() * self.sensor_g(p)
     }
 

@@ -4,3 +4,4 @@
 pub mod analytic;
 pub mod gains;
 pub mod simplified;
+pub mod turn;

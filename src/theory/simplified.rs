@@ -51,16 +51,16 @@ impl Model<'_> {
     /// North acceleration of the gimbal centre in the level frame and the deck normal.
     fn drive(&self, t: f64) -> (f64, Vector3<f64>) {
         let m = self.motion;
-        let (th, thd, thdd) = m.pitch.eval(t);
-        let (ph, phd, phdd) = m.roll.eval(t);
+        // Pitch and roll as the deck moves them (the roll with a coordinated turn's bank).
+        let [(th, thd, thdd), (ph, phd, phdd), _] = m.coordinates(t);
         let (psi, psid, psidd) = m.heading_at(t);
         let q = [psi, th, ph];
         let (w, wd) = chain_rates(&q, &[psid, thd, phd], &[psidd, thdd, phdd]);
         let r = deck_rotation(q[0], q[1], q[2]);
         let arm = r * Vector3::new(0.0, 0.0, m.offset_m);
-        // a = ω̇ × r + ω × (ω × r) for the offset arm, plus the vehicle's acceleration.
-        let (_, _, a_track) = m.speed.eval(t);
-        let a_north = (wd.cross(&arm) + w.cross(&w.cross(&arm))).y + a_track * m.heading_rad.cos();
+        // a = ω̇ × r + ω × (ω × r) for the offset arm, plus the vehicle's acceleration along
+        // its track (in a turn, its centripetal part too).
+        let a_north = (wd.cross(&arm) + w.cross(&w.cross(&arm))).y + m.north_accel_m_s2(t);
         (a_north, r * Vector3::z())
     }
 

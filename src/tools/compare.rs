@@ -176,6 +176,7 @@ pub fn analytic_report(s: &Scenario) -> serde_json::Value {
     let (e, sg) = (m.eps_per_s, r.freq_rad_s);
     // γ₁ and A belong to the single-harmonic form of eq. (5).
     let positional = s.correction.mode == Mode::Positional && s.motion.harmonics.is_empty() && s.motion.file.is_none() && s.motion.spectrum.is_none();
+    let plant = crate::physics::plant::Plant::new(s).ok();
     serde_json::json!({
         "scenario": s.name,
         "mode": s.correction.mode.as_str(),
@@ -193,6 +194,15 @@ pub fn analytic_report(s: &Scenario) -> serde_json::Value {
         "velocity_estimate_m_s": row.velocity_estimate_m_s,
         // The closed forms of the multibody effects on the simulated instrument (rectification,
         // what the loop makes of it, the gimbal error); absent when the model does not load.
-        "multibody_effects": crate::physics::plant::Plant::new(s).ok().map(|p| experiment::analytic_summary(s, &p.gyro)),
+        "multibody_effects": plant.as_ref().map(|p| experiment::analytic_summary(s, &p.gyro)),
+        // The vehicle's longest turn: its steady-turn closed forms (docs/physics.md#turns).
+        "turn": plant.as_ref().and_then(|p| experiment::turn_closed_form(s, &p.gyro)).map(|(plan, a)| serde_json::json!({
+            "segment": plan.segment,
+            "turn_rate_deg_s": s.vehicle.profile[plan.segment].turn_rate_deg_s,
+            "speed_m_s": plan.turn.speed_m_s,
+            "bank_deg": deg(plan.turn.bank_rad),
+            "deflection_deg": deg(plan.turn.deflection_rad()),
+            "analytic": a,
+        })),
     })
 }

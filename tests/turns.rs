@@ -1,0 +1,136 @@
+//! The vehicle's turns: the steady-turn closed forms (docs/physics.md#turns) against the
+//! multibody model at points they were not derived at — both turn directions, three loop
+//! laws, the pendulum sensor, a flat and a banked turn, banks from 1° to 8° — and the
+//! simplified equations; the shipped turn scenario through the binary.
+
+mod common;
+use common::{read_json, rel, rig_cmd, run, run_all, scenario};
+use gyro_rig::experiment::RunOutput;
+use gyro_rig::theory::turn::TurnPlan;
+
+/// A turn scenario: the shipped one with overrides.
+fn turn(sets: &[&str]) -> gyro_rig::config::scenario::Scenario {
+    scenario("turn-coordinated-positional", sets)
+}
+
+/// (multibody, closed form) of the turn's drift, tilt amplitude, tilt mean, gimbal-error mean
+/// and amplitude, printed with their relative differences.
+fn turn_numbers(what: &str, out: &RunOutput) -> [(f64, f64); 5] {
+    let t = out.summary.turn.as_ref().expect("the run has a turn");
+    let a = &t.analytic;
+    let v = [
+        (t.drift_deg_per_h.unwrap(), a.drift_deg_per_h),
+        (t.tilt_amplitude_deg.unwrap(), a.tilt_amplitude_deg),
+        (t.tilt_mean_deg.unwrap(), a.tilt_mean_deg),
+        (t.gimbal_error_mean_deg.unwrap(), a.gimbal_error_mean_deg),
+        (t.gimbal_error_amplitude_deg.unwrap(), a.gimbal_error_amplitude_deg),
+    ];
+    let names = ["drift deg/h", "tilt amplitude °", "tilt mean °", "gimbal error mean °", "gimbal error amplitude °"];
+    for (n, (mb, cf)) in names.iter().zip(v) {
+        println!("{what}: {n}: multibody {mb:.6e}, closed form {cf:.6e} ({:.2e})", rel(mb, cf));
+    }
+    v
+}
+
+/// The shipped scenario through the binary: the summary's `turn` block holds the closed forms
+/// of a 1.02° coordinated turn at 1 deg/s. Measured: drift 0.52%, tilt amplitude 0.024%, tilt
+/// mean 0.37%, gimbal-error mean 0.032% and amplitude 0.020%; bounds about 3× those: 1.5%,
+/// 0.08%, 1.2%, 0.1%, 0.06%. The drift is positive (with the turn) and the instrument keeps
+/// the α the turn left after the roll-out.
+#[test]
+fn shipped_turn_scenario_matches_its_closed_forms() {
+    let dir = common::out_dir("turn-shipped");
+    let o = rig_cmd()
+        .args(["run", "--scenario", common::repo("scenarios/turn-coordinated-positional.toml").to_str().unwrap()])
+        .args(["--out", dir.to_str().unwrap(), "--no-record", "--no-plots"])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let j = read_json(&dir.join("turn-coordinated-positional.json"));
+    let t = &j["turn"];
+    let pair = |k: &str| (t[k].as_f64().unwrap(), t["analytic"][k].as_f64().unwrap());
+    let bounds = [("drift_deg_per_h", 0.015), ("tilt_amplitude_deg", 8e-4), ("tilt_mean_deg", 0.012), ("gimbal_error_mean_deg", 1e-3), ("gimbal_error_amplitude_deg", 6e-4)];
+    for (k, bound) in bounds {
+        let (mb, cf) = pair(k);
+        println!("{k}: multibody {mb}, closed form {cf} ({:.2e})", rel(mb, cf));
+        assert!(rel(mb, cf) < bound, "{k}: multibody {mb} vs closed form {cf}");
+    }
+    assert!(pair("drift_deg_per_h").0 > 0.0);
+    assert_eq!(t["window_s"][1].as_f64().unwrap(), 900.0);
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(text.contains("turn drift (deg/h)") && text.contains("bank 1.0193°"), "{text}");
+    // `rig analytic` gives the same closed forms without running the model.
+    let a = rig_cmd().args(["analytic", "--scenario", common::repo("scenarios/turn-coordinated-positional.toml").to_str().unwrap()]).output().unwrap();
+    let a: serde_json::Value = serde_json::from_slice(&a.stdout).unwrap();
+    assert_eq!(a["turn"]["analytic"], t["analytic"]);
+    assert_eq!(a["turn"]["bank_deg"], t["bank_deg"]);
+}
+
+/// Other points: a left turn under integral-positional correction with a slow erection
+/// (ε = 0.03 1/s, so the loop lags the turn: ε²/(ε² + r²) = 0.21), and a faster coordinated
+/// turn of 8.1° bank (40 m/s at 2 deg/s) where the leading order starts to show.
+/// Measured: left turn drift 0.30%, tilt amplitude 0.040%, tilt mean 0.99%, gimbal mean 0.17%,
+/// amplitude 0.43%; 8° bank: 0.73%, 1.09%, (tilt mean not compared: a higher-order term of
+/// the bank, −0.064°, outweighs the drag's −0.08° there), 1.14%, 0.54%. Bounds about 3× each.
+#[test]
+fn turn_closed_forms_hold_at_other_points() {
+    let left = turn(&[
+        "correction.mode=\"integral-positional\"",
+        "correction.epsilon_per_s=0.03",
+        "vehicle.speed_m_s=8",
+        "vehicle.profile=[{t_s=20.0,turn_rate_deg_s=-1.5}]",
+        "sim.duration_s=440",
+        "sim.settle_s=20",
+    ]);
+    let steep = turn(&["vehicle.speed_m_s=40", "vehicle.profile=[{t_s=20.0,turn_rate_deg_s=2.0}]", "sim.duration_s=450", "sim.settle_s=20"]);
+    let outs = run_all(&[left, steep]);
+    let l = turn_numbers("left, integral-positional", &outs[0]);
+    assert!(l[0].0 < 0.0, "a left turn drifts anticlockwise");
+    for (k, bound) in [(0, 0.01), (1, 1.2e-3), (2, 0.03), (3, 5e-3), (4, 0.013)] {
+        assert!(rel(l[k].0, l[k].1) < bound, "left turn, quantity {k}: {:?}", l[k]);
+    }
+    let s = turn_numbers("8° bank, positional", &outs[1]);
+    for (k, bound) in [(0, 0.022), (1, 0.033), (3, 0.034), (4, 0.016)] {
+        assert!(rel(s[k].0, s[k].1) < bound, "8° bank, quantity {k}: {:?}", s[k]);
+    }
+}
+
+/// A flat turn (no bank) with the pendulum sensor: the correction torque stays about the
+/// vertical, so the turn leaves no drift in the closed form (0 exactly) and the multibody's
+/// is 2.8e-3 deg/h against the coordinated turn's 0.55 (bound 0.01, 2% of it); the tilt
+/// follows the turn's apparent vertical through the pendulum's lag: measured 0.011%, bound
+/// 0.035%; the gimbal error vanishes with the bank (measured 1.6e-10°, bound 1e-9°).
+#[test]
+fn a_flat_turn_tilts_the_gyro_but_does_not_drift_it() {
+    let out = run(&turn(&["vehicle.bank=\"none\"", "sensor.kind=\"pendulum\"", "vehicle.profile=[{t_s=20.0,turn_rate_deg_s=1.0}]", "sim.duration_s=440", "sim.settle_s=20"]));
+    let v = turn_numbers("flat turn, pendulum", &out);
+    assert_eq!(v[0].1, 0.0);
+    assert!(v[0].0.abs() < 0.01, "drift {}", v[0].0);
+    assert!(rel(v[1].0, v[1].1) < 3.5e-4, "tilt {:?}", v[1]);
+    assert!(v[4].0 < 1e-9, "gimbal error {:?}", v[4]);
+}
+
+/// The simplified equations (the paper's loop, the deck banked and turning, the vehicle's
+/// North acceleration) integrated through the left turn against the steady-turn closed form:
+/// they share the small-angle loop, so they agree to the fit's resolution — measured 0.088%,
+/// bound 0.26% — and the multibody model holds against both (previous tests).
+#[test]
+fn simplified_equations_in_a_turn_match_the_closed_form() {
+    let s = turn(&[
+        "correction.mode=\"integral-positional\"",
+        "correction.epsilon_per_s=0.03",
+        "vehicle.speed_m_s=8",
+        "vehicle.profile=[{t_s=20.0,turn_rate_deg_s=-1.5}]",
+        "sim.duration_s=440",
+        "sim.settle_s=20",
+    ]);
+    let plan = TurnPlan::from_scenario(&s, 0.0).unwrap();
+    let (a, b) = plan.window_s.unwrap();
+    let lm = gyro_rig::theory::analytic::LoopModel::from_scenario(&s);
+    let cf = gyro_rig::theory::turn::steady_turn(&lm, &plan.turn).unwrap().drift_rad_s;
+    let sim = gyro_rig::theory::simplified::run(&s);
+    let r = plan.turn.rate_rad_s.abs();
+    let fit = gyro_rig::estimate::drift::fit_trend(&sim.t_s, &sim.alpha_rad, a, b, &[r, 2.0 * r]).unwrap();
+    println!("simplified {:e} vs closed form {cf:e} rad/s ({:.2e})", fit.slope, rel(fit.slope, cf));
+    assert!(rel(fit.slope, cf) < 2.6e-3, "simplified {} vs closed form {cf}", fit.slope);
+}
