@@ -385,7 +385,8 @@ pub fn set_up_with_law<'a>(
     let mut observer = Observer::new();
     let (deck0, gravity0) = motion.joints_and_gravity(0.0);
     let first = observe(&mut observer, &mut plant, &motion, &r_level, (&deck0, &gravity0), &sensor, &controller);
-    let ctx = Context { alpha0_rad: first.alpha_rad, analytic_drift_rad_s: analytic.drift_deg_per_h / deg_per_h(1.0) };
+    let turn_drift = turn_closed_form(scenario, &plant.gyro).map(|(p, a)| (p.span_s.0, p.span_s.1, a.drift_deg_per_h / deg_per_h(1.0)));
+    let ctx = Context { alpha0_rad: first.alpha_rad, analytic_drift_rad_s: analytic.drift_deg_per_h / deg_per_h(1.0), turn_drift };
     let file_dir = opts.out_dir.as_deref().filter(|_| opts.record);
     let recorder = match (file_dir, &opts.live) {
         (None, None) => None,
@@ -651,6 +652,7 @@ fn quality_flags(rig: &Rig, est: Option<&Estimates>) -> Vec<String> {
         samples_per_s: 1.0 / (rig.obs_every as f64 * rig.dt_s),
         deck_amplitude_rad: rad(s.motion.pitch_amplitude_deg.abs().max(s.motion.roll_amplitude_deg.abs())),
         manoeuvre: s.vehicle.profile.iter().any(|seg| seg.accel_m_s2 != 0.0 || seg.turn_rate_deg_s != 0.0),
+        turn: TurnPlan::from_scenario(s, 0.0).map(|p| p.window_s.is_some_and(|w| w.1 <= rig.steps as f64 * rig.dt_s + 0.5 * rig.dt_s)),
     })
 }
 
@@ -694,9 +696,16 @@ pub fn write_plots(dir: &Path, s: &Scenario, samples: &Samples, alpha0: f64, sum
     let (drift_ref, tilt_ref, ref_name) = sum.reference();
     let (t_first, t_last) = (samples.t_s.first().copied().unwrap_or(0.0), samples.t_s.last().copied().unwrap_or(0.0));
     let (alpha, alpha_style) = series(&|i| deg(samples.alpha_rad[i] - alpha0));
-    // ω·t is a straight line: its two ends draw it exactly.
-    let w_deg_s = drift_ref / 3600.0;
-    let line = [(t_first, w_deg_s * t_first), (t_last, w_deg_s * t_last)];
+    // ω·t is a straight line: its two ends draw it exactly; a turn adds its drift over its span
+    // (two more corners).
+    let turn = sum.turn.as_ref().map(|t| (t.span_s[0], t.span_s[1], t.analytic.drift_deg_per_h / 3600.0));
+    let at = |t: f64| drift_ref / 3600.0 * t + turn.map_or(0.0, |(t0, t1, w)| w * (t.min(t1) - t0).max(0.0));
+    let mut corners = vec![t_first];
+    if let Some((t0, t1, _)) = turn {
+        corners.extend([t0, t1].into_iter().filter(|&c| c > t_first && c < t_last));
+    }
+    corners.push(t_last);
+    let line: Vec<(f64, f64)> = corners.into_iter().map(|t| (t, at(t))).collect();
     let (beta, beta_style) = series(&|i| deg(samples.beta_rad[i]));
     let window = sum.estimation_window_s.map(|[a, b]| format!("fitted over {a:.0}–{b:.0} s")).unwrap_or_else(|| "no estimate".into());
     let state = if sum.interrupted { " — INTERRUPTED, partial" } else if sum.diverged { " — DIVERGED, partial" } else { "" };
@@ -705,11 +714,21 @@ pub fn write_plots(dir: &Path, s: &Scenario, samples: &Samples, alpha0: f64, sum
     xy_chart_with_notes(
         &dir.join(format!("{}-azimuth", s.name)),
         &format!("{}: azimuth of H{state}", s.name),
-        &[format!(
+        &std::iter::once(format!(
             "drift: multibody {} deg/h ({window}) · closed form {} deg/h ({ref_name})",
             num(sum.drift_deg_per_h),
             num(Some(drift_ref))
-        )],
+        ))
+        .chain(sum.turn.as_ref().map(|t| {
+            format!(
+                "in the turn: multibody {} deg/h · closed form {} deg/h (line: added over {:.0}–{:.0} s)",
+                num(t.drift_deg_per_h),
+                num(Some(t.analytic.drift_deg_per_h)),
+                t.span_s[0],
+                t.span_s[1]
+            )
+        }))
+        .collect::<Vec<_>>(),
         "time (s)",
         "α − α₀ (deg)",
         &[

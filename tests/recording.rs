@@ -29,10 +29,11 @@ fn recorded_run(name: &str) -> (RunOutput, RrdContents, PathBuf) {
     (out, rrd, path)
 }
 
-const SCALAR_ENTITIES: [&str; 7] = [
+const SCALAR_ENTITIES: [&str; 8] = [
     "plots/azimuth/alpha_minus_alpha0_deg",
     "plots/tilt/beta_deg",
     "plots/gimbal/angles_deg",
+    "plots/heading/errors_deg",
     "plots/sensor/tilt_reading_deg",
     "plots/torque/correction_n_m",
     "plots/velocity/north_m_s",
@@ -56,10 +57,10 @@ fn recording_holds_plots_rig_context_and_layout_at_their_rates() {
         assert!((n as f64 - want_scalars).abs() <= 1.0, "{e}: {n} rows, want {want_scalars} ± 1");
         assert!(rrd.static_entities.contains(e), "{e}: no static series style");
     }
-    // The lines per entity: (α − α₀), (β), (outer, inner, heading error), (pendulum, apparent
-    // vertical), (torque), (V̂, V), (pitch, roll).
+    // The lines per entity: (α − α₀), (β), (outer, inner), (heading error, gimbal error),
+    // (pendulum, apparent vertical), (torque), (V̂, V), (pitch, roll).
     let widths: Vec<usize> = SCALAR_ENTITIES.iter().map(|e| rrd.scalars[*e][0].1.len()).collect();
-    assert_eq!(widths, [1, 1, 3, 2, 1, 2, 2]);
+    assert_eq!(widths, [1, 1, 2, 2, 2, 1, 2, 2]);
     // The closed-form line: every 1 s plus t = 0: 61 points.
     let line = &rrd.scalars[gyro_rig::output::paths::ANALYTIC_PATH];
     assert!((line.len() as f64 - (DURATION_S / record::ANALYTIC_LINE_EVERY_S + 1.0)).abs() <= 1.0, "{} line points", line.len());

@@ -8,6 +8,17 @@ use common::{read_json, rel, rig_cmd, run, run_all, scenario};
 use gyro_rig::experiment::RunOutput;
 use gyro_rig::theory::turn::TurnPlan;
 
+/// A left turn (−1.5 deg/s at 8 m/s, bank 1.22°) under integral-positional correction with a
+/// slow erection, ε = 0.03 1/s (the loop lags the turn: ε²/(ε² + r²) = 0.21), 440 s.
+const LEFT: &[&str] = &[
+    "correction.mode=\"integral-positional\"",
+    "correction.epsilon_per_s=0.03",
+    "vehicle.speed_m_s=8",
+    "vehicle.profile=[{t_s=20.0,turn_rate_deg_s=-1.5}]",
+    "sim.duration_s=440",
+    "sim.settle_s=20",
+];
+
 /// A turn scenario: the shipped one with overrides.
 fn turn(sets: &[&str]) -> gyro_rig::config::scenario::Scenario {
     scenario("turn-coordinated-positional", sets)
@@ -74,14 +85,7 @@ fn shipped_turn_scenario_matches_its_closed_forms() {
 /// the bank, −0.064°, outweighs the drag's −0.08° there), 1.14%, 0.54%. Bounds about 3× each.
 #[test]
 fn turn_closed_forms_hold_at_other_points() {
-    let left = turn(&[
-        "correction.mode=\"integral-positional\"",
-        "correction.epsilon_per_s=0.03",
-        "vehicle.speed_m_s=8",
-        "vehicle.profile=[{t_s=20.0,turn_rate_deg_s=-1.5}]",
-        "sim.duration_s=440",
-        "sim.settle_s=20",
-    ]);
+    let left = turn(LEFT);
     let steep = turn(&["vehicle.speed_m_s=40", "vehicle.profile=[{t_s=20.0,turn_rate_deg_s=2.0}]", "sim.duration_s=450", "sim.settle_s=20"]);
     let outs = run_all(&[left, steep]);
     let l = turn_numbers("left, integral-positional", &outs[0]);
@@ -116,14 +120,7 @@ fn a_flat_turn_tilts_the_gyro_but_does_not_drift_it() {
 /// bound 0.26% — and the multibody model holds against both (previous tests).
 #[test]
 fn simplified_equations_in_a_turn_match_the_closed_form() {
-    let s = turn(&[
-        "correction.mode=\"integral-positional\"",
-        "correction.epsilon_per_s=0.03",
-        "vehicle.speed_m_s=8",
-        "vehicle.profile=[{t_s=20.0,turn_rate_deg_s=-1.5}]",
-        "sim.duration_s=440",
-        "sim.settle_s=20",
-    ]);
+    let s = turn(LEFT);
     let plan = TurnPlan::from_scenario(&s, 0.0).unwrap();
     let (a, b) = plan.window_s.unwrap();
     let lm = gyro_rig::theory::analytic::LoopModel::from_scenario(&s);

@@ -15,8 +15,10 @@ pub struct Inputs {
     pub samples_per_s: f64,
     /// Largest deck angle amplitude, pitch or roll (rad).
     pub deck_amplitude_rad: f64,
-    /// The vehicle accelerates at some time (a speed profile with a non-zero segment).
+    /// The vehicle accelerates or turns at some time (a profile with a non-zero segment).
     pub manoeuvre: bool,
+    /// The vehicle turns, and whether its longest turn holds a whole steady turn to fit.
+    pub turn: Option<bool>,
 }
 
 /// Fewest periods of the slowest motion a window must hold: with one, a fitted harmonic and
@@ -73,6 +75,15 @@ pub fn warnings(q: &Inputs) -> Vec<String> {
                 .into(),
         );
     }
+    match q.turn {
+        Some(true) => out.push(
+            "the vehicle turns: drift and amplitudes of the whole window mix straight and turning legs; the turn's own are in `turn`".into(),
+        ),
+        Some(false) => out.push(
+            "the longest turn holds less than one whole turn after its ramp and five loop time constants: no turn estimate (lengthen the turn or the run)".into(),
+        ),
+        None => {}
+    }
     out
 }
 
@@ -88,6 +99,7 @@ mod tests {
             samples_per_s: 50.0,
             deck_amplitude_rad: 0.05,
             manoeuvre: false,
+            turn: None,
         }
     }
 
@@ -108,5 +120,7 @@ mod tests {
         let still = Inputs { rolling_period_s: None, manoeuvre: true, ..good() };
         assert!(warnings(&still)[0].contains("not of an oscillation"));
         assert!(warnings(&Inputs { window_s: None, ..good() })[0].starts_with("no estimate"));
+        assert!(warnings(&Inputs { turn: Some(true), ..good() })[0].contains("turning legs"));
+        assert!(warnings(&Inputs { turn: Some(false), ..good() })[0].contains("no turn estimate"));
     }
 }

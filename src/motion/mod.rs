@@ -636,7 +636,10 @@ impl DeckMotion {
         let mut q = chain_angles(&r);
         // The yaw hinge turns without bound as the vehicle turns: keep its angle continuous,
         // next to the heading relative to the level frame (the level frame's own yaw is small).
-        q[0] = psi + crate::base::units::wrap_pi(q[0] - psi);
+        // Only then: a straight course keeps the angle atan2 gives, bit for bit.
+        if self.turn.is_some() {
+            q[0] = psi + crate::base::units::wrap_pi(q[0] - psi);
+        }
         let j = chain_jacobian(&q);
         let j_inv = j.try_inverse().expect("hinge chain away from pitch = ±90°");
         let qd = j_inv * w;

@@ -54,11 +54,17 @@ fn earth_trajectory_rates_are_derivatives_of_positions() {
             "motion.heading_deg=200",
         ],
     ];
+    check_earth_cases(cases, false, &[0.3, 17.0, 250.0], 0.1, 2e-6);
+}
+
+/// [`check`] for each case (overrides of the paper's scenario) on the curved Earth, turning or
+/// not as said; `tol_qd` 1e-6 throughout.
+fn check_earth_cases(cases: &[&[&str]], turning: bool, times: &[f64], h: f64, tol_qdd: f64) {
     for sets in cases {
         let m = DeckMotion::from_scenario(&scenario("paper-positional-phase0", sets));
-        assert!(m.earth.is_some());
+        assert!(m.earth.is_some() && m.turn.is_some() == turning);
         println!("case {sets:?}");
-        check(&m, &[0.3, 17.0, 250.0], 0.1, 1e-6, 2e-6);
+        check(&m, times, h, 1e-6, tol_qdd);
     }
 }
 
@@ -159,12 +165,7 @@ fn turning_trajectory_rates_are_derivatives_of_positions() {
             "vehicle.profile=[{t_s=2.0,turn_rate_deg_s=-3.0,accel_m_s2=0.5},{t_s=200.0,turn_rate_deg_s=2.0}]",
         ],
     ];
-    for sets in cases {
-        let m = DeckMotion::from_scenario(&scenario("paper-positional-phase0", sets));
-        assert!(m.earth.is_some() && m.turn.is_some());
-        println!("case {sets:?}");
-        check(&m, &[0.3, 3.5, 6.0, 9.5, 150.0, 203.0, 250.0, 304.0], 0.05, 1e-6, 4e-6);
-    }
+    check_earth_cases(cases, true, &[0.3, 3.5, 6.0, 9.5, 150.0, 203.0, 250.0, 304.0], 0.05, 4e-6);
 }
 
 /// In a steady coordinated turn the specific force at the rolling centre is along the deck

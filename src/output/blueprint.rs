@@ -145,7 +145,8 @@ pub fn default_blueprint(input: &LayoutInput) -> Layout {
     let others = container(
         Tabs,
         vec![
-            time_series("gimbal angles and heading error (deg)", plot::GIMBAL, d, LeftBottom),
+            time_series("gimbal angles (deg)", plot::GIMBAL, d, LeftBottom),
+            time_series("heading and gimbal error (deg)", plot::HEADING, d, LeftBottom),
             time_series("horizon sensor (deg)", plot::SENSOR, d, LeftBottom),
             time_series("correction torque (N·m)", plot::TORQUE, d, LeftBottom),
             time_series("integrator / north velocity (m/s)", plot::VELOCITY, d, LeftBottom),
@@ -310,7 +311,7 @@ mod tests {
         assert_eq!(hyphenated(&a), "01234567-89ab-4def-8000-000000000001");
     }
 
-    /// The layout's entities: the viewport, the panels, 7 time series with their time axis
+    /// The layout's entities: the viewport, the panels, 8 time series with their time axis
     /// and range, 2 cameras, 3 text documents, and every view listed in some container.
     #[test]
     fn layout_has_axes_cameras_and_panels() {
@@ -325,10 +326,10 @@ mod tests {
             }
         }
         let count = |suffix: &str| entities.iter().filter(|e| e.starts_with("view/") && e.ends_with(suffix)).count();
-        assert_eq!(count("/TimeAxis"), 7, "{entities:?}");
-        assert_eq!(count("/VisibleTimeRanges"), 7);
+        assert_eq!(count("/TimeAxis"), 8, "{entities:?}");
+        assert_eq!(count("/VisibleTimeRanges"), 8);
         assert_eq!(count("/EyeControls3D"), 2);
-        assert_eq!(count("/ViewContents"), 7 + 2 + 3);
+        assert_eq!(count("/ViewContents"), 8 + 2 + 3);
         for e in ["viewport", "blueprint_panel", "selection_panel", "time_panel"] {
             assert!(entities.iter().any(|x| x == e), "no {e}: {entities:?}");
         }

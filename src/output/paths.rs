@@ -6,6 +6,7 @@ pub mod plot {
     pub const AZIMUTH: &str = "azimuth";
     pub const TILT: &str = "tilt";
     pub const GIMBAL: &str = "gimbal";
+    pub const HEADING: &str = "heading";
     pub const SENSOR: &str = "sensor";
     pub const TORQUE: &str = "torque";
     pub const VELOCITY: &str = "velocity";

@@ -164,6 +164,17 @@ pub struct Context {
     pub alpha0_rad: f64,
     /// Closed-form drift (rad/s), drawn as the line ω·t beside α − α₀.
     pub analytic_drift_rad_s: f64,
+    /// A turn of the vehicle: (start, end (s), its closed-form drift (rad/s)), added to the
+    /// line while the vehicle turns.
+    pub turn_drift: Option<(f64, f64, f64)>,
+}
+
+impl Context {
+    /// The closed-form line at `t` (rad): ω·t, plus ω_turn over the part of [0, t] in the turn.
+    pub fn drift_line_rad(&self, t: f64) -> f64 {
+        let turn = self.turn_drift.map_or(0.0, |(t0, t1, w)| w * (t.min(t1) - t0).max(0.0));
+        self.analytic_drift_rad_s * t + turn
+    }
 }
 
 /// One line of a plot: series name, colour, value from an observation.
@@ -200,7 +211,10 @@ fn groups(sensor: SensorKind) -> Vec<Group> {
         g(GIMBAL, "angles_deg", vec![
             line("outer gimbal (about deck normal) = heading indication", [200, 160, 50], |o, _| deg(o.outer_rad)),
             line("inner gimbal (housing)", [90, 115, 155], |o, _| deg(o.inner_rad)),
+        ]),
+        g(HEADING, "errors_deg", vec![
             line("heading error: indication − true heading", [100, 60, 160], |o, _| deg(o.heading_error_rad)),
+            line("gimbal error: indication − level instrument's", [230, 180, 60], |o, _| deg(o.gimbal_error_rad)),
         ]),
         g(SENSOR, "tilt_reading_deg", vec![
             line(pend, [220, 60, 60], |o, _| deg(o.pendulum_rad)),
@@ -422,7 +436,13 @@ impl Recorder {
             .log_static(
                 ANALYTIC_PATH,
                 &rerun::SeriesLines::new()
-                    .with_names([format!("closed form ω·t, ω = {drift_deg_h:.3} deg/h")])
+                    .with_names([match ctx.turn_drift {
+                        None => format!("closed form ω·t, ω = {drift_deg_h:.3} deg/h"),
+                        Some((_, _, w)) => format!(
+                            "closed form ω·t, ω = {drift_deg_h:.3} deg/h, + {:.3} deg/h while turning",
+                            crate::base::units::deg_per_h(w)
+                        ),
+                    }])
                     // Light grey: visible on the viewer's dark background, beside the blue α.
                     .with_colors([rerun::Color::from_rgb(220, 220, 220)])
                     .with_widths([2.5f32]),
@@ -578,8 +598,7 @@ impl Recorder {
             return Ok(());
         }
         let times = std::mem::take(&mut self.analytic_times);
-        let w = self.ctx.analytic_drift_rad_s;
-        let values: Vec<f64> = times.iter().map(|t| deg(w * t)).collect();
+        let values: Vec<f64> = times.iter().map(|&t| deg(self.ctx.drift_line_rad(t))).collect();
         let col = rerun::TimeColumn::new_duration_secs("sim_time", times.iter().copied());
         let cols = rerun::Scalars::new(values).columns_of_unit_batches().map_err(rec_err)?;
         self.stream.send_columns(ANALYTIC_PATH, [col], cols).map_err(rec_err)
@@ -744,4 +763,21 @@ pub fn read_back(path: &Path) -> Result<RrdContents, String> {
         }
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Context;
+
+    /// The closed-form line is ω·t, and with a turn bends by the turn's drift over its span
+    /// only (exact arithmetic on these numbers up to rounding, 1e-18).
+    #[test]
+    fn drift_line_adds_the_turn_over_its_span() {
+        let c = Context { alpha0_rad: 0.0, analytic_drift_rad_s: 1e-5, turn_drift: Some((10.0, 20.0, 2e-5)) };
+        for (t, want) in [(5.0, 5e-5), (15.0, 15e-5 + 5.0 * 2e-5), (30.0, 30e-5 + 10.0 * 2e-5)] {
+            assert!((c.drift_line_rad(t) - want).abs() < 1e-18, "t = {t}: {}", c.drift_line_rad(t));
+        }
+        let straight = Context { turn_drift: None, ..c };
+        assert_eq!(straight.drift_line_rad(30.0), 30.0 * 1e-5);
+    }
 }
