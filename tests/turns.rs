@@ -131,3 +131,38 @@ fn simplified_equations_in_a_turn_match_the_closed_form() {
     println!("simplified {:e} vs closed form {cf:e} rad/s ({:.2e})", fit.slope, rel(fit.slope, cf));
     assert!(rel(fit.slope, cf) < 2.6e-3, "simplified {} vs closed form {cf}", fit.slope);
 }
+
+/// A sweep of a turning vehicle's speed: the CSV carries the turn's drift (multibody and
+/// closed form) in two more columns, with statistics; the closed form grows as φ_c·φ_b ≈ V²
+/// (ratio 4 less atan's cubic term: 3.9997 here, bound 0.1%), and each multibody value holds
+/// against it as in the shipped test (measured 0.51%, bound 1.5%).
+#[test]
+fn a_turn_sweep_reports_the_turn_drift() {
+    let dir = common::out_dir("turn-sweep");
+    let o = rig_cmd()
+        .args(["sweep", "--scenario", common::repo("scenarios/turn-coordinated-positional.toml").to_str().unwrap()])
+        .args(["--set", "sim.duration_s=500", "--param", "vehicle.speed_m_s", "--values", "5,10", "--jobs", "2", "--out"])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = std::fs::read_to_string(dir.join("sweep.csv")).unwrap();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap_or_else(|| panic!("no column {name}: {header:?}"));
+    let (mb, cf) = (col("turn_drift_multibody_deg_per_h"), col("turn_drift_closed_form_deg_per_h"));
+    let rows: Vec<Vec<f64>> = csv
+        .lines()
+        .skip(1)
+        .map(|l| {
+            let f: Vec<&str> = l.split(',').collect();
+            vec![f[mb].parse().unwrap(), f[cf].parse().unwrap()]
+        })
+        .collect();
+    for r in &rows {
+        println!("turn drift: multibody {} vs closed form {} ({:.2e})", r[0], r[1], rel(r[0], r[1]));
+        assert!(rel(r[0], r[1]) < 0.015, "{r:?}");
+    }
+    assert!((rows[1][1] / rows[0][1] - 4.0).abs() < 1e-3 * 4.0, "closed-form ratio {}", rows[1][1] / rows[0][1]);
+    let j = read_json(&dir.join("sweep.json"));
+    assert_eq!(j["statistics"]["turn_drift_multibody_deg_per_h"]["n"], 2);
+}

@@ -72,6 +72,13 @@ pub struct Row {
     pub tilt_simplified_deg: Option<f64>,
     pub tilt_closed_form_deg: Option<f64>,
     pub azimuth_swing_multibody_deg: Option<f64>,
+    /// The vehicle's longest turn (summary `turn`): the multibody drift over its steady part
+    /// and the steady-turn closed form; absent unless the scenario turns (and then the CSV
+    /// has the two columns).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub turn_drift_multibody_deg_per_h: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub turn_drift_closed_form_deg_per_h: Option<f64>,
     pub steps: u64,
     pub wall_time_s: f64,
 }
@@ -131,7 +138,7 @@ impl Statistic {
 }
 
 /// The outputs of a row that get statistics, by their CSV/JSON names.
-pub const OUTPUTS: [(&str, fn(&Row) -> Option<f64>); 7] = [
+pub const OUTPUTS: [(&str, fn(&Row) -> Option<f64>); 9] = [
     ("drift_multibody_deg_per_h", |r| r.drift_multibody_deg_per_h),
     ("drift_simplified_deg_per_h", |r| r.drift_simplified_deg_per_h),
     ("drift_closed_form_deg_per_h", |r| r.drift_closed_form_deg_per_h),
@@ -139,6 +146,8 @@ pub const OUTPUTS: [(&str, fn(&Row) -> Option<f64>); 7] = [
     ("tilt_simplified_deg", |r| r.tilt_simplified_deg),
     ("tilt_closed_form_deg", |r| r.tilt_closed_form_deg),
     ("azimuth_swing_multibody_deg", |r| r.azimuth_swing_multibody_deg),
+    ("turn_drift_multibody_deg_per_h", |r| r.turn_drift_multibody_deg_per_h),
+    ("turn_drift_closed_form_deg_per_h", |r| r.turn_drift_closed_form_deg_per_h),
 ];
 
 /// Statistics of every output over the `ok` rows, in the rows' order.
@@ -320,6 +329,8 @@ fn run_point(spec: &SweepSpec, index: usize, record_dir: Option<&Path>) -> Row {
         tilt_simplified_deg: None,
         tilt_closed_form_deg: None,
         azimuth_swing_multibody_deg: None,
+        turn_drift_multibody_deg_per_h: None,
+        turn_drift_closed_form_deg_per_h: None,
         steps: 0,
         wall_time_s: 0.0,
     };
@@ -351,6 +362,10 @@ fn run_point(spec: &SweepSpec, index: usize, record_dir: Option<&Path>) -> Row {
             row.drift_multibody_deg_per_h = s.drift_deg_per_h;
             row.tilt_multibody_deg = s.tilt_amplitude_deg;
             row.azimuth_swing_multibody_deg = s.azimuth_swing_deg;
+            if let Some(t) = &s.turn {
+                row.turn_drift_multibody_deg_per_h = t.drift_deg_per_h;
+                row.turn_drift_closed_form_deg_per_h = Some(t.analytic.drift_deg_per_h);
+            }
             row.steps = s.steps;
             row.wall_time_s = s.wall_time_s;
             if s.diverged {
@@ -535,15 +550,22 @@ impl SweepResult {
         for p in &self.params {
             out += &format!(",{}", p.key);
         }
+        // The turn's columns only for a sweep of a turning vehicle (any row has them), so
+        // other sweeps keep their columns.
+        let turns = self.rows.iter().any(|r| r.turn_drift_closed_form_deg_per_h.is_some());
         out += ",status,drift_multibody_deg_per_h,drift_simplified_deg_per_h,drift_closed_form_deg_per_h,\
-tilt_multibody_deg,tilt_simplified_deg,tilt_closed_form_deg,azimuth_swing_multibody_deg,steps,wall_time_s\n";
+tilt_multibody_deg,tilt_simplified_deg,tilt_closed_form_deg,azimuth_swing_multibody_deg,";
+        if turns {
+            out += "turn_drift_multibody_deg_per_h,turn_drift_closed_form_deg_per_h,";
+        }
+        out += "steps,wall_time_s\n";
         for r in &self.rows {
             out += &format!("{}", r.index);
             for v in &r.values {
                 out += &format!(",{}", csv_field(v));
             }
             out += &format!(
-                ",{},{},{},{},{},{},{},{},{},{}\n",
+                ",{},{},{},{},{},{},{},{},",
                 csv_field(&r.status),
                 opt(r.drift_multibody_deg_per_h),
                 opt(r.drift_simplified_deg_per_h),
@@ -552,9 +574,11 @@ tilt_multibody_deg,tilt_simplified_deg,tilt_closed_form_deg,azimuth_swing_multib
                 opt(r.tilt_simplified_deg),
                 opt(r.tilt_closed_form_deg),
                 opt(r.azimuth_swing_multibody_deg),
-                r.steps,
-                r.wall_time_s
             );
+            if turns {
+                out += &format!("{},{},", opt(r.turn_drift_multibody_deg_per_h), opt(r.turn_drift_closed_form_deg_per_h));
+            }
+            out += &format!("{},{}\n", r.steps, r.wall_time_s);
         }
         out
     }
@@ -789,6 +813,8 @@ mod tests {
             tilt_simplified_deg: None,
             tilt_closed_form_deg: Some(0.058),
             azimuth_swing_multibody_deg: drift.map(|d| d / 3.0),
+            turn_drift_multibody_deg_per_h: None,
+            turn_drift_closed_form_deg_per_h: None,
             steps: 1000,
             wall_time_s: 0.1 * index as f64,
         }
