@@ -166,3 +166,25 @@ fn a_turn_sweep_reports_the_turn_drift() {
     let j = read_json(&dir.join("sweep.json"));
     assert_eq!(j["statistics"]["turn_drift_multibody_deg_per_h"]["n"], 2);
 }
+
+/// The Schuler-tuned loop (integral, ε = 0) is not tilted by a turn: û = −Vr/g and the level
+/// frame's turn d̂ = iV/R cancel in β̂ exactly, leaving the drift −φ_b·V/(2R) of the bank acting
+/// on the torque that holds H in the turning level frame. With the outer bearing frictionless
+/// (its drag would tilt the undamped loop) at 12 m/s and 1.2 deg/s: measured drift 0.80% from
+/// the closed form (bound 2.5%), tilt amplitude 6.9e-6° where positional correction gives 1.5°
+/// (bound 2e-5°); the gimbal error is then the Cardan term alone (0.15%, not asserted).
+#[test]
+fn a_schuler_tuned_loop_is_not_tilted_by_a_turn() {
+    let out = run(&turn(&[
+        "correction.mode=\"integral\"",
+        "gyro.outer_damping_n_m_s_rad=0",
+        "vehicle.speed_m_s=12",
+        "vehicle.profile=[{t_s=20.0,turn_rate_deg_s=1.2}]",
+        "sim.duration_s=700",
+        "sim.settle_s=20",
+    ]));
+    let v = turn_numbers("Schuler, frictionless outer bearing", &out);
+    assert!(rel(v[0].0, v[0].1) < 0.025, "drift {:?}", v[0]);
+    assert!(v[0].1 < 0.0 && v[1].1 < 1e-12, "closed form {:?} {:?}", v[0], v[1]);
+    assert!(v[1].0 < 2e-5, "tilt amplitude {:?}", v[1]);
+}
