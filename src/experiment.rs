@@ -633,7 +633,7 @@ pub fn turn_closed_form(s: &Scenario, g: &GyroParams) -> Option<(TurnPlan, TurnA
     let lm = LoopModel::from_scenario(s).with_sensor(s.sensor.kind, (g.pendulum_freq_rad_s, g.pendulum_damping_ratio));
     let cf = crate::theory::turn::steady_turn(&lm, &plan.turn)?;
     let analytic = TurnAnalytic {
-        drift_deg_per_h: deg_per_h(cf.drift_rad_s),
+        drift_deg_per_h: deg_per_h(cf.drift_rad_s + crate::theory::turn::scenario_vertical_rate_seen_rad_s(s)),
         tilt_amplitude_deg: deg(cf.tilt_amplitude_rad),
         tilt_mean_deg: deg(cf.tilt_mean_rad),
         gimbal_error_mean_deg: deg(cf.gimbal_error_mean_rad),

@@ -44,9 +44,9 @@ fn turn_numbers(what: &str, out: &RunOutput) -> [(f64, f64); 5] {
 }
 
 /// The shipped scenario through the binary: the summary's `turn` block holds the closed forms
-/// of a 1.02° coordinated turn at 1 deg/s. Measured: drift 0.52%, tilt amplitude 0.024%, tilt
-/// mean 0.37%, gimbal-error mean 0.032% and amplitude 0.020%; bounds about 3× those: 1.5%,
-/// 0.08%, 1.2%, 0.1%, 0.06%. The drift is positive (with the turn) and the instrument keeps
+/// of a 1.02° coordinated turn at 1 deg/s. Measured: drift 0.0145%, tilt amplitude 0.024%,
+/// tilt mean 0.37%, gimbal-error mean 0.032% and amplitude 0.020%; bounds about 3× those:
+/// 0.05%, 0.08%, 1.2%, 0.1%, 0.06%. The drift is positive (with the turn) and the instrument keeps
 /// the α the turn left after the roll-out.
 #[test]
 fn shipped_turn_scenario_matches_its_closed_forms() {
@@ -60,7 +60,7 @@ fn shipped_turn_scenario_matches_its_closed_forms() {
     let j = read_json(&dir.join("turn-coordinated-positional.json"));
     let t = &j["turn"];
     let pair = |k: &str| (t[k].as_f64().unwrap(), t["analytic"][k].as_f64().unwrap());
-    let bounds = [("drift_deg_per_h", 0.015), ("tilt_amplitude_deg", 8e-4), ("tilt_mean_deg", 0.012), ("gimbal_error_mean_deg", 1e-3), ("gimbal_error_amplitude_deg", 6e-4)];
+    let bounds = [("drift_deg_per_h", 5e-4), ("tilt_amplitude_deg", 8e-4), ("tilt_mean_deg", 0.012), ("gimbal_error_mean_deg", 1e-3), ("gimbal_error_amplitude_deg", 6e-4)];
     for (k, bound) in bounds {
         let (mb, cf) = pair(k);
         println!("{k}: multibody {mb}, closed form {cf} ({:.2e})", rel(mb, cf));
@@ -80,8 +80,8 @@ fn shipped_turn_scenario_matches_its_closed_forms() {
 /// Other points: a left turn under integral-positional correction with a slow erection
 /// (ε = 0.03 1/s, so the loop lags the turn: ε²/(ε² + r²) = 0.21), and a faster coordinated
 /// turn of 8.1° bank (40 m/s at 2 deg/s) where the leading order starts to show.
-/// Measured: left turn drift 0.30%, tilt amplitude 0.040%, tilt mean 0.99%, gimbal mean 0.17%,
-/// amplitude 0.43%; 8° bank: 0.73%, 1.09%, (tilt mean not compared: a higher-order term of
+/// Measured: left turn drift 0.076%, tilt amplitude 0.040%, tilt mean 0.99%, gimbal mean 0.17%,
+/// amplitude 0.43%; 8° bank: 0.61%, 1.09%, (tilt mean not compared: a higher-order term of
 /// the bank, −0.064°, outweighs the drag's −0.08° there), 1.14%, 0.54%. Bounds about 3× each.
 #[test]
 fn turn_closed_forms_hold_at_other_points() {
@@ -90,26 +90,26 @@ fn turn_closed_forms_hold_at_other_points() {
     let outs = run_all(&[left, steep]);
     let l = turn_numbers("left, integral-positional", &outs[0]);
     assert!(l[0].0 < 0.0, "a left turn drifts anticlockwise");
-    for (k, bound) in [(0, 0.01), (1, 1.2e-3), (2, 0.03), (3, 5e-3), (4, 0.013)] {
+    for (k, bound) in [(0, 2.5e-3), (1, 1.2e-3), (2, 0.03), (3, 5e-3), (4, 0.013)] {
         assert!(rel(l[k].0, l[k].1) < bound, "left turn, quantity {k}: {:?}", l[k]);
     }
     let s = turn_numbers("8° bank, positional", &outs[1]);
-    for (k, bound) in [(0, 0.022), (1, 0.033), (3, 0.034), (4, 0.016)] {
+    for (k, bound) in [(0, 0.018), (1, 0.033), (3, 0.034), (4, 0.016)] {
         assert!(rel(s[k].0, s[k].1) < bound, "8° bank, quantity {k}: {:?}", s[k]);
     }
 }
 
 /// A flat turn (no bank) with the pendulum sensor: the correction torque stays about the
-/// vertical, so the turn leaves no drift in the closed form (0 exactly) and the multibody's
-/// is 2.8e-3 deg/h against the coordinated turn's 0.55 (bound 0.01, 2% of it); the tilt
-/// follows the turn's apparent vertical through the pendulum's lag: measured 0.011%, bound
-/// 0.035%; the gimbal error vanishes with the bank (measured 1.6e-10°, bound 1e-9°).
+/// vertical, so only the tilt's coupling with the level frame's turn about North drifts H,
+/// −(V/2R)·Re β̂ = −0.0028 deg/h against the coordinated turn's 0.55: measured 0.91% of it,
+/// bound 3%; the tilt follows the turn's apparent vertical through the pendulum's lag:
+/// measured 0.011%, bound 0.035%; the gimbal error vanishes with the bank (measured 1.6e-10°,
+/// bound 1e-9°).
 #[test]
-fn a_flat_turn_tilts_the_gyro_but_does_not_drift_it() {
+fn a_flat_turn_tilts_the_gyro_and_barely_drifts_it() {
     let out = run(&turn(&["vehicle.bank=\"none\"", "sensor.kind=\"pendulum\"", "vehicle.profile=[{t_s=20.0,turn_rate_deg_s=1.0}]", "sim.duration_s=440", "sim.settle_s=20"]));
     let v = turn_numbers("flat turn, pendulum", &out);
-    assert_eq!(v[0].1, 0.0);
-    assert!(v[0].0.abs() < 0.01, "drift {}", v[0].0);
+    assert!(rel(v[0].0, v[0].1) < 0.03, "drift {:?}", v[0]);
     assert!(rel(v[1].0, v[1].1) < 3.5e-4, "tilt {:?}", v[1]);
     assert!(v[4].0 < 1e-9, "gimbal error {:?}", v[4]);
 }
@@ -134,8 +134,9 @@ fn simplified_equations_in_a_turn_match_the_closed_form() {
 
 /// A sweep of a turning vehicle's speed: the CSV carries the turn's drift (multibody and
 /// closed form) in two more columns, with statistics; the closed form grows as φ_c·φ_b ≈ V²
-/// (ratio 4 less atan's cubic term: 3.9997 here, bound 0.1%), and each multibody value holds
-/// against it as in the shipped test (measured 0.51%, bound 1.5%).
+/// (ratio 4 less atan's cubic term and the V/R terms: 3.9997 here, bound 0.1%), and each
+/// multibody value holds against it as in the shipped test (measured 9e-6 and 2.9e-5, bound
+/// 1e-4).
 #[test]
 fn a_turn_sweep_reports_the_turn_drift() {
     let dir = common::out_dir("turn-sweep");
@@ -160,7 +161,7 @@ fn a_turn_sweep_reports_the_turn_drift() {
         .collect();
     for r in &rows {
         println!("turn drift: multibody {} vs closed form {} ({:.2e})", r[0], r[1], rel(r[0], r[1]));
-        assert!(rel(r[0], r[1]) < 0.015, "{r:?}");
+        assert!(rel(r[0], r[1]) < 1e-4, "{r:?}");
     }
     assert!((rows[1][1] / rows[0][1] - 4.0).abs() < 1e-3 * 4.0, "closed-form ratio {}", rows[1][1] / rows[0][1]);
     let j = read_json(&dir.join("sweep.json"));
@@ -187,4 +188,24 @@ fn a_schuler_tuned_loop_is_not_tilted_by_a_turn() {
     assert!(rel(v[0].0, v[0].1) < 0.025, "drift {:?}", v[0]);
     assert!(v[0].1 < 0.0 && v[1].1 < 1e-12, "closed form {:?} {:?}", v[0], v[1]);
     assert!(v[1].0 < 2e-5, "tilt amplitude {:?}", v[1]);
+}
+
+/// A turn on the rotating Earth (30° S, left turn at 9 m/s): the turn's closed form plus the
+/// Earth's Ω_E·sin(lat), which the instrument shows as drift, and the Earth's rate about North
+/// acting on the drag's mean tilt. Measured: drift −8.2855 vs −8.2900 deg/h, 0.054% (bound
+/// 0.16%; of the turn's own part, −0.765 vs −0.769 beside the Earth's −7.521, 0.58%). The tilt
+/// amplitude and mean move by −0.46% and −5.6% (the Coriolis part of the turn's acceleration,
+/// 2Ω_E·sin(lat)·V, is not in the closed form): printed, not asserted.
+#[test]
+fn a_turn_on_the_rotating_earth() {
+    let out = run(&turn(&[
+        "vehicle.earth_rotation=true",
+        "vehicle.latitude_deg=-30",
+        "vehicle.speed_m_s=9",
+        "vehicle.profile=[{t_s=20.0,turn_rate_deg_s=-1.2}]",
+        "sim.duration_s=700",
+        "sim.settle_s=20",
+    ]));
+    let v = turn_numbers("30° S, rotating Earth", &out);
+    assert!(rel(v[0].0, v[0].1) < 1.6e-3, "drift {:?}", v[0]);
 }

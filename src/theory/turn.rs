@@ -12,7 +12,11 @@
 //!
 //! With `C(p) = ε + κ/p` and the sensor's `G(p)`:
 //!
-//! `β̂ = (−C G û + d̂)/(p + C G)`,  `(C s)^ = C G (p û + d̂)/(p + C G)`,  `ω = −½·Re[(C s)^·φ̂'*]`.
+//! `β̂ = (−C G û + d̂)/(p + C G)`,  `(C s)^ = C G (p û + d̂)/(p + C G)`,
+//! `ω = −½·Re[(C s)^·φ̂'*] − (V/2R)·Re β̂`,
+//!
+//! the last term the tilt's coupling with the level frame's turn about North (along H) at
+//! V_E/R = (V/R)·sin ψ, which swings a tilted H in azimuth at −ω_N·β.
 //!
 //! Positional correction, ideal sensor, d̂ neglected: `ω = ε²·r·φ_c·φ_b / (2(ε² + r²))` with
 //! φ_c = V·r/g — the gyro drifts with the turn. The gimbal (Cardan) error of the banked deck
@@ -42,6 +46,9 @@ pub struct SteadyTurn {
     pub outer_damping_per_s: f64,
     /// Time since the turn began (s), at which the drag's response is taken.
     pub elapsed_s: f64,
+    /// The Earth's rate about North, Ω_E·cos(lat) (rad/s; 0 when it does not turn): with the
+    /// drag's mean tilt it swings H in azimuth at −Ω_E·cos(lat)·β̄.
+    pub earth_north_rate_rad_s: f64,
 }
 
 /// What the linear loop does in a [`SteadyTurn`].
@@ -83,8 +90,12 @@ pub fn steady_turn(m: &LoopModel, turn: &SteadyTurn) -> Option<TurnResponse> {
     let b = -turn.outer_damping_per_s * turn.rate_rad_s;
     let tilt_mean_rad = crate::theory::analytic::constant_rate_response(m, b, 0.0, turn.elapsed_s).0;
     let (gimbal_error_mean_rad, gimbal_error_amplitude_rad) = turn_gimbal_error_rad(turn.bank_rad, beta, tilt_mean_rad);
+    // The level frame turns about North (along H) at V_E/R = (V/R)·sin ψ, and about North
+    // at Ω_E·cos(lat) with the Earth: a tilted H swings in azimuth at −ω_N·β, whose mean over a
+    // turn is −(V/2R)·Re β̂ − Ω_E·cos(lat)·β̄ (docs/physics.md#earth-rate, #turns).
+    let coupling = -0.5 * turn.speed_m_s / EARTH_RADIUS_M * beta.re - turn.earth_north_rate_rad_s * tilt_mean_rad;
     Some(TurnResponse {
-        drift_rad_s: -0.5 * (cs * lean.conj()).re,
+        drift_rad_s: -0.5 * (cs * lean.conj()).re + coupling,
         tilt_amplitude_rad: beta.norm(),
         tilt_mean_rad,
         gimbal_error_mean_rad,
@@ -109,6 +120,16 @@ pub fn turn_gimbal_error_rad(bank_rad: f64, beta_hat: Complex<f64>, beta_mean_ra
         hi = hi.max(e);
     }
     (sum / n as f64, 0.5 * (hi - lo))
+}
+
+/// The level frame's turn about the vertical that a turning vehicle's instrument shows as drift
+/// (rad/s): the Earth's Ω_E·sin(lat) (the transport V_E·tan(lat)/R averages out over whole
+/// turns), less what the latitude compensation removes — it is set from the start values
+/// ([`crate::theory::analytic::scenario_earth_rate_rad_s`]).
+pub fn scenario_vertical_rate_seen_rad_s(s: &Scenario) -> f64 {
+    let earth = crate::theory::analytic::earth_rate_drift_rad_s(s.vehicle.earth_rotation, rad(s.vehicle.latitude_deg));
+    let removed = if s.correction.latitude_compensation { crate::theory::analytic::scenario_earth_rate_rad_s(s) } else { 0.0 };
+    earth - removed
 }
 
 /// The turn of a scenario that the rig analyses: the longest segment of `vehicle.profile`
@@ -155,7 +176,8 @@ impl TurnPlan {
         };
         // The drag starts with the turn; half the ramp counts.
         let elapsed_s = mid - t0 - 0.5 * v.turn_ramp_s;
-        let turn = SteadyTurn { rate_rad_s: rate, speed_m_s: speed, bank_rad, outer_damping_per_s, elapsed_s };
+        let earth_north_rate_rad_s = if v.earth_rotation { crate::base::units::EARTH_RATE_RAD_S * rad(v.latitude_deg).cos() } else { 0.0 };
+        let turn = SteadyTurn { rate_rad_s: rate, speed_m_s: speed, bank_rad, outer_damping_per_s, elapsed_s, earth_north_rate_rad_s };
         Some(TurnPlan { segment, span_s: (t0, t1), turn, window_s })
     }
 }
@@ -168,21 +190,32 @@ mod tests {
         LoopModel { eps_per_s: eps, kappa_per_s2: 0.0, sensor: None, delay_s: 0.0 }
     }
 
-    /// The general form reduces to ε²·r·φ_c·φ_b/(2(ε² + r²)) for positional correction when the
-    /// level frame's turn is left out (V/R → 0 by a huge radius is not available, so the d̂
-    /// part is bounded instead: it is ε²(V/R)φ_b/(2(ε²+r²)) ≈ 5e-3 of the drift here, and the
-    /// comparison allows 1%).
+    /// The general complex form against its reduction by hand for positional correction and an
+    /// ideal sensor: ω = [ε²rφ_cφ_b − ε²(V/R)φ_b − (V/R)(ε²φ_c + rV/R)]/(2(ε² + r²)) — the
+    /// rectified lean, the level frame's turn acting through the bank, and the tilt's coupling
+    /// with the frame's turn about North (to rounding, 1e-9); the drift follows the turn.
     #[test]
     fn positional_drift_follows_the_turn() {
         for &(eps, r, v) in &[(0.1, 0.0175, 10.0), (0.02, -0.03, 6.0), (0.5, 0.05, 3.0)] {
-            let t = SteadyTurn { rate_rad_s: r, speed_m_s: v, bank_rad: (v * r / G_M_S2).atan(), outer_damping_per_s: 0.0, elapsed_s: 1e3 };
+            let t = SteadyTurn {
+                rate_rad_s: r,
+                speed_m_s: v,
+                bank_rad: (v * r / G_M_S2).atan(),
+                outer_damping_per_s: 0.0,
+                elapsed_s: 1e3,
+                earth_north_rate_rad_s: 0.0,
+            };
             let w = steady_turn(&positional(eps), &t).unwrap().drift_rad_s;
-            let simple = eps * eps * r * t.deflection_rad() * t.bank_rad / (2.0 * (eps * eps + r * r));
+            let (fc, fb, vr, e2) = (t.deflection_rad(), t.bank_rad, v / EARTH_RADIUS_M, eps * eps);
+            let hand = (e2 * r * fc * fb - e2 * vr * fb - vr * (e2 * fc + r * vr)) / (2.0 * (e2 + r * r));
             assert!(w * r > 0.0, "drift {w} with the turn {r}");
-            assert!((w - simple).abs() < 1e-2 * simple.abs(), "ε {eps}, r {r}: {w} vs {simple}");
+            assert!((w - hand).abs() < 1e-9 * hand.abs(), "ε {eps}, r {r}: {w} vs {hand}");
         }
-        let flat = SteadyTurn { rate_rad_s: 0.02, speed_m_s: 10.0, bank_rad: 0.0, outer_damping_per_s: 0.0, elapsed_s: 1e3 };
-        assert_eq!(steady_turn(&positional(0.1), &flat).unwrap().drift_rad_s, 0.0);
+        // A flat turn keeps only the tilt's coupling with the frame's turn, −(V/2R)·Re β̂.
+        let flat = SteadyTurn { bank_rad: 0.0, rate_rad_s: 0.02, speed_m_s: 10.0, outer_damping_per_s: 0.0, elapsed_s: 1e3, earth_north_rate_rad_s: 0.0 };
+        let r = steady_turn(&positional(0.1), &flat).unwrap();
+        let beta_re = (0.01 * flat.deflection_rad() + 0.02 * 10.0 / EARTH_RADIUS_M) / (0.01 + 0.0004);
+        assert!((r.drift_rad_s + 5.0 / EARTH_RADIUS_M * beta_re).abs() < 1e-9 * r.drift_rad_s.abs(), "{}", r.drift_rad_s);
     }
 
     /// The exact gimbal error over a turn against its leading order: mean ½·φ_b·Im β̂ and
@@ -205,7 +238,7 @@ mod tests {
     #[test]
     fn schuler_loop_is_not_tilted_by_a_turn() {
         let m = LoopModel { eps_per_s: 0.0, kappa_per_s2: G_M_S2 / EARTH_RADIUS_M, sensor: None, delay_s: 0.0 };
-        let t = SteadyTurn { rate_rad_s: 0.03, speed_m_s: 50.0, bank_rad: 0.15, outer_damping_per_s: 4e-3, elapsed_s: 1e3 };
+        let t = SteadyTurn { rate_rad_s: 0.03, speed_m_s: 50.0, bank_rad: 0.15, outer_damping_per_s: 4e-3, elapsed_s: 1e3, earth_north_rate_rad_s: 0.0 };
         let r = steady_turn(&m, &t).unwrap();
         assert!(r.tilt_amplitude_rad < 1e-15, "{}", r.tilt_amplitude_rad);
         let want = -0.15 * 50.0 / (2.0 * EARTH_RADIUS_M);
