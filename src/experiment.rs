@@ -172,17 +172,9 @@ fn closed_forms(scenario: &Scenario, plant: &Plant) -> AnalyticSummary {
 
 /// Mean and half peak-to-peak of the observed gimbal error over the estimation window (rad).
 fn gimbal_error_stats(samples: &Samples, window_s: (f64, f64)) -> Option<(f64, f64)> {
-    let e: Vec<f64> = samples
-        .obs
-        .iter()
-        .filter(|o| o.t_s >= window_s.0 && o.t_s <= window_s.1)
-        .map(|o| o.gimbal_error_rad)
-        .collect();
-    if e.is_empty() {
-        return None;
-    }
-    let (lo, hi) = e.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &x| (l.min(x), h.max(x)));
-    Some((e.iter().sum::<f64>() / e.len() as f64, 0.5 * (hi - lo)))
+    drift::mean_and_half_range(
+        samples.obs.iter().filter(|o| o.t_s >= window_s.0 && o.t_s <= window_s.1).map(|o| o.gimbal_error_rad),
+    )
 }
 
 /// Why a run stopped before its end.
@@ -699,7 +691,7 @@ pub fn write_plots(dir: &Path, s: &Scenario, samples: &Samples, alpha0: f64, sum
     // ω·t is a straight line: its two ends draw it exactly; a turn adds its drift over its span
     // (two more corners).
     let turn = sum.turn.as_ref().map(|t| (t.span_s[0], t.span_s[1], t.analytic.drift_deg_per_h / 3600.0));
-    let at = |t: f64| drift_ref / 3600.0 * t + turn.map_or(0.0, |(t0, t1, w)| w * (t.min(t1) - t0).max(0.0));
+    let at = |t: f64| crate::output::record::drift_line(drift_ref / 3600.0, turn, t);
     let mut corners = vec![t_first];
     if let Some((t0, t1, _)) = turn {
         corners.extend([t0, t1].into_iter().filter(|&c| c > t_first && c < t_last));

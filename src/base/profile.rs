@@ -159,9 +159,9 @@ mod tests {
     /// Each derivative is the derivative of the one before, inside ramps and on holds, and all
     /// four are continuous across the breakpoints: over ±1e-9 s each moves by no more than its
     /// next derivative allows, 2e-9 times it (ψ⁽⁴⁾ ≤ 60·|Δr|/T³, |Δr| ≤ 0.08 rad/s here), plus
-    /// rounding; a step would exceed that by orders of magnitude. Tolerance: the stencil's truncation h⁴·f⁽⁵⁾/30 at h = 1e-3 s with
-    /// f⁽⁵⁾ ≲ 60·0.05/5⁴ rad/s⁵ is ~1e-13; rounding ~ulp(ψ)/h ≈ 1e-13 — bound 1e-9 with room for
-    /// the larger rates.
+    /// rounding; a step would exceed that by orders of magnitude. Inside the pieces: the
+    /// stencil's truncation h⁴·f⁽⁵⁾/30 at h = 1e-3 s is ~1e-13 and its rounding ~ulp(ψ)/h ≈ 1e-13;
+    /// largest difference measured 4.2e-13, bound 1.5e-12.
     #[test]
     fn turn_rates_are_derivatives_of_the_heading() {
         let p = TurnProfile::new(&[(10.0, 0.05), (40.0, 0.05), (60.0, -0.03), (100.0, 0.0)], 5.0);
@@ -170,7 +170,7 @@ mod tests {
         for &t in &[0.5, 11.3, 14.9, 20.0, 41.0, 62.5, 64.9, 80.0, 101.0, 120.0] {
             for k in 0..3 {
                 let d = diff(&|x| p.eval(x)[k], t, 1e-3);
-                assert!((d - p.eval(t)[k + 1]).abs() < 1e-9, "t = {t}, derivative {k}: {d} vs {}", p.eval(t)[k + 1]);
+                assert!((d - p.eval(t)[k + 1]).abs() < 1.5e-12, "t = {t}, derivative {k}: {d} vs {}", p.eval(t)[k + 1]);
             }
         }
         for b in p.breakpoints() {
@@ -198,7 +198,8 @@ mod tests {
     }
 
     /// φ_b's derivatives against finite differences of atan(Vψ̇/g) along a ramp with the vehicle
-    /// accelerating (tolerance as above).
+    /// accelerating: largest difference measured 8.0e-14 (truncation and rounding as above, on
+    /// smaller values), bound 3e-13.
     #[test]
     fn bank_rates_are_derivatives_of_the_bank() {
         let p = TurnProfile::new(&[(0.0, 0.08)], 8.0);
@@ -210,7 +211,7 @@ mod tests {
         for &t in &[1.0, 3.7, 6.2, 9.0] {
             let d1 = diff(&|x| bank(x).0, t, 1e-3);
             let d2 = diff(&|x| bank(x).1, t, 1e-3);
-            assert!((d1 - bank(t).1).abs() < 1e-9 && (d2 - bank(t).2).abs() < 1e-9, "t = {t}: {d1} {d2} vs {:?}", bank(t));
+            assert!((d1 - bank(t).1).abs() < 3e-13 && (d2 - bank(t).2).abs() < 3e-13, "t = {t}: {d1} {d2} vs {:?}", bank(t));
         }
         assert!((bank(20.0).0 - (90.0 * 0.08 / G_M_S2).atan()).abs() < 1e-15);
     }

@@ -34,6 +34,18 @@ impl TrendFit {
     }
 }
 
+/// Mean and half peak-to-peak of a series (summed in its order); `None` when empty.
+pub fn mean_and_half_range(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
+    let (mut n, mut sum, mut lo, mut hi) = (0usize, 0.0, f64::INFINITY, f64::NEG_INFINITY);
+    for x in values {
+        n += 1;
+        sum += x;
+        lo = lo.min(x);
+        hi = hi.max(x);
+    }
+    (n > 0).then(|| (sum / n as f64, 0.5 * (hi - lo)))
+}
+
 /// Fits `y ≈ c + s·t + Σ a_k sin(ω_k t) + b_k cos(ω_k t)` over the samples with t in [t0, t1].
 /// Returns `None` with fewer samples than unknowns or a singular system.
 pub fn fit_trend(t: &[f64], y: &[f64], t0: f64, t1: f64, freqs_rad_s: &[f64]) -> Option<TrendFit> {

@@ -463,8 +463,7 @@ impl DeckMotion {
 
     fn with_earth(mut self, s: &Scenario) -> DeckMotion {
         let v = &s.vehicle;
-        let moves = v.speed_m_s != 0.0 || v.profile.iter().any(|g| g.accel_m_s2 != 0.0);
-        if moves || v.earth_rotation {
+        if self.speed.moves() || v.earth_rotation {
             self.earth = Some(Earth::new(
                 EARTH_RADIUS_M,
                 G_M_S2,

@@ -169,8 +169,8 @@ fn turning_trajectory_rates_are_derivatives_of_positions() {
 }
 
 /// In a steady coordinated turn the specific force at the rolling centre is along the deck
-/// normal to the leading order of the curved Earth (V²/(R·g) ≈ 1.6e-6 at 10 m/s; the bound
-/// 1e-5 rad leaves room for the transport-rate terms): the bank is coordinated.
+/// normal but for the curved Earth's part of the acceleration, which the flat-Earth bank
+/// atan(V·ψ̇/g) leaves out: measured 2.85e-8 rad at 10 m/s, bound 1e-7.
 #[test]
 fn coordinated_bank_aligns_the_deck_with_the_specific_force() {
     let m = DeckMotion::from_scenario(&scenario(
@@ -182,7 +182,7 @@ fn coordinated_bank_aligns_the_deck_with_the_specific_force() {
         let f = nalgebra::Vector3::new(s.qdd[0], s.qdd[1], s.qdd[2]) - gravity;
         let normal = super::deck_rotation(s.q[3], s.q[4], s.q[5]) * nalgebra::Vector3::z();
         let lean = f.normalize().cross(&normal).norm();
-        assert!(lean < 1e-5, "t = {t}: specific force {lean:e} rad off the deck normal");
+        assert!(lean < 1e-7, "t = {t}: specific force {lean:e} rad off the deck normal");
         assert!(m.bank_at(t).0 > 0.017, "bank {}", m.bank_at(t).0);
     }
 }

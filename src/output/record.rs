@@ -170,11 +170,16 @@ pub struct Context {
 }
 
 impl Context {
-    /// The closed-form line at `t` (rad): ω·t, plus ω_turn over the part of [0, t] in the turn.
+    /// The closed-form line at `t` (rad), [`drift_line`].
     pub fn drift_line_rad(&self, t: f64) -> f64 {
-        let turn = self.turn_drift.map_or(0.0, |(t0, t1, w)| w * (t.min(t1) - t0).max(0.0));
-        self.analytic_drift_rad_s * t + turn
+        drift_line(self.analytic_drift_rad_s, self.turn_drift, t)
     }
+}
+
+/// The closed-form drift line at `t`: `rate·t`, plus a turn's rate over the part of [0, t]
+/// inside its span `(t0, t1, rate)`; any one angle unit per second in, the same angle out.
+pub fn drift_line(rate_per_s: f64, turn: Option<(f64, f64, f64)>, t: f64) -> f64 {
+    rate_per_s * t + turn.map_or(0.0, |(t0, t1, w)| w * (t.min(t1) - t0).max(0.0))
 }
 
 /// One line of a plot: series name, colour, value from an observation.

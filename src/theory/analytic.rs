@@ -599,16 +599,13 @@ pub fn gimbal_error_rad(heading_rad: f64, pitch_rad: f64, roll_rad: f64, h_azimu
 /// Mean and amplitude (half peak-to-peak) of the gimbal error over one rolling period, from
 /// the exact kinematics [`gimbal_error_rad`] with H level and North (rad).
 pub fn gimbal_error_exact_rad(r: &Rolling) -> (f64, f64) {
+    over_one_period(|ph| gimbal_error_rad(r.heading_rad, r.pitch_amp_rad * ph.sin(), r.roll_amp_rad * (ph + r.roll_phase_rad).sin(), 0.0))
+}
+
+/// Mean and half peak-to-peak of a 2π-periodic function, sampled at 3600 phases.
+pub fn over_one_period(f: impl Fn(f64) -> f64) -> (f64, f64) {
     let n = 3600;
-    let (mut sum, mut lo, mut hi) = (0.0, f64::INFINITY, f64::NEG_INFINITY);
-    for k in 0..n {
-        let ph = 2.0 * std::f64::consts::PI * k as f64 / n as f64;
-        let e = gimbal_error_rad(r.heading_rad, r.pitch_amp_rad * ph.sin(), r.roll_amp_rad * (ph + r.roll_phase_rad).sin(), 0.0);
-        sum += e;
-        lo = lo.min(e);
-        hi = hi.max(e);
-    }
-    (sum / n as f64, 0.5 * (hi - lo))
+    crate::estimate::drift::mean_and_half_range((0..n).map(|k| f(2.0 * std::f64::consts::PI * k as f64 / n as f64))).expect("n > 0")
 }
 
 /// Small-angle gimbal error: `e = −½·(θ'φ' + θφ)` (the symmetric Cardan term of the tilt

@@ -109,17 +109,10 @@ pub fn steady_turn(m: &LoopModel, turn: &SteadyTurn) -> Option<TurnResponse> {
 /// gimbal's indication minus the level instrument's).
 /// Leading order this is `(φ_b²/4)·sin 2γ + β·φ_b·cos γ`, γ = −ψ, mean `½·φ_b·Im β̂`.
 pub fn turn_gimbal_error_rad(bank_rad: f64, beta_hat: Complex<f64>, beta_mean_rad: f64) -> (f64, f64) {
-    let n = 3600;
-    let (mut sum, mut lo, mut hi) = (0.0, f64::INFINITY, f64::NEG_INFINITY);
-    for k in 0..n {
-        let psi = 2.0 * std::f64::consts::PI * k as f64 / n as f64;
+    crate::theory::analytic::over_one_period(|psi| {
         let beta = beta_mean_rad + (beta_hat * Complex::new(0.0, psi).exp()).im;
-        let e = crate::theory::analytic::gimbal_heading_error_rad(psi, bank_rad, 0.0, beta);
-        sum += e;
-        lo = lo.min(e);
-        hi = hi.max(e);
-    }
-    (sum / n as f64, 0.5 * (hi - lo))
+        crate::theory::analytic::gimbal_heading_error_rad(psi, bank_rad, 0.0, beta)
+    })
 }
 
 /// The level frame's turn about the vertical that a turning vehicle's instrument shows as drift
