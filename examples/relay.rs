@@ -79,7 +79,7 @@ fn main() -> ExitCode {
     let path = args.first().map(PathBuf::from).unwrap_or(default);
     let sets: Vec<String> = args.iter().skip(1).cloned().collect();
     let result = Scenario::load(&path, &sets).and_then(|scenario| {
-        let opts = RunOptions { out_dir: Some("out".into()), record: true, live: None, progress: true, plots: true };
+        let opts = RunOptions { out_dir: Some("out".into()), record: true, live: None, progress: true, plots: true, monitor: None };
         let law = RelayLaw::typical();
         println!(
             "relay erection: {:.2}°/min outside ±{:.2}°, cut out above {:.1}°/s of deck rate",

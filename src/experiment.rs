@@ -27,7 +27,9 @@ use crate::physics::sensor::{MidStepHold, Sensor};
 use crate::theory::analytic::{self, Instrument, LoopModel, Rolling};
 use crate::theory::turn::TurnPlan;
 use nalgebra::Rotation3;
+use crate::base::monitor::Monitor;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 use std::time::Instant;
 
 /// How to run (not what to simulate: that is the scenario).
@@ -43,6 +45,9 @@ pub struct RunOptions {
     pub progress: bool,
     /// Write `<name>-azimuth` and `<name>-tilt` PNG/SVG plots into `out_dir`.
     pub plots: bool,
+    /// Watched by the caller: stopped on its request (as on SIGINT, partial results kept), its
+    /// progress count set to the whole simulated seconds ([`Monitor`]); `None`: not watched.
+    pub monitor: Option<Arc<Monitor>>,
 }
 
 /// Observed time series at the observation rate.
@@ -218,6 +223,8 @@ pub struct Rig<'a> {
     stop: Option<Stop>,
     /// Warnings raised during the run (MuJoCo's among them), for the summary.
     warnings: Vec<String>,
+    /// The caller's watch on the run (`RunOptions::monitor`).
+    monitor: Option<Arc<Monitor>>,
 }
 
 /// How a run was asked for, for its provenance and the overwrite check.
@@ -408,6 +415,7 @@ pub fn set_up_with_law<'a>(
         track_m: 0.0,
         stop: None,
         warnings: Vec::new(),
+        monitor: opts.monitor.clone(),
     };
     keep(&mut rig, &first, &r_level)?;
     Ok(rig)
@@ -430,6 +438,11 @@ pub fn advance(rig: &mut Rig, progress: bool) -> Result<(), RigError> {
             && rig.steps % bar_every == 0
         {
             b.set_position(rig.steps / bar_every);
+        }
+        if let Some(m) = &rig.monitor
+            && rig.steps % bar_every == 0
+        {
+            m.set_progress(rig.steps / bar_every);
         }
         if (rig.steps % rig.obs_every == 0 || rig.steps == rig.n_steps) && observe_sample(rig)?.is_some() {
             break;
@@ -498,6 +511,10 @@ fn observe_sample(rig: &mut Rig) -> Result<Option<Stop>, RigError> {
         rig.stop = Some(Stop::Diverged(o.t_s, why));
     } else if crate::base::interrupt::requested().is_some() {
         // SIGINT / SIGTERM (crate::base::interrupt): stop here, keep what ran.
+        rig.stop = Some(Stop::Interrupted);
+    } else if let Some(why) = rig.monitor.as_ref().and_then(|m| m.stop_reason()) {
+        // The caller asked (crate::base::monitor): stopped and kept as on a signal.
+        rig.warnings.push(format!("stopped at t = {:.3} s: {why}", o.t_s));
         rig.stop = Some(Stop::Interrupted);
     }
     Ok(rig.stop.clone())
@@ -772,6 +789,7 @@ fn observe(
         }
     };
     o.torque_n_m = controller.held.outer_n_m;
+    o.inner_torque_n_m = controller.held.inner_n_m;
     o.integral_rad_s = controller.law().integral_rad_s().unwrap_or(0.0);
     o.velocity_estimate_m_s = controller.law().velocity_estimate_m_s().unwrap_or(f64::NAN);
     o

@@ -332,6 +332,7 @@ fn sweep_cmd(a: SweepArgs) -> Result<i32, RigError> {
         progress: !a.json,
         done,
         checkpoint: Some(&a.out),
+        monitor: None,
     };
     let result = sweep::run_with(&spec, &settings);
     result.write(&a.out, &spec)?;
@@ -480,7 +481,7 @@ fn run_cmd(
     };
     let (s, origin) = load(mode, scenario, &sets).and_then(with_record_hz)?;
     interrupt::install()?;
-    let opts = RunOptions { out_dir: Some(out.clone()), record: !no_record, live, progress: !json, plots: !no_plots };
+    let opts = RunOptions { out_dir: Some(out.clone()), record: !no_record, live, progress: !json, plots: !no_plots, monitor: None };
     let how = experiment::Invocation {
         origin: Some(origin.clone()),
         overrides: sets.iter().cloned().chain(record_hz.map(|hz| format!("--record-hz {hz}"))).collect(),

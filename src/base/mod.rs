@@ -1,9 +1,10 @@
 //! The bottom layer: physical constants and unit conversions, errors and exit codes, and the
-//! interrupt flag, the seeded generator and the vehicle's speed and turn profile. Imports nothing
+//! interrupt flag and the run monitor, the seeded generator and the vehicle's speed and turn profile. Imports nothing
 //! from the crate above it.
 
 pub mod error;
 pub mod profile;
 pub mod interrupt;
+pub mod monitor;
 pub mod rng;
 pub mod units;

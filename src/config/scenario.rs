@@ -565,6 +565,14 @@ pub fn builtin_for_mode(mode: Mode) -> Result<(&'static str, &'static str), RigE
 /// for messages. `none` runs the positional case's deck with the correction off, named
 /// `paper-none-phase0` so it does not overwrite the positional results.
 pub fn paper_scenario(mode_name: &str, sets: &[String]) -> Result<(Scenario, String), RigError> {
+    let (text, origin, mut pre) = paper_source(mode_name)?;
+    pre.extend_from_slice(sets);
+    Ok((Scenario::from_toml(text, &origin, &pre)?, origin))
+}
+
+/// What [`paper_scenario`] is made of: the built-in TOML text for a mode name, its origin for
+/// messages, and the overrides that come before the caller's (`none`'s correction and name).
+pub fn paper_source(mode_name: &str) -> Result<(&'static str, String, Vec<String>), RigError> {
     let mode = Mode::parse(mode_name).ok_or_else(|| {
         let allowed: Vec<&str> = Mode::ALL.iter().map(|m| m.as_str()).collect();
         RigError::input(format!("--mode {mode_name:?}: unknown mode (allowed: {})", allowed.join(" | ")))
@@ -575,8 +583,7 @@ pub fn paper_scenario(mode_name: &str, sets: &[String]) -> Result<(Scenario, Str
     if mode == Mode::None {
         pre = vec!["correction.mode=none".to_string(), "name=paper-none-phase0".to_string()];
     }
-    pre.extend_from_slice(sets);
-    Ok((Scenario::from_toml(text, &origin, &pre)?, origin))
+    Ok((text, origin, pre))
 }
 
 impl Scenario {

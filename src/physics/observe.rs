@@ -26,7 +26,10 @@ pub struct Observation {
     pub sensor_rad: f64,
     /// Specific force at the gimbal centre, world frame (m/s²): the apparent vertical.
     pub specific_force_world: [f64; 3],
+    /// The outer-axis torque held on the correction motor (N·m).
     pub torque_n_m: f64,
+    /// The inner-axis torque the law commands (N·m; the latitude compensation not included).
+    pub inner_torque_n_m: f64,
     pub integral_rad_s: f64,
     pub velocity_estimate_m_s: f64,
     pub true_speed_m_s: f64,
@@ -39,6 +42,10 @@ pub struct Observation {
     pub gimbal_error_rad: f64,
     pub pitch_rad: f64,
     pub roll_rad: f64,
+    /// The deck joints' positions and rates as MuJoCo has them (`crate::motion` order: east,
+    /// north, up in m and m/s; yaw, pitch, roll in rad and rad/s).
+    pub deck_q: [f64; crate::motion::N_DECK],
+    pub deck_qd: [f64; crate::motion::N_DECK],
     /// H unit vector in the level frame.
     pub h_level: [f64; 3],
 }
@@ -78,6 +85,7 @@ impl Observer {
         };
         self.last_alpha_rad = Some(alpha);
         let qpos = plant.data.qpos();
+        let qvel = plant.data.qvel();
         let ids = &plant.ids;
         let outer = qpos[ids.outer_qpos];
         Observation {
@@ -92,6 +100,8 @@ impl Observer {
             gimbal_error_rad: wrap_pi(outer - (heading_rad - az)),
             pitch_rad: qpos[ids.deck_qpos[crate::motion::PITCH]],
             roll_rad: qpos[ids.deck_qpos[crate::motion::ROLL]],
+            deck_q: ids.deck_qpos.map(|a| qpos[a]),
+            deck_qd: ids.deck_dof.map(|a| qvel[a]),
             h_level: [h.x, h.y, h.z],
             ..Observation::default()
         }

@@ -194,7 +194,7 @@ pub fn rig_loop(s: &Scenario, record: bool) -> Result<Timing, RigError> {
 /// asked, into a temporary directory removed afterwards).
 pub fn timed_run(s: &Scenario, record: bool, engine: Engine) -> Result<(Timing, crate::output::report::Summary), RigError> {
     let dir = if record { Some(temp_out_dir("rec")?) } else { None };
-    let opts = RunOptions { out_dir: dir.clone(), record, live: None, progress: false, plots: false };
+    let opts = RunOptions { out_dir: dir.clone(), record, live: None, progress: false, plots: false, monitor: None };
     let clock = Clock::start();
     let out = experiment::run_with_engine(s, &opts, engine);
     let (wall_s, cpu_s) = clock.stop();

@@ -75,7 +75,12 @@ pub fn simplified_row(s: &Scenario) -> ModelRow {
 
 /// Runs all three models; the multibody run writes nothing.
 pub fn compare(s: &Scenario) -> Result<Comparison, RigError> {
-    let mb = experiment::run(s, &RunOptions::default())?;
+    compare_with(s, &RunOptions::default())
+}
+
+/// [`compare`] with the multibody run made as `opts` say (e.g. watched by a monitor).
+pub fn compare_with(s: &Scenario, opts: &RunOptions) -> Result<Comparison, RigError> {
+    let mb = experiment::run(s, opts)?;
     let ms = &mb.summary;
     let closed = closed_form(s);
     let lagged = ms.analytic.drift_with_sensor_lag_deg_per_h.map(|d| ModelRow {

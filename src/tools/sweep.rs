@@ -14,7 +14,8 @@ use crate::config::scenario::Scenario;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
-use std::sync::Mutex;
+use crate::base::monitor::Monitor;
+use std::sync::{Arc, Mutex};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// One swept key and its values (as TOML literals, e.g. `15`, `"pendulum"`).
@@ -316,7 +317,7 @@ impl SweepSpec {
     }
 }
 
-fn run_point(spec: &SweepSpec, index: usize, record_dir: Option<&Path>) -> Row {
+fn run_point(spec: &SweepSpec, index: usize, record_dir: Option<&Path>, monitor: Option<&Arc<Monitor>>) -> Row {
     let values = spec.point(index);
     let mut row = Row {
         index,
@@ -348,7 +349,12 @@ fn run_point(spec: &SweepSpec, index: usize, record_dir: Option<&Path>) -> Row {
     row.tilt_closed_form_deg = cf.tilt_amplitude_deg;
     row.drift_simplified_deg_per_h = ode.drift_deg_per_h;
     row.tilt_simplified_deg = ode.tilt_amplitude_deg;
-    let opts = RunOptions { out_dir: record_dir.map(Path::to_path_buf), record: record_dir.is_some(), ..RunOptions::default() };
+    let opts = RunOptions {
+        out_dir: record_dir.map(Path::to_path_buf),
+        record: record_dir.is_some(),
+        monitor: monitor.cloned(),
+        ..RunOptions::default()
+    };
     // The sweep itself refuses to replace a different sweep's results, so a point may replace
     // its own files in points/.
     let how = experiment::Invocation {
@@ -407,6 +413,10 @@ pub struct Settings<'a> {
     /// Write `sweep.csv` and `sweep.json` here as points finish (at most every
     /// [`CHECKPOINT_EVERY_S`]), so a killed sweep keeps its finished points.
     pub checkpoint: Option<&'a Path>,
+    /// Watched by the caller ([`Monitor`]): a stop request acts as SIGINT does (no new point
+    /// starts, running points stop and are kept as interrupted); the progress count is the
+    /// number of finished points.
+    pub monitor: Option<Arc<Monitor>>,
 }
 
 /// Least interval between checkpoint writes (s of wall time).
@@ -446,12 +456,15 @@ pub fn run_with(spec: &SweepSpec, set: &Settings) -> SweepResult {
         for _ in 0..set.jobs.max(1).min(indices.len().max(1)) {
             scope.spawn(|| {
                 loop {
-                    if crate::base::interrupt::requested().is_some() {
+                    if crate::base::interrupt::requested().is_some() || set.monitor.as_ref().is_some_and(|m| m.stop_requested()) {
                         break;
                     }
                     let k = next.fetch_add(1, Ordering::SeqCst);
                     let Some(&index) = indices.get(k) else { break };
-                    let row = run_point(spec, index, set.record_dir);
+                    let row = run_point(spec, index, set.record_dir, set.monitor.as_ref());
+                    if let Some(m) = &set.monitor {
+                        m.add_progress(1);
+                    }
                     let mut guard = rows.lock().expect("no panics while holding the lock");
                     guard[k] = Some(row);
                     if let Some(dir) = set.checkpoint {

@@ -1,0 +1,51 @@
+"""gyro_rig: the MuJoCo test rig for a directional gyroscope with horizontal correction on a
+rolling deck, driven from Python.
+
+The calls are named as the command line's commands and take the same scenario keys::
+
+    import gyro_rig as g
+    s = g.Scenario.builtin("positional")          # rig run --mode positional
+    s.set("motion.roll_phase_deg", 90)            # --set motion.roll_phase_deg=90
+    run = g.run(s)                                # the multibody run
+    run.summary["drift_deg_per_h"]                # the summary `rig run --json` prints
+    run.samples["beta_rad"]                       # NumPy arrays of the observed series
+    g.compare(s); g.analytic(s)                   # rig compare --json, rig analytic
+    g.sweep(s, {"motion.roll_phase_deg": [0, 45, 90]}, jobs=2)   # rig sweep
+
+A correction law in Python is a class with ``torques(self, i) -> (outer_n_m, inner_n_m)``,
+passed as ``g.run(s, law=MyLaw())`` (see :class:`LawInput` for ``i``).
+"""
+
+import os as _os
+
+from . import _native
+from ._native import (
+    DeckState,
+    LawInput,
+    RigError,
+    Scenario,
+    ScenarioError,
+    deck_angular_velocity,
+)
+from ._api import Interrupted, LawError, Run, Sweep, analytic, compare, run, sweep
+
+_native._set_data_dir(_os.path.join(_os.path.dirname(__file__), "data"))
+
+__version__ = _native.rig_version
+
+__all__ = [
+    "DeckState",
+    "Interrupted",
+    "LawError",
+    "LawInput",
+    "RigError",
+    "Run",
+    "Scenario",
+    "ScenarioError",
+    "Sweep",
+    "analytic",
+    "compare",
+    "deck_angular_velocity",
+    "run",
+    "sweep",
+]

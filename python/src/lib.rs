@@ -1,0 +1,32 @@
+//! `gyro_rig._native`: the Rust side of the `gyro_rig` Python package (python/gyro_rig/ wraps
+//! it): scenarios with the command line's keys and checks, runs with built-in or Python
+//! correction laws, comparisons, closed forms and sweeps, all through the rig's library.
+
+mod convert;
+mod errors;
+mod law;
+mod run;
+mod scenario;
+
+use pyo3::prelude::*;
+
+#[pymodule]
+fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    let py = m.py();
+    m.add_class::<scenario::PyScenario>()?;
+    m.add_class::<law::LawInput>()?;
+    m.add_class::<law::DeckState>()?;
+    m.add_class::<run::PyMonitor>()?;
+    m.add_function(wrap_pyfunction!(scenario::_set_data_dir, m)?)?;
+    m.add_function(wrap_pyfunction!(scenario::_literal, m)?)?;
+    m.add_function(wrap_pyfunction!(law::deck_angular_velocity, m)?)?;
+    m.add_function(wrap_pyfunction!(run::run, m)?)?;
+    m.add_function(wrap_pyfunction!(run::compare, m)?)?;
+    m.add_function(wrap_pyfunction!(run::analytic, m)?)?;
+    m.add_function(wrap_pyfunction!(run::sweep, m)?)?;
+    m.add_function(wrap_pyfunction!(run::parse_values, m)?)?;
+    m.add("ScenarioError", py.get_type::<errors::ScenarioError>())?;
+    m.add("RigError", py.get_type::<errors::RigRunError>())?;
+    m.add("rig_version", env!("CARGO_PKG_VERSION"))?;
+    Ok(())
+}

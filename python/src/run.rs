@@ -1,0 +1,192 @@
+//! Runs, comparisons, closed forms and sweeps: each one call into the rig's library, with the
+//! GIL released while MuJoCo steps (a built-in law; a Python law needs the interpreter at every
+//! control instant and keeps it) and a [`Monitor`] the Python side uses to stop the call
+//! (Ctrl-C) and to draw progress. The results cross as JSON text (the command line's own
+//! serialisation) and as raw little-endian float64 buffers that NumPy wraps without a copy.
+
+use crate::errors::to_py_err;
+use crate::law::PyLaw;
+use crate::scenario::PyScenario;
+use gyro_rig::base::monitor::Monitor;
+use gyro_rig::config::scenario::with_origin;
+use gyro_rig::experiment::{self, Invocation, RunOptions, Samples};
+use gyro_rig::tools::sweep::{self as sweeps, Param, SweepSpec};
+use gyro_rig::tools::compare as comparison;
+use pyo3::prelude::*;
+use pyo3::types::{PyByteArray, PyDict};
+use std::path::PathBuf;
+use std::sync::Arc;
+
+/// A stop request and a progress count shared with a running call (`gyro_rig.base.monitor`).
+#[pyclass(module = "gyro_rig._native", name = "Monitor", frozen)]
+pub struct PyMonitor(pub Arc<Monitor>);
+
+#[pymethods]
+impl PyMonitor {
+    #[new]
+    fn new() -> PyMonitor {
+        PyMonitor(Arc::new(Monitor::new()))
+    }
+    /// Asks the call to stop at its next observation, keeping what ran.
+    fn stop(&self, reason: &str) {
+        self.0.stop(reason)
+    }
+    /// Whole simulated seconds of a run, finished points of a sweep.
+    #[getter]
+    fn progress(&self) -> u64 {
+        self.0.progress()
+    }
+}
+
+/// The observed series of a run: name → (little-endian float64 bytes, columns).
+fn samples_dict<'py>(py: Python<'py>, s: &Samples) -> PyResult<Bound<'py, PyDict>> {
+    type Get = fn(&gyro_rig::physics::observe::Observation) -> f64;
+    let scalars: &[(&str, Get)] = &[
+        ("sensor_rad", |o| o.sensor_rad),
+        ("ideal_rad", |o| o.ideal_rad),
+        ("pendulum_rad", |o| o.pendulum_rad),
+        ("torque_n_m", |o| o.torque_n_m),
+        ("inner_torque_n_m", |o| o.inner_torque_n_m),
+        ("outer_rad", |o| o.outer_rad),
+        ("inner_rad", |o| o.inner_rad),
+        ("heading_reading_rad", |o| o.heading_reading_rad),
+        ("heading_error_rad", |o| o.heading_error_rad),
+        ("gimbal_error_rad", |o| o.gimbal_error_rad),
+        ("pitch_rad", |o| o.pitch_rad),
+        ("roll_rad", |o| o.roll_rad),
+        ("integral_rad_s", |o| o.integral_rad_s),
+        ("velocity_estimate_m_s", |o| o.velocity_estimate_m_s),
+        ("true_speed_m_s", |o| o.true_speed_m_s),
+    ];
+    type GetN = fn(&gyro_rig::physics::observe::Observation) -> Vec<f64>;
+    let vectors: &[(&str, usize, GetN)] = &[
+        ("deck_q", 6, |o| o.deck_q.to_vec()),
+        ("deck_qd", 6, |o| o.deck_qd.to_vec()),
+        ("h_level", 3, |o| o.h_level.to_vec()),
+        ("specific_force_world", 3, |o| o.specific_force_world.to_vec()),
+    ];
+    let d = PyDict::new(py);
+    let put = |name: &str, values: &mut dyn Iterator<Item = f64>, cols: usize| -> PyResult<()> {
+        let bytes: Vec<u8> = values.flat_map(f64::to_le_bytes).collect();
+        d.set_item(name, (PyByteArray::new(py, &bytes), cols))
+    };
+    put("t_s", &mut s.t_s.iter().copied(), 1)?;
+    put("alpha_rad", &mut s.alpha_rad.iter().copied(), 1)?;
+    put("beta_rad", &mut s.beta_rad.iter().copied(), 1)?;
+    for (name, get) in scalars {
+        put(name, &mut s.obs.iter().map(get), 1)?;
+    }
+    for (name, cols, get) in vectors {
+        put(name, &mut s.obs.iter().flat_map(get), *cols)?;
+    }
+    Ok(d)
+}
+
+/// One run, as `rig run` makes it (`experiment::run_as_with_law`). Returns a dict: `summary`
+/// (the JSON text `rig run --json` prints), `samples` ([`samples_dict`]) and `law_error` (the
+/// exception that stopped a Python law, or None).
+#[pyfunction]
+#[pyo3(signature = (scenario, record, out, plots, force, law, monitor))]
+pub fn run<'py>(
+    py: Python<'py>,
+    scenario: &PyScenario,
+    record: bool,
+    out: Option<PathBuf>,
+    plots: bool,
+    force: bool,
+    law: Option<&Bound<'py, PyAny>>,
+    monitor: &PyMonitor,
+) -> PyResult<Bound<'py, PyDict>> {
+    let opts = RunOptions { out_dir: out, record, live: None, progress: false, plots, monitor: Some(monitor.0.clone()) };
+    let origin = scenario.origin();
+    let how = Invocation { origin: Some(origin.clone()), overrides: scenario.sets.clone(), overwrite: force };
+    let s = &scenario.resolved;
+    let (result, law_error) = match law {
+        None => (py.detach(|| experiment::run_as(s, &opts, &how)), None),
+        Some(obj) => {
+            let law = PyLaw::new(obj, monitor.0.clone())?;
+            let error = law.error.clone();
+            let r = experiment::run_as_with_law(s, &opts, &how, Some(Box::new(law)));
+            let e = error.lock().ok().and_then(|mut e| e.take());
+            (r, e)
+        }
+    };
+    let run = result.map_err(|e| to_py_err(with_origin(&origin, e)))?;
+    let d = PyDict::new(py);
+    d.set_item("summary", serde_json::to_string(&run.summary).expect("summary serialises"))?;
+    d.set_item("samples", samples_dict(py, &run.samples)?)?;
+    d.set_item("law_error", law_error.map(|e| e.into_value(py)))?;
+    Ok(d)
+}
+
+/// `rig compare --json`: the closed form, the simplified equations and the multibody run (the
+/// JSON text, with the multibody run's whole summary under `multibody_summary`).
+#[pyfunction]
+pub fn compare(py: Python<'_>, scenario: &PyScenario, monitor: &PyMonitor) -> PyResult<String> {
+    let opts = RunOptions { monitor: Some(monitor.0.clone()), ..RunOptions::default() };
+    let origin = scenario.origin();
+    let c = py.detach(|| comparison::compare_with(&scenario.resolved, &opts)).map_err(|e| to_py_err(with_origin(&origin, e)))?;
+    Ok(serde_json::to_string(&c).expect("comparison serialises"))
+}
+
+/// `rig analytic`: the closed forms alone (JSON text).
+#[pyfunction]
+pub fn analytic(scenario: &PyScenario) -> String {
+    comparison::analytic_report(&scenario.resolved).to_string()
+}
+
+/// `rig sweep`: `params` is a list of (key, [TOML literals]); one or two keys. Returns the
+/// JSON text of `sweep.json`. With `out`, writes `sweep.csv`, `sweep.json` and the plots there
+/// as the command line does (and each point's recording in `out/points/` with `record`).
+#[pyfunction]
+#[pyo3(signature = (scenario, params, jobs, out, record, monitor))]
+pub fn sweep(
+    py: Python<'_>,
+    scenario: &PyScenario,
+    params: Vec<(String, Vec<String>)>,
+    jobs: usize,
+    out: Option<PathBuf>,
+    record: bool,
+    monitor: &PyMonitor,
+) -> PyResult<String> {
+    let (base_toml, origin, base_sets) = scenario.base().map_err(to_py_err)?;
+    let spec = SweepSpec {
+        base_toml,
+        origin: origin.clone(),
+        base_sets,
+        params: params.into_iter().map(|(key, values)| Param { key, values }).collect(),
+    };
+    spec.check().map_err(to_py_err)?;
+    if jobs == 0 {
+        return Err(to_py_err(gyro_rig::RigError::input("jobs = 0: need at least one worker thread")));
+    }
+    if record && out.is_none() {
+        return Err(to_py_err(gyro_rig::RigError::input("record=True needs out=DIR for the points' recordings")));
+    }
+    if let Some(dir) = &out {
+        gyro_rig::output::files::prepare_dir(dir).map_err(to_py_err)?;
+    }
+    let points = out.as_ref().map(|d| d.join("points"));
+    let result = py.detach(|| {
+        let settings = sweeps::Settings {
+            jobs,
+            record_dir: points.as_deref().filter(|_| record),
+            checkpoint: out.as_deref(),
+            monitor: Some(monitor.0.clone()),
+            ..sweeps::Settings::default()
+        };
+        let r = sweeps::run_with(&spec, &settings);
+        match &out {
+            Some(dir) => r.write(dir, &spec).map(|_| r),
+            None => Ok(r),
+        }
+    });
+    let r = result.map_err(|e| to_py_err(with_origin(&origin, e)))?;
+    Ok(serde_json::to_string(&r).expect("sweep serialises"))
+}
+
+/// `tools::sweep::parse_values`: `start:stop:step` or a comma list, as `rig sweep --values`.
+#[pyfunction]
+pub fn parse_values(key: &str, spec: &str) -> PyResult<Vec<String>> {
+    sweeps::parse_values(key, spec).map_err(to_py_err)
+}

@@ -1,0 +1,264 @@
+//! `gyro_rig.Scenario`: a scenario as the command line makes it — a source (a built-in
+//! scenario, a file, TOML text or a dict) and `--set` overrides, resolved and validated by the
+//! rig's own `config::scenario` after every change, so keys, defaults, checks and messages are
+//! the command line's.
+
+use crate::convert::{py_to_toml, toml_to_py};
+use crate::errors::to_py_err;
+use gyro_rig::config::scenario::{self, Scenario};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use std::path::PathBuf;
+use std::sync::OnceLock;
+
+/// The folder of the shipped models and scenarios inside the installed package
+/// (`gyro_rig/data`), set once by `gyro_rig/__init__.py`.
+static DATA_DIR: OnceLock<PathBuf> = OnceLock::new();
+
+#[pyfunction]
+pub fn _set_data_dir(path: PathBuf) {
+    let _ = DATA_DIR.set(path);
+}
+
+/// Where a scenario comes from.
+#[derive(Debug, Clone)]
+pub enum Source {
+    /// The paper's scenario for a correction mode, as `rig run --mode NAME`.
+    Mode(String),
+    /// A scenario file, as `rig run --scenario PATH`.
+    File(PathBuf),
+    /// TOML text with the name it goes by in messages.
+    Text { text: String, origin: String },
+}
+
+/// A scenario: what to simulate. Made by `Scenario.builtin`, `Scenario.load`,
+/// `Scenario.from_toml` or `Scenario.from_dict`; changed by `set` with the keys of `--set`.
+#[pyclass(module = "gyro_rig", name = "Scenario")]
+#[derive(Debug, Clone)]
+pub struct PyScenario {
+    pub source: Source,
+    /// The overrides, as `--set KEY=VALUE` strings, in order.
+    pub sets: Vec<String>,
+    pub resolved: Scenario,
+}
+
+impl PyScenario {
+    fn resolve(source: &Source, sets: &[String]) -> Result<Scenario, gyro_rig::RigError> {
+        match source {
+            Source::Mode(mode) => scenario::paper_scenario(mode, sets).map(|(s, _)| s),
+            Source::File(path) => Scenario::load(path, sets),
+            Source::Text { text, origin } => Scenario::from_toml(text, origin, sets),
+        }
+    }
+
+    fn make(source: Source, sets: Vec<String>) -> PyResult<PyScenario> {
+        let resolved = Self::resolve(&source, &sets).map_err(to_py_err)?;
+        Ok(PyScenario { source, sets, resolved })
+    }
+
+    /// The origin as the command line names it in messages and the provenance.
+    pub fn origin(&self) -> String {
+        match &self.source {
+            Source::Mode(mode) => scenario::paper_source(mode).map(|(_, o, _)| o).unwrap_or_default(),
+            Source::File(p) => p.display().to_string(),
+            Source::Text { origin, .. } => origin.clone(),
+        }
+    }
+
+    /// The base TOML text, its origin, and every override (the built-in `none` case's own
+    /// first): what a sweep varies.
+    pub fn base(&self) -> Result<(String, String, Vec<String>), gyro_rig::RigError> {
+        match &self.source {
+            Source::Mode(mode) => {
+                let (text, origin, mut pre) = scenario::paper_source(mode)?;
+                pre.extend(self.sets.iter().cloned());
+                Ok((text.to_string(), origin, pre))
+            }
+            Source::File(p) => {
+                let text = std::fs::read_to_string(p)
+                    .map_err(|e| gyro_rig::RigError::input(format!("{}: cannot read scenario: {e}", p.display())))?;
+                Ok((text, p.display().to_string(), self.sets.clone()))
+            }
+            Source::Text { text, origin } => Ok((text.clone(), origin.clone(), self.sets.clone())),
+        }
+    }
+}
+
+/// Names of the modes `rig run --mode` takes.
+fn mode_names() -> Vec<&'static str> {
+    gyro_rig::config::scenario::Mode::ALL.iter().map(|m| m.as_str()).collect()
+}
+
+/// The shipped scenario files (`gyro_rig/data/scenarios/*.toml`), by name.
+fn shipped() -> Vec<(String, PathBuf)> {
+    let Some(dir) = DATA_DIR.get() else { return Vec::new() };
+    let mut out: Vec<(String, PathBuf)> = std::fs::read_dir(dir.join("scenarios"))
+        .into_iter()
+        .flatten()
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .filter_map(|p| Some((p.file_stem()?.to_str()?.to_string(), p)))
+        .collect();
+    out.sort();
+    out
+}
+
+/// The VALUE of `--set KEY=VALUE` for a Python value (what `Scenario.set` and `sweep` write).
+#[pyfunction]
+pub fn _literal(value: &Bound<'_, PyAny>) -> PyResult<String> {
+    set_literal(value)
+}
+
+/// A literal for `--set KEY=VALUE` from a Python value: a word the command line would read as
+/// a string is written bare (as a user types it), anything else as its TOML literal.
+fn set_literal(value: &Bound<'_, PyAny>) -> PyResult<String> {
+    if let Ok(text) = value.extract::<String>() {
+        let bare_is_string = format!("v = {text}").parse::<toml::Table>().is_err() && text.parse::<f64>().is_err();
+        let plain = !text.is_empty() && text.chars().all(|c| c.is_ascii_alphanumeric() || "-_./".contains(c));
+        return Ok(if bare_is_string && plain { text } else { toml::Value::String(text).to_string() });
+    }
+    if value.is_instance_of::<pyo3::types::PyFloat>() {
+        // Python's repr is the shortest text that reads back to the same float.
+        return Ok(value.repr()?.to_string());
+    }
+    Ok(py_to_toml(value)?.to_string())
+}
+
+#[pymethods]
+impl PyScenario {
+    /// The paper's scenario for a correction mode, as `rig run --mode NAME` (`none`,
+    /// `positional`, `integral-positional`, `integral`), or a shipped scenario by its file name
+    /// (`Scenario.builtins()` lists them), e.g. `"sea-state-moderate"`.
+    #[staticmethod]
+    fn builtin(name: &str) -> PyResult<PyScenario> {
+        if mode_names().contains(&name) {
+            return Self::make(Source::Mode(name.to_string()), Vec::new());
+        }
+        match shipped().into_iter().find(|(n, _)| n == name) {
+            Some((_, path)) => Self::make(Source::File(path), Vec::new()),
+            None => {
+                let names = Self::builtins();
+                Err(to_py_err(gyro_rig::RigError::input(format!(
+                    "no built-in scenario named {name:?} (built-in: {})",
+                    names.join(", ")
+                ))))
+            }
+        }
+    }
+
+    /// The names `Scenario.builtin` takes: the modes, then the shipped scenario files.
+    #[staticmethod]
+    fn builtins() -> Vec<String> {
+        mode_names().into_iter().map(String::from).chain(shipped().into_iter().map(|(n, _)| n)).collect()
+    }
+
+    /// Reads a scenario file (TOML), as `rig run --scenario PATH`; a relative `sim.model_path`
+    /// or `motion.file` in it is relative to the file.
+    #[staticmethod]
+    fn load(path: PathBuf) -> PyResult<PyScenario> {
+        Self::make(Source::File(path), Vec::new())
+    }
+
+    /// A scenario from TOML text; `origin` names it in messages.
+    #[staticmethod]
+    #[pyo3(signature = (text, origin = "<string>"))]
+    fn from_toml(text: String, origin: &str) -> PyResult<PyScenario> {
+        Self::make(Source::Text { text, origin: origin.to_string() }, Vec::new())
+    }
+
+    /// A scenario from a dict of sections (`{"motion": {"heading_deg": 90}}`); a dotted key
+    /// (`{"motion.heading_deg": 90}`) is an override as `set` makes it. Keys left out take
+    /// their defaults.
+    #[staticmethod]
+    fn from_dict(d: &Bound<'_, PyDict>) -> PyResult<PyScenario> {
+        let mut table = toml::Table::new();
+        let mut sets = Vec::new();
+        for (k, v) in d.iter() {
+            let key: String = k.extract()?;
+            if key.contains('.') {
+                sets.push(format!("{key}={}", set_literal(&v)?));
+            } else {
+                table.insert(key, py_to_toml(&v)?);
+            }
+        }
+        let text = toml::to_string(&table).map_err(|e| to_py_err(gyro_rig::RigError::input(format!("dict: {e}"))))?;
+        Self::make(Source::Text { text, origin: "dict".into() }, sets)
+    }
+
+    /// Overrides a key as `--set KEY=VALUE` does and returns the scenario (so calls chain):
+    /// `s.set("motion.heading_deg", 90)`, or `s.set("motion.heading_deg=90")`. A bad key or
+    /// value raises ScenarioError with the command line's message and leaves `s` unchanged.
+    #[pyo3(signature = (key, value = None))]
+    fn set<'py>(mut slf: PyRefMut<'py, Self>, key: &str, value: Option<&Bound<'py, PyAny>>) -> PyResult<PyRefMut<'py, Self>> {
+        let set = match value {
+            Some(v) => format!("{key}={}", set_literal(v)?),
+            None => key.to_string(),
+        };
+        let mut sets = slf.sets.clone();
+        sets.push(set);
+        let resolved = Self::resolve(&slf.source, &sets).map_err(to_py_err)?;
+        slf.sets = sets;
+        slf.resolved = resolved;
+        Ok(slf)
+    }
+
+    /// An independent copy.
+    fn copy(&self) -> PyScenario {
+        self.clone()
+    }
+
+    /// The resolved scenario (every key, after overrides and defaults) as TOML, as
+    /// `rig check FILE --print` prints it; `Scenario.from_toml` reads it back.
+    fn to_toml(&self) -> String {
+        gyro_rig::experiment::scenario_hash(&self.resolved).0
+    }
+
+    /// The resolved scenario as a dict of sections.
+    fn to_dict(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
+        let value = toml::Value::try_from(&self.resolved).map_err(|e| to_py_err(gyro_rig::RigError::other(e.to_string())))?;
+        toml_to_py(py, &value)
+    }
+
+    /// The value of one key of the resolved scenario (`"motion.heading_deg"`).
+    fn get(&self, py: Python<'_>, key: &str) -> PyResult<Py<PyAny>> {
+        let mut value = toml::Value::try_from(&self.resolved).map_err(|e| to_py_err(gyro_rig::RigError::other(e.to_string())))?;
+        for part in key.split('.') {
+            value = match value {
+                toml::Value::Table(mut t) => t.remove(part),
+                _ => None,
+            }
+            .ok_or_else(|| pyo3::exceptions::PyKeyError::new_err(key.to_string()))?;
+        }
+        toml_to_py(py, &value)
+    }
+
+    /// The scenario's name (the stem of its output files).
+    #[getter]
+    fn name(&self) -> String {
+        self.resolved.name.clone()
+    }
+
+    /// Where it came from, as the command line names it (a file, `built-in scenario …`).
+    #[getter(origin)]
+    fn py_origin(&self) -> String {
+        self.origin()
+    }
+
+    /// The overrides applied, as `KEY=VALUE` strings (the summary's `provenance.overrides`).
+    #[getter]
+    fn overrides(&self) -> Vec<String> {
+        self.sets.clone()
+    }
+
+    /// Simulated time (s), `sim.duration_s`.
+    #[getter]
+    fn duration_s(&self) -> f64 {
+        self.resolved.sim.duration_s
+    }
+
+    fn __repr__(&self) -> String {
+        let sets = if self.sets.is_empty() { String::new() } else { format!(", overrides {:?}", self.sets) };
+        format!("Scenario({:?} from {}{sets})", self.resolved.name, self.origin())
+    }
+}
