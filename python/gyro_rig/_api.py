@@ -158,12 +158,17 @@ def _call(work, monitor, progress, total, unit, desc):
     """Runs ``work()`` on a worker thread, waiting in interruptible slices. Returns (value,
     interrupted)."""
     box = {}
+    # An Event, not Thread.join: a join interrupted by KeyboardInterrupt can leave the thread
+    # marked finished while it still runs (CPython < 3.13).
+    done = threading.Event()
 
     def target():
         try:
             box["value"] = work()
         except BaseException as e:  # handed to the caller's thread
             box["error"] = e
+        finally:
+            done.set()
 
     worker = threading.Thread(target=target, name="gyro_rig", daemon=True)
     bar = _bar(progress, total, unit, desc)
@@ -171,14 +176,13 @@ def _call(work, monitor, progress, total, unit, desc):
     worker.start()
     try:
         try:
-            while worker.is_alive():
-                worker.join(_POLL_S)
+            while not done.wait(_POLL_S):
                 if bar is not None:
                     bar.update(min(monitor.progress, total) - bar.n)
         except KeyboardInterrupt:
             monitor.stop("interrupted by KeyboardInterrupt (Ctrl-C)")
             interrupted = True
-            worker.join()
+            done.wait()
     finally:
         if bar is not None:
             if not interrupted:

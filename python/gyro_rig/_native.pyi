@@ -39,11 +39,12 @@ class Scenario:
     def from_dict(d: Dict[str, Any]) -> "Scenario":
         """A scenario from a dict of sections (``{"motion": {"heading_deg": 90}}``); a dotted
         key (``{"motion.heading_deg": 90}``) is an override as ``set`` makes it."""
-    def set(self, key: str, value: Optional[_Value] = None) -> "Scenario":
+    def set(self, key: Union[str, Dict[str, _Value]], value: Optional[_Value] = None) -> "Scenario":
         """Overrides a key as ``--set KEY=VALUE`` does and returns the scenario:
-        ``s.set("motion.heading_deg", 90)`` or ``s.set("motion.heading_deg=90")``. A bad key
-        or value raises ScenarioError with the command line's message and leaves ``s`` as it
-        was."""
+        ``s.set("motion.heading_deg", 90)`` or ``s.set("motion.heading_deg=90")``; a dict sets
+        several keys at once, checked together as several ``--set`` are
+        (``s.set({"sim.duration_s": 20, "sim.settle_s": 5})``). A bad key or value raises
+        ScenarioError with the command line's message and leaves ``s`` as it was."""
     def copy(self) -> "Scenario":
         """An independent copy."""
     def to_toml(self) -> str:

@@ -187,16 +187,23 @@ impl PyScenario {
     }
 
     /// Overrides a key as `--set KEY=VALUE` does and returns the scenario (so calls chain):
-    /// `s.set("motion.heading_deg", 90)`, or `s.set("motion.heading_deg=90")`. A bad key or
-    /// value raises ScenarioError with the command line's message and leaves `s` unchanged.
+    /// `s.set("motion.heading_deg", 90)`, or `s.set("motion.heading_deg=90")`; a dict sets
+    /// several keys at once, checked together as several `--set` are
+    /// (`s.set({"sim.duration_s": 20, "sim.settle_s": 5})`). A bad key or value raises
+    /// ScenarioError with the command line's message and leaves `s` unchanged.
     #[pyo3(signature = (key, value = None))]
-    fn set<'py>(mut slf: PyRefMut<'py, Self>, key: &str, value: Option<&Bound<'py, PyAny>>) -> PyResult<PyRefMut<'py, Self>> {
-        let set = match value {
-            Some(v) => format!("{key}={}", set_literal(v)?),
-            None => key.to_string(),
-        };
+    fn set<'py>(mut slf: PyRefMut<'py, Self>, key: &Bound<'py, PyAny>, value: Option<&Bound<'py, PyAny>>) -> PyResult<PyRefMut<'py, Self>> {
         let mut sets = slf.sets.clone();
-        sets.push(set);
+        match (key.cast::<PyDict>(), value) {
+            (Ok(d), None) => {
+                for (k, v) in d.iter() {
+                    sets.push(format!("{}={}", k.extract::<String>()?, set_literal(&v)?));
+                }
+            }
+            (Ok(_), Some(_)) => return Err(pyo3::exceptions::PyTypeError::new_err("set(dict) takes no second argument")),
+            (Err(_), Some(v)) => sets.push(format!("{}={}", key.extract::<String>()?, set_literal(v)?)),
+            (Err(_), None) => sets.push(key.extract::<String>()?),
+        }
         let resolved = Self::resolve(&slf.source, &sets).map_err(to_py_err)?;
         slf.sets = sets;
         slf.resolved = resolved;

@@ -42,11 +42,11 @@ def test_the_paper_positional_case_from_python_equals_rig_run(tmp_path):
 def test_a_shipped_scenario_with_a_model_beside_it_runs_from_anywhere(tmp_path):
     """marine-positional-phase0 names ../models/marine_dg.xml relative to itself: resolved in
     the package's data folder."""
-    s = g.Scenario.builtin("marine-positional-phase0").set("sim.duration_s", 2).set("sim.settle_s", 1)
+    s = g.Scenario.builtin("marine-positional-phase0").set({"sim.settle_s": 1, "sim.duration_s": 2})
     assert "data/scenarios/marine-positional-phase0.toml" in s.origin
     out = python(
         "import gyro_rig as g; s = g.Scenario.builtin('marine-positional-phase0')"
-        ".set('sim.duration_s', 2).set('sim.settle_s', 1); print(g.run(s).summary['steps'])",
+        ".set({'sim.settle_s': 1, 'sim.duration_s': 2}); print(g.run(s).summary['steps'])",
         cwd=tmp_path,
     )
     assert int(out) == round(2 / s.get("sim.timestep_s"))

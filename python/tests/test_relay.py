@@ -47,7 +47,7 @@ def test_relay_law_cuts_out_on_a_fast_deck():
     import gyro_rig as g
     import math
 
-    s = g.Scenario.builtin("relay-erection").set("motion.roll_phase_deg", 90).set("sim.duration_s", 30).set("sim.settle_s", 10)
+    s = g.Scenario.builtin("relay-erection").set({"motion.roll_phase_deg": 90, "sim.duration_s": 30, "sim.settle_s": 10})
     cut = relay.RelayLaw(math.radians(2.0 / 60.0), math.radians(0.1), math.radians(2.0))
     r_cut = g.run(s, law=cut)
     r_on = g.run(s, law=relay.RelayLaw.typical())

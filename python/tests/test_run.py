@@ -18,7 +18,7 @@ from conftest import rig_json, without_wall_time
 
 
 def short(name="positional", *sets):
-    s = g.Scenario.builtin(name).set("sim.duration_s", 20).set("sim.settle_s", 5)
+    s = g.Scenario.builtin(name).set({"sim.duration_s": 20, "sim.settle_s": 5})
     for kv in sets:
         s.set(kv)
     return s

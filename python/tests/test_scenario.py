@@ -25,7 +25,7 @@ def test_builtin_modes_and_files():
     names = g.Scenario.builtins()
     assert names[:4] == ["none", "positional", "integral-positional", "integral"]
     assert "sea-state-moderate" in names and "relay-erection" in names
-    with pytest.raises(g.ScenarioError, match="no built-in scenario named 'nope'"):
+    with pytest.raises(g.ScenarioError, match='no built-in scenario named "nope"'):
         g.Scenario.builtin("nope")
 
 
@@ -62,6 +62,15 @@ def test_a_bad_value_raises_the_cli_message_and_leaves_the_scenario(key, value):
     assert s.to_toml() == before and s.overrides == []
 
 
+def test_a_dict_sets_several_keys_checked_together():
+    s = g.Scenario.builtin("positional")
+    with pytest.raises(g.ScenarioError, match="sim.settle_s = 30 must be < sim.duration_s = 2"):
+        s.set("sim.duration_s", 2)
+    s.set({"sim.duration_s": 2, "sim.settle_s": 1})
+    assert (s.get("sim.duration_s"), s.get("sim.settle_s")) == (2, 1)
+    assert s.overrides == ["sim.duration_s=2", "sim.settle_s=1"]
+
+
 def test_load_errors_name_the_file(tmp_path):
     bad = tmp_path / "bad.toml"
     bad.write_text("[vehicle]\nlatitude_deg = 95\n")
@@ -74,8 +83,8 @@ def test_load_errors_name_the_file(tmp_path):
 
 
 def test_from_dict_and_toml_round_trip():
-    s = g.Scenario.from_dict({"name": "mine", "motion": {"heading_deg": 30.0}, "sim.duration_s": 20})
-    assert s.name == "mine" and s.get("motion.heading_deg") == 30.0 and s.get("sim.duration_s") == 20
+    s = g.Scenario.from_dict({"name": "mine", "motion": {"heading_deg": 30.0}, "sim.duration_s": 100})
+    assert s.name == "mine" and s.get("motion.heading_deg") == 30.0 and s.get("sim.duration_s") == 100
     # Defaults for what is left out: those of an empty file.
     empty = g.Scenario.from_toml("")
     assert s.get("gyro") == empty.get("gyro")

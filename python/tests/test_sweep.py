@@ -10,19 +10,16 @@ import gyro_rig as g
 
 from conftest import ROOT, rig, rig_json
 
-SHORT = ["sim.duration_s=20", "sim.settle_s=5"]
+SHORT = {"sim.duration_s": 20, "sim.settle_s": 5}
 FILE = ROOT / "scenarios" / "paper-positional-phase0.toml"
 
 
 def base():
-    s = g.Scenario.load(FILE)
-    for kv in SHORT:
-        s.set(kv)
-    return s
+    return g.Scenario.load(FILE).set(SHORT)
 
 
 def cli_sets():
-    return sum((["--set", kv] for kv in SHORT), [])
+    return sum((["--set", f"{k}={v}"] for k, v in SHORT.items()), [])
 
 
 def test_sweep_equals_rig_sweep(tmp_path):
