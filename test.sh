@@ -5,8 +5,9 @@
 #
 # 1. ./setup.sh (MuJoCo's C library, idempotent);
 # 2. every Rust test of the workspace in the release profile (one build, one target/);
-# 3. the Python-side tests (pytest) in the project's own virtual environment .venv
-#    (git-ignored), made by scripts/venv.sh from requirements-test.txt.
+# 3. the Python package gyro_rig (python/) built and installed into the project's own virtual
+#    environment .venv (git-ignored, made by scripts/venv.sh from requirements-test.txt), and
+#    the Python-side tests (pytest) there.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 ./setup.sh
@@ -19,5 +20,9 @@ for d in python/tests tests/python; do
 done
 if [ ${#py_dirs[@]} -gt 0 ]; then
   py=$(scripts/venv.sh)
+  # The gyro_rig package (python/), built by maturin into the same target/ as the step above
+  # (only its own crate and PyO3 compile) and installed into .venv as `pip install ./python`
+  # installs it; its tests import the installed copy, not the checkout's.
+  PATH="$(dirname "$py"):$PATH" "$py" -m pip install --quiet --no-build-isolation ./python
   "$py" -m pytest -q "${py_dirs[@]}"
 fi

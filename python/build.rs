@@ -16,7 +16,10 @@ use std::path::{Path, PathBuf};
 
 fn main() {
     let here = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    let root = here.parent().expect("python/ is inside the checkout").to_path_buf();
+    let root = here
+        .parent()
+        .expect("python/ is inside the checkout")
+        .to_path_buf();
     let package = here.join("gyro_rig");
     let os = std::env::var("CARGO_CFG_TARGET_OS").unwrap_or_default();
     let (link, origin) = match os.as_str() {
@@ -26,25 +29,36 @@ fn main() {
     let lib_dir = root.join("third_party/mujoco/lib");
     match std::fs::canonicalize(lib_dir.join(link)) {
         Ok(real) => {
-            let rel = real.strip_prefix(std::fs::canonicalize(&lib_dir).expect("lib dir")).expect("library below lib/").to_path_buf();
+            let rel = real
+                .strip_prefix(std::fs::canonicalize(&lib_dir).expect("lib dir"))
+                .expect("library below lib/")
+                .to_path_buf();
             copy_if_changed(&real, &package.join(&rel));
             println!("cargo::rerun-if-changed={}", real.display());
             println!("cargo::rerun-if-changed={}", package.join(&rel).display());
         }
-        Err(_) => println!("cargo::warning=MuJoCo not found in {}: run ./setup.sh first", lib_dir.display()),
+        Err(_) => println!(
+            "cargo::warning=MuJoCo not found in {}: run ./setup.sh first",
+            lib_dir.display()
+        ),
     }
     println!("cargo::rustc-link-arg-cdylib=-Wl,-rpath,{origin}");
     for dir in ["models", "scenarios"] {
         copy_tree(&root.join(dir), &package.join("data").join(dir));
         println!("cargo::rerun-if-changed={}", root.join(dir).display());
-        println!("cargo::rerun-if-changed={}", package.join("data").join(dir).display());
+        println!(
+            "cargo::rerun-if-changed={}",
+            package.join("data").join(dir).display()
+        );
     }
     println!("cargo::rerun-if-changed=build.rs");
 }
 
 /// Copies the files directly in `from` into `to` (the shipped folders are flat).
 fn copy_tree(from: &Path, to: &Path) {
-    let Ok(entries) = std::fs::read_dir(from) else { return };
+    let Ok(entries) = std::fs::read_dir(from) else {
+        return;
+    };
     for e in entries.flatten() {
         let p = e.path();
         if p.is_file() {
@@ -59,7 +73,9 @@ fn copy_if_changed(from: &Path, to: &Path) {
         _ => false,
     };
     if !same {
-        std::fs::create_dir_all(to.parent().expect("a file's folder")).expect("create the package's data folder");
-        std::fs::copy(from, to).unwrap_or_else(|e| panic!("copy {} to {}: {e}", from.display(), to.display()));
+        std::fs::create_dir_all(to.parent().expect("a file's folder"))
+            .expect("create the package's data folder");
+        std::fs::copy(from, to)
+            .unwrap_or_else(|e| panic!("copy {} to {}: {e}", from.display(), to.display()));
     }
 }

@@ -26,7 +26,11 @@ pub fn py_to_toml(v: &Bound<'_, PyAny>) -> PyResult<toml::Value> {
         return Ok(toml::Value::Table(t));
     }
     if v.is_instance_of::<PyList>() || v.is_instance_of::<PyTuple>() {
-        return v.try_iter()?.map(|x| py_to_toml(&x?)).collect::<PyResult<Vec<_>>>().map(toml::Value::Array);
+        return v
+            .try_iter()?
+            .map(|x| py_to_toml(&x?))
+            .collect::<PyResult<Vec<_>>>()
+            .map(toml::Value::Array);
     }
     // NumPy scalars and other numbers: by their float value.
     if let Ok(x) = v.extract::<f64>() {
@@ -47,7 +51,10 @@ pub fn toml_to_py(py: Python<'_>, v: &toml::Value) -> PyResult<Py<PyAny>> {
         toml::Value::Boolean(b) => b.into_pyobject(py)?.to_owned().into_any().unbind(),
         toml::Value::Datetime(d) => d.to_string().into_pyobject(py)?.into_any().unbind(),
         toml::Value::Array(a) => {
-            let items = a.iter().map(|x| toml_to_py(py, x)).collect::<PyResult<Vec<_>>>()?;
+            let items = a
+                .iter()
+                .map(|x| toml_to_py(py, x))
+                .collect::<PyResult<Vec<_>>>()?;
             PyList::new(py, items)?.into_any().unbind()
         }
         toml::Value::Table(t) => {

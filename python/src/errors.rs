@@ -11,7 +11,12 @@ pyo3::create_exception!(
     pyo3::exceptions::PyValueError,
     "Bad input: a scenario key, value, file or model, with the command line's message."
 );
-pyo3::create_exception!(gyro_rig, RigRunError, pyo3::exceptions::PyRuntimeError, "An error that stopped the rig (I/O while writing results, …).");
+pyo3::create_exception!(
+    gyro_rig,
+    RigRunError,
+    pyo3::exceptions::PyRuntimeError,
+    "An error that stopped the rig (I/O while writing results, …)."
+);
 
 pub fn to_py_err(e: RigError) -> PyErr {
     match e {

@@ -50,7 +50,10 @@ impl DeckState {
         deck_angular_velocity(self.q, self.qd)
     }
     fn __repr__(&self) -> String {
-        format!("DeckState(q={:?}, qd={:?}, qdd={:?})", self.q, self.qd, self.qdd)
+        format!(
+            "DeckState(q={:?}, qd={:?}, qdd={:?})",
+            self.q, self.qd, self.qdd
+        )
     }
 }
 
@@ -133,7 +136,9 @@ pub struct PyLaw {
 impl PyLaw {
     pub fn new(obj: &Bound<'_, PyAny>, monitor: Arc<Monitor>) -> PyResult<PyLaw> {
         let torques = obj.getattr("torques").map_err(|_| {
-            pyo3::exceptions::PyTypeError::new_err("a correction law needs a method torques(self, i) -> (outer_n_m, inner_n_m)")
+            pyo3::exceptions::PyTypeError::new_err(
+                "a correction law needs a method torques(self, i) -> (outer_n_m, inner_n_m)",
+            )
         })?;
         let name = match obj.getattr("name") {
             Ok(n) => n.extract::<String>()?,
@@ -157,7 +162,14 @@ impl PyLaw {
 
     /// Keeps the first exception and asks the run to stop.
     fn fail(&self, py: Python<'_>, e: PyErr) {
-        let what = format!("the correction law {} raised {}", self.name, e.value(py).repr().map(|r| r.to_string()).unwrap_or_default());
+        let what = format!(
+            "the correction law {} raised {}",
+            self.name,
+            e.value(py)
+                .repr()
+                .map(|r| r.to_string())
+                .unwrap_or_default()
+        );
         if let Ok(mut slot) = self.error.lock()
             && slot.is_none()
         {
@@ -171,11 +183,17 @@ impl PyLaw {
         if self.failed() {
             return None;
         }
-        Python::attach(|py| match self.obj.call_method0(py, method).and_then(|r| r.extract::<Option<f64>>(py).map_err(PyErr::from)) {
-            Ok(v) => v,
-            Err(e) => {
-                self.fail(py, e);
-                None
+        Python::attach(|py| {
+            match self
+                .obj
+                .call_method0(py, method)
+                .and_then(|r| r.extract::<Option<f64>>(py).map_err(PyErr::from))
+            {
+                Ok(v) => v,
+                Err(e) => {
+                    self.fail(py, e);
+                    None
+                }
             }
         })
     }
@@ -192,8 +210,14 @@ impl CorrectionLaw for PyLaw {
         }
         Python::attach(|py| {
             let call = || -> PyResult<Torques> {
-                let input =
-                    LawInput { t_s: i.t_s, dt_s: i.dt_s, reading_rad: i.reading_rad, raw_rad: i.raw_rad, deck: deck_of(i.deck), h_n_m_s: i.h_n_m_s };
+                let input = LawInput {
+                    t_s: i.t_s,
+                    dt_s: i.dt_s,
+                    reading_rad: i.reading_rad,
+                    raw_rad: i.raw_rad,
+                    deck: deck_of(i.deck),
+                    h_n_m_s: i.h_n_m_s,
+                };
                 let r = self.torques.call1(py, (input,))?;
                 let (outer_n_m, inner_n_m): (f64, f64) = r.extract(py).map_err(|_| {
                     pyo3::exceptions::PyTypeError::new_err(format!(
@@ -202,7 +226,10 @@ impl CorrectionLaw for PyLaw {
                         r.bind(py).repr().map(|s| s.to_string()).unwrap_or_default()
                     ))
                 })?;
-                Ok(Torques { outer_n_m, inner_n_m })
+                Ok(Torques {
+                    outer_n_m,
+                    inner_n_m,
+                })
             };
             call().unwrap_or_else(|e| {
                 self.fail(py, e);
@@ -214,7 +241,10 @@ impl CorrectionLaw for PyLaw {
     fn align_velocity(&mut self, north_speed_m_s: f64) {
         if self.align && !self.failed() {
             Python::attach(|py| {
-                if let Err(e) = self.obj.call_method1(py, "align_velocity", (north_speed_m_s,)) {
+                if let Err(e) = self
+                    .obj
+                    .call_method1(py, "align_velocity", (north_speed_m_s,))
+                {
                     self.fail(py, e);
                 }
             });
@@ -222,14 +252,26 @@ impl CorrectionLaw for PyLaw {
     }
 
     fn integral_rad_s(&self) -> Option<f64> {
-        if self.integral { self.optional_f64("integral_rad_s") } else { None }
+        if self.integral {
+            self.optional_f64("integral_rad_s")
+        } else {
+            None
+        }
     }
 
     fn velocity_estimate_m_s(&self) -> Option<f64> {
-        if self.velocity { self.optional_f64("velocity_estimate_m_s") } else { None }
+        if self.velocity {
+            self.optional_f64("velocity_estimate_m_s")
+        } else {
+            None
+        }
     }
 }
 
 fn deck_of(d: &RustDeck) -> DeckState {
-    DeckState { q: d.q, qd: d.qd, qdd: d.qdd }
+    DeckState {
+        q: d.q,
+        qd: d.qd,
+        qdd: d.qdd,
+    }
 }

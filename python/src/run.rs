@@ -10,8 +10,8 @@ use crate::scenario::PyScenario;
 use gyro_rig::base::monitor::Monitor;
 use gyro_rig::config::scenario::with_origin;
 use gyro_rig::experiment::{self, Invocation, RunOptions, Samples};
-use gyro_rig::tools::sweep::{self as sweeps, Param, SweepSpec};
 use gyro_rig::tools::compare as comparison;
+use gyro_rig::tools::sweep::{self as sweeps, Param, SweepSpec};
 use pyo3::prelude::*;
 use pyo3::types::{PyByteArray, PyDict};
 use std::path::PathBuf;
@@ -63,7 +63,9 @@ fn samples_dict<'py>(py: Python<'py>, s: &Samples) -> PyResult<Bound<'py, PyDict
         ("deck_q", 6, |o| o.deck_q.to_vec()),
         ("deck_qd", 6, |o| o.deck_qd.to_vec()),
         ("h_level", 3, |o| o.h_level.to_vec()),
-        ("specific_force_world", 3, |o| o.specific_force_world.to_vec()),
+        ("specific_force_world", 3, |o| {
+            o.specific_force_world.to_vec()
+        }),
     ];
     let d = PyDict::new(py);
     let put = |name: &str, values: &mut dyn Iterator<Item = f64>, cols: usize| -> PyResult<()> {
@@ -97,9 +99,20 @@ pub fn run<'py>(
     law: Option<&Bound<'py, PyAny>>,
     monitor: &PyMonitor,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let opts = RunOptions { out_dir: out, record, live: None, progress: false, plots, monitor: Some(monitor.0.clone()) };
+    let opts = RunOptions {
+        out_dir: out,
+        record,
+        live: None,
+        progress: false,
+        plots,
+        monitor: Some(monitor.0.clone()),
+    };
     let origin = scenario.origin();
-    let how = Invocation { origin: Some(origin.clone()), overrides: scenario.sets.clone(), overwrite: force };
+    let how = Invocation {
+        origin: Some(origin.clone()),
+        overrides: scenario.sets.clone(),
+        overwrite: force,
+    };
     let s = &scenario.resolved;
     let (result, law_error) = match law {
         None => (py.detach(|| experiment::run_as(s, &opts, &how)), None),
@@ -113,7 +126,10 @@ pub fn run<'py>(
     };
     let run = result.map_err(|e| to_py_err(with_origin(&origin, e)))?;
     let d = PyDict::new(py);
-    d.set_item("summary", serde_json::to_string(&run.summary).expect("summary serialises"))?;
+    d.set_item(
+        "summary",
+        serde_json::to_string(&run.summary).expect("summary serialises"),
+    )?;
     d.set_item("samples", samples_dict(py, &run.samples)?)?;
     d.set_item("law_error", law_error.map(|e| e.into_value(py)))?;
     Ok(d)
@@ -123,9 +139,14 @@ pub fn run<'py>(
 /// JSON text, with the multibody run's whole summary under `multibody_summary`).
 #[pyfunction]
 pub fn compare(py: Python<'_>, scenario: &PyScenario, monitor: &PyMonitor) -> PyResult<String> {
-    let opts = RunOptions { monitor: Some(monitor.0.clone()), ..RunOptions::default() };
+    let opts = RunOptions {
+        monitor: Some(monitor.0.clone()),
+        ..RunOptions::default()
+    };
     let origin = scenario.origin();
-    let c = py.detach(|| comparison::compare_with(&scenario.resolved, &opts)).map_err(|e| to_py_err(with_origin(&origin, e)))?;
+    let c = py
+        .detach(|| comparison::compare_with(&scenario.resolved, &opts))
+        .map_err(|e| to_py_err(with_origin(&origin, e)))?;
     Ok(serde_json::to_string(&c).expect("comparison serialises"))
 }
 
@@ -154,14 +175,21 @@ pub fn sweep(
         base_toml,
         origin: origin.clone(),
         base_sets,
-        params: params.into_iter().map(|(key, values)| Param { key, values }).collect(),
+        params: params
+            .into_iter()
+            .map(|(key, values)| Param { key, values })
+            .collect(),
     };
     spec.check().map_err(to_py_err)?;
     if jobs == 0 {
-        return Err(to_py_err(gyro_rig::RigError::input("jobs = 0: need at least one worker thread")));
+        return Err(to_py_err(gyro_rig::RigError::input(
+            "jobs = 0: need at least one worker thread",
+        )));
     }
     if record && out.is_none() {
-        return Err(to_py_err(gyro_rig::RigError::input("record=True needs out=DIR for the points' recordings")));
+        return Err(to_py_err(gyro_rig::RigError::input(
+            "record=True needs out=DIR for the points' recordings",
+        )));
     }
     if let Some(dir) = &out {
         gyro_rig::output::files::prepare_dir(dir).map_err(to_py_err)?;

@@ -53,13 +53,19 @@ impl PyScenario {
 
     fn make(source: Source, sets: Vec<String>) -> PyResult<PyScenario> {
         let resolved = Self::resolve(&source, &sets).map_err(to_py_err)?;
-        Ok(PyScenario { source, sets, resolved })
+        Ok(PyScenario {
+            source,
+            sets,
+            resolved,
+        })
     }
 
     /// The origin as the command line names it in messages and the provenance.
     pub fn origin(&self) -> String {
         match &self.source {
-            Source::Mode(mode) => scenario::paper_source(mode).map(|(_, o, _)| o).unwrap_or_default(),
+            Source::Mode(mode) => scenario::paper_source(mode)
+                .map(|(_, o, _)| o)
+                .unwrap_or_default(),
             Source::File(p) => p.display().to_string(),
             Source::Text { origin, .. } => origin.clone(),
         }
@@ -75,8 +81,9 @@ impl PyScenario {
                 Ok((text.to_string(), origin, pre))
             }
             Source::File(p) => {
-                let text = std::fs::read_to_string(p)
-                    .map_err(|e| gyro_rig::RigError::input(format!("{}: cannot read scenario: {e}", p.display())))?;
+                let text = std::fs::read_to_string(p).map_err(|e| {
+                    gyro_rig::RigError::input(format!("{}: cannot read scenario: {e}", p.display()))
+                })?;
                 Ok((text, p.display().to_string(), self.sets.clone()))
             }
             Source::Text { text, origin } => Ok((text.clone(), origin.clone(), self.sets.clone())),
@@ -86,12 +93,17 @@ impl PyScenario {
 
 /// Names of the modes `rig run --mode` takes.
 fn mode_names() -> Vec<&'static str> {
-    gyro_rig::config::scenario::Mode::ALL.iter().map(|m| m.as_str()).collect()
+    gyro_rig::config::scenario::Mode::ALL
+        .iter()
+        .map(|m| m.as_str())
+        .collect()
 }
 
 /// The shipped scenario files (`gyro_rig/data/scenarios/*.toml`), by name.
 fn shipped() -> Vec<(String, PathBuf)> {
-    let Some(dir) = DATA_DIR.get() else { return Vec::new() };
+    let Some(dir) = DATA_DIR.get() else {
+        return Vec::new();
+    };
     let mut out: Vec<(String, PathBuf)> = std::fs::read_dir(dir.join("scenarios"))
         .into_iter()
         .flatten()
@@ -114,9 +126,17 @@ pub fn _literal(value: &Bound<'_, PyAny>) -> PyResult<String> {
 /// a string is written bare (as a user types it), anything else as its TOML literal.
 fn set_literal(value: &Bound<'_, PyAny>) -> PyResult<String> {
     if let Ok(text) = value.extract::<String>() {
-        let bare_is_string = format!("v = {text}").parse::<toml::Table>().is_err() && text.parse::<f64>().is_err();
-        let plain = !text.is_empty() && text.chars().all(|c| c.is_ascii_alphanumeric() || "-_./".contains(c));
-        return Ok(if bare_is_string && plain { text } else { toml::Value::String(text).to_string() });
+        let bare_is_string =
+            format!("v = {text}").parse::<toml::Table>().is_err() && text.parse::<f64>().is_err();
+        let plain = !text.is_empty()
+            && text
+                .chars()
+                .all(|c| c.is_ascii_alphanumeric() || "-_./".contains(c));
+        return Ok(if bare_is_string && plain {
+            text
+        } else {
+            toml::Value::String(text).to_string()
+        });
     }
     if value.is_instance_of::<pyo3::types::PyFloat>() {
         // Python's repr is the shortest text that reads back to the same float.
@@ -150,7 +170,11 @@ impl PyScenario {
     /// The names `Scenario.builtin` takes: the modes, then the shipped scenario files.
     #[staticmethod]
     fn builtins() -> Vec<String> {
-        mode_names().into_iter().map(String::from).chain(shipped().into_iter().map(|(n, _)| n)).collect()
+        mode_names()
+            .into_iter()
+            .map(String::from)
+            .chain(shipped().into_iter().map(|(n, _)| n))
+            .collect()
     }
 
     /// Reads a scenario file (TOML), as `rig run --scenario PATH`; a relative `sim.model_path`
@@ -164,7 +188,13 @@ impl PyScenario {
     #[staticmethod]
     #[pyo3(signature = (text, origin = "<string>"))]
     fn from_toml(text: String, origin: &str) -> PyResult<PyScenario> {
-        Self::make(Source::Text { text, origin: origin.to_string() }, Vec::new())
+        Self::make(
+            Source::Text {
+                text,
+                origin: origin.to_string(),
+            },
+            Vec::new(),
+        )
     }
 
     /// A scenario from a dict of sections (`{"motion": {"heading_deg": 90}}`); a dotted key
@@ -182,8 +212,15 @@ impl PyScenario {
                 table.insert(key, py_to_toml(&v)?);
             }
         }
-        let text = toml::to_string(&table).map_err(|e| to_py_err(gyro_rig::RigError::input(format!("dict: {e}"))))?;
-        Self::make(Source::Text { text, origin: "dict".into() }, sets)
+        let text = toml::to_string(&table)
+            .map_err(|e| to_py_err(gyro_rig::RigError::input(format!("dict: {e}"))))?;
+        Self::make(
+            Source::Text {
+                text,
+                origin: "dict".into(),
+            },
+            sets,
+        )
     }
 
     /// Overrides a key as `--set KEY=VALUE` does and returns the scenario (so calls chain):
@@ -192,7 +229,11 @@ impl PyScenario {
     /// (`s.set({"sim.duration_s": 20, "sim.settle_s": 5})`). A bad key or value raises
     /// ScenarioError with the command line's message and leaves `s` unchanged.
     #[pyo3(signature = (key, value = None))]
-    fn set<'py>(mut slf: PyRefMut<'py, Self>, key: &Bound<'py, PyAny>, value: Option<&Bound<'py, PyAny>>) -> PyResult<PyRefMut<'py, Self>> {
+    fn set<'py>(
+        mut slf: PyRefMut<'py, Self>,
+        key: &Bound<'py, PyAny>,
+        value: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<PyRefMut<'py, Self>> {
         let mut sets = slf.sets.clone();
         match (key.cast::<PyDict>(), value) {
             (Ok(d), None) => {
@@ -200,8 +241,14 @@ impl PyScenario {
                     sets.push(format!("{}={}", k.extract::<String>()?, set_literal(&v)?));
                 }
             }
-            (Ok(_), Some(_)) => return Err(pyo3::exceptions::PyTypeError::new_err("set(dict) takes no second argument")),
-            (Err(_), Some(v)) => sets.push(format!("{}={}", key.extract::<String>()?, set_literal(v)?)),
+            (Ok(_), Some(_)) => {
+                return Err(pyo3::exceptions::PyTypeError::new_err(
+                    "set(dict) takes no second argument",
+                ));
+            }
+            (Err(_), Some(v)) => {
+                sets.push(format!("{}={}", key.extract::<String>()?, set_literal(v)?))
+            }
             (Err(_), None) => sets.push(key.extract::<String>()?),
         }
         let resolved = Self::resolve(&slf.source, &sets).map_err(to_py_err)?;
@@ -223,13 +270,15 @@ impl PyScenario {
 
     /// The resolved scenario as a dict of sections.
     fn to_dict(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
-        let value = toml::Value::try_from(&self.resolved).map_err(|e| to_py_err(gyro_rig::RigError::other(e.to_string())))?;
+        let value = toml::Value::try_from(&self.resolved)
+            .map_err(|e| to_py_err(gyro_rig::RigError::other(e.to_string())))?;
         toml_to_py(py, &value)
     }
 
     /// The value of one key of the resolved scenario (`"motion.heading_deg"`).
     fn get(&self, py: Python<'_>, key: &str) -> PyResult<Py<PyAny>> {
-        let mut value = toml::Value::try_from(&self.resolved).map_err(|e| to_py_err(gyro_rig::RigError::other(e.to_string())))?;
+        let mut value = toml::Value::try_from(&self.resolved)
+            .map_err(|e| to_py_err(gyro_rig::RigError::other(e.to_string())))?;
         for part in key.split('.') {
             value = match value {
                 toml::Value::Table(mut t) => t.remove(part),
@@ -265,7 +314,15 @@ impl PyScenario {
     }
 
     fn __repr__(&self) -> String {
-        let sets = if self.sets.is_empty() { String::new() } else { format!(", overrides {:?}", self.sets) };
-        format!("Scenario({:?} from {}{sets})", self.resolved.name, self.origin())
+        let sets = if self.sets.is_empty() {
+            String::new()
+        } else {
+            format!(", overrides {:?}", self.sets)
+        };
+        format!(
+            "Scenario({:?} from {}{sets})",
+            self.resolved.name,
+            self.origin()
+        )
     }
 }
