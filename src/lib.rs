@@ -15,7 +15,7 @@
 //!  motion/     the prescribed deck and vehicle trajectory over the Earth
 //!  config/     scenario (the TOML description of one experiment, validated) · spectrum ·
 //!              motion_file · harmonic
-//!  base/       units · error · interrupt · rng
+//!  base/       units · error · interrupt · monitor · rng
 //! ```
 //!
 //! `MjModel` is configured once in [`physics::plant::Plant::new`] and not changed afterwards
