@@ -2,7 +2,7 @@
 //! does not answer costs a bounded delay; sweeps keep finished work on SIGTERM and resume;
 //! `sweep merge` refuses missing points; an interrupted `rig compare` says so and exits 130;
 //! long-run plots draw nothing outside their axes; messages name what the user typed;
-//! quality flags, provenance and the overwrite guard.
+//! quality flags, provenance and the overwrite guard; a run monitor stops only its own run.
 
 mod common;
 use common::{out_dir, repo, scenario};
@@ -463,4 +463,40 @@ fn sweep_with_diverged_points_exits_3_and_says_which() {
     let j = read_json(&dir.join("sweep.json"));
     assert_eq!(j["rows"][0]["status"], "ok");
     assert!(j["rows"][1]["status"].as_str().unwrap().starts_with("diverged at"));
+}
+
+/// A run handed a monitor stops when asked (from another thread), at its next observation,
+/// and keeps what ran as on a signal: interrupted, the reason among the warnings, the summary
+/// and samples of the part that ran; a run beside it without the monitor goes on to its end.
+#[test]
+fn a_monitor_stops_its_run_only_and_keeps_the_partial_result() {
+    use gyro_rig::base::monitor::Monitor;
+    use std::sync::Arc;
+    let long = scenario("paper-positional-phase0", &["sim.duration_s=3000"]);
+    let short = scenario("paper-positional-phase0", &["sim.duration_s=40", "sim.settle_s=10"]);
+    let m = Arc::new(Monitor::new());
+    let dir = out_dir("robust-monitor");
+    let opts = RunOptions { out_dir: Some(dir.clone()), monitor: Some(m.clone()), ..Default::default() };
+    let (stopped, other) = std::thread::scope(|scope| {
+        let stopper = scope.spawn(|| {
+            // Until the run has simulated 5 s (the monitor's progress), then ask it to stop.
+            while m.progress() < 5 {
+                std::thread::sleep(Duration::from_millis(10));
+            }
+            m.stop("asked by the test");
+        });
+        let other = scope.spawn(|| experiment::run(&short, &RunOptions::default()).unwrap());
+        let stopped = experiment::run(&long, &opts).unwrap();
+        stopper.join().unwrap();
+        (stopped, other.join().unwrap())
+    });
+    let s = &stopped.summary;
+    println!("stopped at {} s; warnings {:?}", s.sim_time_s, s.warnings);
+    assert!(s.interrupted && !s.diverged);
+    assert!(s.sim_time_s >= 5.0 && s.sim_time_s < 3000.0, "{}", s.sim_time_s);
+    assert!(s.warnings.iter().any(|w| w.contains("asked by the test")), "{:?}", s.warnings);
+    // One sample at t = 0 and one per 1/50 s up to where it stopped.
+    assert_eq!(stopped.samples.t_s.len() as f64, (s.sim_time_s * 50.0).round() + 1.0);
+    assert_eq!(read_json(&dir.join("paper-positional-phase0.json"))["interrupted"], Value::Bool(true));
+    assert!(!other.summary.interrupted && other.summary.sim_time_s == 40.0);
 }

@@ -85,12 +85,24 @@ def test_recording_and_files_as_the_cli(tmp_path):
     g.run(other, out=tmp_path, force=True)
 
 
-def test_a_python_law_runs_through_the_same_pipeline():
-    """The built-in positional law written in Python gives the built-in law's summary bit for
-    bit — with the digital layer's sample-and-hold, the sensor's bias, noise and resolution
-    and a torque limit on, so every stage between reading and torque is the pipeline's."""
-    s = short("positional", "correction.sample_hz=50", "sensor.bias_deg=0.01", "sensor.noise_deg_rms=0.02",
-              "sensor.resolution_deg=0.001", "correction.max_torque_n_m=2e-4")
+SAME_PIPELINE = {
+    # The digital layer's sample-and-hold, the sensor's bias, noise and resolution, a torque limit.
+    "digital layer": ("positional", {"correction.sample_hz": 50, "sensor.bias_deg": 0.01, "sensor.noise_deg_rms": 0.02,
+                                     "sensor.resolution_deg": 0.001, "correction.max_torque_n_m": 2e-4}),
+    # A coordinated turn of a moving vehicle on the rotating Earth at 40° N.
+    "turn": ("turn-coordinated-positional", {"vehicle.profile": [{"t_s": 5.0, "turn_rate_deg_s": 3.0}],
+                                             "vehicle.latitude_deg": 40, "vehicle.earth_rotation": True}),
+    # An irregular sea read by the pendulum.
+    "sea, pendulum": ("sea-state-moderate", {"sensor.kind": "pendulum"}),
+}
+
+
+@pytest.mark.parametrize("case", list(SAME_PIPELINE))
+def test_a_python_law_runs_through_the_same_pipeline(case):
+    """The built-in positional law written in Python gives the built-in law's summary and
+    samples bit for bit, so every stage between reading and torque is the pipeline's."""
+    name, sets = SAME_PIPELINE[case]
+    s = g.Scenario.builtin(name).set({"sim.duration_s": 20, "sim.settle_s": 5, **sets})
     builtin = g.run(s)
     mine = g.run(s, law=Positional(s.get("correction.epsilon_per_s")))
     assert without_wall_time(mine.summary) == without_wall_time(builtin.summary)
@@ -178,6 +190,17 @@ def test_ctrl_c_stops_promptly_and_keeps_the_partial_run(tmp_path, law):
     assert elapsed < 3.0, elapsed
     assert json.loads((tmp_path / "paper-positional-phase0.json").read_text())["interrupted"]
     assert len(e.value.run.samples["t_s"]) == round(partial["sim_time_s"] * 50) + 1
+
+
+def test_ctrl_c_in_a_sweep_keeps_the_finished_points():
+    s = g.Scenario.builtin("positional").set("sim.duration_s", 3000)
+    timer = threading.Timer(1.0, lambda: os.kill(os.getpid(), signal.SIGINT))
+    timer.start()
+    with pytest.raises(g.Interrupted) as e:
+        g.sweep(s, {"motion.roll_phase_deg": [0, 90, 180]}, jobs=1)
+    sw = e.value.result
+    assert sw.partial
+    assert sw.columns["status"][0].startswith("interrupted at") and len(sw.columns["index"]) == 1
 
 
 def test_two_runs_in_two_threads_overlap():
