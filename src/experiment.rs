@@ -440,7 +440,7 @@ pub fn advance(rig: &mut Rig, progress: bool) -> Result<(), RigError> {
             b.set_position(rig.steps / bar_every);
         }
         if let Some(m) = &rig.monitor
-            && rig.steps % bar_every == 0
+            && rig.steps.is_multiple_of(bar_every)
         {
             m.set_progress(rig.steps / bar_every);
         }

@@ -187,7 +187,7 @@ impl PyLaw {
             match self
                 .obj
                 .call_method0(py, method)
-                .and_then(|r| r.extract::<Option<f64>>(py).map_err(PyErr::from))
+                .and_then(|r| r.extract::<Option<f64>>(py))
             {
                 Ok(v) => v,
                 Err(e) => {

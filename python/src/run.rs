@@ -89,6 +89,7 @@ fn samples_dict<'py>(py: Python<'py>, s: &Samples) -> PyResult<Bound<'py, PyDict
 /// exception that stopped a Python law, or None).
 #[pyfunction]
 #[pyo3(signature = (scenario, record, out, plots, force, law, monitor))]
+#[allow(clippy::too_many_arguments)] // the keywords of gyro_rig.run(), one to one
 pub fn run<'py>(
     py: Python<'py>,
     scenario: &PyScenario,
