@@ -14,7 +14,7 @@
 //! (`--force` replaces the results of a different run of the same name in `out/`, as
 //! `rig run --force`.)
 //!
-//! It runs through the rig's pipeline (`experiment::run_with_law`): the scenario's digital
+//! It runs through the rig's pipeline (`experiment::run` with `RunOptions::with_law`): the scenario's digital
 //! layer (sample rate, sensor errors, torque limit), the recording, the plots and the summary,
 //! written to `out/`.
 
@@ -79,7 +79,6 @@ fn main() -> ExitCode {
     let path = args.first().map(PathBuf::from).unwrap_or(default);
     let sets: Vec<String> = args.iter().skip(1).cloned().collect();
     let result = Scenario::load(&path, &sets).and_then(|scenario| {
-        let opts = RunOptions { out_dir: Some("out".into()), record: true, live: None, progress: true, plots: true };
         let law = RelayLaw::typical();
         println!(
             "relay erection: {:.2}°/min outside ±{:.2}°, cut out above {:.1}°/s of deck rate",
@@ -87,8 +86,9 @@ fn main() -> ExitCode {
             law.dead_band_rad.to_degrees(),
             law.cutout_rate_rad_s.to_degrees()
         );
-        let how = experiment::Invocation { origin: Some(path.display().to_string()), overrides: sets.clone(), overwrite: force };
-        experiment::run_as_with_law(&scenario, &opts, &how, Some(Box::new(law)))
+        let invocation = experiment::Invocation { origin: Some(path.display().to_string()), overrides: sets.clone(), overwrite: force };
+        let opts = RunOptions { out_dir: Some("out".into()), record: true, progress: true, plots: true, invocation, ..RunOptions::default() };
+        experiment::run(&scenario, &opts.with_law(move || law.clone()))
     });
     match result {
         Ok(run) => {

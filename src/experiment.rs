@@ -28,10 +28,16 @@ use crate::theory::analytic::{self, Instrument, LoopModel, Rolling};
 use crate::theory::turn::TurnPlan;
 use nalgebra::Rotation3;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 use std::time::Instant;
 
-/// How to run (not what to simulate: that is the scenario).
-#[derive(Debug, Clone, Default)]
+/// A correction law of the caller's: made afresh for each run (a law keeps state), so one
+/// [`RunOptions`] can run many times, on sweep workers too.
+pub type LawFactory = Arc<dyn Fn() -> Box<dyn CorrectionLaw> + Send + Sync>;
+
+/// How to run (not what to simulate: that is the scenario). `RunOptions::default()`: nothing
+/// written, the rig's engine, the built-in law of `correction.mode`, no provenance.
+#[derive(Clone, Default)]
 pub struct RunOptions {
     /// Output directory for the recording and the summary; `None` writes nothing.
     pub out_dir: Option<PathBuf>,
@@ -43,6 +49,39 @@ pub struct RunOptions {
     pub progress: bool,
     /// Write `<name>-azimuth` and `<name>-tilt` PNG/SVG plots into `out_dir`.
     pub plots: bool,
+    /// The engine configuration (default [`Engine::LEAN`], the rig's; `rig bench` times
+    /// [`Engine::REFERENCE`] against it).
+    pub engine: Engine,
+    /// A correction law of the caller's (`None`: the built-in law of `correction.mode`). It runs
+    /// through the same pipeline: the digital layer, the recording, the estimates and the
+    /// summary, whose `mode` is then the law's name; the closed forms stay those of
+    /// `correction.mode`. [`RunOptions::with_law`] sets it.
+    pub law: Option<LawFactory>,
+    /// How the run was asked for: the summary's provenance, and whether it may replace a
+    /// different run's results (`invocation.overwrite`).
+    pub invocation: Invocation,
+}
+
+impl RunOptions {
+    /// These options with a correction law of the caller's, `make()` giving a fresh one per run.
+    pub fn with_law<L: CorrectionLaw + 'static>(self, make: impl Fn() -> L + Send + Sync + 'static) -> RunOptions {
+        RunOptions { law: Some(Arc::new(move || Box::new(make()) as Box<dyn CorrectionLaw>)), ..self }
+    }
+}
+
+impl std::fmt::Debug for RunOptions {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("RunOptions")
+            .field("out_dir", &self.out_dir)
+            .field("record", &self.record)
+            .field("live", &self.live)
+            .field("progress", &self.progress)
+            .field("plots", &self.plots)
+            .field("engine", &self.engine)
+            .field("law", &self.law.as_ref().map(|_| "caller's law"))
+            .field("invocation", &self.invocation)
+            .finish()
+    }
 }
 
 /// Observed time series at the observation rate.
@@ -231,58 +270,19 @@ pub struct Invocation {
     pub overwrite: bool,
 }
 
-/// Runs one scenario with its built-in correction law (`correction.mode`): the pipeline of stages.
+/// Runs one scenario: the pipeline of stages. The one entry point for a run: what to run is
+/// the scenario; how (outputs, engine, a law of the caller's, provenance) is in `opts`.
 pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError> {
-    run_as(scenario, opts, &Invocation::default())
-}
-
-/// [`run`] on a chosen engine configuration (`rig bench` times the reference against the
-/// rig's own).
-pub fn run_with_engine(scenario: &Scenario, opts: &RunOptions, engine: Engine) -> Result<RunOutput, RigError> {
-    run_full(scenario, opts, engine, &Invocation::default(), None)
-}
-
-/// [`run`], recording how it was asked for in the summary's provenance.
-pub fn run_as(scenario: &Scenario, opts: &RunOptions, how: &Invocation) -> Result<RunOutput, RigError> {
-    run_full(scenario, opts, Engine::LEAN, how, None)
-}
-
-/// Runs one scenario with a correction law of the caller's (`None`: the built-in law of
-/// `correction.mode`), through the same pipeline: the digital layer, the recording, the
-/// estimates and the summary (whose `mode` is then the law's name; the closed forms stay those
-/// of `correction.mode`).
-pub fn run_with_law(scenario: &Scenario, opts: &RunOptions, law: Option<Box<dyn CorrectionLaw>>) -> Result<RunOutput, RigError> {
-    run_full(scenario, opts, Engine::LEAN, &Invocation::default(), law)
-}
-
-/// [`run_with_law`], recording how it was asked for (and whether it may replace a different
-/// run's results, `how.overwrite`) as [`run_as`] does.
-pub fn run_as_with_law(
-    scenario: &Scenario,
-    opts: &RunOptions,
-    how: &Invocation,
-    law: Option<Box<dyn CorrectionLaw>>,
-) -> Result<RunOutput, RigError> {
-    run_full(scenario, opts, Engine::LEAN, how, law)
-}
-
-fn run_full(
-    scenario: &Scenario,
-    opts: &RunOptions,
-    engine: Engine,
-    how: &Invocation,
-    law: Option<Box<dyn CorrectionLaw>>,
-) -> Result<RunOutput, RigError> {
     let wall = Instant::now();
     if let Some(dir) = &opts.out_dir {
-        check_overwrite(dir, scenario, how.overwrite)?;
+        check_overwrite(dir, scenario, opts.invocation.overwrite)?;
     }
-    let mut rig = set_up_with_law(scenario, opts, engine, law)?;
+    let mut rig = set_up(scenario, opts)?;
     advance(&mut rig, opts.progress)?;
     let est = estimate(&rig);
     let mut summary = summarise(&rig, est.as_ref());
-    summary.provenance.origin = how.origin.clone();
-    summary.provenance.overrides = how.overrides.clone();
+    summary.provenance.origin = opts.invocation.origin.clone();
+    summary.provenance.overrides = opts.invocation.overrides.clone();
     write(rig, summary, opts, wall)
 }
 
@@ -294,7 +294,7 @@ pub fn scenario_hash(s: &Scenario) -> (String, String) {
 }
 
 /// Provenance of a run of `s`: versions, source revision, the resolved scenario and its hash
-/// (origin and overrides are filled in by [`run_as`]).
+/// (origin and overrides are filled in by [`run`]).
 pub fn provenance(s: &Scenario) -> crate::output::report::Provenance {
     let (_, hash) = scenario_hash(s);
     // SAFETY: mj_versionString returns a pointer to a static NUL-terminated string.
@@ -331,26 +331,20 @@ fn check_overwrite(dir: &Path, s: &Scenario, overwrite: bool) -> Result<(), RigE
     )))
 }
 
-/// Stage 1, set up: the deck trajectory, the plant on it at t = 0, sensor, controller, the
-/// closed forms, the first observation and the recording's static context.
-pub fn set_up<'a>(scenario: &'a Scenario, opts: &RunOptions, engine: Engine) -> Result<Rig<'a>, RigError> {
-    set_up_with_law(scenario, opts, engine, None)
-}
-
-/// [`set_up`] with a caller's correction law (`None`: the built-in one).
-pub fn set_up_with_law<'a>(
-    scenario: &'a Scenario,
-    opts: &RunOptions,
-    engine: Engine,
-    law: Option<Box<dyn CorrectionLaw>>,
-) -> Result<Rig<'a>, RigError> {
+/// Stage 1, set up: the deck trajectory, the plant on it at t = 0 (on `opts.engine`), sensor,
+/// controller (with `opts.law`, or the built-in law), the closed forms, the first observation
+/// and the recording's static context.
+pub fn set_up<'a>(scenario: &'a Scenario, opts: &RunOptions) -> Result<Rig<'a>, RigError> {
     messages::take(); // a fresh list: nothing left over from an earlier run on this thread
     let motion = DeckMotion::from_scenario(scenario);
-    let mut plant = Plant::with_engine(scenario, engine)?;
+    let mut plant = Plant::with_engine(scenario, opts.engine)?;
     let sensor = Sensor::new(scenario.sensor.kind, &plant);
     let h = plant.gyro.h_n_m_s;
     let plant_rotor_speed = plant.gyro.rotor_speed_rad_s;
-    let law = law.unwrap_or_else(|| Box::new(LinearLaw::new(&scenario.correction, h)));
+    let law = match &opts.law {
+        Some(make) => make(),
+        None => Box::new(LinearLaw::new(&scenario.correction, h)),
+    };
     let mut controller = DigitalController::new(law, scenario, h);
     let analytic = closed_forms(scenario, &plant);
 

@@ -480,13 +480,21 @@ fn run_cmd(
     };
     let (s, origin) = load(mode, scenario, &sets).and_then(with_record_hz)?;
     interrupt::install()?;
-    let opts = RunOptions { out_dir: Some(out.clone()), record: !no_record, live, progress: !json, plots: !no_plots };
-    let how = experiment::Invocation {
+    let invocation = experiment::Invocation {
         origin: Some(origin.clone()),
         overrides: sets.iter().cloned().chain(record_hz.map(|hz| format!("--record-hz {hz}"))).collect(),
         overwrite: force,
     };
-    let run = experiment::run_as(&s, &opts, &how).map_err(|e| scenario::with_origin(&origin, e))?;
+    let opts = RunOptions {
+        out_dir: Some(out.clone()),
+        record: !no_record,
+        live,
+        progress: !json,
+        plots: !no_plots,
+        invocation,
+        ..RunOptions::default()
+    };
+    let run = experiment::run(&s, &opts).map_err(|e| scenario::with_origin(&origin, e))?;
     Ok(finish_run(&run.summary, json, !no_plots, &out, &s.name))
 }
 

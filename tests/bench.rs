@@ -110,7 +110,7 @@ fn engine_switches_leave_the_summary_unchanged() {
     use gyro_rig::physics::plant::Engine;
     let s = scenario("paper-positional-phase90", &["sim.duration_s=45", "sim.settle_s=10"]);
     let summary = |engine: Engine| {
-        let out = experiment::run_with_engine(&s, &RunOptions::default(), engine).expect("run");
+        let out = experiment::run(&s, &RunOptions { engine, ..RunOptions::default() }).expect("run");
         let mut j = serde_json::to_value(&out.summary).unwrap();
         j["wall_time_s"] = Value::Null;
         j

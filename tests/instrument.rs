@@ -55,7 +55,7 @@ fn relay_example_erects_and_cuts_out() {
     let s = scenario("relay-erection", &with(&STILL, &["sim.duration_s=60", "sim.settle_s=50"]));
     let out_dir = common::out_dir("relay");
     let opts = RunOptions { out_dir: Some(out_dir.clone()), record: true, ..RunOptions::default() };
-    let run = experiment::run_with_law(&s, &opts, Some(Box::new(relay::RelayLaw::typical()))).unwrap();
+    let run = experiment::run(&s, &opts.with_law(relay::RelayLaw::typical)).unwrap();
     assert_eq!(run.summary.mode, "relay");
     assert!(out_dir.join("relay-erection.rrd").is_file() && out_dir.join("relay-erection.json").is_file());
     let beta = |r: &experiment::RunOutput, t: f64| {
@@ -76,8 +76,8 @@ fn relay_example_erects_and_cuts_out() {
     // Roll in quadrature: the deck turns at a constant θ_m·σ = 0.05 rad/s = 2.9°/s.
     let rolling = scenario("relay-erection", &["motion.roll_phase_deg=90".into(), "sim.duration_s=60".into(), "sim.settle_s=30".into()]);
     let cut = relay::RelayLaw { cutout_rate_rad_s: rad(2.0), ..relay::RelayLaw::typical() };
-    let r_cut = experiment::run_with_law(&rolling, &RunOptions::default(), Some(Box::new(cut))).unwrap();
-    let r_on = experiment::run_with_law(&rolling, &RunOptions::default(), Some(Box::new(relay::RelayLaw::typical()))).unwrap();
+    let r_cut = experiment::run(&rolling, &RunOptions::default().with_law(move || cut.clone())).unwrap();
+    let r_on = experiment::run(&rolling, &RunOptions::default().with_law(relay::RelayLaw::typical)).unwrap();
     let (b_cut, b_on) = (beta(&r_cut, 59.9), beta(&r_on, 59.9));
     println!("relay on rolling deck: cut out {b_cut:.4}°, erecting {b_on:.4}°");
     // Cut out, H stays at 1° but for the free gyro's rectification (≈ 5e-6 rad/s · 60 s = 0.02°).

@@ -194,9 +194,9 @@ pub fn rig_loop(s: &Scenario, record: bool) -> Result<Timing, RigError> {
 /// asked, into a temporary directory removed afterwards).
 pub fn timed_run(s: &Scenario, record: bool, engine: Engine) -> Result<(Timing, crate::output::report::Summary), RigError> {
     let dir = if record { Some(temp_out_dir("rec")?) } else { None };
-    let opts = RunOptions { out_dir: dir.clone(), record, live: None, progress: false, plots: false };
+    let opts = RunOptions { out_dir: dir.clone(), record, engine, ..RunOptions::default() };
     let clock = Clock::start();
-    let out = experiment::run_with_engine(s, &opts, engine);
+    let out = experiment::run(s, &opts);
     let (wall_s, cpu_s) = clock.stop();
     if let Some(d) = &dir {
         let _ = std::fs::remove_dir_all(d);

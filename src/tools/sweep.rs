@@ -348,15 +348,15 @@ fn run_point(spec: &SweepSpec, index: usize, record_dir: Option<&Path>) -> Row {
     row.tilt_closed_form_deg = cf.tilt_amplitude_deg;
     row.drift_simplified_deg_per_h = ode.drift_deg_per_h;
     row.tilt_simplified_deg = ode.tilt_amplitude_deg;
-    let opts = RunOptions { out_dir: record_dir.map(Path::to_path_buf), record: record_dir.is_some(), ..RunOptions::default() };
     // The sweep itself refuses to replace a different sweep's results, so a point may replace
     // its own files in points/.
-    let how = experiment::Invocation {
+    let invocation = experiment::Invocation {
         origin: Some(spec.origin.clone()),
         overrides: spec.base_sets.iter().cloned().chain(spec.params.iter().zip(&values).map(|(p, v)| format!("{}={v}", p.key))).collect(),
         overwrite: true,
     };
-    match experiment::run_as(&sc, &opts, &how) {
+    let opts = RunOptions { out_dir: record_dir.map(Path::to_path_buf), record: record_dir.is_some(), invocation, ..RunOptions::default() };
+    match experiment::run(&sc, &opts) {
         Ok(out) => {
             let s = out.summary;
             row.drift_multibody_deg_per_h = s.drift_deg_per_h;
