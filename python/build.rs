@@ -15,7 +15,8 @@
 use std::path::{Path, PathBuf};
 
 fn main() {
-    let here = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    // At run time, not `env!`: the folder this script was compiled in may have moved since.
+    let here = PathBuf::from(std::env::var_os("CARGO_MANIFEST_DIR").expect("cargo sets CARGO_MANIFEST_DIR"));
     let root = here
         .parent()
         .expect("python/ is inside the checkout")

@@ -156,6 +156,21 @@ impl PyLaw {
         })
     }
 
+    /// Another handle on the same Python object, error slot and monitor (what a run's law
+    /// factory hands out).
+    pub fn clone_ref(&self, py: Python<'_>) -> PyLaw {
+        PyLaw {
+            torques: self.torques.clone_ref(py),
+            obj: self.obj.clone_ref(py),
+            name: self.name.clone(),
+            align: self.align,
+            integral: self.integral,
+            velocity: self.velocity,
+            error: self.error.clone(),
+            monitor: self.monitor.clone(),
+        }
+    }
+
     fn failed(&self) -> bool {
         self.error.lock().map(|e| e.is_some()).unwrap_or(true)
     }

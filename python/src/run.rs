@@ -84,7 +84,7 @@ fn samples_dict<'py>(py: Python<'py>, s: &Samples) -> PyResult<Bound<'py, PyDict
     Ok(d)
 }
 
-/// One run, as `rig run` makes it (`experiment::run_as_with_law`). Returns a dict: `summary`
+/// One run, as `rig run` makes it (`experiment::run`). Returns a dict: `summary`
 /// (the JSON text `rig run --json` prints), `samples` ([`samples_dict`]) and `law_error` (the
 /// exception that stopped a Python law, or None).
 #[pyfunction]
@@ -100,27 +100,30 @@ pub fn run<'py>(
     law: Option<&Bound<'py, PyAny>>,
     monitor: &PyMonitor,
 ) -> PyResult<Bound<'py, PyDict>> {
+    let origin = scenario.origin();
     let opts = RunOptions {
         out_dir: out,
         record,
-        live: None,
-        progress: false,
         plots,
+        invocation: Invocation {
+            origin: Some(origin.clone()),
+            overrides: scenario.sets.clone(),
+            overwrite: force,
+        },
         monitor: Some(monitor.0.clone()),
-    };
-    let origin = scenario.origin();
-    let how = Invocation {
-        origin: Some(origin.clone()),
-        overrides: scenario.sets.clone(),
-        overwrite: force,
+        ..RunOptions::default()
     };
     let s = &scenario.resolved;
     let (result, law_error) = match law {
-        None => (py.detach(|| experiment::run_as(s, &opts, &how)), None),
+        None => (py.detach(|| experiment::run(s, &opts)), None),
         Some(obj) => {
+            // The GIL stays held: the law needs the interpreter at every control instant.
             let law = PyLaw::new(obj, monitor.0.clone())?;
             let error = law.error.clone();
-            let r = experiment::run_as_with_law(s, &opts, &how, Some(Box::new(law)));
+            let r = experiment::run(
+                s,
+                &opts.with_law(move || Python::attach(|py| law.clone_ref(py))),
+            );
             let e = error.lock().ok().and_then(|mut e| e.take());
             (r, e)
         }
