@@ -16,18 +16,22 @@ use crate::motion::{DeckMotion, DeckState, N_DECK, YAW};
 use crate::output::files::write_atomic;
 use crate::output::progress::progress_bar;
 use crate::output::record::{Context, Live, Recorder};
-use crate::output::report::{AnalyticSummary, ModelSummary, Summary, TurnAnalytic, TurnSummary};
+use crate::output::provenance::{check_overwrite, provenance};
+use crate::output::report::{AnalyticSummary, ModelSummary, Summary, TurnSummary};
+use crate::output::run_plots::write_plots;
+pub use crate::physics::observe::Samples;
+use crate::theory::closed_forms::{closed_forms, turn_closed_form};
 use crate::physics::controller::DigitalController;
 use crate::physics::spin_drive::InductionMotor;
 use crate::physics::correction::{CorrectionLaw, LinearLaw};
 use crate::physics::messages;
 use crate::physics::observe::{Observation, Observer};
-use crate::physics::plant::{Engine, GyroParams, Plant};
+use crate::physics::plant::{Engine, Plant};
 use crate::physics::sensor::{MidStepHold, Sensor};
-use crate::theory::analytic::{self, Instrument, LoopModel, Rolling};
+use crate::theory::analytic;
 use crate::theory::turn::TurnPlan;
 use nalgebra::Rotation3;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::Instant;
 
@@ -84,129 +88,11 @@ impl std::fmt::Debug for RunOptions {
     }
 }
 
-/// Observed time series at the observation rate.
-#[derive(Debug, Clone, Default)]
-pub struct Samples {
-    pub t_s: Vec<f64>,
-    pub alpha_rad: Vec<f64>,
-    pub beta_rad: Vec<f64>,
-    pub obs: Vec<Observation>,
-}
-
-impl Samples {
-    fn push(&mut self, o: &Observation) {
-        self.t_s.push(o.t_s);
-        self.alpha_rad.push(o.alpha_rad);
-        self.beta_rad.push(o.beta_rad);
-        self.obs.push(*o);
-    }
-}
-
 /// Result of a run.
 #[derive(Debug, Clone)]
 pub struct RunOutput {
     pub summary: Summary,
     pub samples: Samples,
-}
-
-/// The instrument's parameters the closed forms of the multibody effects need.
-pub fn instrument(g: &GyroParams) -> Instrument {
-    Instrument {
-        h_n_m_s: g.h_n_m_s,
-        housing_spin_inertia_kg_m2: g.housing_spin_inertia_kg_m2,
-        rotor_spin_inertia_kg_m2: g.rotor_spin_inertia_kg_m2,
-        spin_servo_kv_n_m_s_rad: g.spin_servo_kv_n_m_s_rad,
-        pendulum_mass_kg: g.pendulum_mass_kg,
-        pendulum_length_m: g.pendulum_length_m,
-        inner_damping_n_m_s_rad: g.inner_damping_n_m_s_rad,
-    }
-}
-
-/// The closed-form values for a scenario on the simulated instrument `g`: the paper's model
-/// (ideal sensor; with the pendulum's lag as a second figure), and the multibody effects
-/// (rectification and what the loop makes of it over the planned estimation window, the
-/// gimbal error).
-pub fn analytic_summary(s: &Scenario, g: &GyroParams) -> AnalyticSummary {
-    let loop_model = LoopModel::from_scenario(s);
-    let rolling = Rolling::from_scenario(s);
-    // Several harmonics: the bilinear terms (drift, rectification, small-angle mean gimbal
-    // error) sum over the components; the forced response's start values and the exact gimbal
-    // error belong to one harmonic (and are left out, or NaN, for several).
-    let parts = Rolling::components(s);
-    let single = parts.len() == 1;
-    let pendulum = (g.pendulum_freq_rad_s, g.pendulum_damping_ratio);
-    let b: f64 = parts.iter().map(|r| analytic::rectification_tilt_rate_rad_s(&instrument(g), r)).sum();
-    let motion = DeckMotion::from_scenario(s);
-    let window = drift::window(s.sim.settle_s, s.sim.duration_s, motion.period_s());
-    let v_north = motion.north_speed_m_s(s.sim.duration_s);
-    // Started level with the integrator aligned, the loop's free transient starts at the
-    // initial tilt less the forced response's start values; V̂ at the end adds the forced part.
-    let (beta_f0, x_f0) = if single { analytic::forced_response_at(&loop_model, &rolling, 0.0) } else { (0.0, 0.0) };
-    let start = (rad(s.gyro.initial_tilt_deg) - beta_f0, -x_f0);
-    let bias = analytic::bias_response(&loop_model, b, start, v_north, window, s.correction.mode);
-    let (_, x_f1) = if single { analytic::forced_response_at(&loop_model, &rolling, s.sim.duration_s) } else { (0.0, 0.0) };
-    let v_forced = crate::theory::gains::velocity_from_integral_m_s(loop_model.kappa_per_s2, x_f1);
-    let corrected = loop_model.eps_per_s > 0.0 || loop_model.kappa_per_s2 > 0.0;
-    let (ge_mean, ge_amp) = if single { analytic::gimbal_error_exact_rad(&rolling) } else { (f64::NAN, f64::NAN) };
-    let (ge_mean_s, ge_amp_s) = if single {
-        analytic::gimbal_error_small_angle_rad(&rolling)
-    } else {
-        (parts.iter().map(|r| analytic::gimbal_error_small_angle_rad(r).0).sum(), f64::NAN)
-    };
-    AnalyticSummary {
-        drift_deg_per_h: deg_per_h(analytic::scenario_drift_rad_s(s, &loop_model)),
-        earth_rate_drift_deg_per_h: deg_per_h(analytic::scenario_earth_rate_rad_s(s)),
-        tilt_amplitude_deg: deg(analytic::superposed_tilt_amplitude_rad(&loop_model, &parts)),
-        drift_with_sensor_lag_deg_per_h: (s.sensor.kind == SensorKind::Pendulum)
-            .then(|| deg_per_h(analytic::scenario_drift_rad_s(s, &loop_model.with_sensor(s.sensor.kind, pendulum)))),
-        tilt_amplitude_with_sensor_lag_deg: (s.sensor.kind == SensorKind::Pendulum)
-            .then(|| deg(analytic::tilt_amplitude_rad(&loop_model.with_sensor(s.sensor.kind, pendulum), &rolling))),
-        tilt_rate_deg_per_h: deg_per_h(b),
-        tilt_mean_deg: corrected.then(|| deg(bias.tilt_mean_rad + analytic::scenario_steady_tilt_rad(s))),
-        velocity_estimate_m_s: bias.velocity_estimate_m_s.map(|v| v + v_forced),
-        velocity_limit_m_s: bias.velocity_limit_m_s,
-        velocity_time_constant_s: s
-            .correction
-            .mode
-            .has_integrator()
-            .then(|| analytic::integral_time_constant_s(&loop_model))
-            .flatten(),
-        schuler_tilt_amplitude_deg: bias.schuler_tilt_amplitude_rad.map(deg),
-        gimbal_error_mean_deg: deg(ge_mean),
-        gimbal_error_amplitude_deg: deg(ge_amp),
-        gimbal_error_small_angle_mean_deg: deg(ge_mean_s),
-        gimbal_error_small_angle_amplitude_deg: deg(ge_amp_s),
-        rotor_offset_drift_deg_per_h: None,
-        outer_friction_dead_band_deg: None,
-        inner_friction_tilt_rate_deg_per_h: None,
-        housing_offset_tilt_rate_deg_per_h: None,
-    }
-}
-
-/// The closed forms of a run: [`analytic_summary`] with the loaded model's pendulum, plus a
-/// pendulous rotor's −m·g·l/H (which needs the model's rotor mass) when the scenario has one.
-fn closed_forms(scenario: &Scenario, plant: &Plant) -> AnalyticSummary {
-    let mut a = analytic_summary(scenario, &plant.gyro);
-    let (gy, h) = (&scenario.gyro, plant.gyro.h_n_m_s);
-    let mass = |body: usize| plant.model().body_mass()[body];
-    let rolling = Rolling::from_scenario(scenario);
-    if gy.rotor_offset_along_spin_m != 0.0 {
-        let drift = deg_per_h(analytic::rotor_offset_drift_rad_s(mass(plant.ids.rotor_body), gy.rotor_offset_along_spin_m, h));
-        a.drift_deg_per_h += drift;
-        a.rotor_offset_drift_deg_per_h = Some(drift);
-    }
-    let (eps, _) = scenario.correction.specific_gains();
-    if gy.outer_friction_n_m > 0.0 && eps > 0.0 {
-        a.outer_friction_dead_band_deg = Some(deg(analytic::outer_friction_dead_band_rad(gy.outer_friction_n_m, eps, h)));
-    }
-    if gy.inner_friction_n_m > 0.0 {
-        a.inner_friction_tilt_rate_deg_per_h = Some(deg_per_h(analytic::inner_friction_tilt_rate_rad_s(gy.inner_friction_n_m, h, &rolling)));
-    }
-    if gy.housing_offset_along_normal_m != 0.0 {
-        let rate = analytic::housing_offset_tilt_rate_rad_s(mass(plant.ids.housing_body), gy.housing_offset_along_normal_m, h, &rolling);
-        a.housing_offset_tilt_rate_deg_per_h = Some(deg_per_h(rate));
-    }
-    a
 }
 
 /// Mean and half peak-to-peak of the observed gimbal error over the estimation window (rad).
@@ -286,51 +172,6 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError
     write(rig, summary, opts, wall)
 }
 
-/// The resolved scenario's TOML and its hash (what tells two runs apart).
-pub fn scenario_hash(s: &Scenario) -> (String, String) {
-    let text = toml::to_string(s).expect("a scenario serialises");
-    let hash = format!("{:016x}", crate::output::report::fnv1a64(text.as_bytes()));
-    (text, hash)
-}
-
-/// Provenance of a run of `s`: versions, source revision, the resolved scenario and its hash
-/// (origin and overrides are filled in by [`run`]).
-pub fn provenance(s: &Scenario) -> crate::output::report::Provenance {
-    let (_, hash) = scenario_hash(s);
-    // SAFETY: mj_versionString returns a pointer to a static NUL-terminated string.
-    let mujoco = unsafe { std::ffi::CStr::from_ptr(mujoco_rs::mujoco_c::mj_versionString()) };
-    crate::output::report::Provenance {
-        rig_version: env!("CARGO_PKG_VERSION").into(),
-        mujoco_version: mujoco.to_string_lossy().into_owned(),
-        source_revision: option_env!("RIG_SOURCE_REVISION").map(String::from),
-        origin: None,
-        overrides: Vec::new(),
-        scenario_hash: hash,
-        scenario: serde_json::to_value(s).expect("a scenario serialises"),
-    }
-}
-
-/// No run silently replaces the results of a different run: when `<dir>/<name>.json` holds a
-/// summary whose scenario hash differs from this run's, refuse (bad input, nothing written)
-/// unless `overwrite`. A summary without a hash (older rig) is replaced.
-fn check_overwrite(dir: &Path, s: &Scenario, overwrite: bool) -> Result<(), RigError> {
-    let path = dir.join(format!("{}.json", s.name));
-    let Ok(text) = std::fs::read_to_string(&path) else { return Ok(()) };
-    let old: serde_json::Value = serde_json::from_str(&text).unwrap_or_default();
-    let Some(old_hash) = old.pointer("/provenance/scenario_hash").and_then(|v| v.as_str()) else { return Ok(()) };
-    let (_, hash) = scenario_hash(s);
-    if overwrite || old_hash == hash {
-        return Ok(());
-    }
-    let old_sets = old.pointer("/provenance/overrides").map(|v| v.to_string()).unwrap_or_else(|| "[]".into());
-    Err(RigError::input(format!(
-        "{} holds the results of a different run of {} (scenario hash {old_hash}, overrides {old_sets}; this run: {hash}): \
-         not replaced. Use another --out, --set name=NEW, or --force to replace it",
-        path.display(),
-        s.name
-    )))
-}
-
 /// Stage 1, set up: the deck trajectory, the plant on it at t = 0 (on `opts.engine`), sensor,
 /// controller (with `opts.law`, or the built-in law), the closed forms, the first observation
 /// and the recording's static context.
@@ -346,7 +187,7 @@ pub fn set_up<'a>(scenario: &'a Scenario, opts: &RunOptions) -> Result<Rig<'a>, 
         None => Box::new(LinearLaw::new(&scenario.correction, h)),
     };
     let mut controller = DigitalController::new(law, scenario, h);
-    let analytic = closed_forms(scenario, &plant);
+    let analytic = closed_forms(scenario, &plant.instrument());
 
     let dt = plant.timestep_s;
     let n_steps = (scenario.sim.duration_s / dt).round() as u64;
@@ -371,7 +212,7 @@ pub fn set_up<'a>(scenario: &'a Scenario, opts: &RunOptions) -> Result<Rig<'a>, 
     let mut observer = Observer::new();
     let (deck0, gravity0) = motion.joints_and_gravity(0.0);
     let first = observe(&mut observer, &mut plant, &motion, &r_level, (&deck0, &gravity0), &sensor, &controller);
-    let turn_drift = turn_closed_form(scenario, &plant.gyro).map(|(p, a)| (p.span_s.0, p.span_s.1, a.drift_deg_per_h / deg_per_h(1.0)));
+    let turn_drift = turn_closed_form(scenario, &plant.instrument()).map(|(p, a)| (p.span_s.0, p.span_s.1, a.drift_deg_per_h / deg_per_h(1.0)));
     let ctx = Context { alpha0_rad: first.alpha_rad, analytic_drift_rad_s: analytic.drift_deg_per_h / deg_per_h(1.0), turn_drift };
     let file_dir = opts.out_dir.as_deref().filter(|_| opts.record);
     let recorder = match (file_dir, &opts.live) {
@@ -580,7 +421,7 @@ pub fn summarise(rig: &Rig, est: Option<&Estimates>) -> Summary {
 /// the changes of ψ and α over the whole segment, and the steady turn's closed forms.
 fn turn_summary(rig: &Rig) -> Option<TurnSummary> {
     let s = rig.scenario;
-    let (plan, analytic) = turn_closed_form(s, &rig.plant.gyro)?;
+    let (plan, analytic) = turn_closed_form(s, &rig.plant.instrument())?;
     let smp = &rig.samples;
     let end_s = rig.steps as f64 * rig.dt_s;
     let window = plan.window_s.filter(|w| w.1 <= end_s + 0.5 * rig.dt_s);
@@ -609,23 +450,6 @@ fn turn_summary(rig: &Rig) -> Option<TurnSummary> {
         azimuth_change_deg: change(&|i| smp.alpha_rad[i]),
         analytic,
     })
-}
-
-/// The vehicle's longest turn and its steady-turn closed forms on the simulated instrument
-/// `g` (its outer bearing's damping, and the pendulum's lag when the sensor is the pendulum);
-/// `None` when the vehicle goes straight.
-pub fn turn_closed_form(s: &Scenario, g: &GyroParams) -> Option<(TurnPlan, TurnAnalytic)> {
-    let plan = TurnPlan::from_scenario(s, g.outer_damping_n_m_s_rad / g.h_n_m_s)?;
-    let lm = LoopModel::from_scenario(s).with_sensor(s.sensor.kind, (g.pendulum_freq_rad_s, g.pendulum_damping_ratio));
-    let cf = crate::theory::turn::steady_turn(&lm, &plan.turn)?;
-    let analytic = TurnAnalytic {
-        drift_deg_per_h: deg_per_h(cf.drift_rad_s + crate::theory::turn::scenario_vertical_rate_seen_rad_s(s)),
-        tilt_amplitude_deg: deg(cf.tilt_amplitude_rad),
-        tilt_mean_deg: deg(cf.tilt_mean_rad),
-        gimbal_error_mean_deg: deg(cf.gimbal_error_mean_rad),
-        gimbal_error_amplitude_deg: deg(cf.gimbal_error_amplitude_rad),
-    };
-    Some((plan, analytic))
 }
 
 /// The quality flags of a run's estimates (crate::estimate::quality).
@@ -662,80 +486,6 @@ pub fn write(rig: Rig, mut summary: Summary, opts: &RunOptions, wall: Instant) -
         write_atomic(&dir.join(format!("{}.json", scenario.name)), json.as_bytes())?;
     }
     Ok(RunOutput { summary, samples: rig.samples })
-}
-
-/// `<name>-azimuth.png/.svg` (α − α₀ with the closed-form line ω·t) and `<name>-tilt.png/.svg`,
-/// in the spirit of the paper's Fig. 2 and 3, each with the summary's numbers in its header.
-/// A long run is drawn as the filled min/max band of 2000 time bins (plain decimation would
-/// alias the rolling oscillation).
-pub fn write_plots(dir: &Path, s: &Scenario, samples: &Samples, alpha0: f64, sum: &Summary) -> Result<(), RigError> {
-    use crate::output::plot::{PALETTE, Series, Style, min_max_band, xy_chart_with_notes};
-    use crate::output::report::num;
-    const BINS: usize = 2000;
-    let series = |f: &dyn Fn(usize) -> f64| -> (Vec<(f64, f64)>, Style) {
-        let pts: Vec<(f64, f64)> = (0..samples.t_s.len()).map(|i| (samples.t_s[i], f(i))).collect();
-        match min_max_band(&pts, BINS) {
-            Some(band) => (band, Style::Band),
-            None => (pts, Style::Line),
-        }
-    };
-    let (drift_ref, tilt_ref, ref_name) = sum.reference();
-    let (t_first, t_last) = (samples.t_s.first().copied().unwrap_or(0.0), samples.t_s.last().copied().unwrap_or(0.0));
-    let (alpha, alpha_style) = series(&|i| deg(samples.alpha_rad[i] - alpha0));
-    // ω·t is a straight line: its two ends draw it exactly; a turn adds its drift over its span
-    // (two more corners).
-    let turn = sum.turn.as_ref().map(|t| (t.span_s[0], t.span_s[1], t.analytic.drift_deg_per_h / 3600.0));
-    let at = |t: f64| crate::output::record::drift_line(drift_ref / 3600.0, turn, t);
-    let mut corners = vec![t_first];
-    if let Some((t0, t1, _)) = turn {
-        corners.extend([t0, t1].into_iter().filter(|&c| c > t_first && c < t_last));
-    }
-    corners.push(t_last);
-    let line: Vec<(f64, f64)> = corners.into_iter().map(|t| (t, at(t))).collect();
-    let (beta, beta_style) = series(&|i| deg(samples.beta_rad[i]));
-    let window = sum.estimation_window_s.map(|[a, b]| format!("fitted over {a:.0}–{b:.0} s")).unwrap_or_else(|| "no estimate".into());
-    let state = if sum.interrupted { " — INTERRUPTED, partial" } else if sum.diverged { " — DIVERGED, partial" } else { "" };
-    let band_or_line = |st: Style| if st == Style::Band { " (min/max band)" } else { "" };
-    let alpha_label = format!("multibody α − α₀{}", band_or_line(alpha_style));
-    xy_chart_with_notes(
-        &dir.join(format!("{}-azimuth", s.name)),
-        &format!("{}: azimuth of H{state}", s.name),
-        &std::iter::once(format!(
-            "drift: multibody {} deg/h ({window}) · closed form {} deg/h ({ref_name})",
-            num(sum.drift_deg_per_h),
-            num(Some(drift_ref))
-        ))
-        .chain(sum.turn.as_ref().map(|t| {
-            format!(
-                "in the turn: multibody {} deg/h · closed form {} deg/h (line: added over {:.0}–{:.0} s)",
-                num(t.drift_deg_per_h),
-                num(Some(t.analytic.drift_deg_per_h)),
-                t.span_s[0],
-                t.span_s[1]
-            )
-        }))
-        .collect::<Vec<_>>(),
-        "time (s)",
-        "α − α₀ (deg)",
-        &[
-            Series { label: &alpha_label, points: &alpha, color: PALETTE[0], style: alpha_style },
-            Series { label: "closed-form drift ω·t", points: &line, color: PALETTE[3], style: Style::Dashed },
-        ],
-    )?;
-    let beta_label = format!("multibody β{}", band_or_line(beta_style));
-    xy_chart_with_notes(
-        &dir.join(format!("{}-tilt", s.name)),
-        &format!("{}: tilt of H{state}", s.name),
-        &[format!(
-            "amplitude at σ: multibody {}° ({window}) · closed form {}° ({ref_name})",
-            num(sum.tilt_amplitude_deg),
-            num(Some(tilt_ref))
-        )],
-        "time (s)",
-        "β (deg)",
-        &[Series { label: &beta_label, points: &beta, color: PALETTE[0], style: beta_style }],
-    )?;
-    Ok(())
 }
 
 /// The observation at the current state: H and the gimbals ([`Observer::observe`]), both sensor

@@ -557,7 +557,7 @@ fn check_cmd(file: PathBuf, model: Option<PathBuf>, mut sets: Vec<String>, print
         plant.gyro.nutation_rad_s * plant.timestep_s
     );
     if print {
-        let (text, hash) = experiment::scenario_hash(&s);
+        let (text, hash) = gyro_rig::output::provenance::scenario_hash(&s);
         println!("# resolved scenario (scenario hash {hash})\n{text}");
     }
     Ok(0)

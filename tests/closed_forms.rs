@@ -4,7 +4,6 @@
 
 mod common;
 use common::{rel, run_all, scenario};
-use gyro_rig::experiment::instrument;
 use gyro_rig::physics::plant::Plant;
 use gyro_rig::theory::analytic::{self, Rolling};
 
@@ -49,7 +48,7 @@ fn rectification_matches_multibody_across_frequency_arm_and_servo() {
     let (mut worst, mut worst_gross): (f64, f64) = (0.0, 0.0);
     for (((name, _), sc), (mb, cf)) in cases.iter().zip(&scs).zip(rates(&outs)) {
         // Gross scale: the sum of the magnitudes of the terms that cancel near the sign change.
-        let ins = instrument(&Plant::new(sc).unwrap().gyro);
+        let ins = Plant::new(sc).unwrap().instrument();
         let r = Rolling::from_scenario(sc);
         let sg = r.freq_rad_s;
         let kv = ins.spin_servo_kv_n_m_s_rad;
@@ -79,7 +78,7 @@ fn rectification_matches_multibody_across_frequency_arm_and_servo() {
 #[test]
 fn rectification_changes_sign_where_pendulosity_balances_inertia() {
     let base = scenario("paper-positional-phase0", &["correction.mode=none"]);
-    let ins = instrument(&Plant::new(&base).unwrap().gyro);
+    let ins = Plant::new(&base).unwrap().instrument();
     let r = Rolling::from_scenario(&base);
     let b = |r: &Rolling, s: f64| analytic::rectification_tilt_rate_rad_s(&ins, &Rolling { freq_rad_s: s, ..*r });
     let (mut lo, mut hi) = (0.1, 1.0);
@@ -300,7 +299,7 @@ fn rectification_follows_heading() {
         })
         .collect();
     let outs = run_all(&scs);
-    let ins = instrument(&Plant::new(&scs[0]).unwrap().gyro);
+    let ins = Plant::new(&scs[0]).unwrap().instrument();
     let mut worst: f64 = 0.0;
     for (sc, out) in scs.iter().zip(&outs) {
         let r = Rolling::from_scenario(sc);

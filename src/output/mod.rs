@@ -6,6 +6,8 @@ pub mod files;
 pub mod paths;
 pub mod plot;
 pub mod progress;
+pub mod provenance;
 pub mod record;
 pub mod report;
+pub mod run_plots;
 pub mod scene;

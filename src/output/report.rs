@@ -2,55 +2,7 @@
 
 use serde::Serialize;
 
-/// Closed-form values of the paper's simplified model for the same scenario.
-#[derive(Debug, Clone, Serialize, PartialEq)]
-pub struct AnalyticSummary {
-    pub drift_deg_per_h: f64,
-    pub tilt_amplitude_deg: f64,
-    /// Apparent drift from the level frame's turn about the vertical (deg/h),
-    /// Ω_E·sin(lat) + V_E·tan(lat)/R, included in `drift_deg_per_h` unless latitude
-    /// compensation is on.
-    pub earth_rate_drift_deg_per_h: f64,
-    /// The same with the pendulum's second-order lag (pendulum sensor only).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub drift_with_sensor_lag_deg_per_h: Option<f64>,
-    /// Amplitude of β at σ with the pendulum's second-order lag (pendulum sensor only).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub tilt_amplitude_with_sensor_lag_deg: Option<f64>,
-    /// Gimbal rectification: the free gyro's tilt rate b on this deck (deg/h), from the
-    /// simulated instrument's inertias, pendulum, spin servo and inner-bearing damping.
-    pub tilt_rate_deg_per_h: f64,
-    /// Mean β over the estimation window that b (and, without an integrator, V_N/R) leaves in
-    /// the loop (deg): b/ε for positional correction once settled; `null` without correction.
-    pub tilt_mean_deg: Option<f64>,
-    /// Integral modes: V̂_N at the end of the run with the bias b (m/s); it tends to
-    /// `velocity_limit_m_s` = V_N + R·b with time constant `velocity_time_constant_s` ≈ ε/κ.
-    pub velocity_estimate_m_s: Option<f64>,
-    pub velocity_limit_m_s: Option<f64>,
-    pub velocity_time_constant_s: Option<f64>,
-    /// Integral mode: amplitude of the Schuler oscillation of β, √(β₀² + (b/ω_s)²) (deg).
-    pub schuler_tilt_amplitude_deg: Option<f64>,
-    /// Gimbal (Cardan) error with H level and North: mean and half peak-to-peak over a rolling
-    /// period from the exact gimbal kinematics (deg), and the small-angle form of the same.
-    pub gimbal_error_mean_deg: f64,
-    pub gimbal_error_amplitude_deg: f64,
-    pub gimbal_error_small_angle_mean_deg: f64,
-    pub gimbal_error_small_angle_amplitude_deg: f64,
-    /// Instrument imperfections set in `[gyro]` (absent when not set; heading North, the
-    /// closed forms of docs/physics.md#instrument-imperfections): a pendulous rotor's drift
-    /// −m·g·l/H (included in `drift_deg_per_h`), …
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub rotor_offset_drift_deg_per_h: Option<f64>,
-    /// … the positional loop's dead band M_f/(ε·H) from outer-bearing friction, …
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub outer_friction_dead_band_deg: Option<f64>,
-    /// … the tilt rate −(2/π)·M_f·φ_m·sin Δ/H from inner-bearing friction on the rolling deck, …
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub inner_friction_tilt_rate_deg_per_h: Option<f64>,
-    /// … and a pendulous housing's tilt rate −m_h·d·(g + 2·z_c·σ²)·θ_m·φ_m·cos Δ/(2H).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub housing_offset_tilt_rate_deg_per_h: Option<f64>,
-}
+pub use crate::theory::closed_forms::{AnalyticSummary, TurnAnalytic};
 
 /// Instrument parameters as simulated.
 #[derive(Debug, Clone, Serialize, PartialEq)]
@@ -175,17 +127,6 @@ pub struct TurnSummary {
     pub heading_change_deg: Option<f64>,
     pub azimuth_change_deg: Option<f64>,
     pub analytic: TurnAnalytic,
-}
-
-/// The closed forms of the steady turn (with the pendulum's lag when the sensor is the pendulum).
-#[derive(Debug, Clone, Serialize, PartialEq)]
-pub struct TurnAnalytic {
-    pub drift_deg_per_h: f64,
-    pub tilt_amplitude_deg: f64,
-    /// The outer bearing's drag over ε (positional), 0 with an integrator (deg).
-    pub tilt_mean_deg: f64,
-    pub gimbal_error_mean_deg: f64,
-    pub gimbal_error_amplitude_deg: f64,
 }
 
 /// The one mark of a table cell that does not apply (a quantity the run or model cannot give).

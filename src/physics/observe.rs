@@ -97,3 +97,21 @@ impl Observer {
         }
     }
 }
+
+/// Observed time series at the observation rate.
+#[derive(Debug, Clone, Default)]
+pub struct Samples {
+    pub t_s: Vec<f64>,
+    pub alpha_rad: Vec<f64>,
+    pub beta_rad: Vec<f64>,
+    pub obs: Vec<Observation>,
+}
+
+impl Samples {
+    pub fn push(&mut self, o: &Observation) {
+        self.t_s.push(o.t_s);
+        self.alpha_rad.push(o.alpha_rad);
+        self.beta_rad.push(o.beta_rad);
+        self.obs.push(*o);
+    }
+}

@@ -7,6 +7,7 @@
 use crate::base::error::RigError;
 use crate::motion::{self, DeckMotion, DeckState, N_DECK};
 use crate::config::scenario::{Integrator, Scenario};
+use crate::theory::analytic::Instrument;
 use mujoco_rs::prelude::*;
 use nalgebra::{Rotation3, Vector3};
 
@@ -244,6 +245,26 @@ impl Plant {
         Ok(Plant { data, display, engine, ids, gyro, deck_ctrl_per_accel, timestep_s, nutation_kick_rad_s: scenario.gyro.nutation_kick_rad_s,
             initial_tilt_rad: crate::base::units::rad(scenario.gyro.initial_tilt_deg),
         })
+    }
+
+    /// The instrument's parameters the closed forms use ([`Instrument`]), as simulated.
+    pub fn instrument(&self) -> Instrument {
+        let g = &self.gyro;
+        let mass = |body: usize| self.model().body_mass()[body];
+        Instrument {
+            h_n_m_s: g.h_n_m_s,
+            housing_spin_inertia_kg_m2: g.housing_spin_inertia_kg_m2,
+            rotor_spin_inertia_kg_m2: g.rotor_spin_inertia_kg_m2,
+            spin_servo_kv_n_m_s_rad: g.spin_servo_kv_n_m_s_rad,
+            pendulum_mass_kg: g.pendulum_mass_kg,
+            pendulum_length_m: g.pendulum_length_m,
+            inner_damping_n_m_s_rad: g.inner_damping_n_m_s_rad,
+            outer_damping_n_m_s_rad: g.outer_damping_n_m_s_rad,
+            pendulum_freq_rad_s: g.pendulum_freq_rad_s,
+            pendulum_damping_ratio: g.pendulum_damping_ratio,
+            rotor_mass_kg: mass(self.ids.rotor_body),
+            housing_mass_kg: mass(self.ids.housing_body),
+        }
     }
 
     /// The scenario's model compiled without its display-only elements (`mjs_discardVisual`:

@@ -57,8 +57,8 @@ pub struct Rolling {
     pub heading_rad: f64,
 }
 
-/// The instrument's parameters that the multibody effects depend on (all SI). Filled from
-/// the simulated model (`physics::plant::GyroParams`) by the experiment.
+/// The simulated instrument's parameters the closed forms depend on (all SI), resolved from the
+/// loaded model with the scenario's overrides (`physics::plant::Plant::instrument`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Instrument {
     /// H = J·Ω (N·m·s).
@@ -74,6 +74,14 @@ pub struct Instrument {
     pub pendulum_length_m: f64,
     /// Inner-bearing viscous damping c_i (N·m·s/rad).
     pub inner_damping_n_m_s_rad: f64,
+    /// Outer-bearing viscous damping c_o (N·m·s/rad): the drag of a turning deck.
+    pub outer_damping_n_m_s_rad: f64,
+    /// The pendulum's natural frequency (rad/s) and damping ratio: its lag as a sensor.
+    pub pendulum_freq_rad_s: f64,
+    pub pendulum_damping_ratio: f64,
+    /// Masses of the rotor and of the housing (kg): a pendulous rotor's or housing's weight.
+    pub rotor_mass_kg: f64,
+    pub housing_mass_kg: f64,
 }
 
 impl LoopModel {

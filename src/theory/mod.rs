@@ -2,6 +2,7 @@
 //! here touches MuJoCo; the multibody model is held against these.
 
 pub mod analytic;
+pub mod closed_forms;
 pub mod gains;
 pub mod simplified;
 pub mod turn;

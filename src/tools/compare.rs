@@ -194,9 +194,9 @@ pub fn analytic_report(s: &Scenario) -> serde_json::Value {
         "velocity_estimate_m_s": row.velocity_estimate_m_s,
         // The closed forms of the multibody effects on the simulated instrument (rectification,
         // what the loop makes of it, the gimbal error); absent when the model does not load.
-        "multibody_effects": plant.as_ref().map(|p| experiment::analytic_summary(s, &p.gyro)),
+        "multibody_effects": plant.as_ref().map(|p| crate::theory::closed_forms::analytic_summary(s, &p.instrument())),
         // The vehicle's longest turn: its steady-turn closed forms (docs/physics.md#turns).
-        "turn": plant.as_ref().and_then(|p| experiment::turn_closed_form(s, &p.gyro)).map(|(plan, a)| serde_json::json!({
+        "turn": plant.as_ref().and_then(|p| crate::theory::closed_forms::turn_closed_form(s, &p.instrument())).map(|(plan, a)| serde_json::json!({
             "segment": plan.segment,
             "turn_rate_deg_s": s.vehicle.profile[plan.segment].turn_rate_deg_s,
             "speed_m_s": plan.turn.speed_m_s,

@@ -1,0 +1,52 @@
+//! What a run's results say about how they were made, and the rule that keeps them: the
+//! provenance in the summary (versions, source revision, the resolved scenario and its hash) and
+//! the overwrite check (no run silently replaces the results of a different run).
+
+use crate::base::error::RigError;
+use crate::config::scenario::Scenario;
+use std::path::Path;
+
+/// The resolved scenario's TOML and its hash (what tells two runs apart).
+pub fn scenario_hash(s: &Scenario) -> (String, String) {
+    let text = toml::to_string(s).expect("a scenario serialises");
+    let hash = format!("{:016x}", crate::output::report::fnv1a64(text.as_bytes()));
+    (text, hash)
+}
+
+/// Provenance of a run of `s`: versions, source revision, the resolved scenario and its hash
+/// (origin and overrides are filled in by `experiment::run`).
+pub fn provenance(s: &Scenario) -> crate::output::report::Provenance {
+    let (_, hash) = scenario_hash(s);
+    // SAFETY: mj_versionString returns a pointer to a static NUL-terminated string.
+    let mujoco = unsafe { std::ffi::CStr::from_ptr(mujoco_rs::mujoco_c::mj_versionString()) };
+    crate::output::report::Provenance {
+        rig_version: env!("CARGO_PKG_VERSION").into(),
+        mujoco_version: mujoco.to_string_lossy().into_owned(),
+        source_revision: option_env!("RIG_SOURCE_REVISION").map(String::from),
+        origin: None,
+        overrides: Vec::new(),
+        scenario_hash: hash,
+        scenario: serde_json::to_value(s).expect("a scenario serialises"),
+    }
+}
+
+/// No run silently replaces the results of a different run: when `<dir>/<name>.json` holds a
+/// summary whose scenario hash differs from this run's, refuse (bad input, nothing written)
+/// unless `overwrite`. A summary without a hash (older rig) is replaced.
+pub fn check_overwrite(dir: &Path, s: &Scenario, overwrite: bool) -> Result<(), RigError> {
+    let path = dir.join(format!("{}.json", s.name));
+    let Ok(text) = std::fs::read_to_string(&path) else { return Ok(()) };
+    let old: serde_json::Value = serde_json::from_str(&text).unwrap_or_default();
+    let Some(old_hash) = old.pointer("/provenance/scenario_hash").and_then(|v| v.as_str()) else { return Ok(()) };
+    let (_, hash) = scenario_hash(s);
+    if overwrite || old_hash == hash {
+        return Ok(());
+    }
+    let old_sets = old.pointer("/provenance/overrides").map(|v| v.to_string()).unwrap_or_else(|| "[]".into());
+    Err(RigError::input(format!(
+        "{} holds the results of a different run of {} (scenario hash {old_hash}, overrides {old_sets}; this run: {hash}): \
+         not replaced. Use another --out, --set name=NEW, or --force to replace it",
+        path.display(),
+        s.name
+    )))
+}

@@ -1,0 +1,82 @@
+//! The run's two plots, `<name>-azimuth` and `<name>-tilt` (PNG and SVG).
+
+use crate::base::error::RigError;
+use crate::base::units::deg;
+use crate::config::scenario::Scenario;
+use crate::output::report::Summary;
+use crate::physics::observe::Samples;
+use std::path::Path;
+
+/// `<name>-azimuth.png/.svg` (α − α₀ with the closed-form line ω·t) and `<name>-tilt.png/.svg`,
+/// in the spirit of the paper's Fig. 2 and 3, each with the summary's numbers in its header.
+/// A long run is drawn as the filled min/max band of 2000 time bins (plain decimation would
+/// alias the rolling oscillation).
+pub fn write_plots(dir: &Path, s: &Scenario, samples: &Samples, alpha0: f64, sum: &Summary) -> Result<(), RigError> {
+    use crate::output::plot::{PALETTE, Series, Style, min_max_band, xy_chart_with_notes};
+    use crate::output::report::num;
+    const BINS: usize = 2000;
+    let series = |f: &dyn Fn(usize) -> f64| -> (Vec<(f64, f64)>, Style) {
+        let pts: Vec<(f64, f64)> = (0..samples.t_s.len()).map(|i| (samples.t_s[i], f(i))).collect();
+        match min_max_band(&pts, BINS) {
+            Some(band) => (band, Style::Band),
+            None => (pts, Style::Line),
+        }
+    };
+    let (drift_ref, tilt_ref, ref_name) = sum.reference();
+    let (t_first, t_last) = (samples.t_s.first().copied().unwrap_or(0.0), samples.t_s.last().copied().unwrap_or(0.0));
+    let (alpha, alpha_style) = series(&|i| deg(samples.alpha_rad[i] - alpha0));
+    // ω·t is a straight line: its two ends draw it exactly; a turn adds its drift over its span
+    // (two more corners).
+    let turn = sum.turn.as_ref().map(|t| (t.span_s[0], t.span_s[1], t.analytic.drift_deg_per_h / 3600.0));
+    let at = |t: f64| crate::output::record::drift_line(drift_ref / 3600.0, turn, t);
+    let mut corners = vec![t_first];
+    if let Some((t0, t1, _)) = turn {
+        corners.extend([t0, t1].into_iter().filter(|&c| c > t_first && c < t_last));
+    }
+    corners.push(t_last);
+    let line: Vec<(f64, f64)> = corners.into_iter().map(|t| (t, at(t))).collect();
+    let (beta, beta_style) = series(&|i| deg(samples.beta_rad[i]));
+    let window = sum.estimation_window_s.map(|[a, b]| format!("fitted over {a:.0}–{b:.0} s")).unwrap_or_else(|| "no estimate".into());
+    let state = if sum.interrupted { " — INTERRUPTED, partial" } else if sum.diverged { " — DIVERGED, partial" } else { "" };
+    let band_or_line = |st: Style| if st == Style::Band { " (min/max band)" } else { "" };
+    let alpha_label = format!("multibody α − α₀{}", band_or_line(alpha_style));
+    xy_chart_with_notes(
+        &dir.join(format!("{}-azimuth", s.name)),
+        &format!("{}: azimuth of H{state}", s.name),
+        &std::iter::once(format!(
+            "drift: multibody {} deg/h ({window}) · closed form {} deg/h ({ref_name})",
+            num(sum.drift_deg_per_h),
+            num(Some(drift_ref))
+        ))
+        .chain(sum.turn.as_ref().map(|t| {
+            format!(
+                "in the turn: multibody {} deg/h · closed form {} deg/h (line: added over {:.0}–{:.0} s)",
+                num(t.drift_deg_per_h),
+                num(Some(t.analytic.drift_deg_per_h)),
+                t.span_s[0],
+                t.span_s[1]
+            )
+        }))
+        .collect::<Vec<_>>(),
+        "time (s)",
+        "α − α₀ (deg)",
+        &[
+            Series { label: &alpha_label, points: &alpha, color: PALETTE[0], style: alpha_style },
+            Series { label: "closed-form drift ω·t", points: &line, color: PALETTE[3], style: Style::Dashed },
+        ],
+    )?;
+    let beta_label = format!("multibody β{}", band_or_line(beta_style));
+    xy_chart_with_notes(
+        &dir.join(format!("{}-tilt", s.name)),
+        &format!("{}: tilt of H{state}", s.name),
+        &[format!(
+            "amplitude at σ: multibody {}° ({window}) · closed form {}° ({ref_name})",
+            num(sum.tilt_amplitude_deg),
+            num(Some(tilt_ref))
+        )],
+        "time (s)",
+        "β (deg)",
+        &[Series { label: &beta_label, points: &beta, color: PALETTE[0], style: beta_style }],
+    )?;
+    Ok(())
+}
