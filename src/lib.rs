@@ -5,16 +5,19 @@
 //! sideways into a layer above, so there is no import cycle:
 //!
 //! ```text
-//!  tools/      compare · sweep · bench          commands built on whole experiments
+//!  cli/        args (the flags every command shares: which scenario, where a run goes)
+//!  tools/      compare · sweep · bench · runs   commands built on whole experiments
 //!  experiment  the pipeline: set up → advance → observe → estimate → summarise → write
-//!  output/     record · scene · blueprint · paths · plot · report · files · progress
+//!  output/     record · scene · blueprint · paths · plot · report · files · progress ·
+//!              history (the run directories)
 //!  physics/    plant (MuJoCo) · sensor · correction · controller · spin_drive · observe ·
 //!              stages · messages
 //!  theory/     analytic (closed forms) · simplified (the paper's ODE) · gains — no MuJoCo
 //!  estimate/   drift (least-squares fits of observed series) · quality (when not to trust them)
 //!  motion/     the prescribed deck and vehicle trajectory over the Earth
 //!  config/     scenario (the TOML description of one experiment, validated) · spectrum ·
-//!              motion_file · harmonic
+//!              motion_file · harmonic · builtin (what the binary carries) · source (which
+//!              scenario a command was given)
 //!  base/       units · error · interrupt · rng
 //! ```
 //!
@@ -23,6 +26,7 @@
 //! see [`physics::plant::Plant::set_gravity`]); everything else that changes is `MjData`.
 
 pub mod base;
+pub mod cli;
 pub mod config;
 pub mod estimate;
 pub mod experiment;

@@ -7,7 +7,11 @@ use gyro_rig::experiment::{self, RunOptions};
 use gyro_rig::base::interrupt;
 use gyro_rig::physics::plant::Plant;
 use gyro_rig::output::record::Live;
+use gyro_rig::cli::args::{OutputArgs, ScenarioArgs};
+use gyro_rig::config::builtin;
 use gyro_rig::config::scenario::{self, Scenario};
+use gyro_rig::config::source::Source;
+use gyro_rig::output::history;
 use gyro_rig::tools::sweep::{self, Param, SweepResult, SweepSpec};
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -21,29 +25,16 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Run a scenario: the paper's case for --mode, or --scenario FILE.
+    /// Run a scenario: the paper's case for --mode, or --scenario FILE|NAME; kept in the run history
+    /// (OUT/NAME/<time>-<hash>/, OUT/NAME/latest) unless --out.
     Run {
-        /// Correction mode of the paper's scenario: none | positional | integral-positional | integral.
-        #[arg(long, conflicts_with = "scenario")]
-        mode: Option<String>,
-        /// Scenario file (TOML).
-        #[arg(long)]
-        scenario: Option<PathBuf>,
-        /// Override a scenario key: --set motion.roll_phase_deg=90 (repeatable).
-        #[arg(long = "set", value_name = "KEY=VALUE")]
-        sets: Vec<String>,
-        /// Output directory for the recording and the summary.
-        #[arg(long, default_value = "out")]
-        out: PathBuf,
+        #[command(flatten)]
+        which: ScenarioArgs,
+        #[command(flatten)]
+        output: OutputArgs,
         /// Print the summary as one JSON object on stdout, nothing else.
         #[arg(long)]
         json: bool,
-        /// Do not write the rerun recording.
-        #[arg(long)]
-        no_record: bool,
-        /// Do not write the azimuth/tilt PNG and SVG plots.
-        #[arg(long)]
-        no_plots: bool,
         /// Override sim.record_hz (scalar logging and observation rate, Hz).
         #[arg(long, value_name = "HZ")]
         record_hz: Option<f64>,
@@ -53,17 +44,32 @@ enum Command {
         /// Stream to a running rerun viewer, e.g. rerun+http://127.0.0.1:9876/proxy.
         #[arg(long, value_name = "URL")]
         connect: Option<String>,
-        /// Replace the results of a different run of the same name in --out.
-        #[arg(long)]
-        force: bool,
     },
+    /// List the runs kept in the run history, with their overrides and headline numbers.
+    Runs {
+        /// Only the runs of this scenario name.
+        name: Option<String>,
+        /// Root of the run history.
+        #[arg(long, value_name = "RUNS_DIR", default_value = "out", value_hint = clap::ValueHint::DirPath)]
+        runs_dir: PathBuf,
+    },
+    /// What differs between two runs: the scenario's keys and every number of the summary.
+    Diff {
+        /// A run: its directory, its summary file, NAME (the newest run of NAME), NAME~K (the K-th before it).
+        run_a: String,
+        /// The other run, named the same ways.
+        run_b: String,
+        /// Root of the run history (for NAME and NAME~K).
+        #[arg(long, value_name = "RUNS_DIR", default_value = "out", value_hint = clap::ValueHint::DirPath)]
+        runs_dir: PathBuf,
+    },
+    /// List the built-in scenarios (usable as --scenario NAME anywhere, also by an installed rig).
+    Scenarios,
     /// Benchmark the rig against the bare MuJoCo step.
     Bench {
-        /// Scenario file (TOML); default: the paper's positional Δ = 0 case.
-        #[arg(long)]
-        scenario: Option<PathBuf>,
-        #[arg(long = "set", value_name = "KEY=VALUE")]
-        sets: Vec<String>,
+        /// Scenario to time (default: the built-in paper-positional-phase0).
+        #[command(flatten)]
+        which: ScenarioArgs,
         /// Print the report as one JSON object on stdout, nothing else.
         #[arg(long)]
         json: bool,
@@ -88,49 +94,52 @@ enum Command {
         #[arg(long, value_name = "S")]
         speedup_duration_s: Option<f64>,
     },
-    /// Closed form, simplified equations and multibody side by side.
+    /// Closed form, simplified equations and multibody side by side (--run: a finished run's multibody numbers).
     Compare {
-        #[arg(long)]
-        scenario: PathBuf,
-        #[arg(long = "set", value_name = "KEY=VALUE")]
-        sets: Vec<String>,
+        #[command(flatten)]
+        which: ScenarioArgs,
+        /// Take the multibody column from a finished run instead of running again: its directory, its summary file,
+        /// NAME or NAME~K of the run history (the scenario is the run's own).
+        #[arg(long, value_name = "RUN", conflicts_with_all = ["mode", "scenario", "sets"])]
+        run: Option<String>,
+        /// Root of the run history (for --run NAME).
+        #[arg(long, value_name = "RUNS_DIR", default_value = "out", value_hint = clap::ValueHint::DirPath)]
+        runs_dir: PathBuf,
         /// One JSON object with keys closed_form, simplified, multibody.
         #[arg(long)]
         json: bool,
     },
-    /// The paper's closed forms for a scenario, instantly.
+    /// The paper's closed forms for a scenario, instantly, as JSON.
     Analytic {
-        #[arg(long)]
-        scenario: PathBuf,
-        #[arg(long = "set", value_name = "KEY=VALUE")]
-        sets: Vec<String>,
+        #[command(flatten)]
+        which: ScenarioArgs,
     },
     /// Sweep one or two scenario keys: multibody, simplified and closed form at every point.
     Sweep(SweepArgs),
     /// Write a scenario's deck motion as a CSV (t_s,pitch_deg,roll_deg,heave_m), the format
     /// motion.file reads, from 0 to sim.duration_s.
     Motion {
-        #[arg(long)]
-        scenario: PathBuf,
-        #[arg(long = "set", value_name = "KEY=VALUE")]
-        sets: Vec<String>,
-        /// Samples per second.
-        #[arg(long, default_value_t = 20.0)]
+        #[command(flatten)]
+        which: ScenarioArgs,
+        /// Samples per second, within (0, 10000].
+        #[arg(long, default_value_t = 20.0, value_name = "HZ")]
         rate_hz: f64,
         /// Output file (default: standard output).
-        #[arg(long)]
+        #[arg(long, value_name = "F.csv", value_hint = clap::ValueHint::FilePath)]
         out: Option<PathBuf>,
     },
-    /// Validate a scenario file without running it, or (--model) an MJCF against the rig's contract.
+    /// Validate a scenario without running it, or (--model) an MJCF against the rig's contract.
     Check {
-        #[arg(required_unless_present = "model")]
-        file: Option<PathBuf>,
+        /// The scenario: a file or a built-in name (or give --scenario / --mode).
+        #[arg(value_name = "FILE|NAME", conflicts_with_all = ["scenario", "mode"], value_hint = clap::ValueHint::FilePath)]
+        file: Option<String>,
+        #[command(flatten)]
+        which: ScenarioArgs,
         /// An MJCF file to check against the contract (docs/model.md): every missing or wrong element is named.
-        #[arg(long, value_name = "FILE.xml")]
+        #[arg(long, value_name = "FILE.xml", value_hint = clap::ValueHint::FilePath)]
         model: Option<PathBuf>,
-        #[arg(long = "set", value_name = "KEY=VALUE")]
-        sets: Vec<String>,
-        /// Also print the resolved scenario (every key, after overrides and defaults) as TOML.
+        /// Print the resolved scenario (every key, after overrides and defaults) as TOML on stdout, a file that
+        /// reads back as the same scenario; the "ok" line goes to stderr then.
         #[arg(long)]
         print: bool,
     },
@@ -142,7 +151,7 @@ enum Command {
     /// Print the manual page (roff), e.g. `rig man > rig.1 && man ./rig.1`.
     Man {
         /// Write rig.1 and one page per subcommand (rig-run.1, …) into this directory instead.
-        #[arg(long, value_name = "DIR")]
+        #[arg(long, value_name = "DIR", value_hint = clap::ValueHint::DirPath)]
         out_dir: Option<PathBuf>,
     },
 }
@@ -155,7 +164,7 @@ fn shell_integration(command: Command) -> Result<i32, RigError> {
     let mut text = Vec::new();
     match command {
         Command::Completions { shell } => clap_complete::generate(shell, &mut Cli::command(), "rig", &mut text),
-        Command::Man { out_dir: None } => clap_mangen::Man::new(Cli::command()).render(&mut text).map_err(|e| io("man", e))?,
+        Command::Man { out_dir: None } => text = whole_manual().map_err(|e| io("man", e))?,
         Command::Man { out_dir: Some(dir) } => {
             std::fs::create_dir_all(&dir).map_err(|e| io(&dir.display().to_string(), e))?;
             clap_mangen::generate_to(Cli::command(), &dir).map_err(|e| io(&dir.display().to_string(), e))?;
@@ -169,17 +178,51 @@ fn shell_integration(command: Command) -> Result<i32, RigError> {
     }
 }
 
+/// `rig(1)` as one page that stands alone: the command's own sections, then one section per
+/// subcommand (and `rig sweep merge`) with its synopsis, description and options, so that
+/// `rig man > rig.1` is the whole manual (`rig man --out-dir` writes a page per subcommand).
+fn whole_manual() -> Result<Vec<u8>, std::io::Error> {
+    use clap::CommandFactory;
+    let mut cmd = Cli::command().disable_help_subcommand(true);
+    cmd.build();
+    let man = clap_mangen::Man::new(cmd.clone());
+    let mut text = Vec::new();
+    man.render_title(&mut text)?;
+    man.render_name_section(&mut text)?;
+    man.render_synopsis_section(&mut text)?;
+    man.render_description_section(&mut text)?;
+    man.render_options_section(&mut text)?;
+    fn part(sub: &clap::Command, text: &mut Vec<u8>) -> Result<(), std::io::Error> {
+        let name = sub.get_bin_name().unwrap_or(sub.get_name()).to_string();
+        let m = clap_mangen::Man::new(sub.clone());
+        let mut body = Vec::new();
+        m.render_synopsis_section(&mut body)?;
+        m.render_description_section(&mut body)?;
+        m.render_options_section(&mut body)?;
+        // The subcommand's sections become subsections of its own section.
+        let body = String::from_utf8_lossy(&body).replace(".SH ", ".SS ");
+        text.extend(format!(".SH \"{}\"\n", name.to_uppercase()).into_bytes());
+        text.extend(body.into_bytes());
+        for inner in sub.get_subcommands().filter(|c| !c.is_hide_set()) {
+            part(inner, text)?;
+        }
+        Ok(())
+    }
+    for sub in cmd.get_subcommands().filter(|c| !c.is_hide_set()) {
+        part(sub, &mut text)?;
+    }
+    man.render_version_section(&mut text)?;
+    Ok(text)
+}
+
 #[derive(Args)]
 #[command(args_conflicts_with_subcommands = true)]
 struct SweepArgs {
     #[command(subcommand)]
     command: Option<SweepCommand>,
-    /// Base scenario file (TOML).
-    #[arg(long)]
-    scenario: Option<PathBuf>,
-    /// Override a key of the base scenario (repeatable).
-    #[arg(long = "set", value_name = "KEY=VALUE")]
-    sets: Vec<String>,
+    /// The base scenario (every point is it with the point's values as overrides).
+    #[command(flatten)]
+    which: ScenarioArgs,
     /// A key to sweep, as in --set (once or twice; each followed by its --values).
     #[arg(long = "param", value_name = "KEY")]
     params: Vec<String>,
@@ -193,7 +236,7 @@ struct SweepArgs {
     #[arg(long)]
     shard: Option<String>,
     /// Output directory for sweep.csv, sweep.json and the plots.
-    #[arg(long, default_value = "out/sweep")]
+    #[arg(long, default_value = "out/sweep", value_hint = clap::ValueHint::DirPath)]
     out: PathBuf,
     /// Also write a rerun recording for every point (in OUT/points/).
     #[arg(long)]
@@ -201,7 +244,8 @@ struct SweepArgs {
     /// Print the result as one JSON object on stdout.
     #[arg(long)]
     json: bool,
-    /// Keep the finished points of OUT/sweep.json (same sweep) and run only the others.
+    /// Keep the finished points of OUT/sweep.json (the same sweep, its values the same or extended) and run only
+    /// the others.
     #[arg(long)]
     resume: bool,
     /// Replace a different sweep's results in --out.
@@ -213,8 +257,11 @@ struct SweepArgs {
 enum SweepCommand {
     /// Join shard outputs (directories with sweep.json) into one result with the plots.
     Merge {
+        /// Shard directories, each holding a sweep.json of the same sweep.
+        #[arg(required = true, value_hint = clap::ValueHint::DirPath)]
         dirs: Vec<PathBuf>,
-        #[arg(long, default_value = "out/sweep")]
+        /// Output directory for the merged sweep.csv, sweep.json and plots.
+        #[arg(long, default_value = "out/sweep", value_hint = clap::ValueHint::DirPath)]
         out: PathBuf,
         /// Write the merged result even when points are missing (it is marked partial).
         #[arg(long)]
@@ -291,14 +338,14 @@ fn print_sweep(r: &SweepResult, json: bool) {
 
 fn sweep_cmd(a: SweepArgs) -> Result<i32, RigError> {
     if let Some(SweepCommand::Merge { dirs, out, allow_partial }) = a.command {
-        let parts = dirs.iter().map(|d| SweepResult::read(d)).collect::<Result<Vec<_>, _>>()?;
-        let merged = SweepResult::merge_checked(parts, allow_partial)?;
+        let parts = dirs.iter().map(|d| Ok((d.display().to_string(), SweepResult::read(d)?))).collect::<Result<Vec<_>, RigError>>()?;
+        let merged = sweep::merge_named(parts, allow_partial)?;
         check_out_dir("sweep merge --out", &out)?;
         merged.write(&out, &merged.spec())?;
         print_sweep(&merged, a.json);
         return Ok(0);
     }
-    let file = a.scenario.ok_or_else(|| RigError::input("sweep: --scenario FILE is required"))?;
+    let src = Source::choose(a.which.mode.as_deref(), a.which.scenario.as_deref(), None)?;
     if a.params.len() != a.values.len() {
         return Err(RigError::input(format!(
             "sweep: {} --param but {} --values: give one --values VALUES after each --param KEY",
@@ -312,9 +359,8 @@ fn sweep_cmd(a: SweepArgs) -> Result<i32, RigError> {
         .zip(&a.values)
         .map(|(k, v)| Ok(Param { key: k.clone(), values: sweep::parse_values(k, v)? }))
         .collect::<Result<Vec<_>, RigError>>()?;
-    let base_toml = std::fs::read_to_string(&file)
-        .map_err(|e| RigError::input(format!("{}: cannot read scenario: {e}", file.display())))?;
-    let spec = SweepSpec { base_toml, origin: file.display().to_string(), base_sets: a.sets, params };
+    let base_sets = src.all_sets(&a.which.sets);
+    let spec = SweepSpec { base_toml: src.text, origin: src.origin, base_sets, params };
     spec.check()?;
     let shard = a.shard.as_deref().map(sweep::parse_shard).transpose()?;
     let jobs = a.jobs.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1));
@@ -362,22 +408,19 @@ fn resumable(out: &std::path::Path, spec: &SweepSpec) -> Result<Vec<sweep::Row>,
         return Ok(Vec::new());
     }
     let old = SweepResult::read(out)?;
-    let fresh = spec.result(old.scenario.clone(), Vec::new(), true);
-    if let Some(why) = sweep::difference(&old, &fresh) {
-        return Err(RigError::input(format!(
-            "--resume: {} holds a different sweep: {why}",
-            out.join("sweep.json").display()
-        )));
+    let file = out.join("sweep.json");
+    let (kept, dropped) = sweep::carry_over(&old, spec)
+        .map_err(|why| RigError::input(format!("--resume: {} holds a different sweep: {why}", file.display())))?;
+    if dropped > 0 {
+        eprintln!("rig: --resume: {dropped} finished point(s) of {} are not in the new grid and are left out", file.display());
     }
-    Ok(old.rows.into_iter().filter(sweep::is_done).collect())
+    Ok(kept)
 }
 
-/// The scenario and its origin (file name or built-in name) for messages.
-fn load(mode: Option<String>, file: Option<PathBuf>, sets: &[String]) -> Result<(Scenario, String), RigError> {
-    match (mode, file) {
-        (_, Some(f)) => Ok((Scenario::load(&f, sets)?, f.display().to_string())),
-        (m, None) => scenario::paper_scenario(m.as_deref().unwrap_or("integral"), sets),
-    }
+/// The scenario a command was given and its origin (file name or built-in name) for
+/// messages; `default_mode` when neither `--mode` nor `--scenario` is given.
+fn load(which: &ScenarioArgs, default_mode: Option<&str>) -> Result<(Scenario, String), RigError> {
+    which.load(default_mode)
 }
 
 /// The exit code of a command whose numbers come from one run (docs/cli.md#exit-codes): 3 when
@@ -412,12 +455,9 @@ fn finish_run(sum: &gyro_rig::output::report::Summary, json: bool, plots: bool, 
     } else {
         print!("{}", sum.table());
         // Everything else the run wrote, so that nothing appears that the user was not told of.
-        let mut files = vec![format!("{name}.json")];
-        if plots {
-            files.extend(["azimuth.png", "azimuth.svg", "tilt.png", "tilt.svg"].map(|e| format!("{name}-{e}")));
-        }
-        let written: Vec<String> = files
+        let written: Vec<String> = history::run_files(name)
             .iter()
+            .filter(|f| !f.ends_with(".rrd") && (plots || f.ends_with(".json")))
             .map(|f| out.join(f))
             .filter(|p| p.exists())
             .map(|p| p.display().to_string())
@@ -429,7 +469,6 @@ fn finish_run(sum: &gyro_rig::output::report::Summary, json: bool, plots: bool, 
     let kept = out.join(format!("{name}.json")).display().to_string();
     ending_exit("", &format!("partial results kept in {kept}"), sum)
 }
-
 /// `rig check --model FILE.xml`: loads the MJCF and lists every breach of the contract.
 fn check_model(path: &std::path::Path) -> Result<i32, RigError> {
     model_contract(path)?;
@@ -451,19 +490,10 @@ fn model_contract(path: &std::path::Path) -> Result<(), RigError> {
     )))
 }
 
-/// `rig run`.
-#[allow(clippy::too_many_arguments)]
-fn run_cmd(
-    mode: Option<String>,
-    scenario: Option<PathBuf>,
-    sets: Vec<String>,
-    out: PathBuf,
-    json: bool,
-    (no_record, no_plots): (bool, bool),
-    record_hz: Option<f64>,
-    (spawn, connect): (bool, Option<String>),
-    force: bool,
-) -> Result<i32, RigError> {
+/// `rig run`: into a new directory of the run history (and `latest` pointed at it), or
+/// exactly into `--out DIR`, where what an earlier run of the same name left and this one did
+/// not rewrite is removed afterwards.
+fn run_cmd(which: ScenarioArgs, output: OutputArgs, json: bool, record_hz: Option<f64>, (spawn, connect): (bool, Option<String>)) -> Result<i32, RigError> {
     // --record-hz replaces sim.record_hz and is validated with the scenario; a message
     // names the flag, not a --set the user never typed.
     let with_record_hz = |(mut s, origin): (Scenario, String)| -> Result<(Scenario, String), RigError> {
@@ -478,21 +508,54 @@ fn run_cmd(
         (false, Some(url)) => Some(Live::Connect(url)),
         _ => None,
     };
-    let (s, origin) = load(mode, scenario, &sets).and_then(with_record_hz)?;
+    let (s, origin) = load(&which, Some("integral")).and_then(with_record_hz)?;
+    let target = output.target(&s);
+    let plots = !output.no_plots;
     interrupt::install()?;
-    let opts = RunOptions { out_dir: Some(out.clone()), record: !no_record, live, progress: !json, plots: !no_plots };
+    let opts = RunOptions { out_dir: Some(target.dir.clone()), record: !output.no_record, live, progress: !json, plots };
     let how = experiment::Invocation {
         origin: Some(origin.clone()),
-        overrides: sets.iter().cloned().chain(record_hz.map(|hz| format!("--record-hz {hz}"))).collect(),
-        overwrite: force,
+        overrides: which.sets.iter().cloned().chain(record_hz.map(|hz| format!("--record-hz {hz}"))).collect(),
+        overwrite: output.force,
     };
     let run = experiment::run_as(&s, &opts, &how).map_err(|e| scenario::with_origin(&origin, e))?;
-    Ok(finish_run(&run.summary, json, !no_plots, &out, &s.name))
+    if let Some(note) = target.finish(&s.name, run.summary.recording.is_some(), plots)? {
+        eprintln!("rig: {note}");
+    }
+    let code = finish_run(&run.summary, json, plots, &target.dir, &s.name);
+    if target.in_history && !json {
+        println!("run {} (latest: {})", target.dir.display(), target.dir.with_file_name(history::LATEST).display());
+    }
+    Ok(code)
+}
+
+/// `rig runs [NAME]`.
+fn runs_cmd(name: Option<&str>, runs_dir: &std::path::Path) -> Result<i32, RigError> {
+    print!("{}", gyro_rig::tools::runs::list(runs_dir, name)?);
+    Ok(0)
+}
+
+/// `rig diff RUN_A RUN_B`.
+fn diff_cmd(a: &str, b: &str, runs_dir: &std::path::Path) -> Result<i32, RigError> {
+    let (pa, pb) = (history::resolve(a, runs_dir)?, history::resolve(b, runs_dir)?);
+    let (va, vb) = (history::read_summary(&pa)?, history::read_summary(&pb)?);
+    print!("{}", gyro_rig::tools::runs::diff(&pa.display().to_string(), &va, &pb.display().to_string(), &vb));
+    Ok(0)
+}
+
+/// `rig scenarios`: the built-in scenarios with their descriptions.
+fn scenarios_cmd() -> Result<i32, RigError> {
+    for name in builtin::names() {
+        let s = Source::named(name)?.load(&[])?;
+        println!("{name}\n    {}", s.description);
+    }
+    println!("(rig run --scenario NAME, or any command's --scenario NAME; `rig check NAME --print > NAME.toml` to start a file from one)");
+    Ok(0)
 }
 
 /// `rig bench`.
-fn bench_cmd(scenario: Option<PathBuf>, sets: &[String], json: bool, opts: gyro_rig::tools::bench::BenchOptions) -> Result<i32, RigError> {
-    let (s, origin) = load(Some("positional".into()), scenario, sets)?;
+fn bench_cmd(which: &ScenarioArgs, json: bool, opts: gyro_rig::tools::bench::BenchOptions) -> Result<i32, RigError> {
+    let (s, origin) = load(which, Some("positional"))?;
     let r = gyro_rig::tools::bench::run(&s, &opts).map_err(|e| scenario::with_origin(&origin, e))?;
     if json {
         println!("{}", serde_json::to_string(&r).expect("bench report serialises"));
@@ -502,25 +565,54 @@ fn bench_cmd(scenario: Option<PathBuf>, sets: &[String], json: bool, opts: gyro_
     Ok(0)
 }
 
-/// `rig compare`.
-fn compare_cmd(scenario: &std::path::Path, sets: &[String], json: bool) -> Result<i32, RigError> {
-    let s = Scenario::load(scenario, sets)?;
-    interrupt::install()?;
-    let origin = scenario.display().to_string();
-    let c = compare::compare(&s).map_err(|e| scenario::with_origin(&origin, e))?;
+/// `rig compare`: all three models, or with `--run` the closed form and the simplified
+/// equations of a finished run's scenario beside its multibody numbers.
+fn compare_cmd(which: &ScenarioArgs, run: Option<&str>, runs_dir: &std::path::Path, json: bool) -> Result<i32, RigError> {
+    let c = match run {
+        Some(r) => {
+            let path = history::resolve(r, runs_dir)?;
+            let v = history::read_summary(&path)?;
+            let origin = path.display().to_string();
+            let s = gyro_rig::config::source::from_summary(&v, &origin)?;
+            let mut c = compare::compare_finished(&s, &v).map_err(|e| scenario::with_origin(&origin, e))?;
+            c.multibody_from = Some(origin);
+            c
+        }
+        None => {
+            let (s, origin) = load(which, None)?;
+            interrupt::install()?;
+            compare::compare(&s).map_err(|e| scenario::with_origin(&origin, e))?
+        }
+    };
     if json {
-        let mut v = serde_json::to_value(&c).expect("comparison serialises");
-        v.as_object_mut().map(|o| o.remove("multibody_summary"));
-        println!("{v}");
+        println!("{}", serde_json::to_string(&c).expect("comparison serialises"));
     } else {
         print!("{}", c.table());
     }
-    Ok(partial_exit("compare", &c.multibody_summary))
+    Ok(match &c.multibody_summary {
+        Some(sum) => partial_exit("compare", sum),
+        None if c.diverged => {
+            eprintln!("rig: compare: the run diverged; its numbers are partial");
+            EXIT_DIVERGED
+        }
+        None if c.interrupted => {
+            eprintln!("rig: compare: the run was interrupted; its numbers are partial");
+            interrupt::EXIT_SIGINT
+        }
+        None => 0,
+    })
+}
+
+/// `rig analytic`.
+fn analytic_cmd(which: &ScenarioArgs) -> Result<i32, RigError> {
+    let (s, _) = load(which, None)?;
+    println!("{}", serde_json::to_string_pretty(&compare::analytic_report(&s)).expect("json"));
+    Ok(0)
 }
 
 /// `rig motion`.
-fn motion_cmd(scenario: &std::path::Path, sets: &[String], rate_hz: f64, out: Option<PathBuf>) -> Result<i32, RigError> {
-    let s = Scenario::load(scenario, sets)?;
+fn motion_cmd(which: &ScenarioArgs, rate_hz: f64, out: Option<PathBuf>) -> Result<i32, RigError> {
+    let (s, _) = load(which, None)?;
     if !(rate_hz.is_finite() && rate_hz > 0.0 && rate_hz <= 1e4) {
         return Err(RigError::input(format!("--rate-hz {rate_hz}: must be within (0, 10000]")));
     }
@@ -533,16 +625,19 @@ fn motion_cmd(scenario: &std::path::Path, sets: &[String], rate_hz: f64, out: Op
     Ok(0)
 }
 
-/// `rig check FILE [--model M.xml] [--print]`: validates the file and everything that depends
-/// on the model (MJCF, timestep bound).
-fn check_cmd(file: PathBuf, model: Option<PathBuf>, mut sets: Vec<String>, print: bool) -> Result<i32, RigError> {
+/// `rig check FILE|NAME [--model M.xml] [--print]`: validates the scenario and everything that
+/// depends on the model (MJCF, timestep bound). With `--print` the resolved scenario is the
+/// whole of stdout (a file that reads back) and the "ok" line goes to stderr.
+fn check_cmd(file: Option<String>, mut which: ScenarioArgs, model: Option<PathBuf>, print: bool) -> Result<i32, RigError> {
     // The model's contract first, so that every breach is named, not just the first.
     model.as_deref().map(model_contract).transpose()?;
-    sets.extend(model.map(|m| format!("sim.model_path={:?}", m.display().to_string())));
-    let s = Scenario::load(&file, &sets)?;
-    let origin = file.display().to_string();
+    which.sets.extend(model.map(|m| format!("sim.model_path={:?}", m.display().to_string())));
+    if file.is_some() {
+        which.scenario = file;
+    }
+    let (s, origin) = load(&which, None)?;
     let plant = Plant::new(&s).map_err(|e| scenario::with_origin(&origin, e))?;
-    println!(
+    let ok = format!(
         "{origin}: ok ({}, mode {}, ω_n·dt = {:.3})",
         s.name,
         s.correction.mode.as_str(),
@@ -550,7 +645,10 @@ fn check_cmd(file: PathBuf, model: Option<PathBuf>, mut sets: Vec<String>, print
     );
     if print {
         let (text, hash) = experiment::scenario_hash(&s);
-        println!("# resolved scenario (scenario hash {hash})\n{text}");
+        eprintln!("{ok}");
+        println!("# resolved scenario {} from {origin} (scenario hash {hash})\n{text}", s.name);
+    } else {
+        println!("{ok}");
     }
     Ok(0)
 }
@@ -562,24 +660,24 @@ fn main() -> ExitCode {
     unsafe { libc::signal(libc::SIGPIPE, libc::SIG_DFL) };
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Run { mode, scenario, sets, out, json, no_record, no_plots, record_hz, spawn, connect, force } => {
-            run_cmd(mode, scenario, sets, out, json, (no_record, no_plots), record_hz, (spawn, connect), force)
-        }
-        Command::Bench { scenario, sets, json, reps, duration_s, no_parallel, scaling, frontier, speedup_duration_s } => {
+        Command::Run { which, output, json, record_hz, spawn, connect } => run_cmd(which, output, json, record_hz, (spawn, connect)),
+        Command::Runs { name, runs_dir } => runs_cmd(name.as_deref(), &runs_dir),
+        Command::Diff { run_a, run_b, runs_dir } => diff_cmd(&run_a, &run_b, &runs_dir),
+        Command::Scenarios => scenarios_cmd(),
+        Command::Bench { which, json, reps, duration_s, no_parallel, scaling, frontier, speedup_duration_s } => {
             let opts =
                 gyro_rig::tools::bench::BenchOptions { reps, duration_s, parallel: !no_parallel, scaling, frontier, speedup_duration_s };
-            bench_cmd(scenario, &sets, json, opts)
+            bench_cmd(&which, json, opts)
         }
-        Command::Compare { scenario, sets, json } => compare_cmd(&scenario, &sets, json),
-        Command::Analytic { scenario, sets } => Scenario::load(&scenario, &sets).map(|s| {
-            println!("{}", serde_json::to_string_pretty(&compare::analytic_report(&s)).expect("json"));
-            0
-        }),
+        Command::Compare { which, run, runs_dir, json } => compare_cmd(&which, run.as_deref(), &runs_dir, json),
+        Command::Analytic { which } => analytic_cmd(&which),
         Command::Sweep(a) => sweep_cmd(a),
-        Command::Motion { scenario, sets, rate_hz, out } => motion_cmd(&scenario, &sets, rate_hz, out),
+        Command::Motion { which, rate_hz, out } => motion_cmd(&which, rate_hz, out),
         c @ (Command::Completions { .. } | Command::Man { .. }) => shell_integration(c),
-        Command::Check { file: None, model: Some(model), .. } => check_model(&model),
-        Command::Check { file, model, sets, print } => check_cmd(file.expect("clap requires FILE without --model"), model, sets, print),
+        Command::Check { file: None, which, model: Some(model), .. } if which.scenario.is_none() && which.mode.is_none() => {
+            check_model(&model)
+        }
+        Command::Check { file, which, model, print } => check_cmd(file, which, model, print),
     };
     match result {
         Ok(code) => ExitCode::from(code as u8),

@@ -1,6 +1,8 @@
 //! What to simulate: scenario files and `--set` overrides, validated against their ranges.
 
-pub mod motion_file;
+pub mod builtin;
 pub mod harmonic;
+pub mod motion_file;
 pub mod scenario;
+pub mod source;
 pub mod spectrum;

@@ -159,6 +159,26 @@ pub struct RecordedMotion {
 
 const COLUMNS: [&str; 5] = ["t_s", "pitch_deg", "roll_deg", "heave_m", "heading_deg"];
 
+/// Largest magnitude of each column's values, and why (`None`: any finite value).
+/// - pitch and roll below [`MAX_DECK_ANGLE_DEG`]: the deck's pitch–roll Cardan pair locks at
+///   90°; the margin is the one the harmonic amplitudes get (`motion.pitch_amplitude_deg`);
+/// - heave within [`MAX_HEAVE_M`]: twice the largest wave recorded at sea (the Draupner wave,
+///   25.6 m crest to trough, 1995) — a larger value is a unit mistake (mm for m), not a sea;
+/// - time and heading: any finite value (a heading may wind up over many turns).
+const LIMITS: [Option<(f64, &str)>; 5] = [
+    None,
+    Some((MAX_DECK_ANGLE_DEG, "the deck's pitch–roll gimbal-lock margin")),
+    Some((MAX_DECK_ANGLE_DEG, "the deck's pitch–roll gimbal-lock margin")),
+    Some((MAX_HEAVE_M, "twice the largest wave recorded at sea; is the column in metres?")),
+    None,
+];
+
+/// Largest deck pitch or roll (deg), as for `motion.pitch_amplitude_deg`.
+pub const MAX_DECK_ANGLE_DEG: f64 = 80.0;
+
+/// Largest heave (m) of a recorded motion.
+pub const MAX_HEAVE_M: f64 = 50.0;
+
 impl RecordedMotion {
     /// Reads and checks `path`; the file must cover [0, `duration_s`]. Errors name the file,
     /// line, column and value.
@@ -200,6 +220,11 @@ impl RecordedMotion {
                     .map_err(|_| format!("{shown}:{}: {} = {:?} is not a number", ln + 1, COLUMNS[k], fields[j]))?;
                 if !v.is_finite() {
                     return Err(format!("{shown}:{}: {} = {v} is not a finite number", ln + 1, COLUMNS[k]));
+                }
+                if let Some((bound, why)) = LIMITS[k]
+                    && v.abs() > bound
+                {
+                    return Err(format!("{shown}:{}: {} = {v} is outside [−{bound}, {bound}] ({why})", ln + 1, COLUMNS[k]));
                 }
                 data[k].push(v);
             }
@@ -350,5 +375,19 @@ mod tests {
         assert!(e.contains("unknown column \"yaw\""), "{e}");
         let e = RecordedMotion::parse("t_s,pitch_deg,roll_deg\n0,1,\n", "f.csv", 1.0).unwrap_err();
         assert!(e.contains("roll_deg = \"\" is not a number"), "{e}");
+    }
+
+    /// Angles beyond the deck's gimbal-lock margin and heave beyond any sea are refused,
+    /// naming the line, column and bound (a 200° pitch used to pass and diverge at 0.92 s).
+    #[test]
+    fn values_beyond_physical_ranges_are_refused() {
+        let mut rows = sine_rows(400, 0.05);
+        rows[20].1 = 200.0;
+        let e = RecordedMotion::parse(&csv(&rows), "f.csv", 19.0).unwrap_err();
+        assert!(e.contains("f.csv:22: pitch_deg = 200 is outside [−80, 80]") && e.contains("gimbal-lock"), "{e}");
+        let heave: String = "t_s,pitch_deg,roll_deg,heave_m\n".to_string()
+            + &(0..400).map(|i| format!("{},0,0,{}\n", i as f64 * 0.05, if i == 9 { 2500.0 } else { 0.0 })).collect::<String>();
+        let e = RecordedMotion::parse(&heave, "f.csv", 19.0).unwrap_err();
+        assert!(e.contains("f.csv:11: heave_m = 2500 is outside [−50, 50]") && e.contains("metres"), "{e}");
     }
 }

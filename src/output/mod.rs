@@ -3,6 +3,7 @@
 
 pub mod blueprint;
 pub mod files;
+pub mod history;
 pub mod paths;
 pub mod plot;
 pub mod progress;

@@ -138,12 +138,26 @@ const MODEL_ERROR_BUF_LEN: usize = 8192;
 /// error is MuJoCo's complete message, read from `mj_loadXML` with a large buffer.
 pub fn load_model(path: Option<&str>) -> Result<MjModel, String> {
     crate::physics::messages::install();
-    let loaded = match path {
-        Some(p) => MjModel::from_xml(p),
-        None => MjModel::from_xml_string(BUILTIN_MODEL),
+    let loaded = match model_text(path)? {
+        Some(text) => MjModel::from_xml_string(text),
+        None => MjModel::from_xml(path.expect("a file when not built in")),
     };
     // Only a failed load is repeated, with the large buffer (parsing is deterministic).
     loaded.map_err(|e| full_load_error(path).unwrap_or_else(|| e.to_string()))
+}
+
+/// The MJCF text of a built-in model: the default (no path) or `builtin:NAME`
+/// (crate::config::builtin::MODELS); `None` for a file path; an unknown built-in name is an error
+/// listing the known ones.
+fn model_text(path: Option<&str>) -> Result<Option<&'static str>, String> {
+    use crate::config::builtin;
+    match path {
+        None => Ok(Some(BUILTIN_MODEL)),
+        Some(p) if p.starts_with(builtin::PREFIX) => builtin::model(p)
+            .map(Some)
+            .ok_or_else(|| format!("no built-in model named {p:?} (built-in: {})", builtin::model_names())),
+        Some(_) => Ok(None),
+    }
 }
 
 /// MuJoCo's message for a model that does not load, from `mj_loadXML` itself with a
@@ -154,10 +168,10 @@ fn full_load_error(path: Option<&str>) -> Option<String> {
     use std::ffi::{CStr, CString, c_char, c_int};
     // The built-in model is loaded from memory through a virtual file, as mujoco-rs does.
     let mut vfs = MjVfs::new();
-    let (file, vfs_ptr) = match path {
-        Some(p) => (CString::new(p).ok()?, std::ptr::null()),
-        None => {
-            vfs.add_from_buffer("model.xml", BUILTIN_MODEL.as_bytes()).ok()?;
+    let (file, vfs_ptr) = match model_text(path).ok()? {
+        None => (CString::new(path?).ok()?, std::ptr::null()),
+        Some(text) => {
+            vfs.add_from_buffer("model.xml", text.as_bytes()).ok()?;
             (CString::new("model.xml").expect("no NUL"), vfs.ffi() as *const _)
         }
     };
@@ -192,6 +206,14 @@ impl Plant {
         let path = scenario.sim.model_path.as_deref();
         let origin = path.unwrap_or(BUILTIN_MODEL_NAME).to_string();
         let model = load_model(path).map_err(|e| RigError::input(format!("model {origin}: {e}")))?;
+        // A model wired otherwise than the rig assumes would run and give wrong numbers.
+        let problems = Self::contract_problems(&model);
+        if !problems.is_empty() {
+            return Err(RigError::input(format!(
+                "model {origin} does not meet the rig's contract (docs/model.md; `rig check --model` lists it):\n  - {}",
+                problems.join("\n  - ")
+            )));
+        }
         let mut model = Box::new(model);
         let ids = Self::resolve(&model, &origin)?;
         let gyro = Self::configure(&mut model, &ids, scenario, &origin)?;
@@ -250,9 +272,10 @@ impl Plant {
     /// materials, textures and the geoms that take no part in contacts). Bodies, joints,
     /// actuators, sites and sensors keep their indices, so [`Ids`] resolve to the same numbers.
     fn without_display_geoms(scenario: &Scenario, origin: &str) -> Result<MjModel, RigError> {
-        let spec = match &scenario.sim.model_path {
-            Some(path) => MjSpec::from_xml(path),
-            None => MjSpec::from_xml_string(BUILTIN_MODEL),
+        let path = scenario.sim.model_path.as_deref();
+        let spec = match model_text(path).map_err(|e| RigError::input(format!("model {origin}: {e}")))? {
+            Some(text) => MjSpec::from_xml_string(text),
+            None => MjSpec::from_xml(path.expect("a file when not built in")),
         };
         let fail = |e: MjEditError| RigError::input(format!("model {origin}: {e}"));
         let mut spec = spec.map_err(fail)?;
@@ -379,6 +402,99 @@ impl Plant {
         }
         if id(mjOBJ_SENSOR, "pendulum_angle").is_none() {
             out.push("no sensor named \"pendulum_angle\"".into());
+        }
+        out.extend(Self::wiring_problems(m));
+        out
+    }
+
+    /// What the elements are wired to, as the rig assumes (docs/model.md): each actuator drives
+    /// its joint (the correction torque about the outer axis, the latitude torque about the
+    /// inner one, the spin servo on the rotor, each deck drive on its deck joint); each gimbal
+    /// joint moves its body, in the chain deck → instrument → outer_gimbal → housing → rotor,
+    /// pendulum; the accelerometer sits at the gimbal centre in the housing (where the ideal
+    /// sensor's specific force is taken); `pendulum_angle` reads the pendulum's hinge. Elements
+    /// that are missing are reported by [`Plant::contract_problems`] and skipped here.
+    fn wiring_problems(m: &MjModel) -> Vec<String> {
+        use mujoco_rs::mujoco_c::_mjtObjBase::*;
+        let mut out = Vec::new();
+        let id = |kind, name: &str| m.name_to_id(kind, name);
+        let joint_name = |j: i32| m.id_to_name(mjOBJ_JOINT, j as usize).unwrap_or("an unnamed joint").to_string();
+        let body_name = |b: i32| m.id_to_name(mjOBJ_BODY, b as usize).unwrap_or("an unnamed body").to_string();
+        let drives = DECK_DRIVES.iter().zip(DECK_JOINTS.iter()).map(|(a, j)| (*a, *j, "its deck joint"));
+        let own = [
+            ("spin_motor", "spin", "the rotor's spin"),
+            ("correction_motor", "outer", "the correction torque acts about the outer axis"),
+            ("latitude_motor", "inner", "the latitude torque acts about the inner axis"),
+        ];
+        for (act, joint, why) in drives.chain(own) {
+            let (Some(a), Some(j)) = (id(mjOBJ_ACTUATOR, act), id(mjOBJ_JOINT, joint)) else { continue };
+            let joint_trn = mujoco_rs::mujoco_c::mjtTrn::mjTRN_JOINT as i32;
+            if m.actuator_trntype()[a] as i32 != joint_trn {
+                out.push(format!("actuator \"{act}\" must act on joint \"{joint}\" ({why}), not through a tendon or site"));
+            } else if m.actuator_trnid()[a][0] != j as i32 {
+                out.push(format!(
+                    "actuator \"{act}\" drives joint \"{}\"; the rig needs joint \"{joint}\" ({why})",
+                    joint_name(m.actuator_trnid()[a][0])
+                ));
+            }
+        }
+        for (joint, body) in [("outer", "outer_gimbal"), ("inner", "housing"), ("spin", "rotor"), ("pendulum", "pendulum")] {
+            let (Some(j), Some(b)) = (id(mjOBJ_JOINT, joint), id(mjOBJ_BODY, body)) else { continue };
+            if m.jnt_bodyid()[j] != b as i32 {
+                out.push(format!(
+                    "joint \"{joint}\" moves body \"{}\"; the rig needs it on body \"{body}\"",
+                    body_name(m.jnt_bodyid()[j])
+                ));
+            }
+        }
+        for (body, parent) in
+            [("instrument", "deck"), ("outer_gimbal", "instrument"), ("housing", "outer_gimbal"), ("rotor", "housing"), ("pendulum", "housing")]
+        {
+            let (Some(b), Some(p)) = (id(mjOBJ_BODY, body), id(mjOBJ_BODY, parent)) else { continue };
+            if m.body_parentid()[b] != p as i32 {
+                out.push(format!(
+                    "body \"{body}\" hangs from \"{}\"; the rig needs it inside \"{parent}\"",
+                    body_name(m.body_parentid()[b])
+                ));
+            }
+        }
+        // The gimbal centre is the instrument body's origin: the outer gimbal and the housing
+        // pivot there (the sensor and the closed forms put the gimbal centre at offset_m).
+        let tiny = |v: [f64; 3]| v.iter().all(|x| x.abs() < 1e-9);
+        for body in ["outer_gimbal", "housing"] {
+            if let Some(b) = id(mjOBJ_BODY, body)
+                && !tiny(m.body_pos()[b])
+            {
+                let p = m.body_pos()[b];
+                out.push(format!(
+                    "body \"{body}\" is at ({}, {}, {}) in its parent; the gimbals must pivot at the gimbal centre (0, 0, 0)",
+                    p[0], p[1], p[2]
+                ));
+            }
+        }
+        if let (Some(sn), Some(housing)) = (id(mjOBJ_SENSOR, "accel"), id(mjOBJ_BODY, "housing")) {
+            let site = m.sensor_objid()[sn];
+            if m.sensor_objtype()[sn] as i32 == mjOBJ_SITE as i32 && site >= 0 {
+                let (site, body) = (site as usize, m.site_bodyid()[site as usize]);
+                let p = m.site_pos()[site];
+                if body != housing as i32 {
+                    out.push(format!(
+                        "sensor \"accel\" sits on body \"{}\"; the rig's accelerometer is in the housing at the gimbal centre",
+                        body_name(body)
+                    ));
+                } else if !tiny(p) {
+                    out.push(format!(
+                        "sensor \"accel\" sits at ({}, {}, {}) in the housing; the rig's accelerometer is at the gimbal centre (0, 0, 0)",
+                        p[0], p[1], p[2]
+                    ));
+                }
+            }
+        }
+        if let (Some(sn), Some(j)) = (id(mjOBJ_SENSOR, "pendulum_angle"), id(mjOBJ_JOINT, "pendulum")) {
+            let reads_joint = m.sensor_objtype()[sn] as i32 == mjOBJ_JOINT as i32;
+            if !reads_joint || m.sensor_objid()[sn] != j as i32 {
+                out.push("sensor \"pendulum_angle\" must read joint \"pendulum\" (a jointpos sensor)".into());
+            }
         }
         out
     }

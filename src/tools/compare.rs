@@ -38,7 +38,17 @@ pub struct Comparison {
     pub diverged: bool,
     /// The multibody run's warnings (quality flags, MuJoCo, live view).
     pub warnings: Vec<String>,
-    pub multibody_summary: crate::output::report::Summary,
+    /// The multibody run's whole summary when it ran here (`None` with `rig compare --run`,
+    /// whose summary is the finished run's file); not part of the JSON.
+    #[serde(skip)]
+    pub multibody_summary: Option<crate::output::report::Summary>,
+    /// Where the multibody run stopped early: (simulated time reached, divergence time and
+    /// reason); for the table.
+    #[serde(skip)]
+    pub stopped: (f64, Option<f64>, Option<String>),
+    /// The finished run the multibody column comes from (`rig compare --run`), else absent.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub multibody_from: Option<String>,
 }
 
 /// Closed-form values of a scenario (paper's model: ideal sensor).
@@ -99,7 +109,47 @@ pub fn compare(s: &Scenario) -> Result<Comparison, RigError> {
         interrupted: ms.interrupted,
         diverged: ms.diverged,
         warnings: ms.warnings.clone(),
-        multibody_summary: mb.summary,
+        stopped: (ms.sim_time_s, ms.diverged_at_s, ms.divergence_reason.clone()),
+        multibody_summary: Some(mb.summary),
+        multibody_from: None,
+    })
+}
+
+/// The closed form and the simplified equations of `s` beside the multibody numbers of a
+/// finished run of it (its summary JSON `run`, which recorded `s` as its scenario): nothing
+/// is simulated but the simplified equations.
+pub fn compare_finished(s: &Scenario, run: &serde_json::Value) -> Result<Comparison, RigError> {
+    let f = |p: &str| run.pointer(p).and_then(serde_json::Value::as_f64);
+    let closed = closed_form(s);
+    let lagged = f("/analytic/drift_with_sensor_lag_deg_per_h").map(|d| ModelRow {
+        drift_deg_per_h: Some(d),
+        tilt_amplitude_deg: f("/analytic/tilt_amplitude_with_sensor_lag_deg"),
+        azimuth_swing_deg: None,
+        velocity_estimate_m_s: closed.velocity_estimate_m_s,
+    });
+    let flag = |k: &str| run.get(k).and_then(serde_json::Value::as_bool).unwrap_or(false);
+    Ok(Comparison {
+        scenario: s.name.clone(),
+        mode: s.correction.mode.as_str().into(),
+        closed_form: closed,
+        simplified: simplified_row(s),
+        multibody: ModelRow {
+            drift_deg_per_h: f("/drift_deg_per_h"),
+            tilt_amplitude_deg: f("/tilt_amplitude_deg"),
+            azimuth_swing_deg: f("/azimuth_swing_deg"),
+            velocity_estimate_m_s: f("/velocity_estimate_m_s"),
+        },
+        closed_form_with_sensor_lag: lagged,
+        interrupted: flag("interrupted"),
+        diverged: flag("diverged"),
+        warnings: run["warnings"].as_array().map(|w| w.iter().filter_map(|x| x.as_str().map(String::from)).collect()).unwrap_or_default(),
+        stopped: (
+            f("/sim_time_s").unwrap_or(f64::NAN),
+            f("/diverged_at_s"),
+            run["divergence_reason"].as_str().map(String::from),
+        ),
+        multibody_summary: None,
+        multibody_from: None,
     })
 }
 
@@ -150,19 +200,22 @@ impl Comparison {
         for w in &self.warnings {
             out += &format!("warning: {w}\n");
         }
-        let ms = &self.multibody_summary;
+        let (sim_time_s, diverged_at_s, reason) = &self.stopped;
         if self.diverged {
             out += &format!(
                 "DIVERGED at t = {} s: {}: the multibody column is partial\n",
-                num(ms.diverged_at_s),
-                ms.divergence_reason.as_deref().unwrap_or("")
+                num(*diverged_at_s),
+                reason.as_deref().unwrap_or("")
             );
         }
         if self.interrupted {
             out += &format!(
                 "INTERRUPTED at t = {} s: the multibody column is partial, not the scenario's numbers\n",
-                num(Some(ms.sim_time_s))
+                num(Some(*sim_time_s))
             );
+        }
+        if let Some(from) = &self.multibody_from {
+            out += &format!("multibody: the finished run {from} (not run again)\n");
         }
         out
     }

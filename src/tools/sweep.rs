@@ -38,9 +38,12 @@ pub fn parse_values(key: &str, spec: &str) -> Result<Vec<String>, RigError> {
     if parts.len() == 3 {
         let num = |s: &str| s.trim().parse::<f64>().map_err(|_| bad(format!("{s:?} is not a number")));
         let (a, b, step) = (num(parts[0])?, num(parts[1])?, num(parts[2])?);
-        if !(a.is_finite() && b.is_finite() && step.is_finite()) || step <= 0.0 || b < a {
-            return Err(bad("expected start:stop:step with finite start ≤ stop and step > 0".into()));
+        if !(a.is_finite() && b.is_finite() && step.is_finite()) || step == 0.0 {
+            return Err(bad("expected start:stop:step with finite numbers and a step ≠ 0".into()));
         }
+        // The range runs from start to stop, up or down (180:0:45 = 180, 135, …, 0): the
+        // step's sign is not needed to say which way.
+        let step = if b < a { -step.abs() } else { step.abs() };
         let n = ((b - a) / step + 1e-9).floor() as usize;
         if n > 100_000 {
             return Err(bad(format!("{} points is more than 100000", n + 1)));
@@ -59,7 +62,7 @@ pub fn parse_values(key: &str, spec: &str) -> Result<Vec<String>, RigError> {
 }
 
 /// One point's results.
-#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq, Default)]
 pub struct Row {
     pub index: usize,
     pub values: Vec<String>,
@@ -79,8 +82,31 @@ pub struct Row {
     pub turn_drift_multibody_deg_per_h: Option<f64>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub turn_drift_closed_form_deg_per_h: Option<f64>,
+    /// The summary's other headline numbers, multibody and closed form (`rig run`'s table):
+    /// mean tilt, the gimbal error's mean and amplitude, the velocity read-out (integral
+    /// modes). Absent in a `sweep.json` of an older rig.
+    #[serde(default)]
+    pub tilt_mean_multibody_deg: Option<f64>,
+    #[serde(default)]
+    pub tilt_mean_closed_form_deg: Option<f64>,
+    #[serde(default)]
+    pub gimbal_error_mean_multibody_deg: Option<f64>,
+    #[serde(default)]
+    pub gimbal_error_mean_closed_form_deg: Option<f64>,
+    #[serde(default)]
+    pub gimbal_error_amplitude_multibody_deg: Option<f64>,
+    #[serde(default)]
+    pub gimbal_error_amplitude_closed_form_deg: Option<f64>,
+    #[serde(default)]
+    pub velocity_estimate_multibody_m_s: Option<f64>,
+    #[serde(default)]
+    pub velocity_estimate_closed_form_m_s: Option<f64>,
     pub steps: u64,
     pub wall_time_s: f64,
+    /// The run's warnings (its quality flags and MuJoCo's), as `rig run` prints them; empty
+    /// when all is well.
+    #[serde(default)]
+    pub warnings: Vec<String>,
 }
 
 /// A whole sweep (or a shard of one).
@@ -138,7 +164,7 @@ impl Statistic {
 }
 
 /// The outputs of a row that get statistics, by their CSV/JSON names.
-pub const OUTPUTS: [(&str, fn(&Row) -> Option<f64>); 9] = [
+pub const OUTPUTS: [(&str, fn(&Row) -> Option<f64>); 17] = [
     ("drift_multibody_deg_per_h", |r| r.drift_multibody_deg_per_h),
     ("drift_simplified_deg_per_h", |r| r.drift_simplified_deg_per_h),
     ("drift_closed_form_deg_per_h", |r| r.drift_closed_form_deg_per_h),
@@ -148,6 +174,14 @@ pub const OUTPUTS: [(&str, fn(&Row) -> Option<f64>); 9] = [
     ("azimuth_swing_multibody_deg", |r| r.azimuth_swing_multibody_deg),
     ("turn_drift_multibody_deg_per_h", |r| r.turn_drift_multibody_deg_per_h),
     ("turn_drift_closed_form_deg_per_h", |r| r.turn_drift_closed_form_deg_per_h),
+    ("tilt_mean_multibody_deg", |r| r.tilt_mean_multibody_deg),
+    ("tilt_mean_closed_form_deg", |r| r.tilt_mean_closed_form_deg),
+    ("gimbal_error_mean_multibody_deg", |r| r.gimbal_error_mean_multibody_deg),
+    ("gimbal_error_mean_closed_form_deg", |r| r.gimbal_error_mean_closed_form_deg),
+    ("gimbal_error_amplitude_multibody_deg", |r| r.gimbal_error_amplitude_multibody_deg),
+    ("gimbal_error_amplitude_closed_form_deg", |r| r.gimbal_error_amplitude_closed_form_deg),
+    ("velocity_estimate_multibody_m_s", |r| r.velocity_estimate_multibody_m_s),
+    ("velocity_estimate_closed_form_m_s", |r| r.velocity_estimate_closed_form_m_s),
 ];
 
 /// Statistics of every output over the `ok` rows, in the rows' order.
@@ -318,22 +352,7 @@ impl SweepSpec {
 
 fn run_point(spec: &SweepSpec, index: usize, record_dir: Option<&Path>) -> Row {
     let values = spec.point(index);
-    let mut row = Row {
-        index,
-        values: values.clone(),
-        status: "ok".into(),
-        drift_multibody_deg_per_h: None,
-        drift_simplified_deg_per_h: None,
-        drift_closed_form_deg_per_h: None,
-        tilt_multibody_deg: None,
-        tilt_simplified_deg: None,
-        tilt_closed_form_deg: None,
-        azimuth_swing_multibody_deg: None,
-        turn_drift_multibody_deg_per_h: None,
-        turn_drift_closed_form_deg_per_h: None,
-        steps: 0,
-        wall_time_s: 0.0,
-    };
+    let mut row = Row { index, values: values.clone(), status: "ok".into(), ..Row::default() };
     let mut sc = match spec.scenario(&values) {
         Ok(s) => s,
         Err(e) => {
@@ -362,6 +381,16 @@ fn run_point(spec: &SweepSpec, index: usize, record_dir: Option<&Path>) -> Row {
             row.drift_multibody_deg_per_h = s.drift_deg_per_h;
             row.tilt_multibody_deg = s.tilt_amplitude_deg;
             row.azimuth_swing_multibody_deg = s.azimuth_swing_deg;
+            let finite = |x: f64| x.is_finite().then_some(x);
+            row.tilt_mean_multibody_deg = s.tilt_mean_deg;
+            row.tilt_mean_closed_form_deg = s.analytic.tilt_mean_deg;
+            row.gimbal_error_mean_multibody_deg = s.gimbal_error_mean_deg;
+            row.gimbal_error_mean_closed_form_deg = finite(s.analytic.gimbal_error_mean_deg);
+            row.gimbal_error_amplitude_multibody_deg = s.gimbal_error_amplitude_deg;
+            row.gimbal_error_amplitude_closed_form_deg = finite(s.analytic.gimbal_error_amplitude_deg);
+            row.velocity_estimate_multibody_m_s = s.velocity_estimate_m_s;
+            row.velocity_estimate_closed_form_m_s = s.analytic.velocity_estimate_m_s;
+            row.warnings = s.warnings.clone();
             if let Some(t) = &s.turn {
                 row.turn_drift_multibody_deg_per_h = t.drift_deg_per_h;
                 row.turn_drift_closed_form_deg_per_h = Some(t.analytic.drift_deg_per_h);
@@ -381,6 +410,57 @@ fn run_point(spec: &SweepSpec, index: usize, record_dir: Option<&Path>) -> Row {
         Err(e) => row.status = format!("error: {e}"),
     }
     row
+}
+
+/// The finished rows of an earlier run of the sweep `spec` continues (`--resume`): the same base
+/// scenario, `--set` and swept keys, with the values the same or extended (more values, or
+/// others: a finished point keeps its row when its values are a point of `spec`, renumbered to
+/// that point). Returns the rows and how many finished rows fell outside the new grid; `Err`
+/// says why `old` is another sweep.
+pub fn carry_over(old: &SweepResult, spec: &SweepSpec) -> Result<(Vec<Row>, usize), String> {
+    // The same sweep but for the values: compare with the new one given the old values.
+    let mut same = spec.result(old.scenario.clone(), Vec::new(), true);
+    let keys = |r: &SweepResult| r.params.iter().map(|p| p.key.clone()).collect::<Vec<_>>();
+    if keys(old) != keys(&same) {
+        return Err(difference(old, &same).unwrap_or_else(|| "the swept keys differ".into()));
+    }
+    same.params = old.params.clone();
+    same.total_points = old.total_points;
+    if let Some(why) = difference(old, &same) {
+        return Err(why);
+    }
+    let index: std::collections::HashMap<Vec<String>, usize> = (0..spec.len()).map(|i| (spec.point(i), i)).collect();
+    let done: Vec<&Row> = old.rows.iter().filter(|r| is_done(r)).collect();
+    let kept: Vec<Row> =
+        done.iter().filter_map(|r| index.get(&r.values).map(|&i| Row { index: i, ..(*r).clone() })).collect();
+    let dropped = done.len() - kept.len();
+    Ok((kept, dropped))
+}
+
+/// Joins the `sweep.json` of shard directories (each named, for messages, by `parts[i].0`):
+/// [`SweepResult::merge_checked`], with the refusals naming the directories that hold different
+/// sweeps or the same point.
+pub fn merge_named(parts: Vec<(String, SweepResult)>, allow_partial: bool) -> Result<SweepResult, RigError> {
+    let Some((first_name, first)) = parts.first() else { return Err(RigError::input("sweep merge: no results given")) };
+    for (name, p) in &parts[1..] {
+        if let Some(why) = difference(first, p) {
+            return Err(RigError::input(format!("sweep merge: {first_name} and {name} hold different sweeps: {why}")));
+        }
+    }
+    let mut seen: std::collections::BTreeMap<usize, &str> = std::collections::BTreeMap::new();
+    for (name, p) in &parts {
+        for r in &p.rows {
+            if let Some(prev) = seen.insert(r.index, name) {
+                let how = if prev == name { format!("twice in {name}") } else { format!("in both {prev} and {name}") };
+                return Err(RigError::input(format!(
+                    "sweep merge: point {} ({}) is {how}: a directory given twice, or shards of different --shard splits?",
+                    r.index,
+                    r.values.join(", ")
+                )));
+            }
+        }
+    }
+    SweepResult::merge_checked(parts.into_iter().map(|(_, p)| p).collect(), allow_partial)
 }
 
 /// Status of a point stopped by SIGINT/SIGTERM (its numbers are partial: not done).
@@ -558,7 +638,9 @@ tilt_multibody_deg,tilt_simplified_deg,tilt_closed_form_deg,azimuth_swing_multib
         if turns {
             out += "turn_drift_multibody_deg_per_h,turn_drift_closed_form_deg_per_h,";
         }
-        out += "steps,wall_time_s\n";
+        out += "tilt_mean_multibody_deg,tilt_mean_closed_form_deg,gimbal_error_mean_multibody_deg,\
+gimbal_error_mean_closed_form_deg,gimbal_error_amplitude_multibody_deg,gimbal_error_amplitude_closed_form_deg,\
+velocity_estimate_multibody_m_s,velocity_estimate_closed_form_m_s,steps,wall_time_s,warnings\n";
         for r in &self.rows {
             out += &format!("{}", r.index);
             for v in &r.values {
@@ -578,7 +660,19 @@ tilt_multibody_deg,tilt_simplified_deg,tilt_closed_form_deg,azimuth_swing_multib
             if turns {
                 out += &format!("{},{},", opt(r.turn_drift_multibody_deg_per_h), opt(r.turn_drift_closed_form_deg_per_h));
             }
-            out += &format!("{},{}\n", r.steps, r.wall_time_s);
+            out += &format!(
+                "{},{},{},{},{},{},{},{},",
+                opt(r.tilt_mean_multibody_deg),
+                opt(r.tilt_mean_closed_form_deg),
+                opt(r.gimbal_error_mean_multibody_deg),
+                opt(r.gimbal_error_mean_closed_form_deg),
+                opt(r.gimbal_error_amplitude_multibody_deg),
+                opt(r.gimbal_error_amplitude_closed_form_deg),
+                opt(r.velocity_estimate_multibody_m_s),
+                opt(r.velocity_estimate_closed_form_m_s)
+            );
+            // Several warnings in one field, separated by " | " (a warning may hold "; ").
+            out += &format!("{},{},{}\n", r.steps, r.wall_time_s, csv_field(&r.warnings.join(" | ")));
         }
         out
     }
@@ -813,10 +907,9 @@ mod tests {
             tilt_simplified_deg: None,
             tilt_closed_form_deg: Some(0.058),
             azimuth_swing_multibody_deg: drift.map(|d| d / 3.0),
-            turn_drift_multibody_deg_per_h: None,
-            turn_drift_closed_form_deg_per_h: None,
             steps: 1000,
             wall_time_s: 0.1 * index as f64,
+            ..Row::default()
         }
     }
 
@@ -880,7 +973,10 @@ mod tests {
         assert_eq!(parse_values("k", "0:360:90").unwrap(), ["0", "90", "180", "270", "360"]);
         assert_eq!(parse_values("k", "0:1:0.25").unwrap().len(), 5);
         assert_eq!(parse_values("k", "ideal, pendulum").unwrap(), ["ideal", "pendulum"]);
-        for bad in ["0:1:0", "1:0:0.1", "a:1:1", "0:1", "1,,2"] {
+        assert_eq!(parse_values("k", "180:0:45").unwrap(), ["180", "135", "90", "45", "0"]);
+        assert_eq!(parse_values("k", "180:0:-45").unwrap(), parse_values("k", "180:0:45").unwrap());
+        assert_eq!(parse_values("k", "1:0:0.25").unwrap(), ["1", "0.75", "0.5", "0.25", "0"]);
+        for bad in ["0:1:0", "a:1:1", "0:1", "1,,2", "0:inf:1"] {
             assert!(parse_values("k", bad).is_err(), "{bad}");
         }
         assert_eq!(parse_shard("2/3").unwrap(), (2, 3));

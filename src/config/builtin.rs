@@ -1,0 +1,94 @@
+//! What the binary carries: every shipped scenario and the files they name (models, recorded
+//! motion), so `--scenario NAME` and `sim.model_path = "builtin:marine_dg"` work from any
+//! directory, in a copied `scenarios/` folder and in an installed `rig`.
+
+
+/// The prefix of a built-in file's name in a scenario (`builtin:marine_dg`).
+pub const PREFIX: &str = "builtin:";
+
+/// The shipped scenarios, by name (the file stem), embedded.
+pub const SCENARIOS: &[(&str, &str)] = &[
+    ("acceleration-maneuver-integral", include_str!("../../scenarios/acceleration-maneuver-integral.toml")),
+    ("acceleration-maneuver-positional", include_str!("../../scenarios/acceleration-maneuver-positional.toml")),
+    ("earth-rate-45N", include_str!("../../scenarios/earth-rate-45N.toml")),
+    ("marine-positional-phase0", include_str!("../../scenarios/marine-positional-phase0.toml")),
+    ("paper-integral", include_str!("../../scenarios/paper-integral.toml")),
+    ("paper-integral-positional-phase0", include_str!("../../scenarios/paper-integral-positional-phase0.toml")),
+    ("paper-integral-positional-phase90", include_str!("../../scenarios/paper-integral-positional-phase90.toml")),
+    ("paper-positional-phase0", include_str!("../../scenarios/paper-positional-phase0.toml")),
+    ("paper-positional-phase90", include_str!("../../scenarios/paper-positional-phase90.toml")),
+    ("recorded-two-harmonic", include_str!("../../scenarios/recorded-two-harmonic.toml")),
+    ("relay-erection", include_str!("../../scenarios/relay-erection.toml")),
+    ("sea-state-moderate", include_str!("../../scenarios/sea-state-moderate.toml")),
+    ("sea-state-rough", include_str!("../../scenarios/sea-state-rough.toml")),
+    ("turn-coordinated-positional", include_str!("../../scenarios/turn-coordinated-positional.toml")),
+    ("two-harmonic-positional", include_str!("../../scenarios/two-harmonic-positional.toml")),
+];
+
+/// The built-in models, by the name that follows [`PREFIX`].
+pub const MODELS: &[(&str, &str)] = &[
+    ("directional_gyro", include_str!("../../models/directional_gyro.xml")),
+    ("marine_dg", include_str!("../../models/marine_dg.xml")),
+];
+
+/// Data files the built-in scenarios name (`motion.file`), by file name.
+pub const DATA: &[(&str, &str)] = &[("recorded-two-harmonic.csv", include_str!("../../scenarios/recorded-two-harmonic.csv"))];
+
+/// The text of a built-in scenario.
+pub fn scenario(name: &str) -> Option<&'static str> {
+    SCENARIOS.iter().find(|(n, _)| *n == name).map(|(_, t)| *t)
+}
+
+/// The MJCF text of `builtin:NAME` (`name` with or without the prefix).
+pub fn model(name: &str) -> Option<&'static str> {
+    let name = name.strip_prefix(PREFIX).unwrap_or(name);
+    MODELS.iter().find(|(n, _)| *n == name).map(|(_, t)| *t)
+}
+
+/// A data file of the built-in scenarios (`recorded-two-harmonic.csv`).
+pub fn data(name: &str) -> Option<&'static str> {
+    let name = name.strip_prefix(PREFIX).unwrap_or(name);
+    DATA.iter().find(|(n, _)| *n == name).map(|(_, t)| *t)
+}
+
+/// The names of the built-in models, for messages (`builtin:directional_gyro, builtin:marine_dg`).
+pub fn model_names() -> String {
+    MODELS.iter().map(|(n, _)| format!("{PREFIX}{n}")).collect::<Vec<_>>().join(", ")
+}
+
+/// The origin of a built-in scenario in messages and provenance.
+pub fn origin(name: &str) -> String {
+    format!("built-in scenario {name}")
+}
+
+/// The built-in scenario an origin string names (the inverse of [`origin`]).
+pub fn named_by_origin(origin: &str) -> Option<&'static str> {
+    let name = origin.strip_prefix("built-in scenario ")?;
+    SCENARIOS.iter().find(|(n, _)| *n == name).map(|(n, _)| *n)
+}
+
+/// The names of the built-in scenarios.
+pub fn names() -> Vec<&'static str> {
+    SCENARIOS.iter().map(|(n, _)| *n).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::path::Path;
+
+    /// Every shipped scenario file is built in under its file stem, and every built-in is one.
+    #[test]
+    fn every_shipped_scenario_is_built_in() {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios");
+        let mut stems: Vec<String> = std::fs::read_dir(&dir)
+            .unwrap()
+            .flatten()
+            .map(|e| e.path())
+            .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+            .map(|p| p.file_stem().unwrap().to_string_lossy().into_owned())
+            .collect();
+        stems.sort();
+        assert_eq!(stems, names(), "scenarios/ and the built-in list differ");
+    }
+}
