@@ -60,8 +60,8 @@ fn edit_run_edit_run_keeps_both_runs_and_diffs_them() {
     assert!(o.status.success(), "{}", text(&o.stderr));
     let list = text(&o.stdout);
     println!("{list}");
-    let lines: Vec<&str> = list.lines().filter(|l| l.trim_start().starts_with(['*', '2'])).collect();
-    assert_eq!(lines.len(), 2, "{list}");
+    let dir_name = |r: &std::path::PathBuf| r.file_name().unwrap().to_string_lossy().into_owned();
+    let lines: Vec<&str> = runs.iter().map(|r| list.lines().find(|l| l.contains(&dir_name(r))).expect("run listed")).collect();
     assert!(lines[1].trim_start().starts_with('*') && !lines[0].trim_start().starts_with('*'), "newest marked: {list}");
     let drift = gyro_rig::output::report::num(second["drift_deg_per_h"].as_f64());
     assert!(lines[1].contains(&drift), "headline drift {drift}: {list}");

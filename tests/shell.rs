@@ -61,10 +61,10 @@ fn man_page_in_roff() {
     for flag in ["\\-\\-runs\\-dir", "\\-\\-no\\-record", "\\-\\-allow\\-partial", "\\-\\-rate\\-hz"] {
         assert!(man.contains(flag), "man page lacks {flag}");
     }
-    // man(1) renders it without a warning.
+    // groff renders it without a warning (-k: through preconv, as man(1) does).
     let dir = out_dir("shell-man");
     std::fs::write(dir.join("rig.1"), &man).unwrap();
-    if let Ok(o) = Command::new("groff").args(["-man", "-Tutf8", "-ww", "-z"]).arg(dir.join("rig.1")).output() {
+    if let Ok(o) = Command::new("groff").args(["-k", "-man", "-Tutf8", "-ww", "-z"]).arg(dir.join("rig.1")).output() {
         assert!(o.stderr.is_empty(), "groff: {}", String::from_utf8_lossy(&o.stderr));
     }
     // One page per subcommand, with its options.

@@ -38,7 +38,7 @@ fn every_command_takes_mode_and_builtin_names() {
     args.extend(SHORT);
     let c: serde_json::Value = serde_json::from_str(&ok(&rig_in(&cwd, &args))).unwrap();
     assert!(c["multibody"]["drift_deg_per_h"].as_f64().is_some(), "{c}");
-    let csv = ok(&rig_in(&cwd, &["motion", "--scenario", "two-harmonic-positional", "--set", "sim.duration_s=2", "--rate-hz", "10"]));
+    let csv = ok(&rig_in(&cwd, &["motion", "--scenario", "two-harmonic-positional", "--set", "sim.duration_s=2", "--set", "sim.settle_s=1", "--rate-hz", "10"]));
     assert_eq!(csv.lines().filter(|l| l.chars().next().is_some_and(|c| c.is_ascii_digit())).count(), 21, "{csv}");
     let mut args = vec!["sweep", "--scenario", "paper-positional-phase0", "--param", "motion.roll_phase_deg", "--values", "0,90"];
     args.extend(SHORT);

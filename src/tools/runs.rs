@@ -76,11 +76,11 @@ fn headline(v: &Value) -> String {
     )
 }
 
-/// A JSON leaf as a person reads it: strings without quotes, numbers in the table's form.
+/// A JSON leaf as a person reads it: strings without quotes, numbers as written (a scenario's
+/// keys are read back exactly).
 fn plain(v: &Value) -> String {
     match v {
         Value::String(s) => s.clone(),
-        Value::Number(n) => n.as_f64().map(|x| num(Some(x))).unwrap_or_else(|| n.to_string()),
         Value::Null => NA.to_string(),
         other => other.to_string(),
     }
@@ -112,6 +112,11 @@ pub fn differences(a: &Value, b: &Value) -> Vec<(String, Option<Value>, Option<V
     out
 }
 
+/// "1 key differs", "3 keys differ".
+fn differ(n: usize, what: &str) -> String {
+    if n == 1 { format!("1 {what} differs") } else { format!("{n} {what}s differ") }
+}
+
 /// `rig diff`'s report of two summaries `a` and `b` (named `name_a`, `name_b`): the scenario's
 /// keys that differ (resolved scenarios, so defaults count), the overrides and origins, then
 /// every number of the summary that differs with b − a and (b − a)/|a|, and every other field
@@ -126,7 +131,7 @@ pub fn diff(name_a: &str, a: &Value, name_b: &str, b: &Value) -> String {
         let h = |v: &Value| v.pointer("/provenance/scenario_hash").and_then(Value::as_str).unwrap_or(NA).to_string();
         out += &format!(" (hash {})\n", h(a));
     } else {
-        out += &format!("scenario: {} key{} differ\n", sd.len(), if sd.len() == 1 { "" } else { "s" });
+        out += &format!("scenario: {}\n", differ(sd.len(), "key"));
         out += &format!("  {:<44} {:>24} {:>24}\n", "key", "a", "b");
         for (k, x, y) in &sd {
             out += &format!("  {k:<44} {:>24} {:>24}\n", cell(x), cell(y));
@@ -153,7 +158,7 @@ pub fn diff(name_a: &str, a: &Value, name_b: &str, b: &Value) -> String {
         return out;
     }
     if !numbers.is_empty() {
-        out += &format!("summary: {} number{} differ\n", numbers.len(), if numbers.len() == 1 { "" } else { "s" });
+        out += &format!("summary: {}\n", differ(numbers.len(), "number"));
         out += &format!("  {:<44} {:>12} {:>12} {:>12} {:>10}\n", "field", "a", "b", "b − a", "(b − a)/|a|");
         for (k, x, y) in &numbers {
             let (x, y) = (x.as_ref().and_then(Value::as_f64).unwrap(), y.as_ref().and_then(Value::as_f64).unwrap());
@@ -162,7 +167,7 @@ pub fn diff(name_a: &str, a: &Value, name_b: &str, b: &Value) -> String {
         }
     }
     if !others.is_empty() {
-        out += &format!("summary: {} other field{} differ\n", others.len(), if others.len() == 1 { "" } else { "s" });
+        out += &format!("summary: {}\n", differ(others.len(), "other field"));
         for (k, x, y) in &others {
             out += &format!("  {k}: a {} · b {}\n", cell(x), cell(y));
         }
@@ -182,7 +187,7 @@ mod tests {
         let b = json!({"sim": {"duration_s": 41.0, "model_path": null}, "w": ["x", "y"], "same": 1, "new": true});
         let d = differences(&a, &b);
         let keys: Vec<&str> = d.iter().map(|(k, _, _)| k.as_str()).collect();
-        assert_eq!(keys, ["sim.duration_s", "w[1]", "new"]);
+        assert_eq!(keys, ["sim.duration_s", "new", "w[1]"], "a's leaves, then those only b has");
     }
 
     /// The report gives b − a and the relative change for numbers, and the scenario's keys.
