@@ -359,8 +359,9 @@ fn sweep_cmd(a: SweepArgs) -> Result<i32, RigError> {
         .zip(&a.values)
         .map(|(k, v)| Ok(Param { key: k.clone(), values: sweep::parse_values(k, v)? }))
         .collect::<Result<Vec<_>, RigError>>()?;
-    let base_sets = src.all_sets(&a.which.sets);
-    let spec = SweepSpec { base_toml: src.text, origin: src.origin, base_sets, params };
+    // Paths resolved once, by the one rule: the sweep's record (sweep.json) reads back anywhere.
+    let base_sets = src.all_sets(&a.which.sets).iter().map(|s| gyro_rig::config::source::resolved_set(s)).collect();
+    let spec = SweepSpec { base_toml: src.resolved_text()?, origin: src.origin, base_sets, params };
     spec.check()?;
     let shard = a.shard.as_deref().map(sweep::parse_shard).transpose()?;
     let jobs = a.jobs.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1));

@@ -183,6 +183,12 @@ impl RecordedMotion {
     /// Reads and checks `path`; the file must cover [0, `duration_s`]. Errors name the file,
     /// line, column and value.
     pub fn load(path: &Path, duration_s: f64) -> Result<RecordedMotion, String> {
+        // `builtin:NAME`: a data file the binary carries (crate::config::builtin::DATA).
+        let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("");
+        if let Some(stem) = name.strip_prefix(crate::config::builtin::PREFIX) {
+            let text = crate::config::builtin::data(stem).ok_or_else(|| format!("no built-in data file named {name:?}"))?;
+            return Self::parse(text, name, duration_s);
+        }
         let shown = path.display().to_string();
         let text = std::fs::read_to_string(path).map_err(|e| format!("{shown}: cannot read: {e}"))?;
         Self::parse(&text, &shown, duration_s)

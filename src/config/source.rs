@@ -3,7 +3,7 @@
 //! choice before it is parsed, [`Source::load`] the scenario it gives.
 
 use crate::base::error::RigError;
-use crate::config::builtin::{names, origin, scenario};
+use crate::config::builtin::{self, names, origin, scenario};
 use crate::config::scenario::Scenario;
 use std::path::{Path, PathBuf};
 
@@ -81,14 +81,68 @@ impl Source {
         self.pre_sets.iter().chain(sets).cloned().collect()
     }
 
-    /// The scenario, with the user's overrides `sets` (after [`Source::pre_sets`]), validated.
+    /// The scenario, with the user's overrides `sets` (after [`Source::pre_sets`]), validated,
+    /// its paths resolved by the one rule ([`resolved_text`], [`resolved_set`]).
     pub fn load(&self, sets: &[String]) -> Result<Scenario, RigError> {
-        let all = self.all_sets(sets);
-        match &self.file {
-            Some(f) => Scenario::load(f, &all),
-            None => Scenario::from_toml(&self.text, &self.origin, &all),
-        }
+        let all: Vec<String> = self.all_sets(sets).iter().map(|s| resolved_set(s)).collect();
+        Scenario::from_toml(&self.resolved_text()?, &self.origin, &all)
     }
+
+    /// The scenario's text with every relative path in it made absolute against the file's
+    /// directory (a built-in scenario's `motion.file` becomes the data file carried beside it,
+    /// `builtin:NAME`); `builtin:` names stay. Malformed TOML is left for the scenario's own
+    /// parser to report (with its line and column).
+    pub fn resolved_text(&self) -> Result<String, RigError> {
+        let Ok(mut doc) = self.text.parse::<toml::Table>() else { return Ok(self.text.clone()) };
+        let mut changed = false;
+        for key in PATH_KEYS {
+            let (section, name) = key.split_once('.').expect("section.key");
+            let Some(toml::Value::String(p)) = doc.get_mut(section).and_then(|t| t.get_mut(name)) else { continue };
+            let resolved = match &self.file {
+                _ if p.starts_with(builtin::PREFIX) || Path::new(p.as_str()).is_absolute() => continue,
+                Some(f) => absolute(&f.parent().unwrap_or(Path::new("")).join(p.as_str())),
+                None if builtin::data(p).is_some() => format!("{}{p}", builtin::PREFIX),
+                None => continue,
+            };
+            *p = resolved;
+            changed = true;
+        }
+        if !changed {
+            return Ok(self.text.clone());
+        }
+        toml::to_string(&doc).map_err(|e| RigError::other(format!("{}: {e}", self.origin)))
+    }
+}
+
+/// The keys that hold a path (a file the scenario reads).
+pub const PATH_KEYS: [&str; 2] = ["sim.model_path", "motion.file"];
+
+/// `path` made absolute against the current directory (without touching the file system).
+fn absolute(path: &Path) -> String {
+    std::path::absolute(path).unwrap_or_else(|_| path.to_path_buf()).display().to_string()
+}
+
+/// A `--set` of a path key (`--set motion.file=local.csv`) with its relative path made absolute
+/// against the current directory, like any path on the command line; other `--set`s as given.
+pub fn resolved_set(set: &str) -> String {
+    let Some((key, raw)) = set.split_once('=') else { return set.to_string() };
+    if !PATH_KEYS.contains(&key.trim()) {
+        return set.to_string();
+    }
+    let raw = raw.trim();
+    // The value as `apply_set` reads it: TOML (a quoted string), else the bare word.
+    let value = match format!("v = {raw}").parse::<toml::Table>().ok().and_then(|mut t| t.remove("v")) {
+        Some(toml::Value::String(v)) => v,
+        Some(_) => return set.to_string(),
+        None => raw.to_string(),
+    };
+    if value.is_empty() || value.starts_with(builtin::PREFIX) || Path::new(&value).is_absolute() {
+        return set.to_string();
+    }
+    format!("{}={}", key.trim(), toml::Value::String(absolute(Path::new(&value))))
+}
+
+impl Source {
 }
 
 

@@ -313,8 +313,11 @@ impl SweepSpec {
         let mut sets = self.base_sets.clone();
         sets.extend(self.params.iter().zip(values).map(|(p, v)| format!("{}={v}", p.key)));
         let mut s = Scenario::from_toml(&self.base_toml, &self.origin, &sets)?;
-        // The origin is the base scenario's file: a model path in it is relative to it.
-        s.resolve_model_path(std::path::Path::new(&self.origin), &sets);
+        // The origin is the base scenario's file: a model path in it is relative to it (a
+        // built-in model's name is not a path).
+        if !s.sim.model_path.as_deref().is_some_and(|m| m.starts_with(crate::config::builtin::PREFIX)) {
+            s.resolve_model_path(std::path::Path::new(&self.origin), &sets);
+        }
         Ok(s)
     }
 

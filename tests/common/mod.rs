@@ -9,10 +9,12 @@ pub fn repo(path: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(path)
 }
 
-/// Loads `scenarios/<name>.toml` with overrides.
+/// Loads `scenarios/<name>.toml` with overrides, as the command line does (its paths by the
+/// one rule, built-in models by name).
 pub fn scenario(name: &str, sets: &[&str]) -> Scenario {
     let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
-    Scenario::load(&repo(&format!("scenarios/{name}.toml")), &sets).expect("scenario loads")
+    let file = repo(&format!("scenarios/{name}.toml"));
+    gyro_rig::config::source::Source::named(file.to_str().unwrap()).and_then(|s| s.load(&sets)).expect("scenario loads")
 }
 
 /// Runs without writing anything.
