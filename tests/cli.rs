@@ -306,9 +306,10 @@ fn repeated_runs_give_byte_identical_summary_numbers() {
 }
 
 /// A run started in an empty working directory leaves there exactly the files it reports
-/// (`recording …` and `files …` lines): no MuJoCo log, no stray temporary. The run uses the
-/// default output directory `out/` relative to that working directory, and an MJCF that makes
-/// MuJoCo warn would still leave nothing else (its warnings go through the rig's handler).
+/// (`recording …`, `files …` and `run … (latest: …)` lines): no MuJoCo log, no stray
+/// temporary. The run uses the default run history `out/NAME/<time>-<hash>/` relative to that
+/// working directory, and an MJCF that makes MuJoCo warn would still leave nothing else (its
+/// warnings go through the rig's handler).
 #[test]
 fn run_in_empty_directory_leaves_only_the_files_it_reports() {
     let cwd = out_dir("empty-cwd");
@@ -324,17 +325,24 @@ fn run_in_empty_directory_leaves_only_the_files_it_reports() {
         .filter_map(|l| l.strip_prefix("recording ").or_else(|| l.strip_prefix("files ")))
         .flat_map(|l| l.split(", ").map(str::to_string).collect::<Vec<_>>())
         .collect();
+    let latest = stdout.lines().find_map(|l| l.split("(latest: ").nth(1)).expect("a run line").trim_end_matches(')');
+    reported.push(latest.to_string());
     reported.sort();
-    let mut found: Vec<String> = Vec::new();
-    for top in listing(&cwd) {
-        let p = cwd.join(&top);
-        if p.is_dir() {
-            found.extend(listing(&p).into_iter().map(|f| format!("{top}/{f}")));
-        } else {
-            found.push(top);
+    // Every file and link under the working directory (links listed, not followed).
+    fn walk(dir: &Path, prefix: &str, found: &mut Vec<String>) {
+        for name in listing(dir) {
+            let p = dir.join(&name);
+            let shown = if prefix.is_empty() { name.clone() } else { format!("{prefix}/{name}") };
+            if p.is_symlink() || !p.is_dir() {
+                found.push(shown);
+            } else {
+                walk(&p, &shown, found);
+            }
         }
     }
+    let mut found = Vec::new();
+    walk(&cwd, "", &mut found);
     found.sort();
     assert_eq!(found, reported, "files in the working directory vs files reported:\n{stdout}");
-    assert_eq!(found.len(), 6, "summary, recording and four plot files: {found:?}");
+    assert_eq!(found.len(), 7, "summary, recording, four plot files and the latest link: {found:?}");
 }

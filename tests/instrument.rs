@@ -366,3 +366,49 @@ fn torque_limit_and_resolution() {
     // precesses H a little further until the nutation has decayed; bound 2e-3°.
     assert!(end < 0.05 && end > 0.05 - 2e-3, "{end}");
 }
+
+/// The contract checks the wiring, not only the names: a correction motor that drives the
+/// inner joint (the run then drifted −31.2 against −5.2 deg/h) and an accelerometer on the
+/// rolling centre (where the rolling's z_c·θ̈ is missing) are both refused, by `rig check
+/// --model` and by a run, naming what is wrong and what the rig needs.
+#[test]
+fn check_model_names_miswired_actuators_and_misplaced_sensors() {
+    let rig = env!("CARGO_BIN_EXE_rig");
+    let xml = std::fs::read_to_string(common::repo("models/directional_gyro.xml")).unwrap();
+    let dir = common::out_dir("check-model-wiring");
+    let cases = [
+        (
+            "inner-motor",
+            xml.replace(r#"<motor name="correction_motor" joint="outer""#, r#"<motor name="correction_motor" joint="inner""#),
+            r#"actuator "correction_motor" drives joint "inner"; the rig needs joint "outer""#,
+        ),
+        (
+            "accel-at-rolling-centre",
+            xml.replace(r#"<accelerometer name="accel" site="accel_site"/>"#, r#"<accelerometer name="accel" site="rolling_centre"/>"#),
+            r#"sensor "accel" sits on body "deck""#,
+        ),
+        (
+            "accel-off-centre",
+            xml.replace(r#"<site name="accel_site" pos="0 0 0""#, r#"<site name="accel_site" pos="0 0 0.05""#),
+            r#"sensor "accel" sits at (0, 0, 0.05) in the housing"#,
+        ),
+    ];
+    for (name, text, want) in cases {
+        assert_ne!(text, xml, "{name}: the replacement did not apply");
+        let path = dir.join(format!("{name}.xml"));
+        std::fs::write(&path, text).unwrap();
+        let o = std::process::Command::new(rig).args(["check", "--model"]).arg(&path).output().unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        println!("{name}: {err}");
+        assert_eq!(o.status.code(), Some(2), "{name}: {err}");
+        assert!(err.contains(want), "{name}: {err}");
+        let o = std::process::Command::new(rig)
+            .args(["run", "--mode", "positional", "--no-record", "--no-plots", "--set"])
+            .arg(format!("sim.model_path={}", path.display()))
+            .current_dir(&dir)
+            .output()
+            .unwrap();
+        assert_eq!(o.status.code(), Some(2), "{name}: a run refuses it too: {}", String::from_utf8_lossy(&o.stderr));
+        assert!(String::from_utf8_lossy(&o.stderr).contains(want));
+    }
+}
