@@ -331,7 +331,10 @@ fn print_sweep(r: &SweepResult, json: bool) {
             f(row.drift_multibody_deg_per_h),
             f(row.drift_simplified_deg_per_h),
             f(row.drift_closed_form_deg_per_h),
-            row.status
+            match row.warnings.len() {
+                0 => row.status.clone(),
+                n => format!("{} ({n} warning{}: sweep.csv)", row.status, if n == 1 { "" } else { "s" }),
+            }
         );
     }
 }

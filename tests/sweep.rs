@@ -139,3 +139,94 @@ fn run_writes_azimuth_and_tilt_plots() {
     }
     assert!(d.join("paper-positional-phase0-azimuth.svg").exists());
 }
+
+/// A sweep's row says what the point's run says: its quality warnings (σ = 0.02 rad/s in a 50-s
+/// window is flagged, as `rig run` flags it; the row used to say only `ok`) and the summary's
+/// other headline numbers, equal to those of the same point run on its own.
+#[test]
+fn rows_carry_warnings_and_the_headline_numbers_of_the_run() {
+    let s = spec(vec![Param { key: "motion.frequency_rad_s".into(), values: vec!["1".into(), "0.02".into()] }]);
+    let r = sweep::run(&s, 2, None, None, false);
+    assert!(r.rows.iter().all(|x| x.status == "ok"), "{:?}", r.rows);
+    assert!(r.rows[0].warnings.is_empty(), "{:?}", r.rows[0].warnings);
+    assert!(r.rows[1].warnings.iter().any(|w| w.contains("period")), "{:?}", r.rows[1].warnings);
+    for (row, v) in r.rows.iter().zip(["1", "0.02"]) {
+        let alone = common::run(&s.scenario(&[v.to_string()]).unwrap()).summary;
+        assert_eq!(row.warnings, alone.warnings);
+        assert_eq!(row.tilt_mean_multibody_deg, alone.tilt_mean_deg);
+        assert_eq!(row.tilt_mean_closed_form_deg, alone.analytic.tilt_mean_deg);
+        assert_eq!(row.gimbal_error_mean_multibody_deg, alone.gimbal_error_mean_deg);
+        assert_eq!(row.gimbal_error_amplitude_multibody_deg, alone.gimbal_error_amplitude_deg);
+        assert_eq!(row.velocity_estimate_multibody_m_s, alone.velocity_estimate_m_s);
+        assert!(row.tilt_mean_multibody_deg.is_some() && row.gimbal_error_mean_multibody_deg.is_some());
+    }
+    let csv = r.csv();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    assert_eq!(header.last(), Some(&"wall_time_s"), "wall time stays last");
+    for col in ["warnings", "tilt_mean_multibody_deg", "gimbal_error_amplitude_closed_form_deg", "velocity_estimate_multibody_m_s"] {
+        assert!(header.contains(&col), "{col} in {header:?}");
+    }
+    assert!(csv.lines().nth(2).unwrap().contains("period"), "{csv}");
+    assert!(r.statistics.contains_key("tilt_mean_multibody_deg"));
+}
+
+/// `rig` through the binary in `dir`.
+fn rig_in(dir: &std::path::Path, args: &[&str]) -> std::process::Output {
+    common::rig_cmd().current_dir(dir).args(args).output().expect("rig starts")
+}
+
+/// A sweep is extended with new values by `--resume` (it used to be refused: "2 values vs 3"):
+/// the finished points are kept, not run again (their rows, wall time included, are the first
+/// run's), only the new value runs; a descending range over the same values runs nothing new.
+#[test]
+fn resume_extends_a_sweep_keeping_finished_points() {
+    let dir = out_dir("sweep-extend");
+    let sweep = |values: &str| {
+        let o = rig_in(&dir, &[
+            "sweep", "--mode", "positional", "--set", "sim.duration_s=12", "--set", "sim.settle_s=2",
+            "--param", "motion.roll_phase_deg", "--values", values, "--jobs", "1", "--out", "s", "--resume",
+        ]);
+        assert!(o.status.success(), "{values}: {}", String::from_utf8_lossy(&o.stderr));
+        SweepResult::read(&dir.join("s")).unwrap()
+    };
+    let first = sweep("0,90");
+    let more = sweep("0,90,180");
+    assert_eq!(more.rows.len(), 3);
+    assert_eq!(more.rows[..2], first.rows[..], "finished points kept as they were");
+    assert_eq!(more.rows[2].values, ["180"]);
+    let down = sweep("180:0:90");
+    assert_eq!(down.params[0].values, ["180", "90", "0"]);
+    let find = |r: &SweepResult, v: &str| r.rows.iter().find(|x| x.values == [v]).unwrap().clone();
+    for v in ["0", "90", "180"] {
+        let (a, b) = (find(&more, v), find(&down, v));
+        assert_eq!((a.wall_time_s, a.drift_multibody_deg_per_h), (b.wall_time_s, b.drift_multibody_deg_per_h), "{v} ran again");
+    }
+    // Another key is another sweep: refused, naming it.
+    let o = rig_in(&dir, &["sweep", "--mode", "positional", "--param", "motion.pitch_amplitude_deg", "--values", "1", "--out", "s", "--resume"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("motion.pitch_amplitude_deg"), "{}", String::from_utf8_lossy(&o.stderr));
+}
+
+/// Merge refusals name the directories: a point in two shard directories (or one given twice)
+/// and shards of different sweeps (it used to name the scenario twice and not say where).
+#[test]
+fn merge_refusals_name_the_directories() {
+    let dir = out_dir("sweep-merge-names");
+    let shard = |name: &str, duration: &str| {
+        let o = rig_in(&dir, &[
+            "sweep", "--mode", "positional", "--set", &format!("sim.duration_s={duration}"), "--set", "sim.settle_s=2",
+            "--param", "motion.roll_phase_deg", "--values", "0,90", "--shard", "1/2", "--jobs", "1", "--out", name,
+        ]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    };
+    shard("a", "12");
+    shard("b", "13");
+    let o = rig_in(&dir, &["sweep", "merge", "a", "a", "--out", "m"]);
+    let err = String::from_utf8_lossy(&o.stderr).into_owned();
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("point 0 (0) is twice in a"), "{err}");
+    let o = rig_in(&dir, &["sweep", "merge", "a", "b", "--out", "m"]);
+    let err = String::from_utf8_lossy(&o.stderr).into_owned();
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("a and b hold different sweeps") && err.contains("sim.duration_s=13"), "{err}");
+}

@@ -643,7 +643,7 @@ tilt_multibody_deg,tilt_simplified_deg,tilt_closed_form_deg,azimuth_swing_multib
         }
         out += "tilt_mean_multibody_deg,tilt_mean_closed_form_deg,gimbal_error_mean_multibody_deg,\
 gimbal_error_mean_closed_form_deg,gimbal_error_amplitude_multibody_deg,gimbal_error_amplitude_closed_form_deg,\
-velocity_estimate_multibody_m_s,velocity_estimate_closed_form_m_s,steps,wall_time_s,warnings\n";
+velocity_estimate_multibody_m_s,velocity_estimate_closed_form_m_s,warnings,steps,wall_time_s\n";
         for r in &self.rows {
             out += &format!("{}", r.index);
             for v in &r.values {
@@ -674,8 +674,9 @@ velocity_estimate_multibody_m_s,velocity_estimate_closed_form_m_s,steps,wall_tim
                 opt(r.velocity_estimate_multibody_m_s),
                 opt(r.velocity_estimate_closed_form_m_s)
             );
-            // Several warnings in one field, separated by " | " (a warning may hold "; ").
-            out += &format!("{},{},{}\n", r.steps, r.wall_time_s, csv_field(&r.warnings.join(" | ")));
+            // Several warnings in one field, separated by " | " (a warning may hold "; "); wall
+            // time stays the last column (the one a comparison of two sweeps leaves out).
+            out += &format!("{},{},{}\n", csv_field(&r.warnings.join(" | ")), r.steps, r.wall_time_s);
         }
         out
     }
