@@ -149,3 +149,30 @@ fn frontier_reports_errors_costs_and_the_bound() {
         assert_eq!(dt, 0.002, "the chosen timestep must lie inside the bound");
     }
 }
+/// The table's ratio column is the ratio of the per-step columns beside it (they used to
+/// disagree: 21.1 and 19.0 µs/step beside ratios 1.091 and 1.287, the ratios being the paired
+/// medians), the paired ratios are labelled as such, and the budget line says "limit" instead
+/// of a "<" that read as true when it was over ("72.2 s < 60 s OVER").
+#[test]
+fn bench_table_ratios_match_its_columns() {
+    let out = common::rig_cmd()
+        .args(["bench", "--reps", "1", "--duration-s", &SHORT_S.to_string(), "--no-parallel", "--speedup-duration-s", &SHORT_S.to_string()])
+        .output()
+        .expect("rig runs");
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let table = String::from_utf8(out.stdout).unwrap();
+    println!("{table}");
+    let cols = |prefix: &str| -> Vec<f64> {
+        let line = table.lines().find(|l| l.starts_with(prefix)).unwrap_or_else(|| panic!("{prefix} row"));
+        line[30..].split_whitespace().filter_map(|x| x.parse().ok()).collect()
+    };
+    let bare = cols("(a)")[0];
+    for v in ["(b)", "(c)"] {
+        let c = cols(v);
+        // Printed to 3 decimals: the ratio of the printed per-step values agrees to rounding.
+        assert!((c[0] / bare - c[1]).abs() < 2e-3 * c[1].max(1.0), "{v}: {} / {bare} vs {}", c[0], c[1]);
+    }
+    assert!(table.contains("paired: median over the repetitions"), "{table}");
+    let budget = table.lines().find(|l| l.starts_with("budget:")).unwrap();
+    assert!(!budget.contains(" < ") && budget.contains("(limit"), "{budget}");
+}

@@ -806,13 +806,23 @@ impl BenchReport {
             self.scenario, self.integrator, self.timestep_s, self.nutation_dt, self.duration_s, self.reps
         );
         out += &format!(
-            "{:<30} {:>12} {:>12} {:>14} {:>12} {:>12}\n",
-            "variant", "CPU µs/step", "wall µs/step", "sim s/wall s", "÷ bare CPU", "÷ bare wall"
+            "{:<30} {:>12} {:>9} {:>12} {:>14} {:>12} {:>12}\n",
+            "variant", "CPU µs/step", "÷ (a)", "wall µs/step", "sim s/wall s", "paired CPU", "paired wall"
         );
+        // "÷ (a)" is the ratio of the medians shown beside it; "paired" the median of each
+        // repetition's own ratio (the variants interleaved, so both saw the same load), which is
+        // what the budget and the JSON's ratios are. The two differ when the load changes
+        // between repetitions.
+        let bare_cpu = self.bare.cpu_us_per_step;
         let row = |name: &str, v: &VariantReport, r: f64, rw: f64| {
             format!(
-                "{name:<30} {:>12.3} {:>12.3} {:>14.1} {:>12.3} {:>12.3}\n",
-                v.cpu_us_per_step, v.us_per_step, v.sim_s_per_wall_s, r, rw
+                "{name:<30} {:>12.3} {:>9.3} {:>12.3} {:>14.1} {:>12.3} {:>12.3}\n",
+                v.cpu_us_per_step,
+                v.cpu_us_per_step / bare_cpu,
+                v.us_per_step,
+                v.sim_s_per_wall_s,
+                r,
+                rw
             )
         };
         out += &row("(a) bare mj_step", &self.bare, 1.0, 1.0);
@@ -829,6 +839,7 @@ impl BenchReport {
             }
             _ => out += &format!("{:<34} missing: {}\n", "(d) simplified ODE", self.simplified_missing.as_deref().unwrap_or("")),
         }
+        out += "÷ (a): ratio of the CPU medians; paired: median over the repetitions of each one's ratio to (a) (the budget's)\n";
         out += &format!(
             "\nset-up (model load + reset), once per run: {:.2} ms; load average {:.2} → {:.2} on {} CPUs\n",
             1e3 * self.setup_s,
@@ -846,7 +857,7 @@ impl BenchReport {
         let b = &self.budget;
         let ok = |x: bool| if x { "ok" } else { "OVER" };
         out += &format!(
-            "budget: b/a {:.3} ≤ {} {}; c/a {:.3} ≤ {} {}; {} s run (projected, recording) {:.1} s < {} s {}",
+            "budget: b/a {:.3} (limit {}) {}; c/a {:.3} (limit {}) {}; {} s run (projected, recording) {:.1} s (limit {} s) {}",
             self.ratio_rig_over_bare,
             b.rig_over_bare_max,
             ok(b.rig_ok),
@@ -859,7 +870,7 @@ impl BenchReport {
             ok(b.integral_run_ok)
         );
         if let (Some(p), Some(x)) = (&self.parallel, b.two_job_ok) {
-            out += &format!("; {}-job speed-up {:.2} ≥ {:.1} {}", p.threads, p.speedup, b.two_job_speedup_min * p.threads as f64 / 2.0, ok(x));
+            out += &format!("; {}-job speed-up {:.2} (at least {:.1}) {}", p.threads, p.speedup, b.two_job_speedup_min * p.threads as f64 / 2.0, ok(x));
         }
         out += "\n";
         out += &self.speedup.table();
