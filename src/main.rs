@@ -516,13 +516,21 @@ fn run_cmd(which: ScenarioArgs, output: OutputArgs, json: bool, record_hz: Optio
     let target = output.target(&s);
     let plots = !output.no_plots;
     interrupt::install()?;
-    let opts = RunOptions { out_dir: Some(target.dir.clone()), record: !output.no_record, live, progress: !json, plots };
-    let how = experiment::Invocation {
+    let invocation = experiment::Invocation {
         origin: Some(origin.clone()),
         overrides: which.sets.iter().cloned().chain(record_hz.map(|hz| format!("--record-hz {hz}"))).collect(),
         overwrite: output.force,
     };
-    let run = experiment::run_as(&s, &opts, &how).map_err(|e| scenario::with_origin(&origin, e))?;
+    let opts = RunOptions {
+        out_dir: Some(target.dir.clone()),
+        record: !output.no_record,
+        live,
+        progress: !json,
+        plots,
+        invocation,
+        ..RunOptions::default()
+    };
+    let run = experiment::run(&s, &opts).map_err(|e| scenario::with_origin(&origin, e))?;
     if let Some(note) = target.finish(&s.name, run.summary.recording.is_some(), plots)? {
         eprintln!("rig: {note}");
     }
