@@ -7,22 +7,22 @@
 //! the pendulum cannot be trusted) the erection is switched off.
 //!
 //! ```sh
-//! cargo run --release --example relay                      # scenarios/relay-erection.toml
-//! cargo run --release --example relay -- FILE.toml [KEY=VALUE ...] [--force]
+//! cargo run --release --example relay                      # the built-in relay-erection
+//! cargo run --release --example relay -- --scenario FILE|NAME [--set KEY=VALUE ...] [--out DIR [--force]]
+//! cargo run --release --example relay -- --help
 //! ```
 //!
-//! (`--force` replaces the results of a different run of the same name in `out/`, as
-//! `rig run --force`.)
-//!
-//! It runs through the rig's pipeline (`experiment::run` with `RunOptions::with_law`): the scenario's digital
-//! layer (sample rate, sensor errors, torque limit), the recording, the plots and the summary,
-//! written to `out/`.
+//! It takes the rig's own flags (`gyro_rig::cli::args`: `--mode`, `--scenario`, `--set`,
+//! `--out`, `--runs-dir`, `--force`, `--no-record`, `--no-plots`) and runs through the rig's
+//! pipeline (`experiment::run` with `RunOptions::with_law`): the scenario's digital layer
+//! (sample rate, sensor errors, torque limit), the recording, the plots and the summary, kept in
+//! the run history `out/NAME/<time>-<hash>/` as `rig run` keeps them, or in `--out DIR`.
 
-use gyro_rig::config::scenario::Scenario;
+use clap::Parser;
+use gyro_rig::cli::args::{OutputArgs, ScenarioArgs};
 use gyro_rig::experiment::{self, RunOptions};
 use gyro_rig::motion::deck_angular_velocity;
 use gyro_rig::physics::correction::{CorrectionLaw, LawInput, Torques};
-use std::path::PathBuf;
 use std::process::ExitCode;
 
 /// Relay erection with a dead band and a rate cut-out.
@@ -71,31 +71,52 @@ impl CorrectionLaw for RelayLaw {
     }
 }
 
+/// The example's command line: the rig's own flags for the scenario and the outputs.
+#[derive(Parser, Debug)]
+#[command(name = "relay", about = "A scenario run with relay erection (a correction law of your own) instead of correction.mode")]
+struct RelayCli {
+    #[command(flatten)]
+    which: ScenarioArgs,
+    #[command(flatten)]
+    output: OutputArgs,
+}
+
 fn main() -> ExitCode {
-    let mut args: Vec<String> = std::env::args().skip(1).collect();
-    let force = args.iter().any(|a| a == "--force");
-    args.retain(|a| a != "--force");
-    let default = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("scenarios/relay-erection.toml");
-    let path = args.first().map(PathBuf::from).unwrap_or(default);
-    let sets: Vec<String> = args.iter().skip(1).cloned().collect();
-    let result = Scenario::load(&path, &sets).and_then(|scenario| {
-        let law = RelayLaw::typical();
-        println!(
-            "relay erection: {:.2}°/min outside ±{:.2}°, cut out above {:.1}°/s of deck rate",
-            law.erection_rate_rad_s.to_degrees() * 60.0,
-            law.dead_band_rad.to_degrees(),
-            law.cutout_rate_rad_s.to_degrees()
-        );
-        let invocation = experiment::Invocation { origin: Some(path.display().to_string()), overrides: sets.clone(), overwrite: force };
-        let opts = RunOptions { out_dir: Some("out".into()), record: true, progress: true, plots: true, invocation, ..RunOptions::default() };
-        experiment::run(&scenario, &opts.with_law(move || law.clone()))
+    let mut cli = RelayCli::parse();
+    if cli.which.mode.is_none() && cli.which.scenario.is_none() {
+        cli.which.scenario = Some("relay-erection".into());
+    }
+    let law = RelayLaw::typical();
+    println!(
+        "relay erection: {:.2}°/min outside ±{:.2}°, cut out above {:.1}°/s of deck rate",
+        law.erection_rate_rad_s.to_degrees() * 60.0,
+        law.dead_band_rad.to_degrees(),
+        law.cutout_rate_rad_s.to_degrees()
+    );
+    let result = cli.which.load(None).and_then(|(scenario, origin)| {
+        let target = cli.output.target(&scenario);
+        let invocation = experiment::Invocation { origin: Some(origin), overrides: cli.which.sets.clone(), overwrite: cli.output.force };
+        let opts = RunOptions {
+            out_dir: Some(target.dir.clone()),
+            record: !cli.output.no_record,
+            progress: true,
+            plots: !cli.output.no_plots,
+            invocation,
+            ..RunOptions::default()
+        };
+        let run = experiment::run(&scenario, &opts.with_law(move || law.clone()))?;
+        if let Some(note) = target.finish(&scenario.name, run.summary.recording.is_some(), !cli.output.no_plots)? {
+            eprintln!("relay: {note}");
+        }
+        Ok((run, target))
     });
     match result {
-        Ok(run) => {
+        Ok((run, target)) => {
             print!("{}", run.summary.table());
             if let Some(m) = run.summary.tilt_mean_deg {
-                println!("mean tilt {m:.4}° over the estimation window; summary out/{}.json", run.summary.scenario);
+                println!("mean tilt {m:.4}° over the estimation window");
             }
+            println!("summary {}", target.dir.join(format!("{}.json", run.summary.scenario)).display());
             ExitCode::SUCCESS
         }
         Err(e) => {

@@ -412,3 +412,27 @@ fn check_model_names_miswired_actuators_and_misplaced_sensors() {
         assert!(String::from_utf8_lossy(&o.stderr).contains(want));
     }
 }
+
+/// The relay example takes the rig's own flags: `--help` prints them (it used to read "--help"
+/// as a scenario file), `--set KEY=VALUE` overrides (it took `--set` for a value), `--out DIR`
+/// writes there (it had no `--out`).
+#[test]
+fn relay_example_takes_the_rigs_flags() {
+    let exe = std::path::Path::new(env!("CARGO_BIN_EXE_rig")).parent().unwrap().join("examples/relay");
+    assert!(exe.is_file(), "{} not built (cargo test builds the examples)", exe.display());
+    let o = std::process::Command::new(&exe).arg("--help").output().unwrap();
+    let help = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success() && help.contains("--out") && help.contains("--set") && help.contains("--scenario"), "{help}");
+    let dir = common::out_dir("relay-flags");
+    let o = std::process::Command::new(&exe)
+        .args(["--set", "sim.duration_s=20", "--set", "sim.settle_s=10", "--no-record", "--no-plots", "--out"])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let j = common::read_json(&dir.join("relay-erection.json"));
+    assert_eq!(j["mode"], "relay");
+    assert_eq!(j["provenance"]["overrides"], serde_json::json!(["sim.duration_s=20", "sim.settle_s=10"]));
+    let o = std::process::Command::new(&exe).args(["--set", "sim.duration_s"]).output().unwrap();
+    assert_eq!(o.status.code(), Some(2), "{}", String::from_utf8_lossy(&o.stderr));
+}
