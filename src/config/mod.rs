@@ -2,5 +2,8 @@
 
 pub mod motion_file;
 pub mod harmonic;
+pub mod messages;
 pub mod scenario;
+pub mod set;
 pub mod spectrum;
+pub mod validate;
