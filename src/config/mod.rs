@@ -2,7 +2,10 @@
 
 pub mod builtin;
 pub mod harmonic;
+pub mod messages;
 pub mod motion_file;
 pub mod scenario;
+pub mod set;
 pub mod source;
 pub mod spectrum;
+pub mod validate;
