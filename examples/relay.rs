@@ -66,7 +66,11 @@ impl CorrectionLaw for RelayLaw {
             return Torques::default();
         }
         let s = input.reading_rad;
-        let outer = if s.abs() <= self.dead_band_rad { 0.0 } else { -input.h_n_m_s * self.erection_rate_rad_s * s.signum() };
+        let outer = if s.abs() <= self.dead_band_rad {
+            0.0
+        } else {
+            -input.h_n_m_s * self.erection_rate_rad_s * s.signum()
+        };
         Torques { outer_n_m: outer, inner_n_m: 0.0 }
     }
 }
@@ -86,15 +90,29 @@ fn main() -> ExitCode {
             law.dead_band_rad.to_degrees(),
             law.cutout_rate_rad_s.to_degrees()
         );
-        let invocation = experiment::Invocation { origin: Some(path.display().to_string()), overrides: sets.clone(), overwrite: force };
-        let opts = RunOptions { out_dir: Some("out".into()), record: true, progress: true, plots: true, invocation, ..RunOptions::default() };
+        let invocation = experiment::Invocation {
+            origin: Some(path.display().to_string()),
+            overrides: sets.clone(),
+            overwrite: force,
+        };
+        let opts = RunOptions {
+            out_dir: Some("out".into()),
+            record: true,
+            progress: true,
+            plots: true,
+            invocation,
+            ..RunOptions::default()
+        };
         experiment::run(&scenario, &opts.with_law(move || law.clone()))
     });
     match result {
         Ok(run) => {
             print!("{}", run.summary.table());
             if let Some(m) = run.summary.tilt_mean_deg {
-                println!("mean tilt {m:.4}° over the estimation window; summary out/{}.json", run.summary.scenario);
+                println!(
+                    "mean tilt {m:.4}° over the estimation window; summary out/{}.json",
+                    run.summary.scenario
+                );
             }
             ExitCode::SUCCESS
         }

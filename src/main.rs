@@ -2,12 +2,12 @@
 
 use clap::{Args, Parser, Subcommand};
 use gyro_rig::base::error::{EXIT_DIVERGED, RigError};
-use gyro_rig::tools::compare;
-use gyro_rig::experiment::{self, RunOptions};
 use gyro_rig::base::interrupt;
-use gyro_rig::physics::plant::Plant;
-use gyro_rig::output::record::Live;
 use gyro_rig::config::scenario::{self, Scenario};
+use gyro_rig::experiment::{self, RunOptions};
+use gyro_rig::output::record::Live;
+use gyro_rig::physics::plant::Plant;
+use gyro_rig::tools::compare;
 use gyro_rig::tools::sweep::{self, Param, SweepResult, SweepSpec};
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -154,11 +154,16 @@ fn shell_integration(command: Command) -> Result<i32, RigError> {
     let io = |what: &str, e: std::io::Error| RigError::other(format!("{what}: {e}"));
     let mut text = Vec::new();
     match command {
-        Command::Completions { shell } => clap_complete::generate(shell, &mut Cli::command(), "rig", &mut text),
-        Command::Man { out_dir: None } => clap_mangen::Man::new(Cli::command()).render(&mut text).map_err(|e| io("man", e))?,
+        Command::Completions { shell } => {
+            clap_complete::generate(shell, &mut Cli::command(), "rig", &mut text)
+        }
+        Command::Man { out_dir: None } => {
+            clap_mangen::Man::new(Cli::command()).render(&mut text).map_err(|e| io("man", e))?
+        }
         Command::Man { out_dir: Some(dir) } => {
             std::fs::create_dir_all(&dir).map_err(|e| io(&dir.display().to_string(), e))?;
-            clap_mangen::generate_to(Cli::command(), &dir).map_err(|e| io(&dir.display().to_string(), e))?;
+            clap_mangen::generate_to(Cli::command(), &dir)
+                .map_err(|e| io(&dir.display().to_string(), e))?;
         }
         _ => unreachable!("only completions and man"),
     }
@@ -234,7 +239,9 @@ fn check_out_dir(flag: &str, dir: &std::path::Path) -> Result<(), RigError> {
 /// Exit code and stderr lines of a sweep that ran: 130/143 when interrupted, 3 when points
 /// diverged, 1 when points failed, else 0.
 fn sweep_exit(r: &SweepResult, out: &std::path::Path) -> i32 {
-    let listed = |f: &dyn Fn(&sweep::Row) -> bool| -> Vec<usize> { r.rows.iter().filter(|x| f(x)).map(|x| x.index).collect() };
+    let listed = |f: &dyn Fn(&sweep::Row) -> bool| -> Vec<usize> {
+        r.rows.iter().filter(|x| f(x)).map(|x| x.index).collect()
+    };
     let diverged = listed(&|x| x.status.starts_with("diverged"));
     let failed = listed(&|x| x.status.starts_with("error"));
     if let Some(sig) = interrupt::requested() {
@@ -247,7 +254,12 @@ fn sweep_exit(r: &SweepResult, out: &std::path::Path) -> i32 {
         return interrupt::exit_code().unwrap_or(interrupt::EXIT_SIGINT);
     }
     if !failed.is_empty() {
-        eprintln!("rig: sweep: {} of {} points failed (status error): {}", failed.len(), r.rows.len(), sweep::ranges(&failed));
+        eprintln!(
+            "rig: sweep: {} of {} points failed (status error): {}",
+            failed.len(),
+            r.rows.len(),
+            sweep::ranges(&failed)
+        );
         return 1;
     }
     if !diverged.is_empty() {
@@ -269,12 +281,23 @@ fn print_sweep(r: &SweepResult, json: bool) {
     }
     let keys: Vec<&str> = r.params.iter().map(|p| p.key.as_str()).collect();
     let done = r.rows.iter().filter(|x| sweep::is_done(x)).count();
-    println!("sweep of {} over {} ({done} of {} points done)", r.scenario, keys.join(" × "), r.total_points);
+    println!(
+        "sweep of {} over {} ({done} of {} points done)",
+        r.scenario,
+        keys.join(" × "),
+        r.total_points
+    );
     if r.partial {
-        println!("PARTIAL: points not done: {}", sweep::ranges(&sweep::missing_points(&r.rows, r.total_points)));
+        println!(
+            "PARTIAL: points not done: {}",
+            sweep::ranges(&sweep::missing_points(&r.rows, r.total_points))
+        );
     }
     println!("drift (deg/h); {}: not applicable", gyro_rig::output::report::NA);
-    println!("{:>6} {:>24} {:>12} {:>12} {:>12}  status", "index", "values", "multibody", "simplified", "closed form");
+    println!(
+        "{:>6} {:>24} {:>12} {:>12} {:>12}  status",
+        "index", "values", "multibody", "simplified", "closed form"
+    );
     let f = |v: Option<f64>| gyro_rig::output::report::num(v);
     for row in &r.rows {
         println!(
@@ -314,14 +337,21 @@ fn sweep_cmd(a: SweepArgs) -> Result<i32, RigError> {
         .collect::<Result<Vec<_>, RigError>>()?;
     let base_toml = std::fs::read_to_string(&file)
         .map_err(|e| RigError::input(format!("{}: cannot read scenario: {e}", file.display())))?;
-    let spec = SweepSpec { base_toml, origin: file.display().to_string(), base_sets: a.sets, params };
+    let spec =
+        SweepSpec { base_toml, origin: file.display().to_string(), base_sets: a.sets, params };
     spec.check()?;
     let shard = a.shard.as_deref().map(sweep::parse_shard).transpose()?;
-    let jobs = a.jobs.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1));
+    let jobs = a
+        .jobs
+        .unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1));
     if jobs == 0 {
         return Err(RigError::input("--jobs 0: need at least one worker thread"));
     }
-    let done = if a.resume { resumable(&a.out, &spec)? } else { not_a_different_sweep(&a.out, &spec, a.force)? };
+    let done = if a.resume {
+        resumable(&a.out, &spec)?
+    } else {
+        not_a_different_sweep(&a.out, &spec, a.force)?
+    };
     check_out_dir("--out", &a.out)?;
     interrupt::install()?;
     let points_dir = a.out.join("points");
@@ -341,7 +371,11 @@ fn sweep_cmd(a: SweepArgs) -> Result<i32, RigError> {
 
 /// No sweep silently replaces a different sweep's results: refuses (exit 2) when OUT/sweep.json
 /// holds another sweep, unless `force`. Returns no rows: every point runs.
-fn not_a_different_sweep(out: &std::path::Path, spec: &SweepSpec, force: bool) -> Result<Vec<sweep::Row>, RigError> {
+fn not_a_different_sweep(
+    out: &std::path::Path,
+    spec: &SweepSpec,
+    force: bool,
+) -> Result<Vec<sweep::Row>, RigError> {
     if force || !out.join("sweep.json").exists() {
         return Ok(Vec::new());
     }
@@ -373,7 +407,11 @@ fn resumable(out: &std::path::Path, spec: &SweepSpec) -> Result<Vec<sweep::Row>,
 }
 
 /// The scenario and its origin (file name or built-in name) for messages.
-fn load(mode: Option<String>, file: Option<PathBuf>, sets: &[String]) -> Result<(Scenario, String), RigError> {
+fn load(
+    mode: Option<String>,
+    file: Option<PathBuf>,
+    sets: &[String],
+) -> Result<(Scenario, String), RigError> {
     match (mode, file) {
         (_, Some(f)) => Ok((Scenario::load(&f, sets)?, f.display().to_string())),
         (m, None) => scenario::paper_scenario(m.as_deref().unwrap_or("integral"), sets),
@@ -393,7 +431,11 @@ fn ending_exit(what: &str, tail: &str, sum: &gyro_rig::output::report::Summary) 
         EXIT_DIVERGED
     } else if sum.interrupted {
         let sig = interrupt::requested().unwrap_or(0);
-        eprintln!("rig: {what}interrupted by {} at t = {:.3} s; {tail}", interrupt::signal_name(sig), sum.sim_time_s);
+        eprintln!(
+            "rig: {what}interrupted by {} at t = {:.3} s; {tail}",
+            interrupt::signal_name(sig),
+            sum.sim_time_s
+        );
         interrupt::exit_code().unwrap_or(interrupt::EXIT_SIGINT)
     } else {
         0
@@ -406,7 +448,13 @@ fn partial_exit(what: &str, sum: &gyro_rig::output::report::Summary) -> i32 {
 }
 
 /// Prints a run's summary; the exit code says how it ended (docs/cli.md#exit-codes).
-fn finish_run(sum: &gyro_rig::output::report::Summary, json: bool, plots: bool, out: &std::path::Path, name: &str) -> i32 {
+fn finish_run(
+    sum: &gyro_rig::output::report::Summary,
+    json: bool,
+    plots: bool,
+    out: &std::path::Path,
+    name: &str,
+) -> i32 {
     if json {
         println!("{}", serde_json::to_string(sum).expect("summary serialises"));
     } else {
@@ -414,7 +462,10 @@ fn finish_run(sum: &gyro_rig::output::report::Summary, json: bool, plots: bool, 
         // Everything else the run wrote, so that nothing appears that the user was not told of.
         let mut files = vec![format!("{name}.json")];
         if plots {
-            files.extend(["azimuth.png", "azimuth.svg", "tilt.png", "tilt.svg"].map(|e| format!("{name}-{e}")));
+            files.extend(
+                ["azimuth.png", "azimuth.svg", "tilt.png", "tilt.svg"]
+                    .map(|e| format!("{name}-{e}")),
+            );
         }
         let written: Vec<String> = files
             .iter()
@@ -440,7 +491,8 @@ fn check_model(path: &std::path::Path) -> Result<i32, RigError> {
 /// Loads an MJCF and checks the rig's contract: bad input naming every missing or wrong element.
 fn model_contract(path: &std::path::Path) -> Result<(), RigError> {
     let origin = path.display().to_string();
-    let m = gyro_rig::physics::plant::load_model(Some(&origin)).map_err(|e| RigError::input(format!("model {origin}: {e}")))?;
+    let m = gyro_rig::physics::plant::load_model(Some(&origin))
+        .map_err(|e| RigError::input(format!("model {origin}: {e}")))?;
     let problems = Plant::contract_problems(&m);
     if problems.is_empty() {
         return Ok(());
@@ -466,13 +518,14 @@ fn run_cmd(
 ) -> Result<i32, RigError> {
     // --record-hz replaces sim.record_hz and is validated with the scenario; a message
     // names the flag, not a --set the user never typed.
-    let with_record_hz = |(mut s, origin): (Scenario, String)| -> Result<(Scenario, String), RigError> {
-        if let Some(hz) = record_hz {
-            s.sim.record_hz = hz;
-            s.validate().map_err(|e| RigError::input(format!("--record-hz {hz}: {e}")))?;
-        }
-        Ok((s, origin))
-    };
+    let with_record_hz =
+        |(mut s, origin): (Scenario, String)| -> Result<(Scenario, String), RigError> {
+            if let Some(hz) = record_hz {
+                s.sim.record_hz = hz;
+                s.validate().map_err(|e| RigError::input(format!("--record-hz {hz}: {e}")))?;
+            }
+            Ok((s, origin))
+        };
     let live = match (spawn, connect) {
         (true, _) => Some(Live::Spawn { executable: None, port: None }),
         (false, Some(url)) => Some(Live::Connect(url)),
@@ -482,7 +535,11 @@ fn run_cmd(
     interrupt::install()?;
     let invocation = experiment::Invocation {
         origin: Some(origin.clone()),
-        overrides: sets.iter().cloned().chain(record_hz.map(|hz| format!("--record-hz {hz}"))).collect(),
+        overrides: sets
+            .iter()
+            .cloned()
+            .chain(record_hz.map(|hz| format!("--record-hz {hz}")))
+            .collect(),
         overwrite: force,
     };
     let opts = RunOptions {
@@ -499,9 +556,15 @@ fn run_cmd(
 }
 
 /// `rig bench`.
-fn bench_cmd(scenario: Option<PathBuf>, sets: &[String], json: bool, opts: gyro_rig::tools::bench::BenchOptions) -> Result<i32, RigError> {
+fn bench_cmd(
+    scenario: Option<PathBuf>,
+    sets: &[String],
+    json: bool,
+    opts: gyro_rig::tools::bench::BenchOptions,
+) -> Result<i32, RigError> {
     let (s, origin) = load(Some("positional".into()), scenario, sets)?;
-    let r = gyro_rig::tools::bench::run(&s, &opts).map_err(|e| scenario::with_origin(&origin, e))?;
+    let r =
+        gyro_rig::tools::bench::run(&s, &opts).map_err(|e| scenario::with_origin(&origin, e))?;
     if json {
         println!("{}", serde_json::to_string(&r).expect("bench report serialises"));
     } else {
@@ -527,13 +590,20 @@ fn compare_cmd(scenario: &std::path::Path, sets: &[String], json: bool) -> Resul
 }
 
 /// `rig motion`.
-fn motion_cmd(scenario: &std::path::Path, sets: &[String], rate_hz: f64, out: Option<PathBuf>) -> Result<i32, RigError> {
+fn motion_cmd(
+    scenario: &std::path::Path,
+    sets: &[String],
+    rate_hz: f64,
+    out: Option<PathBuf>,
+) -> Result<i32, RigError> {
     let s = Scenario::load(scenario, sets)?;
     if !(rate_hz.is_finite() && rate_hz > 0.0 && rate_hz <= 1e4) {
         return Err(RigError::input(format!("--rate-hz {rate_hz}: must be within (0, 10000]")));
     }
-    let note = format!("deck motion of scenario {}, written by `rig motion` at {rate_hz} Hz", s.name);
-    let text = gyro_rig::motion::DeckMotion::from_scenario(&s).csv(s.sim.duration_s, rate_hz, Some(&note));
+    let note =
+        format!("deck motion of scenario {}, written by `rig motion` at {rate_hz} Hz", s.name);
+    let text =
+        gyro_rig::motion::DeckMotion::from_scenario(&s).csv(s.sim.duration_s, rate_hz, Some(&note));
     match out {
         Some(p) => gyro_rig::output::files::write_atomic(&p, text.as_bytes())?,
         None => print!("{text}"),
@@ -543,7 +613,12 @@ fn motion_cmd(scenario: &std::path::Path, sets: &[String], rate_hz: f64, out: Op
 
 /// `rig check FILE [--model M.xml] [--print]`: validates the file and everything that depends
 /// on the model (MJCF, timestep bound).
-fn check_cmd(file: PathBuf, model: Option<PathBuf>, mut sets: Vec<String>, print: bool) -> Result<i32, RigError> {
+fn check_cmd(
+    file: PathBuf,
+    model: Option<PathBuf>,
+    mut sets: Vec<String>,
+    print: bool,
+) -> Result<i32, RigError> {
     // The model's contract first, so that every breach is named, not just the first.
     model.as_deref().map(model_contract).transpose()?;
     sets.extend(model.map(|m| format!("sim.model_path={:?}", m.display().to_string())));
@@ -570,24 +645,67 @@ fn main() -> ExitCode {
     unsafe { libc::signal(libc::SIGPIPE, libc::SIG_DFL) };
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Run { mode, scenario, sets, out, json, no_record, no_plots, record_hz, spawn, connect, force } => {
-            run_cmd(mode, scenario, sets, out, json, (no_record, no_plots), record_hz, (spawn, connect), force)
-        }
-        Command::Bench { scenario, sets, json, reps, duration_s, no_parallel, scaling, frontier, speedup_duration_s } => {
-            let opts =
-                gyro_rig::tools::bench::BenchOptions { reps, duration_s, parallel: !no_parallel, scaling, frontier, speedup_duration_s };
+        Command::Run {
+            mode,
+            scenario,
+            sets,
+            out,
+            json,
+            no_record,
+            no_plots,
+            record_hz,
+            spawn,
+            connect,
+            force,
+        } => run_cmd(
+            mode,
+            scenario,
+            sets,
+            out,
+            json,
+            (no_record, no_plots),
+            record_hz,
+            (spawn, connect),
+            force,
+        ),
+        Command::Bench {
+            scenario,
+            sets,
+            json,
+            reps,
+            duration_s,
+            no_parallel,
+            scaling,
+            frontier,
+            speedup_duration_s,
+        } => {
+            let opts = gyro_rig::tools::bench::BenchOptions {
+                reps,
+                duration_s,
+                parallel: !no_parallel,
+                scaling,
+                frontier,
+                speedup_duration_s,
+            };
             bench_cmd(scenario, &sets, json, opts)
         }
         Command::Compare { scenario, sets, json } => compare_cmd(&scenario, &sets, json),
         Command::Analytic { scenario, sets } => Scenario::load(&scenario, &sets).map(|s| {
-            println!("{}", serde_json::to_string_pretty(&compare::analytic_report(&s)).expect("json"));
+            println!(
+                "{}",
+                serde_json::to_string_pretty(&compare::analytic_report(&s)).expect("json")
+            );
             0
         }),
         Command::Sweep(a) => sweep_cmd(a),
-        Command::Motion { scenario, sets, rate_hz, out } => motion_cmd(&scenario, &sets, rate_hz, out),
+        Command::Motion { scenario, sets, rate_hz, out } => {
+            motion_cmd(&scenario, &sets, rate_hz, out)
+        }
         c @ (Command::Completions { .. } | Command::Man { .. }) => shell_integration(c),
         Command::Check { file: None, model: Some(model), .. } => check_model(&model),
-        Command::Check { file, model, sets, print } => check_cmd(file.expect("clap requires FILE without --model"), model, sets, print),
+        Command::Check { file, model, sets, print } => {
+            check_cmd(file.expect("clap requires FILE without --model"), model, sets, print)
+        }
     };
     match result {
         Ok(code) => ExitCode::from(code as u8),

@@ -14,14 +14,23 @@ fn stdout(o: &Output) -> String {
     String::from_utf8_lossy(&o.stdout).into_owned()
 }
 
-const SUBCOMMANDS: [&str; 8] = ["run", "bench", "compare", "analytic", "sweep", "check", "completions", "man"];
+const SUBCOMMANDS: [&str; 8] =
+    ["run", "bench", "compare", "analytic", "sweep", "check", "completions", "man"];
 
 #[test]
 fn completions_for_bash_zsh_and_fish() {
     let bash = stdout(&rig(&["completions", "bash"]));
-    assert!(bash.contains("complete -F _rig") && bash.contains("--scenario") && bash.contains("--record-hz"), "{bash}");
+    assert!(
+        bash.contains("complete -F _rig")
+            && bash.contains("--scenario")
+            && bash.contains("--record-hz"),
+        "{bash}"
+    );
     for sub in SUBCOMMANDS {
-        assert!(bash.contains(&format!("rig__{sub}")) || bash.contains(&format!("rig,{sub}")), "bash lacks {sub}");
+        assert!(
+            bash.contains(&format!("rig__{sub}")) || bash.contains(&format!("rig,{sub}")),
+            "bash lacks {sub}"
+        );
     }
     // The script is valid bash.
     let dir = out_dir("shell-completions");
@@ -53,7 +62,12 @@ fn man_page_in_roff() {
     let dir = out_dir("shell-man");
     stdout(&rig(&["man", "--out-dir", dir.to_str().unwrap()]));
     let run = std::fs::read_to_string(dir.join("rig-run.1")).expect("rig-run.1 written");
-    assert!(run.contains(".TH rig-run 1") && run.contains("\\-\\-scenario") && run.contains("\\-\\-no\\-record"), "{run}");
+    assert!(
+        run.contains(".TH rig-run 1")
+            && run.contains("\\-\\-scenario")
+            && run.contains("\\-\\-no\\-record"),
+        "{run}"
+    );
     for sub in SUBCOMMANDS {
         assert!(dir.join(format!("rig-{sub}.1")).is_file(), "rig-{sub}.1");
     }

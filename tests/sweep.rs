@@ -16,14 +16,16 @@ fn spec(params: Vec<Param>) -> SweepSpec {
 }
 
 fn phase_param() -> Param {
-    Param { key: "motion.roll_phase_deg".into(), values: sweep::parse_values("k", "0:270:90").unwrap() }
+    Param {
+        key: "motion.roll_phase_deg".into(),
+        values: sweep::parse_values("k", "0:270:90").unwrap(),
+    }
 }
 
 /// CSV rows without the wall-time column (the only field allowed to differ between runs).
 fn rows_without_wall_time(r: &SweepResult) -> Vec<String> {
     r.csv().lines().map(|l| l.rsplit_once(',').unwrap().0.to_string()).collect()
 }
-
 
 /// Results do not depend on the number of threads: each point has its own MuJoCo model and
 /// data and nothing is shared, so the rows are byte-identical apart from wall time.
@@ -44,7 +46,13 @@ fn sweep_rows_identical_with_one_and_two_jobs() {
     assert_eq!(rows_without_wall_time(&merged), rows_without_wall_time(&one));
     // Merging a shard twice, or shards of different sweeps, is refused.
     assert!(SweepResult::merge(vec![one.clone(), one.clone()]).is_err());
-    let other = sweep::run(&spec(vec![Param { key: "motion.roll_phase_deg".into(), values: vec!["10".into()] }]), 1, None, None, false);
+    let other = sweep::run(
+        &spec(vec![Param { key: "motion.roll_phase_deg".into(), values: vec!["10".into()] }]),
+        1,
+        None,
+        None,
+        false,
+    );
     assert!(SweepResult::merge(vec![one, other]).is_err());
 }
 
@@ -52,11 +60,17 @@ fn sweep_rows_identical_with_one_and_two_jobs() {
 /// are reported in their rows; the other points still run.
 #[test]
 fn failing_points_are_reported_not_fatal() {
-    let s = spec(vec![Param { key: "sim.max_tilt_deg".into(), values: vec!["10".into(), "0.001".into()] }]);
+    let s = spec(vec![Param {
+        key: "sim.max_tilt_deg".into(),
+        values: vec!["10".into(), "0.001".into()],
+    }]);
     let r = sweep::run(&s, 2, None, None, false);
     assert_eq!(r.rows[0].status, "ok");
     assert!(r.rows[1].status.starts_with("diverged at"), "{}", r.rows[1].status);
-    let s = spec(vec![Param { key: "motion.pitch_amplitude_deg".into(), values: vec!["2.8".into(), "-1".into()] }]);
+    let s = spec(vec![Param {
+        key: "motion.pitch_amplitude_deg".into(),
+        values: vec!["2.8".into(), "-1".into()],
+    }]);
     let r = sweep::run(&s, 1, None, None, false);
     assert_eq!(r.rows[0].status, "ok");
     assert!(r.rows[1].status.contains("motion.pitch_amplitude_deg"), "{}", r.rows[1].status);
@@ -67,14 +81,21 @@ fn assert_png(path: &std::path::Path) {
     let bytes = std::fs::read(path).unwrap();
     assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n", "{} is not a PNG", path.display());
     assert_eq!(&bytes[12..16], b"IHDR");
-    let (w, h) = (u32::from_be_bytes(bytes[16..20].try_into().unwrap()), u32::from_be_bytes(bytes[20..24].try_into().unwrap()));
+    let (w, h) = (
+        u32::from_be_bytes(bytes[16..20].try_into().unwrap()),
+        u32::from_be_bytes(bytes[20..24].try_into().unwrap()),
+    );
     assert!(w >= 800 && h >= 500, "{w}×{h}");
     assert!(bytes.ends_with(&[0xAE, 0x42, 0x60, 0x82]), "PNG not terminated by IEND");
 }
 
 fn assert_svg(path: &std::path::Path) {
     let text = std::fs::read_to_string(path).unwrap();
-    assert!(text.contains("<svg") && text.trim_end().ends_with("</svg>"), "{} is not an SVG", path.display());
+    assert!(
+        text.contains("<svg") && text.trim_end().ends_with("</svg>"),
+        "{} is not an SVG",
+        path.display()
+    );
     assert!(text.contains("drift"), "axis label missing");
 }
 
@@ -99,22 +120,40 @@ fn cli_writes_csv_json_and_plots() {
     assert_png(&d1.join("sweep-drift.png"));
     assert_svg(&d1.join("sweep-drift.svg"));
 
-    let (sa, sb, merged) = (out_dir("sweep-2d-a"), out_dir("sweep-2d-b"), out_dir("sweep-2d-merged"));
+    let (sa, sb, merged) =
+        (out_dir("sweep-2d-a"), out_dir("sweep-2d-b"), out_dir("sweep-2d-merged"));
     for (shard, dir) in [("1/2", &sa), ("2/2", &sb)] {
         let st = common::rig_cmd()
             .args(["sweep", "--scenario"])
             .arg(&scen)
             .args(["--set", "sim.duration_s=40", "--set", "sim.settle_s=5"])
             .args(["--param", "motion.roll_phase_deg", "--values", "0,90"])
-            .args(["--param", "motion.offset_m", "--values", "1,2", "--shard", shard, "--json", "--out"])
+            .args([
+                "--param",
+                "motion.offset_m",
+                "--values",
+                "1,2",
+                "--shard",
+                shard,
+                "--json",
+                "--out",
+            ])
             .arg(dir)
             .output()
             .unwrap();
         assert!(st.status.success());
-        let v: serde_json::Value = serde_json::from_slice(&st.stdout).expect("--json prints one JSON object");
+        let v: serde_json::Value =
+            serde_json::from_slice(&st.stdout).expect("--json prints one JSON object");
         assert_eq!(v["rows"].as_array().unwrap().len(), 2);
     }
-    let st = common::rig_cmd().args(["sweep", "merge"]).arg(&sa).arg(&sb).arg("--out").arg(&merged).status().unwrap();
+    let st = common::rig_cmd()
+        .args(["sweep", "merge"])
+        .arg(&sa)
+        .arg(&sb)
+        .arg("--out")
+        .arg(&merged)
+        .status()
+        .unwrap();
     assert!(st.success());
     assert_eq!(std::fs::read_to_string(merged.join("sweep.csv")).unwrap().lines().count(), 5);
     assert_png(&merged.join("sweep-drift-multibody.png"));
@@ -129,7 +168,15 @@ fn run_writes_azimuth_and_tilt_plots() {
     let st = common::rig_cmd()
         .args(["run", "--scenario"])
         .arg(repo("scenarios/paper-positional-phase0.toml"))
-        .args(["--set", "sim.duration_s=40", "--set", "sim.settle_s=5", "--no-record", "--json", "--out"])
+        .args([
+            "--set",
+            "sim.duration_s=40",
+            "--set",
+            "sim.settle_s=5",
+            "--no-record",
+            "--json",
+            "--out",
+        ])
         .arg(&d)
         .output()
         .unwrap();

@@ -1,8 +1,8 @@
 //! What to simulate: scenario files and `--set` overrides, validated against their ranges.
 
-pub mod motion_file;
 pub mod harmonic;
 pub mod messages;
+pub mod motion_file;
 pub mod scenario;
 pub mod set;
 pub mod spectrum;

@@ -5,12 +5,12 @@
 //! Results depend only on the points, never on `--jobs` or the shard: rows are keyed by the
 //! point's index in the full grid (first parameter outermost).
 
-use crate::tools::compare;
 use crate::base::error::RigError;
+use crate::config::scenario::Scenario;
 use crate::experiment::{self, RunOptions};
 use crate::output::files::write_atomic;
 use crate::output::plot::{self, PALETTE, Series, Style};
-use crate::config::scenario::Scenario;
+use crate::tools::compare;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -36,10 +36,13 @@ pub fn parse_values(key: &str, spec: &str) -> Result<Vec<String>, RigError> {
     let bad = |why: String| RigError::input(format!("--values {spec:?} for {key}: {why}"));
     let parts: Vec<&str> = spec.split(':').collect();
     if parts.len() == 3 {
-        let num = |s: &str| s.trim().parse::<f64>().map_err(|_| bad(format!("{s:?} is not a number")));
+        let num =
+            |s: &str| s.trim().parse::<f64>().map_err(|_| bad(format!("{s:?} is not a number")));
         let (a, b, step) = (num(parts[0])?, num(parts[1])?, num(parts[2])?);
         if !(a.is_finite() && b.is_finite() && step.is_finite()) || step <= 0.0 || b < a {
-            return Err(bad("expected start:stop:step with finite start ≤ stop and step > 0".into()));
+            return Err(bad(
+                "expected start:stop:step with finite start ≤ stop and step > 0".into()
+            ));
         }
         let n = ((b - a) / step + 1e-9).floor() as usize;
         if n > 100_000 {
@@ -155,7 +158,12 @@ pub fn statistics(rows: &[Row]) -> BTreeMap<String, Statistic> {
     OUTPUTS
         .iter()
         .filter_map(|(name, get)| {
-            let v: Vec<f64> = rows.iter().filter(|r| r.status == "ok").filter_map(get).filter(|x| x.is_finite()).collect();
+            let v: Vec<f64> = rows
+                .iter()
+                .filter(|r| r.status == "ok")
+                .filter_map(get)
+                .filter(|x| x.is_finite())
+                .collect();
             Some((name.to_string(), Statistic::of(&v)?))
         })
         .collect()
@@ -199,7 +207,8 @@ fn incomplete_beta(x: f64, a: f64, b: f64) -> f64 {
     if x > (a + 1.0) / (a + b + 2.0) {
         return 1.0 - incomplete_beta(1.0 - x, b, a);
     }
-    let front = (ln_gamma(a + b) - ln_gamma(a) - ln_gamma(b) + a * x.ln() + b * (1.0 - x).ln()).exp() / a;
+    let front =
+        (ln_gamma(a + b) - ln_gamma(a) - ln_gamma(b) + a * x.ln() + b * (1.0 - x).ln()).exp() / a;
     let tiny = 1e-300;
     let (mut c, mut d) = (1.0, 1.0 - (a + b) * x / (a + 1.0));
     d = if d.abs() < tiny { tiny } else { d };
@@ -301,14 +310,19 @@ impl SweepSpec {
     /// Checks the base scenario and every point's scenario (bad input: exit 2).
     pub fn check(&self) -> Result<Scenario, RigError> {
         if self.params.is_empty() || self.params.len() > 2 {
-            return Err(RigError::input("sweep: give one or two --param KEY --values VALUES pairs"));
+            return Err(RigError::input(
+                "sweep: give one or two --param KEY --values VALUES pairs",
+            ));
         }
         let base = Scenario::from_toml(&self.base_toml, &self.origin, &self.base_sets)?;
         // Every point, before any is computed: a bad value is bad input (exit 2), not a
         // failed row found hours later.
         for index in 0..self.len() {
             self.scenario(&self.point(index)).map_err(|e| match e {
-                RigError::Input(m) => RigError::input(format!("sweep point {index} ({}): {m}", self.point(index).join(", "))),
+                RigError::Input(m) => RigError::input(format!(
+                    "sweep point {index} ({}): {m}",
+                    self.point(index).join(", ")
+                )),
                 other => other,
             })?;
         }
@@ -352,10 +366,20 @@ fn run_point(spec: &SweepSpec, index: usize, record_dir: Option<&Path>) -> Row {
     // its own files in points/.
     let invocation = experiment::Invocation {
         origin: Some(spec.origin.clone()),
-        overrides: spec.base_sets.iter().cloned().chain(spec.params.iter().zip(&values).map(|(p, v)| format!("{}={v}", p.key))).collect(),
+        overrides: spec
+            .base_sets
+            .iter()
+            .cloned()
+            .chain(spec.params.iter().zip(&values).map(|(p, v)| format!("{}={v}", p.key)))
+            .collect(),
         overwrite: true,
     };
-    let opts = RunOptions { out_dir: record_dir.map(Path::to_path_buf), record: record_dir.is_some(), invocation, ..RunOptions::default() };
+    let opts = RunOptions {
+        out_dir: record_dir.map(Path::to_path_buf),
+        record: record_dir.is_some(),
+        invocation,
+        ..RunOptions::default()
+    };
     match experiment::run(&sc, &opts) {
         Ok(out) => {
             let s = out.summary;
@@ -414,7 +438,13 @@ pub const CHECKPOINT_EVERY_S: f64 = 2.0;
 
 /// Runs the points of `shard` (`(i, n)`: every n-th point starting at i−1; all when `None`)
 /// on `jobs` threads.
-pub fn run(spec: &SweepSpec, jobs: usize, shard: Option<(usize, usize)>, record_dir: Option<&Path>, progress: bool) -> SweepResult {
+pub fn run(
+    spec: &SweepSpec,
+    jobs: usize,
+    shard: Option<(usize, usize)>,
+    record_dir: Option<&Path>,
+    progress: bool,
+) -> SweepResult {
     run_with(spec, &Settings { jobs, shard, record_dir, progress, ..Settings::default() })
 }
 
@@ -422,7 +452,9 @@ pub fn run(spec: &SweepSpec, jobs: usize, shard: Option<(usize, usize)>, record_
 /// ([`crate::base::interrupt`]) no new point starts, running points stop at their next
 /// observation and are kept with status `interrupted at T s`; the result is `partial`.
 pub fn run_with(spec: &SweepSpec, set: &Settings) -> SweepResult {
-    let base = Scenario::from_toml(&spec.base_toml, &spec.origin, &spec.base_sets).map(|s| s.name).unwrap_or_default();
+    let base = Scenario::from_toml(&spec.base_toml, &spec.origin, &spec.base_sets)
+        .map(|s| s.name)
+        .unwrap_or_default();
     let done: std::collections::BTreeMap<usize, Row> =
         set.done.iter().filter(|r| is_done(r)).map(|r| (r.index, r.clone())).collect();
     let indices: Vec<usize> = (0..spec.len())
@@ -437,7 +469,8 @@ pub fn run_with(spec: &SweepSpec, set: &Settings) -> SweepResult {
     let last_checkpoint = Mutex::new(std::time::Instant::now());
     let bar = crate::output::progress::progress_bar(indices.len() as u64, "points", set.progress);
     let collect = |rows: &[Option<Row>]| -> SweepResult {
-        let mut all: Vec<Row> = done.values().cloned().chain(rows.iter().flatten().cloned()).collect();
+        let mut all: Vec<Row> =
+            done.values().cloned().chain(rows.iter().flatten().cloned()).collect();
         all.sort_by_key(|r| r.index);
         let partial = rows.iter().any(|r| r.as_ref().is_none_or(|r| !is_done(r)));
         spec.result(base.clone(), all, partial)
@@ -455,7 +488,8 @@ pub fn run_with(spec: &SweepSpec, set: &Settings) -> SweepResult {
                     let mut guard = rows.lock().expect("no panics while holding the lock");
                     guard[k] = Some(row);
                     if let Some(dir) = set.checkpoint {
-                        let mut last = last_checkpoint.lock().expect("no panics while holding the lock");
+                        let mut last =
+                            last_checkpoint.lock().expect("no panics while holding the lock");
                         if last.elapsed().as_secs_f64() >= CHECKPOINT_EVERY_S {
                             // Best effort: the final write reports errors.
                             let _ = collect(&guard).write_tables(dir);
@@ -478,7 +512,8 @@ pub fn run_with(spec: &SweepSpec, set: &Settings) -> SweepResult {
 
 /// Indices `0..total` missing from `rows` (or not done), as compact ranges: `3, 5-8`.
 pub fn missing_points(rows: &[Row], total: usize) -> Vec<usize> {
-    let done: std::collections::BTreeSet<usize> = rows.iter().filter(|r| is_done(r)).map(|r| r.index).collect();
+    let done: std::collections::BTreeSet<usize> =
+        rows.iter().filter(|r| is_done(r)).map(|r| r.index).collect();
     (0..total).filter(|i| !done.contains(i)).collect()
 }
 
@@ -491,7 +526,11 @@ pub fn ranges(indices: &[usize]) -> String {
         while j + 1 < indices.len() && indices[j + 1] == indices[j] + 1 {
             j += 1;
         }
-        out.push(if j > i { format!("{}-{}", indices[i], indices[j]) } else { format!("{}", indices[i]) });
+        out.push(if j > i {
+            format!("{}-{}", indices[i], indices[j])
+        } else {
+            format!("{}", indices[i])
+        });
         i = j + 1;
     }
     out.join(", ")
@@ -509,13 +548,23 @@ pub fn difference(a: &SweepResult, b: &SweepResult) -> Option<String> {
         if p.values != q.values {
             let at = p.values.iter().zip(&q.values).position(|(x, y)| x != y);
             return Some(match at {
-                Some(i) => format!("--values of {}: value {i} is {} vs {}", p.key, p.values[i], q.values[i]),
-                None => format!("--values of {}: {} values vs {}", p.key, p.values.len(), q.values.len()),
+                Some(i) => format!(
+                    "--values of {}: value {i} is {} vs {}",
+                    p.key, p.values[i], q.values[i]
+                ),
+                None => format!(
+                    "--values of {}: {} values vs {}",
+                    p.key,
+                    p.values.len(),
+                    q.values.len()
+                ),
             });
         }
     }
     if a.base_sets != b.base_sets {
-        let only = |x: &[String], y: &[String]| x.iter().filter(|s| !y.contains(s)).cloned().collect::<Vec<_>>().join(" ");
+        let only = |x: &[String], y: &[String]| {
+            x.iter().filter(|s| !y.contains(s)).cloned().collect::<Vec<_>>().join(" ")
+        };
         return Some(format!(
             "--set differs: [{}] vs [{}]",
             only(&a.base_sets, &b.base_sets),
@@ -523,7 +572,8 @@ pub fn difference(a: &SweepResult, b: &SweepResult) -> Option<String> {
         ));
     }
     if a.base_toml != b.base_toml {
-        let (la, lb): (Vec<&str>, Vec<&str>) = (a.base_toml.lines().collect(), b.base_toml.lines().collect());
+        let (la, lb): (Vec<&str>, Vec<&str>) =
+            (a.base_toml.lines().collect(), b.base_toml.lines().collect());
         let n = (0..la.len().max(lb.len())).find(|&i| la.get(i) != lb.get(i)).unwrap_or(0);
         return Some(format!(
             "base scenario differs at line {}: {:?} vs {:?}",
@@ -532,7 +582,8 @@ pub fn difference(a: &SweepResult, b: &SweepResult) -> Option<String> {
             lb.get(n).copied().unwrap_or("(end of file)")
         ));
     }
-    (a.total_points != b.total_points).then(|| format!("total_points {} vs {}", a.total_points, b.total_points))
+    (a.total_points != b.total_points)
+        .then(|| format!("total_points {} vs {}", a.total_points, b.total_points))
 }
 
 fn opt(v: Option<f64>) -> String {
@@ -540,7 +591,11 @@ fn opt(v: Option<f64>) -> String {
 }
 
 fn csv_field(s: &str) -> String {
-    if s.contains([',', '"', '\n']) { format!("\"{}\"", s.replace('"', "\"\"")) } else { s.to_string() }
+    if s.contains([',', '"', '\n']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_string()
+    }
 }
 
 impl SweepResult {
@@ -576,7 +631,11 @@ tilt_multibody_deg,tilt_simplified_deg,tilt_closed_form_deg,azimuth_swing_multib
                 opt(r.azimuth_swing_multibody_deg),
             );
             if turns {
-                out += &format!("{},{},", opt(r.turn_drift_multibody_deg_per_h), opt(r.turn_drift_closed_form_deg_per_h));
+                out += &format!(
+                    "{},{},",
+                    opt(r.turn_drift_multibody_deg_per_h),
+                    opt(r.turn_drift_closed_form_deg_per_h)
+                );
             }
             out += &format!("{},{}\n", r.steps, r.wall_time_s);
         }
@@ -586,7 +645,10 @@ tilt_multibody_deg,tilt_simplified_deg,tilt_closed_form_deg,azimuth_swing_multib
     /// Joins shard results of the same sweep; rows sorted by index. Refuses results of
     /// different sweeps (naming what differs), a point given twice, and (unless
     /// `allow_partial`) missing or unfinished points, naming their indices.
-    pub fn merge_checked(parts: Vec<SweepResult>, allow_partial: bool) -> Result<SweepResult, RigError> {
+    pub fn merge_checked(
+        parts: Vec<SweepResult>,
+        allow_partial: bool,
+    ) -> Result<SweepResult, RigError> {
         let mut it = parts.into_iter();
         let mut all = it.next().ok_or_else(|| RigError::input("sweep merge: no results given"))?;
         for p in it {
@@ -601,7 +663,10 @@ tilt_multibody_deg,tilt_simplified_deg,tilt_closed_form_deg,azimuth_swing_multib
         all.rows.sort_by_key(|r| r.index);
         for w in all.rows.windows(2) {
             if w[0].index == w[1].index {
-                return Err(RigError::input(format!("sweep merge: point {} appears twice", w[0].index)));
+                return Err(RigError::input(format!(
+                    "sweep merge: point {} appears twice",
+                    w[0].index
+                )));
             }
         }
         let missing = missing_points(&all.rows, all.total_points);
@@ -627,7 +692,8 @@ tilt_multibody_deg,tilt_simplified_deg,tilt_closed_form_deg,azimuth_swing_multib
     /// Writes `sweep.csv` and `sweep.json` into `dir` (a checkpoint; [`Self::write`] adds the
     /// plots).
     pub fn write_tables(&self, dir: &Path) -> Result<(), RigError> {
-        std::fs::create_dir_all(dir).map_err(|e| RigError::other(format!("{}: {e}", dir.display())))?;
+        std::fs::create_dir_all(dir)
+            .map_err(|e| RigError::other(format!("{}: {e}", dir.display())))?;
         write_atomic(&dir.join("sweep.csv"), self.csv().as_bytes())?;
         let json = serde_json::to_string_pretty(self).expect("sweep serialises");
         write_atomic(&dir.join("sweep.json"), json.as_bytes())
@@ -644,14 +710,30 @@ tilt_multibody_deg,tilt_simplified_deg,tilt_closed_form_deg,azimuth_swing_multib
     fn histogram(&self, dir: &Path) -> Result<Vec<PathBuf>, RigError> {
         let key = "drift_multibody_deg_per_h";
         let Some(st) = self.statistics.get(key).filter(|s| s.n >= 2) else { return Ok(Vec::new()) };
-        let values: Vec<f64> = self.rows.iter().filter(|r| r.status == "ok").filter_map(|r| r.drift_multibody_deg_per_h).collect();
+        let values: Vec<f64> = self
+            .rows
+            .iter()
+            .filter(|r| r.status == "ok")
+            .filter_map(|r| r.drift_multibody_deg_per_h)
+            .collect();
         let mean = format!("mean {:.4}", st.mean);
-        let ci = st.ci95.map(|[lo, hi]| (lo, hi, format!("95% interval of the mean [{lo:.4}, {hi:.4}]")));
-        let cf = self.statistics.get("drift_closed_form_deg_per_h").map(|c| (c.mean, format!("closed form, mean {:.4}", c.mean)));
-        let mut markers = vec![plot::Marker { label: &mean, x: st.mean, color: PALETTE[3], style: Style::Line }];
+        let ci = st
+            .ci95
+            .map(|[lo, hi]| (lo, hi, format!("95% interval of the mean [{lo:.4}, {hi:.4}]")));
+        let cf = self
+            .statistics
+            .get("drift_closed_form_deg_per_h")
+            .map(|c| (c.mean, format!("closed form, mean {:.4}", c.mean)));
+        let mut markers =
+            vec![plot::Marker { label: &mean, x: st.mean, color: PALETTE[3], style: Style::Line }];
         if let Some((lo, hi, label)) = &ci {
             markers.push(plot::Marker { label, x: *lo, color: PALETTE[3], style: Style::Dashed });
-            markers.push(plot::Marker { label: "", x: *hi, color: PALETTE[3], style: Style::Dashed });
+            markers.push(plot::Marker {
+                label: "",
+                x: *hi,
+                color: PALETTE[3],
+                style: Style::Dashed,
+            });
         }
         if let Some((x, label)) = &cf {
             markers.push(plot::Marker { label, x: *x, color: PALETTE[2], style: Style::Dashed });
@@ -659,7 +741,12 @@ tilt_multibody_deg,tilt_simplified_deg,tilt_closed_form_deg,azimuth_swing_multib
         let keys: Vec<&str> = self.params.iter().map(|p| p.key.as_str()).collect();
         plot::histogram(
             &dir.join("sweep-histogram"),
-            &format!("{}: multibody drift over {} ({} points)", self.scenario, keys.join(" × "), st.n),
+            &format!(
+                "{}: multibody drift over {} ({} points)",
+                self.scenario,
+                keys.join(" × "),
+                st.n
+            ),
             "drift (deg/h)",
             &values,
             &markers,
@@ -678,7 +765,9 @@ tilt_multibody_deg,tilt_simplified_deg,tilt_closed_form_deg,azimuth_swing_multib
         let value = |r: &Row, k: usize| r.values[k].parse::<f64>().unwrap_or(f64::NAN);
         if self.params.len() == 1 {
             let key = &self.params[0].key;
-            let (lo, hi) = nums[0].iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| (a.min(x), b.max(x)));
+            let (lo, hi) = nums[0]
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| (a.min(x), b.max(x)));
             // The closed form as a dense curve over the parameter's range.
             let curve: Vec<(f64, f64)> = (0..=200)
                 .filter_map(|i| {
@@ -698,9 +787,24 @@ tilt_multibody_deg,tilt_simplified_deg,tilt_closed_form_deg,azimuth_swing_multib
                 key,
                 "drift (deg/h)",
                 &[
-                    Series { label: "closed form", points: &curve, color: PALETTE[0], style: Style::Line },
-                    Series { label: "simplified ODE", points: &ode, color: PALETTE[2], style: Style::Dashed },
-                    Series { label: "multibody (MuJoCo)", points: &mb, color: PALETTE[3], style: Style::Markers },
+                    Series {
+                        label: "closed form",
+                        points: &curve,
+                        color: PALETTE[0],
+                        style: Style::Line,
+                    },
+                    Series {
+                        label: "simplified ODE",
+                        points: &ode,
+                        color: PALETTE[2],
+                        style: Style::Dashed,
+                    },
+                    Series {
+                        label: "multibody (MuJoCo)",
+                        points: &mb,
+                        color: PALETTE[3],
+                        style: Style::Markers,
+                    },
                 ],
             )
         } else {
@@ -717,13 +821,29 @@ tilt_multibody_deg,tilt_simplified_deg,tilt_closed_form_deg,azimuth_swing_multib
             // The difference map is centred on zero (white: the models agree); grey cells are
             // points without a value (diverged, failed or not run).
             let maps: [(&str, &str, &str, plot::HeatScale, fn(&Row) -> Option<f64>); 3] = [
-                ("multibody", "multibody drift", "drift (deg/h)", plot::HeatScale::Range, |r| r.drift_multibody_deg_per_h),
-                ("closed-form", "closed-form drift", "drift (deg/h)", plot::HeatScale::Range, |r| r.drift_closed_form_deg_per_h),
-                ("difference", "drift: multibody − closed form", "mb − cf (deg/h)", plot::HeatScale::Centered, |r| {
-                    Some(r.drift_multibody_deg_per_h? - r.drift_closed_form_deg_per_h?)
+                ("multibody", "multibody drift", "drift (deg/h)", plot::HeatScale::Range, |r| {
+                    r.drift_multibody_deg_per_h
                 }),
+                (
+                    "closed-form",
+                    "closed-form drift",
+                    "drift (deg/h)",
+                    plot::HeatScale::Range,
+                    |r| r.drift_closed_form_deg_per_h,
+                ),
+                (
+                    "difference",
+                    "drift: multibody − closed form",
+                    "mb − cf (deg/h)",
+                    plot::HeatScale::Centered,
+                    |r| Some(r.drift_multibody_deg_per_h? - r.drift_closed_form_deg_per_h?),
+                ),
             ];
-            let note = if self.partial { vec!["PARTIAL: grey cells were not run".to_string()] } else { Vec::new() };
+            let note = if self.partial {
+                vec!["PARTIAL: grey cells were not run".to_string()]
+            } else {
+                Vec::new()
+            };
             let mut out = Vec::new();
             for (file, what, unit, scale, get) in maps {
                 out.extend(plot::heat_map_scaled(
@@ -742,8 +862,10 @@ tilt_multibody_deg,tilt_simplified_deg,tilt_closed_form_deg,azimuth_swing_multib
     /// Reads `sweep.json` from a result directory.
     pub fn read(dir: &Path) -> Result<SweepResult, RigError> {
         let path = dir.join("sweep.json");
-        let text = std::fs::read_to_string(&path).map_err(|e| RigError::input(format!("{}: {e}", path.display())))?;
-        serde_json::from_str(&text).map_err(|e| RigError::input(format!("{}: not a sweep result: {e}", path.display())))
+        let text = std::fs::read_to_string(&path)
+            .map_err(|e| RigError::input(format!("{}: {e}", path.display())))?;
+        serde_json::from_str(&text)
+            .map_err(|e| RigError::input(format!("{}: not a sweep result: {e}", path.display())))
     }
 
     /// The spec that produced this result (for plots after a merge).
@@ -761,7 +883,8 @@ tilt_multibody_deg,tilt_simplified_deg,tilt_closed_form_deg,azimuth_swing_multib
 pub fn parse_shard(s: &str) -> Result<(usize, usize), RigError> {
     let bad = || RigError::input(format!("--shard {s:?}: expected I/N with 1 ≤ I ≤ N, e.g. 2/4"));
     let (i, n) = s.split_once('/').ok_or_else(bad)?;
-    let (i, n): (usize, usize) = (i.trim().parse().map_err(|_| bad())?, n.trim().parse().map_err(|_| bad())?);
+    let (i, n): (usize, usize) =
+        (i.trim().parse().map_err(|_| bad())?, n.trim().parse().map_err(|_| bad())?);
     if n == 0 || i == 0 || i > n {
         return Err(bad());
     }
@@ -781,7 +904,13 @@ mod tests {
         let exact2 = (2.0 * p - 1.0) / (2.0 * p * (1.0 - p)).sqrt();
         assert!((student_t_quantile(p, 1.0) / exact1 - 1.0).abs() < 1e-10);
         assert!((student_t_quantile(p, 2.0) / exact2 - 1.0).abs() < 1e-10);
-        for (nu, table) in [(3.0, 3.182446305), (4.0, 2.776445105), (10.0, 2.228138852), (30.0, 2.042272456), (1000.0, 1.962339081)] {
+        for (nu, table) in [
+            (3.0, 3.182446305),
+            (4.0, 2.776445105),
+            (10.0, 2.228138852),
+            (30.0, 2.042272456),
+            (1000.0, 1.962339081),
+        ] {
             let t = student_t_quantile(p, nu);
             assert!((t - table).abs() < 2e-9, "ν = {nu}: {t} against {table}");
         }
@@ -823,7 +952,11 @@ mod tests {
     /// Only `ok` rows count; an output missing from every row has no entry.
     #[test]
     fn statistics_skip_failed_rows() {
-        let rows = vec![row(0, Some(-5.0), "ok"), row(1, Some(99.0), "diverged at 3 s: x"), row(2, Some(-5.5), "ok")];
+        let rows = vec![
+            row(0, Some(-5.0), "ok"),
+            row(1, Some(99.0), "diverged at 3 s: x"),
+            row(2, Some(-5.5), "ok"),
+        ];
         let st = statistics(&rows);
         assert_eq!(st["drift_multibody_deg_per_h"].n, 2);
         assert_eq!(st["drift_multibody_deg_per_h"].mean, -5.25);
@@ -866,13 +999,23 @@ mod tests {
             rows,
             partial: false,
         };
-        let back: SweepResult = serde_json::from_str(&serde_json::to_string_pretty(&sweep).unwrap()).unwrap();
+        let back: SweepResult =
+            serde_json::from_str(&serde_json::to_string_pretty(&sweep).unwrap()).unwrap();
         assert_eq!(back.csv(), sweep.csv());
         for (a, b) in back.rows.iter().zip(&sweep.rows) {
-            assert_eq!(a.drift_multibody_deg_per_h.map(f64::to_bits), b.drift_multibody_deg_per_h.map(f64::to_bits));
-            assert_eq!(a.tilt_multibody_deg.map(f64::to_bits), b.tilt_multibody_deg.map(f64::to_bits));
+            assert_eq!(
+                a.drift_multibody_deg_per_h.map(f64::to_bits),
+                b.drift_multibody_deg_per_h.map(f64::to_bits)
+            );
+            assert_eq!(
+                a.tilt_multibody_deg.map(f64::to_bits),
+                b.tilt_multibody_deg.map(f64::to_bits)
+            );
         }
-        assert_eq!(serde_json::to_string(&back.statistics).unwrap(), serde_json::to_string(&sweep.statistics).unwrap());
+        assert_eq!(
+            serde_json::to_string(&back.statistics).unwrap(),
+            serde_json::to_string(&sweep.statistics).unwrap()
+        );
     }
     /// Value lists and ranges, and shard specs, parse; malformed ones are refused.
     #[test]
