@@ -33,18 +33,30 @@ fn main() {
 /// checkout nothing is set and the build goes on.
 fn source_revision() {
     let git = |args: &[&str]| -> Option<String> {
-        let out = std::process::Command::new("git").args(args).current_dir(env!("CARGO_MANIFEST_DIR")).output().ok()?;
+        let out = std::process::Command::new("git")
+            .args(args)
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .output()
+            .ok()?;
         out.status.success().then(|| String::from_utf8_lossy(&out.stdout).trim().to_string())
     };
-    let Some(rev) = git(&["rev-parse", "HEAD"]) else { return };
+    let Some(rev) = git(&["rev-parse", "HEAD"]) else {
+        return;
+    };
     println!("cargo::rustc-env=RIG_SOURCE_REVISION={rev}");
     // Rebuild when HEAD moves (a commit or a checkout).
     if let Some(path) = git(&["rev-parse", "--git-path", "HEAD"]) {
-        println!("cargo::rerun-if-changed={}", std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(path).display());
+        println!(
+            "cargo::rerun-if-changed={}",
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(path).display()
+        );
     }
     if let Some(head_ref) = git(&["symbolic-ref", "-q", "HEAD"])
         && let Some(path) = git(&["rev-parse", "--git-path", &head_ref])
     {
-        println!("cargo::rerun-if-changed={}", std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(path).display());
+        println!(
+            "cargo::rerun-if-changed={}",
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(path).display()
+        );
     }
 }

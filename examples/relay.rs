@@ -66,14 +66,21 @@ impl CorrectionLaw for RelayLaw {
             return Torques::default();
         }
         let s = input.reading_rad;
-        let outer = if s.abs() <= self.dead_band_rad { 0.0 } else { -input.h_n_m_s * self.erection_rate_rad_s * s.signum() };
+        let outer = if s.abs() <= self.dead_band_rad {
+            0.0
+        } else {
+            -input.h_n_m_s * self.erection_rate_rad_s * s.signum()
+        };
         Torques { outer_n_m: outer, inner_n_m: 0.0 }
     }
 }
 
 /// The example's command line: the rig's own flags for the scenario and the outputs.
 #[derive(Parser, Debug)]
-#[command(name = "relay", about = "A scenario run with relay erection (a correction law of your own) instead of correction.mode")]
+#[command(
+    name = "relay",
+    about = "A scenario run with relay erection (a correction law of your own) instead of correction.mode"
+)]
 struct RelayCli {
     #[command(flatten)]
     which: ScenarioArgs,
@@ -95,7 +102,11 @@ fn main() -> ExitCode {
     );
     let result = cli.which.load(None).and_then(|(scenario, origin)| {
         let target = cli.output.target(&scenario);
-        let invocation = experiment::Invocation { origin: Some(origin), overrides: cli.which.sets.clone(), overwrite: cli.output.force };
+        let invocation = experiment::Invocation {
+            origin: Some(origin),
+            overrides: cli.which.sets.clone(),
+            overwrite: cli.output.force,
+        };
         let opts = RunOptions {
             out_dir: Some(target.dir.clone()),
             record: !cli.output.no_record,
@@ -105,7 +116,9 @@ fn main() -> ExitCode {
             ..RunOptions::default()
         };
         let run = experiment::run(&scenario, &opts.with_law(move || law.clone()))?;
-        if let Some(note) = target.finish(&scenario.name, run.summary.recording.is_some(), !cli.output.no_plots)? {
+        if let Some(note) =
+            target.finish(&scenario.name, run.summary.recording.is_some(), !cli.output.no_plots)?
+        {
             eprintln!("relay: {note}");
         }
         Ok((run, target))
@@ -116,7 +129,10 @@ fn main() -> ExitCode {
             if let Some(m) = run.summary.tilt_mean_deg {
                 println!("mean tilt {m:.4}° over the estimation window");
             }
-            println!("summary {}", target.dir.join(format!("{}.json", run.summary.scenario)).display());
+            println!(
+                "summary {}",
+                target.dir.join(format!("{}.json", run.summary.scenario)).display()
+            );
             ExitCode::SUCCESS
         }
         Err(e) => {

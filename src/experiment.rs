@@ -15,20 +15,20 @@ use crate::estimate::drift::{self, Estimates};
 use crate::motion::{DeckMotion, DeckState, N_DECK, YAW};
 use crate::output::files::write_atomic;
 use crate::output::progress::progress_bar;
-use crate::output::record::{Context, Live, Recorder};
 use crate::output::provenance::{check_overwrite, provenance};
+use crate::output::record::{Context, Live, Recorder};
 use crate::output::report::{AnalyticSummary, ModelSummary, Summary, TurnSummary};
 use crate::output::run_plots::write_plots;
-pub use crate::physics::observe::Samples;
-use crate::theory::closed_forms::{closed_forms, turn_closed_form};
 use crate::physics::controller::DigitalController;
-use crate::physics::spin_drive::InductionMotor;
 use crate::physics::correction::{CorrectionLaw, LinearLaw};
 use crate::physics::messages;
+pub use crate::physics::observe::Samples;
 use crate::physics::observe::{Observation, Observer};
 use crate::physics::plant::{Engine, Plant};
 use crate::physics::sensor::{MidStepHold, Sensor};
+use crate::physics::spin_drive::InductionMotor;
 use crate::theory::analytic;
+use crate::theory::closed_forms::{closed_forms, turn_closed_form};
 use crate::theory::turn::TurnPlan;
 use nalgebra::Rotation3;
 use std::path::PathBuf;
@@ -68,8 +68,14 @@ pub struct RunOptions {
 
 impl RunOptions {
     /// These options with a correction law of the caller's, `make()` giving a fresh one per run.
-    pub fn with_law<L: CorrectionLaw + 'static>(self, make: impl Fn() -> L + Send + Sync + 'static) -> RunOptions {
-        RunOptions { law: Some(Arc::new(move || Box::new(make()) as Box<dyn CorrectionLaw>)), ..self }
+    pub fn with_law<L: CorrectionLaw + 'static>(
+        self,
+        make: impl Fn() -> L + Send + Sync + 'static,
+    ) -> RunOptions {
+        RunOptions {
+            law: Some(Arc::new(move || Box::new(make()) as Box<dyn CorrectionLaw>)),
+            ..self
+        }
     }
 }
 
@@ -98,7 +104,11 @@ pub struct RunOutput {
 /// Mean and half peak-to-peak of the observed gimbal error over the estimation window (rad).
 fn gimbal_error_stats(samples: &Samples, window_s: (f64, f64)) -> Option<(f64, f64)> {
     drift::mean_and_half_range(
-        samples.obs.iter().filter(|o| o.t_s >= window_s.0 && o.t_s <= window_s.1).map(|o| o.gimbal_error_rad),
+        samples
+            .obs
+            .iter()
+            .filter(|o| o.t_s >= window_s.0 && o.t_s <= window_s.1)
+            .map(|o| o.gimbal_error_rad),
     )
 }
 
@@ -211,9 +221,22 @@ pub fn set_up<'a>(scenario: &'a Scenario, opts: &RunOptions) -> Result<Rig<'a>, 
     let r_level = level0.r_level;
     let mut observer = Observer::new();
     let (deck0, gravity0) = motion.joints_and_gravity(0.0);
-    let first = observe(&mut observer, &mut plant, &motion, &r_level, (&deck0, &gravity0), &sensor, &controller);
-    let turn_drift = turn_closed_form(scenario, &plant.instrument()).map(|(p, a)| (p.span_s.0, p.span_s.1, a.drift_deg_per_h / deg_per_h(1.0)));
-    let ctx = Context { alpha0_rad: first.alpha_rad, analytic_drift_rad_s: analytic.drift_deg_per_h / deg_per_h(1.0), turn_drift };
+    let first = observe(
+        &mut observer,
+        &mut plant,
+        &motion,
+        &r_level,
+        (&deck0, &gravity0),
+        &sensor,
+        &controller,
+    );
+    let turn_drift = turn_closed_form(scenario, &plant.instrument())
+        .map(|(p, a)| (p.span_s.0, p.span_s.1, a.drift_deg_per_h / deg_per_h(1.0)));
+    let ctx = Context {
+        alpha0_rad: first.alpha_rad,
+        analytic_drift_rad_s: analytic.drift_deg_per_h / deg_per_h(1.0),
+        turn_drift,
+    };
     let file_dir = opts.out_dir.as_deref().filter(|_| opts.record);
     let recorder = match (file_dir, &opts.live) {
         (None, None) => None,
@@ -266,7 +289,9 @@ pub fn advance(rig: &mut Rig, progress: bool) -> Result<(), RigError> {
         {
             b.set_position(rig.steps / bar_every);
         }
-        if (rig.steps % rig.obs_every == 0 || rig.steps == rig.n_steps) && observe_sample(rig)?.is_some() {
+        if (rig.steps % rig.obs_every == 0 || rig.steps == rig.n_steps)
+            && observe_sample(rig)?.is_some()
+        {
             break;
         }
     }
@@ -310,7 +335,10 @@ fn drive(rig: &mut Rig, mid: &DeckState, gravity: &nalgebra::Vector3<f64>, dt: f
 fn observe_sample(rig: &mut Rig) -> Result<Option<Stop>, RigError> {
     rig.plant.wrap_spin();
     if !rig.plant.healthy() {
-        let stop = Stop::Diverged(rig.plant.time_s(), "non-finite state or MuJoCo bad-acceleration warning".into());
+        let stop = Stop::Diverged(
+            rig.plant.time_s(),
+            "non-finite state or MuJoCo bad-acceleration warning".into(),
+        );
         rig.stop = Some(stop);
         return Ok(rig.stop.clone());
     }
@@ -319,17 +347,33 @@ fn observe_sample(rig: &mut Rig) -> Result<Option<Stop>, RigError> {
     let t_now = rig.steps as f64 * rig.dt_s;
     let r_level = rig.motion.level(t_now).r_level;
     let (want, gravity) = rig.motion.joints_and_gravity(t_now);
-    let mut o = observe(&mut rig.observer, &mut rig.plant, &rig.motion, &r_level, (&want, &gravity), &rig.sensor, &rig.controller);
+    let mut o = observe(
+        &mut rig.observer,
+        &mut rig.plant,
+        &rig.motion,
+        &r_level,
+        (&want, &gravity),
+        &rig.sensor,
+        &rig.controller,
+    );
     o.t_s = t_now;
     o.true_speed_m_s = rig.motion.north_speed_m_s(t_now);
     let got = rig.plant.deck_q();
     for k in 0..N_DECK {
         let e = (want.q[k] - got[k]).abs();
-        if k < YAW { rig.track_m = rig.track_m.max(e) } else { rig.track_rad = rig.track_rad.max(e) }
+        if k < YAW {
+            rig.track_m = rig.track_m.max(e)
+        } else {
+            rig.track_rad = rig.track_rad.max(e)
+        }
     }
     keep(rig, &o, &r_level)?;
     if o.beta_rad.abs() > rig.max_tilt_rad {
-        let why = format!("|β| = {:.3}° exceeds sim.max_tilt_deg = {}", deg(o.beta_rad.abs()), rig.scenario.sim.max_tilt_deg);
+        let why = format!(
+            "|β| = {:.3}° exceeds sim.max_tilt_deg = {}",
+            deg(o.beta_rad.abs()),
+            rig.scenario.sim.max_tilt_deg
+        );
         rig.stop = Some(Stop::Diverged(o.t_s, why));
     } else if crate::base::interrupt::requested().is_some() {
         // SIGINT / SIGTERM (crate::base::interrupt): stop here, keep what ran.
@@ -353,7 +397,16 @@ pub fn estimate(rig: &Rig) -> Option<Estimates> {
     let s = &rig.samples;
     let end_s = rig.steps as f64 * rig.dt_s;
     let integral = rig.scenario.correction.mode.has_integrator();
-    drift::estimate_run(&s.t_s, &s.alpha_rad, &s.beta_rad, rig.scenario.sim.settle_s, end_s, &rig.motion.frequencies_rad_s(), rig.motion.is_recorded(), integral)
+    drift::estimate_run(
+        &s.t_s,
+        &s.alpha_rad,
+        &s.beta_rad,
+        rig.scenario.sim.settle_s,
+        end_s,
+        &rig.motion.frequencies_rad_s(),
+        rig.motion.is_recorded(),
+        integral,
+    )
 }
 
 /// Stage 4, summarise: the run's summary (wall time and recording path filled in by [`write`]).
@@ -388,7 +441,11 @@ pub fn summarise(rig: &Rig, est: Option<&Estimates>) -> Summary {
         drift_without_compensation_deg_per_h: est.map(|e| {
             deg_per_h(e.drift_rad_s + if compensated { rig.earth_vertical_rate_rad_s } else { 0.0 })
         }),
-        velocity_error_m_s: rig.controller.law().velocity_estimate_m_s().map(|v| v - rig.motion.north_speed_m_s(sim_time)),
+        velocity_error_m_s: rig
+            .controller
+            .law()
+            .velocity_estimate_m_s()
+            .map(|v| v - rig.motion.north_speed_m_s(sim_time)),
         velocity_estimate_m_s: rig.controller.law().velocity_estimate_m_s(),
         true_speed_m_s: rig.motion.north_speed_m_s(sim_time),
         deck_tracking_error_rad: rig.track_rad,
@@ -426,11 +483,15 @@ fn turn_summary(rig: &Rig) -> Option<TurnSummary> {
     let end_s = rig.steps as f64 * rig.dt_s;
     let window = plan.window_s.filter(|w| w.1 <= end_s + 0.5 * rig.dt_s);
     let r = plan.turn.rate_rad_s.abs();
-    let fit = |y: &[f64]| window.and_then(|(a, b)| drift::fit_trend(&smp.t_s, y, a, b, &[r, 2.0 * r]));
+    let fit =
+        |y: &[f64]| window.and_then(|(a, b)| drift::fit_trend(&smp.t_s, y, a, b, &[r, 2.0 * r]));
     let (alpha, beta) = (fit(&smp.alpha_rad), fit(&smp.beta_rad));
     let gimbal = window.and_then(|w| gimbal_error_stats(smp, w));
     // The sample nearest a time, when the run got there.
-    let at = |t: f64| (t <= end_s + 0.5 * rig.dt_s).then(|| smp.t_s.partition_point(|&x| x < t).min(smp.t_s.len() - 1));
+    let at = |t: f64| {
+        (t <= end_s + 0.5 * rig.dt_s)
+            .then(|| smp.t_s.partition_point(|&x| x < t).min(smp.t_s.len() - 1))
+    };
     let (i0, i1) = (at(plan.span_s.0), at(plan.span_s.1));
     let change = |f: &dyn Fn(usize) -> f64| i0.zip(i1).map(|(a, b)| deg(f(b) - f(a)));
     Some(TurnSummary {
@@ -443,7 +504,10 @@ fn turn_summary(rig: &Rig) -> Option<TurnSummary> {
         window_s: window.map(|(a, b)| [a, b]),
         drift_deg_per_h: alpha.as_ref().map(|f| deg_per_h(f.slope)),
         tilt_amplitude_deg: beta.as_ref().map(|f| deg(f.amplitude(0))),
-        tilt_mean_deg: beta.as_ref().zip(window).map(|(f, (a, b))| deg(f.offset + f.slope * 0.5 * (a + b))),
+        tilt_mean_deg: beta
+            .as_ref()
+            .zip(window)
+            .map(|(f, (a, b))| deg(f.offset + f.slope * 0.5 * (a + b))),
         gimbal_error_mean_deg: gimbal.map(|g| deg(g.0)),
         gimbal_error_amplitude_deg: gimbal.map(|g| deg(g.1)),
         heading_change_deg: change(&|i| rig.motion.heading_at(smp.t_s[i]).0),
@@ -458,17 +522,36 @@ fn quality_flags(rig: &Rig, est: Option<&Estimates>) -> Vec<String> {
     crate::estimate::quality::warnings(&crate::estimate::quality::Inputs {
         window_s: est.map(|e| e.window_s),
         rolling_period_s: rig.motion.period_s(),
-        schuler_period_s: s.correction.mode.has_integrator().then(crate::base::units::schuler_period_s),
+        schuler_period_s: s
+            .correction
+            .mode
+            .has_integrator()
+            .then(crate::base::units::schuler_period_s),
         samples_per_s: 1.0 / (rig.obs_every as f64 * rig.dt_s),
-        deck_amplitude_rad: rad(s.motion.pitch_amplitude_deg.abs().max(s.motion.roll_amplitude_deg.abs())),
-        manoeuvre: s.vehicle.profile.iter().any(|seg| seg.accel_m_s2 != 0.0 || seg.turn_rate_deg_s != 0.0),
-        turn: TurnPlan::from_scenario(s, 0.0).map(|p| p.window_s.is_some_and(|w| w.1 <= rig.steps as f64 * rig.dt_s + 0.5 * rig.dt_s)),
+        deck_amplitude_rad: rad(s
+            .motion
+            .pitch_amplitude_deg
+            .abs()
+            .max(s.motion.roll_amplitude_deg.abs())),
+        manoeuvre: s
+            .vehicle
+            .profile
+            .iter()
+            .any(|seg| seg.accel_m_s2 != 0.0 || seg.turn_rate_deg_s != 0.0),
+        turn: TurnPlan::from_scenario(s, 0.0).map(|p| {
+            p.window_s.is_some_and(|w| w.1 <= rig.steps as f64 * rig.dt_s + 0.5 * rig.dt_s)
+        }),
     })
 }
 
 /// Stage 5, write: closes the recording (with the summary table in it), the plots and the
 /// summary JSON.
-pub fn write(rig: Rig, mut summary: Summary, opts: &RunOptions, wall: Instant) -> Result<RunOutput, RigError> {
+pub fn write(
+    rig: Rig,
+    mut summary: Summary,
+    opts: &RunOptions,
+    wall: Instant,
+) -> Result<RunOutput, RigError> {
     let scenario = rig.scenario;
     if let Some(r) = rig.recorder {
         summary.wall_time_s = wall.elapsed().as_secs_f64();
@@ -505,7 +588,8 @@ fn observe(
     let mut o = observer.observe(plant, r_level, heading);
     let f = sensor.specific_force_world(deck, gravity);
     o.specific_force_world = [f.x, f.y, f.z];
-    o.ideal_rad = crate::physics::sensor::tilt_above_normal_plane(&sensor.spin_axis_world(plant), &f);
+    o.ideal_rad =
+        crate::physics::sensor::tilt_above_normal_plane(&sensor.spin_axis_world(plant), &f);
     // With bias, noise or resolution the law's input differs from the sensor: show the former.
     o.sensor_rad = if controller.alters_reading() {
         controller.last_reading_rad
@@ -520,4 +604,3 @@ fn observe(
     o.velocity_estimate_m_s = controller.law().velocity_estimate_m_s().unwrap_or(f64::NAN);
     o
 }
-

@@ -2,16 +2,16 @@
 
 use clap::{Args, Parser, Subcommand};
 use gyro_rig::base::error::{EXIT_DIVERGED, RigError};
-use gyro_rig::tools::compare;
-use gyro_rig::experiment::{self, RunOptions};
 use gyro_rig::base::interrupt;
-use gyro_rig::physics::plant::Plant;
-use gyro_rig::output::record::Live;
 use gyro_rig::cli::args::{OutputArgs, ScenarioArgs};
 use gyro_rig::config::builtin;
 use gyro_rig::config::scenario::{self, Scenario};
 use gyro_rig::config::source::Source;
+use gyro_rig::experiment::{self, RunOptions};
 use gyro_rig::output::history;
+use gyro_rig::output::record::Live;
+use gyro_rig::physics::plant::Plant;
+use gyro_rig::tools::compare;
 use gyro_rig::tools::sweep::{self, Param, SweepResult, SweepSpec};
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -163,11 +163,14 @@ fn shell_integration(command: Command) -> Result<i32, RigError> {
     let io = |what: &str, e: std::io::Error| RigError::other(format!("{what}: {e}"));
     let mut text = Vec::new();
     match command {
-        Command::Completions { shell } => clap_complete::generate(shell, &mut Cli::command(), "rig", &mut text),
+        Command::Completions { shell } => {
+            clap_complete::generate(shell, &mut Cli::command(), "rig", &mut text)
+        }
         Command::Man { out_dir: None } => text = whole_manual().map_err(|e| io("man", e))?,
         Command::Man { out_dir: Some(dir) } => {
             std::fs::create_dir_all(&dir).map_err(|e| io(&dir.display().to_string(), e))?;
-            clap_mangen::generate_to(Cli::command(), &dir).map_err(|e| io(&dir.display().to_string(), e))?;
+            clap_mangen::generate_to(Cli::command(), &dir)
+                .map_err(|e| io(&dir.display().to_string(), e))?;
         }
         _ => unreachable!("only completions and man"),
     }
@@ -281,7 +284,9 @@ fn check_out_dir(flag: &str, dir: &std::path::Path) -> Result<(), RigError> {
 /// Exit code and stderr lines of a sweep that ran: 130/143 when interrupted, 3 when points
 /// diverged, 1 when points failed, else 0.
 fn sweep_exit(r: &SweepResult, out: &std::path::Path) -> i32 {
-    let listed = |f: &dyn Fn(&sweep::Row) -> bool| -> Vec<usize> { r.rows.iter().filter(|x| f(x)).map(|x| x.index).collect() };
+    let listed = |f: &dyn Fn(&sweep::Row) -> bool| -> Vec<usize> {
+        r.rows.iter().filter(|x| f(x)).map(|x| x.index).collect()
+    };
     let diverged = listed(&|x| x.status.starts_with("diverged"));
     let failed = listed(&|x| x.status.starts_with("error"));
     if let Some(sig) = interrupt::requested() {
@@ -294,7 +299,12 @@ fn sweep_exit(r: &SweepResult, out: &std::path::Path) -> i32 {
         return interrupt::exit_code().unwrap_or(interrupt::EXIT_SIGINT);
     }
     if !failed.is_empty() {
-        eprintln!("rig: sweep: {} of {} points failed (status error): {}", failed.len(), r.rows.len(), sweep::ranges(&failed));
+        eprintln!(
+            "rig: sweep: {} of {} points failed (status error): {}",
+            failed.len(),
+            r.rows.len(),
+            sweep::ranges(&failed)
+        );
         return 1;
     }
     if !diverged.is_empty() {
@@ -316,12 +326,23 @@ fn print_sweep(r: &SweepResult, json: bool) {
     }
     let keys: Vec<&str> = r.params.iter().map(|p| p.key.as_str()).collect();
     let done = r.rows.iter().filter(|x| sweep::is_done(x)).count();
-    println!("sweep of {} over {} ({done} of {} points done)", r.scenario, keys.join(" × "), r.total_points);
+    println!(
+        "sweep of {} over {} ({done} of {} points done)",
+        r.scenario,
+        keys.join(" × "),
+        r.total_points
+    );
     if r.partial {
-        println!("PARTIAL: points not done: {}", sweep::ranges(&sweep::missing_points(&r.rows, r.total_points)));
+        println!(
+            "PARTIAL: points not done: {}",
+            sweep::ranges(&sweep::missing_points(&r.rows, r.total_points))
+        );
     }
     println!("drift (deg/h); {}: not applicable", gyro_rig::output::report::NA);
-    println!("{:>6} {:>24} {:>12} {:>12} {:>12}  status", "index", "values", "multibody", "simplified", "closed form");
+    println!(
+        "{:>6} {:>24} {:>12} {:>12} {:>12}  status",
+        "index", "values", "multibody", "simplified", "closed form"
+    );
     let f = |v: Option<f64>| gyro_rig::output::report::num(v);
     for row in &r.rows {
         println!(
@@ -333,7 +354,11 @@ fn print_sweep(r: &SweepResult, json: bool) {
             f(row.drift_closed_form_deg_per_h),
             match row.warnings.len() {
                 0 => row.status.clone(),
-                n => format!("{} ({n} warning{}: sweep.csv)", row.status, if n == 1 { "" } else { "s" }),
+                n => format!(
+                    "{} ({n} warning{}: sweep.csv)",
+                    row.status,
+                    if n == 1 { "" } else { "s" }
+                ),
             }
         );
     }
@@ -341,7 +366,10 @@ fn print_sweep(r: &SweepResult, json: bool) {
 
 fn sweep_cmd(a: SweepArgs) -> Result<i32, RigError> {
     if let Some(SweepCommand::Merge { dirs, out, allow_partial }) = a.command {
-        let parts = dirs.iter().map(|d| Ok((d.display().to_string(), SweepResult::read(d)?))).collect::<Result<Vec<_>, RigError>>()?;
+        let parts = dirs
+            .iter()
+            .map(|d| Ok((d.display().to_string(), SweepResult::read(d)?)))
+            .collect::<Result<Vec<_>, RigError>>()?;
         let merged = sweep::merge_named(parts, allow_partial)?;
         check_out_dir("sweep merge --out", &out)?;
         merged.write(&out, &merged.spec())?;
@@ -363,15 +391,25 @@ fn sweep_cmd(a: SweepArgs) -> Result<i32, RigError> {
         .map(|(k, v)| Ok(Param { key: k.clone(), values: sweep::parse_values(k, v)? }))
         .collect::<Result<Vec<_>, RigError>>()?;
     // Paths resolved once, by the one rule: the sweep's record (sweep.json) reads back anywhere.
-    let base_sets = src.all_sets(&a.which.sets).iter().map(|s| gyro_rig::config::source::resolved_set(s)).collect();
+    let base_sets = src
+        .all_sets(&a.which.sets)
+        .iter()
+        .map(|s| gyro_rig::config::source::resolved_set(s))
+        .collect();
     let spec = SweepSpec { base_toml: src.resolved_text()?, origin: src.origin, base_sets, params };
     spec.check()?;
     let shard = a.shard.as_deref().map(sweep::parse_shard).transpose()?;
-    let jobs = a.jobs.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1));
+    let jobs = a
+        .jobs
+        .unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1));
     if jobs == 0 {
         return Err(RigError::input("--jobs 0: need at least one worker thread"));
     }
-    let done = if a.resume { resumable(&a.out, &spec)? } else { not_a_different_sweep(&a.out, &spec, a.force)? };
+    let done = if a.resume {
+        resumable(&a.out, &spec)?
+    } else {
+        not_a_different_sweep(&a.out, &spec, a.force)?
+    };
     check_out_dir("--out", &a.out)?;
     interrupt::install()?;
     let points_dir = a.out.join("points");
@@ -391,11 +429,17 @@ fn sweep_cmd(a: SweepArgs) -> Result<i32, RigError> {
 
 /// No sweep silently replaces a different sweep's results: refuses (exit 2) when OUT/sweep.json
 /// holds another sweep, unless `force`. Returns no rows: every point runs.
-fn not_a_different_sweep(out: &std::path::Path, spec: &SweepSpec, force: bool) -> Result<Vec<sweep::Row>, RigError> {
+fn not_a_different_sweep(
+    out: &std::path::Path,
+    spec: &SweepSpec,
+    force: bool,
+) -> Result<Vec<sweep::Row>, RigError> {
     if force || !out.join("sweep.json").exists() {
         return Ok(Vec::new());
     }
-    let Ok(old) = SweepResult::read(out) else { return Ok(Vec::new()) };
+    let Ok(old) = SweepResult::read(out) else {
+        return Ok(Vec::new());
+    };
     match sweep::difference(&old, &spec.result(old.scenario.clone(), Vec::new(), true)) {
         Some(why) => Err(RigError::input(format!(
             "--out {} holds a different sweep ({why}): not replaced. Use another --out, or --force to replace it",
@@ -413,10 +457,14 @@ fn resumable(out: &std::path::Path, spec: &SweepSpec) -> Result<Vec<sweep::Row>,
     }
     let old = SweepResult::read(out)?;
     let file = out.join("sweep.json");
-    let (kept, dropped) = sweep::carry_over(&old, spec)
-        .map_err(|why| RigError::input(format!("--resume: {} holds a different sweep: {why}", file.display())))?;
+    let (kept, dropped) = sweep::carry_over(&old, spec).map_err(|why| {
+        RigError::input(format!("--resume: {} holds a different sweep: {why}", file.display()))
+    })?;
     if dropped > 0 {
-        eprintln!("rig: --resume: {dropped} finished point(s) of {} are not in the new grid and are left out", file.display());
+        eprintln!(
+            "rig: --resume: {dropped} finished point(s) of {} are not in the new grid and are left out",
+            file.display()
+        );
     }
     Ok(kept)
 }
@@ -440,7 +488,11 @@ fn ending_exit(what: &str, tail: &str, sum: &gyro_rig::output::report::Summary) 
         EXIT_DIVERGED
     } else if sum.interrupted {
         let sig = interrupt::requested().unwrap_or(0);
-        eprintln!("rig: {what}interrupted by {} at t = {:.3} s; {tail}", interrupt::signal_name(sig), sum.sim_time_s);
+        eprintln!(
+            "rig: {what}interrupted by {} at t = {:.3} s; {tail}",
+            interrupt::signal_name(sig),
+            sum.sim_time_s
+        );
         interrupt::exit_code().unwrap_or(interrupt::EXIT_SIGINT)
     } else {
         0
@@ -453,7 +505,13 @@ fn partial_exit(what: &str, sum: &gyro_rig::output::report::Summary) -> i32 {
 }
 
 /// Prints a run's summary; the exit code says how it ended (docs/cli.md#exit-codes).
-fn finish_run(sum: &gyro_rig::output::report::Summary, json: bool, plots: bool, out: &std::path::Path, name: &str) -> i32 {
+fn finish_run(
+    sum: &gyro_rig::output::report::Summary,
+    json: bool,
+    plots: bool,
+    out: &std::path::Path,
+    name: &str,
+) -> i32 {
     if json {
         println!("{}", serde_json::to_string(sum).expect("summary serialises"));
     } else {
@@ -483,7 +541,8 @@ fn check_model(path: &std::path::Path) -> Result<i32, RigError> {
 /// Loads an MJCF and checks the rig's contract: bad input naming every missing or wrong element.
 fn model_contract(path: &std::path::Path) -> Result<(), RigError> {
     let origin = path.display().to_string();
-    let m = gyro_rig::physics::plant::load_model(Some(&origin)).map_err(|e| RigError::input(format!("model {origin}: {e}")))?;
+    let m = gyro_rig::physics::plant::load_model(Some(&origin))
+        .map_err(|e| RigError::input(format!("model {origin}: {e}")))?;
     let problems = Plant::contract_problems(&m);
     if problems.is_empty() {
         return Ok(());
@@ -497,16 +556,23 @@ fn model_contract(path: &std::path::Path) -> Result<(), RigError> {
 /// `rig run`: into a new directory of the run history (and `latest` pointed at it), or
 /// exactly into `--out DIR`, where what an earlier run of the same name left and this one did
 /// not rewrite is removed afterwards.
-fn run_cmd(which: ScenarioArgs, output: OutputArgs, json: bool, record_hz: Option<f64>, (spawn, connect): (bool, Option<String>)) -> Result<i32, RigError> {
+fn run_cmd(
+    which: ScenarioArgs,
+    output: OutputArgs,
+    json: bool,
+    record_hz: Option<f64>,
+    (spawn, connect): (bool, Option<String>),
+) -> Result<i32, RigError> {
     // --record-hz replaces sim.record_hz and is validated with the scenario; a message
     // names the flag, not a --set the user never typed.
-    let with_record_hz = |(mut s, origin): (Scenario, String)| -> Result<(Scenario, String), RigError> {
-        if let Some(hz) = record_hz {
-            s.sim.record_hz = hz;
-            s.validate().map_err(|e| RigError::input(format!("--record-hz {hz}: {e}")))?;
-        }
-        Ok((s, origin))
-    };
+    let with_record_hz =
+        |(mut s, origin): (Scenario, String)| -> Result<(Scenario, String), RigError> {
+            if let Some(hz) = record_hz {
+                s.sim.record_hz = hz;
+                s.validate().map_err(|e| RigError::input(format!("--record-hz {hz}: {e}")))?;
+            }
+            Ok((s, origin))
+        };
     let live = match (spawn, connect) {
         (true, _) => Some(Live::Spawn { executable: None, port: None }),
         (false, Some(url)) => Some(Live::Connect(url)),
@@ -518,7 +584,12 @@ fn run_cmd(which: ScenarioArgs, output: OutputArgs, json: bool, record_hz: Optio
     interrupt::install()?;
     let invocation = experiment::Invocation {
         origin: Some(origin.clone()),
-        overrides: which.sets.iter().cloned().chain(record_hz.map(|hz| format!("--record-hz {hz}"))).collect(),
+        overrides: which
+            .sets
+            .iter()
+            .cloned()
+            .chain(record_hz.map(|hz| format!("--record-hz {hz}")))
+            .collect(),
         overwrite: output.force,
     };
     let opts = RunOptions {
@@ -536,7 +607,11 @@ fn run_cmd(which: ScenarioArgs, output: OutputArgs, json: bool, record_hz: Optio
     }
     let code = finish_run(&run.summary, json, plots, &target.dir, &s.name);
     if target.in_history && !json {
-        println!("run {} (latest: {})", target.dir.display(), target.dir.with_file_name(history::LATEST).display());
+        println!(
+            "run {} (latest: {})",
+            target.dir.display(),
+            target.dir.with_file_name(history::LATEST).display()
+        );
     }
     Ok(code)
 }
@@ -551,7 +626,10 @@ fn runs_cmd(name: Option<&str>, runs_dir: &std::path::Path) -> Result<i32, RigEr
 fn diff_cmd(a: &str, b: &str, runs_dir: &std::path::Path) -> Result<i32, RigError> {
     let (pa, pb) = (history::resolve(a, runs_dir)?, history::resolve(b, runs_dir)?);
     let (va, vb) = (history::read_summary(&pa)?, history::read_summary(&pb)?);
-    print!("{}", gyro_rig::tools::runs::diff(&pa.display().to_string(), &va, &pb.display().to_string(), &vb));
+    print!(
+        "{}",
+        gyro_rig::tools::runs::diff(&pa.display().to_string(), &va, &pb.display().to_string(), &vb)
+    );
     Ok(0)
 }
 
@@ -561,14 +639,21 @@ fn scenarios_cmd() -> Result<i32, RigError> {
         let s = Source::named(name)?.load(&[])?;
         println!("{name}\n    {}", s.description);
     }
-    println!("(rig run --scenario NAME, or any command's --scenario NAME; `rig check NAME --print > NAME.toml` to start a file from one)");
+    println!(
+        "(rig run --scenario NAME, or any command's --scenario NAME; `rig check NAME --print > NAME.toml` to start a file from one)"
+    );
     Ok(0)
 }
 
 /// `rig bench`.
-fn bench_cmd(which: &ScenarioArgs, json: bool, opts: gyro_rig::tools::bench::BenchOptions) -> Result<i32, RigError> {
+fn bench_cmd(
+    which: &ScenarioArgs,
+    json: bool,
+    opts: gyro_rig::tools::bench::BenchOptions,
+) -> Result<i32, RigError> {
     let (s, origin) = load(which, Some("positional"))?;
-    let r = gyro_rig::tools::bench::run(&s, &opts).map_err(|e| scenario::with_origin(&origin, e))?;
+    let r =
+        gyro_rig::tools::bench::run(&s, &opts).map_err(|e| scenario::with_origin(&origin, e))?;
     if json {
         println!("{}", serde_json::to_string(&r).expect("bench report serialises"));
     } else {
@@ -579,14 +664,20 @@ fn bench_cmd(which: &ScenarioArgs, json: bool, opts: gyro_rig::tools::bench::Ben
 
 /// `rig compare`: all three models, or with `--run` the closed form and the simplified
 /// equations of a finished run's scenario beside its multibody numbers.
-fn compare_cmd(which: &ScenarioArgs, run: Option<&str>, runs_dir: &std::path::Path, json: bool) -> Result<i32, RigError> {
+fn compare_cmd(
+    which: &ScenarioArgs,
+    run: Option<&str>,
+    runs_dir: &std::path::Path,
+    json: bool,
+) -> Result<i32, RigError> {
     let c = match run {
         Some(r) => {
             let path = history::resolve(r, runs_dir)?;
             let v = history::read_summary(&path)?;
             let origin = path.display().to_string();
             let s = gyro_rig::config::source::from_summary(&v, &origin)?;
-            let mut c = compare::compare_finished(&s, &v).map_err(|e| scenario::with_origin(&origin, e))?;
+            let mut c =
+                compare::compare_finished(&s, &v).map_err(|e| scenario::with_origin(&origin, e))?;
             c.multibody_from = Some(origin);
             c
         }
@@ -628,8 +719,10 @@ fn motion_cmd(which: &ScenarioArgs, rate_hz: f64, out: Option<PathBuf>) -> Resul
     if !(rate_hz.is_finite() && rate_hz > 0.0 && rate_hz <= 1e4) {
         return Err(RigError::input(format!("--rate-hz {rate_hz}: must be within (0, 10000]")));
     }
-    let note = format!("deck motion of scenario {}, written by `rig motion` at {rate_hz} Hz", s.name);
-    let text = gyro_rig::motion::DeckMotion::from_scenario(&s).csv(s.sim.duration_s, rate_hz, Some(&note));
+    let note =
+        format!("deck motion of scenario {}, written by `rig motion` at {rate_hz} Hz", s.name);
+    let text =
+        gyro_rig::motion::DeckMotion::from_scenario(&s).csv(s.sim.duration_s, rate_hz, Some(&note));
     match out {
         Some(p) => gyro_rig::output::files::write_atomic(&p, text.as_bytes())?,
         None => print!("{text}"),
@@ -640,7 +733,12 @@ fn motion_cmd(which: &ScenarioArgs, rate_hz: f64, out: Option<PathBuf>) -> Resul
 /// `rig check FILE|NAME [--model M.xml] [--print]`: validates the scenario and everything that
 /// depends on the model (MJCF, timestep bound). With `--print` the resolved scenario is the
 /// whole of stdout (a file that reads back) and the "ok" line goes to stderr.
-fn check_cmd(file: Option<String>, mut which: ScenarioArgs, model: Option<PathBuf>, print: bool) -> Result<i32, RigError> {
+fn check_cmd(
+    file: Option<String>,
+    mut which: ScenarioArgs,
+    model: Option<PathBuf>,
+    print: bool,
+) -> Result<i32, RigError> {
     // The model's contract first, so that every breach is named, not just the first.
     model.as_deref().map(model_contract).transpose()?;
     which.sets.extend(model.map(|m| format!("sim.model_path={:?}", m.display().to_string())));
@@ -672,21 +770,42 @@ fn main() -> ExitCode {
     unsafe { libc::signal(libc::SIGPIPE, libc::SIG_DFL) };
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Run { which, output, json, record_hz, spawn, connect } => run_cmd(which, output, json, record_hz, (spawn, connect)),
+        Command::Run { which, output, json, record_hz, spawn, connect } => {
+            run_cmd(which, output, json, record_hz, (spawn, connect))
+        }
         Command::Runs { name, runs_dir } => runs_cmd(name.as_deref(), &runs_dir),
         Command::Diff { run_a, run_b, runs_dir } => diff_cmd(&run_a, &run_b, &runs_dir),
         Command::Scenarios => scenarios_cmd(),
-        Command::Bench { which, json, reps, duration_s, no_parallel, scaling, frontier, speedup_duration_s } => {
-            let opts =
-                gyro_rig::tools::bench::BenchOptions { reps, duration_s, parallel: !no_parallel, scaling, frontier, speedup_duration_s };
+        Command::Bench {
+            which,
+            json,
+            reps,
+            duration_s,
+            no_parallel,
+            scaling,
+            frontier,
+            speedup_duration_s,
+        } => {
+            let opts = gyro_rig::tools::bench::BenchOptions {
+                reps,
+                duration_s,
+                parallel: !no_parallel,
+                scaling,
+                frontier,
+                speedup_duration_s,
+            };
             bench_cmd(&which, json, opts)
         }
-        Command::Compare { which, run, runs_dir, json } => compare_cmd(&which, run.as_deref(), &runs_dir, json),
+        Command::Compare { which, run, runs_dir, json } => {
+            compare_cmd(&which, run.as_deref(), &runs_dir, json)
+        }
         Command::Analytic { which } => analytic_cmd(&which),
         Command::Sweep(a) => sweep_cmd(a),
         Command::Motion { which, rate_hz, out } => motion_cmd(&which, rate_hz, out),
         c @ (Command::Completions { .. } | Command::Man { .. }) => shell_integration(c),
-        Command::Check { file: None, which, model: Some(model), .. } if which.scenario.is_none() && which.mode.is_none() => {
+        Command::Check { file: None, which, model: Some(model), .. }
+            if which.scenario.is_none() && which.mode.is_none() =>
+        {
             check_model(&model)
         }
         Command::Check { file, which, model, print } => check_cmd(file, which, model, print),

@@ -3,8 +3,8 @@
 
 mod common;
 use common::scenario;
-use gyro_rig::tools::bench::{self, BenchOptions};
 use gyro_rig::experiment::{self, RunOptions};
+use gyro_rig::tools::bench::{self, BenchOptions};
 use serde_json::Value;
 
 /// Shortest run the paper scenario allows: its settle_s is 30 s and must be < duration_s.
@@ -54,15 +54,31 @@ fn bench_json_has_required_keys_with_positive_finite_values() {
     positive_finite(&j["ratio_recording_over_rig"], "ratio_recording_over_rig");
     // The main job in the reference configuration against the rig's: both timed, both drifts.
     positive_finite(&j["speedup_vs_reference"], "speedup_vs_reference");
-    assert_eq!(j["speedup"]["scenario"], "paper-integral", "the reference is the main job's scenario");
-    assert_eq!(j["speedup"]["reference"]["timestep_s"].as_f64(), Some(0.0025), "reference: RK4 at 2.5 ms");
+    assert_eq!(
+        j["speedup"]["scenario"], "paper-integral",
+        "the reference is the main job's scenario"
+    );
+    assert_eq!(
+        j["speedup"]["reference"]["timestep_s"].as_f64(),
+        Some(0.0025),
+        "reference: RK4 at 2.5 ms"
+    );
     for k in ["reference", "new"] {
         positive_finite(&j["speedup"][k]["wall_s"], &format!("speedup.{k}.wall_s"));
-        assert!(j["speedup"][k]["drift_deg_per_h"].as_f64().is_some_and(f64::is_finite), "speedup.{k} drift");
+        assert!(
+            j["speedup"][k]["drift_deg_per_h"].as_f64().is_some_and(f64::is_finite),
+            "speedup.{k} drift"
+        );
     }
     assert!(j["frontier"].is_null(), "the frontier only with --frontier (it takes a minute)");
-    positive_finite(&j["budget"]["integral_run_projected_wall_s"], "budget.integral_run_projected_wall_s");
-    assert_eq!(j["scenario"], "paper-positional-phase0", "default scenario is the paper's positional Δ = 0 case");
+    positive_finite(
+        &j["budget"]["integral_run_projected_wall_s"],
+        "budget.integral_run_projected_wall_s",
+    );
+    assert_eq!(
+        j["scenario"], "paper-positional-phase0",
+        "default scenario is the paper's positional Δ = 0 case"
+    );
     assert_eq!(j["duration_s"].as_f64(), Some(SHORT_S));
 }
 
@@ -81,7 +97,13 @@ fn bare_and_rig_loops_step_the_same_steps() {
     assert_eq!(a.steps, run.summary.steps);
     // Same sim time: all accumulate the same 9 300 MuJoCo steps of 1/300 s, so they agree to
     // rounding (≈ 1e-12 s); a single step more or less would differ by 3.3e-3 s.
-    assert!((a.sim_s - b.sim_s).abs() < 1e-9 && (a.sim_s - c.sim_s).abs() < 1e-9, "{} {} {}", a.sim_s, b.sim_s, c.sim_s);
+    assert!(
+        (a.sim_s - b.sim_s).abs() < 1e-9 && (a.sim_s - c.sim_s).abs() < 1e-9,
+        "{} {} {}",
+        a.sim_s,
+        b.sim_s,
+        c.sim_s
+    );
     assert!((a.sim_s - SHORT_S).abs() < 1e-9, "sim time {}", a.sim_s);
 }
 
@@ -93,10 +115,7 @@ fn bench_rejects_bad_duration() {
     assert!(bench::with_duration(&base, f64::NAN).is_err());
     // settle_s = 30 s: a 20 s run would leave nothing to estimate.
     assert!(bench::with_duration(&base, 20.0).is_err());
-    let out = common::rig_cmd()
-        .args(["bench", "--duration-s", "-1"])
-        .output()
-        .expect("rig runs");
+    let out = common::rig_cmd().args(["bench", "--duration-s", "-1"]).output().expect("rig runs");
     assert_eq!(out.status.code(), Some(2), "stderr: {}", String::from_utf8_lossy(&out.stderr));
     assert!(bench::run(&base, &BenchOptions { reps: 0, ..Default::default() }).is_err());
 }
@@ -110,7 +129,8 @@ fn engine_switches_leave_the_summary_unchanged() {
     use gyro_rig::physics::plant::Engine;
     let s = scenario("paper-positional-phase90", &["sim.duration_s=45", "sim.settle_s=10"]);
     let summary = |engine: Engine| {
-        let out = experiment::run(&s, &RunOptions { engine, ..RunOptions::default() }).expect("run");
+        let out =
+            experiment::run(&s, &RunOptions { engine, ..RunOptions::default() }).expect("run");
         let mut j = serde_json::to_value(&out.summary).unwrap();
         j["wall_time_s"] = Value::Null;
         j
@@ -125,7 +145,10 @@ fn engine_switches_leave_the_summary_unchanged() {
     let reference = summary(Engine::REFERENCE);
     let stale_lean_model = summary(Engine { display_geoms: false, ..Engine::REFERENCE });
     assert_eq!(reference, stale_lean_model, "display geoms changed the reference's physics");
-    assert_ne!(reference["drift_deg_per_h"], lean["drift_deg_per_h"], "the stale reading must change the drift");
+    assert_ne!(
+        reference["drift_deg_per_h"], lean["drift_deg_per_h"],
+        "the stale reading must change the drift"
+    );
 }
 
 /// The frontier on a small grid: the reference point, one RK4 timestep inside the ω·dt bound and
@@ -134,10 +157,18 @@ fn engine_switches_leave_the_summary_unchanged() {
 fn frontier_reports_errors_costs_and_the_bound() {
     use gyro_rig::config::scenario::Integrator;
     let s = scenario("paper-positional-phase0", &["sim.duration_s=30", "sim.settle_s=10"]);
-    let f = bench::frontier(&s, &[(Integrator::Rk4, 0.002), (Integrator::Rk4, 0.005)], 0.001).expect("frontier");
+    let f = bench::frontier(&s, &[(Integrator::Rk4, 0.002), (Integrator::Rk4, 0.005)], 0.001)
+        .expect("frontier");
     assert_eq!(f.points.len(), 2);
-    assert!(f.reference_drift_deg_per_h.iter().all(|d| d.is_finite() && *d < 0.0), "{:?}", f.reference_drift_deg_per_h);
-    assert!(f.points[0].within_bound && !f.points[1].within_bound, "2 ms is inside ω_n·dt ≤ 0.5, 5 ms past it");
+    assert!(
+        f.reference_drift_deg_per_h.iter().all(|d| d.is_finite() && *d < 0.0),
+        "{:?}",
+        f.reference_drift_deg_per_h
+    );
+    assert!(
+        f.points[0].within_bound && !f.points[1].within_bound,
+        "2 ms is inside ω_n·dt ≤ 0.5, 5 ms past it"
+    );
     for p in &f.points {
         assert!(p.cpu_s_per_sim_s > 0.0 && p.cpu_s_per_sim_s.is_finite());
         for e in p.drift_error_rel {
@@ -156,21 +187,36 @@ fn frontier_reports_errors_costs_and_the_bound() {
 #[test]
 fn bench_table_ratios_match_its_columns() {
     let out = common::rig_cmd()
-        .args(["bench", "--reps", "1", "--duration-s", &SHORT_S.to_string(), "--no-parallel", "--speedup-duration-s", &SHORT_S.to_string()])
+        .args([
+            "bench",
+            "--reps",
+            "1",
+            "--duration-s",
+            &SHORT_S.to_string(),
+            "--no-parallel",
+            "--speedup-duration-s",
+            &SHORT_S.to_string(),
+        ])
         .output()
         .expect("rig runs");
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let table = String::from_utf8(out.stdout).unwrap();
     println!("{table}");
     let cols = |prefix: &str| -> Vec<f64> {
-        let line = table.lines().find(|l| l.starts_with(prefix)).unwrap_or_else(|| panic!("{prefix} row"));
+        let line =
+            table.lines().find(|l| l.starts_with(prefix)).unwrap_or_else(|| panic!("{prefix} row"));
         line[30..].split_whitespace().filter_map(|x| x.parse().ok()).collect()
     };
     let bare = cols("(a)")[0];
     for v in ["(b)", "(c)"] {
         let c = cols(v);
         // Printed to 3 decimals: the ratio of the printed per-step values agrees to rounding.
-        assert!((c[0] / bare - c[1]).abs() < 2e-3 * c[1].max(1.0), "{v}: {} / {bare} vs {}", c[0], c[1]);
+        assert!(
+            (c[0] / bare - c[1]).abs() < 2e-3 * c[1].max(1.0),
+            "{v}: {} / {bare} vs {}",
+            c[0],
+            c[1]
+        );
     }
     assert!(table.contains("paired: median over the repetitions"), "{table}");
     let budget = table.lines().find(|l| l.starts_with("budget:")).unwrap();

@@ -24,8 +24,10 @@ fn phase0() -> String {
 
 /// Names of the files in a directory (sorted).
 fn listing(dir: &Path) -> Vec<String> {
-    let mut v: Vec<String> =
-        std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
+    let mut v: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
     v.sort();
     v
 }
@@ -56,38 +58,153 @@ struct Bad {
 }
 
 const BAD: &[Bad] = &[
-    Bad { what: "malformed TOML", toml: "name = \"x\"\n[sim]\nduration_s = = 3\n", sets: &[], want: &["bad.toml:3:14", "line 3, column 14", "malformed TOML"] },
-    Bad { what: "unknown key", toml: "[sim]\nduraton_s = 3.0\n", sets: &[], want: &["bad.toml", "sim.duraton_s", "unknown field", "duration_s"] },
-    Bad { what: "wrong type", toml: "[sim]\nduration_s = \"long\"\n", sets: &[], want: &["sim.duration_s", "\"long\"", "expected a number"] },
-    Bad { what: "non-finite number", toml: "[motion]\nroll_phase_deg = nan\n", sets: &[], want: &["motion.roll_phase_deg = NaN", "finite"] },
-    Bad { what: "infinite duration", toml: "[sim]\nduration_s = inf\n", sets: &[], want: &["sim.duration_s = inf", "finite"] },
-    Bad { what: "timestep = 0", toml: "[sim]\ntimestep_s = 0.0\n", sets: &[], want: &["sim.timestep_s = 0", "> 0"] },
-    Bad { what: "timestep < 0", toml: "[sim]\ntimestep_s = -0.001\n", sets: &[], want: &["sim.timestep_s = -0.001", "> 0"] },
-    Bad { what: "duration ≤ 0", toml: "[sim]\nduration_s = 0\n", sets: &[], want: &["sim.duration_s = 0", "> 0"] },
-    Bad { what: "negative amplitude", toml: "[motion]\npitch_amplitude_deg = -2.0\n", sets: &[], want: &["motion.pitch_amplitude_deg = -2", "≥ 0"] },
-    Bad { what: "settle ≥ duration", toml: "[sim]\nduration_s = 60.0\nsettle_s = 60.0\n", sets: &[], want: &["sim.settle_s = 60", "< sim.duration_s = 60"] },
-    Bad { what: "coarse timestep", toml: "[sim]\ntimestep_s = 0.01\n", sets: &[], want: &["sim.timestep_s = 0.01", "nutation", "ω·dt = 1.2510 exceeds 0.5", "largest safe timestep"] },
-    Bad { what: "unknown mode", toml: "[correction]\nmode = \"psitional\"\n", sets: &[], want: &["correction.mode", "psitional", "positional"] },
-    Bad { what: "unknown sensor", toml: "[sensor]\nkind = \"laser\"\n", sets: &[], want: &["sensor.kind", "laser", "pendulum"] },
-    Bad { what: "missing MJCF", toml: "[sim]\nmodel_path = \"no/such/model.xml\"\n", sets: &[], want: &["no/such/model.xml", "Error opening file"] },
-    Bad { what: "bad --set syntax", toml: "", sets: &["--set", "motion.roll_phase_deg"], want: &["--set \"motion.roll_phase_deg\"", "KEY=VALUE"] },
-    Bad { what: "bad --set key", toml: "", sets: &["--set", "motion.rol_phase_deg=90"], want: &["motion.rol_phase_deg", "--set", "unknown field"] },
-    Bad { what: "bad --set value", toml: "", sets: &["--set", "sim.record_hz=-5"], want: &["sim.record_hz = -5", "> 0"] },
-    Bad { what: "unsafe name", toml: "name = \"../elsewhere\"\n", sets: &[], want: &["name = \"../elsewhere\"", "output files"] },
+    Bad {
+        what: "malformed TOML",
+        toml: "name = \"x\"\n[sim]\nduration_s = = 3\n",
+        sets: &[],
+        want: &["bad.toml:3:14", "line 3, column 14", "malformed TOML"],
+    },
+    Bad {
+        what: "unknown key",
+        toml: "[sim]\nduraton_s = 3.0\n",
+        sets: &[],
+        want: &["bad.toml", "sim.duraton_s", "unknown field", "duration_s"],
+    },
+    Bad {
+        what: "wrong type",
+        toml: "[sim]\nduration_s = \"long\"\n",
+        sets: &[],
+        want: &["sim.duration_s", "\"long\"", "expected a number"],
+    },
+    Bad {
+        what: "non-finite number",
+        toml: "[motion]\nroll_phase_deg = nan\n",
+        sets: &[],
+        want: &["motion.roll_phase_deg = NaN", "finite"],
+    },
+    Bad {
+        what: "infinite duration",
+        toml: "[sim]\nduration_s = inf\n",
+        sets: &[],
+        want: &["sim.duration_s = inf", "finite"],
+    },
+    Bad {
+        what: "timestep = 0",
+        toml: "[sim]\ntimestep_s = 0.0\n",
+        sets: &[],
+        want: &["sim.timestep_s = 0", "> 0"],
+    },
+    Bad {
+        what: "timestep < 0",
+        toml: "[sim]\ntimestep_s = -0.001\n",
+        sets: &[],
+        want: &["sim.timestep_s = -0.001", "> 0"],
+    },
+    Bad {
+        what: "duration ≤ 0",
+        toml: "[sim]\nduration_s = 0\n",
+        sets: &[],
+        want: &["sim.duration_s = 0", "> 0"],
+    },
+    Bad {
+        what: "negative amplitude",
+        toml: "[motion]\npitch_amplitude_deg = -2.0\n",
+        sets: &[],
+        want: &["motion.pitch_amplitude_deg = -2", "≥ 0"],
+    },
+    Bad {
+        what: "settle ≥ duration",
+        toml: "[sim]\nduration_s = 60.0\nsettle_s = 60.0\n",
+        sets: &[],
+        want: &["sim.settle_s = 60", "< sim.duration_s = 60"],
+    },
+    Bad {
+        what: "coarse timestep",
+        toml: "[sim]\ntimestep_s = 0.01\n",
+        sets: &[],
+        want: &[
+            "sim.timestep_s = 0.01",
+            "nutation",
+            "ω·dt = 1.2510 exceeds 0.5",
+            "largest safe timestep",
+        ],
+    },
+    Bad {
+        what: "unknown mode",
+        toml: "[correction]\nmode = \"psitional\"\n",
+        sets: &[],
+        want: &["correction.mode", "psitional", "positional"],
+    },
+    Bad {
+        what: "unknown sensor",
+        toml: "[sensor]\nkind = \"laser\"\n",
+        sets: &[],
+        want: &["sensor.kind", "laser", "pendulum"],
+    },
+    Bad {
+        what: "missing MJCF",
+        toml: "[sim]\nmodel_path = \"no/such/model.xml\"\n",
+        sets: &[],
+        want: &["no/such/model.xml", "Error opening file"],
+    },
+    Bad {
+        what: "bad --set syntax",
+        toml: "",
+        sets: &["--set", "motion.roll_phase_deg"],
+        want: &["--set \"motion.roll_phase_deg\"", "KEY=VALUE"],
+    },
+    Bad {
+        what: "bad --set key",
+        toml: "",
+        sets: &["--set", "motion.rol_phase_deg=90"],
+        want: &["motion.rol_phase_deg", "--set", "unknown field"],
+    },
+    Bad {
+        what: "bad --set value",
+        toml: "",
+        sets: &["--set", "sim.record_hz=-5"],
+        want: &["sim.record_hz = -5", "> 0"],
+    },
+    Bad {
+        what: "unsafe name",
+        toml: "name = \"../elsewhere\"\n",
+        sets: &[],
+        want: &["name = \"../elsewhere\"", "output files"],
+    },
     Bad {
         what: "turn ramps overlap",
         toml: "[vehicle]\nprofile = [{ t_s = 10.0, turn_rate_deg_s = 1.0 }, { t_s = 12.0 }]\n",
         sets: &[],
-        want: &["vehicle.profile[1].t_s = 12", "vehicle.profile[0]", "vehicle.turn_ramp_s = 5", "t_s ≥ 15"],
+        want: &[
+            "vehicle.profile[1].t_s = 12",
+            "vehicle.profile[0]",
+            "vehicle.turn_ramp_s = 5",
+            "t_s ≥ 15",
+        ],
     },
     Bad {
         what: "bank beyond 60°",
         toml: "[vehicle]\nspeed_m_s = 200.0\nprofile = [{ t_s = 10.0, turn_rate_deg_s = 5.0 }]\n",
         sets: &[],
-        want: &["vehicle.profile[0].turn_rate_deg_s = 5", "200 m/s", "±60°", "vehicle.bank = \"none\""],
+        want: &[
+            "vehicle.profile[0].turn_rate_deg_s = 5",
+            "200 m/s",
+            "±60°",
+            "vehicle.bank = \"none\"",
+        ],
     },
-    Bad { what: "turn ramp ≤ 0", toml: "[vehicle]\nturn_ramp_s = 0.0\n", sets: &[], want: &["vehicle.turn_ramp_s = 0", "> 0"] },
-    Bad { what: "unknown bank", toml: "[vehicle]\nbank = \"skid\"\n", sets: &[], want: &["vehicle.bank", "skid", "coordinated"] },
+    Bad {
+        what: "turn ramp ≤ 0",
+        toml: "[vehicle]\nturn_ramp_s = 0.0\n",
+        sets: &[],
+        want: &["vehicle.turn_ramp_s = 0", "> 0"],
+    },
+    Bad {
+        what: "unknown bank",
+        toml: "[vehicle]\nbank = \"skid\"\n",
+        sets: &[],
+        want: &["vehicle.bank", "skid", "coordinated"],
+    },
 ];
 
 /// Every bad input exits 2 with a message naming the file, key, value and range,
@@ -119,7 +236,11 @@ fn invalid_mjcf_passes_mujoco_message_on() {
     let scratch = out_dir("cli-bad-mjcf");
     let xml = scratch.join("broken.xml");
     std::fs::write(&xml, "<mujoco><worldbody><body></mujoco>\n").unwrap();
-    let file = write_scenario(&scratch, "s.toml", &format!("[sim]\nmodel_path = {:?}\n", xml.display().to_string()));
+    let file = write_scenario(
+        &scratch,
+        "s.toml",
+        &format!("[sim]\nmodel_path = {:?}\n", xml.display().to_string()),
+    );
     let o = rig(&["check", &file]);
     let err = stderr(&o);
     println!("{err}");
@@ -152,7 +273,14 @@ fn check_enforces_nutation_timestep_bound_and_suggestion_passes() {
     println!("{err}");
     assert_eq!(o.status.code(), Some(2), "{err}");
     let suggested = err.split("sim.timestep_s = ").last().unwrap().trim();
-    let o = rig(&["check", &phase0(), "--set", "gyro.rotor_speed_rad_s=5000", "--set", &format!("sim.timestep_s={suggested}")]);
+    let o = rig(&[
+        "check",
+        &phase0(),
+        "--set",
+        "gyro.rotor_speed_rad_s=5000",
+        "--set",
+        &format!("sim.timestep_s={suggested}"),
+    ]);
     assert_eq!(o.status.code(), Some(0), "suggested timestep {suggested} fails: {}", stderr(&o));
 }
 
@@ -165,7 +293,11 @@ fn bad_input_does_not_touch_existing_outputs() {
     std::fs::write(&json, b"{\"previous\": true}").unwrap();
     std::fs::write(&rrd, b"previous recording").unwrap();
     let before = listing(&dir);
-    for sets in [["--set", "sim.timestep_s=0.02"], ["--set", "sim.settle_s=1e9"], ["--set", "sim.model_path=missing.xml"]] {
+    for sets in [
+        ["--set", "sim.timestep_s=0.02"],
+        ["--set", "sim.settle_s=1e9"],
+        ["--set", "sim.model_path=missing.xml"],
+    ] {
         let p = phase0();
         let mut args = vec!["run", "--scenario", p.as_str(), "--out", dir.to_str().unwrap()];
         args.extend_from_slice(&sets);
@@ -186,14 +318,32 @@ fn bad_input_does_not_touch_existing_outputs() {
 fn undamped_nutation_under_positional_correction_diverges_with_exit_3() {
     let dir = out_dir("cli-diverge");
     let o = rig(&[
-        "run", "--scenario", &phase0(), "--out", dir.to_str().unwrap(), "--json",
-        "--set", "name=diverge",
-        "--set", "motion.pitch_amplitude_deg=0", "--set", "motion.roll_amplitude_deg=0",
-        "--set", "gyro.outer_damping_n_m_s_rad=0", "--set", "gyro.inner_damping_n_m_s_rad=0",
-        "--set", "gyro.nutation_kick_rad_s=0.05", "--set", "sim.max_tilt_deg=1", "--set", "sim.settle_s=5",
+        "run",
+        "--scenario",
+        &phase0(),
+        "--out",
+        dir.to_str().unwrap(),
+        "--json",
+        "--set",
+        "name=diverge",
+        "--set",
+        "motion.pitch_amplitude_deg=0",
+        "--set",
+        "motion.roll_amplitude_deg=0",
+        "--set",
+        "gyro.outer_damping_n_m_s_rad=0",
+        "--set",
+        "gyro.inner_damping_n_m_s_rad=0",
+        "--set",
+        "gyro.nutation_kick_rad_s=0.05",
+        "--set",
+        "sim.max_tilt_deg=1",
+        "--set",
+        "sim.settle_s=5",
         // 2 ms: RK4's numerical damping of the nutation, ω·(ω·dt)⁵/144, is 0.0008 1/s here
         // (0.010 1/s at the shipped 1/300 s, a fifth of the growth this test times).
-        "--set", "sim.timestep_s=0.002",
+        "--set",
+        "sim.timestep_s=0.002",
     ]);
     let err = stderr(&o);
     println!("{err}");
@@ -230,8 +380,17 @@ fn interrupt_with(sig: i32, name: &str) {
     let dir = out_dir(name);
     let child = common::rig_cmd()
         .args([
-            "run", "--scenario", &phase0(), "--out", dir.to_str().unwrap(),
-            "--set", &format!("name={name}"), "--set", "sim.duration_s=100000", "--set", "sim.settle_s=5",
+            "run",
+            "--scenario",
+            &phase0(),
+            "--out",
+            dir.to_str().unwrap(),
+            "--set",
+            &format!("name={name}"),
+            "--set",
+            "sim.duration_s=100000",
+            "--set",
+            "sim.settle_s=5",
         ])
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
@@ -263,7 +422,11 @@ fn interrupt_with(sig: i32, name: &str) {
     assert_eq!(s["recording"].as_str().unwrap(), rrd.display().to_string());
     let contents = record::read_back(&rrd).expect("recording decodes");
     let rows = contents.temporal_rows["plots/tilt/beta_deg"];
-    assert_eq!(rows, (t * 50.0).round() as usize + 1, "recording not flushed to the stop: {rows} rows");
+    assert_eq!(
+        rows,
+        (t * 50.0).round() as usize + 1,
+        "recording not flushed to the stop: {rows} rows"
+    );
     assert!(contents.static_entities.contains("context/summary"));
     assert_eq!(listing(&dir), run_outputs(name), "temporary files left");
 }
@@ -288,8 +451,17 @@ fn repeated_runs_give_byte_identical_summary_numbers() {
     for k in 0..2 {
         let out = dir.join(format!("run{k}"));
         let o = rig(&[
-            "run", "--scenario", &phase0(), "--out", out.to_str().unwrap(), "--json", "--no-record",
-            "--set", "sim.duration_s=120", "--set", "sensor.kind=pendulum",
+            "run",
+            "--scenario",
+            &phase0(),
+            "--out",
+            out.to_str().unwrap(),
+            "--json",
+            "--no-record",
+            "--set",
+            "sim.duration_s=120",
+            "--set",
+            "sensor.kind=pendulum",
         ]);
         assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
         let mut v: Value = serde_json::from_slice(&o.stdout).unwrap();
@@ -315,7 +487,15 @@ fn run_in_empty_directory_leaves_only_the_files_it_reports() {
     let cwd = out_dir("empty-cwd");
     let o = common::rig_cmd()
         .current_dir(&cwd)
-        .args(["run", "--mode", "positional", "--set", "sim.duration_s=40", "--set", "sim.settle_s=10"])
+        .args([
+            "run",
+            "--mode",
+            "positional",
+            "--set",
+            "sim.duration_s=40",
+            "--set",
+            "sim.settle_s=10",
+        ])
         .output()
         .unwrap();
     assert!(o.status.success(), "{}", stderr(&o));
@@ -325,7 +505,11 @@ fn run_in_empty_directory_leaves_only_the_files_it_reports() {
         .filter_map(|l| l.strip_prefix("recording ").or_else(|| l.strip_prefix("files ")))
         .flat_map(|l| l.split(", ").map(str::to_string).collect::<Vec<_>>())
         .collect();
-    let latest = stdout.lines().find_map(|l| l.split("(latest: ").nth(1)).expect("a run line").trim_end_matches(')');
+    let latest = stdout
+        .lines()
+        .find_map(|l| l.split("(latest: ").nth(1))
+        .expect("a run line")
+        .trim_end_matches(')');
     reported.push(latest.to_string());
     reported.sort();
     // Every file and link under the working directory (links listed, not followed).
@@ -344,5 +528,9 @@ fn run_in_empty_directory_leaves_only_the_files_it_reports() {
     walk(&cwd, "", &mut found);
     found.sort();
     assert_eq!(found, reported, "files in the working directory vs files reported:\n{stdout}");
-    assert_eq!(found.len(), 7, "summary, recording, four plot files and the latest link: {found:?}");
+    assert_eq!(
+        found.len(),
+        7,
+        "summary, recording, four plot files and the latest link: {found:?}"
+    );
 }

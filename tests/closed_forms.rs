@@ -39,11 +39,25 @@ fn rectification_matches_multibody_across_frequency_arm_and_servo() {
                 if let Some(m) = &model {
                     sets.push(format!("sim.model_path={m:?}"));
                 }
-                cases.push((format!("σ = {sigma}, arm {arm} m, {}", if model.is_some() { "free rotor" } else { "servo" }), sets));
+                cases.push((
+                    format!(
+                        "σ = {sigma}, arm {arm} m, {}",
+                        if model.is_some() { "free rotor" } else { "servo" }
+                    ),
+                    sets,
+                ));
             }
         }
     }
-    let scs: Vec<_> = cases.iter().map(|(_, sets)| scenario("paper-positional-phase0", &sets.iter().map(|s| s.as_str()).collect::<Vec<_>>())).collect();
+    let scs: Vec<_> = cases
+        .iter()
+        .map(|(_, sets)| {
+            scenario(
+                "paper-positional-phase0",
+                &sets.iter().map(|s| s.as_str()).collect::<Vec<_>>(),
+            )
+        })
+        .collect();
     let outs = run_all(&scs);
     let (mut worst, mut worst_gross): (f64, f64) = (0.0, 0.0);
     for (((name, _), sc), (mb, cf)) in cases.iter().zip(&scs).zip(rates(&outs)) {
@@ -52,18 +66,28 @@ fn rectification_matches_multibody_across_frequency_arm_and_servo() {
         let r = Rolling::from_scenario(sc);
         let sg = r.freq_rad_s;
         let kv = ins.spin_servo_kv_n_m_s_rad;
-        let pend = ins.pendulum_mass_kg * ins.pendulum_length_m / 9.81 * (9.81 + r.offset_m * sg * sg).powi(2);
+        let pend = ins.pendulum_mass_kg * ins.pendulum_length_m / 9.81
+            * (9.81 + r.offset_m * sg * sg).powi(2);
         let servo_j = if kv > 0.0 { ins.rotor_spin_inertia_kg_m2 } else { 0.0 };
         let gross = gyro_rig::base::units::deg_per_h(
             r.pitch_amp_rad * r.roll_amp_rad / (2.0 * ins.h_n_m_s)
-                * (sg * sg * (ins.housing_spin_inertia_kg_m2 + servo_j) + pend + ins.inner_damping_n_m_s_rad * sg),
+                * (sg * sg * (ins.housing_spin_inertia_kg_m2 + servo_j)
+                    + pend
+                    + ins.inner_damping_n_m_s_rad * sg),
         );
         let e = rel(mb, cf);
         worst = worst.max(e);
         worst_gross = worst_gross.max((mb - cf).abs() / gross);
-        println!("{name}: multibody {mb:+.5} deg/h, closed form {cf:+.5} ({:+.2}%, {:.1e} of the gross {gross:.4})", 100.0 * (mb - cf) / cf.abs(), (mb - cf).abs() / gross);
+        println!(
+            "{name}: multibody {mb:+.5} deg/h, closed form {cf:+.5} ({:+.2}%, {:.1e} of the gross {gross:.4})",
+            100.0 * (mb - cf) / cf.abs(),
+            (mb - cf).abs() / gross
+        );
     }
-    println!("largest relative error {:.2}%, largest error on the gross scale {worst_gross:.2e}", 100.0 * worst);
+    println!(
+        "largest relative error {:.2}%, largest error on the gross scale {worst_gross:.2e}",
+        100.0 * worst
+    );
     // Each point within 5% of the multibody (largest seen 3.0%, at σ = 0.5 with the 5-mm arm,
     // where pendulosity nearly cancels the inertia and b is 1/40 of its terms); measured on
     // the gross scale the largest error is 2.3e-4 (higher-order terms in the deck angles):
@@ -80,7 +104,9 @@ fn rectification_changes_sign_where_pendulosity_balances_inertia() {
     let base = scenario("paper-positional-phase0", &["correction.mode=none"]);
     let ins = Plant::new(&base).unwrap().instrument();
     let r = Rolling::from_scenario(&base);
-    let b = |r: &Rolling, s: f64| analytic::rectification_tilt_rate_rad_s(&ins, &Rolling { freq_rad_s: s, ..*r });
+    let b = |r: &Rolling, s: f64| {
+        analytic::rectification_tilt_rate_rad_s(&ins, &Rolling { freq_rad_s: s, ..*r })
+    };
     let (mut lo, mut hi) = (0.1, 1.0);
     assert!(b(&r, lo) * b(&r, hi) < 0.0);
     for _ in 0..60 {
@@ -90,10 +116,21 @@ fn rectification_changes_sign_where_pendulosity_balances_inertia() {
     println!("closed form changes sign at σ = {lo:.4} rad/s");
     let sets = |s: f64| {
         let period = 2.0 * std::f64::consts::PI / s;
-        scenario("paper-positional-phase0", &["correction.mode=none", &format!("motion.frequency_rad_s={s}"), "sim.settle_s=10", &format!("sim.duration_s={}", 10.0 + 6.0 * period)])
+        scenario(
+            "paper-positional-phase0",
+            &[
+                "correction.mode=none",
+                &format!("motion.frequency_rad_s={s}"),
+                "sim.settle_s=10",
+                &format!("sim.duration_s={}", 10.0 + 6.0 * period),
+            ],
+        )
     };
     let outs = run_all(&[sets(0.85 * lo), sets(1.15 * lo)]);
-    let (below, above) = (outs[0].summary.tilt_rate_deg_per_h.unwrap(), outs[1].summary.tilt_rate_deg_per_h.unwrap());
+    let (below, above) = (
+        outs[0].summary.tilt_rate_deg_per_h.unwrap(),
+        outs[1].summary.tilt_rate_deg_per_h.unwrap(),
+    );
     println!("multibody tilt rate at 0.85σ₀: {below:+.5} deg/h, at 1.15σ₀: {above:+.5} deg/h");
     assert!(below > 0.0 && above < 0.0, "{below} {above}");
 }
@@ -124,7 +161,10 @@ fn drift_and_tilt_follow_the_heading_aware_closed_form_at_random_points() {
         let period = 2.0 * std::f64::consts::PI / sigma;
         let settle = (3.0 / eps).max(10.0);
         let sets = vec![
-            format!("correction.mode={}", if k % 2 == 0 { "positional" } else { "integral-positional" }),
+            format!(
+                "correction.mode={}",
+                if k % 2 == 0 { "positional" } else { "integral-positional" }
+            ),
             format!("correction.epsilon_per_s={eps}"),
             format!("motion.heading_deg={}", rng.range(0.0, 360.0)),
             format!("motion.roll_phase_deg={}", rng.range(0.0, 360.0)),
@@ -137,8 +177,15 @@ fn drift_and_tilt_follow_the_heading_aware_closed_form_at_random_points() {
         ];
         points.push(sets);
     }
-    let scs: Vec<_> =
-        points.iter().map(|sets| scenario("paper-positional-phase0", &sets.iter().map(|s| s.as_str()).collect::<Vec<_>>())).collect();
+    let scs: Vec<_> = points
+        .iter()
+        .map(|sets| {
+            scenario(
+                "paper-positional-phase0",
+                &sets.iter().map(|s| s.as_str()).collect::<Vec<_>>(),
+            )
+        })
+        .collect();
     let outs = run_all(&scs);
     let (mut worst_d, mut worst_t): (f64, f64) = (0.0, 0.0);
     for (sc, out) in scs.iter().zip(&outs) {
@@ -154,12 +201,24 @@ fn drift_and_tilt_follow_the_heading_aware_closed_form_at_random_points() {
         let m = &sc.motion;
         println!(
             "ψ {:6.1} Δ {:6.1} θ {:.2} φ {:.2} σ {:.2} ε {:.3} z {:.2} {}: drift mb {mb:+.5} cf {cf:+.5} (bound {bound:.4}, err {:.2e}); tilt mb {:.5} cf {:.5} ({:+.2}%)",
-            m.heading_deg, m.roll_phase_deg, m.pitch_amplitude_deg, m.roll_amplitude_deg, m.frequency_rad_s,
-            sc.correction.epsilon_per_s, m.offset_m, sc.correction.mode.as_str(), ed,
-            s.tilt_amplitude_deg.unwrap(), s.analytic.tilt_amplitude_deg, 100.0 * et
+            m.heading_deg,
+            m.roll_phase_deg,
+            m.pitch_amplitude_deg,
+            m.roll_amplitude_deg,
+            m.frequency_rad_s,
+            sc.correction.epsilon_per_s,
+            m.offset_m,
+            sc.correction.mode.as_str(),
+            ed,
+            s.tilt_amplitude_deg.unwrap(),
+            s.analytic.tilt_amplitude_deg,
+            100.0 * et
         );
     }
-    println!("largest drift error {worst_d:.2e} of the bound, largest tilt error {:.2}%", 100.0 * worst_t);
+    println!(
+        "largest drift error {worst_d:.2e} of the bound, largest tilt error {:.2}%",
+        100.0 * worst_t
+    );
     // Measured: largest drift error 5.7e-3 of the bound (second-order terms in the deck angles,
     // ~θ_m² = 7.6e-3 at 5°, and the sensor's sample delay); bound 1.7e-2, 3× that. Tilt
     // amplitude: largest 0.52% off; bound 1.6%.
@@ -174,9 +233,14 @@ fn drift_and_tilt_follow_the_heading_aware_closed_form_at_random_points() {
 #[test]
 fn gimbal_error_matches_exact_cardan_kinematics() {
     let mut cases = Vec::new();
-    for (heading, pitch, roll, phase) in
-        [(0.0, 5.0, 5.0, 0.0), (30.0, 12.0, 8.0, 40.0), (45.0, 20.0, 20.0, 0.0), (90.0, 20.0, 10.0, 60.0), (135.0, 12.0, 20.0, 200.0), (250.0, 20.0, 15.0, 300.0)]
-    {
+    for (heading, pitch, roll, phase) in [
+        (0.0, 5.0, 5.0, 0.0),
+        (30.0, 12.0, 8.0, 40.0),
+        (45.0, 20.0, 20.0, 0.0),
+        (90.0, 20.0, 10.0, 60.0),
+        (135.0, 12.0, 20.0, 200.0),
+        (250.0, 20.0, 15.0, 300.0),
+    ] {
         cases.push(vec![
             "correction.mode=none".to_string(),
             format!("motion.heading_deg={heading}"),
@@ -187,24 +251,43 @@ fn gimbal_error_matches_exact_cardan_kinematics() {
             format!("sim.duration_s={}", 2.0 + 3.0 * 2.0 * std::f64::consts::PI),
         ]);
     }
-    let scs: Vec<_> =
-        cases.iter().map(|sets| scenario("paper-positional-phase0", &sets.iter().map(|s| s.as_str()).collect::<Vec<_>>())).collect();
+    let scs: Vec<_> = cases
+        .iter()
+        .map(|sets| {
+            scenario(
+                "paper-positional-phase0",
+                &sets.iter().map(|s| s.as_str()).collect::<Vec<_>>(),
+            )
+        })
+        .collect();
     let outs = run_all(&scs);
     let (mut worst_x, mut worst_s): (f64, f64) = (0.0, 0.0);
     for (sc, out) in scs.iter().zip(&outs) {
         let s = &out.summary;
         let a = &s.analytic;
         let (mm, ma) = (s.gimbal_error_mean_deg.unwrap(), s.gimbal_error_amplitude_deg.unwrap());
-        let scale = 0.5 * sc.motion.pitch_amplitude_deg.to_radians() * sc.motion.roll_amplitude_deg.to_radians();
+        let scale = 0.5
+            * sc.motion.pitch_amplitude_deg.to_radians()
+            * sc.motion.roll_amplitude_deg.to_radians();
         let scale_deg = scale.to_degrees();
-        let ex = ((mm - a.gimbal_error_mean_deg).abs()).max((ma - a.gimbal_error_amplitude_deg).abs()) / scale_deg;
-        let es = ((mm - a.gimbal_error_small_angle_mean_deg).abs()).max((ma - a.gimbal_error_small_angle_amplitude_deg).abs()) / scale_deg;
+        let ex = ((mm - a.gimbal_error_mean_deg).abs())
+            .max((ma - a.gimbal_error_amplitude_deg).abs())
+            / scale_deg;
+        let es = ((mm - a.gimbal_error_small_angle_mean_deg).abs())
+            .max((ma - a.gimbal_error_small_angle_amplitude_deg).abs())
+            / scale_deg;
         worst_x = worst_x.max(ex);
         worst_s = worst_s.max(es);
         println!(
             "ψ {} θ {} φ {} Δ {}: mean mb {mm:+.5}° exact {:+.5} small {:+.5}; amplitude mb {ma:.5}° exact {:.5} small {:.5} (err exact {ex:.1e}, small {es:.1e} of θφ/2)",
-            sc.motion.heading_deg, sc.motion.pitch_amplitude_deg, sc.motion.roll_amplitude_deg, sc.motion.roll_phase_deg,
-            a.gimbal_error_mean_deg, a.gimbal_error_small_angle_mean_deg, a.gimbal_error_amplitude_deg, a.gimbal_error_small_angle_amplitude_deg
+            sc.motion.heading_deg,
+            sc.motion.pitch_amplitude_deg,
+            sc.motion.roll_amplitude_deg,
+            sc.motion.roll_phase_deg,
+            a.gimbal_error_mean_deg,
+            a.gimbal_error_small_angle_mean_deg,
+            a.gimbal_error_amplitude_deg,
+            a.gimbal_error_small_angle_amplitude_deg
         );
     }
     println!("largest error: exact {worst_x:.2e}, small-angle {worst_s:.2e} of θ_m φ_m/2");
@@ -228,11 +311,27 @@ fn eastbound_drift_includes_transport_rate_and_compensation_removes_it() {
     let on = scenario("earth-rate-45N", &with);
     let outs = run_all(&[off, on]);
     let (s_off, s_on) = (&outs[0].summary, &outs[1].summary);
-    let (d_off, d_on, cf) = (s_off.drift_deg_per_h.unwrap(), s_on.drift_deg_per_h.unwrap(), s_off.analytic.drift_deg_per_h);
-    println!("eastbound 45° N: multibody {d_off} deg/h, closed form {cf} (Earth part {}); compensated {d_on}", gyro_rig::base::units::deg_per_h(analytic::earth_rate_drift_rad_s(true, 45f64.to_radians())));
+    let (d_off, d_on, cf) = (
+        s_off.drift_deg_per_h.unwrap(),
+        s_on.drift_deg_per_h.unwrap(),
+        s_off.analytic.drift_deg_per_h,
+    );
+    println!(
+        "eastbound 45° N: multibody {d_off} deg/h, closed form {cf} (Earth part {}); compensated {d_on}",
+        gyro_rig::base::units::deg_per_h(analytic::earth_rate_drift_rad_s(
+            true,
+            45f64.to_radians()
+        ))
+    );
     // What the compensation leaves: the steady tilt's coupling −ω_N·β̄ (0.0167 deg/h here).
-    let coupling = gyro_rig::base::units::deg_per_h(analytic::scenario_tilt_coupling_rad_s(&scenario("earth-rate-45N", &sets)));
-    println!("tilt coupling closed form {coupling} deg/h; errors {:e}, {:e} deg/h", d_off - cf, d_on - coupling);
+    let coupling = gyro_rig::base::units::deg_per_h(analytic::scenario_tilt_coupling_rad_s(
+        &scenario("earth-rate-45N", &sets),
+    ));
+    println!(
+        "tilt coupling closed form {coupling} deg/h; errors {:e}, {:e} deg/h",
+        d_off - cf,
+        d_on - coupling
+    );
     // The steady tilt −a_N/g behind it, in the summary's closed-form mean tilt: measured
     // 0.87% off (−0.06879° against −0.06940°); bound 2.6%, 3× that.
     let (tm, tc) = (s_off.tilt_mean_deg.unwrap(), s_off.analytic.tilt_mean_deg.unwrap());
@@ -254,26 +353,44 @@ fn eastbound_drift_includes_transport_rate_and_compensation_removes_it() {
 #[test]
 fn integrator_velocity_settles_at_v_plus_r_b() {
     let sets = ["correction.integral_gain=1e-3", "sim.duration_s=700", "sim.settle_s=100"];
-    let scs = [scenario("paper-integral-positional-phase90", &sets), scenario("paper-integral-positional-phase90", &[])];
+    let scs = [
+        scenario("paper-integral-positional-phase90", &sets),
+        scenario("paper-integral-positional-phase90", &[]),
+    ];
     let outs = run_all(&scs);
     let a = &outs[0].summary.analytic;
     let b = a.tilt_rate_deg_per_h.to_radians() / 3600.0;
     let (tau, limit) = (a.velocity_time_constant_s.unwrap(), a.velocity_limit_m_s.unwrap());
     let still = scenario(
         "paper-integral-positional-phase90",
-        &["correction.integral_gain=1e-3", "sim.duration_s=2000", "sim.settle_s=100", "motion.pitch_amplitude_deg=0", "motion.roll_amplitude_deg=0"],
+        &[
+            "correction.integral_gain=1e-3",
+            "sim.duration_s=2000",
+            "sim.settle_s=100",
+            "motion.pitch_amplitude_deg=0",
+            "motion.roll_amplitude_deg=0",
+        ],
     );
-    let v_ode = gyro_rig::theory::simplified::run_with_tilt_rate(&still, b).velocity_estimate_m_s.unwrap();
+    let v_ode =
+        gyro_rig::theory::simplified::run_with_tilt_rate(&still, b).velocity_estimate_m_s.unwrap();
     let rb = limit - 100.0;
-    println!("b = {b:e} rad/s, τ = {tau:.1} s, R·b = {rb:.3} m/s; ODE at 22τ {v_ode:.4}, limit {limit:.4}");
+    println!(
+        "b = {b:e} rad/s, τ = {tau:.1} s, R·b = {rb:.3} m/s; ODE at 22τ {v_ode:.4}, limit {limit:.4}"
+    );
     // The ODE reaches the limit to e^{−22}: measured 1e-12 of R·b; bound 1e-6 (its RK4 and
     // the integrator's sampled sum).
     assert!((v_ode - limit).abs() < 1e-6 * rb.abs(), "ODE {v_ode} vs limit {limit}");
     for out in &outs {
         let s = &out.summary;
-        let (v_mb, v_cf) = (s.velocity_estimate_m_s.unwrap(), s.analytic.velocity_estimate_m_s.unwrap());
+        let (v_mb, v_cf) =
+            (s.velocity_estimate_m_s.unwrap(), s.analytic.velocity_estimate_m_s.unwrap());
         let shift = (s.analytic.velocity_limit_m_s.unwrap() - 100.0).abs();
-        println!("κ = {:?}: V̂ at {} s multibody {v_mb:.4}, closed form {v_cf:.4} ({:+.2e} of R·b)", s.analytic.velocity_time_constant_s, s.sim_time_s, (v_mb - v_cf) / shift);
+        println!(
+            "κ = {:?}: V̂ at {} s multibody {v_mb:.4}, closed form {v_cf:.4} ({:+.2e} of R·b)",
+            s.analytic.velocity_time_constant_s,
+            s.sim_time_s,
+            (v_mb - v_cf) / shift
+        );
         // Measured −5.5e-3 of R·b (κ = 1e-3: 125.46 against 125.64 m/s, the sensor delay's
         // phase on the ±65 m/s oscillation) and −1.7e-4 (Schuler: 99.809 against 99.814);
         // bound 1.7e-2, 3× the larger.
@@ -294,7 +411,14 @@ fn rectification_follows_heading() {
             let set = format!("motion.heading_deg={h}");
             scenario(
                 "paper-positional-phase0",
-                &["correction.mode=none", "sim.duration_s=60", "sim.settle_s=10", "motion.roll_amplitude_deg=1.7", "motion.roll_phase_deg=40", &set],
+                &[
+                    "correction.mode=none",
+                    "sim.duration_s=60",
+                    "sim.settle_s=10",
+                    "motion.roll_amplitude_deg=1.7",
+                    "motion.roll_phase_deg=40",
+                    &set,
+                ],
             )
         })
         .collect();
@@ -304,16 +428,22 @@ fn rectification_follows_heading() {
     for (sc, out) in scs.iter().zip(&outs) {
         let r = Rolling::from_scenario(sc);
         let (sg, kv) = (r.freq_rad_s, ins.spin_servo_kv_n_m_s_rad);
-        let pend = ins.pendulum_mass_kg * ins.pendulum_length_m / 9.81 * (9.81 + r.offset_m * sg * sg).powi(2);
+        let pend = ins.pendulum_mass_kg * ins.pendulum_length_m / 9.81
+            * (9.81 + r.offset_m * sg * sg).powi(2);
         let j = if kv > 0.0 { ins.rotor_spin_inertia_kg_m2 } else { 0.0 };
         let scale = gyro_rig::base::units::deg_per_h(
             0.25 * (r.pitch_amp_rad.powi(2) + r.roll_amp_rad.powi(2)) / ins.h_n_m_s
-                * ((sg * sg * (ins.housing_spin_inertia_kg_m2 + j) - pend).abs() + ins.inner_damping_n_m_s_rad * sg),
+                * ((sg * sg * (ins.housing_spin_inertia_kg_m2 + j) - pend).abs()
+                    + ins.inner_damping_n_m_s_rad * sg),
         );
-        let (mb, cf) = (out.summary.tilt_rate_deg_per_h.unwrap(), out.summary.analytic.tilt_rate_deg_per_h);
+        let (mb, cf) =
+            (out.summary.tilt_rate_deg_per_h.unwrap(), out.summary.analytic.tilt_rate_deg_per_h);
         let e = (mb - cf).abs() / scale;
         worst = worst.max(e);
-        println!("ψ = {}: multibody {mb:+.5} deg/h, closed form {cf:+.5} ({e:.1e} of the scale {scale:.4})", sc.motion.heading_deg);
+        println!(
+            "ψ = {}: multibody {mb:+.5} deg/h, closed form {cf:+.5} ({e:.1e} of the scale {scale:.4})",
+            sc.motion.heading_deg
+        );
     }
     println!("largest error {worst:.2e} of the scale");
     // Measured largest 4.8e-4 of the scale (ψ = 135°); bound 1.5e-3, 3× that.

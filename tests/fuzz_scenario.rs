@@ -3,8 +3,8 @@
 //! validation or a clean bad-input error (exit code 2) that names the origin.
 
 use gyro_rig::base::error::RigError;
-use gyro_rig::physics::plant::Plant;
 use gyro_rig::config::scenario::{Gyro, Scenario, Sim, apply_set};
+use gyro_rig::physics::plant::Plant;
 
 const ORIGIN: &str = "fuzz.toml";
 
@@ -59,7 +59,9 @@ impl Gen {
     }
     /// Text of up to `n` characters: TOML punctuation, ASCII, and arbitrary Unicode scalars.
     fn text(&mut self, n: usize) -> String {
-        const TOML_PUNCTUATION: &[char] = &['[', ']', '{', '}', '=', '"', '\'', '.', ',', '#', '\n', '\\', ' ', '\t', '-', '+', '_'];
+        const TOML_PUNCTUATION: &[char] = &[
+            '[', ']', '{', '}', '=', '"', '\'', '.', ',', '#', '\n', '\\', ' ', '\t', '-', '+', '_',
+        ];
         let len = self.below(n + 1);
         (0..len)
             .map(|_| match self.below(4) {
@@ -80,12 +82,44 @@ const CASES: u64 = 512;
 /// TOML value texts: numbers of every awkward kind, enum names, strings, arrays, tables, junk.
 fn value_text(g: &mut Gen) -> String {
     const FIXED: &[&str] = &[
-        "nan", "+nan", "-nan", "inf", "-inf", "0", "-0.0", "1e308", "-1e308", "1e-320", "9223372036854775807",
-        "-9223372036854775808", "99999999999999999999", "0x7f", "1_000", "true", "false", "[]", "{}", "\"\"",
-        "\"rk4\"", "\"implicit\"", "\"euler\"", "\"none\"", "\"positional\"", "\"integral-positional\"",
-        "\"integral\"", "\"schuler\"", "\"pendulum\"", "\"ideal\"", "\"a\\u0000b\"", "\"../x\"",
-        "[{t_s = 0.0, accel_m_s2 = 1.0}]", "[{t_s = 5.0}, {t_s = 1.0, accel_m_s2 = nan}]",
-        "1979-05-27T07:32:00Z", "= =", "\"unterminated", "[1, 2",
+        "nan",
+        "+nan",
+        "-nan",
+        "inf",
+        "-inf",
+        "0",
+        "-0.0",
+        "1e308",
+        "-1e308",
+        "1e-320",
+        "9223372036854775807",
+        "-9223372036854775808",
+        "99999999999999999999",
+        "0x7f",
+        "1_000",
+        "true",
+        "false",
+        "[]",
+        "{}",
+        "\"\"",
+        "\"rk4\"",
+        "\"implicit\"",
+        "\"euler\"",
+        "\"none\"",
+        "\"positional\"",
+        "\"integral-positional\"",
+        "\"integral\"",
+        "\"schuler\"",
+        "\"pendulum\"",
+        "\"ideal\"",
+        "\"a\\u0000b\"",
+        "\"../x\"",
+        "[{t_s = 0.0, accel_m_s2 = 1.0}]",
+        "[{t_s = 5.0}, {t_s = 1.0, accel_m_s2 = nan}]",
+        "1979-05-27T07:32:00Z",
+        "= =",
+        "\"unterminated",
+        "[1, 2",
     ];
     match g.below(7) {
         0 | 1 => g.pick(FIXED).to_string(),
@@ -131,13 +165,18 @@ fn check(case: &str, result: Result<Scenario, RigError>) {
             assert!(s.validate().is_ok(), "{case}");
             let text = toml::to_string(&s).expect("a valid scenario serialises");
             let again = Scenario::from_toml(&text, "round trip", &[]);
-            assert!(again.as_ref().is_ok_and(|a| *a == s), "round trip changed it: {again:?}\n{text}\ncase: {case}");
+            assert!(
+                again.as_ref().is_ok_and(|a| *a == s),
+                "round trip changed it: {again:?}\n{text}\ncase: {case}"
+            );
             // Model-dependent checks (MJCF, timestep bound): a plant or a bad-input error.
             if let Err(e) = Plant::new(&s) {
                 assert!(matches!(e, RigError::Input(_)), "{e}\ncase: {case}");
             }
         }
-        Err(RigError::Input(m)) => assert!(m.starts_with(ORIGIN), "message does not name the origin: {m}\ncase: {case}"),
+        Err(RigError::Input(m)) => {
+            assert!(m.starts_with(ORIGIN), "message does not name the origin: {m}\ncase: {case}")
+        }
         Err(e) => panic!("not a bad-input error: {e}\ncase: {case}"),
     }
 }
@@ -172,7 +211,13 @@ fn set_overrides_apply_or_fail_cleanly() {
     let mut g = Gen(gyro_rig::base::rng::SplitMix64::new(3));
     for _ in 0..CASES {
         let sets: Vec<String> = (0..g.below(6))
-            .map(|_| if g.below(5) < 4 { format!("{}={}", key_text(&mut g, &keys), value_text(&mut g)) } else { g.text(30) })
+            .map(|_| {
+                if g.below(5) < 4 {
+                    format!("{}={}", key_text(&mut g, &keys), value_text(&mut g))
+                } else {
+                    g.text(30)
+                }
+            })
             .collect();
         let case = format!("{sets:?}");
         check(&case, Scenario::from_toml(base, ORIGIN, &sets));
@@ -190,7 +235,15 @@ fn set_overrides_apply_or_fail_cleanly() {
 #[test]
 fn key_paths_cover_the_schema() {
     let keys = key_paths();
-    for k in ["sim.timestep_s", "sim.model_path", "correction.mode", "sensor.kind", "motion.roll_phase_deg", "gyro.rotor_speed_rad_s", "vehicle.profile"] {
+    for k in [
+        "sim.timestep_s",
+        "sim.model_path",
+        "correction.mode",
+        "sensor.kind",
+        "motion.roll_phase_deg",
+        "gyro.rotor_speed_rad_s",
+        "vehicle.profile",
+    ] {
         assert!(keys.iter().any(|x| x == k), "{k} missing from {keys:?}");
     }
 }

@@ -49,11 +49,17 @@ fn edit_run_edit_run_keeps_both_runs_and_diffs_them() {
     assert_eq!(runs.len(), 2, "both runs kept: {runs:?}");
     let second = read_json(&runs[1].join("ship.json"));
     assert_eq!(read_json(&runs[0].join("ship.json")), first, "the first run is untouched");
-    assert_eq!(std::fs::canonicalize(cwd.join("out/ship/latest")).unwrap(), std::fs::canonicalize(&runs[1]).unwrap());
+    assert_eq!(
+        std::fs::canonicalize(cwd.join("out/ship/latest")).unwrap(),
+        std::fs::canonicalize(&runs[1]).unwrap()
+    );
     for (r, v) in runs.iter().zip([&first, &second]) {
         let name = r.file_name().unwrap().to_string_lossy().into_owned();
         let hash = v["provenance"]["scenario_hash"].as_str().unwrap();
-        assert!(name.ends_with(&format!("-{hash}")) && name.len() == "20261217T172541.123Z-".len() + 16, "{name}");
+        assert!(
+            name.ends_with(&format!("-{hash}")) && name.len() == "20261217T172541.123Z-".len() + 16,
+            "{name}"
+        );
     }
 
     let o = rig_in(&cwd, &["runs"]);
@@ -61,8 +67,14 @@ fn edit_run_edit_run_keeps_both_runs_and_diffs_them() {
     let list = text(&o.stdout);
     println!("{list}");
     let dir_name = |r: &std::path::PathBuf| r.file_name().unwrap().to_string_lossy().into_owned();
-    let lines: Vec<&str> = runs.iter().map(|r| list.lines().find(|l| l.contains(&dir_name(r))).expect("run listed")).collect();
-    assert!(lines[1].trim_start().starts_with('*') && !lines[0].trim_start().starts_with('*'), "newest marked: {list}");
+    let lines: Vec<&str> = runs
+        .iter()
+        .map(|r| list.lines().find(|l| l.contains(&dir_name(r))).expect("run listed"))
+        .collect();
+    assert!(
+        lines[1].trim_start().starts_with('*') && !lines[0].trim_start().starts_with('*'),
+        "newest marked: {list}"
+    );
     let drift = gyro_rig::output::report::num(second["drift_deg_per_h"].as_f64());
     assert!(lines[1].contains(&drift), "headline drift {drift}: {list}");
 
@@ -70,17 +82,27 @@ fn edit_run_edit_run_keeps_both_runs_and_diffs_them() {
     assert!(o.status.success(), "{}", text(&o.stderr));
     let d = text(&o.stdout);
     println!("{d}");
-    let key = d.lines().find(|l| l.trim_start().starts_with("correction.epsilon_per_s")).expect("the edited key");
+    let key = d
+        .lines()
+        .find(|l| l.trim_start().starts_with("correction.epsilon_per_s"))
+        .expect("the edited key");
     assert!(key.contains("0.1") && key.contains("0.2"), "{key}");
-    let drift_line = d.lines().find(|l| l.trim_start().starts_with("drift_deg_per_h ")).expect("the drift differs");
-    let (a, b) = (first["drift_deg_per_h"].as_f64().unwrap(), second["drift_deg_per_h"].as_f64().unwrap());
+    let drift_line = d
+        .lines()
+        .find(|l| l.trim_start().starts_with("drift_deg_per_h "))
+        .expect("the drift differs");
+    let (a, b) =
+        (first["drift_deg_per_h"].as_f64().unwrap(), second["drift_deg_per_h"].as_f64().unwrap());
     assert!(drift_line.contains(&gyro_rig::output::report::num(Some(b - a))), "{drift_line}");
     assert!(!d.contains("scenario: identical"), "{d}");
 
     let o = rig_in(&cwd, &["compare", "--run", "ship", "--json"]);
     assert!(o.status.success(), "{}", text(&o.stderr));
     let c: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
-    assert_eq!(c["multibody"]["drift_deg_per_h"], second["drift_deg_per_h"], "the run's own number, not a rerun");
+    assert_eq!(
+        c["multibody"]["drift_deg_per_h"], second["drift_deg_per_h"],
+        "the run's own number, not a rerun"
+    );
     assert!(c["multibody_from"].as_str().unwrap().ends_with("ship.json"), "{c}");
     let o = rig_in(&cwd, &["compare", "--run", "nothing-of-that-name"]);
     assert_eq!(o.status.code(), Some(2), "{}", text(&o.stderr));
@@ -95,20 +117,39 @@ fn a_rerun_into_out_leaves_no_file_of_the_earlier_run() {
     let dir = out_dir("history-out-rerun");
     let d = dir.to_str().unwrap();
     let run = |extra: &[&str]| {
-        let mut a = vec!["run", "--mode", "positional", "--set", "sim.duration_s=20", "--set", "sim.settle_s=5", "--out", d];
+        let mut a = vec![
+            "run",
+            "--mode",
+            "positional",
+            "--set",
+            "sim.duration_s=20",
+            "--set",
+            "sim.settle_s=5",
+            "--out",
+            d,
+        ];
         a.extend_from_slice(extra);
         rig_in(&dir, &a)
     };
     let o = run(&[]);
     assert!(o.status.success(), "{}", text(&o.stderr));
-    let mut files: Vec<String> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
+    let mut files: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
     files.sort();
     assert_eq!(files.len(), 6, "summary, recording, four plot files: {files:?}");
     let o = run(&["--no-record", "--no-plots", "--force", "--set", "motion.roll_phase_deg=90"]);
     assert!(o.status.success(), "{}", text(&o.stderr));
-    let left: Vec<String> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
+    let left: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
     assert_eq!(left, ["paper-positional-phase0.json"], "only the new run's summary");
-    assert_eq!(read_json(&dir.join("paper-positional-phase0.json"))["provenance"]["scenario"]["motion"]["roll_phase_deg"], 90.0);
+    assert_eq!(
+        read_json(&dir.join("paper-positional-phase0.json"))["provenance"]["scenario"]["motion"]["roll_phase_deg"],
+        90.0
+    );
     assert!(!dir.join("paper-positional-phase0").exists(), "--out does not make a history");
     // --force only means something with --out.
     let o = rig_in(&dir, &["run", "--mode", "positional", "--force"]);

@@ -57,7 +57,10 @@ fn relay_example_erects_and_cuts_out() {
     let opts = RunOptions { out_dir: Some(out_dir.clone()), record: true, ..RunOptions::default() };
     let run = experiment::run(&s, &opts.with_law(relay::RelayLaw::typical)).unwrap();
     assert_eq!(run.summary.mode, "relay");
-    assert!(out_dir.join("relay-erection.rrd").is_file() && out_dir.join("relay-erection.json").is_file());
+    assert!(
+        out_dir.join("relay-erection.rrd").is_file()
+            && out_dir.join("relay-erection.json").is_file()
+    );
     let beta = |r: &experiment::RunOutput, t: f64| {
         let k = r.samples.t_s.iter().position(|&x| x >= t).unwrap();
         deg(r.samples.beta_rad[k])
@@ -74,10 +77,15 @@ fn relay_example_erects_and_cuts_out() {
     assert!((b_end - 0.1).abs() < 5e-3, "{b_end}");
 
     // Roll in quadrature: the deck turns at a constant θ_m·σ = 0.05 rad/s = 2.9°/s.
-    let rolling = scenario("relay-erection", &["motion.roll_phase_deg=90".into(), "sim.duration_s=60".into(), "sim.settle_s=30".into()]);
+    let rolling = scenario(
+        "relay-erection",
+        &["motion.roll_phase_deg=90".into(), "sim.duration_s=60".into(), "sim.settle_s=30".into()],
+    );
     let cut = relay::RelayLaw { cutout_rate_rad_s: rad(2.0), ..relay::RelayLaw::typical() };
-    let r_cut = experiment::run(&rolling, &RunOptions::default().with_law(move || cut.clone())).unwrap();
-    let r_on = experiment::run(&rolling, &RunOptions::default().with_law(relay::RelayLaw::typical)).unwrap();
+    let r_cut =
+        experiment::run(&rolling, &RunOptions::default().with_law(move || cut.clone())).unwrap();
+    let r_on = experiment::run(&rolling, &RunOptions::default().with_law(relay::RelayLaw::typical))
+        .unwrap();
     let (b_cut, b_on) = (beta(&r_cut, 59.9), beta(&r_on, 59.9));
     println!("relay on rolling deck: cut out {b_cut:.4}°, erecting {b_on:.4}°");
     // Cut out, H stays at 1° but for the free gyro's rectification (≈ 5e-6 rad/s · 60 s = 0.02°).
@@ -91,7 +99,10 @@ fn relay_example_erects_and_cuts_out() {
 /// averages to 0.55% of b over the 90-s window; measured −0.55%): 3% is the acceptance bound.
 #[test]
 fn sensor_bias_gives_mean_tilt() {
-    let s = scenario("paper-positional-phase0", &with(&STILL, &["sensor.bias_deg=0.1", "sim.duration_s=120"]));
+    let s = scenario(
+        "paper-positional-phase0",
+        &with(&STILL, &["sensor.bias_deg=0.1", "sim.duration_s=120"]),
+    );
     let tilt = common::run(&s).summary.tilt_mean_deg.unwrap();
     println!("bias 0.1°: tilt_mean_deg {tilt:.6}");
     assert!(rel(tilt, 0.1) < 0.03, "{tilt}");
@@ -103,7 +114,11 @@ fn sensor_noise_is_seeded() {
     let base = with(&STILL, &["sensor.noise_deg_rms=0.05", "sim.duration_s=60"]);
     let a = common::run(&scenario("paper-positional-phase0", &base)).summary;
     let b = common::run(&scenario("paper-positional-phase0", &base)).summary;
-    let c = common::run(&scenario("paper-positional-phase0", &[&base[..], &["sensor.seed=1".to_string()]].concat())).summary;
+    let c = common::run(&scenario(
+        "paper-positional-phase0",
+        &[&base[..], &["sensor.seed=1".to_string()]].concat(),
+    ))
+    .summary;
     assert_eq!(a.tilt_mean_deg, b.tilt_mean_deg);
     assert_eq!(a.drift_deg_per_h, b.drift_deg_per_h);
     assert_ne!(a.tilt_mean_deg, c.tilt_mean_deg);
@@ -129,7 +144,11 @@ fn drift_sensitivity_to_sample_rate() {
     let r = Rolling::from_scenario(&base);
     let c0 = deg_per_h(analytic::drift_rad_s(&m, &r));
     let c1 = deg_per_h(analytic::drift_rad_s(&m.with_sample_hold(0.1 - base.sim.timestep_s), &r));
-    println!("sample 10 Hz: multibody {d0:.5} → {d1:.5} (Δ {:.5}); closed form {c0:.5} → {c1:.5} (Δ {:.5})", d1 - d0, c1 - c0);
+    println!(
+        "sample 10 Hz: multibody {d0:.5} → {d1:.5} (Δ {:.5}); closed form {c0:.5} → {c1:.5} (Δ {:.5})",
+        d1 - d0,
+        c1 - c0
+    );
     // Measured 0.54% apart (the hold is a delay only to first order in σT); bound 2%, 3× that.
     assert!(rel(d1 - d0, c1 - c0) < 0.02, "multibody Δ {} closed form Δ {}", d1 - d0, c1 - c0);
 }
@@ -140,7 +159,10 @@ fn drift_sensitivity_to_sample_rate() {
 /// order 5e-7).
 #[test]
 fn rotor_offset_along_spin_drifts_mgl_over_h() {
-    let s = scenario("paper-positional-phase0", &with(&STILL, &["gyro.rotor_offset_along_spin_m=1e-6", "sim.duration_s=120"]));
+    let s = scenario(
+        "paper-positional-phase0",
+        &with(&STILL, &["gyro.rotor_offset_along_spin_m=1e-6", "sim.duration_s=120"]),
+    );
     let m = body_mass(&s, "rotor");
     let out = common::run(&s).summary;
     let cf = deg_per_h(analytic::rotor_offset_drift_rad_s(m, 1e-6, out.model.h_n_m_s));
@@ -148,9 +170,11 @@ fn rotor_offset_along_spin_drifts_mgl_over_h() {
     println!("rotor offset 1 µm: drift {d:.6} deg/h, closed form −m·g·l/H = {cf:.6}");
     assert!(rel(d, cf) < 0.03, "{d} vs {cf}");
 
-    let rolling = scenario("paper-positional-phase0", &["gyro.rotor_offset_along_spin_m=1e-6".into()]);
+    let rolling =
+        scenario("paper-positional-phase0", &["gyro.rotor_offset_along_spin_m=1e-6".into()]);
     let plain = scenario("paper-positional-phase0", &[]);
-    let extra = common::run(&rolling).summary.drift_deg_per_h.unwrap() - common::run(&plain).summary.drift_deg_per_h.unwrap();
+    let extra = common::run(&rolling).summary.drift_deg_per_h.unwrap()
+        - common::run(&plain).summary.drift_deg_per_h.unwrap();
     println!("rotor offset under rolling: extra drift {extra:.6} deg/h vs {cf:.6}");
     // Measured 8.6e-5 apart (the rolling's finite-angle terms); 3× that.
     assert!(rel(extra, cf) < 3e-4, "{extra} vs {cf}");
@@ -174,12 +198,22 @@ fn housing_offset_tilts_and_drifts() {
         let eps = s.correction.epsilon_per_s;
         // The closed form the run reports in its summary's `analytic` (deg/h → rad/s), held by
         // the positional loop as the extra tilt β̇/ε.
-        let reported = off.analytic.housing_offset_tilt_rate_deg_per_h.expect("the summary reports the housing's tilt rate");
+        let reported = off
+            .analytic
+            .housing_offset_tilt_rate_deg_per_h
+            .expect("the summary reports the housing's tilt rate");
         let tilt_cf = deg(reported / deg_per_h(1.0) / eps);
         let tilt = off.tilt_mean_deg.unwrap() - plain.tilt_mean_deg.unwrap();
-        let drift_cf = deg_per_h(analytic::housing_offset_drift_rad_s(m_h, d_m, h, rad(off.tilt_mean_deg.unwrap())));
+        let drift_cf = deg_per_h(analytic::housing_offset_drift_rad_s(
+            m_h,
+            d_m,
+            h,
+            rad(off.tilt_mean_deg.unwrap()),
+        ));
         let drift = off.drift_deg_per_h.unwrap() - plain.drift_deg_per_h.unwrap();
-        println!("housing offset, Δ = {phase}: extra tilt {tilt:.6}° (closed form {tilt_cf:.6}°), extra drift {drift:.5} (closed form {drift_cf:.5}) deg/h");
+        println!(
+            "housing offset, Δ = {phase}: extra tilt {tilt:.6}° (closed form {tilt_cf:.6}°), extra drift {drift:.5} (closed form {drift_cf:.5}) deg/h"
+        );
         rates.push((tilt, tilt_cf, drift, drift_cf));
     }
     // Measured at Δ = 0: tilt 0.08%, drift 0.11% from the closed forms (leading order in
@@ -202,12 +236,24 @@ fn outer_friction_dead_band() {
     for mf in [5e-6, 1e-5] {
         let s = scenario(
             "paper-positional-phase0",
-            &with(&STILL, &[&format!("gyro.outer_friction_n_m={mf}"), "gyro.initial_tilt_deg=0.3", "sim.duration_s=60", "sim.settle_s=50"]),
+            &with(
+                &STILL,
+                &[
+                    &format!("gyro.outer_friction_n_m={mf}"),
+                    "gyro.initial_tilt_deg=0.3",
+                    "sim.duration_s=60",
+                    "sim.settle_s=50",
+                ],
+            ),
         );
         let out = common::run(&s);
         let beta = deg(*out.samples.beta_rad.last().unwrap());
         // The closed form the run reports in its summary's `analytic`.
-        let band = out.summary.analytic.outer_friction_dead_band_deg.expect("the summary reports the dead band");
+        let band = out
+            .summary
+            .analytic
+            .outer_friction_dead_band_deg
+            .expect("the summary reports the dead band");
         println!("outer friction {mf}: β(60 s) = {beta:.5}°, dead band M_f/(εH) = {band:.5}°");
         assert!(rel(beta, band) < 0.03, "{beta} vs {band}");
     }
@@ -220,15 +266,33 @@ fn outer_friction_dead_band() {
 fn inner_friction_tilt_rate() {
     let mf = 2e-6;
     for phase in [90.0, 0.0] {
-        let base = ["correction.mode=none".to_string(), format!("motion.roll_phase_deg={phase}"), "sim.duration_s=120".into()];
+        let base = [
+            "correction.mode=none".to_string(),
+            format!("motion.roll_phase_deg={phase}"),
+            "sim.duration_s=120".into(),
+        ];
         let plain = common::run(&scenario("paper-positional-phase0", &base));
-        let s = scenario("paper-positional-phase0", &[&base[..], &[format!("gyro.inner_friction_n_m={mf}")]].concat());
+        let s = scenario(
+            "paper-positional-phase0",
+            &[&base[..], &[format!("gyro.inner_friction_n_m={mf}")]].concat(),
+        );
         let fric = common::run(&s);
         let rate = tilt_rate(&fric, 30.0) - tilt_rate(&plain, 30.0);
         // The closed form the run reports in its summary's `analytic` (deg/h → rad/s).
-        let cf = fric.summary.analytic.inner_friction_tilt_rate_deg_per_h.expect("the summary reports it") / deg_per_h(1.0);
-        println!("inner friction {mf}, Δ = {phase}: tilt rate {rate:.4e} rad/s, closed form {cf:.4e}");
-        let scale = analytic::inner_friction_tilt_rate_rad_s(mf, fric.summary.model.h_n_m_s, &Rolling { roll_phase_rad: rad(90.0), ..Rolling::from_scenario(&s) });
+        let cf = fric
+            .summary
+            .analytic
+            .inner_friction_tilt_rate_deg_per_h
+            .expect("the summary reports it")
+            / deg_per_h(1.0);
+        println!(
+            "inner friction {mf}, Δ = {phase}: tilt rate {rate:.4e} rad/s, closed form {cf:.4e}"
+        );
+        let scale = analytic::inner_friction_tilt_rate_rad_s(
+            mf,
+            fric.summary.model.h_n_m_s,
+            &Rolling { roll_phase_rad: rad(90.0), ..Rolling::from_scenario(&s) },
+        );
         // Measured within 0.02% (Δ = 90°) and 0.4% (Δ = 0) of the Δ = 90° rate; bound 1.5%.
         assert!((rate - cf).abs() < 0.015 * scale.abs(), "{rate} vs {cf}");
     }
@@ -239,17 +303,25 @@ fn inner_friction_tilt_rate() {
 #[test]
 fn check_model_names_missing_and_wrong_elements() {
     let rig = env!("CARGO_BIN_EXE_rig");
-    let ok = std::process::Command::new(rig).args(["check", "--model"]).arg(common::repo("models/directional_gyro.xml")).output().unwrap();
+    let ok = std::process::Command::new(rig)
+        .args(["check", "--model"])
+        .arg(common::repo("models/directional_gyro.xml"))
+        .output()
+        .unwrap();
     assert!(ok.status.success(), "{}", String::from_utf8_lossy(&ok.stderr));
     let xml = std::fs::read_to_string(common::repo("models/directional_gyro.xml")).unwrap();
     let broken = xml
         .replace(r#"<joint name="inner" type="hinge""#, r#"<joint name="inner_axis" type="hinge""#)
         .replace(r#"joint="inner""#, r#"joint="inner_axis""#)
-        .replace(r#"<joint name="spin" type="hinge" axis="0 1 0""#, r#"<joint name="spin" type="hinge" axis="0 0 1""#);
+        .replace(
+            r#"<joint name="spin" type="hinge" axis="0 1 0""#,
+            r#"<joint name="spin" type="hinge" axis="0 0 1""#,
+        );
     let dir = common::out_dir("check-model");
     let path = dir.join("broken.xml");
     std::fs::write(&path, broken).unwrap();
-    let bad = std::process::Command::new(rig).args(["check", "--model"]).arg(&path).output().unwrap();
+    let bad =
+        std::process::Command::new(rig).args(["check", "--model"]).arg(&path).output().unwrap();
     let err = String::from_utf8_lossy(&bad.stderr);
     assert_eq!(bad.status.code(), Some(2), "{err}");
     assert!(err.contains(r#"no joint named "inner""#), "{err}");
@@ -283,7 +355,10 @@ fn marine_model_regression() {
     assert!((h - 3.0625e-4 * 2500.0).abs() < 1e-12, "H = {h}");
     let (d, dc) = (out.drift_deg_per_h.unwrap(), out.analytic.drift_deg_per_h);
     let (a, ac) = (out.tilt_amplitude_deg.unwrap(), out.analytic.tilt_amplitude_deg);
-    println!("marine DG: H {h}, ω_n {:.1}; drift {d:.4} vs {dc:.4}, tilt {a:.5} vs {ac:.5}", out.model.nutation_rad_s);
+    println!(
+        "marine DG: H {h}, ω_n {:.1}; drift {d:.4} vs {dc:.4}, tilt {a:.5} vs {ac:.5}",
+        out.model.nutation_rad_s
+    );
     assert!(rel(d, dc) < 2.5e-3, "{d} vs {dc}");
     assert!(rel(a, ac) < 1e-2, "{a} vs {ac}");
 }
@@ -299,15 +374,32 @@ fn spin_drive_stiffness_in_rectification() {
         let run = |kv: f64| {
             let s = scenario(
                 "paper-positional-phase0",
-                &["correction.mode=none".into(), "sim.duration_s=120".into(), format!("motion.roll_phase_deg={phase}"), format!("gyro.spin_servo_kv_n_m_s_rad={kv}")],
+                &[
+                    "correction.mode=none".into(),
+                    "sim.duration_s=120".into(),
+                    format!("motion.roll_phase_deg={phase}"),
+                    format!("gyro.spin_servo_kv_n_m_s_rad={kv}"),
+                ],
             );
             let out = common::run(&s);
             let g = out.summary.model.h_n_m_s;
             let j = g / out.summary.model.rotor_speed_rad_s;
-            (tilt_rate(&out, 30.0), analytic::spin_drive_rectification_rate_rad_s(j, kv, g, &Rolling::from_scenario(&s)))
+            (
+                tilt_rate(&out, 30.0),
+                analytic::spin_drive_rectification_rate_rad_s(
+                    j,
+                    kv,
+                    g,
+                    &Rolling::from_scenario(&s),
+                ),
+            )
         };
         let ((m1, c1), (m2, c2)) = (run(stiff), run(soft));
-        println!("spin drive, Δ = {phase}: kv {stiff} → {soft}: tilt rate change {:.4e} rad/s, closed form {:.4e}", m1 - m2, c1 - c2);
+        println!(
+            "spin drive, Δ = {phase}: kv {stiff} → {soft}: tilt rate change {:.4e} rad/s, closed form {:.4e}",
+            m1 - m2,
+            c1 - c2
+        );
         // Measured 0.03% apart at both phases; bound 0.1%.
         assert!(rel(m1 - m2, c1 - c2) < 1e-3, "{} vs {}", m1 - m2, c1 - c2);
     }
@@ -319,9 +411,16 @@ fn spin_drive_stiffness_in_rectification() {
 /// same as a servo of that stiffness. Free gyro, Δ = 45° (both terms).
 #[test]
 fn induction_spin_motor_acts_as_its_stiffness() {
-    let base = ["correction.mode=none".to_string(), "sim.duration_s=120".into(), "motion.roll_phase_deg=45".into()];
+    let base = [
+        "correction.mode=none".to_string(),
+        "sim.duration_s=120".into(),
+        "motion.roll_phase_deg=45".into(),
+    ];
     let run = |more: &[&str]| {
-        let s = scenario("paper-positional-phase0", &[&base[..], &more.iter().map(|m| m.to_string()).collect::<Vec<_>>()].concat());
+        let s = scenario(
+            "paper-positional-phase0",
+            &[&base[..], &more.iter().map(|m| m.to_string()).collect::<Vec<_>>()].concat(),
+        );
         let out = common::run(&s);
         (tilt_rate(&out, 30.0), out.summary.model, Rolling::from_scenario(&s))
     };
@@ -330,8 +429,12 @@ fn induction_spin_motor_acts_as_its_stiffness() {
     let (stiff, _, _) = run(&[]);
     let j = model.h_n_m_s / model.rotor_speed_rad_s;
     let h = model.h_n_m_s;
-    let cf = analytic::spin_drive_rectification_rate_rad_s(j, 3.2e-5, h, &r) - analytic::spin_drive_rectification_rate_rad_s(j, 2e-3, h, &r);
-    println!("induction motor: tilt rate {induction:.5e}, servo of its stiffness {servo_same:.5e}, stiff servo {stiff:.5e}; change {:.4e} vs closed form {cf:.4e}", induction - stiff);
+    let cf = analytic::spin_drive_rectification_rate_rad_s(j, 3.2e-5, h, &r)
+        - analytic::spin_drive_rectification_rate_rad_s(j, 2e-3, h, &r);
+    println!(
+        "induction motor: tilt rate {induction:.5e}, servo of its stiffness {servo_same:.5e}, stiff servo {stiff:.5e}; change {:.4e} vs closed form {cf:.4e}",
+        induction - stiff
+    );
     // The slip stays ~1e-8 (no drag on the spin bearing), where the curve is linear to 1e-8:
     // the motor and the equivalent servo agree (measured: to all six printed digits); bound
     // 1e-4 of the rate. The change against the stiff servo: measured 0.14% from the closed
@@ -345,7 +448,18 @@ fn induction_spin_motor_acts_as_its_stiffness() {
 /// a reading rounded to q stops the loop where it rounds to zero, |s| < q/2.
 #[test]
 fn torque_limit_and_resolution() {
-    let limited = scenario("paper-positional-phase0", &with(&STILL, &["gyro.initial_tilt_deg=0.3", "correction.max_torque_n_m=1e-6", "sim.duration_s=60", "sim.settle_s=50"]));
+    let limited = scenario(
+        "paper-positional-phase0",
+        &with(
+            &STILL,
+            &[
+                "gyro.initial_tilt_deg=0.3",
+                "correction.max_torque_n_m=1e-6",
+                "sim.duration_s=60",
+                "sim.settle_s=50",
+            ],
+        ),
+    );
     let out = common::run(&limited);
     let k = out.samples.t_s.iter().position(|&t| t >= 20.0).unwrap();
     let h = out.summary.model.h_n_m_s;
@@ -357,7 +471,18 @@ fn torque_limit_and_resolution() {
     // start leaves (≈ 1e-5°) separates them; bound 1e-4°.
     assert!((got - want).abs() < 1e-4, "{got} vs {want}");
 
-    let rounded = scenario("paper-positional-phase0", &with(&STILL, &["gyro.initial_tilt_deg=0.3", "sensor.resolution_deg=0.1", "sim.duration_s=60", "sim.settle_s=50"]));
+    let rounded = scenario(
+        "paper-positional-phase0",
+        &with(
+            &STILL,
+            &[
+                "gyro.initial_tilt_deg=0.3",
+                "sensor.resolution_deg=0.1",
+                "sim.duration_s=60",
+                "sim.settle_s=50",
+            ],
+        ),
+    );
     let out = common::run(&rounded);
     let end = deg(*out.samples.beta_rad.last().unwrap());
     println!("resolution 0.1°: β(60 s) = {end:.5}° (stops below q/2 = 0.05°)");
@@ -379,17 +504,26 @@ fn check_model_names_miswired_actuators_and_misplaced_sensors() {
     let cases = [
         (
             "inner-motor",
-            xml.replace(r#"<motor name="correction_motor" joint="outer""#, r#"<motor name="correction_motor" joint="inner""#),
+            xml.replace(
+                r#"<motor name="correction_motor" joint="outer""#,
+                r#"<motor name="correction_motor" joint="inner""#,
+            ),
             r#"actuator "correction_motor" drives joint "inner"; the rig needs joint "outer""#,
         ),
         (
             "accel-at-rolling-centre",
-            xml.replace(r#"<accelerometer name="accel" site="accel_site"/>"#, r#"<accelerometer name="accel" site="rolling_centre"/>"#),
+            xml.replace(
+                r#"<accelerometer name="accel" site="accel_site"/>"#,
+                r#"<accelerometer name="accel" site="rolling_centre"/>"#,
+            ),
             r#"sensor "accel" sits on body "deck""#,
         ),
         (
             "accel-off-centre",
-            xml.replace(r#"<site name="accel_site" pos="0 0 0""#, r#"<site name="accel_site" pos="0 0 0.05""#),
+            xml.replace(
+                r#"<site name="accel_site" pos="0 0 0""#,
+                r#"<site name="accel_site" pos="0 0 0.05""#,
+            ),
             r#"sensor "accel" sits at (0, 0, 0.05) in the housing"#,
         ),
     ];
@@ -397,7 +531,8 @@ fn check_model_names_miswired_actuators_and_misplaced_sensors() {
         assert_ne!(text, xml, "{name}: the replacement did not apply");
         let path = dir.join(format!("{name}.xml"));
         std::fs::write(&path, text).unwrap();
-        let o = std::process::Command::new(rig).args(["check", "--model"]).arg(&path).output().unwrap();
+        let o =
+            std::process::Command::new(rig).args(["check", "--model"]).arg(&path).output().unwrap();
         let err = String::from_utf8_lossy(&o.stderr);
         println!("{name}: {err}");
         assert_eq!(o.status.code(), Some(2), "{name}: {err}");
@@ -408,7 +543,12 @@ fn check_model_names_miswired_actuators_and_misplaced_sensors() {
             .current_dir(&dir)
             .output()
             .unwrap();
-        assert_eq!(o.status.code(), Some(2), "{name}: a run refuses it too: {}", String::from_utf8_lossy(&o.stderr));
+        assert_eq!(
+            o.status.code(),
+            Some(2),
+            "{name}: a run refuses it too: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
         assert!(String::from_utf8_lossy(&o.stderr).contains(want));
     }
 }
@@ -418,21 +558,39 @@ fn check_model_names_miswired_actuators_and_misplaced_sensors() {
 /// writes there (it had no `--out`).
 #[test]
 fn relay_example_takes_the_rigs_flags() {
-    let exe = std::path::Path::new(env!("CARGO_BIN_EXE_rig")).parent().unwrap().join("examples/relay");
+    let exe =
+        std::path::Path::new(env!("CARGO_BIN_EXE_rig")).parent().unwrap().join("examples/relay");
     assert!(exe.is_file(), "{} not built (cargo test builds the examples)", exe.display());
     let o = std::process::Command::new(&exe).arg("--help").output().unwrap();
     let help = String::from_utf8_lossy(&o.stdout);
-    assert!(o.status.success() && help.contains("--out") && help.contains("--set") && help.contains("--scenario"), "{help}");
+    assert!(
+        o.status.success()
+            && help.contains("--out")
+            && help.contains("--set")
+            && help.contains("--scenario"),
+        "{help}"
+    );
     let dir = common::out_dir("relay-flags");
     let o = std::process::Command::new(&exe)
-        .args(["--set", "sim.duration_s=20", "--set", "sim.settle_s=10", "--no-record", "--no-plots", "--out"])
+        .args([
+            "--set",
+            "sim.duration_s=20",
+            "--set",
+            "sim.settle_s=10",
+            "--no-record",
+            "--no-plots",
+            "--out",
+        ])
         .arg(&dir)
         .output()
         .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let j = common::read_json(&dir.join("relay-erection.json"));
     assert_eq!(j["mode"], "relay");
-    assert_eq!(j["provenance"]["overrides"], serde_json::json!(["sim.duration_s=20", "sim.settle_s=10"]));
+    assert_eq!(
+        j["provenance"]["overrides"],
+        serde_json::json!(["sim.duration_s=20", "sim.settle_s=10"])
+    );
     let o = std::process::Command::new(&exe).args(["--set", "sim.duration_s"]).output().unwrap();
     assert_eq!(o.status.code(), Some(2), "{}", String::from_utf8_lossy(&o.stderr));
 }

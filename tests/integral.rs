@@ -14,7 +14,10 @@ fn integral_case(phase_deg: f64) {
     let s = &out.summary;
     let drift = s.drift_deg_per_h.unwrap();
     let swing = s.azimuth_swing_deg.unwrap();
-    println!("integral Δ = {phase_deg}: drift {drift} deg/h, swing {swing}°, closed form {}", s.analytic.drift_deg_per_h);
+    println!(
+        "integral Δ = {phase_deg}: drift {drift} deg/h, swing {swing}°, closed form {}",
+        s.analytic.drift_deg_per_h
+    );
     assert!(s.sim_time_s >= 2.0 * schuler_period_s(), "needs two Schuler periods");
     // Measured −0.0087 (Δ = 0) and +0.0042 deg/h (Δ = 90°) against a closed form of ≤ 1e-4:
     // 600× below the positional drift; bound 0.027 deg/h, 3× the larger.
@@ -25,8 +28,12 @@ fn integral_case(phase_deg: f64) {
     // rate b of the complete formula, docs/physics.md#gimbal-rectification): measured +0.36%
     // (Δ = 0, 0.2137° against 0.2129°) and +0.45% (Δ = 90°, 0.2321° against 0.2311°); bound
     // 1.4%, 3× the larger.
-    let (fit, cf) = (s.schuler_tilt_amplitude_deg.unwrap(), s.analytic.schuler_tilt_amplitude_deg.unwrap());
-    println!("Δ = {phase_deg}: Schuler tilt amplitude {fit}° vs closed form {cf}° ({:+.2}%)", 100.0 * (fit - cf) / cf);
+    let (fit, cf) =
+        (s.schuler_tilt_amplitude_deg.unwrap(), s.analytic.schuler_tilt_amplitude_deg.unwrap());
+    println!(
+        "Δ = {phase_deg}: Schuler tilt amplitude {fit}° vs closed form {cf}° ({:+.2}%)",
+        100.0 * (fit - cf) / cf
+    );
     assert!(rel(fit, cf) < 0.014, "Schuler tilt amplitude {fit}° vs closed form {cf}°");
 }
 
@@ -117,10 +124,19 @@ fn maneuver_positional_follows_apparent_vertical_integral_does_not() {
     // Velocity from the integrator, V̂_N = R·(k_i/H)·∫s dt, against the true speed at the end
     // of the acceleration and at the end of the run: measured −0.94% (60 s) and −0.72% (600 s),
     // the sensor reading atan(a/g) rather than a/g during the push; bound 2%, about 2× that.
-    let at = |t: f64| int.samples.obs.iter().min_by(|x, y| (x.t_s - t).abs().total_cmp(&(y.t_s - t).abs())).unwrap();
+    let at = |t: f64| {
+        int.samples
+            .obs
+            .iter()
+            .min_by(|x, y| (x.t_s - t).abs().total_cmp(&(y.t_s - t).abs()))
+            .unwrap()
+    };
     for t in [60.0, int.summary.sim_time_s] {
         let o = at(t);
-        println!("t = {}: V̂ = {} m/s, V = {} m/s", o.t_s, o.velocity_estimate_m_s, o.true_speed_m_s);
+        println!(
+            "t = {}: V̂ = {} m/s, V = {} m/s",
+            o.t_s, o.velocity_estimate_m_s, o.true_speed_m_s
+        );
         assert!(rel(o.velocity_estimate_m_s, o.true_speed_m_s) < 0.02);
     }
     let s = &int.summary;

@@ -26,7 +26,12 @@ fn json(dir: &Path) -> serde_json::Value {
 }
 
 fn csv_rows(dir: &Path) -> Vec<String> {
-    std::fs::read_to_string(dir.join("sweep.csv")).unwrap().lines().skip(1).map(String::from).collect()
+    std::fs::read_to_string(dir.join("sweep.csv"))
+        .unwrap()
+        .lines()
+        .skip(1)
+        .map(String::from)
+        .collect()
 }
 
 /// CSV line without its last column (wall_time_s, the one field that depends on the load).
@@ -36,13 +41,24 @@ fn without_wall(line: &str) -> &str {
 
 #[test]
 fn merged_shards_equal_single_sweep_bit_for_bit() {
-    let (one, a, b, c, merged) =
-        (out_dir("mc-one"), out_dir("mc-shard-1"), out_dir("mc-shard-2"), out_dir("mc-shard-3"), out_dir("mc-merged"));
+    let (one, a, b, c, merged) = (
+        out_dir("mc-one"),
+        out_dir("mc-shard-1"),
+        out_dir("mc-shard-2"),
+        out_dir("mc-shard-3"),
+        out_dir("mc-merged"),
+    );
     sweep(&["--jobs", "2"], &one);
     for (k, d) in [&a, &b, &c].into_iter().enumerate() {
         sweep(&["--jobs", "1", "--shard", &format!("{}/3", k + 1)], d);
     }
-    let st = Command::new(env!("CARGO_BIN_EXE_rig")).args(["sweep", "merge"]).args([&c, &a, &b]).arg("--out").arg(&merged).output().unwrap();
+    let st = Command::new(env!("CARGO_BIN_EXE_rig"))
+        .args(["sweep", "merge"])
+        .args([&c, &a, &b])
+        .arg("--out")
+        .arg(&merged)
+        .output()
+        .unwrap();
     assert!(st.status.success(), "{}", String::from_utf8_lossy(&st.stderr));
 
     // The merge copies rows: every CSV line of the merged sweep, wall time included, is a
@@ -52,16 +68,24 @@ fn merged_shards_equal_single_sweep_bit_for_bit() {
     assert_eq!(csv_rows(&merged), from_shards);
     // The JSON rows too (as text: serde_json's Value compares numbers as f64 already parsed).
     let rows_text = |d: &Path| -> Vec<String> {
-        json(d)["rows"].as_array().unwrap().iter().map(|r| serde_json::to_string(r).unwrap()).collect()
+        json(d)["rows"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|r| serde_json::to_string(r).unwrap())
+            .collect()
     };
     let mut shard_json: Vec<String> = [&a, &b, &c].iter().flat_map(|d| rows_text(d)).collect();
-    shard_json.sort_by_key(|r| serde_json::from_str::<serde_json::Value>(r).unwrap()["index"].as_u64().unwrap());
+    shard_json.sort_by_key(|r| {
+        serde_json::from_str::<serde_json::Value>(r).unwrap()["index"].as_u64().unwrap()
+    });
     assert_eq!(rows_text(&merged), shard_json);
 
     // Against the single-process sweep: identical in every column but wall time, and the
     // statistics (which never use wall time) identical to the last bit.
     let single: Vec<String> = csv_rows(&one).iter().map(|l| without_wall(l).to_string()).collect();
-    let merged_rows: Vec<String> = csv_rows(&merged).iter().map(|l| without_wall(l).to_string()).collect();
+    let merged_rows: Vec<String> =
+        csv_rows(&merged).iter().map(|l| without_wall(l).to_string()).collect();
     assert_eq!(merged_rows, single);
     let stats = |d: &Path| serde_json::to_string(&json(d)["statistics"]).unwrap();
     assert_eq!(stats(&merged), stats(&one));
@@ -74,7 +98,12 @@ fn sweep_json_has_statistics_and_histogram() {
     let d = out_dir("mc-stats");
     sweep(&["--jobs", "2"], &d);
     let v = json(&d);
-    let drift: Vec<f64> = v["rows"].as_array().unwrap().iter().map(|r| r["drift_multibody_deg_per_h"].as_f64().unwrap()).collect();
+    let drift: Vec<f64> = v["rows"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r["drift_multibody_deg_per_h"].as_f64().unwrap())
+        .collect();
     assert_eq!(drift.len(), 5);
     let s = &v["statistics"]["drift_multibody_deg_per_h"];
     let n = drift.len() as f64;
@@ -87,7 +116,10 @@ fn sweep_json_has_statistics_and_histogram() {
     // t₀.₉₇₅ with 4 degrees of freedom, from the table: 2.776445105.
     let half = 2.776445105 * std / n.sqrt();
     let ci = s["ci95"].as_array().unwrap();
-    assert!((ci[0].as_f64().unwrap() - (mean - half)).abs() < 1e-8 && (ci[1].as_f64().unwrap() - (mean + half)).abs() < 1e-8);
+    assert!(
+        (ci[0].as_f64().unwrap() - (mean - half)).abs() < 1e-8
+            && (ci[1].as_f64().unwrap() - (mean + half)).abs() < 1e-8
+    );
     for key in [
         "drift_simplified_deg_per_h",
         "drift_closed_form_deg_per_h",
@@ -100,5 +132,7 @@ fn sweep_json_has_statistics_and_histogram() {
     }
     let png = std::fs::read(d.join("sweep-histogram.png")).unwrap();
     assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
-    assert!(std::fs::read_to_string(d.join("sweep-histogram.svg")).unwrap().contains("drift (deg/h)"));
+    assert!(
+        std::fs::read_to_string(d.join("sweep-histogram.svg")).unwrap().contains("drift (deg/h)")
+    );
 }

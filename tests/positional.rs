@@ -3,8 +3,8 @@
 
 mod common;
 use common::{rel, run, scenario};
-use gyro_rig::theory::analytic;
 use gyro_rig::estimate::drift;
+use gyro_rig::theory::analytic;
 
 /// Paper, Δ = 0: the paper's estimate 5.2 deg/h, given to two digits (±1%), and the closed
 /// form −5.2044 (measured 0.21% off: the multibody model adds bearing damping, gimbal
@@ -15,14 +15,29 @@ fn positional_phase0_drift_matches_paper_and_sign() {
     let s = &out.summary;
     let drift = s.drift_deg_per_h.unwrap();
     println!("phase0: drift {drift} deg/h, closed form {}", s.analytic.drift_deg_per_h);
-    assert!(rel(drift.abs(), 5.2) < 0.01, "|drift| {drift} not within the paper's two digits of 5.2 deg/h");
-    assert!(rel(drift, s.analytic.drift_deg_per_h) < 0.006, "drift {drift} vs closed form {}", s.analytic.drift_deg_per_h);
+    assert!(
+        rel(drift.abs(), 5.2) < 0.01,
+        "|drift| {drift} not within the paper's two digits of 5.2 deg/h"
+    );
+    assert!(
+        rel(drift, s.analytic.drift_deg_per_h) < 0.006,
+        "drift {drift} vs closed form {}",
+        s.analytic.drift_deg_per_h
+    );
     // Sign: the closed form under the rig's conventions (docs/conventions.md) predicts a negative drift.
     assert!(s.analytic.drift_deg_per_h < 0.0);
-    assert_eq!(drift.signum(), s.analytic.drift_deg_per_h.signum(), "sign of drift differs from closed form");
+    assert_eq!(
+        drift.signum(),
+        s.analytic.drift_deg_per_h.signum(),
+        "sign of drift differs from closed form"
+    );
     // Tilt amplitude against paper eq. (3): measured 0.44% above 0.05812°; bound 1.3%.
     let tilt = s.tilt_amplitude_deg.unwrap();
-    assert!(rel(tilt, s.analytic.tilt_amplitude_deg) < 0.013, "tilt amplitude {tilt}° vs {}", s.analytic.tilt_amplitude_deg);
+    assert!(
+        rel(tilt, s.analytic.tilt_amplitude_deg) < 0.013,
+        "tilt amplitude {tilt}° vs {}",
+        s.analytic.tilt_amplitude_deg
+    );
     assert!(!s.diverged);
 }
 
@@ -35,12 +50,23 @@ fn positional_phase90_drift_matches_paper_and_sign() {
     let s = &out.summary;
     let drift = s.drift_deg_per_h.unwrap();
     println!("phase90: drift {drift} deg/h, closed form {}", s.analytic.drift_deg_per_h);
-    assert!(rel(drift.abs(), 0.5) < 0.10, "|drift| {drift} not within the paper's one digit of 0.5 deg/h");
-    assert!(rel(drift, s.analytic.drift_deg_per_h) < 0.08, "drift {drift} vs closed form {}", s.analytic.drift_deg_per_h);
+    assert!(
+        rel(drift.abs(), 0.5) < 0.10,
+        "|drift| {drift} not within the paper's one digit of 0.5 deg/h"
+    );
+    assert!(
+        rel(drift, s.analytic.drift_deg_per_h) < 0.08,
+        "drift {drift} vs closed form {}",
+        s.analytic.drift_deg_per_h
+    );
     assert_eq!(drift.signum(), s.analytic.drift_deg_per_h.signum());
     let tilt = s.tilt_amplitude_deg.unwrap();
     // Measured 0.19% above the closed form; bound 0.6%.
-    assert!(rel(tilt, s.analytic.tilt_amplitude_deg) < 0.006, "tilt amplitude {tilt}° vs {}", s.analytic.tilt_amplitude_deg);
+    assert!(
+        rel(tilt, s.analytic.tilt_amplitude_deg) < 0.006,
+        "tilt amplitude {tilt}° vs {}",
+        s.analytic.tilt_amplitude_deg
+    );
 }
 
 /// The deck follows the prescribed law with the gyro active: every step observed
@@ -49,7 +75,10 @@ fn positional_phase90_drift_matches_paper_and_sign() {
 #[test]
 fn deck_tracks_prescribed_motion_within_1e_9_rad() {
     // 500 Hz needs dt ≤ 2 ms (the shipped 1/300 s allows 300 Hz).
-    let out = run(&scenario("paper-positional-phase0", &["sim.duration_s=60", "sim.timestep_s=0.002", "sim.record_hz=500", "sim.settle_s=10"]));
+    let out = run(&scenario(
+        "paper-positional-phase0",
+        &["sim.duration_s=60", "sim.timestep_s=0.002", "sim.record_hz=500", "sim.settle_s=10"],
+    ));
     let e = out.summary.deck_tracking_error_rad;
     println!("deck tracking error {e:e} rad, {:e} m", out.summary.deck_tracking_error_m);
     assert!(e < 1e-9, "deck hinge tracking error {e:e} rad");
@@ -104,7 +133,16 @@ fn nutation_rate(sets: &[&str]) -> (f64, f64, f64) {
     let out = run(&sc);
     let g = out.summary.model.clone();
     let (t, b) = (&out.samples.t_s, &out.samples.beta_rad);
-    let w = drift::dominant_frequency(t, b, 5.0, 6.0, 0.9 * g.nutation_rad_s, 1.1 * g.nutation_rad_s, 201).unwrap();
+    let w = drift::dominant_frequency(
+        t,
+        b,
+        5.0,
+        6.0,
+        0.9 * g.nutation_rad_s,
+        1.1 * g.nutation_rad_s,
+        201,
+    )
+    .unwrap();
     let rate = drift::growth_rate(t, b, 5.0, 35.0, w, 0.4).unwrap();
     (rate, w, g.nutation_rad_s)
 }
@@ -114,7 +152,8 @@ fn nutation_rate(sets: &[&str]) -> (f64, f64, f64) {
 /// cos(ω_n τ), 0.98 at dt = 1 ms, and the envelope is fitted over 30 s); bound 9%, 3× that.
 #[test]
 fn nutation_grows_at_half_epsilon_without_damping() {
-    let (rate, w, wn) = nutation_rate(&["gyro.outer_damping_n_m_s_rad=0", "gyro.inner_damping_n_m_s_rad=0"]);
+    let (rate, w, wn) =
+        nutation_rate(&["gyro.outer_damping_n_m_s_rad=0", "gyro.inner_damping_n_m_s_rad=0"]);
     println!("undamped nutation: growth {rate} 1/s at {w} rad/s (ω_n model {wn})");
     assert!(rel(rate, 0.05) < 0.09, "growth rate {rate} not within 9% of ε/2 = 0.05");
 }
@@ -140,7 +179,6 @@ fn nutation_decays_with_model_damping() {
     assert!(rate < 0.0, "nutation does not decay: {rate}");
     assert!(rel(rate, want) < 0.01, "decay {rate} vs cubic's root {want}");
 }
-
 
 /// The main job's contract, through the binary: `rig run --scenario … --json` prints exactly one
 /// JSON object whose drift follows the reported closed form (−5.204 deg/h) and whose recording is a valid .rrd

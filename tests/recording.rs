@@ -4,10 +4,10 @@
 
 mod common;
 use common::{out_dir, scenario};
+use gyro_rig::base::units::{deg, rad};
 use gyro_rig::estimate::drift;
 use gyro_rig::experiment::{self, RunOptions, RunOutput};
 use gyro_rig::output::record::{self, Live, RrdContents};
-use gyro_rig::base::units::{deg, rad};
 use std::path::PathBuf;
 
 const DURATION_S: f64 = 60.0;
@@ -21,7 +21,11 @@ fn recorded_run(name: &str) -> (RunOutput, RrdContents, PathBuf) {
         &["sim.duration_s=60", "sim.settle_s=20", "sim.record_hz=50", "sim.transform_hz=25"],
     );
     let dir = out_dir(name);
-    let out = experiment::run(&s, &RunOptions { out_dir: Some(dir.clone()), record: true, live: None, ..Default::default() }).expect("run");
+    let out = experiment::run(
+        &s,
+        &RunOptions { out_dir: Some(dir.clone()), record: true, live: None, ..Default::default() },
+    )
+    .expect("run");
     let path = PathBuf::from(out.summary.recording.clone().expect("recording written"));
     assert_eq!(path, dir.join("paper-positional-phase0.rrd"));
     assert!(!dir.join("paper-positional-phase0.rrd.partial").exists(), "partial file left behind");
@@ -53,7 +57,10 @@ fn recording_holds_plots_rig_context_and_layout_at_their_rates() {
     // (one sample per 1/record_hz): the only freedom is the t = 0 sample and a final sample off the grid.
     let want_scalars = DURATION_S * RECORD_HZ;
     for e in SCALAR_ENTITIES {
-        let n = *rrd.temporal_rows.get(e).unwrap_or_else(|| panic!("no temporal data at {e}: {:?}", rrd.temporal_rows.keys()));
+        let n = *rrd
+            .temporal_rows
+            .get(e)
+            .unwrap_or_else(|| panic!("no temporal data at {e}: {:?}", rrd.temporal_rows.keys()));
         assert!((n as f64 - want_scalars).abs() <= 1.0, "{e}: {n} rows, want {want_scalars} ± 1");
         assert!(rrd.static_entities.contains(e), "{e}: no static series style");
     }
@@ -63,12 +70,19 @@ fn recording_holds_plots_rig_context_and_layout_at_their_rates() {
     assert_eq!(widths, [1, 1, 2, 2, 2, 1, 2, 2]);
     // The closed-form line: every 1 s plus t = 0: 61 points.
     let line = &rrd.scalars[gyro_rig::output::paths::ANALYTIC_PATH];
-    assert!((line.len() as f64 - (DURATION_S / record::ANALYTIC_LINE_EVERY_S + 1.0)).abs() <= 1.0, "{} line points", line.len());
+    assert!(
+        (line.len() as f64 - (DURATION_S / record::ANALYTIC_LINE_EVERY_S + 1.0)).abs() <= 1.0,
+        "{} line points",
+        line.len()
+    );
 
     // 3-D: every moving body posed at 25 Hz (60 s × 25 Hz, ± 1 for t = 0), and the arrows.
     let want_frames = DURATION_S * TRANSFORM_HZ;
     for e in MOVING_BODIES.iter().copied().chain(["rig/deck/instrument/arrows"]) {
-        let n = *rrd.temporal_rows.get(e).unwrap_or_else(|| panic!("no transforms at {e}: {:?}", rrd.temporal_rows.keys()));
+        let n = *rrd
+            .temporal_rows
+            .get(e)
+            .unwrap_or_else(|| panic!("no transforms at {e}: {:?}", rrd.temporal_rows.keys()));
         assert!((n as f64 - want_frames).abs() <= 1.0, "{e}: {n} frames, want {want_frames} ± 1");
     }
     // Geometry from the MJCF geoms (static), the fixed bodies' poses, view coordinates.
@@ -92,10 +106,17 @@ fn recording_holds_plots_rig_context_and_layout_at_their_rates() {
     }
     // Nothing is logged outside the documented trees.
     for e in rrd.temporal_rows.keys().chain(&rrd.static_entities) {
-        assert!(["plots/", "rig", "context/", "__properties"].iter().any(|p| e.starts_with(p)), "unexpected entity {e}");
+        assert!(
+            ["plots/", "rig", "context/", "__properties"].iter().any(|p| e.starts_with(p)),
+            "unexpected entity {e}"
+        );
     }
     // The default layout travels in the file as a blueprint store.
-    assert!(rrd.blueprint_entities.contains("viewport"), "no blueprint viewport: {:?}", rrd.blueprint_entities);
+    assert!(
+        rrd.blueprint_entities.contains("viewport"),
+        "no blueprint viewport: {:?}",
+        rrd.blueprint_entities
+    );
     assert!(rrd.blueprint_entities.iter().filter(|e| e.starts_with("view/")).count() >= 3);
 }
 
@@ -108,9 +129,16 @@ fn logged_azimuth_is_the_runs_samples_and_its_trend_is_the_summary_drift() {
     // The file holds exactly the run's samples: same times (ns resolution of the timeline:
     // 1e-9 s) and values (f64 degrees: 1e-12 deg is ~1e4 ulps at 0.1°, far above rounding).
     assert_eq!(alpha.len(), out.samples.t_s.len());
-    for ((t, v), (t_run, a_run)) in alpha.iter().zip(out.samples.t_s.iter().zip(&out.samples.alpha_rad)) {
+    for ((t, v), (t_run, a_run)) in
+        alpha.iter().zip(out.samples.t_s.iter().zip(&out.samples.alpha_rad))
+    {
         assert!((t - t_run).abs() < 1e-9, "time {t} vs {t_run}");
-        assert!((v[0] - deg(a_run - alpha0)).abs() < 1e-12, "α − α₀ at {t}: {} vs {}", v[0], deg(a_run - alpha0));
+        assert!(
+            (v[0] - deg(a_run - alpha0)).abs() < 1e-12,
+            "α − α₀ at {t}: {} vs {}",
+            v[0],
+            deg(a_run - alpha0)
+        );
     }
 
     // What is comparable with the summary's drift × time: drift is the slope of the trend
@@ -132,7 +160,9 @@ fn logged_azimuth_is_the_runs_samples_and_its_trend_is_the_summary_drift() {
     let drift_deg_per_h = s.drift_deg_per_h.unwrap();
     let rise_file_deg = deg(fit.slope) * t_last;
     let rise_summary_deg = drift_deg_per_h / 3600.0 * t_last;
-    println!("fitted rise {rise_file_deg}°, summary drift × t {rise_summary_deg}° at t = {t_last} s");
+    println!(
+        "fitted rise {rise_file_deg}°, summary drift × t {rise_summary_deg}° at t = {t_last} s"
+    );
     assert!(
         (rise_file_deg - rise_summary_deg).abs() <= 1e-9 * rise_summary_deg.abs(),
         "logged trend {rise_file_deg}° vs summary drift × t {rise_summary_deg}°"
@@ -143,14 +173,23 @@ fn logged_azimuth_is_the_runs_samples_and_its_trend_is_the_summary_drift() {
     let last = alpha.last().unwrap().1[0];
     let line_at_last = deg(fit.offset + fit.slope * t_last);
     let swing = s.azimuth_swing_deg.unwrap();
-    assert!((last - line_at_last).abs() <= swing, "last α − α₀ {last}° is {}° from the trend line (swing {swing}°)", last - line_at_last);
+    assert!(
+        (last - line_at_last).abs() <= swing,
+        "last α − α₀ {last}° is {}° from the trend line (swing {swing}°)",
+        last - line_at_last
+    );
 
     // The closed-form line ends at the last sample time with ω_analytic·t (exact closed form;
     // 1e-9 relative covers f64 rounding of rate × time).
-    let (t_line, v_line) = rrd.scalars[gyro_rig::output::paths::ANALYTIC_PATH].last().unwrap().clone();
+    let (t_line, v_line) =
+        rrd.scalars[gyro_rig::output::paths::ANALYTIC_PATH].last().unwrap().clone();
     assert!((t_line - t_last).abs() < 1e-9, "line ends at {t_line}, samples at {t_last}");
     let want = s.analytic.drift_deg_per_h / 3600.0 * t_last;
-    assert!((v_line[0] - want).abs() <= 1e-9 * want.abs(), "line {} vs ω_analytic·t {want}", v_line[0]);
+    assert!(
+        (v_line[0] - want).abs() <= 1e-9 * want.abs(),
+        "line {} vs ω_analytic·t {want}",
+        v_line[0]
+    );
 }
 
 /// A TCP port nothing listens on (bound and released).
@@ -167,7 +206,10 @@ fn spawn_without_a_viewer_fails_with_a_clear_input_error_and_writes_nothing() {
         record: true,
         // A port of its own: a viewer someone runs on the default port would otherwise be
         // taken for the spawned one.
-        live: Some(Live::Spawn { executable: Some("/nonexistent/rerun".into()), port: Some(free_port()) }),
+        live: Some(Live::Spawn {
+            executable: Some("/nonexistent/rerun".into()),
+            port: Some(free_port()),
+        }),
         ..Default::default()
     };
     let err = experiment::run(&s, &opts).expect_err("spawning a missing viewer must fail");
@@ -176,13 +218,21 @@ fn spawn_without_a_viewer_fails_with_a_clear_input_error_and_writes_nothing() {
     assert!(msg.contains("--spawn") && msg.contains("cannot start the rerun viewer"), "{msg}");
     assert!(msg.contains("pip install rerun-sdk==0.36.3"), "{msg}");
     assert_eq!(err.exit_code(), 2);
-    assert!(!dir.join("paper-positional-phase0.rrd").exists() && !dir.join("paper-positional-phase0.rrd.partial").exists());
+    assert!(
+        !dir.join("paper-positional-phase0.rrd").exists()
+            && !dir.join("paper-positional-phase0.rrd.partial").exists()
+    );
 }
 
 #[test]
 fn connect_with_a_malformed_url_is_an_input_error() {
     let s = scenario("paper-positional-phase0", &["sim.duration_s=1", "sim.settle_s=0.5"]);
-    let opts = RunOptions { out_dir: Some(out_dir("recording-bad-url")), record: true, live: Some(Live::Connect("localhost:9876".into())), ..Default::default() };
+    let opts = RunOptions {
+        out_dir: Some(out_dir("recording-bad-url")),
+        record: true,
+        live: Some(Live::Connect("localhost:9876".into())),
+        ..Default::default()
+    };
     let err = experiment::run(&s, &opts).expect_err("malformed URL");
     println!("{err}");
     assert!(err.to_string().contains("--connect \"localhost:9876\""), "{err}");
@@ -193,15 +243,25 @@ fn connect_with_a_malformed_url_is_an_input_error() {
 /// scalar rate (every sample is a frame). 10 s × 10 Hz, ± 1 for t = 0.
 #[test]
 fn transform_rate_is_capped_at_the_scalar_rate() {
-    let s = scenario("paper-positional-phase0", &["sim.duration_s=10", "sim.settle_s=1", "sim.record_hz=10"]);
+    let s = scenario(
+        "paper-positional-phase0",
+        &["sim.duration_s=10", "sim.settle_s=1", "sim.record_hz=10"],
+    );
     let dir = out_dir("recording-capped");
-    let out = experiment::run(&s, &RunOptions { out_dir: Some(dir), record: true, live: None, ..Default::default() }).expect("run");
+    let out = experiment::run(
+        &s,
+        &RunOptions { out_dir: Some(dir), record: true, live: None, ..Default::default() },
+    )
+    .expect("run");
     let rrd = record::read_back(std::path::Path::new(&out.summary.recording.unwrap())).unwrap();
     for e in [MOVING_BODIES[0], SCALAR_ENTITIES[0]] {
         let n = rrd.temporal_rows[e] as f64;
         assert!((n - 100.0).abs() <= 1.0, "{e}: {n} rows at 10 Hz for 10 s");
     }
-    let bad = gyro_rig::config::scenario::Scenario::load(&common::repo("scenarios/paper-positional-phase0.toml"), &["sim.transform_hz=0".into()]);
+    let bad = gyro_rig::config::scenario::Scenario::load(
+        &common::repo("scenarios/paper-positional-phase0.toml"),
+        &["sim.transform_hz=0".into()],
+    );
     let msg = bad.expect_err("transform_hz = 0").to_string();
     assert!(msg.contains("sim.transform_hz = 0 must be > 0"), "{msg}");
 }
@@ -221,12 +281,19 @@ fn one_hour_at_default_rates_extrapolates_to_at_most_50_mb() {
         );
         assert_eq!((s.sim.record_hz, s.sim.transform_hz), (50.0, 25.0), "not the default rates");
         let dir = out_dir(name);
-        let out = experiment::run(&s, &RunOptions { out_dir: Some(dir), record: true, live: None, ..Default::default() }).expect("run");
+        let out = experiment::run(
+            &s,
+            &RunOptions { out_dir: Some(dir), record: true, live: None, ..Default::default() },
+        )
+        .expect("run");
         std::fs::metadata(out.summary.recording.unwrap()).unwrap().len() as f64
     };
     let (s20, s60) = (size(20.0, "recording-size-20"), size(60.0, "recording-size-60"));
     let per_s = (s60 - s20) / 40.0;
     let hour_bytes = s20 + per_s * (3600.0 - 20.0);
-    println!("20 s: {s20} B, 60 s: {s60} B, {per_s:.0} B/s → one hour ≈ {:.1} MB", hour_bytes / 1e6);
+    println!(
+        "20 s: {s20} B, 60 s: {s60} B, {per_s:.0} B/s → one hour ≈ {:.1} MB",
+        hour_bytes / 1e6
+    );
     assert!(hour_bytes <= 50e6, "one hour would be {:.1} MB", hour_bytes / 1e6);
 }

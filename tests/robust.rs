@@ -21,7 +21,12 @@ fn rig(args: &[&str]) -> Output {
 }
 
 fn spawn(args: &[&str]) -> Child {
-    Command::new(RIG).args(args).stdout(Stdio::piped()).stderr(Stdio::piped()).spawn().expect("rig starts")
+    Command::new(RIG)
+        .args(args)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("rig starts")
 }
 
 fn stderr(o: &Output) -> String {
@@ -37,7 +42,10 @@ fn phase0() -> String {
 }
 
 fn read_json(path: &Path) -> Value {
-    serde_json::from_str(&std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))).unwrap()
+    serde_json::from_str(
+        &std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display())),
+    )
+    .unwrap()
 }
 
 fn signal(child: &Child, sig: i32) {
@@ -69,7 +77,17 @@ fn unreachable_viewer_costs_at_most_ten_seconds_and_loses_nothing() {
     let base = out_dir("robust-viewer-none");
     let live = out_dir("robust-viewer-unreachable");
     let args = |out: &Path| -> Vec<String> {
-        ["run", "--mode", "positional", "--set", "sim.duration_s=60", "--out", out.to_str().unwrap()].map(String::from).to_vec()
+        [
+            "run",
+            "--mode",
+            "positional",
+            "--set",
+            "sim.duration_s=60",
+            "--out",
+            out.to_str().unwrap(),
+        ]
+        .map(String::from)
+        .to_vec()
     };
     let t = Instant::now();
     let o = Command::new(RIG).args(args(&base)).output().unwrap();
@@ -78,14 +96,27 @@ fn unreachable_viewer_costs_at_most_ten_seconds_and_loses_nothing() {
     let mut a = args(&live);
     a.extend(["--connect".into(), "rerun+http://127.0.0.1:9/proxy".into()]);
     let t = Instant::now();
-    let child = Command::new(RIG).args(&a).stdout(Stdio::piped()).stderr(Stdio::piped()).spawn().unwrap();
+    let child =
+        Command::new(RIG).args(&a).stdout(Stdio::piped()).stderr(Stdio::piped()).spawn().unwrap();
     let o = wait_at_most(child, Duration::from_secs(120));
     let with = t.elapsed().as_secs_f64();
-    println!("without a viewer {without:.2} s, with an unreachable one {with:.2} s: {}", stderr(&o));
+    println!(
+        "without a viewer {without:.2} s, with an unreachable one {with:.2} s: {}",
+        stderr(&o)
+    );
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
-    assert!(with - without <= VIEWER_EXTRA_S, "the unreachable viewer cost {:.2} s", with - without);
+    assert!(
+        with - without <= VIEWER_EXTRA_S,
+        "the unreachable viewer cost {:.2} s",
+        with - without
+    );
     let name = "paper-positional-phase0";
-    for f in [format!("{name}.json"), format!("{name}.rrd"), format!("{name}-azimuth.png"), format!("{name}-tilt.png")] {
+    for f in [
+        format!("{name}.json"),
+        format!("{name}.rrd"),
+        format!("{name}-azimuth.png"),
+        format!("{name}-tilt.png"),
+    ] {
         assert!(live.join(&f).exists(), "{f} missing");
     }
     let j = read_json(&live.join(format!("{name}.json")));
@@ -93,7 +124,10 @@ fn unreachable_viewer_costs_at_most_ten_seconds_and_loses_nothing() {
     assert!(w.contains("not reachable") && w.contains("127.0.0.1:9"), "{w}");
     assert!(stderr(&o).contains("warning: live viewer"), "{}", stderr(&o));
     // The numbers do not depend on the viewer.
-    assert_eq!(j["drift_deg_per_h"], read_json(&base.join(format!("{name}.json")))["drift_deg_per_h"]);
+    assert_eq!(
+        j["drift_deg_per_h"],
+        read_json(&base.join(format!("{name}.json")))["drift_deg_per_h"]
+    );
 }
 
 /// A viewer that accepts the connection and never answers (the kernel completes the TCP
@@ -106,7 +140,11 @@ fn silent_viewer_does_not_block_the_run_or_the_file() {
     let s = scenario("paper-positional-phase0", &["sim.duration_s=30", "sim.settle_s=10"]);
     let dir = out_dir("robust-viewer-silent");
     let t = Instant::now();
-    experiment::run(&s, &RunOptions { out_dir: Some(dir.clone()), record: true, ..Default::default() }).unwrap();
+    experiment::run(
+        &s,
+        &RunOptions { out_dir: Some(dir.clone()), record: true, ..Default::default() },
+    )
+    .unwrap();
     let without = t.elapsed().as_secs_f64();
     let opts = RunOptions {
         out_dir: Some(dir.clone()),
@@ -117,10 +155,18 @@ fn silent_viewer_does_not_block_the_run_or_the_file() {
     let t = Instant::now();
     let out = experiment::run(&s, &opts).unwrap();
     let with = t.elapsed().as_secs_f64();
-    println!("without {without:.2} s, with a silent viewer {with:.2} s; warnings {:?}", out.summary.warnings);
+    println!(
+        "without {without:.2} s, with a silent viewer {with:.2} s; warnings {:?}",
+        out.summary.warnings
+    );
     assert!(with - without <= VIEWER_EXTRA_S, "the silent viewer cost {:.2} s", with - without);
-    assert!(out.summary.warnings.iter().any(|w| w.contains("did not take all data")), "{:?}", out.summary.warnings);
-    let rrd = record::read_back(&dir.join("paper-positional-phase0.rrd")).expect("the file is complete");
+    assert!(
+        out.summary.warnings.iter().any(|w| w.contains("did not take all data")),
+        "{:?}",
+        out.summary.warnings
+    );
+    let rrd =
+        record::read_back(&dir.join("paper-positional-phase0.rrd")).expect("the file is complete");
     // 30 s at 50 Hz plus t = 0.
     assert_eq!(rrd.temporal_rows.get(gyro_rig::output::paths::ALPHA_PATH).copied(), Some(1501));
     drop(listener);
@@ -133,13 +179,28 @@ fn silent_viewer_does_not_block_the_run_or_the_file() {
 fn sigterm_keeps_finished_sweep_points_and_resume_finishes_them() {
     let dir = out_dir("robust-sweep-sigterm");
     let args = [
-        "sweep", "--scenario", &phase0(), "--set", "sim.duration_s=60", "--set", "sim.settle_s=10",
-        "--param", "motion.roll_phase_deg", "--values", "0:345:15", "--jobs", "1", "--out", dir.to_str().unwrap(),
+        "sweep",
+        "--scenario",
+        &phase0(),
+        "--set",
+        "sim.duration_s=60",
+        "--set",
+        "sim.settle_s=10",
+        "--param",
+        "motion.roll_phase_deg",
+        "--values",
+        "0:345:15",
+        "--jobs",
+        "1",
+        "--out",
+        dir.to_str().unwrap(),
     ];
     let child = spawn(&args);
     // Wait for a checkpoint with at least two finished points (written every 2 s of wall time).
     let start = Instant::now();
-    let done = |v: &Value| v["rows"].as_array().map_or(0, |r| r.iter().filter(|r| r["status"] == "ok").count());
+    let done = |v: &Value| {
+        v["rows"].as_array().map_or(0, |r| r.iter().filter(|r| r["status"] == "ok").count())
+    };
     loop {
         if let Ok(t) = std::fs::read_to_string(dir.join("sweep.json"))
             && let Ok(v) = serde_json::from_str::<Value>(&t)
@@ -154,7 +215,11 @@ fn sigterm_keeps_finished_sweep_points_and_resume_finishes_them() {
     let o = wait_at_most(child, Duration::from_secs(30));
     println!("{}", stderr(&o));
     assert_eq!(o.status.code(), Some(143), "{}", stderr(&o));
-    assert!(stderr(&o).contains("interrupted by SIGTERM") && stderr(&o).contains("--resume"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("interrupted by SIGTERM") && stderr(&o).contains("--resume"),
+        "{}",
+        stderr(&o)
+    );
     let j = read_json(&dir.join("sweep.json"));
     assert_eq!(j["partial"], true);
     let rows = j["rows"].as_array().unwrap();
@@ -166,7 +231,10 @@ fn sigterm_keeps_finished_sweep_points_and_resume_finishes_them() {
     }
     let csv = std::fs::read_to_string(dir.join("sweep.csv")).unwrap();
     assert_eq!(csv.lines().count(), 1 + rows.len(), "{csv}");
-    assert!(csv.lines().skip(1).all(|l| l.contains(",ok,") || l.contains(",interrupted at")), "{csv}");
+    assert!(
+        csv.lines().skip(1).all(|l| l.contains(",ok,") || l.contains(",interrupted at")),
+        "{csv}"
+    );
 
     let mut resume: Vec<&str> = args.to_vec();
     resume.push("--resume");
@@ -193,29 +261,73 @@ fn merge_refuses_a_missing_shard_and_names_what_differs() {
     let shard = |i: usize, duration: &str| {
         let d = root.join(format!("s{i}-{duration}"));
         let o = rig(&[
-            "sweep", "--scenario", &phase0(), "--set", &format!("sim.duration_s={duration}"), "--set", "sim.settle_s=2",
-            "--param", "motion.roll_phase_deg", "--values", "0:320:40", "--shard", &format!("{i}/3"),
-            "--out", d.to_str().unwrap(), "--json",
+            "sweep",
+            "--scenario",
+            &phase0(),
+            "--set",
+            &format!("sim.duration_s={duration}"),
+            "--set",
+            "sim.settle_s=2",
+            "--param",
+            "motion.roll_phase_deg",
+            "--values",
+            "0:320:40",
+            "--shard",
+            &format!("{i}/3"),
+            "--out",
+            d.to_str().unwrap(),
+            "--json",
         ]);
         assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
         d
     };
     let (a, c) = (shard(1, "12"), shard(3, "12"));
     let merged = root.join("merged");
-    let o = rig(&["sweep", "merge", a.to_str().unwrap(), c.to_str().unwrap(), "--out", merged.to_str().unwrap()]);
+    let o = rig(&[
+        "sweep",
+        "merge",
+        a.to_str().unwrap(),
+        c.to_str().unwrap(),
+        "--out",
+        merged.to_str().unwrap(),
+    ]);
     println!("{}", stderr(&o));
     assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("3 of 9 points missing") && stderr(&o).contains(": 1, 4, 7 "), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("3 of 9 points missing") && stderr(&o).contains(": 1, 4, 7 "),
+        "{}",
+        stderr(&o)
+    );
     assert!(!merged.join("sweep.json").exists(), "nothing written");
-    let o = rig(&["sweep", "merge", a.to_str().unwrap(), c.to_str().unwrap(), "--out", merged.to_str().unwrap(), "--allow-partial"]);
+    let o = rig(&[
+        "sweep",
+        "merge",
+        a.to_str().unwrap(),
+        c.to_str().unwrap(),
+        "--out",
+        merged.to_str().unwrap(),
+        "--allow-partial",
+    ]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     assert!(stdout(&o).contains("PARTIAL: points not done: 1, 4, 7"), "{}", stdout(&o));
     assert_eq!(read_json(&merged.join("sweep.json"))["partial"], true);
     let other = shard(2, "13");
-    let o = rig(&["sweep", "merge", a.to_str().unwrap(), other.to_str().unwrap(), c.to_str().unwrap(), "--out", merged.to_str().unwrap()]);
+    let o = rig(&[
+        "sweep",
+        "merge",
+        a.to_str().unwrap(),
+        other.to_str().unwrap(),
+        c.to_str().unwrap(),
+        "--out",
+        merged.to_str().unwrap(),
+    ]);
     println!("{}", stderr(&o));
     assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("--set differs") && stderr(&o).contains("sim.duration_s=13"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("--set differs") && stderr(&o).contains("sim.duration_s=13"),
+        "{}",
+        stderr(&o)
+    );
 }
 
 /// `rig compare` stopped by SIGINT: exit 130, the table and stderr say the numbers are partial.
@@ -241,7 +353,8 @@ fn data_colour(p: &[u8]) -> bool {
 /// Counts data-coloured pixels inside and outside the axes of an x–y chart PNG with one note
 /// line; the first legend swatch (in the header, left of the first label) is allowed.
 fn pixels_inside_outside(png_path: &Path) -> (usize, usize, Vec<(u32, u32)>) {
-    let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(png_path).unwrap()));
+    let decoder =
+        png::Decoder::new(std::io::BufReader::new(std::fs::File::open(png_path).unwrap()));
     let mut reader = decoder.read_info().unwrap();
     let mut buf = vec![0; reader.output_buffer_size()];
     let info = reader.next_frame(&mut buf).unwrap();
@@ -276,7 +389,11 @@ fn pixels_inside_outside(png_path: &Path) -> (usize, usize, Vec<(u32, u32)>) {
 fn long_run_plots_draw_nothing_outside_their_axes() {
     let dir = out_dir("robust-plots");
     let s = scenario("paper-integral", &["sim.duration_s=40", "sim.settle_s=10"]);
-    let short = experiment::run(&s, &RunOptions { out_dir: Some(dir.clone()), plots: true, ..Default::default() }).unwrap();
+    let short = experiment::run(
+        &s,
+        &RunOptions { out_dir: Some(dir.clone()), plots: true, ..Default::default() },
+    )
+    .unwrap();
     let name = "paper-integral";
     for f in ["azimuth", "tilt"] {
         let (inside, outside, at) = pixels_inside_outside(&dir.join(format!("{name}-{f}.png")));
@@ -299,7 +416,8 @@ fn long_run_plots_draw_nothing_outside_their_axes() {
     let long_dir = out_dir("robust-plots-long");
     gyro_rig::output::run_plots::write_plots(&long_dir, &s, &samples, 0.0, &short.summary).unwrap();
     for f in ["azimuth", "tilt"] {
-        let (inside, outside, at) = pixels_inside_outside(&long_dir.join(format!("{name}-{f}.png")));
+        let (inside, outside, at) =
+            pixels_inside_outside(&long_dir.join(format!("{name}-{f}.png")));
         println!("main-job length {f}: {inside} data pixels inside, {outside} outside {at:?}");
         assert_eq!(outside, 0, "{f}: data drawn outside the axes at {at:?}");
         // The series spans the whole time axis: at least one data pixel per pixel column.
@@ -307,9 +425,15 @@ fn long_run_plots_draw_nothing_outside_their_axes() {
         assert!(inside as u32 > r - l, "{f}: the band is not drawn ({inside} pixels)");
     }
     let svg = std::fs::read_to_string(long_dir.join(format!("{name}-azimuth.svg"))).unwrap();
-    assert!(svg.contains("drift: multibody") && svg.contains("closed form"), "the azimuth plot states the drifts");
+    assert!(
+        svg.contains("drift: multibody") && svg.contains("closed form"),
+        "the azimuth plot states the drifts"
+    );
     let svg = std::fs::read_to_string(long_dir.join(format!("{name}-tilt.svg"))).unwrap();
-    assert!(svg.contains("amplitude at σ") && svg.contains("closed form"), "the tilt plot states the amplitude");
+    assert!(
+        svg.contains("amplitude at σ") && svg.contains("closed form"),
+        "the tilt plot states the amplitude"
+    );
 }
 
 /// An output directory that cannot be written is found before any computation: exit 2 naming
@@ -323,13 +447,38 @@ fn unwritable_out_exits_2_before_any_computation() {
     let bad = file.join("sub");
     let bad = bad.to_str().unwrap();
     for args in [
-        vec!["run", "--mode", "positional", "--set", "sim.duration_s=100000", "--no-record", "--out", bad],
-        vec!["sweep", "--scenario", &phase0(), "--set", "sim.duration_s=100000", "--param", "motion.roll_phase_deg", "--values", "0,90", "--out", bad],
+        vec![
+            "run",
+            "--mode",
+            "positional",
+            "--set",
+            "sim.duration_s=100000",
+            "--no-record",
+            "--out",
+            bad,
+        ],
+        vec![
+            "sweep",
+            "--scenario",
+            &phase0(),
+            "--set",
+            "sim.duration_s=100000",
+            "--param",
+            "motion.roll_phase_deg",
+            "--values",
+            "0,90",
+            "--out",
+            bad,
+        ],
     ] {
         let o = wait_at_most(spawn(&args), Duration::from_secs(20));
         println!("{}", stderr(&o));
         assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
-        assert!(stderr(&o).contains(bad) && stderr(&o).contains("cannot write there"), "{}", stderr(&o));
+        assert!(
+            stderr(&o).contains(bad) && stderr(&o).contains("cannot write there"),
+            "{}",
+            stderr(&o)
+        );
     }
 }
 
@@ -337,14 +486,30 @@ fn unwritable_out_exits_2_before_any_computation() {
 /// --set nobody typed); a number beyond a 64-bit float is "out of range", not a type error.
 #[test]
 fn messages_name_what_the_user_typed() {
-    let o = rig(&["run", "--mode", "positional", "--record-hz", "nan", "--out", out_dir("robust-msg").to_str().unwrap()]);
+    let o = rig(&[
+        "run",
+        "--mode",
+        "positional",
+        "--record-hz",
+        "nan",
+        "--out",
+        out_dir("robust-msg").to_str().unwrap(),
+    ]);
     println!("{}", stderr(&o));
     assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("--record-hz NaN") && !stderr(&o).contains("--set"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("--record-hz NaN") && !stderr(&o).contains("--set"),
+        "{}",
+        stderr(&o)
+    );
     let o = rig(&["check", &phase0(), "--set", "sim.duration_s=1e400"]);
     println!("{}", stderr(&o));
     assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("1e400 is out of range") && !stderr(&o).contains("invalid type"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("1e400 is out of range") && !stderr(&o).contains("invalid type"),
+        "{}",
+        stderr(&o)
+    );
     let o = rig(&["check", &phase0(), "--set", "sim.duration_s=long"]);
     assert!(stderr(&o).contains("expected a number, got the text \"long\""), "{}", stderr(&o));
 }
@@ -354,11 +519,24 @@ fn messages_name_what_the_user_typed() {
 /// case is not.
 #[test]
 fn doubtful_estimates_carry_warnings() {
-    let short = common::run(&scenario("paper-positional-phase0", &["sim.duration_s=36", "sim.settle_s=30"])).summary;
-    assert!(short.warnings.iter().any(|w| w.contains("shorter than two periods of the rolling")), "{:?}", short.warnings);
+    let short = common::run(&scenario(
+        "paper-positional-phase0",
+        &["sim.duration_s=36", "sim.settle_s=30"],
+    ))
+    .summary;
+    assert!(
+        short.warnings.iter().any(|w| w.contains("shorter than two periods of the rolling")),
+        "{:?}",
+        short.warnings
+    );
     assert!(short.table().contains("warning: estimation window"), "{}", short.table());
-    let still = common::run(&scenario("acceleration-maneuver-positional", &["sim.duration_s=90"])).summary;
-    assert!(still.warnings.iter().any(|w| w.contains("not of an oscillation")), "{:?}", still.warnings);
+    let still =
+        common::run(&scenario("acceleration-maneuver-positional", &["sim.duration_s=90"])).summary;
+    assert!(
+        still.warnings.iter().any(|w| w.contains("not of an oscillation")),
+        "{:?}",
+        still.warnings
+    );
     let paper = common::run(&scenario("paper-positional-phase0", &["sim.duration_s=60"])).summary;
     assert!(paper.warnings.is_empty(), "{:?}", paper.warnings);
 }
@@ -367,7 +545,11 @@ fn doubtful_estimates_carry_warnings() {
 /// column holds `drift_with_sensor_lag_deg_per_h`, and says so.
 #[test]
 fn pendulum_run_is_compared_with_the_lag_corrected_closed_form() {
-    let sum = common::run(&scenario("paper-positional-phase0", &["sim.duration_s=60", "sensor.kind=\"pendulum\""])).summary;
+    let sum = common::run(&scenario(
+        "paper-positional-phase0",
+        &["sim.duration_s=60", "sensor.kind=\"pendulum\""],
+    ))
+    .summary;
     let lag = sum.analytic.drift_with_sensor_lag_deg_per_h.expect("pendulum run has the lag form");
     let table = sum.table();
     println!("{table}");
@@ -375,7 +557,11 @@ fn pendulum_run_is_compared_with_the_lag_corrected_closed_form() {
     let drift_line = table.lines().find(|l| l.starts_with("drift (deg/h)")).unwrap();
     let cols: Vec<&str> = drift_line.split_whitespace().collect();
     assert_eq!(cols[3], gyro_rig::output::report::num(Some(lag)), "{drift_line}");
-    assert_ne!(cols[3], gyro_rig::output::report::num(Some(sum.analytic.drift_deg_per_h)), "ideal and lag forms differ here");
+    assert_ne!(
+        cols[3],
+        gyro_rig::output::report::num(Some(sum.analytic.drift_deg_per_h)),
+        "ideal and lag forms differ here"
+    );
 }
 
 /// Provenance: the summary holds versions, origin, overrides and the resolved scenario; a run
@@ -408,11 +594,35 @@ fn provenance_recorded_and_different_runs_not_overwritten() {
     let o = run(&["sim.duration_s=41"]);
     println!("{}", stderr(&o));
     assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("different run") && stderr(&o).contains("--force"), "{}", stderr(&o));
-    assert_eq!(std::fs::read_to_string(&path).unwrap(), first, "the first run's summary was touched");
+    assert!(
+        stderr(&o).contains("different run") && stderr(&o).contains("--force"),
+        "{}",
+        stderr(&o)
+    );
+    assert_eq!(
+        std::fs::read_to_string(&path).unwrap(),
+        first,
+        "the first run's summary was touched"
+    );
     let o = run(&["sim.duration_s=40"]);
-    assert_eq!(o.status.code(), Some(0), "the same run again replaces its own results: {}", stderr(&o));
-    let o = rig(&["run", "--mode", "positional", "--no-record", "--no-plots", "--out", d, "--set", "sim.duration_s=41", "--force"]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "the same run again replaces its own results: {}",
+        stderr(&o)
+    );
+    let o = rig(&[
+        "run",
+        "--mode",
+        "positional",
+        "--no-record",
+        "--no-plots",
+        "--out",
+        d,
+        "--set",
+        "sim.duration_s=41",
+        "--force",
+    ]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     assert_eq!(read_json(&path)["provenance"]["scenario"]["sim"]["duration_s"], 41.0);
 
@@ -433,7 +643,15 @@ fn sigterm_is_honoured_with_a_stuck_viewer() {
     let url = format!("rerun+http://127.0.0.1:{}/proxy", listener.local_addr().unwrap().port());
     let dir = out_dir("robust-viewer-sigterm");
     let child = spawn(&[
-        "run", "--mode", "positional", "--set", "sim.duration_s=3000", "--connect", &url, "--out", dir.to_str().unwrap(),
+        "run",
+        "--mode",
+        "positional",
+        "--set",
+        "sim.duration_s=3000",
+        "--connect",
+        &url,
+        "--out",
+        dir.to_str().unwrap(),
     ]);
     std::thread::sleep(Duration::from_millis(1500));
     let t = Instant::now();
@@ -454,12 +672,27 @@ fn sigterm_is_honoured_with_a_stuck_viewer() {
 fn sweep_with_diverged_points_exits_3_and_says_which() {
     let dir = out_dir("robust-sweep-diverged");
     let o = rig(&[
-        "sweep", "--scenario", &phase0(), "--set", "sim.duration_s=12", "--set", "sim.settle_s=2",
-        "--param", "sim.max_tilt_deg", "--values", "10,0.001", "--out", dir.to_str().unwrap(),
+        "sweep",
+        "--scenario",
+        &phase0(),
+        "--set",
+        "sim.duration_s=12",
+        "--set",
+        "sim.settle_s=2",
+        "--param",
+        "sim.max_tilt_deg",
+        "--values",
+        "10,0.001",
+        "--out",
+        dir.to_str().unwrap(),
     ]);
     println!("{}", stderr(&o));
     assert_eq!(o.status.code(), Some(3), "{}", stderr(&o));
-    assert!(stderr(&o).contains("1 of 2 points diverged") && stderr(&o).contains("partial): 1"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("1 of 2 points diverged") && stderr(&o).contains("partial): 1"),
+        "{}",
+        stderr(&o)
+    );
     let j = read_json(&dir.join("sweep.json"));
     assert_eq!(j["rows"][0]["status"], "ok");
     assert!(j["rows"][1]["status"].as_str().unwrap().starts_with("diverged at"));

@@ -27,9 +27,17 @@ fn mujoco_compiles_the_model_and_the_scene() {
     // No geom of the scene takes part in contacts (and contacts are disabled besides), so
     // the floor never touches the deck, whatever the motion.
     for g in 0..s.ngeom as usize {
-        assert_eq!((scene.geom_contype()[g], scene.geom_conaffinity()[g]), (0, 0), "geom {g} can collide");
+        assert_eq!(
+            (scene.geom_contype()[g], scene.geom_conaffinity()[g]),
+            (0, 0),
+            "geom {g} can collide"
+        );
     }
-    assert_ne!(s.opt.disableflags & MjtDisableBit::mjDSBL_CONTACT as i32, 0, "contacts are disabled");
+    assert_ne!(
+        s.opt.disableflags & MjtDisableBit::mjDSBL_CONTACT as i32,
+        0,
+        "contacts are disabled"
+    );
 }
 
 /// The rig on the scene: the same bodies, joints and actuators in the same order, and a
@@ -44,12 +52,21 @@ fn the_rig_runs_on_the_scene_with_the_same_result() {
     assert!(!a.diverged && !b.diverged);
     assert_eq!(a.steps, b.steps);
     let bits = |v: Option<f64>| v.expect("estimated").to_bits();
-    assert_eq!(bits(a.drift_deg_per_h), bits(b.drift_deg_per_h), "{:?} vs {:?}", a.drift_deg_per_h, b.drift_deg_per_h);
+    assert_eq!(
+        bits(a.drift_deg_per_h),
+        bits(b.drift_deg_per_h),
+        "{:?} vs {:?}",
+        a.drift_deg_per_h,
+        b.drift_deg_per_h
+    );
     assert_eq!(bits(a.tilt_amplitude_deg), bits(b.tilt_amplitude_deg));
     // And it is the paper's drift: the 60-s run is 0.28% off the closed form −5.204 deg/h
     // (measured); 1% is 3.5× that.
     let drift = b.drift_deg_per_h.unwrap();
-    println!("drift: model {:?}, scene {drift}, closed form {}", a.drift_deg_per_h, a.analytic.drift_deg_per_h);
+    println!(
+        "drift: model {:?}, scene {drift}, closed form {}",
+        a.drift_deg_per_h, a.analytic.drift_deg_per_h
+    );
     assert!((drift / a.analytic.drift_deg_per_h - 1.0).abs() < 0.01, "{drift}");
 }
 
@@ -59,7 +76,8 @@ fn the_rig_runs_on_the_scene_with_the_same_result() {
 fn a_long_mujoco_error_arrives_whole() {
     let dir = out_dir("scene-long-error");
     let xml = dir.join("broken.xml");
-    let attr = "an_attribute_mujoco_does_not_know_with_a_name_long_enough_to_push_the_line_number_out";
+    let attr =
+        "an_attribute_mujoco_does_not_know_with_a_name_long_enough_to_push_the_line_number_out";
     std::fs::write(&xml, format!("<mujoco>\n  <worldbody>\n    <geom type=\"sphere\" size=\"1\" {attr}=\"1\"/>\n  </worldbody>\n</mujoco>\n"))
         .unwrap();
     let path = xml.display().to_string();

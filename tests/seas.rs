@@ -32,13 +32,19 @@ fn two_harmonic_drift_is_the_sum_of_closed_forms() {
     assert_eq!(s.motion.harmonics.len(), 2);
     let parts = gyro_rig::theory::analytic::Rolling::components(&s);
     let m = gyro_rig::theory::analytic::LoopModel::from_scenario(&s);
-    let each: Vec<f64> = parts.iter().map(|r| gyro_rig::base::units::deg_per_h(gyro_rig::theory::analytic::drift_rad_s(&m, r))).collect();
+    let each: Vec<f64> = parts
+        .iter()
+        .map(|r| gyro_rig::base::units::deg_per_h(gyro_rig::theory::analytic::drift_rad_s(&m, r)))
+        .collect();
     // Both harmonics matter: the slower one carries more than a fifth of the sum, so a model
     // that dropped either would miss by far more than the tolerance.
     assert!(each.iter().all(|d| d.abs() > 0.2 * each.iter().sum::<f64>().abs()), "{each:?}");
     let (mb, cf) = drifts(&s);
     assert!((cf - each.iter().sum::<f64>()).abs() < 1e-12);
-    println!("two harmonics: multibody {mb:.4}, summed closed forms {cf:.4} ({:+.2}%), parts {each:?}", 100.0 * (mb / cf - 1.0));
+    println!(
+        "two harmonics: multibody {mb:.4}, summed closed forms {cf:.4} ({:+.2}%), parts {each:?}",
+        100.0 * (mb / cf - 1.0)
+    );
     assert!(rel(mb, cf) < 0.042, "multibody {mb} against summed closed forms {cf}");
 }
 
@@ -53,7 +59,10 @@ fn multibody_drifts_superpose_for_incommensurate_pairs() {
     let (both, cf) = drifts(&scenario(base, &[&harmonics(&[H1, H2_06])]));
     let (a, _) = drifts(&scenario(base, &[&harmonics(&[H1])]));
     let (b, _) = drifts(&scenario(base, &[&harmonics(&[H2_06])]));
-    println!("σ = 1 and 0.6: together {both:.6}, alone {a:.6} + {b:.6} = {:.6}, closed form {cf:.6}", a + b);
+    println!(
+        "σ = 1 and 0.6: together {both:.6}, alone {a:.6} + {b:.6} = {:.6}, closed form {cf:.6}",
+        a + b
+    );
     assert!(rel(both, a + b) < 3e-4, "together {both} against {a} + {b}");
     assert!(rel(both, cf) < 6e-3, "multibody {both} against closed form {cf}");
 }
@@ -69,7 +78,12 @@ fn harmonics_and_single_keys_do_not_mix() {
         .unwrap();
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains("motion.harmonics") && err.contains("motion.roll_phase_deg") && err.contains("motion.pitch_amplitude_deg"), "{err}");
+    assert!(
+        err.contains("motion.harmonics")
+            && err.contains("motion.roll_phase_deg")
+            && err.contains("motion.pitch_amplitude_deg"),
+        "{err}"
+    );
     // Likewise a spectrum with a single-harmonic key.
     let out = Command::new(env!("CARGO_BIN_EXE_rig"))
         .arg("check")
@@ -78,7 +92,9 @@ fn harmonics_and_single_keys_do_not_mix() {
         .output()
         .unwrap();
     assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("motion.spectrum (an irregular sea) cannot be combined with motion.frequency_rad_s"));
+    assert!(String::from_utf8_lossy(&out.stderr).contains(
+        "motion.spectrum (an irregular sea) cannot be combined with motion.frequency_rad_s"
+    ));
     // Written back, harmonic and spectral scenarios parse again (no single-harmonic keys).
     for name in ["two-harmonic-positional", "sea-state-moderate"] {
         let s = scenario(name, &[]);
@@ -93,7 +109,11 @@ fn harmonics_and_single_keys_do_not_mix() {
 fn replay_of(name: &str, dir_name: &str, sets: &[&str]) -> (Scenario, Scenario) {
     let original = scenario(name, sets);
     let dir = common::out_dir(dir_name);
-    let csv = gyro_rig::motion::DeckMotion::from_scenario(&original).csv(original.sim.duration_s, 20.0, None);
+    let csv = gyro_rig::motion::DeckMotion::from_scenario(&original).csv(
+        original.sim.duration_s,
+        20.0,
+        None,
+    );
     std::fs::write(dir.join("motion.csv"), csv).unwrap();
     let mut toml_text = toml::to_string(&original).unwrap();
     let doc: toml::Table = toml_text.parse().unwrap();
@@ -123,7 +143,11 @@ fn recorded_csv_replays_to_the_same_drift() {
     let (mb0, cf0) = drifts(&original);
     let out = run(&replay);
     let (mb1, cf1) = (out.summary.drift_deg_per_h.unwrap(), out.summary.analytic.drift_deg_per_h);
-    println!("replay: multibody {mb1:.5} against {mb0:.5} ({:.2e}); closed form {cf1:.5} against {cf0:.5} ({:.2e})", rel(mb1, mb0), rel(cf1, cf0));
+    println!(
+        "replay: multibody {mb1:.5} against {mb0:.5} ({:.2e}); closed form {cf1:.5} against {cf0:.5} ({:.2e})",
+        rel(mb1, mb0),
+        rel(cf1, cf0)
+    );
     assert!(rel(mb1, mb0) < 2.5e-4, "replayed {mb1} against harmonic {mb0}");
     assert!(rel(cf1, cf0) < 1.1e-3, "spectrum closed form {cf1} against summed harmonics {cf0}");
 }
@@ -139,10 +163,17 @@ fn recorded_motion_rates_are_derivatives_of_positions() {
     let mut csv = String::from("t_s,pitch_deg,roll_deg,heave_m,heading_deg\n");
     for i in 0..=1300 {
         let t = i as f64 * 0.05;
-        csv += &format!("{t},{},{},{},{}\n", 3.0 * (0.9 * t).sin(), 2.0 * (0.6 * t + 1.0).sin(), 0.3 * (0.7 * t).cos(), 10.0 + 4.0 * (0.2 * t).sin());
+        csv += &format!(
+            "{t},{},{},{},{}\n",
+            3.0 * (0.9 * t).sin(),
+            2.0 * (0.6 * t + 1.0).sin(),
+            0.3 * (0.7 * t).cos(),
+            10.0 + 4.0 * (0.2 * t).sin()
+        );
     }
     std::fs::write(dir.join("m.csv"), csv).unwrap();
-    std::fs::write(dir.join("s.toml"), "[sim]\nduration_s = 60\n[motion]\nfile = \"m.csv\"\n").unwrap();
+    std::fs::write(dir.join("s.toml"), "[sim]\nduration_s = 60\n[motion]\nfile = \"m.csv\"\n")
+        .unwrap();
     let s = Scenario::load(&dir.join("s.toml"), &[]).unwrap();
     let m = gyro_rig::motion::DeckMotion::from_scenario(&s);
     assert!((m.heading_rad - 10f64.to_radians()).abs() < 1e-12);
@@ -158,7 +189,11 @@ fn recorded_motion_rates_are_derivatives_of_positions() {
             e1 = e1.max((st.qd[k] - qd).abs());
             e2 = e2.max((st.qdd[k] - qdd).abs());
             assert!((st.qd[k] - qd).abs() < 2e-10, "joint {k} at {t}: q̇ {} against {qd}", st.qd[k]);
-            assert!((st.qdd[k] - qdd).abs() < 1e-5, "joint {k} at {t}: q̈ {} against {qdd}", st.qdd[k]);
+            assert!(
+                (st.qdd[k] - qdd).abs() < 1e-5,
+                "joint {k} at {t}: q̈ {} against {qdd}",
+                st.qdd[k]
+            );
         }
     }
     println!("largest stencil differences: q̇ {e1:.2e}, q̈ {e2:.2e}");
@@ -169,16 +204,36 @@ fn recorded_motion_rates_are_derivatives_of_positions() {
 fn bad_motion_file_is_bad_input() {
     let dir = common::out_dir("bad-motion-file");
     std::fs::write(dir.join("m.csv"), "t_s,pitch_deg,roll_deg\n0,1,1\n0.1,1,nan\n").unwrap();
-    std::fs::write(dir.join("s.toml"), "[sim]\nduration_s = 60\n[motion]\nfile = \"m.csv\"\n").unwrap();
-    let out = Command::new(env!("CARGO_BIN_EXE_rig")).arg("check").arg(dir.join("s.toml")).output().unwrap();
+    std::fs::write(dir.join("s.toml"), "[sim]\nduration_s = 60\n[motion]\nfile = \"m.csv\"\n")
+        .unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_rig"))
+        .arg("check")
+        .arg(dir.join("s.toml"))
+        .output()
+        .unwrap();
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains("s.toml") && err.contains("m.csv:3: roll_deg = NaN is not a finite number"), "{err}");
+    assert!(
+        err.contains("s.toml") && err.contains("m.csv:3: roll_deg = NaN is not a finite number"),
+        "{err}"
+    );
     // The file together with harmonic keys is refused, naming them.
-    std::fs::write(dir.join("s.toml"), "[sim]\nduration_s = 60\n[motion]\nfile = \"m.csv\"\nroll_phase_deg = 5\n").unwrap();
-    let out = Command::new(env!("CARGO_BIN_EXE_rig")).arg("check").arg(dir.join("s.toml")).output().unwrap();
+    std::fs::write(
+        dir.join("s.toml"),
+        "[sim]\nduration_s = 60\n[motion]\nfile = \"m.csv\"\nroll_phase_deg = 5\n",
+    )
+    .unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_rig"))
+        .arg("check")
+        .arg(dir.join("s.toml"))
+        .output()
+        .unwrap();
     assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("motion.file (a recorded motion) cannot be combined with motion.roll_phase_deg"));
+    assert!(
+        String::from_utf8_lossy(&out.stderr).contains(
+            "motion.file (a recorded motion) cannot be combined with motion.roll_phase_deg"
+        )
+    );
 }
 
 /// Monte-Carlo over seeds of an irregular sea (the moderate sea state cut to 16 harmonics,
@@ -197,7 +252,10 @@ fn sea_state_seeds_give_statistics_next_to_the_cross_spectrum() {
         base_toml: std::fs::read_to_string(&path).unwrap(),
         origin: path.display().to_string(),
         base_sets: vec!["motion.spectrum.harmonics=16".into(), "sim.duration_s=160".into()],
-        params: vec![Param { key: "motion.seed".into(), values: vec!["1".into(), "2".into(), "3".into()] }],
+        params: vec![Param {
+            key: "motion.seed".into(),
+            values: vec!["1".into(), "2".into(), "3".into()],
+        }],
     };
     let r = sweep::run(&spec, 2, None, None, false);
     assert!(r.rows.iter().all(|row| row.status == "ok"), "{:?}", r.rows);
@@ -205,7 +263,8 @@ fn sea_state_seeds_give_statistics_next_to_the_cross_spectrum() {
     let cf = &r.statistics["drift_closed_form_deg_per_h"];
     assert_eq!((mb.n, cf.n), (3, 3));
     assert_eq!(cf.std, Some(0.0), "closed form independent of the phases");
-    let drifts: Vec<f64> = r.rows.iter().map(|row| row.drift_multibody_deg_per_h.unwrap()).collect();
+    let drifts: Vec<f64> =
+        r.rows.iter().map(|row| row.drift_multibody_deg_per_h.unwrap()).collect();
     assert!(drifts.windows(2).any(|w| w[0] != w[1]), "seeds give different seas: {drifts:?}");
     println!("seeds: {drifts:?}, mean {:.4} ± {:?}, closed form {:.4}", mb.mean, mb.ci95, cf.mean);
     assert!(rel(mb.mean, cf.mean) < 5e-3, "multibody mean {} against {}", mb.mean, cf.mean);
@@ -221,7 +280,8 @@ fn sea_state_seeds_give_statistics_next_to_the_cross_spectrum() {
 fn shipped_sea_scenarios_check_and_the_csv_is_generated() {
     let s = scenario("two-harmonic-positional", &[]);
     let note = "deck motion of scenario two-harmonic-positional, written by `rig motion` at 10 Hz";
-    let csv = gyro_rig::motion::DeckMotion::from_scenario(&s).csv(s.sim.duration_s, 10.0, Some(note));
+    let csv =
+        gyro_rig::motion::DeckMotion::from_scenario(&s).csv(s.sim.duration_s, 10.0, Some(note));
     let shipped = std::fs::read_to_string(repo("scenarios/recorded-two-harmonic.csv")).unwrap();
     assert!(shipped == csv, "regenerate the CSV");
     // The command line writes the same bytes.
@@ -230,9 +290,22 @@ fn shipped_sea_scenarios_check_and_the_csv_is_generated() {
         .arg(repo("scenarios/two-harmonic-positional.toml"))
         .output()
         .unwrap();
-    assert!(out.status.success() && out.stdout == shipped.as_bytes(), "{}", String::from_utf8_lossy(&out.stderr));
-    for name in ["two-harmonic-positional", "recorded-two-harmonic", "sea-state-moderate", "sea-state-rough"] {
-        let out = Command::new(env!("CARGO_BIN_EXE_rig")).arg("check").arg(repo(&format!("scenarios/{name}.toml"))).output().unwrap();
+    assert!(
+        out.status.success() && out.stdout == shipped.as_bytes(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    for name in [
+        "two-harmonic-positional",
+        "recorded-two-harmonic",
+        "sea-state-moderate",
+        "sea-state-rough",
+    ] {
+        let out = Command::new(env!("CARGO_BIN_EXE_rig"))
+            .arg("check")
+            .arg(repo(&format!("scenarios/{name}.toml")))
+            .output()
+            .unwrap();
         assert!(out.status.success(), "{name}: {}", String::from_utf8_lossy(&out.stderr));
     }
 }
@@ -261,13 +334,22 @@ fn turn_on_a_banked_deck_shows_the_gimbal_error() {
     for o in out.samples.obs.iter().filter(|o| o.t_s >= 10.0) {
         let psi = (2.0 * o.t_s).to_radians();
         // Indication minus true heading: H's own azimuth change, plus the gimbal error.
-        let want = gyro_rig::theory::analytic::gimbal_heading_error_rad(psi, 12f64.to_radians(), o.alpha_rad, o.beta_rad) - o.alpha_rad;
+        let want = gyro_rig::theory::analytic::gimbal_heading_error_rad(
+            psi,
+            12f64.to_radians(),
+            o.alpha_rad,
+            o.beta_rad,
+        ) - o.alpha_rad;
         let got = o.heading_error_rad;
         worst = worst.max((got - want).abs());
 
         peak = peak.max(want.abs());
     }
-    println!("banked turn: peak gimbal error {:.4}°, largest deviation {:.2e}°", peak.to_degrees(), worst.to_degrees());
+    println!(
+        "banked turn: peak gimbal error {:.4}°, largest deviation {:.2e}°",
+        peak.to_degrees(),
+        worst.to_degrees()
+    );
     assert!(peak.to_degrees() > 0.6);
     assert!(worst.to_degrees() < 1.1e-9, "{}", worst.to_degrees());
 }

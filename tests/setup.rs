@@ -9,7 +9,11 @@ use std::process::Command;
 
 /// `setup.sh --print-wheel OS ARCH`: exit code, the `key value` lines, stderr.
 fn print_wheel(os: &str, arch: &str) -> (Option<i32>, BTreeMap<String, String>, String) {
-    let o = Command::new("bash").arg(repo("setup.sh")).args(["--print-wheel", os, arch]).output().expect("bash runs");
+    let o = Command::new("bash")
+        .arg(repo("setup.sh"))
+        .args(["--print-wheel", os, arch])
+        .output()
+        .expect("bash runs");
     let fields = String::from_utf8_lossy(&o.stdout)
         .lines()
         .filter_map(|l| l.split_once(' ').map(|(k, v)| (k.to_string(), v.to_string())))
@@ -19,10 +23,28 @@ fn print_wheel(os: &str, arch: &str) -> (Option<i32>, BTreeMap<String, String>, 
 
 /// (uname -s, uname -m, wheel platform tag, library in the wheel, its place under lib/).
 const SUPPORTED: [(&str, &str, &str, &str, &str); 3] = [
-    ("Linux", "x86_64", "manylinux_2_28_x86_64", "mujoco/libmujoco.so.3.17.0", "libmujoco.so.3.17.0"),
-    ("Linux", "aarch64", "manylinux_2_28_aarch64", "mujoco/libmujoco.so.3.17.0", "libmujoco.so.3.17.0"),
+    (
+        "Linux",
+        "x86_64",
+        "manylinux_2_28_x86_64",
+        "mujoco/libmujoco.so.3.17.0",
+        "libmujoco.so.3.17.0",
+    ),
+    (
+        "Linux",
+        "aarch64",
+        "manylinux_2_28_aarch64",
+        "mujoco/libmujoco.so.3.17.0",
+        "libmujoco.so.3.17.0",
+    ),
     // The dylib's install name is @rpath/mujoco.framework/Versions/A/libmujoco.3.17.0.dylib.
-    ("Darwin", "arm64", "macosx_11_0_arm64", "mujoco/libmujoco.3.17.0.dylib", "mujoco.framework/Versions/A/libmujoco.3.17.0.dylib"),
+    (
+        "Darwin",
+        "arm64",
+        "macosx_11_0_arm64",
+        "mujoco/libmujoco.3.17.0.dylib",
+        "mujoco.framework/Versions/A/libmujoco.3.17.0.dylib",
+    ),
 ];
 
 #[test]
@@ -32,11 +54,21 @@ fn each_supported_platform_gets_its_own_pinned_wheel() {
         let (code, f, err) = print_wheel(os, arch);
         assert_eq!(code, Some(0), "{os} {arch}: {err}");
         let wheel = &f["wheel"];
-        assert!(wheel.starts_with("mujoco-3.17.0-cp311-cp311-") && wheel.ends_with(".whl"), "{os} {arch}: {wheel}");
+        assert!(
+            wheel.starts_with("mujoco-3.17.0-cp311-cp311-") && wheel.ends_with(".whl"),
+            "{os} {arch}: {wheel}"
+        );
         // The wheel's platform tag (one of its compatible tags) is the one pip is asked for.
-        assert!(wheel.contains(tag) && f["platform"] == tag, "{os} {arch}: {wheel} / {}", f["platform"]);
+        assert!(
+            wheel.contains(tag) && f["platform"] == tag,
+            "{os} {arch}: {wheel} / {}",
+            f["platform"]
+        );
         let sha = &f["sha256"];
-        assert!(sha.len() == 64 && sha.chars().all(|c| c.is_ascii_hexdigit()), "{os} {arch}: sha256 {sha}");
+        assert!(
+            sha.len() == 64 && sha.chars().all(|c| c.is_ascii_hexdigit()),
+            "{os} {arch}: sha256 {sha}"
+        );
         assert_eq!(f["library"], format!("{lib} -> third_party/mujoco/lib/{dest}"), "{os} {arch}");
         hashes.push(sha.clone());
     }
@@ -47,7 +79,12 @@ fn each_supported_platform_gets_its_own_pinned_wheel() {
 
 #[test]
 fn an_unsupported_platform_is_refused_with_the_list_of_supported_ones() {
-    for (os, arch) in [("Darwin", "x86_64"), ("Linux", "riscv64"), ("MINGW64_NT-10.0", "x86_64"), ("FreeBSD", "amd64")] {
+    for (os, arch) in [
+        ("Darwin", "x86_64"),
+        ("Linux", "riscv64"),
+        ("MINGW64_NT-10.0", "x86_64"),
+        ("FreeBSD", "amd64"),
+    ] {
         let (code, f, err) = print_wheel(os, arch);
         assert_eq!(code, Some(1), "{os} {arch}");
         assert!(f.is_empty(), "{os} {arch}: nothing on stdout");
@@ -70,7 +107,11 @@ fn this_platform_is_set_up_from_its_selected_wheel() {
     let dest = f["library"].rsplit(" -> ").next().unwrap().to_string();
     let dir = repo("third_party/mujoco");
     assert!(repo(&dest).is_file(), "{dest} missing: run ./setup.sh");
-    assert!(dir.join(format!(".verified-{}", f["sha256"])).is_file(), "no verification mark for {}", f["sha256"]);
+    assert!(
+        dir.join(format!(".verified-{}", f["sha256"])).is_file(),
+        "no verification mark for {}",
+        f["sha256"]
+    );
     // Idempotent: a second run does nothing and succeeds at once.
     let o = Command::new("bash").arg(repo("setup.sh")).output().unwrap();
     assert!(o.status.success() && o.stderr.is_empty(), "{}", String::from_utf8_lossy(&o.stderr));

@@ -14,15 +14,35 @@ fn stdout(o: &Output) -> String {
     String::from_utf8_lossy(&o.stdout).into_owned()
 }
 
-const SUBCOMMANDS: [&str; 12] =
-    ["run", "runs", "diff", "scenarios", "bench", "compare", "analytic", "sweep", "motion", "check", "completions", "man"];
+const SUBCOMMANDS: [&str; 12] = [
+    "run",
+    "runs",
+    "diff",
+    "scenarios",
+    "bench",
+    "compare",
+    "analytic",
+    "sweep",
+    "motion",
+    "check",
+    "completions",
+    "man",
+];
 
 #[test]
 fn completions_for_bash_zsh_and_fish() {
     let bash = stdout(&rig(&["completions", "bash"]));
-    assert!(bash.contains("complete -F _rig") && bash.contains("--scenario") && bash.contains("--record-hz"), "{bash}");
+    assert!(
+        bash.contains("complete -F _rig")
+            && bash.contains("--scenario")
+            && bash.contains("--record-hz"),
+        "{bash}"
+    );
     for sub in SUBCOMMANDS {
-        assert!(bash.contains(&format!("rig__{sub}")) || bash.contains(&format!("rig,{sub}")), "bash lacks {sub}");
+        assert!(
+            bash.contains(&format!("rig__{sub}")) || bash.contains(&format!("rig,{sub}")),
+            "bash lacks {sub}"
+        );
     }
     // The script is valid bash.
     let dir = out_dir("shell-completions");
@@ -33,7 +53,8 @@ fn completions_for_bash_zsh_and_fish() {
 
     // --mode completes to its allowed values, not to file names.
     let modes = "none positional integral-positional integral";
-    let at_mode = bash.split("--mode)").nth(1).map(|t| &t[..t.find(";;").unwrap()]).unwrap_or_default();
+    let at_mode =
+        bash.split("--mode)").nth(1).map(|t| &t[..t.find(";;").unwrap()]).unwrap_or_default();
     assert!(at_mode.contains(modes) && !at_mode.contains("compgen -f"), "bash --mode: {at_mode}");
     let zsh = stdout(&rig(&["completions", "zsh"]));
     assert!(zsh.starts_with("#compdef rig") && zsh.contains("--mode"), "{zsh}");
@@ -55,22 +76,39 @@ fn man_page_in_roff() {
     let man = stdout(&rig(&["man"]));
     assert!(man.contains(".TH rig 1"), "{man}");
     for sub in SUBCOMMANDS {
-        assert!(man.contains(&format!(".SH \"RIG {}\"", sub.to_uppercase())), "man page lacks a section for {sub}");
-        assert!(!man.contains(&format!("rig\\-{sub}(1)")), "rig.1 refers to rig-{sub}(1), which it does not write");
+        assert!(
+            man.contains(&format!(".SH \"RIG {}\"", sub.to_uppercase())),
+            "man page lacks a section for {sub}"
+        );
+        assert!(
+            !man.contains(&format!("rig\\-{sub}(1)")),
+            "rig.1 refers to rig-{sub}(1), which it does not write"
+        );
     }
-    for flag in ["\\-\\-runs\\-dir", "\\-\\-no\\-record", "\\-\\-allow\\-partial", "\\-\\-rate\\-hz"] {
+    for flag in
+        ["\\-\\-runs\\-dir", "\\-\\-no\\-record", "\\-\\-allow\\-partial", "\\-\\-rate\\-hz"]
+    {
         assert!(man.contains(flag), "man page lacks {flag}");
     }
     // groff renders it without a warning (-k: through preconv, as man(1) does).
     let dir = out_dir("shell-man");
     std::fs::write(dir.join("rig.1"), &man).unwrap();
-    if let Ok(o) = Command::new("groff").args(["-k", "-man", "-Tutf8", "-ww", "-z"]).arg(dir.join("rig.1")).output() {
+    if let Ok(o) = Command::new("groff")
+        .args(["-k", "-man", "-Tutf8", "-ww", "-z"])
+        .arg(dir.join("rig.1"))
+        .output()
+    {
         assert!(o.stderr.is_empty(), "groff: {}", String::from_utf8_lossy(&o.stderr));
     }
     // One page per subcommand, with its options.
     stdout(&rig(&["man", "--out-dir", dir.to_str().unwrap()]));
     let run = std::fs::read_to_string(dir.join("rig-run.1")).expect("rig-run.1 written");
-    assert!(run.contains(".TH rig-run 1") && run.contains("\\-\\-scenario") && run.contains("\\-\\-no\\-record"), "{run}");
+    assert!(
+        run.contains(".TH rig-run 1")
+            && run.contains("\\-\\-scenario")
+            && run.contains("\\-\\-no\\-record"),
+        "{run}"
+    );
     for sub in SUBCOMMANDS {
         assert!(dir.join(format!("rig-{sub}.1")).is_file(), "rig-{sub}.1");
     }

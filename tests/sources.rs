@@ -30,22 +30,56 @@ const SHORT: [&str; 4] = ["--set", "sim.duration_s=16", "--set", "sim.settle_s=4
 #[test]
 fn every_command_takes_mode_and_builtin_names() {
     let cwd = out_dir("sources-every-command");
-    let a: serde_json::Value = serde_json::from_str(&ok(&rig_in(&cwd, &["analytic", "--mode", "positional"]))).unwrap();
+    let a: serde_json::Value =
+        serde_json::from_str(&ok(&rig_in(&cwd, &["analytic", "--mode", "positional"]))).unwrap();
     assert_eq!(a["scenario"], "paper-positional-phase0");
-    let a: serde_json::Value = serde_json::from_str(&ok(&rig_in(&cwd, &["analytic", "--scenario", "paper-positional-phase90"]))).unwrap();
+    let a: serde_json::Value = serde_json::from_str(&ok(&rig_in(
+        &cwd,
+        &["analytic", "--scenario", "paper-positional-phase90"],
+    )))
+    .unwrap();
     assert_eq!(a["scenario"], "paper-positional-phase90");
     let mut args = vec!["compare", "--mode", "positional", "--json"];
     args.extend(SHORT);
     let c: serde_json::Value = serde_json::from_str(&ok(&rig_in(&cwd, &args))).unwrap();
     assert!(c["multibody"]["drift_deg_per_h"].as_f64().is_some(), "{c}");
-    let csv = ok(&rig_in(&cwd, &["motion", "--scenario", "two-harmonic-positional", "--set", "sim.duration_s=2", "--set", "sim.settle_s=1", "--rate-hz", "10"]));
-    assert_eq!(csv.lines().filter(|l| l.chars().next().is_some_and(|c| c.is_ascii_digit())).count(), 21, "{csv}");
-    let mut args = vec!["sweep", "--scenario", "paper-positional-phase0", "--param", "motion.roll_phase_deg", "--values", "0,90"];
+    let csv = ok(&rig_in(
+        &cwd,
+        &[
+            "motion",
+            "--scenario",
+            "two-harmonic-positional",
+            "--set",
+            "sim.duration_s=2",
+            "--set",
+            "sim.settle_s=1",
+            "--rate-hz",
+            "10",
+        ],
+    ));
+    assert_eq!(
+        csv.lines().filter(|l| l.chars().next().is_some_and(|c| c.is_ascii_digit())).count(),
+        21,
+        "{csv}"
+    );
+    let mut args = vec![
+        "sweep",
+        "--scenario",
+        "paper-positional-phase0",
+        "--param",
+        "motion.roll_phase_deg",
+        "--values",
+        "0,90",
+    ];
     args.extend(SHORT);
     args.extend(["--jobs", "1", "--out", "sw"]);
     ok(&rig_in(&cwd, &args));
     assert_eq!(common::read_json(&cwd.join("sw/sweep.json"))["rows"].as_array().unwrap().len(), 2);
-    for args in [&["check", "--mode", "none"][..], &["check", "paper-integral"], &["check", "--scenario", "sea-state-rough"]] {
+    for args in [
+        &["check", "--mode", "none"][..],
+        &["check", "paper-integral"],
+        &["check", "--scenario", "sea-state-rough"],
+    ] {
         ok(&rig_in(&cwd, args));
     }
     // Completions and parsing know the allowed modes: a wrong one is a usage error naming them.
@@ -54,7 +88,12 @@ fn every_command_takes_mode_and_builtin_names() {
     assert!(text(&o.stderr).contains("integral-positional"), "{}", text(&o.stderr));
     let o = rig_in(&cwd, &["analytic", "--scenario", "no-such-case"]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(text(&o.stderr).contains("no built-in scenario") && text(&o.stderr).contains("paper-integral"), "{}", text(&o.stderr));
+    assert!(
+        text(&o.stderr).contains("no built-in scenario")
+            && text(&o.stderr).contains("paper-integral"),
+        "{}",
+        text(&o.stderr)
+    );
     let o = rig_in(&cwd, &["analytic"]);
     assert_eq!(o.status.code(), Some(2), "a command other than run needs a scenario");
 }
@@ -75,11 +114,16 @@ fn every_builtin_prints_to_a_file_that_reads_back() {
     for n in names {
         let o = rig_in(&cwd, &["check", n, "--print"]);
         let printed = ok(&o);
-        assert!(text(&o.stderr).contains(": ok ("), "{n}: the ok line goes to stderr: {}", text(&o.stderr));
+        assert!(
+            text(&o.stderr).contains(": ok ("),
+            "{n}: the ok line goes to stderr: {}",
+            text(&o.stderr)
+        );
         let file = cwd.join("elsewhere").join(format!("{n}.toml"));
         std::fs::write(&file, &printed).unwrap();
         let back = ok(&rig_in(&cwd.join("elsewhere"), &["check", &format!("{n}.toml"), "--print"]));
-        let hash = |t: &str| t.lines().next().unwrap().split("scenario hash ").nth(1).map(str::to_string);
+        let hash =
+            |t: &str| t.lines().next().unwrap().split("scenario hash ").nth(1).map(str::to_string);
         assert_eq!(hash(&back), hash(&printed), "{n}: read back as another scenario:\n{printed}");
     }
 }
@@ -124,7 +168,17 @@ fn paths_in_files_are_relative_to_the_file_and_on_the_command_line_to_the_direct
     // On the command line: relative to the current directory, not to sub/.
     std::fs::write(cwd.join("here.csv"), &csv).unwrap();
     std::fs::write(cwd.join("here.xml"), &xml).unwrap();
-    ok(&rig_in(&cwd, &["check", "sub/s.toml", "--set", "motion.file=here.csv", "--set", "sim.model_path=here.xml"]));
+    ok(&rig_in(
+        &cwd,
+        &[
+            "check",
+            "sub/s.toml",
+            "--set",
+            "motion.file=here.csv",
+            "--set",
+            "sim.model_path=here.xml",
+        ],
+    ));
     let o = rig_in(&cwd, &["check", "sub/s.toml", "--set", "motion.file=m.csv"]);
     assert_eq!(o.status.code(), Some(2), "m.csv is in sub/, not in the current directory");
     assert!(text(&o.stderr).contains("m.csv"), "{}", text(&o.stderr));
@@ -134,7 +188,8 @@ fn paths_in_files_are_relative_to_the_file_and_on_the_command_line_to_the_direct
     std::fs::write(cwd.join("other/deeper/r.toml"), &printed).unwrap();
     ok(&rig_in(&cwd.join("other"), &["check", "deeper/r.toml"]));
     // An unknown built-in model is named with the known ones.
-    let o = rig_in(&cwd, &["check", "--mode", "positional", "--set", "sim.model_path=builtin:nope"]);
+    let o =
+        rig_in(&cwd, &["check", "--mode", "positional", "--set", "sim.model_path=builtin:nope"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(text(&o.stderr).contains("builtin:marine_dg"), "{}", text(&o.stderr));
 }

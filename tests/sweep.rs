@@ -16,14 +16,16 @@ fn spec(params: Vec<Param>) -> SweepSpec {
 }
 
 fn phase_param() -> Param {
-    Param { key: "motion.roll_phase_deg".into(), values: sweep::parse_values("k", "0:270:90").unwrap() }
+    Param {
+        key: "motion.roll_phase_deg".into(),
+        values: sweep::parse_values("k", "0:270:90").unwrap(),
+    }
 }
 
 /// CSV rows without the wall-time column (the only field allowed to differ between runs).
 fn rows_without_wall_time(r: &SweepResult) -> Vec<String> {
     r.csv().lines().map(|l| l.rsplit_once(',').unwrap().0.to_string()).collect()
 }
-
 
 /// Results do not depend on the number of threads: each point has its own MuJoCo model and
 /// data and nothing is shared, so the rows are byte-identical apart from wall time.
@@ -44,7 +46,13 @@ fn sweep_rows_identical_with_one_and_two_jobs() {
     assert_eq!(rows_without_wall_time(&merged), rows_without_wall_time(&one));
     // Merging a shard twice, or shards of different sweeps, is refused.
     assert!(SweepResult::merge(vec![one.clone(), one.clone()]).is_err());
-    let other = sweep::run(&spec(vec![Param { key: "motion.roll_phase_deg".into(), values: vec!["10".into()] }]), 1, None, None, false);
+    let other = sweep::run(
+        &spec(vec![Param { key: "motion.roll_phase_deg".into(), values: vec!["10".into()] }]),
+        1,
+        None,
+        None,
+        false,
+    );
     assert!(SweepResult::merge(vec![one, other]).is_err());
 }
 
@@ -52,11 +60,17 @@ fn sweep_rows_identical_with_one_and_two_jobs() {
 /// are reported in their rows; the other points still run.
 #[test]
 fn failing_points_are_reported_not_fatal() {
-    let s = spec(vec![Param { key: "sim.max_tilt_deg".into(), values: vec!["10".into(), "0.001".into()] }]);
+    let s = spec(vec![Param {
+        key: "sim.max_tilt_deg".into(),
+        values: vec!["10".into(), "0.001".into()],
+    }]);
     let r = sweep::run(&s, 2, None, None, false);
     assert_eq!(r.rows[0].status, "ok");
     assert!(r.rows[1].status.starts_with("diverged at"), "{}", r.rows[1].status);
-    let s = spec(vec![Param { key: "motion.pitch_amplitude_deg".into(), values: vec!["2.8".into(), "-1".into()] }]);
+    let s = spec(vec![Param {
+        key: "motion.pitch_amplitude_deg".into(),
+        values: vec!["2.8".into(), "-1".into()],
+    }]);
     let r = sweep::run(&s, 1, None, None, false);
     assert_eq!(r.rows[0].status, "ok");
     assert!(r.rows[1].status.contains("motion.pitch_amplitude_deg"), "{}", r.rows[1].status);
@@ -67,14 +81,21 @@ fn assert_png(path: &std::path::Path) {
     let bytes = std::fs::read(path).unwrap();
     assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n", "{} is not a PNG", path.display());
     assert_eq!(&bytes[12..16], b"IHDR");
-    let (w, h) = (u32::from_be_bytes(bytes[16..20].try_into().unwrap()), u32::from_be_bytes(bytes[20..24].try_into().unwrap()));
+    let (w, h) = (
+        u32::from_be_bytes(bytes[16..20].try_into().unwrap()),
+        u32::from_be_bytes(bytes[20..24].try_into().unwrap()),
+    );
     assert!(w >= 800 && h >= 500, "{w}×{h}");
     assert!(bytes.ends_with(&[0xAE, 0x42, 0x60, 0x82]), "PNG not terminated by IEND");
 }
 
 fn assert_svg(path: &std::path::Path) {
     let text = std::fs::read_to_string(path).unwrap();
-    assert!(text.contains("<svg") && text.trim_end().ends_with("</svg>"), "{} is not an SVG", path.display());
+    assert!(
+        text.contains("<svg") && text.trim_end().ends_with("</svg>"),
+        "{} is not an SVG",
+        path.display()
+    );
     assert!(text.contains("drift"), "axis label missing");
 }
 
@@ -99,22 +120,40 @@ fn cli_writes_csv_json_and_plots() {
     assert_png(&d1.join("sweep-drift.png"));
     assert_svg(&d1.join("sweep-drift.svg"));
 
-    let (sa, sb, merged) = (out_dir("sweep-2d-a"), out_dir("sweep-2d-b"), out_dir("sweep-2d-merged"));
+    let (sa, sb, merged) =
+        (out_dir("sweep-2d-a"), out_dir("sweep-2d-b"), out_dir("sweep-2d-merged"));
     for (shard, dir) in [("1/2", &sa), ("2/2", &sb)] {
         let st = common::rig_cmd()
             .args(["sweep", "--scenario"])
             .arg(&scen)
             .args(["--set", "sim.duration_s=40", "--set", "sim.settle_s=5"])
             .args(["--param", "motion.roll_phase_deg", "--values", "0,90"])
-            .args(["--param", "motion.offset_m", "--values", "1,2", "--shard", shard, "--json", "--out"])
+            .args([
+                "--param",
+                "motion.offset_m",
+                "--values",
+                "1,2",
+                "--shard",
+                shard,
+                "--json",
+                "--out",
+            ])
             .arg(dir)
             .output()
             .unwrap();
         assert!(st.status.success());
-        let v: serde_json::Value = serde_json::from_slice(&st.stdout).expect("--json prints one JSON object");
+        let v: serde_json::Value =
+            serde_json::from_slice(&st.stdout).expect("--json prints one JSON object");
         assert_eq!(v["rows"].as_array().unwrap().len(), 2);
     }
-    let st = common::rig_cmd().args(["sweep", "merge"]).arg(&sa).arg(&sb).arg("--out").arg(&merged).status().unwrap();
+    let st = common::rig_cmd()
+        .args(["sweep", "merge"])
+        .arg(&sa)
+        .arg(&sb)
+        .arg("--out")
+        .arg(&merged)
+        .status()
+        .unwrap();
     assert!(st.success());
     assert_eq!(std::fs::read_to_string(merged.join("sweep.csv")).unwrap().lines().count(), 5);
     assert_png(&merged.join("sweep-drift-multibody.png"));
@@ -129,7 +168,15 @@ fn run_writes_azimuth_and_tilt_plots() {
     let st = common::rig_cmd()
         .args(["run", "--scenario"])
         .arg(repo("scenarios/paper-positional-phase0.toml"))
-        .args(["--set", "sim.duration_s=40", "--set", "sim.settle_s=5", "--no-record", "--json", "--out"])
+        .args([
+            "--set",
+            "sim.duration_s=40",
+            "--set",
+            "sim.settle_s=5",
+            "--no-record",
+            "--json",
+            "--out",
+        ])
         .arg(&d)
         .output()
         .unwrap();
@@ -145,7 +192,10 @@ fn run_writes_azimuth_and_tilt_plots() {
 /// other headline numbers, equal to those of the same point run on its own.
 #[test]
 fn rows_carry_warnings_and_the_headline_numbers_of_the_run() {
-    let s = spec(vec![Param { key: "motion.frequency_rad_s".into(), values: vec!["1".into(), "0.02".into()] }]);
+    let s = spec(vec![Param {
+        key: "motion.frequency_rad_s".into(),
+        values: vec!["1".into(), "0.02".into()],
+    }]);
     let r = sweep::run(&s, 2, None, None, false);
     assert!(r.rows.iter().all(|x| x.status == "ok"), "{:?}", r.rows);
     assert!(r.rows[0].warnings.is_empty(), "{:?}", r.rows[0].warnings);
@@ -158,12 +208,19 @@ fn rows_carry_warnings_and_the_headline_numbers_of_the_run() {
         assert_eq!(row.gimbal_error_mean_multibody_deg, alone.gimbal_error_mean_deg);
         assert_eq!(row.gimbal_error_amplitude_multibody_deg, alone.gimbal_error_amplitude_deg);
         assert_eq!(row.velocity_estimate_multibody_m_s, alone.velocity_estimate_m_s);
-        assert!(row.tilt_mean_multibody_deg.is_some() && row.gimbal_error_mean_multibody_deg.is_some());
+        assert!(
+            row.tilt_mean_multibody_deg.is_some() && row.gimbal_error_mean_multibody_deg.is_some()
+        );
     }
     let csv = r.csv();
     let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
     assert_eq!(header.last(), Some(&"wall_time_s"), "wall time stays last");
-    for col in ["warnings", "tilt_mean_multibody_deg", "gimbal_error_amplitude_closed_form_deg", "velocity_estimate_multibody_m_s"] {
+    for col in [
+        "warnings",
+        "tilt_mean_multibody_deg",
+        "gimbal_error_amplitude_closed_form_deg",
+        "velocity_estimate_multibody_m_s",
+    ] {
         assert!(header.contains(&col), "{col} in {header:?}");
     }
     assert!(csv.lines().nth(2).unwrap().contains("period"), "{csv}");
@@ -182,10 +239,27 @@ fn rig_in(dir: &std::path::Path, args: &[&str]) -> std::process::Output {
 fn resume_extends_a_sweep_keeping_finished_points() {
     let dir = out_dir("sweep-extend");
     let sweep = |values: &str| {
-        let o = rig_in(&dir, &[
-            "sweep", "--mode", "positional", "--set", "sim.duration_s=12", "--set", "sim.settle_s=2",
-            "--param", "motion.roll_phase_deg", "--values", values, "--jobs", "1", "--out", "s", "--resume",
-        ]);
+        let o = rig_in(
+            &dir,
+            &[
+                "sweep",
+                "--mode",
+                "positional",
+                "--set",
+                "sim.duration_s=12",
+                "--set",
+                "sim.settle_s=2",
+                "--param",
+                "motion.roll_phase_deg",
+                "--values",
+                values,
+                "--jobs",
+                "1",
+                "--out",
+                "s",
+                "--resume",
+            ],
+        );
         assert!(o.status.success(), "{values}: {}", String::from_utf8_lossy(&o.stderr));
         SweepResult::read(&dir.join("s")).unwrap()
     };
@@ -199,12 +273,34 @@ fn resume_extends_a_sweep_keeping_finished_points() {
     let find = |r: &SweepResult, v: &str| r.rows.iter().find(|x| x.values == [v]).unwrap().clone();
     for v in ["0", "90", "180"] {
         let (a, b) = (find(&more, v), find(&down, v));
-        assert_eq!((a.wall_time_s, a.drift_multibody_deg_per_h), (b.wall_time_s, b.drift_multibody_deg_per_h), "{v} ran again");
+        assert_eq!(
+            (a.wall_time_s, a.drift_multibody_deg_per_h),
+            (b.wall_time_s, b.drift_multibody_deg_per_h),
+            "{v} ran again"
+        );
     }
     // Another key is another sweep: refused, naming it.
-    let o = rig_in(&dir, &["sweep", "--mode", "positional", "--param", "motion.pitch_amplitude_deg", "--values", "1", "--out", "s", "--resume"]);
+    let o = rig_in(
+        &dir,
+        &[
+            "sweep",
+            "--mode",
+            "positional",
+            "--param",
+            "motion.pitch_amplitude_deg",
+            "--values",
+            "1",
+            "--out",
+            "s",
+            "--resume",
+        ],
+    );
     assert_eq!(o.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&o.stderr).contains("motion.pitch_amplitude_deg"), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(
+        String::from_utf8_lossy(&o.stderr).contains("motion.pitch_amplitude_deg"),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
 }
 
 /// Merge refusals name the directories: a point in two shard directories (or one given twice)
@@ -213,10 +309,28 @@ fn resume_extends_a_sweep_keeping_finished_points() {
 fn merge_refusals_name_the_directories() {
     let dir = out_dir("sweep-merge-names");
     let shard = |name: &str, duration: &str| {
-        let o = rig_in(&dir, &[
-            "sweep", "--mode", "positional", "--set", &format!("sim.duration_s={duration}"), "--set", "sim.settle_s=2",
-            "--param", "motion.roll_phase_deg", "--values", "0,90", "--shard", "1/2", "--jobs", "1", "--out", name,
-        ]);
+        let o = rig_in(
+            &dir,
+            &[
+                "sweep",
+                "--mode",
+                "positional",
+                "--set",
+                &format!("sim.duration_s={duration}"),
+                "--set",
+                "sim.settle_s=2",
+                "--param",
+                "motion.roll_phase_deg",
+                "--values",
+                "0,90",
+                "--shard",
+                "1/2",
+                "--jobs",
+                "1",
+                "--out",
+                name,
+            ],
+        );
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     };
     shard("a", "12");
@@ -228,5 +342,8 @@ fn merge_refusals_name_the_directories() {
     let o = rig_in(&dir, &["sweep", "merge", "a", "b", "--out", "m"]);
     let err = String::from_utf8_lossy(&o.stderr).into_owned();
     assert_eq!(o.status.code(), Some(2), "{err}");
-    assert!(err.contains("a and b hold different sweeps") && err.contains("sim.duration_s=13"), "{err}");
+    assert!(
+        err.contains("a and b hold different sweeps") && err.contains("sim.duration_s=13"),
+        "{err}"
+    );
 }

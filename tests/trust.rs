@@ -76,7 +76,9 @@ fn invariants(plant: &mut Plant) -> Invariants {
         let i = Vector3::from(inertia[k]);
         let com = Vector3::from(d.xipos()[b]);
         l += r * i.component_mul(&w) + mass[k] * (com - centre).cross(&(r * v));
-        energy += 0.5 * mass[k] * v.norm_squared() + 0.5 * w.dot(&i.component_mul(&w)) + mass[k] * g * (com.z - centre.z);
+        energy += 0.5 * mass[k] * v.norm_squared()
+            + 0.5 * w.dot(&i.component_mul(&w))
+            + mass[k] * g * (com.z - centre.z);
     }
     let r_rotor = Matrix3::from_row_slice(&d.xmat()[ids.rotor_body]);
     let spin_axis = r_rotor * Vector3::y();
@@ -103,7 +105,11 @@ fn free_gyro(dt: f64) -> (f64, f64, f64) {
     let servo = r#"<velocity name="spin_motor" joint="spin" kv="2e-3"/>"#;
     assert!(BUILTIN_MODEL.contains(servo), "built-in model's spin servo changed");
     let xml = dir.join("free_gyro.xml");
-    std::fs::write(&xml, BUILTIN_MODEL.replace(servo, r#"<velocity name="spin_motor" joint="spin" kv="0"/>"#)).unwrap();
+    std::fs::write(
+        &xml,
+        BUILTIN_MODEL.replace(servo, r#"<velocity name="spin_motor" joint="spin" kv="0"/>"#),
+    )
+    .unwrap();
     let sc = scenario(
         "paper-positional-phase0",
         &[
@@ -151,7 +157,9 @@ fn free_gyro(dt: f64) -> (f64, f64, f64) {
     }
     let end = invariants(&mut plant);
     println!("after 60 s: {end:?}");
-    println!("max relative change over 60 s at dt = {dt} s: L_axis {dl:e} (of |L|), energy {de:e}, spin {ds:e}");
+    println!(
+        "max relative change over 60 s at dt = {dt} s: L_axis {dl:e} (of |L|), energy {de:e}, spin {ds:e}"
+    );
     assert!(plant.healthy());
     // The motion is not trivial: the axial momentum is a sizeable part of |L| and the
     // gimbals really moved.
@@ -177,7 +185,10 @@ fn free_gyro_conserves_axial_angular_momentum_energy_and_spin() {
     assert!(ds < 1.8e-9, "rotor spin changed by {ds:e}");
     let ratios = (coarse.0 / dl, coarse.1 / de, coarse.2 / ds);
     println!("error ratios 2 ms / 1 ms: {ratios:?}");
-    assert!(ratios.0 > 8.0 && ratios.1 > 8.0 && ratios.2 > 8.0, "not converging at RK4's order: {ratios:?}");
+    assert!(
+        ratios.0 > 8.0 && ratios.1 > 8.0 && ratios.2 > 8.0,
+        "not converging at RK4's order: {ratios:?}"
+    );
 }
 
 /// Timestep convergence of the paper's drift at Δ = 0 and Δ = 90° (where the drift is a small
@@ -190,7 +201,10 @@ fn free_gyro_conserves_axial_angular_momentum_energy_and_spin() {
 #[test]
 fn paper_drift_converges_in_timestep() {
     let drift = |phase: &str, dt: &str| {
-        let out = run(&scenario(&format!("paper-positional-phase{phase}"), &[&format!("sim.timestep_s={dt}")]));
+        let out = run(&scenario(
+            &format!("paper-positional-phase{phase}"),
+            &[&format!("sim.timestep_s={dt}")],
+        ));
         (out.summary.drift_deg_per_h.unwrap(), out.summary.model.nutation_dt)
     };
     for (phase, tol2, tol4) in [("0", 3e-6, 1.5e-5), ("90", 6e-6, 3e-5)] {
@@ -204,10 +218,12 @@ fn paper_drift_converges_in_timestep() {
         );
         assert!(rel(d2, d1) < tol2, "Δ = {phase}: drift {d2} at 2 ms vs {d1} at 1 ms");
         // At the bound itself: the bound is safe for the drift.
-        assert!(rel(d4, d1) < tol4, "Δ = {phase}: drift {d4} at 3.9 ms (ω_n·dt = {x4}) vs {d1} at 1 ms");
+        assert!(
+            rel(d4, d1) < tol4,
+            "Δ = {phase}: drift {d4} at 3.9 ms (ω_n·dt = {x4}) vs {d1} at 1 ms"
+        );
     }
 }
-
 
 /// Gimbal rectification (a multibody effect the simplified equations lack): on the paper's
 /// rolling a free gyro (no correction) tilts steadily, b = slope of β. Scaling laws, each from
@@ -217,7 +233,12 @@ fn paper_drift_converges_in_timestep() {
 #[test]
 fn gimbal_rectification_tilts_a_free_gyro_as_a_constant_moment() {
     let free = |sets: &[&str]| {
-        let mut all = vec!["correction.mode=none", "sim.duration_s=120", "sim.settle_s=10", "sim.timestep_s=0.0019"];
+        let mut all = vec![
+            "correction.mode=none",
+            "sim.duration_s=120",
+            "sim.settle_s=10",
+            "sim.timestep_s=0.0019",
+        ];
         all.extend_from_slice(sets);
         common::scenario("paper-positional-phase0", &all)
     };
@@ -229,11 +250,16 @@ fn gimbal_rectification_tilts_a_free_gyro_as_a_constant_moment() {
         common::scenario("paper-positional-phase0", &["sim.timestep_s=0.0019"]),
     ];
     let outs = common::run_all(&scs);
-    let b: Vec<f64> = outs.iter().map(|o| o.summary.tilt_rate_deg_per_h.unwrap().to_radians() / 3600.0).collect();
+    let b: Vec<f64> =
+        outs.iter().map(|o| o.summary.tilt_rate_deg_per_h.unwrap().to_radians() / 3600.0).collect();
     let offset = outs[4].summary.tilt_mean_deg.unwrap().to_radians();
     let offset_cf = outs[4].summary.analytic.tilt_mean_deg.unwrap().to_radians();
-    let (e_h, e_th, e_damp, e_off) = (rel(b[1], b[0] / 2.0), rel(b[2], 2.0 * b[0]), rel(b[3], b[0]), rel(offset, offset_cf));
-    println!("free-gyro tilt rate b = {:e} rad/s; H doubled {:e} ({e_h:.2e}), θ_m doubled {:e} ({e_th:.2e}), damping off {:e} ({e_damp:.2e}); positional offset {offset:e} vs closed form {offset_cf:e} ({e_off:.2e})", b[0], b[1], b[2], b[3]);
+    let (e_h, e_th, e_damp, e_off) =
+        (rel(b[1], b[0] / 2.0), rel(b[2], 2.0 * b[0]), rel(b[3], b[0]), rel(offset, offset_cf));
+    println!(
+        "free-gyro tilt rate b = {:e} rad/s; H doubled {:e} ({e_h:.2e}), θ_m doubled {:e} ({e_th:.2e}), damping off {:e} ({e_damp:.2e}); positional offset {offset:e} vs closed form {offset_cf:e} ({e_off:.2e})",
+        b[0], b[1], b[2], b[3]
+    );
     assert!(b[0].abs() > 1e-6, "no rectified tilt: {:e}", b[0]);
     // Measured: 1/H 5.5e-5, θ_m 6.9e-3 (θ_m² terms at 5.7°), damping 7.3e-5 (the damping term
     // goes as sin Δ = 0), offset 2.1e-2 against the closed form (b/ε with the loop's start
@@ -254,12 +280,20 @@ fn gimbal_rectification_matches_its_closed_form_at_every_phase() {
     let s0 = common::scenario("paper-positional-phase0", &[]);
     let ins = gyro_rig::physics::plant::Plant::new(&s0).unwrap().instrument();
     let r0 = gyro_rig::theory::analytic::Rolling::from_scenario(&s0);
-    let at = |d: f64| gyro_rig::theory::analytic::rectification_tilt_rate_rad_s(&ins, &gyro_rig::theory::analytic::Rolling { roll_phase_rad: d, ..r0 });
+    let at = |d: f64| {
+        gyro_rig::theory::analytic::rectification_tilt_rate_rad_s(
+            &ins,
+            &gyro_rig::theory::analytic::Rolling { roll_phase_rad: d, ..r0 },
+        )
+    };
     let amplitude = at(0.0).hypot(at(std::f64::consts::FRAC_PI_2));
     let scs: Vec<_> = (0..8)
         .map(|k| {
             let set = format!("motion.roll_phase_deg={}", 45.0 * k as f64);
-            common::scenario("paper-positional-phase0", &["correction.mode=none", "sim.duration_s=60", "sim.settle_s=10", &set])
+            common::scenario(
+                "paper-positional-phase0",
+                &["correction.mode=none", "sim.duration_s=60", "sim.settle_s=10", &set],
+            )
         })
         .collect();
     let outs = common::run_all(&scs);
@@ -269,7 +303,10 @@ fn gimbal_rectification_matches_its_closed_form_at_every_phase() {
         let want = out.summary.analytic.tilt_rate_deg_per_h.to_radians() / 3600.0;
         let e = (b - want).abs() / amplitude;
         worst = worst.max(e);
-        println!("Δ = {}°: multibody {b:e}, closed form {want:e} rad/s ({e:.2e} of the amplitude)", 45 * k);
+        println!(
+            "Δ = {}°: multibody {b:e}, closed form {want:e} rad/s ({e:.2e} of the amplitude)",
+            45 * k
+        );
     }
     println!("largest error {worst:.2e} of the amplitude {amplitude:e} rad/s");
     // Measured largest 7.5e-4 of the amplitude (Δ = 90°, 270°: higher-order terms in the deck

@@ -36,7 +36,13 @@ fn turn_numbers(what: &str, out: &RunOutput) -> [(f64, f64); 5] {
         (t.gimbal_error_mean_deg.unwrap(), a.gimbal_error_mean_deg),
         (t.gimbal_error_amplitude_deg.unwrap(), a.gimbal_error_amplitude_deg),
     ];
-    let names = ["drift deg/h", "tilt amplitude °", "tilt mean °", "gimbal error mean °", "gimbal error amplitude °"];
+    let names = [
+        "drift deg/h",
+        "tilt amplitude °",
+        "tilt mean °",
+        "gimbal error mean °",
+        "gimbal error amplitude °",
+    ];
     for (n, (mb, cf)) in names.iter().zip(v) {
         println!("{what}: {n}: multibody {mb:.6e}, closed form {cf:.6e} ({:.2e})", rel(mb, cf));
     }
@@ -52,7 +58,11 @@ fn turn_numbers(what: &str, out: &RunOutput) -> [(f64, f64); 5] {
 fn shipped_turn_scenario_matches_its_closed_forms() {
     let dir = common::out_dir("turn-shipped");
     let o = rig_cmd()
-        .args(["run", "--scenario", common::repo("scenarios/turn-coordinated-positional.toml").to_str().unwrap()])
+        .args([
+            "run",
+            "--scenario",
+            common::repo("scenarios/turn-coordinated-positional.toml").to_str().unwrap(),
+        ])
         .args(["--out", dir.to_str().unwrap(), "--no-record", "--no-plots"])
         .output()
         .unwrap();
@@ -60,7 +70,13 @@ fn shipped_turn_scenario_matches_its_closed_forms() {
     let j = read_json(&dir.join("turn-coordinated-positional.json"));
     let t = &j["turn"];
     let pair = |k: &str| (t[k].as_f64().unwrap(), t["analytic"][k].as_f64().unwrap());
-    let bounds = [("drift_deg_per_h", 5e-4), ("tilt_amplitude_deg", 8e-4), ("tilt_mean_deg", 0.012), ("gimbal_error_mean_deg", 1e-3), ("gimbal_error_amplitude_deg", 6e-4)];
+    let bounds = [
+        ("drift_deg_per_h", 5e-4),
+        ("tilt_amplitude_deg", 8e-4),
+        ("tilt_mean_deg", 0.012),
+        ("gimbal_error_mean_deg", 1e-3),
+        ("gimbal_error_amplitude_deg", 6e-4),
+    ];
     for (k, bound) in bounds {
         let (mb, cf) = pair(k);
         println!("{k}: multibody {mb}, closed form {cf} ({:.2e})", rel(mb, cf));
@@ -71,7 +87,14 @@ fn shipped_turn_scenario_matches_its_closed_forms() {
     let text = String::from_utf8_lossy(&o.stdout);
     assert!(text.contains("turn drift (deg/h)") && text.contains("bank 1.0193°"), "{text}");
     // `rig analytic` gives the same closed forms without running the model.
-    let a = rig_cmd().args(["analytic", "--scenario", common::repo("scenarios/turn-coordinated-positional.toml").to_str().unwrap()]).output().unwrap();
+    let a = rig_cmd()
+        .args([
+            "analytic",
+            "--scenario",
+            common::repo("scenarios/turn-coordinated-positional.toml").to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
     let a: serde_json::Value = serde_json::from_slice(&a.stdout).unwrap();
     assert_eq!(a["turn"]["analytic"], t["analytic"]);
     assert_eq!(a["turn"]["bank_deg"], t["bank_deg"]);
@@ -86,7 +109,12 @@ fn shipped_turn_scenario_matches_its_closed_forms() {
 #[test]
 fn turn_closed_forms_hold_at_other_points() {
     let left = turn(LEFT);
-    let steep = turn(&["vehicle.speed_m_s=40", "vehicle.profile=[{t_s=20.0,turn_rate_deg_s=2.0}]", "sim.duration_s=450", "sim.settle_s=20"]);
+    let steep = turn(&[
+        "vehicle.speed_m_s=40",
+        "vehicle.profile=[{t_s=20.0,turn_rate_deg_s=2.0}]",
+        "sim.duration_s=450",
+        "sim.settle_s=20",
+    ]);
     let outs = run_all(&[left, steep]);
     let l = turn_numbers("left, integral-positional", &outs[0]);
     assert!(l[0].0 < 0.0, "a left turn drifts anticlockwise");
@@ -107,7 +135,13 @@ fn turn_closed_forms_hold_at_other_points() {
 /// bound 1e-9°).
 #[test]
 fn a_flat_turn_tilts_the_gyro_and_barely_drifts_it() {
-    let out = run(&turn(&["vehicle.bank=\"none\"", "sensor.kind=\"pendulum\"", "vehicle.profile=[{t_s=20.0,turn_rate_deg_s=1.0}]", "sim.duration_s=440", "sim.settle_s=20"]));
+    let out = run(&turn(&[
+        "vehicle.bank=\"none\"",
+        "sensor.kind=\"pendulum\"",
+        "vehicle.profile=[{t_s=20.0,turn_rate_deg_s=1.0}]",
+        "sim.duration_s=440",
+        "sim.settle_s=20",
+    ]));
     let v = turn_numbers("flat turn, pendulum", &out);
     assert!(rel(v[0].0, v[0].1) < 0.03, "drift {:?}", v[0]);
     assert!(rel(v[1].0, v[1].1) < 3.5e-4, "tilt {:?}", v[1]);
@@ -127,7 +161,8 @@ fn simplified_equations_in_a_turn_match_the_closed_form() {
     let cf = gyro_rig::theory::turn::steady_turn(&lm, &plan.turn).unwrap().drift_rad_s;
     let sim = gyro_rig::theory::simplified::run(&s);
     let r = plan.turn.rate_rad_s.abs();
-    let fit = gyro_rig::estimate::drift::fit_trend(&sim.t_s, &sim.alpha_rad, a, b, &[r, 2.0 * r]).unwrap();
+    let fit = gyro_rig::estimate::drift::fit_trend(&sim.t_s, &sim.alpha_rad, a, b, &[r, 2.0 * r])
+        .unwrap();
     println!("simplified {:e} vs closed form {cf:e} rad/s ({:.2e})", fit.slope, rel(fit.slope, cf));
     assert!(rel(fit.slope, cf) < 2.6e-3, "simplified {} vs closed form {cf}", fit.slope);
 }
@@ -141,15 +176,34 @@ fn simplified_equations_in_a_turn_match_the_closed_form() {
 fn a_turn_sweep_reports_the_turn_drift() {
     let dir = common::out_dir("turn-sweep");
     let o = rig_cmd()
-        .args(["sweep", "--scenario", common::repo("scenarios/turn-coordinated-positional.toml").to_str().unwrap()])
-        .args(["--set", "sim.duration_s=500", "--param", "vehicle.speed_m_s", "--values", "5,10", "--jobs", "2", "--out"])
+        .args([
+            "sweep",
+            "--scenario",
+            common::repo("scenarios/turn-coordinated-positional.toml").to_str().unwrap(),
+        ])
+        .args([
+            "--set",
+            "sim.duration_s=500",
+            "--param",
+            "vehicle.speed_m_s",
+            "--values",
+            "5,10",
+            "--jobs",
+            "2",
+            "--out",
+        ])
         .arg(&dir)
         .output()
         .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let csv = std::fs::read_to_string(dir.join("sweep.csv")).unwrap();
     let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
-    let col = |name: &str| header.iter().position(|h| *h == name).unwrap_or_else(|| panic!("no column {name}: {header:?}"));
+    let col = |name: &str| {
+        header
+            .iter()
+            .position(|h| *h == name)
+            .unwrap_or_else(|| panic!("no column {name}: {header:?}"))
+    };
     let (mb, cf) = (col("turn_drift_multibody_deg_per_h"), col("turn_drift_closed_form_deg_per_h"));
     let rows: Vec<Vec<f64>> = csv
         .lines()
@@ -160,10 +214,19 @@ fn a_turn_sweep_reports_the_turn_drift() {
         })
         .collect();
     for r in &rows {
-        println!("turn drift: multibody {} vs closed form {} ({:.2e})", r[0], r[1], rel(r[0], r[1]));
+        println!(
+            "turn drift: multibody {} vs closed form {} ({:.2e})",
+            r[0],
+            r[1],
+            rel(r[0], r[1])
+        );
         assert!(rel(r[0], r[1]) < 1e-4, "{r:?}");
     }
-    assert!((rows[1][1] / rows[0][1] - 4.0).abs() < 1e-3 * 4.0, "closed-form ratio {}", rows[1][1] / rows[0][1]);
+    assert!(
+        (rows[1][1] / rows[0][1] - 4.0).abs() < 1e-3 * 4.0,
+        "closed-form ratio {}",
+        rows[1][1] / rows[0][1]
+    );
     let j = read_json(&dir.join("sweep.json"));
     assert_eq!(j["statistics"]["turn_drift_multibody_deg_per_h"]["n"], 2);
 }

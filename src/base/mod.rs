@@ -3,7 +3,7 @@
 //! from the crate above it.
 
 pub mod error;
-pub mod profile;
 pub mod interrupt;
+pub mod profile;
 pub mod rng;
 pub mod units;

@@ -68,7 +68,12 @@ impl TurnPiece {
         if tau < self.ramp_s {
             let t = self.ramp_s;
             let [i, s, s1, s2] = smoothstep(tau / t);
-            [self.from_rad_s * tau + d * t * i, self.from_rad_s + d * s, d * s1 / t, d * s2 / (t * t)]
+            [
+                self.from_rad_s * tau + d * t * i,
+                self.from_rad_s + d * s,
+                d * s1 / t,
+                d * s2 / (t * t),
+            ]
         } else {
             // ∫₀¹S = ½: the ramp turns the heading by (from + ½·d)·ramp.
             let ramped = (self.from_rad_s + 0.5 * d) * self.ramp_s;
@@ -97,7 +102,13 @@ impl TurnProfile {
                 None => (0.0, 0.0),
             };
             let ramp_s = if to != from { ramp_s } else { 0.0 };
-            pieces.push(TurnPiece { t_s, from_rad_s: from, to_rad_s: to, ramp_s, heading_rad: heading });
+            pieces.push(TurnPiece {
+                t_s,
+                from_rad_s: from,
+                to_rad_s: to,
+                ramp_s,
+                heading_rad: heading,
+            });
         }
         TurnProfile { pieces }
     }
@@ -170,15 +181,25 @@ mod tests {
         for &t in &[0.5, 11.3, 14.9, 20.0, 41.0, 62.5, 64.9, 80.0, 101.0, 120.0] {
             for k in 0..3 {
                 let d = diff(&|x| p.eval(x)[k], t, 1e-3);
-                assert!((d - p.eval(t)[k + 1]).abs() < 1.5e-12, "t = {t}, derivative {k}: {d} vs {}", p.eval(t)[k + 1]);
+                assert!(
+                    (d - p.eval(t)[k + 1]).abs() < 1.5e-12,
+                    "t = {t}, derivative {k}: {d} vs {}",
+                    p.eval(t)[k + 1]
+                );
             }
         }
         for b in p.breakpoints() {
             let (lo, hi) = (p.eval(b - 1e-9), p.eval(b + 1e-9));
             for k in 0..4 {
-                let next = if k < 3 { lo[k + 1].abs().max(hi[k + 1].abs()) } else { 60.0 * 0.08 / 125.0 };
+                let next =
+                    if k < 3 { lo[k + 1].abs().max(hi[k + 1].abs()) } else { 60.0 * 0.08 / 125.0 };
                 let bound = 2e-9 * next * 1.01 + 1e-13;
-                assert!((lo[k] - hi[k]).abs() <= bound, "breakpoint {b}, derivative {k}: {} vs {}", lo[k], hi[k]);
+                assert!(
+                    (lo[k] - hi[k]).abs() <= bound,
+                    "breakpoint {b}, derivative {k}: {} vs {}",
+                    lo[k],
+                    hi[k]
+                );
             }
         }
     }
@@ -211,7 +232,11 @@ mod tests {
         for &t in &[1.0, 3.7, 6.2, 9.0] {
             let d1 = diff(&|x| bank(x).0, t, 1e-3);
             let d2 = diff(&|x| bank(x).1, t, 1e-3);
-            assert!((d1 - bank(t).1).abs() < 3e-13 && (d2 - bank(t).2).abs() < 3e-13, "t = {t}: {d1} {d2} vs {:?}", bank(t));
+            assert!(
+                (d1 - bank(t).1).abs() < 3e-13 && (d2 - bank(t).2).abs() < 3e-13,
+                "t = {t}: {d1} {d2} vs {:?}",
+                bank(t)
+            );
         }
         assert!((bank(20.0).0 - (90.0 * 0.08 / G_M_S2).atan()).abs() < 1e-15);
     }

@@ -83,7 +83,10 @@ impl OutputArgs {
             Some(d) => RunTarget { dir: d.clone(), in_history: false },
             None => {
                 let (_, hash) = crate::output::provenance::scenario_hash(s);
-                RunTarget { dir: history::new_run_dir(&self.runs_dir, &s.name, &hash), in_history: true }
+                RunTarget {
+                    dir: history::new_run_dir(&self.runs_dir, &s.name, &hash),
+                    in_history: true,
+                }
             }
         }
     }
@@ -93,7 +96,12 @@ impl RunTarget {
     /// After a run of `name` wrote here (`recorded`: its recording, `plotted`: its plots): points
     /// the history's `latest` at it, or, in `--out DIR`, removes what an earlier run of that
     /// name left and this one did not rewrite. Returns a note for stderr, if any.
-    pub fn finish(&self, name: &str, recorded: bool, plotted: bool) -> Result<Option<String>, RigError> {
+    pub fn finish(
+        &self,
+        name: &str,
+        recorded: bool,
+        plotted: bool,
+    ) -> Result<Option<String>, RigError> {
         if self.in_history {
             history::set_latest(&self.dir)
         } else {

@@ -2,26 +2,40 @@
 //! motion), so `--scenario NAME` and `sim.model_path = "builtin:marine_dg"` work from any
 //! directory, in a copied `scenarios/` folder and in an installed `rig`.
 
-
 /// The prefix of a built-in file's name in a scenario (`builtin:marine_dg`).
 pub const PREFIX: &str = "builtin:";
 
 /// The shipped scenarios, by name (the file stem), embedded.
 pub const SCENARIOS: &[(&str, &str)] = &[
-    ("acceleration-maneuver-integral", include_str!("../../scenarios/acceleration-maneuver-integral.toml")),
-    ("acceleration-maneuver-positional", include_str!("../../scenarios/acceleration-maneuver-positional.toml")),
+    (
+        "acceleration-maneuver-integral",
+        include_str!("../../scenarios/acceleration-maneuver-integral.toml"),
+    ),
+    (
+        "acceleration-maneuver-positional",
+        include_str!("../../scenarios/acceleration-maneuver-positional.toml"),
+    ),
     ("earth-rate-45N", include_str!("../../scenarios/earth-rate-45N.toml")),
     ("marine-positional-phase0", include_str!("../../scenarios/marine-positional-phase0.toml")),
     ("paper-integral", include_str!("../../scenarios/paper-integral.toml")),
-    ("paper-integral-positional-phase0", include_str!("../../scenarios/paper-integral-positional-phase0.toml")),
-    ("paper-integral-positional-phase90", include_str!("../../scenarios/paper-integral-positional-phase90.toml")),
+    (
+        "paper-integral-positional-phase0",
+        include_str!("../../scenarios/paper-integral-positional-phase0.toml"),
+    ),
+    (
+        "paper-integral-positional-phase90",
+        include_str!("../../scenarios/paper-integral-positional-phase90.toml"),
+    ),
     ("paper-positional-phase0", include_str!("../../scenarios/paper-positional-phase0.toml")),
     ("paper-positional-phase90", include_str!("../../scenarios/paper-positional-phase90.toml")),
     ("recorded-two-harmonic", include_str!("../../scenarios/recorded-two-harmonic.toml")),
     ("relay-erection", include_str!("../../scenarios/relay-erection.toml")),
     ("sea-state-moderate", include_str!("../../scenarios/sea-state-moderate.toml")),
     ("sea-state-rough", include_str!("../../scenarios/sea-state-rough.toml")),
-    ("turn-coordinated-positional", include_str!("../../scenarios/turn-coordinated-positional.toml")),
+    (
+        "turn-coordinated-positional",
+        include_str!("../../scenarios/turn-coordinated-positional.toml"),
+    ),
     ("two-harmonic-positional", include_str!("../../scenarios/two-harmonic-positional.toml")),
 ];
 
@@ -32,7 +46,8 @@ pub const MODELS: &[(&str, &str)] = &[
 ];
 
 /// Data files the built-in scenarios name (`motion.file`), by file name.
-pub const DATA: &[(&str, &str)] = &[("recorded-two-harmonic.csv", include_str!("../../scenarios/recorded-two-harmonic.csv"))];
+pub const DATA: &[(&str, &str)] =
+    &[("recorded-two-harmonic.csv", include_str!("../../scenarios/recorded-two-harmonic.csv"))];
 
 /// The text of a built-in scenario.
 pub fn scenario(name: &str) -> Option<&'static str> {

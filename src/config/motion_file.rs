@@ -64,10 +64,15 @@ impl Spline {
             d
         };
         let d0 = slope([t[0], t[1], t[2], t[3]], [y[0], y[1], y[2], y[3]], t[0]);
-        let d1 = slope([t[n - 4], t[n - 3], t[n - 2], t[n - 1]], [y[n - 4], y[n - 3], y[n - 2], y[n - 1]], t[n - 1]);
+        let d1 = slope(
+            [t[n - 4], t[n - 3], t[n - 2], t[n - 1]],
+            [y[n - 4], y[n - 3], y[n - 2], y[n - 1]],
+            t[n - 1],
+        );
         // Clamped spline: tridiagonal system for the knot second derivatives (Thomas algorithm).
         let h: Vec<f64> = t.windows(2).map(|w| w[1] - w[0]).collect();
-        let (mut sub, mut diag, mut sup, mut rhs) = (vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+        let (mut sub, mut diag, mut sup, mut rhs) =
+            (vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]);
         diag[0] = 2.0 * h[0];
         sup[0] = h[0];
         rhs[0] = 6.0 * ((y[1] - y[0]) / h[0] - d0);
@@ -105,8 +110,11 @@ impl Spline {
         let a = (self.t[i + 1] - t) / h;
         let b = (t - self.t[i]) / h;
         let (m0, m1) = (self.m[i], self.m[i + 1]);
-        let y = a * self.y[i] + b * self.y[i + 1] + ((a * a * a - a) * m0 + (b * b * b - b) * m1) * h * h / 6.0;
-        let yd = (self.y[i + 1] - self.y[i]) / h - (3.0 * a * a - 1.0) / 6.0 * h * m0 + (3.0 * b * b - 1.0) / 6.0 * h * m1;
+        let y = a * self.y[i]
+            + b * self.y[i + 1]
+            + ((a * a * a - a) * m0 + (b * b * b - b) * m1) * h * h / 6.0;
+        let yd = (self.y[i + 1] - self.y[i]) / h - (3.0 * a * a - 1.0) / 6.0 * h * m0
+            + (3.0 * b * b - 1.0) / 6.0 * h * m1;
         let ydd = a * m0 + b * m1;
         (y, yd, ydd)
     }
@@ -186,18 +194,25 @@ impl RecordedMotion {
         // `builtin:NAME`: a data file the binary carries (crate::config::builtin::DATA).
         let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("");
         if let Some(stem) = name.strip_prefix(crate::config::builtin::PREFIX) {
-            let text = crate::config::builtin::data(stem).ok_or_else(|| format!("no built-in data file named {name:?}"))?;
+            let text = crate::config::builtin::data(stem)
+                .ok_or_else(|| format!("no built-in data file named {name:?}"))?;
             return Self::parse(text, name, duration_s);
         }
         let shown = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| format!("{shown}: cannot read: {e}"))?;
+        let text =
+            std::fs::read_to_string(path).map_err(|e| format!("{shown}: cannot read: {e}"))?;
         Self::parse(&text, &shown, duration_s)
     }
 
     /// Parses and checks CSV text (`shown` names it in messages).
     pub fn parse(text: &str, shown: &str, duration_s: f64) -> Result<RecordedMotion, String> {
-        let mut lines = text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
-        let (_, header) = lines.next().ok_or_else(|| format!("{shown}: empty file (expected a header t_s,pitch_deg,roll_deg)"))?;
+        let mut lines = text
+            .lines()
+            .enumerate()
+            .filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
+        let (_, header) = lines.next().ok_or_else(|| {
+            format!("{shown}: empty file (expected a header t_s,pitch_deg,roll_deg)")
+        })?;
         let names: Vec<&str> = header.split(',').map(str::trim).collect();
         let mut col = [None; 5];
         for (j, name) in names.iter().enumerate() {
@@ -210,27 +225,43 @@ impl RecordedMotion {
         }
         for k in 0..3 {
             if col[k].is_none() {
-                return Err(format!("{shown}:1: missing column {:?} (required: t_s, pitch_deg, roll_deg)", COLUMNS[k]));
+                return Err(format!(
+                    "{shown}:1: missing column {:?} (required: t_s, pitch_deg, roll_deg)",
+                    COLUMNS[k]
+                ));
             }
         }
         let mut data: [Vec<f64>; 5] = Default::default();
         for (ln, line) in lines {
             let fields: Vec<&str> = line.split(',').map(str::trim).collect();
             if fields.len() != names.len() {
-                return Err(format!("{shown}:{}: {} fields, the header has {}", ln + 1, fields.len(), names.len()));
+                return Err(format!(
+                    "{shown}:{}: {} fields, the header has {}",
+                    ln + 1,
+                    fields.len(),
+                    names.len()
+                ));
             }
             for k in 0..5 {
                 let Some(j) = col[k] else { continue };
-                let v: f64 = fields[j]
-                    .parse()
-                    .map_err(|_| format!("{shown}:{}: {} = {:?} is not a number", ln + 1, COLUMNS[k], fields[j]))?;
+                let v: f64 = fields[j].parse().map_err(|_| {
+                    format!("{shown}:{}: {} = {:?} is not a number", ln + 1, COLUMNS[k], fields[j])
+                })?;
                 if !v.is_finite() {
-                    return Err(format!("{shown}:{}: {} = {v} is not a finite number", ln + 1, COLUMNS[k]));
+                    return Err(format!(
+                        "{shown}:{}: {} = {v} is not a finite number",
+                        ln + 1,
+                        COLUMNS[k]
+                    ));
                 }
                 if let Some((bound, why)) = LIMITS[k]
                     && v.abs() > bound
                 {
-                    return Err(format!("{shown}:{}: {} = {v} is outside [−{bound}, {bound}] ({why})", ln + 1, COLUMNS[k]));
+                    return Err(format!(
+                        "{shown}:{}: {} = {v} is outside [−{bound}, {bound}] ({why})",
+                        ln + 1,
+                        COLUMNS[k]
+                    ));
                 }
                 data[k].push(v);
             }
@@ -277,9 +308,15 @@ impl RecordedMotion {
             heading_deg: spline(4),
             median_dt_s: median,
         };
-        let coarse = [("pitch_deg", Some(&rec.pitch_deg)), ("roll_deg", Some(&rec.roll_deg)), ("heave_m", rec.heave_m.as_ref())];
+        let coarse = [
+            ("pitch_deg", Some(&rec.pitch_deg)),
+            ("roll_deg", Some(&rec.roll_deg)),
+            ("heave_m", rec.heave_m.as_ref()),
+        ];
         for (name, s) in coarse {
-            let Some(err) = s.and_then(Spline::relative_accel_error) else { continue };
+            let Some(err) = s.and_then(Spline::relative_accel_error) else {
+                continue;
+            };
             if err > MAX_ACCEL_ERROR {
                 return Err(format!(
                     "{shown}: sampling too coarse for the deck drive: the {name} accelerations are interpolated with an \
@@ -302,13 +339,18 @@ mod tests {
     /// with its derivatives, on non-uniform knots.
     #[test]
     fn spline_reproduces_a_cubic() {
-        let f = |t: f64| (1.0 - 2.0 * t + 0.5 * t * t - 0.3 * t * t * t, -2.0 + t - 0.9 * t * t, 1.0 - 1.8 * t);
+        let f = |t: f64| {
+            (1.0 - 2.0 * t + 0.5 * t * t - 0.3 * t * t * t, -2.0 + t - 0.9 * t * t, 1.0 - 1.8 * t)
+        };
         let t: Vec<f64> = (0..20).map(|i| i as f64 * 0.3 + 0.01 * (i % 3) as f64).collect();
         let y: Vec<f64> = t.iter().map(|&t| f(t).0).collect();
         let s = Spline::new(&t, &y);
         for x in [0.0, 0.77, 2.5, 5.0, 5.69] {
             let (a, b) = (s.eval(x), f(x));
-            assert!((a.0 - b.0).abs() < 1e-11 && (a.1 - b.1).abs() < 1e-10 && (a.2 - b.2).abs() < 1e-9, "{x}: {a:?} {b:?}");
+            assert!(
+                (a.0 - b.0).abs() < 1e-11 && (a.1 - b.1).abs() < 1e-10 && (a.2 - b.2).abs() < 1e-9,
+                "{x}: {a:?} {b:?}"
+            );
         }
     }
 
@@ -339,7 +381,10 @@ mod tests {
         let est = s.relative_accel_error().unwrap();
         let knots = (2.0 * std::f64::consts::PI / 40.0).powi(2) / 12.0;
         assert!((est / knots - 1.0).abs() < 0.15, "estimate {est} against the knot error {knots}");
-        assert!(est > true_rel && est < 3.0 * true_rel, "estimate {est} against the RMS error {true_rel}");
+        assert!(
+            est > true_rel && est < 3.0 * true_rel,
+            "estimate {est} against the RMS error {true_rel}"
+        );
     }
 
     fn csv(rows: &[(f64, f64, f64)]) -> String {
@@ -390,10 +435,19 @@ mod tests {
         let mut rows = sine_rows(400, 0.05);
         rows[20].1 = 200.0;
         let e = RecordedMotion::parse(&csv(&rows), "f.csv", 19.0).unwrap_err();
-        assert!(e.contains("f.csv:22: pitch_deg = 200 is outside [−80, 80]") && e.contains("gimbal-lock"), "{e}");
+        assert!(
+            e.contains("f.csv:22: pitch_deg = 200 is outside [−80, 80]")
+                && e.contains("gimbal-lock"),
+            "{e}"
+        );
         let heave: String = "t_s,pitch_deg,roll_deg,heave_m\n".to_string()
-            + &(0..400).map(|i| format!("{},0,0,{}\n", i as f64 * 0.05, if i == 9 { 2500.0 } else { 0.0 })).collect::<String>();
+            + &(0..400)
+                .map(|i| format!("{},0,0,{}\n", i as f64 * 0.05, if i == 9 { 2500.0 } else { 0.0 }))
+                .collect::<String>();
         let e = RecordedMotion::parse(&heave, "f.csv", 19.0).unwrap_err();
-        assert!(e.contains("f.csv:11: heave_m = 2500 is outside [−50, 50]") && e.contains("metres"), "{e}");
+        assert!(
+            e.contains("f.csv:11: heave_m = 2500 is outside [−50, 50]") && e.contains("metres"),
+            "{e}"
+        );
     }
 }

@@ -9,8 +9,8 @@
 
 use crate::base::error::RigError;
 pub use crate::config::harmonic::MotionHarmonic;
-use crate::config::messages::{plain_type_message, toml_syntax_message};
 pub use crate::config::messages::{fixed, num, with_origin};
+use crate::config::messages::{plain_type_message, toml_syntax_message};
 pub use crate::config::set::apply_set;
 use crate::config::set::set_for_path;
 use crate::config::validate::check_motion_form;
@@ -88,7 +88,8 @@ pub enum Mode {
 }
 
 impl Mode {
-    pub const ALL: [Mode; 4] = [Mode::None, Mode::Positional, Mode::IntegralPositional, Mode::Integral];
+    pub const ALL: [Mode; 4] =
+        [Mode::None, Mode::Positional, Mode::IntegralPositional, Mode::Integral];
 
     pub fn as_str(self) -> &'static str {
         match self {
@@ -126,7 +127,9 @@ impl IntegralGain {
     /// k_i/H in 1/s².
     pub fn per_s2(self) -> f64 {
         match self {
-            IntegralGain::Named(SchulerTag::Schuler) => crate::base::units::G_M_S2 / crate::base::units::EARTH_RADIUS_M,
+            IntegralGain::Named(SchulerTag::Schuler) => {
+                crate::base::units::G_M_S2 / crate::base::units::EARTH_RADIUS_M
+            }
             IntegralGain::PerS2(v) => v,
         }
     }
@@ -193,8 +196,14 @@ pub struct Motion {
 }
 
 /// The single-harmonic keys of `[motion]`, which `[[motion.harmonics]]` replaces.
-pub const SINGLE_HARMONIC_KEYS: [&str; 6] =
-    ["pitch_amplitude_deg", "roll_amplitude_deg", "frequency_rad_s", "roll_phase_deg", "heave_amplitude_m", "heave_phase_deg"];
+pub const SINGLE_HARMONIC_KEYS: [&str; 6] = [
+    "pitch_amplitude_deg",
+    "roll_amplitude_deg",
+    "frequency_rad_s",
+    "roll_phase_deg",
+    "heave_amplitude_m",
+    "heave_phase_deg",
+];
 
 impl Motion {
     /// The motion as a list of harmonics: `harmonics`, or the one harmonic of the single keys
@@ -238,10 +247,17 @@ impl Serialize for Motion {
         }
         st.serialize_field("offset_m", &self.offset_m)?;
         st.serialize_field("heading_deg", &self.heading_deg)?;
-        for (key, v) in [("heave_amplitude_m", self.heave_amplitude_m), ("heave_phase_deg", self.heave_phase_deg)] {
+        for (key, v) in [
+            ("heave_amplitude_m", self.heave_amplitude_m),
+            ("heave_phase_deg", self.heave_phase_deg),
+        ] {
             if single { st.serialize_field(key, &v)? } else { st.skip_field(key)? }
         }
-        if self.harmonics.is_empty() { st.skip_field("harmonics")? } else { st.serialize_field("harmonics", &self.harmonics)? }
+        if self.harmonics.is_empty() {
+            st.skip_field("harmonics")?
+        } else {
+            st.serialize_field("harmonics", &self.harmonics)?
+        }
         match &self.file {
             Some(f) => st.serialize_field("file", f)?,
             None => st.skip_field("file")?,
@@ -331,7 +347,11 @@ impl Vehicle {
 
     /// The turn-rate profile (crate::base::profile).
     pub fn turn_profile(&self) -> crate::base::profile::TurnProfile {
-        let segs: Vec<(f64, f64)> = self.profile.iter().map(|g| (g.t_s, crate::base::units::rad(g.turn_rate_deg_s))).collect();
+        let segs: Vec<(f64, f64)> = self
+            .profile
+            .iter()
+            .map(|g| (g.t_s, crate::base::units::rad(g.turn_rate_deg_s)))
+            .collect();
         crate::base::profile::TurnProfile::new(&segs, self.turn_ramp_s)
     }
 
@@ -460,7 +480,13 @@ impl Default for Correction {
 
 impl Default for Sensor {
     fn default() -> Self {
-        Sensor { kind: SensorKind::Ideal, bias_deg: 0.0, noise_deg_rms: 0.0, resolution_deg: 0.0, seed: 0 }
+        Sensor {
+            kind: SensorKind::Ideal,
+            bias_deg: 0.0,
+            noise_deg_rms: 0.0,
+            resolution_deg: 0.0,
+            seed: 0,
+        }
     }
 }
 
@@ -502,7 +528,10 @@ pub const BUILTIN: &[(&str, &str)] = &[
     ("paper-positional-phase0", include_str!("../../scenarios/paper-positional-phase0.toml")),
     ("paper-positional-phase90", include_str!("../../scenarios/paper-positional-phase90.toml")),
     ("paper-integral", include_str!("../../scenarios/paper-integral.toml")),
-    ("paper-integral-positional-phase90", include_str!("../../scenarios/paper-integral-positional-phase90.toml")),
+    (
+        "paper-integral-positional-phase90",
+        include_str!("../../scenarios/paper-integral-positional-phase90.toml"),
+    ),
 ];
 
 /// The paper's scenario for a correction mode (`rig run --mode`).
@@ -525,7 +554,10 @@ pub fn builtin_for_mode(mode: Mode) -> Result<(&'static str, &'static str), RigE
 pub fn paper_scenario(mode_name: &str, sets: &[String]) -> Result<(Scenario, String), RigError> {
     let mode = Mode::parse(mode_name).ok_or_else(|| {
         let allowed: Vec<&str> = Mode::ALL.iter().map(|m| m.as_str()).collect();
-        RigError::input(format!("--mode {mode_name:?}: unknown mode (allowed: {})", allowed.join(" | ")))
+        RigError::input(format!(
+            "--mode {mode_name:?}: unknown mode (allowed: {})",
+            allowed.join(" | ")
+        ))
     })?;
     let (name, text) = builtin_for_mode(mode)?;
     let origin = format!("built-in scenario {name}");
@@ -540,8 +572,9 @@ pub fn paper_scenario(mode_name: &str, sets: &[String]) -> Result<(Scenario, Str
 impl Scenario {
     /// Reads, overrides and validates a scenario file.
     pub fn load(path: &Path, sets: &[String]) -> Result<Scenario, RigError> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| RigError::input(format!("{}: cannot read scenario: {e}", path.display())))?;
+        let text = std::fs::read_to_string(path).map_err(|e| {
+            RigError::input(format!("{}: cannot read scenario: {e}", path.display()))
+        })?;
         let mut s = Scenario::from_toml(&text, &path.display().to_string(), sets)?;
         s.resolve_model_path(path, sets);
         Ok(s)
@@ -562,18 +595,25 @@ impl Scenario {
 
     /// Parses TOML text (`origin` names it in messages), applies `--set` overrides, validates.
     pub fn from_toml(text: &str, origin: &str, sets: &[String]) -> Result<Scenario, RigError> {
-        let mut doc: toml::Table =
-            text.parse().map_err(|e: toml::de::Error| RigError::input(toml_syntax_message(origin, text, &e)))?;
+        let mut doc: toml::Table = text
+            .parse()
+            .map_err(|e: toml::de::Error| RigError::input(toml_syntax_message(origin, text, &e)))?;
         for set in sets {
             apply_set(&mut doc, set).map_err(|e| with_origin(origin, e))?;
         }
         check_motion_form(&doc).map_err(|e| RigError::input(format!("{origin}: {e}")))?;
-        let scenario: Scenario = serde_path_to_error::deserialize(toml::Value::Table(doc)).map_err(|e| {
-            let path = e.path().to_string();
-            let inner = e.into_inner();
-            let from_set = set_for_path(sets, &path).map(|s| format!(" (from --set {s:?})")).unwrap_or_default();
-            RigError::input(format!("{origin}: key {path}{from_set}: {}", plain_type_message(inner.message().trim())))
-        })?;
+        let scenario: Scenario = serde_path_to_error::deserialize(toml::Value::Table(doc))
+            .map_err(|e| {
+                let path = e.path().to_string();
+                let inner = e.into_inner();
+                let from_set = set_for_path(sets, &path)
+                    .map(|s| format!(" (from --set {s:?})"))
+                    .unwrap_or_default();
+                RigError::input(format!(
+                    "{origin}: key {path}{from_set}: {}",
+                    plain_type_message(inner.message().trim())
+                ))
+            })?;
         let mut scenario = scenario;
         scenario.validate().map_err(|e| RigError::input(format!("{origin}: {e}")))?;
         scenario.load_motion_file(origin).map_err(|e| RigError::input(format!("{origin}: {e}")))?;
@@ -583,14 +623,20 @@ impl Scenario {
     /// Reads `motion.file`, relative to the directory of the scenario file `origin` (the
     /// working directory when `origin` is not a file), into `motion.recorded`.
     fn load_motion_file(&mut self, origin: &str) -> Result<(), String> {
-        let Some(file) = &self.motion.file else { return Ok(()) };
+        let Some(file) = &self.motion.file else {
+            return Ok(());
+        };
         if file.is_empty() || file.contains('\0') {
-            return Err(format!("motion.file = {file:?} must be a non-empty file path without NUL characters"));
+            return Err(format!(
+                "motion.file = {file:?} must be a non-empty file path without NUL characters"
+            ));
         }
         let origin = Path::new(origin);
-        let base = if origin.is_file() { origin.parent().unwrap_or(Path::new("")) } else { Path::new("") };
-        let rec = crate::config::motion_file::RecordedMotion::load(&base.join(file), self.sim.duration_s)
-            .map_err(|e| format!("motion.file = {file:?}: {e}"))?;
+        let base =
+            if origin.is_file() { origin.parent().unwrap_or(Path::new("")) } else { Path::new("") };
+        let rec =
+            crate::config::motion_file::RecordedMotion::load(&base.join(file), self.sim.duration_s)
+                .map_err(|e| format!("motion.file = {file:?}: {e}"))?;
         if rec.heading_deg.is_some() {
             if self.motion.heading_deg != 0.0 {
                 return Err(format!(
@@ -610,8 +656,6 @@ impl Scenario {
         self.motion.recorded = Some(std::sync::Arc::new(rec));
         Ok(())
     }
-
-
 }
 
 impl Correction {
@@ -626,7 +670,6 @@ impl Correction {
         }
     }
 }
-
 
 #[cfg(test)]
 mod tests {
@@ -643,7 +686,11 @@ mod tests {
     #[test]
     fn defaults_and_overrides() {
         assert_eq!(load("", &[]).unwrap(), Scenario::default());
-        let s = load("", &["motion.roll_phase_deg=90", "sensor.kind=pendulum", "correction.integral_gain=2e-6"]).unwrap();
+        let s = load(
+            "",
+            &["motion.roll_phase_deg=90", "sensor.kind=pendulum", "correction.integral_gain=2e-6"],
+        )
+        .unwrap();
         assert_eq!(s.motion.roll_phase_deg, 90.0);
         assert_eq!(s.sensor.kind, SensorKind::Pendulum);
         assert_eq!(s.correction.integral_gain, IntegralGain::PerS2(2e-6));
@@ -653,7 +700,12 @@ mod tests {
     #[test]
     fn messages_name_key_and_range() {
         let e = load("[vehicle]\nlatitude_deg = 95\n", &[]).unwrap_err().to_string();
-        assert!(e.contains("test.toml") && e.contains("vehicle.latitude_deg = 95") && e.contains("[-90, 90]"), "{e}");
+        assert!(
+            e.contains("test.toml")
+                && e.contains("vehicle.latitude_deg = 95")
+                && e.contains("[-90, 90]"),
+            "{e}"
+        );
         let e = load("", &["motion.pitch_amplitude_deg=85"]).unwrap_err().to_string();
         assert!(e.contains("motion.pitch_amplitude_deg") && e.contains("[0, 80)"), "{e}");
         let e = load("[sim]\nduration = 3\n", &[]).unwrap_err().to_string();
@@ -669,7 +721,8 @@ mod tests {
     /// loop (k = 0), so a large epsilon_per_s does not reject it; the positional loop is bound.
     #[test]
     fn timestep_bound_counts_the_laws_own_rates() {
-        let integral = load("", &["correction.mode=integral", "correction.epsilon_per_s=300"]).unwrap();
+        let integral =
+            load("", &["correction.mode=integral", "correction.epsilon_per_s=300"]).unwrap();
         assert!(integral.check_timestep(&[]).is_ok());
         let positional = load("", &["correction.epsilon_per_s=300"]).unwrap();
         let e = positional.check_timestep(&[]).unwrap_err();

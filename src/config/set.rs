@@ -8,21 +8,29 @@ pub(crate) fn set_for_path<'a>(sets: &'a [String], path: &str) -> Option<&'a str
     sets.iter().rev().map(String::as_str).find(|s| {
         let key = s.split_once('=').map_or(*s, |(k, _)| k).trim();
         !key.is_empty()
-            && (key == path || path.starts_with(&format!("{key}.")) || key.starts_with(&format!("{path}.")))
+            && (key == path
+                || path.starts_with(&format!("{key}."))
+                || key.starts_with(&format!("{path}.")))
     })
 }
 
 /// Applies one `KEY=VALUE` override (`motion.roll_phase_deg=90`) to a TOML document.
 /// VALUE is read as a TOML value (number, boolean, string, array); a bare word is a string.
 pub fn apply_set(doc: &mut toml::Table, set: &str) -> Result<(), RigError> {
-    let (key, raw) = set
-        .split_once('=')
-        .ok_or_else(|| RigError::input(format!("--set {set:?}: expected KEY=VALUE, e.g. motion.roll_phase_deg=90")))?;
+    let (key, raw) = set.split_once('=').ok_or_else(|| {
+        RigError::input(format!("--set {set:?}: expected KEY=VALUE, e.g. motion.roll_phase_deg=90"))
+    })?;
     let key = key.trim();
     let raw = raw.trim();
     let parts: Vec<&str> = key.split('.').collect();
-    if key.is_empty() || parts.iter().any(|p| p.is_empty() || !p.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')) {
-        return Err(RigError::input(format!("--set {set:?}: {key:?} is not a key like section.name")));
+    if key.is_empty()
+        || parts
+            .iter()
+            .any(|p| p.is_empty() || !p.chars().all(|c| c.is_ascii_alphanumeric() || c == '_'))
+    {
+        return Err(RigError::input(format!(
+            "--set {set:?}: {key:?} is not a key like section.name"
+        )));
     }
     if raw.is_empty() {
         return Err(RigError::input(format!("--set {set:?}: missing value after '='")));
@@ -44,7 +52,8 @@ pub fn apply_set(doc: &mut toml::Table, set: &str) -> Result<(), RigError> {
     let (last, sections) = parts.split_last().expect("non-empty key");
     let mut table = doc;
     for sec in sections {
-        let entry = table.entry(sec.to_string()).or_insert_with(|| toml::Value::Table(toml::Table::new()));
+        let entry =
+            table.entry(sec.to_string()).or_insert_with(|| toml::Value::Table(toml::Table::new()));
         table = entry
             .as_table_mut()
             .ok_or_else(|| RigError::input(format!("--set {set:?}: {sec} is not a section")))?;

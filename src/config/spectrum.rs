@@ -152,7 +152,8 @@ impl Spectrum {
             })
             .collect();
         // Significant amplitude 2√m₀, m₀ = Σ a²/2 over the components.
-        let significant = |a: &mut dyn Iterator<Item = f64>| 2.0 * (a.map(|x| x * x / 2.0).sum::<f64>()).sqrt();
+        let significant =
+            |a: &mut dyn Iterator<Item = f64>| 2.0 * (a.map(|x| x * x / 2.0).sum::<f64>()).sqrt();
         if let Some(want) = self.significant_roll_deg {
             let k = want / significant(&mut out.iter().map(|h| h.roll_amplitude_deg));
             out.iter_mut().for_each(|h| h.roll_amplitude_deg *= k);
@@ -168,12 +169,18 @@ impl Spectrum {
     pub fn validate(&self) -> Result<(), String> {
         let key = |k: &str| format!("motion.spectrum.{k}");
         let pos = |k: &str, v: f64| {
-            if v.is_finite() && v > 0.0 { Ok(()) } else { Err(format!("{} = {v} must be a finite number > 0", key(k))) }
+            if v.is_finite() && v > 0.0 {
+                Ok(())
+            } else {
+                Err(format!("{} = {v} must be a finite number > 0", key(k)))
+            }
         };
         pos("significant_height_m", self.significant_height_m)?;
         pos("peak_period_s", self.peak_period_s)?;
         pos("min_frequency_ratio", self.min_frequency_ratio)?;
-        if !(self.max_frequency_ratio.is_finite() && self.max_frequency_ratio > self.min_frequency_ratio) {
+        if !(self.max_frequency_ratio.is_finite()
+            && self.max_frequency_ratio > self.min_frequency_ratio)
+        {
             return Err(format!(
                 "{} = {} must be a finite number above motion.spectrum.min_frequency_ratio = {}",
                 key("max_frequency_ratio"),
@@ -182,10 +189,17 @@ impl Spectrum {
             ));
         }
         if !self.encounter_heading_deg.is_finite() {
-            return Err(format!("{} = {} is not a finite number", key("encounter_heading_deg"), self.encounter_heading_deg));
+            return Err(format!(
+                "{} = {} is not a finite number",
+                key("encounter_heading_deg"),
+                self.encounter_heading_deg
+            ));
         }
         let (sc, cc) = self.encounter_heading_deg.to_radians().sin_cos();
-        for (k, v, axis) in [("significant_roll_deg", self.significant_roll_deg, sc), ("significant_pitch_deg", self.significant_pitch_deg, cc)] {
+        for (k, v, axis) in [
+            ("significant_roll_deg", self.significant_roll_deg, sc),
+            ("significant_pitch_deg", self.significant_pitch_deg, cc),
+        ] {
             let Some(v) = v else { continue };
             if !(v.is_finite() && v >= 0.0 && v < 40.0) {
                 return Err(format!("{} = {v} must be within [0, 40)", key(k)));
@@ -199,11 +213,18 @@ impl Spectrum {
             }
         }
         if self.harmonics == 0 || self.harmonics > MAX_SPECTRUM_HARMONICS {
-            return Err(format!("{} = {} must be within [1, {MAX_SPECTRUM_HARMONICS}]", key("harmonics"), self.harmonics));
+            return Err(format!(
+                "{} = {} must be within [1, {MAX_SPECTRUM_HARMONICS}]",
+                key("harmonics"),
+                self.harmonics
+            ));
         }
         match (self.kind, self.peakedness) {
             (SpectrumKind::PiersonMoskowitz, Some(g)) if g != 1.0 => {
-                return Err(format!("{} = {g}: the Pierson–Moskowitz spectrum has γ = 1 (use kind = \"jonswap\")", key("peakedness")));
+                return Err(format!(
+                    "{} = {g}: the Pierson–Moskowitz spectrum has γ = 1 (use kind = \"jonswap\")",
+                    key("peakedness")
+                ));
             }
             (_, Some(g)) if !(g.is_finite() && (1.0..=10.0).contains(&g)) => {
                 return Err(format!("{} = {g} must be within [1, 10]", key("peakedness")));
@@ -218,7 +239,6 @@ impl Spectrum {
 fn signed(v: f64, phase_deg: f64) -> (f64, f64) {
     if v < 0.0 { (-v, phase_deg + 180.0) } else { (v, phase_deg) }
 }
-
 
 #[cfg(test)]
 mod tests {
@@ -258,21 +278,42 @@ mod tests {
             assert!((cycles - (i0 + i) as f64).abs() < 1e-9);
         }
         let b = s.realise(2);
-        assert!(a.iter().zip(&b).all(|(x, y)| x.pitch_amplitude_deg == y.pitch_amplitude_deg && x.frequency_rad_s == y.frequency_rad_s));
+        assert!(a.iter().zip(&b).all(|(x, y)| x.pitch_amplitude_deg == y.pitch_amplitude_deg
+            && x.frequency_rad_s == y.frequency_rad_s));
         assert!(a.iter().zip(&b).any(|(x, y)| x.pitch_phase_deg != y.pitch_phase_deg));
         assert_eq!(s.realise(1), a, "same seed, same sea");
         // Head seas: no roll; beam seas: no pitch.
         let head = Spectrum { encounter_heading_deg: 0.0, ..Spectrum::default() }.realise(1);
-        assert!(head.iter().all(|h| h.roll_amplitude_deg.abs() < 1e-12 && h.pitch_amplitude_deg > 0.0));
+        assert!(
+            head.iter().all(|h| h.roll_amplitude_deg.abs() < 1e-12 && h.pitch_amplitude_deg > 0.0)
+        );
         let beam = Spectrum { encounter_heading_deg: 90.0, ..Spectrum::default() }.realise(1);
-        assert!(beam.iter().all(|h| h.pitch_amplitude_deg.abs() < 1e-9 && h.roll_amplitude_deg > 0.0));
+        assert!(
+            beam.iter().all(|h| h.pitch_amplitude_deg.abs() < 1e-9 && h.roll_amplitude_deg > 0.0)
+        );
         // Given significant amplitudes replace the slope's scale, keeping the spectrum's shape.
-        let scaled = Spectrum { significant_roll_deg: Some(6.0), significant_pitch_deg: Some(2.0), ..Spectrum::default() }.realise(1);
-        let sig = |f: &dyn Fn(&MotionHarmonic) -> f64| 2.0 * scaled.iter().map(|h| f(h).powi(2) / 2.0).sum::<f64>().sqrt();
-        assert!((sig(&|h| h.roll_amplitude_deg) - 6.0).abs() < 1e-12 && (sig(&|h| h.pitch_amplitude_deg) - 2.0).abs() < 1e-12);
+        let scaled = Spectrum {
+            significant_roll_deg: Some(6.0),
+            significant_pitch_deg: Some(2.0),
+            ..Spectrum::default()
+        }
+        .realise(1);
+        let sig = |f: &dyn Fn(&MotionHarmonic) -> f64| {
+            2.0 * scaled.iter().map(|h| f(h).powi(2) / 2.0).sum::<f64>().sqrt()
+        };
+        assert!(
+            (sig(&|h| h.roll_amplitude_deg) - 6.0).abs() < 1e-12
+                && (sig(&|h| h.pitch_amplitude_deg) - 2.0).abs() < 1e-12
+        );
         let ratio = scaled[10].roll_amplitude_deg / a[10].roll_amplitude_deg;
-        assert!(scaled.iter().zip(&a).all(|(x, y)| (x.roll_amplitude_deg / y.roll_amplitude_deg / ratio - 1.0).abs() < 1e-12));
-        let bad = Spectrum { encounter_heading_deg: 0.0, significant_roll_deg: Some(3.0), ..Spectrum::default() };
+        assert!(scaled.iter().zip(&a).all(|(x, y)| {
+            (x.roll_amplitude_deg / y.roll_amplitude_deg / ratio - 1.0).abs() < 1e-12
+        }));
+        let bad = Spectrum {
+            encounter_heading_deg: 0.0,
+            significant_roll_deg: Some(3.0),
+            ..Spectrum::default()
+        };
         assert!(bad.validate().unwrap_err().contains("no motion on that axis"));
     }
 }

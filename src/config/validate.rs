@@ -4,16 +4,22 @@
 
 use crate::config::messages::{fixed, num};
 use crate::config::scenario::{
-    BankMode, Correction, Gyro, MAX_BANK_DEG, Motion, SINGLE_HARMONIC_KEYS, Scenario, Sensor, Sim, SpinMotorKind, Vehicle,
+    BankMode, Correction, Gyro, MAX_BANK_DEG, Motion, SINGLE_HARMONIC_KEYS, Scenario, Sensor, Sim,
+    SpinMotorKind, Vehicle,
 };
 
 /// Refuses `[[motion.harmonics]]` or `motion.file` together with single-harmonic keys, and
 /// the two together (names the keys).
 pub(crate) fn check_motion_form(doc: &toml::Table) -> Result<(), String> {
-    let Some(motion) = doc.get("motion").and_then(toml::Value::as_table) else { return Ok(()) };
+    let Some(motion) = doc.get("motion").and_then(toml::Value::as_table) else {
+        return Ok(());
+    };
     if motion.contains_key("spectrum") {
-        let mut mixed: Vec<String> =
-            SINGLE_HARMONIC_KEYS.iter().filter(|k| motion.contains_key(**k)).map(|k| format!("motion.{k}")).collect();
+        let mut mixed: Vec<String> = SINGLE_HARMONIC_KEYS
+            .iter()
+            .filter(|k| motion.contains_key(**k))
+            .map(|k| format!("motion.{k}"))
+            .collect();
         for k in ["harmonics", "file"] {
             if motion.contains_key(k) {
                 mixed.push(format!("motion.{k}"));
@@ -28,8 +34,11 @@ pub(crate) fn check_motion_form(doc: &toml::Table) -> Result<(), String> {
         return Ok(());
     }
     if motion.contains_key("file") {
-        let mut mixed: Vec<String> =
-            SINGLE_HARMONIC_KEYS.iter().filter(|k| motion.contains_key(**k)).map(|k| format!("motion.{k}")).collect();
+        let mut mixed: Vec<String> = SINGLE_HARMONIC_KEYS
+            .iter()
+            .filter(|k| motion.contains_key(**k))
+            .map(|k| format!("motion.{k}"))
+            .collect();
         if motion.contains_key("harmonics") {
             mixed.push("motion.harmonics".into());
         }
@@ -44,8 +53,11 @@ pub(crate) fn check_motion_form(doc: &toml::Table) -> Result<(), String> {
     if !motion.contains_key("harmonics") {
         return Ok(());
     }
-    let mixed: Vec<String> =
-        SINGLE_HARMONIC_KEYS.iter().filter(|k| motion.contains_key(**k)).map(|k| format!("motion.{k}")).collect();
+    let mixed: Vec<String> = SINGLE_HARMONIC_KEYS
+        .iter()
+        .filter(|k| motion.contains_key(**k))
+        .map(|k| format!("motion.{k}"))
+        .collect();
     if mixed.is_empty() {
         return Ok(());
     }
@@ -79,9 +91,15 @@ impl Scenario {
         let mut modes: Vec<(&str, f64)> = model_modes.to_vec();
         if self.motion.spectrum.is_some() {
             let w = self.motion.components().iter().map(|h| h.frequency_rad_s).fold(0.0, f64::max);
-            modes.push(("fastest spectral component (motion.spectrum.max_frequency_ratio / peak_period_s)", w));
+            modes.push((
+                "fastest spectral component (motion.spectrum.max_frequency_ratio / peak_period_s)",
+                w,
+            ));
         } else if self.motion.harmonics.is_empty() {
-            modes.push(("rolling frequency σ (motion.frequency_rad_s)", self.motion.frequency_rad_s));
+            modes.push((
+                "rolling frequency σ (motion.frequency_rad_s)",
+                self.motion.frequency_rad_s,
+            ));
         } else {
             let w = self.motion.harmonics.iter().map(|h| h.frequency_rad_s).fold(0.0, f64::max);
             modes.push(("fastest harmonic (motion.harmonics[].frequency_rad_s)", w));
@@ -94,9 +112,13 @@ impl Scenario {
         }
         let dt = self.sim.timestep_s;
         if let Some((name, w)) = modes.iter().find(|(_, w)| !w.is_finite()) {
-            return Err(format!("the {name} = {} rad/s is not finite: check the [gyro] and model parameters", num(*w)));
+            return Err(format!(
+                "the {name} = {} rad/s is not finite: check the [gyro] and model parameters",
+                num(*w)
+            ));
         }
-        let (name, w) = modes.into_iter().fold(("", 0.0f64), |best, m| if m.1 > best.1 { m } else { best });
+        let (name, w) =
+            modes.into_iter().fold(("", 0.0f64), |best, m| if m.1 > best.1 { m } else { best });
         if w * dt > MAX_OMEGA_DT {
             let safe = MAX_OMEGA_DT / w;
             // Rounded down to two significant digits, so the suggestion itself passes.
@@ -133,7 +155,11 @@ impl Sim {
         positive("sim.duration_s", s.duration_s)?;
         positive("sim.timestep_s", s.timestep_s)?;
         if s.timestep_s > s.duration_s {
-            return Err(format!("sim.timestep_s = {} exceeds sim.duration_s = {}", num(s.timestep_s), num(s.duration_s)));
+            return Err(format!(
+                "sim.timestep_s = {} exceeds sim.duration_s = {}",
+                num(s.timestep_s),
+                num(s.duration_s)
+            ));
         }
         positive("sim.record_hz", s.record_hz)?;
         if 1.0 / s.record_hz < s.timestep_s {
@@ -165,7 +191,9 @@ impl Sim {
         positive("sim.max_tilt_deg", s.max_tilt_deg)?;
         if let Some(p) = &s.model_path {
             if p.is_empty() || p.contains('\0') {
-                return Err(format!("sim.model_path = {p:?} must be a non-empty file path without NUL characters"));
+                return Err(format!(
+                    "sim.model_path = {p:?} must be a non-empty file path without NUL characters"
+                ));
             }
         }
         Ok(())
@@ -199,7 +227,10 @@ impl Sensor {
         }
         non_negative("sensor.noise_deg_rms", self.noise_deg_rms)?;
         non_negative("sensor.resolution_deg", self.resolution_deg)?;
-        for (key, v) in [("sensor.noise_deg_rms", self.noise_deg_rms), ("sensor.resolution_deg", self.resolution_deg)] {
+        for (key, v) in [
+            ("sensor.noise_deg_rms", self.noise_deg_rms),
+            ("sensor.resolution_deg", self.resolution_deg),
+        ] {
             if v >= 10.0 {
                 return Err(format!("{key} = {v} must be within [0, 10)"));
             }
@@ -213,9 +244,15 @@ impl Motion {
         let m = self;
         non_negative("motion.pitch_amplitude_deg", m.pitch_amplitude_deg)?;
         non_negative("motion.roll_amplitude_deg", m.roll_amplitude_deg)?;
-        for (key, v) in [("motion.pitch_amplitude_deg", m.pitch_amplitude_deg), ("motion.roll_amplitude_deg", m.roll_amplitude_deg)] {
+        for (key, v) in [
+            ("motion.pitch_amplitude_deg", m.pitch_amplitude_deg),
+            ("motion.roll_amplitude_deg", m.roll_amplitude_deg),
+        ] {
             if v >= 80.0 {
-                return Err(format!("{key} = {} must be within [0, 80) (the deck angles' gimbal-lock margin)", num(v)));
+                return Err(format!(
+                    "{key} = {} must be within [0, 80) (the deck angles' gimbal-lock margin)",
+                    num(v)
+                ));
             }
         }
         non_negative("motion.frequency_rad_s", m.frequency_rad_s)?;
@@ -236,7 +273,10 @@ impl Motion {
             }
         }
         if m.harmonics.len() > MAX_HARMONICS {
-            return Err(format!("motion.harmonics has {} entries, more than {MAX_HARMONICS}", m.harmonics.len()));
+            return Err(format!(
+                "motion.harmonics has {} entries, more than {MAX_HARMONICS}",
+                m.harmonics.len()
+            ));
         }
         let (mut pitch_sum, mut roll_sum) = (0.0, 0.0);
         for (i, h) in m.harmonics.iter().enumerate() {
@@ -286,7 +326,10 @@ impl Vehicle {
                     num(t)
                 ));
             }
-            if i > 0 && self.profile[i - 1].turn_rate_deg_s != last_rate && t < last_t + self.turn_ramp_s {
+            if i > 0
+                && self.profile[i - 1].turn_rate_deg_s != last_rate
+                && t < last_t + self.turn_ramp_s
+            {
                 return Err(format!(
                     "vehicle.profile[{i}].t_s = {} starts before the turn-rate change of vehicle.profile[{}] (t_s = {}) has \
                      ramped over vehicle.turn_ramp_s = {} s: start it at t_s ≥ {} or shorten the ramp",
@@ -321,7 +364,9 @@ impl Vehicle {
             for j in 0..=64 {
                 let t = w[0] + (w[1] - w[0]) * j as f64 / 64.0;
                 let (_, v, a) = speed.eval(t);
-                let bank = crate::base::units::deg(crate::base::profile::coordinated_bank(v, a, &turn.eval(t)).0);
+                let bank = crate::base::units::deg(
+                    crate::base::profile::coordinated_bank(v, a, &turn.eval(t)).0,
+                );
                 if bank.abs() > MAX_BANK_DEG {
                     let k = self.profile.iter().rposition(|g| g.t_s <= t).unwrap_or(0);
                     return Err(format!(
@@ -359,14 +404,19 @@ impl Gyro {
         }
         finite("gyro.nutation_kick_rad_s", g.nutation_kick_rad_s)?;
         if !(finite("gyro.initial_tilt_deg", g.initial_tilt_deg)?.abs() < 45.0) {
-            return Err(format!("gyro.initial_tilt_deg = {} must be within (-45, 45)", num(g.initial_tilt_deg)));
+            return Err(format!(
+                "gyro.initial_tilt_deg = {} must be within (-45, 45)",
+                num(g.initial_tilt_deg)
+            ));
         }
         for (key, v) in [
             ("gyro.rotor_offset_along_spin_m", g.rotor_offset_along_spin_m),
             ("gyro.housing_offset_along_normal_m", g.housing_offset_along_normal_m),
         ] {
             if !(finite(key, v)?.abs() <= 0.01) {
-                return Err(format!("{key} = {v} must be within [-0.01, 0.01] (a small unbalance of a body a few cm across)"));
+                return Err(format!(
+                    "{key} = {v} must be within [-0.01, 0.01] (a small unbalance of a body a few cm across)"
+                ));
             }
         }
         non_negative("gyro.outer_friction_n_m", g.outer_friction_n_m)?;

@@ -168,7 +168,9 @@ pub fn estimate(
 pub fn fit_frequencies(motion_rad_s: &[f64], window_len_s: f64) -> Vec<f64> {
     let mut out: Vec<f64> = Vec::new();
     let mut add = |w: f64| {
-        if w * window_len_s >= 2.0 * std::f64::consts::PI && !out.iter().any(|&x| (x - w).abs() <= 1e-9 * x.max(w)) {
+        if w * window_len_s >= 2.0 * std::f64::consts::PI
+            && !out.iter().any(|&x| (x - w).abs() <= 1e-9 * x.max(w))
+        {
             out.push(w);
         }
     };
@@ -248,13 +250,9 @@ pub fn estimate_with(
             .sqrt(),
     };
     let n = fb.n as f64;
-    let tilt_mean_rad = t
-        .iter()
-        .zip(beta)
-        .filter(|(ti, _)| **ti >= t0 && **ti <= t1)
-        .map(|(_, b)| *b)
-        .sum::<f64>()
-        / n;
+    let tilt_mean_rad =
+        t.iter().zip(beta).filter(|(ti, _)| **ti >= t0 && **ti <= t1).map(|(_, b)| *b).sum::<f64>()
+            / n;
     Some(Estimates {
         window_s,
         drift_rad_s: fa.slope,
@@ -294,7 +292,15 @@ pub fn estimate_run(
 
 /// The frequency in [lo, hi] (rad/s, `n` grid points) at which a sinusoid fitted over
 /// [t0, t1] has the largest amplitude.
-pub fn dominant_frequency(t: &[f64], y: &[f64], t0: f64, t1: f64, lo: f64, hi: f64, n: usize) -> Option<f64> {
+pub fn dominant_frequency(
+    t: &[f64],
+    y: &[f64],
+    t0: f64,
+    t1: f64,
+    lo: f64,
+    hi: f64,
+    n: usize,
+) -> Option<f64> {
     let mut best: Option<(f64, f64)> = None;
     for k in 0..n {
         let w = lo + (hi - lo) * k as f64 / (n.max(2) - 1) as f64;
@@ -309,7 +315,14 @@ pub fn dominant_frequency(t: &[f64], y: &[f64], t0: f64, t1: f64, lo: f64, hi: f
 /// Exponential growth rate (1/s, negative for decay) of an oscillation at `freq_rad_s`:
 /// its amplitude is fitted in consecutive windows of `window_s` (with a local line removed)
 /// and ln(amplitude) regressed on the window centres over [t0, t1].
-pub fn growth_rate(t: &[f64], y: &[f64], t0: f64, t1: f64, freq_rad_s: f64, window_s: f64) -> Option<f64> {
+pub fn growth_rate(
+    t: &[f64],
+    y: &[f64],
+    t0: f64,
+    t1: f64,
+    freq_rad_s: f64,
+    window_s: f64,
+) -> Option<f64> {
     let mut centres = Vec::new();
     let mut log_amp = Vec::new();
     let mut a = t0;
@@ -343,7 +356,13 @@ mod tests {
         let t: Vec<f64> = (0..15_000).map(|i| i as f64 * 0.02).collect();
         let y: Vec<f64> = t
             .iter()
-            .map(|&t| 1e-5 * t + 3e-4 * (w1 * t).sin() + 2e-4 * (w2 * t + 0.4).cos() + 1e-4 * ((w1 + w2) * t).sin() + 5e-5 * ((w1 - w2) * t).cos())
+            .map(|&t| {
+                1e-5 * t
+                    + 3e-4 * (w1 * t).sin()
+                    + 2e-4 * (w2 * t + 0.4).cos()
+                    + 1e-4 * ((w1 + w2) * t).sin()
+                    + 5e-5 * ((w1 - w2) * t).cos()
+            })
             .collect();
         let e = estimate_with(&t, &y, &y, (10.0, 290.0), &[w1, w2], false, None).unwrap();
         assert!((e.drift_rad_s - 1e-5).abs() < 1e-13, "{}", e.drift_rad_s);
@@ -354,7 +373,6 @@ mod tests {
         assert!((e.tilt_amplitude_rad - (3e-4f64).hypot(2e-4)).abs() < 1e-12);
     }
 
-    
     fn rel(a: f64, b: f64) -> f64 {
         (a - b).abs() / b.abs()
     }
@@ -373,12 +391,21 @@ mod tests {
         let t: Vec<f64> = (0..=(300.0 * fs) as usize).map(|k| k as f64 / fs).collect();
         let alpha: Vec<f64> = t
             .iter()
-            .map(|&t| 0.7 + slope * t + 4e-4 * (sigma * t + 0.3).sin() + 1.5e-4 * (2.0 * sigma * t - 1.1).cos())
+            .map(|&t| {
+                0.7 + slope * t
+                    + 4e-4 * (sigma * t + 0.3).sin()
+                    + 1.5e-4 * (2.0 * sigma * t - 1.1).cos()
+            })
             .collect();
         let beta: Vec<f64> = t.iter().map(|&t| 1.0e-3 * (sigma * t - 0.5).sin() + 2e-5).collect();
         let w = window(30.0, 300.0, Some(period));
         let e = estimate(&t, &alpha, &beta, w, Some(sigma), None).unwrap();
-        println!("rolling: slope {} vs {slope}: rel {:e}; tilt {} vs 1e-3", e.drift_rad_s, rel(e.drift_rad_s, slope), e.tilt_amplitude_rad);
+        println!(
+            "rolling: slope {} vs {slope}: rel {:e}; tilt {} vs 1e-3",
+            e.drift_rad_s,
+            rel(e.drift_rad_s, slope),
+            e.tilt_amplitude_rad
+        );
         assert!(rel(e.drift_rad_s, slope) < 1e-6);
         assert!(rel(e.tilt_amplitude_rad, 1.0e-3) < 1e-6);
 
@@ -386,12 +413,18 @@ mod tests {
         let ws = 2.0 * std::f64::consts::PI / crate::base::units::schuler_period_s();
         let t: Vec<f64> = (0..=(12_000.0 * fs) as usize).map(|k| k as f64 / fs).collect();
         let slope = 1.0e-7;
-        let alpha: Vec<f64> =
-            t.iter().map(|&t| -0.2 + slope * t + 8.7e-4 * (ws * t + 0.9).sin() + 4e-4 * (sigma * t).sin()).collect();
+        let alpha: Vec<f64> = t
+            .iter()
+            .map(|&t| -0.2 + slope * t + 8.7e-4 * (ws * t + 0.9).sin() + 4e-4 * (sigma * t).sin())
+            .collect();
         let beta = vec![0.0; t.len()];
         let w = window(30.0, 12_000.0, Some(period));
         let e = estimate(&t, &alpha, &beta, w, Some(sigma), Some(ws)).unwrap();
-        println!("schuler: slope {} vs {slope}: rel {:e}", e.drift_rad_s, rel(e.drift_rad_s, slope));
+        println!(
+            "schuler: slope {} vs {slope}: rel {:e}",
+            e.drift_rad_s,
+            rel(e.drift_rad_s, slope)
+        );
         assert!(rel(e.drift_rad_s, slope) < 1e-6);
         // And the plain trend fit, no harmonics, on a pure line.
         let y: Vec<f64> = t.iter().map(|&t| 3.0 - 4.0e-6 * t).collect();
@@ -417,13 +450,18 @@ mod tests {
         let t: Vec<f64> = (0..600).map(|k| k as f64 * 0.1).collect();
         let (mut slopes, mut errors) = (Vec::new(), Vec::new());
         for _ in 0..400 {
-            let y: Vec<f64> = t.iter().map(|&t| 1.0 + 0.01 * t + 0.3 * (1.0 * t).sin() + 0.05 * normal()).collect();
+            let y: Vec<f64> = t
+                .iter()
+                .map(|&t| 1.0 + 0.01 * t + 0.3 * (1.0 * t).sin() + 0.05 * normal())
+                .collect();
             let f = fit_trend(&t, &y, 0.0, 60.0, &[1.0]).unwrap();
             slopes.push(f.slope);
             errors.push(f.slope_std_error);
         }
         let mean = slopes.iter().sum::<f64>() / slopes.len() as f64;
-        let spread = (slopes.iter().map(|s| (s - mean).powi(2)).sum::<f64>() / (slopes.len() - 1) as f64).sqrt();
+        let spread = (slopes.iter().map(|s| (s - mean).powi(2)).sum::<f64>()
+            / (slopes.len() - 1) as f64)
+            .sqrt();
         let reported = errors.iter().sum::<f64>() / errors.len() as f64;
         println!("slope spread {spread:e}, mean reported standard error {reported:e}");
         assert!(rel(reported, spread) < 0.12, "{reported} vs {spread}");

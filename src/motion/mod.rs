@@ -5,9 +5,9 @@
 //! clockwise from North, pitch θ bow up about the ship's starboard axis, roll φ starboard down
 //! about the bow axis (docs/conventions.md#angles-and-signs). Paper's law: `θ = θ_m sin σt`, `φ = φ_m sin(σt + Δ)`.
 
-use crate::config::scenario::Scenario;
 use crate::base::units::{EARTH_RADIUS_M, EARTH_RATE_RAD_S, G_M_S2, rad};
 use crate::config::motion_file::{RecordedMotion, Spline};
+use crate::config::scenario::Scenario;
 use nalgebra::{Matrix3, Rotation3, Vector3};
 use std::sync::Arc;
 
@@ -110,7 +110,11 @@ impl Signal {
             && self.recorded.as_ref().is_none_or(|r| r.spline().is_none())
     }
 
-    fn recorded_column(data: &Option<Arc<RecordedMotion>>, column: Column, scale: f64) -> Option<Recorded> {
+    fn recorded_column(
+        data: &Option<Arc<RecordedMotion>>,
+        column: Column,
+        scale: f64,
+    ) -> Option<Recorded> {
         data.as_ref().map(|d| Recorded { data: d.clone(), column, scale })
     }
 }
@@ -159,7 +163,10 @@ impl Bank {
             let i0 = (freqs[0] / dw).round();
             let on_grid = dw > 0.0
                 && i0 >= 1.0
-                && freqs.iter().enumerate().all(|(k, &w)| (w - (i0 + k as f64) * dw).abs() <= 1e-12 * w);
+                && freqs
+                    .iter()
+                    .enumerate()
+                    .all(|(k, &w)| (w - (i0 + k as f64) * dw).abs() <= 1e-12 * w);
             on_grid.then_some((dw, i0 as usize))
         });
         Some(Bank { freqs, coef, grid: grid.flatten() })
@@ -270,7 +277,9 @@ impl DeckMotion {
     pub fn from_scenario(s: &Scenario) -> DeckMotion {
         let m = &s.motion;
         let parts = m.components();
-        let signal = |f: &dyn Fn(&crate::config::scenario::MotionHarmonic) -> (f64, f64), column: Column, scale: f64| Signal {
+        let signal = |f: &dyn Fn(&crate::config::scenario::MotionHarmonic) -> (f64, f64),
+                      column: Column,
+                      scale: f64| Signal {
             harmonics: parts
                 .iter()
                 .map(|h| {
@@ -280,14 +289,21 @@ impl DeckMotion {
                 .collect(),
             recorded: Signal::recorded_column(&m.recorded, column, scale),
         };
-        let heading = m
-            .recorded
-            .as_ref()
-            .filter(|r| r.heading_deg.is_some())
-            .map(|_| Signal { harmonics: Vec::new(), recorded: Signal::recorded_column(&m.recorded, Column::Heading, rad(1.0)) });
+        let heading = m.recorded.as_ref().filter(|r| r.heading_deg.is_some()).map(|_| Signal {
+            harmonics: Vec::new(),
+            recorded: Signal::recorded_column(&m.recorded, Column::Heading, rad(1.0)),
+        });
         DeckMotion {
-            pitch: signal(&|h| (rad(h.pitch_amplitude_deg), rad(h.pitch_phase_deg)), Column::Pitch, rad(1.0)),
-            roll: signal(&|h| (rad(h.roll_amplitude_deg), rad(h.roll_phase_deg)), Column::Roll, rad(1.0)),
+            pitch: signal(
+                &|h| (rad(h.pitch_amplitude_deg), rad(h.pitch_phase_deg)),
+                Column::Pitch,
+                rad(1.0),
+            ),
+            roll: signal(
+                &|h| (rad(h.roll_amplitude_deg), rad(h.roll_phase_deg)),
+                Column::Roll,
+                rad(1.0),
+            ),
             heave: signal(&|h| (h.heave_amplitude_m, rad(h.heave_phase_deg)), Column::Heave, 1.0),
             heading_rad: heading.as_ref().map_or(rad(m.heading_deg), |h| h.eval(0.0).0),
             heading,
@@ -484,13 +500,21 @@ impl DeckMotion {
         let n = (duration_s * rate_hz).ceil() as usize;
         let with_heading = self.heading.is_some() || self.turn.is_some();
         let mut out = comment.map(|c| format!("# {c}\n")).unwrap_or_default();
-        out += if with_heading { "t_s,pitch_deg,roll_deg,heave_m,heading_deg\n" } else { "t_s,pitch_deg,roll_deg,heave_m\n" };
+        out += if with_heading {
+            "t_s,pitch_deg,roll_deg,heave_m,heading_deg\n"
+        } else {
+            "t_s,pitch_deg,roll_deg,heave_m\n"
+        };
         for i in 0..=n {
             let t = i as f64 / rate_hz;
             let d = crate::base::units::deg;
             // Signal by signal, as the file was always written (the shared-trig path of
             // `coordinates` differs in the last bit); the bank only when the vehicle turns.
-            let roll = if self.turn.is_some() { self.roll.eval(t).0 + self.bank_at(t).0 } else { self.roll.eval(t).0 };
+            let roll = if self.turn.is_some() {
+                self.roll.eval(t).0 + self.bank_at(t).0
+            } else {
+                self.roll.eval(t).0
+            };
             out += &format!("{t},{},{},{}", d(self.pitch.eval(t).0), d(roll), self.heave.eval(t).0);
             if with_heading {
                 out += &format!(",{}", d(self.heading_at(t).0));
@@ -524,7 +548,10 @@ impl DeckMotion {
         let mut out: Vec<f64> = Vec::new();
         for sig in [&self.pitch, &self.roll, &self.heave] {
             for h in &sig.harmonics {
-                if h.amplitude > 0.0 && h.freq_rad_s > 0.0 && !out.iter().any(|&w| same_frequency(w, h.freq_rad_s)) {
+                if h.amplitude > 0.0
+                    && h.freq_rad_s > 0.0
+                    && !out.iter().any(|&w| same_frequency(w, h.freq_rad_s))
+                {
                     out.push(h.freq_rad_s);
                 }
             }
@@ -631,7 +658,8 @@ impl DeckMotion {
         let r = level.r_level * r_rel;
         let w_rel_w = level.r_level * w_rel;
         let w = level.omega_rad_s + w_rel_w;
-        let wd = level.omega_dot_rad_s2 + level.omega_rad_s.cross(&w_rel_w) + level.r_level * wd_rel;
+        let wd =
+            level.omega_dot_rad_s2 + level.omega_rad_s.cross(&w_rel_w) + level.r_level * wd_rel;
         let mut q = chain_angles(&r);
         // The yaw hinge turns without bound as the vehicle turns: keep its angle continuous,
         // next to the heading relative to the level frame (the level frame's own yaw is small).
@@ -736,7 +764,8 @@ pub fn deck_angular_velocity(q: &[f64; N_DECK], qd: &[f64; N_DECK]) -> Vector3<f
 /// Position of the gimbal centre relative to the world origin, its velocity and acceleration,
 /// by finite-free closed form: p = p_rc + R(t)·(0, 0, z_c).
 pub fn gimbal_centre_position(q: &[f64; N_DECK], offset_m: f64) -> Vector3<f64> {
-    Vector3::new(q[EAST], q[NORTH], q[UP]) + deck_rotation(q[YAW], q[PITCH], q[ROLL]) * Vector3::new(0.0, 0.0, offset_m)
+    Vector3::new(q[EAST], q[NORTH], q[UP])
+        + deck_rotation(q[YAW], q[PITCH], q[ROLL]) * Vector3::new(0.0, 0.0, offset_m)
 }
 
 /// The chain's joint axes in the world for angles q = (yaw, pitch, roll): columns
@@ -745,13 +774,18 @@ pub fn chain_jacobian(q: &[f64; 3]) -> Matrix3<f64> {
     // Rz(−a)·x̂ = (cos a, −sin a, 0); Rz(−a)·Rx(b)·ŷ = (sin a cos b, cos a cos b, sin b).
     let (sa, ca) = q[0].sin_cos();
     let (sb, cb) = q[1].sin_cos();
-    Matrix3::from_columns(&[-Vector3::z(), Vector3::new(ca, -sa, 0.0), Vector3::new(sa * cb, ca * cb, sb)])
+    Matrix3::from_columns(&[
+        -Vector3::z(),
+        Vector3::new(ca, -sa, 0.0),
+        Vector3::new(sa * cb, ca * cb, sb),
+    ])
 }
 
 /// J̇·q̇ of the chain (J from [`chain_jacobian`]): the pitch axis turns with the yaw rate, the
 /// roll axis with yaw + pitch.
 pub fn chain_jdot_qd(j: &Matrix3<f64>, qd: &[f64; 3]) -> Vector3<f64> {
-    let (j1, j2, j3) = (j.column(0).into_owned(), j.column(1).into_owned(), j.column(2).into_owned());
+    let (j1, j2, j3) =
+        (j.column(0).into_owned(), j.column(1).into_owned(), j.column(2).into_owned());
     let w_yaw = j1 * qd[0];
     let w_pitch = w_yaw + j2 * qd[1];
     w_yaw.cross(&j2) * qd[1] + w_pitch.cross(&j3) * qd[2]
@@ -867,18 +901,22 @@ impl Earth {
         let p_e = u * r;
         let pd_e = (n * k.lat_d + e * (cl * k.lon_d)) * r;
         let u_ll = Vector3::new(-cl * co, -cl * so, 0.0);
-        let pdd_e = (-u * k.lat_d.powi(2) - e * (2.0 * sl * k.lat_d * k.lon_d) + u_ll * k.lon_d.powi(2)
+        let pdd_e = (-u * k.lat_d.powi(2) - e * (2.0 * sl * k.lat_d * k.lon_d)
+            + u_ll * k.lon_d.powi(2)
             + n * k.lat_dd
             + e * (cl * k.lon_dd))
             * r;
         let w = Vector3::new(0.0, 0.0, self.omega_rad_s);
         let (sw, cw) = (self.omega_rad_s * k.t).sin_cos();
-        let rot = Rotation3::from_matrix_unchecked(Matrix3::new(cw, -sw, 0.0, sw, cw, 0.0, 0.0, 0.0, 1.0));
+        let rot = Rotation3::from_matrix_unchecked(Matrix3::new(
+            cw, -sw, 0.0, sw, cw, 0.0, 0.0, 0.0, 1.0,
+        ));
         let m0 = self.m0;
         let to_world = |v: Vector3<f64>| m0 * (rot * v);
         let p0_e = self.p0_e;
         let centripetal = w.cross(&w.cross(&p_e));
-        let r_level = Rotation3::from_matrix_unchecked(m0 * rot.matrix() * Matrix3::from_columns(&[e, n, u]));
+        let r_level =
+            Rotation3::from_matrix_unchecked(m0 * rot.matrix() * Matrix3::from_columns(&[e, n, u]));
         Level {
             r_level,
             gravity_m_s2: to_world(-u * self.g_m_s2 + centripetal),
@@ -891,7 +929,8 @@ impl Earth {
             // ω_L = Ω + ℓ̇·ẑ − λ̇·e; d/dt in the world adds Ω × (·), and ė = −(cos ℓ, sin ℓ, 0)·ℓ̇.
             omega_rad_s: to_world(w + Vector3::z() * k.lon_d - e * k.lat_d),
             omega_dot_rad_s2: to_world(
-                w.cross(&(Vector3::z() * k.lon_d - e * k.lat_d)) + Vector3::z() * k.lon_dd - e * k.lat_dd
+                w.cross(&(Vector3::z() * k.lon_d - e * k.lat_d)) + Vector3::z() * k.lon_dd
+                    - e * k.lat_dd
                     + Vector3::new(co, so, 0.0) * (k.lat_d * k.lon_d),
             ),
         }

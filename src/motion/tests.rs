@@ -3,16 +3,16 @@
 //! curved, rotating Earth.
 
 use super::{DeckMotion, Harmonic, N_DECK, Signal, common_period_s};
-use std::f64::consts::PI;
 use crate::config::scenario::Scenario;
+use std::f64::consts::PI;
 
 /// A shipped scenario with overrides.
 fn scenario(name: &str, sets: &[&str]) -> Scenario {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("scenarios/{name}.toml"));
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("scenarios/{name}.toml"));
     let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
     Scenario::load(&path, &sets).unwrap()
 }
-
 
 /// 5-point central differences of the joint positions with step h.
 fn stencil(m: &DeckMotion, t: f64, h: f64) -> ([f64; N_DECK], [f64; N_DECK]) {
@@ -32,8 +32,18 @@ fn check(m: &DeckMotion, times: &[f64], h: f64, tol_qd: f64, tol_qdd: f64) {
         let s = m.joints(t);
         let (qd, qdd) = stencil(m, t, h);
         for k in 0..N_DECK {
-            assert!((s.qd[k] - qd[k]).abs() < tol_qd, "joint {k} at t = {t}: qd {} vs stencil {}", s.qd[k], qd[k]);
-            assert!((s.qdd[k] - qdd[k]).abs() < tol_qdd, "joint {k} at t = {t}: qdd {} vs stencil {}", s.qdd[k], qdd[k]);
+            assert!(
+                (s.qd[k] - qd[k]).abs() < tol_qd,
+                "joint {k} at t = {t}: qd {} vs stencil {}",
+                s.qd[k],
+                qd[k]
+            );
+            assert!(
+                (s.qdd[k] - qdd[k]).abs() < tol_qdd,
+                "joint {k} at t = {t}: qdd {} vs stencil {}",
+                s.qdd[k],
+                qdd[k]
+            );
         }
     }
 }
@@ -83,7 +93,10 @@ fn flat_trajectory_rates_are_derivatives_of_positions() {
 /// path by a zero-length acceleration segment), the Earth path gives the flat path's joints.
 #[test]
 fn earth_path_reduces_to_flat_path() {
-    let flat = DeckMotion::from_scenario(&scenario("paper-positional-phase0", &["motion.roll_phase_deg=60"]));
+    let flat = DeckMotion::from_scenario(&scenario(
+        "paper-positional-phase0",
+        &["motion.roll_phase_deg=60"],
+    ));
     let earth = DeckMotion::from_scenario(&scenario(
         "paper-positional-phase0",
         &["motion.roll_phase_deg=60", "vehicle.profile=[{t_s = 1e9, accel_m_s2 = 1.0}]"],
@@ -104,7 +117,9 @@ fn common_period_of_commensurate_and_incommensurate_frequencies() {
     assert_eq!(common_period_s(&[]), None);
     assert_eq!(common_period_s(&[1.0]), Some(2.0 * PI));
     // 1 and 0.5 rad/s: 4π; 1 and 0.6 (5:3): 10π; 0.3, 0.5, 0.7: 20π.
-    for (f, want) in [(vec![1.0, 0.5], 4.0 * PI), (vec![0.6, 1.0], 10.0 * PI), (vec![0.3, 0.5, 0.7], 20.0 * PI)] {
+    for (f, want) in
+        [(vec![1.0, 0.5], 4.0 * PI), (vec![0.6, 1.0], 10.0 * PI), (vec![0.3, 0.5, 0.7], 20.0 * PI)]
+    {
         let t = common_period_s(&f).unwrap();
         assert!((t - want).abs() < 1e-12 * want, "{f:?}: {t}");
     }
@@ -131,7 +146,8 @@ fn signal_sums_its_harmonics() {
 /// sums to 1e-12 of their scale (measured ~1e-14), for a realised sea.
 #[test]
 fn bank_matches_the_signals() {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/sea-state-moderate.toml");
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/sea-state-moderate.toml");
     let s = Scenario::load(&path, &[]).unwrap();
     let m = DeckMotion::from_scenario(&s);
     assert!(m.bank.as_ref().is_some_and(|b| b.on_grid()));
@@ -175,7 +191,12 @@ fn turning_trajectory_rates_are_derivatives_of_positions() {
 fn coordinated_bank_aligns_the_deck_with_the_specific_force() {
     let m = DeckMotion::from_scenario(&scenario(
         "paper-positional-phase0",
-        &["motion.pitch_amplitude_deg=0", "motion.roll_amplitude_deg=0", "vehicle.speed_m_s=10", "vehicle.profile=[{t_s=5.0,turn_rate_deg_s=1.0}]"],
+        &[
+            "motion.pitch_amplitude_deg=0",
+            "motion.roll_amplitude_deg=0",
+            "vehicle.speed_m_s=10",
+            "vehicle.profile=[{t_s=5.0,turn_rate_deg_s=1.0}]",
+        ],
     ));
     for t in [30.0, 77.0, 200.0] {
         let (s, gravity) = m.joints_and_gravity(t);

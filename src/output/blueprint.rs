@@ -49,8 +49,18 @@ const INSTRUMENT_EYE_M: [f32; 3] = [0.21, -0.13, 0.11];
 
 /// A view or a container of the layout.
 enum Part {
-    View { class: &'static str, name: String, origin: String, contents: Vec<String>, properties: Vec<Property> },
-    Container { kind: bpc::ContainerKind, children: Vec<Part>, shares: Vec<f32> },
+    View {
+        class: &'static str,
+        name: String,
+        origin: String,
+        contents: Vec<String>,
+        properties: Vec<Property>,
+    },
+    Container {
+        kind: bpc::ContainerKind,
+        children: Vec<Part>,
+        shares: Vec<f32>,
+    },
 }
 
 /// A view property: its archetype's name (the entity under the view) and its components.
@@ -88,13 +98,14 @@ fn time_series(title: &str, subtree: &str, duration_s: f64, legend: bpc::Corner2
             start: datatypes::TimeRangeBoundary::Absolute(ns(0.0)),
             end: datatypes::TimeRangeBoundary::Absolute(ns(duration_s * (1.0 + TIME_AXIS_MARGIN))),
         }));
-    let ranges = bpa::VisibleTimeRanges::new([bpc::VisibleTimeRange(datatypes::VisibleTimeRange {
-        timeline: TIMELINE.into(),
-        range: datatypes::TimeRange {
-            start: datatypes::TimeRangeBoundary::Infinite,
-            end: datatypes::TimeRangeBoundary::Infinite,
-        },
-    })]);
+    let ranges =
+        bpa::VisibleTimeRanges::new([bpc::VisibleTimeRange(datatypes::VisibleTimeRange {
+            timeline: TIMELINE.into(),
+            range: datatypes::TimeRange {
+                start: datatypes::TimeRangeBoundary::Infinite,
+                end: datatypes::TimeRangeBoundary::Infinite,
+            },
+        })]);
     Part::View {
         class: "TimeSeries",
         name: title.to_string(),
@@ -126,7 +137,13 @@ fn spatial(name: &str, origin: &str, excludes: &[String], eye: [f32; 3], target:
 }
 
 fn text(name: &str, origin: &str) -> Part {
-    Part::View { class: "TextDocument", name: name.into(), origin: origin.into(), contents: vec!["$origin/**".into()], properties: vec![] }
+    Part::View {
+        class: "TextDocument",
+        name: name.into(),
+        origin: origin.into(),
+        contents: vec!["$origin/**".into()],
+        properties: vec![],
+    }
 }
 
 fn container(kind: bpc::ContainerKind, children: Vec<Part>, shares: &[f32]) -> Part {
@@ -140,8 +157,13 @@ pub fn default_blueprint(input: &LayoutInput) -> Layout {
     let d = input.duration_s;
     let (eye, target) = world_camera(input.offset_m);
     let world = spatial("rig (world, z up)", "/rig", &input.world_excludes, eye, target);
-    let instrument =
-        spatial("instrument, seen from its case (red: H, true scale)", input.instrument_path, &[], INSTRUMENT_EYE_M, [0.0; 3]);
+    let instrument = spatial(
+        "instrument, seen from its case (red: H, true scale)",
+        input.instrument_path,
+        &[],
+        INSTRUMENT_EYE_M,
+        [0.0; 3],
+    );
     let others = container(
         Tabs,
         vec![
@@ -157,13 +179,22 @@ pub fn default_blueprint(input: &LayoutInput) -> Layout {
         &[],
     );
     // The summary table is 7 lines: about a quarter of the left column.
-    let left = container(Vertical, vec![text("summary", "/context/summary"), world, instrument], &[2.7, 3.8, 3.5]);
+    let left = container(
+        Vertical,
+        vec![text("summary", "/context/summary"), world, instrument],
+        &[2.7, 3.8, 3.5],
+    );
     let right = container(
         Vertical,
         vec![
             // The legend top right: a negative drift (the sign at every roll phase) runs
             // from the top left to the bottom right and leaves that corner free.
-            time_series("azimuth drift α − α₀ and closed form ω·t (deg)", plot::AZIMUTH, d, RightTop),
+            time_series(
+                "azimuth drift α − α₀ and closed form ω·t (deg)",
+                plot::AZIMUTH,
+                d,
+                RightTop,
+            ),
             time_series("tilt β (deg)", plot::TILT, d, LeftBottom),
             others,
         ],
@@ -205,14 +236,20 @@ fn hyphenated(id: &datatypes::Uuid) -> String {
 
 impl Part {
     /// Logs the part (children first) and returns its id and blueprint entity path.
-    fn log(&self, rec: &RecordingStream, ids: &mut Ids) -> RecordingStreamResult<(datatypes::Uuid, String)> {
+    fn log(
+        &self,
+        rec: &RecordingStream,
+        ids: &mut Ids,
+    ) -> RecordingStreamResult<(datatypes::Uuid, String)> {
         match self {
             Part::View { class, name, origin, contents, properties } => {
                 let id = ids.next();
                 let path = format!("view/{}", hyphenated(&id));
                 rec.log(
                     format!("{path}/ViewContents"),
-                    &bpa::ViewContents::new(contents.iter().map(|q| bpc::QueryExpression(q.as_str().into()))),
+                    &bpa::ViewContents::new(
+                        contents.iter().map(|q| bpc::QueryExpression(q.as_str().into())),
+                    ),
                 )?;
                 rec.log(
                     path.as_str(),
@@ -221,7 +258,11 @@ impl Part {
                         .with_space_origin(origin.as_str()),
                 )?;
                 for Property(prop, batches) in properties {
-                    rec.log_serialized_batches(format!("{path}/{prop}"), false, batches.iter().cloned())?;
+                    rec.log_serialized_batches(
+                        format!("{path}/{prop}"),
+                        false,
+                        batches.iter().cloned(),
+                    )?;
                 }
                 Ok((id, path))
             }
@@ -232,12 +273,15 @@ impl Part {
                     child_paths.push(c.log(rec, ids)?.1);
                 }
                 let mut arch = bpa::ContainerBlueprint::new(*kind).with_contents(
-                    child_paths.iter().map(|p| bpc::IncludedContent(datatypes::EntityPath::from(p.as_str()))),
+                    child_paths
+                        .iter()
+                        .map(|p| bpc::IncludedContent(datatypes::EntityPath::from(p.as_str()))),
                 );
                 let share = |s: &f32| datatypes::Float32(*s);
                 match kind {
                     bpc::ContainerKind::Horizontal => {
-                        arch = arch.with_col_shares(shares.iter().map(|s| bpc::ColumnShare(share(s))));
+                        arch =
+                            arch.with_col_shares(shares.iter().map(|s| bpc::ColumnShare(share(s))));
                     }
                     bpc::ContainerKind::Vertical => {
                         arch = arch.with_row_shares(shares.iter().map(|s| bpc::RowShare(share(s))));
@@ -245,7 +289,9 @@ impl Part {
                     _ => {}
                 }
                 if let (bpc::ContainerKind::Tabs, Some(first)) = (kind, child_paths.first()) {
-                    arch = arch.with_active_tab(bpc::ActiveTab(datatypes::EntityPath::from(first.as_str())));
+                    arch = arch.with_active_tab(bpc::ActiveTab(datatypes::EntityPath::from(
+                        first.as_str(),
+                    )));
                 }
                 let path = format!("container/{}", hyphenated(&id));
                 rec.log(path.as_str(), &arch)?;
@@ -256,8 +302,10 @@ impl Part {
 
     /// The blueprint store's messages.
     fn to_messages(&self) -> RecordingStreamResult<Vec<LogMsg>> {
-        let (rec, storage) =
-            RecordingStreamBuilder::new(APP_ID).recording_id(RecordingId::random()).blueprint().memory()?;
+        let (rec, storage) = RecordingStreamBuilder::new(APP_ID)
+            .recording_id(RecordingId::random())
+            .blueprint()
+            .memory()?;
         // The viewer reads blueprint data on this timeline.
         rec.set_time_sequence("blueprint", 0);
         let mut ids = Ids::new();
@@ -269,8 +317,14 @@ impl Part {
                 .with_auto_layout(bpc::AutoLayout(datatypes::Bool(false)))
                 .with_auto_views(bpc::AutoViews(datatypes::Bool(false))),
         )?;
-        rec.log("blueprint_panel", &bpa::PanelBlueprint::new().with_state(bpc::PanelState::Collapsed))?;
-        rec.log("selection_panel", &bpa::PanelBlueprint::new().with_state(bpc::PanelState::Collapsed))?;
+        rec.log(
+            "blueprint_panel",
+            &bpa::PanelBlueprint::new().with_state(bpc::PanelState::Collapsed),
+        )?;
+        rec.log(
+            "selection_panel",
+            &bpa::PanelBlueprint::new().with_state(bpc::PanelState::Collapsed),
+        )?;
         rec.log(
             "time_panel",
             &bpa::TimePanelBlueprint::new()
@@ -293,7 +347,10 @@ impl Layout {
                 _ => None,
             })
             .expect("a blueprint store starts with its store info");
-        stream.send_blueprint(msgs, BlueprintActivationCommand { blueprint_id, make_active: true, make_default: true });
+        stream.send_blueprint(
+            msgs,
+            BlueprintActivationCommand { blueprint_id, make_active: true, make_default: true },
+        );
         Ok(())
     }
 }
@@ -316,16 +373,30 @@ mod tests {
     #[test]
     fn layout_has_axes_cameras_and_panels() {
         use rerun::log::Chunk;
-        let input = LayoutInput { instrument_path: "rig/deck/instrument", world_excludes: vec!["rig/x".into()], duration_s: 300.0, offset_m: 2.0 };
+        let input = LayoutInput {
+            instrument_path: "rig/deck/instrument",
+            world_excludes: vec!["rig/x".into()],
+            duration_s: 300.0,
+            offset_m: 2.0,
+        };
         let msgs = default_blueprint(&input).root.to_messages().unwrap();
         let mut entities = Vec::new();
         for m in &msgs {
             if let LogMsg::ArrowMsg(store, arrow) = m {
                 assert_eq!(store.kind(), rerun::StoreKind::Blueprint);
-                entities.push(Chunk::from_arrow_msg(arrow).unwrap().entity_path().to_string().trim_start_matches('/').to_string());
+                entities.push(
+                    Chunk::from_arrow_msg(arrow)
+                        .unwrap()
+                        .entity_path()
+                        .to_string()
+                        .trim_start_matches('/')
+                        .to_string(),
+                );
             }
         }
-        let count = |suffix: &str| entities.iter().filter(|e| e.starts_with("view/") && e.ends_with(suffix)).count();
+        let count = |suffix: &str| {
+            entities.iter().filter(|e| e.starts_with("view/") && e.ends_with(suffix)).count()
+        };
         assert_eq!(count("/TimeAxis"), 8, "{entities:?}");
         assert_eq!(count("/VisibleTimeRanges"), 8);
         assert_eq!(count("/EyeControls3D"), 2);
@@ -333,6 +404,10 @@ mod tests {
         for e in ["viewport", "blueprint_panel", "selection_panel", "time_panel"] {
             assert!(entities.iter().any(|x| x == e), "no {e}: {entities:?}");
         }
-        assert_eq!(entities.iter().filter(|e| e.starts_with("container/")).count(), 4, "{entities:?}");
+        assert_eq!(
+            entities.iter().filter(|e| e.starts_with("container/")).count(),
+            4,
+            "{entities:?}"
+        );
     }
 }

@@ -16,7 +16,9 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), RigError> {
 /// Creates `dir` if needed and checks that a file can be written in it, before any
 /// computation: a directory that cannot be written is bad input (exit 2) naming the path.
 pub fn prepare_dir(dir: &Path) -> Result<(), RigError> {
-    let bad = |e: std::io::Error| RigError::input(format!("output directory {}: cannot write there: {e}", dir.display()));
+    let bad = |e: std::io::Error| {
+        RigError::input(format!("output directory {}: cannot write there: {e}", dir.display()))
+    };
     std::fs::create_dir_all(dir).map_err(bad)?;
     let probe = dir.join(format!(".rig-write-check-{}", std::process::id()));
     std::fs::write(&probe, b"").map_err(bad)?;
@@ -36,7 +38,10 @@ mod tests {
         write_atomic(&path, b"{}").unwrap();
         assert_eq!(std::fs::read(&path).unwrap(), b"{}");
         assert!(!dir.join("run.json.partial").exists());
-        assert!(write_atomic(&dir.join("missing/x.json"), b"{}").is_err(), "a missing directory is an error");
+        assert!(
+            write_atomic(&dir.join("missing/x.json"), b"{}").is_err(),
+            "a missing directory is an error"
+        );
         std::fs::remove_dir_all(&dir).unwrap();
     }
 }

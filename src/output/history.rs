@@ -15,7 +15,9 @@ pub const LATEST: &str = "latest";
 /// The files a run named `name` writes into its output directory (summary, recording, plots).
 pub fn run_files(name: &str) -> Vec<String> {
     let mut files = vec![format!("{name}.json"), format!("{name}.rrd")];
-    files.extend(["azimuth.png", "azimuth.svg", "tilt.png", "tilt.svg"].map(|e| format!("{name}-{e}")));
+    files.extend(
+        ["azimuth.png", "azimuth.svg", "tilt.png", "tilt.svg"].map(|e| format!("{name}-{e}")),
+    );
     files
 }
 
@@ -73,7 +75,9 @@ pub fn new_run_dir(root: &Path, name: &str, hash: &str) -> PathBuf {
 /// symbolic link cannot be made (a file system without them), writes the directory's name into
 /// a plain file `latest` instead and says so in the returned note.
 pub fn set_latest(run_dir: &Path) -> Result<Option<String>, RigError> {
-    let parent = run_dir.parent().ok_or_else(|| RigError::other(format!("{}: no parent directory", run_dir.display())))?;
+    let parent = run_dir
+        .parent()
+        .ok_or_else(|| RigError::other(format!("{}: no parent directory", run_dir.display())))?;
     let target = run_dir.file_name().expect("a run directory has a name");
     let latest = parent.join(LATEST);
     let tmp = parent.join(format!(".{LATEST}.{}", std::process::id()));
@@ -87,8 +91,14 @@ pub fn set_latest(run_dir: &Path) -> Result<Option<String>, RigError> {
         std::fs::rename(&tmp, &latest).map_err(|e| io(&latest, e))?;
         return Ok(None);
     }
-    crate::output::files::write_atomic(&latest, format!("{}\n", target.to_string_lossy()).as_bytes())?;
-    Ok(Some(format!("{} is a file naming the newest run (no symbolic links here)", latest.display())))
+    crate::output::files::write_atomic(
+        &latest,
+        format!("{}\n", target.to_string_lossy()).as_bytes(),
+    )?;
+    Ok(Some(format!(
+        "{} is a file naming the newest run (no symbolic links here)",
+        latest.display()
+    )))
 }
 
 /// The newest run directory of `<name_dir>` (what `latest` points at), if any.
@@ -105,8 +115,12 @@ pub fn latest(name_dir: &Path) -> Option<PathBuf> {
 /// The run directories of `<name_dir>`, oldest first (their names start with the UTC time);
 /// only directories that hold the summary `<name>.json`.
 pub fn runs_of(name_dir: &Path) -> Vec<PathBuf> {
-    let Some(name) = name_dir.file_name().map(|n| n.to_string_lossy().into_owned()) else { return Vec::new() };
-    let Ok(entries) = std::fs::read_dir(name_dir) else { return Vec::new() };
+    let Some(name) = name_dir.file_name().map(|n| n.to_string_lossy().into_owned()) else {
+        return Vec::new();
+    };
+    let Ok(entries) = std::fs::read_dir(name_dir) else {
+        return Vec::new();
+    };
     let mut dirs: Vec<PathBuf> = entries
         .flatten()
         .filter(|e| e.file_name() != LATEST && e.file_type().is_ok_and(|t| t.is_dir()))
@@ -119,7 +133,9 @@ pub fn runs_of(name_dir: &Path) -> Vec<PathBuf> {
 
 /// The scenario names with runs under `root`, sorted.
 pub fn names(root: &Path) -> Vec<String> {
-    let Ok(entries) = std::fs::read_dir(root) else { return Vec::new() };
+    let Ok(entries) = std::fs::read_dir(root) else {
+        return Vec::new();
+    };
     let mut names: Vec<String> = entries
         .flatten()
         .filter(|e| e.file_type().is_ok_and(|t| t.is_dir()))
@@ -133,13 +149,23 @@ pub fn names(root: &Path) -> Vec<String> {
 /// After a run of `name` wrote into `dir`: removes the files an earlier run of that name left
 /// there that this one did not rewrite (its recording when `recorded` is false, its plots when
 /// `plotted` is false), so that the directory holds one run's files. Returns what it removed.
-pub fn remove_stale(dir: &Path, name: &str, recorded: bool, plotted: bool) -> Result<Vec<PathBuf>, RigError> {
+pub fn remove_stale(
+    dir: &Path,
+    name: &str,
+    recorded: bool,
+    plotted: bool,
+) -> Result<Vec<PathBuf>, RigError> {
     let mut removed = Vec::new();
     for f in run_files(name) {
         let stale = (f.ends_with(".rrd") && !recorded) || (is_plot(&f) && !plotted);
         let p = dir.join(&f);
         if stale && p.is_file() {
-            std::fs::remove_file(&p).map_err(|e| RigError::other(format!("{}: cannot remove an earlier run's file: {e}", p.display())))?;
+            std::fs::remove_file(&p).map_err(|e| {
+                RigError::other(format!(
+                    "{}: cannot remove an earlier run's file: {e}",
+                    p.display()
+                ))
+            })?;
             removed.push(p);
         }
     }
@@ -171,7 +197,9 @@ pub fn resolve(reference: &str, root: &Path) -> Result<PathBuf, RigError> {
         && let Ok(k) = back.parse::<usize>()
     {
         let runs = runs_of(&root.join(name));
-        let newest = latest(&root.join(name)).and_then(|l| runs.iter().position(|r| *r == l)).or(runs.len().checked_sub(1));
+        let newest = latest(&root.join(name))
+            .and_then(|l| runs.iter().position(|r| *r == l))
+            .or(runs.len().checked_sub(1));
         return match newest.and_then(|i| i.checked_sub(k)) {
             Some(i) => summary_in(&runs[i]),
             None => Err(RigError::input(format!(
@@ -211,8 +239,10 @@ fn summary_in(dir: &Path) -> Result<PathBuf, RigError> {
 
 /// A summary file, parsed (bad input naming the file when it is not one).
 pub fn read_summary(path: &Path) -> Result<serde_json::Value, RigError> {
-    let text = std::fs::read_to_string(path).map_err(|e| RigError::input(format!("{}: cannot read: {e}", path.display())))?;
-    serde_json::from_str(&text).map_err(|e| RigError::input(format!("{}: not a run summary (JSON): {e}", path.display())))
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| RigError::input(format!("{}: cannot read: {e}", path.display())))?;
+    serde_json::from_str(&text)
+        .map_err(|e| RigError::input(format!("{}: not a run summary (JSON): {e}", path.display())))
 }
 
 #[cfg(test)]
@@ -225,9 +255,15 @@ mod tests {
     fn stamps_are_utc_dates() {
         assert_eq!(utc_stamp(UNIX_EPOCH), "19700101T000000.000Z");
         // 2024-02-29 12:34:56.789 UTC is 1709210096.789 s after the epoch.
-        assert_eq!(utc_stamp(UNIX_EPOCH + Duration::from_millis(1_709_210_096_789)), "20240229T123456.789Z");
+        assert_eq!(
+            utc_stamp(UNIX_EPOCH + Duration::from_millis(1_709_210_096_789)),
+            "20240229T123456.789Z"
+        );
         // 2100-03-01 00:00:00 UTC (2100 is not a leap year): 4107542400 s.
-        assert_eq!(utc_stamp(UNIX_EPOCH + Duration::from_secs(4_107_542_400)), "21000301T000000.000Z");
+        assert_eq!(
+            utc_stamp(UNIX_EPOCH + Duration::from_secs(4_107_542_400)),
+            "21000301T000000.000Z"
+        );
     }
 
     /// Stale files are those of the outputs this run did not write; the summary is never one.

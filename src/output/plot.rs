@@ -19,8 +19,13 @@ fn register_font() {
 }
 
 /// Series colours: blue, orange, green, red, purple.
-pub const PALETTE: [RGBColor; 5] =
-    [RGBColor(31, 119, 180), RGBColor(255, 127, 14), RGBColor(44, 160, 44), RGBColor(214, 39, 40), RGBColor(148, 103, 189)];
+pub const PALETTE: [RGBColor; 5] = [
+    RGBColor(31, 119, 180),
+    RGBColor(255, 127, 14),
+    RGBColor(44, 160, 44),
+    RGBColor(214, 39, 40),
+    RGBColor(148, 103, 189),
+];
 
 /// How a series is drawn.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -72,7 +77,8 @@ pub fn min_max_band(points: &[(f64, f64)], bins: usize) -> Option<Vec<(f64, f64)
     let mut start = points[0].0;
     for chunk in points.chunks(per) {
         let finite = chunk.iter().map(|p| p.1).filter(|y| y.is_finite());
-        let (lo, hi) = finite.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), y| (a.min(y), b.max(y)));
+        let (lo, hi) =
+            finite.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), y| (a.min(y), b.max(y)));
         let end = chunk[chunk.len() - 1].0;
         if lo.is_finite() {
             out.extend([(start, lo), (end, hi)]);
@@ -120,12 +126,18 @@ fn header_height(notes: usize, legend: bool) -> u32 {
 }
 
 /// Title, note lines and a legend row, drawn above the axes (never over the data).
-fn draw_header<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, title: &str, notes: &[String], series: &[Series]) -> Result<(), String> {
+fn draw_header<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    title: &str,
+    notes: &[String],
+    series: &[Series],
+) -> Result<(), String> {
     let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
     area.draw_text(title, &("sans-serif", 22).into_font().color(&BLACK), (16, 12)).map_err(e)?;
     let mut y = 12 + 28;
     for n in notes {
-        area.draw_text(n, &("sans-serif", 15).into_font().color(&RGBColor(40, 40, 40)), (16, y)).map_err(e)?;
+        area.draw_text(n, &("sans-serif", 15).into_font().color(&RGBColor(40, 40, 40)), (16, y))
+            .map_err(e)?;
         y += 20;
     }
     if series.is_empty() {
@@ -137,14 +149,22 @@ fn draw_header<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, title: &str, n
     for s in series {
         let c = s.color;
         match s.style {
-            Style::Line => area.draw(&PathElement::new(vec![(x, yc), (x + 24, yc)], c.stroke_width(2))).map_err(e)?,
+            Style::Line => area
+                .draw(&PathElement::new(vec![(x, yc), (x + 24, yc)], c.stroke_width(2)))
+                .map_err(e)?,
             Style::Dashed => {
                 for k in 0..3 {
-                    area.draw(&PathElement::new(vec![(x + 9 * k, yc), (x + 9 * k + 5, yc)], c.stroke_width(2))).map_err(e)?;
+                    area.draw(&PathElement::new(
+                        vec![(x + 9 * k, yc), (x + 9 * k + 5, yc)],
+                        c.stroke_width(2),
+                    ))
+                    .map_err(e)?;
                 }
             }
             Style::Markers => area.draw(&Circle::new((x + 12, yc), 4, c.filled())).map_err(e)?,
-            Style::Band => area.draw(&Rectangle::new([(x, yc - 6), (x + 24, yc + 6)], c.mix(0.75).filled())).map_err(e)?,
+            Style::Band => area
+                .draw(&Rectangle::new([(x, yc - 6), (x + 24, yc + 6)], c.mix(0.75).filled()))
+                .map_err(e)?,
         }
         let text = font.color(&BLACK);
         area.draw_text(s.label, &text, (x + 30, yc - 8)).map_err(e)?;
@@ -219,11 +239,21 @@ fn draw_xy<DB: DrawingBackend>(
     let clip = |p: (f64, f64)| (p.0.clamp(x0, x1), p.1.clamp(y0, y1));
     for s in series {
         let color = s.color;
-        let finite: Vec<(f64, f64)> = s.points.iter().copied().filter(|p| p.0.is_finite() && p.1.is_finite()).map(clip).collect();
+        let finite: Vec<(f64, f64)> = s
+            .points
+            .iter()
+            .copied()
+            .filter(|p| p.0.is_finite() && p.1.is_finite())
+            .map(clip)
+            .collect();
         match s.style {
             // Segment by segment: a thick polyline's miter joins spike at sharp turns.
             Style::Line => chart
-                .draw_series(finite.windows(2).map(|w| PathElement::new(vec![w[0], w[1]], color.stroke_width(2))))
+                .draw_series(
+                    finite
+                        .windows(2)
+                        .map(|w| PathElement::new(vec![w[0], w[1]], color.stroke_width(2))),
+                )
                 .map(|_| ())
                 .map_err(|e| e.to_string())?,
             Style::Dashed => chart
@@ -236,14 +266,22 @@ fn draw_xy<DB: DrawingBackend>(
                 .map_err(|e| e.to_string())?,
             Style::Band => {
                 chart
-                    .draw_series(finite.chunks_exact(2).map(|b| Rectangle::new([b[0], b[1]], color.mix(0.75).filled())))
+                    .draw_series(
+                        finite
+                            .chunks_exact(2)
+                            .map(|b| Rectangle::new([b[0], b[1]], color.mix(0.75).filled())),
+                    )
                     .map_err(|e| e.to_string())?;
                 // The edges, 1 px wide, so a band thinner than a pixel still shows as a line.
                 let mid = |b: &[(f64, f64)]| 0.5 * (b[0].0 + b[1].0);
                 for edge in [0, 1] {
-                    let pts: Vec<(f64, f64)> = finite.chunks_exact(2).map(|b| (mid(b), b[edge].1)).collect();
+                    let pts: Vec<(f64, f64)> =
+                        finite.chunks_exact(2).map(|b| (mid(b), b[edge].1)).collect();
                     chart
-                        .draw_series(pts.windows(2).map(|w| PathElement::new(vec![w[0], w[1]], color.stroke_width(1))))
+                        .draw_series(
+                            pts.windows(2)
+                                .map(|w| PathElement::new(vec![w[0], w[1]], color.stroke_width(1))),
+                        )
                         .map_err(|e| e.to_string())?;
                 }
             }
@@ -258,7 +296,11 @@ trait Figure {
 }
 
 /// Writes `<stem>.png` and `<stem>.svg` of a figure; returns both paths.
-fn write_png_svg(stem: &Path, size: (u32, u32), fig: &impl Figure) -> Result<Vec<PathBuf>, RigError> {
+fn write_png_svg(
+    stem: &Path,
+    size: (u32, u32),
+    fig: &impl Figure,
+) -> Result<Vec<PathBuf>, RigError> {
     register_font();
     let png = stem.with_extension("png");
     let svg = stem.with_extension("svg");
@@ -282,7 +324,13 @@ impl Figure for XyFigure<'_> {
 }
 
 /// Writes `<stem>.png` and `<stem>.svg` of an x–y chart; returns both paths.
-pub fn xy_chart(stem: &Path, title: &str, x_label: &str, y_label: &str, series: &[Series]) -> Result<Vec<PathBuf>, RigError> {
+pub fn xy_chart(
+    stem: &Path,
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+    series: &[Series],
+) -> Result<Vec<PathBuf>, RigError> {
     xy_chart_with_notes(stem, title, &[], x_label, y_label, series)
 }
 
@@ -301,7 +349,11 @@ pub fn xy_chart_with_notes(
 fn color_map(v: f64) -> RGBColor {
     // Blue (low) → white → red (high), v in [0, 1].
     let v = v.clamp(0.0, 1.0);
-    let (a, b) = if v < 0.5 { ((59.0, 76.0, 192.0), (245.0, 245.0, 245.0)) } else { ((245.0, 245.0, 245.0), (180.0, 4.0, 38.0)) };
+    let (a, b) = if v < 0.5 {
+        ((59.0, 76.0, 192.0), (245.0, 245.0, 245.0))
+    } else {
+        ((245.0, 245.0, 245.0), (180.0, 4.0, 38.0))
+    };
     let f = if v < 0.5 { v * 2.0 } else { (v - 0.5) * 2.0 };
     let lerp = |x: f64, y: f64| (x + (y - x) * f) as u8;
     RGBColor(lerp(a.0, b.0), lerp(a.1, b.1), lerp(a.2, b.2))
@@ -316,7 +368,10 @@ pub enum HeatScale {
     Centered,
 }
 
-fn draw_heat<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, f: &HeatFigure) -> Result<(), String> {
+fn draw_heat<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    f: &HeatFigure,
+) -> Result<(), String> {
     let (xs, ys, z) = (f.xs, f.ys, f.z);
     area.fill(&WHITE).map_err(|e| e.to_string())?;
     let (top, rest) = area.split_vertically(header_height(f.notes.len(), false));
@@ -328,7 +383,11 @@ fn draw_heat<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, f: &HeatFigure) 
         (z0, z1) = (-m, m);
     }
     let cell = |v: &[f64], i: usize| {
-        let lo = if i == 0 { v[0] - 0.5 * (v.get(1).unwrap_or(&(v[0] + 1.0)) - v[0]) } else { 0.5 * (v[i - 1] + v[i]) };
+        let lo = if i == 0 {
+            v[0] - 0.5 * (v.get(1).unwrap_or(&(v[0] + 1.0)) - v[0])
+        } else {
+            0.5 * (v[i - 1] + v[i])
+        };
         let hi = if i + 1 == v.len() { v[i] + (v[i] - lo) } else { 0.5 * (v[i] + v[i + 1]) };
         (lo, hi)
     };
@@ -340,8 +399,14 @@ fn draw_heat<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, f: &HeatFigure) 
             let v = z[j][i];
             let (xa, xb) = cell(xs, i);
             let (ya, yb) = cell(ys, j);
-            let c = if v.is_finite() { color_map((v - z0) / (z1 - z0)) } else { RGBColor(128, 128, 128) };
-            chart.draw_series(std::iter::once(Rectangle::new([(xa, ya), (xb, yb)], c.filled()))).map_err(|e| e.to_string())?;
+            let c = if v.is_finite() {
+                color_map((v - z0) / (z1 - z0))
+            } else {
+                RGBColor(128, 128, 128)
+            };
+            chart
+                .draw_series(std::iter::once(Rectangle::new([(xa, ya), (xb, yb)], c.filled())))
+                .map_err(|e| e.to_string())?;
         }
     }
     // The colour bar: its own axis with room for the labels and the quantity's name.
@@ -355,7 +420,12 @@ fn draw_heat<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, f: &HeatFigure) 
         .build_cartesian_2d(0.0..1.0, z0..z1)
         .map_err(|e| e.to_string())?
         .set_secondary_coord(0.0..1.0, z0..z1);
-    cb.configure_mesh().disable_mesh().disable_x_axis().disable_y_axis().draw().map_err(|e| e.to_string())?;
+    cb.configure_mesh()
+        .disable_mesh()
+        .disable_x_axis()
+        .disable_y_axis()
+        .draw()
+        .map_err(|e| e.to_string())?;
     cb.configure_secondary_axes()
         .y_desc(f.labels.2)
         .y_label_formatter(&|v| tick(*v))
@@ -366,8 +436,11 @@ fn draw_heat<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, f: &HeatFigure) 
     for k in 0..n {
         let a = z0 + (z1 - z0) * k as f64 / n as f64;
         let b = z0 + (z1 - z0) * (k + 1) as f64 / n as f64;
-        cb.draw_series(std::iter::once(Rectangle::new([(0.0, a), (1.0, b)], color_map((k as f64 + 0.5) / n as f64).filled())))
-            .map_err(|e| e.to_string())?;
+        cb.draw_series(std::iter::once(Rectangle::new(
+            [(0.0, a), (1.0, b)],
+            color_map((k as f64 + 0.5) / n as f64).filled(),
+        )))
+        .map_err(|e| e.to_string())?;
     }
     area.present().map_err(|e| e.to_string())
 }
@@ -409,7 +482,11 @@ pub fn heat_map_scaled(
     (xs, ys, z): (&[f64], &[f64], &[Vec<f64>]),
     scale: HeatScale,
 ) -> Result<Vec<PathBuf>, RigError> {
-    write_png_svg(stem, (1000, 700 + 20 * notes.len() as u32), &HeatFigure { title, notes, labels, xs, ys, z, scale })
+    write_png_svg(
+        stem,
+        (1000, 700 + 20 * notes.len() as u32),
+        &HeatFigure { title, notes, labels, xs, ys, z, scale },
+    )
 }
 
 /// A vertical marker line on a histogram.
@@ -449,7 +526,9 @@ fn draw_histogram<DB: DrawingBackend>(
         }))
         .map_err(|e| e.to_string())?
         .label(format!("multibody, {} points", finite.len()))
-        .legend(|(x, y)| Rectangle::new([(x, y - 5), (x + 20, y + 5)], PALETTE[0].mix(0.6).filled()));
+        .legend(|(x, y)| {
+            Rectangle::new([(x, y - 5), (x + 20, y + 5)], PALETTE[0].mix(0.6).filled())
+        });
     // Bin edges, so neighbouring bars stay apart.
     chart
         .draw_series(counts.iter().enumerate().filter(|(_, c)| **c > 0).map(|(k, &c)| {
@@ -461,12 +540,16 @@ fn draw_histogram<DB: DrawingBackend>(
         let color = m.color;
         let line = vec![(m.x, 0.0), (m.x, top)];
         let anno = match m.style {
-            Style::Dashed => chart.draw_series(DashedLineSeries::new(line, 8, 5, color.stroke_width(2))),
+            Style::Dashed => {
+                chart.draw_series(DashedLineSeries::new(line, 8, 5, color.stroke_width(2)))
+            }
             _ => chart.draw_series(LineSeries::new(line, color.stroke_width(2))),
         }
         .map_err(|e| e.to_string())?;
         if !m.label.is_empty() {
-            anno.label(m.label).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2)));
+            anno.label(m.label).legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
+            });
         }
     }
     chart
@@ -494,7 +577,13 @@ impl Figure for HistogramFigure<'_> {
 
 /// Writes `<stem>.png` and `<stem>.svg` of a histogram of `values` (√n bins) with vertical
 /// marker lines; returns both paths.
-pub fn histogram(stem: &Path, title: &str, x_label: &str, values: &[f64], markers: &[Marker]) -> Result<Vec<PathBuf>, RigError> {
+pub fn histogram(
+    stem: &Path,
+    title: &str,
+    x_label: &str,
+    values: &[f64],
+    markers: &[Marker],
+) -> Result<Vec<PathBuf>, RigError> {
     write_png_svg(stem, (1000, 600), &HistogramFigure { title, x_label, values, markers })
 }
 
@@ -505,7 +594,8 @@ mod tests {
     /// The band covers every sample: each bin's pair spans its min and max, bins meet.
     #[test]
     fn band_covers_the_series_and_bins_meet() {
-        let pts: Vec<(f64, f64)> = (0..10_000).map(|i| (i as f64 * 0.1, (i as f64 * 0.7).sin())).collect();
+        let pts: Vec<(f64, f64)> =
+            (0..10_000).map(|i| (i as f64 * 0.1, (i as f64 * 0.7).sin())).collect();
         let band = min_max_band(&pts, 100).unwrap();
         assert_eq!(band.len(), 200);
         for w in band.chunks_exact(2).collect::<Vec<_>>().windows(2) {
@@ -532,12 +622,14 @@ mod tests {
     /// The envelope keeps every bin's extremes, in time order, and passes short series through.
     #[test]
     fn envelope_keeps_extremes() {
-        let pts: Vec<(f64, f64)> = (0..10_000).map(|i| (i as f64, (i as f64 * 0.37).sin())).collect();
+        let pts: Vec<(f64, f64)> =
+            (0..10_000).map(|i| (i as f64, (i as f64 * 0.37).sin())).collect();
         let env = min_max_envelope(&pts, 100);
         assert!(env.len() <= 200);
         assert!(env.windows(2).all(|w| w[0].0 <= w[1].0), "time order");
         let (lo, hi) = env.iter().fold((f64::MAX, f64::MIN), |(l, h), p| (l.min(p.1), h.max(p.1)));
-        let (tlo, thi) = pts.iter().fold((f64::MAX, f64::MIN), |(l, h), p| (l.min(p.1), h.max(p.1)));
+        let (tlo, thi) =
+            pts.iter().fold((f64::MAX, f64::MIN), |(l, h), p| (l.min(p.1), h.max(p.1)));
         assert_eq!((lo, hi), (tlo, thi));
         assert_eq!(min_max_envelope(&pts[..50], 100), pts[..50].to_vec());
     }

@@ -35,14 +35,19 @@ pub fn provenance(s: &Scenario) -> crate::output::report::Provenance {
 /// unless `overwrite`. A summary without a hash (older rig) is replaced.
 pub fn check_overwrite(dir: &Path, s: &Scenario, overwrite: bool) -> Result<(), RigError> {
     let path = dir.join(format!("{}.json", s.name));
-    let Ok(text) = std::fs::read_to_string(&path) else { return Ok(()) };
+    let Ok(text) = std::fs::read_to_string(&path) else {
+        return Ok(());
+    };
     let old: serde_json::Value = serde_json::from_str(&text).unwrap_or_default();
-    let Some(old_hash) = old.pointer("/provenance/scenario_hash").and_then(|v| v.as_str()) else { return Ok(()) };
+    let Some(old_hash) = old.pointer("/provenance/scenario_hash").and_then(|v| v.as_str()) else {
+        return Ok(());
+    };
     let (_, hash) = scenario_hash(s);
     if overwrite || old_hash == hash {
         return Ok(());
     }
-    let old_sets = old.pointer("/provenance/overrides").map(|v| v.to_string()).unwrap_or_else(|| "[]".into());
+    let old_sets =
+        old.pointer("/provenance/overrides").map(|v| v.to_string()).unwrap_or_else(|| "[]".into());
     Err(RigError::input(format!(
         "{} holds the results of a different run of {} (scenario hash {old_hash}, overrides {old_sets}; this run: {hash}): \
          not replaced. Use another --out, --set name=NEW, or --force to replace it",

@@ -12,12 +12,12 @@
 //! and optionally a live viewer (`--spawn`, `--connect URL`), both fed through one multi-sink.
 
 use crate::base::error::RigError;
+use crate::base::units::deg;
+use crate::config::scenario::{Scenario, SensorKind};
+use crate::output::paths::{ANALYTIC_PATH, plot};
+use crate::output::scene::{self, Scene, Shape};
 use crate::physics::observe::Observation;
 use crate::physics::plant::Plant;
-use crate::config::scenario::{Scenario, SensorKind};
-use crate::output::scene::{self, Scene, Shape};
-use crate::base::units::deg;
-use crate::output::paths::{ANALYTIC_PATH, plot};
 use rerun::sink::LogSink;
 use rerun::{RecordingStream, RecordingStreamBuilder};
 use std::path::{Path, PathBuf};
@@ -107,7 +107,8 @@ impl LogSink for LiveSink {
         use rerun::sink::SinkFlushError;
         use std::sync::mpsc::RecvTimeoutError;
         let signalled_before = crate::base::interrupt::requested().is_some();
-        let bound = if signalled_before { LIVE_FLUSH_TIMEOUT_INTERRUPTED } else { LIVE_FLUSH_TIMEOUT };
+        let bound =
+            if signalled_before { LIVE_FLUSH_TIMEOUT_INTERRUPTED } else { LIVE_FLUSH_TIMEOUT };
         let deadline = std::time::Instant::now() + timeout.min(bound);
         let (done_tx, done_rx) = std::sync::mpsc::sync_channel(1);
         if self.tx.try_send(LiveCmd::Flush(done_tx)).is_err() {
@@ -116,9 +117,12 @@ impl LogSink for LiveSink {
         loop {
             match done_rx.recv_timeout(Duration::from_millis(50)) {
                 Ok(r) => return r,
-                Err(RecvTimeoutError::Disconnected) => return Err(SinkFlushError::failed("the live-viewer thread ended")),
+                Err(RecvTimeoutError::Disconnected) => {
+                    return Err(SinkFlushError::failed("the live-viewer thread ended"));
+                }
                 Err(RecvTimeoutError::Timeout) => {
-                    let signalled = !signalled_before && crate::base::interrupt::requested().is_some();
+                    let signalled =
+                        !signalled_before && crate::base::interrupt::requested().is_some();
                     if signalled || std::time::Instant::now() >= deadline {
                         return Err(SinkFlushError::Timeout);
                     }
@@ -133,7 +137,8 @@ impl LogSink for LiveSink {
 fn reachable(uri: &rerun::external::re_uri::ProxyUri) -> Result<(), String> {
     use std::net::ToSocketAddrs;
     let hostport = format!("{}:{}", uri.origin.host, uri.origin.port);
-    let addrs: Vec<_> = hostport.to_socket_addrs().map_err(|e| format!("{hostport}: {e}"))?.collect();
+    let addrs: Vec<_> =
+        hostport.to_socket_addrs().map_err(|e| format!("{hostport}: {e}"))?.collect();
     let mut why = format!("{hostport}: no address");
     for a in addrs {
         match std::net::TcpStream::connect_timeout(&a, LIVE_CONNECT_TIMEOUT) {
@@ -211,31 +216,71 @@ fn groups(sensor: SensorKind) -> Vec<Group> {
     };
     use plot::*;
     vec![
-        g(AZIMUTH, "alpha_minus_alpha0_deg", vec![line("α − α₀ (multibody)", [40, 120, 230], |o, c| deg(o.alpha_rad - c.alpha0_rad))]),
+        g(
+            AZIMUTH,
+            "alpha_minus_alpha0_deg",
+            vec![line("α − α₀ (multibody)", [40, 120, 230], |o, c| {
+                deg(o.alpha_rad - c.alpha0_rad)
+            })],
+        ),
         g(TILT, "beta_deg", vec![line("β (multibody)", [230, 120, 30], |o, _| deg(o.beta_rad))]),
-        g(GIMBAL, "angles_deg", vec![
-            line("outer gimbal (about deck normal) = heading indication", [200, 160, 50], |o, _| deg(o.outer_rad)),
-            line("inner gimbal (housing)", [90, 115, 155], |o, _| deg(o.inner_rad)),
-        ]),
-        g(HEADING, "errors_deg", vec![
-            line("heading error: indication − true heading", [100, 60, 160], |o, _| deg(o.heading_error_rad)),
-            line("gimbal error: indication − level instrument's", [230, 180, 60], |o, _| deg(o.gimbal_error_rad)),
-        ]),
-        g(SENSOR, "tilt_reading_deg", vec![
-            line(pend, [220, 60, 60], |o, _| deg(o.pendulum_rad)),
-            line(ideal, [60, 190, 230], |o, _| deg(o.ideal_rad)),
-        ]),
-        g(TORQUE, "correction_n_m", vec![line("correction torque M (outer axis)", [150, 80, 200], |o, _| o.torque_n_m)]),
+        g(
+            GIMBAL,
+            "angles_deg",
+            vec![
+                line(
+                    "outer gimbal (about deck normal) = heading indication",
+                    [200, 160, 50],
+                    |o, _| deg(o.outer_rad),
+                ),
+                line("inner gimbal (housing)", [90, 115, 155], |o, _| deg(o.inner_rad)),
+            ],
+        ),
+        g(
+            HEADING,
+            "errors_deg",
+            vec![
+                line("heading error: indication − true heading", [100, 60, 160], |o, _| {
+                    deg(o.heading_error_rad)
+                }),
+                line("gimbal error: indication − level instrument's", [230, 180, 60], |o, _| {
+                    deg(o.gimbal_error_rad)
+                }),
+            ],
+        ),
+        g(
+            SENSOR,
+            "tilt_reading_deg",
+            vec![
+                line(pend, [220, 60, 60], |o, _| deg(o.pendulum_rad)),
+                line(ideal, [60, 190, 230], |o, _| deg(o.ideal_rad)),
+            ],
+        ),
+        g(
+            TORQUE,
+            "correction_n_m",
+            vec![line("correction torque M (outer axis)", [150, 80, 200], |o, _| o.torque_n_m)],
+        ),
         // The integrator state ∫s dt is shown in physical units: V̂_N = R·(k_i/H)·∫s dt is the
         // same series times a constant (NaN without an integrator), so it is logged once.
-        g(VELOCITY, "north_m_s", vec![
-            line("integrator state as V̂_N = R·(k_i/H)·∫s dt", [40, 160, 90], |o, _| o.velocity_estimate_m_s),
-            line("true V_N", [220, 220, 220], |o, _| o.true_speed_m_s),
-        ]),
-        g(DECK, "attitude_deg", vec![
-            line("pitch θ (bow up)", [70, 130, 180], |o, _| deg(o.pitch_rad)),
-            line("roll φ (starboard down)", [180, 90, 70], |o, _| deg(o.roll_rad)),
-        ]),
+        g(
+            VELOCITY,
+            "north_m_s",
+            vec![
+                line("integrator state as V̂_N = R·(k_i/H)·∫s dt", [40, 160, 90], |o, _| {
+                    o.velocity_estimate_m_s
+                }),
+                line("true V_N", [220, 220, 220], |o, _| o.true_speed_m_s),
+            ],
+        ),
+        g(
+            DECK,
+            "attitude_deg",
+            vec![
+                line("pitch θ (bow up)", [70, 130, 180], |o, _| deg(o.pitch_rad)),
+                line("roll φ (starboard down)", [180, 90, 70], |o, _| deg(o.roll_rad)),
+            ],
+        ),
     ]
 }
 
@@ -358,13 +403,16 @@ fn open_stream(
     if let Some(dir) = dir {
         let path = dir.join(format!("{name}.rrd"));
         let partial = dir.join(format!("{name}.rrd.partial"));
-        let sink = rerun::sink::FileSink::new(&partial)
-            .map_err(|e| RigError::other(format!("{}: cannot create recording: {e}", partial.display())))?;
+        let sink = rerun::sink::FileSink::new(&partial).map_err(|e| {
+            RigError::other(format!("{}: cannot create recording: {e}", partial.display()))
+        })?;
         sinks.push(Box::new(sink));
         file = Some((partial, path));
     }
-    let stream =
-        RecordingStreamBuilder::new(crate::output::blueprint::APP_ID).recording_name(name).set_sinks(sinks).map_err(rec_err)?;
+    let stream = RecordingStreamBuilder::new(crate::output::blueprint::APP_ID)
+        .recording_name(name)
+        .set_sinks(sinks)
+        .map_err(rec_err)?;
     layout.send(&stream).map_err(rec_err)?;
     Ok(Opened { stream, file, live, warnings })
 }
@@ -382,22 +430,32 @@ impl Recorder {
         live: Option<&Live>,
     ) -> Result<Recorder, RigError> {
         let scene = Scene::new(plant);
-        let layout = crate::output::blueprint::default_blueprint(&crate::output::blueprint::LayoutInput {
-            instrument_path: &scene.instrument_path,
-            world_excludes: [Some(scene.arrows_path.clone()), scene.housing_path.as_ref().map(|h| format!("{h}/H"))]
+        let layout =
+            crate::output::blueprint::default_blueprint(&crate::output::blueprint::LayoutInput {
+                instrument_path: &scene.instrument_path,
+                world_excludes: [
+                    Some(scene.arrows_path.clone()),
+                    scene.housing_path.as_ref().map(|h| format!("{h}/H")),
+                ]
                 .into_iter()
                 .flatten()
                 .collect(),
-            duration_s: scenario.sim.duration_s,
-            offset_m: scenario.motion.offset_m,
-        });
-        let Opened { stream, file, live, warnings } = open_stream(&scenario.name, dir, live, &layout)?;
+                duration_s: scenario.sim.duration_s,
+                offset_m: scenario.motion.offset_m,
+            });
+        let Opened { stream, file, live, warnings } =
+            open_stream(&scenario.name, dir, live, &layout)?;
         let every = ((scenario.sim.record_hz / scenario.sim.transform_hz).round() as usize).max(1);
         let frames = Frames {
             every,
             seen: 0,
             times: Vec::with_capacity(CHUNK),
-            bodies: scene.bodies.iter().filter(|b| b.dynamic).map(|b| (b.clone(), Vec::new(), Vec::new())).collect(),
+            bodies: scene
+                .bodies
+                .iter()
+                .filter(|b| b.dynamic)
+                .map(|b| (b.clone(), Vec::new(), Vec::new()))
+                .collect(),
             arrows_path: scene.arrows_path.clone(),
             arrow_vectors: Vec::new(),
         };
@@ -416,7 +474,10 @@ impl Recorder {
             ctx,
         };
         let toml_text = toml::to_string_pretty(scenario).unwrap_or_default();
-        r.log_text("context/scenario", &format!("# {}\n\n{}\n\n```toml\n{toml_text}```", scenario.name, scenario.description))?;
+        r.log_text(
+            "context/scenario",
+            &format!("# {}\n\n{}\n\n```toml\n{toml_text}```", scenario.name, scenario.description),
+        )?;
         r.log_text("context/model", &model_markdown(scenario, plant, &scene, every))?;
         r.log_styles(ctx)?;
         r.log_scene(plant, &scene)?;
@@ -432,7 +493,9 @@ impl Recorder {
         for g in &self.groups {
             let style = rerun::SeriesLines::new()
                 .with_names(g.lines.iter().map(|l| l.name.clone()))
-                .with_colors(g.lines.iter().map(|l| rerun::Color::from_rgb(l.rgb[0], l.rgb[1], l.rgb[2])))
+                .with_colors(
+                    g.lines.iter().map(|l| rerun::Color::from_rgb(l.rgb[0], l.rgb[1], l.rgb[2])),
+                )
                 .with_widths(g.lines.iter().map(|_| 1.5f32));
             self.stream.log_static(g.path.as_str(), &style).map_err(rec_err)?;
         }
@@ -473,17 +536,27 @@ impl Recorder {
         }
         for b in scene.bodies.iter() {
             if let Some((_, _, pos)) = b.hinge {
-                s.log_static(b.path.as_str(), &rerun::Transform3D::update_fields().with_translation(pos)).map_err(rec_err)?;
+                s.log_static(
+                    b.path.as_str(),
+                    &rerun::Transform3D::update_fields().with_translation(pos),
+                )
+                .map_err(rec_err)?;
             }
         }
         let (geoms, skipped) = scene::geoms(plant.display_model());
         if !skipped.is_empty() {
-            eprintln!("rig: recording: geoms not drawn (plane/mesh/hfield not supported): {}", skipped.join(", "));
+            eprintln!(
+                "rig: recording: geoms not drawn (plane/mesh/hfield not supported): {}",
+                skipped.join(", ")
+            );
         }
         for g in &geoms {
-            let Some(body) = scene.bodies.iter().find(|b| b.body == g.body) else { continue };
+            let Some(body) = scene.bodies.iter().find(|b| b.body == g.body) else {
+                continue;
+            };
             let path = format!("{}/geoms/{}", body.path, g.name);
-            let color = rerun::Color::from_unmultiplied_rgba(g.rgba[0], g.rgba[1], g.rgba[2], g.rgba[3]);
+            let color =
+                rerun::Color::from_unmultiplied_rgba(g.rgba[0], g.rgba[1], g.rgba[2], g.rgba[3]);
             let quat = rerun::Quaternion::from_xyzw(g.quat_xyzw);
             let solid = rerun::FillMode::Solid;
             let res = match g.shape {
@@ -533,9 +606,9 @@ impl Recorder {
         let (labels, colors) = Scene::arrow_styles();
         s.log_static(
             scene.arrows_path.as_str(),
-            &rerun::Arrows3D::update_fields()
-                .with_labels(labels)
-                .with_colors(colors.map(|c| rerun::Color::from_unmultiplied_rgba(c[0], c[1], c[2], c[3]))),
+            &rerun::Arrows3D::update_fields().with_labels(labels).with_colors(
+                colors.map(|c| rerun::Color::from_unmultiplied_rgba(c[0], c[1], c[2], c[3])),
+            ),
         )
         .map_err(rec_err)
     }
@@ -560,7 +633,12 @@ impl Recorder {
     /// Buffers a 3-D frame (body poses, arrows) on every k-th call; call it after [`Self::push`]
     /// for every observation, with current kinematics.
     /// `r_level`: the level frame's attitude in the world at the observation time.
-    pub fn push_frame(&mut self, plant: &Plant, o: &Observation, r_level: &nalgebra::Rotation3<f64>) -> Result<(), RigError> {
+    pub fn push_frame(
+        &mut self,
+        plant: &Plant,
+        o: &Observation,
+        r_level: &nalgebra::Rotation3<f64>,
+    ) -> Result<(), RigError> {
         let f = &mut self.frames;
         f.seen += 1;
         if (f.seen - 1) % f.every != 0 {
@@ -589,7 +667,9 @@ impl Recorder {
                 let values = std::mem::take(&mut g.values);
                 let n = g.lines.len();
                 let col = rerun::TimeColumn::new_duration_secs("sim_time", times.iter().copied());
-                let cols = rerun::Scalars::new(values).columns(std::iter::repeat_n(n, times.len())).map_err(rec_err)?;
+                let cols = rerun::Scalars::new(values)
+                    .columns(std::iter::repeat_n(n, times.len()))
+                    .map_err(rec_err)?;
                 self.stream.send_columns(g.path.as_str(), [col], cols).map_err(rec_err)?;
                 g.values.reserve(CHUNK * n);
             }
@@ -621,9 +701,10 @@ impl Recorder {
             let rot = std::mem::take(rot);
             let t = match b.hinge {
                 // The translation of a hinged body is constant: logged once, statically.
-                Some((axis, _, _)) => rerun::Transform3D::update_fields().with_many_rotation_axis_angle(
-                    rot.into_iter().map(|r| rerun::RotationAxisAngle::new(axis, rerun::Angle::from_radians(r[0]))),
-                ),
+                Some((axis, _, _)) => rerun::Transform3D::update_fields()
+                    .with_many_rotation_axis_angle(rot.into_iter().map(|r| {
+                        rerun::RotationAxisAngle::new(axis, rerun::Angle::from_radians(r[0]))
+                    })),
                 None => rerun::Transform3D::update_fields()
                     .with_many_translation(tr)
                     .with_many_quaternion(rot.into_iter().map(rerun::Quaternion::from_xyzw)),
@@ -659,7 +740,9 @@ impl Recorder {
             if let Err(e) = &flushed {
                 warnings.push(format!("live viewer {url}: did not take all data ({e}){file}"));
             } else if dropped > 0 {
-                warnings.push(format!("live viewer {url}: too slow, {dropped} messages not shown{file}"));
+                warnings.push(format!(
+                    "live viewer {url}: too slow, {dropped} messages not shown{file}"
+                ));
             }
             for w in warnings.iter().skip(earlier) {
                 eprintln!("rig: warning: {w}");
@@ -670,8 +753,9 @@ impl Recorder {
         drop(self.stream);
         match self.file {
             Some((partial, path)) => {
-                std::fs::rename(&partial, &path)
-                    .map_err(|e| RigError::other(format!("{}: cannot rename recording: {e}", path.display())))?;
+                std::fs::rename(&partial, &path).map_err(|e| {
+                    RigError::other(format!("{}: cannot rename recording: {e}", path.display()))
+                })?;
                 Ok((Some(path), warnings))
             }
             None => Ok((None, warnings)),
@@ -683,7 +767,13 @@ impl Recorder {
 fn model_markdown(s: &Scenario, plant: &Plant, _scene: &Scene, frame_every: usize) -> String {
     let g = &plant.gyro;
     let rows: Vec<(&str, String)> = vec![
-        ("model", s.sim.model_path.clone().unwrap_or_else(|| crate::physics::plant::BUILTIN_MODEL_NAME.to_string())),
+        (
+            "model",
+            s.sim
+                .model_path
+                .clone()
+                .unwrap_or_else(|| crate::physics::plant::BUILTIN_MODEL_NAME.to_string()),
+        ),
         ("timestep (s)", format!("{}", plant.timestep_s)),
         ("integrator", format!("{:?}", s.sim.integrator).to_lowercase()),
         ("rotor speed Ω (rad/s)", format!("{:.1}", g.rotor_speed_rad_s)),
@@ -699,13 +789,17 @@ fn model_markdown(s: &Scenario, plant: &Plant, _scene: &Scene, frame_every: usiz
         ("pendulum mass (kg)", format!("{:.4}", g.pendulum_mass_kg)),
         ("pendulum frequency ω_p (rad/s)", format!("{:.2}", g.pendulum_freq_rad_s)),
         ("pendulum damping ratio ζ", format!("{:.3}", g.pendulum_damping_ratio)),
-        ("correction", format!("{} , ε = {} 1/s", s.correction.mode.as_str(), s.correction.epsilon_per_s)),
+        (
+            "correction",
+            format!("{} , ε = {} 1/s", s.correction.mode.as_str(), s.correction.epsilon_per_s),
+        ),
         ("sensor in loop", format!("{:?}", s.sensor.kind).to_lowercase()),
         ("instrument offset z_c (m)", format!("{}", s.motion.offset_m)),
         ("scalars logged at (Hz)", format!("{}", s.sim.record_hz)),
         ("3-D frames logged at (Hz)", format!("{}", s.sim.record_hz / frame_every as f64)),
     ];
-    let mut md = String::from("# Model parameters (as simulated)\n\n| quantity | value |\n| --- | --- |\n");
+    let mut md =
+        String::from("# Model parameters (as simulated)\n\n| quantity | value |\n| --- | --- |\n");
     for (k, v) in rows {
         md += &format!("| {k} | {v} |\n");
     }
@@ -747,7 +841,8 @@ pub fn read_back(path: &Path) -> Result<RrdContents, String> {
         let msg = msg.map_err(|e| format!("{}: {e}", path.display()))?;
         out.messages += 1;
         if let LogMsg::ArrowMsg(store, arrow) = msg {
-            let chunk = Chunk::from_arrow_msg(&arrow).map_err(|e| format!("{}: {e}", path.display()))?;
+            let chunk =
+                Chunk::from_arrow_msg(&arrow).map_err(|e| format!("{}: {e}", path.display()))?;
             let entity = chunk.entity_path().to_string();
             let entity = entity.trim_start_matches('/').to_string();
             if store.kind() == rerun::StoreKind::Blueprint {
@@ -758,7 +853,8 @@ pub fn read_back(path: &Path) -> Result<RrdContents, String> {
                 *out.temporal_rows.entry(entity.clone()).or_default() += chunk.num_rows();
                 if let Some(times) = chunk.timelines().get(&sim_time) {
                     let times = times.times_raw().to_vec();
-                    let rows: Vec<Vec<f64>> = chunk.iter_slices::<f64>(scalar_component).map(|s| s.to_vec()).collect();
+                    let rows: Vec<Vec<f64>> =
+                        chunk.iter_slices::<f64>(scalar_component).map(|s| s.to_vec()).collect();
                     if !rows.is_empty() {
                         let e = out.scalars.entry(entity).or_default();
                         e.extend(times.iter().zip(rows).map(|(&ns, v)| (ns as f64 * 1e-9, v)));
@@ -778,7 +874,11 @@ mod tests {
     /// only (exact arithmetic on these numbers up to rounding, 1e-18).
     #[test]
     fn drift_line_adds_the_turn_over_its_span() {
-        let c = Context { alpha0_rad: 0.0, analytic_drift_rad_s: 1e-5, turn_drift: Some((10.0, 20.0, 2e-5)) };
+        let c = Context {
+            alpha0_rad: 0.0,
+            analytic_drift_rad_s: 1e-5,
+            turn_drift: Some((10.0, 20.0, 2e-5)),
+        };
         for (t, want) in [(5.0, 5e-5), (15.0, 15e-5 + 5.0 * 2e-5), (30.0, 30e-5 + 10.0 * 2e-5)] {
             assert!((c.drift_line_rad(t) - want).abs() < 1e-18, "t = {t}: {}", c.drift_line_rad(t));
         }

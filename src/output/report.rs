@@ -39,7 +39,9 @@ pub struct Provenance {
 
 /// FNV-1a, 64 bit (a stable hash for naming and comparing scenarios, not for security).
 pub fn fnv1a64(bytes: &[u8]) -> u64 {
-    bytes.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, &b| (h ^ b as u64).wrapping_mul(0x0100_0000_01b3))
+    bytes
+        .iter()
+        .fold(0xcbf2_9ce4_8422_2325u64, |h, &b| (h ^ b as u64).wrapping_mul(0x0100_0000_01b3))
 }
 
 /// Summary of one run. Fields may be added, none removed or renamed: scripts depend on them.
@@ -154,7 +156,10 @@ pub fn timestep_text(dt_s: f64) -> String {
     let ms = ms.trim_end_matches('0').trim_end_matches('.');
     let per_s = 1.0 / dt_s;
     let whole = per_s.round();
-    if whole >= 2.0 && (per_s - whole).abs() < 1e-9 * per_s && (dt_s * 1e3 * 1e4).fract().abs() > 1e-6 {
+    if whole >= 2.0
+        && (per_s - whole).abs() < 1e-9 * per_s
+        && (dt_s * 1e3 * 1e4).fract().abs() > 1e-6
+    {
         format!("{ms} ms (1/{whole} s)")
     } else {
         format!("{ms} ms")
@@ -174,13 +179,16 @@ pub fn diff(a: Option<f64>, b: Option<f64>) -> String {
 /// reference says nothing (read the difference column instead).
 pub fn pct(a: Option<f64>, b: Option<f64>) -> String {
     match (a, b) {
-        (Some(a), Some(b)) if b != 0.0 && b.abs() >= 0.01 * a.abs() => format!("{:+.1}%", 100.0 * (a - b) / b.abs()),
+        (Some(a), Some(b)) if b != 0.0 && b.abs() >= 0.01 * a.abs() => {
+            format!("{:+.1}%", 100.0 * (a - b) / b.abs())
+        }
         _ => NA.into(),
     }
 }
 
 /// The legend of the difference columns, printed under every table that has them.
-pub const DIFF_LEGEND: &str = "mb − cf: multibody minus closed form, same unit; (mb − cf)/|cf| < 0: multibody below it";
+pub const DIFF_LEGEND: &str =
+    "mb − cf: multibody minus closed form, same unit; (mb − cf)/|cf| < 0: multibody below it";
 
 impl Summary {
     /// The closed-form reference a run is compared with: with the pendulum's lag for a
@@ -198,7 +206,8 @@ impl Summary {
     pub fn table(&self) -> String {
         let mut s = String::new();
         let (drift_ref, tilt_ref, ref_name) = self.reference();
-        s += &format!("scenario  {}  (mode {}, sensor {})\n", self.scenario, self.mode, self.sensor);
+        s +=
+            &format!("scenario  {}  (mode {}, sensor {})\n", self.scenario, self.mode, self.sensor);
         s += &format!(
             "simulated {:.1} s in {} steps of {}, wall {:.2} s ({:.0}× real time)\n",
             self.sim_time_s,
@@ -208,22 +217,49 @@ impl Summary {
             self.sim_time_s / self.wall_time_s.max(1e-9)
         );
         let row = |name: &str, mb: Option<f64>, cf: Option<f64>| {
-            format!("{name:<26} {:>12} {:>12} {:>12} {:>13}\n", num(mb), num(cf), diff(mb, cf), pct(mb, cf))
+            format!(
+                "{name:<26} {:>12} {:>12} {:>12} {:>13}\n",
+                num(mb),
+                num(cf),
+                diff(mb, cf),
+                pct(mb, cf)
+            )
         };
-        s += &format!("{:<26} {:>12} {:>12} {:>12} {:>13}\n", "quantity", "multibody", "closed form", "mb − cf", "(mb − cf)/|cf|");
+        s += &format!(
+            "{:<26} {:>12} {:>12} {:>12} {:>13}\n",
+            "quantity", "multibody", "closed form", "mb − cf", "(mb − cf)/|cf|"
+        );
         s += &row("drift (deg/h)", self.drift_deg_per_h, Some(drift_ref));
         s += &row("tilt amplitude (deg)", self.tilt_amplitude_deg, Some(tilt_ref));
         s += &row("azimuth swing (deg)", self.azimuth_swing_deg, None);
         match self.analytic.tilt_mean_deg {
             Some(a) => s += &row("tilt mean (deg)", self.tilt_mean_deg, Some(a)),
-            None => s += &row("tilt rate (deg/h)", self.tilt_rate_deg_per_h, Some(self.analytic.tilt_rate_deg_per_h)),
+            None => {
+                s += &row(
+                    "tilt rate (deg/h)",
+                    self.tilt_rate_deg_per_h,
+                    Some(self.analytic.tilt_rate_deg_per_h),
+                )
+            }
         }
         if self.schuler_tilt_amplitude_deg.is_some() {
-            s += &row("Schuler tilt ampl. (deg)", self.schuler_tilt_amplitude_deg, self.analytic.schuler_tilt_amplitude_deg);
+            s += &row(
+                "Schuler tilt ampl. (deg)",
+                self.schuler_tilt_amplitude_deg,
+                self.analytic.schuler_tilt_amplitude_deg,
+            );
         }
         if self.gimbal_error_amplitude_deg.is_some_and(|g| g > 0.0) {
-            s += &row("gimbal error mean (deg)", self.gimbal_error_mean_deg, Some(self.analytic.gimbal_error_mean_deg).filter(|v| v.is_finite()));
-            s += &row("gimbal error ampl. (deg)", self.gimbal_error_amplitude_deg, Some(self.analytic.gimbal_error_amplitude_deg).filter(|v| v.is_finite()));
+            s += &row(
+                "gimbal error mean (deg)",
+                self.gimbal_error_mean_deg,
+                Some(self.analytic.gimbal_error_mean_deg).filter(|v| v.is_finite()),
+            );
+            s += &row(
+                "gimbal error ampl. (deg)",
+                self.gimbal_error_amplitude_deg,
+                Some(self.analytic.gimbal_error_amplitude_deg).filter(|v| v.is_finite()),
+            );
         }
         if let Some(v) = self.velocity_estimate_m_s {
             s += &row("velocity V̂_N (m/s)", Some(v), self.analytic.velocity_estimate_m_s);
@@ -236,14 +272,28 @@ impl Summary {
                 num(Some(t.turn_rate_deg_s)),
                 num(Some(t.speed_m_s)),
                 num(Some(t.bank_deg)),
-                t.window_s.map_or(format!("{NA} (less than one steady turn)"), |[a, b]| format!("over {a:.0}–{b:.0} s"))
+                t.window_s.map_or(format!("{NA} (less than one steady turn)"), |[a, b]| format!(
+                    "over {a:.0}–{b:.0} s"
+                ))
             );
             let a = &t.analytic;
             s += &row("turn drift (deg/h)", t.drift_deg_per_h, Some(a.drift_deg_per_h));
             s += &row("turn tilt ampl. (deg)", t.tilt_amplitude_deg, Some(a.tilt_amplitude_deg));
-            s += &row("turn tilt mean (deg)", t.tilt_mean_deg, Some(a.tilt_mean_deg).filter(|v| v.is_finite()));
-            s += &row("turn gimbal err. mean", t.gimbal_error_mean_deg, Some(a.gimbal_error_mean_deg));
-            s += &row("turn gimbal err. ampl.", t.gimbal_error_amplitude_deg, Some(a.gimbal_error_amplitude_deg));
+            s += &row(
+                "turn tilt mean (deg)",
+                t.tilt_mean_deg,
+                Some(a.tilt_mean_deg).filter(|v| v.is_finite()),
+            );
+            s += &row(
+                "turn gimbal err. mean",
+                t.gimbal_error_mean_deg,
+                Some(a.gimbal_error_mean_deg),
+            );
+            s += &row(
+                "turn gimbal err. ampl.",
+                t.gimbal_error_amplitude_deg,
+                Some(a.gimbal_error_amplitude_deg),
+            );
             s += &row("turn: α change (deg)", t.azimuth_change_deg, None);
         }
         s += &format!("reference: closed form, {ref_name}\n{DIFF_LEGEND}; {NA}: not applicable\n");
@@ -258,7 +308,10 @@ impl Summary {
             );
         }
         if self.interrupted {
-            s += &format!("INTERRUPTED at t = {} s: partial results, not the scenario's numbers\n", num(Some(self.sim_time_s)));
+            s += &format!(
+                "INTERRUPTED at t = {} s: partial results, not the scenario's numbers\n",
+                num(Some(self.sim_time_s))
+            );
         }
         if let Some(r) = &self.recording {
             s += &format!("recording {r}\n");

@@ -11,7 +11,13 @@ use std::path::Path;
 /// in the spirit of the paper's Fig. 2 and 3, each with the summary's numbers in its header.
 /// A long run is drawn as the filled min/max band of 2000 time bins (plain decimation would
 /// alias the rolling oscillation).
-pub fn write_plots(dir: &Path, s: &Scenario, samples: &Samples, alpha0: f64, sum: &Summary) -> Result<(), RigError> {
+pub fn write_plots(
+    dir: &Path,
+    s: &Scenario,
+    samples: &Samples,
+    alpha0: f64,
+    sum: &Summary,
+) -> Result<(), RigError> {
     use crate::output::plot::{PALETTE, Series, Style, min_max_band, xy_chart_with_notes};
     use crate::output::report::num;
     const BINS: usize = 2000;
@@ -23,11 +29,13 @@ pub fn write_plots(dir: &Path, s: &Scenario, samples: &Samples, alpha0: f64, sum
         }
     };
     let (drift_ref, tilt_ref, ref_name) = sum.reference();
-    let (t_first, t_last) = (samples.t_s.first().copied().unwrap_or(0.0), samples.t_s.last().copied().unwrap_or(0.0));
+    let (t_first, t_last) =
+        (samples.t_s.first().copied().unwrap_or(0.0), samples.t_s.last().copied().unwrap_or(0.0));
     let (alpha, alpha_style) = series(&|i| deg(samples.alpha_rad[i] - alpha0));
     // ω·t is a straight line: its two ends draw it exactly; a turn adds its drift over its span
     // (two more corners).
-    let turn = sum.turn.as_ref().map(|t| (t.span_s[0], t.span_s[1], t.analytic.drift_deg_per_h / 3600.0));
+    let turn =
+        sum.turn.as_ref().map(|t| (t.span_s[0], t.span_s[1], t.analytic.drift_deg_per_h / 3600.0));
     let at = |t: f64| crate::output::record::drift_line(drift_ref / 3600.0, turn, t);
     let mut corners = vec![t_first];
     if let Some((t0, t1, _)) = turn {
@@ -36,9 +44,20 @@ pub fn write_plots(dir: &Path, s: &Scenario, samples: &Samples, alpha0: f64, sum
     corners.push(t_last);
     let line: Vec<(f64, f64)> = corners.into_iter().map(|t| (t, at(t))).collect();
     let (beta, beta_style) = series(&|i| deg(samples.beta_rad[i]));
-    let window = sum.estimation_window_s.map(|[a, b]| format!("fitted over {a:.0}–{b:.0} s")).unwrap_or_else(|| "no estimate".into());
-    let state = if sum.interrupted { " — INTERRUPTED, partial" } else if sum.diverged { " — DIVERGED, partial" } else { "" };
-    let band_or_line = |st: Style| if st == Style::Band { " (min/max band)" } else { "" };
+    let window = sum
+        .estimation_window_s
+        .map(|[a, b]| format!("fitted over {a:.0}–{b:.0} s"))
+        .unwrap_or_else(|| "no estimate".into());
+    let state = if sum.interrupted {
+        " — INTERRUPTED, partial"
+    } else if sum.diverged {
+        " — DIVERGED, partial"
+    } else {
+        ""
+    };
+    let band_or_line = |st: Style| {
+        if st == Style::Band { " (min/max band)" } else { "" }
+    };
     let alpha_label = format!("multibody α − α₀{}", band_or_line(alpha_style));
     xy_chart_with_notes(
         &dir.join(format!("{}-azimuth", s.name)),

@@ -56,7 +56,9 @@ pub struct Scene {
 pub const ROOT: &str = "rig";
 
 fn body_name(m: &MjModel, b: usize) -> String {
-    m.id_to_name(MjtObjBase::mjOBJ_BODY, b).map(str::to_string).unwrap_or_else(|| format!("body{b}"))
+    m.id_to_name(MjtObjBase::mjOBJ_BODY, b)
+        .map(str::to_string)
+        .unwrap_or_else(|| format!("body{b}"))
 }
 
 impl Scene {
@@ -68,7 +70,8 @@ impl Scene {
         for &b in m.geom_bodyid() {
             has_geom[b as usize] = true;
         }
-        let spin_joint = (0..m.ffi().njnt as usize).find(|&j| m.jnt_qposadr()[j] as usize == plant.ids.spin_qpos);
+        let spin_joint = (0..m.ffi().njnt as usize)
+            .find(|&j| m.jnt_qposadr()[j] as usize == plant.ids.spin_qpos);
         let moves = |b: usize| {
             let (n, adr) = (m.body_jntnum()[b], m.body_jntadr()[b]);
             (0..n).any(|k| Some((adr + k) as usize) != spin_joint)
@@ -95,7 +98,11 @@ impl Scene {
                 .filter(|&j| m.jnt_type()[j] == MjtJoint::mjJNT_HINGE && m.jnt_pos()[j] == [0.0; 3])
                 .map(|j| {
                     let (ax, p) = (m.jnt_axis()[j], m.body_pos()[b]);
-                    ([ax[0] as f32, ax[1] as f32, ax[2] as f32], m.jnt_qposadr()[j] as usize, [p[0] as f32, p[1] as f32, p[2] as f32])
+                    (
+                        [ax[0] as f32, ax[1] as f32, ax[2] as f32],
+                        m.jnt_qposadr()[j] as usize,
+                        [p[0] as f32, p[1] as f32, p[2] as f32],
+                    )
                 });
             let base = parent.and_then(|p| paths[p].clone()).unwrap_or_else(|| ROOT.to_string());
             let path = format!("{base}/{}", body_name(m, b));
@@ -103,7 +110,8 @@ impl Scene {
             bodies.push(SceneBody { body: b, parent, path, dynamic, hinge });
         }
         let path_of = |b: usize| paths[b].clone();
-        let instrument_path = path_of(plant.ids.instrument_body).unwrap_or_else(|| ROOT.to_string());
+        let instrument_path =
+            path_of(plant.ids.instrument_body).unwrap_or_else(|| ROOT.to_string());
         Scene {
             housing_path: path_of(plant.ids.housing_body),
             arrows_path: format!("{instrument_path}/arrows"),
@@ -114,7 +122,12 @@ impl Scene {
 
     /// Pose of body `b` relative to `parent` (world if `None`), from current kinematics:
     /// translation (m) and rotation.
-    pub fn relative_pose(plant: &Plant, b: usize, parent: Option<usize>, disp: &DisplayFrame) -> (Vector3<f64>, UnitQuaternion<f64>) {
+    pub fn relative_pose(
+        plant: &Plant,
+        b: usize,
+        parent: Option<usize>,
+        disp: &DisplayFrame,
+    ) -> (Vector3<f64>, UnitQuaternion<f64>) {
         let (p, q) = world_pose(plant, b);
         match parent {
             // The root is drawn in the level frame at the rolling centre, so the rig stays in
@@ -132,13 +145,20 @@ impl Scene {
     /// differs from the vertical by < 1°: invisible, so not logged).
     /// `alpha0_rad` is the initial azimuth; `o` gives the observed direction of H and the
     /// specific force at the gimbal centre.
-    pub fn arrows(plant: &Plant, o: &Observation, alpha0_rad: f64, disp: &DisplayFrame) -> [[f32; 3]; 2] {
+    pub fn arrows(
+        plant: &Plant,
+        o: &Observation,
+        alpha0_rad: f64,
+        disp: &DisplayFrame,
+    ) -> [[f32; 3]; 2] {
         let (alpha_rad, beta_rad) = (o.alpha_rad, o.beta_rad);
         let f = Vector3::from(o.specific_force_world);
         // Exaggerate in the level frame (α, β are level-frame angles), then back to the world.
         let up = disp.level.inverse() * if f.norm() > 0.0 { f.normalize() } else { Vector3::z() };
-        let up_x = disp.level * Vector3::new(DISPLAY_GAIN * up.x, DISPLAY_GAIN * up.y, up.z).normalize();
-        let (az, el) = (alpha0_rad + DISPLAY_GAIN * (alpha_rad - alpha0_rad), DISPLAY_GAIN * beta_rad);
+        let up_x =
+            disp.level * Vector3::new(DISPLAY_GAIN * up.x, DISPLAY_GAIN * up.y, up.z).normalize();
+        let (az, el) =
+            (alpha0_rad + DISPLAY_GAIN * (alpha_rad - alpha0_rad), DISPLAY_GAIN * beta_rad);
         let h_x = disp.level * Vector3::new(az.sin() * el.cos(), az.cos() * el.cos(), el.sin());
         // World → case frame.
         let (_, q_case) = world_pose(plant, plant.ids.instrument_body);
@@ -153,7 +173,10 @@ impl Scene {
     pub fn arrow_styles() -> ([String; 2], [[u8; 4]; 2]) {
         let g = DISPLAY_GAIN;
         (
-            [format!("apparent vertical, tilt ×{g} (display only)"), format!("H, α−α₀ and β ×{g} (display only)")],
+            [
+                format!("apparent vertical, tilt ×{g} (display only)"),
+                format!("H, α−α₀ and β ×{g} (display only)"),
+            ],
             [[60, 200, 255, 255], [255, 140, 40, 255]],
         )
     }
@@ -174,7 +197,10 @@ pub struct DisplayFrame {
 impl DisplayFrame {
     /// From the current kinematics (the deck body's origin is the rolling centre).
     pub fn of(plant: &Plant, r_level: &nalgebra::Rotation3<f64>) -> DisplayFrame {
-        DisplayFrame { origin: world_pose(plant, plant.ids.deck_body).0, level: UnitQuaternion::from_rotation_matrix(r_level) }
+        DisplayFrame {
+            origin: world_pose(plant, plant.ids.deck_body).0,
+            level: UnitQuaternion::from_rotation_matrix(r_level),
+        }
     }
 }
 
@@ -183,7 +209,10 @@ pub fn world_pose(plant: &Plant, b: usize) -> (Vector3<f64>, UnitQuaternion<f64>
     let d = &plant.data;
     let p = d.xpos()[b];
     let q = d.xquat()[b];
-    (Vector3::new(p[0], p[1], p[2]), UnitQuaternion::from_quaternion(Quaternion::new(q[0], q[1], q[2], q[3])))
+    (
+        Vector3::new(p[0], p[1], p[2]),
+        UnitQuaternion::from_quaternion(Quaternion::new(q[0], q[1], q[2], q[3])),
+    )
 }
 
 /// rerun's quaternion (x, y, z, w) from nalgebra's.
@@ -193,11 +222,21 @@ pub fn xyzw(q: &UnitQuaternion<f64>) -> [f32; 4] {
 
 /// One geom as a rerun primitive, in its body's frame.
 pub enum Shape {
-    Box { half: [f32; 3] },
-    Cylinder { radius: f32, length: f32 },
+    Box {
+        half: [f32; 3],
+    },
+    Cylinder {
+        radius: f32,
+        length: f32,
+    },
     /// Rerun capsules start at their origin and extend along +z: the offset is applied.
-    Capsule { radius: f32, length: f32 },
-    Ellipsoid { half: [f32; 3] },
+    Capsule {
+        radius: f32,
+        length: f32,
+    },
+    Ellipsoid {
+        half: [f32; 3],
+    },
 }
 
 /// A geom ready to log.
@@ -217,7 +256,10 @@ pub fn geoms(m: &MjModel) -> (Vec<Geom>, Vec<String>) {
     let mut out = Vec::new();
     let mut skipped = Vec::new();
     for g in 0..m.ffi().ngeom as usize {
-        let name = m.id_to_name(MjtObjBase::mjOBJ_GEOM, g).map(str::to_string).unwrap_or_else(|| format!("geom{g}"));
+        let name = m
+            .id_to_name(MjtObjBase::mjOBJ_GEOM, g)
+            .map(str::to_string)
+            .unwrap_or_else(|| format!("geom{g}"));
         let s = m.geom_size()[g];
         let p = m.geom_pos()[g];
         let q = m.geom_quat()[g];

@@ -11,8 +11,8 @@
 //! The hold delays the torque by T/2 on average, the phase lag e^{−pT/2} of
 //! docs/physics.md#the-digital-controller.
 
-use crate::base::units::rad;
 pub use crate::base::rng::SplitMix64;
+use crate::base::units::rad;
 use crate::config::scenario::Scenario;
 use crate::motion::DeckState;
 use crate::physics::correction::{CorrectionLaw, LawInput, Torques};
@@ -118,7 +118,14 @@ impl DigitalController {
             None => raw_rad,
         };
         self.last_reading_rad = reading;
-        let input = LawInput { t_s, dt_s: law_dt, reading_rad: reading, raw_rad, deck, h_n_m_s: self.h_n_m_s };
+        let input = LawInput {
+            t_s,
+            dt_s: law_dt,
+            reading_rad: reading,
+            raw_rad,
+            deck,
+            h_n_m_s: self.h_n_m_s,
+        };
         let mut t = self.law.torques(&input);
         if let Some(max) = self.max_torque_n_m {
             t.outer_n_m = t.outer_n_m.clamp(-max, max);
@@ -162,7 +169,11 @@ mod tests {
     #[test]
     fn sensor_errors() {
         assert!(SensorErrors::from_scenario(&scenario(&[])).is_none());
-        let mut e = SensorErrors::from_scenario(&scenario(&["sensor.bias_deg=0.1", "sensor.resolution_deg=0.01"])).unwrap();
+        let mut e = SensorErrors::from_scenario(&scenario(&[
+            "sensor.bias_deg=0.1",
+            "sensor.resolution_deg=0.01",
+        ]))
+        .unwrap();
         let r = e.apply(rad(0.1234));
         assert!((r - rad(0.02)).abs() < 1e-15, "{r}");
     }
@@ -194,7 +205,8 @@ mod tests {
         assert!((last_integral - 1e-3).abs() < 1e-15, "{last_integral}");
         // Positional part alone: −ε·H·s = −5e-6 N·m, clamped to the 4e-6 limit.
         let s2 = scenario(&["correction.max_torque_n_m=4e-6"]);
-        let mut d = DigitalController::new(Box::new(LinearLaw::new(&s2.correction, 0.05)), &s2, 0.05);
+        let mut d =
+            DigitalController::new(Box::new(LinearLaw::new(&s2.correction, 0.05)), &s2, 0.05);
         assert_eq!(d.update(0.0, dt, 1e-3, &deck).outer_n_m, -4e-6);
     }
 }

@@ -13,7 +13,9 @@
 
 use crate::config::scenario::{Correction, Mode};
 use crate::motion::DeckState;
-use crate::theory::gains::{integral_for_velocity_rad_s, specific_gains, velocity_from_integral_m_s};
+use crate::theory::gains::{
+    integral_for_velocity_rad_s, specific_gains, velocity_from_integral_m_s,
+};
 
 /// What a law sees at one control instant.
 #[derive(Debug, Clone, Copy)]
@@ -118,7 +120,8 @@ impl CorrectionLaw for LinearLaw {
     /// initialised with the vehicle's speed; no effect without an integrator.
     fn align_velocity(&mut self, north_speed_m_s: f64) {
         if self.mode.has_integrator() && self.ki_over_h_per_s2 > 0.0 {
-            self.integral_rad_s = integral_for_velocity_rad_s(self.ki_over_h_per_s2, north_speed_m_s);
+            self.integral_rad_s =
+                integral_for_velocity_rad_s(self.ki_over_h_per_s2, north_speed_m_s);
         }
     }
 
@@ -152,7 +155,11 @@ mod tests {
         assert_eq!(t, Torques { outer_n_m: -0.1 * 0.05 * 1e-3, inner_n_m: 0.0 });
         assert_eq!(law.integral_rad_s(), None);
 
-        let c = Correction { mode: Mode::Integral, integral_gain: crate::config::scenario::IntegralGain::PerS2(2e-6), ..c };
+        let c = Correction {
+            mode: Mode::Integral,
+            integral_gain: crate::config::scenario::IntegralGain::PerS2(2e-6),
+            ..c
+        };
         let mut law = LinearLaw::new(&c, 0.05);
         law.torques(&input(&deck, 1e-3, 0.5));
         let t = law.torques(&input(&deck, 2e-3, 0.25));

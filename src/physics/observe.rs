@@ -4,8 +4,8 @@
 //! above the level plane (asin h_U). Computed from MuJoCo's body poses after `mj_kinematics`,
 //! so they belong to the current state, not to the start of the last step.
 
-use crate::physics::plant::Plant;
 use crate::base::units::wrap_pi;
+use crate::physics::plant::Plant;
 use nalgebra::{Rotation3, Vector3};
 
 /// Everything a user looks at, at one instant.
@@ -68,7 +68,12 @@ impl Observer {
 
     /// Observes the plant; `r_level` is the level frame's attitude in the world.
     /// Calls `mj_kinematics` (positions only), which leaves sensors and dynamics untouched.
-    pub fn observe(&mut self, plant: &mut Plant, r_level: &Rotation3<f64>, heading_rad: f64) -> Observation {
+    pub fn observe(
+        &mut self,
+        plant: &mut Plant,
+        r_level: &Rotation3<f64>,
+        heading_rad: f64,
+    ) -> Observation {
         plant.data.kinematics();
         let h = r_level.inverse() * Self::h_world(plant);
         let (az, el) = Self::azimuth_elevation(&h);

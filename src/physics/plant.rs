@@ -5,8 +5,8 @@
 //! resolves every name once; the hot loop then touches only indices.
 
 use crate::base::error::RigError;
-use crate::motion::{self, DeckMotion, DeckState, N_DECK};
 use crate::config::scenario::{Integrator, Scenario};
+use crate::motion::{self, DeckMotion, DeckState, N_DECK};
 use crate::theory::analytic::Instrument;
 use mujoco_rs::prelude::*;
 use nalgebra::{Rotation3, Vector3};
@@ -21,7 +21,8 @@ pub const BUILTIN_MODEL_NAME: &str = "models/directional_gyro.xml";
 const DECK_PD_BANDWIDTH_RAD_S: f64 = 100.0;
 
 const DECK_JOINTS: [&str; N_DECK] = ["east", "north", "up", "yaw", "pitch", "roll"];
-const DECK_DRIVES: [&str; N_DECK] = ["drive_east", "drive_north", "drive_up", "drive_yaw", "drive_pitch", "drive_roll"];
+const DECK_DRIVES: [&str; N_DECK] =
+    ["drive_east", "drive_north", "drive_up", "drive_yaw", "drive_pitch", "drive_roll"];
 
 /// Indices into MuJoCo's arrays, resolved by name once.
 #[derive(Debug, Clone, PartialEq)]
@@ -102,8 +103,18 @@ pub struct Engine {
 }
 
 impl Engine {
-    pub const LEAN: Engine = Engine { display_geoms: false, sensor_stage: false, stale_sensor: false, timestep_bound: true };
-    pub const REFERENCE: Engine = Engine { display_geoms: true, sensor_stage: true, stale_sensor: true, timestep_bound: true };
+    pub const LEAN: Engine = Engine {
+        display_geoms: false,
+        sensor_stage: false,
+        stale_sensor: false,
+        timestep_bound: true,
+    };
+    pub const REFERENCE: Engine = Engine {
+        display_geoms: true,
+        sensor_stage: true,
+        stale_sensor: true,
+        timestep_bound: true,
+    };
 }
 
 impl Default for Engine {
@@ -154,9 +165,9 @@ fn model_text(path: Option<&str>) -> Result<Option<&'static str>, String> {
     use crate::config::builtin;
     match path {
         None => Ok(Some(BUILTIN_MODEL)),
-        Some(p) if p.starts_with(builtin::PREFIX) => builtin::model(p)
-            .map(Some)
-            .ok_or_else(|| format!("no built-in model named {p:?} (built-in: {})", builtin::model_names())),
+        Some(p) if p.starts_with(builtin::PREFIX) => builtin::model(p).map(Some).ok_or_else(|| {
+            format!("no built-in model named {p:?} (built-in: {})", builtin::model_names())
+        }),
         Some(_) => Ok(None),
     }
 }
@@ -190,10 +201,16 @@ fn full_load_error(path: Option<&str>) -> Option<String> {
     (!msg.is_empty()).then_some(msg)
 }
 
-fn find(model: &MjModel, kind: MjtObjBase, what: &str, name: &str, origin: &str) -> Result<usize, RigError> {
-    model
-        .name_to_id(kind, name)
-        .ok_or_else(|| RigError::input(format!("model {origin}: no {what} named \"{name}\" (the rig needs it)")))
+fn find(
+    model: &MjModel,
+    kind: MjtObjBase,
+    what: &str,
+    name: &str,
+    origin: &str,
+) -> Result<usize, RigError> {
+    model.name_to_id(kind, name).ok_or_else(|| {
+        RigError::input(format!("model {origin}: no {what} named \"{name}\" (the rig needs it)"))
+    })
 }
 
 impl Plant {
@@ -206,7 +223,8 @@ impl Plant {
     pub fn with_engine(scenario: &Scenario, engine: Engine) -> Result<Plant, RigError> {
         let path = scenario.sim.model_path.as_deref();
         let origin = path.unwrap_or(BUILTIN_MODEL_NAME).to_string();
-        let model = load_model(path).map_err(|e| RigError::input(format!("model {origin}: {e}")))?;
+        let model =
+            load_model(path).map_err(|e| RigError::input(format!("model {origin}: {e}")))?;
         // A model wired otherwise than the rig assumes would run and give wrong numbers.
         let problems = Self::contract_problems(&model);
         if !problems.is_empty() {
@@ -236,7 +254,8 @@ impl Plant {
         }
         // The timestep must resolve the model's fastest modes (scenario::MAX_OMEGA_DT).
         let spin_gear = model.actuator_gear()[ids.spin_act][0];
-        let spin_servo = model.actuator_gainprm()[ids.spin_act][0] * spin_gear * spin_gear / gyro.rotor_spin_inertia_kg_m2;
+        let spin_servo = model.actuator_gainprm()[ids.spin_act][0] * spin_gear * spin_gear
+            / gyro.rotor_spin_inertia_kg_m2;
         if engine.timestep_bound {
             scenario
                 .check_timestep(&[
@@ -258,13 +277,24 @@ impl Plant {
             }
             let gear = model.actuator_gear()[ids.deck_act[k]][0];
             if gear <= 0.0 {
-                return Err(RigError::input(format!("model {origin}: actuator \"{}\" needs a positive gear", DECK_DRIVES[k])));
+                return Err(RigError::input(format!(
+                    "model {origin}: actuator \"{}\" needs a positive gear",
+                    DECK_DRIVES[k]
+                )));
             }
             deck_ctrl_per_accel[k] = armature / gear;
         }
         let timestep_s = model.opt().timestep;
         let data = MjData::new(model);
-        Ok(Plant { data, display, engine, ids, gyro, deck_ctrl_per_accel, timestep_s, nutation_kick_rad_s: scenario.gyro.nutation_kick_rad_s,
+        Ok(Plant {
+            data,
+            display,
+            engine,
+            ids,
+            gyro,
+            deck_ctrl_per_accel,
+            timestep_s,
+            nutation_kick_rad_s: scenario.gyro.nutation_kick_rad_s,
             initial_tilt_rad: crate::base::units::rad(scenario.gyro.initial_tilt_deg),
         })
     }
@@ -294,10 +324,11 @@ impl Plant {
     /// actuators, sites and sensors keep their indices, so [`Ids`] resolve to the same numbers.
     fn without_display_geoms(scenario: &Scenario, origin: &str) -> Result<MjModel, RigError> {
         let path = scenario.sim.model_path.as_deref();
-        let spec = match model_text(path).map_err(|e| RigError::input(format!("model {origin}: {e}")))? {
-            Some(text) => MjSpec::from_xml_string(text),
-            None => MjSpec::from_xml(path.expect("a file when not built in")),
-        };
+        let spec =
+            match model_text(path).map_err(|e| RigError::input(format!("model {origin}: {e}")))? {
+                Some(text) => MjSpec::from_xml_string(text),
+                None => MjSpec::from_xml(path.expect("a file when not built in")),
+            };
         let fail = |e: MjEditError| RigError::input(format!("model {origin}: {e}"));
         let mut spec = spec.map_err(fail)?;
         spec.discard_visual().map_err(fail)?;
@@ -391,16 +422,31 @@ impl Plant {
                 out.push(format!("joint \"{name}\" must be a {kind}"));
             } else if !axis_ok(j, *axis, *either) {
                 let a = m.jnt_axis()[j];
-                out.push(format!("joint \"{name}\" has axis ({}, {}, {}); the rig needs ({}, {}, {}){}", a[0], a[1], a[2], axis[0], axis[1], axis[2], if *either { " or its opposite" } else { "" }));
+                out.push(format!(
+                    "joint \"{name}\" has axis ({}, {}, {}); the rig needs ({}, {}, {}){}",
+                    a[0],
+                    a[1],
+                    a[2],
+                    axis[0],
+                    axis[1],
+                    axis[2],
+                    if *either { " or its opposite" } else { "" }
+                ));
             }
             if k < N_DECK {
                 let arm = m.dof_armature()[m.jnt_dofadr()[j] as usize];
                 if arm < 1e6 {
-                    out.push(format!("deck joint \"{name}\" has armature {arm}; the exact deck drive needs ≥ 1e6"));
+                    out.push(format!(
+                        "deck joint \"{name}\" has armature {arm}; the exact deck drive needs ≥ 1e6"
+                    ));
                 }
             }
         }
-        for (k, name) in DECK_DRIVES.iter().chain(&["spin_motor", "correction_motor", "latitude_motor"]).enumerate() {
+        for (k, name) in DECK_DRIVES
+            .iter()
+            .chain(&["spin_motor", "correction_motor", "latitude_motor"])
+            .enumerate()
+        {
             match id(mjOBJ_ACTUATOR, name) {
                 None => out.push(format!("no actuator named \"{name}\"")),
                 Some(a) if k < N_DECK && m.actuator_gear()[a][0] <= 0.0 => {
@@ -416,7 +462,10 @@ impl Plant {
         }
         match id(mjOBJ_SENSOR, "accel") {
             None => out.push("no sensor named \"accel\"".into()),
-            Some(sn) if m.sensor_type()[sn] as i32 != mujoco_rs::mujoco_c::mjtSensor::mjSENS_ACCELEROMETER as i32 => {
+            Some(sn)
+                if m.sensor_type()[sn] as i32
+                    != mujoco_rs::mujoco_c::mjtSensor::mjSENS_ACCELEROMETER as i32 =>
+            {
                 out.push("sensor \"accel\" must be an accelerometer".into())
             }
             Some(_) => {}
@@ -439,16 +488,22 @@ impl Plant {
         use mujoco_rs::mujoco_c::_mjtObjBase::*;
         let mut out = Vec::new();
         let id = |kind, name: &str| m.name_to_id(kind, name);
-        let joint_name = |j: i32| m.id_to_name(mjOBJ_JOINT, j as usize).unwrap_or("an unnamed joint").to_string();
-        let body_name = |b: i32| m.id_to_name(mjOBJ_BODY, b as usize).unwrap_or("an unnamed body").to_string();
-        let drives = DECK_DRIVES.iter().zip(DECK_JOINTS.iter()).map(|(a, j)| (*a, *j, "its deck joint"));
+        let joint_name = |j: i32| {
+            m.id_to_name(mjOBJ_JOINT, j as usize).unwrap_or("an unnamed joint").to_string()
+        };
+        let body_name =
+            |b: i32| m.id_to_name(mjOBJ_BODY, b as usize).unwrap_or("an unnamed body").to_string();
+        let drives =
+            DECK_DRIVES.iter().zip(DECK_JOINTS.iter()).map(|(a, j)| (*a, *j, "its deck joint"));
         let own = [
             ("spin_motor", "spin", "the rotor's spin"),
             ("correction_motor", "outer", "the correction torque acts about the outer axis"),
             ("latitude_motor", "inner", "the latitude torque acts about the inner axis"),
         ];
         for (act, joint, why) in drives.chain(own) {
-            let (Some(a), Some(j)) = (id(mjOBJ_ACTUATOR, act), id(mjOBJ_JOINT, joint)) else { continue };
+            let (Some(a), Some(j)) = (id(mjOBJ_ACTUATOR, act), id(mjOBJ_JOINT, joint)) else {
+                continue;
+            };
             let joint_trn = mujoco_rs::mujoco_c::mjtTrn::mjTRN_JOINT as i32;
             if m.actuator_trntype()[a] as i32 != joint_trn {
                 out.push(format!("actuator \"{act}\" must act on joint \"{joint}\" ({why}), not through a tendon or site"));
@@ -459,8 +514,15 @@ impl Plant {
                 ));
             }
         }
-        for (joint, body) in [("outer", "outer_gimbal"), ("inner", "housing"), ("spin", "rotor"), ("pendulum", "pendulum")] {
-            let (Some(j), Some(b)) = (id(mjOBJ_JOINT, joint), id(mjOBJ_BODY, body)) else { continue };
+        for (joint, body) in [
+            ("outer", "outer_gimbal"),
+            ("inner", "housing"),
+            ("spin", "rotor"),
+            ("pendulum", "pendulum"),
+        ] {
+            let (Some(j), Some(b)) = (id(mjOBJ_JOINT, joint), id(mjOBJ_BODY, body)) else {
+                continue;
+            };
             if m.jnt_bodyid()[j] != b as i32 {
                 out.push(format!(
                     "joint \"{joint}\" moves body \"{}\"; the rig needs it on body \"{body}\"",
@@ -468,10 +530,16 @@ impl Plant {
                 ));
             }
         }
-        for (body, parent) in
-            [("instrument", "deck"), ("outer_gimbal", "instrument"), ("housing", "outer_gimbal"), ("rotor", "housing"), ("pendulum", "housing")]
-        {
-            let (Some(b), Some(p)) = (id(mjOBJ_BODY, body), id(mjOBJ_BODY, parent)) else { continue };
+        for (body, parent) in [
+            ("instrument", "deck"),
+            ("outer_gimbal", "instrument"),
+            ("housing", "outer_gimbal"),
+            ("rotor", "housing"),
+            ("pendulum", "housing"),
+        ] {
+            let (Some(b), Some(p)) = (id(mjOBJ_BODY, body), id(mjOBJ_BODY, parent)) else {
+                continue;
+            };
             if m.body_parentid()[b] != p as i32 {
                 out.push(format!(
                     "body \"{body}\" hangs from \"{}\"; the rig needs it inside \"{parent}\"",
@@ -511,10 +579,15 @@ impl Plant {
                 }
             }
         }
-        if let (Some(sn), Some(j)) = (id(mjOBJ_SENSOR, "pendulum_angle"), id(mjOBJ_JOINT, "pendulum")) {
+        if let (Some(sn), Some(j)) =
+            (id(mjOBJ_SENSOR, "pendulum_angle"), id(mjOBJ_JOINT, "pendulum"))
+        {
             let reads_joint = m.sensor_objtype()[sn] as i32 == mjOBJ_JOINT as i32;
             if !reads_joint || m.sensor_objid()[sn] != j as i32 {
-                out.push("sensor \"pendulum_angle\" must read joint \"pendulum\" (a jointpos sensor)".into());
+                out.push(
+                    "sensor \"pendulum_angle\" must read joint \"pendulum\" (a jointpos sensor)"
+                        .into(),
+                );
             }
         }
         out
@@ -523,14 +596,21 @@ impl Plant {
     /// Moment of inertia of a body about a unit axis given in the body frame (at its CoM).
     fn inertia_about(m: &MjModel, body: usize, axis_body: Vector3<f64>) -> f64 {
         let q = m.body_iquat()[body];
-        let iq = nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(q[0], q[1], q[2], q[3]));
+        let iq = nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(
+            q[0], q[1], q[2], q[3],
+        ));
         let a = iq.inverse() * axis_body;
         let d = m.body_inertia()[body];
         d[0] * a.x * a.x + d[1] * a.y * a.y + d[2] * a.z * a.z
     }
 
     /// Applies timestep, integrator, offset and the `[gyro]` overrides to the model.
-    fn configure(m: &mut MjModel, ids: &Ids, s: &Scenario, origin: &str) -> Result<GyroParams, RigError> {
+    fn configure(
+        m: &mut MjModel,
+        ids: &Ids,
+        s: &Scenario,
+        origin: &str,
+    ) -> Result<GyroParams, RigError> {
         m.opt_mut().timestep = s.sim.timestep_s;
         m.opt_mut().integrator = match s.sim.integrator {
             Integrator::Rk4 => MjtIntegrator::mjINT_RK4 as i32,
@@ -587,7 +667,9 @@ impl Plant {
                 m.numeric_data()[m.numeric_adr()[id] as usize]
             }
         };
-        if let Some(motor) = crate::physics::spin_drive::InductionMotor::from_scenario(g, rotor_speed) {
+        if let Some(motor) =
+            crate::physics::spin_drive::InductionMotor::from_scenario(g, rotor_speed)
+        {
             // The induction motor drives through the velocity actuator with its stiffness as kv
             // (crate::physics::spin_drive), which the timestep bound then sees.
             let kv = motor.stiffness_n_m_s_rad();
@@ -597,7 +679,8 @@ impl Plant {
                 m.actuator_biasprm_mut()[ids.spin_act][2] = -kv;
             }
         }
-        let j_spin = Self::inertia_about(m, ids.rotor_body, Vector3::y()) + m.dof_armature()[ids.spin_dof];
+        let j_spin =
+            Self::inertia_about(m, ids.rotor_body, Vector3::y()) + m.dof_armature()[ids.spin_dof];
         let h = j_spin * rotor_speed;
         let x = Vector3::x();
         let z = Vector3::z();
@@ -624,7 +707,8 @@ impl Plant {
             pendulum_mass_kg: pend_mass,
             pendulum_freq_rad_s: pend_freq,
             pendulum_damping_ratio: pend_zeta,
-            spin_servo_kv_n_m_s_rad: m.actuator_gainprm()[ids.spin_act][0] * m.actuator_gear()[ids.spin_act][0].powi(2),
+            spin_servo_kv_n_m_s_rad: m.actuator_gainprm()[ids.spin_act][0]
+                * m.actuator_gear()[ids.spin_act][0].powi(2),
         })
     }
 
@@ -655,7 +739,9 @@ impl Plant {
         }
         offset(m, ids.housing_body, 2, g.housing_offset_along_normal_m);
         if g.outer_friction_n_m > 0.0 || g.inner_friction_n_m > 0.0 {
-            for (dof, f) in [(ids.outer_dof, g.outer_friction_n_m), (ids.inner_dof, g.inner_friction_n_m)] {
+            for (dof, f) in
+                [(ids.outer_dof, g.outer_friction_n_m), (ids.inner_dof, g.inner_friction_n_m)]
+            {
                 m.dof_frictionloss_mut()[dof] = f;
                 // Near-hard friction: MuJoCo's friction is a soft constraint, and a stuck outer
                 // bearing creeps at a rate set by its impedance (default 0.9) and time constant
@@ -718,7 +804,8 @@ impl Plant {
                 qvel[ids.deck_dof[k]] = deck.qd[k];
             }
         }
-        let r_deck = motion::deck_rotation(deck.q[motion::YAW], deck.q[motion::PITCH], deck.q[motion::ROLL]);
+        let r_deck =
+            motion::deck_rotation(deck.q[motion::YAW], deck.q[motion::PITCH], deck.q[motion::ROLL]);
         let w_deck = motion::deck_angular_velocity(&deck.q, &deck.qd);
         // Target H in the deck frame; housing y = Rz(q_o)·Rx(q_i)·ŷ = (−sin q_o cos q_i, cos q_o cos q_i, sin q_i).
         let (sb, cb) = self.initial_tilt_rad.sin_cos();
@@ -765,7 +852,8 @@ impl Plant {
             let qpos = self.data.qpos();
             let qvel = self.data.qvel();
             for k in 0..N_DECK {
-                let (q, qd, a) = (qpos[self.ids.deck_qpos[k]], qvel[self.ids.deck_dof[k]], mid.qdd[k]);
+                let (q, qd, a) =
+                    (qpos[self.ids.deck_qpos[k]], qvel[self.ids.deck_dof[k]], mid.qdd[k]);
                 let e = mid.q[k] - (q + qd * h + 0.5 * a * h * h);
                 let ed = mid.qd[k] - (qd + a * h);
                 tau[k] = self.deck_ctrl_per_accel[k] * (a + kp * e + kd * ed);
@@ -811,7 +899,8 @@ impl Plant {
         if d.warning[MjtWarning::mjWARN_BADQACC as usize].number > 0 {
             return false;
         }
-        self.data.qpos().iter().all(|v| v.is_finite()) && self.data.qvel().iter().all(|v| v.is_finite())
+        self.data.qpos().iter().all(|v| v.is_finite())
+            && self.data.qvel().iter().all(|v| v.is_finite())
     }
 
     /// Keeps the rotor's spin angle in (−π, π] (the rotor is axisymmetric; this only keeps the

@@ -49,11 +49,14 @@ impl Sensor {
         let m = plant.model();
         let ids = &plant.ids;
         let axis = |qadr: usize| {
-            let j = (0..m.ffi().njnt as usize).find(|&j| m.jnt_qposadr()[j] as usize == qadr).expect("joint of a qpos address");
+            let j = (0..m.ffi().njnt as usize)
+                .find(|&j| m.jnt_qposadr()[j] as usize == qadr)
+                .expect("joint of a qpos address");
             let a = m.jnt_axis()[j];
             Unit::new_normalize(Vector3::new(a[0], a[1], a[2]))
         };
-        let deck_to_outer = quat(&m.body_quat()[ids.instrument_body]) * quat(&m.body_quat()[ids.outer_body]);
+        let deck_to_outer =
+            quat(&m.body_quat()[ids.instrument_body]) * quat(&m.body_quat()[ids.outer_body]);
         let outer_to_housing = quat(&m.body_quat()[ids.housing_body]);
         let (outer_axis, inner_axis) = (axis(ids.outer_qpos), axis(ids.inner_qpos));
         let identity = |q: &UnitQuaternion<f64>| q.angle() == 0.0;
@@ -88,7 +91,10 @@ impl Sensor {
     /// The ideal reading (rad): tilt of H above the plane normal to the specific force.
     #[inline]
     pub fn ideal(&self, plant: &Plant, deck: &DeckState, gravity: &Vector3<f64>) -> f64 {
-        tilt_above_normal_plane(&self.spin_axis_world(plant), &self.specific_force_world(deck, gravity))
+        tilt_above_normal_plane(
+            &self.spin_axis_world(plant),
+            &self.specific_force_world(deck, gravity),
+        )
     }
 
     /// The pendulum's reading (rad): its joint angle.
@@ -102,7 +108,8 @@ impl Sensor {
     #[inline]
     pub fn spin_axis_world(&self, plant: &Plant) -> Vector3<f64> {
         let q = plant.data.qpos();
-        let r_deck = motion::deck_rotation(q[self.deck_qpos[0]], q[self.deck_qpos[1]], q[self.deck_qpos[2]]);
+        let r_deck =
+            motion::deck_rotation(q[self.deck_qpos[0]], q[self.deck_qpos[1]], q[self.deck_qpos[2]]);
         if self.plain_gimbals {
             let (so, co) = q[self.outer_qpos].sin_cos();
             let (si, ci) = q[self.inner_qpos].sin_cos();
@@ -125,7 +132,8 @@ impl Sensor {
         let (w, wd) = motion::chain_rates(&q, &qd, &qdd);
         let r: Rotation3<f64> = motion::deck_rotation(q[0], q[1], q[2]);
         let c = r * Vector3::new(0.0, 0.0, self.offset_m);
-        let a_rc = Vector3::new(deck.qdd[motion::EAST], deck.qdd[motion::NORTH], deck.qdd[motion::UP]);
+        let a_rc =
+            Vector3::new(deck.qdd[motion::EAST], deck.qdd[motion::NORTH], deck.qdd[motion::UP]);
         a_rc + wd.cross(&c) + w.cross(&w.cross(&c)) - gravity
     }
 
@@ -240,16 +248,24 @@ mod tests {
             plant.set_gravity(&gravity);
             plant.drive_deck(&deck, 0.0);
             plant.forward_with_sensors();
-            let (mine, mujoco) = (sensor.ideal(&plant, &deck, &gravity), Sensor::accelerometer_reading(&plant));
+            let (mine, mujoco) =
+                (sensor.ideal(&plant, &deck, &gravity), Sensor::accelerometer_reading(&plant));
             assert!(sensor.plain_gimbals, "the built-in chain takes the closed form");
             let general = Sensor { plain_gimbals: false, ..sensor };
             let h_err = (sensor.spin_axis_world(&plant) - Observer::h_world(&plant))
                 .norm()
                 .max((general.spin_axis_world(&plant) - Observer::h_world(&plant)).norm());
-            println!("ideal: rig {mine:.15e}, accelerometer {mujoco:.15e}, diff {:e}; |ΔH| {h_err:e}", mine - mujoco);
+            println!(
+                "ideal: rig {mine:.15e}, accelerometer {mujoco:.15e}, diff {:e}; |ΔH| {h_err:e}",
+                mine - mujoco
+            );
             worst = (worst.0.max((mine - mujoco).abs()), worst.1.max(h_err));
             assert!(mine.abs() > 1e-3, "the state must tilt the apparent vertical: {mine}");
-            assert_eq!(sensor.pendulum(&plant), plant.data.sensordata()[ids.pendulum_adr], "pendulum angle");
+            assert_eq!(
+                sensor.pendulum(&plant),
+                plant.data.sensordata()[ids.pendulum_adr],
+                "pendulum angle"
+            );
         }
         // H: the same rotations composed in another order, round-off (≈ 1e-16 per product).
         assert!(worst.1 < 1e-14, "H direction differs from MuJoCo's xmat by {:e}", worst.1);
@@ -257,7 +273,11 @@ mod tests {
         // inertia, ~200 kg·m²), i.e. at the trajectory's acceleration to ~2e-8 relative (the 1e10
         // armature approximates the prescribed motion): ≤ 2e-8·θ̈·z_c/g ≈ 2e-10 rad. Measured
         // worst 4.1e-11 rad (0.09-rad reading); the bound is 3× that.
-        assert!(worst.0 < 1.2e-10, "ideal reading differs from MuJoCo's accelerometer by {:e} rad", worst.0);
+        assert!(
+            worst.0 < 1.2e-10,
+            "ideal reading differs from MuJoCo's accelerometer by {:e} rad",
+            worst.0
+        );
     }
 
     /// The hold extrapolates linearly: a ramp s = c·t is held at its mid-step value exactly.

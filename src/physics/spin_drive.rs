@@ -11,7 +11,6 @@
 //! control `ω + T(ω)/kv` gives the force T(ω) at the step's start and, within the step, the
 //! curve's tangent — the exact slope at synchronous speed.
 
-
 /// Kloss's torque–speed curve.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct InductionMotor {
@@ -26,12 +25,17 @@ pub struct InductionMotor {
 impl InductionMotor {
     /// The scenario's induction motor synchronous at `sync_speed_rad_s` (Ω), or `None` for the
     /// servo.
-    pub fn from_scenario(g: &crate::config::scenario::Gyro, sync_speed_rad_s: f64) -> Option<InductionMotor> {
-        (g.spin_motor == crate::config::scenario::SpinMotorKind::Induction).then_some(InductionMotor {
-            breakdown_torque_n_m: g.spin_motor_breakdown_torque_n_m,
-            breakdown_slip: g.spin_motor_breakdown_slip,
-            sync_speed_rad_s,
-        })
+    pub fn from_scenario(
+        g: &crate::config::scenario::Gyro,
+        sync_speed_rad_s: f64,
+    ) -> Option<InductionMotor> {
+        (g.spin_motor == crate::config::scenario::SpinMotorKind::Induction).then_some(
+            InductionMotor {
+                breakdown_torque_n_m: g.spin_motor_breakdown_torque_n_m,
+                breakdown_slip: g.spin_motor_breakdown_slip,
+                sync_speed_rad_s,
+            },
+        )
     }
 
     /// Torque (N·m) at rotor speed ω relative to the housing (rad/s).
@@ -66,7 +70,11 @@ mod tests {
     /// its slope at synchronous speed the stiffness (finite difference, step 1e-3 rad/s).
     #[test]
     fn kloss_curve() {
-        let m = InductionMotor { breakdown_torque_n_m: 0.01, breakdown_slip: 0.25, sync_speed_rad_s: 2500.0 };
+        let m = InductionMotor {
+            breakdown_torque_n_m: 0.01,
+            breakdown_slip: 0.25,
+            sync_speed_rad_s: 2500.0,
+        };
         assert_eq!(m.torque_n_m(2500.0), 0.0);
         let at_sk = m.torque_n_m(2500.0 * 0.75);
         assert!((at_sk - 0.01).abs() < 1e-15, "{at_sk}");

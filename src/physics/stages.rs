@@ -46,16 +46,32 @@ mod tests {
         let clamp = mjDSBL_CLAMPCTRL as i32;
         let mut m = MjModel::from_xml_string(crate::physics::plant::BUILTIN_MODEL).unwrap();
         disable_noop_stages(&mut m);
-        assert_ne!(m.opt().disableflags & spring, 0, "built-in model has no springs: spring stage should be off");
-        assert_ne!(m.opt().disableflags & clamp, 0, "built-in model has no ctrl limits: clamping should be off");
+        assert_ne!(
+            m.opt().disableflags & spring,
+            0,
+            "built-in model has no springs: spring stage should be off"
+        );
+        assert_ne!(
+            m.opt().disableflags & clamp,
+            0,
+            "built-in model has no ctrl limits: clamping should be off"
+        );
 
         let with_spring = crate::physics::plant::BUILTIN_MODEL.replace(
             r#"<joint name="outer" type="hinge" axis="0 0 1" damping="2e-4"/>"#,
             r#"<joint name="outer" type="hinge" axis="0 0 1" damping="2e-4" stiffness="1e-3"/>"#,
         );
-        assert_ne!(with_spring, crate::physics::plant::BUILTIN_MODEL, "the test's edit must hit the model");
+        assert_ne!(
+            with_spring,
+            crate::physics::plant::BUILTIN_MODEL,
+            "the test's edit must hit the model"
+        );
         let mut m = MjModel::from_xml_string(&with_spring).unwrap();
         disable_noop_stages(&mut m);
-        assert_eq!(m.opt().disableflags & spring, 0, "a model with a spring must keep the spring stage");
+        assert_eq!(
+            m.opt().disableflags & spring,
+            0,
+            "a model with a spring must keep the spring stage"
+        );
     }
 }

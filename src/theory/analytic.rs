@@ -150,7 +150,8 @@ impl Rolling {
         for h in s.motion.components() {
             let pitch = Complex::from_polar(rad(h.pitch_amplitude_deg), rad(h.pitch_phase_deg));
             let roll = Complex::from_polar(rad(h.roll_amplitude_deg), rad(h.roll_phase_deg));
-            match groups.iter_mut().find(|g| crate::motion::same_frequency(g.0, h.frequency_rad_s)) {
+            match groups.iter_mut().find(|g| crate::motion::same_frequency(g.0, h.frequency_rad_s))
+            {
                 Some(g) => {
                     g.1 += pitch;
                     g.2 += roll;
@@ -231,7 +232,10 @@ pub fn drift_rad_s(m: &LoopModel, r: &Rolling) -> f64 {
 /// `c = 2/√(N·Σw²)`: by Parseval, `Σ_k ½·Re(θ̂_k φ̂_k*)` is then the window-weighted mean
 /// `Σw²θφ / Σw²` of the product, so the sum of the bins' closed forms is the drift the
 /// cross-spectrum of pitch and roll gives (each bin weighted by the loop's smooth response).
-fn recorded_components(s: &Scenario, rec: &crate::config::motion_file::RecordedMotion) -> Vec<Rolling> {
+fn recorded_components(
+    s: &Scenario,
+    rec: &crate::config::motion_file::RecordedMotion,
+) -> Vec<Rolling> {
     let (t0, t1) = (s.sim.settle_s, s.sim.duration_s);
     let dt = RECORDED_SPECTRUM_DT_S.min(rec.median_dt_s);
     let n = ((t1 - t0) / dt).floor() as usize + 1;
@@ -244,7 +248,9 @@ fn recorded_components(s: &Scenario, rec: &crate::config::motion_file::RecordedM
         v.into_iter().map(|x| x - mean).collect()
     };
     let (pitch, roll) = (sample(&rec.pitch_deg), sample(&rec.roll_deg));
-    let w: Vec<f64> = (0..n).map(|i| 0.5 - 0.5 * (2.0 * std::f64::consts::PI * i as f64 / (n - 1) as f64).cos()).collect();
+    let w: Vec<f64> = (0..n)
+        .map(|i| 0.5 - 0.5 * (2.0 * std::f64::consts::PI * i as f64 / (n - 1) as f64).cos())
+        .collect();
     let len = n.next_power_of_two() * 2;
     let windowed = |x: &[f64]| -> Vec<Complex<f64>> {
         let mut z = vec![Complex::new(0.0, 0.0); len];
@@ -317,7 +323,12 @@ fn fft(z: &mut [Complex<f64>]) {
 /// classic `tan(ψ̂ − α) = cos φ·tan(ψ − α)`, error ≈ −(φ²/4)·sin 2(ψ − α), zero on the cardinal
 /// headings relative to H and largest 45° between them; a tilt of H adds ≈ sin φ·β/cos(ψ − α).
 /// Returns `(ψ̂ − α) − (ψ − α)` wrapped to (−π, π] (rad).
-pub fn gimbal_heading_error_rad(heading_rad: f64, roll_rad: f64, h_azimuth_rad: f64, h_elevation_rad: f64) -> f64 {
+pub fn gimbal_heading_error_rad(
+    heading_rad: f64,
+    roll_rad: f64,
+    h_azimuth_rad: f64,
+    h_elevation_rad: f64,
+) -> f64 {
     let rel = heading_rad - h_azimuth_rad;
     let (sb, cb) = h_elevation_rad.sin_cos();
     let shown = (roll_rad.cos() * cb * rel.sin() + roll_rad.sin() * sb).atan2(cb * rel.cos());
@@ -352,7 +363,8 @@ pub fn drift_bound_rad_s(m: &LoopModel, r: &Rolling) -> f64 {
     let p = Complex::new(0.0, r.freq_rad_s);
     let cg = m.c(p) * m.g(p);
     let t = (cg * p / (p + cg)).norm();
-    0.25 * t * r.offset_m * r.freq_rad_s.powi(2) / G_M_S2 * (r.pitch_amp_rad.powi(2) + r.roll_amp_rad.powi(2))
+    0.25 * t * r.offset_m * r.freq_rad_s.powi(2) / G_M_S2
+        * (r.pitch_amp_rad.powi(2) + r.roll_amp_rad.powi(2))
 }
 
 /// Peak-to-peak of α's oscillation at 2σ (rad): `α̇ = −C·s·φ'` has the 2σ part
@@ -389,7 +401,8 @@ pub fn positional_drift_rad_s(eps_per_s: f64, r: &Rolling) -> f64 {
 /// The amplitude A of paper eq. (5): `A = ε z_c θ_m φ_m σ³ / (g √(ε²+σ²))` (rad/s).
 pub fn positional_drift_amplitude_rad_s(eps_per_s: f64, r: &Rolling) -> f64 {
     let (e, s) = (eps_per_s, r.freq_rad_s);
-    e * r.offset_m * r.pitch_amp_rad * r.roll_amp_rad * s.powi(3) / (G_M_S2 * (e * e + s * s).sqrt())
+    e * r.offset_m * r.pitch_amp_rad * r.roll_amp_rad * s.powi(3)
+        / (G_M_S2 * (e * e + s * s).sqrt())
 }
 
 /// The phase γ₁ = atan(σ/ε) of paper eq. (5) (rad).
@@ -436,7 +449,11 @@ pub fn nutation_growth(roots: &[Complex<f64>; 3]) -> (f64, f64) {
 /// `Ω_E·sin(lat)` (when it turns) plus the transport rate of a vehicle moving East at V_E over
 /// the sphere, `V_E·tan(lat)/R`. Anticlockwise seen from above in the north, so α, clockwise
 /// from North, grows at this rate.
-pub fn level_vertical_rate_rad_s(earth_rotation: bool, latitude_rad: f64, east_speed_m_s: f64) -> f64 {
+pub fn level_vertical_rate_rad_s(
+    earth_rotation: bool,
+    latitude_rad: f64,
+    east_speed_m_s: f64,
+) -> f64 {
     let earth = if earth_rotation { EARTH_RATE_RAD_S * latitude_rad.sin() } else { 0.0 };
     earth + east_speed_m_s * latitude_rad.tan() / EARTH_RADIUS_M
 }
@@ -488,7 +505,9 @@ pub fn scenario_tilt_coupling_rad_s(s: &Scenario) -> f64 {
 /// the loop model `m` (summed over the motion's frequencies, [`superposed_drift_rad_s`]), the
 /// level frame's vertical rate it sees, and the steady tilt's coupling on an East–West course.
 pub fn scenario_drift_rad_s(s: &Scenario, m: &LoopModel) -> f64 {
-    superposed_drift_rad_s(m, &Rolling::components(s)) + scenario_earth_rate_seen_rad_s(s) + scenario_tilt_coupling_rad_s(s)
+    superposed_drift_rad_s(m, &Rolling::components(s))
+        + scenario_earth_rate_seen_rad_s(s)
+        + scenario_tilt_coupling_rad_s(s)
 }
 
 /// Schuler period 2π·√(R/g) (s).
@@ -528,7 +547,8 @@ pub fn rectification_tilt_rate_rad_s(ins: &Instrument, r: &Rolling) -> f64 {
     }
     let (j, kv) = (ins.rotor_spin_inertia_kg_m2, ins.spin_servo_kv_n_m_s_rad);
     let j_eff = Complex::new(j * kv, 0.0) / Complex::new(kv, sg * j);
-    let pend = ins.pendulum_mass_kg * ins.pendulum_length_m / G_M_S2 * (G_M_S2 + r.offset_m * sg * sg).powi(2);
+    let pend = ins.pendulum_mass_kg * ins.pendulum_length_m / G_M_S2
+        * (G_M_S2 + r.offset_m * sg * sg).powi(2);
     let k = Complex::new(pend - sg * sg * ins.housing_spin_inertia_kg_m2, 0.0) - j_eff * (sg * sg);
     let cross = r.across_h_hat().conj() * r.about_h_hat();
     (0.5 * (cross * k).re - 0.5 * ins.inner_damping_n_m_s_rad * sg * cross.im) / ins.h_n_m_s
@@ -542,8 +562,23 @@ pub fn constant_rate_response(m: &LoopModel, d_rad_s: f64, beta0_rad: f64, t_s: 
 }
 
 /// The same from a general initial state (β₀, x₀).
-pub fn constant_rate_response_from(m: &LoopModel, d_rad_s: f64, start: (f64, f64), t_s: f64) -> (f64, f64) {
-    let a = nalgebra::Matrix3::new(-m.eps_per_s, -m.kappa_per_s2, d_rad_s, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+pub fn constant_rate_response_from(
+    m: &LoopModel,
+    d_rad_s: f64,
+    start: (f64, f64),
+    t_s: f64,
+) -> (f64, f64) {
+    let a = nalgebra::Matrix3::new(
+        -m.eps_per_s,
+        -m.kappa_per_s2,
+        d_rad_s,
+        1.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+    );
     let x = (a * t_s).exp() * Vector3::new(start.0, start.1, 1.0);
     (x.x, x.y)
 }
@@ -577,7 +612,14 @@ pub struct BiasResponse {
 
 /// With `start` = (β₀, x₀) the free transient's initial state (the initial tilt, less the
 /// forced response's start values, [`forced_response_at`]).
-pub fn bias_response(m: &LoopModel, b_rad_s: f64, start: (f64, f64), north_speed_m_s: f64, window_s: (f64, f64), mode: Mode) -> BiasResponse {
+pub fn bias_response(
+    m: &LoopModel,
+    b_rad_s: f64,
+    start: (f64, f64),
+    north_speed_m_s: f64,
+    window_s: (f64, f64),
+    mode: Mode,
+) -> BiasResponse {
     let beta0_rad = start.0;
     let integral = mode.has_integrator() && m.kappa_per_s2 > 0.0;
     let d = if integral { b_rad_s } else { b_rad_s + north_speed_m_s / EARTH_RADIUS_M };
@@ -586,8 +628,10 @@ pub fn bias_response(m: &LoopModel, b_rad_s: f64, start: (f64, f64), north_speed
     let (_, x1) = constant_rate_response_from(m, d, start, t1);
     BiasResponse {
         tilt_mean_rad: (x1 - x0) / (t1 - t0),
-        velocity_estimate_m_s: integral.then(|| north_speed_m_s + EARTH_RADIUS_M * m.kappa_per_s2 * x1),
-        velocity_limit_m_s: (integral && m.eps_per_s > 0.0).then(|| north_speed_m_s + EARTH_RADIUS_M * b_rad_s),
+        velocity_estimate_m_s: integral
+            .then(|| north_speed_m_s + EARTH_RADIUS_M * m.kappa_per_s2 * x1),
+        velocity_limit_m_s: (integral && m.eps_per_s > 0.0)
+            .then(|| north_speed_m_s + EARTH_RADIUS_M * b_rad_s),
         schuler_tilt_amplitude_rad: (integral && m.eps_per_s == 0.0)
             .then(|| beta0_rad.hypot(b_rad_s / m.kappa_per_s2.sqrt())),
     }
@@ -598,7 +642,12 @@ pub fn bias_response(m: &LoopModel, b_rad_s: f64, start: (f64, f64), north_speed
 /// heading ψ, pitch θ, roll φ (docs/physics.md#gimbal-error). With h_d = R_deckᵀ·h the housing
 /// axis in deck coordinates, the outer gimbal stands at q_o = atan2(−h_d,x, h_d,y); the level
 /// instrument reads ψ − α_H.
-pub fn gimbal_error_rad(heading_rad: f64, pitch_rad: f64, roll_rad: f64, h_azimuth_rad: f64) -> f64 {
+pub fn gimbal_error_rad(
+    heading_rad: f64,
+    pitch_rad: f64,
+    roll_rad: f64,
+    h_azimuth_rad: f64,
+) -> f64 {
     let h = Vector3::new(h_azimuth_rad.sin(), h_azimuth_rad.cos(), 0.0);
     let hd = crate::motion::deck_rotation(heading_rad, pitch_rad, roll_rad).inverse() * h;
     crate::base::units::wrap_pi((-hd.x).atan2(hd.y) - (heading_rad - h_azimuth_rad))
@@ -607,13 +656,23 @@ pub fn gimbal_error_rad(heading_rad: f64, pitch_rad: f64, roll_rad: f64, h_azimu
 /// Mean and amplitude (half peak-to-peak) of the gimbal error over one rolling period, from
 /// the exact kinematics [`gimbal_error_rad`] with H level and North (rad).
 pub fn gimbal_error_exact_rad(r: &Rolling) -> (f64, f64) {
-    over_one_period(|ph| gimbal_error_rad(r.heading_rad, r.pitch_amp_rad * ph.sin(), r.roll_amp_rad * (ph + r.roll_phase_rad).sin(), 0.0))
+    over_one_period(|ph| {
+        gimbal_error_rad(
+            r.heading_rad,
+            r.pitch_amp_rad * ph.sin(),
+            r.roll_amp_rad * (ph + r.roll_phase_rad).sin(),
+            0.0,
+        )
+    })
 }
 
 /// Mean and half peak-to-peak of a 2π-periodic function, sampled at 3600 phases.
 pub fn over_one_period(f: impl Fn(f64) -> f64) -> (f64, f64) {
     let n = 3600;
-    crate::estimate::drift::mean_and_half_range((0..n).map(|k| f(2.0 * std::f64::consts::PI * k as f64 / n as f64))).expect("n > 0")
+    crate::estimate::drift::mean_and_half_range(
+        (0..n).map(|k| f(2.0 * std::f64::consts::PI * k as f64 / n as f64)),
+    )
+    .expect("n > 0")
 }
 
 /// Small-angle gimbal error: `e = −½·(θ'φ' + θφ)` (the symmetric Cardan term of the tilt
@@ -646,15 +705,29 @@ pub fn outer_friction_dead_band_rad(friction_n_m: f64, eps_per_s: f64, h_n_m_s: 
 /// its own z axis (mass m_h), on the rolling deck: the pendulous housing's torque −m_h·d·(z_h × f)
 /// projected on the gimbal axes has the constant part
 /// `β̇ = −m_h·d·(g + 2·z_c·σ²)·θ_m·φ_m·cos Δ/(2H)`.
-pub fn housing_offset_tilt_rate_rad_s(housing_mass_kg: f64, offset_m: f64, h_n_m_s: f64, r: &Rolling) -> f64 {
-    -housing_mass_kg * offset_m * (G_M_S2 + 2.0 * r.offset_m * r.freq_rad_s.powi(2)) * r.pitch_amp_rad * r.roll_amp_rad
+pub fn housing_offset_tilt_rate_rad_s(
+    housing_mass_kg: f64,
+    offset_m: f64,
+    h_n_m_s: f64,
+    r: &Rolling,
+) -> f64 {
+    -housing_mass_kg
+        * offset_m
+        * (G_M_S2 + 2.0 * r.offset_m * r.freq_rad_s.powi(2))
+        * r.pitch_amp_rad
+        * r.roll_amp_rad
         * r.roll_phase_rad.cos()
         / (2.0 * h_n_m_s)
 }
 
 /// Drift (rad/s) of a pendulous housing held at a mean apparent tilt ⟨s⟩ (rad): its weight's
 /// torque about the inner axis m_h·g·d·s turns H in azimuth, `α̇ = m_h·g·d·⟨s⟩/H`.
-pub fn housing_offset_drift_rad_s(housing_mass_kg: f64, offset_m: f64, h_n_m_s: f64, mean_tilt_rad: f64) -> f64 {
+pub fn housing_offset_drift_rad_s(
+    housing_mass_kg: f64,
+    offset_m: f64,
+    h_n_m_s: f64,
+    mean_tilt_rad: f64,
+) -> f64 {
     housing_mass_kg * G_M_S2 * offset_m * mean_tilt_rad / h_n_m_s
 }
 
@@ -672,10 +745,17 @@ pub fn inner_friction_tilt_rate_rad_s(friction_n_m: f64, h_n_m_s: f64, r: &Rolli
 /// Its in-phase part adds J·a²/(a² + σ²) to I_s in [`rectification_tilt_rate_rad_s`]'s inertia
 /// term, its quadrature part acts as a damping J·a·σ²/(a² + σ²) along H in the damping term:
 /// `β̇ = −(θ_m φ_m σ/2H)·J·(a²·σ·cos Δ + a·σ²·sin Δ)/(a² + σ²)`.
-pub fn spin_drive_rectification_rate_rad_s(rotor_j_kg_m2: f64, kv_n_m_s_rad: f64, h_n_m_s: f64, r: &Rolling) -> f64 {
+pub fn spin_drive_rectification_rate_rad_s(
+    rotor_j_kg_m2: f64,
+    kv_n_m_s_rad: f64,
+    h_n_m_s: f64,
+    r: &Rolling,
+) -> f64 {
     let (s, d) = (r.freq_rad_s, r.roll_phase_rad);
     let a = kv_n_m_s_rad / rotor_j_kg_m2;
-    -(r.pitch_amp_rad * r.roll_amp_rad * s / (2.0 * h_n_m_s)) * rotor_j_kg_m2 * (a * a * s * d.cos() + a * s * s * d.sin())
+    -(r.pitch_amp_rad * r.roll_amp_rad * s / (2.0 * h_n_m_s))
+        * rotor_j_kg_m2
+        * (a * a * s * d.cos() + a * s * s * d.sin())
         / (a * a + s * s)
 }
 
@@ -758,7 +838,11 @@ mod tests {
             r.roll_phase_rad = k as f64 * std::f64::consts::PI / 12.0;
             let a = drift_rad_s(&m, &r);
             let b = positional_drift_rad_s(0.1, &r);
-            assert!((a - b).abs() < 1e-15, "general vs eq. (5) at Δ = {}: {a} {b}", r.roll_phase_rad);
+            assert!(
+                (a - b).abs() < 1e-15,
+                "general vs eq. (5) at Δ = {}: {a} {b}",
+                r.roll_phase_rad
+            );
         }
         let tilt = tilt_amplitude_rad(&m, &r);
         assert!(rel(tilt, 1.013e-3) < 5e-3, "{tilt}");
@@ -780,8 +864,14 @@ mod tests {
         let int = LoopModel { eps_per_s: 0.0, kappa_per_s2: k, sensor: None, delay_s: 0.0 };
         for t in [300.0, 1700.0, 4000.0] {
             let (b, x) = constant_rate_response(&int, d, 0.0, t);
-            assert!((b - d / w * (w * t).sin()).abs() < 1e-9 * (d / w).abs(), "integral t = {t}: {b}");
-            assert!((x - d / k * (1.0 - (w * t).cos())).abs() < 1e-9 * (d / k).abs(), "integral t = {t}: {x}");
+            assert!(
+                (b - d / w * (w * t).sin()).abs() < 1e-9 * (d / w).abs(),
+                "integral t = {t}: {b}"
+            );
+            assert!(
+                (x - d / k * (1.0 - (w * t).cos())).abs() < 1e-9 * (d / k).abs(),
+                "integral t = {t}: {x}"
+            );
         }
         let ip = LoopModel { eps_per_s: 0.1, kappa_per_s2: k, sensor: None, delay_s: 0.0 };
         let tau = integral_time_constant_s(&ip).unwrap();
@@ -805,8 +895,16 @@ mod tests {
             r.heading_rad = rad(45.0 * k as f64 + 10.0);
             let (m_x, a_x) = gimbal_error_exact_rad(&r);
             let (m_s, a_s) = gimbal_error_small_angle_rad(&r);
-            assert!((m_x - m_s).abs() < 2e-3 * scale, "ψ = {}: mean {m_x:e} vs {m_s:e}", r.heading_rad);
-            assert!((a_x - a_s).abs() < 2e-3 * scale, "ψ = {}: amplitude {a_x:e} vs {a_s:e}", r.heading_rad);
+            assert!(
+                (m_x - m_s).abs() < 2e-3 * scale,
+                "ψ = {}: mean {m_x:e} vs {m_s:e}",
+                r.heading_rad
+            );
+            assert!(
+                (a_x - a_s).abs() < 2e-3 * scale,
+                "ψ = {}: amplitude {a_x:e} vs {a_s:e}",
+                r.heading_rad
+            );
         }
     }
 }

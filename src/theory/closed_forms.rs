@@ -63,7 +63,6 @@ pub struct AnalyticSummary {
     pub housing_offset_tilt_rate_deg_per_h: Option<f64>,
 }
 
-
 /// The closed forms of the steady turn (with the pendulum's lag when the sensor is the pendulum).
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct TurnAnalytic {
@@ -74,7 +73,6 @@ pub struct TurnAnalytic {
     pub gimbal_error_mean_deg: f64,
     pub gimbal_error_amplitude_deg: f64,
 }
-
 
 /// The closed-form values for a scenario on the simulated instrument `g`: the paper's model
 /// (ideal sensor; with the pendulum's lag as a second figure), and the multibody effects
@@ -95,13 +93,19 @@ pub fn analytic_summary(s: &Scenario, g: &Instrument) -> AnalyticSummary {
     let v_north = motion.north_speed_m_s(s.sim.duration_s);
     // Started level with the integrator aligned, the loop's free transient starts at the
     // initial tilt less the forced response's start values; V̂ at the end adds the forced part.
-    let (beta_f0, x_f0) = if single { analytic::forced_response_at(&loop_model, &rolling, 0.0) } else { (0.0, 0.0) };
+    let (beta_f0, x_f0) =
+        if single { analytic::forced_response_at(&loop_model, &rolling, 0.0) } else { (0.0, 0.0) };
     let start = (rad(s.gyro.initial_tilt_deg) - beta_f0, -x_f0);
     let bias = analytic::bias_response(&loop_model, b, start, v_north, window, s.correction.mode);
-    let (_, x_f1) = if single { analytic::forced_response_at(&loop_model, &rolling, s.sim.duration_s) } else { (0.0, 0.0) };
+    let (_, x_f1) = if single {
+        analytic::forced_response_at(&loop_model, &rolling, s.sim.duration_s)
+    } else {
+        (0.0, 0.0)
+    };
     let v_forced = crate::theory::gains::velocity_from_integral_m_s(loop_model.kappa_per_s2, x_f1);
     let corrected = loop_model.eps_per_s > 0.0 || loop_model.kappa_per_s2 > 0.0;
-    let (ge_mean, ge_amp) = if single { analytic::gimbal_error_exact_rad(&rolling) } else { (f64::NAN, f64::NAN) };
+    let (ge_mean, ge_amp) =
+        if single { analytic::gimbal_error_exact_rad(&rolling) } else { (f64::NAN, f64::NAN) };
     let (ge_mean_s, ge_amp_s) = if single {
         analytic::gimbal_error_small_angle_rad(&rolling)
     } else {
@@ -111,12 +115,21 @@ pub fn analytic_summary(s: &Scenario, g: &Instrument) -> AnalyticSummary {
         drift_deg_per_h: deg_per_h(analytic::scenario_drift_rad_s(s, &loop_model)),
         earth_rate_drift_deg_per_h: deg_per_h(analytic::scenario_earth_rate_rad_s(s)),
         tilt_amplitude_deg: deg(analytic::superposed_tilt_amplitude_rad(&loop_model, &parts)),
-        drift_with_sensor_lag_deg_per_h: (s.sensor.kind == SensorKind::Pendulum)
-            .then(|| deg_per_h(analytic::scenario_drift_rad_s(s, &loop_model.with_sensor(s.sensor.kind, pendulum)))),
-        tilt_amplitude_with_sensor_lag_deg: (s.sensor.kind == SensorKind::Pendulum)
-            .then(|| deg(analytic::tilt_amplitude_rad(&loop_model.with_sensor(s.sensor.kind, pendulum), &rolling))),
+        drift_with_sensor_lag_deg_per_h: (s.sensor.kind == SensorKind::Pendulum).then(|| {
+            deg_per_h(analytic::scenario_drift_rad_s(
+                s,
+                &loop_model.with_sensor(s.sensor.kind, pendulum),
+            ))
+        }),
+        tilt_amplitude_with_sensor_lag_deg: (s.sensor.kind == SensorKind::Pendulum).then(|| {
+            deg(analytic::tilt_amplitude_rad(
+                &loop_model.with_sensor(s.sensor.kind, pendulum),
+                &rolling,
+            ))
+        }),
         tilt_rate_deg_per_h: deg_per_h(b),
-        tilt_mean_deg: corrected.then(|| deg(bias.tilt_mean_rad + analytic::scenario_steady_tilt_rad(s))),
+        tilt_mean_deg: corrected
+            .then(|| deg(bias.tilt_mean_rad + analytic::scenario_steady_tilt_rad(s))),
         velocity_estimate_m_s: bias.velocity_estimate_m_s.map(|v| v + v_forced),
         velocity_limit_m_s: bias.velocity_limit_m_s,
         velocity_time_constant_s: s
@@ -145,19 +158,31 @@ pub fn closed_forms(scenario: &Scenario, ins: &Instrument) -> AnalyticSummary {
     let (gy, h) = (&scenario.gyro, ins.h_n_m_s);
     let rolling = Rolling::from_scenario(scenario);
     if gy.rotor_offset_along_spin_m != 0.0 {
-        let drift = deg_per_h(analytic::rotor_offset_drift_rad_s(ins.rotor_mass_kg, gy.rotor_offset_along_spin_m, h));
+        let drift = deg_per_h(analytic::rotor_offset_drift_rad_s(
+            ins.rotor_mass_kg,
+            gy.rotor_offset_along_spin_m,
+            h,
+        ));
         a.drift_deg_per_h += drift;
         a.rotor_offset_drift_deg_per_h = Some(drift);
     }
     let (eps, _) = scenario.correction.specific_gains();
     if gy.outer_friction_n_m > 0.0 && eps > 0.0 {
-        a.outer_friction_dead_band_deg = Some(deg(analytic::outer_friction_dead_band_rad(gy.outer_friction_n_m, eps, h)));
+        a.outer_friction_dead_band_deg =
+            Some(deg(analytic::outer_friction_dead_band_rad(gy.outer_friction_n_m, eps, h)));
     }
     if gy.inner_friction_n_m > 0.0 {
-        a.inner_friction_tilt_rate_deg_per_h = Some(deg_per_h(analytic::inner_friction_tilt_rate_rad_s(gy.inner_friction_n_m, h, &rolling)));
+        a.inner_friction_tilt_rate_deg_per_h = Some(deg_per_h(
+            analytic::inner_friction_tilt_rate_rad_s(gy.inner_friction_n_m, h, &rolling),
+        ));
     }
     if gy.housing_offset_along_normal_m != 0.0 {
-        let rate = analytic::housing_offset_tilt_rate_rad_s(ins.housing_mass_kg, gy.housing_offset_along_normal_m, h, &rolling);
+        let rate = analytic::housing_offset_tilt_rate_rad_s(
+            ins.housing_mass_kg,
+            gy.housing_offset_along_normal_m,
+            h,
+            &rolling,
+        );
         a.housing_offset_tilt_rate_deg_per_h = Some(deg_per_h(rate));
     }
     a
@@ -168,10 +193,13 @@ pub fn closed_forms(scenario: &Scenario, ins: &Instrument) -> AnalyticSummary {
 /// `None` when the vehicle goes straight.
 pub fn turn_closed_form(s: &Scenario, g: &Instrument) -> Option<(TurnPlan, TurnAnalytic)> {
     let plan = TurnPlan::from_scenario(s, g.outer_damping_n_m_s_rad / g.h_n_m_s)?;
-    let lm = LoopModel::from_scenario(s).with_sensor(s.sensor.kind, (g.pendulum_freq_rad_s, g.pendulum_damping_ratio));
+    let lm = LoopModel::from_scenario(s)
+        .with_sensor(s.sensor.kind, (g.pendulum_freq_rad_s, g.pendulum_damping_ratio));
     let cf = crate::theory::turn::steady_turn(&lm, &plan.turn)?;
     let analytic = TurnAnalytic {
-        drift_deg_per_h: deg_per_h(cf.drift_rad_s + crate::theory::turn::scenario_vertical_rate_seen_rad_s(s)),
+        drift_deg_per_h: deg_per_h(
+            cf.drift_rad_s + crate::theory::turn::scenario_vertical_rate_seen_rad_s(s),
+        ),
         tilt_amplitude_deg: deg(cf.tilt_amplitude_rad),
         tilt_mean_deg: deg(cf.tilt_mean_rad),
         gimbal_error_mean_deg: deg(cf.gimbal_error_mean_rad),

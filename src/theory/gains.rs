@@ -34,7 +34,12 @@ mod tests {
     use crate::config::scenario::{IntegralGain, Mode};
 
     fn correction(mode: Mode) -> Correction {
-        Correction { mode, epsilon_per_s: 0.2, integral_gain: IntegralGain::PerS2(3e-6), ..Correction::default() }
+        Correction {
+            mode,
+            epsilon_per_s: 0.2,
+            integral_gain: IntegralGain::PerS2(3e-6),
+            ..Correction::default()
+        }
     }
 
     /// Each mode keeps exactly the terms of its law.

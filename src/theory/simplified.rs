@@ -15,11 +15,11 @@
 //! It leaves out everything the multibody model adds: nutation, bearing damping, pendulum
 //! dynamics, the sensor's sampling delay, finite gimbal angles.
 
-use crate::theory::analytic::LoopModel;
+use crate::base::units::{EARTH_RADIUS_M, G_M_S2, rad};
+use crate::config::scenario::Scenario;
 use crate::estimate::drift::{self, Estimates};
 use crate::motion::{DeckMotion, chain_rates, deck_rotation};
-use crate::config::scenario::Scenario;
-use crate::base::units::{EARTH_RADIUS_M, G_M_S2, rad};
+use crate::theory::analytic::LoopModel;
 use crate::theory::gains::{integral_for_velocity_rad_s, velocity_from_integral_m_s};
 use nalgebra::Vector3;
 
@@ -69,7 +69,11 @@ impl Model<'_> {
         let s = x.y + a_north / G_M_S2;
         let m = -(self.eps * s + self.kappa * x.z);
         let v_north = self.motion.north_speed_m_s(t);
-        Vector3::new(m * n.x + self.earth_vertical_rad_s, m * n.z + v_north / EARTH_RADIUS_M + self.tilt_rate_rad_s, s)
+        Vector3::new(
+            m * n.x + self.earth_vertical_rad_s,
+            m * n.z + v_north / EARTH_RADIUS_M + self.tilt_rate_rad_s,
+            s,
+        )
     }
 }
 
@@ -84,7 +88,13 @@ pub fn run_with_tilt_rate(s: &Scenario, tilt_rate_rad_s: f64) -> SimplifiedOutpu
     let motion = DeckMotion::from_scenario(s);
     let lm = LoopModel::from_scenario(s);
     let earth_vertical = crate::theory::analytic::scenario_earth_rate_seen_rad_s(s);
-    let model = Model { motion: &motion, eps: lm.eps_per_s, kappa: lm.kappa_per_s2, earth_vertical_rad_s: earth_vertical, tilt_rate_rad_s };
+    let model = Model {
+        motion: &motion,
+        eps: lm.eps_per_s,
+        kappa: lm.kappa_per_s2,
+        earth_vertical_rad_s: earth_vertical,
+        tilt_rate_rad_s,
+    };
     // The fastest component's period sets the step.
     let dt = match motion.frequencies_rad_s().iter().copied().reduce(f64::max) {
         Some(w) => DT_S.min(2.0 * std::f64::consts::PI / w / 100.0),
@@ -113,7 +123,16 @@ pub fn run_with_tilt_rate(s: &Scenario, tilt_rate_rad_s: f64) -> SimplifiedOutpu
     }
     let end = n as f64 * dt;
     let integral = s.correction.mode.has_integrator();
-    let estimates = drift::estimate_run(&t_s, &alpha, &beta, s.sim.settle_s, end, &motion.frequencies_rad_s(), motion.is_recorded(), integral);
+    let estimates = drift::estimate_run(
+        &t_s,
+        &alpha,
+        &beta,
+        s.sim.settle_s,
+        end,
+        &motion.frequencies_rad_s(),
+        motion.is_recorded(),
+        integral,
+    );
     SimplifiedOutput {
         t_s,
         alpha_rad: alpha,
@@ -162,10 +181,18 @@ mod tests {
                 let (d_ode, t_ode) = (e.drift_rad_s, e.tilt_amplitude_rad);
                 let err = (d_ode - d_cf).abs() / scale;
                 worst = worst.max(err);
-                println!("ψ = {heading}, Δ = {phase}: drift closed {d_cf:e}, ODE {d_ode:e} ({err:.2e} of scale); tilt closed {t_cf:e}, ODE {t_ode:e}");
-                assert!(err < 3e-3, "ψ = {heading}, Δ = {phase}: drift ODE {d_ode} vs closed form {d_cf}");
+                println!(
+                    "ψ = {heading}, Δ = {phase}: drift closed {d_cf:e}, ODE {d_ode:e} ({err:.2e} of scale); tilt closed {t_cf:e}, ODE {t_ode:e}"
+                );
+                assert!(
+                    err < 3e-3,
+                    "ψ = {heading}, Δ = {phase}: drift ODE {d_ode} vs closed form {d_cf}"
+                );
                 if t_cf > 1e-6 {
-                    assert!(rel(t_ode, t_cf) < 0.008, "ψ = {heading}, Δ = {phase}: tilt ODE {t_ode} vs closed form {t_cf}");
+                    assert!(
+                        rel(t_ode, t_cf) < 0.008,
+                        "ψ = {heading}, Δ = {phase}: tilt ODE {t_ode} vs closed form {t_cf}"
+                    );
                 }
             }
         }

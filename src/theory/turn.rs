@@ -88,12 +88,15 @@ pub fn steady_turn(m: &LoopModel, turn: &SteadyTurn) -> Option<TurnResponse> {
     let beta = (-cg * u + d) / (p + cg);
     let cs = cg * (p * u + d) / (p + cg);
     let b = -turn.outer_damping_per_s * turn.rate_rad_s;
-    let tilt_mean_rad = crate::theory::analytic::constant_rate_response(m, b, 0.0, turn.elapsed_s).0;
-    let (gimbal_error_mean_rad, gimbal_error_amplitude_rad) = turn_gimbal_error_rad(turn.bank_rad, beta, tilt_mean_rad);
+    let tilt_mean_rad =
+        crate::theory::analytic::constant_rate_response(m, b, 0.0, turn.elapsed_s).0;
+    let (gimbal_error_mean_rad, gimbal_error_amplitude_rad) =
+        turn_gimbal_error_rad(turn.bank_rad, beta, tilt_mean_rad);
     // The level frame turns about North (along H) at V_E/R = (V/R)·sin ψ, and about North
     // at Ω_E·cos(lat) with the Earth: a tilted H swings in azimuth at −ω_N·β, whose mean over a
     // turn is −(V/2R)·Re β̂ − Ω_E·cos(lat)·β̄ (docs/physics.md#earth-rate, #turns).
-    let coupling = -0.5 * turn.speed_m_s / EARTH_RADIUS_M * beta.re - turn.earth_north_rate_rad_s * tilt_mean_rad;
+    let coupling = -0.5 * turn.speed_m_s / EARTH_RADIUS_M * beta.re
+        - turn.earth_north_rate_rad_s * tilt_mean_rad;
     Some(TurnResponse {
         drift_rad_s: -0.5 * (cs * lean.conj()).re + coupling,
         tilt_amplitude_rad: beta.norm(),
@@ -108,7 +111,11 @@ pub fn steady_turn(m: &LoopModel, turn: &SteadyTurn) -> Option<TurnResponse> {
 /// the elevation β(ψ) = β₀ + Im(β̂·e^{iψ}) the loop holds, in the observer's sign (the outer
 /// gimbal's indication minus the level instrument's).
 /// Leading order this is `(φ_b²/4)·sin 2γ + β·φ_b·cos γ`, γ = −ψ, mean `½·φ_b·Im β̂`.
-pub fn turn_gimbal_error_rad(bank_rad: f64, beta_hat: Complex<f64>, beta_mean_rad: f64) -> (f64, f64) {
+pub fn turn_gimbal_error_rad(
+    bank_rad: f64,
+    beta_hat: Complex<f64>,
+    beta_mean_rad: f64,
+) -> (f64, f64) {
     crate::theory::analytic::over_one_period(|psi| {
         let beta = beta_mean_rad + (beta_hat * Complex::new(0.0, psi).exp()).im;
         crate::theory::analytic::gimbal_heading_error_rad(psi, bank_rad, 0.0, beta)
@@ -120,8 +127,15 @@ pub fn turn_gimbal_error_rad(bank_rad: f64, beta_hat: Complex<f64>, beta_mean_ra
 /// turns), less what the latitude compensation removes — it is set from the start values
 /// ([`crate::theory::analytic::scenario_earth_rate_rad_s`]).
 pub fn scenario_vertical_rate_seen_rad_s(s: &Scenario) -> f64 {
-    let earth = crate::theory::analytic::earth_rate_drift_rad_s(s.vehicle.earth_rotation, rad(s.vehicle.latitude_deg));
-    let removed = if s.correction.latitude_compensation { crate::theory::analytic::scenario_earth_rate_rad_s(s) } else { 0.0 };
+    let earth = crate::theory::analytic::earth_rate_drift_rad_s(
+        s.vehicle.earth_rotation,
+        rad(s.vehicle.latitude_deg),
+    );
+    let removed = if s.correction.latitude_compensation {
+        crate::theory::analytic::scenario_earth_rate_rad_s(s)
+    } else {
+        0.0
+    };
     earth - removed
 }
 
@@ -149,10 +163,14 @@ impl TurnPlan {
     /// `outer_damping_per_s` (1/s).
     pub fn from_scenario(s: &Scenario, outer_damping_per_s: f64) -> Option<TurnPlan> {
         let v = &s.vehicle;
-        let end_of = |i: usize| v.profile.get(i + 1).map_or(s.sim.duration_s, |n| n.t_s).min(s.sim.duration_s);
+        let end_of = |i: usize| {
+            v.profile.get(i + 1).map_or(s.sim.duration_s, |n| n.t_s).min(s.sim.duration_s)
+        };
         let segment = (0..v.profile.len())
             .filter(|&i| v.profile[i].turn_rate_deg_s != 0.0 && v.profile[i].t_s < s.sim.duration_s)
-            .max_by(|&a, &b| (end_of(a) - v.profile[a].t_s).total_cmp(&(end_of(b) - v.profile[b].t_s)))?;
+            .max_by(|&a, &b| {
+                (end_of(a) - v.profile[a].t_s).total_cmp(&(end_of(b) - v.profile[b].t_s))
+            })?;
         let (t0, t1) = (v.profile[segment].t_s, end_of(segment));
         let rate = rad(v.profile[segment].turn_rate_deg_s);
         let (eps, _) = s.correction.specific_gains();
@@ -169,8 +187,19 @@ impl TurnPlan {
         };
         // The drag starts with the turn; half the ramp counts.
         let elapsed_s = mid - t0 - 0.5 * v.turn_ramp_s;
-        let earth_north_rate_rad_s = if v.earth_rotation { crate::base::units::EARTH_RATE_RAD_S * rad(v.latitude_deg).cos() } else { 0.0 };
-        let turn = SteadyTurn { rate_rad_s: rate, speed_m_s: speed, bank_rad, outer_damping_per_s, elapsed_s, earth_north_rate_rad_s };
+        let earth_north_rate_rad_s = if v.earth_rotation {
+            crate::base::units::EARTH_RATE_RAD_S * rad(v.latitude_deg).cos()
+        } else {
+            0.0
+        };
+        let turn = SteadyTurn {
+            rate_rad_s: rate,
+            speed_m_s: speed,
+            bank_rad,
+            outer_damping_per_s,
+            elapsed_s,
+            earth_north_rate_rad_s,
+        };
         Some(TurnPlan { segment, span_s: (t0, t1), turn, window_s })
     }
 }
@@ -200,15 +229,28 @@ mod tests {
             };
             let w = steady_turn(&positional(eps), &t).unwrap().drift_rad_s;
             let (fc, fb, vr, e2) = (t.deflection_rad(), t.bank_rad, v / EARTH_RADIUS_M, eps * eps);
-            let hand = (e2 * r * fc * fb - e2 * vr * fb - vr * (e2 * fc + r * vr)) / (2.0 * (e2 + r * r));
+            let hand =
+                (e2 * r * fc * fb - e2 * vr * fb - vr * (e2 * fc + r * vr)) / (2.0 * (e2 + r * r));
             assert!(w * r > 0.0, "drift {w} with the turn {r}");
             assert!((w - hand).abs() < 1e-9 * hand.abs(), "ε {eps}, r {r}: {w} vs {hand}");
         }
         // A flat turn keeps only the tilt's coupling with the frame's turn, −(V/2R)·Re β̂.
-        let flat = SteadyTurn { bank_rad: 0.0, rate_rad_s: 0.02, speed_m_s: 10.0, outer_damping_per_s: 0.0, elapsed_s: 1e3, earth_north_rate_rad_s: 0.0 };
+        let flat = SteadyTurn {
+            bank_rad: 0.0,
+            rate_rad_s: 0.02,
+            speed_m_s: 10.0,
+            outer_damping_per_s: 0.0,
+            elapsed_s: 1e3,
+            earth_north_rate_rad_s: 0.0,
+        };
         let r = steady_turn(&positional(0.1), &flat).unwrap();
-        let beta_re = (0.01 * flat.deflection_rad() + 0.02 * 10.0 / EARTH_RADIUS_M) / (0.01 + 0.0004);
-        assert!((r.drift_rad_s + 5.0 / EARTH_RADIUS_M * beta_re).abs() < 1e-9 * r.drift_rad_s.abs(), "{}", r.drift_rad_s);
+        let beta_re =
+            (0.01 * flat.deflection_rad() + 0.02 * 10.0 / EARTH_RADIUS_M) / (0.01 + 0.0004);
+        assert!(
+            (r.drift_rad_s + 5.0 / EARTH_RADIUS_M * beta_re).abs() < 1e-9 * r.drift_rad_s.abs(),
+            "{}",
+            r.drift_rad_s
+        );
     }
 
     /// The exact gimbal error over a turn against its leading order: mean ½·φ_b·Im β̂ and
@@ -217,10 +259,20 @@ mod tests {
     #[test]
     fn gimbal_error_of_a_turn_is_its_leading_order() {
         let fb = 1f64.to_radians();
-        for beta in [Complex::new(0.0, 0.0), Complex::new(0.8 * fb, -0.3 * fb), Complex::new(-0.2 * fb, 0.9 * fb)] {
+        for beta in [
+            Complex::new(0.0, 0.0),
+            Complex::new(0.8 * fb, -0.3 * fb),
+            Complex::new(-0.2 * fb, 0.9 * fb),
+        ] {
             let (mean, amp) = turn_gimbal_error_rad(fb, beta, 0.0);
-            let (m0, a0) = (0.5 * fb * beta.im, Complex::new(-0.25 * fb * fb + 0.5 * fb * beta.re, 0.5 * fb * beta.im).norm());
-            assert!((mean - m0).abs() <= 1e-2 * a0.max(m0.abs()), "β̂ {beta}: mean {mean:e} vs {m0:e}");
+            let (m0, a0) = (
+                0.5 * fb * beta.im,
+                Complex::new(-0.25 * fb * fb + 0.5 * fb * beta.re, 0.5 * fb * beta.im).norm(),
+            );
+            assert!(
+                (mean - m0).abs() <= 1e-2 * a0.max(m0.abs()),
+                "β̂ {beta}: mean {mean:e} vs {m0:e}"
+            );
             assert!((amp - a0).abs() <= 1e-2 * a0, "β̂ {beta}: amplitude {amp:e} vs {a0:e}");
         }
     }
@@ -230,8 +282,20 @@ mod tests {
     /// holds H in the turning level frame, −φ_b·V/(2R).
     #[test]
     fn schuler_loop_is_not_tilted_by_a_turn() {
-        let m = LoopModel { eps_per_s: 0.0, kappa_per_s2: G_M_S2 / EARTH_RADIUS_M, sensor: None, delay_s: 0.0 };
-        let t = SteadyTurn { rate_rad_s: 0.03, speed_m_s: 50.0, bank_rad: 0.15, outer_damping_per_s: 4e-3, elapsed_s: 1e3, earth_north_rate_rad_s: 0.0 };
+        let m = LoopModel {
+            eps_per_s: 0.0,
+            kappa_per_s2: G_M_S2 / EARTH_RADIUS_M,
+            sensor: None,
+            delay_s: 0.0,
+        };
+        let t = SteadyTurn {
+            rate_rad_s: 0.03,
+            speed_m_s: 50.0,
+            bank_rad: 0.15,
+            outer_damping_per_s: 4e-3,
+            elapsed_s: 1e3,
+            earth_north_rate_rad_s: 0.0,
+        };
         let r = steady_turn(&m, &t).unwrap();
         assert!(r.tilt_amplitude_rad < 1e-15, "{}", r.tilt_amplitude_rad);
         let want = -0.15 * 50.0 / (2.0 * EARTH_RADIUS_M);

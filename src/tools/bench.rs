@@ -30,10 +30,10 @@
 //!   largest that keep both errors ≤ 0.3% inside the ω·dt bound.
 
 use crate::base::error::RigError;
+use crate::config::scenario::{Integrator, Scenario};
 use crate::experiment::{self, RunOptions};
 use crate::motion::DeckMotion;
 use crate::physics::plant::{Engine, Plant};
-use crate::config::scenario::{Integrator, Scenario};
 use serde::Serialize;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -185,14 +185,21 @@ fn temp_out_dir(tag: &str) -> Result<PathBuf, RigError> {
 pub fn rig_loop(s: &Scenario, record: bool) -> Result<Timing, RigError> {
     let (t, sum) = timed_run(s, record, Engine::LEAN)?;
     if sum.diverged {
-        return Err(RigError::other(format!("bench: the rig loop of {} diverged at {:?} s", s.name, sum.diverged_at_s)));
+        return Err(RigError::other(format!(
+            "bench: the rig loop of {} diverged at {:?} s",
+            s.name, sum.diverged_at_s
+        )));
     }
     Ok(t)
 }
 
 /// One timed `experiment::run` on an engine configuration, with its summary (recording, when
 /// asked, into a temporary directory removed afterwards).
-pub fn timed_run(s: &Scenario, record: bool, engine: Engine) -> Result<(Timing, crate::output::report::Summary), RigError> {
+pub fn timed_run(
+    s: &Scenario,
+    record: bool,
+    engine: Engine,
+) -> Result<(Timing, crate::output::report::Summary), RigError> {
     let dir = if record { Some(temp_out_dir("rec")?) } else { None };
     let opts = RunOptions { out_dir: dir.clone(), record, engine, ..RunOptions::default() };
     let clock = Clock::start();
@@ -274,7 +281,8 @@ pub fn scaling(s: &Scenario, reps: usize) -> Result<Vec<ScalingRow>, RigError> {
     for &(dur, step) in &grid {
         let mut c = with_duration(s, dur)?;
         c.sim.timestep_s = step;
-        c.validate().map_err(|e| RigError::input(format!("rig bench --scaling: timestep {step} s: {e}")))?;
+        c.validate()
+            .map_err(|e| RigError::input(format!("rig bench --scaling: timestep {step} s: {e}")))?;
         cases.push(c);
     }
     let mut t: Vec<Vec<Timing>> = vec![Vec::new(); cases.len()];
@@ -420,7 +428,8 @@ pub struct BenchReport {
 pub fn with_duration(s: &Scenario, duration_s: f64) -> Result<Scenario, RigError> {
     let mut s = s.clone();
     s.sim.duration_s = duration_s;
-    s.validate().map_err(|e| RigError::input(format!("rig bench --duration-s {duration_s}: {e}")))?;
+    s.validate()
+        .map_err(|e| RigError::input(format!("rig bench --duration-s {duration_s}: {e}")))?;
     Ok(s)
 }
 
@@ -475,8 +484,15 @@ pub fn run(scenario: &Scenario, opts: &BenchOptions) -> Result<BenchReport, RigE
     let load0 = load_average();
     warm_up(&s)?;
     let m = measure(&s, opts)?;
-    let speedup = speedup(&main_job_scenario(opts.speedup_duration_s.unwrap_or(opts.duration_s))?, opts.reps)?;
-    let frontier = if opts.frontier { Some(frontier(scenario, &FRONTIER_GRID, FRONTIER_REFERENCE_DT_S)?) } else { None };
+    let speedup = speedup(
+        &main_job_scenario(opts.speedup_duration_s.unwrap_or(opts.duration_s))?,
+        opts.reps,
+    )?;
+    let frontier = if opts.frontier {
+        Some(frontier(scenario, &FRONTIER_GRID, FRONTIER_REFERENCE_DT_S)?)
+    } else {
+        None
+    };
     let scaling = if opts.scaling { Some(scaling(&s, opts.reps)?) } else { None };
     report(&s, opts, &m, [load0, load_average()], speedup, frontier, scaling)
 }
@@ -493,13 +509,16 @@ fn warm_up(s: &Scenario) -> Result<(), RigError> {
 /// simulated second. For (b) and (c) — same steps, same sim time as (a) — this is the ratio of
 /// µs per step; for (d), whose step differs, it is the ratio that means something.
 fn ratio_to_bare(t: &[Vec<Timing>], k: usize, reps: usize, wall: bool) -> f64 {
-    let per_sim = |x: &Timing| if wall { x.wall_s / x.sim_s } else { x.cpu_s / x.sim_s };
+    let per_sim = |x: &Timing| {
+        if wall { x.wall_s / x.sim_s } else { x.cpu_s / x.sim_s }
+    };
     median(&(0..reps).map(|r| per_sim(&t[k][r]) / per_sim(&t[0][r])).collect::<Vec<_>>())
 }
 
 fn parallel_report(par: &[(f64, f64)], load: f64) -> Option<ParallelReport> {
     let n = parallel_jobs();
-    let speedup = (!par.is_empty()).then(|| median(&par.iter().map(|p| p.0 / p.1).collect::<Vec<_>>()))?;
+    let speedup =
+        (!par.is_empty()).then(|| median(&par.iter().map(|p| p.0 / p.1).collect::<Vec<_>>()))?;
     Some(ParallelReport {
         threads: n,
         runs: n,
@@ -511,7 +530,12 @@ fn parallel_report(par: &[(f64, f64)], load: f64) -> Option<ParallelReport> {
     })
 }
 
-fn budget_report(rb: f64, cb: f64, projected: f64, parallel: Option<&ParallelReport>) -> BudgetReport {
+fn budget_report(
+    rb: f64,
+    cb: f64,
+    projected: f64,
+    parallel: Option<&ParallelReport>,
+) -> BudgetReport {
     BudgetReport {
         rig_over_bare_max: BUDGET_RIG_OVER_BARE,
         recording_over_bare_max: BUDGET_RECORDING_OVER_BARE,
@@ -536,11 +560,13 @@ fn report(
     scaling: Option<Vec<ScalingRow>>,
 ) -> Result<BenchReport, RigError> {
     let (t, reps) = (&m.t, opts.reps);
-    let (bare, rig, recording) = (VariantReport::from(&t[0]), VariantReport::from(&t[1]), VariantReport::from(&t[2]));
+    let (bare, rig, recording) =
+        (VariantReport::from(&t[0]), VariantReport::from(&t[1]), VariantReport::from(&t[2]));
     let have_simplified = t[3].len() == reps;
     let parallel = parallel_report(&m.par, m.par_load);
     let (rb, cb) = (ratio_to_bare(t, 1, reps, false), ratio_to_bare(t, 2, reps, false));
-    let projected = recording.cpu_us_per_step * 1e-6 * (INTEGRAL_RUN_SIM_S / s.sim.timestep_s).round();
+    let projected =
+        recording.cpu_us_per_step * 1e-6 * (INTEGRAL_RUN_SIM_S / s.sim.timestep_s).round();
     let plant = Plant::new(s)?;
     Ok(BenchReport {
         scenario: s.name.clone(),
@@ -636,7 +662,8 @@ pub fn speedup(main: &Scenario, reps: usize) -> Result<SpeedupReport, RigError> 
     let mut drift: [Option<f64>; 2] = [None, None];
     for rep in 0..reps.max(1) {
         for k in [rep % 2, 1 - rep % 2] {
-            let (scn, engine) = if k == 0 { (&reference, Engine::REFERENCE) } else { (main, Engine::LEAN) };
+            let (scn, engine) =
+                if k == 0 { (&reference, Engine::REFERENCE) } else { (main, Engine::LEAN) };
             let (timing, sum) = timed_run(scn, true, engine)?;
             t[k].push(timing);
             drift[k] = sum.drift_deg_per_h;
@@ -650,15 +677,25 @@ pub fn speedup(main: &Scenario, reps: usize) -> Result<SpeedupReport, RigError> 
         cpu_s: median(&t[k].iter().map(|x| x.cpu_s).collect::<Vec<_>>()),
         drift_deg_per_h: drift[k],
     };
-    let ratio = |f: &dyn Fn(&Timing) -> f64| median(&(0..t[0].len()).map(|r| f(&t[0][r]) / f(&t[1][r])).collect::<Vec<_>>());
+    let ratio = |f: &dyn Fn(&Timing) -> f64| {
+        median(&(0..t[0].len()).map(|r| f(&t[0][r]) / f(&t[1][r])).collect::<Vec<_>>())
+    };
     let (speedup_wall, speedup_cpu) = (ratio(&|x| x.wall_s), ratio(&|x| x.cpu_s));
     let diff = drift[1].zip(drift[0]).map(|(n, r)| n - r);
     let drift_equal = drift[1].zip(drift[0]).is_some_and(|(n, r)| drifts_equal(n, r));
     Ok(SpeedupReport {
         scenario: main.name.clone(),
         duration_s: main.sim.duration_s,
-        reference: config(0, "whole MJCF (geoms, sensor stage), controller on last step's sensordata", reference.sim.timestep_s),
-        new: config(1, "no display geoms, no sensor stage, sensor at the current state held at mid-step", main.sim.timestep_s),
+        reference: config(
+            0,
+            "whole MJCF (geoms, sensor stage), controller on last step's sensordata",
+            reference.sim.timestep_s,
+        ),
+        new: config(
+            1,
+            "no display geoms, no sensor stage, sensor at the current state held at mid-step",
+            main.sim.timestep_s,
+        ),
         speedup_wall,
         speedup_cpu,
         drift_diff_deg_per_h: diff,
@@ -731,7 +768,11 @@ pub struct FrontierReport {
 }
 
 /// Both phases of a scenario on one integrator and timestep: (drifts, CPU s per sim s, status).
-fn frontier_runs(s: &Scenario, integrator: Integrator, dt: f64) -> Result<([Option<f64>; 2], f64, String), RigError> {
+fn frontier_runs(
+    s: &Scenario,
+    integrator: Integrator,
+    dt: f64,
+) -> Result<([Option<f64>; 2], f64, String), RigError> {
     let mut drift = [None, None];
     let mut cpu = 0.0;
     let mut status = "ok".to_string();
@@ -743,7 +784,10 @@ fn frontier_runs(s: &Scenario, integrator: Integrator, dt: f64) -> Result<([Opti
         let (t, sum) = timed_run(&c, false, Engine { timestep_bound: false, ..Engine::LEAN })?;
         cpu += 0.5 * t.cpu_s / t.sim_s;
         if sum.diverged {
-            status = format!("diverged at {:.1} s (Δ = {phase}°)", sum.diverged_at_s.unwrap_or(f64::NAN));
+            status = format!(
+                "diverged at {:.1} s (Δ = {phase}°)",
+                sum.diverged_at_s.unwrap_or(f64::NAN)
+            );
         } else {
             drift[k] = sum.drift_deg_per_h;
         }
@@ -753,11 +797,19 @@ fn frontier_runs(s: &Scenario, integrator: Integrator, dt: f64) -> Result<([Opti
 
 /// The accuracy/cost frontier of `s` (over its own duration) on `grid`, against RK4 at
 /// `reference_dt_s`.
-pub fn frontier(s: &Scenario, grid: &[(Integrator, f64)], reference_dt_s: f64) -> Result<FrontierReport, RigError> {
+pub fn frontier(
+    s: &Scenario,
+    grid: &[(Integrator, f64)],
+    reference_dt_s: f64,
+) -> Result<FrontierReport, RigError> {
     let (ref_drift, ref_cpu, ref_status) = frontier_runs(s, Integrator::Rk4, reference_dt_s)?;
     let reference = match ref_drift {
         [Some(a), Some(b)] => [a, b],
-        _ => return Err(RigError::other(format!("bench --frontier: the reference run failed: {ref_status}"))),
+        _ => {
+            return Err(RigError::other(format!(
+                "bench --frontier: the reference run failed: {ref_status}"
+            )));
+        }
     };
     let plant = Plant::new(s)?;
     let mut points = Vec::new();
@@ -770,17 +822,27 @@ pub fn frontier(s: &Scenario, grid: &[(Integrator, f64)], reference_dt_s: f64) -
             timestep_s: dt,
             nutation_dt: plant.gyro.nutation_rad_s * dt,
             within_bound: Plant::new(&c).is_ok(),
-            drift_error_rel: std::array::from_fn(|k| drift[k].map(|d| (d - reference[k]).abs() / reference[k].abs())),
+            drift_error_rel: std::array::from_fn(|k| {
+                drift[k].map(|d| (d - reference[k]).abs() / reference[k].abs())
+            }),
             drift_deg_per_h: drift,
             cpu_s_per_sim_s: cpu,
             status,
         });
     }
-    let good = |p: &FrontierPoint| p.integrator == "rk4" && p.drift_error_rel.iter().all(|e| e.is_some_and(|e| e <= DRIFT_TOLERANCE_REL));
-    let chosen = points.iter().filter(|p| p.within_bound && good(p)).map(|p| p.timestep_s).reduce(f64::max);
-    let past = points.iter().filter(|p| !p.within_bound && good(p)).map(|p| p.timestep_s).reduce(f64::max);
+    let good = |p: &FrontierPoint| {
+        p.integrator == "rk4"
+            && p.drift_error_rel.iter().all(|e| e.is_some_and(|e| e <= DRIFT_TOLERANCE_REL))
+    };
+    let chosen =
+        points.iter().filter(|p| p.within_bound && good(p)).map(|p| p.timestep_s).reduce(f64::max);
+    let past =
+        points.iter().filter(|p| !p.within_bound && good(p)).map(|p| p.timestep_s).reduce(f64::max);
     let limited_by = match (chosen, past) {
-        (Some(_), Some(p)) => format!("the ω·dt ≤ 0.5 bound: past it RK4 still meets the tolerance up to {} ms", 1e3 * p),
+        (Some(_), Some(p)) => format!(
+            "the ω·dt ≤ 0.5 bound: past it RK4 still meets the tolerance up to {} ms",
+            1e3 * p
+        ),
         (Some(_), None) => "the accuracy: the next timestep misses the tolerance".to_string(),
         (None, _) => "the accuracy: no RK4 timestep of the grid meets the tolerance".to_string(),
     };
@@ -803,11 +865,22 @@ impl BenchReport {
     pub fn table(&self) -> String {
         let mut out = format!(
             "bench: {} — {} at dt = {} s (ω_n·dt = {:.3}), {} s simulated per variant, median of {} reps\n\n",
-            self.scenario, self.integrator, self.timestep_s, self.nutation_dt, self.duration_s, self.reps
+            self.scenario,
+            self.integrator,
+            self.timestep_s,
+            self.nutation_dt,
+            self.duration_s,
+            self.reps
         );
         out += &format!(
             "{:<30} {:>12} {:>9} {:>12} {:>14} {:>12} {:>12}\n",
-            "variant", "CPU µs/step", "÷ (a)", "wall µs/step", "sim s/wall s", "paired CPU", "paired wall"
+            "variant",
+            "CPU µs/step",
+            "÷ (a)",
+            "wall µs/step",
+            "sim s/wall s",
+            "paired CPU",
+            "paired wall"
         );
         // "÷ (a)" is the ratio of the medians shown beside it; "paired" the median of each
         // repetition's own ratio (the variants interleaved, so both saw the same load), which is
@@ -826,7 +899,12 @@ impl BenchReport {
             )
         };
         out += &row("(a) bare mj_step", &self.bare, 1.0, 1.0);
-        out += &row("(b) rig loop, no recording", &self.rig, self.ratio_rig_over_bare, self.ratio_rig_over_bare_wall);
+        out += &row(
+            "(b) rig loop, no recording",
+            &self.rig,
+            self.ratio_rig_over_bare,
+            self.ratio_rig_over_bare_wall,
+        );
         out += &row(
             "(c) rig loop, recording",
             &self.recording,
@@ -835,9 +913,20 @@ impl BenchReport {
         );
         match (&self.simplified, self.ratio_simplified_over_bare) {
             (Some(v), Some(r)) => {
-                out += &row("(d) simplified ODE (own step)", v, r, self.bare.sim_s_per_wall_s / v.sim_s_per_wall_s)
+                out += &row(
+                    "(d) simplified ODE (own step)",
+                    v,
+                    r,
+                    self.bare.sim_s_per_wall_s / v.sim_s_per_wall_s,
+                )
             }
-            _ => out += &format!("{:<34} missing: {}\n", "(d) simplified ODE", self.simplified_missing.as_deref().unwrap_or("")),
+            _ => {
+                out += &format!(
+                    "{:<34} missing: {}\n",
+                    "(d) simplified ODE",
+                    self.simplified_missing.as_deref().unwrap_or("")
+                )
+            }
         }
         out += "÷ (a): ratio of the CPU medians; paired: median over the repetitions of each one's ratio to (a) (the budget's)\n";
         out += &format!(
@@ -850,10 +939,20 @@ impl BenchReport {
         if let Some(p) = &self.parallel {
             out += &format!(
                 "{} runs: sequential {:.3} s, on {} threads {:.3} s → speed-up {:.2}× ({:.2} of {}×; load average {:.2} before)\n",
-                p.runs, p.sequential_wall_s, p.threads, p.parallel_wall_s, p.speedup, p.efficiency, p.threads, p.load_average
+                p.runs,
+                p.sequential_wall_s,
+                p.threads,
+                p.parallel_wall_s,
+                p.speedup,
+                p.efficiency,
+                p.threads,
+                p.load_average
             );
         }
-        out += &format!("recording over the rig loop (c/b, CPU): {:.3}\n", self.ratio_recording_over_rig);
+        out += &format!(
+            "recording over the rig loop (c/b, CPU): {:.3}\n",
+            self.ratio_recording_over_rig
+        );
         let b = &self.budget;
         let ok = |x: bool| if x { "ok" } else { "OVER" };
         out += &format!(
@@ -870,7 +969,13 @@ impl BenchReport {
             ok(b.integral_run_ok)
         );
         if let (Some(p), Some(x)) = (&self.parallel, b.two_job_ok) {
-            out += &format!("; {}-job speed-up {:.2} (at least {:.1}) {}", p.threads, p.speedup, b.two_job_speedup_min * p.threads as f64 / 2.0, ok(x));
+            out += &format!(
+                "; {}-job speed-up {:.2} (at least {:.1}) {}",
+                p.threads,
+                p.speedup,
+                b.two_job_speedup_min * p.threads as f64 / 2.0,
+                ok(x)
+            );
         }
         out += "\n";
         out += &self.speedup.table();
@@ -879,7 +984,10 @@ impl BenchReport {
         }
         if let Some(rows) = &self.scaling {
             out += "\nscaling of the rig loop (b), median wall and CPU time:\n";
-            out += &format!("{:>12} {:>12} {:>10} {:>10} {:>10} {:>12}\n", "sim s", "dt s", "steps", "wall s", "CPU s", "CPU µs/step");
+            out += &format!(
+                "{:>12} {:>12} {:>10} {:>10} {:>10} {:>12}\n",
+                "sim s", "dt s", "steps", "wall s", "CPU s", "CPU µs/step"
+            );
             for r in rows {
                 out += &format!(
                     "{:>12} {:>12} {:>10} {:>10.3} {:>10.3} {:>12.3}\n",
@@ -910,7 +1018,10 @@ impl SpeedupReport {
                 c.configuration
             )
         };
-        let mut out = format!("\nspeed-up of the main job ({}, {} s simulated, recording):\n", self.scenario, self.duration_s);
+        let mut out = format!(
+            "\nspeed-up of the main job ({}, {} s simulated, recording):\n",
+            self.scenario, self.duration_s
+        );
         out += &row("reference", &self.reference);
         out += &row("rig", &self.new);
         out += &format!(
@@ -918,7 +1029,9 @@ impl SpeedupReport {
             self.speedup_wall,
             self.speedup_cpu,
             opt(self.drift_diff_deg_per_h, 5),
-            self.drift_diff_rel.map(|r| format!("{:+.3}%", 100.0 * r)).unwrap_or_else(|| "—".into()),
+            self.drift_diff_rel
+                .map(|r| format!("{:+.3}%", 100.0 * r))
+                .unwrap_or_else(|| "—".into()),
             if self.drift_equal { "equal" } else { "DIFFER" },
             if self.goal_met { "met" } else { "not met" }
         );
@@ -940,9 +1053,18 @@ impl FrontierReport {
         );
         out += &format!(
             "{:<9} {:>7} {:>7} {:>7} {:>11} {:>11} {:>10} {:>10} {:>12}  status\n",
-            "integr.", "dt ms", "ω_n·dt", "bound", "drift Δ=0", "drift Δ=90", "err Δ=0", "err Δ=90", "CPU s/sim s"
+            "integr.",
+            "dt ms",
+            "ω_n·dt",
+            "bound",
+            "drift Δ=0",
+            "drift Δ=90",
+            "err Δ=0",
+            "err Δ=90",
+            "CPU s/sim s"
         );
-        let pct = |e: Option<f64>| e.map(|e| format!("{:.4}%", 100.0 * e)).unwrap_or_else(|| "—".into());
+        let pct =
+            |e: Option<f64>| e.map(|e| format!("{:.4}%", 100.0 * e)).unwrap_or_else(|| "—".into());
         for p in &self.points {
             out += &format!(
                 "{:<9} {:>7.4} {:>7.3} {:>7} {:>11} {:>11} {:>10} {:>10} {:>12.4}  {}\n",
@@ -961,7 +1083,9 @@ impl FrontierReport {
         out += &format!(
             "largest RK4 timestep inside the bound with both errors ≤ {}%: {}; limited by {}\n",
             100.0 * self.tolerance_rel,
-            self.chosen_timestep_s.map(|d| format!("{} ms", 1e3 * d)).unwrap_or_else(|| "none".into()),
+            self.chosen_timestep_s
+                .map(|d| format!("{} ms", 1e3 * d))
+                .unwrap_or_else(|| "none".into()),
             self.limited_by
         );
         out

@@ -1,13 +1,13 @@
 //! Three models of one scenario side by side: the paper's closed form, its simplified
 //! equations integrated in time, and the full multibody run (`rig compare`, `rig analytic`).
 
-use crate::theory::analytic::{self, LoopModel, Rolling};
 use crate::base::error::RigError;
-use crate::experiment::{self, RunOptions};
-use crate::config::scenario::{Mode, Scenario};
-use crate::output::report::{DIFF_LEGEND, NA, diff, num, pct};
-use crate::theory::simplified;
 use crate::base::units::{deg, deg_per_h, rad, schuler_period_s};
+use crate::config::scenario::{Mode, Scenario};
+use crate::experiment::{self, RunOptions};
+use crate::output::report::{DIFF_LEGEND, NA, diff, num, pct};
+use crate::theory::analytic::{self, LoopModel, Rolling};
+use crate::theory::simplified;
 use serde::Serialize;
 
 /// The quantities every model gives.
@@ -142,7 +142,10 @@ pub fn compare_finished(s: &Scenario, run: &serde_json::Value) -> Result<Compari
         closed_form_with_sensor_lag: lagged,
         interrupted: flag("interrupted"),
         diverged: flag("diverged"),
-        warnings: run["warnings"].as_array().map(|w| w.iter().filter_map(|x| x.as_str().map(String::from)).collect()).unwrap_or_default(),
+        warnings: run["warnings"]
+            .as_array()
+            .map(|w| w.iter().filter_map(|x| x.as_str().map(String::from)).collect())
+            .unwrap_or_default(),
         stopped: (
             f("/sim_time_s").unwrap_or(f64::NAN),
             f("/diverged_at_s"),
@@ -165,7 +168,13 @@ impl Comparison {
         let lag_head = if lag.is_some() { format!(" {:>12}", "cf, lag") } else { String::new() };
         out += &format!(
             "{:<22} {:>12}{lag_head} {:>12} {:>12} {:>12} {:>12} {:>14}\n",
-            "quantity", "closed form", "simplified", "multibody", "simp − cf", "mb − cf", "(mb − cf)/|cf|"
+            "quantity",
+            "closed form",
+            "simplified",
+            "multibody",
+            "simp − cf",
+            "mb − cf",
+            "(mb − cf)/|cf|"
         );
         let rows: [(&str, fn(&ModelRow) -> Option<f64>); 4] = [
             ("drift (deg/h)", |r| r.drift_deg_per_h),
@@ -180,7 +189,11 @@ impl Comparison {
             if c.is_none() && s.is_none() && m.is_none() {
                 continue;
             }
-            let lag_cell = if lag.is_some() { format!(" {:>12}", num(lag.and_then(get))) } else { String::new() };
+            let lag_cell = if lag.is_some() {
+                format!(" {:>12}", num(lag.and_then(get)))
+            } else {
+                String::new()
+            };
             out += &format!(
                 "{name:<22} {:>12}{lag_cell} {:>12} {:>12} {:>12} {:>12} {:>14}\n",
                 num(c),
@@ -228,7 +241,10 @@ pub fn analytic_report(s: &Scenario) -> serde_json::Value {
     let row = closed_form(s);
     let (e, sg) = (m.eps_per_s, r.freq_rad_s);
     // γ₁ and A belong to the single-harmonic form of eq. (5).
-    let positional = s.correction.mode == Mode::Positional && s.motion.harmonics.is_empty() && s.motion.file.is_none() && s.motion.spectrum.is_none();
+    let positional = s.correction.mode == Mode::Positional
+        && s.motion.harmonics.is_empty()
+        && s.motion.file.is_none()
+        && s.motion.spectrum.is_none();
     let plant = crate::physics::plant::Plant::new(s).ok();
     serde_json::json!({
         "scenario": s.name,

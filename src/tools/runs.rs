@@ -15,7 +15,10 @@ pub fn list(root: &Path, name: Option<&str>) -> Result<String, crate::RigError> 
         None => history::names(root),
     };
     if names.is_empty() {
-        return Ok(format!("no runs under {} (rig run without --out keeps each run there)\n", root.display()));
+        return Ok(format!(
+            "no runs under {} (rig run without --out keeps each run there)\n",
+            root.display()
+        ));
     }
     let mut out = String::new();
     for n in names {
@@ -29,12 +32,20 @@ pub fn list(root: &Path, name: Option<&str>) -> Result<String, crate::RigError> 
             )));
         }
         let newest = history::latest(&dir);
-        out += &format!("{n}  ({} run{}, in {})\n", runs.len(), if runs.len() == 1 { "" } else { "s" }, dir.display());
+        out += &format!(
+            "{n}  ({} run{}, in {})\n",
+            runs.len(),
+            if runs.len() == 1 { "" } else { "s" },
+            dir.display()
+        );
         out += &format!(
             "  {:<40} {:>9} {:>12} {:>12} {:>12} {:>12}  overrides\n",
             "run", "status", "drift", "drift cf", "tilt ampl.", "gimbal err."
         );
-        out += &format!("  {:<40} {:>9} {:>12} {:>12} {:>12} {:>12}\n", "", "", "(deg/h)", "(deg/h)", "(deg)", "(deg)");
+        out += &format!(
+            "  {:<40} {:>9} {:>12} {:>12} {:>12} {:>12}\n",
+            "", "", "(deg/h)", "(deg/h)", "(deg)", "(deg)"
+        );
         for r in &runs {
             let mark = if newest.as_ref() == Some(r) { "*" } else { " " };
             let label = format!("{mark}{}", r.file_name().unwrap_or_default().to_string_lossy());
@@ -63,8 +74,11 @@ fn status(v: &Value) -> &'static str {
 /// Status, drift (multibody and closed form), tilt amplitude, gimbal error amplitude, overrides.
 fn headline(v: &Value) -> String {
     let f = |p: &str| num(v.pointer(p).and_then(Value::as_f64));
-    let sets: Vec<String> =
-        v.pointer("/provenance/overrides").and_then(Value::as_array).map(|a| a.iter().map(plain).collect()).unwrap_or_default();
+    let sets: Vec<String> = v
+        .pointer("/provenance/overrides")
+        .and_then(Value::as_array)
+        .map(|a| a.iter().map(plain).collect())
+        .unwrap_or_default();
     format!(
         "{:>9} {:>12} {:>12} {:>12} {:>12}  {}",
         status(v),
@@ -88,10 +102,14 @@ fn plain(v: &Value) -> String {
 
 /// Every leaf of a JSON value with its path (`sim.duration_s`, `warnings[0]`), in order.
 pub fn leaves(prefix: &str, v: &Value, out: &mut Vec<(String, Value)>) {
-    let join = |k: &str| if prefix.is_empty() { k.to_string() } else { format!("{prefix}.{k}") };
+    let join = |k: &str| {
+        if prefix.is_empty() { k.to_string() } else { format!("{prefix}.{k}") }
+    };
     match v {
         Value::Object(m) => m.iter().for_each(|(k, x)| leaves(&join(k), x, out)),
-        Value::Array(a) if !a.is_empty() => a.iter().enumerate().for_each(|(i, x)| leaves(&format!("{prefix}[{i}]"), x, out)),
+        Value::Array(a) if !a.is_empty() => {
+            a.iter().enumerate().for_each(|(i, x)| leaves(&format!("{prefix}[{i}]"), x, out))
+        }
         leaf => out.push((prefix.to_string(), leaf.clone())),
     }
 }
@@ -102,13 +120,18 @@ pub fn differences(a: &Value, b: &Value) -> Vec<(String, Option<Value>, Option<V
     let (mut la, mut lb) = (Vec::new(), Vec::new());
     leaves("", a, &mut la);
     leaves("", b, &mut lb);
-    let find = |l: &[(String, Value)], k: &str| l.iter().find(|(p, _)| p == k).map(|(_, v)| v.clone());
+    let find =
+        |l: &[(String, Value)], k: &str| l.iter().find(|(p, _)| p == k).map(|(_, v)| v.clone());
     let mut out: Vec<(String, Option<Value>, Option<Value>)> = la
         .iter()
         .map(|(k, x)| (k.clone(), Some(x.clone()), find(&lb, k)))
         .filter(|(_, x, y)| x != y)
         .collect();
-    out.extend(lb.iter().filter(|(k, _)| find(&la, k).is_none()).map(|(k, y)| (k.clone(), None, Some(y.clone()))));
+    out.extend(
+        lb.iter()
+            .filter(|(k, _)| find(&la, k).is_none())
+            .map(|(k, y)| (k.clone(), None, Some(y.clone()))),
+    );
     out
 }
 
@@ -128,7 +151,9 @@ pub fn diff(name_a: &str, a: &Value, name_b: &str, b: &Value) -> String {
     let cell = |v: &Option<Value>| v.as_ref().map(plain).unwrap_or_else(|| "(absent)".into());
     if sd.is_empty() {
         out += "scenario: identical";
-        let h = |v: &Value| v.pointer("/provenance/scenario_hash").and_then(Value::as_str).unwrap_or(NA).to_string();
+        let h = |v: &Value| {
+            v.pointer("/provenance/scenario_hash").and_then(Value::as_str).unwrap_or(NA).to_string()
+        };
         out += &format!(" (hash {})\n", h(a));
     } else {
         out += &format!("scenario: {}\n", differ(sd.len(), "key"));
@@ -139,7 +164,10 @@ pub fn diff(name_a: &str, a: &Value, name_b: &str, b: &Value) -> String {
     }
     for key in ["origin", "overrides", "rig_version", "source_revision", "mujoco_version"] {
         let p = format!("/provenance/{key}");
-        let (x, y) = (a.pointer(&p).cloned().unwrap_or(Value::Null), b.pointer(&p).cloned().unwrap_or(Value::Null));
+        let (x, y) = (
+            a.pointer(&p).cloned().unwrap_or(Value::Null),
+            b.pointer(&p).cloned().unwrap_or(Value::Null),
+        );
         if x != y {
             out += &format!("{key}: a {x} · b {y}\n");
         }
@@ -159,11 +187,26 @@ pub fn diff(name_a: &str, a: &Value, name_b: &str, b: &Value) -> String {
     }
     if !numbers.is_empty() {
         out += &format!("summary: {}\n", differ(numbers.len(), "number"));
-        out += &format!("  {:<44} {:>12} {:>12} {:>12} {:>10}\n", "field", "a", "b", "b − a", "(b − a)/|a|");
+        out += &format!(
+            "  {:<44} {:>12} {:>12} {:>12} {:>10}\n",
+            "field", "a", "b", "b − a", "(b − a)/|a|"
+        );
         for (k, x, y) in &numbers {
-            let (x, y) = (x.as_ref().and_then(Value::as_f64).unwrap(), y.as_ref().and_then(Value::as_f64).unwrap());
-            let rel = if x != 0.0 { format!("{:+.2}%", 100.0 * (y - x) / x.abs()) } else { NA.to_string() };
-            out += &format!("  {k:<44} {:>12} {:>12} {:>12} {rel:>10}\n", num(Some(x)), num(Some(y)), num(Some(y - x)));
+            let (x, y) = (
+                x.as_ref().and_then(Value::as_f64).unwrap(),
+                y.as_ref().and_then(Value::as_f64).unwrap(),
+            );
+            let rel = if x != 0.0 {
+                format!("{:+.2}%", 100.0 * (y - x) / x.abs())
+            } else {
+                NA.to_string()
+            };
+            out += &format!(
+                "  {k:<44} {:>12} {:>12} {:>12} {rel:>10}\n",
+                num(Some(x)),
+                num(Some(y)),
+                num(Some(y - x))
+            );
         }
     }
     if !others.is_empty() {
@@ -198,10 +241,19 @@ mod tests {
                    "provenance": {"scenario": {"sim": {"duration_s": d}}, "overrides": [format!("sim.duration_s={d}")]}})
         };
         let text = diff("A", &run(40.0, -5.0), "B", &run(41.0, -5.5));
-        assert!(text.contains("sim.duration_s") && text.contains("40") && text.contains("41"), "{text}");
-        assert!(text.contains("drift_deg_per_h") && text.contains("-0.5") && text.contains("-10.00%"), "{text}");
+        assert!(
+            text.contains("sim.duration_s") && text.contains("40") && text.contains("41"),
+            "{text}"
+        );
+        assert!(
+            text.contains("drift_deg_per_h") && text.contains("-0.5") && text.contains("-10.00%"),
+            "{text}"
+        );
         assert!(text.contains("overrides"), "{text}");
         let same = diff("A", &run(40.0, -5.0), "B", &run(40.0, -5.0));
-        assert!(same.contains("scenario: identical") && same.contains("every field equal"), "{same}");
+        assert!(
+            same.contains("scenario: identical") && same.contains("every field equal"),
+            "{same}"
+        );
     }
 }

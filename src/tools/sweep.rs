@@ -5,12 +5,12 @@
 //! Results depend only on the points, never on `--jobs` or the shard: rows are keyed by the
 //! point's index in the full grid (first parameter outermost).
 
-use crate::tools::compare;
 use crate::base::error::RigError;
+use crate::config::scenario::Scenario;
 use crate::experiment::{self, RunOptions};
 use crate::output::files::write_atomic;
 use crate::output::plot::{self, PALETTE, Series, Style};
-use crate::config::scenario::Scenario;
+use crate::tools::compare;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -36,7 +36,8 @@ pub fn parse_values(key: &str, spec: &str) -> Result<Vec<String>, RigError> {
     let bad = |why: String| RigError::input(format!("--values {spec:?} for {key}: {why}"));
     let parts: Vec<&str> = spec.split(':').collect();
     if parts.len() == 3 {
-        let num = |s: &str| s.trim().parse::<f64>().map_err(|_| bad(format!("{s:?} is not a number")));
+        let num =
+            |s: &str| s.trim().parse::<f64>().map_err(|_| bad(format!("{s:?} is not a number")));
         let (a, b, step) = (num(parts[0])?, num(parts[1])?, num(parts[2])?);
         if !(a.is_finite() && b.is_finite() && step.is_finite()) || step == 0.0 {
             return Err(bad("expected start:stop:step with finite numbers and a step ≠ 0".into()));
@@ -189,7 +190,12 @@ pub fn statistics(rows: &[Row]) -> BTreeMap<String, Statistic> {
     OUTPUTS
         .iter()
         .filter_map(|(name, get)| {
-            let v: Vec<f64> = rows.iter().filter(|r| r.status == "ok").filter_map(get).filter(|x| x.is_finite()).collect();
+            let v: Vec<f64> = rows
+                .iter()
+                .filter(|r| r.status == "ok")
+                .filter_map(get)
+                .filter(|x| x.is_finite())
+                .collect();
             Some((name.to_string(), Statistic::of(&v)?))
         })
         .collect()
@@ -233,7 +239,8 @@ fn incomplete_beta(x: f64, a: f64, b: f64) -> f64 {
     if x > (a + 1.0) / (a + b + 2.0) {
         return 1.0 - incomplete_beta(1.0 - x, b, a);
     }
-    let front = (ln_gamma(a + b) - ln_gamma(a) - ln_gamma(b) + a * x.ln() + b * (1.0 - x).ln()).exp() / a;
+    let front =
+        (ln_gamma(a + b) - ln_gamma(a) - ln_gamma(b) + a * x.ln() + b * (1.0 - x).ln()).exp() / a;
     let tiny = 1e-300;
     let (mut c, mut d) = (1.0, 1.0 - (a + b) * x / (a + 1.0));
     d = if d.abs() < tiny { tiny } else { d };
@@ -315,7 +322,12 @@ impl SweepSpec {
         let mut s = Scenario::from_toml(&self.base_toml, &self.origin, &sets)?;
         // The origin is the base scenario's file: a model path in it is relative to it (a
         // built-in model's name is not a path).
-        if !s.sim.model_path.as_deref().is_some_and(|m| m.starts_with(crate::config::builtin::PREFIX)) {
+        if !s
+            .sim
+            .model_path
+            .as_deref()
+            .is_some_and(|m| m.starts_with(crate::config::builtin::PREFIX))
+        {
             s.resolve_model_path(std::path::Path::new(&self.origin), &sets);
         }
         Ok(s)
@@ -338,14 +350,19 @@ impl SweepSpec {
     /// Checks the base scenario and every point's scenario (bad input: exit 2).
     pub fn check(&self) -> Result<Scenario, RigError> {
         if self.params.is_empty() || self.params.len() > 2 {
-            return Err(RigError::input("sweep: give one or two --param KEY --values VALUES pairs"));
+            return Err(RigError::input(
+                "sweep: give one or two --param KEY --values VALUES pairs",
+            ));
         }
         let base = Scenario::from_toml(&self.base_toml, &self.origin, &self.base_sets)?;
         // Every point, before any is computed: a bad value is bad input (exit 2), not a
         // failed row found hours later.
         for index in 0..self.len() {
             self.scenario(&self.point(index)).map_err(|e| match e {
-                RigError::Input(m) => RigError::input(format!("sweep point {index} ({}): {m}", self.point(index).join(", "))),
+                RigError::Input(m) => RigError::input(format!(
+                    "sweep point {index} ({}): {m}",
+                    self.point(index).join(", ")
+                )),
                 other => other,
             })?;
         }
@@ -374,10 +391,20 @@ fn run_point(spec: &SweepSpec, index: usize, record_dir: Option<&Path>) -> Row {
     // its own files in points/.
     let invocation = experiment::Invocation {
         origin: Some(spec.origin.clone()),
-        overrides: spec.base_sets.iter().cloned().chain(spec.params.iter().zip(&values).map(|(p, v)| format!("{}={v}", p.key))).collect(),
+        overrides: spec
+            .base_sets
+            .iter()
+            .cloned()
+            .chain(spec.params.iter().zip(&values).map(|(p, v)| format!("{}={v}", p.key)))
+            .collect(),
         overwrite: true,
     };
-    let opts = RunOptions { out_dir: record_dir.map(Path::to_path_buf), record: record_dir.is_some(), invocation, ..RunOptions::default() };
+    let opts = RunOptions {
+        out_dir: record_dir.map(Path::to_path_buf),
+        record: record_dir.is_some(),
+        invocation,
+        ..RunOptions::default()
+    };
     match experiment::run(&sc, &opts) {
         Ok(out) => {
             let s = out.summary;
@@ -390,7 +417,8 @@ fn run_point(spec: &SweepSpec, index: usize, record_dir: Option<&Path>) -> Row {
             row.gimbal_error_mean_multibody_deg = s.gimbal_error_mean_deg;
             row.gimbal_error_mean_closed_form_deg = finite(s.analytic.gimbal_error_mean_deg);
             row.gimbal_error_amplitude_multibody_deg = s.gimbal_error_amplitude_deg;
-            row.gimbal_error_amplitude_closed_form_deg = finite(s.analytic.gimbal_error_amplitude_deg);
+            row.gimbal_error_amplitude_closed_form_deg =
+                finite(s.analytic.gimbal_error_amplitude_deg);
             row.velocity_estimate_multibody_m_s = s.velocity_estimate_m_s;
             row.velocity_estimate_closed_form_m_s = s.analytic.velocity_estimate_m_s;
             row.warnings = s.warnings.clone();
@@ -432,10 +460,13 @@ pub fn carry_over(old: &SweepResult, spec: &SweepSpec) -> Result<(Vec<Row>, usiz
     if let Some(why) = difference(old, &same) {
         return Err(why);
     }
-    let index: std::collections::HashMap<Vec<String>, usize> = (0..spec.len()).map(|i| (spec.point(i), i)).collect();
+    let index: std::collections::HashMap<Vec<String>, usize> =
+        (0..spec.len()).map(|i| (spec.point(i), i)).collect();
     let done: Vec<&Row> = old.rows.iter().filter(|r| is_done(r)).collect();
-    let kept: Vec<Row> =
-        done.iter().filter_map(|r| index.get(&r.values).map(|&i| Row { index: i, ..(*r).clone() })).collect();
+    let kept: Vec<Row> = done
+        .iter()
+        .filter_map(|r| index.get(&r.values).map(|&i| Row { index: i, ..(*r).clone() }))
+        .collect();
     let dropped = done.len() - kept.len();
     Ok((kept, dropped))
 }
@@ -443,18 +474,29 @@ pub fn carry_over(old: &SweepResult, spec: &SweepSpec) -> Result<(Vec<Row>, usiz
 /// Joins the `sweep.json` of shard directories (each named, for messages, by `parts[i].0`):
 /// [`SweepResult::merge_checked`], with the refusals naming the directories that hold different
 /// sweeps or the same point.
-pub fn merge_named(parts: Vec<(String, SweepResult)>, allow_partial: bool) -> Result<SweepResult, RigError> {
-    let Some((first_name, first)) = parts.first() else { return Err(RigError::input("sweep merge: no results given")) };
+pub fn merge_named(
+    parts: Vec<(String, SweepResult)>,
+    allow_partial: bool,
+) -> Result<SweepResult, RigError> {
+    let Some((first_name, first)) = parts.first() else {
+        return Err(RigError::input("sweep merge: no results given"));
+    };
     for (name, p) in &parts[1..] {
         if let Some(why) = difference(first, p) {
-            return Err(RigError::input(format!("sweep merge: {first_name} and {name} hold different sweeps: {why}")));
+            return Err(RigError::input(format!(
+                "sweep merge: {first_name} and {name} hold different sweeps: {why}"
+            )));
         }
     }
     let mut seen: std::collections::BTreeMap<usize, &str> = std::collections::BTreeMap::new();
     for (name, p) in &parts {
         for r in &p.rows {
             if let Some(prev) = seen.insert(r.index, name) {
-                let how = if prev == name { format!("twice in {name}") } else { format!("in both {prev} and {name}") };
+                let how = if prev == name {
+                    format!("twice in {name}")
+                } else {
+                    format!("in both {prev} and {name}")
+                };
                 return Err(RigError::input(format!(
                     "sweep merge: point {} ({}) is {how}: a directory given twice, or shards of different --shard splits?",
                     r.index,
@@ -497,7 +539,13 @@ pub const CHECKPOINT_EVERY_S: f64 = 2.0;
 
 /// Runs the points of `shard` (`(i, n)`: every n-th point starting at i−1; all when `None`)
 /// on `jobs` threads.
-pub fn run(spec: &SweepSpec, jobs: usize, shard: Option<(usize, usize)>, record_dir: Option<&Path>, progress: bool) -> SweepResult {
+pub fn run(
+    spec: &SweepSpec,
+    jobs: usize,
+    shard: Option<(usize, usize)>,
+    record_dir: Option<&Path>,
+    progress: bool,
+) -> SweepResult {
     run_with(spec, &Settings { jobs, shard, record_dir, progress, ..Settings::default() })
 }
 
@@ -505,7 +553,9 @@ pub fn run(spec: &SweepSpec, jobs: usize, shard: Option<(usize, usize)>, record_
 /// ([`crate::base::interrupt`]) no new point starts, running points stop at their next
 /// observation and are kept with status `interrupted at T s`; the result is `partial`.
 pub fn run_with(spec: &SweepSpec, set: &Settings) -> SweepResult {
-    let base = Scenario::from_toml(&spec.base_toml, &spec.origin, &spec.base_sets).map(|s| s.name).unwrap_or_default();
+    let base = Scenario::from_toml(&spec.base_toml, &spec.origin, &spec.base_sets)
+        .map(|s| s.name)
+        .unwrap_or_default();
     let done: std::collections::BTreeMap<usize, Row> =
         set.done.iter().filter(|r| is_done(r)).map(|r| (r.index, r.clone())).collect();
     let indices: Vec<usize> = (0..spec.len())
@@ -520,7 +570,8 @@ pub fn run_with(spec: &SweepSpec, set: &Settings) -> SweepResult {
     let last_checkpoint = Mutex::new(std::time::Instant::now());
     let bar = crate::output::progress::progress_bar(indices.len() as u64, "points", set.progress);
     let collect = |rows: &[Option<Row>]| -> SweepResult {
-        let mut all: Vec<Row> = done.values().cloned().chain(rows.iter().flatten().cloned()).collect();
+        let mut all: Vec<Row> =
+            done.values().cloned().chain(rows.iter().flatten().cloned()).collect();
         all.sort_by_key(|r| r.index);
         let partial = rows.iter().any(|r| r.as_ref().is_none_or(|r| !is_done(r)));
         spec.result(base.clone(), all, partial)
@@ -538,7 +589,8 @@ pub fn run_with(spec: &SweepSpec, set: &Settings) -> SweepResult {
                     let mut guard = rows.lock().expect("no panics while holding the lock");
                     guard[k] = Some(row);
                     if let Some(dir) = set.checkpoint {
-                        let mut last = last_checkpoint.lock().expect("no panics while holding the lock");
+                        let mut last =
+                            last_checkpoint.lock().expect("no panics while holding the lock");
                         if last.elapsed().as_secs_f64() >= CHECKPOINT_EVERY_S {
                             // Best effort: the final write reports errors.
                             let _ = collect(&guard).write_tables(dir);
@@ -561,7 +613,8 @@ pub fn run_with(spec: &SweepSpec, set: &Settings) -> SweepResult {
 
 /// Indices `0..total` missing from `rows` (or not done), as compact ranges: `3, 5-8`.
 pub fn missing_points(rows: &[Row], total: usize) -> Vec<usize> {
-    let done: std::collections::BTreeSet<usize> = rows.iter().filter(|r| is_done(r)).map(|r| r.index).collect();
+    let done: std::collections::BTreeSet<usize> =
+        rows.iter().filter(|r| is_done(r)).map(|r| r.index).collect();
     (0..total).filter(|i| !done.contains(i)).collect()
 }
 
@@ -574,7 +627,11 @@ pub fn ranges(indices: &[usize]) -> String {
         while j + 1 < indices.len() && indices[j + 1] == indices[j] + 1 {
             j += 1;
         }
-        out.push(if j > i { format!("{}-{}", indices[i], indices[j]) } else { format!("{}", indices[i]) });
+        out.push(if j > i {
+            format!("{}-{}", indices[i], indices[j])
+        } else {
+            format!("{}", indices[i])
+        });
         i = j + 1;
     }
     out.join(", ")
@@ -592,13 +649,23 @@ pub fn difference(a: &SweepResult, b: &SweepResult) -> Option<String> {
         if p.values != q.values {
             let at = p.values.iter().zip(&q.values).position(|(x, y)| x != y);
             return Some(match at {
-                Some(i) => format!("--values of {}: value {i} is {} vs {}", p.key, p.values[i], q.values[i]),
-                None => format!("--values of {}: {} values vs {}", p.key, p.values.len(), q.values.len()),
+                Some(i) => format!(
+                    "--values of {}: value {i} is {} vs {}",
+                    p.key, p.values[i], q.values[i]
+                ),
+                None => format!(
+                    "--values of {}: {} values vs {}",
+                    p.key,
+                    p.values.len(),
+                    q.values.len()
+                ),
             });
         }
     }
     if a.base_sets != b.base_sets {
-        let only = |x: &[String], y: &[String]| x.iter().filter(|s| !y.contains(s)).cloned().collect::<Vec<_>>().join(" ");
+        let only = |x: &[String], y: &[String]| {
+            x.iter().filter(|s| !y.contains(s)).cloned().collect::<Vec<_>>().join(" ")
+        };
         return Some(format!(
             "--set differs: [{}] vs [{}]",
             only(&a.base_sets, &b.base_sets),
@@ -606,7 +673,8 @@ pub fn difference(a: &SweepResult, b: &SweepResult) -> Option<String> {
         ));
     }
     if a.base_toml != b.base_toml {
-        let (la, lb): (Vec<&str>, Vec<&str>) = (a.base_toml.lines().collect(), b.base_toml.lines().collect());
+        let (la, lb): (Vec<&str>, Vec<&str>) =
+            (a.base_toml.lines().collect(), b.base_toml.lines().collect());
         let n = (0..la.len().max(lb.len())).find(|&i| la.get(i) != lb.get(i)).unwrap_or(0);
         return Some(format!(
             "base scenario differs at line {}: {:?} vs {:?}",
@@ -615,7 +683,8 @@ pub fn difference(a: &SweepResult, b: &SweepResult) -> Option<String> {
             lb.get(n).copied().unwrap_or("(end of file)")
         ));
     }
-    (a.total_points != b.total_points).then(|| format!("total_points {} vs {}", a.total_points, b.total_points))
+    (a.total_points != b.total_points)
+        .then(|| format!("total_points {} vs {}", a.total_points, b.total_points))
 }
 
 fn opt(v: Option<f64>) -> String {
@@ -623,7 +692,11 @@ fn opt(v: Option<f64>) -> String {
 }
 
 fn csv_field(s: &str) -> String {
-    if s.contains([',', '"', '\n']) { format!("\"{}\"", s.replace('"', "\"\"")) } else { s.to_string() }
+    if s.contains([',', '"', '\n']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_string()
+    }
 }
 
 impl SweepResult {
@@ -661,7 +734,11 @@ velocity_estimate_multibody_m_s,velocity_estimate_closed_form_m_s,warnings,steps
                 opt(r.azimuth_swing_multibody_deg),
             );
             if turns {
-                out += &format!("{},{},", opt(r.turn_drift_multibody_deg_per_h), opt(r.turn_drift_closed_form_deg_per_h));
+                out += &format!(
+                    "{},{},",
+                    opt(r.turn_drift_multibody_deg_per_h),
+                    opt(r.turn_drift_closed_form_deg_per_h)
+                );
             }
             out += &format!(
                 "{},{},{},{},{},{},{},{},",
@@ -676,7 +753,8 @@ velocity_estimate_multibody_m_s,velocity_estimate_closed_form_m_s,warnings,steps
             );
             // Several warnings in one field, separated by " | " (a warning may hold "; "); wall
             // time stays the last column (the one a comparison of two sweeps leaves out).
-            out += &format!("{},{},{}\n", csv_field(&r.warnings.join(" | ")), r.steps, r.wall_time_s);
+            out +=
+                &format!("{},{},{}\n", csv_field(&r.warnings.join(" | ")), r.steps, r.wall_time_s);
         }
         out
     }
@@ -684,7 +762,10 @@ velocity_estimate_multibody_m_s,velocity_estimate_closed_form_m_s,warnings,steps
     /// Joins shard results of the same sweep; rows sorted by index. Refuses results of
     /// different sweeps (naming what differs), a point given twice, and (unless
     /// `allow_partial`) missing or unfinished points, naming their indices.
-    pub fn merge_checked(parts: Vec<SweepResult>, allow_partial: bool) -> Result<SweepResult, RigError> {
+    pub fn merge_checked(
+        parts: Vec<SweepResult>,
+        allow_partial: bool,
+    ) -> Result<SweepResult, RigError> {
         let mut it = parts.into_iter();
         let mut all = it.next().ok_or_else(|| RigError::input("sweep merge: no results given"))?;
         for p in it {
@@ -699,7 +780,10 @@ velocity_estimate_multibody_m_s,velocity_estimate_closed_form_m_s,warnings,steps
         all.rows.sort_by_key(|r| r.index);
         for w in all.rows.windows(2) {
             if w[0].index == w[1].index {
-                return Err(RigError::input(format!("sweep merge: point {} appears twice", w[0].index)));
+                return Err(RigError::input(format!(
+                    "sweep merge: point {} appears twice",
+                    w[0].index
+                )));
             }
         }
         let missing = missing_points(&all.rows, all.total_points);
@@ -725,7 +809,8 @@ velocity_estimate_multibody_m_s,velocity_estimate_closed_form_m_s,warnings,steps
     /// Writes `sweep.csv` and `sweep.json` into `dir` (a checkpoint; [`Self::write`] adds the
     /// plots).
     pub fn write_tables(&self, dir: &Path) -> Result<(), RigError> {
-        std::fs::create_dir_all(dir).map_err(|e| RigError::other(format!("{}: {e}", dir.display())))?;
+        std::fs::create_dir_all(dir)
+            .map_err(|e| RigError::other(format!("{}: {e}", dir.display())))?;
         write_atomic(&dir.join("sweep.csv"), self.csv().as_bytes())?;
         let json = serde_json::to_string_pretty(self).expect("sweep serialises");
         write_atomic(&dir.join("sweep.json"), json.as_bytes())
@@ -741,15 +826,33 @@ velocity_estimate_multibody_m_s,velocity_estimate_closed_form_m_s,warnings,steps
     /// its 95% interval and the mean closed form (needs two points).
     fn histogram(&self, dir: &Path) -> Result<Vec<PathBuf>, RigError> {
         let key = "drift_multibody_deg_per_h";
-        let Some(st) = self.statistics.get(key).filter(|s| s.n >= 2) else { return Ok(Vec::new()) };
-        let values: Vec<f64> = self.rows.iter().filter(|r| r.status == "ok").filter_map(|r| r.drift_multibody_deg_per_h).collect();
+        let Some(st) = self.statistics.get(key).filter(|s| s.n >= 2) else {
+            return Ok(Vec::new());
+        };
+        let values: Vec<f64> = self
+            .rows
+            .iter()
+            .filter(|r| r.status == "ok")
+            .filter_map(|r| r.drift_multibody_deg_per_h)
+            .collect();
         let mean = format!("mean {:.4}", st.mean);
-        let ci = st.ci95.map(|[lo, hi]| (lo, hi, format!("95% interval of the mean [{lo:.4}, {hi:.4}]")));
-        let cf = self.statistics.get("drift_closed_form_deg_per_h").map(|c| (c.mean, format!("closed form, mean {:.4}", c.mean)));
-        let mut markers = vec![plot::Marker { label: &mean, x: st.mean, color: PALETTE[3], style: Style::Line }];
+        let ci = st
+            .ci95
+            .map(|[lo, hi]| (lo, hi, format!("95% interval of the mean [{lo:.4}, {hi:.4}]")));
+        let cf = self
+            .statistics
+            .get("drift_closed_form_deg_per_h")
+            .map(|c| (c.mean, format!("closed form, mean {:.4}", c.mean)));
+        let mut markers =
+            vec![plot::Marker { label: &mean, x: st.mean, color: PALETTE[3], style: Style::Line }];
         if let Some((lo, hi, label)) = &ci {
             markers.push(plot::Marker { label, x: *lo, color: PALETTE[3], style: Style::Dashed });
-            markers.push(plot::Marker { label: "", x: *hi, color: PALETTE[3], style: Style::Dashed });
+            markers.push(plot::Marker {
+                label: "",
+                x: *hi,
+                color: PALETTE[3],
+                style: Style::Dashed,
+            });
         }
         if let Some((x, label)) = &cf {
             markers.push(plot::Marker { label, x: *x, color: PALETTE[2], style: Style::Dashed });
@@ -757,7 +860,12 @@ velocity_estimate_multibody_m_s,velocity_estimate_closed_form_m_s,warnings,steps
         let keys: Vec<&str> = self.params.iter().map(|p| p.key.as_str()).collect();
         plot::histogram(
             &dir.join("sweep-histogram"),
-            &format!("{}: multibody drift over {} ({} points)", self.scenario, keys.join(" × "), st.n),
+            &format!(
+                "{}: multibody drift over {} ({} points)",
+                self.scenario,
+                keys.join(" × "),
+                st.n
+            ),
             "drift (deg/h)",
             &values,
             &markers,
@@ -772,11 +880,15 @@ velocity_estimate_multibody_m_s,velocity_estimate_closed_form_m_s,warnings,steps
 
     fn curves(&self, dir: &Path, spec: &SweepSpec) -> Result<Vec<PathBuf>, RigError> {
         let nums: Option<Vec<Vec<f64>>> = self.params.iter().map(Param::numeric).collect();
-        let Some(nums) = nums else { return Ok(Vec::new()) };
+        let Some(nums) = nums else {
+            return Ok(Vec::new());
+        };
         let value = |r: &Row, k: usize| r.values[k].parse::<f64>().unwrap_or(f64::NAN);
         if self.params.len() == 1 {
             let key = &self.params[0].key;
-            let (lo, hi) = nums[0].iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| (a.min(x), b.max(x)));
+            let (lo, hi) = nums[0]
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| (a.min(x), b.max(x)));
             // The closed form as a dense curve over the parameter's range.
             let curve: Vec<(f64, f64)> = (0..=200)
                 .filter_map(|i| {
@@ -796,9 +908,24 @@ velocity_estimate_multibody_m_s,velocity_estimate_closed_form_m_s,warnings,steps
                 key,
                 "drift (deg/h)",
                 &[
-                    Series { label: "closed form", points: &curve, color: PALETTE[0], style: Style::Line },
-                    Series { label: "simplified ODE", points: &ode, color: PALETTE[2], style: Style::Dashed },
-                    Series { label: "multibody (MuJoCo)", points: &mb, color: PALETTE[3], style: Style::Markers },
+                    Series {
+                        label: "closed form",
+                        points: &curve,
+                        color: PALETTE[0],
+                        style: Style::Line,
+                    },
+                    Series {
+                        label: "simplified ODE",
+                        points: &ode,
+                        color: PALETTE[2],
+                        style: Style::Dashed,
+                    },
+                    Series {
+                        label: "multibody (MuJoCo)",
+                        points: &mb,
+                        color: PALETTE[3],
+                        style: Style::Markers,
+                    },
                 ],
             )
         } else {
@@ -815,13 +942,29 @@ velocity_estimate_multibody_m_s,velocity_estimate_closed_form_m_s,warnings,steps
             // The difference map is centred on zero (white: the models agree); grey cells are
             // points without a value (diverged, failed or not run).
             let maps: [(&str, &str, &str, plot::HeatScale, fn(&Row) -> Option<f64>); 3] = [
-                ("multibody", "multibody drift", "drift (deg/h)", plot::HeatScale::Range, |r| r.drift_multibody_deg_per_h),
-                ("closed-form", "closed-form drift", "drift (deg/h)", plot::HeatScale::Range, |r| r.drift_closed_form_deg_per_h),
-                ("difference", "drift: multibody − closed form", "mb − cf (deg/h)", plot::HeatScale::Centered, |r| {
-                    Some(r.drift_multibody_deg_per_h? - r.drift_closed_form_deg_per_h?)
+                ("multibody", "multibody drift", "drift (deg/h)", plot::HeatScale::Range, |r| {
+                    r.drift_multibody_deg_per_h
                 }),
+                (
+                    "closed-form",
+                    "closed-form drift",
+                    "drift (deg/h)",
+                    plot::HeatScale::Range,
+                    |r| r.drift_closed_form_deg_per_h,
+                ),
+                (
+                    "difference",
+                    "drift: multibody − closed form",
+                    "mb − cf (deg/h)",
+                    plot::HeatScale::Centered,
+                    |r| Some(r.drift_multibody_deg_per_h? - r.drift_closed_form_deg_per_h?),
+                ),
             ];
-            let note = if self.partial { vec!["PARTIAL: grey cells were not run".to_string()] } else { Vec::new() };
+            let note = if self.partial {
+                vec!["PARTIAL: grey cells were not run".to_string()]
+            } else {
+                Vec::new()
+            };
             let mut out = Vec::new();
             for (file, what, unit, scale, get) in maps {
                 out.extend(plot::heat_map_scaled(
@@ -840,8 +983,10 @@ velocity_estimate_multibody_m_s,velocity_estimate_closed_form_m_s,warnings,steps
     /// Reads `sweep.json` from a result directory.
     pub fn read(dir: &Path) -> Result<SweepResult, RigError> {
         let path = dir.join("sweep.json");
-        let text = std::fs::read_to_string(&path).map_err(|e| RigError::input(format!("{}: {e}", path.display())))?;
-        serde_json::from_str(&text).map_err(|e| RigError::input(format!("{}: not a sweep result: {e}", path.display())))
+        let text = std::fs::read_to_string(&path)
+            .map_err(|e| RigError::input(format!("{}: {e}", path.display())))?;
+        serde_json::from_str(&text)
+            .map_err(|e| RigError::input(format!("{}: not a sweep result: {e}", path.display())))
     }
 
     /// The spec that produced this result (for plots after a merge).
@@ -859,7 +1004,8 @@ velocity_estimate_multibody_m_s,velocity_estimate_closed_form_m_s,warnings,steps
 pub fn parse_shard(s: &str) -> Result<(usize, usize), RigError> {
     let bad = || RigError::input(format!("--shard {s:?}: expected I/N with 1 ≤ I ≤ N, e.g. 2/4"));
     let (i, n) = s.split_once('/').ok_or_else(bad)?;
-    let (i, n): (usize, usize) = (i.trim().parse().map_err(|_| bad())?, n.trim().parse().map_err(|_| bad())?);
+    let (i, n): (usize, usize) =
+        (i.trim().parse().map_err(|_| bad())?, n.trim().parse().map_err(|_| bad())?);
     if n == 0 || i == 0 || i > n {
         return Err(bad());
     }
@@ -879,7 +1025,13 @@ mod tests {
         let exact2 = (2.0 * p - 1.0) / (2.0 * p * (1.0 - p)).sqrt();
         assert!((student_t_quantile(p, 1.0) / exact1 - 1.0).abs() < 1e-10);
         assert!((student_t_quantile(p, 2.0) / exact2 - 1.0).abs() < 1e-10);
-        for (nu, table) in [(3.0, 3.182446305), (4.0, 2.776445105), (10.0, 2.228138852), (30.0, 2.042272456), (1000.0, 1.962339081)] {
+        for (nu, table) in [
+            (3.0, 3.182446305),
+            (4.0, 2.776445105),
+            (10.0, 2.228138852),
+            (30.0, 2.042272456),
+            (1000.0, 1.962339081),
+        ] {
             let t = student_t_quantile(p, nu);
             assert!((t - table).abs() < 2e-9, "ν = {nu}: {t} against {table}");
         }
@@ -920,7 +1072,11 @@ mod tests {
     /// Only `ok` rows count; an output missing from every row has no entry.
     #[test]
     fn statistics_skip_failed_rows() {
-        let rows = vec![row(0, Some(-5.0), "ok"), row(1, Some(99.0), "diverged at 3 s: x"), row(2, Some(-5.5), "ok")];
+        let rows = vec![
+            row(0, Some(-5.0), "ok"),
+            row(1, Some(99.0), "diverged at 3 s: x"),
+            row(2, Some(-5.5), "ok"),
+        ];
         let st = statistics(&rows);
         assert_eq!(st["drift_multibody_deg_per_h"].n, 2);
         assert_eq!(st["drift_multibody_deg_per_h"].mean, -5.25);
@@ -963,13 +1119,23 @@ mod tests {
             rows,
             partial: false,
         };
-        let back: SweepResult = serde_json::from_str(&serde_json::to_string_pretty(&sweep).unwrap()).unwrap();
+        let back: SweepResult =
+            serde_json::from_str(&serde_json::to_string_pretty(&sweep).unwrap()).unwrap();
         assert_eq!(back.csv(), sweep.csv());
         for (a, b) in back.rows.iter().zip(&sweep.rows) {
-            assert_eq!(a.drift_multibody_deg_per_h.map(f64::to_bits), b.drift_multibody_deg_per_h.map(f64::to_bits));
-            assert_eq!(a.tilt_multibody_deg.map(f64::to_bits), b.tilt_multibody_deg.map(f64::to_bits));
+            assert_eq!(
+                a.drift_multibody_deg_per_h.map(f64::to_bits),
+                b.drift_multibody_deg_per_h.map(f64::to_bits)
+            );
+            assert_eq!(
+                a.tilt_multibody_deg.map(f64::to_bits),
+                b.tilt_multibody_deg.map(f64::to_bits)
+            );
         }
-        assert_eq!(serde_json::to_string(&back.statistics).unwrap(), serde_json::to_string(&sweep.statistics).unwrap());
+        assert_eq!(
+            serde_json::to_string(&back.statistics).unwrap(),
+            serde_json::to_string(&sweep.statistics).unwrap()
+        );
     }
     /// Value lists and ranges, and shard specs, parse; malformed ones are refused.
     #[test]

@@ -1,8 +1,8 @@
 //! Helpers shared by the integration tests.
 #![allow(dead_code)]
 
-use gyro_rig::experiment::{self, RunOptions, RunOutput};
 use gyro_rig::config::scenario::Scenario;
+use gyro_rig::experiment::{self, RunOptions, RunOutput};
 use std::path::PathBuf;
 
 pub fn repo(path: &str) -> PathBuf {
@@ -14,7 +14,9 @@ pub fn repo(path: &str) -> PathBuf {
 pub fn scenario(name: &str, sets: &[&str]) -> Scenario {
     let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
     let file = repo(&format!("scenarios/{name}.toml"));
-    gyro_rig::config::source::Source::named(file.to_str().unwrap()).and_then(|s| s.load(&sets)).expect("scenario loads")
+    gyro_rig::config::source::Source::named(file.to_str().unwrap())
+        .and_then(|s| s.load(&sets))
+        .expect("scenario loads")
 }
 
 /// Runs without writing anything.
@@ -38,15 +40,18 @@ pub fn out_dir(name: &str) -> PathBuf {
 /// Runs scenarios on up to two threads (this machine has two cores), results in input order.
 pub fn run_all(scenarios: &[Scenario]) -> Vec<RunOutput> {
     let next = std::sync::atomic::AtomicUsize::new(0);
-    let slots: Vec<std::sync::Mutex<Option<RunOutput>>> = scenarios.iter().map(|_| std::sync::Mutex::new(None)).collect();
+    let slots: Vec<std::sync::Mutex<Option<RunOutput>>> =
+        scenarios.iter().map(|_| std::sync::Mutex::new(None)).collect();
     std::thread::scope(|sc| {
         for _ in 0..2 {
-            sc.spawn(|| loop {
-                let i = next.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
-                if i >= scenarios.len() {
-                    break;
+            sc.spawn(|| {
+                loop {
+                    let i = next.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
+                    if i >= scenarios.len() {
+                        break;
+                    }
+                    *slots[i].lock().unwrap() = Some(run(&scenarios[i]));
                 }
-                *slots[i].lock().unwrap() = Some(run(&scenarios[i]));
             });
         }
     });
@@ -61,7 +66,11 @@ pub fn model_with_spin_servo(kv: f64) -> String {
     assert!(model.contains(servo), "built-in model's spin servo changed");
     let dir = out_dir(&format!("model-kv-{kv}"));
     let path = dir.join("directional_gyro.xml");
-    std::fs::write(&path, model.replace(servo, &format!(r#"<velocity name="spin_motor" joint="spin" kv="{kv}"/>"#))).unwrap();
+    std::fs::write(
+        &path,
+        model.replace(servo, &format!(r#"<velocity name="spin_motor" joint="spin" kv="{kv}"/>"#)),
+    )
+    .unwrap();
     path.display().to_string()
 }
 
