@@ -42,7 +42,9 @@ fn source_revision() {
         let out = std::process::Command::new("git").args(args).current_dir(manifest_dir()).output().ok()?;
         out.status.success().then(|| String::from_utf8_lossy(&out.stdout).trim().to_string())
     };
-    let Some(rev) = git(&["rev-parse", "HEAD"]) else { return };
+    let Some(rev) = git(&["rev-parse", "HEAD"]) else {
+        return;
+    };
     println!("cargo::rustc-env=RIG_SOURCE_REVISION={rev}");
     // Rebuild when HEAD moves (a commit or a checkout).
     if let Some(path) = git(&["rev-parse", "--git-path", "HEAD"]) {

@@ -6,21 +6,19 @@
 //!   `mujoco.framework/Versions/A/libmujoco.3.17.0.dylib`, its install name below `@rpath`),
 //!   and the module's run-time search path is its own directory (`$ORIGIN` / `@loader_path`),
 //!   so an installed wheel needs neither the checkout nor LD_LIBRARY_PATH;
-//! - the shipped models and scenarios (`models/`, `scenarios/`) are copied into
-//!   `gyro_rig/data/`, keeping their layout (a scenario's relative `sim.model_path` and
-//!   `motion.file` resolve there as in the checkout): `gyro_rig.Scenario.builtin(name)`.
 //!
-//! maturin packs `gyro_rig/` after cargo has built the module (pyproject.toml includes these
-//! git-ignored copies), so `pip install ./python` gets them fresh.
+//! The shipped models and scenarios need no copies: the rig's library carries them
+//! (`config::builtin`), so the extension does. maturin packs `gyro_rig/` after cargo has
+//! built the module (pyproject.toml includes the git-ignored library copy), so
+//! `pip install ./python` gets it fresh.
 use std::path::{Path, PathBuf};
 
 fn main() {
     // At run time, not `env!`: the folder this script was compiled in may have moved since.
-    let here = PathBuf::from(std::env::var_os("CARGO_MANIFEST_DIR").expect("cargo sets CARGO_MANIFEST_DIR"));
-    let root = here
-        .parent()
-        .expect("python/ is inside the checkout")
-        .to_path_buf();
+    let here = PathBuf::from(
+        std::env::var_os("CARGO_MANIFEST_DIR").expect("cargo sets CARGO_MANIFEST_DIR"),
+    );
+    let root = here.parent().expect("python/ is inside the checkout").to_path_buf();
     let package = here.join("gyro_rig");
     let os = std::env::var("CARGO_CFG_TARGET_OS").unwrap_or_default();
     let (link, origin) = match os.as_str() {
@@ -44,28 +42,7 @@ fn main() {
         ),
     }
     println!("cargo::rustc-link-arg-cdylib=-Wl,-rpath,{origin}");
-    for dir in ["models", "scenarios"] {
-        copy_tree(&root.join(dir), &package.join("data").join(dir));
-        println!("cargo::rerun-if-changed={}", root.join(dir).display());
-        println!(
-            "cargo::rerun-if-changed={}",
-            package.join("data").join(dir).display()
-        );
-    }
     println!("cargo::rerun-if-changed=build.rs");
-}
-
-/// Copies the files directly in `from` into `to` (the shipped folders are flat).
-fn copy_tree(from: &Path, to: &Path) {
-    let Ok(entries) = std::fs::read_dir(from) else {
-        return;
-    };
-    for e in entries.flatten() {
-        let p = e.path();
-        if p.is_file() {
-            copy_if_changed(&p, &to.join(e.file_name()));
-        }
-    }
 }
 
 fn copy_if_changed(from: &Path, to: &Path) {

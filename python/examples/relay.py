@@ -6,14 +6,17 @@ Outside the dead band the erection motor gives a fixed precession rate towards t
 horizontal, M = −H·rate·sign(s); inside it (|s| ≤ dead band) nothing; and while the deck turns
 faster than the cut-out rate the erection is switched off.
 
-    python python/examples/relay.py                          # the shipped relay-erection scenario
-    python python/examples/relay.py FILE.toml [KEY=VALUE ...] [--out DIR] [--force]
+    python python/examples/relay.py                    # the built-in relay-erection scenario
+    python python/examples/relay.py --scenario FILE|NAME [--set KEY=VALUE ...] [--out DIR] [--force]
 
-It writes DIR/relay-erection.{rrd,json} and the plots (DIR: out) and prints the summary's
-numbers; the drift equals `cargo run --release --example relay`'s.
+The flags are the Rust example's (`cargo run --release --example relay -- …`). It writes
+DIR/relay-erection.{rrd,json} and the plots (DIR: out) and prints the summary's numbers; the
+drift equals the Rust example's.
 """
 
+import argparse
 import math
+import os
 import sys
 
 import gyro_rig as g
@@ -53,16 +56,22 @@ class RelayLaw:
 
 
 def main(argv):
-    force = "--force" in argv
-    argv = [a for a in argv if a != "--force"]
-    out = "out"
-    if "--out" in argv:
-        k = argv.index("--out")
-        out = argv[k + 1]
-        del argv[k : k + 2]
-    scenario = g.Scenario.load(argv[0]) if argv else g.Scenario.builtin("relay-erection")
-    for kv in argv[1:]:
-        scenario.set(kv)
+    p = argparse.ArgumentParser(description="A scenario run with relay erection, a correction law in Python")
+    p.add_argument("--scenario", default="relay-erection", help="a scenario file or a built-in name")
+    p.add_argument("--mode", help="the paper's scenario for a correction mode instead")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="override a key (repeatable)")
+    p.add_argument("--out", default="out", help="output folder (default: out)")
+    p.add_argument("--force", action="store_true", help="replace a different run's results of the same name")
+    a = p.parse_args(argv)
+    if a.mode:
+        scenario = g.Scenario.builtin(a.mode)
+    elif os.path.isfile(a.scenario):
+        scenario = g.Scenario.load(a.scenario)
+    else:
+        scenario = g.Scenario.builtin(a.scenario)
+    if a.set:
+        scenario.set(a.set)  # checked together, as the command line's --set
+    out, force = a.out, a.force
     law = RelayLaw.typical()
     print(
         f"relay erection: {math.degrees(law.erection_rate_rad_s) * 60:.2f}°/min outside ±{math.degrees(law.dead_band_rad):.2f}°, "

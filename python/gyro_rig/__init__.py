@@ -16,8 +16,6 @@ A correction law in Python is a class with ``torques(self, i) -> (outer_n_m, inn
 passed as ``g.run(s, law=MyLaw())`` (see :class:`LawInput` for ``i``).
 """
 
-import os as _os
-
 from . import _native
 from ._native import (
     DeckState,
@@ -28,8 +26,6 @@ from ._native import (
     deck_angular_velocity,
 )
 from ._api import Interrupted, LawError, Run, Sweep, analytic, compare, run, sweep
-
-_native._set_data_dir(_os.path.join(_os.path.dirname(__file__), "data"))
 
 __version__ = _native.rig_version
 

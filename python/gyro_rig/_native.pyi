@@ -24,10 +24,11 @@ class Scenario:
     def builtin(name: str) -> "Scenario":
         """The paper's scenario for a correction mode, as ``rig run --mode NAME`` (``none``,
         ``positional``, ``integral-positional``, ``integral``), or a shipped scenario by its
-        file name (``Scenario.builtins()``), e.g. ``"sea-state-moderate"``."""
+        name, as ``rig run --scenario NAME`` (``Scenario.builtins()``), e.g.
+        ``"sea-state-moderate"``."""
     @staticmethod
     def builtins() -> List[str]:
-        """The names ``builtin`` takes: the modes, then the shipped scenario files."""
+        """The names ``builtin`` takes: the modes, then the built-in scenarios."""
     @staticmethod
     def load(path: _Path) -> "Scenario":
         """Reads a scenario file (TOML), as ``rig run --scenario PATH``; a relative
@@ -39,11 +40,12 @@ class Scenario:
     def from_dict(d: Dict[str, Any]) -> "Scenario":
         """A scenario from a dict of sections (``{"motion": {"heading_deg": 90}}``); a dotted
         key (``{"motion.heading_deg": 90}``) is an override as ``set`` makes it."""
-    def set(self, key: Union[str, Dict[str, _Value]], value: Optional[_Value] = None) -> "Scenario":
+    def set(self, key: Union[str, Dict[str, _Value], List[str]], value: Optional[_Value] = None) -> "Scenario":
         """Overrides a key as ``--set KEY=VALUE`` does and returns the scenario:
         ``s.set("motion.heading_deg", 90)`` or ``s.set("motion.heading_deg=90")``; a dict sets
         several keys at once, checked together as several ``--set`` are
-        (``s.set({"sim.duration_s": 20, "sim.settle_s": 5})``). A bad key or value raises
+        (``s.set({"sim.duration_s": 20, "sim.settle_s": 5})``), and so does a list of
+        ``KEY=VALUE`` strings. A bad key or value raises
         ScenarioError with the command line's message and leaves ``s`` as it was."""
     def copy(self) -> "Scenario":
         """An independent copy."""
@@ -136,4 +138,3 @@ def sweep(
 ) -> str: ...
 def parse_values(key: str, spec: str) -> List[str]: ...
 def _literal(value: Any) -> str: ...
-def _set_data_dir(path: _Path) -> None: ...

@@ -51,10 +51,7 @@ pub fn toml_to_py(py: Python<'_>, v: &toml::Value) -> PyResult<Py<PyAny>> {
         toml::Value::Boolean(b) => b.into_pyobject(py)?.to_owned().into_any().unbind(),
         toml::Value::Datetime(d) => d.to_string().into_pyobject(py)?.into_any().unbind(),
         toml::Value::Array(a) => {
-            let items = a
-                .iter()
-                .map(|x| toml_to_py(py, x))
-                .collect::<PyResult<Vec<_>>>()?;
+            let items = a.iter().map(|x| toml_to_py(py, x)).collect::<PyResult<Vec<_>>>()?;
             PyList::new(py, items)?.into_any().unbind()
         }
         toml::Value::Table(t) => {

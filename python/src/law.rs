@@ -50,10 +50,7 @@ impl DeckState {
         deck_angular_velocity(self.q, self.qd)
     }
     fn __repr__(&self) -> String {
-        format!(
-            "DeckState(q={:?}, qd={:?}, qdd={:?})",
-            self.q, self.qd, self.qdd
-        )
+        format!("DeckState(q={:?}, qd={:?}, qdd={:?})", self.q, self.qd, self.qdd)
     }
 }
 
@@ -180,10 +177,7 @@ impl PyLaw {
         let what = format!(
             "the correction law {} raised {}",
             self.name,
-            e.value(py)
-                .repr()
-                .map(|r| r.to_string())
-                .unwrap_or_default()
+            e.value(py).repr().map(|r| r.to_string()).unwrap_or_default()
         );
         if let Ok(mut slot) = self.error.lock()
             && slot.is_none()
@@ -199,11 +193,7 @@ impl PyLaw {
             return None;
         }
         Python::attach(|py| {
-            match self
-                .obj
-                .call_method0(py, method)
-                .and_then(|r| r.extract::<Option<f64>>(py))
-            {
+            match self.obj.call_method0(py, method).and_then(|r| r.extract::<Option<f64>>(py)) {
                 Ok(v) => v,
                 Err(e) => {
                     self.fail(py, e);
@@ -241,10 +231,7 @@ impl CorrectionLaw for PyLaw {
                         r.bind(py).repr().map(|s| s.to_string()).unwrap_or_default()
                     ))
                 })?;
-                Ok(Torques {
-                    outer_n_m,
-                    inner_n_m,
-                })
+                Ok(Torques { outer_n_m, inner_n_m })
             };
             call().unwrap_or_else(|e| {
                 self.fail(py, e);
@@ -256,10 +243,7 @@ impl CorrectionLaw for PyLaw {
     fn align_velocity(&mut self, north_speed_m_s: f64) {
         if self.align && !self.failed() {
             Python::attach(|py| {
-                if let Err(e) = self
-                    .obj
-                    .call_method1(py, "align_velocity", (north_speed_m_s,))
-                {
+                if let Err(e) = self.obj.call_method1(py, "align_velocity", (north_speed_m_s,)) {
                     self.fail(py, e);
                 }
             });
@@ -267,26 +251,14 @@ impl CorrectionLaw for PyLaw {
     }
 
     fn integral_rad_s(&self) -> Option<f64> {
-        if self.integral {
-            self.optional_f64("integral_rad_s")
-        } else {
-            None
-        }
+        if self.integral { self.optional_f64("integral_rad_s") } else { None }
     }
 
     fn velocity_estimate_m_s(&self) -> Option<f64> {
-        if self.velocity {
-            self.optional_f64("velocity_estimate_m_s")
-        } else {
-            None
-        }
+        if self.velocity { self.optional_f64("velocity_estimate_m_s") } else { None }
     }
 }
 
 fn deck_of(d: &RustDeck) -> DeckState {
-    DeckState {
-        q: d.q,
-        qd: d.qd,
-        qdd: d.qdd,
-    }
+    DeckState { q: d.q, qd: d.qd, qdd: d.qdd }
 }

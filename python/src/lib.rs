@@ -17,7 +17,6 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<law::LawInput>()?;
     m.add_class::<law::DeckState>()?;
     m.add_class::<run::PyMonitor>()?;
-    m.add_function(wrap_pyfunction!(scenario::_set_data_dir, m)?)?;
     m.add_function(wrap_pyfunction!(scenario::_literal, m)?)?;
     m.add_function(wrap_pyfunction!(law::deck_angular_velocity, m)?)?;
     m.add_function(wrap_pyfunction!(run::run, m)?)?;

@@ -63,9 +63,7 @@ fn samples_dict<'py>(py: Python<'py>, s: &Samples) -> PyResult<Bound<'py, PyDict
         ("deck_q", 6, |o| o.deck_q.to_vec()),
         ("deck_qd", 6, |o| o.deck_qd.to_vec()),
         ("h_level", 3, |o| o.h_level.to_vec()),
-        ("specific_force_world", 3, |o| {
-            o.specific_force_world.to_vec()
-        }),
+        ("specific_force_world", 3, |o| o.specific_force_world.to_vec()),
     ];
     let d = PyDict::new(py);
     let put = |name: &str, values: &mut dyn Iterator<Item = f64>, cols: usize| -> PyResult<()> {
@@ -120,20 +118,15 @@ pub fn run<'py>(
             // The GIL stays held: the law needs the interpreter at every control instant.
             let law = PyLaw::new(obj, monitor.0.clone())?;
             let error = law.error.clone();
-            let r = experiment::run(
-                s,
-                &opts.with_law(move || Python::attach(|py| law.clone_ref(py))),
-            );
+            let r =
+                experiment::run(s, &opts.with_law(move || Python::attach(|py| law.clone_ref(py))));
             let e = error.lock().ok().and_then(|mut e| e.take());
             (r, e)
         }
     };
     let run = result.map_err(|e| to_py_err(with_origin(&origin, e)))?;
     let d = PyDict::new(py);
-    d.set_item(
-        "summary",
-        serde_json::to_string(&run.summary).expect("summary serialises"),
-    )?;
+    d.set_item("summary", serde_json::to_string(&run.summary).expect("summary serialises"))?;
     d.set_item("samples", samples_dict(py, &run.samples)?)?;
     d.set_item("law_error", law_error.map(|e| e.into_value(py)))?;
     Ok(d)
@@ -143,10 +136,7 @@ pub fn run<'py>(
 /// JSON text, with the multibody run's whole summary under `multibody_summary`).
 #[pyfunction]
 pub fn compare(py: Python<'_>, scenario: &PyScenario, monitor: &PyMonitor) -> PyResult<String> {
-    let opts = RunOptions {
-        monitor: Some(monitor.0.clone()),
-        ..RunOptions::default()
-    };
+    let opts = RunOptions { monitor: Some(monitor.0.clone()), ..RunOptions::default() };
     let origin = scenario.origin();
     let c = py
         .detach(|| comparison::compare_with(&scenario.resolved, &opts))
@@ -179,10 +169,7 @@ pub fn sweep(
         base_toml,
         origin: origin.clone(),
         base_sets,
-        params: params
-            .into_iter()
-            .map(|(key, values)| Param { key, values })
-            .collect(),
+        params: params.into_iter().map(|(key, values)| Param { key, values }).collect(),
     };
     spec.check().map_err(to_py_err)?;
     if jobs == 0 {

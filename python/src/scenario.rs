@@ -5,37 +5,19 @@
 
 use crate::convert::{py_to_toml, toml_to_py};
 use crate::errors::to_py_err;
-use gyro_rig::config::scenario::{self, Scenario};
+use gyro_rig::config::builtin;
+use gyro_rig::config::scenario::Scenario;
+use gyro_rig::config::source::{Source, resolved_set};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use std::path::PathBuf;
-use std::sync::OnceLock;
-
-/// The folder of the shipped models and scenarios inside the installed package
-/// (`gyro_rig/data`), set once by `gyro_rig/__init__.py`.
-static DATA_DIR: OnceLock<PathBuf> = OnceLock::new();
-
-#[pyfunction]
-pub fn _set_data_dir(path: PathBuf) {
-    let _ = DATA_DIR.set(path);
-}
-
-/// Where a scenario comes from.
-#[derive(Debug, Clone)]
-pub enum Source {
-    /// The paper's scenario for a correction mode, as `rig run --mode NAME`.
-    Mode(String),
-    /// A scenario file, as `rig run --scenario PATH`.
-    File(PathBuf),
-    /// TOML text with the name it goes by in messages.
-    Text { text: String, origin: String },
-}
 
 /// A scenario: what to simulate. Made by `Scenario.builtin`, `Scenario.load`,
 /// `Scenario.from_toml` or `Scenario.from_dict`; changed by `set` with the keys of `--set`.
 #[pyclass(module = "gyro_rig", name = "Scenario")]
 #[derive(Debug, Clone)]
 pub struct PyScenario {
+    /// Where it comes from, as the command line's `--mode` / `--scenario` make it.
     pub source: Source,
     /// The overrides, as `--set KEY=VALUE` strings, in order.
     pub sets: Vec<String>,
@@ -43,77 +25,27 @@ pub struct PyScenario {
 }
 
 impl PyScenario {
-    fn resolve(source: &Source, sets: &[String]) -> Result<Scenario, gyro_rig::RigError> {
-        match source {
-            Source::Mode(mode) => scenario::paper_scenario(mode, sets).map(|(s, _)| s),
-            Source::File(path) => Scenario::load(path, sets),
-            Source::Text { text, origin } => Scenario::from_toml(text, origin, sets),
-        }
-    }
-
     fn make(source: Source, sets: Vec<String>) -> PyResult<PyScenario> {
-        let resolved = Self::resolve(&source, &sets).map_err(to_py_err)?;
-        Ok(PyScenario {
-            source,
-            sets,
-            resolved,
-        })
+        let resolved = source.load(&sets).map_err(to_py_err)?;
+        Ok(PyScenario { source, sets, resolved })
     }
 
     /// The origin as the command line names it in messages and the provenance.
     pub fn origin(&self) -> String {
-        match &self.source {
-            Source::Mode(mode) => scenario::paper_source(mode)
-                .map(|(_, o, _)| o)
-                .unwrap_or_default(),
-            Source::File(p) => p.display().to_string(),
-            Source::Text { origin, .. } => origin.clone(),
-        }
+        self.source.origin.clone()
     }
 
-    /// The base TOML text, its origin, and every override (the built-in `none` case's own
-    /// first): what a sweep varies.
+    /// The base TOML text (paths resolved), its origin, and every override (the built-in
+    /// `none` case's own first), as `rig sweep` builds its base: what a sweep varies.
     pub fn base(&self) -> Result<(String, String, Vec<String>), gyro_rig::RigError> {
-        match &self.source {
-            Source::Mode(mode) => {
-                let (text, origin, mut pre) = scenario::paper_source(mode)?;
-                pre.extend(self.sets.iter().cloned());
-                Ok((text.to_string(), origin, pre))
-            }
-            Source::File(p) => {
-                let text = std::fs::read_to_string(p).map_err(|e| {
-                    gyro_rig::RigError::input(format!("{}: cannot read scenario: {e}", p.display()))
-                })?;
-                Ok((text, p.display().to_string(), self.sets.clone()))
-            }
-            Source::Text { text, origin } => Ok((text.clone(), origin.clone(), self.sets.clone())),
-        }
+        let sets = self.source.all_sets(&self.sets).iter().map(|s| resolved_set(s)).collect();
+        Ok((self.source.resolved_text()?, self.source.origin.clone(), sets))
     }
 }
 
 /// Names of the modes `rig run --mode` takes.
 fn mode_names() -> Vec<&'static str> {
-    gyro_rig::config::scenario::Mode::ALL
-        .iter()
-        .map(|m| m.as_str())
-        .collect()
-}
-
-/// The shipped scenario files (`gyro_rig/data/scenarios/*.toml`), by name.
-fn shipped() -> Vec<(String, PathBuf)> {
-    let Some(dir) = DATA_DIR.get() else {
-        return Vec::new();
-    };
-    let mut out: Vec<(String, PathBuf)> = std::fs::read_dir(dir.join("scenarios"))
-        .into_iter()
-        .flatten()
-        .flatten()
-        .map(|e| e.path())
-        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
-        .filter_map(|p| Some((p.file_stem()?.to_str()?.to_string(), p)))
-        .collect();
-    out.sort();
-    out
+    gyro_rig::config::scenario::Mode::ALL.iter().map(|m| m.as_str()).collect()
 }
 
 /// The VALUE of `--set KEY=VALUE` for a Python value (what `Scenario.set` and `sweep` write).
@@ -129,9 +61,7 @@ fn set_literal(value: &Bound<'_, PyAny>) -> PyResult<String> {
         let bare_is_string =
             format!("v = {text}").parse::<toml::Table>().is_err() && text.parse::<f64>().is_err();
         let plain = !text.is_empty()
-            && text
-                .chars()
-                .all(|c| c.is_ascii_alphanumeric() || "-_./".contains(c));
+            && text.chars().all(|c| c.is_ascii_alphanumeric() || "-_./".contains(c));
         return Ok(if bare_is_string && plain {
             text
         } else {
@@ -148,40 +78,45 @@ fn set_literal(value: &Bound<'_, PyAny>) -> PyResult<String> {
 #[pymethods]
 impl PyScenario {
     /// The paper's scenario for a correction mode, as `rig run --mode NAME` (`none`,
-    /// `positional`, `integral-positional`, `integral`), or a shipped scenario by its file name
-    /// (`Scenario.builtins()` lists them), e.g. `"sea-state-moderate"`.
+    /// `positional`, `integral-positional`, `integral`), or a built-in scenario by name, as
+    /// `rig run --scenario NAME` (`Scenario.builtins()` lists them), e.g. `"sea-state-moderate"`.
     #[staticmethod]
     fn builtin(name: &str) -> PyResult<PyScenario> {
         if mode_names().contains(&name) {
-            return Self::make(Source::Mode(name.to_string()), Vec::new());
+            return Self::make(Source::mode(name).map_err(to_py_err)?, Vec::new());
         }
-        match shipped().into_iter().find(|(n, _)| n == name) {
-            Some((_, path)) => Self::make(Source::File(path), Vec::new()),
-            None => {
-                let names = Self::builtins();
-                Err(to_py_err(gyro_rig::RigError::input(format!(
-                    "no built-in scenario named {name:?} (built-in: {})",
-                    names.join(", ")
-                ))))
-            }
+        match builtin::scenario(name) {
+            Some(text) => Self::make(
+                Source {
+                    text: text.to_string(),
+                    origin: builtin::origin(name),
+                    file: None,
+                    pre_sets: Vec::new(),
+                },
+                Vec::new(),
+            ),
+            None => Err(to_py_err(gyro_rig::RigError::input(format!(
+                "no built-in scenario named {name:?} (built-in: {})",
+                Self::builtins().join(", ")
+            )))),
         }
     }
 
-    /// The names `Scenario.builtin` takes: the modes, then the shipped scenario files.
+    /// The names `builtin` takes: the modes, then the built-in scenarios.
     #[staticmethod]
     fn builtins() -> Vec<String> {
-        mode_names()
-            .into_iter()
-            .map(String::from)
-            .chain(shipped().into_iter().map(|(n, _)| n))
-            .collect()
+        mode_names().into_iter().chain(builtin::names()).map(String::from).collect()
     }
 
     /// Reads a scenario file (TOML), as `rig run --scenario PATH`; a relative `sim.model_path`
     /// or `motion.file` in it is relative to the file.
     #[staticmethod]
     fn load(path: PathBuf) -> PyResult<PyScenario> {
-        Self::make(Source::File(path), Vec::new())
+        let origin = path.display().to_string();
+        let text = std::fs::read_to_string(&path).map_err(|e| {
+            to_py_err(gyro_rig::RigError::input(format!("{origin}: cannot read scenario: {e}")))
+        })?;
+        Self::make(Source { text, origin, file: Some(path), pre_sets: Vec::new() }, Vec::new())
     }
 
     /// A scenario from TOML text; `origin` names it in messages.
@@ -189,10 +124,7 @@ impl PyScenario {
     #[pyo3(signature = (text, origin = "<string>"))]
     fn from_toml(text: String, origin: &str) -> PyResult<PyScenario> {
         Self::make(
-            Source::Text {
-                text,
-                origin: origin.to_string(),
-            },
+            Source { text, origin: origin.to_string(), file: None, pre_sets: Vec::new() },
             Vec::new(),
         )
     }
@@ -214,19 +146,14 @@ impl PyScenario {
         }
         let text = toml::to_string(&table)
             .map_err(|e| to_py_err(gyro_rig::RigError::input(format!("dict: {e}"))))?;
-        Self::make(
-            Source::Text {
-                text,
-                origin: "dict".into(),
-            },
-            sets,
-        )
+        Self::make(Source { text, origin: "dict".into(), file: None, pre_sets: Vec::new() }, sets)
     }
 
     /// Overrides a key as `--set KEY=VALUE` does and returns the scenario (so calls chain):
     /// `s.set("motion.heading_deg", 90)`, or `s.set("motion.heading_deg=90")`; a dict sets
     /// several keys at once, checked together as several `--set` are
-    /// (`s.set({"sim.duration_s": 20, "sim.settle_s": 5})`). A bad key or value raises
+    /// (`s.set({"sim.duration_s": 20, "sim.settle_s": 5})`), and so does a list of `KEY=VALUE`
+    /// strings (`s.set(["sim.duration_s=20", "sim.settle_s=5"])`). A bad key or value raises
     /// ScenarioError with the command line's message and leaves `s` unchanged.
     #[pyo3(signature = (key, value = None))]
     fn set<'py>(
@@ -235,23 +162,29 @@ impl PyScenario {
         value: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<PyRefMut<'py, Self>> {
         let mut sets = slf.sets.clone();
-        match (key.cast::<PyDict>(), value) {
-            (Ok(d), None) => {
-                for (k, v) in d.iter() {
-                    sets.push(format!("{}={}", k.extract::<String>()?, set_literal(&v)?));
+        if let (Ok(list), None) = (key.cast::<pyo3::types::PyList>(), value) {
+            for item in list.iter() {
+                sets.push(item.extract::<String>()?);
+            }
+        } else {
+            match (key.cast::<PyDict>(), value) {
+                (Ok(d), None) => {
+                    for (k, v) in d.iter() {
+                        sets.push(format!("{}={}", k.extract::<String>()?, set_literal(&v)?));
+                    }
                 }
+                (Ok(_), Some(_)) => {
+                    return Err(pyo3::exceptions::PyTypeError::new_err(
+                        "set(dict) takes no second argument",
+                    ));
+                }
+                (Err(_), Some(v)) => {
+                    sets.push(format!("{}={}", key.extract::<String>()?, set_literal(v)?))
+                }
+                (Err(_), None) => sets.push(key.extract::<String>()?),
             }
-            (Ok(_), Some(_)) => {
-                return Err(pyo3::exceptions::PyTypeError::new_err(
-                    "set(dict) takes no second argument",
-                ));
-            }
-            (Err(_), Some(v)) => {
-                sets.push(format!("{}={}", key.extract::<String>()?, set_literal(v)?))
-            }
-            (Err(_), None) => sets.push(key.extract::<String>()?),
         }
-        let resolved = Self::resolve(&slf.source, &sets).map_err(to_py_err)?;
+        let resolved = slf.source.load(&sets).map_err(to_py_err)?;
         slf.sets = sets;
         slf.resolved = resolved;
         Ok(slf)
@@ -319,10 +252,6 @@ impl PyScenario {
         } else {
             format!(", overrides {:?}", self.sets)
         };
-        format!(
-            "Scenario({:?} from {}{sets})",
-            self.resolved.name,
-            self.origin()
-        )
+        format!("Scenario({:?} from {}{sets})", self.resolved.name, self.origin())
     }
 }

@@ -23,9 +23,8 @@ def test_imports_from_outside_the_checkout_with_mujoco_in_the_package(tmp_path):
     ldd = subprocess.run(["ldd", native], capture_output=True, text=True, check=True).stdout
     line = next(l for l in ldd.splitlines() if "libmujoco" in l)
     assert str(package) in line and "third_party" not in line, line
-    # The shipped models and scenarios are in the package.
-    assert (package / "data" / "models" / "marine_dg.xml").is_file()
-    assert (package / "data" / "scenarios" / "relay-erection.toml").is_file()
+    # The built-in scenarios and models are carried inside the extension, as inside `rig`.
+    assert "relay-erection" in g.Scenario.builtins() and "sea-state-moderate" in g.Scenario.builtins()
 
 
 def test_the_paper_positional_case_from_python_equals_rig_run(tmp_path):
@@ -40,10 +39,9 @@ def test_the_paper_positional_case_from_python_equals_rig_run(tmp_path):
 
 
 def test_a_shipped_scenario_with_a_model_beside_it_runs_from_anywhere(tmp_path):
-    """marine-positional-phase0 names ../models/marine_dg.xml relative to itself: resolved in
-    the package's data folder."""
+    """marine-positional-phase0 runs the marine model, which the package carries."""
     s = g.Scenario.builtin("marine-positional-phase0").set({"sim.settle_s": 1, "sim.duration_s": 2})
-    assert "data/scenarios/marine-positional-phase0.toml" in s.origin
+    assert s.origin == "built-in scenario marine-positional-phase0"
     out = python(
         "import gyro_rig as g; s = g.Scenario.builtin('marine-positional-phase0')"
         ".set({'sim.settle_s': 1, 'sim.duration_s': 2}); print(g.run(s).summary['steps'])",

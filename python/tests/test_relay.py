@@ -8,7 +8,7 @@ import sys
 
 from conftest import ROOT, without_wall_time
 
-SETS = ["sim.duration_s=120", "sim.settle_s=40"]
+SETS = ["--set", "sim.duration_s=120", "--set", "sim.settle_s=40"]
 
 
 def relay_example_binary():
@@ -23,9 +23,10 @@ def test_python_relay_equals_the_rust_relay(tmp_path):
     rust_dir.mkdir()
     py_dir.mkdir()
     scenario = ROOT / "scenarios" / "relay-erection.toml"
-    subprocess.run([str(relay_example_binary()), str(scenario), *SETS], cwd=rust_dir, check=True, capture_output=True)
+    args = ["--scenario", str(scenario), *SETS, "--out", "out"]
+    subprocess.run([str(relay_example_binary()), *args], cwd=rust_dir, check=True, capture_output=True)
     example = ROOT / "python" / "examples" / "relay.py"
-    subprocess.run([sys.executable, str(example), str(scenario), *SETS], cwd=py_dir, check=True, capture_output=True)
+    subprocess.run([sys.executable, str(example), *args], cwd=py_dir, check=True, capture_output=True)
     rust = json.loads((rust_dir / "out" / "relay-erection.json").read_text())
     py = json.loads((py_dir / "out" / "relay-erection.json").read_text())
     assert py["mode"] == rust["mode"] == "relay"

@@ -3,8 +3,8 @@
 //! from the crate above it.
 
 pub mod error;
-pub mod profile;
 pub mod interrupt;
 pub mod monitor;
+pub mod profile;
 pub mod rng;
 pub mod units;
