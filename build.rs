@@ -39,7 +39,11 @@ fn main() {
 /// checkout nothing is set and the build goes on.
 fn source_revision() {
     let git = |args: &[&str]| -> Option<String> {
-        let out = std::process::Command::new("git").args(args).current_dir(manifest_dir()).output().ok()?;
+        let out = std::process::Command::new("git")
+            .args(args)
+            .current_dir(manifest_dir())
+            .output()
+            .ok()?;
         out.status.success().then(|| String::from_utf8_lossy(&out.stdout).trim().to_string())
     };
     let Some(rev) = git(&["rev-parse", "HEAD"]) else {

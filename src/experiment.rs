@@ -9,6 +9,7 @@
 //! dynamics, so `--no-record` gives identical numbers.
 
 use crate::base::error::RigError;
+use crate::base::monitor::Monitor;
 use crate::base::units::{deg, deg_per_h, rad};
 use crate::config::scenario::{Scenario, SensorKind};
 use crate::estimate::drift::{self, Estimates};
@@ -31,7 +32,6 @@ use crate::theory::analytic;
 use crate::theory::closed_forms::{closed_forms, turn_closed_form};
 use crate::theory::turn::TurnPlan;
 use nalgebra::Rotation3;
-use crate::base::monitor::Monitor;
 use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::Instant;

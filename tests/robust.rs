@@ -709,7 +709,8 @@ fn a_monitor_stops_its_run_only_and_keeps_the_partial_result() {
     let short = scenario("paper-positional-phase0", &["sim.duration_s=40", "sim.settle_s=10"]);
     let m = Arc::new(Monitor::new());
     let dir = out_dir("robust-monitor");
-    let opts = RunOptions { out_dir: Some(dir.clone()), monitor: Some(m.clone()), ..Default::default() };
+    let opts =
+        RunOptions { out_dir: Some(dir.clone()), monitor: Some(m.clone()), ..Default::default() };
     let (stopped, other) = std::thread::scope(|scope| {
         let stopper = scope.spawn(|| {
             // Until the run has simulated 5 s (the monitor's progress), then ask it to stop.
@@ -730,6 +731,9 @@ fn a_monitor_stops_its_run_only_and_keeps_the_partial_result() {
     assert!(s.warnings.iter().any(|w| w.contains("asked by the test")), "{:?}", s.warnings);
     // One sample at t = 0 and one per 1/50 s up to where it stopped.
     assert_eq!(stopped.samples.t_s.len() as f64, (s.sim_time_s * 50.0).round() + 1.0);
-    assert_eq!(read_json(&dir.join("paper-positional-phase0.json"))["interrupted"], Value::Bool(true));
+    assert_eq!(
+        read_json(&dir.join("paper-positional-phase0.json"))["interrupted"],
+        Value::Bool(true)
+    );
     assert!(!other.summary.interrupted && other.summary.sim_time_s == 40.0);
 }

@@ -6,6 +6,7 @@
 //! point's index in the full grid (first parameter outermost).
 
 use crate::base::error::RigError;
+use crate::base::monitor::Monitor;
 use crate::config::scenario::Scenario;
 use crate::experiment::{self, RunOptions};
 use crate::output::files::write_atomic;
@@ -14,9 +15,8 @@ use crate::tools::compare;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
-use crate::base::monitor::Monitor;
-use std::sync::{Arc, Mutex};
 use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::{Arc, Mutex};
 
 /// One swept key and its values (as TOML literals, e.g. `15`, `"pendulum"`).
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
@@ -371,7 +371,12 @@ impl SweepSpec {
     }
 }
 
-fn run_point(spec: &SweepSpec, index: usize, record_dir: Option<&Path>, monitor: Option<&Arc<Monitor>>) -> Row {
+fn run_point(
+    spec: &SweepSpec,
+    index: usize,
+    record_dir: Option<&Path>,
+    monitor: Option<&Arc<Monitor>>,
+) -> Row {
     let values = spec.point(index);
     let mut row = Row { index, values: values.clone(), status: "ok".into(), ..Row::default() };
     let mut sc = match spec.scenario(&values) {
@@ -586,7 +591,9 @@ pub fn run_with(spec: &SweepSpec, set: &Settings) -> SweepResult {
         for _ in 0..set.jobs.max(1).min(indices.len().max(1)) {
             scope.spawn(|| {
                 loop {
-                    if crate::base::interrupt::requested().is_some() || set.monitor.as_ref().is_some_and(|m| m.stop_requested()) {
+                    if crate::base::interrupt::requested().is_some()
+                        || set.monitor.as_ref().is_some_and(|m| m.stop_requested())
+                    {
                         break;
                     }
                     let k = next.fetch_add(1, Ordering::SeqCst);
