@@ -12,7 +12,9 @@
 #      wall_time_s (the only field that depends on the machine's load);
 #    - the merged rows with the shards' own rows byte for byte, wall time included (the merge
 #      copies values, it must not re-round them).
-# 5. Tears everything down (daemons stopped by their process ids, the directory removed) and
+# 5. The same for a test programme: a 2-task array of `rig programme run --shard I/2`, merged,
+#    against a local run (results.json equal but for `timing`, the plots byte for byte).
+# 6. Tears everything down (daemons stopped by their process ids, the directory removed) and
 #    exits non-zero on any mismatch or failure.
 #
 # Environment: RIG (a rig binary to use instead of installing target/release/rig, which is
@@ -170,3 +172,62 @@ rows=$(($(wc -l <sweep/all/sweep.csv) - 1))
 [ "$rows" = 6 ] || fail "merged sweep has $rows rows, expected 6"
 grep -q '"statistics"' sweep/all/sweep.json || fail "merged sweep.json has no statistics"
 say "merged sweep.csv ($rows rows from $shards array tasks) equals the local sweep"
+
+# ---- 5. a test programme on a 2-task array ---------------------------------------------------
+# The same recipe for `rig programme`: a 2-task array, each `rig programme run --shard I/2`, then
+# `rig programme merge`, against a local one-process run: results.json equal in everything but
+# `timing` (the only machine-dependent part), the plots byte for byte.
+cat >programme.toml <<'EOF'
+name = "slurm-check"
+[[test]]
+name = "phases"
+scenario = "paper-positional-phase0"
+set = { "sim.duration_s" = 20.0, "sim.settle_s" = 5.0 }
+sweep = { "motion.roll_phase_deg" = [0.0, 90.0, 180.0] }
+[[test.criterion]]
+field = "drift_deg_per_h"
+comparison = "abs<="
+limit = 4.0
+unit = "deg/10min"
+[[test]]
+name = "seeds"
+scenario = "paper-positional-phase90"
+set = { "sim.duration_s" = 20.0, "sim.settle_s" = 5.0, "sensor.noise_deg_rms" = 0.01 }
+monte_carlo = { "sensor.seed" = [1, 2] }
+[[test.criterion]]
+field = "drift_deg_per_h"
+within_percent = 50.0
+EOF
+cat >programme-array.sh <<EOF
+#!/bin/bash
+#SBATCH --array=1-2
+#SBATCH --cpus-per-task=1
+#SBATCH --output=$tmp/log/programme-%A_%a.out
+export PATH="$tmp/prefix/bin:\$PATH"
+rig programme run programme.toml --jobs "\$SLURM_CPUS_PER_TASK" \\
+  --shard "\$SLURM_ARRAY_TASK_ID/\$SLURM_ARRAY_TASK_COUNT" --out "programme/shard-\$SLURM_ARRAY_TASK_ID"
+EOF
+job=$(timeout 300 sbatch --parsable --wait programme-array.sh) || {
+    tail -n 20 "$tmp"/log/* >&2 || true
+    fail "the programme's job array failed (sbatch --wait: job ${job:-?})"
+}
+say "programme job array $job done"
+"$rig" programme merge programme/shard-1 programme/shard-2 --out programme/all >/dev/null ||
+    fail "rig programme merge failed"
+"$rig" programme run programme.toml --jobs 1 --out programme/local >/dev/null || fail "local programme run failed"
+python3 - programme/local/results.json programme/all/results.json <<'EOF' || fail "merged programme results differ from the local run's (above)"
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:3])
+for r in (a, b):
+    r.pop("timing")
+if a != b:
+    for k in a:
+        if a[k] != b.get(k):
+            print(f"results.json differs at {k}:\n  local  {json.dumps(a[k])[:400]}\n  merged {json.dumps(b.get(k))[:400]}", file=sys.stderr)
+    sys.exit(1)
+EOF
+for f in programme/local/plots/*.png; do
+    cmp -s "$f" "programme/all/plots/$(basename "$f")" || fail "plot $(basename "$f") differs between the merge and the local run"
+done
+grep -q '"verdict": "pass"' programme/all/results.json || fail "merged programme verdict is not pass"
+say "merged programme (2 array tasks) equals the local run (results.json but timing, plots byte for byte)"

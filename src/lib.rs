@@ -5,7 +5,9 @@
 //! sideways into a layer above, so there is no import cycle:
 //!
 //! ```text
-//!  tools/      compare · sweep · bench          commands built on whole experiments
+//!  programme/  spec · units · criteria · runner · results · plots · report · html · junit ·
+//!              write · cli — test programmes with limits, and their reports
+//!  tools/      compare · sweep · bench · pool   commands built on whole experiments
 //!  experiment  the pipeline: set up → advance → observe → estimate → summarise → write
 //!  output/     record · scene · blueprint · paths · plot · report · files · progress
 //!  physics/    plant (MuJoCo) · sensor · correction · controller · spin_drive · observe ·
@@ -29,6 +31,7 @@ pub mod experiment;
 pub mod motion;
 pub mod output;
 pub mod physics;
+pub mod programme;
 pub mod theory;
 pub mod tools;
 

@@ -107,6 +107,8 @@ enum Command {
     },
     /// Sweep one or two scenario keys: multibody, simplified and closed form at every point.
     Sweep(SweepArgs),
+    /// Test programmes: named tests with limits, run over the cores, and a report.
+    Programme(gyro_rig::programme::cli::ProgrammeArgs),
     /// Write a scenario's deck motion as a CSV (t_s,pitch_deg,roll_deg,heave_m), the format
     /// motion.file reads, from 0 to sim.duration_s.
     Motion {
@@ -576,6 +578,7 @@ fn main() -> ExitCode {
             0
         }),
         Command::Sweep(a) => sweep_cmd(a),
+        Command::Programme(a) => gyro_rig::programme::cli::main(a),
         Command::Motion { scenario, sets, rate_hz, out } => motion_cmd(&scenario, &sets, rate_hz, out),
         c @ (Command::Completions { .. } | Command::Man { .. }) => shell_integration(c),
         Command::Check { file: None, model: Some(model), .. } => check_model(&model),

@@ -1041,7 +1041,7 @@ fn check_name(name: &str) -> Result<(), String> {
 }
 
 /// "origin:line:column: malformed TOML …" from the toml crate's error and its byte span.
-fn toml_syntax_message(origin: &str, text: &str, e: &toml::de::Error) -> String {
+pub fn toml_syntax_message(origin: &str, text: &str, e: &toml::de::Error) -> String {
     let msg = e.message().trim();
     match e.span() {
         Some(span) => {

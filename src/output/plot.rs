@@ -22,6 +22,9 @@ fn register_font() {
 pub const PALETTE: [RGBColor; 5] =
     [RGBColor(31, 119, 180), RGBColor(255, 127, 14), RGBColor(44, 160, 44), RGBColor(214, 39, 40), RGBColor(148, 103, 189)];
 
+/// Grey, for reference lines.
+pub const GREY: RGBColor = RGBColor(110, 110, 110);
+
 /// How a series is drawn.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Style {
@@ -134,7 +137,8 @@ fn draw_header<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, title: &str, n
     let font = ("sans-serif", 14).into_font();
     let mut x = 16;
     let yc = y + 9;
-    for s in series {
+    // A series without a label (the second line of a ± pair) has no legend entry.
+    for s in series.iter().filter(|s| !s.label.is_empty()) {
         let c = s.color;
         match s.style {
             Style::Line => area.draw(&PathElement::new(vec![(x, yc), (x + 24, yc)], c.stroke_width(2))).map_err(e)?,

@@ -15,7 +15,6 @@ use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
-use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// One swept key and its values (as TOML literals, e.g. `15`, `"pendulum"`).
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
@@ -432,7 +431,6 @@ pub fn run_with(spec: &SweepSpec, set: &Settings) -> SweepResult {
         })
         .filter(|i| !done.contains_key(i))
         .collect();
-    let next = AtomicUsize::new(0);
     let rows = Mutex::new(vec![None; indices.len()]);
     let last_checkpoint = Mutex::new(std::time::Instant::now());
     let bar = crate::output::progress::progress_bar(indices.len() as u64, "points", set.progress);
@@ -442,34 +440,27 @@ pub fn run_with(spec: &SweepSpec, set: &Settings) -> SweepResult {
         let partial = rows.iter().any(|r| r.as_ref().is_none_or(|r| !is_done(r)));
         spec.result(base.clone(), all, partial)
     };
-    std::thread::scope(|scope| {
-        for _ in 0..set.jobs.max(1).min(indices.len().max(1)) {
-            scope.spawn(|| {
-                loop {
-                    if crate::base::interrupt::requested().is_some() {
-                        break;
-                    }
-                    let k = next.fetch_add(1, Ordering::SeqCst);
-                    let Some(&index) = indices.get(k) else { break };
-                    let row = run_point(spec, index, set.record_dir);
-                    let mut guard = rows.lock().expect("no panics while holding the lock");
-                    guard[k] = Some(row);
-                    if let Some(dir) = set.checkpoint {
-                        let mut last = last_checkpoint.lock().expect("no panics while holding the lock");
-                        if last.elapsed().as_secs_f64() >= CHECKPOINT_EVERY_S {
-                            // Best effort: the final write reports errors.
-                            let _ = collect(&guard).write_tables(dir);
-                            *last = std::time::Instant::now();
-                        }
-                    }
-                    drop(guard);
-                    if let Some(b) = &bar {
-                        b.inc(1);
-                    }
+    crate::tools::pool::run_queue(
+        indices.len(),
+        set.jobs,
+        |k| run_point(spec, indices[k], set.record_dir),
+        |k, row| {
+            let mut guard = rows.lock().expect("no panics while holding the lock");
+            guard[k] = Some(row);
+            if let Some(dir) = set.checkpoint {
+                let mut last = last_checkpoint.lock().expect("no panics while holding the lock");
+                if last.elapsed().as_secs_f64() >= CHECKPOINT_EVERY_S {
+                    // Best effort: the final write reports errors.
+                    let _ = collect(&guard).write_tables(dir);
+                    *last = std::time::Instant::now();
                 }
-            });
-        }
-    });
+            }
+            drop(guard);
+            if let Some(b) = &bar {
+                b.inc(1);
+            }
+        },
+    );
     if let Some(b) = bar {
         b.finish_and_clear();
     }

@@ -1,0 +1,131 @@
+//! Each test's azimuth and tilt plots with its limits drawn: every run's α − α₀ and β
+//! (the min/max band of a long run), and as dashed lines the limits that are lines on these
+//! axes (a drift limit L is the lines ±L·t, an amplitude or mean limit a level); a criterion on
+//! another quantity is named in the header as not drawn.
+
+use super::criteria::CriterionResult;
+use super::results::TestResult;
+use super::runner::RunRecord;
+use super::spec::Check;
+use crate::base::error::RigError;
+use crate::output::plot::{PALETTE, Series, Style, xy_chart_with_notes};
+use std::path::{Path, PathBuf};
+
+/// What a criterion draws on a plot: lines y = slope·t + level for t over the run, and a label.
+struct LimitLine {
+    label: String,
+    /// (slope per s, level) of each line.
+    lines: Vec<(f64, f64)>,
+    closed_form: bool,
+}
+
+fn fmt(v: f64) -> String {
+    crate::output::plot::tick(v)
+}
+
+/// The lines a criterion draws on the azimuth plot (`azimuth`) or the tilt plot, if any.
+fn limit_lines(c: &CriterionResult, azimuth: bool, single_run: bool) -> Option<LimitLine> {
+    let cr = &c.criterion;
+    let on_azimuth = cr.field == "drift_deg_per_h";
+    let on_tilt = matches!(cr.field.as_str(), "tilt_amplitude_deg" | "tilt_mean_deg" | "schuler_tilt_amplitude_deg");
+    if (azimuth && !on_azimuth) || (!azimuth && !on_tilt) {
+        return None;
+    }
+    // A drift in deg/h is a slope in deg/s on these axes; a tilt limit a level.
+    let as_line = |v: f64| if azimuth { (v / 3600.0, 0.0) } else { (0.0, v) };
+    let amplitude = cr.field.ends_with("amplitude_deg");
+    match &cr.check {
+        Check::Limit { comparison, limit, .. } => {
+            let both = comparison.on_magnitude() || amplitude;
+            let lines = if both { vec![as_line(*limit), as_line(-*limit)] } else { vec![as_line(*limit)] };
+            let what = match (both, comparison.upper()) {
+                (true, _) => format!("±{}", fmt(*limit)),
+                (false, true) => format!("≤ {}", fmt(*limit)),
+                (false, false) => format!("≥ {}", fmt(*limit)),
+            };
+            Some(LimitLine { label: format!("limit {what} {}", cr.unit), lines, closed_form: false })
+        }
+        // A closed form differs from run to run: drawn for a single run only.
+        Check::ClosedForm { within_percent, .. } if single_run => {
+            let cf = c.reference?;
+            let (lo, hi) = (cf - cf.abs() * within_percent / 100.0, cf + cf.abs() * within_percent / 100.0);
+            let mut lines = vec![as_line(lo), as_line(hi)];
+            if amplitude {
+                lines.extend([as_line(-lo), as_line(-hi)]);
+            }
+            Some(LimitLine { label: format!("closed form {} ± {within_percent}%", fmt(cf)), lines, closed_form: true })
+        }
+        Check::ClosedForm { .. } => None,
+        Check::Near { target, within_percent, .. } => {
+            let (lo, hi) = (target - target.abs() * within_percent / 100.0, target + target.abs() * within_percent / 100.0);
+            let mut lines = vec![as_line(lo), as_line(hi)];
+            if amplitude {
+                lines.extend([as_line(-lo), as_line(-hi)]);
+            }
+            Some(LimitLine { label: format!("target {} ± {within_percent}%", fmt(*target)), lines, closed_form: false })
+        }
+    }
+}
+
+/// Writes `<dir>/<test>-azimuth.png/.svg` and `<dir>/<test>-tilt.png/.svg`; returns the two PNGs.
+pub fn write(dir: &Path, test: &TestResult, runs: &[&RunRecord]) -> Result<[PathBuf; 2], RigError> {
+    std::fs::create_dir_all(dir).map_err(|e| RigError::other(format!("{}: {e}", dir.display())))?;
+    let t_end = runs.iter().flat_map(|r| r.trace.azimuth_deg.iter().map(|p| p.0)).fold(0.0_f64, f64::max);
+    let single = runs.len() == 1;
+    let mut out = Vec::new();
+    for (azimuth, what, y_label) in [(true, "azimuth", "α − α₀ (deg)"), (false, "tilt", "β (deg)")] {
+        let labels: Vec<String> = runs
+            .iter()
+            .map(|r| {
+                if single { "multibody".to_string() } else { r.values.join(", ") }
+            })
+            .collect();
+        // Runs in blue, orange, green, purple; limits in red, closed forms in grey.
+        let run_colors = [PALETTE[0], PALETTE[1], PALETTE[2], PALETTE[4]];
+        let mut series: Vec<Series> = runs
+            .iter()
+            .zip(&labels)
+            .enumerate()
+            .map(|(k, (r, label))| Series {
+                label,
+                points: if azimuth { &r.trace.azimuth_deg } else { &r.trace.tilt_deg },
+                color: run_colors[k % run_colors.len()],
+                style: if r.trace.band { Style::Band } else { Style::Line },
+            })
+            .collect();
+        let limits: Vec<LimitLine> = test.criteria.iter().filter_map(|c| limit_lines(c, azimuth, single)).collect();
+        let lines: Vec<(String, Vec<(f64, f64)>, bool)> = limits
+            .iter()
+            .flat_map(|l| {
+                l.lines.iter().enumerate().map(move |(j, &(slope, level))| {
+                    let pts = vec![(0.0, level), (t_end, level + slope * t_end)];
+                    (if j == 0 { l.label.clone() } else { String::new() }, pts, l.closed_form)
+                })
+            })
+            .collect();
+        for (label, pts, cf) in &lines {
+            series.push(Series { label, points: pts, color: if *cf { crate::output::plot::GREY } else { PALETTE[3] }, style: Style::Dashed });
+        }
+        // Only labelled series in the legend row: the second line of a ± pair has none.
+        let mut notes = Vec::new();
+        let bands = if runs.iter().any(|r| r.trace.band) { " (long runs drawn as the min/max band of 1000 time bins)" } else { "" };
+        if single {
+            notes.push(format!("one run{bands}"));
+        } else {
+            notes.push(format!("{} runs over {}{bands}", runs.len(), test.params.join("; ")));
+        }
+        let not_drawn: Vec<String> = test
+            .criteria
+            .iter()
+            .filter(|c| limit_lines(c, true, single).is_none() && limit_lines(c, false, single).is_none())
+            .map(|c| c.criterion.name.clone())
+            .collect();
+        if !not_drawn.is_empty() && azimuth {
+            notes.push(format!("not drawn (not a line on these axes): {}", not_drawn.join(", ")));
+        }
+        let stem = dir.join(format!("{}-{what}", test.name));
+        xy_chart_with_notes(&stem, &format!("{}: {what} of H", test.name), &notes, "time (s)", y_label, &series)?;
+        out.push(stem.with_extension("png"));
+    }
+    Ok([out[0].clone(), out[1].clone()])
+}
