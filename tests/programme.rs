@@ -49,7 +49,9 @@ unit = "deg/h"
 
 /// 24 deg/h passes, 1 deg/h fails (the paper's deck drifts at −5.2 deg/h): exit 4, a
 /// `<failure>` for that criterion alone in junit.xml, the verdict first in the report, plots
-/// embedded; changed to pass, exit 0; a closed form of 0 gives exit 5 and a `<skipped>`.
+/// embedded; the limit changed to pass and resumed, exit 0 with nothing run again; a closed
+/// form of 0 gives exit 5 and a `<skipped>`; a different programme in the directory is
+/// refused without --force or --resume.
 #[test]
 fn a_failed_limit_exits_4_with_a_junit_failure() {
     let dir = out_dir("programme-fail");
@@ -72,15 +74,21 @@ fn a_failed_limit_exits_4_with_a_junit_failure() {
     let margin = r["tests"][0]["criteria"][1]["margin"].as_f64().unwrap();
     assert_eq!(margin, 1.0 - value.abs(), "margin = limit − |value|");
 
+    // The limit changed: judged again on the stored run (--resume keeps runs whose scenario is
+    // unchanged), without running anything.
     let passing = programme_file(&dir, &SMALL.replace("limit = 1.0", "limit = 10.0"));
-    let o = run(&passing, &out, &["--jobs", "1"]);
+    let refused = run(&passing, &out, &["--jobs", "1"]);
+    assert_eq!(refused.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&refused.stderr).contains("holds the results of a different programme"));
+    let o = run(&passing, &out, &["--jobs", "1", "--resume"]);
     assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(read_json(&out.join("results.json"))["timing"]["session"]["runs_run"], 0);
     assert_eq!(std::fs::read_to_string(out.join("junit.xml")).unwrap().matches("<failure").count(), 0);
 
     let still = SMALL
         .replace("\"sim.settle_s\" = 20.0 }", "\"sim.settle_s\" = 20.0, \"motion.pitch_amplitude_deg\" = 0.0, \"motion.roll_amplitude_deg\" = 0.0 }")
         .replace("comparison = \"abs<=\"\nlimit = 1.0\nunit = \"deg/h\"", "within_percent = 1.0");
-    let o = run(&programme_file(&dir, &still), &out, &["--jobs", "1"]);
+    let o = run(&programme_file(&dir, &still), &out, &["--jobs", "1", "--force"]);
     assert_eq!(o.status.code(), Some(5), "{}", String::from_utf8_lossy(&o.stderr));
     let junit = std::fs::read_to_string(out.join("junit.xml")).unwrap();
     assert!(junit.contains("<skipped message=\"— cannot judge"), "{junit}");

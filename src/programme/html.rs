@@ -32,6 +32,11 @@ pub fn base64(bytes: &[u8]) -> String {
     out
 }
 
+/// A run's status, saying when it is another test's run of the same scenario.
+pub fn status(b: &super::results::RunBrief) -> String {
+    if b.stored_as == b.id { b.status.clone() } else { format!("{} (the run of {}: the same scenario)", b.status, b.stored_as) }
+}
+
 fn class(o: Outcome) -> &'static str {
     match o {
         Outcome::Pass | Outcome::ExpectedFail => "pass",
@@ -113,10 +118,10 @@ pub fn page(r: &ProgrammeResult, runs: &BTreeMap<String, RunRecord>, plots: &BTr
         }
         h += "<table><tr><th>run</th><th>values</th><th>status</th><th>scenario hash</th></tr>\n";
         for b in &t.runs {
-            h += &format!("<tr><td>{}</td><td>{}</td><td>{}</td><td><code>{}</code></td></tr>\n", escape(&b.id), escape(&b.values.join(", ")), escape(&b.status), b.scenario_hash);
+            h += &format!("<tr><td>{}</td><td>{}</td><td>{}</td><td><code>{}</code></td></tr>\n", escape(&b.id), escape(&b.values.join(", ")), escape(&status(b)), b.scenario_hash);
         }
         h += "</table>\n";
-        if let Some(run) = t.runs.iter().find_map(|b| runs.get(&b.id)) {
+        if let Some(run) = t.runs.iter().find_map(|b| runs.get(&b.stored_as)) {
             h += "<table class=\"kv\"><tr><th colspan=\"2\">instrument as simulated</th></tr>\n";
             for (k, v) in instrument_rows(run) {
                 h += &format!("<tr><td>{}</td><td>{}</td></tr>\n", escape(&k), escape(&v));

@@ -20,7 +20,7 @@ pub fn xml(r: &ProgrammeResult) -> String {
     for t in &r.tests {
         let f = t.criteria.iter().filter(|c| c.outcome.failed()).count();
         let s = t.criteria.iter().filter(|c| matches!(c.outcome, Outcome::NotJudged | Outcome::Incomplete)).count();
-        let cpu: f64 = t.runs.iter().filter_map(|b| r.timing.runs.get(&b.id)).map(|t| t.cpu_s).sum();
+        let cpu: f64 = t.runs.iter().filter(|b| b.stored_as == b.id).filter_map(|b| r.timing.runs.get(&b.id)).map(|t| t.cpu_s).sum();
         let suite = format!("{}.{}", r.programme, t.name);
         x += &format!(
             "  <testsuite name=\"{}\" tests=\"{}\" failures=\"{f}\" errors=\"0\" skipped=\"{s}\" time=\"{cpu:.3}\">\n",

@@ -124,7 +124,7 @@ fn md_cell(s: &str) -> String {
 fn runs_md(t: &TestResult) -> String {
     let mut out = String::from("| run | values | status | scenario hash |\n| --- | --- | --- | --- |\n");
     for r in &t.runs {
-        out += &format!("| {} | {} | {} | `{}` |\n", r.id, md_cell(&r.values.join(", ")), md_cell(&r.status), r.scenario_hash);
+        out += &format!("| {} | {} | {} | `{}` |\n", r.id, md_cell(&r.values.join(", ")), md_cell(&super::html::status(r)), r.scenario_hash);
     }
     out
 }
@@ -168,7 +168,7 @@ pub fn markdown(r: &ProgrammeResult, runs: &std::collections::BTreeMap<String, R
                 out += &format!("- {} is expected to fail: {why}\n", c.criterion.name);
             }
         }
-        let first = t.runs.iter().find_map(|b| runs.get(&b.id));
+        let first = t.runs.iter().find_map(|b| runs.get(&b.stored_as));
         if first.is_some() {
             out += &format!("\n![{0} azimuth](plots/{0}-azimuth.png)\n![{0} tilt](plots/{0}-tilt.png)\n\n", t.name);
         }

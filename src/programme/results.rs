@@ -24,6 +24,9 @@ pub struct RunBrief {
     /// `ok`, `diverged at …`, `error: …`, or `missing` (not run in this directory).
     pub status: String,
     pub scenario_hash: String,
+    /// The run whose record this one is judged on (itself, or an earlier run of the same
+    /// scenario in another test).
+    pub stored_as: String,
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
@@ -101,11 +104,12 @@ pub fn evaluate(plan: &Plan, runs: &BTreeMap<String, RunRecord>, shard: Option<(
             .map(|p| RunBrief {
                 id: p.id.clone(),
                 values: p.values.clone(),
-                status: runs.get(&p.id).map(|r| r.status.clone()).unwrap_or_else(|| "missing".into()),
+                status: super::runner::record(runs, p).map(|r| r.status.clone()).unwrap_or_else(|| "missing".into()),
                 scenario_hash: p.scenario_hash.clone(),
+                stored_as: p.stored_as().to_string(),
             })
             .collect();
-        let present: Vec<&RunRecord> = planned.iter().filter_map(|p| runs.get(&p.id)).collect();
+        let present: Vec<(&str, &RunRecord)> = planned.iter().filter_map(|p| Some((p.id.as_str(), super::runner::record(runs, p)?))).collect();
         let criteria: Vec<CriterionResult> = if present.len() < planned.len() {
             t.criteria
                 .iter()
@@ -120,7 +124,7 @@ pub fn evaluate(plan: &Plan, runs: &BTreeMap<String, RunRecord>, shard: Option<(
                 })
                 .collect()
         } else {
-            let views: Vec<RunView> = present.iter().map(|r| RunView { id: &r.id, status: &r.status, summary: r.summary.as_ref() }).collect();
+            let views: Vec<RunView> = present.iter().map(|(id, r)| RunView { id, status: &r.status, summary: r.summary.as_ref() }).collect();
             t.criteria.iter().map(|c| criteria::judge(t, c, &views)).collect()
         };
         let outcome = criteria::combine(criteria.iter().map(|c| c.outcome));

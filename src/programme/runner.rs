@@ -25,6 +25,22 @@ pub struct PlannedRun {
     pub scenario_hash: String,
     /// Steps to take (the queue's cost estimate: the longest runs go first).
     pub steps: f64,
+    /// The id of an earlier run of the plan with the same resolved scenario (all but its
+    /// name): this run is not run again but judged on that one's record.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub same_as: Option<String>,
+}
+
+impl PlannedRun {
+    /// The id of the record this run is judged on (its own, or the shared run's).
+    pub fn stored_as(&self) -> &str {
+        self.same_as.as_deref().unwrap_or(&self.id)
+    }
+}
+
+/// The record of a planned run, if it is there.
+pub fn record<'a>(runs: &'a BTreeMap<String, RunRecord>, r: &PlannedRun) -> Option<&'a RunRecord> {
+    runs.get(r.stored_as())
 }
 
 /// `DIR/plan.json`: the programme as resolved and its runs.
@@ -75,7 +91,9 @@ impl Plan {
     /// timestep bound, the MJCF): bad input before anything runs.
     pub fn new(programme: Programme) -> Result<Plan, RigError> {
         let mut runs = Vec::new();
-        let mut checked: BTreeMap<String, ()> = BTreeMap::new();
+        // Scenario (without its name) → the first run of it: the model is checked once, and a
+        // run repeated in another test (a claim judged twice on one motion) runs once.
+        let mut first: BTreeMap<String, String> = BTreeMap::new();
         for (i, k) in programme.runs() {
             let t = &programme.tests[i];
             let (s, _) = t.scenario(k)?;
@@ -83,7 +101,9 @@ impl Plan {
             let mut key = s.clone();
             key.name = String::new();
             let (_, model_key) = experiment::scenario_hash(&key);
-            if checked.insert(model_key, ()).is_none() {
+            let same_as = first.get(&model_key).cloned();
+            if same_as.is_none() {
+                first.insert(model_key, t.run_id(k));
                 crate::physics::plant::Plant::new(&s).map_err(|e| match e {
                     RigError::Input(m) => RigError::input(format!("{}: test {:?}, run {}: {m}", programme.origin, t.name, t.run_id(k))),
                     other => other,
@@ -96,14 +116,22 @@ impl Plan {
                 values: t.sweep_spec().point(k),
                 scenario_hash: hash,
                 steps: s.sim.duration_s / s.sim.timestep_s,
+                same_as,
             });
         }
         Ok(Plan { programme, runs })
     }
 
-    /// The runs of shard `(i, n)`: every n-th of the run list, starting at the i-th.
+    /// The runs of shard `(i, n)`: every n-th of the runs to run (those not sharing another's),
+    /// starting at the i-th.
     pub fn shard(&self, shard: Option<(usize, usize)>) -> Vec<&PlannedRun> {
-        self.runs.iter().enumerate().filter(|(j, _)| shard.is_none_or(|(i, n)| j % n == i - 1)).map(|(_, r)| r).collect()
+        self.runs
+            .iter()
+            .filter(|r| r.same_as.is_none())
+            .enumerate()
+            .filter(|(j, _)| shard.is_none_or(|(i, n)| j % n == i - 1))
+            .map(|(_, r)| r)
+            .collect()
     }
 
     pub fn read(dir: &Path) -> Result<Plan, RigError> {
@@ -188,7 +216,7 @@ fn runs_dir(dir: &Path) -> PathBuf {
 /// The finished runs stored in `dir` that belong to `plan` (same id and scenario hash).
 pub fn stored_runs(dir: &Path, plan: &Plan) -> BTreeMap<String, RunRecord> {
     let mut out = BTreeMap::new();
-    for r in &plan.runs {
+    for r in plan.runs.iter().filter(|r| r.same_as.is_none()) {
         let path = runs_dir(dir).join(format!("{}.json", r.id));
         let Ok(text) = std::fs::read_to_string(&path) else { continue };
         let Ok(rec) = serde_json::from_str::<RunRecord>(&text) else { continue };
@@ -257,7 +285,8 @@ pub fn run(plan: &Plan, dir: &Path, set: &Settings) -> Result<(BTreeMap<String, 
         }
     }
     plan.write(dir)?;
-    let mut todo: Vec<&PlannedRun> = plan.shard(set.shard).into_iter().filter(|r| !kept.contains_key(&r.id)).collect();
+    let mut todo: Vec<&PlannedRun> =
+        plan.shard(set.shard).into_iter().filter(|r| r.same_as.is_none() && !kept.contains_key(&r.id)).collect();
     // Longest first: the queue then ends with short runs, and the cores finish together.
     todo.sort_by(|a, b| b.steps.total_cmp(&a.steps).then(a.id.cmp(&b.id)));
     let workers = set.jobs.max(1).min(todo.len().max(1));
@@ -332,7 +361,7 @@ pub fn merge(dirs: &[PathBuf]) -> Result<(Plan, BTreeMap<String, RunRecord>), Ri
 
 /// The runs of the plan not among `runs`, by id.
 pub fn missing(plan: &Plan, runs: &BTreeMap<String, RunRecord>) -> Vec<String> {
-    plan.runs.iter().filter(|r| !runs.contains_key(&r.id)).map(|r| r.id.clone()).collect()
+    plan.runs.iter().filter(|r| record(runs, r).is_none()).map(|r| r.id.clone()).collect()
 }
 
 /// Copies the stored runs into `dir/runs` (a merge's output).

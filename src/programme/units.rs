@@ -108,12 +108,13 @@ pub const ACCEPTED: &str = "deg, rad, mrad, arcmin, arcsec; ANGLE/INTERVAL such 
 mod tests {
     use super::*;
 
-    /// 4° per 10 min is 24 deg/h; 3° per 15 min 12 deg/h; arcmin and arcsec are 1/60 and
-    /// 1/3600 of a degree; a speed is not a rate of an angle.
+    /// One degree per 10 min is 6 deg/h (so 4° per 10 min is 24), per 15 min 4 deg/h (3° per
+    /// 15 min is 12); arcmin and arcsec are 1/60 and 1/3600 of a degree; a speed is not a rate
+    /// of an angle.
     #[test]
     fn rates_per_interval_convert_to_deg_per_h() {
         let per_h = parse("deg/h").unwrap().si;
-        for (u, want) in [("deg/10min", 24.0), ("deg/10 min", 24.0), ("deg/15min", 12.0), ("arcmin/min", 1.0), ("arcsec/s", 1.0), ("deg/h", 1.0)] {
+        for (u, want) in [("deg/10min", 6.0), ("deg/10 min", 6.0), ("deg/15min", 4.0), ("arcmin/min", 1.0), ("arcsec/s", 1.0), ("deg/h", 1.0)] {
             let got = parse(u).unwrap().si / per_h;
             assert!((got - want).abs() < 1e-12 * want, "{u}: {got}");
         }

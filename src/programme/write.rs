@@ -13,7 +13,7 @@ pub fn all(dir: &Path, plan: &Plan, runs: &BTreeMap<String, RunRecord>, result: 
     let plot_dir = dir.join("plots");
     let mut plots = BTreeMap::new();
     for (i, t) in result.tests.iter().enumerate() {
-        let present: Vec<&RunRecord> = plan.runs.iter().filter(|r| r.test == i).filter_map(|r| runs.get(&r.id)).collect();
+        let present: Vec<&RunRecord> = plan.runs.iter().filter(|r| r.test == i).filter_map(|r| super::runner::record(runs, r)).collect();
         if !present.is_empty() {
             plots.insert(t.name.clone(), super::plots::write(&plot_dir, t, &present)?);
         }
