@@ -61,16 +61,38 @@ pub enum ProgrammeCommand {
 /// Runs the subcommand; the exit code (docs/cli.md#exit-codes).
 pub fn main(a: ProgrammeArgs) -> Result<i32, RigError> {
     match a.command {
-        ProgrammeCommand::Run { file, jobs, shard, resume, force, out } => run(&file, jobs, shard.as_deref(), resume, force, out),
-        ProgrammeCommand::Merge { dirs, out, allow_partial } => merge(&dirs, &out, allow_partial),
+        ProgrammeCommand::Run {
+            file,
+            jobs,
+            shard,
+            resume,
+            force,
+            out,
+        } => run(&file, jobs, shard.as_deref(), resume, force, out),
+        ProgrammeCommand::Merge {
+            dirs,
+            out,
+            allow_partial,
+        } => merge(&dirs, &out, allow_partial),
         ProgrammeCommand::List { file } => list(&file),
     }
 }
 
-fn run(file: &Path, jobs: Option<usize>, shard: Option<&str>, resume: bool, force: bool, out: Option<PathBuf>) -> Result<i32, RigError> {
+fn run(
+    file: &Path,
+    jobs: Option<usize>,
+    shard: Option<&str>,
+    resume: bool,
+    force: bool,
+    out: Option<PathBuf>,
+) -> Result<i32, RigError> {
     let programme = Programme::load(file)?;
     let shard = shard.map(crate::tools::sweep::parse_shard).transpose()?;
-    let jobs = jobs.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1));
+    let jobs = jobs.unwrap_or_else(|| {
+        std::thread::available_parallelism()
+            .map(|n| n.get())
+            .unwrap_or(1)
+    });
     if jobs == 0 {
         return Err(RigError::input("--jobs 0: need at least one worker thread"));
     }
@@ -81,7 +103,13 @@ fn run(file: &Path, jobs: Option<usize>, shard: Option<&str>, resume: bool, forc
         other => other,
     })?;
     interrupt::install()?;
-    let settings = Settings { jobs, shard, resume, force, progress: true };
+    let settings = Settings {
+        jobs,
+        shard,
+        resume,
+        force,
+        progress: true,
+    };
     let (runs, session) = runner::run(&plan, &out, &settings)?;
     let result = results::evaluate(&plan, &runs, shard, Some(session));
     super::write::all(&out, &plan, &runs, &result)?;
@@ -124,13 +152,26 @@ fn merge(dirs: &[PathBuf], out: &Path, allow_partial: bool) -> Result<i32, RigEr
 
 fn list(file: &Path) -> Result<i32, RigError> {
     let p = Programme::load(file)?;
-    println!("programme {} ({}): {} tests, {} runs", p.name, p.origin, p.tests.len(), p.runs().len());
+    println!(
+        "programme {} ({}): {} tests, {} runs",
+        p.name,
+        p.origin,
+        p.tests.len(),
+        p.runs().len()
+    );
     if !p.description.is_empty() {
         println!("  {}", p.description);
     }
     for t in &p.tests {
         let runs = t.members();
-        println!("\n{}  [{}; {} run{}] scenario {}", t.name, format!("{:?}", t.kind).to_lowercase(), runs, if runs == 1 { "" } else { "s" }, t.scenario);
+        println!(
+            "\n{}  [{}; {} run{}] scenario {}",
+            t.name,
+            format!("{:?}", t.kind).to_lowercase(),
+            runs,
+            if runs == 1 { "" } else { "s" },
+            t.scenario
+        );
         if !t.sets.is_empty() {
             println!("    set {}", t.sets.join(" "));
         }
@@ -139,7 +180,16 @@ fn list(file: &Path) -> Result<i32, RigError> {
         }
         for c in &t.criteria {
             let src = c.source.map(|s| s.as_str()).unwrap_or("source not stated");
-            println!("  - {}: {}  ({src}{})", c.name, criterion_limit(c, None), if c.note.is_empty() { String::new() } else { format!(": {}", c.note) });
+            println!(
+                "  - {}: {}  ({src}{})",
+                c.name,
+                criterion_limit(c, None),
+                if c.note.is_empty() {
+                    String::new()
+                } else {
+                    format!(": {}", c.note)
+                }
+            );
             if let Some(why) = &c.expected_to_fail {
                 println!("      expected to fail: {why}");
             }
@@ -151,7 +201,16 @@ fn list(file: &Path) -> Result<i32, RigError> {
 /// The verdict, the table and where the report is, on stdout.
 fn print(r: &ProgrammeResult, out: &Path) {
     println!("{}", r.verdict_line());
-    let w = r.tests.iter().flat_map(|t| t.criteria.iter().map(move |c| t.name.len() + c.criterion.name.len() + 2)).max().unwrap_or(10);
+    let w = r
+        .tests
+        .iter()
+        .flat_map(|t| {
+            t.criteria
+                .iter()
+                .map(move |c| t.name.len() + c.criterion.name.len() + 2)
+        })
+        .max()
+        .unwrap_or(10);
     for t in &r.tests {
         for c in &t.criteria {
             let mark = match c.outcome {
@@ -160,10 +219,26 @@ fn print(r: &ProgrammeResult, out: &Path) {
                 _ => "--  ",
             };
             let what = format!("{}: {}", t.name, c.criterion.name);
-            println!("{mark} {what:<w$}  {:>16}  {}  margin {}  {}", value_text(c), limit_text(c), margin_text(c), if c.reason.is_empty() { c.outcome.as_str().to_string() } else { format!("{} ({})", c.outcome.as_str(), c.reason) });
+            println!(
+                "{mark} {what:<w$}  {:>16}  {}  margin {}  {}",
+                value_text(c),
+                limit_text(c),
+                margin_text(c),
+                if c.reason.is_empty() {
+                    c.outcome.as_str().to_string()
+                } else {
+                    format!("{} ({})", c.outcome.as_str(), c.reason)
+                }
+            );
         }
     }
     println!("{}", r.timing_line());
     println!("report {}", out.join("report.html").display());
-    println!("files {}, {}, {}, {}", out.join("report.md").display(), out.join("results.json").display(), out.join("junit.xml").display(), out.join("plots").display());
+    println!(
+        "files {}, {}, {}, {}",
+        out.join("report.md").display(),
+        out.join("results.json").display(),
+        out.join("junit.xml").display(),
+        out.join("plots").display()
+    );
 }

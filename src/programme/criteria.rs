@@ -70,14 +70,30 @@ pub struct CriterionResult {
 /// Value at a dotted path of a summary (`turn.drift_deg_per_h`), if a finite number.
 pub fn field(summary: &serde_json::Value, path: &str) -> Option<f64> {
     let pointer = format!("/{}", path.replace('.', "/"));
-    summary.pointer(&pointer).and_then(|v| v.as_f64()).filter(|v| v.is_finite())
+    summary
+        .pointer(&pointer)
+        .and_then(|v| v.as_f64())
+        .filter(|v| v.is_finite())
 }
 
 /// A pass/fail and margin of `value` against a limit check.
 fn against_limit(check: &Check, value: f64) -> (bool, f64) {
-    let Check::Limit { comparison, limit, .. } = check else { unreachable!("limit checks only") };
-    let x = if comparison.on_magnitude() { value.abs() } else { value };
-    let margin = if comparison.upper() { limit - x } else { x - limit };
+    let Check::Limit {
+        comparison, limit, ..
+    } = check
+    else {
+        unreachable!("limit checks only")
+    };
+    let x = if comparison.on_magnitude() {
+        value.abs()
+    } else {
+        value
+    };
+    let margin = if comparison.upper() {
+        limit - x
+    } else {
+        x - limit
+    };
     use super::spec::Comparison::*;
     let pass = match comparison {
         Le | AbsLe => x <= *limit,
@@ -109,21 +125,48 @@ fn statistic(stat: Statistic, values: &[f64]) -> Option<f64> {
     }
 }
 
-fn result(c: &Criterion, value: Option<f64>, reference: Option<f64>, margin: Option<f64>, run: Option<String>, outcome: Outcome, reason: String) -> CriterionResult {
+fn result(
+    c: &Criterion,
+    value: Option<f64>,
+    reference: Option<f64>,
+    margin: Option<f64>,
+    run: Option<String>,
+    outcome: Outcome,
+    reason: String,
+) -> CriterionResult {
     // Expected to fail: a failure is what the rig finds (passes), a pass is news (fails).
     let (outcome, reason) = match (&c.expected_to_fail, outcome) {
         (Some(why), Outcome::Fail) => (Outcome::ExpectedFail, format!("{reason}; expected: {why}")),
-        (Some(why), Outcome::Pass) => (Outcome::UnexpectedPass, format!("passed, but marked expected to fail: {why}")),
+        (Some(why), Outcome::Pass) => (
+            Outcome::UnexpectedPass,
+            format!("passed, but marked expected to fail: {why}"),
+        ),
         (_, o) => (o, reason),
     };
-    CriterionResult { criterion: c.clone(), value, reference, margin, run, outcome, reason }
+    CriterionResult {
+        criterion: c.clone(),
+        value,
+        reference,
+        margin,
+        run,
+        outcome,
+        reason,
+    }
 }
 
 /// Judges one criterion over the test's runs (all present and finished).
 pub fn judge(test: &Test, c: &Criterion, runs: &[RunView]) -> CriterionResult {
     // A run that did not finish fails the criterion: the instrument did not complete the test.
     if let Some(r) = runs.iter().find(|r| r.status != "ok") {
-        return result(c, None, None, None, Some(r.id.to_string()), Outcome::Fail, format!("run {} did not finish: {}", r.id, r.status));
+        return result(
+            c,
+            None,
+            None,
+            None,
+            Some(r.id.to_string()),
+            Outcome::Fail,
+            format!("run {} did not finish: {}", r.id, r.status),
+        );
     }
     let get = |r: &RunView, path: &str| r.summary.and_then(|s| field(s, path));
     let reference_path = match &c.check {
@@ -135,17 +178,47 @@ pub fn judge(test: &Test, c: &Criterion, runs: &[RunView]) -> CriterionResult {
     let mut refs = Vec::new();
     for r in runs {
         let Some(v) = get(r, &c.field) else {
-            return result(c, None, None, None, Some(r.id.to_string()), Outcome::NotJudged, format!("— cannot judge: run {} has no {} (null)", r.id, c.field));
+            return result(
+                c,
+                None,
+                None,
+                None,
+                Some(r.id.to_string()),
+                Outcome::NotJudged,
+                format!("— cannot judge: run {} has no {} (null)", r.id, c.field),
+            );
         };
         values.push(v);
         if let Some(path) = reference_path {
             match get(r, path) {
                 Some(cf) if cf != 0.0 => refs.push(cf),
                 Some(_) => {
-                    return result(c, Some(v), Some(0.0), None, Some(r.id.to_string()), Outcome::NotJudged, format!("— cannot judge: the closed form {path} of run {} is 0, and a percentage of 0 says nothing", r.id));
+                    return result(
+                        c,
+                        Some(v),
+                        Some(0.0),
+                        None,
+                        Some(r.id.to_string()),
+                        Outcome::NotJudged,
+                        format!(
+                            "— cannot judge: the closed form {path} of run {} is 0, and a percentage of 0 says nothing",
+                            r.id
+                        ),
+                    );
                 }
                 None => {
-                    return result(c, Some(v), None, None, Some(r.id.to_string()), Outcome::NotJudged, format!("— cannot judge: run {} has no closed form {path} (null)", r.id));
+                    return result(
+                        c,
+                        Some(v),
+                        None,
+                        None,
+                        Some(r.id.to_string()),
+                        Outcome::NotJudged,
+                        format!(
+                            "— cannot judge: run {} has no closed form {path} (null)",
+                            r.id
+                        ),
+                    );
                 }
             }
         }
@@ -153,8 +226,17 @@ pub fn judge(test: &Test, c: &Criterion, runs: &[RunView]) -> CriterionResult {
     let judge_one = |v: f64, cf: Option<f64>| -> (bool, f64) {
         match (&c.check, cf) {
             (Check::Limit { .. }, _) => against_limit(&c.check, v),
-            (Check::Near { target, within_percent, .. }, _) => against_closed_form(*within_percent, v, *target),
-            (Check::ClosedForm { within_percent, .. }, Some(cf)) => against_closed_form(*within_percent, v, cf),
+            (
+                Check::Near {
+                    target,
+                    within_percent,
+                    ..
+                },
+                _,
+            ) => against_closed_form(*within_percent, v, *target),
+            (Check::ClosedForm { within_percent, .. }, Some(cf)) => {
+                against_closed_form(*within_percent, v, cf)
+            }
             (Check::ClosedForm { .. }, None) => unreachable!("closed forms gathered above"),
         }
     };
@@ -168,24 +250,57 @@ pub fn judge(test: &Test, c: &Criterion, runs: &[RunView]) -> CriterionResult {
             }
         }
         let (k, _, margin) = worst.expect("a test has runs");
-        let all_pass = values.iter().enumerate().all(|(j, &v)| judge_one(v, refs.get(j).copied()).0);
-        let failing = values.iter().enumerate().filter(|(j, v)| !judge_one(**v, refs.get(*j).copied()).0).count();
+        let all_pass = values
+            .iter()
+            .enumerate()
+            .all(|(j, &v)| judge_one(v, refs.get(j).copied()).0);
+        let failing = values
+            .iter()
+            .enumerate()
+            .filter(|(j, v)| !judge_one(**v, refs.get(*j).copied()).0)
+            .count();
         let (outcome, reason) = if all_pass {
             (Outcome::Pass, String::new())
         } else if runs.len() == 1 {
             (Outcome::Fail, "outside the limit".to_string())
         } else {
-            (Outcome::Fail, format!("{failing} of {} runs outside the limit (worst: {})", runs.len(), runs[k].id))
+            (
+                Outcome::Fail,
+                format!(
+                    "{failing} of {} runs outside the limit (worst: {})",
+                    runs.len(),
+                    runs[k].id
+                ),
+            )
         };
         let run = (test.kind != Kind::Single).then(|| runs[k].id.to_string());
         let reference = match &c.check {
             Check::Near { target, .. } => Some(*target),
             _ => refs.get(k).copied(),
         };
-        return result(c, Some(values[k]), reference, Some(margin), run, outcome, reason);
+        return result(
+            c,
+            Some(values[k]),
+            reference,
+            Some(margin),
+            run,
+            outcome,
+            reason,
+        );
     }
     let Some(v) = statistic(c.statistic, &values) else {
-        return result(c, None, None, None, None, Outcome::NotJudged, format!("— cannot judge: {} needs at least two runs", c.statistic.as_str()));
+        return result(
+            c,
+            None,
+            None,
+            None,
+            None,
+            Outcome::NotJudged,
+            format!(
+                "— cannot judge: {} needs at least two runs",
+                c.statistic.as_str()
+            ),
+        );
     };
     let cf = match &c.check {
         Check::Near { target, .. } => Some(*target),
@@ -193,11 +308,27 @@ pub fn judge(test: &Test, c: &Criterion, runs: &[RunView]) -> CriterionResult {
         _ => None,
     };
     if reference_path.is_some() && cf.is_none_or(|x| x == 0.0) {
-        return result(c, Some(v), cf, None, None, Outcome::NotJudged, "— cannot judge: the closed form's statistic is 0 or missing".to_string());
+        return result(
+            c,
+            Some(v),
+            cf,
+            None,
+            None,
+            Outcome::NotJudged,
+            "— cannot judge: the closed form's statistic is 0 or missing".to_string(),
+        );
     }
     let (pass, margin) = judge_one(v, cf);
     let outcome = if pass { Outcome::Pass } else { Outcome::Fail };
-    let reason = if pass { String::new() } else { format!("{} of {} runs outside the limit", c.statistic.as_str(), runs.len()) };
+    let reason = if pass {
+        String::new()
+    } else {
+        format!(
+            "{} of {} runs outside the limit",
+            c.statistic.as_str(),
+            runs.len()
+        )
+    };
     result(c, Some(v), cf, Some(margin), None, outcome, reason)
 }
 
@@ -206,8 +337,16 @@ pub fn judge(test: &Test, c: &Criterion, runs: &[RunView]) -> CriterionResult {
 pub fn combine(outcomes: impl IntoIterator<Item = Outcome>) -> Outcome {
     let mut worst = Outcome::Pass;
     for o in outcomes {
-        let o = if o == Outcome::ExpectedFail { Outcome::Pass } else { o };
-        let o = if o == Outcome::UnexpectedPass { Outcome::Fail } else { o };
+        let o = if o == Outcome::ExpectedFail {
+            Outcome::Pass
+        } else {
+            o
+        };
+        let o = if o == Outcome::UnexpectedPass {
+            Outcome::Fail
+        } else {
+            o
+        };
         worst = worst.max(o);
     }
     worst
@@ -220,8 +359,14 @@ mod tests {
     use std::path::Path;
 
     fn programme(criterion: &str, monte_carlo: bool) -> Programme {
-        let set = if monte_carlo { "monte_carlo = { \"sensor.seed\" = [1, 2, 3] }\n" } else { "" };
-        let text = format!("name = \"p\"\n[[test]]\nname = \"t\"\nscenario = \"paper-positional-phase0\"\n{set}[[test.criterion]]\nfield = \"drift_deg_per_h\"\n{criterion}\n");
+        let set = if monte_carlo {
+            "monte_carlo = { \"sensor.seed\" = [1, 2, 3] }\n"
+        } else {
+            ""
+        };
+        let text = format!(
+            "name = \"p\"\n[[test]]\nname = \"t\"\nscenario = \"paper-positional-phase0\"\n{set}[[test.criterion]]\nfield = \"drift_deg_per_h\"\n{criterion}\n"
+        );
         Programme::parse(&text, "p.toml", Path::new(".")).unwrap()
     }
 
@@ -231,14 +376,25 @@ mod tests {
 
     fn judge_with(p: &Programme, sums: &[serde_json::Value]) -> CriterionResult {
         let ids: Vec<String> = (0..sums.len()).map(|k| format!("r{k}")).collect();
-        let runs: Vec<RunView> = sums.iter().zip(&ids).map(|(s, id)| RunView { id, status: "ok", summary: Some(s) }).collect();
+        let runs: Vec<RunView> = sums
+            .iter()
+            .zip(&ids)
+            .map(|(s, id)| RunView {
+                id,
+                status: "ok",
+                summary: Some(s),
+            })
+            .collect();
         judge(&p.tests[0], &p.tests[0].criteria[0], &runs)
     }
 
     /// |−5.2| ≤ 24 deg/h (4° per 10 min) passes with 18.8 deg/h to spare; ≥ 6 fails by 0.8.
     #[test]
     fn limits_and_margins() {
-        let p = programme("comparison = \"abs<=\"\nlimit = 4\nunit = \"deg/10min\"", false);
+        let p = programme(
+            "comparison = \"abs<=\"\nlimit = 4\nunit = \"deg/10min\"",
+            false,
+        );
         let r = judge_with(&p, &[summary(Some(-5.2), -5.0)]);
         assert_eq!(r.outcome, Outcome::Pass);
         assert!((r.margin.unwrap() - 18.8).abs() < 1e-12);
@@ -259,7 +415,12 @@ mod tests {
         let zero = judge_with(&p, &[summary(Some(-5.1), 0.0)]);
         assert_eq!(zero.outcome, Outcome::NotJudged);
         assert!(zero.reason.contains("cannot judge"));
-        let null_cf = judge_with(&p, &[serde_json::json!({ "drift_deg_per_h": 1.0, "analytic": { "drift_deg_per_h": null } })]);
+        let null_cf = judge_with(
+            &p,
+            &[
+                serde_json::json!({ "drift_deg_per_h": 1.0, "analytic": { "drift_deg_per_h": null } }),
+            ],
+        );
         assert_eq!(null_cf.outcome, Outcome::NotJudged);
         let null_value = judge_with(&p, &[summary(None, -5.0)]);
         assert_eq!(null_value.outcome, Outcome::NotJudged);
@@ -269,22 +430,50 @@ mod tests {
     #[test]
     fn statistics_over_runs() {
         let p = programme("comparison = \"abs<=\"\nlimit = 6.5", true);
-        let sums = [summary(Some(-5.0), -5.0), summary(Some(-6.0), -5.0), summary(Some(-7.0), -5.0)];
+        let sums = [
+            summary(Some(-5.0), -5.0),
+            summary(Some(-6.0), -5.0),
+            summary(Some(-7.0), -5.0),
+        ];
         let r = judge_with(&p, &sums);
         assert_eq!((r.outcome, r.value), (Outcome::Pass, Some(-6.0)));
-        let p = programme("comparison = \"abs<=\"\nlimit = 6.5\nstatistic = \"each\"", true);
+        let p = programme(
+            "comparison = \"abs<=\"\nlimit = 6.5\nstatistic = \"each\"",
+            true,
+        );
         let r = judge_with(&p, &sums);
-        assert_eq!((r.outcome, r.value, r.run.as_deref()), (Outcome::Fail, Some(-7.0), Some("r2")));
+        assert_eq!(
+            (r.outcome, r.value, r.run.as_deref()),
+            (Outcome::Fail, Some(-7.0), Some("r2"))
+        );
     }
 
     /// Expected to fail: a failure counts as passed, a pass as failed.
     #[test]
     fn expected_failures() {
-        let p = programme("comparison = \"<\"\nlimit = 0\nexpected_to_fail = \"the rig finds a positive drift\"", false);
-        assert_eq!(judge_with(&p, &[summary(Some(1.0), 1.0)]).outcome, Outcome::ExpectedFail);
-        assert_eq!(judge_with(&p, &[summary(Some(-1.0), 1.0)]).outcome, Outcome::UnexpectedPass);
-        assert_eq!(combine([Outcome::Pass, Outcome::ExpectedFail]), Outcome::Pass);
-        assert_eq!(combine([Outcome::NotJudged, Outcome::UnexpectedPass]), Outcome::Fail);
-        assert_eq!(combine([Outcome::Pass, Outcome::NotJudged]), Outcome::NotJudged);
+        let p = programme(
+            "comparison = \"<\"\nlimit = 0\nexpected_to_fail = \"the rig finds a positive drift\"",
+            false,
+        );
+        assert_eq!(
+            judge_with(&p, &[summary(Some(1.0), 1.0)]).outcome,
+            Outcome::ExpectedFail
+        );
+        assert_eq!(
+            judge_with(&p, &[summary(Some(-1.0), 1.0)]).outcome,
+            Outcome::UnexpectedPass
+        );
+        assert_eq!(
+            combine([Outcome::Pass, Outcome::ExpectedFail]),
+            Outcome::Pass
+        );
+        assert_eq!(
+            combine([Outcome::NotJudged, Outcome::UnexpectedPass]),
+            Outcome::Fail
+        );
+        assert_eq!(
+            combine([Outcome::Pass, Outcome::NotJudged]),
+            Outcome::NotJudged
+        );
     }
 }

@@ -6,6 +6,8 @@ pub mod cli;
 pub mod criteria;
 pub mod html;
 pub mod junit;
+pub mod parse;
+pub mod parse_criterion;
 pub mod plots;
 pub mod report;
 pub mod results;

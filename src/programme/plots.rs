@@ -11,6 +11,10 @@ use crate::base::error::RigError;
 use crate::output::plot::{PALETTE, Series, Style, xy_chart_with_notes};
 use std::path::{Path, PathBuf};
 
+/// A drawn limit line: its legend label (empty for the second of a pair), its two ends, and
+/// whether it is a closed form's.
+type DrawnLine = (String, Vec<(f64, f64)>, bool);
+
 /// What a criterion draws on a plot: lines y = slope·t + level for t over the run, and a label.
 struct LimitLine {
     label: String,
@@ -27,7 +31,10 @@ fn fmt(v: f64) -> String {
 fn limit_lines(c: &CriterionResult, azimuth: bool, single_run: bool) -> Option<LimitLine> {
     let cr = &c.criterion;
     let on_azimuth = cr.field == "drift_deg_per_h";
-    let on_tilt = matches!(cr.field.as_str(), "tilt_amplitude_deg" | "tilt_mean_deg" | "schuler_tilt_amplitude_deg");
+    let on_tilt = matches!(
+        cr.field.as_str(),
+        "tilt_amplitude_deg" | "tilt_mean_deg" | "schuler_tilt_amplitude_deg"
+    );
     if (azimuth && !on_azimuth) || (!azimuth && !on_tilt) {
         return None;
     }
@@ -35,34 +42,62 @@ fn limit_lines(c: &CriterionResult, azimuth: bool, single_run: bool) -> Option<L
     let as_line = |v: f64| if azimuth { (v / 3600.0, 0.0) } else { (0.0, v) };
     let amplitude = cr.field.ends_with("amplitude_deg");
     match &cr.check {
-        Check::Limit { comparison, limit, .. } => {
+        Check::Limit {
+            comparison, limit, ..
+        } => {
             let both = comparison.on_magnitude() || amplitude;
-            let lines = if both { vec![as_line(*limit), as_line(-*limit)] } else { vec![as_line(*limit)] };
+            let lines = if both {
+                vec![as_line(*limit), as_line(-*limit)]
+            } else {
+                vec![as_line(*limit)]
+            };
             let what = match (both, comparison.upper()) {
                 (true, _) => format!("±{}", fmt(*limit)),
                 (false, true) => format!("≤ {}", fmt(*limit)),
                 (false, false) => format!("≥ {}", fmt(*limit)),
             };
-            Some(LimitLine { label: format!("limit {what} {}", cr.unit), lines, closed_form: false })
+            Some(LimitLine {
+                label: format!("limit {what} {}", cr.unit),
+                lines,
+                closed_form: false,
+            })
         }
         // A closed form differs from run to run: drawn for a single run only.
         Check::ClosedForm { within_percent, .. } if single_run => {
             let cf = c.reference?;
-            let (lo, hi) = (cf - cf.abs() * within_percent / 100.0, cf + cf.abs() * within_percent / 100.0);
+            let (lo, hi) = (
+                cf - cf.abs() * within_percent / 100.0,
+                cf + cf.abs() * within_percent / 100.0,
+            );
             let mut lines = vec![as_line(lo), as_line(hi)];
             if amplitude {
                 lines.extend([as_line(-lo), as_line(-hi)]);
             }
-            Some(LimitLine { label: format!("closed form {} ± {within_percent}%", fmt(cf)), lines, closed_form: true })
+            Some(LimitLine {
+                label: format!("closed form {} ± {within_percent}%", fmt(cf)),
+                lines,
+                closed_form: true,
+            })
         }
         Check::ClosedForm { .. } => None,
-        Check::Near { target, within_percent, .. } => {
-            let (lo, hi) = (target - target.abs() * within_percent / 100.0, target + target.abs() * within_percent / 100.0);
+        Check::Near {
+            target,
+            within_percent,
+            ..
+        } => {
+            let (lo, hi) = (
+                target - target.abs() * within_percent / 100.0,
+                target + target.abs() * within_percent / 100.0,
+            );
             let mut lines = vec![as_line(lo), as_line(hi)];
             if amplitude {
                 lines.extend([as_line(-lo), as_line(-hi)]);
             }
-            Some(LimitLine { label: format!("target {} ± {within_percent}%", fmt(*target)), lines, closed_form: false })
+            Some(LimitLine {
+                label: format!("target {} ± {within_percent}%", fmt(*target)),
+                lines,
+                closed_form: false,
+            })
         }
     }
 }
@@ -70,14 +105,24 @@ fn limit_lines(c: &CriterionResult, azimuth: bool, single_run: bool) -> Option<L
 /// Writes `<dir>/<test>-azimuth.png/.svg` and `<dir>/<test>-tilt.png/.svg`; returns the two PNGs.
 pub fn write(dir: &Path, test: &TestResult, runs: &[&RunRecord]) -> Result<[PathBuf; 2], RigError> {
     std::fs::create_dir_all(dir).map_err(|e| RigError::other(format!("{}: {e}", dir.display())))?;
-    let t_end = runs.iter().flat_map(|r| r.trace.azimuth_deg.iter().map(|p| p.0)).fold(0.0_f64, f64::max);
+    let t_end = runs
+        .iter()
+        .flat_map(|r| r.trace.azimuth_deg.iter().map(|p| p.0))
+        .fold(0.0_f64, f64::max);
     let single = runs.len() == 1;
     let mut out = Vec::new();
-    for (azimuth, what, y_label) in [(true, "azimuth", "α − α₀ (deg)"), (false, "tilt", "β (deg)")] {
+    for (azimuth, what, y_label) in [
+        (true, "azimuth", "α − α₀ (deg)"),
+        (false, "tilt", "β (deg)"),
+    ] {
         let labels: Vec<String> = runs
             .iter()
             .map(|r| {
-                if single { "multibody".to_string() } else { r.values.join(", ") }
+                if single {
+                    "multibody".to_string()
+                } else {
+                    r.values.join(", ")
+                }
             })
             .collect();
         // Runs in blue, orange, green, purple; limits in red, closed forms in grey.
@@ -88,43 +133,92 @@ pub fn write(dir: &Path, test: &TestResult, runs: &[&RunRecord]) -> Result<[Path
             .enumerate()
             .map(|(k, (r, label))| Series {
                 label,
-                points: if azimuth { &r.trace.azimuth_deg } else { &r.trace.tilt_deg },
+                points: if azimuth {
+                    &r.trace.azimuth_deg
+                } else {
+                    &r.trace.tilt_deg
+                },
                 color: run_colors[k % run_colors.len()],
-                style: if r.trace.band { Style::Band } else { Style::Line },
+                style: if r.trace.band {
+                    Style::Band
+                } else {
+                    Style::Line
+                },
             })
             .collect();
-        let limits: Vec<LimitLine> = test.criteria.iter().filter_map(|c| limit_lines(c, azimuth, single)).collect();
-        let lines: Vec<(String, Vec<(f64, f64)>, bool)> = limits
+        let limits: Vec<LimitLine> = test
+            .criteria
+            .iter()
+            .filter_map(|c| limit_lines(c, azimuth, single))
+            .collect();
+        let lines: Vec<DrawnLine> = limits
             .iter()
             .flat_map(|l| {
                 l.lines.iter().enumerate().map(move |(j, &(slope, level))| {
                     let pts = vec![(0.0, level), (t_end, level + slope * t_end)];
-                    (if j == 0 { l.label.clone() } else { String::new() }, pts, l.closed_form)
+                    (
+                        if j == 0 {
+                            l.label.clone()
+                        } else {
+                            String::new()
+                        },
+                        pts,
+                        l.closed_form,
+                    )
                 })
             })
             .collect();
         for (label, pts, cf) in &lines {
-            series.push(Series { label, points: pts, color: if *cf { crate::output::plot::GREY } else { PALETTE[3] }, style: Style::Dashed });
+            series.push(Series {
+                label,
+                points: pts,
+                color: if *cf {
+                    crate::output::plot::GREY
+                } else {
+                    PALETTE[3]
+                },
+                style: Style::Dashed,
+            });
         }
         // Only labelled series in the legend row: the second line of a ± pair has none.
         let mut notes = Vec::new();
-        let bands = if runs.iter().any(|r| r.trace.band) { " (long runs drawn as the min/max band of 1000 time bins)" } else { "" };
+        let bands = if runs.iter().any(|r| r.trace.band) {
+            " (long runs drawn as the min/max band of 1000 time bins)"
+        } else {
+            ""
+        };
         if single {
             notes.push(format!("one run{bands}"));
         } else {
-            notes.push(format!("{} runs over {}{bands}", runs.len(), test.params.join("; ")));
+            notes.push(format!(
+                "{} runs over {}{bands}",
+                runs.len(),
+                test.params.join("; ")
+            ));
         }
         let not_drawn: Vec<String> = test
             .criteria
             .iter()
-            .filter(|c| limit_lines(c, true, single).is_none() && limit_lines(c, false, single).is_none())
+            .filter(|c| {
+                limit_lines(c, true, single).is_none() && limit_lines(c, false, single).is_none()
+            })
             .map(|c| c.criterion.name.clone())
             .collect();
         if !not_drawn.is_empty() && azimuth {
-            notes.push(format!("not drawn (not a line on these axes): {}", not_drawn.join(", ")));
+            notes.push(format!(
+                "not drawn (not a line on these axes): {}",
+                not_drawn.join(", ")
+            ));
         }
         let stem = dir.join(format!("{}-{what}", test.name));
-        xy_chart_with_notes(&stem, &format!("{}: {what} of H", test.name), &notes, "time (s)", y_label, &series)?;
+        xy_chart_with_notes(
+            &stem,
+            &format!("{}: {what} of H", test.name),
+            &notes,
+            "time (s)",
+            y_label,
+            &series,
+        )?;
         out.push(stem.with_extension("png"));
     }
     Ok([out[0].clone(), out[1].clone()])

@@ -11,7 +11,9 @@ use crate::output::report::num;
 /// judged run by run, the run it is from (the worst).
 pub fn value_text(c: &CriterionResult) -> String {
     match (c.value, &c.run) {
-        (Some(v), Some(run)) if c.criterion.statistic == Statistic::Each => format!("{} {} (worst: {run})", num(Some(v)), c.criterion.unit),
+        (Some(v), Some(run)) if c.criterion.statistic == Statistic::Each => {
+            format!("{} {} (worst: {run})", num(Some(v)), c.criterion.unit)
+        }
         (Some(v), _) => format!("{} {}", num(Some(v)), c.criterion.unit),
         (None, _) => "—".into(),
     }
@@ -24,19 +26,55 @@ pub fn limit_text(c: &CriterionResult) -> String {
 
 /// [`limit_text`] of a criterion, with the closed form's value when known.
 pub fn criterion_limit(cr: &super::spec::Criterion, reference: Option<f64>) -> String {
-    let stat = if cr.statistic == Statistic::Each { String::new() } else { format!("{} ", cr.statistic.as_str()) };
+    let stat = if cr.statistic == Statistic::Each {
+        String::new()
+    } else {
+        format!("{} ", cr.statistic.as_str())
+    };
     match &cr.check {
-        Check::Limit { comparison, limit, given_limit, given_unit } => {
-            let given = if given_unit != &cr.unit { format!(" ({} {given_unit})", num(Some(*given_limit))) } else { String::new() };
-            format!("{stat}{} {} {}{given}", comparison.as_str(), num(Some(*limit)), cr.unit)
+        Check::Limit {
+            comparison,
+            limit,
+            given_limit,
+            given_unit,
+        } => {
+            let given = if given_unit != &cr.unit {
+                format!(" ({} {given_unit})", num(Some(*given_limit)))
+            } else {
+                String::new()
+            };
+            format!(
+                "{stat}{} {} {}{given}",
+                comparison.as_str(),
+                num(Some(*limit)),
+                cr.unit
+            )
         }
-        Check::ClosedForm { reference: path, within_percent } => {
-            let cf = reference.map(|r| format!(" = {} {}", num(Some(r)), cr.unit)).unwrap_or_default();
+        Check::ClosedForm {
+            reference: path,
+            within_percent,
+        } => {
+            let cf = reference
+                .map(|r| format!(" = {} {}", num(Some(r)), cr.unit))
+                .unwrap_or_default();
             format!("{stat}within {within_percent}% of {path}{cf}")
         }
-        Check::Near { target, within_percent, given_target, given_unit } => {
-            let given = if given_unit != &cr.unit { format!(" ({} {given_unit})", num(Some(*given_target))) } else { String::new() };
-            format!("{stat}within {within_percent}% of {} {}{given}", num(Some(*target)), cr.unit)
+        Check::Near {
+            target,
+            within_percent,
+            given_target,
+            given_unit,
+        } => {
+            let given = if given_unit != &cr.unit {
+                format!(" ({} {given_unit})", num(Some(*given_target)))
+            } else {
+                String::new()
+            };
+            format!(
+                "{stat}within {within_percent}% of {} {}{given}",
+                num(Some(*target)),
+                cr.unit
+            )
         }
     }
 }
@@ -57,27 +95,58 @@ struct Num(f64);
 impl std::fmt::Display for Num {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         let s = num(Some(self.0));
-        if f.sign_plus() && self.0 >= 0.0 { write!(f, "+{s}") } else { write!(f, "{s}") }
+        if f.sign_plus() && self.0 >= 0.0 {
+            write!(f, "+{s}")
+        } else {
+            write!(f, "{s}")
+        }
     }
 }
 
 /// Where the limit comes from: `standard: IMO A.424 …`.
 pub fn source_text(c: &CriterionResult) -> String {
-    let kind = c.criterion.source.map(|s| s.as_str()).unwrap_or("not stated");
-    if c.criterion.note.is_empty() { kind.to_string() } else { format!("{kind}: {}", c.criterion.note) }
+    let kind = c
+        .criterion
+        .source
+        .map(|s| s.as_str())
+        .unwrap_or("not stated");
+    if c.criterion.note.is_empty() {
+        kind.to_string()
+    } else {
+        format!("{kind}: {}", c.criterion.note)
+    }
 }
 
 /// The outcome with the reason where there is one.
 pub fn outcome_text(c: &CriterionResult) -> String {
-    if c.reason.is_empty() { c.outcome.as_str().to_string() } else { format!("{} — {}", c.outcome.as_str(), c.reason) }
+    if c.reason.is_empty() {
+        c.outcome.as_str().to_string()
+    } else {
+        format!("{} — {}", c.outcome.as_str(), c.reason)
+    }
 }
 
 /// The instrument as simulated (the summary's `model`, mode and sensor) as (name, value) rows.
 pub fn instrument_rows(run: &RunRecord) -> Vec<(String, String)> {
-    let Some(s) = &run.summary else { return Vec::new() };
-    let f = |p: &str| super::criteria::field(s, p).map(|v| num(Some(v))).unwrap_or_else(|| "—".into());
-    let text = |p: &str| s.pointer(p).and_then(|v| v.as_str()).unwrap_or("—").to_string();
-    let model = s.pointer("/provenance/scenario/sim/model_path").and_then(|v| v.as_str()).unwrap_or("built-in models/directional_gyro.xml").to_string();
+    let Some(s) = &run.summary else {
+        return Vec::new();
+    };
+    let f = |p: &str| {
+        super::criteria::field(s, p)
+            .map(|v| num(Some(v)))
+            .unwrap_or_else(|| "—".into())
+    };
+    let text = |p: &str| {
+        s.pointer(p)
+            .and_then(|v| v.as_str())
+            .unwrap_or("—")
+            .to_string()
+    };
+    let model = s
+        .pointer("/provenance/scenario/sim/model_path")
+        .and_then(|v| v.as_str())
+        .unwrap_or("built-in models/directional_gyro.xml")
+        .to_string();
     vec![
         ("model".into(), model),
         ("correction mode".into(), text("/mode")),
@@ -86,10 +155,19 @@ pub fn instrument_rows(run: &RunRecord) -> Vec<(String, String)> {
         ("rotor speed Ω (rad/s)".into(), f("model.rotor_speed_rad_s")),
         ("nutation ω_n (rad/s)".into(), f("model.nutation_rad_s")),
         ("ω_n·dt".into(), f("model.nutation_dt")),
-        ("pendulum ω_p (rad/s)".into(), f("model.pendulum_freq_rad_s")),
+        (
+            "pendulum ω_p (rad/s)".into(),
+            f("model.pendulum_freq_rad_s"),
+        ),
         ("pendulum ζ".into(), f("model.pendulum_damping_ratio")),
-        ("outer bearing damping (N·m·s/rad)".into(), f("model.outer_damping_n_m_s_rad")),
-        ("inner bearing damping (N·m·s/rad)".into(), f("model.inner_damping_n_m_s_rad")),
+        (
+            "outer bearing damping (N·m·s/rad)".into(),
+            f("model.outer_damping_n_m_s_rad"),
+        ),
+        (
+            "inner bearing damping (N·m·s/rad)".into(),
+            f("model.inner_damping_n_m_s_rad"),
+        ),
         ("timestep (s)".into(), f("timestep_s")),
         ("simulated (s)".into(), f("sim_time_s")),
     ]
@@ -97,7 +175,13 @@ pub fn instrument_rows(run: &RunRecord) -> Vec<(String, String)> {
 
 /// The scenario of a run as run (every key, after overrides and defaults), as TOML.
 pub fn scenario_text(run: &RunRecord) -> String {
-    let Some(v) = run.summary.as_ref().and_then(|s| s.pointer("/provenance/scenario")) else { return "—".into() };
+    let Some(v) = run
+        .summary
+        .as_ref()
+        .and_then(|s| s.pointer("/provenance/scenario"))
+    else {
+        return "—".into();
+    };
     match serde_json::from_value::<crate::config::scenario::Scenario>(v.clone()) {
         Ok(s) => crate::experiment::scenario_hash(&s).0,
         Err(_) => serde_json::to_string_pretty(v).unwrap_or_default(),
@@ -112,7 +196,12 @@ pub fn provenance_rows(r: &ProgrammeResult) -> Vec<(String, String)> {
         ("programme hash".into(), p.programme_hash.clone()),
         ("rig version".into(), p.rig_version.clone()),
         ("MuJoCo version".into(), p.mujoco_version.clone()),
-        ("source revision".into(), p.source_revision.clone().unwrap_or_else(|| "— (built without git)".into())),
+        (
+            "source revision".into(),
+            p.source_revision
+                .clone()
+                .unwrap_or_else(|| "— (built without git)".into()),
+        ),
     ]
 }
 
@@ -122,17 +211,32 @@ fn md_cell(s: &str) -> String {
 
 /// The runs of a test: id, values, status, scenario hash.
 fn runs_md(t: &TestResult) -> String {
-    let mut out = String::from("| run | values | status | scenario hash |\n| --- | --- | --- | --- |\n");
+    let mut out =
+        String::from("| run | values | status | scenario hash |\n| --- | --- | --- | --- |\n");
     for r in &t.runs {
-        out += &format!("| {} | {} | {} | `{}` |\n", r.id, md_cell(&r.values.join(", ")), md_cell(&super::html::status(r)), r.scenario_hash);
+        out += &format!(
+            "| {} | {} | {} | `{}` |\n",
+            r.id,
+            md_cell(&r.values.join(", ")),
+            md_cell(&super::html::status(r)),
+            r.scenario_hash
+        );
     }
     out
 }
 
 /// `report.md`: the verdict, the pass/fail table, each test with its plots (files beside it),
 /// instrument, scenario and runs, and the provenance.
-pub fn markdown(r: &ProgrammeResult, runs: &std::collections::BTreeMap<String, RunRecord>) -> String {
-    let mut out = format!("# Test programme {}\n\n**{}**\n\n{}\n\n", r.programme, r.verdict_line(), r.timing_line());
+pub fn markdown(
+    r: &ProgrammeResult,
+    runs: &std::collections::BTreeMap<String, RunRecord>,
+) -> String {
+    let mut out = format!(
+        "# Test programme {}\n\n**{}**\n\n{}\n\n",
+        r.programme,
+        r.verdict_line(),
+        r.timing_line()
+    );
     if !r.description.is_empty() {
         out += &format!("{}\n\n", r.description);
     }
@@ -159,7 +263,16 @@ pub fn markdown(r: &ProgrammeResult, runs: &std::collections::BTreeMap<String, R
         if !t.description.is_empty() {
             out += &format!("{}\n\n", t.description);
         }
-        out += &format!("Base scenario: {} ({}); overrides: {}\n\n", t.scenario, t.scenario_origin, if t.sets.is_empty() { "none".into() } else { format!("`{}`", t.sets.join("` `")) });
+        out += &format!(
+            "Base scenario: {} ({}); overrides: {}\n\n",
+            t.scenario,
+            t.scenario_origin,
+            if t.sets.is_empty() {
+                "none".into()
+            } else {
+                format!("`{}`", t.sets.join("` `"))
+            }
+        );
         if !t.params.is_empty() {
             out += &format!("Runs over {}\n\n", t.params.join("; "));
         }
@@ -170,7 +283,10 @@ pub fn markdown(r: &ProgrammeResult, runs: &std::collections::BTreeMap<String, R
         }
         let first = t.runs.iter().find_map(|b| runs.get(&b.stored_as));
         if first.is_some() {
-            out += &format!("\n![{0} azimuth](plots/{0}-azimuth.png)\n![{0} tilt](plots/{0}-tilt.png)\n\n", t.name);
+            out += &format!(
+                "\n![{0} azimuth](plots/{0}-azimuth.png)\n![{0} tilt](plots/{0}-tilt.png)\n\n",
+                t.name
+            );
         }
         out += &runs_md(t);
         if let Some(run) = first {
@@ -178,7 +294,11 @@ pub fn markdown(r: &ProgrammeResult, runs: &std::collections::BTreeMap<String, R
             for (k, v) in instrument_rows(run) {
                 out += &format!("| {k} | {v} |\n");
             }
-            out += &format!("\nScenario as run ({}):\n\n```toml\n{}```\n", run.id, scenario_text(run));
+            out += &format!(
+                "\nScenario as run ({}):\n\n```toml\n{}```\n",
+                run.id,
+                scenario_text(run)
+            );
         }
     }
     out += "\n## Provenance\n\n| | |\n| --- | --- |\n";

@@ -94,7 +94,12 @@ pub struct ProgrammeResult {
 }
 
 /// Judges every test whose runs are all present; the others are incomplete.
-pub fn evaluate(plan: &Plan, runs: &BTreeMap<String, RunRecord>, shard: Option<(usize, usize)>, session: Option<Session>) -> ProgrammeResult {
+pub fn evaluate(
+    plan: &Plan,
+    runs: &BTreeMap<String, RunRecord>,
+    shard: Option<(usize, usize)>,
+    session: Option<Session>,
+) -> ProgrammeResult {
     let prog = &plan.programme;
     let mut tests = Vec::new();
     for (i, t) in prog.tests.iter().enumerate() {
@@ -104,12 +109,17 @@ pub fn evaluate(plan: &Plan, runs: &BTreeMap<String, RunRecord>, shard: Option<(
             .map(|p| RunBrief {
                 id: p.id.clone(),
                 values: p.values.clone(),
-                status: super::runner::record(runs, p).map(|r| r.status.clone()).unwrap_or_else(|| "missing".into()),
+                status: super::runner::record(runs, p)
+                    .map(|r| r.status.clone())
+                    .unwrap_or_else(|| "missing".into()),
                 scenario_hash: p.scenario_hash.clone(),
                 stored_as: p.stored_as().to_string(),
             })
             .collect();
-        let present: Vec<(&str, &RunRecord)> = planned.iter().filter_map(|p| Some((p.id.as_str(), super::runner::record(runs, p)?))).collect();
+        let present: Vec<(&str, &RunRecord)> = planned
+            .iter()
+            .filter_map(|p| Some((p.id.as_str(), super::runner::record(runs, p)?)))
+            .collect();
         let criteria: Vec<CriterionResult> = if present.len() < planned.len() {
             t.criteria
                 .iter()
@@ -120,12 +130,26 @@ pub fn evaluate(plan: &Plan, runs: &BTreeMap<String, RunRecord>, shard: Option<(
                     margin: None,
                     run: None,
                     outcome: Outcome::Incomplete,
-                    reason: format!("{} of {} runs not in this result (another shard, or interrupted)", planned.len() - present.len(), planned.len()),
+                    reason: format!(
+                        "{} of {} runs not in this result (another shard, or interrupted)",
+                        planned.len() - present.len(),
+                        planned.len()
+                    ),
                 })
                 .collect()
         } else {
-            let views: Vec<RunView> = present.iter().map(|(id, r)| RunView { id, status: &r.status, summary: r.summary.as_ref() }).collect();
-            t.criteria.iter().map(|c| criteria::judge(t, c, &views)).collect()
+            let views: Vec<RunView> = present
+                .iter()
+                .map(|(id, r)| RunView {
+                    id,
+                    status: &r.status,
+                    summary: r.summary.as_ref(),
+                })
+                .collect();
+            t.criteria
+                .iter()
+                .map(|c| criteria::judge(t, c, &views))
+                .collect()
         };
         let outcome = criteria::combine(criteria.iter().map(|c| c.outcome));
         tests.push(TestResult {
@@ -135,7 +159,11 @@ pub fn evaluate(plan: &Plan, runs: &BTreeMap<String, RunRecord>, shard: Option<(
             scenario: t.scenario.clone(),
             scenario_origin: t.scenario_origin.clone(),
             sets: t.sets.clone(),
-            params: t.params.iter().map(|p| format!("{}: {}", p.key, p.values.join(", "))).collect(),
+            params: t
+                .params
+                .iter()
+                .map(|p| format!("{}: {}", p.key, p.values.join(", ")))
+                .collect(),
             runs: briefs,
             criteria,
             outcome,
@@ -153,9 +181,18 @@ pub fn evaluate(plan: &Plan, runs: &BTreeMap<String, RunRecord>, shard: Option<(
             Outcome::Incomplete => counts.incomplete += 1,
         }
     }
-    let judged = criteria::combine(tests.iter().map(|t| t.outcome).filter(|o| *o != Outcome::Incomplete));
+    let judged = criteria::combine(
+        tests
+            .iter()
+            .map(|t| t.outcome)
+            .filter(|o| *o != Outcome::Incomplete),
+    );
     let missing = super::runner::missing(plan, runs);
-    let verdict = if !missing.is_empty() && !judged.failed() { Outcome::Incomplete } else { judged };
+    let verdict = if !missing.is_empty() && !judged.failed() {
+        Outcome::Incomplete
+    } else {
+        judged
+    };
     // The exit code follows the tests judged here (a shard: its own), a failure first.
     let exit_code = match judged {
         o if o.failed() => EXIT_FAILED,
@@ -163,8 +200,12 @@ pub fn evaluate(plan: &Plan, runs: &BTreeMap<String, RunRecord>, shard: Option<(
         _ => 0,
     };
     let p = crate::experiment::provenance(&crate::config::scenario::Scenario::default());
-    let timing_runs: BTreeMap<String, RunTiming> = runs.iter().map(|(id, r)| (id.clone(), r.timing)).collect();
-    let wall_over = session.as_ref().filter(|s| s.cpu_s > 0.0 && s.runs_run > 0).map(|s| s.wall_s / (s.cpu_s / s.workers as f64));
+    let timing_runs: BTreeMap<String, RunTiming> =
+        runs.iter().map(|(id, r)| (id.clone(), r.timing)).collect();
+    let wall_over = session
+        .as_ref()
+        .filter(|s| s.cpu_s > 0.0 && s.runs_run > 0)
+        .map(|s| s.wall_s / (s.cpu_s / s.workers as f64));
     ProgrammeResult {
         programme: prog.name.clone(),
         description: prog.description.clone(),
@@ -181,7 +222,12 @@ pub fn evaluate(plan: &Plan, runs: &BTreeMap<String, RunRecord>, shard: Option<(
             source_revision: p.source_revision,
             programme_hash: prog.hash.clone(),
         },
-        timing: Timing { cpu_s: timing_runs.values().map(|t| t.cpu_s).sum(), runs: timing_runs, session, wall_over_cpu_per_worker: wall_over },
+        timing: Timing {
+            cpu_s: timing_runs.values().map(|t| t.cpu_s).sum(),
+            runs: timing_runs,
+            session,
+            wall_over_cpu_per_worker: wall_over,
+        },
     }
 }
 
@@ -197,7 +243,15 @@ impl ProgrammeResult {
         };
         format!(
             "{what} — {}: {} criteria in {} tests: {} pass, {} expected fail, {} fail, {} unexpected pass, {} not judged, {} incomplete",
-            self.programme, c.criteria, self.tests.len(), c.pass, c.expected_fail, c.fail, c.unexpected_pass, c.not_judged, c.incomplete
+            self.programme,
+            c.criteria,
+            self.tests.len(),
+            c.pass,
+            c.expected_fail,
+            c.fail,
+            c.unexpected_pass,
+            c.not_judged,
+            c.incomplete
         )
     }
 
@@ -208,11 +262,18 @@ impl ProgrammeResult {
                 "CPU {:.2} s (sum over the {} runs run now{}), wall {:.2} s on {} workers: wall / (CPU / workers) = {r:.3}",
                 s.cpu_s,
                 s.runs_run,
-                if s.runs_resumed > 0 { format!("; {} resumed, not timed", s.runs_resumed) } else { String::new() },
+                if s.runs_resumed > 0 {
+                    format!("; {} resumed, not timed", s.runs_resumed)
+                } else {
+                    String::new()
+                },
                 s.wall_s,
                 s.workers
             ),
-            _ => format!("CPU {:.2} s (sum over the runs, from their records); wall not measured (merged or nothing run)", self.timing.cpu_s),
+            _ => format!(
+                "CPU {:.2} s (sum over the runs, from their records); wall not measured (merged or nothing run)",
+                self.timing.cpu_s
+            ),
         }
     }
 }

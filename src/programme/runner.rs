@@ -105,7 +105,12 @@ impl Plan {
             if same_as.is_none() {
                 first.insert(model_key, t.run_id(k));
                 crate::physics::plant::Plant::new(&s).map_err(|e| match e {
-                    RigError::Input(m) => RigError::input(format!("{}: test {:?}, run {}: {m}", programme.origin, t.name, t.run_id(k))),
+                    RigError::Input(m) => RigError::input(format!(
+                        "{}: test {:?}, run {}: {m}",
+                        programme.origin,
+                        t.name,
+                        t.run_id(k)
+                    )),
                     other => other,
                 })?;
             }
@@ -136,12 +141,19 @@ impl Plan {
 
     pub fn read(dir: &Path) -> Result<Plan, RigError> {
         let path = dir.join("plan.json");
-        let text = std::fs::read_to_string(&path).map_err(|e| RigError::input(format!("{}: {e}", path.display())))?;
-        serde_json::from_str(&text).map_err(|e| RigError::input(format!("{}: not a programme plan: {e}", path.display())))
+        let text = std::fs::read_to_string(&path)
+            .map_err(|e| RigError::input(format!("{}: {e}", path.display())))?;
+        serde_json::from_str(&text)
+            .map_err(|e| RigError::input(format!("{}: not a programme plan: {e}", path.display())))
     }
 
     pub fn write(&self, dir: &Path) -> Result<(), RigError> {
-        write_atomic(&dir.join("plan.json"), serde_json::to_string_pretty(self).expect("serialises").as_bytes())
+        write_atomic(
+            &dir.join("plan.json"),
+            serde_json::to_string_pretty(self)
+                .expect("serialises")
+                .as_bytes(),
+        )
     }
 }
 
@@ -149,12 +161,27 @@ impl Plan {
 fn trace(samples: &experiment::Samples) -> Trace {
     let alpha0 = samples.alpha_rad.first().copied().unwrap_or(0.0);
     let deg = crate::base::units::deg;
-    let series = |f: &dyn Fn(usize) -> f64| -> Vec<(f64, f64)> { (0..samples.t_s.len()).map(|i| (samples.t_s[i], f(i))).collect() };
+    let series = |f: &dyn Fn(usize) -> f64| -> Vec<(f64, f64)> {
+        (0..samples.t_s.len())
+            .map(|i| (samples.t_s[i], f(i)))
+            .collect()
+    };
     let a = series(&|i| deg(samples.alpha_rad[i] - alpha0));
     let b = series(&|i| deg(samples.beta_rad[i]));
-    match (crate::output::plot::min_max_band(&a, TRACE_BINS), crate::output::plot::min_max_band(&b, TRACE_BINS)) {
-        (Some(a), Some(b)) => Trace { band: true, azimuth_deg: a, tilt_deg: b },
-        _ => Trace { band: false, azimuth_deg: a, tilt_deg: b },
+    match (
+        crate::output::plot::min_max_band(&a, TRACE_BINS),
+        crate::output::plot::min_max_band(&b, TRACE_BINS),
+    ) {
+        (Some(a), Some(b)) => Trace {
+            band: true,
+            azimuth_deg: a,
+            tilt_deg: b,
+        },
+        _ => Trace {
+            band: false,
+            azimuth_deg: a,
+            tilt_deg: b,
+        },
     }
 }
 
@@ -176,7 +203,11 @@ fn run_one(plan: &Plan, run: &PlannedRun) -> Option<RunRecord> {
     };
     let outcome = test.scenario(run.member).and_then(|(s, sets)| {
         rec.overrides = sets.clone();
-        let how = Invocation { origin: Some(test.scenario_origin.clone()), overrides: sets, overwrite: true };
+        let how = Invocation {
+            origin: Some(test.scenario_origin.clone()),
+            overrides: sets,
+            overwrite: true,
+        };
         experiment::run_as(&s, &RunOptions::default(), &how)
     });
     match outcome {
@@ -200,7 +231,10 @@ fn run_one(plan: &Plan, run: &PlannedRun) -> Option<RunRecord> {
         }
         Err(e) => rec.status = format!("error: {e}"),
     }
-    rec.timing = RunTiming { cpu_s: crate::tools::pool::thread_cpu_s() - cpu0, wall_s: wall0.elapsed().as_secs_f64() };
+    rec.timing = RunTiming {
+        cpu_s: crate::tools::pool::thread_cpu_s() - cpu0,
+        wall_s: wall0.elapsed().as_secs_f64(),
+    };
     Some(rec)
 }
 
@@ -218,8 +252,12 @@ pub fn stored_runs(dir: &Path, plan: &Plan) -> BTreeMap<String, RunRecord> {
     let mut out = BTreeMap::new();
     for r in plan.runs.iter().filter(|r| r.same_as.is_none()) {
         let path = runs_dir(dir).join(format!("{}.json", r.id));
-        let Ok(text) = std::fs::read_to_string(&path) else { continue };
-        let Ok(rec) = serde_json::from_str::<RunRecord>(&text) else { continue };
+        let Ok(text) = std::fs::read_to_string(&path) else {
+            continue;
+        };
+        let Ok(rec) = serde_json::from_str::<RunRecord>(&text) else {
+            continue;
+        };
         if rec.scenario_hash == r.scenario_hash && is_done(&rec) {
             out.insert(rec.id.clone(), rec);
         }
@@ -273,11 +311,20 @@ fn check_dir(dir: &Path, plan: &Plan, set: &Settings) -> Result<(), RigError> {
 
 /// Runs the shard's runs not already done (with `resume`) and returns every finished run now
 /// in `dir` (for the report) and what this invocation did.
-pub fn run(plan: &Plan, dir: &Path, set: &Settings) -> Result<(BTreeMap<String, RunRecord>, Session), RigError> {
+pub fn run(
+    plan: &Plan,
+    dir: &Path,
+    set: &Settings,
+) -> Result<(BTreeMap<String, RunRecord>, Session), RigError> {
     check_dir(dir, plan, set)?;
     crate::output::files::prepare_dir(dir)?;
-    std::fs::create_dir_all(runs_dir(dir)).map_err(|e| RigError::other(format!("{}: {e}", runs_dir(dir).display())))?;
-    let kept = if set.resume { stored_runs(dir, plan) } else { BTreeMap::new() };
+    std::fs::create_dir_all(runs_dir(dir))
+        .map_err(|e| RigError::other(format!("{}: {e}", runs_dir(dir).display())))?;
+    let kept = if set.resume {
+        stored_runs(dir, plan)
+    } else {
+        BTreeMap::new()
+    };
     if !set.resume {
         // A fresh run: no result of an earlier one may stay behind in the report.
         for r in &plan.runs {
@@ -285,8 +332,11 @@ pub fn run(plan: &Plan, dir: &Path, set: &Settings) -> Result<(BTreeMap<String, 
         }
     }
     plan.write(dir)?;
-    let mut todo: Vec<&PlannedRun> =
-        plan.shard(set.shard).into_iter().filter(|r| r.same_as.is_none() && !kept.contains_key(&r.id)).collect();
+    let mut todo: Vec<&PlannedRun> = plan
+        .shard(set.shard)
+        .into_iter()
+        .filter(|r| r.same_as.is_none() && !kept.contains_key(&r.id))
+        .collect();
     // Longest first: the queue then ends with short runs, and the cores finish together.
     todo.sort_by(|a, b| b.steps.total_cmp(&a.steps).then(a.id.cmp(&b.id)));
     let workers = set.jobs.max(1).min(todo.len().max(1));
@@ -301,7 +351,10 @@ pub fn run(plan: &Plan, dir: &Path, set: &Settings) -> Result<(BTreeMap<String, 
         |_, rec| {
             let Some(rec) = rec else { return };
             let path = runs_dir(dir).join(format!("{}.json", rec.id));
-            if let Err(e) = write_atomic(&path, serde_json::to_string(&rec).expect("serialises").as_bytes()) {
+            if let Err(e) = write_atomic(
+                &path,
+                serde_json::to_string(&rec).expect("serialises").as_bytes(),
+            ) {
                 *error.lock().expect("lock") = Some(e);
             }
             done.lock().expect("lock").insert(rec.id.clone(), rec);
@@ -317,7 +370,10 @@ pub fn run(plan: &Plan, dir: &Path, set: &Settings) -> Result<(BTreeMap<String, 
         return Err(e);
     }
     let done = done.into_inner().expect("lock");
-    let ran: Vec<&RunRecord> = done.values().filter(|r| !kept.contains_key(&r.id)).collect();
+    let ran: Vec<&RunRecord> = done
+        .values()
+        .filter(|r| !kept.contains_key(&r.id))
+        .collect();
     let inv = Session {
         workers,
         wall_s: wall.elapsed().as_secs_f64(),
@@ -331,7 +387,9 @@ pub fn run(plan: &Plan, dir: &Path, set: &Settings) -> Result<(BTreeMap<String, 
 /// Joins shard directories of the same programme: their plans must be equal; the runs are
 /// the union (a run given twice must be the same run). Returns the plan and the runs.
 pub fn merge(dirs: &[PathBuf]) -> Result<(Plan, BTreeMap<String, RunRecord>), RigError> {
-    let first = dirs.first().ok_or_else(|| RigError::input("programme merge: no directories given"))?;
+    let first = dirs
+        .first()
+        .ok_or_else(|| RigError::input("programme merge: no directories given"))?;
     let plan = Plan::read(first)?;
     let mut runs = BTreeMap::new();
     for d in dirs {
@@ -351,7 +409,9 @@ pub fn merge(dirs: &[PathBuf]) -> Result<(Plan, BTreeMap<String, RunRecord>), Ri
             if let Some(old) = runs.get(&id)
                 && (old as &RunRecord).summary != rec.summary
             {
-                return Err(RigError::input(format!("programme merge: run {id} is in two directories with different results")));
+                return Err(RigError::input(format!(
+                    "programme merge: run {id} is in two directories with different results"
+                )));
             }
             runs.entry(id).or_insert(rec);
         }
@@ -361,14 +421,22 @@ pub fn merge(dirs: &[PathBuf]) -> Result<(Plan, BTreeMap<String, RunRecord>), Ri
 
 /// The runs of the plan not among `runs`, by id.
 pub fn missing(plan: &Plan, runs: &BTreeMap<String, RunRecord>) -> Vec<String> {
-    plan.runs.iter().filter(|r| record(runs, r).is_none()).map(|r| r.id.clone()).collect()
+    plan.runs
+        .iter()
+        .filter(|r| record(runs, r).is_none())
+        .map(|r| r.id.clone())
+        .collect()
 }
 
 /// Copies the stored runs into `dir/runs` (a merge's output).
 pub fn store(dir: &Path, runs: &BTreeMap<String, RunRecord>) -> Result<(), RigError> {
-    std::fs::create_dir_all(runs_dir(dir)).map_err(|e| RigError::other(format!("{}: {e}", runs_dir(dir).display())))?;
+    std::fs::create_dir_all(runs_dir(dir))
+        .map_err(|e| RigError::other(format!("{}: {e}", runs_dir(dir).display())))?;
     for rec in runs.values() {
-        write_atomic(&runs_dir(dir).join(format!("{}.json", rec.id)), serde_json::to_string(rec).expect("serialises").as_bytes())?;
+        write_atomic(
+            &runs_dir(dir).join(format!("{}.json", rec.id)),
+            serde_json::to_string(rec).expect("serialises").as_bytes(),
+        )?;
     }
     Ok(())
 }

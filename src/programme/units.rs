@@ -59,9 +59,18 @@ fn time(s: &str) -> Option<f64> {
 /// An interval such as `h`, `10min`, `10 min`, `15min`, `2.5 s`.
 fn interval(s: &str) -> Option<f64> {
     let s = s.trim();
-    let split = s.find(|c: char| !(c.is_ascii_digit() || c == '.')).unwrap_or(s.len());
+    let split = s
+        .find(|c: char| !(c.is_ascii_digit() || c == '.'))
+        .unwrap_or(s.len());
     let (count, name) = (s[..split].trim(), s[split..].trim());
-    let n = if count.is_empty() { 1.0 } else { count.parse::<f64>().ok().filter(|n| n.is_finite() && *n > 0.0)? };
+    let n = if count.is_empty() {
+        1.0
+    } else {
+        count
+            .parse::<f64>()
+            .ok()
+            .filter(|n| n.is_finite() && *n > 0.0)?
+    };
     Some(n * time(name)?)
 }
 
@@ -72,27 +81,51 @@ pub fn parse(text: &str) -> Option<Unit> {
     let t = text.trim();
     if let Some((a, b)) = t.split_once('/') {
         if a.trim() == "m" && b.trim() == "s" {
-            return Some(Unit { dimension: Dimension::Speed, si: 1.0 });
+            return Some(Unit {
+                dimension: Dimension::Speed,
+                si: 1.0,
+            });
         }
-        return Some(Unit { dimension: Dimension::AngularRate, si: angle(a.trim())? / interval(b)? });
+        return Some(Unit {
+            dimension: Dimension::AngularRate,
+            si: angle(a.trim())? / interval(b)?,
+        });
     }
     if let Some(a) = angle(t) {
-        return Some(Unit { dimension: Dimension::Angle, si: a });
+        return Some(Unit {
+            dimension: Dimension::Angle,
+            si: a,
+        });
     }
     if let Some(s) = time(t) {
-        return Some(Unit { dimension: Dimension::Time, si: s });
+        return Some(Unit {
+            dimension: Dimension::Time,
+            si: s,
+        });
     }
     match t {
-        "m" => Some(Unit { dimension: Dimension::Length, si: 1.0 }),
-        "1" | "" => Some(Unit { dimension: Dimension::Number, si: 1.0 }),
+        "m" => Some(Unit {
+            dimension: Dimension::Length,
+            si: 1.0,
+        }),
+        "1" | "" => Some(Unit {
+            dimension: Dimension::Number,
+            si: 1.0,
+        }),
         _ => None,
     }
 }
 
 /// The unit a field's name carries, and its written form: `drift_deg_per_h` → deg/h.
 pub fn of_field(field: &str) -> (Unit, &'static str) {
-    let suffixes: [(&str, &str); 6] =
-        [("_deg_per_h", "deg/h"), ("_deg", "deg"), ("_rad", "rad"), ("_m_s", "m/s"), ("_s", "s"), ("_m", "m")];
+    let suffixes: [(&str, &str); 6] = [
+        ("_deg_per_h", "deg/h"),
+        ("_deg", "deg"),
+        ("_rad", "rad"),
+        ("_m_s", "m/s"),
+        ("_s", "s"),
+        ("_m", "m"),
+    ];
     for (suffix, unit) in suffixes {
         if field.ends_with(suffix) {
             return (parse(unit).expect("a known unit"), unit);
@@ -114,7 +147,14 @@ mod tests {
     #[test]
     fn rates_per_interval_convert_to_deg_per_h() {
         let per_h = parse("deg/h").unwrap().si;
-        for (u, want) in [("deg/10min", 6.0), ("deg/10 min", 6.0), ("deg/15min", 4.0), ("arcmin/min", 1.0), ("arcsec/s", 1.0), ("deg/h", 1.0)] {
+        for (u, want) in [
+            ("deg/10min", 6.0),
+            ("deg/10 min", 6.0),
+            ("deg/15min", 4.0),
+            ("arcmin/min", 1.0),
+            ("arcsec/s", 1.0),
+            ("deg/h", 1.0),
+        ] {
             let got = parse(u).unwrap().si / per_h;
             assert!((got - want).abs() < 1e-12 * want, "{u}: {got}");
         }

@@ -8,7 +8,12 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 /// Runs `work(k)` for `k` in `0..n` on `jobs` threads (at least one, at most `n`), taking the
 /// items in that order, and calls `done(k, result)` on the worker's thread as each finishes.
 /// Returns how many items were started (fewer than `n` after an interrupt).
-pub fn run_queue<T>(n: usize, jobs: usize, work: impl Fn(usize) -> T + Sync, done: impl Fn(usize, T) + Sync) -> usize {
+pub fn run_queue<T>(
+    n: usize,
+    jobs: usize,
+    work: impl Fn(usize) -> T + Sync,
+    done: impl Fn(usize, T) + Sync,
+) -> usize {
     let next = AtomicUsize::new(0);
     let started = AtomicUsize::new(0);
     std::thread::scope(|scope| {
@@ -34,7 +39,10 @@ pub fn run_queue<T>(n: usize, jobs: usize, work: impl Fn(usize) -> T + Sync, don
 
 /// CPU time of the calling thread (s): what one item cost, whatever the other threads do.
 pub fn thread_cpu_s() -> f64 {
-    let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
+    let mut ts = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
     // SAFETY: clock_gettime writes one timespec through a valid pointer.
     let rc = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
     if rc != 0 {
@@ -54,12 +62,20 @@ mod tests {
     fn every_item_once_on_any_number_of_threads() {
         for jobs in [1, 2, 5, 64] {
             let seen = Mutex::new(vec![0usize; 37]);
-            let started = run_queue(37, jobs, |k| k * k, |k, r| {
-                assert_eq!(r, k * k);
-                seen.lock().unwrap()[k] += 1;
-            });
+            let started = run_queue(
+                37,
+                jobs,
+                |k| k * k,
+                |k, r| {
+                    assert_eq!(r, k * k);
+                    seen.lock().unwrap()[k] += 1;
+                },
+            );
             assert_eq!(started, 37);
-            assert!(seen.into_inner().unwrap().iter().all(|&c| c == 1), "jobs {jobs}");
+            assert!(
+                seen.into_inner().unwrap().iter().all(|&c| c == 1),
+                "jobs {jobs}"
+            );
         }
         assert_eq!(run_queue(0, 4, |k| k, |_, _| panic!("no items")), 0);
     }
