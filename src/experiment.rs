@@ -15,23 +15,33 @@ use crate::estimate::drift::{self, Estimates};
 use crate::motion::{DeckMotion, DeckState, N_DECK, YAW};
 use crate::output::files::write_atomic;
 use crate::output::progress::progress_bar;
+use crate::output::provenance::{check_overwrite, provenance};
 use crate::output::record::{Context, Live, Recorder};
-use crate::output::report::{AnalyticSummary, ModelSummary, Summary, TurnAnalytic, TurnSummary};
+use crate::output::report::{AnalyticSummary, ModelSummary, Summary, TurnSummary};
+use crate::output::run_plots::write_plots;
 use crate::physics::controller::DigitalController;
-use crate::physics::spin_drive::InductionMotor;
 use crate::physics::correction::{CorrectionLaw, LinearLaw};
 use crate::physics::messages;
+pub use crate::physics::observe::Samples;
 use crate::physics::observe::{Observation, Observer};
-use crate::physics::plant::{Engine, GyroParams, Plant};
+use crate::physics::plant::{Engine, Plant};
 use crate::physics::sensor::{MidStepHold, Sensor};
-use crate::theory::analytic::{self, Instrument, LoopModel, Rolling};
+use crate::physics::spin_drive::InductionMotor;
+use crate::theory::analytic;
+use crate::theory::closed_forms::{closed_forms, turn_closed_form};
 use crate::theory::turn::TurnPlan;
 use nalgebra::Rotation3;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
+use std::sync::Arc;
 use std::time::Instant;
 
-/// How to run (not what to simulate: that is the scenario).
-#[derive(Debug, Clone, Default)]
+/// A correction law of the caller's: made afresh for each run (a law keeps state), so one
+/// [`RunOptions`] can run many times, on sweep workers too.
+pub type LawFactory = Arc<dyn Fn() -> Box<dyn CorrectionLaw> + Send + Sync>;
+
+/// How to run (not what to simulate: that is the scenario). `RunOptions::default()`: nothing
+/// written, the rig's engine, the built-in law of `correction.mode`, no provenance.
+#[derive(Clone, Default)]
 pub struct RunOptions {
     /// Output directory for the recording and the summary; `None` writes nothing.
     pub out_dir: Option<PathBuf>,
@@ -43,23 +53,44 @@ pub struct RunOptions {
     pub progress: bool,
     /// Write `<name>-azimuth` and `<name>-tilt` PNG/SVG plots into `out_dir`.
     pub plots: bool,
+    /// The engine configuration (default [`Engine::LEAN`], the rig's; `rig bench` times
+    /// [`Engine::REFERENCE`] against it).
+    pub engine: Engine,
+    /// A correction law of the caller's (`None`: the built-in law of `correction.mode`). It runs
+    /// through the same pipeline: the digital layer, the recording, the estimates and the
+    /// summary, whose `mode` is then the law's name; the closed forms stay those of
+    /// `correction.mode`. [`RunOptions::with_law`] sets it.
+    pub law: Option<LawFactory>,
+    /// How the run was asked for: the summary's provenance, and whether it may replace a
+    /// different run's results (`invocation.overwrite`).
+    pub invocation: Invocation,
 }
 
-/// Observed time series at the observation rate.
-#[derive(Debug, Clone, Default)]
-pub struct Samples {
-    pub t_s: Vec<f64>,
-    pub alpha_rad: Vec<f64>,
-    pub beta_rad: Vec<f64>,
-    pub obs: Vec<Observation>,
+impl RunOptions {
+    /// These options with a correction law of the caller's, `make()` giving a fresh one per run.
+    pub fn with_law<L: CorrectionLaw + 'static>(
+        self,
+        make: impl Fn() -> L + Send + Sync + 'static,
+    ) -> RunOptions {
+        RunOptions {
+            law: Some(Arc::new(move || Box::new(make()) as Box<dyn CorrectionLaw>)),
+            ..self
+        }
+    }
 }
 
-impl Samples {
-    fn push(&mut self, o: &Observation) {
-        self.t_s.push(o.t_s);
-        self.alpha_rad.push(o.alpha_rad);
-        self.beta_rad.push(o.beta_rad);
-        self.obs.push(*o);
+impl std::fmt::Debug for RunOptions {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("RunOptions")
+            .field("out_dir", &self.out_dir)
+            .field("record", &self.record)
+            .field("live", &self.live)
+            .field("progress", &self.progress)
+            .field("plots", &self.plots)
+            .field("engine", &self.engine)
+            .field("law", &self.law.as_ref().map(|_| "caller's law"))
+            .field("invocation", &self.invocation)
+            .finish()
     }
 }
 
@@ -70,110 +101,14 @@ pub struct RunOutput {
     pub samples: Samples,
 }
 
-/// The instrument's parameters the closed forms of the multibody effects need.
-pub fn instrument(g: &GyroParams) -> Instrument {
-    Instrument {
-        h_n_m_s: g.h_n_m_s,
-        housing_spin_inertia_kg_m2: g.housing_spin_inertia_kg_m2,
-        rotor_spin_inertia_kg_m2: g.rotor_spin_inertia_kg_m2,
-        spin_servo_kv_n_m_s_rad: g.spin_servo_kv_n_m_s_rad,
-        pendulum_mass_kg: g.pendulum_mass_kg,
-        pendulum_length_m: g.pendulum_length_m,
-        inner_damping_n_m_s_rad: g.inner_damping_n_m_s_rad,
-    }
-}
-
-/// The closed-form values for a scenario on the simulated instrument `g`: the paper's model
-/// (ideal sensor; with the pendulum's lag as a second figure), and the multibody effects
-/// (rectification and what the loop makes of it over the planned estimation window, the
-/// gimbal error).
-pub fn analytic_summary(s: &Scenario, g: &GyroParams) -> AnalyticSummary {
-    let loop_model = LoopModel::from_scenario(s);
-    let rolling = Rolling::from_scenario(s);
-    // Several harmonics: the bilinear terms (drift, rectification, small-angle mean gimbal
-    // error) sum over the components; the forced response's start values and the exact gimbal
-    // error belong to one harmonic (and are left out, or NaN, for several).
-    let parts = Rolling::components(s);
-    let single = parts.len() == 1;
-    let pendulum = (g.pendulum_freq_rad_s, g.pendulum_damping_ratio);
-    let b: f64 = parts.iter().map(|r| analytic::rectification_tilt_rate_rad_s(&instrument(g), r)).sum();
-    let motion = DeckMotion::from_scenario(s);
-    let window = drift::window(s.sim.settle_s, s.sim.duration_s, motion.period_s());
-    let v_north = motion.north_speed_m_s(s.sim.duration_s);
-    // Started level with the integrator aligned, the loop's free transient starts at the
-    // initial tilt less the forced response's start values; V̂ at the end adds the forced part.
-    let (beta_f0, x_f0) = if single { analytic::forced_response_at(&loop_model, &rolling, 0.0) } else { (0.0, 0.0) };
-    let start = (rad(s.gyro.initial_tilt_deg) - beta_f0, -x_f0);
-    let bias = analytic::bias_response(&loop_model, b, start, v_north, window, s.correction.mode);
-    let (_, x_f1) = if single { analytic::forced_response_at(&loop_model, &rolling, s.sim.duration_s) } else { (0.0, 0.0) };
-    let v_forced = crate::theory::gains::velocity_from_integral_m_s(loop_model.kappa_per_s2, x_f1);
-    let corrected = loop_model.eps_per_s > 0.0 || loop_model.kappa_per_s2 > 0.0;
-    let (ge_mean, ge_amp) = if single { analytic::gimbal_error_exact_rad(&rolling) } else { (f64::NAN, f64::NAN) };
-    let (ge_mean_s, ge_amp_s) = if single {
-        analytic::gimbal_error_small_angle_rad(&rolling)
-    } else {
-        (parts.iter().map(|r| analytic::gimbal_error_small_angle_rad(r).0).sum(), f64::NAN)
-    };
-    AnalyticSummary {
-        drift_deg_per_h: deg_per_h(analytic::scenario_drift_rad_s(s, &loop_model)),
-        earth_rate_drift_deg_per_h: deg_per_h(analytic::scenario_earth_rate_rad_s(s)),
-        tilt_amplitude_deg: deg(analytic::superposed_tilt_amplitude_rad(&loop_model, &parts)),
-        drift_with_sensor_lag_deg_per_h: (s.sensor.kind == SensorKind::Pendulum)
-            .then(|| deg_per_h(analytic::scenario_drift_rad_s(s, &loop_model.with_sensor(s.sensor.kind, pendulum)))),
-        tilt_amplitude_with_sensor_lag_deg: (s.sensor.kind == SensorKind::Pendulum)
-            .then(|| deg(analytic::tilt_amplitude_rad(&loop_model.with_sensor(s.sensor.kind, pendulum), &rolling))),
-        tilt_rate_deg_per_h: deg_per_h(b),
-        tilt_mean_deg: corrected.then(|| deg(bias.tilt_mean_rad + analytic::scenario_steady_tilt_rad(s))),
-        velocity_estimate_m_s: bias.velocity_estimate_m_s.map(|v| v + v_forced),
-        velocity_limit_m_s: bias.velocity_limit_m_s,
-        velocity_time_constant_s: s
-            .correction
-            .mode
-            .has_integrator()
-            .then(|| analytic::integral_time_constant_s(&loop_model))
-            .flatten(),
-        schuler_tilt_amplitude_deg: bias.schuler_tilt_amplitude_rad.map(deg),
-        gimbal_error_mean_deg: deg(ge_mean),
-        gimbal_error_amplitude_deg: deg(ge_amp),
-        gimbal_error_small_angle_mean_deg: deg(ge_mean_s),
-        gimbal_error_small_angle_amplitude_deg: deg(ge_amp_s),
-        rotor_offset_drift_deg_per_h: None,
-        outer_friction_dead_band_deg: None,
-        inner_friction_tilt_rate_deg_per_h: None,
-        housing_offset_tilt_rate_deg_per_h: None,
-    }
-}
-
-/// The closed forms of a run: [`analytic_summary`] with the loaded model's pendulum, plus a
-/// pendulous rotor's −m·g·l/H (which needs the model's rotor mass) when the scenario has one.
-fn closed_forms(scenario: &Scenario, plant: &Plant) -> AnalyticSummary {
-    let mut a = analytic_summary(scenario, &plant.gyro);
-    let (gy, h) = (&scenario.gyro, plant.gyro.h_n_m_s);
-    let mass = |body: usize| plant.model().body_mass()[body];
-    let rolling = Rolling::from_scenario(scenario);
-    if gy.rotor_offset_along_spin_m != 0.0 {
-        let drift = deg_per_h(analytic::rotor_offset_drift_rad_s(mass(plant.ids.rotor_body), gy.rotor_offset_along_spin_m, h));
-        a.drift_deg_per_h += drift;
-        a.rotor_offset_drift_deg_per_h = Some(drift);
-    }
-    let (eps, _) = scenario.correction.specific_gains();
-    if gy.outer_friction_n_m > 0.0 && eps > 0.0 {
-        a.outer_friction_dead_band_deg = Some(deg(analytic::outer_friction_dead_band_rad(gy.outer_friction_n_m, eps, h)));
-    }
-    if gy.inner_friction_n_m > 0.0 {
-        a.inner_friction_tilt_rate_deg_per_h = Some(deg_per_h(analytic::inner_friction_tilt_rate_rad_s(gy.inner_friction_n_m, h, &rolling)));
-    }
-    if gy.housing_offset_along_normal_m != 0.0 {
-        let rate = analytic::housing_offset_tilt_rate_rad_s(mass(plant.ids.housing_body), gy.housing_offset_along_normal_m, h, &rolling);
-        a.housing_offset_tilt_rate_deg_per_h = Some(deg_per_h(rate));
-    }
-    a
-}
-
 /// Mean and half peak-to-peak of the observed gimbal error over the estimation window (rad).
 fn gimbal_error_stats(samples: &Samples, window_s: (f64, f64)) -> Option<(f64, f64)> {
     drift::mean_and_half_range(
-        samples.obs.iter().filter(|o| o.t_s >= window_s.0 && o.t_s <= window_s.1).map(|o| o.gimbal_error_rad),
+        samples
+            .obs
+            .iter()
+            .filter(|o| o.t_s >= window_s.0 && o.t_s <= window_s.1)
+            .map(|o| o.gimbal_error_rad),
     )
 }
 
@@ -231,128 +166,38 @@ pub struct Invocation {
     pub overwrite: bool,
 }
 
-/// Runs one scenario with its built-in correction law (`correction.mode`): the pipeline of stages.
+/// Runs one scenario: the pipeline of stages. The one entry point for a run: what to run is
+/// the scenario; how (outputs, engine, a law of the caller's, provenance) is in `opts`.
 pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError> {
-    run_as(scenario, opts, &Invocation::default())
-}
-
-/// [`run`] on a chosen engine configuration (`rig bench` times the reference against the
-/// rig's own).
-pub fn run_with_engine(scenario: &Scenario, opts: &RunOptions, engine: Engine) -> Result<RunOutput, RigError> {
-    run_full(scenario, opts, engine, &Invocation::default(), None)
-}
-
-/// [`run`], recording how it was asked for in the summary's provenance.
-pub fn run_as(scenario: &Scenario, opts: &RunOptions, how: &Invocation) -> Result<RunOutput, RigError> {
-    run_full(scenario, opts, Engine::LEAN, how, None)
-}
-
-/// Runs one scenario with a correction law of the caller's (`None`: the built-in law of
-/// `correction.mode`), through the same pipeline: the digital layer, the recording, the
-/// estimates and the summary (whose `mode` is then the law's name; the closed forms stay those
-/// of `correction.mode`).
-pub fn run_with_law(scenario: &Scenario, opts: &RunOptions, law: Option<Box<dyn CorrectionLaw>>) -> Result<RunOutput, RigError> {
-    run_full(scenario, opts, Engine::LEAN, &Invocation::default(), law)
-}
-
-/// [`run_with_law`], recording how it was asked for (and whether it may replace a different
-/// run's results, `how.overwrite`) as [`run_as`] does.
-pub fn run_as_with_law(
-    scenario: &Scenario,
-    opts: &RunOptions,
-    how: &Invocation,
-    law: Option<Box<dyn CorrectionLaw>>,
-) -> Result<RunOutput, RigError> {
-    run_full(scenario, opts, Engine::LEAN, how, law)
-}
-
-fn run_full(
-    scenario: &Scenario,
-    opts: &RunOptions,
-    engine: Engine,
-    how: &Invocation,
-    law: Option<Box<dyn CorrectionLaw>>,
-) -> Result<RunOutput, RigError> {
     let wall = Instant::now();
     if let Some(dir) = &opts.out_dir {
-        check_overwrite(dir, scenario, how.overwrite)?;
+        check_overwrite(dir, scenario, opts.invocation.overwrite)?;
     }
-    let mut rig = set_up_with_law(scenario, opts, engine, law)?;
+    let mut rig = set_up(scenario, opts)?;
     advance(&mut rig, opts.progress)?;
     let est = estimate(&rig);
     let mut summary = summarise(&rig, est.as_ref());
-    summary.provenance.origin = how.origin.clone();
-    summary.provenance.overrides = how.overrides.clone();
+    summary.provenance.origin = opts.invocation.origin.clone();
+    summary.provenance.overrides = opts.invocation.overrides.clone();
     write(rig, summary, opts, wall)
 }
 
-/// The resolved scenario's TOML and its hash (what tells two runs apart).
-pub fn scenario_hash(s: &Scenario) -> (String, String) {
-    let text = toml::to_string(s).expect("a scenario serialises");
-    let hash = format!("{:016x}", crate::output::report::fnv1a64(text.as_bytes()));
-    (text, hash)
-}
-
-/// Provenance of a run of `s`: versions, source revision, the resolved scenario and its hash
-/// (origin and overrides are filled in by [`run_as`]).
-pub fn provenance(s: &Scenario) -> crate::output::report::Provenance {
-    let (_, hash) = scenario_hash(s);
-    // SAFETY: mj_versionString returns a pointer to a static NUL-terminated string.
-    let mujoco = unsafe { std::ffi::CStr::from_ptr(mujoco_rs::mujoco_c::mj_versionString()) };
-    crate::output::report::Provenance {
-        rig_version: env!("CARGO_PKG_VERSION").into(),
-        mujoco_version: mujoco.to_string_lossy().into_owned(),
-        source_revision: option_env!("RIG_SOURCE_REVISION").map(String::from),
-        origin: None,
-        overrides: Vec::new(),
-        scenario_hash: hash,
-        scenario: serde_json::to_value(s).expect("a scenario serialises"),
-    }
-}
-
-/// No run silently replaces the results of a different run: when `<dir>/<name>.json` holds a
-/// summary whose scenario hash differs from this run's, refuse (bad input, nothing written)
-/// unless `overwrite`. A summary without a hash (older rig) is replaced.
-fn check_overwrite(dir: &Path, s: &Scenario, overwrite: bool) -> Result<(), RigError> {
-    let path = dir.join(format!("{}.json", s.name));
-    let Ok(text) = std::fs::read_to_string(&path) else { return Ok(()) };
-    let old: serde_json::Value = serde_json::from_str(&text).unwrap_or_default();
-    let Some(old_hash) = old.pointer("/provenance/scenario_hash").and_then(|v| v.as_str()) else { return Ok(()) };
-    let (_, hash) = scenario_hash(s);
-    if overwrite || old_hash == hash {
-        return Ok(());
-    }
-    let old_sets = old.pointer("/provenance/overrides").map(|v| v.to_string()).unwrap_or_else(|| "[]".into());
-    Err(RigError::input(format!(
-        "{} holds the results of a different run of {} (scenario hash {old_hash}, overrides {old_sets}; this run: {hash}): \
-         not replaced. Use another --out, --set name=NEW, or --force to replace it",
-        path.display(),
-        s.name
-    )))
-}
-
-/// Stage 1, set up: the deck trajectory, the plant on it at t = 0, sensor, controller, the
-/// closed forms, the first observation and the recording's static context.
-pub fn set_up<'a>(scenario: &'a Scenario, opts: &RunOptions, engine: Engine) -> Result<Rig<'a>, RigError> {
-    set_up_with_law(scenario, opts, engine, None)
-}
-
-/// [`set_up`] with a caller's correction law (`None`: the built-in one).
-pub fn set_up_with_law<'a>(
-    scenario: &'a Scenario,
-    opts: &RunOptions,
-    engine: Engine,
-    law: Option<Box<dyn CorrectionLaw>>,
-) -> Result<Rig<'a>, RigError> {
+/// Stage 1, set up: the deck trajectory, the plant on it at t = 0 (on `opts.engine`), sensor,
+/// controller (with `opts.law`, or the built-in law), the closed forms, the first observation
+/// and the recording's static context.
+pub fn set_up<'a>(scenario: &'a Scenario, opts: &RunOptions) -> Result<Rig<'a>, RigError> {
     messages::take(); // a fresh list: nothing left over from an earlier run on this thread
     let motion = DeckMotion::from_scenario(scenario);
-    let mut plant = Plant::with_engine(scenario, engine)?;
+    let mut plant = Plant::with_engine(scenario, opts.engine)?;
     let sensor = Sensor::new(scenario.sensor.kind, &plant);
     let h = plant.gyro.h_n_m_s;
     let plant_rotor_speed = plant.gyro.rotor_speed_rad_s;
-    let law = law.unwrap_or_else(|| Box::new(LinearLaw::new(&scenario.correction, h)));
+    let law = match &opts.law {
+        Some(make) => make(),
+        None => Box::new(LinearLaw::new(&scenario.correction, h)),
+    };
     let mut controller = DigitalController::new(law, scenario, h);
-    let analytic = closed_forms(scenario, &plant);
+    let analytic = closed_forms(scenario, &plant.instrument());
 
     let dt = plant.timestep_s;
     let n_steps = (scenario.sim.duration_s / dt).round() as u64;
@@ -376,9 +221,22 @@ pub fn set_up_with_law<'a>(
     let r_level = level0.r_level;
     let mut observer = Observer::new();
     let (deck0, gravity0) = motion.joints_and_gravity(0.0);
-    let first = observe(&mut observer, &mut plant, &motion, &r_level, (&deck0, &gravity0), &sensor, &controller);
-    let turn_drift = turn_closed_form(scenario, &plant.gyro).map(|(p, a)| (p.span_s.0, p.span_s.1, a.drift_deg_per_h / deg_per_h(1.0)));
-    let ctx = Context { alpha0_rad: first.alpha_rad, analytic_drift_rad_s: analytic.drift_deg_per_h / deg_per_h(1.0), turn_drift };
+    let first = observe(
+        &mut observer,
+        &mut plant,
+        &motion,
+        &r_level,
+        (&deck0, &gravity0),
+        &sensor,
+        &controller,
+    );
+    let turn_drift = turn_closed_form(scenario, &plant.instrument())
+        .map(|(p, a)| (p.span_s.0, p.span_s.1, a.drift_deg_per_h / deg_per_h(1.0)));
+    let ctx = Context {
+        alpha0_rad: first.alpha_rad,
+        analytic_drift_rad_s: analytic.drift_deg_per_h / deg_per_h(1.0),
+        turn_drift,
+    };
     let file_dir = opts.out_dir.as_deref().filter(|_| opts.record);
     let recorder = match (file_dir, &opts.live) {
         (None, None) => None,
@@ -431,7 +289,9 @@ pub fn advance(rig: &mut Rig, progress: bool) -> Result<(), RigError> {
         {
             b.set_position(rig.steps / bar_every);
         }
-        if (rig.steps % rig.obs_every == 0 || rig.steps == rig.n_steps) && observe_sample(rig)?.is_some() {
+        if (rig.steps % rig.obs_every == 0 || rig.steps == rig.n_steps)
+            && observe_sample(rig)?.is_some()
+        {
             break;
         }
     }
@@ -475,7 +335,10 @@ fn drive(rig: &mut Rig, mid: &DeckState, gravity: &nalgebra::Vector3<f64>, dt: f
 fn observe_sample(rig: &mut Rig) -> Result<Option<Stop>, RigError> {
     rig.plant.wrap_spin();
     if !rig.plant.healthy() {
-        let stop = Stop::Diverged(rig.plant.time_s(), "non-finite state or MuJoCo bad-acceleration warning".into());
+        let stop = Stop::Diverged(
+            rig.plant.time_s(),
+            "non-finite state or MuJoCo bad-acceleration warning".into(),
+        );
         rig.stop = Some(stop);
         return Ok(rig.stop.clone());
     }
@@ -484,17 +347,33 @@ fn observe_sample(rig: &mut Rig) -> Result<Option<Stop>, RigError> {
     let t_now = rig.steps as f64 * rig.dt_s;
     let r_level = rig.motion.level(t_now).r_level;
     let (want, gravity) = rig.motion.joints_and_gravity(t_now);
-    let mut o = observe(&mut rig.observer, &mut rig.plant, &rig.motion, &r_level, (&want, &gravity), &rig.sensor, &rig.controller);
+    let mut o = observe(
+        &mut rig.observer,
+        &mut rig.plant,
+        &rig.motion,
+        &r_level,
+        (&want, &gravity),
+        &rig.sensor,
+        &rig.controller,
+    );
     o.t_s = t_now;
     o.true_speed_m_s = rig.motion.north_speed_m_s(t_now);
     let got = rig.plant.deck_q();
     for k in 0..N_DECK {
         let e = (want.q[k] - got[k]).abs();
-        if k < YAW { rig.track_m = rig.track_m.max(e) } else { rig.track_rad = rig.track_rad.max(e) }
+        if k < YAW {
+            rig.track_m = rig.track_m.max(e)
+        } else {
+            rig.track_rad = rig.track_rad.max(e)
+        }
     }
     keep(rig, &o, &r_level)?;
     if o.beta_rad.abs() > rig.max_tilt_rad {
-        let why = format!("|β| = {:.3}° exceeds sim.max_tilt_deg = {}", deg(o.beta_rad.abs()), rig.scenario.sim.max_tilt_deg);
+        let why = format!(
+            "|β| = {:.3}° exceeds sim.max_tilt_deg = {}",
+            deg(o.beta_rad.abs()),
+            rig.scenario.sim.max_tilt_deg
+        );
         rig.stop = Some(Stop::Diverged(o.t_s, why));
     } else if crate::base::interrupt::requested().is_some() {
         // SIGINT / SIGTERM (crate::base::interrupt): stop here, keep what ran.
@@ -518,7 +397,16 @@ pub fn estimate(rig: &Rig) -> Option<Estimates> {
     let s = &rig.samples;
     let end_s = rig.steps as f64 * rig.dt_s;
     let integral = rig.scenario.correction.mode.has_integrator();
-    drift::estimate_run(&s.t_s, &s.alpha_rad, &s.beta_rad, rig.scenario.sim.settle_s, end_s, &rig.motion.frequencies_rad_s(), rig.motion.is_recorded(), integral)
+    drift::estimate_run(
+        &s.t_s,
+        &s.alpha_rad,
+        &s.beta_rad,
+        rig.scenario.sim.settle_s,
+        end_s,
+        &rig.motion.frequencies_rad_s(),
+        rig.motion.is_recorded(),
+        integral,
+    )
 }
 
 /// Stage 4, summarise: the run's summary (wall time and recording path filled in by [`write`]).
@@ -553,7 +441,11 @@ pub fn summarise(rig: &Rig, est: Option<&Estimates>) -> Summary {
         drift_without_compensation_deg_per_h: est.map(|e| {
             deg_per_h(e.drift_rad_s + if compensated { rig.earth_vertical_rate_rad_s } else { 0.0 })
         }),
-        velocity_error_m_s: rig.controller.law().velocity_estimate_m_s().map(|v| v - rig.motion.north_speed_m_s(sim_time)),
+        velocity_error_m_s: rig
+            .controller
+            .law()
+            .velocity_estimate_m_s()
+            .map(|v| v - rig.motion.north_speed_m_s(sim_time)),
         velocity_estimate_m_s: rig.controller.law().velocity_estimate_m_s(),
         true_speed_m_s: rig.motion.north_speed_m_s(sim_time),
         deck_tracking_error_rad: rig.track_rad,
@@ -586,16 +478,20 @@ pub fn summarise(rig: &Rig, est: Option<&Estimates>) -> Summary {
 /// the changes of ψ and α over the whole segment, and the steady turn's closed forms.
 fn turn_summary(rig: &Rig) -> Option<TurnSummary> {
     let s = rig.scenario;
-    let (plan, analytic) = turn_closed_form(s, &rig.plant.gyro)?;
+    let (plan, analytic) = turn_closed_form(s, &rig.plant.instrument())?;
     let smp = &rig.samples;
     let end_s = rig.steps as f64 * rig.dt_s;
     let window = plan.window_s.filter(|w| w.1 <= end_s + 0.5 * rig.dt_s);
     let r = plan.turn.rate_rad_s.abs();
-    let fit = |y: &[f64]| window.and_then(|(a, b)| drift::fit_trend(&smp.t_s, y, a, b, &[r, 2.0 * r]));
+    let fit =
+        |y: &[f64]| window.and_then(|(a, b)| drift::fit_trend(&smp.t_s, y, a, b, &[r, 2.0 * r]));
     let (alpha, beta) = (fit(&smp.alpha_rad), fit(&smp.beta_rad));
     let gimbal = window.and_then(|w| gimbal_error_stats(smp, w));
     // The sample nearest a time, when the run got there.
-    let at = |t: f64| (t <= end_s + 0.5 * rig.dt_s).then(|| smp.t_s.partition_point(|&x| x < t).min(smp.t_s.len() - 1));
+    let at = |t: f64| {
+        (t <= end_s + 0.5 * rig.dt_s)
+            .then(|| smp.t_s.partition_point(|&x| x < t).min(smp.t_s.len() - 1))
+    };
     let (i0, i1) = (at(plan.span_s.0), at(plan.span_s.1));
     let change = |f: &dyn Fn(usize) -> f64| i0.zip(i1).map(|(a, b)| deg(f(b) - f(a)));
     Some(TurnSummary {
@@ -608,7 +504,10 @@ fn turn_summary(rig: &Rig) -> Option<TurnSummary> {
         window_s: window.map(|(a, b)| [a, b]),
         drift_deg_per_h: alpha.as_ref().map(|f| deg_per_h(f.slope)),
         tilt_amplitude_deg: beta.as_ref().map(|f| deg(f.amplitude(0))),
-        tilt_mean_deg: beta.as_ref().zip(window).map(|(f, (a, b))| deg(f.offset + f.slope * 0.5 * (a + b))),
+        tilt_mean_deg: beta
+            .as_ref()
+            .zip(window)
+            .map(|(f, (a, b))| deg(f.offset + f.slope * 0.5 * (a + b))),
         gimbal_error_mean_deg: gimbal.map(|g| deg(g.0)),
         gimbal_error_amplitude_deg: gimbal.map(|g| deg(g.1)),
         heading_change_deg: change(&|i| rig.motion.heading_at(smp.t_s[i]).0),
@@ -617,40 +516,42 @@ fn turn_summary(rig: &Rig) -> Option<TurnSummary> {
     })
 }
 
-/// The vehicle's longest turn and its steady-turn closed forms on the simulated instrument
-/// `g` (its outer bearing's damping, and the pendulum's lag when the sensor is the pendulum);
-/// `None` when the vehicle goes straight.
-pub fn turn_closed_form(s: &Scenario, g: &GyroParams) -> Option<(TurnPlan, TurnAnalytic)> {
-    let plan = TurnPlan::from_scenario(s, g.outer_damping_n_m_s_rad / g.h_n_m_s)?;
-    let lm = LoopModel::from_scenario(s).with_sensor(s.sensor.kind, (g.pendulum_freq_rad_s, g.pendulum_damping_ratio));
-    let cf = crate::theory::turn::steady_turn(&lm, &plan.turn)?;
-    let analytic = TurnAnalytic {
-        drift_deg_per_h: deg_per_h(cf.drift_rad_s + crate::theory::turn::scenario_vertical_rate_seen_rad_s(s)),
-        tilt_amplitude_deg: deg(cf.tilt_amplitude_rad),
-        tilt_mean_deg: deg(cf.tilt_mean_rad),
-        gimbal_error_mean_deg: deg(cf.gimbal_error_mean_rad),
-        gimbal_error_amplitude_deg: deg(cf.gimbal_error_amplitude_rad),
-    };
-    Some((plan, analytic))
-}
-
 /// The quality flags of a run's estimates (crate::estimate::quality).
 fn quality_flags(rig: &Rig, est: Option<&Estimates>) -> Vec<String> {
     let s = rig.scenario;
     crate::estimate::quality::warnings(&crate::estimate::quality::Inputs {
         window_s: est.map(|e| e.window_s),
         rolling_period_s: rig.motion.period_s(),
-        schuler_period_s: s.correction.mode.has_integrator().then(crate::base::units::schuler_period_s),
+        schuler_period_s: s
+            .correction
+            .mode
+            .has_integrator()
+            .then(crate::base::units::schuler_period_s),
         samples_per_s: 1.0 / (rig.obs_every as f64 * rig.dt_s),
-        deck_amplitude_rad: rad(s.motion.pitch_amplitude_deg.abs().max(s.motion.roll_amplitude_deg.abs())),
-        manoeuvre: s.vehicle.profile.iter().any(|seg| seg.accel_m_s2 != 0.0 || seg.turn_rate_deg_s != 0.0),
-        turn: TurnPlan::from_scenario(s, 0.0).map(|p| p.window_s.is_some_and(|w| w.1 <= rig.steps as f64 * rig.dt_s + 0.5 * rig.dt_s)),
+        deck_amplitude_rad: rad(s
+            .motion
+            .pitch_amplitude_deg
+            .abs()
+            .max(s.motion.roll_amplitude_deg.abs())),
+        manoeuvre: s
+            .vehicle
+            .profile
+            .iter()
+            .any(|seg| seg.accel_m_s2 != 0.0 || seg.turn_rate_deg_s != 0.0),
+        turn: TurnPlan::from_scenario(s, 0.0).map(|p| {
+            p.window_s.is_some_and(|w| w.1 <= rig.steps as f64 * rig.dt_s + 0.5 * rig.dt_s)
+        }),
     })
 }
 
 /// Stage 5, write: closes the recording (with the summary table in it), the plots and the
 /// summary JSON.
-pub fn write(rig: Rig, mut summary: Summary, opts: &RunOptions, wall: Instant) -> Result<RunOutput, RigError> {
+pub fn write(
+    rig: Rig,
+    mut summary: Summary,
+    opts: &RunOptions,
+    wall: Instant,
+) -> Result<RunOutput, RigError> {
     let scenario = rig.scenario;
     if let Some(r) = rig.recorder {
         summary.wall_time_s = wall.elapsed().as_secs_f64();
@@ -670,80 +571,6 @@ pub fn write(rig: Rig, mut summary: Summary, opts: &RunOptions, wall: Instant) -
     Ok(RunOutput { summary, samples: rig.samples })
 }
 
-/// `<name>-azimuth.png/.svg` (α − α₀ with the closed-form line ω·t) and `<name>-tilt.png/.svg`,
-/// in the spirit of the paper's Fig. 2 and 3, each with the summary's numbers in its header.
-/// A long run is drawn as the filled min/max band of 2000 time bins (plain decimation would
-/// alias the rolling oscillation).
-pub fn write_plots(dir: &Path, s: &Scenario, samples: &Samples, alpha0: f64, sum: &Summary) -> Result<(), RigError> {
-    use crate::output::plot::{PALETTE, Series, Style, min_max_band, xy_chart_with_notes};
-    use crate::output::report::num;
-    const BINS: usize = 2000;
-    let series = |f: &dyn Fn(usize) -> f64| -> (Vec<(f64, f64)>, Style) {
-        let pts: Vec<(f64, f64)> = (0..samples.t_s.len()).map(|i| (samples.t_s[i], f(i))).collect();
-        match min_max_band(&pts, BINS) {
-            Some(band) => (band, Style::Band),
-            None => (pts, Style::Line),
-        }
-    };
-    let (drift_ref, tilt_ref, ref_name) = sum.reference();
-    let (t_first, t_last) = (samples.t_s.first().copied().unwrap_or(0.0), samples.t_s.last().copied().unwrap_or(0.0));
-    let (alpha, alpha_style) = series(&|i| deg(samples.alpha_rad[i] - alpha0));
-    // ω·t is a straight line: its two ends draw it exactly; a turn adds its drift over its span
-    // (two more corners).
-    let turn = sum.turn.as_ref().map(|t| (t.span_s[0], t.span_s[1], t.analytic.drift_deg_per_h / 3600.0));
-    let at = |t: f64| crate::output::record::drift_line(drift_ref / 3600.0, turn, t);
-    let mut corners = vec![t_first];
-    if let Some((t0, t1, _)) = turn {
-        corners.extend([t0, t1].into_iter().filter(|&c| c > t_first && c < t_last));
-    }
-    corners.push(t_last);
-    let line: Vec<(f64, f64)> = corners.into_iter().map(|t| (t, at(t))).collect();
-    let (beta, beta_style) = series(&|i| deg(samples.beta_rad[i]));
-    let window = sum.estimation_window_s.map(|[a, b]| format!("fitted over {a:.0}–{b:.0} s")).unwrap_or_else(|| "no estimate".into());
-    let state = if sum.interrupted { " — INTERRUPTED, partial" } else if sum.diverged { " — DIVERGED, partial" } else { "" };
-    let band_or_line = |st: Style| if st == Style::Band { " (min/max band)" } else { "" };
-    let alpha_label = format!("multibody α − α₀{}", band_or_line(alpha_style));
-    xy_chart_with_notes(
-        &dir.join(format!("{}-azimuth", s.name)),
-        &format!("{}: azimuth of H{state}", s.name),
-        &std::iter::once(format!(
-            "drift: multibody {} deg/h ({window}) · closed form {} deg/h ({ref_name})",
-            num(sum.drift_deg_per_h),
-            num(Some(drift_ref))
-        ))
-        .chain(sum.turn.as_ref().map(|t| {
-            format!(
-                "in the turn: multibody {} deg/h · closed form {} deg/h (line: added over {:.0}–{:.0} s)",
-                num(t.drift_deg_per_h),
-                num(Some(t.analytic.drift_deg_per_h)),
-                t.span_s[0],
-                t.span_s[1]
-            )
-        }))
-        .collect::<Vec<_>>(),
-        "time (s)",
-        "α − α₀ (deg)",
-        &[
-            Series { label: &alpha_label, points: &alpha, color: PALETTE[0], style: alpha_style },
-            Series { label: "closed-form drift ω·t", points: &line, color: PALETTE[3], style: Style::Dashed },
-        ],
-    )?;
-    let beta_label = format!("multibody β{}", band_or_line(beta_style));
-    xy_chart_with_notes(
-        &dir.join(format!("{}-tilt", s.name)),
-        &format!("{}: tilt of H{state}", s.name),
-        &[format!(
-            "amplitude at σ: multibody {}° ({window}) · closed form {}° ({ref_name})",
-            num(sum.tilt_amplitude_deg),
-            num(Some(tilt_ref))
-        )],
-        "time (s)",
-        "β (deg)",
-        &[Series { label: &beta_label, points: &beta, color: PALETTE[0], style: beta_style }],
-    )?;
-    Ok(())
-}
-
 /// The observation at the current state: H and the gimbals ([`Observer::observe`]), both sensor
 /// readings, the controller's state; `r_level`, the deck state and gravity are the
 /// trajectory's at the current time.
@@ -761,7 +588,8 @@ fn observe(
     let mut o = observer.observe(plant, r_level, heading);
     let f = sensor.specific_force_world(deck, gravity);
     o.specific_force_world = [f.x, f.y, f.z];
-    o.ideal_rad = crate::physics::sensor::tilt_above_normal_plane(&sensor.spin_axis_world(plant), &f);
+    o.ideal_rad =
+        crate::physics::sensor::tilt_above_normal_plane(&sensor.spin_axis_world(plant), &f);
     // With bias, noise or resolution the law's input differs from the sensor: show the former.
     o.sensor_rad = if controller.alters_reading() {
         controller.last_reading_rad
@@ -776,4 +604,3 @@ fn observe(
     o.velocity_estimate_m_s = controller.law().velocity_estimate_m_s().unwrap_or(f64::NAN);
     o
 }
-

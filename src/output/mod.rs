@@ -3,9 +3,12 @@
 
 pub mod blueprint;
 pub mod files;
+pub mod history;
 pub mod paths;
 pub mod plot;
 pub mod progress;
+pub mod provenance;
 pub mod record;
 pub mod report;
+pub mod run_plots;
 pub mod scene;

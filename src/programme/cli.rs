@@ -61,19 +61,10 @@ pub enum ProgrammeCommand {
 /// Runs the subcommand; the exit code (docs/cli.md#exit-codes).
 pub fn main(a: ProgrammeArgs) -> Result<i32, RigError> {
     match a.command {
-        ProgrammeCommand::Run {
-            file,
-            jobs,
-            shard,
-            resume,
-            force,
-            out,
-        } => run(&file, jobs, shard.as_deref(), resume, force, out),
-        ProgrammeCommand::Merge {
-            dirs,
-            out,
-            allow_partial,
-        } => merge(&dirs, &out, allow_partial),
+        ProgrammeCommand::Run { file, jobs, shard, resume, force, out } => {
+            run(&file, jobs, shard.as_deref(), resume, force, out)
+        }
+        ProgrammeCommand::Merge { dirs, out, allow_partial } => merge(&dirs, &out, allow_partial),
         ProgrammeCommand::List { file } => list(&file),
     }
 }
@@ -88,11 +79,8 @@ fn run(
 ) -> Result<i32, RigError> {
     let programme = Programme::load(file)?;
     let shard = shard.map(crate::tools::sweep::parse_shard).transpose()?;
-    let jobs = jobs.unwrap_or_else(|| {
-        std::thread::available_parallelism()
-            .map(|n| n.get())
-            .unwrap_or(1)
-    });
+    let jobs =
+        jobs.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1));
     if jobs == 0 {
         return Err(RigError::input("--jobs 0: need at least one worker thread"));
     }
@@ -103,13 +91,7 @@ fn run(
         other => other,
     })?;
     interrupt::install()?;
-    let settings = Settings {
-        jobs,
-        shard,
-        resume,
-        force,
-        progress: true,
-    };
+    let settings = Settings { jobs, shard, resume, force, progress: true };
     let (runs, session) = runner::run(&plan, &out, &settings)?;
     let result = results::evaluate(&plan, &runs, shard, Some(session));
     super::write::all(&out, &plan, &runs, &result)?;
@@ -184,11 +166,7 @@ fn list(file: &Path) -> Result<i32, RigError> {
                 "  - {}: {}  ({src}{})",
                 c.name,
                 criterion_limit(c, None),
-                if c.note.is_empty() {
-                    String::new()
-                } else {
-                    format!(": {}", c.note)
-                }
+                if c.note.is_empty() { String::new() } else { format!(": {}", c.note) }
             );
             if let Some(why) = &c.expected_to_fail {
                 println!("      expected to fail: {why}");
@@ -204,11 +182,7 @@ fn print(r: &ProgrammeResult, out: &Path) {
     let w = r
         .tests
         .iter()
-        .flat_map(|t| {
-            t.criteria
-                .iter()
-                .map(move |c| t.name.len() + c.criterion.name.len() + 2)
-        })
+        .flat_map(|t| t.criteria.iter().map(move |c| t.name.len() + c.criterion.name.len() + 2))
         .max()
         .unwrap_or(10);
     for t in &r.tests {

@@ -70,30 +70,14 @@ pub struct CriterionResult {
 /// Value at a dotted path of a summary (`turn.drift_deg_per_h`), if a finite number.
 pub fn field(summary: &serde_json::Value, path: &str) -> Option<f64> {
     let pointer = format!("/{}", path.replace('.', "/"));
-    summary
-        .pointer(&pointer)
-        .and_then(|v| v.as_f64())
-        .filter(|v| v.is_finite())
+    summary.pointer(&pointer).and_then(|v| v.as_f64()).filter(|v| v.is_finite())
 }
 
 /// A pass/fail and margin of `value` against a limit check.
 fn against_limit(check: &Check, value: f64) -> (bool, f64) {
-    let Check::Limit {
-        comparison, limit, ..
-    } = check
-    else {
-        unreachable!("limit checks only")
-    };
-    let x = if comparison.on_magnitude() {
-        value.abs()
-    } else {
-        value
-    };
-    let margin = if comparison.upper() {
-        limit - x
-    } else {
-        x - limit
-    };
+    let Check::Limit { comparison, limit, .. } = check else { unreachable!("limit checks only") };
+    let x = if comparison.on_magnitude() { value.abs() } else { value };
+    let margin = if comparison.upper() { limit - x } else { x - limit };
     use super::spec::Comparison::*;
     let pass = match comparison {
         Le | AbsLe => x <= *limit,
@@ -137,21 +121,12 @@ fn result(
     // Expected to fail: a failure is what the rig finds (passes), a pass is news (fails).
     let (outcome, reason) = match (&c.expected_to_fail, outcome) {
         (Some(why), Outcome::Fail) => (Outcome::ExpectedFail, format!("{reason}; expected: {why}")),
-        (Some(why), Outcome::Pass) => (
-            Outcome::UnexpectedPass,
-            format!("passed, but marked expected to fail: {why}"),
-        ),
+        (Some(why), Outcome::Pass) => {
+            (Outcome::UnexpectedPass, format!("passed, but marked expected to fail: {why}"))
+        }
         (_, o) => (o, reason),
     };
-    CriterionResult {
-        criterion: c.clone(),
-        value,
-        reference,
-        margin,
-        run,
-        outcome,
-        reason,
-    }
+    CriterionResult { criterion: c.clone(), value, reference, margin, run, outcome, reason }
 }
 
 /// Judges one criterion over the test's runs (all present and finished).
@@ -214,10 +189,7 @@ pub fn judge(test: &Test, c: &Criterion, runs: &[RunView]) -> CriterionResult {
                         None,
                         Some(r.id.to_string()),
                         Outcome::NotJudged,
-                        format!(
-                            "— cannot judge: run {} has no closed form {path} (null)",
-                            r.id
-                        ),
+                        format!("— cannot judge: run {} has no closed form {path} (null)", r.id),
                     );
                 }
             }
@@ -226,14 +198,9 @@ pub fn judge(test: &Test, c: &Criterion, runs: &[RunView]) -> CriterionResult {
     let judge_one = |v: f64, cf: Option<f64>| -> (bool, f64) {
         match (&c.check, cf) {
             (Check::Limit { .. }, _) => against_limit(&c.check, v),
-            (
-                Check::Near {
-                    target,
-                    within_percent,
-                    ..
-                },
-                _,
-            ) => against_closed_form(*within_percent, v, *target),
+            (Check::Near { target, within_percent, .. }, _) => {
+                against_closed_form(*within_percent, v, *target)
+            }
             (Check::ClosedForm { within_percent, .. }, Some(cf)) => {
                 against_closed_form(*within_percent, v, cf)
             }
@@ -250,10 +217,8 @@ pub fn judge(test: &Test, c: &Criterion, runs: &[RunView]) -> CriterionResult {
             }
         }
         let (k, _, margin) = worst.expect("a test has runs");
-        let all_pass = values
-            .iter()
-            .enumerate()
-            .all(|(j, &v)| judge_one(v, refs.get(j).copied()).0);
+        let all_pass =
+            values.iter().enumerate().all(|(j, &v)| judge_one(v, refs.get(j).copied()).0);
         let failing = values
             .iter()
             .enumerate()
@@ -278,15 +243,7 @@ pub fn judge(test: &Test, c: &Criterion, runs: &[RunView]) -> CriterionResult {
             Check::Near { target, .. } => Some(*target),
             _ => refs.get(k).copied(),
         };
-        return result(
-            c,
-            Some(values[k]),
-            reference,
-            Some(margin),
-            run,
-            outcome,
-            reason,
-        );
+        return result(c, Some(values[k]), reference, Some(margin), run, outcome, reason);
     }
     let Some(v) = statistic(c.statistic, &values) else {
         return result(
@@ -296,10 +253,7 @@ pub fn judge(test: &Test, c: &Criterion, runs: &[RunView]) -> CriterionResult {
             None,
             None,
             Outcome::NotJudged,
-            format!(
-                "— cannot judge: {} needs at least two runs",
-                c.statistic.as_str()
-            ),
+            format!("— cannot judge: {} needs at least two runs", c.statistic.as_str()),
         );
     };
     let cf = match &c.check {
@@ -323,11 +277,7 @@ pub fn judge(test: &Test, c: &Criterion, runs: &[RunView]) -> CriterionResult {
     let reason = if pass {
         String::new()
     } else {
-        format!(
-            "{} of {} runs outside the limit",
-            c.statistic.as_str(),
-            runs.len()
-        )
+        format!("{} of {} runs outside the limit", c.statistic.as_str(), runs.len())
     };
     result(c, Some(v), cf, Some(margin), None, outcome, reason)
 }
@@ -337,16 +287,8 @@ pub fn judge(test: &Test, c: &Criterion, runs: &[RunView]) -> CriterionResult {
 pub fn combine(outcomes: impl IntoIterator<Item = Outcome>) -> Outcome {
     let mut worst = Outcome::Pass;
     for o in outcomes {
-        let o = if o == Outcome::ExpectedFail {
-            Outcome::Pass
-        } else {
-            o
-        };
-        let o = if o == Outcome::UnexpectedPass {
-            Outcome::Fail
-        } else {
-            o
-        };
+        let o = if o == Outcome::ExpectedFail { Outcome::Pass } else { o };
+        let o = if o == Outcome::UnexpectedPass { Outcome::Fail } else { o };
         worst = worst.max(o);
     }
     worst
@@ -359,11 +301,7 @@ mod tests {
     use std::path::Path;
 
     fn programme(criterion: &str, monte_carlo: bool) -> Programme {
-        let set = if monte_carlo {
-            "monte_carlo = { \"sensor.seed\" = [1, 2, 3] }\n"
-        } else {
-            ""
-        };
+        let set = if monte_carlo { "monte_carlo = { \"sensor.seed\" = [1, 2, 3] }\n" } else { "" };
         let text = format!(
             "name = \"p\"\n[[test]]\nname = \"t\"\nscenario = \"paper-positional-phase0\"\n{set}[[test.criterion]]\nfield = \"drift_deg_per_h\"\n{criterion}\n"
         );
@@ -379,11 +317,7 @@ mod tests {
         let runs: Vec<RunView> = sums
             .iter()
             .zip(&ids)
-            .map(|(s, id)| RunView {
-                id,
-                status: "ok",
-                summary: Some(s),
-            })
+            .map(|(s, id)| RunView { id, status: "ok", summary: Some(s) })
             .collect();
         judge(&p.tests[0], &p.tests[0].criteria[0], &runs)
     }
@@ -391,10 +325,7 @@ mod tests {
     /// |−5.2| ≤ 24 deg/h (4° per 10 min) passes with 18.8 deg/h to spare; ≥ 6 fails by 0.8.
     #[test]
     fn limits_and_margins() {
-        let p = programme(
-            "comparison = \"abs<=\"\nlimit = 4\nunit = \"deg/10min\"",
-            false,
-        );
+        let p = programme("comparison = \"abs<=\"\nlimit = 4\nunit = \"deg/10min\"", false);
         let r = judge_with(&p, &[summary(Some(-5.2), -5.0)]);
         assert_eq!(r.outcome, Outcome::Pass);
         assert!((r.margin.unwrap() - 18.8).abs() < 1e-12);
@@ -430,22 +361,13 @@ mod tests {
     #[test]
     fn statistics_over_runs() {
         let p = programme("comparison = \"abs<=\"\nlimit = 6.5", true);
-        let sums = [
-            summary(Some(-5.0), -5.0),
-            summary(Some(-6.0), -5.0),
-            summary(Some(-7.0), -5.0),
-        ];
+        let sums =
+            [summary(Some(-5.0), -5.0), summary(Some(-6.0), -5.0), summary(Some(-7.0), -5.0)];
         let r = judge_with(&p, &sums);
         assert_eq!((r.outcome, r.value), (Outcome::Pass, Some(-6.0)));
-        let p = programme(
-            "comparison = \"abs<=\"\nlimit = 6.5\nstatistic = \"each\"",
-            true,
-        );
+        let p = programme("comparison = \"abs<=\"\nlimit = 6.5\nstatistic = \"each\"", true);
         let r = judge_with(&p, &sums);
-        assert_eq!(
-            (r.outcome, r.value, r.run.as_deref()),
-            (Outcome::Fail, Some(-7.0), Some("r2"))
-        );
+        assert_eq!((r.outcome, r.value, r.run.as_deref()), (Outcome::Fail, Some(-7.0), Some("r2")));
     }
 
     /// Expected to fail: a failure counts as passed, a pass as failed.
@@ -455,25 +377,10 @@ mod tests {
             "comparison = \"<\"\nlimit = 0\nexpected_to_fail = \"the rig finds a positive drift\"",
             false,
         );
-        assert_eq!(
-            judge_with(&p, &[summary(Some(1.0), 1.0)]).outcome,
-            Outcome::ExpectedFail
-        );
-        assert_eq!(
-            judge_with(&p, &[summary(Some(-1.0), 1.0)]).outcome,
-            Outcome::UnexpectedPass
-        );
-        assert_eq!(
-            combine([Outcome::Pass, Outcome::ExpectedFail]),
-            Outcome::Pass
-        );
-        assert_eq!(
-            combine([Outcome::NotJudged, Outcome::UnexpectedPass]),
-            Outcome::Fail
-        );
-        assert_eq!(
-            combine([Outcome::Pass, Outcome::NotJudged]),
-            Outcome::NotJudged
-        );
+        assert_eq!(judge_with(&p, &[summary(Some(1.0), 1.0)]).outcome, Outcome::ExpectedFail);
+        assert_eq!(judge_with(&p, &[summary(Some(-1.0), 1.0)]).outcome, Outcome::UnexpectedPass);
+        assert_eq!(combine([Outcome::Pass, Outcome::ExpectedFail]), Outcome::Pass);
+        assert_eq!(combine([Outcome::NotJudged, Outcome::UnexpectedPass]), Outcome::Fail);
+        assert_eq!(combine([Outcome::Pass, Outcome::NotJudged]), Outcome::NotJudged);
     }
 }

@@ -14,10 +14,7 @@ use std::path::PathBuf;
 
 /// Escapes text for HTML.
 pub fn escape(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
 }
 
 /// Standard base64 (RFC 4648, with padding), for data URIs.
@@ -25,11 +22,7 @@ pub fn base64(bytes: &[u8]) -> String {
     const A: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
     let mut out = String::with_capacity(bytes.len().div_ceil(3) * 4);
     for chunk in bytes.chunks(3) {
-        let b = [
-            chunk[0],
-            *chunk.get(1).unwrap_or(&0),
-            *chunk.get(2).unwrap_or(&0),
-        ];
+        let b = [chunk[0], *chunk.get(1).unwrap_or(&0), *chunk.get(2).unwrap_or(&0)];
         let n = (b[0] as u32) << 16 | (b[1] as u32) << 8 | b[2] as u32;
         for k in 0..4 {
             if k <= chunk.len() {
@@ -47,10 +40,7 @@ pub fn status(b: &super::results::RunBrief) -> String {
     if b.stored_as == b.id {
         b.status.clone()
     } else {
-        format!(
-            "{} (the run of {}: the same scenario)",
-            b.status, b.stored_as
-        )
+        format!("{} (the run of {}: the same scenario)", b.status, b.stored_as)
     }
 }
 
@@ -90,10 +80,7 @@ pub fn page(
         class(r.verdict),
         escape(&r.verdict_line())
     );
-    h += &format!(
-        "<p class=\"note\" id=\"timing\">{}</p>\n",
-        escape(&r.timing_line())
-    );
+    h += &format!("<p class=\"note\" id=\"timing\">{}</p>\n", escape(&r.timing_line()));
     if !r.description.is_empty() {
         h += &format!("<p>{}</p>\n", escape(&r.description));
     }
@@ -140,11 +127,7 @@ pub fn page(
         if !t.description.is_empty() {
             h += &format!("<p>{}</p>\n", escape(&t.description));
         }
-        let sets = if t.sets.is_empty() {
-            "none".to_string()
-        } else {
-            t.sets.join(" ")
-        };
+        let sets = if t.sets.is_empty() { "none".to_string() } else { t.sets.join(" ") };
         h += &format!(
             "<p class=\"note\">Base scenario {} ({}); overrides: <code>{}</code>",
             escape(&t.scenario),

@@ -12,12 +12,7 @@ pub fn xml(r: &ProgrammeResult) -> String {
     let cases = r.counts.criteria;
     let failures = r.counts.fail + r.counts.unexpected_pass;
     let skipped = r.counts.not_judged + r.counts.incomplete;
-    let wall = r
-        .timing
-        .session
-        .as_ref()
-        .map(|s| s.wall_s)
-        .unwrap_or(r.timing.cpu_s);
+    let wall = r.timing.session.as_ref().map(|s| s.wall_s).unwrap_or(r.timing.cpu_s);
     let mut x = format!(
         "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"{}\" tests=\"{cases}\" failures=\"{failures}\" errors=\"0\" skipped=\"{skipped}\" time=\"{wall:.3}\">\n",
         escape(&r.programme)
@@ -70,11 +65,8 @@ pub fn xml(r: &ProgrammeResult) -> String {
                 }
                 _ => {}
             }
-            let why = if c.reason.is_empty() {
-                String::new()
-            } else {
-                format!(" — {}", c.reason)
-            };
+            let why =
+                if c.reason.is_empty() { String::new() } else { format!(" — {}", c.reason) };
             x += &format!(
                 "      <system-out>{}</system-out>\n    </testcase>\n",
                 escape(&format!("{detail}{why}"))

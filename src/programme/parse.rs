@@ -37,12 +37,9 @@ struct FileTest {
     criteria: Vec<super::parse_criterion::FileCriterion>,
 }
 
-
 /// A bad-input error naming the file, the test, the key and the value.
 pub(super) fn bad(origin: &str, test: &str, key: &str, value: &str, why: &str) -> RigError {
-    RigError::input(format!(
-        "{origin}: test {test:?}: key {key} = {value}: {why}"
-    ))
+    RigError::input(format!("{origin}: test {test:?}: key {key} = {value}: {why}"))
 }
 
 pub(super) fn allowed<T: Copy>(list: &[(&str, T)]) -> String {
@@ -53,11 +50,7 @@ pub(super) fn allowed<T: Copy>(list: &[(&str, T)]) -> String {
 /// value written as TOML.
 fn flatten(prefix: &str, t: &toml::Table, out: &mut Vec<String>) {
     for (k, v) in t {
-        let key = if prefix.is_empty() {
-            k.clone()
-        } else {
-            format!("{prefix}.{k}")
-        };
+        let key = if prefix.is_empty() { k.clone() } else { format!("{prefix}.{k}") };
         match v {
             toml::Value::Table(inner) => flatten(&key, inner, out),
             other => out.push(format!("{key}={other}")),
@@ -73,13 +66,7 @@ fn params(origin: &str, test: &str, what: &str, t: &toml::Table) -> Result<Vec<P
         .map(|(key, v)| {
             let values = match &v {
                 toml::Value::String(s) => parse_values(&key, s).map_err(|e| {
-                    bad(
-                        origin,
-                        test,
-                        &format!("{what}.{key}"),
-                        &v.to_string(),
-                        &e.to_string(),
-                    )
+                    bad(origin, test, &format!("{what}.{key}"), &v.to_string(), &e.to_string())
                 })?,
                 toml::Value::Array(a) if !a.is_empty() => a.iter().map(|x| x.to_string()).collect(),
                 _ => {
@@ -99,11 +86,7 @@ fn params(origin: &str, test: &str, what: &str, t: &toml::Table) -> Result<Vec<P
 
 fn flatten_values(prefix: &str, t: &toml::Table, out: &mut Vec<(String, toml::Value)>) {
     for (k, v) in t {
-        let key = if prefix.is_empty() {
-            k.clone()
-        } else {
-            format!("{prefix}.{k}")
-        };
+        let key = if prefix.is_empty() { k.clone() } else { format!("{prefix}.{k}") };
         match v {
             toml::Value::Table(inner) => flatten_values(&key, inner, out),
             other => out.push((key, other.clone())),
@@ -145,9 +128,7 @@ fn base_scenario(
 fn check_name(origin: &str, test: &str, key: &str, name: &str) -> Result<(), RigError> {
     let ok = !name.is_empty()
         && name.len() <= 80
-        && name
-            .chars()
-            .all(|c| c.is_ascii_alphanumeric() || matches!(c, '_' | '-'));
+        && name.chars().all(|c| c.is_ascii_alphanumeric() || matches!(c, '_' | '-'));
     if ok {
         Ok(())
     } else {
@@ -160,7 +141,6 @@ fn check_name(origin: &str, test: &str, key: &str, name: &str) -> Result<(), Rig
         ))
     }
 }
-
 
 fn test(origin: &str, dir: &Path, value: toml::Value, index: usize) -> Result<Test, RigError> {
     let label = value
@@ -184,28 +164,15 @@ fn test(origin: &str, dir: &Path, value: toml::Value, index: usize) -> Result<Te
         (Some(s), None) => (Kind::Sweep, params(origin, &t.name, "sweep", s)?),
         (None, Some(m)) => (Kind::MonteCarlo, params(origin, &t.name, "monte_carlo", m)?),
         (Some(_), Some(_)) => {
-            return Err(bad(
-                origin,
-                &t.name,
-                "sweep",
-                "…",
-                "give sweep or monte_carlo, not both",
-            ));
+            return Err(bad(origin, &t.name, "sweep", "…", "give sweep or monte_carlo, not both"));
         }
     };
     if (kind == Kind::Sweep && !(1..=2).contains(&params.len()))
         || (kind == Kind::MonteCarlo && params.len() != 1)
     {
-        let what = if kind == Kind::Sweep {
-            "sweep"
-        } else {
-            "monte_carlo"
-        };
-        let want = if kind == Kind::Sweep {
-            "one or two keys"
-        } else {
-            "one key (e.g. motion.seed)"
-        };
+        let what = if kind == Kind::Sweep { "sweep" } else { "monte_carlo" };
+        let want =
+            if kind == Kind::Sweep { "one or two keys" } else { "one key (e.g. motion.seed)" };
         return Err(bad(
             origin,
             &t.name,
@@ -227,7 +194,9 @@ fn test(origin: &str, dir: &Path, value: toml::Value, index: usize) -> Result<Te
         .criteria
         .into_iter()
         .enumerate()
-        .map(|(k, c)| super::parse_criterion::criterion(origin, &t.name, k, c, kind, &t.expected_to_fail))
+        .map(|(k, c)| {
+            super::parse_criterion::criterion(origin, &t.name, k, c, kind, &t.expected_to_fail)
+        })
         .collect::<Result<Vec<_>, _>>()?;
     for (k, c) in criteria.iter().enumerate() {
         if criteria[..k].iter().any(|d| d.name == c.name) {
@@ -281,9 +250,7 @@ impl Programme {
     /// Parses programme text; scenario files are relative to `dir`.
     pub fn parse(text: &str, origin: &str, dir: &Path) -> Result<Programme, RigError> {
         let doc: toml::Table = text.parse().map_err(|e: toml::de::Error| {
-            RigError::input(crate::config::scenario::toml_syntax_message(
-                origin, text, &e,
-            ))
+            RigError::input(crate::config::messages::toml_syntax_message(origin, text, &e))
         })?;
         let top: FileTop =
             serde_path_to_error::deserialize(toml::Value::Table(doc)).map_err(|e| {
@@ -318,9 +285,7 @@ impl Programme {
         let hash = format!(
             "{:016x}",
             crate::output::report::fnv1a64(
-                serde_json::to_string(&(&top.name, &tests))
-                    .expect("serialises")
-                    .as_bytes()
+                serde_json::to_string(&(&top.name, &tests)).expect("serialises").as_bytes()
             )
         );
         Ok(Programme {
@@ -331,7 +296,6 @@ impl Programme {
             tests,
         })
     }
-
 }
 
 #[cfg(test)]
@@ -368,14 +332,9 @@ within_percent = 1
     #[test]
     fn a_programme_parses() {
         let p = parse(GOOD).unwrap();
-        assert_eq!(
-            p.tests[0].sets,
-            ["motion.pitch_amplitude_deg=0", "sim.duration_s=60"]
-        );
+        assert_eq!(p.tests[0].sets, ["motion.pitch_amplitude_deg=0", "sim.duration_s=60"]);
         match &p.tests[0].criteria[0].check {
-            Check::Limit {
-                limit, comparison, ..
-            } => {
+            Check::Limit { limit, comparison, .. } => {
                 assert!((limit - 24.0).abs() < 1e-12);
                 assert_eq!(*comparison, Comparison::AbsLe);
             }
@@ -385,10 +344,7 @@ within_percent = 1
         assert_eq!(p.tests[1].criteria[0].statistic, Statistic::Mean);
         assert_eq!(
             p.tests[1].criteria[0].check,
-            Check::ClosedForm {
-                reference: "analytic.drift_deg_per_h".into(),
-                within_percent: 1.0
-            }
+            Check::ClosedForm { reference: "analytic.drift_deg_per_h".into(), within_percent: 1.0 }
         );
         let (s, sets) = p.tests[1].scenario(2).unwrap();
         assert_eq!((s.name.as_str(), s.sensor.seed), ("seeds-p0002", 3));
@@ -403,24 +359,14 @@ within_percent = 1
             (
                 "comparison = \"abs<=\"",
                 "comparison = \"=<\"",
-                &[
-                    "p.toml",
-                    "\"still\"",
-                    "criterion[0].comparison",
-                    "\"=<\"",
-                    "allowed",
-                ],
+                &["p.toml", "\"still\"", "criterion[0].comparison", "\"=<\"", "allowed"],
             ),
             (
                 "unit = \"deg/10min\"",
                 "unit = \"m/s\"",
                 &["criterion[0].unit", "\"m/s\"", "angular rate"],
             ),
-            (
-                "unit = \"deg/10min\"",
-                "unit = \"furlong\"",
-                &["criterion[0].unit", "\"furlong\""],
-            ),
+            ("unit = \"deg/10min\"", "unit = \"furlong\"", &["criterion[0].unit", "\"furlong\""]),
             (
                 "field = \"drift_deg_per_h\"\ncomparison",
                 "field = \"drift\"\ncomparison",
@@ -436,16 +382,8 @@ within_percent = 1
                 "scenario = \"nowhere.toml\"\nset",
                 &["\"still\"", "key scenario", "\"nowhere.toml\""],
             ),
-            (
-                "limit = 4\n",
-                "limit = 4\nlimmit = 5\n",
-                &["\"still\"", "limmit"],
-            ),
-            (
-                "\"1:3:1\"",
-                "\"3:1:1\"",
-                &["\"seeds\"", "monte_carlo.sensor.seed"],
-            ),
+            ("limit = 4\n", "limit = 4\nlimmit = 5\n", &["\"still\"", "limmit"]),
+            ("\"1:3:1\"", "\"3:1:1\"", &["\"seeds\"", "monte_carlo.sensor.seed"]),
             (
                 "source = \"rig\"",
                 "source = \"folklore\"",
@@ -462,21 +400,9 @@ within_percent = 1
             }
         }
         let twice = GOOD.replace("name = \"seeds\"", "name = \"still\"");
-        assert!(
-            parse(&twice)
-                .unwrap_err()
-                .to_string()
-                .contains("another test has that name")
-        );
-        let both = GOOD.replace(
-            "within_percent = 1",
-            "within_percent = 1\ncomparison = \"<\"\nlimit = 1",
-        );
-        assert!(
-            parse(&both)
-                .unwrap_err()
-                .to_string()
-                .contains("give either comparison and limit")
-        );
+        assert!(parse(&twice).unwrap_err().to_string().contains("another test has that name"));
+        let both =
+            GOOD.replace("within_percent = 1", "within_percent = 1\ncomparison = \"<\"\nlimit = 1");
+        assert!(parse(&both).unwrap_err().to_string().contains("give either comparison and limit"));
     }
 }

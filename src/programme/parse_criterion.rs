@@ -40,10 +40,7 @@ pub(super) fn criterion(
             test,
             &key("field"),
             &format!("{:?}", c.field),
-            &format!(
-                "not a field a criterion can judge (allowed: {})",
-                FIELDS.join(", ")
-            ),
+            &format!("not a field a criterion can judge (allowed: {})", FIELDS.join(", ")),
         ));
     }
     let (field_unit, unit_name) = units::of_field(&c.field);
@@ -55,11 +52,8 @@ pub(super) fn criterion(
                 Statistic::Each
             }
         }
-        Some(s) => Statistic::ALL
-            .iter()
-            .find(|(n, _)| *n == s)
-            .map(|(_, v)| *v)
-            .ok_or_else(|| {
+        Some(s) => {
+            Statistic::ALL.iter().find(|(n, _)| *n == s).map(|(_, v)| *v).ok_or_else(|| {
                 bad(
                     origin,
                     test,
@@ -67,7 +61,8 @@ pub(super) fn criterion(
                     &format!("{s:?}"),
                     &format!("unknown statistic (allowed: {})", allowed(&Statistic::ALL)),
                 )
-            })?,
+            })?
+        }
     };
     if kind == Kind::Single && statistic != Statistic::Each {
         return Err(bad(
@@ -82,13 +77,7 @@ pub(super) fn criterion(
         if v.is_finite() {
             Ok(v)
         } else {
-            Err(bad(
-                origin,
-                test,
-                &key(name),
-                &v.to_string(),
-                "must be a finite number",
-            ))
+            Err(bad(origin, test, &key(name), &v.to_string(), "must be a finite number"))
         }
     };
     let unit_of = |given_unit: &str| -> Result<units::Unit, RigError> {
@@ -167,10 +156,7 @@ pub(super) fn criterion(
                         test,
                         &key("comparison"),
                         &format!("{cmp:?}"),
-                        &format!(
-                            "unknown comparison (allowed: {})",
-                            allowed(&Comparison::ALL)
-                        ),
+                        &format!("unknown comparison (allowed: {})", allowed(&Comparison::ALL)),
                     )
                 })?;
             let given_unit = c.unit.clone().unwrap_or_else(|| unit_name.to_string());
@@ -235,10 +221,7 @@ pub(super) fn criterion(
                     &format!("is not in the unit of {} ({unit_name})", c.field),
                 ));
             }
-            Check::ClosedForm {
-                reference,
-                within_percent: pct,
-            }
+            Check::ClosedForm { reference, within_percent: pct }
         }
         (cmp, limit, pct) => {
             let given: Vec<&str> = [
@@ -261,26 +244,19 @@ pub(super) fn criterion(
     let source = c
         .source
         .map(|s| {
-            SourceKind::ALL
-                .iter()
-                .find(|(n, _)| *n == s)
-                .map(|(_, v)| *v)
-                .ok_or_else(|| {
-                    bad(
-                        origin,
-                        test,
-                        &key("source"),
-                        &format!("{s:?}"),
-                        &format!("unknown source (allowed: {})", allowed(&SourceKind::ALL)),
-                    )
-                })
+            SourceKind::ALL.iter().find(|(n, _)| *n == s).map(|(_, v)| *v).ok_or_else(|| {
+                bad(
+                    origin,
+                    test,
+                    &key("source"),
+                    &format!("{s:?}"),
+                    &format!("unknown source (allowed: {})", allowed(&SourceKind::ALL)),
+                )
+            })
         })
         .transpose()?;
     let expected_to_fail = c.expected_to_fail.or_else(|| test_xfail.clone());
-    if expected_to_fail
-        .as_deref()
-        .is_some_and(|r| r.trim().is_empty())
-    {
+    if expected_to_fail.as_deref().is_some_and(|r| r.trim().is_empty()) {
         return Err(bad(
             origin,
             test,
@@ -298,11 +274,9 @@ pub(super) fn criterion(
         };
         match &check {
             Check::ClosedForm { .. } => format!("{base} vs closed form"),
-            Check::Near {
-                given_target,
-                given_unit,
-                ..
-            } => format!("{base} near {given_target} {given_unit}"),
+            Check::Near { given_target, given_unit, .. } => {
+                format!("{base} near {given_target} {given_unit}")
+            }
             Check::Limit { .. } => base,
         }
     });

@@ -32,49 +32,26 @@ pub fn criterion_limit(cr: &super::spec::Criterion, reference: Option<f64>) -> S
         format!("{} ", cr.statistic.as_str())
     };
     match &cr.check {
-        Check::Limit {
-            comparison,
-            limit,
-            given_limit,
-            given_unit,
-        } => {
+        Check::Limit { comparison, limit, given_limit, given_unit } => {
             let given = if given_unit != &cr.unit {
                 format!(" ({} {given_unit})", num(Some(*given_limit)))
             } else {
                 String::new()
             };
-            format!(
-                "{stat}{} {} {}{given}",
-                comparison.as_str(),
-                num(Some(*limit)),
-                cr.unit
-            )
+            format!("{stat}{} {} {}{given}", comparison.as_str(), num(Some(*limit)), cr.unit)
         }
-        Check::ClosedForm {
-            reference: path,
-            within_percent,
-        } => {
-            let cf = reference
-                .map(|r| format!(" = {} {}", num(Some(r)), cr.unit))
-                .unwrap_or_default();
+        Check::ClosedForm { reference: path, within_percent } => {
+            let cf =
+                reference.map(|r| format!(" = {} {}", num(Some(r)), cr.unit)).unwrap_or_default();
             format!("{stat}within {within_percent}% of {path}{cf}")
         }
-        Check::Near {
-            target,
-            within_percent,
-            given_target,
-            given_unit,
-        } => {
+        Check::Near { target, within_percent, given_target, given_unit } => {
             let given = if given_unit != &cr.unit {
                 format!(" ({} {given_unit})", num(Some(*given_target)))
             } else {
                 String::new()
             };
-            format!(
-                "{stat}within {within_percent}% of {} {}{given}",
-                num(Some(*target)),
-                cr.unit
-            )
+            format!("{stat}within {within_percent}% of {} {}{given}", num(Some(*target)), cr.unit)
         }
     }
 }
@@ -95,21 +72,13 @@ struct Num(f64);
 impl std::fmt::Display for Num {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         let s = num(Some(self.0));
-        if f.sign_plus() && self.0 >= 0.0 {
-            write!(f, "+{s}")
-        } else {
-            write!(f, "{s}")
-        }
+        if f.sign_plus() && self.0 >= 0.0 { write!(f, "+{s}") } else { write!(f, "{s}") }
     }
 }
 
 /// Where the limit comes from: `standard: IMO A.424 …`.
 pub fn source_text(c: &CriterionResult) -> String {
-    let kind = c
-        .criterion
-        .source
-        .map(|s| s.as_str())
-        .unwrap_or("not stated");
+    let kind = c.criterion.source.map(|s| s.as_str()).unwrap_or("not stated");
     if c.criterion.note.is_empty() {
         kind.to_string()
     } else {
@@ -131,17 +100,9 @@ pub fn instrument_rows(run: &RunRecord) -> Vec<(String, String)> {
     let Some(s) = &run.summary else {
         return Vec::new();
     };
-    let f = |p: &str| {
-        super::criteria::field(s, p)
-            .map(|v| num(Some(v)))
-            .unwrap_or_else(|| "—".into())
-    };
-    let text = |p: &str| {
-        s.pointer(p)
-            .and_then(|v| v.as_str())
-            .unwrap_or("—")
-            .to_string()
-    };
+    let f =
+        |p: &str| super::criteria::field(s, p).map(|v| num(Some(v))).unwrap_or_else(|| "—".into());
+    let text = |p: &str| s.pointer(p).and_then(|v| v.as_str()).unwrap_or("—").to_string();
     let model = s
         .pointer("/provenance/scenario/sim/model_path")
         .and_then(|v| v.as_str())
@@ -155,19 +116,10 @@ pub fn instrument_rows(run: &RunRecord) -> Vec<(String, String)> {
         ("rotor speed Ω (rad/s)".into(), f("model.rotor_speed_rad_s")),
         ("nutation ω_n (rad/s)".into(), f("model.nutation_rad_s")),
         ("ω_n·dt".into(), f("model.nutation_dt")),
-        (
-            "pendulum ω_p (rad/s)".into(),
-            f("model.pendulum_freq_rad_s"),
-        ),
+        ("pendulum ω_p (rad/s)".into(), f("model.pendulum_freq_rad_s")),
         ("pendulum ζ".into(), f("model.pendulum_damping_ratio")),
-        (
-            "outer bearing damping (N·m·s/rad)".into(),
-            f("model.outer_damping_n_m_s_rad"),
-        ),
-        (
-            "inner bearing damping (N·m·s/rad)".into(),
-            f("model.inner_damping_n_m_s_rad"),
-        ),
+        ("outer bearing damping (N·m·s/rad)".into(), f("model.outer_damping_n_m_s_rad")),
+        ("inner bearing damping (N·m·s/rad)".into(), f("model.inner_damping_n_m_s_rad")),
         ("timestep (s)".into(), f("timestep_s")),
         ("simulated (s)".into(), f("sim_time_s")),
     ]
@@ -175,15 +127,11 @@ pub fn instrument_rows(run: &RunRecord) -> Vec<(String, String)> {
 
 /// The scenario of a run as run (every key, after overrides and defaults), as TOML.
 pub fn scenario_text(run: &RunRecord) -> String {
-    let Some(v) = run
-        .summary
-        .as_ref()
-        .and_then(|s| s.pointer("/provenance/scenario"))
-    else {
+    let Some(v) = run.summary.as_ref().and_then(|s| s.pointer("/provenance/scenario")) else {
         return "—".into();
     };
     match serde_json::from_value::<crate::config::scenario::Scenario>(v.clone()) {
-        Ok(s) => crate::experiment::scenario_hash(&s).0,
+        Ok(s) => crate::output::provenance::scenario_hash(&s).0,
         Err(_) => serde_json::to_string_pretty(v).unwrap_or_default(),
     }
 }
@@ -198,9 +146,7 @@ pub fn provenance_rows(r: &ProgrammeResult) -> Vec<(String, String)> {
         ("MuJoCo version".into(), p.mujoco_version.clone()),
         (
             "source revision".into(),
-            p.source_revision
-                .clone()
-                .unwrap_or_else(|| "— (built without git)".into()),
+            p.source_revision.clone().unwrap_or_else(|| "— (built without git)".into()),
         ),
     ]
 }
@@ -267,11 +213,7 @@ pub fn markdown(
             "Base scenario: {} ({}); overrides: {}\n\n",
             t.scenario,
             t.scenario_origin,
-            if t.sets.is_empty() {
-                "none".into()
-            } else {
-                format!("`{}`", t.sets.join("` `"))
-            }
+            if t.sets.is_empty() { "none".into() } else { format!("`{}`", t.sets.join("` `")) }
         );
         if !t.params.is_empty() {
             out += &format!("Runs over {}\n\n", t.params.join("; "));
@@ -294,11 +236,8 @@ pub fn markdown(
             for (k, v) in instrument_rows(run) {
                 out += &format!("| {k} | {v} |\n");
             }
-            out += &format!(
-                "\nScenario as run ({}):\n\n```toml\n{}```\n",
-                run.id,
-                scenario_text(run)
-            );
+            out +=
+                &format!("\nScenario as run ({}):\n\n```toml\n{}```\n", run.id, scenario_text(run));
         }
     }
     out += "\n## Provenance\n\n| | |\n| --- | --- |\n";

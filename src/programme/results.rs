@@ -140,16 +140,9 @@ pub fn evaluate(
         } else {
             let views: Vec<RunView> = present
                 .iter()
-                .map(|(id, r)| RunView {
-                    id,
-                    status: &r.status,
-                    summary: r.summary.as_ref(),
-                })
+                .map(|(id, r)| RunView { id, status: &r.status, summary: r.summary.as_ref() })
                 .collect();
-            t.criteria
-                .iter()
-                .map(|c| criteria::judge(t, c, &views))
-                .collect()
+            t.criteria.iter().map(|c| criteria::judge(t, c, &views)).collect()
         };
         let outcome = criteria::combine(criteria.iter().map(|c| c.outcome));
         tests.push(TestResult {
@@ -181,25 +174,18 @@ pub fn evaluate(
             Outcome::Incomplete => counts.incomplete += 1,
         }
     }
-    let judged = criteria::combine(
-        tests
-            .iter()
-            .map(|t| t.outcome)
-            .filter(|o| *o != Outcome::Incomplete),
-    );
+    let judged =
+        criteria::combine(tests.iter().map(|t| t.outcome).filter(|o| *o != Outcome::Incomplete));
     let missing = super::runner::missing(plan, runs);
-    let verdict = if !missing.is_empty() && !judged.failed() {
-        Outcome::Incomplete
-    } else {
-        judged
-    };
+    let verdict =
+        if !missing.is_empty() && !judged.failed() { Outcome::Incomplete } else { judged };
     // The exit code follows the tests judged here (a shard: its own), a failure first.
     let exit_code = match judged {
         o if o.failed() => EXIT_FAILED,
         Outcome::NotJudged => EXIT_NOT_JUDGED,
         _ => 0,
     };
-    let p = crate::experiment::provenance(&crate::config::scenario::Scenario::default());
+    let p = crate::output::provenance::provenance(&crate::config::scenario::Scenario::default());
     let timing_runs: BTreeMap<String, RunTiming> =
         runs.iter().map(|(id, r)| (id.clone(), r.timing)).collect();
     let wall_over = session

@@ -97,10 +97,10 @@ impl Plan {
         for (i, k) in programme.runs() {
             let t = &programme.tests[i];
             let (s, _) = t.scenario(k)?;
-            let (_, hash) = experiment::scenario_hash(&s);
+            let (_, hash) = crate::output::provenance::scenario_hash(&s);
             let mut key = s.clone();
             key.name = String::new();
-            let (_, model_key) = experiment::scenario_hash(&key);
+            let (_, model_key) = crate::output::provenance::scenario_hash(&key);
             let same_as = first.get(&model_key).cloned();
             if same_as.is_none() {
                 first.insert(model_key, t.run_id(k));
@@ -150,9 +150,7 @@ impl Plan {
     pub fn write(&self, dir: &Path) -> Result<(), RigError> {
         write_atomic(
             &dir.join("plan.json"),
-            serde_json::to_string_pretty(self)
-                .expect("serialises")
-                .as_bytes(),
+            serde_json::to_string_pretty(self).expect("serialises").as_bytes(),
         )
     }
 }
@@ -162,9 +160,7 @@ fn trace(samples: &experiment::Samples) -> Trace {
     let alpha0 = samples.alpha_rad.first().copied().unwrap_or(0.0);
     let deg = crate::base::units::deg;
     let series = |f: &dyn Fn(usize) -> f64| -> Vec<(f64, f64)> {
-        (0..samples.t_s.len())
-            .map(|i| (samples.t_s[i], f(i)))
-            .collect()
+        (0..samples.t_s.len()).map(|i| (samples.t_s[i], f(i))).collect()
     };
     let a = series(&|i| deg(samples.alpha_rad[i] - alpha0));
     let b = series(&|i| deg(samples.beta_rad[i]));
@@ -172,16 +168,8 @@ fn trace(samples: &experiment::Samples) -> Trace {
         crate::output::plot::min_max_band(&a, TRACE_BINS),
         crate::output::plot::min_max_band(&b, TRACE_BINS),
     ) {
-        (Some(a), Some(b)) => Trace {
-            band: true,
-            azimuth_deg: a,
-            tilt_deg: b,
-        },
-        _ => Trace {
-            band: false,
-            azimuth_deg: a,
-            tilt_deg: b,
-        },
+        (Some(a), Some(b)) => Trace { band: true, azimuth_deg: a, tilt_deg: b },
+        _ => Trace { band: false, azimuth_deg: a, tilt_deg: b },
     }
 }
 
@@ -203,12 +191,15 @@ fn run_one(plan: &Plan, run: &PlannedRun) -> Option<RunRecord> {
     };
     let outcome = test.scenario(run.member).and_then(|(s, sets)| {
         rec.overrides = sets.clone();
-        let how = Invocation {
-            origin: Some(test.scenario_origin.clone()),
-            overrides: sets,
-            overwrite: true,
+        let opts = RunOptions {
+            invocation: Invocation {
+                origin: Some(test.scenario_origin.clone()),
+                overrides: sets,
+                overwrite: true,
+            },
+            ..RunOptions::default()
         };
-        experiment::run_as(&s, &RunOptions::default(), &how)
+        experiment::run(&s, &opts)
     });
     match outcome {
         Ok(out) => {
@@ -320,11 +311,7 @@ pub fn run(
     crate::output::files::prepare_dir(dir)?;
     std::fs::create_dir_all(runs_dir(dir))
         .map_err(|e| RigError::other(format!("{}: {e}", runs_dir(dir).display())))?;
-    let kept = if set.resume {
-        stored_runs(dir, plan)
-    } else {
-        BTreeMap::new()
-    };
+    let kept = if set.resume { stored_runs(dir, plan) } else { BTreeMap::new() };
     if !set.resume {
         // A fresh run: no result of an earlier one may stay behind in the report.
         for r in &plan.runs {
@@ -351,10 +338,9 @@ pub fn run(
         |_, rec| {
             let Some(rec) = rec else { return };
             let path = runs_dir(dir).join(format!("{}.json", rec.id));
-            if let Err(e) = write_atomic(
-                &path,
-                serde_json::to_string(&rec).expect("serialises").as_bytes(),
-            ) {
+            if let Err(e) =
+                write_atomic(&path, serde_json::to_string(&rec).expect("serialises").as_bytes())
+            {
                 *error.lock().expect("lock") = Some(e);
             }
             done.lock().expect("lock").insert(rec.id.clone(), rec);
@@ -370,10 +356,7 @@ pub fn run(
         return Err(e);
     }
     let done = done.into_inner().expect("lock");
-    let ran: Vec<&RunRecord> = done
-        .values()
-        .filter(|r| !kept.contains_key(&r.id))
-        .collect();
+    let ran: Vec<&RunRecord> = done.values().filter(|r| !kept.contains_key(&r.id)).collect();
     let inv = Session {
         workers,
         wall_s: wall.elapsed().as_secs_f64(),
@@ -387,9 +370,8 @@ pub fn run(
 /// Joins shard directories of the same programme: their plans must be equal; the runs are
 /// the union (a run given twice must be the same run). Returns the plan and the runs.
 pub fn merge(dirs: &[PathBuf]) -> Result<(Plan, BTreeMap<String, RunRecord>), RigError> {
-    let first = dirs
-        .first()
-        .ok_or_else(|| RigError::input("programme merge: no directories given"))?;
+    let first =
+        dirs.first().ok_or_else(|| RigError::input("programme merge: no directories given"))?;
     let plan = Plan::read(first)?;
     let mut runs = BTreeMap::new();
     for d in dirs {
@@ -421,11 +403,7 @@ pub fn merge(dirs: &[PathBuf]) -> Result<(Plan, BTreeMap<String, RunRecord>), Ri
 
 /// The runs of the plan not among `runs`, by id.
 pub fn missing(plan: &Plan, runs: &BTreeMap<String, RunRecord>) -> Vec<String> {
-    plan.runs
-        .iter()
-        .filter(|r| record(runs, r).is_none())
-        .map(|r| r.id.clone())
-        .collect()
+    plan.runs.iter().filter(|r| record(runs, r).is_none()).map(|r| r.id.clone()).collect()
 }
 
 /// Copies the stored runs into `dir/runs` (a merge's output).

@@ -69,11 +69,7 @@ impl Test {
 
     /// The id of member `k`: the test's name, with `-pNNNN` when the test has several runs.
     pub fn run_id(&self, k: usize) -> String {
-        if self.kind == Kind::Single {
-            self.name.clone()
-        } else {
-            format!("{}-p{k:04}", self.name)
-        }
+        if self.kind == Kind::Single { self.name.clone() } else { format!("{}-p{k:04}", self.name) }
     }
 
     /// The scenario of member `k`, named by its run id, and its overrides as `KEY=VALUE`.
@@ -86,12 +82,7 @@ impl Test {
             .base_sets
             .iter()
             .cloned()
-            .chain(
-                spec.params
-                    .iter()
-                    .zip(&values)
-                    .map(|(p, v)| format!("{}={v}", p.key)),
-            )
+            .chain(spec.params.iter().zip(&values).map(|(p, v)| format!("{}={v}", p.key)))
             .collect();
         Ok((s, sets))
     }
@@ -102,26 +93,13 @@ impl Test {
 #[serde(rename_all = "kebab-case", tag = "kind")]
 pub enum Check {
     /// `value COMPARISON limit`, the limit in the field's unit (converted from `given`).
-    Limit {
-        comparison: Comparison,
-        limit: f64,
-        given_limit: f64,
-        given_unit: String,
-    },
+    Limit { comparison: Comparison, limit: f64, given_limit: f64, given_unit: String },
     /// |value − closed form| ≤ `within_percent`·|closed form|/100, the closed form read from
     /// the summary at `reference`.
-    ClosedForm {
-        reference: String,
-        within_percent: f64,
-    },
+    ClosedForm { reference: String, within_percent: f64 },
     /// |value − target| ≤ `within_percent`·|target|/100: a number such as a paper's, in the
     /// field's unit (converted from `given_target` in `given_unit`).
-    Near {
-        target: f64,
-        within_percent: f64,
-        given_target: f64,
-        given_unit: String,
-    },
+    Near { target: f64, within_percent: f64, given_target: f64, given_unit: String },
 }
 
 #[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq)]
@@ -157,11 +135,7 @@ impl Comparison {
     ];
 
     pub fn as_str(self) -> &'static str {
-        Self::ALL
-            .iter()
-            .find(|(_, c)| *c == self)
-            .map(|(s, _)| *s)
-            .expect("listed")
+        Self::ALL.iter().find(|(_, c)| *c == self).map(|(s, _)| *s).expect("listed")
     }
 
     /// Whether the comparison is on |value|.
@@ -174,10 +148,7 @@ impl Comparison {
 
     /// Whether the value must stay below the limit (`<`, `<=`, and their `abs` forms).
     pub fn upper(self) -> bool {
-        matches!(
-            self,
-            Comparison::Le | Comparison::Lt | Comparison::AbsLe | Comparison::AbsLt
-        )
+        matches!(self, Comparison::Le | Comparison::Lt | Comparison::AbsLe | Comparison::AbsLt)
     }
 }
 
@@ -211,11 +182,7 @@ impl Statistic {
     ];
 
     pub fn as_str(self) -> &'static str {
-        Self::ALL
-            .iter()
-            .find(|(_, c)| *c == self)
-            .map(|(s, _)| *s)
-            .expect("listed")
+        Self::ALL.iter().find(|(_, c)| *c == self).map(|(s, _)| *s).expect("listed")
     }
 }
 
@@ -242,11 +209,7 @@ impl SourceKind {
     ];
 
     pub fn as_str(self) -> &'static str {
-        Self::ALL
-            .iter()
-            .find(|(_, c)| *c == self)
-            .map(|(s, _)| *s)
-            .expect("listed")
+        Self::ALL.iter().find(|(_, c)| *c == self).map(|(s, _)| *s).expect("listed")
     }
 }
 

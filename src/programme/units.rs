@@ -59,17 +59,12 @@ fn time(s: &str) -> Option<f64> {
 /// An interval such as `h`, `10min`, `10 min`, `15min`, `2.5 s`.
 fn interval(s: &str) -> Option<f64> {
     let s = s.trim();
-    let split = s
-        .find(|c: char| !(c.is_ascii_digit() || c == '.'))
-        .unwrap_or(s.len());
+    let split = s.find(|c: char| !(c.is_ascii_digit() || c == '.')).unwrap_or(s.len());
     let (count, name) = (s[..split].trim(), s[split..].trim());
     let n = if count.is_empty() {
         1.0
     } else {
-        count
-            .parse::<f64>()
-            .ok()
-            .filter(|n| n.is_finite() && *n > 0.0)?
+        count.parse::<f64>().ok().filter(|n| n.is_finite() && *n > 0.0)?
     };
     Some(n * time(name)?)
 }
@@ -81,10 +76,7 @@ pub fn parse(text: &str) -> Option<Unit> {
     let t = text.trim();
     if let Some((a, b)) = t.split_once('/') {
         if a.trim() == "m" && b.trim() == "s" {
-            return Some(Unit {
-                dimension: Dimension::Speed,
-                si: 1.0,
-            });
+            return Some(Unit { dimension: Dimension::Speed, si: 1.0 });
         }
         return Some(Unit {
             dimension: Dimension::AngularRate,
@@ -92,26 +84,14 @@ pub fn parse(text: &str) -> Option<Unit> {
         });
     }
     if let Some(a) = angle(t) {
-        return Some(Unit {
-            dimension: Dimension::Angle,
-            si: a,
-        });
+        return Some(Unit { dimension: Dimension::Angle, si: a });
     }
     if let Some(s) = time(t) {
-        return Some(Unit {
-            dimension: Dimension::Time,
-            si: s,
-        });
+        return Some(Unit { dimension: Dimension::Time, si: s });
     }
     match t {
-        "m" => Some(Unit {
-            dimension: Dimension::Length,
-            si: 1.0,
-        }),
-        "1" | "" => Some(Unit {
-            dimension: Dimension::Number,
-            si: 1.0,
-        }),
+        "m" => Some(Unit { dimension: Dimension::Length, si: 1.0 }),
+        "1" | "" => Some(Unit { dimension: Dimension::Number, si: 1.0 }),
         _ => None,
     }
 }

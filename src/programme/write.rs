@@ -29,10 +29,7 @@ pub fn all(
         }
     }
     let files = [
-        (
-            "results.json",
-            serde_json::to_string_pretty(result).expect("serialises"),
-        ),
+        ("results.json", serde_json::to_string_pretty(result).expect("serialises")),
         ("report.md", super::report::markdown(result, runs)),
         ("report.html", super::html::page(result, runs, &plots)),
         ("junit.xml", super::junit::xml(result)),

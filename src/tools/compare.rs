@@ -1,13 +1,13 @@
 //! Three models of one scenario side by side: the paper's closed form, its simplified
 //! equations integrated in time, and the full multibody run (`rig compare`, `rig analytic`).
 
-use crate::theory::analytic::{self, LoopModel, Rolling};
 use crate::base::error::RigError;
-use crate::experiment::{self, RunOptions};
-use crate::config::scenario::{Mode, Scenario};
-use crate::output::report::{DIFF_LEGEND, NA, diff, num, pct};
-use crate::theory::simplified;
 use crate::base::units::{deg, deg_per_h, rad, schuler_period_s};
+use crate::config::scenario::{Mode, Scenario};
+use crate::experiment::{self, RunOptions};
+use crate::output::report::{DIFF_LEGEND, NA, diff, num, pct};
+use crate::theory::analytic::{self, LoopModel, Rolling};
+use crate::theory::simplified;
 use serde::Serialize;
 
 /// The quantities every model gives.
@@ -38,7 +38,17 @@ pub struct Comparison {
     pub diverged: bool,
     /// The multibody run's warnings (quality flags, MuJoCo, live view).
     pub warnings: Vec<String>,
-    pub multibody_summary: crate::output::report::Summary,
+    /// The multibody run's whole summary when it ran here (`None` with `rig compare --run`,
+    /// whose summary is the finished run's file); not part of the JSON.
+    #[serde(skip)]
+    pub multibody_summary: Option<crate::output::report::Summary>,
+    /// Where the multibody run stopped early: (simulated time reached, divergence time and
+    /// reason); for the table.
+    #[serde(skip)]
+    pub stopped: (f64, Option<f64>, Option<String>),
+    /// The finished run the multibody column comes from (`rig compare --run`), else absent.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub multibody_from: Option<String>,
 }
 
 /// Closed-form values of a scenario (paper's model: ideal sensor).
@@ -99,7 +109,50 @@ pub fn compare(s: &Scenario) -> Result<Comparison, RigError> {
         interrupted: ms.interrupted,
         diverged: ms.diverged,
         warnings: ms.warnings.clone(),
-        multibody_summary: mb.summary,
+        stopped: (ms.sim_time_s, ms.diverged_at_s, ms.divergence_reason.clone()),
+        multibody_summary: Some(mb.summary),
+        multibody_from: None,
+    })
+}
+
+/// The closed form and the simplified equations of `s` beside the multibody numbers of a
+/// finished run of it (its summary JSON `run`, which recorded `s` as its scenario): nothing
+/// is simulated but the simplified equations.
+pub fn compare_finished(s: &Scenario, run: &serde_json::Value) -> Result<Comparison, RigError> {
+    let f = |p: &str| run.pointer(p).and_then(serde_json::Value::as_f64);
+    let closed = closed_form(s);
+    let lagged = f("/analytic/drift_with_sensor_lag_deg_per_h").map(|d| ModelRow {
+        drift_deg_per_h: Some(d),
+        tilt_amplitude_deg: f("/analytic/tilt_amplitude_with_sensor_lag_deg"),
+        azimuth_swing_deg: None,
+        velocity_estimate_m_s: closed.velocity_estimate_m_s,
+    });
+    let flag = |k: &str| run.get(k).and_then(serde_json::Value::as_bool).unwrap_or(false);
+    Ok(Comparison {
+        scenario: s.name.clone(),
+        mode: s.correction.mode.as_str().into(),
+        closed_form: closed,
+        simplified: simplified_row(s),
+        multibody: ModelRow {
+            drift_deg_per_h: f("/drift_deg_per_h"),
+            tilt_amplitude_deg: f("/tilt_amplitude_deg"),
+            azimuth_swing_deg: f("/azimuth_swing_deg"),
+            velocity_estimate_m_s: f("/velocity_estimate_m_s"),
+        },
+        closed_form_with_sensor_lag: lagged,
+        interrupted: flag("interrupted"),
+        diverged: flag("diverged"),
+        warnings: run["warnings"]
+            .as_array()
+            .map(|w| w.iter().filter_map(|x| x.as_str().map(String::from)).collect())
+            .unwrap_or_default(),
+        stopped: (
+            f("/sim_time_s").unwrap_or(f64::NAN),
+            f("/diverged_at_s"),
+            run["divergence_reason"].as_str().map(String::from),
+        ),
+        multibody_summary: None,
+        multibody_from: None,
     })
 }
 
@@ -115,7 +168,13 @@ impl Comparison {
         let lag_head = if lag.is_some() { format!(" {:>12}", "cf, lag") } else { String::new() };
         out += &format!(
             "{:<22} {:>12}{lag_head} {:>12} {:>12} {:>12} {:>12} {:>14}\n",
-            "quantity", "closed form", "simplified", "multibody", "simp − cf", "mb − cf", "(mb − cf)/|cf|"
+            "quantity",
+            "closed form",
+            "simplified",
+            "multibody",
+            "simp − cf",
+            "mb − cf",
+            "(mb − cf)/|cf|"
         );
         let rows: [(&str, fn(&ModelRow) -> Option<f64>); 4] = [
             ("drift (deg/h)", |r| r.drift_deg_per_h),
@@ -130,7 +189,11 @@ impl Comparison {
             if c.is_none() && s.is_none() && m.is_none() {
                 continue;
             }
-            let lag_cell = if lag.is_some() { format!(" {:>12}", num(lag.and_then(get))) } else { String::new() };
+            let lag_cell = if lag.is_some() {
+                format!(" {:>12}", num(lag.and_then(get)))
+            } else {
+                String::new()
+            };
             out += &format!(
                 "{name:<22} {:>12}{lag_cell} {:>12} {:>12} {:>12} {:>12} {:>14}\n",
                 num(c),
@@ -150,19 +213,22 @@ impl Comparison {
         for w in &self.warnings {
             out += &format!("warning: {w}\n");
         }
-        let ms = &self.multibody_summary;
+        let (sim_time_s, diverged_at_s, reason) = &self.stopped;
         if self.diverged {
             out += &format!(
                 "DIVERGED at t = {} s: {}: the multibody column is partial\n",
-                num(ms.diverged_at_s),
-                ms.divergence_reason.as_deref().unwrap_or("")
+                num(*diverged_at_s),
+                reason.as_deref().unwrap_or("")
             );
         }
         if self.interrupted {
             out += &format!(
                 "INTERRUPTED at t = {} s: the multibody column is partial, not the scenario's numbers\n",
-                num(Some(ms.sim_time_s))
+                num(Some(*sim_time_s))
             );
+        }
+        if let Some(from) = &self.multibody_from {
+            out += &format!("multibody: the finished run {from} (not run again)\n");
         }
         out
     }
@@ -175,7 +241,10 @@ pub fn analytic_report(s: &Scenario) -> serde_json::Value {
     let row = closed_form(s);
     let (e, sg) = (m.eps_per_s, r.freq_rad_s);
     // γ₁ and A belong to the single-harmonic form of eq. (5).
-    let positional = s.correction.mode == Mode::Positional && s.motion.harmonics.is_empty() && s.motion.file.is_none() && s.motion.spectrum.is_none();
+    let positional = s.correction.mode == Mode::Positional
+        && s.motion.harmonics.is_empty()
+        && s.motion.file.is_none()
+        && s.motion.spectrum.is_none();
     let plant = crate::physics::plant::Plant::new(s).ok();
     serde_json::json!({
         "scenario": s.name,
@@ -194,9 +263,9 @@ pub fn analytic_report(s: &Scenario) -> serde_json::Value {
         "velocity_estimate_m_s": row.velocity_estimate_m_s,
         // The closed forms of the multibody effects on the simulated instrument (rectification,
         // what the loop makes of it, the gimbal error); absent when the model does not load.
-        "multibody_effects": plant.as_ref().map(|p| experiment::analytic_summary(s, &p.gyro)),
+        "multibody_effects": plant.as_ref().map(|p| crate::theory::closed_forms::analytic_summary(s, &p.instrument())),
         // The vehicle's longest turn: its steady-turn closed forms (docs/physics.md#turns).
-        "turn": plant.as_ref().and_then(|p| experiment::turn_closed_form(s, &p.gyro)).map(|(plan, a)| serde_json::json!({
+        "turn": plant.as_ref().and_then(|p| crate::theory::closed_forms::turn_closed_form(s, &p.instrument())).map(|(plan, a)| serde_json::json!({
             "segment": plan.segment,
             "turn_rate_deg_s": s.vehicle.profile[plan.segment].turn_rate_deg_s,
             "speed_m_s": plan.turn.speed_m_s,

@@ -3,4 +3,5 @@
 pub mod bench;
 pub mod compare;
 pub mod pool;
+pub mod runs;
 pub mod sweep;

@@ -39,10 +39,7 @@ pub fn run_queue<T>(
 
 /// CPU time of the calling thread (s): what one item cost, whatever the other threads do.
 pub fn thread_cpu_s() -> f64 {
-    let mut ts = libc::timespec {
-        tv_sec: 0,
-        tv_nsec: 0,
-    };
+    let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
     // SAFETY: clock_gettime writes one timespec through a valid pointer.
     let rc = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
     if rc != 0 {
@@ -72,10 +69,7 @@ mod tests {
                 },
             );
             assert_eq!(started, 37);
-            assert!(
-                seen.into_inner().unwrap().iter().all(|&c| c == 1),
-                "jobs {jobs}"
-            );
+            assert!(seen.into_inner().unwrap().iter().all(|&c| c == 1), "jobs {jobs}");
         }
         assert_eq!(run_queue(0, 4, |k| k, |_, _| panic!("no items")), 0);
     }
