@@ -6,7 +6,9 @@
 //!
 //! ```text
 //!  cli/        args (the flags every command shares: which scenario, where a run goes)
-//!  tools/      compare · sweep · bench · runs   commands built on whole experiments
+//!  programme/  spec · parse · parse_criterion · units · criteria · runner · results · plots ·
+//!              report · html · junit · write · cli — test programmes with limits, and reports
+//!  tools/      compare · sweep · bench · runs · pool   commands built on whole experiments
 //!  experiment  the pipeline: set up → advance → observe → estimate → summarise → write
 //!  output/     record · scene · blueprint · paths · plot · report · files · progress ·
 //!              history (the run directories)
@@ -33,6 +35,7 @@ pub mod experiment;
 pub mod motion;
 pub mod output;
 pub mod physics;
+pub mod programme;
 pub mod theory;
 pub mod tools;
 

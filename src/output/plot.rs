@@ -27,6 +27,9 @@ pub const PALETTE: [RGBColor; 5] = [
     RGBColor(148, 103, 189),
 ];
 
+/// Grey, for reference lines.
+pub const GREY: RGBColor = RGBColor(110, 110, 110);
+
 /// How a series is drawn.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Style {
@@ -146,7 +149,8 @@ fn draw_header<DB: DrawingBackend>(
     let font = ("sans-serif", 14).into_font();
     let mut x = 16;
     let yc = y + 9;
-    for s in series {
+    // A series without a label (the second line of a ± pair) has no legend entry.
+    for s in series.iter().filter(|s| !s.label.is_empty()) {
         let c = s.color;
         match s.style {
             Style::Line => area

@@ -2,5 +2,6 @@
 
 pub mod bench;
 pub mod compare;
+pub mod pool;
 pub mod runs;
 pub mod sweep;
