@@ -184,6 +184,8 @@ enum Stop {
     Diverged(f64, String),
     /// SIGINT or SIGTERM.
     Interrupted,
+    /// The correction law asked to stop (an outside controller went away) at a time (s), for a reason.
+    Controller(f64, String),
 }
 
 /// Everything of one run that changes while it runs (MuJoCo's data inside the plant).
@@ -307,6 +309,7 @@ pub fn provenance(s: &Scenario) -> crate::output::report::Provenance {
         overrides: Vec::new(),
         scenario_hash: hash,
         scenario: serde_json::to_value(s).expect("a scenario serialises"),
+        controller: None,
     }
 }
 
@@ -414,50 +417,175 @@ pub fn set_up_with_law<'a>(
 }
 
 /// Stage 2, advance: steps the plant to the end of the run, observing at the observation
-/// rate, until the end, a divergence or an interrupt.
+/// rate, until the end, a divergence, an interrupt or the law's stop.
 pub fn advance(rig: &mut Rig, progress: bool) -> Result<(), RigError> {
-    let dt = rig.dt_s;
     let bar = progress_bar(rig.scenario.sim.duration_s.ceil() as u64, "s simulated", progress);
-    let bar_every = ((1.0 / dt).round() as u64).max(1);
-    for i in 0..rig.n_steps {
-        let t = i as f64 * dt;
-        let (mid, gravity) = rig.motion.joints_and_gravity(t + 0.5 * dt);
-        control(rig, t, dt, &mid);
-        drive(rig, &mid, &gravity, dt);
-        rig.plant.step();
-        rig.steps += 1;
+    let bar_every = ((1.0 / rig.dt_s).round() as u64).max(1);
+    while !step(rig)? {
         if let Some(b) = &bar
             && rig.steps % bar_every == 0
         {
             b.set_position(rig.steps / bar_every);
         }
-        if (rig.steps % rig.obs_every == 0 || rig.steps == rig.n_steps) && observe_sample(rig)?.is_some() {
-            break;
-        }
     }
     if let Some(b) = bar {
         b.finish_and_clear();
     }
-    rig.warnings.extend(messages::take());
     Ok(())
 }
 
-/// Per step: the sensor reading at the current state (time `t`, from the trajectory there) →
-/// held at its mid-step value → the digital layer and the correction law → torques on the
-/// gimbal axes (the law sees the deck's state at mid-step). The reference engine reads
-/// MuJoCo's `sensordata` of the last step instead, unheld.
+/// One step of [`advance`] (the stepping interface an FMU drives): control → drive →
+/// `mj_step` → at the observation rate, the observation. `Ok(true)` when the run is over (its
+/// last step done, diverged, interrupted, or stopped by the law); then it does nothing more.
 #[inline]
-fn control(rig: &mut Rig, t: f64, dt: f64, mid: &DeckState) {
+pub fn step(rig: &mut Rig) -> Result<bool, RigError> {
+    if rig.stop.is_some() || rig.steps >= rig.n_steps {
+        return Ok(true);
+    }
+    let dt = rig.dt_s;
+    let t = rig.steps as f64 * dt;
+    let (mid, gravity) = rig.motion.joints_and_gravity(t + 0.5 * dt);
+    sample_control(rig, t, dt, &mid);
+    apply_control(rig);
+    if let Some(why) = rig.controller.stop_request() {
+        // The law cannot go on (an outside controller went away): end here, before a step
+        // it did not answer for, with an observation of this state.
+        rig.stop = Some(Stop::Controller(t, why));
+        if rig.steps % rig.obs_every != 0 {
+            observe_sample(rig)?;
+        }
+        return finish_steps(rig);
+    }
+    drive(rig, &mid, &gravity, dt);
+    rig.plant.step();
+    rig.steps += 1;
+    if (rig.steps % rig.obs_every == 0 || rig.steps == rig.n_steps) && observe_sample(rig)?.is_some() {
+        return finish_steps(rig);
+    }
+    if rig.steps == rig.n_steps { finish_steps(rig) } else { Ok(false) }
+}
+
+/// The run's end: MuJoCo's warnings into the summary's list.
+fn finish_steps(rig: &mut Rig) -> Result<bool, RigError> {
+    rig.warnings.extend(messages::take());
+    Ok(true)
+}
+
+/// What an outside caller (an FMU) reads of a run between steps.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct View {
+    /// Simulated time (s): steps × timestep.
+    pub t_s: f64,
+    /// The reading the law gets at this instant when a sample is due ([`sample_ahead`]),
+    /// else the last one it got (rad); and the configured sensor's raw reading now (rad).
+    pub reading_rad: f64,
+    pub raw_rad: f64,
+    pub state: crate::physics::correction::LawState,
+    /// The deck joints' actual positions and rates (`crate::motion` order).
+    pub deck_q: [f64; N_DECK],
+    pub deck_qd: [f64; N_DECK],
+    pub h_n_m_s: f64,
+    /// Whether the run is over (its end, a divergence, an interrupt, the law's stop).
+    pub over: bool,
+}
+
+/// The run's [`View`] now.
+pub fn view(rig: &Rig) -> View {
+    let t = rig.steps as f64 * rig.dt_s;
+    let (now, gravity) = rig.motion.joints_and_gravity(t);
+    let state = match rig.controller.pending() {
+        Some((at, _, Some(st))) if at == t => *st,
+        _ => law_state(rig, t),
+    };
+    let reading = match rig.controller.pending() {
+        Some((at, r, _)) if at == t => r,
+        _ => rig.controller.last_reading_rad,
+    };
+    let (qpos, qvel) = (rig.plant.data.qpos(), rig.plant.data.qvel());
+    let ids = &rig.plant.ids;
+    View {
+        t_s: t,
+        reading_rad: reading,
+        raw_rad: rig.sensor.read(&rig.plant, &now, &gravity),
+        state,
+        deck_q: std::array::from_fn(|k| qpos[ids.deck_qpos[k]]),
+        deck_qd: std::array::from_fn(|k| qvel[ids.deck_dof[k]]),
+        h_n_m_s: rig.plant.gyro.h_n_m_s,
+        over: rig.stop.is_some() || rig.steps >= rig.n_steps,
+    }
+}
+
+/// Why the run stopped early, if it did: a divergence, an interrupt or the law's request.
+pub fn stop_reason(rig: &Rig) -> Option<String> {
+    rig.stop.as_ref().map(|s| match s {
+        Stop::Diverged(t, why) => format!("diverged at t = {t} s: {why}"),
+        Stop::Interrupted => "interrupted".into(),
+        Stop::Controller(t, why) => format!("stopped at t = {t} s: {why}"),
+    })
+}
+
+/// Takes the controller's sample for the coming step now, as [`step`] would at its start, so
+/// that a caller sees the reading (and state) the law will get before choosing its input (an
+/// FMU's outputs before its master sets the inputs). Nothing when no sample is due.
+pub fn sample_ahead(rig: &mut Rig) {
+    if rig.stop.is_none() && rig.steps < rig.n_steps {
+        let dt = rig.dt_s;
+        let t = rig.steps as f64 * dt;
+        let (mid, _) = rig.motion.joints_and_gravity(t + 0.5 * dt);
+        sample_control(rig, t, dt, &mid);
+    }
+}
+
+/// Per step, first half: the sensor reading at the current state (time `t`, from the
+/// trajectory there) → held at its mid-step value → the digital layer's sample (the law sees
+/// the deck's state at mid-step). The reference engine reads MuJoCo's `sensordata` of the last
+/// step instead, unheld. Nothing when the sample for `t` was already taken ([`sample_ahead`]).
+#[inline]
+fn sample_control(rig: &mut Rig, t: f64, dt: f64, mid: &DeckState) {
+    if rig.controller.pending().is_some_and(|(at, _, _)| at == t) {
+        return;
+    }
     let s = if rig.plant.engine.stale_sensor {
         rig.sensor.stale_reading(&rig.plant)
     } else {
         let (now, gravity) = rig.motion.joints_and_gravity(t);
         rig.hold.hold(rig.sensor.read(&rig.plant, &now, &gravity))
     };
-    let torques = rig.controller.update(t, dt, s, mid);
+    if rig.controller.wants_state() && rig.controller.due(t, dt) {
+        let state = law_state(rig, t);
+        rig.controller.set_state(state);
+    }
+    rig.controller.sample(t, dt, s, mid);
+}
+
+/// Per step, second half: the law on the sample → torques on the gimbal axes.
+#[inline]
+fn apply_control(rig: &mut Rig) {
+    let torques = rig.controller.decide();
     rig.plant.set_torques(torques.outer_n_m, torques.inner_n_m + rig.latitude_torque_n_m);
     if let Some(motor) = &rig.spin_motor {
         rig.plant.drive_spin(motor);
+    }
+}
+
+/// The instrument's state at time `t` for a law that asks for it (an outside controller): H
+/// from the joint angles in the level frame, the gimbals, the spin rate and the vehicle.
+pub fn law_state(rig: &Rig, t: f64) -> crate::physics::correction::LawState {
+    let level = rig.motion.level(t);
+    let h = level.r_level.inverse() * rig.sensor.spin_axis_world(&rig.plant);
+    let (az, el) = Observer::azimuth_elevation(&h);
+    let (qpos, qvel) = (rig.plant.data.qpos(), rig.plant.data.qvel());
+    let ids = &rig.plant.ids;
+    let v3 = |v: &nalgebra::Vector3<f64>| [v.x, v.y, v.z];
+    crate::physics::correction::LawState {
+        alpha_rad: rig.observer.unwrap_near(az),
+        beta_rad: el,
+        outer_rad: qpos[ids.outer_qpos],
+        inner_rad: qpos[ids.inner_qpos],
+        pendulum_rad: qpos[ids.pendulum_qpos],
+        spin_rate_rad_s: qvel[ids.spin_dof],
+        vehicle_position_m: v3(&level.position_m),
+        vehicle_velocity_m_s: v3(&level.velocity_m_s),
     }
 }
 
@@ -496,6 +624,8 @@ fn observe_sample(rig: &mut Rig) -> Result<Option<Stop>, RigError> {
     if o.beta_rad.abs() > rig.max_tilt_rad {
         let why = format!("|β| = {:.3}° exceeds sim.max_tilt_deg = {}", deg(o.beta_rad.abs()), rig.scenario.sim.max_tilt_deg);
         rig.stop = Some(Stop::Diverged(o.t_s, why));
+    } else if rig.stop.is_some() {
+        // Already stopping (the law asked): keep that reason.
     } else if crate::base::interrupt::requested().is_some() {
         // SIGINT / SIGTERM (crate::base::interrupt): stop here, keep what ran.
         rig.stop = Some(Stop::Interrupted);
@@ -574,10 +704,15 @@ pub fn summarise(rig: &Rig, est: Option<&Estimates>) -> Summary {
         diverged_at_s,
         divergence_reason,
         interrupted: rig.stop == Some(Stop::Interrupted),
+        stopped_by_controller: match &rig.stop {
+            Some(Stop::Controller(t, why)) => Some(format!("at t = {t:.6} s: {why}")),
+            _ => None,
+        },
+        controller: rig.controller.law().report(),
         recording: None,
         warnings: rig.warnings.iter().cloned().chain(quality_flags(rig, est)).collect(),
         turn: turn_summary(rig),
-        provenance: provenance(scenario),
+        provenance: crate::output::report::Provenance { controller: rig.controller.law().provenance(), ..provenance(scenario) },
     }
 }
 

@@ -6,6 +6,7 @@
 //!
 //! ```text
 //!  tools/      compare · sweep · bench          commands built on whole experiments
+//!  outside/    wire · lockstep · serve          a correction law from outside the rig
 //!  experiment  the pipeline: set up → advance → observe → estimate → summarise → write
 //!  output/     record · scene · blueprint · paths · plot · report · files · progress
 //!  physics/    plant (MuJoCo) · sensor · correction · controller · spin_drive · observe ·
@@ -27,6 +28,7 @@ pub mod config;
 pub mod estimate;
 pub mod experiment;
 pub mod motion;
+pub mod outside;
 pub mod output;
 pub mod physics;
 pub mod theory;

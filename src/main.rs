@@ -57,6 +57,60 @@ enum Command {
         #[arg(long)]
         force: bool,
     },
+    /// Run a scenario with an outside controller: lock-step over TCP (docs/lockstep.md).
+    Serve {
+        /// Correction mode of the paper's scenario (its deck and closed forms): none | positional | integral-positional | integral.
+        #[arg(long, conflicts_with = "scenario")]
+        mode: Option<String>,
+        /// Scenario file (TOML).
+        #[arg(long)]
+        scenario: Option<PathBuf>,
+        /// Override a scenario key (repeatable).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        sets: Vec<String>,
+        /// Address to listen on for the one client (port 0: any free port; the address is printed on stderr).
+        #[arg(long, value_name = "HOST:PORT")]
+        listen: String,
+        /// Pace simulated time to the wall clock; answers after --deadline-ms hold the last torques.
+        #[arg(long)]
+        realtime: bool,
+        /// With --realtime: how long after its control instant an answer may come (ms); default: one control period.
+        #[arg(long, value_name = "MS", requires = "realtime")]
+        deadline_ms: Option<f64>,
+        /// End the run (exit 4, partial results kept) when the client is silent this long (s).
+        #[arg(long, value_name = "S", default_value_t = 10.0)]
+        timeout_s: f64,
+        /// Output directory for the recording and the summary.
+        #[arg(long, default_value = "out/serve")]
+        out: PathBuf,
+        /// Print the summary as one JSON object on stdout, nothing else.
+        #[arg(long)]
+        json: bool,
+        /// Do not write the rerun recording.
+        #[arg(long)]
+        no_record: bool,
+        /// Do not write the azimuth/tilt PNG and SVG plots.
+        #[arg(long)]
+        no_plots: bool,
+        /// Replace the results of a different run of the same name in --out.
+        #[arg(long)]
+        force: bool,
+    },
+    /// Pack a scenario as an FMI 2.0 co-simulation FMU (docs/fmu.md).
+    Fmu {
+        /// Correction mode of the paper's scenario: none | positional | integral-positional | integral.
+        #[arg(long, conflicts_with = "scenario")]
+        mode: Option<String>,
+        /// Scenario file (TOML).
+        #[arg(long)]
+        scenario: Option<PathBuf>,
+        /// Override a scenario key (repeatable).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        sets: Vec<String>,
+        /// The FMU file to write (default: <scenario name>.fmu).
+        #[arg(long, value_name = "NAME.fmu")]
+        out: Option<PathBuf>,
+    },
     /// Benchmark the rig against the bare MuJoCo step.
     Bench {
         /// Scenario file (TOML); default: the paper's positional Δ = 0 case.
@@ -395,6 +449,9 @@ fn ending_exit(what: &str, tail: &str, sum: &gyro_rig::output::report::Summary) 
         let sig = interrupt::requested().unwrap_or(0);
         eprintln!("rig: {what}interrupted by {} at t = {:.3} s; {tail}", interrupt::signal_name(sig), sum.sim_time_s);
         interrupt::exit_code().unwrap_or(interrupt::EXIT_SIGINT)
+    } else if let Some(why) = &sum.stopped_by_controller {
+        eprintln!("rig: {what}stopped {why}; {tail}");
+        gyro_rig::base::error::EXIT_CONTROLLER
     } else {
         0
     }
@@ -490,6 +547,54 @@ fn run_cmd(
     Ok(finish_run(&run.summary, json, !no_plots, &out, &s.name))
 }
 
+/// `rig serve`: the run's numbers as `rig run` prints them, the exit code as it ended.
+#[allow(clippy::too_many_arguments)]
+fn serve_cmd(
+    (mode, scenario, sets): (Option<String>, Option<PathBuf>, Vec<String>),
+    listen: String,
+    (realtime, deadline_ms, timeout_s): (bool, Option<f64>, f64),
+    out: PathBuf,
+    json: bool,
+    (no_record, no_plots): (bool, bool),
+    force: bool,
+) -> Result<i32, RigError> {
+    use gyro_rig::outside::{lockstep::Pacing, serve};
+    let (s, origin) = load(mode, scenario, &sets)?;
+    if !(timeout_s.is_finite() && timeout_s > 0.0) {
+        return Err(RigError::input(format!("--timeout-s {timeout_s}: must be a positive number of seconds")));
+    }
+    let period_s = s.correction.sample_hz.map_or(s.sim.timestep_s, |hz| 1.0 / hz);
+    let pacing = match (realtime, deadline_ms) {
+        (false, _) => Pacing::LockStep,
+        (true, None) => Pacing::Realtime { deadline_s: period_s },
+        (true, Some(ms)) if ms.is_finite() && ms > 0.0 => Pacing::Realtime { deadline_s: ms * 1e-3 },
+        (true, Some(ms)) => return Err(RigError::input(format!("--deadline-ms {ms}: must be a positive number of milliseconds"))),
+    };
+    check_out_dir("--out", &out)?;
+    let listener = serve::bind(&listen)?;
+    let at = listener.local_addr().map(|a| a.to_string()).unwrap_or(listen);
+    eprintln!("rig serve: listening on {at} ({}, protocol {})", s.name, gyro_rig::outside::wire::VERSION);
+    interrupt::install()?;
+    let opts = RunOptions { out_dir: Some(out.clone()), record: !no_record, live: None, progress: !json, plots: !no_plots };
+    let how = experiment::Invocation { origin: Some(origin.clone()), overrides: sets, overwrite: force };
+    let options = serve::ServeOptions { listen: at, pacing, timeout_s };
+    let (run, _) = serve::serve(&s, &listener, &options, &opts, &how).map_err(|e| scenario::with_origin(&origin, e))?;
+    Ok(finish_run(&run.summary, json, !no_plots, &out, &s.name))
+}
+
+/// `rig fmu`.
+fn fmu_cmd(mode: Option<String>, scenario: Option<PathBuf>, sets: &[String], out: Option<PathBuf>) -> Result<i32, RigError> {
+    use gyro_rig::outside::pack;
+    let (s, origin) = load(mode, scenario, sets)?;
+    // The scenario must set up (model, timestep bound) before it is packed.
+    Plant::new(&s).map_err(|e| scenario::with_origin(&origin, e))?;
+    let out = out.unwrap_or_else(|| PathBuf::from(format!("{}.fmu", s.name)));
+    let (library, mujoco) = (pack::find_library()?, pack::find_mujoco()?);
+    pack::pack(&s, &out, &library, &mujoco)?;
+    println!("{}: FMI 2.0 co-simulation FMU of {} ({origin})", out.display(), s.name);
+    Ok(0)
+}
+
 /// `rig bench`.
 fn bench_cmd(scenario: Option<PathBuf>, sets: &[String], json: bool, opts: gyro_rig::tools::bench::BenchOptions) -> Result<i32, RigError> {
     let (s, origin) = load(Some("positional".into()), scenario, sets)?;
@@ -565,6 +670,16 @@ fn main() -> ExitCode {
         Command::Run { mode, scenario, sets, out, json, no_record, no_plots, record_hz, spawn, connect, force } => {
             run_cmd(mode, scenario, sets, out, json, (no_record, no_plots), record_hz, (spawn, connect), force)
         }
+        Command::Serve { mode, scenario, sets, listen, realtime, deadline_ms, timeout_s, out, json, no_record, no_plots, force } => serve_cmd(
+            (mode, scenario, sets),
+            listen,
+            (realtime, deadline_ms, timeout_s),
+            out,
+            json,
+            (no_record, no_plots),
+            force,
+        ),
+        Command::Fmu { mode, scenario, sets, out } => fmu_cmd(mode, scenario, &sets, out),
         Command::Bench { scenario, sets, json, reps, duration_s, no_parallel, scaling, frontier, speedup_duration_s } => {
             let opts =
                 gyro_rig::tools::bench::BenchOptions { reps, duration_s, parallel: !no_parallel, scaling, frontier, speedup_duration_s };

@@ -8,6 +8,9 @@ pub enum RigError {
     Input(String),
     /// Anything else that stops the rig (I/O while writing results, …): exit code 1.
     Other(String),
+    /// An outside controller failed before a run could start (no hello, garbage, gone):
+    /// exit code 4 ([`EXIT_CONTROLLER`]).
+    Controller(String),
 }
 
 impl RigError {
@@ -21,6 +24,7 @@ impl RigError {
         match self {
             RigError::Input(_) => 2,
             RigError::Other(_) => 1,
+            RigError::Controller(_) => EXIT_CONTROLLER,
         }
     }
 }
@@ -30,6 +34,7 @@ impl fmt::Display for RigError {
         match self {
             RigError::Input(m) => write!(f, "bad input: {m}"),
             RigError::Other(m) => write!(f, "error: {m}"),
+            RigError::Controller(m) => write!(f, "outside controller: {m}"),
         }
     }
 }
@@ -38,3 +43,7 @@ impl std::error::Error for RigError {}
 
 /// Exit code of a run that diverged (partial results kept).
 pub const EXIT_DIVERGED: i32 = 3;
+
+/// Exit code of a run ended by its outside controller (disconnected, malformed frame, no
+/// answer within the timeout; partial results kept), or of one that never started because of it.
+pub const EXIT_CONTROLLER: i32 = 4;

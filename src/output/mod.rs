@@ -1,5 +1,5 @@
 //! What a user looks at: the rerun recording and its layout, plots, the summary and its table,
-//! result files, the progress bar.
+//! result files (and the zip archive of an FMU), the progress bar.
 
 pub mod blueprint;
 pub mod files;
@@ -9,3 +9,4 @@ pub mod progress;
 pub mod record;
 pub mod report;
 pub mod scene;
+pub mod zip;

@@ -83,6 +83,10 @@ pub struct Provenance {
     pub scenario_hash: String,
     /// The resolved scenario: every key, after overrides and defaults.
     pub scenario: serde_json::Value,
+    /// Who computed the correction torques when that was not the rig: an outside controller
+    /// (`rig serve`'s client, an FMU's master), as the law describes it. Absent otherwise.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub controller: Option<String>,
 }
 
 /// FNV-1a, 64 bit (a stable hash for naming and comparing scenarios, not for security).
@@ -134,6 +138,14 @@ pub struct Summary {
     pub diverged_at_s: Option<f64>,
     pub divergence_reason: Option<String>,
     pub interrupted: bool,
+    /// The run was ended by its correction law (an outside controller disconnected, sent a
+    /// malformed frame or did not answer in time): when and why. Absent otherwise.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stopped_by_controller: Option<String>,
+    /// An outside controller's own report (docs/lockstep.md#the-summary): periods exchanged,
+    /// late answers, lateness. Absent for the rig's own laws.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub controller: Option<serde_json::Value>,
     pub recording: Option<String>,
     /// Warnings about the run (MuJoCo's own among them), oldest first; empty when all is well.
     pub warnings: Vec<String>,
@@ -315,6 +327,9 @@ impl Summary {
                 num(self.diverged_at_s),
                 self.divergence_reason.as_deref().unwrap_or("")
             );
+        }
+        if let Some(why) = &self.stopped_by_controller {
+            s += &format!("STOPPED by the outside controller {why}: partial results, not the scenario's numbers\n");
         }
         if self.interrupted {
             s += &format!("INTERRUPTED at t = {} s: partial results, not the scenario's numbers\n", num(Some(self.sim_time_s)));

@@ -15,7 +15,7 @@ use crate::base::units::rad;
 pub use crate::base::rng::SplitMix64;
 use crate::config::scenario::Scenario;
 use crate::motion::DeckState;
-use crate::physics::correction::{CorrectionLaw, LawInput, Torques};
+use crate::physics::correction::{CorrectionLaw, LawInput, LawState, Torques};
 
 /// The sensor's imperfections, in radians.
 #[derive(Debug, Clone)]
@@ -65,11 +65,20 @@ pub struct DigitalController {
     pub held: Torques,
     /// The reading the law last saw (rad).
     pub last_reading_rad: f64,
+    /// Whether the law asked for the instrument's state ([`CorrectionLaw::wants_state`]), and
+    /// that state for the coming sample ([`DigitalController::set_state`]).
+    wants_state: bool,
+    state: Option<LawState>,
+    /// The sample taken for the law and not yet decided on.
+    pending: Option<Sample>,
 }
 
 impl DigitalController {
     pub fn new(law: Box<dyn CorrectionLaw>, s: &Scenario, h_n_m_s: f64) -> DigitalController {
         DigitalController {
+            wants_state: law.wants_state(),
+            state: None,
+            pending: None,
             law,
             errors: SensorErrors::from_scenario(s),
             period_s: s.correction.sample_hz.map(|hz| 1.0 / hz),
@@ -95,17 +104,52 @@ impl DigitalController {
         self.errors.is_some()
     }
 
+    /// Whether the law wants the instrument's state with its input.
+    pub fn wants_state(&self) -> bool {
+        self.wants_state
+    }
+
+    /// Whether [`DigitalController::update`] at `t_s` takes a new sample (else it holds).
+    #[inline]
+    pub fn due(&self, t_s: f64, dt_s: f64) -> bool {
+        self.period_s.is_none() || t_s + 0.5 * dt_s >= self.next_sample_s
+    }
+
+    /// The instrument's state for the next sample's [`LawInput::state`].
+    pub fn set_state(&mut self, state: LawState) {
+        self.state = Some(state);
+    }
+
+    /// Why the law asks the run to stop, if it does ([`CorrectionLaw::stop_request`]).
+    #[inline]
+    pub fn stop_request(&self) -> Option<String> {
+        self.law.stop_request()
+    }
+
     /// The torques to apply over the step [t, t + dt] from the raw reading `raw_rad` of the
     /// configured sensor: a new sample when one is due, else the held torques.
+    /// ([`DigitalController::sample`] then [`DigitalController::decide`].)
     #[inline]
     pub fn update(&mut self, t_s: f64, dt_s: f64, raw_rad: f64, deck: &DeckState) -> Torques {
+        self.sample(t_s, dt_s, raw_rad, deck);
+        self.decide()
+    }
+
+    /// First half of [`DigitalController::update`]: when a sample is due at `t_s`, takes it
+    /// (the sensor's imperfections applied) and keeps it for [`DigitalController::decide`].
+    /// Does nothing when a sample for `t_s` is already kept (a caller that looked ahead).
+    #[inline]
+    pub fn sample(&mut self, t_s: f64, dt_s: f64, raw_rad: f64, deck: &DeckState) {
+        if self.pending.as_ref().is_some_and(|p| p.t_s == t_s) {
+            return;
+        }
         let law_dt = match self.period_s {
             None => dt_s,
             Some(period) => {
                 // Due when the step starts at or after the sample time (half a step of slack
                 // for the rounding of t = i·dt).
-                if t_s + 0.5 * dt_s < self.next_sample_s {
-                    return self.held;
+                if !self.due(t_s, dt_s) {
+                    return;
                 }
                 self.next_sample_s += period;
                 let elapsed = self.last_sample_s.map_or(period, |last| t_s - last);
@@ -118,7 +162,29 @@ impl DigitalController {
             None => raw_rad,
         };
         self.last_reading_rad = reading;
-        let input = LawInput { t_s, dt_s: law_dt, reading_rad: reading, raw_rad, deck, h_n_m_s: self.h_n_m_s };
+        let state = if self.wants_state { self.state.take() } else { None };
+        self.pending = Some(Sample { t_s, dt_s: law_dt, reading_rad: reading, raw_rad, deck: *deck, state });
+    }
+
+    /// The sample taken and not yet decided on, if any: its time, reading (rad) and state.
+    pub fn pending(&self) -> Option<(f64, f64, Option<&LawState>)> {
+        self.pending.as_ref().map(|p| (p.t_s, p.reading_rad, p.state.as_ref()))
+    }
+
+    /// Second half of [`DigitalController::update`]: the law on the kept sample, the torque
+    /// limit, and the result held; without a kept sample, the held torques.
+    #[inline]
+    pub fn decide(&mut self) -> Torques {
+        let Some(p) = self.pending.take() else { return self.held };
+        let input = LawInput {
+            t_s: p.t_s,
+            dt_s: p.dt_s,
+            reading_rad: p.reading_rad,
+            raw_rad: p.raw_rad,
+            deck: &p.deck,
+            h_n_m_s: self.h_n_m_s,
+            state: p.state.as_ref(),
+        };
         let mut t = self.law.torques(&input);
         if let Some(max) = self.max_torque_n_m {
             t.outer_n_m = t.outer_n_m.clamp(-max, max);
@@ -127,6 +193,17 @@ impl DigitalController {
         self.held = t;
         t
     }
+}
+
+/// A sample taken by [`DigitalController::sample`], waiting for the law.
+#[derive(Debug, Clone)]
+struct Sample {
+    t_s: f64,
+    dt_s: f64,
+    reading_rad: f64,
+    raw_rad: f64,
+    deck: DeckState,
+    state: Option<LawState>,
 }
 
 #[cfg(test)]

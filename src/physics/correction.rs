@@ -34,6 +34,29 @@ pub struct LawInput<'a> {
     pub deck: &'a DeckState,
     /// H = J·Ω of the instrument (N·m·s), for laws written per unit H.
     pub h_n_m_s: f64,
+    /// The instrument's state at `t_s`, for a law that asks for it ([`CorrectionLaw::wants_state`]):
+    /// an outside controller's view (`rig serve`, the FMU). `None` for the others.
+    pub state: Option<&'a LawState>,
+}
+
+/// The instrument's state at a control instant, beyond the reading: what an outside controller
+/// (a lock-step client, an FMU's master) sees. All at the current state, before the step.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct LawState {
+    /// α, the azimuth of H clockwise from North in the level frame (rad), unwrapped.
+    pub alpha_rad: f64,
+    /// β, the elevation of H above the level plane (rad).
+    pub beta_rad: f64,
+    /// Outer and inner gimbal joint angles (rad).
+    pub outer_rad: f64,
+    pub inner_rad: f64,
+    /// Pendulum joint angle (rad).
+    pub pendulum_rad: f64,
+    /// Rotor spin rate relative to the housing (rad/s).
+    pub spin_rate_rad_s: f64,
+    /// The rolling centre relative to its start, inertial (m), and its velocity (m/s).
+    pub vehicle_position_m: [f64; 3],
+    pub vehicle_velocity_m_s: [f64; 3],
 }
 
 /// Torques a law commands (N·m): about the outer axis (the correction motor; positive raises H)
@@ -64,6 +87,31 @@ pub trait CorrectionLaw: Send {
 
     /// The North speed the law's integrator measures (m/s), if it measures one.
     fn velocity_estimate_m_s(&self) -> Option<f64> {
+        None
+    }
+
+    /// Whether the law wants [`LawInput::state`] filled in (it costs the rig a little per
+    /// sample); default: no.
+    fn wants_state(&self) -> bool {
+        false
+    }
+
+    /// Why the law asks the run to stop now (e.g. an outside controller went away), if it does;
+    /// the run then ends as an interrupted one does, keeping its partial results. Polled after
+    /// every call of [`CorrectionLaw::torques`]; default: never.
+    fn stop_request(&self) -> Option<String> {
+        None
+    }
+
+    /// Who computes the torques, for the summary's provenance, when that is not the rig
+    /// (an outside controller); default: none.
+    fn provenance(&self) -> Option<String> {
+        None
+    }
+
+    /// The law's own report for the summary (`controller` in the summary JSON), e.g. an
+    /// outside controller's timing; default: none.
+    fn report(&self) -> Option<serde_json::Value> {
         None
     }
 }
@@ -139,7 +187,7 @@ mod tests {
     use super::*;
 
     fn input(deck: &DeckState, s: f64, dt: f64) -> LawInput<'_> {
-        LawInput { t_s: 0.0, dt_s: dt, reading_rad: s, raw_rad: s, deck, h_n_m_s: 0.05 }
+        LawInput { t_s: 0.0, dt_s: dt, reading_rad: s, raw_rad: s, deck, h_n_m_s: 0.05, state: None }
     }
 
     /// Positional: M = −ε·H·s; integral: M = −κ·H·Σ s·dt (rectangle rule), per call.

@@ -66,16 +66,22 @@ impl Observer {
         (h.x.atan2(h.y), h.z.clamp(-1.0, 1.0).asin())
     }
 
+    /// An azimuth (rad, in (−π, π]) made continuous with the last observed α, without changing
+    /// this observer's state (α moves far less than π between observations).
+    pub fn unwrap_near(&self, azimuth_rad: f64) -> f64 {
+        match self.last_alpha_rad {
+            Some(prev) => prev + wrap_pi(azimuth_rad - prev),
+            None => azimuth_rad,
+        }
+    }
+
     /// Observes the plant; `r_level` is the level frame's attitude in the world.
     /// Calls `mj_kinematics` (positions only), which leaves sensors and dynamics untouched.
     pub fn observe(&mut self, plant: &mut Plant, r_level: &Rotation3<f64>, heading_rad: f64) -> Observation {
         plant.data.kinematics();
         let h = r_level.inverse() * Self::h_world(plant);
         let (az, el) = Self::azimuth_elevation(&h);
-        let alpha = match self.last_alpha_rad {
-            Some(prev) => prev + wrap_pi(az - prev),
-            None => az,
-        };
+        let alpha = self.unwrap_near(az);
         self.last_alpha_rad = Some(alpha);
         let qpos = plant.data.qpos();
         let ids = &plant.ids;

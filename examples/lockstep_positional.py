@@ -1,0 +1,112 @@
+#!/usr/bin/env python3
+"""Positional correction from outside the rig, over `rig serve`'s lock-step socket.
+
+    rig serve --mode positional --listen 127.0.0.1:5555 &
+    python3 examples/lockstep_positional.py 127.0.0.1:5555
+
+Each control period the rig sends an observation (docs/lockstep.md); this client answers with
+the paper's positional law M = -eps*H*s on the outer axis, eps from the rig's hello (the
+scenario's correction.epsilon_per_s), and nothing on the inner axis. When the run ends the rig
+sends its summary; the client prints the drift (deg/h) as its last line and exits with the
+rig's exit code. Only the standard library: copy this file anywhere.
+
+Options: --name NAME (the name the rig's provenance records), --stop-after N (close the
+connection after N answers: a client that goes away mid-run), --quiet.
+"""
+
+import json
+import socket
+import struct
+import sys
+
+VERSION = 1
+HELLO, CLIENT_HELLO, OBSERVATION, TORQUES, END = 1, 2, 3, 4, 5
+HEADER = struct.Struct("<IHH")  # length of the rest, version, kind
+HELLO_FIXED = struct.Struct("<7d")  # timestep, control period, duration, H, eps, ki/H, max torque
+# step, sample, t, dt, reading, raw, H, alpha, beta, outer, inner, pendulum, spin rate,
+# vehicle position[3], velocity[3], deck q[6], qd[6], qdd[6]
+OBSERVATION_FMT = struct.Struct("<QQ" + "d" * 35)
+TORQUES_FMT = struct.Struct("<IHHQdd")
+
+
+class Connection:
+    def __init__(self, address):
+        host, port = address.rsplit(":", 1)
+        self.sock = socket.create_connection((host, int(port)))
+        self.sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
+        self.buf = bytearray()
+
+    def frame(self):
+        """The next (kind, payload), or None when the rig closed the connection."""
+        while True:
+            if len(self.buf) >= 4:
+                (length,) = struct.unpack_from("<I", self.buf)
+                if len(self.buf) >= 4 + length:
+                    _, version, kind = HEADER.unpack_from(self.buf)
+                    payload = bytes(self.buf[8 : 4 + length])
+                    del self.buf[: 4 + length]
+                    if version != VERSION:
+                        raise SystemExit(f"lockstep: the rig speaks protocol {version}, this client {VERSION}")
+                    return kind, payload
+            chunk = self.sock.recv(65536)
+            if not chunk:
+                return None
+            self.buf += chunk
+
+    def send(self, kind, payload):
+        self.sock.sendall(HEADER.pack(4 + len(payload), VERSION, kind) + payload)
+
+
+def main(argv):
+    import argparse
+
+    p = argparse.ArgumentParser(description="positional correction over rig serve's lock-step socket")
+    p.add_argument("address", metavar="HOST:PORT")
+    p.add_argument("--name", default="examples/lockstep_positional.py", help="the name the rig's provenance records")
+    p.add_argument("--stop-after", type=int, default=None, metavar="N", help="close the connection after N answers")
+    p.add_argument("--quiet", action="store_true")
+    a = p.parse_args(argv)
+    name, stop_after, quiet, address = a.name, a.stop_after, a.quiet, a.address
+
+    c = Connection(address)
+    kind, payload = c.frame()
+    if kind != HELLO:
+        raise SystemExit(f"lockstep: expected the rig's hello, got kind {kind}")
+    timestep, period, duration, h, eps, kih, max_torque = HELLO_FIXED.unpack_from(payload)
+    scenario = json.loads(payload[HELLO_FIXED.size :])
+    if not quiet:
+        print(f"lockstep: {scenario['name']}: control period {period} s, {duration} s, eps = {eps} 1/s", file=sys.stderr)
+    c.send(CLIENT_HELLO, name.encode())
+
+    k = eps * h  # as the rig's own LinearLaw: k = eps*H, M = -(k*s)
+    answers = 0
+    unpack = OBSERVATION_FMT.unpack_from
+    pack = TORQUES_FMT.pack
+    sock = c.sock
+    while True:
+        f = c.frame()
+        if f is None:
+            raise SystemExit("lockstep: the rig closed the connection without an end frame")
+        kind, payload = f
+        if kind == OBSERVATION:
+            o = unpack(payload)
+            sample, reading = o[1], o[4]
+            if stop_after is not None and answers >= stop_after:
+                sock.close()
+                return 0
+            sock.sendall(pack(4 + 24, VERSION, TORQUES, sample, -(k * reading), 0.0))
+            answers += 1
+        elif kind == END:
+            (status,) = struct.unpack_from("<I", payload)
+            summary = json.loads(payload[4:])
+            drift = summary.get("drift_deg_per_h")
+            if not quiet:
+                print(f"lockstep: run ended with exit code {status} after {answers} answers", file=sys.stderr)
+            print(repr(drift) if drift is not None else "nan")
+            return status
+        else:
+            raise SystemExit(f"lockstep: unexpected frame kind {kind}")
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

@@ -1,0 +1,105 @@
+//! `rig fmu`: packs a scenario as an FMI 2.0 co-simulation FMU (docs/fmu.md).
+//!
+//! ```text
+//! NAME.fmu
+//! ├── modelDescription.xml          variables, units, parameters with the scenario's values
+//! ├── binaries/linux64/gyro_rig.so  the FMU library (crate fmu/), RUNPATH $ORIGIN first
+//! ├── binaries/linux64/libmujoco.so.3.17.0
+//! └── resources/
+//!     ├── scenario.toml             the resolved scenario, sim.model_path = "model.xml"
+//!     ├── model.xml                 the MJCF the FMU loads
+//!     └── guid                      the GUID of modelDescription.xml, checked at fmi2Instantiate
+//! ```
+
+use crate::base::error::RigError;
+use crate::config::scenario::Scenario;
+use crate::outside::fmi;
+use crate::output::zip::Zip;
+use std::path::{Path, PathBuf};
+
+/// The FMU's model identifier: the library is `binaries/linux64/<it>.so`.
+pub const MODEL_IDENTIFIER: &str = "gyro_rig";
+/// The FMU library's file name as cargo builds it.
+pub const LIBRARY_FILE: &str = "libgyro_rig_fmu.so";
+
+/// Where the built FMU library is: beside the running `rig` (target/release/), or in an
+/// installed prefix's `lib/`.
+pub fn find_library() -> Result<PathBuf, RigError> {
+    let exe = std::env::current_exe().map_err(|e| RigError::other(format!("cannot find the rig executable: {e}")))?;
+    let dir = exe.parent().unwrap_or(Path::new("."));
+    let candidates = [dir.join(LIBRARY_FILE), dir.join("../lib").join(LIBRARY_FILE)];
+    candidates.iter().find(|p| p.is_file()).cloned().ok_or_else(|| {
+        RigError::other(format!(
+            "the FMU library {LIBRARY_FILE} is not beside {} nor in its ../lib: build it with `cargo build --release -p gyro-rig-fmu`",
+            exe.display()
+        ))
+    })
+}
+
+/// The MuJoCo library this process runs with (its path from /proc/self/maps).
+pub fn find_mujoco() -> Result<PathBuf, RigError> {
+    let maps = std::fs::read_to_string("/proc/self/maps").map_err(|e| RigError::other(format!("/proc/self/maps: {e}")))?;
+    maps.lines()
+        .filter_map(|l| l.split_whitespace().nth(5))
+        .find(|p| Path::new(p).file_name().is_some_and(|n| n.to_string_lossy().starts_with("libmujoco.so")))
+        .map(PathBuf::from)
+        .ok_or_else(|| RigError::other("cannot find the MuJoCo library this rig runs with (no libmujoco.so in /proc/self/maps)"))
+}
+
+/// A GUID for the FMU: from its model description's text (the same scenario and rig, the same
+/// GUID), in the 8-4-4-4-12 form.
+fn guid_of(text: &str) -> String {
+    let a = crate::output::report::fnv1a64(text.as_bytes());
+    let b = crate::output::report::fnv1a64(format!("{text}\u{1}").as_bytes());
+    let h = format!("{a:016x}{b:016x}");
+    format!("{{{}-{}-{}-{}-{}}}", &h[0..8], &h[8..12], &h[12..16], &h[16..20], &h[20..32])
+}
+
+/// Writes `out` (the .fmu) for scenario `s` with the FMU library and MuJoCo at the given paths.
+pub fn pack(s: &Scenario, out: &Path, library: &Path, mujoco: &Path) -> Result<(), RigError> {
+    if !(cfg!(target_os = "linux") && cfg!(target_arch = "x86_64")) {
+        return Err(RigError::other("rig fmu packs binaries/linux64 only: run it on Linux x86-64"));
+    }
+    let read = |p: &Path| std::fs::read(p).map_err(|e| RigError::other(format!("{}: {e}", p.display())));
+    let model = match &s.sim.model_path {
+        Some(p) => std::fs::read_to_string(p).map_err(|e| RigError::input(format!("sim.model_path {p}: {e}")))?,
+        None => crate::physics::plant::BUILTIN_MODEL.to_string(),
+    };
+    if model.contains("<include") {
+        return Err(RigError::input("the model includes other files (<include>): rig fmu packs one MJCF file; inline them first"));
+    }
+    let mut packed = s.clone();
+    packed.sim.model_path = Some("model.xml".into());
+    let toml = toml::to_string(&packed).expect("a scenario serialises");
+    let tool = format!("gyro-rig {} (rig fmu)", env!("CARGO_PKG_VERSION"));
+    let guid = guid_of(&(fmi::model_description(&packed, MODEL_IDENTIFIER, "", &tool) + &toml));
+    let description = fmi::model_description(&packed, MODEL_IDENTIFIER, &guid, &tool);
+    let mujoco_name = mujoco.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let mut z = Zip::default();
+    z.add("modelDescription.xml", description.as_bytes(), 0o644)?;
+    z.add(&format!("binaries/linux64/{MODEL_IDENTIFIER}.so"), &read(library)?, 0o755)?;
+    z.add(&format!("binaries/linux64/{mujoco_name}"), &read(mujoco)?, 0o755)?;
+    z.add("resources/scenario.toml", toml.as_bytes(), 0o644)?;
+    z.add("resources/model.xml", model.as_bytes(), 0o644)?;
+    z.add("resources/guid", guid.as_bytes(), 0o644)?;
+    if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).map_err(|e| RigError::input(format!("--out {}: {e}", out.display())))?;
+    }
+    crate::output::files::write_atomic(out, &z.finish())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The GUID has the registry form and follows the text.
+    #[test]
+    fn guid_form() {
+        let g = guid_of("a");
+        assert_eq!(g.len(), 38);
+        assert!(g.starts_with('{') && g.ends_with('}'));
+        assert_eq!(g.matches('-').count(), 4);
+        assert_ne!(g, guid_of("b"));
+        assert_eq!(g, guid_of("a"));
+    }
+}

@@ -1,0 +1,354 @@
+//! The lock-step wire format, version [`VERSION`] (docs/lockstep.md): length-prefixed,
+//! little-endian binary frames.
+//!
+//! Every frame is `u32 length` (bytes after this field), `u16 version`, `u16 kind`, then the
+//! kind's payload: fixed-size fields (`u64` counters, IEEE-754 `f64`s) and, last, an optional
+//! UTF-8 text that runs to the frame's end. Binary rather than JSON lines so that every float
+//! crosses the socket bit for bit (a decimal round trip is exact only with a careful printer and
+//! parser on both sides), the frames have fixed offsets a C client reads with `memcpy`, and a
+//! malformed frame is found by its length and kind alone.
+//!
+//! [`decode`] never panics: any byte sequence is a frame, "need more bytes", or a [`WireError`].
+
+use std::fmt;
+
+/// Protocol version; a frame of another version is refused.
+pub const VERSION: u16 = 1;
+/// Largest frame accepted (bytes after the length field): a longer length is garbage.
+pub const MAX_FRAME_BYTES: usize = 1 << 20;
+/// `u32` length + `u16` version + `u16` kind.
+pub const HEADER_BYTES: usize = 8;
+
+/// Frame kinds.
+pub const KIND_HELLO: u16 = 1;
+pub const KIND_CLIENT_HELLO: u16 = 2;
+pub const KIND_OBSERVATION: u16 = 3;
+pub const KIND_TORQUES: u16 = 4;
+pub const KIND_END: u16 = 5;
+
+/// Rig → client, once after the connection: the run's timing, gains and resolved scenario.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Hello {
+    pub timestep_s: f64,
+    /// The control period (s): `1/correction.sample_hz`, or the timestep.
+    pub control_period_s: f64,
+    pub duration_s: f64,
+    pub h_n_m_s: f64,
+    /// The scenario's ε = k/H (1/s) and k_i/H (1/s²), for a client that applies its law.
+    pub epsilon_per_s: f64,
+    pub integral_gain_per_s2: f64,
+    /// Torque limit per axis (N·m), NaN: none.
+    pub max_torque_n_m: f64,
+    /// The resolved scenario as JSON.
+    pub scenario_json: String,
+}
+
+/// Rig → client, once per control period: what the law sees. Answered by [`Torques`].
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Observation {
+    /// Rig step index of the control instant (t = step·timestep).
+    pub step: u64,
+    /// Control-period index, 0, 1, 2, …: the answer carries it back.
+    pub sample: u64,
+    pub t_s: f64,
+    /// Time since the previous control instant (s).
+    pub dt_s: f64,
+    /// The sensor reading after bias, noise and resolution, and before them (rad).
+    pub reading_rad: f64,
+    pub raw_rad: f64,
+    pub h_n_m_s: f64,
+    pub alpha_rad: f64,
+    pub beta_rad: f64,
+    pub outer_rad: f64,
+    pub inner_rad: f64,
+    pub pendulum_rad: f64,
+    pub spin_rate_rad_s: f64,
+    pub vehicle_position_m: [f64; 3],
+    pub vehicle_velocity_m_s: [f64; 3],
+    /// The six deck joints (East, North, Up slides; yaw, pitch, roll hinges) at mid-step:
+    /// positions, rates, accelerations.
+    pub deck_q: [f64; 6],
+    pub deck_qd: [f64; 6],
+    pub deck_qdd: [f64; 6],
+}
+
+/// Client → rig: the torques for one control period (N·m).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Torques {
+    pub sample: u64,
+    pub outer_n_m: f64,
+    pub inner_n_m: f64,
+}
+
+/// Rig → client, last: the exit code `rig serve` ends with and the run's summary JSON.
+#[derive(Debug, Clone, PartialEq)]
+pub struct End {
+    pub status: u32,
+    pub summary_json: String,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum Frame {
+    Hello(Hello),
+    /// The client's name (for the provenance).
+    ClientHello(String),
+    Observation(Box<Observation>),
+    Torques(Torques),
+    End(End),
+}
+
+/// Why bytes are not a frame.
+#[derive(Debug, Clone, PartialEq)]
+pub enum WireError {
+    TooLong(usize),
+    Version(u16),
+    Kind(u16),
+    /// The payload's size does not fit the kind.
+    Size { kind: u16, bytes: usize },
+    Utf8(u16),
+}
+
+impl fmt::Display for WireError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            WireError::TooLong(n) => write!(f, "frame length {n} above the limit {MAX_FRAME_BYTES}"),
+            WireError::Version(v) => write!(f, "protocol version {v}, this rig speaks {VERSION}"),
+            WireError::Kind(k) => write!(f, "unknown frame kind {k}"),
+            WireError::Size { kind, bytes } => write!(f, "frame kind {kind} with a payload of {bytes} bytes"),
+            WireError::Utf8(k) => write!(f, "frame kind {k}: text is not UTF-8"),
+        }
+    }
+}
+
+const OBS_F64S: usize = 11 + 6 + 18;
+/// Payload bytes of each fixed-size kind.
+pub const HELLO_FIXED_BYTES: usize = 7 * 8;
+pub const OBSERVATION_BYTES: usize = 16 + OBS_F64S * 8;
+pub const TORQUES_BYTES: usize = 24;
+pub const END_FIXED_BYTES: usize = 4;
+
+fn frame(kind: u16, payload: &[u8]) -> Vec<u8> {
+    let mut v = Vec::with_capacity(HEADER_BYTES + payload.len());
+    v.extend_from_slice(&((4 + payload.len()) as u32).to_le_bytes());
+    v.extend_from_slice(&VERSION.to_le_bytes());
+    v.extend_from_slice(&kind.to_le_bytes());
+    v.extend_from_slice(payload);
+    v
+}
+
+fn put(v: &mut Vec<u8>, xs: &[f64]) {
+    for x in xs {
+        v.extend_from_slice(&x.to_le_bytes());
+    }
+}
+
+/// The bytes of a frame.
+pub fn encode(f: &Frame) -> Vec<u8> {
+    let mut p = Vec::new();
+    match f {
+        Frame::Hello(h) => {
+            put(&mut p, &[h.timestep_s, h.control_period_s, h.duration_s, h.h_n_m_s, h.epsilon_per_s, h.integral_gain_per_s2, h.max_torque_n_m]);
+            p.extend_from_slice(h.scenario_json.as_bytes());
+            frame(KIND_HELLO, &p)
+        }
+        Frame::ClientHello(name) => frame(KIND_CLIENT_HELLO, name.as_bytes()),
+        Frame::Observation(o) => {
+            p.extend_from_slice(&o.step.to_le_bytes());
+            p.extend_from_slice(&o.sample.to_le_bytes());
+            put(&mut p, &[o.t_s, o.dt_s, o.reading_rad, o.raw_rad, o.h_n_m_s, o.alpha_rad, o.beta_rad]);
+            put(&mut p, &[o.outer_rad, o.inner_rad, o.pendulum_rad, o.spin_rate_rad_s]);
+            put(&mut p, &o.vehicle_position_m);
+            put(&mut p, &o.vehicle_velocity_m_s);
+            put(&mut p, &o.deck_q);
+            put(&mut p, &o.deck_qd);
+            put(&mut p, &o.deck_qdd);
+            frame(KIND_OBSERVATION, &p)
+        }
+        Frame::Torques(t) => {
+            p.extend_from_slice(&t.sample.to_le_bytes());
+            put(&mut p, &[t.outer_n_m, t.inner_n_m]);
+            frame(KIND_TORQUES, &p)
+        }
+        Frame::End(e) => {
+            p.extend_from_slice(&e.status.to_le_bytes());
+            p.extend_from_slice(e.summary_json.as_bytes());
+            frame(KIND_END, &p)
+        }
+    }
+}
+
+/// Reads little-endian fields in order from a payload whose size was checked.
+struct Fields<'a>(&'a [u8]);
+
+impl Fields<'_> {
+    fn u64(&mut self) -> u64 {
+        let (a, b) = self.0.split_at(8);
+        self.0 = b;
+        u64::from_le_bytes(a.try_into().expect("8 bytes"))
+    }
+    fn f64(&mut self) -> f64 {
+        f64::from_bits(self.u64())
+    }
+    fn arr<const N: usize>(&mut self) -> [f64; N] {
+        std::array::from_fn(|_| self.f64())
+    }
+}
+
+fn text(kind: u16, b: &[u8]) -> Result<String, WireError> {
+    String::from_utf8(b.to_vec()).map_err(|_| WireError::Utf8(kind))
+}
+
+/// The first frame of `buf`: `Ok(Some((frame, bytes used)))`, `Ok(None)` when more bytes are
+/// needed, or why the bytes are not a frame of this version.
+pub fn decode(buf: &[u8]) -> Result<Option<(Frame, usize)>, WireError> {
+    if buf.len() < 4 {
+        return Ok(None);
+    }
+    let len = u32::from_le_bytes([buf[0], buf[1], buf[2], buf[3]]) as usize;
+    if len > MAX_FRAME_BYTES {
+        return Err(WireError::TooLong(len));
+    }
+    if len < 4 {
+        return Err(WireError::Size { kind: 0, bytes: len });
+    }
+    if buf.len() < 4 + len {
+        // Version and kind are checked as soon as they are here: garbage fails early.
+        if buf.len() >= HEADER_BYTES {
+            check_header(buf)?;
+        }
+        return Ok(None);
+    }
+    let kind = check_header(buf)?;
+    let payload = &buf[HEADER_BYTES..4 + len];
+    let size = |want: bool| if want { Ok(()) } else { Err(WireError::Size { kind, bytes: payload.len() }) };
+    let mut r = Fields(payload);
+    let f = match kind {
+        KIND_HELLO => {
+            size(payload.len() >= HELLO_FIXED_BYTES)?;
+            let [timestep_s, control_period_s, duration_s, h_n_m_s, epsilon_per_s, integral_gain_per_s2, max_torque_n_m] = r.arr::<7>();
+            let scenario_json = text(kind, &payload[HELLO_FIXED_BYTES..])?;
+            Frame::Hello(Hello { timestep_s, control_period_s, duration_s, h_n_m_s, epsilon_per_s, integral_gain_per_s2, max_torque_n_m, scenario_json })
+        }
+        KIND_CLIENT_HELLO => Frame::ClientHello(text(kind, payload)?),
+        KIND_OBSERVATION => {
+            size(payload.len() == OBSERVATION_BYTES)?;
+            let (step, sample) = (r.u64(), r.u64());
+            let [t_s, dt_s, reading_rad, raw_rad, h_n_m_s, alpha_rad, beta_rad] = r.arr::<7>();
+            let [outer_rad, inner_rad, pendulum_rad, spin_rate_rad_s] = r.arr::<4>();
+            Frame::Observation(Box::new(Observation {
+                step,
+                sample,
+                t_s,
+                dt_s,
+                reading_rad,
+                raw_rad,
+                h_n_m_s,
+                alpha_rad,
+                beta_rad,
+                outer_rad,
+                inner_rad,
+                pendulum_rad,
+                spin_rate_rad_s,
+                vehicle_position_m: r.arr(),
+                vehicle_velocity_m_s: r.arr(),
+                deck_q: r.arr(),
+                deck_qd: r.arr(),
+                deck_qdd: r.arr(),
+            }))
+        }
+        KIND_TORQUES => {
+            size(payload.len() == TORQUES_BYTES)?;
+            Frame::Torques(Torques { sample: r.u64(), outer_n_m: r.f64(), inner_n_m: r.f64() })
+        }
+        KIND_END => {
+            size(payload.len() >= END_FIXED_BYTES)?;
+            let status = u32::from_le_bytes(payload[..4].try_into().expect("4 bytes"));
+            Frame::End(End { status, summary_json: text(kind, &payload[4..])? })
+        }
+        k => return Err(WireError::Kind(k)),
+    };
+    Ok(Some((f, 4 + len)))
+}
+
+fn check_header(buf: &[u8]) -> Result<u16, WireError> {
+    let version = u16::from_le_bytes([buf[4], buf[5]]);
+    if version != VERSION {
+        return Err(WireError::Version(version));
+    }
+    let kind = u16::from_le_bytes([buf[6], buf[7]]);
+    if !(KIND_HELLO..=KIND_END).contains(&kind) {
+        return Err(WireError::Kind(kind));
+    }
+    Ok(kind)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every kind survives encode → decode bit for bit, also split byte by byte.
+    #[test]
+    fn frames_round_trip() {
+        let mut o = Observation { step: 7, sample: 3, t_s: 0.1, reading_rad: -1.5e-300, alpha_rad: f64::MIN_POSITIVE, ..Observation::default() };
+        o.deck_qdd[5] = 1.0 / 3.0;
+        let frames = [
+            Frame::Hello(Hello {
+                timestep_s: 1.0 / 300.0,
+                control_period_s: 0.1,
+                duration_s: 300.0,
+                h_n_m_s: 0.05,
+                epsilon_per_s: 0.1,
+                integral_gain_per_s2: 0.0,
+                max_torque_n_m: f64::NAN,
+                scenario_json: "{\"name\":\"π\"}".into(),
+            }),
+            Frame::ClientHello("client ü".into()),
+            Frame::Observation(Box::new(o)),
+            Frame::Torques(Torques { sample: 3, outer_n_m: -2.5e-6, inner_n_m: 0.0 }),
+            Frame::End(End { status: 4, summary_json: "{}".into() }),
+        ];
+        for f in &frames {
+            let bytes = encode(f);
+            for cut in 0..bytes.len() {
+                assert_eq!(decode(&bytes[..cut]), Ok(None), "{f:?} cut at {cut}");
+            }
+            let (g, used) = decode(&bytes).unwrap().unwrap();
+            assert_eq!(used, bytes.len());
+            // NaN != NaN: compare the encodings.
+            assert_eq!(encode(&g), bytes);
+        }
+        assert_eq!(encode(&frames[3]).len(), HEADER_BYTES + TORQUES_BYTES);
+    }
+
+    /// Bad versions, kinds, sizes and lengths are named errors, found from the header alone.
+    #[test]
+    fn garbage_is_refused() {
+        let mut t = encode(&Frame::Torques(Torques { sample: 0, outer_n_m: 0.0, inner_n_m: 0.0 }));
+        t[4] = 9;
+        assert_eq!(decode(&t[..HEADER_BYTES]), Err(WireError::Version(9)));
+        let mut k = encode(&Frame::ClientHello(String::new()));
+        k[6] = 77;
+        assert_eq!(decode(&k), Err(WireError::Kind(77)));
+        assert!(matches!(decode(&[0xff, 0xff, 0xff, 0xff]), Err(WireError::TooLong(_))));
+        let short = frame(KIND_TORQUES, &[0; 23]);
+        assert_eq!(decode(&short), Err(WireError::Size { kind: KIND_TORQUES, bytes: 23 }));
+        assert_eq!(decode(&frame(KIND_CLIENT_HELLO, &[0xff])), Err(WireError::Utf8(KIND_CLIENT_HELLO)));
+    }
+
+    /// No byte sequence panics: 20 000 random buffers (random lengths, and valid headers with
+    /// random payloads) decode to a frame, "more", or an error.
+    #[test]
+    fn random_bytes_never_panic() {
+        let mut g = crate::base::rng::SplitMix64::new(25);
+        for i in 0..20_000 {
+            let n = (g.next_u64() % 300) as usize;
+            let mut b: Vec<u8> = (0..n).map(|_| g.next_u64() as u8).collect();
+            if i % 2 == 0 && n >= HEADER_BYTES {
+                b[..4].copy_from_slice(&((n - 4) as u32).to_le_bytes());
+                b[4..6].copy_from_slice(&VERSION.to_le_bytes());
+                b[6..8].copy_from_slice(&(1 + (g.next_u64() % 5) as u16).to_le_bytes());
+            }
+            let _ = decode(&b);
+        }
+    }
+}

@@ -1,0 +1,286 @@
+//! `rig serve`: a correction law from outside the rig over the lock-step socket
+//! (docs/lockstep.md), driven by the shipped clients (Python, C) and by test clients that
+//! misbehave.
+
+mod common;
+
+use common::{out_dir, read_json, repo, rig_cmd};
+use gyro_rig::outside::wire::{self, Frame};
+use std::io::{BufRead, BufReader, Read, Write};
+use std::net::TcpStream;
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+/// 60 s of the paper's positional case (Δ = 0): the estimation window 30–60 s holds four
+/// rolling periods, a real drift estimate at a fifth of the default run's cost.
+const SHORT: &str = "sim.duration_s=60";
+
+/// Starts `rig serve` on a free port with extra arguments; returns it and the address it
+/// printed on stderr (the rest of stderr is drained in a thread into the returned handle).
+fn serve(out: &std::path::Path, extra: &[&str]) -> (Child, String, std::thread::JoinHandle<String>) {
+    let mut child = rig_cmd()
+        .args(["serve", "--mode", "positional", "--set", SHORT, "--listen", "127.0.0.1:0", "--json", "--no-record", "--no-plots"])
+        .arg("--out")
+        .arg(out)
+        .args(extra)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut err = BufReader::new(child.stderr.take().unwrap());
+    let mut line = String::new();
+    err.read_line(&mut line).unwrap();
+    let addr = line
+        .strip_prefix("rig serve: listening on ")
+        .and_then(|r| r.split_whitespace().next())
+        .unwrap_or_else(|| panic!("no address in {line:?}"))
+        .to_string();
+    let rest = std::thread::spawn(move || {
+        let mut s = String::new();
+        let _ = err.read_to_string(&mut s);
+        s
+    });
+    (child, addr, rest)
+}
+
+fn reference_drift() -> f64 {
+    let out = out_dir("lockstep-reference");
+    let o = rig_cmd()
+        .args(["run", "--mode", "positional", "--set", SHORT, "--json", "--no-record", "--no-plots", "--out"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    v["drift_deg_per_h"].as_f64().unwrap()
+}
+
+fn wait_with_timeout(child: &mut Child, limit: Duration) -> std::process::ExitStatus {
+    let t0 = Instant::now();
+    loop {
+        if let Some(s) = child.try_wait().unwrap() {
+            return s;
+        }
+        assert!(t0.elapsed() < limit, "rig serve did not end within {limit:?}");
+        std::thread::sleep(Duration::from_millis(20));
+    }
+}
+
+/// The Python client applying the positional law over the socket gives `rig run --mode
+/// positional`'s drift to 1e-9 relative (the same law on the same readings: the torques are
+/// computed with the same operations, so the runs agree to rounding or better), prints it as
+/// its last line, and the summary's provenance names the client.
+#[test]
+fn python_client_reproduces_the_built_in_law() {
+    let reference = reference_drift();
+    let out = out_dir("lockstep-python");
+    let (mut rig, addr, err) = serve(&out, &[]);
+    let client = Command::new("python3").arg(repo("examples/lockstep_positional.py")).arg(&addr).arg("--quiet").output().unwrap();
+    let status = wait_with_timeout(&mut rig, Duration::from_secs(120));
+    let err = err.join().unwrap();
+    assert!(status.success(), "rig serve: {status:?}\n{err}");
+    assert!(client.status.success(), "client: {}", String::from_utf8_lossy(&client.stderr));
+    let text = String::from_utf8(client.stdout).unwrap();
+    let last: f64 = text.lines().last().unwrap().trim().parse().unwrap();
+    assert!((last - reference).abs() <= 1e-9 * reference.abs(), "client printed {last}, rig run {reference}");
+    let sum = read_json(&out.join("paper-positional-phase0.json"));
+    let drift = sum["drift_deg_per_h"].as_f64().unwrap();
+    assert!((drift - reference).abs() <= 1e-9 * reference.abs(), "serve {drift}, run {reference}");
+    let prov = sum["provenance"]["controller"].as_str().unwrap();
+    assert!(prov.contains("examples/lockstep_positional.py"), "{prov}");
+    let c = &sum["controller"];
+    // One answer per rig step (no correction.sample_hz): 60 s / (1/300 s).
+    assert_eq!(c["control_periods"].as_u64(), Some(18_000), "{c}");
+    assert_eq!(c["answers"].as_u64(), Some(18_000), "{c}");
+    assert_eq!(c["overruns"].as_u64(), Some(0));
+}
+
+/// The C client, compiled here with the system's C compiler, gives the same drift.
+#[test]
+fn c_client_reproduces_the_built_in_law() {
+    let bin = out_dir("lockstep-c").join("lockstep_client");
+    let cc = Command::new("cc").args(["-O2", "-Wall", "-Werror", "-o"]).arg(&bin).arg(repo("examples/lockstep_client.c")).output().unwrap();
+    assert!(cc.status.success(), "cc: {}", String::from_utf8_lossy(&cc.stderr));
+    let out = out_dir("lockstep-c-run");
+    let (mut rig, addr, err) = serve(&out, &[]);
+    let (host, port) = addr.rsplit_once(':').unwrap();
+    let client = Command::new(&bin).args([host, port]).output().unwrap();
+    let status = wait_with_timeout(&mut rig, Duration::from_secs(120));
+    assert!(status.success(), "{}", err.join().unwrap());
+    assert!(client.status.success(), "{}", String::from_utf8_lossy(&client.stderr));
+    // The C client prints the summary JSON the end frame carried.
+    let sum: serde_json::Value = serde_json::from_slice(&client.stdout).unwrap();
+    let reference = reference_drift();
+    let drift = sum["drift_deg_per_h"].as_f64().unwrap();
+    assert!((drift - reference).abs() <= 1e-9 * reference.abs(), "C client {drift}, rig run {reference}");
+    assert!(sum["provenance"]["controller"].as_str().unwrap().contains("lockstep_client.c"));
+}
+
+/// A client killed mid-run (SIGKILL, no goodbye) ends the run with exit code 4, the summary
+/// of the part that ran written and marked, and no panic.
+#[test]
+fn killed_client_leaves_partial_results_and_exit_4() {
+    let out = out_dir("lockstep-killed");
+    let (mut rig, addr, err) = serve(&out, &[]);
+    let mut client = Command::new("python3")
+        .arg(repo("examples/lockstep_positional.py"))
+        .arg(&addr)
+        .arg("--quiet")
+        .stdout(Stdio::null())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(Duration::from_millis(1500));
+    client.kill().unwrap();
+    client.wait().unwrap();
+    let status = wait_with_timeout(&mut rig, Duration::from_secs(60));
+    let err = err.join().unwrap();
+    assert_eq!(status.code(), Some(4), "{err}");
+    assert!(err.contains("stopped") && err.contains("disconnected"), "{err}");
+    let sum = read_json(&out.join("paper-positional-phase0.json"));
+    let t = sum["sim_time_s"].as_f64().unwrap();
+    assert!(t > 0.0 && t < 60.0, "partial run of {t} s");
+    assert!(sum["stopped_by_controller"].as_str().unwrap().contains("disconnected"), "{sum}");
+    assert_eq!(sum["controller"]["ended"]["cause"], "disconnected");
+}
+
+/// A client that closes after a known number of answers: the run stops at that control
+/// instant exactly (t = N·dt), exit 4.
+#[test]
+fn client_leaving_after_n_answers_stops_the_run_there() {
+    let out = out_dir("lockstep-leave");
+    let (mut rig, addr, err) = serve(&out, &[]);
+    let client =
+        Command::new("python3").arg(repo("examples/lockstep_positional.py")).args([&addr, "--quiet", "--stop-after", "3000"]).output().unwrap();
+    assert!(client.status.success());
+    let status = wait_with_timeout(&mut rig, Duration::from_secs(60));
+    assert_eq!(status.code(), Some(4), "{}", err.join().unwrap());
+    let sum = read_json(&out.join("paper-positional-phase0.json"));
+    assert_eq!(sum["steps"].as_u64(), Some(3000));
+    assert_eq!(sum["controller"]["answers"].as_u64(), Some(3000));
+}
+
+/// A test client: connects, takes the hello, gives its own.
+fn connect(addr: &str, name: &str) -> (TcpStream, wire::Hello) {
+    let mut s = TcpStream::connect(addr).unwrap();
+    let mut buf = Vec::new();
+    let hello = loop {
+        let mut chunk = [0u8; 65536];
+        let n = s.read(&mut chunk).unwrap();
+        assert!(n > 0);
+        buf.extend_from_slice(&chunk[..n]);
+        if let Some((Frame::Hello(h), _)) = wire::decode(&buf).unwrap() {
+            break h;
+        }
+    };
+    s.write_all(&wire::encode(&Frame::ClientHello(name.into()))).unwrap();
+    (s, hello)
+}
+
+/// A client that never answers: `--timeout-s` ends the run, exit 4, cause "timeout".
+#[test]
+fn silent_client_times_out() {
+    let out = out_dir("lockstep-silent");
+    let (mut rig, addr, err) = serve(&out, &["--timeout-s", "0.5"]);
+    let (s, hello) = connect(&addr, "silent");
+    assert_eq!(hello.h_n_m_s, 0.05);
+    assert_eq!(hello.epsilon_per_s, 0.1);
+    let status = wait_with_timeout(&mut rig, Duration::from_secs(30));
+    drop(s);
+    assert_eq!(status.code(), Some(4), "{}", err.join().unwrap());
+    let sum = read_json(&out.join("paper-positional-phase0.json"));
+    assert_eq!(sum["controller"]["ended"]["cause"], "timeout");
+    assert_eq!(sum["steps"].as_u64(), Some(0));
+}
+
+/// Garbage after the hello: random bytes, and frames with valid headers and random payloads,
+/// each against a fresh `rig serve`: every one ends with exit 4 (never a panic's 101) and a
+/// summary naming a protocol error or a disconnection.
+#[test]
+fn garbage_ends_the_run_cleanly() {
+    let mut g = gyro_rig::base::rng::SplitMix64::new(2025);
+    for case in 0..6 {
+        let out = out_dir(&format!("lockstep-garbage-{case}"));
+        let (mut rig, addr, err) = serve(&out, &["--timeout-s", "2"]);
+        let (mut s, _) = connect(&addr, "garbage");
+        let n = 1 + (g.next_u64() % 200) as usize;
+        let mut bytes: Vec<u8> = (0..n).map(|_| g.next_u64() as u8).collect();
+        if case % 2 == 1 && n >= 8 {
+            bytes[..4].copy_from_slice(&((n - 4) as u32).to_le_bytes());
+            bytes[4..6].copy_from_slice(&wire::VERSION.to_le_bytes());
+            bytes[6..8].copy_from_slice(&(1 + (g.next_u64() % 5) as u16).to_le_bytes());
+        }
+        let _ = s.write_all(&bytes);
+        let _ = s.shutdown(std::net::Shutdown::Write);
+        let status = wait_with_timeout(&mut rig, Duration::from_secs(30));
+        let err = err.join().unwrap();
+        assert_eq!(status.code(), Some(4), "case {case} ({bytes:02x?}): {err}");
+        let sum = read_json(&out.join("paper-positional-phase0.json"));
+        let cause = sum["controller"]["ended"]["cause"].as_str().unwrap().to_string();
+        assert!(["protocol error", "disconnected", "timeout"].contains(&cause.as_str()), "{cause}");
+    }
+}
+
+/// `--realtime`: simulated time keeps to the wall clock (2 s of it takes at least 2 s), and
+/// the summary holds the overruns and the lateness distribution; a client that answers one
+/// control period in 30 late by 30 ms (deadline 10 ms) has at least those counted as overruns.
+#[test]
+fn realtime_counts_overruns_and_lateness() {
+    let out = out_dir("lockstep-realtime");
+    let mut rig = rig_cmd()
+        .args(["serve", "--mode", "positional", "--set", "sim.duration_s=2", "--set", "sim.settle_s=0"])
+        .args(["--listen", "127.0.0.1:0", "--json", "--no-record", "--no-plots", "--realtime", "--deadline-ms", "10", "--out"])
+        .arg(&out)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut err = BufReader::new(rig.stderr.take().unwrap());
+    let mut line = String::new();
+    err.read_line(&mut line).unwrap();
+    let addr = line.strip_prefix("rig serve: listening on ").unwrap().split_whitespace().next().unwrap().to_string();
+    let (mut s, hello) = connect(&addr, "slow every 30th");
+    let t0 = Instant::now();
+    let mut buf = Vec::new();
+    let mut delayed = 0;
+    let status_frame = 'outer: loop {
+        let mut chunk = [0u8; 65536];
+        let n = s.read(&mut chunk).unwrap();
+        assert!(n > 0, "rig closed without an end frame");
+        buf.extend_from_slice(&chunk[..n]);
+        while let Some((f, used)) = wire::decode(&buf).unwrap() {
+            buf.drain(..used);
+            match f {
+                Frame::Observation(o) => {
+                    if o.sample % 30 == 29 {
+                        std::thread::sleep(Duration::from_millis(30));
+                        delayed += 1;
+                    }
+                    let k = hello.epsilon_per_s * hello.h_n_m_s;
+                    let t = wire::Torques { sample: o.sample, outer_n_m: -(k * o.reading_rad), inner_n_m: 0.0 };
+                    s.write_all(&wire::encode(&Frame::Torques(t))).unwrap();
+                }
+                Frame::End(e) => break 'outer e,
+                other => panic!("unexpected {other:?}"),
+            }
+        }
+    };
+    let wall = t0.elapsed().as_secs_f64();
+    let status = wait_with_timeout(&mut rig, Duration::from_secs(30));
+    assert!(status.success(), "{status:?}");
+    assert_eq!(status_frame.status, 0);
+    // Paced: 2 s simulated cannot take less than 2 s of wall clock (less the first instant's
+    // and the last period's: 1/300 s).
+    assert!(wall > 2.0 - 2.0 / 300.0, "2 s simulated in {wall} s of wall clock");
+    let sum: serde_json::Value = serde_json::from_str(&status_frame.summary_json).unwrap();
+    let c = &sum["controller"];
+    assert_eq!(c["realtime"], true);
+    assert_eq!(c["deadline_ms"].as_f64(), Some(10.0));
+    assert_eq!(c["control_periods"].as_u64(), Some(600));
+    let overruns = c["overruns"].as_u64().unwrap();
+    assert!(overruns >= delayed, "{overruns} overruns, {delayed} answers delayed past the deadline: {c}");
+    let lat = &c["lateness_ms"];
+    let (p50, p99, max) = (lat["p50"].as_f64().unwrap(), lat["p99"].as_f64().unwrap(), lat["max"].as_f64().unwrap());
+    assert!(p50 <= p99 && p99 <= max, "{lat}");
+    // The delayed answers are at least 30 ms late: the maximum shows them.
+    assert!(max >= 30.0, "{lat}");
+}

@@ -1,0 +1,219 @@
+"""The FMU that `rig fmu` packs, loaded by a real FMI importer (fmpy): its validation, a master
+loop applying the positional law through it against `rig run --mode positional`, the whole
+step rule, two instances in one process, reset, the logger, and MuJoCo found inside the FMU."""
+
+import ctypes
+import json
+import pathlib
+import shutil
+import subprocess
+import zipfile
+
+import pytest
+from fmpy import read_model_description
+from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, fmi2CallbackFreeMemoryTYPE
+from fmpy.fmi2 import fmi2CallbackAllocateMemoryTYPE, fmi2StepFinishedTYPE
+from fmpy.validation import validate_fmu
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+RIG = ROOT / "target" / "release" / "rig"
+# 60 s of the paper's positional case: four rolling periods in the 30-60 s estimation window,
+# a real drift estimate at a fifth of the default run's cost.
+SHORT = "sim.duration_s=60"
+
+
+@pytest.fixture(scope="module")
+def fmu(tmp_path_factory):
+    d = tmp_path_factory.mktemp("fmu")
+    path = d / "positional.fmu"
+    r = subprocess.run([RIG, "fmu", "--mode", "positional", "--set", SHORT, "--out", path], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    unzipped = d / "unzipped"
+    with zipfile.ZipFile(path) as z:
+        z.extractall(unzipped)
+    # zipfile drops the permission bits; the library needs none to be loaded.
+    return path, unzipped, read_model_description(path)
+
+
+def reference(*sets):
+    args = [RIG, "run", "--mode", "positional", "--set", SHORT, "--json", "--no-record", "--no-plots", "--out", ROOT / "target" / "test-out" / "fmu-reference"]
+    for s in sets:
+        args += ["--set", s]
+    r = subprocess.run(args, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    return json.loads(r.stdout)
+
+
+class Log:
+    """An fmi2CallbackFunctions whose logger keeps the messages."""
+
+    def __init__(self):
+        self.messages = []
+
+        def logger(env, name, status, category, message):
+            self.messages.append((status, message.decode()))
+
+        self.callbacks = fmi2CallbackFunctions()
+        self.callbacks.logger = fmi2CallbackLoggerTYPE(logger)
+        self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(lambda n, size: None)
+        self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(lambda p: None)
+        self.callbacks.stepFinished = fmi2StepFinishedTYPE()
+        self.callbacks.componentEnvironment = None
+
+
+def slave(fmu, name="rig", log=None):
+    _, unzipped, md = fmu
+    s = FMU2Slave(guid=md.guid, unzipDirectory=str(unzipped), modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
+    s.instantiate(callbacks=log.callbacks if log else None)
+    return s
+
+
+def vrs(md):
+    return {v.name: v.valueReference for v in md.modelVariables}
+
+
+def start(md, name):
+    return float(next(v for v in md.modelVariables if v.name == name).start)
+
+
+def test_fmpy_validation_reports_nothing(fmu):
+    path, _, _ = fmu
+    assert validate_fmu(str(path)) == []
+
+
+def test_mujoco_is_found_inside_the_unzipped_fmu(fmu):
+    _, unzipped, _ = fmu
+    lib = unzipped / "binaries" / "linux64"
+    out = subprocess.run(["ldd", lib / "gyro_rig.so"], capture_output=True, text=True).stdout
+    line = next(l for l in out.splitlines() if "libmujoco" in l)
+    assert str(lib.resolve()) in line, out
+
+
+def run_positional(fmu, sets=(), log=None, steps=None):
+    """A master loop: the positional law M = -eps*H*s on the FMU's outputs, one rig step per
+    fmi2DoStep (no correction.sample_hz: every step is a control instant)."""
+    _, _, md = fmu
+    v = vrs(md)
+    s = slave(fmu, log=log)
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    for key, value in sets:
+        s.setReal([v[key]], [value])
+    s.exitInitializationMode()
+    eps = start(md, "correction.epsilon_per_s")
+    dt = start(md, "sim.timestep_s")
+    n = round(start(md, "sim.duration_s") / dt) if steps is None else steps
+    sensor, h, outer = v["sensor_rad"], v["h_n_m_s"], v["outer_torque_n_m"]
+    t = 0.0
+    for i in range(n):
+        reading, hh = s.getReal([sensor, h])
+        s.setReal([outer], [-(eps * hh * reading)])
+        s.doStep(currentCommunicationPoint=t, communicationStepSize=dt)
+        t = (i + 1) * dt
+    return s, v
+
+
+def test_master_loop_reproduces_rig_run(fmu):
+    ref = reference()["drift_deg_per_h"]
+    s, v = run_positional(fmu)
+    assert s.getBoolean([v["run_complete"]]) == [True]
+    drift = s.getReal([v["drift_deg_per_h"]])[0]
+    # The same law on the same readings, computed with the same operations: equal to rounding.
+    assert abs(drift - ref) <= 1e-9 * abs(ref), (drift, ref)
+    s.terminate()
+    s.freeInstance()
+
+
+def test_a_step_that_is_not_whole_rig_steps_is_an_error_naming_both(fmu, capfd):
+    _, _, md = fmu
+    log = Log()
+    s = slave(fmu, log=log)
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    dt = start(md, "sim.timestep_s")
+    with pytest.raises(Exception):
+        s.doStep(currentCommunicationPoint=0.0, communicationStepSize=1.5 * dt)
+    text = " ".join(m for _, m in log.messages)
+    assert "1.5" in text and repr(dt) in text, text
+    # Whole steps go on working; two at once advance two steps.
+    s.doStep(currentCommunicationPoint=0.0, communicationStepSize=2 * dt)
+    assert capfd.readouterr().out == "", "the FMU wrote to stdout"
+    s.freeInstance()
+
+
+def test_two_instances_in_one_process_are_independent(fmu):
+    _, _, md = fmu
+    v = vrs(md)
+    dt = start(md, "sim.timestep_s")
+    n = 600
+
+    def alone(phase):
+        s, _ = run_positional(fmu, sets=[("motion.roll_phase_deg", phase)], steps=n)
+        out = s.getReal([v["alpha_rad"], v["beta_rad"], v["deck_roll_rad"]])
+        s.freeInstance()
+        return out
+
+    a0, a90 = alone(0.0), alone(90.0)
+    assert a0 != a90
+    # Both at once, stepped in turn.
+    pair = [slave(fmu, name=f"i{k}") for k in range(2)]
+    eps = start(md, "correction.epsilon_per_s")
+    for s, phase in zip(pair, (0.0, 90.0)):
+        s.setupExperiment(startTime=0.0)
+        s.enterInitializationMode()
+        s.setReal([v["motion.roll_phase_deg"]], [phase])
+        s.exitInitializationMode()
+    for i in range(n):
+        for s in pair:
+            reading, hh = s.getReal([v["sensor_rad"], v["h_n_m_s"]])
+            s.setReal([v["outer_torque_n_m"]], [-(eps * hh * reading)])
+            s.doStep(currentCommunicationPoint=i * dt, communicationStepSize=dt)
+    got = [s.getReal([v["alpha_rad"], v["beta_rad"], v["deck_roll_rad"]]) for s in pair]
+    assert got == [a0, a90]
+    for s in pair:
+        s.freeInstance()
+
+
+def test_reset_starts_a_fresh_run(fmu):
+    _, _, md = fmu
+    v = vrs(md)
+    s, _ = run_positional(fmu, steps=300)
+    first = s.getReal([v["alpha_rad"], v["beta_rad"]])
+    s.reset()
+    dt = start(md, "sim.timestep_s")
+    eps = start(md, "correction.epsilon_per_s")
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    assert s.getReal([v["alpha_rad"]]) != first[:1]
+    for i in range(300):
+        reading, hh = s.getReal([v["sensor_rad"], v["h_n_m_s"]])
+        s.setReal([v["outer_torque_n_m"]], [-(eps * hh * reading)])
+        s.doStep(currentCommunicationPoint=i * dt, communicationStepSize=dt)
+    assert s.getReal([v["alpha_rad"], v["beta_rad"]]) == first
+    s.freeInstance()
+
+
+def test_parameters_reach_the_run_and_bad_ones_are_logged(fmu):
+    _, _, md = fmu
+    v = vrs(md)
+    dt = start(md, "sim.timestep_s")
+    # The deck follows its law: roll amplitude 1 deg at sigma = 1 rad/s, phase 90 deg, so
+    # roll(t) = 1 deg * sin(t + 90 deg); tracked to < 1e-9 rad (the deck drive's error).
+    s, _ = run_positional(fmu, sets=[("motion.roll_amplitude_deg", 1.0), ("motion.roll_phase_deg", 90.0)], steps=300)
+    import math
+
+    t = 300 * dt
+    roll = s.getReal([v["deck_roll_rad"]])[0]
+    assert abs(roll - math.radians(1.0) * math.sin(t + math.pi / 2)) < 1e-8, roll
+    s.freeInstance()
+    log = Log()
+    s = slave(fmu, log=log)
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.setReal([v["sim.timestep_s"]], [0.02])
+    with pytest.raises(Exception):
+        s.exitInitializationMode()
+    assert any("timestep" in m for _, m in log.messages), log.messages
+    s.freeInstance()
