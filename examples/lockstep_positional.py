@@ -11,28 +11,39 @@ sends its summary; the client prints the drift (deg/h) as its last line and exit
 rig's exit code. Only the standard library: copy this file anywhere.
 
 Options: --name NAME (the name the rig's provenance records), --stop-after N (close the
-connection after N answers: a client that goes away mid-run), --quiet.
+connection after N answers: a client that goes away mid-run), --fifo (SCHED_FIFO, for
+`rig serve --realtime`), --quiet.
 """
 
 import json
+import os
 import socket
 import struct
 import sys
+import time
 
 VERSION = 1
 HELLO, CLIENT_HELLO, OBSERVATION, TORQUES, END = 1, 2, 3, 4, 5
 HEADER = struct.Struct("<IHH")  # length of the rest, version, kind
 HELLO_FIXED = struct.Struct("<7d")  # timestep, control period, duration, H, eps, ki/H, max torque
-# step, sample, t, dt, reading, raw, H, alpha, beta, outer, inner, pendulum, spin rate,
-# vehicle position[3], velocity[3], deck q[6], qd[6], qdd[6]
-OBSERVATION_FMT = struct.Struct("<QQ" + "d" * 35)
+# An observation's payload: step, sample, t, dt, reading, raw, H, alpha, beta, outer, inner,
+# pendulum, spin rate, vehicle position[3], velocity[3], deck q[6], qd[6], qdd[6]
+# (struct.Struct("<QQ" + "d" * 35) unpacks it whole; the loop below reads two fields).
 TORQUES_FMT = struct.Struct("<IHHQdd")
 
 
 class Connection:
     def __init__(self, address):
         host, port = address.rsplit(":", 1)
-        self.sock = socket.create_connection((host, int(port)))
+        # The rig may still be starting: try for up to 10 s.
+        for attempt in range(100):
+            try:
+                self.sock = socket.create_connection((host, int(port)))
+                break
+            except ConnectionRefusedError:
+                if attempt == 99:
+                    raise
+                time.sleep(0.1)
         self.sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
         self.buf = bytearray()
 
@@ -65,8 +76,11 @@ def main(argv):
     p.add_argument("--name", default="examples/lockstep_positional.py", help="the name the rig's provenance records")
     p.add_argument("--stop-after", type=int, default=None, metavar="N", help="close the connection after N answers")
     p.add_argument("--quiet", action="store_true")
+    p.add_argument("--fifo", action="store_true", help="run under SCHED_FIFO (needs root or CAP_SYS_NICE), for rig serve --realtime")
     a = p.parse_args(argv)
     name, stop_after, quiet, address = a.name, a.stop_after, a.quiet, a.address
+    if a.fifo:
+        os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(10))
 
     c = Connection(address)
     kind, payload = c.frame()
@@ -80,25 +94,32 @@ def main(argv):
 
     k = eps * h  # as the rig's own LinearLaw: k = eps*H, M = -(k*s)
     answers = 0
-    unpack = OBSERVATION_FMT.unpack_from
+    # The hot loop reads frames straight from the buffer: sample index and reading at their
+    # offsets (frame offset 16: sample; 24, 32: t, dt; 40: reading), one send per answer.
+    sample_reading = struct.Struct("<Q16xd").unpack_from
+    header = HEADER.unpack_from
     pack = TORQUES_FMT.pack
-    sock = c.sock
+    sock, recv, buf = c.sock, c.sock.recv, c.buf
     while True:
-        f = c.frame()
-        if f is None:
-            raise SystemExit("lockstep: the rig closed the connection without an end frame")
-        kind, payload = f
+        while len(buf) < 8 or len(buf) < 4 + header(buf)[0]:
+            chunk = recv(65536)
+            if not chunk:
+                raise SystemExit("lockstep: the rig closed the connection without an end frame")
+            buf += chunk
+        length, version, kind = header(buf)
+        if version != VERSION:
+            raise SystemExit(f"lockstep: the rig speaks protocol {version}, this client {VERSION}")
         if kind == OBSERVATION:
-            o = unpack(payload)
-            sample, reading = o[1], o[4]
+            sample, reading = sample_reading(buf, 16)
+            del buf[: 4 + length]
             if stop_after is not None and answers >= stop_after:
                 sock.close()
                 return 0
             sock.sendall(pack(4 + 24, VERSION, TORQUES, sample, -(k * reading), 0.0))
             answers += 1
         elif kind == END:
-            (status,) = struct.unpack_from("<I", payload)
-            summary = json.loads(payload[4:])
+            (status,) = struct.unpack_from("<I", buf, 8)
+            summary = json.loads(bytes(buf[12 : 4 + length]))
             drift = summary.get("drift_deg_per_h")
             if not quiet:
                 print(f"lockstep: run ended with exit code {status} after {answers} answers", file=sys.stderr)

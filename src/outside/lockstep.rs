@@ -137,6 +137,8 @@ pub struct LockStepLaw {
     last_answer: Option<Instant>,
     failure: Option<(Cause, String)>,
     out: Vec<u8>,
+    /// The scheduling the exchange runs under (realtime: SCHED_FIFO when the system allows).
+    scheduling: String,
 }
 
 impl LockStepLaw {
@@ -167,6 +169,10 @@ impl LockStepLaw {
             last_answer: None,
             failure: None,
             out: Vec::with_capacity(512),
+            scheduling: match pacing {
+                Pacing::LockStep => "normal".into(),
+                Pacing::Realtime { .. } => realtime_scheduling(),
+            },
         }
     }
 
@@ -203,6 +209,11 @@ impl LockStepLaw {
     /// Waits for the answer to sample `n`: its torques, or `None` (deadline, failure, signal).
     fn await_answer(&mut self, n: u64, sent: Instant, deadline: Option<Instant>) -> Option<Torques> {
         loop {
+            if let Some(d) = deadline {
+                // Wait no longer than the deadline (at least 0.1 ms: a zero timeout means none).
+                let left = d.saturating_duration_since(Instant::now()).clamp(Duration::from_micros(100), Duration::from_millis(50));
+                let _ = self.stream.set_read_timeout(Some(left));
+            }
             match self.reader.next(&mut self.stream) {
                 Read1::Frame(Frame::Torques(t)) => {
                     let now = Instant::now();
@@ -228,6 +239,11 @@ impl LockStepLaw {
                     self.last_answer = Some(now);
                     if t.sample == n {
                         self.due.pop_front();
+                        if deadline.is_some_and(|d| now > d) {
+                            // Too late for its control instant: the last torques stay.
+                            self.overruns += 1;
+                            return None;
+                        }
                         return Some(Torques { outer_n_m: t.outer_n_m, inner_n_m: t.inner_n_m });
                     }
                     // A late answer to an earlier sample: already counted as an overrun.
@@ -269,6 +285,19 @@ fn kind_name(f: &Frame) -> &'static str {
         Frame::Observation(_) => "an observation",
         Frame::Torques(_) => "torques",
         Frame::End(_) => "an end frame",
+    }
+}
+
+/// Puts the calling thread (the run's) under SCHED_FIFO, priority 10, so that other work on the
+/// machine does not delay its control instants; says what it got (normal scheduling, with
+/// the reason, when the system refuses: that needs root or CAP_SYS_NICE).
+fn realtime_scheduling() -> String {
+    let param = libc::sched_param { sched_priority: 10 };
+    // SAFETY: a valid sched_param for the calling thread (pid 0).
+    if unsafe { libc::sched_setscheduler(0, libc::SCHED_FIFO, &param) } == 0 {
+        "SCHED_FIFO 10".into()
+    } else {
+        format!("normal (SCHED_FIFO refused: {})", std::io::Error::last_os_error())
     }
 }
 
@@ -355,6 +384,7 @@ impl CorrectionLaw for LockStepLaw {
             "answers": self.answers,
             "overruns": self.overruns,
             "rig_behind_wall_clock": self.rig_behind,
+            "scheduling": self.scheduling,
             "exchange_wall_s": span_s,
             "periods_per_s": span_s.filter(|&s| s > 0.0).map(|s| self.answers as f64 / s),
             "lateness_ms": {
