@@ -451,7 +451,7 @@ pub fn step(rig: &mut Rig) -> Result<bool, RigError> {
         // The law cannot go on (an outside controller went away): end here, before a step
         // it did not answer for, with an observation of this state.
         rig.stop = Some(Stop::Controller(t, why));
-        if rig.steps % rig.obs_every != 0 {
+        if !rig.steps.is_multiple_of(rig.obs_every) {
             observe_sample(rig)?;
         }
         return finish_steps(rig);

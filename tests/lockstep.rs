@@ -149,8 +149,11 @@ fn killed_client_leaves_partial_results_and_exit_4() {
 fn client_leaving_after_n_answers_stops_the_run_there() {
     let out = out_dir("lockstep-leave");
     let (mut rig, addr, err) = serve(&out, &[]);
-    let client =
-        Command::new("python3").arg(repo("examples/lockstep_positional.py")).args([&addr, "--quiet", "--stop-after", "3000"]).output().unwrap();
+    let client = Command::new("python3")
+        .arg(repo("examples/lockstep_positional.py"))
+        .args([&addr, "--quiet", "--stop-after", "3000"])
+        .output()
+        .unwrap();
     assert!(client.status.success());
     let status = wait_with_timeout(&mut rig, Duration::from_secs(60));
     assert_eq!(status.code(), Some(4), "{}", err.join().unwrap());

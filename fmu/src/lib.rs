@@ -119,13 +119,8 @@ impl Instance {
         if self.rig.is_some() {
             return Ok(());
         }
-        let mut sets: Vec<String> = self
-            .params
-            .iter()
-            .zip(&self.values)
-            .filter(|(p, v)| p.start != **v)
-            .map(|(p, v)| format!("{}={}", p.key, v.toml()))
-            .collect();
+        let mut sets: Vec<String> =
+            self.params.iter().zip(&self.values).filter(|(p, v)| p.start != **v).map(|(p, v)| format!("{}={}", p.key, v.toml())).collect();
         if let Some(t) = self.stop_time_s {
             sets.push(format!("sim.duration_s={t:?}"));
         }
@@ -136,7 +131,8 @@ impl Instance {
         let s: &'static Scenario = unsafe { &*(scenario.as_ref() as *const Scenario) };
         self.scenario = Some(scenario);
         let law = InputLaw { inputs: self.inputs.clone(), instance: self.name.to_string_lossy().into_owned() };
-        let mut rig = experiment::set_up_with_law(s, &RunOptions::default(), Engine::LEAN, Some(Box::new(law))).map_err(|e| e.to_string())?;
+        let mut rig =
+            experiment::set_up_with_law(s, &RunOptions::default(), Engine::LEAN, Some(Box::new(law))).map_err(|e| e.to_string())?;
         self.timestep_s = s.sim.timestep_s;
         self.n_steps = (s.sim.duration_s / s.sim.timestep_s).round() as u64;
         experiment::sample_ahead(&mut rig);
@@ -164,9 +160,8 @@ impl Instance {
         let ratio = h / dt;
         let k = ratio.round();
         if !(h.is_finite() && k >= 1.0 && (ratio - k).abs() <= 1e-9 * k) {
-            return self.error(&format!(
-                "communication step {h} s is not a whole number of rig steps (sim.timestep_s = {dt} s): {ratio} steps"
-            ));
+            return self
+                .error(&format!("communication step {h} s is not a whole number of rig steps (sim.timestep_s = {dt} s): {ratio} steps"));
         }
         let done = (t / dt).round() as u64;
         if done + k as u64 > self.n_steps {
@@ -370,7 +365,14 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(c: *mut c_void, on: c_int, _n: usiz
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetupExperiment(c: *mut c_void, _tol_defined: c_int, _tol: f64, start: f64, stop_defined: c_int, stop: f64) -> Status {
+pub unsafe extern "C" fn fmi2SetupExperiment(
+    c: *mut c_void,
+    _tol_defined: c_int,
+    _tol: f64,
+    start: f64,
+    stop_defined: c_int,
+    stop: f64,
+) -> Status {
     let Some(i) = (unsafe { inst(c) }) else { return ERROR };
     guard(|| {
         if i.phase != Phase::Instantiated {
@@ -482,7 +484,11 @@ pub unsafe extern "C" fn fmi2SetReal(c: *mut c_void, vr: *const c_uint, n: usize
                     return i.error(&format!("fmi2SetReal: torque {v} N.m (value reference {r}) is not finite"));
                 }
                 let mut t = i.inputs.lock().unwrap_or_else(|e| e.into_inner());
-                if r == fmi::OUTER_TORQUE_VR { t.outer_n_m = v } else { t.inner_n_m = v }
+                if r == fmi::OUTER_TORQUE_VR {
+                    t.outer_n_m = v
+                } else {
+                    t.inner_n_m = v
+                }
                 continue;
             }
             let Some(k) = i.parameter(r).filter(|&k| matches!(i.params[k].start, Value::Real(_))) else {

@@ -61,7 +61,7 @@ impl Zip {
         c.extend_from_slice(&0u16.to_le_bytes()); // comment
         c.extend_from_slice(&0u16.to_le_bytes()); // disk
         c.extend_from_slice(&0u16.to_le_bytes()); // internal attributes
-        c.extend_from_slice(&(((0o100000 | mode) as u32) << 16).to_le_bytes()); // regular file, mode
+        c.extend_from_slice(&((0o100000 | mode) << 16).to_le_bytes()); // regular file, mode
         c.extend_from_slice(&offset.to_le_bytes());
         c.extend_from_slice(name);
         self.entries = self.entries.checked_add(1).ok_or_else(too_big)?;

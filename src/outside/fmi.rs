@@ -36,7 +36,12 @@ const fn real(vr: u32, name: &'static str, unit: &'static str, description: &'st
 pub const PORTS: &[Port] = &[
     Port { input: true, ..real(OUTER_TORQUE_VR, "outer_torque_n_m", "N.m", "correction torque about the outer axis; positive raises H") },
     Port { input: true, ..real(INNER_TORQUE_VR, "inner_torque_n_m", "N.m", "torque about the inner axis; positive turns H clockwise") },
-    real(2, "sensor_rad", "rad", "the reading the law gets at the next control instant (after bias, noise, resolution); between instants the last one"),
+    real(
+        2,
+        "sensor_rad",
+        "rad",
+        "the reading the law gets at the next control instant (after bias, noise, resolution); between instants the last one",
+    ),
     real(3, "raw_sensor_rad", "rad", "the same sensor before its imperfections, at the current state"),
     real(4, "alpha_rad", "rad", "azimuth of H, clockwise from North in the level frame, unwrapped"),
     real(5, "beta_rad", "rad", "elevation of H above the level plane"),
@@ -134,9 +139,8 @@ fn walk(prefix: &str, v: &serde_json::Value, out: &mut Vec<(String, Value)>) {
             serde_json::Value::Bool(b) => out.push((key, Value::Boolean(*b))),
             serde_json::Value::Number(n) if n.is_i64() || n.is_u64() => {
                 // Integers of the scenario (seeds, counts) as FMI Integers when they fit.
-                match n.as_i64().and_then(|i| i32::try_from(i).ok()) {
-                    Some(i) => out.push((key, Value::Integer(i as i64))),
-                    None => {}
+                if let Some(i) = n.as_i64().and_then(|i| i32::try_from(i).ok()) {
+                    out.push((key, Value::Integer(i as i64)));
                 }
             }
             serde_json::Value::Number(n) => out.push((key, Value::Real(n.as_f64().expect("finite")))),

@@ -219,7 +219,10 @@ impl LockStepLaw {
                     let now = Instant::now();
                     self.last_heard = now;
                     if !(t.outer_n_m.is_finite() && t.inner_n_m.is_finite()) {
-                        self.fail(Cause::Protocol, format!("torques for sample {} are not finite: {} {}", t.sample, t.outer_n_m, t.inner_n_m));
+                        self.fail(
+                            Cause::Protocol,
+                            format!("torques for sample {} are not finite: {} {}", t.sample, t.outer_n_m, t.inner_n_m),
+                        );
                         return None;
                     }
                     if t.sample > n {

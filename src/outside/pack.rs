@@ -13,8 +13,8 @@
 
 use crate::base::error::RigError;
 use crate::config::scenario::Scenario;
-use crate::outside::fmi;
 use crate::output::zip::Zip;
+use crate::outside::fmi;
 use std::path::{Path, PathBuf};
 
 /// The FMU's model identifier: the library is `binaries/linux64/<it>.so`.

@@ -104,7 +104,10 @@ pub enum WireError {
     Version(u16),
     Kind(u16),
     /// The payload's size does not fit the kind.
-    Size { kind: u16, bytes: usize },
+    Size {
+        kind: u16,
+        bytes: usize,
+    },
     Utf8(u16),
 }
 
@@ -147,7 +150,10 @@ pub fn encode(f: &Frame) -> Vec<u8> {
     let mut p = Vec::new();
     match f {
         Frame::Hello(h) => {
-            put(&mut p, &[h.timestep_s, h.control_period_s, h.duration_s, h.h_n_m_s, h.epsilon_per_s, h.integral_gain_per_s2, h.max_torque_n_m]);
+            put(
+                &mut p,
+                &[h.timestep_s, h.control_period_s, h.duration_s, h.h_n_m_s, h.epsilon_per_s, h.integral_gain_per_s2, h.max_torque_n_m],
+            );
             p.extend_from_slice(h.scenario_json.as_bytes());
             frame(KIND_HELLO, &p)
         }
@@ -227,7 +233,16 @@ pub fn decode(buf: &[u8]) -> Result<Option<(Frame, usize)>, WireError> {
             size(payload.len() >= HELLO_FIXED_BYTES)?;
             let [timestep_s, control_period_s, duration_s, h_n_m_s, epsilon_per_s, integral_gain_per_s2, max_torque_n_m] = r.arr::<7>();
             let scenario_json = text(kind, &payload[HELLO_FIXED_BYTES..])?;
-            Frame::Hello(Hello { timestep_s, control_period_s, duration_s, h_n_m_s, epsilon_per_s, integral_gain_per_s2, max_torque_n_m, scenario_json })
+            Frame::Hello(Hello {
+                timestep_s,
+                control_period_s,
+                duration_s,
+                h_n_m_s,
+                epsilon_per_s,
+                integral_gain_per_s2,
+                max_torque_n_m,
+                scenario_json,
+            })
         }
         KIND_CLIENT_HELLO => Frame::ClientHello(text(kind, payload)?),
         KIND_OBSERVATION => {
@@ -289,7 +304,8 @@ mod tests {
     /// Every kind survives encode → decode bit for bit, also split byte by byte.
     #[test]
     fn frames_round_trip() {
-        let mut o = Observation { step: 7, sample: 3, t_s: 0.1, reading_rad: -1.5e-300, alpha_rad: f64::MIN_POSITIVE, ..Observation::default() };
+        let mut o =
+            Observation { step: 7, sample: 3, t_s: 0.1, reading_rad: -1.5e-300, alpha_rad: f64::MIN_POSITIVE, ..Observation::default() };
         o.deck_qdd[5] = 1.0 / 3.0;
         let frames = [
             Frame::Hello(Hello {
