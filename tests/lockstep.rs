@@ -125,11 +125,16 @@ fn killed_client_leaves_partial_results_and_exit_4() {
     let mut client = Command::new("python3")
         .arg(repo("examples/lockstep_positional.py"))
         .arg(&addr)
-        .arg("--quiet")
         .stdout(Stdio::null())
+        .stderr(Stdio::piped())
         .spawn()
         .unwrap();
-    std::thread::sleep(Duration::from_millis(1500));
+    // The client's first stderr line comes after the hellos: the run is under way; kill it a
+    // little later, mid-run (60 s simulated take several seconds of answers).
+    let mut first = String::new();
+    BufReader::new(client.stderr.take().unwrap()).read_line(&mut first).unwrap();
+    assert!(first.starts_with("lockstep: paper-positional-phase0"), "{first}");
+    std::thread::sleep(Duration::from_millis(300));
     client.kill().unwrap();
     client.wait().unwrap();
     let status = wait_with_timeout(&mut rig, Duration::from_secs(60));
@@ -138,7 +143,7 @@ fn killed_client_leaves_partial_results_and_exit_4() {
     assert!(err.contains("stopped") && err.contains("disconnected"), "{err}");
     let sum = read_json(&out.join("paper-positional-phase0.json"));
     let t = sum["sim_time_s"].as_f64().unwrap();
-    assert!(t > 0.0 && t < 60.0, "partial run of {t} s");
+    assert!((0.0..60.0).contains(&t), "partial run of {t} s");
     assert!(sum["stopped_by_controller"].as_str().unwrap().contains("disconnected"), "{sum}");
     assert_eq!(sum["controller"]["ended"]["cause"], "disconnected");
 }
@@ -229,18 +234,9 @@ fn garbage_ends_the_run_cleanly() {
 #[test]
 fn realtime_counts_overruns_and_lateness() {
     let out = out_dir("lockstep-realtime");
-    let mut rig = rig_cmd()
-        .args(["serve", "--mode", "positional", "--set", "sim.duration_s=2", "--set", "sim.settle_s=0"])
-        .args(["--listen", "127.0.0.1:0", "--json", "--no-record", "--no-plots", "--realtime", "--deadline-ms", "10", "--out"])
-        .arg(&out)
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    let mut err = BufReader::new(rig.stderr.take().unwrap());
-    let mut line = String::new();
-    err.read_line(&mut line).unwrap();
-    let addr = line.strip_prefix("rig serve: listening on ").unwrap().split_whitespace().next().unwrap().to_string();
+    // The later --set wins over serve()'s 60 s.
+    let extra = ["--set", "sim.duration_s=2", "--set", "sim.settle_s=0", "--realtime", "--deadline-ms", "10"];
+    let (mut rig, addr, _err) = serve(&out, &extra);
     let (mut s, hello) = connect(&addr, "slow every 30th");
     let t0 = Instant::now();
     let mut buf = Vec::new();
