@@ -44,10 +44,18 @@ fn serve(out: &std::path::Path, extra: &[&str]) -> (Child, String, std::thread::
 }
 
 fn reference_drift() -> f64 {
-    let out = out_dir("lockstep-reference");
+    reference_drift_with(&[])
+}
+
+/// `rig run --mode positional` over the short run with extra `--set`s: its drift.
+fn reference_drift_with(sets: &[&str]) -> f64 {
+    // A directory per call: tests run in parallel.
+    static N: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let out = out_dir(&format!("lockstep-reference-{}", N.fetch_add(1, std::sync::atomic::Ordering::SeqCst)));
     let o = rig_cmd()
         .args(["run", "--mode", "positional", "--set", SHORT, "--json", "--no-record", "--no-plots", "--out"])
         .arg(&out)
+        .args(sets.iter().flat_map(|s| ["--set", s]))
         .output()
         .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
@@ -93,6 +101,36 @@ fn python_client_reproduces_the_built_in_law() {
     assert_eq!(c["control_periods"].as_u64(), Some(18_000), "{c}");
     assert_eq!(c["answers"].as_u64(), Some(18_000), "{c}");
     assert_eq!(c["overruns"].as_u64(), Some(0));
+}
+
+/// The other parts of the rig with an outside law: a 50-Hz digital controller on the 300-Hz
+/// plant, a torque limit that clamps the client's torques, the pendulum sensor with noise,
+/// rolling at Δ = 90° and a coordinated turn. The client meets exactly what the built-in law
+/// meets: the same drift to 1e-9 relative, one observation per control period (60 s × 50 Hz).
+#[test]
+fn python_client_meets_the_digital_layer_and_the_sensor_chain() {
+    let sets = [
+        "correction.sample_hz=50",
+        "correction.max_torque_n_m=2e-6",
+        "sensor.kind=pendulum",
+        "sensor.noise_deg_rms=0.01",
+        "motion.roll_phase_deg=90",
+        "vehicle.speed_m_s=10",
+        "vehicle.profile=[{t_s = 0, turn_rate_deg_s = 1}]",
+    ];
+    let reference = reference_drift_with(&sets);
+    let out = out_dir("lockstep-everything");
+    let extra: Vec<&str> = sets.iter().flat_map(|s| ["--set", s]).collect();
+    let (mut rig, addr, err) = serve(&out, &extra);
+    let client = Command::new("python3").arg(repo("examples/lockstep_positional.py")).arg(&addr).arg("--quiet").output().unwrap();
+    let status = wait_with_timeout(&mut rig, Duration::from_secs(120));
+    assert!(status.success(), "{}", err.join().unwrap());
+    assert!(client.status.success());
+    let sum = read_json(&out.join("paper-positional-phase0.json"));
+    let drift = sum["drift_deg_per_h"].as_f64().unwrap();
+    assert!((drift - reference).abs() <= 1e-9 * reference.abs(), "serve {drift}, run {reference}");
+    assert_eq!(sum["controller"]["control_periods"].as_u64(), Some(3000));
+    assert_eq!(sum["sensor"], "pendulum");
 }
 
 /// The C client, compiled here with the system's C compiler, gives the same drift.

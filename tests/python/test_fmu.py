@@ -36,7 +36,7 @@ def fmu(tmp_path_factory):
 
 
 def reference(*sets):
-    args = [RIG, "run", "--mode", "positional", "--set", SHORT, "--json", "--no-record", "--no-plots", "--out", ROOT / "target" / "test-out" / "fmu-reference"]
+    args = [RIG, "run", "--mode", "positional", "--set", SHORT, "--json", "--no-record", "--no-plots", "--force", "--out", ROOT / "target" / "test-out" / "fmu-reference"]
     for s in sets:
         args += ["--set", s]
     r = subprocess.run(args, capture_output=True, text=True)
@@ -121,6 +121,35 @@ def test_master_loop_reproduces_rig_run(fmu):
     # The same law on the same readings, computed with the same operations: equal to rounding.
     assert abs(drift - ref) <= 1e-9 * abs(ref), (drift, ref)
     s.terminate()
+    s.freeInstance()
+
+
+def test_the_digital_layer_and_sensor_chain_through_the_fmu(tmp_path):
+    """With a 50-Hz controller on the 300-Hz plant, a torque limit, the pendulum sensor with
+    noise, Delta = 90 deg and a coordinated turn, the master loop (still one rig step per
+    fmi2DoStep: the rig reads the input at its control instants) gives rig run's drift."""
+    sets = [
+        "correction.sample_hz=50",
+        "correction.max_torque_n_m=2e-6",
+        "sensor.kind=pendulum",
+        "sensor.noise_deg_rms=0.01",
+        "motion.roll_phase_deg=90",
+        "vehicle.speed_m_s=10",
+        "vehicle.profile=[{t_s = 0, turn_rate_deg_s = 1}]",
+    ]
+    path = tmp_path / "everything.fmu"
+    args = [RIG, "fmu", "--mode", "positional", "--set", SHORT, "--out", path]
+    for x in sets:
+        args += ["--set", x]
+    r = subprocess.run(args, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    with zipfile.ZipFile(path) as z:
+        z.extractall(tmp_path / "u")
+    f = (path, tmp_path / "u", read_model_description(path))
+    ref = reference(*sets)["drift_deg_per_h"]
+    s, v = run_positional(f)
+    drift = s.getReal([v["drift_deg_per_h"]])[0]
+    assert abs(drift - ref) <= 1e-9 * abs(ref), (drift, ref)
     s.freeInstance()
 
 
