@@ -537,13 +537,21 @@ fn run_cmd(
     };
     let (s, origin) = load(mode, scenario, &sets).and_then(with_record_hz)?;
     interrupt::install()?;
-    let opts = RunOptions { out_dir: Some(out.clone()), record: !no_record, live, progress: !json, plots: !no_plots };
-    let how = experiment::Invocation {
+    let invocation = experiment::Invocation {
         origin: Some(origin.clone()),
         overrides: sets.iter().cloned().chain(record_hz.map(|hz| format!("--record-hz {hz}"))).collect(),
         overwrite: force,
     };
-    let run = experiment::run_as(&s, &opts, &how).map_err(|e| scenario::with_origin(&origin, e))?;
+    let opts = RunOptions {
+        out_dir: Some(out.clone()),
+        record: !no_record,
+        live,
+        progress: !json,
+        plots: !no_plots,
+        invocation,
+        ..RunOptions::default()
+    };
+    let run = experiment::run(&s, &opts).map_err(|e| scenario::with_origin(&origin, e))?;
     Ok(finish_run(&run.summary, json, !no_plots, &out, &s.name))
 }
 
@@ -575,10 +583,16 @@ fn serve_cmd(
     let at = listener.local_addr().map(|a| a.to_string()).unwrap_or(listen);
     eprintln!("rig serve: listening on {at} ({}, protocol {})", s.name, gyro_rig::outside::wire::VERSION);
     interrupt::install()?;
-    let opts = RunOptions { out_dir: Some(out.clone()), record: !no_record, live: None, progress: !json, plots: !no_plots };
-    let how = experiment::Invocation { origin: Some(origin.clone()), overrides: sets, overwrite: force };
+    let opts = RunOptions {
+        out_dir: Some(out.clone()),
+        record: !no_record,
+        progress: !json,
+        plots: !no_plots,
+        invocation: experiment::Invocation { origin: Some(origin.clone()), overrides: sets, overwrite: force },
+        ..RunOptions::default()
+    };
     let options = serve::ServeOptions { listen: at, pacing, timeout_s };
-    let (run, _) = serve::serve(&s, &listener, &options, &opts, &how).map_err(|e| scenario::with_origin(&origin, e))?;
+    let (run, _) = serve::serve(&s, &listener, &options, &opts).map_err(|e| scenario::with_origin(&origin, e))?;
     Ok(finish_run(&run.summary, json, !no_plots, &out, &s.name))
 }
 
@@ -654,7 +668,7 @@ fn check_cmd(file: PathBuf, model: Option<PathBuf>, mut sets: Vec<String>, print
         plant.gyro.nutation_rad_s * plant.timestep_s
     );
     if print {
-        let (text, hash) = experiment::scenario_hash(&s);
+        let (text, hash) = gyro_rig::output::provenance::scenario_hash(&s);
         println!("# resolved scenario (scenario hash {hash})\n{text}");
     }
     Ok(0)

@@ -14,7 +14,6 @@
 
 use gyro_rig::config::scenario::Scenario;
 use gyro_rig::experiment::{self, RunOptions};
-use gyro_rig::physics::plant::Engine;
 use std::ffi::{CString, c_char, c_int, c_uint, c_void};
 use std::path::Path;
 
@@ -73,7 +72,7 @@ fn main() {
     let eps = scenario.correction.epsilon_per_s;
     let rig = || {
         let t0 = cpu_s();
-        let mut r = experiment::set_up(&scenario, &RunOptions::default(), Engine::LEAN).unwrap();
+        let mut r = experiment::set_up(&scenario, &RunOptions::default()).unwrap();
         experiment::advance(&mut r, false).unwrap();
         (cpu_s() - t0) / n as f64
     };

@@ -19,7 +19,6 @@ use gyro_rig::config::scenario::Scenario;
 use gyro_rig::experiment::{self, Rig, RunOptions, View};
 use gyro_rig::outside::fmi::{self, PORTS, Parameter, Value};
 use gyro_rig::physics::correction::{CorrectionLaw, LawInput, Torques};
-use gyro_rig::physics::plant::Engine;
 use std::ffi::{CStr, CString, c_char, c_int, c_uint, c_void};
 use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
@@ -130,9 +129,9 @@ impl Instance {
         // only after the run (field order, and `stop`).
         let s: &'static Scenario = unsafe { &*(scenario.as_ref() as *const Scenario) };
         self.scenario = Some(scenario);
-        let law = InputLaw { inputs: self.inputs.clone(), instance: self.name.to_string_lossy().into_owned() };
-        let mut rig =
-            experiment::set_up_with_law(s, &RunOptions::default(), Engine::LEAN, Some(Box::new(law))).map_err(|e| e.to_string())?;
+        let (inputs, instance) = (self.inputs.clone(), self.name.to_string_lossy().into_owned());
+        let opts = RunOptions::default().with_law(move || InputLaw { inputs: inputs.clone(), instance: instance.clone() });
+        let mut rig = experiment::set_up(s, &opts).map_err(|e| e.to_string())?;
         self.timestep_s = s.sim.timestep_s;
         self.n_steps = (s.sim.duration_s / s.sim.timestep_s).round() as u64;
         experiment::sample_ahead(&mut rig);

@@ -10,7 +10,7 @@
 use crate::base::error::{EXIT_CONTROLLER, EXIT_DIVERGED, RigError};
 use crate::base::interrupt;
 use crate::config::scenario::Scenario;
-use crate::experiment::{self, Invocation, RunOptions, RunOutput};
+use crate::experiment::{self, RunOptions, RunOutput};
 use crate::output::report::Summary;
 use crate::outside::lockstep::{FrameReader, LockStepLaw, Pacing, Read1};
 use crate::outside::wire::{self, Frame};
@@ -108,14 +108,22 @@ pub fn serve(
     listener: &TcpListener,
     serve: &ServeOptions,
     opts: &RunOptions,
-    how: &Invocation,
 ) -> Result<(RunOutput, i32), RigError> {
     // H for the hello: the configured plant's (the run builds its own from the same scenario).
     let h = crate::physics::plant::Plant::new(scenario)?.gyro.h_n_m_s;
     let (stream, reader, client) = accept(listener, &hello(scenario, h), serve.timeout_s)?;
     let mut end_stream = stream.try_clone().map_err(|e| RigError::other(format!("client socket: {e}")))?;
     let law = LockStepLaw::new(stream, reader, client, scenario.sim.timestep_s, serve.pacing, serve.timeout_s);
-    let run = experiment::run_as_with_law(scenario, opts, how, Some(Box::new(law)))?;
+    // One connection, one run: the law is handed over once.
+    let slot = std::sync::Mutex::new(Some(law));
+    let opts = RunOptions {
+        law: Some(std::sync::Arc::new(move || {
+            let law = slot.lock().unwrap_or_else(|e| e.into_inner()).take().expect("a served connection runs once");
+            Box::new(law) as Box<dyn crate::physics::correction::CorrectionLaw>
+        })),
+        ..opts.clone()
+    };
+    let run = experiment::run(scenario, &opts)?;
     let code = exit_code(&run.summary);
     let end = wire::End { status: code as u32, summary_json: serde_json::to_string(&run.summary).expect("summary serialises") };
     // The client may be gone (that may be why the run ended): nothing to do then.
