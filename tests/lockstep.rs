@@ -17,9 +17,23 @@ const SHORT: &str = "sim.duration_s=60";
 
 /// Starts `rig serve` on a free port with extra arguments; returns it and the address it
 /// printed on stderr (the rest of stderr is drained in a thread into the returned handle).
-fn serve(out: &std::path::Path, extra: &[&str]) -> (Child, String, std::thread::JoinHandle<String>) {
+fn serve(
+    out: &std::path::Path,
+    extra: &[&str],
+) -> (Child, String, std::thread::JoinHandle<String>) {
     let mut child = rig_cmd()
-        .args(["serve", "--mode", "positional", "--set", SHORT, "--listen", "127.0.0.1:0", "--json", "--no-record", "--no-plots"])
+        .args([
+            "serve",
+            "--mode",
+            "positional",
+            "--set",
+            SHORT,
+            "--listen",
+            "127.0.0.1:0",
+            "--json",
+            "--no-record",
+            "--no-plots",
+        ])
         .arg("--out")
         .arg(out)
         .args(extra)
@@ -51,9 +65,22 @@ fn reference_drift() -> f64 {
 fn reference_drift_with(sets: &[&str]) -> f64 {
     // A directory per call: tests run in parallel.
     static N: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
-    let out = out_dir(&format!("lockstep-reference-{}", N.fetch_add(1, std::sync::atomic::Ordering::SeqCst)));
+    let out = out_dir(&format!(
+        "lockstep-reference-{}",
+        N.fetch_add(1, std::sync::atomic::Ordering::SeqCst)
+    ));
     let o = rig_cmd()
-        .args(["run", "--mode", "positional", "--set", SHORT, "--json", "--no-record", "--no-plots", "--out"])
+        .args([
+            "run",
+            "--mode",
+            "positional",
+            "--set",
+            SHORT,
+            "--json",
+            "--no-record",
+            "--no-plots",
+            "--out",
+        ])
         .arg(&out)
         .args(sets.iter().flat_map(|s| ["--set", s]))
         .output()
@@ -83,14 +110,22 @@ fn python_client_reproduces_the_built_in_law() {
     let reference = reference_drift();
     let out = out_dir("lockstep-python");
     let (mut rig, addr, err) = serve(&out, &[]);
-    let client = Command::new("python3").arg(repo("examples/lockstep_positional.py")).arg(&addr).arg("--quiet").output().unwrap();
+    let client = Command::new("python3")
+        .arg(repo("examples/lockstep_positional.py"))
+        .arg(&addr)
+        .arg("--quiet")
+        .output()
+        .unwrap();
     let status = wait_with_timeout(&mut rig, Duration::from_secs(120));
     let err = err.join().unwrap();
     assert!(status.success(), "rig serve: {status:?}\n{err}");
     assert!(client.status.success(), "client: {}", String::from_utf8_lossy(&client.stderr));
     let text = String::from_utf8(client.stdout).unwrap();
     let last: f64 = text.lines().last().unwrap().trim().parse().unwrap();
-    assert!((last - reference).abs() <= 1e-9 * reference.abs(), "client printed {last}, rig run {reference}");
+    assert!(
+        (last - reference).abs() <= 1e-9 * reference.abs(),
+        "client printed {last}, rig run {reference}"
+    );
     let sum = read_json(&out.join("paper-positional-phase0.json"));
     let drift = sum["drift_deg_per_h"].as_f64().unwrap();
     assert!((drift - reference).abs() <= 1e-9 * reference.abs(), "serve {drift}, run {reference}");
@@ -122,7 +157,12 @@ fn python_client_meets_the_digital_layer_and_the_sensor_chain() {
     let out = out_dir("lockstep-everything");
     let extra: Vec<&str> = sets.iter().flat_map(|s| ["--set", s]).collect();
     let (mut rig, addr, err) = serve(&out, &extra);
-    let client = Command::new("python3").arg(repo("examples/lockstep_positional.py")).arg(&addr).arg("--quiet").output().unwrap();
+    let client = Command::new("python3")
+        .arg(repo("examples/lockstep_positional.py"))
+        .arg(&addr)
+        .arg("--quiet")
+        .output()
+        .unwrap();
     let status = wait_with_timeout(&mut rig, Duration::from_secs(120));
     assert!(status.success(), "{}", err.join().unwrap());
     assert!(client.status.success());
@@ -137,7 +177,12 @@ fn python_client_meets_the_digital_layer_and_the_sensor_chain() {
 #[test]
 fn c_client_reproduces_the_built_in_law() {
     let bin = out_dir("lockstep-c").join("lockstep_client");
-    let cc = Command::new("cc").args(["-O2", "-Wall", "-Werror", "-o"]).arg(&bin).arg(repo("examples/lockstep_client.c")).output().unwrap();
+    let cc = Command::new("cc")
+        .args(["-O2", "-Wall", "-Werror", "-o"])
+        .arg(&bin)
+        .arg(repo("examples/lockstep_client.c"))
+        .output()
+        .unwrap();
     assert!(cc.status.success(), "cc: {}", String::from_utf8_lossy(&cc.stderr));
     let out = out_dir("lockstep-c-run");
     let (mut rig, addr, err) = serve(&out, &[]);
@@ -150,7 +195,10 @@ fn c_client_reproduces_the_built_in_law() {
     let sum: serde_json::Value = serde_json::from_slice(&client.stdout).unwrap();
     let reference = reference_drift();
     let drift = sum["drift_deg_per_h"].as_f64().unwrap();
-    assert!((drift - reference).abs() <= 1e-9 * reference.abs(), "C client {drift}, rig run {reference}");
+    assert!(
+        (drift - reference).abs() <= 1e-9 * reference.abs(),
+        "C client {drift}, rig run {reference}"
+    );
     assert!(sum["provenance"]["controller"].as_str().unwrap().contains("lockstep_client.c"));
 }
 
@@ -273,7 +321,15 @@ fn garbage_ends_the_run_cleanly() {
 fn realtime_counts_overruns_and_lateness() {
     let out = out_dir("lockstep-realtime");
     // The later --set wins over serve()'s 60 s.
-    let extra = ["--set", "sim.duration_s=2", "--set", "sim.settle_s=0", "--realtime", "--deadline-ms", "10"];
+    let extra = [
+        "--set",
+        "sim.duration_s=2",
+        "--set",
+        "sim.settle_s=0",
+        "--realtime",
+        "--deadline-ms",
+        "10",
+    ];
     let (mut rig, addr, _err) = serve(&out, &extra);
     let (mut s, hello) = connect(&addr, "slow every 30th");
     let t0 = Instant::now();
@@ -293,7 +349,11 @@ fn realtime_counts_overruns_and_lateness() {
                         delayed += 1;
                     }
                     let k = hello.epsilon_per_s * hello.h_n_m_s;
-                    let t = wire::Torques { sample: o.sample, outer_n_m: -(k * o.reading_rad), inner_n_m: 0.0 };
+                    let t = wire::Torques {
+                        sample: o.sample,
+                        outer_n_m: -(k * o.reading_rad),
+                        inner_n_m: 0.0,
+                    };
                     s.write_all(&wire::encode(&Frame::Torques(t))).unwrap();
                 }
                 Frame::End(e) => break 'outer e,
@@ -314,9 +374,13 @@ fn realtime_counts_overruns_and_lateness() {
     assert_eq!(c["deadline_ms"].as_f64(), Some(10.0));
     assert_eq!(c["control_periods"].as_u64(), Some(600));
     let overruns = c["overruns"].as_u64().unwrap();
-    assert!(overruns >= delayed, "{overruns} overruns, {delayed} answers delayed past the deadline: {c}");
+    assert!(
+        overruns >= delayed,
+        "{overruns} overruns, {delayed} answers delayed past the deadline: {c}"
+    );
     let lat = &c["lateness_ms"];
-    let (p50, p99, max) = (lat["p50"].as_f64().unwrap(), lat["p99"].as_f64().unwrap(), lat["max"].as_f64().unwrap());
+    let (p50, p99, max) =
+        (lat["p50"].as_f64().unwrap(), lat["p99"].as_f64().unwrap(), lat["max"].as_f64().unwrap());
     assert!(p50 <= p99 && p99 <= max, "{lat}");
     // The delayed answers are at least 30 ms late: the maximum shows them.
     assert!(max >= 30.0, "{lat}");

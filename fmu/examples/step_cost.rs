@@ -17,7 +17,15 @@ use gyro_rig::experiment::{self, RunOptions};
 use std::ffi::{CString, c_char, c_int, c_uint, c_void};
 use std::path::Path;
 
-type Instantiate = unsafe extern "C" fn(*const c_char, c_int, *const c_char, *const c_char, *const c_void, c_int, c_int) -> *mut c_void;
+type Instantiate = unsafe extern "C" fn(
+    *const c_char,
+    c_int,
+    *const c_char,
+    *const c_char,
+    *const c_void,
+    c_int,
+    c_int,
+) -> *mut c_void;
 type Setup = unsafe extern "C" fn(*mut c_void, c_int, f64, f64, c_int, f64) -> c_int;
 type Mode = unsafe extern "C" fn(*mut c_void) -> c_int;
 type GetReal = unsafe extern "C" fn(*mut c_void, *const c_uint, usize, *mut f64) -> c_int;
@@ -45,17 +53,32 @@ fn main() {
     let fmu = Path::new(args.first().expect("usage: step_cost FILE.fmu [REPS]"));
     let reps: usize = args.get(1).map(|r| r.parse().expect("REPS")).unwrap_or(3);
     let dir = std::env::temp_dir().join(format!("gyro-rig-step-cost-{}", std::process::id()));
-    let unzip = std::process::Command::new("python3").args(["-m", "zipfile", "-e"]).arg(fmu).arg(&dir).status().unwrap();
+    let unzip = std::process::Command::new("python3")
+        .args(["-m", "zipfile", "-e"])
+        .arg(fmu)
+        .arg(&dir)
+        .status()
+        .unwrap();
     assert!(unzip.success(), "cannot unzip {}", fmu.display());
     let resources = dir.join("resources");
     let scenario = Scenario::load(&resources.join("scenario.toml"), &[]).unwrap();
-    let guid = CString::new(std::fs::read_to_string(resources.join("guid")).unwrap().trim()).unwrap();
+    let guid =
+        CString::new(std::fs::read_to_string(resources.join("guid")).unwrap().trim()).unwrap();
     let uri = CString::new(format!("file://{}", resources.display())).unwrap();
     let so = CString::new(dir.join("binaries/linux64/gyro_rig.so").display().to_string()).unwrap();
     // SAFETY: loading the FMU's library; its symbols are the FMI 2.0 functions.
     let lib = unsafe { libc::dlopen(so.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL) };
     assert!(!lib.is_null(), "dlopen failed");
-    let (instantiate, setup, enter, exit, get, set, step, free): (Instantiate, Setup, Mode, Mode, GetReal, SetReal, DoStep, Free) = unsafe {
+    let (instantiate, setup, enter, exit, get, set, step, free): (
+        Instantiate,
+        Setup,
+        Mode,
+        Mode,
+        GetReal,
+        SetReal,
+        DoStep,
+        Free,
+    ) = unsafe {
         (
             sym(lib, "fmi2Instantiate"),
             sym(lib, "fmi2SetupExperiment"),
@@ -78,7 +101,8 @@ fn main() {
     };
     let fmu_run = || unsafe {
         let t0 = cpu_s();
-        let c = instantiate(c"bench".as_ptr(), 1, guid.as_ptr(), uri.as_ptr(), std::ptr::null(), 0, 0);
+        let c =
+            instantiate(c"bench".as_ptr(), 1, guid.as_ptr(), uri.as_ptr(), std::ptr::null(), 0, 0);
         assert!(!c.is_null());
         assert_eq!(setup(c, 0, 0.0, 0.0, 0, 0.0), 0);
         assert_eq!(enter(c), 0);
@@ -109,7 +133,10 @@ fn main() {
         v[v.len() / 2]
     };
     let (ma, mb) = (median(&mut a), median(&mut b));
-    println!("scenario {} ({} steps of {dt} s, {reps} repetitions, medians of process CPU time)", scenario.name, n);
+    println!(
+        "scenario {} ({} steps of {dt} s, {reps} repetitions, medians of process CPU time)",
+        scenario.name, n
+    );
     println!("rig step (set-up + advance)        {:.3} µs/step", ma * 1e6);
     println!("FMU fmi2DoStep (+ GetReal, SetReal) {:.3} µs/step", mb * 1e6);
     println!("ratio FMU / rig                    {:.3}", mb / ma);

@@ -29,7 +29,8 @@ const WARNING: Status = 1;
 const ERROR: Status = 3;
 const FATAL: Status = 4;
 
-type Logger = unsafe extern "C" fn(*mut c_void, *const c_char, Status, *const c_char, *const c_char, ...);
+type Logger =
+    unsafe extern "C" fn(*mut c_void, *const c_char, Status, *const c_char, *const c_char, ...);
 
 #[repr(C)]
 pub struct CallbackFunctions {
@@ -110,7 +111,9 @@ impl Instance {
     }
 
     fn parameter(&self, vr: c_uint) -> Option<usize> {
-        vr.checked_sub(fmi::FIRST_PARAMETER_VR).map(|i| i as usize).filter(|&i| i < self.params.len())
+        vr.checked_sub(fmi::FIRST_PARAMETER_VR)
+            .map(|i| i as usize)
+            .filter(|&i| i < self.params.len())
     }
 
     /// Builds the scenario and sets the run up (once per run).
@@ -118,8 +121,13 @@ impl Instance {
         if self.rig.is_some() {
             return Ok(());
         }
-        let mut sets: Vec<String> =
-            self.params.iter().zip(&self.values).filter(|(p, v)| p.start != **v).map(|(p, v)| format!("{}={}", p.key, v.toml())).collect();
+        let mut sets: Vec<String> = self
+            .params
+            .iter()
+            .zip(&self.values)
+            .filter(|(p, v)| p.start != **v)
+            .map(|(p, v)| format!("{}={}", p.key, v.toml()))
+            .collect();
         if let Some(t) = self.stop_time_s {
             sets.push(format!("sim.duration_s={t:?}"));
         }
@@ -130,7 +138,8 @@ impl Instance {
         let s: &'static Scenario = unsafe { &*(scenario.as_ref() as *const Scenario) };
         self.scenario = Some(scenario);
         let (inputs, instance) = (self.inputs.clone(), self.name.to_string_lossy().into_owned());
-        let opts = RunOptions::default().with_law(move || InputLaw { inputs: inputs.clone(), instance: instance.clone() });
+        let opts = RunOptions::default()
+            .with_law(move || InputLaw { inputs: inputs.clone(), instance: instance.clone() });
         let mut rig = experiment::set_up(s, &opts).map_err(|e| e.to_string())?;
         self.timestep_s = s.sim.timestep_s;
         self.n_steps = (s.sim.duration_s / s.sim.timestep_s).round() as u64;
@@ -149,12 +158,16 @@ impl Instance {
 
     fn do_step(&mut self, current: f64, h: f64) -> Status {
         if self.phase != Phase::Stepping {
-            return self.error("fmi2DoStep outside the stepping phase (call fmi2ExitInitializationMode first)");
+            return self.error(
+                "fmi2DoStep outside the stepping phase (call fmi2ExitInitializationMode first)",
+            );
         }
         let dt = self.timestep_s;
         let t = self.view.t_s;
         if (current - t).abs() > 1e-6 * dt {
-            return self.error(&format!("fmi2DoStep at currentCommunicationPoint {current} s, but the FMU is at {t} s"));
+            return self.error(&format!(
+                "fmi2DoStep at currentCommunicationPoint {current} s, but the FMU is at {t} s"
+            ));
         }
         let ratio = h / dt;
         let k = ratio.round();
@@ -185,7 +198,10 @@ impl Instance {
         if self.view.over && self.estimates.is_none() {
             let est = experiment::estimate(rig);
             let sum = experiment::summarise(rig, est.as_ref());
-            self.estimates = Some((sum.drift_deg_per_h.unwrap_or(f64::NAN), sum.tilt_amplitude_deg.unwrap_or(f64::NAN)));
+            self.estimates = Some((
+                sum.drift_deg_per_h.unwrap_or(f64::NAN),
+                sum.tilt_amplitude_deg.unwrap_or(f64::NAN),
+            ));
             self.log(OK, "logAll", &format!("run complete: drift {:?} deg/h", sum.drift_deg_per_h));
         }
         OK
@@ -195,7 +211,8 @@ impl Instance {
         let v = &self.view;
         let s = &v.state;
         let inputs = *self.inputs.lock().unwrap_or_else(|e| e.into_inner());
-        let (yaw, pitch, roll) = (gyro_rig::motion::YAW, gyro_rig::motion::PITCH, gyro_rig::motion::ROLL);
+        let (yaw, pitch, roll) =
+            (gyro_rig::motion::YAW, gyro_rig::motion::PITCH, gyro_rig::motion::ROLL);
         let p = s.vehicle_velocity_m_s;
         Some(match vr {
             0 => inputs.outer_n_m,
@@ -274,7 +291,11 @@ fn path_of_uri(uri: &str) -> Option<PathBuf> {
 
 unsafe fn cstr(p: *const c_char) -> String {
     // SAFETY: a NUL-terminated string from the master, or null.
-    if p.is_null() { String::new() } else { unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned() }
+    if p.is_null() {
+        String::new()
+    } else {
+        unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+    }
 }
 
 #[unsafe(no_mangle)]
@@ -329,7 +350,11 @@ pub unsafe extern "C" fn fmi2Instantiate(
         };
         let packed = std::fs::read_to_string(dir.join("guid")).unwrap_or_default();
         if packed.trim() != guid {
-            i.error(&format!("GUID {guid:?} is not this FMU's ({:?}, in {})", packed.trim(), dir.display()));
+            i.error(&format!(
+                "GUID {guid:?} is not this FMU's ({:?}, in {})",
+                packed.trim(),
+                dir.display()
+            ));
             return std::ptr::null_mut();
         }
         match Scenario::load(&dir.join("scenario.toml"), &[]) {
@@ -357,7 +382,12 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: *mut c_void) {
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetDebugLogging(c: *mut c_void, on: c_int, _n: usize, _cats: *const *const c_char) -> Status {
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: *mut c_void,
+    on: c_int,
+    _n: usize,
+    _cats: *const *const c_char,
+) -> Status {
     let Some(i) = (unsafe { inst(c) }) else { return ERROR };
     i.logging_on = on != 0;
     OK
@@ -433,7 +463,12 @@ pub unsafe extern "C" fn fmi2Reset(c: *mut c_void) -> Status {
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2DoStep(c: *mut c_void, current: f64, h: f64, _no_set_prior: c_int) -> Status {
+pub unsafe extern "C" fn fmi2DoStep(
+    c: *mut c_void,
+    current: f64,
+    h: f64,
+    _no_set_prior: c_int,
+) -> Status {
     let Some(i) = (unsafe { inst(c) }) else { return ERROR };
     guard(|| i.do_step(current, h))
 }
@@ -453,7 +488,12 @@ fn ready(i: &mut Instance) -> Result<(), Status> {
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetReal(c: *mut c_void, vr: *const c_uint, n: usize, value: *mut f64) -> Status {
+pub unsafe extern "C" fn fmi2GetReal(
+    c: *mut c_void,
+    vr: *const c_uint,
+    n: usize,
+    value: *mut f64,
+) -> Status {
     let Some(i) = (unsafe { inst(c) }) else { return ERROR };
     let (vr, value) = unsafe { (slice(vr, n), slice_mut(value, n)) };
     guard(|| {
@@ -465,7 +505,10 @@ pub unsafe extern "C" fn fmi2GetReal(c: *mut c_void, vr: *const c_uint, n: usize
         for (r, v) in vr.iter().zip(value.iter_mut()) {
             match i.real(*r) {
                 Some(x) => *v = x,
-                None => return i.error(&format!("fmi2GetReal: no Real variable with value reference {r}")),
+                None => {
+                    return i
+                        .error(&format!("fmi2GetReal: no Real variable with value reference {r}"));
+                }
             }
         }
         OK
@@ -473,14 +516,21 @@ pub unsafe extern "C" fn fmi2GetReal(c: *mut c_void, vr: *const c_uint, n: usize
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetReal(c: *mut c_void, vr: *const c_uint, n: usize, value: *const f64) -> Status {
+pub unsafe extern "C" fn fmi2SetReal(
+    c: *mut c_void,
+    vr: *const c_uint,
+    n: usize,
+    value: *const f64,
+) -> Status {
     let Some(i) = (unsafe { inst(c) }) else { return ERROR };
     let (vr, value) = unsafe { (slice(vr, n), slice(value, n)) };
     guard(|| {
         for (&r, &v) in vr.iter().zip(value) {
             if r == fmi::OUTER_TORQUE_VR || r == fmi::INNER_TORQUE_VR {
                 if !v.is_finite() {
-                    return i.error(&format!("fmi2SetReal: torque {v} N.m (value reference {r}) is not finite"));
+                    return i.error(&format!(
+                        "fmi2SetReal: torque {v} N.m (value reference {r}) is not finite"
+                    ));
                 }
                 let mut t = i.inputs.lock().unwrap_or_else(|e| e.into_inner());
                 if r == fmi::OUTER_TORQUE_VR {
@@ -490,7 +540,8 @@ pub unsafe extern "C" fn fmi2SetReal(c: *mut c_void, vr: *const c_uint, n: usize
                 }
                 continue;
             }
-            let Some(k) = i.parameter(r).filter(|&k| matches!(i.params[k].start, Value::Real(_))) else {
+            let Some(k) = i.parameter(r).filter(|&k| matches!(i.params[k].start, Value::Real(_)))
+            else {
                 return i.error(&format!("fmi2SetReal: no settable Real with value reference {r}"));
             };
             if let Err(s) = settable(i, k) {
@@ -514,25 +565,41 @@ fn settable(i: &Instance, k: usize) -> Result<(), Status> {
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetInteger(c: *mut c_void, vr: *const c_uint, n: usize, value: *mut c_int) -> Status {
+pub unsafe extern "C" fn fmi2GetInteger(
+    c: *mut c_void,
+    vr: *const c_uint,
+    n: usize,
+    value: *mut c_int,
+) -> Status {
     let Some(i) = (unsafe { inst(c) }) else { return ERROR };
     let (vr, value) = unsafe { (slice(vr, n), slice_mut(value, n)) };
     for (&r, v) in vr.iter().zip(value.iter_mut()) {
         match i.parameter(r).map(|k| i.values[k]) {
             Some(Value::Integer(x)) => *v = x as c_int,
-            _ => return i.error(&format!("fmi2GetInteger: no Integer variable with value reference {r}")),
+            _ => {
+                return i.error(&format!(
+                    "fmi2GetInteger: no Integer variable with value reference {r}"
+                ));
+            }
         }
     }
     OK
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetInteger(c: *mut c_void, vr: *const c_uint, n: usize, value: *const c_int) -> Status {
+pub unsafe extern "C" fn fmi2SetInteger(
+    c: *mut c_void,
+    vr: *const c_uint,
+    n: usize,
+    value: *const c_int,
+) -> Status {
     let Some(i) = (unsafe { inst(c) }) else { return ERROR };
     let (vr, value) = unsafe { (slice(vr, n), slice(value, n)) };
     for (&r, &v) in vr.iter().zip(value) {
-        let Some(k) = i.parameter(r).filter(|&k| matches!(i.params[k].start, Value::Integer(_))) else {
-            return i.error(&format!("fmi2SetInteger: no Integer parameter with value reference {r}"));
+        let Some(k) = i.parameter(r).filter(|&k| matches!(i.params[k].start, Value::Integer(_)))
+        else {
+            return i
+                .error(&format!("fmi2SetInteger: no Integer parameter with value reference {r}"));
         };
         if let Err(s) = settable(i, k) {
             return s;
@@ -543,7 +610,12 @@ pub unsafe extern "C" fn fmi2SetInteger(c: *mut c_void, vr: *const c_uint, n: us
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetBoolean(c: *mut c_void, vr: *const c_uint, n: usize, value: *mut c_int) -> Status {
+pub unsafe extern "C" fn fmi2GetBoolean(
+    c: *mut c_void,
+    vr: *const c_uint,
+    n: usize,
+    value: *mut c_int,
+) -> Status {
     let Some(i) = (unsafe { inst(c) }) else { return ERROR };
     let (vr, value) = unsafe { (slice(vr, n), slice_mut(value, n)) };
     for (&r, v) in vr.iter().zip(value.iter_mut()) {
@@ -553,7 +625,11 @@ pub unsafe extern "C" fn fmi2GetBoolean(c: *mut c_void, vr: *const c_uint, n: us
         } else {
             match i.parameter(r).map(|k| i.values[k]) {
                 Some(Value::Boolean(b)) => b as c_int,
-                _ => return i.error(&format!("fmi2GetBoolean: no Boolean variable with value reference {r}")),
+                _ => {
+                    return i.error(&format!(
+                        "fmi2GetBoolean: no Boolean variable with value reference {r}"
+                    ));
+                }
             }
         };
     }
@@ -561,12 +637,19 @@ pub unsafe extern "C" fn fmi2GetBoolean(c: *mut c_void, vr: *const c_uint, n: us
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetBoolean(c: *mut c_void, vr: *const c_uint, n: usize, value: *const c_int) -> Status {
+pub unsafe extern "C" fn fmi2SetBoolean(
+    c: *mut c_void,
+    vr: *const c_uint,
+    n: usize,
+    value: *const c_int,
+) -> Status {
     let Some(i) = (unsafe { inst(c) }) else { return ERROR };
     let (vr, value) = unsafe { (slice(vr, n), slice(value, n)) };
     for (&r, &v) in vr.iter().zip(value) {
-        let Some(k) = i.parameter(r).filter(|&k| matches!(i.params[k].start, Value::Boolean(_))) else {
-            return i.error(&format!("fmi2SetBoolean: no Boolean parameter with value reference {r}"));
+        let Some(k) = i.parameter(r).filter(|&k| matches!(i.params[k].start, Value::Boolean(_)))
+        else {
+            return i
+                .error(&format!("fmi2SetBoolean: no Boolean parameter with value reference {r}"));
         };
         if let Err(s) = settable(i, k) {
             return s;
@@ -577,13 +660,23 @@ pub unsafe extern "C" fn fmi2SetBoolean(c: *mut c_void, vr: *const c_uint, n: us
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetString(c: *mut c_void, _vr: *const c_uint, n: usize, _value: *mut *const c_char) -> Status {
+pub unsafe extern "C" fn fmi2GetString(
+    c: *mut c_void,
+    _vr: *const c_uint,
+    n: usize,
+    _value: *mut *const c_char,
+) -> Status {
     let Some(i) = (unsafe { inst(c) }) else { return ERROR };
     if n == 0 { OK } else { i.error("fmi2GetString: this FMU has no String variables") }
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetString(c: *mut c_void, _vr: *const c_uint, n: usize, _value: *const *const c_char) -> Status {
+pub unsafe extern "C" fn fmi2SetString(
+    c: *mut c_void,
+    _vr: *const c_uint,
+    n: usize,
+    _value: *const *const c_char,
+) -> Status {
     let Some(i) = (unsafe { inst(c) }) else { return ERROR };
     if n == 0 { OK } else { i.error("fmi2SetString: this FMU has no String variables") }
 }
@@ -616,7 +709,11 @@ unsupported! {
 
 /// Status queries: no asynchronous steps, so only `fmi2LastSuccessfulTime` has an answer.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetStatus(c: *mut c_void, _kind: c_int, _value: *mut Status) -> Status {
+pub unsafe extern "C" fn fmi2GetStatus(
+    c: *mut c_void,
+    _kind: c_int,
+    _value: *mut Status,
+) -> Status {
     let Some(i) = (unsafe { inst(c) }) else { return ERROR };
     i.log(WARNING, "logStatusWarning", "fmi2GetStatus: no asynchronous steps here");
     ERROR
@@ -634,12 +731,20 @@ pub unsafe extern "C" fn fmi2GetRealStatus(c: *mut c_void, kind: c_int, value: *
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetIntegerStatus(_c: *mut c_void, _kind: c_int, _value: *mut c_int) -> Status {
+pub unsafe extern "C" fn fmi2GetIntegerStatus(
+    _c: *mut c_void,
+    _kind: c_int,
+    _value: *mut c_int,
+) -> Status {
     ERROR
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetBooleanStatus(c: *mut c_void, kind: c_int, value: *mut c_int) -> Status {
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    c: *mut c_void,
+    kind: c_int,
+    value: *mut c_int,
+) -> Status {
     // fmi2Terminated = 3: true once the run has reached its end.
     let Some(i) = (unsafe { inst(c) }) else { return ERROR };
     if kind == 3 && !value.is_null() {
@@ -650,7 +755,11 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(c: *mut c_void, kind: c_int, value
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetStringStatus(_c: *mut c_void, _kind: c_int, _value: *mut *const c_char) -> Status {
+pub unsafe extern "C" fn fmi2GetStringStatus(
+    _c: *mut c_void,
+    _kind: c_int,
+    _value: *mut *const c_char,
+) -> Status {
     ERROR
 }
 
@@ -661,7 +770,10 @@ mod tests {
     /// Resource URIs as importers write them: with and without `localhost`, percent-encoded.
     #[test]
     fn resource_uris() {
-        assert_eq!(path_of_uri("file:///tmp/a%20b/resources"), Some(PathBuf::from("/tmp/a b/resources")));
+        assert_eq!(
+            path_of_uri("file:///tmp/a%20b/resources"),
+            Some(PathBuf::from("/tmp/a b/resources"))
+        );
         assert_eq!(path_of_uri("file://localhost/x/"), Some(PathBuf::from("/x/")));
         assert_eq!(path_of_uri("http://x"), None);
         assert_eq!(path_of_uri("file:///bad%zz"), None);

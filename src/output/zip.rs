@@ -20,12 +20,17 @@ impl Zip {
     /// Adds a file (`/`-separated path inside the archive), deflated; files with unix
     /// permission bits `mode` (e.g. 0o755 for a library).
     pub fn add(&mut self, path: &str, data: &[u8], mode: u32) -> Result<(), RigError> {
-        let too_big = || RigError::other(format!("zip: {path}: too large for an archive without zip64"));
-        let mut enc = flate2::write::DeflateEncoder::new(Vec::new(), flate2::Compression::default());
+        let too_big =
+            || RigError::other(format!("zip: {path}: too large for an archive without zip64"));
+        let mut enc =
+            flate2::write::DeflateEncoder::new(Vec::new(), flate2::Compression::default());
         enc.write_all(data).map_err(|e| RigError::other(format!("zip: {path}: {e}")))?;
         let packed = enc.finish().map_err(|e| RigError::other(format!("zip: {path}: {e}")))?;
         let crc = crc32fast::hash(data);
-        let (size, csize) = (u32::try_from(data.len()).map_err(|_| too_big())?, u32::try_from(packed.len()).map_err(|_| too_big())?);
+        let (size, csize) = (
+            u32::try_from(data.len()).map_err(|_| too_big())?,
+            u32::try_from(packed.len()).map_err(|_| too_big())?,
+        );
         let offset = u32::try_from(self.bytes.len()).map_err(|_| too_big())?;
         let name = path.as_bytes();
         // Local file header.
@@ -102,7 +107,14 @@ mod tests {
         std::fs::create_dir_all(&dir).unwrap();
         let file = dir.join("t.zip");
         std::fs::write(&file, &bytes).unwrap();
-        let Ok(out) = std::process::Command::new("unzip").arg("-o").arg("-q").arg(&file).arg("-d").arg(&dir).output() else {
+        let Ok(out) = std::process::Command::new("unzip")
+            .arg("-o")
+            .arg("-q")
+            .arg(&file)
+            .arg("-d")
+            .arg(&dir)
+            .output()
+        else {
             // No unzip here: the FMU tests read these archives with Python's zipfile instead.
             return;
         };

@@ -34,15 +34,36 @@ const fn real(vr: u32, name: &'static str, unit: &'static str, description: &'st
 /// Inputs and outputs, in value-reference order. Names that scripts rely on:
 /// `outer_torque_n_m`, `inner_torque_n_m`, `sensor_rad`, `alpha_rad`, `beta_rad`, `h_n_m_s`.
 pub const PORTS: &[Port] = &[
-    Port { input: true, ..real(OUTER_TORQUE_VR, "outer_torque_n_m", "N.m", "correction torque about the outer axis; positive raises H") },
-    Port { input: true, ..real(INNER_TORQUE_VR, "inner_torque_n_m", "N.m", "torque about the inner axis; positive turns H clockwise") },
+    Port {
+        input: true,
+        ..real(
+            OUTER_TORQUE_VR,
+            "outer_torque_n_m",
+            "N.m",
+            "correction torque about the outer axis; positive raises H",
+        )
+    },
+    Port {
+        input: true,
+        ..real(
+            INNER_TORQUE_VR,
+            "inner_torque_n_m",
+            "N.m",
+            "torque about the inner axis; positive turns H clockwise",
+        )
+    },
     real(
         2,
         "sensor_rad",
         "rad",
         "the reading the law gets at the next control instant (after bias, noise, resolution); between instants the last one",
     ),
-    real(3, "raw_sensor_rad", "rad", "the same sensor before its imperfections, at the current state"),
+    real(
+        3,
+        "raw_sensor_rad",
+        "rad",
+        "the same sensor before its imperfections, at the current state",
+    ),
     real(4, "alpha_rad", "rad", "azimuth of H, clockwise from North in the level frame, unwrapped"),
     real(5, "beta_rad", "rad", "elevation of H above the level plane"),
     real(6, "h_n_m_s", "N.m.s", "angular momentum H = J*Omega of the instrument"),
@@ -60,9 +81,27 @@ pub const PORTS: &[Port] = &[
     real(18, "vehicle_north_m", "m", "rolling centre North of its start, inertial"),
     real(19, "vehicle_up_m", "m", "rolling centre above its start, inertial"),
     real(20, "vehicle_speed_m_s", "m/s", "speed of the rolling centre, inertial"),
-    real(21, "drift_deg_per_h", "deg/h", "the rig's drift estimate over the estimation window, once the run is complete (0 before)"),
-    real(22, "tilt_amplitude_deg", "deg", "the rig's tilt amplitude estimate, once the run is complete (0 before)"),
-    Port { boolean: true, ..real(23, "run_complete", "", "true once the run has reached sim.duration_s and its estimates are set") },
+    real(
+        21,
+        "drift_deg_per_h",
+        "deg/h",
+        "the rig's drift estimate over the estimation window, once the run is complete (0 before)",
+    ),
+    real(
+        22,
+        "tilt_amplitude_deg",
+        "deg",
+        "the rig's tilt amplitude estimate, once the run is complete (0 before)",
+    ),
+    Port {
+        boolean: true,
+        ..real(
+            23,
+            "run_complete",
+            "",
+            "true once the run has reached sim.duration_s and its estimates are set",
+        )
+    },
 ];
 
 /// The type of a parameter.
@@ -126,7 +165,12 @@ pub fn parameters(s: &Scenario) -> Vec<Parameter> {
     walk("", &v, &mut out);
     out.into_iter()
         .enumerate()
-        .map(|(i, (key, start))| Parameter { vr: FIRST_PARAMETER_VR + i as u32, unit: unit_of(&key), key, start })
+        .map(|(i, (key, start))| Parameter {
+            vr: FIRST_PARAMETER_VR + i as u32,
+            unit: unit_of(&key),
+            key,
+            start,
+        })
         .collect()
 }
 
@@ -143,7 +187,9 @@ fn walk(prefix: &str, v: &serde_json::Value, out: &mut Vec<(String, Value)>) {
                     out.push((key, Value::Integer(i as i64)));
                 }
             }
-            serde_json::Value::Number(n) => out.push((key, Value::Real(n.as_f64().expect("finite")))),
+            serde_json::Value::Number(n) => {
+                out.push((key, Value::Real(n.as_f64().expect("finite"))))
+            }
             _ => {}
         }
     }
@@ -151,13 +197,27 @@ fn walk(prefix: &str, v: &serde_json::Value, out: &mut Vec<(String, Value)>) {
 
 /// XML text with the five special characters escaped.
 pub fn xml_escape(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;").replace('\'', "&apos;")
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+        .replace('\'', "&apos;")
 }
 
 /// `modelDescription.xml` for a scenario, with the model identifier of the library and a GUID.
-pub fn model_description(s: &Scenario, model_identifier: &str, guid: &str, generation_tool: &str) -> String {
+pub fn model_description(
+    s: &Scenario,
+    model_identifier: &str,
+    guid: &str,
+    generation_tool: &str,
+) -> String {
     let params = parameters(s);
-    let mut units: Vec<&str> = PORTS.iter().map(|p| p.unit).chain(params.iter().map(|p| p.unit)).filter(|u| !u.is_empty()).collect();
+    let mut units: Vec<&str> = PORTS
+        .iter()
+        .map(|p| p.unit)
+        .chain(params.iter().map(|p| p.unit))
+        .filter(|u| !u.is_empty())
+        .collect();
     units.sort();
     units.dedup();
     let mut x = String::new();
@@ -167,7 +227,10 @@ pub fn model_description(s: &Scenario, model_identifier: &str, guid: &str, gener
          variableNamingConvention=\"flat\" numberOfEventIndicators=\"0\">\n",
         xml_escape(&s.name),
         guid,
-        xml_escape(&format!("gyro-rig: directional gyroscope with horizontal correction on a rolling deck (MuJoCo); scenario {}", s.name)),
+        xml_escape(&format!(
+            "gyro-rig: directional gyroscope with horizontal correction on a rolling deck (MuJoCo); scenario {}",
+            s.name
+        )),
         xml_escape(generation_tool)
     );
     x += &format!(
@@ -193,11 +256,19 @@ pub fn model_description(s: &Scenario, model_identifier: &str, guid: &str, gener
     let mut outputs = Vec::new();
     for p in PORTS {
         index += 1;
-        let unit = if p.unit.is_empty() { String::new() } else { format!(" unit=\"{}\"", xml_escape(p.unit)) };
+        let unit = if p.unit.is_empty() {
+            String::new()
+        } else {
+            format!(" unit=\"{}\"", xml_escape(p.unit))
+        };
         let (causality, variability, initial, ty) = match (p.input, p.boolean) {
             (true, _) => ("input", "continuous", "", format!("<Real start=\"0\"{unit}/>")),
-            (false, true) => ("output", "discrete", " initial=\"calculated\"", "<Boolean/>".to_string()),
-            (false, false) => ("output", "continuous", " initial=\"calculated\"", format!("<Real{unit}/>")),
+            (false, true) => {
+                ("output", "discrete", " initial=\"calculated\"", "<Boolean/>".to_string())
+            }
+            (false, false) => {
+                ("output", "continuous", " initial=\"calculated\"", format!("<Real{unit}/>"))
+            }
         };
         if !p.input {
             outputs.push(index);
@@ -213,7 +284,11 @@ pub fn model_description(s: &Scenario, model_identifier: &str, guid: &str, gener
         index += 1;
         let ty = match p.start {
             Value::Real(v) => {
-                let unit = if p.unit.is_empty() { String::new() } else { format!(" unit=\"{}\"", xml_escape(p.unit)) };
+                let unit = if p.unit.is_empty() {
+                    String::new()
+                } else {
+                    format!(" unit=\"{}\"", xml_escape(p.unit))
+                };
                 format!("<Real start=\"{v:?}\"{unit}/>")
             }
             Value::Integer(i) => format!("<Integer start=\"{i}\"/>"),
@@ -264,7 +339,9 @@ mod tests {
         assert_eq!(phase.start, Value::Real(90.0));
         assert_eq!(phase.unit, "deg");
         assert!(p.iter().any(|p| p.key == "sensor.seed" && matches!(p.start, Value::Integer(0))));
-        assert!(p.iter().any(|p| p.key == "vehicle.earth_rotation" && p.start == Value::Boolean(false)));
+        assert!(
+            p.iter().any(|p| p.key == "vehicle.earth_rotation" && p.start == Value::Boolean(false))
+        );
         assert!(!p.iter().any(|p| p.key == "name" || p.key.starts_with("vehicle.profile")));
         assert!(p.iter().all(|q| q.vr >= FIRST_PARAMETER_VR));
         assert!(PORTS.iter().all(|q| q.vr < FIRST_PARAMETER_VR));

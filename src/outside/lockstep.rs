@@ -90,7 +90,12 @@ impl FrameReader {
             match s.read(&mut chunk) {
                 Ok(0) => return Read1::Closed,
                 Ok(n) => self.buf.extend_from_slice(&chunk[..n]),
-                Err(e) if matches!(e.kind(), ErrorKind::WouldBlock | ErrorKind::TimedOut | ErrorKind::Interrupted) => {
+                Err(e)
+                    if matches!(
+                        e.kind(),
+                        ErrorKind::WouldBlock | ErrorKind::TimedOut | ErrorKind::Interrupted
+                    ) =>
+                {
                     return Read1::Nothing;
                 }
                 Err(_) => return Read1::Closed,
@@ -143,7 +148,14 @@ pub struct LockStepLaw {
 
 impl LockStepLaw {
     /// `client` is the name the client gave in its hello; `peer` its address.
-    pub fn new(stream: TcpStream, reader: FrameReader, client: String, timestep_s: f64, pacing: Pacing, timeout_s: f64) -> LockStepLaw {
+    pub fn new(
+        stream: TcpStream,
+        reader: FrameReader,
+        client: String,
+        timestep_s: f64,
+        pacing: Pacing,
+        timeout_s: f64,
+    ) -> LockStepLaw {
         let peer = stream.peer_addr().map(|a| a.to_string()).unwrap_or_else(|_| "?".into());
         // Short read timeouts: the law looks at the interrupt flag and its deadlines between them.
         let _ = stream.set_read_timeout(Some(Duration::from_millis(50)));
@@ -207,11 +219,18 @@ impl LockStepLaw {
     }
 
     /// Waits for the answer to sample `n`: its torques, or `None` (deadline, failure, signal).
-    fn await_answer(&mut self, n: u64, sent: Instant, deadline: Option<Instant>) -> Option<Torques> {
+    fn await_answer(
+        &mut self,
+        n: u64,
+        sent: Instant,
+        deadline: Option<Instant>,
+    ) -> Option<Torques> {
         loop {
             if let Some(d) = deadline {
                 // Wait no longer than the deadline (at least 0.1 ms: a zero timeout means none).
-                let left = d.saturating_duration_since(Instant::now()).clamp(Duration::from_micros(100), Duration::from_millis(50));
+                let left = d
+                    .saturating_duration_since(Instant::now())
+                    .clamp(Duration::from_micros(100), Duration::from_millis(50));
                 let _ = self.stream.set_read_timeout(Some(left));
             }
             match self.reader.next(&mut self.stream) {
@@ -221,12 +240,21 @@ impl LockStepLaw {
                     if !(t.outer_n_m.is_finite() && t.inner_n_m.is_finite()) {
                         self.fail(
                             Cause::Protocol,
-                            format!("torques for sample {} are not finite: {} {}", t.sample, t.outer_n_m, t.inner_n_m),
+                            format!(
+                                "torques for sample {} are not finite: {} {}",
+                                t.sample, t.outer_n_m, t.inner_n_m
+                            ),
                         );
                         return None;
                     }
                     if t.sample > n {
-                        self.fail(Cause::Protocol, format!("torques for sample {} before sample {} was answered", t.sample, n));
+                        self.fail(
+                            Cause::Protocol,
+                            format!(
+                                "torques for sample {} before sample {} was answered",
+                                t.sample, n
+                            ),
+                        );
                         return None;
                     }
                     // The due time of this answer's sample (realtime), else when it was sent.
@@ -252,7 +280,10 @@ impl LockStepLaw {
                     // A late answer to an earlier sample: already counted as an overrun.
                 }
                 Read1::Frame(other) => {
-                    self.fail(Cause::Protocol, format!("expected torques, got {}", kind_name(&other)));
+                    self.fail(
+                        Cause::Protocol,
+                        format!("expected torques, got {}", kind_name(&other)),
+                    );
                     return None;
                 }
                 Read1::Bad(why) => {
@@ -274,7 +305,10 @@ impl LockStepLaw {
                 return None;
             }
             if now.duration_since(self.last_heard).as_secs_f64() > self.timeout_s {
-                self.fail(Cause::Timeout, format!("no answer within --timeout-s {} s", self.timeout_s));
+                self.fail(
+                    Cause::Timeout,
+                    format!("no answer within --timeout-s {} s", self.timeout_s),
+                );
                 return None;
             }
         }
@@ -333,7 +367,9 @@ impl CorrectionLaw for LockStepLaw {
         let deadline = match self.pacing {
             Pacing::LockStep => None,
             Pacing::Realtime { deadline_s } => {
-                let origin = *self.origin.get_or_insert_with(|| Instant::now() - Duration::from_secs_f64(input.t_s));
+                let origin = *self
+                    .origin
+                    .get_or_insert_with(|| Instant::now() - Duration::from_secs_f64(input.t_s));
                 let due = origin + Duration::from_secs_f64(input.t_s);
                 let deadline = due + Duration::from_secs_f64(deadline_s);
                 if Instant::now() >= deadline {
@@ -365,7 +401,12 @@ impl CorrectionLaw for LockStepLaw {
     }
 
     fn provenance(&self) -> Option<String> {
-        Some(format!("lock-step client \"{}\" at {} (protocol {})", self.client, self.peer, wire::VERSION))
+        Some(format!(
+            "lock-step client \"{}\" at {} (protocol {})",
+            self.client,
+            self.peer,
+            wire::VERSION
+        ))
     }
 
     fn report(&self) -> Option<serde_json::Value> {
@@ -375,7 +416,10 @@ impl CorrectionLaw for LockStepLaw {
             Pacing::LockStep => (false, None),
             Pacing::Realtime { deadline_s } => (true, Some(deadline_s * 1e3)),
         };
-        let span_s = self.first_sent.zip(self.last_answer).map(|(a, b)| b.saturating_duration_since(a).as_secs_f64());
+        let span_s = self
+            .first_sent
+            .zip(self.last_answer)
+            .map(|(a, b)| b.saturating_duration_since(a).as_secs_f64());
         Some(serde_json::json!({
             "kind": "lock-step",
             "protocol_version": wire::VERSION,

@@ -25,7 +25,8 @@ pub const LIBRARY_FILE: &str = "libgyro_rig_fmu.so";
 /// Where the built FMU library is: beside the running `rig` (target/release/), or in an
 /// installed prefix's `lib/`.
 pub fn find_library() -> Result<PathBuf, RigError> {
-    let exe = std::env::current_exe().map_err(|e| RigError::other(format!("cannot find the rig executable: {e}")))?;
+    let exe = std::env::current_exe()
+        .map_err(|e| RigError::other(format!("cannot find the rig executable: {e}")))?;
     let dir = exe.parent().unwrap_or(Path::new("."));
     let candidates = [dir.join(LIBRARY_FILE), dir.join("../lib").join(LIBRARY_FILE)];
     candidates.iter().find(|p| p.is_file()).cloned().ok_or_else(|| {
@@ -38,7 +39,8 @@ pub fn find_library() -> Result<PathBuf, RigError> {
 
 /// The MuJoCo library this process runs with (its path from /proc/self/maps).
 pub fn find_mujoco() -> Result<PathBuf, RigError> {
-    let maps = std::fs::read_to_string("/proc/self/maps").map_err(|e| RigError::other(format!("/proc/self/maps: {e}")))?;
+    let maps = std::fs::read_to_string("/proc/self/maps")
+        .map_err(|e| RigError::other(format!("/proc/self/maps: {e}")))?;
     maps.lines()
         .filter_map(|l| l.split_whitespace().nth(5))
         .find(|p| Path::new(p).file_name().is_some_and(|n| n.to_string_lossy().starts_with("libmujoco.so")))
@@ -60,13 +62,17 @@ pub fn pack(s: &Scenario, out: &Path, library: &Path, mujoco: &Path) -> Result<(
     if !(cfg!(target_os = "linux") && cfg!(target_arch = "x86_64")) {
         return Err(RigError::other("rig fmu packs binaries/linux64 only: run it on Linux x86-64"));
     }
-    let read = |p: &Path| std::fs::read(p).map_err(|e| RigError::other(format!("{}: {e}", p.display())));
+    let read =
+        |p: &Path| std::fs::read(p).map_err(|e| RigError::other(format!("{}: {e}", p.display())));
     let model = match &s.sim.model_path {
-        Some(p) => std::fs::read_to_string(p).map_err(|e| RigError::input(format!("sim.model_path {p}: {e}")))?,
+        Some(p) => std::fs::read_to_string(p)
+            .map_err(|e| RigError::input(format!("sim.model_path {p}: {e}")))?,
         None => crate::physics::plant::BUILTIN_MODEL.to_string(),
     };
     if model.contains("<include") {
-        return Err(RigError::input("the model includes other files (<include>): rig fmu packs one MJCF file; inline them first"));
+        return Err(RigError::input(
+            "the model includes other files (<include>): rig fmu packs one MJCF file; inline them first",
+        ));
     }
     let mut packed = s.clone();
     packed.sim.model_path = Some("model.xml".into());
@@ -74,7 +80,8 @@ pub fn pack(s: &Scenario, out: &Path, library: &Path, mujoco: &Path) -> Result<(
     let tool = format!("gyro-rig {} (rig fmu)", env!("CARGO_PKG_VERSION"));
     let guid = guid_of(&(fmi::model_description(&packed, MODEL_IDENTIFIER, "", &tool) + &toml));
     let description = fmi::model_description(&packed, MODEL_IDENTIFIER, &guid, &tool);
-    let mujoco_name = mujoco.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let mujoco_name =
+        mujoco.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
     let mut z = Zip::default();
     z.add("modelDescription.xml", description.as_bytes(), 0o644)?;
     z.add(&format!("binaries/linux64/{MODEL_IDENTIFIER}.so"), &read(library)?, 0o755)?;
@@ -83,7 +90,8 @@ pub fn pack(s: &Scenario, out: &Path, library: &Path, mujoco: &Path) -> Result<(
     z.add("resources/model.xml", model.as_bytes(), 0o644)?;
     z.add("resources/guid", guid.as_bytes(), 0o644)?;
     if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir).map_err(|e| RigError::input(format!("--out {}: {e}", out.display())))?;
+        std::fs::create_dir_all(dir)
+            .map_err(|e| RigError::input(format!("--out {}: {e}", out.display())))?;
     }
     crate::output::files::write_atomic(out, &z.finish())
 }

@@ -44,18 +44,26 @@ pub fn exit_code(s: &Summary) -> i32 {
 
 /// Binds the listening socket (bad input, exit 2, when it cannot).
 pub fn bind(listen: &str) -> Result<TcpListener, RigError> {
-    TcpListener::bind(listen).map_err(|e| RigError::input(format!("--listen {listen}: cannot listen there: {e}")))
+    TcpListener::bind(listen)
+        .map_err(|e| RigError::input(format!("--listen {listen}: cannot listen there: {e}")))
 }
 
 /// Waits for one client (polling the interrupt flag), then exchanges the hellos.
-fn accept(listener: &TcpListener, hello: &wire::Hello, timeout_s: f64) -> Result<(TcpStream, FrameReader, String), RigError> {
+fn accept(
+    listener: &TcpListener,
+    hello: &wire::Hello,
+    timeout_s: f64,
+) -> Result<(TcpStream, FrameReader, String), RigError> {
     listener.set_nonblocking(true).map_err(|e| RigError::other(format!("listen socket: {e}")))?;
     let stream = loop {
         match listener.accept() {
             Ok((s, _)) => break s,
             Err(e) if e.kind() == std::io::ErrorKind::WouldBlock => {
                 if let Some(sig) = interrupt::requested() {
-                    return Err(RigError::Controller(format!("{} before a client connected", interrupt::signal_name(sig))));
+                    return Err(RigError::Controller(format!(
+                        "{} before a client connected",
+                        interrupt::signal_name(sig)
+                    )));
                 }
                 std::thread::sleep(Duration::from_millis(20));
             }
@@ -63,7 +71,9 @@ fn accept(listener: &TcpListener, hello: &wire::Hello, timeout_s: f64) -> Result
         }
     };
     let mut stream = stream;
-    let setup = |e: std::io::Error| RigError::Controller(format!("setting up the client's connection: {e}"));
+    let setup = |e: std::io::Error| {
+        RigError::Controller(format!("setting up the client's connection: {e}"))
+    };
     stream.set_nonblocking(false).map_err(setup)?;
     stream.set_nodelay(true).map_err(setup)?;
     stream.set_read_timeout(Some(Duration::from_millis(50))).map_err(setup)?;
@@ -75,11 +85,23 @@ fn accept(listener: &TcpListener, hello: &wire::Hello, timeout_s: f64) -> Result
     loop {
         match reader.next(&mut stream) {
             Read1::Frame(Frame::ClientHello(name)) => return Ok((stream, reader, name)),
-            Read1::Frame(_) => return Err(RigError::Controller("the client's first frame is not its hello (kind 2)".into())),
-            Read1::Bad(why) => return Err(RigError::Controller(format!("the client's hello: {why}"))),
-            Read1::Closed => return Err(RigError::Controller("the client closed the connection before its hello".into())),
+            Read1::Frame(_) => {
+                return Err(RigError::Controller(
+                    "the client's first frame is not its hello (kind 2)".into(),
+                ));
+            }
+            Read1::Bad(why) => {
+                return Err(RigError::Controller(format!("the client's hello: {why}")));
+            }
+            Read1::Closed => {
+                return Err(RigError::Controller(
+                    "the client closed the connection before its hello".into(),
+                ));
+            }
             Read1::Nothing if since.elapsed().as_secs_f64() > timeout_s => {
-                return Err(RigError::Controller(format!("no hello from the client within --timeout-s {timeout_s} s")));
+                return Err(RigError::Controller(format!(
+                    "no hello from the client within --timeout-s {timeout_s} s"
+                )));
             }
             Read1::Nothing => {}
         }
@@ -112,20 +134,35 @@ pub fn serve(
     // H for the hello: the configured plant's (the run builds its own from the same scenario).
     let h = crate::physics::plant::Plant::new(scenario)?.gyro.h_n_m_s;
     let (stream, reader, client) = accept(listener, &hello(scenario, h), serve.timeout_s)?;
-    let mut end_stream = stream.try_clone().map_err(|e| RigError::other(format!("client socket: {e}")))?;
-    let law = LockStepLaw::new(stream, reader, client, scenario.sim.timestep_s, serve.pacing, serve.timeout_s);
+    let mut end_stream =
+        stream.try_clone().map_err(|e| RigError::other(format!("client socket: {e}")))?;
+    let law = LockStepLaw::new(
+        stream,
+        reader,
+        client,
+        scenario.sim.timestep_s,
+        serve.pacing,
+        serve.timeout_s,
+    );
     // One connection, one run: the law is handed over once.
     let slot = std::sync::Mutex::new(Some(law));
     let opts = RunOptions {
         law: Some(std::sync::Arc::new(move || {
-            let law = slot.lock().unwrap_or_else(|e| e.into_inner()).take().expect("a served connection runs once");
+            let law = slot
+                .lock()
+                .unwrap_or_else(|e| e.into_inner())
+                .take()
+                .expect("a served connection runs once");
             Box::new(law) as Box<dyn crate::physics::correction::CorrectionLaw>
         })),
         ..opts.clone()
     };
     let run = experiment::run(scenario, &opts)?;
     let code = exit_code(&run.summary);
-    let end = wire::End { status: code as u32, summary_json: serde_json::to_string(&run.summary).expect("summary serialises") };
+    let end = wire::End {
+        status: code as u32,
+        summary_json: serde_json::to_string(&run.summary).expect("summary serialises"),
+    };
     // The client may be gone (that may be why the run ended): nothing to do then.
     let _ = end_stream.write_all(&wire::encode(&Frame::End(end)));
     let _ = end_stream.shutdown(std::net::Shutdown::Write);

@@ -114,10 +114,14 @@ pub enum WireError {
 impl fmt::Display for WireError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            WireError::TooLong(n) => write!(f, "frame length {n} above the limit {MAX_FRAME_BYTES}"),
+            WireError::TooLong(n) => {
+                write!(f, "frame length {n} above the limit {MAX_FRAME_BYTES}")
+            }
             WireError::Version(v) => write!(f, "protocol version {v}, this rig speaks {VERSION}"),
             WireError::Kind(k) => write!(f, "unknown frame kind {k}"),
-            WireError::Size { kind, bytes } => write!(f, "frame kind {kind} with a payload of {bytes} bytes"),
+            WireError::Size { kind, bytes } => {
+                write!(f, "frame kind {kind} with a payload of {bytes} bytes")
+            }
             WireError::Utf8(k) => write!(f, "frame kind {k}: text is not UTF-8"),
         }
     }
@@ -152,7 +156,15 @@ pub fn encode(f: &Frame) -> Vec<u8> {
         Frame::Hello(h) => {
             put(
                 &mut p,
-                &[h.timestep_s, h.control_period_s, h.duration_s, h.h_n_m_s, h.epsilon_per_s, h.integral_gain_per_s2, h.max_torque_n_m],
+                &[
+                    h.timestep_s,
+                    h.control_period_s,
+                    h.duration_s,
+                    h.h_n_m_s,
+                    h.epsilon_per_s,
+                    h.integral_gain_per_s2,
+                    h.max_torque_n_m,
+                ],
             );
             p.extend_from_slice(h.scenario_json.as_bytes());
             frame(KIND_HELLO, &p)
@@ -161,7 +173,10 @@ pub fn encode(f: &Frame) -> Vec<u8> {
         Frame::Observation(o) => {
             p.extend_from_slice(&o.step.to_le_bytes());
             p.extend_from_slice(&o.sample.to_le_bytes());
-            put(&mut p, &[o.t_s, o.dt_s, o.reading_rad, o.raw_rad, o.h_n_m_s, o.alpha_rad, o.beta_rad]);
+            put(
+                &mut p,
+                &[o.t_s, o.dt_s, o.reading_rad, o.raw_rad, o.h_n_m_s, o.alpha_rad, o.beta_rad],
+            );
             put(&mut p, &[o.outer_rad, o.inner_rad, o.pendulum_rad, o.spin_rate_rad_s]);
             put(&mut p, &o.vehicle_position_m);
             put(&mut p, &o.vehicle_velocity_m_s);
@@ -226,12 +241,22 @@ pub fn decode(buf: &[u8]) -> Result<Option<(Frame, usize)>, WireError> {
     }
     let kind = check_header(buf)?;
     let payload = &buf[HEADER_BYTES..4 + len];
-    let size = |want: bool| if want { Ok(()) } else { Err(WireError::Size { kind, bytes: payload.len() }) };
+    let size = |want: bool| {
+        if want { Ok(()) } else { Err(WireError::Size { kind, bytes: payload.len() }) }
+    };
     let mut r = Fields(payload);
     let f = match kind {
         KIND_HELLO => {
             size(payload.len() >= HELLO_FIXED_BYTES)?;
-            let [timestep_s, control_period_s, duration_s, h_n_m_s, epsilon_per_s, integral_gain_per_s2, max_torque_n_m] = r.arr::<7>();
+            let [
+                timestep_s,
+                control_period_s,
+                duration_s,
+                h_n_m_s,
+                epsilon_per_s,
+                integral_gain_per_s2,
+                max_torque_n_m,
+            ] = r.arr::<7>();
             let scenario_json = text(kind, &payload[HELLO_FIXED_BYTES..])?;
             Frame::Hello(Hello {
                 timestep_s,
@@ -304,8 +329,14 @@ mod tests {
     /// Every kind survives encode → decode bit for bit, also split byte by byte.
     #[test]
     fn frames_round_trip() {
-        let mut o =
-            Observation { step: 7, sample: 3, t_s: 0.1, reading_rad: -1.5e-300, alpha_rad: f64::MIN_POSITIVE, ..Observation::default() };
+        let mut o = Observation {
+            step: 7,
+            sample: 3,
+            t_s: 0.1,
+            reading_rad: -1.5e-300,
+            alpha_rad: f64::MIN_POSITIVE,
+            ..Observation::default()
+        };
         o.deck_qdd[5] = 1.0 / 3.0;
         let frames = [
             Frame::Hello(Hello {
@@ -348,7 +379,10 @@ mod tests {
         assert!(matches!(decode(&[0xff, 0xff, 0xff, 0xff]), Err(WireError::TooLong(_))));
         let short = frame(KIND_TORQUES, &[0; 23]);
         assert_eq!(decode(&short), Err(WireError::Size { kind: KIND_TORQUES, bytes: 23 }));
-        assert_eq!(decode(&frame(KIND_CLIENT_HELLO, &[0xff])), Err(WireError::Utf8(KIND_CLIENT_HELLO)));
+        assert_eq!(
+            decode(&frame(KIND_CLIENT_HELLO, &[0xff])),
+            Err(WireError::Utf8(KIND_CLIENT_HELLO))
+        );
     }
 
     /// No byte sequence panics: 20 000 random buffers (random lengths, and valid headers with

@@ -11,8 +11,8 @@
 //! The hold delays the torque by T/2 on average, the phase lag e^{−pT/2} of
 //! docs/physics.md#the-digital-controller.
 
-use crate::base::units::rad;
 pub use crate::base::rng::SplitMix64;
+use crate::base::units::rad;
 use crate::config::scenario::Scenario;
 use crate::motion::DeckState;
 use crate::physics::correction::{CorrectionLaw, LawInput, LawState, Torques};
@@ -163,7 +163,8 @@ impl DigitalController {
         };
         self.last_reading_rad = reading;
         let state = if self.wants_state { self.state.take() } else { None };
-        self.pending = Some(Sample { t_s, dt_s: law_dt, reading_rad: reading, raw_rad, deck: *deck, state });
+        self.pending =
+            Some(Sample { t_s, dt_s: law_dt, reading_rad: reading, raw_rad, deck: *deck, state });
     }
 
     /// The sample taken and not yet decided on, if any: its time, reading (rad) and state.
@@ -239,7 +240,11 @@ mod tests {
     #[test]
     fn sensor_errors() {
         assert!(SensorErrors::from_scenario(&scenario(&[])).is_none());
-        let mut e = SensorErrors::from_scenario(&scenario(&["sensor.bias_deg=0.1", "sensor.resolution_deg=0.01"])).unwrap();
+        let mut e = SensorErrors::from_scenario(&scenario(&[
+            "sensor.bias_deg=0.1",
+            "sensor.resolution_deg=0.01",
+        ]))
+        .unwrap();
         let r = e.apply(rad(0.1234));
         assert!((r - rad(0.02)).abs() < 1e-15, "{r}");
     }
@@ -271,7 +276,8 @@ mod tests {
         assert!((last_integral - 1e-3).abs() < 1e-15, "{last_integral}");
         // Positional part alone: −ε·H·s = −5e-6 N·m, clamped to the 4e-6 limit.
         let s2 = scenario(&["correction.max_torque_n_m=4e-6"]);
-        let mut d = DigitalController::new(Box::new(LinearLaw::new(&s2.correction, 0.05)), &s2, 0.05);
+        let mut d =
+            DigitalController::new(Box::new(LinearLaw::new(&s2.correction, 0.05)), &s2, 0.05);
         assert_eq!(d.update(0.0, dt, 1e-3, &deck).outer_n_m, -4e-6);
     }
 }

@@ -13,7 +13,9 @@
 
 use crate::config::scenario::{Correction, Mode};
 use crate::motion::DeckState;
-use crate::theory::gains::{integral_for_velocity_rad_s, specific_gains, velocity_from_integral_m_s};
+use crate::theory::gains::{
+    integral_for_velocity_rad_s, specific_gains, velocity_from_integral_m_s,
+};
 
 /// What a law sees at one control instant.
 #[derive(Debug, Clone, Copy)]
@@ -166,7 +168,8 @@ impl CorrectionLaw for LinearLaw {
     /// initialised with the vehicle's speed; no effect without an integrator.
     fn align_velocity(&mut self, north_speed_m_s: f64) {
         if self.mode.has_integrator() && self.ki_over_h_per_s2 > 0.0 {
-            self.integral_rad_s = integral_for_velocity_rad_s(self.ki_over_h_per_s2, north_speed_m_s);
+            self.integral_rad_s =
+                integral_for_velocity_rad_s(self.ki_over_h_per_s2, north_speed_m_s);
         }
     }
 
@@ -187,7 +190,15 @@ mod tests {
     use super::*;
 
     fn input(deck: &DeckState, s: f64, dt: f64) -> LawInput<'_> {
-        LawInput { t_s: 0.0, dt_s: dt, reading_rad: s, raw_rad: s, deck, h_n_m_s: 0.05, state: None }
+        LawInput {
+            t_s: 0.0,
+            dt_s: dt,
+            reading_rad: s,
+            raw_rad: s,
+            deck,
+            h_n_m_s: 0.05,
+            state: None,
+        }
     }
 
     /// Positional: M = −ε·H·s; integral: M = −κ·H·Σ s·dt (rectangle rule), per call.
@@ -200,7 +211,11 @@ mod tests {
         assert_eq!(t, Torques { outer_n_m: -0.1 * 0.05 * 1e-3, inner_n_m: 0.0 });
         assert_eq!(law.integral_rad_s(), None);
 
-        let c = Correction { mode: Mode::Integral, integral_gain: crate::config::scenario::IntegralGain::PerS2(2e-6), ..c };
+        let c = Correction {
+            mode: Mode::Integral,
+            integral_gain: crate::config::scenario::IntegralGain::PerS2(2e-6),
+            ..c
+        };
         let mut law = LinearLaw::new(&c, 0.05);
         law.torques(&input(&deck, 1e-3, 0.5));
         let t = law.torques(&input(&deck, 2e-3, 0.25));

@@ -4,8 +4,8 @@
 //! above the level plane (asin h_U). Computed from MuJoCo's body poses after `mj_kinematics`,
 //! so they belong to the current state, not to the start of the last step.
 
-use crate::physics::plant::Plant;
 use crate::base::units::wrap_pi;
+use crate::physics::plant::Plant;
 use nalgebra::{Rotation3, Vector3};
 
 /// Everything a user looks at, at one instant.
@@ -26,7 +26,10 @@ pub struct Observation {
     pub sensor_rad: f64,
     /// Specific force at the gimbal centre, world frame (m/s²): the apparent vertical.
     pub specific_force_world: [f64; 3],
+    /// The outer-axis torque held on the correction motor (N·m).
     pub torque_n_m: f64,
+    /// The inner-axis torque the law commands (N·m; the latitude compensation not included).
+    pub inner_torque_n_m: f64,
     pub integral_rad_s: f64,
     pub velocity_estimate_m_s: f64,
     pub true_speed_m_s: f64,
@@ -39,6 +42,10 @@ pub struct Observation {
     pub gimbal_error_rad: f64,
     pub pitch_rad: f64,
     pub roll_rad: f64,
+    /// The deck joints' positions and rates as MuJoCo has them (`crate::motion` order: east,
+    /// north, up in m and m/s; yaw, pitch, roll in rad and rad/s).
+    pub deck_q: [f64; crate::motion::N_DECK],
+    pub deck_qd: [f64; crate::motion::N_DECK],
     /// H unit vector in the level frame.
     pub h_level: [f64; 3],
 }
@@ -77,13 +84,19 @@ impl Observer {
 
     /// Observes the plant; `r_level` is the level frame's attitude in the world.
     /// Calls `mj_kinematics` (positions only), which leaves sensors and dynamics untouched.
-    pub fn observe(&mut self, plant: &mut Plant, r_level: &Rotation3<f64>, heading_rad: f64) -> Observation {
+    pub fn observe(
+        &mut self,
+        plant: &mut Plant,
+        r_level: &Rotation3<f64>,
+        heading_rad: f64,
+    ) -> Observation {
         plant.data.kinematics();
         let h = r_level.inverse() * Self::h_world(plant);
         let (az, el) = Self::azimuth_elevation(&h);
         let alpha = self.unwrap_near(az);
         self.last_alpha_rad = Some(alpha);
         let qpos = plant.data.qpos();
+        let qvel = plant.data.qvel();
         let ids = &plant.ids;
         let outer = qpos[ids.outer_qpos];
         Observation {
@@ -98,6 +111,8 @@ impl Observer {
             gimbal_error_rad: wrap_pi(outer - (heading_rad - az)),
             pitch_rad: qpos[ids.deck_qpos[crate::motion::PITCH]],
             roll_rad: qpos[ids.deck_qpos[crate::motion::ROLL]],
+            deck_q: ids.deck_qpos.map(|a| qpos[a]),
+            deck_qd: ids.deck_dof.map(|a| qvel[a]),
             h_level: [h.x, h.y, h.z],
             ..Observation::default()
         }
