@@ -1,8 +1,9 @@
 //! One experiment as a pipeline of named stages, each a short function (as MuJoCo's
 //! `mj_forward` is a list of stages):
 //!
-//! [`set_up`] → [`advance`] (per [`step`]: the controller's sample and its decision → [`drive`] → `mj_step`; at the observation
-//! rate: [`observe_sample`]) → [`estimate`] → [`summarise`] → [`write`].
+//! [`set_up`] → [`advance`] (per [`step`]: the controller's sample and its decision →
+//! [`drive`] → `mj_step`; at the observation rate: [`observe_sample`]) → [`estimate`] →
+//! [`summarise`] → [`write`].
 //!
 //! The immutable inputs are the scenario and the configured `MjModel`; everything that changes
 //! lives in [`Rig`] (with MuJoCo's `MjData` inside the plant). Observation work never changes the
