@@ -4,7 +4,9 @@
 #   ./test.sh
 #
 # 1. ./setup.sh (MuJoCo's C library, idempotent);
-# 2. every Rust test of the workspace in the release profile (one build, one target/);
+# 2. every Rust test of the workspace in the release profile (one build, one target/), then
+#    the workspace's binaries and libraries (rig, the FMU library: a cdylib, which `cargo test`
+#    does not link);
 # 3. the Python package gyro_rig (python/) built and installed into the project's own virtual
 #    environment .venv (git-ignored, made by scripts/venv.sh from requirements-test.txt), and
 #    the Python-side tests (pytest) there.
@@ -12,6 +14,7 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 ./setup.sh
 cargo test --release --workspace
+cargo build --release --workspace
 # Python tests live in python/tests/ (the package) and tests/python/ (the rig driven from
 # outside: FMU, lock-step clients, the report in a browser).
 py_dirs=()

@@ -9,6 +9,7 @@
 //!  programme/  spec · parse · parse_criterion · units · criteria · runner · results · plots ·
 //!              report · html · junit · write · cli — test programmes with limits, and reports
 //!  tools/      compare · sweep · bench · runs · pool   commands built on whole experiments
+//!  outside/    wire · lockstep · serve · fmi · pack   a correction law from outside the rig
 //!  experiment  the pipeline: set up → advance → observe → estimate → summarise → write
 //!  output/     record · scene · blueprint · paths · plot · report · files · progress ·
 //!              history (the run directories)
@@ -34,6 +35,7 @@ pub mod estimate;
 pub mod experiment;
 pub mod motion;
 pub mod output;
+pub mod outside;
 pub mod physics;
 pub mod programme;
 pub mod theory;

@@ -22,5 +22,8 @@ pub fn to_py_err(e: RigError) -> PyErr {
     match e {
         RigError::Input(m) => ScenarioError::new_err(m),
         RigError::Other(m) => RigRunError::new_err(m),
+        // An outside controller (rig serve) that failed before its run: not reachable from
+        // the package's calls, mapped as any other error that stopped the rig.
+        RigError::Controller(m) => RigRunError::new_err(m),
     }
 }

@@ -27,6 +27,7 @@ pub fn provenance(s: &Scenario) -> crate::output::report::Provenance {
         overrides: Vec::new(),
         scenario_hash: hash,
         scenario: serde_json::to_value(s).expect("a scenario serialises"),
+        controller: None,
     }
 }
 
