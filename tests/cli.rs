@@ -88,6 +88,9 @@ const BAD: &[Bad] = &[
     },
     Bad { what: "turn ramp ≤ 0", toml: "[vehicle]\nturn_ramp_s = 0.0\n", sets: &[], want: &["vehicle.turn_ramp_s = 0", "> 0"] },
     Bad { what: "unknown bank", toml: "[vehicle]\nbank = \"skid\"\n", sets: &[], want: &["vehicle.bank", "skid", "coordinated"] },
+    // Physical ranges: these used to pass and diverge within 0.01 s.
+    Bad { what: "speed beyond √(g·R)", toml: "[vehicle]\nspeed_m_s = 1e9\n", sets: &[], want: &["vehicle.speed_m_s", "1e9", "7906"] },
+    Bad { what: "instrument far above the deck", toml: "", sets: &["--set", "motion.offset_m=1e6"], want: &["motion.offset_m", "1e6", "100"] },
 ];
 
 /// Every bad input exits 2 with a message naming the file, key, value and range,

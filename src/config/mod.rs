@@ -3,6 +3,7 @@
 pub mod builtin;
 pub mod harmonic;
 pub mod motion_file;
+pub mod ranges;
 pub mod scenario;
 pub mod source;
 pub mod spectrum;

@@ -85,7 +85,9 @@ impl Source {
     /// its paths resolved by the one rule ([`resolved_text`], [`resolved_set`]).
     pub fn load(&self, sets: &[String]) -> Result<Scenario, RigError> {
         let all: Vec<String> = self.all_sets(sets).iter().map(|s| resolved_set(s)).collect();
-        Scenario::from_toml(&self.resolved_text()?, &self.origin, &all)
+        let s = Scenario::from_toml(&self.resolved_text()?, &self.origin, &all)?;
+        crate::config::ranges::check(&s).map_err(|e| RigError::input(format!("{}: {e}", self.origin)))?;
+        Ok(s)
     }
 
     /// The scenario's text with every relative path in it made absolute against the file's

@@ -318,6 +318,7 @@ impl SweepSpec {
         if !s.sim.model_path.as_deref().is_some_and(|m| m.starts_with(crate::config::builtin::PREFIX)) {
             s.resolve_model_path(std::path::Path::new(&self.origin), &sets);
         }
+        crate::config::ranges::check(&s).map_err(|e| RigError::input(format!("{}: {e}", self.origin)))?;
         Ok(s)
     }
 
