@@ -656,7 +656,7 @@ fn check_cmd(file: Option<String>, mut which: ScenarioArgs, model: Option<PathBu
         plant.gyro.nutation_rad_s * plant.timestep_s
     );
     if print {
-        let (text, hash) = experiment::scenario_hash(&s);
+        let (text, hash) = gyro_rig::output::provenance::scenario_hash(&s);
         eprintln!("{ok}");
         println!("# resolved scenario {} from {origin} (scenario hash {hash})\n{text}", s.name);
     } else {

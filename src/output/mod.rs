@@ -7,6 +7,8 @@ pub mod history;
 pub mod paths;
 pub mod plot;
 pub mod progress;
+pub mod provenance;
 pub mod record;
 pub mod report;
+pub mod run_plots;
 pub mod scene;
