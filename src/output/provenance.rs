@@ -45,7 +45,7 @@ pub fn check_overwrite(dir: &Path, s: &Scenario, overwrite: bool) -> Result<(), 
     let old_sets = old.pointer("/provenance/overrides").map(|v| v.to_string()).unwrap_or_else(|| "[]".into());
     Err(RigError::input(format!(
         "{} holds the results of a different run of {} (scenario hash {old_hash}, overrides {old_sets}; this run: {hash}): \
-         not replaced. Use another --out, --set name=NEW, or --force to replace it",
+         not replaced. Leave out --out to keep both in the run history (out/NAME/…), or use another --out, --set name=NEW, or --force to replace it",
         path.display(),
         s.name
     )))
