@@ -334,7 +334,46 @@ fn draw_heat<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, f: &HeatFigure) 
     };
     let (x0, x1) = (cell(xs, 0).0, cell(xs, xs.len() - 1).1);
     let (y0, y1) = (cell(ys, 0).0, cell(ys, ys.len() - 1).1);
-    let mut chart = chart(&main, (x0, x1), (y0, y1), f.labels.0, f.labels.1)?;
+    // Ticks on the swept values themselves (at most 15 per axis: every k-th beyond that), not on
+    // the round numbers an automatic axis would choose between them.
+    let keys = |v: &[f64]| -> Vec<f64> {
+        let k = v.len().div_ceil(15).max(1);
+        v.iter().copied().step_by(k).collect()
+    };
+    let mut chart = ChartBuilder::on(&main)
+        .margin(MARGIN)
+        .margin_right(MARGIN_RIGHT)
+        .x_label_area_size(X_LABEL_AREA)
+        .y_label_area_size(Y_LABEL_AREA)
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(|e| e.to_string())?;
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .x_labels(0)
+        .y_labels(0)
+        .x_desc(f.labels.0)
+        .y_desc(f.labels.1)
+        .label_style(("sans-serif", 14))
+        .draw()
+        .map_err(|e| e.to_string())?;
+    // The tick labels, drawn beside the axes in the area around the plot.
+    let (bx, by) = main.get_base_pixel();
+    let font = ("sans-serif", 14).into_font().color(&BLACK);
+    for x in keys(xs) {
+        let (px, py) = chart.backend_coord(&(x, y0));
+        let label = tick(x);
+        let half = (label.chars().count() as i32 * 7) / 2;
+        main.draw(&Text::new(label, (px - bx - half, py - by + 6), font.clone())).map_err(|e| e.to_string())?;
+        main.draw(&PathElement::new(vec![(px - bx, py - by), (px - bx, py - by + 4)], BLACK)).map_err(|e| e.to_string())?;
+    }
+    for y in keys(ys) {
+        let (px, py) = chart.backend_coord(&(x0, y));
+        let label = tick(y);
+        let w = label.chars().count() as i32 * 8;
+        main.draw(&Text::new(label, (px - bx - w - 8, py - by - 7), font.clone())).map_err(|e| e.to_string())?;
+        main.draw(&PathElement::new(vec![(px - bx - 4, py - by), (px - bx, py - by)], BLACK)).map_err(|e| e.to_string())?;
+    }
     for (j, _) in ys.iter().enumerate() {
         for (i, _) in xs.iter().enumerate() {
             let v = z[j][i];
@@ -439,8 +478,14 @@ fn draw_histogram<DB: DrawingBackend>(
     for v in &finite {
         counts[(((v - lo) / width) as usize).min(bins - 1)] += 1;
     }
-    let top = counts.iter().copied().max().unwrap_or(1).max(1) as f64 * 1.15;
-    let area = area.titled(title, ("sans-serif", 22)).map_err(|e| e.to_string())?;
+    // Bars and marker lines reach `lines_top`; above it a band for the legend (a row per
+    // series, about 5% of the height each), so that it covers neither.
+    let lines_top = counts.iter().copied().max().unwrap_or(1).max(1) as f64 * 1.1;
+    let top = lines_top * (1.15 + 0.06 * (1 + markers.len()) as f64);
+    // The title fits the width: about 0.55 em per character of a sans-serif font.
+    let width_px = area.dim_in_pixel().0 as f64;
+    let size = (22.0f64).min((width_px - 40.0) / (0.55 * title.chars().count().max(1) as f64)).max(10.0);
+    let area = area.titled(title, ("sans-serif", size)).map_err(|e| e.to_string())?;
     let mut chart = chart(&area, (x0.min(lo), x1.max(hi)), (0.0, top), x_label, "points")?;
     chart
         .draw_series(counts.iter().enumerate().map(|(k, &c)| {
@@ -459,7 +504,7 @@ fn draw_histogram<DB: DrawingBackend>(
         .map_err(|e| e.to_string())?;
     for m in markers {
         let color = m.color;
-        let line = vec![(m.x, 0.0), (m.x, top)];
+        let line = vec![(m.x, 0.0), (m.x, lines_top)];
         let anno = match m.style {
             Style::Dashed => chart.draw_series(DashedLineSeries::new(line, 8, 5, color.stroke_width(2))),
             _ => chart.draw_series(LineSeries::new(line, color.stroke_width(2))),
@@ -471,6 +516,7 @@ fn draw_histogram<DB: DrawingBackend>(
     }
     chart
         .configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
         .background_style(WHITE.mix(0.85))
         .border_style(BLACK)
         .label_font(("sans-serif", 14))

@@ -69,14 +69,40 @@ pub fn write_plots(dir: &Path, s: &Scenario, samples: &Samples, alpha0: f64, sum
     xy_chart_with_notes(
         &dir.join(format!("{}-tilt", s.name)),
         &format!("{}: tilt of H{state}", s.name),
-        &[format!(
-            "amplitude at σ: multibody {}° ({window}) · closed form {}° ({ref_name})",
-            num(sum.tilt_amplitude_deg),
-            num(Some(tilt_ref))
-        )],
+        &tilt_notes(s, sum, &window, tilt_ref, ref_name),
         "time (s)",
         "β (deg)",
         &[Series { label: &beta_label, points: &beta, color: PALETTE[0], style: beta_style }],
     )?;
     Ok(())
+}
+
+/// The tilt plot's header: the amplitude of what fills the plot. The rolling's amplitude is
+/// "at σ" for one harmonic only (several harmonics: the root-sum-square over them; a
+/// recorded or irregular sea: √2 × the RMS of β); in an integral mode the Schuler oscillation,
+/// which dwarfs it there (0.21° against 1.3e-4° in the paper's case), gets its own line.
+fn tilt_notes(s: &Scenario, sum: &Summary, window: &str, tilt_ref: f64, ref_name: &str) -> Vec<String> {
+    use crate::output::report::num;
+    let m = &s.motion;
+    let what = if m.file.is_some() || m.spectrum.is_some() {
+        "rolling amplitude (√2 × RMS of β)".to_string()
+    } else if !m.harmonics.is_empty() {
+        "rolling amplitude (root-sum-square over the harmonics)".to_string()
+    } else {
+        format!("amplitude at σ = {} rad/s", num(Some(m.frequency_rad_s)))
+    };
+    let mut notes = vec![format!(
+        "{what}: multibody {}° ({window}) · closed form {}° ({ref_name})",
+        num(sum.tilt_amplitude_deg),
+        num(Some(tilt_ref))
+    )];
+    if let Some(a) = sum.schuler_tilt_amplitude_deg {
+        notes.push(format!(
+            "Schuler oscillation (period {:.1} min): multibody {}° · closed form {}°",
+            crate::base::units::schuler_period_s() / 60.0,
+            num(Some(a)),
+            num(sum.analytic.schuler_tilt_amplitude_deg)
+        ));
+    }
+    notes
 }
