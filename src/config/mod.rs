@@ -2,8 +2,11 @@
 
 pub mod builtin;
 pub mod harmonic;
+pub mod messages;
 pub mod motion_file;
 pub mod ranges;
 pub mod scenario;
+pub mod set;
 pub mod source;
 pub mod spectrum;
+pub mod validate;

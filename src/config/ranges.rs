@@ -45,7 +45,9 @@ pub fn check(s: &Scenario) -> Result<(), String> {
         ));
     }
     let heave = std::iter::once(("motion.heave_amplitude_m".to_string(), m.heave_amplitude_m))
-        .chain(m.harmonics.iter().enumerate().map(|(i, h)| (format!("motion.harmonics[{i}].heave_amplitude_m"), h.heave_amplitude_m)));
+        .chain(m.harmonics.iter().enumerate().map(|(i, h)| {
+            (format!("motion.harmonics[{i}].heave_amplitude_m"), h.heave_amplitude_m)
+        }));
     for (key, v) in heave {
         if v > MAX_HEAVE_M {
             return Err(format!(
@@ -74,7 +76,12 @@ pub fn check(s: &Scenario) -> Result<(), String> {
     // The speed is linear between the profile's breakpoints: its extremes are at them and at
     // the end of the run.
     let speed = v.speed_profile();
-    let times = v.profile.iter().map(|g| g.t_s).chain([0.0, s.sim.duration_s]).filter(|&t| t >= 0.0 && t <= s.sim.duration_s);
+    let times = v
+        .profile
+        .iter()
+        .map(|g| g.t_s)
+        .chain([0.0, s.sim.duration_s])
+        .filter(|&t| t >= 0.0 && t <= s.sim.duration_s);
     for t in times {
         let (_, vt, _) = speed.eval(t);
         if vt.abs() >= v_max {
@@ -88,7 +95,10 @@ pub fn check(s: &Scenario) -> Result<(), String> {
     }
     let angle = |key: &str, v: f64| -> Result<(), String> {
         if v.abs() >= MAX_DECK_ANGLE_DEG {
-            return Err(format!("{key} = {} must be within (−{MAX_DECK_ANGLE_DEG}, {MAX_DECK_ANGLE_DEG}) (the deck's gimbal-lock margin)", num(v)));
+            return Err(format!(
+                "{key} = {} must be within (−{MAX_DECK_ANGLE_DEG}, {MAX_DECK_ANGLE_DEG}) (the deck's gimbal-lock margin)",
+                num(v)
+            ));
         }
         Ok(())
     };
@@ -122,7 +132,12 @@ mod tests {
         assert!(e.contains("motion.heave_amplitude_m = 2500"), "{e}");
         let e = with(&["vehicle.profile=[{t_s = 0, accel_m_s2 = 200}]"]).unwrap_err();
         assert!(e.contains("vehicle.profile[0].accel_m_s2 = 200"), "{e}");
-        let e = with(&["vehicle.profile=[{t_s = 0, accel_m_s2 = 90}]", "sim.duration_s=100", "sim.settle_s=1"]).unwrap_err();
+        let e = with(&[
+            "vehicle.profile=[{t_s = 0, accel_m_s2 = 90}]",
+            "sim.duration_s=100",
+            "sim.settle_s=1",
+        ])
+        .unwrap_err();
         assert!(e.contains("vehicle.profile reaches 9000 m/s at t = 100 s"), "{e}");
     }
 }
