@@ -205,6 +205,13 @@ const BAD: &[Bad] = &[
         sets: &[],
         want: &["vehicle.bank", "skid", "coordinated"],
     },
+    // An enum key in the rig's words, not serde's ("data did not match any variant of untagged enum").
+    Bad {
+        what: "integral gain misspelt",
+        toml: "[correction]\nintegral_gain = \"shuler\"\n",
+        sets: &[],
+        want: &["correction.integral_gain = \"shuler\"", "allowed: \"schuler\"", "1/s²"],
+    },
     // Physical ranges: these used to pass and diverge within 0.01 s.
     Bad {
         what: "speed beyond √(g·R)",

@@ -43,6 +43,9 @@ pub(crate) fn toml_syntax_message(origin: &str, text: &str, e: &toml::de::Error)
 /// serde's "invalid type: string \"abc\", expected f64" in plain words: "expected a number,
 /// got the text \"abc\"". Other messages pass unchanged.
 pub(crate) fn plain_type_message(msg: &str) -> String {
+    if msg.starts_with("data did not match any variant") {
+        return "not a value this key takes".into();
+    }
     let Some(rest) = msg.strip_prefix("invalid type: ") else {
         return msg.to_string();
     };
@@ -61,6 +64,54 @@ pub(crate) fn plain_type_message(msg: &str) -> String {
         1,
     );
     format!("expected {want}, got {got}")
+}
+
+/// The value at a dotted key path (`correction.integral_gain`, `vehicle.profile[0].t_s`) of a
+/// scenario document, as TOML writes it, for messages.
+pub(crate) fn value_at(doc: &toml::Table, path: &str) -> Option<String> {
+    let mut v: Option<&toml::Value> = None;
+    let mut table = Some(doc);
+    for part in path.split('.') {
+        let (key, index) = match part.split_once('[') {
+            Some((k, rest)) => (k, rest.trim_end_matches(']').parse::<usize>().ok()),
+            None => (part, None),
+        };
+        let got = table?.get(key)?;
+        let got = match index {
+            Some(i) => got.as_array()?.get(i)?,
+            None => got,
+        };
+        table = got.as_table();
+        v = Some(got);
+    }
+    let text = v?.to_string();
+    (text.chars().count() <= 80).then_some(text)
+}
+
+/// What a key of an enum type allows, for messages (serde's wording names Rust types).
+fn allowed(path: &str) -> Option<&'static str> {
+    Some(match path {
+        "correction.integral_gain" => "\"schuler\" (k_i/H = g/R) or a number ≥ 0 (k_i/H in 1/s²)",
+        "correction.mode" => "\"none\", \"positional\", \"integral-positional\" or \"integral\"",
+        "sensor.kind" => "\"ideal\" or \"pendulum\"",
+        "sim.integrator" => "\"rk4\" or \"implicit\"",
+        "vehicle.bank" => "\"coordinated\" or \"none\"",
+        "gyro.spin_motor" => "\"servo\" or \"induction\"",
+        _ => return None,
+    })
+}
+
+/// serde's message for a key in the rig's words: what is allowed for an enum key (serde said
+/// "data did not match any variant of untagged enum IntegralGain"), "expected a number, got
+/// the text …" for a type error ([`plain_type_message`]); others pass unchanged.
+pub(crate) fn plain_message(path: &str, msg: &str) -> String {
+    let enum_error = msg.starts_with("data did not match any variant")
+        || msg.starts_with("unknown variant")
+        || (msg.starts_with("invalid type") && allowed(path).is_some());
+    match allowed(path) {
+        Some(a) if enum_error => format!("allowed: {a}"),
+        _ => plain_type_message(msg),
+    }
 }
 
 /// Prefixes a bad-input message with the scenario's origin (file name); other errors pass.

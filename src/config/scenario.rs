@@ -10,7 +10,7 @@
 use crate::base::error::RigError;
 pub use crate::config::harmonic::MotionHarmonic;
 pub use crate::config::messages::{fixed, num, with_origin};
-use crate::config::messages::{plain_type_message, toml_syntax_message};
+use crate::config::messages::{plain_message, toml_syntax_message, value_at};
 pub use crate::config::set::apply_set;
 use crate::config::set::set_for_path;
 use crate::config::validate::check_motion_form;
@@ -602,6 +602,8 @@ impl Scenario {
             apply_set(&mut doc, set).map_err(|e| with_origin(origin, e))?;
         }
         check_motion_form(&doc).map_err(|e| RigError::input(format!("{origin}: {e}")))?;
+        // The document is kept to quote the offending value in a message.
+        let kept = doc.clone();
         let scenario: Scenario = serde_path_to_error::deserialize(toml::Value::Table(doc))
             .map_err(|e| {
                 let path = e.path().to_string();
@@ -609,9 +611,10 @@ impl Scenario {
                 let from_set = set_for_path(sets, &path)
                     .map(|s| format!(" (from --set {s:?})"))
                     .unwrap_or_default();
+                let value = value_at(&kept, &path).map(|v| format!(" = {v}")).unwrap_or_default();
                 RigError::input(format!(
-                    "{origin}: key {path}{from_set}: {}",
-                    plain_type_message(inner.message().trim())
+                    "{origin}: key {path}{value}{from_set}: {}",
+                    plain_message(&path, inner.message().trim())
                 ))
             })?;
         let mut scenario = scenario;

@@ -105,8 +105,6 @@ impl Source {
     pub fn load(&self, sets: &[String]) -> Result<Scenario, RigError> {
         let all: Vec<String> = self.all_sets(sets).iter().map(|s| resolved_set(s)).collect();
         let s = Scenario::from_toml(&self.resolved_text()?, &self.origin, &all)?;
-        crate::config::ranges::check(&s)
-            .map_err(|e| RigError::input(format!("{}: {e}", self.origin)))?;
         Ok(s)
     }
 

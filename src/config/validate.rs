@@ -79,7 +79,9 @@ impl Scenario {
         self.sensor.validate()?;
         self.motion.validate()?;
         self.vehicle.validate(self.sim.duration_s)?;
-        self.gyro.validate()
+        self.gyro.validate()?;
+        // The physical limits of what the rig models (crate::config::ranges).
+        crate::config::ranges::check(self)
     }
 
     /// Checks that the timestep resolves the fastest mode of the loop: `ω·dt ≤ MAX_OMEGA_DT`

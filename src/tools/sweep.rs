@@ -330,8 +330,6 @@ impl SweepSpec {
         {
             s.resolve_model_path(std::path::Path::new(&self.origin), &sets);
         }
-        crate::config::ranges::check(&s)
-            .map_err(|e| RigError::input(format!("{}: {e}", self.origin)))?;
         Ok(s)
     }
 
