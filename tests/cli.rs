@@ -205,6 +205,26 @@ const BAD: &[Bad] = &[
         sets: &[],
         want: &["vehicle.bank", "skid", "coordinated"],
     },
+    // An enum key in the rig's words, not serde's ("data did not match any variant of untagged enum").
+    Bad {
+        what: "integral gain misspelt",
+        toml: "[correction]\nintegral_gain = \"shuler\"\n",
+        sets: &[],
+        want: &["correction.integral_gain = \"shuler\"", "allowed: \"schuler\"", "1/s²"],
+    },
+    // Physical ranges: these used to pass and diverge within 0.01 s.
+    Bad {
+        what: "speed beyond √(g·R)",
+        toml: "[vehicle]\nspeed_m_s = 1e9\n",
+        sets: &[],
+        want: &["vehicle.speed_m_s", "1e9", "7906"],
+    },
+    Bad {
+        what: "instrument far above the deck",
+        toml: "",
+        sets: &["--set", "motion.offset_m=1e6"],
+        want: &["motion.offset_m", "1e6", "100"],
+    },
 ];
 
 /// Every bad input exits 2 with a message naming the file, key, value and range,
