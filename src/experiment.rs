@@ -231,7 +231,7 @@ pub fn set_up<'a>(scenario: &'a Scenario, opts: &RunOptions) -> Result<Rig<'a>, 
         &controller,
     );
     let turn_drift = turn_closed_form(scenario, &plant.instrument())
-        .map(|(p, a)| (p.span_s.0, p.span_s.1, a.drift_deg_per_h / deg_per_h(1.0)));
+        .and_then(|(p, a)| a.drift_deg_per_h.map(|d| (p.span_s.0, p.span_s.1, d / deg_per_h(1.0))));
     let ctx = Context {
         alpha0_rad: first.alpha_rad,
         analytic_drift_rad_s: analytic.drift_deg_per_h / deg_per_h(1.0),

@@ -63,7 +63,7 @@ fn rectification_matches_multibody_across_frequency_arm_and_servo() {
     for (((name, _), sc), (mb, cf)) in cases.iter().zip(&scs).zip(rates(&outs)) {
         // Gross scale: the sum of the magnitudes of the terms that cancel near the sign change.
         let ins = Plant::new(sc).unwrap().instrument();
-        let r = Rolling::from_scenario(sc);
+        let r = Rolling::single(sc).unwrap();
         let sg = r.freq_rad_s;
         let kv = ins.spin_servo_kv_n_m_s_rad;
         let pend = ins.pendulum_mass_kg * ins.pendulum_length_m / 9.81
@@ -103,7 +103,7 @@ fn rectification_matches_multibody_across_frequency_arm_and_servo() {
 fn rectification_changes_sign_where_pendulosity_balances_inertia() {
     let base = scenario("paper-positional-phase0", &["correction.mode=none"]);
     let ins = Plant::new(&base).unwrap().instrument();
-    let r = Rolling::from_scenario(&base);
+    let r = Rolling::single(&base).unwrap();
     let b = |r: &Rolling, s: f64| {
         analytic::rectification_tilt_rate_rad_s(&ins, &Rolling { freq_rad_s: s, ..*r })
     };
@@ -191,7 +191,7 @@ fn drift_and_tilt_follow_the_heading_aware_closed_form_at_random_points() {
     for (sc, out) in scs.iter().zip(&outs) {
         let s = &out.summary;
         let m = analytic::LoopModel::from_scenario(sc);
-        let r = Rolling::from_scenario(sc);
+        let r = Rolling::single(sc).unwrap();
         let bound = gyro_rig::base::units::deg_per_h(analytic::drift_bound_rad_s(&m, &r));
         let (mb, cf) = (s.drift_deg_per_h.unwrap(), s.analytic.drift_deg_per_h);
         let ed = (mb - cf).abs() / bound;
@@ -426,7 +426,7 @@ fn rectification_follows_heading() {
     let ins = Plant::new(&scs[0]).unwrap().instrument();
     let mut worst: f64 = 0.0;
     for (sc, out) in scs.iter().zip(&outs) {
-        let r = Rolling::from_scenario(sc);
+        let r = Rolling::single(sc).unwrap();
         let (sg, kv) = (r.freq_rad_s, ins.spin_servo_kv_n_m_s_rad);
         let pend = ins.pendulum_mass_kg * ins.pendulum_length_m / 9.81
             * (9.81 + r.offset_m * sg * sg).powi(2);

@@ -141,7 +141,7 @@ fn drift_sensitivity_to_sample_rate() {
     let d0 = common::run(&base).summary.drift_deg_per_h.unwrap();
     let d1 = common::run(&sampled).summary.drift_deg_per_h.unwrap();
     let m = LoopModel::from_scenario(&base);
-    let r = Rolling::from_scenario(&base);
+    let r = Rolling::single(&base).unwrap();
     let c0 = deg_per_h(analytic::drift_rad_s(&m, &r));
     let c1 = deg_per_h(analytic::drift_rad_s(&m.with_sample_hold(0.1 - base.sim.timestep_s), &r));
     println!(
@@ -291,7 +291,7 @@ fn inner_friction_tilt_rate() {
         let scale = analytic::inner_friction_tilt_rate_rad_s(
             mf,
             fric.summary.model.h_n_m_s,
-            &Rolling { roll_phase_rad: rad(90.0), ..Rolling::from_scenario(&s) },
+            &Rolling { roll_phase_rad: rad(90.0), ..Rolling::single(&s).unwrap() },
         );
         // Measured within 0.02% (Δ = 90°) and 0.4% (Δ = 0) of the Δ = 90° rate; bound 1.5%.
         assert!((rate - cf).abs() < 0.015 * scale.abs(), "{rate} vs {cf}");
@@ -390,7 +390,7 @@ fn spin_drive_stiffness_in_rectification() {
                     j,
                     kv,
                     g,
-                    &Rolling::from_scenario(&s),
+                    &Rolling::single(&s).unwrap(),
                 ),
             )
         };
@@ -422,7 +422,7 @@ fn induction_spin_motor_acts_as_its_stiffness() {
             &[&base[..], &more.iter().map(|m| m.to_string()).collect::<Vec<_>>()].concat(),
         );
         let out = common::run(&s);
-        (tilt_rate(&out, 30.0), out.summary.model, Rolling::from_scenario(&s))
+        (tilt_rate(&out, 30.0), out.summary.model, Rolling::single(&s).unwrap())
     };
     let (induction, model, r) = run(&["gyro.spin_motor=induction"]);
     let (servo_same, _, _) = run(&["gyro.spin_servo_kv_n_m_s_rad=3.2e-5"]);

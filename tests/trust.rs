@@ -279,7 +279,7 @@ fn gimbal_rectification_tilts_a_free_gyro_as_a_constant_moment() {
 fn gimbal_rectification_matches_its_closed_form_at_every_phase() {
     let s0 = common::scenario("paper-positional-phase0", &[]);
     let ins = gyro_rig::physics::plant::Plant::new(&s0).unwrap().instrument();
-    let r0 = gyro_rig::theory::analytic::Rolling::from_scenario(&s0);
+    let r0 = gyro_rig::theory::analytic::Rolling::single(&s0).unwrap();
     let at = |d: f64| {
         gyro_rig::theory::analytic::rectification_tilt_rate_rad_s(
             &ins,

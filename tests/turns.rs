@@ -30,11 +30,11 @@ fn turn_numbers(what: &str, out: &RunOutput) -> [(f64, f64); 5] {
     let t = out.summary.turn.as_ref().expect("the run has a turn");
     let a = &t.analytic;
     let v = [
-        (t.drift_deg_per_h.unwrap(), a.drift_deg_per_h),
-        (t.tilt_amplitude_deg.unwrap(), a.tilt_amplitude_deg),
-        (t.tilt_mean_deg.unwrap(), a.tilt_mean_deg),
-        (t.gimbal_error_mean_deg.unwrap(), a.gimbal_error_mean_deg),
-        (t.gimbal_error_amplitude_deg.unwrap(), a.gimbal_error_amplitude_deg),
+        (t.drift_deg_per_h.unwrap(), a.drift_deg_per_h.unwrap()),
+        (t.tilt_amplitude_deg.unwrap(), a.tilt_amplitude_deg.unwrap()),
+        (t.tilt_mean_deg.unwrap(), a.tilt_mean_deg.unwrap()),
+        (t.gimbal_error_mean_deg.unwrap(), a.gimbal_error_mean_deg.unwrap()),
+        (t.gimbal_error_amplitude_deg.unwrap(), a.gimbal_error_amplitude_deg.unwrap()),
     ];
     let names = [
         "drift deg/h",

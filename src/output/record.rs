@@ -181,10 +181,13 @@ impl Context {
     }
 }
 
-/// The closed-form drift line at `t`: `rate·t`, plus a turn's rate over the part of [0, t]
-/// inside its span `(t0, t1, rate)`; any one angle unit per second in, the same angle out.
+/// The closed-form drift line at `t`: `rate·t`, where over the part of [0, t] inside a turn's
+/// span `(t0, t1, w)` the turn's rate w replaces the straight rate (w is the whole drift in the
+/// turn: it holds the Earth's rate and the rolling's); any one angle unit per second in, the
+/// same angle out.
 pub fn drift_line(rate_per_s: f64, turn: Option<(f64, f64, f64)>, t: f64) -> f64 {
-    rate_per_s * t + turn.map_or(0.0, |(t0, t1, w)| w * (t.min(t1) - t0).max(0.0))
+    let inside = turn.map_or(0.0, |(t0, t1, _)| (t.min(t1) - t0).max(0.0));
+    rate_per_s * (t - inside) + turn.map_or(0.0, |(_, _, w)| w * inside)
 }
 
 /// One line of a plot: series name, colour, value from an observation.
@@ -870,16 +873,16 @@ pub fn read_back(path: &Path) -> Result<RrdContents, String> {
 mod tests {
     use super::Context;
 
-    /// The closed-form line is ω·t, and with a turn bends by the turn's drift over its span
-    /// only (exact arithmetic on these numbers up to rounding, 1e-18).
+    /// The closed-form line is ω·t, and over a turn's span it climbs at the turn's drift
+    /// instead (exact arithmetic on these numbers up to rounding, 1e-18).
     #[test]
-    fn drift_line_adds_the_turn_over_its_span() {
+    fn drift_line_takes_the_turns_rate_over_its_span() {
         let c = Context {
             alpha0_rad: 0.0,
             analytic_drift_rad_s: 1e-5,
             turn_drift: Some((10.0, 20.0, 2e-5)),
         };
-        for (t, want) in [(5.0, 5e-5), (15.0, 15e-5 + 5.0 * 2e-5), (30.0, 30e-5 + 10.0 * 2e-5)] {
+        for (t, want) in [(5.0, 5e-5), (15.0, 10e-5 + 5.0 * 2e-5), (30.0, 20e-5 + 10.0 * 2e-5)] {
             assert!((c.drift_line_rad(t) - want).abs() < 1e-18, "t = {t}: {}", c.drift_line_rad(t));
         }
         let straight = Context { turn_drift: None, ..c };

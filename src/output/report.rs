@@ -232,8 +232,14 @@ impl Summary {
         s += &row("drift (deg/h)", self.drift_deg_per_h, Some(drift_ref));
         s += &row("tilt amplitude (deg)", self.tilt_amplitude_deg, Some(tilt_ref));
         s += &row("azimuth swing (deg)", self.azimuth_swing_deg, None);
+        // The free gyro's tilt rate is the closed form of an uncorrected loop; a corrected one
+        // holds a mean tilt instead (its closed form null where it does not hold).
+        let corrected =
+            self.provenance.scenario.pointer("/correction/mode").and_then(|m| m.as_str())
+                != Some("none");
         match self.analytic.tilt_mean_deg {
             Some(a) => s += &row("tilt mean (deg)", self.tilt_mean_deg, Some(a)),
+            None if corrected => s += &row("tilt mean (deg)", self.tilt_mean_deg, None),
             None => {
                 s += &row(
                     "tilt rate (deg/h)",
@@ -277,22 +283,18 @@ impl Summary {
                 ))
             );
             let a = &t.analytic;
-            s += &row("turn drift (deg/h)", t.drift_deg_per_h, Some(a.drift_deg_per_h));
-            s += &row("turn tilt ampl. (deg)", t.tilt_amplitude_deg, Some(a.tilt_amplitude_deg));
+            s += &row("turn drift (deg/h)", t.drift_deg_per_h, a.drift_deg_per_h);
+            s += &row("turn tilt ampl. (deg)", t.tilt_amplitude_deg, a.tilt_amplitude_deg);
             s += &row(
                 "turn tilt mean (deg)",
                 t.tilt_mean_deg,
-                Some(a.tilt_mean_deg).filter(|v| v.is_finite()),
+                a.tilt_mean_deg.filter(|v| v.is_finite()),
             );
-            s += &row(
-                "turn gimbal err. mean",
-                t.gimbal_error_mean_deg,
-                Some(a.gimbal_error_mean_deg),
-            );
+            s += &row("turn gimbal err. mean", t.gimbal_error_mean_deg, a.gimbal_error_mean_deg);
             s += &row(
                 "turn gimbal err. ampl.",
                 t.gimbal_error_amplitude_deg,
-                Some(a.gimbal_error_amplitude_deg),
+                a.gimbal_error_amplitude_deg,
             );
             s += &row("turn: α change (deg)", t.azimuth_change_deg, None);
         }

@@ -32,10 +32,12 @@ pub fn write_plots(
     let (t_first, t_last) =
         (samples.t_s.first().copied().unwrap_or(0.0), samples.t_s.last().copied().unwrap_or(0.0));
     let (alpha, alpha_style) = series(&|i| deg(samples.alpha_rad[i] - alpha0));
-    // ω·t is a straight line: its two ends draw it exactly; a turn adds its drift over its span
+    // ω·t is a straight line: its two ends draw it exactly; a turn replaces its rate over its span
     // (two more corners).
-    let turn =
-        sum.turn.as_ref().map(|t| (t.span_s[0], t.span_s[1], t.analytic.drift_deg_per_h / 3600.0));
+    let turn = sum
+        .turn
+        .as_ref()
+        .and_then(|t| t.analytic.drift_deg_per_h.map(|d| (t.span_s[0], t.span_s[1], d / 3600.0)));
     let at = |t: f64| crate::output::record::drift_line(drift_ref / 3600.0, turn, t);
     let mut corners = vec![t_first];
     if let Some((t0, t1, _)) = turn {
@@ -69,9 +71,9 @@ pub fn write_plots(
         ))
         .chain(sum.turn.as_ref().map(|t| {
             format!(
-                "in the turn: multibody {} deg/h · closed form {} deg/h (line: added over {:.0}–{:.0} s)",
+                "in the turn: multibody {} deg/h · closed form {} deg/h (line: at this rate over {:.0}–{:.0} s)",
                 num(t.drift_deg_per_h),
-                num(Some(t.analytic.drift_deg_per_h)),
+                num(t.analytic.drift_deg_per_h),
                 t.span_s[0],
                 t.span_s[1]
             )

@@ -121,8 +121,17 @@ impl LoopModel {
 }
 
 impl Rolling {
-    /// The single-harmonic keys of a scenario (see [`Rolling::components`] for any motion).
-    pub fn from_scenario(s: &Scenario) -> Rolling {
+    /// The motion's only component, `None` when it has several (or none): for the closed forms
+    /// that belong to one harmonic. Whatever the motion's form ([`Rolling::components`]).
+    pub fn single(s: &Scenario) -> Option<Rolling> {
+        match Rolling::components(s).as_slice() {
+            [one] => Some(*one),
+            _ => None,
+        }
+    }
+
+    /// The single-harmonic keys of a scenario, read only when they are the motion.
+    fn from_single_keys(s: &Scenario) -> Rolling {
         let m = &s.motion;
         Rolling {
             offset_m: m.offset_m,
@@ -144,7 +153,7 @@ impl Rolling {
             return recorded_components(s, rec);
         }
         if s.motion.harmonics.is_empty() && s.motion.spectrum.is_none() {
-            return vec![Rolling::from_scenario(s)];
+            return vec![Rolling::from_single_keys(s)];
         }
         let mut groups: Vec<(f64, Complex<f64>, Complex<f64>)> = Vec::new();
         for h in s.motion.components() {
@@ -772,7 +781,7 @@ mod tests {
     /// same phase (a time shift) changes nothing.
     #[test]
     fn harmonics_at_one_frequency_add_as_phasors() {
-        let single = Rolling::from_scenario(&scenario(
+        let single = Rolling::from_single_keys(&scenario(
             "pitch_amplitude_deg = 3.0\nroll_amplitude_deg = 2.0\nroll_phase_deg = 30.0\nfrequency_rad_s = 0.8",
         ));
         let split = scenario(
@@ -828,7 +837,7 @@ mod tests {
     fn closed_form_matches_paper_numbers() {
         let sc = paper_positional();
         let m = LoopModel::from_scenario(&sc);
-        let mut r = Rolling::from_scenario(&sc);
+        let mut r = Rolling::from_single_keys(&sc);
         let d0 = deg_per_h(drift_rad_s(&m, &r));
         assert!(rel(d0.abs(), 5.204) < 1e-3, "{d0}");
         r.roll_phase_rad = std::f64::consts::FRAC_PI_2;
@@ -886,7 +895,7 @@ mod tests {
     /// the amplitude scale θ_m·φ_m/2.
     #[test]
     fn gimbal_error_small_angle_matches_exact() {
-        let mut r = Rolling::from_scenario(&paper_positional());
+        let mut r = Rolling::from_single_keys(&paper_positional());
         r.pitch_amp_rad = rad(1.0);
         r.roll_amp_rad = rad(0.7);
         r.roll_phase_rad = rad(30.0);

@@ -66,12 +66,16 @@ pub struct AnalyticSummary {
 /// The closed forms of the steady turn (with the pendulum's lag when the sensor is the pendulum).
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct TurnAnalytic {
-    pub drift_deg_per_h: f64,
-    pub tilt_amplitude_deg: f64,
-    /// The outer bearing's drag over ε (positional), 0 with an integrator (deg).
-    pub tilt_mean_deg: f64,
-    pub gimbal_error_mean_deg: f64,
-    pub gimbal_error_amplitude_deg: f64,
+    /// The drift in the turn (deg/h): the turn's, the rolling's averaged over the heading, and
+    /// the level frame's turn about the vertical the instrument sees.
+    pub drift_deg_per_h: Option<f64>,
+    /// The level deck's forms (null when the deck also rolls, docs/cli.md#summary-json): tilt
+    /// amplitude at the turn's frequency, the outer bearing's drag over ε (positional; 0 with
+    /// an integrator) (deg), the gimbal error's mean and amplitude.
+    pub tilt_amplitude_deg: Option<f64>,
+    pub tilt_mean_deg: Option<f64>,
+    pub gimbal_error_mean_deg: Option<f64>,
+    pub gimbal_error_amplitude_deg: Option<f64>,
 }
 
 /// The closed-form values for a scenario on the simulated instrument `g`: the paper's model
@@ -79,58 +83,60 @@ pub struct TurnAnalytic {
 /// (rectification and what the loop makes of it over the planned estimation window, the
 /// gimbal error).
 pub fn analytic_summary(s: &Scenario, g: &Instrument) -> AnalyticSummary {
-    let loop_model = LoopModel::from_scenario(s);
-    let rolling = Rolling::from_scenario(s);
-    // Several harmonics: the bilinear terms (drift, rectification, small-angle mean gimbal
-    // error) sum over the components; the forced response's start values and the exact gimbal
-    // error belong to one harmonic (and are left out, or NaN, for several).
+    let loop_model = summary_loop(s);
+    // The motion's components whatever its form (single keys, harmonics, spectrum, recorded):
+    // the bilinear terms (drift, rectification, small-angle mean gimbal error) sum over them,
+    // the tilt amplitudes add in quadrature; the forced response's start values and the exact
+    // gimbal error belong to one harmonic (and are left out, or null, for several).
     let parts = Rolling::components(s);
-    let single = parts.len() == 1;
+    let one = Rolling::single(s);
     let pendulum = (g.pendulum_freq_rad_s, g.pendulum_damping_ratio);
-    let b: f64 = parts.iter().map(|r| analytic::rectification_tilt_rate_rad_s(g, r)).sum();
+    let rates = imperfection_tilt_rates_rad_s(s, g, &parts, one);
+    let b: f64 = parts.iter().map(|r| analytic::rectification_tilt_rate_rad_s(g, r)).sum::<f64>()
+        + rates.0.unwrap_or(0.0)
+        + rates.1.unwrap_or(0.0);
     let motion = DeckMotion::from_scenario(s);
     let window = drift::window(s.sim.settle_s, s.sim.duration_s, motion.period_s());
     let v_north = motion.north_speed_m_s(s.sim.duration_s);
     // Started level with the integrator aligned, the loop's free transient starts at the
     // initial tilt less the forced response's start values; V̂ at the end adds the forced part.
-    let (beta_f0, x_f0) =
-        if single { analytic::forced_response_at(&loop_model, &rolling, 0.0) } else { (0.0, 0.0) };
-    let start = (rad(s.gyro.initial_tilt_deg) - beta_f0, -x_f0);
-    let bias = analytic::bias_response(&loop_model, b, start, v_north, window, s.correction.mode);
-    let (_, x_f1) = if single {
-        analytic::forced_response_at(&loop_model, &rolling, s.sim.duration_s)
-    } else {
-        (0.0, 0.0)
-    };
-    let v_forced = crate::theory::gains::velocity_from_integral_m_s(loop_model.kappa_per_s2, x_f1);
+    // A sensor bias b_s shifts the loop's null: it holds β at b_s, so the transient starts at
+    // β₀ − b_s about it (docs/physics.md#instrument-imperfections).
+    let forced =
+        |t: f64| one.map_or((0.0, 0.0), |r| analytic::forced_response_at(&loop_model, &r, t));
+    let (beta_f0, x_f0) = forced(0.0);
     let corrected = loop_model.eps_per_s > 0.0 || loop_model.kappa_per_s2 > 0.0;
+    let null_rad = if corrected { rad(s.sensor.bias_deg) } else { 0.0 };
+    let start = (rad(s.gyro.initial_tilt_deg) - null_rad - beta_f0, -x_f0);
+    let bias = analytic::bias_response(&loop_model, b, start, v_north, window, s.correction.mode);
+    let (_, x_f1) = forced(s.sim.duration_s);
+    let v_forced = crate::theory::gains::velocity_from_integral_m_s(loop_model.kappa_per_s2, x_f1);
     let (ge_mean, ge_amp) =
-        if single { analytic::gimbal_error_exact_rad(&rolling) } else { (f64::NAN, f64::NAN) };
-    let (ge_mean_s, ge_amp_s) = if single {
-        analytic::gimbal_error_small_angle_rad(&rolling)
-    } else {
-        (parts.iter().map(|r| analytic::gimbal_error_small_angle_rad(r).0).sum(), f64::NAN)
+        one.map_or((f64::NAN, f64::NAN), |r| analytic::gimbal_error_exact_rad(&r));
+    let (ge_mean_s, ge_amp_s) = match one {
+        Some(r) => analytic::gimbal_error_small_angle_rad(&r),
+        None => (parts.iter().map(|r| analytic::gimbal_error_small_angle_rad(r).0).sum(), f64::NAN),
     };
+    let lagged = (s.sensor.kind == SensorKind::Pendulum)
+        .then(|| loop_model.with_sensor(s.sensor.kind, pendulum));
     AnalyticSummary {
         drift_deg_per_h: deg_per_h(analytic::scenario_drift_rad_s(s, &loop_model)),
         earth_rate_drift_deg_per_h: deg_per_h(analytic::scenario_earth_rate_rad_s(s)),
         tilt_amplitude_deg: deg(analytic::superposed_tilt_amplitude_rad(&loop_model, &parts)),
-        drift_with_sensor_lag_deg_per_h: (s.sensor.kind == SensorKind::Pendulum).then(|| {
-            deg_per_h(analytic::scenario_drift_rad_s(
-                s,
-                &loop_model.with_sensor(s.sensor.kind, pendulum),
-            ))
-        }),
-        tilt_amplitude_with_sensor_lag_deg: (s.sensor.kind == SensorKind::Pendulum).then(|| {
-            deg(analytic::tilt_amplitude_rad(
-                &loop_model.with_sensor(s.sensor.kind, pendulum),
-                &rolling,
-            ))
-        }),
+        drift_with_sensor_lag_deg_per_h: lagged
+            .map(|m| deg_per_h(analytic::scenario_drift_rad_s(s, &m))),
+        tilt_amplitude_with_sensor_lag_deg: lagged
+            .map(|m| deg(analytic::superposed_tilt_amplitude_rad(&m, &parts))),
         tilt_rate_deg_per_h: deg_per_h(b),
-        tilt_mean_deg: corrected
-            .then(|| deg(bias.tilt_mean_rad + analytic::scenario_steady_tilt_rad(s))),
-        velocity_estimate_m_s: bias.velocity_estimate_m_s.map(|v| v + v_forced),
+        // The forced response's start values need the components' phases at t = 0, which
+        // the superposition drops (a time shift changes no constant part): the mean tilt over
+        // the window and V̂ at the end hold for one harmonic only.
+        tilt_mean_deg: (corrected && one.is_some())
+            .then(|| deg(null_rad + bias.tilt_mean_rad + analytic::scenario_steady_tilt_rad(s))),
+        velocity_estimate_m_s: bias
+            .velocity_estimate_m_s
+            .filter(|_| one.is_some())
+            .map(|v| v + v_forced),
         velocity_limit_m_s: bias.velocity_limit_m_s,
         velocity_time_constant_s: s
             .correction
@@ -150,13 +156,57 @@ pub fn analytic_summary(s: &Scenario, g: &Instrument) -> AnalyticSummary {
     }
 }
 
-/// The closed forms of a run: [`analytic_summary`], plus those of the instrument's
-/// imperfections the scenario sets (a pendulous rotor's −m·g·l/H, the friction and housing
-/// offset forms; they need the model's masses).
+/// The linear loop of a scenario as the rig runs it: its gains and, for a digital controller
+/// (`correction.sample_hz`), the hold's extra delay (T − dt)/2 beyond the every-step loop's
+/// mid-step hold (docs/physics.md#the-digital-controller). The pendulum's lag is added where a
+/// closed form is given with it.
+pub fn summary_loop(s: &Scenario) -> LoopModel {
+    let m = LoopModel::from_scenario(s);
+    match s.correction.sample_hz {
+        Some(hz) => m.with_sample_hold(1.0 / hz - s.sim.timestep_s),
+        None => m,
+    }
+}
+
+/// The tilt rates of the instrument's imperfections on this deck (rad/s): a pendulous housing's
+/// (bilinear in the deck's amplitudes, so summed over the components) and inner-bearing
+/// friction's (a square wave locked to one harmonic's pitch rate: one component only, `None`
+/// for several). Each `None` when not set.
+fn imperfection_tilt_rates_rad_s(
+    s: &Scenario,
+    ins: &Instrument,
+    parts: &[Rolling],
+    one: Option<Rolling>,
+) -> (Option<f64>, Option<f64>) {
+    let (gy, h) = (&s.gyro, ins.h_n_m_s);
+    let housing = (gy.housing_offset_along_normal_m != 0.0).then(|| {
+        let rate = |r: &Rolling| {
+            analytic::housing_offset_tilt_rate_rad_s(
+                ins.housing_mass_kg,
+                gy.housing_offset_along_normal_m,
+                h,
+                r,
+            )
+        };
+        parts.iter().map(rate).sum()
+    });
+    let inner = (gy.inner_friction_n_m > 0.0)
+        .then(|| {
+            one.map(|r| analytic::inner_friction_tilt_rate_rad_s(gy.inner_friction_n_m, h, &r))
+        })
+        .flatten();
+    (housing, inner)
+}
+
+/// The closed forms of a run: [`analytic_summary`] (whose tilt rate, mean tilt and velocity
+/// already hold the imperfections' tilt rates), plus the imperfections' own figures: a pendulous
+/// rotor's drift −m·g·l/H and a pendulous housing's m_h·g·d·⟨s⟩/H at the loop's mean tilt (both
+/// added to the drift), the positional loop's dead band from outer-bearing friction, and the
+/// tilt rates of a pendulous housing and of inner-bearing friction.
 pub fn closed_forms(scenario: &Scenario, ins: &Instrument) -> AnalyticSummary {
     let mut a = analytic_summary(scenario, ins);
     let (gy, h) = (&scenario.gyro, ins.h_n_m_s);
-    let rolling = Rolling::from_scenario(scenario);
+    let parts = Rolling::components(scenario);
     if gy.rotor_offset_along_spin_m != 0.0 {
         let drift = deg_per_h(analytic::rotor_offset_drift_rad_s(
             ins.rotor_mass_kg,
@@ -171,19 +221,22 @@ pub fn closed_forms(scenario: &Scenario, ins: &Instrument) -> AnalyticSummary {
         a.outer_friction_dead_band_deg =
             Some(deg(analytic::outer_friction_dead_band_rad(gy.outer_friction_n_m, eps, h)));
     }
-    if gy.inner_friction_n_m > 0.0 {
-        a.inner_friction_tilt_rate_deg_per_h = Some(deg_per_h(
-            analytic::inner_friction_tilt_rate_rad_s(gy.inner_friction_n_m, h, &rolling),
-        ));
-    }
-    if gy.housing_offset_along_normal_m != 0.0 {
-        let rate = analytic::housing_offset_tilt_rate_rad_s(
-            ins.housing_mass_kg,
-            gy.housing_offset_along_normal_m,
-            h,
-            &rolling,
-        );
-        a.housing_offset_tilt_rate_deg_per_h = Some(deg_per_h(rate));
+    let (housing, inner) =
+        imperfection_tilt_rates_rad_s(scenario, ins, &parts, Rolling::single(scenario));
+    a.inner_friction_tilt_rate_deg_per_h = inner.map(deg_per_h);
+    a.housing_offset_tilt_rate_deg_per_h = housing.map(deg_per_h);
+    if housing.is_some() {
+        // The housing's weight about the inner axis at the mean reading ⟨s⟩ = the mean tilt
+        // (⟨W_N/g⟩ = 0); a free gyro's tilt grows without bound, so only with correction.
+        if let Some(mean_deg) = a.tilt_mean_deg {
+            let drift = analytic::housing_offset_drift_rad_s(
+                ins.housing_mass_kg,
+                gy.housing_offset_along_normal_m,
+                h,
+                rad(mean_deg),
+            );
+            a.drift_deg_per_h += deg_per_h(drift);
+        }
     }
     a
 }
@@ -193,17 +246,52 @@ pub fn closed_forms(scenario: &Scenario, ins: &Instrument) -> AnalyticSummary {
 /// `None` when the vehicle goes straight.
 pub fn turn_closed_form(s: &Scenario, g: &Instrument) -> Option<(TurnPlan, TurnAnalytic)> {
     let plan = TurnPlan::from_scenario(s, g.outer_damping_n_m_s_rad / g.h_n_m_s)?;
-    let lm = LoopModel::from_scenario(s)
+    let lm = summary_loop(s)
         .with_sensor(s.sensor.kind, (g.pendulum_freq_rad_s, g.pendulum_damping_ratio));
     let cf = crate::theory::turn::steady_turn(&lm, &plan.turn)?;
+    // A rolling deck in the turn: its components are far from the turn's frequency, so their
+    // products with the turn's inputs have no constant part and the drifts add; the rolling's
+    // drift depends on the heading, which runs through whole turns in the window: its mean
+    // over the heading. The turn's tilt and gimbal-error forms are the level deck's (null when
+    // the deck also rolls: the rolling's own mean tilt and Cardan error vary with the heading
+    // and are not in them).
+    let parts: Vec<Rolling> = Rolling::components(s)
+        .into_iter()
+        .filter(|r| r.freq_rad_s > 0.0 && (r.pitch_amp_rad != 0.0 || r.roll_amp_rad != 0.0))
+        .collect();
+    let still = parts.is_empty();
+    let rolling_drift = if still { 0.0 } else { heading_mean_drift_rad_s(&lm, &parts) };
+    let level = |v: f64| still.then_some(deg(v));
     let analytic = TurnAnalytic {
-        drift_deg_per_h: deg_per_h(
-            cf.drift_rad_s + crate::theory::turn::scenario_vertical_rate_seen_rad_s(s),
-        ),
-        tilt_amplitude_deg: deg(cf.tilt_amplitude_rad),
-        tilt_mean_deg: deg(cf.tilt_mean_rad),
-        gimbal_error_mean_deg: deg(cf.gimbal_error_mean_rad),
-        gimbal_error_amplitude_deg: deg(cf.gimbal_error_amplitude_rad),
+        drift_deg_per_h: Some(deg_per_h(
+            cf.drift_rad_s
+                + rolling_drift
+                + crate::theory::turn::scenario_vertical_rate_seen_rad_s(s),
+        )),
+        tilt_amplitude_deg: level(cf.tilt_amplitude_rad),
+        tilt_mean_deg: level(cf.tilt_mean_rad),
+        gimbal_error_mean_deg: level(cf.gimbal_error_mean_rad),
+        gimbal_error_amplitude_deg: level(cf.gimbal_error_amplitude_rad),
     };
     Some((plan, analytic))
+}
+
+/// Headings over which the rolling's drift is averaged in a turn.
+const TURN_HEADINGS: usize = 360;
+
+/// The rolling's drift (rad/s) averaged over a whole turn of the heading (the components'
+/// own headings shifted together, [`TURN_HEADINGS`] of them).
+fn heading_mean_drift_rad_s(m: &LoopModel, parts: &[Rolling]) -> f64 {
+    let at = |k: usize| {
+        let turned: Vec<Rolling> = parts
+            .iter()
+            .map(|r| Rolling {
+                heading_rad: r.heading_rad
+                    + 2.0 * std::f64::consts::PI * k as f64 / TURN_HEADINGS as f64,
+                ..*r
+            })
+            .collect();
+        analytic::superposed_drift_rad_s(m, &turned)
+    };
+    (0..TURN_HEADINGS).map(at).sum::<f64>() / TURN_HEADINGS as f64
 }

@@ -173,7 +173,7 @@ mod tests {
                 ];
                 let s = Scenario::from_toml(text, "paper-positional-phase0", &sets).unwrap();
                 let m = LoopModel::from_scenario(&s);
-                let r = analytic::Rolling::from_scenario(&s);
+                let r = analytic::Rolling::single(&s).expect("one harmonic");
                 let d_cf = analytic::scenario_drift_rad_s(&s, &m);
                 let t_cf = analytic::tilt_amplitude_rad(&m, &r);
                 let scale = analytic::drift_bound_rad_s(&m, &r);

@@ -237,14 +237,23 @@ impl Comparison {
 /// `rig analytic`: the closed forms alone.
 pub fn analytic_report(s: &Scenario) -> serde_json::Value {
     let m = LoopModel::from_scenario(s);
-    let r = Rolling::from_scenario(s);
     let row = closed_form(s);
-    let (e, sg) = (m.eps_per_s, r.freq_rad_s);
-    // γ₁ and A belong to the single-harmonic form of eq. (5).
-    let positional = s.correction.mode == Mode::Positional
-        && s.motion.harmonics.is_empty()
-        && s.motion.file.is_none()
-        && s.motion.spectrum.is_none();
+    let e = m.eps_per_s;
+    // γ₁ and A belong to eq. (5): one harmonic, positional correction, and H along the pitch
+    // axis (heading North or South, θ' = ±θ, φ' = ±φ); at any other heading the tilts across
+    // and about H mix pitch and roll and the drift is not −(A/2)·sin(Δ + γ₁) (docs/cli.md).
+    let one = Rolling::single(s).filter(|r| r.freq_rad_s > 0.0);
+    let along_pitch = |r: &Rolling| r.heading_rad.sin().abs() < 1e-12;
+    let eq5 = one.filter(|r| s.correction.mode == Mode::Positional && along_pitch(r));
+    let why_not = if s.correction.mode != Mode::Positional {
+        Some("eq. (5) is the positional loop's")
+    } else if one.is_none() {
+        Some("eq. (5) is one harmonic's; this motion has several components (or none)")
+    } else if eq5.is_none() {
+        Some("eq. (5) holds heading North or South; at this heading see drift_deg_per_h")
+    } else {
+        None
+    };
     let plant = crate::physics::plant::Plant::new(s).ok();
     serde_json::json!({
         "scenario": s.name,
@@ -252,9 +261,10 @@ pub fn analytic_report(s: &Scenario) -> serde_json::Value {
         "drift_deg_per_h": row.drift_deg_per_h,
         "tilt_amplitude_deg": row.tilt_amplitude_deg,
         "azimuth_swing_deg": row.azimuth_swing_deg,
-        "gamma1_deg": (positional && sg > 0.0).then(|| deg(analytic::positional_phase_rad(e, &r))),
-        "drift_amplitude_a_deg_per_h": (positional && sg > 0.0)
-            .then(|| deg_per_h(analytic::positional_drift_amplitude_rad_s(e, &r))),
+        "gamma1_deg": eq5.map(|r| deg(analytic::positional_phase_rad(e, &r))),
+        "drift_amplitude_a_deg_per_h": eq5
+            .map(|r| deg_per_h(analytic::positional_drift_amplitude_rad_s(e, &r))),
+        "eq5_not_applicable": why_not,
         "positional_velocity_tilt_deg": (s.correction.mode == Mode::Positional && e > 0.0).then(|| deg(
             analytic::positional_velocity_tilt_rad(s.vehicle.speed_m_s * rad(s.motion.heading_deg).cos(), e))),
         "earth_rate_drift_deg_per_h": deg_per_h(analytic::scenario_earth_rate_rad_s(s)),

@@ -424,7 +424,7 @@ fn run_point(spec: &SweepSpec, index: usize, record_dir: Option<&Path>) -> Row {
             row.warnings = s.warnings.clone();
             if let Some(t) = &s.turn {
                 row.turn_drift_multibody_deg_per_h = t.drift_deg_per_h;
-                row.turn_drift_closed_form_deg_per_h = Some(t.analytic.drift_deg_per_h);
+                row.turn_drift_closed_form_deg_per_h = t.analytic.drift_deg_per_h;
             }
             row.steps = s.steps;
             row.wall_time_s = s.wall_time_s;
