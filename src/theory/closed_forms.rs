@@ -213,7 +213,7 @@ pub fn closed_forms(scenario: &Scenario, ins: &Instrument) -> AnalyticSummary {
             gy.rotor_offset_along_spin_m,
             h,
         ));
-        a.drift_deg_per_h += drift;
+        add_drift(&mut a, drift);
         a.rotor_offset_drift_deg_per_h = Some(drift);
     }
     let (eps, _) = scenario.correction.specific_gains();
@@ -235,7 +235,7 @@ pub fn closed_forms(scenario: &Scenario, ins: &Instrument) -> AnalyticSummary {
                 h,
                 rad(mean_deg),
             );
-            a.drift_deg_per_h += deg_per_h(drift);
+            add_drift(&mut a, deg_per_h(drift));
         }
     }
     a
@@ -262,18 +262,38 @@ pub fn turn_closed_form(s: &Scenario, g: &Instrument) -> Option<(TurnPlan, TurnA
     let still = parts.is_empty();
     let rolling_drift = if still { 0.0 } else { heading_mean_drift_rad_s(&lm, &parts) };
     let level = |v: f64| still.then_some(deg(v));
+    // A pendulous rotor drifts at −m·g·l/H whatever the turn; a pendulous housing's drift
+    // depends on the mean apparent tilt of the banked, turning deck, which the turn's forms do
+    // not give: null.
+    let gy = &s.gyro;
+    let rotor = analytic::rotor_offset_drift_rad_s(
+        g.rotor_mass_kg,
+        gy.rotor_offset_along_spin_m,
+        g.h_n_m_s,
+    );
     let analytic = TurnAnalytic {
-        drift_deg_per_h: Some(deg_per_h(
-            cf.drift_rad_s
-                + rolling_drift
-                + crate::theory::turn::scenario_vertical_rate_seen_rad_s(s),
-        )),
+        drift_deg_per_h: (gy.housing_offset_along_normal_m == 0.0).then(|| {
+            deg_per_h(
+                cf.drift_rad_s
+                    + rolling_drift
+                    + rotor
+                    + crate::theory::turn::scenario_vertical_rate_seen_rad_s(s),
+            )
+        }),
         tilt_amplitude_deg: level(cf.tilt_amplitude_rad),
         tilt_mean_deg: level(cf.tilt_mean_rad),
         gimbal_error_mean_deg: level(cf.gimbal_error_mean_rad),
         gimbal_error_amplitude_deg: level(cf.gimbal_error_amplitude_rad),
     };
     Some((plan, analytic))
+}
+
+/// Adds an imperfection's drift (deg/h) to the drift and to the drift with the pendulum's lag.
+fn add_drift(a: &mut AnalyticSummary, drift_deg_per_h: f64) {
+    a.drift_deg_per_h += drift_deg_per_h;
+    if let Some(d) = a.drift_with_sensor_lag_deg_per_h.as_mut() {
+        *d += drift_deg_per_h;
+    }
 }
 
 /// Headings over which the rolling's drift is averaged in a turn.
