@@ -6,7 +6,9 @@
 //!
 //! ```text
 //!  cli/        args (the flags every command shares: which scenario, where a run goes)
-//!  tools/      compare · sweep · bench · runs   commands built on whole experiments
+//!  programme/  spec · parse · parse_criterion · units · criteria · runner · results · plots ·
+//!              report · html · junit · write · cli — test programmes with limits, and reports
+//!  tools/      compare · sweep · bench · runs · pool   commands built on whole experiments
 //!  experiment  the pipeline: set up → advance → observe → estimate → summarise → write
 //!  output/     record · scene · blueprint · paths · plot · report · files · progress ·
 //!              history (the run directories)
@@ -18,7 +20,7 @@
 //!  config/     scenario (the TOML description of one experiment, validated) · spectrum ·
 //!              motion_file · harmonic · builtin (what the binary carries) · source (which
 //!              scenario a command was given)
-//!  base/       units · error · interrupt · rng
+//!  base/       units · error · interrupt · monitor · rng
 //! ```
 //!
 //! `MjModel` is configured once in [`physics::plant::Plant::new`] and not changed afterwards
@@ -33,6 +35,7 @@ pub mod experiment;
 pub mod motion;
 pub mod output;
 pub mod physics;
+pub mod programme;
 pub mod theory;
 pub mod tools;
 

@@ -6,6 +6,7 @@
 //! point's index in the full grid (first parameter outermost).
 
 use crate::base::error::RigError;
+use crate::base::monitor::Monitor;
 use crate::config::scenario::Scenario;
 use crate::experiment::{self, RunOptions};
 use crate::output::files::write_atomic;
@@ -14,8 +15,7 @@ use crate::tools::compare;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
-use std::sync::Mutex;
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::{Arc, Mutex};
 
 /// One swept key and its values (as TOML literals, e.g. `15`, `"pendulum"`).
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
@@ -370,7 +370,12 @@ impl SweepSpec {
     }
 }
 
-fn run_point(spec: &SweepSpec, index: usize, record_dir: Option<&Path>) -> Row {
+fn run_point(
+    spec: &SweepSpec,
+    index: usize,
+    record_dir: Option<&Path>,
+    monitor: Option<&Arc<Monitor>>,
+) -> Row {
     let values = spec.point(index);
     let mut row = Row { index, values: values.clone(), status: "ok".into(), ..Row::default() };
     let mut sc = match spec.scenario(&values) {
@@ -403,6 +408,7 @@ fn run_point(spec: &SweepSpec, index: usize, record_dir: Option<&Path>) -> Row {
         out_dir: record_dir.map(Path::to_path_buf),
         record: record_dir.is_some(),
         invocation,
+        monitor: monitor.cloned(),
         ..RunOptions::default()
     };
     match experiment::run(&sc, &opts) {
@@ -532,6 +538,10 @@ pub struct Settings<'a> {
     /// Write `sweep.csv` and `sweep.json` here as points finish (at most every
     /// [`CHECKPOINT_EVERY_S`]), so a killed sweep keeps its finished points.
     pub checkpoint: Option<&'a Path>,
+    /// Watched by the caller ([`Monitor`]): a stop request acts as SIGINT does (no new point
+    /// starts, running points stop and are kept as interrupted); the progress count is the
+    /// number of finished points.
+    pub monitor: Option<Arc<Monitor>>,
 }
 
 /// Least interval between checkpoint writes (s of wall time).
@@ -565,7 +575,6 @@ pub fn run_with(spec: &SweepSpec, set: &Settings) -> SweepResult {
         })
         .filter(|i| !done.contains_key(i))
         .collect();
-    let next = AtomicUsize::new(0);
     let rows = Mutex::new(vec![None; indices.len()]);
     let last_checkpoint = Mutex::new(std::time::Instant::now());
     let bar = crate::output::progress::progress_bar(indices.len() as u64, "points", set.progress);
@@ -576,35 +585,31 @@ pub fn run_with(spec: &SweepSpec, set: &Settings) -> SweepResult {
         let partial = rows.iter().any(|r| r.as_ref().is_none_or(|r| !is_done(r)));
         spec.result(base.clone(), all, partial)
     };
-    std::thread::scope(|scope| {
-        for _ in 0..set.jobs.max(1).min(indices.len().max(1)) {
-            scope.spawn(|| {
-                loop {
-                    if crate::base::interrupt::requested().is_some() {
-                        break;
-                    }
-                    let k = next.fetch_add(1, Ordering::SeqCst);
-                    let Some(&index) = indices.get(k) else { break };
-                    let row = run_point(spec, index, set.record_dir);
-                    let mut guard = rows.lock().expect("no panics while holding the lock");
-                    guard[k] = Some(row);
-                    if let Some(dir) = set.checkpoint {
-                        let mut last =
-                            last_checkpoint.lock().expect("no panics while holding the lock");
-                        if last.elapsed().as_secs_f64() >= CHECKPOINT_EVERY_S {
-                            // Best effort: the final write reports errors.
-                            let _ = collect(&guard).write_tables(dir);
-                            *last = std::time::Instant::now();
-                        }
-                    }
-                    drop(guard);
-                    if let Some(b) = &bar {
-                        b.inc(1);
-                    }
+    crate::tools::pool::run_queue(
+        indices.len(),
+        set.jobs,
+        || set.monitor.as_ref().is_some_and(|m| m.stop_requested()),
+        |k| run_point(spec, indices[k], set.record_dir, set.monitor.as_ref()),
+        |k, row| {
+            if let Some(m) = &set.monitor {
+                m.add_progress(1);
+            }
+            let mut guard = rows.lock().expect("no panics while holding the lock");
+            guard[k] = Some(row);
+            if let Some(dir) = set.checkpoint {
+                let mut last = last_checkpoint.lock().expect("no panics while holding the lock");
+                if last.elapsed().as_secs_f64() >= CHECKPOINT_EVERY_S {
+                    // Best effort: the final write reports errors.
+                    let _ = collect(&guard).write_tables(dir);
+                    *last = std::time::Instant::now();
                 }
-            });
-        }
-    });
+            }
+            drop(guard);
+            if let Some(b) = &bar {
+                b.inc(1);
+            }
+        },
+    );
     if let Some(b) = bar {
         b.finish_and_clear();
     }
