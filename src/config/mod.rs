@@ -2,8 +2,10 @@
 
 pub mod builtin;
 pub mod harmonic;
+pub mod limits;
 pub mod messages;
 pub mod motion_file;
+pub mod motion_form;
 pub mod ranges;
 pub mod scenario;
 pub mod set;

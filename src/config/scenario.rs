@@ -9,12 +9,13 @@
 
 use crate::base::error::RigError;
 pub use crate::config::harmonic::MotionHarmonic;
+pub use crate::config::limits::{MAX_HARMONICS, MAX_OMEGA_DT, MAX_SAMPLES};
 pub use crate::config::messages::{fixed, num, with_origin};
 use crate::config::messages::{plain_message, toml_syntax_message, value_at};
+pub use crate::config::motion_form::SINGLE_HARMONIC_KEYS;
+use crate::config::motion_form::check_motion_form;
 pub use crate::config::set::apply_set;
 use crate::config::set::set_for_path;
-use crate::config::validate::check_motion_form;
-pub use crate::config::validate::{MAX_HARMONICS, MAX_OMEGA_DT, MAX_SAMPLES};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
@@ -194,16 +195,6 @@ pub struct Motion {
     #[serde(skip)]
     pub recorded: Option<std::sync::Arc<crate::config::motion_file::RecordedMotion>>,
 }
-
-/// The single-harmonic keys of `[motion]`, which `[[motion.harmonics]]` replaces.
-pub const SINGLE_HARMONIC_KEYS: [&str; 6] = [
-    "pitch_amplitude_deg",
-    "roll_amplitude_deg",
-    "frequency_rad_s",
-    "roll_phase_deg",
-    "heave_amplitude_m",
-    "heave_phase_deg",
-];
 
 impl Motion {
     /// The motion as a list of harmonics: `harmonics`, or the one harmonic of the single keys

@@ -2,73 +2,11 @@
 //! timestep against the loop's fastest mode. Each message names the key, the value and the
 //! allowed range.
 
+use crate::config::limits::{MAX_HARMONICS, MAX_OMEGA_DT, MAX_SAMPLES};
 use crate::config::messages::{fixed, num};
 use crate::config::scenario::{
-    BankMode, Correction, Gyro, MAX_BANK_DEG, Motion, SINGLE_HARMONIC_KEYS, Scenario, Sensor, Sim,
-    SpinMotorKind, Vehicle,
+    BankMode, Correction, Gyro, MAX_BANK_DEG, Motion, Scenario, Sensor, Sim, SpinMotorKind, Vehicle,
 };
-
-/// Refuses `[[motion.harmonics]]` or `motion.file` together with single-harmonic keys, and
-/// the two together (names the keys).
-pub(crate) fn check_motion_form(doc: &toml::Table) -> Result<(), String> {
-    let Some(motion) = doc.get("motion").and_then(toml::Value::as_table) else {
-        return Ok(());
-    };
-    if motion.contains_key("spectrum") {
-        let mut mixed: Vec<String> = SINGLE_HARMONIC_KEYS
-            .iter()
-            .filter(|k| motion.contains_key(**k))
-            .map(|k| format!("motion.{k}"))
-            .collect();
-        for k in ["harmonics", "file"] {
-            if motion.contains_key(k) {
-                mixed.push(format!("motion.{k}"));
-            }
-        }
-        if !mixed.is_empty() {
-            return Err(format!(
-                "motion.spectrum (an irregular sea) cannot be combined with {}: the spectrum gives pitch, roll and heave",
-                mixed.join(", ")
-            ));
-        }
-        return Ok(());
-    }
-    if motion.contains_key("file") {
-        let mut mixed: Vec<String> = SINGLE_HARMONIC_KEYS
-            .iter()
-            .filter(|k| motion.contains_key(**k))
-            .map(|k| format!("motion.{k}"))
-            .collect();
-        if motion.contains_key("harmonics") {
-            mixed.push("motion.harmonics".into());
-        }
-        if !mixed.is_empty() {
-            return Err(format!(
-                "motion.file (a recorded motion) cannot be combined with {}: the file gives pitch, roll and heave",
-                mixed.join(", ")
-            ));
-        }
-        return Ok(());
-    }
-    if !motion.contains_key("harmonics") {
-        return Ok(());
-    }
-    let mixed: Vec<String> = SINGLE_HARMONIC_KEYS
-        .iter()
-        .filter(|k| motion.contains_key(**k))
-        .map(|k| format!("motion.{k}"))
-        .collect();
-    if mixed.is_empty() {
-        return Ok(());
-    }
-    Err(format!(
-        "motion.harmonics cannot be combined with the single-harmonic key{} {}: give either \
-         [[motion.harmonics]] entries (frequency_rad_s, pitch_/roll_amplitude_deg, pitch_/roll_phase_deg, \
-         heave_amplitude_m, heave_phase_deg) or the single-harmonic keys",
-        if mixed.len() > 1 { "s" } else { "" },
-        mixed.join(", ")
-    ))
-}
 
 impl Scenario {
     /// Checks values against their allowed ranges; the message names key, value and range.
@@ -442,23 +380,6 @@ impl Gyro {
 
 /// Upper bound on ω·dt for the fastest mode of the loop (nutation by default).
 ///
-/// RK4 on an undamped oscillator ẍ = −ω²x multiplies the amplitude per step by
-/// |R(iω·dt)| = √(1 − x⁶/72 + x⁸/576) ≈ 1 − x⁶/144 (x = ω·dt) and advances the phase with a
-/// relative frequency error ≈ x⁴/120; it is unstable above x = 2√2 ≈ 2.83. At x = 0.5 the
-/// amplitude error is 1.1e-4 per step and the frequency error 5e-4, a numerical damping rate
-/// ω·x⁵/144 = 0.027 1/s for the 125 rad/s nutation: 5% of the model's bearing damping
-/// (≈ 0.5 1/s), with a 5.7× margin to the stability limit for the angle-dependent rise of the
-/// nutation frequency. At the rig's default (x = 0.25) these are 64× smaller; tests/trust.rs
-/// measures the drift's change between x = 0.25 and 0.125 (< 1%).
-pub const MAX_OMEGA_DT: f64 = 0.5;
-
-/// Upper bound on the number of `[[motion.harmonics]]` entries (each costs a sine per step).
-pub const MAX_HARMONICS: usize = 1000;
-
-/// Upper bound on `sim.duration_s × sim.record_hz`: every observation is kept in memory for
-/// the estimates (≈ 200 bytes each, so 1e7 samples ≈ 2 GB).
-pub const MAX_SAMPLES: f64 = 1e7;
-
 /// The scenario name is the output file stem: one path component of safe characters.
 pub(crate) fn check_name(name: &str) -> Result<(), String> {
     let ok = !name.is_empty()
