@@ -3,7 +3,7 @@
 
 use super::spec::*;
 use crate::base::error::RigError;
-use crate::config::scenario::BUILTIN;
+use crate::config::builtin;
 use crate::tools::sweep::{Param, parse_values};
 use serde::Deserialize;
 use std::path::Path;
@@ -102,14 +102,14 @@ fn base_scenario(
     dir: &Path,
     name: &str,
 ) -> Result<(String, String), RigError> {
-    if let Some((n, text)) = BUILTIN.iter().find(|(n, _)| *n == name) {
-        return Ok((format!("built-in scenario {n}"), text.to_string()));
+    if let Some(text) = builtin::scenario(name) {
+        return Ok((builtin::origin(name), text.to_string()));
     }
     let path = dir.join(name);
     match std::fs::read_to_string(&path) {
         Ok(text) => Ok((path.display().to_string(), text)),
         Err(e) => {
-            let names: Vec<&str> = BUILTIN.iter().map(|(n, _)| *n).collect();
+            let names = builtin::names();
             Err(bad(
                 origin,
                 test,
