@@ -11,8 +11,14 @@
 //! On macOS the library's install name is `@rpath/mujoco.framework/Versions/A/libmujoco.3.17.0.dylib`
 //! (as shipped in the wheel), so ./setup.sh and ./install.sh put the file at that path below
 //! each entry; on Linux the soname is `libmujoco.so.3.17.0`, directly in it.
+/// The package's folder as cargo gives it when it runs this script (not `env!`, which would
+/// keep the folder the script was compiled in, wrong once `target/` is copied or moved).
+fn manifest_dir() -> std::path::PathBuf {
+    std::env::var_os("CARGO_MANIFEST_DIR").expect("cargo sets CARGO_MANIFEST_DIR").into()
+}
+
 fn main() {
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("third_party/mujoco/lib");
+    let dir = manifest_dir().join("third_party/mujoco/lib");
     // The target's OS, not the host's (build scripts are compiled for the host).
     let os = std::env::var("CARGO_CFG_TARGET_OS").unwrap_or_default();
     let (lib, origin) = match os.as_str() {
@@ -35,7 +41,7 @@ fn source_revision() {
     let git = |args: &[&str]| -> Option<String> {
         let out = std::process::Command::new("git")
             .args(args)
-            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .current_dir(manifest_dir())
             .output()
             .ok()?;
         out.status.success().then(|| String::from_utf8_lossy(&out.stdout).trim().to_string())
@@ -46,17 +52,11 @@ fn source_revision() {
     println!("cargo::rustc-env=RIG_SOURCE_REVISION={rev}");
     // Rebuild when HEAD moves (a commit or a checkout).
     if let Some(path) = git(&["rev-parse", "--git-path", "HEAD"]) {
-        println!(
-            "cargo::rerun-if-changed={}",
-            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(path).display()
-        );
+        println!("cargo::rerun-if-changed={}", manifest_dir().join(path).display());
     }
     if let Some(head_ref) = git(&["symbolic-ref", "-q", "HEAD"])
         && let Some(path) = git(&["rev-parse", "--git-path", &head_ref])
     {
-        println!(
-            "cargo::rerun-if-changed={}",
-            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(path).display()
-        );
+        println!("cargo::rerun-if-changed={}", manifest_dir().join(path).display());
     }
 }

@@ -9,6 +9,7 @@
 //! dynamics, so `--no-record` gives identical numbers.
 
 use crate::base::error::RigError;
+use crate::base::monitor::Monitor;
 use crate::base::units::{deg, deg_per_h, rad};
 use crate::config::scenario::{Scenario, SensorKind};
 use crate::estimate::drift::{self, Estimates};
@@ -64,6 +65,9 @@ pub struct RunOptions {
     /// How the run was asked for: the summary's provenance, and whether it may replace a
     /// different run's results (`invocation.overwrite`).
     pub invocation: Invocation,
+    /// Watched by the caller: stopped on its request (as on SIGINT, partial results kept), its
+    /// progress count set to the whole simulated seconds ([`Monitor`]); `None`: not watched.
+    pub monitor: Option<Arc<Monitor>>,
 }
 
 impl RunOptions {
@@ -90,6 +94,7 @@ impl std::fmt::Debug for RunOptions {
             .field("engine", &self.engine)
             .field("law", &self.law.as_ref().map(|_| "caller's law"))
             .field("invocation", &self.invocation)
+            .field("monitor", &self.monitor)
             .finish()
     }
 }
@@ -153,6 +158,8 @@ pub struct Rig<'a> {
     stop: Option<Stop>,
     /// Warnings raised during the run (MuJoCo's among them), for the summary.
     warnings: Vec<String>,
+    /// The caller's watch on the run (`RunOptions::monitor`).
+    monitor: Option<Arc<Monitor>>,
 }
 
 /// How a run was asked for, for its provenance and the overwrite check.
@@ -266,6 +273,7 @@ pub fn set_up<'a>(scenario: &'a Scenario, opts: &RunOptions) -> Result<Rig<'a>, 
         track_m: 0.0,
         stop: None,
         warnings: Vec::new(),
+        monitor: opts.monitor.clone(),
     };
     keep(&mut rig, &first, &r_level)?;
     Ok(rig)
@@ -288,6 +296,11 @@ pub fn advance(rig: &mut Rig, progress: bool) -> Result<(), RigError> {
             && rig.steps % bar_every == 0
         {
             b.set_position(rig.steps / bar_every);
+        }
+        if let Some(m) = &rig.monitor
+            && rig.steps.is_multiple_of(bar_every)
+        {
+            m.set_progress(rig.steps / bar_every);
         }
         if (rig.steps % rig.obs_every == 0 || rig.steps == rig.n_steps)
             && observe_sample(rig)?.is_some()
@@ -377,6 +390,10 @@ fn observe_sample(rig: &mut Rig) -> Result<Option<Stop>, RigError> {
         rig.stop = Some(Stop::Diverged(o.t_s, why));
     } else if crate::base::interrupt::requested().is_some() {
         // SIGINT / SIGTERM (crate::base::interrupt): stop here, keep what ran.
+        rig.stop = Some(Stop::Interrupted);
+    } else if let Some(why) = rig.monitor.as_ref().and_then(|m| m.stop_reason()) {
+        // The caller asked (crate::base::monitor): stopped and kept as on a signal.
+        rig.warnings.push(format!("stopped at t = {:.3} s: {why}", o.t_s));
         rig.stop = Some(Stop::Interrupted);
     }
     Ok(rig.stop.clone())
@@ -600,6 +617,7 @@ fn observe(
         }
     };
     o.torque_n_m = controller.held.outer_n_m;
+    o.inner_torque_n_m = controller.held.inner_n_m;
     o.integral_rad_s = controller.law().integral_rad_s().unwrap_or(0.0);
     o.velocity_estimate_m_s = controller.law().velocity_estimate_m_s().unwrap_or(f64::NAN);
     o

@@ -20,7 +20,7 @@
 //!  config/     scenario (the TOML description of one experiment, validated) · spectrum ·
 //!              motion_file · harmonic · builtin (what the binary carries) · source (which
 //!              scenario a command was given)
-//!  base/       units · error · interrupt · rng
+//!  base/       units · error · interrupt · monitor · rng
 //! ```
 //!
 //! `MjModel` is configured once in [`physics::plant::Plant::new`] and not changed afterwards

@@ -422,6 +422,7 @@ fn sweep_cmd(a: SweepArgs) -> Result<i32, RigError> {
         progress: !a.json,
         done,
         checkpoint: Some(&a.out),
+        monitor: None,
     };
     let result = sweep::run_with(&spec, &settings);
     result.write(&a.out, &spec)?;

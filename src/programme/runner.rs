@@ -334,6 +334,7 @@ pub fn run(
     crate::tools::pool::run_queue(
         todo.len(),
         workers,
+        || false,
         |k| run_one(plan, todo[k]),
         |_, rec| {
             let Some(rec) = rec else { return };

@@ -7,10 +7,12 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// Runs `work(k)` for `k` in `0..n` on `jobs` threads (at least one, at most `n`), taking the
 /// items in that order, and calls `done(k, result)` on the worker's thread as each finishes.
-/// Returns how many items were started (fewer than `n` after an interrupt).
+/// No new item starts once SIGINT/SIGTERM arrived or `stop()` says so. Returns how many items
+/// were started (fewer than `n` after a stop).
 pub fn run_queue<T>(
     n: usize,
     jobs: usize,
+    stop: impl Fn() -> bool + Sync,
     work: impl Fn(usize) -> T + Sync,
     done: impl Fn(usize, T) + Sync,
 ) -> usize {
@@ -20,7 +22,7 @@ pub fn run_queue<T>(
         for _ in 0..jobs.max(1).min(n.max(1)) {
             scope.spawn(|| {
                 loop {
-                    if crate::base::interrupt::requested().is_some() {
+                    if crate::base::interrupt::requested().is_some() || stop() {
                         break;
                     }
                     let k = next.fetch_add(1, Ordering::SeqCst);
@@ -71,7 +73,7 @@ mod tests {
             assert_eq!(started, 37);
             assert!(seen.into_inner().unwrap().iter().all(|&c| c == 1), "jobs {jobs}");
         }
-        assert_eq!(run_queue(0, 4, |k| k, |_, _| panic!("no items")), 0);
+        assert_eq!(run_queue(0, 4, || false, |k| k, |_, _| panic!("no items")), 0);
     }
 
     /// A busy loop's thread CPU time grows; the clock is per thread.

@@ -6,6 +6,7 @@
 //! point's index in the full grid (first parameter outermost).
 
 use crate::base::error::RigError;
+use crate::base::monitor::Monitor;
 use crate::config::scenario::Scenario;
 use crate::experiment::{self, RunOptions};
 use crate::output::files::write_atomic;
@@ -14,7 +15,7 @@ use crate::tools::compare;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
-use std::sync::Mutex;
+use std::sync::{Arc, Mutex};
 
 /// One swept key and its values (as TOML literals, e.g. `15`, `"pendulum"`).
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
@@ -369,7 +370,12 @@ impl SweepSpec {
     }
 }
 
-fn run_point(spec: &SweepSpec, index: usize, record_dir: Option<&Path>) -> Row {
+fn run_point(
+    spec: &SweepSpec,
+    index: usize,
+    record_dir: Option<&Path>,
+    monitor: Option<&Arc<Monitor>>,
+) -> Row {
     let values = spec.point(index);
     let mut row = Row { index, values: values.clone(), status: "ok".into(), ..Row::default() };
     let mut sc = match spec.scenario(&values) {
@@ -402,6 +408,7 @@ fn run_point(spec: &SweepSpec, index: usize, record_dir: Option<&Path>) -> Row {
         out_dir: record_dir.map(Path::to_path_buf),
         record: record_dir.is_some(),
         invocation,
+        monitor: monitor.cloned(),
         ..RunOptions::default()
     };
     match experiment::run(&sc, &opts) {
@@ -531,6 +538,10 @@ pub struct Settings<'a> {
     /// Write `sweep.csv` and `sweep.json` here as points finish (at most every
     /// [`CHECKPOINT_EVERY_S`]), so a killed sweep keeps its finished points.
     pub checkpoint: Option<&'a Path>,
+    /// Watched by the caller ([`Monitor`]): a stop request acts as SIGINT does (no new point
+    /// starts, running points stop and are kept as interrupted); the progress count is the
+    /// number of finished points.
+    pub monitor: Option<Arc<Monitor>>,
 }
 
 /// Least interval between checkpoint writes (s of wall time).
@@ -577,8 +588,12 @@ pub fn run_with(spec: &SweepSpec, set: &Settings) -> SweepResult {
     crate::tools::pool::run_queue(
         indices.len(),
         set.jobs,
-        |k| run_point(spec, indices[k], set.record_dir),
+        || set.monitor.as_ref().is_some_and(|m| m.stop_requested()),
+        |k| run_point(spec, indices[k], set.record_dir, set.monitor.as_ref()),
         |k, row| {
+            if let Some(m) = &set.monitor {
+                m.add_progress(1);
+            }
             let mut guard = rows.lock().expect("no panics while holding the lock");
             guard[k] = Some(row);
             if let Some(dir) = set.checkpoint {
