@@ -64,6 +64,7 @@ mod tests {
             let started = run_queue(
                 37,
                 jobs,
+                || false,
                 |k| k * k,
                 |k, r| {
                     assert_eq!(r, k * k);
