@@ -1,14 +1,14 @@
 //! The work queue under sweeps and test programmes: items taken in the order given by
 //! `jobs` worker threads, each item's result handed over as it finishes. On SIGINT/SIGTERM
-//! ([`crate::base::interrupt`]), or when the caller's `stop` says so (a Python caller's
-//! Ctrl-C through its run monitor), no new item starts; running items stop by themselves (a
-//! run checks both at its observation times).
+//! ([`crate::base::interrupt`]) no new item starts; running items stop by themselves (a run
+//! checks the flag at its observation times).
 
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// Runs `work(k)` for `k` in `0..n` on `jobs` threads (at least one, at most `n`), taking the
 /// items in that order, and calls `done(k, result)` on the worker's thread as each finishes.
-/// Returns how many items were started (fewer than `n` after an interrupt or a stop).
+/// No new item starts once SIGINT/SIGTERM arrived or `stop()` says so. Returns how many items
+/// were started (fewer than `n` after a stop).
 pub fn run_queue<T>(
     n: usize,
     jobs: usize,
