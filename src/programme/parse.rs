@@ -383,7 +383,7 @@ within_percent = 1
                 &["\"still\"", "key scenario", "\"nowhere.toml\""],
             ),
             ("limit = 4\n", "limit = 4\nlimmit = 5\n", &["\"still\"", "limmit"]),
-            ("\"1:3:1\"", "\"3:1:1\"", &["\"seeds\"", "monte_carlo.sensor.seed"]),
+            ("\"1:3:1\"", "\"1:3:0\"", &["\"seeds\"", "monte_carlo.sensor.seed"]),
             (
                 "source = \"rig\"",
                 "source = \"folklore\"",
