@@ -225,6 +225,43 @@ const BAD: &[Bad] = &[
         sets: &["--set", "motion.offset_m=1e6"],
         want: &["motion.offset_m", "1e6", "100"],
     },
+    // The instrument's physical ranges (src/config/ranges.rs says how each bound was chosen).
+    Bad {
+        what: "bearing damping of a brake",
+        toml: "[gyro]\ninner_damping_n_m_s_rad = 0.5\n",
+        sets: &[],
+        want: &["gyro.inner_damping_n_m_s_rad = 0.5", "[0, 0.01]"],
+    },
+    Bad {
+        what: "seized bearing",
+        toml: "[gyro]\nouter_friction_n_m = 2.0\n",
+        sets: &[],
+        want: &["gyro.outer_friction_n_m = 2", "[0, 0.01]"],
+    },
+    Bad {
+        what: "nutation kick near the rotor's speed",
+        toml: "",
+        sets: &["--set", "gyro.nutation_kick_rad_s=500"],
+        want: &["gyro.nutation_kick_rad_s = 500", "[-10, 10]", "--set"],
+    },
+    Bad {
+        what: "pendulum longer than the case",
+        toml: "[gyro]\npendulum_length_m = 2.5\n",
+        sets: &[],
+        want: &["gyro.pendulum_length_m = 2.5", "(0, 0.1]"],
+    },
+    Bad {
+        what: "pendulum far beyond critical damping",
+        toml: "[gyro]\npendulum_damping_ratio = 7\n",
+        sets: &[],
+        want: &["gyro.pendulum_damping_ratio = 7", "[0, 2]"],
+    },
+    Bad {
+        what: "turn faster than any vehicle",
+        toml: "[vehicle]\nprofile = [{ t_s = 10.0, turn_rate_deg_s = 400.0 }]\n",
+        sets: &[],
+        want: &["vehicle.profile[0].turn_rate_deg_s = 400", "[−90, 90]"],
+    },
 ];
 
 /// Every bad input exits 2 with a message naming the file, key, value and range,

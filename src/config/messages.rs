@@ -114,6 +114,23 @@ pub(crate) fn plain_message(path: &str, msg: &str) -> String {
     }
 }
 
+/// A check's message ("key = value must be …") with the `--set` argument the value came from,
+/// if it came from one, so the user sees which of their arguments to change.
+pub(crate) fn with_set_note(msg: String, sets: &[String]) -> String {
+    let Some((key, _)) = msg.split_once(" = ") else {
+        return msg;
+    };
+    if key.contains(' ') {
+        return msg;
+    }
+    // `vehicle.profile[0].t_s` was set as `vehicle.profile=[…]`.
+    let path: String = key.split('[').next().unwrap_or(key).to_string();
+    match crate::config::set::set_for_path(sets, &path) {
+        Some(s) => format!("{msg} (from --set {s:?})"),
+        None => msg,
+    }
+}
+
 /// Prefixes a bad-input message with the scenario's origin (file name); other errors pass.
 pub fn with_origin(origin: &str, e: RigError) -> RigError {
     match e {

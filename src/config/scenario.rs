@@ -609,7 +609,12 @@ impl Scenario {
                 ))
             })?;
         let mut scenario = scenario;
-        scenario.validate().map_err(|e| RigError::input(format!("{origin}: {e}")))?;
+        scenario.validate().map_err(|e| {
+            RigError::input(format!(
+                "{origin}: {}",
+                crate::config::messages::with_set_note(e, sets)
+            ))
+        })?;
         scenario.load_motion_file(origin).map_err(|e| RigError::input(format!("{origin}: {e}")))?;
         Ok(scenario)
     }
