@@ -444,3 +444,177 @@ fn the_timestep_table_names_the_modes_the_code_bounds() {
         }
     }
 }
+
+/// GitHub's anchor of a heading: lower case, every character but letters, digits, combining
+/// marks, `_`, `-` and spaces dropped, spaces as `-`; a repeated heading gets `-1`, `-2`, ….
+fn anchors(markdown: &str) -> BTreeSet<String> {
+    let mut seen: std::collections::BTreeMap<String, usize> = Default::default();
+    let mut out = BTreeSet::new();
+    let mut fence = false;
+    for line in markdown.lines() {
+        if line.trim_start().starts_with("```") {
+            fence = !fence;
+            continue;
+        }
+        if fence || !line.starts_with('#') {
+            continue;
+        }
+        let title = line.trim_start_matches('#');
+        if !title.starts_with(' ') {
+            continue;
+        }
+        let slug: String = title
+            .trim()
+            .to_lowercase()
+            .chars()
+            // Letters, digits and combining marks (U+0300–U+036F: ψ̇) stay, as on GitHub.
+            .filter(|c| c.is_alphanumeric() || matches!(c, '_' | '-' | ' ' | '\u{300}'..='\u{36f}'))
+            .map(|c| if c == ' ' { '-' } else { c })
+            .collect();
+        let n = seen.entry(slug.clone()).or_insert(0);
+        out.insert(if *n == 0 { slug.clone() } else { format!("{slug}-{n}") });
+        *n += 1;
+    }
+    out
+}
+
+/// The repository paths a text names: `src/…`, `tests/…`, `docs/…`, `models/…`,
+/// `scenarios/…` at the start of a word, with an optional `#anchor`.
+fn named_paths(text: &str) -> Vec<String> {
+    const ROOTS: [&str; 5] = ["src/", "tests/", "docs/", "models/", "scenarios/"];
+    let mut out = Vec::new();
+    for (i, _) in text.char_indices() {
+        if !ROOTS.iter().any(|r| text[i..].starts_with(r)) {
+            continue;
+        }
+        let before = text[..i].chars().next_back();
+        if before
+            .is_some_and(|c| c.is_alphanumeric() || matches!(c, '/' | '.' | '_' | '-' | '~' | '$'))
+        {
+            continue;
+        }
+        let end = text[i..]
+            .find(|c: char| {
+                !(c.is_ascii_alphanumeric() || matches!(c, '/' | '.' | '_' | '-' | '#' | '*'))
+            })
+            .map_or(text.len(), |n| i + n);
+        let mut p = &text[i..end];
+        while p.ends_with(['.', '-', '#']) {
+            p = &p[..p.len() - 1];
+        }
+        out.push(p.to_string());
+    }
+    out
+}
+
+/// The text of a Rust file's comments (`//`, `///`, `//!`), line by line.
+fn comments(rust: &str) -> String {
+    rust.lines().filter_map(|l| l.split_once("//").map(|(_, c)| c)).collect::<Vec<_>>().join("\n")
+}
+
+fn files_under(dir: &std::path::Path, ext: &str, out: &mut Vec<std::path::PathBuf>) {
+    for e in std::fs::read_dir(dir).unwrap() {
+        let p = e.unwrap().path();
+        if p.is_dir() {
+            files_under(&p, ext, out);
+        } else if p.extension().is_some_and(|x| x == ext) {
+            out.push(p);
+        }
+    }
+}
+
+/// Whether a named path exists: a file or directory, a glob's directory holding a match, or a
+/// file with a heading of that anchor.
+fn path_problem(named: &str) -> Option<String> {
+    let (path, anchor) = match named.split_once('#') {
+        Some((p, a)) => (p, Some(a)),
+        None => (named, None),
+    };
+    if let Some((dir, pattern)) = path.rsplit_once('/').filter(|(_, f)| f.contains('*')) {
+        let (pre, post) = pattern.split_once('*').unwrap();
+        let found = std::fs::read_dir(repo(dir)).ok()?.any(|e| {
+            let n = e.unwrap().file_name().to_string_lossy().into_owned();
+            n.starts_with(pre) && n.ends_with(post.trim_start_matches('*'))
+        });
+        return (!found).then(|| format!("{named}: nothing matches"));
+    }
+    let file = repo(path);
+    if !file.exists() {
+        return Some(format!("{named}: no such file or directory"));
+    }
+    let anchor = anchor?;
+    let text = std::fs::read_to_string(&file).ok()?;
+    (!anchors(&text).contains(anchor)).then(|| format!("{named}: no heading with that anchor"))
+}
+
+/// Every path and `docs/…#anchor` that README.md, docs/*.md and the comments of src/ name
+/// exists, and every relative Markdown link of docs/*.md and README.md reaches a file and
+/// heading.
+#[test]
+fn every_named_path_and_anchor_exists() {
+    let mut sources = vec![repo("README.md")];
+    files_under(&repo("docs"), "md", &mut sources);
+    let mut rust = Vec::new();
+    files_under(&repo("src"), "rs", &mut rust);
+    let mut problems = Vec::new();
+    let mut checked = 0;
+    for file in sources.iter().chain(&rust) {
+        let text = std::fs::read_to_string(file).unwrap();
+        let rel = file.strip_prefix(repo("")).unwrap().display().to_string();
+        let is_md = rel.ends_with(".md");
+        let scanned = if is_md { text.clone() } else { comments(&text) };
+        for named in named_paths(&scanned) {
+            checked += 1;
+            if let Some(p) = path_problem(&named) {
+                problems.push(format!("{rel}: {p}"));
+            }
+        }
+        if is_md {
+            let dir = file.parent().unwrap();
+            for link in text.split("](").skip(1) {
+                let target = link.split(')').next().unwrap();
+                if target.contains("://") || target.starts_with("mailto:") || target.contains(' ') {
+                    continue;
+                }
+                checked += 1;
+                let (path, anchor) = target.split_once('#').unwrap_or((target, ""));
+                let linked = if path.is_empty() { file.clone() } else { dir.join(path) };
+                if !linked.exists() {
+                    problems.push(format!("{rel}: link ({target}): no such file"));
+                } else if !anchor.is_empty() {
+                    let t = std::fs::read_to_string(&linked).unwrap_or_default();
+                    if !anchors(&t).contains(anchor) {
+                        problems
+                            .push(format!("{rel}: link ({target}): no heading with that anchor"));
+                    }
+                }
+            }
+        }
+    }
+    assert!(
+        problems.is_empty(),
+        "{} of {checked} named paths and links:\n{}",
+        problems.len(),
+        problems.join("\n")
+    );
+    assert!(checked > 200, "{checked} paths and links checked");
+}
+
+/// The anchor rule on headings of the kinds the docs have.
+#[test]
+fn anchors_as_github_renders_them() {
+    let a = anchors(
+        "# gyro-rig\n## The model (`models/directional_gyro.xml`)\n## [sim]\n```sh\n# not a heading\n```\n\
+         ## Exit codes\n## Exit codes\n### Installing `rig`\n## Turns: ψ̇ and the bank\n",
+    );
+    let want = [
+        "gyro-rig",
+        "the-model-modelsdirectional_gyroxml",
+        "sim",
+        "exit-codes",
+        "exit-codes-1",
+        "installing-rig",
+        "turns-ψ̇-and-the-bank",
+    ];
+    assert_eq!(a, want.iter().map(|s| s.to_string()).collect(), "{a:?}");
+}

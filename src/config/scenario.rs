@@ -69,8 +69,9 @@ pub struct Correction {
     pub epsilon_per_s: f64,
     /// k_i/H: "schuler" (g/R) or a number in 1/s².
     pub integral_gain: IntegralGain,
-    /// Latitude compensation: a constant torque −H·Ω_E·sin(latitude) on the inner axis, so H
-    /// follows the level frame's turn about the vertical (the usual DG latitude nut).
+    /// Latitude compensation: a constant torque −H·Ω_v on the inner axis, Ω_v = Ω_E·sin(lat) +
+    /// V_E·tan(lat)/R (Earth rate and the start speed's transport rate, at the start latitude),
+    /// so H follows the level frame's turn about the vertical (the usual DG latitude nut).
     pub latitude_compensation: bool,
     /// Sample rate of the digital controller (Hz): the reading is sampled and the torque held
     /// (zero-order hold) between samples; absent: every step. At most 1/sim.timestep_s.

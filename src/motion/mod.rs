@@ -761,8 +761,8 @@ pub fn deck_angular_velocity(q: &[f64; N_DECK], qd: &[f64; N_DECK]) -> Vector3<f
     -Vector3::z() * qd[YAW] + r_yaw * Vector3::x() * qd[PITCH] + r_pitch * Vector3::y() * qd[ROLL]
 }
 
-/// Position of the gimbal centre relative to the world origin, its velocity and acceleration,
-/// by finite-free closed form: p = p_rc + R(t)·(0, 0, z_c).
+/// Position of the gimbal centre relative to the world origin for the deck joints' angles q:
+/// p = p_rc + R(q)·(0, 0, z_c); the position only, no rates.
 pub fn gimbal_centre_position(q: &[f64; N_DECK], offset_m: f64) -> Vector3<f64> {
     Vector3::new(q[EAST], q[NORTH], q[UP])
         + deck_rotation(q[YAW], q[PITCH], q[ROLL]) * Vector3::new(0.0, 0.0, offset_m)

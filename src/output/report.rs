@@ -106,7 +106,7 @@ pub struct Summary {
     /// The vehicle's turn, when its profile turns (docs/cli.md#summary-json).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub turn: Option<TurnSummary>,
-    /// What was run (docs/cli.md#provenance).
+    /// What was run (docs/cli.md#summary-json).
     pub provenance: Provenance,
 }
 

@@ -746,7 +746,7 @@ impl Plant {
                 // Near-hard friction: MuJoCo's friction is a soft constraint, and a stuck outer
                 // bearing creeps at a rate set by its impedance (default 0.9) and time constant
                 // (0.02 s); 0.99999 and 0.01 s (≥ 2·dt for the RK4 step at the default
-                // timestep) keep the creep through the dead band small (docs/physics.md#coulomb-friction).
+                // timestep) keep the creep through the dead band small (docs/physics.md#instrument-imperfections).
                 m.dof_solimp_mut()[dof][..2].copy_from_slice(&[0.99999, 0.99999]);
                 m.dof_solref_mut()[dof][0] = 0.01;
             }

@@ -42,8 +42,9 @@ use std::time::Instant;
 pub const DEFAULT_DURATION_S: f64 = 60.0;
 /// Default number of repetitions.
 pub const DEFAULT_REPS: usize = 5;
-/// Simulated time of `rig run --mode integral`: two Schuler periods, 2 × 5064 s.
-pub const INTEGRAL_RUN_SIM_S: f64 = 10_128.0;
+/// Simulated time of `rig run --mode integral` (`scenarios/paper-integral.toml`): 10 200 s,
+/// a little more than two Schuler periods (2 × 5063.5 s).
+pub const INTEGRAL_RUN_SIM_S: f64 = 10_200.0;
 
 /// The speed budget the rig is held to: the rig loop within 10% of the bare step, recording
 /// within 25%, the main job under a minute, two sweep jobs at ≥ 1.8× one.
@@ -368,8 +369,9 @@ pub struct ParallelReport {
 pub struct BudgetReport {
     pub rig_over_bare_max: f64,
     pub recording_over_bare_max: f64,
-    /// Projected time of a 10 128 s run at this timestep with recording on an unloaded core:
-    /// c's CPU µs/step × 10 128 s / dt (the integral run itself is `rig run --mode integral`).
+    /// Projected time of the main job's [`INTEGRAL_RUN_SIM_S`] at this timestep with recording
+    /// on an unloaded core: c's CPU µs/step × 10 200 s / dt (the run itself is `rig run --mode
+    /// integral`).
     pub integral_run_projected_wall_s: f64,
     pub integral_run_wall_max_s: f64,
     pub two_job_speedup_min: f64,
