@@ -289,7 +289,7 @@ pub fn advance(rig: &mut Rig, progress: bool) -> Result<(), RigError> {
     let bar_every = ((1.0 / rig.dt_s).round() as u64).max(1);
     while !step(rig)? {
         if let Some(b) = &bar
-            && rig.steps % bar_every == 0
+            && rig.steps.is_multiple_of(bar_every)
         {
             b.set_position(rig.steps / bar_every);
         }
@@ -330,7 +330,7 @@ pub fn step(rig: &mut Rig) -> Result<bool, RigError> {
     drive(rig, &mid, &gravity, dt);
     rig.plant.step();
     rig.steps += 1;
-    if (rig.steps % rig.obs_every == 0 || rig.steps == rig.n_steps)
+    if (rig.steps.is_multiple_of(rig.obs_every) || rig.steps == rig.n_steps)
         && observe_sample(rig)?.is_some()
     {
         return finish_steps(rig);
@@ -500,8 +500,8 @@ fn observe_sample(rig: &mut Rig) -> Result<Option<Stop>, RigError> {
     o.t_s = t_now;
     o.true_speed_m_s = rig.motion.north_speed_m_s(t_now);
     let got = rig.plant.deck_q();
-    for k in 0..N_DECK {
-        let e = (want.q[k] - got[k]).abs();
+    for (k, (w, g)) in want.q.iter().zip(got.iter()).enumerate().take(N_DECK) {
+        let e = (w - g).abs();
         if k < YAW {
             rig.track_m = rig.track_m.max(e)
         } else {

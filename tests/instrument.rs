@@ -190,7 +190,8 @@ fn housing_offset_tilts_and_drifts() {
     let mut rates = Vec::new();
     for phase in [0.0, 90.0] {
         let ph = format!("motion.roll_phase_deg={phase}");
-        let plain = common::run(&scenario("paper-positional-phase0", &[ph.clone()])).summary;
+        let plain =
+            common::run(&scenario("paper-positional-phase0", std::slice::from_ref(&ph))).summary;
         let s = scenario("paper-positional-phase0", &[ph, set.clone()]);
         let m_h = body_mass(&s, "housing");
         let off = common::run(&s).summary;

@@ -81,7 +81,7 @@ fn a_long_mujoco_error_arrives_whole() {
     std::fs::write(&xml, format!("<mujoco>\n  <worldbody>\n    <geom type=\"sphere\" size=\"1\" {attr}=\"1\"/>\n  </worldbody>\n</mujoco>\n"))
         .unwrap();
     let path = xml.display().to_string();
-    let err = load_model(Some(&path)).err().expect("MuJoCo rejects the file");
+    let err = load_model(Some(&path)).expect_err("MuJoCo rejects the file");
     assert!(err.contains(&format!("unrecognized attribute: '{attr}'")), "{err}");
     assert!(err.contains("Element 'geom', line 3"), "{err}");
     assert!(err.len() > 99, "{} characters", err.len());

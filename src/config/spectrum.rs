@@ -201,7 +201,7 @@ impl Spectrum {
             ("significant_pitch_deg", self.significant_pitch_deg, cc),
         ] {
             let Some(v) = v else { continue };
-            if !(v.is_finite() && v >= 0.0 && v < 40.0) {
+            if !(v.is_finite() && (0.0..40.0).contains(&v)) {
                 return Err(format!("{} = {v} must be within [0, 40)", key(k)));
             }
             if axis.abs() < 1e-9 {

@@ -129,12 +129,12 @@ impl Sim {
             ));
         }
         positive("sim.max_tilt_deg", s.max_tilt_deg)?;
-        if let Some(p) = &s.model_path {
-            if p.is_empty() || p.contains('\0') {
-                return Err(format!(
-                    "sim.model_path = {p:?} must be a non-empty file path without NUL characters"
-                ));
-            }
+        if let Some(p) = &s.model_path
+            && (p.is_empty() || p.contains('\0'))
+        {
+            return Err(format!(
+                "sim.model_path = {p:?} must be a non-empty file path without NUL characters"
+            ));
         }
         Ok(())
     }

@@ -271,6 +271,9 @@ pub fn estimate_with(
 /// frequency when the loop has an integrator (fitted only if the window holds a Schuler
 /// period). `None` when the run ended before `settle_s` or the fit is
 /// singular. The one rule shared by the multibody run and the simplified ODE.
+// The series, the window and the fit's three switches are what both callers (the multibody
+// run and the simplified ODE) hold separately; a struct would only rename them at each call.
+#[allow(clippy::too_many_arguments)]
 pub fn estimate_run(
     t: &[f64],
     alpha: &[f64],

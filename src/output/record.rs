@@ -21,6 +21,10 @@ use crate::physics::plant::Plant;
 use rerun::sink::LogSink;
 use rerun::{RecordingStream, RecordingStreamBuilder};
 use std::path::{Path, PathBuf};
+
+/// A moving body's track: (scene body, translations, rotations: xyzw quaternion, or hinge
+/// angle in [0]).
+type BodyTrack = (scene::SceneBody, Vec<[f32; 3]>, Vec<[f32; 4]>);
 use std::time::Duration;
 
 /// Samples per chunk sent to the stream (100 s of simulated time at 50 Hz, about half a second
@@ -295,7 +299,7 @@ struct Frames {
     times: Vec<f64>,
     /// (scene body, translations, rotations: xyzw quaternion, or hinge angle in [0]) of the
     /// moving bodies.
-    bodies: Vec<(scene::SceneBody, Vec<[f32; 3]>, Vec<[f32; 4]>)>,
+    bodies: Vec<BodyTrack>,
     arrows_path: String,
     arrow_vectors: Vec<[f32; 3]>,
 }
@@ -644,7 +648,7 @@ impl Recorder {
     ) -> Result<(), RigError> {
         let f = &mut self.frames;
         f.seen += 1;
-        if (f.seen - 1) % f.every != 0 {
+        if !(f.seen - 1).is_multiple_of(f.every) {
             return Ok(());
         }
         let disp = scene::DisplayFrame::of(plant, r_level);

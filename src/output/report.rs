@@ -151,7 +151,7 @@ pub const NA: &str = "—";
 /// when absent or not finite.
 pub fn num(v: Option<f64>) -> String {
     match v {
-        Some(x) if x == 0.0 => "0".into(),
+        Some(0.0) => "0".into(),
         Some(x) if x.is_finite() && (x.abs() < 1e-3 || x.abs() >= 1e5) => format!("{x:.4e}"),
         Some(x) if x.is_finite() => {
             let digits = (4 - x.abs().log10().floor() as i32).clamp(0, 8) as usize;

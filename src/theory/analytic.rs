@@ -638,9 +638,9 @@ pub fn bias_response(
     BiasResponse {
         tilt_mean_rad: (x1 - x0) / (t1 - t0),
         velocity_estimate_m_s: integral
-            .then(|| north_speed_m_s + EARTH_RADIUS_M * m.kappa_per_s2 * x1),
+            .then_some(north_speed_m_s + EARTH_RADIUS_M * m.kappa_per_s2 * x1),
         velocity_limit_m_s: (integral && m.eps_per_s > 0.0)
-            .then(|| north_speed_m_s + EARTH_RADIUS_M * b_rad_s),
+            .then_some(north_speed_m_s + EARTH_RADIUS_M * b_rad_s),
         schuler_tilt_amplitude_rad: (integral && m.eps_per_s == 0.0)
             .then(|| beta0_rad.hypot(b_rad_s / m.kappa_per_s2.sqrt())),
     }
@@ -777,7 +777,7 @@ mod tests {
     }
 
     /// Harmonics at one frequency are one sinusoid: pitch 2° + 1° in phase and roll 1° at 30°
-    /// + 1° at 30° are the single harmonic θ_m = 3°, φ_m = 2°, Δ = 30°; shifting both by the
+    /// plus 1° at 30° are the single harmonic θ_m = 3°, φ_m = 2°, Δ = 30°; shifting both by the
     /// same phase (a time shift) changes nothing.
     #[test]
     fn harmonics_at_one_frequency_add_as_phasors() {

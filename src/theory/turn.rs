@@ -178,7 +178,7 @@ impl TurnPlan {
         let period = 2.0 * std::f64::consts::PI / rate.abs();
         let start = t0 + v.turn_ramp_s + settle;
         let whole = ((t1 - start) / period).floor();
-        let window_s = (whole >= 1.0).then(|| (t1 - whole * period, t1));
+        let window_s = (whole >= 1.0).then_some((t1 - whole * period, t1));
         let mid = window_s.map_or(0.5 * (t0 + t1), |(a, b)| 0.5 * (a + b));
         let (_, speed, _) = v.speed_profile().eval(mid);
         let bank_rad = match v.bank {

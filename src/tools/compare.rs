@@ -10,6 +10,9 @@ use crate::theory::analytic::{self, LoopModel, Rolling};
 use crate::theory::simplified;
 use serde::Serialize;
 
+/// One number of a model's row, absent when the model has none.
+type ModelValue = fn(&ModelRow) -> Option<f64>;
+
 /// The quantities every model gives.
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct ModelRow {
@@ -181,7 +184,7 @@ impl Comparison {
             "mb − cf",
             "(mb − cf)/|cf|"
         );
-        let rows: [(&str, fn(&ModelRow) -> Option<f64>); 4] = [
+        let rows: [(&str, ModelValue); 4] = [
             ("drift (deg/h)", |r| r.drift_deg_per_h),
             ("tilt amplitude (deg)", |r| r.tilt_amplitude_deg),
             ("azimuth swing (deg)", |r| r.azimuth_swing_deg),

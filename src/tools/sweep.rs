@@ -164,8 +164,11 @@ impl Statistic {
     }
 }
 
+/// One number of a row, absent when the point has none.
+pub type RowValue = fn(&Row) -> Option<f64>;
+
 /// The outputs of a row that get statistics, by their CSV/JSON names.
-pub const OUTPUTS: [(&str, fn(&Row) -> Option<f64>); 17] = [
+pub const OUTPUTS: [(&str, RowValue); 17] = [
     ("drift_multibody_deg_per_h", |r| r.drift_multibody_deg_per_h),
     ("drift_simplified_deg_per_h", |r| r.drift_simplified_deg_per_h),
     ("drift_closed_form_deg_per_h", |r| r.drift_closed_form_deg_per_h),
@@ -946,7 +949,7 @@ velocity_estimate_multibody_m_s,velocity_estimate_closed_form_m_s,warnings,steps
             let (kx, ky) = (&self.params[1].key, &self.params[0].key);
             // The difference map is centred on zero (white: the models agree); grey cells are
             // points without a value (diverged, failed or not run).
-            let maps: [(&str, &str, &str, plot::HeatScale, fn(&Row) -> Option<f64>); 3] = [
+            let maps: [(&str, &str, &str, plot::HeatScale, RowValue); 3] = [
                 ("multibody", "multibody drift", "drift (deg/h)", plot::HeatScale::Range, |r| {
                     r.drift_multibody_deg_per_h
                 }),
