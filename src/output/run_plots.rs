@@ -101,7 +101,8 @@ pub fn write_plots(
 /// The tilt plot's header: the amplitude of what fills the plot. The rolling's amplitude is
 /// "at σ" for one harmonic only (several harmonics: the root-sum-square over them; a
 /// recorded or irregular sea: √2 × the RMS of β); in an integral mode the Schuler oscillation,
-/// which dwarfs it there (0.21° against 1.3e-4° in the paper's case), gets its own line.
+/// which dwarfs it there (0.21° against 1.3e-4° in the paper's case), comes first, on its own
+/// line.
 fn tilt_notes(
     s: &Scenario,
     sum: &Summary,
@@ -123,8 +124,9 @@ fn tilt_notes(
         num(sum.tilt_amplitude_deg),
         num(Some(tilt_ref))
     )];
+    // What fills the plot comes first: in an integral mode the Schuler swing.
     if let Some(a) = sum.schuler_tilt_amplitude_deg {
-        notes.push(format!(
+        notes.insert(0, format!(
             "Schuler oscillation (period {:.1} min): multibody {}° · closed form {}°",
             crate::base::units::schuler_period_s() / 60.0,
             num(Some(a)),
