@@ -618,3 +618,40 @@ fn anchors_as_github_renders_them() {
     ];
     assert_eq!(a, want.iter().map(|s| s.to_string()).collect(), "{a:?}");
 }
+
+/// The timestep bound's table gives each mode's value for the defaults and the built-in model,
+/// and the largest timestep they allow.
+#[test]
+fn the_timestep_tables_values_are_the_models() {
+    let text = std::fs::read_to_string(repo("docs/scenario.md")).unwrap();
+    let g = gyro_rig::physics::plant::Plant::new(&Scenario::default()).unwrap().gyro;
+    let d = Scenario::default();
+    let kappa = d.correction.integral_gain.per_s2();
+    let modes: [(&str, Option<f64>); 7] = [
+        ("rotor nutation", Some(g.nutation_rad_s)),
+        ("pendulum", Some(g.pendulum_freq_rad_s)),
+        ("spin servo", Some(g.spin_servo_kv_n_m_s_rad / g.rotor_spin_inertia_kg_m2)),
+        // A constant of the deck drive (src/physics/plant.rs), not a model or scenario value.
+        ("deck drive", None),
+        ("rolling", Some(d.motion.frequency_rad_s)),
+        ("correction", Some(d.correction.epsilon_per_s)),
+        ("integral loop", Some(kappa.sqrt())),
+    ];
+    let mut rows = 0;
+    for line in text.lines().filter(|l| l.starts_with('|')) {
+        let c = cells(line);
+        let Some((_, code)) = modes.iter().find(|(m, _)| c[0].starts_with(m)) else { continue };
+        rows += 1;
+        let Some(code) = code else { continue };
+        let (v, unit, _) = doc_number(first_token(&c[2])).unwrap_or_else(|| panic!("{line}"));
+        assert!(
+            (code - v).abs() <= unit / 2.0,
+            "docs/scenario.md {:?}: the code's is {code}",
+            c[0]
+        );
+    }
+    assert_eq!(rows, modes.len(), "docs/scenario.md: the timestep table's rows");
+    let dt_ms = 0.5 / g.nutation_rad_s * 1e3;
+    let shown = format!("dt ≤ 0.5/{:.1} = {:.3} ms", g.nutation_rad_s, dt_ms);
+    assert!(text.contains(&shown), "docs/scenario.md says the bound as {shown:?}");
+}

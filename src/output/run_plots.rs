@@ -126,12 +126,15 @@ fn tilt_notes(
     )];
     // What fills the plot comes first: in an integral mode the Schuler swing.
     if let Some(a) = sum.schuler_tilt_amplitude_deg {
-        notes.insert(0, format!(
-            "Schuler oscillation (period {:.1} min): multibody {}° · closed form {}°",
-            crate::base::units::schuler_period_s() / 60.0,
-            num(Some(a)),
-            num(sum.analytic.schuler_tilt_amplitude_deg)
-        ));
+        notes.insert(
+            0,
+            format!(
+                "Schuler oscillation (period {:.1} min): multibody {}° · closed form {}°",
+                crate::base::units::schuler_period_s() / 60.0,
+                num(Some(a)),
+                num(sum.analytic.schuler_tilt_amplitude_deg)
+            ),
+        );
     }
     notes
 }
