@@ -5,13 +5,15 @@
 //! [`drive`] → `mj_step`; at the observation rate: [`observe_sample`]) → [`estimate`] →
 //! [`summarise`] → [`write`].
 //!
-//! The immutable inputs are the scenario and the configured `MjModel`; everything that changes
+//! The immutable inputs are the scenario, resolved once into the stages' inputs
+//! ([`crate::config::resolve::Resolved`]), and the configured `MjModel`; everything that changes
 //! lives in [`Rig`] (with MuJoCo's `MjData` inside the plant). Observation work never changes the
 //! dynamics, so `--no-record` gives identical numbers.
 
 use crate::base::error::RigError;
 use crate::base::monitor::Monitor;
 use crate::base::units::{deg, deg_per_h, rad};
+use crate::config::resolve::Resolved;
 use crate::config::scenario::{Scenario, SensorKind};
 use crate::estimate::drift::{self, Estimates};
 use crate::motion::{DeckMotion, DeckState, N_DECK, YAW};
@@ -130,8 +132,9 @@ enum Stop {
 }
 
 /// Everything of one run that changes while it runs (MuJoCo's data inside the plant).
-pub struct Rig<'a> {
-    scenario: &'a Scenario,
+pub struct Rig {
+    /// The scenario resolved: what every stage takes its inputs from.
+    inputs: Resolved,
     motion: DeckMotion,
     plant: Plant,
     sensor: Sensor,
@@ -180,10 +183,11 @@ pub struct Invocation {
 /// the scenario; how (outputs, engine, a law of the caller's, provenance) is in `opts`.
 pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError> {
     let wall = Instant::now();
+    let inputs = scenario.resolve();
     if let Some(dir) = &opts.out_dir {
-        check_overwrite(dir, scenario, opts.invocation.overwrite)?;
+        check_overwrite(dir, &inputs.name, &inputs.written.hash, opts.invocation.overwrite)?;
     }
-    let mut rig = set_up(scenario, opts)?;
+    let mut rig = set_up_resolved(inputs, opts)?;
     advance(&mut rig, opts.progress)?;
     let est = estimate(&rig);
     let mut summary = summarise(&rig, est.as_ref());
@@ -195,10 +199,16 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError
 /// Stage 1, set up: the deck trajectory, the plant on it at t = 0 (on `opts.engine`), sensor,
 /// controller (with `opts.law`, or the built-in law), the closed forms, the first observation
 /// and the recording's static context.
-pub fn set_up<'a>(scenario: &'a Scenario, opts: &RunOptions) -> Result<Rig<'a>, RigError> {
+pub fn set_up(scenario: &Scenario, opts: &RunOptions) -> Result<Rig, RigError> {
+    set_up_resolved(scenario.resolve(), opts)
+}
+
+/// [`set_up`] from the scenario already resolved.
+pub fn set_up_resolved(inputs: Resolved, opts: &RunOptions) -> Result<Rig, RigError> {
     messages::take(); // a fresh list: nothing left over from an earlier run on this thread
-    let motion = DeckMotion::from_scenario(scenario);
-    let mut plant = Plant::with_engine(scenario, opts.engine)?;
+    let scenario = &inputs;
+    let motion = DeckMotion::of(scenario);
+    let mut plant = Plant::with_engine(&scenario.plant, opts.engine)?;
     let sensor = Sensor::new(scenario.sensor.kind, &plant);
     let h = plant.gyro.h_n_m_s;
     let plant_rotor_speed = plant.gyro.rotor_speed_rad_s;
@@ -206,19 +216,20 @@ pub fn set_up<'a>(scenario: &'a Scenario, opts: &RunOptions) -> Result<Rig<'a>, 
         Some(make) => make(),
         None => Box::new(LinearLaw::new(&scenario.correction, h)),
     };
-    let mut controller = DigitalController::new(law, scenario, h);
+    let mut controller = DigitalController::new(law, &scenario.correction, &scenario.sensor, h);
     let analytic = closed_forms(scenario, &plant.instrument());
 
     let dt = plant.timestep_s;
-    let n_steps = (scenario.sim.duration_s / dt).round() as u64;
-    let obs_every = ((1.0 / (scenario.sim.record_hz * dt)).round() as u64).max(1);
+    let n_steps = (scenario.span.duration_s / dt).round() as u64;
+    let obs_every = ((1.0 / (scenario.outputs.record_hz * dt)).round() as u64).max(1);
     let level0 = motion.level(0.0);
     plant.set_gravity(&level0.gravity_m_s2);
     controller.align_velocity(motion.north_speed_m_s(0.0));
     // Latitude compensation: H must turn with the level frame about the vertical at
     // Ω_v = Ω_E·sin(lat) + V_E·tan(lat)/R; a torque −H·Ω_v about the inner (≈ East) axis
     // precesses it so.
-    let earth_vertical_rate = analytic::scenario_earth_rate_rad_s(scenario);
+    let earth_vertical_rate =
+        analytic::course_level_rate_rad_s(&scenario.vehicle, scenario.deck.heading_deg);
     let latitude_torque = if scenario.correction.latitude_compensation {
         -plant.gyro.h_n_m_s * earth_vertical_rate
     } else {
@@ -253,13 +264,12 @@ pub fn set_up<'a>(scenario: &'a Scenario, opts: &RunOptions) -> Result<Rig<'a>, 
         (dir, live) => Some(Recorder::create(scenario, &plant, ctx, dir, live.as_ref())?),
     };
     let mut rig = Rig {
-        scenario,
         motion,
         plant,
         sensor,
         hold: MidStepHold::default(),
         controller,
-        spin_motor: InductionMotor::from_scenario(&scenario.gyro, plant_rotor_speed),
+        spin_motor: InductionMotor::from_scenario(&scenario.plant.gyro, plant_rotor_speed),
         observer,
         recorder,
         analytic,
@@ -270,13 +280,14 @@ pub fn set_up<'a>(scenario: &'a Scenario, opts: &RunOptions) -> Result<Rig<'a>, 
         obs_every,
         earth_vertical_rate_rad_s: earth_vertical_rate,
         latitude_torque_n_m: latitude_torque,
-        max_tilt_rad: rad(scenario.sim.max_tilt_deg),
+        max_tilt_rad: rad(scenario.span.max_tilt_deg),
         steps: 0,
         track_rad: 0.0,
         track_m: 0.0,
         stop: None,
         warnings: Vec::new(),
         monitor: opts.monitor.clone(),
+        inputs,
     };
     keep(&mut rig, &first, &r_level)?;
     Ok(rig)
@@ -285,7 +296,7 @@ pub fn set_up<'a>(scenario: &'a Scenario, opts: &RunOptions) -> Result<Rig<'a>, 
 /// Stage 2, advance: steps the plant to the end of the run, observing at the observation
 /// rate, until the end, a divergence, an interrupt or the law's stop.
 pub fn advance(rig: &mut Rig, progress: bool) -> Result<(), RigError> {
-    let bar = progress_bar(rig.scenario.sim.duration_s.ceil() as u64, "s simulated", progress);
+    let bar = progress_bar(rig.inputs.span.duration_s.ceil() as u64, "s simulated", progress);
     let bar_every = ((1.0 / rig.dt_s).round() as u64).max(1);
     while !step(rig)? {
         if let Some(b) = &bar
@@ -513,7 +524,7 @@ fn observe_sample(rig: &mut Rig) -> Result<Option<Stop>, RigError> {
         let why = format!(
             "|β| = {:.3}° exceeds sim.max_tilt_deg = {}",
             deg(o.beta_rad.abs()),
-            rig.scenario.sim.max_tilt_deg
+            rig.inputs.span.max_tilt_deg
         );
         rig.stop = Some(Stop::Diverged(o.t_s, why));
     } else if rig.stop.is_some() {
@@ -543,12 +554,12 @@ fn keep(rig: &mut Rig, o: &Observation, r_level: &Rotation3<f64>) -> Result<(), 
 pub fn estimate(rig: &Rig) -> Option<Estimates> {
     let s = &rig.samples;
     let end_s = rig.steps as f64 * rig.dt_s;
-    let integral = rig.scenario.correction.mode.has_integrator();
+    let integral = rig.inputs.correction.mode.has_integrator();
     drift::estimate_run(
         &s.t_s,
         &s.alpha_rad,
         &s.beta_rad,
-        rig.scenario.sim.settle_s,
+        rig.inputs.span.settle_s,
         end_s,
         &rig.motion.frequencies_rad_s(),
         rig.motion.is_recorded(),
@@ -558,7 +569,7 @@ pub fn estimate(rig: &Rig) -> Option<Estimates> {
 
 /// Stage 4, summarise: the run's summary (wall time and recording path filled in by [`write`]).
 pub fn summarise(rig: &Rig, est: Option<&Estimates>) -> Summary {
-    let scenario = rig.scenario;
+    let scenario = &rig.inputs;
     let sim_time = rig.steps as f64 * rig.dt_s;
     let g = rig.plant.gyro;
     let compensated = rig.latitude_torque_n_m != 0.0;
@@ -623,7 +634,7 @@ pub fn summarise(rig: &Rig, est: Option<&Estimates>) -> Summary {
         turn: turn_summary(rig),
         provenance: crate::output::report::Provenance {
             controller: rig.controller.law().provenance(),
-            ..provenance(scenario)
+            ..provenance(&scenario.written)
         },
     }
 }
@@ -632,7 +643,7 @@ pub fn summarise(rig: &Rig, est: Option<&Estimates>) -> Summary {
 /// with the turn's frequency and its second harmonic, the gimbal error's statistics there,
 /// the changes of ψ and α over the whole segment, and the steady turn's closed forms.
 fn turn_summary(rig: &Rig) -> Option<TurnSummary> {
-    let s = rig.scenario;
+    let s = &rig.inputs;
     let (plan, analytic) = turn_closed_form(s, &rig.plant.instrument())?;
     let smp = &rig.samples;
     let end_s = rig.steps as f64 * rig.dt_s;
@@ -673,7 +684,7 @@ fn turn_summary(rig: &Rig) -> Option<TurnSummary> {
 
 /// The quality flags of a run's estimates (crate::estimate::quality).
 fn quality_flags(rig: &Rig, est: Option<&Estimates>) -> Vec<String> {
-    let s = rig.scenario;
+    let s = &rig.inputs;
     crate::estimate::quality::warnings(&crate::estimate::quality::Inputs {
         window_s: est.map(|e| e.window_s),
         rolling_period_s: rig.motion.period_s(),
@@ -683,17 +694,13 @@ fn quality_flags(rig: &Rig, est: Option<&Estimates>) -> Vec<String> {
             .has_integrator()
             .then(crate::base::units::schuler_period_s),
         samples_per_s: 1.0 / (rig.obs_every as f64 * rig.dt_s),
-        deck_amplitude_rad: rad(s
-            .motion
-            .pitch_amplitude_deg
-            .abs()
-            .max(s.motion.roll_amplitude_deg.abs())),
+        deck_amplitude_rad: rad(s.deck.angle_amplitude_deg()),
         manoeuvre: s
             .vehicle
             .profile
             .iter()
             .any(|seg| seg.accel_m_s2 != 0.0 || seg.turn_rate_deg_s != 0.0),
-        turn: TurnPlan::from_scenario(s, 0.0).map(|p| {
+        turn: TurnPlan::new(&s.vehicle, &s.correction, s.span.duration_s, 0.0).map(|p| {
             p.window_s.is_some_and(|w| w.1 <= rig.steps as f64 * rig.dt_s + 0.5 * rig.dt_s)
         }),
     })
@@ -707,7 +714,7 @@ pub fn write(
     opts: &RunOptions,
     wall: Instant,
 ) -> Result<RunOutput, RigError> {
-    let scenario = rig.scenario;
+    let name = rig.inputs.name.clone();
     if let Some(r) = rig.recorder {
         summary.wall_time_s = wall.elapsed().as_secs_f64();
         r.log_text("context/summary", &format!("```\n{}```", summary.table()))?;
@@ -718,10 +725,10 @@ pub fn write(
     summary.wall_time_s = wall.elapsed().as_secs_f64();
     if let Some(dir) = &opts.out_dir {
         if opts.plots {
-            write_plots(dir, scenario, &rig.samples, rig.ctx.alpha0_rad, &summary)?;
+            write_plots(dir, &name, &rig.inputs.deck, &rig.samples, rig.ctx.alpha0_rad, &summary)?;
         }
         let json = serde_json::to_string_pretty(&summary).expect("summary serialises");
-        write_atomic(&dir.join(format!("{}.json", scenario.name)), json.as_bytes())?;
+        write_atomic(&dir.join(format!("{name}.json")), json.as_bytes())?;
     }
     Ok(RunOutput { summary, samples: rig.samples })
 }

@@ -755,7 +755,7 @@ fn fmu_cmd(which: &ScenarioArgs, out: Option<PathBuf>) -> Result<i32, RigError> 
     use gyro_rig::outside::pack;
     let (s, origin) = load(which, Some("integral"))?;
     // The scenario must set up (model, timestep bound) before it is packed.
-    Plant::new(&s).map_err(|e| scenario::with_origin(&origin, e))?;
+    Plant::new(&s.resolve().plant).map_err(|e| scenario::with_origin(&origin, e))?;
     let out = out.unwrap_or_else(|| PathBuf::from(format!("{}.fmu", s.name)));
     let (library, mujoco) = (pack::find_library()?, pack::find_mujoco()?);
     pack::pack(&s, &out, &library, &mujoco)?;
@@ -840,7 +840,7 @@ fn motion_cmd(which: &ScenarioArgs, rate_hz: f64, out: Option<PathBuf>) -> Resul
     let note =
         format!("deck motion of scenario {}, written by `rig motion` at {rate_hz} Hz", s.name);
     let text =
-        gyro_rig::motion::DeckMotion::from_scenario(&s).csv(s.sim.duration_s, rate_hz, Some(&note));
+        gyro_rig::motion::DeckMotion::of(&s.resolve()).csv(s.sim.duration_s, rate_hz, Some(&note));
     match out {
         Some(p) => gyro_rig::output::files::write_atomic(&p, text.as_bytes())?,
         None => print!("{text}"),
@@ -864,7 +864,7 @@ fn check_cmd(
         which.scenario = file;
     }
     let (s, origin) = load(&which, None)?;
-    let plant = Plant::new(&s).map_err(|e| scenario::with_origin(&origin, e))?;
+    let plant = Plant::new(&s.resolve().plant).map_err(|e| scenario::with_origin(&origin, e))?;
     let ok = format!(
         "{origin}: ok ({}, mode {}, ω_n·dt = {:.3})",
         s.name,
@@ -872,7 +872,7 @@ fn check_cmd(
         plant.gyro.nutation_rad_s * plant.timestep_s
     );
     if print {
-        let (text, hash) = gyro_rig::output::provenance::scenario_hash(&s);
+        let (text, hash) = gyro_rig::config::resolve::scenario_hash(&s);
         eprintln!("{ok}");
         println!("# resolved scenario {} from {origin} (scenario hash {hash})\n{text}", s.name);
     } else {

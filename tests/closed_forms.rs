@@ -62,8 +62,8 @@ fn rectification_matches_multibody_across_frequency_arm_and_servo() {
     let (mut worst, mut worst_gross): (f64, f64) = (0.0, 0.0);
     for (((name, _), sc), (mb, cf)) in cases.iter().zip(&scs).zip(rates(&outs)) {
         // Gross scale: the sum of the magnitudes of the terms that cancel near the sign change.
-        let ins = Plant::new(sc).unwrap().instrument();
-        let r = Rolling::single(sc).unwrap();
+        let ins = Plant::new(&sc.resolve().plant).unwrap().instrument();
+        let r = Rolling::single(&sc.resolve().deck).unwrap();
         let sg = r.freq_rad_s;
         let kv = ins.spin_servo_kv_n_m_s_rad;
         let pend = ins.pendulum_mass_kg * ins.pendulum_length_m / 9.81
@@ -102,8 +102,8 @@ fn rectification_matches_multibody_across_frequency_arm_and_servo() {
 #[test]
 fn rectification_changes_sign_where_pendulosity_balances_inertia() {
     let base = scenario("paper-positional-phase0", &["correction.mode=none"]);
-    let ins = Plant::new(&base).unwrap().instrument();
-    let r = Rolling::single(&base).unwrap();
+    let ins = Plant::new(&base.resolve().plant).unwrap().instrument();
+    let r = Rolling::single(&base.resolve().deck).unwrap();
     let b = |r: &Rolling, s: f64| {
         analytic::rectification_tilt_rate_rad_s(&ins, &Rolling { freq_rad_s: s, ..*r })
     };
@@ -190,8 +190,8 @@ fn drift_and_tilt_follow_the_heading_aware_closed_form_at_random_points() {
     let (mut worst_d, mut worst_t): (f64, f64) = (0.0, 0.0);
     for (sc, out) in scs.iter().zip(&outs) {
         let s = &out.summary;
-        let m = analytic::LoopModel::from_scenario(sc);
-        let r = Rolling::single(sc).unwrap();
+        let m = analytic::LoopModel::of(&sc.correction);
+        let r = Rolling::single(&sc.resolve().deck).unwrap();
         let bound = gyro_rig::base::units::deg_per_h(analytic::drift_bound_rad_s(&m, &r));
         let (mb, cf) = (s.drift_deg_per_h.unwrap(), s.analytic.drift_deg_per_h);
         let ed = (mb - cf).abs() / bound;
@@ -324,8 +324,11 @@ fn eastbound_drift_includes_transport_rate_and_compensation_removes_it() {
         ))
     );
     // What the compensation leaves: the steady tilt's coupling −ω_N·β̄ (0.0167 deg/h here).
-    let coupling = gyro_rig::base::units::deg_per_h(analytic::scenario_tilt_coupling_rad_s(
-        &scenario("earth-rate-45N", &sets),
+    let east = scenario("earth-rate-45N", &sets).resolve();
+    let coupling = gyro_rig::base::units::deg_per_h(analytic::course_tilt_coupling_rad_s(
+        &east.vehicle,
+        east.deck.heading_deg,
+        &east.correction,
     ));
     println!(
         "tilt coupling closed form {coupling} deg/h; errors {:e}, {:e} deg/h",
@@ -372,7 +375,7 @@ fn integrator_velocity_settles_at_v_plus_r_b() {
         ],
     );
     let v_ode =
-        gyro_rig::theory::simplified::run_with_tilt_rate(&still, b).velocity_estimate_m_s.unwrap();
+        gyro_rig::theory::simplified::run_with_tilt_rate(&still.resolve(), b).velocity_estimate_m_s.unwrap();
     let rb = limit - 100.0;
     println!(
         "b = {b:e} rad/s, τ = {tau:.1} s, R·b = {rb:.3} m/s; ODE at 22τ {v_ode:.4}, limit {limit:.4}"
@@ -423,10 +426,10 @@ fn rectification_follows_heading() {
         })
         .collect();
     let outs = run_all(&scs);
-    let ins = Plant::new(&scs[0]).unwrap().instrument();
+    let ins = Plant::new(&scs[0].resolve().plant).unwrap().instrument();
     let mut worst: f64 = 0.0;
     for (sc, out) in scs.iter().zip(&outs) {
-        let r = Rolling::single(sc).unwrap();
+        let r = Rolling::single(&sc.resolve().deck).unwrap();
         let (sg, kv) = (r.freq_rad_s, ins.spin_servo_kv_n_m_s_rad);
         let pend = ins.pendulum_mass_kg * ins.pendulum_length_m / 9.81
             * (9.81 + r.offset_m * sg * sg).powi(2);

@@ -170,7 +170,7 @@ fn check(case: &str, result: Result<Scenario, RigError>) {
                 "round trip changed it: {again:?}\n{text}\ncase: {case}"
             );
             // Model-dependent checks (MJCF, timestep bound): a plant or a bad-input error.
-            if let Err(e) = Plant::new(&s) {
+            if let Err(e) = Plant::new(&s.resolve().plant) {
                 assert!(matches!(e, RigError::Input(_)), "{e}\ncase: {case}");
             }
         }

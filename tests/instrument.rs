@@ -30,7 +30,7 @@ fn scenario(name: &str, sets: &[String]) -> gyro_rig::config::scenario::Scenario
 
 /// Mass of a body of the loaded model (kg).
 fn body_mass(s: &gyro_rig::config::scenario::Scenario, body: &str) -> f64 {
-    let p = Plant::new(s).unwrap();
+    let p = Plant::new(&s.resolve().plant).unwrap();
     let ids = &p.ids;
     let id = match body {
         "rotor" => ids.rotor_body,
@@ -140,8 +140,8 @@ fn drift_sensitivity_to_sample_rate() {
     let sampled = scenario("paper-positional-phase90", &["correction.sample_hz=10".into()]);
     let d0 = common::run(&base).summary.drift_deg_per_h.unwrap();
     let d1 = common::run(&sampled).summary.drift_deg_per_h.unwrap();
-    let m = LoopModel::from_scenario(&base);
-    let r = Rolling::single(&base).unwrap();
+    let m = LoopModel::of(&base.correction);
+    let r = Rolling::single(&base.resolve().deck).unwrap();
     let c0 = deg_per_h(analytic::drift_rad_s(&m, &r));
     let c1 = deg_per_h(analytic::drift_rad_s(&m.with_sample_hold(0.1 - base.sim.timestep_s), &r));
     println!(
@@ -291,7 +291,7 @@ fn inner_friction_tilt_rate() {
         let scale = analytic::inner_friction_tilt_rate_rad_s(
             mf,
             fric.summary.model.h_n_m_s,
-            &Rolling { roll_phase_rad: rad(90.0), ..Rolling::single(&s).unwrap() },
+            &Rolling { roll_phase_rad: rad(90.0), ..Rolling::single(&s.resolve().deck).unwrap() },
         );
         // Measured within 0.02% (Δ = 90°) and 0.4% (Δ = 0) of the Δ = 90° rate; bound 1.5%.
         assert!((rate - cf).abs() < 0.015 * scale.abs(), "{rate} vs {cf}");
@@ -337,7 +337,7 @@ fn model_path_is_relative_to_the_scenario_file() {
     std::fs::copy(common::repo("models/directional_gyro.xml"), dir.join("sub/gyro.xml")).unwrap();
     std::fs::write(dir.join("sub/s.toml"), "[sim]\nmodel_path = \"gyro.xml\"\n").unwrap();
     let s = gyro_rig::config::scenario::Scenario::load(&dir.join("sub/s.toml"), &[]).unwrap();
-    assert!(Plant::new(&s).is_ok(), "{:?}", s.sim.model_path);
+    assert!(Plant::new(&s.resolve().plant).is_ok(), "{:?}", s.sim.model_path);
 }
 
 /// The second shipped model, the heavier marine DG (H = 0.766 N·m·s, 15× the built-in), on the
@@ -390,7 +390,7 @@ fn spin_drive_stiffness_in_rectification() {
                     j,
                     kv,
                     g,
-                    &Rolling::single(&s).unwrap(),
+                    &Rolling::single(&s.resolve().deck).unwrap(),
                 ),
             )
         };
@@ -422,7 +422,7 @@ fn induction_spin_motor_acts_as_its_stiffness() {
             &[&base[..], &more.iter().map(|m| m.to_string()).collect::<Vec<_>>()].concat(),
         );
         let out = common::run(&s);
-        (tilt_rate(&out, 30.0), out.summary.model, Rolling::single(&s).unwrap())
+        (tilt_rate(&out, 30.0), out.summary.model, Rolling::single(&s.resolve().deck).unwrap())
     };
     let (induction, model, r) = run(&["gyro.spin_motor=induction"]);
     let (servo_same, _, _) = run(&["gyro.spin_servo_kv_n_m_s_rad=3.2e-5"]);

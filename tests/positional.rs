@@ -164,7 +164,7 @@ fn nutation_grows_at_half_epsilon_without_damping() {
 fn nutation_decays_with_model_damping() {
     let (rate, w, _) = nutation_rate(&[]);
     let sc = scenario("paper-positional-phase0", &[]);
-    let plant = gyro_rig::physics::plant::Plant::new(&sc).unwrap();
+    let plant = gyro_rig::physics::plant::Plant::new(&sc.resolve().plant).unwrap();
     let g = plant.gyro;
     let roots = analytic::gimbal_roots(
         g.h_n_m_s,

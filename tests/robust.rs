@@ -414,7 +414,9 @@ fn long_run_plots_draw_nothing_outside_their_axes() {
         samples.beta_rad.push((-0.21 * (ws * t).sin() + 1.3e-4 * t.sin()).to_radians());
     }
     let long_dir = out_dir("robust-plots-long");
-    gyro_rig::output::run_plots::write_plots(&long_dir, &s, &samples, 0.0, &short.summary).unwrap();
+    let r = s.resolve();
+    gyro_rig::output::run_plots::write_plots(&long_dir, &r.name, &r.deck, &samples, 0.0, &short.summary)
+        .unwrap();
     for f in ["azimuth", "tilt"] {
         let (inside, outside, at) =
             pixels_inside_outside(&long_dir.join(format!("{name}-{f}.png")));

@@ -87,6 +87,6 @@ fn a_long_mujoco_error_arrives_whole() {
     assert!(err.len() > 99, "{} characters", err.len());
     // Through the rig: the same text after the model's name.
     let s = scenario("paper-positional-phase0", &[&format!("sim.model_path={path:?}")]);
-    let e = Plant::new(&s).err().expect("bad input").to_string();
+    let e = Plant::new(&s.resolve().plant).err().expect("bad input").to_string();
     assert!(e.contains(&format!("model {path}")) && e.contains("Element 'geom', line 3"), "{e}");
 }

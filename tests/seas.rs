@@ -30,8 +30,9 @@ fn drifts(s: &Scenario) -> (f64, f64) {
 fn two_harmonic_drift_is_the_sum_of_closed_forms() {
     let s = scenario("two-harmonic-positional", &[]);
     assert_eq!(s.motion.harmonics.len(), 2);
-    let parts = gyro_rig::theory::analytic::Rolling::components(&s);
-    let m = gyro_rig::theory::analytic::LoopModel::from_scenario(&s);
+    let r = s.resolve();
+    let parts = gyro_rig::theory::analytic::Rolling::components(&r.deck, r.span.window_s());
+    let m = gyro_rig::theory::analytic::LoopModel::of(&s.correction);
     let each: Vec<f64> = parts
         .iter()
         .map(|r| gyro_rig::base::units::deg_per_h(gyro_rig::theory::analytic::drift_rad_s(&m, r)))
@@ -109,7 +110,7 @@ fn harmonics_and_single_keys_do_not_mix() {
 fn replay_of(name: &str, dir_name: &str, sets: &[&str]) -> (Scenario, Scenario) {
     let original = scenario(name, sets);
     let dir = common::out_dir(dir_name);
-    let csv = gyro_rig::motion::DeckMotion::from_scenario(&original).csv(
+    let csv = gyro_rig::motion::DeckMotion::of(&original.resolve()).csv(
         original.sim.duration_s,
         20.0,
         None,
@@ -175,7 +176,7 @@ fn recorded_motion_rates_are_derivatives_of_positions() {
     std::fs::write(dir.join("s.toml"), "[sim]\nduration_s = 60\n[motion]\nfile = \"m.csv\"\n")
         .unwrap();
     let s = Scenario::load(&dir.join("s.toml"), &[]).unwrap();
-    let m = gyro_rig::motion::DeckMotion::from_scenario(&s);
+    let m = gyro_rig::motion::DeckMotion::of(&s.resolve());
     assert!((m.heading_rad - 10f64.to_radians()).abs() < 1e-12);
     let h = 0.01;
     let (mut e1, mut e2) = (0.0f64, 0.0f64);
@@ -281,7 +282,7 @@ fn shipped_sea_scenarios_check_and_the_csv_is_generated() {
     let s = scenario("two-harmonic-positional", &[]);
     let note = "deck motion of scenario two-harmonic-positional, written by `rig motion` at 10 Hz";
     let csv =
-        gyro_rig::motion::DeckMotion::from_scenario(&s).csv(s.sim.duration_s, 10.0, Some(note));
+        gyro_rig::motion::DeckMotion::of(&s.resolve()).csv(s.sim.duration_s, 10.0, Some(note));
     let shipped = std::fs::read_to_string(repo("scenarios/recorded-two-harmonic.csv")).unwrap();
     assert!(shipped == csv, "regenerate the CSV");
     // The command line writes the same bytes.

@@ -123,8 +123,8 @@ fn free_gyro(dt: f64) -> (f64, f64, f64) {
             &format!("sim.model_path={:?}", xml.display().to_string()),
         ],
     );
-    let motion = DeckMotion::from_scenario(&sc);
-    let mut plant = Plant::new(&sc).unwrap();
+    let motion = DeckMotion::of(&sc.resolve());
+    let mut plant = Plant::new(&sc.resolve().plant).unwrap();
     plant.reset(&motion);
     let ids = plant.ids.clone();
     {
@@ -278,8 +278,8 @@ fn gimbal_rectification_tilts_a_free_gyro_as_a_constant_moment() {
 #[test]
 fn gimbal_rectification_matches_its_closed_form_at_every_phase() {
     let s0 = common::scenario("paper-positional-phase0", &[]);
-    let ins = gyro_rig::physics::plant::Plant::new(&s0).unwrap().instrument();
-    let r0 = gyro_rig::theory::analytic::Rolling::single(&s0).unwrap();
+    let ins = gyro_rig::physics::plant::Plant::new(&s0.resolve().plant).unwrap().instrument();
+    let r0 = gyro_rig::theory::analytic::Rolling::single(&s0.resolve().deck).unwrap();
     let at = |d: f64| {
         gyro_rig::theory::analytic::rectification_tilt_rate_rad_s(
             &ins,

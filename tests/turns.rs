@@ -155,9 +155,10 @@ fn a_flat_turn_tilts_the_gyro_and_barely_drifts_it() {
 #[test]
 fn simplified_equations_in_a_turn_match_the_closed_form() {
     let s = turn(LEFT);
-    let plan = TurnPlan::from_scenario(&s, 0.0).unwrap();
+    let s = s.resolve();
+    let plan = TurnPlan::new(&s.vehicle, &s.correction, s.span.duration_s, 0.0).unwrap();
     let (a, b) = plan.window_s.unwrap();
-    let lm = gyro_rig::theory::analytic::LoopModel::from_scenario(&s);
+    let lm = gyro_rig::theory::analytic::LoopModel::of(&s.correction);
     let cf = gyro_rig::theory::turn::steady_turn(&lm, &plan.turn).unwrap().drift_rad_s;
     let sim = gyro_rig::theory::simplified::run(&s);
     let r = plan.turn.rate_rad_s.abs();

@@ -3,6 +3,7 @@
 //! from the crate above it.
 
 pub mod error;
+pub mod hash;
 pub mod interrupt;
 pub mod monitor;
 pub mod profile;

@@ -82,7 +82,7 @@ impl OutputArgs {
         match &self.out {
             Some(d) => RunTarget { dir: d.clone(), in_history: false },
             None => {
-                let (_, hash) = crate::output::provenance::scenario_hash(s);
+                let (_, hash) = crate::config::resolve::scenario_hash(s);
                 RunTarget {
                     dir: history::new_run_dir(&self.runs_dir, &s.name, &hash),
                     in_history: true,

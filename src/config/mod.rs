@@ -7,6 +7,7 @@ pub mod messages;
 pub mod motion_file;
 pub mod motion_form;
 pub mod ranges;
+pub mod resolve;
 pub mod scenario;
 pub mod set;
 pub mod source;

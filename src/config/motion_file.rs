@@ -37,6 +37,11 @@ pub struct Spline {
 }
 
 impl Spline {
+    /// The largest magnitude of the values it passes through.
+    pub fn max_abs(&self) -> f64 {
+        self.y.iter().fold(0.0, |a, y| a.max(y.abs()))
+    }
+
     /// The spline through `(t, y)` (t strictly increasing, at least 4 points).
     pub fn new(t: &[f64], y: &[f64]) -> Spline {
         let n = t.len();

@@ -2,8 +2,8 @@
 //! timestep against the loop's fastest mode. Each message names the key, the value and the
 //! allowed range.
 
-use crate::config::limits::{MAX_HARMONICS, MAX_OMEGA_DT, MAX_SAMPLES};
-use crate::config::messages::{fixed, num};
+use crate::config::limits::{MAX_HARMONICS, MAX_SAMPLES};
+use crate::config::messages::num;
 use crate::config::scenario::{
     BankMode, Correction, Gyro, MAX_BANK_DEG, Motion, Scenario, Sensor, Sim, SpinMotorKind, Vehicle,
 };
@@ -27,52 +27,7 @@ impl Scenario {
     /// pendulum, servos) and for the scenario's own rates (rolling σ, correction ε, √(k_i/H)).
     /// The message names the key, its value, the bound and the largest safe timestep.
     pub fn check_timestep(&self, model_modes: &[(&str, f64)]) -> Result<(), String> {
-        let (eps, kappa) = self.correction.specific_gains();
-        let mut modes: Vec<(&str, f64)> = model_modes.to_vec();
-        if self.motion.spectrum.is_some() {
-            let w = self.motion.components().iter().map(|h| h.frequency_rad_s).fold(0.0, f64::max);
-            modes.push((
-                "fastest spectral component (motion.spectrum.max_frequency_ratio / peak_period_s)",
-                w,
-            ));
-        } else if self.motion.harmonics.is_empty() {
-            modes.push((
-                "rolling frequency σ (motion.frequency_rad_s)",
-                self.motion.frequency_rad_s,
-            ));
-        } else {
-            let w = self.motion.harmonics.iter().map(|h| h.frequency_rad_s).fold(0.0, f64::max);
-            modes.push(("fastest harmonic (motion.harmonics[].frequency_rad_s)", w));
-        }
-        if eps > 0.0 {
-            modes.push(("correction rate ε (correction.epsilon_per_s)", eps));
-        }
-        if kappa > 0.0 {
-            modes.push(("integral loop √(k_i/H) (correction.integral_gain)", kappa.sqrt()));
-        }
-        let dt = self.sim.timestep_s;
-        if let Some((name, w)) = modes.iter().find(|(_, w)| !w.is_finite()) {
-            return Err(format!(
-                "the {name} = {} rad/s is not finite: check the [gyro] and model parameters",
-                num(*w)
-            ));
-        }
-        let (name, w) =
-            modes.into_iter().fold(("", 0.0f64), |best, m| if m.1 > best.1 { m } else { best });
-        if w * dt > MAX_OMEGA_DT {
-            let safe = MAX_OMEGA_DT / w;
-            // Rounded down to two significant digits, so the suggestion itself passes.
-            let scale = 10f64.powf(safe.log10().floor() - 1.0);
-            let suggest = (safe / scale).floor() * scale;
-            return Err(format!(
-                "sim.timestep_s = {} is too coarse for the {name} = {} rad/s: ω·dt = {} exceeds {MAX_OMEGA_DT} \
-                 (RK4 accuracy bound); the largest safe timestep is {safe:.4e} s, e.g. sim.timestep_s = {suggest:.2e}",
-                num(dt),
-                fixed(w, 4),
-                fixed(w * dt, 4)
-            ));
-        }
-        Ok(())
+        self.resolve().plant.timestep_bound.check(model_modes)
     }
 }
 

@@ -7,7 +7,7 @@
 
 use crate::base::units::{EARTH_RADIUS_M, EARTH_RATE_RAD_S, G_M_S2, rad};
 use crate::config::motion_file::{RecordedMotion, Spline};
-use crate::config::scenario::Scenario;
+use crate::config::resolve::{BankMode, Deck, Resolved, Vehicle};
 use nalgebra::{Matrix3, Rotation3, Vector3};
 use std::sync::Arc;
 
@@ -274,10 +274,11 @@ pub struct DeckMotion {
 }
 
 impl DeckMotion {
-    pub fn from_scenario(s: &Scenario) -> DeckMotion {
-        let m = &s.motion;
-        let parts = m.components();
-        let signal = |f: &dyn Fn(&crate::config::scenario::MotionHarmonic) -> (f64, f64),
+    /// The deck's motion (`deck`) on the vehicle's track (`vehicle`) over the Earth, for a run
+    /// of `duration_s` (the turning track's table spans it).
+    pub fn new(deck: &Deck, vehicle: &Vehicle, duration_s: f64) -> DeckMotion {
+        let parts = &deck.harmonics;
+        let signal = |f: &dyn Fn(&crate::config::harmonic::MotionHarmonic) -> (f64, f64),
                       column: Column,
                       scale: f64| Signal {
             harmonics: parts
@@ -287,11 +288,11 @@ impl DeckMotion {
                     Harmonic { amplitude, freq_rad_s: h.frequency_rad_s, phase_rad }
                 })
                 .collect(),
-            recorded: Signal::recorded_column(&m.recorded, column, scale),
+            recorded: Signal::recorded_column(&deck.recorded, column, scale),
         };
-        let heading = m.recorded.as_ref().filter(|r| r.heading_deg.is_some()).map(|_| Signal {
+        let heading = deck.recorded.as_ref().filter(|r| r.heading_deg.is_some()).map(|_| Signal {
             harmonics: Vec::new(),
-            recorded: Signal::recorded_column(&m.recorded, Column::Heading, rad(1.0)),
+            recorded: Signal::recorded_column(&deck.recorded, Column::Heading, rad(1.0)),
         });
         DeckMotion {
             pitch: signal(
@@ -305,27 +306,33 @@ impl DeckMotion {
                 rad(1.0),
             ),
             heave: signal(&|h| (h.heave_amplitude_m, rad(h.heave_phase_deg)), Column::Heave, 1.0),
-            heading_rad: heading.as_ref().map_or(rad(m.heading_deg), |h| h.eval(0.0).0),
+            heading_rad: heading.as_ref().map_or(rad(deck.heading_deg), |h| h.eval(0.0).0),
             heading,
             bank: None,
-            speed: s.vehicle.speed_profile(),
+            speed: vehicle.speed_profile(),
             turn: None,
-            offset_m: m.offset_m,
+            offset_m: deck.offset_m,
             earth: None,
         }
-        .with_earth(s)
-        .with_turn(s)
+        .with_earth(vehicle)
+        .with_turn(vehicle, duration_s)
         .with_bank()
     }
 
-    fn with_turn(mut self, s: &Scenario) -> DeckMotion {
-        if !s.vehicle.turns() {
+    /// The deck motion of a resolved scenario: [`DeckMotion::new`] of its deck, vehicle and
+    /// duration.
+    pub fn of(r: &Resolved) -> DeckMotion {
+        DeckMotion::new(&r.deck, &r.vehicle, r.span.duration_s)
+    }
+
+    fn with_turn(mut self, v: &Vehicle, duration_s: f64) -> DeckMotion {
+        if !v.turns() {
             return self;
         }
-        let coordinated = s.vehicle.bank == crate::config::scenario::BankMode::Coordinated;
-        self.turn = Some(Turn { profile: s.vehicle.turn_profile(), coordinated, table: None });
+        let coordinated = v.bank == BankMode::Coordinated;
+        self.turn = Some(Turn { profile: v.turn_profile(), coordinated, table: None });
         if self.earth.is_some() {
-            let table = self.track_table(s.sim.duration_s);
+            let table = self.track_table(duration_s);
             if let Some(t) = self.turn.as_mut() {
                 t.table = Some(table);
             }
@@ -477,8 +484,7 @@ impl DeckMotion {
         c
     }
 
-    fn with_earth(mut self, s: &Scenario) -> DeckMotion {
-        let v = &s.vehicle;
+    fn with_earth(mut self, v: &Vehicle) -> DeckMotion {
         if self.speed.moves() || v.earth_rotation {
             self.earth = Some(Earth::new(
                 EARTH_RADIUS_M,

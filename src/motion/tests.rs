@@ -3,15 +3,16 @@
 //! curved, rotating Earth.
 
 use super::{DeckMotion, Harmonic, N_DECK, Signal, common_period_s};
+use crate::config::resolve::Resolved;
 use crate::config::scenario::Scenario;
 use std::f64::consts::PI;
 
 /// A shipped scenario with overrides.
-fn scenario(name: &str, sets: &[&str]) -> Scenario {
+fn scenario(name: &str, sets: &[&str]) -> Resolved {
     let path =
         std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("scenarios/{name}.toml"));
     let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
-    Scenario::load(&path, &sets).unwrap()
+    Scenario::load(&path, &sets).unwrap().resolve()
 }
 
 /// 5-point central differences of the joint positions with step h.
@@ -71,7 +72,7 @@ fn earth_trajectory_rates_are_derivatives_of_positions() {
 /// not as said; `tol_qd` 1e-6 throughout.
 fn check_earth_cases(cases: &[&[&str]], turning: bool, times: &[f64], h: f64, tol_qdd: f64) {
     for sets in cases {
-        let m = DeckMotion::from_scenario(&scenario("paper-positional-phase0", sets));
+        let m = DeckMotion::of(&scenario("paper-positional-phase0", sets));
         assert!(m.earth.is_some() && m.turn.is_some() == turning);
         println!("case {sets:?}");
         check(&m, times, h, 1e-6, tol_qdd);
@@ -80,7 +81,7 @@ fn check_earth_cases(cases: &[&[&str]], turning: bool, times: &[f64], h: f64, to
 
 #[test]
 fn flat_trajectory_rates_are_derivatives_of_positions() {
-    let m = DeckMotion::from_scenario(&scenario(
+    let m = DeckMotion::of(&scenario(
         "paper-positional-phase0",
         &["motion.heave_amplitude_m=0.3", "motion.roll_phase_deg=30"],
     ));
@@ -93,11 +94,11 @@ fn flat_trajectory_rates_are_derivatives_of_positions() {
 /// path by a zero-length acceleration segment), the Earth path gives the flat path's joints.
 #[test]
 fn earth_path_reduces_to_flat_path() {
-    let flat = DeckMotion::from_scenario(&scenario(
+    let flat = DeckMotion::of(&scenario(
         "paper-positional-phase0",
         &["motion.roll_phase_deg=60"],
     ));
-    let earth = DeckMotion::from_scenario(&scenario(
+    let earth = DeckMotion::of(&scenario(
         "paper-positional-phase0",
         &["motion.roll_phase_deg=60", "vehicle.profile=[{t_s = 1e9, accel_m_s2 = 1.0}]"],
     ));
@@ -149,7 +150,7 @@ fn bank_matches_the_signals() {
     let path =
         std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/sea-state-moderate.toml");
     let s = Scenario::load(&path, &[]).unwrap();
-    let m = DeckMotion::from_scenario(&s);
+    let m = DeckMotion::of(&s.resolve());
     assert!(m.bank.as_ref().is_some_and(|b| b.on_grid()));
     for t in [0.0, 0.77, 123.4, 555.5] {
         let b = m.coordinates(t);
@@ -189,7 +190,7 @@ fn turning_trajectory_rates_are_derivatives_of_positions() {
 /// atan(V·ψ̇/g) leaves out: measured 2.85e-8 rad at 10 m/s, bound 1e-7.
 #[test]
 fn coordinated_bank_aligns_the_deck_with_the_specific_force() {
-    let m = DeckMotion::from_scenario(&scenario(
+    let m = DeckMotion::of(&scenario(
         "paper-positional-phase0",
         &[
             "motion.pitch_amplitude_deg=0",

@@ -3,20 +3,12 @@
 //! the overwrite check (no run silently replaces the results of a different run).
 
 use crate::base::error::RigError;
-use crate::config::scenario::Scenario;
+use crate::config::resolve::Written;
 use std::path::Path;
 
-/// The resolved scenario's TOML and its hash (what tells two runs apart).
-pub fn scenario_hash(s: &Scenario) -> (String, String) {
-    let text = toml::to_string(s).expect("a scenario serialises");
-    let hash = format!("{:016x}", crate::output::report::fnv1a64(text.as_bytes()));
-    (text, hash)
-}
-
-/// Provenance of a run of `s`: versions, source revision, the resolved scenario and its hash
-/// (origin and overrides are filled in by `experiment::run`).
-pub fn provenance(s: &Scenario) -> crate::output::report::Provenance {
-    let (_, hash) = scenario_hash(s);
+/// Provenance of a run of the scenario `written` back: versions, source revision, the resolved
+/// scenario and its hash (origin and overrides are filled in by `experiment::run`).
+pub fn provenance(written: &Written) -> crate::output::report::Provenance {
     // SAFETY: mj_versionString returns a pointer to a static NUL-terminated string.
     let mujoco = unsafe { std::ffi::CStr::from_ptr(mujoco_rs::mujoco_c::mj_versionString()) };
     crate::output::report::Provenance {
@@ -25,17 +17,17 @@ pub fn provenance(s: &Scenario) -> crate::output::report::Provenance {
         source_revision: option_env!("RIG_SOURCE_REVISION").map(String::from),
         origin: None,
         overrides: Vec::new(),
-        scenario_hash: hash,
-        scenario: serde_json::to_value(s).expect("a scenario serialises"),
+        scenario_hash: written.hash.clone(),
+        scenario: written.json.clone(),
         controller: None,
     }
 }
 
 /// No run silently replaces the results of a different run: when `<dir>/<name>.json` holds a
-/// summary whose scenario hash differs from this run's, refuse (bad input, nothing written)
-/// unless `overwrite`. A summary without a hash (older rig) is replaced.
-pub fn check_overwrite(dir: &Path, s: &Scenario, overwrite: bool) -> Result<(), RigError> {
-    let path = dir.join(format!("{}.json", s.name));
+/// summary whose scenario hash differs from this run's (`hash`), refuse (bad input, nothing
+/// written) unless `overwrite`. A summary without a hash (older rig) is replaced.
+pub fn check_overwrite(dir: &Path, name: &str, hash: &str, overwrite: bool) -> Result<(), RigError> {
+    let path = dir.join(format!("{name}.json"));
     let Ok(text) = std::fs::read_to_string(&path) else {
         return Ok(());
     };
@@ -43,7 +35,6 @@ pub fn check_overwrite(dir: &Path, s: &Scenario, overwrite: bool) -> Result<(), 
     let Some(old_hash) = old.pointer("/provenance/scenario_hash").and_then(|v| v.as_str()) else {
         return Ok(());
     };
-    let (_, hash) = scenario_hash(s);
     if overwrite || old_hash == hash {
         return Ok(());
     }
@@ -53,6 +44,6 @@ pub fn check_overwrite(dir: &Path, s: &Scenario, overwrite: bool) -> Result<(), 
         "{} holds the results of a different run of {} (scenario hash {old_hash}, overrides {old_sets}; this run: {hash}): \
          not replaced. Leave out --out to keep both in the run history (out/NAME/…), or use another --out, --set name=NEW, or --force to replace it",
         path.display(),
-        s.name
+        name
     )))
 }

@@ -13,7 +13,7 @@
 
 use crate::base::error::RigError;
 use crate::base::units::deg;
-use crate::config::scenario::{Scenario, SensorKind};
+use crate::config::resolve::{Resolved, SensorKind};
 use crate::output::paths::{ANALYTIC_PATH, plot};
 use crate::output::scene::{self, Scene, Shape};
 use crate::physics::observe::Observation;
@@ -426,7 +426,7 @@ impl Recorder {
     /// geometry and the plots' styles. Needs current kinematics (call after the first
     /// observation).
     pub fn create(
-        scenario: &Scenario,
+        scenario: &Resolved,
         plant: &Plant,
         ctx: Context,
         dir: Option<&Path>,
@@ -443,12 +443,13 @@ impl Recorder {
                 .into_iter()
                 .flatten()
                 .collect(),
-                duration_s: scenario.sim.duration_s,
-                offset_m: scenario.motion.offset_m,
+                duration_s: scenario.span.duration_s,
+                offset_m: scenario.deck.offset_m,
             });
         let Opened { stream, file, live, warnings } =
             open_stream(&scenario.name, dir, live, &layout)?;
-        let every = ((scenario.sim.record_hz / scenario.sim.transform_hz).round() as usize).max(1);
+        let every =
+            ((scenario.outputs.record_hz / scenario.outputs.transform_hz).round() as usize).max(1);
         let frames = Frames {
             every,
             seen: 0,
@@ -476,7 +477,7 @@ impl Recorder {
             frames,
             ctx,
         };
-        let toml_text = toml::to_string_pretty(scenario).unwrap_or_default();
+        let toml_text = &scenario.written.toml_pretty;
         r.log_text(
             "context/scenario",
             &format!("# {}\n\n{}\n\n```toml\n{toml_text}```", scenario.name, scenario.description),
@@ -767,18 +768,18 @@ impl Recorder {
 }
 
 /// The model parameters as a markdown table.
-fn model_markdown(s: &Scenario, plant: &Plant, _scene: &Scene, frame_every: usize) -> String {
+fn model_markdown(s: &Resolved, plant: &Plant, _scene: &Scene, frame_every: usize) -> String {
     let g = &plant.gyro;
     let rows: Vec<(&str, String)> = vec![
         (
             "model",
-            s.sim
+            s.plant
                 .model_path
                 .clone()
                 .unwrap_or_else(|| crate::physics::plant::BUILTIN_MODEL_NAME.to_string()),
         ),
         ("timestep (s)", format!("{}", plant.timestep_s)),
-        ("integrator", format!("{:?}", s.sim.integrator).to_lowercase()),
+        ("integrator", format!("{:?}", s.plant.integrator).to_lowercase()),
         ("rotor speed Ω (rad/s)", format!("{:.1}", g.rotor_speed_rad_s)),
         ("rotor spin inertia J (kg·m²)", format!("{:.4e}", g.rotor_spin_inertia_kg_m2)),
         ("angular momentum H = J·Ω (N·m·s)", format!("{:.5}", g.h_n_m_s)),
@@ -797,9 +798,9 @@ fn model_markdown(s: &Scenario, plant: &Plant, _scene: &Scene, frame_every: usiz
             format!("{} , ε = {} 1/s", s.correction.mode.as_str(), s.correction.epsilon_per_s),
         ),
         ("sensor in loop", format!("{:?}", s.sensor.kind).to_lowercase()),
-        ("instrument offset z_c (m)", format!("{}", s.motion.offset_m)),
-        ("scalars logged at (Hz)", format!("{}", s.sim.record_hz)),
-        ("3-D frames logged at (Hz)", format!("{}", s.sim.record_hz / frame_every as f64)),
+        ("instrument offset z_c (m)", format!("{}", s.plant.offset_m)),
+        ("scalars logged at (Hz)", format!("{}", s.outputs.record_hz)),
+        ("3-D frames logged at (Hz)", format!("{}", s.outputs.record_hz / frame_every as f64)),
     ];
     let mut md =
         String::from("# Model parameters (as simulated)\n\n| quantity | value |\n| --- | --- |\n");

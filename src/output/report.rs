@@ -41,12 +41,7 @@ pub struct Provenance {
     pub controller: Option<String>,
 }
 
-/// FNV-1a, 64 bit (a stable hash for naming and comparing scenarios, not for security).
-pub fn fnv1a64(bytes: &[u8]) -> u64 {
-    bytes
-        .iter()
-        .fold(0xcbf2_9ce4_8422_2325u64, |h, &b| (h ^ b as u64).wrapping_mul(0x0100_0000_01b3))
-}
+pub use crate::base::hash::fnv1a64;
 
 /// Summary of one run. Fields may be added, none removed or renamed: scripts depend on them.
 #[derive(Debug, Clone, Serialize, PartialEq)]

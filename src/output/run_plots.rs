@@ -2,7 +2,7 @@
 
 use crate::base::error::RigError;
 use crate::base::units::deg;
-use crate::config::scenario::Scenario;
+use crate::config::resolve::{Deck, MotionForm};
 use crate::output::report::Summary;
 use crate::physics::observe::Samples;
 use std::path::Path;
@@ -13,7 +13,8 @@ use std::path::Path;
 /// alias the rolling oscillation).
 pub fn write_plots(
     dir: &Path,
-    s: &Scenario,
+    name: &str,
+    deck: &Deck,
     samples: &Samples,
     alpha0: f64,
     sum: &Summary,
@@ -62,8 +63,8 @@ pub fn write_plots(
     };
     let alpha_label = format!("multibody α − α₀{}", band_or_line(alpha_style));
     xy_chart_with_notes(
-        &dir.join(format!("{}-azimuth", s.name)),
-        &format!("{}: azimuth of H{state}", s.name),
+        &dir.join(format!("{name}-azimuth")),
+        &format!("{name}: azimuth of H{state}"),
         &std::iter::once(format!(
             "drift: multibody {} deg/h ({window}) · closed form {} deg/h ({ref_name})",
             num(sum.drift_deg_per_h),
@@ -88,9 +89,9 @@ pub fn write_plots(
     )?;
     let beta_label = format!("multibody β{}", band_or_line(beta_style));
     xy_chart_with_notes(
-        &dir.join(format!("{}-tilt", s.name)),
-        &format!("{}: tilt of H{state}", s.name),
-        &tilt_notes(s, sum, &window, tilt_ref, ref_name),
+        &dir.join(format!("{name}-tilt")),
+        &format!("{name}: tilt of H{state}"),
+        &tilt_notes(deck, sum, &window, tilt_ref, ref_name),
         "time (s)",
         "β (deg)",
         &[Series { label: &beta_label, points: &beta, color: PALETTE[0], style: beta_style }],
@@ -103,20 +104,21 @@ pub fn write_plots(
 /// recorded or irregular sea: √2 × the RMS of β); in an integral mode the Schuler oscillation,
 /// which dwarfs it there (0.21° against 1.3e-4° in the paper's case), gets its own line.
 fn tilt_notes(
-    s: &Scenario,
+    deck: &Deck,
     sum: &Summary,
     window: &str,
     tilt_ref: f64,
     ref_name: &str,
 ) -> Vec<String> {
     use crate::output::report::num;
-    let m = &s.motion;
-    let what = if m.file.is_some() || m.spectrum.is_some() {
-        "rolling amplitude (√2 × RMS of β)".to_string()
-    } else if !m.harmonics.is_empty() {
-        "rolling amplitude (root-sum-square over the harmonics)".to_string()
-    } else {
-        format!("amplitude at σ = {} rad/s", num(Some(m.frequency_rad_s)))
+    let what = match (deck.form, deck.single()) {
+        (MotionForm::Single, Some(h)) => {
+            format!("amplitude at σ = {} rad/s", num(Some(h.frequency_rad_s)))
+        }
+        (MotionForm::Harmonics, _) => {
+            "rolling amplitude (root-sum-square over the harmonics)".to_string()
+        }
+        _ => "rolling amplitude (√2 × RMS of β)".to_string(),
     };
     let mut notes = vec![format!(
         "{what}: multibody {}° ({window}) · closed form {}° ({ref_name})",

@@ -132,7 +132,7 @@ pub fn serve(
     opts: &RunOptions,
 ) -> Result<(RunOutput, i32), RigError> {
     // H for the hello: the configured plant's (the run builds its own from the same scenario).
-    let h = crate::physics::plant::Plant::new(scenario)?.gyro.h_n_m_s;
+    let h = crate::physics::plant::Plant::new(&scenario.resolve().plant)?.gyro.h_n_m_s;
     let (stream, reader, client) = accept(listener, &hello(scenario, h), serve.timeout_s)?;
     let mut end_stream =
         stream.try_clone().map_err(|e| RigError::other(format!("client socket: {e}")))?;

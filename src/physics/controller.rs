@@ -13,7 +13,7 @@
 
 pub use crate::base::rng::SplitMix64;
 use crate::base::units::rad;
-use crate::config::scenario::Scenario;
+use crate::config::resolve::{Correction, Sensor};
 use crate::motion::DeckState;
 use crate::physics::correction::{CorrectionLaw, LawInput, LawState, Torques};
 
@@ -27,8 +27,8 @@ pub struct SensorErrors {
 }
 
 impl SensorErrors {
-    pub fn from_scenario(s: &Scenario) -> Option<SensorErrors> {
-        let c = &s.sensor;
+    /// The imperfections of `[sensor]`; `None` when it has none.
+    pub fn new(c: &Sensor) -> Option<SensorErrors> {
         let e = SensorErrors {
             bias_rad: rad(c.bias_deg),
             noise_rms_rad: rad(c.noise_deg_rms),
@@ -74,17 +74,24 @@ pub struct DigitalController {
 }
 
 impl DigitalController {
-    pub fn new(law: Box<dyn CorrectionLaw>, s: &Scenario, h_n_m_s: f64) -> DigitalController {
+    /// The law `law` behind `[correction]`'s digital layer (sample rate, torque limit) and
+    /// `[sensor]`'s imperfections, on an instrument of angular momentum `h_n_m_s`.
+    pub fn new(
+        law: Box<dyn CorrectionLaw>,
+        correction: &Correction,
+        sensor: &Sensor,
+        h_n_m_s: f64,
+    ) -> DigitalController {
         DigitalController {
             wants_state: law.wants_state(),
             state: None,
             pending: None,
             law,
-            errors: SensorErrors::from_scenario(s),
-            period_s: s.correction.sample_hz.map(|hz| 1.0 / hz),
+            errors: SensorErrors::new(sensor),
+            period_s: correction.sample_hz.map(|hz| 1.0 / hz),
             next_sample_s: 0.0,
             last_sample_s: None,
-            max_torque_n_m: s.correction.max_torque_n_m,
+            max_torque_n_m: correction.max_torque_n_m,
             h_n_m_s,
             held: Torques::default(),
             last_reading_rad: 0.0,
@@ -210,7 +217,7 @@ struct Sample {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::config::scenario::{Correction, Mode};
+    use crate::config::scenario::{Mode, Scenario};
     use crate::physics::correction::LinearLaw;
 
     fn scenario(sets: &[&str]) -> Scenario {
@@ -239,11 +246,10 @@ mod tests {
     /// through bit for bit.
     #[test]
     fn sensor_errors() {
-        assert!(SensorErrors::from_scenario(&scenario(&[])).is_none());
-        let mut e = SensorErrors::from_scenario(&scenario(&[
-            "sensor.bias_deg=0.1",
-            "sensor.resolution_deg=0.01",
-        ]))
+        assert!(SensorErrors::new(&scenario(&[]).sensor).is_none());
+        let mut e = SensorErrors::new(
+            &scenario(&["sensor.bias_deg=0.1", "sensor.resolution_deg=0.01"]).sensor,
+        )
         .unwrap();
         let r = e.apply(rad(0.1234));
         assert!((r - rad(0.02)).abs() < 1e-15, "{r}");
@@ -256,7 +262,7 @@ mod tests {
         let s = scenario(&["correction.sample_hz=10", "correction.max_torque_n_m=4e-6"]);
         let c = Correction { mode: Mode::Integral, ..s.correction.clone() };
         let law = LinearLaw::new(&c, 0.05);
-        let mut d = DigitalController::new(Box::new(law), &s, 0.05);
+        let mut d = DigitalController::new(Box::new(law), &s.correction, &s.sensor, 0.05);
         let deck = DeckState::default();
         let dt = 0.002;
         let mut samples = 0;
@@ -276,8 +282,8 @@ mod tests {
         assert!((last_integral - 1e-3).abs() < 1e-15, "{last_integral}");
         // Positional part alone: −ε·H·s = −5e-6 N·m, clamped to the 4e-6 limit.
         let s2 = scenario(&["correction.max_torque_n_m=4e-6"]);
-        let mut d =
-            DigitalController::new(Box::new(LinearLaw::new(&s2.correction, 0.05)), &s2, 0.05);
+        let law = LinearLaw::new(&s2.correction, 0.05);
+        let mut d = DigitalController::new(Box::new(law), &s2.correction, &s2.sensor, 0.05);
         assert_eq!(d.update(0.0, dt, 1e-3, &deck).outer_n_m, -4e-6);
     }
 }

@@ -5,7 +5,7 @@
 //! resolves every name once; the hot loop then touches only indices.
 
 use crate::base::error::RigError;
-use crate::config::scenario::{Integrator, Scenario};
+use crate::config::resolve::{Integrator, PlantInputs};
 use crate::motion::{self, DeckMotion, DeckState, N_DECK};
 use crate::theory::analytic::Instrument;
 use mujoco_rs::prelude::*;
@@ -97,7 +97,7 @@ pub struct Engine {
     /// of that step: 1.5·dt old over the next step) instead of the current state. Needs
     /// `sensor_stage`.
     pub stale_sensor: bool,
-    /// Refuse a timestep beyond the ω·dt bound (`Scenario::check_timestep`). Off only for the
+    /// Refuse a timestep beyond the ω·dt bound (`TimestepBound::check`). Off only for the
     /// benchmark's accuracy frontier, which shows what lies past the bound.
     pub timestep_bound: bool,
 }
@@ -214,14 +214,15 @@ fn find(
 }
 
 impl Plant {
-    /// Loads the scenario's model and applies its parameters, for the rig's [`Engine::LEAN`].
-    pub fn new(scenario: &Scenario) -> Result<Plant, RigError> {
-        Self::with_engine(scenario, Engine::LEAN)
+    /// Loads the model and applies the instrument's parameters (`inputs`, from
+    /// [`crate::config::resolve::Resolved::plant`]), for the rig's [`Engine::LEAN`].
+    pub fn new(inputs: &PlantInputs) -> Result<Plant, RigError> {
+        Self::with_engine(inputs, Engine::LEAN)
     }
 
-    /// Loads the scenario's model and applies its parameters, for an engine configuration.
-    pub fn with_engine(scenario: &Scenario, engine: Engine) -> Result<Plant, RigError> {
-        let path = scenario.sim.model_path.as_deref();
+    /// Loads the model and applies the instrument's parameters, for an engine configuration.
+    pub fn with_engine(inputs: &PlantInputs, engine: Engine) -> Result<Plant, RigError> {
+        let path = inputs.model_path.as_deref();
         let origin = path.unwrap_or(BUILTIN_MODEL_NAME).to_string();
         let model =
             load_model(path).map_err(|e| RigError::input(format!("model {origin}: {e}")))?;
@@ -235,18 +236,18 @@ impl Plant {
         }
         let mut model = Box::new(model);
         let ids = Self::resolve(&model, &origin)?;
-        let gyro = Self::configure(&mut model, &ids, scenario, &origin)?;
+        let gyro = Self::configure(&mut model, &ids, inputs, &origin)?;
         let (mut model, display) = if engine.display_geoms {
             (model, None)
         } else {
-            let mut lean = Box::new(Self::without_display_geoms(scenario, &origin)?);
+            let mut lean = Box::new(Self::without_display_geoms(inputs, &origin)?);
             let lean_ids = Self::resolve(&lean, &origin)?;
             if lean_ids != ids || lean.ffi().nbody != model.ffi().nbody {
                 return Err(RigError::input(format!(
                     "model {origin}: removing the display geoms renumbered the rig's bodies, joints or sensors"
                 )));
             }
-            Self::configure(&mut lean, &lean_ids, scenario, &origin)?;
+            Self::configure(&mut lean, &lean_ids, inputs, &origin)?;
             (lean, Some(model))
         };
         if !engine.sensor_stage {
@@ -257,8 +258,9 @@ impl Plant {
         let spin_servo = model.actuator_gainprm()[ids.spin_act][0] * spin_gear * spin_gear
             / gyro.rotor_spin_inertia_kg_m2;
         if engine.timestep_bound {
-            scenario
-                .check_timestep(&[
+            inputs
+                .timestep_bound
+                .check(&[
                     ("rotor's nutation ω_n", gyro.nutation_rad_s),
                     ("pendulum's frequency ω_p", gyro.pendulum_freq_rad_s),
                     ("spin servo's rate kv/J", spin_servo),
@@ -294,8 +296,8 @@ impl Plant {
             gyro,
             deck_ctrl_per_accel,
             timestep_s,
-            nutation_kick_rad_s: scenario.gyro.nutation_kick_rad_s,
-            initial_tilt_rad: crate::base::units::rad(scenario.gyro.initial_tilt_deg),
+            nutation_kick_rad_s: inputs.gyro.nutation_kick_rad_s,
+            initial_tilt_rad: crate::base::units::rad(inputs.gyro.initial_tilt_deg),
         })
     }
 
@@ -322,8 +324,8 @@ impl Plant {
     /// The scenario's model compiled without its display-only elements (`mjs_discardVisual`:
     /// materials, textures and the geoms that take no part in contacts). Bodies, joints,
     /// actuators, sites and sensors keep their indices, so [`Ids`] resolve to the same numbers.
-    fn without_display_geoms(scenario: &Scenario, origin: &str) -> Result<MjModel, RigError> {
-        let path = scenario.sim.model_path.as_deref();
+    fn without_display_geoms(inputs: &PlantInputs, origin: &str) -> Result<MjModel, RigError> {
+        let path = inputs.model_path.as_deref();
         let spec =
             match model_text(path).map_err(|e| RigError::input(format!("model {origin}: {e}")))? {
                 Some(text) => MjSpec::from_xml_string(text),
@@ -608,19 +610,19 @@ impl Plant {
     fn configure(
         m: &mut MjModel,
         ids: &Ids,
-        s: &Scenario,
+        s: &PlantInputs,
         origin: &str,
     ) -> Result<GyroParams, RigError> {
-        m.opt_mut().timestep = s.sim.timestep_s;
-        m.opt_mut().integrator = match s.sim.integrator {
+        m.opt_mut().timestep = s.timestep_s;
+        m.opt_mut().integrator = match s.integrator {
             Integrator::Rk4 => MjtIntegrator::mjINT_RK4 as i32,
             Integrator::Implicit => MjtIntegrator::mjINT_IMPLICIT as i32,
         };
         crate::physics::stages::disable_noop_stages(m);
         // Instrument offset z_c along the deck normal; the mast geom is redrawn to match.
-        m.body_pos_mut()[ids.instrument_body] = [0.0, 0.0, s.motion.offset_m];
+        m.body_pos_mut()[ids.instrument_body] = [0.0, 0.0, s.offset_m];
         if let Some(mast) = m.name_to_id(MjtObjBase::mjOBJ_GEOM, "mast") {
-            let top = s.motion.offset_m - 0.1 * s.motion.offset_m.signum();
+            let top = s.offset_m - 0.1 * s.offset_m.signum();
             m.geom_pos_mut()[mast] = [0.0, 0.0, top / 2.0];
             m.geom_size_mut()[mast][1] = (top / 2.0).abs().max(1e-3);
         }

@@ -220,9 +220,9 @@ mod tests {
         let moving = "[motion]\npitch_amplitude_deg = 4.0\nroll_amplitude_deg = 6.0\nroll_phase_deg = 40.0\nfrequency_rad_s = 0.8\noffset_m = 1.5\nheading_deg = 30.0\nheave_amplitude_m = 1.0\n[vehicle]\nspeed_m_s = 20.0\nlatitude_deg = 45.0\nearth_rotation = true\n";
         let mut worst = (0.0f64, 0.0f64);
         for (text, t) in [(paper, 7.3), (moving, 11.9)] {
-            let s = Scenario::from_toml(text, "test", &[]).expect("scenario");
-            let motion = DeckMotion::from_scenario(&s);
-            let mut plant = Plant::new(&s).expect("plant");
+            let s = Scenario::from_toml(text, "test", &[]).expect("scenario").resolve();
+            let motion = DeckMotion::of(&s);
+            let mut plant = Plant::new(&s.plant).expect("plant");
             plant.reset(&motion);
             let sensor = Sensor::new(SensorKind::Ideal, &plant);
             let (deck, gravity) = motion.joints_and_gravity(t);

@@ -131,7 +131,7 @@ pub fn scenario_text(run: &RunRecord) -> String {
         return "—".into();
     };
     match serde_json::from_value::<crate::config::scenario::Scenario>(v.clone()) {
-        Ok(s) => crate::output::provenance::scenario_hash(&s).0,
+        Ok(s) => crate::config::resolve::scenario_hash(&s).0,
         Err(_) => serde_json::to_string_pretty(v).unwrap_or_default(),
     }
 }

@@ -97,14 +97,14 @@ impl Plan {
         for (i, k) in programme.runs() {
             let t = &programme.tests[i];
             let (s, _) = t.scenario(k)?;
-            let (_, hash) = crate::output::provenance::scenario_hash(&s);
+            let (_, hash) = crate::config::resolve::scenario_hash(&s);
             let mut key = s.clone();
             key.name = String::new();
-            let (_, model_key) = crate::output::provenance::scenario_hash(&key);
+            let (_, model_key) = crate::config::resolve::scenario_hash(&key);
             let same_as = first.get(&model_key).cloned();
             if same_as.is_none() {
                 first.insert(model_key, t.run_id(k));
-                crate::physics::plant::Plant::new(&s).map_err(|e| match e {
+                crate::physics::plant::Plant::new(&s.resolve().plant).map_err(|e| match e {
                     RigError::Input(m) => RigError::input(format!(
                         "{}: test {:?}, run {}: {m}",
                         programme.origin,

@@ -24,7 +24,7 @@
 //! drift.
 
 use crate::base::units::{EARTH_RADIUS_M, EARTH_RATE_RAD_S, G_M_S2, rad};
-use crate::config::scenario::{Mode, Scenario, SensorKind};
+use crate::config::resolve::{Correction, Deck, Mode, MotionForm, Resolved, SensorKind, Vehicle};
 use nalgebra::{Complex, Vector3};
 
 /// Parameters of the simplified model.
@@ -85,9 +85,9 @@ pub struct Instrument {
 }
 
 impl LoopModel {
-    /// The paper's model of a scenario: ideal sensor.
-    pub fn from_scenario(s: &Scenario) -> LoopModel {
-        let (eps, kappa) = crate::theory::gains::specific_gains(&s.correction);
+    /// The paper's model of a correction loop: its gains, ideal sensor.
+    pub fn of(correction: &Correction) -> LoopModel {
+        let (eps, kappa) = crate::theory::gains::specific_gains(correction);
         LoopModel { eps_per_s: eps, kappa_per_s2: kappa, sensor: None, delay_s: 0.0 }
     }
 
@@ -121,42 +121,47 @@ impl LoopModel {
 }
 
 impl Rolling {
-    /// The motion's only component, `None` when it has several (or none): for the closed forms
-    /// that belong to one harmonic. Whatever the motion's form ([`Rolling::components`]).
-    pub fn single(s: &Scenario) -> Option<Rolling> {
-        match Rolling::components(s).as_slice() {
+    /// The motion's only component, `None` when it has several (or none, or is recorded): for
+    /// the closed forms that belong to one harmonic. Whatever the motion's form.
+    pub fn single(deck: &Deck) -> Option<Rolling> {
+        if deck.recorded.is_some() {
+            return None;
+        }
+        match Rolling::of_harmonics(deck).as_slice() {
             [one] => Some(*one),
             _ => None,
         }
     }
 
-    /// The single-harmonic keys of a scenario, read only when they are the motion.
-    fn from_single_keys(s: &Scenario) -> Rolling {
-        let m = &s.motion;
-        Rolling {
-            offset_m: m.offset_m,
-            pitch_amp_rad: rad(m.pitch_amplitude_deg),
-            roll_amp_rad: rad(m.roll_amplitude_deg),
-            freq_rad_s: m.frequency_rad_s,
-            roll_phase_rad: rad(m.roll_phase_deg),
-            heading_rad: rad(m.heading_deg),
+    /// The deck's motion as one [`Rolling`] per distinct frequency, for superposition; a
+    /// recorded motion as the bins of its spectrum over the estimation window `window_s`
+    /// (s, from the settling time to the run's end).
+    pub fn components(deck: &Deck, window_s: (f64, f64)) -> Vec<Rolling> {
+        match &deck.recorded {
+            Some(rec) => recorded_components(deck, rec, window_s),
+            None => Rolling::of_harmonics(deck),
         }
     }
 
-    /// The motion of a scenario as one [`Rolling`] per distinct frequency, for superposition.
-    /// Harmonics at the same frequency are one sinusoid: their pitch and roll phasors
-    /// `θ_m e^{i p_θ}`, `φ_m e^{i p_φ}` are added first; the roll phase of the sum is taken
-    /// relative to its pitch (a time shift changes no constant part). A component without
-    /// pitch keeps its roll phase relative to t = 0 (its drift is zero anyway).
-    pub fn components(s: &Scenario) -> Vec<Rolling> {
-        if let Some(rec) = &s.motion.recorded {
-            return recorded_components(s, rec);
-        }
-        if s.motion.harmonics.is_empty() && s.motion.spectrum.is_none() {
-            return vec![Rolling::from_single_keys(s)];
+    /// The harmonics grouped by frequency. Harmonics at the same frequency are one sinusoid:
+    /// their pitch and roll phasors `θ_m e^{i p_θ}`, `φ_m e^{i p_φ}` are added first; the roll
+    /// phase of the sum is taken relative to its pitch (a time shift changes no constant
+    /// part). A component without pitch keeps its roll phase relative to t = 0 (its drift is
+    /// zero anyway). The single keys' harmonic (pitch phase 0) is taken as written.
+    fn of_harmonics(deck: &Deck) -> Vec<Rolling> {
+        let heading_rad = rad(deck.heading_deg);
+        if let (MotionForm::Single, [h]) = (deck.form, deck.harmonics.as_slice()) {
+            return vec![Rolling {
+                offset_m: deck.offset_m,
+                pitch_amp_rad: rad(h.pitch_amplitude_deg),
+                roll_amp_rad: rad(h.roll_amplitude_deg),
+                freq_rad_s: h.frequency_rad_s,
+                roll_phase_rad: rad(h.roll_phase_deg),
+                heading_rad,
+            }];
         }
         let mut groups: Vec<(f64, Complex<f64>, Complex<f64>)> = Vec::new();
-        for h in s.motion.components() {
+        for h in &deck.harmonics {
             let pitch = Complex::from_polar(rad(h.pitch_amplitude_deg), rad(h.pitch_phase_deg));
             let roll = Complex::from_polar(rad(h.roll_amplitude_deg), rad(h.roll_phase_deg));
             match groups.iter_mut().find(|g| crate::motion::same_frequency(g.0, h.frequency_rad_s))
@@ -171,12 +176,12 @@ impl Rolling {
         groups
             .into_iter()
             .map(|(w, pitch, roll)| Rolling {
-                offset_m: s.motion.offset_m,
+                offset_m: deck.offset_m,
                 pitch_amp_rad: pitch.norm(),
                 roll_amp_rad: roll.norm(),
                 freq_rad_s: w,
                 roll_phase_rad: roll.arg() - if pitch.norm() > 0.0 { pitch.arg() } else { 0.0 },
-                heading_rad: rad(s.motion.heading_deg),
+                heading_rad,
             })
             .collect()
     }
@@ -235,17 +240,17 @@ pub fn drift_rad_s(m: &LoopModel, r: &Rolling) -> f64 {
 }
 
 /// A recorded motion as one [`Rolling`] per bin of its spectrum over the estimation window
-/// [`sim.settle_s`, `sim.duration_s`]: pitch and roll resampled every
+/// `window_s` [`sim.settle_s`, `sim.duration_s`]: pitch and roll resampled every
 /// [`RECORDED_SPECTRUM_DT_S`] (or the file's interval if finer), mean removed, Hann window,
 /// zero-padded FFT. Bin k gets the complex amplitudes `θ̂_k = c·X_k`, `φ̂_k = c·Y_k` with
 /// `c = 2/√(N·Σw²)`: by Parseval, `Σ_k ½·Re(θ̂_k φ̂_k*)` is then the window-weighted mean
 /// `Σw²θφ / Σw²` of the product, so the sum of the bins' closed forms is the drift the
 /// cross-spectrum of pitch and roll gives (each bin weighted by the loop's smooth response).
 fn recorded_components(
-    s: &Scenario,
+    deck: &Deck,
     rec: &crate::config::motion_file::RecordedMotion,
+    (t0, t1): (f64, f64),
 ) -> Vec<Rolling> {
-    let (t0, t1) = (s.sim.settle_s, s.sim.duration_s);
     let dt = RECORDED_SPECTRUM_DT_S.min(rec.median_dt_s);
     let n = ((t1 - t0) / dt).floor() as usize + 1;
     if n < 8 {
@@ -275,12 +280,12 @@ fn recorded_components(
         .map(|k| {
             let (p, r) = (px[k] * c, rx[k] * c);
             Rolling {
-                offset_m: s.motion.offset_m,
+                offset_m: deck.offset_m,
                 pitch_amp_rad: p.norm(),
                 roll_amp_rad: r.norm(),
                 freq_rad_s: 2.0 * std::f64::consts::PI * k as f64 / (len as f64 * dt),
                 roll_phase_rad: r.arg() - p.arg(),
-                heading_rad: rad(s.motion.heading_deg),
+                heading_rad: rad(deck.heading_deg),
             }
         })
         .collect()
@@ -472,17 +477,17 @@ pub fn earth_rate_drift_rad_s(earth_rotation: bool, latitude_rad: f64) -> f64 {
     level_vertical_rate_rad_s(earth_rotation, latitude_rad, 0.0)
 }
 
-/// The level frame's vertical rate of a scenario (rad/s): Earth rate plus transport at the
-/// start speed's East component. Exact for a constant speed along a parallel (heading East or
-/// West keeps the latitude), the start value otherwise.
-pub fn scenario_earth_rate_rad_s(s: &Scenario) -> f64 {
-    let east = s.vehicle.speed_m_s * rad(s.motion.heading_deg).sin();
-    level_vertical_rate_rad_s(s.vehicle.earth_rotation, rad(s.vehicle.latitude_deg), east)
+/// The level frame's vertical rate of a vehicle on a heading (rad/s): Earth rate plus transport
+/// at the start speed's East component. Exact for a constant speed along a parallel (heading
+/// East or West keeps the latitude), the start value otherwise.
+pub fn course_level_rate_rad_s(v: &Vehicle, heading_deg: f64) -> f64 {
+    let east = v.speed_m_s * rad(heading_deg).sin();
+    level_vertical_rate_rad_s(v.earth_rotation, rad(v.latitude_deg), east)
 }
 
 /// The part of it the instrument shows: none with latitude compensation.
-pub fn scenario_earth_rate_seen_rad_s(s: &Scenario) -> f64 {
-    if s.correction.latitude_compensation { 0.0 } else { scenario_earth_rate_rad_s(s) }
+pub fn course_level_rate_seen_rad_s(v: &Vehicle, heading_deg: f64, c: &Correction) -> f64 {
+    if c.latitude_compensation { 0.0 } else { course_level_rate_rad_s(v, heading_deg) }
 }
 
 /// The steady tilt a corrected loop holds on an East–West course (rad): moving East at V_E
@@ -490,33 +495,34 @@ pub fn scenario_earth_rate_seen_rad_s(s: &Scenario) -> f64 {
 /// `a_N = V_E²·tan(lat)/R + 2·Ω_E·sin(lat)·V_E` (the parallel's curvature and Coriolis); the loop
 /// holds s = β + a_N/g at zero, so `β̄ = −a_N/g` (docs/physics.md#earth-rate). Zero without
 /// correction, heading North or South, or at rest.
-pub fn scenario_steady_tilt_rad(s: &Scenario) -> f64 {
-    let (eps, kappa) = crate::theory::gains::specific_gains(&s.correction);
+pub fn course_steady_tilt_rad(v: &Vehicle, heading_deg: f64, c: &Correction) -> f64 {
+    let (eps, kappa) = crate::theory::gains::specific_gains(c);
     if eps == 0.0 && kappa == 0.0 {
         return 0.0;
     }
-    let lat = rad(s.vehicle.latitude_deg);
-    let v_e = s.vehicle.speed_m_s * rad(s.motion.heading_deg).sin();
-    let omega = if s.vehicle.earth_rotation { EARTH_RATE_RAD_S } else { 0.0 };
+    let lat = rad(v.latitude_deg);
+    let v_e = v.speed_m_s * rad(heading_deg).sin();
+    let omega = if v.earth_rotation { EARTH_RATE_RAD_S } else { 0.0 };
     -(v_e * v_e * lat.tan() / EARTH_RADIUS_M + 2.0 * omega * lat.sin() * v_e) / G_M_S2
 }
 
 /// Azimuth rate from that steady tilt (rad/s): the level frame turns about North (along H) at
 /// `ω_N = Ω_E·cos(lat) + V_E/R`, which swings a tilted H in azimuth: `α̇ = −ω_N·β̄`.
-pub fn scenario_tilt_coupling_rad_s(s: &Scenario) -> f64 {
-    let lat = rad(s.vehicle.latitude_deg);
-    let v_e = s.vehicle.speed_m_s * rad(s.motion.heading_deg).sin();
-    let omega = if s.vehicle.earth_rotation { EARTH_RATE_RAD_S } else { 0.0 };
-    -(omega * lat.cos() + v_e / EARTH_RADIUS_M) * scenario_steady_tilt_rad(s)
+pub fn course_tilt_coupling_rad_s(v: &Vehicle, heading_deg: f64, c: &Correction) -> f64 {
+    let lat = rad(v.latitude_deg);
+    let v_e = v.speed_m_s * rad(heading_deg).sin();
+    let omega = if v.earth_rotation { EARTH_RATE_RAD_S } else { 0.0 };
+    -(omega * lat.cos() + v_e / EARTH_RADIUS_M) * course_steady_tilt_rad(v, heading_deg, c)
 }
 
-/// The drift a scenario's instrument shows in the closed form (rad/s): the rolling term of
-/// the loop model `m` (summed over the motion's frequencies, [`superposed_drift_rad_s`]), the
-/// level frame's vertical rate it sees, and the steady tilt's coupling on an East–West course.
-pub fn scenario_drift_rad_s(s: &Scenario, m: &LoopModel) -> f64 {
-    superposed_drift_rad_s(m, &Rolling::components(s))
-        + scenario_earth_rate_seen_rad_s(s)
-        + scenario_tilt_coupling_rad_s(s)
+/// The drift a run's instrument shows in the closed form (rad/s): the rolling term of the loop
+/// model `m` (summed over the motion's components, [`superposed_drift_rad_s`]), the level
+/// frame's vertical rate it sees, and the steady tilt's coupling on an East–West course.
+pub fn resolved_drift_rad_s(r: &Resolved, m: &LoopModel) -> f64 {
+    let (v, psi, c) = (&r.vehicle, r.deck.heading_deg, &r.correction);
+    superposed_drift_rad_s(m, &Rolling::components(&r.deck, r.span.window_s()))
+        + course_level_rate_seen_rad_s(v, psi, c)
+        + course_tilt_coupling_rad_s(v, psi, c)
 }
 
 /// Schuler period 2π·√(R/g) (s).
@@ -771,9 +777,10 @@ pub fn spin_drive_rectification_rate_rad_s(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::config::scenario::Scenario;
 
-    fn scenario(motion: &str) -> Scenario {
-        Scenario::from_toml(&format!("[motion]\n{motion}"), "test", &[]).unwrap()
+    fn scenario(motion: &str) -> Resolved {
+        Scenario::from_toml(&format!("[motion]\n{motion}"), "test", &[]).unwrap().resolve()
     }
 
     /// Harmonics at one frequency are one sinusoid: pitch 2° + 1° in phase and roll 1° at 30°
@@ -781,9 +788,13 @@ mod tests {
     /// same phase (a time shift) changes nothing.
     #[test]
     fn harmonics_at_one_frequency_add_as_phasors() {
-        let single = Rolling::from_single_keys(&scenario(
-            "pitch_amplitude_deg = 3.0\nroll_amplitude_deg = 2.0\nroll_phase_deg = 30.0\nfrequency_rad_s = 0.8",
-        ));
+        let single = Rolling::single(
+            &scenario(
+                "pitch_amplitude_deg = 3.0\nroll_amplitude_deg = 2.0\nroll_phase_deg = 30.0\nfrequency_rad_s = 0.8",
+            )
+            .deck,
+        )
+        .unwrap();
         let split = scenario(
             "[[motion.harmonics]]\nfrequency_rad_s = 0.8\npitch_amplitude_deg = 2.0\nroll_amplitude_deg = 1.0\nroll_phase_deg = 30.0\n\
              [[motion.harmonics]]\nfrequency_rad_s = 0.8\npitch_amplitude_deg = 1.0\nroll_amplitude_deg = 1.0\nroll_phase_deg = 30.0",
@@ -793,7 +804,7 @@ mod tests {
         );
         let m = LoopModel { eps_per_s: 0.1, kappa_per_s2: 0.0, sensor: None, delay_s: 0.0 };
         for s in [split, shifted] {
-            let parts = Rolling::components(&s);
+            let parts = Rolling::components(&s.deck, s.span.window_s());
             assert_eq!(parts.len(), 1);
             let r = parts[0];
             assert!((r.pitch_amp_rad - single.pitch_amp_rad).abs() < 1e-15);
@@ -811,7 +822,7 @@ mod tests {
             "[[motion.harmonics]]\nfrequency_rad_s = 1.0\npitch_amplitude_deg = 2.0\nroll_amplitude_deg = 1.0\nroll_phase_deg = 30.0\n\
              [[motion.harmonics]]\nfrequency_rad_s = 0.5\npitch_amplitude_deg = 4.0\nroll_amplitude_deg = 3.0\npitch_phase_deg = 40.0\nroll_phase_deg = 10.0",
         );
-        let parts = Rolling::components(&s);
+        let parts = Rolling::components(&s.deck, s.span.window_s());
         assert_eq!(parts.len(), 2);
         assert!((parts[1].roll_phase_rad - rad(-30.0)).abs() < 1e-14);
         assert!((parts[1].pitch_amp_rad - rad(4.0)).abs() < 1e-15);
@@ -824,9 +835,9 @@ mod tests {
     }
 
     /// The paper's positional case, Δ = 0, as shipped.
-    fn paper_positional() -> Scenario {
+    fn paper_positional() -> Resolved {
         let text = include_str!("../../scenarios/paper-positional-phase0.toml");
-        Scenario::from_toml(text, "paper-positional-phase0", &[]).unwrap()
+        Scenario::from_toml(text, "paper-positional-phase0", &[]).unwrap().resolve()
     }
 
     /// Heading North, the complex-amplitude closed form is the paper's eq. (5) and (3): the
@@ -836,8 +847,8 @@ mod tests {
     #[test]
     fn closed_form_matches_paper_numbers() {
         let sc = paper_positional();
-        let m = LoopModel::from_scenario(&sc);
-        let mut r = Rolling::from_single_keys(&sc);
+        let m = LoopModel::of(&sc.correction);
+        let mut r = Rolling::single(&sc.deck).unwrap();
         let d0 = deg_per_h(drift_rad_s(&m, &r));
         assert!(rel(d0.abs(), 5.204) < 1e-3, "{d0}");
         r.roll_phase_rad = std::f64::consts::FRAC_PI_2;
@@ -895,7 +906,7 @@ mod tests {
     /// the amplitude scale θ_m·φ_m/2.
     #[test]
     fn gimbal_error_small_angle_matches_exact() {
-        let mut r = Rolling::from_single_keys(&paper_positional());
+        let mut r = Rolling::single(&paper_positional().deck).unwrap();
         r.pitch_amp_rad = rad(1.0);
         r.roll_amp_rad = rad(0.7);
         r.roll_phase_rad = rad(30.0);

@@ -6,7 +6,7 @@
 //! only decides which apply and feeds them.
 
 use crate::base::units::{deg, deg_per_h, rad};
-use crate::config::scenario::{Scenario, SensorKind};
+use crate::config::resolve::{Correction, Resolved, SensorKind};
 use crate::estimate::drift;
 use crate::motion::DeckMotion;
 use crate::theory::analytic::{self, Instrument, LoopModel, Rolling};
@@ -82,22 +82,22 @@ pub struct TurnAnalytic {
 /// (ideal sensor; with the pendulum's lag as a second figure), and the multibody effects
 /// (rectification and what the loop makes of it over the planned estimation window, the
 /// gimbal error).
-pub fn analytic_summary(s: &Scenario, g: &Instrument) -> AnalyticSummary {
-    let loop_model = summary_loop(s);
+pub fn analytic_summary(s: &Resolved, g: &Instrument) -> AnalyticSummary {
+    let loop_model = summary_loop(&s.correction, s.plant.timestep_s);
     // The motion's components whatever its form (single keys, harmonics, spectrum, recorded):
     // the bilinear terms (drift, rectification, small-angle mean gimbal error) sum over them,
     // the tilt amplitudes add in quadrature; the forced response's start values and the exact
     // gimbal error belong to one harmonic (and are left out, or null, for several).
-    let parts = Rolling::components(s);
-    let one = Rolling::single(s);
+    let parts = Rolling::components(&s.deck, s.span.window_s());
+    let one = Rolling::single(&s.deck);
     let pendulum = (g.pendulum_freq_rad_s, g.pendulum_damping_ratio);
     let rates = imperfection_tilt_rates_rad_s(s, g, &parts, one);
     let b: f64 = parts.iter().map(|r| analytic::rectification_tilt_rate_rad_s(g, r)).sum::<f64>()
         + rates.0.unwrap_or(0.0)
         + rates.1.unwrap_or(0.0);
-    let motion = DeckMotion::from_scenario(s);
-    let window = drift::window(s.sim.settle_s, s.sim.duration_s, motion.period_s());
-    let v_north = motion.north_speed_m_s(s.sim.duration_s);
+    let motion = DeckMotion::of(s);
+    let window = drift::window(s.span.settle_s, s.span.duration_s, motion.period_s());
+    let v_north = motion.north_speed_m_s(s.span.duration_s);
     // Started level with the integrator aligned, the loop's free transient starts at the
     // initial tilt less the forced response's start values; V̂ at the end adds the forced part.
     // A sensor bias b_s shifts the loop's null: it holds β at b_s, so the transient starts at
@@ -107,9 +107,9 @@ pub fn analytic_summary(s: &Scenario, g: &Instrument) -> AnalyticSummary {
     let (beta_f0, x_f0) = forced(0.0);
     let corrected = loop_model.eps_per_s > 0.0 || loop_model.kappa_per_s2 > 0.0;
     let null_rad = if corrected { rad(s.sensor.bias_deg) } else { 0.0 };
-    let start = (rad(s.gyro.initial_tilt_deg) - null_rad - beta_f0, -x_f0);
+    let start = (rad(s.plant.gyro.initial_tilt_deg) - null_rad - beta_f0, -x_f0);
     let bias = analytic::bias_response(&loop_model, b, start, v_north, window, s.correction.mode);
-    let (_, x_f1) = forced(s.sim.duration_s);
+    let (_, x_f1) = forced(s.span.duration_s);
     let v_forced = crate::theory::gains::velocity_from_integral_m_s(loop_model.kappa_per_s2, x_f1);
     let (ge_mean, ge_amp) =
         one.map_or((f64::NAN, f64::NAN), |r| analytic::gimbal_error_exact_rad(&r));
@@ -117,14 +117,18 @@ pub fn analytic_summary(s: &Scenario, g: &Instrument) -> AnalyticSummary {
         Some(r) => analytic::gimbal_error_small_angle_rad(&r),
         None => (parts.iter().map(|r| analytic::gimbal_error_small_angle_rad(r).0).sum(), f64::NAN),
     };
+    let steady = analytic::course_steady_tilt_rad(&s.vehicle, s.deck.heading_deg, &s.correction);
     let lagged = (s.sensor.kind == SensorKind::Pendulum)
         .then(|| loop_model.with_sensor(s.sensor.kind, pendulum));
     AnalyticSummary {
-        drift_deg_per_h: deg_per_h(analytic::scenario_drift_rad_s(s, &loop_model)),
-        earth_rate_drift_deg_per_h: deg_per_h(analytic::scenario_earth_rate_rad_s(s)),
+        drift_deg_per_h: deg_per_h(analytic::resolved_drift_rad_s(s, &loop_model)),
+        earth_rate_drift_deg_per_h: deg_per_h(analytic::course_level_rate_rad_s(
+            &s.vehicle,
+            s.deck.heading_deg,
+        )),
         tilt_amplitude_deg: deg(analytic::superposed_tilt_amplitude_rad(&loop_model, &parts)),
         drift_with_sensor_lag_deg_per_h: lagged
-            .map(|m| deg_per_h(analytic::scenario_drift_rad_s(s, &m))),
+            .map(|m| deg_per_h(analytic::resolved_drift_rad_s(s, &m))),
         tilt_amplitude_with_sensor_lag_deg: lagged
             .map(|m| deg(analytic::superposed_tilt_amplitude_rad(&m, &parts))),
         tilt_rate_deg_per_h: deg_per_h(b),
@@ -132,7 +136,7 @@ pub fn analytic_summary(s: &Scenario, g: &Instrument) -> AnalyticSummary {
         // the superposition drops (a time shift changes no constant part): the mean tilt over
         // the window and V̂ at the end hold for one harmonic only.
         tilt_mean_deg: (corrected && one.is_some())
-            .then(|| deg(null_rad + bias.tilt_mean_rad + analytic::scenario_steady_tilt_rad(s))),
+            .then(|| deg(null_rad + bias.tilt_mean_rad + steady)),
         velocity_estimate_m_s: bias
             .velocity_estimate_m_s
             .filter(|_| one.is_some())
@@ -160,10 +164,10 @@ pub fn analytic_summary(s: &Scenario, g: &Instrument) -> AnalyticSummary {
 /// (`correction.sample_hz`), the hold's extra delay (T − dt)/2 beyond the every-step loop's
 /// mid-step hold (docs/physics.md#the-digital-controller). The pendulum's lag is added where a
 /// closed form is given with it.
-pub fn summary_loop(s: &Scenario) -> LoopModel {
-    let m = LoopModel::from_scenario(s);
-    match s.correction.sample_hz {
-        Some(hz) => m.with_sample_hold(1.0 / hz - s.sim.timestep_s),
+pub fn summary_loop(correction: &Correction, timestep_s: f64) -> LoopModel {
+    let m = LoopModel::of(correction);
+    match correction.sample_hz {
+        Some(hz) => m.with_sample_hold(1.0 / hz - timestep_s),
         None => m,
     }
 }
@@ -173,12 +177,12 @@ pub fn summary_loop(s: &Scenario) -> LoopModel {
 /// friction's (a square wave locked to one harmonic's pitch rate: one component only, `None`
 /// for several). Each `None` when not set.
 fn imperfection_tilt_rates_rad_s(
-    s: &Scenario,
+    s: &Resolved,
     ins: &Instrument,
     parts: &[Rolling],
     one: Option<Rolling>,
 ) -> (Option<f64>, Option<f64>) {
-    let (gy, h) = (&s.gyro, ins.h_n_m_s);
+    let (gy, h) = (&s.plant.gyro, ins.h_n_m_s);
     let housing = (gy.housing_offset_along_normal_m != 0.0).then(|| {
         let rate = |r: &Rolling| {
             analytic::housing_offset_tilt_rate_rad_s(
@@ -203,10 +207,10 @@ fn imperfection_tilt_rates_rad_s(
 /// rotor's drift −m·g·l/H and a pendulous housing's m_h·g·d·⟨s⟩/H at the loop's mean tilt (both
 /// added to the drift), the positional loop's dead band from outer-bearing friction, and the
 /// tilt rates of a pendulous housing and of inner-bearing friction.
-pub fn closed_forms(scenario: &Scenario, ins: &Instrument) -> AnalyticSummary {
+pub fn closed_forms(scenario: &Resolved, ins: &Instrument) -> AnalyticSummary {
     let mut a = analytic_summary(scenario, ins);
-    let (gy, h) = (&scenario.gyro, ins.h_n_m_s);
-    let parts = Rolling::components(scenario);
+    let (gy, h) = (&scenario.plant.gyro, ins.h_n_m_s);
+    let parts = Rolling::components(&scenario.deck, scenario.span.window_s());
     if gy.rotor_offset_along_spin_m != 0.0 {
         let drift = deg_per_h(analytic::rotor_offset_drift_rad_s(
             ins.rotor_mass_kg,
@@ -222,7 +226,7 @@ pub fn closed_forms(scenario: &Scenario, ins: &Instrument) -> AnalyticSummary {
             Some(deg(analytic::outer_friction_dead_band_rad(gy.outer_friction_n_m, eps, h)));
     }
     let (housing, inner) =
-        imperfection_tilt_rates_rad_s(scenario, ins, &parts, Rolling::single(scenario));
+        imperfection_tilt_rates_rad_s(scenario, ins, &parts, Rolling::single(&scenario.deck));
     a.inner_friction_tilt_rate_deg_per_h = inner.map(deg_per_h);
     a.housing_offset_tilt_rate_deg_per_h = housing.map(deg_per_h);
     if housing.is_some() {
@@ -244,9 +248,14 @@ pub fn closed_forms(scenario: &Scenario, ins: &Instrument) -> AnalyticSummary {
 /// The vehicle's longest turn and its steady-turn closed forms on the simulated instrument
 /// `g` (its outer bearing's damping, and the pendulum's lag when the sensor is the pendulum);
 /// `None` when the vehicle goes straight.
-pub fn turn_closed_form(s: &Scenario, g: &Instrument) -> Option<(TurnPlan, TurnAnalytic)> {
-    let plan = TurnPlan::from_scenario(s, g.outer_damping_n_m_s_rad / g.h_n_m_s)?;
-    let lm = summary_loop(s)
+pub fn turn_closed_form(s: &Resolved, g: &Instrument) -> Option<(TurnPlan, TurnAnalytic)> {
+    let plan = TurnPlan::new(
+        &s.vehicle,
+        &s.correction,
+        s.span.duration_s,
+        g.outer_damping_n_m_s_rad / g.h_n_m_s,
+    )?;
+    let lm = summary_loop(&s.correction, s.plant.timestep_s)
         .with_sensor(s.sensor.kind, (g.pendulum_freq_rad_s, g.pendulum_damping_ratio));
     let cf = crate::theory::turn::steady_turn(&lm, &plan.turn)?;
     // A rolling deck in the turn: its components are far from the turn's frequency, so their
@@ -255,7 +264,7 @@ pub fn turn_closed_form(s: &Scenario, g: &Instrument) -> Option<(TurnPlan, TurnA
     // over the heading. The turn's tilt and gimbal-error forms are the level deck's (null when
     // the deck also rolls: the rolling's own mean tilt and Cardan error vary with the heading
     // and are not in them).
-    let parts: Vec<Rolling> = Rolling::components(s)
+    let parts: Vec<Rolling> = Rolling::components(&s.deck, s.span.window_s())
         .into_iter()
         .filter(|r| r.freq_rad_s > 0.0 && (r.pitch_amp_rad != 0.0 || r.roll_amp_rad != 0.0))
         .collect();
@@ -265,7 +274,7 @@ pub fn turn_closed_form(s: &Scenario, g: &Instrument) -> Option<(TurnPlan, TurnA
     // A pendulous rotor drifts at −m·g·l/H whatever the turn; a pendulous housing's drift
     // depends on the mean apparent tilt of the banked, turning deck, which the turn's forms do
     // not give: null.
-    let gy = &s.gyro;
+    let gy = &s.plant.gyro;
     let rotor = analytic::rotor_offset_drift_rad_s(
         g.rotor_mass_kg,
         gy.rotor_offset_along_spin_m,
@@ -277,7 +286,11 @@ pub fn turn_closed_form(s: &Scenario, g: &Instrument) -> Option<(TurnPlan, TurnA
                 cf.drift_rad_s
                     + rolling_drift
                     + rotor
-                    + crate::theory::turn::scenario_vertical_rate_seen_rad_s(s),
+                    + crate::theory::turn::turn_vertical_rate_seen_rad_s(
+                        &s.vehicle,
+                        s.deck.heading_deg,
+                        &s.correction,
+                    ),
             )
         }),
         tilt_amplitude_deg: level(cf.tilt_amplitude_rad),

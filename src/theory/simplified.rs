@@ -16,7 +16,7 @@
 //! dynamics, the sensor's sampling delay, finite gimbal angles.
 
 use crate::base::units::{EARTH_RADIUS_M, G_M_S2, rad};
-use crate::config::scenario::Scenario;
+use crate::config::resolve::Resolved;
 use crate::estimate::drift::{self, Estimates};
 use crate::motion::{DeckMotion, chain_rates, deck_rotation};
 use crate::theory::analytic::LoopModel;
@@ -78,16 +78,20 @@ impl Model<'_> {
 }
 
 /// Runs the simplified model of a scenario over its duration.
-pub fn run(s: &Scenario) -> SimplifiedOutput {
+pub fn run(s: &Resolved) -> SimplifiedOutput {
     run_with_tilt_rate(s, 0.0)
 }
 
 /// The same with a constant tilt rate b added to β̇ (rad/s), e.g. the multibody model's gimbal
 /// rectification, to see what the loop makes of it.
-pub fn run_with_tilt_rate(s: &Scenario, tilt_rate_rad_s: f64) -> SimplifiedOutput {
-    let motion = DeckMotion::from_scenario(s);
-    let lm = LoopModel::from_scenario(s);
-    let earth_vertical = crate::theory::analytic::scenario_earth_rate_seen_rad_s(s);
+pub fn run_with_tilt_rate(s: &Resolved, tilt_rate_rad_s: f64) -> SimplifiedOutput {
+    let motion = DeckMotion::of(s);
+    let lm = LoopModel::of(&s.correction);
+    let earth_vertical = crate::theory::analytic::course_level_rate_seen_rad_s(
+        &s.vehicle,
+        s.deck.heading_deg,
+        &s.correction,
+    );
     let model = Model {
         motion: &motion,
         eps: lm.eps_per_s,
@@ -100,13 +104,13 @@ pub fn run_with_tilt_rate(s: &Scenario, tilt_rate_rad_s: f64) -> SimplifiedOutpu
         Some(w) => DT_S.min(2.0 * std::f64::consts::PI / w / 100.0),
         None => DT_S,
     };
-    let n = (s.sim.duration_s / dt).round() as u64;
-    let every = ((1.0 / (s.sim.record_hz * dt)).round() as u64).max(1);
+    let n = (s.span.duration_s / dt).round() as u64;
+    let every = ((1.0 / (s.outputs.record_hz * dt)).round() as u64).max(1);
     // Same initial state as the multibody rig: H level and North, the integrator aligned with
     // the initial North speed, tilted by gyro.initial_tilt_deg.
     let v0 = motion.north_speed_m_s(0.0);
     let i0 = integral_for_velocity_rad_s(lm.kappa_per_s2, v0);
-    let mut x = Vector3::new(0.0, rad(s.gyro.initial_tilt_deg), i0);
+    let mut x = Vector3::new(0.0, rad(s.plant.gyro.initial_tilt_deg), i0);
     let (mut t_s, mut alpha, mut beta) = (vec![0.0], vec![x.x], vec![x.y]);
     for i in 0..n {
         let t = i as f64 * dt;
@@ -127,7 +131,7 @@ pub fn run_with_tilt_rate(s: &Scenario, tilt_rate_rad_s: f64) -> SimplifiedOutpu
         &t_s,
         &alpha,
         &beta,
-        s.sim.settle_s,
+        s.span.settle_s,
         end,
         &motion.frequencies_rad_s(),
         motion.is_recorded(),
@@ -146,6 +150,7 @@ pub fn run_with_tilt_rate(s: &Scenario, tilt_rate_rad_s: f64) -> SimplifiedOutpu
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::config::scenario::Scenario;
     use crate::theory::analytic;
 
     fn rel(a: f64, b: f64) -> f64 {
@@ -171,10 +176,11 @@ mod tests {
                     "motion.roll_amplitude_deg=1.7".to_string(),
                     "sim.duration_s=130".to_string(),
                 ];
-                let s = Scenario::from_toml(text, "paper-positional-phase0", &sets).unwrap();
-                let m = LoopModel::from_scenario(&s);
-                let r = analytic::Rolling::single(&s).expect("one harmonic");
-                let d_cf = analytic::scenario_drift_rad_s(&s, &m);
+                let s =
+                    Scenario::from_toml(text, "paper-positional-phase0", &sets).unwrap().resolve();
+                let m = LoopModel::of(&s.correction);
+                let r = analytic::Rolling::single(&s.deck).expect("one harmonic");
+                let d_cf = analytic::resolved_drift_rad_s(&s, &m);
                 let t_cf = analytic::tilt_amplitude_rad(&m, &r);
                 let scale = analytic::drift_bound_rad_s(&m, &r);
                 let e = run(&s).estimates.unwrap();

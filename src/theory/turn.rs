@@ -28,7 +28,7 @@
 //! ≈ ε/κ to hold it instead).
 
 use crate::base::units::{EARTH_RADIUS_M, G_M_S2, rad};
-use crate::config::scenario::{BankMode, Scenario};
+use crate::config::resolve::{BankMode, Correction, Vehicle};
 use crate::theory::analytic::LoopModel;
 use nalgebra::Complex;
 
@@ -125,14 +125,12 @@ pub fn turn_gimbal_error_rad(
 /// The level frame's turn about the vertical that a turning vehicle's instrument shows as drift
 /// (rad/s): the Earth's Ω_E·sin(lat) (the transport V_E·tan(lat)/R averages out over whole
 /// turns), less what the latitude compensation removes — it is set from the start values
-/// ([`crate::theory::analytic::scenario_earth_rate_rad_s`]).
-pub fn scenario_vertical_rate_seen_rad_s(s: &Scenario) -> f64 {
-    let earth = crate::theory::analytic::earth_rate_drift_rad_s(
-        s.vehicle.earth_rotation,
-        rad(s.vehicle.latitude_deg),
-    );
-    let removed = if s.correction.latitude_compensation {
-        crate::theory::analytic::scenario_earth_rate_rad_s(s)
+/// ([`crate::theory::analytic::course_level_rate_rad_s`] at the start heading `heading_deg`).
+pub fn turn_vertical_rate_seen_rad_s(v: &Vehicle, heading_deg: f64, c: &Correction) -> f64 {
+    let earth =
+        crate::theory::analytic::earth_rate_drift_rad_s(v.earth_rotation, rad(v.latitude_deg));
+    let removed = if c.latitude_compensation {
+        crate::theory::analytic::course_level_rate_rad_s(v, heading_deg)
     } else {
         0.0
     };
@@ -159,21 +157,25 @@ pub struct TurnPlan {
 pub const TURN_SETTLE_TIME_CONSTANTS: f64 = 5.0;
 
 impl TurnPlan {
-    /// The plan of a scenario on an instrument whose outer bearing damps with c_o/H =
+    /// The plan of a vehicle's profile over a run of `duration_s`, with the loop `correction`
+    /// (its ε sets the settling), on an instrument whose outer bearing damps with c_o/H =
     /// `outer_damping_per_s` (1/s).
-    pub fn from_scenario(s: &Scenario, outer_damping_per_s: f64) -> Option<TurnPlan> {
-        let v = &s.vehicle;
-        let end_of = |i: usize| {
-            v.profile.get(i + 1).map_or(s.sim.duration_s, |n| n.t_s).min(s.sim.duration_s)
-        };
+    pub fn new(
+        v: &Vehicle,
+        correction: &Correction,
+        duration_s: f64,
+        outer_damping_per_s: f64,
+    ) -> Option<TurnPlan> {
+        let end_of =
+            |i: usize| v.profile.get(i + 1).map_or(duration_s, |n| n.t_s).min(duration_s);
         let segment = (0..v.profile.len())
-            .filter(|&i| v.profile[i].turn_rate_deg_s != 0.0 && v.profile[i].t_s < s.sim.duration_s)
+            .filter(|&i| v.profile[i].turn_rate_deg_s != 0.0 && v.profile[i].t_s < duration_s)
             .max_by(|&a, &b| {
                 (end_of(a) - v.profile[a].t_s).total_cmp(&(end_of(b) - v.profile[b].t_s))
             })?;
         let (t0, t1) = (v.profile[segment].t_s, end_of(segment));
         let rate = rad(v.profile[segment].turn_rate_deg_s);
-        let (eps, _) = s.correction.specific_gains();
+        let (eps, _) = correction.specific_gains();
         let settle = if eps > 0.0 { TURN_SETTLE_TIME_CONSTANTS / eps } else { 0.0 };
         let period = 2.0 * std::f64::consts::PI / rate.abs();
         let start = t0 + v.turn_ramp_s + settle;

@@ -141,8 +141,9 @@ pub fn n_steps(s: &Scenario) -> u64 {
 
 /// Plant built from the scenario and reset onto its deck trajectory at t = 0.
 fn reset_plant(s: &Scenario) -> Result<Plant, RigError> {
-    let mut plant = Plant::new(s)?;
-    plant.reset(&DeckMotion::from_scenario(s));
+    let r = s.resolve();
+    let mut plant = Plant::new(&r.plant)?;
+    plant.reset(&DeckMotion::of(&r));
     Ok(plant)
 }
 
@@ -220,7 +221,7 @@ pub const SIMPLIFIED_MISSING: &str = "the simplified-ODE model did not run";
 /// not per step. `Option` so that a build without the model reports (d) as missing.
 pub fn simplified_loop(s: &Scenario) -> Option<Result<Timing, RigError>> {
     let clock = Clock::start();
-    let out = crate::theory::simplified::run(s);
+    let out = crate::theory::simplified::run(&s.resolve());
     let (wall_s, cpu_s) = clock.stop();
     // simplified::run integrates round(duration / dt) steps of its dt: the duration, to rounding.
     Some(Ok(Timing { steps: out.steps, sim_s: s.sim.duration_s, wall_s, cpu_s }))
@@ -567,7 +568,7 @@ fn report(
     let (rb, cb) = (ratio_to_bare(t, 1, reps, false), ratio_to_bare(t, 2, reps, false));
     let projected =
         recording.cpu_us_per_step * 1e-6 * (INTEGRAL_RUN_SIM_S / s.sim.timestep_s).round();
-    let plant = Plant::new(s)?;
+    let plant = Plant::new(&s.resolve().plant)?;
     Ok(BenchReport {
         scenario: s.name.clone(),
         integrator: format!("{:?}", s.sim.integrator).to_lowercase(),
@@ -811,7 +812,7 @@ pub fn frontier(
             )));
         }
     };
-    let plant = Plant::new(s)?;
+    let plant = Plant::new(&s.resolve().plant)?;
     let mut points = Vec::new();
     for &(integrator, dt) in grid {
         let (drift, cpu, status) = frontier_runs(s, integrator, dt)?;
@@ -821,7 +822,7 @@ pub fn frontier(
             integrator: format!("{integrator:?}").to_lowercase(),
             timestep_s: dt,
             nutation_dt: plant.gyro.nutation_rad_s * dt,
-            within_bound: Plant::new(&c).is_ok(),
+            within_bound: Plant::new(&c.resolve().plant).is_ok(),
             drift_error_rel: std::array::from_fn(|k| {
                 drift[k].map(|d| (d - reference[k]).abs() / reference[k].abs())
             }),

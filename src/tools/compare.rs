@@ -53,10 +53,11 @@ pub struct Comparison {
 
 /// Closed-form values of a scenario (paper's model: ideal sensor).
 pub fn closed_form(s: &Scenario) -> ModelRow {
-    let m = LoopModel::from_scenario(s);
-    let parts = Rolling::components(s);
+    let r = s.resolve();
+    let m = LoopModel::of(&r.correction);
+    let parts = Rolling::components(&r.deck, r.span.window_s());
     ModelRow {
-        drift_deg_per_h: Some(deg_per_h(analytic::scenario_drift_rad_s(s, &m))),
+        drift_deg_per_h: Some(deg_per_h(analytic::resolved_drift_rad_s(&r, &m))),
         tilt_amplitude_deg: Some(deg(analytic::superposed_tilt_amplitude_rad(&m, &parts))),
         // The peak-to-peak of a sum of oscillations has no closed form; one component only.
         azimuth_swing_deg: match parts.as_slice() {
@@ -68,13 +69,13 @@ pub fn closed_form(s: &Scenario) -> ModelRow {
             .correction
             .mode
             .has_integrator()
-            .then(|| crate::motion::DeckMotion::from_scenario(s).north_speed_m_s(s.sim.duration_s)),
+            .then(|| crate::motion::DeckMotion::of(&r).north_speed_m_s(r.span.duration_s)),
     }
 }
 
 /// The simplified ODE's values.
 pub fn simplified_row(s: &Scenario) -> ModelRow {
-    let out = simplified::run(s);
+    let out = simplified::run(&s.resolve());
     ModelRow {
         drift_deg_per_h: out.estimates.map(|e| deg_per_h(e.drift_rad_s)),
         tilt_amplitude_deg: out.estimates.map(|e| deg(e.tilt_amplitude_rad)),
@@ -241,13 +242,14 @@ impl Comparison {
 
 /// `rig analytic`: the closed forms alone.
 pub fn analytic_report(s: &Scenario) -> serde_json::Value {
-    let m = LoopModel::from_scenario(s);
+    let r = s.resolve();
+    let m = LoopModel::of(&r.correction);
     let row = closed_form(s);
     let e = m.eps_per_s;
     // γ₁ and A belong to eq. (5): one harmonic, positional correction, and H along the pitch
     // axis (heading North or South, θ' = ±θ, φ' = ±φ); at any other heading the tilts across
     // and about H mix pitch and roll and the drift is not −(A/2)·sin(Δ + γ₁) (docs/cli.md).
-    let one = Rolling::single(s).filter(|r| r.freq_rad_s > 0.0);
+    let one = Rolling::single(&r.deck).filter(|r| r.freq_rad_s > 0.0);
     let along_pitch = |r: &Rolling| r.heading_rad.sin().abs() < 1e-12;
     let eq5 = one.filter(|r| s.correction.mode == Mode::Positional && along_pitch(r));
     let why_not = if s.correction.mode != Mode::Positional {
@@ -259,7 +261,7 @@ pub fn analytic_report(s: &Scenario) -> serde_json::Value {
     } else {
         None
     };
-    let plant = crate::physics::plant::Plant::new(s).ok();
+    let plant = crate::physics::plant::Plant::new(&r.plant).ok();
     serde_json::json!({
         "scenario": s.name,
         "mode": s.correction.mode.as_str(),
@@ -272,15 +274,15 @@ pub fn analytic_report(s: &Scenario) -> serde_json::Value {
         "eq5_not_applicable": why_not,
         "positional_velocity_tilt_deg": (s.correction.mode == Mode::Positional && e > 0.0).then(|| deg(
             analytic::positional_velocity_tilt_rad(s.vehicle.speed_m_s * rad(s.motion.heading_deg).cos(), e))),
-        "earth_rate_drift_deg_per_h": deg_per_h(analytic::scenario_earth_rate_rad_s(s)),
+        "earth_rate_drift_deg_per_h": deg_per_h(analytic::course_level_rate_rad_s(&r.vehicle, r.deck.heading_deg)),
         "schuler_period_s": schuler_period_s(),
         "schuler_period_min": schuler_period_s() / 60.0,
         "velocity_estimate_m_s": row.velocity_estimate_m_s,
         // The closed forms of the multibody effects on the simulated instrument (rectification,
         // what the loop makes of it, the gimbal error); absent when the model does not load.
-        "multibody_effects": plant.as_ref().map(|p| crate::theory::closed_forms::analytic_summary(s, &p.instrument())),
+        "multibody_effects": plant.as_ref().map(|p| crate::theory::closed_forms::analytic_summary(&r, &p.instrument())),
         // The vehicle's longest turn: its steady-turn closed forms (docs/physics.md#turns).
-        "turn": plant.as_ref().and_then(|p| crate::theory::closed_forms::turn_closed_form(s, &p.instrument())).map(|(plan, a)| serde_json::json!({
+        "turn": plant.as_ref().and_then(|p| crate::theory::closed_forms::turn_closed_form(&r, &p.instrument())).map(|(plan, a)| serde_json::json!({
             "segment": plan.segment,
             "turn_rate_deg_s": s.vehicle.profile[plan.segment].turn_rate_deg_s,
             "speed_m_s": plan.turn.speed_m_s,
