@@ -11,10 +11,14 @@ sends its summary; the client prints the drift (deg/h) as its last line and exit
 rig's exit code. Only the standard library: copy this file anywhere.
 
 Options: --name NAME (the name the rig's provenance records), --stop-after N (close the
-connection after N answers: a client that goes away mid-run), --fifo (SCHED_FIFO, for
-`rig serve --realtime`), --quiet.
+connection after N answers: a client that goes away mid-run), --realtime (for
+`rig serve --realtime`: SCHED_FIFO, memory locked, no garbage collection in the loop; what was
+refused is said on stderr and the client goes on without it), --quiet.
 """
 
+import ctypes
+import ctypes.util
+import gc
 import json
 import os
 import socket
@@ -30,6 +34,25 @@ HELLO_FIXED = struct.Struct("<7d")  # timestep, control period, duration, H, eps
 # pendulum, spin rate, vehicle position[3], velocity[3], deck q[6], qd[6], qdd[6]
 # (struct.Struct("<QQ" + "d" * 35) unpacks it whole; the loop below reads two fields).
 TORQUES_FMT = struct.Struct("<IHHQdd")
+
+
+def realtime():
+    """SCHED_FIFO 10 (as rig serve --realtime's own thread) and all memory locked, so that no other
+    process and no page evicted by the kernel delays an answer; each where permitted (root, or
+    CAP_SYS_NICE and CAP_IPC_LOCK), else said on stderr. Returns what was granted."""
+    granted = []
+    try:
+        os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(10))
+        granted.append("SCHED_FIFO 10")
+    except (PermissionError, AttributeError, OSError) as e:
+        print(f"lockstep: SCHED_FIFO refused ({e}): normal scheduling", file=sys.stderr)
+    libc = ctypes.CDLL(ctypes.util.find_library("c") or "libc.so.6", use_errno=True)
+    MCL_CURRENT, MCL_FUTURE = 1, 2
+    if os.geteuid() == 0 and libc.mlockall(MCL_CURRENT | MCL_FUTURE) == 0:
+        granted.append("memory locked")
+    else:
+        print("lockstep: memory not locked (mlockall needs root)", file=sys.stderr)
+    return granted
 
 
 class Connection:
@@ -76,11 +99,13 @@ def main(argv):
     p.add_argument("--name", default="examples/lockstep_positional.py", help="the name the rig's provenance records")
     p.add_argument("--stop-after", type=int, default=None, metavar="N", help="close the connection after N answers")
     p.add_argument("--quiet", action="store_true")
-    p.add_argument("--fifo", action="store_true", help="run under SCHED_FIFO (needs root or CAP_SYS_NICE), for rig serve --realtime")
+    p.add_argument("--realtime", action="store_true", help="for rig serve --realtime: SCHED_FIFO and locked memory where permitted")
     a = p.parse_args(argv)
     name, stop_after, quiet, address = a.name, a.stop_after, a.quiet, a.address
-    if a.fifo:
-        os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(10))
+    if a.realtime:
+        granted = realtime()
+        if not quiet:
+            print(f"lockstep: real-time: {', '.join(granted) or 'nothing granted'}", file=sys.stderr)
 
     c = Connection(address)
     kind, payload = c.frame()
@@ -100,6 +125,9 @@ def main(argv):
     header = HEADER.unpack_from
     pack = TORQUES_FMT.pack
     sock, recv, buf = c.sock, c.sock.recv, c.buf
+    if a.realtime:
+        # The loop makes no reference cycles: a collection would only cost time in it.
+        gc.disable()
     while True:
         while len(buf) < 8 or len(buf) < 4 + header(buf)[0]:
             chunk = recv(65536)
@@ -123,6 +151,11 @@ def main(argv):
             drift = summary.get("drift_deg_per_h")
             if not quiet:
                 print(f"lockstep: run ended with exit code {status} after {answers} answers", file=sys.stderr)
+                if a.realtime:
+                    import resource
+
+                    u = resource.getrusage(resource.RUSAGE_SELF)
+                    print(f"lockstep: page faults {u.ru_minflt} minor, {u.ru_majflt} major; context switches {u.ru_nvcsw} voluntary, {u.ru_nivcsw} involuntary", file=sys.stderr)
             print(repr(drift) if drift is not None else "nan")
             return status
         else:

@@ -65,37 +65,18 @@ enum Command {
     },
     /// List the built-in scenarios (usable as --scenario NAME anywhere, also by an installed rig).
     Scenarios,
-    /// Run a scenario with an outside controller: lock-step over TCP (docs/lockstep.md).
+    /// Run a scenario with an outside controller: lock-step over TCP (docs/lockstep.md); kept in the run
+    /// history as `rig run` does, unless --out.
     Serve {
         #[command(flatten)]
         which: ScenarioArgs,
-        /// Address to listen on for the one client (port 0: any free port; the address is printed on stderr).
-        #[arg(long, value_name = "HOST:PORT")]
-        listen: String,
-        /// Pace simulated time to the wall clock; answers after --deadline-ms hold the last torques.
-        #[arg(long)]
-        realtime: bool,
-        /// With --realtime: how long after its control instant an answer may come (ms); default: one control period.
-        #[arg(long, value_name = "MS", requires = "realtime")]
-        deadline_ms: Option<f64>,
-        /// End the run (exit 4, partial results kept) when the client is silent this long (s).
-        #[arg(long, value_name = "S", default_value_t = 10.0)]
-        timeout_s: f64,
-        /// Output directory for the recording and the summary.
-        #[arg(long, default_value = "out/serve")]
-        out: PathBuf,
+        #[command(flatten)]
+        client: gyro_rig::cli::serve::ServeArgs,
+        #[command(flatten)]
+        output: OutputArgs,
         /// Print the summary as one JSON object on stdout, nothing else.
         #[arg(long)]
         json: bool,
-        /// Do not write the rerun recording.
-        #[arg(long)]
-        no_record: bool,
-        /// Do not write the azimuth/tilt PNG and SVG plots.
-        #[arg(long)]
-        no_plots: bool,
-        /// Replace the results of a different run of the same name in --out.
-        #[arg(long)]
-        force: bool,
     },
     /// Pack a scenario as an FMI 2.0 co-simulation FMU (docs/fmu.md).
     Fmu {
@@ -648,10 +629,22 @@ fn run_cmd(
         ..RunOptions::default()
     };
     let run = experiment::run(&s, &opts).map_err(|e| scenario::with_origin(&origin, e))?;
-    if let Some(note) = target.finish(&s.name, run.summary.recording.is_some(), plots)? {
+    conclude(&target, &s.name, &run.summary, json, plots)
+}
+
+/// After a run of `name` into `target`: the history's `latest` (or the stale files of `--out`),
+/// the summary printed, the run's directory named; the exit code as the run ended.
+fn conclude(
+    target: &gyro_rig::cli::args::RunTarget,
+    name: &str,
+    sum: &gyro_rig::output::report::Summary,
+    json: bool,
+    plots: bool,
+) -> Result<i32, RigError> {
+    if let Some(note) = target.finish(name, sum.recording.is_some(), plots)? {
         eprintln!("rig: {note}");
     }
-    let code = finish_run(&run.summary, json, plots, &target.dir, &s.name);
+    let code = finish_run(sum, json, plots, &target.dir, name);
     if target.in_history && !json {
         println!(
             "run {} (latest: {})",
@@ -691,63 +684,59 @@ fn scenarios_cmd() -> Result<i32, RigError> {
     Ok(0)
 }
 
-/// `rig serve`: the run's numbers as `rig run` prints them, the exit code as it ended.
-#[allow(clippy::too_many_arguments)]
+/// `rig serve`: the run's numbers as `rig run` prints them, the exit code as it ended; a
+/// signal before the client came ends it with 130/143 and nothing written.
 fn serve_cmd(
     which: ScenarioArgs,
-    listen: String,
-    (realtime, deadline_ms, timeout_s): (bool, Option<f64>, f64),
-    out: PathBuf,
+    client: gyro_rig::cli::serve::ServeArgs,
+    output: OutputArgs,
     json: bool,
-    (no_record, no_plots): (bool, bool),
-    force: bool,
 ) -> Result<i32, RigError> {
-    use gyro_rig::outside::{lockstep::Pacing, serve};
+    use gyro_rig::outside::serve::{self, Served};
     let (s, origin) = load(&which, Some("integral"))?;
-    let sets = which.sets.clone();
-    if !(timeout_s.is_finite() && timeout_s > 0.0) {
-        return Err(RigError::input(format!(
-            "--timeout-s {timeout_s}: must be a positive number of seconds"
-        )));
-    }
-    let period_s = s.correction.sample_hz.map_or(s.sim.timestep_s, |hz| 1.0 / hz);
-    let pacing = match (realtime, deadline_ms) {
-        (false, _) => Pacing::LockStep,
-        (true, None) => Pacing::Realtime { deadline_s: period_s },
-        (true, Some(ms)) if ms.is_finite() && ms > 0.0 => {
-            Pacing::Realtime { deadline_s: ms * 1e-3 }
-        }
-        (true, Some(ms)) => {
-            return Err(RigError::input(format!(
-                "--deadline-ms {ms}: must be a positive number of milliseconds"
-            )));
-        }
-    };
-    check_out_dir("--out", &out)?;
-    let listener = serve::bind(&listen)?;
-    let at = listener.local_addr().map(|a| a.to_string()).unwrap_or(listen);
-    eprintln!(
-        "rig serve: listening on {at} ({}, protocol {})",
-        s.name,
-        gyro_rig::outside::wire::VERSION
-    );
+    let options = client.options(&s)?;
+    let target = output.target(&s);
+    check_out_dir("--out", &target.dir)?;
+    let listener = serve::bind(&client.listen)?;
+    let at = listener.local_addr().map(|a| a.to_string()).unwrap_or(client.listen.clone());
+    // Before the line a client (or a test) waits for: a signal after it is always handled.
     interrupt::install()?;
+    eprintln!(
+        "rig serve: listening on {at} ({}, protocol {}, start {})",
+        s.name,
+        gyro_rig::outside::wire::VERSION,
+        options.start.as_str()
+    );
+    let plots = !output.no_plots;
     let opts = RunOptions {
-        out_dir: Some(out.clone()),
-        record: !no_record,
+        out_dir: Some(target.dir.clone()),
+        record: !output.no_record,
         progress: !json,
-        plots: !no_plots,
+        plots,
         invocation: experiment::Invocation {
             origin: Some(origin.clone()),
-            overrides: sets,
-            overwrite: force,
+            overrides: which.sets.clone(),
+            overwrite: output.force,
         },
         ..RunOptions::default()
     };
-    let options = serve::ServeOptions { listen: at, pacing, timeout_s };
-    let (run, _) = serve::serve(&s, &listener, &options, &opts)
-        .map_err(|e| scenario::with_origin(&origin, e))?;
-    Ok(finish_run(&run.summary, json, !no_plots, &out, &s.name))
+    let run = match serve::serve(&s, listener, &options, &opts)
+        .map_err(|e| scenario::with_origin(&origin, e))?
+    {
+        Served::Ran(run, _) => run,
+        Served::NotStarted(sig) => {
+            if target.in_history {
+                // The history's new directory, still empty: no run to keep.
+                let _ = std::fs::remove_dir(&target.dir);
+            }
+            eprintln!(
+                "rig serve: {} before a client connected: no run started, nothing written",
+                interrupt::signal_name(sig)
+            );
+            return Ok(128 + sig);
+        }
+    };
+    conclude(&target, &s.name, &run.summary, json, plots)
 }
 
 /// `rig fmu`.
@@ -891,26 +880,7 @@ fn main() -> ExitCode {
         Command::Run { which, output, json, record_hz, spawn, connect } => {
             run_cmd(which, output, json, record_hz, (spawn, connect))
         }
-        Command::Serve {
-            which,
-            listen,
-            realtime,
-            deadline_ms,
-            timeout_s,
-            out,
-            json,
-            no_record,
-            no_plots,
-            force,
-        } => serve_cmd(
-            which,
-            listen,
-            (realtime, deadline_ms, timeout_s),
-            out,
-            json,
-            (no_record, no_plots),
-            force,
-        ),
+        Command::Serve { which, client, output, json } => serve_cmd(which, client, output, json),
         Command::Fmu { which, out } => fmu_cmd(&which, out),
         Command::Runs { name, runs_dir } => runs_cmd(name.as_deref(), &runs_dir),
         Command::Diff { run_a, run_b, runs_dir } => diff_cmd(&run_a, &run_b, &runs_dir),

@@ -314,7 +314,8 @@ fn garbage_ends_the_run_cleanly() {
     }
 }
 
-/// `--realtime`: simulated time keeps to the wall clock (2 s of it takes at least 2 s), and
+/// `--realtime --start wait`: simulated time keeps to the wall clock from the client's first
+/// instant (2 s of it takes at least 2 s), and
 /// the summary holds the overruns and the lateness distribution; a client that answers one
 /// control period in 30 late by 30 ms (deadline 10 ms) has at least those counted as overruns.
 #[test]
@@ -327,6 +328,8 @@ fn realtime_counts_overruns_and_lateness() {
         "--set",
         "sim.settle_s=0",
         "--realtime",
+        "--start",
+        "wait",
         "--deadline-ms",
         "10",
     ];
@@ -384,4 +387,143 @@ fn realtime_counts_overruns_and_lateness() {
     assert!(p50 <= p99 && p99 <= max, "{lat}");
     // The delayed answers are at least 30 ms late: the maximum shows them.
     assert!(max >= 30.0, "{lat}");
+}
+
+/// Answers every observation with the positional law until the end frame; returns the first
+/// observation's time (s) and the end frame.
+fn answer_all(s: &mut TcpStream, hello: &wire::Hello) -> (f64, wire::End) {
+    let k = hello.epsilon_per_s * hello.h_n_m_s;
+    let mut buf = Vec::new();
+    let mut first_t_s = None;
+    loop {
+        let mut chunk = [0u8; 65536];
+        let n = s.read(&mut chunk).unwrap();
+        assert!(n > 0, "rig closed without an end frame");
+        buf.extend_from_slice(&chunk[..n]);
+        while let Some((f, used)) = wire::decode(&buf).unwrap() {
+            buf.drain(..used);
+            match f {
+                Frame::Observation(o) => {
+                    first_t_s.get_or_insert(o.t_s);
+                    let t = wire::Torques {
+                        sample: o.sample,
+                        outer_n_m: -(k * o.reading_rad),
+                        inner_n_m: 0.0,
+                    };
+                    s.write_all(&wire::encode(&Frame::Torques(t))).unwrap();
+                }
+                Frame::End(e) => return (first_t_s.expect("observations before the end"), e),
+                other => panic!("unexpected {other:?}"),
+            }
+        }
+    }
+}
+
+/// `--realtime` starts free-running: the plant runs, paced, before any client; a client that
+/// connects 1 s later gets its first observation at about t = 1 s of simulated time (less the
+/// rig's set-up after its "listening" line: at most a few tenths of a second), takes over with
+/// its first answer, and the summary records when. The run still has every control instant
+/// (3 s × 300 Hz), of which the client saw those from its connection on.
+#[test]
+fn realtime_starts_free_running_until_the_client_answers() {
+    let out = out_dir("lockstep-free-start");
+    let extra = ["--set", "sim.duration_s=3", "--set", "sim.settle_s=0", "--realtime"];
+    let (mut rig, addr, err) = serve(&out, &extra);
+    std::thread::sleep(Duration::from_secs(1));
+    let (mut s, hello) = connect(&addr, "late starter");
+    let (first_t_s, end) = answer_all(&mut s, &hello);
+    let status = wait_with_timeout(&mut rig, Duration::from_secs(30));
+    assert!(status.success(), "{}", err.join().unwrap());
+    assert_eq!(end.status, 0);
+    let sum: serde_json::Value = serde_json::from_str(&end.summary_json).unwrap();
+    let c = &sum["controller"];
+    assert_eq!(c["start"], "free");
+    assert!(first_t_s > 0.5 && first_t_s < 3.0, "first observation at t = {first_t_s} s: {c}");
+    let connected = c["connected_t_s"].as_f64().unwrap();
+    let first_answer = c["first_answer_t_s"].as_f64().unwrap();
+    assert_eq!(connected, first_t_s, "{c}");
+    assert!(first_answer >= first_t_s, "{c}");
+    assert_eq!(c["control_periods"].as_u64(), Some(900));
+    // One observation per control instant from the connection on: 900 − connected/dt.
+    let before = (connected * 300.0).round() as u64;
+    assert_eq!(c["observations"].as_u64(), Some(900 - before), "{c}");
+    assert_eq!(sum["steps"].as_u64(), Some(900));
+}
+
+/// `--start free` without `--realtime` is refused (exit 2) naming both flags: nothing would
+/// pace the plant before the client.
+#[test]
+fn free_start_needs_realtime() {
+    let o = rig_cmd()
+        .args(["serve", "--mode", "positional", "--listen", "127.0.0.1:0", "--start", "free"])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("--start free needs --realtime"), "{err}");
+}
+
+/// A free start with no client at all: `--timeout-s` (0.5 s of the paced run) ends it with
+/// exit 4 and the partial results of the time it ran alone.
+#[test]
+fn free_start_without_a_client_times_out_with_partial_results() {
+    let out = out_dir("lockstep-free-timeout");
+    let extra = [
+        "--set",
+        "sim.duration_s=10",
+        "--set",
+        "sim.settle_s=0",
+        "--realtime",
+        "--timeout-s",
+        "0.5",
+    ];
+    let (mut rig, _addr, err) = serve(&out, &extra);
+    let status = wait_with_timeout(&mut rig, Duration::from_secs(30));
+    let err = err.join().unwrap();
+    assert_eq!(status.code(), Some(4), "{err}");
+    let sum = read_json(&out.join("paper-positional-phase0.json"));
+    let t = sum["sim_time_s"].as_f64().unwrap();
+    // Paced: 0.5 s on the wall clock is 0.5 s simulated, and the stop comes at the next
+    // control instant (1/300 s later), or later on a loaded machine.
+    assert!((0.5..5.0).contains(&t), "stopped at t = {t} s");
+    let c = &sum["controller"];
+    assert_eq!(c["ended"]["cause"], "timeout");
+    assert_eq!(c["first_answer_t_s"], serde_json::Value::Null);
+    assert_eq!(c["observations"].as_u64(), Some(0));
+    assert!(sum["provenance"]["controller"].as_str().unwrap().contains("no client"), "{sum}");
+}
+
+/// Sends SIGINT to a child process.
+fn interrupt(child: &Child) {
+    // SAFETY: kill only sends a signal to the child's pid.
+    assert_eq!(unsafe { libc::kill(child.id() as libc::pid_t, libc::SIGINT) }, 0);
+}
+
+/// Ctrl-C while `rig serve` waits for its client: exit 130 as an interrupted `rig run`. With
+/// the default start (wait) no run has started: nothing is written, stderr says so. With a
+/// free start the plant has been running: its partial results are kept, marked interrupted.
+#[test]
+fn sigint_before_the_client_connects_exits_130() {
+    let out = out_dir("lockstep-sigint-wait");
+    let (mut rig, _addr, err) = serve(&out, &[]);
+    std::thread::sleep(Duration::from_millis(200));
+    interrupt(&rig);
+    let status = wait_with_timeout(&mut rig, Duration::from_secs(30));
+    let err = err.join().unwrap();
+    assert_eq!(status.code(), Some(130), "{err}");
+    assert!(err.contains("SIGINT before a client connected"), "{err}");
+    assert!(!out.join("paper-positional-phase0.json").exists());
+
+    let out = out_dir("lockstep-sigint-free");
+    let extra = ["--set", "sim.duration_s=10", "--set", "sim.settle_s=0", "--realtime"];
+    let (mut rig, _addr, err) = serve(&out, &extra);
+    std::thread::sleep(Duration::from_millis(500));
+    interrupt(&rig);
+    let status = wait_with_timeout(&mut rig, Duration::from_secs(30));
+    assert_eq!(status.code(), Some(130), "{}", err.join().unwrap());
+    let sum = read_json(&out.join("paper-positional-phase0.json"));
+    assert_eq!(sum["interrupted"], true);
+    let t = sum["sim_time_s"].as_f64().unwrap();
+    assert!(t > 0.0 && t < 10.0, "interrupted at t = {t} s");
+    assert_eq!(sum["controller"]["first_answer_t_s"], serde_json::Value::Null);
 }

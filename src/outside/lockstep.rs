@@ -5,15 +5,27 @@
 //! answered (as the PX4 simulator's lock-step). With [`Pacing::Realtime`] the control instant
 //! `t` is first held back until `t` on the wall clock (from the first instant), and an answer
 //! that misses its deadline leaves the last torques on the motors (counted as an overrun; the
-//! late answer is dropped when it arrives). The law never panics on what the client sends:
-//! a closed connection, a malformed frame or silence past the timeout make it ask the run to
-//! stop ([`CorrectionLaw::stop_request`]), which keeps the partial results.
+//! late answer is dropped when it arrives).
+//!
+//! With [`Start::Free`] the run starts before there is a client: the plant runs with zero
+//! correction torques, paced to the wall clock, while the law looks for a connection and the
+//! client's hello once per control instant; the client takes over with its first answer that
+//! comes within its deadline (`first_answer_t_s` in the report), and from then on every miss
+//! is an overrun.
+//!
+//! The law never panics on what the client sends: a closed connection, a malformed frame or
+//! silence past the timeout make it ask the run to stop ([`CorrectionLaw::stop_request`]),
+//! which keeps the partial results.
 
 use crate::base::interrupt;
+use crate::outside::link::{FrameReader, Greeted, Pending, Read1};
+use crate::outside::realtime::{self, Granted, Series, Usage};
 use crate::outside::wire::{self, Frame};
 use crate::physics::correction::{CorrectionLaw, LawInput, Torques};
-use std::io::{ErrorKind, Read, Write};
+use std::collections::VecDeque;
+use std::io::Write;
 use std::net::TcpStream;
+use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 /// How the rig keeps time with the client.
@@ -24,6 +36,24 @@ pub enum Pacing {
     /// Simulated time held to the wall clock; an answer later than `deadline_s` after its
     /// control instant is an overrun (the last torques held).
     Realtime { deadline_s: f64 },
+}
+
+/// How a served run starts.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Start {
+    /// At t = 0 with its client, connected and greeted before the first step.
+    Wait,
+    /// At once, free-running with zero correction torques until the client answers in time.
+    Free,
+}
+
+impl Start {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Start::Wait => "wait",
+            Start::Free => "free",
+        }
+    }
 }
 
 /// Why the exchange ended before the run did.
@@ -44,148 +74,165 @@ impl Cause {
     }
 }
 
-/// Reads frames from a socket through a buffer, so that a read timeout never splits a frame.
-pub struct FrameReader {
-    buf: Vec<u8>,
-    start: usize,
+/// The connection a law is made with: a client already greeted (the run waits for it,
+/// [`Start::Wait`]), or one still to come ([`Start::Free`]).
+pub enum Connection {
+    Greeted(Greeted),
+    Pending(Pending),
 }
 
-impl Default for FrameReader {
-    fn default() -> Self {
-        FrameReader { buf: Vec::with_capacity(4096), start: 0 }
-    }
+/// The law's connection: starting (free start), or exchanging.
+enum Link {
+    Starting(Pending),
+    Live { stream: TcpStream, reader: FrameReader },
 }
 
-/// What one attempt to read a frame gave.
-pub enum Read1 {
-    Frame(Frame),
-    /// Nothing complete before the socket's read timeout.
-    Nothing,
-    Closed,
-    Bad(String),
+/// One observation sent and not yet answered: its sample, due time (realtime), send time and
+/// control instant.
+#[derive(Debug, Clone, Copy)]
+struct Sent {
+    sample: u64,
+    due: Option<Instant>,
+    at: Instant,
+    t_s: f64,
 }
 
-impl FrameReader {
-    /// The next frame: from the buffer if one is complete, else after one `read` of the socket
-    /// (which waits at most its read timeout).
-    pub fn next(&mut self, s: &mut TcpStream) -> Read1 {
-        loop {
-            match wire::decode(&self.buf[self.start..]) {
-                Ok(Some((f, used))) => {
-                    self.start += used;
-                    if self.start == self.buf.len() {
-                        self.buf.clear();
-                        self.start = 0;
-                    }
-                    return Read1::Frame(f);
-                }
-                Ok(None) => {}
-                Err(e) => return Read1::Bad(e.to_string()),
-            }
-            if self.start > 0 {
-                self.buf.drain(..self.start);
-                self.start = 0;
-            }
-            let mut chunk = [0u8; 4096];
-            match s.read(&mut chunk) {
-                Ok(0) => return Read1::Closed,
-                Ok(n) => self.buf.extend_from_slice(&chunk[..n]),
-                Err(e)
-                    if matches!(
-                        e.kind(),
-                        ErrorKind::WouldBlock | ErrorKind::TimedOut | ErrorKind::Interrupted
-                    ) =>
-                {
-                    return Read1::Nothing;
-                }
-                Err(_) => return Read1::Closed,
-            }
-        }
-    }
+/// Overruns listed by sample index in the report, at most.
+const LISTED_OVERRUNS: usize = 32;
+
+/// The exchange's timings (s), each a [`Series`] allocated before the first instant.
+struct Timing {
+    /// From the control instant (realtime) or the send (lock-step) to the answer.
+    lateness: Series,
+    /// From the control instant to the observation's send (realtime): the pacing sleep's wake-up.
+    send_late: Series,
+    /// From the send to the answer: the client and both directions of the socket.
+    round_trip: Series,
+    /// From the law's return to its next call: the rig's own step, observation and recording.
+    rig_work: Series,
 }
 
-/// Lateness statistics (ms) by nearest rank.
-pub fn percentile_ms(sorted_s: &[f64], q: f64) -> Option<f64> {
-    if sorted_s.is_empty() {
-        return None;
-    }
-    let rank = ((q * sorted_s.len() as f64).ceil() as usize).clamp(1, sorted_s.len());
-    Some(sorted_s[rank - 1] * 1e3)
+/// The machine's state when the exchange started, to say how loaded the measurement was.
+struct AtStart {
+    usage: Option<Usage>,
+    steal_s: Option<f64>,
+    load_average: Option<f64>,
 }
 
-/// The lock-step law over one accepted connection (after the hello exchange).
+/// The lock-step law over one connection.
 pub struct LockStepLaw {
-    stream: TcpStream,
-    reader: FrameReader,
+    link: Link,
+    /// The rig's hello frame, for a client that connects during the run (free start).
+    hello: Vec<u8>,
+    /// A handle on the live connection for the end frame after the run.
+    end: Arc<Mutex<Option<TcpStream>>>,
     name: String,
-    client: String,
-    peer: String,
+    client: Option<String>,
+    peer: Option<String>,
     timestep_s: f64,
     pacing: Pacing,
+    start: Start,
     timeout_s: f64,
+    /// Control instants so far, and observations sent (the wire's sample index).
+    instants: u64,
     sample: u64,
     held: Torques,
-    /// Wall-clock origin: the instant t = 0 is due (realtime).
+    /// Wall-clock origin: the instant t = 0 is due (realtime), or the first instant.
     origin: Option<Instant>,
-    /// Seconds from the control instant (realtime) or from sending (lock-step) to the answer.
-    lateness_s: Vec<f64>,
+    timing: Timing,
     answers: u64,
     overruns: u64,
+    overrun_samples: Vec<u64>,
     /// Control instants the rig itself reached after their deadline (realtime).
     rig_behind: u64,
-    /// Control instants whose due time on the wall clock each sample had (realtime), for
-    /// answers that come late.
-    due: std::collections::VecDeque<(u64, Instant)>,
+    /// Observations not yet answered, oldest first.
+    waiting: VecDeque<Sent>,
     last_heard: Instant,
+    /// When the client connected (simulated time), and the control instant of its first answer
+    /// in time (from then on the torques are the client's).
+    connected_t_s: Option<f64>,
+    first_answer_t_s: Option<f64>,
     /// When the first observation went out and the last answer came (the exchange's span).
     first_sent: Option<Instant>,
     last_answer: Option<Instant>,
+    /// When the law last returned (for the rig's own work between calls).
+    returned: Option<Instant>,
     failure: Option<(Cause, String)>,
     out: Vec<u8>,
-    /// The scheduling the exchange runs under (realtime: SCHED_FIFO when the system allows).
-    scheduling: String,
+    granted: Option<Granted>,
+    at_start: Option<AtStart>,
 }
 
 impl LockStepLaw {
-    /// `client` is the name the client gave in its hello; `peer` its address.
+    /// A law on `conn` for a run greeted with `hello`; `end` receives the live connection.
     pub fn new(
-        stream: TcpStream,
-        reader: FrameReader,
-        client: String,
-        timestep_s: f64,
+        conn: Connection,
+        hello: &wire::Hello,
         pacing: Pacing,
         timeout_s: f64,
+        end: Arc<Mutex<Option<TcpStream>>>,
     ) -> LockStepLaw {
-        let peer = stream.peer_addr().map(|a| a.to_string()).unwrap_or_else(|_| "?".into());
-        // Short read timeouts: the law looks at the interrupt flag and its deadlines between them.
-        let _ = stream.set_read_timeout(Some(Duration::from_millis(50)));
-        LockStepLaw {
-            stream,
-            reader,
+        // Every series sized for the whole run, so that the paced loop never reallocates.
+        let periods = (hello.duration_s / hello.control_period_s).ceil() as usize + 2;
+        let series = || Series::with_capacity(periods);
+        let (link, client, start) = match conn {
+            Connection::Greeted(g) => {
+                (Link::Live { stream: g.stream, reader: g.reader }, Some(g.client), Start::Wait)
+            }
+            Connection::Pending(p) => (Link::Starting(p), None, Start::Free),
+        };
+        let mut law = LockStepLaw {
+            link,
+            hello: wire::encode(&Frame::Hello(hello.clone())),
+            end,
             name: "lock-step".into(),
             client,
-            peer,
-            timestep_s,
+            peer: None,
+            timestep_s: hello.timestep_s,
             pacing,
+            start,
             timeout_s,
+            instants: 0,
             sample: 0,
             held: Torques::default(),
             origin: None,
-            lateness_s: Vec::new(),
+            timing: Timing {
+                lateness: series(),
+                send_late: series(),
+                round_trip: series(),
+                rig_work: series(),
+            },
             answers: 0,
             overruns: 0,
+            overrun_samples: Vec::with_capacity(LISTED_OVERRUNS),
             rig_behind: 0,
-            due: std::collections::VecDeque::new(),
+            waiting: VecDeque::with_capacity(64),
             last_heard: Instant::now(),
+            connected_t_s: None,
+            first_answer_t_s: None,
             first_sent: None,
             last_answer: None,
+            returned: None,
             failure: None,
-            out: Vec::with_capacity(512),
-            scheduling: match pacing {
-                Pacing::LockStep => "normal".into(),
-                Pacing::Realtime { .. } => realtime_scheduling(),
-            },
+            out: Vec::with_capacity(wire::HEADER_BYTES + wire::OBSERVATION_BYTES),
+            granted: None,
+            at_start: None,
+        };
+        if let Link::Live { stream, .. } = &law.link {
+            law.live(stream.try_clone().ok(), 0.0);
         }
+        law
+    }
+
+    /// The client is live: its name and address, and the end frame's handle.
+    fn live(&mut self, clone: Option<TcpStream>, t_s: f64) {
+        if let Link::Live { stream, .. } = &self.link {
+            self.peer =
+                Some(stream.peer_addr().map(|a| a.to_string()).unwrap_or_else(|_| "?".into()));
+        }
+        *self.end.lock().unwrap_or_else(|e| e.into_inner()) = clone;
+        self.connected_t_s = Some(t_s);
+        self.last_heard = Instant::now();
     }
 
     fn fail(&mut self, cause: Cause, why: String) {
@@ -194,8 +241,51 @@ impl LockStepLaw {
         }
     }
 
+    /// The first control instant: the wall-clock origin, the real-time set-up and the
+    /// machine's state.
+    fn begin(&mut self, t_s: f64) -> Instant {
+        if let Pacing::Realtime { .. } = self.pacing {
+            self.granted = Some(realtime::enter());
+        }
+        self.at_start = Some(AtStart {
+            usage: Usage::now(),
+            steal_s: realtime::steal_s(),
+            load_average: realtime::load_average(),
+        });
+        let origin = Instant::now() - Duration::from_secs_f64(t_s);
+        self.origin = Some(origin);
+        origin
+    }
+
+    /// One look at a starting connection (free start). Whether the client is live.
+    fn connect(&mut self, t_s: f64) -> bool {
+        let Link::Starting(pending) = &mut self.link else { return true };
+        match pending.poll(&self.hello, self.timeout_s) {
+            Ok(Some(g)) => {
+                let clone = g.stream.try_clone().ok();
+                self.client = Some(g.client);
+                self.link = Link::Live { stream: g.stream, reader: g.reader };
+                self.live(clone, t_s);
+                true
+            }
+            Ok(None) => {
+                // Free start: paced, so the wall clock since the first instant is its time.
+                if self.origin.is_some_and(|o| o.elapsed().as_secs_f64() > self.timeout_s) {
+                    self.fail(
+                        Cause::Timeout,
+                        format!("no client within --timeout-s {} s of the start", self.timeout_s),
+                    );
+                }
+                false
+            }
+            Err(why) => {
+                self.fail(Cause::Protocol, why);
+                false
+            }
+        }
+    }
+
     fn observation(&self, i: &LawInput) -> wire::Observation {
-        let s = i.state.copied().unwrap_or_default();
         wire::Observation {
             step: (i.t_s / self.timestep_s).round() as u64,
             sample: self.sample,
@@ -204,36 +294,44 @@ impl LockStepLaw {
             reading_rad: i.reading_rad,
             raw_rad: i.raw_rad,
             h_n_m_s: i.h_n_m_s,
-            alpha_rad: s.alpha_rad,
-            beta_rad: s.beta_rad,
-            outer_rad: s.outer_rad,
-            inner_rad: s.inner_rad,
-            pendulum_rad: s.pendulum_rad,
-            spin_rate_rad_s: s.spin_rate_rad_s,
-            vehicle_position_m: s.vehicle_position_m,
-            vehicle_velocity_m_s: s.vehicle_velocity_m_s,
+            state: i.state.copied().unwrap_or_default(),
             deck_q: i.deck.q,
             deck_qd: i.deck.qd,
             deck_qdd: i.deck.qdd,
         }
     }
 
-    /// Waits for the answer to sample `n`: its torques, or `None` (deadline, failure, signal).
-    fn await_answer(
-        &mut self,
-        n: u64,
-        sent: Instant,
-        deadline: Option<Instant>,
-    ) -> Option<Torques> {
-        loop {
-            if let Some(d) = deadline {
-                // Wait no longer than the deadline (at least 0.1 ms: a zero timeout means none).
-                let left = d
-                    .saturating_duration_since(Instant::now())
-                    .clamp(Duration::from_micros(100), Duration::from_millis(50));
-                let _ = self.stream.set_read_timeout(Some(left));
+    /// Whether the client is in control: from the start when the run waited for it, else from
+    /// its first answer in time (before that, its start-up: neither overruns nor timings).
+    fn controlling(&self) -> bool {
+        self.start == Start::Wait || self.first_answer_t_s.is_some()
+    }
+
+    /// An answer that missed its deadline: counted (and listed) when the client is in control.
+    fn missed(&mut self, sample: u64) {
+        if self.controlling() {
+            self.overruns += 1;
+            if self.overrun_samples.len() < LISTED_OVERRUNS {
+                self.overrun_samples.push(sample);
             }
-            match self.reader.next(&mut self.stream) {
+        }
+    }
+
+    /// Waits for the answer to sample `n`: its torques, or `None` (deadline, failure, signal).
+    fn await_answer(&mut self, n: u64, deadline: Option<Instant>) -> Option<Torques> {
+        loop {
+            let read = {
+                let Link::Live { stream, reader } = &mut self.link else { return None };
+                if let Some(d) = deadline {
+                    // Wait no longer than the deadline (at least 0.1 ms: zero means no timeout).
+                    let left = d
+                        .saturating_duration_since(Instant::now())
+                        .clamp(Duration::from_micros(100), Duration::from_millis(50));
+                    let _ = stream.set_read_timeout(Some(left));
+                }
+                reader.next(stream)
+            };
+            match read {
                 Read1::Frame(Frame::Torques(t)) => {
                     let now = Instant::now();
                     self.last_heard = now;
@@ -257,22 +355,28 @@ impl LockStepLaw {
                         );
                         return None;
                     }
-                    // The due time of this answer's sample (realtime), else when it was sent.
-                    while self.due.front().is_some_and(|&(k, _)| k < t.sample) {
-                        self.due.pop_front();
+                    while self.waiting.front().is_some_and(|w| w.sample < t.sample) {
+                        self.waiting.pop_front();
                     }
-                    let from = match self.due.front() {
-                        Some(&(k, at)) if k == t.sample => at,
-                        _ => sent,
-                    };
-                    self.lateness_s.push(now.saturating_duration_since(from).as_secs_f64());
+                    let sent = self.waiting.front().copied().filter(|w| w.sample == t.sample);
+                    let in_time = t.sample == n && deadline.is_none_or(|d| now <= d);
+                    if in_time && self.first_answer_t_s.is_none() {
+                        self.first_answer_t_s = sent.map(|w| w.t_s);
+                    }
+                    // Timings from the client's take-over on (its start-up is not its pace).
+                    if let Some(w) = sent.filter(|_| self.controlling()) {
+                        self.timing
+                            .lateness
+                            .push(now.saturating_duration_since(w.due.unwrap_or(w.at)));
+                        self.timing.round_trip.push(now.saturating_duration_since(w.at));
+                    }
                     self.answers += 1;
                     self.last_answer = Some(now);
                     if t.sample == n {
-                        self.due.pop_front();
-                        if deadline.is_some_and(|d| now > d) {
+                        self.waiting.pop_front();
+                        if !in_time {
                             // Too late for its control instant: the last torques stay.
-                            self.overruns += 1;
+                            self.missed(n);
                             return None;
                         }
                         return Some(Torques { outer_n_m: t.outer_n_m, inner_n_m: t.inner_n_m });
@@ -301,7 +405,7 @@ impl LockStepLaw {
             }
             let now = Instant::now();
             if deadline.is_some_and(|d| now >= d) {
-                self.overruns += 1;
+                self.missed(n);
                 return None;
             }
             if now.duration_since(self.last_heard).as_secs_f64() > self.timeout_s {
@@ -312,6 +416,46 @@ impl LockStepLaw {
                 return None;
             }
         }
+    }
+
+    /// One control instant: paced (realtime), the connection looked at (free start), the
+    /// observation sent and the answer awaited.
+    fn exchange(&mut self, input: &LawInput, origin: Instant) -> Torques {
+        if self.failure.is_some() {
+            return self.held;
+        }
+        let due = match self.pacing {
+            Pacing::LockStep => None,
+            Pacing::Realtime { deadline_s } => {
+                let due = origin + Duration::from_secs_f64(input.t_s);
+                if Instant::now() >= due + Duration::from_secs_f64(deadline_s) {
+                    self.rig_behind += 1;
+                }
+                realtime::sleep_until(due);
+                Some((due, due + Duration::from_secs_f64(deadline_s)))
+            }
+        };
+        if !self.connect(input.t_s) {
+            return self.held;
+        }
+        let n = self.sample;
+        wire::encode_observation_into(&self.observation(input), &mut self.out);
+        let Link::Live { stream, .. } = &mut self.link else { return self.held };
+        let sent = Instant::now();
+        if stream.write_all(&self.out).is_err() {
+            self.fail(Cause::Disconnected, format!("the connection broke at sample {n}"));
+            return self.held;
+        }
+        self.first_sent.get_or_insert(sent);
+        if let Some((d, _)) = due.filter(|_| self.controlling()) {
+            self.timing.send_late.push(sent.saturating_duration_since(d));
+        }
+        self.waiting.push_back(Sent { sample: n, due: due.map(|d| d.0), at: sent, t_s: input.t_s });
+        self.sample += 1;
+        if let Some(t) = self.await_answer(n, due.map(|d| d.1)) {
+            self.held = t;
+        }
+        self.held
     }
 }
 
@@ -325,31 +469,6 @@ fn kind_name(f: &Frame) -> &'static str {
     }
 }
 
-/// Puts the calling thread (the run's) under SCHED_FIFO, priority 10, so that other work on the
-/// machine does not delay its control instants; says what it got (normal scheduling, with
-/// the reason, when the system refuses: that needs root or CAP_SYS_NICE).
-fn realtime_scheduling() -> String {
-    let param = libc::sched_param { sched_priority: 10 };
-    // SAFETY: a valid sched_param for the calling thread (pid 0).
-    if unsafe { libc::sched_setscheduler(0, libc::SCHED_FIFO, &param) } == 0 {
-        "SCHED_FIFO 10".into()
-    } else {
-        format!("normal (SCHED_FIFO refused: {})", std::io::Error::last_os_error())
-    }
-}
-
-/// Sleeps until `at` (the last 0.2 ms spun, for a sharp start).
-fn sleep_until(at: Instant) {
-    let spin = Duration::from_micros(200);
-    let now = Instant::now();
-    if at > now + spin {
-        std::thread::sleep(at - now - spin);
-    }
-    while Instant::now() < at {
-        std::hint::spin_loop();
-    }
-}
-
 impl CorrectionLaw for LockStepLaw {
     fn name(&self) -> &str {
         &self.name
@@ -360,40 +479,18 @@ impl CorrectionLaw for LockStepLaw {
     }
 
     fn torques(&mut self, input: &LawInput) -> Torques {
-        if self.failure.is_some() {
-            return self.held;
+        let entered = Instant::now();
+        if let Some(r) = self.returned {
+            self.timing.rig_work.push(entered.saturating_duration_since(r));
         }
-        let n = self.sample;
-        let deadline = match self.pacing {
-            Pacing::LockStep => None,
-            Pacing::Realtime { deadline_s } => {
-                let origin = *self
-                    .origin
-                    .get_or_insert_with(|| Instant::now() - Duration::from_secs_f64(input.t_s));
-                let due = origin + Duration::from_secs_f64(input.t_s);
-                let deadline = due + Duration::from_secs_f64(deadline_s);
-                if Instant::now() >= deadline {
-                    self.rig_behind += 1;
-                }
-                sleep_until(due);
-                self.due.push_back((n, due));
-                Some(deadline)
-            }
+        let origin = match self.origin {
+            Some(o) => o,
+            None => self.begin(input.t_s),
         };
-        let obs = self.observation(input);
-        self.out.clear();
-        self.out.extend_from_slice(&wire::encode(&Frame::Observation(Box::new(obs))));
-        let sent = Instant::now();
-        self.first_sent.get_or_insert(sent);
-        if self.stream.write_all(&self.out).is_err() {
-            self.fail(Cause::Disconnected, format!("the connection broke at sample {n}"));
-            return self.held;
-        }
-        self.sample += 1;
-        if let Some(t) = self.await_answer(n, sent, deadline) {
-            self.held = t;
-        }
-        self.held
+        self.instants += 1;
+        let t = self.exchange(input, origin);
+        self.returned = Some(Instant::now());
+        t
     }
 
     fn stop_request(&self) -> Option<String> {
@@ -401,17 +498,15 @@ impl CorrectionLaw for LockStepLaw {
     }
 
     fn provenance(&self) -> Option<String> {
-        Some(format!(
-            "lock-step client \"{}\" at {} (protocol {})",
-            self.client,
-            self.peer,
-            wire::VERSION
-        ))
+        Some(match (&self.client, &self.peer) {
+            (Some(c), Some(p)) => {
+                format!("lock-step client \"{c}\" at {p} (protocol {})", wire::VERSION)
+            }
+            _ => format!("lock-step, no client connected (protocol {})", wire::VERSION),
+        })
     }
 
     fn report(&self) -> Option<serde_json::Value> {
-        let mut sorted = self.lateness_s.clone();
-        sorted.sort_by(f64::total_cmp);
         let (realtime, deadline_ms) = match self.pacing {
             Pacing::LockStep => (false, None),
             Pacing::Realtime { deadline_s } => (true, Some(deadline_s * 1e3)),
@@ -420,6 +515,14 @@ impl CorrectionLaw for LockStepLaw {
             .first_sent
             .zip(self.last_answer)
             .map(|(a, b)| b.saturating_duration_since(a).as_secs_f64());
+        let at_start = self.at_start.as_ref();
+        let usage = at_start.and_then(|s| s.usage).zip(Usage::now()).map(|(a, b)| b.since(&a));
+        let steal = at_start.and_then(|s| s.steal_s).zip(realtime::steal_s()).map(|(a, b)| b - a);
+        let (scheduling, memory) = match &self.granted {
+            Some(g) => (g.scheduling.clone(), g.memory.clone()),
+            None => ("normal".into(), "not locked (lock-step: not paced)".into()),
+        };
+        let t = &self.timing;
         Some(serde_json::json!({
             "kind": "lock-step",
             "protocol_version": wire::VERSION,
@@ -427,34 +530,29 @@ impl CorrectionLaw for LockStepLaw {
             "peer": self.peer,
             "realtime": realtime,
             "deadline_ms": deadline_ms,
-            "control_periods": self.sample,
+            "start": self.start.as_str(),
+            "connected_t_s": self.connected_t_s,
+            "first_answer_t_s": self.first_answer_t_s,
+            "control_periods": self.instants,
+            "observations": self.sample,
             "answers": self.answers,
             "overruns": self.overruns,
+            "overrun_samples": self.overrun_samples,
             "rig_behind_wall_clock": self.rig_behind,
-            "scheduling": self.scheduling,
+            "scheduling": scheduling,
+            "memory": memory,
             "exchange_wall_s": span_s,
             "periods_per_s": span_s.filter(|&s| s > 0.0).map(|s| self.answers as f64 / s),
-            "lateness_ms": {
-                "p50": percentile_ms(&sorted, 0.5),
-                "p99": percentile_ms(&sorted, 0.99),
-                "max": sorted.last().map(|v| v * 1e3),
+            "lateness_ms": t.lateness.summary_ms(),
+            "send_late_ms": t.send_late.summary_ms(),
+            "round_trip_ms": t.round_trip.summary_ms(),
+            "rig_work_ms": t.rig_work.summary_ms(),
+            "thread": usage,
+            "machine": {
+                "load_average_at_start": at_start.and_then(|s| s.load_average),
+                "steal_s": steal,
             },
             "ended": self.failure.as_ref().map(|(c, why)| serde_json::json!({"cause": c.as_str(), "reason": why})),
         }))
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// Nearest rank: of 1..=100 ms the 50th and 99th values, and the one value of one.
-    #[test]
-    fn percentiles_by_nearest_rank() {
-        let v: Vec<f64> = (1..=100).map(|i| i as f64 * 1e-3).collect();
-        assert!((percentile_ms(&v, 0.5).unwrap() - 50.0).abs() < 1e-9);
-        assert!((percentile_ms(&v, 0.99).unwrap() - 99.0).abs() < 1e-9);
-        assert!((percentile_ms(&[2e-3], 0.99).unwrap() - 2.0).abs() < 1e-12);
-        assert_eq!(percentile_ms(&[], 0.5), None);
     }
 }

@@ -1,9 +1,11 @@
 //! `rig serve`: one run whose correction law is a client over TCP (docs/lockstep.md).
 //!
-//! Listen → accept one client → hello (rig) → hello (client) → the run, every control period
-//! an observation out and torques back ([`LockStepLaw`]) → the end frame with the exit code and
-//! the summary JSON. The run goes through the same pipeline as `rig run`: the digital layer
-//! (`correction.sample_hz` is the control period, `correction.max_torque_n_m` clamps the
+//! Listen → the client connects → hello (rig) → hello (client) → every control period an
+//! observation out and torques back ([`LockStepLaw`]) → the end frame with the exit code and
+//! the summary JSON. With [`Start::Wait`] the run starts at t = 0 once the client's hello is
+//! in; with [`Start::Free`] (`--realtime`'s default) it starts at once, the plant free-running
+//! until the client answers. The run goes through the same pipeline as `rig run`: the digital
+//! layer (`correction.sample_hz` is the control period, `correction.max_torque_n_m` clamps the
 //! client's torques, the sensor's bias, noise and resolution come before the reading is sent),
 //! the recording, the plots, the estimates and the summary, whose provenance names the client.
 
@@ -12,20 +14,30 @@ use crate::base::interrupt;
 use crate::config::scenario::Scenario;
 use crate::experiment::{self, RunOptions, RunOutput};
 use crate::output::report::Summary;
-use crate::outside::lockstep::{FrameReader, LockStepLaw, Pacing, Read1};
+use crate::outside::link::{self, NoClient, Pending};
+use crate::outside::lockstep::{Connection, LockStepLaw, Pacing, Start};
 use crate::outside::wire::{self, Frame};
 use std::io::Write;
 use std::net::{TcpListener, TcpStream};
-use std::time::{Duration, Instant};
+use std::sync::{Arc, Mutex};
 
 /// How `rig serve` talks to its client.
 #[derive(Debug, Clone)]
 pub struct ServeOptions {
-    /// Address to listen on, `HOST:PORT` (port 0: any free port, printed on stderr).
-    pub listen: String,
     pub pacing: Pacing,
-    /// Longest silence of the client (s) before the run ends (exit 4).
+    pub start: Start,
+    /// Longest silence of the client (s) before the run ends (exit 4); with a free start also
+    /// the longest the run goes on without a client.
     pub timeout_s: f64,
+}
+
+/// How a served run went.
+pub enum Served {
+    /// The run took place (maybe cut short): its outputs and the exit code it ends with.
+    Ran(RunOutput, i32),
+    /// A signal came while the rig waited for its client, before the run started (nothing
+    /// written): the signal's number.
+    NotStarted(i32),
 }
 
 /// The exit code a finished run ends with (docs/cli.md#exit-codes): 3 diverged, 130/143
@@ -48,66 +60,6 @@ pub fn bind(listen: &str) -> Result<TcpListener, RigError> {
         .map_err(|e| RigError::input(format!("--listen {listen}: cannot listen there: {e}")))
 }
 
-/// Waits for one client (polling the interrupt flag), then exchanges the hellos.
-fn accept(
-    listener: &TcpListener,
-    hello: &wire::Hello,
-    timeout_s: f64,
-) -> Result<(TcpStream, FrameReader, String), RigError> {
-    listener.set_nonblocking(true).map_err(|e| RigError::other(format!("listen socket: {e}")))?;
-    let stream = loop {
-        match listener.accept() {
-            Ok((s, _)) => break s,
-            Err(e) if e.kind() == std::io::ErrorKind::WouldBlock => {
-                if let Some(sig) = interrupt::requested() {
-                    return Err(RigError::Controller(format!(
-                        "{} before a client connected",
-                        interrupt::signal_name(sig)
-                    )));
-                }
-                std::thread::sleep(Duration::from_millis(20));
-            }
-            Err(e) => return Err(RigError::other(format!("accept: {e}"))),
-        }
-    };
-    let mut stream = stream;
-    let setup = |e: std::io::Error| {
-        RigError::Controller(format!("setting up the client's connection: {e}"))
-    };
-    stream.set_nonblocking(false).map_err(setup)?;
-    stream.set_nodelay(true).map_err(setup)?;
-    stream.set_read_timeout(Some(Duration::from_millis(50))).map_err(setup)?;
-    stream
-        .write_all(&wire::encode(&Frame::Hello(hello.clone())))
-        .map_err(|e| RigError::Controller(format!("the client went away before the hello: {e}")))?;
-    let mut reader = FrameReader::default();
-    let since = Instant::now();
-    loop {
-        match reader.next(&mut stream) {
-            Read1::Frame(Frame::ClientHello(name)) => return Ok((stream, reader, name)),
-            Read1::Frame(_) => {
-                return Err(RigError::Controller(
-                    "the client's first frame is not its hello (kind 2)".into(),
-                ));
-            }
-            Read1::Bad(why) => {
-                return Err(RigError::Controller(format!("the client's hello: {why}")));
-            }
-            Read1::Closed => {
-                return Err(RigError::Controller(
-                    "the client closed the connection before its hello".into(),
-                ));
-            }
-            Read1::Nothing if since.elapsed().as_secs_f64() > timeout_s => {
-                return Err(RigError::Controller(format!(
-                    "no hello from the client within --timeout-s {timeout_s} s"
-                )));
-            }
-            Read1::Nothing => {}
-        }
-    }
-}
-
 /// The hello for a scenario: timing, gains, torque limit and the resolved scenario.
 pub fn hello(s: &Scenario, h_n_m_s: f64) -> wire::Hello {
     let (eps, kih) = s.correction.specific_gains();
@@ -123,31 +75,34 @@ pub fn hello(s: &Scenario, h_n_m_s: f64) -> wire::Hello {
     }
 }
 
-/// Serves one run on `listener`: accepts a client, runs the scenario with it as the correction
-/// law, and sends it the end frame. Returns the run and its exit code.
+/// Serves one run on `listener`: the scenario with a client as the correction law, which it
+/// waits for first or which comes during the run (`serve.start`), and the end frame to it.
 pub fn serve(
     scenario: &Scenario,
-    listener: &TcpListener,
+    listener: TcpListener,
     serve: &ServeOptions,
     opts: &RunOptions,
-) -> Result<(RunOutput, i32), RigError> {
+) -> Result<Served, RigError> {
     // H for the hello: the configured plant's (the run builds its own from the same scenario).
     let h = crate::physics::plant::Plant::new(scenario)?.gyro.h_n_m_s;
-    let (stream, reader, client) = accept(listener, &hello(scenario, h), serve.timeout_s)?;
-    let mut end_stream =
-        stream.try_clone().map_err(|e| RigError::other(format!("client socket: {e}")))?;
-    let law = LockStepLaw::new(
-        stream,
-        reader,
-        client,
-        scenario.sim.timestep_s,
-        serve.pacing,
-        serve.timeout_s,
-    );
+    let hello = hello(scenario, h);
+    let conn = match serve.start {
+        Start::Free => Connection::Pending(Pending::Listening(listener)),
+        Start::Wait => {
+            let bytes = wire::encode(&Frame::Hello(hello.clone()));
+            match link::wait_for_client(listener, &bytes, serve.timeout_s) {
+                Ok(g) => Connection::Greeted(g),
+                Err(NoClient::Signal(sig)) => return Ok(Served::NotStarted(sig)),
+                Err(NoClient::Failed(why)) => return Err(RigError::Controller(why)),
+            }
+        }
+    };
+    let end: Arc<Mutex<Option<TcpStream>>> = Arc::default();
+    let law = LockStepLaw::new(conn, &hello, serve.pacing, serve.timeout_s, end.clone());
     // One connection, one run: the law is handed over once.
-    let slot = std::sync::Mutex::new(Some(law));
+    let slot = Mutex::new(Some(law));
     let opts = RunOptions {
-        law: Some(std::sync::Arc::new(move || {
+        law: Some(Arc::new(move || {
             let law = slot
                 .lock()
                 .unwrap_or_else(|e| e.into_inner())
@@ -159,12 +114,14 @@ pub fn serve(
     };
     let run = experiment::run(scenario, &opts)?;
     let code = exit_code(&run.summary);
-    let end = wire::End {
-        status: code as u32,
-        summary_json: serde_json::to_string(&run.summary).expect("summary serialises"),
-    };
-    // The client may be gone (that may be why the run ended): nothing to do then.
-    let _ = end_stream.write_all(&wire::encode(&Frame::End(end)));
-    let _ = end_stream.shutdown(std::net::Shutdown::Write);
-    Ok((run, code))
+    if let Some(mut stream) = end.lock().unwrap_or_else(|e| e.into_inner()).take() {
+        let end = wire::End {
+            status: code as u32,
+            summary_json: serde_json::to_string(&run.summary).expect("summary serialises"),
+        };
+        // The client may be gone (that may be why the run ended): nothing to do then.
+        let _ = stream.write_all(&wire::encode(&Frame::End(end)));
+        let _ = stream.shutdown(std::net::Shutdown::Write);
+    }
+    Ok(Served::Ran(run, code))
 }

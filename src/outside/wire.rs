@@ -10,6 +10,7 @@
 //!
 //! [`decode`] never panics: any byte sequence is a frame, "need more bytes", or a [`WireError`].
 
+use crate::physics::correction::LawState;
 use std::fmt;
 
 /// Protocol version; a frame of another version is refused.
@@ -57,19 +58,30 @@ pub struct Observation {
     pub reading_rad: f64,
     pub raw_rad: f64,
     pub h_n_m_s: f64,
-    pub alpha_rad: f64,
-    pub beta_rad: f64,
-    pub outer_rad: f64,
-    pub inner_rad: f64,
-    pub pendulum_rad: f64,
-    pub spin_rate_rad_s: f64,
-    pub vehicle_position_m: [f64; 3],
-    pub vehicle_velocity_m_s: [f64; 3],
+    /// α, β, the gimbals, the pendulum, the spin and the vehicle, on the wire in the order of
+    /// [`LawState`]'s fields ([`STATE_F64S`] numbers).
+    pub state: LawState,
     /// The six deck joints (East, North, Up slides; yaw, pitch, roll hinges) at mid-step:
     /// positions, rates, accelerations.
     pub deck_q: [f64; 6],
     pub deck_qd: [f64; 6],
     pub deck_qdd: [f64; 6],
+}
+
+/// [`LawState`] as it crosses the wire, field by field in declaration order.
+pub const STATE_F64S: usize = 12;
+
+fn state_of(v: [f64; STATE_F64S]) -> LawState {
+    LawState {
+        alpha_rad: v[0],
+        beta_rad: v[1],
+        outer_rad: v[2],
+        inner_rad: v[3],
+        pendulum_rad: v[4],
+        spin_rate_rad_s: v[5],
+        vehicle_position_m: [v[6], v[7], v[8]],
+        vehicle_velocity_m_s: [v[9], v[10], v[11]],
+    }
 }
 
 /// Client → rig: the torques for one control period (N·m).
@@ -127,21 +139,12 @@ impl fmt::Display for WireError {
     }
 }
 
-const OBS_F64S: usize = 11 + 6 + 18;
+const OBS_F64S: usize = 5 + STATE_F64S + 18;
 /// Payload bytes of each fixed-size kind.
 pub const HELLO_FIXED_BYTES: usize = 7 * 8;
 pub const OBSERVATION_BYTES: usize = 16 + OBS_F64S * 8;
 pub const TORQUES_BYTES: usize = 24;
 pub const END_FIXED_BYTES: usize = 4;
-
-fn frame(kind: u16, payload: &[u8]) -> Vec<u8> {
-    let mut v = Vec::with_capacity(HEADER_BYTES + payload.len());
-    v.extend_from_slice(&((4 + payload.len()) as u32).to_le_bytes());
-    v.extend_from_slice(&VERSION.to_le_bytes());
-    v.extend_from_slice(&kind.to_le_bytes());
-    v.extend_from_slice(payload);
-    v
-}
 
 fn put(v: &mut Vec<u8>, xs: &[f64]) {
     for x in xs {
@@ -151,49 +154,93 @@ fn put(v: &mut Vec<u8>, xs: &[f64]) {
 
 /// The bytes of a frame.
 pub fn encode(f: &Frame) -> Vec<u8> {
-    let mut p = Vec::new();
+    let mut v = Vec::new();
+    encode_into(f, &mut v);
+    v
+}
+
+/// The bytes of a frame, into `v` (cleared first): no allocation once `v` has room, so that
+/// the paced loop sends every observation from one buffer.
+pub fn encode_into(f: &Frame, v: &mut Vec<u8>) {
+    v.clear();
+    v.extend_from_slice(&[0; 4]);
+    v.extend_from_slice(&VERSION.to_le_bytes());
+    let kind = match f {
+        Frame::Hello(_) => KIND_HELLO,
+        Frame::ClientHello(_) => KIND_CLIENT_HELLO,
+        Frame::Observation(_) => KIND_OBSERVATION,
+        Frame::Torques(_) => KIND_TORQUES,
+        Frame::End(_) => KIND_END,
+    };
+    v.extend_from_slice(&kind.to_le_bytes());
     match f {
         Frame::Hello(h) => {
-            put(
-                &mut p,
-                &[
-                    h.timestep_s,
-                    h.control_period_s,
-                    h.duration_s,
-                    h.h_n_m_s,
-                    h.epsilon_per_s,
-                    h.integral_gain_per_s2,
-                    h.max_torque_n_m,
-                ],
-            );
-            p.extend_from_slice(h.scenario_json.as_bytes());
-            frame(KIND_HELLO, &p)
+            put(v, &h.fixed());
+            v.extend_from_slice(h.scenario_json.as_bytes());
         }
-        Frame::ClientHello(name) => frame(KIND_CLIENT_HELLO, name.as_bytes()),
-        Frame::Observation(o) => {
-            p.extend_from_slice(&o.step.to_le_bytes());
-            p.extend_from_slice(&o.sample.to_le_bytes());
-            put(
-                &mut p,
-                &[o.t_s, o.dt_s, o.reading_rad, o.raw_rad, o.h_n_m_s, o.alpha_rad, o.beta_rad],
-            );
-            put(&mut p, &[o.outer_rad, o.inner_rad, o.pendulum_rad, o.spin_rate_rad_s]);
-            put(&mut p, &o.vehicle_position_m);
-            put(&mut p, &o.vehicle_velocity_m_s);
-            put(&mut p, &o.deck_q);
-            put(&mut p, &o.deck_qd);
-            put(&mut p, &o.deck_qdd);
-            frame(KIND_OBSERVATION, &p)
-        }
+        Frame::ClientHello(name) => v.extend_from_slice(name.as_bytes()),
+        Frame::Observation(o) => observation_payload(o, v),
         Frame::Torques(t) => {
-            p.extend_from_slice(&t.sample.to_le_bytes());
-            put(&mut p, &[t.outer_n_m, t.inner_n_m]);
-            frame(KIND_TORQUES, &p)
+            v.extend_from_slice(&t.sample.to_le_bytes());
+            put(v, &[t.outer_n_m, t.inner_n_m]);
         }
         Frame::End(e) => {
-            p.extend_from_slice(&e.status.to_le_bytes());
-            p.extend_from_slice(e.summary_json.as_bytes());
-            frame(KIND_END, &p)
+            v.extend_from_slice(&e.status.to_le_bytes());
+            v.extend_from_slice(e.summary_json.as_bytes());
+        }
+    }
+    let len = (v.len() - 4) as u32;
+    v[..4].copy_from_slice(&len.to_le_bytes());
+}
+
+/// An observation frame's bytes into `v` (cleared first), without the allocation of a
+/// [`Frame::Observation`]'s box.
+pub fn encode_observation_into(o: &Observation, v: &mut Vec<u8>) {
+    v.clear();
+    v.extend_from_slice(&((4 + OBSERVATION_BYTES) as u32).to_le_bytes());
+    v.extend_from_slice(&VERSION.to_le_bytes());
+    v.extend_from_slice(&KIND_OBSERVATION.to_le_bytes());
+    observation_payload(o, v);
+}
+
+fn observation_payload(o: &Observation, v: &mut Vec<u8>) {
+    v.extend_from_slice(&o.step.to_le_bytes());
+    v.extend_from_slice(&o.sample.to_le_bytes());
+    put(v, &[o.t_s, o.dt_s, o.reading_rad, o.raw_rad, o.h_n_m_s]);
+    let st = &o.state;
+    put(v, &[st.alpha_rad, st.beta_rad, st.outer_rad, st.inner_rad, st.pendulum_rad]);
+    put(v, &[st.spin_rate_rad_s]);
+    put(v, &st.vehicle_position_m);
+    put(v, &st.vehicle_velocity_m_s);
+    put(v, &o.deck_q);
+    put(v, &o.deck_qd);
+    put(v, &o.deck_qdd);
+}
+
+impl Hello {
+    /// The fixed-size fields in their order on the wire.
+    fn fixed(&self) -> [f64; 7] {
+        [
+            self.timestep_s,
+            self.control_period_s,
+            self.duration_s,
+            self.h_n_m_s,
+            self.epsilon_per_s,
+            self.integral_gain_per_s2,
+            self.max_torque_n_m,
+        ]
+    }
+
+    fn of_fixed(f: [f64; 7], scenario_json: String) -> Hello {
+        Hello {
+            timestep_s: f[0],
+            control_period_s: f[1],
+            duration_s: f[2],
+            h_n_m_s: f[3],
+            epsilon_per_s: f[4],
+            integral_gain_per_s2: f[5],
+            max_torque_n_m: f[6],
+            scenario_json,
         }
     }
 }
@@ -248,33 +295,14 @@ pub fn decode(buf: &[u8]) -> Result<Option<(Frame, usize)>, WireError> {
     let f = match kind {
         KIND_HELLO => {
             size(payload.len() >= HELLO_FIXED_BYTES)?;
-            let [
-                timestep_s,
-                control_period_s,
-                duration_s,
-                h_n_m_s,
-                epsilon_per_s,
-                integral_gain_per_s2,
-                max_torque_n_m,
-            ] = r.arr::<7>();
             let scenario_json = text(kind, &payload[HELLO_FIXED_BYTES..])?;
-            Frame::Hello(Hello {
-                timestep_s,
-                control_period_s,
-                duration_s,
-                h_n_m_s,
-                epsilon_per_s,
-                integral_gain_per_s2,
-                max_torque_n_m,
-                scenario_json,
-            })
+            Frame::Hello(Hello::of_fixed(r.arr(), scenario_json))
         }
         KIND_CLIENT_HELLO => Frame::ClientHello(text(kind, payload)?),
         KIND_OBSERVATION => {
             size(payload.len() == OBSERVATION_BYTES)?;
             let (step, sample) = (r.u64(), r.u64());
-            let [t_s, dt_s, reading_rad, raw_rad, h_n_m_s, alpha_rad, beta_rad] = r.arr::<7>();
-            let [outer_rad, inner_rad, pendulum_rad, spin_rate_rad_s] = r.arr::<4>();
+            let [t_s, dt_s, reading_rad, raw_rad, h_n_m_s] = r.arr::<5>();
             Frame::Observation(Box::new(Observation {
                 step,
                 sample,
@@ -283,14 +311,7 @@ pub fn decode(buf: &[u8]) -> Result<Option<(Frame, usize)>, WireError> {
                 reading_rad,
                 raw_rad,
                 h_n_m_s,
-                alpha_rad,
-                beta_rad,
-                outer_rad,
-                inner_rad,
-                pendulum_rad,
-                spin_rate_rad_s,
-                vehicle_position_m: r.arr(),
-                vehicle_velocity_m_s: r.arr(),
+                state: state_of(r.arr()),
                 deck_q: r.arr(),
                 deck_qd: r.arr(),
                 deck_qdd: r.arr(),
@@ -326,6 +347,15 @@ fn check_header(buf: &[u8]) -> Result<u16, WireError> {
 mod tests {
     use super::*;
 
+    /// A frame of `kind` around any payload.
+    fn frame(kind: u16, payload: &[u8]) -> Vec<u8> {
+        let mut v = ((4 + payload.len()) as u32).to_le_bytes().to_vec();
+        v.extend_from_slice(&VERSION.to_le_bytes());
+        v.extend_from_slice(&kind.to_le_bytes());
+        v.extend_from_slice(payload);
+        v
+    }
+
     /// Every kind survives encode → decode bit for bit, also split byte by byte.
     #[test]
     fn frames_round_trip() {
@@ -334,9 +364,10 @@ mod tests {
             sample: 3,
             t_s: 0.1,
             reading_rad: -1.5e-300,
-            alpha_rad: f64::MIN_POSITIVE,
             ..Observation::default()
         };
+        o.state.alpha_rad = f64::MIN_POSITIVE;
+        o.state.vehicle_velocity_m_s[2] = -7.0;
         o.deck_qdd[5] = 1.0 / 3.0;
         let frames = [
             Frame::Hello(Hello {
@@ -365,6 +396,16 @@ mod tests {
             assert_eq!(encode(&g), bytes);
         }
         assert_eq!(encode(&frames[3]).len(), HEADER_BYTES + TORQUES_BYTES);
+        // The paced loop's encoder writes the same bytes into a buffer it reuses.
+        let mut v = vec![0xaa; 3];
+        encode_observation_into(&o, &mut v);
+        assert_eq!(v, encode(&frames[2]));
+        // Offsets of docs/lockstep.md's table (payload offset + the 8-byte header): α at 56,
+        // the vehicle's Up velocity at 128 + 16, the deck's last acceleration at 248 + 40.
+        let at = |off: usize| f64::from_le_bytes(v[8 + off..16 + off].try_into().unwrap());
+        assert_eq!(at(56), f64::MIN_POSITIVE);
+        assert_eq!(at(144), -7.0);
+        assert_eq!(at(288), 1.0 / 3.0);
     }
 
     /// Bad versions, kinds, sizes and lengths are named errors, found from the header alone.
