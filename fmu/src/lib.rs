@@ -540,17 +540,38 @@ pub unsafe extern "C" fn fmi2SetReal(
                 }
                 continue;
             }
-            let Some(k) = i.parameter(r).filter(|&k| matches!(i.params[k].start, Value::Real(_)))
-            else {
-                return i.error(&format!("fmi2SetReal: no settable Real with value reference {r}"));
-            };
-            if let Err(s) = settable(i, k) {
+            if let Err(s) = set_parameter(i, "fmi2SetReal", r, Value::Real(v)) {
                 return s;
             }
-            i.values[k] = Value::Real(v);
         }
         OK
     })
+}
+
+/// Sets the parameter with value reference `r` to `v` for the FMI call `call`: an error when
+/// there is no parameter of `v`'s type there, or when it is fixed already.
+fn set_parameter(i: &mut Instance, call: &str, r: c_uint, v: Value) -> Result<(), Status> {
+    let same = |k: &usize| i.params[*k].start.type_name() == v.type_name();
+    let Some(k) = i.parameter(r).filter(same) else {
+        return Err(i.error(&format!(
+            "{call}: no settable {} parameter with value reference {r}",
+            v.type_name()
+        )));
+    };
+    settable(i, k)?;
+    i.values[k] = v;
+    Ok(())
+}
+
+/// The value of the parameter with value reference `r` for `call`, which reads the type of
+/// `like`: an error when there is none of that type there.
+fn parameter_value(i: &Instance, call: &str, r: c_uint, like: Value) -> Result<Value, Status> {
+    match i.parameter(r).map(|k| i.values[k]) {
+        Some(v) if v.type_name() == like.type_name() => Ok(v),
+        _ => Err(
+            i.error(&format!("{call}: no {} variable with value reference {r}", like.type_name()))
+        ),
+    }
 }
 
 /// A parameter may change until the run is set up.
@@ -574,37 +595,11 @@ pub unsafe extern "C" fn fmi2GetInteger(
     let Some(i) = (unsafe { inst(c) }) else { return ERROR };
     let (vr, value) = unsafe { (slice(vr, n), slice_mut(value, n)) };
     for (&r, v) in vr.iter().zip(value.iter_mut()) {
-        match i.parameter(r).map(|k| i.values[k]) {
-            Some(Value::Integer(x)) => *v = x as c_int,
-            _ => {
-                return i.error(&format!(
-                    "fmi2GetInteger: no Integer variable with value reference {r}"
-                ));
-            }
+        match parameter_value(i, "fmi2GetInteger", r, Value::Integer(0)) {
+            Ok(Value::Integer(x)) => *v = x as c_int,
+            Ok(_) => return ERROR, // not reached: the type was checked
+            Err(s) => return s,
         }
-    }
-    OK
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetInteger(
-    c: *mut c_void,
-    vr: *const c_uint,
-    n: usize,
-    value: *const c_int,
-) -> Status {
-    let Some(i) = (unsafe { inst(c) }) else { return ERROR };
-    let (vr, value) = unsafe { (slice(vr, n), slice(value, n)) };
-    for (&r, &v) in vr.iter().zip(value) {
-        let Some(k) = i.parameter(r).filter(|&k| matches!(i.params[k].start, Value::Integer(_)))
-        else {
-            return i
-                .error(&format!("fmi2SetInteger: no Integer parameter with value reference {r}"));
-        };
-        if let Err(s) = settable(i, k) {
-            return s;
-        }
-        i.values[k] = Value::Integer(v as i64);
     }
     OK
 }
@@ -618,46 +613,47 @@ pub unsafe extern "C" fn fmi2GetBoolean(
 ) -> Status {
     let Some(i) = (unsafe { inst(c) }) else { return ERROR };
     let (vr, value) = unsafe { (slice(vr, n), slice_mut(value, n)) };
+    let run_complete = PORTS.iter().find(|p| p.boolean).map(|p| p.vr);
     for (&r, v) in vr.iter().zip(value.iter_mut()) {
-        let run_complete = PORTS.iter().find(|p| p.boolean).map(|p| p.vr);
         *v = if Some(r) == run_complete {
             i.estimates.is_some() as c_int
         } else {
-            match i.parameter(r).map(|k| i.values[k]) {
-                Some(Value::Boolean(b)) => b as c_int,
-                _ => {
-                    return i.error(&format!(
-                        "fmi2GetBoolean: no Boolean variable with value reference {r}"
-                    ));
-                }
+            match parameter_value(i, "fmi2GetBoolean", r, Value::Boolean(false)) {
+                Ok(Value::Boolean(b)) => b as c_int,
+                Ok(_) => return ERROR, // not reached: the type was checked
+                Err(s) => return s,
             }
         };
     }
     OK
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetBoolean(
-    c: *mut c_void,
-    vr: *const c_uint,
-    n: usize,
-    value: *const c_int,
-) -> Status {
-    let Some(i) = (unsafe { inst(c) }) else { return ERROR };
-    let (vr, value) = unsafe { (slice(vr, n), slice(value, n)) };
-    for (&r, &v) in vr.iter().zip(value) {
-        let Some(k) = i.parameter(r).filter(|&k| matches!(i.params[k].start, Value::Boolean(_)))
-        else {
-            return i
-                .error(&format!("fmi2SetBoolean: no Boolean parameter with value reference {r}"));
-        };
-        if let Err(s) = settable(i, k) {
-            return s;
+/// `fmi2SetInteger` and `fmi2SetBoolean`: their variables are parameters only, each value made
+/// a [`Value`] of the type by `$of` and set by [`set_parameter`].
+macro_rules! parameter_setter {
+    ($name:ident, $of:expr) => {
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $name(
+            c: *mut c_void,
+            vr: *const c_uint,
+            n: usize,
+            value: *const c_int,
+        ) -> Status {
+            let Some(i) = (unsafe { inst(c) }) else { return ERROR };
+            let (vr, value) = unsafe { (slice(vr, n), slice(value, n)) };
+            let of: fn(c_int) -> Value = $of;
+            for (&r, &v) in vr.iter().zip(value) {
+                if let Err(s) = set_parameter(i, stringify!($name), r, of(v)) {
+                    return s;
+                }
+            }
+            OK
         }
-        i.values[k] = Value::Boolean(v != 0);
-    }
-    OK
+    };
 }
+
+parameter_setter!(fmi2SetInteger, |v| Value::Integer(v as i64));
+parameter_setter!(fmi2SetBoolean, |v| Value::Boolean(v != 0));
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetString(

@@ -113,6 +113,15 @@ pub enum Value {
 }
 
 impl Value {
+    /// The FMI type's name: `Real`, `Integer` or `Boolean`.
+    pub fn type_name(&self) -> &'static str {
+        match self {
+            Value::Real(_) => "Real",
+            Value::Integer(_) => "Integer",
+            Value::Boolean(_) => "Boolean",
+        }
+    }
+
     /// As a `--set` value (TOML).
     pub fn toml(&self) -> String {
         match self {
