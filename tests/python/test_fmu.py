@@ -246,3 +246,38 @@ def test_parameters_reach_the_run_and_bad_ones_are_logged(fmu):
         s.exitInitializationMode()
     assert any("timestep" in m for _, m in log.messages), log.messages
     s.freeInstance()
+
+
+def test_integer_and_boolean_parameters_reach_the_run_and_wrong_types_are_logged(fmu):
+    """sensor.seed (Integer) and correction.latitude_compensation (Boolean) read back as set, and
+    reach the run: another noise seed gives another reading after a few steps. Setting a Real
+    parameter through fmi2SetInteger, or any parameter after initialization, is an error the
+    logger names."""
+    _, _, md = fmu
+    v = vrs(md)
+    dt = start(md, "sim.timestep_s")
+
+    def reading(seed):
+        log = Log()
+        s = slave(fmu, log=log)
+        s.setupExperiment(startTime=0.0)
+        s.enterInitializationMode()
+        s.setReal([v["sensor.noise_deg_rms"]], [0.01])
+        s.setInteger([v["sensor.seed"]], [seed])
+        s.setBoolean([v["correction.latitude_compensation"]], [True])
+        assert s.getInteger([v["sensor.seed"]]) == [seed]
+        assert s.getBoolean([v["correction.latitude_compensation"]]) == [True]
+        with pytest.raises(Exception):
+            s.setInteger([v["correction.epsilon_per_s"]], [1])
+        assert any("fmi2SetInteger: no settable Integer parameter" in m for _, m in log.messages), log.messages
+        s.exitInitializationMode()
+        with pytest.raises(Exception):
+            s.setBoolean([v["correction.latitude_compensation"]], [False])
+        assert any("fixed once the run is set up" in m for _, m in log.messages), log.messages
+        for i in range(3):
+            s.doStep(currentCommunicationPoint=i * dt, communicationStepSize=dt)
+        r = s.getReal([v["sensor_rad"]])[0]
+        s.freeInstance()
+        return r
+
+    assert reading(7) != reading(8)
