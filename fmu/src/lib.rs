@@ -15,6 +15,8 @@
 
 #![allow(clippy::missing_safety_doc)]
 
+mod state;
+
 use gyro_rig::config::scenario::Scenario;
 use gyro_rig::experiment::{self, Rig, RunOptions, View};
 use gyro_rig::outside::fmi::{self, PORTS, Parameter, Value};
@@ -63,14 +65,14 @@ impl CorrectionLaw for InputLaw {
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
-enum Phase {
+pub(crate) enum Phase {
     Instantiated,
     Initialization,
     Stepping,
     Terminated,
 }
 
-struct Instance {
+pub(crate) struct Instance {
     // Field order is drop order: the run borrows the scenario, so it goes first.
     rig: Option<Rig<'static>>,
     scenario: Option<Box<Scenario>>,
@@ -89,6 +91,9 @@ struct Instance {
     timestep_s: f64,
     /// Drift (deg/h) and tilt amplitude (deg) once the run is complete.
     estimates: Option<(f64, f64)>,
+    /// The run's communication steps so far: rig steps and the inputs they were taken with
+    /// (an FMU state is these, replayed: [`state`]).
+    history: Vec<(u64, Torques)>,
 }
 
 impl Instance {
@@ -146,6 +151,7 @@ impl Instance {
         experiment::sample_ahead(&mut rig);
         self.view = experiment::view(&rig);
         self.rig = Some(rig);
+        self.history.clear();
         Ok(())
     }
 
@@ -154,6 +160,7 @@ impl Instance {
         self.scenario = None;
         self.estimates = None;
         self.view = View::default();
+        self.history.clear();
     }
 
     fn do_step(&mut self, current: f64, h: f64) -> Status {
@@ -182,8 +189,16 @@ impl Instance {
                 self.n_steps as f64 * dt
             ));
         }
+        self.advance(k as u64)
+    }
+
+    /// `k` rig steps with the inputs as they are, the coming sample taken ahead, the outputs
+    /// and, at the run's end, the estimates.
+    fn advance(&mut self, k: u64) -> Status {
+        let inputs = *self.inputs.lock().unwrap_or_else(|e| e.into_inner());
+        self.history.push((k, inputs));
         let Some(rig) = self.rig.as_mut() else { return self.error("no run set up") };
-        for _ in 0..k as u64 {
+        for _ in 0..k {
             match experiment::step(rig) {
                 Ok(false) => {}
                 Ok(true) => break,
@@ -339,6 +354,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             n_steps: 0,
             timestep_s: 0.0,
             estimates: None,
+            history: Vec::new(),
         });
         if fmu_type != 1 {
             i.error("this FMU is for co-simulation only (fmuType fmi2CoSimulation)");
@@ -692,9 +708,6 @@ macro_rules! unsupported {
 }
 
 unsupported! {
-    fmi2GetFMUstate(s: *mut *mut c_void);
-    fmi2SetFMUstate(s: *mut c_void);
-    fmi2FreeFMUstate(s: *mut *mut c_void);
     fmi2SerializedFMUstateSize(s: *mut c_void, size: *mut usize);
     fmi2SerializeFMUstate(s: *mut c_void, bytes: *mut c_char, size: usize);
     fmi2DeSerializeFMUstate(bytes: *const c_char, size: usize, s: *mut *mut c_void);

@@ -244,7 +244,7 @@ pub fn model_description(
     );
     x += &format!(
         "  <CoSimulation modelIdentifier=\"{model_identifier}\" canHandleVariableCommunicationStepSize=\"true\" \
-         canBeInstantiatedOnlyOncePerProcess=\"false\" canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"false\" \
+         canBeInstantiatedOnlyOncePerProcess=\"false\" canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"true\" \
          canSerializeFMUstate=\"false\" providesDirectionalDerivative=\"false\"/>\n"
     );
     x += "  <UnitDefinitions>\n";

@@ -281,3 +281,41 @@ def test_integer_and_boolean_parameters_reach_the_run_and_wrong_types_are_logged
         return r
 
     assert reading(7) != reading(8)
+
+
+def test_a_saved_state_restored_gives_the_same_outputs_bit_for_bit(fmu):
+    """fmi2GetFMUstate after 300 steps of the positional loop, 300 more steps, fmi2SetFMUstate:
+    the outputs are those of the saved instant again, and the same 300 steps give every output
+    at every step exactly as the first time (the rig is deterministic; the state is replayed).
+    A state given back to fmi2GetFMUstate is updated in place, and one freed is NULL."""
+    _, _, md = fmu
+    v = vrs(md)
+    outs = [x.valueReference for x in md.modelVariables if x.causality == "output" and x.type == "Real"]
+    dt = start(md, "sim.timestep_s")
+    eps = start(md, "correction.epsilon_per_s")
+    s, _ = run_positional(fmu, sets=[("sensor.noise_deg_rms", 0.01)], steps=300)
+
+    def steps(first, n):
+        seen = []
+        for i in range(first, first + n):
+            reading, hh = s.getReal([v["sensor_rad"], v["h_n_m_s"]])
+            s.setReal([v["outer_torque_n_m"]], [-(eps * hh * reading)])
+            s.doStep(currentCommunicationPoint=i * dt, communicationStepSize=dt)
+            seen.append(s.getReal(outs))
+        return seen
+
+    at_save = s.getReal(outs)
+    state = s.getFMUstate()
+    first = steps(300, 300)
+    assert first[-1] != at_save
+    s.setFMUstate(state)
+    assert s.getReal(outs) == at_save
+    assert steps(300, 300) == first
+    # Given back to fmi2GetFMUstate (fmpy's wrapper always asks for a new one: the C call),
+    # the state is updated in place: it now holds step 600.
+    assert s.fmi2GetFMUstate(s.component, ctypes.byref(state)) == 0
+    s.setFMUstate(state)
+    assert s.getReal(outs) == first[-1]
+    s.freeFMUstate(state)
+    assert not state, "a freed state is NULL"
+    s.freeInstance()
