@@ -8,8 +8,8 @@
 //! saved one bit for bit, and every output after it is what it would have been. Chosen over a
 //! copy of the run's memory (MuJoCo's data, the controller's, the sensor's and the observer's
 //! state, the kept samples) because the replay needs nothing of the rig but its stepping
-//! interface; its cost is the simulated time up to the state, at the rig's speed (about 12 µs a
-//! step here: a minute of a 300-Hz run in a fifth of a second).
+//! interface; its cost is the simulated time up to the state, at the rig's speed (a minute of a
+//! 300-Hz run, 18 000 steps, in 0.36 s on a loaded 2-core VM).
 
 use crate::{ERROR, Instance, OK, Phase, Status, guard, inst};
 use gyro_rig::outside::fmi::Value;
