@@ -336,34 +336,13 @@ fn realtime_counts_overruns_and_lateness() {
     let (mut rig, addr, _err) = serve(&out, &extra);
     let (mut s, hello) = connect(&addr, "slow every 30th");
     let t0 = Instant::now();
-    let mut buf = Vec::new();
     let mut delayed = 0;
-    let status_frame = 'outer: loop {
-        let mut chunk = [0u8; 65536];
-        let n = s.read(&mut chunk).unwrap();
-        assert!(n > 0, "rig closed without an end frame");
-        buf.extend_from_slice(&chunk[..n]);
-        while let Some((f, used)) = wire::decode(&buf).unwrap() {
-            buf.drain(..used);
-            match f {
-                Frame::Observation(o) => {
-                    if o.sample % 30 == 29 {
-                        std::thread::sleep(Duration::from_millis(30));
-                        delayed += 1;
-                    }
-                    let k = hello.epsilon_per_s * hello.h_n_m_s;
-                    let t = wire::Torques {
-                        sample: o.sample,
-                        outer_n_m: -(k * o.reading_rad),
-                        inner_n_m: 0.0,
-                    };
-                    s.write_all(&wire::encode(&Frame::Torques(t))).unwrap();
-                }
-                Frame::End(e) => break 'outer e,
-                other => panic!("unexpected {other:?}"),
-            }
+    let (_, status_frame) = answer_all(&mut s, &hello, |o| {
+        if o.sample % 30 == 29 {
+            std::thread::sleep(Duration::from_millis(30));
+            delayed += 1;
         }
-    };
+    });
     let wall = t0.elapsed().as_secs_f64();
     let status = wait_with_timeout(&mut rig, Duration::from_secs(30));
     assert!(status.success(), "{status:?}");
@@ -385,13 +364,22 @@ fn realtime_counts_overruns_and_lateness() {
     let (p50, p99, max) =
         (lat["p50"].as_f64().unwrap(), lat["p99"].as_f64().unwrap(), lat["max"].as_f64().unwrap());
     assert!(p50 <= p99 && p99 <= max, "{lat}");
-    // The delayed answers are at least 30 ms late: the maximum shows them.
+    // The delayed answers are at least 30 ms late: the maximum shows them, and the round trip
+    // (the client's part) holds them; the first one is listed.
     assert!(max >= 30.0, "{lat}");
+    assert!(c["round_trip_ms"]["max"].as_f64().unwrap() >= 30.0, "{c}");
+    let listed: Vec<u64> =
+        c["overrun_samples"].as_array().unwrap().iter().map(|x| x.as_u64().unwrap()).collect();
+    assert!(listed.contains(&29), "{c}");
 }
 
-/// Answers every observation with the positional law until the end frame; returns the first
-/// observation's time (s) and the end frame.
-fn answer_all(s: &mut TcpStream, hello: &wire::Hello) -> (f64, wire::End) {
+/// Answers every observation with the positional law until the end frame, `before(o)` first;
+/// returns the first observation's time (s) and the end frame.
+fn answer_all(
+    s: &mut TcpStream,
+    hello: &wire::Hello,
+    mut before: impl FnMut(&wire::Observation),
+) -> (f64, wire::End) {
     let k = hello.epsilon_per_s * hello.h_n_m_s;
     let mut buf = Vec::new();
     let mut first_t_s = None;
@@ -405,6 +393,7 @@ fn answer_all(s: &mut TcpStream, hello: &wire::Hello) -> (f64, wire::End) {
             match f {
                 Frame::Observation(o) => {
                     first_t_s.get_or_insert(o.t_s);
+                    before(&o);
                     let t = wire::Torques {
                         sample: o.sample,
                         outer_n_m: -(k * o.reading_rad),
@@ -431,7 +420,7 @@ fn realtime_starts_free_running_until_the_client_answers() {
     let (mut rig, addr, err) = serve(&out, &extra);
     std::thread::sleep(Duration::from_secs(1));
     let (mut s, hello) = connect(&addr, "late starter");
-    let (first_t_s, end) = answer_all(&mut s, &hello);
+    let (first_t_s, end) = answer_all(&mut s, &hello, |_| {});
     let status = wait_with_timeout(&mut rig, Duration::from_secs(30));
     assert!(status.success(), "{}", err.join().unwrap());
     assert_eq!(end.status, 0);
