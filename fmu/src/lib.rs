@@ -15,6 +15,8 @@
 
 #![allow(clippy::missing_safety_doc)]
 
+mod state;
+
 use gyro_rig::config::scenario::Scenario;
 use gyro_rig::experiment::{self, Rig, RunOptions, View};
 use gyro_rig::outside::fmi::{self, PORTS, Parameter, Value};
@@ -63,14 +65,14 @@ impl CorrectionLaw for InputLaw {
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
-enum Phase {
+pub(crate) enum Phase {
     Instantiated,
     Initialization,
     Stepping,
     Terminated,
 }
 
-struct Instance {
+pub(crate) struct Instance {
     // Field order is drop order: the run borrows the scenario, so it goes first.
     rig: Option<Rig<'static>>,
     scenario: Option<Box<Scenario>>,
@@ -89,6 +91,9 @@ struct Instance {
     timestep_s: f64,
     /// Drift (deg/h) and tilt amplitude (deg) once the run is complete.
     estimates: Option<(f64, f64)>,
+    /// The run's communication steps so far: rig steps and the inputs they were taken with
+    /// (an FMU state is these, replayed: [`state`]).
+    history: Vec<(u64, Torques)>,
 }
 
 impl Instance {
@@ -146,6 +151,7 @@ impl Instance {
         experiment::sample_ahead(&mut rig);
         self.view = experiment::view(&rig);
         self.rig = Some(rig);
+        self.history.clear();
         Ok(())
     }
 
@@ -154,6 +160,7 @@ impl Instance {
         self.scenario = None;
         self.estimates = None;
         self.view = View::default();
+        self.history.clear();
     }
 
     fn do_step(&mut self, current: f64, h: f64) -> Status {
@@ -182,8 +189,16 @@ impl Instance {
                 self.n_steps as f64 * dt
             ));
         }
+        self.advance(k as u64)
+    }
+
+    /// `k` rig steps with the inputs as they are, the coming sample taken ahead, the outputs
+    /// and, at the run's end, the estimates.
+    fn advance(&mut self, k: u64) -> Status {
+        let inputs = *self.inputs.lock().unwrap_or_else(|e| e.into_inner());
+        self.history.push((k, inputs));
         let Some(rig) = self.rig.as_mut() else { return self.error("no run set up") };
-        for _ in 0..k as u64 {
+        for _ in 0..k {
             match experiment::step(rig) {
                 Ok(false) => {}
                 Ok(true) => break,
@@ -339,6 +354,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             n_steps: 0,
             timestep_s: 0.0,
             estimates: None,
+            history: Vec::new(),
         });
         if fmu_type != 1 {
             i.error("this FMU is for co-simulation only (fmuType fmi2CoSimulation)");
@@ -540,17 +556,38 @@ pub unsafe extern "C" fn fmi2SetReal(
                 }
                 continue;
             }
-            let Some(k) = i.parameter(r).filter(|&k| matches!(i.params[k].start, Value::Real(_)))
-            else {
-                return i.error(&format!("fmi2SetReal: no settable Real with value reference {r}"));
-            };
-            if let Err(s) = settable(i, k) {
+            if let Err(s) = set_parameter(i, "fmi2SetReal", r, Value::Real(v)) {
                 return s;
             }
-            i.values[k] = Value::Real(v);
         }
         OK
     })
+}
+
+/// Sets the parameter with value reference `r` to `v` for the FMI call `call`: an error when
+/// there is no parameter of `v`'s type there, or when it is fixed already.
+fn set_parameter(i: &mut Instance, call: &str, r: c_uint, v: Value) -> Result<(), Status> {
+    let same = |k: &usize| i.params[*k].start.type_name() == v.type_name();
+    let Some(k) = i.parameter(r).filter(same) else {
+        return Err(i.error(&format!(
+            "{call}: no settable {} parameter with value reference {r}",
+            v.type_name()
+        )));
+    };
+    settable(i, k)?;
+    i.values[k] = v;
+    Ok(())
+}
+
+/// The value of the parameter with value reference `r` for `call`, which reads the type of
+/// `like`: an error when there is none of that type there.
+fn parameter_value(i: &Instance, call: &str, r: c_uint, like: Value) -> Result<Value, Status> {
+    match i.parameter(r).map(|k| i.values[k]) {
+        Some(v) if v.type_name() == like.type_name() => Ok(v),
+        _ => Err(
+            i.error(&format!("{call}: no {} variable with value reference {r}", like.type_name()))
+        ),
+    }
 }
 
 /// A parameter may change until the run is set up.
@@ -574,37 +611,11 @@ pub unsafe extern "C" fn fmi2GetInteger(
     let Some(i) = (unsafe { inst(c) }) else { return ERROR };
     let (vr, value) = unsafe { (slice(vr, n), slice_mut(value, n)) };
     for (&r, v) in vr.iter().zip(value.iter_mut()) {
-        match i.parameter(r).map(|k| i.values[k]) {
-            Some(Value::Integer(x)) => *v = x as c_int,
-            _ => {
-                return i.error(&format!(
-                    "fmi2GetInteger: no Integer variable with value reference {r}"
-                ));
-            }
+        match parameter_value(i, "fmi2GetInteger", r, Value::Integer(0)) {
+            Ok(Value::Integer(x)) => *v = x as c_int,
+            Ok(_) => return ERROR, // not reached: the type was checked
+            Err(s) => return s,
         }
-    }
-    OK
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetInteger(
-    c: *mut c_void,
-    vr: *const c_uint,
-    n: usize,
-    value: *const c_int,
-) -> Status {
-    let Some(i) = (unsafe { inst(c) }) else { return ERROR };
-    let (vr, value) = unsafe { (slice(vr, n), slice(value, n)) };
-    for (&r, &v) in vr.iter().zip(value) {
-        let Some(k) = i.parameter(r).filter(|&k| matches!(i.params[k].start, Value::Integer(_)))
-        else {
-            return i
-                .error(&format!("fmi2SetInteger: no Integer parameter with value reference {r}"));
-        };
-        if let Err(s) = settable(i, k) {
-            return s;
-        }
-        i.values[k] = Value::Integer(v as i64);
     }
     OK
 }
@@ -618,46 +629,47 @@ pub unsafe extern "C" fn fmi2GetBoolean(
 ) -> Status {
     let Some(i) = (unsafe { inst(c) }) else { return ERROR };
     let (vr, value) = unsafe { (slice(vr, n), slice_mut(value, n)) };
+    let run_complete = PORTS.iter().find(|p| p.boolean).map(|p| p.vr);
     for (&r, v) in vr.iter().zip(value.iter_mut()) {
-        let run_complete = PORTS.iter().find(|p| p.boolean).map(|p| p.vr);
         *v = if Some(r) == run_complete {
             i.estimates.is_some() as c_int
         } else {
-            match i.parameter(r).map(|k| i.values[k]) {
-                Some(Value::Boolean(b)) => b as c_int,
-                _ => {
-                    return i.error(&format!(
-                        "fmi2GetBoolean: no Boolean variable with value reference {r}"
-                    ));
-                }
+            match parameter_value(i, "fmi2GetBoolean", r, Value::Boolean(false)) {
+                Ok(Value::Boolean(b)) => b as c_int,
+                Ok(_) => return ERROR, // not reached: the type was checked
+                Err(s) => return s,
             }
         };
     }
     OK
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetBoolean(
-    c: *mut c_void,
-    vr: *const c_uint,
-    n: usize,
-    value: *const c_int,
-) -> Status {
-    let Some(i) = (unsafe { inst(c) }) else { return ERROR };
-    let (vr, value) = unsafe { (slice(vr, n), slice(value, n)) };
-    for (&r, &v) in vr.iter().zip(value) {
-        let Some(k) = i.parameter(r).filter(|&k| matches!(i.params[k].start, Value::Boolean(_)))
-        else {
-            return i
-                .error(&format!("fmi2SetBoolean: no Boolean parameter with value reference {r}"));
-        };
-        if let Err(s) = settable(i, k) {
-            return s;
+/// `fmi2SetInteger` and `fmi2SetBoolean`: their variables are parameters only, each value made
+/// a [`Value`] of the type by `$of` and set by [`set_parameter`].
+macro_rules! parameter_setter {
+    ($name:ident, $of:expr) => {
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $name(
+            c: *mut c_void,
+            vr: *const c_uint,
+            n: usize,
+            value: *const c_int,
+        ) -> Status {
+            let Some(i) = (unsafe { inst(c) }) else { return ERROR };
+            let (vr, value) = unsafe { (slice(vr, n), slice(value, n)) };
+            let of: fn(c_int) -> Value = $of;
+            for (&r, &v) in vr.iter().zip(value) {
+                if let Err(s) = set_parameter(i, stringify!($name), r, of(v)) {
+                    return s;
+                }
+            }
+            OK
         }
-        i.values[k] = Value::Boolean(v != 0);
-    }
-    OK
+    };
 }
+
+parameter_setter!(fmi2SetInteger, |v| Value::Integer(v as i64));
+parameter_setter!(fmi2SetBoolean, |v| Value::Boolean(v != 0));
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetString(
@@ -696,9 +708,6 @@ macro_rules! unsupported {
 }
 
 unsupported! {
-    fmi2GetFMUstate(s: *mut *mut c_void);
-    fmi2SetFMUstate(s: *mut c_void);
-    fmi2FreeFMUstate(s: *mut *mut c_void);
     fmi2SerializedFMUstateSize(s: *mut c_void, size: *mut usize);
     fmi2SerializeFMUstate(s: *mut c_void, bytes: *mut c_char, size: usize);
     fmi2DeSerializeFMUstate(bytes: *const c_char, size: usize, s: *mut *mut c_void);
