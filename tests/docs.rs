@@ -192,7 +192,7 @@ fn first_token(cell: &str) -> &str {
 
 /// The model's value of a `model: X` default: the built-in instrument as the rig builds it.
 fn model_value(key: &str) -> f64 {
-    let plant = gyro_rig::physics::plant::Plant::new(&Scenario::default()).unwrap();
+    let plant = gyro_rig::physics::plant::Plant::new(&Scenario::default().resolve().plant).unwrap();
     let g = plant.gyro;
     match key {
         "rotor_speed_rad_s" => g.rotor_speed_rad_s,

@@ -73,9 +73,8 @@ pub(crate) enum Phase {
 }
 
 pub(crate) struct Instance {
-    // Field order is drop order: the run borrows the scenario, so it goes first.
-    rig: Option<Rig<'static>>,
-    scenario: Option<Box<Scenario>>,
+    /// The run (it owns its resolved inputs), from `fmi2ExitInitializationMode` to reset.
+    rig: Option<Rig>,
     name: CString,
     logger: Option<Logger>,
     env: *mut c_void,
@@ -137,15 +136,11 @@ impl Instance {
             sets.push(format!("sim.duration_s={t:?}"));
         }
         let file = self.resources.join("scenario.toml");
-        let scenario = Box::new(Scenario::load(&file, &sets).map_err(|e| e.to_string())?);
-        // SAFETY: the run borrows the boxed scenario, which stays at its address and is dropped
-        // only after the run (field order, and `stop`).
-        let s: &'static Scenario = unsafe { &*(scenario.as_ref() as *const Scenario) };
-        self.scenario = Some(scenario);
+        let s = Scenario::load(&file, &sets).map_err(|e| e.to_string())?;
         let (inputs, instance) = (self.inputs.clone(), self.name.to_string_lossy().into_owned());
         let opts = RunOptions::default()
             .with_law(move || InputLaw { inputs: inputs.clone(), instance: instance.clone() });
-        let mut rig = experiment::set_up(s, &opts).map_err(|e| e.to_string())?;
+        let mut rig = experiment::set_up(&s, &opts).map_err(|e| e.to_string())?;
         self.timestep_s = s.sim.timestep_s;
         self.n_steps = (s.sim.duration_s / s.sim.timestep_s).round() as u64;
         experiment::sample_ahead(&mut rig);
@@ -157,7 +152,6 @@ impl Instance {
 
     fn stop(&mut self) {
         self.rig = None;
-        self.scenario = None;
         self.estimates = None;
         self.view = View::default();
         self.history.clear();
@@ -339,7 +333,6 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let f = unsafe { functions.as_ref() };
         let mut i = Box::new(Instance {
             rig: None,
-            scenario: None,
             name: CString::new(name.replace('\0', " ")).unwrap_or_default(),
             logger: f.and_then(|f| f.logger),
             env: f.map_or(std::ptr::null_mut(), |f| f.component_environment),

@@ -198,7 +198,7 @@ impl PyScenario {
     /// The resolved scenario (every key, after overrides and defaults) as TOML, as
     /// `rig check FILE --print` prints it; `Scenario.from_toml` reads it back.
     fn to_toml(&self) -> String {
-        gyro_rig::output::provenance::scenario_hash(&self.resolved).0
+        gyro_rig::config::resolve::scenario_hash(&self.resolved).0
     }
 
     /// The resolved scenario as a dict of sections.
