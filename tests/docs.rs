@@ -624,7 +624,8 @@ fn anchors_as_github_renders_them() {
 #[test]
 fn the_timestep_tables_values_are_the_models() {
     let text = std::fs::read_to_string(repo("docs/scenario.md")).unwrap();
-    let g = gyro_rig::physics::plant::Plant::new(&Scenario::default()).unwrap().gyro;
+    let g =
+        gyro_rig::physics::plant::Plant::new(&Scenario::default().resolve().plant).unwrap().gyro;
     let d = Scenario::default();
     let kappa = d.correction.integral_gain.per_s2();
     let modes: [(&str, Option<f64>); 7] = [
