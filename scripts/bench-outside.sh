@@ -55,7 +55,8 @@ print(f"   load average at start {sys.argv[3]}; hypervisor steal during the run 
 print(f"   pacing wake-up {ms('send_late_ms')}; round trip {ms('round_trip_ms')}; rig's own step {ms('rig_work_ms')}")
 print(f"   rig behind the wall clock {c['rig_behind_wall_clock']}; overrun samples {c['overrun_samples']}")
 print(f"   rig: {c['scheduling']}, memory {c['memory']}; its thread {th['minor_page_faults']}/{th['major_page_faults']} "
-      f"minor/major page faults, {th['involuntary_context_switches']} involuntary context switches")
+      f"minor/major page faults, {th['involuntary_context_switches']} involuntary context switches, "
+      f"{th['run_queue_wait_ms']} ms waiting on the run queue")
 for line in open(sys.argv[4]):
     if "real-time" in line or "refused" in line or "not locked" in line or "page faults" in line:
         print("   client: " + line.strip().removeprefix("lockstep: "))

@@ -80,7 +80,8 @@ fn lock_memory() -> String {
     }
 }
 
-/// The calling thread's page faults and context switches so far (`getrusage(RUSAGE_THREAD)`).
+/// The calling thread's page faults and context switches so far (`getrusage(RUSAGE_THREAD)`),
+/// and its time waiting on the run queue (`/proc/thread-self/schedstat`).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct Usage {
     pub minor_faults: i64,
@@ -88,6 +89,16 @@ pub struct Usage {
     /// Switches away because the thread waited (a sleep, a read), and because it was preempted.
     pub voluntary_switches: i64,
     pub involuntary_switches: i64,
+    /// Time it was ready to run but the (guest's) scheduler ran something else (ns). Near zero
+    /// while its control instants were late: the delay came from below the scheduler (the
+    /// hypervisor not running the machine's CPU, or an interrupt delivered late).
+    pub run_queue_wait_ns: Option<u64>,
+}
+
+/// The second field of `/proc/thread-self/schedstat`: time spent waiting on a run queue (ns).
+fn run_queue_wait_ns() -> Option<u64> {
+    let text = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    text.split_whitespace().nth(1)?.parse().ok()
 }
 
 impl Usage {
@@ -99,6 +110,7 @@ impl Usage {
             major_faults: u.ru_majflt,
             voluntary_switches: u.ru_nvcsw,
             involuntary_switches: u.ru_nivcsw,
+            run_queue_wait_ns: run_queue_wait_ns(),
         })
     }
 
@@ -109,6 +121,10 @@ impl Usage {
             "major_page_faults": self.major_faults - earlier.major_faults,
             "voluntary_context_switches": self.voluntary_switches - earlier.voluntary_switches,
             "involuntary_context_switches": self.involuntary_switches - earlier.involuntary_switches,
+            "run_queue_wait_ms": self
+                .run_queue_wait_ns
+                .zip(earlier.run_queue_wait_ns)
+                .map(|(a, b)| a.saturating_sub(b) as f64 * 1e-6),
         })
     }
 }
