@@ -736,6 +736,20 @@ fn serve_cmd(
             return Ok(128 + sig);
         }
     };
+    if options.start == gyro_rig::outside::lockstep::Start::Free {
+        let took_over =
+            run.summary.controller.as_ref().and_then(|c| c["first_answer_t_s"].as_f64());
+        match took_over {
+            Some(t) if t > s.sim.settle_s => eprintln!(
+                "rig serve: free-running start; the client took over at t = {t:.3} s, after sim.settle_s = {} s: the estimates include the time before (set sim.settle_s beyond {t:.3} s)",
+                s.sim.settle_s
+            ),
+            Some(t) => {
+                eprintln!("rig serve: free-running start; the client took over at t = {t:.3} s")
+            }
+            None => eprintln!("rig serve: free-running start; no client took over"),
+        }
+    }
     conclude(&target, &s.name, &run.summary, json, plots)
 }
 

@@ -422,7 +422,11 @@ fn realtime_starts_free_running_until_the_client_answers() {
     let (mut s, hello) = connect(&addr, "late starter");
     let (first_t_s, end) = answer_all(&mut s, &hello, |_| {});
     let status = wait_with_timeout(&mut rig, Duration::from_secs(30));
-    assert!(status.success(), "{}", err.join().unwrap());
+    let err = err.join().unwrap();
+    assert!(status.success(), "{err}");
+    // sim.settle_s = 0: the estimates include the free-running second, and stderr says so.
+    assert!(err.contains("the client took over at t = "), "{err}");
+    assert!(err.contains("the estimates include the time before"), "{err}");
     assert_eq!(end.status, 0);
     let sum: serde_json::Value = serde_json::from_str(&end.summary_json).unwrap();
     let c = &sum["controller"];
