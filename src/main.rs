@@ -750,7 +750,15 @@ fn serve_cmd(
             None => eprintln!("rig serve: free-running start; no client took over"),
         }
     }
-    conclude(&target, &s.name, &run.summary, json, plots)
+    let code = conclude(&target, &s.name, &run.summary, json, plots)?;
+    if code == 0 && serve::never_taken_over(&run.summary) {
+        eprintln!(
+            "rig serve: the run ended without the client's control; its results kept in {}",
+            target.dir.display()
+        );
+        return Ok(serve::exit_code(&run.summary));
+    }
+    Ok(code)
 }
 
 /// `rig fmu`.

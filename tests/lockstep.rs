@@ -486,6 +486,22 @@ fn free_start_without_a_client_times_out_with_partial_results() {
     assert!(sum["provenance"]["controller"].as_str().unwrap().contains("no client"), "{sum}");
 }
 
+/// A free start that reaches the run's end without any client (the scenario shorter than
+/// `--timeout-s`): the whole run is kept, but it tested no controller: exit 4.
+#[test]
+fn free_start_that_never_gets_a_client_exits_4() {
+    let out = out_dir("lockstep-free-alone");
+    let extra = ["--set", "sim.duration_s=1", "--set", "sim.settle_s=0", "--realtime"];
+    let (mut rig, _addr, err) = serve(&out, &extra);
+    let status = wait_with_timeout(&mut rig, Duration::from_secs(30));
+    let err = err.join().unwrap();
+    assert_eq!(status.code(), Some(4), "{err}");
+    assert!(err.contains("without the client's control"), "{err}");
+    let sum = read_json(&out.join("paper-positional-phase0.json"));
+    assert_eq!(sum["steps"].as_u64(), Some(300));
+    assert_eq!(sum["controller"]["first_answer_t_s"], serde_json::Value::Null);
+}
+
 /// Sends SIGINT to a child process.
 fn interrupt(child: &Child) {
     // SAFETY: kill only sends a signal to the child's pid.

@@ -41,17 +41,24 @@ pub enum Served {
 }
 
 /// The exit code a finished run ends with (docs/cli.md#exit-codes): 3 diverged, 130/143
-/// interrupted, 4 stopped by the outside controller, else 0.
+/// interrupted, 4 stopped by the outside controller or, after a free start, never taken over
+/// by it ([`never_taken_over`]), else 0.
 pub fn exit_code(s: &Summary) -> i32 {
     if s.diverged {
         EXIT_DIVERGED
     } else if s.interrupted {
         interrupt::exit_code().unwrap_or(interrupt::EXIT_SIGINT)
-    } else if s.stopped_by_controller.is_some() {
+    } else if s.stopped_by_controller.is_some() || never_taken_over(s) {
         EXIT_CONTROLLER
     } else {
         0
     }
+}
+
+/// A free-running start that reached the run's end without the client's answer in time: the
+/// run tested no controller.
+pub fn never_taken_over(s: &Summary) -> bool {
+    s.controller.as_ref().is_some_and(|c| c["start"] == "free" && c["first_answer_t_s"].is_null())
 }
 
 /// Binds the listening socket (bad input, exit 2, when it cannot).
