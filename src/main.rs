@@ -726,8 +726,9 @@ fn serve_cmd(
         Served::Ran(run, _) => run,
         Served::NotStarted(sig) => {
             if target.in_history {
-                // The history's new directory, still empty: no run to keep.
+                // The history's new directory (and its scenario's, if new), still empty.
                 let _ = std::fs::remove_dir(&target.dir);
+                let _ = target.dir.parent().map(std::fs::remove_dir);
             }
             eprintln!(
                 "rig serve: {} before a client connected: no run started, nothing written",
