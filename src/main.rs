@@ -711,7 +711,9 @@ fn serve_cmd(
     let opts = RunOptions {
         out_dir: Some(target.dir.clone()),
         record: !output.no_record,
-        progress: !json,
+        // No progress bar on a paced run: a write to a slow (or paused) terminal inside the
+        // loop would hold up its control instants.
+        progress: !json && !client.realtime,
         plots,
         invocation: experiment::Invocation {
             origin: Some(origin.clone()),
