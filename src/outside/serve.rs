@@ -91,7 +91,7 @@ pub fn serve(
     opts: &RunOptions,
 ) -> Result<Served, RigError> {
     // H for the hello: the configured plant's (the run builds its own from the same scenario).
-    let h = crate::physics::plant::Plant::new(scenario)?.gyro.h_n_m_s;
+    let h = crate::physics::plant::Plant::new(&scenario.resolve().plant)?.gyro.h_n_m_s;
     let hello = hello(scenario, h);
     let conn = match serve.start {
         Start::Free => Connection::Pending(Pending::Listening(listener)),
