@@ -711,7 +711,9 @@ fn serve_cmd(
     let opts = RunOptions {
         out_dir: Some(target.dir.clone()),
         record: !output.no_record,
-        progress: !json,
+        // No progress bar on a paced run: a write to a slow (or paused) terminal inside the
+        // loop would hold up its control instants.
+        progress: !json && !client.realtime,
         plots,
         invocation: experiment::Invocation {
             origin: Some(origin.clone()),
@@ -726,8 +728,9 @@ fn serve_cmd(
         Served::Ran(run, _) => run,
         Served::NotStarted(sig) => {
             if target.in_history {
-                // The history's new directory, still empty: no run to keep.
+                // The history's new directory (and its scenario's, if new), still empty.
                 let _ = std::fs::remove_dir(&target.dir);
+                let _ = target.dir.parent().map(std::fs::remove_dir);
             }
             eprintln!(
                 "rig serve: {} before a client connected: no run started, nothing written",
@@ -736,7 +739,29 @@ fn serve_cmd(
             return Ok(128 + sig);
         }
     };
-    conclude(&target, &s.name, &run.summary, json, plots)
+    if options.start == gyro_rig::outside::lockstep::Start::Free {
+        let took_over =
+            run.summary.controller.as_ref().and_then(|c| c["first_answer_t_s"].as_f64());
+        match took_over {
+            Some(t) if t > s.sim.settle_s => eprintln!(
+                "rig serve: free-running start; the client took over at t = {t:.3} s, after sim.settle_s = {} s: the estimates include the time before (set sim.settle_s beyond {t:.3} s)",
+                s.sim.settle_s
+            ),
+            Some(t) => {
+                eprintln!("rig serve: free-running start; the client took over at t = {t:.3} s")
+            }
+            None => eprintln!("rig serve: free-running start; no client took over"),
+        }
+    }
+    let code = conclude(&target, &s.name, &run.summary, json, plots)?;
+    if code == 0 && serve::never_taken_over(&run.summary) {
+        eprintln!(
+            "rig serve: the run ended without the client's control; its results kept in {}",
+            target.dir.display()
+        );
+        return Ok(serve::exit_code(&run.summary));
+    }
+    Ok(code)
 }
 
 /// `rig fmu`.
