@@ -12,7 +12,7 @@
 use crate::base::error::RigError;
 use crate::base::monitor::Monitor;
 use crate::base::units::{deg, deg_per_h, rad};
-use crate::config::scenario::{Scenario, SensorKind};
+use crate::config::scenario::{Instrument, Scenario, SensorKind};
 use crate::estimate::drift::{self, Estimates};
 use crate::motion::{DeckMotion, DeckState, N_DECK, YAW};
 use crate::output::files::write_atomic;
@@ -179,6 +179,9 @@ pub struct Invocation {
 /// Runs one scenario: the pipeline of stages. The one entry point for a run: what to run is
 /// the scenario; how (outputs, engine, a law of the caller's, provenance) is in `opts`.
 pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError> {
+    if scenario.instrument == Instrument::Gyrocompass {
+        return run_compass(scenario, opts);
+    }
     let wall = Instant::now();
     if let Some(dir) = &opts.out_dir {
         check_overwrite(dir, scenario, opts.invocation.overwrite)?;
@@ -190,6 +193,20 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError
     summary.provenance.origin = opts.invocation.origin.clone();
     summary.provenance.overrides = opts.invocation.overrides.clone();
     write(rig, summary, opts, wall)
+}
+
+/// A gyro-compass scenario runs through the compass's own pipeline (crate::compass::run);
+/// its samples are the compass's, so the gyro's [`Samples`] stay empty.
+fn run_compass(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError> {
+    let out = crate::compass::run::Outputs {
+        out_dir: opts.out_dir.clone(),
+        overwrite: opts.invocation.overwrite,
+        origin: opts.invocation.origin.clone(),
+        overrides: opts.invocation.overrides.clone(),
+        monitor: opts.monitor.clone(),
+    };
+    let run = crate::compass::run::run(scenario, &out)?;
+    Ok(RunOutput { summary: run.summary, samples: Samples::default() })
 }
 
 /// Stage 1, set up: the deck trajectory, the plant on it at t = 0 (on `opts.engine`), sensor,
@@ -625,6 +642,7 @@ pub fn summarise(rig: &Rig, est: Option<&Estimates>) -> Summary {
             controller: rig.controller.law().provenance(),
             ..provenance(scenario)
         },
+        compass: None,
     }
 }
 

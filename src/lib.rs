@@ -30,6 +30,7 @@
 
 pub mod base;
 pub mod cli;
+pub mod compass;
 pub mod config;
 pub mod estimate;
 pub mod experiment;

@@ -30,6 +30,10 @@ enum Command {
     Run {
         #[command(flatten)]
         which: ScenarioArgs,
+        /// Run an instrument's reference case: directional-gyro → paper-integral (the default
+        /// without arguments), gyrocompass → gyrocompass-settle-45N (--set applies to it).
+        #[arg(long, value_name = "INSTRUMENT", conflicts_with_all = ["mode", "scenario"], value_parser = clap::builder::PossibleValuesParser::new(gyro_rig::cli::args::INSTRUMENTS))]
+        instrument: Option<String>,
         #[command(flatten)]
         output: OutputArgs,
         /// Print the summary as one JSON object on stdout, nothing else.
@@ -888,9 +892,13 @@ fn main() -> ExitCode {
     unsafe { libc::signal(libc::SIGPIPE, libc::SIG_DFL) };
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Run { which, output, json, record_hz, spawn, connect } => {
-            run_cmd(which, output, json, record_hz, (spawn, connect))
-        }
+        Command::Run { which, instrument, output, json, record_hz, spawn, connect } => run_cmd(
+            which.for_instrument(instrument.as_deref()),
+            output,
+            json,
+            record_hz,
+            (spawn, connect),
+        ),
         Command::Serve {
             which,
             listen,

@@ -13,6 +13,9 @@ use std::path::PathBuf;
 /// The correction modes `--mode` takes (shell completion offers them).
 pub const MODES: [&str; 4] = ["none", "positional", "integral-positional", "integral"];
 
+/// The instruments `rig run --instrument` takes (crate::config::instrument::Instrument).
+pub const INSTRUMENTS: [&str; 2] = ["directional-gyro", "gyrocompass"];
+
 /// Which scenario a command works on: a built-in one (`--mode`, or a built-in name for
 /// `--scenario`) or a file, with `--set` overrides.
 #[derive(Args, Debug, Clone, Default)]
@@ -32,6 +35,19 @@ pub struct ScenarioArgs {
 }
 
 impl ScenarioArgs {
+    /// These arguments with `--instrument NAME`'s reference case as the scenario (a built-in
+    /// one); unchanged without it. NAME is one of [`INSTRUMENTS`] (clap checks).
+    pub fn for_instrument(self, instrument: Option<&str>) -> ScenarioArgs {
+        match instrument.and_then(crate::config::instrument::Instrument::parse) {
+            Some(i) => ScenarioArgs {
+                scenario: Some(i.reference_scenario().to_string()),
+                mode: None,
+                ..self
+            },
+            None => self,
+        }
+    }
+
     /// Where the scenario comes from; `default_mode` when neither `--mode` nor `--scenario` is
     /// given (`None`: one is required).
     pub fn source(&self, default_mode: Option<&str>) -> Result<Source, RigError> {

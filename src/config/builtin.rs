@@ -16,6 +16,7 @@ pub const SCENARIOS: &[(&str, &str)] = &[
         include_str!("../../scenarios/acceleration-maneuver-positional.toml"),
     ),
     ("earth-rate-45N", include_str!("../../scenarios/earth-rate-45N.toml")),
+    ("gyrocompass-settle-45N", include_str!("../../scenarios/gyrocompass-settle-45N.toml")),
     ("marine-positional-phase0", include_str!("../../scenarios/marine-positional-phase0.toml")),
     ("paper-integral", include_str!("../../scenarios/paper-integral.toml")),
     (
@@ -42,6 +43,7 @@ pub const SCENARIOS: &[(&str, &str)] = &[
 /// The built-in models, by the name that follows [`PREFIX`].
 pub const MODELS: &[(&str, &str)] = &[
     ("directional_gyro", include_str!("../../models/directional_gyro.xml")),
+    ("gyrocompass", include_str!("../../models/gyrocompass.xml")),
     ("marine_dg", include_str!("../../models/marine_dg.xml")),
 ];
 

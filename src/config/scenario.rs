@@ -9,6 +9,7 @@
 
 use crate::base::error::RigError;
 pub use crate::config::harmonic::MotionHarmonic;
+pub use crate::config::instrument::{Compass, Instrument};
 pub use crate::config::limits::{MAX_HARMONICS, MAX_OMEGA_DT, MAX_SAMPLES};
 pub use crate::config::messages::{fixed, num, with_origin};
 use crate::config::messages::{plain_message, toml_syntax_message, value_at};
@@ -31,6 +32,13 @@ pub struct Scenario {
     pub motion: Motion,
     pub vehicle: Vehicle,
     pub gyro: Gyro,
+    /// The instrument on the deck (default the directional gyro; left out of the serialised
+    /// scenario when default, so the gyro's scenario hashes stay what they were).
+    #[serde(skip_serializing_if = "Instrument::is_default")]
+    pub instrument: Instrument,
+    /// The gyro-compass's design (`instrument = "gyrocompass"`; left out when default).
+    #[serde(skip_serializing_if = "Compass::is_default")]
+    pub compass: Compass,
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
@@ -437,6 +445,8 @@ impl Default for Scenario {
             motion: Motion::default(),
             vehicle: Vehicle::default(),
             gyro: Gyro::default(),
+            instrument: Instrument::default(),
+            compass: Compass::default(),
         }
     }
 }

@@ -607,6 +607,11 @@ impl DeckMotion {
         }
     }
 
+    /// Latitude along the track at `t` (rad); `None` off the curved Earth.
+    pub fn latitude_rad(&self, t: f64) -> Option<f64> {
+        self.earth.as_ref().map(|_| self.track(t).lat)
+    }
+
     /// Latitude, longitude change and their rates along the track at `t` (rhumb line at ψ).
     fn track(&self, t: f64) -> Track {
         if let Some(tab) = self.turn.as_ref().and_then(|t| t.table.as_ref()) {

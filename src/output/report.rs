@@ -2,6 +2,7 @@
 
 use serde::Serialize;
 
+pub use crate::compass::summary::{CompassAnalytic, CompassMeasured, CompassModel};
 pub use crate::theory::closed_forms::{AnalyticSummary, TurnAnalytic};
 
 /// Instrument parameters as simulated.
@@ -108,6 +109,10 @@ pub struct Summary {
     pub turn: Option<TurnSummary>,
     /// What was run (docs/cli.md#provenance).
     pub provenance: Provenance,
+    /// A gyro-compass run's own fields, at the top level (docs/gyrocompass.md#summary);
+    /// absent for the directional gyro.
+    #[serde(flatten)]
+    pub compass: Option<CompassMeasured>,
 }
 
 /// The longest turn of the vehicle profile: multibody fits over its steady part (whole turns
@@ -141,6 +146,50 @@ pub struct TurnSummary {
     pub heading_change_deg: Option<f64>,
     pub azimuth_change_deg: Option<f64>,
     pub analytic: TurnAnalytic,
+}
+
+impl Summary {
+    /// A gyro-compass run's table: its measured fields next to their closed forms.
+    fn compass_table(&self, c: &CompassMeasured, a: &CompassAnalytic) -> String {
+        let mut s = format!("scenario  {}  (instrument gyrocompass)\n", self.scenario);
+        s += &format!(
+            "simulated {:.1} s in {} steps of {}, wall {:.2} s ({:.0}× real time)\n",
+            self.sim_time_s,
+            self.steps,
+            timestep_text(self.timestep_s),
+            self.wall_time_s,
+            self.sim_time_s / self.wall_time_s.max(1e-9)
+        );
+        let row = |name: &str, mb: Option<f64>, cf: Option<f64>| {
+            format!(
+                "{name:<28} {:>12} {:>12} {:>12} {:>13}\n",
+                num(mb),
+                num(cf),
+                diff(mb, cf),
+                pct(mb, cf)
+            )
+        };
+        s += &format!(
+            "{:<28} {:>12} {:>12} {:>12} {:>13}\n",
+            "quantity", "multibody", "closed form", "mb − cf", "(mb − cf)/|cf|"
+        );
+        s += &row("heading error (deg)", c.heading_error_deg, Some(a.heading_error_deg));
+        s +=
+            &row("settle point error (deg)", c.settle_heading_error_deg, Some(a.heading_error_deg));
+        s += &row("  speed error (deg)", None, Some(a.speed_error_deg));
+        s += &row("  damping error (deg)", None, Some(a.damping_error_deg));
+        s += &row("period (s)", c.period_s, Some(a.period_s));
+        s += &row("undamped period (s)", None, Some(a.undamped_period_s));
+        s += &row("damping ratio", c.damping_ratio, Some(a.damping_ratio));
+        s += &row("swing ratio", c.swing_ratio, Some(a.swing_ratio));
+        let settle = format!("settling to {}° (s)", c.settle_within_deg);
+        s += &row(&settle, c.settling_time_s, a.settling_time_s);
+        s += &row("settle tilt (deg)", c.settle_tilt_deg, Some(a.settle_tilt_deg));
+        for w in &self.warnings {
+            s += &format!("warning: {w}\n");
+        }
+        s
+    }
 }
 
 /// The one mark of a table cell that does not apply (a quantity the run or model cannot give).
@@ -216,6 +265,9 @@ impl Summary {
 
     /// The human-readable table printed by `rig run`.
     pub fn table(&self) -> String {
+        if let (Some(c), Some(a)) = (&self.compass, &self.analytic.compass) {
+            return self.compass_table(c, a);
+        }
         let mut s = String::new();
         let (drift_ref, tilt_ref, ref_name) = self.reference();
         s +=

@@ -3,6 +3,7 @@
 
 pub mod controller;
 pub mod correction;
+pub mod deck_drive;
 pub mod messages;
 pub mod observe;
 pub mod plant;

@@ -16,9 +16,7 @@ pub const BUILTIN_MODEL: &str = include_str!("../../models/directional_gyro.xml"
 /// Display name of the built-in model in messages.
 pub const BUILTIN_MODEL_NAME: &str = "models/directional_gyro.xml";
 
-/// Bandwidth of the deck's PD tracking term (rad/s). The feed-forward term carries the motion;
-/// PD only removes the O(dt³) residue of holding the acceleration over a step.
-const DECK_PD_BANDWIDTH_RAD_S: f64 = 100.0;
+use crate::physics::deck_drive::{DECK_PD_BANDWIDTH_RAD_S, deck_controls};
 
 const DECK_JOINTS: [&str; N_DECK] = ["east", "north", "up", "yaw", "pitch", "roll"];
 const DECK_DRIVES: [&str; N_DECK] =
@@ -594,7 +592,7 @@ impl Plant {
     }
 
     /// Moment of inertia of a body about a unit axis given in the body frame (at its CoM).
-    fn inertia_about(m: &MjModel, body: usize, axis_body: Vector3<f64>) -> f64 {
+    pub fn inertia_about(m: &MjModel, body: usize, axis_body: Vector3<f64>) -> f64 {
         let q = m.body_iquat()[body];
         let iq = nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(
             q[0], q[1], q[2], q[3],
@@ -838,27 +836,16 @@ impl Plant {
     }
 
     /// Writes the deck drive for the step [t, t + dt] from the desired state at mid-step
-    /// `t + h`, h = dt/2: torque armature·(q̈_des(t+h) + kp·e + kd·ė), where e, ė are the
-    /// errors the deck would have at mid-step under the feed-forward alone,
-    /// `e = q_des(t+h) − (q + q̇h + ½q̈_des h²)`, `ė = q̇_des(t+h) − (q̇ + q̈_des h)` — one
-    /// trajectory evaluation per step, and exact wherever the acceleration is smooth.
+    /// ([`crate::physics::deck_drive::deck_controls`]).
     #[inline]
     pub fn drive_deck(&mut self, mid: &DeckState, half_dt_s: f64) {
-        let kp = DECK_PD_BANDWIDTH_RAD_S * DECK_PD_BANDWIDTH_RAD_S;
-        let kd = 2.0 * DECK_PD_BANDWIDTH_RAD_S;
-        let h = half_dt_s;
-        let mut tau = [0.0; N_DECK];
-        {
-            let qpos = self.data.qpos();
-            let qvel = self.data.qvel();
-            for k in 0..N_DECK {
-                let (q, qd, a) =
-                    (qpos[self.ids.deck_qpos[k]], qvel[self.ids.deck_dof[k]], mid.qdd[k]);
-                let e = mid.q[k] - (q + qd * h + 0.5 * a * h * h);
-                let ed = mid.qd[k] - (qd + a * h);
-                tau[k] = self.deck_ctrl_per_accel[k] * (a + kp * e + kd * ed);
-            }
-        }
+        let (q, qd) = {
+            let (qpos, qvel) = (self.data.qpos(), self.data.qvel());
+            let q: [f64; N_DECK] = std::array::from_fn(|k| qpos[self.ids.deck_qpos[k]]);
+            let qd: [f64; N_DECK] = std::array::from_fn(|k| qvel[self.ids.deck_dof[k]]);
+            (q, qd)
+        };
+        let tau = deck_controls(&q, &qd, &self.deck_ctrl_per_accel, mid, half_dt_s);
         let ctrl = self.data.ctrl_mut();
         for k in 0..N_DECK {
             ctrl[self.ids.deck_act[k]] = tau[k];

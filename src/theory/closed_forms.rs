@@ -61,6 +61,10 @@ pub struct AnalyticSummary {
     /// … and a pendulous housing's tilt rate −m_h·d·(g + 2·z_c·σ²)·θ_m·φ_m·cos Δ/(2H).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub housing_offset_tilt_rate_deg_per_h: Option<f64>,
+    /// A gyro-compass run's closed forms (docs/gyrocompass.md#closed-forms); absent for the
+    /// directional gyro.
+    #[serde(flatten)]
+    pub compass: Option<crate::compass::summary::CompassAnalytic>,
 }
 
 /// The closed forms of the steady turn (with the pendulum's lag when the sensor is the pendulum).
@@ -153,6 +157,7 @@ pub fn analytic_summary(s: &Scenario, g: &Instrument) -> AnalyticSummary {
         outer_friction_dead_band_deg: None,
         inner_friction_tilt_rate_deg_per_h: None,
         housing_offset_tilt_rate_deg_per_h: None,
+        compass: None,
     }
 }
 

@@ -1,0 +1,293 @@
+//! The gyro-compass's plant: its MJCF (models/gyrocompass.xml) loaded and configured from the
+//! scenario's design, the names it must have resolved once, the deck driven by the shared
+//! exact drive, and the damping torquer on the sphere.
+
+use crate::base::error::RigError;
+use crate::base::units::{G_M_S2, rad};
+use crate::compass::theory::Design;
+use crate::config::scenario::{Integrator, MAX_OMEGA_DT, Scenario};
+use crate::motion::{self, DeckMotion, DeckState, N_DECK};
+use crate::physics::deck_drive::{DECK_PD_BANDWIDTH_RAD_S, deck_controls};
+use crate::physics::plant::{Plant, load_model};
+use mujoco_rs::prelude::*;
+use nalgebra::{Rotation3, UnitQuaternion, Vector3};
+
+/// The built-in compass model's name after `builtin:` (crate::config::builtin::MODELS).
+pub const BUILTIN_MODEL: &str = "builtin:gyrocompass";
+
+const DECK_JOINTS: [&str; N_DECK] = ["east", "north", "up", "yaw", "pitch", "roll"];
+const DECK_DRIVES: [&str; N_DECK] =
+    ["drive_east", "drive_north", "drive_up", "drive_yaw", "drive_pitch", "drive_roll"];
+
+/// Indices into MuJoCo's arrays, resolved by name once.
+#[derive(Debug, Clone)]
+struct Ids {
+    deck_qpos: [usize; N_DECK],
+    deck_dof: [usize; N_DECK],
+    deck_act: [usize; N_DECK],
+    sphere_qpos: usize,
+    sphere_dof: usize,
+    spin_dof: usize,
+    spin_act: usize,
+    sphere_body: usize,
+}
+
+/// The compass as simulated: design, geometry and the modes the timestep must resolve.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Params {
+    pub design: Design,
+    pub rotor_speed_rad_s: f64,
+    /// Centre of mass of the sphere below the joint, l = P/(m·g) (m), and its mass (kg).
+    pub pendulum_length_m: f64,
+    pub sphere_mass_kg: f64,
+    /// Nutation H/√(A·C), A and C the transverse inertias about the joint (rad/s).
+    pub nutation_rad_s: f64,
+    /// The sphere's own pendulum about its spin axis, √(P/B) (rad/s).
+    pub roll_pendulum_rad_s: f64,
+    /// Spin servo's rate kv/J (rad/s).
+    pub spin_servo_rad_s: f64,
+}
+
+/// MuJoCo model and data of the compass.
+pub struct CompassPlant {
+    pub data: MjData<Box<MjModel>>,
+    ids: Ids,
+    pub params: Params,
+    deck_ctrl_per_accel: [f64; N_DECK],
+    pub timestep_s: f64,
+}
+
+impl CompassPlant {
+    /// Loads the scenario's compass model (`sim.model_path`, default the built-in one),
+    /// sets timestep, integrator, the case's height and the design's pendulous moment, and
+    /// checks the timestep against the model's fastest modes.
+    pub fn new(s: &Scenario) -> Result<CompassPlant, RigError> {
+        let path = s.sim.model_path.as_deref().unwrap_or(BUILTIN_MODEL);
+        let model =
+            load_model(Some(path)).map_err(|e| RigError::input(format!("model {path}: {e}")))?;
+        let mut m = Box::new(model);
+        let ids = resolve(&m, path)?;
+        let params = configure(&mut m, &ids, s, path)?;
+        let modes = [
+            ("compass nutation ω_n", params.nutation_rad_s),
+            ("sphere's pendulum about its spin axis", params.roll_pendulum_rad_s),
+            ("spin servo's rate kv/J", params.spin_servo_rad_s),
+            ("deck drive's PD bandwidth", DECK_PD_BANDWIDTH_RAD_S),
+        ];
+        let dt = s.sim.timestep_s;
+        if let Some((name, w)) = modes.iter().find(|(_, w)| w * dt > MAX_OMEGA_DT) {
+            return Err(RigError::input(format!(
+                "sim.timestep_s = {dt} is too long for the {name} ({w:.4} rad/s): ω·dt = {:.3} exceeds {MAX_OMEGA_DT}; use sim.timestep_s ≤ {:.6}",
+                w * dt,
+                MAX_OMEGA_DT / w
+            )));
+        }
+        let mut deck_ctrl_per_accel = [0.0; N_DECK];
+        for (k, c) in deck_ctrl_per_accel.iter_mut().enumerate() {
+            let armature = m.dof_armature()[ids.deck_dof[k]];
+            let gear = m.actuator_gear()[ids.deck_act[k]][0];
+            if armature < 1e6 || gear <= 0.0 {
+                return Err(RigError::input(format!(
+                    "model {path}: deck joint \"{}\" needs armature ≥ 1e6 and its drive a positive gear (docs/physics.md#exact-deck-motion)",
+                    DECK_JOINTS[k]
+                )));
+            }
+            *c = armature / gear;
+        }
+        let timestep_s = m.opt().timestep;
+        Ok(CompassPlant { data: MjData::new(m), ids, params, deck_ctrl_per_accel, timestep_s })
+    }
+
+    /// Places the deck on its trajectory at t = 0 and the sphere with its spin axis at azimuth
+    /// `alpha0_rad` East of North and tilt `theta0_rad` in the level frame, its other axes
+    /// level, turning with the level frame (no nutation); spins the rotor.
+    pub fn reset(&mut self, motion: &DeckMotion, (alpha0_rad, theta0_rad): (f64, f64)) {
+        self.data.reset();
+        let deck = motion.joints(0.0);
+        let level = motion.level(0.0);
+        let ids = self.ids.clone();
+        let r_deck =
+            motion::deck_rotation(deck.q[motion::YAW], deck.q[motion::PITCH], deck.q[motion::ROLL]);
+        let r_sphere = level.r_level
+            * Rotation3::from_axis_angle(&Vector3::z_axis(), -alpha0_rad)
+            * Rotation3::from_axis_angle(&Vector3::x_axis(), theta0_rad);
+        let q_ball = UnitQuaternion::from_rotation_matrix(&(r_deck.inverse() * r_sphere));
+        // The ball joint's rate is the sphere's relative to the case, in the sphere's frame.
+        let w_rel = r_sphere.inverse()
+            * (level.omega_rad_s - motion::deck_angular_velocity(&deck.q, &deck.qd));
+        let spin = self.params.rotor_speed_rad_s;
+        {
+            let qpos = self.data.qpos_mut();
+            for k in 0..N_DECK {
+                qpos[ids.deck_qpos[k]] = deck.q[k];
+            }
+            let q = q_ball.quaternion();
+            qpos[ids.sphere_qpos..ids.sphere_qpos + 4].copy_from_slice(&[q.w, q.i, q.j, q.k]);
+        }
+        {
+            let qvel = self.data.qvel_mut();
+            for k in 0..N_DECK {
+                qvel[ids.deck_dof[k]] = deck.qd[k];
+            }
+            qvel[ids.sphere_dof..ids.sphere_dof + 3].copy_from_slice(&[w_rel.x, w_rel.y, w_rel.z]);
+            qvel[ids.spin_dof] = spin;
+        }
+        self.data.ctrl_mut()[ids.spin_act] = spin;
+        self.set_gravity(&level.gravity_m_s2);
+        self.data.forward();
+    }
+
+    /// The spin axis (the sphere's y axis) in world coordinates from the current joint state:
+    /// the deck's attitude times the ball joint's rotation (the case is fixed on the deck).
+    pub fn spin_axis_world(&self) -> Vector3<f64> {
+        let qpos = self.data.qpos();
+        let q = &qpos[self.ids.sphere_qpos..self.ids.sphere_qpos + 4];
+        let ball =
+            UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(q[0], q[1], q[2], q[3]));
+        let d = |k: usize| qpos[self.ids.deck_qpos[k]];
+        motion::deck_rotation(d(motion::YAW), d(motion::PITCH), d(motion::ROLL))
+            * (ball * Vector3::y())
+    }
+
+    /// Writes the deck drive for the coming step from the desired mid-step state.
+    pub fn drive_deck(&mut self, mid: &DeckState, half_dt_s: f64) {
+        let (qpos, qvel) = (self.data.qpos(), self.data.qvel());
+        let q: [f64; N_DECK] = std::array::from_fn(|k| qpos[self.ids.deck_qpos[k]]);
+        let qd: [f64; N_DECK] = std::array::from_fn(|k| qvel[self.ids.deck_dof[k]]);
+        let tau = deck_controls(&q, &qd, &self.deck_ctrl_per_accel, mid, half_dt_s);
+        let ctrl = self.data.ctrl_mut();
+        for k in 0..N_DECK {
+            ctrl[self.ids.deck_act[k]] = tau[k];
+        }
+    }
+
+    /// The damping torquer for the coming step: a torque `torque_world` (N·m, world axes)
+    /// on the sphere, its reaction on the case (which the exact drive keeps on its track).
+    pub fn set_sphere_torque(&mut self, torque_world: &Vector3<f64>) {
+        let b = self.ids.sphere_body;
+        self.data.xfrc_applied_mut()[b] =
+            [0.0, 0.0, 0.0, torque_world.x, torque_world.y, torque_world.z];
+    }
+
+    pub fn set_gravity(&mut self, g: &Vector3<f64>) {
+        self.data.model_opt_mut().gravity = [g.x, g.y, g.z];
+    }
+
+    pub fn step(&mut self) {
+        self.data.step();
+    }
+
+    /// Deck joint positions.
+    pub fn deck_q(&self) -> [f64; N_DECK] {
+        let qpos = self.data.qpos();
+        std::array::from_fn(|k| qpos[self.ids.deck_qpos[k]])
+    }
+
+    /// Whether the state is finite and MuJoCo raised no bad-acceleration warning.
+    pub fn healthy(&self) -> bool {
+        let d = self.data.ffi();
+        d.warning[MjtWarning::mjWARN_BADQACC as usize].number == 0
+            && self.data.qpos().iter().chain(self.data.qvel()).all(|v| v.is_finite())
+    }
+
+    /// Keeps the rotor's spin angle in (−π, π] (it is axisymmetric).
+    pub fn wrap_spin(&mut self) {
+        let adr = self.data.model().jnt_qposadr()[self.spin_joint()] as usize;
+        let q = &mut self.data.qpos_mut()[adr];
+        *q = crate::base::units::wrap_pi(*q);
+    }
+
+    fn spin_joint(&self) -> usize {
+        self.data.model().name_to_id(MjtObjBase::mjOBJ_JOINT, "spin").expect("resolved at load")
+    }
+}
+
+fn resolve(m: &MjModel, origin: &str) -> Result<Ids, RigError> {
+    let find = |kind: MjtObjBase, what: &str, name: &str| {
+        m.name_to_id(kind, name).ok_or_else(|| {
+            RigError::input(format!(
+                "model {origin}: no {what} named \"{name}\" (the compass needs it)"
+            ))
+        })
+    };
+    let joint = |n: &str| find(MjtObjBase::mjOBJ_JOINT, "joint", n);
+    let act = |n: &str| find(MjtObjBase::mjOBJ_ACTUATOR, "actuator", n);
+    let mut deck = ([0; N_DECK], [0; N_DECK], [0; N_DECK]);
+    for k in 0..N_DECK {
+        let j = joint(DECK_JOINTS[k])?;
+        deck.0[k] = m.jnt_qposadr()[j] as usize;
+        deck.1[k] = m.jnt_dofadr()[j] as usize;
+        deck.2[k] = act(DECK_DRIVES[k])?;
+    }
+    let sphere = joint("sphere")?;
+    if m.jnt_type()[sphere] != MjtJoint::mjJNT_BALL {
+        return Err(RigError::input(format!(
+            "model {origin}: joint \"sphere\" must be a ball joint (the floating gyro-sphere)"
+        )));
+    }
+    let spin = joint("spin")?;
+    Ok(Ids {
+        deck_qpos: deck.0,
+        deck_dof: deck.1,
+        deck_act: deck.2,
+        sphere_qpos: m.jnt_qposadr()[sphere] as usize,
+        sphere_dof: m.jnt_dofadr()[sphere] as usize,
+        spin_dof: m.jnt_dofadr()[spin] as usize,
+        spin_act: act("spin_motor")?,
+        sphere_body: find(MjtObjBase::mjOBJ_BODY, "body", "sphere")?,
+    })
+}
+
+/// Timestep, integrator, the case's height, the rotor speed, and the sphere's centre of mass
+/// l = P/(m·g) below the joint for the design's P.
+fn configure(m: &mut MjModel, ids: &Ids, s: &Scenario, origin: &str) -> Result<Params, RigError> {
+    m.opt_mut().timestep = s.sim.timestep_s;
+    m.opt_mut().integrator = match s.sim.integrator {
+        Integrator::Rk4 => MjtIntegrator::mjINT_RK4 as i32,
+        Integrator::Implicit => MjtIntegrator::mjINT_IMPLICIT as i32,
+    };
+    crate::physics::stages::disable_noop_stages(m);
+    let instrument = m.name_to_id(MjtObjBase::mjOBJ_BODY, "instrument").ok_or_else(|| {
+        RigError::input(format!(
+            "model {origin}: no body named \"instrument\" (the compass's case)"
+        ))
+    })?;
+    m.body_pos_mut()[instrument] = [0.0, 0.0, s.motion.offset_m];
+    let numeric =
+        m.name_to_id(MjtObjBase::mjOBJ_NUMERIC, "rotor_speed_rad_s").ok_or_else(|| {
+            RigError::input(format!("model {origin}: no <numeric name=\"rotor_speed_rad_s\">"))
+        })?;
+    let rotor_speed = m.numeric_data()[m.numeric_adr()[numeric] as usize];
+    let rotor = m.name_to_id(MjtObjBase::mjOBJ_BODY, "rotor").ok_or_else(|| {
+        RigError::input(format!("model {origin}: no body named \"rotor\" (the compass's rotor)"))
+    })?;
+    let (x, y, z) = (Vector3::x(), Vector3::y(), Vector3::z());
+    let j_spin = Plant::inertia_about(m, rotor, y) + m.dof_armature()[ids.spin_dof];
+    let h = j_spin * rotor_speed;
+    let c = &s.compass;
+    let mass = m.body_mass()[ids.sphere_body];
+    let sb = ids.sphere_body;
+    let about = |m: &MjModel, axis: Vector3<f64>| {
+        Plant::inertia_about(m, sb, axis) + Plant::inertia_about(m, rotor, axis)
+    };
+    // P is the classic formula's (no inertia) and fixes l; D = 2·ζ·ω₀·H takes ω₀ with the
+    // inertias about the joint at that l (m·l² about the horizontal axes).
+    let tuned = |l: f64| {
+        let inertia = (about(m, x) + mass * l * l, about(m, z));
+        Design::tuned(h, inertia, rad(c.design_latitude_deg), c.design_period_s, c.damping_ratio)
+    };
+    let design = tuned(tuned(0.0).pendulous_n_m / (mass * G_M_S2));
+    let l = design.pendulous_n_m / (mass * G_M_S2);
+    m.body_ipos_mut()[ids.sphere_body] = [0.0, 0.0, -l];
+    let (a, b, cz) = (about(m, x) + mass * l * l, about(m, y) + mass * l * l, about(m, z));
+    let kv = m.actuator_gainprm()[ids.spin_act][0] * m.actuator_gear()[ids.spin_act][0].powi(2);
+    Ok(Params {
+        design,
+        rotor_speed_rad_s: rotor_speed,
+        pendulum_length_m: l,
+        sphere_mass_kg: mass,
+        nutation_rad_s: h / (a * cz).sqrt(),
+        roll_pendulum_rad_s: (design.pendulous_n_m / b).sqrt(),
+        spin_servo_rad_s: kv / j_spin,
+    })
+}

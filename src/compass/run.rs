@@ -1,0 +1,323 @@
+//! The gyro-compass's pipeline, as the directional gyro's in `experiment`: set up (the deck
+//! over the rotating Earth, the plant, the closed forms) → advance (per step: deck drive,
+//! damping torquer, `mj_step`; at the observation rate: the spin axis in the level frame) →
+//! summarise (the swing fitted, the heading error over the window) → write (the summary JSON).
+
+use crate::base::error::RigError;
+use crate::base::monitor::Monitor;
+use crate::base::units::{deg, rad, wrap_pi};
+use crate::compass::fit::{Swing, fit_swing};
+use crate::compass::plant::CompassPlant;
+use crate::compass::summary::{CompassAnalytic, CompassMeasured, CompassModel};
+use crate::compass::theory::{Forms, LevelRates};
+use crate::config::scenario::Scenario;
+use crate::motion::{DeckMotion, N_DECK, YAW};
+use crate::output::report::{AnalyticSummary, ModelSummary, Summary};
+use nalgebra::Vector3;
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::time::Instant;
+
+/// The band about the settle point within which the compass counts as settled (deg): the
+/// settle-point accuracy type-approval asks of a marine compass, of the order of 1°.
+pub const SETTLE_WITHIN_DEG: f64 = 1.0;
+
+/// How to run: where the summary goes and who watches (the compass's part of the rig's run
+/// options).
+#[derive(Debug, Clone, Default)]
+pub struct Outputs {
+    /// Output directory for the summary; `None` writes nothing.
+    pub out_dir: Option<PathBuf>,
+    /// Replace a different run's results there.
+    pub overwrite: bool,
+    /// The scenario's origin and the `--set` overrides, for the provenance.
+    pub origin: Option<String>,
+    pub overrides: Vec<String>,
+    pub monitor: Option<Arc<Monitor>>,
+}
+
+/// The observed series, one entry per observation.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Samples {
+    pub t_s: Vec<f64>,
+    /// Spin axis' azimuth East of true North and tilt (North end up) in the level frame (rad).
+    pub azimuth_rad: Vec<f64>,
+    pub tilt_rad: Vec<f64>,
+    /// Indication minus true heading (rad).
+    pub heading_error_rad: Vec<f64>,
+}
+
+/// A finished compass run.
+#[derive(Debug, Clone)]
+pub struct CompassRun {
+    pub summary: Summary,
+    pub samples: Samples,
+}
+
+/// Runs a gyro-compass scenario.
+pub fn run(s: &Scenario, out: &Outputs) -> Result<CompassRun, RigError> {
+    let wall = Instant::now();
+    if let Some(dir) = &out.out_dir {
+        crate::output::provenance::check_overwrite(dir, s, out.overwrite)?;
+        crate::output::files::prepare_dir(dir)?;
+    }
+    crate::physics::messages::take();
+    let motion = DeckMotion::from_scenario(s);
+    let mut plant = CompassPlant::new(s)?;
+    let start = (rad(s.compass.initial_azimuth_deg), rad(s.compass.initial_tilt_deg));
+    plant.reset(&motion, start);
+    let dt = plant.timestep_s;
+    let n_steps = (s.sim.duration_s / dt).round() as u64;
+    let obs_every = ((1.0 / (s.sim.record_hz * dt)).round() as u64).max(1);
+    let damping = plant.params.design.damping_n_m_rad;
+    let mut smp = Samples::default();
+    let mut track = (0.0f64, 0.0f64);
+    let mut stop: Option<(f64, String)> = None;
+    let mut interrupted = false;
+    let mut warnings = Vec::new();
+    observe(&plant, &motion, 0.0, &mut smp);
+    let mut steps = 0u64;
+    while steps < n_steps {
+        let t = steps as f64 * dt;
+        let (mid, gravity) = motion.joints_and_gravity(t + 0.5 * dt);
+        plant.set_gravity(&gravity);
+        plant.drive_deck(&mid, 0.5 * dt);
+        // The damping torquer: −D·θ about the level frame's vertical, θ the spin axis' tilt.
+        let up = motion.level(t + 0.5 * dt).r_level * Vector3::z();
+        let tilt = plant.spin_axis_world().dot(&up).clamp(-1.0, 1.0).asin();
+        plant.set_sphere_torque(&(up * (-damping * tilt)));
+        plant.step();
+        steps += 1;
+        if steps % obs_every != 0 && steps != n_steps {
+            continue;
+        }
+        plant.wrap_spin();
+        let t_now = steps as f64 * dt;
+        if !plant.healthy() {
+            stop = Some((t_now, "non-finite state or MuJoCo bad-acceleration warning".into()));
+            break;
+        }
+        observe(&plant, &motion, t_now, &mut smp);
+        let want = motion.joints(t_now).q;
+        let got = plant.deck_q();
+        for k in 0..N_DECK {
+            let e = (want[k] - got[k]).abs();
+            if k < YAW { track.1 = track.1.max(e) } else { track.0 = track.0.max(e) }
+        }
+        if crate::base::interrupt::requested().is_some() {
+            interrupted = true;
+            break;
+        }
+        if let Some(why) = out.monitor.as_ref().and_then(|m| m.stop_reason()) {
+            warnings.push(format!("stopped at t = {t_now:.3} s: {why}"));
+            interrupted = true;
+            break;
+        }
+        if let Some(m) = &out.monitor {
+            m.set_progress(t_now as u64);
+        }
+    }
+    warnings.extend(crate::physics::messages::take());
+    let end_s = steps as f64 * dt;
+    let mut summary = summarise(s, &plant, &motion, &smp, (steps, end_s), track, warnings);
+    summary.diverged = stop.is_some();
+    summary.diverged_at_s = stop.as_ref().map(|x| x.0);
+    summary.divergence_reason = stop.map(|x| x.1);
+    summary.interrupted = interrupted;
+    summary.provenance.origin = out.origin.clone();
+    summary.provenance.overrides = out.overrides.clone();
+    summary.wall_time_s = wall.elapsed().as_secs_f64();
+    if let Some(dir) = &out.out_dir {
+        let json = serde_json::to_string_pretty(&summary).expect("summary serialises");
+        crate::output::files::write_atomic(&dir.join(format!("{}.json", s.name)), json.as_bytes())?;
+    }
+    Ok(CompassRun { summary, samples: smp })
+}
+
+/// One observation: the spin axis in the level frame at `t`, and the heading error.
+fn observe(plant: &CompassPlant, motion: &DeckMotion, t: f64, smp: &mut Samples) {
+    let h = motion.level(t).r_level.inverse() * plant.spin_axis_world();
+    let azimuth = h.x.atan2(h.y);
+    smp.t_s.push(t);
+    smp.azimuth_rad.push(azimuth);
+    smp.tilt_rad.push(h.z.clamp(-1.0, 1.0).asin());
+    // The card is fixed to the sphere, its North on the spin axis: the bow reads ψ − α.
+    smp.heading_error_rad.push(wrap_pi(-azimuth));
+}
+
+/// The level frame's rates and North specific force at `t` from the run's resolved motion.
+fn level_rates(s: &Scenario, motion: &DeckMotion, t: f64) -> LevelRates {
+    let lat = motion.latitude_rad(t).unwrap_or(rad(s.vehicle.latitude_deg));
+    let (_, speed, _) = motion.speed.eval(t);
+    let (se, ce) = motion.heading_at(t).0.sin_cos();
+    let level = motion.level(t);
+    let f = level.r_level.inverse() * (level.acceleration_m_s2 - level.gravity_m_s2);
+    LevelRates::moving(lat, speed * ce, speed * se, f.y)
+}
+
+/// The summary: the swing fitted over the whole run, the heading error over the window
+/// [sim.settle_s, end], and the closed forms at the window's middle.
+fn summarise(
+    s: &Scenario,
+    plant: &CompassPlant,
+    motion: &DeckMotion,
+    smp: &Samples,
+    (steps, end_s): (u64, f64),
+    (track_rad, track_m): (f64, f64),
+    warnings: Vec<String>,
+) -> Summary {
+    let p = &plant.params;
+    let window: Vec<usize> = (0..smp.t_s.len()).filter(|&i| smp.t_s[i] >= s.sim.settle_s).collect();
+    let mean = |v: &[f64]| {
+        (!window.is_empty())
+            .then(|| window.iter().map(|&i| v[i]).sum::<f64>() / window.len() as f64)
+    };
+    let swing: Option<Swing> = fit_swing(&smp.t_s, &smp.azimuth_rad);
+    let within = rad(SETTLE_WITHIN_DEG);
+    let settled_at = swing.and_then(|f| {
+        let last_off =
+            (0..smp.t_s.len()).rev().find(|&i| (smp.azimuth_rad[i] - f.settle).abs() > within);
+        match last_off {
+            None => Some(0.0),
+            Some(i) if i + 1 < smp.t_s.len() => Some(smp.t_s[i]),
+            Some(_) => None,
+        }
+    });
+    let t_mid =
+        window.first().zip(window.last()).map_or(0.0, |(&a, &b)| 0.5 * (smp.t_s[a] + smp.t_s[b]));
+    let rates = level_rates(s, motion, t_mid);
+    let forms = Forms::new(&p.design, &rates);
+    let start = (rad(s.compass.initial_azimuth_deg), rad(s.compass.initial_tilt_deg));
+    let analytic = CompassAnalytic {
+        heading_error_deg: forms.heading_error_deg(),
+        speed_error_deg: deg(forms.speed_error_rad),
+        damping_error_deg: deg(forms.damping_error_rad),
+        period_s: 2.0 * std::f64::consts::PI / forms.damped_rad_s,
+        undamped_period_s: 2.0 * std::f64::consts::PI / forms.omega0_rad_s,
+        damping_ratio: forms.damping_ratio,
+        swing_ratio: forms.swing_ratio(),
+        settling_time_s: forms.settling_time_s(
+            &p.design,
+            &level_rates(s, motion, 0.0),
+            start,
+            within,
+        ),
+        settle_tilt_deg: deg(forms.settle_tilt_rad),
+    };
+    let measured = CompassMeasured {
+        instrument: "gyrocompass".into(),
+        heading_error_deg: mean(&smp.heading_error_rad).map(deg),
+        settle_heading_error_deg: swing.map(|f| deg(-f.settle)),
+        period_s: swing.map(|f| f.period_s()),
+        damping_ratio: swing.map(|f| f.damping_ratio()),
+        swing_ratio: swing.map(|f| (-std::f64::consts::PI * f.decay_per_s / f.freq_rad_s).exp()),
+        settling_time_s: settled_at,
+        settle_within_deg: SETTLE_WITHIN_DEG,
+        settle_tilt_deg: mean(&smp.tilt_rad).map(deg),
+        swing_fit_rms_deg: swing.map(|f| deg(f.rms)),
+        compass_model: CompassModel {
+            h_n_m_s: p.design.h_n_m_s,
+            pendulous_moment_n_m: p.design.pendulous_n_m,
+            damping_torque_n_m_per_rad: p.design.damping_n_m_rad,
+            pendulum_length_m: p.pendulum_length_m,
+            nutation_rad_s: p.nutation_rad_s,
+            roll_pendulum_rad_s: p.roll_pendulum_rad_s,
+        },
+    };
+    let window_s = window.first().zip(window.last()).map(|(&a, &b)| [smp.t_s[a], smp.t_s[b]]);
+    compass_summary(
+        s,
+        plant,
+        (steps, end_s),
+        (track_rad, track_m),
+        window_s,
+        measured,
+        analytic,
+        warnings,
+    )
+}
+
+/// The rig's summary for a compass run: the compass's fields, the run's own (time, steps,
+/// deck tracking, provenance); the directional gyro's fields absent (null).
+#[allow(clippy::too_many_arguments)]
+fn compass_summary(
+    s: &Scenario,
+    plant: &CompassPlant,
+    (steps, end_s): (u64, f64),
+    (track_rad, track_m): (f64, f64),
+    window_s: Option<[f64; 2]>,
+    measured: CompassMeasured,
+    analytic: CompassAnalytic,
+    warnings: Vec<String>,
+) -> Summary {
+    let nan = f64::NAN;
+    let p = &plant.params;
+    Summary {
+        scenario: s.name.clone(),
+        mode: "gyrocompass".into(),
+        sensor: "level pick-off".into(),
+        sim_time_s: end_s,
+        steps,
+        wall_time_s: 0.0,
+        timestep_s: plant.timestep_s,
+        drift_deg_per_h: None,
+        drift_std_error_deg_per_h: None,
+        tilt_amplitude_deg: None,
+        azimuth_swing_deg: None,
+        tilt_mean_deg: None,
+        tilt_rate_deg_per_h: None,
+        gimbal_error_mean_deg: None,
+        gimbal_error_amplitude_deg: None,
+        schuler_tilt_amplitude_deg: None,
+        drift_without_compensation_deg_per_h: None,
+        velocity_error_m_s: None,
+        velocity_estimate_m_s: None,
+        true_speed_m_s: s.vehicle.speed_profile().eval(end_s).1,
+        deck_tracking_error_rad: track_rad,
+        deck_tracking_error_m: track_m,
+        estimation_window_s: window_s,
+        analytic: AnalyticSummary {
+            drift_deg_per_h: nan,
+            tilt_amplitude_deg: nan,
+            earth_rate_drift_deg_per_h: nan,
+            drift_with_sensor_lag_deg_per_h: None,
+            tilt_amplitude_with_sensor_lag_deg: None,
+            tilt_rate_deg_per_h: nan,
+            tilt_mean_deg: None,
+            velocity_estimate_m_s: None,
+            velocity_limit_m_s: None,
+            velocity_time_constant_s: None,
+            schuler_tilt_amplitude_deg: None,
+            gimbal_error_mean_deg: nan,
+            gimbal_error_amplitude_deg: nan,
+            gimbal_error_small_angle_mean_deg: nan,
+            gimbal_error_small_angle_amplitude_deg: nan,
+            rotor_offset_drift_deg_per_h: None,
+            outer_friction_dead_band_deg: None,
+            inner_friction_tilt_rate_deg_per_h: None,
+            housing_offset_tilt_rate_deg_per_h: None,
+            compass: Some(analytic),
+        },
+        model: ModelSummary {
+            h_n_m_s: p.design.h_n_m_s,
+            rotor_speed_rad_s: p.rotor_speed_rad_s,
+            nutation_rad_s: p.nutation_rad_s,
+            nutation_dt: p.nutation_rad_s * plant.timestep_s,
+            pendulum_freq_rad_s: p.roll_pendulum_rad_s,
+            pendulum_damping_ratio: nan,
+            outer_damping_n_m_s_rad: nan,
+            inner_damping_n_m_s_rad: nan,
+        },
+        diverged: false,
+        diverged_at_s: None,
+        divergence_reason: None,
+        interrupted: false,
+        stopped_by_controller: None,
+        controller: None,
+        recording: None,
+        warnings,
+        turn: None,
+        provenance: crate::output::provenance::provenance(s),
+        compass: Some(measured),
+    }
+}

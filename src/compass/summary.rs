@@ -1,0 +1,63 @@
+//! The gyro-compass's fields of a run's summary: what the multibody run measured (flattened
+//! into the summary's top level) and its closed forms (flattened into `analytic`), with the
+//! table people read. Absent from a directional gyro's summary.
+
+use serde::Serialize;
+
+/// Measured by the multibody run (docs/gyrocompass.md#summary).
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct CompassMeasured {
+    /// `"gyrocompass"`.
+    pub instrument: String,
+    /// Indication minus true heading, mean over the estimation window (deg).
+    pub heading_error_deg: Option<f64>,
+    /// The settle point of the swing fitted to the whole run, as indication minus true
+    /// heading (deg).
+    pub settle_heading_error_deg: Option<f64>,
+    /// The fitted swing's period (s), damping ratio and the ratio of one swing's extreme to
+    /// the one before (half a period earlier, on the other side).
+    pub period_s: Option<f64>,
+    pub damping_ratio: Option<f64>,
+    pub swing_ratio: Option<f64>,
+    /// Last time the azimuth was more than `settle_within_deg` off the fitted settle point (s);
+    /// null when it was still off at the end.
+    pub settling_time_s: Option<f64>,
+    pub settle_within_deg: f64,
+    /// Mean tilt of the spin axis over the estimation window (deg, North end up).
+    pub settle_tilt_deg: Option<f64>,
+    /// RMS of the fit's residual (deg).
+    pub swing_fit_rms_deg: Option<f64>,
+    /// The compass as simulated.
+    pub compass_model: CompassModel,
+}
+
+/// The design as simulated (docs/gyrocompass.md#the-design).
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct CompassModel {
+    pub h_n_m_s: f64,
+    pub pendulous_moment_n_m: f64,
+    pub damping_torque_n_m_per_rad: f64,
+    pub pendulum_length_m: f64,
+    pub nutation_rad_s: f64,
+    pub roll_pendulum_rad_s: f64,
+}
+
+/// The closed forms at the run's resolved inputs (docs/gyrocompass.md#closed-forms).
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct CompassAnalytic {
+    /// Speed error plus damping error (deg, indication minus true heading).
+    pub heading_error_deg: f64,
+    /// atan(V_N/(R·Ω·cos φ + V_E)) (deg).
+    pub speed_error_deg: f64,
+    /// −d·θ_s/ω_N (deg).
+    pub damping_error_deg: f64,
+    /// Damped period 2π/(ω₀·√(1 − ζ²)) and undamped 2π/ω₀ (s).
+    pub period_s: f64,
+    pub undamped_period_s: f64,
+    pub damping_ratio: f64,
+    pub swing_ratio: f64,
+    /// The envelope's time to `settle_within_deg` from the initial state (s); null undamped.
+    pub settling_time_s: Option<f64>,
+    /// The settle point's tilt (deg).
+    pub settle_tilt_deg: f64,
+}

@@ -1,0 +1,214 @@
+//! The gyro-compass's closed forms (docs/gyrocompass.md#small-angle-equations): the
+//! small-angle equations of the spin axis' azimuth α (East of true North) and tilt θ (North
+//! end up) in the level frame, which turns at ω = (ω_E, ω_N, ω_U),
+//!
+//! ```text
+//! α̇ = ω_U − k·θ − (P/H)·f_N/g,     k = P/H + ω_N
+//! θ̇ = ω_N·α − ω_E − d·θ,           d = D/H
+//! ```
+//!
+//! P the pendulous moment, D the damping torque about the vertical per radian of tilt, H the
+//! angular momentum, f_N the North specific force. With the sphere's inertias A (about the
+//! East–West axis through the joint) and C (about the vertical) the swing's exponents are the
+//! slow pair of the quartic A·C·s⁴ + (H² + A·H·ω_N + C·H·k)·s² + H·D·s + H²·k·ω_N = 0
+//! (docs/gyrocompass.md#inertia); its solution is a damped swing about a settle point, and
+//! this module gives its period, damping, settle point and settling time. No MuJoCo here.
+
+use crate::base::units::{EARTH_RADIUS_M, EARTH_RATE_RAD_S, G_M_S2, deg};
+use crate::theory::analytic::level_vertical_rate_rad_s;
+use nalgebra::Complex;
+use std::f64::consts::PI;
+
+/// A compass design: H, P and D (docs/gyrocompass.md#the-design).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Design {
+    pub h_n_m_s: f64,
+    /// Pendulous moment P = m·g·l (N·m per rad of tilt).
+    pub pendulous_n_m: f64,
+    /// Damping torque about the vertical per rad of tilt (N·m/rad).
+    pub damping_n_m_rad: f64,
+    /// The sphere's (with rotor) inertias about the East–West axis through the joint and about
+    /// the vertical (kg·m²); 0 and 0 give the gyroscopic limit.
+    pub tilt_inertia_kg_m2: f64,
+    pub azimuth_inertia_kg_m2: f64,
+}
+
+impl Design {
+    /// The design that has the undamped period `period_s` by the classic formula
+    /// T = 2π·√(H/(P·Ω·cos φ)) at rest at `latitude_rad`, and the damping ratio `zeta` there:
+    /// P = H·(2π/T)²/(Ω·cos φ), D = 2·ζ·ω₀·H with ω₀ of the full equations
+    /// ([`Forms::omega0_rad_s`]); `(a, c)` the inertias.
+    pub fn tuned(
+        h_n_m_s: f64,
+        (a, c): (f64, f64),
+        latitude_rad: f64,
+        period_s: f64,
+        zeta: f64,
+    ) -> Design {
+        let w = 2.0 * PI / period_s;
+        let pendulous = h_n_m_s * w * w / (EARTH_RATE_RAD_S * latitude_rad.cos());
+        let undamped = Design {
+            h_n_m_s,
+            pendulous_n_m: pendulous,
+            damping_n_m_rad: 0.0,
+            tilt_inertia_kg_m2: a,
+            azimuth_inertia_kg_m2: c,
+        };
+        let w0 = Forms::new(&undamped, &LevelRates::at_rest(latitude_rad)).omega0_rad_s;
+        Design { damping_n_m_rad: 2.0 * zeta * w0 * h_n_m_s, ..undamped }
+    }
+}
+
+/// The level frame's angular velocity in its own axes (rad/s) and the North specific force
+/// (m/s²) where the compass is.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LevelRates {
+    pub east_rad_s: f64,
+    pub north_rad_s: f64,
+    pub up_rad_s: f64,
+    pub north_specific_force_m_s2: f64,
+}
+
+impl LevelRates {
+    /// On the rotating Earth at `latitude_rad`, moving at (V_N, V_E) (m/s):
+    /// ω_E = −V_N/R, ω_N = Ω·cos φ + V_E/R, ω_U = Ω·sin φ + V_E·tan φ/R
+    /// (docs/gyrocompass.md#the-level-frame); `f_n`: the North specific force.
+    pub fn moving(latitude_rad: f64, v_north_m_s: f64, v_east_m_s: f64, f_n: f64) -> LevelRates {
+        LevelRates {
+            east_rad_s: -v_north_m_s / EARTH_RADIUS_M,
+            north_rad_s: EARTH_RATE_RAD_S * latitude_rad.cos() + v_east_m_s / EARTH_RADIUS_M,
+            up_rad_s: level_vertical_rate_rad_s(true, latitude_rad, v_east_m_s),
+            north_specific_force_m_s2: f_n,
+        }
+    }
+
+    pub fn at_rest(latitude_rad: f64) -> LevelRates {
+        LevelRates::moving(latitude_rad, 0.0, 0.0, 0.0)
+    }
+}
+
+/// The closed forms at one point (design, latitude, speed).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Forms {
+    /// Undamped angular frequency ω₀ = √(k·ω_N) (rad/s).
+    pub omega0_rad_s: f64,
+    /// The damped swing's angular frequency (rad/s).
+    pub damped_rad_s: f64,
+    /// Damping ratio ζ = −Re s/|s| of the slow pair (d/(2·ω₀) in the gyroscopic limit).
+    pub damping_ratio: f64,
+    /// Settle point: the spin axis' azimuth and tilt (rad).
+    pub settle_azimuth_rad: f64,
+    pub settle_tilt_rad: f64,
+    /// Speed (steaming) error, the settle point's part from the level frame's horizontal
+    /// rotation: atan(V_N/(R·Ω·cos φ + V_E)) (rad, indication minus true heading).
+    pub speed_error_rad: f64,
+    /// Damping (latitude) error −d·θ_s/ω_N (rad, indication minus true heading).
+    pub damping_error_rad: f64,
+}
+
+impl Forms {
+    pub fn new(d: &Design, w: &LevelRates) -> Forms {
+        let ph = d.pendulous_n_m / d.h_n_m_s;
+        let k = ph + w.north_rad_s;
+        let omega0 = slow_root(&Design { damping_n_m_rad: 0.0, ..*d }, w).norm();
+        let slow = slow_root(d, w);
+        let damping = d.damping_n_m_rad / d.h_n_m_s;
+        let tilt = (w.up_rad_s - ph * w.north_specific_force_m_s2 / G_M_S2) / k;
+        // α̇ = 0 and θ̇ = 0: the spin axis lies along the level frame's horizontal rotation
+        // (exactly, at any angle: tan α = ω_E/ω_N) plus the damping term's offset.
+        let speed_azimuth = w.east_rad_s.atan2(w.north_rad_s);
+        let damping_azimuth = damping * tilt / w.north_rad_s;
+        Forms {
+            omega0_rad_s: omega0,
+            damped_rad_s: slow.im.abs(),
+            damping_ratio: -slow.re / slow.norm(),
+            settle_azimuth_rad: speed_azimuth + damping_azimuth,
+            settle_tilt_rad: tilt,
+            speed_error_rad: -speed_azimuth,
+            damping_error_rad: -damping_azimuth,
+        }
+    }
+
+    /// Ratio of one swing's extreme to the one before it on the other side (half a damped
+    /// period later): exp(−π·ζ/√(1 − ζ²)).
+    pub fn swing_ratio(&self) -> f64 {
+        (-PI * self.damping_ratio / (1.0 - self.damping_ratio.powi(2)).sqrt()).exp()
+    }
+
+    /// Settling time: the last time the azimuth is more than `within_rad` off the settle
+    /// point, after the release at azimuth `alpha0_rad` and tilt `theta0_rad` (s); `None`
+    /// undamped, `Some(0)` when never off. With x = α − α_s, x(0) = x₀ and
+    /// ẋ(0) = −k·(θ₀ − θ_s) = ẋ₀, the slow pair s = −σ ± i·ω_d gives
+    /// x = e^(−σt)·(x₀·cos ω_d t + (ẋ₀ + σ·x₀)/ω_d · sin ω_d t); its envelope A·e^(−σt),
+    /// A = √(x₀² + ((ẋ₀ + σ·x₀)/ω_d)²), falls to ε at ln(A/ε)/σ, and x is scanned back from
+    /// there (steps of a 4000th of a period) for its last exceedance.
+    pub fn settling_time_s(
+        &self,
+        design: &Design,
+        w: &LevelRates,
+        (alpha0_rad, theta0_rad): (f64, f64),
+        within_rad: f64,
+    ) -> Option<f64> {
+        let k = design.pendulous_n_m / design.h_n_m_s + w.north_rad_s;
+        let wd = self.damped_rad_s;
+        let sigma = self.damping_ratio * wd / (1.0 - self.damping_ratio.powi(2)).sqrt();
+        let x0 = alpha0_rad - self.settle_azimuth_rad;
+        let b = (-k * (theta0_rad - self.settle_tilt_rad) + sigma * x0) / wd;
+        if sigma <= 0.0 {
+            return None;
+        }
+        let a = x0.hypot(b);
+        if a <= within_rad {
+            return Some(0.0);
+        }
+        let x = |t: f64| (-sigma * t).exp() * (x0 * (wd * t).cos() + b * (wd * t).sin());
+        let (end, step) = ((a / within_rad).ln() / sigma, 2.0 * PI / wd / 4000.0);
+        let n = (end / step).ceil() as u64;
+        let last = (0..=n).rev().map(|i| i as f64 * step).find(|&t| x(t).abs() > within_rad);
+        Some(last.unwrap_or(0.0))
+    }
+
+    /// Indication minus true heading at the settle point (deg): speed plus damping error.
+    pub fn heading_error_deg(&self) -> f64 {
+        deg(self.speed_error_rad + self.damping_error_rad)
+    }
+}
+
+/// The slow pair's root (positive imaginary part) of
+/// A·C·s⁴ + (H² + A·H·ω_N + C·H·k)·s² + H·D·s + H²·k·ω_N = 0 (docs/gyrocompass.md#inertia):
+/// the companion matrix's eigenvalue of least modulus; the gyroscopic limit's quadratic when
+/// A·C = 0.
+fn slow_root(d: &Design, w: &LevelRates) -> Complex<f64> {
+    let h = d.h_n_m_s;
+    let k = d.pendulous_n_m / h + w.north_rad_s;
+    let (a, c) = (d.tilt_inertia_kg_m2, d.azimuth_inertia_kg_m2);
+    let a2 = h * h + a * h * w.north_rad_s + c * h * k;
+    let (a1, a0) = (h * d.damping_n_m_rad, h * h * k * w.north_rad_s);
+    let roots: Vec<Complex<f64>> = if a * c == 0.0 {
+        let disc = Complex::new(a1 * a1 - 4.0 * a2 * a0, 0.0).sqrt();
+        vec![(-a1 + disc) / (2.0 * a2), (-a1 - disc) / (2.0 * a2)]
+    } else {
+        let n = a * c;
+        let companion = nalgebra::Matrix4::new(
+            0.0,
+            -a2 / n,
+            -a1 / n,
+            -a0 / n,
+            1.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            1.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            1.0,
+            0.0,
+        );
+        companion.complex_eigenvalues().iter().copied().collect()
+    };
+    let slow = roots.iter().copied().min_by(|x, y| x.norm().total_cmp(&y.norm())).expect("roots");
+    Complex::new(slow.re, slow.im.abs())
+}

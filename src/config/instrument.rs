@@ -1,0 +1,107 @@
+//! Which instrument a scenario puts on the deck (`instrument = "directional-gyro" |
+//! "gyrocompass"`), and the gyro-compass's own keys (`[compass]`). The directional gyro is the
+//! default; its scenarios serialise without either key, so their hashes and summaries stay
+//! what they were.
+
+use crate::config::messages::num;
+use serde::{Deserialize, Serialize};
+
+/// The instrument on the deck: each has its own model, loop, closed forms, summary fields and
+/// recording panels (docs/gyrocompass.md for the compass, docs/physics.md for the gyro).
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum Instrument {
+    /// The directional gyro with horizontal correction (the default).
+    #[default]
+    DirectionalGyro,
+    /// The pendulous, damped marine gyro-compass that seeks the meridian.
+    Gyrocompass,
+}
+
+impl Instrument {
+    pub const ALL: [Instrument; 2] = [Instrument::DirectionalGyro, Instrument::Gyrocompass];
+
+    /// The name in a scenario and on the command line.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Instrument::DirectionalGyro => "directional-gyro",
+            Instrument::Gyrocompass => "gyrocompass",
+        }
+    }
+
+    pub fn parse(name: &str) -> Option<Instrument> {
+        Instrument::ALL.into_iter().find(|i| i.as_str() == name)
+    }
+
+    /// The built-in scenario `rig run --instrument NAME` runs: the gyro's default case (the
+    /// paper's integral loop, what `rig run` runs without arguments) and the compass's
+    /// settling from 10° at 45° N.
+    pub fn reference_scenario(self) -> &'static str {
+        match self {
+            Instrument::DirectionalGyro => "paper-integral",
+            Instrument::Gyrocompass => "gyrocompass-settle-45N",
+        }
+    }
+
+    pub fn is_default(&self) -> bool {
+        *self == Instrument::default()
+    }
+}
+
+/// The gyro-compass's design and initial state (`[compass]`). The design fixes the pendulous
+/// moment P and the damping torque D from the model's angular momentum H
+/// (docs/gyrocompass.md#the-design): the undamped period is `design_period_s` at
+/// `design_latitude_deg`, the damping ratio there `damping_ratio`.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct Compass {
+    /// Latitude at which the design holds (deg, default 45).
+    pub design_latitude_deg: f64,
+    /// Undamped period at the design latitude (s); default the Schuler period 2π·√(R/g) =
+    /// 5063.5 s (84.4 min): a Schuler-tuned compass.
+    pub design_period_s: f64,
+    /// Damping ratio ζ at the design latitude (default 0.33: each swing 0.33 of the one
+    /// before, the classic 3:1); 0 is the undamped compass.
+    pub damping_ratio: f64,
+    /// The spin axis' azimuth East of true North at t = 0 (deg, default 0).
+    pub initial_azimuth_deg: f64,
+    /// The spin axis' elevation above the level plane at t = 0 (deg, default 0).
+    pub initial_tilt_deg: f64,
+}
+
+impl Default for Compass {
+    fn default() -> Self {
+        Compass {
+            design_latitude_deg: 45.0,
+            design_period_s: crate::base::units::schuler_period_s(),
+            damping_ratio: 0.33,
+            initial_azimuth_deg: 0.0,
+            initial_tilt_deg: 0.0,
+        }
+    }
+}
+
+impl Compass {
+    pub fn is_default(&self) -> bool {
+        *self == Compass::default()
+    }
+
+    /// Checks every key against its range; the message names key, value and range.
+    pub fn validate(&self) -> Result<(), String> {
+        // |φ| ≤ 80°: the design sets P through cos φ, and the pole has no meridian to seek.
+        within("design_latitude_deg", self.design_latitude_deg, -80.0, 80.0)?;
+        within("design_period_s", self.design_period_s, 10.0, 1e6)?;
+        within("damping_ratio", self.damping_ratio, 0.0, 0.95)?;
+        within("initial_azimuth_deg", self.initial_azimuth_deg, -60.0, 60.0)?;
+        within("initial_tilt_deg", self.initial_tilt_deg, -10.0, 10.0)
+    }
+}
+
+/// `compass.KEY = v` within [lo, hi], else a message naming key, value and range.
+fn within(key: &str, v: f64, lo: f64, hi: f64) -> Result<(), String> {
+    if v.is_finite() && (lo..=hi).contains(&v) {
+        Ok(())
+    } else {
+        Err(format!("compass.{key} = {} is out of range [{}, {}]", num(v), num(lo), num(hi)))
+    }
+}
