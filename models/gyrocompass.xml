@@ -70,11 +70,14 @@
               <geom name="binnacle" type="cylinder" fromto="0 0 -1.9 0 0 -0.3" size="0.12" rgba="0.55 0.55 0.6 1"/>
               <!-- Gyro-sphere: 2 kg, its centre of mass l below the joint (the rig sets l; the
                    7.6 mm here is the Schuler design at 45° N), inertia 0.095/0.10/0.095 kg·m²
-                   about its centre of mass (a 0.25 m sphere with its frame and fluid). Ball
-                   joint without damping: the floating sphere's liquid drag is left out
-                   (docs/gyrocompass.md#the-model). -->
+                   about its centre of mass (a 0.25 m sphere with its frame and fluid). The ball
+                   joint's damping 3e-4 N·m·s/rad is the liquid's viscous drag on the sphere
+                   turning in its case: it damps the nutation (the damping torque alone makes
+                   it grow at ≈ D/(2H), the drag damps it at c·(A + C)/(2·A·C): c must exceed
+                   ≈ D·A·C/(H·(A + C)) = 4e-5) and changes the
+                   swing's damping by 0.2 % (docs/gyrocompass.md#inertia-and-drag). -->
               <body name="sphere" pos="0 0 0">
-                <joint name="sphere" type="ball" damping="0"/>
+                <joint name="sphere" type="ball" damping="3e-4"/>
                 <inertial pos="0 0 -0.0076" mass="2" diaginertia="0.095 0.1 0.095"/>
                 <geom name="sphere_shell" type="sphere" size="0.25" rgba="0.35 0.45 0.6 0.3"/>
                 <geom name="north_mark" type="capsule" fromto="0 0.1 0 0 0.27 0" size="0.015" rgba="0.9 0.2 0.2 1"/>

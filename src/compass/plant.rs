@@ -272,8 +272,14 @@ fn configure(m: &mut MjModel, ids: &Ids, s: &Scenario, origin: &str) -> Result<P
     };
     // P is the classic formula's (no inertia) and fixes l; D = 2·ζ·ω₀·H takes ω₀ with the
     // inertias about the joint at that l (m·l² about the horizontal axes).
+    if let Some(v) = c.sphere_damping_n_m_s_rad {
+        for k in 0..3 {
+            m.dof_damping_mut()[ids.sphere_dof + k] = v;
+        }
+    }
+    let viscous = m.dof_damping()[ids.sphere_dof];
     let tuned = |l: f64| {
-        let inertia = (about(m, x) + mass * l * l, about(m, z));
+        let inertia = (about(m, x) + mass * l * l, about(m, z), viscous);
         Design::tuned(h, inertia, rad(c.design_latitude_deg), c.design_period_s, c.damping_ratio)
     };
     let design = tuned(tuned(0.0).pendulous_n_m / (mass * G_M_S2));

@@ -82,8 +82,10 @@ pub fn run(s: &Scenario, out: &Outputs) -> Result<CompassRun, RigError> {
         let (mid, gravity) = motion.joints_and_gravity(t + 0.5 * dt);
         plant.set_gravity(&gravity);
         plant.drive_deck(&mid, 0.5 * dt);
-        // The damping torquer: −D·θ about the level frame's vertical, θ the spin axis' tilt.
-        let up = motion.level(t + 0.5 * dt).r_level * Vector3::z();
+        // The damping torquer: −D·θ about the level frame's vertical, θ the spin axis' tilt
+        // now (the level frame of the same instant as the state: the frame turns at ω_N, so
+        // a half-step apart would lean the tilt by ω_N·dt/2), held over the step.
+        let up = motion.level(t).r_level * Vector3::z();
         let tilt = plant.spin_axis_world().dot(&up).clamp(-1.0, 1.0).asin();
         plant.set_sphere_torque(&(up * (-damping * tilt)));
         plant.step();
@@ -152,7 +154,7 @@ fn level_rates(s: &Scenario, motion: &DeckMotion, t: f64) -> LevelRates {
     let (se, ce) = motion.heading_at(t).0.sin_cos();
     let level = motion.level(t);
     let f = level.r_level.inverse() * (level.acceleration_m_s2 - level.gravity_m_s2);
-    LevelRates::moving(lat, speed * ce, speed * se, f.y)
+    LevelRates::moving(lat, (speed * ce, speed * se), (f.y, f.x))
 }
 
 /// The summary: the swing fitted over the whole run, the heading error over the window
@@ -174,7 +176,7 @@ fn summarise(
     };
     let swing: Option<Swing> = fit_swing(&smp.t_s, &smp.azimuth_rad);
     let within = rad(SETTLE_WITHIN_DEG);
-    let settled_at = swing.and_then(|f| {
+    let settled_at = swing.filter(|f| f.decay_per_s > 0.0).and_then(|f| {
         let last_off =
             (0..smp.t_s.len()).rev().find(|&i| (smp.azimuth_rad[i] - f.settle).abs() > within);
         match last_off {
@@ -192,6 +194,7 @@ fn summarise(
         heading_error_deg: forms.heading_error_deg(),
         speed_error_deg: deg(forms.speed_error_rad),
         damping_error_deg: deg(forms.damping_error_rad),
+        vertical_error_deg: deg(forms.vertical_error_rad),
         period_s: 2.0 * std::f64::consts::PI / forms.damped_rad_s,
         undamped_period_s: 2.0 * std::f64::consts::PI / forms.omega0_rad_s,
         damping_ratio: forms.damping_ratio,

@@ -45,12 +45,15 @@ pub struct CompassModel {
 /// The closed forms at the run's resolved inputs (docs/gyrocompass.md#closed-forms).
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct CompassAnalytic {
-    /// Speed error plus damping error (deg, indication minus true heading).
+    /// Speed, damping and apparent-vertical errors (deg, indication minus true heading).
     pub heading_error_deg: f64,
     /// atan(V_N/(R·Ω·cos φ + V_E)) (deg).
     pub speed_error_deg: f64,
     /// −d·θ_s/ω_N (deg).
     pub damping_error_deg: f64,
+    /// The apparent vertical's lean from the plumb line (Coriolis and transport
+    /// accelerations) carried into the settle point (deg).
+    pub vertical_error_deg: f64,
     /// Damped period 2π/(ω₀·√(1 − ζ²)) and undamped 2π/ω₀ (s).
     pub period_s: f64,
     pub undamped_period_s: f64,

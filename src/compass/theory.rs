@@ -9,9 +9,10 @@
 //!
 //! P the pendulous moment, D the damping torque about the vertical per radian of tilt, H the
 //! angular momentum, f_N the North specific force. With the sphere's inertias A (about the
-//! East–West axis through the joint) and C (about the vertical) the swing's exponents are the
-//! slow pair of the quartic A·C·s⁴ + (H² + A·H·ω_N + C·H·k)·s² + H·D·s + H²·k·ω_N = 0
-//! (docs/gyrocompass.md#inertia); its solution is a damped swing about a settle point, and
+//! East–West axis through the joint) and C (about the vertical), and the liquid's viscous drag
+//! c on the sphere's rotation relative to its case, the swing's exponents are the slow pair of
+//! the quartic A·C·s⁴ + (A + C)·c·s³ + (H² + c² + A·H·ω_N + C·H·k)·s² + H·(D + c·(ω_N + k))·s
+//! + H²·k·ω_N = 0 (docs/gyrocompass.md#inertia-and-drag); its solution is a damped swing about a settle point, and
 //! this module gives its period, damping, settle point and settling time. No MuJoCo here.
 
 use crate::base::units::{EARTH_RADIUS_M, EARTH_RATE_RAD_S, G_M_S2, deg};
@@ -31,16 +32,19 @@ pub struct Design {
     /// the vertical (kg·m²); 0 and 0 give the gyroscopic limit.
     pub tilt_inertia_kg_m2: f64,
     pub azimuth_inertia_kg_m2: f64,
+    /// The liquid's viscous drag on the sphere turning in its case (N·m·s/rad): it damps the
+    /// nutation, which the damping torque alone would make grow at ≈ D/(2H).
+    pub viscous_n_m_s_rad: f64,
 }
 
 impl Design {
     /// The design that has the undamped period `period_s` by the classic formula
     /// T = 2π·√(H/(P·Ω·cos φ)) at rest at `latitude_rad`, and the damping ratio `zeta` there:
     /// P = H·(2π/T)²/(Ω·cos φ), D = 2·ζ·ω₀·H with ω₀ of the full equations
-    /// ([`Forms::omega0_rad_s`]); `(a, c)` the inertias.
+    /// ([`Forms::omega0_rad_s`]); `(a, c)` the inertias, `viscous` the liquid's drag.
     pub fn tuned(
         h_n_m_s: f64,
-        (a, c): (f64, f64),
+        (a, c, viscous): (f64, f64, f64),
         latitude_rad: f64,
         period_s: f64,
         zeta: f64,
@@ -53,6 +57,7 @@ impl Design {
             damping_n_m_rad: 0.0,
             tilt_inertia_kg_m2: a,
             azimuth_inertia_kg_m2: c,
+            viscous_n_m_s_rad: viscous,
         };
         let w0 = Forms::new(&undamped, &LevelRates::at_rest(latitude_rad)).omega0_rad_s;
         Design { damping_n_m_rad: 2.0 * zeta * w0 * h_n_m_s, ..undamped }
@@ -67,23 +72,29 @@ pub struct LevelRates {
     pub north_rad_s: f64,
     pub up_rad_s: f64,
     pub north_specific_force_m_s2: f64,
+    pub east_specific_force_m_s2: f64,
 }
 
 impl LevelRates {
     /// On the rotating Earth at `latitude_rad`, moving at (V_N, V_E) (m/s):
     /// ω_E = −V_N/R, ω_N = Ω·cos φ + V_E/R, ω_U = Ω·sin φ + V_E·tan φ/R
-    /// (docs/gyrocompass.md#the-level-frame); `f_n`: the North specific force.
-    pub fn moving(latitude_rad: f64, v_north_m_s: f64, v_east_m_s: f64, f_n: f64) -> LevelRates {
+    /// (docs/gyrocompass.md#the-level-frame); `(f_n, f_e)`: the horizontal specific force.
+    pub fn moving(
+        latitude_rad: f64,
+        (v_north_m_s, v_east_m_s): (f64, f64),
+        (f_n, f_e): (f64, f64),
+    ) -> LevelRates {
         LevelRates {
             east_rad_s: -v_north_m_s / EARTH_RADIUS_M,
             north_rad_s: EARTH_RATE_RAD_S * latitude_rad.cos() + v_east_m_s / EARTH_RADIUS_M,
             up_rad_s: level_vertical_rate_rad_s(true, latitude_rad, v_east_m_s),
             north_specific_force_m_s2: f_n,
+            east_specific_force_m_s2: f_e,
         }
     }
 
     pub fn at_rest(latitude_rad: f64) -> LevelRates {
-        LevelRates::moving(latitude_rad, 0.0, 0.0, 0.0)
+        LevelRates::moving(latitude_rad, (0.0, 0.0), (0.0, 0.0))
     }
 }
 
@@ -104,28 +115,42 @@ pub struct Forms {
     pub speed_error_rad: f64,
     /// Damping (latitude) error −d·θ_s/ω_N (rad, indication minus true heading).
     pub damping_error_rad: f64,
+    /// Apparent-vertical error (rad, indication minus true heading): the pendulum hangs along
+    /// the specific force, whose horizontal part (Coriolis and transport accelerations of the
+    /// moving ship) leans it from the plumb line, and the spin axis settles in the plane
+    /// across the apparent vertical (docs/gyrocompass.md#the-apparent-vertical).
+    pub vertical_error_rad: f64,
 }
 
 impl Forms {
     pub fn new(d: &Design, w: &LevelRates) -> Forms {
         let ph = d.pendulous_n_m / d.h_n_m_s;
         let k = ph + w.north_rad_s;
-        let omega0 = slow_root(&Design { damping_n_m_rad: 0.0, ..*d }, w).norm();
+        let omega0 =
+            slow_root(&Design { damping_n_m_rad: 0.0, viscous_n_m_s_rad: 0.0, ..*d }, w).norm();
         let slow = slow_root(d, w);
         let damping = d.damping_n_m_rad / d.h_n_m_s;
-        let tilt = (w.up_rad_s - ph * w.north_specific_force_m_s2 / G_M_S2) / k;
-        // α̇ = 0 and θ̇ = 0: the spin axis lies along the level frame's horizontal rotation
-        // (exactly, at any angle: tan α = ω_E/ω_N) plus the damping term's offset.
+        let (f_n, f_e) =
+            (w.north_specific_force_m_s2 / G_M_S2, w.east_specific_force_m_s2 / G_M_S2);
+        let tilt = (w.up_rad_s - ph * f_n) / k;
+        // Steady state: H·(ω × h) balances the torques. Along the apparent vertical
+        // u = (f_E/g, f_N/g, 1) the pendulous torque has no part, so
+        // (ω × h)·u = −d·θ, linear in α: α·(ω_N − f_N/g·ω_U) = ω_E − f_E/g·(ω_U − ω_N·θ) + d·θ.
+        // The speed error's part is kept exact at any angle, tan α = ω_E/ω_N.
+        let linear = (w.east_rad_s - f_e * (w.up_rad_s - w.north_rad_s * tilt) + damping * tilt)
+            / (w.north_rad_s - f_n * w.up_rad_s);
         let speed_azimuth = w.east_rad_s.atan2(w.north_rad_s);
         let damping_azimuth = damping * tilt / w.north_rad_s;
+        let vertical_azimuth = linear - w.east_rad_s / w.north_rad_s - damping_azimuth;
         Forms {
             omega0_rad_s: omega0,
             damped_rad_s: slow.im.abs(),
             damping_ratio: -slow.re / slow.norm(),
-            settle_azimuth_rad: speed_azimuth + damping_azimuth,
+            settle_azimuth_rad: speed_azimuth + damping_azimuth + vertical_azimuth,
             settle_tilt_rad: tilt,
             speed_error_rad: -speed_azimuth,
             damping_error_rad: -damping_azimuth,
+            vertical_error_rad: -vertical_azimuth,
         }
     }
 
@@ -168,44 +193,36 @@ impl Forms {
         Some(last.unwrap_or(0.0))
     }
 
-    /// Indication minus true heading at the settle point (deg): speed plus damping error.
+    /// Indication minus true heading at the settle point (deg): speed, damping and
+    /// apparent-vertical errors.
     pub fn heading_error_deg(&self) -> f64 {
-        deg(self.speed_error_rad + self.damping_error_rad)
+        deg(self.speed_error_rad + self.damping_error_rad + self.vertical_error_rad)
     }
 }
 
 /// The slow pair's root (positive imaginary part) of
-/// A·C·s⁴ + (H² + A·H·ω_N + C·H·k)·s² + H·D·s + H²·k·ω_N = 0 (docs/gyrocompass.md#inertia):
-/// the companion matrix's eigenvalue of least modulus; the gyroscopic limit's quadratic when
-/// A·C = 0.
+/// A·C·s⁴ + (A + C)·c·s³ + (H² + c² + A·H·ω_N + C·H·k)·s² + H·(D + c·(ω_N + k))·s + H²·k·ω_N = 0
+/// (docs/gyrocompass.md#inertia-and-drag): the companion matrix's eigenvalue of least modulus;
+/// the quadratic of the gyroscopic limit when A·C = 0.
 fn slow_root(d: &Design, w: &LevelRates) -> Complex<f64> {
     let h = d.h_n_m_s;
     let k = d.pendulous_n_m / h + w.north_rad_s;
-    let (a, c) = (d.tilt_inertia_kg_m2, d.azimuth_inertia_kg_m2);
-    let a2 = h * h + a * h * w.north_rad_s + c * h * k;
-    let (a1, a0) = (h * d.damping_n_m_rad, h * h * k * w.north_rad_s);
+    let (a, c, v) = (d.tilt_inertia_kg_m2, d.azimuth_inertia_kg_m2, d.viscous_n_m_s_rad);
+    let a3 = (a + c) * v;
+    let a2 = h * h + v * v + a * h * w.north_rad_s + c * h * k;
+    let a1 = h * (d.damping_n_m_rad + v * (w.north_rad_s + k));
+    let a0 = h * h * k * w.north_rad_s;
     let roots: Vec<Complex<f64>> = if a * c == 0.0 {
         let disc = Complex::new(a1 * a1 - 4.0 * a2 * a0, 0.0).sqrt();
         vec![(-a1 + disc) / (2.0 * a2), (-a1 - disc) / (2.0 * a2)]
     } else {
         let n = a * c;
+        #[rustfmt::skip]
         let companion = nalgebra::Matrix4::new(
-            0.0,
-            -a2 / n,
-            -a1 / n,
-            -a0 / n,
-            1.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            1.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            1.0,
-            0.0,
+            -a3 / n, -a2 / n, -a1 / n, -a0 / n,
+            1.0, 0.0, 0.0, 0.0,
+            0.0, 1.0, 0.0, 0.0,
+            0.0, 0.0, 1.0, 0.0,
         );
         companion.complex_eigenvalues().iter().copied().collect()
     };

@@ -63,6 +63,11 @@ pub struct Compass {
     /// Damping ratio ζ at the design latitude (default 0.33: each swing 0.33 of the one
     /// before, the classic 3:1); 0 is the undamped compass.
     pub damping_ratio: f64,
+    /// The liquid's viscous drag on the sphere turning in its case (N·m·s/rad, about each
+    /// axis); default the model's ball-joint damping (3e-4 in models/gyrocompass.xml). It
+    /// damps the nutation at c·(A + C)/(2·A·C), which the damping torque alone makes grow at
+    /// ≈ D/(2H) (docs/gyrocompass.md#inertia-and-drag).
+    pub sphere_damping_n_m_s_rad: Option<f64>,
     /// The spin axis' azimuth East of true North at t = 0 (deg, default 0).
     pub initial_azimuth_deg: f64,
     /// The spin axis' elevation above the level plane at t = 0 (deg, default 0).
@@ -75,6 +80,7 @@ impl Default for Compass {
             design_latitude_deg: 45.0,
             design_period_s: crate::base::units::schuler_period_s(),
             damping_ratio: 0.33,
+            sphere_damping_n_m_s_rad: None,
             initial_azimuth_deg: 0.0,
             initial_tilt_deg: 0.0,
         }
@@ -92,6 +98,9 @@ impl Compass {
         within("design_latitude_deg", self.design_latitude_deg, -80.0, 80.0)?;
         within("design_period_s", self.design_period_s, 10.0, 1e6)?;
         within("damping_ratio", self.damping_ratio, 0.0, 0.95)?;
+        if let Some(v) = self.sphere_damping_n_m_s_rad {
+            within("sphere_damping_n_m_s_rad", v, 0.0, 100.0)?;
+        }
         within("initial_azimuth_deg", self.initial_azimuth_deg, -60.0, 60.0)?;
         within("initial_tilt_deg", self.initial_tilt_deg, -10.0, 10.0)
     }
