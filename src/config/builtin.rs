@@ -17,6 +17,7 @@ pub const SCENARIOS: &[(&str, &str)] = &[
     ),
     ("earth-rate-45N", include_str!("../../scenarios/earth-rate-45N.toml")),
     ("gyrocompass-settle-45N", include_str!("../../scenarios/gyrocompass-settle-45N.toml")),
+    ("gyrocompass-steaming-20kn", include_str!("../../scenarios/gyrocompass-steaming-20kn.toml")),
     ("marine-positional-phase0", include_str!("../../scenarios/marine-positional-phase0.toml")),
     ("paper-integral", include_str!("../../scenarios/paper-integral.toml")),
     (
