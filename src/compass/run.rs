@@ -57,12 +57,14 @@ pub struct CompassRun {
 /// Runs a gyro-compass scenario.
 pub fn run(s: &Scenario, out: &Outputs) -> Result<CompassRun, RigError> {
     let wall = Instant::now();
+    let inputs = s.resolve();
     if let Some(dir) = &out.out_dir {
-        crate::output::provenance::check_overwrite(dir, s, out.overwrite)?;
+        let hash = &inputs.written.hash;
+        crate::output::provenance::check_overwrite(dir, &inputs.name, hash, out.overwrite)?;
         crate::output::files::prepare_dir(dir)?;
     }
     crate::physics::messages::take();
-    let motion = DeckMotion::from_scenario(s);
+    let motion = DeckMotion::new(&inputs.deck, &inputs.vehicle, inputs.span.duration_s);
     let mut plant = CompassPlant::new(s)?;
     let start = (rad(s.compass.initial_azimuth_deg), rad(s.compass.initial_tilt_deg));
     plant.reset(&motion, start);
@@ -122,6 +124,7 @@ pub fn run(s: &Scenario, out: &Outputs) -> Result<CompassRun, RigError> {
     warnings.extend(crate::physics::messages::take());
     let end_s = steps as f64 * dt;
     let mut summary = summarise(s, &plant, &motion, &smp, (steps, end_s), track, warnings);
+    summary.provenance = crate::output::provenance::provenance(&inputs.written);
     summary.diverged = stop.is_some();
     summary.diverged_at_s = stop.as_ref().map(|x| x.0);
     summary.divergence_reason = stop.map(|x| x.1);
@@ -320,7 +323,7 @@ fn compass_summary(
         recording: None,
         warnings,
         turn: None,
-        provenance: crate::output::provenance::provenance(s),
+        provenance: Default::default(),
         compass: Some(measured),
     }
 }
