@@ -209,7 +209,7 @@ fn run_compass(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigE
         overrides: opts.invocation.overrides.clone(),
         monitor: opts.monitor.clone(),
     };
-    let run = crate::compass::run::run(scenario, &out)?;
+    let run = crate::compass::run::run(&scenario.resolve(), &scenario.compass, &out)?;
     Ok(RunOutput { summary: run.summary, samples: Samples::default() })
 }
 

@@ -10,15 +10,20 @@
 //!              report · html · junit · write · cli — test programmes with limits, and reports
 //!  tools/      compare · sweep · bench · runs · pool   commands built on whole experiments
 //!  outside/    wire · lockstep · serve · fmi · pack   a correction law from outside the rig
-//!  experiment  the pipeline: set up → advance → observe → estimate → summarise → write
-//!  output/     record · scene · blueprint · paths · plot · report · files · progress ·
-//!              history (the run directories)
+//!  experiment  the pipeline: set up → advance → observe → estimate → summarise → write; a
+//!              gyro-compass scenario goes to compass/
+//!  compass/    plant · run   the gyro-compass's plant and pipeline (docs/gyrocompass.md)
+//!  output/     record · scene · blueprint · paths · plot · report · compass_summary · files ·
+//!              progress · history (the run directories)
 //!  physics/    plant (MuJoCo) · sensor · correction · controller · spin_drive · observe ·
-//!              stages · messages
-//!  theory/     analytic (closed forms) · simplified (the paper's ODE) · gains — no MuJoCo
+//!              deck_drive (the exact deck drive every instrument shares) · stages · messages
+//!  theory/     analytic (closed forms) · simplified (the paper's ODE) · gains · compass (the
+//!              gyro-compass's closed forms) — no MuJoCo
 //!  estimate/   drift (least-squares fits of observed series) · quality (when not to trust them)
+//!              · swing (the fit of a damped swing about a settle point)
 //!  motion/     the prescribed deck and vehicle trajectory over the Earth
-//!  config/     scenario (the TOML description of one experiment, validated) · spectrum ·
+//!  config/     scenario (the TOML description of one experiment, validated) · instrument
+//!              (which instrument, the compass's keys) · spectrum ·
 //!              motion_file · harmonic · builtin (what the binary carries) · source (which
 //!              scenario a command was given)
 //!  base/       units · error · interrupt · monitor · rng

@@ -1,11 +1,9 @@
 //! The marine gyro-compass, the rig's second instrument (docs/gyrocompass.md): a pendulous,
 //! damped gyro-sphere on the same deck over the rotating Earth, which seeks the meridian.
 //!
-//! theory (closed forms, no MuJoCo) · fit (the damped swing) · summary (its summary fields) ·
-//! plant (its MJCF on the shared exact deck drive) · run (its pipeline).
+//! plant (its MJCF on the shared exact deck drive) · run (its pipeline). Its closed forms are
+//! in `theory::compass`, the fit of its swing in `estimate::swing`, its summary fields in
+//! `output::compass_summary`.
 
-pub mod fit;
 pub mod plant;
 pub mod run;
-pub mod summary;
-pub mod theory;

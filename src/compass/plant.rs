@@ -4,11 +4,13 @@
 
 use crate::base::error::RigError;
 use crate::base::units::{G_M_S2, rad};
-use crate::compass::theory::Design;
-use crate::config::scenario::{Integrator, MAX_OMEGA_DT, Scenario};
+use crate::config::instrument::Compass;
+use crate::config::limits::MAX_OMEGA_DT;
+use crate::config::resolve::{Integrator, PlantInputs};
 use crate::motion::{self, DeckMotion, DeckState, N_DECK};
 use crate::physics::deck_drive::{DECK_PD_BANDWIDTH_RAD_S, deck_controls};
 use crate::physics::plant::{Plant, load_model};
+use crate::theory::compass::Design;
 use mujoco_rs::prelude::*;
 use nalgebra::{Rotation3, UnitQuaternion, Vector3};
 
@@ -61,20 +63,20 @@ impl CompassPlant {
     /// Loads the scenario's compass model (`sim.model_path`, default the built-in one),
     /// sets timestep, integrator, the case's height and the design's pendulous moment, and
     /// checks the timestep against the model's fastest modes.
-    pub fn new(s: &Scenario) -> Result<CompassPlant, RigError> {
-        let path = s.sim.model_path.as_deref().unwrap_or(BUILTIN_MODEL);
+    pub fn new(s: &PlantInputs, c: &Compass) -> Result<CompassPlant, RigError> {
+        let path = s.model_path.as_deref().unwrap_or(BUILTIN_MODEL);
         let model =
             load_model(Some(path)).map_err(|e| RigError::input(format!("model {path}: {e}")))?;
         let mut m = Box::new(model);
         let ids = resolve(&m, path)?;
-        let params = configure(&mut m, &ids, s, path)?;
+        let params = configure(&mut m, &ids, (s, c), path)?;
         let modes = [
             ("compass nutation ω_n", params.nutation_rad_s),
             ("sphere's pendulum about its spin axis", params.roll_pendulum_rad_s),
             ("spin servo's rate kv/J", params.spin_servo_rad_s),
             ("deck drive's PD bandwidth", DECK_PD_BANDWIDTH_RAD_S),
         ];
-        let dt = s.sim.timestep_s;
+        let dt = s.timestep_s;
         if let Some((name, w)) = modes.iter().find(|(_, w)| w * dt > MAX_OMEGA_DT) {
             return Err(RigError::input(format!(
                 "sim.timestep_s = {dt} is too long for the {name} ({w:.4} rad/s): ω·dt = {:.3} exceeds {MAX_OMEGA_DT}; use sim.timestep_s ≤ {:.6}",
@@ -240,9 +242,14 @@ fn resolve(m: &MjModel, origin: &str) -> Result<Ids, RigError> {
 
 /// Timestep, integrator, the case's height, the rotor speed, and the sphere's centre of mass
 /// l = P/(m·g) below the joint for the design's P.
-fn configure(m: &mut MjModel, ids: &Ids, s: &Scenario, origin: &str) -> Result<Params, RigError> {
-    m.opt_mut().timestep = s.sim.timestep_s;
-    m.opt_mut().integrator = match s.sim.integrator {
+fn configure(
+    m: &mut MjModel,
+    ids: &Ids,
+    (s, c): (&PlantInputs, &Compass),
+    origin: &str,
+) -> Result<Params, RigError> {
+    m.opt_mut().timestep = s.timestep_s;
+    m.opt_mut().integrator = match s.integrator {
         Integrator::Rk4 => MjtIntegrator::mjINT_RK4 as i32,
         Integrator::Implicit => MjtIntegrator::mjINT_IMPLICIT as i32,
     };
@@ -252,7 +259,7 @@ fn configure(m: &mut MjModel, ids: &Ids, s: &Scenario, origin: &str) -> Result<P
             "model {origin}: no body named \"instrument\" (the compass's case)"
         ))
     })?;
-    m.body_pos_mut()[instrument] = [0.0, 0.0, s.motion.offset_m];
+    m.body_pos_mut()[instrument] = [0.0, 0.0, s.offset_m];
     let numeric =
         m.name_to_id(MjtObjBase::mjOBJ_NUMERIC, "rotor_speed_rad_s").ok_or_else(|| {
             RigError::input(format!("model {origin}: no <numeric name=\"rotor_speed_rad_s\">"))
@@ -264,7 +271,6 @@ fn configure(m: &mut MjModel, ids: &Ids, s: &Scenario, origin: &str) -> Result<P
     let (x, y, z) = (Vector3::x(), Vector3::y(), Vector3::z());
     let j_spin = Plant::inertia_about(m, rotor, y) + m.dof_armature()[ids.spin_dof];
     let h = j_spin * rotor_speed;
-    let c = &s.compass;
     let mass = m.body_mass()[ids.sphere_body];
     let sb = ids.sphere_body;
     let about = |m: &MjModel, axis: Vector3<f64>| {

@@ -6,13 +6,14 @@
 use crate::base::error::RigError;
 use crate::base::monitor::Monitor;
 use crate::base::units::{deg, rad, wrap_pi};
-use crate::compass::fit::{Swing, fit_swing};
 use crate::compass::plant::CompassPlant;
-use crate::compass::summary::{CompassAnalytic, CompassMeasured, CompassModel};
-use crate::compass::theory::{Forms, LevelRates};
-use crate::config::scenario::Scenario;
+use crate::config::instrument::Compass;
+use crate::config::resolve::Resolved;
+use crate::estimate::swing::{Swing, fit_swing};
 use crate::motion::{DeckMotion, N_DECK, YAW};
+use crate::output::compass_summary::{CompassMeasured, CompassModel};
 use crate::output::report::{AnalyticSummary, ModelSummary, Summary};
+use crate::theory::compass::{CompassAnalytic, Forms, LevelRates};
 use nalgebra::Vector3;
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -54,10 +55,9 @@ pub struct CompassRun {
     pub samples: Samples,
 }
 
-/// Runs a gyro-compass scenario.
-pub fn run(s: &Scenario, out: &Outputs) -> Result<CompassRun, RigError> {
+/// Runs a gyro-compass scenario, resolved (`inputs`), with its `[compass]` keys.
+pub fn run(inputs: &Resolved, c: &Compass, out: &Outputs) -> Result<CompassRun, RigError> {
     let wall = Instant::now();
-    let inputs = s.resolve();
     if let Some(dir) = &out.out_dir {
         let hash = &inputs.written.hash;
         crate::output::provenance::check_overwrite(dir, &inputs.name, hash, out.overwrite)?;
@@ -65,12 +65,12 @@ pub fn run(s: &Scenario, out: &Outputs) -> Result<CompassRun, RigError> {
     }
     crate::physics::messages::take();
     let motion = DeckMotion::new(&inputs.deck, &inputs.vehicle, inputs.span.duration_s);
-    let mut plant = CompassPlant::new(s)?;
-    let start = (rad(s.compass.initial_azimuth_deg), rad(s.compass.initial_tilt_deg));
+    let mut plant = CompassPlant::new(&inputs.plant, c)?;
+    let start = (rad(c.initial_azimuth_deg), rad(c.initial_tilt_deg));
     plant.reset(&motion, start);
     let dt = plant.timestep_s;
-    let n_steps = (s.sim.duration_s / dt).round() as u64;
-    let obs_every = ((1.0 / (s.sim.record_hz * dt)).round() as u64).max(1);
+    let n_steps = (inputs.span.duration_s / dt).round() as u64;
+    let obs_every = ((1.0 / (inputs.outputs.record_hz * dt)).round() as u64).max(1);
     let damping = plant.params.design.damping_n_m_rad;
     let mut smp = Samples::default();
     let mut track = (0.0f64, 0.0f64);
@@ -123,7 +123,8 @@ pub fn run(s: &Scenario, out: &Outputs) -> Result<CompassRun, RigError> {
     }
     warnings.extend(crate::physics::messages::take());
     let end_s = steps as f64 * dt;
-    let mut summary = summarise(s, &plant, &motion, &smp, (steps, end_s), track, warnings);
+    let mut summary =
+        summarise((inputs, c), &plant, &motion, &smp, (steps, end_s), track, warnings);
     summary.provenance = crate::output::provenance::provenance(&inputs.written);
     summary.diverged = stop.is_some();
     summary.diverged_at_s = stop.as_ref().map(|x| x.0);
@@ -134,7 +135,10 @@ pub fn run(s: &Scenario, out: &Outputs) -> Result<CompassRun, RigError> {
     summary.wall_time_s = wall.elapsed().as_secs_f64();
     if let Some(dir) = &out.out_dir {
         let json = serde_json::to_string_pretty(&summary).expect("summary serialises");
-        crate::output::files::write_atomic(&dir.join(format!("{}.json", s.name)), json.as_bytes())?;
+        crate::output::files::write_atomic(
+            &dir.join(format!("{}.json", inputs.name)),
+            json.as_bytes(),
+        )?;
     }
     Ok(CompassRun { summary, samples: smp })
 }
@@ -151,7 +155,7 @@ fn observe(plant: &CompassPlant, motion: &DeckMotion, t: f64, smp: &mut Samples)
 }
 
 /// The level frame's rates and North specific force at `t` from the run's resolved motion.
-fn level_rates(s: &Scenario, motion: &DeckMotion, t: f64) -> LevelRates {
+fn level_rates(s: &Resolved, motion: &DeckMotion, t: f64) -> LevelRates {
     let lat = motion.latitude_rad(t).unwrap_or(rad(s.vehicle.latitude_deg));
     let (_, speed, _) = motion.speed.eval(t);
     let (se, ce) = motion.heading_at(t).0.sin_cos();
@@ -163,7 +167,7 @@ fn level_rates(s: &Scenario, motion: &DeckMotion, t: f64) -> LevelRates {
 /// The summary: the swing fitted over the whole run, the heading error over the window
 /// [sim.settle_s, end], and the closed forms at the window's middle.
 fn summarise(
-    s: &Scenario,
+    (s, c): (&Resolved, &Compass),
     plant: &CompassPlant,
     motion: &DeckMotion,
     smp: &Samples,
@@ -172,7 +176,8 @@ fn summarise(
     warnings: Vec<String>,
 ) -> Summary {
     let p = &plant.params;
-    let window: Vec<usize> = (0..smp.t_s.len()).filter(|&i| smp.t_s[i] >= s.sim.settle_s).collect();
+    let window: Vec<usize> =
+        (0..smp.t_s.len()).filter(|&i| smp.t_s[i] >= s.span.settle_s).collect();
     let mean = |v: &[f64]| {
         (!window.is_empty())
             .then(|| window.iter().map(|&i| v[i]).sum::<f64>() / window.len() as f64)
@@ -192,7 +197,7 @@ fn summarise(
         window.first().zip(window.last()).map_or(0.0, |(&a, &b)| 0.5 * (smp.t_s[a] + smp.t_s[b]));
     let rates = level_rates(s, motion, t_mid);
     let forms = Forms::new(&p.design, &rates);
-    let start = (rad(s.compass.initial_azimuth_deg), rad(s.compass.initial_tilt_deg));
+    let start = (rad(c.initial_azimuth_deg), rad(c.initial_tilt_deg));
     let analytic = CompassAnalytic {
         heading_error_deg: forms.heading_error_deg(),
         speed_error_deg: deg(forms.speed_error_rad),
@@ -247,7 +252,7 @@ fn summarise(
 /// deck tracking, provenance); the directional gyro's fields absent (null).
 #[allow(clippy::too_many_arguments)]
 fn compass_summary(
-    s: &Scenario,
+    s: &Resolved,
     plant: &CompassPlant,
     (steps, end_s): (u64, f64),
     (track_rad, track_m): (f64, f64),

@@ -2,3 +2,4 @@
 
 pub mod drift;
 pub mod quality;
+pub mod swing;

@@ -2,6 +2,7 @@
 //! result files (and the zip archive of an FMU), the progress bar.
 
 pub mod blueprint;
+pub mod compass_summary;
 pub mod files;
 pub mod history;
 pub mod paths;

@@ -2,8 +2,9 @@
 
 use serde::Serialize;
 
-pub use crate::compass::summary::{CompassAnalytic, CompassMeasured, CompassModel};
+pub use crate::output::compass_summary::{CompassMeasured, CompassModel};
 pub use crate::theory::closed_forms::{AnalyticSummary, TurnAnalytic};
+pub use crate::theory::compass::CompassAnalytic;
 
 /// Instrument parameters as simulated.
 #[derive(Debug, Clone, Serialize, PartialEq)]

@@ -3,6 +3,7 @@
 
 pub mod analytic;
 pub mod closed_forms;
+pub mod compass;
 pub mod gains;
 pub mod simplified;
 pub mod turn;

@@ -166,8 +166,7 @@ impl TurnPlan {
         duration_s: f64,
         outer_damping_per_s: f64,
     ) -> Option<TurnPlan> {
-        let end_of =
-            |i: usize| v.profile.get(i + 1).map_or(duration_s, |n| n.t_s).min(duration_s);
+        let end_of = |i: usize| v.profile.get(i + 1).map_or(duration_s, |n| n.t_s).min(duration_s);
         let segment = (0..v.profile.len())
             .filter(|&i| v.profile[i].turn_rate_deg_s != 0.0 && v.profile[i].t_s < duration_s)
             .max_by(|&a, &b| {

@@ -18,6 +18,7 @@
 use crate::base::units::{EARTH_RADIUS_M, EARTH_RATE_RAD_S, G_M_S2, deg};
 use crate::theory::analytic::level_vertical_rate_rad_s;
 use nalgebra::Complex;
+use serde::Serialize;
 use std::f64::consts::PI;
 
 /// A compass design: H, P and D (docs/gyrocompass.md#the-design).
@@ -228,4 +229,27 @@ fn slow_root(d: &Design, w: &LevelRates) -> Complex<f64> {
     };
     let slow = roots.iter().copied().min_by(|x, y| x.norm().total_cmp(&y.norm())).expect("roots");
     Complex::new(slow.re, slow.im.abs())
+}
+
+/// The closed forms at the run's resolved inputs (docs/gyrocompass.md#closed-forms).
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct CompassAnalytic {
+    /// Speed, damping and apparent-vertical errors (deg, indication minus true heading).
+    pub heading_error_deg: f64,
+    /// atan(V_N/(R·Ω·cos φ + V_E)) (deg).
+    pub speed_error_deg: f64,
+    /// −d·θ_s/ω_N (deg).
+    pub damping_error_deg: f64,
+    /// The apparent vertical's lean from the plumb line (Coriolis and transport
+    /// accelerations) carried into the settle point (deg).
+    pub vertical_error_deg: f64,
+    /// Damped period 2π/(ω₀·√(1 − ζ²)) and undamped 2π/ω₀ (s).
+    pub period_s: f64,
+    pub undamped_period_s: f64,
+    pub damping_ratio: f64,
+    pub swing_ratio: f64,
+    /// The envelope's time to `settle_within_deg` from the initial state (s); null undamped.
+    pub settling_time_s: Option<f64>,
+    /// The settle point's tilt (deg).
+    pub settle_tilt_deg: f64,
 }

@@ -1,6 +1,6 @@
-//! The gyro-compass's fields of a run's summary: what the multibody run measured (flattened
-//! into the summary's top level) and its closed forms (flattened into `analytic`), with the
-//! table people read. Absent from a directional gyro's summary.
+//! The gyro-compass's measured fields of a run's summary (flattened into its top level; the
+//! closed forms, `theory::compass::CompassAnalytic`, into `analytic`). Absent from a
+//! directional gyro's summary.
 
 use serde::Serialize;
 
@@ -40,27 +40,4 @@ pub struct CompassModel {
     pub pendulum_length_m: f64,
     pub nutation_rad_s: f64,
     pub roll_pendulum_rad_s: f64,
-}
-
-/// The closed forms at the run's resolved inputs (docs/gyrocompass.md#closed-forms).
-#[derive(Debug, Clone, Serialize, PartialEq)]
-pub struct CompassAnalytic {
-    /// Speed, damping and apparent-vertical errors (deg, indication minus true heading).
-    pub heading_error_deg: f64,
-    /// atan(V_N/(R·Ω·cos φ + V_E)) (deg).
-    pub speed_error_deg: f64,
-    /// −d·θ_s/ω_N (deg).
-    pub damping_error_deg: f64,
-    /// The apparent vertical's lean from the plumb line (Coriolis and transport
-    /// accelerations) carried into the settle point (deg).
-    pub vertical_error_deg: f64,
-    /// Damped period 2π/(ω₀·√(1 − ζ²)) and undamped 2π/ω₀ (s).
-    pub period_s: f64,
-    pub undamped_period_s: f64,
-    pub damping_ratio: f64,
-    pub swing_ratio: f64,
-    /// The envelope's time to `settle_within_deg` from the initial state (s); null undamped.
-    pub settling_time_s: Option<f64>,
-    /// The settle point's tilt (deg).
-    pub settle_tilt_deg: f64,
 }
