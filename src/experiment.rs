@@ -205,6 +205,7 @@ fn run_compass(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigE
     let out = crate::compass::run::Outputs {
         out_dir: opts.out_dir.clone(),
         overwrite: opts.invocation.overwrite,
+        record: opts.record || opts.live.is_some(),
         origin: opts.invocation.origin.clone(),
         overrides: opts.invocation.overrides.clone(),
         monitor: opts.monitor.clone(),

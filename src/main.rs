@@ -857,13 +857,25 @@ fn check_cmd(
         which.scenario = file;
     }
     let (s, origin) = load(&which, None)?;
-    let plant = Plant::new(&s.resolve().plant).map_err(|e| scenario::with_origin(&origin, e))?;
-    let ok = format!(
-        "{origin}: ok ({}, mode {}, ω_n·dt = {:.3})",
-        s.name,
-        s.correction.mode.as_str(),
-        plant.gyro.nutation_rad_s * plant.timestep_s
-    );
+    let ok = if s.instrument == gyro_rig::config::instrument::Instrument::Gyrocompass {
+        // The compass's own model and timestep bound (its contract is its own: docs/gyrocompass.md).
+        let plant = gyro_rig::compass::plant::CompassPlant::new(&s.resolve().plant, &s.compass)
+            .map_err(|e| scenario::with_origin(&origin, e))?;
+        format!(
+            "{origin}: ok ({}, instrument gyrocompass, ω_n·dt = {:.3})",
+            s.name,
+            plant.params.nutation_rad_s * plant.timestep_s
+        )
+    } else {
+        let plant =
+            Plant::new(&s.resolve().plant).map_err(|e| scenario::with_origin(&origin, e))?;
+        format!(
+            "{origin}: ok ({}, mode {}, ω_n·dt = {:.3})",
+            s.name,
+            s.correction.mode.as_str(),
+            plant.gyro.nutation_rad_s * plant.timestep_s
+        )
+    };
     if print {
         let (text, hash) = gyro_rig::config::resolve::scenario_hash(&s);
         eprintln!("{ok}");

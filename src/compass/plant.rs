@@ -286,7 +286,7 @@ fn configure(
     let viscous = m.dof_damping()[ids.sphere_dof];
     let tuned = |l: f64| {
         let inertia = (about(m, x) + mass * l * l, about(m, z), viscous);
-        Design::tuned(h, inertia, rad(c.design_latitude_deg), c.design_period_s, c.damping_ratio)
+        Design::tuned(h, inertia, rad(c.design_latitude_deg), c.period_s(), c.damping_ratio)
     };
     let design = tuned(tuned(0.0).pendulous_n_m / (mass * G_M_S2));
     let l = design.pendulous_n_m / (mass * G_M_S2);

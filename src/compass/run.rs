@@ -31,6 +31,8 @@ pub struct Outputs {
     pub out_dir: Option<PathBuf>,
     /// Replace a different run's results there.
     pub overwrite: bool,
+    /// A recording was asked for (the compass has none yet: the summary says so).
+    pub record: bool,
     /// The scenario's origin and the `--set` overrides, for the provenance.
     pub origin: Option<String>,
     pub overrides: Vec<String>,
@@ -122,6 +124,11 @@ pub fn run(inputs: &Resolved, c: &Compass, out: &Outputs) -> Result<CompassRun, 
         }
     }
     warnings.extend(crate::physics::messages::take());
+    if out.record && out.out_dir.is_some() {
+        warnings.push(
+            "the gyro-compass writes no recording or plots yet: only its summary JSON".into(),
+        );
+    }
     let end_s = steps as f64 * dt;
     let mut summary =
         summarise((inputs, c), &plant, &motion, &smp, (steps, end_s), track, warnings);

@@ -57,9 +57,9 @@ impl Instrument {
 pub struct Compass {
     /// Latitude at which the design holds (deg, default 45).
     pub design_latitude_deg: f64,
-    /// Undamped period at the design latitude (s); default the Schuler period 2π·√(R/g) =
-    /// 5063.5 s (84.4 min): a Schuler-tuned compass.
-    pub design_period_s: f64,
+    /// Undamped period at the design latitude by the classic formula (s); default (none) the
+    /// Schuler period 2π·√(R/g) = 5063.5 s (84.4 min): a Schuler-tuned compass.
+    pub design_period_s: Option<f64>,
     /// Damping ratio ζ at the design latitude (default 0.33: each swing 0.33 of the one
     /// before, the classic 3:1); 0 is the undamped compass.
     pub damping_ratio: f64,
@@ -78,7 +78,7 @@ impl Default for Compass {
     fn default() -> Self {
         Compass {
             design_latitude_deg: 45.0,
-            design_period_s: crate::base::units::schuler_period_s(),
+            design_period_s: None,
             damping_ratio: 0.33,
             sphere_damping_n_m_s_rad: None,
             initial_azimuth_deg: 0.0,
@@ -92,11 +92,18 @@ impl Compass {
         *self == Compass::default()
     }
 
+    /// The undamped period the design is tuned to (s): `design_period_s`, else Schuler's.
+    pub fn period_s(&self) -> f64 {
+        self.design_period_s.unwrap_or_else(crate::base::units::schuler_period_s)
+    }
+
     /// Checks every key against its range; the message names key, value and range.
     pub fn validate(&self) -> Result<(), String> {
         // |φ| ≤ 80°: the design sets P through cos φ, and the pole has no meridian to seek.
         within("design_latitude_deg", self.design_latitude_deg, -80.0, 80.0)?;
-        within("design_period_s", self.design_period_s, 10.0, 1e6)?;
+        if let Some(t) = self.design_period_s {
+            within("design_period_s", t, 10.0, 1e6)?;
+        }
         within("damping_ratio", self.damping_ratio, 0.0, 0.95)?;
         if let Some(v) = self.sphere_damping_n_m_s_rad {
             within("sphere_damping_n_m_s_rad", v, 0.0, 100.0)?;
