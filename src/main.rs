@@ -30,6 +30,10 @@ enum Command {
     Run {
         #[command(flatten)]
         which: ScenarioArgs,
+        /// Run an instrument's reference case: directional-gyro → paper-integral (the default
+        /// without arguments), gyrocompass → gyrocompass-settle-45N (--set applies to it).
+        #[arg(long, value_name = "INSTRUMENT", conflicts_with_all = ["mode", "scenario"], value_parser = clap::builder::PossibleValuesParser::new(gyro_rig::cli::args::INSTRUMENTS))]
+        instrument: Option<String>,
         #[command(flatten)]
         output: OutputArgs,
         /// Print the summary as one JSON object on stdout, nothing else.
@@ -878,13 +882,25 @@ fn check_cmd(
         which.scenario = file;
     }
     let (s, origin) = load(&which, None)?;
-    let plant = Plant::new(&s.resolve().plant).map_err(|e| scenario::with_origin(&origin, e))?;
-    let ok = format!(
-        "{origin}: ok ({}, mode {}, ω_n·dt = {:.3})",
-        s.name,
-        s.correction.mode.as_str(),
-        plant.gyro.nutation_rad_s * plant.timestep_s
-    );
+    let ok = if s.instrument == gyro_rig::config::instrument::Instrument::Gyrocompass {
+        // The compass's own model and timestep bound (its contract is its own: docs/gyrocompass.md).
+        let plant = gyro_rig::compass::plant::CompassPlant::new(&s.resolve().plant, &s.compass)
+            .map_err(|e| scenario::with_origin(&origin, e))?;
+        format!(
+            "{origin}: ok ({}, instrument gyrocompass, ω_n·dt = {:.3})",
+            s.name,
+            plant.params.nutation_rad_s * plant.timestep_s
+        )
+    } else {
+        let plant =
+            Plant::new(&s.resolve().plant).map_err(|e| scenario::with_origin(&origin, e))?;
+        format!(
+            "{origin}: ok ({}, mode {}, ω_n·dt = {:.3})",
+            s.name,
+            s.correction.mode.as_str(),
+            plant.gyro.nutation_rad_s * plant.timestep_s
+        )
+    };
     if print {
         let (text, hash) = gyro_rig::config::resolve::scenario_hash(&s);
         eprintln!("{ok}");
@@ -902,9 +918,13 @@ fn main() -> ExitCode {
     unsafe { libc::signal(libc::SIGPIPE, libc::SIG_DFL) };
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Run { which, output, json, record_hz, spawn, connect } => {
-            run_cmd(which, output, json, record_hz, (spawn, connect))
-        }
+        Command::Run { which, instrument, output, json, record_hz, spawn, connect } => run_cmd(
+            which.for_instrument(instrument.as_deref()),
+            output,
+            json,
+            record_hz,
+            (spawn, connect),
+        ),
         Command::Serve { which, client, output, json } => serve_cmd(which, client, output, json),
         Command::Fmu { which, out } => fmu_cmd(&which, out),
         Command::Runs { name, runs_dir } => runs_cmd(name.as_deref(), &runs_dir),
