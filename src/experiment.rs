@@ -32,7 +32,7 @@ use crate::physics::plant::{Engine, Plant};
 use crate::physics::sensor::{MidStepHold, Sensor};
 use crate::physics::spin_drive::InductionMotor;
 use crate::theory::analytic;
-use crate::theory::closed_forms::{closed_forms, turn_closed_form};
+use crate::theory::closed_forms::{closed_forms, for_whole_window, turn_closed_form};
 use crate::theory::turn::TurnPlan;
 use nalgebra::Rotation3;
 use std::path::PathBuf;
@@ -217,7 +217,9 @@ pub fn set_up_resolved(inputs: Resolved, opts: &RunOptions) -> Result<Rig, RigEr
         None => Box::new(LinearLaw::new(&scenario.correction, h)),
     };
     let mut controller = DigitalController::new(law, &scenario.correction, &scenario.sensor, h);
-    let analytic = closed_forms(scenario, &plant.instrument());
+    // The straight run's forms: the closed-form line over the straight legs; the summary's are
+    // null over a turning run's whole window (for_whole_window).
+    let straight = closed_forms(scenario, &plant.instrument());
 
     let dt = plant.timestep_s;
     let n_steps = (scenario.span.duration_s / dt).round() as u64;
@@ -251,13 +253,17 @@ pub fn set_up_resolved(inputs: Resolved, opts: &RunOptions) -> Result<Rig, RigEr
         &sensor,
         &controller,
     );
-    let turn_drift = turn_closed_form(scenario, &plant.instrument())
-        .and_then(|(p, a)| a.drift_deg_per_h.map(|d| (p.span_s.0, p.span_s.1, d / deg_per_h(1.0))));
+    // Over the turn the line climbs at the turn's drift, or is absent (NaN) where that is null.
+    let turn_drift = turn_closed_form(scenario, &plant.instrument()).map(|(p, a)| {
+        let w = a.drift_deg_per_h.map_or(f64::NAN, |d| d / deg_per_h(1.0));
+        (p.span_s.0, p.span_s.1, w)
+    });
     let ctx = Context {
         alpha0_rad: first.alpha_rad,
-        analytic_drift_rad_s: analytic.drift_deg_per_h / deg_per_h(1.0),
+        analytic_drift_rad_s: straight.reference().0 / deg_per_h(1.0),
         turn_drift,
     };
+    let analytic = for_whole_window(straight, scenario.vehicle.turns());
     let file_dir = opts.out_dir.as_deref().filter(|_| opts.record);
     let recorder = match (file_dir, &opts.live) {
         (None, None) => None,
@@ -725,7 +731,7 @@ pub fn write(
     summary.wall_time_s = wall.elapsed().as_secs_f64();
     if let Some(dir) = &opts.out_dir {
         if opts.plots {
-            write_plots(dir, &name, &rig.inputs.deck, &rig.samples, rig.ctx.alpha0_rad, &summary)?;
+            write_plots(dir, &name, &rig.inputs.deck, &rig.samples, &rig.ctx, &summary)?;
         }
         let json = serde_json::to_string_pretty(&summary).expect("summary serialises");
         write_atomic(&dir.join(format!("{name}.json")), json.as_bytes())?;

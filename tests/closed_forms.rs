@@ -374,8 +374,9 @@ fn integrator_velocity_settles_at_v_plus_r_b() {
             "motion.roll_amplitude_deg=0",
         ],
     );
-    let v_ode =
-        gyro_rig::theory::simplified::run_with_tilt_rate(&still.resolve(), b).velocity_estimate_m_s.unwrap();
+    let v_ode = gyro_rig::theory::simplified::run_with_tilt_rate(&still.resolve(), b)
+        .velocity_estimate_m_s
+        .unwrap();
     let rb = limit - 100.0;
     println!(
         "b = {b:e} rad/s, τ = {tau:.1} s, R·b = {rb:.3} m/s; ODE at 22τ {v_ode:.4}, limit {limit:.4}"

@@ -1,9 +1,11 @@
 //! The composition matrix: every closed form the summary prints, on short runs over each motion
-//! form (single harmonic, several harmonics, an irregular sea, a recorded file) × the ideal and
-//! the pendulum sensor × each imperfection (none, a pendulous rotor, a pendulous housing, a
-//! sensor bias, a 20-Hz digital controller) × straight and turning. A closed form given is held
-//! against the multibody value; one that does not hold for the case is null, and every null is
-//! checked to be one of those docs/cli.md#summary-json lists.
+//! form (a still deck, single harmonic, several harmonics, an irregular sea, a recorded file) ×
+//! the ideal and the pendulum sensor × each imperfection (none, a pendulous rotor, a pendulous
+//! housing, a sensor bias, a 20-Hz digital controller) × straight and turning, and the settings
+//! that take the loop out of its linear model (a torque limit, a sensor resolution, a slow
+//! digital controller) on either side of their bounds. A closed form given is held against the
+//! multibody value; the forms docs/cli.md#which-closed-forms-hold-where-the-composition-matrix
+//! says do not hold for a case are checked to be null.
 
 mod common;
 
@@ -12,7 +14,12 @@ use gyro_rig::output::report::Summary;
 
 /// Motion forms: scenario name and overrides (short runs; the sea with 8 components so that
 /// it repeats every 31 s).
-const MOTIONS: [(&str, &str, &[&str]); 4] = [
+const MOTIONS: [(&str, &str, &[&str]); 5] = [
+    (
+        "still",
+        "paper-positional-phase0",
+        &["motion.pitch_amplitude_deg=0", "motion.roll_amplitude_deg=0"],
+    ),
     ("single", "paper-positional-phase0", &["motion.roll_phase_deg=30"]),
     ("harmonics", "two-harmonic-positional", &[]),
     (
@@ -53,20 +60,17 @@ fn rows(s: &Summary) -> Vec<(&'static str, Option<f64>, Option<f64>)> {
     let (drift_ref, tilt_ref, _) = s.reference();
     let a = &s.analytic;
     let finite = |v: f64| Some(v).filter(|x| x.is_finite());
-    let mut v = vec![];
-    if s.turn.is_none() {
-        v.extend([
-            ("drift", s.drift_deg_per_h, Some(drift_ref)),
-            ("tilt amplitude", s.tilt_amplitude_deg, Some(tilt_ref)),
-            ("tilt mean", s.tilt_mean_deg, a.tilt_mean_deg),
-            ("gimbal error mean", s.gimbal_error_mean_deg, finite(a.gimbal_error_mean_deg)),
-            (
-                "gimbal error amplitude",
-                s.gimbal_error_amplitude_deg,
-                finite(a.gimbal_error_amplitude_deg),
-            ),
-        ]);
-    }
+    let mut v = vec![
+        ("drift", s.drift_deg_per_h, finite(drift_ref)),
+        ("tilt amplitude", s.tilt_amplitude_deg, finite(tilt_ref)),
+        ("tilt mean", s.tilt_mean_deg, a.tilt_mean_deg),
+        ("gimbal error mean", s.gimbal_error_mean_deg, finite(a.gimbal_error_mean_deg)),
+        (
+            "gimbal error amplitude",
+            s.gimbal_error_amplitude_deg,
+            finite(a.gimbal_error_amplitude_deg),
+        ),
+    ];
     if let Some(t) = &s.turn {
         let ta = &t.analytic;
         v.extend([
@@ -101,22 +105,77 @@ fn bound(q: &str) -> f64 {
         "drift" => 0.3,
         // 0.048 (harmonics × pendulum × housing offset).
         "tilt amplitude" => 0.15,
-        // 0.011 (single × ideal × rotor offset).
-        "tilt mean" => 0.035,
-        // 0.011 and 0.0091: the exact Cardan forms with H level against H as the loop holds it.
-        "gimbal error mean" => 0.032,
-        "gimbal error amplitude" => 0.027,
-        // 0.121 (recorded × pendulum × rotor offset): the rolling's drift averaged over the
-        // heading against whole turns of a 90-s turn at 2° of bank.
-        "turn drift" => 0.36,
-        // The level deck's turn forms: every motion here rolls, so they are null throughout.
+        // 0.027 (single × ideal × 1-Hz controller: the hold's delay model at ω·T = 1, its
+        // bound); 0.011 elsewhere (single × ideal × rotor offset).
+        "tilt mean" => 0.08,
+        // 0.022 (single × ideal × 0.5-Hz controller) and 0.011 (single × ideal × 0.5° resolution):
+        // the exact Cardan forms with H level against H as the loop holds it.
+        "gimbal error mean" => 0.065,
+        "gimbal error amplitude" => 0.034,
+        // 0.010 (single × ideal × rotor offset × turning): the rolling's drift averaged over the
+        // heading against whole turns of a 90-s turn at 2° of bank (the slower harmonics' turns
+        // are null, past validity::turn_rolling_residual).
+        "turn drift" => 0.03,
+        // The level deck's turn forms (still × … × turning): 1.7e-3, 3.3e-3, 1.3e-3, 2.2e-3 —
+        // the loop's response at the turn's frequency to leading order in the bank.
+        "turn tilt amplitude" => 5.2e-3,
+        "turn tilt mean" => 0.01,
+        "turn gimbal error mean" => 4e-3,
+        "turn gimbal error amplitude" => 6.6e-3,
         _ => 0.0,
+    }
+}
+
+/// The loop outside its linear model, on the single harmonic (straight, ideal sensor): each
+/// setting just past its bound (the loop's forms null) and within it (they hold). The paper's
+/// case asks for a peak torque of 5.1e-5 N·m and reads 0.58° of swing.
+const NONLINEAR: [(&str, &str, bool); 6] = [
+    ("torque limit 1e-5 N·m", "correction.max_torque_n_m=1e-5", true),
+    ("torque limit 8e-5 N·m", "correction.max_torque_n_m=8e-5", false),
+    ("resolution 0.5°", "sensor.resolution_deg=0.5", true),
+    ("resolution 0.05°", "sensor.resolution_deg=0.05", false),
+    ("controller 0.5 Hz", "correction.sample_hz=0.5", true),
+    ("controller 1 Hz", "correction.sample_hz=1", false),
+];
+
+/// One case of the matrix: its label, its scenario and what it is.
+struct Case {
+    label: String,
+    scenario: Scenario,
+    /// Several components (or a recorded motion), a still deck, a turning vehicle.
+    several: bool,
+    still: bool,
+    turning: bool,
+    housing: bool,
+    /// Outside the linear loop (`Some(true)`), just within its bound (`Some(false)`).
+    nonlinear: Option<bool>,
+    /// A resolution coarse against the mean tilt (2% of a step over 5% of it).
+    resolution: bool,
+}
+
+/// Whether docs/cli.md's matrix says the row `q` is null for `c`.
+fn documented_null(c: &Case, q: &str) -> bool {
+    let loop_row = !q.starts_with("gimbal");
+    if c.nonlinear == Some(true) && loop_row && !q.starts_with("turn gimbal") {
+        return true;
+    }
+    if q.starts_with("turn") {
+        let level_only = q != "turn drift";
+        return (level_only && !c.still) || (q == "turn drift" && c.housing);
+    }
+    if c.turning {
+        return true;
+    }
+    match q {
+        "tilt mean" => c.several || c.resolution,
+        "gimbal error mean" | "gimbal error amplitude" => c.several,
+        _ => false,
     }
 }
 
 #[test]
 fn every_printed_closed_form_holds_or_is_null() {
-    let mut cases: Vec<(String, Scenario)> = Vec::new();
+    let mut cases: Vec<Case> = Vec::new();
     for (motion, name, msets) in MOTIONS {
         for sensor in SENSORS {
             for (imp, isets) in IMPERFECTIONS {
@@ -126,29 +185,58 @@ fn every_printed_closed_form_holds_or_is_null() {
                     sets.extend(isets);
                     sets.push(&sensor_set);
                     sets.extend(legs(turning));
-                    let label = format!(
-                        "{motion} × {sensor} × {imp} × {}",
-                        if turning { "turning" } else { "straight" }
-                    );
-                    cases.push((label, common::scenario(name, &sets)));
+                    cases.push(Case {
+                        label: format!(
+                            "{motion} × {sensor} × {imp} × {}",
+                            if turning { "turning" } else { "straight" }
+                        ),
+                        scenario: common::scenario(name, &sets),
+                        several: !matches!(motion, "single" | "still"),
+                        still: motion == "still",
+                        turning,
+                        housing: imp == "housing offset",
+                        nonlinear: None,
+                        resolution: false,
+                    });
                 }
             }
         }
     }
-    let scenarios: Vec<Scenario> = cases.iter().map(|c| c.1.clone()).collect();
+    for (what, set, past) in NONLINEAR {
+        let mut sets = vec!["motion.roll_phase_deg=30", set];
+        sets.extend(legs(false));
+        cases.push(Case {
+            label: format!("single × ideal × {what} × straight"),
+            scenario: common::scenario("paper-positional-phase0", &sets),
+            several: false,
+            still: false,
+            turning: false,
+            housing: false,
+            nonlinear: Some(past),
+            resolution: set.starts_with("sensor.resolution"),
+        });
+    }
+    let scenarios: Vec<Scenario> = cases.iter().map(|c| c.scenario.clone()).collect();
     let outs = common::run_all(&scenarios);
     let mut worst: std::collections::BTreeMap<&str, (f64, String)> = Default::default();
     let mut failures = Vec::new();
-    for ((label, _), out) in cases.iter().zip(&outs) {
+    let mut held = std::collections::BTreeSet::new();
+    for (c, out) in cases.iter().zip(&outs) {
+        let label = &c.label;
         for (q, mb, cf) in rows(&out.summary) {
             let Some(cf) = cf else {
                 println!("{label}: {q}: closed form null (multibody {mb:?})");
                 continue;
             };
+            if documented_null(c, q) {
+                failures.push(format!("{label}: {q}: closed form {cf}, documented as null"));
+                continue;
+            }
             let mb = mb
                 .unwrap_or_else(|| panic!("{label}: {q}: a closed form without a multibody value"));
             let e = error(q, mb, cf);
             println!("{label}: {q}: multibody {mb:.6e}, closed form {cf:.6e}, error {e:.3e}");
+            held.insert((q, c.turning, c.nonlinear));
             let w = worst.entry(q).or_insert((0.0, String::new()));
             if e > w.0 {
                 *w = (e, label.clone());
@@ -163,6 +251,15 @@ fn every_printed_closed_form_holds_or_is_null() {
     }
     for (q, (e, label)) in &worst {
         println!("worst {q}: {e:.3e} ({label})");
+    }
+    // The matrix checks what it should: the straight and the turning forms, and the linear
+    // loop's within its bounds, were held somewhere (not null everywhere).
+    for q in ["drift", "tilt amplitude", "tilt mean", "gimbal error mean"] {
+        assert!(held.contains(&(q, false, None)), "{q}: held in no straight case");
+        assert!(held.contains(&(q, false, Some(false))), "{q}: held in no case within a bound");
+    }
+    for q in ["turn drift", "turn tilt amplitude", "turn tilt mean", "turn gimbal error mean"] {
+        assert!(held.contains(&(q, true, None)), "{q}: held in no turning case");
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }

@@ -29,11 +29,7 @@ fn layers_below_experiment() -> Vec<String> {
 /// `#[cfg(test)]` on (the unit tests, which may build a scenario to resolve it).
 fn shipped_code(text: &str) -> String {
     let end = text.find("#[cfg(test)]").unwrap_or(text.len());
-    text[..end]
-        .lines()
-        .map(|l| l.split("//").next().unwrap_or(""))
-        .collect::<Vec<_>>()
-        .join("\n")
+    text[..end].lines().map(|l| l.split("//").next().unwrap_or("")).collect::<Vec<_>>().join("\n")
 }
 
 /// Where shipped code names the type `Scenario` (a whole word), as `line: text`.

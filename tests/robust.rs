@@ -415,8 +415,20 @@ fn long_run_plots_draw_nothing_outside_their_axes() {
     }
     let long_dir = out_dir("robust-plots-long");
     let r = s.resolve();
-    gyro_rig::output::run_plots::write_plots(&long_dir, &r.name, &r.deck, &samples, 0.0, &short.summary)
-        .unwrap();
+    let ctx = gyro_rig::output::record::Context {
+        alpha0_rad: 0.0,
+        analytic_drift_rad_s: short.summary.reference().0 / 3600f64.to_degrees(),
+        turn_drift: None,
+    };
+    gyro_rig::output::run_plots::write_plots(
+        &long_dir,
+        &r.name,
+        &r.deck,
+        &samples,
+        &ctx,
+        &short.summary,
+    )
+    .unwrap();
     for f in ["azimuth", "tilt"] {
         let (inside, outside, at) =
             pixels_inside_outside(&long_dir.join(format!("{name}-{f}.png")));

@@ -176,7 +176,8 @@ impl TimestepBound {
     fn of(s: &Scenario) -> TimestepBound {
         let (eps, kappa) = s.correction.specific_gains();
         let m = &s.motion;
-        let fastest = |h: Vec<MotionHarmonic>| h.iter().map(|h| h.frequency_rad_s).fold(0.0, f64::max);
+        let fastest =
+            |h: Vec<MotionHarmonic>| h.iter().map(|h| h.frequency_rad_s).fold(0.0, f64::max);
         let mut modes = vec![if m.spectrum.is_some() {
             (
                 "fastest spectral component (motion.spectrum.max_frequency_ratio / peak_period_s)",

@@ -94,10 +94,7 @@ fn flat_trajectory_rates_are_derivatives_of_positions() {
 /// path by a zero-length acceleration segment), the Earth path gives the flat path's joints.
 #[test]
 fn earth_path_reduces_to_flat_path() {
-    let flat = DeckMotion::of(&scenario(
-        "paper-positional-phase0",
-        &["motion.roll_phase_deg=60"],
-    ));
+    let flat = DeckMotion::of(&scenario("paper-positional-phase0", &["motion.roll_phase_deg=60"]));
     let earth = DeckMotion::of(&scenario(
         "paper-positional-phase0",
         &["motion.roll_phase_deg=60", "vehicle.profile=[{t_s = 1e9, accel_m_s2 = 1.0}]"],

@@ -26,7 +26,12 @@ pub fn provenance(written: &Written) -> crate::output::report::Provenance {
 /// No run silently replaces the results of a different run: when `<dir>/<name>.json` holds a
 /// summary whose scenario hash differs from this run's (`hash`), refuse (bad input, nothing
 /// written) unless `overwrite`. A summary without a hash (older rig) is replaced.
-pub fn check_overwrite(dir: &Path, name: &str, hash: &str, overwrite: bool) -> Result<(), RigError> {
+pub fn check_overwrite(
+    dir: &Path,
+    name: &str,
+    hash: &str,
+    overwrite: bool,
+) -> Result<(), RigError> {
     let path = dir.join(format!("{name}.json"));
     let Ok(text) = std::fs::read_to_string(&path) else {
         return Ok(());

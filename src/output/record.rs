@@ -171,7 +171,8 @@ fn wait_for_viewer(port: u16) -> bool {
 #[derive(Debug, Clone, Copy)]
 pub struct Context {
     pub alpha0_rad: f64,
-    /// Closed-form drift (rad/s), drawn as the line ω·t beside α − α₀.
+    /// Closed-form drift of the straight run (rad/s; with the pendulum's lag when the sensor is
+    /// the pendulum), drawn as the line ω·t beside α − α₀; `NaN` when it does not hold.
     pub analytic_drift_rad_s: f64,
     /// A turn of the vehicle: (start, end (s), its closed-form drift (rad/s)), added to the
     /// line while the vehicle turns.
@@ -515,7 +516,7 @@ impl Recorder {
                     .with_names([match ctx.turn_drift {
                         None => format!("closed form ω·t, ω = {drift_deg_h:.3} deg/h"),
                         Some((_, _, w)) => format!(
-                            "closed form ω·t, ω = {drift_deg_h:.3} deg/h, + {:.3} deg/h while turning",
+                            "closed form ω·t, ω = {drift_deg_h:.3} deg/h, {:.3} deg/h while turning",
                             crate::base::units::deg_per_h(w)
                         ),
                     }])

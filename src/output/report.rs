@@ -201,12 +201,7 @@ impl Summary {
     /// The closed-form reference a run is compared with: with the pendulum's lag for a
     /// pendulum-sensor run (the drift and the tilt amplitude), else the ideal-sensor closed form.
     pub fn reference(&self) -> (f64, f64, &'static str) {
-        let a = &self.analytic;
-        match (a.drift_with_sensor_lag_deg_per_h, a.tilt_amplitude_with_sensor_lag_deg) {
-            (Some(d), Some(t)) => (d, t, "with the pendulum's lag"),
-            (Some(d), None) => (d, a.tilt_amplitude_deg, "with the pendulum's lag"),
-            _ => (a.drift_deg_per_h, a.tilt_amplitude_deg, "ideal sensor"),
-        }
+        self.analytic.reference()
     }
 
     /// The human-readable table printed by `rig run`.

@@ -3,6 +3,7 @@
 use crate::base::error::RigError;
 use crate::base::units::deg;
 use crate::config::resolve::{Deck, MotionForm};
+use crate::output::record::Context;
 use crate::output::report::Summary;
 use crate::physics::observe::Samples;
 use std::path::Path;
@@ -16,7 +17,7 @@ pub fn write_plots(
     name: &str,
     deck: &Deck,
     samples: &Samples,
-    alpha0: f64,
+    ctx: &Context,
     sum: &Summary,
 ) -> Result<(), RigError> {
     use crate::output::plot::{PALETTE, Series, Style, min_max_band, xy_chart_with_notes};
@@ -32,20 +33,18 @@ pub fn write_plots(
     let (drift_ref, tilt_ref, ref_name) = sum.reference();
     let (t_first, t_last) =
         (samples.t_s.first().copied().unwrap_or(0.0), samples.t_s.last().copied().unwrap_or(0.0));
-    let (alpha, alpha_style) = series(&|i| deg(samples.alpha_rad[i] - alpha0));
+    let (alpha, alpha_style) = series(&|i| deg(samples.alpha_rad[i] - ctx.alpha0_rad));
     // ω·t is a straight line: its two ends draw it exactly; a turn replaces its rate over its span
-    // (two more corners).
-    let turn = sum
-        .turn
-        .as_ref()
-        .and_then(|t| t.analytic.drift_deg_per_h.map(|d| (t.span_s[0], t.span_s[1], d / 3600.0)));
-    let at = |t: f64| crate::output::record::drift_line(drift_ref / 3600.0, turn, t);
+    // (two more corners). The line is the recording's (the straight run's closed form, the
+    // turn's over its span): absent where a closed form does not hold.
     let mut corners = vec![t_first];
-    if let Some((t0, t1, _)) = turn {
+    if let Some((t0, t1, _)) = ctx.turn_drift {
         corners.extend([t0, t1].into_iter().filter(|&c| c > t_first && c < t_last));
     }
     corners.push(t_last);
-    let line: Vec<(f64, f64)> = corners.into_iter().map(|t| (t, at(t))).collect();
+    let line: Vec<(f64, f64)> =
+        corners.into_iter().map(|t| (t, deg(ctx.drift_line_rad(t)))).collect();
+    let line_holds = line.iter().all(|p| p.1.is_finite());
     let (beta, beta_style) = series(&|i| deg(samples.beta_rad[i]));
     let window = sum
         .estimation_window_s
@@ -85,7 +84,7 @@ pub fn write_plots(
         &[
             Series { label: &alpha_label, points: &alpha, color: PALETTE[0], style: alpha_style },
             Series { label: "closed-form drift ω·t", points: &line, color: PALETTE[3], style: Style::Dashed },
-        ],
+        ][..if line_holds { 2 } else { 1 }],
     )?;
     let beta_label = format!("multibody β{}", band_or_line(beta_style));
     xy_chart_with_notes(

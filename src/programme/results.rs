@@ -185,7 +185,9 @@ pub fn evaluate(
         Outcome::NotJudged => EXIT_NOT_JUDGED,
         _ => 0,
     };
-    let p = crate::output::provenance::provenance(&crate::config::scenario::Scenario::default().resolve().written);
+    let p = crate::output::provenance::provenance(
+        &crate::config::scenario::Scenario::default().resolve().written,
+    );
     let timing_runs: BTreeMap<String, RunTiming> =
         runs.iter().map(|(id, r)| (id.clone(), r.timing)).collect();
     let wall_over = session

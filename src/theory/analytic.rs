@@ -388,6 +388,19 @@ pub fn azimuth_swing_rad(m: &LoopModel, r: &Rolling) -> f64 {
     responses(m, r).map_or(0.0, |(_, cs)| cs.norm() * r.about_h_hat().norm() / (2.0 * r.freq_rad_s))
 }
 
+/// Amplitude of the correction rate C·s at the rolling frequency (rad/s), `|(C s)^|`: the
+/// torque the linear loop asks for there is H times it.
+pub fn correction_rate_amplitude_rad_s(m: &LoopModel, r: &Rolling) -> f64 {
+    responses(m, r).map_or(0.0, |(_, cs)| cs.norm())
+}
+
+/// Amplitude of the reading s = G·(β + u) at the rolling frequency (rad): `|(C s)^| / |C|`
+/// (0 on a still deck, or with no correction).
+pub fn reading_amplitude_rad(m: &LoopModel, r: &Rolling) -> f64 {
+    let p = Complex::new(0.0, r.freq_rad_s);
+    responses(m, r).filter(|_| m.c(p).norm() > 0.0).map_or(0.0, |(_, cs)| cs.norm() / m.c(p).norm())
+}
+
 /// Amplitude of β at the rolling frequency (rad), paper eq. (3) generalised: `|β̂|`.
 pub fn tilt_amplitude_rad(m: &LoopModel, r: &Rolling) -> f64 {
     responses(m, r).map_or(0.0, |(beta, _)| beta.norm())

@@ -11,6 +11,7 @@ use crate::estimate::drift;
 use crate::motion::DeckMotion;
 use crate::theory::analytic::{self, Instrument, LoopModel, Rolling};
 use crate::theory::turn::TurnPlan;
+use crate::theory::validity;
 use serde::Serialize;
 
 /// Closed-form values of the paper's simplified model for the same scenario.
@@ -61,6 +62,23 @@ pub struct AnalyticSummary {
     /// … and a pendulous housing's tilt rate −m_h·d·(g + 2·z_c·σ²)·θ_m·φ_m·cos Δ/(2H).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub housing_offset_tilt_rate_deg_per_h: Option<f64>,
+    /// Why forms that a straight, linear loop has are null here (a turning vehicle's whole
+    /// window; a torque limit, resolution or sample rate that takes the loop out of its linear
+    /// model, crate::theory::validity); absent when none is.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub null_because: Option<String>,
+}
+
+impl AnalyticSummary {
+    /// The closed forms a run's drift and tilt amplitude are held against: with the
+    /// pendulum's lag when the sensor is the pendulum, else the ideal sensor's; and which.
+    pub fn reference(&self) -> (f64, f64, &'static str) {
+        match (self.drift_with_sensor_lag_deg_per_h, self.tilt_amplitude_with_sensor_lag_deg) {
+            (Some(d), Some(t)) => (d, t, "with the pendulum's lag"),
+            (Some(d), None) => (d, self.tilt_amplitude_deg, "with the pendulum's lag"),
+            _ => (self.drift_deg_per_h, self.tilt_amplitude_deg, "ideal sensor"),
+        }
+    }
 }
 
 /// The closed forms of the steady turn (with the pendulum's lag when the sensor is the pendulum).
@@ -117,6 +135,14 @@ pub fn analytic_summary(s: &Resolved, g: &Instrument) -> AnalyticSummary {
         Some(r) => analytic::gimbal_error_small_angle_rad(&r),
         None => (parts.iter().map(|r| analytic::gimbal_error_small_angle_rad(r).0).sum(), f64::NAN),
     };
+    // The tilt amplitude is the rolling's: on a still deck the multibody value is the half
+    // peak-to-peak of a transient or a manoeuvre's response, which it does not give (null).
+    let moving = parts
+        .iter()
+        .any(|r| r.freq_rad_s > 0.0 && (r.pitch_amp_rad != 0.0 || r.roll_amp_rad != 0.0));
+    let rolling_tilt = |m: &LoopModel| {
+        if moving { deg(analytic::superposed_tilt_amplitude_rad(m, &parts)) } else { f64::NAN }
+    };
     let steady = analytic::course_steady_tilt_rad(&s.vehicle, s.deck.heading_deg, &s.correction);
     let lagged = (s.sensor.kind == SensorKind::Pendulum)
         .then(|| loop_model.with_sensor(s.sensor.kind, pendulum));
@@ -126,11 +152,10 @@ pub fn analytic_summary(s: &Resolved, g: &Instrument) -> AnalyticSummary {
             &s.vehicle,
             s.deck.heading_deg,
         )),
-        tilt_amplitude_deg: deg(analytic::superposed_tilt_amplitude_rad(&loop_model, &parts)),
+        tilt_amplitude_deg: rolling_tilt(&loop_model),
         drift_with_sensor_lag_deg_per_h: lagged
             .map(|m| deg_per_h(analytic::resolved_drift_rad_s(s, &m))),
-        tilt_amplitude_with_sensor_lag_deg: lagged
-            .map(|m| deg(analytic::superposed_tilt_amplitude_rad(&m, &parts))),
+        tilt_amplitude_with_sensor_lag_deg: lagged.map(|m| rolling_tilt(&m)),
         tilt_rate_deg_per_h: deg_per_h(b),
         // The forced response's start values need the components' phases at t = 0, which
         // the superposition drops (a time shift changes no constant part): the mean tilt over
@@ -157,6 +182,7 @@ pub fn analytic_summary(s: &Resolved, g: &Instrument) -> AnalyticSummary {
         outer_friction_dead_band_deg: None,
         inner_friction_tilt_rate_deg_per_h: None,
         housing_offset_tilt_rate_deg_per_h: None,
+        null_because: None,
     }
 }
 
@@ -242,21 +268,74 @@ pub fn closed_forms(scenario: &Resolved, ins: &Instrument) -> AnalyticSummary {
             add_drift(&mut a, deg_per_h(drift));
         }
     }
+    let lm = summary_loop(&scenario.correction, scenario.plant.timestep_s);
+    let turn = turn_plan(scenario, ins).map(|p| p.turn);
+    let b = a.tilt_rate_deg_per_h / deg_per_h(1.0);
+    if let Some(why) = validity::nonlinear_loop(scenario, ins, &lm, &parts, b, turn.as_ref()) {
+        null_loop_forms(&mut a, why);
+    } else if let Some(why) =
+        a.tilt_mean_deg.and_then(|m| validity::resolution_spoils_tilt_mean(scenario, rad(m)))
+    {
+        a.tilt_mean_deg = None;
+        a.null_because = Some(why);
+    }
     a
+}
+
+/// The forms of the loop made null (drift, tilt amplitude and mean, velocity estimate, Schuler
+/// amplitude: `NaN` for the plain numbers, which the summary writes as `null`), with the
+/// reason; the kinematic gimbal-error forms and the imperfections' own figures stay.
+fn null_loop_forms(a: &mut AnalyticSummary, why: String) {
+    a.drift_deg_per_h = f64::NAN;
+    a.tilt_amplitude_deg = f64::NAN;
+    a.drift_with_sensor_lag_deg_per_h = a.drift_with_sensor_lag_deg_per_h.map(|_| f64::NAN);
+    a.tilt_amplitude_with_sensor_lag_deg = a.tilt_amplitude_with_sensor_lag_deg.map(|_| f64::NAN);
+    a.tilt_mean_deg = None;
+    a.velocity_estimate_m_s = None;
+    a.velocity_limit_m_s = None;
+    a.schuler_tilt_amplitude_deg = None;
+    a.null_because = Some(why);
+}
+
+/// The whole window's forms of a run whose vehicle turns: that window mixes straight and
+/// turning legs, which no one closed form covers, so the loop's forms are null (the turn's own
+/// are in `turn`); a straight run's as they are.
+pub fn for_whole_window(mut a: AnalyticSummary, turns: bool) -> AnalyticSummary {
+    if turns && a.null_because.is_none() {
+        null_loop_forms(
+            &mut a,
+            "the vehicle turns: the whole window mixes straight and turning legs; the turn's closed forms are in `turn`".into(),
+        );
+    }
+    if turns {
+        a.gimbal_error_mean_deg = f64::NAN;
+        a.gimbal_error_amplitude_deg = f64::NAN;
+    }
+    a
+}
+
+/// The vehicle's longest turn on the instrument `ins` (its outer bearing's drag), `None` when
+/// it goes straight.
+fn turn_plan(s: &Resolved, ins: &Instrument) -> Option<TurnPlan> {
+    TurnPlan::new(
+        &s.vehicle,
+        &s.correction,
+        s.span.duration_s,
+        ins.outer_damping_n_m_s_rad / ins.h_n_m_s,
+    )
 }
 
 /// The vehicle's longest turn and its steady-turn closed forms on the simulated instrument
 /// `g` (its outer bearing's damping, and the pendulum's lag when the sensor is the pendulum);
 /// `None` when the vehicle goes straight.
 pub fn turn_closed_form(s: &Resolved, g: &Instrument) -> Option<(TurnPlan, TurnAnalytic)> {
-    let plan = TurnPlan::new(
-        &s.vehicle,
-        &s.correction,
-        s.span.duration_s,
-        g.outer_damping_n_m_s_rad / g.h_n_m_s,
-    )?;
+    let mut plan = turn_plan(s, g)?;
     let lm = summary_loop(&s.correction, s.plant.timestep_s)
         .with_sensor(s.sensor.kind, (g.pendulum_freq_rad_s, g.pendulum_damping_ratio));
+    // A sensor bias shifts the corrected loop's null (docs/physics.md#instrument-imperfections).
+    if lm.eps_per_s > 0.0 || lm.kappa_per_s2 > 0.0 {
+        plan.turn.null_tilt_rad = rad(s.sensor.bias_deg);
+    }
     let cf = crate::theory::turn::steady_turn(&lm, &plan.turn)?;
     // A rolling deck in the turn: its components are far from the turn's frequency, so their
     // products with the turn's inputs have no constant part and the drifts add; the rolling's
@@ -269,8 +348,23 @@ pub fn turn_closed_form(s: &Resolved, g: &Instrument) -> Option<(TurnPlan, TurnA
         .filter(|r| r.freq_rad_s > 0.0 && (r.pitch_amp_rad != 0.0 || r.roll_amp_rad != 0.0))
         .collect();
     let still = parts.is_empty();
-    let rolling_drift = if still { 0.0 } else { heading_mean_drift_rad_s(&lm, &parts) };
+    let (rolling_drift, rolling_swing) =
+        if still { (0.0, 0.0) } else { heading_mean_drift_rad_s(&lm, &parts) };
     let level = |v: f64| still.then_some(deg(v));
+    // Outside the linear loop (a torque limit, resolution or sample rate, crate::theory::validity)
+    // none of the turn's forms hold.
+    let b: f64 = parts.iter().map(|r| analytic::rectification_tilt_rate_rad_s(g, r)).sum();
+    let loop_model = summary_loop(&s.correction, s.plant.timestep_s);
+    if validity::nonlinear_loop(s, g, &loop_model, &parts, b, Some(&plan.turn)).is_some() {
+        let none = TurnAnalytic {
+            drift_deg_per_h: None,
+            tilt_amplitude_deg: None,
+            tilt_mean_deg: None,
+            gimbal_error_mean_deg: None,
+            gimbal_error_amplitude_deg: None,
+        };
+        return Some((plan, none));
+    }
     // A pendulous rotor drifts at −m·g·l/H whatever the turn; a pendulous housing's drift
     // depends on the mean apparent tilt of the banked, turning deck, which the turn's forms do
     // not give: null.
@@ -280,19 +374,27 @@ pub fn turn_closed_form(s: &Resolved, g: &Instrument) -> Option<(TurnPlan, TurnA
         gy.rotor_offset_along_spin_m,
         g.h_n_m_s,
     );
+    let drift_rad_s = cf.drift_rad_s
+        + rolling_drift
+        + rotor
+        + crate::theory::turn::turn_vertical_rate_seen_rad_s(
+            &s.vehicle,
+            s.deck.heading_deg,
+            &s.correction,
+        );
+    // The heading mean leaves a residual of the rolling's drift, which swings with the heading
+    // (validity::turn_rolling_residual of that swing): null when it is not small against the
+    // drift.
+    let averaged = still
+        || validity::turn_rolling_averages_out(
+            &parts,
+            plan.turn.rate_rad_s,
+            rolling_swing,
+            drift_rad_s,
+        );
     let analytic = TurnAnalytic {
-        drift_deg_per_h: (gy.housing_offset_along_normal_m == 0.0).then(|| {
-            deg_per_h(
-                cf.drift_rad_s
-                    + rolling_drift
-                    + rotor
-                    + crate::theory::turn::turn_vertical_rate_seen_rad_s(
-                        &s.vehicle,
-                        s.deck.heading_deg,
-                        &s.correction,
-                    ),
-            )
-        }),
+        drift_deg_per_h: (gy.housing_offset_along_normal_m == 0.0 && averaged)
+            .then(|| deg_per_h(drift_rad_s)),
         tilt_amplitude_deg: level(cf.tilt_amplitude_rad),
         tilt_mean_deg: level(cf.tilt_mean_rad),
         gimbal_error_mean_deg: level(cf.gimbal_error_mean_rad),
@@ -313,8 +415,9 @@ fn add_drift(a: &mut AnalyticSummary, drift_deg_per_h: f64) {
 const TURN_HEADINGS: usize = 360;
 
 /// The rolling's drift (rad/s) averaged over a whole turn of the heading (the components'
-/// own headings shifted together, [`TURN_HEADINGS`] of them).
-fn heading_mean_drift_rad_s(m: &LoopModel, parts: &[Rolling]) -> f64 {
+/// own headings shifted together, [`TURN_HEADINGS`] of them), and half its range over the
+/// heading (rad/s).
+fn heading_mean_drift_rad_s(m: &LoopModel, parts: &[Rolling]) -> (f64, f64) {
     let at = |k: usize| {
         let turned: Vec<Rolling> = parts
             .iter()
@@ -326,5 +429,8 @@ fn heading_mean_drift_rad_s(m: &LoopModel, parts: &[Rolling]) -> f64 {
             .collect();
         analytic::superposed_drift_rad_s(m, &turned)
     };
-    (0..TURN_HEADINGS).map(at).sum::<f64>() / TURN_HEADINGS as f64
+    let drifts: Vec<f64> = (0..TURN_HEADINGS).map(at).collect();
+    let (lo, hi) =
+        drifts.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &d| (l.min(d), h.max(d)));
+    (drifts.iter().sum::<f64>() / TURN_HEADINGS as f64, 0.5 * (hi - lo))
 }

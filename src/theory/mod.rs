@@ -6,3 +6,4 @@ pub mod closed_forms;
 pub mod gains;
 pub mod simplified;
 pub mod turn;
+pub mod validity;

@@ -49,6 +49,9 @@ pub struct SteadyTurn {
     /// The Earth's rate about North, Ω_E·cos(lat) (rad/s; 0 when it does not turn): with the
     /// drag's mean tilt it swings H in azimuth at −Ω_E·cos(lat)·β̄.
     pub earth_north_rate_rad_s: f64,
+    /// The loop's null (rad): a corrected loop with a sensor bias b holds β at b; 0 in the
+    /// paper's model.
+    pub null_tilt_rad: f64,
 }
 
 /// What the linear loop does in a [`SteadyTurn`].
@@ -66,6 +69,9 @@ pub struct TurnResponse {
     /// Mean and amplitude (at twice the turn's frequency) of the gimbal error (rad).
     pub gimbal_error_mean_rad: f64,
     pub gimbal_error_amplitude_rad: f64,
+    /// |(C s)^|, amplitude of the correction rate at the turn's frequency (rad/s): the torque
+    /// the loop asks for in the turn is H times it.
+    pub correction_rate_amplitude_rad_s: f64,
 }
 
 impl SteadyTurn {
@@ -88,8 +94,8 @@ pub fn steady_turn(m: &LoopModel, turn: &SteadyTurn) -> Option<TurnResponse> {
     let beta = (-cg * u + d) / (p + cg);
     let cs = cg * (p * u + d) / (p + cg);
     let b = -turn.outer_damping_per_s * turn.rate_rad_s;
-    let tilt_mean_rad =
-        crate::theory::analytic::constant_rate_response(m, b, 0.0, turn.elapsed_s).0;
+    let tilt_mean_rad = turn.null_tilt_rad
+        + crate::theory::analytic::constant_rate_response(m, b, 0.0, turn.elapsed_s).0;
     let (gimbal_error_mean_rad, gimbal_error_amplitude_rad) =
         turn_gimbal_error_rad(turn.bank_rad, beta, tilt_mean_rad);
     // The level frame turns about North (along H) at V_E/R = (V/R)·sin ψ, and about North
@@ -103,6 +109,7 @@ pub fn steady_turn(m: &LoopModel, turn: &SteadyTurn) -> Option<TurnResponse> {
         tilt_mean_rad,
         gimbal_error_mean_rad,
         gimbal_error_amplitude_rad,
+        correction_rate_amplitude_rad_s: cs.norm(),
     })
 }
 
@@ -166,8 +173,7 @@ impl TurnPlan {
         duration_s: f64,
         outer_damping_per_s: f64,
     ) -> Option<TurnPlan> {
-        let end_of =
-            |i: usize| v.profile.get(i + 1).map_or(duration_s, |n| n.t_s).min(duration_s);
+        let end_of = |i: usize| v.profile.get(i + 1).map_or(duration_s, |n| n.t_s).min(duration_s);
         let segment = (0..v.profile.len())
             .filter(|&i| v.profile[i].turn_rate_deg_s != 0.0 && v.profile[i].t_s < duration_s)
             .max_by(|&a, &b| {
@@ -201,6 +207,7 @@ impl TurnPlan {
             outer_damping_per_s,
             elapsed_s,
             earth_north_rate_rad_s,
+            null_tilt_rad: 0.0,
         };
         Some(TurnPlan { segment, span_s: (t0, t1), turn, window_s })
     }
@@ -228,6 +235,7 @@ mod tests {
                 outer_damping_per_s: 0.0,
                 elapsed_s: 1e3,
                 earth_north_rate_rad_s: 0.0,
+                null_tilt_rad: 0.0,
             };
             let w = steady_turn(&positional(eps), &t).unwrap().drift_rad_s;
             let (fc, fb, vr, e2) = (t.deflection_rad(), t.bank_rad, v / EARTH_RADIUS_M, eps * eps);
@@ -244,6 +252,7 @@ mod tests {
             outer_damping_per_s: 0.0,
             elapsed_s: 1e3,
             earth_north_rate_rad_s: 0.0,
+            null_tilt_rad: 0.0,
         };
         let r = steady_turn(&positional(0.1), &flat).unwrap();
         let beta_re =
@@ -297,6 +306,7 @@ mod tests {
             outer_damping_per_s: 4e-3,
             elapsed_s: 1e3,
             earth_north_rate_rad_s: 0.0,
+            null_tilt_rad: 0.0,
         };
         let r = steady_turn(&m, &t).unwrap();
         assert!(r.tilt_amplitude_rad < 1e-15, "{}", r.tilt_amplitude_rad);
