@@ -246,3 +246,76 @@ def test_parameters_reach_the_run_and_bad_ones_are_logged(fmu):
         s.exitInitializationMode()
     assert any("timestep" in m for _, m in log.messages), log.messages
     s.freeInstance()
+
+
+def test_integer_and_boolean_parameters_reach_the_run_and_wrong_types_are_logged(fmu):
+    """sensor.seed (Integer) and correction.latitude_compensation (Boolean) read back as set, and
+    reach the run: another noise seed gives another reading after a few steps. Setting a Real
+    parameter through fmi2SetInteger, or any parameter after initialization, is an error the
+    logger names."""
+    _, _, md = fmu
+    v = vrs(md)
+    dt = start(md, "sim.timestep_s")
+
+    def reading(seed):
+        log = Log()
+        s = slave(fmu, log=log)
+        s.setupExperiment(startTime=0.0)
+        s.enterInitializationMode()
+        s.setReal([v["sensor.noise_deg_rms"]], [0.01])
+        s.setInteger([v["sensor.seed"]], [seed])
+        s.setBoolean([v["correction.latitude_compensation"]], [True])
+        assert s.getInteger([v["sensor.seed"]]) == [seed]
+        assert s.getBoolean([v["correction.latitude_compensation"]]) == [True]
+        with pytest.raises(Exception):
+            s.setInteger([v["correction.epsilon_per_s"]], [1])
+        assert any("fmi2SetInteger: no settable Integer parameter" in m for _, m in log.messages), log.messages
+        s.exitInitializationMode()
+        with pytest.raises(Exception):
+            s.setBoolean([v["correction.latitude_compensation"]], [False])
+        assert any("fixed once the run is set up" in m for _, m in log.messages), log.messages
+        for i in range(3):
+            s.doStep(currentCommunicationPoint=i * dt, communicationStepSize=dt)
+        r = s.getReal([v["sensor_rad"]])[0]
+        s.freeInstance()
+        return r
+
+    assert reading(7) != reading(8)
+
+
+def test_a_saved_state_restored_gives_the_same_outputs_bit_for_bit(fmu):
+    """fmi2GetFMUstate after 300 steps of the positional loop, 300 more steps, fmi2SetFMUstate:
+    the outputs are those of the saved instant again, and the same 300 steps give every output
+    at every step exactly as the first time (the rig is deterministic; the state is replayed).
+    A state given back to fmi2GetFMUstate is updated in place, and one freed is NULL."""
+    _, _, md = fmu
+    v = vrs(md)
+    outs = [x.valueReference for x in md.modelVariables if x.causality == "output" and x.type == "Real"]
+    dt = start(md, "sim.timestep_s")
+    eps = start(md, "correction.epsilon_per_s")
+    s, _ = run_positional(fmu, sets=[("sensor.noise_deg_rms", 0.01)], steps=300)
+
+    def steps(first, n):
+        seen = []
+        for i in range(first, first + n):
+            reading, hh = s.getReal([v["sensor_rad"], v["h_n_m_s"]])
+            s.setReal([v["outer_torque_n_m"]], [-(eps * hh * reading)])
+            s.doStep(currentCommunicationPoint=i * dt, communicationStepSize=dt)
+            seen.append(s.getReal(outs))
+        return seen
+
+    at_save = s.getReal(outs)
+    state = s.getFMUstate()
+    first = steps(300, 300)
+    assert first[-1] != at_save
+    s.setFMUstate(state)
+    assert s.getReal(outs) == at_save
+    assert steps(300, 300) == first
+    # Given back to fmi2GetFMUstate (fmpy's wrapper always asks for a new one: the C call),
+    # the state is updated in place: it now holds step 600.
+    assert s.fmi2GetFMUstate(s.component, ctypes.byref(state)) == 0
+    s.setFMUstate(state)
+    assert s.getReal(outs) == first[-1]
+    s.freeFMUstate(state)
+    assert not state, "a freed state is NULL"
+    s.freeInstance()
