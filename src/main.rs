@@ -723,7 +723,7 @@ fn serve_cmd(
     let run = match serve::serve(&s, listener, &options, &opts)
         .map_err(|e| scenario::with_origin(&origin, e))?
     {
-        Served::Ran(run, _) => run,
+        Served::Ran(run, _) => *run,
         Served::NotStarted(sig) => {
             if target.in_history {
                 // The history's new directory, still empty: no run to keep.
