@@ -7,3 +7,4 @@ pub mod compass;
 pub mod gains;
 pub mod simplified;
 pub mod turn;
+pub mod validity;
