@@ -315,6 +315,7 @@ fn compass_summary(
             inner_friction_tilt_rate_deg_per_h: None,
             housing_offset_tilt_rate_deg_per_h: None,
             compass: Some(analytic),
+            null_because: None,
         },
         model: ModelSummary {
             h_n_m_s: p.design.h_n_m_s,
