@@ -34,7 +34,7 @@ pub struct ServeOptions {
 /// How a served run went.
 pub enum Served {
     /// The run took place (maybe cut short): its outputs and the exit code it ends with.
-    Ran(RunOutput, i32),
+    Ran(Box<RunOutput>, i32),
     /// A signal came while the rig waited for its client, before the run started (nothing
     /// written): the signal's number.
     NotStarted(i32),
@@ -130,5 +130,5 @@ pub fn serve(
         let _ = stream.write_all(&wire::encode(&Frame::End(end)));
         let _ = stream.shutdown(std::net::Shutdown::Write);
     }
-    Ok(Served::Ran(run, code))
+    Ok(Served::Ran(Box::new(run), code))
 }
