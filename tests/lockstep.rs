@@ -399,7 +399,9 @@ fn answer_all(
                         outer_n_m: -(k * o.reading_rad),
                         inner_n_m: 0.0,
                     };
-                    s.write_all(&wire::encode(&Frame::Torques(t))).unwrap();
+                    // The rig may have ended the run already (a late answer to its last
+                    // instant): its end frame is still to be read.
+                    let _ = s.write_all(&wire::encode(&Frame::Torques(t)));
                 }
                 Frame::End(e) => return (first_t_s.expect("observations before the end"), e),
                 other => panic!("unexpected {other:?}"),

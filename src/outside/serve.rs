@@ -129,6 +129,20 @@ pub fn serve(
         // The client may be gone (that may be why the run ended): nothing to do then.
         let _ = stream.write_all(&wire::encode(&Frame::End(end)));
         let _ = stream.shutdown(std::net::Shutdown::Write);
+        // Read what the client still sends (late answers) until it closes, for at most 1 s:
+        // closing with unread bytes would reset the connection, and the client could lose
+        // the end frame.
+        let _ = stream.set_read_timeout(Some(std::time::Duration::from_millis(100)));
+        let until = std::time::Instant::now() + std::time::Duration::from_secs(1);
+        let mut sink = [0u8; 4096];
+        while std::time::Instant::now() < until {
+            match std::io::Read::read(&mut stream, &mut sink) {
+                Ok(0) => break,
+                Ok(_) => {}
+                Err(e) if e.kind() == std::io::ErrorKind::WouldBlock => {}
+                Err(_) => break,
+            }
+        }
     }
     Ok(Served::Ran(Box::new(run), code))
 }
