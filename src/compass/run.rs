@@ -94,7 +94,7 @@ pub fn run(inputs: &Resolved, c: &Compass, out: &Outputs) -> Result<CompassRun, 
         plant.set_sphere_torque(&(up * (-damping * tilt)));
         plant.step();
         steps += 1;
-        if steps % obs_every != 0 && steps != n_steps {
+        if !steps.is_multiple_of(obs_every) && steps != n_steps {
             continue;
         }
         plant.wrap_spin();
@@ -314,7 +314,7 @@ fn compass_summary(
             outer_friction_dead_band_deg: None,
             inner_friction_tilt_rate_deg_per_h: None,
             housing_offset_tilt_rate_deg_per_h: None,
-            compass: Some(analytic),
+            compass: Some(Box::new(analytic)),
         },
         model: ModelSummary {
             h_n_m_s: p.design.h_n_m_s,
@@ -336,6 +336,6 @@ fn compass_summary(
         warnings,
         turn: None,
         provenance: Default::default(),
-        compass: Some(measured),
+        compass: Some(Box::new(measured)),
     }
 }

@@ -108,7 +108,7 @@ pub struct Summary {
     /// A gyro-compass run's own fields, at the top level (docs/gyrocompass.md#summary);
     /// absent for the directional gyro.
     #[serde(flatten)]
-    pub compass: Option<CompassMeasured>,
+    pub compass: Option<Box<CompassMeasured>>,
 }
 
 /// The longest turn of the vehicle profile: multibody fits over its steady part (whole turns

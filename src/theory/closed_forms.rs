@@ -64,7 +64,7 @@ pub struct AnalyticSummary {
     /// A gyro-compass run's closed forms (docs/gyrocompass.md#closed-forms); absent for the
     /// directional gyro.
     #[serde(flatten)]
-    pub compass: Option<crate::theory::compass::CompassAnalytic>,
+    pub compass: Option<Box<crate::theory::compass::CompassAnalytic>>,
 }
 
 /// The closed forms of the steady turn (with the pendulum's lag when the sensor is the pendulum).

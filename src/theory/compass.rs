@@ -11,9 +11,14 @@
 //! angular momentum, f_N the North specific force. With the sphere's inertias A (about the
 //! East–West axis through the joint) and C (about the vertical), and the liquid's viscous drag
 //! c on the sphere's rotation relative to its case, the swing's exponents are the slow pair of
-//! the quartic A·C·s⁴ + (A + C)·c·s³ + (H² + c² + A·H·ω_N + C·H·k)·s² + H·(D + c·(ω_N + k))·s
-//! + H²·k·ω_N = 0 (docs/gyrocompass.md#inertia-and-drag); its solution is a damped swing about a settle point, and
-//! this module gives its period, damping, settle point and settling time. No MuJoCo here.
+//! the quartic (docs/gyrocompass.md#inertia-and-drag)
+//!
+//! ```text
+//! A·C·s⁴ + (A + C)·c·s³ + (H² + c² + A·H·ω_N + C·H·k)·s² + H·(D + c·(ω_N + k))·s + H²·k·ω_N = 0
+//! ```
+//!
+//! Their solution is a damped swing about a settle point; this module gives its period,
+//! damping, settle point and settling time. No MuJoCo here.
 
 use crate::base::units::{EARTH_RADIUS_M, EARTH_RATE_RAD_S, G_M_S2, deg};
 use crate::theory::analytic::level_vertical_rate_rad_s;
