@@ -106,7 +106,7 @@ fn every_builtin_prints_to_a_file_that_reads_back() {
     let cwd = out_dir("sources-print");
     let list = ok(&rig_in(&cwd, &["scenarios"]));
     let names = gyro_rig::config::builtin::names();
-    assert_eq!(names.len(), 15);
+    assert_eq!(names.len(), 17);
     for n in &names {
         assert!(list.lines().any(|l| l == *n), "{n} not listed:\n{list}");
     }
