@@ -65,7 +65,7 @@ pub struct AnalyticSummary {
     /// A gyro-compass run's closed forms (docs/gyrocompass.md#closed-forms); absent for the
     /// directional gyro.
     #[serde(flatten)]
-    pub compass: Option<crate::theory::compass::CompassAnalytic>,
+    pub compass: Option<Box<crate::theory::compass::CompassAnalytic>>,
     /// Why forms that a straight, linear loop has are null here (a turning vehicle's whole
     /// window; a torque limit, resolution or sample rate that takes the loop out of its linear
     /// model, crate::theory::validity); absent when none is.
