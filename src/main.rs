@@ -424,7 +424,7 @@ fn sweep_cmd(a: SweepArgs) -> Result<i32, RigError> {
         .map(|s| gyro_rig::config::source::resolved_set(s))
         .collect();
     let spec = SweepSpec { base_toml: src.resolved_text()?, origin: src.origin, base_sets, params };
-    spec.check()?;
+    gyro_only(&spec.check()?, "sweep", &spec.origin)?;
     let shard = a.shard.as_deref().map(sweep::parse_shard).transpose()?;
     let jobs = a
         .jobs
@@ -501,6 +501,12 @@ fn resumable(out: &std::path::Path, spec: &SweepSpec) -> Result<Vec<sweep::Row>,
 /// messages; `default_mode` when neither `--mode` nor `--scenario` is given.
 fn load(which: &ScenarioArgs, default_mode: Option<&str>) -> Result<(Scenario, String), RigError> {
     which.load(default_mode)
+}
+
+/// Bad input (exit 2) when a command that knows only the directional gyro is given another
+/// instrument's scenario (crate::config::instrument::Instrument::require_directional_gyro).
+fn gyro_only(s: &Scenario, command: &str, origin: &str) -> Result<(), RigError> {
+    s.instrument.require_directional_gyro(command, origin).map_err(RigError::input)
 }
 
 /// The exit code of a command whose numbers come from one run (docs/cli.md#exit-codes): 3 when
@@ -698,6 +704,7 @@ fn serve_cmd(
 ) -> Result<i32, RigError> {
     use gyro_rig::outside::serve::{self, Served};
     let (s, origin) = load(&which, Some("integral"))?;
+    gyro_only(&s, "serve", &origin)?;
     let options = client.options(&s)?;
     let target = output.target(&s);
     check_out_dir("--out", &target.dir)?;
@@ -772,6 +779,7 @@ fn serve_cmd(
 fn fmu_cmd(which: &ScenarioArgs, out: Option<PathBuf>) -> Result<i32, RigError> {
     use gyro_rig::outside::pack;
     let (s, origin) = load(which, Some("integral"))?;
+    gyro_only(&s, "fmu", &origin)?;
     // The scenario must set up (model, timestep bound) before it is packed.
     Plant::new(&s.resolve().plant).map_err(|e| scenario::with_origin(&origin, e))?;
     let out = out.unwrap_or_else(|| PathBuf::from(format!("{}.fmu", s.name)));
@@ -788,6 +796,7 @@ fn bench_cmd(
     opts: gyro_rig::tools::bench::BenchOptions,
 ) -> Result<i32, RigError> {
     let (s, origin) = load(which, Some("positional"))?;
+    gyro_only(&s, "bench", &origin)?;
     let r =
         gyro_rig::tools::bench::run(&s, &opts).map_err(|e| scenario::with_origin(&origin, e))?;
     if json {
@@ -812,6 +821,7 @@ fn compare_cmd(
             let v = history::read_summary(&path)?;
             let origin = path.display().to_string();
             let s = gyro_rig::config::source::from_summary(&v, &origin)?;
+            gyro_only(&s, "compare", &origin)?;
             let mut c =
                 compare::compare_finished(&s, &v).map_err(|e| scenario::with_origin(&origin, e))?;
             c.multibody_from = Some(origin);
@@ -819,6 +829,7 @@ fn compare_cmd(
         }
         None => {
             let (s, origin) = load(which, None)?;
+            gyro_only(&s, "compare", &origin)?;
             interrupt::install()?;
             compare::compare(&s).map_err(|e| scenario::with_origin(&origin, e))?
         }
@@ -844,7 +855,8 @@ fn compare_cmd(
 
 /// `rig analytic`.
 fn analytic_cmd(which: &ScenarioArgs) -> Result<i32, RigError> {
-    let (s, _) = load(which, None)?;
+    let (s, origin) = load(which, None)?;
+    gyro_only(&s, "analytic", &origin)?;
     println!("{}", serde_json::to_string_pretty(&compare::analytic_report(&s)).expect("json"));
     Ok(0)
 }

@@ -305,6 +305,43 @@ fn invalid_mjcf_passes_mujoco_message_on() {
     assert!(err.contains("s.toml") && err.contains("broken.xml") && err.contains("XML"), "{err}");
 }
 
+/// A gyro-compass scenario given to a command that knows only the directional gyro's loop and
+/// closed forms: exit 2, the instrument named and what is allowed, before anything runs (so
+/// nothing is computed as a gyro or reported with the gyro's fields empty).
+#[test]
+fn gyro_only_commands_refuse_the_gyrocompass() {
+    let compass = phase0().replace("paper-positional-phase0", "gyrocompass-settle-45N");
+    let out = std::env::temp_dir().join(format!("rig-gyro-only-{}", std::process::id()));
+    let out_s = out.display().to_string();
+    let cases: [&[&str]; 5] = [
+        &["compare", "--scenario", &compass],
+        &["analytic", "--scenario", &compass],
+        &["bench", "--scenario", &compass],
+        &["fmu", "--scenario", &compass, "--out", &out_s],
+        &[
+            "sweep",
+            "--scenario",
+            &compass,
+            "--param",
+            "vehicle.latitude_deg",
+            "--values",
+            "30,45",
+            "--out",
+            &out_s,
+        ],
+    ];
+    for args in cases {
+        let o = rig(args);
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(
+            err.contains("instrument = \"gyrocompass\"") && err.contains("\"directional-gyro\""),
+            "{args:?}: {err}"
+        );
+        assert!(!out.exists(), "{args:?} wrote {out_s}");
+    }
+}
+
 /// `--mode` with an unknown name: exit 2, the allowed names listed.
 #[test]
 fn unknown_mode_on_command_line_exits_2() {

@@ -46,6 +46,22 @@ impl Instrument {
     pub fn is_default(&self) -> bool {
         *self == Instrument::default()
     }
+
+    /// `Ok` for the directional gyro; for another instrument the message for a command that
+    /// knows only the gyro's loop, closed forms and summary (a sweep, compare, analytic, bench,
+    /// serve, fmu, a programme), so that it is refused as bad input rather than run as a gyro
+    /// or reported with the gyro's fields empty. `origin` names the scenario.
+    pub fn require_directional_gyro(self, command: &str, origin: &str) -> Result<(), String> {
+        match self {
+            Instrument::DirectionalGyro => Ok(()),
+            other => Err(format!(
+                "{origin}: instrument = \"{}\" is not supported by `rig {command}` (the \
+                 gyro-compass runs with `rig run` and `rig check`); allowed here: instrument = \
+                 \"directional-gyro\"",
+                other.as_str()
+            )),
+        }
+    }
 }
 
 /// The gyro-compass's design and initial state (`[compass]`). The design fixes the pendulous

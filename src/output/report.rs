@@ -145,30 +145,24 @@ pub struct TurnSummary {
 }
 
 impl Summary {
-    /// A gyro-compass run's table: its measured fields next to their closed forms.
-    fn compass_table(&self, c: &CompassMeasured, a: &CompassAnalytic) -> String {
-        let mut s = format!("scenario  {}  (instrument gyrocompass)\n", self.scenario);
-        s += &format!(
+    /// The table's second line: simulated time, steps, timestep, wall time and the speed-up.
+    fn timing_line(&self) -> String {
+        format!(
             "simulated {:.1} s in {} steps of {}, wall {:.2} s ({:.0}× real time)\n",
             self.sim_time_s,
             self.steps,
             timestep_text(self.timestep_s),
             self.wall_time_s,
             self.sim_time_s / self.wall_time_s.max(1e-9)
-        );
-        let row = |name: &str, mb: Option<f64>, cf: Option<f64>| {
-            format!(
-                "{name:<28} {:>12} {:>12} {:>12} {:>13}\n",
-                num(mb),
-                num(cf),
-                diff(mb, cf),
-                pct(mb, cf)
-            )
-        };
-        s += &format!(
-            "{:<28} {:>12} {:>12} {:>12} {:>13}\n",
-            "quantity", "multibody", "closed form", "mb − cf", "(mb − cf)/|cf|"
-        );
+        )
+    }
+
+    /// A gyro-compass run's table: its measured fields next to their closed forms.
+    fn compass_table(&self, c: &CompassMeasured, a: &CompassAnalytic) -> String {
+        let mut s = format!("scenario  {}  (instrument gyrocompass)\n", self.scenario);
+        s += &self.timing_line();
+        let row = |name: &str, mb: Option<f64>, cf: Option<f64>| quantity_row(28, name, mb, cf);
+        s += &table_header(28);
         s += &row("heading error (deg)", c.heading_error_deg, Some(a.heading_error_deg));
         s +=
             &row("settle point error (deg)", c.settle_heading_error_deg, Some(a.heading_error_deg));
@@ -187,6 +181,19 @@ impl Summary {
         }
         s
     }
+}
+
+/// The header of a run's table, its first column `name_width` wide.
+fn table_header(name_width: usize) -> String {
+    let h = ["quantity", "multibody", "closed form", "mb − cf", "(mb − cf)/|cf|"];
+    format!("{:<name_width$} {:>12} {:>12} {:>12} {:>13}\n", h[0], h[1], h[2], h[3], h[4])
+}
+
+/// One row of a run's table under [`table_header`]: multibody, closed form, their difference
+/// and relative difference.
+fn quantity_row(name_width: usize, name: &str, mb: Option<f64>, cf: Option<f64>) -> String {
+    let (m, c, d, p) = (num(mb), num(cf), diff(mb, cf), pct(mb, cf));
+    format!("{name:<name_width$} {m:>12} {c:>12} {d:>12} {p:>13}\n")
 }
 
 /// The one mark of a table cell that does not apply (a quantity the run or model cannot give).
@@ -264,27 +271,9 @@ impl Summary {
         let (drift_ref, tilt_ref, ref_name) = self.reference();
         s +=
             &format!("scenario  {}  (mode {}, sensor {})\n", self.scenario, self.mode, self.sensor);
-        s += &format!(
-            "simulated {:.1} s in {} steps of {}, wall {:.2} s ({:.0}× real time)\n",
-            self.sim_time_s,
-            self.steps,
-            timestep_text(self.timestep_s),
-            self.wall_time_s,
-            self.sim_time_s / self.wall_time_s.max(1e-9)
-        );
-        let row = |name: &str, mb: Option<f64>, cf: Option<f64>| {
-            format!(
-                "{name:<26} {:>12} {:>12} {:>12} {:>13}\n",
-                num(mb),
-                num(cf),
-                diff(mb, cf),
-                pct(mb, cf)
-            )
-        };
-        s += &format!(
-            "{:<26} {:>12} {:>12} {:>12} {:>13}\n",
-            "quantity", "multibody", "closed form", "mb − cf", "(mb − cf)/|cf|"
-        );
+        s += &self.timing_line();
+        let row = |name: &str, mb: Option<f64>, cf: Option<f64>| quantity_row(26, name, mb, cf);
+        s += &table_header(26);
         s += &row("drift (deg/h)", self.drift_deg_per_h, Some(drift_ref));
         s += &row("tilt amplitude (deg)", self.tilt_amplitude_deg, Some(tilt_ref));
         s += &row("azimuth swing (deg)", self.azimuth_swing_deg, None);

@@ -97,6 +97,9 @@ impl Plan {
         for (i, k) in programme.runs() {
             let t = &programme.tests[i];
             let (s, _) = t.scenario(k)?;
+            s.instrument
+                .require_directional_gyro("programme", &t.run_id(k))
+                .map_err(RigError::input)?;
             let (_, hash) = crate::config::resolve::scenario_hash(&s);
             let mut key = s.clone();
             key.name = String::new();
