@@ -106,17 +106,22 @@ pub(super) fn criterion(
         }
         Ok(u)
     };
+    let positive_percent = |pct: f64| {
+        if pct.is_finite() && pct > 0.0 {
+            Ok(())
+        } else {
+            Err(bad(
+                origin,
+                test,
+                &key("within_percent"),
+                &pct.to_string(),
+                "must be a finite number above 0",
+            ))
+        }
+    };
     let check = match (c.comparison, c.limit, c.within_percent) {
         (None, None, Some(pct)) if c.target.is_some() => {
-            if !(pct.is_finite() && pct > 0.0) {
-                return Err(bad(
-                    origin,
-                    test,
-                    &key("within_percent"),
-                    &pct.to_string(),
-                    "must be a finite number above 0",
-                ));
-            }
+            positive_percent(pct)?;
             if c.closed_form.is_some() {
                 return Err(bad(
                     origin,
@@ -170,15 +175,7 @@ pub(super) fn criterion(
             }
         }
         (None, None, Some(pct)) => {
-            if !(pct.is_finite() && pct > 0.0) {
-                return Err(bad(
-                    origin,
-                    test,
-                    &key("within_percent"),
-                    &pct.to_string(),
-                    "must be a finite number above 0",
-                ));
-            }
+            positive_percent(pct)?;
             if c.unit.is_some() {
                 return Err(bad(
                     origin,
