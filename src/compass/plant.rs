@@ -6,7 +6,7 @@ use crate::base::error::RigError;
 use crate::base::units::{G_M_S2, rad};
 use crate::config::instrument::Compass;
 use crate::config::limits::MAX_OMEGA_DT;
-use crate::config::resolve::{Integrator, PlantInputs};
+use crate::config::resolve::PlantInputs;
 use crate::motion::{self, DeckMotion, DeckState, N_DECK};
 use crate::physics::deck_drive::{DECK_PD_BANDWIDTH_RAD_S, deck_controls};
 use crate::physics::plant::{Plant, load_model};
@@ -248,12 +248,7 @@ fn configure(
     (s, c): (&PlantInputs, &Compass),
     origin: &str,
 ) -> Result<Params, RigError> {
-    m.opt_mut().timestep = s.timestep_s;
-    m.opt_mut().integrator = match s.integrator {
-        Integrator::Rk4 => MjtIntegrator::mjINT_RK4 as i32,
-        Integrator::Implicit => MjtIntegrator::mjINT_IMPLICIT as i32,
-    };
-    crate::physics::stages::disable_noop_stages(m);
+    crate::physics::stages::apply_numerics(m, s);
     let instrument = m.name_to_id(MjtObjBase::mjOBJ_BODY, "instrument").ok_or_else(|| {
         RigError::input(format!(
             "model {origin}: no body named \"instrument\" (the compass's case)"

@@ -5,7 +5,7 @@
 //! resolves every name once; the hot loop then touches only indices.
 
 use crate::base::error::RigError;
-use crate::config::resolve::{Integrator, PlantInputs};
+use crate::config::resolve::PlantInputs;
 use crate::motion::{self, DeckMotion, DeckState, N_DECK};
 use crate::theory::analytic::Instrument;
 use mujoco_rs::prelude::*;
@@ -611,12 +611,7 @@ impl Plant {
         s: &PlantInputs,
         origin: &str,
     ) -> Result<GyroParams, RigError> {
-        m.opt_mut().timestep = s.timestep_s;
-        m.opt_mut().integrator = match s.integrator {
-            Integrator::Rk4 => MjtIntegrator::mjINT_RK4 as i32,
-            Integrator::Implicit => MjtIntegrator::mjINT_IMPLICIT as i32,
-        };
-        crate::physics::stages::disable_noop_stages(m);
+        crate::physics::stages::apply_numerics(m, s);
         // Instrument offset z_c along the deck normal; the mast geom is redrawn to match.
         m.body_pos_mut()[ids.instrument_body] = [0.0, 0.0, s.offset_m];
         if let Some(mast) = m.name_to_id(MjtObjBase::mjOBJ_GEOM, "mast") {

@@ -1,7 +1,19 @@
 //! MuJoCo pipeline switches: stages of `mj_step` that add nothing for a given model are
 //! turned off once, when the plant is configured.
 
-use mujoco_rs::prelude::MjModel;
+use crate::config::resolve::{Integrator, PlantInputs};
+use mujoco_rs::prelude::{MjModel, MjtIntegrator};
+
+/// The numerics every instrument's plant sets first: the scenario's timestep and integrator,
+/// then the stages that are no-ops for the model turned off ([`disable_noop_stages`]).
+pub fn apply_numerics(m: &mut MjModel, s: &PlantInputs) {
+    m.opt_mut().timestep = s.timestep_s;
+    m.opt_mut().integrator = match s.integrator {
+        Integrator::Rk4 => MjtIntegrator::mjINT_RK4 as i32,
+        Integrator::Implicit => MjtIntegrator::mjINT_IMPLICIT as i32,
+    };
+    disable_noop_stages(m);
+}
 
 /// Disables MuJoCo stages that are exact no-ops for the model, measured to save time:
 /// springs (mjDSBL_SPRING, −1.4 % of a step's instructions) when no joint, tendon or flex has
