@@ -205,7 +205,9 @@ fn run_compass(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigE
     let out = crate::compass::run::Outputs {
         out_dir: opts.out_dir.clone(),
         overwrite: opts.invocation.overwrite,
-        record: opts.record || opts.live.is_some(),
+        record: opts.record,
+        live: opts.live.clone(),
+        plots: opts.plots,
         origin: opts.invocation.origin.clone(),
         overrides: opts.invocation.overrides.clone(),
         monitor: opts.monitor.clone(),

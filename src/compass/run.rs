@@ -1,12 +1,14 @@
 //! The gyro-compass's pipeline, as the directional gyro's in `experiment`: set up (the deck
 //! over the rotating Earth, the plant, the closed forms) → advance (per step: deck drive,
 //! damping torquer, `mj_step`; at the observation rate: the spin axis in the level frame) →
-//! summarise (the swing fitted, the heading error over the window) → write (the summary JSON).
+//! summarise (the swing fitted, the heading error over the window) → write (the recording,
+//! the plots and the summary JSON: `compass::record`).
 
 use crate::base::error::RigError;
 use crate::base::monitor::Monitor;
 use crate::base::units::{deg, rad, wrap_pi};
 use crate::compass::plant::CompassPlant;
+use crate::compass::record::RunWriter;
 use crate::config::instrument::Compass;
 use crate::config::resolve::Resolved;
 use crate::estimate::swing::{Swing, fit_swing};
@@ -23,16 +25,20 @@ use std::time::Instant;
 /// settle-point accuracy type-approval asks of a marine compass, of the order of 1°.
 pub const SETTLE_WITHIN_DEG: f64 = 1.0;
 
-/// How to run: where the summary goes and who watches (the compass's part of the rig's run
+/// How to run: where the results go and who watches (the compass's part of the rig's run
 /// options).
 #[derive(Debug, Clone, Default)]
 pub struct Outputs {
-    /// Output directory for the summary; `None` writes nothing.
+    /// Output directory for the recording, the plots and the summary; `None` writes nothing.
     pub out_dir: Option<PathBuf>,
     /// Replace a different run's results there.
     pub overwrite: bool,
-    /// A recording was asked for (the compass has none yet: the summary says so).
+    /// Write the rerun recording into `out_dir`.
     pub record: bool,
+    /// Also stream the recording to a live viewer.
+    pub live: Option<crate::output::record::Live>,
+    /// Write the heading-error, tilt and spiral plots into `out_dir`.
+    pub plots: bool,
     /// The scenario's origin and the `--set` overrides, for the provenance.
     pub origin: Option<String>,
     pub overrides: Vec<String>,
@@ -48,6 +54,14 @@ pub struct Samples {
     pub tilt_rad: Vec<f64>,
     /// Indication minus true heading (rad).
     pub heading_error_rad: Vec<f64>,
+}
+
+impl Samples {
+    /// The latest observation: [t (s), azimuth, tilt, heading error (rad)].
+    pub fn last(&self) -> [f64; 4] {
+        let i = self.t_s.len() - 1;
+        [self.t_s[i], self.azimuth_rad[i], self.tilt_rad[i], self.heading_error_rad[i]]
+    }
 }
 
 /// A finished compass run.
@@ -80,6 +94,10 @@ pub fn run(inputs: &Resolved, c: &Compass, out: &Outputs) -> Result<CompassRun, 
     let mut interrupted = false;
     let mut warnings = Vec::new();
     observe(&plant, &motion, 0.0, &mut smp);
+    let rates0 = level_rates(inputs, &motion, 0.0);
+    let sinks = (out.out_dir.as_deref().filter(|_| out.record), out.live.as_ref());
+    let mut writer = RunWriter::open(inputs, &plant, sinks, &rates0)?;
+    writer.observe(&plant, &motion, smp.last(), &rates0)?;
     let mut steps = 0u64;
     while steps < n_steps {
         let t = steps as f64 * dt;
@@ -104,6 +122,7 @@ pub fn run(inputs: &Resolved, c: &Compass, out: &Outputs) -> Result<CompassRun, 
             break;
         }
         observe(&plant, &motion, t_now, &mut smp);
+        writer.observe(&plant, &motion, smp.last(), &level_rates(inputs, &motion, t_now))?;
         let want = motion.joints(t_now).q;
         let got = plant.deck_q();
         for k in 0..N_DECK {
@@ -124,11 +143,6 @@ pub fn run(inputs: &Resolved, c: &Compass, out: &Outputs) -> Result<CompassRun, 
         }
     }
     warnings.extend(crate::physics::messages::take());
-    if out.record && out.out_dir.is_some() {
-        warnings.push(
-            "the gyro-compass writes no recording or plots yet: only its summary JSON".into(),
-        );
-    }
     let end_s = steps as f64 * dt;
     let mut summary =
         summarise((inputs, c), &plant, &motion, &smp, (steps, end_s), track, warnings);
@@ -139,6 +153,10 @@ pub fn run(inputs: &Resolved, c: &Compass, out: &Outputs) -> Result<CompassRun, 
     summary.interrupted = interrupted;
     summary.provenance.origin = out.origin.clone();
     summary.provenance.overrides = out.overrides.clone();
+    summary.wall_time_s = wall.elapsed().as_secs_f64();
+    let series = [&smp.t_s[..], &smp.azimuth_rad, &smp.tilt_rad, &smp.heading_error_rad];
+    let plots_dir = out.out_dir.as_deref().filter(|_| out.plots);
+    writer.finish(inputs, series, &mut summary, plots_dir)?;
     summary.wall_time_s = wall.elapsed().as_secs_f64();
     if let Some(dir) = &out.out_dir {
         let json = serde_json::to_string_pretty(&summary).expect("summary serialises");

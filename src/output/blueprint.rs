@@ -35,7 +35,7 @@ const TIME_AXIS_MARGIN: f64 = 0.02;
 /// above the rolling centre: from the starboard side, a little aft and above the deck,
 /// looking at a third of the way up the mast, so the whole deck (3 m × 6 m, bow to the
 /// right) and the instrument are in view; moved back in proportion for masts above 3 m.
-fn world_camera(offset_m: f64) -> ([f32; 3], [f32; 3]) {
+pub(crate) fn world_camera(offset_m: f64) -> ([f32; 3], [f32; 3]) {
     let scale = (offset_m.abs() / 3.0).max(1.0) as f32;
     let target = [0.0, 0.3, 0.35 * offset_m as f32];
     let eye = [target[0] + 5.4 * scale, target[1] - 1.2 * scale, target[2] + 2.4 * scale];
@@ -48,7 +48,7 @@ fn world_camera(offset_m: f64) -> ([f32; 3], [f32; 3]) {
 const INSTRUMENT_EYE_M: [f32; 3] = [0.21, -0.13, 0.11];
 
 /// A view or a container of the layout.
-enum Part {
+pub(crate) enum Part {
     View {
         class: &'static str,
         name: String,
@@ -64,15 +64,15 @@ enum Part {
 }
 
 /// A view property: its archetype's name (the entity under the view) and its components.
-struct Property(&'static str, Vec<rerun::SerializedComponentBatch>);
+pub(crate) struct Property(&'static str, Vec<rerun::SerializedComponentBatch>);
 
-fn property(name: &'static str, archetype: &dyn AsComponents) -> Property {
+pub(crate) fn property(name: &'static str, archetype: &dyn AsComponents) -> Property {
     Property(name, archetype.as_serialized_batches())
 }
 
 /// The layout of one recording.
 pub struct Layout {
-    root: Part,
+    pub(crate) root: Part,
 }
 
 /// What the layout needs to know about the recording.
@@ -89,7 +89,12 @@ pub struct LayoutInput<'a> {
     pub offset_m: f64,
 }
 
-fn time_series(title: &str, subtree: &str, duration_s: f64, legend: bpc::Corner2D) -> Part {
+pub(crate) fn time_series(
+    title: &str,
+    subtree: &str,
+    duration_s: f64,
+    legend: bpc::Corner2D,
+) -> Part {
     let ns = |s: f64| datatypes::TimeInt((s * 1e9).round() as i64);
     let axis = bpa::TimeAxis::new()
         // Independent: a linked axis ignores its own view range.
@@ -119,7 +124,13 @@ fn time_series(title: &str, subtree: &str, duration_s: f64, legend: bpc::Corner2
     }
 }
 
-fn spatial(name: &str, origin: &str, excludes: &[String], eye: [f32; 3], target: [f32; 3]) -> Part {
+pub(crate) fn spatial(
+    name: &str,
+    origin: &str,
+    excludes: &[String],
+    eye: [f32; 3],
+    target: [f32; 3],
+) -> Part {
     let eye = bpa::EyeControls3D::new()
         .with_kind(bpc::Eye3DKind::Orbital)
         .with_position(eye)
@@ -136,7 +147,7 @@ fn spatial(name: &str, origin: &str, excludes: &[String], eye: [f32; 3], target:
     }
 }
 
-fn text(name: &str, origin: &str) -> Part {
+pub(crate) fn text(name: &str, origin: &str) -> Part {
     Part::View {
         class: "TextDocument",
         name: name.into(),
@@ -146,7 +157,7 @@ fn text(name: &str, origin: &str) -> Part {
     }
 }
 
-fn container(kind: bpc::ContainerKind, children: Vec<Part>, shares: &[f32]) -> Part {
+pub(crate) fn container(kind: bpc::ContainerKind, children: Vec<Part>, shares: &[f32]) -> Part {
     Part::Container { kind, children, shares: shares.to_vec() }
 }
 
@@ -301,7 +312,7 @@ impl Part {
     }
 
     /// The blueprint store's messages.
-    fn to_messages(&self) -> RecordingStreamResult<Vec<LogMsg>> {
+    pub(crate) fn to_messages(&self) -> RecordingStreamResult<Vec<LogMsg>> {
         let (rec, storage) = RecordingStreamBuilder::new(APP_ID)
             .recording_id(RecordingId::random())
             .blueprint()

@@ -16,7 +16,11 @@ pub const LATEST: &str = "latest";
 pub fn run_files(name: &str) -> Vec<String> {
     let mut files = vec![format!("{name}.json"), format!("{name}.rrd")];
     files.extend(
-        ["azimuth.png", "azimuth.svg", "tilt.png", "tilt.svg"].map(|e| format!("{name}-{e}")),
+        // The directional gyro's azimuth and tilt; the gyro-compass's heading error, tilt and
+        // settle spiral (output::compass_plots).
+        ["azimuth", "tilt", "heading-error", "spiral"]
+            .into_iter()
+            .flat_map(|p| ["png", "svg"].map(|e| format!("{name}-{p}.{e}"))),
     );
     files
 }

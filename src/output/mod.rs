@@ -2,6 +2,9 @@
 //! result files (and the zip archive of an FMU), the progress bar.
 
 pub mod blueprint;
+pub mod compass_blueprint;
+pub mod compass_plots;
+pub mod compass_record;
 pub mod compass_summary;
 pub mod files;
 pub mod history;
@@ -13,4 +16,5 @@ pub mod record;
 pub mod report;
 pub mod run_plots;
 pub mod scene;
+pub mod scene_log;
 pub mod zip;

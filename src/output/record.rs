@@ -15,23 +15,21 @@ use crate::base::error::RigError;
 use crate::base::units::deg;
 use crate::config::resolve::{Resolved, SensorKind};
 use crate::output::paths::{ANALYTIC_PATH, plot};
-use crate::output::scene::{self, Scene, Shape};
+use crate::output::scene::{self, Scene};
+use crate::output::scene_log::BodyTracks;
 use crate::physics::observe::Observation;
 use crate::physics::plant::Plant;
 use rerun::sink::LogSink;
 use rerun::{RecordingStream, RecordingStreamBuilder};
 use std::path::{Path, PathBuf};
 
-/// A moving body's track: (scene body, translations, rotations: xyzw quaternion, or hinge
-/// angle in [0]).
-type BodyTrack = (scene::SceneBody, Vec<[f32; 3]>, Vec<[f32; 4]>);
 use std::time::Duration;
 
 /// Samples per chunk sent to the stream (100 s of simulated time at 50 Hz, about half a second
 /// of wall time for a live viewer). Rerun's encoder costs about a million instructions per chunk
 /// whatever its size (schema, validation, the file's manifest), as much as ten MuJoCo steps:
 /// with 1000-sample chunks that was 4% of a run's CPU at 50 Hz; 5000 cuts it five-fold.
-const CHUNK: usize = 5000;
+pub(crate) const CHUNK: usize = 5000;
 /// Interval of the closed-form drift line's points (s of simulated time).
 pub const ANALYTIC_LINE_EVERY_S: f64 = 1.0;
 /// Live viewing besides (or instead of) the file.
@@ -298,9 +296,7 @@ struct Frames {
     every: usize,
     seen: usize,
     times: Vec<f64>,
-    /// (scene body, translations, rotations: xyzw quaternion, or hinge angle in [0]) of the
-    /// moving bodies.
-    bodies: Vec<BodyTrack>,
+    bodies: BodyTracks,
     arrows_path: String,
     arrow_vectors: Vec<[f32; 3]>,
 }
@@ -324,23 +320,23 @@ pub struct Recorder {
     ctx: Context,
 }
 
-fn rec_err(e: impl std::fmt::Display) -> RigError {
+pub(crate) fn rec_err(e: impl std::fmt::Display) -> RigError {
     RigError::other(format!("recording: {e}"))
 }
 
 /// The sinks of a recording.
-struct Opened {
-    stream: RecordingStream,
-    file: Option<(PathBuf, PathBuf)>,
+pub(crate) struct Opened {
+    pub(crate) stream: RecordingStream,
+    pub(crate) file: Option<(PathBuf, PathBuf)>,
     /// The live viewer's URL and the count of messages it did not take.
-    live: Option<(String, std::sync::Arc<std::sync::atomic::AtomicU64>)>,
-    warnings: Vec<String>,
+    pub(crate) live: Option<(String, std::sync::Arc<std::sync::atomic::AtomicU64>)>,
+    pub(crate) warnings: Vec<String>,
 }
 
 /// Sets up the sinks: the file under `dir` (if any) and the live viewer (if any). A malformed
 /// URL or a viewer that cannot be started is bad input; a viewer that is not listening costs a
 /// warning and the run goes on without it.
-fn open_stream(
+pub(crate) fn open_stream(
     name: &str,
     dir: Option<&Path>,
     live: Option<&Live>,
@@ -459,12 +455,7 @@ impl Recorder {
             every,
             seen: 0,
             times: Vec::with_capacity(CHUNK),
-            bodies: scene
-                .bodies
-                .iter()
-                .filter(|b| b.dynamic)
-                .map(|b| (b.clone(), Vec::new(), Vec::new()))
-                .collect(),
+            bodies: BodyTracks::new(&scene),
             arrows_path: scene.arrows_path.clone(),
             arrow_vectors: Vec::new(),
         };
@@ -530,78 +521,14 @@ impl Recorder {
     /// Static geometry: view coordinates, geoms per body, static body poses, the H arrow.
     fn log_scene(&self, plant: &Plant, scene: &Scene) -> Result<(), RigError> {
         let s = &self.stream;
-        s.log_static(scene::ROOT, &rerun::ViewCoordinates::RIGHT_HAND_Z_UP()).map_err(rec_err)?;
         let disp = scene::DisplayFrame::of(plant, &nalgebra::Rotation3::identity());
-        for b in scene.bodies.iter().filter(|b| !b.dynamic) {
-            let (p, q) = Scene::relative_pose(plant, b.body, b.parent, &disp);
-            s.log_static(
-                b.path.as_str(),
-                &rerun::Transform3D::from_translation_rotation(
-                    [p.x as f32, p.y as f32, p.z as f32],
-                    rerun::Quaternion::from_xyzw(scene::xyzw(&q)),
-                ),
-            )
-            .map_err(rec_err)?;
-        }
-        for b in scene.bodies.iter() {
-            if let Some((_, _, pos)) = b.hinge {
-                s.log_static(
-                    b.path.as_str(),
-                    &rerun::Transform3D::update_fields().with_translation(pos),
-                )
-                .map_err(rec_err)?;
-            }
-        }
-        let (geoms, skipped) = scene::geoms(plant.display_model());
-        if !skipped.is_empty() {
-            eprintln!(
-                "rig: recording: geoms not drawn (plane/mesh/hfield not supported): {}",
-                skipped.join(", ")
-            );
-        }
-        for g in &geoms {
-            let Some(body) = scene.bodies.iter().find(|b| b.body == g.body) else {
-                continue;
-            };
-            let path = format!("{}/geoms/{}", body.path, g.name);
-            let color =
-                rerun::Color::from_unmultiplied_rgba(g.rgba[0], g.rgba[1], g.rgba[2], g.rgba[3]);
-            let quat = rerun::Quaternion::from_xyzw(g.quat_xyzw);
-            let solid = rerun::FillMode::Solid;
-            let res = match g.shape {
-                Shape::Box { half } => s.log_static(
-                    path.as_str(),
-                    &rerun::Boxes3D::from_centers_and_half_sizes([g.center], [half])
-                        .with_quaternions([quat])
-                        .with_colors([color])
-                        .with_fill_mode(solid),
-                ),
-                Shape::Cylinder { radius, length } => s.log_static(
-                    path.as_str(),
-                    &rerun::Cylinders3D::from_lengths_and_radii([length], [radius])
-                        .with_centers([g.center])
-                        .with_quaternions([quat])
-                        .with_colors([color])
-                        .with_fill_mode(solid),
-                ),
-                Shape::Capsule { radius, length } => s.log_static(
-                    path.as_str(),
-                    &rerun::Capsules3D::from_lengths_and_radii([length], [radius])
-                        .with_translations([g.center])
-                        .with_quaternions([quat])
-                        .with_colors([color])
-                        .with_fill_mode(solid),
-                ),
-                Shape::Ellipsoid { half } => s.log_static(
-                    path.as_str(),
-                    &rerun::Ellipsoids3D::from_centers_and_half_sizes([g.center], [half])
-                        .with_quaternions([quat])
-                        .with_colors([color])
-                        .with_fill_mode(solid),
-                ),
-            };
-            res.map_err(rec_err)?;
-        }
+        crate::output::scene_log::log_geometry(
+            s,
+            plant.display_model(),
+            &plant.data,
+            &disp,
+            scene,
+        )?;
         if let Some(h) = &scene.housing_path {
             s.log_static(
                 format!("{h}/H").as_str(),
@@ -655,16 +582,7 @@ impl Recorder {
         }
         let disp = scene::DisplayFrame::of(plant, r_level);
         f.times.push(o.t_s);
-        for (b, tr, rot) in &mut f.bodies {
-            match b.hinge {
-                Some((_, qadr, _)) => rot.push([plant.data.qpos()[qadr] as f32, 0.0, 0.0, 0.0]),
-                None => {
-                    let (p, q) = Scene::relative_pose(plant, b.body, b.parent, &disp);
-                    tr.push([p.x as f32, p.y as f32, p.z as f32]);
-                    rot.push(scene::xyzw(&q));
-                }
-            }
-        }
+        f.bodies.push(&plant.data, &disp);
         f.arrow_vectors.extend(Scene::arrows(plant, o, self.ctx.alpha0_rad, &disp));
         if f.times.len() >= CHUNK { self.flush_frames() } else { Ok(()) }
     }
@@ -675,11 +593,7 @@ impl Recorder {
             for g in &mut self.groups {
                 let values = std::mem::take(&mut g.values);
                 let n = g.lines.len();
-                let col = rerun::TimeColumn::new_duration_secs("sim_time", times.iter().copied());
-                let cols = rerun::Scalars::new(values)
-                    .columns(std::iter::repeat_n(n, times.len()))
-                    .map_err(rec_err)?;
-                self.stream.send_columns(g.path.as_str(), [col], cols).map_err(rec_err)?;
+                send_scalars(&self.stream, g.path.as_str(), &times, values, n)?;
                 g.values.reserve(CHUNK * n);
             }
             self.times.reserve(CHUNK);
@@ -693,9 +607,7 @@ impl Recorder {
         }
         let times = std::mem::take(&mut self.analytic_times);
         let values: Vec<f64> = times.iter().map(|&t| deg(self.ctx.drift_line_rad(t))).collect();
-        let col = rerun::TimeColumn::new_duration_secs("sim_time", times.iter().copied());
-        let cols = rerun::Scalars::new(values).columns_of_unit_batches().map_err(rec_err)?;
-        self.stream.send_columns(ANALYTIC_PATH, [col], cols).map_err(rec_err)
+        send_scalars(&self.stream, ANALYTIC_PATH, &times, values, 1)
     }
 
     fn flush_frames(&mut self) -> Result<(), RigError> {
@@ -705,22 +617,7 @@ impl Recorder {
         }
         let times = std::mem::take(&mut f.times);
         let time_col = || rerun::TimeColumn::new_duration_secs("sim_time", times.iter().copied());
-        for (b, tr, rot) in &mut f.bodies {
-            let tr = std::mem::take(tr);
-            let rot = std::mem::take(rot);
-            let t = match b.hinge {
-                // The translation of a hinged body is constant: logged once, statically.
-                Some((axis, _, _)) => rerun::Transform3D::update_fields()
-                    .with_many_rotation_axis_angle(rot.into_iter().map(|r| {
-                        rerun::RotationAxisAngle::new(axis, rerun::Angle::from_radians(r[0]))
-                    })),
-                None => rerun::Transform3D::update_fields()
-                    .with_many_translation(tr)
-                    .with_many_quaternion(rot.into_iter().map(rerun::Quaternion::from_xyzw)),
-            };
-            let cols = t.columns_of_unit_batches().map_err(rec_err)?;
-            self.stream.send_columns(b.path.as_str(), [time_col()], cols).map_err(rec_err)?;
-        }
+        f.bodies.send(&self.stream, &times)?;
         let per_frame = f.arrow_vectors.len() / times.len();
         let cols = rerun::Arrows3D::update_fields()
             .with_vectors(std::mem::take(&mut f.arrow_vectors))
@@ -740,8 +637,18 @@ impl Recorder {
         }
         self.flush_scalars()?;
         self.flush_frames()?;
+        let warnings = std::mem::take(&mut self.warnings);
+        Opened { stream: self.stream, file: self.file, live: self.live, warnings }.close()
+    }
+}
+
+impl Opened {
+    /// Flushes and closes the sinks, renames the file into place; returns the file's path if
+    /// one was written, and the warnings (those about the live view added: a viewer that did
+    /// not take everything costs at most the live flush bound, never the file).
+    pub(crate) fn close(self) -> Result<(Option<PathBuf>, Vec<String>), RigError> {
         let flushed = self.stream.flush_blocking();
-        let mut warnings = std::mem::take(&mut self.warnings);
+        let mut warnings = self.warnings;
         let earlier = warnings.len();
         if let Some((url, dropped)) = &self.live {
             let dropped = dropped.load(std::sync::atomic::Ordering::Relaxed);
@@ -770,6 +677,22 @@ impl Recorder {
             None => Ok((None, warnings)),
         }
     }
+}
+
+/// Sends `n` scalars per row (`values` row after row) at `times` (s) on the `sim_time`
+/// timeline, as one columnar chunk.
+pub(crate) fn send_scalars(
+    stream: &RecordingStream,
+    path: &str,
+    times: &[f64],
+    values: Vec<f64>,
+    n: usize,
+) -> Result<(), RigError> {
+    let col = rerun::TimeColumn::new_duration_secs("sim_time", times.iter().copied());
+    let cols = rerun::Scalars::new(values)
+        .columns(std::iter::repeat_n(n, times.len()))
+        .map_err(rec_err)?;
+    stream.send_columns(path, [col], cols).map_err(rec_err)
 }
 
 /// The model parameters as a markdown table.
@@ -834,6 +757,10 @@ pub struct RrdContents {
     pub blueprint_entities: std::collections::BTreeSet<String>,
     /// Scalar rows per entity: (sim_time in s, one value per line), in file order.
     pub scalars: std::collections::BTreeMap<String, Vec<(f64, Vec<f64>)>>,
+    /// 2-D point rows per entity: (sim_time in s, the row's positions), in file order.
+    pub points2d: std::collections::BTreeMap<String, Vec<(f64, Vec<[f32; 2]>)>>,
+    /// The layout's view titles (blueprint stores).
+    pub view_names: std::collections::BTreeSet<String>,
     /// Messages decoded.
     pub messages: usize,
 }
@@ -844,6 +771,10 @@ pub fn read_back(path: &Path) -> Result<RrdContents, String> {
     use rerun::log::{Chunk, LogMsg};
     let file = std::fs::File::open(path).map_err(|e| format!("{}: {e}", path.display()))?;
     let scalar_component = rerun::Scalars::descriptor_scalars().component;
+    let points_component = rerun::Points2D::descriptor_positions().component;
+    let name_component =
+        rerun::external::re_sdk_types::blueprint::archetypes::ViewBlueprint::descriptor_display_name()
+            .component;
     let sim_time = rerun::TimelineName::from_static_str("sim_time");
     let mut out = RrdContents::default();
     for msg in DecoderApp::decode_lazy(std::io::BufReader::new(file)) {
@@ -855,6 +786,9 @@ pub fn read_back(path: &Path) -> Result<RrdContents, String> {
             let entity = chunk.entity_path().to_string();
             let entity = entity.trim_start_matches('/').to_string();
             if store.kind() == rerun::StoreKind::Blueprint {
+                for names in chunk.iter_slices::<String>(name_component) {
+                    out.view_names.extend(names.iter().map(|n| n.to_string()));
+                }
                 out.blueprint_entities.insert(entity);
             } else if chunk.is_static() {
                 out.static_entities.insert(entity);
@@ -865,8 +799,16 @@ pub fn read_back(path: &Path) -> Result<RrdContents, String> {
                     let rows: Vec<Vec<f64>> =
                         chunk.iter_slices::<f64>(scalar_component).map(|s| s.to_vec()).collect();
                     if !rows.is_empty() {
-                        let e = out.scalars.entry(entity).or_default();
+                        let e = out.scalars.entry(entity.clone()).or_default();
                         e.extend(times.iter().zip(rows).map(|(&ns, v)| (ns as f64 * 1e-9, v)));
+                    }
+                    let points: Vec<Vec<[f32; 2]>> = chunk
+                        .iter_slices::<[f32; 2]>(points_component)
+                        .map(|s| s.to_vec())
+                        .collect();
+                    if !points.is_empty() {
+                        let e = out.points2d.entry(entity).or_default();
+                        e.extend(times.iter().zip(points).map(|(&ns, v)| (ns as f64 * 1e-9, v)));
                     }
                 }
             }

@@ -61,17 +61,42 @@ fn body_name(m: &MjModel, b: usize) -> String {
         .unwrap_or_else(|| format!("body{b}"))
 }
 
+/// The MuJoCo data the scene is posed from (every instrument's plant holds one).
+pub type Data = MjData<Box<MjModel>>;
+
+/// The bodies an instrument's scene is built around.
+#[derive(Debug, Clone, Copy)]
+pub struct SceneIds {
+    /// qpos address of the rotor's spin joint, which is not drawn.
+    pub spin_qpos: usize,
+    /// The instrument's case (origin of the instrument view).
+    pub instrument_body: usize,
+    /// The body carrying the static H arrow, if any.
+    pub housing_body: Option<usize>,
+}
+
 impl Scene {
     /// Builds the entity tree from the model the recording draws (display geoms included).
     pub fn new(plant: &Plant) -> Scene {
-        let m = plant.display_model();
+        Scene::of_model(
+            plant.display_model(),
+            SceneIds {
+                spin_qpos: plant.ids.spin_qpos,
+                instrument_body: plant.ids.instrument_body,
+                housing_body: Some(plant.ids.housing_body),
+            },
+        )
+    }
+
+    /// [`Scene::new`] for any instrument's model.
+    pub fn of_model(m: &MjModel, ids: SceneIds) -> Scene {
         let nbody = m.ffi().nbody as usize;
         let mut has_geom = vec![false; nbody];
         for &b in m.geom_bodyid() {
             has_geom[b as usize] = true;
         }
-        let spin_joint = (0..m.ffi().njnt as usize)
-            .find(|&j| m.jnt_qposadr()[j] as usize == plant.ids.spin_qpos);
+        let spin_joint =
+            (0..m.ffi().njnt as usize).find(|&j| m.jnt_qposadr()[j] as usize == ids.spin_qpos);
         let moves = |b: usize| {
             let (n, adr) = (m.body_jntnum()[b], m.body_jntadr()[b]);
             (0..n).any(|k| Some((adr + k) as usize) != spin_joint)
@@ -110,10 +135,9 @@ impl Scene {
             bodies.push(SceneBody { body: b, parent, path, dynamic, hinge });
         }
         let path_of = |b: usize| paths[b].clone();
-        let instrument_path =
-            path_of(plant.ids.instrument_body).unwrap_or_else(|| ROOT.to_string());
+        let instrument_path = path_of(ids.instrument_body).unwrap_or_else(|| ROOT.to_string());
         Scene {
-            housing_path: path_of(plant.ids.housing_body),
+            housing_path: ids.housing_body.and_then(path_of),
             arrows_path: format!("{instrument_path}/arrows"),
             instrument_path,
             bodies,
@@ -128,13 +152,23 @@ impl Scene {
         parent: Option<usize>,
         disp: &DisplayFrame,
     ) -> (Vector3<f64>, UnitQuaternion<f64>) {
-        let (p, q) = world_pose(plant, b);
+        Scene::relative_pose_in(&plant.data, b, parent, disp)
+    }
+
+    /// [`Scene::relative_pose`] from any instrument's data.
+    pub fn relative_pose_in(
+        data: &Data,
+        b: usize,
+        parent: Option<usize>,
+        disp: &DisplayFrame,
+    ) -> (Vector3<f64>, UnitQuaternion<f64>) {
+        let (p, q) = world_pose_in(data, b);
         match parent {
             // The root is drawn in the level frame at the rolling centre, so the rig stays in
             // view while the vehicle travels (and the Earth turns) in MuJoCo's inertial world.
             None => (disp.level.inverse() * (p - disp.origin), disp.level.inverse() * q),
             Some(a) => {
-                let (pa, qa) = world_pose(plant, a);
+                let (pa, qa) = world_pose_in(data, a);
                 (qa.inverse() * (p - pa), qa.inverse() * q)
             }
         }
@@ -197,8 +231,13 @@ pub struct DisplayFrame {
 impl DisplayFrame {
     /// From the current kinematics (the deck body's origin is the rolling centre).
     pub fn of(plant: &Plant, r_level: &nalgebra::Rotation3<f64>) -> DisplayFrame {
+        DisplayFrame::at(&plant.data, plant.ids.deck_body, r_level)
+    }
+
+    /// [`DisplayFrame::of`] from any instrument's data and its deck body.
+    pub fn at(data: &Data, deck_body: usize, r_level: &nalgebra::Rotation3<f64>) -> DisplayFrame {
         DisplayFrame {
-            origin: world_pose(plant, plant.ids.deck_body).0,
+            origin: world_pose_in(data, deck_body).0,
             level: UnitQuaternion::from_rotation_matrix(r_level),
         }
     }
@@ -206,7 +245,11 @@ impl DisplayFrame {
 
 /// World pose of body `b`: (xpos, xquat).
 pub fn world_pose(plant: &Plant, b: usize) -> (Vector3<f64>, UnitQuaternion<f64>) {
-    let d = &plant.data;
+    world_pose_in(&plant.data, b)
+}
+
+/// [`world_pose`] from any instrument's data.
+pub fn world_pose_in(d: &Data, b: usize) -> (Vector3<f64>, UnitQuaternion<f64>) {
     let p = d.xpos()[b];
     let q = d.xquat()[b];
     (
