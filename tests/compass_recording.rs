@@ -110,6 +110,8 @@ fn the_compass_recording_holds_its_panels_at_their_rates() {
         p::SPIRAL_PLANE,
         p::SPIRAL_PATH,
         p::SPIRAL_AXES_PATH,
+        p::SPIRAL_AXIS_NAMES_PATH,
+        "rig/deck/instrument/sphere/spin_axis",
         "context/scenario",
         "context/model",
         "context/summary",

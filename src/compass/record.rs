@@ -3,13 +3,13 @@
 //! ([`crate::output::compass_plots`]). Per observation it adds to the observed angles what
 //! they are read against: the closed-form settle point at that instant's speed, course and
 //! latitude (`theory::compass::Forms` of the level frame's rates then), the deck's attitude
-//! and the vehicle's speed and heading.
+//! and the vehicle's speed and heading (as prescribed).
 
 use crate::base::error::RigError;
-use crate::base::units::deg;
+use crate::base::units::{deg, rad};
 use crate::compass::plant::CompassPlant;
 use crate::config::resolve::Resolved;
-use crate::motion::{DeckMotion, PITCH, ROLL, YAW, chain_angles, deck_rotation};
+use crate::motion::DeckMotion;
 use crate::output::compass_plots::{CompassSeries, write_compass_plots};
 use crate::output::compass_record::{CompassObservation, CompassRecorder, SceneInput};
 use crate::output::record::Live;
@@ -43,9 +43,9 @@ pub fn tilt_display_gain(forms: &Forms, rates: &LevelRates) -> f64 {
     step.unwrap_or(1.0) * decade
 }
 
-/// The bodies the 3-D scene is built around, when the model names them (a model without a
-/// body "deck" is drawn without its scene).
-fn scene_ids(m: &MjModel) -> Option<(SceneIds, usize)> {
+/// The bodies the 3-D scene is built around (ids, the deck, the sphere), when the model names
+/// them (a model without a body "deck" is drawn without its scene).
+fn scene_ids(m: &MjModel) -> Option<(SceneIds, usize, usize)> {
     let body = |n: &str| m.name_to_id(MjtObjBase::mjOBJ_BODY, n);
     let spin = m.name_to_id(MjtObjBase::mjOBJ_JOINT, "spin")?;
     let ids = SceneIds {
@@ -53,7 +53,7 @@ fn scene_ids(m: &MjModel) -> Option<(SceneIds, usize)> {
         instrument_body: body("instrument")?,
         housing_body: None,
     };
-    Some((ids, body("deck")?))
+    Some((ids, body("deck")?, body("sphere")?))
 }
 
 /// The design as simulated, as the model document's rows.
@@ -98,11 +98,12 @@ impl RunWriter {
     ) -> Result<RunWriter, RigError> {
         let recorder = if dir.is_some() || live.is_some() {
             let m = plant.data.model();
-            let scene = scene_ids(m).map(|(ids, deck_body)| SceneInput {
+            let scene = scene_ids(m).map(|(ids, deck_body, spin_axis_body)| SceneInput {
                 model: m,
                 data: &plant.data,
                 ids,
                 deck_body,
+                spin_axis_body,
             });
             let gain = tilt_display_gain(&Forms::new(&plant.params.design, rates0), rates0);
             let rows = model_rows(s, plant);
@@ -127,19 +128,19 @@ impl RunWriter {
         rates: &LevelRates,
     ) -> Result<(), RigError> {
         let forms = Forms::new(&plant.params.design, rates);
-        // The card reads ψ − α: the settle point as a heading error is −α_s.
-        let (settle_he, settle_tilt) = (-forms.settle_azimuth_rad, forms.settle_tilt_rad);
+        // The summary's closed form of the heading error, at this instant.
+        let (settle_he, settle_tilt) = (rad(forms.heading_error_deg()), forms.settle_tilt_rad);
         self.settle_heading_error_rad.push(settle_he);
         self.settle_tilt_rad.push(settle_tilt);
         let Some(r) = self.recorder.as_mut() else {
             return Ok(());
         };
-        // The deck's attitude relative to the level frame, from the multibody's deck joints
-        // (which turn from MuJoCo's inertial world, the Earth's rotation included).
-        let q = plant.deck_q();
+        // The deck's attitude relative to the level frame as prescribed (a coordinated turn's
+        // bank in the roll), which the exact drive holds to the summary's
+        // `deck_tracking_error_rad`; the deck joints themselves turn from MuJoCo's inertial
+        // world, the Earth's rotation included.
+        let [(pitch_rad, _, _), (roll_rad, _, _), _] = motion.coordinates(t);
         let level = motion.level(t);
-        let on_level = level.r_level.inverse() * deck_rotation(q[YAW], q[PITCH], q[ROLL]);
-        let [_, pitch_rad, roll_rad] = chain_angles(&on_level);
         let o = CompassObservation {
             t_s: t,
             azimuth_rad,

@@ -1,11 +1,15 @@
 //! The gyro-compass recording's default layout (a rerun blueprint, built from the parts of
 //! [`crate::output::blueprint`]):
 //!
-//! - left: the summary table (top), the settle spiral (tilt θ against azimuth α, a 2-D view
-//!   showing the path up to the time cursor), and the rig in 3-D (deck, binnacle, sphere);
+//! - left: the summary table (top) and the settle spiral (tilt θ against azimuth α, a 2-D
+//!   view of the whole run's path, coloured by time);
 //! - right: the heading error with the closed-form settle point beside it, the spin axis'
 //!   tilt with its closed-form settle tilt, and tabs with the deck's attitude, the vehicle's
-//!   speed and heading, the compass seen from its case, and the context documents.
+//!   speed and heading, the rig in 3-D (deck, binnacle, sphere), the compass seen from its
+//!   case, and the context documents.
+//!
+//! The spiral shows the whole run whatever the time cursor (the viewer opens a file at its
+//! start, where a path up to the cursor would be one point).
 
 use crate::output::blueprint::{
     Layout, Part, container, property, spatial, text, time_series, world_camera,
@@ -15,10 +19,10 @@ use rerun::external::re_sdk_types::blueprint::archetypes as bpa;
 use rerun::external::re_sdk_types::blueprint::components as bpc;
 use rerun::external::re_sdk_types::datatypes;
 
-/// The compass camera (m, case frame): about 0.8 m from the sphere's centre (radius 0.25 m),
-/// from the starboard quarter and above, so the card, the North mark on the spin axis and
-/// the rotor are in view.
-const COMPASS_EYE_M: [f32; 3] = [0.55, -0.45, 0.4];
+/// The compass camera (m, case frame): about 1 m from the sphere's centre (radius 0.25 m),
+/// from starboard, a little forward and above, so the spin axis (its arrow) points to the
+/// right across the view and the card and the rotor are seen from above.
+const COMPASS_EYE_M: [f32; 3] = [0.9, 0.2, 0.45];
 
 /// What the layout needs to know about the recording.
 pub struct CompassLayoutInput {
@@ -32,14 +36,14 @@ pub struct CompassLayoutInput {
     pub instrument_path: Option<String>,
 }
 
-/// The settle spiral: a 2-D view of the spin axis' path up to the time cursor.
+/// The settle spiral: a 2-D view of the spin axis' path over the whole run.
 fn spiral(gain: f64) -> Part {
     let ranges =
         bpa::VisibleTimeRanges::new([bpc::VisibleTimeRange(datatypes::VisibleTimeRange {
             timeline: crate::output::blueprint::TIMELINE.into(),
             range: datatypes::TimeRange {
                 start: datatypes::TimeRangeBoundary::Infinite,
-                end: datatypes::TimeRangeBoundary::CursorRelative(datatypes::TimeInt(0)),
+                end: datatypes::TimeRangeBoundary::Infinite,
             },
         })]);
     Part::View {
@@ -58,7 +62,7 @@ pub fn compass_blueprint(input: &CompassLayoutInput) -> Layout {
     use bpc::ContainerKind::{Horizontal, Tabs, Vertical};
     use bpc::Corner2D::{LeftBottom, RightTop};
     let d = input.duration_s;
-    let mut left = vec![text("summary", "/context/summary"), spiral(input.tilt_display_gain)];
+    let left = vec![text("summary", "/context/summary"), spiral(input.tilt_display_gain)];
     let mut tabs = vec![
         time_series("deck attitude (deg)", p::DECK, d, LeftBottom),
         time_series("vehicle speed over ground (m/s)", p::SPEED, d, LeftBottom),
@@ -66,9 +70,9 @@ pub fn compass_blueprint(input: &CompassLayoutInput) -> Layout {
     ];
     if let Some(case) = &input.instrument_path {
         let (eye, target) = world_camera(input.offset_m);
-        left.push(spatial("rig (level frame, z up, bow to the right)", "/rig", &[], eye, target));
+        tabs.push(spatial("rig (level frame, z up, bow to the right)", "/rig", &[], eye, target));
         tabs.push(spatial(
-            "compass, seen from its case (red: the spin axis' North end)",
+            "compass, seen from its case (red: the spin axis, North end)",
             case,
             &[],
             COMPASS_EYE_M,
@@ -76,8 +80,8 @@ pub fn compass_blueprint(input: &CompassLayoutInput) -> Layout {
         ));
     }
     tabs.extend([text("scenario", "/context/scenario"), text("model", "/context/model")]);
-    let shares: &[f32] = if left.len() == 3 { &[2.2, 4.4, 3.4] } else { &[2.2, 7.8] };
-    let left = container(Vertical, left, shares);
+    // The compass's table is 15 lines: under a third of the column.
+    let left = container(Vertical, left, &[2.9, 7.1]);
     let right = container(
         Vertical,
         vec![
@@ -117,8 +121,7 @@ mod tests {
     }
 
     /// With the rig drawn: 5 time series (heading error, tilt, deck, speed, heading), the
-    /// spiral (its visible range: up to the cursor), 2 cameras, 3 text documents; without
-    /// it, no camera.
+    /// spiral (with its visible range), 2 cameras, 3 text documents; without it, no camera.
     #[test]
     fn layout_has_the_compass_panels() {
         let mut input = CompassLayoutInput {

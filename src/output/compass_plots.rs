@@ -62,14 +62,19 @@ pub fn write_compass_plots(
     let (he, he_style) = over_time(s.t_s, s.heading_error_deg);
     let he_line = finite(s.t_s, s.settle_heading_error_deg);
     let he_label = format!("multibody: indication − true heading{}", band(he_style));
-    let mut notes = vec![format!(
-        "heading error: multibody {}° ({window}) · closed form {}° (speed {}° + damping {}° + apparent vertical {}°)",
-        num(m.and_then(|m| m.heading_error_deg)),
-        num(a.map(|a| a.heading_error_deg)),
-        num(a.map(|a| a.speed_error_deg)),
-        num(a.map(|a| a.damping_error_deg)),
-        num(a.map(|a| a.vertical_error_deg)),
-    )];
+    let mut notes = vec![
+        format!(
+            "heading error: multibody {}° ({window}) · closed form {}°",
+            num(m.and_then(|m| m.heading_error_deg)),
+            num(a.map(|a| a.heading_error_deg)),
+        ),
+        format!(
+            "closed form = speed error {}° + damping error {}° + apparent-vertical error {}°",
+            num(a.map(|a| a.speed_error_deg)),
+            num(a.map(|a| a.damping_error_deg)),
+            num(a.map(|a| a.vertical_error_deg)),
+        ),
+    ];
     notes.push(format!(
         "fitted swing: period {} s (closed form {} s), damping ratio {} ({}), settle point {}°",
         num(m.and_then(|m| m.period_s)),

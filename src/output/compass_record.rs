@@ -47,7 +47,14 @@ pub struct SceneInput<'a> {
     pub data: &'a Data,
     pub ids: SceneIds,
     pub deck_body: usize,
+    /// The body whose y axis is the spin axis (the sphere): it carries the spin-axis arrow.
+    pub spin_axis_body: usize,
 }
+
+/// The spin-axis arrow's entity under the sphere's, and its length (m): out of the sphere
+/// (radius 0.25 m) on the North side.
+pub const SPIN_AXIS_LEAF: &str = "spin_axis";
+const SPIN_AXIS_ARROW_M: f32 = 0.4;
 
 /// One time-series entity: `n` lines sharing the recorder's time column.
 struct Series {
@@ -173,6 +180,17 @@ impl CompassRecorder {
         if let (Some(b), Some(sc)) = (&built, &scene) {
             let disp = DisplayFrame::at(sc.data, sc.deck_body, &nalgebra::Rotation3::identity());
             log_geometry(&r.sinks.stream, sc.model, sc.data, &disp, b)?;
+            // The spin axis (the sphere's y), true scale, turning with the sphere.
+            if let Some(sphere) = b.bodies.iter().find(|x| x.body == sc.spin_axis_body) {
+                r.stream()
+                    .log_static(
+                        format!("{}/{}", sphere.path, SPIN_AXIS_LEAF).as_str(),
+                        &rerun::Arrows3D::from_vectors([[0.0, SPIN_AXIS_ARROW_M, 0.0]])
+                            .with_colors([rerun::Color::from_rgb(255, 70, 50)])
+                            .with_radii([0.008f32]),
+                    )
+                    .map_err(rec_err)?;
+            }
         }
         Ok(r)
     }
@@ -353,13 +371,24 @@ impl CompassRecorder {
             [(lo - m) as f32, (hi + m) as f32]
         };
         let (a, t) = (pad(a0, a1, 0.1), pad(t0, t1, 0.1 / self.gain));
+        let grey = rerun::Color::from_rgb(130, 130, 130);
         self.stream()
             .log_static(
                 p::SPIRAL_AXES_PATH,
                 &rerun::LineStrips2D::new([[[0.0, t[0]], [0.0, t[1]]], [[a[0], 0.0], [a[1], 0.0]]])
-                    .with_labels(["meridian α = 0 (North)", "level θ = 0"])
-                    .with_colors([rerun::Color::from_rgb(130, 130, 130)])
+                    .with_colors([grey])
                     .with_radii([rerun::Radius::new_ui_points(0.75)]),
+            )
+            .map_err(rec_err)?;
+        // The axes' names at their ends (the top of the meridian, the East end of the level),
+        // away from the settle point's label.
+        self.stream()
+            .log_static(
+                p::SPIRAL_AXIS_NAMES_PATH,
+                &rerun::Points2D::new([[0.0, t[1]], [a[1], 0.0]])
+                    .with_labels(["meridian α = 0 (true North)", "level θ = 0, East →"])
+                    .with_colors([grey])
+                    .with_radii([rerun::Radius::new_ui_points(1.5)]),
             )
             .map_err(rec_err)?;
         self.log_text("context/summary", &format!("```\n{summary_table}```"))?;

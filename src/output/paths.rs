@@ -53,4 +53,6 @@ pub mod compass {
     pub const SPIRAL_SETTLE_PATH: &str = "spiral/plane/settle_point_deg";
     /// The meridian (α = 0) and the level (θ = 0) across the spiral (deg, deg).
     pub const SPIRAL_AXES_PATH: &str = "spiral/plane/axes_deg";
+    /// Their names, at their ends.
+    pub const SPIRAL_AXIS_NAMES_PATH: &str = "spiral/plane/axis_names_deg";
 }
