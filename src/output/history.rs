@@ -282,7 +282,9 @@ mod tests {
         assert_eq!(removed, vec![dir.join("a.rrd")]);
         assert!(dir.join("b.rrd").exists(), "another name's file is not this run's");
         let removed = remove_stale(&dir, "a", true, false).unwrap();
-        assert_eq!(removed.len(), 4, "{removed:?}");
+        // Every plot either instrument writes: the gyro's azimuth and tilt, the compass's
+        // heading error and spiral (its tilt plot is the gyro's name), PNG and SVG.
+        assert_eq!(removed.len(), 8, "{removed:?}");
         assert!(dir.join("a.json").exists());
         std::fs::remove_dir_all(&dir).unwrap();
     }
