@@ -12,8 +12,10 @@
 //!  outside/    wire · lockstep · serve · fmi · pack   a correction law from outside the rig
 //!  experiment  the pipeline: set up → advance → observe → estimate → summarise → write; a
 //!              gyro-compass scenario goes to compass/
-//!  compass/    plant · run   the gyro-compass's plant and pipeline (docs/gyrocompass.md)
-//!  output/     record · scene · blueprint · paths · plot · report · compass_summary · files ·
+//!  compass/    plant · run · record   the gyro-compass's plant, pipeline, and what a run
+//!              writes besides its summary (docs/gyrocompass.md)
+//!  output/     record · scene · scene_log · blueprint · paths · plot · run_plots · report ·
+//!              compass_summary · compass_record · compass_blueprint · compass_plots · files ·
 //!              progress · history (the run directories)
 //!  physics/    plant (MuJoCo) · sensor · correction · controller · spin_drive · observe ·
 //!              deck_drive (the exact deck drive every instrument shares) · stages · messages
