@@ -98,7 +98,7 @@ fn the_compass_recording_holds_its_panels_at_their_rates() {
         assert_eq!(n as f64, DURATION_S * TRANSFORM_HZ + 1.0, "{e}: {n} frames");
     }
     assert!(!rrd.temporal_rows.contains_key("rig/deck/instrument/sphere/rotor"));
-    for e in [
+    let geometry_and_context = [
         "rig",
         "rig/deck/geoms/deck_plate",
         "rig/deck/instrument",
@@ -115,17 +115,9 @@ fn the_compass_recording_holds_its_panels_at_their_rates() {
         "context/scenario",
         "context/model",
         "context/summary",
-    ] {
-        assert!(rrd.static_entities.contains(e), "no static entity {e}: {:?}", rrd.static_entities);
-    }
-    for e in rrd.temporal_rows.keys().chain(&rrd.static_entities) {
-        assert!(
-            ["plots/", "spiral/", "rig", "context/", "__properties"]
-                .iter()
-                .any(|x| e.starts_with(x)),
-            "unexpected entity {e}"
-        );
-    }
+    ];
+    let trees = ["plots/", "spiral/", "rig", "context/", "__properties"];
+    common::assert_entities(&rrd, &geometry_and_context, &trees);
     // The layout names its panels.
     for v in [
         "summary",

@@ -86,7 +86,7 @@ fn recording_holds_plots_rig_context_and_layout_at_their_rates() {
         assert!((n as f64 - want_frames).abs() <= 1.0, "{e}: {n} frames, want {want_frames} ± 1");
     }
     // Geometry from the MJCF geoms (static), the fixed bodies' poses, view coordinates.
-    for e in [
+    let geometry = [
         "rig",
         "rig/deck/geoms/deck_plate",
         "rig/deck/geoms/mast",
@@ -101,16 +101,9 @@ fn recording_holds_plots_rig_context_and_layout_at_their_rates() {
         "context/scenario",
         "context/model",
         "context/summary",
-    ] {
-        assert!(rrd.static_entities.contains(e), "no static entity {e}: {:?}", rrd.static_entities);
-    }
+    ];
     // Nothing is logged outside the documented trees.
-    for e in rrd.temporal_rows.keys().chain(&rrd.static_entities) {
-        assert!(
-            ["plots/", "rig", "context/", "__properties"].iter().any(|p| e.starts_with(p)),
-            "unexpected entity {e}"
-        );
-    }
+    common::assert_entities(&rrd, &geometry, &["plots/", "rig", "context/", "__properties"]);
     // The default layout travels in the file as a blueprint store.
     assert!(
         rrd.blueprint_entities.contains("viewport"),

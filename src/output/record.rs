@@ -320,9 +320,7 @@ pub struct Recorder {
     ctx: Context,
 }
 
-pub(crate) fn rec_err(e: impl std::fmt::Display) -> RigError {
-    RigError::other(format!("recording: {e}"))
-}
+pub(crate) use crate::output::scene_log::rec_err;
 
 /// The sinks of a recording.
 pub(crate) struct Opened {

@@ -3,10 +3,14 @@
 //! primitives) and the moving bodies' poses over time, buffered and sent in columns.
 
 use crate::base::error::RigError;
-use crate::output::record::rec_err;
 use crate::output::scene::{self, Data, DisplayFrame, Scene, SceneBody, Shape};
 use mujoco_rs::prelude::*;
 use rerun::RecordingStream;
+
+/// A recording's error (every recorder's): what rerun said, as the rig's error.
+pub(crate) fn rec_err(e: impl std::fmt::Display) -> RigError {
+    RigError::other(format!("recording: {e}"))
+}
 
 /// Static geometry: view coordinates, the fixed bodies' poses (in `disp`, the display frame
 /// at t = 0), the hinged bodies' constant translations, and every drawable geom of `model`

@@ -83,3 +83,18 @@ pub fn rig_cmd() -> std::process::Command {
 pub fn read_json(path: &std::path::Path) -> serde_json::Value {
     serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
 }
+
+/// A recording's static entities include `want`, and nothing is logged outside `trees` (entity
+/// path prefixes).
+pub fn assert_entities(rrd: &gyro_rig::output::record::RrdContents, want: &[&str], trees: &[&str]) {
+    for e in want {
+        assert!(
+            rrd.static_entities.contains(*e),
+            "no static entity {e}: {:?}",
+            rrd.static_entities
+        );
+    }
+    for e in rrd.temporal_rows.keys().chain(&rrd.static_entities) {
+        assert!(trees.iter().any(|p| e.starts_with(p)), "unexpected entity {e}");
+    }
+}
