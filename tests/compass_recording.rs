@@ -237,6 +237,37 @@ fn steaming_on_a_rolling_deck_is_recorded() {
     assert!(first != last && (first - last).abs() < 1e-2, "{first} → {last}");
 }
 
+/// A speed change: the closed-form settle point is a steady course's, so the file has a gap
+/// in it (NaN) while the vehicle accelerates, and after it the settle point of the new speed,
+/// the summary's (its window lies after the change).
+#[test]
+fn a_speed_change_leaves_a_gap_in_the_closed_form() {
+    // From rest, 0.05 m/s² North over [100, 200] s: 5 m/s from then on.
+    let profile = "vehicle.profile=[{t_s = 100, accel_m_s2 = 0.05}, {t_s = 200, accel_m_s2 = 0}]";
+    let (sum, rrd, _) = recorded_run("compass-recording-speed-change", &[profile]);
+    let a = sum.analytic.compass.as_ref().unwrap();
+    let settle = line(&rrd, p::SETTLE_POINT_PATH);
+    let tilt = line(&rrd, p::SETTLE_TILT_PATH);
+    assert_eq!(settle.len() as f64, DURATION_S * RECORD_HZ + 1.0);
+    for ((t, v), (_, th)) in settle.iter().zip(&tilt) {
+        let accelerating = (100.0..200.0).contains(t);
+        assert_eq!(v.is_nan(), accelerating, "settle point at {t} s: {v}");
+        assert_eq!(th.is_nan(), accelerating, "settle tilt at {t} s: {th}");
+    }
+    // Before: at rest, the damping error alone; after: the speed error added (5 m/s North:
+    // the indication high), and at the window's middle the summary's closed form.
+    let at = |t0: f64| settle.iter().find(|(t, _)| (t - t0).abs() < 1e-9).unwrap().1;
+    let mid = 0.5 * (sum.estimation_window_s.unwrap()[0] + sum.estimation_window_s.unwrap()[1]);
+    assert!(at(50.0) < 0.0 && at(250.0) > at(50.0) + 0.5, "{} → {}", at(50.0), at(250.0));
+    let want = a.heading_error_deg;
+    assert!((at(mid) - want).abs() <= 1e-12 * want.abs(), "{} vs {want}", at(mid));
+    // The spiral marks the settle point at rest and after the change: two marks.
+    assert_eq!(rrd.points2d[p::SPIRAL_SETTLE_PATH].len(), 2);
+    // The speed panel shows the ramp: 5 m/s from 200 s on.
+    let speed = line(&rrd, p::SPEED_PATH);
+    assert!(speed.iter().all(|(t, v)| *t < 200.0 || (v - 5.0).abs() < 1e-9), "{:?}", speed.last());
+}
+
 /// From the command line a compass run records by default, as the gyro's does, and
 /// `--no-record` leaves no recording (and says so in the summary: `recording` null).
 #[test]

@@ -2,8 +2,9 @@
 //! recording ([`crate::output::compass_record`]) and the static plots
 //! ([`crate::output::compass_plots`]). Per observation it adds to the observed angles what
 //! they are read against: the closed-form settle point at that instant's speed, course and
-//! latitude (`theory::compass::Forms` of the level frame's rates then), the deck's attitude
-//! and the vehicle's speed and heading (as prescribed).
+//! latitude (`theory::compass::Forms` of the level frame's rates then; none while the vehicle
+//! accelerates or turns), the deck's attitude and the vehicle's speed and heading (as
+//! prescribed).
 
 use crate::base::error::RigError;
 use crate::base::units::{deg, rad};
@@ -127,9 +128,17 @@ impl RunWriter {
         [t, azimuth_rad, tilt_rad, heading_error_rad]: [f64; 4],
         rates: &LevelRates,
     ) -> Result<(), RigError> {
-        let forms = Forms::new(&plant.params.design, rates);
-        // The summary's closed form of the heading error, at this instant.
-        let (settle_he, settle_tilt) = (rad(forms.heading_error_deg()), forms.settle_tilt_rad);
+        // The settle point is that of a steady course and speed: none while the vehicle
+        // accelerates or turns (the compass is then thrown off it, and the steady state of
+        // that instant's acceleration is no point it could reach).
+        let steady = motion.speed.eval(t).2 == 0.0 && motion.heading_at(t).1 == 0.0;
+        let (settle_he, settle_tilt) = if steady {
+            // The summary's closed form of the heading error, at this instant.
+            let forms = Forms::new(&plant.params.design, rates);
+            (rad(forms.heading_error_deg()), forms.settle_tilt_rad)
+        } else {
+            (f64::NAN, f64::NAN)
+        };
         self.settle_heading_error_rad.push(settle_he);
         self.settle_tilt_rad.push(settle_tilt);
         let Some(r) = self.recorder.as_mut() else {

@@ -34,8 +34,35 @@ fn over_time(t: &[f64], v: &[f64]) -> (Vec<(f64, f64)>, Style) {
     }
 }
 
-fn finite(t: &[f64], v: &[f64]) -> Vec<(f64, f64)> {
-    t.iter().copied().zip(v.iter().copied()).filter(|p| p.1.is_finite()).collect()
+/// The runs of finite values of (t, v): a closed form's line, with gaps where it does not
+/// hold (none is drawn across them).
+fn segments(t: &[f64], v: &[f64]) -> Vec<Vec<(f64, f64)>> {
+    let mut out: Vec<Vec<(f64, f64)>> = Vec::new();
+    let mut open = false;
+    for (&t, &v) in t.iter().zip(v) {
+        match (v.is_finite(), open) {
+            (true, true) => out.last_mut().expect("open run").push((t, v)),
+            (true, false) => out.push(vec![(t, v)]),
+            (false, _) => {}
+        }
+        open = v.is_finite();
+    }
+    out
+}
+
+/// A multibody series and a closed form's segments (the legend names the first one).
+fn with_line<'a>(
+    first: Series<'a>,
+    label: &'a str,
+    line: &'a [Vec<(f64, f64)>],
+) -> Vec<Series<'a>> {
+    let seg = |(i, points): (usize, &'a Vec<(f64, f64)>)| Series {
+        label: if i == 0 { label } else { "" },
+        points,
+        color: PALETTE[3],
+        style: Style::Dashed,
+    };
+    std::iter::once(first).chain(line.iter().enumerate().map(seg)).collect()
 }
 
 /// Writes the three plots into `dir`.
@@ -60,7 +87,7 @@ pub fn write_compass_plots(
     let band = |st: Style| if st == Style::Band { " (min/max band)" } else { "" };
 
     let (he, he_style) = over_time(s.t_s, s.heading_error_deg);
-    let he_line = finite(s.t_s, s.settle_heading_error_deg);
+    let he_line = segments(s.t_s, s.settle_heading_error_deg);
     let he_label = format!("multibody: indication − true heading{}", band(he_style));
     let mut notes = vec![
         format!(
@@ -83,26 +110,22 @@ pub fn write_compass_plots(
         num(a.map(|a| a.damping_ratio)),
         num(m.and_then(|m| m.settle_heading_error_deg)),
     ));
-    let closed_form = "closed-form settle point (at each instant's speed, course, latitude)";
+    let closed_form = "closed-form settle point (steady course and speed; none while manoeuvring)";
     xy_chart_with_notes(
         &dir.join(format!("{name}-heading-error")),
         &format!("{name}: gyro-compass heading error{state}"),
         &notes,
         "time (s)",
         "heading error (deg)",
-        &[
+        &with_line(
             Series { label: &he_label, points: &he, color: PALETTE[0], style: he_style },
-            Series {
-                label: closed_form,
-                points: &he_line,
-                color: PALETTE[3],
-                style: Style::Dashed,
-            },
-        ][..if he_line.is_empty() { 1 } else { 2 }],
+            closed_form,
+            &he_line,
+        ),
     )?;
 
     let (tilt, tilt_style) = over_time(s.t_s, s.tilt_deg);
-    let tilt_line = finite(s.t_s, s.settle_tilt_deg);
+    let tilt_line = segments(s.t_s, s.settle_tilt_deg);
     let tilt_label = format!("multibody θ{}", band(tilt_style));
     xy_chart_with_notes(
         &dir.join(format!("{name}-tilt")),
@@ -114,15 +137,11 @@ pub fn write_compass_plots(
         )],
         "time (s)",
         "θ (deg)",
-        &[
+        &with_line(
             Series { label: &tilt_label, points: &tilt, color: PALETTE[1], style: tilt_style },
-            Series {
-                label: "closed-form settle tilt θ_s",
-                points: &tilt_line,
-                color: PALETTE[3],
-                style: Style::Dashed,
-            },
-        ][..if tilt_line.is_empty() { 1 } else { 2 }],
+            "closed-form settle tilt θ_s",
+            &tilt_line,
+        ),
     )?;
 
     let stride = s.t_s.len().div_ceil(SPIRAL_POINTS).max(1);

@@ -5,8 +5,9 @@
 //! chunks and the 3-D scene are the directional gyro's ([`crate::output::record`],
 //! [`crate::output::scene_log`]).
 //!
-//! A closed form that does not hold at an instant (NaN) is not logged there: its line has a
-//! gap rather than a wrong number.
+//! A closed form that does not hold at an instant is logged as NaN there, which the viewer
+//! draws as a gap in its line (a missing row would be drawn across); the spiral gets no
+//! settle-point mark then.
 
 use crate::base::error::RigError;
 use crate::base::units::deg;
@@ -61,6 +62,7 @@ struct Series {
     path: &'static str,
     names: Vec<&'static str>,
     rgb: Vec<[u8; 3]>,
+    width: f32,
     values: Vec<f64>,
 }
 
@@ -69,15 +71,26 @@ fn series(path: &'static str, lines: &[(&'static str, [u8; 3])]) -> Series {
         path,
         names: lines.iter().map(|l| l.0).collect(),
         rgb: lines.iter().map(|l| l.1).collect(),
+        width: 1.5,
         values: Vec::with_capacity(CHUNK * lines.len()),
     }
 }
 
-/// The multibody series, in [`CompassObservation`] order of [`CompassRecorder::push`].
-fn multibody_series() -> Vec<Series> {
+/// A closed form's line: light grey, wider, drawn over the multibody line.
+fn closed_form(path: &'static str, name: &'static str) -> Series {
+    Series { width: 2.5, ..series(path, &[(name, CLOSED_FORM_RGB)]) }
+}
+
+/// The series, in the order of [`CompassRecorder::push`].
+fn all_series() -> Vec<Series> {
     vec![
         series(p::HEADING_ERROR_PATH, &[("heading error (multibody)", [100, 160, 255])]),
+        closed_form(
+            p::SETTLE_POINT_PATH,
+            "closed-form settle point (speed + damping + apparent-vertical error)",
+        ),
         series(p::TILT_PATH, &[("tilt θ (multibody)", [255, 150, 50])]),
+        closed_form(p::SETTLE_TILT_PATH, "closed-form settle tilt θ_s"),
         series(
             p::DECK_PATH,
             &[
@@ -104,9 +117,6 @@ pub struct CompassRecorder {
     gain: f64,
     times: Vec<f64>,
     series: Vec<Series>,
-    /// The closed-form settle point's times and (heading error, tilt) (deg) where it holds.
-    settle_times: Vec<f64>,
-    settle_deg: Vec<[f64; 2]>,
     /// The spiral's points (α, θ) (deg) and colours (time).
     spiral: Vec<[f32; 2]>,
     spiral_rgb: Vec<rerun::Color>,
@@ -161,9 +171,7 @@ impl CompassRecorder {
             duration_s: s.span.duration_s,
             gain: tilt_display_gain,
             times: Vec::with_capacity(CHUNK),
-            series: multibody_series(),
-            settle_times: Vec::with_capacity(CHUNK),
-            settle_deg: Vec::with_capacity(CHUNK),
+            series: all_series(),
             spiral: Vec::with_capacity(CHUNK),
             spiral_rgb: Vec::with_capacity(CHUNK),
             marks: Vec::new(),
@@ -215,17 +223,7 @@ impl CompassRecorder {
         };
         for g in &self.series {
             let names = g.names.iter().map(|n| n.to_string()).collect();
-            self.stream().log_static(g.path, &line(names, &g.rgb, 1.5)).map_err(rec_err)?;
-        }
-        for (path, name) in [
-            (
-                p::SETTLE_POINT_PATH,
-                "closed-form settle point (speed + damping + apparent-vertical error)",
-            ),
-            (p::SETTLE_TILT_PATH, "closed-form settle tilt θ_s"),
-        ] {
-            let style = line(vec![name.to_string()], &[CLOSED_FORM_RGB], 2.5);
-            self.stream().log_static(path, &style).map_err(rec_err)?;
+            self.stream().log_static(g.path, &line(names, &g.rgb, g.width)).map_err(rec_err)?;
         }
         // Sizes in UI points: the plane's display scale must not stretch them.
         self.stream()
@@ -259,9 +257,14 @@ impl CompassRecorder {
         data: Option<(&Data, &nalgebra::Rotation3<f64>)>,
     ) -> Result<(), RigError> {
         self.times.push(o.t_s);
+        let settle = [deg(o.settle_heading_error_rad), deg(o.settle_tilt_rad)];
+        // A closed form that does not hold is NaN: the viewer breaks its line there (logging
+        // nothing would draw it straight across).
         let values = [
             vec![deg(o.heading_error_rad)],
+            vec![settle[0]],
             vec![deg(o.tilt_rad)],
+            vec![settle[1]],
             vec![deg(o.pitch_rad), deg(o.roll_rad)],
             vec![o.speed_m_s],
             vec![deg(o.heading_rad).rem_euclid(360.0)],
@@ -269,10 +272,7 @@ impl CompassRecorder {
         for (g, v) in self.series.iter_mut().zip(values) {
             g.values.extend(v);
         }
-        let settle = [deg(o.settle_heading_error_rad), deg(o.settle_tilt_rad)];
         if settle.iter().all(|v| v.is_finite()) {
-            self.settle_times.push(o.t_s);
-            self.settle_deg.push(settle);
             // The settle point in the spiral: α_s = −(heading error), θ_s.
             let at = [-settle[0], settle[1]];
             let moved = self.last_mark.is_none_or(|m| {
@@ -318,24 +318,6 @@ impl CompassRecorder {
                 .columns_of_unit_batches()
                 .map_err(rec_err)?;
             stream.send_columns(p::SPIRAL_PATH, [col], cols).map_err(rec_err)?;
-        }
-        if !self.settle_times.is_empty() {
-            let times = std::mem::take(&mut self.settle_times);
-            let settle = std::mem::take(&mut self.settle_deg);
-            send_scalars(
-                stream,
-                p::SETTLE_POINT_PATH,
-                &times,
-                settle.iter().map(|s| s[0]).collect(),
-                1,
-            )?;
-            send_scalars(
-                stream,
-                p::SETTLE_TILT_PATH,
-                &times,
-                settle.iter().map(|s| s[1]).collect(),
-                1,
-            )?;
         }
         if !self.marks.is_empty() {
             let marks = std::mem::take(&mut self.marks);
