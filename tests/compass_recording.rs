@@ -290,6 +290,23 @@ fn rig_run_records_the_compass_by_default() {
     let rows = record::read_back(&rrd).unwrap().temporal_rows[p::HEADING_ERROR_PATH];
     assert_eq!(rows, 61);
     assert!(dir.join("on/gyrocompass-settle-45N-spiral.png").is_file());
+    // A gyro run of the same name replacing it there (--force) leaves no compass plot behind.
+    let gyro = rig_cmd()
+        .args(["run", "--scenario", "paper-positional-phase0", "--set"])
+        .args(["name=gyrocompass-settle-45N", "--set", "sim.duration_s=10", "--set"])
+        .args(["sim.settle_s=5", "--force", "--json", "--out"])
+        .arg(dir.join("on"))
+        .output()
+        .unwrap();
+    assert!(gyro.status.success(), "{}", String::from_utf8_lossy(&gyro.stderr));
+    let mut files: Vec<_> = std::fs::read_dir(dir.join("on"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().into_string().unwrap())
+        .collect();
+    files.sort();
+    let want = ["-azimuth.png", "-azimuth.svg", "-tilt.png", "-tilt.svg", ".json", ".rrd"]
+        .map(|f| format!("gyrocompass-settle-45N{f}"));
+    assert_eq!(files, want, "{files:?}");
     let off =
         rig_cmd().args(args(&dir.join("off"), &["--no-record", "--no-plots"])).output().unwrap();
     assert!(off.status.success(), "{}", String::from_utf8_lossy(&off.stderr));

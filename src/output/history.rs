@@ -12,17 +12,24 @@ use std::time::{SystemTime, UNIX_EPOCH};
 /// directory, or, where links cannot be made, a one-line text file holding the directory's name.
 pub const LATEST: &str = "latest";
 
-/// The files a run named `name` writes into its output directory (summary, recording, plots).
+/// The files a run named `name` may write into its output directory (summary, recording, the
+/// plots of either instrument).
 pub fn run_files(name: &str) -> Vec<String> {
     let mut files = vec![format!("{name}.json"), format!("{name}.rrd")];
-    files.extend(
-        // The directional gyro's azimuth and tilt; the gyro-compass's heading error, tilt and
-        // settle spiral (output::compass_plots).
-        ["azimuth", "tilt", "heading-error", "spiral"]
-            .into_iter()
-            .flat_map(|p| ["png", "svg"].map(|e| format!("{name}-{p}.{e}"))),
-    );
+    // The directional gyro's azimuth and tilt; the gyro-compass's heading error and settle
+    // spiral (and its tilt: the same name).
+    files.extend(plots(name, &["azimuth", "tilt", "heading-error", "spiral"]));
     files
+}
+
+/// The plot files a run named `name` draws: the gyro-compass's (`compass`,
+/// output::compass_plots) or the directional gyro's (output::run_plots).
+pub fn plot_files(name: &str, compass: bool) -> Vec<String> {
+    plots(name, if compass { &["tilt", "heading-error", "spiral"] } else { &["azimuth", "tilt"] })
+}
+
+fn plots(name: &str, kinds: &[&str]) -> Vec<String> {
+    kinds.iter().flat_map(|p| ["png", "svg"].map(|e| format!("{name}-{p}.{e}"))).collect()
 }
 
 /// The plot files among [`run_files`].
@@ -151,17 +158,18 @@ pub fn names(root: &Path) -> Vec<String> {
 }
 
 /// After a run of `name` wrote into `dir`: removes the files an earlier run of that name left
-/// there that this one did not rewrite (its recording when `recorded` is false, its plots when
-/// `plotted` is false), so that the directory holds one run's files. Returns what it removed.
+/// there that this one did not rewrite (its recording when `recorded` is false, every plot
+/// not among `plotted`, the files this run drew), so that the directory holds one run's
+/// files. Returns what it removed.
 pub fn remove_stale(
     dir: &Path,
     name: &str,
     recorded: bool,
-    plotted: bool,
+    plotted: &[String],
 ) -> Result<Vec<PathBuf>, RigError> {
     let mut removed = Vec::new();
     for f in run_files(name) {
-        let stale = (f.ends_with(".rrd") && !recorded) || (is_plot(&f) && !plotted);
+        let stale = (f.ends_with(".rrd") && !recorded) || (is_plot(&f) && !plotted.contains(&f));
         let p = dir.join(&f);
         if stale && p.is_file() {
             std::fs::remove_file(&p).map_err(|e| {
@@ -278,13 +286,19 @@ mod tests {
         for f in run_files("a").into_iter().chain(["b.rrd".to_string()]) {
             std::fs::write(dir.join(f), b"x").unwrap();
         }
-        let removed = remove_stale(&dir, "a", false, true).unwrap();
-        assert_eq!(removed, vec![dir.join("a.rrd")]);
+        // A gyro run with its plots: the recording goes, and the compass's plots a run of
+        // that name left (its heading error and spiral; its tilt plot has the gyro's name).
+        let removed = remove_stale(&dir, "a", false, &plot_files("a", false)).unwrap();
+        let compass_only = ["heading-error.png", "heading-error.svg", "spiral.png", "spiral.svg"];
+        let want: Vec<_> = std::iter::once("a.rrd".to_string())
+            .chain(compass_only.map(|f| format!("a-{f}")))
+            .map(|f| dir.join(f))
+            .collect();
+        assert_eq!(removed, want);
         assert!(dir.join("b.rrd").exists(), "another name's file is not this run's");
-        let removed = remove_stale(&dir, "a", true, false).unwrap();
-        // Every plot either instrument writes: the gyro's azimuth and tilt, the compass's
-        // heading error and spiral (its tilt plot is the gyro's name), PNG and SVG.
-        assert_eq!(removed.len(), 8, "{removed:?}");
+        // Without plots: the gyro's four go.
+        let removed = remove_stale(&dir, "a", true, &[]).unwrap();
+        assert_eq!(removed.len(), 4, "{removed:?}");
         assert!(dir.join("a.json").exists());
         std::fs::remove_dir_all(&dir).unwrap();
     }
