@@ -221,6 +221,7 @@ fn summarise(
             within,
         ),
         settle_tilt_deg: deg(forms.settle_tilt_rad),
+        manoeuvre: None,
     };
     let measured = CompassMeasured {
         instrument: "gyrocompass".into(),
@@ -241,7 +242,18 @@ fn summarise(
             nutation_rad_s: p.nutation_rad_s,
             roll_pendulum_rad_s: p.roll_pendulum_rad_s,
         },
+        manoeuvre: None,
     };
+    let (mut measured, mut analytic, mut warnings) = (measured, analytic, warnings);
+    let after = crate::compass::manoeuvre::summarise(
+        (&s.vehicle, s.span.duration_s),
+        &p.design,
+        motion,
+        &|t| level_rates(s, motion, t),
+        (&smp.t_s, &smp.heading_error_rad),
+    );
+    (measured.manoeuvre, analytic.manoeuvre) = (after.measured, after.forms);
+    warnings.extend(after.warnings);
     let window_s = window.first().zip(window.last()).map(|(&a, &b)| [smp.t_s[a], smp.t_s[b]]);
     compass_summary(
         s,

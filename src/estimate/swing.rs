@@ -13,6 +13,9 @@ pub struct Swing {
     pub freq_rad_s: f64,
     /// Root-mean-square residual (the series' unit).
     pub rms: f64,
+    /// a and b at the first sample's time (the series' unit): the swing is
+    /// e^(−στ)·(a·cos ωτ + b·sin ωτ), τ from the first sample.
+    pub cos_sin: [f64; 2],
 }
 
 impl Swing {
@@ -79,6 +82,7 @@ pub fn fit_swing(t: &[f64], y: &[f64]) -> Option<Swing> {
         decay_per_s: best[0],
         freq_rad_s: best[1],
         rms: (ss / t.len() as f64).sqrt(),
+        cos_sin: [lin[1], lin[2]],
     })
 }
 

@@ -29,6 +29,38 @@ pub struct CompassMeasured {
     pub swing_fit_rms_deg: Option<f64>,
     /// The compass as simulated.
     pub compass_model: CompassModel,
+    /// After the run's manoeuvre (a speed or course change); null without one.
+    pub manoeuvre: Option<ManoeuvreMeasured>,
+}
+
+/// Measured around the run's manoeuvre (docs/gyrocompass.md#after-a-manoeuvre), in heading
+/// error (indication minus true heading, deg). The offset from the settle point is the heading
+/// error less the settle point where the ship is at that sample (its speed, course and
+/// latitude: `theory::compass_ballistic::settle_point`), so that the settle point's slow drift
+/// along the track is not counted as swing.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct ManoeuvreMeasured {
+    /// The manoeuvre: from the first profile segment that accelerates or turns to the end of
+    /// the last (its turn-rate ramp included) (s).
+    pub start_s: f64,
+    pub end_s: f64,
+    /// The heading error's change from the last sample before the start to the first after
+    /// the end.
+    pub deflection_deg: Option<f64>,
+    /// The offset from the settle point at the first sample after the end.
+    pub residual_deg: Option<f64>,
+    /// The largest offset (signed) from the end on.
+    pub max_departure_deg: Option<f64>,
+    /// The swing fitted to the offset from the end on (`estimate::swing`): its envelope at the
+    /// end, its first extreme (offset, time after the end), period (s), damping ratio; the
+    /// settle point found (the track's at the end plus the fit's constant). Null when there
+    /// is no swing to fit (less than one swing).
+    pub swing_amplitude_deg: Option<f64>,
+    pub first_extreme_deg: Option<f64>,
+    pub first_extreme_after_s: Option<f64>,
+    pub period_s: Option<f64>,
+    pub damping_ratio: Option<f64>,
+    pub settle_heading_error_deg: Option<f64>,
 }
 
 /// The design as simulated (docs/gyrocompass.md#the-design).

@@ -22,6 +22,7 @@
 
 use crate::base::units::{EARTH_RADIUS_M, EARTH_RATE_RAD_S, G_M_S2, deg};
 use crate::theory::analytic::level_vertical_rate_rad_s;
+use crate::theory::compass_swing::FreeSwing;
 use nalgebra::Complex;
 use serde::Serialize;
 use std::f64::consts::PI;
@@ -166,13 +167,22 @@ impl Forms {
         (-PI * self.damping_ratio / (1.0 - self.damping_ratio.powi(2)).sqrt()).exp()
     }
 
+    /// The free swing about the settle point from the offsets `(x0, y0)` (rad) of azimuth
+    /// and tilt, with this point's slow pair (`theory::compass_swing`).
+    pub fn swing(&self, design: &Design, w: &LevelRates, offsets: (f64, f64)) -> FreeSwing {
+        let k = design.pendulous_n_m / design.h_n_m_s + w.north_rad_s;
+        let wd = self.damped_rad_s;
+        let sigma = self.damping_ratio * wd / (1.0 - self.damping_ratio.powi(2)).sqrt();
+        FreeSwing::new(sigma, wd, k, offsets)
+    }
+
     /// Settling time: the last time the azimuth is more than `within_rad` off the settle
     /// point, after the release at azimuth `alpha0_rad` and tilt `theta0_rad` (s); `None`
     /// undamped, `Some(0)` when never off. With x = α − α_s, x(0) = x₀ and
     /// ẋ(0) = −k·(θ₀ − θ_s) = ẋ₀, the slow pair s = −σ ± i·ω_d gives
-    /// x = e^(−σt)·(x₀·cos ω_d t + (ẋ₀ + σ·x₀)/ω_d · sin ω_d t); its envelope A·e^(−σt),
-    /// A = √(x₀² + ((ẋ₀ + σ·x₀)/ω_d)²), falls to ε at ln(A/ε)/σ, and x is scanned back from
-    /// there (steps of a 4000th of a period) for its last exceedance.
+    /// x = e^(−σt)·(x₀·cos ω_d t + (ẋ₀ + σ·x₀)/ω_d · sin ω_d t) ([`FreeSwing`]); its envelope
+    /// A·e^(−σt), A = √(x₀² + ((ẋ₀ + σ·x₀)/ω_d)²), falls to ε at ln(A/ε)/σ, and x is scanned
+    /// back from there (steps of a 4000th of a period) for its last exceedance.
     pub fn settling_time_s(
         &self,
         design: &Design,
@@ -180,22 +190,19 @@ impl Forms {
         (alpha0_rad, theta0_rad): (f64, f64),
         within_rad: f64,
     ) -> Option<f64> {
-        let k = design.pendulous_n_m / design.h_n_m_s + w.north_rad_s;
-        let wd = self.damped_rad_s;
-        let sigma = self.damping_ratio * wd / (1.0 - self.damping_ratio.powi(2)).sqrt();
-        let x0 = alpha0_rad - self.settle_azimuth_rad;
-        let b = (-k * (theta0_rad - self.settle_tilt_rad) + sigma * x0) / wd;
+        let offsets = (alpha0_rad - self.settle_azimuth_rad, theta0_rad - self.settle_tilt_rad);
+        let swing = self.swing(design, w, offsets);
+        let sigma = swing.decay_per_s;
         if sigma <= 0.0 {
             return None;
         }
-        let a = x0.hypot(b);
+        let a = swing.amplitude_rad();
         if a <= within_rad {
             return Some(0.0);
         }
-        let x = |t: f64| (-sigma * t).exp() * (x0 * (wd * t).cos() + b * (wd * t).sin());
-        let (end, step) = ((a / within_rad).ln() / sigma, 2.0 * PI / wd / 4000.0);
+        let (end, step) = ((a / within_rad).ln() / sigma, 2.0 * PI / swing.freq_rad_s / 4000.0);
         let n = (end / step).ceil() as u64;
-        let last = (0..=n).rev().map(|i| i as f64 * step).find(|&t| x(t).abs() > within_rad);
+        let last = (0..=n).rev().map(|i| i as f64 * step).find(|&t| swing.at(t).abs() > within_rad);
         Some(last.unwrap_or(0.0))
     }
 
@@ -257,4 +264,6 @@ pub struct CompassAnalytic {
     pub settling_time_s: Option<f64>,
     /// The settle point's tilt (deg).
     pub settle_tilt_deg: f64,
+    /// After the run's manoeuvre (`theory::compass_ballistic`); null without one.
+    pub manoeuvre: Option<crate::theory::compass_manoeuvre::ManoeuvreForms>,
 }
