@@ -16,7 +16,12 @@ pub const SCENARIOS: &[(&str, &str)] = &[
         include_str!("../../scenarios/acceleration-maneuver-positional.toml"),
     ),
     ("earth-rate-45N", include_str!("../../scenarios/earth-rate-45N.toml")),
+    (
+        "gyrocompass-course-change-180",
+        include_str!("../../scenarios/gyrocompass-course-change-180.toml"),
+    ),
     ("gyrocompass-settle-45N", include_str!("../../scenarios/gyrocompass-settle-45N.toml")),
+    ("gyrocompass-speed-change", include_str!("../../scenarios/gyrocompass-speed-change.toml")),
     ("gyrocompass-steaming-20kn", include_str!("../../scenarios/gyrocompass-steaming-20kn.toml")),
     ("marine-positional-phase0", include_str!("../../scenarios/marine-positional-phase0.toml")),
     ("paper-integral", include_str!("../../scenarios/paper-integral.toml")),
