@@ -74,7 +74,7 @@ fn speed_change_schuler_tuned_goes_straight_and_mistuned_swings() {
     assert!(mis_left.abs() > 250.0 * left.abs(), "mistuned {mis_left}° vs {left}°");
     // Mistuned: measured against the linear response (inertias, drag, apparent vertical) and
     // the free swing (the quartic's slow pair) after it. Differences measured: deflection
-    // and offset 7e-5° and 2e-4° of 7.29° and 5.50° (the same nutation noise: 1e-3°);
+    // and offset 4e-5° each, of 7.29° and 5.50° (the Schuler run's nutation noise bounds them: 1e-3°);
     let (d, r) = (mm.deflection_deg.unwrap(), mm.residual_deg.unwrap());
     assert!((d - ma.deflection_deg).abs() < 1e-3, "deflection {d}° vs {}°", ma.deflection_deg);
     assert!((r - ma.residual_deg).abs() < 1e-3, "residual {r}° vs {}°", ma.residual_deg);
