@@ -176,11 +176,33 @@ impl Summary {
         let settle = format!("settling to {}° (s)", c.settle_within_deg);
         s += &row(&settle, c.settling_time_s, a.settling_time_s);
         s += &row("settle tilt (deg)", c.settle_tilt_deg, Some(a.settle_tilt_deg));
+        s += &manoeuvre_rows(c.manoeuvre.as_ref(), a.manoeuvre.as_ref());
         for w in &self.warnings {
             s += &format!("warning: {w}\n");
         }
         s
     }
+}
+
+/// A compass run's rows for its manoeuvre (docs/gyrocompass.md#after-a-manoeuvre): none
+/// without one.
+fn manoeuvre_rows(
+    m: Option<&crate::output::compass_summary::ManoeuvreMeasured>,
+    a: Option<&crate::theory::compass_manoeuvre::ManoeuvreForms>,
+) -> String {
+    let Some(m) = m else { return String::new() };
+    let row = |name: &str, mb: Option<f64>, cf: Option<f64>| quantity_row(28, name, mb, cf);
+    let f = |g: fn(&crate::theory::compass_manoeuvre::ManoeuvreForms) -> f64| a.map(g);
+    let mut s = format!("manoeuvre {} – {} s\n", m.start_s, m.end_s);
+    s += &row("  deflection (deg)", m.deflection_deg, f(|a| a.deflection_deg));
+    s += &row("    short form (deg)", None, f(|a| a.ballistic_deflection_deg));
+    s += &row("  settle point move (deg)", None, f(|a| a.settle_change_deg));
+    s += &row("  offset at the end (deg)", m.residual_deg, f(|a| a.residual_deg));
+    s += &row("  largest offset after (deg)", m.max_departure_deg, f(|a| a.max_departure_deg));
+    s += &row("  swing envelope (deg)", m.swing_amplitude_deg, f(|a| a.swing_amplitude_deg));
+    s += &row("  first extreme (deg)", m.first_extreme_deg, f(|a| a.first_extreme_deg));
+    s += &row("  first extreme after (s)", m.first_extreme_after_s, f(|a| a.first_extreme_after_s));
+    s
 }
 
 /// The header of a run's table, its first column `name_width` wide.
