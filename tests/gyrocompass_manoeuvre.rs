@@ -6,8 +6,8 @@
 //!
 //! Each run starts on its closed-form settle point (`compass.initial_*`) so no release swing
 //! has to die out, and manoeuvres at 100 s. What it costs (5 ms steps, ~11 µs a step on the
-//! 2-core VM): 2 000 + 3 000 s for the speed change, 3 × 1 100 + 1 600 s for the turn — about
-//! 2 M steps in all.
+//! 2-core VM): 2 000 + 2 × 3 000 s for the speed changes, 3 × 1 100 + 1 600 s for the turn —
+//! about 2.6 M steps in all.
 
 mod common;
 
@@ -104,6 +104,37 @@ fn speed_change_schuler_tuned_goes_straight_and_mistuned_swings() {
     // Its period, measured +0.28 % (the same two causes): 0.85 %.
     let p = mm.period_s.unwrap();
     assert!(rel(p, ma.period_s) < 8.5e-3, "period {p} s vs {} s", ma.period_s);
+}
+
+/// A long manoeuvre: the same 20 kn reached in 1 000 s, 38 % of the 2500-s design's period.
+/// The short form, which takes the manoeuvre as an impulse, is then far off (deflection 7.36°
+/// against 4.27°); the linear response along the trajectory is not.
+#[test]
+fn a_long_speed_change_follows_the_linear_response() {
+    let mut sets = vec![
+        MISTUNED,
+        "sim.duration_s=3000",
+        "sim.settle_s=2500",
+        "vehicle.profile=[{t_s=100, accel_m_s2=0.010289},{t_s=1100, accel_m_s2=0}]",
+    ];
+    sets.extend(MISTUNED_AT_REST);
+    let sum = common::run(&scenario("gyrocompass-speed-change", &sets)).summary;
+    let (m, a) = manoeuvre(&sum);
+    assert!(rel(a.duration_over_period, 0.377) < 2e-3, "{}", a.duration_over_period);
+    assert!(rel(a.ballistic_deflection_deg, a.deflection_deg) > 0.5, "{a:?}");
+    // Measured 4.27122° and 2.47938° against 4.27123° and 2.47938°: 1e-5° apart; the bound
+    // is the nutation noise of the samples, 1e-3°, as above.
+    let (d, r) = (m.deflection_deg.unwrap(), m.residual_deg.unwrap());
+    assert!((d - a.deflection_deg).abs() < 1e-3, "deflection {d}° vs {}°", a.deflection_deg);
+    assert!((r - a.residual_deg).abs() < 1e-3, "residual {r}° vs {}°", a.residual_deg);
+    // The swing after it: envelope +0.22 %, first extreme +0.17 % and its time +0.12 %
+    // (the latitude's drift and the swing's nonlinearity, as above): 3× each.
+    let amp = m.swing_amplitude_deg.unwrap();
+    assert!(rel(amp, a.swing_amplitude_deg) < 7e-3, "envelope {amp}° vs {a:?}");
+    let e = m.first_extreme_deg.unwrap();
+    assert!(rel(e, a.first_extreme_deg) < 5e-3, "first extreme {e}° vs {a:?}");
+    let te = m.first_extreme_after_s.unwrap();
+    assert!(rel(te, a.first_extreme_after_s) < 4e-3, "at {te} s vs {a:?}");
 }
 
 /// A 180° flat turn from North to South at 20 kn, 1°/s (100–285 s). Schuler-tuned, the
