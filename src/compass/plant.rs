@@ -48,6 +48,11 @@ pub struct Params {
     pub roll_pendulum_rad_s: f64,
     /// Spin servo's rate kv/J (rad/s).
     pub spin_servo_rad_s: f64,
+    /// The sphere's inertia about its spin axis through the joint, B (kg·m², m·l² included).
+    pub roll_inertia_kg_m2: f64,
+    /// The sphere's own pendulous moment m·g·l (N·m): the design's P for the pendulous
+    /// sphere, 0 for the electric design's balanced one (its P is the torquer's).
+    pub sphere_pendulous_n_m: f64,
 }
 
 /// MuJoCo model and data of the compass.
@@ -284,7 +289,16 @@ fn configure(
         Design::tuned(h, inertia, rad(c.design_latitude_deg), c.period_s(), c.damping_ratio)
     };
     let design = tuned(tuned(0.0).pendulous_n_m / (mass * G_M_S2));
-    let l = design.pendulous_n_m / (mass * G_M_S2);
+    // The electric design: the same P made by the torquer, the sphere balanced (l = 0), D
+    // re-tuned with the level filter (docs/gyrocompass.md#the-compensated-design).
+    let (design, l) = match c.electric_filter_s() {
+        Some(tau) => {
+            let inertia = (about(m, x), about(m, z));
+            (design.electric(inertia, rad(c.design_latitude_deg), c.damping_ratio, tau), 0.0)
+        }
+        None => (design, design.pendulous_n_m / (mass * G_M_S2)),
+    };
+    let sphere_p = if l == 0.0 { 0.0 } else { design.pendulous_n_m };
     m.body_ipos_mut()[ids.sphere_body] = [0.0, 0.0, -l];
     let (a, b, cz) = (about(m, x) + mass * l * l, about(m, y) + mass * l * l, about(m, z));
     let kv = m.actuator_gainprm()[ids.spin_act][0] * m.actuator_gear()[ids.spin_act][0].powi(2);
@@ -294,7 +308,9 @@ fn configure(
         pendulum_length_m: l,
         sphere_mass_kg: mass,
         nutation_rad_s: h / (a * cz).sqrt(),
-        roll_pendulum_rad_s: (design.pendulous_n_m / b).sqrt(),
+        roll_pendulum_rad_s: (sphere_p / b).sqrt(),
         spin_servo_rad_s: kv / j_spin,
+        roll_inertia_kg_m2: b,
+        sphere_pendulous_n_m: sphere_p,
     })
 }

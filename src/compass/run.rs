@@ -6,7 +6,8 @@
 use crate::base::error::RigError;
 use crate::base::monitor::Monitor;
 use crate::base::units::{deg, rad, wrap_pi};
-use crate::compass::plant::CompassPlant;
+use crate::compass::plant::{CompassPlant, Params};
+use crate::compass::torquer::{Electric, Torquer};
 use crate::config::instrument::Compass;
 use crate::config::resolve::Resolved;
 use crate::estimate::swing::{Swing, fit_swing};
@@ -14,6 +15,7 @@ use crate::motion::{DeckMotion, N_DECK, YAW};
 use crate::output::compass_summary::{CompassMeasured, CompassModel};
 use crate::output::report::{AnalyticSummary, ModelSummary, Summary};
 use crate::theory::compass::{CompassAnalytic, Forms, LevelRates};
+use crate::theory::compass_rolling::{Rolling, Sphere, components};
 use nalgebra::Vector3;
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -73,7 +75,16 @@ pub fn run(inputs: &Resolved, c: &Compass, out: &Outputs) -> Result<CompassRun, 
     let dt = plant.timestep_s;
     let n_steps = (inputs.span.duration_s / dt).round() as u64;
     let obs_every = ((1.0 / (inputs.outputs.record_hz * dt)).round() as u64).max(1);
-    let damping = plant.params.design.damping_n_m_rad;
+    let mut torquer = match c.electric_filter_s() {
+        None => Torquer::Pendulous { damping_n_m_rad: plant.params.design.damping_n_m_rad },
+        Some(filter_s) => Torquer::Electric(Electric {
+            pendulous_n_m: plant.params.design.pendulous_n_m,
+            damping_n_m_rad: plant.params.design.damping_n_m_rad,
+            filter_s,
+            offset_m: inputs.plant.offset_m,
+            filtered_rad: None,
+        }),
+    };
     let mut smp = Samples::default();
     let mut track = (0.0f64, 0.0f64);
     let mut stop: Option<(f64, String)> = None;
@@ -86,12 +97,13 @@ pub fn run(inputs: &Resolved, c: &Compass, out: &Outputs) -> Result<CompassRun, 
         let (mid, gravity) = motion.joints_and_gravity(t + 0.5 * dt);
         plant.set_gravity(&gravity);
         plant.drive_deck(&mid, 0.5 * dt);
-        // The damping torquer: −D·θ about the level frame's vertical, θ the spin axis' tilt
-        // now (the level frame of the same instant as the state: the frame turns at ω_N, so
-        // a half-step apart would lean the tilt by ω_N·dt/2), held over the step.
+        // The torquer (compass::torquer): from the spin axis' tilt now (the level frame of
+        // the same instant as the state: the frame turns at ω_N, so a half-step apart would
+        // lean the tilt by ω_N·dt/2), held over the step.
         let up = motion.level(t).r_level * Vector3::z();
-        let tilt = plant.spin_axis_world().dot(&up).clamp(-1.0, 1.0).asin();
-        plant.set_sphere_torque(&(up * (-damping * tilt)));
+        let tau =
+            torquer.torque(&plant.spin_axis_world(), &up, dt, || motion.joints_and_gravity(t));
+        plant.set_sphere_torque(&tau);
         plant.step();
         steps += 1;
         if !steps.is_multiple_of(obs_every) && steps != n_steps {
@@ -171,6 +183,31 @@ fn level_rates(s: &Resolved, motion: &DeckMotion, t: f64) -> LevelRates {
     LevelRates::moving(lat, (speed * ce, speed * se), (f.y, f.x))
 }
 
+/// The intercardinal rolling error at `t` (rad, indication minus true heading) from the run's
+/// resolved deck harmonics and the sphere as simulated (theory::compass_rolling); `None` for a
+/// recorded motion or when the rolling torque leaves no settle point.
+fn rolling_error_rad(
+    s: &Resolved,
+    p: &Params,
+    motion: &DeckMotion,
+    (forms, rates): (&Forms, &LevelRates),
+    t: f64,
+) -> Option<f64> {
+    let rolling = Rolling {
+        sphere: Sphere {
+            h_n_m_s: p.design.h_n_m_s,
+            pendulous_n_m: p.sphere_pendulous_n_m,
+            roll_inertia_kg_m2: p.roll_inertia_kg_m2,
+            azimuth_inertia_kg_m2: p.design.azimuth_inertia_kg_m2,
+            viscous_n_m_s_rad: p.design.viscous_n_m_s_rad,
+        },
+        components: components(&s.deck)?,
+        offset_m: s.deck.offset_m,
+        heading_rad: motion.heading_at(t).0,
+    };
+    rolling.error_rad(forms.settle_azimuth_rad, rates.north_rad_s)
+}
+
 /// The summary: the swing fitted over the whole run, the heading error over the window
 /// [sim.settle_s, end], and the closed forms at the window's middle.
 fn summarise(
@@ -205,8 +242,10 @@ fn summarise(
     let rates = level_rates(s, motion, t_mid);
     let forms = Forms::new(&p.design, &rates);
     let start = (rad(c.initial_azimuth_deg), rad(c.initial_tilt_deg));
+    let rolling_deg = rolling_error_rad(s, p, motion, (&forms, &rates), t_mid).map(deg);
     let analytic = CompassAnalytic {
-        heading_error_deg: forms.heading_error_deg(),
+        heading_error_deg: forms.heading_error_deg() + rolling_deg.unwrap_or(0.0),
+        rolling_error_deg: rolling_deg,
         speed_error_deg: deg(forms.speed_error_rad),
         damping_error_deg: deg(forms.damping_error_rad),
         vertical_error_deg: deg(forms.vertical_error_rad),
@@ -214,12 +253,13 @@ fn summarise(
         undamped_period_s: 2.0 * std::f64::consts::PI / forms.omega0_rad_s,
         damping_ratio: forms.damping_ratio,
         swing_ratio: forms.swing_ratio(),
-        settling_time_s: forms.settling_time_s(
-            &p.design,
-            &level_rates(s, motion, 0.0),
-            start,
-            within,
-        ),
+        // The electric design's filter adds a third mode the two-mode envelope leaves out.
+        settling_time_s: p
+            .design
+            .level_filter_s
+            .is_none()
+            .then(|| forms.settling_time_s(&p.design, &level_rates(s, motion, 0.0), start, within))
+            .flatten(),
         settle_tilt_deg: deg(forms.settle_tilt_rad),
     };
     let measured = CompassMeasured {

@@ -16,6 +16,14 @@ pub const SCENARIOS: &[(&str, &str)] = &[
         include_str!("../../scenarios/acceleration-maneuver-positional.toml"),
     ),
     ("earth-rate-45N", include_str!("../../scenarios/earth-rate-45N.toml")),
+    (
+        "gyrocompass-rolling-intercardinal",
+        include_str!("../../scenarios/gyrocompass-rolling-intercardinal.toml"),
+    ),
+    (
+        "gyrocompass-rolling-intercardinal-electric",
+        include_str!("../../scenarios/gyrocompass-rolling-intercardinal-electric.toml"),
+    ),
     ("gyrocompass-settle-45N", include_str!("../../scenarios/gyrocompass-settle-45N.toml")),
     ("gyrocompass-steaming-20kn", include_str!("../../scenarios/gyrocompass-steaming-20kn.toml")),
     ("marine-positional-phase0", include_str!("../../scenarios/marine-positional-phase0.toml")),

@@ -88,7 +88,31 @@ pub struct Compass {
     pub initial_azimuth_deg: f64,
     /// The spin axis' elevation above the level plane at t = 0 (deg, default 0).
     pub initial_tilt_deg: f64,
+    /// How the compass seeks the meridian (default `pendulous`, the bottom-heavy sphere);
+    /// `electric`: a balanced sphere whose pendulous and damping torques a torquer makes from
+    /// a level sensor (docs/gyrocompass.md#the-compensated-design).
+    pub design: CompassDesign,
+    /// The electric design's level filter: the first-order time constant of the apparent
+    /// tilt the torquer uses (s, default 60, long against the sea's 6–15 s); 0: unfiltered.
+    /// The pendulous design has no filter and refuses a value other than the default.
+    pub level_filter_s: f64,
 }
+
+/// How the compass makes its pendulous torque (docs/gyrocompass.md).
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum CompassDesign {
+    /// The bottom-heavy gyro-sphere: P = m·g·l from its centre of mass below the joint.
+    #[default]
+    Pendulous,
+    /// The electrically controlled compass: the sphere balanced (l = 0), the torques −P·θ_f
+    /// about the horizontal axis across the spin axis and −D·θ_f about the vertical from the
+    /// level sensor's apparent tilt θ_f, low-pass filtered.
+    Electric,
+}
+
+/// The electric design's level filter by default (s).
+pub const DEFAULT_LEVEL_FILTER_S: f64 = 60.0;
 
 impl Default for Compass {
     fn default() -> Self {
@@ -99,6 +123,8 @@ impl Default for Compass {
             sphere_damping_n_m_s_rad: None,
             initial_azimuth_deg: 0.0,
             initial_tilt_deg: 0.0,
+            design: CompassDesign::Pendulous,
+            level_filter_s: DEFAULT_LEVEL_FILTER_S,
         }
     }
 }
@@ -125,7 +151,22 @@ impl Compass {
             within("sphere_damping_n_m_s_rad", v, 0.0, 100.0)?;
         }
         within("initial_azimuth_deg", self.initial_azimuth_deg, -60.0, 60.0)?;
-        within("initial_tilt_deg", self.initial_tilt_deg, -10.0, 10.0)
+        within("initial_tilt_deg", self.initial_tilt_deg, -10.0, 10.0)?;
+        // Up to an hour: a longer filter than that is no longer short against the swing.
+        within("level_filter_s", self.level_filter_s, 0.0, 3600.0)?;
+        if self.design == CompassDesign::Pendulous && self.level_filter_s != DEFAULT_LEVEL_FILTER_S
+        {
+            return Err(format!(
+                "compass.level_filter_s = {} applies to compass.design = \"electric\" only (the pendulous sphere has no level filter)",
+                num(self.level_filter_s)
+            ));
+        }
+        Ok(())
+    }
+
+    /// The level filter's time constant (s) when the design is electric, else `None`.
+    pub fn electric_filter_s(&self) -> Option<f64> {
+        (self.design == CompassDesign::Electric).then_some(self.level_filter_s)
     }
 }
 

@@ -169,6 +169,7 @@ impl Summary {
         s += &row("  speed error (deg)", None, Some(a.speed_error_deg));
         s += &row("  damping error (deg)", None, Some(a.damping_error_deg));
         s += &row("  app. vertical error (deg)", None, Some(a.vertical_error_deg));
+        s += &row("  rolling error (deg)", None, a.rolling_error_deg);
         s += &row("period (s)", c.period_s, Some(a.period_s));
         s += &row("undamped period (s)", None, Some(a.undamped_period_s));
         s += &row("damping ratio", c.damping_ratio, Some(a.damping_ratio));

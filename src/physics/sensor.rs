@@ -122,19 +122,11 @@ impl Sensor {
         r_deck * (r_housing * Vector3::y())
     }
 
-    /// Specific force at the gimbal centre in the world (m/s²): `a − g`, with the centre's
-    /// acceleration `a = p̈_rc + ω̇ × r + ω × (ω × r)`, `r = R_deck·(0, 0, z_c)`, from the
-    /// prescribed deck state (rolling-centre acceleration, deck ω and ω̇ from the hinge chain).
+    /// Specific force at the gimbal centre in the world (m/s²): [`specific_force_at`] the
+    /// gimbal centre's height.
     #[inline]
     pub fn specific_force_world(&self, deck: &DeckState, gravity: &Vector3<f64>) -> Vector3<f64> {
-        let hinge = |v: &[f64; motion::N_DECK]| [v[YAW], v[PITCH], v[ROLL]];
-        let (q, qd, qdd) = (hinge(&deck.q), hinge(&deck.qd), hinge(&deck.qdd));
-        let (w, wd) = motion::chain_rates(&q, &qd, &qdd);
-        let r: Rotation3<f64> = motion::deck_rotation(q[0], q[1], q[2]);
-        let c = r * Vector3::new(0.0, 0.0, self.offset_m);
-        let a_rc =
-            Vector3::new(deck.qdd[motion::EAST], deck.qdd[motion::NORTH], deck.qdd[motion::UP]);
-        a_rc + wd.cross(&c) + w.cross(&w.cross(&c)) - gravity
+        specific_force_at(deck, gravity, self.offset_m)
     }
 
     /// The configured reading from MuJoCo's `sensordata` as the last `mj_step` left it (the
@@ -190,6 +182,21 @@ impl MidStepHold {
         self.last_rad = Some(s_rad);
         held
     }
+}
+
+/// Specific force (m/s², world) at the point `offset_m` above the rolling centre along the
+/// deck normal: `a − g`, with the point's acceleration `a = p̈_rc + ω̇ × r + ω × (ω × r)`,
+/// `r = R_deck·(0, 0, z_c)`, from the prescribed deck state (rolling-centre acceleration, deck
+/// ω and ω̇ from the hinge chain). The gyro's gimbal centre and the compass's pivot.
+#[inline]
+pub fn specific_force_at(deck: &DeckState, gravity: &Vector3<f64>, offset_m: f64) -> Vector3<f64> {
+    let hinge = |v: &[f64; motion::N_DECK]| [v[YAW], v[PITCH], v[ROLL]];
+    let (q, qd, qdd) = (hinge(&deck.q), hinge(&deck.qd), hinge(&deck.qdd));
+    let (w, wd) = motion::chain_rates(&q, &qd, &qdd);
+    let r: Rotation3<f64> = motion::deck_rotation(q[0], q[1], q[2]);
+    let c = r * Vector3::new(0.0, 0.0, offset_m);
+    let a_rc = Vector3::new(deck.qdd[motion::EAST], deck.qdd[motion::NORTH], deck.qdd[motion::UP]);
+    a_rc + wd.cross(&c) + w.cross(&w.cross(&c)) - gravity
 }
 
 #[cfg(test)]

@@ -41,6 +41,10 @@ pub struct Design {
     /// The liquid's viscous drag on the sphere turning in its case (N·m·s/rad): it damps the
     /// nutation, which the damping torque alone would make grow at ≈ D/(2H).
     pub viscous_n_m_s_rad: f64,
+    /// The electric design (docs/gyrocompass.md#the-compensated-design): its torques follow
+    /// the level sensor's apparent tilt through a first-order filter of this time constant (s);
+    /// `None`: the pendulous sphere, whose torque follows the tilt itself.
+    pub level_filter_s: Option<f64>,
 }
 
 impl Design {
@@ -64,9 +68,46 @@ impl Design {
             tilt_inertia_kg_m2: a,
             azimuth_inertia_kg_m2: c,
             viscous_n_m_s_rad: viscous,
+            level_filter_s: None,
         };
         let w0 = Forms::new(&undamped, &LevelRates::at_rest(latitude_rad)).omega0_rad_s;
         Design { damping_n_m_rad: 2.0 * zeta * w0 * h_n_m_s, ..undamped }
+    }
+
+    /// The electric design of the same P: the torques through the level filter `filter_s`,
+    /// `(a, c)` the balanced sphere's inertias, and D such that the swing's damping ratio at
+    /// rest at `latitude_rad` is `zeta` (the slow pair of the quintic below, D found by
+    /// bisection: the filter's lag on the pendulous torque takes ≈ τ·ω₀/2 off ζ, so
+    /// D = 2·ζ·ω₀·H would fall short, and ζ = 0 needs D ≈ τ·P·ω_N to be undamped).
+    pub fn electric(
+        self,
+        (a, c): (f64, f64),
+        latitude_rad: f64,
+        zeta: f64,
+        filter_s: f64,
+    ) -> Design {
+        let with = |d: f64| Design {
+            damping_n_m_rad: d,
+            tilt_inertia_kg_m2: a,
+            azimuth_inertia_kg_m2: c,
+            level_filter_s: Some(filter_s),
+            ..self
+        };
+        let rest = LevelRates::at_rest(latitude_rad);
+        let zeta_of = |d: f64| Forms::new(&with(d), &rest).damping_ratio;
+        let w0 = Forms::new(&with(0.0), &rest).omega0_rad_s;
+        let (mut lo, mut hi) = (0.0, 2.0 * (zeta + 0.5) * w0 * self.h_n_m_s);
+        while zeta_of(hi) < zeta && hi < 1e6 {
+            hi *= 2.0;
+        }
+        if zeta_of(lo) >= zeta {
+            return with(0.0);
+        }
+        for _ in 0..100 {
+            let mid = 0.5 * (lo + hi);
+            if zeta_of(mid) < zeta { lo = mid } else { hi = mid }
+        }
+        with(0.5 * (lo + hi))
     }
 }
 
@@ -146,8 +187,15 @@ impl Forms {
         let linear = (w.east_rad_s - f_e * (w.up_rad_s - w.north_rad_s * tilt) + damping * tilt)
             / (w.north_rad_s - f_n * w.up_rad_s);
         let speed_azimuth = w.east_rad_s.atan2(w.north_rad_s);
-        let damping_azimuth = damping * tilt / w.north_rad_s;
-        let vertical_azimuth = linear - w.east_rad_s / w.north_rad_s - damping_azimuth;
+        let (damping_azimuth, vertical_azimuth) = if d.level_filter_s.is_some() {
+            // The electric design: its torques follow the apparent tilt θ + f_N/g and the
+            // pendulous one is horizontal, so the balance about the vertical has no
+            // apparent-vertical part: α·ω_N = ω_E + d·(θ + f_N/g).
+            (damping * (tilt + f_n) / w.north_rad_s, 0.0)
+        } else {
+            let damping_azimuth = damping * tilt / w.north_rad_s;
+            (damping_azimuth, linear - w.east_rad_s / w.north_rad_s - damping_azimuth)
+        };
         Forms {
             omega0_rad_s: omega0,
             damped_rad_s: slow.im.abs(),
@@ -211,6 +259,9 @@ impl Forms {
 /// (docs/gyrocompass.md#inertia-and-drag): the companion matrix's eigenvalue of least modulus;
 /// the quadratic of the gyroscopic limit when A·C = 0.
 fn slow_root(d: &Design, w: &LevelRates) -> Complex<f64> {
+    if let Some(tau) = d.level_filter_s {
+        return slow_root_filtered(d, w, tau);
+    }
     let h = d.h_n_m_s;
     let k = d.pendulous_n_m / h + w.north_rad_s;
     let (a, c, v) = (d.tilt_inertia_kg_m2, d.azimuth_inertia_kg_m2, d.viscous_n_m_s_rad);
@@ -236,11 +287,57 @@ fn slow_root(d: &Design, w: &LevelRates) -> Complex<f64> {
     Complex::new(slow.re, slow.im.abs())
 }
 
+/// The electric design's swing: with F = 1/(1 + τ·s) on the torques' tilt, the quartic becomes
+/// the quintic (docs/gyrocompass.md#the-compensated-design)
+/// (1 + τ·s)·[H²·s² + (A·s² + c·s + H·ω_N)·(C·s² + c·s + H·ω_N)] + H·D·s
+///   + P·(C·s² + c·s + H·ω_N) = 0,
+/// whose slow pair is the complex pair of least modulus (the filter's own root is real).
+fn slow_root_filtered(d: &Design, w: &LevelRates, tau: f64) -> Complex<f64> {
+    let h = d.h_n_m_s;
+    let (a, c, v, wn) =
+        (d.tilt_inertia_kg_m2, d.azimuth_inertia_kg_m2, d.viscous_n_m_s_rad, w.north_rad_s);
+    let q =
+        [a * c, (a + c) * v, h * h + v * v + h * wn * (a + c), 2.0 * v * h * wn, h * h * wn * wn];
+    let p = d.pendulous_n_m;
+    // Highest power first: s⁵ … s⁰.
+    let mut poly =
+        vec![tau * q[0], q[0] + tau * q[1], q[1] + tau * q[2], q[2] + tau * q[3] + p * c];
+    poly.push(q[3] + tau * q[4] + h * d.damping_n_m_rad + p * v);
+    poly.push(q[4] + p * h * wn);
+    while poly.first().is_some_and(|x| *x == 0.0) {
+        poly.remove(0);
+    }
+    let n = poly.len() - 1;
+    let roots: Vec<Complex<f64>> = if n <= 2 {
+        let (a2, a1, a0) =
+            if n == 2 { (poly[0], poly[1], poly[2]) } else { (0.0, poly[0], poly[1]) };
+        let disc = Complex::new(a1 * a1 - 4.0 * a2 * a0, 0.0).sqrt();
+        vec![(-a1 + disc) / (2.0 * a2), (-a1 - disc) / (2.0 * a2)]
+    } else {
+        let mut m = nalgebra::DMatrix::<f64>::zeros(n, n);
+        for j in 0..n {
+            m[(0, j)] = -poly[j + 1] / poly[0];
+        }
+        for i in 1..n {
+            m[(i, i - 1)] = 1.0;
+        }
+        m.complex_eigenvalues().iter().copied().collect()
+    };
+    let by_norm = |x: &Complex<f64>, y: &Complex<f64>| x.norm().total_cmp(&y.norm());
+    let complex = roots.iter().copied().filter(|r| r.im.abs() > 1e-9 * r.norm()).min_by(by_norm);
+    let slow = complex.or_else(|| roots.iter().copied().min_by(by_norm)).expect("roots");
+    Complex::new(slow.re, slow.im.abs())
+}
+
 /// The closed forms at the run's resolved inputs (docs/gyrocompass.md#closed-forms).
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct CompassAnalytic {
-    /// Speed, damping and apparent-vertical errors (deg, indication minus true heading).
+    /// Speed, damping, apparent-vertical and rolling errors (deg, indication minus true
+    /// heading).
     pub heading_error_deg: f64,
+    /// The intercardinal rolling error (deg; `theory::compass_rolling`): null for a recorded
+    /// motion (its components are not resolved into harmonics).
+    pub rolling_error_deg: Option<f64>,
     /// atan(V_N/(R·Ω·cos φ + V_E)) (deg).
     pub speed_error_deg: f64,
     /// −d·θ_s/ω_N (deg).
@@ -253,7 +350,8 @@ pub struct CompassAnalytic {
     pub undamped_period_s: f64,
     pub damping_ratio: f64,
     pub swing_ratio: f64,
-    /// The envelope's time to `settle_within_deg` from the initial state (s); null undamped.
+    /// The envelope's time to `settle_within_deg` from the initial state (s); null undamped
+    /// and for the electric design (its filter adds a third mode the envelope leaves out).
     pub settling_time_s: Option<f64>,
     /// The settle point's tilt (deg).
     pub settle_tilt_deg: f64,

@@ -4,6 +4,7 @@
 pub mod analytic;
 pub mod closed_forms;
 pub mod compass;
+pub mod compass_rolling;
 pub mod gains;
 pub mod simplified;
 pub mod turn;
