@@ -10,7 +10,7 @@ use crate::config::resolve::PlantInputs;
 use crate::motion::{self, DeckMotion, DeckState, N_DECK};
 use crate::physics::deck_drive::{DECK_PD_BANDWIDTH_RAD_S, deck_controls};
 use crate::physics::plant::{Plant, load_model};
-use crate::theory::compass::Design;
+use crate::theory::compass::{Design, LevelRates, electric_growth_per_s};
 use mujoco_rs::prelude::*;
 use nalgebra::{Rotation3, UnitQuaternion, Vector3};
 
@@ -294,7 +294,22 @@ fn configure(
     let (design, l) = match c.electric_filter_s() {
         Some(tau) => {
             let inertia = (about(m, x), about(m, z));
-            (design.electric(inertia, rad(c.design_latitude_deg), c.damping_ratio, tau), 0.0)
+            let electric =
+                design.electric(inertia, rad(c.design_latitude_deg), c.damping_ratio, tau);
+            let electric = electric.ok_or_else(|| {
+                RigError::input(format!(
+                    "compass.level_filter_s = {tau} is too long for compass.damping_ratio = {} with a {:.1}-s period: the filter's lag keeps the swing's damping below it; use a shorter filter or a lower damping ratio (docs/gyrocompass.md#the-compensated-design)",
+                    c.damping_ratio,
+                    c.period_s()
+                ))
+            })?;
+            let rest = LevelRates::at_rest(rad(c.design_latitude_deg));
+            if let Some(g) = electric_growth_per_s(&electric, &rest).filter(|g| *g > 0.0) {
+                return Err(RigError::input(format!(
+                    "compass.level_filter_s = {tau} makes the electric design unstable (a mode grows at {g:.3e} /s: the filter's lag on the pendulous torque pumps the nutation); use a longer filter or a larger compass.sphere_damping_n_m_s_rad"
+                )));
+            }
+            (electric, 0.0)
         }
         None => (design, design.pendulous_n_m / (mass * G_M_S2)),
     };

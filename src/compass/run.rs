@@ -101,8 +101,7 @@ pub fn run(inputs: &Resolved, c: &Compass, out: &Outputs) -> Result<CompassRun, 
         // the same instant as the state: the frame turns at ω_N, so a half-step apart would
         // lean the tilt by ω_N·dt/2), held over the step.
         let up = motion.level(t).r_level * Vector3::z();
-        let tau =
-            torquer.torque(&plant.spin_axis_world(), &up, dt, || motion.joints_and_gravity(t));
+        let tau = torquer.torque(&plant.spin_axis_world(), &up, dt, (&mid, &gravity));
         plant.set_sphere_torque(&tau);
         plant.step();
         steps += 1;

@@ -37,21 +37,21 @@ pub struct Electric {
 
 impl Torquer {
     /// The torque on the sphere (world axes, N·m) for the step [t, t + dt], from the spin axis
-    /// `h` (world, unit) at t, the level frame's `up` at t and the deck's state and gravity at
-    /// t (`deck_at`, evaluated only by the electric design).
+    /// `h` (world, unit) at t, the level frame's `up` at t, and the deck's state and gravity at
+    /// mid-step (`deck_mid`, the deck drive's: the specific force the level sensor reads,
+    /// averaged over the step to O(dt²)).
     pub fn torque(
         &mut self,
         h: &Vector3<f64>,
         up: &Vector3<f64>,
         dt_s: f64,
-        deck_at: impl FnOnce() -> (DeckState, Vector3<f64>),
+        (deck_mid, gravity): (&DeckState, &Vector3<f64>),
     ) -> Vector3<f64> {
         let tilt = h.dot(up).clamp(-1.0, 1.0).asin();
         match self {
             Torquer::Pendulous { damping_n_m_rad } => up * (-*damping_n_m_rad * tilt),
             Torquer::Electric(e) => {
-                let (deck, gravity) = deck_at();
-                let f = specific_force_at(&deck, &gravity, e.offset_m);
+                let f = specific_force_at(deck_mid, gravity, e.offset_m);
                 let apparent = h.dot(&f.normalize()).clamp(-1.0, 1.0).asin();
                 // Exact for a reading held over the step: θ_f → θ_a with e^(−dt/τ).
                 let theta = match e.filtered_rad {

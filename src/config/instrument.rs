@@ -93,7 +93,7 @@ pub struct Compass {
     /// a level sensor (docs/gyrocompass.md#the-compensated-design).
     pub design: CompassDesign,
     /// The electric design's level filter: the first-order time constant of the apparent
-    /// tilt the torquer uses (s, default 60, long against the sea's 6–15 s); 0: unfiltered.
+    /// tilt the torquer uses (s, default 60, long against the sea's 6–15 s; at least 1).
     /// The pendulous design has no filter and refuses a value other than the default.
     pub level_filter_s: f64,
 }
@@ -152,8 +152,10 @@ impl Compass {
         }
         within("initial_azimuth_deg", self.initial_azimuth_deg, -60.0, 60.0)?;
         within("initial_tilt_deg", self.initial_tilt_deg, -10.0, 10.0)?;
-        // Up to an hour: a longer filter than that is no longer short against the swing.
-        within("level_filter_s", self.level_filter_s, 0.0, 3600.0)?;
+        // At least 1 s: the torques are held over each step, and an unfiltered (or barely
+        // filtered) tilt held so lags the nutation by half a step, which pumps it; up to an
+        // hour: a longer filter than that is no longer short against the swing.
+        within("level_filter_s", self.level_filter_s, 1.0, 3600.0)?;
         if self.design == CompassDesign::Pendulous && self.level_filter_s != DEFAULT_LEVEL_FILTER_S
         {
             return Err(format!(

@@ -78,14 +78,16 @@ impl Design {
     /// `(a, c)` the balanced sphere's inertias, and D such that the swing's damping ratio at
     /// rest at `latitude_rad` is `zeta` (the slow pair of the quintic below, D found by
     /// bisection: the filter's lag on the pendulous torque takes ≈ τ·ω₀/2 off ζ, so
-    /// D = 2·ζ·ω₀·H would fall short, and ζ = 0 needs D ≈ τ·P·ω_N to be undamped).
+    /// D = 2·ζ·ω₀·H would fall short, and ζ = 0 needs D ≈ τ·P·ω_N to be undamped). `None`
+    /// when no D gives ζ: a filter long against the swing's period limits the damping a
+    /// torque about the vertical can give (a larger D turns the swing into two real roots).
     pub fn electric(
         self,
         (a, c): (f64, f64),
         latitude_rad: f64,
         zeta: f64,
         filter_s: f64,
-    ) -> Design {
+    ) -> Option<Design> {
         let with = |d: f64| Design {
             damping_n_m_rad: d,
             tilt_inertia_kg_m2: a,
@@ -96,18 +98,24 @@ impl Design {
         let rest = LevelRates::at_rest(latitude_rad);
         let zeta_of = |d: f64| Forms::new(&with(d), &rest).damping_ratio;
         let w0 = Forms::new(&with(0.0), &rest).omega0_rad_s;
-        let (mut lo, mut hi) = (0.0, 2.0 * (zeta + 0.5) * w0 * self.h_n_m_s);
-        while zeta_of(hi) < zeta && hi < 1e6 {
-            hi *= 2.0;
+        if zeta_of(0.0) >= zeta {
+            return Some(with(0.0));
         }
-        if zeta_of(lo) >= zeta {
-            return with(0.0);
+        // ζ(D) rises to a largest value and falls again once the pair turns real (ζ = 1 is
+        // not reached): scan up in factors of 1.25 for the first D past ζ, then bisect.
+        let (mut lo, mut hi) = (0.0, 1e-3 * w0 * self.h_n_m_s);
+        while zeta_of(hi) < zeta {
+            if hi > 1e3 * w0 * self.h_n_m_s || zeta_of(hi) < zeta_of(lo) {
+                return None;
+            }
+            lo = hi;
+            hi *= 1.25;
         }
         for _ in 0..100 {
             let mid = 0.5 * (lo + hi);
             if zeta_of(mid) < zeta { lo = mid } else { hi = mid }
         }
-        with(0.5 * (lo + hi))
+        Some(with(0.5 * (lo + hi)))
     }
 }
 
@@ -287,12 +295,20 @@ fn slow_root(d: &Design, w: &LevelRates) -> Complex<f64> {
     Complex::new(slow.re, slow.im.abs())
 }
 
+/// The electric design's fastest growth (1/s): the largest real part of the quintic's roots
+/// (the swing and the nutation; > 0: unstable). `None` for the pendulous design.
+pub fn electric_growth_per_s(d: &Design, w: &LevelRates) -> Option<f64> {
+    let tau = d.level_filter_s?;
+    Some(filtered_roots(d, w, tau).iter().map(|r| r.re).fold(f64::NEG_INFINITY, f64::max))
+}
+
 /// The electric design's swing: with F = 1/(1 + τ·s) on the torques' tilt, the quartic becomes
 /// the quintic (docs/gyrocompass.md#the-compensated-design)
 /// (1 + τ·s)·[H²·s² + (A·s² + c·s + H·ω_N)·(C·s² + c·s + H·ω_N)] + H·D·s
 ///   + P·(C·s² + c·s + H·ω_N) = 0,
-/// whose slow pair is the complex pair of least modulus (the filter's own root is real).
-fn slow_root_filtered(d: &Design, w: &LevelRates, tau: f64) -> Complex<f64> {
+/// whose slow pair is the complex pair of least modulus (the filter's own root is real): the
+/// roots of that quintic.
+fn filtered_roots(d: &Design, w: &LevelRates, tau: f64) -> Vec<Complex<f64>> {
     let h = d.h_n_m_s;
     let (a, c, v, wn) =
         (d.tilt_inertia_kg_m2, d.azimuth_inertia_kg_m2, d.viscous_n_m_s_rad, w.north_rad_s);
@@ -308,7 +324,7 @@ fn slow_root_filtered(d: &Design, w: &LevelRates, tau: f64) -> Complex<f64> {
         poly.remove(0);
     }
     let n = poly.len() - 1;
-    let roots: Vec<Complex<f64>> = if n <= 2 {
+    if n <= 2 {
         let (a2, a1, a0) =
             if n == 2 { (poly[0], poly[1], poly[2]) } else { (0.0, poly[0], poly[1]) };
         let disc = Complex::new(a1 * a1 - 4.0 * a2 * a0, 0.0).sqrt();
@@ -322,7 +338,11 @@ fn slow_root_filtered(d: &Design, w: &LevelRates, tau: f64) -> Complex<f64> {
             m[(i, i - 1)] = 1.0;
         }
         m.complex_eigenvalues().iter().copied().collect()
-    };
+    }
+}
+
+fn slow_root_filtered(d: &Design, w: &LevelRates, tau: f64) -> Complex<f64> {
+    let roots = filtered_roots(d, w, tau);
     let by_norm = |x: &Complex<f64>, y: &Complex<f64>| x.norm().total_cmp(&y.norm());
     let complex = roots.iter().copied().filter(|r| r.im.abs() > 1e-9 * r.norm()).min_by(by_norm);
     let slow = complex.or_else(|| roots.iter().copied().min_by(by_norm)).expect("roots");
@@ -355,4 +375,40 @@ pub struct CompassAnalytic {
     pub settling_time_s: Option<f64>,
     /// The settle point's tilt (deg).
     pub settle_tilt_deg: f64,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The electric design's quintic against the eigenvalues of its state-space form
+    /// (α, α̇, θ, θ̇, θ_f): A·θ̈ = −P·θ_f − H·α̇ − H·ω_N·θ − c·θ̇,
+    /// C·α̈ = H·θ̇ − H·ω_N·α − c·α̇ + D·θ_f, τ·θ̇_f = θ − θ_f.
+    #[test]
+    fn the_filtered_quintic_is_the_state_space_model() {
+        let d = Design {
+            h_n_m_s: 5.0,
+            pendulous_n_m: 10.6,
+            damping_n_m_rad: 0.04,
+            tilt_inertia_kg_m2: 0.098,
+            azimuth_inertia_kg_m2: 0.098,
+            viscous_n_m_s_rad: 0.002,
+            level_filter_s: Some(20.0),
+        };
+        let w = LevelRates::at_rest(1.0);
+        let slow = slow_root(&d, &w);
+        let (h, p, dd, a, c, v, tau, wn) =
+            (5.0, 10.6, 0.04, 0.098, 0.098, 0.002, 20.0, w.north_rad_s);
+        #[rustfmt::skip]
+        let m = nalgebra::DMatrix::from_row_slice(5, 5, &[
+            0.0, 1.0, 0.0, 0.0, 0.0,
+            -h * wn / c, -v / c, 0.0, h / c, dd / c,
+            0.0, 0.0, 0.0, 1.0, 0.0,
+            0.0, -h / a, -h * wn / a, -v / a, -p / a,
+            0.0, 0.0, 1.0 / tau, 0.0, -1.0 / tau,
+        ]);
+        let eig = m.complex_eigenvalues();
+        let best = eig.iter().map(|e| (e - slow).norm()).fold(f64::INFINITY, f64::min);
+        assert!(best < 1e-9 * slow.norm(), "{slow} not among {eig}");
+    }
 }
