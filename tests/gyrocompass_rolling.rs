@@ -8,8 +8,9 @@
 //! and run for one closed-form swing period: the residual swing about the true settle point,
 //! x₀·cos ωt + (ẋ₀/ω)·sin ωt, averages out over a whole period (to the 2.7 % by which the
 //! rolling torque's own stiffness shortens the period, of a residual below 0.4 % of the error),
-//! so the run's mean heading error is the multibody's settle point. Cost: six runs of
-//! ~5 060 s (1.01 M steps of 5 ms, ~11 s of CPU each on the 2-core VM), ~70 s in all.
+//! so the run's mean heading error is the multibody's settle point. The damped swings run two
+//! periods (10 800 s) and are fitted. Cost on the 2-core VM (~11 µs a 5-ms step): six runs
+//! of ~5 060 s and two of 10 800 s, 10.4 M steps, ~115 s of CPU in all.
 
 mod common;
 
@@ -76,9 +77,9 @@ fn heading_sweep_on_the_standards_rolling_deck() {
         println!("{h:>5}°  multibody {:+.5}°  closed form {:+.5}°", settle(&o.summary).0, rolling);
     }
     let (p45, p135) = (r[1], r[3]);
-    // The closed form: −7.157° on 045°, the other sign on 135° (sin 2(ψ − α)).
+    // The closed form: −7.162° on 045°, the other sign on 135° (sin 2(ψ − α)).
     assert!(p45.1 < -5.0 && (p45.1 + p135.1).abs() < 1e-9, "{r:?}");
-    // Measured −7.1286° and +7.1302° against ∓7.1568°: −0.39 % and −0.37 % (the form leaves
+    // Measured −7.1333° and +7.1349° against ∓7.1615°: −0.39 % and −0.37 % (the form leaves
     // out the pivot's path's curvature, (1 − φ_m²/8) in the acceleration, and the sphere's
     // swing's own nonlinearity): 1.2 % is 3× that.
     for (m, cf) in [p45, p135] {
@@ -111,7 +112,7 @@ fn roll_and_pitch_out_of_phase_on_a_cardinal_heading() {
     let out = common::run(&s);
     let (m, cf) = settle(&out.summary);
     println!("roll and pitch on 000°: multibody {m:+.5}°  closed form {cf:+.5}°");
-    // Closed form −1.1469°, measured −1.1447°: −0.20 %; 0.6 % is 3× that.
+    // Closed form −1.1473°, measured −1.1450°: −0.20 %; 0.6 % is 3× that.
     assert!(cf < -1.0 && rel(m, cf) < 0.006, "settle {m}° vs {cf}°");
 }
 
@@ -128,7 +129,7 @@ fn the_electric_design_removes_the_rolling_error() {
     println!("electric on 045°: multibody {m:+.5}°  closed form {cf:+.5}°");
     assert_eq!(a.rolling_error_deg, Some(0.0));
     assert!(a.damping_error_deg < -0.1, "{a:?}");
-    // Measured −0.17381° against −0.17341°: 4e-4°, 0.006 % of the pendulous design's error
+    // Measured −0.17384° against −0.17341°: 4.3e-4°, 0.006 % of the pendulous design's error
     // there; 0.0012° is 3× that.
     assert!((m - cf).abs() < 1.2e-3, "settle {m}° vs {cf}°");
 }
@@ -152,11 +153,11 @@ fn the_electric_designs_swing_is_the_filtered_quintics() {
     );
     // The pendulous design's damped period (tests/gyrocompass.rs), which this one is not.
     assert!(rel(m.period_s.unwrap(), 5362.0) > 0.02, "{m:?}");
-    // Measured on the rolling scenario's run (the same swing, 16 200 s): period +0.06 %,
-    // ζ −0.21 % (the 10° swing's nonlinearity, as the pendulous reference's +0.07 % and
-    // +0.18 %): 0.25 % and 0.6 %.
-    assert!(rel(m.period_s.unwrap(), a.period_s) < 2.5e-3, "{m:?} vs {a:?}");
-    assert!(rel(m.damping_ratio.unwrap(), a.damping_ratio) < 6e-3, "{m:?} vs {a:?}");
+    // Measured: period 5231.7 s against 5224.0 s (+0.15 %), ζ 0.33103 against 0.33000
+    // (+0.31 %) (the 10° swing's nonlinearity, as the pendulous reference's +0.07 % and
+    // +0.18 %, and the filter's share, below): 0.45 % and 0.9 %.
+    assert!(rel(m.period_s.unwrap(), a.period_s) < 4.5e-3, "{m:?} vs {a:?}");
+    assert!(rel(m.damping_ratio.unwrap(), a.damping_ratio) < 9e-3, "{m:?} vs {a:?}");
     assert!(rel(a.damping_ratio, 0.33) < 1e-6, "D tuned to the design's ζ: {a:?}");
 }
 
@@ -179,4 +180,27 @@ fn bad_electric_input_is_named() {
     );
     let e = gyro_rig::experiment::run(&s, &Default::default()).unwrap_err().to_string();
     assert!(e.contains("compass.level_filter_s = 60") && e.contains("damping"), "{e}");
+}
+
+/// `gyrocompass-rolling-intercardinal` itself, damped (ζ = 0.33) and released on the
+/// meridian: it swings to its settle point, the damping error plus the rolling error, and the
+/// swing about it is faster than on a still deck by the rolling torque's slope (the restoring
+/// rate ω_N·cos α_s + τ̄'(α_s)/H in the quartic): period 5 176 s against 5 362 s still. Two
+/// damped periods (10 800 s), as the still-deck reference.
+#[test]
+fn the_damped_swing_on_the_rolling_deck() {
+    let s = scenario(SCENARIO, &["sim.duration_s=10800", "sim.settle_s=5400"]);
+    let sum = common::run(&s).summary;
+    let (m, a) = (sum.compass.as_ref().unwrap(), analytic(&sum));
+    println!("rolling deck, damped: {m:?}\n{a:?}");
+    assert!(rel(a.period_s, 5362.0) > 0.03, "the rolling stiffness: {a:?}");
+    // Measured: settle point −8.6106° against −8.6413° (+0.36 %), period 5170.9 s against
+    // 5176.2 s (−0.10 %), ζ 0.32156 against 0.32027 (+0.40 %), settling to 1° at 5292 s
+    // against 5256.4 s (+0.68 %, samples every 2 s): tolerances about 3× each.
+    let settle = m.settle_heading_error_deg.unwrap();
+    assert!(rel(settle, a.heading_error_deg) < 0.01, "settle {settle}° vs {a:?}");
+    assert!(rel(m.period_s.unwrap(), a.period_s) < 4e-3, "{m:?} vs {a:?}");
+    assert!(rel(m.damping_ratio.unwrap(), a.damping_ratio) < 0.012, "{m:?} vs {a:?}");
+    let (ts, ta) = (m.settling_time_s.unwrap(), a.settling_time_s.unwrap());
+    assert!(rel(ts, ta) < 0.025, "settling {ts} s vs {ta} s");
 }

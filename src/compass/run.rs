@@ -14,7 +14,7 @@ use crate::estimate::swing::{Swing, fit_swing};
 use crate::motion::{DeckMotion, N_DECK, YAW};
 use crate::output::compass_summary::{CompassMeasured, CompassModel};
 use crate::output::report::{AnalyticSummary, ModelSummary, Summary};
-use crate::theory::compass::{CompassAnalytic, Forms, LevelRates};
+use crate::theory::compass::{CompassAnalytic, Design, Forms, LevelRates};
 use crate::theory::compass_rolling::{Rolling, Sphere, components};
 use nalgebra::Vector3;
 use std::path::PathBuf;
@@ -182,17 +182,25 @@ fn level_rates(s: &Resolved, motion: &DeckMotion, t: f64) -> LevelRates {
     LevelRates::moving(lat, (speed * ce, speed * se), (f.y, f.x))
 }
 
-/// The intercardinal rolling error at `t` (rad, indication minus true heading) from the run's
-/// resolved deck harmonics and the sphere as simulated (theory::compass_rolling); `None` for a
-/// recorded motion or when the rolling torque leaves no settle point.
-fn rolling_error_rad(
-    s: &Resolved,
-    p: &Params,
-    motion: &DeckMotion,
-    (forms, rates): (&Forms, &LevelRates),
-    t: f64,
-) -> Option<f64> {
-    let rolling = Rolling {
+/// The series the swing is fitted to on a moving deck: running means over the deck's period
+/// (the samples in each span of `period_s`, at their mean time). The spin axis follows the
+/// sea's accelerations at their own frequencies (the gyro's precession under the pivot's
+/// fore-and-aft acceleration, 0.05° at 0.22 m/s²), which would otherwise make the crossings
+/// that start the fit; an 84-minute swing loses 4e-6 of its amplitude to an 8-s mean.
+fn sea_averaged(t: &[f64], y: &[f64], period_s: f64) -> (Vec<f64>, Vec<f64>) {
+    let dt = if t.len() > 1 { (t[t.len() - 1] - t[0]) / (t.len() - 1) as f64 } else { 0.0 };
+    let n = if dt > 0.0 { ((period_s / dt).round() as usize).max(1) } else { 1 };
+    if n <= 1 || n >= t.len() {
+        return (t.to_vec(), y.to_vec());
+    }
+    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
+    (t.windows(n).map(mean).collect(), y.windows(n).map(mean).collect())
+}
+
+/// The intercardinal rolling model at `t` from the run's resolved deck harmonics and the
+/// sphere as simulated (theory::compass_rolling); `None` for a recorded motion.
+fn rolling_at(s: &Resolved, p: &Params, motion: &DeckMotion, t: f64) -> Option<Rolling> {
+    Some(Rolling {
         sphere: Sphere {
             h_n_m_s: p.design.h_n_m_s,
             pendulous_n_m: p.sphere_pendulous_n_m,
@@ -203,8 +211,30 @@ fn rolling_error_rad(
         components: components(&s.deck)?,
         offset_m: s.deck.offset_m,
         heading_rad: motion.heading_at(t).0,
-    };
-    rolling.error_rad(forms.settle_azimuth_rad, rates.north_rad_s)
+    })
+}
+
+/// The rolling error (rad, indication minus true heading) and the forms of the swing about
+/// the rolling settle point (its restoring rate with the rolling torque's slope); on a still
+/// deck (no components) the forms as they are and an error of 0; `None` for the error when
+/// there is no settle point or the motion is recorded.
+fn with_rolling(
+    rolling: Option<Rolling>,
+    d: &Design,
+    (forms, rates): (Forms, &LevelRates),
+) -> (Option<f64>, Forms) {
+    let Some(r) = rolling else { return (None, forms) };
+    if r.components.is_empty() {
+        return (Some(0.0), forms);
+    }
+    let wn = rates.north_rad_s;
+    match r.settle_azimuth_rad(forms.settle_azimuth_rad, wn) {
+        None => (None, forms),
+        Some(a) => (
+            Some(forms.settle_azimuth_rad - a),
+            forms.with_restoring(d, rates, r.restoring_rad_s(a, wn), a),
+        ),
+    }
 }
 
 /// The summary: the swing fitted over the whole run, the heading error over the window
@@ -225,7 +255,13 @@ fn summarise(
         (!window.is_empty())
             .then(|| window.iter().map(|&i| v[i]).sum::<f64>() / window.len() as f64)
     };
-    let swing: Option<Swing> = fit_swing(&smp.t_s, &smp.azimuth_rad);
+    let swing: Option<Swing> = match motion.period_s() {
+        None => fit_swing(&smp.t_s, &smp.azimuth_rad),
+        Some(period) => {
+            let (t, a) = sea_averaged(&smp.t_s, &smp.azimuth_rad, period);
+            fit_swing(&t, &a)
+        }
+    };
     let within = rad(SETTLE_WITHIN_DEG);
     let settled_at = swing.filter(|f| f.decay_per_s > 0.0).and_then(|f| {
         let last_off =
@@ -239,9 +275,11 @@ fn summarise(
     let t_mid =
         window.first().zip(window.last()).map_or(0.0, |(&a, &b)| 0.5 * (smp.t_s[a] + smp.t_s[b]));
     let rates = level_rates(s, motion, t_mid);
-    let forms = Forms::new(&p.design, &rates);
+    let rolling = rolling_at(s, p, motion, t_mid);
+    let (rolling_rad, forms) =
+        with_rolling(rolling, &p.design, (Forms::new(&p.design, &rates), &rates));
+    let rolling_deg = rolling_rad.map(deg);
     let start = (rad(c.initial_azimuth_deg), rad(c.initial_tilt_deg));
-    let rolling_deg = rolling_error_rad(s, p, motion, (&forms, &rates), t_mid).map(deg);
     let analytic = CompassAnalytic {
         heading_error_deg: forms.heading_error_deg() + rolling_deg.unwrap_or(0.0),
         rolling_error_deg: rolling_deg,

@@ -216,6 +216,27 @@ impl Forms {
         }
     }
 
+    /// The swing's forms (period, damping) with the tilt equation's restoring rate
+    /// `restoring_rad_s` in place of ω_N (the rolling torque's slope adds to it), about the
+    /// settle azimuth `settle_azimuth_rad`; the other fields as they are.
+    pub fn with_restoring(
+        self,
+        d: &Design,
+        w: &LevelRates,
+        restoring_rad_s: f64,
+        settle_azimuth_rad: f64,
+    ) -> Forms {
+        let undamped = Design { damping_n_m_rad: 0.0, viscous_n_m_s_rad: 0.0, ..*d };
+        let slow = slow_root_restoring(d, w, restoring_rad_s);
+        Forms {
+            omega0_rad_s: slow_root_restoring(&undamped, w, restoring_rad_s).norm(),
+            damped_rad_s: slow.im.abs(),
+            damping_ratio: -slow.re / slow.norm(),
+            settle_azimuth_rad,
+            ..self
+        }
+    }
+
     /// Ratio of one swing's extreme to the one before it on the other side (half a damped
     /// period later): exp(−π·ζ/√(1 − ζ²)).
     pub fn swing_ratio(&self) -> f64 {
@@ -267,16 +288,24 @@ impl Forms {
 /// (docs/gyrocompass.md#inertia-and-drag): the companion matrix's eigenvalue of least modulus;
 /// the quadratic of the gyroscopic limit when A·C = 0.
 fn slow_root(d: &Design, w: &LevelRates) -> Complex<f64> {
+    slow_root_restoring(d, w, w.north_rad_s)
+}
+
+/// [`slow_root`] with the restoring rate of the tilt equation, H·(θ̇ − ω_N·α), taken as
+/// `r` (rad/s) in place of ω_N: the rolling torque's slope about the settle point adds to it
+/// (docs/gyrocompass.md#the-intercardinal-rolling-error). ω_N stays in the azimuth equation's
+/// H·ω_N·θ.
+fn slow_root_restoring(d: &Design, w: &LevelRates, r: f64) -> Complex<f64> {
     if let Some(tau) = d.level_filter_s {
-        return slow_root_filtered(d, w, tau);
+        return slow_root_filtered(d, w, tau, r);
     }
     let h = d.h_n_m_s;
     let k = d.pendulous_n_m / h + w.north_rad_s;
     let (a, c, v) = (d.tilt_inertia_kg_m2, d.azimuth_inertia_kg_m2, d.viscous_n_m_s_rad);
     let a3 = (a + c) * v;
-    let a2 = h * h + v * v + a * h * w.north_rad_s + c * h * k;
-    let a1 = h * (d.damping_n_m_rad + v * (w.north_rad_s + k));
-    let a0 = h * h * k * w.north_rad_s;
+    let a2 = h * h + v * v + a * h * r + c * h * k;
+    let a1 = h * (d.damping_n_m_rad + v * (r + k));
+    let a0 = h * h * k * r;
     let roots: Vec<Complex<f64>> = if a * c == 0.0 {
         let disc = Complex::new(a1 * a1 - 4.0 * a2 * a0, 0.0).sqrt();
         vec![(-a1 + disc) / (2.0 * a2), (-a1 - disc) / (2.0 * a2)]
@@ -299,7 +328,12 @@ fn slow_root(d: &Design, w: &LevelRates) -> Complex<f64> {
 /// (the swing and the nutation; > 0: unstable). `None` for the pendulous design.
 pub fn electric_growth_per_s(d: &Design, w: &LevelRates) -> Option<f64> {
     let tau = d.level_filter_s?;
-    Some(filtered_roots(d, w, tau).iter().map(|r| r.re).fold(f64::NEG_INFINITY, f64::max))
+    Some(
+        filtered_roots(d, w, tau, w.north_rad_s)
+            .iter()
+            .map(|r| r.re)
+            .fold(f64::NEG_INFINITY, f64::max),
+    )
 }
 
 /// The electric design's swing: with F = 1/(1 + τ·s) on the torques' tilt, the quartic becomes
@@ -308,18 +342,23 @@ pub fn electric_growth_per_s(d: &Design, w: &LevelRates) -> Option<f64> {
 ///   + P·(C·s² + c·s + H·ω_N) = 0,
 /// whose slow pair is the complex pair of least modulus (the filter's own root is real): the
 /// roots of that quintic.
-fn filtered_roots(d: &Design, w: &LevelRates, tau: f64) -> Vec<Complex<f64>> {
+fn filtered_roots(d: &Design, w: &LevelRates, tau: f64, r: f64) -> Vec<Complex<f64>> {
     let h = d.h_n_m_s;
     let (a, c, v, wn) =
         (d.tilt_inertia_kg_m2, d.azimuth_inertia_kg_m2, d.viscous_n_m_s_rad, w.north_rad_s);
-    let q =
-        [a * c, (a + c) * v, h * h + v * v + h * wn * (a + c), 2.0 * v * h * wn, h * h * wn * wn];
+    let q = [
+        a * c,
+        (a + c) * v,
+        h * h + v * v + h * (a * r + c * wn),
+        v * h * (r + wn),
+        h * h * wn * r,
+    ];
     let p = d.pendulous_n_m;
     // Highest power first: s⁵ … s⁰.
     let mut poly =
         vec![tau * q[0], q[0] + tau * q[1], q[1] + tau * q[2], q[2] + tau * q[3] + p * c];
     poly.push(q[3] + tau * q[4] + h * d.damping_n_m_rad + p * v);
-    poly.push(q[4] + p * h * wn);
+    poly.push(q[4] + p * h * r);
     while poly.first().is_some_and(|x| *x == 0.0) {
         poly.remove(0);
     }
@@ -341,8 +380,8 @@ fn filtered_roots(d: &Design, w: &LevelRates, tau: f64) -> Vec<Complex<f64>> {
     }
 }
 
-fn slow_root_filtered(d: &Design, w: &LevelRates, tau: f64) -> Complex<f64> {
-    let roots = filtered_roots(d, w, tau);
+fn slow_root_filtered(d: &Design, w: &LevelRates, tau: f64, r: f64) -> Complex<f64> {
+    let roots = filtered_roots(d, w, tau, r);
     let by_norm = |x: &Complex<f64>, y: &Complex<f64>| x.norm().total_cmp(&y.norm());
     let complex = roots.iter().copied().filter(|r| r.im.abs() > 1e-9 * r.norm()).min_by(by_norm);
     let slow = complex.or_else(|| roots.iter().copied().min_by(by_norm)).expect("roots");

@@ -44,8 +44,9 @@ pub struct Component {
     pub pitch: Complex<f64>,
 }
 
-/// The deck's resolved harmonics gathered by frequency (harmonics at one frequency add:
-/// their products do not average out); `None` for a recorded motion, which has no harmonics.
+/// The deck's resolved harmonics that roll or pitch, gathered by frequency (harmonics at one
+/// frequency add: their products do not average out); `None` for a recorded motion, which
+/// has no harmonics.
 pub fn components(deck: &Deck) -> Option<Vec<Component>> {
     if deck.recorded.is_some() {
         return None;
@@ -53,7 +54,7 @@ pub fn components(deck: &Deck) -> Option<Vec<Component>> {
     let mut out: Vec<Component> = Vec::new();
     for h in &deck.harmonics {
         let w = h.frequency_rad_s;
-        if w == 0.0 {
+        if w == 0.0 || (h.roll_amplitude_deg == 0.0 && h.pitch_amplitude_deg == 0.0) {
             continue;
         }
         let phasor = |a: f64, p: f64| Complex::from_polar(rad(a), rad(p));
@@ -136,6 +137,18 @@ impl Rolling {
             a = next;
         }
         None
+    }
+
+    /// The tilt equation's restoring rate about the settle azimuth `azimuth_rad` (rad/s):
+    /// d/dα of ω_N·sin α + τ̄(α)/H, the Earth's ω_N·cos α and the rolling torque's slope
+    /// (central difference over ±1e-6 rad), which makes the swing about the rolling settle
+    /// point faster on 045° (2.7 % shorter for the standard's motion).
+    pub fn restoring_rad_s(&self, azimuth_rad: f64, north_rate_rad_s: f64) -> f64 {
+        let step = 1e-6;
+        let slope = (self.mean_vertical_torque_n_m(azimuth_rad + step)
+            - self.mean_vertical_torque_n_m(azimuth_rad - step))
+            / (2.0 * step);
+        north_rate_rad_s * azimuth_rad.cos() + slope / self.sphere.h_n_m_s
     }
 
     /// The rolling error (rad, indication minus true heading): −(α_s − α_base).
