@@ -3,7 +3,8 @@
 //!
 //! plant (its MJCF on the shared exact deck drive) · run (its pipeline) · record (its
 //! recording and plots) · manoeuvre (what a speed or course change does to it, measured and in
-//! closed form). Its closed forms are
+//! closed form) · torquer (the damping torquer, and the electric design's level sensor and
+//! torquers). Its closed forms are
 //! in `theory::compass`, the fit of its swing in `estimate::swing`, its summary fields in
 //! `output::compass_summary`.
 
@@ -11,3 +12,4 @@ pub mod manoeuvre;
 pub mod plant;
 pub mod record;
 pub mod run;
+pub mod torquer;

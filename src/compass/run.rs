@@ -7,15 +7,17 @@
 use crate::base::error::RigError;
 use crate::base::monitor::Monitor;
 use crate::base::units::{deg, rad, wrap_pi};
-use crate::compass::plant::CompassPlant;
+use crate::compass::plant::{CompassPlant, Params};
 use crate::compass::record::RunWriter;
+use crate::compass::torquer::{Electric, Torquer};
 use crate::config::instrument::Compass;
 use crate::config::resolve::Resolved;
 use crate::estimate::swing::{Swing, fit_swing};
 use crate::motion::{DeckMotion, N_DECK, YAW};
 use crate::output::compass_summary::{CompassMeasured, CompassModel};
 use crate::output::report::{AnalyticSummary, ModelSummary, Summary};
-use crate::theory::compass::{CompassAnalytic, Forms, LevelRates};
+use crate::theory::compass::{CompassAnalytic, Design, Forms, LevelRates};
+use crate::theory::compass_rolling::{Rolling, Sphere, components};
 use nalgebra::Vector3;
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -87,7 +89,16 @@ pub fn run(inputs: &Resolved, c: &Compass, out: &Outputs) -> Result<CompassRun, 
     let dt = plant.timestep_s;
     let n_steps = (inputs.span.duration_s / dt).round() as u64;
     let obs_every = ((1.0 / (inputs.outputs.record_hz * dt)).round() as u64).max(1);
-    let damping = plant.params.design.damping_n_m_rad;
+    let mut torquer = match c.electric_filter_s() {
+        None => Torquer::Pendulous { damping_n_m_rad: plant.params.design.damping_n_m_rad },
+        Some(filter_s) => Torquer::Electric(Electric {
+            pendulous_n_m: plant.params.design.pendulous_n_m,
+            damping_n_m_rad: plant.params.design.damping_n_m_rad,
+            filter_s,
+            offset_m: inputs.plant.offset_m,
+            filtered_rad: None,
+        }),
+    };
     let mut smp = Samples::default();
     let mut track = (0.0f64, 0.0f64);
     let mut stop: Option<(f64, String)> = None;
@@ -104,12 +115,12 @@ pub fn run(inputs: &Resolved, c: &Compass, out: &Outputs) -> Result<CompassRun, 
         let (mid, gravity) = motion.joints_and_gravity(t + 0.5 * dt);
         plant.set_gravity(&gravity);
         plant.drive_deck(&mid, 0.5 * dt);
-        // The damping torquer: −D·θ about the level frame's vertical, θ the spin axis' tilt
-        // now (the level frame of the same instant as the state: the frame turns at ω_N, so
-        // a half-step apart would lean the tilt by ω_N·dt/2), held over the step.
+        // The torquer (compass::torquer): from the spin axis' tilt now (the level frame of
+        // the same instant as the state: the frame turns at ω_N, so a half-step apart would
+        // lean the tilt by ω_N·dt/2), held over the step.
         let up = motion.level(t).r_level * Vector3::z();
-        let tilt = plant.spin_axis_world().dot(&up).clamp(-1.0, 1.0).asin();
-        plant.set_sphere_torque(&(up * (-damping * tilt)));
+        let tau = torquer.torque(&plant.spin_axis_world(), &up, dt, (&mid, &gravity));
+        plant.set_sphere_torque(&tau);
         plant.step();
         steps += 1;
         if !steps.is_multiple_of(obs_every) && steps != n_steps {
@@ -189,6 +200,61 @@ fn level_rates(s: &Resolved, motion: &DeckMotion, t: f64) -> LevelRates {
     LevelRates::moving(lat, (speed * ce, speed * se), (f.y, f.x))
 }
 
+/// The series the swing is fitted to on a moving deck: running means over the deck's period
+/// (the samples in each span of `period_s`, at their mean time). The spin axis follows the
+/// sea's accelerations at their own frequencies (the gyro's precession under the pivot's
+/// fore-and-aft acceleration, 0.05° at 0.22 m/s²), which would otherwise make the crossings
+/// that start the fit; an 84-minute swing loses 4e-6 of its amplitude to an 8-s mean.
+fn sea_averaged(t: &[f64], y: &[f64], period_s: f64) -> (Vec<f64>, Vec<f64>) {
+    let dt = if t.len() > 1 { (t[t.len() - 1] - t[0]) / (t.len() - 1) as f64 } else { 0.0 };
+    let n = if dt > 0.0 { ((period_s / dt).round() as usize).max(1) } else { 1 };
+    if n <= 1 || n >= t.len() {
+        return (t.to_vec(), y.to_vec());
+    }
+    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
+    (t.windows(n).map(mean).collect(), y.windows(n).map(mean).collect())
+}
+
+/// The intercardinal rolling model at `t` from the run's resolved deck harmonics and the
+/// sphere as simulated (theory::compass_rolling); `None` for a recorded motion.
+fn rolling_at(s: &Resolved, p: &Params, motion: &DeckMotion, t: f64) -> Option<Rolling> {
+    Some(Rolling {
+        sphere: Sphere {
+            h_n_m_s: p.design.h_n_m_s,
+            pendulous_n_m: p.sphere_pendulous_n_m,
+            roll_inertia_kg_m2: p.roll_inertia_kg_m2,
+            azimuth_inertia_kg_m2: p.design.azimuth_inertia_kg_m2,
+            viscous_n_m_s_rad: p.design.viscous_n_m_s_rad,
+        },
+        components: components(&s.deck)?,
+        offset_m: s.deck.offset_m,
+        heading_rad: motion.heading_at(t).0,
+    })
+}
+
+/// The rolling error (rad, indication minus true heading) and the forms of the swing about
+/// the rolling settle point (its restoring rate with the rolling torque's slope); on a still
+/// deck (no components) the forms as they are and an error of 0; `None` for the error when
+/// there is no settle point or the motion is recorded.
+fn with_rolling(
+    rolling: Option<Rolling>,
+    d: &Design,
+    (forms, rates): (Forms, &LevelRates),
+) -> (Option<f64>, Forms) {
+    let Some(r) = rolling else { return (None, forms) };
+    if r.components.is_empty() {
+        return (Some(0.0), forms);
+    }
+    let wn = rates.north_rad_s;
+    match r.settle_azimuth_rad(forms.settle_azimuth_rad, wn) {
+        None => (None, forms),
+        Some(a) => (
+            Some(forms.settle_azimuth_rad - a),
+            forms.with_restoring(d, rates, r.restoring_rad_s(a, wn), a),
+        ),
+    }
+}
+
 /// The summary: the swing fitted over the whole run, the heading error over the window
 /// [sim.settle_s, end], and the closed forms at the window's middle.
 fn summarise(
@@ -207,7 +273,13 @@ fn summarise(
         (!window.is_empty())
             .then(|| window.iter().map(|&i| v[i]).sum::<f64>() / window.len() as f64)
     };
-    let swing: Option<Swing> = fit_swing(&smp.t_s, &smp.azimuth_rad);
+    let swing: Option<Swing> = match motion.period_s() {
+        None => fit_swing(&smp.t_s, &smp.azimuth_rad),
+        Some(period) => {
+            let (t, a) = sea_averaged(&smp.t_s, &smp.azimuth_rad, period);
+            fit_swing(&t, &a)
+        }
+    };
     let within = rad(SETTLE_WITHIN_DEG);
     let settled_at = swing.filter(|f| f.decay_per_s > 0.0).and_then(|f| {
         let last_off =
@@ -221,10 +293,14 @@ fn summarise(
     let t_mid =
         window.first().zip(window.last()).map_or(0.0, |(&a, &b)| 0.5 * (smp.t_s[a] + smp.t_s[b]));
     let rates = level_rates(s, motion, t_mid);
-    let forms = Forms::new(&p.design, &rates);
+    let rolling = rolling_at(s, p, motion, t_mid);
+    let (rolling_rad, forms) =
+        with_rolling(rolling, &p.design, (Forms::new(&p.design, &rates), &rates));
+    let rolling_deg = rolling_rad.map(deg);
     let start = (rad(c.initial_azimuth_deg), rad(c.initial_tilt_deg));
     let analytic = CompassAnalytic {
-        heading_error_deg: forms.heading_error_deg(),
+        heading_error_deg: forms.heading_error_deg() + rolling_deg.unwrap_or(0.0),
+        rolling_error_deg: rolling_deg,
         speed_error_deg: deg(forms.speed_error_rad),
         damping_error_deg: deg(forms.damping_error_rad),
         vertical_error_deg: deg(forms.vertical_error_rad),
@@ -232,12 +308,13 @@ fn summarise(
         undamped_period_s: 2.0 * std::f64::consts::PI / forms.omega0_rad_s,
         damping_ratio: forms.damping_ratio,
         swing_ratio: forms.swing_ratio(),
-        settling_time_s: forms.settling_time_s(
-            &p.design,
-            &level_rates(s, motion, 0.0),
-            start,
-            within,
-        ),
+        // The electric design's filter adds a third mode the two-mode envelope leaves out.
+        settling_time_s: p
+            .design
+            .level_filter_s
+            .is_none()
+            .then(|| forms.settling_time_s(&p.design, &level_rates(s, motion, 0.0), start, within))
+            .flatten(),
         settle_tilt_deg: deg(forms.settle_tilt_rad),
         manoeuvre: None,
     };

@@ -20,6 +20,14 @@ pub const SCENARIOS: &[(&str, &str)] = &[
         "gyrocompass-course-change-180",
         include_str!("../../scenarios/gyrocompass-course-change-180.toml"),
     ),
+    (
+        "gyrocompass-rolling-intercardinal",
+        include_str!("../../scenarios/gyrocompass-rolling-intercardinal.toml"),
+    ),
+    (
+        "gyrocompass-rolling-intercardinal-electric",
+        include_str!("../../scenarios/gyrocompass-rolling-intercardinal-electric.toml"),
+    ),
     ("gyrocompass-settle-45N", include_str!("../../scenarios/gyrocompass-settle-45N.toml")),
     ("gyrocompass-speed-change", include_str!("../../scenarios/gyrocompass-speed-change.toml")),
     ("gyrocompass-steaming-20kn", include_str!("../../scenarios/gyrocompass-steaming-20kn.toml")),

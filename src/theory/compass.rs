@@ -42,6 +42,10 @@ pub struct Design {
     /// The liquid's viscous drag on the sphere turning in its case (N·m·s/rad): it damps the
     /// nutation, which the damping torque alone would make grow at ≈ D/(2H).
     pub viscous_n_m_s_rad: f64,
+    /// The electric design (docs/gyrocompass.md#the-compensated-design): its torques follow
+    /// the level sensor's apparent tilt through a first-order filter of this time constant (s);
+    /// `None`: the pendulous sphere, whose torque follows the tilt itself.
+    pub level_filter_s: Option<f64>,
 }
 
 impl Design {
@@ -65,9 +69,54 @@ impl Design {
             tilt_inertia_kg_m2: a,
             azimuth_inertia_kg_m2: c,
             viscous_n_m_s_rad: viscous,
+            level_filter_s: None,
         };
         let w0 = Forms::new(&undamped, &LevelRates::at_rest(latitude_rad)).omega0_rad_s;
         Design { damping_n_m_rad: 2.0 * zeta * w0 * h_n_m_s, ..undamped }
+    }
+
+    /// The electric design of the same P: the torques through the level filter `filter_s`,
+    /// `(a, c)` the balanced sphere's inertias, and D such that the swing's damping ratio at
+    /// rest at `latitude_rad` is `zeta` (the slow pair of the quintic below, D found by
+    /// bisection: the filter's lag on the pendulous torque takes ≈ τ·ω₀/2 off ζ, so
+    /// D = 2·ζ·ω₀·H would fall short, and ζ = 0 needs D ≈ τ·P·ω_N to be undamped). `None`
+    /// when no D gives ζ: a filter long against the swing's period limits the damping a
+    /// torque about the vertical can give (a larger D turns the swing into two real roots).
+    pub fn electric(
+        self,
+        (a, c): (f64, f64),
+        latitude_rad: f64,
+        zeta: f64,
+        filter_s: f64,
+    ) -> Option<Design> {
+        let with = |d: f64| Design {
+            damping_n_m_rad: d,
+            tilt_inertia_kg_m2: a,
+            azimuth_inertia_kg_m2: c,
+            level_filter_s: Some(filter_s),
+            ..self
+        };
+        let rest = LevelRates::at_rest(latitude_rad);
+        let zeta_of = |d: f64| Forms::new(&with(d), &rest).damping_ratio;
+        let w0 = Forms::new(&with(0.0), &rest).omega0_rad_s;
+        if zeta_of(0.0) >= zeta {
+            return Some(with(0.0));
+        }
+        // ζ(D) rises to a largest value and falls again once the pair turns real (ζ = 1 is
+        // not reached): scan up in factors of 1.25 for the first D past ζ, then bisect.
+        let (mut lo, mut hi) = (0.0, 1e-3 * w0 * self.h_n_m_s);
+        while zeta_of(hi) < zeta {
+            if hi > 1e3 * w0 * self.h_n_m_s || zeta_of(hi) < zeta_of(lo) {
+                return None;
+            }
+            lo = hi;
+            hi *= 1.25;
+        }
+        for _ in 0..100 {
+            let mid = 0.5 * (lo + hi);
+            if zeta_of(mid) < zeta { lo = mid } else { hi = mid }
+        }
+        Some(with(0.5 * (lo + hi)))
     }
 }
 
@@ -147,8 +196,15 @@ impl Forms {
         let linear = (w.east_rad_s - f_e * (w.up_rad_s - w.north_rad_s * tilt) + damping * tilt)
             / (w.north_rad_s - f_n * w.up_rad_s);
         let speed_azimuth = w.east_rad_s.atan2(w.north_rad_s);
-        let damping_azimuth = damping * tilt / w.north_rad_s;
-        let vertical_azimuth = linear - w.east_rad_s / w.north_rad_s - damping_azimuth;
+        let (damping_azimuth, vertical_azimuth) = if d.level_filter_s.is_some() {
+            // The electric design: its torques follow the apparent tilt θ + f_N/g and the
+            // pendulous one is horizontal, so the balance about the vertical has no
+            // apparent-vertical part: α·ω_N = ω_E + d·(θ + f_N/g).
+            (damping * (tilt + f_n) / w.north_rad_s, 0.0)
+        } else {
+            let damping_azimuth = damping * tilt / w.north_rad_s;
+            (damping_azimuth, linear - w.east_rad_s / w.north_rad_s - damping_azimuth)
+        };
         Forms {
             omega0_rad_s: omega0,
             damped_rad_s: slow.im.abs(),
@@ -158,6 +214,27 @@ impl Forms {
             speed_error_rad: -speed_azimuth,
             damping_error_rad: -damping_azimuth,
             vertical_error_rad: -vertical_azimuth,
+        }
+    }
+
+    /// The swing's forms (period, damping) with the tilt equation's restoring rate
+    /// `restoring_rad_s` in place of ω_N (the rolling torque's slope adds to it), about the
+    /// settle azimuth `settle_azimuth_rad`; the other fields as they are.
+    pub fn with_restoring(
+        self,
+        d: &Design,
+        w: &LevelRates,
+        restoring_rad_s: f64,
+        settle_azimuth_rad: f64,
+    ) -> Forms {
+        let undamped = Design { damping_n_m_rad: 0.0, viscous_n_m_s_rad: 0.0, ..*d };
+        let slow = slow_root_restoring(d, w, restoring_rad_s);
+        Forms {
+            omega0_rad_s: slow_root_restoring(&undamped, w, restoring_rad_s).norm(),
+            damped_rad_s: slow.im.abs(),
+            damping_ratio: -slow.re / slow.norm(),
+            settle_azimuth_rad,
+            ..self
         }
     }
 
@@ -218,13 +295,24 @@ impl Forms {
 /// (docs/gyrocompass.md#inertia-and-drag): the companion matrix's eigenvalue of least modulus;
 /// the quadratic of the gyroscopic limit when A·C = 0.
 fn slow_root(d: &Design, w: &LevelRates) -> Complex<f64> {
+    slow_root_restoring(d, w, w.north_rad_s)
+}
+
+/// [`slow_root`] with the restoring rate of the tilt equation, H·(θ̇ − ω_N·α), taken as
+/// `r` (rad/s) in place of ω_N: the rolling torque's slope about the settle point adds to it
+/// (docs/gyrocompass.md#the-intercardinal-rolling-error). ω_N stays in the azimuth equation's
+/// H·ω_N·θ.
+fn slow_root_restoring(d: &Design, w: &LevelRates, r: f64) -> Complex<f64> {
+    if let Some(tau) = d.level_filter_s {
+        return slow_root_filtered(d, w, tau, r);
+    }
     let h = d.h_n_m_s;
     let k = d.pendulous_n_m / h + w.north_rad_s;
     let (a, c, v) = (d.tilt_inertia_kg_m2, d.azimuth_inertia_kg_m2, d.viscous_n_m_s_rad);
     let a3 = (a + c) * v;
-    let a2 = h * h + v * v + a * h * w.north_rad_s + c * h * k;
-    let a1 = h * (d.damping_n_m_rad + v * (w.north_rad_s + k));
-    let a0 = h * h * k * w.north_rad_s;
+    let a2 = h * h + v * v + a * h * r + c * h * k;
+    let a1 = h * (d.damping_n_m_rad + v * (r + k));
+    let a0 = h * h * k * r;
     let roots: Vec<Complex<f64>> = if a * c == 0.0 {
         let disc = Complex::new(a1 * a1 - 4.0 * a2 * a0, 0.0).sqrt();
         vec![(-a1 + disc) / (2.0 * a2), (-a1 - disc) / (2.0 * a2)]
@@ -243,11 +331,79 @@ fn slow_root(d: &Design, w: &LevelRates) -> Complex<f64> {
     Complex::new(slow.re, slow.im.abs())
 }
 
+/// The electric design's fastest growth (1/s): the largest real part of the quintic's roots
+/// (the swing and the nutation; > 0: unstable). `None` for the pendulous design.
+pub fn electric_growth_per_s(d: &Design, w: &LevelRates) -> Option<f64> {
+    let tau = d.level_filter_s?;
+    Some(
+        filtered_roots(d, w, tau, w.north_rad_s)
+            .iter()
+            .map(|r| r.re)
+            .fold(f64::NEG_INFINITY, f64::max),
+    )
+}
+
+/// The electric design's swing: with F = 1/(1 + τ·s) on the torques' tilt, the quartic becomes
+/// the quintic (docs/gyrocompass.md#the-compensated-design)
+/// (1 + τ·s)·[H²·s² + (A·s² + c·s + H·ω_N)·(C·s² + c·s + H·ω_N)] + H·D·s
+///   + P·(C·s² + c·s + H·ω_N) = 0,
+/// whose slow pair is the complex pair of least modulus (the filter's own root is real): the
+/// roots of that quintic.
+fn filtered_roots(d: &Design, w: &LevelRates, tau: f64, r: f64) -> Vec<Complex<f64>> {
+    let h = d.h_n_m_s;
+    let (a, c, v, wn) =
+        (d.tilt_inertia_kg_m2, d.azimuth_inertia_kg_m2, d.viscous_n_m_s_rad, w.north_rad_s);
+    let q = [
+        a * c,
+        (a + c) * v,
+        h * h + v * v + h * (a * r + c * wn),
+        v * h * (r + wn),
+        h * h * wn * r,
+    ];
+    let p = d.pendulous_n_m;
+    // Highest power first: s⁵ … s⁰.
+    let mut poly =
+        vec![tau * q[0], q[0] + tau * q[1], q[1] + tau * q[2], q[2] + tau * q[3] + p * c];
+    poly.push(q[3] + tau * q[4] + h * d.damping_n_m_rad + p * v);
+    poly.push(q[4] + p * h * r);
+    while poly.first().is_some_and(|x| *x == 0.0) {
+        poly.remove(0);
+    }
+    let n = poly.len() - 1;
+    if n <= 2 {
+        let (a2, a1, a0) =
+            if n == 2 { (poly[0], poly[1], poly[2]) } else { (0.0, poly[0], poly[1]) };
+        let disc = Complex::new(a1 * a1 - 4.0 * a2 * a0, 0.0).sqrt();
+        vec![(-a1 + disc) / (2.0 * a2), (-a1 - disc) / (2.0 * a2)]
+    } else {
+        let mut m = nalgebra::DMatrix::<f64>::zeros(n, n);
+        for j in 0..n {
+            m[(0, j)] = -poly[j + 1] / poly[0];
+        }
+        for i in 1..n {
+            m[(i, i - 1)] = 1.0;
+        }
+        m.complex_eigenvalues().iter().copied().collect()
+    }
+}
+
+fn slow_root_filtered(d: &Design, w: &LevelRates, tau: f64, r: f64) -> Complex<f64> {
+    let roots = filtered_roots(d, w, tau, r);
+    let by_norm = |x: &Complex<f64>, y: &Complex<f64>| x.norm().total_cmp(&y.norm());
+    let complex = roots.iter().copied().filter(|r| r.im.abs() > 1e-9 * r.norm()).min_by(by_norm);
+    let slow = complex.or_else(|| roots.iter().copied().min_by(by_norm)).expect("roots");
+    Complex::new(slow.re, slow.im.abs())
+}
+
 /// The closed forms at the run's resolved inputs (docs/gyrocompass.md#closed-forms).
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct CompassAnalytic {
-    /// Speed, damping and apparent-vertical errors (deg, indication minus true heading).
+    /// Speed, damping, apparent-vertical and rolling errors (deg, indication minus true
+    /// heading).
     pub heading_error_deg: f64,
+    /// The intercardinal rolling error (deg; `theory::compass_rolling`): null for a recorded
+    /// motion (its components are not resolved into harmonics).
+    pub rolling_error_deg: Option<f64>,
     /// atan(V_N/(R·Ω·cos φ + V_E)) (deg).
     pub speed_error_deg: f64,
     /// −d·θ_s/ω_N (deg).
@@ -260,10 +416,47 @@ pub struct CompassAnalytic {
     pub undamped_period_s: f64,
     pub damping_ratio: f64,
     pub swing_ratio: f64,
-    /// The envelope's time to `settle_within_deg` from the initial state (s); null undamped.
+    /// The envelope's time to `settle_within_deg` from the initial state (s); null undamped
+    /// and for the electric design (its filter adds a third mode the envelope leaves out).
     pub settling_time_s: Option<f64>,
     /// The settle point's tilt (deg).
     pub settle_tilt_deg: f64,
     /// After the run's manoeuvre (`theory::compass_ballistic`); null without one.
     pub manoeuvre: Option<crate::theory::compass_manoeuvre::ManoeuvreForms>,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The electric design's quintic against the eigenvalues of its state-space form
+    /// (α, α̇, θ, θ̇, θ_f): A·θ̈ = −P·θ_f − H·α̇ − H·ω_N·θ − c·θ̇,
+    /// C·α̈ = H·θ̇ − H·ω_N·α − c·α̇ + D·θ_f, τ·θ̇_f = θ − θ_f.
+    #[test]
+    fn the_filtered_quintic_is_the_state_space_model() {
+        let d = Design {
+            h_n_m_s: 5.0,
+            pendulous_n_m: 10.6,
+            damping_n_m_rad: 0.04,
+            tilt_inertia_kg_m2: 0.098,
+            azimuth_inertia_kg_m2: 0.098,
+            viscous_n_m_s_rad: 0.002,
+            level_filter_s: Some(20.0),
+        };
+        let w = LevelRates::at_rest(1.0);
+        let slow = slow_root(&d, &w);
+        let (h, p, dd, a, c, v, tau, wn) =
+            (5.0, 10.6, 0.04, 0.098, 0.098, 0.002, 20.0, w.north_rad_s);
+        #[rustfmt::skip]
+        let m = nalgebra::DMatrix::from_row_slice(5, 5, &[
+            0.0, 1.0, 0.0, 0.0, 0.0,
+            -h * wn / c, -v / c, 0.0, h / c, dd / c,
+            0.0, 0.0, 0.0, 1.0, 0.0,
+            0.0, -h / a, -h * wn / a, -v / a, -p / a,
+            0.0, 0.0, 1.0 / tau, 0.0, -1.0 / tau,
+        ]);
+        let eig = m.complex_eigenvalues();
+        let best = eig.iter().map(|e| (e - slow).norm()).fold(f64::INFINITY, f64::min);
+        assert!(best < 1e-9 * slow.norm(), "{slow} not among {eig}");
+    }
 }

@@ -7,6 +7,7 @@ pub mod compass;
 pub mod compass_ballistic;
 pub mod compass_manoeuvre;
 pub mod compass_swing;
+pub mod compass_rolling;
 pub mod gains;
 pub mod simplified;
 pub mod turn;
