@@ -8,11 +8,15 @@
 //!  cli/        args (the flags every command shares: which scenario, where a run goes)
 //!  programme/  spec · parse · parse_criterion · units · criteria · runner · results · plots ·
 //!              report · html · junit · write · cli — test programmes with limits, and reports
-//!  tools/      compare · sweep · bench · runs · pool   commands built on whole experiments
+//!  tools/      compare · compass_compare · sweep · bench · runs · pool   commands built on
+//!              whole experiments
+//!  instrument/ part · gyro · compass   what each instrument brings (its model and names, loop,
+//!              reference scenario, summary fields, closed forms) and the tools ask it for
 //!  outside/    wire · lockstep · serve · fmi · pack   a correction law from outside the rig
 //!  experiment  the pipeline: set up → advance → observe → estimate → summarise → write; a
 //!              gyro-compass scenario goes to compass/
-//!  compass/    plant · run   the gyro-compass's plant and pipeline (docs/gyrocompass.md)
+//!  compass/    plant · run · ode   the gyro-compass's plant, pipeline and small-angle
+//!              equations (docs/gyrocompass.md)
 //!  output/     record · scene · blueprint · paths · plot · report · compass_summary · files ·
 //!              progress · history (the run directories)
 //!  physics/    plant (MuJoCo) · sensor · correction · controller · spin_drive · observe ·
@@ -39,6 +43,7 @@ pub mod compass;
 pub mod config;
 pub mod estimate;
 pub mod experiment;
+pub mod instrument;
 pub mod motion;
 pub mod output;
 pub mod outside;

@@ -365,6 +365,11 @@ fn print_sweep(r: &SweepResult, json: bool) {
             sweep::ranges(&sweep::missing_points(&r.rows, r.total_points))
         );
     }
+    let part = gyro_rig::instrument::part::of(r.instrument);
+    if !part.sweep_columns.is_empty() {
+        print_part_rows(r, part);
+        return;
+    }
     println!("drift (deg/h); {}: not applicable", gyro_rig::output::report::NA);
     println!(
         "{:>6} {:>24} {:>12} {:>12} {:>12}  status",
@@ -379,15 +384,46 @@ fn print_sweep(r: &SweepResult, json: bool) {
             f(row.drift_multibody_deg_per_h),
             f(row.drift_simplified_deg_per_h),
             f(row.drift_closed_form_deg_per_h),
-            match row.warnings.len() {
-                0 => row.status.clone(),
-                n => format!(
-                    "{} ({n} warning{}: sweep.csv)",
-                    row.status,
-                    if n == 1 { "" } else { "s" }
-                ),
-            }
+            row_status(row)
         );
+    }
+}
+
+/// The rows of a sweep of an instrument with its own columns: its headline number (multibody,
+/// simplified, closed form) and, when it has them, the swing's period beside its closed form.
+fn print_part_rows(r: &SweepResult, part: &gyro_rig::instrument::part::Part) {
+    let (measured, closed, label, unit) = part.headline;
+    let simplified = format!("simplified.{measured}");
+    println!(
+        "{label} ({unit}), period (s); all columns in sweep.csv; {}: not applicable",
+        gyro_rig::output::report::NA
+    );
+    println!(
+        "{:>6} {:>24} {:>12} {:>12} {:>12} {:>10} {:>10}  status",
+        "index", "values", "multibody", "simplified", "closed form", "period", "period cf"
+    );
+    let f = |v: Option<f64>| gyro_rig::output::report::num(v);
+    for row in &r.rows {
+        let get = |name: &str| row.columns.get(name).copied();
+        println!(
+            "{:>6} {:>24} {:>12} {:>12} {:>12} {:>10} {:>10}  {}",
+            row.index,
+            row.values.join(", "),
+            f(get(measured)),
+            f(get(&simplified)),
+            f(get(closed)),
+            f(get("period_s")),
+            f(get("analytic.period_s")),
+            row_status(row)
+        );
+    }
+}
+
+/// A row's status, with the count of its warnings (the warnings are in sweep.csv).
+fn row_status(row: &sweep::Row) -> String {
+    match row.warnings.len() {
+        0 => row.status.clone(),
+        n => format!("{} ({n} warning{}: sweep.csv)", row.status, if n == 1 { "" } else { "s" }),
     }
 }
 
@@ -424,7 +460,7 @@ fn sweep_cmd(a: SweepArgs) -> Result<i32, RigError> {
         .map(|s| gyro_rig::config::source::resolved_set(s))
         .collect();
     let spec = SweepSpec { base_toml: src.resolved_text()?, origin: src.origin, base_sets, params };
-    gyro_only(&spec.check()?, "sweep", &spec.origin)?;
+    supported(&spec.check()?, "sweep", &spec.origin)?;
     let shard = a.shard.as_deref().map(sweep::parse_shard).transpose()?;
     let jobs = a
         .jobs
@@ -503,10 +539,10 @@ fn load(which: &ScenarioArgs, default_mode: Option<&str>) -> Result<(Scenario, S
     which.load(default_mode)
 }
 
-/// Bad input (exit 2) when a command that knows only the directional gyro is given another
-/// instrument's scenario (crate::config::instrument::Instrument::require_directional_gyro).
-fn gyro_only(s: &Scenario, command: &str, origin: &str) -> Result<(), RigError> {
-    s.instrument.require_directional_gyro(command, origin).map_err(RigError::input)
+/// Bad input (exit 2) when the scenario's instrument does not support the command, naming
+/// why and what is allowed (gyro_rig::instrument::part::Part::require).
+fn supported(s: &Scenario, command: &str, origin: &str) -> Result<(), RigError> {
+    gyro_rig::instrument::part::of(s.instrument).require(command, origin).map_err(RigError::input)
 }
 
 /// The exit code of a command whose numbers come from one run (docs/cli.md#exit-codes): 3 when
@@ -704,7 +740,7 @@ fn serve_cmd(
 ) -> Result<i32, RigError> {
     use gyro_rig::outside::serve::{self, Served};
     let (s, origin) = load(&which, Some("integral"))?;
-    gyro_only(&s, "serve", &origin)?;
+    supported(&s, "serve", &origin)?;
     let options = client.options(&s)?;
     let target = output.target(&s);
     check_out_dir("--out", &target.dir)?;
@@ -779,7 +815,7 @@ fn serve_cmd(
 fn fmu_cmd(which: &ScenarioArgs, out: Option<PathBuf>) -> Result<i32, RigError> {
     use gyro_rig::outside::pack;
     let (s, origin) = load(which, Some("integral"))?;
-    gyro_only(&s, "fmu", &origin)?;
+    supported(&s, "fmu", &origin)?;
     // The scenario must set up (model, timestep bound) before it is packed.
     Plant::new(&s.resolve().plant).map_err(|e| scenario::with_origin(&origin, e))?;
     let out = out.unwrap_or_else(|| PathBuf::from(format!("{}.fmu", s.name)));
@@ -796,7 +832,7 @@ fn bench_cmd(
     opts: gyro_rig::tools::bench::BenchOptions,
 ) -> Result<i32, RigError> {
     let (s, origin) = load(which, Some("positional"))?;
-    gyro_only(&s, "bench", &origin)?;
+    supported(&s, "bench", &origin)?;
     let r =
         gyro_rig::tools::bench::run(&s, &opts).map_err(|e| scenario::with_origin(&origin, e))?;
     if json {
@@ -815,21 +851,31 @@ fn compare_cmd(
     runs_dir: &std::path::Path,
     json: bool,
 ) -> Result<i32, RigError> {
-    let c = match run {
+    let (s, origin, finished) = match run {
         Some(r) => {
             let path = history::resolve(r, runs_dir)?;
             let v = history::read_summary(&path)?;
             let origin = path.display().to_string();
             let s = gyro_rig::config::source::from_summary(&v, &origin)?;
-            gyro_only(&s, "compare", &origin)?;
+            (s, origin, Some(v))
+        }
+        None => {
+            let (s, origin) = load(which, None)?;
+            (s, origin, None)
+        }
+    };
+    if s.instrument == gyro_rig::config::instrument::Instrument::Gyrocompass {
+        return compass_compare_cmd(&s, &origin, finished.as_ref(), json);
+    }
+    supported(&s, "compare", &origin)?;
+    let c = match finished {
+        Some(v) => {
             let mut c =
                 compare::compare_finished(&s, &v).map_err(|e| scenario::with_origin(&origin, e))?;
             c.multibody_from = Some(origin);
             c
         }
         None => {
-            let (s, origin) = load(which, None)?;
-            gyro_only(&s, "compare", &origin)?;
             interrupt::install()?;
             compare::compare(&s).map_err(|e| scenario::with_origin(&origin, e))?
         }
@@ -839,25 +885,71 @@ fn compare_cmd(
     } else {
         print!("{}", c.table());
     }
-    Ok(match &c.multibody_summary {
+    Ok(compare_exit(c.multibody_summary.as_ref(), c.diverged, c.interrupted))
+}
+
+/// `rig compare` of a gyro-compass scenario (gyro_rig::tools::compass_compare): the run here,
+/// or the finished run's summary `finished` (`--run`).
+fn compass_compare_cmd(
+    s: &Scenario,
+    origin: &str,
+    finished: Option<&serde_json::Value>,
+    json: bool,
+) -> Result<i32, RigError> {
+    use gyro_rig::tools::compass_compare;
+    let c = match finished {
+        Some(v) => {
+            let mut c = compass_compare::compare_finished(s, v)
+                .map_err(|e| scenario::with_origin(origin, e))?;
+            c.multibody_from = Some(origin.to_string());
+            c
+        }
+        None => {
+            interrupt::install()?;
+            compass_compare::compare_with(s, &RunOptions::default())
+                .map_err(|e| scenario::with_origin(origin, e))?
+        }
+    };
+    if json {
+        println!("{}", serde_json::to_string(&c).expect("comparison serialises"));
+    } else {
+        print!("{}", c.table());
+    }
+    Ok(compare_exit(c.multibody_summary.as_ref(), c.diverged, c.interrupted))
+}
+
+/// `rig compare`'s exit code: as the run ended when it ran here, else as the finished run did.
+fn compare_exit(
+    sum: Option<&gyro_rig::output::report::Summary>,
+    diverged: bool,
+    interrupted: bool,
+) -> i32 {
+    match sum {
         Some(sum) => partial_exit("compare", sum),
-        None if c.diverged => {
+        None if diverged => {
             eprintln!("rig: compare: the run diverged; its numbers are partial");
             EXIT_DIVERGED
         }
-        None if c.interrupted => {
+        None if interrupted => {
             eprintln!("rig: compare: the run was interrupted; its numbers are partial");
             interrupt::EXIT_SIGINT
         }
         None => 0,
-    })
+    }
 }
 
-/// `rig analytic`.
+/// `rig analytic`: the closed forms of the scenario's instrument.
 fn analytic_cmd(which: &ScenarioArgs) -> Result<i32, RigError> {
     let (s, origin) = load(which, None)?;
-    gyro_only(&s, "analytic", &origin)?;
-    println!("{}", serde_json::to_string_pretty(&compare::analytic_report(&s)).expect("json"));
+    supported(&s, "analytic", &origin)?;
+    let report = match s.instrument {
+        gyro_rig::config::instrument::Instrument::Gyrocompass => {
+            gyro_rig::instrument::compass::analytic_report(&s)
+                .map_err(|e| scenario::with_origin(&origin, e))?
+        }
+        _ => compare::analytic_report(&s),
+    };
+    println!("{}", serde_json::to_string_pretty(&report).expect("json"));
     Ok(0)
 }
 

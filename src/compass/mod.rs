@@ -1,9 +1,11 @@
 //! The marine gyro-compass, the rig's second instrument (docs/gyrocompass.md): a pendulous,
 //! damped gyro-sphere on the same deck over the rotating Earth, which seeks the meridian.
 //!
-//! plant (its MJCF on the shared exact deck drive) · run (its pipeline). Its closed forms are
+//! plant (its MJCF on the shared exact deck drive) · run (its pipeline) · ode (its small-angle
+//! equations integrated on the run's trajectory: the simplified model). Its closed forms are
 //! in `theory::compass`, the fit of its swing in `estimate::swing`, its summary fields in
 //! `output::compass_summary`.
 
+pub mod ode;
 pub mod plant;
 pub mod run;

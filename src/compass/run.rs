@@ -162,7 +162,7 @@ fn observe(plant: &CompassPlant, motion: &DeckMotion, t: f64, smp: &mut Samples)
 }
 
 /// The level frame's rates and North specific force at `t` from the run's resolved motion.
-fn level_rates(s: &Resolved, motion: &DeckMotion, t: f64) -> LevelRates {
+pub fn level_rates(s: &Resolved, motion: &DeckMotion, t: f64) -> LevelRates {
     let lat = motion.latitude_rad(t).unwrap_or(rad(s.vehicle.latitude_deg));
     let (_, speed, _) = motion.speed.eval(t);
     let (se, ce) = motion.heading_at(t).0.sin_cos();
@@ -171,20 +171,30 @@ fn level_rates(s: &Resolved, motion: &DeckMotion, t: f64) -> LevelRates {
     LevelRates::moving(lat, (speed * ce, speed * se), (f.y, f.x))
 }
 
-/// The summary: the swing fitted over the whole run, the heading error over the window
-/// [sim.settle_s, end], and the closed forms at the window's middle.
-fn summarise(
-    (s, c): (&Resolved, &Compass),
-    plant: &CompassPlant,
-    motion: &DeckMotion,
-    smp: &Samples,
-    (steps, end_s): (u64, f64),
-    (track_rad, track_m): (f64, f64),
-    warnings: Vec<String>,
-) -> Summary {
-    let p = &plant.params;
-    let window: Vec<usize> =
-        (0..smp.t_s.len()).filter(|&i| smp.t_s[i] >= s.span.settle_s).collect();
+/// The observation times of a run of `s` with timestep `dt_s` (s): the first at 0, then every
+/// `round(1/(record_hz·dt))` steps, and the last step, as [`run`] samples them.
+pub fn sample_times(s: &Resolved, dt_s: f64) -> Vec<f64> {
+    let n_steps = (s.span.duration_s / dt_s).round() as u64;
+    let every = ((1.0 / (s.outputs.record_hz * dt_s)).round() as u64).max(1);
+    let mut steps: Vec<u64> = (0..).map(|i| i * every).take_while(|&k| k < n_steps).collect();
+    steps.push(n_steps);
+    steps.into_iter().map(|k| k as f64 * dt_s).collect()
+}
+
+/// The estimation window [sim.settle_s, end] as a finished run samples it (its first and last
+/// sample times), so that the closed forms can be had without running ([`closed_forms`]);
+/// `None` when no sample is in it.
+pub fn planned_window(s: &Resolved, dt_s: f64) -> Option<[f64; 2]> {
+    let t = sample_times(s, dt_s);
+    let first = t.iter().copied().find(|&x| x >= s.span.settle_s)?;
+    Some([first, *t.last()?])
+}
+
+/// The compass's measured swing and heading error from its observed series: the swing fitted
+/// over the whole series, the heading error's and tilt's means over [settle_s, end], the
+/// settling time to [`SETTLE_WITHIN_DEG`]; with the window's first and last sample times.
+pub fn measure(smp: &Samples, settle_s: f64) -> (Measured, Option<[f64; 2]>) {
+    let window: Vec<usize> = (0..smp.t_s.len()).filter(|&i| smp.t_s[i] >= settle_s).collect();
     let mean = |v: &[f64]| {
         (!window.is_empty())
             .then(|| window.iter().map(|&i| v[i]).sum::<f64>() / window.len() as f64)
@@ -200,12 +210,48 @@ fn summarise(
             Some(_) => None,
         }
     });
-    let t_mid =
-        window.first().zip(window.last()).map_or(0.0, |(&a, &b)| 0.5 * (smp.t_s[a] + smp.t_s[b]));
+    let measured = Measured {
+        heading_error_deg: mean(&smp.heading_error_rad).map(deg),
+        settle_heading_error_deg: swing.map(|f| deg(-f.settle)),
+        period_s: swing.map(|f| f.period_s()),
+        damping_ratio: swing.map(|f| f.damping_ratio()),
+        swing_ratio: swing.map(|f| (-std::f64::consts::PI * f.decay_per_s / f.freq_rad_s).exp()),
+        settling_time_s: settled_at,
+        settle_tilt_deg: mean(&smp.tilt_rad).map(deg),
+        swing_fit_rms_deg: swing.map(|f| deg(f.rms)),
+    };
+    let window_s = window.first().zip(window.last()).map(|(&a, &b)| [smp.t_s[a], smp.t_s[b]]);
+    (measured, window_s)
+}
+
+/// What [`measure`] finds in a series (the multibody run's, or the small-angle equations'
+/// integrated, `compass::ode`): the fields of [`CompassMeasured`] of the same names.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Measured {
+    pub heading_error_deg: Option<f64>,
+    pub settle_heading_error_deg: Option<f64>,
+    pub period_s: Option<f64>,
+    pub damping_ratio: Option<f64>,
+    pub swing_ratio: Option<f64>,
+    pub settling_time_s: Option<f64>,
+    pub settle_tilt_deg: Option<f64>,
+    pub swing_fit_rms_deg: Option<f64>,
+}
+
+/// The closed forms of a run of `s` on the compass `p` as simulated, at the middle of its
+/// estimation window `window_s` (the settling time from the release `compass.initial_*` with
+/// the level frame's rates at t = 0).
+pub fn closed_forms(
+    (s, c): (&Resolved, &Compass),
+    p: &crate::compass::plant::Params,
+    motion: &DeckMotion,
+    window_s: Option<[f64; 2]>,
+) -> CompassAnalytic {
+    let t_mid = window_s.map_or(0.0, |[a, b]| 0.5 * (a + b));
     let rates = level_rates(s, motion, t_mid);
     let forms = Forms::new(&p.design, &rates);
     let start = (rad(c.initial_azimuth_deg), rad(c.initial_tilt_deg));
-    let analytic = CompassAnalytic {
+    CompassAnalytic {
         heading_error_deg: forms.heading_error_deg(),
         speed_error_deg: deg(forms.speed_error_rad),
         damping_error_deg: deg(forms.damping_error_rad),
@@ -218,21 +264,37 @@ fn summarise(
             &p.design,
             &level_rates(s, motion, 0.0),
             start,
-            within,
+            rad(SETTLE_WITHIN_DEG),
         ),
         settle_tilt_deg: deg(forms.settle_tilt_rad),
-    };
+    }
+}
+
+/// The summary: the swing fitted over the whole run, the heading error over the window
+/// [sim.settle_s, end], and the closed forms at the window's middle.
+fn summarise(
+    (s, c): (&Resolved, &Compass),
+    plant: &CompassPlant,
+    motion: &DeckMotion,
+    smp: &Samples,
+    (steps, end_s): (u64, f64),
+    (track_rad, track_m): (f64, f64),
+    warnings: Vec<String>,
+) -> Summary {
+    let p = &plant.params;
+    let (m, window_s) = measure(smp, s.span.settle_s);
+    let analytic = closed_forms((s, c), p, motion, window_s);
     let measured = CompassMeasured {
         instrument: "gyrocompass".into(),
-        heading_error_deg: mean(&smp.heading_error_rad).map(deg),
-        settle_heading_error_deg: swing.map(|f| deg(-f.settle)),
-        period_s: swing.map(|f| f.period_s()),
-        damping_ratio: swing.map(|f| f.damping_ratio()),
-        swing_ratio: swing.map(|f| (-std::f64::consts::PI * f.decay_per_s / f.freq_rad_s).exp()),
-        settling_time_s: settled_at,
+        heading_error_deg: m.heading_error_deg,
+        settle_heading_error_deg: m.settle_heading_error_deg,
+        period_s: m.period_s,
+        damping_ratio: m.damping_ratio,
+        swing_ratio: m.swing_ratio,
+        settling_time_s: m.settling_time_s,
         settle_within_deg: SETTLE_WITHIN_DEG,
-        settle_tilt_deg: mean(&smp.tilt_rad).map(deg),
-        swing_fit_rms_deg: swing.map(|f| deg(f.rms)),
+        settle_tilt_deg: m.settle_tilt_deg,
+        swing_fit_rms_deg: m.swing_fit_rms_deg,
         compass_model: CompassModel {
             h_n_m_s: p.design.h_n_m_s,
             pendulous_moment_n_m: p.design.pendulous_n_m,
@@ -242,7 +304,6 @@ fn summarise(
             roll_pendulum_rad_s: p.roll_pendulum_rad_s,
         },
     };
-    let window_s = window.first().zip(window.last()).map(|(&a, &b)| [smp.t_s[a], smp.t_s[b]]);
     compass_summary(
         s,
         plant,

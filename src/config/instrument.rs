@@ -7,7 +7,7 @@ use crate::config::messages::num;
 use serde::{Deserialize, Serialize};
 
 /// The instrument on the deck: each has its own model, loop, closed forms, summary fields and
-/// recording panels (docs/gyrocompass.md for the compass, docs/physics.md for the gyro).
+/// recording panels, which `instrument::part` bundles (docs/instruments.md).
 #[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default)]
 #[serde(rename_all = "kebab-case")]
 pub enum Instrument {
@@ -33,34 +33,8 @@ impl Instrument {
         Instrument::ALL.into_iter().find(|i| i.as_str() == name)
     }
 
-    /// The built-in scenario `rig run --instrument NAME` runs: the gyro's default case (the
-    /// paper's integral loop, what `rig run` runs without arguments) and the compass's
-    /// settling from 10° at 45° N.
-    pub fn reference_scenario(self) -> &'static str {
-        match self {
-            Instrument::DirectionalGyro => "paper-integral",
-            Instrument::Gyrocompass => "gyrocompass-settle-45N",
-        }
-    }
-
     pub fn is_default(&self) -> bool {
         *self == Instrument::default()
-    }
-
-    /// `Ok` for the directional gyro; for another instrument the message for a command that
-    /// knows only the gyro's loop, closed forms and summary (a sweep, compare, analytic, bench,
-    /// serve, fmu, a programme), so that it is refused as bad input rather than run as a gyro
-    /// or reported with the gyro's fields empty. `origin` names the scenario.
-    pub fn require_directional_gyro(self, command: &str, origin: &str) -> Result<(), String> {
-        match self {
-            Instrument::DirectionalGyro => Ok(()),
-            other => Err(format!(
-                "{origin}: instrument = \"{}\" is not supported by `rig {command}` (the \
-                 gyro-compass runs with `rig run` and `rig check`); allowed here: instrument = \
-                 \"directional-gyro\"",
-                other.as_str()
-            )),
-        }
     }
 }
 

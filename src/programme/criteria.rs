@@ -67,11 +67,7 @@ pub struct CriterionResult {
     pub reason: String,
 }
 
-/// Value at a dotted path of a summary (`turn.drift_deg_per_h`), if a finite number.
-pub fn field(summary: &serde_json::Value, path: &str) -> Option<f64> {
-    let pointer = format!("/{}", path.replace('.', "/"));
-    summary.pointer(&pointer).and_then(|v| v.as_f64()).filter(|v| v.is_finite())
-}
+pub use crate::instrument::part::field;
 
 /// A pass/fail and margin of `value` against a limit check.
 fn against_limit(check: &Check, value: f64) -> (bool, f64) {
@@ -146,8 +142,11 @@ pub fn judge(test: &Test, c: &Criterion, runs: &[RunView]) -> CriterionResult {
     let get = |r: &RunView, path: &str| r.summary.and_then(|s| field(s, path));
     let reference_path = match &c.check {
         Check::ClosedForm { reference, .. } => Some(reference.as_str()),
-        Check::Limit { .. } | Check::Near { .. } => None,
+        Check::Limit { from, .. } => from.as_deref(),
+        Check::Near { .. } => None,
     };
+    // A limit on the deviation from a closed form takes a closed form of 0 as it is.
+    let deviation = matches!(&c.check, Check::Limit { from: Some(_), .. });
     // Every run's value, and closed form where there is one; a missing one cannot be judged.
     let mut values = Vec::new();
     let mut refs = Vec::new();
@@ -166,7 +165,7 @@ pub fn judge(test: &Test, c: &Criterion, runs: &[RunView]) -> CriterionResult {
         values.push(v);
         if let Some(path) = reference_path {
             match get(r, path) {
-                Some(cf) if cf != 0.0 => refs.push(cf),
+                Some(cf) if cf != 0.0 || deviation => refs.push(cf),
                 Some(_) => {
                     return result(
                         c,
@@ -197,7 +196,7 @@ pub fn judge(test: &Test, c: &Criterion, runs: &[RunView]) -> CriterionResult {
     }
     let judge_one = |v: f64, cf: Option<f64>| -> (bool, f64) {
         match (&c.check, cf) {
-            (Check::Limit { .. }, _) => against_limit(&c.check, v),
+            (Check::Limit { .. }, cf) => against_limit(&c.check, v - cf.unwrap_or(0.0)),
             (Check::Near { target, within_percent, .. }, _) => {
                 against_closed_form(*within_percent, v, *target)
             }
@@ -244,6 +243,29 @@ pub fn judge(test: &Test, c: &Criterion, runs: &[RunView]) -> CriterionResult {
             _ => refs.get(k).copied(),
         };
         return result(c, Some(values[k]), reference, Some(margin), run, outcome, reason);
+    }
+    if deviation {
+        // The statistic of the runs' deviations (of a max_abs, not the difference of two).
+        let dev: Vec<f64> = values.iter().zip(&refs).map(|(v, cf)| v - cf).collect();
+        let Some(d) = statistic(c.statistic, &dev) else {
+            return result(
+                c,
+                None,
+                None,
+                None,
+                None,
+                Outcome::NotJudged,
+                format!("— cannot judge: {} needs at least two runs", c.statistic.as_str()),
+            );
+        };
+        let (pass, margin) = against_limit(&c.check, d);
+        let outcome = if pass { Outcome::Pass } else { Outcome::Fail };
+        let reason = if pass {
+            String::new()
+        } else {
+            format!("{} of {} runs' deviations outside the limit", c.statistic.as_str(), runs.len())
+        };
+        return result(c, Some(d), None, Some(margin), None, outcome, reason);
     }
     let Some(v) = statistic(c.statistic, &values) else {
         return result(

@@ -190,12 +190,29 @@ fn test(origin: &str, dir: &Path, value: toml::Value, index: usize) -> Result<Te
             "a test needs at least one [[test.criterion]]",
         ));
     }
+    // The instrument of the base scenario with the test's overrides says which fields a
+    // criterion may judge.
+    let instrument =
+        crate::config::scenario::Scenario::from_toml(&base_toml, &scenario_origin, &sets)
+            .map(|s| s.instrument)
+            .map_err(|e| match e {
+                RigError::Input(m) => RigError::input(format!("{origin}: test {:?}: {m}", t.name)),
+                other => other,
+            })?;
+    let part = crate::instrument::part::of(instrument);
     let criteria = t
         .criteria
         .into_iter()
         .enumerate()
         .map(|(k, c)| {
-            super::parse_criterion::criterion(origin, &t.name, k, c, kind, &t.expected_to_fail)
+            super::parse_criterion::criterion(
+                origin,
+                &t.name,
+                k,
+                c,
+                (kind, part),
+                &t.expected_to_fail,
+            )
         })
         .collect::<Result<Vec<_>, _>>()?;
     for (k, c) in criteria.iter().enumerate() {
@@ -220,9 +237,21 @@ fn test(origin: &str, dir: &Path, value: toml::Value, index: usize) -> Result<Te
         params,
         criteria,
     };
-    // Every run's scenario, before anything runs (as a sweep checks its points).
+    // Every run's scenario, before anything runs (as a sweep checks its points), and of the
+    // instrument the criteria were read for.
     for k in 0..test.members() {
-        test.scenario(k).map_err(|e| match e {
+        let run = test.scenario(k).and_then(|(s, _)| {
+            if s.instrument == instrument {
+                Ok(())
+            } else {
+                Err(RigError::input(format!(
+                    "instrument = \"{}\", not the test's \"{}\": a test's runs are of one instrument",
+                    s.instrument.as_str(),
+                    instrument.as_str()
+                )))
+            }
+        });
+        run.map_err(|e| match e {
             RigError::Input(m) => {
                 let values = test.sweep_spec().point(k).join(", ");
                 let member = if test.kind == Kind::Single {

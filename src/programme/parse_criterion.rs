@@ -30,17 +30,21 @@ pub(super) fn criterion(
     test: &str,
     k: usize,
     c: FileCriterion,
-    kind: Kind,
+    (kind, part): (Kind, &crate::instrument::part::Part),
     test_xfail: &Option<String>,
 ) -> Result<Criterion, RigError> {
     let key = |s: &str| format!("criterion[{k}].{s}");
-    if !FIELDS.contains(&c.field.as_str()) {
+    if !part.fields.contains(&c.field.as_str()) {
         return Err(bad(
             origin,
             test,
             &key("field"),
             &format!("{:?}", c.field),
-            &format!("not a field a criterion can judge (allowed: {})", FIELDS.join(", ")),
+            &format!(
+                "not a field a criterion can judge for instrument = \"{}\" (allowed: {})",
+                part.instrument.as_str(),
+                part.fields.join(", ")
+            ),
         ));
     }
     let (field_unit, unit_name) = units::of_field(&c.field);
@@ -119,6 +123,31 @@ pub(super) fn criterion(
             ))
         }
     };
+    // A closed form the criterion names: one of the part's, in the field's unit.
+    let reference_of = |r: &str| -> Result<String, RigError> {
+        if !part.references.contains(&r) {
+            return Err(bad(
+                origin,
+                test,
+                &key("closed_form"),
+                &format!("{r:?}"),
+                &format!(
+                    "not a closed form of the summary (allowed: {})",
+                    part.references.join(", ")
+                ),
+            ));
+        }
+        if units::of_field(r).0.dimension != field_unit.dimension {
+            return Err(bad(
+                origin,
+                test,
+                &key("closed_form"),
+                &format!("{r:?}"),
+                &format!("is not in the unit of {} ({unit_name})", c.field),
+            ));
+        }
+        Ok(r.to_string())
+    };
     let check = match (c.comparison, c.limit, c.within_percent) {
         (None, None, Some(pct)) if c.target.is_some() => {
             positive_percent(pct)?;
@@ -167,11 +196,14 @@ pub(super) fn criterion(
             let given_unit = c.unit.clone().unwrap_or_else(|| unit_name.to_string());
             let u = unit_of(&given_unit)?;
             let limit = finite("limit", limit)?;
+            // With a closed form, the limit is on the deviation from it.
+            let from = c.closed_form.as_deref().map(&reference_of).transpose()?;
             Check::Limit {
                 comparison,
                 limit: limit * u.si / field_unit.si,
                 given_limit: limit,
                 given_unit,
+                from,
             }
         }
         (None, None, Some(pct)) => {
@@ -185,21 +217,9 @@ pub(super) fn criterion(
                     "a closed-form criterion is in percent of the closed form: no unit",
                 ));
             }
-            let reference = match c.closed_form {
-                Some(r) if REFERENCES.contains(&r.as_str()) => r,
-                Some(r) => {
-                    return Err(bad(
-                        origin,
-                        test,
-                        &key("closed_form"),
-                        &format!("{r:?}"),
-                        &format!(
-                            "not a closed form of the summary (allowed: {})",
-                            REFERENCES.join(", ")
-                        ),
-                    ));
-                }
-                None => default_reference(&c.field).ok_or_else(|| {
+            let reference = match c.closed_form.as_deref() {
+                Some(r) => reference_of(r)?,
+                None => part.default_reference(&c.field).ok_or_else(|| {
                     bad(
                         origin,
                         test,

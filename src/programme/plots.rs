@@ -1,5 +1,5 @@
-//! Each test's azimuth and tilt plots with its limits drawn: every run's α − α₀ and β
-//! (the min/max band of a long run), and as dashed lines the limits that are lines on these
+//! Each test's azimuth and tilt plots with its limits drawn: every run's α − α₀ and β (the
+//! gyro-compass's heading error and tilt) (the min/max band of a long run), and as dashed lines the limits that are lines on these
 //! axes (a drift limit L is the lines ±L·t, an amplitude or mean limit a level); a criterion on
 //! another quantity is named in the header as not drawn.
 
@@ -8,6 +8,7 @@ use super::results::TestResult;
 use super::runner::RunRecord;
 use super::spec::Check;
 use crate::base::error::RigError;
+use crate::config::instrument::Instrument;
 use crate::output::plot::{PALETTE, Series, Style, xy_chart_with_notes};
 use std::path::{Path, PathBuf};
 
@@ -27,21 +28,46 @@ fn fmt(v: f64) -> String {
     crate::output::plot::tick(v)
 }
 
-/// The lines a criterion draws on the azimuth plot (`azimuth`) or the tilt plot, if any.
-fn limit_lines(c: &CriterionResult, azimuth: bool, single_run: bool) -> Option<LimitLine> {
+/// The lines a criterion draws on the azimuth plot (`azimuth`) or the tilt plot, if any: the
+/// directional gyro's α − α₀ and β, or (`compass`) the gyro-compass's heading error and tilt,
+/// on which its limits are levels.
+fn limit_lines(
+    c: &CriterionResult,
+    (azimuth, compass): (bool, bool),
+    single_run: bool,
+) -> Option<LimitLine> {
     let cr = &c.criterion;
-    let on_azimuth = cr.field == "drift_deg_per_h";
-    let on_tilt = matches!(
-        cr.field.as_str(),
-        "tilt_amplitude_deg" | "tilt_mean_deg" | "schuler_tilt_amplitude_deg"
-    );
+    let f = cr.field.as_str();
+    let (on_azimuth, on_tilt) = if compass {
+        (matches!(f, "heading_error_deg" | "settle_heading_error_deg"), f == "settle_tilt_deg")
+    } else {
+        (
+            f == "drift_deg_per_h",
+            matches!(f, "tilt_amplitude_deg" | "tilt_mean_deg" | "schuler_tilt_amplitude_deg"),
+        )
+    };
     if (azimuth && !on_azimuth) || (!azimuth && !on_tilt) {
         return None;
     }
-    // A drift in deg/h is a slope in deg/s on these axes; a tilt limit a level.
-    let as_line = |v: f64| if azimuth { (v / 3600.0, 0.0) } else { (0.0, v) };
+    // A drift in deg/h is a slope in deg/s on these axes; a tilt limit (and any of the
+    // compass's) a level.
+    let as_line = |v: f64| if azimuth && !compass { (v / 3600.0, 0.0) } else { (0.0, v) };
     let amplitude = cr.field.ends_with("amplitude_deg");
     match &cr.check {
+        // A limit on the deviation from a closed form: about the closed form, for one run.
+        Check::Limit { comparison, limit, from: Some(_), .. } => {
+            let cf = c.reference.filter(|_| single_run)?;
+            let lines = if comparison.on_magnitude() {
+                vec![as_line(cf + limit), as_line(cf - limit)]
+            } else {
+                vec![as_line(cf + limit)]
+            };
+            Some(LimitLine {
+                label: format!("closed form {} ± {}", fmt(cf), fmt(*limit)),
+                lines,
+                closed_form: true,
+            })
+        }
         Check::Limit { comparison, limit, .. } => {
             let both = comparison.on_magnitude() || amplitude;
             let lines =
@@ -97,9 +123,14 @@ pub fn write(dir: &Path, test: &TestResult, runs: &[&RunRecord]) -> Result<[Path
     let t_end =
         runs.iter().flat_map(|r| r.trace.azimuth_deg.iter().map(|p| p.0)).fold(0.0_f64, f64::max);
     let single = runs.len() == 1;
+    let compass = runs.iter().any(|r| r.trace.instrument == Instrument::Gyrocompass);
+    let (y_labels, of) = if compass {
+        (["heading error (deg)", "tilt θ of the spin axis (deg)"], "the gyro-compass")
+    } else {
+        (["α − α₀ (deg)", "β (deg)"], "H")
+    };
     let mut out = Vec::new();
-    for (azimuth, what, y_label) in [(true, "azimuth", "α − α₀ (deg)"), (false, "tilt", "β (deg)")]
-    {
+    for (azimuth, what, y_label) in [(true, "azimuth", y_labels[0]), (false, "tilt", y_labels[1])] {
         let labels: Vec<String> = runs
             .iter()
             .map(|r| if single { "multibody".to_string() } else { r.values.join(", ") })
@@ -117,8 +148,11 @@ pub fn write(dir: &Path, test: &TestResult, runs: &[&RunRecord]) -> Result<[Path
                 style: if r.trace.band { Style::Band } else { Style::Line },
             })
             .collect();
-        let limits: Vec<LimitLine> =
-            test.criteria.iter().filter_map(|c| limit_lines(c, azimuth, single)).collect();
+        let limits: Vec<LimitLine> = test
+            .criteria
+            .iter()
+            .filter_map(|c| limit_lines(c, (azimuth, compass), single))
+            .collect();
         let lines: Vec<DrawnLine> = limits
             .iter()
             .flat_map(|l| {
@@ -152,7 +186,8 @@ pub fn write(dir: &Path, test: &TestResult, runs: &[&RunRecord]) -> Result<[Path
             .criteria
             .iter()
             .filter(|c| {
-                limit_lines(c, true, single).is_none() && limit_lines(c, false, single).is_none()
+                limit_lines(c, (true, compass), single).is_none()
+                    && limit_lines(c, (false, compass), single).is_none()
             })
             .map(|c| c.criterion.name.clone())
             .collect();
@@ -162,7 +197,7 @@ pub fn write(dir: &Path, test: &TestResult, runs: &[&RunRecord]) -> Result<[Path
         let stem = dir.join(format!("{}-{what}", test.name));
         xy_chart_with_notes(
             &stem,
-            &format!("{}: {what} of H", test.name),
+            &format!("{}: {what} of {of}", test.name),
             &notes,
             "time (s)",
             y_label,

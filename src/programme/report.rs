@@ -32,13 +32,22 @@ pub fn criterion_limit(cr: &super::spec::Criterion, reference: Option<f64>) -> S
         format!("{} ", cr.statistic.as_str())
     };
     match &cr.check {
-        Check::Limit { comparison, limit, given_limit, given_unit } => {
+        Check::Limit { comparison, limit, given_limit, given_unit, from } => {
             let given = if given_unit != &cr.unit {
                 format!(" ({} {given_unit})", num(Some(*given_limit)))
             } else {
                 String::new()
             };
-            format!("{stat}{} {} {}{given}", comparison.as_str(), num(Some(*limit)), cr.unit)
+            let of = match from {
+                Some(path) => {
+                    let cf = reference
+                        .map(|r| format!(" = {} {}", num(Some(r)), cr.unit))
+                        .unwrap_or_default();
+                    format!("deviation from {path}{cf}: ")
+                }
+                None => String::new(),
+            };
+            format!("{stat}{of}{} {} {}{given}", comparison.as_str(), num(Some(*limit)), cr.unit)
         }
         Check::ClosedForm { reference: path, within_percent } => {
             let cf =

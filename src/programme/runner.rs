@@ -6,6 +6,7 @@
 
 use super::spec::Programme;
 use crate::base::error::RigError;
+use crate::config::instrument::Instrument;
 use crate::experiment::{self, Invocation, RunOptions};
 use crate::output::files::write_atomic;
 use serde::{Deserialize, Serialize};
@@ -51,12 +52,16 @@ pub struct Plan {
 }
 
 /// The plotted series of a run (deg against s): the observations, or for a long run the
-/// min/max band of 1000 time bins (pairs `(t_start, low), (t_end, high)`).
+/// min/max band of 1000 time bins (pairs `(t_start, low), (t_end, high)`). The directional
+/// gyro's are H's azimuth change α − α₀ and tilt β; the gyro-compass's its heading error and
+/// the spin axis' tilt θ (`instrument`).
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq, Default)]
 pub struct Trace {
     pub band: bool,
     pub azimuth_deg: Vec<(f64, f64)>,
     pub tilt_deg: Vec<(f64, f64)>,
+    #[serde(default, skip_serializing_if = "Instrument::is_default")]
+    pub instrument: Instrument,
 }
 
 /// Machine-dependent numbers of a run, kept apart from the results.
@@ -97,8 +102,8 @@ impl Plan {
         for (i, k) in programme.runs() {
             let t = &programme.tests[i];
             let (s, _) = t.scenario(k)?;
-            s.instrument
-                .require_directional_gyro("programme", &t.run_id(k))
+            crate::instrument::part::of(s.instrument)
+                .require("programme", &t.run_id(k))
                 .map_err(RigError::input)?;
             let (_, hash) = crate::config::resolve::scenario_hash(&s);
             let mut key = s.clone();
@@ -107,7 +112,14 @@ impl Plan {
             let same_as = first.get(&model_key).cloned();
             if same_as.is_none() {
                 first.insert(model_key, t.run_id(k));
-                crate::physics::plant::Plant::new(&s.resolve().plant).map_err(|e| match e {
+                let checked = match s.instrument {
+                    crate::config::instrument::Instrument::Gyrocompass => {
+                        crate::compass::plant::CompassPlant::new(&s.resolve().plant, &s.compass)
+                            .map(|_| ())
+                    }
+                    _ => crate::physics::plant::Plant::new(&s.resolve().plant).map(|_| ()),
+                };
+                checked.map_err(|e| match e {
                     RigError::Input(m) => RigError::input(format!(
                         "{}: test {:?}, run {}: {m}",
                         programme.origin,
@@ -167,12 +179,27 @@ fn trace(samples: &experiment::Samples) -> Trace {
     };
     let a = series(&|i| deg(samples.alpha_rad[i] - alpha0));
     let b = series(&|i| deg(samples.beta_rad[i]));
+    banded(a, b)
+}
+
+/// The stored series of a gyro-compass run: heading error and tilt.
+fn compass_trace(samples: &crate::compass::run::Samples) -> Trace {
+    let deg = crate::base::units::deg;
+    let series = |v: &[f64]| -> Vec<(f64, f64)> {
+        samples.t_s.iter().zip(v).map(|(&t, &x)| (t, deg(x))).collect()
+    };
+    let t = banded(series(&samples.heading_error_rad), series(&samples.tilt_rad));
+    Trace { instrument: Instrument::Gyrocompass, ..t }
+}
+
+/// The two series, as min/max bands when they are long.
+fn banded(a: Vec<(f64, f64)>, b: Vec<(f64, f64)>) -> Trace {
     match (
         crate::output::plot::min_max_band(&a, TRACE_BINS),
         crate::output::plot::min_max_band(&b, TRACE_BINS),
     ) {
-        (Some(a), Some(b)) => Trace { band: true, azimuth_deg: a, tilt_deg: b },
-        _ => Trace { band: false, azimuth_deg: a, tilt_deg: b },
+        (Some(a), Some(b)) => Trace { band: true, azimuth_deg: a, tilt_deg: b, ..Trace::default() },
+        _ => Trace { band: false, azimuth_deg: a, tilt_deg: b, ..Trace::default() },
     }
 }
 
@@ -202,26 +229,39 @@ fn run_one(plan: &Plan, run: &PlannedRun) -> Option<RunRecord> {
             },
             ..RunOptions::default()
         };
-        experiment::run(&s, &opts)
+        if s.instrument == Instrument::Gyrocompass {
+            // The compass's own pipeline, for its series (experiment::run keeps the gyro's).
+            let out = crate::compass::run::Outputs {
+                origin: opts.invocation.origin.clone(),
+                overrides: opts.invocation.overrides.clone(),
+                ..Default::default()
+            };
+            return crate::compass::run::run(&s.resolve(), &s.compass, &out)
+                .map(|r| (r.summary, compass_trace(&r.samples)));
+        }
+        experiment::run(&s, &opts).map(|out| {
+            let t = trace(&out.samples);
+            (out.summary, t)
+        })
     });
     match outcome {
-        Ok(out) => {
-            if out.summary.interrupted {
+        Ok((summary, run_trace)) => {
+            if summary.interrupted {
                 return None;
             }
-            if out.summary.diverged {
+            if summary.diverged {
                 rec.status = format!(
                     "diverged at {} s: {}",
-                    out.summary.diverged_at_s.unwrap_or(f64::NAN),
-                    out.summary.divergence_reason.clone().unwrap_or_default()
+                    summary.diverged_at_s.unwrap_or(f64::NAN),
+                    summary.divergence_reason.clone().unwrap_or_default()
                 );
             }
-            let mut v = serde_json::to_value(&out.summary).expect("summary serialises");
+            let mut v = serde_json::to_value(&summary).expect("summary serialises");
             if let Some(o) = v.as_object_mut() {
                 o.remove("wall_time_s");
             }
             rec.summary = Some(v);
-            rec.trace = trace(&out.samples);
+            rec.trace = run_trace;
         }
         Err(e) => rec.status = format!("error: {e}"),
     }

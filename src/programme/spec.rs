@@ -92,8 +92,18 @@ impl Test {
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 #[serde(rename_all = "kebab-case", tag = "kind")]
 pub enum Check {
-    /// `value COMPARISON limit`, the limit in the field's unit (converted from `given`).
-    Limit { comparison: Comparison, limit: f64, given_limit: f64, given_unit: String },
+    /// `value COMPARISON limit`, the limit in the field's unit (converted from `given`); with
+    /// `from` (a closed form's path) the value is the field's deviation from that closed form,
+    /// `value − closed form` (e.g. a settle point less the damping error a compass's latitude
+    /// corrector removes).
+    Limit {
+        comparison: Comparison,
+        limit: f64,
+        given_limit: f64,
+        given_unit: String,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        from: Option<String>,
+    },
     /// |value − closed form| ≤ `within_percent`·|closed form|/100, the closed form read from
     /// the summary at `reference`.
     ClosedForm { reference: String, within_percent: f64 },
@@ -230,67 +240,6 @@ pub struct Criterion {
     /// Marked expected to fail, with the reason: the criterion then counts as passed while it
     /// fails, and as failed if it passes.
     pub expected_to_fail: Option<String>,
-}
-
-/// The summary fields a criterion may judge (dotted paths into the run summary).
-pub const FIELDS: &[&str] = &[
-    "drift_deg_per_h",
-    "drift_std_error_deg_per_h",
-    "tilt_amplitude_deg",
-    "azimuth_swing_deg",
-    "tilt_mean_deg",
-    "tilt_rate_deg_per_h",
-    "gimbal_error_mean_deg",
-    "gimbal_error_amplitude_deg",
-    "schuler_tilt_amplitude_deg",
-    "drift_without_compensation_deg_per_h",
-    "velocity_error_m_s",
-    "velocity_estimate_m_s",
-    "true_speed_m_s",
-    "deck_tracking_error_rad",
-    "deck_tracking_error_m",
-    "sim_time_s",
-    "turn.drift_deg_per_h",
-    "turn.tilt_amplitude_deg",
-    "turn.tilt_mean_deg",
-    "turn.gimbal_error_mean_deg",
-    "turn.gimbal_error_amplitude_deg",
-    "turn.heading_change_deg",
-    "turn.azimuth_change_deg",
-];
-
-/// The closed forms a criterion may compare with (dotted paths into the run summary).
-pub const REFERENCES: &[&str] = &[
-    "analytic.drift_deg_per_h",
-    "analytic.tilt_amplitude_deg",
-    "analytic.earth_rate_drift_deg_per_h",
-    "analytic.drift_with_sensor_lag_deg_per_h",
-    "analytic.tilt_amplitude_with_sensor_lag_deg",
-    "analytic.tilt_rate_deg_per_h",
-    "analytic.tilt_mean_deg",
-    "analytic.velocity_estimate_m_s",
-    "analytic.velocity_limit_m_s",
-    "analytic.schuler_tilt_amplitude_deg",
-    "analytic.gimbal_error_mean_deg",
-    "analytic.gimbal_error_amplitude_deg",
-    "turn.analytic.drift_deg_per_h",
-    "turn.analytic.tilt_amplitude_deg",
-    "turn.analytic.tilt_mean_deg",
-    "turn.analytic.gimbal_error_mean_deg",
-    "turn.analytic.gimbal_error_amplitude_deg",
-];
-
-/// The closed form a field is compared with when `closed_form` is not given: the same name
-/// under `analytic` (`turn.analytic` for the turn's fields), if there is one.
-pub fn default_reference(field: &str) -> Option<String> {
-    let r = match field.strip_prefix("turn.") {
-        Some(f) => format!("turn.analytic.{f}"),
-        None if field == "drift_without_compensation_deg_per_h" => {
-            "analytic.drift_deg_per_h".into()
-        }
-        None => format!("analytic.{field}"),
-    };
-    REFERENCES.contains(&r.as_str()).then_some(r)
 }
 
 impl Programme {

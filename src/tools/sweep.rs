@@ -7,8 +7,10 @@
 
 use crate::base::error::RigError;
 use crate::base::monitor::Monitor;
+use crate::config::instrument::Instrument;
 use crate::config::scenario::Scenario;
 use crate::experiment::{self, RunOptions};
+use crate::instrument::part;
 use crate::output::files::write_atomic;
 use crate::output::plot::{self, PALETTE, Series, Style};
 use crate::tools::compare;
@@ -108,6 +110,11 @@ pub struct Row {
     /// when all is well.
     #[serde(default)]
     pub warnings: Vec<String>,
+    /// An instrument's own columns (`instrument::part::Part::sweep_columns`, e.g. the
+    /// gyro-compass's `heading_error_deg`, `analytic.heading_error_deg`), by name; the values
+    /// the point has. Absent for the directional gyro, whose columns are the fields above.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub columns: BTreeMap<String, f64>,
 }
 
 /// A whole sweep (or a shard of one).
@@ -131,6 +138,10 @@ pub struct SweepResult {
     /// bits as one run in a single process.
     #[serde(default)]
     pub statistics: BTreeMap<String, Statistic>,
+    /// The base scenario's instrument (absent: the directional gyro): which columns the rows
+    /// have (`instrument::part`).
+    #[serde(default, skip_serializing_if = "Instrument::is_default")]
+    pub instrument: Instrument,
 }
 
 /// Sample statistics of one output over the points of a sweep.
@@ -188,20 +199,28 @@ pub const OUTPUTS: [(&str, RowValue); 17] = [
     ("velocity_estimate_closed_form_m_s", |r| r.velocity_estimate_closed_form_m_s),
 ];
 
-/// Statistics of every output over the `ok` rows, in the rows' order.
+/// Statistics of every output over the `ok` rows, in the rows' order: the row's own
+/// ([`OUTPUTS`]) and an instrument's columns ([`Row::columns`]).
 pub fn statistics(rows: &[Row]) -> BTreeMap<String, Statistic> {
-    OUTPUTS
-        .iter()
-        .filter_map(|(name, get)| {
-            let v: Vec<f64> = rows
-                .iter()
-                .filter(|r| r.status == "ok")
-                .filter_map(get)
-                .filter(|x| x.is_finite())
-                .collect();
-            Some((name.to_string(), Statistic::of(&v)?))
-        })
-        .collect()
+    let of = |get: &dyn Fn(&Row) -> Option<f64>| -> Option<Statistic> {
+        let v: Vec<f64> = rows
+            .iter()
+            .filter(|r| r.status == "ok")
+            .filter_map(get)
+            .filter(|x| x.is_finite())
+            .collect();
+        Statistic::of(&v)
+    };
+    let mut out: BTreeMap<String, Statistic> =
+        OUTPUTS.iter().filter_map(|(name, get)| Some((name.to_string(), of(get)?))).collect();
+    let names: std::collections::BTreeSet<&String> =
+        rows.iter().flat_map(|r| r.columns.keys()).collect();
+    for name in names {
+        if let Some(st) = of(&|r: &Row| r.columns.get(name).copied()) {
+            out.insert(name.clone(), st);
+        }
+    }
+    out
 }
 
 /// ln Γ(x) for x > 0 (Lanczos, g = 7, 9 terms: relative error < 1e-15).
@@ -336,9 +355,18 @@ impl SweepSpec {
         Ok(s)
     }
 
+    /// The base scenario's instrument (the directional gyro when the base does not load:
+    /// [`Self::check`] refuses that).
+    pub fn instrument(&self) -> Instrument {
+        Scenario::from_toml(&self.base_toml, &self.origin, &self.base_sets)
+            .map(|s| s.instrument)
+            .unwrap_or_default()
+    }
+
     /// A result of this sweep holding `rows`.
     pub fn result(&self, scenario: String, rows: Vec<Row>, partial: bool) -> SweepResult {
         SweepResult {
+            instrument: self.instrument(),
             scenario,
             base_toml: self.base_toml.clone(),
             base_sets: self.base_sets.clone(),
@@ -389,31 +417,16 @@ fn run_point(
         }
     };
     sc.name = format!("{}-p{index:04}", sc.name);
+    if sc.instrument != Instrument::DirectionalGyro {
+        return part_point(spec, row, &sc, (record_dir, monitor));
+    }
     let cf = compare::closed_form(&sc);
     let ode = compare::simplified_row(&sc);
     row.drift_closed_form_deg_per_h = cf.drift_deg_per_h;
     row.tilt_closed_form_deg = cf.tilt_amplitude_deg;
     row.drift_simplified_deg_per_h = ode.drift_deg_per_h;
     row.tilt_simplified_deg = ode.tilt_amplitude_deg;
-    // The sweep itself refuses to replace a different sweep's results, so a point may replace
-    // its own files in points/.
-    let invocation = experiment::Invocation {
-        origin: Some(spec.origin.clone()),
-        overrides: spec
-            .base_sets
-            .iter()
-            .cloned()
-            .chain(spec.params.iter().zip(&values).map(|(p, v)| format!("{}={v}", p.key)))
-            .collect(),
-        overwrite: true,
-    };
-    let opts = RunOptions {
-        out_dir: record_dir.map(Path::to_path_buf),
-        record: record_dir.is_some(),
-        invocation,
-        monitor: monitor.cloned(),
-        ..RunOptions::default()
-    };
+    let opts = point_options(spec, &values, record_dir, monitor);
     match experiment::run(&sc, &opts) {
         Ok(out) => {
             let s = out.summary;
@@ -437,15 +450,85 @@ fn run_point(
             }
             row.steps = s.steps;
             row.wall_time_s = s.wall_time_s;
-            if s.diverged {
-                row.status = format!(
-                    "diverged at {} s: {}",
-                    s.diverged_at_s.unwrap_or(f64::NAN),
-                    s.divergence_reason.unwrap_or_default()
-                );
-            } else if s.interrupted {
-                row.status = format!("{INTERRUPTED} at {} s", s.sim_time_s);
+            row.status = run_status(&s);
+        }
+        Err(e) => row.status = format!("error: {e}"),
+    }
+    row
+}
+
+/// How a point's run is asked for: its provenance (the sweep's origin and the point's
+/// overrides) and where it writes. The sweep itself refuses to replace a different sweep's
+/// results, so a point may replace its own files in points/.
+fn point_options(
+    spec: &SweepSpec,
+    values: &[String],
+    record_dir: Option<&Path>,
+    monitor: Option<&Arc<Monitor>>,
+) -> RunOptions {
+    let invocation = experiment::Invocation {
+        origin: Some(spec.origin.clone()),
+        overrides: spec
+            .base_sets
+            .iter()
+            .cloned()
+            .chain(spec.params.iter().zip(values).map(|(p, v)| format!("{}={v}", p.key)))
+            .collect(),
+        overwrite: true,
+    };
+    RunOptions {
+        out_dir: record_dir.map(Path::to_path_buf),
+        record: record_dir.is_some(),
+        invocation,
+        monitor: monitor.cloned(),
+        ..RunOptions::default()
+    }
+}
+
+/// The status of a point whose run ended: `ok`, diverged or interrupted.
+fn run_status(s: &crate::output::report::Summary) -> String {
+    if s.diverged {
+        format!(
+            "diverged at {} s: {}",
+            s.diverged_at_s.unwrap_or(f64::NAN),
+            s.divergence_reason.clone().unwrap_or_default()
+        )
+    } else if s.interrupted {
+        format!("{INTERRUPTED} at {} s", s.sim_time_s)
+    } else {
+        "ok".into()
+    }
+}
+
+/// A point of an instrument with its own columns (the gyro-compass): the run's summary fields
+/// its part names, the closed forms from the same summary, and `simplified.NAME` from its
+/// small-angle equations integrated on the same trajectory.
+fn part_point(
+    spec: &SweepSpec,
+    mut row: Row,
+    sc: &Scenario,
+    (record_dir, monitor): (Option<&Path>, Option<&Arc<Monitor>>),
+) -> Row {
+    let p = part::of(sc.instrument);
+    let simplified = crate::instrument::compass::simplified(sc);
+    match experiment::run(sc, &point_options(spec, &row.values, record_dir, monitor)) {
+        Ok(out) => {
+            let s = out.summary;
+            let json = serde_json::to_value(&s).expect("summary serialises");
+            for name in p.sweep_columns {
+                let value = match (name.strip_prefix("simplified."), &simplified) {
+                    (Some(f), Ok(m)) => crate::instrument::compass::measured_field(m, f),
+                    (Some(_), Err(_)) => None,
+                    (None, _) => part::field(&json, name),
+                };
+                if let Some(v) = value {
+                    row.columns.insert(name.to_string(), v);
+                }
             }
+            row.warnings = s.warnings.clone();
+            row.steps = s.steps;
+            row.wall_time_s = s.wall_time_s;
+            row.status = run_status(&s);
         }
         Err(e) => row.status = format!("error: {e}"),
     }
@@ -710,6 +793,10 @@ fn csv_field(s: &str) -> String {
 impl SweepResult {
     /// `sweep.csv`: one row per point.
     pub fn csv(&self) -> String {
+        let columns = part::of(self.instrument).sweep_columns;
+        if !columns.is_empty() {
+            return self.part_csv(columns);
+        }
         let mut out = String::from("index");
         for p in &self.params {
             out += &format!(",{}", p.key);
@@ -763,6 +850,33 @@ velocity_estimate_multibody_m_s,velocity_estimate_closed_form_m_s,warnings,steps
             // time stays the last column (the one a comparison of two sweeps leaves out).
             out +=
                 &format!("{},{},{}\n", csv_field(&r.warnings.join(" | ")), r.steps, r.wall_time_s);
+        }
+        out
+    }
+
+    /// `sweep.csv` of an instrument with its own columns: index, the swept values, status,
+    /// the columns (empty where the point has no value), warnings, steps, wall time (last).
+    fn part_csv(&self, columns: &[&str]) -> String {
+        let mut out = String::from("index");
+        for p in &self.params {
+            out += &format!(",{}", csv_field(&p.key));
+        }
+        out += ",status";
+        for c in columns {
+            out += &format!(",{c}");
+        }
+        out += ",warnings,steps,wall_time_s\n";
+        for r in &self.rows {
+            out += &format!("{}", r.index);
+            for v in &r.values {
+                out += &format!(",{}", csv_field(v));
+            }
+            out += &format!(",{}", csv_field(&r.status));
+            for c in columns {
+                out += &format!(",{}", opt(r.columns.get(*c).copied()));
+            }
+            out +=
+                &format!(",{},{},{}\n", csv_field(&r.warnings.join(" | ")), r.steps, r.wall_time_s);
         }
         out
     }
@@ -891,6 +1005,9 @@ velocity_estimate_multibody_m_s,velocity_estimate_closed_form_m_s,warnings,steps
         let Some(nums) = nums else {
             return Ok(Vec::new());
         };
+        if !part::of(self.instrument).sweep_columns.is_empty() {
+            return self.part_curves(dir, spec, &nums);
+        }
         let value = |r: &Row, k: usize| r.values[k].parse::<f64>().unwrap_or(f64::NAN);
         if self.params.len() == 1 {
             let key = &self.params[0].key;
@@ -986,6 +1103,121 @@ velocity_estimate_multibody_m_s,velocity_estimate_closed_form_m_s,warnings,steps
             }
             Ok(out)
         }
+    }
+
+    /// The plots of an instrument with its own columns, of its headline number
+    /// (`Part::headline`): over one key `sweep-NAME.png/.svg` with the closed form as a dense
+    /// curve, the simplified equations and the multibody points; over two keys heat maps of the
+    /// multibody value, the closed form and their difference (`sweep-NAME-multibody`, …).
+    fn part_curves(
+        &self,
+        dir: &Path,
+        spec: &SweepSpec,
+        nums: &[Vec<f64>],
+    ) -> Result<Vec<PathBuf>, RigError> {
+        let (measured, closed, label, unit) = part::of(self.instrument).headline;
+        let stem = format!("sweep-{}", label.replace(' ', "-"));
+        let simplified = format!("simplified.{measured}");
+        let get = |r: &Row, name: &str| r.columns.get(name).copied();
+        let value = |r: &Row, k: usize| r.values[k].parse::<f64>().unwrap_or(f64::NAN);
+        if self.params.len() == 1 {
+            let key = &self.params[0].key;
+            let (lo, hi) = nums[0]
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| (a.min(x), b.max(x)));
+            // The closed form as a dense curve over the parameter's range (no run: the forms
+            // from the resolved inputs, as `rig analytic`).
+            let curve: Vec<(f64, f64)> = (0..=200)
+                .filter_map(|i| {
+                    let x = lo + (hi - lo) * i as f64 / 200.0;
+                    let sc = spec.scenario(&[format!("{x}")]).ok()?;
+                    let forms = crate::instrument::compass::closed_forms(&sc).ok()?;
+                    let json = serde_json::json!({ "analytic": forms });
+                    Some((x, part::field(&json, closed)?))
+                })
+                .collect();
+            let pts = |name: &str| -> Vec<(f64, f64)> {
+                self.rows.iter().filter_map(|r| Some((value(r, 0), get(r, name)?))).collect()
+            };
+            let (mb, ode) = (pts(measured), pts(&simplified));
+            return plot::xy_chart(
+                &dir.join(&stem),
+                &format!("{}: {label} vs {key}", self.scenario),
+                key,
+                &format!("{label} ({unit})"),
+                &[
+                    Series {
+                        label: "closed form",
+                        points: &curve,
+                        color: PALETTE[0],
+                        style: Style::Line,
+                    },
+                    Series {
+                        label: "small-angle equations",
+                        points: &ode,
+                        color: PALETTE[2],
+                        style: Style::Dashed,
+                    },
+                    Series {
+                        label: "multibody (MuJoCo)",
+                        points: &mb,
+                        color: PALETTE[3],
+                        style: Style::Markers,
+                    },
+                ],
+            );
+        }
+        let (xs, ys) = (&nums[1], &nums[0]);
+        let grid = |f: &dyn Fn(&Row) -> Option<f64>| -> Vec<Vec<f64>> {
+            let mut z = vec![vec![f64::NAN; xs.len()]; ys.len()];
+            for r in &self.rows {
+                z[r.index / xs.len()][r.index % xs.len()] = f(r).unwrap_or(f64::NAN);
+            }
+            z
+        };
+        let (kx, ky) = (&self.params[1].key, &self.params[0].key);
+        let note = if self.partial {
+            vec!["PARTIAL: grey cells were not run".to_string()]
+        } else {
+            vec![]
+        };
+        let unit_label = format!("{label} ({unit})");
+        let diff_label = format!("mb − cf ({unit})");
+        let maps: [(&str, String, &str, plot::HeatScale, Vec<Vec<f64>>); 3] = [
+            (
+                "multibody",
+                format!("multibody {label}"),
+                &unit_label,
+                plot::HeatScale::Range,
+                grid(&|r| get(r, measured)),
+            ),
+            (
+                "closed-form",
+                format!("closed-form {label}"),
+                &unit_label,
+                plot::HeatScale::Range,
+                grid(&|r| get(r, closed)),
+            ),
+            (
+                "difference",
+                format!("{label}: multibody − closed form"),
+                &diff_label,
+                plot::HeatScale::Centered,
+                grid(&|r| Some(get(r, measured)? - get(r, closed)?)),
+            ),
+        ];
+        let mut out = Vec::new();
+        for (file, what, axis, scale, z) in maps {
+            out.extend(plot::heat_map_scaled(
+                &dir.join(format!("{stem}-{file}")),
+                &format!("{}: {what} ({unit})", self.scenario),
+                &note,
+                (kx, ky, axis),
+                (xs, ys, &z),
+                scale,
+            )?);
+        }
+        Ok(out)
     }
 
     /// Reads `sweep.json` from a result directory.
