@@ -305,41 +305,38 @@ fn invalid_mjcf_passes_mujoco_message_on() {
     assert!(err.contains("s.toml") && err.contains("broken.xml") && err.contains("XML"), "{err}");
 }
 
-/// A gyro-compass scenario given to a command that knows only the directional gyro's loop and
-/// closed forms: exit 2, the instrument named and what is allowed, before anything runs (so
-/// nothing is computed as a gyro or reported with the gyro's fields empty).
+/// A gyro-compass scenario given to a command that needs the directional gyro's correction loop
+/// (the outside controller's bench, serve and fmu): exit 2, the instrument named with why and
+/// what is allowed, before anything runs. Sweep, compare and analytic take it
+/// (tests/compass_tools.rs).
 #[test]
-fn gyro_only_commands_refuse_the_gyrocompass() {
+fn outside_controller_commands_refuse_the_gyrocompass() {
     let compass = phase0().replace("paper-positional-phase0", "gyrocompass-settle-45N");
     let out = std::env::temp_dir().join(format!("rig-gyro-only-{}", std::process::id()));
     let out_s = out.display().to_string();
-    let cases: [&[&str]; 5] = [
-        &["compare", "--scenario", &compass],
-        &["analytic", "--scenario", &compass],
+    let cases: [&[&str]; 3] = [
         &["bench", "--scenario", &compass],
         &["fmu", "--scenario", &compass, "--out", &out_s],
-        &[
-            "sweep",
-            "--scenario",
-            &compass,
-            "--param",
-            "vehicle.latitude_deg",
-            "--values",
-            "30,45",
-            "--out",
-            &out_s,
-        ],
+        &["serve", "--scenario", &compass, "--listen", "127.0.0.1:0", "--out", &out_s],
     ];
     for args in cases {
         let o = rig(args);
         let err = stderr(&o);
         assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
         assert!(
-            err.contains("instrument = \"gyrocompass\"") && err.contains("\"directional-gyro\""),
+            err.contains("instrument = \"gyrocompass\"")
+                && err.contains("allowed here: instrument = \"directional-gyro\"")
+                && err.contains("correction torques"),
             "{args:?}: {err}"
         );
         assert!(!out.exists(), "{args:?} wrote {out_s}");
     }
+    // Analytic takes it, and runs nothing: the compass's closed forms.
+    let o = rig(&["analytic", "--scenario", &compass]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["instrument"], "gyrocompass");
+    assert!(v["period_s"].as_f64().is_some_and(|p| p > 5000.0), "{v}");
 }
 
 /// `--mode` with an unknown name: exit 2, the allowed names listed.

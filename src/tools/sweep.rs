@@ -1358,6 +1358,7 @@ mod tests {
             statistics: statistics(&rows),
             rows,
             partial: false,
+            instrument: Instrument::DirectionalGyro,
         };
         let back: SweepResult =
             serde_json::from_str(&serde_json::to_string_pretty(&sweep).unwrap()).unwrap();
