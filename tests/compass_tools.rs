@@ -345,3 +345,31 @@ note = "the damping error at 60° N is −0.316°: this fails"
         "{err}"
     );
 }
+
+/// Each part's built-in model has the names the part says a model must have, and
+/// docs/instruments.md lists each part's fields, closed forms and sweep columns, its
+/// reference scenario and the commands that refuse it.
+#[test]
+fn each_part_is_its_model_and_its_documentation() {
+    let doc = std::fs::read_to_string(repo("docs/instruments.md")).unwrap();
+    for i in Instrument::ALL {
+        let p = part::of(i);
+        assert_eq!(p.instrument, i);
+        let mjcf = gyro_rig::config::builtin::model(p.model).expect("a built-in model");
+        for name in p.model_names {
+            assert!(mjcf.contains(&format!("name=\"{name}\"")), "{}: {name}", p.model);
+        }
+        let section = doc
+            .split("\n## ")
+            .find(|s| s.lines().next().unwrap_or("").contains(&format!("`{}`)", i.as_str())))
+            .expect("a section per part");
+        for name in p.fields.iter().chain(p.references).chain(p.sweep_columns) {
+            assert!(section.contains(&format!("`{name}`")), "docs/instruments.md: {name}");
+        }
+        assert!(section.contains(&format!("`{}`", p.reference_scenario)));
+        assert!(gyro_rig::config::builtin::scenario(p.reference_scenario).is_some());
+        for (command, _) in p.refuses {
+            assert!(section.contains(&format!("`rig {command}`")), "{command}");
+        }
+    }
+}

@@ -197,7 +197,11 @@ pub fn write(dir: &Path, test: &TestResult, runs: &[&RunRecord]) -> Result<[Path
         let stem = dir.join(format!("{}-{what}", test.name));
         xy_chart_with_notes(
             &stem,
-            &format!("{}: {what} of {of}", test.name),
+            &format!(
+                "{}: {} of {of}",
+                test.name,
+                if compass && azimuth { "heading error" } else { what }
+            ),
             &notes,
             "time (s)",
             y_label,
