@@ -8,13 +8,16 @@
 //!  cli/        args (the flags every command shares: which scenario, where a run goes)
 //!  programme/  spec · parse · parse_criterion · units · criteria · runner · results · plots ·
 //!              report · html · junit · write · cli — test programmes with limits, and reports
-//!  tools/      compare · sweep · bench · runs · pool   commands built on whole experiments
+//!  tools/      compare · compass_compare · sweep · bench · runs · pool   commands built on
+//!              whole experiments
+//!  instrument/ part · gyro · compass   what each instrument brings (its model and names, loop,
+//!              reference scenario, summary fields, closed forms) and the tools ask it for
 //!  outside/    wire · lockstep · serve · fmi · pack   a correction law from outside the rig
 //!  experiment  the pipeline: set up → advance → observe → estimate → summarise → write; a
 //!              gyro-compass scenario goes to compass/
-//!  compass/    plant · run · record · manoeuvre   the gyro-compass's plant, pipeline, what a run
-//!              writes besides its summary, and what a speed or course change does to it
-//!              (docs/gyrocompass.md)
+//!  compass/    plant · run · record · manoeuvre · torquer · ode   the gyro-compass's plant,
+//!              pipeline, what a run writes besides its summary, what a speed or course change
+//!              does to it, its torquers, and its small-angle equations (docs/gyrocompass.md)
 //!  output/     record · scene · scene_log · blueprint · paths · plot · run_plots · report ·
 //!              compass_summary · compass_record · compass_blueprint · compass_plots · files ·
 //!              progress · history (the run directories)
@@ -43,6 +46,7 @@ pub mod compass;
 pub mod config;
 pub mod estimate;
 pub mod experiment;
+pub mod instrument;
 pub mod motion;
 pub mod output;
 pub mod outside;

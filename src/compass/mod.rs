@@ -4,11 +4,13 @@
 //! plant (its MJCF on the shared exact deck drive) · run (its pipeline) · record (its
 //! recording and plots) · manoeuvre (what a speed or course change does to it, measured and in
 //! closed form) · torquer (the damping torquer, and the electric design's level sensor and
-//! torquers). Its closed forms are
+//! torquers) · ode (its small-angle equations integrated on the run's trajectory: the
+//! simplified model). Its closed forms are
 //! in `theory::compass`, the fit of its swing in `estimate::swing`, its summary fields in
 //! `output::compass_summary`.
 
 pub mod manoeuvre;
+pub mod ode;
 pub mod plant;
 pub mod record;
 pub mod run;
