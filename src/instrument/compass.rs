@@ -100,7 +100,7 @@ pub const PART: Part = Part {
     ],
     sensor: "the sphere's level pick-off (ideal: the spin axis' tilt above the level plane)",
     laws: "the damping torquer −D·θ about the vertical, the rotor's speed servo",
-    recording: "none yet: a compass run writes its summary JSON",
+    recording: "the compass's rerun recording (docs/gyrocompass.md#recording): heading error and tilt with their closed-form settle point, the settle spiral, deck attitude, speed, heading, the rig in 3-D; heading-error, tilt and spiral plots",
     // Settling from 10° at 45° N.
     reference_scenario: "gyrocompass-settle-45N",
     fields: FIELDS,
