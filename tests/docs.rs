@@ -353,7 +353,14 @@ fn every_range_is_the_codes() {
         let integer = default.as_ref().is_some_and(|d| d.is_integer());
         let numeric = default.as_ref().is_some_and(|d| d.is_float() || d.is_integer())
             || first_token(&r.default) == "model:";
-        let probe = |v: f64| load(&sets_for(&r.section, &r.key, &literal(v, integer)));
+        let probe = |v: f64| {
+            let mut sets = sets_for(&r.section, &r.key, &literal(v, integer));
+            // The level filter belongs to the electric design: the pendulous one refuses it.
+            if full == "compass.level_filter_s" {
+                sets.push("compass.design=\"electric\"".into());
+            }
+            load(&sets)
+        };
         let passes = |v: f64| match probe(v) {
             Ok(_) => Ok(()),
             Err(e) if !about(&e, &full) => Ok(()),
