@@ -7,15 +7,17 @@
 use crate::base::error::RigError;
 use crate::base::monitor::Monitor;
 use crate::base::units::{deg, rad, wrap_pi};
-use crate::compass::plant::CompassPlant;
+use crate::compass::plant::{CompassPlant, Params};
 use crate::compass::record::RunWriter;
+use crate::compass::torquer::{Electric, Torquer};
 use crate::config::instrument::Compass;
 use crate::config::resolve::Resolved;
 use crate::estimate::swing::{Swing, fit_swing};
 use crate::motion::{DeckMotion, N_DECK, YAW};
 use crate::output::compass_summary::{CompassMeasured, CompassModel};
 use crate::output::report::{AnalyticSummary, ModelSummary, Summary};
-use crate::theory::compass::{CompassAnalytic, Forms, LevelRates};
+use crate::theory::compass::{CompassAnalytic, Design, Forms, LevelRates};
+use crate::theory::compass_rolling::{Rolling, Sphere, components};
 use nalgebra::Vector3;
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -87,7 +89,16 @@ pub fn run(inputs: &Resolved, c: &Compass, out: &Outputs) -> Result<CompassRun, 
     let dt = plant.timestep_s;
     let n_steps = (inputs.span.duration_s / dt).round() as u64;
     let obs_every = ((1.0 / (inputs.outputs.record_hz * dt)).round() as u64).max(1);
-    let damping = plant.params.design.damping_n_m_rad;
+    let mut torquer = match c.electric_filter_s() {
+        None => Torquer::Pendulous { damping_n_m_rad: plant.params.design.damping_n_m_rad },
+        Some(filter_s) => Torquer::Electric(Electric {
+            pendulous_n_m: plant.params.design.pendulous_n_m,
+            damping_n_m_rad: plant.params.design.damping_n_m_rad,
+            filter_s,
+            offset_m: inputs.plant.offset_m,
+            filtered_rad: None,
+        }),
+    };
     let mut smp = Samples::default();
     let mut track = (0.0f64, 0.0f64);
     let mut stop: Option<(f64, String)> = None;
@@ -104,12 +115,12 @@ pub fn run(inputs: &Resolved, c: &Compass, out: &Outputs) -> Result<CompassRun, 
         let (mid, gravity) = motion.joints_and_gravity(t + 0.5 * dt);
         plant.set_gravity(&gravity);
         plant.drive_deck(&mid, 0.5 * dt);
-        // The damping torquer: −D·θ about the level frame's vertical, θ the spin axis' tilt
-        // now (the level frame of the same instant as the state: the frame turns at ω_N, so
-        // a half-step apart would lean the tilt by ω_N·dt/2), held over the step.
+        // The torquer (compass::torquer): from the spin axis' tilt now (the level frame of
+        // the same instant as the state: the frame turns at ω_N, so a half-step apart would
+        // lean the tilt by ω_N·dt/2), held over the step.
         let up = motion.level(t).r_level * Vector3::z();
-        let tilt = plant.spin_axis_world().dot(&up).clamp(-1.0, 1.0).asin();
-        plant.set_sphere_torque(&(up * (-damping * tilt)));
+        let tau = torquer.torque(&plant.spin_axis_world(), &up, dt, (&mid, &gravity));
+        plant.set_sphere_torque(&tau);
         plant.step();
         steps += 1;
         if !steps.is_multiple_of(obs_every) && steps != n_steps {
@@ -180,13 +191,185 @@ fn observe(plant: &CompassPlant, motion: &DeckMotion, t: f64, smp: &mut Samples)
 }
 
 /// The level frame's rates and North specific force at `t` from the run's resolved motion.
-fn level_rates(s: &Resolved, motion: &DeckMotion, t: f64) -> LevelRates {
+pub fn level_rates(s: &Resolved, motion: &DeckMotion, t: f64) -> LevelRates {
     let lat = motion.latitude_rad(t).unwrap_or(rad(s.vehicle.latitude_deg));
     let (_, speed, _) = motion.speed.eval(t);
     let (se, ce) = motion.heading_at(t).0.sin_cos();
     let level = motion.level(t);
     let f = level.r_level.inverse() * (level.acceleration_m_s2 - level.gravity_m_s2);
     LevelRates::moving(lat, (speed * ce, speed * se), (f.y, f.x))
+}
+
+/// The series the swing is fitted to on a moving deck: running means over the deck's period
+/// (the samples in each span of `period_s`, at their mean time). The spin axis follows the
+/// sea's accelerations at their own frequencies (the gyro's precession under the pivot's
+/// fore-and-aft acceleration, 0.05° at 0.22 m/s²), which would otherwise make the crossings
+/// that start the fit; an 84-minute swing loses 4e-6 of its amplitude to an 8-s mean.
+fn sea_averaged(t: &[f64], y: &[f64], period_s: f64) -> (Vec<f64>, Vec<f64>) {
+    let dt = if t.len() > 1 { (t[t.len() - 1] - t[0]) / (t.len() - 1) as f64 } else { 0.0 };
+    let n = if dt > 0.0 { ((period_s / dt).round() as usize).max(1) } else { 1 };
+    if n <= 1 || n >= t.len() {
+        return (t.to_vec(), y.to_vec());
+    }
+    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
+    (t.windows(n).map(mean).collect(), y.windows(n).map(mean).collect())
+}
+
+/// The intercardinal rolling model at `t` from the run's resolved deck harmonics and the
+/// sphere as simulated (theory::compass_rolling); `None` for a recorded motion.
+fn rolling_at(s: &Resolved, p: &Params, motion: &DeckMotion, t: f64) -> Option<Rolling> {
+    Some(Rolling {
+        sphere: Sphere {
+            h_n_m_s: p.design.h_n_m_s,
+            pendulous_n_m: p.sphere_pendulous_n_m,
+            roll_inertia_kg_m2: p.roll_inertia_kg_m2,
+            azimuth_inertia_kg_m2: p.design.azimuth_inertia_kg_m2,
+            viscous_n_m_s_rad: p.design.viscous_n_m_s_rad,
+        },
+        components: components(&s.deck)?,
+        offset_m: s.deck.offset_m,
+        heading_rad: motion.heading_at(t).0,
+    })
+}
+
+/// The rolling error (rad, indication minus true heading) and the forms of the swing about
+/// the rolling settle point (its restoring rate with the rolling torque's slope); on a still
+/// deck (no components) the forms as they are and an error of 0; `None` for the error when
+/// there is no settle point or the motion is recorded.
+fn with_rolling(
+    rolling: Option<Rolling>,
+    d: &Design,
+    (forms, rates): (Forms, &LevelRates),
+) -> (Option<f64>, Forms) {
+    let Some(r) = rolling else { return (None, forms) };
+    if r.components.is_empty() {
+        return (Some(0.0), forms);
+    }
+    let wn = rates.north_rad_s;
+    match r.settle_azimuth_rad(forms.settle_azimuth_rad, wn) {
+        None => (None, forms),
+        Some(a) => (
+            Some(forms.settle_azimuth_rad - a),
+            forms.with_restoring(d, rates, r.restoring_rad_s(a, wn), a),
+        ),
+    }
+}
+
+/// The observation times of a run of `s` with timestep `dt_s` (s): the first at 0, then every
+/// `round(1/(record_hz·dt))` steps, and the last step, as [`run`] samples them.
+pub fn sample_times(s: &Resolved, dt_s: f64) -> Vec<f64> {
+    let n_steps = (s.span.duration_s / dt_s).round() as u64;
+    let every = ((1.0 / (s.outputs.record_hz * dt_s)).round() as u64).max(1);
+    let mut steps: Vec<u64> = (0..).map(|i| i * every).take_while(|&k| k < n_steps).collect();
+    steps.push(n_steps);
+    steps.into_iter().map(|k| k as f64 * dt_s).collect()
+}
+
+/// The estimation window [sim.settle_s, end] as a finished run samples it (its first and last
+/// sample times), so that the closed forms can be had without running ([`closed_forms`]);
+/// `None` when no sample is in it.
+pub fn planned_window(s: &Resolved, dt_s: f64) -> Option<[f64; 2]> {
+    let t = sample_times(s, dt_s);
+    let first = t.iter().copied().find(|&x| x >= s.span.settle_s)?;
+    Some([first, *t.last()?])
+}
+
+/// The compass's measured swing and heading error from its observed series: the swing fitted
+/// over the whole series, the heading error's and tilt's means over [settle_s, end], the
+/// settling time to [`SETTLE_WITHIN_DEG`]; with the window's first and last sample times. On a
+/// moving deck (`sea_period_s`, the deck motion's common period) the swing is fitted to the
+/// sea-averaged azimuth ([`sea_averaged`]).
+pub fn measure(
+    smp: &Samples,
+    settle_s: f64,
+    sea_period_s: Option<f64>,
+) -> (Measured, Option<[f64; 2]>) {
+    let window: Vec<usize> = (0..smp.t_s.len()).filter(|&i| smp.t_s[i] >= settle_s).collect();
+    let mean = |v: &[f64]| {
+        (!window.is_empty())
+            .then(|| window.iter().map(|&i| v[i]).sum::<f64>() / window.len() as f64)
+    };
+    let swing: Option<Swing> = match sea_period_s {
+        None => fit_swing(&smp.t_s, &smp.azimuth_rad),
+        Some(period) => {
+            let (t, a) = sea_averaged(&smp.t_s, &smp.azimuth_rad, period);
+            fit_swing(&t, &a)
+        }
+    };
+    let within = rad(SETTLE_WITHIN_DEG);
+    let settled_at = swing.filter(|f| f.decay_per_s > 0.0).and_then(|f| {
+        let last_off =
+            (0..smp.t_s.len()).rev().find(|&i| (smp.azimuth_rad[i] - f.settle).abs() > within);
+        match last_off {
+            None => Some(0.0),
+            Some(i) if i + 1 < smp.t_s.len() => Some(smp.t_s[i]),
+            Some(_) => None,
+        }
+    });
+    let measured = Measured {
+        heading_error_deg: mean(&smp.heading_error_rad).map(deg),
+        settle_heading_error_deg: swing.map(|f| deg(-f.settle)),
+        period_s: swing.map(|f| f.period_s()),
+        damping_ratio: swing.map(|f| f.damping_ratio()),
+        swing_ratio: swing.map(|f| (-std::f64::consts::PI * f.decay_per_s / f.freq_rad_s).exp()),
+        settling_time_s: settled_at,
+        settle_tilt_deg: mean(&smp.tilt_rad).map(deg),
+        swing_fit_rms_deg: swing.map(|f| deg(f.rms)),
+    };
+    let window_s = window.first().zip(window.last()).map(|(&a, &b)| [smp.t_s[a], smp.t_s[b]]);
+    (measured, window_s)
+}
+
+/// What [`measure`] finds in a series (the multibody run's, or the small-angle equations'
+/// integrated, `compass::ode`): the fields of [`CompassMeasured`] of the same names.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Measured {
+    pub heading_error_deg: Option<f64>,
+    pub settle_heading_error_deg: Option<f64>,
+    pub period_s: Option<f64>,
+    pub damping_ratio: Option<f64>,
+    pub swing_ratio: Option<f64>,
+    pub settling_time_s: Option<f64>,
+    pub settle_tilt_deg: Option<f64>,
+    pub swing_fit_rms_deg: Option<f64>,
+}
+
+/// The closed forms of a run of `s` on the compass `p` as simulated, at the middle of its
+/// estimation window `window_s` (the settling time from the release `compass.initial_*` with
+/// the level frame's rates at t = 0).
+pub fn closed_forms(
+    (s, c): (&Resolved, &Compass),
+    p: &crate::compass::plant::Params,
+    motion: &DeckMotion,
+    window_s: Option<[f64; 2]>,
+) -> CompassAnalytic {
+    let t_mid = window_s.map_or(0.0, |[a, b]| 0.5 * (a + b));
+    let rates = level_rates(s, motion, t_mid);
+    let rolling = rolling_at(s, p, motion, t_mid);
+    let (rolling_rad, forms) =
+        with_rolling(rolling, &p.design, (Forms::new(&p.design, &rates), &rates));
+    let rolling_deg = rolling_rad.map(deg);
+    let start = (rad(c.initial_azimuth_deg), rad(c.initial_tilt_deg));
+    CompassAnalytic {
+        heading_error_deg: forms.heading_error_deg() + rolling_deg.unwrap_or(0.0),
+        rolling_error_deg: rolling_deg,
+        speed_error_deg: deg(forms.speed_error_rad),
+        damping_error_deg: deg(forms.damping_error_rad),
+        vertical_error_deg: deg(forms.vertical_error_rad),
+        period_s: 2.0 * std::f64::consts::PI / forms.damped_rad_s,
+        undamped_period_s: 2.0 * std::f64::consts::PI / forms.omega0_rad_s,
+        damping_ratio: forms.damping_ratio,
+        swing_ratio: forms.swing_ratio(),
+        // The electric design's filter adds a third mode the two-mode envelope leaves out.
+        settling_time_s: p
+            .design
+            .level_filter_s
+            .is_none()
+            .then(|| forms.settling_time_s(&p.design, &level_rates(s, motion, 0.0), start, rad(SETTLE_WITHIN_DEG)))
+            .flatten(),
+        settle_tilt_deg: deg(forms.settle_tilt_rad),
+        manoeuvre: None,
+    }
 }
 
 /// The summary: the swing fitted over the whole run, the heading error over the window
@@ -201,56 +384,19 @@ fn summarise(
     warnings: Vec<String>,
 ) -> Summary {
     let p = &plant.params;
-    let window: Vec<usize> =
-        (0..smp.t_s.len()).filter(|&i| smp.t_s[i] >= s.span.settle_s).collect();
-    let mean = |v: &[f64]| {
-        (!window.is_empty())
-            .then(|| window.iter().map(|&i| v[i]).sum::<f64>() / window.len() as f64)
-    };
-    let swing: Option<Swing> = fit_swing(&smp.t_s, &smp.azimuth_rad);
-    let within = rad(SETTLE_WITHIN_DEG);
-    let settled_at = swing.filter(|f| f.decay_per_s > 0.0).and_then(|f| {
-        let last_off =
-            (0..smp.t_s.len()).rev().find(|&i| (smp.azimuth_rad[i] - f.settle).abs() > within);
-        match last_off {
-            None => Some(0.0),
-            Some(i) if i + 1 < smp.t_s.len() => Some(smp.t_s[i]),
-            Some(_) => None,
-        }
-    });
-    let t_mid =
-        window.first().zip(window.last()).map_or(0.0, |(&a, &b)| 0.5 * (smp.t_s[a] + smp.t_s[b]));
-    let rates = level_rates(s, motion, t_mid);
-    let forms = Forms::new(&p.design, &rates);
-    let start = (rad(c.initial_azimuth_deg), rad(c.initial_tilt_deg));
-    let analytic = CompassAnalytic {
-        heading_error_deg: forms.heading_error_deg(),
-        speed_error_deg: deg(forms.speed_error_rad),
-        damping_error_deg: deg(forms.damping_error_rad),
-        vertical_error_deg: deg(forms.vertical_error_rad),
-        period_s: 2.0 * std::f64::consts::PI / forms.damped_rad_s,
-        undamped_period_s: 2.0 * std::f64::consts::PI / forms.omega0_rad_s,
-        damping_ratio: forms.damping_ratio,
-        swing_ratio: forms.swing_ratio(),
-        settling_time_s: forms.settling_time_s(
-            &p.design,
-            &level_rates(s, motion, 0.0),
-            start,
-            within,
-        ),
-        settle_tilt_deg: deg(forms.settle_tilt_rad),
-    };
+    let (m, window_s) = measure(smp, s.span.settle_s, motion.period_s());
+    let analytic = closed_forms((s, c), p, motion, window_s);
     let measured = CompassMeasured {
         instrument: "gyrocompass".into(),
-        heading_error_deg: mean(&smp.heading_error_rad).map(deg),
-        settle_heading_error_deg: swing.map(|f| deg(-f.settle)),
-        period_s: swing.map(|f| f.period_s()),
-        damping_ratio: swing.map(|f| f.damping_ratio()),
-        swing_ratio: swing.map(|f| (-std::f64::consts::PI * f.decay_per_s / f.freq_rad_s).exp()),
-        settling_time_s: settled_at,
+        heading_error_deg: m.heading_error_deg,
+        settle_heading_error_deg: m.settle_heading_error_deg,
+        period_s: m.period_s,
+        damping_ratio: m.damping_ratio,
+        swing_ratio: m.swing_ratio,
+        settling_time_s: m.settling_time_s,
         settle_within_deg: SETTLE_WITHIN_DEG,
-        settle_tilt_deg: mean(&smp.tilt_rad).map(deg),
-        swing_fit_rms_deg: swing.map(|f| deg(f.rms)),
+        settle_tilt_deg: m.settle_tilt_deg,
+        swing_fit_rms_deg: m.swing_fit_rms_deg,
         compass_model: CompassModel {
             h_n_m_s: p.design.h_n_m_s,
             pendulous_moment_n_m: p.design.pendulous_n_m,
@@ -259,8 +405,18 @@ fn summarise(
             nutation_rad_s: p.nutation_rad_s,
             roll_pendulum_rad_s: p.roll_pendulum_rad_s,
         },
+        manoeuvre: None,
     };
-    let window_s = window.first().zip(window.last()).map(|(&a, &b)| [smp.t_s[a], smp.t_s[b]]);
+    let (mut measured, mut analytic, mut warnings) = (measured, analytic, warnings);
+    let after = crate::compass::manoeuvre::summarise(
+        (&s.vehicle, s.span.duration_s),
+        &p.design,
+        motion,
+        &|t| level_rates(s, motion, t),
+        (&smp.t_s, &smp.heading_error_rad),
+    );
+    (measured.manoeuvre, analytic.manoeuvre) = (after.measured, after.forms);
+    warnings.extend(after.warnings);
     compass_summary(
         s,
         plant,
