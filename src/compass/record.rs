@@ -1,13 +1,13 @@
 //! What a compass run writes besides its summary (docs/gyrocompass.md#recording): the rerun
 //! recording ([`crate::output::compass_record`]) and the static plots
 //! ([`crate::output::compass_plots`]). Per observation it adds to the observed angles what
-//! they are read against: the closed-form settle point at that instant's speed, course and
-//! latitude (`theory::compass::Forms` of the level frame's rates then; none while the vehicle
-//! accelerates or turns), the deck's attitude and the vehicle's speed and heading (as
-//! prescribed).
+//! they are read against: the closed-form settle point at that instant's speed, course,
+//! latitude and deck motion (`compass::run::settle_point_deg`, the summary's forms at that
+//! instant; none while the vehicle accelerates or turns), the deck's attitude and the
+//! vehicle's speed and heading (as prescribed).
 
 use crate::base::error::RigError;
-use crate::base::units::{deg, rad};
+use crate::base::units::deg;
 use crate::compass::plant::CompassPlant;
 use crate::config::resolve::Resolved;
 use crate::motion::DeckMotion;
@@ -23,10 +23,10 @@ use std::path::Path;
 /// The recording (when asked for) and the closed-form settle point beside every sample.
 pub struct RunWriter {
     recorder: Option<CompassRecorder>,
-    /// The closed-form settle point at each sample: heading error and tilt (rad; NaN where
+    /// The closed-form settle point at each sample: heading error and tilt (deg; NaN where
     /// no closed form holds).
-    settle_heading_error_rad: Vec<f64>,
-    settle_tilt_rad: Vec<f64>,
+    settle_heading_error_deg: Vec<f64>,
+    settle_tilt_deg: Vec<f64>,
 }
 
 /// The spiral's tilt magnification: the undamped swing's azimuth over tilt amplitude,
@@ -114,33 +114,28 @@ impl RunWriter {
         };
         Ok(RunWriter {
             recorder,
-            settle_heading_error_rad: Vec::new(),
-            settle_tilt_rad: Vec::new(),
+            settle_heading_error_deg: Vec::new(),
+            settle_tilt_deg: Vec::new(),
         })
     }
 
-    /// A sample observed now, `[t (s), azimuth, tilt, heading error (rad)]` (`rates`: the
-    /// level frame's at t): its closed-form settle point kept, the observation recorded.
+    /// A sample observed now, `[t (s), azimuth, tilt, heading error (rad)]`, and the
+    /// closed-form settle point at t (heading error, tilt (deg)): the settle point kept (a
+    /// steady course's only), the observation recorded.
     pub fn observe(
         &mut self,
         plant: &CompassPlant,
         motion: &DeckMotion,
         [t, azimuth_rad, tilt_rad, heading_error_rad]: [f64; 4],
-        rates: &LevelRates,
+        settle_deg: (f64, f64),
     ) -> Result<(), RigError> {
         // The settle point is that of a steady course and speed: none while the vehicle
         // accelerates or turns (the compass is then thrown off it, and the steady state of
         // that instant's acceleration is no point it could reach).
         let steady = motion.speed.eval(t).2 == 0.0 && motion.heading_at(t).1 == 0.0;
-        let (settle_he, settle_tilt) = if steady {
-            // The summary's closed form of the heading error, at this instant.
-            let forms = Forms::new(&plant.params.design, rates);
-            (rad(forms.heading_error_deg()), forms.settle_tilt_rad)
-        } else {
-            (f64::NAN, f64::NAN)
-        };
-        self.settle_heading_error_rad.push(settle_he);
-        self.settle_tilt_rad.push(settle_tilt);
+        let (settle_he, settle_tilt) = if steady { settle_deg } else { (f64::NAN, f64::NAN) };
+        self.settle_heading_error_deg.push(settle_he);
+        self.settle_tilt_deg.push(settle_tilt);
         let Some(r) = self.recorder.as_mut() else {
             return Ok(());
         };
@@ -155,8 +150,8 @@ impl RunWriter {
             azimuth_rad,
             tilt_rad,
             heading_error_rad,
-            settle_heading_error_rad: settle_he,
-            settle_tilt_rad: settle_tilt,
+            settle_heading_error_deg: settle_he,
+            settle_tilt_deg: settle_tilt,
             pitch_rad,
             roll_rad,
             speed_m_s: motion.speed.eval(t).1,
@@ -187,8 +182,8 @@ impl RunWriter {
                 azimuth_deg: &degrees(azimuth),
                 tilt_deg: &degrees(tilt),
                 heading_error_deg: &degrees(heading_error),
-                settle_heading_error_deg: &degrees(&self.settle_heading_error_rad),
-                settle_tilt_deg: &degrees(&self.settle_tilt_rad),
+                settle_heading_error_deg: &self.settle_heading_error_deg,
+                settle_tilt_deg: &self.settle_tilt_deg,
             };
             write_compass_plots(dir, &s.name, &series, summary)?;
         }

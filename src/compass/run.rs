@@ -105,10 +105,11 @@ pub fn run(inputs: &Resolved, c: &Compass, out: &Outputs) -> Result<CompassRun, 
     let mut interrupted = false;
     let mut warnings = Vec::new();
     observe(&plant, &motion, 0.0, &mut smp);
-    let rates0 = level_rates(inputs, &motion, 0.0);
     let sinks = (out.out_dir.as_deref().filter(|_| out.record), out.live.as_ref());
-    let mut writer = RunWriter::open(inputs, &plant, sinks, &rates0)?;
-    writer.observe(&plant, &motion, smp.last(), &rates0)?;
+    let mut writer = RunWriter::open(inputs, &plant, sinks, &level_rates(inputs, &motion, 0.0))?;
+    let params = plant.params;
+    let settle = |t: f64| settle_point_deg(inputs, &params, &motion, t);
+    writer.observe(&plant, &motion, smp.last(), settle(0.0))?;
     let mut steps = 0u64;
     while steps < n_steps {
         let t = steps as f64 * dt;
@@ -133,7 +134,7 @@ pub fn run(inputs: &Resolved, c: &Compass, out: &Outputs) -> Result<CompassRun, 
             break;
         }
         observe(&plant, &motion, t_now, &mut smp);
-        writer.observe(&plant, &motion, smp.last(), &level_rates(inputs, &motion, t_now))?;
+        writer.observe(&plant, &motion, smp.last(), settle(t_now))?;
         let want = motion.joints(t_now).q;
         let got = plant.deck_q();
         for k in 0..N_DECK {
@@ -334,6 +335,27 @@ pub struct Measured {
     pub swing_fit_rms_deg: Option<f64>,
 }
 
+/// The closed forms of the settle point at `t`: the level frame's rates then and the rolling
+/// error of the deck's harmonics ([`with_rolling`]).
+fn forms_at(s: &Resolved, p: &Params, motion: &DeckMotion, t: f64) -> (Option<f64>, Forms) {
+    let rates = level_rates(s, motion, t);
+    with_rolling(rolling_at(s, p, motion, t), &p.design, (Forms::new(&p.design, &rates), &rates))
+}
+
+/// The settle point's heading error (deg): speed, damping and apparent-vertical errors and the
+/// rolling error (none where it has no closed form).
+fn heading_error_deg(forms: &Forms, rolling_rad: Option<f64>) -> f64 {
+    forms.heading_error_deg() + rolling_rad.map(deg).unwrap_or(0.0)
+}
+
+/// The closed-form settle point at `t` (deg): the heading error and the tilt, as the summary's
+/// `analytic` gives them at the window's middle ([`closed_forms`]); what the recording and the
+/// plots draw beside the measured ones.
+pub fn settle_point_deg(s: &Resolved, p: &Params, motion: &DeckMotion, t: f64) -> (f64, f64) {
+    let (rolling_rad, forms) = forms_at(s, p, motion, t);
+    (heading_error_deg(&forms, rolling_rad), deg(forms.settle_tilt_rad))
+}
+
 /// The closed forms of a run of `s` on the compass `p` as simulated, at the middle of its
 /// estimation window `window_s` (the settling time from the release `compass.initial_*` with
 /// the level frame's rates at t = 0).
@@ -344,14 +366,11 @@ pub fn closed_forms(
     window_s: Option<[f64; 2]>,
 ) -> CompassAnalytic {
     let t_mid = window_s.map_or(0.0, |[a, b]| 0.5 * (a + b));
-    let rates = level_rates(s, motion, t_mid);
-    let rolling = rolling_at(s, p, motion, t_mid);
-    let (rolling_rad, forms) =
-        with_rolling(rolling, &p.design, (Forms::new(&p.design, &rates), &rates));
+    let (rolling_rad, forms) = forms_at(s, p, motion, t_mid);
     let rolling_deg = rolling_rad.map(deg);
     let start = (rad(c.initial_azimuth_deg), rad(c.initial_tilt_deg));
     CompassAnalytic {
-        heading_error_deg: forms.heading_error_deg() + rolling_deg.unwrap_or(0.0),
+        heading_error_deg: heading_error_deg(&forms, rolling_rad),
         rolling_error_deg: rolling_deg,
         speed_error_deg: deg(forms.speed_error_rad),
         damping_error_deg: deg(forms.damping_error_rad),
@@ -365,7 +384,14 @@ pub fn closed_forms(
             .design
             .level_filter_s
             .is_none()
-            .then(|| forms.settling_time_s(&p.design, &level_rates(s, motion, 0.0), start, rad(SETTLE_WITHIN_DEG)))
+            .then(|| {
+                forms.settling_time_s(
+                    &p.design,
+                    &level_rates(s, motion, 0.0),
+                    start,
+                    rad(SETTLE_WITHIN_DEG),
+                )
+            })
             .flatten(),
         settle_tilt_deg: deg(forms.settle_tilt_rad),
         manoeuvre: None,

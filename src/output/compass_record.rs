@@ -29,10 +29,10 @@ pub struct CompassObservation {
     pub tilt_rad: f64,
     /// Indication minus true heading.
     pub heading_error_rad: f64,
-    /// The closed-form settle point at this instant's speed, course and latitude, as a heading
-    /// error and a tilt; NaN where no closed form holds.
-    pub settle_heading_error_rad: f64,
-    pub settle_tilt_rad: f64,
+    /// The closed-form settle point at this instant's speed, course, latitude and deck motion,
+    /// as a heading error and a tilt (deg); NaN where no closed form holds.
+    pub settle_heading_error_deg: f64,
+    pub settle_tilt_deg: f64,
     /// The deck's pitch (bow up) and roll (starboard down).
     pub pitch_rad: f64,
     pub roll_rad: f64,
@@ -257,7 +257,7 @@ impl CompassRecorder {
         data: Option<(&Data, &nalgebra::Rotation3<f64>)>,
     ) -> Result<(), RigError> {
         self.times.push(o.t_s);
-        let settle = [deg(o.settle_heading_error_rad), deg(o.settle_tilt_rad)];
+        let settle = [o.settle_heading_error_deg, o.settle_tilt_deg];
         // A closed form that does not hold is NaN: the viewer breaks its line there (logging
         // nothing would draw it straight across).
         let values = [
