@@ -687,8 +687,7 @@ fn conclude(
     json: bool,
     plots: bool,
 ) -> Result<i32, RigError> {
-    let drawn = if plots { history::plot_files(name, sum.compass.is_some()) } else { vec![] };
-    if let Some(note) = target.finish(name, sum.recording.is_some(), &drawn)? {
+    if let Some(note) = target.finish(name, sum.recording.is_some(), plots)? {
         eprintln!("rig: {note}");
     }
     let code = finish_run(sum, json, plots, &target.dir, name);

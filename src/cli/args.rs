@@ -109,15 +109,14 @@ impl OutputArgs {
 }
 
 impl RunTarget {
-    /// After a run of `name` wrote here (`recorded`: its recording, `plotted`: the plot files
-    /// it drew): points the history's `latest` at it, or, in `--out DIR`, removes what an
-    /// earlier run of that name left and this one did not rewrite. Returns a note for stderr,
-    /// if any.
+    /// After a run of `name` wrote here (`recorded`: its recording, `plotted`: its plots): points
+    /// the history's `latest` at it, or, in `--out DIR`, removes what an earlier run of that
+    /// name left and this one did not rewrite. Returns a note for stderr, if any.
     pub fn finish(
         &self,
         name: &str,
         recorded: bool,
-        plotted: &[String],
+        plotted: bool,
     ) -> Result<Option<String>, RigError> {
         if self.in_history {
             history::set_latest(&self.dir)

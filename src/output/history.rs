@@ -32,6 +32,14 @@ fn plots(name: &str, kinds: &[&str]) -> Vec<String> {
     kinds.iter().flat_map(|p| ["png", "svg"].map(|e| format!("{name}-{p}.{e}"))).collect()
 }
 
+/// Whether the run whose summary `dir/<name>.json` is was a gyro-compass's (its summary's
+/// `instrument`); `None` when the summary cannot be read.
+fn drawn_by(dir: &Path, name: &str) -> Option<bool> {
+    let text = std::fs::read_to_string(dir.join(format!("{name}.json"))).ok()?;
+    let v: serde_json::Value = serde_json::from_str(&text).ok()?;
+    Some(v.get("instrument").and_then(|i| i.as_str()) == Some("gyrocompass"))
+}
+
 /// The plot files among [`run_files`].
 fn is_plot(file: &str) -> bool {
     file.ends_with(".png") || file.ends_with(".svg")
@@ -157,19 +165,26 @@ pub fn names(root: &Path) -> Vec<String> {
     names
 }
 
-/// After a run of `name` wrote into `dir`: removes the files an earlier run of that name left
-/// there that this one did not rewrite (its recording when `recorded` is false, every plot
-/// not among `plotted`, the files this run drew), so that the directory holds one run's
-/// files. Returns what it removed.
+/// After a run of `name` wrote into `dir` (its summary included): removes the files an
+/// earlier run of that name left there that this one did not rewrite (its recording when
+/// `recorded` is false, its plots when `plotted` is false, and, when it plotted, the other
+/// instrument's plots: the summary's `instrument` says which it was), so that the directory
+/// holds one run's files. Returns what it removed.
 pub fn remove_stale(
     dir: &Path,
     name: &str,
     recorded: bool,
-    plotted: &[String],
+    plotted: bool,
 ) -> Result<Vec<PathBuf>, RigError> {
+    let drawn = match (plotted, drawn_by(dir, name)) {
+        (false, _) => Vec::new(),
+        (true, Some(compass)) => plot_files(name, compass),
+        // A summary that does not say: every plot is kept.
+        (true, None) => run_files(name).into_iter().filter(|f| is_plot(f)).collect(),
+    };
     let mut removed = Vec::new();
     for f in run_files(name) {
-        let stale = (f.ends_with(".rrd") && !recorded) || (is_plot(&f) && !plotted.contains(&f));
+        let stale = (f.ends_with(".rrd") && !recorded) || (is_plot(&f) && !drawn.contains(&f));
         let p = dir.join(&f);
         if stale && p.is_file() {
             std::fs::remove_file(&p).map_err(|e| {
@@ -286,9 +301,11 @@ mod tests {
         for f in run_files("a").into_iter().chain(["b.rrd".to_string()]) {
             std::fs::write(dir.join(f), b"x").unwrap();
         }
-        // A gyro run with its plots: the recording goes, and the compass's plots a run of
-        // that name left (its heading error and spiral; its tilt plot has the gyro's name).
-        let removed = remove_stale(&dir, "a", false, &plot_files("a", false)).unwrap();
+        // A gyro run with its plots (its summary names no instrument): the recording goes,
+        // and the compass's plots a run of that name left (its heading error and spiral; its
+        // tilt plot has the gyro's name).
+        std::fs::write(dir.join("a.json"), br#"{"scenario": "a"}"#).unwrap();
+        let removed = remove_stale(&dir, "a", false, true).unwrap();
         let compass_only = ["heading-error.png", "heading-error.svg", "spiral.png", "spiral.svg"];
         let want: Vec<_> = std::iter::once("a.rrd".to_string())
             .chain(compass_only.map(|f| format!("a-{f}")))
@@ -296,9 +313,13 @@ mod tests {
             .collect();
         assert_eq!(removed, want);
         assert!(dir.join("b.rrd").exists(), "another name's file is not this run's");
-        // Without plots: the gyro's four go.
-        let removed = remove_stale(&dir, "a", true, &[]).unwrap();
-        assert_eq!(removed.len(), 4, "{removed:?}");
+        // A compass run of that name with its plots: the gyro's azimuth plot goes.
+        std::fs::write(dir.join("a.json"), br#"{"instrument": "gyrocompass"}"#).unwrap();
+        let removed = remove_stale(&dir, "a", true, true).unwrap();
+        assert_eq!(removed, [dir.join("a-azimuth.png"), dir.join("a-azimuth.svg")]);
+        // Without plots: the rest go (the tilt plot).
+        let removed = remove_stale(&dir, "a", true, false).unwrap();
+        assert_eq!(removed.len(), 2, "{removed:?}");
         assert!(dir.join("a.json").exists());
         std::fs::remove_dir_all(&dir).unwrap();
     }

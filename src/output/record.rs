@@ -744,6 +744,9 @@ fn model_markdown(s: &Resolved, plant: &Plant, _scene: &Scene, frame_every: usiz
     md
 }
 
+/// One row of 2-D points read back: (sim_time in s, the row's positions).
+pub type PointRow = (f64, Vec<[f32; 2]>);
+
 /// What a recording holds, read back through rerun's own decoder.
 #[derive(Debug, Clone, Default)]
 pub struct RrdContents {
@@ -755,8 +758,8 @@ pub struct RrdContents {
     pub blueprint_entities: std::collections::BTreeSet<String>,
     /// Scalar rows per entity: (sim_time in s, one value per line), in file order.
     pub scalars: std::collections::BTreeMap<String, Vec<(f64, Vec<f64>)>>,
-    /// 2-D point rows per entity: (sim_time in s, the row's positions), in file order.
-    pub points2d: std::collections::BTreeMap<String, Vec<(f64, Vec<[f32; 2]>)>>,
+    /// 2-D point rows per entity, in file order.
+    pub points2d: std::collections::BTreeMap<String, Vec<PointRow>>,
     /// The layout's view titles (blueprint stores).
     pub view_names: std::collections::BTreeSet<String>,
     /// Messages decoded.
