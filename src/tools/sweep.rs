@@ -1183,7 +1183,9 @@ velocity_estimate_multibody_m_s,velocity_estimate_closed_form_m_s,warnings,steps
         };
         let unit_label = format!("{label} ({unit})");
         let diff_label = format!("mb − cf ({unit})");
-        let maps: [(&str, String, &str, plot::HeatScale, Vec<Vec<f64>>); 3] = [
+        // (file suffix, title, colour-bar label, scale, cells) of each map.
+        type HeatMap<'a> = (&'a str, String, &'a str, plot::HeatScale, Vec<Vec<f64>>);
+        let maps: [HeatMap; 3] = [
             (
                 "multibody",
                 format!("multibody {label}"),
