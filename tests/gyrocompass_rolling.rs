@@ -79,18 +79,16 @@ fn heading_sweep_on_the_standards_rolling_deck() {
     let (p45, p135) = (r[1], r[3]);
     // The closed form: −7.162° on 045°, the other sign on 135° (sin 2(ψ − α)).
     assert!(p45.1 < -5.0 && (p45.1 + p135.1).abs() < 1e-9, "{r:?}");
-    // Measured −7.1333° and +7.1349° against ∓7.1615°: −0.39 % and −0.37 % (the form leaves
+    // Measured −7.1333° and +7.1334° against ∓7.1615°: −0.39 % both (the form leaves
     // out the pivot's path's curvature, (1 − φ_m²/8) in the acceleration, and the sphere's
     // swing's own nonlinearity): 1.2 % is 3× that.
     for (m, cf) in [p45, p135] {
         assert!(m * cf > 0.0 && rel(m, cf) < 0.012, "settle {m}° vs {cf}°");
     }
-    // The cardinal headings: the closed form is zero; measured −1.0e-4° on 000° and −0.0068°
-    // on 090° (the gyro's precession under the fore-and-aft acceleration, 0.05° at the roll's
-    // frequency, and its products the form leaves out): 0.02° is 3× the larger, 0.3 % of the
-    // intercardinal error.
+    // The cardinal headings: the closed form is zero; measured +1e-5° on 000° and +3e-5° on
+    // 090° (the residual swing's share the period's average leaves): 1e-4° is 3× the larger.
     for (m, cf) in [r[0], r[2]] {
-        assert!(cf.abs() < 1e-9 && m.abs() < 0.02, "cardinal: settle {m}° vs {cf}°");
+        assert!(cf.abs() < 1e-9 && m.abs() < 1e-4, "cardinal: settle {m}° vs {cf}°");
     }
 }
 
@@ -112,7 +110,7 @@ fn roll_and_pitch_out_of_phase_on_a_cardinal_heading() {
     let out = common::run(&s);
     let (m, cf) = settle(&out.summary);
     println!("roll and pitch on 000°: multibody {m:+.5}°  closed form {cf:+.5}°");
-    // Closed form −1.1473°, measured −1.1450°: −0.20 %; 0.6 % is 3× that.
+    // Closed form −1.1473°, measured −1.1452°: −0.18 %; 0.6 % is 3× that.
     assert!(cf < -1.0 && rel(m, cf) < 0.006, "settle {m}° vs {cf}°");
 }
 
