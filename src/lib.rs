@@ -12,13 +12,15 @@
 //!  outside/    wire · lockstep · serve · fmi · pack   a correction law from outside the rig
 //!  experiment  the pipeline: set up → advance → observe → estimate → summarise → write; a
 //!              gyro-compass scenario goes to compass/
-//!  compass/    plant · run   the gyro-compass's plant and pipeline (docs/gyrocompass.md)
+//!  compass/    plant · run · torquer   the gyro-compass's plant, pipeline and torquers
+//!              (docs/gyrocompass.md)
 //!  output/     record · scene · blueprint · paths · plot · report · compass_summary · files ·
 //!              progress · history (the run directories)
 //!  physics/    plant (MuJoCo) · sensor · correction · controller · spin_drive · observe ·
 //!              deck_drive (the exact deck drive every instrument shares) · stages · messages
 //!  theory/     analytic (closed forms) · simplified (the paper's ODE) · gains · compass (the
-//!              gyro-compass's closed forms) — no MuJoCo
+//!              gyro-compass's closed forms) · compass_rolling (its intercardinal rolling
+//!              error) — no MuJoCo
 //!  estimate/   drift (least-squares fits of observed series) · quality (when not to trust them)
 //!              · swing (the fit of a damped swing about a settle point)
 //!  motion/     the prescribed deck and vehicle trajectory over the Earth

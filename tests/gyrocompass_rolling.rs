@@ -5,10 +5,10 @@
 //!
 //! Every run is the Schuler-tuned compass of `gyrocompass-rolling-intercardinal`, undamped
 //! (its settle point is then the rolling error alone), started at the closed-form settle point
-//! and run for one closed-form swing period: the residual swing about the true settle point,
-//! x₀·cos ωt + (ẋ₀/ω)·sin ωt, averages out over a whole period (to the 2.7 % by which the
-//! rolling torque's own stiffness shortens the period, of a residual below 0.4 % of the error),
-//! so the run's mean heading error is the multibody's settle point. The damped swings run two
+//! and run for one closed-form swing period (about the rolling settle point, the rolling
+//! torque's stiffness included): the residual swing about the true settle point,
+//! x₀·cos ωt + (ẋ₀/ω)·sin ωt, averages out over a whole period, so the run's mean heading
+//! error is the multibody's settle point. The damped swings run two
 //! periods (10 800 s) and are fitted. Cost on the 2-core VM (~11 µs a 5-ms step): six runs
 //! of ~5 060 s and two of 10 800 s, 10.4 M steps, ~115 s of CPU in all.
 
@@ -162,11 +162,16 @@ fn the_electric_designs_swing_is_the_filtered_quintics() {
 /// Bad electric input names key, value and what to do.
 #[test]
 fn bad_electric_input_is_named() {
-    let e = Scenario::from_toml("", "t.toml", &["compass.level_filter_s=30".into()])
+    let e = Scenario::from_toml("", "t.toml", &["compass.level_filter_s=0.5".into()])
         .map(|_| ())
         .unwrap_err()
         .to_string();
-    assert!(e.contains("compass.level_filter_s = 30") && e.contains("electric"), "{e}");
+    assert!(e.contains("compass.level_filter_s = 0.5") && e.contains("[1, 3600]"), "{e}");
+    let e = Scenario::from_toml("", "t.toml", &["compass.design=gimballed".into()])
+        .map(|_| ())
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("gimballed") && e.contains("electric"), "{e}");
     let s = scenario(
         "gyrocompass-settle-45N",
         &[

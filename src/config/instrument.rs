@@ -94,7 +94,7 @@ pub struct Compass {
     pub design: CompassDesign,
     /// The electric design's level filter: the first-order time constant of the apparent
     /// tilt the torquer uses (s, default 60, long against the sea's 6–15 s; at least 1).
-    /// The pendulous design has no filter and refuses a value other than the default.
+    /// The pendulous design has no filter and does not read it.
     pub level_filter_s: f64,
 }
 
@@ -156,13 +156,6 @@ impl Compass {
         // filtered) tilt held so lags the nutation by half a step, which pumps it; up to an
         // hour: a longer filter than that is no longer short against the swing.
         within("level_filter_s", self.level_filter_s, 1.0, 3600.0)?;
-        if self.design == CompassDesign::Pendulous && self.level_filter_s != DEFAULT_LEVEL_FILTER_S
-        {
-            return Err(format!(
-                "compass.level_filter_s = {} applies to compass.design = \"electric\" only (the pendulous sphere has no level filter)",
-                num(self.level_filter_s)
-            ));
-        }
         Ok(())
     }
 
