@@ -91,11 +91,25 @@ pub struct Compass {
     /// How the compass seeks the meridian (default `pendulous`, the bottom-heavy sphere);
     /// `electric`: a balanced sphere whose pendulous and damping torques a torquer makes from
     /// a level sensor (docs/gyrocompass.md#the-compensated-design).
+    #[serde(skip_serializing_if = "CompassDesign::is_pendulous")]
     pub design: CompassDesign,
     /// The electric design's level filter: the first-order time constant of the apparent
     /// tilt the torquer uses (s, default 60, long against the sea's 6–15 s; at least 1).
     /// The pendulous design has no filter and does not read it.
+    #[serde(skip_serializing_if = "is_default_filter")]
     pub level_filter_s: f64,
+}
+
+/// The written-back scenario leaves the electric design's keys out at their defaults, so a
+/// compass scenario written before they existed keeps its hash.
+fn is_default_filter(v: &f64) -> bool {
+    *v == DEFAULT_LEVEL_FILTER_S
+}
+
+impl CompassDesign {
+    pub fn is_pendulous(&self) -> bool {
+        *self == CompassDesign::Pendulous
+    }
 }
 
 /// How the compass makes its pendulous torque (docs/gyrocompass.md).
