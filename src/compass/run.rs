@@ -317,6 +317,8 @@ fn summarise(
             pendulum_length_m: p.pendulum_length_m,
             nutation_rad_s: p.nutation_rad_s,
             roll_pendulum_rad_s: p.roll_pendulum_rad_s,
+            design: if p.design.level_filter_s.is_some() { "electric" } else { "pendulous" },
+            level_filter_s: p.design.level_filter_s,
         },
     };
     let window_s = window.first().zip(window.last()).map(|(&a, &b)| [smp.t_s[a], smp.t_s[b]]);

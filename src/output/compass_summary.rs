@@ -40,4 +40,8 @@ pub struct CompassModel {
     pub pendulum_length_m: f64,
     pub nutation_rad_s: f64,
     pub roll_pendulum_rad_s: f64,
+    /// `"pendulous"` or `"electric"` (`compass.design`), and the electric design's level
+    /// filter (s; null for the pendulous one).
+    pub design: &'static str,
+    pub level_filter_s: Option<f64>,
 }
