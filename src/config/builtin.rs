@@ -17,6 +17,10 @@ pub const SCENARIOS: &[(&str, &str)] = &[
     ),
     ("earth-rate-45N", include_str!("../../scenarios/earth-rate-45N.toml")),
     (
+        "gyrocompass-course-change-180",
+        include_str!("../../scenarios/gyrocompass-course-change-180.toml"),
+    ),
+    (
         "gyrocompass-rolling-intercardinal",
         include_str!("../../scenarios/gyrocompass-rolling-intercardinal.toml"),
     ),
@@ -25,6 +29,7 @@ pub const SCENARIOS: &[(&str, &str)] = &[
         include_str!("../../scenarios/gyrocompass-rolling-intercardinal-electric.toml"),
     ),
     ("gyrocompass-settle-45N", include_str!("../../scenarios/gyrocompass-settle-45N.toml")),
+    ("gyrocompass-speed-change", include_str!("../../scenarios/gyrocompass-speed-change.toml")),
     ("gyrocompass-steaming-20kn", include_str!("../../scenarios/gyrocompass-steaming-20kn.toml")),
     ("marine-positional-phase0", include_str!("../../scenarios/marine-positional-phase0.toml")),
     ("paper-integral", include_str!("../../scenarios/paper-integral.toml")),
