@@ -13,5 +13,6 @@ pub mod manoeuvre;
 pub mod ode;
 pub mod plant;
 pub mod record;
+pub mod rolling;
 pub mod run;
 pub mod torquer;

@@ -8,6 +8,7 @@
 use crate::base::error::RigError;
 use crate::base::units::{deg, rad};
 use crate::compass::plant::CompassPlant;
+use crate::compass::rolling::{error_now_rad, rolling_at};
 use crate::config::resolve::Resolved;
 use crate::motion::DeckMotion;
 use crate::output::compass_plots::{CompassSeries, write_compass_plots};
@@ -16,6 +17,7 @@ use crate::output::record::Live;
 use crate::output::report::Summary;
 use crate::output::scene::SceneIds;
 use crate::theory::compass::{Forms, LevelRates};
+use crate::theory::compass_rolling::Rolling;
 use mujoco_rs::prelude::*;
 use std::path::Path;
 
@@ -26,6 +28,8 @@ pub struct RunWriter {
     /// no closed form holds).
     settle_heading_error_rad: Vec<f64>,
     settle_tilt_rad: Vec<f64>,
+    /// The rolling deck's model for the closed form's rolling error (compass::rolling).
+    rolling: Option<Rolling>,
 }
 
 /// The spiral's tilt magnification: the undamped swing's azimuth over tilt amplitude,
@@ -115,6 +119,7 @@ impl RunWriter {
             recorder,
             settle_heading_error_rad: Vec::new(),
             settle_tilt_rad: Vec::new(),
+            rolling: rolling_at(s, &plant.params, &DeckMotion::of(s), 0.0),
         })
     }
 
@@ -128,8 +133,11 @@ impl RunWriter {
         rates: &LevelRates,
     ) -> Result<(), RigError> {
         let forms = Forms::new(&plant.params.design, rates);
-        // The summary's closed form of the heading error, at this instant.
-        let (settle_he, settle_tilt) = (rad(forms.heading_error_deg()), forms.settle_tilt_rad);
+        // The summary's closed form of the heading error, at this instant (the rolling error
+        // with the heading now).
+        let rolling = error_now_rad(self.rolling.as_ref(), motion.heading_at(t).0, &forms, rates);
+        let (settle_he, settle_tilt) =
+            (rad(forms.heading_error_deg()) + rolling, forms.settle_tilt_rad);
         self.settle_heading_error_rad.push(settle_he);
         self.settle_tilt_rad.push(settle_tilt);
         let Some(r) = self.recorder.as_mut() else {

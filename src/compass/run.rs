@@ -7,8 +7,9 @@
 use crate::base::error::RigError;
 use crate::base::monitor::Monitor;
 use crate::base::units::{deg, rad, wrap_pi};
-use crate::compass::plant::{CompassPlant, Params};
+use crate::compass::plant::CompassPlant;
 use crate::compass::record::RunWriter;
+use crate::compass::rolling::{rolling_at, with_rolling};
 use crate::compass::torquer::{Electric, Torquer};
 use crate::config::instrument::Compass;
 use crate::config::resolve::Resolved;
@@ -16,8 +17,7 @@ use crate::estimate::swing::{Swing, fit_swing};
 use crate::motion::{DeckMotion, N_DECK, YAW};
 use crate::output::compass_summary::{CompassMeasured, CompassModel};
 use crate::output::report::{AnalyticSummary, ModelSummary, Summary};
-use crate::theory::compass::{CompassAnalytic, Design, Forms, LevelRates};
-use crate::theory::compass_rolling::{Rolling, Sphere, components};
+use crate::theory::compass::{CompassAnalytic, Forms, LevelRates};
 use nalgebra::Vector3;
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -215,46 +215,6 @@ fn sea_averaged(t: &[f64], y: &[f64], period_s: f64) -> (Vec<f64>, Vec<f64>) {
     (t.windows(n).map(mean).collect(), y.windows(n).map(mean).collect())
 }
 
-/// The intercardinal rolling model at `t` from the run's resolved deck harmonics and the
-/// sphere as simulated (theory::compass_rolling); `None` for a recorded motion.
-fn rolling_at(s: &Resolved, p: &Params, motion: &DeckMotion, t: f64) -> Option<Rolling> {
-    Some(Rolling {
-        sphere: Sphere {
-            h_n_m_s: p.design.h_n_m_s,
-            pendulous_n_m: p.sphere_pendulous_n_m,
-            roll_inertia_kg_m2: p.roll_inertia_kg_m2,
-            azimuth_inertia_kg_m2: p.design.azimuth_inertia_kg_m2,
-            viscous_n_m_s_rad: p.design.viscous_n_m_s_rad,
-        },
-        components: components(&s.deck)?,
-        offset_m: s.deck.offset_m,
-        heading_rad: motion.heading_at(t).0,
-    })
-}
-
-/// The rolling error (rad, indication minus true heading) and the forms of the swing about
-/// the rolling settle point (its restoring rate with the rolling torque's slope); on a still
-/// deck (no components) the forms as they are and an error of 0; `None` for the error when
-/// there is no settle point or the motion is recorded.
-fn with_rolling(
-    rolling: Option<Rolling>,
-    d: &Design,
-    (forms, rates): (Forms, &LevelRates),
-) -> (Option<f64>, Forms) {
-    let Some(r) = rolling else { return (None, forms) };
-    if r.components.is_empty() {
-        return (Some(0.0), forms);
-    }
-    let wn = rates.north_rad_s;
-    match r.settle_azimuth_rad(forms.settle_azimuth_rad, wn) {
-        None => (None, forms),
-        Some(a) => (
-            Some(forms.settle_azimuth_rad - a),
-            forms.with_restoring(d, rates, r.restoring_rad_s(a, wn), a),
-        ),
-    }
-}
-
 /// The observation times of a run of `s` with timestep `dt_s` (s): the first at 0, then every
 /// `round(1/(record_hz·dt))` steps, and the last step, as [`run`] samples them.
 pub fn sample_times(s: &Resolved, dt_s: f64) -> Vec<f64> {
@@ -365,7 +325,14 @@ pub fn closed_forms(
             .design
             .level_filter_s
             .is_none()
-            .then(|| forms.settling_time_s(&p.design, &level_rates(s, motion, 0.0), start, rad(SETTLE_WITHIN_DEG)))
+            .then(|| {
+                forms.settling_time_s(
+                    &p.design,
+                    &level_rates(s, motion, 0.0),
+                    start,
+                    rad(SETTLE_WITHIN_DEG),
+                )
+            })
             .flatten(),
         settle_tilt_deg: deg(forms.settle_tilt_rad),
         manoeuvre: None,
