@@ -25,7 +25,8 @@
 //!              deck_drive (the exact deck drive every instrument shares) · stages · messages
 //!  theory/     analytic (closed forms) · simplified (the paper's ODE) · gains · compass (the
 //!              gyro-compass's closed forms) · compass_swing (its free swing) · compass_ballistic
-//!              (after a manoeuvre) · compass_manoeuvre (its record) — no MuJoCo
+//!              (after a manoeuvre) · compass_manoeuvre (its record) ·
+//!              compass_rolling (the intercardinal rolling error) — no MuJoCo
 //!  estimate/   drift (least-squares fits of observed series) · quality (when not to trust them)
 //!              · swing (the fit of a damped swing about a settle point)
 //!  motion/     the prescribed deck and vehicle trajectory over the Earth

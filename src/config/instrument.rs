@@ -65,11 +65,25 @@ pub struct Compass {
     /// How the compass seeks the meridian (default `pendulous`, the bottom-heavy sphere);
     /// `electric`: a balanced sphere whose pendulous and damping torques a torquer makes from
     /// a level sensor (docs/gyrocompass.md#the-compensated-design).
+    #[serde(skip_serializing_if = "CompassDesign::is_pendulous")]
     pub design: CompassDesign,
     /// The electric design's level filter: the first-order time constant of the apparent
     /// tilt the torquer uses (s, default 60, long against the sea's 6–15 s; at least 1).
-    /// The pendulous design has no filter and refuses a value other than the default.
+    /// The pendulous design has no filter and does not read it.
+    #[serde(skip_serializing_if = "is_default_filter")]
     pub level_filter_s: f64,
+}
+
+/// The written-back scenario leaves the electric design's keys out at their defaults, so a
+/// compass scenario written before they existed keeps its hash.
+fn is_default_filter(v: &f64) -> bool {
+    *v == DEFAULT_LEVEL_FILTER_S
+}
+
+impl CompassDesign {
+    pub fn is_pendulous(&self) -> bool {
+        *self == CompassDesign::Pendulous
+    }
 }
 
 /// How the compass makes its pendulous torque (docs/gyrocompass.md).
@@ -130,13 +144,6 @@ impl Compass {
         // filtered) tilt held so lags the nutation by half a step, which pumps it; up to an
         // hour: a longer filter than that is no longer short against the swing.
         within("level_filter_s", self.level_filter_s, 1.0, 3600.0)?;
-        if self.design == CompassDesign::Pendulous && self.level_filter_s != DEFAULT_LEVEL_FILTER_S
-        {
-            return Err(format!(
-                "compass.level_filter_s = {} applies to compass.design = \"electric\" only (the pendulous sphere has no level filter)",
-                num(self.level_filter_s)
-            ));
-        }
         Ok(())
     }
 
