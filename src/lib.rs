@@ -10,8 +10,9 @@
 //!              report · html · junit · write · cli — test programmes with limits, and reports
 //!  tools/      compare · compass_compare · sweep · bench · runs · pool   commands built on
 //!              whole experiments
-//!  instrument/ part · gyro · compass   what each instrument brings (its model and names, loop,
-//!              reference scenario, summary fields, closed forms) and the tools ask it for
+//!  instrument/ part · parts · gyro · compass   what each instrument brings (its model and
+//!              names, loop, reference scenario, summary fields, closed forms), which the
+//!              tools ask it for
 //!  outside/    wire · lockstep · serve · fmi · pack   a correction law from outside the rig
 //!  experiment  the pipeline: set up → advance → observe → estimate → summarise → write; a
 //!              gyro-compass scenario goes to compass/

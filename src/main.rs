@@ -365,7 +365,7 @@ fn print_sweep(r: &SweepResult, json: bool) {
             sweep::ranges(&sweep::missing_points(&r.rows, r.total_points))
         );
     }
-    let part = gyro_rig::instrument::part::of(r.instrument);
+    let part = gyro_rig::instrument::parts::of(r.instrument);
     if !part.sweep_columns.is_empty() {
         print_part_rows(r, part);
         return;
@@ -542,7 +542,7 @@ fn load(which: &ScenarioArgs, default_mode: Option<&str>) -> Result<(Scenario, S
 /// Bad input (exit 2) when the scenario's instrument does not support the command, naming
 /// why and what is allowed (gyro_rig::instrument::part::Part::require).
 fn supported(s: &Scenario, command: &str, origin: &str) -> Result<(), RigError> {
-    gyro_rig::instrument::part::of(s.instrument).require(command, origin).map_err(RigError::input)
+    gyro_rig::instrument::parts::require(s.instrument, command, origin).map_err(RigError::input)
 }
 
 /// The exit code of a command whose numbers come from one run (docs/cli.md#exit-codes): 3 when

@@ -13,7 +13,7 @@ use common::{out_dir, read_json, rel, repo, rig_cmd, scenario};
 use gyro_rig::compass::plant::CompassPlant;
 use gyro_rig::config::instrument::Instrument;
 use gyro_rig::experiment::{self, RunOptions};
-use gyro_rig::instrument::{compass, part};
+use gyro_rig::instrument::{compass, part, parts};
 use gyro_rig::theory::compass::{Design, Forms, LevelRates};
 use gyro_rig::tools::sweep::{self, Param, SweepResult, SweepSpec};
 
@@ -66,7 +66,7 @@ fn compass_sweep_columns_are_the_runs_and_shards_merge_to_the_same_bits() {
     assert_eq!(whole.instrument, Instrument::Gyrocompass);
     assert!(whole.rows.iter().all(|r| r.status == "ok"), "{:?}", whole.rows);
     let header = whole.csv().lines().next().unwrap().to_string();
-    let columns = part::of(Instrument::Gyrocompass).sweep_columns;
+    let columns = parts::of(Instrument::Gyrocompass).sweep_columns;
     assert_eq!(
         header,
         format!("index,motion.heading_deg,status,{},warnings,steps,wall_time_s", columns.join(","))
@@ -78,10 +78,10 @@ fn compass_sweep_columns_are_the_runs_and_shards_merge_to_the_same_bits() {
         s.name = format!("{}-p{:04}", s.name, row.index);
         let sum = experiment::run(&s, &RunOptions::default()).unwrap().summary;
         let json = serde_json::to_value(&sum).unwrap();
-        let ode = compass::simplified(&s).unwrap();
+        let ode = serde_json::to_value(compass::simplified(&s).unwrap()).unwrap();
         for name in columns {
             let single = match name.strip_prefix("simplified.") {
-                Some(f) => compass::measured_field(&ode, f),
+                Some(f) => part::field(&ode, f),
                 None => part::field(&json, name),
             };
             assert_eq!(
@@ -353,7 +353,7 @@ note = "the damping error at 60° N is −0.316°: this fails"
 fn each_part_is_its_model_and_its_documentation() {
     let doc = std::fs::read_to_string(repo("docs/instruments.md")).unwrap();
     for i in Instrument::ALL {
-        let p = part::of(i);
+        let p = parts::of(i);
         assert_eq!(p.instrument, i);
         let mjcf = gyro_rig::config::builtin::model(p.model).expect("a built-in model");
         for name in p.model_names {

@@ -40,7 +40,7 @@ impl ScenarioArgs {
     pub fn for_instrument(self, instrument: Option<&str>) -> ScenarioArgs {
         match instrument.and_then(crate::config::instrument::Instrument::parse) {
             Some(i) => ScenarioArgs {
-                scenario: Some(crate::instrument::part::of(i).reference_scenario.to_string()),
+                scenario: Some(crate::instrument::parts::of(i).reference_scenario.to_string()),
                 mode: None,
                 ..self
             },

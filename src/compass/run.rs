@@ -190,10 +190,15 @@ pub fn planned_window(s: &Resolved, dt_s: f64) -> Option<[f64; 2]> {
     Some([first, *t.last()?])
 }
 
-/// The compass's measured swing and heading error from its observed series: the swing fitted
-/// over the whole series, the heading error's and tilt's means over [settle_s, end], the
-/// settling time to [`SETTLE_WITHIN_DEG`]; with the window's first and last sample times.
-pub fn measure(smp: &Samples, settle_s: f64) -> (Measured, Option<[f64; 2]>) {
+/// The compass's measured fields from its observed series: the swing fitted over the whole
+/// series, the heading error's and tilt's means over [settle_s, end], the settling time to
+/// [`SETTLE_WITHIN_DEG`]; with the window's first and last sample times. `model` is the
+/// compass as simulated.
+pub fn measure(
+    smp: &Samples,
+    settle_s: f64,
+    model: CompassModel,
+) -> (CompassMeasured, Option<[f64; 2]>) {
     let window: Vec<usize> = (0..smp.t_s.len()).filter(|&i| smp.t_s[i] >= settle_s).collect();
     let mean = |v: &[f64]| {
         (!window.is_empty())
@@ -210,32 +215,33 @@ pub fn measure(smp: &Samples, settle_s: f64) -> (Measured, Option<[f64; 2]>) {
             Some(_) => None,
         }
     });
-    let measured = Measured {
+    let measured = CompassMeasured {
+        instrument: "gyrocompass".into(),
         heading_error_deg: mean(&smp.heading_error_rad).map(deg),
         settle_heading_error_deg: swing.map(|f| deg(-f.settle)),
         period_s: swing.map(|f| f.period_s()),
         damping_ratio: swing.map(|f| f.damping_ratio()),
         swing_ratio: swing.map(|f| (-std::f64::consts::PI * f.decay_per_s / f.freq_rad_s).exp()),
         settling_time_s: settled_at,
+        settle_within_deg: SETTLE_WITHIN_DEG,
         settle_tilt_deg: mean(&smp.tilt_rad).map(deg),
         swing_fit_rms_deg: swing.map(|f| deg(f.rms)),
+        compass_model: model,
     };
     let window_s = window.first().zip(window.last()).map(|(&a, &b)| [smp.t_s[a], smp.t_s[b]]);
     (measured, window_s)
 }
 
-/// What [`measure`] finds in a series (the multibody run's, or the small-angle equations'
-/// integrated, `compass::ode`): the fields of [`CompassMeasured`] of the same names.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct Measured {
-    pub heading_error_deg: Option<f64>,
-    pub settle_heading_error_deg: Option<f64>,
-    pub period_s: Option<f64>,
-    pub damping_ratio: Option<f64>,
-    pub swing_ratio: Option<f64>,
-    pub settling_time_s: Option<f64>,
-    pub settle_tilt_deg: Option<f64>,
-    pub swing_fit_rms_deg: Option<f64>,
+/// The compass as simulated, for its summary.
+pub fn model_summary(p: &crate::compass::plant::Params) -> CompassModel {
+    CompassModel {
+        h_n_m_s: p.design.h_n_m_s,
+        pendulous_moment_n_m: p.design.pendulous_n_m,
+        damping_torque_n_m_per_rad: p.design.damping_n_m_rad,
+        pendulum_length_m: p.pendulum_length_m,
+        nutation_rad_s: p.nutation_rad_s,
+        roll_pendulum_rad_s: p.roll_pendulum_rad_s,
+    }
 }
 
 /// The closed forms of a run of `s` on the compass `p` as simulated, at the middle of its
@@ -281,29 +287,8 @@ fn summarise(
     (track_rad, track_m): (f64, f64),
     warnings: Vec<String>,
 ) -> Summary {
-    let p = &plant.params;
-    let (m, window_s) = measure(smp, s.span.settle_s);
-    let analytic = closed_forms((s, c), p, motion, window_s);
-    let measured = CompassMeasured {
-        instrument: "gyrocompass".into(),
-        heading_error_deg: m.heading_error_deg,
-        settle_heading_error_deg: m.settle_heading_error_deg,
-        period_s: m.period_s,
-        damping_ratio: m.damping_ratio,
-        swing_ratio: m.swing_ratio,
-        settling_time_s: m.settling_time_s,
-        settle_within_deg: SETTLE_WITHIN_DEG,
-        settle_tilt_deg: m.settle_tilt_deg,
-        swing_fit_rms_deg: m.swing_fit_rms_deg,
-        compass_model: CompassModel {
-            h_n_m_s: p.design.h_n_m_s,
-            pendulous_moment_n_m: p.design.pendulous_n_m,
-            damping_torque_n_m_per_rad: p.design.damping_n_m_rad,
-            pendulum_length_m: p.pendulum_length_m,
-            nutation_rad_s: p.nutation_rad_s,
-            roll_pendulum_rad_s: p.roll_pendulum_rad_s,
-        },
-    };
+    let (measured, window_s) = measure(smp, s.span.settle_s, model_summary(&plant.params));
+    let analytic = closed_forms((s, c), &plant.params, motion, window_s);
     compass_summary(
         s,
         plant,

@@ -6,11 +6,12 @@
 use crate::base::error::RigError;
 use crate::base::units::{EARTH_RATE_RAD_S, deg, rad, schuler_period_s};
 use crate::compass::plant::CompassPlant;
-use crate::compass::run::{self, Measured, SETTLE_WITHIN_DEG};
+use crate::compass::run::{self, SETTLE_WITHIN_DEG};
 use crate::config::instrument::Instrument;
 use crate::config::scenario::Scenario;
 use crate::instrument::part::Part;
 use crate::motion::DeckMotion;
+use crate::output::compass_summary::CompassMeasured;
 use crate::theory::compass::CompassAnalytic;
 
 /// Measured fields of a compass run's summary (docs/gyrocompass.md#summary), and the run's own
@@ -178,25 +179,10 @@ pub fn analytic_report(s: &Scenario) -> Result<serde_json::Value, RigError> {
 }
 
 /// The compass's small-angle equations integrated on the scenario's trajectory
-/// (`compass::ode`), measured as the multibody run is.
-pub fn simplified(s: &Scenario) -> Result<Measured, RigError> {
+/// (`compass::ode`), measured as the multibody run is: the fields of a run's summary.
+pub fn simplified(s: &Scenario) -> Result<CompassMeasured, RigError> {
     let r = s.resolve();
     let plant = CompassPlant::new(&r.plant, &s.compass)?;
     let smp = crate::compass::ode::run(&r, &s.compass, &plant.params, plant.timestep_s);
-    Ok(run::measure(&smp, r.span.settle_s).0)
-}
-
-/// A field of [`Measured`] by its summary name (`heading_error_deg`, …), if it has it.
-pub fn measured_field(m: &Measured, name: &str) -> Option<f64> {
-    match name {
-        "heading_error_deg" => m.heading_error_deg,
-        "settle_heading_error_deg" => m.settle_heading_error_deg,
-        "period_s" => m.period_s,
-        "damping_ratio" => m.damping_ratio,
-        "swing_ratio" => m.swing_ratio,
-        "settling_time_s" => m.settling_time_s,
-        "settle_tilt_deg" => m.settle_tilt_deg,
-        "swing_fit_rms_deg" => m.swing_fit_rms_deg,
-        _ => None,
-    }
+    Ok(run::measure(&smp, r.span.settle_s, run::model_summary(&plant.params)).0)
 }

@@ -35,31 +35,10 @@ pub struct Part {
     pub refuses: &'static [(&'static str, &'static str)],
 }
 
-/// The part an instrument is.
-pub fn of(instrument: Instrument) -> &'static Part {
-    match instrument {
-        Instrument::DirectionalGyro => &crate::instrument::gyro::PART,
-        Instrument::Gyrocompass => &crate::instrument::compass::PART,
-    }
-}
-
 impl Part {
-    /// `Ok` when `rig COMMAND` supports this instrument; else the message of bad input: the
-    /// scenario (`origin`), the instrument, why not, and what the command allows.
-    pub fn require(&self, command: &str, origin: &str) -> Result<(), String> {
-        let Some((_, why)) = self.refuses.iter().find(|(c, _)| *c == command) else {
-            return Ok(());
-        };
-        let allowed: Vec<String> = Instrument::ALL
-            .into_iter()
-            .filter(|i| of(*i).refuses.iter().all(|(c, _)| *c != command))
-            .map(|i| format!("instrument = \"{}\"", i.as_str()))
-            .collect();
-        Err(format!(
-            "{origin}: instrument = \"{}\" is not supported by `rig {command}`: {why}; allowed here: {}",
-            self.instrument.as_str(),
-            allowed.join(", ")
-        ))
+    /// Why `rig COMMAND` does not support this instrument, if it does not.
+    pub fn refusal(&self, command: &str) -> Option<&'static str> {
+        self.refuses.iter().find(|(c, _)| *c == command).map(|(_, why)| *why)
     }
 
     /// The closed form a field is compared with when a criterion names none: the same name

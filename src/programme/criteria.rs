@@ -244,30 +244,14 @@ pub fn judge(test: &Test, c: &Criterion, runs: &[RunView]) -> CriterionResult {
         };
         return result(c, Some(values[k]), reference, Some(margin), run, outcome, reason);
     }
-    if deviation {
-        // The statistic of the runs' deviations (of a max_abs, not the difference of two).
-        let dev: Vec<f64> = values.iter().zip(&refs).map(|(v, cf)| v - cf).collect();
-        let Some(d) = statistic(c.statistic, &dev) else {
-            return result(
-                c,
-                None,
-                None,
-                None,
-                None,
-                Outcome::NotJudged,
-                format!("— cannot judge: {} needs at least two runs", c.statistic.as_str()),
-            );
-        };
-        let (pass, margin) = against_limit(&c.check, d);
-        let outcome = if pass { Outcome::Pass } else { Outcome::Fail };
-        let reason = if pass {
-            String::new()
-        } else {
-            format!("{} of {} runs' deviations outside the limit", c.statistic.as_str(), runs.len())
-        };
-        return result(c, Some(d), None, Some(margin), None, outcome, reason);
-    }
-    let Some(v) = statistic(c.statistic, &values) else {
+    // A limit on the deviation from a closed form judges the statistic of the runs'
+    // deviations (a max_abs of them, not the difference of two statistics).
+    let judged: Vec<f64> = if deviation {
+        values.iter().zip(&refs).map(|(v, cf)| v - cf).collect()
+    } else {
+        values.clone()
+    };
+    let Some(v) = statistic(c.statistic, &judged) else {
         return result(
             c,
             None,
@@ -280,10 +264,10 @@ pub fn judge(test: &Test, c: &Criterion, runs: &[RunView]) -> CriterionResult {
     };
     let cf = match &c.check {
         Check::Near { target, .. } => Some(*target),
-        _ if reference_path.is_some() => statistic(c.statistic, &refs),
+        _ if reference_path.is_some() && !deviation => statistic(c.statistic, &refs),
         _ => None,
     };
-    if reference_path.is_some() && cf.is_none_or(|x| x == 0.0) {
+    if reference_path.is_some() && !deviation && cf.is_none_or(|x| x == 0.0) {
         return result(
             c,
             Some(v),
@@ -390,6 +374,29 @@ mod tests {
         let p = programme("comparison = \"abs<=\"\nlimit = 6.5\nstatistic = \"each\"", true);
         let r = judge_with(&p, &sums);
         assert_eq!((r.outcome, r.value, r.run.as_deref()), (Outcome::Fail, Some(-7.0), Some("r2")));
+    }
+
+    /// A limit on the deviation from a closed form: the runs' deviations −0, −1, −2 from −5
+    /// judged each (the worst, r2, 1.5 outside 0.5) or by their max_abs (2, not the
+    /// difference of the statistics); a closed form of 0 is judged as it is.
+    #[test]
+    fn limits_on_the_deviation_from_a_closed_form() {
+        let c = "closed_form = \"analytic.drift_deg_per_h\"\ncomparison = \"abs<=\"\nlimit = 0.5";
+        let sums =
+            [summary(Some(-5.0), -5.0), summary(Some(-6.0), -5.0), summary(Some(-7.0), -5.0)];
+        let p = programme(&format!("{c}\nstatistic = \"each\""), true);
+        let r = judge_with(&p, &sums);
+        assert_eq!(
+            (r.outcome, r.run.as_deref(), r.reference),
+            (Outcome::Fail, Some("r2"), Some(-5.0))
+        );
+        assert!((r.margin.unwrap() + 1.5).abs() < 1e-12, "{r:?}");
+        let p = programme(&format!("{c}\nstatistic = \"max_abs\""), true);
+        let r = judge_with(&p, &sums);
+        assert_eq!((r.outcome, r.value), (Outcome::Fail, Some(2.0)));
+        let p = programme(c, false);
+        let r = judge_with(&p, &[summary(Some(0.3), 0.0)]);
+        assert_eq!(r.outcome, Outcome::Pass, "{r:?}");
     }
 
     /// Expected to fail: a failure counts as passed, a pass as failed.

@@ -199,7 +199,7 @@ fn test(origin: &str, dir: &Path, value: toml::Value, index: usize) -> Result<Te
                 RigError::Input(m) => RigError::input(format!("{origin}: test {:?}: {m}", t.name)),
                 other => other,
             })?;
-    let part = crate::instrument::part::of(instrument);
+    let part = crate::instrument::parts::of(instrument);
     let criteria = t
         .criteria
         .into_iter()

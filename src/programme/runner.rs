@@ -102,8 +102,7 @@ impl Plan {
         for (i, k) in programme.runs() {
             let t = &programme.tests[i];
             let (s, _) = t.scenario(k)?;
-            crate::instrument::part::of(s.instrument)
-                .require("programme", &t.run_id(k))
+            crate::instrument::parts::require(s.instrument, "programme", &t.run_id(k))
                 .map_err(RigError::input)?;
             let (_, hash) = crate::config::resolve::scenario_hash(&s);
             let mut key = s.clone();

@@ -12,36 +12,35 @@ use crate::instrument::compass;
 use crate::instrument::part::field;
 use crate::output::report::{DIFF_LEGEND, NA, Summary, diff, num, pct};
 use serde::Serialize;
+use std::collections::BTreeMap;
 
-/// The quantities each model gives, named as in the run summary (docs/gyrocompass.md#summary).
-#[derive(Debug, Clone, Serialize, PartialEq, Default)]
-pub struct CompassRow {
-    pub heading_error_deg: Option<f64>,
-    pub settle_heading_error_deg: Option<f64>,
-    pub period_s: Option<f64>,
-    pub damping_ratio: Option<f64>,
-    pub swing_ratio: Option<f64>,
-    pub settling_time_s: Option<f64>,
-    pub settle_tilt_deg: Option<f64>,
-}
+/// The quantities each model gives, by the run summary's names, with the table's labels.
+const QUANTITIES: [(&str, &str); 7] = [
+    ("heading_error_deg", "heading error (deg)"),
+    ("settle_heading_error_deg", "settle point (deg)"),
+    ("period_s", "period (s)"),
+    ("damping_ratio", "damping ratio"),
+    ("swing_ratio", "swing ratio"),
+    ("settling_time_s", "settling time (s)"),
+    ("settle_tilt_deg", "settle tilt (deg)"),
+];
 
-impl CompassRow {
-    /// The row of a summary's fields (`prefix` "" for the measured ones, "analytic." for the
-    /// closed forms, whose settle point is the heading error's form).
-    fn of(summary: &serde_json::Value, prefix: &str) -> CompassRow {
-        let f = |name: &str| field(summary, &format!("{prefix}{name}"));
-        let settle =
-            if prefix.is_empty() { f("settle_heading_error_deg") } else { f("heading_error_deg") };
-        CompassRow {
-            heading_error_deg: f("heading_error_deg"),
-            settle_heading_error_deg: settle,
-            period_s: f("period_s"),
-            damping_ratio: f("damping_ratio"),
-            swing_ratio: f("swing_ratio"),
-            settling_time_s: f("settling_time_s"),
-            settle_tilt_deg: f("settle_tilt_deg"),
-        }
-    }
+/// One model's numbers, by the summary's names (null where the model has none).
+pub type CompassRow = BTreeMap<String, Option<f64>>;
+
+/// The row of a summary's fields (`prefix` "" for the measured ones, "analytic." for the
+/// closed forms, whose settle point is the heading error's form).
+fn row_of(summary: &serde_json::Value, prefix: &str) -> CompassRow {
+    QUANTITIES
+        .iter()
+        .map(|(name, _)| {
+            let path = match (*name, prefix) {
+                ("settle_heading_error_deg", "analytic.") => "analytic.heading_error_deg".into(),
+                _ => format!("{prefix}{name}"),
+            };
+            (name.to_string(), field(summary, &path))
+        })
+        .collect()
 }
 
 /// `rig compare`'s result for a compass scenario.
@@ -67,18 +66,9 @@ pub struct CompassComparison {
 /// The closed forms (as `rig analytic`) and the small-angle equations of `s`.
 fn theory(s: &Scenario) -> Result<(CompassRow, CompassRow), RigError> {
     let forms = compass::closed_forms(s)?;
-    let closed = CompassRow::of(&serde_json::json!({ "analytic": forms }), "analytic.");
-    let m = compass::simplified(s)?;
-    let simplified = CompassRow {
-        heading_error_deg: m.heading_error_deg,
-        settle_heading_error_deg: m.settle_heading_error_deg,
-        period_s: m.period_s,
-        damping_ratio: m.damping_ratio,
-        swing_ratio: m.swing_ratio,
-        settling_time_s: m.settling_time_s,
-        settle_tilt_deg: m.settle_tilt_deg,
-    };
-    Ok((closed, simplified))
+    let closed = row_of(&serde_json::json!({ "analytic": forms }), "analytic.");
+    let simplified = serde_json::to_value(compass::simplified(s)?).expect("fields serialise");
+    Ok((closed, row_of(&simplified, "")))
 }
 
 /// All three models; the multibody run made as `opts` say (writes nothing by default).
@@ -91,7 +81,7 @@ pub fn compare_with(s: &Scenario, opts: &RunOptions) -> Result<CompassComparison
         instrument: s.instrument.as_str().into(),
         closed_form,
         simplified,
-        multibody: CompassRow::of(&json, ""),
+        multibody: row_of(&json, ""),
         interrupted: run.summary.interrupted,
         diverged: run.summary.diverged,
         warnings: run.summary.warnings.clone(),
@@ -113,7 +103,7 @@ pub fn compare_finished(
         instrument: s.instrument.as_str().into(),
         closed_form,
         simplified,
-        multibody: CompassRow::of(run, ""),
+        multibody: row_of(run, ""),
         interrupted: flag("interrupted"),
         diverged: flag("diverged"),
         warnings: run["warnings"]
@@ -140,23 +130,14 @@ impl CompassComparison {
             "mb − cf",
             "(mb − cf)/|cf|"
         );
-        type Get = fn(&CompassRow) -> Option<f64>;
-        let rows: [(&str, Get); 7] = [
-            ("heading error (deg)", |r| r.heading_error_deg),
-            ("settle point (deg)", |r| r.settle_heading_error_deg),
-            ("period (s)", |r| r.period_s),
-            ("damping ratio", |r| r.damping_ratio),
-            ("swing ratio", |r| r.swing_ratio),
-            ("settling time (s)", |r| r.settling_time_s),
-            ("settle tilt (deg)", |r| r.settle_tilt_deg),
-        ];
-        for (name, get) in rows {
+        for (name, label) in QUANTITIES {
+            let get = |r: &CompassRow| r.get(name).copied().flatten();
             let (c, s, m) = (get(&self.closed_form), get(&self.simplified), get(&self.multibody));
             if c.is_none() && s.is_none() && m.is_none() {
                 continue;
             }
             out += &format!(
-                "{name:<26} {:>12} {:>12} {:>12} {:>12} {:>12} {:>14}\n",
+                "{label:<26} {:>12} {:>12} {:>12} {:>12} {:>12} {:>14}\n",
                 num(c),
                 num(s),
                 num(m),

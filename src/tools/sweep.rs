@@ -10,7 +10,7 @@ use crate::base::monitor::Monitor;
 use crate::config::instrument::Instrument;
 use crate::config::scenario::Scenario;
 use crate::experiment::{self, RunOptions};
-use crate::instrument::part;
+use crate::instrument::{part, parts};
 use crate::output::files::write_atomic;
 use crate::output::plot::{self, PALETTE, Series, Style};
 use crate::tools::compare;
@@ -509,17 +509,20 @@ fn part_point(
     sc: &Scenario,
     (record_dir, monitor): (Option<&Path>, Option<&Arc<Monitor>>),
 ) -> Row {
-    let p = part::of(sc.instrument);
-    let simplified = crate::instrument::compass::simplified(sc);
+    let p = parts::of(sc.instrument);
+    // The simplified model's fields by the summary's names (none when it cannot be set up:
+    // the run below says why).
+    let simplified = crate::instrument::compass::simplified(sc)
+        .map(|m| serde_json::to_value(m).expect("fields serialise"))
+        .unwrap_or_default();
     match experiment::run(sc, &point_options(spec, &row.values, record_dir, monitor)) {
         Ok(out) => {
             let s = out.summary;
             let json = serde_json::to_value(&s).expect("summary serialises");
             for name in p.sweep_columns {
-                let value = match (name.strip_prefix("simplified."), &simplified) {
-                    (Some(f), Ok(m)) => crate::instrument::compass::measured_field(m, f),
-                    (Some(_), Err(_)) => None,
-                    (None, _) => part::field(&json, name),
+                let value = match name.strip_prefix("simplified.") {
+                    Some(f) => part::field(&simplified, f),
+                    None => part::field(&json, name),
                 };
                 if let Some(v) = value {
                     row.columns.insert(name.to_string(), v);
@@ -778,6 +781,20 @@ pub fn difference(a: &SweepResult, b: &SweepResult) -> Option<String> {
         .then(|| format!("total_points {} vs {}", a.total_points, b.total_points))
 }
 
+/// What a sweep plots of its headline number: the files' stem, the label and unit, the
+/// simplified model's name, the closed form at a scenario (the dense curve), and the row's
+/// multibody, simplified and closed-form values.
+struct Headline<'a> {
+    stem: &'a str,
+    label: &'a str,
+    unit: &'a str,
+    simplified_label: &'a str,
+    closed_form_at: &'a dyn Fn(&Scenario) -> Option<f64>,
+    multibody: &'a dyn Fn(&Row) -> Option<f64>,
+    simplified: &'a dyn Fn(&Row) -> Option<f64>,
+    closed_form: &'a dyn Fn(&Row) -> Option<f64>,
+}
+
 fn opt(v: Option<f64>) -> String {
     v.map(|x| format!("{x}")).unwrap_or_default()
 }
@@ -793,7 +810,7 @@ fn csv_field(s: &str) -> String {
 impl SweepResult {
     /// `sweep.csv`: one row per point.
     pub fn csv(&self) -> String {
-        let columns = part::of(self.instrument).sweep_columns;
+        let columns = parts::of(self.instrument).sweep_columns;
         if !columns.is_empty() {
             return self.part_csv(columns);
         }
@@ -1005,143 +1022,81 @@ velocity_estimate_multibody_m_s,velocity_estimate_closed_form_m_s,warnings,steps
         let Some(nums) = nums else {
             return Ok(Vec::new());
         };
-        if !part::of(self.instrument).sweep_columns.is_empty() {
-            return self.part_curves(dir, spec, &nums);
+        let part = parts::of(self.instrument);
+        if part.sweep_columns.is_empty() {
+            return self.headline_plots(
+                dir,
+                spec,
+                &nums,
+                &Headline {
+                    stem: "sweep-drift",
+                    label: "drift",
+                    unit: "deg/h",
+                    simplified_label: "simplified ODE",
+                    closed_form_at: &|sc| compare::closed_form(sc).drift_deg_per_h,
+                    multibody: &|r| r.drift_multibody_deg_per_h,
+                    simplified: &|r| r.drift_simplified_deg_per_h,
+                    closed_form: &|r| r.drift_closed_form_deg_per_h,
+                },
+            );
         }
-        let value = |r: &Row, k: usize| r.values[k].parse::<f64>().unwrap_or(f64::NAN);
-        if self.params.len() == 1 {
-            let key = &self.params[0].key;
-            let (lo, hi) = nums[0]
-                .iter()
-                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| (a.min(x), b.max(x)));
-            // The closed form as a dense curve over the parameter's range.
-            let curve: Vec<(f64, f64)> = (0..=200)
-                .filter_map(|i| {
-                    let x = lo + (hi - lo) * i as f64 / 200.0;
-                    let sc = spec.scenario(&[format!("{x}")]).ok()?;
-                    Some((x, compare::closed_form(&sc).drift_deg_per_h?))
-                })
-                .collect();
-            let pts = |f: fn(&Row) -> Option<f64>| -> Vec<(f64, f64)> {
-                self.rows.iter().filter_map(|r| Some((value(r, 0), f(r)?))).collect()
-            };
-            let mb = pts(|r| r.drift_multibody_deg_per_h);
-            let ode = pts(|r| r.drift_simplified_deg_per_h);
-            plot::xy_chart(
-                &dir.join("sweep-drift"),
-                &format!("{}: drift vs {key}", self.scenario),
-                key,
-                "drift (deg/h)",
-                &[
-                    Series {
-                        label: "closed form",
-                        points: &curve,
-                        color: PALETTE[0],
-                        style: Style::Line,
-                    },
-                    Series {
-                        label: "simplified ODE",
-                        points: &ode,
-                        color: PALETTE[2],
-                        style: Style::Dashed,
-                    },
-                    Series {
-                        label: "multibody (MuJoCo)",
-                        points: &mb,
-                        color: PALETTE[3],
-                        style: Style::Markers,
-                    },
-                ],
-            )
-        } else {
-            let (xs, ys) = (&nums[1], &nums[0]);
-            let grid = |f: fn(&Row) -> Option<f64>| -> Vec<Vec<f64>> {
-                let mut z = vec![vec![f64::NAN; xs.len()]; ys.len()];
-                for r in &self.rows {
-                    let (j, i) = (r.index / xs.len(), r.index % xs.len());
-                    z[j][i] = f(r).unwrap_or(f64::NAN);
-                }
-                z
-            };
-            let (kx, ky) = (&self.params[1].key, &self.params[0].key);
-            // The difference map is centred on zero (white: the models agree); grey cells are
-            // points without a value (diverged, failed or not run).
-            let maps: [(&str, &str, &str, plot::HeatScale, RowValue); 3] = [
-                ("multibody", "multibody drift", "drift (deg/h)", plot::HeatScale::Range, |r| {
-                    r.drift_multibody_deg_per_h
-                }),
-                (
-                    "closed-form",
-                    "closed-form drift",
-                    "drift (deg/h)",
-                    plot::HeatScale::Range,
-                    |r| r.drift_closed_form_deg_per_h,
-                ),
-                (
-                    "difference",
-                    "drift: multibody − closed form",
-                    "mb − cf (deg/h)",
-                    plot::HeatScale::Centered,
-                    |r| Some(r.drift_multibody_deg_per_h? - r.drift_closed_form_deg_per_h?),
-                ),
-            ];
-            let note = if self.partial {
-                vec!["PARTIAL: grey cells were not run".to_string()]
-            } else {
-                Vec::new()
-            };
-            let mut out = Vec::new();
-            for (file, what, unit, scale, get) in maps {
-                out.extend(plot::heat_map_scaled(
-                    &dir.join(format!("sweep-drift-{file}")),
-                    &format!("{}: {what} (deg/h)", self.scenario),
-                    &note,
-                    (kx, ky, unit),
-                    (xs, ys, &grid(get)),
-                    scale,
-                )?);
-            }
-            Ok(out)
-        }
+        // An instrument's own headline (`Part::headline`), from its columns; the closed form's
+        // curve from the resolved inputs, as `rig analytic` (no run).
+        let (measured, closed, label, unit) = part.headline;
+        let stem = format!("sweep-{}", label.replace(' ', "-"));
+        let simplified = format!("simplified.{measured}");
+        self.headline_plots(
+            dir,
+            spec,
+            &nums,
+            &Headline {
+                stem: &stem,
+                label,
+                unit,
+                simplified_label: "small-angle equations",
+                closed_form_at: &|sc| {
+                    let forms = crate::instrument::compass::closed_forms(sc).ok()?;
+                    part::field(&serde_json::json!({ "analytic": forms }), closed)
+                },
+                multibody: &|r| r.columns.get(measured).copied(),
+                simplified: &|r| r.columns.get(&simplified).copied(),
+                closed_form: &|r| r.columns.get(closed).copied(),
+            },
+        )
     }
 
-    /// The plots of an instrument with its own columns, of its headline number
-    /// (`Part::headline`): over one key `sweep-NAME.png/.svg` with the closed form as a dense
-    /// curve, the simplified equations and the multibody points; over two keys heat maps of the
-    /// multibody value, the closed form and their difference (`sweep-NAME-multibody`, …).
-    fn part_curves(
+    /// The plots of a sweep's headline number: over one key `STEM.png/.svg`, the closed form as
+    /// a dense curve over the key's range, the simplified model and the multibody points; over
+    /// two keys heat maps of the multibody value, the closed form and their difference
+    /// (`STEM-multibody`, `STEM-closed-form`, `STEM-difference`, centred on zero: white where
+    /// the models agree, grey where a point has no value).
+    fn headline_plots(
         &self,
         dir: &Path,
         spec: &SweepSpec,
         nums: &[Vec<f64>],
+        h: &Headline,
     ) -> Result<Vec<PathBuf>, RigError> {
-        let (measured, closed, label, unit) = part::of(self.instrument).headline;
-        let stem = format!("sweep-{}", label.replace(' ', "-"));
-        let simplified = format!("simplified.{measured}");
-        let get = |r: &Row, name: &str| r.columns.get(name).copied();
         let value = |r: &Row, k: usize| r.values[k].parse::<f64>().unwrap_or(f64::NAN);
+        let (label, unit) = (h.label, h.unit);
         if self.params.len() == 1 {
             let key = &self.params[0].key;
             let (lo, hi) = nums[0]
                 .iter()
                 .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| (a.min(x), b.max(x)));
-            // The closed form as a dense curve over the parameter's range (no run: the forms
-            // from the resolved inputs, as `rig analytic`).
             let curve: Vec<(f64, f64)> = (0..=200)
                 .filter_map(|i| {
                     let x = lo + (hi - lo) * i as f64 / 200.0;
                     let sc = spec.scenario(&[format!("{x}")]).ok()?;
-                    let forms = crate::instrument::compass::closed_forms(&sc).ok()?;
-                    let json = serde_json::json!({ "analytic": forms });
-                    Some((x, part::field(&json, closed)?))
+                    Some((x, (h.closed_form_at)(&sc)?))
                 })
                 .collect();
-            let pts = |name: &str| -> Vec<(f64, f64)> {
-                self.rows.iter().filter_map(|r| Some((value(r, 0), get(r, name)?))).collect()
+            let pts = |f: &dyn Fn(&Row) -> Option<f64>| -> Vec<(f64, f64)> {
+                self.rows.iter().filter_map(|r| Some((value(r, 0), f(r)?))).collect()
             };
-            let (mb, ode) = (pts(measured), pts(&simplified));
+            let (mb, ode) = (pts(h.multibody), pts(h.simplified));
             return plot::xy_chart(
-                &dir.join(&stem),
+                &dir.join(h.stem),
                 &format!("{}: {label} vs {key}", self.scenario),
                 key,
                 &format!("{label} ({unit})"),
@@ -1153,7 +1108,7 @@ velocity_estimate_multibody_m_s,velocity_estimate_closed_form_m_s,warnings,steps
                         style: Style::Line,
                     },
                     Series {
-                        label: "small-angle equations",
+                        label: h.simplified_label,
                         points: &ode,
                         color: PALETTE[2],
                         style: Style::Dashed,
@@ -1183,33 +1138,34 @@ velocity_estimate_multibody_m_s,velocity_estimate_closed_form_m_s,warnings,steps
         };
         let unit_label = format!("{label} ({unit})");
         let diff_label = format!("mb − cf ({unit})");
+        let difference = |r: &Row| Some((h.multibody)(r)? - (h.closed_form)(r)?);
         let maps: [(&str, String, &str, plot::HeatScale, Vec<Vec<f64>>); 3] = [
             (
                 "multibody",
                 format!("multibody {label}"),
                 &unit_label,
                 plot::HeatScale::Range,
-                grid(&|r| get(r, measured)),
+                grid(h.multibody),
             ),
             (
                 "closed-form",
                 format!("closed-form {label}"),
                 &unit_label,
                 plot::HeatScale::Range,
-                grid(&|r| get(r, closed)),
+                grid(h.closed_form),
             ),
             (
                 "difference",
                 format!("{label}: multibody − closed form"),
                 &diff_label,
                 plot::HeatScale::Centered,
-                grid(&|r| Some(get(r, measured)? - get(r, closed)?)),
+                grid(&difference),
             ),
         ];
         let mut out = Vec::new();
         for (file, what, axis, scale, z) in maps {
             out.extend(plot::heat_map_scaled(
-                &dir.join(format!("{stem}-{file}")),
+                &dir.join(format!("{}-{file}", h.stem)),
                 &format!("{}: {what} ({unit})", self.scenario),
                 &note,
                 (kx, ky, axis),
