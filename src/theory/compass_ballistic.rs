@@ -16,9 +16,12 @@ pub use crate::theory::compass_manoeuvre::ManoeuvreForms;
 use crate::theory::compass_swing::FreeSwing;
 use std::f64::consts::PI;
 
-/// Where the compass's small-angle equations, exact in the azimuth ([`rates`]), are at rest:
-/// (α, θ) with α̇ = θ̇ = 0 on a straight course (rad). tan(α − δ) ≈ … solved by a few
-/// fixed-point sweeps from δ = atan2(ω_E, ω_N); the tilt θ = (ω_U − (P/H)·f_∥/g)/(P/H + ω_N·cos α + ω_E·sin α).
+/// Where the compass's equations exact in the azimuth ([`rates`]) are at rest on a straight
+/// course: (α, θ) with α̇ = θ̇ = 0 (rad). From α̇ = 0 the tilt
+/// θ = (ω_U − (P/H)·f_∥/g)/(P/H + ω_N·cos α + ω_E·sin α); from θ̇ = 0
+/// |ω_h|·sin(α − δ) = d·θ − (P/H)·(θ + f_∥/g)·f_⊥/g, δ = atan2(ω_E, ω_N) (the speed error's
+/// exact form); eight fixed-point sweeps from α = δ (the f terms are ~1e-4 of the rest, so
+/// each sweep gains four digits).
 pub fn settle_point(d: &Design, w: &LevelRates) -> (f64, f64) {
     let (ph, dh) = (d.pendulous_n_m / d.h_n_m_s, d.damping_n_m_rad / d.h_n_m_s);
     let wh = w.north_rad_s.hypot(w.east_rad_s);
@@ -28,7 +31,6 @@ pub fn settle_point(d: &Design, w: &LevelRates) -> (f64, f64) {
         let (f_along, f_across) = along_across(w, alpha);
         let (sa, ca) = alpha.sin_cos();
         theta = (w.up_rad_s - ph * f_along) / (ph + w.north_rad_s * ca + w.east_rad_s * sa);
-        // θ̇ = 0: ω_N·sin α − ω_E·cos α = |ω_h|·sin(α − δ) = d·θ − (P/H)·(θ + f_∥/g)·f_⊥/g.
         alpha = delta + ((dh * theta - ph * (theta + f_along) * f_across) / wh).asin();
     }
     (alpha, theta)
