@@ -73,3 +73,32 @@ impl FreeSwing {
         if e.abs() > self.cos_rad.abs() { e } else { self.cos_rad }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The first extreme is where a fine scan of x finds the first turn of its slope, and the
+    /// shifted swing is the same curve: for swings released with and without a tilt offset,
+    /// either sign of b. The scan's step (a 1e5th of the period) bounds the time to 1e-5 of a
+    /// period; x there to its second order, far below 1e-9.
+    #[test]
+    fn first_extreme_and_shift_are_the_curves() {
+        for (x0, y0) in [(0.1, 0.0), (0.1, 2e-3), (-0.05, -4e-3), (0.0, 1e-3)] {
+            let s = FreeSwing::new(4e-4, 1.2e-3, 0.03, (x0, y0));
+            let (t1, x1) = s.first_extreme();
+            let step = 2.0 * PI / s.freq_rad_s / 1e5;
+            let slope = |t: f64| s.at(t + step) - s.at(t);
+            let turn =
+                (1..200_000).map(|i| i as f64 * step).find(|&t| slope(t) * slope(0.0) <= 0.0);
+            let turn = turn.expect("turns within two periods");
+            assert!((turn - t1).abs() < 2.0 * step, "{x0} {y0}: {turn} vs {t1}");
+            assert!((s.at(turn) - x1).abs() < 1e-9, "{x0} {y0}");
+            let later = s.shifted(300.0);
+            for t in [0.0, 100.0, 2000.0] {
+                assert!((later.at(t) - s.at(t + 300.0)).abs() < 1e-12, "{x0} {y0} at {t}");
+            }
+            assert!(s.largest_rad().abs() >= x1.abs().max(x0.abs()) - 1e-15);
+        }
+    }
+}
