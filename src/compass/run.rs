@@ -7,7 +7,7 @@
 use crate::base::error::RigError;
 use crate::base::monitor::Monitor;
 use crate::base::units::{deg, rad, wrap_pi};
-use crate::compass::plant::CompassPlant;
+use crate::compass::plant::{CompassPlant, Params};
 use crate::compass::record::RunWriter;
 use crate::compass::rolling::{rolling_at, with_rolling};
 use crate::compass::torquer::{Electric, Torquer};
