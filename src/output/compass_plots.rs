@@ -96,10 +96,11 @@ pub fn write_compass_plots(
             num(a.map(|a| a.heading_error_deg)),
         ),
         format!(
-            "closed form = speed error {}° + damping error {}° + apparent-vertical error {}°",
+            "closed form = speed {}° + damping {}° + apparent vertical {}° + rolling {}° (errors)",
             num(a.map(|a| a.speed_error_deg)),
             num(a.map(|a| a.damping_error_deg)),
             num(a.map(|a| a.vertical_error_deg)),
+            num(a.and_then(|a| a.rolling_error_deg)),
         ),
     ];
     notes.push(format!(

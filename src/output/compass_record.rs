@@ -87,7 +87,7 @@ fn all_series() -> Vec<Series> {
         series(p::HEADING_ERROR_PATH, &[("heading error (multibody)", [100, 160, 255])]),
         closed_form(
             p::SETTLE_POINT_PATH,
-            "closed-form settle point (speed + damping + apparent-vertical error)",
+            "closed-form settle point (speed + damping + apparent-vertical + rolling error)",
         ),
         series(p::TILT_PATH, &[("tilt θ (multibody)", [255, 150, 50])]),
         closed_form(p::SETTLE_TILT_PATH, "closed-form settle tilt θ_s"),
