@@ -34,6 +34,7 @@ const FIELDS: &[&str] = &[
 /// The closed forms of a compass run's summary (docs/gyrocompass.md#closed-forms).
 const REFERENCES: &[&str] = &[
     "analytic.heading_error_deg",
+    "analytic.rolling_error_deg",
     "analytic.speed_error_deg",
     "analytic.damping_error_deg",
     "analytic.vertical_error_deg",
@@ -56,6 +57,7 @@ const SWEEP_COLUMNS: &[&str] = &[
     "analytic.speed_error_deg",
     "analytic.damping_error_deg",
     "analytic.vertical_error_deg",
+    "analytic.rolling_error_deg",
     "period_s",
     "analytic.period_s",
     "simplified.period_s",
@@ -101,7 +103,7 @@ pub const PART: Part = Part {
     ],
     sensor: "the sphere's level pick-off (ideal: the spin axis' tilt above the level plane)",
     laws: "the damping torquer −D·θ about the vertical, the rotor's speed servo",
-    recording: "none yet: a compass run writes its summary JSON",
+    recording: "the compass's rerun recording (docs/gyrocompass.md#recording): heading error and tilt with their closed-form settle point, the settle spiral, deck attitude, speed, heading, the rig in 3-D; heading-error, tilt and spiral plots",
     // Settling from 10° at 45° N.
     reference_scenario: "gyrocompass-settle-45N",
     fields: FIELDS,
@@ -184,5 +186,7 @@ pub fn simplified(s: &Scenario) -> Result<CompassMeasured, RigError> {
     let r = s.resolve();
     let plant = CompassPlant::new(&r.plant, &s.compass)?;
     let smp = crate::compass::ode::run(&r, &s.compass, &plant.params, plant.timestep_s);
-    Ok(run::measure(&smp, r.span.settle_s, run::model_summary(&plant.params)).0)
+    let sea_period_s = DeckMotion::new(&r.deck, &r.vehicle, r.span.duration_s).period_s();
+    let model = run::model_summary(&plant.params);
+    Ok(run::measure(&smp, r.span.settle_s, sea_period_s, model).0)
 }
