@@ -744,6 +744,9 @@ fn model_markdown(s: &Resolved, plant: &Plant, _scene: &Scene, frame_every: usiz
     md
 }
 
+/// A 2-D point row of a recording: (sim_time in s, the row's positions).
+pub type PointRow = (f64, Vec<[f32; 2]>);
+
 /// What a recording holds, read back through rerun's own decoder.
 #[derive(Debug, Clone, Default)]
 pub struct RrdContents {
@@ -756,7 +759,7 @@ pub struct RrdContents {
     /// Scalar rows per entity: (sim_time in s, one value per line), in file order.
     pub scalars: std::collections::BTreeMap<String, Vec<(f64, Vec<f64>)>>,
     /// 2-D point rows per entity: (sim_time in s, the row's positions), in file order.
-    pub points2d: std::collections::BTreeMap<String, Vec<(f64, Vec<[f32; 2]>)>>,
+    pub points2d: std::collections::BTreeMap<String, Vec<PointRow>>,
     /// The layout's view titles (blueprint stores).
     pub view_names: std::collections::BTreeSet<String>,
     /// Messages decoded.

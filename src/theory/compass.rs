@@ -345,8 +345,12 @@ pub fn electric_growth_per_s(d: &Design, w: &LevelRates) -> Option<f64> {
 
 /// The electric design's swing: with F = 1/(1 + τ·s) on the torques' tilt, the quartic becomes
 /// the quintic (docs/gyrocompass.md#the-compensated-design)
+///
+/// ```text
 /// (1 + τ·s)·[H²·s² + (A·s² + c·s + H·ω_N)·(C·s² + c·s + H·ω_N)] + H·D·s
-///   + P·(C·s² + c·s + H·ω_N) = 0,
+///   + P·(C·s² + c·s + H·ω_N) = 0
+/// ```
+///
 /// whose slow pair is the complex pair of least modulus (the filter's own root is real): the
 /// roots of that quintic.
 fn filtered_roots(d: &Design, w: &LevelRates, tau: f64, r: f64) -> Vec<Complex<f64>> {

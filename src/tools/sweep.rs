@@ -781,6 +781,10 @@ pub fn difference(a: &SweepResult, b: &SweepResult) -> Option<String> {
         .then(|| format!("total_points {} vs {}", a.total_points, b.total_points))
 }
 
+/// One heat map of a grid: its file's suffix, what it shows, its colour bar's label, its scale
+/// and its values.
+type HeatMap<'a> = (&'a str, String, &'a str, plot::HeatScale, Vec<Vec<f64>>);
+
 /// What a sweep plots of its headline number: the files' stem, the label and unit, the
 /// simplified model's name, the closed form at a scenario (the dense curve), and the row's
 /// multibody, simplified and closed-form values.
@@ -1139,7 +1143,7 @@ velocity_estimate_multibody_m_s,velocity_estimate_closed_form_m_s,warnings,steps
         let unit_label = format!("{label} ({unit})");
         let diff_label = format!("mb − cf ({unit})");
         let difference = |r: &Row| Some((h.multibody)(r)? - (h.closed_form)(r)?);
-        let maps: [(&str, String, &str, plot::HeatScale, Vec<Vec<f64>>); 3] = [
+        let maps: [HeatMap; 3] = [
             (
                 "multibody",
                 format!("multibody {label}"),
