@@ -34,6 +34,7 @@ const FIELDS: &[&str] = &[
 /// The closed forms of a compass run's summary (docs/gyrocompass.md#closed-forms).
 const REFERENCES: &[&str] = &[
     "analytic.heading_error_deg",
+    "analytic.rolling_error_deg",
     "analytic.speed_error_deg",
     "analytic.damping_error_deg",
     "analytic.vertical_error_deg",
@@ -56,6 +57,7 @@ const SWEEP_COLUMNS: &[&str] = &[
     "analytic.speed_error_deg",
     "analytic.damping_error_deg",
     "analytic.vertical_error_deg",
+    "analytic.rolling_error_deg",
     "period_s",
     "analytic.period_s",
     "simplified.period_s",

@@ -781,6 +781,10 @@ pub fn difference(a: &SweepResult, b: &SweepResult) -> Option<String> {
         .then(|| format!("total_points {} vs {}", a.total_points, b.total_points))
 }
 
+/// One heat map of a grid: its file's suffix, what it shows, its colour bar's label, its scale
+/// and its values.
+type HeatMap<'a> = (&'a str, String, &'a str, plot::HeatScale, Vec<Vec<f64>>);
+
 /// What a sweep plots of its headline number: the files' stem, the label and unit, the
 /// simplified model's name, the closed form at a scenario (the dense curve), and the row's
 /// multibody, simplified and closed-form values.
@@ -1139,8 +1143,6 @@ velocity_estimate_multibody_m_s,velocity_estimate_closed_form_m_s,warnings,steps
         let unit_label = format!("{label} ({unit})");
         let diff_label = format!("mb − cf ({unit})");
         let difference = |r: &Row| Some((h.multibody)(r)? - (h.closed_form)(r)?);
-        // (file suffix, title, colour-bar label, scale, cells) of each map.
-        type HeatMap<'a> = (&'a str, String, &'a str, plot::HeatScale, Vec<Vec<f64>>);
         let maps: [HeatMap; 3] = [
             (
                 "multibody",
