@@ -16,7 +16,11 @@ pub const LATEST: &str = "latest";
 pub fn run_files(name: &str) -> Vec<String> {
     let mut files = vec![format!("{name}.json"), format!("{name}.rrd")];
     files.extend(
-        ["azimuth.png", "azimuth.svg", "tilt.png", "tilt.svg"].map(|e| format!("{name}-{e}")),
+        // The directional gyro's azimuth and tilt; the gyro-compass's heading error, tilt and
+        // settle spiral (output::compass_plots).
+        ["azimuth", "tilt", "heading-error", "spiral"]
+            .into_iter()
+            .flat_map(|p| ["png", "svg"].map(|e| format!("{name}-{p}.{e}"))),
     );
     files
 }
@@ -278,7 +282,9 @@ mod tests {
         assert_eq!(removed, vec![dir.join("a.rrd")]);
         assert!(dir.join("b.rrd").exists(), "another name's file is not this run's");
         let removed = remove_stale(&dir, "a", true, false).unwrap();
-        assert_eq!(removed.len(), 4, "{removed:?}");
+        // Every plot either instrument writes: the gyro's azimuth and tilt, the compass's
+        // heading error and spiral (its tilt plot is the gyro's name), PNG and SVG.
+        assert_eq!(removed.len(), 8, "{removed:?}");
         assert!(dir.join("a.json").exists());
         std::fs::remove_dir_all(&dir).unwrap();
     }
