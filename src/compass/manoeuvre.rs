@@ -48,21 +48,38 @@ pub fn span(v: &Vehicle, duration_s: f64) -> Option<Result<Span, String>> {
     Some(Ok(Span { start_s, end_s, nodes }))
 }
 
-/// The manoeuvre's part of a compass run's summary.
-#[derive(Debug, Clone, Default)]
-pub struct After {
-    pub measured: Option<ManoeuvreMeasured>,
-    pub forms: Option<ManoeuvreForms>,
-    pub warnings: Vec<String>,
-}
-
-/// Measured and closed-form fields of the run's manoeuvre, from the samples (times `t_s`,
-/// heading error `heading_rad`), the compass `design`, the trajectory `motion` and the level
-/// frame's rates along it (`rates`).
-pub fn summarise(
+/// The manoeuvre's closed forms (`theory::compass_ballistic`) for the compass `design` on the
+/// trajectory `motion`, the level frame's rates along it `rates`; `None` without a manoeuvre,
+/// or when it has no settled state before it or does not end within the run ([`summarise`]'s
+/// warnings say which).
+pub fn forms(
     (vehicle, duration_s): (&Vehicle, f64),
     design: &Design,
     motion: &DeckMotion,
+    rates: &dyn Fn(f64) -> LevelRates,
+) -> Option<ManoeuvreForms> {
+    let span = span(vehicle, duration_s)?.ok().filter(|s| s.start_s > 0.0)?;
+    let along = |t: f64| (rates(t), motion.heading_at(t).1);
+    let before = rates(span.start_s - 1e-6 * span.start_s.max(1.0));
+    let after = rates(span.end_s);
+    let dv = motion.north_speed_m_s(span.end_s) - motion.north_speed_m_s(span.start_s);
+    Some(manoeuvre_forms(design, (&before, &after), &along, &span.nodes, dv))
+}
+
+/// The manoeuvre's measured part of a compass run's summary, and why its closed forms are
+/// missing when they are.
+#[derive(Debug, Clone, Default)]
+pub struct After {
+    pub measured: Option<ManoeuvreMeasured>,
+    pub warnings: Vec<String>,
+}
+
+/// Measured fields of the run's manoeuvre, from the samples (times `t_s`, heading error
+/// `heading_rad`), the compass `design` and the level frame's rates along the trajectory
+/// (`rates`).
+pub fn summarise(
+    (vehicle, duration_s): (&Vehicle, f64),
+    design: &Design,
     rates: &dyn Fn(f64) -> LevelRates,
     (t_s, heading_rad): (&[f64], &[f64]),
 ) -> After {
@@ -76,21 +93,12 @@ pub fn summarise(
         }
         Some(Ok(s)) => s,
     };
-    let mut warnings = Vec::new();
-    let forms = if span.start_s > 0.0 {
-        let along = |t: f64| (rates(t), motion.heading_at(t).1);
-        let before = rates(span.start_s - 1e-6 * span.start_s.max(1.0));
-        let after = rates(span.end_s);
-        let dv = motion.north_speed_m_s(span.end_s) - motion.north_speed_m_s(span.start_s);
-        Some(manoeuvre_forms(design, (&before, &after), &along, &span.nodes, dv))
+    let warnings = if span.start_s > 0.0 {
+        Vec::new()
     } else {
-        warnings.push(
-            "no closed forms for the manoeuvre: it starts at t = 0, with no settled state before it".into(),
-        );
-        None
+        vec!["no closed forms for the manoeuvre: it starts at t = 0, with no settled state before it".into()]
     };
-    let measured = measure(&span, design, rates, (t_s, heading_rad));
-    After { measured: Some(measured), forms, warnings }
+    After { measured: Some(measure(&span, design, rates, (t_s, heading_rad))), warnings }
 }
 
 /// What the multibody compass did: the heading error's change over the manoeuvre and its

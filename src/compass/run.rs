@@ -365,10 +365,22 @@ pub fn closed_forms(
             .design
             .level_filter_s
             .is_none()
-            .then(|| forms.settling_time_s(&p.design, &level_rates(s, motion, 0.0), start, rad(SETTLE_WITHIN_DEG)))
+            .then(|| {
+                forms.settling_time_s(
+                    &p.design,
+                    &level_rates(s, motion, 0.0),
+                    start,
+                    rad(SETTLE_WITHIN_DEG),
+                )
+            })
             .flatten(),
         settle_tilt_deg: deg(forms.settle_tilt_rad),
-        manoeuvre: None,
+        manoeuvre: crate::compass::manoeuvre::forms(
+            (&s.vehicle, s.span.duration_s),
+            &p.design,
+            motion,
+            &|t| level_rates(s, motion, t),
+        ),
     }
 }
 
@@ -407,15 +419,14 @@ fn summarise(
         },
         manoeuvre: None,
     };
-    let (mut measured, mut analytic, mut warnings) = (measured, analytic, warnings);
+    let (mut measured, mut warnings) = (measured, warnings);
     let after = crate::compass::manoeuvre::summarise(
         (&s.vehicle, s.span.duration_s),
         &p.design,
-        motion,
         &|t| level_rates(s, motion, t),
         (&smp.t_s, &smp.heading_error_rad),
     );
-    (measured.manoeuvre, analytic.manoeuvre) = (after.measured, after.forms);
+    measured.manoeuvre = after.measured;
     warnings.extend(after.warnings);
     compass_summary(
         s,
