@@ -358,7 +358,12 @@ pub fn closed_forms(
             })
             .flatten(),
         settle_tilt_deg: deg(forms.settle_tilt_rad),
-        manoeuvre: None,
+        manoeuvre: crate::compass::manoeuvre::forms(
+            (&s.vehicle, s.span.duration_s),
+            &p.design,
+            motion,
+            &|t| level_rates(s, motion, t),
+        ),
     }
 }
 
@@ -377,15 +382,14 @@ fn summarise(
     let sea_period_s = motion.period_s();
     let (measured, window_s) = measure(smp, (s.span.settle_s, sea_period_s), model_summary(p));
     let analytic = closed_forms((s, c), p, motion, window_s);
-    let (mut measured, mut analytic, mut warnings) = (measured, analytic, warnings);
+    let (mut measured, mut warnings) = (measured, warnings);
     let after = crate::compass::manoeuvre::summarise(
         (&s.vehicle, s.span.duration_s),
         &p.design,
-        motion,
         &|t| level_rates(s, motion, t),
         (&smp.t_s, &smp.heading_error_rad),
     );
-    (measured.manoeuvre, analytic.manoeuvre) = (after.measured, after.forms);
+    measured.manoeuvre = after.measured;
     warnings.extend(after.warnings);
     compass_summary(
         s,
