@@ -106,7 +106,20 @@ fn every_builtin_prints_to_a_file_that_reads_back() {
     let cwd = out_dir("sources-print");
     let list = ok(&rig_in(&cwd, &["scenarios"]));
     let names = gyro_rig::config::builtin::names();
-    assert_eq!(names.len(), 17);
+    // The binary carries every shipped scenario: one built-in per TOML in scenarios/, by name.
+    let mut shipped: Vec<String> =
+        std::fs::read_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios"))
+            .unwrap()
+            .filter_map(|e| {
+                let p = e.unwrap().path();
+                let stem = p.file_stem()?.to_str()?.to_string();
+                (p.extension()? == "toml").then_some(stem)
+            })
+            .collect();
+    shipped.sort();
+    let mut carried: Vec<String> = names.iter().map(|n| n.to_string()).collect();
+    carried.sort();
+    assert_eq!(carried, shipped, "built-in scenarios against scenarios/*.toml");
     for n in &names {
         assert!(list.lines().any(|l| l == *n), "{n} not listed:\n{list}");
     }
