@@ -8,7 +8,9 @@ use crate::config::instrument::Compass;
 use crate::config::limits::MAX_OMEGA_DT;
 use crate::config::resolve::PlantInputs;
 use crate::motion::{self, DeckMotion, DeckState, N_DECK};
-use crate::physics::deck_drive::{DECK_PD_BANDWIDTH_RAD_S, deck_controls};
+use crate::physics::deck_drive::{
+    DECK_DRIVES, DECK_JOINTS, DECK_PD_BANDWIDTH_RAD_S, deck_controls,
+};
 use crate::physics::plant::{Plant, load_model};
 use crate::theory::compass::{Design, LevelRates, electric_growth_per_s};
 use mujoco_rs::prelude::*;
@@ -16,10 +18,6 @@ use nalgebra::{Rotation3, UnitQuaternion, Vector3};
 
 /// The built-in compass model's name after `builtin:` (crate::config::builtin::MODELS).
 pub const BUILTIN_MODEL: &str = "builtin:gyrocompass";
-
-const DECK_JOINTS: [&str; N_DECK] = ["east", "north", "up", "yaw", "pitch", "roll"];
-const DECK_DRIVES: [&str; N_DECK] =
-    ["drive_east", "drive_north", "drive_up", "drive_yaw", "drive_pitch", "drive_roll"];
 
 /// Indices into MuJoCo's arrays, resolved by name once.
 #[derive(Debug, Clone)]

@@ -4,6 +4,12 @@
 
 use crate::motion::{DeckState, N_DECK};
 
+/// The deck chain's joints every instrument's model must have, in the order of
+/// `motion::DeckState` (docs/model.md#body-tree), and their drives.
+pub const DECK_JOINTS: [&str; N_DECK] = ["east", "north", "up", "yaw", "pitch", "roll"];
+pub const DECK_DRIVES: [&str; N_DECK] =
+    ["drive_east", "drive_north", "drive_up", "drive_yaw", "drive_pitch", "drive_roll"];
+
 /// Bandwidth of the deck's PD tracking term (rad/s). The feed-forward term carries the motion;
 /// PD only removes the O(dt³) residue of holding the acceleration over a step.
 pub const DECK_PD_BANDWIDTH_RAD_S: f64 = 100.0;

@@ -16,11 +16,9 @@ pub const BUILTIN_MODEL: &str = include_str!("../../models/directional_gyro.xml"
 /// Display name of the built-in model in messages.
 pub const BUILTIN_MODEL_NAME: &str = "models/directional_gyro.xml";
 
-use crate::physics::deck_drive::{DECK_PD_BANDWIDTH_RAD_S, deck_controls};
-
-const DECK_JOINTS: [&str; N_DECK] = ["east", "north", "up", "yaw", "pitch", "roll"];
-const DECK_DRIVES: [&str; N_DECK] =
-    ["drive_east", "drive_north", "drive_up", "drive_yaw", "drive_pitch", "drive_roll"];
+use crate::physics::deck_drive::{
+    DECK_DRIVES, DECK_JOINTS, DECK_PD_BANDWIDTH_RAD_S, deck_controls,
+};
 
 /// Indices into MuJoCo's arrays, resolved by name once.
 #[derive(Debug, Clone, PartialEq)]
