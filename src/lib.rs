@@ -49,6 +49,7 @@ pub mod config;
 pub mod estimate;
 pub mod experiment;
 pub mod instrument;
+pub mod instruments;
 pub mod motion;
 pub mod output;
 pub mod outside;

@@ -1,0 +1,407 @@
+//! The vertical gyro's plant: models/vertical_gyro.xml loaded (embedded, or a file), its names
+//! resolved once, the deck driven by the shared exact drive, and the erection system closed
+//! around the case: the sensor reads the apparent vertical in the case's axes from the current
+//! state, the law commands a rate of the spin axis, the two torquers make it.
+
+use crate::base::error::RigError;
+use crate::config::limits::MAX_OMEGA_DT;
+use crate::config::resolve::Integrator;
+use crate::instruments::vertical_gyro::erection::{Erection, Gates, sensed_tilt};
+use crate::motion::{self, DeckMotion, DeckState, N_DECK, PITCH, ROLL, YAW};
+use crate::physics::deck_drive::{
+    DECK_DRIVES, DECK_JOINTS, DECK_PD_BANDWIDTH_RAD_S, deck_controls,
+};
+use crate::physics::plant::Plant;
+use crate::physics::sensor::specific_force_at;
+use mujoco_rs::prelude::*;
+use nalgebra::{Complex, Rotation3, Vector3};
+
+/// The built-in model's MJCF.
+pub const MODEL_XML: &str = include_str!("../../../models/vertical_gyro.xml");
+
+/// How to load and step the model.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Settings {
+    /// An MJCF file instead of the built-in model.
+    pub model_path: Option<String>,
+    pub timestep_s: f64,
+    pub integrator: Integrator,
+    /// The gimbal centre above the rolling centre along the deck normal (m).
+    pub offset_m: f64,
+}
+
+/// Indices into MuJoCo's arrays, resolved by name once.
+#[derive(Debug, Clone)]
+struct Ids {
+    deck_qpos: [usize; N_DECK],
+    deck_dof: [usize; N_DECK],
+    deck_act: [usize; N_DECK],
+    outer_qpos: usize,
+    inner_qpos: usize,
+    spin_qpos: usize,
+    outer_dof: usize,
+    inner_dof: usize,
+    spin_dof: usize,
+    spin_act: usize,
+    outer_act: usize,
+    inner_act: usize,
+}
+
+/// The instrument as simulated.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Params {
+    pub rotor_speed_rad_s: f64,
+    /// J, the rotor's inertia about its spin axis (kg·m²), and H = J·Ω (N·m·s).
+    pub spin_inertia_kg_m2: f64,
+    pub h_n_m_s: f64,
+    /// Inertias about the pitch (inner) and roll (outer) gimbal axes (kg·m²).
+    pub inner_inertia_kg_m2: f64,
+    pub outer_inertia_kg_m2: f64,
+    /// Nutation H/√(I_inner·I_outer) (rad/s).
+    pub nutation_rad_s: f64,
+    /// Viscous damping of the roll (outer) and pitch (inner) gimbal bearings (N·m·s/rad).
+    pub outer_damping_n_m_s_rad: f64,
+    pub inner_damping_n_m_s_rad: f64,
+    /// The spin servo's rate kv/J (rad/s).
+    pub spin_servo_rad_s: f64,
+}
+
+/// MuJoCo model and data of the vertical gyro.
+pub struct VgPlant {
+    pub data: MjData<Box<MjModel>>,
+    ids: Ids,
+    pub params: Params,
+    deck_ctrl_per_accel: [f64; N_DECK],
+    /// Gear of the outer and inner torquers (torque = gear·ctrl).
+    torquer_gear: (f64, f64),
+    pub timestep_s: f64,
+    pub offset_m: f64,
+}
+
+/// What the erection system saw and did in one step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Erecting {
+    /// The sensed tilt (rad, case axes).
+    pub tilt: Complex<f64>,
+    /// The commanded rate of the spin axis (rad/s, case axes).
+    pub command: Complex<f64>,
+    /// The torquers' torques (N·m) on the outer (roll) and inner (pitch) axes.
+    pub torque_n_m: (f64, f64),
+    pub gates: Gates,
+}
+
+impl VgPlant {
+    /// Loads the model, sets timestep, integrator and the gimbal centre's height, and checks
+    /// the timestep against the model's fastest modes (ω·dt ≤ the rig's bound).
+    pub fn new(s: &Settings) -> Result<VgPlant, RigError> {
+        let origin = s.model_path.as_deref().unwrap_or("models/vertical_gyro.xml");
+        crate::physics::messages::install();
+        let model = match &s.model_path {
+            None => MjModel::from_xml_string(MODEL_XML),
+            Some(p) => MjModel::from_xml(p),
+        }
+        .map_err(|e| RigError::input(format!("model {origin}: {e}")))?;
+        let mut m = Box::new(model);
+        let ids = resolve(&m, origin)?;
+        m.opt_mut().timestep = s.timestep_s;
+        m.opt_mut().integrator = match s.integrator {
+            Integrator::Rk4 => MjtIntegrator::mjINT_RK4 as i32,
+            Integrator::Implicit => MjtIntegrator::mjINT_IMPLICIT as i32,
+        };
+        crate::physics::stages::disable_noop_stages(&mut m);
+        crate::physics::stages::disable_sensor_stage(&mut m);
+        let instrument = body(&m, "instrument", origin)?;
+        m.body_pos_mut()[instrument] = [0.0, 0.0, s.offset_m];
+        let params = params(&m, &ids, origin)?;
+        let modes = [
+            ("nutation ω_n", params.nutation_rad_s),
+            ("spin servo's rate kv/J", params.spin_servo_rad_s),
+            ("deck drive's PD bandwidth", DECK_PD_BANDWIDTH_RAD_S),
+        ];
+        let dt = s.timestep_s;
+        if let Some((name, w)) = modes.iter().find(|(_, w)| w * dt > MAX_OMEGA_DT) {
+            return Err(RigError::input(format!(
+                "sim.timestep_s = {dt} is too long for the vertical gyro's {name} ({w:.4} rad/s): ω·dt = {:.3} exceeds {MAX_OMEGA_DT}; use sim.timestep_s ≤ {:.6}",
+                w * dt,
+                MAX_OMEGA_DT / w
+            )));
+        }
+        let mut deck_ctrl_per_accel = [0.0; N_DECK];
+        for (k, c) in deck_ctrl_per_accel.iter_mut().enumerate() {
+            let armature = m.dof_armature()[ids.deck_dof[k]];
+            let gear = m.actuator_gear()[ids.deck_act[k]][0];
+            if armature < 1e6 || gear <= 0.0 {
+                return Err(RigError::input(format!(
+                    "model {origin}: deck joint \"{}\" needs armature ≥ 1e6 and its drive a positive gear (docs/physics.md#exact-deck-motion)",
+                    DECK_JOINTS[k]
+                )));
+            }
+            *c = armature / gear;
+        }
+        let torquer_gear =
+            (m.actuator_gear()[ids.outer_act][0], m.actuator_gear()[ids.inner_act][0]);
+        Ok(VgPlant {
+            data: MjData::new(m),
+            ids,
+            params,
+            deck_ctrl_per_accel,
+            torquer_gear,
+            timestep_s: dt,
+            offset_m: s.offset_m,
+        })
+    }
+
+    /// Places the deck on its trajectory at t = 0 and the case with its spin axis leaning by
+    /// `lean` (level frame: East + i·North, rad of tilt), turning in space only along its spin
+    /// axis (no nutation); spins the rotor.
+    pub fn reset(&mut self, motion: &DeckMotion, lean: Complex<f64>) {
+        self.data.reset();
+        let deck = motion.joints(0.0);
+        let level = motion.level(0.0);
+        let ids = self.ids.clone();
+        let r_deck = motion::deck_rotation(deck.q[YAW], deck.q[PITCH], deck.q[ROLL]);
+        let tilt = lean.norm();
+        let horizontal = if tilt > 0.0 { lean * (tilt.sin() / tilt) } else { lean };
+        let h_level = Vector3::new(horizontal.re, horizontal.im, tilt.cos());
+        let h = level.r_level * h_level;
+        let h_d = r_deck.inverse() * h;
+        // Case z in the deck frame: Ry(−q_o)·Rx(−q_i)·ẑ = (−cos q_i·sin q_o, sin q_i, cos q_i·cos q_o).
+        let q_i = h_d.y.clamp(-1.0, 1.0).asin();
+        let q_o = (-h_d.x).atan2(h_d.z);
+        let (a_o, a_i) = axes(&r_deck, q_o);
+        let w = motion::deck_angular_velocity(&deck.q, &deck.qd);
+        // The case's rate across H vanishes: along a_i (⟂ H) and along e2 = H × a_i.
+        let e2 = h.cross(&a_i);
+        let qd_i = -w.dot(&a_i);
+        let qd_o = -w.dot(&e2) / a_o.dot(&e2);
+        let spin = self.params.rotor_speed_rad_s;
+        {
+            let qpos = self.data.qpos_mut();
+            for k in 0..N_DECK {
+                qpos[ids.deck_qpos[k]] = deck.q[k];
+            }
+            qpos[ids.outer_qpos] = q_o;
+            qpos[ids.inner_qpos] = q_i;
+        }
+        {
+            let qvel = self.data.qvel_mut();
+            for k in 0..N_DECK {
+                qvel[ids.deck_dof[k]] = deck.qd[k];
+            }
+            qvel[ids.outer_dof] = qd_o;
+            qvel[ids.inner_dof] = qd_i;
+            qvel[ids.spin_dof] = spin;
+        }
+        self.data.ctrl_mut()[ids.spin_act] = spin;
+        self.set_gravity(&level.gravity_m_s2);
+        self.data.forward();
+    }
+
+    /// Writes the deck drive for the coming step from the desired mid-step state.
+    pub fn drive_deck(&mut self, mid: &DeckState, half_dt_s: f64) {
+        let q = self.deck_q();
+        let qvel = self.data.qvel();
+        let qd: [f64; N_DECK] = std::array::from_fn(|k| qvel[self.ids.deck_dof[k]]);
+        let tau = deck_controls(&q, &qd, &self.deck_ctrl_per_accel, mid, half_dt_s);
+        let ctrl = self.data.ctrl_mut();
+        for k in 0..N_DECK {
+            ctrl[self.ids.deck_act[k]] = tau[k];
+        }
+    }
+
+    /// The erection system for the coming step: the sensor's reading of the specific force at
+    /// the gimbal centre (from the desired deck state `mid` and MuJoCo's `gravity`) in the
+    /// case's current axes, the cut-outs' gates (the heading's rate, the specific force), the
+    /// law's command at `t_s`, and the torquers that make it. Held over the step.
+    pub fn erect(
+        &mut self,
+        e: &Erection,
+        t_s: f64,
+        mid: &DeckState,
+        gravity: &Vector3<f64>,
+        turn_rate_rad_s: f64,
+    ) -> Erecting {
+        let f = specific_force_at(mid, gravity, self.offset_m);
+        let r_case = self.case_rotation();
+        let tilt = sensed_tilt(&(r_case.inverse() * f));
+        let gates = Gates::new(turn_rate_rad_s, &f);
+        let command = e.command(t_s, tilt, &gates);
+        let torque_n_m = self.command_rate(command);
+        Erecting { tilt, command, torque_n_m, gates }
+    }
+
+    /// Torquer controls that precess the spin axis' tip at `rate` (rad/s, case axes): the world
+    /// torque τ = H·(rate_x·x_case + rate_y·y_case) on the case, as the generalized forces of
+    /// the two gimbal joints, τ·a_outer and τ·a_inner (a torque's work through each joint's
+    /// rotation: the outer one carries H·rate_y·cos q_i, since the roll axis leans by the
+    /// pitch gimbal's angle from the case's y axis). Returns their torques (N·m).
+    pub fn command_rate(&mut self, rate: Complex<f64>) -> (f64, f64) {
+        let q = self.data.qpos();
+        let r_deck = motion::deck_rotation(
+            q[self.ids.deck_qpos[YAW]],
+            q[self.ids.deck_qpos[PITCH]],
+            q[self.ids.deck_qpos[ROLL]],
+        );
+        let (a_o, a_i) = axes(&r_deck, q[self.ids.outer_qpos]);
+        let tau =
+            (self.case_rotation() * Vector3::new(rate.re, rate.im, 0.0)) * self.params.h_n_m_s;
+        let (t_o, t_i) = (tau.dot(&a_o), tau.dot(&a_i));
+        let ctrl = self.data.ctrl_mut();
+        ctrl[self.ids.outer_act] = t_o / self.torquer_gear.0;
+        ctrl[self.ids.inner_act] = t_i / self.torquer_gear.1;
+        (t_o, t_i)
+    }
+
+    /// The case's attitude in the world from the current joint angles:
+    /// `R_deck·Ry(−q_o)·Rx(−q_i)` (the joints' axes −bow and −starboard).
+    pub fn case_rotation(&self) -> Rotation3<f64> {
+        let q = self.data.qpos();
+        let d = |k: usize| q[self.ids.deck_qpos[k]];
+        motion::deck_rotation(d(YAW), d(PITCH), d(ROLL))
+            * Rotation3::from_axis_angle(&Vector3::y_axis(), -q[self.ids.outer_qpos])
+            * Rotation3::from_axis_angle(&Vector3::x_axis(), -q[self.ids.inner_qpos])
+    }
+
+    /// The indicated pitch and roll (rad): the inner and outer gimbal angles.
+    pub fn indicated(&self) -> (f64, f64) {
+        let q = self.data.qpos();
+        (q[self.ids.inner_qpos], q[self.ids.outer_qpos])
+    }
+
+    /// The spin axis' lean in the level frame `level`: its tilt from the vertical (rad) in
+    /// the direction it leans (East + i·North), as [`VgPlant::reset`] takes it.
+    pub fn lean(&self, level: &motion::Level) -> Complex<f64> {
+        let h = level.r_level.inverse() * (self.case_rotation() * Vector3::z());
+        let horizontal = Complex::new(h.x, h.y);
+        let n = horizontal.norm();
+        if n > 0.0 { horizontal * (n.atan2(h.z) / n) } else { horizontal }
+    }
+
+    pub fn set_gravity(&mut self, g: &Vector3<f64>) {
+        self.data.model_opt_mut().gravity = [g.x, g.y, g.z];
+    }
+
+    pub fn step(&mut self) {
+        self.data.step();
+    }
+
+    /// Deck joint positions.
+    pub fn deck_q(&self) -> [f64; N_DECK] {
+        let qpos = self.data.qpos();
+        std::array::from_fn(|k| qpos[self.ids.deck_qpos[k]])
+    }
+
+    /// Whether the state is finite and MuJoCo raised no bad-acceleration warning.
+    pub fn healthy(&self) -> bool {
+        let d = self.data.ffi();
+        d.warning[MjtWarning::mjWARN_BADQACC as usize].number == 0
+            && self.data.qpos().iter().chain(self.data.qvel()).all(|v| v.is_finite())
+    }
+
+    /// Keeps the rotor's spin angle in (−π, π] (it is axisymmetric).
+    pub fn wrap_spin(&mut self) {
+        let adr = self.ids.spin_qpos;
+        let q = &mut self.data.qpos_mut()[adr];
+        *q = crate::base::units::wrap_pi(*q);
+    }
+}
+
+/// The outer (roll) and inner (pitch) joint axes in the world for the deck's attitude and the
+/// outer angle: `R_deck·(−ŷ)` and `R_deck·Ry(−q_o)·(−x̂)`.
+fn axes(r_deck: &Rotation3<f64>, q_o: f64) -> (Vector3<f64>, Vector3<f64>) {
+    let a_o = r_deck * -Vector3::y();
+    let a_i = r_deck * (Rotation3::from_axis_angle(&Vector3::y_axis(), -q_o) * -Vector3::x());
+    (a_o, a_i)
+}
+
+fn body(m: &MjModel, name: &str, origin: &str) -> Result<usize, RigError> {
+    m.name_to_id(MjtObjBase::mjOBJ_BODY, name).ok_or_else(|| {
+        RigError::input(format!(
+            "model {origin}: no body named \"{name}\" (the vertical gyro needs it)"
+        ))
+    })
+}
+
+fn resolve(m: &MjModel, origin: &str) -> Result<Ids, RigError> {
+    let find = |kind: MjtObjBase, what: &str, name: &str| {
+        m.name_to_id(kind, name).ok_or_else(|| {
+            RigError::input(format!(
+                "model {origin}: no {what} named \"{name}\" (the vertical gyro needs it)"
+            ))
+        })
+    };
+    let joint = |n: &str| find(MjtObjBase::mjOBJ_JOINT, "joint", n);
+    let act = |n: &str| find(MjtObjBase::mjOBJ_ACTUATOR, "actuator", n);
+    let mut deck = ([0; N_DECK], [0; N_DECK], [0; N_DECK]);
+    for k in 0..N_DECK {
+        let j = joint(DECK_JOINTS[k])?;
+        deck.0[k] = m.jnt_qposadr()[j] as usize;
+        deck.1[k] = m.jnt_dofadr()[j] as usize;
+        deck.2[k] = act(DECK_DRIVES[k])?;
+    }
+    let (outer, inner, spin) = (joint("outer")?, joint("inner")?, joint("spin")?);
+    let expect = [
+        (outer, [0.0, -1.0, 0.0], "outer"),
+        (inner, [-1.0, 0.0, 0.0], "inner"),
+        (spin, [0.0, 0.0, 1.0], "spin"),
+    ];
+    for (j, axis, name) in expect {
+        let a = m.jnt_axis()[j];
+        if m.jnt_type()[j] != MjtJoint::mjJNT_HINGE
+            || (0..3).any(|k| (a[k] - axis[k]).abs() > 1e-12)
+        {
+            return Err(RigError::input(format!(
+                "model {origin}: joint \"{name}\" must be a hinge about ({}, {}, {}) of its body (docs/vertical-gyro.md#the-model)",
+                axis[0], axis[1], axis[2]
+            )));
+        }
+    }
+    Ok(Ids {
+        deck_qpos: deck.0,
+        deck_dof: deck.1,
+        deck_act: deck.2,
+        outer_qpos: m.jnt_qposadr()[outer] as usize,
+        inner_qpos: m.jnt_qposadr()[inner] as usize,
+        spin_qpos: m.jnt_qposadr()[spin] as usize,
+        outer_dof: m.jnt_dofadr()[outer] as usize,
+        inner_dof: m.jnt_dofadr()[inner] as usize,
+        spin_dof: m.jnt_dofadr()[spin] as usize,
+        spin_act: act("spin_motor")?,
+        outer_act: act("outer_torquer")?,
+        inner_act: act("inner_torquer")?,
+    })
+}
+
+/// The rotor speed from the model's numeric, H and the gimbal inertias about their axes
+/// (every centre of mass on the gimbal centre), the bearing dampings and the servo's rate.
+fn params(m: &MjModel, ids: &Ids, origin: &str) -> Result<Params, RigError> {
+    let numeric =
+        m.name_to_id(MjtObjBase::mjOBJ_NUMERIC, "rotor_speed_rad_s").ok_or_else(|| {
+            RigError::input(format!("model {origin}: no <numeric name=\"rotor_speed_rad_s\">"))
+        })?;
+    let omega = m.numeric_data()[m.numeric_adr()[numeric] as usize];
+    let (outer, housing, rotor) =
+        (body(m, "outer_gimbal", origin)?, body(m, "housing", origin)?, body(m, "rotor", origin)?);
+    let (x, y, z) = (Vector3::x(), Vector3::y(), Vector3::z());
+    let j = Plant::inertia_about(m, rotor, z) + m.dof_armature()[ids.spin_dof];
+    let h = j * omega;
+    let i_inner = Plant::inertia_about(m, housing, x)
+        + Plant::inertia_about(m, rotor, x)
+        + m.dof_armature()[ids.inner_dof];
+    let i_outer = Plant::inertia_about(m, outer, y)
+        + Plant::inertia_about(m, housing, y)
+        + Plant::inertia_about(m, rotor, y)
+        + m.dof_armature()[ids.outer_dof];
+    let kv = m.actuator_gainprm()[ids.spin_act][0] * m.actuator_gear()[ids.spin_act][0].powi(2);
+    Ok(Params {
+        rotor_speed_rad_s: omega,
+        spin_inertia_kg_m2: j,
+        h_n_m_s: h,
+        inner_inertia_kg_m2: i_inner,
+        outer_inertia_kg_m2: i_outer,
+        nutation_rad_s: h / (i_inner * i_outer).sqrt(),
+        outer_damping_n_m_s_rad: m.dof_damping()[ids.outer_dof],
+        inner_damping_n_m_s_rad: m.dof_damping()[ids.inner_dof],
+        spin_servo_rad_s: kv / j,
+    })
+}
