@@ -109,6 +109,12 @@ impl Erection {
         if !self.is_on(gates) {
             return Complex::new(0.0, 0.0);
         }
+        self.rate(t_s, tilt)
+    }
+
+    /// The law's rate for a tilt at `t_s`, cut-outs aside.
+    #[inline]
+    pub fn rate(&self, t_s: f64, tilt: Complex<f64>) -> Complex<f64> {
         let stage = self.at(t_s);
         match self.law {
             Law::ConstantRate => relay(tilt, stage.rate_rad_s, self.dead_band_rad),

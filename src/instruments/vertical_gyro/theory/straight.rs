@@ -5,9 +5,11 @@
 //!
 //! On such a leg the apparent vertical's lean X and the drift D (both in the heading frame)
 //! are constant, and the lean relative to the apparent vertical, `V = W − X`, obeys
-//! `V̇ = v(V) + D`: `v = −V/τ` (proportional) or `v = −ε·V/|V|` outside the dead band δ
-//! (constant-rate). Both are solved exactly; the level frame's turn about its vertical
-//! (−i·ω_U·W, ≤ 7.3e-5 rad/s) is left out.
+//! `V̇ = v(V) + D − i·ω_U·(V + X)`: `v = −V/τ` (proportional) or `v = −ε·V/|V|` outside the
+//! dead band δ (constant-rate); ω_U, the level frame's turn about its vertical, turns the lean
+//! with it. The proportional law and the free gyro are solved exactly; the relay exactly
+//! without ω_U (a rotation across V, which changes |V| only through the drift's direction:
+//! relative effect ≤ ω_U·t·|D|/ε ≈ 1e-4 on an erection), and its steady state with it.
 
 use crate::base::units::{EARTH_RADIUS_M, G_M_S2};
 use crate::instruments::vertical_gyro::erection::{Erection, Law};
@@ -41,6 +43,33 @@ impl Acting {
     }
 }
 
+/// What a straight leg gives the gyro: the apparent vertical's lean X and the drift D (heading
+/// frame) and the level frame's rate about its vertical ω_U, all constant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Leg {
+    pub apparent: Complex<f64>,
+    pub drift: Complex<f64>,
+    pub vertical_rate_rad_s: f64,
+}
+
+impl Leg {
+    /// A still deck or a straight course at `speed_m_s` and heading ψ, at latitude λ over an
+    /// Earth turning at `earth_rate_rad_s`: X and D below, ω_U = Ω·sin λ + V·sin ψ·tan λ/R.
+    pub fn straight(speed_m_s: f64, heading_rad: f64, lat_rad: f64, earth_rate_rad_s: f64) -> Leg {
+        Leg {
+            apparent: straight_apparent(speed_m_s, heading_rad, lat_rad, earth_rate_rad_s),
+            drift: straight_drift(speed_m_s, heading_rad, lat_rad, earth_rate_rad_s),
+            vertical_rate_rad_s: earth_rate_rad_s * lat_rad.sin()
+                + speed_m_s * heading_rad.sin() * lat_rad.tan() / EARTH_RADIUS_M,
+        }
+    }
+
+    /// The drift of V = W − X: D − i·ω_U·X.
+    fn v_drift(&self) -> Complex<f64> {
+        self.drift - Complex::i() * self.vertical_rate_rad_s * self.apparent
+    }
+}
+
 /// The drift D (heading frame, rad/s) of a spin axis fixed in space on a straight leg at
 /// `speed_m_s` and heading ψ at latitude λ over an Earth turning at `earth_rate_rad_s`: the
 /// level frame turns about North at Ω·cos λ + V_E/R and about East at −V_N/R, so
@@ -69,32 +98,43 @@ pub fn straight_apparent(
     Complex::new(-(speed_m_s * c / G_M_S2).atan(), 0.0)
 }
 
-/// The lean V relative to the apparent vertical after `t_s` under `law` from `v0` with the
-/// drift `d`. `Err` when the relay's rate is below the drift (it cannot hold the gyro).
+/// The lean V relative to the apparent vertical after `t_s` under `law` from `v0` on `leg`.
+/// Linear (and off): V̇ = −a·V + D′, a = 1/τ + i·ω_U (1/τ = 0 when off), D′ = D − i·ω_U·X, so
+/// V = P + (V₀ − P)·e^{−a·t}, P = D′/a. `Err` when the relay's rate is below the drift (it
+/// cannot hold the gyro).
 pub fn propagate(
     law: Acting,
     v0: Complex<f64>,
-    d: Complex<f64>,
+    leg: &Leg,
     t_s: f64,
 ) -> Result<Complex<f64>, String> {
-    match law {
-        Acting::Off => Ok(v0 + d * t_s),
-        Acting::Linear { time_constant_s: tau } => {
-            let p = d * tau;
-            Ok(p + (v0 - p) * (-t_s / tau).exp())
+    let d = leg.v_drift();
+    let linear = |inv_tau: f64| {
+        let a = Complex::new(inv_tau, leg.vertical_rate_rad_s);
+        if a.norm() == 0.0 {
+            return v0 + d * t_s;
         }
-        Acting::Relay { rate_rad_s, dead_band_rad } => relay(v0, d, rate_rad_s, dead_band_rad, t_s),
+        let p = d / a;
+        p + (v0 - p) * (-a * t_s).exp()
+    };
+    match law {
+        Acting::Off => Ok(linear(0.0)),
+        Acting::Linear { time_constant_s: tau } => Ok(linear(1.0 / tau)),
+        Acting::Relay { rate_rad_s, dead_band_rad } => {
+            relay(v0, d, (rate_rad_s, dead_band_rad), leg.vertical_rate_rad_s, t_s)
+        }
     }
 }
 
-/// The relay's three phases, each exact: outside the band the pursuit of the apparent vertical
-/// against the drift ([`Pursuit`]); inside it the free drift V + D·t; on its edge, with the
-/// drift outwards, the slide along the edge to δ·D/|D|.
+/// The relay's three phases: outside the band the pursuit of the apparent vertical against the
+/// drift ([`Pursuit`]); inside it the free drift V + D·t; on its edge, with the drift
+/// outwards, the slide along the edge ([`slide`]). The level frame's turn ω_U enters the slide
+/// only.
 fn relay(
     v0: Complex<f64>,
     d: Complex<f64>,
-    eps: f64,
-    delta: f64,
+    (eps, delta): (f64, f64),
+    w_u: f64,
     t_s: f64,
 ) -> Result<Complex<f64>, String> {
     if eps <= d.norm() {
@@ -121,7 +161,7 @@ fn relay(
         } else if d.norm() == 0.0 {
             return Ok(v);
         } else if (v * d.conj()).re > 0.0 && r >= delta * (1.0 - 1e-12) {
-            return Ok(slide(v, d, delta, left));
+            return Ok(slide(v, d, delta, w_u, left));
         } else {
             // Free drift to the edge: |v + d·t| = δ, the later root.
             let (b, dd) = ((v * d.conj()).re, d.norm_sqr());
@@ -138,12 +178,17 @@ fn relay(
 }
 
 /// On the edge |V| = δ with the drift outwards the relay holds |V| = δ while the drift's
-/// tangential part turns V towards D: δ·χ̇ = −|D|·sin χ, χ the angle from D to V, so
-/// tan(χ/2) = tan(χ₀/2)·e^{−|D|·t/δ}.
-fn slide(v: Complex<f64>, d: Complex<f64>, delta: f64, t_s: f64) -> Complex<f64> {
-    let chi0 = (v / d).arg();
-    let chi = 2.0 * ((0.5 * chi0).tan() * (-d.norm() * t_s / delta).exp()).atan();
-    Complex::from_polar(delta, d.arg() + chi)
+/// tangential part and the level frame's turn move V along it: δ·χ̇ = −|D|·sin χ − ω_U·δ, χ
+/// the angle from D to V, which settles at χ* = −asin(ω_U·δ/|D|). Without ω_U,
+/// tan(χ/2) = tan(χ₀/2)·e^{−|D|·t/δ} exactly; with it the same law about χ* at the rate
+/// |D|·cos χ*/δ (exact to first order in ω_U·δ/|D|, ~5e-3 on the still deck at 70°).
+fn slide(v: Complex<f64>, d: Complex<f64>, delta: f64, w_u: f64, t_s: f64) -> Complex<f64> {
+    let s = (w_u * delta / d.norm()).clamp(-1.0, 1.0);
+    let star = -s.asin();
+    let chi0 = (v / d).arg() - star;
+    let rate = d.norm() * star.cos() / delta;
+    let chi = 2.0 * ((0.5 * chi0).tan() * (-rate * t_s).exp()).atan();
+    Complex::from_polar(delta, d.arg() + star + chi)
 }
 
 /// The relay outside its band: `V̇ = −ε·V/|V| + D`, a pursuit of the origin against a steady
@@ -262,6 +307,27 @@ impl Pursuit {
     }
 }
 
+/// The lean W (heading frame) at `t1` from `w0` at `t0` on a straight leg, erection on, fast
+/// erection's end honoured.
+pub fn leg(
+    e: &Erection,
+    w0: Complex<f64>,
+    leg: &Leg,
+    (t0, t1): (f64, f64),
+) -> Result<Complex<f64>, String> {
+    let x = leg.apparent;
+    let (mut t, mut v) = (t0, w0 - x);
+    if t < e.fast_erect_s && t1 > t {
+        let end = t1.min(e.fast_erect_s);
+        v = propagate(Acting::of(e, t, true), v, leg, end - t)?;
+        t = end;
+    }
+    if t1 > t {
+        v = propagate(Acting::of(e, t, true), v, leg, t1 - t)?;
+    }
+    Ok(v + x)
+}
+
 /// The law's stretches from t = 0: fast erection for `fast_erect_s` (if any), then normal.
 pub fn stages(e: &Erection) -> Vec<(Acting, f64)> {
     let mut out = Vec::new();
@@ -272,83 +338,72 @@ pub fn stages(e: &Erection) -> Vec<(Acting, f64)> {
     out
 }
 
-/// Erection from a lean `w0` (heading frame) on a straight leg with apparent lean `x` and drift
-/// `d`: the first time the tilt from the true vertical, |W|, falls to `within_rad`. `None`
-/// when it never does (the steady tilt is beyond it); `Some(0)` when it starts within.
+/// Erection from a lean `w0` (heading frame) on a straight leg: the first time the tilt from
+/// the true vertical, |W|, falls to `within_rad`. `None` when it never does (the steady tilt
+/// is beyond it); `Some(0)` when it starts within.
 pub fn erection_time_s(
     e: &Erection,
     w0: Complex<f64>,
-    (x, d): (Complex<f64>, Complex<f64>),
+    leg: &Leg,
     within_rad: f64,
 ) -> Result<Option<f64>, String> {
     if w0.norm() <= within_rad {
         return Ok(Some(0.0));
     }
     let mut t0 = 0.0;
-    let mut v = w0 - x;
+    let mut v = w0 - leg.apparent;
     for (law, len) in stages(e) {
-        if let Some(t) = first_within(law, v, (x, d), within_rad, len)? {
+        if let Some(t) = first_within(law, v, leg, within_rad, len)? {
             return Ok(Some(t0 + t));
         }
         if len.is_finite() {
-            v = propagate(law, v, d, len)?;
+            v = propagate(law, v, leg, len)?;
             t0 += len;
         }
     }
     Ok(None)
 }
 
-/// The first time in [0, `len`] that |X + V(t)| ≤ `within`, V from `v0` under `law`.
+/// The first time in [0, `len`] that |X + V(t)| ≤ `within`, V from `v0` under `law`: |W|
+/// falls monotonically over the pursuit and the linear law's approach (a spiral turning at
+/// ω_U ≪ 1/τ), so a scan for the first sample within and a bisection inside its step find it.
 fn first_within(
     law: Acting,
     v0: Complex<f64>,
-    (x, d): (Complex<f64>, Complex<f64>),
+    leg: &Leg,
     within: f64,
     len: f64,
 ) -> Result<Option<f64>, String> {
-    match law {
-        Acting::Linear { time_constant_s: tau } => {
-            // |P + Q·y| = within with y = e^{−t/τ}, P = X + τD, Q = V₀ − τD: the larger root.
-            let (p, q) = (x + d * tau, v0 - d * tau);
-            let (a, b, c) = (q.norm_sqr(), (p * q.conj()).re, p.norm_sqr() - within * within);
-            let disc = b * b - a * c;
-            if disc < 0.0 || a == 0.0 {
-                return Ok(None);
-            }
-            let y = (-b + disc.sqrt()) / a;
-            if !(y > 0.0) {
-                return Ok(None);
-            }
-            let t = -tau * y.min(1.0).ln();
-            Ok((t <= len).then_some(t))
+    let horizon = if len.is_finite() { len } else { steady_horizon(law, v0, leg.drift) };
+    let tilt =
+        |t: f64| -> Result<f64, String> { Ok((leg.apparent + propagate(law, v0, leg, t)?).norm()) };
+    let n = 256;
+    let mut lo = 0.0;
+    let mut hi = None;
+    for k in 1..=n {
+        let t = horizon * k as f64 / n as f64;
+        if tilt(t)? <= within {
+            hi = Some(t);
+            break;
         }
-        _ => {
-            // Monotone enough over the pursuit and the slide for a bisection on the closed form;
-            // the horizon is the relay's steady state (a few δ/|D| and r₀/ε).
-            let horizon = if len.is_finite() { len } else { steady_horizon(law, v0, d) };
-            let tilt =
-                |t: f64| -> Result<f64, String> { Ok((x + propagate(law, v0, d, t)?).norm()) };
-            if tilt(horizon)? > within {
-                return Ok(None);
-            }
-            let (mut lo, mut hi) = (0.0, horizon);
-            for _ in 0..200 {
-                let mid = 0.5 * (lo + hi);
-                if tilt(mid)? > within {
-                    lo = mid;
-                } else {
-                    hi = mid;
-                }
-                if hi - lo <= BISECT_REL * hi {
-                    break;
-                }
-            }
-            Ok(Some(hi))
+        lo = t;
+    }
+    let Some(mut hi) = hi else { return Ok(None) };
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if tilt(mid)? > within {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+        if hi - lo <= BISECT_REL * hi {
+            break;
         }
     }
+    Ok(Some(hi))
 }
 
-/// A time by which the relay has settled to its steady state from `v0`.
+/// A time by which the law has settled to its steady state from `v0`.
 fn steady_horizon(law: Acting, v0: Complex<f64>, d: Complex<f64>) -> f64 {
     match law {
         Acting::Relay { rate_rad_s, dead_band_rad } => {
@@ -361,15 +416,17 @@ fn steady_horizon(law: Acting, v0: Complex<f64>, d: Complex<f64>) -> f64 {
     }
 }
 
-/// The steady lean W (heading frame, rad) on a straight leg: X + τ·D (proportional) or
-/// X + δ·D/|D| (constant-rate: on the dead band's edge where the drift pushes it; with no
-/// drift the gyro stays wherever in the band the erection left it, and X is returned).
-pub fn steady_lean(
-    e: &Erection,
-    (x, d): (Complex<f64>, Complex<f64>),
-) -> Result<Complex<f64>, String> {
+/// The steady lean W (heading frame, rad) on a straight leg. Proportional: X + D′/a
+/// (≈ X + τ·D for ω_U·τ ≪ 1). Constant-rate: on the dead band's edge, V = δ·e^{iθ}, where the
+/// edge's tangential rate vanishes, |D′|·sin(arg D′ − θ) = ω_U·δ (θ = arg D′ for ω_U = 0);
+/// with no drift the gyro stays wherever in the band the erection left it, and X is returned.
+pub fn steady_lean(e: &Erection, leg: &Leg) -> Result<Complex<f64>, String> {
+    let d = leg.v_drift();
+    let x = leg.apparent;
     match Acting::of(e, f64::INFINITY, true) {
-        Acting::Linear { time_constant_s } => Ok(x + d * time_constant_s),
+        Acting::Linear { time_constant_s } => {
+            Ok(x + d / Complex::new(1.0 / time_constant_s, leg.vertical_rate_rad_s))
+        }
         Acting::Relay { rate_rad_s, dead_band_rad } => {
             if rate_rad_s <= d.norm() {
                 return Err(format!(
@@ -377,7 +434,16 @@ pub fn steady_lean(
                     d.norm()
                 ));
             }
-            Ok(if d.norm() > 0.0 { x + d * (dead_band_rad / d.norm()) } else { x })
+            if d.norm() == 0.0 {
+                return Ok(x);
+            }
+            let s = leg.vertical_rate_rad_s * dead_band_rad / d.norm();
+            if s.abs() >= 1.0 {
+                return Err(
+                    "the level frame's turn outruns the drift along the dead band's edge".into()
+                );
+            }
+            Ok(x + Complex::from_polar(dead_band_rad, d.arg() - s.asin()))
         }
         Acting::Off => Err("erection off".into()),
     }
