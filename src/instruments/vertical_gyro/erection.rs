@@ -34,6 +34,9 @@ pub const DEFAULT_DEAD_BAND_DEG: f64 = 0.1;
 pub const DEFAULT_FAST_RATE_DEG_PER_MIN: f64 = 20.0;
 /// Default fast-erection time constant of the proportional law (s): 20 °/min at a 5° tilt.
 pub const DEFAULT_FAST_TIME_CONSTANT_S: f64 = 15.0;
+/// Default time constant of the erection sensor's level (s): the liquid's lag of an
+/// electrolytic level switch, 0.1–1 s (docs/vertical-gyro.md#the-erection-sensor).
+pub const DEFAULT_LEVEL_TIME_CONSTANT_S: f64 = 0.2;
 /// Default tilt within which the gyro counts as erected (deg): MIL-S-85018A's 1°.
 pub const DEFAULT_ERECTED_WITHIN_DEG: f64 = 1.0;
 
@@ -64,6 +67,8 @@ pub struct Erection {
     /// Erection off while the specific force differs from 1 g by more than this fraction of
     /// g; `None` (default): no cut-out.
     pub cutout_specific_force_g: Option<f64>,
+    /// The sensor's lag T: it reads the tilt through ẏ = (t − y)/T (s); 0: none; default 0.2.
+    pub level_time_constant_s: f64,
 }
 
 impl Erection {
@@ -79,6 +84,7 @@ impl Erection {
             fast_time_constant_s: DEFAULT_FAST_TIME_CONSTANT_S,
             cutout_turn_rate_rad_s: None,
             cutout_specific_force_g: None,
+            level_time_constant_s: DEFAULT_LEVEL_TIME_CONSTANT_S,
         }
     }
 
@@ -154,6 +160,29 @@ impl Gates {
     /// From the turn rate and the specific force vector (any axes, m/s²).
     pub fn new(turn_rate_rad_s: f64, specific_force: &Vector3<f64>) -> Gates {
         Gates { turn_rate_rad_s, specific_force_g: specific_force.norm() / G_M_S2 }
+    }
+}
+
+/// The erection sensor's level: its reading follows the tilt through a first-order lag,
+/// ẏ = (t − y)/T, started settled on the first tilt it sees.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Level {
+    reading: Option<Complex<f64>>,
+}
+
+impl Level {
+    /// The reading after `dt_s` of the tilt `tilt` (held over the step: exact for a tilt
+    /// constant over it) with the lag `time_constant_s` (0: the tilt itself).
+    #[inline]
+    pub fn read(&mut self, tilt: Complex<f64>, dt_s: f64, time_constant_s: f64) -> Complex<f64> {
+        let y = match self.reading {
+            Some(y) if time_constant_s > 0.0 => {
+                y + (tilt - y) * -(-dt_s / time_constant_s).exp_m1()
+            }
+            _ => tilt,
+        };
+        self.reading = Some(y);
+        y
     }
 }
 

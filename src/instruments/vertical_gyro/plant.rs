@@ -6,7 +6,7 @@
 use crate::base::error::RigError;
 use crate::config::limits::MAX_OMEGA_DT;
 use crate::config::resolve::Integrator;
-use crate::instruments::vertical_gyro::erection::{Erection, Gates, sensed_tilt};
+use crate::instruments::vertical_gyro::erection::{Erection, Gates, Level, sensed_tilt};
 use crate::motion::{self, DeckMotion, DeckState, N_DECK, PITCH, ROLL, YAW};
 use crate::physics::deck_drive::{
     DECK_DRIVES, DECK_JOINTS, DECK_PD_BANDWIDTH_RAD_S, deck_controls,
@@ -76,12 +76,14 @@ pub struct VgPlant {
     torquer_gear: (f64, f64),
     pub timestep_s: f64,
     pub offset_m: f64,
+    /// The erection sensor's level (its lag's state).
+    level: Level,
 }
 
 /// What the erection system saw and did in one step.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Erecting {
-    /// The sensed tilt (rad, case axes).
+    /// The sensed tilt, through the level's lag (rad, case axes).
     pub tilt: Complex<f64>,
     /// The commanded rate of the spin axis (rad/s, case axes).
     pub command: Complex<f64>,
@@ -148,6 +150,7 @@ impl VgPlant {
             torquer_gear,
             timestep_s: dt,
             offset_m: s.offset_m,
+            level: Level::default(),
         })
     }
 
@@ -156,6 +159,7 @@ impl VgPlant {
     /// axis (no nutation); spins the rotor.
     pub fn reset(&mut self, motion: &DeckMotion, lean: Complex<f64>) {
         self.data.reset();
+        self.level = Level::default();
         let deck = motion.joints(0.0);
         let level = motion.level(0.0);
         let ids = self.ids.clone();
@@ -223,7 +227,8 @@ impl VgPlant {
     ) -> Erecting {
         let f = specific_force_at(mid, gravity, self.offset_m);
         let r_case = self.case_rotation();
-        let tilt = sensed_tilt(&(r_case.inverse() * f));
+        let raw = sensed_tilt(&(r_case.inverse() * f));
+        let tilt = self.level.read(raw, self.timestep_s, e.level_time_constant_s);
         let gates = Gates::new(turn_rate_rad_s, &f);
         let command = e.command(t_s, tilt, &gates);
         let torque_n_m = self.command_rate(command);

@@ -8,17 +8,19 @@
 //! lean X(t) = i·φ_a − (V(t)/g)·(2Ω·sin λ + V·sin ψ·tan λ/R) (the Coriolis part linearised in
 //! V about the mid-speed):
 //!
-//! - proportional: `Ẇ = −(W − X)/τ + D`, linear with forcing linear in t:
-//!   W(T) = W₀·e^{−T/τ} + (X₀ + τD₀)(1 − e^{−T/τ}) + (X₁ + τD₁)(T − τ(1 − e^{−T/τ}));
+//! - proportional: `Ẇ = −Y/τ − i·ω_U·W + D`, the reading `Ẏ = (W − X − Y)/T`, linear with
+//!   forcing linear in t ([`crate::instruments::vertical_gyro::theory::lin2`]); without the
+//!   lag and ω_U, W(T) = W₀·e^{−T/τ} + (X₀ + τD₀)(1 − e^{−T/τ}) + (X₁ + τD₁)(T − τ(1 − e^{−T/τ}));
 //! - constant-rate: the pitch lean rises at ε − V(t)/R − Ω·cos λ·sin ψ until it reaches the
 //!   dead band's edge φ_a − δ (then held there);
 //! - erection cut out (specific force off 1 g by more than the threshold, √(1 + (a/g)²) − 1):
-//!   the free drift, W₀ + D₀·T + D₁·T²/2.
+//!   the free drift, W₀ + D₀·T + D₁·T²/2 (turned by ω_U).
 
 use crate::base::units::{EARTH_RADIUS_M, G_M_S2};
 use crate::instruments::vertical_gyro::erection::{Erection, Gates};
+use crate::instruments::vertical_gyro::theory::lin2::{self, Forcing};
 use crate::instruments::vertical_gyro::theory::straight::{
-    self, Acting, Leg, straight_apparent, straight_drift,
+    self, Acting, Leg, LegState, straight_apparent, straight_drift,
 };
 use nalgebra::Complex;
 
@@ -57,7 +59,11 @@ pub fn acceleration_error(
     if e.fast_erect_s > acc.start_s {
         return Err("fast erection lasts into the acceleration".into());
     }
-    let w_a = straight::leg(e, w0, &Leg::straight(v0, psi, lat, w), (0.0, acc.start_s))?;
+    let before = Leg::straight(v0, psi, lat, w);
+    let s0 = LegState::settled(w0 - before.apparent);
+    let s_a = straight::leg(e, s0, &before, (0.0, acc.start_s))?;
+    let (w_a, reading_a) = (s_a.v + before.apparent, s_a.reading);
+    let w_u = before.vertical_rate_rad_s;
     let a = acc.accel_m_s2;
     let t = acc.end_s - acc.start_s;
     let phi_a = (a / G_M_S2).atan();
@@ -76,14 +82,29 @@ pub fn acceleration_error(
         turn_rate_rad_s: 0.0,
         specific_force_g: (1.0 + (a / G_M_S2).powi(2)).sqrt(),
     });
-    let w_end = match Acting::of(e, acc.start_s, on) {
-        Acting::Off => w_a + d0 * t + d1 * (0.5 * t * t),
-        Acting::Linear { time_constant_s: tau } => {
-            let decay = (-t / tau).exp();
-            w_a * decay
-                + (x0 + d0 * tau) * (1.0 - decay)
-                + (x1 + d1 * tau) * (t - tau * (1.0 - decay))
+    // The proportional law (g = 1/τ) with the lag: Z = (W, Y),
+    // Ż = [[−i·ω_U, −g], [1/T, −1/T]]·Z + (D₀ + D₁·t, −(X₀ + X₁·t)/T); with the erection off
+    // (g = 0) the lean does not depend on the reading.
+    let linear = |g: f64, lag: f64| {
+        if lag > 0.0 && g > 0.0 {
+            let c = |x: f64, y: f64| Complex::new(x, y);
+            let m = [[c(0.0, -w_u), c(-g, 0.0)], [c(1.0 / lag, 0.0), c(-1.0 / lag, 0.0)]];
+            let f = Forcing { a: [d0, -x0 / lag], b: [d1, -x1 / lag], mu: c(0.0, 0.0) };
+            return lin2::solve(&m, [w_a, reading_a], &[f], t)[0];
         }
+        // Without the lag, the scalar Ẇ = −a·W + (g·X₀ + D₀) + (g·X₁ + D₁)·t, a = g + i·ω_U.
+        let a = Complex::new(g, w_u);
+        let (f0, f1) = (x0 * g + d0, x1 * g + d1);
+        if a.norm() == 0.0 {
+            return w_a + f0 * t + f1 * (0.5 * t * t);
+        }
+        let q = f1 / a;
+        let p = (f0 - q) / a;
+        p + q * t + (w_a - p) * (-a * t).exp()
+    };
+    let w_end = match Acting::of(e, acc.start_s, on) {
+        Acting::Off { level_s } => linear(0.0, level_s),
+        Acting::Linear { time_constant_s: tau, level_s } => linear(1.0 / tau, level_s),
         Acting::Relay { rate_rad_s: eps, dead_band_rad: delta } => {
             // The pitch lean y: ẏ = ε·sign(φ_a − y) + Im D(t) until |φ_a − y| = δ.
             let s = (phi_a - w_a.im).signum();

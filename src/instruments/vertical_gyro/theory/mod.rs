@@ -2,6 +2,7 @@
 //! derived in docs/vertical-gyro.md. Nothing here steps MuJoCo.
 
 pub mod acceleration;
+pub mod lin2;
 pub mod quasi;
 pub mod rolling;
 pub mod simplified;

@@ -107,18 +107,19 @@ impl Quasi {
         out
     }
 
-    /// The solution of the real-linear `Ẇ = α·W + β·W̄ + G(τ)`, `W(0) = w0` (β real), G =
-    /// `self`: with its conjugate, Z = (W, W̄) obeys Ż = M·Z + (G, Ḡ), M = [[α, β], [β, ᾱ]],
-    /// whose eigenvalues λ solve λ² − 2·Re α·λ + |α|² − β² = 0 and eigenvectors are
-    /// (β, λ − α); in that basis each component is [`Quasi::solve_scalar`].
-    pub fn solve_coupled(&self, alpha: C, beta: f64, w0: C) -> Quasi {
-        if beta == 0.0 {
+    /// The solution of the real-linear `Ẇ = α·W + β·W̄ + G(τ)`, `W(0) = w0`, G = `self`: with
+    /// its conjugate, Z = (W, W̄) obeys Ż = M·Z + (G, Ḡ), M = [[α, β], [β̄, ᾱ]], whose
+    /// eigenvalues λ solve λ² − 2·Re α·λ + |α|² − |β|² = 0 and eigenvectors are (β, λ − α); in
+    /// that basis each component is [`Quasi::solve_scalar`].
+    pub fn solve_coupled(&self, alpha: C, beta: C, w0: C) -> Quasi {
+        if beta.norm() == 0.0 {
             return self.solve_scalar(alpha, w0);
         }
-        let (b, m) = (C::new(beta, 0.0), alpha.re);
-        let disc = (C::new(m * m - alpha.norm_sqr() + beta * beta, 0.0)).sqrt();
+        let (b, m) = (beta, alpha.re);
+        let disc = (C::new(m * m - alpha.norm_sqr() + beta.norm_sqr(), 0.0)).sqrt();
         let lam = [C::new(m, 0.0) + disc, C::new(m, 0.0) - disc];
-        // P = [[β, β], [λ₁ − α, λ₂ − α]]; P⁻¹ = [[p22, −p12], [−p21, p11]]/det.
+        // P = [[β, β], [λ₁ − α, λ₂ − α]]; P⁻¹ = [[p22, −p12], [−p21, p11]]/det; the W̄ row of
+        // M·v = λ·v holds too: β̄·β + ᾱ·(λ − α) = λ·(λ − α) is the characteristic equation.
         let (p11, p12, p21, p22) = (b, b, lam[0] - alpha, lam[1] - alpha);
         let det = p11 * p22 - p12 * p21;
         let inv = [[p22 / det, -p12 / det], [-p21 / det, p11 / det]];
@@ -159,7 +160,7 @@ mod tests {
         let g = forcing(r);
         let lam = C::new(-0.002, r);
         let y = g.add(&Quasi::exp(C::new(1e-4, 2e-4), lam)).solve_scalar(lam, w0);
-        let (alpha, beta) = (C::new(-0.003, r), 0.003);
+        let (alpha, beta) = (C::new(-0.003, r), C::new(0.003, -2e-6));
         let w = g.solve_coupled(alpha, beta, w0);
         // At τ = 0 terms up to ~0.5 (c/ν with ν ~ 2e-3) cancel to w0: rounding ~1e-16 of them.
         assert!((y.eval(0.0) - w0).norm() < 1e-15, "{}", y.eval(0.0) - w0);

@@ -17,7 +17,9 @@
 //!   amplitude A: τ = π·A/(2ε); a circle of radius A: 2A/ε), so the tilt the drift holds is no
 //!   longer the still deck's dead band δ but about τ·|D|.
 //!
-//! The level frame's turn about its vertical, ω_U, adds −i·ω_U·W to the drift. The gyro's own
+//! The law reads the tilt through the level's lag T, so it sees the swing low-passed
+//! (at σ = 1 rad/s and T = 0.2 s, 2% smaller and 0.2 rad late): the mean is taken over the
+//! lagged swing. The level frame's turn about its vertical, ω_U, adds −i·ω_U·W to the drift. The gyro's own
 //! swing over the period, ∫(v − ⟨v⟩), shifts what the law sees (first order in ε/(σ·A) for a
 //! swing that goes round, as an elliptical one does); it is put back into the mean and the
 //! equilibrium found again, a few times (the second step of the method of averaging). The
@@ -108,7 +110,9 @@ pub fn steady_on_swing(
     }
     let rot = Complex::new(0.0, vertical_rate_rad_s);
     let mean: Complex<f64> = swing.apparent.iter().sum::<Complex<f64>>() / n;
+    let lag = |x: &[Complex<f64>]| lagged(x, swing.period_s, e.level_time_constant_s);
     let mut seen = swing.clone();
+    seen.apparent = lag(&swing.apparent);
     let mut lean = mean;
     for _ in 0..4 {
         for _ in 0..6 {
@@ -129,9 +133,9 @@ pub fn steady_on_swing(
             };
         }
         let osc = own_swing(e, swing, lean, &seen);
-        for (k, x) in seen.apparent.iter_mut().enumerate() {
-            *x = swing.apparent[k] - osc[k];
-        }
+        let shifted: Vec<Complex<f64>> =
+            swing.apparent.iter().zip(&osc).map(|(x, o)| x - o).collect();
+        seen.apparent = lag(&shifted);
     }
     Ok(RollingTilt {
         lean,
@@ -160,6 +164,28 @@ fn own_swing(e: &Erection, swing: &Swing, lean: Complex<f64>, seen: &Swing) -> V
     }
     let m: Complex<f64> = out.iter().sum::<Complex<f64>>() / n as f64;
     out.iter().map(|x| x - m).collect()
+}
+
+/// The periodic response of the lag ẏ = (x − y)/T to samples `x` equally spaced over a
+/// period: the recursion run over enough periods that its start has decayed.
+fn lagged(x: &[Complex<f64>], period_s: f64, lag_s: f64) -> Vec<Complex<f64>> {
+    if lag_s <= 0.0 {
+        return x.to_vec();
+    }
+    let n = x.len();
+    let k = -(-period_s / (n as f64 * lag_s)).exp_m1();
+    let passes = 2 + (40.0 * lag_s / period_s).ceil() as usize;
+    let mut y = x[0];
+    let mut out = vec![Complex::new(0.0, 0.0); n];
+    for p in 0..passes {
+        for j in 0..n {
+            y += (x[j] - y) * k;
+            if p + 1 == passes {
+                out[j] = y;
+            }
+        }
+    }
+    out
 }
 
 /// The mean relay direction at W, ⟨g·(W − X)/|W − X|; |W − X| > δ⟩: ∇Φ/ε + D/ε.

@@ -6,8 +6,9 @@
 //! towards the bow), and
 //!
 //! - the sensed tilt is `t = W − X`, X the apparent vertical's lean (each gimbal plane's angle
-//!   of the specific force at the gimbal centre, [`crate::instruments::vertical_gyro::erection::sensed_tilt`]);
-//! - the law commands the rate `v(t)` of the spin axis' tip in the case's axes, which for an
+//!   of the specific force at the gimbal centre, [`crate::instruments::vertical_gyro::erection::sensed_tilt`]),
+//!   read through the level's lag, `Ẏ = (t − Y)/T`;
+//! - the law commands the rate `v(Y)` of the spin axis' tip in the case's axes, which for an
 //!   erect gyro are the heading frame's;
 //! - `U̇ = v·e^{−iψ} + D − i·ω_U·U`: a spin axis fixed in space leans in the turning level
 //!   frame at `D = −ω_N + i·ω_E`, ω the level frame's rate (the Earth's and the transport's),
@@ -44,6 +45,10 @@ pub struct Drive {
     pub vertical_rate_rad_s: f64,
     /// What the cut-outs watch.
     pub gates: Gates,
+    /// The gimbal bearings' viscous damping over H, c/H (equal on both axes), which turns every
+    /// rate of the lean relative to the deck by −c/H; 0 for the simplified model, which has no
+    /// bearings (docs/vertical-gyro.md#bearing-drag).
+    pub drag: f64,
 }
 
 impl Drive {
@@ -70,6 +75,7 @@ pub fn drive_at(motion: &DeckMotion, t: f64) -> Drive {
         drift: Complex::new(-w.y, w.x),
         vertical_rate_rad_s: w.z,
         gates: Gates::new(psi_rate, &f),
+        drag: 0.0,
     }
 }
 
@@ -83,13 +89,42 @@ pub fn apparent_lean(f_level: &Vector3<f64>, heading_rad: f64) -> Complex<f64> {
     -sensed_tilt(&f_h)
 }
 
-/// The lean's rate `U̇` at `t` (the equations above).
+/// The model's state: the lean (level frame) and the sensor's reading (case axes), rad.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct State {
+    pub lean: Complex<f64>,
+    pub reading: Complex<f64>,
+}
+
+impl State {
+    /// The lean `u` with the sensor settled on the tilt it shows under `d`.
+    pub fn settled(u: Complex<f64>, d: &Drive) -> State {
+        State { lean: u, reading: u * d.to_heading() - d.apparent }
+    }
+
+    fn plus(self, k: State, h: f64) -> State {
+        State { lean: self.lean + k.lean * h, reading: self.reading + k.reading * h }
+    }
+}
+
+/// The state's rate at `t` (the equations above); with no lag (T = 0) the law reads the tilt
+/// itself.
 #[inline]
-pub fn lean_rate(e: &Erection, t: f64, u: Complex<f64>, d: &Drive) -> Complex<f64> {
+pub fn rates(e: &Erection, t: f64, s: &State, d: &Drive) -> State {
     let rot = d.to_heading();
-    let tilt = u * rot - d.apparent;
-    let v = e.command(t, tilt, &d.gates);
-    v * rot.conj() + d.drift - Complex::i() * d.vertical_rate_rad_s * u
+    let tilt = s.lean * rot - d.apparent;
+    let lag = e.level_time_constant_s;
+    let reading = if lag > 0.0 { s.reading } else { tilt };
+    let v = e.command(t, reading, &d.gates);
+    // The bearings' drag: the lean's rate relative to the deck, Ẇ₀ = i(ψ̇ − ω_U)·W + v + D_W,
+    // becomes (1 − i·c/H)·Ẇ₀, so U̇ = (1 − i·c/H)·(v·e^{−iψ} + D) + (c/H)·(ψ̇ − ω_U)·U − i·ω_U·U.
+    let (c, w_u) = (d.drag, d.vertical_rate_rad_s);
+    let k = Complex::new(1.0, -c);
+    State {
+        lean: k * (v * rot.conj() + d.drift) + s.lean * (c * (d.gates.turn_rate_rad_s - w_u))
+            - Complex::i() * w_u * s.lean,
+        reading: if lag > 0.0 { (tilt - s.reading) / lag } else { Complex::new(0.0, 0.0) },
+    }
 }
 
 /// Indicated minus true pitch and roll (rad) for a level-frame lean `u` under a drive.
@@ -99,40 +134,38 @@ pub fn errors(u: Complex<f64>, d: &Drive) -> (f64, f64) {
     (w.im, -w.re / d.pitch_rad.cos())
 }
 
-/// One RK4 step of the lean from `t` over `dt` under the drive `drive(t)`.
-pub fn step(
-    e: &Erection,
-    drive: &dyn Fn(f64) -> Drive,
-    t: f64,
-    dt: f64,
-    u: Complex<f64>,
-) -> Complex<f64> {
+/// One RK4 step from `t` over `dt` under the drive `drive(t)`.
+pub fn step(e: &Erection, drive: &dyn Fn(f64) -> Drive, t: f64, dt: f64, s: State) -> State {
     let (d0, dh, d1) = (drive(t), drive(t + 0.5 * dt), drive(t + dt));
-    let k1 = lean_rate(e, t, u, &d0);
-    let k2 = lean_rate(e, t + 0.5 * dt, u + k1 * (0.5 * dt), &dh);
-    let k3 = lean_rate(e, t + 0.5 * dt, u + k2 * (0.5 * dt), &dh);
-    let k4 = lean_rate(e, t + dt, u + k3 * dt, &d1);
-    u + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (dt / 6.0)
+    let k1 = rates(e, t, &s, &d0);
+    let k2 = rates(e, t + 0.5 * dt, &s.plus(k1, 0.5 * dt), &dh);
+    let k3 = rates(e, t + 0.5 * dt, &s.plus(k2, 0.5 * dt), &dh);
+    let k4 = rates(e, t + dt, &s.plus(k3, dt), &d1);
+    let k = State {
+        lean: k1.lean + k2.lean * 2.0 + k3.lean * 2.0 + k4.lean,
+        reading: k1.reading + k2.reading * 2.0 + k3.reading * 2.0 + k4.reading,
+    };
+    s.plus(k, dt / 6.0)
 }
 
-/// The lean from `u0` at `t0` to `t1` in steps of at most `dt_max` under `drive`.
+/// The state from `s0` at `t0` to `t1` in steps of at most `dt_max` under `drive`.
 pub fn integrate(
     e: &Erection,
     drive: &dyn Fn(f64) -> Drive,
     (t0, t1): (f64, f64),
-    u0: Complex<f64>,
+    s0: State,
     dt_max: f64,
-) -> Complex<f64> {
+) -> State {
     if t1 <= t0 {
-        return u0;
+        return s0;
     }
     let n = ((t1 - t0) / dt_max).ceil().max(1.0) as usize;
     let dt = (t1 - t0) / n as f64;
-    let mut u = u0;
+    let mut s = s0;
     for k in 0..n {
-        u = step(e, drive, t0 + k as f64 * dt, dt, u);
+        s = step(e, drive, t0 + k as f64 * dt, dt, s);
     }
-    u
+    s
 }
 
 /// A run of the simplified model: samples every `record_s` of the lean and the errors.
@@ -179,7 +212,7 @@ pub fn run(
     let n = (duration_s / DT_S).round() as usize;
     let drive = |t: f64| drive_at(motion, t);
     let mut out = Series::default();
-    let mut u = u0;
+    let mut s = State::settled(u0, &drive(0.0));
     let push = |t: f64, u: Complex<f64>, out: &mut Series| {
         let (p, r) = errors(u, &drive(t));
         out.t_s.push(t);
@@ -187,12 +220,12 @@ pub fn run(
         out.pitch_error_rad.push(p);
         out.roll_error_rad.push(r);
     };
-    push(0.0, u, &mut out);
+    push(0.0, s.lean, &mut out);
     for k in 0..n {
         let t = k as f64 * DT_S;
-        u = step(e, &drive, t, DT_S, u);
+        s = step(e, &drive, t, DT_S, s);
         if (k + 1) % per == 0 || k + 1 == n {
-            push((k + 1) as f64 * DT_S, u, &mut out);
+            push((k + 1) as f64 * DT_S, s.lean, &mut out);
         }
     }
     out

@@ -7,12 +7,16 @@
 //! are constant, and the lean relative to the apparent vertical, `V = W − X`, obeys
 //! `V̇ = v(V) + D − i·ω_U·(V + X)`: `v = −V/τ` (proportional) or `v = −ε·V/|V|` outside the
 //! dead band δ (constant-rate); ω_U, the level frame's turn about its vertical, turns the lean
-//! with it. The proportional law and the free gyro are solved exactly; the relay exactly
-//! without ω_U (a rotation across V, which changes |V| only through the drift's direction:
-//! relative effect ≤ ω_U·t·|D|/ε ≈ 1e-4 on an erection), and its steady state with it.
+//! with it. The law acts on the sensor's reading Y, which follows the tilt V through the
+//! level's lag, Ẏ = (V − Y)/T. The proportional law and the free gyro are solved exactly with
+//! the lag ([`crate::instruments::vertical_gyro::theory::lin2`]); the relay exactly without
+//! ω_U (a rotation across V, which changes |V| only through the drift's direction: relative
+//! effect ≤ ω_U·t·|D|/ε ≈ 1e-4 on an erection) and without the lag (it moves at ε whatever
+//! the reading, until the reading nears the dead band), and its steady state with ω_U.
 
 use crate::base::units::{EARTH_RADIUS_M, G_M_S2};
 use crate::instruments::vertical_gyro::erection::{Erection, Law};
+use crate::instruments::vertical_gyro::theory::lin2::{self, Forcing};
 use nalgebra::Complex;
 
 /// Relative accuracy of the bisections below (of a time or a lean).
@@ -22,24 +26,49 @@ const BISECT_REL: f64 = 1e-13;
 /// (erection cut out).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Acting {
-    Relay { rate_rad_s: f64, dead_band_rad: f64 },
-    Linear { time_constant_s: f64 },
-    Off,
+    Relay {
+        rate_rad_s: f64,
+        dead_band_rad: f64,
+    },
+    /// The proportional law on the reading through the level's lag `level_s` (s).
+    Linear {
+        time_constant_s: f64,
+        level_s: f64,
+    },
+    Off {
+        level_s: f64,
+    },
 }
 
 impl Acting {
     /// The law of `e` in its stage at `t_s` (fast erection or normal), on or cut out.
     pub fn of(e: &Erection, t_s: f64, on: bool) -> Acting {
+        let level_s = e.level_time_constant_s;
         if !on {
-            return Acting::Off;
+            return Acting::Off { level_s };
         }
         let s = e.at(t_s);
         match e.law {
             Law::ConstantRate => {
                 Acting::Relay { rate_rad_s: s.rate_rad_s, dead_band_rad: e.dead_band_rad }
             }
-            Law::Proportional => Acting::Linear { time_constant_s: s.time_constant_s },
+            Law::Proportional => Acting::Linear { time_constant_s: s.time_constant_s, level_s },
         }
+    }
+}
+
+/// The state on a straight leg: the lean relative to the apparent vertical V = W − X and the
+/// sensor's reading of it (heading frame, rad).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LegState {
+    pub v: Complex<f64>,
+    pub reading: Complex<f64>,
+}
+
+impl LegState {
+    /// A lean the sensor has settled on.
+    pub fn settled(v: Complex<f64>) -> LegState {
+        LegState { v, reading: v }
     }
 }
 
@@ -98,30 +127,43 @@ pub fn straight_apparent(
     Complex::new(-(speed_m_s * c / G_M_S2).atan(), 0.0)
 }
 
-/// The lean V relative to the apparent vertical after `t_s` under `law` from `v0` on `leg`.
-/// Linear (and off): V̇ = −a·V + D′, a = 1/τ + i·ω_U (1/τ = 0 when off), D′ = D − i·ω_U·X, so
-/// V = P + (V₀ − P)·e^{−a·t}, P = D′/a. `Err` when the relay's rate is below the drift (it
-/// cannot hold the gyro).
-pub fn propagate(
-    law: Acting,
-    v0: Complex<f64>,
-    leg: &Leg,
-    t_s: f64,
-) -> Result<Complex<f64>, String> {
+/// The state after `t_s` under `law` from `s0` on `leg`. Linear: with g = 1/τ, Z = (V, Y)
+/// obeys Ż = M·Z + (D′, 0), M = [[−i·ω_U, −g], [1/T, −1/T]], D′ = D − i·ω_U·X
+/// ([`lin2::solve`]); without a lag (T = 0), and with the erection off (g = 0),
+/// V̇ = −a·V + D′, a = g + i·ω_U, so V = P + (V₀ − P)·e^{−a·t}, P = D′/a (V₀ + D′·t for a = 0). The relay leaves the reading settled on V. `Err`
+/// when the relay's rate is below the drift (it cannot hold the gyro).
+pub fn propagate(law: Acting, s0: LegState, leg: &Leg, t_s: f64) -> Result<LegState, String> {
     let d = leg.v_drift();
-    let linear = |inv_tau: f64| {
-        let a = Complex::new(inv_tau, leg.vertical_rate_rad_s);
+    let linear = |g: f64, lag: f64| {
+        let w = Complex::new(0.0, leg.vertical_rate_rad_s);
+        if lag > 0.0 {
+            let m = [
+                [-w, Complex::new(-g, 0.0)],
+                [Complex::new(1.0 / lag, 0.0), Complex::new(-1.0 / lag, 0.0)],
+            ];
+            let z = lin2::solve(
+                &m,
+                [s0.v, s0.reading],
+                &[Forcing::constant([d, Complex::new(0.0, 0.0)])],
+                t_s,
+            );
+            return LegState { v: z[0], reading: z[1] };
+        }
+        let a = w + g;
         if a.norm() == 0.0 {
-            return v0 + d * t_s;
+            return LegState::settled(s0.v + d * t_s);
         }
         let p = d / a;
-        p + (v0 - p) * (-a * t_s).exp()
+        LegState::settled(p + (s0.v - p) * (-a * t_s).exp())
     };
     match law {
-        Acting::Off => Ok(linear(0.0)),
-        Acting::Linear { time_constant_s: tau } => Ok(linear(1.0 / tau)),
+        // With the erection off the lean does not depend on the reading, which settles on it
+        // within a few T.
+        Acting::Off { .. } => Ok(linear(0.0, 0.0)),
+        Acting::Linear { time_constant_s: tau, level_s } => Ok(linear(1.0 / tau, level_s)),
         Acting::Relay { rate_rad_s, dead_band_rad } => {
-            relay(v0, d, (rate_rad_s, dead_band_rad), leg.vertical_rate_rad_s, t_s)
+            relay(s0.v, d, (rate_rad_s, dead_band_rad), leg.vertical_rate_rad_s, t_s)
+                .map(LegState::settled)
         }
     }
 }
@@ -307,25 +349,24 @@ impl Pursuit {
     }
 }
 
-/// The lean W (heading frame) at `t1` from `w0` at `t0` on a straight leg, erection on, fast
-/// erection's end honoured.
+/// The state at `t1` from `s0` at `t0` on a straight leg, erection on, fast erection's end
+/// honoured. The lean W = V + X.
 pub fn leg(
     e: &Erection,
-    w0: Complex<f64>,
+    s0: LegState,
     leg: &Leg,
     (t0, t1): (f64, f64),
-) -> Result<Complex<f64>, String> {
-    let x = leg.apparent;
-    let (mut t, mut v) = (t0, w0 - x);
+) -> Result<LegState, String> {
+    let (mut t, mut s) = (t0, s0);
     if t < e.fast_erect_s && t1 > t {
         let end = t1.min(e.fast_erect_s);
-        v = propagate(Acting::of(e, t, true), v, leg, end - t)?;
+        s = propagate(Acting::of(e, t, true), s, leg, end - t)?;
         t = end;
     }
     if t1 > t {
-        v = propagate(Acting::of(e, t, true), v, leg, t1 - t)?;
+        s = propagate(Acting::of(e, t, true), s, leg, t1 - t)?;
     }
-    Ok(v + x)
+    Ok(s)
 }
 
 /// The law's stretches from t = 0: fast erection for `fast_erect_s` (if any), then normal.
@@ -351,13 +392,13 @@ pub fn erection_time_s(
         return Ok(Some(0.0));
     }
     let mut t0 = 0.0;
-    let mut v = w0 - leg.apparent;
+    let mut s = LegState::settled(w0 - leg.apparent);
     for (law, len) in stages(e) {
-        if let Some(t) = first_within(law, v, leg, within_rad, len)? {
+        if let Some(t) = first_within(law, s, leg, within_rad, len)? {
             return Ok(Some(t0 + t));
         }
         if len.is_finite() {
-            v = propagate(law, v, leg, len)?;
+            s = propagate(law, s, leg, len)?;
             t0 += len;
         }
     }
@@ -369,14 +410,15 @@ pub fn erection_time_s(
 /// ω_U ≪ 1/τ), so a scan for the first sample within and a bisection inside its step find it.
 fn first_within(
     law: Acting,
-    v0: Complex<f64>,
+    s0: LegState,
     leg: &Leg,
     within: f64,
     len: f64,
 ) -> Result<Option<f64>, String> {
-    let horizon = if len.is_finite() { len } else { steady_horizon(law, v0, leg.drift) };
-    let tilt =
-        |t: f64| -> Result<f64, String> { Ok((leg.apparent + propagate(law, v0, leg, t)?).norm()) };
+    let horizon = if len.is_finite() { len } else { steady_horizon(law, s0.v, leg.drift) };
+    let tilt = |t: f64| -> Result<f64, String> {
+        Ok((leg.apparent + propagate(law, s0, leg, t)?.v).norm())
+    };
     let n = 256;
     let mut lo = 0.0;
     let mut hi = None;
@@ -411,20 +453,20 @@ fn steady_horizon(law: Acting, v0: Complex<f64>, d: Complex<f64>) -> f64 {
             let slide = if d.norm() > 0.0 { 40.0 * dead_band_rad / d.norm() } else { 0.0 };
             reach + slide + 2.0 * dead_band_rad / rate_rad_s
         }
-        Acting::Linear { time_constant_s } => 40.0 * time_constant_s,
-        Acting::Off => 0.0,
+        Acting::Linear { time_constant_s, .. } => 40.0 * time_constant_s,
+        Acting::Off { .. } => 0.0,
     }
 }
 
 /// The steady lean W (heading frame, rad) on a straight leg. Proportional: X + D′/a
-/// (≈ X + τ·D for ω_U·τ ≪ 1). Constant-rate: on the dead band's edge, V = δ·e^{iθ}, where the
+/// (≈ X + τ·D for ω_U·τ ≪ 1; the lag holds Y = V in the steady state). Constant-rate: on the dead band's edge, V = δ·e^{iθ}, where the
 /// edge's tangential rate vanishes, |D′|·sin(arg D′ − θ) = ω_U·δ (θ = arg D′ for ω_U = 0);
 /// with no drift the gyro stays wherever in the band the erection left it, and X is returned.
 pub fn steady_lean(e: &Erection, leg: &Leg) -> Result<Complex<f64>, String> {
     let d = leg.v_drift();
     let x = leg.apparent;
     match Acting::of(e, f64::INFINITY, true) {
-        Acting::Linear { time_constant_s } => {
+        Acting::Linear { time_constant_s, .. } => {
             Ok(x + d / Complex::new(1.0 / time_constant_s, leg.vertical_rate_rad_s))
         }
         Acting::Relay { rate_rad_s, dead_band_rad } => {
@@ -445,6 +487,6 @@ pub fn steady_lean(e: &Erection, leg: &Leg) -> Result<Complex<f64>, String> {
             }
             Ok(x + Complex::from_polar(dead_band_rad, d.arg() - s.asin()))
         }
-        Acting::Off => Err("erection off".into()),
+        Acting::Off { .. } => Err("erection off".into()),
     }
 }

@@ -17,16 +17,18 @@
 //! and φ_c change, the small-angle equations are integrated (RK4) with this module's own
 //! drive: the ideal level turn on a flat Earth, the specific force at the gyro `offset_m` above
 //! the rolling centre (the bank's roll acceleration swings the apparent vertical there), and
-//! the roll gimbal bearing's drag while the deck banks (a lean (c_o/H)·Δφ_b towards the bow,
-//! when `outer_drag` = c_o/H is given).
+//! the gimbal bearings' drag when `bearing_drag` = c/H is given: while the deck banks a lean
+//! (c/H)·Δφ_b towards the bow, and throughout the turn every rate of the lean relative to the
+//! deck turned by −c/H, which makes the lean grow at (c/H)·r as it turns with the deck.
 
 use crate::base::profile::{TurnProfile, coordinated_bank};
 use crate::base::units::{EARTH_RADIUS_M, G_M_S2};
 use crate::instruments::vertical_gyro::erection::{Erection, Gates, Law};
+use crate::instruments::vertical_gyro::theory::lin2::{self, Forcing};
 use crate::instruments::vertical_gyro::theory::quasi::Quasi;
-use crate::instruments::vertical_gyro::theory::simplified::{self, Drive, apparent_lean};
+use crate::instruments::vertical_gyro::theory::simplified::{self, Drive, State, apparent_lean};
 use crate::instruments::vertical_gyro::theory::straight::{
-    self, Leg, straight_apparent, straight_drift,
+    self, Leg, LegState, straight_apparent, straight_drift,
 };
 use crate::motion::{DeckState, EAST, NORTH, ROLL, YAW};
 use crate::physics::sensor::specific_force_at;
@@ -70,9 +72,9 @@ pub struct Turn {
     pub coordinated: bool,
     /// The gimbal centre above the rolling centre (m).
     pub offset_m: f64,
-    /// c_o/H: the roll gimbal bearing's damping over H (1/rad·rad: lean per radian of bank);
-    /// 0 for the simplified model, which has no bearings.
-    pub outer_drag: f64,
+    /// c/H: the gimbal bearings' viscous damping over H (rad of lean per rad of gimbal turn),
+    /// equal on both axes; 0 for the simplified model, which has no bearings.
+    pub bearing_drag: f64,
 }
 
 /// The error at one of [`TURN_ANGLES_DEG`].
@@ -127,7 +129,7 @@ impl Turn {
         let v = self.speed_m_s;
         let bank_rate = if self.coordinated { coordinated_bank(v, 0.0, &ev).1 } else { 0.0 };
         let d_w = straight_drift(v, psi, self.lat_rad, self.earth_rate_rad_s)
-            + Complex::new(0.0, self.outer_drag * bank_rate);
+            + Complex::new(0.0, self.bearing_drag * bank_rate);
         let (x, f) = self.apparent(t);
         Drive {
             heading_rad: psi,
@@ -137,6 +139,7 @@ impl Turn {
             vertical_rate_rad_s: self.earth_rate_rad_s * self.lat_rad.sin()
                 + v * psi.sin() * self.lat_rad.tan() / EARTH_RADIUS_M,
             gates: Gates::new(ev[1], &f),
+            drag: self.bearing_drag,
         }
     }
 
@@ -193,20 +196,29 @@ fn turn_angle_deg(turn: &Turn) -> f64 {
     (turn.heading(turn.end_s + turn.ramp_s) - turn.heading(turn.start_s)).abs().to_degrees()
 }
 
-/// The lean (level frame) at the start of the steady turn, and the steady turn's solution.
+/// The state at the start of the steady turn, and the steady turn's solution.
 struct Steady {
     t_a: f64,
-    u_a: Complex<f64>,
+    a: State,
     psi_a: f64,
     form: Form,
 }
 
-/// The steady turn's solution from (t_a, u_a).
+/// The steady turn's solution from (t_a, a).
 enum Form {
+    /// The proportional law (g = 1/τ) with the level's lag: in the level frame
+    /// Z = (U, Y_L), Y_L the reading turned into the level frame, obeys
+    /// U̇ = k·(−g·Y_L + D(t)) + ((c/H)·(r − ω_U) − i·ω_U)·U, Ẏ_L = (U − X·e^{−iψ} − Y_L)/T − i·r·Y_L,
+    /// with D = −Ω·cos λ − i·(V/R)·e^{−iψ} and k = 1 − i·c/H (the bearings' drag): constant
+    /// and rotating forcing ([`lin2::solve`]).
+    Lagged { m: lin2::M2, forcing: [Forcing; 2] },
+    /// The same without a lag, or with the erection off (g = 0):
     /// U(Δ) = e^{−aΔ}·U_a + K·e^{−iψ_a}·(e^{−irΔ} − e^{−aΔ})/(a − ir) − Ω·cos λ·(1 − e^{−aΔ})/a,
-    /// a = 1/τ + i·ω_U (1/τ = 0 with the erection cut out).
-    Linear { a: Complex<f64>, k: Complex<f64>, north: f64 },
-    /// W(τ) in the heading frame, the series W₁ + W₂ + W₃.
+    /// a = g·k + i·ω_U − (c/H)·(r − ω_U), K = k·(g·X − i·V/R), k = 1 − i·c/H (the bearings'
+    /// drag; the Ω·cos λ term times k too); the reading settled on the tilt.
+    Linear { a: Complex<f64>, k: Complex<f64>, north: Complex<f64> },
+    /// W(τ) in the heading frame, the series W₁ + W₂ + W₃ (the relay; the level's lag left
+    /// out: in the heading frame it delays only the slow lean, ~κ·r·T).
     Series(Quasi),
 }
 
@@ -220,27 +232,52 @@ impl Steady {
         }
         let (v, lat, w) = (turn.speed_m_s, turn.lat_rad, turn.earth_rate_rad_s);
         let psi0 = turn.heading0_rad;
-        let w_start = straight::leg(e, w0, &Leg::straight(v, psi0, lat, w), (0.0, turn.start_s))?;
-        let u_start = w_start * Complex::from_polar(1.0, -psi0);
+        let leg0 = Leg::straight(v, psi0, lat, w);
+        let s =
+            straight::leg(e, LegState::settled(w0 - leg0.apparent), &leg0, (0.0, turn.start_s))?;
+        let rot0 = Complex::from_polar(1.0, -psi0);
+        let start = State { lean: (s.v + leg0.apparent) * rot0, reading: s.reading };
         let t_a = turn.start_s + turn.ramp_s;
         let drive = |t: f64| turn.drive(t);
-        let u_a = simplified::integrate(e, &drive, (turn.start_s, t_a), u_start, RAMP_DT_S);
+        let a = simplified::integrate(e, &drive, (turn.start_s, t_a), start, RAMP_DT_S);
         let psi_a = turn.heading(t_a);
         let r = turn.rate_rad_s;
         // The steady turn's apparent lean and gates, at its start (constant through it but for
         // the Coriolis part's ~1e-5 change with the heading).
         let steady = turn.drive(t_a);
-        let x = steady.apparent * Complex::from_polar(1.0, 0.0);
+        let x = steady.apparent;
         let on = e.is_on(&steady.gates);
         let north = w * lat.cos();
+        let w_u = w * lat.sin();
         let transport = Complex::new(0.0, -v / EARTH_RADIUS_M);
+        let lag = e.level_time_constant_s;
+        // The bearings' drag: k = 1 − i·c/H turns the rates, (c/H)·(r − ω_U) grows the lean.
+        let cd = turn.bearing_drag;
+        let k = Complex::new(1.0, -cd);
+        let grow = cd * (r - w_u);
         let form = match (on, e.law) {
             (false, _) | (true, Law::Proportional) => {
-                let inv_tau = if on { 1.0 / e.time_constant_s } else { 0.0 };
-                Form::Linear {
-                    a: Complex::new(inv_tau, w * lat.sin()),
-                    k: x * inv_tau + transport,
-                    north,
+                let g = if on { 1.0 / e.time_constant_s } else { 0.0 };
+                let rot = Complex::from_polar(1.0, -psi_a);
+                // With the erection off the lean does not depend on the reading.
+                if lag > 0.0 && on {
+                    let c = |x: f64, y: f64| Complex::new(x, y);
+                    let m = [[c(grow, -w_u), -k * g], [c(1.0 / lag, 0.0), c(-1.0 / lag, -r)]];
+                    let forcing = [
+                        Forcing::constant([-k * north, c(0.0, 0.0)]),
+                        Forcing {
+                            a: [k * transport * rot, -x * rot / lag],
+                            b: [c(0.0, 0.0); 2],
+                            mu: c(0.0, -r),
+                        },
+                    ];
+                    Form::Lagged { m, forcing }
+                } else {
+                    Form::Linear {
+                        a: k * g + Complex::new(-grow, w_u),
+                        k: k * (x * g + transport),
+                        north: k * north,
+                    }
                 }
             }
             (true, Law::ConstantRate) => {
@@ -252,45 +289,58 @@ impl Steady {
                         "κ = ε/(|r|·φ_c) = {kappa:.3} exceeds {MAX_KAPPA}: the erection is too fast against the turn for the series"
                     ));
                 }
-                let w_a = u_a * Complex::from_polar(1.0, psi_a);
+                let w_a = a.lean * Complex::from_polar(1.0, psi_a);
                 let earth = -Complex::from_polar(north, psi_a);
-                Form::Series(relay_series((r, w * lat.sin()), phi, eps, w_a, (transport, earth)))
+                Form::Series(relay_series((r, w_u, cd), phi, eps, w_a, (transport, earth)))
             }
         };
-        Ok(Steady { t_a, u_a, psi_a, form })
+        Ok(Steady { t_a, a, psi_a, form })
     }
 
     /// The lean (level frame) at `t` ≥ the steady turn's start: the steady form up to
     /// `end_s`, the roll-out integrated after it, the straight leg beyond.
     fn lean_at(&self, turn: &Turn, e: &Erection, t: f64) -> Result<Complex<f64>, String> {
         let end = turn.end_s;
-        let u_end = self.steady(turn, e, t.min(end))?;
+        let s_end = self.steady(turn, e, t.min(end))?;
         if t <= end {
-            return Ok(u_end);
+            return Ok(s_end.lean);
         }
         let drive = |s: f64| turn.drive(s);
         let out = end + turn.ramp_s;
-        let u = simplified::integrate(e, &drive, (end, t.min(out)), u_end, RAMP_DT_S);
+        let s = simplified::integrate(e, &drive, (end, t.min(out)), s_end, RAMP_DT_S);
         if t <= out {
-            return Ok(u);
+            return Ok(s.lean);
         }
         let psi = turn.heading(out);
         let leg = Leg::straight(turn.speed_m_s, psi, turn.lat_rad, turn.earth_rate_rad_s);
         let rot = Complex::from_polar(1.0, psi);
-        Ok(straight::leg(e, u * rot, &leg, (out, t))? * rot.conj())
+        let ls = LegState { v: s.lean * rot - leg.apparent, reading: s.reading };
+        Ok((straight::leg(e, ls, &leg, (out, t))?.v + leg.apparent) * rot.conj())
     }
 
-    /// The lean (level frame) at `t` in the steady turn.
-    fn steady(&self, turn: &Turn, e: &Erection, t: f64) -> Result<Complex<f64>, String> {
+    /// The state at `t` in the steady turn.
+    fn steady(&self, turn: &Turn, e: &Erection, t: f64) -> Result<State, String> {
         let d = t - self.t_a;
         let r = turn.rate_rad_s;
+        let psi = self.psi_a + r * d;
+        let rot = Complex::from_polar(1.0, psi);
         match &self.form {
+            Form::Lagged { m, forcing } => {
+                let z = lin2::solve(
+                    m,
+                    [self.a.lean, self.a.reading * Complex::from_polar(1.0, -self.psi_a)],
+                    forcing,
+                    d,
+                );
+                Ok(State { lean: z[0], reading: z[1] * rot })
+            }
             Form::Linear { a, k, north } => {
                 let decay = (-a * d).exp();
                 let ramp = if a.norm() > 0.0 { (1.0 - decay) / a } else { Complex::new(d, 0.0) };
                 let wave = (Complex::from_polar(1.0, -r * d) - decay) / (a - Complex::new(0.0, r));
-                Ok(decay * self.u_a + k * Complex::from_polar(1.0, -self.psi_a) * wave
-                    - ramp * *north)
+                let u = decay * self.a.lean + k * Complex::from_polar(1.0, -self.psi_a) * wave
+                    - ramp * *north;
+                Ok(State::settled(u, &turn.drive(t)))
             }
             Form::Series(w) => {
                 let phi = turn.drive(self.t_a).apparent.re;
@@ -305,7 +355,7 @@ impl Steady {
                         phi.abs().to_degrees()
                     ));
                 }
-                Ok(wd * Complex::from_polar(1.0, -(self.psi_a + r * d)))
+                Ok(State::settled(wd * rot.conj(), &turn.drive(t)))
             }
         }
     }
@@ -317,10 +367,10 @@ impl Steady {
 ///   σ·[1 − i·y − (y²/2 + i·x·y) − (x·y² + i·(x²·y − y³/2))].
 ///
 /// Its linear part is a restoring across the apparent vertical at a = ε/|φ_c|, kept in the
-/// operator: `Ẇ = α·W + β·W̄ + …` with α = i·(r − ω_U) − a/2, β = a/2 (−i·a·Im W; ω_U the
-/// level frame's turn about its vertical, Ω·sin λ), a rotation damped at a/2 — the relay acts
-/// across the apparent vertical as a proportional law of time constant |φ_c|/ε. The rest by
-/// orders:
+/// operator: `Ẇ = α·W + β·W̄ + …` with α = k·(i·(r − ω_U) − a/2), β = k·a/2 (−i·a·Im W; ω_U
+/// the level frame's turn about its vertical, Ω·sin λ; k = 1 − i·c/H the bearings' drag,
+/// which multiplies every term), a rotation damped at a/2 — the relay acts across the
+/// apparent vertical as a proportional law of time constant |φ_c|/ε. The rest by orders:
 ///
 ///   W₁: ε·σ + F,  W₁(0) = W_a;
 ///   W₂: −ε·σ·(y₁²/2 + i·x₁·y₁),  W₂(0) = 0;
@@ -330,7 +380,7 @@ impl Steady {
 /// −Ω·cos λ·e^{iψ}, turning with the heading (`earth` its value at the start). The remainder
 /// is O(|w|⁴).
 fn relay_series(
-    (r, w_u): (f64, f64),
+    (r, w_u, drag): (f64, f64, f64),
     phi: f64,
     eps: f64,
     w_a: Complex<f64>,
@@ -339,22 +389,24 @@ fn relay_series(
     let sigma = phi.signum();
     let es = Complex::new(eps * sigma, 0.0);
     let a = eps / phi.abs();
-    let (alpha, beta) = (Complex::new(-0.5 * a, r - w_u), 0.5 * a);
+    let k = Complex::new(1.0, -drag);
+    let (alpha, beta) = (k * Complex::new(-0.5 * a, r - w_u), k * (0.5 * a));
     let i = Complex::<f64>::i();
     let zero = Complex::new(0.0, 0.0);
-    let g1 = Quasi::constant(es + transport).add(&Quasi::exp(earth, Complex::new(0.0, r)));
+    let g1 =
+        Quasi::constant(k * (es + transport)).add(&Quasi::exp(k * earth, Complex::new(0.0, r)));
     let w1 = g1.solve_coupled(alpha, beta, w_a);
     let inv = Complex::new(1.0 / phi, 0.0);
     let n1 = w1.scale(inv);
     let (x1, y1) = (n1.re(), n1.im());
     let y1y1 = y1.mul(&y1);
-    let h2 = y1y1.scale(Complex::new(0.5, 0.0)).add(&x1.mul(&y1).scale(i)).scale(-es);
+    let h2 = y1y1.scale(Complex::new(0.5, 0.0)).add(&x1.mul(&y1).scale(i)).scale(-es * k);
     let w2 = h2.solve_coupled(alpha, beta, zero);
     let n2 = w2.scale(inv);
     let (x2, y2) = (n2.re(), n2.im());
     let cross = x1.mul(&y2).add(&x2.mul(&y1)).scale(i);
     let cubic = x1.mul(&x1).mul(&y1).add(&y1y1.mul(&y1).scale(Complex::new(-0.5, 0.0))).scale(i);
-    let h3 = cross.add(&y1.mul(&y2)).add(&x1.mul(&y1y1)).add(&cubic).scale(-es);
+    let h3 = cross.add(&y1.mul(&y2)).add(&x1.mul(&y1y1)).add(&cubic).scale(-es * k);
     let w3 = h3.solve_coupled(alpha, beta, zero);
     w1.add(&w2).add(&w3)
 }
