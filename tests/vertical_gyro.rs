@@ -8,6 +8,7 @@ use gyro_rig::base::profile::TurnProfile;
 use gyro_rig::base::units::{EARTH_RATE_RAD_S, rad};
 use gyro_rig::config::scenario::Scenario;
 use gyro_rig::instruments::vertical_gyro::erection::{Erection, Law, rad_s_from_deg_per_min};
+use gyro_rig::instruments::vertical_gyro::keys::Vertical;
 use gyro_rig::instruments::vertical_gyro::plant::{Settings, VgPlant};
 use gyro_rig::instruments::vertical_gyro::theory::acceleration::{
     Acceleration, acceleration_error,
@@ -172,7 +173,7 @@ fn steady_tilt_matches_its_closed_form() {
     let mut worst: f64 = 0.0;
     for (l, dur) in [(Law::Proportional, 500.0), (Law::ConstantRate, 250.0)] {
         let e = law(l, 2.5, 40.0);
-        let cf = steady_lean(&e, &leg).unwrap();
+        let cf = steady_lean(&e, Complex::new(0.0, 0.0), &leg).unwrap();
         let (tr, _) = multibody(&m, &s, &e, Complex::new(0.0, 0.0), dur, 0.05);
         // The mean over the last 50 s: the relay chatters on the dead band's edge.
         let (p, r) = tr.mean_from(dur - 50.0);
@@ -355,4 +356,57 @@ fn the_levels_lag_keeps_the_relays_limit_cycle_on_the_edge() {
     }
     assert!(off[0] < 1.2e-4, "{}", off[0]);
     assert!(off[1] > 2e-4, "{}", off[1]);
+}
+
+/// A staged scenario of the vertical gyro (src/instruments/vertical_gyro/scenarios/): its deck
+/// as the rig reads it (the file less `instrument` and `[vertical]`, which the rig does not
+/// know yet) and its `[vertical]` keys, checked.
+fn staged(name: &str) -> (DeckMotion, Settings, gyro_rig::config::resolve::Resolved, Vertical) {
+    let path = format!(
+        "{}/src/instruments/vertical_gyro/scenarios/{name}.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let text = std::fs::read_to_string(&path).unwrap();
+    let mut table: toml::Table = text.parse().unwrap();
+    assert_eq!(
+        table.remove("instrument").and_then(|v| v.as_str().map(String::from)).as_deref(),
+        Some("vertical-gyro"),
+        "{path}"
+    );
+    let vertical: Vertical = table
+        .remove("vertical")
+        .expect("a [vertical] table")
+        .try_into()
+        .unwrap_or_else(|e| panic!("{path}: {e}"));
+    vertical.validate().unwrap_or_else(|e| panic!("{path}: {e}"));
+    let s = Scenario::from_toml(&toml::to_string(&table).unwrap(), &path, &[])
+        .unwrap_or_else(|e| panic!("{path}: {e:?}"));
+    let r = s.resolve();
+    let settings = Settings {
+        model_path: None,
+        timestep_s: r.plant.timestep_s,
+        integrator: r.plant.integrator,
+        offset_m: r.plant.offset_m,
+    };
+    (DeckMotion::of(&r), settings, r, vertical)
+}
+
+/// Every staged scenario loads: its deck as a rig scenario, its `[vertical]` keys in range, and
+/// the plant takes its erection system (the nutation checks).
+#[test]
+fn staged_scenarios_load() {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/src/instruments/vertical_gyro/scenarios");
+    let mut n = 0;
+    for e in std::fs::read_dir(dir).unwrap() {
+        let p = e.unwrap().path();
+        if p.extension().is_some_and(|x| x == "toml") {
+            let (_, s, _, v) = staged(p.file_stem().unwrap().to_str().unwrap());
+            let plant = VgPlant::new(&s).unwrap();
+            plant
+                .check_erection(&v.erection())
+                .unwrap_or_else(|e| panic!("{}: {e:?}", p.display()));
+            n += 1;
+        }
+    }
+    assert_eq!(n, 6, "the six staged scenarios");
 }

@@ -3,5 +3,6 @@
 //! docs/vertical-gyro.md).
 
 pub mod erection;
+pub mod keys;
 pub mod plant;
 pub mod theory;

@@ -154,6 +154,46 @@ impl VgPlant {
         })
     }
 
+    /// Checks the erection system against the model's nutation (bad input otherwise): the
+    /// proportional law feeds the nutation at 1/τ, which the bearings must outdamp,
+    /// ½·(c_i/I_i + c_o/I_o) > 1/τ (the nutation pair's real part, −½·(c_i/I_i + c_o/I_o) + 1/τ,
+    /// docs/vertical-gyro.md#parameters); the relay switches with whatever the sensor reads, so
+    /// its level must read the nutation attenuated, ω_n·T ≥ 5 (read directly the relay pumps it:
+    /// 6.6e-4 rad off the dead band's edge, tests/vertical_gyro.rs).
+    pub fn check_erection(&self, e: &Erection) -> Result<(), RigError> {
+        let p = &self.params;
+        let decay = 0.5
+            * (p.inner_damping_n_m_s_rad / p.inner_inertia_kg_m2
+                + p.outer_damping_n_m_s_rad / p.outer_inertia_kg_m2);
+        match e.law {
+            crate::instruments::vertical_gyro::erection::Law::Proportional => {
+                let tau = e.time_constant_s.min(if e.fast_erect_s > 0.0 {
+                    e.fast_time_constant_s
+                } else {
+                    f64::INFINITY
+                });
+                if 1.0 / tau >= decay {
+                    return Err(RigError::input(format!(
+                        "vertical: the proportional law's time constant {tau} s feeds the nutation faster than the bearings damp it ({decay:.4} 1/s): use a time constant above {:.2} s (docs/vertical-gyro.md#parameters)",
+                        1.0 / decay
+                    )));
+                }
+            }
+            crate::instruments::vertical_gyro::erection::Law::ConstantRate => {
+                let x = p.nutation_rad_s * e.level_time_constant_s;
+                if x < 5.0 {
+                    return Err(RigError::input(format!(
+                        "vertical.level_time_constant_s = {} is too short for the constant-rate law: its level reads the {:.1} rad/s nutation nearly unattenuated (ω_n·T = {x:.2} < 5) and the relay pumps it; use at least {:.4} s (docs/vertical-gyro.md#the-erection-sensor)",
+                        e.level_time_constant_s,
+                        p.nutation_rad_s,
+                        5.0 / p.nutation_rad_s
+                    )));
+                }
+            }
+        }
+        Ok(())
+    }
+
     /// Places the deck on its trajectory at t = 0 and the case with its spin axis leaning by
     /// `lean` (level frame: East + i·North, rad of tilt), turning in space only along its spin
     /// axis (no nutation); spins the rotor.

@@ -105,7 +105,7 @@ pub fn acceleration_error(
     let w_end = match Acting::of(e, acc.start_s, on) {
         Acting::Off { level_s } => linear(0.0, level_s),
         Acting::Linear { time_constant_s: tau, level_s } => linear(1.0 / tau, level_s),
-        Acting::Relay { rate_rad_s: eps, dead_band_rad: delta } => {
+        Acting::Relay { rate_rad_s: eps, dead_band_rad: delta, .. } => {
             // The pitch lean y: ẏ = ε·sign(φ_a − y) + Im D(t) until |φ_a − y| = δ.
             let s = (phi_a - w_a.im).signum();
             let rise = |tt: f64| s * eps * tt + d0.im * tt + 0.5 * d1.im * tt * tt;

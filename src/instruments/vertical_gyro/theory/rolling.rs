@@ -36,6 +36,12 @@ use nalgebra::{Complex, Matrix2, Vector2};
 /// relative order (ε/(σ·A))², 4% at 0.2.
 pub const MAX_SWING_RATIO: f64 = 0.2;
 
+/// The largest RMS of the gyro's own swing over the motion's period, against the apparent
+/// vertical's, the averaged field is used at (a sea's groups leave the relay undithered in
+/// their lulls, and its own swing grows; measured: 0.3% off the multibody model at 0.025 on
+/// the paper's deck, 0.9% at 0.043 and 2.8% at 0.114 in the rough sea).
+pub const MAX_OWN_SWING: f64 = 0.12;
+
 /// The apparent vertical's swing over one period of the motion, equally spaced samples:
 /// its lean (heading frame, rad) and whether the erection is on.
 #[derive(Debug, Clone, PartialEq)]
@@ -85,6 +91,8 @@ pub struct RollingTilt {
     pub roll_error_rad: f64,
     /// |W − ⟨X⟩|/|D|: the time constant the swing makes of the law along the drift (s).
     pub time_constant_s: f64,
+    /// The gyro's own swing over the period, RMS, against the apparent vertical's.
+    pub own_swing_ratio: f64,
 }
 
 /// The steady lean of the gyro on `swing` against the drift `d` (heading frame, rad/s) with
@@ -114,6 +122,7 @@ pub fn steady_on_swing(
     let mut seen = swing.clone();
     seen.apparent = lag(&swing.apparent);
     let mut lean = mean;
+    let mut own = 0.0;
     for _ in 0..4 {
         for _ in 0..6 {
             lean = match e.law {
@@ -133,15 +142,22 @@ pub fn steady_on_swing(
             };
         }
         let osc = own_swing(e, swing, lean, &seen);
+        own = (osc.iter().map(|o| o.norm_sqr()).sum::<f64>() / n).sqrt() / swing.rms();
         let shifted: Vec<Complex<f64>> =
             swing.apparent.iter().zip(&osc).map(|(x, o)| x - o).collect();
         seen.apparent = lag(&shifted);
+    }
+    if own > MAX_OWN_SWING {
+        return Err(format!(
+            "the gyro's own swing over the motion is {own:.2} of the apparent vertical's (above {MAX_OWN_SWING}): the averaged field does not hold"
+        ));
     }
     Ok(RollingTilt {
         lean,
         pitch_error_rad: lean.im,
         roll_error_rad: -lean.re,
         time_constant_s: if d.norm() > 0.0 { (lean - mean).norm() / d.norm() } else { f64::NAN },
+        own_swing_ratio: own,
     })
 }
 

@@ -26,9 +26,11 @@ const BISECT_REL: f64 = 1e-13;
 /// (erection cut out).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Acting {
+    /// The relay, its sensor's lag `level_s` (s).
     Relay {
         rate_rad_s: f64,
         dead_band_rad: f64,
+        level_s: f64,
     },
     /// The proportional law on the reading through the level's lag `level_s` (s).
     Linear {
@@ -50,7 +52,7 @@ impl Acting {
         let s = e.at(t_s);
         match e.law {
             Law::ConstantRate => {
-                Acting::Relay { rate_rad_s: s.rate_rad_s, dead_band_rad: e.dead_band_rad }
+                Acting::Relay { rate_rad_s: s.rate_rad_s, dead_band_rad: e.dead_band_rad, level_s }
             }
             Law::Proportional => Acting::Linear { time_constant_s: s.time_constant_s, level_s },
         }
@@ -161,21 +163,22 @@ pub fn propagate(law: Acting, s0: LegState, leg: &Leg, t_s: f64) -> Result<LegSt
         // within a few T.
         Acting::Off { .. } => Ok(linear(0.0, 0.0)),
         Acting::Linear { time_constant_s: tau, level_s } => Ok(linear(1.0 / tau, level_s)),
-        Acting::Relay { rate_rad_s, dead_band_rad } => {
-            relay(s0.v, d, (rate_rad_s, dead_band_rad), leg.vertical_rate_rad_s, t_s)
+        Acting::Relay { rate_rad_s, dead_band_rad, level_s } => {
+            relay(s0.v, d, (rate_rad_s, dead_band_rad, level_s), leg.vertical_rate_rad_s, t_s)
                 .map(LegState::settled)
         }
     }
 }
 
 /// The relay's three phases: outside the band the pursuit of the apparent vertical against the
-/// drift ([`Pursuit`]); inside it the free drift V + D·t; on its edge, with the drift
-/// outwards, the slide along the edge ([`slide`]). The level frame's turn ω_U enters the slide
-/// only.
+/// drift ([`Pursuit`]), which runs on past the edge until the lagged reading reaches it, a
+/// closing speed c times T into the band (the reading of a steady ramp is c·T behind it);
+/// inside the band the free drift V + D·t; on its edge, with the drift outwards, the slide
+/// along the edge ([`slide`]). The level frame's turn ω_U enters the slide only.
 fn relay(
     v0: Complex<f64>,
     d: Complex<f64>,
-    (eps, delta): (f64, f64),
+    (eps, delta, lag): (f64, f64, f64),
     w_u: f64,
     t_s: f64,
 ) -> Result<Complex<f64>, String> {
@@ -194,11 +197,15 @@ fn relay(
         let r = v.norm();
         if r > delta * (1.0 + 1e-12) {
             let p = Pursuit::new(v, d, eps);
-            let t_in = p.time_to(delta);
+            // The closing speed at the edge, ε − |D|·cos χ, from the direction there.
+            let at_edge = p.at_radius(delta);
+            let c = eps - (d * at_edge.conj()).re / delta;
+            let stop = (delta - c * lag).max(0.0).min(r);
+            let t_in = p.time_to(stop);
             if t_in >= left {
                 return Ok(p.after(left));
             }
-            v = p.at_radius(delta);
+            v = p.at_radius(stop);
             left -= t_in;
         } else if d.norm() == 0.0 {
             return Ok(v);
@@ -249,12 +256,21 @@ struct Pursuit {
     /// χ₀ folded into [0, π] and the sign it had (the motion is symmetric about D).
     chi0: f64,
     sign: f64,
+    /// V₀'s direction (the straight path's).
+    dir0: f64,
 }
 
 impl Pursuit {
     fn new(v0: Complex<f64>, d: Complex<f64>, eps: f64) -> Pursuit {
         let chi = if d.norm() > 0.0 { (v0 / d).arg() } else { 0.0 };
-        Pursuit { r0: v0.norm(), d, eps, chi0: chi.abs(), sign: if chi < 0.0 { -1.0 } else { 1.0 } }
+        Pursuit {
+            r0: v0.norm(),
+            d,
+            eps,
+            chi0: chi.abs(),
+            sign: if chi < 0.0 { -1.0 } else { 1.0 },
+            dir0: v0.arg(),
+        }
     }
 
     fn k(&self) -> f64 {
@@ -295,7 +311,7 @@ impl Pursuit {
     }
 
     fn v0_dir(&self) -> f64 {
-        if self.d.norm() > 0.0 { self.d.arg() + self.sign * self.chi0 } else { 0.0 }
+        self.dir0
     }
 
     /// Time for |V| to fall to `r` (≤ r₀).
@@ -448,7 +464,7 @@ fn first_within(
 /// A time by which the law has settled to its steady state from `v0`.
 fn steady_horizon(law: Acting, v0: Complex<f64>, d: Complex<f64>) -> f64 {
     match law {
-        Acting::Relay { rate_rad_s, dead_band_rad } => {
+        Acting::Relay { rate_rad_s, dead_band_rad, .. } => {
             let reach = v0.norm() / (rate_rad_s - d.norm());
             let slide = if d.norm() > 0.0 { 40.0 * dead_band_rad / d.norm() } else { 0.0 };
             reach + slide + 2.0 * dead_band_rad / rate_rad_s
@@ -458,18 +474,20 @@ fn steady_horizon(law: Acting, v0: Complex<f64>, d: Complex<f64>) -> f64 {
     }
 }
 
-/// The steady lean W (heading frame, rad) on a straight leg. Proportional: X + D′/a
-/// (≈ X + τ·D for ω_U·τ ≪ 1; the lag holds Y = V in the steady state). Constant-rate: on the dead band's edge, V = δ·e^{iθ}, where the
-/// edge's tangential rate vanishes, |D′|·sin(arg D′ − θ) = ω_U·δ (θ = arg D′ for ω_U = 0);
-/// with no drift the gyro stays wherever in the band the erection left it, and X is returned.
-pub fn steady_lean(e: &Erection, leg: &Leg) -> Result<Complex<f64>, String> {
+/// The steady lean W (heading frame, rad) on a straight leg from the start `w0`.
+/// Proportional: X + D′/a (≈ X + τ·D for ω_U·τ ≪ 1; the lag holds Y = V in the steady state),
+/// whatever the start. Constant-rate: on the dead band's edge, V = δ·e^{iθ}, where the edge's
+/// tangential rate vanishes, |D′|·sin(arg D′ − θ) = ω_U·δ (θ = arg D′ for ω_U = 0), about which
+/// the level's lag makes the relay chatter by ~ε·T; with no drift the gyro rests where the
+/// erection from `w0` left it, the lag's c·T inside the edge ([`propagate`]).
+pub fn steady_lean(e: &Erection, w0: Complex<f64>, leg: &Leg) -> Result<Complex<f64>, String> {
     let d = leg.v_drift();
     let x = leg.apparent;
     match Acting::of(e, f64::INFINITY, true) {
         Acting::Linear { time_constant_s, .. } => {
             Ok(x + d / Complex::new(1.0 / time_constant_s, leg.vertical_rate_rad_s))
         }
-        Acting::Relay { rate_rad_s, dead_band_rad } => {
+        Acting::Relay { rate_rad_s, dead_band_rad, .. } => {
             if rate_rad_s <= d.norm() {
                 return Err(format!(
                     "the erection rate {rate_rad_s:.3e} rad/s does not exceed the drift {:.3e} rad/s",
@@ -477,7 +495,12 @@ pub fn steady_lean(e: &Erection, leg: &Leg) -> Result<Complex<f64>, String> {
                 ));
             }
             if d.norm() == 0.0 {
-                return Ok(x);
+                let mut s = LegState::settled(w0 - x);
+                for (law, len) in stages(e) {
+                    let len = if len.is_finite() { len } else { steady_horizon(law, s.v, d) };
+                    s = propagate(law, s, leg, len)?;
+                }
+                return Ok(s.v + x);
             }
             let s = leg.vertical_rate_rad_s * dead_band_rad / d.norm();
             if s.abs() >= 1.0 {

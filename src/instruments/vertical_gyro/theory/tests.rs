@@ -117,8 +117,8 @@ fn steady_tilt_matches_the_simplified_model() {
         // At the latitude the run ends at (30 m/s for 1500 s moves it by up to 0.4°).
         let lat_end =
             lat + (v * dur * rad(heading).cos() / crate::base::units::EARTH_RADIUS_M).to_degrees();
-        let cf = steady_lean(&e, &Leg::straight(v, rad(heading), rad(lat_end), EARTH_RATE_RAD_S))
-            .unwrap();
+        let leg = Leg::straight(v, rad(heading), rad(lat_end), EARTH_RATE_RAD_S);
+        let cf = steady_lean(&e, Complex::new(0.0, 0.0), &leg).unwrap();
         let s = simplified::run(&m, &e, Complex::new(0.0, 0.0), dur, 1.0);
         let k = s.t_s.len() - 1;
         let sm = Complex::new(-s.roll_error_rad[k], s.pitch_error_rad[k]);
@@ -131,6 +131,27 @@ fn steady_tilt_matches_the_simplified_model() {
     }
     println!("largest relative difference {worst:.3e}");
     assert!(worst < 5e-3, "{worst}");
+}
+
+/// With no drift (at rest, the Earth not turning) the relay rests where its erection left it:
+/// the lagged reading stops it c·T inside the dead band's edge, c the closing speed — from 5°
+/// with and without fast erection, against the simplified model. Measured: 1.2e-6 and 9.7e-6
+/// rad apart (the model's relay switches within its step: ε·dt = 5.8e-5 rad at 20 °/min);
+/// bound 3e-5 rad, against an overshoot of ε·T = 1.2e-3 rad at 20 °/min.
+#[test]
+fn the_relay_rests_inside_its_band_after_the_lagged_erection() {
+    for fast in [0.0, 30.0] {
+        let mut e = law(Law::ConstantRate, 2.5, 0.0);
+        e.fast_erect_s = fast;
+        let w0 = initial_lean(rad(5.0), 0.0, 0.0);
+        let cf = steady_lean(&e, w0, &Leg::straight(0.0, 0.0, 0.0, 0.0)).unwrap();
+        let s = simplified::run(&straight(0.0, 0.0, 0.0, false, 200.0), &e, w0, 200.0, 1.0);
+        let sm = *s.lean.last().unwrap();
+        println!("fast {fast}: closed {:.6e}, simplified {:.6e}", cf.norm(), sm.norm());
+        assert!((cf - sm).norm() < 3e-5, "{cf} vs {sm}");
+        let stage = if fast > 0.0 { e.fast_rate_rad_s } else { e.rate_rad_s };
+        assert!((cf.norm() - (e.dead_band_rad - stage * e.level_time_constant_s)).abs() < 1e-6);
+    }
 }
 
 /// A coordinated turn at constant speed from `t0` for `angle_deg` at `rate_deg_s`.
