@@ -14,15 +14,17 @@
 //!
 //! It takes the rig's own flags (`gyro_rig::cli::args`: `--mode`, `--scenario`, `--set`,
 //! `--out`, `--runs-dir`, `--force`, `--no-record`, `--no-plots`) and runs through the rig's
-//! pipeline (`experiment::run` with `RunOptions::with_law`): the scenario's digital layer
+//! pipeline (`pipeline::run` with `RunOptions::with_law`): the scenario's digital layer
 //! (sample rate, sensor errors, torque limit), the recording, the plots and the summary, kept in
 //! the run history `out/NAME/<time>-<hash>/` as `rig run` keeps them, or in `--out DIR`.
 
 use clap::Parser;
 use gyro_rig::cli::args::{OutputArgs, ScenarioArgs};
-use gyro_rig::experiment::{self, RunOptions};
+use gyro_rig::instruments::directional_gyro::physics::correction::{
+    CorrectionLaw, LawInput, Torques,
+};
+use gyro_rig::instruments::directional_gyro::pipeline::{self, RunOptions};
 use gyro_rig::motion::deck_angular_velocity;
-use gyro_rig::physics::correction::{CorrectionLaw, LawInput, Torques};
 use std::process::ExitCode;
 
 /// Relay erection with a dead band and a rate cut-out.
@@ -102,7 +104,7 @@ fn main() -> ExitCode {
     );
     let result = cli.which.load(None).and_then(|(scenario, origin)| {
         let target = cli.output.target(&scenario);
-        let invocation = experiment::Invocation {
+        let invocation = pipeline::Invocation {
             origin: Some(origin),
             overrides: cli.which.sets.clone(),
             overwrite: cli.output.force,
@@ -115,7 +117,7 @@ fn main() -> ExitCode {
             invocation,
             ..RunOptions::default()
         };
-        let run = experiment::run(&scenario, &opts.with_law(move || law.clone()))?;
+        let run = pipeline::run(&scenario, &opts.with_law(move || law.clone()))?;
         if let Some(note) =
             target.finish(&scenario.name, run.summary.recording.is_some(), !cli.output.no_plots)?
         {

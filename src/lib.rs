@@ -44,17 +44,15 @@
 
 pub mod base;
 pub mod cli;
-pub mod compass;
 pub mod config;
 pub mod estimate;
-pub mod experiment;
 pub mod instrument;
+pub mod instruments;
 pub mod motion;
 pub mod output;
 pub mod outside;
 pub mod physics;
 pub mod programme;
-pub mod theory;
 pub mod tools;
 
 pub use base::error::RigError;

@@ -7,11 +7,11 @@ use gyro_rig::cli::args::{OutputArgs, ScenarioArgs};
 use gyro_rig::config::builtin;
 use gyro_rig::config::scenario::{self, Scenario};
 use gyro_rig::config::source::Source;
-use gyro_rig::experiment::{self, RunOptions};
+use gyro_rig::instruments::directional_gyro::compare;
+use gyro_rig::instruments::directional_gyro::physics::plant::Plant;
+use gyro_rig::instruments::directional_gyro::pipeline::{self, RunOptions};
+use gyro_rig::instruments::directional_gyro::record::Live;
 use gyro_rig::output::history;
-use gyro_rig::output::record::Live;
-use gyro_rig::physics::plant::Plant;
-use gyro_rig::tools::compare;
 use gyro_rig::tools::sweep::{self, Param, SweepResult, SweepSpec};
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -99,10 +99,10 @@ enum Command {
         #[arg(long)]
         json: bool,
         /// Repetitions (the median is reported).
-        #[arg(long, default_value_t = gyro_rig::tools::bench::DEFAULT_REPS)]
+        #[arg(long, default_value_t = gyro_rig::instruments::directional_gyro::bench::DEFAULT_REPS)]
         reps: usize,
         /// Simulated time per variant and repetition (s).
-        #[arg(long, default_value_t = gyro_rig::tools::bench::DEFAULT_DURATION_S)]
+        #[arg(long, default_value_t = gyro_rig::instruments::directional_gyro::bench::DEFAULT_DURATION_S)]
         duration_s: f64,
         /// Skip the two-threads line.
         #[arg(long)]
@@ -370,12 +370,15 @@ fn print_sweep(r: &SweepResult, json: bool) {
         print_part_rows(r, part);
         return;
     }
-    println!("drift (deg/h); {}: not applicable", gyro_rig::output::report::NA);
+    println!(
+        "drift (deg/h); {}: not applicable",
+        gyro_rig::instruments::directional_gyro::summary::NA
+    );
     println!(
         "{:>6} {:>24} {:>12} {:>12} {:>12}  status",
         "index", "values", "multibody", "simplified", "closed form"
     );
-    let f = |v: Option<f64>| gyro_rig::output::report::num(v);
+    let f = |v: Option<f64>| gyro_rig::instruments::directional_gyro::summary::num(v);
     for row in &r.rows {
         println!(
             "{:>6} {:>24} {:>12} {:>12} {:>12}  {}",
@@ -396,13 +399,13 @@ fn print_part_rows(r: &SweepResult, part: &gyro_rig::instrument::part::Part) {
     let simplified = format!("simplified.{measured}");
     println!(
         "{label} ({unit}), period (s); all columns in sweep.csv; {}: not applicable",
-        gyro_rig::output::report::NA
+        gyro_rig::instruments::directional_gyro::summary::NA
     );
     println!(
         "{:>6} {:>24} {:>12} {:>12} {:>12} {:>10} {:>10}  status",
         "index", "values", "multibody", "simplified", "closed form", "period", "period cf"
     );
-    let f = |v: Option<f64>| gyro_rig::output::report::num(v);
+    let f = |v: Option<f64>| gyro_rig::instruments::directional_gyro::summary::num(v);
     for row in &r.rows {
         let get = |name: &str| row.columns.get(name).copied();
         println!(
@@ -548,7 +551,11 @@ fn supported(s: &Scenario, command: &str, origin: &str) -> Result<(), RigError> 
 /// The exit code of a command whose numbers come from one run (docs/cli.md#exit-codes): 3 when
 /// it diverged, 130/143 when interrupted, else 0; says so on stderr as `rig: {what}… ; {tail}`.
 /// Never 0 on partial numbers.
-fn ending_exit(what: &str, tail: &str, sum: &gyro_rig::output::report::Summary) -> i32 {
+fn ending_exit(
+    what: &str,
+    tail: &str,
+    sum: &gyro_rig::instruments::directional_gyro::summary::Summary,
+) -> i32 {
     if sum.diverged {
         eprintln!(
             "rig: {what}simulation diverged at t = {:.3} s: {}; {tail}",
@@ -573,13 +580,16 @@ fn ending_exit(what: &str, tail: &str, sum: &gyro_rig::output::report::Summary) 
 }
 
 /// [`ending_exit`] for a command named `what` whose outputs are not files (e.g. `rig compare`).
-fn partial_exit(what: &str, sum: &gyro_rig::output::report::Summary) -> i32 {
+fn partial_exit(
+    what: &str,
+    sum: &gyro_rig::instruments::directional_gyro::summary::Summary,
+) -> i32 {
     ending_exit(&format!("{what}: "), "the numbers are partial", sum)
 }
 
 /// Prints a run's summary; the exit code says how it ended (docs/cli.md#exit-codes).
 fn finish_run(
-    sum: &gyro_rig::output::report::Summary,
+    sum: &gyro_rig::instruments::directional_gyro::summary::Summary,
     json: bool,
     plots: bool,
     out: &std::path::Path,
@@ -614,7 +624,7 @@ fn check_model(path: &std::path::Path) -> Result<i32, RigError> {
 /// Loads an MJCF and checks the rig's contract: bad input naming every missing or wrong element.
 fn model_contract(path: &std::path::Path) -> Result<(), RigError> {
     let origin = path.display().to_string();
-    let m = gyro_rig::physics::plant::load_model(Some(&origin))
+    let m = gyro_rig::instruments::directional_gyro::physics::plant::load_model(Some(&origin))
         .map_err(|e| RigError::input(format!("model {origin}: {e}")))?;
     let problems = Plant::contract_problems(&m);
     if problems.is_empty() {
@@ -655,7 +665,7 @@ fn run_cmd(
     let target = output.target(&s);
     let plots = !output.no_plots;
     interrupt::install()?;
-    let invocation = experiment::Invocation {
+    let invocation = pipeline::Invocation {
         origin: Some(origin.clone()),
         overrides: which
             .sets
@@ -674,7 +684,7 @@ fn run_cmd(
         invocation,
         ..RunOptions::default()
     };
-    let run = experiment::run(&s, &opts).map_err(|e| scenario::with_origin(&origin, e))?;
+    let run = pipeline::run(&s, &opts).map_err(|e| scenario::with_origin(&origin, e))?;
     conclude(&target, &s.name, &run.summary, json, plots)
 }
 
@@ -683,7 +693,7 @@ fn run_cmd(
 fn conclude(
     target: &gyro_rig::cli::args::RunTarget,
     name: &str,
-    sum: &gyro_rig::output::report::Summary,
+    sum: &gyro_rig::instruments::directional_gyro::summary::Summary,
     json: bool,
     plots: bool,
 ) -> Result<i32, RigError> {
@@ -762,7 +772,7 @@ fn serve_cmd(
         // loop would hold up its control instants.
         progress: !json && !client.realtime,
         plots,
-        invocation: experiment::Invocation {
+        invocation: pipeline::Invocation {
             origin: Some(origin.clone()),
             overrides: which.sets.clone(),
             overwrite: output.force,
@@ -829,12 +839,12 @@ fn fmu_cmd(which: &ScenarioArgs, out: Option<PathBuf>) -> Result<i32, RigError> 
 fn bench_cmd(
     which: &ScenarioArgs,
     json: bool,
-    opts: gyro_rig::tools::bench::BenchOptions,
+    opts: gyro_rig::instruments::directional_gyro::bench::BenchOptions,
 ) -> Result<i32, RigError> {
     let (s, origin) = load(which, Some("positional"))?;
     supported(&s, "bench", &origin)?;
-    let r =
-        gyro_rig::tools::bench::run(&s, &opts).map_err(|e| scenario::with_origin(&origin, e))?;
+    let r = gyro_rig::instruments::directional_gyro::bench::run(&s, &opts)
+        .map_err(|e| scenario::with_origin(&origin, e))?;
     if json {
         println!("{}", serde_json::to_string(&r).expect("bench report serialises"));
     } else {
@@ -864,7 +874,7 @@ fn compare_cmd(
             (s, origin, None)
         }
     };
-    if s.instrument == gyro_rig::config::instrument::Instrument::Gyrocompass {
+    if s.instrument == gyro_rig::instruments::gyrocompass::config::Instrument::Gyrocompass {
         return compass_compare_cmd(&s, &origin, finished.as_ref(), json);
     }
     supported(&s, "compare", &origin)?;
@@ -888,7 +898,7 @@ fn compare_cmd(
     Ok(compare_exit(c.multibody_summary.as_ref(), c.diverged, c.interrupted))
 }
 
-/// `rig compare` of a gyro-compass scenario (gyro_rig::tools::compass_compare): the run here,
+/// `rig compare` of a gyro-compass scenario (gyro_rig::instruments::gyrocompass::compare): the run here,
 /// or the finished run's summary `finished` (`--run`).
 fn compass_compare_cmd(
     s: &Scenario,
@@ -896,7 +906,7 @@ fn compass_compare_cmd(
     finished: Option<&serde_json::Value>,
     json: bool,
 ) -> Result<i32, RigError> {
-    use gyro_rig::tools::compass_compare;
+    use gyro_rig::instruments::gyrocompass::compare as compass_compare;
     let c = match finished {
         Some(v) => {
             let mut c = compass_compare::compare_finished(s, v)
@@ -920,7 +930,7 @@ fn compass_compare_cmd(
 
 /// `rig compare`'s exit code: as the run ended when it ran here, else as the finished run did.
 fn compare_exit(
-    sum: Option<&gyro_rig::output::report::Summary>,
+    sum: Option<&gyro_rig::instruments::directional_gyro::summary::Summary>,
     diverged: bool,
     interrupted: bool,
 ) -> i32 {
@@ -943,8 +953,8 @@ fn analytic_cmd(which: &ScenarioArgs) -> Result<i32, RigError> {
     let (s, origin) = load(which, None)?;
     supported(&s, "analytic", &origin)?;
     let report = match s.instrument {
-        gyro_rig::config::instrument::Instrument::Gyrocompass => {
-            gyro_rig::instrument::compass::analytic_report(&s)
+        gyro_rig::instruments::gyrocompass::config::Instrument::Gyrocompass => {
+            gyro_rig::instruments::gyrocompass::part::analytic_report(&s)
                 .map_err(|e| scenario::with_origin(&origin, e))?
         }
         _ => compare::analytic_report(&s),
@@ -986,10 +996,14 @@ fn check_cmd(
         which.scenario = file;
     }
     let (s, origin) = load(&which, None)?;
-    let ok = if s.instrument == gyro_rig::config::instrument::Instrument::Gyrocompass {
+    let ok = if s.instrument == gyro_rig::instruments::gyrocompass::config::Instrument::Gyrocompass
+    {
         // The compass's own model and timestep bound (its contract is its own: docs/gyrocompass.md).
-        let plant = gyro_rig::compass::plant::CompassPlant::new(&s.resolve().plant, &s.compass)
-            .map_err(|e| scenario::with_origin(&origin, e))?;
+        let plant = gyro_rig::instruments::gyrocompass::plant::CompassPlant::new(
+            &s.resolve().plant,
+            &s.compass,
+        )
+        .map_err(|e| scenario::with_origin(&origin, e))?;
         format!(
             "{origin}: ok ({}, instrument gyrocompass, ω_n·dt = {:.3})",
             s.name,
@@ -1044,7 +1058,7 @@ fn main() -> ExitCode {
             frontier,
             speedup_duration_s,
         } => {
-            let opts = gyro_rig::tools::bench::BenchOptions {
+            let opts = gyro_rig::instruments::directional_gyro::bench::BenchOptions {
                 reps,
                 duration_s,
                 parallel: !no_parallel,

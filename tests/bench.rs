@@ -3,8 +3,8 @@
 
 mod common;
 use common::scenario;
-use gyro_rig::experiment::{self, RunOptions};
-use gyro_rig::tools::bench::{self, BenchOptions};
+use gyro_rig::instruments::directional_gyro::bench::{self, BenchOptions};
+use gyro_rig::instruments::directional_gyro::pipeline::{self, RunOptions};
 use serde_json::Value;
 
 /// Shortest run the paper scenario allows: its settle_s is 30 s and must be < duration_s.
@@ -90,7 +90,7 @@ fn bare_and_rig_loops_step_the_same_steps() {
     let a = bench::bare_loop(&s).unwrap();
     let b = bench::rig_loop(&s, false).unwrap();
     let c = bench::rig_loop(&s, true).unwrap();
-    let run = experiment::run(&s, &RunOptions::default()).unwrap();
+    let run = pipeline::run(&s, &RunOptions::default()).unwrap();
     assert_eq!(a.steps, SHORT_STEPS);
     assert_eq!(a.steps, b.steps);
     assert_eq!(a.steps, c.steps);
@@ -126,11 +126,10 @@ fn bench_rejects_bad_duration() {
 /// `sensordata`, which the lean controller does not read). The stale sensor does change it.
 #[test]
 fn engine_switches_leave_the_summary_unchanged() {
-    use gyro_rig::physics::plant::Engine;
+    use gyro_rig::instruments::directional_gyro::physics::plant::Engine;
     let s = scenario("paper-positional-phase90", &["sim.duration_s=45", "sim.settle_s=10"]);
     let summary = |engine: Engine| {
-        let out =
-            experiment::run(&s, &RunOptions { engine, ..RunOptions::default() }).expect("run");
+        let out = pipeline::run(&s, &RunOptions { engine, ..RunOptions::default() }).expect("run");
         let mut j = serde_json::to_value(&out.summary).unwrap();
         j["wall_time_s"] = Value::Null;
         j

@@ -4,11 +4,11 @@
 
 mod common;
 use common::{rel, run_all, scenario};
-use gyro_rig::physics::plant::Plant;
-use gyro_rig::theory::analytic::{self, Rolling};
+use gyro_rig::instruments::directional_gyro::physics::plant::Plant;
+use gyro_rig::instruments::directional_gyro::theory::analytic::{self, Rolling};
 
 /// Free-gyro tilt rate (slope of β, rad/s) measured and in closed form for one scenario.
-fn rates(outs: &[gyro_rig::experiment::RunOutput]) -> Vec<(f64, f64)> {
+fn rates(outs: &[gyro_rig::instruments::directional_gyro::pipeline::RunOutput]) -> Vec<(f64, f64)> {
     outs.iter()
         .map(|o| {
             let s = &o.summary;
@@ -374,9 +374,12 @@ fn integrator_velocity_settles_at_v_plus_r_b() {
             "motion.roll_amplitude_deg=0",
         ],
     );
-    let v_ode = gyro_rig::theory::simplified::run_with_tilt_rate(&still.resolve(), b)
-        .velocity_estimate_m_s
-        .unwrap();
+    let v_ode = gyro_rig::instruments::directional_gyro::theory::simplified::run_with_tilt_rate(
+        &still.resolve(),
+        b,
+    )
+    .velocity_estimate_m_s
+    .unwrap();
     let rb = limit - 100.0;
     println!(
         "b = {b:e} rad/s, τ = {tau:.1} s, R·b = {rb:.3} m/s; ODE at 22τ {v_ode:.4}, limit {limit:.4}"

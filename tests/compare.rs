@@ -3,7 +3,7 @@
 
 mod common;
 use common::{rel, run, scenario};
-use gyro_rig::tools::compare;
+use gyro_rig::instruments::directional_gyro::compare;
 
 /// Multibody against closed form for positional Δ = 0 at the paper's parameters and at a
 /// second set: ε = 0.2 1/s, σ = 0.7 rad/s, z_c = 3.5 m, amplitudes 0.04 rad. Bounds 3× the

@@ -9,10 +9,10 @@
 
 mod common;
 use common::{out_dir, rig_cmd, scenario};
-use gyro_rig::experiment::{self, RunOptions};
-use gyro_rig::output::paths::compass as p;
-use gyro_rig::output::record::{self, RrdContents};
-use gyro_rig::output::report::Summary;
+use gyro_rig::instruments::directional_gyro::paths::compass as p;
+use gyro_rig::instruments::directional_gyro::pipeline::{self, RunOptions};
+use gyro_rig::instruments::directional_gyro::record::{self, RrdContents};
+use gyro_rig::instruments::directional_gyro::summary::Summary;
 use std::path::PathBuf;
 
 const SHORT: [&str; 2] = ["compass.design_period_s=600", "compass.sphere_damping_n_m_s_rad=0.002"];
@@ -35,7 +35,7 @@ fn recorded_run(name: &str, extra: &[&str]) -> (Summary, RrdContents, PathBuf) {
     let dir = out_dir(name);
     let opts =
         RunOptions { out_dir: Some(dir.clone()), record: true, plots: true, ..Default::default() };
-    let out = experiment::run(&s, &opts).expect("run");
+    let out = pipeline::run(&s, &opts).expect("run");
     assert!(!out.summary.diverged, "{:?}", out.summary.divergence_reason);
     let path = PathBuf::from(out.summary.recording.clone().expect("recording written"));
     assert_eq!(path, dir.join("gyrocompass-settle-45N.rrd"));

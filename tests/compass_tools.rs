@@ -10,11 +10,12 @@
 mod common;
 
 use common::{out_dir, read_json, rel, repo, rig_cmd, scenario};
-use gyro_rig::compass::plant::CompassPlant;
-use gyro_rig::config::instrument::Instrument;
-use gyro_rig::experiment::{self, RunOptions};
-use gyro_rig::instrument::{compass, part, parts};
-use gyro_rig::theory::compass::{Design, Forms, LevelRates};
+use gyro_rig::instrument::{part, parts};
+use gyro_rig::instruments::directional_gyro::pipeline::{self, RunOptions};
+use gyro_rig::instruments::gyrocompass::config::Instrument;
+use gyro_rig::instruments::gyrocompass::part as compass;
+use gyro_rig::instruments::gyrocompass::plant::CompassPlant;
+use gyro_rig::instruments::gyrocompass::theory::forms::{Design, Forms, LevelRates};
 use gyro_rig::tools::sweep::{self, Param, SweepResult, SweepSpec};
 
 /// The short-period design of tests/gyrocompass.rs (undamped period 600 s at 45° N by the
@@ -76,7 +77,7 @@ fn compass_sweep_columns_are_the_runs_and_shards_merge_to_the_same_bits() {
     for row in &whole.rows {
         let mut s = spec.scenario(&row.values).unwrap();
         s.name = format!("{}-p{:04}", s.name, row.index);
-        let sum = experiment::run(&s, &RunOptions::default()).unwrap().summary;
+        let sum = pipeline::run(&s, &RunOptions::default()).unwrap().summary;
         let json = serde_json::to_value(&sum).unwrap();
         let ode = serde_json::to_value(compass::simplified(&s).unwrap()).unwrap();
         for name in columns {
@@ -236,7 +237,10 @@ fn compare_puts_the_compass_models_side_by_side() {
         assert!(table.contains(w), "{w}: {table}");
     }
     let period = summary["period_s"].as_f64().unwrap();
-    assert!(table.contains(&gyro_rig::output::report::num(Some(period))), "{period}: {table}");
+    assert!(
+        table.contains(&gyro_rig::instruments::directional_gyro::summary::num(Some(period))),
+        "{period}: {table}"
+    );
 }
 
 /// A compass programme: its fields and closed forms judged, a limit on the deviation from a

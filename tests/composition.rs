@@ -10,7 +10,7 @@
 mod common;
 
 use gyro_rig::config::scenario::Scenario;
-use gyro_rig::output::report::Summary;
+use gyro_rig::instruments::directional_gyro::summary::Summary;
 
 /// Motion forms: scenario name and overrides (short runs; the sea with 8 components so that
 /// it repeats every 31 s).

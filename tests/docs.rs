@@ -192,7 +192,10 @@ fn first_token(cell: &str) -> &str {
 
 /// The model's value of a `model: X` default: the built-in instrument as the rig builds it.
 fn model_value(key: &str) -> f64 {
-    let plant = gyro_rig::physics::plant::Plant::new(&Scenario::default().resolve().plant).unwrap();
+    let plant = gyro_rig::instruments::directional_gyro::physics::plant::Plant::new(
+        &Scenario::default().resolve().plant,
+    )
+    .unwrap();
     let g = plant.gyro;
     match key {
         "rotor_speed_rad_s" => g.rotor_speed_rad_s,
@@ -631,8 +634,11 @@ fn anchors_as_github_renders_them() {
 #[test]
 fn the_timestep_tables_values_are_the_models() {
     let text = std::fs::read_to_string(repo("docs/scenario.md")).unwrap();
-    let g =
-        gyro_rig::physics::plant::Plant::new(&Scenario::default().resolve().plant).unwrap().gyro;
+    let g = gyro_rig::instruments::directional_gyro::physics::plant::Plant::new(
+        &Scenario::default().resolve().plant,
+    )
+    .unwrap()
+    .gyro;
     let d = Scenario::default();
     let kappa = d.correction.integral_gain.per_s2();
     let modes: [(&str, Option<f64>); 7] = [

@@ -4,7 +4,7 @@
 
 use gyro_rig::base::error::RigError;
 use gyro_rig::config::scenario::{Gyro, Scenario, Sim, apply_set};
-use gyro_rig::physics::plant::Plant;
+use gyro_rig::instruments::directional_gyro::physics::plant::Plant;
 
 const ORIGIN: &str = "fuzz.toml";
 

@@ -8,7 +8,7 @@ mod common;
 
 use common::{rel, scenario};
 use gyro_rig::config::scenario::Scenario;
-use gyro_rig::output::report::{CompassAnalytic, CompassMeasured, Summary};
+use gyro_rig::instruments::directional_gyro::summary::{CompassAnalytic, CompassMeasured, Summary};
 
 fn run(s: &Scenario) -> Summary {
     common::run(s).summary
@@ -158,6 +158,8 @@ fn bad_compass_input_is_named() {
     assert!(e.contains("compass.design_latitude_deg = 85") && e.contains("[-80, 80]"), "{e}");
     // A timestep the compass's nutation or the deck drive cannot take.
     let s = scenario("gyrocompass-settle-45N", &["sim.timestep_s=0.01"]);
-    let e = gyro_rig::experiment::run(&s, &Default::default()).unwrap_err().to_string();
+    let e = gyro_rig::instruments::directional_gyro::pipeline::run(&s, &Default::default())
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("sim.timestep_s = 0.01") && e.contains("exceeds 0.5"), "{e}");
 }

@@ -12,9 +12,9 @@
 mod common;
 
 use common::{rel, scenario};
-use gyro_rig::output::compass_summary::ManoeuvreMeasured;
-use gyro_rig::output::report::Summary;
-use gyro_rig::theory::compass_manoeuvre::ManoeuvreForms;
+use gyro_rig::instruments::directional_gyro::summary::Summary;
+use gyro_rig::instruments::gyrocompass::summary::ManoeuvreMeasured;
+use gyro_rig::instruments::gyrocompass::theory::manoeuvre::ManoeuvreForms;
 
 fn manoeuvre(s: &Summary) -> (&ManoeuvreMeasured, &ManoeuvreForms) {
     assert!(!s.diverged, "{:?}", s.divergence_reason);

@@ -16,7 +16,7 @@ mod common;
 
 use common::{rel, scenario};
 use gyro_rig::config::scenario::Scenario;
-use gyro_rig::output::report::{CompassAnalytic, Summary};
+use gyro_rig::instruments::directional_gyro::summary::{CompassAnalytic, Summary};
 
 const SCENARIO: &str = "gyrocompass-rolling-intercardinal";
 
@@ -181,7 +181,9 @@ fn bad_electric_input_is_named() {
             "sim.settle_s=0",
         ],
     );
-    let e = gyro_rig::experiment::run(&s, &Default::default()).unwrap_err().to_string();
+    let e = gyro_rig::instruments::directional_gyro::pipeline::run(&s, &Default::default())
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("compass.level_filter_s = 60") && e.contains("damping"), "{e}");
 }
 

@@ -13,9 +13,9 @@ mod relay;
 use common::rel;
 use gyro_rig::base::units::{deg, deg_per_h, rad};
 use gyro_rig::estimate::drift::fit_trend;
-use gyro_rig::experiment::{self, RunOptions};
-use gyro_rig::physics::plant::Plant;
-use gyro_rig::theory::analytic::{self, LoopModel, Rolling};
+use gyro_rig::instruments::directional_gyro::physics::plant::Plant;
+use gyro_rig::instruments::directional_gyro::pipeline::{self, RunOptions};
+use gyro_rig::instruments::directional_gyro::theory::analytic::{self, LoopModel, Rolling};
 
 const STILL: [&str; 2] = ["motion.pitch_amplitude_deg=0", "motion.roll_amplitude_deg=0"];
 
@@ -41,7 +41,7 @@ fn body_mass(s: &gyro_rig::config::scenario::Scenario, body: &str) -> f64 {
 }
 
 /// Slope of β (rad/s) over [t0, end] of a run's samples.
-fn tilt_rate(out: &experiment::RunOutput, t0: f64) -> f64 {
+fn tilt_rate(out: &pipeline::RunOutput, t0: f64) -> f64 {
     let s = &out.samples;
     let t1 = *s.t_s.last().unwrap();
     fit_trend(&s.t_s, &s.beta_rad, t0, t1, &[1.0, 2.0]).unwrap().slope
@@ -55,13 +55,13 @@ fn relay_example_erects_and_cuts_out() {
     let s = scenario("relay-erection", &with(&STILL, &["sim.duration_s=60", "sim.settle_s=50"]));
     let out_dir = common::out_dir("relay");
     let opts = RunOptions { out_dir: Some(out_dir.clone()), record: true, ..RunOptions::default() };
-    let run = experiment::run(&s, &opts.with_law(relay::RelayLaw::typical)).unwrap();
+    let run = pipeline::run(&s, &opts.with_law(relay::RelayLaw::typical)).unwrap();
     assert_eq!(run.summary.mode, "relay");
     assert!(
         out_dir.join("relay-erection.rrd").is_file()
             && out_dir.join("relay-erection.json").is_file()
     );
-    let beta = |r: &experiment::RunOutput, t: f64| {
+    let beta = |r: &pipeline::RunOutput, t: f64| {
         let k = r.samples.t_s.iter().position(|&x| x >= t).unwrap();
         deg(r.samples.beta_rad[k])
     };
@@ -83,9 +83,9 @@ fn relay_example_erects_and_cuts_out() {
     );
     let cut = relay::RelayLaw { cutout_rate_rad_s: rad(2.0), ..relay::RelayLaw::typical() };
     let r_cut =
-        experiment::run(&rolling, &RunOptions::default().with_law(move || cut.clone())).unwrap();
-    let r_on = experiment::run(&rolling, &RunOptions::default().with_law(relay::RelayLaw::typical))
-        .unwrap();
+        pipeline::run(&rolling, &RunOptions::default().with_law(move || cut.clone())).unwrap();
+    let r_on =
+        pipeline::run(&rolling, &RunOptions::default().with_law(relay::RelayLaw::typical)).unwrap();
     let (b_cut, b_on) = (beta(&r_cut, 59.9), beta(&r_on, 59.9));
     println!("relay on rolling deck: cut out {b_cut:.4}°, erecting {b_on:.4}°");
     // Cut out, H stays at 1° but for the free gyro's rectification (≈ 5e-6 rad/s · 60 s = 0.02°).
@@ -349,7 +349,10 @@ fn model_path_is_relative_to_the_scenario_file() {
 #[test]
 fn marine_model_regression() {
     let s = common::scenario("marine-positional-phase0", &[]);
-    let model = gyro_rig::physics::plant::load_model(s.sim.model_path.as_deref()).unwrap();
+    let model = gyro_rig::instruments::directional_gyro::physics::plant::load_model(
+        s.sim.model_path.as_deref(),
+    )
+    .unwrap();
     assert_eq!(Plant::contract_problems(&model), Vec::<String>::new());
     let out = common::run(&s).summary;
     let h = out.model.h_n_m_s;

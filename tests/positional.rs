@@ -4,7 +4,7 @@
 mod common;
 use common::{rel, run, scenario};
 use gyro_rig::estimate::drift;
-use gyro_rig::theory::analytic;
+use gyro_rig::instruments::directional_gyro::theory::analytic;
 
 /// Paper, Δ = 0: the paper's estimate 5.2 deg/h, given to two digits (±1%), and the closed
 /// form −5.2044 (measured 0.21% off: the multibody model adds bearing damping, gimbal
@@ -164,7 +164,9 @@ fn nutation_grows_at_half_epsilon_without_damping() {
 fn nutation_decays_with_model_damping() {
     let (rate, w, _) = nutation_rate(&[]);
     let sc = scenario("paper-positional-phase0", &[]);
-    let plant = gyro_rig::physics::plant::Plant::new(&sc.resolve().plant).unwrap();
+    let plant =
+        gyro_rig::instruments::directional_gyro::physics::plant::Plant::new(&sc.resolve().plant)
+            .unwrap();
     let g = plant.gyro;
     let roots = analytic::gimbal_roots(
         g.h_n_m_s,
@@ -202,7 +204,8 @@ fn cli_run_json_prints_one_object_and_a_valid_recording() {
     let cf = v["analytic"]["drift_deg_per_h"].as_f64().unwrap();
     assert!(rel(drift, cf) < 0.005, "{drift} vs closed form {cf}");
     let rrd = std::path::PathBuf::from(v["recording"].as_str().unwrap());
-    let contents = gyro_rig::output::record::read_back(&rrd).expect("valid .rrd");
+    let contents =
+        gyro_rig::instruments::directional_gyro::record::read_back(&rrd).expect("valid .rrd");
     let rows = contents.temporal_rows["plots/tilt/beta_deg"];
     assert_eq!(rows, 300 * 50 + 1, "one row per observation at 50 Hz plus t = 0");
 }

@@ -6,8 +6,8 @@ mod common;
 use common::{out_dir, scenario};
 use gyro_rig::base::units::{deg, rad};
 use gyro_rig::estimate::drift;
-use gyro_rig::experiment::{self, RunOptions, RunOutput};
-use gyro_rig::output::record::{self, Live, RrdContents};
+use gyro_rig::instruments::directional_gyro::pipeline::{self, RunOptions, RunOutput};
+use gyro_rig::instruments::directional_gyro::record::{self, Live, RrdContents};
 use std::path::PathBuf;
 
 const DURATION_S: f64 = 60.0;
@@ -21,7 +21,7 @@ fn recorded_run(name: &str) -> (RunOutput, RrdContents, PathBuf) {
         &["sim.duration_s=60", "sim.settle_s=20", "sim.record_hz=50", "sim.transform_hz=25"],
     );
     let dir = out_dir(name);
-    let out = experiment::run(
+    let out = pipeline::run(
         &s,
         &RunOptions { out_dir: Some(dir.clone()), record: true, live: None, ..Default::default() },
     )
@@ -69,7 +69,7 @@ fn recording_holds_plots_rig_context_and_layout_at_their_rates() {
     let widths: Vec<usize> = SCALAR_ENTITIES.iter().map(|e| rrd.scalars[*e][0].1.len()).collect();
     assert_eq!(widths, [1, 1, 2, 2, 2, 1, 2, 2]);
     // The closed-form line: every 1 s plus t = 0: 61 points.
-    let line = &rrd.scalars[gyro_rig::output::paths::ANALYTIC_PATH];
+    let line = &rrd.scalars[gyro_rig::instruments::directional_gyro::paths::ANALYTIC_PATH];
     assert!(
         (line.len() as f64 - (DURATION_S / record::ANALYTIC_LINE_EVERY_S + 1.0)).abs() <= 1.0,
         "{} line points",
@@ -117,7 +117,7 @@ fn recording_holds_plots_rig_context_and_layout_at_their_rates() {
 fn logged_azimuth_is_the_runs_samples_and_its_trend_is_the_summary_drift() {
     let (out, rrd, _) = recorded_run("recording-drift");
     let s = &out.summary;
-    let alpha = &rrd.scalars[gyro_rig::output::paths::ALPHA_PATH];
+    let alpha = &rrd.scalars[gyro_rig::instruments::directional_gyro::paths::ALPHA_PATH];
     let alpha0 = out.samples.alpha_rad[0];
     // The file holds exactly the run's samples: same times (ns resolution of the timeline:
     // 1e-9 s) and values (f64 degrees: 1e-12 deg is ~1e4 ulps at 0.1°, far above rounding).
@@ -174,8 +174,11 @@ fn logged_azimuth_is_the_runs_samples_and_its_trend_is_the_summary_drift() {
 
     // The closed-form line ends at the last sample time with ω_analytic·t (exact closed form;
     // 1e-9 relative covers f64 rounding of rate × time).
-    let (t_line, v_line) =
-        rrd.scalars[gyro_rig::output::paths::ANALYTIC_PATH].last().unwrap().clone();
+    let (t_line, v_line) = rrd.scalars
+        [gyro_rig::instruments::directional_gyro::paths::ANALYTIC_PATH]
+        .last()
+        .unwrap()
+        .clone();
     assert!((t_line - t_last).abs() < 1e-9, "line ends at {t_line}, samples at {t_last}");
     let want = s.analytic.drift_deg_per_h / 3600.0 * t_last;
     assert!(
@@ -205,7 +208,7 @@ fn spawn_without_a_viewer_fails_with_a_clear_input_error_and_writes_nothing() {
         }),
         ..Default::default()
     };
-    let err = experiment::run(&s, &opts).expect_err("spawning a missing viewer must fail");
+    let err = pipeline::run(&s, &opts).expect_err("spawning a missing viewer must fail");
     let msg = err.to_string();
     println!("{msg}");
     assert!(msg.contains("--spawn") && msg.contains("cannot start the rerun viewer"), "{msg}");
@@ -226,7 +229,7 @@ fn connect_with_a_malformed_url_is_an_input_error() {
         live: Some(Live::Connect("localhost:9876".into())),
         ..Default::default()
     };
-    let err = experiment::run(&s, &opts).expect_err("malformed URL");
+    let err = pipeline::run(&s, &opts).expect_err("malformed URL");
     println!("{err}");
     assert!(err.to_string().contains("--connect \"localhost:9876\""), "{err}");
     assert_eq!(err.exit_code(), 2);
@@ -241,7 +244,7 @@ fn transform_rate_is_capped_at_the_scalar_rate() {
         &["sim.duration_s=10", "sim.settle_s=1", "sim.record_hz=10"],
     );
     let dir = out_dir("recording-capped");
-    let out = experiment::run(
+    let out = pipeline::run(
         &s,
         &RunOptions { out_dir: Some(dir), record: true, live: None, ..Default::default() },
     )
@@ -274,7 +277,7 @@ fn one_hour_at_default_rates_extrapolates_to_at_most_50_mb() {
         );
         assert_eq!((s.sim.record_hz, s.sim.transform_hz), (50.0, 25.0), "not the default rates");
         let dir = out_dir(name);
-        let out = experiment::run(
+        let out = pipeline::run(
             &s,
             &RunOptions { out_dir: Some(dir), record: true, live: None, ..Default::default() },
         )

@@ -6,9 +6,9 @@
 
 mod common;
 use common::{out_dir, repo, scenario};
-use gyro_rig::experiment::{self, RunOptions, Samples};
+use gyro_rig::instruments::directional_gyro::pipeline::{self, RunOptions, Samples};
+use gyro_rig::instruments::directional_gyro::record::{self, Live};
 use gyro_rig::output::plot;
-use gyro_rig::output::record::{self, Live};
 use serde_json::Value;
 use std::path::Path;
 use std::process::{Child, Command, Output, Stdio};
@@ -140,7 +140,7 @@ fn silent_viewer_does_not_block_the_run_or_the_file() {
     let s = scenario("paper-positional-phase0", &["sim.duration_s=30", "sim.settle_s=10"]);
     let dir = out_dir("robust-viewer-silent");
     let t = Instant::now();
-    experiment::run(
+    pipeline::run(
         &s,
         &RunOptions { out_dir: Some(dir.clone()), record: true, ..Default::default() },
     )
@@ -153,7 +153,7 @@ fn silent_viewer_does_not_block_the_run_or_the_file() {
         ..Default::default()
     };
     let t = Instant::now();
-    let out = experiment::run(&s, &opts).unwrap();
+    let out = pipeline::run(&s, &opts).unwrap();
     let with = t.elapsed().as_secs_f64();
     println!(
         "without {without:.2} s, with a silent viewer {with:.2} s; warnings {:?}",
@@ -168,7 +168,10 @@ fn silent_viewer_does_not_block_the_run_or_the_file() {
     let rrd =
         record::read_back(&dir.join("paper-positional-phase0.rrd")).expect("the file is complete");
     // 30 s at 50 Hz plus t = 0.
-    assert_eq!(rrd.temporal_rows.get(gyro_rig::output::paths::ALPHA_PATH).copied(), Some(1501));
+    assert_eq!(
+        rrd.temporal_rows.get(gyro_rig::instruments::directional_gyro::paths::ALPHA_PATH).copied(),
+        Some(1501)
+    );
     drop(listener);
 }
 
@@ -389,7 +392,7 @@ fn pixels_inside_outside(png_path: &Path) -> (usize, usize, Vec<(u32, u32)>) {
 fn long_run_plots_draw_nothing_outside_their_axes() {
     let dir = out_dir("robust-plots");
     let s = scenario("paper-integral", &["sim.duration_s=40", "sim.settle_s=10"]);
-    let short = experiment::run(
+    let short = pipeline::run(
         &s,
         &RunOptions { out_dir: Some(dir.clone()), plots: true, ..Default::default() },
     )
@@ -415,12 +418,12 @@ fn long_run_plots_draw_nothing_outside_their_axes() {
     }
     let long_dir = out_dir("robust-plots-long");
     let r = s.resolve();
-    let ctx = gyro_rig::output::record::Context {
+    let ctx = gyro_rig::instruments::directional_gyro::record::Context {
         alpha0_rad: 0.0,
         analytic_drift_rad_s: short.summary.reference().0 / 3600f64.to_degrees(),
         turn_drift: None,
     };
-    gyro_rig::output::run_plots::write_plots(
+    gyro_rig::instruments::directional_gyro::plots::write_plots(
         &long_dir,
         &r.name,
         &r.deck,
@@ -570,10 +573,14 @@ fn pendulum_run_is_compared_with_the_lag_corrected_closed_form() {
     assert!(table.contains("reference: closed form, with the pendulum's lag"), "{table}");
     let drift_line = table.lines().find(|l| l.starts_with("drift (deg/h)")).unwrap();
     let cols: Vec<&str> = drift_line.split_whitespace().collect();
-    assert_eq!(cols[3], gyro_rig::output::report::num(Some(lag)), "{drift_line}");
+    assert_eq!(
+        cols[3],
+        gyro_rig::instruments::directional_gyro::summary::num(Some(lag)),
+        "{drift_line}"
+    );
     assert_ne!(
         cols[3],
-        gyro_rig::output::report::num(Some(sum.analytic.drift_deg_per_h)),
+        gyro_rig::instruments::directional_gyro::summary::num(Some(sum.analytic.drift_deg_per_h)),
         "ideal and lag forms differ here"
     );
 }
@@ -733,8 +740,8 @@ fn a_monitor_stops_its_run_only_and_keeps_the_partial_result() {
             }
             m.stop("asked by the test");
         });
-        let other = scope.spawn(|| experiment::run(&short, &RunOptions::default()).unwrap());
-        let stopped = experiment::run(&long, &opts).unwrap();
+        let other = scope.spawn(|| pipeline::run(&short, &RunOptions::default()).unwrap());
+        let stopped = pipeline::run(&long, &opts).unwrap();
         stopper.join().unwrap();
         (stopped, other.join().unwrap())
     });

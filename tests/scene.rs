@@ -5,7 +5,7 @@
 
 mod common;
 use common::{out_dir, repo, run, scenario};
-use gyro_rig::physics::plant::{Plant, load_model};
+use gyro_rig::instruments::directional_gyro::physics::plant::{Plant, load_model};
 use mujoco_rs::prelude::*;
 
 fn load(file: &str) -> MjModel {

@@ -31,11 +31,18 @@ fn two_harmonic_drift_is_the_sum_of_closed_forms() {
     let s = scenario("two-harmonic-positional", &[]);
     assert_eq!(s.motion.harmonics.len(), 2);
     let r = s.resolve();
-    let parts = gyro_rig::theory::analytic::Rolling::components(&r.deck, r.span.window_s());
-    let m = gyro_rig::theory::analytic::LoopModel::of(&s.correction);
+    let parts = gyro_rig::instruments::directional_gyro::theory::analytic::Rolling::components(
+        &r.deck,
+        r.span.window_s(),
+    );
+    let m = gyro_rig::instruments::directional_gyro::theory::analytic::LoopModel::of(&s.correction);
     let each: Vec<f64> = parts
         .iter()
-        .map(|r| gyro_rig::base::units::deg_per_h(gyro_rig::theory::analytic::drift_rad_s(&m, r)))
+        .map(|r| {
+            gyro_rig::base::units::deg_per_h(
+                gyro_rig::instruments::directional_gyro::theory::analytic::drift_rad_s(&m, r),
+            )
+        })
         .collect();
     // Both harmonics matter: the slower one carries more than a fifth of the sum, so a model
     // that dropped either would miss by far more than the tolerance.
@@ -335,12 +342,13 @@ fn turn_on_a_banked_deck_shows_the_gimbal_error() {
     for o in out.samples.obs.iter().filter(|o| o.t_s >= 10.0) {
         let psi = (2.0 * o.t_s).to_radians();
         // Indication minus true heading: H's own azimuth change, plus the gimbal error.
-        let want = gyro_rig::theory::analytic::gimbal_heading_error_rad(
-            psi,
-            12f64.to_radians(),
-            o.alpha_rad,
-            o.beta_rad,
-        ) - o.alpha_rad;
+        let want =
+            gyro_rig::instruments::directional_gyro::theory::analytic::gimbal_heading_error_rad(
+                psi,
+                12f64.to_radians(),
+                o.alpha_rad,
+                o.beta_rad,
+            ) - o.alpha_rad;
         let got = o.heading_error_rad;
         worst = worst.max((got - want).abs());
 

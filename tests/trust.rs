@@ -2,8 +2,8 @@
 
 mod common;
 use common::{out_dir, rel, run, scenario};
+use gyro_rig::instruments::directional_gyro::physics::plant::{BUILTIN_MODEL, Plant};
 use gyro_rig::motion::DeckMotion;
-use gyro_rig::physics::plant::{BUILTIN_MODEL, Plant};
 use mujoco_rs::prelude::*;
 use nalgebra::{Matrix3, Vector3};
 
@@ -278,12 +278,21 @@ fn gimbal_rectification_tilts_a_free_gyro_as_a_constant_moment() {
 #[test]
 fn gimbal_rectification_matches_its_closed_form_at_every_phase() {
     let s0 = common::scenario("paper-positional-phase0", &[]);
-    let ins = gyro_rig::physics::plant::Plant::new(&s0.resolve().plant).unwrap().instrument();
-    let r0 = gyro_rig::theory::analytic::Rolling::single(&s0.resolve().deck).unwrap();
+    let ins =
+        gyro_rig::instruments::directional_gyro::physics::plant::Plant::new(&s0.resolve().plant)
+            .unwrap()
+            .instrument();
+    let r0 = gyro_rig::instruments::directional_gyro::theory::analytic::Rolling::single(
+        &s0.resolve().deck,
+    )
+    .unwrap();
     let at = |d: f64| {
-        gyro_rig::theory::analytic::rectification_tilt_rate_rad_s(
+        gyro_rig::instruments::directional_gyro::theory::analytic::rectification_tilt_rate_rad_s(
             &ins,
-            &gyro_rig::theory::analytic::Rolling { roll_phase_rad: d, ..r0 },
+            &gyro_rig::instruments::directional_gyro::theory::analytic::Rolling {
+                roll_phase_rad: d,
+                ..r0
+            },
         )
     };
     let amplitude = at(0.0).hypot(at(std::f64::consts::FRAC_PI_2));

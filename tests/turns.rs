@@ -5,8 +5,8 @@
 
 mod common;
 use common::{read_json, rel, rig_cmd, run, run_all, scenario};
-use gyro_rig::experiment::RunOutput;
-use gyro_rig::theory::turn::TurnPlan;
+use gyro_rig::instruments::directional_gyro::pipeline::RunOutput;
+use gyro_rig::instruments::directional_gyro::theory::turn::TurnPlan;
 
 /// A left turn (−1.5 deg/s at 8 m/s, bank 1.22°) under integral-positional correction with a
 /// slow erection, ε = 0.03 1/s (the loop lags the turn: ε²/(ε² + r²) = 0.21), 440 s.
@@ -158,9 +158,12 @@ fn simplified_equations_in_a_turn_match_the_closed_form() {
     let s = s.resolve();
     let plan = TurnPlan::new(&s.vehicle, &s.correction, s.span.duration_s, 0.0).unwrap();
     let (a, b) = plan.window_s.unwrap();
-    let lm = gyro_rig::theory::analytic::LoopModel::of(&s.correction);
-    let cf = gyro_rig::theory::turn::steady_turn(&lm, &plan.turn).unwrap().drift_rad_s;
-    let sim = gyro_rig::theory::simplified::run(&s);
+    let lm =
+        gyro_rig::instruments::directional_gyro::theory::analytic::LoopModel::of(&s.correction);
+    let cf = gyro_rig::instruments::directional_gyro::theory::turn::steady_turn(&lm, &plan.turn)
+        .unwrap()
+        .drift_rad_s;
+    let sim = gyro_rig::instruments::directional_gyro::theory::simplified::run(&s);
     let r = plan.turn.rate_rad_s.abs();
     let fit = gyro_rig::estimate::drift::fit_trend(&sim.t_s, &sim.alpha_rad, a, b, &[r, 2.0 * r])
         .unwrap();

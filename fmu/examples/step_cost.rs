@@ -6,14 +6,14 @@
 //! cargo run --release -p gyro-rig-fmu --example step_cost -- target/positional.fmu [REPS]
 //! ```
 //!
-//! (a) the rig: `experiment::set_up` then `advance` with its built-in positional law (no
+//! (a) the rig: `pipeline::set_up` then `advance` with its built-in positional law (no
 //! recording, no files); (b) the FMU, unzipped and loaded with `dlopen`: per step `fmi2GetReal`
 //! of the reading and H, `fmi2SetReal` of −ε·H·s, `fmi2DoStep` of one rig step — what a master
 //! does. Both over the FMU's whole `sim.duration_s`, interleaved, REPS times (default 3); the
 //! medians of process CPU time per step and their ratio are printed.
 
 use gyro_rig::config::scenario::Scenario;
-use gyro_rig::experiment::{self, RunOptions};
+use gyro_rig::instruments::directional_gyro::pipeline::{self, RunOptions};
 use std::ffi::{CString, c_char, c_int, c_uint, c_void};
 use std::path::Path;
 
@@ -95,8 +95,8 @@ fn main() {
     let eps = scenario.correction.epsilon_per_s;
     let rig = || {
         let t0 = cpu_s();
-        let mut r = experiment::set_up(&scenario, &RunOptions::default()).unwrap();
-        experiment::advance(&mut r, false).unwrap();
+        let mut r = pipeline::set_up(&scenario, &RunOptions::default()).unwrap();
+        pipeline::advance(&mut r, false).unwrap();
         (cpu_s() - t0) / n as f64
     };
     let fmu_run = || unsafe {

@@ -6,7 +6,7 @@
 //! the rig's pipeline with [`InputLaw`] as the correction law — so the torques the master sets
 //! meet the same digital layer (`correction.sample_hz`, `correction.max_torque_n_m`) and sensor
 //! chain as a built-in law's. `fmi2DoStep(t, h)` takes `h / sim.timestep_s` whole rig steps
-//! ([`gyro_rig::experiment::step`]), then takes the coming control instant's sample ahead so
+//! ([`gyro_rig::instruments::directional_gyro::pipeline::step`]), then takes the coming control instant's sample ahead so
 //! that the outputs show the reading the law gets next. Chosen over running the pipeline on a
 //! worker thread: one thread, no hand-over per step, and a communication step that need not be
 //! a multiple of the control period.
@@ -18,9 +18,11 @@
 mod state;
 
 use gyro_rig::config::scenario::Scenario;
-use gyro_rig::experiment::{self, Rig, RunOptions, View};
+use gyro_rig::instruments::directional_gyro::physics::correction::{
+    CorrectionLaw, LawInput, Torques,
+};
+use gyro_rig::instruments::directional_gyro::pipeline::{self, Rig, RunOptions, View};
 use gyro_rig::outside::fmi::{self, PORTS, Parameter, Value};
-use gyro_rig::physics::correction::{CorrectionLaw, LawInput, Torques};
 use std::ffi::{CStr, CString, c_char, c_int, c_uint, c_void};
 use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
@@ -140,11 +142,11 @@ impl Instance {
         let (inputs, instance) = (self.inputs.clone(), self.name.to_string_lossy().into_owned());
         let opts = RunOptions::default()
             .with_law(move || InputLaw { inputs: inputs.clone(), instance: instance.clone() });
-        let mut rig = experiment::set_up(&s, &opts).map_err(|e| e.to_string())?;
+        let mut rig = pipeline::set_up(&s, &opts).map_err(|e| e.to_string())?;
         self.timestep_s = s.sim.timestep_s;
         self.n_steps = (s.sim.duration_s / s.sim.timestep_s).round() as u64;
-        experiment::sample_ahead(&mut rig);
-        self.view = experiment::view(&rig);
+        pipeline::sample_ahead(&mut rig);
+        self.view = pipeline::view(&rig);
         self.rig = Some(rig);
         self.history.clear();
         Ok(())
@@ -193,20 +195,20 @@ impl Instance {
         self.history.push((k, inputs));
         let Some(rig) = self.rig.as_mut() else { return self.error("no run set up") };
         for _ in 0..k {
-            match experiment::step(rig) {
+            match pipeline::step(rig) {
                 Ok(false) => {}
                 Ok(true) => break,
                 Err(e) => return self.error(&e.to_string()),
             }
         }
-        experiment::sample_ahead(rig);
-        self.view = experiment::view(rig);
-        if let Some(why) = experiment::stop_reason(rig) {
+        pipeline::sample_ahead(rig);
+        self.view = pipeline::view(rig);
+        if let Some(why) = pipeline::stop_reason(rig) {
             return self.error(&format!("the run ended early: {why}"));
         }
         if self.view.over && self.estimates.is_none() {
-            let est = experiment::estimate(rig);
-            let sum = experiment::summarise(rig, est.as_ref());
+            let est = pipeline::estimate(rig);
+            let sum = pipeline::summarise(rig, est.as_ref());
             self.estimates = Some((
                 sum.drift_deg_per_h.unwrap_or(f64::NAN),
                 sum.tilt_amplitude_deg.unwrap_or(f64::NAN),

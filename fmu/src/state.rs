@@ -12,8 +12,8 @@
 //! 300-Hz run, 18 000 steps, in 0.36 s on a loaded 2-core VM).
 
 use crate::{ERROR, Instance, OK, Phase, Status, guard, inst};
+use gyro_rig::instruments::directional_gyro::physics::correction::Torques;
 use gyro_rig::outside::fmi::Value;
-use gyro_rig::physics::correction::Torques;
 use std::ffi::c_void;
 
 /// One saved state.

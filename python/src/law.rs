@@ -11,8 +11,10 @@
 //! on Ctrl-C) and the exception, with its traceback, is handed back to the caller.
 
 use gyro_rig::base::monitor::Monitor;
+use gyro_rig::instruments::directional_gyro::physics::correction::{
+    CorrectionLaw, LawInput as RustInput, Torques,
+};
 use gyro_rig::motion::{DeckState as RustDeck, N_DECK};
-use gyro_rig::physics::correction::{CorrectionLaw, LawInput as RustInput, Torques};
 use pyo3::prelude::*;
 use std::sync::{Arc, Mutex};
 
@@ -62,7 +64,7 @@ pub fn deck_angular_velocity(q: [f64; N_DECK], qd: [f64; N_DECK]) -> [f64; 3] {
     [w.x, w.y, w.z]
 }
 
-/// What a law sees at one control instant (`gyro_rig::physics::correction::LawInput`), under
+/// What a law sees at one control instant (`gyro_rig::instruments::directional_gyro::physics::correction::LawInput`), under
 /// the Rust fields' names.
 #[pyclass(module = "gyro_rig", frozen, name = "LawInput")]
 #[derive(Debug, Clone)]

@@ -9,8 +9,8 @@ use crate::law::PyLaw;
 use crate::scenario::PyScenario;
 use gyro_rig::base::monitor::Monitor;
 use gyro_rig::config::scenario::with_origin;
-use gyro_rig::experiment::{self, Invocation, RunOptions, Samples};
-use gyro_rig::tools::compare as comparison;
+use gyro_rig::instruments::directional_gyro::compare as comparison;
+use gyro_rig::instruments::directional_gyro::pipeline::{self, Invocation, RunOptions, Samples};
 use gyro_rig::tools::sweep::{self as sweeps, Param, SweepSpec};
 use pyo3::prelude::*;
 use pyo3::types::{PyByteArray, PyDict};
@@ -40,7 +40,7 @@ impl PyMonitor {
 
 /// The observed series of a run: name → (little-endian float64 bytes, columns).
 fn samples_dict<'py>(py: Python<'py>, s: &Samples) -> PyResult<Bound<'py, PyDict>> {
-    type Get = fn(&gyro_rig::physics::observe::Observation) -> f64;
+    type Get = fn(&gyro_rig::instruments::directional_gyro::physics::observe::Observation) -> f64;
     let scalars: &[(&str, Get)] = &[
         ("sensor_rad", |o| o.sensor_rad),
         ("ideal_rad", |o| o.ideal_rad),
@@ -58,7 +58,8 @@ fn samples_dict<'py>(py: Python<'py>, s: &Samples) -> PyResult<Bound<'py, PyDict
         ("velocity_estimate_m_s", |o| o.velocity_estimate_m_s),
         ("true_speed_m_s", |o| o.true_speed_m_s),
     ];
-    type GetN = fn(&gyro_rig::physics::observe::Observation) -> Vec<f64>;
+    type GetN =
+        fn(&gyro_rig::instruments::directional_gyro::physics::observe::Observation) -> Vec<f64>;
     let vectors: &[(&str, usize, GetN)] = &[
         ("deck_q", 6, |o| o.deck_q.to_vec()),
         ("deck_qd", 6, |o| o.deck_qd.to_vec()),
@@ -82,7 +83,7 @@ fn samples_dict<'py>(py: Python<'py>, s: &Samples) -> PyResult<Bound<'py, PyDict
     Ok(d)
 }
 
-/// One run, as `rig run` makes it (`experiment::run`). Returns a dict: `summary`
+/// One run, as `rig run` makes it (`pipeline::run`). Returns a dict: `summary`
 /// (the JSON text `rig run --json` prints), `samples` ([`samples_dict`]) and `law_error` (the
 /// exception that stopped a Python law, or None).
 #[pyfunction]
@@ -113,13 +114,13 @@ pub fn run<'py>(
     };
     let s = &scenario.resolved;
     let (result, law_error) = match law {
-        None => (py.detach(|| experiment::run(s, &opts)), None),
+        None => (py.detach(|| pipeline::run(s, &opts)), None),
         Some(obj) => {
             // The GIL stays held: the law needs the interpreter at every control instant.
             let law = PyLaw::new(obj, monitor.0.clone())?;
             let error = law.error.clone();
             let r =
-                experiment::run(s, &opts.with_law(move || Python::attach(|py| law.clone_ref(py))));
+                pipeline::run(s, &opts.with_law(move || Python::attach(|py| law.clone_ref(py))));
             let e = error.lock().ok().and_then(|mut e| e.take());
             (r, e)
         }

@@ -1,7 +1,7 @@
 //! Interrupts: SIGINT (Ctrl-C) and SIGTERM ask the run loop to stop cleanly.
 //!
 //! [`install`] puts a minimal handler on both signals. It only stores the signal number in an
-//! atomic (the one thing a handler may safely do); the run loop (`experiment::advance`, a layer above) polls
+//! atomic (the one thing a handler may safely do); the run loop (`pipeline::advance`, a layer above) polls
 //! [`requested`] at every observation time (`sim.record_hz`), stops there, flushes and closes
 //! the recording and writes the summary with `"interrupted": true` and the estimates of the
 //! part that ran. A second signal while the first is being handled exits at once

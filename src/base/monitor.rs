@@ -2,7 +2,7 @@
 //! caller and the run loop (an embedding program's Ctrl-C, progress bar or failed callback).
 //!
 //! SIGINT/SIGTERM ([`crate::base::interrupt`]) stop every run of the process; a [`Monitor`]
-//! stops only the runs it was handed (`experiment::RunOptions::monitor`,
+//! stops only the runs it was handed (`pipeline::RunOptions::monitor`,
 //! `tools::sweep::Settings::monitor`). The run loop polls [`Monitor::stop_reason`] where it polls
 //! the signal flag, at every observation time (`sim.record_hz`), stops there and keeps what
 //! ran exactly as on a signal (the summary's `interrupted`, with the reason among its

@@ -13,7 +13,7 @@ use std::path::PathBuf;
 /// The correction modes `--mode` takes (shell completion offers them).
 pub const MODES: [&str; 4] = ["none", "positional", "integral-positional", "integral"];
 
-/// The instruments `rig run --instrument` takes (crate::config::instrument::Instrument).
+/// The instruments `rig run --instrument` takes (crate::instruments::gyrocompass::config::Instrument).
 pub const INSTRUMENTS: [&str; 2] = ["directional-gyro", "gyrocompass"];
 
 /// Which scenario a command works on: a built-in one (`--mode`, or a built-in name for
@@ -38,7 +38,7 @@ impl ScenarioArgs {
     /// These arguments with `--instrument NAME`'s reference case as the scenario (a built-in
     /// one); unchanged without it. NAME is one of [`INSTRUMENTS`] (clap checks).
     pub fn for_instrument(self, instrument: Option<&str>) -> ScenarioArgs {
-        match instrument.and_then(crate::config::instrument::Instrument::parse) {
+        match instrument.and_then(crate::instruments::gyrocompass::config::Instrument::parse) {
             Some(i) => ScenarioArgs {
                 scenario: Some(crate::instrument::parts::of(i).reference_scenario.to_string()),
                 mode: None,

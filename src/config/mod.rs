@@ -2,7 +2,6 @@
 
 pub mod builtin;
 pub mod harmonic;
-pub mod instrument;
 pub mod limits;
 pub mod messages;
 pub mod motion_file;

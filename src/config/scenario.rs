@@ -9,7 +9,6 @@
 
 use crate::base::error::RigError;
 pub use crate::config::harmonic::MotionHarmonic;
-pub use crate::config::instrument::{Compass, Instrument};
 pub use crate::config::limits::{MAX_HARMONICS, MAX_OMEGA_DT, MAX_SAMPLES};
 pub use crate::config::messages::{fixed, num, with_origin};
 use crate::config::messages::{plain_message, toml_syntax_message, value_at};
@@ -17,6 +16,7 @@ pub use crate::config::motion_form::SINGLE_HARMONIC_KEYS;
 use crate::config::motion_form::check_motion_form;
 pub use crate::config::set::apply_set;
 use crate::config::set::set_for_path;
+pub use crate::instruments::gyrocompass::config::{Compass, Instrument};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 

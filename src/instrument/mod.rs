@@ -3,11 +3,7 @@
 //! reference scenario, the summary fields a sweep tabulates and a programme judges, their
 //! closed forms, and the commands it does not support (with why).
 //!
-//! part (the concept) · parts (which part an instrument is) · gyro (the directional gyro's) ·
-//! compass (the gyro-compass's, with its closed forms for `rig analytic` and its simplified
-//! model's numbers).
+//! part (the concept) · parts (which part an instrument is).
 
-pub mod compass;
-pub mod gyro;
 pub mod part;
 pub mod parts;

@@ -2,7 +2,7 @@
 //! so that the tools (sweep, compare, analytic, programmes, bench, serve, fmu) ask the
 //! scenario's instrument rather than know each one.
 
-use crate::config::instrument::Instrument;
+use crate::instruments::gyrocompass::config::Instrument;
 
 /// What an instrument brings (docs/instruments.md).
 #[derive(Debug, Clone, Copy)]

@@ -1,13 +1,13 @@
 //! Which part an instrument is, and what the commands ask of all of them.
 
-use crate::config::instrument::Instrument;
 use crate::instrument::part::Part;
+use crate::instruments::gyrocompass::config::Instrument;
 
 /// The part an instrument is.
 pub fn of(instrument: Instrument) -> &'static Part {
     match instrument {
-        Instrument::DirectionalGyro => &crate::instrument::gyro::PART,
-        Instrument::Gyrocompass => &crate::instrument::compass::PART,
+        Instrument::DirectionalGyro => &crate::instruments::directional_gyro::part::PART,
+        Instrument::Gyrocompass => &crate::instruments::gyrocompass::part::PART,
     }
 }
 

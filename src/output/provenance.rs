@@ -7,11 +7,11 @@ use crate::config::resolve::Written;
 use std::path::Path;
 
 /// Provenance of a run of the scenario `written` back: versions, source revision, the resolved
-/// scenario and its hash (origin and overrides are filled in by `experiment::run`).
-pub fn provenance(written: &Written) -> crate::output::report::Provenance {
+/// scenario and its hash (origin and overrides are filled in by `pipeline::run`).
+pub fn provenance(written: &Written) -> crate::instruments::directional_gyro::summary::Provenance {
     // SAFETY: mj_versionString returns a pointer to a static NUL-terminated string.
     let mujoco = unsafe { std::ffi::CStr::from_ptr(mujoco_rs::mujoco_c::mj_versionString()) };
-    crate::output::report::Provenance {
+    crate::instruments::directional_gyro::summary::Provenance {
         rig_version: env!("CARGO_PKG_VERSION").into(),
         mujoco_version: mujoco.to_string_lossy().into_owned(),
         source_revision: option_env!("RIG_SOURCE_REVISION").map(String::from),

@@ -14,8 +14,8 @@
 //! by [`DISPLAY_GAIN`] so the sub-degree motions are visible. `H` at true scale is a static
 //! arrow on the housing (`…/housing/H`), which turns with it.
 
-use crate::physics::observe::Observation;
-use crate::physics::plant::Plant;
+use crate::instruments::directional_gyro::physics::observe::Observation;
+use crate::instruments::directional_gyro::physics::plant::Plant;
 use mujoco_rs::prelude::*;
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 

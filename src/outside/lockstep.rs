@@ -18,10 +18,10 @@
 //! which keeps the partial results.
 
 use crate::base::interrupt;
+use crate::instruments::directional_gyro::physics::correction::{CorrectionLaw, LawInput, Torques};
 use crate::outside::link::{FrameReader, Greeted, Pending, Read1};
 use crate::outside::realtime::{self, Granted, Series, Usage};
 use crate::outside::wire::{self, Frame};
-use crate::physics::correction::{CorrectionLaw, LawInput, Torques};
 use std::collections::VecDeque;
 use std::io::Write;
 use std::net::TcpStream;

@@ -12,8 +12,8 @@
 use crate::base::error::{EXIT_CONTROLLER, EXIT_DIVERGED, RigError};
 use crate::base::interrupt;
 use crate::config::scenario::Scenario;
-use crate::experiment::{self, RunOptions, RunOutput};
-use crate::output::report::Summary;
+use crate::instruments::directional_gyro::pipeline::{self, RunOptions, RunOutput};
+use crate::instruments::directional_gyro::summary::Summary;
 use crate::outside::link::{self, NoClient, Pending};
 use crate::outside::lockstep::{Connection, LockStepLaw, Pacing, Start};
 use crate::outside::wire::{self, Frame};
@@ -91,7 +91,11 @@ pub fn serve(
     opts: &RunOptions,
 ) -> Result<Served, RigError> {
     // H for the hello: the configured plant's (the run builds its own from the same scenario).
-    let h = crate::physics::plant::Plant::new(&scenario.resolve().plant)?.gyro.h_n_m_s;
+    let h = crate::instruments::directional_gyro::physics::plant::Plant::new(
+        &scenario.resolve().plant,
+    )?
+    .gyro
+    .h_n_m_s;
     let hello = hello(scenario, h);
     let conn = match serve.start {
         Start::Free => Connection::Pending(Pending::Listening(listener)),
@@ -115,11 +119,12 @@ pub fn serve(
                 .unwrap_or_else(|e| e.into_inner())
                 .take()
                 .expect("a served connection runs once");
-            Box::new(law) as Box<dyn crate::physics::correction::CorrectionLaw>
+            Box::new(law)
+                as Box<dyn crate::instruments::directional_gyro::physics::correction::CorrectionLaw>
         })),
         ..opts.clone()
     };
-    let run = experiment::run(scenario, &opts)?;
+    let run = pipeline::run(scenario, &opts)?;
     let code = exit_code(&run.summary);
     if let Some(mut stream) = end.lock().unwrap_or_else(|e| e.into_inner()).take() {
         let end = wire::End {

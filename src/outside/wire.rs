@@ -10,7 +10,7 @@
 //!
 //! [`decode`] never panics: any byte sequence is a frame, "need more bytes", or a [`WireError`].
 
-use crate::physics::correction::LawState;
+use crate::instruments::directional_gyro::physics::correction::LawState;
 use std::fmt;
 
 /// Protocol version; a frame of another version is refused.

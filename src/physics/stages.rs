@@ -56,7 +56,10 @@ mod tests {
         use mujoco_rs::mujoco_c::mjtDisableBit::{mjDSBL_CLAMPCTRL, mjDSBL_SPRING};
         let spring = mjDSBL_SPRING as i32;
         let clamp = mjDSBL_CLAMPCTRL as i32;
-        let mut m = MjModel::from_xml_string(crate::physics::plant::BUILTIN_MODEL).unwrap();
+        let mut m = MjModel::from_xml_string(
+            crate::instruments::directional_gyro::physics::plant::BUILTIN_MODEL,
+        )
+        .unwrap();
         disable_noop_stages(&mut m);
         assert_ne!(
             m.opt().disableflags & spring,
@@ -69,13 +72,13 @@ mod tests {
             "built-in model has no ctrl limits: clamping should be off"
         );
 
-        let with_spring = crate::physics::plant::BUILTIN_MODEL.replace(
+        let with_spring = crate::instruments::directional_gyro::physics::plant::BUILTIN_MODEL.replace(
             r#"<joint name="outer" type="hinge" axis="0 0 1" damping="2e-4"/>"#,
             r#"<joint name="outer" type="hinge" axis="0 0 1" damping="2e-4" stiffness="1e-3"/>"#,
         );
         assert_ne!(
             with_spring,
-            crate::physics::plant::BUILTIN_MODEL,
+            crate::instruments::directional_gyro::physics::plant::BUILTIN_MODEL,
             "the test's edit must hit the model"
         );
         let mut m = MjModel::from_xml_string(&with_spring).unwrap();

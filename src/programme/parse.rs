@@ -313,7 +313,7 @@ impl Programme {
         }
         let hash = format!(
             "{:016x}",
-            crate::output::report::fnv1a64(
+            crate::instruments::directional_gyro::summary::fnv1a64(
                 serde_json::to_string(&(&top.name, &tests)).expect("serialises").as_bytes()
             )
         );

@@ -8,7 +8,7 @@ use super::results::TestResult;
 use super::runner::RunRecord;
 use super::spec::Check;
 use crate::base::error::RigError;
-use crate::config::instrument::Instrument;
+use crate::instruments::gyrocompass::config::Instrument;
 use crate::output::plot::{PALETTE, Series, Style, xy_chart_with_notes};
 use std::path::{Path, PathBuf};
 

@@ -6,8 +6,8 @@
 
 use super::spec::Programme;
 use crate::base::error::RigError;
-use crate::config::instrument::Instrument;
-use crate::experiment::{self, Invocation, RunOptions};
+use crate::instruments::directional_gyro::pipeline::{self, Invocation, RunOptions};
+use crate::instruments::gyrocompass::config::Instrument;
 use crate::output::files::write_atomic;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -112,11 +112,17 @@ impl Plan {
             if same_as.is_none() {
                 first.insert(model_key, t.run_id(k));
                 let checked = match s.instrument {
-                    crate::config::instrument::Instrument::Gyrocompass => {
-                        crate::compass::plant::CompassPlant::new(&s.resolve().plant, &s.compass)
-                            .map(|_| ())
+                    crate::instruments::gyrocompass::config::Instrument::Gyrocompass => {
+                        crate::instruments::gyrocompass::plant::CompassPlant::new(
+                            &s.resolve().plant,
+                            &s.compass,
+                        )
+                        .map(|_| ())
                     }
-                    _ => crate::physics::plant::Plant::new(&s.resolve().plant).map(|_| ()),
+                    _ => crate::instruments::directional_gyro::physics::plant::Plant::new(
+                        &s.resolve().plant,
+                    )
+                    .map(|_| ()),
                 };
                 checked.map_err(|e| match e {
                     RigError::Input(m) => RigError::input(format!(
@@ -170,7 +176,7 @@ impl Plan {
 }
 
 /// The stored series of a run.
-fn trace(samples: &experiment::Samples) -> Trace {
+fn trace(samples: &pipeline::Samples) -> Trace {
     let alpha0 = samples.alpha_rad.first().copied().unwrap_or(0.0);
     let deg = crate::base::units::deg;
     let series = |f: &dyn Fn(usize) -> f64| -> Vec<(f64, f64)> {
@@ -182,7 +188,7 @@ fn trace(samples: &experiment::Samples) -> Trace {
 }
 
 /// The stored series of a gyro-compass run: heading error and tilt.
-fn compass_trace(samples: &crate::compass::run::Samples) -> Trace {
+fn compass_trace(samples: &crate::instruments::gyrocompass::run::Samples) -> Trace {
     let deg = crate::base::units::deg;
     let series = |v: &[f64]| -> Vec<(f64, f64)> {
         samples.t_s.iter().zip(v).map(|(&t, &x)| (t, deg(x))).collect()
@@ -229,16 +235,16 @@ fn run_one(plan: &Plan, run: &PlannedRun) -> Option<RunRecord> {
             ..RunOptions::default()
         };
         if s.instrument == Instrument::Gyrocompass {
-            // The compass's own pipeline, for its series (experiment::run keeps the gyro's).
-            let out = crate::compass::run::Outputs {
+            // The compass's own pipeline, for its series (pipeline::run keeps the gyro's).
+            let out = crate::instruments::gyrocompass::run::Outputs {
                 origin: opts.invocation.origin.clone(),
                 overrides: opts.invocation.overrides.clone(),
                 ..Default::default()
             };
-            return crate::compass::run::run(&s.resolve(), &s.compass, &out)
+            return crate::instruments::gyrocompass::run::run(&s.resolve(), &s.compass, &out)
                 .map(|r| (r.summary, compass_trace(&r.samples)));
         }
-        experiment::run(&s, &opts).map(|out| {
+        pipeline::run(&s, &opts).map(|out| {
             let t = trace(&out.samples);
             (out.summary, t)
         })

@@ -1,9 +1,6 @@
-//! Commands built on whole experiments: three-model comparison (the gyro's, compare; the
-//! gyro-compass's, compass_compare), parameter sweeps, the benchmark.
+//! Commands built on whole experiments of any instrument: parameter sweeps, the run history's
+//! listing and differences, the work queue.
 
-pub mod bench;
-pub mod compare;
-pub mod compass_compare;
 pub mod pool;
 pub mod runs;
 pub mod sweep;

@@ -2,7 +2,7 @@
 #![allow(dead_code)]
 
 use gyro_rig::config::scenario::Scenario;
-use gyro_rig::experiment::{self, RunOptions, RunOutput};
+use gyro_rig::instruments::directional_gyro::pipeline::{self, RunOptions, RunOutput};
 use std::path::PathBuf;
 
 pub fn repo(path: &str) -> PathBuf {
@@ -21,7 +21,7 @@ pub fn scenario(name: &str, sets: &[&str]) -> Scenario {
 
 /// Runs without writing anything.
 pub fn run(s: &Scenario) -> RunOutput {
-    experiment::run(s, &RunOptions::default()).expect("run completes")
+    pipeline::run(s, &RunOptions::default()).expect("run completes")
 }
 
 /// Relative difference |a − b| / |b|.
@@ -62,7 +62,7 @@ pub fn run_all(scenarios: &[Scenario]) -> Vec<RunOutput> {
 /// target/; returns the path for `sim.model_path`.
 pub fn model_with_spin_servo(kv: f64) -> String {
     let servo = r#"<velocity name="spin_motor" joint="spin" kv="2e-3"/>"#;
-    let model = gyro_rig::physics::plant::BUILTIN_MODEL;
+    let model = gyro_rig::instruments::directional_gyro::physics::plant::BUILTIN_MODEL;
     assert!(model.contains(servo), "built-in model's spin servo changed");
     let dir = out_dir(&format!("model-kv-{kv}"));
     let path = dir.join("directional_gyro.xml");
@@ -86,7 +86,11 @@ pub fn read_json(path: &std::path::Path) -> serde_json::Value {
 
 /// A recording's static entities include `want`, and nothing is logged outside `trees` (entity
 /// path prefixes).
-pub fn assert_entities(rrd: &gyro_rig::output::record::RrdContents, want: &[&str], trees: &[&str]) {
+pub fn assert_entities(
+    rrd: &gyro_rig::instruments::directional_gyro::record::RrdContents,
+    want: &[&str],
+    trees: &[&str],
+) {
     for e in want {
         assert!(
             rrd.static_entities.contains(*e),

@@ -4,8 +4,8 @@
 //! Variants, each over the same scenario and the same number of steps:
 //! - (a) **bare**: `mj_step` only, on a `Plant` built from the scenario and reset, with no
 //!   controller, no deck drive, no observation and no logging — MuJoCo's floor for this model;
-//! - (b) **rig**: [`experiment::run`] without recording and without an output directory;
-//! - (c) **recording**: [`experiment::run`] writing the `.rrd` and summary at the scenario's
+//! - (b) **rig**: [`pipeline::run`] without recording and without an output directory;
+//! - (c) **recording**: [`pipeline::run`] writing the `.rrd` and summary at the scenario's
 //!   `record_hz` into a temporary directory (removed afterwards);
 //! - (d) **simplified**: the simplified-ODE model of the same scenario ([`simplified_loop`]),
 //!   compared per simulated second (its step is its own).
@@ -13,7 +13,7 @@
 //! The variants are interleaved inside every repetition (and their order rotates from one
 //! repetition to the next) so that a slow drift of the shared machine's load hits all of them
 //! alike; every figure is the median over repetitions, and a ratio is the median of the
-//! per-repetition ratios. (b) and (c) are timed around the whole `experiment::run` call, model
+//! per-repetition ratios. (b) and (c) are timed around the whole `pipeline::run` call, model
 //! loading and summary included; (a) times only its stepping loop, so the ratios are upper
 //! bounds of the rig's overhead. An extra line runs two independent (b) runs sequentially and
 //! then on two threads, for the sweep speed-up.
@@ -31,9 +31,9 @@
 
 use crate::base::error::RigError;
 use crate::config::scenario::{Integrator, Scenario};
-use crate::experiment::{self, RunOptions};
+use crate::instruments::directional_gyro::physics::plant::{Engine, Plant};
+use crate::instruments::directional_gyro::pipeline::{self, RunOptions};
 use crate::motion::DeckMotion;
-use crate::physics::plant::{Engine, Plant};
 use serde::Serialize;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -134,7 +134,7 @@ impl Timing {
     }
 }
 
-/// Number of MuJoCo steps of a scenario: the same rule as `experiment::run`
+/// Number of MuJoCo steps of a scenario: the same rule as `pipeline::run`
 /// (`tests/bench.rs` checks that both loops step the same count).
 pub fn n_steps(s: &Scenario) -> u64 {
     (s.sim.duration_s / s.sim.timestep_s).round() as u64
@@ -195,17 +195,17 @@ pub fn rig_loop(s: &Scenario, record: bool) -> Result<Timing, RigError> {
     Ok(t)
 }
 
-/// One timed `experiment::run` on an engine configuration, with its summary (recording, when
+/// One timed `pipeline::run` on an engine configuration, with its summary (recording, when
 /// asked, into a temporary directory removed afterwards).
 pub fn timed_run(
     s: &Scenario,
     record: bool,
     engine: Engine,
-) -> Result<(Timing, crate::output::report::Summary), RigError> {
+) -> Result<(Timing, crate::instruments::directional_gyro::summary::Summary), RigError> {
     let dir = if record { Some(temp_out_dir("rec")?) } else { None };
     let opts = RunOptions { out_dir: dir.clone(), record, engine, ..RunOptions::default() };
     let clock = Clock::start();
-    let out = experiment::run(s, &opts);
+    let out = pipeline::run(s, &opts);
     let (wall_s, cpu_s) = clock.stop();
     if let Some(d) = &dir {
         let _ = std::fs::remove_dir_all(d);
@@ -217,12 +217,12 @@ pub fn timed_run(
 /// Why (d) is missing, while it is.
 pub const SIMPLIFIED_MISSING: &str = "the simplified-ODE model did not run";
 
-/// (d) The simplified-ODE model of the same scenario ([`crate::theory::simplified::run`]), over the
+/// (d) The simplified-ODE model of the same scenario ([`crate::instruments::directional_gyro::theory::simplified::run`]), over the
 /// same simulated time. It has its own, larger step, so (d) is compared per simulated second,
 /// not per step. `Option` so that a build without the model reports (d) as missing.
 pub fn simplified_loop(s: &Scenario) -> Option<Result<Timing, RigError>> {
     let clock = Clock::start();
-    let out = crate::theory::simplified::run(&s.resolve());
+    let out = crate::instruments::directional_gyro::theory::simplified::run(&s.resolve());
     let (wall_s, cpu_s) = clock.stop();
     // simplified::run integrates round(duration / dt) steps of its dt: the duration, to rounding.
     Some(Ok(Timing { steps: out.steps, sim_s: s.sim.duration_s, wall_s, cpu_s }))

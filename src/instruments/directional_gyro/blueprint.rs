@@ -16,7 +16,7 @@
 //! same entities that builder logs: `viewport`, `container/<id>`, `view/<id>` with the view's
 //! properties under it, and the panels).
 
-use crate::output::paths::plot;
+use crate::instruments::directional_gyro::paths::plot;
 use rerun::external::re_log_types::{BlueprintActivationCommand, LogMsg, RecordingId};
 use rerun::external::re_sdk_types::blueprint::archetypes as bpa;
 use rerun::external::re_sdk_types::blueprint::components as bpc;

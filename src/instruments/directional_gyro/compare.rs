@@ -4,10 +4,10 @@
 use crate::base::error::RigError;
 use crate::base::units::{deg, deg_per_h, rad, schuler_period_s};
 use crate::config::scenario::{Mode, Scenario};
-use crate::experiment::{self, RunOptions};
-use crate::output::report::{DIFF_LEGEND, NA, diff, num, pct};
-use crate::theory::analytic::{self, LoopModel, Rolling};
-use crate::theory::simplified;
+use crate::instruments::directional_gyro::pipeline::{self, RunOptions};
+use crate::instruments::directional_gyro::summary::{DIFF_LEGEND, NA, diff, num, pct};
+use crate::instruments::directional_gyro::theory::analytic::{self, LoopModel, Rolling};
+use crate::instruments::directional_gyro::theory::simplified;
 use serde::Serialize;
 
 /// One number of a model's row, absent when the model has none.
@@ -44,7 +44,7 @@ pub struct Comparison {
     /// The multibody run's whole summary when it ran here (`None` with `rig compare --run`,
     /// whose summary is the finished run's file); not part of the JSON.
     #[serde(skip)]
-    pub multibody_summary: Option<crate::output::report::Summary>,
+    pub multibody_summary: Option<crate::instruments::directional_gyro::summary::Summary>,
     /// Where the multibody run stopped early: (simulated time reached, divergence time and
     /// reason); for the table.
     #[serde(skip)]
@@ -94,7 +94,7 @@ pub fn compare(s: &Scenario) -> Result<Comparison, RigError> {
 
 /// [`compare`] with the multibody run made as `opts` say (e.g. watched by a monitor).
 pub fn compare_with(s: &Scenario, opts: &RunOptions) -> Result<Comparison, RigError> {
-    let mb = experiment::run(s, opts)?;
+    let mb = pipeline::run(s, opts)?;
     let ms = &mb.summary;
     let closed = closed_form(s);
     let lagged = ms.analytic.drift_with_sensor_lag_deg_per_h.map(|d| ModelRow {
@@ -264,7 +264,7 @@ pub fn analytic_report(s: &Scenario) -> serde_json::Value {
     } else {
         None
     };
-    let plant = crate::physics::plant::Plant::new(&r.plant).ok();
+    let plant = crate::instruments::directional_gyro::physics::plant::Plant::new(&r.plant).ok();
     serde_json::json!({
         "scenario": s.name,
         "mode": s.correction.mode.as_str(),
@@ -283,9 +283,9 @@ pub fn analytic_report(s: &Scenario) -> serde_json::Value {
         "velocity_estimate_m_s": row.velocity_estimate_m_s,
         // The closed forms of the multibody effects on the simulated instrument (rectification,
         // what the loop makes of it, the gimbal error); absent when the model does not load.
-        "multibody_effects": plant.as_ref().map(|p| crate::theory::closed_forms::analytic_summary(&r, &p.instrument())),
+        "multibody_effects": plant.as_ref().map(|p| crate::instruments::directional_gyro::theory::closed_forms::analytic_summary(&r, &p.instrument())),
         // The vehicle's longest turn: its steady-turn closed forms (docs/physics.md#turns).
-        "turn": plant.as_ref().and_then(|p| crate::theory::closed_forms::turn_closed_form(&r, &p.instrument())).map(|(plan, a)| serde_json::json!({
+        "turn": plant.as_ref().and_then(|p| crate::instruments::directional_gyro::theory::closed_forms::turn_closed_form(&r, &p.instrument())).map(|(plan, a)| serde_json::json!({
             "segment": plan.segment,
             "turn_rate_deg_s": s.vehicle.profile[plan.segment].turn_rate_deg_s,
             "speed_m_s": plan.turn.speed_m_s,

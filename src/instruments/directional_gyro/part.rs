@@ -2,8 +2,8 @@
 //! closed forms. Its sweep columns are the sweep row's own (`tools::sweep::Row`), its closed
 //! forms for `rig analytic` and `rig compare` those of `tools::compare`, unchanged.
 
-use crate::config::instrument::Instrument;
 use crate::instrument::part::Part;
+use crate::instruments::gyrocompass::config::Instrument;
 
 /// The summary fields a criterion may judge (dotted paths into the run summary).
 pub const FIELDS: &[&str] = &[

@@ -16,24 +16,28 @@ use crate::base::units::{deg, deg_per_h, rad};
 use crate::config::resolve::Resolved;
 use crate::config::scenario::{Instrument, Scenario, SensorKind};
 use crate::estimate::drift::{self, Estimates};
+use crate::instruments::directional_gyro::physics::controller::DigitalController;
+use crate::instruments::directional_gyro::physics::correction::{CorrectionLaw, LinearLaw};
+pub use crate::instruments::directional_gyro::physics::observe::Samples;
+use crate::instruments::directional_gyro::physics::observe::{Observation, Observer};
+use crate::instruments::directional_gyro::physics::plant::{Engine, Plant};
+use crate::instruments::directional_gyro::physics::sensor::{MidStepHold, Sensor};
+use crate::instruments::directional_gyro::physics::spin_drive::InductionMotor;
+use crate::instruments::directional_gyro::plots::write_plots;
+use crate::instruments::directional_gyro::record::{Context, Live, Recorder};
+use crate::instruments::directional_gyro::summary::{
+    AnalyticSummary, ModelSummary, Summary, TurnSummary,
+};
+use crate::instruments::directional_gyro::theory::analytic;
+use crate::instruments::directional_gyro::theory::closed_forms::{
+    closed_forms, for_whole_window, turn_closed_form,
+};
+use crate::instruments::directional_gyro::theory::turn::TurnPlan;
 use crate::motion::{DeckMotion, DeckState, N_DECK, YAW};
 use crate::output::files::write_atomic;
 use crate::output::progress::progress_bar;
 use crate::output::provenance::{check_overwrite, provenance};
-use crate::output::record::{Context, Live, Recorder};
-use crate::output::report::{AnalyticSummary, ModelSummary, Summary, TurnSummary};
-use crate::output::run_plots::write_plots;
-use crate::physics::controller::DigitalController;
-use crate::physics::correction::{CorrectionLaw, LinearLaw};
 use crate::physics::messages;
-pub use crate::physics::observe::Samples;
-use crate::physics::observe::{Observation, Observer};
-use crate::physics::plant::{Engine, Plant};
-use crate::physics::sensor::{MidStepHold, Sensor};
-use crate::physics::spin_drive::InductionMotor;
-use crate::theory::analytic;
-use crate::theory::closed_forms::{closed_forms, for_whole_window, turn_closed_form};
-use crate::theory::turn::TurnPlan;
 use nalgebra::Rotation3;
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -199,10 +203,10 @@ pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError
     write(rig, summary, opts, wall)
 }
 
-/// A gyro-compass scenario runs through the compass's own pipeline (crate::compass::run);
+/// A gyro-compass scenario runs through the compass's own pipeline (crate::instruments::gyrocompass::run);
 /// its samples are the compass's, so the gyro's [`Samples`] stay empty.
 fn run_compass(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError> {
-    let out = crate::compass::run::Outputs {
+    let out = crate::instruments::gyrocompass::run::Outputs {
         out_dir: opts.out_dir.clone(),
         overwrite: opts.invocation.overwrite,
         record: opts.record,
@@ -212,7 +216,8 @@ fn run_compass(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigE
         overrides: opts.invocation.overrides.clone(),
         monitor: opts.monitor.clone(),
     };
-    let run = crate::compass::run::run(&scenario.resolve(), &scenario.compass, &out)?;
+    let run =
+        crate::instruments::gyrocompass::run::run(&scenario.resolve(), &scenario.compass, &out)?;
     Ok(RunOutput { summary: run.summary, samples: Samples::default() })
 }
 
@@ -390,7 +395,7 @@ pub struct View {
     /// else the last one it got (rad); and the configured sensor's raw reading now (rad).
     pub reading_rad: f64,
     pub raw_rad: f64,
-    pub state: crate::physics::correction::LawState,
+    pub state: crate::instruments::directional_gyro::physics::correction::LawState,
     /// The deck joints' actual positions and rates (`crate::motion` order).
     pub deck_q: [f64; N_DECK],
     pub deck_qd: [f64; N_DECK],
@@ -480,14 +485,17 @@ fn apply_control(rig: &mut Rig) {
 
 /// The instrument's state at time `t` for a law that asks for it (an outside controller): H
 /// from the joint angles in the level frame, the gimbals, the spin rate and the vehicle.
-pub fn law_state(rig: &Rig, t: f64) -> crate::physics::correction::LawState {
+pub fn law_state(
+    rig: &Rig,
+    t: f64,
+) -> crate::instruments::directional_gyro::physics::correction::LawState {
     let level = rig.motion.level(t);
     let h = level.r_level.inverse() * rig.sensor.spin_axis_world(&rig.plant);
     let (az, el) = Observer::azimuth_elevation(&h);
     let (qpos, qvel) = (rig.plant.data.qpos(), rig.plant.data.qvel());
     let ids = &rig.plant.ids;
     let v3 = |v: &nalgebra::Vector3<f64>| [v.x, v.y, v.z];
-    crate::physics::correction::LawState {
+    crate::instruments::directional_gyro::physics::correction::LawState {
         alpha_rad: rig.observer.unwrap_near(az),
         beta_rad: el,
         outer_rad: qpos[ids.outer_qpos],
@@ -658,7 +666,7 @@ pub fn summarise(rig: &Rig, est: Option<&Estimates>) -> Summary {
         recording: None,
         warnings: rig.warnings.iter().cloned().chain(quality_flags(rig, est)).collect(),
         turn: turn_summary(rig),
-        provenance: crate::output::report::Provenance {
+        provenance: crate::instruments::directional_gyro::summary::Provenance {
             controller: rig.controller.law().provenance(),
             ..provenance(&scenario.written)
         },
@@ -777,8 +785,10 @@ fn observe(
     let mut o = observer.observe(plant, r_level, heading);
     let f = sensor.specific_force_world(deck, gravity);
     o.specific_force_world = [f.x, f.y, f.z];
-    o.ideal_rad =
-        crate::physics::sensor::tilt_above_normal_plane(&sensor.spin_axis_world(plant), &f);
+    o.ideal_rad = crate::instruments::directional_gyro::physics::sensor::tilt_above_normal_plane(
+        &sensor.spin_axis_world(plant),
+        &f,
+    );
     // With bias, noise or resolution the law's input differs from the sensor: show the former.
     o.sensor_rad = if controller.alters_reading() {
         controller.last_reading_rad

@@ -3,9 +3,9 @@
 use crate::base::error::RigError;
 use crate::base::units::deg;
 use crate::config::resolve::{Deck, MotionForm};
-use crate::output::record::Context;
-use crate::output::report::Summary;
-use crate::physics::observe::Samples;
+use crate::instruments::directional_gyro::physics::observe::Samples;
+use crate::instruments::directional_gyro::record::Context;
+use crate::instruments::directional_gyro::summary::Summary;
 use std::path::Path;
 
 /// `<name>-azimuth.png/.svg` (α − α₀ with the closed-form line ω·t) and `<name>-tilt.png/.svg`,
@@ -20,8 +20,8 @@ pub fn write_plots(
     ctx: &Context,
     sum: &Summary,
 ) -> Result<(), RigError> {
+    use crate::instruments::directional_gyro::summary::num;
     use crate::output::plot::{PALETTE, Series, Style, min_max_band, xy_chart_with_notes};
-    use crate::output::report::num;
     const BINS: usize = 2000;
     let series = |f: &dyn Fn(usize) -> f64| -> (Vec<(f64, f64)>, Style) {
         let pts: Vec<(f64, f64)> = (0..samples.t_s.len()).map(|i| (samples.t_s[i], f(i))).collect();
@@ -110,7 +110,7 @@ fn tilt_notes(
     tilt_ref: f64,
     ref_name: &str,
 ) -> Vec<String> {
-    use crate::output::report::num;
+    use crate::instruments::directional_gyro::summary::num;
     let what = match (deck.form, deck.single()) {
         (MotionForm::Single, Some(h)) => {
             format!("amplitude at σ = {} rad/s", num(Some(h.frequency_rad_s)))

@@ -1,6 +1,6 @@
 //! The rerun recording a user opens: scalar plots and the rig in 3-D on the `sim_time`
 //! timeline, plus static context (scenario, model parameters, summary) and a default layout
-//! ([`crate::output::blueprint`]).
+//! ([`crate::instruments::directional_gyro::blueprint`]).
 //!
 //! Everything over time is buffered and sent in columnar chunks (`send_columns`), so logging
 //! costs little per sample: scalars at `sim.record_hz`, body poses and arrows at
@@ -14,11 +14,11 @@
 use crate::base::error::RigError;
 use crate::base::units::deg;
 use crate::config::resolve::{Resolved, SensorKind};
-use crate::output::paths::{ANALYTIC_PATH, plot};
+use crate::instruments::directional_gyro::paths::{ANALYTIC_PATH, plot};
+use crate::instruments::directional_gyro::physics::observe::Observation;
+use crate::instruments::directional_gyro::physics::plant::Plant;
 use crate::output::scene::{self, Scene};
 use crate::output::scene_log::BodyTracks;
-use crate::physics::observe::Observation;
-use crate::physics::plant::Plant;
 use rerun::sink::LogSink;
 use rerun::{RecordingStream, RecordingStreamBuilder};
 use std::path::{Path, PathBuf};
@@ -338,7 +338,7 @@ pub(crate) fn open_stream(
     name: &str,
     dir: Option<&Path>,
     live: Option<&Live>,
-    layout: &crate::output::blueprint::Layout,
+    layout: &crate::instruments::directional_gyro::blueprint::Layout,
 ) -> Result<Opened, RigError> {
     use rerun::external::re_uri::{ProxyUri, RedapUri};
     let mut sinks: Vec<Box<dyn LogSink>> = Vec::new();
@@ -411,10 +411,11 @@ pub(crate) fn open_stream(
         sinks.push(Box::new(sink));
         file = Some((partial, path));
     }
-    let stream = RecordingStreamBuilder::new(crate::output::blueprint::APP_ID)
-        .recording_name(name)
-        .set_sinks(sinks)
-        .map_err(rec_err)?;
+    let stream =
+        RecordingStreamBuilder::new(crate::instruments::directional_gyro::blueprint::APP_ID)
+            .recording_name(name)
+            .set_sinks(sinks)
+            .map_err(rec_err)?;
     layout.send(&stream).map_err(rec_err)?;
     Ok(Opened { stream, file, live, warnings })
 }
@@ -432,8 +433,8 @@ impl Recorder {
         live: Option<&Live>,
     ) -> Result<Recorder, RigError> {
         let scene = Scene::new(plant);
-        let layout =
-            crate::output::blueprint::default_blueprint(&crate::output::blueprint::LayoutInput {
+        let layout = crate::instruments::directional_gyro::blueprint::default_blueprint(
+            &crate::instruments::directional_gyro::blueprint::LayoutInput {
                 instrument_path: &scene.instrument_path,
                 world_excludes: [
                     Some(scene.arrows_path.clone()),
@@ -444,7 +445,8 @@ impl Recorder {
                 .collect(),
                 duration_s: scenario.span.duration_s,
                 offset_m: scenario.deck.offset_m,
-            });
+            },
+        );
         let Opened { stream, file, live, warnings } =
             open_stream(&scenario.name, dir, live, &layout)?;
         let every =
@@ -699,10 +701,9 @@ fn model_markdown(s: &Resolved, plant: &Plant, _scene: &Scene, frame_every: usiz
     let rows: Vec<(&str, String)> = vec![
         (
             "model",
-            s.plant
-                .model_path
-                .clone()
-                .unwrap_or_else(|| crate::physics::plant::BUILTIN_MODEL_NAME.to_string()),
+            s.plant.model_path.clone().unwrap_or_else(|| {
+                crate::instruments::directional_gyro::physics::plant::BUILTIN_MODEL_NAME.to_string()
+            }),
         ),
         ("timestep (s)", format!("{}", plant.timestep_s)),
         ("integrator", format!("{:?}", s.plant.integrator).to_lowercase()),

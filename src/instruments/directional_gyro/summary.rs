@@ -2,9 +2,11 @@
 
 use serde::Serialize;
 
-pub use crate::output::compass_summary::{CompassMeasured, CompassModel};
-pub use crate::theory::closed_forms::{AnalyticSummary, TurnAnalytic};
-pub use crate::theory::compass::CompassAnalytic;
+pub use crate::instruments::directional_gyro::theory::closed_forms::{
+    AnalyticSummary, TurnAnalytic,
+};
+pub use crate::instruments::gyrocompass::summary::{CompassMeasured, CompassModel};
+pub use crate::instruments::gyrocompass::theory::forms::CompassAnalytic;
 
 /// Instrument parameters as simulated.
 #[derive(Debug, Clone, Serialize, PartialEq)]
@@ -188,12 +190,14 @@ impl Summary {
 /// A compass run's rows for its manoeuvre (docs/gyrocompass.md#after-a-manoeuvre): none
 /// without one.
 fn manoeuvre_rows(
-    m: Option<&crate::output::compass_summary::ManoeuvreMeasured>,
-    a: Option<&crate::theory::compass_manoeuvre::ManoeuvreForms>,
+    m: Option<&crate::instruments::gyrocompass::summary::ManoeuvreMeasured>,
+    a: Option<&crate::instruments::gyrocompass::theory::manoeuvre::ManoeuvreForms>,
 ) -> String {
     let Some(m) = m else { return String::new() };
     let row = |name: &str, mb: Option<f64>, cf: Option<f64>| quantity_row(28, name, mb, cf);
-    let f = |g: fn(&crate::theory::compass_manoeuvre::ManoeuvreForms) -> f64| a.map(g);
+    let f = |g: fn(&crate::instruments::gyrocompass::theory::manoeuvre::ManoeuvreForms) -> f64| {
+        a.map(g)
+    };
     let mut s = format!("manoeuvre {} – {} s\n", m.start_s, m.end_s);
     s += &row("  deflection (deg)", m.deflection_deg, f(|a| a.deflection_deg));
     s += &row("    short form (deg)", None, f(|a| a.ballistic_deflection_deg));

@@ -7,10 +7,10 @@
 
 use crate::base::error::RigError;
 use crate::config::scenario::Scenario;
-use crate::experiment::{self, RunOptions};
-use crate::instrument::compass;
 use crate::instrument::part::field;
-use crate::output::report::{DIFF_LEGEND, NA, Summary, diff, num, pct};
+use crate::instruments::directional_gyro::pipeline::{self, RunOptions};
+use crate::instruments::directional_gyro::summary::{DIFF_LEGEND, NA, Summary, diff, num, pct};
+use crate::instruments::gyrocompass::part;
 use serde::Serialize;
 use std::collections::BTreeMap;
 
@@ -65,16 +65,16 @@ pub struct CompassComparison {
 
 /// The closed forms (as `rig analytic`) and the small-angle equations of `s`.
 fn theory(s: &Scenario) -> Result<(CompassRow, CompassRow), RigError> {
-    let forms = compass::closed_forms(s)?;
+    let forms = part::closed_forms(s)?;
     let closed = row_of(&serde_json::json!({ "analytic": forms }), "analytic.");
-    let simplified = serde_json::to_value(compass::simplified(s)?).expect("fields serialise");
+    let simplified = serde_json::to_value(part::simplified(s)?).expect("fields serialise");
     Ok((closed, row_of(&simplified, "")))
 }
 
 /// All three models; the multibody run made as `opts` say (writes nothing by default).
 pub fn compare_with(s: &Scenario, opts: &RunOptions) -> Result<CompassComparison, RigError> {
     let (closed_form, simplified) = theory(s)?;
-    let run = experiment::run(s, opts)?;
+    let run = pipeline::run(s, opts)?;
     let json = serde_json::to_value(&run.summary).expect("summary serialises");
     Ok(CompassComparison {
         scenario: s.name.clone(),

@@ -5,11 +5,13 @@
 use crate::base::units::deg;
 use crate::config::scenario::Vehicle;
 use crate::estimate::swing::fit_swing;
+use crate::instruments::gyrocompass::summary::ManoeuvreMeasured;
+use crate::instruments::gyrocompass::theory::ballistic::{
+    ManoeuvreForms, manoeuvre_forms, settle_point,
+};
+use crate::instruments::gyrocompass::theory::forms::{Design, LevelRates};
+use crate::instruments::gyrocompass::theory::swing::FreeSwing;
 use crate::motion::DeckMotion;
-use crate::output::compass_summary::ManoeuvreMeasured;
-use crate::theory::compass::{Design, LevelRates};
-use crate::theory::compass_ballistic::{ManoeuvreForms, manoeuvre_forms, settle_point};
-use crate::theory::compass_swing::FreeSwing;
 
 /// The manoeuvre's span and the times inside it where the trajectory's acceleration or turn
 /// rate breaks (s).

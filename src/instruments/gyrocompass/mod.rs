@@ -9,10 +9,18 @@
 //! in `theory::compass`, the fit of its swing in `estimate::swing`, its summary fields in
 //! `output::compass_summary`.
 
+pub mod blueprint;
+pub mod compare;
+pub mod config;
 pub mod manoeuvre;
 pub mod ode;
+pub mod part;
 pub mod plant;
+pub mod plots;
 pub mod record;
+pub mod recorder;
 pub mod rolling;
 pub mod run;
+pub mod summary;
+pub mod theory;
 pub mod torquer;

@@ -16,10 +16,10 @@
 //! deck's rolling (the equations see the rolling centre's level frame only).
 
 use crate::base::units::{G_M_S2, rad};
-use crate::compass::plant::Params;
-use crate::compass::run::{Samples, level_rates, sample_times};
-use crate::config::instrument::Compass;
 use crate::config::resolve::Resolved;
+use crate::instruments::gyrocompass::config::Compass;
+use crate::instruments::gyrocompass::plant::Params;
+use crate::instruments::gyrocompass::run::{Samples, level_rates, sample_times};
 use crate::motion::DeckMotion;
 
 /// Longest integration step (s), and the most of the design's period a step may be: RK4's
@@ -32,7 +32,11 @@ const MAX_STEP_PER_PERIOD: f64 = 1e-3;
 /// design's torques take the tilt and the specific force (θ + f_N/g); the electric design's
 /// (`Design::level_filter_s` = τ) take the filtered apparent tilt θ_f, which follows
 /// θ + f_N/g at 1/τ (docs/gyrocompass.md#the-compensated-design); θ_f is idle otherwise.
-fn rates(p: &Params, w: &crate::theory::compass::LevelRates, x: [f64; 3]) -> [f64; 3] {
+fn rates(
+    p: &Params,
+    w: &crate::instruments::gyrocompass::theory::forms::LevelRates,
+    x: [f64; 3],
+) -> [f64; 3] {
     let [a, th, filtered] = x;
     let d = &p.design;
     let (ph, dh) = (d.pendulous_n_m / d.h_n_m_s, d.damping_n_m_rad / d.h_n_m_s);

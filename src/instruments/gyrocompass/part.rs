@@ -5,14 +5,14 @@
 
 use crate::base::error::RigError;
 use crate::base::units::{EARTH_RATE_RAD_S, deg, rad, schuler_period_s};
-use crate::compass::plant::CompassPlant;
-use crate::compass::run::{self, SETTLE_WITHIN_DEG};
-use crate::config::instrument::Instrument;
 use crate::config::scenario::Scenario;
 use crate::instrument::part::Part;
+use crate::instruments::gyrocompass::config::Instrument;
+use crate::instruments::gyrocompass::plant::CompassPlant;
+use crate::instruments::gyrocompass::run::{self, SETTLE_WITHIN_DEG};
+use crate::instruments::gyrocompass::summary::CompassMeasured;
+use crate::instruments::gyrocompass::theory::forms::CompassAnalytic;
 use crate::motion::DeckMotion;
-use crate::output::compass_summary::CompassMeasured;
-use crate::theory::compass::CompassAnalytic;
 
 /// Measured fields of a compass run's summary (docs/gyrocompass.md#summary), and the run's own
 /// that every instrument has.
@@ -84,7 +84,7 @@ const OUTSIDE: &str = "the outside controller computes the directional gyro's co
 pub const PART: Part = Part {
     instrument: Instrument::Gyrocompass,
     docs: "docs/gyrocompass.md",
-    model: crate::compass::plant::BUILTIN_MODEL,
+    model: crate::instruments::gyrocompass::plant::BUILTIN_MODEL,
     model_names: &[
         "east",
         "north",
@@ -185,7 +185,8 @@ pub fn analytic_report(s: &Scenario) -> Result<serde_json::Value, RigError> {
 pub fn simplified(s: &Scenario) -> Result<CompassMeasured, RigError> {
     let r = s.resolve();
     let plant = CompassPlant::new(&r.plant, &s.compass)?;
-    let smp = crate::compass::ode::run(&r, &s.compass, &plant.params, plant.timestep_s);
+    let smp =
+        crate::instruments::gyrocompass::ode::run(&r, &s.compass, &plant.params, plant.timestep_s);
     let sea_period_s = DeckMotion::new(&r.deck, &r.vehicle, r.span.duration_s).period_s();
     Ok(run::measure(&smp, (r.span.settle_s, sea_period_s), run::model_summary(&plant.params)).0)
 }

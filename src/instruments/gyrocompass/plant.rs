@@ -4,15 +4,15 @@
 
 use crate::base::error::RigError;
 use crate::base::units::{G_M_S2, rad};
-use crate::config::instrument::Compass;
 use crate::config::limits::MAX_OMEGA_DT;
 use crate::config::resolve::PlantInputs;
+use crate::instruments::directional_gyro::physics::plant::{Plant, load_model};
+use crate::instruments::gyrocompass::config::Compass;
+use crate::instruments::gyrocompass::theory::forms::{Design, LevelRates, electric_growth_per_s};
 use crate::motion::{self, DeckMotion, DeckState, N_DECK};
 use crate::physics::deck_drive::{
     DECK_DRIVES, DECK_JOINTS, DECK_PD_BANDWIDTH_RAD_S, deck_controls,
 };
-use crate::physics::plant::{Plant, load_model};
-use crate::theory::compass::{Design, LevelRates, electric_growth_per_s};
 use mujoco_rs::prelude::*;
 use nalgebra::{Rotation3, UnitQuaternion, Vector3};
 

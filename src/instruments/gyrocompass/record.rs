@@ -1,6 +1,6 @@
 //! What a compass run writes besides its summary (docs/gyrocompass.md#recording): the rerun
-//! recording ([`crate::output::compass_record`]) and the static plots
-//! ([`crate::output::compass_plots`]). Per observation it adds to the observed angles what
+//! recording ([`crate::instruments::gyrocompass::recorder`]) and the static plots
+//! ([`crate::instruments::gyrocompass::plots`]). Per observation it adds to the observed angles what
 //! they are read against: the closed-form settle point at that instant's speed, course,
 //! latitude and deck motion (`compass::run::settle_point_deg`, the summary's forms at that
 //! instant; none while the vehicle accelerates or turns), the deck's attitude and the
@@ -8,15 +8,15 @@
 
 use crate::base::error::RigError;
 use crate::base::units::deg;
-use crate::compass::plant::CompassPlant;
 use crate::config::resolve::Resolved;
+use crate::instruments::directional_gyro::record::Live;
+use crate::instruments::directional_gyro::summary::Summary;
+use crate::instruments::gyrocompass::plant::CompassPlant;
+use crate::instruments::gyrocompass::plots::{CompassSeries, write_compass_plots};
+use crate::instruments::gyrocompass::recorder::{CompassObservation, CompassRecorder, SceneInput};
+use crate::instruments::gyrocompass::theory::forms::{Forms, LevelRates};
 use crate::motion::DeckMotion;
-use crate::output::compass_plots::{CompassSeries, write_compass_plots};
-use crate::output::compass_record::{CompassObservation, CompassRecorder, SceneInput};
-use crate::output::record::Live;
-use crate::output::report::Summary;
 use crate::output::scene::SceneIds;
-use crate::theory::compass::{Forms, LevelRates};
 use mujoco_rs::prelude::*;
 use std::path::Path;
 
@@ -65,10 +65,9 @@ fn model_rows(s: &Resolved, plant: &CompassPlant) -> Vec<(String, String)> {
     vec![
         row(
             "model",
-            s.plant
-                .model_path
-                .clone()
-                .unwrap_or_else(|| crate::compass::plant::BUILTIN_MODEL.to_string()),
+            s.plant.model_path.clone().unwrap_or_else(|| {
+                crate::instruments::gyrocompass::plant::BUILTIN_MODEL.to_string()
+            }),
         ),
         row("timestep (s)", format!("{}", plant.timestep_s)),
         row("integrator", format!("{:?}", s.plant.integrator).to_lowercase()),

@@ -1,8 +1,8 @@
 //! The gyro-compass's rerun recording (docs/gyrocompass.md#recording): its own plots and the
 //! settle spiral on the `sim_time` timeline, the rig in 3-D, the static context (scenario,
-//! model, summary) and its layout ([`crate::output::compass_blueprint`]). The sinks (the
+//! model, summary) and its layout ([`crate::instruments::gyrocompass::blueprint`]). The sinks (the
 //! `.rrd` file written as `.rrd.partial` and renamed when closed, a live viewer), the columnar
-//! chunks and the 3-D scene are the directional gyro's ([`crate::output::record`],
+//! chunks and the 3-D scene are the directional gyro's ([`crate::instruments::directional_gyro::record`],
 //! [`crate::output::scene_log`]).
 //!
 //! A closed form that does not hold at an instant is logged as NaN there, which the viewer
@@ -12,9 +12,11 @@
 use crate::base::error::RigError;
 use crate::base::units::deg;
 use crate::config::resolve::Resolved;
-use crate::output::compass_blueprint::{CompassLayoutInput, compass_blueprint};
-use crate::output::paths::compass as p;
-use crate::output::record::{CHUNK, Live, Opened, open_stream, rec_err, send_scalars};
+use crate::instruments::directional_gyro::paths::compass as p;
+use crate::instruments::directional_gyro::record::{
+    CHUNK, Live, Opened, open_stream, rec_err, send_scalars,
+};
+use crate::instruments::gyrocompass::blueprint::{CompassLayoutInput, compass_blueprint};
 use crate::output::scene::{Data, DisplayFrame, Scene, SceneIds};
 use crate::output::scene_log::{BodyTracks, log_geometry};
 use mujoco_rs::prelude::*;

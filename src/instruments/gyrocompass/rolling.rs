@@ -3,11 +3,11 @@
 //! simulated, and the closed forms with it (the settle point and the swing about it), for the
 //! summary and for the recording's closed-form line.
 
-use crate::compass::plant::Params;
 use crate::config::resolve::Resolved;
+use crate::instruments::gyrocompass::plant::Params;
+use crate::instruments::gyrocompass::theory::forms::{Design, Forms, LevelRates};
+use crate::instruments::gyrocompass::theory::rolling::{Rolling, Sphere, components};
 use crate::motion::DeckMotion;
-use crate::theory::compass::{Design, Forms, LevelRates};
-use crate::theory::compass_rolling::{Rolling, Sphere, components};
 
 /// The intercardinal rolling model at `t` from the run's resolved deck harmonics and the
 /// sphere as simulated (theory::compass_rolling); `None` for a recorded motion.

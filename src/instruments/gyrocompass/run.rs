@@ -7,17 +7,17 @@
 use crate::base::error::RigError;
 use crate::base::monitor::Monitor;
 use crate::base::units::{deg, rad, wrap_pi};
-use crate::compass::plant::{CompassPlant, Params};
-use crate::compass::record::RunWriter;
-use crate::compass::rolling::{rolling_at, with_rolling};
-use crate::compass::torquer::{Electric, Torquer};
-use crate::config::instrument::Compass;
 use crate::config::resolve::Resolved;
 use crate::estimate::swing::{Swing, fit_swing};
+use crate::instruments::directional_gyro::summary::{AnalyticSummary, ModelSummary, Summary};
+use crate::instruments::gyrocompass::config::Compass;
+use crate::instruments::gyrocompass::plant::{CompassPlant, Params};
+use crate::instruments::gyrocompass::record::RunWriter;
+use crate::instruments::gyrocompass::rolling::{rolling_at, with_rolling};
+use crate::instruments::gyrocompass::summary::{CompassMeasured, CompassModel};
+use crate::instruments::gyrocompass::theory::forms::{CompassAnalytic, Forms, LevelRates};
+use crate::instruments::gyrocompass::torquer::{Electric, Torquer};
 use crate::motion::{DeckMotion, N_DECK, YAW};
-use crate::output::compass_summary::{CompassMeasured, CompassModel};
-use crate::output::report::{AnalyticSummary, ModelSummary, Summary};
-use crate::theory::compass::{CompassAnalytic, Forms, LevelRates};
 use nalgebra::Vector3;
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -38,7 +38,7 @@ pub struct Outputs {
     /// Write the rerun recording into `out_dir`.
     pub record: bool,
     /// Also stream the recording to a live viewer.
-    pub live: Option<crate::output::record::Live>,
+    pub live: Option<crate::instruments::directional_gyro::record::Live>,
     /// Write the heading-error, tilt and spiral plots into `out_dir`.
     pub plots: bool,
     /// The scenario's origin and the `--set` overrides, for the provenance.
@@ -286,7 +286,7 @@ pub fn measure(
 }
 
 /// The compass as simulated, for its summary.
-pub fn model_summary(p: &crate::compass::plant::Params) -> CompassModel {
+pub fn model_summary(p: &crate::instruments::gyrocompass::plant::Params) -> CompassModel {
     CompassModel {
         h_n_m_s: p.design.h_n_m_s,
         pendulous_moment_n_m: p.design.pendulous_n_m,
@@ -325,7 +325,7 @@ pub fn settle_point_deg(s: &Resolved, p: &Params, motion: &DeckMotion, t: f64) -
 /// the level frame's rates at t = 0).
 pub fn closed_forms(
     (s, c): (&Resolved, &Compass),
-    p: &crate::compass::plant::Params,
+    p: &crate::instruments::gyrocompass::plant::Params,
     motion: &DeckMotion,
     window_s: Option<[f64; 2]>,
 ) -> CompassAnalytic {
@@ -358,7 +358,7 @@ pub fn closed_forms(
             })
             .flatten(),
         settle_tilt_deg: deg(forms.settle_tilt_rad),
-        manoeuvre: crate::compass::manoeuvre::forms(
+        manoeuvre: crate::instruments::gyrocompass::manoeuvre::forms(
             (&s.vehicle, s.span.duration_s),
             &p.design,
             motion,
@@ -383,7 +383,7 @@ fn summarise(
     let (measured, window_s) = measure(smp, (s.span.settle_s, sea_period_s), model_summary(p));
     let analytic = closed_forms((s, c), p, motion, window_s);
     let (mut measured, mut warnings) = (measured, warnings);
-    let after = crate::compass::manoeuvre::summarise(
+    let after = crate::instruments::gyrocompass::manoeuvre::summarise(
         (&s.vehicle, s.span.duration_s),
         &p.design,
         &|t| level_rates(s, motion, t),

@@ -11,8 +11,8 @@
 //!   spin axis, so the deck's accelerations do not swing it there: no rectified torque about
 //!   the vertical, no intercardinal rolling error.
 
+use crate::instruments::directional_gyro::physics::sensor::specific_force_at;
 use crate::motion::DeckState;
-use crate::physics::sensor::specific_force_at;
 use nalgebra::Vector3;
 
 /// The torquer of one run.

@@ -7,13 +7,13 @@
 
 use crate::base::error::RigError;
 use crate::base::monitor::Monitor;
-use crate::config::instrument::Instrument;
 use crate::config::scenario::Scenario;
-use crate::experiment::{self, RunOptions};
 use crate::instrument::{part, parts};
+use crate::instruments::directional_gyro::compare;
+use crate::instruments::directional_gyro::pipeline::{self, RunOptions};
+use crate::instruments::gyrocompass::config::Instrument;
 use crate::output::files::write_atomic;
 use crate::output::plot::{self, PALETTE, Series, Style};
-use crate::tools::compare;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -427,7 +427,7 @@ fn run_point(
     row.drift_simplified_deg_per_h = ode.drift_deg_per_h;
     row.tilt_simplified_deg = ode.tilt_amplitude_deg;
     let opts = point_options(spec, &values, record_dir, monitor);
-    match experiment::run(&sc, &opts) {
+    match pipeline::run(&sc, &opts) {
         Ok(out) => {
             let s = out.summary;
             row.drift_multibody_deg_per_h = s.drift_deg_per_h;
@@ -466,7 +466,7 @@ fn point_options(
     record_dir: Option<&Path>,
     monitor: Option<&Arc<Monitor>>,
 ) -> RunOptions {
-    let invocation = experiment::Invocation {
+    let invocation = pipeline::Invocation {
         origin: Some(spec.origin.clone()),
         overrides: spec
             .base_sets
@@ -486,7 +486,7 @@ fn point_options(
 }
 
 /// The status of a point whose run ended: `ok`, diverged or interrupted.
-fn run_status(s: &crate::output::report::Summary) -> String {
+fn run_status(s: &crate::instruments::directional_gyro::summary::Summary) -> String {
     if s.diverged {
         format!(
             "diverged at {} s: {}",
@@ -512,10 +512,10 @@ fn part_point(
     let p = parts::of(sc.instrument);
     // The simplified model's fields by the summary's names (none when it cannot be set up:
     // the run below says why).
-    let simplified = crate::instrument::compass::simplified(sc)
+    let simplified = crate::instruments::gyrocompass::part::simplified(sc)
         .map(|m| serde_json::to_value(m).expect("fields serialise"))
         .unwrap_or_default();
-    match experiment::run(sc, &point_options(spec, &row.values, record_dir, monitor)) {
+    match pipeline::run(sc, &point_options(spec, &row.values, record_dir, monitor)) {
         Ok(out) => {
             let s = out.summary;
             let json = serde_json::to_value(&s).expect("summary serialises");
@@ -1059,7 +1059,7 @@ velocity_estimate_multibody_m_s,velocity_estimate_closed_form_m_s,warnings,steps
                 unit,
                 simplified_label: "small-angle equations",
                 closed_form_at: &|sc| {
-                    let forms = crate::instrument::compass::closed_forms(sc).ok()?;
+                    let forms = crate::instruments::gyrocompass::part::closed_forms(sc).ok()?;
                     part::field(&serde_json::json!({ "analytic": forms }), closed)
                 },
                 multibody: &|r| r.columns.get(measured).copied(),

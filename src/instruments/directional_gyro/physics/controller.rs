@@ -14,8 +14,10 @@
 pub use crate::base::rng::SplitMix64;
 use crate::base::units::rad;
 use crate::config::resolve::{Correction, Sensor};
+use crate::instruments::directional_gyro::physics::correction::{
+    CorrectionLaw, LawInput, LawState, Torques,
+};
 use crate::motion::DeckState;
-use crate::physics::correction::{CorrectionLaw, LawInput, LawState, Torques};
 
 /// The sensor's imperfections, in radians.
 #[derive(Debug, Clone)]
@@ -218,7 +220,7 @@ struct Sample {
 mod tests {
     use super::*;
     use crate::config::scenario::{Mode, Scenario};
-    use crate::physics::correction::LinearLaw;
+    use crate::instruments::directional_gyro::physics::correction::LinearLaw;
 
     fn scenario(sets: &[&str]) -> Scenario {
         let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();

@@ -4,7 +4,7 @@
 //! [`LawInput`] (the readings, the time, the time since its last call, the deck's motion), keeps
 //! whatever state it needs, and returns [`Torques`] for the outer axis (the correction motor)
 //! and the inner axis. The rig calls it every step, or at `correction.sample_hz` with the torque
-//! held in between (the digital layer, [`crate::physics::controller`]).
+//! held in between (the digital layer, [`crate::instruments::directional_gyro::physics::controller`]).
 //!
 //! The built-in laws are [`LinearLaw`]: `M = −(k_i·∫s dt + k·s)` with `k = ε·H`
 //! (docs/physics.md#the-correction-loop): positional `k_i = 0`, integral `k = 0`,
@@ -12,10 +12,10 @@
 //! `β̇ = −ε·s − (k_i/H)·∫s dt` (M about the outer axis precesses H in elevation).
 
 use crate::config::scenario::{Correction, Mode};
-use crate::motion::DeckState;
-use crate::theory::gains::{
+use crate::instruments::directional_gyro::theory::gains::{
     integral_for_velocity_rad_s, specific_gains, velocity_from_integral_m_s,
 };
+use crate::motion::DeckState;
 
 /// What a law sees at one control instant.
 #[derive(Debug, Clone, Copy)]

@@ -5,7 +5,7 @@
 //! so they belong to the current state, not to the start of the last step.
 
 use crate::base::units::wrap_pi;
-use crate::physics::plant::Plant;
+use crate::instruments::directional_gyro::physics::plant::Plant;
 use nalgebra::{Rotation3, Vector3};
 
 /// Everything a user looks at, at one instant.

@@ -6,13 +6,13 @@
 
 use crate::base::error::RigError;
 use crate::config::resolve::PlantInputs;
+use crate::instruments::directional_gyro::theory::analytic::Instrument;
 use crate::motion::{self, DeckMotion, DeckState, N_DECK};
-use crate::theory::analytic::Instrument;
 use mujoco_rs::prelude::*;
 use nalgebra::{Rotation3, Vector3};
 
 /// The built-in model, `models/directional_gyro.xml`, embedded in the binary.
-pub const BUILTIN_MODEL: &str = include_str!("../../models/directional_gyro.xml");
+pub const BUILTIN_MODEL: &str = include_str!("../../../../models/directional_gyro.xml");
 /// Display name of the built-in model in messages.
 pub const BUILTIN_MODEL_NAME: &str = "models/directional_gyro.xml";
 
@@ -661,10 +661,13 @@ impl Plant {
             }
         };
         if let Some(motor) =
-            crate::physics::spin_drive::InductionMotor::from_scenario(g, rotor_speed)
+            crate::instruments::directional_gyro::physics::spin_drive::InductionMotor::from_scenario(
+                g,
+                rotor_speed,
+            )
         {
             // The induction motor drives through the velocity actuator with its stiffness as kv
-            // (crate::physics::spin_drive), which the timestep bound then sees.
+            // (crate::instruments::directional_gyro::physics::spin_drive), which the timestep bound then sees.
             let kv = motor.stiffness_n_m_s_rad();
             // SAFETY: plain parameters of a valid actuator index.
             unsafe {
@@ -850,7 +853,10 @@ impl Plant {
     /// Drives the rotor with an induction motor for the coming step (its curve at the current
     /// spin rate, through the velocity actuator).
     #[inline]
-    pub fn drive_spin(&mut self, motor: &crate::physics::spin_drive::InductionMotor) {
+    pub fn drive_spin(
+        &mut self,
+        motor: &crate::instruments::directional_gyro::physics::spin_drive::InductionMotor,
+    ) {
         let u = motor.control(self.data.qvel()[self.ids.spin_dof]);
         self.data.ctrl_mut()[self.ids.spin_act] = u;
     }

@@ -14,8 +14,8 @@
 //! ([`Sensor::accelerometer_reading`]: the two agree at the same state, see the tests below).
 
 use crate::config::scenario::SensorKind;
+use crate::instruments::directional_gyro::physics::plant::Plant;
 use crate::motion::{self, DeckState, PITCH, ROLL, YAW};
-use crate::physics::plant::Plant;
 use nalgebra::{Rotation3, Unit, UnitQuaternion, Vector3};
 
 /// Reads the configured sensor from the plant's current state.
@@ -131,7 +131,7 @@ impl Sensor {
 
     /// The configured reading from MuJoCo's `sensordata` as the last `mj_step` left it (the
     /// state at the start of that step): the `stale_sensor` configuration of
-    /// [`crate::physics::plant::Engine`], one step stale.
+    /// [`crate::instruments::directional_gyro::physics::plant::Engine`], one step stale.
     pub fn stale_reading(&self, plant: &Plant) -> f64 {
         match self.kind {
             SensorKind::Pendulum => plant.data.sensordata()[plant.ids.pendulum_adr],
@@ -221,8 +221,8 @@ mod tests {
     #[test]
     fn readings_match_mujocos_accelerometer_and_joint_sensor_at_the_same_state() {
         use crate::config::scenario::Scenario;
+        use crate::instruments::directional_gyro::physics::observe::Observer;
         use crate::motion::DeckMotion;
-        use crate::physics::observe::Observer;
         let paper = "[motion]\npitch_amplitude_deg = 2.8647890\nroll_amplitude_deg = 2.8647890\nroll_phase_deg = 90.0\nfrequency_rad_s = 1.0\noffset_m = 2.0\n";
         let moving = "[motion]\npitch_amplitude_deg = 4.0\nroll_amplitude_deg = 6.0\nroll_phase_deg = 40.0\nfrequency_rad_s = 0.8\noffset_m = 1.5\nheading_deg = 30.0\nheave_amplitude_m = 1.0\n[vehicle]\nspeed_m_s = 20.0\nlatitude_deg = 45.0\nearth_rotation = true\n";
         let mut worst = (0.0f64, 0.0f64);

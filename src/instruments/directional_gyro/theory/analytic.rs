@@ -87,7 +87,8 @@ pub struct Instrument {
 impl LoopModel {
     /// The paper's model of a correction loop: its gains, ideal sensor.
     pub fn of(correction: &Correction) -> LoopModel {
-        let (eps, kappa) = crate::theory::gains::specific_gains(correction);
+        let (eps, kappa) =
+            crate::instruments::directional_gyro::theory::gains::specific_gains(correction);
         LoopModel { eps_per_s: eps, kappa_per_s2: kappa, sensor: None, delay_s: 0.0 }
     }
 
@@ -509,7 +510,7 @@ pub fn course_level_rate_seen_rad_s(v: &Vehicle, heading_deg: f64, c: &Correctio
 /// holds s = β + a_N/g at zero, so `β̄ = −a_N/g` (docs/physics.md#earth-rate). Zero without
 /// correction, heading North or South, or at rest.
 pub fn course_steady_tilt_rad(v: &Vehicle, heading_deg: f64, c: &Correction) -> f64 {
-    let (eps, kappa) = crate::theory::gains::specific_gains(c);
+    let (eps, kappa) = crate::instruments::directional_gyro::theory::gains::specific_gains(c);
     if eps == 0.0 && kappa == 0.0 {
         return 0.0;
     }
@@ -849,7 +850,7 @@ mod tests {
 
     /// The paper's positional case, Δ = 0, as shipped.
     fn paper_positional() -> Resolved {
-        let text = include_str!("../../scenarios/paper-positional-phase0.toml");
+        let text = include_str!("../../../../scenarios/paper-positional-phase0.toml");
         Scenario::from_toml(text, "paper-positional-phase0", &[]).unwrap().resolve()
     }
 

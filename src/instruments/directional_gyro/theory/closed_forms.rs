@@ -2,16 +2,18 @@
 //! instrument: the paper's model (ideal sensor; with the pendulum's lag as a second figure), the
 //! multibody effects (gimbal rectification and what the loop makes of it over the planned
 //! estimation window, the gimbal error), the instrument's imperfections, and the steady turn.
-//! The formulas are in [`crate::theory::analytic`] and [`crate::theory::turn`]; this module
+//! The formulas are in [`crate::instruments::directional_gyro::theory::analytic`] and [`crate::instruments::directional_gyro::theory::turn`]; this module
 //! only decides which apply and feeds them.
 
 use crate::base::units::{deg, deg_per_h, rad};
 use crate::config::resolve::{Correction, Resolved, SensorKind};
 use crate::estimate::drift;
+use crate::instruments::directional_gyro::theory::analytic::{
+    self, Instrument, LoopModel, Rolling,
+};
+use crate::instruments::directional_gyro::theory::turn::TurnPlan;
+use crate::instruments::directional_gyro::theory::validity;
 use crate::motion::DeckMotion;
-use crate::theory::analytic::{self, Instrument, LoopModel, Rolling};
-use crate::theory::turn::TurnPlan;
-use crate::theory::validity;
 use serde::Serialize;
 
 /// Closed-form values of the paper's simplified model for the same scenario.
@@ -65,10 +67,10 @@ pub struct AnalyticSummary {
     /// A gyro-compass run's closed forms (docs/gyrocompass.md#closed-forms); absent for the
     /// directional gyro.
     #[serde(flatten)]
-    pub compass: Option<Box<crate::theory::compass::CompassAnalytic>>,
+    pub compass: Option<Box<crate::instruments::gyrocompass::theory::forms::CompassAnalytic>>,
     /// Why forms that a straight, linear loop has are null here (a turning vehicle's whole
     /// window; a torque limit, resolution or sample rate that takes the loop out of its linear
-    /// model, crate::theory::validity); absent when none is.
+    /// model, crate::instruments::directional_gyro::theory::validity); absent when none is.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub null_because: Option<String>,
 }
@@ -132,7 +134,10 @@ pub fn analytic_summary(s: &Resolved, g: &Instrument) -> AnalyticSummary {
     let start = (rad(s.plant.gyro.initial_tilt_deg) - null_rad - beta_f0, -x_f0);
     let bias = analytic::bias_response(&loop_model, b, start, v_north, window, s.correction.mode);
     let (_, x_f1) = forced(s.span.duration_s);
-    let v_forced = crate::theory::gains::velocity_from_integral_m_s(loop_model.kappa_per_s2, x_f1);
+    let v_forced = crate::instruments::directional_gyro::theory::gains::velocity_from_integral_m_s(
+        loop_model.kappa_per_s2,
+        x_f1,
+    );
     let (ge_mean, ge_amp) =
         one.map_or((f64::NAN, f64::NAN), |r| analytic::gimbal_error_exact_rad(&r));
     let (ge_mean_s, ge_amp_s) = match one {
@@ -341,7 +346,7 @@ pub fn turn_closed_form(s: &Resolved, g: &Instrument) -> Option<(TurnPlan, TurnA
     if lm.eps_per_s > 0.0 || lm.kappa_per_s2 > 0.0 {
         plan.turn.null_tilt_rad = rad(s.sensor.bias_deg);
     }
-    let cf = crate::theory::turn::steady_turn(&lm, &plan.turn)?;
+    let cf = crate::instruments::directional_gyro::theory::turn::steady_turn(&lm, &plan.turn)?;
     // A rolling deck in the turn: its components are far from the turn's frequency, so their
     // products with the turn's inputs have no constant part and the drifts add; the rolling's
     // drift depends on the heading, which runs through whole turns in the window: its mean
@@ -356,7 +361,7 @@ pub fn turn_closed_form(s: &Resolved, g: &Instrument) -> Option<(TurnPlan, TurnA
     let (rolling_drift, rolling_swing) =
         if still { (0.0, 0.0) } else { heading_mean_drift_rad_s(&lm, &parts) };
     let level = |v: f64| still.then_some(deg(v));
-    // Outside the linear loop (a torque limit, resolution or sample rate, crate::theory::validity)
+    // Outside the linear loop (a torque limit, resolution or sample rate, crate::instruments::directional_gyro::theory::validity)
     // none of the turn's forms hold.
     let b: f64 = parts.iter().map(|r| analytic::rectification_tilt_rate_rad_s(g, r)).sum();
     let loop_model = summary_loop(&s.correction, s.plant.timestep_s);
@@ -382,7 +387,7 @@ pub fn turn_closed_form(s: &Resolved, g: &Instrument) -> Option<(TurnPlan, TurnA
     let drift_rad_s = cf.drift_rad_s
         + rolling_drift
         + rotor
-        + crate::theory::turn::turn_vertical_rate_seen_rad_s(
+        + crate::instruments::directional_gyro::theory::turn::turn_vertical_rate_seen_rad_s(
             &s.vehicle,
             s.deck.heading_deg,
             &s.correction,

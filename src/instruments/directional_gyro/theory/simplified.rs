@@ -18,9 +18,11 @@
 use crate::base::units::{EARTH_RADIUS_M, G_M_S2, rad};
 use crate::config::resolve::Resolved;
 use crate::estimate::drift::{self, Estimates};
+use crate::instruments::directional_gyro::theory::analytic::LoopModel;
+use crate::instruments::directional_gyro::theory::gains::{
+    integral_for_velocity_rad_s, velocity_from_integral_m_s,
+};
 use crate::motion::{DeckMotion, chain_rates, deck_rotation};
-use crate::theory::analytic::LoopModel;
-use crate::theory::gains::{integral_for_velocity_rad_s, velocity_from_integral_m_s};
 use nalgebra::Vector3;
 
 /// Integration step of the simplified model (s): RK4 at σ·dt = 0.01 for σ = 1 rad/s has a
@@ -87,11 +89,12 @@ pub fn run(s: &Resolved) -> SimplifiedOutput {
 pub fn run_with_tilt_rate(s: &Resolved, tilt_rate_rad_s: f64) -> SimplifiedOutput {
     let motion = DeckMotion::of(s);
     let lm = LoopModel::of(&s.correction);
-    let earth_vertical = crate::theory::analytic::course_level_rate_seen_rad_s(
-        &s.vehicle,
-        s.deck.heading_deg,
-        &s.correction,
-    );
+    let earth_vertical =
+        crate::instruments::directional_gyro::theory::analytic::course_level_rate_seen_rad_s(
+            &s.vehicle,
+            s.deck.heading_deg,
+            &s.correction,
+        );
     let model = Model {
         motion: &motion,
         eps: lm.eps_per_s,
@@ -151,7 +154,7 @@ pub fn run_with_tilt_rate(s: &Resolved, tilt_rate_rad_s: f64) -> SimplifiedOutpu
 mod tests {
     use super::*;
     use crate::config::scenario::Scenario;
-    use crate::theory::analytic;
+    use crate::instruments::directional_gyro::theory::analytic;
 
     fn rel(a: f64, b: f64) -> f64 {
         (a - b).abs() / b.abs()
@@ -166,7 +169,7 @@ mod tests {
     /// amplitude: largest 0.25% off; bound 0.8%.
     #[test]
     fn simplified_ode_matches_closed_form_at_any_heading() {
-        let text = include_str!("../../scenarios/paper-positional-phase0.toml");
+        let text = include_str!("../../../../scenarios/paper-positional-phase0.toml");
         let mut worst: f64 = 0.0;
         for heading in [0.0, 45.0, 90.0, 200.0] {
             for phase in [0.0, 90.0, 135.0] {

@@ -1,7 +1,7 @@
 //! The correction loop in a steady turn, in closed form (docs/physics.md#turns).
 //!
 //! A vehicle at speed V turning at ψ̇ = r (clockwise) with H near North sees, in the linear
-//! loop of [`crate::theory::analytic`], three inputs at the turn's frequency, written as
+//! loop of [`crate::instruments::directional_gyro::theory::analytic`], three inputs at the turn's frequency, written as
 //! `x(t) = Im(x̂·e^{iψ})` with ψ = ψ₀ + r·t (so d/dt is p = i·r):
 //!
 //! - the apparent vertical: the centripetal acceleration's North part −V·r·sin ψ, so
@@ -29,7 +29,7 @@
 
 use crate::base::units::{EARTH_RADIUS_M, G_M_S2, rad};
 use crate::config::resolve::{BankMode, Correction, Vehicle};
-use crate::theory::analytic::LoopModel;
+use crate::instruments::directional_gyro::theory::analytic::LoopModel;
 use nalgebra::Complex;
 
 /// A steady turn: constant speed and turn rate, the deck banked by a constant angle.
@@ -95,7 +95,13 @@ pub fn steady_turn(m: &LoopModel, turn: &SteadyTurn) -> Option<TurnResponse> {
     let cs = cg * (p * u + d) / (p + cg);
     let b = -turn.outer_damping_per_s * turn.rate_rad_s;
     let tilt_mean_rad = turn.null_tilt_rad
-        + crate::theory::analytic::constant_rate_response(m, b, 0.0, turn.elapsed_s).0;
+        + crate::instruments::directional_gyro::theory::analytic::constant_rate_response(
+            m,
+            b,
+            0.0,
+            turn.elapsed_s,
+        )
+        .0;
     let (gimbal_error_mean_rad, gimbal_error_amplitude_rad) =
         turn_gimbal_error_rad(turn.bank_rad, beta, tilt_mean_rad);
     // The level frame turns about North (along H) at V_E/R = (V/R)·sin ψ, and about North
@@ -114,7 +120,7 @@ pub fn steady_turn(m: &LoopModel, turn: &SteadyTurn) -> Option<TurnResponse> {
 }
 
 /// Mean and half peak-to-peak of the gimbal error over one turn (rad): the exact indication
-/// of the banked deck ([`crate::theory::analytic::gimbal_heading_error_rad`]) with H North at
+/// of the banked deck ([`crate::instruments::directional_gyro::theory::analytic::gimbal_heading_error_rad`]) with H North at
 /// the elevation β(ψ) = β₀ + Im(β̂·e^{iψ}) the loop holds, in the observer's sign (the outer
 /// gimbal's indication minus the level instrument's).
 /// Leading order this is `(φ_b²/4)·sin 2γ + β·φ_b·cos γ`, γ = −ψ, mean `½·φ_b·Im β̂`.
@@ -123,21 +129,28 @@ pub fn turn_gimbal_error_rad(
     beta_hat: Complex<f64>,
     beta_mean_rad: f64,
 ) -> (f64, f64) {
-    crate::theory::analytic::over_one_period(|psi| {
+    crate::instruments::directional_gyro::theory::analytic::over_one_period(|psi| {
         let beta = beta_mean_rad + (beta_hat * Complex::new(0.0, psi).exp()).im;
-        crate::theory::analytic::gimbal_heading_error_rad(psi, bank_rad, 0.0, beta)
+        crate::instruments::directional_gyro::theory::analytic::gimbal_heading_error_rad(
+            psi, bank_rad, 0.0, beta,
+        )
     })
 }
 
 /// The level frame's turn about the vertical that a turning vehicle's instrument shows as drift
 /// (rad/s): the Earth's Ω_E·sin(lat) (the transport V_E·tan(lat)/R averages out over whole
 /// turns), less what the latitude compensation removes — it is set from the start values
-/// ([`crate::theory::analytic::course_level_rate_rad_s`] at the start heading `heading_deg`).
+/// ([`crate::instruments::directional_gyro::theory::analytic::course_level_rate_rad_s`] at the start heading `heading_deg`).
 pub fn turn_vertical_rate_seen_rad_s(v: &Vehicle, heading_deg: f64, c: &Correction) -> f64 {
-    let earth =
-        crate::theory::analytic::earth_rate_drift_rad_s(v.earth_rotation, rad(v.latitude_deg));
+    let earth = crate::instruments::directional_gyro::theory::analytic::earth_rate_drift_rad_s(
+        v.earth_rotation,
+        rad(v.latitude_deg),
+    );
     let removed = if c.latitude_compensation {
-        crate::theory::analytic::course_level_rate_rad_s(v, heading_deg)
+        crate::instruments::directional_gyro::theory::analytic::course_level_rate_rad_s(
+            v,
+            heading_deg,
+        )
     } else {
         0.0
     };

@@ -14,8 +14,10 @@
 
 use crate::base::units::{EARTH_RADIUS_M, EARTH_RATE_RAD_S, rad};
 use crate::config::resolve::Resolved;
-use crate::theory::analytic::{self, Instrument, LoopModel, Rolling};
-use crate::theory::turn::SteadyTurn;
+use crate::instruments::directional_gyro::theory::analytic::{
+    self, Instrument, LoopModel, Rolling,
+};
+use crate::instruments::directional_gyro::theory::turn::SteadyTurn;
 
 /// Largest ω·T (ω the fastest of the rolling's frequencies, ε, √κ and the turn's rate, T the
 /// sample period) for which the hold is the model's delay T/2: the hold's magnitude,
@@ -159,7 +161,7 @@ fn peak_torque_n_m(
     let rolling: f64 =
         parts.iter().map(|r| analytic::correction_rate_amplitude_rad_s(m, r)).sum::<f64>();
     let turning = turn
-        .and_then(|t| crate::theory::turn::steady_turn(m, t))
+        .and_then(|t| crate::instruments::directional_gyro::theory::turn::steady_turn(m, t))
         .map_or(0.0, |r| r.correction_rate_amplitude_rad_s);
     let v = &s.vehicle;
     let profile = v.speed_profile();

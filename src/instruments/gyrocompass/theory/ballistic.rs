@@ -11,9 +11,9 @@
 //! below are integrated along the trajectory ([`linear_response`]). No MuJoCo here.
 
 use crate::base::units::{EARTH_RADIUS_M, G_M_S2, deg};
-use crate::theory::compass::{Design, Forms, LevelRates};
-pub use crate::theory::compass_manoeuvre::ManoeuvreForms;
-use crate::theory::compass_swing::FreeSwing;
+use crate::instruments::gyrocompass::theory::forms::{Design, Forms, LevelRates};
+pub use crate::instruments::gyrocompass::theory::manoeuvre::ManoeuvreForms;
+use crate::instruments::gyrocompass::theory::swing::FreeSwing;
 use std::f64::consts::PI;
 
 /// Where the compass's equations exact in the azimuth ([`rates`]) are at rest on a straight

@@ -21,8 +21,8 @@
 //! damping, settle point and settling time. No MuJoCo here.
 
 use crate::base::units::{EARTH_RADIUS_M, EARTH_RATE_RAD_S, G_M_S2, deg};
-use crate::theory::analytic::level_vertical_rate_rad_s;
-use crate::theory::compass_swing::FreeSwing;
+use crate::instruments::directional_gyro::theory::analytic::level_vertical_rate_rad_s;
+use crate::instruments::gyrocompass::theory::swing::FreeSwing;
 use nalgebra::Complex;
 use serde::Serialize;
 use std::f64::consts::PI;
@@ -425,7 +425,7 @@ pub struct CompassAnalytic {
     /// The settle point's tilt (deg).
     pub settle_tilt_deg: f64,
     /// After the run's manoeuvre (`theory::compass_ballistic`); null without one.
-    pub manoeuvre: Option<crate::theory::compass_manoeuvre::ManoeuvreForms>,
+    pub manoeuvre: Option<crate::instruments::gyrocompass::theory::manoeuvre::ManoeuvreForms>,
 }
 
 #[cfg(test)]

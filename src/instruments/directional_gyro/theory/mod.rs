@@ -3,11 +3,6 @@
 
 pub mod analytic;
 pub mod closed_forms;
-pub mod compass;
-pub mod compass_ballistic;
-pub mod compass_manoeuvre;
-pub mod compass_rolling;
-pub mod compass_swing;
 pub mod gains;
 pub mod simplified;
 pub mod turn;
