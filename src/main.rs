@@ -10,8 +10,8 @@ use gyro_rig::config::source::Source;
 use gyro_rig::instruments::directional_gyro::compare;
 use gyro_rig::instruments::directional_gyro::physics::plant::Plant;
 use gyro_rig::instruments::directional_gyro::pipeline::{self, RunOptions};
-use gyro_rig::instruments::directional_gyro::record::Live;
 use gyro_rig::output::history;
+use gyro_rig::output::rerun::Live;
 use gyro_rig::tools::sweep::{self, Param, SweepResult, SweepSpec};
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -370,15 +370,12 @@ fn print_sweep(r: &SweepResult, json: bool) {
         print_part_rows(r, part);
         return;
     }
-    println!(
-        "drift (deg/h); {}: not applicable",
-        gyro_rig::instruments::directional_gyro::summary::NA
-    );
+    println!("drift (deg/h); {}: not applicable", gyro_rig::output::table::NA);
     println!(
         "{:>6} {:>24} {:>12} {:>12} {:>12}  status",
         "index", "values", "multibody", "simplified", "closed form"
     );
-    let f = |v: Option<f64>| gyro_rig::instruments::directional_gyro::summary::num(v);
+    let f = |v: Option<f64>| gyro_rig::output::table::num(v);
     for row in &r.rows {
         println!(
             "{:>6} {:>24} {:>12} {:>12} {:>12}  {}",
@@ -399,13 +396,13 @@ fn print_part_rows(r: &SweepResult, part: &gyro_rig::instrument::part::Part) {
     let simplified = format!("simplified.{measured}");
     println!(
         "{label} ({unit}), period (s); all columns in sweep.csv; {}: not applicable",
-        gyro_rig::instruments::directional_gyro::summary::NA
+        gyro_rig::output::table::NA
     );
     println!(
         "{:>6} {:>24} {:>12} {:>12} {:>12} {:>10} {:>10}  status",
         "index", "values", "multibody", "simplified", "closed form", "period", "period cf"
     );
-    let f = |v: Option<f64>| gyro_rig::instruments::directional_gyro::summary::num(v);
+    let f = |v: Option<f64>| gyro_rig::output::table::num(v);
     for row in &r.rows {
         let get = |name: &str| row.columns.get(name).copied();
         println!(

@@ -4,7 +4,7 @@
 
 mod common;
 use common::{out_dir, read_json, repo};
-use gyro_rig::instruments::directional_gyro::record;
+use gyro_rig::output::rerun as record;
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 use std::process::{Output, Stdio};

@@ -9,10 +9,10 @@
 
 mod common;
 use common::{out_dir, rig_cmd, scenario};
-use gyro_rig::instruments::directional_gyro::paths::compass as p;
 use gyro_rig::instruments::directional_gyro::pipeline::{self, RunOptions};
-use gyro_rig::instruments::directional_gyro::record::{self, RrdContents};
 use gyro_rig::instruments::directional_gyro::summary::Summary;
+use gyro_rig::instruments::gyrocompass::paths as p;
+use gyro_rig::output::rerun::{self as record, RrdContents};
 use std::path::PathBuf;
 
 const SHORT: [&str; 2] = ["compass.design_period_s=600", "compass.sphere_damping_n_m_s_rad=0.002"];

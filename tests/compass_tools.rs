@@ -237,10 +237,7 @@ fn compare_puts_the_compass_models_side_by_side() {
         assert!(table.contains(w), "{w}: {table}");
     }
     let period = summary["period_s"].as_f64().unwrap();
-    assert!(
-        table.contains(&gyro_rig::instruments::directional_gyro::summary::num(Some(period))),
-        "{period}: {table}"
-    );
+    assert!(table.contains(&gyro_rig::output::table::num(Some(period))), "{period}: {table}");
 }
 
 /// A compass programme: its fields and closed forms judged, a limit on the deviation from a

@@ -75,8 +75,7 @@ fn edit_run_edit_run_keeps_both_runs_and_diffs_them() {
         lines[1].trim_start().starts_with('*') && !lines[0].trim_start().starts_with('*'),
         "newest marked: {list}"
     );
-    let drift =
-        gyro_rig::instruments::directional_gyro::summary::num(second["drift_deg_per_h"].as_f64());
+    let drift = gyro_rig::output::table::num(second["drift_deg_per_h"].as_f64());
     assert!(lines[1].contains(&drift), "headline drift {drift}: {list}");
 
     let o = rig_in(&cwd, &["diff", "ship~1", "ship"]);
@@ -94,10 +93,7 @@ fn edit_run_edit_run_keeps_both_runs_and_diffs_them() {
         .expect("the drift differs");
     let (a, b) =
         (first["drift_deg_per_h"].as_f64().unwrap(), second["drift_deg_per_h"].as_f64().unwrap());
-    assert!(
-        drift_line.contains(&gyro_rig::instruments::directional_gyro::summary::num(Some(b - a))),
-        "{drift_line}"
-    );
+    assert!(drift_line.contains(&gyro_rig::output::table::num(Some(b - a))), "{drift_line}");
     assert!(!d.contains("scenario: identical"), "{d}");
 
     let o = rig_in(&cwd, &["compare", "--run", "ship", "--json"]);

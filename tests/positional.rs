@@ -204,8 +204,7 @@ fn cli_run_json_prints_one_object_and_a_valid_recording() {
     let cf = v["analytic"]["drift_deg_per_h"].as_f64().unwrap();
     assert!(rel(drift, cf) < 0.005, "{drift} vs closed form {cf}");
     let rrd = std::path::PathBuf::from(v["recording"].as_str().unwrap());
-    let contents =
-        gyro_rig::instruments::directional_gyro::record::read_back(&rrd).expect("valid .rrd");
+    let contents = gyro_rig::output::rerun::read_back(&rrd).expect("valid .rrd");
     let rows = contents.temporal_rows["plots/tilt/beta_deg"];
     assert_eq!(rows, 300 * 50 + 1, "one row per observation at 50 Hz plus t = 0");
 }

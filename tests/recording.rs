@@ -1,4 +1,4 @@
-//! The rerun recording, read back through rerun's own decoder (`record::read_back`):
+//! The rerun recording, read back through rerun's own decoder (`read_back`):
 //! entity paths, sample counts, the logged drift against the summary, the 3-D transforms,
 //! the layout, and the live-viewer error paths. Runs are short (≤ 60 s simulated, dt 2 ms).
 
@@ -7,7 +7,8 @@ use common::{out_dir, scenario};
 use gyro_rig::base::units::{deg, rad};
 use gyro_rig::estimate::drift;
 use gyro_rig::instruments::directional_gyro::pipeline::{self, RunOptions, RunOutput};
-use gyro_rig::instruments::directional_gyro::record::{self, Live, RrdContents};
+use gyro_rig::instruments::directional_gyro::record;
+use gyro_rig::output::rerun::{Live, RrdContents, read_back};
 use std::path::PathBuf;
 
 const DURATION_S: f64 = 60.0;
@@ -29,7 +30,7 @@ fn recorded_run(name: &str) -> (RunOutput, RrdContents, PathBuf) {
     let path = PathBuf::from(out.summary.recording.clone().expect("recording written"));
     assert_eq!(path, dir.join("paper-positional-phase0.rrd"));
     assert!(!dir.join("paper-positional-phase0.rrd.partial").exists(), "partial file left behind");
-    let rrd = record::read_back(&path).expect("rerun decodes the file");
+    let rrd = read_back(&path).expect("rerun decodes the file");
     (out, rrd, path)
 }
 
@@ -249,7 +250,7 @@ fn transform_rate_is_capped_at_the_scalar_rate() {
         &RunOptions { out_dir: Some(dir), record: true, live: None, ..Default::default() },
     )
     .expect("run");
-    let rrd = record::read_back(std::path::Path::new(&out.summary.recording.unwrap())).unwrap();
+    let rrd = read_back(std::path::Path::new(&out.summary.recording.unwrap())).unwrap();
     for e in [MOVING_BODIES[0], SCALAR_ENTITIES[0]] {
         let n = rrd.temporal_rows[e] as f64;
         assert!((n - 100.0).abs() <= 1.0, "{e}: {n} rows at 10 Hz for 10 s");

@@ -7,8 +7,8 @@
 mod common;
 use common::{out_dir, repo, scenario};
 use gyro_rig::instruments::directional_gyro::pipeline::{self, RunOptions, Samples};
-use gyro_rig::instruments::directional_gyro::record::{self, Live};
 use gyro_rig::output::plot;
+use gyro_rig::output::rerun::{self as record, Live};
 use serde_json::Value;
 use std::path::Path;
 use std::process::{Child, Command, Output, Stdio};
@@ -573,14 +573,10 @@ fn pendulum_run_is_compared_with_the_lag_corrected_closed_form() {
     assert!(table.contains("reference: closed form, with the pendulum's lag"), "{table}");
     let drift_line = table.lines().find(|l| l.starts_with("drift (deg/h)")).unwrap();
     let cols: Vec<&str> = drift_line.split_whitespace().collect();
-    assert_eq!(
-        cols[3],
-        gyro_rig::instruments::directional_gyro::summary::num(Some(lag)),
-        "{drift_line}"
-    );
+    assert_eq!(cols[3], gyro_rig::output::table::num(Some(lag)), "{drift_line}");
     assert_ne!(
         cols[3],
-        gyro_rig::instruments::directional_gyro::summary::num(Some(sum.analytic.drift_deg_per_h)),
+        gyro_rig::output::table::num(Some(sum.analytic.drift_deg_per_h)),
         "ideal and lag forms differ here"
     );
 }

@@ -8,7 +8,7 @@ use mujoco_rs::prelude::*;
 use rerun::RecordingStream;
 
 /// A recording's error (every recorder's): what rerun said, as the rig's error.
-pub(crate) fn rec_err(e: impl std::fmt::Display) -> RigError {
+pub fn rec_err(e: impl std::fmt::Display) -> RigError {
     RigError::other(format!("recording: {e}"))
 }
 

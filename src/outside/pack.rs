@@ -51,9 +51,8 @@ pub fn find_mujoco() -> Result<PathBuf, RigError> {
 /// A GUID for the FMU: from its model description's text (the same scenario and rig, the same
 /// GUID), in the 8-4-4-4-12 form.
 fn guid_of(text: &str) -> String {
-    let a = crate::instruments::directional_gyro::summary::fnv1a64(text.as_bytes());
-    let b =
-        crate::instruments::directional_gyro::summary::fnv1a64(format!("{text}\u{1}").as_bytes());
+    let a = crate::base::hash::fnv1a64(text.as_bytes());
+    let b = crate::base::hash::fnv1a64(format!("{text}\u{1}").as_bytes());
     let h = format!("{a:016x}{b:016x}");
     format!("{{{}-{}-{}-{}-{}}}", &h[0..8], &h[8..12], &h[12..16], &h[16..20], &h[20..32])
 }

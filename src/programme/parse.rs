@@ -313,7 +313,7 @@ impl Programme {
         }
         let hash = format!(
             "{:016x}",
-            crate::instruments::directional_gyro::summary::fnv1a64(
+            crate::base::hash::fnv1a64(
                 serde_json::to_string(&(&top.name, &tests)).expect("serialises").as_bytes()
             )
         );

@@ -5,7 +5,7 @@ use super::criteria::CriterionResult;
 use super::results::{ProgrammeResult, TestResult};
 use super::runner::RunRecord;
 use super::spec::{Check, Statistic};
-use crate::instruments::directional_gyro::summary::num;
+use crate::output::table::num;
 
 /// The value judged, with its unit (`—` when there is none) and, for a test of several runs
 /// judged run by run, the run it is from (the worst).

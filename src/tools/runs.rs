@@ -2,8 +2,8 @@
 //! with their overrides and headline numbers; `rig diff RUN_A RUN_B` shows what differs between
 //! two runs, in the scenario and in every number of the summary.
 
-use crate::instruments::directional_gyro::summary::{NA, num};
 use crate::output::history;
+use crate::output::table::{NA, num};
 use serde_json::Value;
 use std::path::Path;
 

@@ -86,11 +86,7 @@ pub fn read_json(path: &std::path::Path) -> serde_json::Value {
 
 /// A recording's static entities include `want`, and nothing is logged outside `trees` (entity
 /// path prefixes).
-pub fn assert_entities(
-    rrd: &gyro_rig::instruments::directional_gyro::record::RrdContents,
-    want: &[&str],
-    trees: &[&str],
-) {
+pub fn assert_entities(rrd: &gyro_rig::output::rerun::RrdContents, want: &[&str], trees: &[&str]) {
     for e in want {
         assert!(
             rrd.static_entities.contains(*e),

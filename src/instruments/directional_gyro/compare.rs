@@ -5,9 +5,9 @@ use crate::base::error::RigError;
 use crate::base::units::{deg, deg_per_h, rad, schuler_period_s};
 use crate::config::scenario::{Mode, Scenario};
 use crate::instruments::directional_gyro::pipeline::{self, RunOptions};
-use crate::instruments::directional_gyro::summary::{DIFF_LEGEND, NA, diff, num, pct};
 use crate::instruments::directional_gyro::theory::analytic::{self, LoopModel, Rolling};
 use crate::instruments::directional_gyro::theory::simplified;
+use crate::output::table::{DIFF_LEGEND, NA, diff, num, pct};
 use serde::Serialize;
 
 /// One number of a model's row, absent when the model has none.

@@ -3,13 +3,14 @@
 //! (theory/), its pipeline, summary, recording, plots, comparison and benchmark.
 
 pub mod bench;
-pub mod blueprint;
 pub mod compare;
+pub mod layout;
 pub mod part;
 pub mod paths;
 pub mod physics;
 pub mod pipeline;
 pub mod plots;
 pub mod record;
+pub mod scene;
 pub mod summary;
 pub mod theory;

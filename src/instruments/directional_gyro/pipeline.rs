@@ -24,7 +24,7 @@ use crate::instruments::directional_gyro::physics::plant::{Engine, Plant};
 use crate::instruments::directional_gyro::physics::sensor::{MidStepHold, Sensor};
 use crate::instruments::directional_gyro::physics::spin_drive::InductionMotor;
 use crate::instruments::directional_gyro::plots::write_plots;
-use crate::instruments::directional_gyro::record::{Context, Live, Recorder};
+use crate::instruments::directional_gyro::record::{Context, Recorder};
 use crate::instruments::directional_gyro::summary::{
     AnalyticSummary, ModelSummary, Summary, TurnSummary,
 };
@@ -37,6 +37,7 @@ use crate::motion::{DeckMotion, DeckState, N_DECK, YAW};
 use crate::output::files::write_atomic;
 use crate::output::progress::progress_bar;
 use crate::output::provenance::{check_overwrite, provenance};
+use crate::output::rerun::Live;
 use crate::physics::messages;
 use nalgebra::Rotation3;
 use std::path::PathBuf;
@@ -666,7 +667,7 @@ pub fn summarise(rig: &Rig, est: Option<&Estimates>) -> Summary {
         recording: None,
         warnings: rig.warnings.iter().cloned().chain(quality_flags(rig, est)).collect(),
         turn: turn_summary(rig),
-        provenance: crate::instruments::directional_gyro::summary::Provenance {
+        provenance: crate::output::provenance::Provenance {
             controller: rig.controller.law().provenance(),
             ..provenance(&scenario.written)
         },

@@ -20,8 +20,8 @@ pub fn write_plots(
     ctx: &Context,
     sum: &Summary,
 ) -> Result<(), RigError> {
-    use crate::instruments::directional_gyro::summary::num;
     use crate::output::plot::{PALETTE, Series, Style, min_max_band, xy_chart_with_notes};
+    use crate::output::table::num;
     const BINS: usize = 2000;
     let series = |f: &dyn Fn(usize) -> f64| -> (Vec<(f64, f64)>, Style) {
         let pts: Vec<(f64, f64)> = (0..samples.t_s.len()).map(|i| (samples.t_s[i], f(i))).collect();
@@ -110,7 +110,7 @@ fn tilt_notes(
     tilt_ref: f64,
     ref_name: &str,
 ) -> Vec<String> {
-    use crate::instruments::directional_gyro::summary::num;
+    use crate::output::table::num;
     let what = match (deck.form, deck.single()) {
         (MotionForm::Single, Some(h)) => {
             format!("amplitude at σ = {} rad/s", num(Some(h.frequency_rad_s)))

@@ -1,5 +1,5 @@
 //! The gyro-compass recording's default layout (a rerun blueprint, built from the parts of
-//! [`crate::instruments::directional_gyro::blueprint`]):
+//! [`crate::output::blueprint`]):
 //!
 //! - left: the summary table (top) and the settle spiral (tilt θ against azimuth α, a 2-D
 //!   view of the whole run's path, coloured by time);
@@ -11,10 +11,10 @@
 //! The spiral shows the whole run whatever the time cursor (the viewer opens a file at its
 //! start, where a path up to the cursor would be one point).
 
-use crate::instruments::directional_gyro::blueprint::{
+use crate::instruments::gyrocompass::paths as p;
+use crate::output::blueprint::{
     Layout, Part, container, property, spatial, text, time_series, world_camera,
 };
-use crate::instruments::directional_gyro::paths::compass as p;
 use rerun::external::re_sdk_types::blueprint::archetypes as bpa;
 use rerun::external::re_sdk_types::blueprint::components as bpc;
 use rerun::external::re_sdk_types::datatypes;
@@ -40,7 +40,7 @@ pub struct CompassLayoutInput {
 fn spiral(gain: f64) -> Part {
     let ranges =
         bpa::VisibleTimeRanges::new([bpc::VisibleTimeRange(datatypes::VisibleTimeRange {
-            timeline: crate::instruments::directional_gyro::blueprint::TIMELINE.into(),
+            timeline: crate::output::blueprint::TIMELINE.into(),
             range: datatypes::TimeRange {
                 start: datatypes::TimeRangeBoundary::Infinite,
                 end: datatypes::TimeRangeBoundary::Infinite,

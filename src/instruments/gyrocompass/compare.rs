@@ -9,8 +9,9 @@ use crate::base::error::RigError;
 use crate::config::scenario::Scenario;
 use crate::instrument::part::field;
 use crate::instruments::directional_gyro::pipeline::{self, RunOptions};
-use crate::instruments::directional_gyro::summary::{DIFF_LEGEND, NA, Summary, diff, num, pct};
+use crate::instruments::directional_gyro::summary::Summary;
 use crate::instruments::gyrocompass::part;
+use crate::output::table::{DIFF_LEGEND, NA, diff, num, pct};
 use serde::Serialize;
 use std::collections::BTreeMap;
 

@@ -15,6 +15,7 @@ pub mod config;
 pub mod manoeuvre;
 pub mod ode;
 pub mod part;
+pub mod paths;
 pub mod plant;
 pub mod plots;
 pub mod record;

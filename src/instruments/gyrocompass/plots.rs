@@ -5,8 +5,9 @@
 //! settle point of the estimation window), each with the summary's numbers in its header.
 
 use crate::base::error::RigError;
-use crate::instruments::directional_gyro::summary::{Summary, num};
+use crate::instruments::directional_gyro::summary::Summary;
 use crate::output::plot::{PALETTE, Series, Style, min_max_band, xy_chart_with_notes};
+use crate::output::table::num;
 use std::path::Path;
 
 /// Time bins of a long series' min/max band (as the gyro's plots).

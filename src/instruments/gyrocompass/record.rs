@@ -9,13 +9,13 @@
 use crate::base::error::RigError;
 use crate::base::units::deg;
 use crate::config::resolve::Resolved;
-use crate::instruments::directional_gyro::record::Live;
 use crate::instruments::directional_gyro::summary::Summary;
 use crate::instruments::gyrocompass::plant::CompassPlant;
 use crate::instruments::gyrocompass::plots::{CompassSeries, write_compass_plots};
 use crate::instruments::gyrocompass::recorder::{CompassObservation, CompassRecorder, SceneInput};
 use crate::instruments::gyrocompass::theory::forms::{Forms, LevelRates};
 use crate::motion::DeckMotion;
+use crate::output::rerun::Live;
 use crate::output::scene::SceneIds;
 use mujoco_rs::prelude::*;
 use std::path::Path;

@@ -12,11 +12,9 @@
 use crate::base::error::RigError;
 use crate::base::units::deg;
 use crate::config::resolve::Resolved;
-use crate::instruments::directional_gyro::paths::compass as p;
-use crate::instruments::directional_gyro::record::{
-    CHUNK, Live, Opened, open_stream, rec_err, send_scalars,
-};
 use crate::instruments::gyrocompass::blueprint::{CompassLayoutInput, compass_blueprint};
+use crate::instruments::gyrocompass::paths as p;
+use crate::output::rerun::{CHUNK, Live, Opened, open_stream, rec_err, send_scalars};
 use crate::output::scene::{Data, DisplayFrame, Scene, SceneIds};
 use crate::output::scene_log::{BodyTracks, log_geometry};
 use mujoco_rs::prelude::*;

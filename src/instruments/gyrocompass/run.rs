@@ -38,7 +38,7 @@ pub struct Outputs {
     /// Write the rerun recording into `out_dir`.
     pub record: bool,
     /// Also stream the recording to a live viewer.
-    pub live: Option<crate::instruments::directional_gyro::record::Live>,
+    pub live: Option<crate::output::rerun::Live>,
     /// Write the heading-error, tilt and spiral plots into `out_dir`.
     pub plots: bool,
     /// The scenario's origin and the `--set` overrides, for the provenance.
