@@ -20,10 +20,13 @@
 
 use clap::Parser;
 use gyro_rig::cli::args::{OutputArgs, ScenarioArgs};
+use gyro_rig::instrument::{Invocation, RunOptions};
+use gyro_rig::instruments::directional_gyro::part::PART;
+use gyro_rig::instruments::directional_gyro::physics::correction::WithLaw;
 use gyro_rig::instruments::directional_gyro::physics::correction::{
     CorrectionLaw, LawInput, Torques,
 };
-use gyro_rig::instruments::directional_gyro::pipeline::{self, RunOptions};
+use gyro_rig::instruments::directional_gyro::pipeline;
 use gyro_rig::motion::deck_angular_velocity;
 use std::process::ExitCode;
 
@@ -104,7 +107,7 @@ fn main() -> ExitCode {
     );
     let result = cli.which.load(None).and_then(|(scenario, origin)| {
         let target = cli.output.target(&scenario);
-        let invocation = pipeline::Invocation {
+        let invocation = Invocation {
             origin: Some(origin),
             overrides: cli.which.sets.clone(),
             overwrite: cli.output.force,
@@ -118,8 +121,9 @@ fn main() -> ExitCode {
             ..RunOptions::default()
         };
         let run = pipeline::run(&scenario, &opts.with_law(move || law.clone()))?;
+        let drew: &[&str] = if cli.output.no_plots { &[] } else { PART.plots };
         if let Some(note) =
-            target.finish(&scenario.name, run.summary.recording.is_some(), !cli.output.no_plots)?
+            target.finish(&scenario.name, run.summary.head.recording.is_some(), drew)?
         {
             eprintln!("relay: {note}");
         }
@@ -133,7 +137,7 @@ fn main() -> ExitCode {
             }
             println!(
                 "summary {}",
-                target.dir.join(format!("{}.json", run.summary.scenario)).display()
+                target.dir.join(format!("{}.json", run.summary.head.scenario)).display()
             );
             ExitCode::SUCCESS
         }

@@ -1,46 +1,41 @@
-//! gyro-rig: a MuJoCo test rig for a directional gyroscope with horizontal correction on a
-//! rolling deck.
+//! gyro-rig: a MuJoCo test rig for gyroscopic instruments on a moving deck — the directional
+//! gyroscope with horizontal correction, the marine gyro-compass, and an engineer's own.
 //!
-//! The crate is cut into layers; a module imports only from layers below its own, never
-//! sideways into a layer above, so there is no import cycle:
+//! The crate is cut into layers; a module imports only from its own layer and those below,
+//! never sideways into a layer above, so there is no import cycle (tests/layers.rs reads this
+//! diagram):
 //!
 //! ```text
-//!  cli/        args (the flags every command shares: which scenario, where a run goes)
-//!  programme/  spec · parse · parse_criterion · units · criteria · runner · results · plots ·
-//!              report · html · junit · write · cli — test programmes with limits, and reports
-//!  tools/      compare · compass_compare · sweep · bench · runs · pool   commands built on
-//!              whole experiments
-//!  instrument/ part · parts · gyro · compass   what each instrument brings (its model and
-//!              names, loop, reference scenario, summary fields, closed forms), which the
-//!              tools ask it for
-//!  outside/    wire · lockstep · serve · fmi · pack   a correction law from outside the rig
-//!  experiment  the pipeline: set up → advance → observe → estimate → summarise → write; a
-//!              gyro-compass scenario goes to compass/
-//!  compass/    plant · run · record · manoeuvre · torquer · ode   the gyro-compass's plant,
-//!              pipeline, what a run writes besides its summary, what a speed or course change
-//!              does to it, its torquers, and its small-angle equations (docs/gyrocompass.md)
-//!  output/     record · scene · scene_log · blueprint · paths · plot · run_plots · report ·
-//!              compass_summary · compass_record · compass_blueprint · compass_plots · files ·
-//!              progress · history (the run directories)
-//!  physics/    plant (MuJoCo) · sensor · correction · controller · spin_drive · observe ·
-//!              deck_drive (the exact deck drive every instrument shares) · stages · messages
-//!  theory/     analytic (closed forms) · simplified (the paper's ODE) · gains · compass (the
-//!              gyro-compass's closed forms) · compass_swing (its free swing) · compass_ballistic
-//!              (after a manoeuvre) · compass_manoeuvre (its record) ·
-//!              compass_rolling (the intercardinal rolling error) — no MuJoCo
-//!  estimate/   drift (least-squares fits of observed series) · quality (when not to trust them)
-//!              · swing (the fit of a damped swing about a settle point)
-//!  motion/     the prescribed deck and vehicle trajectory over the Earth
-//!  config/     scenario (the TOML description of one experiment, validated) · instrument
-//!              (which instrument, the compass's keys) · spectrum ·
-//!              motion_file · harmonic · builtin (what the binary carries) · source (which
-//!              scenario a command was given)
-//!  base/       units · error · interrupt · monitor · rng
+//!  cli/          app (the commands' definitions) · args · serve · commands/ (one file per
+//!                command) · main_with (the command line with a program's own instruments)
+//!  programme/    spec · parse · parse_criterion · units · criteria · runner · results · plots ·
+//!                report · html · junit · write · cli — test programmes with limits, and reports
+//!  tools/        sweep/ (value · row · stats · spec · points · resume · csv · plots) · runs ·
+//!                pool   commands built on whole runs of any instrument
+//!  outside/      wire · link · lockstep · realtime · serve · fmi · pack   a law from outside the
+//!                rig: today the transports speak the directional gyro's controller interface
+//!  instruments/  the registry (ALL, register, checked, run) · directional_gyro/ · gyrocompass/
+//!                one folder per instrument: its model contract, plant, pipeline, closed forms,
+//!                simplified model, summary, recording, plots, comparison, sweep columns, bench
+//!  instrument/   the contract every instrument implements: the Instrument trait · part (its
+//!                names, words and columns) · options (run options, laws, samples) · summary
+//!                (the shared head) · controller (its interface) · report · bench
+//!  output/       blueprint (layout parts) · rerun (the transport) · scene · scene_log · plot ·
+//!                table · files · progress · provenance · history (the run directories) · zip
+//!  physics/      deck_drive (the exact deck drive every instrument shares) · model (MuJoCo
+//!                loading) · stages · messages
+//!  estimate/     drift (least-squares fits of observed series) · quality (when not to trust
+//!                them) · swing (the fit of a damped swing about a settle point)
+//!  motion/       the prescribed deck and vehicle trajectory over the Earth
+//!  config/       scenario (the TOML description of one experiment, validated; an instrument's
+//!                own table kept for it) · spectrum · motion_file · harmonic · builtin (what the
+//!                binary carries) · source (which scenario a command was given)
+//!  base/         units · error · interrupt · monitor · rng · hash · profile
 //! ```
 //!
-//! `MjModel` is configured once in [`physics::plant::Plant::new`] and not changed afterwards
-//! except for the gravity vector of a moving, curved-Earth run (the one per-step model input,
-//! see [`physics::plant::Plant::set_gravity`]); everything else that changes is `MjData`.
+//! The shared rig (everything but `instruments/`) knows no instrument: it reaches one through
+//! [`instrument::Instrument`] and the registry, and no code outside an instrument's folder
+//! branches on which instrument it is (tests/plugins.rs scans the sources).
 
 pub mod base;
 pub mod cli;

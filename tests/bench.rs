@@ -3,7 +3,8 @@
 
 mod common;
 use common::scenario;
-use gyro_rig::instruments::directional_gyro::bench::{self, BenchOptions};
+use gyro_rig::instrument::bench::BenchOptions;
+use gyro_rig::instruments::directional_gyro::bench;
 use gyro_rig::instruments::directional_gyro::pipeline::{self, RunOptions};
 use serde_json::Value;
 
@@ -94,7 +95,7 @@ fn bare_and_rig_loops_step_the_same_steps() {
     assert_eq!(a.steps, SHORT_STEPS);
     assert_eq!(a.steps, b.steps);
     assert_eq!(a.steps, c.steps);
-    assert_eq!(a.steps, run.summary.steps);
+    assert_eq!(a.steps, run.summary.head.steps);
     // Same sim time: all accumulate the same 9 300 MuJoCo steps of 1/300 s, so they agree to
     // rounding (≈ 1e-12 s); a single step more or less would differ by 3.3e-3 s.
     assert!(
@@ -129,7 +130,7 @@ fn engine_switches_leave_the_summary_unchanged() {
     use gyro_rig::instruments::directional_gyro::physics::plant::Engine;
     let s = scenario("paper-positional-phase90", &["sim.duration_s=45", "sim.settle_s=10"]);
     let summary = |engine: Engine| {
-        let out = pipeline::run(&s, &RunOptions { engine, ..RunOptions::default() }).expect("run");
+        let out = pipeline::run_with_engine(&s, &RunOptions::default(), engine).expect("run");
         let mut j = serde_json::to_value(&out.summary).unwrap();
         j["wall_time_s"] = Value::Null;
         j

@@ -8,7 +8,7 @@ use gyro_rig::instruments::directional_gyro::physics::plant::Plant;
 use gyro_rig::instruments::directional_gyro::theory::analytic::{self, Rolling};
 
 /// Free-gyro tilt rate (slope of β, rad/s) measured and in closed form for one scenario.
-fn rates(outs: &[gyro_rig::instruments::directional_gyro::pipeline::RunOutput]) -> Vec<(f64, f64)> {
+fn rates(outs: &[gyro_rig::instruments::directional_gyro::pipeline::GyroRun]) -> Vec<(f64, f64)> {
     outs.iter()
         .map(|o| {
             let s = &o.summary;
@@ -395,7 +395,7 @@ fn integrator_velocity_settles_at_v_plus_r_b() {
         println!(
             "κ = {:?}: V̂ at {} s multibody {v_mb:.4}, closed form {v_cf:.4} ({:+.2e} of R·b)",
             s.analytic.velocity_time_constant_s,
-            s.sim_time_s,
+            s.head.sim_time_s,
             (v_mb - v_cf) / shift
         );
         // Measured −5.5e-3 of R·b (κ = 1e-3: 125.46 against 125.64 m/s, the sensor delay's

@@ -9,9 +9,9 @@
 
 mod common;
 use common::{out_dir, rig_cmd, scenario};
-use gyro_rig::instruments::directional_gyro::pipeline::{self, RunOptions};
-use gyro_rig::instruments::directional_gyro::summary::Summary;
+use gyro_rig::instrument::RunOptions;
 use gyro_rig::instruments::gyrocompass::paths as p;
+use gyro_rig::instruments::gyrocompass::summary::CompassSummary as Summary;
 use gyro_rig::output::rerun::{self as record, RrdContents};
 use std::path::PathBuf;
 
@@ -35,15 +35,15 @@ fn recorded_run(name: &str, extra: &[&str]) -> (Summary, RrdContents, PathBuf) {
     let dir = out_dir(name);
     let opts =
         RunOptions { out_dir: Some(dir.clone()), record: true, plots: true, ..Default::default() };
-    let out = pipeline::run(&s, &opts).expect("run");
-    assert!(!out.summary.diverged, "{:?}", out.summary.divergence_reason);
-    let path = PathBuf::from(out.summary.recording.clone().expect("recording written"));
+    let out = common::compass_run(&s, &opts).expect("run");
+    assert!(!out.summary.head.diverged, "{:?}", out.summary.head.divergence_reason);
+    let path = PathBuf::from(out.summary.head.recording.clone().expect("recording written"));
     assert_eq!(path, dir.join("gyrocompass-settle-45N.rrd"));
     assert!(!dir.join("gyrocompass-settle-45N.rrd.partial").exists(), "partial file left behind");
     assert!(
-        out.summary.warnings.iter().all(|w| !w.contains("recording")),
+        out.summary.head.warnings.iter().all(|w| !w.contains("recording")),
         "{:?}",
-        out.summary.warnings
+        out.summary.head.warnings
     );
     let rrd = record::read_back(&path).expect("rerun decodes the file");
     (out.summary, rrd, dir)
@@ -156,8 +156,8 @@ fn the_compass_recording_holds_its_panels_at_their_rates() {
 #[test]
 fn logged_series_are_the_summarys() {
     let (sum, rrd, _) = recorded_run("compass-recording-series", &[]);
-    let (m, a) = (sum.compass.as_ref().unwrap(), sum.analytic.compass.as_ref().unwrap());
-    let window = sum.estimation_window_s.expect("a window");
+    let (m, a) = (&sum.measured, &sum.analytic);
+    let window = sum.head.estimation_window_s.expect("a window");
     let he = line(&rrd, p::HEADING_ERROR_PATH);
     let tilt = line(&rrd, p::TILT_PATH);
     // The summary's mean is of the same f64 samples in radians, converted once; the file's
@@ -212,14 +212,14 @@ fn steaming_on_a_rolling_deck_is_recorded() {
         "sim.record_hz=4",
     ];
     let (sum, rrd, _) = recorded_run("compass-recording-steaming", &extra);
-    let a = sum.analytic.compass.as_ref().unwrap();
+    let a = &sum.analytic;
     let speed = line(&rrd, p::SPEED_PATH);
     assert!(speed.iter().all(|r| (r.1 - 10.289).abs() < 1e-9), "{:?}", speed[0]);
     assert!(line(&rrd, p::COURSE_PATH).iter().all(|r| (r.1 - 45.0).abs() < 1e-9));
     // Roll sampled 32 times a period: its largest sample is within cos(π/32) = 0.5 % of 5°.
     let roll_max = rrd.scalars[p::DECK_PATH].iter().map(|(_, v)| v[1].abs()).fold(0.0f64, f64::max);
     assert!((roll_max - 5.0).abs() < 0.03, "roll amplitude {roll_max}°");
-    let [w0, w1] = sum.estimation_window_s.unwrap();
+    let [w0, w1] = sum.head.estimation_window_s.unwrap();
     let mid = 0.5 * (w0 + w1);
     let settle = line(&rrd, p::SETTLE_POINT_PATH);
     let at_mid =
@@ -245,7 +245,7 @@ fn a_speed_change_leaves_a_gap_in_the_closed_form() {
     // From rest, 0.05 m/s² North over [100, 200] s: 5 m/s from then on.
     let profile = "vehicle.profile=[{t_s = 100, accel_m_s2 = 0.05}, {t_s = 200, accel_m_s2 = 0}]";
     let (sum, rrd, _) = recorded_run("compass-recording-speed-change", &[profile]);
-    let a = sum.analytic.compass.as_ref().unwrap();
+    let a = &sum.analytic;
     let settle = line(&rrd, p::SETTLE_POINT_PATH);
     let tilt = line(&rrd, p::SETTLE_TILT_PATH);
     assert_eq!(settle.len() as f64, DURATION_S * RECORD_HZ + 1.0);
@@ -257,7 +257,8 @@ fn a_speed_change_leaves_a_gap_in_the_closed_form() {
     // Before: at rest, the damping error alone; after: the speed error added (5 m/s North:
     // the indication high), and at the window's middle the summary's closed form.
     let at = |t0: f64| settle.iter().find(|(t, _)| (t - t0).abs() < 1e-9).unwrap().1;
-    let mid = 0.5 * (sum.estimation_window_s.unwrap()[0] + sum.estimation_window_s.unwrap()[1]);
+    let mid =
+        0.5 * (sum.head.estimation_window_s.unwrap()[0] + sum.head.estimation_window_s.unwrap()[1]);
     assert!(at(50.0) < 0.0 && at(250.0) > at(50.0) + 0.5, "{} → {}", at(50.0), at(250.0));
     let want = a.heading_error_deg;
     assert!((at(mid) - want).abs() <= 1e-12 * want.abs(), "{} vs {want}", at(mid));

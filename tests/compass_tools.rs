@@ -10,9 +10,9 @@
 mod common;
 
 use common::{out_dir, read_json, rel, repo, rig_cmd, scenario};
-use gyro_rig::instrument::{part, parts};
-use gyro_rig::instruments::directional_gyro::pipeline::{self, RunOptions};
-use gyro_rig::instruments::gyrocompass::config::Instrument;
+use gyro_rig::instrument::InstrumentSummary;
+use gyro_rig::instrument::summary::field;
+use gyro_rig::instruments::gyrocompass::config::Compass;
 use gyro_rig::instruments::gyrocompass::part as compass;
 use gyro_rig::instruments::gyrocompass::plant::CompassPlant;
 use gyro_rig::instruments::gyrocompass::theory::forms::{Design, Forms, LevelRates};
@@ -62,12 +62,12 @@ fn rig_in(dir: &std::path::Path, args: &[&str]) -> std::process::Output {
 #[test]
 fn compass_sweep_columns_are_the_runs_and_shards_merge_to_the_same_bits() {
     let spec = spec();
-    assert_eq!(spec.instrument(), Instrument::Gyrocompass);
+    assert_eq!(spec.instrument().as_deref(), Some("gyrocompass"));
     let whole = sweep::run(&spec, 2, None, None, false);
-    assert_eq!(whole.instrument, Instrument::Gyrocompass);
+    assert_eq!(whole.instrument.as_deref(), Some("gyrocompass"));
     assert!(whole.rows.iter().all(|r| r.status == "ok"), "{:?}", whole.rows);
     let header = whole.csv().lines().next().unwrap().to_string();
-    let columns = parts::of(Instrument::Gyrocompass).sweep_columns;
+    let columns = compass::SWEEP_COLUMN_NAMES;
     assert_eq!(
         header,
         format!("index,motion.heading_deg,status,{},warnings,steps,wall_time_s", columns.join(","))
@@ -77,16 +77,16 @@ fn compass_sweep_columns_are_the_runs_and_shards_merge_to_the_same_bits() {
     for row in &whole.rows {
         let mut s = spec.scenario(&row.values).unwrap();
         s.name = format!("{}-p{:04}", s.name, row.index);
-        let sum = pipeline::run(&s, &RunOptions::default()).unwrap().summary;
-        let json = serde_json::to_value(&sum).unwrap();
+        let sum = common::compass(&s).summary;
+        let json: serde_json::Value = serde_json::from_str(&sum.json(false)).unwrap();
         let ode = serde_json::to_value(compass::simplified(&s).unwrap()).unwrap();
         for name in columns {
             let single = match name.strip_prefix("simplified.") {
-                Some(f) => part::field(&ode, f),
-                None => part::field(&json, name),
+                Some(f) => field(&ode, f),
+                None => field(&json, name),
             };
             assert_eq!(
-                row.columns.get(*name).map(|v| v.to_bits()),
+                row.get(name).map(|v| v.to_bits()),
                 single.map(f64::to_bits),
                 "point {}: {name}",
                 row.index
@@ -110,10 +110,10 @@ fn compass_sweep_columns_are_the_runs_and_shards_merge_to_the_same_bits() {
     // The physics, by sign and size only (tests/gyrocompass.rs holds it to its closed forms):
     // on 000° the speed error puts the settle point high by ~1.8° less the damping error's
     // 0.18°, on 135° low.
-    assert!(whole.rows[0].columns["analytic.speed_error_deg"] > 1.7);
-    assert!(whole.rows[1].columns["analytic.speed_error_deg"] < -1.2);
-    assert!(whole.rows[0].columns["settle_heading_error_deg"] > 1.5, "{:?}", whole.rows[0]);
-    assert!(whole.rows[1].columns["settle_heading_error_deg"] < -0.7, "{:?}", whole.rows[1]);
+    assert!(whole.rows[0].get("analytic.speed_error_deg").unwrap() > 1.7);
+    assert!(whole.rows[1].get("analytic.speed_error_deg").unwrap() < -1.2);
+    assert!(whole.rows[0].get("settle_heading_error_deg").unwrap() > 1.5, "{:?}", whole.rows[0]);
+    assert!(whole.rows[1].get("settle_heading_error_deg").unwrap() < -0.7, "{:?}", whole.rows[1]);
     assert!(whole.statistics.contains_key("heading_error_deg"), "{:?}", whole.statistics.keys());
 
     // Shards on the command line, merged: the same bits.
@@ -166,7 +166,7 @@ fn small_angle_equations_match_their_gyroscopic_closed_forms() {
         ],
     );
     let r = s.resolve();
-    let plant = CompassPlant::new(&r.plant, &s.compass).unwrap();
+    let plant = CompassPlant::new(&r.plant, &Compass::of(&s).unwrap()).unwrap();
     let d = plant.params.design;
     let gyroscopic =
         Design { tilt_inertia_kg_m2: 0.0, azimuth_inertia_kg_m2: 0.0, viscous_n_m_s_rad: 0.0, ..d };
@@ -353,23 +353,28 @@ note = "the damping error at 60° N is −0.316°: this fails"
 #[test]
 fn each_part_is_its_model_and_its_documentation() {
     let doc = std::fs::read_to_string(repo("docs/instruments.md")).unwrap();
-    for i in Instrument::ALL {
-        let p = parts::of(i);
-        assert_eq!(p.instrument, i);
+    for i in gyro_rig::instruments::all() {
+        let p = i.part();
         let mjcf = gyro_rig::config::builtin::model(p.model).expect("a built-in model");
         for name in p.model_names {
             assert!(mjcf.contains(&format!("name=\"{name}\"")), "{}: {name}", p.model);
         }
         let section = doc
             .split("\n## ")
-            .find(|s| s.lines().next().unwrap_or("").contains(&format!("`{}`)", i.as_str())))
+            .find(|s| s.lines().next().unwrap_or("").contains(&format!("`{}`)", p.name)))
             .expect("a section per part");
-        for name in p.fields.iter().chain(p.references).chain(p.sweep_columns) {
+        let columns = p.sweep_columns.iter().map(|c| &c.name);
+        for name in p.fields.iter().chain(p.references).chain(columns) {
             assert!(section.contains(&format!("`{name}`")), "docs/instruments.md: {name}");
         }
         assert!(section.contains(&format!("`{}`", p.reference_scenario)));
         assert!(gyro_rig::config::builtin::scenario(p.reference_scenario).is_some());
-        for (command, _) in p.refuses {
+        // The commands that refuse it, through its trait: the outside controllers without a
+        // controller interface, the bench without a bench.
+        let refused = [("serve", i.controller().is_err()), ("fmu", i.controller().is_err())]
+            .into_iter()
+            .chain([("bench", i.bench().is_err())]);
+        for (command, _) in refused.filter(|(_, r)| *r) {
             assert!(section.contains(&format!("`rig {command}`")), "{command}");
         }
     }

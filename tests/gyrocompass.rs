@@ -8,17 +8,15 @@ mod common;
 
 use common::{rel, scenario};
 use gyro_rig::config::scenario::Scenario;
-use gyro_rig::instruments::directional_gyro::summary::{CompassAnalytic, CompassMeasured, Summary};
+use gyro_rig::instruments::gyrocompass::summary::{CompassMeasured, CompassSummary};
+use gyro_rig::instruments::gyrocompass::theory::forms::CompassAnalytic;
 
-fn run(s: &Scenario) -> Summary {
-    common::run(s).summary
+fn run(s: &Scenario) -> CompassSummary {
+    common::compass(s).summary
 }
 
-fn compass(s: &Summary) -> (&CompassMeasured, &CompassAnalytic) {
-    (
-        s.compass.as_ref().expect("compass fields"),
-        s.analytic.compass.as_ref().expect("compass forms"),
-    )
+fn compass(s: &CompassSummary) -> (&CompassMeasured, &CompassAnalytic) {
+    (&s.measured, &s.analytic)
 }
 
 /// The short-period design used away from its tuning: undamped period 600 s at 45° N by the
@@ -40,7 +38,7 @@ fn reference_settles_on_the_meridian_at_45n() {
     let s = scenario("gyrocompass-settle-45N", &["sim.duration_s=10800", "sim.settle_s=5400"]);
     let sum = run(&s);
     let (m, a) = compass(&sum);
-    assert!(!sum.diverged, "{:?}", sum.divergence_reason);
+    assert!(!sum.head.diverged, "{:?}", sum.head.divergence_reason);
     let (period, zeta) = (m.period_s.unwrap(), m.damping_ratio.unwrap());
     // The bar is 2 %; measured +0.07 % (the 10° swing's pendulum nonlinearity, the
     // period grows as 1 + α₀²/16 = +0.19 % at the start): 0.25 % is 3× that.
@@ -148,7 +146,11 @@ fn the_gyro_scenario_has_no_instrument_keys() {
 fn bad_compass_input_is_named() {
     let load = |sets: &[&str]| {
         let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
-        Scenario::from_toml("", "t.toml", &sets).map(|_| ()).unwrap_err().to_string()
+        Scenario::from_toml("", "t.toml", &sets)
+            .and_then(gyro_rig::instruments::checked)
+            .map(|_| ())
+            .unwrap_err()
+            .to_string()
     };
     let e = load(&["instrument=gyroscope"]);
     assert!(e.contains("instrument") && e.contains("gyrocompass"), "{e}");
@@ -158,8 +160,6 @@ fn bad_compass_input_is_named() {
     assert!(e.contains("compass.design_latitude_deg = 85") && e.contains("[-80, 80]"), "{e}");
     // A timestep the compass's nutation or the deck drive cannot take.
     let s = scenario("gyrocompass-settle-45N", &["sim.timestep_s=0.01"]);
-    let e = gyro_rig::instruments::directional_gyro::pipeline::run(&s, &Default::default())
-        .unwrap_err()
-        .to_string();
+    let e = common::compass_run(&s, &Default::default()).unwrap_err().to_string();
     assert!(e.contains("sim.timestep_s = 0.01") && e.contains("exceeds 0.5"), "{e}");
 }

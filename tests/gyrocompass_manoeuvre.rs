@@ -12,15 +12,15 @@
 mod common;
 
 use common::{rel, scenario};
-use gyro_rig::instruments::directional_gyro::summary::Summary;
+use gyro_rig::instruments::gyrocompass::summary::CompassSummary as Summary;
 use gyro_rig::instruments::gyrocompass::summary::ManoeuvreMeasured;
 use gyro_rig::instruments::gyrocompass::theory::manoeuvre::ManoeuvreForms;
 
 fn manoeuvre(s: &Summary) -> (&ManoeuvreMeasured, &ManoeuvreForms) {
-    assert!(!s.diverged, "{:?}", s.divergence_reason);
+    assert!(!s.head.diverged, "{:?}", s.head.divergence_reason);
     (
-        s.compass.as_ref().and_then(|c| c.manoeuvre.as_ref()).expect("measured manoeuvre"),
-        s.analytic.compass.as_ref().and_then(|c| c.manoeuvre.as_ref()).expect("its forms"),
+        s.measured.manoeuvre.as_ref().expect("measured manoeuvre"),
+        s.analytic.manoeuvre.as_ref().expect("its forms"),
     )
 }
 
@@ -44,7 +44,7 @@ const MISTUNED_AT_20KN: [&str; 2] = [
 fn speed_change_schuler_tuned_goes_straight_and_mistuned_swings() {
     let mut mis = vec![MISTUNED, "sim.duration_s=3000", "sim.settle_s=2500"];
     mis.extend(MISTUNED_AT_REST);
-    let runs = common::run_all(&[
+    let runs = common::compass_all(&[
         // The closed form's first extreme is 1 560 s after the manoeuvre: 2 000 s holds it.
         scenario("gyrocompass-speed-change", &["sim.duration_s=2000"]),
         // A whole swing (period 2 652 s) after the manoeuvre for the fit.
@@ -118,7 +118,7 @@ fn a_long_speed_change_follows_the_linear_response() {
         "vehicle.profile=[{t_s=100, accel_m_s2=0.010289},{t_s=1100, accel_m_s2=0}]",
     ];
     sets.extend(MISTUNED_AT_REST);
-    let sum = common::run(&scenario("gyrocompass-speed-change", &sets)).summary;
+    let sum = common::compass(&scenario("gyrocompass-speed-change", &sets)).summary;
     let (m, a) = manoeuvre(&sum);
     assert!(rel(a.duration_over_period, 0.377) < 2e-3, "{}", a.duration_over_period);
     assert!(rel(a.ballistic_deflection_deg, a.deflection_deg) > 0.5, "{a:?}");
@@ -154,7 +154,7 @@ fn course_change_180_the_turn_leaves_what_the_linear_response_gives() {
         v.extend(extra);
         scenario("gyrocompass-course-change-180", &v)
     };
-    let runs = common::run_all(&[
+    let runs = common::compass_all(&[
         with(&[]),
         with(&[port]),
         with(&["vehicle.bank=coordinated"]),

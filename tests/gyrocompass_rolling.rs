@@ -16,7 +16,8 @@ mod common;
 
 use common::{rel, scenario};
 use gyro_rig::config::scenario::Scenario;
-use gyro_rig::instruments::directional_gyro::summary::{CompassAnalytic, Summary};
+use gyro_rig::instruments::gyrocompass::summary::CompassSummary as Summary;
+use gyro_rig::instruments::gyrocompass::theory::forms::CompassAnalytic;
 
 const SCENARIO: &str = "gyrocompass-rolling-intercardinal";
 
@@ -34,7 +35,7 @@ fn load(extra: &[String]) -> Scenario {
 }
 
 fn analytic(s: &Summary) -> &CompassAnalytic {
-    s.analytic.compass.as_ref().expect("compass forms")
+    &s.analytic
 }
 
 /// The run of `extra` started at its closed-form settle point (a 1-s run gives it) for one
@@ -43,7 +44,7 @@ fn from_settle_point(extra: &[&str]) -> Scenario {
     let extra: Vec<String> = extra.iter().map(|s| s.to_string()).collect();
     let mut probe = extra.clone();
     probe.push("sim.duration_s=1".into());
-    let forms = analytic(&common::run(&load(&probe)).summary).clone();
+    let forms = analytic(&common::compass(&load(&probe)).summary).clone();
     let mut full = extra;
     full.extend([
         format!("sim.duration_s={}", forms.period_s),
@@ -56,7 +57,7 @@ fn from_settle_point(extra: &[&str]) -> Scenario {
 
 /// (measured settle point, closed form), heading error in degrees.
 fn settle(s: &Summary) -> (f64, f64) {
-    (s.compass.as_ref().unwrap().heading_error_deg.unwrap(), analytic(s).heading_error_deg)
+    (s.measured.heading_error_deg.unwrap(), analytic(s).heading_error_deg)
 }
 
 /// The standard's deck (5° of roll at 8 s, 0.22 m/s² at the compass) on 000°, 045°, 090° and
@@ -67,10 +68,10 @@ fn heading_sweep_on_the_standards_rolling_deck() {
     let headings = [0.0, 45.0, 90.0, 135.0];
     let runs: Vec<Scenario> =
         headings.iter().map(|h| from_settle_point(&[&format!("motion.heading_deg={h}")])).collect();
-    let out = common::run_all(&runs);
+    let out = common::compass_all(&runs);
     let r: Vec<(f64, f64)> = out.iter().map(|o| settle(&o.summary)).collect();
     for (o, h) in out.iter().zip(headings) {
-        assert!(!o.summary.diverged, "{h}°: {:?}", o.summary.divergence_reason);
+        assert!(!o.summary.head.diverged, "{h}°: {:?}", o.summary.head.divergence_reason);
         let a = analytic(&o.summary);
         let rolling = a.rolling_error_deg.unwrap();
         assert!((rolling - a.heading_error_deg).abs() < 1e-9, "{h}°: undamped, at rest: {a:?}");
@@ -107,7 +108,7 @@ fn roll_and_pitch_out_of_phase_on_a_cardinal_heading() {
         "motion.frequency_rad_s=0.5235987756",
         "compass.sphere_damping_n_m_s_rad=0.003",
     ]);
-    let out = common::run(&s);
+    let out = common::compass(&s);
     let (m, cf) = settle(&out.summary);
     println!("roll and pitch on 000°: multibody {m:+.5}°  closed form {cf:+.5}°");
     // Closed form −1.1473°, measured −1.1452°: −0.18 %; 0.6 % is 3× that.
@@ -121,7 +122,7 @@ fn roll_and_pitch_out_of_phase_on_a_cardinal_heading() {
 #[test]
 fn the_electric_design_removes_the_rolling_error() {
     let s = from_settle_point(&["motion.heading_deg=45", "compass.design=electric"]);
-    let out = common::run(&s);
+    let out = common::compass(&s);
     let (m, cf) = settle(&out.summary);
     let a = analytic(&out.summary);
     println!("electric on 045°: multibody {m:+.5}°  closed form {cf:+.5}°");
@@ -143,8 +144,8 @@ fn the_electric_designs_swing_is_the_filtered_quintics() {
         "gyrocompass-settle-45N",
         &["compass.design=electric", "sim.duration_s=10800", "sim.settle_s=5400"],
     );
-    let sum = common::run(&s).summary;
-    let (m, a) = (sum.compass.as_ref().unwrap(), analytic(&sum));
+    let sum = common::compass(&s).summary;
+    let (m, a) = (&sum.measured, analytic(&sum));
     println!(
         "electric swing: period {:?} s vs {} s, ζ {:?} vs {}",
         m.period_s, a.period_s, m.damping_ratio, a.damping_ratio
@@ -181,9 +182,7 @@ fn bad_electric_input_is_named() {
             "sim.settle_s=0",
         ],
     );
-    let e = gyro_rig::instruments::directional_gyro::pipeline::run(&s, &Default::default())
-        .unwrap_err()
-        .to_string();
+    let e = common::compass_run(&s, &Default::default()).unwrap_err().to_string();
     assert!(e.contains("compass.level_filter_s = 60") && e.contains("damping"), "{e}");
 }
 
@@ -195,8 +194,8 @@ fn bad_electric_input_is_named() {
 #[test]
 fn the_damped_swing_on_the_rolling_deck() {
     let s = scenario(SCENARIO, &["sim.duration_s=10800", "sim.settle_s=5400"]);
-    let sum = common::run(&s).summary;
-    let (m, a) = (sum.compass.as_ref().unwrap(), analytic(&sum));
+    let sum = common::compass(&s).summary;
+    let (m, a) = (&sum.measured, analytic(&sum));
     println!("rolling deck, damped: {m:?}\n{a:?}");
     assert!(rel(a.period_s, 5362.0) > 0.03, "the rolling stiffness: {a:?}");
     // Measured: settle point −8.6106° against −8.6413° (+0.36 %), period 5170.9 s against

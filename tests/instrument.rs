@@ -13,6 +13,7 @@ mod relay;
 use common::rel;
 use gyro_rig::base::units::{deg, deg_per_h, rad};
 use gyro_rig::estimate::drift::fit_trend;
+use gyro_rig::instruments::directional_gyro::physics::correction::WithLaw;
 use gyro_rig::instruments::directional_gyro::physics::plant::Plant;
 use gyro_rig::instruments::directional_gyro::pipeline::{self, RunOptions};
 use gyro_rig::instruments::directional_gyro::theory::analytic::{self, LoopModel, Rolling};
@@ -41,7 +42,7 @@ fn body_mass(s: &gyro_rig::config::scenario::Scenario, body: &str) -> f64 {
 }
 
 /// Slope of β (rad/s) over [t0, end] of a run's samples.
-fn tilt_rate(out: &pipeline::RunOutput, t0: f64) -> f64 {
+fn tilt_rate(out: &pipeline::GyroRun, t0: f64) -> f64 {
     let s = &out.samples;
     let t1 = *s.t_s.last().unwrap();
     fit_trend(&s.t_s, &s.beta_rad, t0, t1, &[1.0, 2.0]).unwrap().slope
@@ -61,7 +62,7 @@ fn relay_example_erects_and_cuts_out() {
         out_dir.join("relay-erection.rrd").is_file()
             && out_dir.join("relay-erection.json").is_file()
     );
-    let beta = |r: &pipeline::RunOutput, t: f64| {
+    let beta = |r: &pipeline::GyroRun, t: f64| {
         let k = r.samples.t_s.iter().position(|&x| x >= t).unwrap();
         deg(r.samples.beta_rad[k])
     };
@@ -349,10 +350,7 @@ fn model_path_is_relative_to_the_scenario_file() {
 #[test]
 fn marine_model_regression() {
     let s = common::scenario("marine-positional-phase0", &[]);
-    let model = gyro_rig::instruments::directional_gyro::physics::plant::load_model(
-        s.sim.model_path.as_deref(),
-    )
-    .unwrap();
+    let model = gyro_rig::physics::model::load_model(s.sim.model_path.as_deref().unwrap()).unwrap();
     assert_eq!(Plant::contract_problems(&model), Vec::<String>::new());
     let out = common::run(&s).summary;
     let h = out.model.h_n_m_s;

@@ -18,12 +18,12 @@ fn integral_case(phase_deg: f64) {
         "integral Δ = {phase_deg}: drift {drift} deg/h, swing {swing}°, closed form {}",
         s.analytic.drift_deg_per_h
     );
-    assert!(s.sim_time_s >= 2.0 * schuler_period_s(), "needs two Schuler periods");
+    assert!(s.head.sim_time_s >= 2.0 * schuler_period_s(), "needs two Schuler periods");
     // Measured −0.0087 (Δ = 0) and +0.0042 deg/h (Δ = 90°) against a closed form of ≤ 1e-4:
     // 600× below the positional drift; bound 0.027 deg/h, 3× the larger.
     assert!(drift.abs() < 0.027, "integral drift {drift} deg/h");
     assert!(swing <= 0.06, "azimuth swing {swing}°");
-    assert!(!s.diverged);
+    assert!(!s.head.diverged);
     // The Schuler-period tilt oscillation against its closed form |b|/ω_s (the rectification
     // rate b of the complete formula, docs/physics.md#gimbal-rectification): measured +0.36%
     // (Δ = 0, 0.2137° against 0.2129°) and +0.45% (Δ = 90°, 0.2321° against 0.2311°); bound
@@ -131,7 +131,7 @@ fn maneuver_positional_follows_apparent_vertical_integral_does_not() {
             .min_by(|x, y| (x.t_s - t).abs().total_cmp(&(y.t_s - t).abs()))
             .unwrap()
     };
-    for t in [60.0, int.summary.sim_time_s] {
+    for t in [60.0, int.summary.head.sim_time_s] {
         let o = at(t);
         println!(
             "t = {}: V̂ = {} m/s, V = {} m/s",
@@ -140,7 +140,7 @@ fn maneuver_positional_follows_apparent_vertical_integral_does_not() {
         assert!(rel(o.velocity_estimate_m_s, o.true_speed_m_s) < 0.02);
     }
     let s = &int.summary;
-    assert!(rel(s.velocity_estimate_m_s.unwrap(), s.true_speed_m_s) < 0.02);
+    assert!(rel(s.velocity_estimate_m_s.unwrap(), s.head.true_speed_m_s) < 0.02);
 }
 
 /// Integral-positional at V = 100 m/s. The paper's text claims 5.2 deg/h at Δ = 90°

@@ -38,7 +38,7 @@ fn positional_phase0_drift_matches_paper_and_sign() {
         "tilt amplitude {tilt}° vs {}",
         s.analytic.tilt_amplitude_deg
     );
-    assert!(!s.diverged);
+    assert!(!s.head.diverged);
 }
 
 /// Paper, Δ = 90°: the paper's 0.5 deg/h is one digit (±10%); against the closed form −0.5204
@@ -79,10 +79,10 @@ fn deck_tracks_prescribed_motion_within_1e_9_rad() {
         "paper-positional-phase0",
         &["sim.duration_s=60", "sim.timestep_s=0.002", "sim.record_hz=500", "sim.settle_s=10"],
     ));
-    let e = out.summary.deck_tracking_error_rad;
-    println!("deck tracking error {e:e} rad, {:e} m", out.summary.deck_tracking_error_m);
+    let e = out.summary.head.deck_tracking_error_rad;
+    println!("deck tracking error {e:e} rad, {:e} m", out.summary.head.deck_tracking_error_m);
     assert!(e < 1e-9, "deck hinge tracking error {e:e} rad");
-    assert!(out.summary.deck_tracking_error_m < 1e-9);
+    assert!(out.summary.head.deck_tracking_error_m < 1e-9);
     assert!(out.samples.t_s.len() >= 30_000);
 }
 

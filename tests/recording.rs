@@ -6,7 +6,7 @@ mod common;
 use common::{out_dir, scenario};
 use gyro_rig::base::units::{deg, rad};
 use gyro_rig::estimate::drift;
-use gyro_rig::instruments::directional_gyro::pipeline::{self, RunOptions, RunOutput};
+use gyro_rig::instruments::directional_gyro::pipeline::{self, GyroRun, RunOptions};
 use gyro_rig::instruments::directional_gyro::record;
 use gyro_rig::output::rerun::{Live, RrdContents, read_back};
 use std::path::PathBuf;
@@ -16,7 +16,7 @@ const RECORD_HZ: f64 = 50.0;
 const TRANSFORM_HZ: f64 = 25.0;
 
 /// Paper case Δ = 0 for 60 s, settle 20 s, recorded; returns the run and the decoded file.
-fn recorded_run(name: &str) -> (RunOutput, RrdContents, PathBuf) {
+fn recorded_run(name: &str) -> (GyroRun, RrdContents, PathBuf) {
     let s = scenario(
         "paper-positional-phase0",
         &["sim.duration_s=60", "sim.settle_s=20", "sim.record_hz=50", "sim.transform_hz=25"],
@@ -27,7 +27,7 @@ fn recorded_run(name: &str) -> (RunOutput, RrdContents, PathBuf) {
         &RunOptions { out_dir: Some(dir.clone()), record: true, live: None, ..Default::default() },
     )
     .expect("run");
-    let path = PathBuf::from(out.summary.recording.clone().expect("recording written"));
+    let path = PathBuf::from(out.summary.head.recording.clone().expect("recording written"));
     assert_eq!(path, dir.join("paper-positional-phase0.rrd"));
     assert!(!dir.join("paper-positional-phase0.rrd.partial").exists(), "partial file left behind");
     let rrd = read_back(&path).expect("rerun decodes the file");
@@ -147,7 +147,7 @@ fn logged_azimuth_is_the_runs_samples_and_its_trend_is_the_summary_drift() {
     // (t = 20 s is 20.000000000000004 in the run) and change the fit by ~1e-7.
     let t = out.samples.t_s.clone();
     let a: Vec<f64> = alpha.iter().map(|(_, v)| rad(v[0])).collect();
-    let w = s.estimation_window_s.expect("window");
+    let w = s.head.estimation_window_s.expect("window");
     let sigma = 1.0; // motion.frequency_rad_s of the paper scenario
     let fit = drift::fit_trend(&t, &a, w[0], w[1], &[sigma, 2.0 * sigma]).expect("fit");
     let t_last = *t.last().unwrap();
@@ -250,7 +250,7 @@ fn transform_rate_is_capped_at_the_scalar_rate() {
         &RunOptions { out_dir: Some(dir), record: true, live: None, ..Default::default() },
     )
     .expect("run");
-    let rrd = read_back(std::path::Path::new(&out.summary.recording.unwrap())).unwrap();
+    let rrd = read_back(std::path::Path::new(&out.summary.head.recording.unwrap())).unwrap();
     for e in [MOVING_BODIES[0], SCALAR_ENTITIES[0]] {
         let n = rrd.temporal_rows[e] as f64;
         assert!((n - 100.0).abs() <= 1.0, "{e}: {n} rows at 10 Hz for 10 s");
@@ -283,7 +283,7 @@ fn one_hour_at_default_rates_extrapolates_to_at_most_50_mb() {
             &RunOptions { out_dir: Some(dir), record: true, live: None, ..Default::default() },
         )
         .expect("run");
-        std::fs::metadata(out.summary.recording.unwrap()).unwrap().len() as f64
+        std::fs::metadata(out.summary.head.recording.unwrap()).unwrap().len() as f64
     };
     let (s20, s60) = (size(20.0, "recording-size-20"), size(60.0, "recording-size-60"));
     let per_s = (s60 - s20) / 40.0;

@@ -157,13 +157,13 @@ fn silent_viewer_does_not_block_the_run_or_the_file() {
     let with = t.elapsed().as_secs_f64();
     println!(
         "without {without:.2} s, with a silent viewer {with:.2} s; warnings {:?}",
-        out.summary.warnings
+        out.summary.head.warnings
     );
     assert!(with - without <= VIEWER_EXTRA_S, "the silent viewer cost {:.2} s", with - without);
     assert!(
-        out.summary.warnings.iter().any(|w| w.contains("did not take all data")),
+        out.summary.head.warnings.iter().any(|w| w.contains("did not take all data")),
         "{:?}",
-        out.summary.warnings
+        out.summary.head.warnings
     );
     let rrd =
         record::read_back(&dir.join("paper-positional-phase0.rrd")).expect("the file is complete");
@@ -542,20 +542,20 @@ fn doubtful_estimates_carry_warnings() {
     ))
     .summary;
     assert!(
-        short.warnings.iter().any(|w| w.contains("shorter than two periods of the rolling")),
+        short.head.warnings.iter().any(|w| w.contains("shorter than two periods of the rolling")),
         "{:?}",
-        short.warnings
+        short.head.warnings
     );
     assert!(short.table().contains("warning: estimation window"), "{}", short.table());
     let still =
         common::run(&scenario("acceleration-maneuver-positional", &["sim.duration_s=90"])).summary;
     assert!(
-        still.warnings.iter().any(|w| w.contains("not of an oscillation")),
+        still.head.warnings.iter().any(|w| w.contains("not of an oscillation")),
         "{:?}",
-        still.warnings
+        still.head.warnings
     );
     let paper = common::run(&scenario("paper-positional-phase0", &["sim.duration_s=60"])).summary;
-    assert!(paper.warnings.is_empty(), "{:?}", paper.warnings);
+    assert!(paper.head.warnings.is_empty(), "{:?}", paper.head.warnings);
 }
 
 /// A pendulum-sensor run's table compares with the lag-corrected closed form: its closed-form
@@ -742,15 +742,19 @@ fn a_monitor_stops_its_run_only_and_keeps_the_partial_result() {
         (stopped, other.join().unwrap())
     });
     let s = &stopped.summary;
-    println!("stopped at {} s; warnings {:?}", s.sim_time_s, s.warnings);
-    assert!(s.interrupted && !s.diverged);
-    assert!(s.sim_time_s >= 5.0 && s.sim_time_s < 3000.0, "{}", s.sim_time_s);
-    assert!(s.warnings.iter().any(|w| w.contains("asked by the test")), "{:?}", s.warnings);
+    println!("stopped at {} s; warnings {:?}", s.head.sim_time_s, s.head.warnings);
+    assert!(s.head.interrupted && !s.head.diverged);
+    assert!(s.head.sim_time_s >= 5.0 && s.head.sim_time_s < 3000.0, "{}", s.head.sim_time_s);
+    assert!(
+        s.head.warnings.iter().any(|w| w.contains("asked by the test")),
+        "{:?}",
+        s.head.warnings
+    );
     // One sample at t = 0 and one per 1/50 s up to where it stopped.
-    assert_eq!(stopped.samples.t_s.len() as f64, (s.sim_time_s * 50.0).round() + 1.0);
+    assert_eq!(stopped.samples.t_s.len() as f64, (s.head.sim_time_s * 50.0).round() + 1.0);
     assert_eq!(
         read_json(&dir.join("paper-positional-phase0.json"))["interrupted"],
         Value::Bool(true)
     );
-    assert!(!other.summary.interrupted && other.summary.sim_time_s == 40.0);
+    assert!(!other.summary.head.interrupted && other.summary.head.sim_time_s == 40.0);
 }

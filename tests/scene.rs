@@ -5,12 +5,13 @@
 
 mod common;
 use common::{out_dir, repo, run, scenario};
-use gyro_rig::instruments::directional_gyro::physics::plant::{Plant, load_model};
+use gyro_rig::instruments::directional_gyro::physics::plant::Plant;
+use gyro_rig::physics::model::load_model;
 use mujoco_rs::prelude::*;
 
 fn load(file: &str) -> MjModel {
     let path = repo(file).display().to_string();
-    load_model(Some(&path)).unwrap_or_else(|e| panic!("{file}: {e}"))
+    load_model(&path).unwrap_or_else(|e| panic!("{file}: {e}"))
 }
 
 #[test]
@@ -49,8 +50,8 @@ fn the_rig_runs_on_the_scene_with_the_same_result() {
     let model = format!("sim.model_path={:?}", repo("models/scene.xml").display().to_string());
     let on_scene = run(&scenario("paper-positional-phase0", &[sets[0], sets[1], &model]));
     let (a, b) = (&plain.summary, &on_scene.summary);
-    assert!(!a.diverged && !b.diverged);
-    assert_eq!(a.steps, b.steps);
+    assert!(!a.head.diverged && !b.head.diverged);
+    assert_eq!(a.head.steps, b.head.steps);
     let bits = |v: Option<f64>| v.expect("estimated").to_bits();
     assert_eq!(
         bits(a.drift_deg_per_h),
@@ -81,7 +82,7 @@ fn a_long_mujoco_error_arrives_whole() {
     std::fs::write(&xml, format!("<mujoco>\n  <worldbody>\n    <geom type=\"sphere\" size=\"1\" {attr}=\"1\"/>\n  </worldbody>\n</mujoco>\n"))
         .unwrap();
     let path = xml.display().to_string();
-    let err = load_model(Some(&path)).expect_err("MuJoCo rejects the file");
+    let err = load_model(&path).expect_err("MuJoCo rejects the file");
     assert!(err.contains(&format!("unrecognized attribute: '{attr}'")), "{err}");
     assert!(err.contains("Element 'geom', line 3"), "{err}");
     assert!(err.len() > 99, "{} characters", err.len());

@@ -35,7 +35,7 @@ fn still_deck_with_correction_has_no_drift() {
         // The kick's nutation is still alive in the window (it decays at ≈ 0.5 1/s; settle_s = 5
         // keeps ~8% of it): the estimate is not taken on an exact fixed point.
         assert!(s.azimuth_swing_deg.unwrap() > 1e-4);
-        assert!(!s.diverged);
+        assert!(!s.head.diverged);
         assert!(drift.abs() < 2.7e-6, "{sensor}: still-deck drift {drift} deg/h");
     }
 }

@@ -5,7 +5,7 @@
 
 mod common;
 use common::{read_json, rel, rig_cmd, run, run_all, scenario};
-use gyro_rig::instruments::directional_gyro::pipeline::RunOutput;
+use gyro_rig::instruments::directional_gyro::pipeline::GyroRun;
 use gyro_rig::instruments::directional_gyro::theory::turn::TurnPlan;
 
 /// A left turn (−1.5 deg/s at 8 m/s, bank 1.22°) under integral-positional correction with a
@@ -26,7 +26,7 @@ fn turn(sets: &[&str]) -> gyro_rig::config::scenario::Scenario {
 
 /// (multibody, closed form) of the turn's drift, tilt amplitude, tilt mean, gimbal-error mean
 /// and amplitude, printed with their relative differences.
-fn turn_numbers(what: &str, out: &RunOutput) -> [(f64, f64); 5] {
+fn turn_numbers(what: &str, out: &GyroRun) -> [(f64, f64); 5] {
     let t = out.summary.turn.as_ref().expect("the run has a turn");
     let a = &t.analytic;
     let v = [

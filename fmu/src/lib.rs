@@ -18,6 +18,7 @@
 mod state;
 
 use gyro_rig::config::scenario::Scenario;
+use gyro_rig::instruments::directional_gyro::physics::correction::WithLaw;
 use gyro_rig::instruments::directional_gyro::physics::correction::{
     CorrectionLaw, LawInput, Torques,
 };
@@ -138,7 +139,9 @@ impl Instance {
             sets.push(format!("sim.duration_s={t:?}"));
         }
         let file = self.resources.join("scenario.toml");
-        let s = Scenario::load(&file, &sets).map_err(|e| e.to_string())?;
+        let s = Scenario::load(&file, &sets)
+            .and_then(gyro_rig::instruments::checked)
+            .map_err(|e| e.to_string())?;
         let (inputs, instance) = (self.inputs.clone(), self.name.to_string_lossy().into_owned());
         let opts = RunOptions::default()
             .with_law(move || InputLaw { inputs: inputs.clone(), instance: instance.clone() });

@@ -53,7 +53,8 @@ class Run:
         summary: the run's summary as a dict, the JSON object ``rig run --json`` prints (keys
             in README "Summary JSON"; ``None`` where the command line prints null).
         samples: the observed series at ``sim.record_hz``, NumPy float64 arrays of one row per
-            observation: ``t_s`` (s), ``alpha_rad`` (azimuth of H, unwrapped), ``beta_rad``
+            observation, the instrument's own. The directional gyro's: ``t_s`` (s), ``alpha_rad``
+            (azimuth of H, unwrapped), ``beta_rad``
             (its elevation), ``sensor_rad`` (the law's input reading), ``ideal_rad`` (the
             apparent-vertical tilt), ``pendulum_rad``, ``torque_n_m`` (outer axis),
             ``inner_torque_n_m`` (the law's, latitude compensation not included), ``outer_rad``
@@ -62,21 +63,25 @@ class Run:
             (N×6: east, north, up in m and m/s; yaw, pitch, roll in rad and rad/s),
             ``integral_rad_s``, ``velocity_estimate_m_s`` (NaN without an integrator),
             ``true_speed_m_s``, ``h_level`` (N×3 unit vector of H, level frame ENU) and
-            ``specific_force_world`` (N×3, m/s²).
+            ``specific_force_world`` (N×3, m/s²). The gyro-compass's: ``t_s``, ``azimuth_rad``
+            and ``tilt_rad`` (the spin axis in the level frame), ``heading_error_rad``.
         recording: the ``.rrd`` file's path when recorded, else ``None``.
         scenario: the :class:`Scenario` that ran.
     """
 
-    def __init__(self, scenario, summary, samples):
+    def __init__(self, scenario, summary, samples, headline=None):
         self.scenario = scenario
         self.summary = summary
         self.samples = samples
         self.recording = summary.get("recording")
+        self._headline = headline
 
     def __repr__(self):
         s = self.summary
         state = " INTERRUPTED" if s["interrupted"] else (" DIVERGED" if s["diverged"] else "")
-        return f"Run({s['scenario']!r}, mode {s['mode']}, {s['sim_time_s']} s, drift {s['drift_deg_per_h']} deg/h{state})"
+        field, label, unit = self._headline or (None, "", "")
+        number = f", {label} {s.get(field)} {unit}" if field else ""
+        return f"Run({s['scenario']!r}, {scenario_instrument(self.scenario)}, {s['sim_time_s']} s{number}{state})"
 
 
 class Sweep:
@@ -84,22 +89,22 @@ class Sweep:
 
     Attributes:
         columns: dict of NumPy arrays, one per column of ``sweep.csv``: ``index``, the swept
-            keys (floats when every value is a number, else strings), ``status``, the outputs
-            (``drift_multibody_deg_per_h``, ``drift_simplified_deg_per_h``,
-            ``drift_closed_form_deg_per_h``, ``tilt_*_deg``, ``azimuth_swing_multibody_deg``,
-            for a turning vehicle ``turn_drift_*``; NaN where a model gives none), ``steps``
-            and ``wall_time_s``.
+            keys (floats when every value is a number, else strings), ``status``, the
+            instrument's outputs (the directional gyro's ``drift_multibody_deg_per_h``,
+            ``drift_simplified_deg_per_h``, ``drift_closed_form_deg_per_h``, …; the
+            gyro-compass's ``heading_error_deg``, ``analytic.heading_error_deg``, …; NaN where a
+            model gives none), ``steps`` and ``wall_time_s``.
         table: the same columns as a pandas DataFrame when pandas is installed, else the dict.
         statistics: per output over the ``ok`` points: ``mean``, ``std``, ``ci95``, ``n``.
         partial: not every point finished (interrupted).
         result: the whole ``sweep.json`` object.
     """
 
-    def __init__(self, result):
+    def __init__(self, result, outputs):
         self.result = result
         self.statistics = result["statistics"]
         self.partial = result["partial"]
-        self.columns = _columns(result)
+        self.columns = _columns(result, outputs)
         try:
             import pandas
         except ImportError:
@@ -112,19 +117,13 @@ class Sweep:
         return f"Sweep({self.result['scenario']!r} over {keys}, {len(self.result['rows'])} of {self.result['total_points']} points)"
 
 
-_OUTPUTS = (
-    "drift_multibody_deg_per_h",
-    "drift_simplified_deg_per_h",
-    "drift_closed_form_deg_per_h",
-    "tilt_multibody_deg",
-    "tilt_simplified_deg",
-    "tilt_closed_form_deg",
-    "azimuth_swing_multibody_deg",
-)
-_TURN_OUTPUTS = ("turn_drift_multibody_deg_per_h", "turn_drift_closed_form_deg_per_h")
+def scenario_instrument(scenario):
+    """The instrument of a scenario, for a repr (``instrument NAME``)."""
+    return f"instrument {scenario.instrument}"
 
 
-def _columns(result):
+def _columns(result, outputs):
+    """The columns of ``sweep.csv`` as arrays: ``outputs`` are the instrument's (in order)."""
     rows = result["rows"]
     cols = {"index": np.array([r["index"] for r in rows], dtype=np.int64)}
     for k, p in enumerate(result["params"]):
@@ -134,8 +133,7 @@ def _columns(result):
         except ValueError:
             cols[p["key"]] = np.array(values, dtype=object)
     cols["status"] = np.array([r["status"] for r in rows], dtype=object)
-    turns = any(k in r for r in rows for k in _TURN_OUTPUTS)
-    for name in _OUTPUTS + (_TURN_OUTPUTS if turns else ()):
+    for name in outputs:
         cols[name] = np.array([np.nan if r.get(name) is None else r[name] for r in rows])
     cols["steps"] = np.array([r["steps"] for r in rows], dtype=np.int64)
     cols["wall_time_s"] = np.array([r["wall_time_s"] for r in rows])
@@ -220,7 +218,9 @@ def run(
         out: folder for the summary ``<name>.json``, the plots and the recording; ``None``
             (and no ``record``) writes nothing.
         law: a correction law object with ``torques(self, i) -> (outer_n_m, inner_n_m)``
-            (see :class:`LawInput`); ``None`` runs the built-in law of ``correction.mode``.
+            (see :class:`LawInput`); ``None`` runs the built-in law of ``correction.mode``. An
+            instrument without that controller interface (the gyro-compass) refuses it with
+            :class:`ScenarioError`.
         plots: with ``out``, also write ``<name>-azimuth`` and ``<name>-tilt`` PNG/SVG.
         force: replace the results of a different run of the same name in ``out``
             (``--force``); without it that is a :class:`ScenarioError`.
@@ -242,7 +242,7 @@ def run(
         return _native.run(scenario, record, None if out is None else str(out), plots, force, law, monitor)
 
     raw, interrupted = _call(work, monitor, progress, int(scenario.duration_s + 0.999), "s", scenario.name)
-    result = Run(scenario, json.loads(raw["summary"]), _samples(raw["samples"]))
+    result = Run(scenario, json.loads(raw["summary"]), _samples(raw["samples"]), tuple(raw["headline"]))
     error = raw["law_error"]
     if error is not None:
         raise LawError(f"the correction law stopped the run at t = {result.summary['sim_time_s']:.3f} s: {error!r}", result) from error
@@ -252,10 +252,11 @@ def run(
 
 
 def compare(scenario: "_native.Scenario", *, progress: bool = False) -> Dict[str, Any]:
-    """Closed form, simplified equations and the multibody run side by side: the JSON object
-    ``rig compare --json`` prints, as a dict (``closed_form``, ``simplified``, ``multibody``,
-    ``closed_form_with_sensor_lag`` for the pendulum, ``interrupted``, ``diverged``,
-    ``warnings``). Ctrl-C raises :class:`Interrupted` with the partial dict."""
+    """Closed form, simplified model and the multibody run side by side, the scenario's
+    instrument's: the JSON object ``rig compare --json`` prints, as a dict (``closed_form``,
+    ``simplified``, ``multibody``, ``interrupted``, ``diverged``, ``warnings``, and the
+    instrument's own keys, e.g. the directional gyro's ``closed_form_with_sensor_lag`` for the
+    pendulum). Ctrl-C raises :class:`Interrupted` with the partial dict."""
     monitor = _native.Monitor()
     text, interrupted = _call(lambda: _native.compare(scenario, monitor), monitor, progress, int(scenario.duration_s + 0.999), "s", scenario.name)
     result = json.loads(text)
@@ -266,7 +267,7 @@ def compare(scenario: "_native.Scenario", *, progress: bool = False) -> Dict[str
 
 
 def analytic(scenario: "_native.Scenario") -> Dict[str, Any]:
-    """The paper's closed forms for a scenario, instantly: the JSON object ``rig analytic``
+    """The closed forms of a scenario's instrument, instantly: the JSON object ``rig analytic``
     prints, as a dict."""
     return json.loads(_native.analytic(scenario))
 
@@ -317,8 +318,8 @@ def sweep(
     def work():
         return _native.sweep(scenario, pairs, jobs, None if out is None else str(out), record, monitor)
 
-    text, interrupted = _call(work, monitor, progress, total, "points", scenario.name)
-    result = Sweep(json.loads(text))
+    (text, outputs), interrupted = _call(work, monitor, progress, total, "points", scenario.name)
+    result = Sweep(json.loads(text), [c for c in outputs.split(",") if c])
     if interrupted:
         raise Interrupted(f"sweep of {scenario.name} interrupted: {len(result.result['rows'])} points kept", result)
     return result

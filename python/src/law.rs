@@ -11,8 +11,9 @@
 //! on Ctrl-C) and the exception, with its traceback, is handed back to the caller.
 
 use gyro_rig::base::monitor::Monitor;
+use gyro_rig::instrument::{ControllerInterface, Law};
 use gyro_rig::instruments::directional_gyro::physics::correction::{
-    CorrectionLaw, LawInput as RustInput, Torques,
+    self, CorrectionLaw, LawInput as RustInput, Torques,
 };
 use gyro_rig::motion::{DeckState as RustDeck, N_DECK};
 use pyo3::prelude::*;
@@ -263,4 +264,32 @@ impl CorrectionLaw for PyLaw {
 
 fn deck_of(d: &RustDeck) -> DeckState {
     DeckState { q: d.q, qd: d.qd, qdd: d.qdd }
+}
+
+/// A Python law for a run of an instrument with the controller interface `interface`: the law
+/// this module binds speaks the directional gyro's correction torques
+/// (`gyro_rig::instruments::directional_gyro::physics::correction::INTERFACE`); an instrument
+/// with another interface, or none (`why`), refuses it with `ScenarioError`, so a law is never
+/// dropped. Returns the run's law and where the law's exception is kept.
+pub fn law_for(
+    obj: &Bound<'_, PyAny>,
+    monitor: Arc<Monitor>,
+    (instrument, interface): (&str, Result<&ControllerInterface, &str>),
+) -> PyResult<(Law, Arc<Mutex<Option<PyErr>>>)> {
+    let refused = |why: String| {
+        crate::errors::to_py_err(gyro_rig::RigError::input(format!(
+            "run(law=…): instrument = \"{instrument}\" cannot take a Python correction law: {why}"
+        )))
+    };
+    let iface = interface.map_err(|why| refused(why.to_string()))?;
+    if iface.name != correction::INTERFACE.name {
+        return Err(refused(format!(
+            "its controller interface is {:?}, and a Python law here speaks {:?}",
+            iface.name,
+            correction::INTERFACE.name
+        )));
+    }
+    let law = PyLaw::new(obj, monitor)?;
+    let error = law.error.clone();
+    Ok((correction::law(move || Python::attach(|py| law.clone_ref(py))), error))
 }

@@ -5,12 +5,11 @@
 //! serialisation) and as raw little-endian float64 buffers that NumPy wraps without a copy.
 
 use crate::errors::to_py_err;
-use crate::law::PyLaw;
+use crate::law::law_for;
 use crate::scenario::PyScenario;
 use gyro_rig::base::monitor::Monitor;
 use gyro_rig::config::scenario::with_origin;
-use gyro_rig::instruments::directional_gyro::compare as comparison;
-use gyro_rig::instruments::directional_gyro::pipeline::{self, Invocation, RunOptions, Samples};
+use gyro_rig::instrument::{Invocation, RunOptions, Samples};
 use gyro_rig::tools::sweep::{self as sweeps, Param, SweepSpec};
 use pyo3::prelude::*;
 use pyo3::types::{PyByteArray, PyDict};
@@ -38,54 +37,21 @@ impl PyMonitor {
     }
 }
 
-/// The observed series of a run: name → (little-endian float64 bytes, columns).
-fn samples_dict<'py>(py: Python<'py>, s: &Samples) -> PyResult<Bound<'py, PyDict>> {
-    type Get = fn(&gyro_rig::instruments::directional_gyro::physics::observe::Observation) -> f64;
-    let scalars: &[(&str, Get)] = &[
-        ("sensor_rad", |o| o.sensor_rad),
-        ("ideal_rad", |o| o.ideal_rad),
-        ("pendulum_rad", |o| o.pendulum_rad),
-        ("torque_n_m", |o| o.torque_n_m),
-        ("inner_torque_n_m", |o| o.inner_torque_n_m),
-        ("outer_rad", |o| o.outer_rad),
-        ("inner_rad", |o| o.inner_rad),
-        ("heading_reading_rad", |o| o.heading_reading_rad),
-        ("heading_error_rad", |o| o.heading_error_rad),
-        ("gimbal_error_rad", |o| o.gimbal_error_rad),
-        ("pitch_rad", |o| o.pitch_rad),
-        ("roll_rad", |o| o.roll_rad),
-        ("integral_rad_s", |o| o.integral_rad_s),
-        ("velocity_estimate_m_s", |o| o.velocity_estimate_m_s),
-        ("true_speed_m_s", |o| o.true_speed_m_s),
-    ];
-    type GetN =
-        fn(&gyro_rig::instruments::directional_gyro::physics::observe::Observation) -> Vec<f64>;
-    let vectors: &[(&str, usize, GetN)] = &[
-        ("deck_q", 6, |o| o.deck_q.to_vec()),
-        ("deck_qd", 6, |o| o.deck_qd.to_vec()),
-        ("h_level", 3, |o| o.h_level.to_vec()),
-        ("specific_force_world", 3, |o| o.specific_force_world.to_vec()),
-    ];
+/// The observed series of a run, its instrument's (`Samples::series`): name → (little-endian
+/// float64 bytes, columns).
+fn samples_dict<'py>(py: Python<'py>, s: &dyn Samples) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
-    let put = |name: &str, values: &mut dyn Iterator<Item = f64>, cols: usize| -> PyResult<()> {
-        let bytes: Vec<u8> = values.flat_map(f64::to_le_bytes).collect();
-        d.set_item(name, (PyByteArray::new(py, &bytes), cols))
-    };
-    put("t_s", &mut s.t_s.iter().copied(), 1)?;
-    put("alpha_rad", &mut s.alpha_rad.iter().copied(), 1)?;
-    put("beta_rad", &mut s.beta_rad.iter().copied(), 1)?;
-    for (name, get) in scalars {
-        put(name, &mut s.obs.iter().map(get), 1)?;
-    }
-    for (name, cols, get) in vectors {
-        put(name, &mut s.obs.iter().flat_map(get), *cols)?;
+    for series in s.series() {
+        let bytes: Vec<u8> = series.values.iter().copied().flat_map(f64::to_le_bytes).collect();
+        d.set_item(series.name, (PyByteArray::new(py, &bytes), series.columns))?;
     }
     Ok(d)
 }
 
-/// One run, as `rig run` makes it (`pipeline::run`). Returns a dict: `summary`
-/// (the JSON text `rig run --json` prints), `samples` ([`samples_dict`]) and `law_error` (the
-/// exception that stopped a Python law, or None).
+/// One run, as `rig run` makes it (its instrument's pipeline). Returns a dict: `summary` (the
+/// JSON text `rig run --json` prints), `samples` ([`samples_dict`]), `headline` (the
+/// instrument's headline: field, label, unit) and `law_error` (the exception that stopped a
+/// Python law, or None). A law the instrument cannot take is refused (ScenarioError).
 #[pyfunction]
 #[pyo3(signature = (scenario, record, out, plots, force, law, monitor))]
 #[allow(clippy::too_many_arguments)] // the keywords of gyro_rig.run(), one to one
@@ -113,22 +79,23 @@ pub fn run<'py>(
         ..RunOptions::default()
     };
     let s = &scenario.resolved;
+    let it = gyro_rig::instruments::of(s).map_err(|e| to_py_err(with_origin(&origin, e)))?;
     let (result, law_error) = match law {
-        None => (py.detach(|| pipeline::run(s, &opts)), None),
+        None => (py.detach(|| it.run(s, &opts)), None),
         Some(obj) => {
             // The GIL stays held: the law needs the interpreter at every control instant.
-            let law = PyLaw::new(obj, monitor.0.clone())?;
-            let error = law.error.clone();
-            let r =
-                pipeline::run(s, &opts.with_law(move || Python::attach(|py| law.clone_ref(py))));
+            let (law, error) = law_for(obj, monitor.0.clone(), (it.part().name, it.controller()))?;
+            let r = it.run(s, &RunOptions { law: Some(law), ..opts });
             let e = error.lock().ok().and_then(|mut e| e.take());
             (r, e)
         }
     };
     let run = result.map_err(|e| to_py_err(with_origin(&origin, e)))?;
     let d = PyDict::new(py);
-    d.set_item("summary", serde_json::to_string(&run.summary).expect("summary serialises"))?;
-    d.set_item("samples", samples_dict(py, &run.samples)?)?;
+    d.set_item("summary", run.summary.to_json())?;
+    d.set_item("samples", samples_dict(py, run.samples.as_ref())?)?;
+    let h = &it.part().headline;
+    d.set_item("headline", (h.field, h.label, h.unit))?;
     d.set_item("law_error", law_error.map(|e| e.into_value(py)))?;
     Ok(d)
 }
@@ -139,20 +106,24 @@ pub fn run<'py>(
 pub fn compare(py: Python<'_>, scenario: &PyScenario, monitor: &PyMonitor) -> PyResult<String> {
     let opts = RunOptions { monitor: Some(monitor.0.clone()), ..RunOptions::default() };
     let origin = scenario.origin();
+    let s = &scenario.resolved;
     let c = py
-        .detach(|| comparison::compare_with(&scenario.resolved, &opts))
+        .detach(|| gyro_rig::instruments::of(s)?.compare(s, &opts, None))
         .map_err(|e| to_py_err(with_origin(&origin, e)))?;
-    Ok(serde_json::to_string(&c).expect("comparison serialises"))
+    Ok(c.json)
 }
 
-/// `rig analytic`: the closed forms alone (JSON text).
+/// `rig analytic`: the scenario's instrument's closed forms alone (JSON text).
 #[pyfunction]
-pub fn analytic(scenario: &PyScenario) -> String {
-    comparison::analytic_report(&scenario.resolved).to_string()
+pub fn analytic(scenario: &PyScenario) -> PyResult<String> {
+    let s = &scenario.resolved;
+    gyro_rig::instruments::of(s)
+        .and_then(|it| it.analytic(s))
+        .map_err(|e| to_py_err(with_origin(&scenario.origin(), e)))
 }
 
 /// `rig sweep`: `params` is a list of (key, [TOML literals]); one or two keys. Returns the
-/// JSON text of `sweep.json`. With `out`, writes `sweep.csv`, `sweep.json` and the plots there
+/// JSON text of `sweep.json` and the instrument's columns of `sweep.csv` (comma-separated). With `out`, writes `sweep.csv`, `sweep.json` and the plots there
 /// as the command line does (and each point's recording in `out/points/` with `record`).
 #[pyfunction]
 #[pyo3(signature = (scenario, params, jobs, out, record, monitor))]
@@ -164,7 +135,7 @@ pub fn sweep(
     out: Option<PathBuf>,
     record: bool,
     monitor: &PyMonitor,
-) -> PyResult<String> {
+) -> PyResult<(String, String)> {
     let (base_toml, origin, base_sets) = scenario.base().map_err(to_py_err)?;
     let spec = SweepSpec {
         base_toml,
@@ -202,7 +173,8 @@ pub fn sweep(
         }
     });
     let r = result.map_err(|e| to_py_err(with_origin(&origin, e)))?;
-    Ok(serde_json::to_string(&r).expect("sweep serialises"))
+    let columns: Vec<&str> = r.columns();
+    Ok((serde_json::to_string(&r).expect("sweep serialises"), columns.join(",")))
 }
 
 /// `tools::sweep::parse_values`: `start:stop:step` or a comma list, as `rig sweep --values`.

@@ -24,9 +24,16 @@ pub struct PyScenario {
     pub resolved: Scenario,
 }
 
+/// The scenario of `source` with `sets`, validated as the command line validates it (its
+/// instrument's own table by its instrument).
+fn checked(source: &Source, sets: &[String]) -> Result<Scenario, gyro_rig::RigError> {
+    gyro_rig::instruments::checked(source.load(sets)?)
+        .map_err(|e| gyro_rig::config::scenario::with_origin(&source.origin, e))
+}
+
 impl PyScenario {
     fn make(source: Source, sets: Vec<String>) -> PyResult<PyScenario> {
-        let resolved = source.load(&sets).map_err(to_py_err)?;
+        let resolved = checked(&source, &sets).map_err(to_py_err)?;
         Ok(PyScenario { source, sets, resolved })
     }
 
@@ -184,7 +191,7 @@ impl PyScenario {
                 (Err(_), None) => sets.push(key.extract::<String>()?),
             }
         }
-        let resolved = slf.source.load(&sets).map_err(to_py_err)?;
+        let resolved = checked(&slf.source, &sets).map_err(to_py_err)?;
         slf.sets = sets;
         slf.resolved = resolved;
         Ok(slf)
@@ -238,6 +245,13 @@ impl PyScenario {
     #[getter]
     fn overrides(&self) -> Vec<String> {
         self.sets.clone()
+    }
+
+    /// The instrument on the deck (`instrument`; the default when the scenario names none).
+    #[getter]
+    fn instrument(&self) -> PyResult<String> {
+        let it = gyro_rig::instruments::of(&self.resolved).map_err(to_py_err)?;
+        Ok(it.part().name.to_string())
     }
 
     /// Simulated time (s), `sim.duration_s`.

@@ -13,9 +13,6 @@ use std::path::PathBuf;
 /// The correction modes `--mode` takes (shell completion offers them).
 pub const MODES: [&str; 4] = ["none", "positional", "integral-positional", "integral"];
 
-/// The instruments `rig run --instrument` takes (crate::instruments::gyrocompass::config::Instrument).
-pub const INSTRUMENTS: [&str; 2] = ["directional-gyro", "gyrocompass"];
-
 /// Which scenario a command works on: a built-in one (`--mode`, or a built-in name for
 /// `--scenario`) or a file, with `--set` overrides.
 #[derive(Args, Debug, Clone, Default)]
@@ -36,11 +33,11 @@ pub struct ScenarioArgs {
 
 impl ScenarioArgs {
     /// These arguments with `--instrument NAME`'s reference case as the scenario (a built-in
-    /// one); unchanged without it. NAME is one of [`INSTRUMENTS`] (clap checks).
+    /// one); unchanged without it. NAME is a registered instrument's (clap checks).
     pub fn for_instrument(self, instrument: Option<&str>) -> ScenarioArgs {
-        match instrument.and_then(crate::instruments::gyrocompass::config::Instrument::parse) {
+        match instrument.and_then(crate::instruments::named) {
             Some(i) => ScenarioArgs {
-                scenario: Some(crate::instrument::parts::of(i).reference_scenario.to_string()),
+                scenario: Some(i.part().reference_scenario.to_string()),
                 mode: None,
                 ..self
             },
@@ -54,10 +51,13 @@ impl ScenarioArgs {
         Source::choose(self.mode.as_deref(), self.scenario.as_deref(), default_mode)
     }
 
-    /// The scenario, validated, and its origin (file name or built-in name) for messages.
+    /// The scenario, validated (its instrument's tables too, by its instrument), and its
+    /// origin (file name or built-in name) for messages.
     pub fn load(&self, default_mode: Option<&str>) -> Result<(Scenario, String), RigError> {
         let src = self.source(default_mode)?;
-        Ok((src.load(&self.sets)?, src.origin))
+        let s = crate::instruments::checked(src.load(&self.sets)?)
+            .map_err(|e| crate::config::scenario::with_origin(&src.origin, e))?;
+        Ok((s, src.origin))
     }
 }
 
@@ -109,20 +109,35 @@ impl OutputArgs {
 }
 
 impl RunTarget {
-    /// After a run of `name` wrote here (`recorded`: its recording, `plotted`: its plots): points
-    /// the history's `latest` at it, or, in `--out DIR`, removes what an earlier run of that
-    /// name left and this one did not rewrite. Returns a note for stderr, if any.
+    /// After a run of `name` wrote here (`recorded`: its recording; `drew`: the kinds of plot it
+    /// wrote, its instrument's `Part::plots`, or none): points the history's `latest` at it, or,
+    /// in `--out DIR`, removes what an earlier run of that name left and this one did not
+    /// rewrite. Returns a note for stderr, if any.
     pub fn finish(
         &self,
         name: &str,
         recorded: bool,
-        plotted: bool,
+        drew: &[&str],
     ) -> Result<Option<String>, RigError> {
         if self.in_history {
             history::set_latest(&self.dir)
         } else {
-            history::remove_stale(&self.dir, name, recorded, plotted)?;
+            history::remove_stale(&self.dir, name, recorded, (drew, &all_plot_kinds()))?;
             Ok(None)
         }
     }
+}
+
+/// Every registered instrument's kinds of plot (a run's directory may hold another
+/// instrument's run of the same name before).
+pub fn all_plot_kinds() -> Vec<&'static str> {
+    let mut kinds = Vec::new();
+    for i in crate::instruments::all() {
+        for k in i.part().plots {
+            if !kinds.contains(k) {
+                kinds.push(*k);
+            }
+        }
+    }
+    kinds
 }

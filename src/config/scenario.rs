@@ -16,7 +16,6 @@ pub use crate::config::motion_form::SINGLE_HARMONIC_KEYS;
 use crate::config::motion_form::check_motion_form;
 pub use crate::config::set::apply_set;
 use crate::config::set::set_for_path;
-pub use crate::instruments::gyrocompass::config::{Compass, Instrument};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
@@ -32,14 +31,31 @@ pub struct Scenario {
     pub motion: Motion,
     pub vehicle: Vehicle,
     pub gyro: Gyro,
-    /// The instrument on the deck (default the directional gyro; left out of the serialised
-    /// scenario when default, so the gyro's scenario hashes stay what they were).
-    #[serde(skip_serializing_if = "Instrument::is_default")]
-    pub instrument: Instrument,
-    /// The gyro-compass's design (`instrument = "gyrocompass"`; left out when default).
-    #[serde(skip_serializing_if = "Compass::is_default")]
-    pub compass: Compass,
+    /// The instrument on the deck, by its name (`instrument = "…"`, docs/instruments.md);
+    /// `None`, the default: the registry's first instrument. Left out of the serialised scenario
+    /// when `None`, so a scenario that names no instrument keeps its hash.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub instrument: Option<String>,
+    /// The instrument's own tables (`[compass]`), as given: each read and checked by the
+    /// instrument it belongs to, which writes it back in its canonical form (the scenario's
+    /// instrument refuses a table that is not its own: an unknown key). Serialised last.
+    #[serde(flatten, skip_deserializing)]
+    pub tables: std::collections::BTreeMap<String, toml::Value>,
 }
+
+/// The keys of [`Scenario`] itself (its sections and top-level values); any other top-level
+/// key of a scenario file is an instrument's table ([`Scenario::tables`]).
+pub const KEYS: [&str; 9] = [
+    "name",
+    "description",
+    "sim",
+    "correction",
+    "sensor",
+    "motion",
+    "vehicle",
+    "gyro",
+    "instrument",
+];
 
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields, default)]
@@ -446,8 +462,8 @@ impl Default for Scenario {
             motion: Motion::default(),
             vehicle: Vehicle::default(),
             gyro: Gyro::default(),
-            instrument: Instrument::default(),
-            compass: Compass::default(),
+            instrument: None,
+            tables: Default::default(),
         }
     }
 }
@@ -604,6 +620,16 @@ impl Scenario {
             apply_set(&mut doc, set).map_err(|e| with_origin(origin, e))?;
         }
         check_motion_form(&doc).map_err(|e| RigError::input(format!("{origin}: {e}")))?;
+        // Every top-level key that is not the scenario's own is an instrument's table, read by
+        // its instrument (Scenario::tables).
+        let tables: std::collections::BTreeMap<String, toml::Value> = doc
+            .keys()
+            .filter(|k| !KEYS.contains(&k.as_str()))
+            .cloned()
+            .collect::<Vec<_>>()
+            .into_iter()
+            .filter_map(|k| doc.remove(&k).map(|v| (k, v)))
+            .collect();
         // The document is kept to quote the offending value in a message.
         let kept = doc.clone();
         let scenario: Scenario = serde_path_to_error::deserialize(toml::Value::Table(doc))
@@ -620,6 +646,7 @@ impl Scenario {
                 ))
             })?;
         let mut scenario = scenario;
+        scenario.tables = tables;
         scenario.validate().map_err(|e| {
             RigError::input(format!(
                 "{origin}: {}",

@@ -18,7 +18,6 @@ impl Scenario {
         self.motion.validate()?;
         self.vehicle.validate(self.sim.duration_s)?;
         self.gyro.validate()?;
-        self.compass.validate()?;
         // The physical limits of what the rig models (crate::config::ranges).
         crate::config::ranges::check(self)
     }

@@ -1,9 +1,106 @@
-//! The instrument as a part: what each instrument on the deck brings and the tools ask it for
-//! (docs/instruments.md) — its model and the names it must have, its sensor and its laws, its
-//! reference scenario, the summary fields a sweep tabulates and a programme judges, their
-//! closed forms, and the commands it does not support (with why).
+//! The contract every instrument on the deck implements (docs/instruments.md), and all the
+//! shared rig knows of one: the [`Instrument`] trait, what it is in names and words
+//! ([`part::Part`]), how it is run and what a run gives back ([`options`]), its summary's
+//! shared head ([`summary`]), its controller interface ([`controller`]), and what its
+//! comparison and bench give back ([`report`], [`bench`]).
 //!
-//! part (the concept) · parts (which part an instrument is).
+//! An instrument lives in a folder of its own (`src/instruments/<name>/`, or a crate of its own)
+//! and is registered with one line (`crate::instruments::ALL`, or
+//! `gyro_rig::cli::main_with(&[&MyInstrument])`); the command line, Python, sweeps and
+//! programmes reach it only through this trait.
 
+pub mod bench;
+pub mod controller;
+pub mod options;
 pub mod part;
-pub mod parts;
+pub mod report;
+pub mod summary;
+
+use crate::base::error::RigError;
+use crate::config::scenario::Scenario;
+pub use bench::{Bench, BenchOptions};
+pub use controller::{ControllerInterface, Signal};
+pub use options::{Invocation, Law, RunOptions, RunOutput, Samples, Series};
+pub use part::{Headline, Part, SweepColumn, TraceLabels};
+pub use report::{BenchReport, Comparison};
+pub use summary::{Head, InstrumentSummary, RunSummary};
+
+/// One point of a sweep as its instrument computes it: the values of its columns
+/// (`Part::sweep_columns`, by name; `None` where a model gives none) and the multibody run.
+#[derive(Debug)]
+pub struct SweepPoint {
+    pub values: Vec<(&'static str, Option<f64>)>,
+    pub run: Result<RunSummary, RigError>,
+}
+
+/// An instrument: what differs between the instruments the rig tests, as behaviour. The
+/// scenario handed to each method has been checked by the registry
+/// (`crate::instruments::checked`): its instrument is this one and its tables are its own.
+pub trait Instrument: Send + Sync {
+    /// What it is, in names and words: its name, docs, model and the names the model must have,
+    /// the summary fields a programme may judge and their closed forms, its headline number, its
+    /// plots and its sweep columns.
+    fn part(&self) -> &Part;
+
+    /// Reads and checks its own scenario table (`Part::table`, e.g. `[compass]`) as the file and
+    /// `--set` gave it; returns it in its canonical form (every key at its default left out;
+    /// `None` when nothing is left), which is what the scenario writes back and hashes. Bad input
+    /// is a message naming the key, the value and the allowed range. Without a table of its
+    /// own an instrument has nothing to read.
+    fn check_table(&self, table: &toml::Value) -> Result<Option<toml::Value>, String> {
+        let _ = table;
+        Err(format!("instrument = {:?} has no table of its own", self.part().name))
+    }
+
+    /// `rig check`: sets the scenario up against the instrument's model (the MJCF loads and meets
+    /// its contract, the timestep resolves its fastest modes) without running it; the words `rig
+    /// check` prints after the scenario's name (its loop and ω_n·dt).
+    fn check(&self, s: &Scenario) -> Result<String, RigError>;
+
+    /// `rig check --model FILE`: every breach of its model contract in a loaded MJCF (a missing
+    /// joint, a wrong joint type, an actuator on the wrong joint), empty when it meets it.
+    fn model_problems(&self, m: &mujoco_rs::prelude::MjModel) -> Vec<String>;
+
+    /// Runs the scenario: its pipeline, with the outputs, the law and the watch of `o`.
+    fn run(&self, s: &Scenario, o: &RunOptions) -> Result<RunOutput, RigError>;
+
+    /// `rig analytic`: its closed forms of the scenario, with what they were computed from, as
+    /// the JSON text the command prints (indented).
+    fn analytic(&self, s: &Scenario) -> Result<String, RigError>;
+
+    /// Its simplified model's numbers of the scenario, by the run summary's field names.
+    fn simplified(&self, s: &Scenario) -> Result<serde_json::Value, RigError>;
+
+    /// `rig compare`: closed form, simplified model and the multibody run side by side; the run
+    /// made as `o` says, or (`finished`: a finished run's summary JSON and where it is from, `rig
+    /// compare --run`) taken from that run.
+    fn compare(
+        &self,
+        s: &Scenario,
+        o: &RunOptions,
+        finished: Option<(&serde_json::Value, &str)>,
+    ) -> Result<Comparison, RigError>;
+
+    /// One point of a sweep: its columns' values and the multibody run made as `o` says.
+    fn sweep_point(&self, s: &Scenario, o: &RunOptions) -> SweepPoint;
+
+    /// The closed form of the headline number at a scenario (the dense curve of a sweep's plot),
+    /// from the resolved inputs alone; `None` where it has none.
+    fn headline_closed_form(&self, s: &Scenario) -> Option<f64>;
+
+    /// The closed form a programme's criterion on `field` is judged against when it names none:
+    /// by default the same name under `analytic.`, if the instrument has it.
+    fn default_reference(&self, field: &str) -> Option<String> {
+        let r = format!("analytic.{field}");
+        self.part().references.contains(&r.as_str()).then_some(r)
+    }
+
+    /// Its controller interface: the named signals a law from outside the rig reads and writes
+    /// (a Rust or Python law, `rig serve`'s lock-step client, an FMU's master); `Err` says why it
+    /// has none, and every front end that would hand it a law refuses with that reason.
+    fn controller(&self) -> Result<&'static ControllerInterface, &'static str>;
+
+    /// Its bench (`rig bench`): its rig loop against the bare MuJoCo step of its own model and its
+    /// other variants; `Err` says why it has none.
+    fn bench(&self) -> Result<&dyn Bench, &'static str>;
+}

@@ -1,13 +1,15 @@
-//! One instrument as a part of the rig: a [`Part`] bundles what differs between instruments,
-//! so that the tools (sweep, compare, analytic, programmes, bench, serve, fmu) ask the
-//! scenario's instrument rather than know each one.
+//! What an instrument is, in names and words ([`Part`]): the data the shared rig lays out
+//! without knowing the instrument — its name and table in a scenario, its docs and model, the
+//! fields a programme may judge, its headline number, its plots, the columns of a sweep and of
+//! `rig runs`.
 
-use crate::instruments::gyrocompass::config::Instrument;
-
-/// What an instrument brings (docs/instruments.md).
+/// An instrument's names, words and columns (docs/instruments.md).
 #[derive(Debug, Clone, Copy)]
 pub struct Part {
-    pub instrument: Instrument,
+    /// Its name in a scenario (`instrument = "…"`) and on the command line.
+    pub name: &'static str,
+    /// Its own scenario table (`[compass]`), if it has one.
+    pub table: Option<&'static str>,
     /// Its documentation page.
     pub docs: &'static str,
     /// The built-in model (`sim.model_path` default) and the names a model must have.
@@ -24,40 +26,66 @@ pub struct Part {
     /// JSON), and the closed forms it may compare them with.
     pub fields: &'static [&'static str],
     pub references: &'static [&'static str],
-    /// The summary fields a sweep tabulates, one column each in `sweep.csv` (dotted paths);
-    /// empty for the directional gyro, whose columns are the sweep row's own
-    /// (`tools::sweep::Row`: multibody, simplified and closed form of each quantity).
-    pub sweep_columns: &'static [&'static str],
-    /// The headline number and its closed form (summary paths), with its label and unit: what
-    /// a sweep plots and prints.
-    pub headline: (&'static str, &'static str, &'static str, &'static str),
-    /// Commands that do not support it, each with the reason.
-    pub refuses: &'static [(&'static str, &'static str)],
+    /// Its headline number: what a sweep plots and prints first.
+    pub headline: Headline,
+    /// The columns `rig runs` lists for each run: (header, unit, summary path).
+    pub runs_columns: &'static [(&'static str, &'static str, &'static str)],
+    /// The plots a run writes into its directory, `<name>-<kind>.png` and `.svg`.
+    pub plots: &'static [&'static str],
+    /// A programme's two plots of its runs' series.
+    pub trace: TraceLabels,
+    /// The columns of `sweep.csv` (and of a sweep's rows in `sweep.json`), in order.
+    pub sweep_columns: &'static [SweepColumn],
+    /// What `rig sweep` prints per point: the title of its numbers and (header, column, width)
+    /// of each.
+    pub sweep_table: (&'static str, &'static [(&'static str, &'static str, usize)]),
 }
 
-impl Part {
-    /// Why `rig COMMAND` does not support this instrument, if it does not.
-    pub fn refusal(&self, command: &str) -> Option<&'static str> {
-        self.refuses.iter().find(|(c, _)| *c == command).map(|(_, why)| *why)
-    }
+/// The headline number of an instrument.
+#[derive(Debug, Clone, Copy)]
+pub struct Headline {
+    /// The summary field and its closed form (dotted paths).
+    pub field: &'static str,
+    pub reference: &'static str,
+    /// Its name and unit in labels (`drift`, `deg/h`), and the file stem of a sweep's plots.
+    pub label: &'static str,
+    pub unit: &'static str,
+    pub stem: &'static str,
+    /// The sweep columns of the multibody value, the simplified model's and the closed form's,
+    /// and the simplified model's name in a legend.
+    pub multibody: &'static str,
+    pub simplified: &'static str,
+    pub closed_form: &'static str,
+    pub simplified_label: &'static str,
+}
 
-    /// The closed form a field is compared with when a criterion names none: the same name
-    /// under `analytic` (`turn.analytic` for the turn's fields), if the part has it.
-    pub fn default_reference(&self, field: &str) -> Option<String> {
-        let r = match field.strip_prefix("turn.") {
-            Some(f) => format!("turn.analytic.{f}"),
-            None if field == "drift_without_compensation_deg_per_h" => {
-                "analytic.drift_deg_per_h".into()
-            }
-            None => format!("analytic.{field}"),
-        };
-        self.references.contains(&r.as_str()).then_some(r)
+/// One column of a sweep.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SweepColumn {
+    pub name: &'static str,
+    /// Written only when some row has a value for the column named here (the turn's columns,
+    /// only for a turning vehicle); `None`: always written. A row without a value leaves a
+    /// column written only so out of its JSON as well.
+    pub when: Option<&'static str>,
+}
+
+impl SweepColumn {
+    /// A column always written.
+    pub const fn always(name: &'static str) -> SweepColumn {
+        SweepColumn { name, when: None }
     }
 }
 
-/// The value at a dotted path of a summary (`turn.drift_deg_per_h`, `analytic.period_s`), if
-/// a finite number.
-pub fn field(summary: &serde_json::Value, path: &str) -> Option<f64> {
-    let pointer = format!("/{}", path.replace('.', "/"));
-    summary.pointer(&pointer).and_then(|v| v.as_f64()).filter(|v| v.is_finite())
+/// How a programme plots its runs' two series ([`crate::instrument::Samples::trace`]).
+#[derive(Debug, Clone, Copy)]
+pub struct TraceLabels {
+    /// Each plot's file suffix (`<test>-<suffix>.png`), its title word, and its y-axis label.
+    pub files: [&'static str; 2],
+    pub titles: [&'static str; 2],
+    pub y_labels: [&'static str; 2],
+    /// What the series are of, in the titles ("H").
+    pub of: &'static str,
+    /// The fields a criterion draws on each plot, each with whether it is a rate per hour
+    /// (drawn as the line ±L·t; otherwise a level).
+    pub drawn: [&'static [(&'static str, bool)]; 2],
 }

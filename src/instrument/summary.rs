@@ -6,6 +6,7 @@
 //! [`RunSummary`] and reads the head, the JSON and the table.
 
 use crate::output::provenance::Provenance;
+use crate::output::table::{num, timestep_text};
 use std::any::Any;
 use std::fmt::Debug;
 
@@ -46,6 +47,50 @@ pub struct Head {
     pub warnings: Vec<String>,
     /// What was run (docs/cli.md#summary-json).
     pub provenance: Provenance,
+}
+
+impl Head {
+    /// A table's second line: simulated time, steps, timestep, wall time and the speed-up.
+    pub fn timing_line(&self) -> String {
+        format!(
+            "simulated {:.1} s in {} steps of {}, wall {:.2} s ({:.0}× real time)\n",
+            self.sim_time_s,
+            self.steps,
+            timestep_text(self.timestep_s),
+            self.wall_time_s,
+            self.sim_time_s / self.wall_time_s.max(1e-9)
+        )
+    }
+
+    /// A table's last lines: the warnings, how the run ended early if it did, the recording.
+    pub fn footer(&self) -> String {
+        let mut s = String::new();
+        for w in &self.warnings {
+            s += &format!("warning: {w}\n");
+        }
+        if self.diverged {
+            s += &format!(
+                "DIVERGED at t = {} s: {}: partial results\n",
+                num(self.diverged_at_s),
+                self.divergence_reason.as_deref().unwrap_or("")
+            );
+        }
+        if let Some(why) = &self.stopped_by_controller {
+            s += &format!(
+                "STOPPED by the outside controller {why}: partial results, not the scenario's numbers\n"
+            );
+        }
+        if self.interrupted {
+            s += &format!(
+                "INTERRUPTED at t = {} s: partial results, not the scenario's numbers\n",
+                num(Some(self.sim_time_s))
+            );
+        }
+        if let Some(r) = &self.recording {
+            s += &format!("recording {r}\n");
+        }
+        s
+    }
 }
 
 /// One instrument's summary: the [`Head`] and its own fields.
@@ -125,6 +170,64 @@ impl RunSummary {
             "ok".into()
         }
     }
+}
+
+/// The summary JSON in the rig's standard layout: the head's run keys (scenario, instrument,
+/// times and steps), the instrument's own fields (`body`, flattened: its measured values and its
+/// `analytic` block), the head's deck keys and estimation window, how it ended, the warnings and
+/// the provenance. An instrument without a layout of its own writes this one.
+pub fn standard_json<B: serde::Serialize>(head: &Head, body: &B, pretty: bool) -> String {
+    #[derive(serde::Serialize)]
+    struct View<'a, B> {
+        scenario: &'a str,
+        instrument: &'a str,
+        sim_time_s: f64,
+        steps: u64,
+        wall_time_s: f64,
+        timestep_s: f64,
+        #[serde(flatten)]
+        body: &'a B,
+        true_speed_m_s: f64,
+        deck_tracking_error_rad: f64,
+        deck_tracking_error_m: f64,
+        estimation_window_s: Option<[f64; 2]>,
+        diverged: bool,
+        diverged_at_s: Option<f64>,
+        divergence_reason: &'a Option<String>,
+        interrupted: bool,
+        #[serde(skip_serializing_if = "Option::is_none")]
+        stopped_by_controller: &'a Option<String>,
+        #[serde(skip_serializing_if = "Option::is_none")]
+        controller: &'a Option<serde_json::Value>,
+        recording: &'a Option<String>,
+        warnings: &'a [String],
+        provenance: &'a Provenance,
+    }
+    let h = head;
+    let v = View {
+        scenario: &h.scenario,
+        instrument: &h.instrument,
+        sim_time_s: h.sim_time_s,
+        steps: h.steps,
+        wall_time_s: h.wall_time_s,
+        timestep_s: h.timestep_s,
+        body,
+        true_speed_m_s: h.true_speed_m_s,
+        deck_tracking_error_rad: h.deck_tracking_error_rad,
+        deck_tracking_error_m: h.deck_tracking_error_m,
+        estimation_window_s: h.estimation_window_s,
+        diverged: h.diverged,
+        diverged_at_s: h.diverged_at_s,
+        divergence_reason: &h.divergence_reason,
+        interrupted: h.interrupted,
+        stopped_by_controller: &h.stopped_by_controller,
+        controller: &h.controller,
+        recording: &h.recording,
+        warnings: &h.warnings,
+        provenance: &h.provenance,
+    };
+    if pretty { serde_json::to_string_pretty(&v) } else { serde_json::to_string(&v) }
+        .expect("summary serialises")
 }
 
 /// The status of a run stopped by SIGINT/SIGTERM or its caller (its numbers are partial).

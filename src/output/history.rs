@@ -12,32 +12,26 @@ use std::time::{SystemTime, UNIX_EPOCH};
 /// directory, or, where links cannot be made, a one-line text file holding the directory's name.
 pub const LATEST: &str = "latest";
 
-/// The files a run named `name` may write into its output directory (summary, recording, the
-/// plots of either instrument).
-pub fn run_files(name: &str) -> Vec<String> {
+/// The files a run named `name` may write into its output directory: summary, recording,
+/// and the plots of every kind in `plot_kinds` (all instruments' together: a run's directory
+/// may hold another instrument's run of that name before).
+pub fn run_files(name: &str, plot_kinds: &[&str]) -> Vec<String> {
     let mut files = vec![format!("{name}.json"), format!("{name}.rrd")];
-    // The directional gyro's azimuth and tilt; the gyro-compass's heading error and settle
-    // spiral (and its tilt: the same name).
-    files.extend(plots(name, &["azimuth", "tilt", "heading-error", "spiral"]));
+    files.extend(plot_files(name, plot_kinds));
     files
 }
 
-/// The plot files a run named `name` draws: the gyro-compass's (`compass`,
-/// output::compass_plots) or the directional gyro's (output::run_plots).
-pub fn plot_files(name: &str, compass: bool) -> Vec<String> {
-    plots(name, if compass { &["tilt", "heading-error", "spiral"] } else { &["azimuth", "tilt"] })
-}
-
-fn plots(name: &str, kinds: &[&str]) -> Vec<String> {
-    kinds.iter().flat_map(|p| ["png", "svg"].map(|e| format!("{name}-{p}.{e}"))).collect()
-}
-
-/// Whether the run whose summary `dir/<name>.json` is was a gyro-compass's (its summary's
-/// `instrument`); `None` when the summary cannot be read.
-fn drawn_by(dir: &Path, name: &str) -> Option<bool> {
-    let text = std::fs::read_to_string(dir.join(format!("{name}.json"))).ok()?;
-    let v: serde_json::Value = serde_json::from_str(&text).ok()?;
-    Some(v.get("instrument").and_then(|i| i.as_str()) == Some("gyrocompass"))
+/// The plot files of kinds `kinds` a run named `name` draws (`<name>-<kind>.png` and `.svg`).
+pub fn plot_files(name: &str, kinds: &[&str]) -> Vec<String> {
+    let mut seen = Vec::new();
+    for k in kinds {
+        for f in ["png", "svg"].map(|e| format!("{name}-{k}.{e}")) {
+            if !seen.contains(&f) {
+                seen.push(f);
+            }
+        }
+    }
+    seen
 }
 
 /// The plot files among [`run_files`].
@@ -167,23 +161,17 @@ pub fn names(root: &Path) -> Vec<String> {
 
 /// After a run of `name` wrote into `dir` (its summary included): removes the files an
 /// earlier run of that name left there that this one did not rewrite (its recording when
-/// `recorded` is false, its plots when `plotted` is false, and, when it plotted, the other
-/// instrument's plots: the summary's `instrument` says which it was), so that the directory
-/// holds one run's files. Returns what it removed.
+/// `recorded` is false; the plots of `all_kinds`, every instrument's, but those it `drew`), so
+/// that the directory holds one run's files. Returns what it removed.
 pub fn remove_stale(
     dir: &Path,
     name: &str,
     recorded: bool,
-    plotted: bool,
+    (drew, all_kinds): (&[&str], &[&str]),
 ) -> Result<Vec<PathBuf>, RigError> {
-    let drawn = match (plotted, drawn_by(dir, name)) {
-        (false, _) => Vec::new(),
-        (true, Some(compass)) => plot_files(name, compass),
-        // A summary that does not say: every plot is kept.
-        (true, None) => run_files(name).into_iter().filter(|f| is_plot(f)).collect(),
-    };
+    let drawn = plot_files(name, drew);
     let mut removed = Vec::new();
-    for f in run_files(name) {
+    for f in run_files(name, all_kinds) {
         let stale = (f.ends_with(".rrd") && !recorded) || (is_plot(&f) && !drawn.contains(&f));
         let p = dir.join(&f);
         if stale && p.is_file() {
@@ -298,14 +286,17 @@ mod tests {
     fn removes_only_what_was_not_rewritten() {
         let dir = std::env::temp_dir().join(format!("gyro-rig-history-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
-        for f in run_files("a").into_iter().chain(["b.rrd".to_string()]) {
+        // Two instruments' plot kinds: one draws azimuth and tilt, the other tilt, heading
+        // error and spiral.
+        let (one, other) = (["azimuth", "tilt"], ["tilt", "heading-error", "spiral"]);
+        let all = ["azimuth", "tilt", "heading-error", "spiral"];
+        for f in run_files("a", &all).into_iter().chain(["b.rrd".to_string()]) {
             std::fs::write(dir.join(f), b"x").unwrap();
         }
-        // A gyro run with its plots (its summary names no instrument): the recording goes,
-        // and the compass's plots a run of that name left (its heading error and spiral; its
-        // tilt plot has the gyro's name).
+        // A run of the first with its plots: the recording goes, and the other's plots a run of
+        // that name left (its heading error and spiral; its tilt plot has the first's name).
         std::fs::write(dir.join("a.json"), br#"{"scenario": "a"}"#).unwrap();
-        let removed = remove_stale(&dir, "a", false, true).unwrap();
+        let removed = remove_stale(&dir, "a", false, (&one, &all)).unwrap();
         let compass_only = ["heading-error.png", "heading-error.svg", "spiral.png", "spiral.svg"];
         let want: Vec<_> = std::iter::once("a.rrd".to_string())
             .chain(compass_only.map(|f| format!("a-{f}")))
@@ -313,12 +304,11 @@ mod tests {
             .collect();
         assert_eq!(removed, want);
         assert!(dir.join("b.rrd").exists(), "another name's file is not this run's");
-        // A compass run of that name with its plots: the gyro's azimuth plot goes.
-        std::fs::write(dir.join("a.json"), br#"{"instrument": "gyrocompass"}"#).unwrap();
-        let removed = remove_stale(&dir, "a", true, true).unwrap();
+        // A run of the other with its plots: the first's azimuth plot goes.
+        let removed = remove_stale(&dir, "a", true, (&other, &all)).unwrap();
         assert_eq!(removed, [dir.join("a-azimuth.png"), dir.join("a-azimuth.svg")]);
         // Without plots: the rest go (the tilt plot).
-        let removed = remove_stale(&dir, "a", true, false).unwrap();
+        let removed = remove_stale(&dir, "a", true, (&[], &all)).unwrap();
         assert_eq!(removed.len(), 2, "{removed:?}");
         assert!(dir.join("a.json").exists());
         std::fs::remove_dir_all(&dir).unwrap();

@@ -12,8 +12,9 @@
 use crate::base::error::{EXIT_CONTROLLER, EXIT_DIVERGED, RigError};
 use crate::base::interrupt;
 use crate::config::scenario::Scenario;
-use crate::instruments::directional_gyro::pipeline::{self, RunOptions, RunOutput};
-use crate::instruments::directional_gyro::summary::Summary;
+use crate::instrument::summary::Head;
+use crate::instruments::directional_gyro::physics::correction;
+use crate::instruments::directional_gyro::pipeline::{self, GyroRun, RunOptions};
 use crate::outside::link::{self, NoClient, Pending};
 use crate::outside::lockstep::{Connection, LockStepLaw, Pacing, Start};
 use crate::outside::wire::{self, Frame};
@@ -34,7 +35,7 @@ pub struct ServeOptions {
 /// How a served run went.
 pub enum Served {
     /// The run took place (maybe cut short): its outputs and the exit code it ends with.
-    Ran(Box<RunOutput>, i32),
+    Ran(Box<GyroRun>, i32),
     /// A signal came while the rig waited for its client, before the run started (nothing
     /// written): the signal's number.
     NotStarted(i32),
@@ -43,7 +44,7 @@ pub enum Served {
 /// The exit code a finished run ends with (docs/cli.md#exit-codes): 3 diverged, 130/143
 /// interrupted, 4 stopped by the outside controller or, after a free start, never taken over
 /// by it ([`never_taken_over`]), else 0.
-pub fn exit_code(s: &Summary) -> i32 {
+pub fn exit_code(s: &Head) -> i32 {
     if s.diverged {
         EXIT_DIVERGED
     } else if s.interrupted {
@@ -57,7 +58,7 @@ pub fn exit_code(s: &Summary) -> i32 {
 
 /// A free-running start that reached the run's end without the client's answer in time: the
 /// run tested no controller.
-pub fn never_taken_over(s: &Summary) -> bool {
+pub fn never_taken_over(s: &Head) -> bool {
     s.controller.as_ref().is_some_and(|c| c["start"] == "free" && c["first_answer_t_s"].is_null())
 }
 
@@ -113,19 +114,16 @@ pub fn serve(
     // One connection, one run: the law is handed over once.
     let slot = Mutex::new(Some(law));
     let opts = RunOptions {
-        law: Some(Arc::new(move || {
-            let law = slot
-                .lock()
+        law: Some(correction::law(move || {
+            slot.lock()
                 .unwrap_or_else(|e| e.into_inner())
                 .take()
-                .expect("a served connection runs once");
-            Box::new(law)
-                as Box<dyn crate::instruments::directional_gyro::physics::correction::CorrectionLaw>
+                .expect("a served connection runs once")
         })),
         ..opts.clone()
     };
     let run = pipeline::run(scenario, &opts)?;
-    let code = exit_code(&run.summary);
+    let code = exit_code(&run.summary.head);
     if let Some(mut stream) = end.lock().unwrap_or_else(|e| e.into_inner()).take() {
         let end = wire::End {
             status: code as u32,

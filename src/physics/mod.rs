@@ -3,4 +3,5 @@
 
 pub mod deck_drive;
 pub mod messages;
+pub mod model;
 pub mod stages;

@@ -67,7 +67,7 @@ pub struct CriterionResult {
     pub reason: String,
 }
 
-pub use crate::instrument::part::field;
+pub use crate::instrument::summary::field;
 
 /// A pass/fail and margin of `value` against a limit check.
 fn against_limit(check: &Check, value: f64) -> (bool, f64) {

@@ -192,14 +192,13 @@ fn test(origin: &str, dir: &Path, value: toml::Value, index: usize) -> Result<Te
     }
     // The instrument of the base scenario with the test's overrides says which fields a
     // criterion may judge.
-    let instrument =
-        crate::config::scenario::Scenario::from_toml(&base_toml, &scenario_origin, &sets)
-            .map(|s| s.instrument)
-            .map_err(|e| match e {
-                RigError::Input(m) => RigError::input(format!("{origin}: test {:?}: {m}", t.name)),
-                other => other,
-            })?;
-    let part = crate::instrument::parts::of(instrument);
+    let base = crate::config::scenario::Scenario::from_toml(&base_toml, &scenario_origin, &sets)
+        .and_then(crate::instruments::checked)
+        .map_err(|e| match e {
+            RigError::Input(m) => RigError::input(format!("{origin}: test {:?}: {m}", t.name)),
+            other => other,
+        })?;
+    let instrument = crate::instruments::of(&base)?;
     let criteria = t
         .criteria
         .into_iter()
@@ -210,7 +209,7 @@ fn test(origin: &str, dir: &Path, value: toml::Value, index: usize) -> Result<Te
                 &t.name,
                 k,
                 c,
-                (kind, part),
+                (kind, instrument),
                 &t.expected_to_fail,
             )
         })
@@ -241,13 +240,14 @@ fn test(origin: &str, dir: &Path, value: toml::Value, index: usize) -> Result<Te
     // instrument the criteria were read for.
     for k in 0..test.members() {
         let run = test.scenario(k).and_then(|(s, _)| {
-            if s.instrument == instrument {
+            let it = crate::instruments::of(&s)?;
+            if it.part().name == instrument.part().name {
                 Ok(())
             } else {
                 Err(RigError::input(format!(
                     "instrument = \"{}\", not the test's \"{}\": a test's runs are of one instrument",
-                    s.instrument.as_str(),
-                    instrument.as_str()
+                    it.part().name,
+                    instrument.part().name
                 )))
             }
         });

@@ -30,10 +30,11 @@ pub(super) fn criterion(
     test: &str,
     k: usize,
     c: FileCriterion,
-    (kind, part): (Kind, &crate::instrument::part::Part),
+    (kind, instrument): (Kind, &dyn crate::instrument::Instrument),
     test_xfail: &Option<String>,
 ) -> Result<Criterion, RigError> {
     let key = |s: &str| format!("criterion[{k}].{s}");
+    let part = instrument.part();
     if !part.fields.contains(&c.field.as_str()) {
         return Err(bad(
             origin,
@@ -42,7 +43,7 @@ pub(super) fn criterion(
             &format!("{:?}", c.field),
             &format!(
                 "not a field a criterion can judge for instrument = \"{}\" (allowed: {})",
-                part.instrument.as_str(),
+                part.name,
                 part.fields.join(", ")
             ),
         ));
@@ -219,7 +220,7 @@ pub(super) fn criterion(
             }
             let reference = match c.closed_form.as_deref() {
                 Some(r) => reference_of(r)?,
-                None => part.default_reference(&c.field).ok_or_else(|| {
+                None => instrument.default_reference(&c.field).ok_or_else(|| {
                     bad(
                         origin,
                         test,

@@ -8,7 +8,7 @@ use super::results::TestResult;
 use super::runner::RunRecord;
 use super::spec::Check;
 use crate::base::error::RigError;
-use crate::instruments::gyrocompass::config::Instrument;
+use crate::instrument::part::TraceLabels;
 use crate::output::plot::{PALETTE, Series, Style, xy_chart_with_notes};
 use std::path::{Path, PathBuf};
 
@@ -28,30 +28,19 @@ fn fmt(v: f64) -> String {
     crate::output::plot::tick(v)
 }
 
-/// The lines a criterion draws on the azimuth plot (`azimuth`) or the tilt plot, if any: the
-/// directional gyro's α − α₀ and β, or (`compass`) the gyro-compass's heading error and tilt,
-/// on which its limits are levels.
+/// The lines a criterion draws on the first plot (`first`) or the second, if any: the fields
+/// its instrument draws there (`TraceLabels::drawn`).
 fn limit_lines(
     c: &CriterionResult,
-    (azimuth, compass): (bool, bool),
+    (first, labels): (bool, &TraceLabels),
     single_run: bool,
 ) -> Option<LimitLine> {
     let cr = &c.criterion;
     let f = cr.field.as_str();
-    let (on_azimuth, on_tilt) = if compass {
-        (matches!(f, "heading_error_deg" | "settle_heading_error_deg"), f == "settle_tilt_deg")
-    } else {
-        (
-            f == "drift_deg_per_h",
-            matches!(f, "tilt_amplitude_deg" | "tilt_mean_deg" | "schuler_tilt_amplitude_deg"),
-        )
-    };
-    if (azimuth && !on_azimuth) || (!azimuth && !on_tilt) {
-        return None;
-    }
-    // A drift in deg/h is a slope in deg/s on these axes; a tilt limit (and any of the
-    // compass's) a level.
-    let as_line = |v: f64| if azimuth && !compass { (v / 3600.0, 0.0) } else { (0.0, v) };
+    let drawn = labels.drawn[if first { 0 } else { 1 }];
+    let (_, per_hour) = *drawn.iter().find(|(name, _)| *name == f)?;
+    // A rate in deg/h is a slope in deg/s on these axes; anything else a level.
+    let as_line = |v: f64| if per_hour { (v / 3600.0, 0.0) } else { (0.0, v) };
     let amplitude = cr.field.ends_with("amplitude_deg");
     match &cr.check {
         // A limit on the deviation from a closed form: about the closed form, for one run.
@@ -119,18 +108,23 @@ fn limit_lines(
 
 /// Writes `<dir>/<test>-azimuth.png/.svg` and `<dir>/<test>-tilt.png/.svg`; returns the two PNGs.
 pub fn write(dir: &Path, test: &TestResult, runs: &[&RunRecord]) -> Result<[PathBuf; 2], RigError> {
+    // The runs' instrument (a test's runs are of one): its plots' labels.
+    let it = runs
+        .iter()
+        .find_map(|r| r.trace.instrument.as_deref())
+        .map_or(Some(crate::instruments::default()), crate::instruments::named)
+        .ok_or_else(|| {
+            RigError::input("a programme's runs of an instrument not registered here")
+        })?;
+    let trace = &it.part().trace;
     std::fs::create_dir_all(dir).map_err(|e| RigError::other(format!("{}: {e}", dir.display())))?;
     let t_end =
         runs.iter().flat_map(|r| r.trace.azimuth_deg.iter().map(|p| p.0)).fold(0.0_f64, f64::max);
     let single = runs.len() == 1;
-    let compass = runs.iter().any(|r| r.trace.instrument == Instrument::Gyrocompass);
-    let (y_labels, of) = if compass {
-        (["heading error (deg)", "tilt θ of the spin axis (deg)"], "the gyro-compass")
-    } else {
-        (["α − α₀ (deg)", "β (deg)"], "H")
-    };
+    let (y_labels, of) = (trace.y_labels, trace.of);
     let mut out = Vec::new();
-    for (azimuth, what, y_label) in [(true, "azimuth", y_labels[0]), (false, "tilt", y_labels[1])] {
+    for (k, y_label) in y_labels.into_iter().enumerate() {
+        let (azimuth, what) = (k == 0, trace.files[k]);
         let labels: Vec<String> = runs
             .iter()
             .map(|r| if single { "multibody".to_string() } else { r.values.join(", ") })
@@ -148,11 +142,8 @@ pub fn write(dir: &Path, test: &TestResult, runs: &[&RunRecord]) -> Result<[Path
                 style: if r.trace.band { Style::Band } else { Style::Line },
             })
             .collect();
-        let limits: Vec<LimitLine> = test
-            .criteria
-            .iter()
-            .filter_map(|c| limit_lines(c, (azimuth, compass), single))
-            .collect();
+        let limits: Vec<LimitLine> =
+            test.criteria.iter().filter_map(|c| limit_lines(c, (azimuth, trace), single)).collect();
         let lines: Vec<DrawnLine> = limits
             .iter()
             .flat_map(|l| {
@@ -186,8 +177,8 @@ pub fn write(dir: &Path, test: &TestResult, runs: &[&RunRecord]) -> Result<[Path
             .criteria
             .iter()
             .filter(|c| {
-                limit_lines(c, (true, compass), single).is_none()
-                    && limit_lines(c, (false, compass), single).is_none()
+                limit_lines(c, (true, trace), single).is_none()
+                    && limit_lines(c, (false, trace), single).is_none()
             })
             .map(|c| c.criterion.name.clone())
             .collect();
@@ -197,11 +188,7 @@ pub fn write(dir: &Path, test: &TestResult, runs: &[&RunRecord]) -> Result<[Path
         let stem = dir.join(format!("{}-{what}", test.name));
         xy_chart_with_notes(
             &stem,
-            &format!(
-                "{}: {} of {of}",
-                test.name,
-                if compass && azimuth { "heading error" } else { what }
-            ),
+            &format!("{}: {} of {of}", test.name, trace.titles[k]),
             &notes,
             "time (s)",
             y_label,

@@ -6,8 +6,7 @@
 
 use super::spec::Programme;
 use crate::base::error::RigError;
-use crate::instruments::directional_gyro::pipeline::{self, Invocation, RunOptions};
-use crate::instruments::gyrocompass::config::Instrument;
+use crate::instrument::options::{Invocation, RunOptions};
 use crate::output::files::write_atomic;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -60,8 +59,9 @@ pub struct Trace {
     pub band: bool,
     pub azimuth_deg: Vec<(f64, f64)>,
     pub tilt_deg: Vec<(f64, f64)>,
-    #[serde(default, skip_serializing_if = "Instrument::is_default")]
-    pub instrument: Instrument,
+    /// The run's instrument as its scenario names it (absent: the default).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub instrument: Option<String>,
 }
 
 /// Machine-dependent numbers of a run, kept apart from the results.
@@ -102,8 +102,6 @@ impl Plan {
         for (i, k) in programme.runs() {
             let t = &programme.tests[i];
             let (s, _) = t.scenario(k)?;
-            crate::instrument::parts::require(s.instrument, "programme", &t.run_id(k))
-                .map_err(RigError::input)?;
             let (_, hash) = crate::config::resolve::scenario_hash(&s);
             let mut key = s.clone();
             key.name = String::new();
@@ -111,19 +109,7 @@ impl Plan {
             let same_as = first.get(&model_key).cloned();
             if same_as.is_none() {
                 first.insert(model_key, t.run_id(k));
-                let checked = match s.instrument {
-                    crate::instruments::gyrocompass::config::Instrument::Gyrocompass => {
-                        crate::instruments::gyrocompass::plant::CompassPlant::new(
-                            &s.resolve().plant,
-                            &s.compass,
-                        )
-                        .map(|_| ())
-                    }
-                    _ => crate::instruments::directional_gyro::physics::plant::Plant::new(
-                        &s.resolve().plant,
-                    )
-                    .map(|_| ()),
-                };
+                let checked = crate::instruments::of(&s).and_then(|it| it.check(&s));
                 checked.map_err(|e| match e {
                     RigError::Input(m) => RigError::input(format!(
                         "{}: test {:?}, run {}: {m}",
@@ -175,26 +161,11 @@ impl Plan {
     }
 }
 
-/// The stored series of a run.
-fn trace(samples: &pipeline::Samples) -> Trace {
-    let alpha0 = samples.alpha_rad.first().copied().unwrap_or(0.0);
-    let deg = crate::base::units::deg;
-    let series = |f: &dyn Fn(usize) -> f64| -> Vec<(f64, f64)> {
-        (0..samples.t_s.len()).map(|i| (samples.t_s[i], f(i))).collect()
-    };
-    let a = series(&|i| deg(samples.alpha_rad[i] - alpha0));
-    let b = series(&|i| deg(samples.beta_rad[i]));
-    banded(a, b)
-}
-
-/// The stored series of a gyro-compass run: heading error and tilt.
-fn compass_trace(samples: &crate::instruments::gyrocompass::run::Samples) -> Trace {
-    let deg = crate::base::units::deg;
-    let series = |v: &[f64]| -> Vec<(f64, f64)> {
-        samples.t_s.iter().zip(v).map(|(&t, &x)| (t, deg(x))).collect()
-    };
-    let t = banded(series(&samples.heading_error_rad), series(&samples.tilt_rad));
-    Trace { instrument: Instrument::Gyrocompass, ..t }
+/// The stored series of a run: its instrument's two plotted ones (`Samples::trace`), and the
+/// instrument as its scenario names it (none: the default).
+fn trace(out: &crate::instrument::RunOutput, instrument: Option<String>) -> Trace {
+    let [a, b] = out.samples.trace();
+    Trace { instrument, ..banded(a, b) }
 }
 
 /// The two series, as min/max bands when they are long.
@@ -234,34 +205,20 @@ fn run_one(plan: &Plan, run: &PlannedRun) -> Option<RunRecord> {
             },
             ..RunOptions::default()
         };
-        if s.instrument == Instrument::Gyrocompass {
-            // The compass's own pipeline, for its series (pipeline::run keeps the gyro's).
-            let out = crate::instruments::gyrocompass::run::Outputs {
-                origin: opts.invocation.origin.clone(),
-                overrides: opts.invocation.overrides.clone(),
-                ..Default::default()
-            };
-            return crate::instruments::gyrocompass::run::run(&s.resolve(), &s.compass, &out)
-                .map(|r| (r.summary, compass_trace(&r.samples)));
-        }
-        pipeline::run(&s, &opts).map(|out| {
-            let t = trace(&out.samples);
+        crate::instruments::run(&s, &opts).map(|out| {
+            let t = trace(&out, s.instrument.clone());
             (out.summary, t)
         })
     });
     match outcome {
         Ok((summary, run_trace)) => {
-            if summary.interrupted {
+            if summary.head().interrupted {
                 return None;
             }
-            if summary.diverged {
-                rec.status = format!(
-                    "diverged at {} s: {}",
-                    summary.diverged_at_s.unwrap_or(f64::NAN),
-                    summary.divergence_reason.clone().unwrap_or_default()
-                );
+            if summary.head().diverged {
+                rec.status = summary.status();
             }
-            let mut v = serde_json::to_value(&summary).expect("summary serialises");
+            let mut v = summary.value();
             if let Some(o) = v.as_object_mut() {
                 o.remove("wall_time_s");
             }

@@ -2,7 +2,9 @@
 #![allow(dead_code)]
 
 use gyro_rig::config::scenario::Scenario;
-use gyro_rig::instruments::directional_gyro::pipeline::{self, RunOptions, RunOutput};
+use gyro_rig::instruments::directional_gyro::pipeline::{self, GyroRun, RunOptions};
+use gyro_rig::instruments::gyrocompass::config::Compass;
+use gyro_rig::instruments::gyrocompass::run::CompassRun;
 use std::path::PathBuf;
 
 pub fn repo(path: &str) -> PathBuf {
@@ -19,9 +21,19 @@ pub fn scenario(name: &str, sets: &[&str]) -> Scenario {
         .expect("scenario loads")
 }
 
-/// Runs without writing anything.
-pub fn run(s: &Scenario) -> RunOutput {
+/// Runs a directional gyro's scenario without writing anything.
+pub fn run(s: &Scenario) -> GyroRun {
     pipeline::run(s, &RunOptions::default()).expect("run completes")
+}
+
+/// Runs a gyro-compass scenario without writing anything.
+pub fn compass(s: &Scenario) -> CompassRun {
+    compass_run(s, &RunOptions::default()).expect("run completes")
+}
+
+/// A gyro-compass scenario's run through its own pipeline, as `opts` say.
+pub fn compass_run(s: &Scenario, opts: &RunOptions) -> Result<CompassRun, gyro_rig::RigError> {
+    gyro_rig::instruments::gyrocompass::run::run(&s.resolve(), &Compass::of(s)?, opts)
 }
 
 /// Relative difference |a − b| / |b|.
@@ -37,10 +49,21 @@ pub fn out_dir(name: &str) -> PathBuf {
     d
 }
 
-/// Runs scenarios on up to two threads (this machine has two cores), results in input order.
-pub fn run_all(scenarios: &[Scenario]) -> Vec<RunOutput> {
+/// Runs directional gyro scenarios on up to two threads (this machine has two cores), results
+/// in input order.
+pub fn run_all(scenarios: &[Scenario]) -> Vec<GyroRun> {
+    on_two_threads(scenarios, run)
+}
+
+/// Runs gyro-compass scenarios on up to two threads, results in input order.
+pub fn compass_all(scenarios: &[Scenario]) -> Vec<CompassRun> {
+    on_two_threads(scenarios, compass)
+}
+
+/// `f` of each scenario on up to two threads, results in input order.
+fn on_two_threads<T: Send>(scenarios: &[Scenario], f: fn(&Scenario) -> T) -> Vec<T> {
     let next = std::sync::atomic::AtomicUsize::new(0);
-    let slots: Vec<std::sync::Mutex<Option<RunOutput>>> =
+    let slots: Vec<std::sync::Mutex<Option<T>>> =
         scenarios.iter().map(|_| std::sync::Mutex::new(None)).collect();
     std::thread::scope(|sc| {
         for _ in 0..2 {
@@ -50,7 +73,7 @@ pub fn run_all(scenarios: &[Scenario]) -> Vec<RunOutput> {
                     if i >= scenarios.len() {
                         break;
                     }
-                    *slots[i].lock().unwrap() = Some(run(&scenarios[i]));
+                    *slots[i].lock().unwrap() = Some(f(&scenarios[i]));
                 }
             });
         }

@@ -31,6 +31,8 @@
 
 use crate::base::error::RigError;
 use crate::config::scenario::{Integrator, Scenario};
+use crate::instrument::bench::{Bench, BenchOptions, Clock, Timing, median};
+use crate::instrument::report::BenchReport as Report;
 use crate::instruments::directional_gyro::physics::plant::{Engine, Plant};
 use crate::instruments::directional_gyro::pipeline::{self, RunOptions};
 use crate::motion::DeckMotion;
@@ -38,10 +40,6 @@ use serde::Serialize;
 use std::path::PathBuf;
 use std::time::Instant;
 
-/// Default simulated time per variant and repetition (s): 30 000 steps at dt = 2 ms.
-pub const DEFAULT_DURATION_S: f64 = 60.0;
-/// Default number of repetitions.
-pub const DEFAULT_REPS: usize = 5;
 /// Simulated time of `rig run --mode integral` (`scenarios/paper-integral.toml`): 10 200 s,
 /// a little more than two Schuler periods (2 × 5063.5 s).
 pub const INTEGRAL_RUN_SIM_S: f64 = 10_200.0;
@@ -52,87 +50,6 @@ pub const BUDGET_RIG_OVER_BARE: f64 = 1.10;
 pub const BUDGET_RECORDING_OVER_BARE: f64 = 1.25;
 pub const BUDGET_INTEGRAL_RUN_WALL_S: f64 = 60.0;
 pub const BUDGET_TWO_JOB_SPEEDUP: f64 = 1.8;
-
-/// How to benchmark.
-#[derive(Debug, Clone)]
-pub struct BenchOptions {
-    pub reps: usize,
-    /// Simulated time per variant and repetition (s); overrides the scenario's `sim.duration_s`.
-    pub duration_s: f64,
-    /// Also time two runs on two threads against two sequential runs.
-    pub parallel: bool,
-    /// Also measure the rig loop against duration and timestep ([`scaling`]).
-    pub scaling: bool,
-    /// Also measure the accuracy/cost frontier ([`frontier`]; about a minute of CPU).
-    pub frontier: bool,
-    /// Simulated time of the speed-up runs (s); `None`: `duration_s`. The main job's own
-    /// length is 10 200 s.
-    pub speedup_duration_s: Option<f64>,
-}
-
-impl Default for BenchOptions {
-    fn default() -> Self {
-        BenchOptions {
-            reps: DEFAULT_REPS,
-            duration_s: DEFAULT_DURATION_S,
-            parallel: true,
-            scaling: false,
-            frontier: false,
-            speedup_duration_s: None,
-        }
-    }
-}
-
-/// CPU time of the whole process, all its threads (rerun's included), in seconds.
-pub fn process_cpu_s() -> f64 {
-    let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
-    // SAFETY: clock_gettime writes one timespec through a valid pointer.
-    let rc = unsafe { libc::clock_gettime(libc::CLOCK_PROCESS_CPUTIME_ID, &mut ts) };
-    assert_eq!(rc, 0, "clock_gettime(CLOCK_PROCESS_CPUTIME_ID) failed");
-    ts.tv_sec as f64 + 1e-9 * ts.tv_nsec as f64
-}
-
-/// Wall and process-CPU clocks started together.
-struct Clock {
-    wall: Instant,
-    cpu_s: f64,
-}
-
-impl Clock {
-    fn start() -> Clock {
-        Clock { cpu_s: process_cpu_s(), wall: Instant::now() }
-    }
-    /// (wall, cpu) seconds since start.
-    fn stop(&self) -> (f64, f64) {
-        let wall = self.wall.elapsed().as_secs_f64();
-        (wall, process_cpu_s() - self.cpu_s)
-    }
-}
-
-/// One timed loop.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Timing {
-    pub steps: u64,
-    pub sim_s: f64,
-    pub wall_s: f64,
-    /// Process CPU time over the same interval (s): insensitive to other users of the machine.
-    pub cpu_s: f64,
-}
-
-impl Timing {
-    /// Wall µs per step.
-    pub fn us_per_step(&self) -> f64 {
-        1e6 * self.wall_s / self.steps as f64
-    }
-    /// CPU µs per step.
-    pub fn cpu_us_per_step(&self) -> f64 {
-        1e6 * self.cpu_s / self.steps as f64
-    }
-    /// Simulated seconds per wall second.
-    pub fn sim_per_wall(&self) -> f64 {
-        self.sim_s / self.wall_s
-    }
-}
 
 /// Number of MuJoCo steps of a scenario: the same rule as `pipeline::run`
 /// (`tests/bench.rs` checks that both loops step the same count).
@@ -186,10 +103,10 @@ fn temp_out_dir(tag: &str) -> Result<PathBuf, RigError> {
 /// recording and summary at the scenario's rates into a temporary directory (removed after).
 pub fn rig_loop(s: &Scenario, record: bool) -> Result<Timing, RigError> {
     let (t, sum) = timed_run(s, record, Engine::LEAN)?;
-    if sum.diverged {
+    if sum.head.diverged {
         return Err(RigError::other(format!(
             "bench: the rig loop of {} diverged at {:?} s",
-            s.name, sum.diverged_at_s
+            s.name, sum.head.diverged_at_s
         )));
     }
     Ok(t)
@@ -203,15 +120,15 @@ pub fn timed_run(
     engine: Engine,
 ) -> Result<(Timing, crate::instruments::directional_gyro::summary::Summary), RigError> {
     let dir = if record { Some(temp_out_dir("rec")?) } else { None };
-    let opts = RunOptions { out_dir: dir.clone(), record, engine, ..RunOptions::default() };
+    let opts = RunOptions { out_dir: dir.clone(), record, ..RunOptions::default() };
     let clock = Clock::start();
-    let out = pipeline::run(s, &opts);
+    let out = pipeline::run_with_engine(s, &opts, engine);
     let (wall_s, cpu_s) = clock.stop();
     if let Some(d) = &dir {
         let _ = std::fs::remove_dir_all(d);
     }
     let sum = out?.summary;
-    Ok((Timing { steps: sum.steps, sim_s: sum.sim_time_s, wall_s, cpu_s }, sum))
+    Ok((Timing { steps: sum.head.steps, sim_s: sum.head.sim_time_s, wall_s, cpu_s }, sum))
 }
 
 /// Why (d) is missing, while it is.
@@ -305,14 +222,6 @@ pub fn scaling(s: &Scenario, reps: usize) -> Result<Vec<ScalingRow>, RigError> {
             cpu_us_per_step: median(&t.iter().map(Timing::cpu_us_per_step).collect::<Vec<_>>()),
         })
         .collect())
-}
-
-/// Median of a non-empty list (mean of the middle two for an even count).
-pub fn median(v: &[f64]) -> f64 {
-    let mut v = v.to_vec();
-    v.sort_by(|a, b| a.total_cmp(b));
-    let n = v.len();
-    if n % 2 == 1 { v[n / 2] } else { 0.5 * (v[n / 2 - 1] + v[n / 2]) }
 }
 
 /// Medians of one variant over the repetitions.
@@ -786,10 +695,10 @@ fn frontier_runs(
         c.motion.roll_phase_deg = *phase;
         let (t, sum) = timed_run(&c, false, Engine { timestep_bound: false, ..Engine::LEAN })?;
         cpu += 0.5 * t.cpu_s / t.sim_s;
-        if sum.diverged {
+        if sum.head.diverged {
             status = format!(
                 "diverged at {:.1} s (Δ = {phase}°)",
-                sum.diverged_at_s.unwrap_or(f64::NAN)
+                sum.head.diverged_at_s.unwrap_or(f64::NAN)
             );
         } else {
             drift[k] = sum.drift_deg_per_h;
@@ -1092,5 +1001,18 @@ impl FrontierReport {
             self.limited_by
         );
         out
+    }
+}
+
+/// The directional gyro's bench, as its `Instrument::bench` gives it.
+pub struct GyroBench;
+
+impl Bench for GyroBench {
+    fn run(&self, s: &Scenario, o: &BenchOptions) -> Result<Report, RigError> {
+        let r = run(s, o)?;
+        Ok(Report {
+            json: serde_json::to_string(&r).expect("bench report serialises"),
+            table: r.table(),
+        })
     }
 }

@@ -1,9 +1,7 @@
-//! The directional gyro as a part (docs/physics.md): its model, loop, summary fields and
-//! closed forms. Its sweep columns are the sweep row's own (`tools::sweep::Row`), its closed
-//! forms for `rig analytic` and `rig compare` those of `tools::compare`, unchanged.
+//! The directional gyro as a part (docs/physics.md): its name, model, loop, summary fields,
+//! closed forms, headline, plots and the columns of its sweeps.
 
-use crate::instrument::part::Part;
-use crate::instruments::gyrocompass::config::Instrument;
+use crate::instrument::part::{Headline, Part, SweepColumn, TraceLabels};
 
 /// The summary fields a criterion may judge (dotted paths into the run summary).
 pub const FIELDS: &[&str] = &[
@@ -55,7 +53,9 @@ pub const REFERENCES: &[&str] = &[
 
 /// The directional gyro with horizontal correction.
 pub const PART: Part = Part {
-    instrument: Instrument::DirectionalGyro,
+    name: "directional-gyro",
+    // Its keys are the scenario's own sections [correction], [sensor] and [gyro].
+    table: None,
     docs: "docs/physics.md",
     model: "builtin:directional_gyro",
     model_names: &[
@@ -78,7 +78,70 @@ pub const PART: Part = Part {
     reference_scenario: "paper-integral",
     fields: FIELDS,
     references: REFERENCES,
-    sweep_columns: &[],
-    headline: ("drift_deg_per_h", "analytic.drift_deg_per_h", "drift", "deg/h"),
-    refuses: &[],
+    headline: Headline {
+        field: "drift_deg_per_h",
+        reference: "analytic.drift_deg_per_h",
+        label: "drift",
+        unit: "deg/h",
+        stem: "sweep-drift",
+        multibody: "drift_multibody_deg_per_h",
+        simplified: "drift_simplified_deg_per_h",
+        closed_form: "drift_closed_form_deg_per_h",
+        simplified_label: "simplified ODE",
+    },
+    runs_columns: &[
+        ("drift", "(deg/h)", "drift_deg_per_h"),
+        ("drift cf", "(deg/h)", "analytic.drift_deg_per_h"),
+        ("tilt ampl.", "(deg)", "tilt_amplitude_deg"),
+        ("gimbal err.", "(deg)", "gimbal_error_amplitude_deg"),
+    ],
+    plots: &["azimuth", "tilt"],
+    trace: TraceLabels {
+        files: ["azimuth", "tilt"],
+        titles: ["azimuth", "tilt"],
+        y_labels: ["α − α₀ (deg)", "β (deg)"],
+        of: "H",
+        drawn: [
+            &[("drift_deg_per_h", true)],
+            &[
+                ("tilt_amplitude_deg", false),
+                ("tilt_mean_deg", false),
+                ("schuler_tilt_amplitude_deg", false),
+            ],
+        ],
+    },
+    sweep_columns: SWEEP_COLUMNS,
+    sweep_table: (
+        "drift (deg/h)",
+        &[
+            ("multibody", "drift_multibody_deg_per_h", 12),
+            ("simplified", "drift_simplified_deg_per_h", 12),
+            ("closed form", "drift_closed_form_deg_per_h", 12),
+        ],
+    ),
 };
+
+/// The columns of a sweep of the directional gyro: multibody, simplified and closed form of
+/// each quantity; the turn's only for a sweep of a turning vehicle.
+pub const SWEEP_COLUMNS: &[SweepColumn] = &[
+    SweepColumn::always("drift_multibody_deg_per_h"),
+    SweepColumn::always("drift_simplified_deg_per_h"),
+    SweepColumn::always("drift_closed_form_deg_per_h"),
+    SweepColumn::always("tilt_multibody_deg"),
+    SweepColumn::always("tilt_simplified_deg"),
+    SweepColumn::always("tilt_closed_form_deg"),
+    SweepColumn::always("azimuth_swing_multibody_deg"),
+    SweepColumn { name: "turn_drift_multibody_deg_per_h", when: Some(TURN) },
+    SweepColumn { name: "turn_drift_closed_form_deg_per_h", when: Some(TURN) },
+    SweepColumn::always("tilt_mean_multibody_deg"),
+    SweepColumn::always("tilt_mean_closed_form_deg"),
+    SweepColumn::always("gimbal_error_mean_multibody_deg"),
+    SweepColumn::always("gimbal_error_mean_closed_form_deg"),
+    SweepColumn::always("gimbal_error_amplitude_multibody_deg"),
+    SweepColumn::always("gimbal_error_amplitude_closed_form_deg"),
+    SweepColumn::always("velocity_estimate_multibody_m_s"),
+    SweepColumn::always("velocity_estimate_closed_form_m_s"),
+];
+
+/// The column whose presence says that a sweep's vehicle turns.
+const TURN: &str = "turn_drift_closed_form_deg_per_h";

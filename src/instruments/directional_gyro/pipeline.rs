@@ -14,10 +14,11 @@ use crate::base::error::RigError;
 use crate::base::monitor::Monitor;
 use crate::base::units::{deg, deg_per_h, rad};
 use crate::config::resolve::Resolved;
-use crate::config::scenario::{Instrument, Scenario, SensorKind};
+use crate::config::scenario::{Scenario, SensorKind};
 use crate::estimate::drift::{self, Estimates};
+use crate::instrument::summary::Head;
 use crate::instruments::directional_gyro::physics::controller::DigitalController;
-use crate::instruments::directional_gyro::physics::correction::{CorrectionLaw, LinearLaw};
+use crate::instruments::directional_gyro::physics::correction::LinearLaw;
 pub use crate::instruments::directional_gyro::physics::observe::Samples;
 use crate::instruments::directional_gyro::physics::observe::{Observation, Observer};
 use crate::instruments::directional_gyro::physics::plant::{Engine, Plant};
@@ -37,79 +38,16 @@ use crate::motion::{DeckMotion, DeckState, N_DECK, YAW};
 use crate::output::files::write_atomic;
 use crate::output::progress::progress_bar;
 use crate::output::provenance::{check_overwrite, provenance};
-use crate::output::rerun::Live;
 use crate::physics::messages;
 use nalgebra::Rotation3;
-use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::Instant;
 
-/// A correction law of the caller's: made afresh for each run (a law keeps state), so one
-/// [`RunOptions`] can run many times, on sweep workers too.
-pub type LawFactory = Arc<dyn Fn() -> Box<dyn CorrectionLaw> + Send + Sync>;
+pub use crate::instrument::options::{Invocation, RunOptions};
 
-/// How to run (not what to simulate: that is the scenario). `RunOptions::default()`: nothing
-/// written, the rig's engine, the built-in law of `correction.mode`, no provenance.
-#[derive(Clone, Default)]
-pub struct RunOptions {
-    /// Output directory for the recording and the summary; `None` writes nothing.
-    pub out_dir: Option<PathBuf>,
-    /// Write the rerun recording.
-    pub record: bool,
-    /// Also stream the recording to a live viewer.
-    pub live: Option<Live>,
-    /// Show a progress bar on stderr (only drawn when stderr is a terminal).
-    pub progress: bool,
-    /// Write `<name>-azimuth` and `<name>-tilt` PNG/SVG plots into `out_dir`.
-    pub plots: bool,
-    /// The engine configuration (default [`Engine::LEAN`], the rig's; `rig bench` times
-    /// [`Engine::REFERENCE`] against it).
-    pub engine: Engine,
-    /// A correction law of the caller's (`None`: the built-in law of `correction.mode`). It runs
-    /// through the same pipeline: the digital layer, the recording, the estimates and the
-    /// summary, whose `mode` is then the law's name; the closed forms stay those of
-    /// `correction.mode`. [`RunOptions::with_law`] sets it.
-    pub law: Option<LawFactory>,
-    /// How the run was asked for: the summary's provenance, and whether it may replace a
-    /// different run's results (`invocation.overwrite`).
-    pub invocation: Invocation,
-    /// Watched by the caller: stopped on its request (as on SIGINT, partial results kept), its
-    /// progress count set to the whole simulated seconds ([`Monitor`]); `None`: not watched.
-    pub monitor: Option<Arc<Monitor>>,
-}
-
-impl RunOptions {
-    /// These options with a correction law of the caller's, `make()` giving a fresh one per run.
-    pub fn with_law<L: CorrectionLaw + 'static>(
-        self,
-        make: impl Fn() -> L + Send + Sync + 'static,
-    ) -> RunOptions {
-        RunOptions {
-            law: Some(Arc::new(move || Box::new(make()) as Box<dyn CorrectionLaw>)),
-            ..self
-        }
-    }
-}
-
-impl std::fmt::Debug for RunOptions {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("RunOptions")
-            .field("out_dir", &self.out_dir)
-            .field("record", &self.record)
-            .field("live", &self.live)
-            .field("progress", &self.progress)
-            .field("plots", &self.plots)
-            .field("engine", &self.engine)
-            .field("law", &self.law.as_ref().map(|_| "caller's law"))
-            .field("invocation", &self.invocation)
-            .field("monitor", &self.monitor)
-            .finish()
-    }
-}
-
-/// Result of a run.
+/// A finished run of the directional gyro: its summary and its samples, typed.
 #[derive(Debug, Clone)]
-pub struct RunOutput {
+pub struct GyroRun {
     pub summary: Summary,
     pub samples: Samples,
 }
@@ -173,73 +111,52 @@ pub struct Rig {
     monitor: Option<Arc<Monitor>>,
 }
 
-/// How a run was asked for, for its provenance and the overwrite check.
-#[derive(Debug, Clone, Default)]
-pub struct Invocation {
-    /// The scenario file or built-in scenario, as given.
-    pub origin: Option<String>,
-    /// `--set` overrides (and `--record-hz`) as typed.
-    pub overrides: Vec<String>,
-    /// Replace the results of a different run under the same name (`--force`).
-    pub overwrite: bool,
+/// Runs one scenario of the directional gyro: the pipeline of stages, on the rig's engine
+/// ([`Engine::LEAN`]). What to run is the scenario; how (outputs, a law of the caller's,
+/// provenance) is in `opts`.
+pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<GyroRun, RigError> {
+    run_with_engine(scenario, opts, Engine::LEAN)
 }
 
-/// Runs one scenario: the pipeline of stages. The one entry point for a run: what to run is
-/// the scenario; how (outputs, engine, a law of the caller's, provenance) is in `opts`.
-pub fn run(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError> {
-    if scenario.instrument == Instrument::Gyrocompass {
-        return run_compass(scenario, opts);
-    }
+/// [`run`] on the engine configuration `engine` (`rig bench` times [`Engine::REFERENCE`]
+/// against the rig's).
+pub fn run_with_engine(
+    scenario: &Scenario,
+    opts: &RunOptions,
+    engine: Engine,
+) -> Result<GyroRun, RigError> {
     let wall = Instant::now();
     let inputs = scenario.resolve();
     if let Some(dir) = &opts.out_dir {
         check_overwrite(dir, &inputs.name, &inputs.written.hash, opts.invocation.overwrite)?;
     }
-    let mut rig = set_up_resolved(inputs, opts)?;
+    let mut rig = set_up_with(inputs, opts, engine)?;
     advance(&mut rig, opts.progress)?;
     let est = estimate(&rig);
     let mut summary = summarise(&rig, est.as_ref());
-    summary.provenance.origin = opts.invocation.origin.clone();
-    summary.provenance.overrides = opts.invocation.overrides.clone();
+    summary.head.provenance.origin = opts.invocation.origin.clone();
+    summary.head.provenance.overrides = opts.invocation.overrides.clone();
     write(rig, summary, opts, wall)
 }
 
-/// A gyro-compass scenario runs through the compass's own pipeline (crate::instruments::gyrocompass::run);
-/// its samples are the compass's, so the gyro's [`Samples`] stay empty.
-fn run_compass(scenario: &Scenario, opts: &RunOptions) -> Result<RunOutput, RigError> {
-    let out = crate::instruments::gyrocompass::run::Outputs {
-        out_dir: opts.out_dir.clone(),
-        overwrite: opts.invocation.overwrite,
-        record: opts.record,
-        live: opts.live.clone(),
-        plots: opts.plots,
-        origin: opts.invocation.origin.clone(),
-        overrides: opts.invocation.overrides.clone(),
-        monitor: opts.monitor.clone(),
-    };
-    let run =
-        crate::instruments::gyrocompass::run::run(&scenario.resolve(), &scenario.compass, &out)?;
-    Ok(RunOutput { summary: run.summary, samples: Samples::default() })
-}
-
-/// Stage 1, set up: the deck trajectory, the plant on it at t = 0 (on `opts.engine`), sensor,
-/// controller (with `opts.law`, or the built-in law), the closed forms, the first observation
-/// and the recording's static context.
+/// Stage 1, set up: the deck trajectory, the plant on it at t = 0 (on the rig's engine),
+/// sensor, controller (with `opts.law`, or the built-in law), the closed forms, the first
+/// observation and the recording's static context.
 pub fn set_up(scenario: &Scenario, opts: &RunOptions) -> Result<Rig, RigError> {
-    set_up_resolved(scenario.resolve(), opts)
+    set_up_with(scenario.resolve(), opts, Engine::LEAN)
 }
 
-/// [`set_up`] from the scenario already resolved.
-pub fn set_up_resolved(inputs: Resolved, opts: &RunOptions) -> Result<Rig, RigError> {
+/// [`set_up`] from the scenario already resolved, on the engine configuration `engine`.
+pub fn set_up_with(inputs: Resolved, opts: &RunOptions, engine: Engine) -> Result<Rig, RigError> {
     messages::take(); // a fresh list: nothing left over from an earlier run on this thread
     let scenario = &inputs;
     let motion = DeckMotion::of(scenario);
-    let mut plant = Plant::with_engine(&scenario.plant, opts.engine)?;
+    let mut plant = Plant::with_engine(&scenario.plant, engine)?;
     let sensor = Sensor::new(scenario.sensor.kind, &plant);
     let h = plant.gyro.h_n_m_s;
     let plant_rotor_speed = plant.gyro.rotor_speed_rad_s;
     let law = match &opts.law {
-        Some(make) => make(),
+        Some(law) => crate::instruments::directional_gyro::physics::correction::taken(law)?,
         None => Box::new(LinearLaw::new(&scenario.correction, h)),
     };
     let mut controller = DigitalController::new(law, &scenario.correction, &scenario.sensor, h);
@@ -613,14 +530,37 @@ pub fn summarise(rig: &Rig, est: Option<&Estimates>) -> Summary {
         Some(Stop::Diverged(t, why)) => (Some(*t), Some(why.clone())),
         _ => (None, None),
     };
-    Summary {
+    let head = Head {
         scenario: scenario.name.clone(),
-        mode: rig.controller.law().name().into(),
-        sensor: format!("{:?}", scenario.sensor.kind).to_lowercase(),
+        instrument: crate::instruments::directional_gyro::part::PART.name.into(),
         sim_time_s: sim_time,
         steps: rig.steps,
         wall_time_s: 0.0,
         timestep_s: rig.dt_s,
+        true_speed_m_s: rig.motion.north_speed_m_s(sim_time),
+        deck_tracking_error_rad: rig.track_rad,
+        deck_tracking_error_m: rig.track_m,
+        estimation_window_s: est.map(|e| [e.window_s.0, e.window_s.1]),
+        diverged: diverged_at_s.is_some(),
+        diverged_at_s,
+        divergence_reason,
+        interrupted: rig.stop == Some(Stop::Interrupted),
+        stopped_by_controller: match &rig.stop {
+            Some(Stop::Controller(t, why)) => Some(format!("at t = {t:.6} s: {why}")),
+            _ => None,
+        },
+        controller: rig.controller.law().report(),
+        recording: None,
+        warnings: rig.warnings.iter().cloned().chain(quality_flags(rig, est)).collect(),
+        provenance: crate::output::provenance::Provenance {
+            controller: rig.controller.law().provenance(),
+            ..provenance(&scenario.written)
+        },
+    };
+    Summary {
+        head,
+        mode: rig.controller.law().name().into(),
+        sensor: format!("{:?}", scenario.sensor.kind).to_lowercase(),
         drift_deg_per_h: est.map(|e| deg_per_h(e.drift_rad_s)),
         drift_std_error_deg_per_h: est.map(|e| deg_per_h(e.drift_std_error_rad_s)),
         tilt_amplitude_deg: est.map(|e| deg(e.tilt_amplitude_rad)),
@@ -640,10 +580,6 @@ pub fn summarise(rig: &Rig, est: Option<&Estimates>) -> Summary {
             .velocity_estimate_m_s()
             .map(|v| v - rig.motion.north_speed_m_s(sim_time)),
         velocity_estimate_m_s: rig.controller.law().velocity_estimate_m_s(),
-        true_speed_m_s: rig.motion.north_speed_m_s(sim_time),
-        deck_tracking_error_rad: rig.track_rad,
-        deck_tracking_error_m: rig.track_m,
-        estimation_window_s: est.map(|e| [e.window_s.0, e.window_s.1]),
         analytic: rig.analytic.clone(),
         model: ModelSummary {
             h_n_m_s: g.h_n_m_s,
@@ -655,23 +591,7 @@ pub fn summarise(rig: &Rig, est: Option<&Estimates>) -> Summary {
             outer_damping_n_m_s_rad: g.outer_damping_n_m_s_rad,
             inner_damping_n_m_s_rad: g.inner_damping_n_m_s_rad,
         },
-        diverged: diverged_at_s.is_some(),
-        diverged_at_s,
-        divergence_reason,
-        interrupted: rig.stop == Some(Stop::Interrupted),
-        stopped_by_controller: match &rig.stop {
-            Some(Stop::Controller(t, why)) => Some(format!("at t = {t:.6} s: {why}")),
-            _ => None,
-        },
-        controller: rig.controller.law().report(),
-        recording: None,
-        warnings: rig.warnings.iter().cloned().chain(quality_flags(rig, est)).collect(),
         turn: turn_summary(rig),
-        provenance: crate::output::provenance::Provenance {
-            controller: rig.controller.law().provenance(),
-            ..provenance(&scenario.written)
-        },
-        compass: None,
     }
 }
 
@@ -749,16 +669,16 @@ pub fn write(
     mut summary: Summary,
     opts: &RunOptions,
     wall: Instant,
-) -> Result<RunOutput, RigError> {
+) -> Result<GyroRun, RigError> {
     let name = rig.inputs.name.clone();
     if let Some(r) = rig.recorder {
-        summary.wall_time_s = wall.elapsed().as_secs_f64();
+        summary.head.wall_time_s = wall.elapsed().as_secs_f64();
         r.log_text("context/summary", &format!("```\n{}```", summary.table()))?;
         let (path, live_warnings) = r.finish()?;
-        summary.recording = path.map(|p| p.display().to_string());
-        summary.warnings.extend(live_warnings);
+        summary.head.recording = path.map(|p| p.display().to_string());
+        summary.head.warnings.extend(live_warnings);
     }
-    summary.wall_time_s = wall.elapsed().as_secs_f64();
+    summary.head.wall_time_s = wall.elapsed().as_secs_f64();
     if let Some(dir) = &opts.out_dir {
         if opts.plots {
             write_plots(dir, &name, &rig.inputs.deck, &rig.samples, &rig.ctx, &summary)?;
@@ -766,7 +686,7 @@ pub fn write(
         let json = serde_json::to_string_pretty(&summary).expect("summary serialises");
         write_atomic(&dir.join(format!("{name}.json")), json.as_bytes())?;
     }
-    Ok(RunOutput { summary, samples: rig.samples })
+    Ok(GyroRun { summary, samples: rig.samples })
 }
 
 /// The observation at the current state: H and the gimbals ([`Observer::observe`]), both sensor

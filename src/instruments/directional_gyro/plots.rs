@@ -47,12 +47,13 @@ pub fn write_plots(
     let line_holds = line.iter().all(|p| p.1.is_finite());
     let (beta, beta_style) = series(&|i| deg(samples.beta_rad[i]));
     let window = sum
+        .head
         .estimation_window_s
         .map(|[a, b]| format!("fitted over {a:.0}–{b:.0} s"))
         .unwrap_or_else(|| "no estimate".into());
-    let state = if sum.interrupted {
+    let state = if sum.head.interrupted {
         " — INTERRUPTED, partial"
-    } else if sum.diverged {
+    } else if sum.head.diverged {
         " — DIVERGED, partial"
     } else {
         ""

@@ -1,14 +1,14 @@
-//! The run summary (docs/cli.md#summary-json): JSON for machines, a table for people.
+//! The directional gyro's run summary (docs/cli.md#summary-json): JSON for machines, a table
+//! for people.
 
+use crate::instrument::summary::{Head, InstrumentSummary};
 use crate::output::provenance::Provenance;
-use crate::output::table::{DIFF_LEGEND, NA, num, quantity_row, table_header, timestep_text};
+use crate::output::table::{DIFF_LEGEND, NA, num, quantity_row, table_header};
 use serde::Serialize;
 
 pub use crate::instruments::directional_gyro::theory::closed_forms::{
     AnalyticSummary, TurnAnalytic,
 };
-pub use crate::instruments::gyrocompass::summary::{CompassMeasured, CompassModel};
-pub use crate::instruments::gyrocompass::theory::forms::CompassAnalytic;
 
 /// Instrument parameters as simulated.
 #[derive(Debug, Clone, Serialize, PartialEq)]
@@ -23,16 +23,17 @@ pub struct ModelSummary {
     pub inner_damping_n_m_s_rad: f64,
 }
 
-/// Summary of one run. Fields may be added, none removed or renamed: scripts depend on them.
-#[derive(Debug, Clone, Serialize, PartialEq)]
+/// The directional gyro's summary of one run: the shared head and its own fields. Fields may
+/// be added, none removed or renamed: scripts depend on them. Its JSON keeps the order the
+/// gyro's summaries have always had, the head's keys among its own ([`Summary::serialize`]).
+#[derive(Debug, Clone, PartialEq)]
 pub struct Summary {
-    pub scenario: String,
+    /// What every instrument's summary says: scenario, times, steps, deck, how it ended,
+    /// warnings, provenance (crate::instrument::summary::Head).
+    pub head: Head,
+    /// The correction law's name (`correction.mode`, or a law of the caller's) and the sensor.
     pub mode: String,
     pub sensor: String,
-    pub sim_time_s: f64,
-    pub steps: u64,
-    pub wall_time_s: f64,
-    pub timestep_s: f64,
     pub drift_deg_per_h: Option<f64>,
     /// Standard error of the fitted drift (deg/h): from the fit's residuals, a lower bound
     /// since they are correlated from sample to sample (docs/cli.md#summary-json).
@@ -54,39 +55,120 @@ pub struct Summary {
     /// Velocity estimate minus true North speed at the end (m/s), integral modes.
     pub velocity_error_m_s: Option<f64>,
     pub velocity_estimate_m_s: Option<f64>,
-    /// True North speed at the end of the run (m/s).
-    pub true_speed_m_s: f64,
-    /// Largest |desired − actual| deck hinge angle at observation times (rad).
-    pub deck_tracking_error_rad: f64,
-    /// Largest |desired − actual| deck slide position at observation times (m).
-    pub deck_tracking_error_m: f64,
-    pub estimation_window_s: Option<[f64; 2]>,
     pub analytic: AnalyticSummary,
     pub model: ModelSummary,
-    pub diverged: bool,
-    pub diverged_at_s: Option<f64>,
-    pub divergence_reason: Option<String>,
-    pub interrupted: bool,
-    /// The run was ended by its correction law (an outside controller disconnected, sent a
-    /// malformed frame or did not answer in time): when and why. Absent otherwise.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub stopped_by_controller: Option<String>,
-    /// An outside controller's own report (docs/lockstep.md#the-summary): periods exchanged,
-    /// late answers, lateness. Absent for the rig's own laws.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub controller: Option<serde_json::Value>,
-    pub recording: Option<String>,
-    /// Warnings about the run (MuJoCo's own among them), oldest first; empty when all is well.
-    pub warnings: Vec<String>,
     /// The vehicle's turn, when its profile turns (docs/cli.md#summary-json).
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub turn: Option<TurnSummary>,
-    /// What was run (docs/cli.md#summary-json).
-    pub provenance: Provenance,
-    /// A gyro-compass run's own fields, at the top level (docs/gyrocompass.md#summary);
-    /// absent for the directional gyro.
-    #[serde(flatten)]
-    pub compass: Option<Box<CompassMeasured>>,
+}
+
+/// The summary JSON as the gyro's has always been laid out: its fields with the head's among
+/// them.
+#[derive(Serialize)]
+struct View<'a> {
+    scenario: &'a str,
+    mode: &'a str,
+    sensor: &'a str,
+    sim_time_s: f64,
+    steps: u64,
+    wall_time_s: f64,
+    timestep_s: f64,
+    drift_deg_per_h: Option<f64>,
+    drift_std_error_deg_per_h: Option<f64>,
+    tilt_amplitude_deg: Option<f64>,
+    azimuth_swing_deg: Option<f64>,
+    tilt_mean_deg: Option<f64>,
+    tilt_rate_deg_per_h: Option<f64>,
+    gimbal_error_mean_deg: Option<f64>,
+    gimbal_error_amplitude_deg: Option<f64>,
+    schuler_tilt_amplitude_deg: Option<f64>,
+    drift_without_compensation_deg_per_h: Option<f64>,
+    velocity_error_m_s: Option<f64>,
+    velocity_estimate_m_s: Option<f64>,
+    true_speed_m_s: f64,
+    deck_tracking_error_rad: f64,
+    deck_tracking_error_m: f64,
+    estimation_window_s: Option<[f64; 2]>,
+    analytic: &'a AnalyticSummary,
+    model: &'a ModelSummary,
+    diverged: bool,
+    diverged_at_s: Option<f64>,
+    divergence_reason: &'a Option<String>,
+    interrupted: bool,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    stopped_by_controller: &'a Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    controller: &'a Option<serde_json::Value>,
+    recording: &'a Option<String>,
+    warnings: &'a [String],
+    #[serde(skip_serializing_if = "Option::is_none")]
+    turn: &'a Option<TurnSummary>,
+    provenance: &'a Provenance,
+}
+
+impl Serialize for Summary {
+    fn serialize<S: serde::Serializer>(&self, ser: S) -> Result<S::Ok, S::Error> {
+        let h = &self.head;
+        View {
+            scenario: &h.scenario,
+            mode: &self.mode,
+            sensor: &self.sensor,
+            sim_time_s: h.sim_time_s,
+            steps: h.steps,
+            wall_time_s: h.wall_time_s,
+            timestep_s: h.timestep_s,
+            drift_deg_per_h: self.drift_deg_per_h,
+            drift_std_error_deg_per_h: self.drift_std_error_deg_per_h,
+            tilt_amplitude_deg: self.tilt_amplitude_deg,
+            azimuth_swing_deg: self.azimuth_swing_deg,
+            tilt_mean_deg: self.tilt_mean_deg,
+            tilt_rate_deg_per_h: self.tilt_rate_deg_per_h,
+            gimbal_error_mean_deg: self.gimbal_error_mean_deg,
+            gimbal_error_amplitude_deg: self.gimbal_error_amplitude_deg,
+            schuler_tilt_amplitude_deg: self.schuler_tilt_amplitude_deg,
+            drift_without_compensation_deg_per_h: self.drift_without_compensation_deg_per_h,
+            velocity_error_m_s: self.velocity_error_m_s,
+            velocity_estimate_m_s: self.velocity_estimate_m_s,
+            true_speed_m_s: h.true_speed_m_s,
+            deck_tracking_error_rad: h.deck_tracking_error_rad,
+            deck_tracking_error_m: h.deck_tracking_error_m,
+            estimation_window_s: h.estimation_window_s,
+            analytic: &self.analytic,
+            model: &self.model,
+            diverged: h.diverged,
+            diverged_at_s: h.diverged_at_s,
+            divergence_reason: &h.divergence_reason,
+            interrupted: h.interrupted,
+            stopped_by_controller: &h.stopped_by_controller,
+            controller: &h.controller,
+            recording: &h.recording,
+            warnings: &h.warnings,
+            turn: &self.turn,
+            provenance: &h.provenance,
+        }
+        .serialize(ser)
+    }
+}
+
+impl InstrumentSummary for Summary {
+    fn head(&self) -> &Head {
+        &self.head
+    }
+    fn head_mut(&mut self) -> &mut Head {
+        &mut self.head
+    }
+    fn json(&self, pretty: bool) -> String {
+        if pretty { serde_json::to_string_pretty(self) } else { serde_json::to_string(self) }
+            .expect("summary serialises")
+    }
+    fn table(&self) -> String {
+        Summary::table(self)
+    }
+    fn clone_summary(&self) -> Box<dyn InstrumentSummary> {
+        Box::new(self.clone())
+    }
+    fn as_any(&self) -> &dyn std::any::Any {
+        self
+    }
 }
 
 /// The longest turn of the vehicle profile: multibody fits over its steady part (whole turns
@@ -123,70 +205,6 @@ pub struct TurnSummary {
 }
 
 impl Summary {
-    /// The table's second line: simulated time, steps, timestep, wall time and the speed-up.
-    fn timing_line(&self) -> String {
-        format!(
-            "simulated {:.1} s in {} steps of {}, wall {:.2} s ({:.0}× real time)\n",
-            self.sim_time_s,
-            self.steps,
-            timestep_text(self.timestep_s),
-            self.wall_time_s,
-            self.sim_time_s / self.wall_time_s.max(1e-9)
-        )
-    }
-
-    /// A gyro-compass run's table: its measured fields next to their closed forms.
-    fn compass_table(&self, c: &CompassMeasured, a: &CompassAnalytic) -> String {
-        let mut s = format!("scenario  {}  (instrument gyrocompass)\n", self.scenario);
-        s += &self.timing_line();
-        let row = |name: &str, mb: Option<f64>, cf: Option<f64>| quantity_row(28, name, mb, cf);
-        s += &table_header(28);
-        s += &row("heading error (deg)", c.heading_error_deg, Some(a.heading_error_deg));
-        s +=
-            &row("settle point error (deg)", c.settle_heading_error_deg, Some(a.heading_error_deg));
-        s += &row("  speed error (deg)", None, Some(a.speed_error_deg));
-        s += &row("  damping error (deg)", None, Some(a.damping_error_deg));
-        s += &row("  app. vertical error (deg)", None, Some(a.vertical_error_deg));
-        s += &row("  rolling error (deg)", None, a.rolling_error_deg);
-        s += &row("period (s)", c.period_s, Some(a.period_s));
-        s += &row("undamped period (s)", None, Some(a.undamped_period_s));
-        s += &row("damping ratio", c.damping_ratio, Some(a.damping_ratio));
-        s += &row("swing ratio", c.swing_ratio, Some(a.swing_ratio));
-        let settle = format!("settling to {}° (s)", c.settle_within_deg);
-        s += &row(&settle, c.settling_time_s, a.settling_time_s);
-        s += &row("settle tilt (deg)", c.settle_tilt_deg, Some(a.settle_tilt_deg));
-        s += &manoeuvre_rows(c.manoeuvre.as_ref(), a.manoeuvre.as_ref());
-        for w in &self.warnings {
-            s += &format!("warning: {w}\n");
-        }
-        s
-    }
-}
-
-/// A compass run's rows for its manoeuvre (docs/gyrocompass.md#after-a-manoeuvre): none
-/// without one.
-fn manoeuvre_rows(
-    m: Option<&crate::instruments::gyrocompass::summary::ManoeuvreMeasured>,
-    a: Option<&crate::instruments::gyrocompass::theory::manoeuvre::ManoeuvreForms>,
-) -> String {
-    let Some(m) = m else { return String::new() };
-    let row = |name: &str, mb: Option<f64>, cf: Option<f64>| quantity_row(28, name, mb, cf);
-    let f = |g: fn(&crate::instruments::gyrocompass::theory::manoeuvre::ManoeuvreForms) -> f64| {
-        a.map(g)
-    };
-    let mut s = format!("manoeuvre {} – {} s\n", m.start_s, m.end_s);
-    s += &row("  deflection (deg)", m.deflection_deg, f(|a| a.deflection_deg));
-    s += &row("    short form (deg)", None, f(|a| a.ballistic_deflection_deg));
-    s += &row("  settle point move (deg)", None, f(|a| a.settle_change_deg));
-    s += &row("  offset at the end (deg)", m.residual_deg, f(|a| a.residual_deg));
-    s += &row("  largest offset after (deg)", m.max_departure_deg, f(|a| a.max_departure_deg));
-    s += &row("  swing envelope (deg)", m.swing_amplitude_deg, f(|a| a.swing_amplitude_deg));
-    s += &row("  first extreme (deg)", m.first_extreme_deg, f(|a| a.first_extreme_deg));
-    s += &row("  first extreme after (s)", m.first_extreme_after_s, f(|a| a.first_extreme_after_s));
-    s
-}
-
-impl Summary {
     /// The closed-form reference a run is compared with: with the pendulum's lag for a
     /// pendulum-sensor run (the drift and the tilt amplitude), else the ideal-sensor closed form.
     pub fn reference(&self) -> (f64, f64, &'static str) {
@@ -195,14 +213,13 @@ impl Summary {
 
     /// The human-readable table printed by `rig run`.
     pub fn table(&self) -> String {
-        if let (Some(c), Some(a)) = (&self.compass, &self.analytic.compass) {
-            return self.compass_table(c, a);
-        }
         let mut s = String::new();
         let (drift_ref, tilt_ref, ref_name) = self.reference();
-        s +=
-            &format!("scenario  {}  (mode {}, sensor {})\n", self.scenario, self.mode, self.sensor);
-        s += &self.timing_line();
+        s += &format!(
+            "scenario  {}  (mode {}, sensor {})\n",
+            self.head.scenario, self.mode, self.sensor
+        );
+        s += &self.head.timing_line();
         let row = |name: &str, mb: Option<f64>, cf: Option<f64>| quantity_row(26, name, mb, cf);
         s += &table_header(26);
         s += &row("drift (deg/h)", self.drift_deg_per_h, Some(drift_ref));
@@ -211,7 +228,7 @@ impl Summary {
         // The free gyro's tilt rate is the closed form of an uncorrected loop; a corrected one
         // holds a mean tilt instead (its closed form null where it does not hold).
         let corrected =
-            self.provenance.scenario.pointer("/correction/mode").and_then(|m| m.as_str())
+            self.head.provenance.scenario.pointer("/correction/mode").and_then(|m| m.as_str())
                 != Some("none");
         match self.analytic.tilt_mean_deg {
             Some(a) => s += &row("tilt mean (deg)", self.tilt_mean_deg, Some(a)),
@@ -245,7 +262,7 @@ impl Summary {
         }
         if let Some(v) = self.velocity_estimate_m_s {
             s += &row("velocity V̂_N (m/s)", Some(v), self.analytic.velocity_estimate_m_s);
-            s += &format!("{:<26} {:>12}\n", "true V_N (m/s)", num(Some(self.true_speed_m_s)));
+            s += &format!("{:<26} {:>12}\n", "true V_N (m/s)", num(Some(self.head.true_speed_m_s)));
         }
         if let Some(t) = &self.turn {
             s += &format!(
@@ -275,30 +292,7 @@ impl Summary {
             s += &row("turn: α change (deg)", t.azimuth_change_deg, None);
         }
         s += &format!("reference: closed form, {ref_name}\n{DIFF_LEGEND}; {NA}: not applicable\n");
-        for w in &self.warnings {
-            s += &format!("warning: {w}\n");
-        }
-        if self.diverged {
-            s += &format!(
-                "DIVERGED at t = {} s: {}: partial results\n",
-                num(self.diverged_at_s),
-                self.divergence_reason.as_deref().unwrap_or("")
-            );
-        }
-        if let Some(why) = &self.stopped_by_controller {
-            s += &format!(
-                "STOPPED by the outside controller {why}: partial results, not the scenario's numbers\n"
-            );
-        }
-        if self.interrupted {
-            s += &format!(
-                "INTERRUPTED at t = {} s: partial results, not the scenario's numbers\n",
-                num(Some(self.sim_time_s))
-            );
-        }
-        if let Some(r) = &self.recording {
-            s += &format!("recording {r}\n");
-        }
+        s += &self.head.footer();
         s
     }
 }

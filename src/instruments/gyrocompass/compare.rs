@@ -1,5 +1,5 @@
 //! `rig compare` for the gyro-compass: its three models of one scenario side by side, as the
-//! directional gyro's (`tools::compare`) — the closed forms from the resolved inputs
+//! directional gyro's — the closed forms from the resolved inputs
 //! (`theory::compass`, the quartic's slow pair with the inertias and the liquid's drag, the
 //! exact speed error and the apparent vertical), the small-angle equations integrated on the
 //! same trajectory (`compass::ode`, the gyroscopic limit) and the multibody run, each measured
@@ -7,10 +7,11 @@
 
 use crate::base::error::RigError;
 use crate::config::scenario::Scenario;
-use crate::instrument::part::field;
-use crate::instruments::directional_gyro::pipeline::{self, RunOptions};
-use crate::instruments::directional_gyro::summary::Summary;
-use crate::instruments::gyrocompass::part;
+use crate::instrument::options::RunOptions;
+use crate::instrument::summary::{InstrumentSummary, field};
+use crate::instruments::gyrocompass::config::Compass;
+use crate::instruments::gyrocompass::part::{self, PART};
+use crate::instruments::gyrocompass::summary::CompassSummary;
 use crate::output::table::{DIFF_LEGEND, NA, diff, num, pct};
 use serde::Serialize;
 use std::collections::BTreeMap;
@@ -61,7 +62,7 @@ pub struct CompassComparison {
     pub multibody_from: Option<String>,
     /// The multibody run's summary when it ran here; not part of the JSON.
     #[serde(skip)]
-    pub multibody_summary: Option<Summary>,
+    pub multibody_summary: Option<CompassSummary>,
 }
 
 /// The closed forms (as `rig analytic`) and the small-angle equations of `s`.
@@ -75,17 +76,18 @@ fn theory(s: &Scenario) -> Result<(CompassRow, CompassRow), RigError> {
 /// All three models; the multibody run made as `opts` say (writes nothing by default).
 pub fn compare_with(s: &Scenario, opts: &RunOptions) -> Result<CompassComparison, RigError> {
     let (closed_form, simplified) = theory(s)?;
-    let run = pipeline::run(s, opts)?;
-    let json = serde_json::to_value(&run.summary).expect("summary serialises");
+    let run = crate::instruments::gyrocompass::run::run(&s.resolve(), &Compass::of(s)?, opts)?;
+    let json: serde_json::Value =
+        serde_json::from_str(&run.summary.json(false)).expect("the summary reads back");
     Ok(CompassComparison {
         scenario: s.name.clone(),
-        instrument: s.instrument.as_str().into(),
+        instrument: PART.name.into(),
         closed_form,
         simplified,
         multibody: row_of(&json, ""),
-        interrupted: run.summary.interrupted,
-        diverged: run.summary.diverged,
-        warnings: run.summary.warnings.clone(),
+        interrupted: run.summary.head.interrupted,
+        diverged: run.summary.head.diverged,
+        warnings: run.summary.head.warnings.clone(),
         multibody_from: None,
         multibody_summary: Some(run.summary),
     })
@@ -101,7 +103,7 @@ pub fn compare_finished(
     let flag = |k: &str| run.get(k).and_then(serde_json::Value::as_bool).unwrap_or(false);
     Ok(CompassComparison {
         scenario: s.name.clone(),
-        instrument: s.instrument.as_str().into(),
+        instrument: PART.name.into(),
         closed_form,
         simplified,
         multibody: row_of(run, ""),

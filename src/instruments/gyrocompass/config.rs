@@ -1,42 +1,15 @@
-//! Which instrument a scenario puts on the deck (`instrument = "directional-gyro" |
-//! "gyrocompass"`), and the gyro-compass's own keys (`[compass]`). The directional gyro is the
-//! default; its scenarios serialise without either key, so their hashes and summaries stay
-//! what they were.
+//! The gyro-compass's own scenario table (`[compass]`): its design and initial state, read and
+//! checked here (the registry hands the table over, `Instrument::check_table`) and written back
+//! without the keys at their defaults, so a compass scenario written before a key existed keeps
+//! its hash.
 
-use crate::config::messages::num;
+use crate::base::error::RigError;
+use crate::config::messages::{num, plain_message, value_at};
+use crate::config::scenario::Scenario;
 use serde::{Deserialize, Serialize};
 
-/// The instrument on the deck: each has its own model, loop, closed forms, summary fields and
-/// recording panels, which `instrument::part` bundles (docs/instruments.md).
-#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default)]
-#[serde(rename_all = "kebab-case")]
-pub enum Instrument {
-    /// The directional gyro with horizontal correction (the default).
-    #[default]
-    DirectionalGyro,
-    /// The pendulous, damped marine gyro-compass that seeks the meridian.
-    Gyrocompass,
-}
-
-impl Instrument {
-    pub const ALL: [Instrument; 2] = [Instrument::DirectionalGyro, Instrument::Gyrocompass];
-
-    /// The name in a scenario and on the command line.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Instrument::DirectionalGyro => "directional-gyro",
-            Instrument::Gyrocompass => "gyrocompass",
-        }
-    }
-
-    pub fn parse(name: &str) -> Option<Instrument> {
-        Instrument::ALL.into_iter().find(|i| i.as_str() == name)
-    }
-
-    pub fn is_default(&self) -> bool {
-        *self == Instrument::default()
-    }
-}
+/// The table's name in a scenario.
+pub const TABLE: &str = "compass";
 
 /// The gyro-compass's design and initial state (`[compass]`). The design fixes the pendulous
 /// moment P and the damping torque D from the model's angular momentum H
@@ -159,5 +132,36 @@ fn within(key: &str, v: f64, lo: f64, hi: f64) -> Result<(), String> {
         Ok(())
     } else {
         Err(format!("compass.{key} = {} is out of range [{}, {}]", num(v), num(lo), num(hi)))
+    }
+}
+
+impl Compass {
+    /// `[compass]` as the scenario gave it, read and checked: bad input names the key
+    /// (`compass.KEY`), the value and the allowed range.
+    pub fn read(table: &toml::Value) -> Result<Compass, String> {
+        let c: Compass = serde_path_to_error::deserialize(table.clone()).map_err(|e| {
+            let path = format!("{TABLE}.{}", e.path());
+            let shown = table
+                .as_table()
+                .and_then(|t| value_at(t, &e.path().to_string()))
+                .map(|v| format!(" = {v}"))
+                .unwrap_or_default();
+            format!("key {path}{shown}: {}", plain_message(&path, e.inner().message().trim()))
+        })?;
+        c.validate()?;
+        Ok(c)
+    }
+
+    /// The table written back: `None` when every key is at its default.
+    pub fn canonical(&self) -> Option<toml::Value> {
+        (!self.is_default()).then(|| toml::Value::try_from(self).expect("the table serialises"))
+    }
+
+    /// The scenario's compass (its `[compass]` table, defaults where it has none).
+    pub fn of(s: &Scenario) -> Result<Compass, RigError> {
+        match s.tables.get(TABLE) {
+            None => Ok(Compass::default()),
+            Some(t) => Compass::read(t).map_err(RigError::input),
+        }
     }
 }

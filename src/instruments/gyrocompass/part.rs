@@ -6,8 +6,8 @@
 use crate::base::error::RigError;
 use crate::base::units::{EARTH_RATE_RAD_S, deg, rad, schuler_period_s};
 use crate::config::scenario::Scenario;
-use crate::instrument::part::Part;
-use crate::instruments::gyrocompass::config::Instrument;
+use crate::instrument::part::{Headline, Part, SweepColumn, TraceLabels};
+use crate::instruments::gyrocompass::config::Compass;
 use crate::instruments::gyrocompass::plant::CompassPlant;
 use crate::instruments::gyrocompass::run::{self, SETTLE_WITHIN_DEG};
 use crate::instruments::gyrocompass::summary::CompassMeasured;
@@ -48,7 +48,7 @@ const REFERENCES: &[&str] = &[
 
 /// `sweep.csv`'s columns for a compass sweep: each measured field beside its closed form and,
 /// `simplified.NAME`, the small-angle equations' (`compass::ode`).
-const SWEEP_COLUMNS: &[&str] = &[
+pub const SWEEP_COLUMN_NAMES: &[&str] = &[
     "heading_error_deg",
     "analytic.heading_error_deg",
     "simplified.heading_error_deg",
@@ -75,14 +75,31 @@ const SWEEP_COLUMNS: &[&str] = &[
     "deck_tracking_error_rad",
 ];
 
-/// Why the outside controller's commands refuse the compass.
-const OUTSIDE: &str = "the outside controller computes the directional gyro's correction torques, and the \
-     gyro-compass has no correction loop to hand over (its damping torquer is part of the \
-     instrument)";
+/// Why the compass takes no law from outside (Python, `rig serve`, `rig fmu`): it has no
+/// controller interface yet.
+pub const NO_CONTROLLER: &str = "the gyro-compass's damping torquer (and the electric design's level sensor and \
+     torquers) is its own built-in law: it has no controller interface yet for a law from \
+     outside (the outside controllers speak the directional gyro's correction torques)";
+
+/// Why `rig bench` refuses the compass.
+pub const NO_BENCH: &str = "the bench times the directional gyro's rig loop and its variants; the \
+     gyro-compass's (its rig loop against the bare step of its own model) is not built yet";
+
+/// A sweep's columns (all always written).
+const SWEEP_COLUMNS: &[SweepColumn] = &{
+    let mut c = [SweepColumn::always(""); SWEEP_COLUMN_NAMES.len()];
+    let mut i = 0;
+    while i < c.len() {
+        c[i] = SweepColumn::always(SWEEP_COLUMN_NAMES[i]);
+        i += 1;
+    }
+    c
+};
 
 /// The marine gyro-compass.
 pub const PART: Part = Part {
-    instrument: Instrument::Gyrocompass,
+    name: "gyrocompass",
+    table: Some(crate::instruments::gyrocompass::config::TABLE),
     docs: "docs/gyrocompass.md",
     model: crate::instruments::gyrocompass::plant::BUILTIN_MODEL,
     model_names: &[
@@ -108,15 +125,52 @@ pub const PART: Part = Part {
     reference_scenario: "gyrocompass-settle-45N",
     fields: FIELDS,
     references: REFERENCES,
+    headline: Headline {
+        field: "heading_error_deg",
+        reference: "analytic.heading_error_deg",
+        label: "heading error",
+        unit: "deg",
+        stem: "sweep-heading-error",
+        multibody: "heading_error_deg",
+        simplified: "simplified.heading_error_deg",
+        closed_form: "analytic.heading_error_deg",
+        simplified_label: "small-angle equations",
+    },
+    runs_columns: &[
+        ("heading err.", "(deg)", "heading_error_deg"),
+        ("h. err. cf", "(deg)", "analytic.heading_error_deg"),
+        ("period", "(s)", "period_s"),
+        ("settle tilt", "(deg)", "settle_tilt_deg"),
+    ],
+    plots: &["tilt", "heading-error", "spiral"],
+    trace: TraceLabels {
+        files: ["azimuth", "tilt"],
+        titles: ["heading error", "tilt"],
+        y_labels: ["heading error (deg)", "tilt θ of the spin axis (deg)"],
+        of: "the gyro-compass",
+        drawn: [
+            &[("heading_error_deg", false), ("settle_heading_error_deg", false)],
+            &[("settle_tilt_deg", false)],
+        ],
+    },
     sweep_columns: SWEEP_COLUMNS,
-    headline: ("heading_error_deg", "analytic.heading_error_deg", "heading error", "deg"),
-    refuses: &[("bench", OUTSIDE), ("serve", OUTSIDE), ("fmu", OUTSIDE)],
+    sweep_table: (
+        "heading error (deg), period (s); all columns in sweep.csv",
+        &[
+            ("multibody", "heading_error_deg", 12),
+            ("simplified", "simplified.heading_error_deg", 12),
+            ("closed form", "analytic.heading_error_deg", 12),
+            ("period", "period_s", 10),
+            ("period cf", "analytic.period_s", 10),
+        ],
+    ),
 };
 
 /// A compass scenario set up for its closed forms: resolved, its plant (not stepped), its
 /// trajectory, and the estimation window a run of it samples.
 struct Prepared {
     r: crate::config::resolve::Resolved,
+    c: Compass,
     plant: CompassPlant,
     motion: DeckMotion,
     window: Option<[f64; 2]>,
@@ -124,10 +178,11 @@ struct Prepared {
 
 fn prepare(s: &Scenario) -> Result<Prepared, RigError> {
     let r = s.resolve();
-    let plant = CompassPlant::new(&r.plant, &s.compass)?;
+    let c = Compass::of(s)?;
+    let plant = CompassPlant::new(&r.plant, &c)?;
     let motion = DeckMotion::new(&r.deck, &r.vehicle, r.span.duration_s);
     let window = run::planned_window(&r, plant.timestep_s);
-    Ok(Prepared { r, plant, motion, window })
+    Ok(Prepared { r, c, plant, motion, window })
 }
 
 /// The closed forms a run of the scenario gets in its summary, bit for bit: the same function
@@ -135,20 +190,20 @@ fn prepare(s: &Scenario) -> Result<Prepared, RigError> {
 /// and inertias) at the same estimation window, planned from the sampling.
 pub fn closed_forms(s: &Scenario) -> Result<CompassAnalytic, RigError> {
     let p = prepare(s)?;
-    Ok(run::closed_forms((&p.r, &s.compass), &p.plant.params, &p.motion, p.window))
+    Ok(run::closed_forms((&p.r, &p.c), &p.plant.params, &p.motion, p.window))
 }
 
 /// `rig analytic` for a compass scenario: the closed forms with what they were computed from.
 pub fn analytic_report(s: &Scenario) -> Result<serde_json::Value, RigError> {
     let p = prepare(s)?;
-    let forms = run::closed_forms((&p.r, &s.compass), &p.plant.params, &p.motion, p.window);
+    let forms = run::closed_forms((&p.r, &p.c), &p.plant.params, &p.motion, p.window);
     let t_mid = p.window.map_or(0.0, |[a, b]| 0.5 * (a + b));
     let w = run::level_rates(&p.r, &p.motion, t_mid);
     let d = p.plant.params.design;
     let lat = p.motion.latitude_rad(t_mid).unwrap_or(rad(p.r.vehicle.latitude_deg));
     let mut v = serde_json::json!({
         "scenario": s.name,
-        "instrument": Instrument::Gyrocompass.as_str(),
+        "instrument": PART.name,
         // The classic formula T = 2π·√(H/(P·Ω·cos φ)) at the window's latitude, beside the
         // full equations' undamped period (undamped_period_s).
         "classic_undamped_period_s": 2.0 * std::f64::consts::PI
@@ -184,9 +239,9 @@ pub fn analytic_report(s: &Scenario) -> Result<serde_json::Value, RigError> {
 /// (`compass::ode`), measured as the multibody run is: the fields of a run's summary.
 pub fn simplified(s: &Scenario) -> Result<CompassMeasured, RigError> {
     let r = s.resolve();
-    let plant = CompassPlant::new(&r.plant, &s.compass)?;
-    let smp =
-        crate::instruments::gyrocompass::ode::run(&r, &s.compass, &plant.params, plant.timestep_s);
+    let c = Compass::of(s)?;
+    let plant = CompassPlant::new(&r.plant, &c)?;
+    let smp = crate::instruments::gyrocompass::ode::run(&r, &c, &plant.params, plant.timestep_s);
     let sea_period_s = DeckMotion::new(&r.deck, &r.vehicle, r.span.duration_s).period_s();
     Ok(run::measure(&smp, (r.span.settle_s, sea_period_s), run::model_summary(&plant.params)).0)
 }

@@ -6,13 +6,13 @@ use crate::base::error::RigError;
 use crate::base::units::{G_M_S2, rad};
 use crate::config::limits::MAX_OMEGA_DT;
 use crate::config::resolve::PlantInputs;
-use crate::instruments::directional_gyro::physics::plant::{Plant, load_model};
 use crate::instruments::gyrocompass::config::Compass;
 use crate::instruments::gyrocompass::theory::forms::{Design, LevelRates, electric_growth_per_s};
 use crate::motion::{self, DeckMotion, DeckState, N_DECK};
 use crate::physics::deck_drive::{
     DECK_DRIVES, DECK_JOINTS, DECK_PD_BANDWIDTH_RAD_S, deck_controls,
 };
+use crate::physics::model::{inertia_about, load_model};
 use mujoco_rs::prelude::*;
 use nalgebra::{Rotation3, UnitQuaternion, Vector3};
 
@@ -68,8 +68,7 @@ impl CompassPlant {
     /// checks the timestep against the model's fastest modes.
     pub fn new(s: &PlantInputs, c: &Compass) -> Result<CompassPlant, RigError> {
         let path = s.model_path.as_deref().unwrap_or(BUILTIN_MODEL);
-        let model =
-            load_model(Some(path)).map_err(|e| RigError::input(format!("model {path}: {e}")))?;
+        let model = load_model(path).map_err(|e| RigError::input(format!("model {path}: {e}")))?;
         let mut m = Box::new(model);
         let ids = resolve(&m, path)?;
         let params = configure(&mut m, &ids, (s, c), path)?;
@@ -207,6 +206,38 @@ impl CompassPlant {
     }
 }
 
+/// Every breach of the compass's model contract (docs/gyrocompass.md#the-model) in a loaded
+/// MJCF: the six deck joints and their drives, the ball joint `sphere` and its body, the rotor's
+/// `spin` joint, body and `spin_motor`, the `instrument` case and the `rotor_speed_rad_s` numeric;
+/// empty when it meets it.
+pub fn contract_problems(m: &MjModel) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut need = |kind: MjtObjBase, what: &str, name: &str| {
+        let id = m.name_to_id(kind, name);
+        if id.is_none() {
+            out.push(format!("no {what} named \"{name}\" (the compass needs it)"));
+        }
+        id
+    };
+    for k in 0..N_DECK {
+        need(MjtObjBase::mjOBJ_JOINT, "joint", DECK_JOINTS[k]);
+        need(MjtObjBase::mjOBJ_ACTUATOR, "actuator", DECK_DRIVES[k]);
+    }
+    let sphere = need(MjtObjBase::mjOBJ_JOINT, "joint", "sphere");
+    need(MjtObjBase::mjOBJ_BODY, "body", "sphere");
+    need(MjtObjBase::mjOBJ_JOINT, "joint", "spin");
+    need(MjtObjBase::mjOBJ_ACTUATOR, "actuator", "spin_motor");
+    need(MjtObjBase::mjOBJ_BODY, "body", "rotor");
+    need(MjtObjBase::mjOBJ_BODY, "body", "instrument");
+    need(MjtObjBase::mjOBJ_NUMERIC, "numeric", "rotor_speed_rad_s");
+    if let Some(j) = sphere
+        && m.jnt_type()[j] != MjtJoint::mjJNT_BALL
+    {
+        out.push("joint \"sphere\" must be a ball joint (the floating gyro-sphere)".into());
+    }
+    out
+}
+
 fn resolve(m: &MjModel, origin: &str) -> Result<Ids, RigError> {
     let find = |kind: MjtObjBase, what: &str, name: &str| {
         m.name_to_id(kind, name).ok_or_else(|| {
@@ -267,12 +298,12 @@ fn configure(
         RigError::input(format!("model {origin}: no body named \"rotor\" (the compass's rotor)"))
     })?;
     let (x, y, z) = (Vector3::x(), Vector3::y(), Vector3::z());
-    let j_spin = Plant::inertia_about(m, rotor, y) + m.dof_armature()[ids.spin_dof];
+    let j_spin = inertia_about(m, rotor, y) + m.dof_armature()[ids.spin_dof];
     let h = j_spin * rotor_speed;
     let mass = m.body_mass()[ids.sphere_body];
     let sb = ids.sphere_body;
     let about = |m: &MjModel, axis: Vector3<f64>| {
-        Plant::inertia_about(m, sb, axis) + Plant::inertia_about(m, rotor, axis)
+        inertia_about(m, sb, axis) + inertia_about(m, rotor, axis)
     };
     // P is the classic formula's (no inertia) and fixes l; D = 2·ζ·ω₀·H takes ω₀ with the
     // inertias about the joint at that l (m·l² about the horizontal axes).

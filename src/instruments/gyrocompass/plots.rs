@@ -5,7 +5,7 @@
 //! settle point of the estimation window), each with the summary's numbers in its header.
 
 use crate::base::error::RigError;
-use crate::instruments::directional_gyro::summary::Summary;
+use crate::instruments::gyrocompass::summary::CompassSummary;
 use crate::output::plot::{PALETTE, Series, Style, min_max_band, xy_chart_with_notes};
 use crate::output::table::num;
 use std::path::Path;
@@ -71,17 +71,18 @@ pub fn write_compass_plots(
     dir: &Path,
     name: &str,
     s: &CompassSeries,
-    sum: &Summary,
+    sum: &CompassSummary,
 ) -> Result<(), RigError> {
-    let (m, a) = (sum.compass.as_deref(), sum.analytic.compass.as_deref());
-    let state = if sum.interrupted {
+    let (m, a) = (Some(&sum.measured), Some(&sum.analytic));
+    let state = if sum.head.interrupted {
         " — INTERRUPTED, partial"
-    } else if sum.diverged {
+    } else if sum.head.diverged {
         " — DIVERGED, partial"
     } else {
         ""
     };
     let window = sum
+        .head
         .estimation_window_s
         .map(|[a, b]| format!("mean over {a:.0}–{b:.0} s"))
         .unwrap_or_else(|| "no window".into());

@@ -9,10 +9,10 @@
 use crate::base::error::RigError;
 use crate::base::units::deg;
 use crate::config::resolve::Resolved;
-use crate::instruments::directional_gyro::summary::Summary;
 use crate::instruments::gyrocompass::plant::CompassPlant;
 use crate::instruments::gyrocompass::plots::{CompassSeries, write_compass_plots};
 use crate::instruments::gyrocompass::recorder::{CompassObservation, CompassRecorder, SceneInput};
+use crate::instruments::gyrocompass::summary::CompassSummary;
 use crate::instruments::gyrocompass::theory::forms::{Forms, LevelRates};
 use crate::motion::DeckMotion;
 use crate::output::rerun::Live;
@@ -166,13 +166,13 @@ impl RunWriter {
         self,
         s: &Resolved,
         [t_s, azimuth, tilt, heading_error]: [&[f64]; 4],
-        summary: &mut Summary,
+        summary: &mut CompassSummary,
         plots_dir: Option<&Path>,
     ) -> Result<(), RigError> {
         if let Some(r) = self.recorder {
             let (path, warnings) = r.finish(&summary.table())?;
-            summary.recording = path.map(|p| p.display().to_string());
-            summary.warnings.extend(warnings);
+            summary.head.recording = path.map(|p| p.display().to_string());
+            summary.head.warnings.extend(warnings);
         }
         if let Some(dir) = plots_dir {
             let degrees = |v: &[f64]| v.iter().copied().map(deg).collect::<Vec<_>>();

@@ -5,47 +5,25 @@
 //! the plots and the summary JSON: `compass::record`).
 
 use crate::base::error::RigError;
-use crate::base::monitor::Monitor;
 use crate::base::units::{deg, rad, wrap_pi};
 use crate::config::resolve::Resolved;
 use crate::estimate::swing::{Swing, fit_swing};
-use crate::instruments::directional_gyro::summary::{AnalyticSummary, ModelSummary, Summary};
+use crate::instrument::options::RunOptions;
+use crate::instrument::summary::Head;
 use crate::instruments::gyrocompass::config::Compass;
 use crate::instruments::gyrocompass::plant::{CompassPlant, Params};
 use crate::instruments::gyrocompass::record::RunWriter;
 use crate::instruments::gyrocompass::rolling::{rolling_at, with_rolling};
-use crate::instruments::gyrocompass::summary::{CompassMeasured, CompassModel};
+use crate::instruments::gyrocompass::summary::{CompassMeasured, CompassModel, CompassSummary};
 use crate::instruments::gyrocompass::theory::forms::{CompassAnalytic, Forms, LevelRates};
 use crate::instruments::gyrocompass::torquer::{Electric, Torquer};
 use crate::motion::{DeckMotion, N_DECK, YAW};
 use nalgebra::Vector3;
-use std::path::PathBuf;
-use std::sync::Arc;
 use std::time::Instant;
 
 /// The band about the settle point within which the compass counts as settled (deg): the
 /// settle-point accuracy type-approval asks of a marine compass, of the order of 1°.
 pub const SETTLE_WITHIN_DEG: f64 = 1.0;
-
-/// How to run: where the results go and who watches (the compass's part of the rig's run
-/// options).
-#[derive(Debug, Clone, Default)]
-pub struct Outputs {
-    /// Output directory for the recording, the plots and the summary; `None` writes nothing.
-    pub out_dir: Option<PathBuf>,
-    /// Replace a different run's results there.
-    pub overwrite: bool,
-    /// Write the rerun recording into `out_dir`.
-    pub record: bool,
-    /// Also stream the recording to a live viewer.
-    pub live: Option<crate::output::rerun::Live>,
-    /// Write the heading-error, tilt and spiral plots into `out_dir`.
-    pub plots: bool,
-    /// The scenario's origin and the `--set` overrides, for the provenance.
-    pub origin: Option<String>,
-    pub overrides: Vec<String>,
-    pub monitor: Option<Arc<Monitor>>,
-}
 
 /// The observed series, one entry per observation.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -66,19 +44,50 @@ impl Samples {
     }
 }
 
+impl crate::instrument::options::Samples for Samples {
+    fn series(&self) -> Vec<crate::instrument::options::Series> {
+        let one = |name, v: &Vec<f64>| crate::instrument::options::Series {
+            name,
+            columns: 1,
+            values: v.clone(),
+        };
+        vec![
+            one("t_s", &self.t_s),
+            one("azimuth_rad", &self.azimuth_rad),
+            one("tilt_rad", &self.tilt_rad),
+            one("heading_error_rad", &self.heading_error_rad),
+        ]
+    }
+
+    /// The heading error and the spin axis' tilt (deg).
+    fn trace(&self) -> [Vec<(f64, f64)>; 2] {
+        let series = |v: &[f64]| -> Vec<(f64, f64)> {
+            self.t_s.iter().zip(v).map(|(&t, &x)| (t, deg(x))).collect()
+        };
+        [series(&self.heading_error_rad), series(&self.tilt_rad)]
+    }
+
+    fn as_any(&self) -> &dyn std::any::Any {
+        self
+    }
+}
+
 /// A finished compass run.
 #[derive(Debug, Clone)]
 pub struct CompassRun {
-    pub summary: Summary,
+    pub summary: CompassSummary,
     pub samples: Samples,
 }
 
-/// Runs a gyro-compass scenario, resolved (`inputs`), with its `[compass]` keys.
-pub fn run(inputs: &Resolved, c: &Compass, out: &Outputs) -> Result<CompassRun, RigError> {
+/// Runs a gyro-compass scenario, resolved (`inputs`), with its `[compass]` keys, as `out` says
+/// (its outputs, provenance and watch; the compass takes no law of the caller's, which its
+/// `Instrument::run` refuses before).
+pub fn run(inputs: &Resolved, c: &Compass, out: &RunOptions) -> Result<CompassRun, RigError> {
     let wall = Instant::now();
     if let Some(dir) = &out.out_dir {
         let hash = &inputs.written.hash;
-        crate::output::provenance::check_overwrite(dir, &inputs.name, hash, out.overwrite)?;
+        let overwrite = out.invocation.overwrite;
+        crate::output::provenance::check_overwrite(dir, &inputs.name, hash, overwrite)?;
         crate::output::files::prepare_dir(dir)?;
     }
     crate::physics::messages::take();
@@ -111,6 +120,11 @@ pub fn run(inputs: &Resolved, c: &Compass, out: &Outputs) -> Result<CompassRun, 
     let settle = |t: f64| settle_point_deg(inputs, &params, &motion, t);
     writer.observe(&plant, &motion, smp.last(), settle(0.0))?;
     let mut steps = 0u64;
+    let bar = crate::output::progress::progress_bar(
+        inputs.span.duration_s.ceil() as u64,
+        "s simulated",
+        out.progress,
+    );
     while steps < n_steps {
         let t = steps as f64 * dt;
         let (mid, gravity) = motion.joints_and_gravity(t + 0.5 * dt);
@@ -153,25 +167,31 @@ pub fn run(inputs: &Resolved, c: &Compass, out: &Outputs) -> Result<CompassRun, 
         if let Some(m) = &out.monitor {
             m.set_progress(t_now as u64);
         }
+        if let Some(b) = &bar {
+            b.set_position(t_now as u64);
+        }
+    }
+    if let Some(b) = bar {
+        b.finish_and_clear();
     }
     warnings.extend(crate::physics::messages::take());
     let end_s = steps as f64 * dt;
     let mut summary =
         summarise((inputs, c), &plant, &motion, &smp, (steps, end_s), track, warnings);
-    summary.provenance = crate::output::provenance::provenance(&inputs.written);
-    summary.diverged = stop.is_some();
-    summary.diverged_at_s = stop.as_ref().map(|x| x.0);
-    summary.divergence_reason = stop.map(|x| x.1);
-    summary.interrupted = interrupted;
-    summary.provenance.origin = out.origin.clone();
-    summary.provenance.overrides = out.overrides.clone();
-    summary.wall_time_s = wall.elapsed().as_secs_f64();
+    let h = &mut summary.head;
+    h.diverged = stop.is_some();
+    h.diverged_at_s = stop.as_ref().map(|x| x.0);
+    h.divergence_reason = stop.map(|x| x.1);
+    h.interrupted = interrupted;
+    h.provenance.origin = out.invocation.origin.clone();
+    h.provenance.overrides = out.invocation.overrides.clone();
+    h.wall_time_s = wall.elapsed().as_secs_f64();
     let series = [&smp.t_s[..], &smp.azimuth_rad, &smp.tilt_rad, &smp.heading_error_rad];
     let plots_dir = out.out_dir.as_deref().filter(|_| out.plots);
     writer.finish(inputs, series, &mut summary, plots_dir)?;
-    summary.wall_time_s = wall.elapsed().as_secs_f64();
+    summary.head.wall_time_s = wall.elapsed().as_secs_f64();
     if let Some(dir) = &out.out_dir {
-        let json = serde_json::to_string_pretty(&summary).expect("summary serialises");
+        let json = crate::instrument::summary::InstrumentSummary::json(&summary, true);
         crate::output::files::write_atomic(
             &dir.join(format!("{}.json", inputs.name)),
             json.as_bytes(),
@@ -268,7 +288,6 @@ pub fn measure(
         }
     });
     let measured = CompassMeasured {
-        instrument: "gyrocompass".into(),
         heading_error_deg: mean(&smp.heading_error_rad).map(deg),
         settle_heading_error_deg: swing.map(|f| deg(-f.settle)),
         period_s: swing.map(|f| f.period_s()),
@@ -377,7 +396,7 @@ fn summarise(
     (steps, end_s): (u64, f64),
     (track_rad, track_m): (f64, f64),
     warnings: Vec<String>,
-) -> Summary {
+) -> CompassSummary {
     let p = &plant.params;
     let sea_period_s = motion.period_s();
     let (measured, window_s) = measure(smp, (s.span.settle_s, sea_period_s), model_summary(p));
@@ -403,8 +422,8 @@ fn summarise(
     )
 }
 
-/// The rig's summary for a compass run: the compass's fields, the run's own (time, steps,
-/// deck tracking, provenance); the directional gyro's fields absent (null).
+/// The compass run's summary: the head (time, steps, deck tracking, the window, warnings,
+/// provenance; how it ended is set by [`run`]) and the compass's own fields and closed forms.
 #[allow(clippy::too_many_arguments)]
 fn compass_summary(
     s: &Resolved,
@@ -415,76 +434,21 @@ fn compass_summary(
     measured: CompassMeasured,
     analytic: CompassAnalytic,
     warnings: Vec<String>,
-) -> Summary {
-    let nan = f64::NAN;
-    let p = &plant.params;
-    Summary {
+) -> CompassSummary {
+    let head = Head {
         scenario: s.name.clone(),
-        mode: "gyrocompass".into(),
-        sensor: "level pick-off".into(),
+        instrument: crate::instruments::gyrocompass::part::PART.name.into(),
         sim_time_s: end_s,
         steps,
         wall_time_s: 0.0,
         timestep_s: plant.timestep_s,
-        drift_deg_per_h: None,
-        drift_std_error_deg_per_h: None,
-        tilt_amplitude_deg: None,
-        azimuth_swing_deg: None,
-        tilt_mean_deg: None,
-        tilt_rate_deg_per_h: None,
-        gimbal_error_mean_deg: None,
-        gimbal_error_amplitude_deg: None,
-        schuler_tilt_amplitude_deg: None,
-        drift_without_compensation_deg_per_h: None,
-        velocity_error_m_s: None,
-        velocity_estimate_m_s: None,
         true_speed_m_s: s.vehicle.speed_profile().eval(end_s).1,
         deck_tracking_error_rad: track_rad,
         deck_tracking_error_m: track_m,
         estimation_window_s: window_s,
-        analytic: AnalyticSummary {
-            drift_deg_per_h: nan,
-            tilt_amplitude_deg: nan,
-            earth_rate_drift_deg_per_h: nan,
-            drift_with_sensor_lag_deg_per_h: None,
-            tilt_amplitude_with_sensor_lag_deg: None,
-            tilt_rate_deg_per_h: nan,
-            tilt_mean_deg: None,
-            velocity_estimate_m_s: None,
-            velocity_limit_m_s: None,
-            velocity_time_constant_s: None,
-            schuler_tilt_amplitude_deg: None,
-            gimbal_error_mean_deg: nan,
-            gimbal_error_amplitude_deg: nan,
-            gimbal_error_small_angle_mean_deg: nan,
-            gimbal_error_small_angle_amplitude_deg: nan,
-            rotor_offset_drift_deg_per_h: None,
-            outer_friction_dead_band_deg: None,
-            inner_friction_tilt_rate_deg_per_h: None,
-            housing_offset_tilt_rate_deg_per_h: None,
-            compass: Some(Box::new(analytic)),
-            null_because: None,
-        },
-        model: ModelSummary {
-            h_n_m_s: p.design.h_n_m_s,
-            rotor_speed_rad_s: p.rotor_speed_rad_s,
-            nutation_rad_s: p.nutation_rad_s,
-            nutation_dt: p.nutation_rad_s * plant.timestep_s,
-            pendulum_freq_rad_s: p.roll_pendulum_rad_s,
-            pendulum_damping_ratio: nan,
-            outer_damping_n_m_s_rad: nan,
-            inner_damping_n_m_s_rad: nan,
-        },
-        diverged: false,
-        diverged_at_s: None,
-        divergence_reason: None,
-        interrupted: false,
-        stopped_by_controller: None,
-        controller: None,
-        recording: None,
         warnings,
-        turn: None,
-        provenance: Default::default(),
-        compass: Some(Box::new(measured)),
-    }
+        provenance: crate::output::provenance::provenance(&s.written),
+        ..Head::default()
+    };
+    CompassSummary { head, measured, analytic }
 }

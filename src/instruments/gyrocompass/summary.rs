@@ -1,14 +1,90 @@
-//! The gyro-compass's measured fields of a run's summary (flattened into its top level; the
-//! closed forms, `theory::compass::CompassAnalytic`, into `analytic`). Absent from a
-//! directional gyro's summary.
+//! The gyro-compass's run summary (docs/gyrocompass.md#summary): the shared head, its measured
+//! fields and its closed forms (`analytic`), in the rig's standard layout
+//! (crate::instrument::summary::standard_json); a table for people.
 
+use crate::instrument::summary::{Head, InstrumentSummary, standard_json};
+use crate::instruments::gyrocompass::theory::forms::CompassAnalytic;
+use crate::instruments::gyrocompass::theory::manoeuvre::ManoeuvreForms;
+use crate::output::table::{DIFF_LEGEND, NA, quantity_row, table_header};
 use serde::Serialize;
+
+/// A gyro-compass run's summary.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CompassSummary {
+    pub head: Head,
+    /// Measured by the multibody run.
+    pub measured: CompassMeasured,
+    /// The closed forms at the middle of the estimation window (docs/gyrocompass.md#closed-forms).
+    pub analytic: CompassAnalytic,
+}
+
+/// The compass's own part of the JSON: its measured fields at the top level, its closed forms
+/// under `analytic`.
+#[derive(Serialize)]
+struct Body<'a> {
+    #[serde(flatten)]
+    measured: &'a CompassMeasured,
+    analytic: &'a CompassAnalytic,
+}
+
+impl CompassSummary {
+    /// The table `rig run` prints: its measured fields next to their closed forms.
+    pub fn table(&self) -> String {
+        let (c, a) = (&self.measured, &self.analytic);
+        let mut s =
+            format!("scenario  {}  (instrument {})\n", self.head.scenario, self.head.instrument);
+        s += &self.head.timing_line();
+        let row = |name: &str, mb: Option<f64>, cf: Option<f64>| quantity_row(28, name, mb, cf);
+        s += &table_header(28);
+        s += &row("heading error (deg)", c.heading_error_deg, Some(a.heading_error_deg));
+        s +=
+            &row("settle point error (deg)", c.settle_heading_error_deg, Some(a.heading_error_deg));
+        s += &row("  speed error (deg)", None, Some(a.speed_error_deg));
+        s += &row("  damping error (deg)", None, Some(a.damping_error_deg));
+        s += &row("  app. vertical error (deg)", None, Some(a.vertical_error_deg));
+        s += &row("  rolling error (deg)", None, a.rolling_error_deg);
+        s += &row("period (s)", c.period_s, Some(a.period_s));
+        s += &row("undamped period (s)", None, Some(a.undamped_period_s));
+        s += &row("damping ratio", c.damping_ratio, Some(a.damping_ratio));
+        s += &row("swing ratio", c.swing_ratio, Some(a.swing_ratio));
+        let settle = format!("settling to {}° (s)", c.settle_within_deg);
+        s += &row(&settle, c.settling_time_s, a.settling_time_s);
+        s += &row("settle tilt (deg)", c.settle_tilt_deg, Some(a.settle_tilt_deg));
+        s += &manoeuvre_rows(c.manoeuvre.as_ref(), a.manoeuvre.as_ref());
+        s += &format!("{DIFF_LEGEND}; {NA}: not applicable\n");
+        s += &self.head.footer();
+        s
+    }
+}
+
+impl InstrumentSummary for CompassSummary {
+    fn head(&self) -> &Head {
+        &self.head
+    }
+    fn head_mut(&mut self) -> &mut Head {
+        &mut self.head
+    }
+    fn json(&self, pretty: bool) -> String {
+        standard_json(
+            &self.head,
+            &Body { measured: &self.measured, analytic: &self.analytic },
+            pretty,
+        )
+    }
+    fn table(&self) -> String {
+        CompassSummary::table(self)
+    }
+    fn clone_summary(&self) -> Box<dyn InstrumentSummary> {
+        Box::new(self.clone())
+    }
+    fn as_any(&self) -> &dyn std::any::Any {
+        self
+    }
+}
 
 /// Measured by the multibody run (docs/gyrocompass.md#summary).
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct CompassMeasured {
-    /// `"gyrocompass"`.
-    pub instrument: String,
     /// Indication minus true heading, mean over the estimation window (deg).
     pub heading_error_deg: Option<f64>,
     /// The settle point of the swing fitted to the whole run, as indication minus true
@@ -76,4 +152,22 @@ pub struct CompassModel {
     /// filter (s; null for the pendulous one).
     pub design: &'static str,
     pub level_filter_s: Option<f64>,
+}
+
+/// A compass run's rows for its manoeuvre (docs/gyrocompass.md#after-a-manoeuvre): none
+/// without one.
+fn manoeuvre_rows(m: Option<&ManoeuvreMeasured>, a: Option<&ManoeuvreForms>) -> String {
+    let Some(m) = m else { return String::new() };
+    let row = |name: &str, mb: Option<f64>, cf: Option<f64>| quantity_row(28, name, mb, cf);
+    let f = |g: fn(&ManoeuvreForms) -> f64| a.map(g);
+    let mut s = format!("manoeuvre {} – {} s\n", m.start_s, m.end_s);
+    s += &row("  deflection (deg)", m.deflection_deg, f(|a| a.deflection_deg));
+    s += &row("    short form (deg)", None, f(|a| a.ballistic_deflection_deg));
+    s += &row("  settle point move (deg)", None, f(|a| a.settle_change_deg));
+    s += &row("  offset at the end (deg)", m.residual_deg, f(|a| a.residual_deg));
+    s += &row("  largest offset after (deg)", m.max_departure_deg, f(|a| a.max_departure_deg));
+    s += &row("  swing envelope (deg)", m.swing_amplitude_deg, f(|a| a.swing_amplitude_deg));
+    s += &row("  first extreme (deg)", m.first_extreme_deg, f(|a| a.first_extreme_deg));
+    s += &row("  first extreme after (s)", m.first_extreme_after_s, f(|a| a.first_extreme_after_s));
+    s
 }

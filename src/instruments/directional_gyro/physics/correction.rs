@@ -11,7 +11,10 @@
 //! integral-positional both. Divided by H this is the paper's eq. (1)–(2):
 //! `β̇ = −ε·s − (k_i/H)·∫s dt` (M about the outer axis precesses H in elevation).
 
+use crate::base::error::RigError;
 use crate::config::scenario::{Correction, Mode};
+use crate::instrument::controller::{ControllerInterface, Signal};
+use crate::instrument::options::{Law, RunOptions};
 use crate::instruments::directional_gyro::theory::gains::{
     integral_for_velocity_rad_s, specific_gains, velocity_from_integral_m_s,
 };
@@ -115,6 +118,125 @@ pub trait CorrectionLaw: Send {
     /// outside controller's timing; default: none.
     fn report(&self) -> Option<serde_json::Value> {
         None
+    }
+}
+
+/// The directional gyro's controller interface: what a [`CorrectionLaw`] reads at each control
+/// instant ([`LawInput`], with [`LawState`] for an outside controller) and the [`Torques`] it
+/// writes (`Instrument::controller`).
+pub static INTERFACE: ControllerInterface = ControllerInterface {
+    name: "directional-gyro correction torques",
+    observations: &[
+        Signal { name: "t_s", unit: "s", description: "time of the sample" },
+        Signal { name: "dt_s", unit: "s", description: "time since the previous call" },
+        Signal {
+            name: "reading_rad",
+            unit: "rad",
+            description: "the sensor's reading of H's tilt above the apparent horizontal, after bias, noise and resolution",
+        },
+        Signal {
+            name: "raw_rad",
+            unit: "rad",
+            description: "the same, before bias, noise and resolution",
+        },
+        Signal {
+            name: "deck",
+            unit: "m, rad (and rates)",
+            description: "the six deck joints' positions, rates and accelerations at mid-step",
+        },
+        Signal { name: "h_n_m_s", unit: "N·m·s", description: "H = J·Ω of the instrument" },
+        Signal {
+            name: "alpha_rad",
+            unit: "rad",
+            description: "H's azimuth in the level frame (outside controllers)",
+        },
+        Signal {
+            name: "beta_rad",
+            unit: "rad",
+            description: "H's elevation above the level plane (outside controllers)",
+        },
+        Signal {
+            name: "outer_rad",
+            unit: "rad",
+            description: "outer gimbal angle (outside controllers)",
+        },
+        Signal {
+            name: "inner_rad",
+            unit: "rad",
+            description: "inner gimbal angle (outside controllers)",
+        },
+        Signal {
+            name: "pendulum_rad",
+            unit: "rad",
+            description: "pendulum angle (outside controllers)",
+        },
+        Signal {
+            name: "spin_rate_rad_s",
+            unit: "rad/s",
+            description: "rotor spin rate (outside controllers)",
+        },
+        Signal {
+            name: "vehicle_position_m",
+            unit: "m",
+            description: "the rolling centre's position, inertial (outside controllers)",
+        },
+        Signal {
+            name: "vehicle_velocity_m_s",
+            unit: "m/s",
+            description: "its velocity (outside controllers)",
+        },
+    ],
+    actuations: &[
+        Signal {
+            name: "outer_torque_n_m",
+            unit: "N·m",
+            description: "torque about the outer axis (the correction motor; positive raises H)",
+        },
+        Signal {
+            name: "inner_torque_n_m",
+            unit: "N·m",
+            description: "torque about the inner axis (positive turns H towards East)",
+        },
+    ],
+};
+
+/// A correction law of the caller's for a run's options (`RunOptions::law`): `make()` gives a
+/// fresh one per run.
+pub fn law<L: CorrectionLaw + 'static>(make: impl Fn() -> L + Send + Sync + 'static) -> Law {
+    Law::new(INTERFACE.name, move || {
+        Box::new(Box::new(make()) as Box<dyn CorrectionLaw>) as Box<dyn std::any::Any + Send>
+    })
+}
+
+/// A fresh correction law out of a run's `law`; bad input when it was written for another
+/// instrument's interface.
+pub fn taken(law: &Law) -> Result<Box<dyn CorrectionLaw>, RigError> {
+    if law.interface != INTERFACE.name {
+        return Err(RigError::input(format!(
+            "a law for the interface {:?} cannot run the directional gyro, whose interface is {:?}",
+            law.interface, INTERFACE.name
+        )));
+    }
+    law.make().downcast::<Box<dyn CorrectionLaw>>().map(|b| *b).map_err(|_| {
+        RigError::other(format!("a law made for {:?} is not a correction law", INTERFACE.name))
+    })
+}
+
+/// `RunOptions::with_law`: the options with a correction law of the caller's.
+pub trait WithLaw {
+    /// These options with a correction law of the caller's, `make()` giving a fresh one per run.
+    fn with_law<L: CorrectionLaw + 'static>(
+        self,
+        make: impl Fn() -> L + Send + Sync + 'static,
+    ) -> RunOptions;
+}
+
+impl WithLaw for RunOptions {
+    fn with_law<L: CorrectionLaw + 'static>(
+        self,
+        make: impl Fn() -> L + Send + Sync + 'static,
+    ) -> RunOptions {
+        RunOptions { law: Some(law(make)), ..self }
     }
 }
 

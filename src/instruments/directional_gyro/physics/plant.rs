@@ -8,6 +8,7 @@ use crate::base::error::RigError;
 use crate::config::resolve::PlantInputs;
 use crate::instruments::directional_gyro::theory::analytic::Instrument;
 use crate::motion::{self, DeckMotion, DeckState, N_DECK};
+use crate::physics::model::{inertia_about, load_model, model_text};
 use mujoco_rs::prelude::*;
 use nalgebra::{Rotation3, Vector3};
 
@@ -15,6 +16,9 @@ use nalgebra::{Rotation3, Vector3};
 pub const BUILTIN_MODEL: &str = include_str!("../../../../models/directional_gyro.xml");
 /// Display name of the built-in model in messages.
 pub const BUILTIN_MODEL_NAME: &str = "models/directional_gyro.xml";
+/// The built-in model's name (crate::config::builtin::MODELS): what `sim.model_path` is by
+/// default.
+pub const BUILTIN_MODEL_PATH: &str = "builtin:directional_gyro";
 
 use crate::physics::deck_drive::{
     DECK_DRIVES, DECK_JOINTS, DECK_PD_BANDWIDTH_RAD_S, deck_controls,
@@ -138,65 +142,6 @@ pub struct Plant {
     initial_tilt_rad: f64,
 }
 
-/// Size of the buffer MuJoCo writes a load error into: its messages name the element, line
-/// and file (a long path makes them long); mujoco-rs's own buffer keeps only 99 characters.
-const MODEL_ERROR_BUF_LEN: usize = 8192;
-
-/// Loads the MJCF file at `path` (None: the built-in model) and compiles it. On failure the
-/// error is MuJoCo's complete message, read from `mj_loadXML` with a large buffer.
-pub fn load_model(path: Option<&str>) -> Result<MjModel, String> {
-    crate::physics::messages::install();
-    let loaded = match model_text(path)? {
-        Some(text) => MjModel::from_xml_string(text),
-        None => MjModel::from_xml(path.expect("a file when not built in")),
-    };
-    // Only a failed load is repeated, with the large buffer (parsing is deterministic).
-    loaded.map_err(|e| full_load_error(path).unwrap_or_else(|| e.to_string()))
-}
-
-/// The MJCF text of a built-in model: the default (no path) or `builtin:NAME`
-/// (crate::config::builtin::MODELS); `None` for a file path; an unknown built-in name is an error
-/// listing the known ones.
-fn model_text(path: Option<&str>) -> Result<Option<&'static str>, String> {
-    use crate::config::builtin;
-    match path {
-        None => Ok(Some(BUILTIN_MODEL)),
-        Some(p) if p.starts_with(builtin::PREFIX) => builtin::model(p).map(Some).ok_or_else(|| {
-            format!("no built-in model named {p:?} (built-in: {})", builtin::model_names())
-        }),
-        Some(_) => Ok(None),
-    }
-}
-
-/// MuJoCo's message for a model that does not load, from `mj_loadXML` itself with a
-/// [`MODEL_ERROR_BUF_LEN`] buffer; `None` if it loads after all or gives no message.
-fn full_load_error(path: Option<&str>) -> Option<String> {
-    use mujoco_rs::mujoco_c::{mj_deleteModel, mj_loadXML};
-    use mujoco_rs::wrappers::MjVfs;
-    use std::ffi::{CStr, CString, c_char, c_int};
-    // The built-in model is loaded from memory through a virtual file, as mujoco-rs does.
-    let mut vfs = MjVfs::new();
-    let (file, vfs_ptr) = match model_text(path).ok()? {
-        None => (CString::new(path?).ok()?, std::ptr::null()),
-        Some(text) => {
-            vfs.add_from_buffer("model.xml", text.as_bytes()).ok()?;
-            (CString::new("model.xml").expect("no NUL"), vfs.ffi() as *const _)
-        }
-    };
-    let mut buf: Vec<c_char> = vec![0; MODEL_ERROR_BUF_LEN];
-    // SAFETY: `file` is NUL-terminated, `vfs_ptr` is null or points at `vfs` (alive until the
-    // end of this function), and MuJoCo writes at most `buf.len()` bytes, NUL-terminated.
-    let model = unsafe { mj_loadXML(file.as_ptr(), vfs_ptr, buf.as_mut_ptr(), buf.len() as c_int) };
-    if !model.is_null() {
-        // SAFETY: a model MuJoCo just allocated and nothing else refers to.
-        unsafe { mj_deleteModel(model) };
-        return None;
-    }
-    // SAFETY: zero-initialised and NUL-terminated by MuJoCo (its last byte is never written).
-    let msg = unsafe { CStr::from_ptr(buf.as_ptr()) }.to_string_lossy().trim().to_string();
-    (!msg.is_empty()).then_some(msg)
-}
-
 fn find(
     model: &MjModel,
     kind: MjtObjBase,
@@ -220,8 +165,8 @@ impl Plant {
     pub fn with_engine(inputs: &PlantInputs, engine: Engine) -> Result<Plant, RigError> {
         let path = inputs.model_path.as_deref();
         let origin = path.unwrap_or(BUILTIN_MODEL_NAME).to_string();
-        let model =
-            load_model(path).map_err(|e| RigError::input(format!("model {origin}: {e}")))?;
+        let model = load_model(path.unwrap_or(BUILTIN_MODEL_PATH))
+            .map_err(|e| RigError::input(format!("model {origin}: {e}")))?;
         // A model wired otherwise than the rig assumes would run and give wrong numbers.
         let problems = Self::contract_problems(&model);
         if !problems.is_empty() {
@@ -321,11 +266,11 @@ impl Plant {
     /// materials, textures and the geoms that take no part in contacts). Bodies, joints,
     /// actuators, sites and sensors keep their indices, so [`Ids`] resolve to the same numbers.
     fn without_display_geoms(inputs: &PlantInputs, origin: &str) -> Result<MjModel, RigError> {
-        let path = inputs.model_path.as_deref();
+        let path = inputs.model_path.as_deref().unwrap_or(BUILTIN_MODEL_PATH);
         let spec =
             match model_text(path).map_err(|e| RigError::input(format!("model {origin}: {e}")))? {
                 Some(text) => MjSpec::from_xml_string(text),
-                None => MjSpec::from_xml(path.expect("a file when not built in")),
+                None => MjSpec::from_xml(path),
             };
         let fail = |e: MjEditError| RigError::input(format!("model {origin}: {e}"));
         let mut spec = spec.map_err(fail)?;
@@ -591,17 +536,6 @@ impl Plant {
         out
     }
 
-    /// Moment of inertia of a body about a unit axis given in the body frame (at its CoM).
-    pub fn inertia_about(m: &MjModel, body: usize, axis_body: Vector3<f64>) -> f64 {
-        let q = m.body_iquat()[body];
-        let iq = nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(
-            q[0], q[1], q[2], q[3],
-        ));
-        let a = iq.inverse() * axis_body;
-        let d = m.body_inertia()[body];
-        d[0] * a.x * a.x + d[1] * a.y * a.y + d[2] * a.z * a.z
-    }
-
     /// Applies timestep, integrator, offset and the `[gyro]` overrides to the model.
     fn configure(
         m: &mut MjModel,
@@ -635,7 +569,7 @@ impl Plant {
             let p = m.body_ipos()[pb];
             let len = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
             let pivot = mass * len * len
-                + Self::inertia_about(m, pb, Vector3::x())
+                + inertia_about(m, pb, Vector3::x())
                 + m.dof_armature()[ids.pendulum_dof];
             let freq = (mass * g_m_s2 * len / pivot).sqrt();
             (mass, len, pivot, freq)
@@ -676,18 +610,18 @@ impl Plant {
             }
         }
         let j_spin =
-            Self::inertia_about(m, ids.rotor_body, Vector3::y()) + m.dof_armature()[ids.spin_dof];
+            inertia_about(m, ids.rotor_body, Vector3::y()) + m.dof_armature()[ids.spin_dof];
         let h = j_spin * rotor_speed;
         let x = Vector3::x();
         let z = Vector3::z();
-        let inner_inertia = Self::inertia_about(m, ids.housing_body, x)
-            + Self::inertia_about(m, ids.rotor_body, x)
+        let inner_inertia = inertia_about(m, ids.housing_body, x)
+            + inertia_about(m, ids.rotor_body, x)
             + pend_pivot_inertia
             + m.dof_armature()[ids.inner_dof];
-        let outer_inertia = Self::inertia_about(m, ids.outer_body, z)
-            + Self::inertia_about(m, ids.housing_body, z)
-            + Self::inertia_about(m, ids.rotor_body, z)
-            + Self::inertia_about(m, pb, z)
+        let outer_inertia = inertia_about(m, ids.outer_body, z)
+            + inertia_about(m, ids.housing_body, z)
+            + inertia_about(m, ids.rotor_body, z)
+            + inertia_about(m, pb, z)
             + m.dof_armature()[ids.outer_dof];
         Ok(GyroParams {
             rotor_speed_rad_s: rotor_speed,
@@ -696,7 +630,7 @@ impl Plant {
             inner_inertia_kg_m2: inner_inertia,
             outer_inertia_kg_m2: outer_inertia,
             nutation_rad_s: h / (inner_inertia * outer_inertia).sqrt(),
-            housing_spin_inertia_kg_m2: Self::inertia_about(m, ids.housing_body, Vector3::y()),
+            housing_spin_inertia_kg_m2: inertia_about(m, ids.housing_body, Vector3::y()),
             outer_damping_n_m_s_rad: m.dof_damping()[ids.outer_dof],
             inner_damping_n_m_s_rad: m.dof_damping()[ids.inner_dof],
             pendulum_length_m: pend_len,

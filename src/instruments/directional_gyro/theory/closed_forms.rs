@@ -64,10 +64,6 @@ pub struct AnalyticSummary {
     /// … and a pendulous housing's tilt rate −m_h·d·(g + 2·z_c·σ²)·θ_m·φ_m·cos Δ/(2H).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub housing_offset_tilt_rate_deg_per_h: Option<f64>,
-    /// A gyro-compass run's closed forms (docs/gyrocompass.md#closed-forms); absent for the
-    /// directional gyro.
-    #[serde(flatten)]
-    pub compass: Option<Box<crate::instruments::gyrocompass::theory::forms::CompassAnalytic>>,
     /// Why forms that a straight, linear loop has are null here (a turning vehicle's whole
     /// window; a torque limit, resolution or sample rate that takes the loop out of its linear
     /// model, crate::instruments::directional_gyro::theory::validity); absent when none is.
@@ -191,7 +187,6 @@ pub fn analytic_summary(s: &Resolved, g: &Instrument) -> AnalyticSummary {
         outer_friction_dead_band_deg: None,
         inner_friction_tilt_rate_deg_per_h: None,
         housing_offset_tilt_rate_deg_per_h: None,
-        compass: None,
         null_because: None,
     }
 }
