@@ -305,28 +305,33 @@ fn invalid_mjcf_passes_mujoco_message_on() {
     assert!(err.contains("s.toml") && err.contains("broken.xml") && err.contains("XML"), "{err}");
 }
 
-/// A gyro-compass scenario given to a command that needs the directional gyro's correction loop
-/// (the outside controller's bench, serve and fmu): exit 2, the instrument named with why and
-/// what is allowed, before anything runs. Sweep, compare and analytic take it
-/// (tests/compass_tools.rs).
+/// A gyro-compass scenario given to a command it cannot serve yet (the bench, and the outside
+/// controllers' serve and fmu: it has no controller interface): exit 2, the instrument named
+/// with its own reason (through its trait) and what is allowed, before anything runs. Sweep,
+/// compare and analytic take it (tests/compass_tools.rs).
 #[test]
 fn outside_controller_commands_refuse_the_gyrocompass() {
     let compass = phase0().replace("paper-positional-phase0", "gyrocompass-settle-45N");
     let out = std::env::temp_dir().join(format!("rig-gyro-only-{}", std::process::id()));
     let out_s = out.display().to_string();
-    let cases: [&[&str]; 3] = [
-        &["bench", "--scenario", &compass],
-        &["fmu", "--scenario", &compass, "--out", &out_s],
-        &["serve", "--scenario", &compass, "--listen", "127.0.0.1:0", "--out", &out_s],
+    let it = gyro_rig::instruments::named("gyrocompass").expect("registered");
+    let (no_bench, no_controller) = (it.bench().err().unwrap(), it.controller().err().unwrap());
+    let cases: [(&[&str], &str); 3] = [
+        (&["bench", "--scenario", &compass], no_bench),
+        (&["fmu", "--scenario", &compass, "--out", &out_s], no_controller),
+        (
+            &["serve", "--scenario", &compass, "--listen", "127.0.0.1:0", "--out", &out_s],
+            no_controller,
+        ),
     ];
-    for args in cases {
+    for (args, why) in cases {
         let o = rig(args);
         let err = stderr(&o);
         assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
         assert!(
             err.contains("instrument = \"gyrocompass\"")
                 && err.contains("allowed here: instrument = \"directional-gyro\"")
-                && err.contains("correction torques"),
+                && err.contains(why),
             "{args:?}: {err}"
         );
         assert!(!out.exists(), "{args:?} wrote {out_s}");

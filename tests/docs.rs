@@ -5,7 +5,7 @@
 
 mod common;
 use common::repo;
-use gyro_rig::config::scenario::{Mode, Scenario};
+use gyro_rig::config::scenario::{Mode, Scenario, with_origin};
 use std::collections::BTreeSet;
 
 /// One row of a key table: its section (`sim`, `motion.harmonics[]`, … or "" at the top
@@ -127,8 +127,16 @@ fn full_key(section: &str, key: &str) -> String {
 
 const ORIGIN: &str = "docs-probe";
 
+/// The scenario of `sets`, checked as the command line checks it; a probe of the
+/// gyro-compass's table puts the gyro-compass on the deck (its table is its own).
 fn load(sets: &[String]) -> Result<Scenario, String> {
-    Scenario::from_toml("", ORIGIN, sets).map_err(|e| e.to_string())
+    let mut all = sets.to_vec();
+    if sets.iter().any(|s| s.starts_with("compass.")) {
+        all.insert(0, "instrument=gyrocompass".into());
+    }
+    Scenario::from_toml("", ORIGIN, &all)
+        .and_then(|s| gyro_rig::instruments::checked(s).map_err(|e| with_origin(ORIGIN, e)))
+        .map_err(|e| e.to_string())
 }
 
 /// Whether a bad-input message is about `full` (the key it names first), not another key's.
@@ -153,7 +161,10 @@ fn default_value(section: &str, key: &str) -> Option<toml::Value> {
         "motion.harmonics[]" | "vehicle.profile[]" => probe_base(section),
         _ => Scenario::default(),
     };
-    let root = toml::Value::try_from(&base).unwrap();
+    let mut root = toml::Value::try_from(&base).unwrap();
+    // The gyro-compass's table is its own, left out of a scenario at its defaults.
+    let compass = gyro_rig::instruments::gyrocompass::config::Compass::default();
+    root.as_table_mut().unwrap().insert("compass".into(), toml::Value::try_from(compass).unwrap());
     let path = section.trim_end_matches("[]");
     let mut v = &root;
     for part in path.split('.').filter(|p| !p.is_empty()) {
@@ -296,6 +307,7 @@ fn probe_base(section: &str) -> Scenario {
     match section {
         "vehicle.profile[]" => load(&sets_for(section, "t_s", "0")).unwrap(),
         "motion.harmonics[]" => load(&sets_for(section, "frequency_rad_s", "1")).unwrap(),
+        "compass" => load(&["instrument=gyrocompass".into()]).unwrap(),
         _ => Scenario::default(),
     }
 }

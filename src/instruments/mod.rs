@@ -98,8 +98,9 @@ pub fn checked(mut s: Scenario) -> Result<Scenario, RigError> {
                     it.part().name
                 ),
                 None => {
+                    // The scenario's own keys, and every instrument's table.
                     let mut allowed: Vec<&str> = crate::config::scenario::KEYS.to_vec();
-                    allowed.extend(own);
+                    allowed.extend(all().iter().filter_map(|i| i.part().table));
                     format!(
                         "unknown field `{key}`, expected one of {}",
                         allowed.iter().map(|k| format!("`{k}`")).collect::<Vec<_>>().join(", ")
