@@ -168,3 +168,196 @@ fn no_branch_on_the_instrument_outside_its_folder() {
         found.join("\n")
     );
 }
+
+/// A gyro-compass run's summary has the shared head and its own fields: no key of the
+/// directional gyro's summary but the head's (not even as null), none of its closed forms; the
+/// gyro's keeps its keys and names no instrument (it is the default). Two short runs: the gyro
+/// 20 s at 300 Hz, the compass 120 s at 200 Hz.
+#[test]
+fn a_compass_summary_has_no_gyro_key() {
+    let run = |name: &str, sets: &[&str]| {
+        let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+        let s = gyro_rig::config::source::Source::named(name)
+            .and_then(|src| src.load(&sets))
+            .and_then(gyro_rig::instruments::checked)
+            .unwrap();
+        let out = gyro_rig::instruments::run(&s, &Default::default()).unwrap();
+        assert!(!out.summary.head().diverged);
+        out.summary.value()
+    };
+    let gyro = run("paper-positional-phase0", &["sim.duration_s=20", "sim.settle_s=5"]);
+    let compass = run("gyrocompass-settle-45N", &["sim.duration_s=120", "sim.settle_s=60"]);
+    let keys =
+        |v: &serde_json::Value| -> Vec<String> { v.as_object().unwrap().keys().cloned().collect() };
+    let head = [
+        "scenario",
+        "instrument",
+        "sim_time_s",
+        "steps",
+        "wall_time_s",
+        "timestep_s",
+        "true_speed_m_s",
+        "deck_tracking_error_rad",
+        "deck_tracking_error_m",
+        "estimation_window_s",
+        "diverged",
+        "diverged_at_s",
+        "divergence_reason",
+        "interrupted",
+        "stopped_by_controller",
+        "controller",
+        "recording",
+        "warnings",
+        "provenance",
+    ];
+    let gyro_own: Vec<String> =
+        keys(&gyro).into_iter().filter(|k| !head.contains(&k.as_str())).collect();
+    assert!(gyro_own.iter().any(|k| k == "drift_deg_per_h"), "{gyro_own:?}");
+    let shared: Vec<&String> =
+        gyro_own.iter().filter(|k| compass.get(k.as_str()).is_some()).collect();
+    // `analytic` is each instrument's own block, with none of the other's closed forms.
+    assert_eq!(shared, ["analytic"], "the gyro's keys in a compass summary");
+    for k in keys(&gyro["analytic"]) {
+        assert!(compass["analytic"].get(&k).is_none(), "analytic.{k} in a compass summary");
+    }
+    assert_eq!(compass["instrument"], "gyrocompass");
+    assert!(compass["heading_error_deg"].as_f64().is_some(), "{compass}");
+    assert!(gyro.get("instrument").is_none(), "the default instrument's summary names none");
+}
+
+/// An instrument of a program's own: registered beside the rig's (as
+/// `cli::main_with(&[&It])` does), found by its name, its own table read by it (canonical form
+/// written back, bad keys refused), a table not its own refused; a name taken twice refused.
+/// (The registry is the process's: this test registers the only program instrument of it.)
+#[test]
+fn a_programs_own_instrument_is_registered_and_reads_its_table() {
+    use gyro_rig::RigError;
+    use gyro_rig::config::scenario::Scenario;
+    use gyro_rig::instrument::*;
+
+    struct Toy;
+    static TOY_PART: Part =
+        Part { name: "toy", table: Some("toy"), ..gyro_rig::instruments::gyrocompass::part::PART };
+    impl Instrument for Toy {
+        fn part(&self) -> &Part {
+            &TOY_PART
+        }
+        fn check_table(&self, t: &toml::Value) -> Result<Option<toml::Value>, String> {
+            let k = t.get("k").and_then(|v| v.as_float()).ok_or("toy.k: a number, required")?;
+            if !(0.0..=1.0).contains(&k) {
+                return Err(format!("toy.k = {k} is out of range [0, 1]"));
+            }
+            // Written back with its value only.
+            Ok(Some(toml::Value::Table(
+                [("k".to_string(), toml::Value::Float(k))].into_iter().collect(),
+            )))
+        }
+        fn check(&self, _: &Scenario) -> Result<String, RigError> {
+            Ok("a toy".into())
+        }
+        fn model_problems(&self, _: &mujoco_rs::prelude::MjModel) -> Vec<String> {
+            vec!["not a toy".into()]
+        }
+        fn run(&self, _: &Scenario, _: &RunOptions) -> Result<RunOutput, RigError> {
+            Err(RigError::input("a toy does not run"))
+        }
+        fn analytic(&self, _: &Scenario) -> Result<String, RigError> {
+            Ok("{}".into())
+        }
+        fn simplified(&self, _: &Scenario) -> Result<serde_json::Value, RigError> {
+            Ok(serde_json::json!({}))
+        }
+        fn compare(
+            &self,
+            _: &Scenario,
+            _: &RunOptions,
+            _: Option<(&serde_json::Value, &str)>,
+        ) -> Result<Comparison, RigError> {
+            Err(RigError::input("a toy does not compare"))
+        }
+        fn sweep_point(&self, _: &Scenario, _: &RunOptions) -> SweepPoint {
+            SweepPoint { values: Vec::new(), run: Err(RigError::input("a toy does not run")) }
+        }
+        fn headline_closed_form(&self, _: &Scenario) -> Option<f64> {
+            None
+        }
+        fn controller(&self) -> Result<&'static ControllerInterface, &'static str> {
+            Err("a toy has no controller")
+        }
+        fn bench(&self) -> Result<&dyn Bench, &'static str> {
+            Err("a toy has no bench")
+        }
+    }
+    static TOY: Toy = Toy;
+    gyro_rig::instruments::register(&[&TOY]).unwrap();
+    // Another with the same name (or the same again): refused.
+    struct Twin;
+    static TWIN: Twin = Twin;
+    impl Instrument for Twin {
+        fn part(&self) -> &Part {
+            &TOY_PART
+        }
+        fn check(&self, _: &Scenario) -> Result<String, RigError> {
+            unreachable!()
+        }
+        fn model_problems(&self, _: &mujoco_rs::prelude::MjModel) -> Vec<String> {
+            unreachable!()
+        }
+        fn run(&self, _: &Scenario, _: &RunOptions) -> Result<RunOutput, RigError> {
+            unreachable!()
+        }
+        fn analytic(&self, _: &Scenario) -> Result<String, RigError> {
+            unreachable!()
+        }
+        fn simplified(&self, _: &Scenario) -> Result<serde_json::Value, RigError> {
+            unreachable!()
+        }
+        fn compare(
+            &self,
+            _: &Scenario,
+            _: &RunOptions,
+            _: Option<(&serde_json::Value, &str)>,
+        ) -> Result<Comparison, RigError> {
+            unreachable!()
+        }
+        fn sweep_point(&self, _: &Scenario, _: &RunOptions) -> SweepPoint {
+            unreachable!()
+        }
+        fn headline_closed_form(&self, _: &Scenario) -> Option<f64> {
+            unreachable!()
+        }
+        fn controller(&self) -> Result<&'static ControllerInterface, &'static str> {
+            unreachable!()
+        }
+        fn bench(&self) -> Result<&dyn Bench, &'static str> {
+            unreachable!()
+        }
+    }
+    let e = gyro_rig::instruments::register(&[&TWIN]).unwrap_err().to_string();
+    assert!(e.contains("\"toy\"") && e.contains("twice"), "{e}");
+    assert!(gyro_rig::instruments::names().contains(&"toy"));
+    let load = |sets: &[&str]| {
+        let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+        Scenario::from_toml("", "t.toml", &sets).and_then(gyro_rig::instruments::checked)
+    };
+    let s = load(&["instrument=toy", "toy.k=0.5"]).unwrap();
+    assert_eq!(gyro_rig::instruments::of(&s).unwrap().part().name, "toy");
+    assert_eq!(s.tables["toy"].get("k").and_then(|v| v.as_float()), Some(0.5));
+    let (text, _) = gyro_rig::config::resolve::scenario_hash(&s);
+    assert!(text.contains("instrument = \"toy\"") && text.contains("[toy]"), "{text}");
+    let e = load(&["instrument=toy", "toy.k=2.0"]).unwrap_err().to_string();
+    assert!(e.contains("toy.k = 2 is out of range [0, 1]"), "{e}");
+    // Another instrument's table, and an unknown one, on the toy: refused, naming the key.
+    let e = load(&["instrument=toy", "toy.k=0.5", "compass.damping_ratio=0.3"]).unwrap_err();
+    assert!(
+        e.to_string().contains("key compass: the table of instrument = \"gyrocompass\""),
+        "{e}"
+    );
+    let e = load(&["instrument=toy", "toy.k=0.5", "zz.k=1"]).unwrap_err().to_string();
+    assert!(e.contains("key zz: unknown field `zz`") && e.contains("`toy`"), "{e}");
+    // The default instrument named explicitly is the default: the scenario writes none.
+    let s = load(&["instrument=directional-gyro"]).unwrap();
+    assert_eq!(s.instrument, None);
+    let e = load(&["instrument=no-such"]).unwrap_err().to_string();
+    assert!(e.contains("no such instrument") && e.contains("toy"), "{e}");
+}

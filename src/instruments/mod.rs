@@ -22,16 +22,13 @@ pub static ALL: &[&dyn Instrument] =
 /// Instruments registered by a program built on the rig (its own crate's), after [`ALL`].
 static EXTRA: RwLock<Vec<&'static dyn Instrument>> = RwLock::new(Vec::new());
 
-/// Registers instruments of the caller's besides [`ALL`]; an instrument whose name is already
-/// registered is refused (its name must be unique), one registered again is a no-op.
+/// Registers instruments of the caller's besides [`ALL`], once per process; an instrument whose
+/// name is already registered is refused (a name is the instrument's key in scenarios and
+/// summaries).
 pub fn register(extra: &[&'static dyn Instrument]) -> Result<(), RigError> {
     let mut list = EXTRA.write().expect("no panics while holding the lock");
     for &i in extra {
         let name = i.part().name;
-        let same = |j: &&dyn Instrument| std::ptr::addr_eq(*j as *const _, i as *const _);
-        if list.iter().any(same) {
-            continue;
-        }
         if ALL.iter().chain(list.iter()).any(|j| j.part().name == name) {
             return Err(RigError::input(format!(
                 "instrument {name:?} is registered twice (an instrument's name is its key)"
