@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
-# The README's Slurm recipe, run for real on a single-node cluster started just for it.
+# The Slurm recipe of docs/sweeps.md, run for real on a single-node cluster started just for it.
 #
 # 1. Installs Debian's slurm-wlm and munge with apt-get when they are missing (needs root).
 # 2. In a temporary directory: a munge key and munged on a private socket; a slurm.conf for this
 #    host alone (proctrack/linuxproc, task/none, no accounting, no cgroups) on private ports;
 #    slurmctld and slurmd in the foreground of background jobs.
-# 3. Submits the README's job array (`sbatch --array`, each task `rig sweep --shard I/N` into
+# 3. Submits that page's job array (`sbatch --array`, each task `rig sweep --shard I/N` into
 #    its own directory), waits for it, and runs `rig sweep merge` on the shard directories.
 # 4. Runs the same sweep locally in one process and compares:
 #    - the merged sweep.csv with the local one byte for byte in every column except
@@ -67,7 +67,7 @@ cpus=$(nproc)
 port=${SLURM_TEST_PORT:-16817}
 user=$(id -un)
 mkdir -p "$tmp"/{munge,state,spool,log,work,prefix/bin}
-# rig on PATH for the jobs as the README says: installed into a prefix (./install.sh), or, when
+# rig on PATH for the jobs as docs/sweeps.md says: installed into a prefix (./install.sh), or, when
 # RIG names another binary (a test double), that binary linked into the prefix.
 if [ -n "${RIG:-}" ]; then
     ln -s "$rig" "$tmp/prefix/bin/rig"
@@ -131,7 +131,7 @@ if [ $up != 1 ]; then
 fi
 say "cluster up: node $node, $cpus CPUs, slurmctld on port $port"
 
-# ---- 3. the README's job array -------------------------------------------------------------
+# ---- 3. docs/sweeps.md's job array ----------------------------------------------------------
 # A tiny sweep: 6 points of 20 simulated seconds on 3 shards.
 scenario=$repo/scenarios/paper-positional-phase0.toml
 sweep_args=(--scenario "$scenario" --set sim.duration_s=20 --set sim.settle_s=5

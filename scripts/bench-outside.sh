@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Benchmarks of the outside-controller paths (README, Speed), each against a baseline measured
+# Benchmarks of the outside-controller paths (docs/speed.md), each against a baseline measured
 # in the same run:
 #   1. lock-step over loopback with the Python client: control periods per second, against the
 #      rig's own law's steps per second (`rig run`, same scenario);

@@ -2,8 +2,8 @@
 //! `mj_forward` is a list of stages):
 //!
 //! [`set_up`] → [`advance`] (per [`step`]: the controller's sample and its decision →
-//! [`drive`] → `mj_step`; at the observation rate: [`observe_sample`]) → [`estimate`] →
-//! [`summarise`] → [`write`].
+//! `drive` → `mj_step`; at the observation rate: `observe_sample`) → [`estimate`] →
+//! [`summarise`] → [`write()`].
 //!
 //! The immutable inputs are the scenario, resolved once into the stages' inputs
 //! ([`crate::config::resolve::Resolved`]), and the configured `MjModel`; everything that changes
@@ -593,7 +593,7 @@ pub fn estimate(rig: &Rig) -> Option<Estimates> {
     )
 }
 
-/// Stage 4, summarise: the run's summary (wall time and recording path filled in by [`write`]).
+/// Stage 4, summarise: the run's summary (wall time and recording path filled in by [`write()`]).
 pub fn summarise(rig: &Rig, est: Option<&Estimates>) -> Summary {
     let scenario = &rig.inputs;
     let sim_time = rig.steps as f64 * rig.dt_s;

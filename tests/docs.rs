@@ -1,10 +1,11 @@
 //! The documentation against the code: every key, default and range of docs/scenario.md is the
 //! code's (each range probed at its bounds through `Scenario::from_toml`), every key the code
-//! accepts is documented, and every repository path and `docs/…#anchor` named in README.md,
-//! docs/*.md and the comments of src/ exists.
+//! accepts is documented, every repository path and `docs/…#anchor` named in README.md,
+//! docs/*.md and the comments of src/ exists, and every page is on the documentation site
+//! (mkdocs.yml) and in its contents page (docs/README.md).
 
 mod common;
-use common::repo;
+use common::{nav_pages, repo, site_pages};
 use gyro_rig::config::scenario::{Mode, Scenario};
 use std::collections::BTreeSet;
 
@@ -583,6 +584,11 @@ fn every_named_path_and_anchor_exists() {
                 if target.contains("://") || target.starts_with("mailto:") || target.contains(' ') {
                     continue;
                 }
+                // The Rust API reference exists only on the built site, where `cargo doc`'s
+                // output is copied under rust/; the site's strict build checks those links.
+                if rel == "docs/rust-api.md" && target.starts_with("rust/") {
+                    continue;
+                }
                 checked += 1;
                 let (path, anchor) = target.split_once('#').unwrap_or((target, ""));
                 let linked = if path.is_empty() { file.clone() } else { dir.join(path) };
@@ -662,4 +668,26 @@ fn the_timestep_tables_values_are_the_models() {
     let dt_ms = 0.5 / g.nutation_rad_s * 1e3;
     let shown = format!("dt ≤ 0.5/{:.1} = {:.3} ms", g.nutation_rad_s, dt_ms);
     assert!(text.contains(&shown), "docs/scenario.md says the bound as {shown:?}");
+}
+
+/// Every page of docs/ and the README is in the site's nav (mkdocs.yml) once, the nav names no
+/// page that does not exist, and the contents page (docs/README.md) links every other page.
+#[test]
+fn every_page_is_on_the_site_and_in_the_contents() {
+    let pages = site_pages();
+    let mut nav = nav_pages();
+    let listed = nav.len();
+    nav.sort();
+    nav.dedup();
+    assert_eq!(nav.len(), listed, "mkdocs.yml's nav names a page twice");
+    assert_eq!(nav, pages, "mkdocs.yml's nav (left) against README.md and docs/*.md (right)");
+    let contents = std::fs::read_to_string(repo("docs/README.md")).unwrap();
+    let missing: Vec<&String> = pages
+        .iter()
+        .filter_map(|p| p.strip_prefix("docs/").map(|name| (p, name)))
+        .filter(|(_, name)| *name != "README.md" && !contents.contains(&format!("]({name})")))
+        .map(|(p, _)| p)
+        .collect();
+    assert!(missing.is_empty(), "docs/README.md does not link {missing:?}");
+    assert!(contents.contains("](../README.md)"), "docs/README.md links the landing page");
 }

@@ -1,12 +1,14 @@
-//! README figures that cannot go stale: every command README.md and docs/*.md show with a
-//! figure is marked beside it, re-run here once, and each figure checked against what it
-//! prints now.
+//! Figures that cannot go stale: every command a page of the documentation site shows with a
+//! figure (README.md and every page of docs/, `common::site_pages`) is marked beside it,
+//! re-run here once, and each figure checked against what it prints now.
 //!
-//! The marks are HTML comments (invisible on GitHub), each on its own line after the block
-//! (paragraph, table or fenced block) that shows the figure:
+//! The marks are HTML comments (invisible on GitHub and on the site), each on its own line
+//! after the block (paragraph, table or fenced block) that shows the figure:
 //!
 //! - `<!-- run: ID = ARGS -->` — a command: `rig ARGS`, run from the repository's root, `{out}`
 //!   replaced by a fresh directory. Its JSON is its stdout (`--json`), or `{out}/sweep.json`.
+//!   An ID is one run for the whole site: a figure on one page may use a run declared on
+//!   another (the main job is run once, not once per page).
 //! - `<!-- figure: ID PATH = SHOWN [tol T] -->` — the block shows SHOWN (U+2212 or `-` for
 //!   minus); the run's JSON value at PATH (`a.b`, `a[0]`; `file:NAME` is the size of
 //!   `{out}/NAME` in MB) is within T of it, by default half a unit of SHOWN's last digit (the
@@ -15,11 +17,11 @@
 //!   value is not checked; the block (with the paragraph before it) must show it and say on
 //!   what it was measured (MACHINE).
 //!
-//! Every fenced block in README.md that is a printed summary table (its first line starts with
+//! Every fenced block on any page that is a printed summary table (its first line starts with
 //! `scenario `) carries at least one figure mark.
 
 mod common;
-use common::{out_dir, repo, rig_cmd};
+use common::{out_dir, repo, rig_cmd, site_pages};
 use std::collections::BTreeMap;
 
 #[derive(Debug)]
@@ -175,17 +177,11 @@ fn normalise(s: &str) -> String {
 }
 
 /// Each marked figure is what its command prints now, each timing says on what machine it
-/// was measured, and every printed table in README.md is marked.
+/// was measured, and every printed table on every page of the site is marked.
 #[test]
 fn readme_figures_are_what_the_commands_print() {
     let mut all: Vec<(String, Mark)> = Vec::new();
-    let mut files = vec!["README.md".to_string()];
-    for e in std::fs::read_dir(repo("docs")).unwrap() {
-        let p = e.unwrap().path();
-        if p.extension().is_some_and(|x| x == "md") {
-            files.push(format!("docs/{}", p.file_name().unwrap().to_string_lossy()));
-        }
-    }
+    let files = site_pages();
     for f in &files {
         all.extend(marks(f).into_iter().map(|m| (f.clone(), m)));
     }
@@ -252,9 +248,20 @@ fn readme_figures_are_what_the_commands_print() {
             }
         }
     }
-    // Every printed summary table in README.md carries a figure mark.
-    let text = std::fs::read_to_string(repo("README.md")).unwrap();
+    // Every printed summary table on every page carries a figure mark.
+    for f in &files {
+        problems.extend(unmarked_tables(f));
+    }
+    assert!(problems.is_empty(), "{} problems:\n{}", problems.len(), problems.join("\n"));
+    assert!(figures >= 30 && timings >= 3, "{figures} figures, {timings} timings checked");
+}
+
+/// The printed summary tables (fenced blocks whose first line starts with `scenario `) of a
+/// page that carry no figure mark, as `file:line` problems.
+fn unmarked_tables(file: &str) -> Vec<String> {
+    let text = std::fs::read_to_string(repo(file)).unwrap();
     let lines: Vec<&str> = text.lines().collect();
+    let mut problems = Vec::new();
     let mut i = 0;
     while i < lines.len() {
         if lines[i].trim_start().starts_with("```") {
@@ -264,20 +271,31 @@ fn readme_figures_are_what_the_commands_print() {
                 i += 1;
             }
             if lines.get(start + 1).is_some_and(|l| l.starts_with("scenario ")) {
-                let marked = lines[i + 1..]
+                let marked = lines[(i + 1).min(lines.len())..]
                     .iter()
                     .take_while(|l| l.trim_start().starts_with("<!--"))
                     .any(|l| l.contains("figure:"));
                 if !marked {
-                    problems.push(format!(
-                        "README.md:{}: a printed table with no figure mark",
-                        start + 1
-                    ));
+                    problems.push(format!("{file}:{}: a printed table with no figure mark", start + 1));
                 }
             }
         }
         i += 1;
     }
-    assert!(problems.is_empty(), "{} problems:\n{}", problems.len(), problems.join("\n"));
-    assert!(figures >= 30 && timings >= 3, "{figures} figures, {timings} timings checked");
+    problems
+}
+
+/// The check for unmarked tables finds one on a page and passes a marked one.
+#[test]
+fn an_unmarked_printed_table_is_found() {
+    let dir = out_dir("readme-figures-unmarked");
+    let page = |name: &str, text: &str| {
+        std::fs::write(dir.join(name), text).unwrap();
+        dir.join(name).strip_prefix(repo("")).unwrap().display().to_string()
+    };
+    let table = "```\nscenario  paper-positional-phase0  (mode positional)\ndrift (deg/h) -5.2124\n```\n";
+    let bare = page("bare.md", &format!("text\n\n{table}\nmore\n"));
+    let marked = page("marked.md", &format!("{table}<!-- figure: pos drift_deg_per_h = -5.2124 -->\n"));
+    assert_eq!(unmarked_tables(&bare), vec![format!("{bare}:3: a printed table with no figure mark")]);
+    assert!(unmarked_tables(&marked).is_empty());
 }

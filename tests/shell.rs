@@ -68,7 +68,7 @@ fn completions_for_bash_zsh_and_fish() {
     assert!(String::from_utf8_lossy(&o.stderr).contains("bash"), "{o:?}");
 }
 
-/// `rig man > rig.1` (the README's recipe) is the whole manual: one section per subcommand with
+/// `rig man > rig.1` (docs/install.md's recipe) is the whole manual: one section per subcommand with
 /// its options, and no reference to a page it does not write (it used to list `rig-run(1)` …);
 /// `rig man --out-dir DIR` writes a page per subcommand.
 #[test]

@@ -3,7 +3,7 @@
 //!
 //! One instance is one run: `fmi2ExitInitializationMode` builds the scenario (the FMU's
 //! `resources/scenario.toml` with the parameters that were set) and sets the run up through
-//! the rig's pipeline with [`InputLaw`] as the correction law — so the torques the master sets
+//! the rig's pipeline with `InputLaw` as the correction law — so the torques the master sets
 //! meet the same digital layer (`correction.sample_hz`, `correction.max_torque_n_m`) and sensor
 //! chain as a built-in law's. `fmi2DoStep(t, h)` takes `h / sim.timestep_s` whole rig steps
 //! ([`gyro_rig::experiment::step`]), then takes the coming control instant's sample ahead so

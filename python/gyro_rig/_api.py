@@ -51,7 +51,7 @@ class Run:
 
     Attributes:
         summary: the run's summary as a dict, the JSON object ``rig run --json`` prints (keys
-            in README "Summary JSON"; ``None`` where the command line prints null).
+            in docs/usage.md, "Summary JSON"; ``None`` where the command line prints null).
         samples: the observed series at ``sim.record_hz``, NumPy float64 arrays of one row per
             observation: ``t_s`` (s), ``alpha_rad`` (azimuth of H, unwrapped), ``beta_rad``
             (its elevation), ``sensor_rad`` (the law's input reading), ``ideal_rad`` (the

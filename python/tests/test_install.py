@@ -28,7 +28,7 @@ def test_imports_from_outside_the_checkout_with_mujoco_in_the_package(tmp_path):
 
 
 def test_the_paper_positional_case_from_python_equals_rig_run(tmp_path):
-    """The README's check: the drift printed from Python is `rig run --mode positional`'s,
+    """docs/install.md's check: the drift printed from Python is `rig run --mode positional`'s,
     and the summary equals the command line's field by field (wall time aside)."""
     code = "import gyro_rig as g; print(g.run(g.Scenario.builtin('positional')).summary['drift_deg_per_h'])"
     printed = python(code, cwd=tmp_path).strip()

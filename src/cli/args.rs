@@ -71,6 +71,8 @@ pub struct OutputArgs {
     pub out: Option<PathBuf>,
     /// Root of the run history: each run goes into RUNS_DIR/NAME/<UTC time>-<scenario hash>/,
     /// and RUNS_DIR/NAME/latest points at the newest.
+    // The help text's `<UTC time>` is not HTML: rustdoc, not clap, would read it as a tag.
+    #[allow(rustdoc::invalid_html_tags)]
     #[arg(long, value_name = "RUNS_DIR", default_value = "out", conflicts_with = "out", value_hint = clap::ValueHint::DirPath)]
     pub runs_dir: PathBuf,
     /// With --out: replace the results of a different run of the same name there.

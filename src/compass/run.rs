@@ -239,7 +239,7 @@ pub fn planned_window(s: &Resolved, dt_s: f64) -> Option<[f64; 2]> {
 /// series, the heading error's and tilt's means over [settle_s, end], the settling time to
 /// [`SETTLE_WITHIN_DEG`]; with the window's first and last sample times. On a moving deck
 /// (`sea_period_s`, the deck motion's common period) the swing is fitted to the sea-averaged
-/// azimuth ([`sea_averaged`]). `model` is the compass as simulated.
+/// azimuth (`sea_averaged`). `model` is the compass as simulated.
 pub fn measure(
     smp: &Samples,
     (settle_s, sea_period_s): (f64, Option<f64>),

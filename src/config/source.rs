@@ -101,7 +101,7 @@ impl Source {
     }
 
     /// The scenario, with the user's overrides `sets` (after [`Source::pre_sets`]), validated,
-    /// its paths resolved by the one rule ([`resolved_text`], [`resolved_set`]).
+    /// its paths resolved by the one rule ([`Self::resolved_text`], [`resolved_set`]).
     pub fn load(&self, sets: &[String]) -> Result<Scenario, RigError> {
         let all: Vec<String> = self.all_sets(sets).iter().map(|s| resolved_set(s)).collect();
         let s = Scenario::from_toml(&self.resolved_text()?, &self.origin, &all)?;

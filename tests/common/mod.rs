@@ -98,3 +98,31 @@ pub fn assert_entities(rrd: &gyro_rig::output::record::RrdContents, want: &[&str
         assert!(trees.iter().any(|p| e.starts_with(p)), "unexpected entity {e}");
     }
 }
+
+/// The pages of the documentation site (mkdocs.yml): README.md, its home page, and every
+/// Markdown file of docs/, as repository paths, sorted.
+pub fn site_pages() -> Vec<String> {
+    let mut docs: Vec<String> = std::fs::read_dir(repo("docs"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "md"))
+        .map(|p| format!("docs/{}", p.file_name().unwrap().to_string_lossy()))
+        .collect();
+    docs.sort();
+    std::iter::once("README.md".to_string()).chain(docs).collect()
+}
+
+/// The Markdown pages mkdocs.yml's `nav` lists, as repository paths in nav order: `index.md`
+/// (the home page scripts/mkdocs_hooks.py makes of the top-level README.md) as `README.md`,
+/// the others under docs/.
+pub fn nav_pages() -> Vec<String> {
+    let text = std::fs::read_to_string(repo("mkdocs.yml")).unwrap();
+    let nav = text.split_once("\nnav:\n").expect("mkdocs.yml has a nav").1;
+    nav.lines()
+        .take_while(|l| l.starts_with(' ') || l.is_empty())
+        .filter_map(|l| l.trim().strip_prefix("- "))
+        .map(|entry| entry.rsplit_once(": ").map_or(entry, |(_, page)| page).trim())
+        .filter(|page| page.ends_with(".md"))
+        .map(|page| if page == "index.md" { "README.md".into() } else { format!("docs/{page}") })
+        .collect()
+}
