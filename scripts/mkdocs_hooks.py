@@ -20,7 +20,8 @@ import re
 from mkdocs.structure.files import File
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-RUST_DOC = os.path.join(ROOT, "target", "doc")
+# cargo doc's output: scripts/site.sh says where (cargo's target directory may be moved).
+RUST_DOC = os.environ.get("GYRO_RIG_RUST_DOC", os.path.join(ROOT, "target", "doc"))
 
 # A Markdown link or image target that starts with the given prefix: `](docs/…` or `](../README.md…`.
 _TO_DOCS = re.compile(r"\]\(docs/")
