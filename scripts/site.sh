@@ -12,9 +12,10 @@
 #    anchor checked, and a page missing from the nav, an absolute link or a link to a file
 #    outside the site, each an error (exit 1).
 #
-# ./test.sh runs it. Needs ./setup.sh (MuJoCo's headers, for the crates' build scripts).
+# ./test.sh runs it. It runs ./setup.sh first (MuJoCo's headers, for the crates' build scripts).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
+./setup.sh
 py=$(scripts/venv.sh)
 RUSTDOCFLAGS="${RUSTDOCFLAGS:-} -D warnings" cargo doc --quiet --release --no-deps --workspace --lib
 # mkdocs_hooks.py takes the Rust reference from here (cargo's target directory may be moved).

@@ -276,7 +276,8 @@ fn unmarked_tables(file: &str) -> Vec<String> {
                     .take_while(|l| l.trim_start().starts_with("<!--"))
                     .any(|l| l.contains("figure:"));
                 if !marked {
-                    problems.push(format!("{file}:{}: a printed table with no figure mark", start + 1));
+                    problems
+                        .push(format!("{file}:{}: a printed table with no figure mark", start + 1));
                 }
             }
         }
@@ -293,9 +294,14 @@ fn an_unmarked_printed_table_is_found() {
         std::fs::write(dir.join(name), text).unwrap();
         dir.join(name).strip_prefix(repo("")).unwrap().display().to_string()
     };
-    let table = "```\nscenario  paper-positional-phase0  (mode positional)\ndrift (deg/h) -5.2124\n```\n";
+    let table =
+        "```\nscenario  paper-positional-phase0  (mode positional)\ndrift (deg/h) -5.2124\n```\n";
     let bare = page("bare.md", &format!("text\n\n{table}\nmore\n"));
-    let marked = page("marked.md", &format!("{table}<!-- figure: pos drift_deg_per_h = -5.2124 -->\n"));
-    assert_eq!(unmarked_tables(&bare), vec![format!("{bare}:3: a printed table with no figure mark")]);
+    let marked =
+        page("marked.md", &format!("{table}<!-- figure: pos drift_deg_per_h = -5.2124 -->\n"));
+    assert_eq!(
+        unmarked_tables(&bare),
+        vec![format!("{bare}:3: a printed table with no figure mark")]
+    );
     assert!(unmarked_tables(&marked).is_empty());
 }
