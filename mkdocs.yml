@@ -13,15 +13,17 @@ hooks:
   - scripts/mkdocs_hooks.py
 theme:
   name: material
+  # The system's fonts: the site loads nothing from outside itself (no web-font service).
+  font: false
   features:
     - navigation.sections
     - navigation.top
     - toc.follow
     - content.code.copy
 plugins:
+  # Search runs in a web worker, which a browser starts only for a page served over HTTP
+  # (docs/site.md); the pages and their navigation work from disk too.
   - search
-  # Search and navigation work from file:// too (no server needed).
-  - offline
   - mkdocstrings:
       default_handler: python
       handlers:

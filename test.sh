@@ -12,9 +12,10 @@
 #    `pip install "./python[notebook]"` installs it, into the project's own virtual
 #    environment .venv (git-ignored, made by scripts/venv.sh from requirements-test.txt, at
 #    constraints.txt's versions); the wheel a package index takes (scripts/wheel.sh:
-#    manylinux_2_28, checked by auditwheel); and the Python-side tests (pytest) there;
+#    manylinux_2_28, checked by auditwheel);
 # 4. the documentation site (scripts/site.sh): the Rust API reference with warnings as
-#    errors, the pages and the Python API reference with every internal link checked.
+#    errors, the pages and the Python API reference with every internal link checked;
+# 5. the Python-side tests (pytest) in .venv, the wheel and the site in a browser among them.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 ./setup.sh
@@ -26,8 +27,9 @@ py=$(scripts/venv.sh)
 # installs it; its tests import the installed copy, not the checkout's.
 PATH="$(dirname "$py"):$PATH" "$py" -m pip install --quiet --no-build-isolation -c constraints.txt "./python[notebook]"
 scripts/wheel.sh >/dev/null
+scripts/site.sh
 # Python tests live in python/tests/ (the package) and tests/python/ (the rig driven from
-# outside: FMU, lock-step clients, the report in a browser).
+# outside: FMU, lock-step clients, the report and the documentation site in a browser).
 py_dirs=()
 for d in python/tests tests/python; do
   if compgen -G "$d/test_*.py" >/dev/null; then py_dirs+=("$d"); fi
@@ -35,4 +37,3 @@ done
 if [ ${#py_dirs[@]} -gt 0 ]; then
   "$py" -m pytest -q "${py_dirs[@]}"
 fi
-scripts/site.sh

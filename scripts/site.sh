@@ -22,4 +22,4 @@ RUSTDOCFLAGS="${RUSTDOCFLAGS:-} -D warnings" cargo doc --quiet --release --no-de
 export GYRO_RIG_RUST_DOC="${CARGO_TARGET_DIR:-$PWD/target}/doc"
 # MkDocs's own banner about its next major version says nothing about this site.
 NO_MKDOCS_2_WARNING=1 "$(dirname "$py")/mkdocs" build --strict
-echo "scripts/site.sh: the site is in target/site/: open target/site/index.html" >&2
+echo "scripts/site.sh: the site is in target/site/: open target/site/index.html (search needs a server: python3 -m http.server -d target/site 8000)" >&2
