@@ -30,8 +30,28 @@ REPO = pathlib.Path(__file__).resolve().parents[2]
 RIG = REPO / "target" / "release" / "rig"
 KEEP = REPO / "target" / "test-out" / "report-browser"
 
-CHECKER = """<script>
-window.addEventListener('load', () => {
+def layout_checker(body):
+    """A script for the end of a page: after its `load` event it runs `body` (JavaScript that
+    fills `out`) and writes `out` as JSON into a <pre id="layout-check">, for `layout_found`."""
+    return (
+        "<script>\nwindow.addEventListener('load', () => {\n" + body + "\n"
+        "  const pre = document.createElement('pre');\n"
+        "  pre.id = 'layout-check';\n"
+        "  pre.textContent = JSON.stringify(out);\n"
+        "  document.body.appendChild(pre);\n"
+        "});\n</script>\n"
+    )
+
+
+def layout_found(r):
+    """What a `layout_checker` wrote, from a `--dump-dom` run's result `r`."""
+    start = r.stdout.find('<pre id="layout-check">')
+    assert start >= 0, "the checker did not run: " + r.stderr[-2000:]
+    end = r.stdout.find("</pre>", start)
+    return json.loads(html.unescape(r.stdout[start + len('<pre id="layout-check">'):end]))
+
+
+CHECKER = layout_checker("""\
   const inside = (r, b) => r.left >= b.left - 0.5 && r.right <= b.right + 0.5 && r.top >= b.top - 0.5 && r.bottom <= b.bottom + 0.5;
   const out = {images: [], tables: [], page: {scroll: document.documentElement.scrollWidth, client: document.documentElement.clientWidth}};
   for (const img of document.images) {
@@ -43,14 +63,7 @@ window.addEventListener('load', () => {
     const r = t.getBoundingClientRect();
     out.tables.push({id: t.id, rows: t.rows.length, scroll: t.scrollWidth, client: t.clientWidth,
                      inside: r.left >= t.parentElement.getBoundingClientRect().left - 0.5 && r.right <= t.parentElement.getBoundingClientRect().right + 0.5});
-  }
-  const pre = document.createElement('pre');
-  pre.id = 'layout-check';
-  pre.textContent = JSON.stringify(out);
-  document.body.appendChild(pre);
-});
-</script>
-"""
+  }""")
 
 
 def chromium():
@@ -115,10 +128,7 @@ def test_report_draws_its_table_and_every_plot(report):
     checked.write_text(text.replace("</body>", CHECKER + "</body>"))
     with tempfile.TemporaryDirectory() as profile:
         r = browser(exe, profile, "--window-size=1280,2400", "--dump-dom", checked.as_uri())
-    start = r.stdout.find('<pre id="layout-check">')
-    assert start >= 0, "the checker did not run: " + r.stderr[-2000:]
-    end = r.stdout.find("</pre>", start)
-    layout = json.loads(html.unescape(r.stdout[start + len('<pre id="layout-check">'):end]))
+    layout = layout_found(r)
     (KEEP / "layout.json").write_text(json.dumps(layout, indent=1))
 
     assert len(layout["images"]) == plots

@@ -12,23 +12,20 @@ dump-the-DOM checker), opens the home page from disk and the Python API page:
   rendered from the stubs and docstrings.
 """
 
-import html
 import json
 import pathlib
 import re
-import shutil
 import tempfile
 
 import gyro_rig
 
-from test_report_browser import browser, chromium
+from test_report_browser import browser, chromium, layout_checker, layout_found
 
 REPO = pathlib.Path(__file__).resolve().parents[2]
 SITE = REPO / "target" / "site"
 KEEP = REPO / "target" / "test-out" / "site-browser"
 
-CHECKER = """<script>
-window.addEventListener('load', () => {
+CHECKER = layout_checker("""\
   const text = document.querySelector('.md-content').getBoundingClientRect();
   const out = {images: [], nav: [], text_width: text.width};
   for (const img of document.querySelectorAll('.md-content img')) {
@@ -38,14 +35,7 @@ window.addEventListener('load', () => {
   }
   for (const a of document.querySelectorAll('.md-nav--primary a.md-nav__link')) {
     out.nav.push(a.getAttribute('href'));
-  }
-  const pre = document.createElement('pre');
-  pre.id = 'layout-check';
-  pre.textContent = JSON.stringify(out);
-  document.body.appendChild(pre);
-});
-</script>
-"""
+  }""")
 
 
 def site():
@@ -70,10 +60,7 @@ def layout(exe, page):
             r = browser(exe, profile, "--window-size=1400,1000", "--dump-dom", checked.as_uri())
     finally:
         checked.unlink()
-    start = r.stdout.find('<pre id="layout-check">')
-    assert start >= 0, "the checker did not run: " + r.stderr[-2000:]
-    end = r.stdout.find("</pre>", start)
-    return json.loads(html.unescape(r.stdout[start + len('<pre id="layout-check">'):end]))
+    return layout_found(r)
 
 
 def test_the_home_page_draws_its_picture_and_lists_every_page():
