@@ -1,4 +1,4 @@
-//! The rerun recording, read back through rerun's own decoder (`record::read_back`):
+//! The rerun recording, read back through rerun's own decoder (`read_back`):
 //! entity paths, sample counts, the logged drift against the summary, the 3-D transforms,
 //! the layout, and the live-viewer error paths. Runs are short (≤ 60 s simulated, dt 2 ms).
 
@@ -6,8 +6,9 @@ mod common;
 use common::{out_dir, scenario};
 use gyro_rig::base::units::{deg, rad};
 use gyro_rig::estimate::drift;
-use gyro_rig::experiment::{self, RunOptions, RunOutput};
-use gyro_rig::output::record::{self, Live, RrdContents};
+use gyro_rig::instruments::directional_gyro::pipeline::{self, GyroRun, RunOptions};
+use gyro_rig::instruments::directional_gyro::record;
+use gyro_rig::output::rerun::{Live, RrdContents, read_back};
 use std::path::PathBuf;
 
 const DURATION_S: f64 = 60.0;
@@ -15,21 +16,21 @@ const RECORD_HZ: f64 = 50.0;
 const TRANSFORM_HZ: f64 = 25.0;
 
 /// Paper case Δ = 0 for 60 s, settle 20 s, recorded; returns the run and the decoded file.
-fn recorded_run(name: &str) -> (RunOutput, RrdContents, PathBuf) {
+fn recorded_run(name: &str) -> (GyroRun, RrdContents, PathBuf) {
     let s = scenario(
         "paper-positional-phase0",
         &["sim.duration_s=60", "sim.settle_s=20", "sim.record_hz=50", "sim.transform_hz=25"],
     );
     let dir = out_dir(name);
-    let out = experiment::run(
+    let out = pipeline::run(
         &s,
         &RunOptions { out_dir: Some(dir.clone()), record: true, live: None, ..Default::default() },
     )
     .expect("run");
-    let path = PathBuf::from(out.summary.recording.clone().expect("recording written"));
+    let path = PathBuf::from(out.summary.head.recording.clone().expect("recording written"));
     assert_eq!(path, dir.join("paper-positional-phase0.rrd"));
     assert!(!dir.join("paper-positional-phase0.rrd.partial").exists(), "partial file left behind");
-    let rrd = record::read_back(&path).expect("rerun decodes the file");
+    let rrd = read_back(&path).expect("rerun decodes the file");
     (out, rrd, path)
 }
 
@@ -69,7 +70,7 @@ fn recording_holds_plots_rig_context_and_layout_at_their_rates() {
     let widths: Vec<usize> = SCALAR_ENTITIES.iter().map(|e| rrd.scalars[*e][0].1.len()).collect();
     assert_eq!(widths, [1, 1, 2, 2, 2, 1, 2, 2]);
     // The closed-form line: every 1 s plus t = 0: 61 points.
-    let line = &rrd.scalars[gyro_rig::output::paths::ANALYTIC_PATH];
+    let line = &rrd.scalars[gyro_rig::instruments::directional_gyro::paths::ANALYTIC_PATH];
     assert!(
         (line.len() as f64 - (DURATION_S / record::ANALYTIC_LINE_EVERY_S + 1.0)).abs() <= 1.0,
         "{} line points",
@@ -117,7 +118,7 @@ fn recording_holds_plots_rig_context_and_layout_at_their_rates() {
 fn logged_azimuth_is_the_runs_samples_and_its_trend_is_the_summary_drift() {
     let (out, rrd, _) = recorded_run("recording-drift");
     let s = &out.summary;
-    let alpha = &rrd.scalars[gyro_rig::output::paths::ALPHA_PATH];
+    let alpha = &rrd.scalars[gyro_rig::instruments::directional_gyro::paths::ALPHA_PATH];
     let alpha0 = out.samples.alpha_rad[0];
     // The file holds exactly the run's samples: same times (ns resolution of the timeline:
     // 1e-9 s) and values (f64 degrees: 1e-12 deg is ~1e4 ulps at 0.1°, far above rounding).
@@ -146,7 +147,7 @@ fn logged_azimuth_is_the_runs_samples_and_its_trend_is_the_summary_drift() {
     // (t = 20 s is 20.000000000000004 in the run) and change the fit by ~1e-7.
     let t = out.samples.t_s.clone();
     let a: Vec<f64> = alpha.iter().map(|(_, v)| rad(v[0])).collect();
-    let w = s.estimation_window_s.expect("window");
+    let w = s.head.estimation_window_s.expect("window");
     let sigma = 1.0; // motion.frequency_rad_s of the paper scenario
     let fit = drift::fit_trend(&t, &a, w[0], w[1], &[sigma, 2.0 * sigma]).expect("fit");
     let t_last = *t.last().unwrap();
@@ -174,8 +175,11 @@ fn logged_azimuth_is_the_runs_samples_and_its_trend_is_the_summary_drift() {
 
     // The closed-form line ends at the last sample time with ω_analytic·t (exact closed form;
     // 1e-9 relative covers f64 rounding of rate × time).
-    let (t_line, v_line) =
-        rrd.scalars[gyro_rig::output::paths::ANALYTIC_PATH].last().unwrap().clone();
+    let (t_line, v_line) = rrd.scalars
+        [gyro_rig::instruments::directional_gyro::paths::ANALYTIC_PATH]
+        .last()
+        .unwrap()
+        .clone();
     assert!((t_line - t_last).abs() < 1e-9, "line ends at {t_line}, samples at {t_last}");
     let want = s.analytic.drift_deg_per_h / 3600.0 * t_last;
     assert!(
@@ -205,7 +209,7 @@ fn spawn_without_a_viewer_fails_with_a_clear_input_error_and_writes_nothing() {
         }),
         ..Default::default()
     };
-    let err = experiment::run(&s, &opts).expect_err("spawning a missing viewer must fail");
+    let err = pipeline::run(&s, &opts).expect_err("spawning a missing viewer must fail");
     let msg = err.to_string();
     println!("{msg}");
     assert!(msg.contains("--spawn") && msg.contains("cannot start the rerun viewer"), "{msg}");
@@ -226,7 +230,7 @@ fn connect_with_a_malformed_url_is_an_input_error() {
         live: Some(Live::Connect("localhost:9876".into())),
         ..Default::default()
     };
-    let err = experiment::run(&s, &opts).expect_err("malformed URL");
+    let err = pipeline::run(&s, &opts).expect_err("malformed URL");
     println!("{err}");
     assert!(err.to_string().contains("--connect \"localhost:9876\""), "{err}");
     assert_eq!(err.exit_code(), 2);
@@ -241,12 +245,12 @@ fn transform_rate_is_capped_at_the_scalar_rate() {
         &["sim.duration_s=10", "sim.settle_s=1", "sim.record_hz=10"],
     );
     let dir = out_dir("recording-capped");
-    let out = experiment::run(
+    let out = pipeline::run(
         &s,
         &RunOptions { out_dir: Some(dir), record: true, live: None, ..Default::default() },
     )
     .expect("run");
-    let rrd = record::read_back(std::path::Path::new(&out.summary.recording.unwrap())).unwrap();
+    let rrd = read_back(std::path::Path::new(&out.summary.head.recording.unwrap())).unwrap();
     for e in [MOVING_BODIES[0], SCALAR_ENTITIES[0]] {
         let n = rrd.temporal_rows[e] as f64;
         assert!((n - 100.0).abs() <= 1.0, "{e}: {n} rows at 10 Hz for 10 s");
@@ -274,12 +278,12 @@ fn one_hour_at_default_rates_extrapolates_to_at_most_50_mb() {
         );
         assert_eq!((s.sim.record_hz, s.sim.transform_hz), (50.0, 25.0), "not the default rates");
         let dir = out_dir(name);
-        let out = experiment::run(
+        let out = pipeline::run(
             &s,
             &RunOptions { out_dir: Some(dir), record: true, live: None, ..Default::default() },
         )
         .expect("run");
-        std::fs::metadata(out.summary.recording.unwrap()).unwrap().len() as f64
+        std::fs::metadata(out.summary.head.recording.unwrap()).unwrap().len() as f64
     };
     let (s20, s60) = (size(20.0, "recording-size-20"), size(60.0, "recording-size-60"));
     let per_s = (s60 - s20) / 40.0;

@@ -295,7 +295,7 @@ fn acceleration_error_matches_its_closed_form() {
         );
         worst = worst.max(rel(mb, cf.pitch_error_rad));
     }
-    // Measured: 1.9e-6, 3.6e-5, 2.2e-6, 1.1e-4.
+    // Measured: 1.9e-6, 7.6e-5, 2.2e-6, 1.1e-4.
     assert!(worst < 3e-4, "{worst}");
 }
 

@@ -6,3 +6,6 @@ pub mod erection;
 pub mod keys;
 pub mod plant;
 pub mod theory;
+
+#[cfg(test)]
+mod theory_tests;

@@ -11,8 +11,8 @@ use crate::motion::{self, DeckMotion, DeckState, N_DECK, PITCH, ROLL, YAW};
 use crate::physics::deck_drive::{
     DECK_DRIVES, DECK_JOINTS, DECK_PD_BANDWIDTH_RAD_S, deck_controls,
 };
-use crate::physics::plant::Plant;
-use crate::physics::sensor::specific_force_at;
+use crate::physics::model::inertia_about;
+use crate::physics::specific_force::specific_force_at;
 use mujoco_rs::prelude::*;
 use nalgebra::{Complex, Rotation3, Vector3};
 
@@ -428,14 +428,14 @@ fn params(m: &MjModel, ids: &Ids, origin: &str) -> Result<Params, RigError> {
     let (outer, housing, rotor) =
         (body(m, "outer_gimbal", origin)?, body(m, "housing", origin)?, body(m, "rotor", origin)?);
     let (x, y, z) = (Vector3::x(), Vector3::y(), Vector3::z());
-    let j = Plant::inertia_about(m, rotor, z) + m.dof_armature()[ids.spin_dof];
+    let j = inertia_about(m, rotor, z) + m.dof_armature()[ids.spin_dof];
     let h = j * omega;
-    let i_inner = Plant::inertia_about(m, housing, x)
-        + Plant::inertia_about(m, rotor, x)
+    let i_inner = inertia_about(m, housing, x)
+        + inertia_about(m, rotor, x)
         + m.dof_armature()[ids.inner_dof];
-    let i_outer = Plant::inertia_about(m, outer, y)
-        + Plant::inertia_about(m, housing, y)
-        + Plant::inertia_about(m, rotor, y)
+    let i_outer = inertia_about(m, outer, y)
+        + inertia_about(m, housing, y)
+        + inertia_about(m, rotor, y)
         + m.dof_armature()[ids.outer_dof];
     let kv = m.actuator_gainprm()[ids.spin_act][0] * m.actuator_gear()[ids.spin_act][0].powi(2);
     Ok(Params {

@@ -21,7 +21,7 @@
 
 use crate::instruments::vertical_gyro::erection::{Erection, Gates, sensed_tilt};
 use crate::motion::DeckMotion;
-use crate::physics::sensor::specific_force_at;
+use crate::physics::specific_force::specific_force_at;
 use nalgebra::{Complex, Vector3};
 
 /// Integration step (s): RK4 on the rolling (σ ≤ 1.5 rad/s) and a turn (ψ̇ ≤ 0.1 rad/s) at

@@ -31,7 +31,7 @@ use crate::instruments::vertical_gyro::theory::straight::{
     self, Leg, LegState, straight_apparent, straight_drift,
 };
 use crate::motion::{DeckState, EAST, NORTH, ROLL, YAW};
-use crate::physics::sensor::specific_force_at;
+use crate::physics::specific_force::specific_force_at;
 use nalgebra::{Complex, Vector3};
 
 /// The turn angles at which the error is given (deg).
@@ -146,7 +146,7 @@ impl Turn {
     /// When the heading has turned by `angle` (rad) from its value at `start_s`: in the steady
     /// part at start + T/2 + angle/|r| (a ramp turns the heading by r·T/2), else by bisection
     /// in the roll-out; `None` if it never turns that far.
-    fn time_of_angle(&self, angle: f64) -> Option<f64> {
+    pub fn time_of_angle(&self, angle: f64) -> Option<f64> {
         let r = self.rate_rad_s.abs();
         let steady = self.start_s + 0.5 * self.ramp_s + angle / r;
         if steady <= self.end_s {

@@ -1,0 +1,454 @@
+//! The gyro-compass's pipeline, as the directional gyro's in `experiment`: set up (the deck
+//! over the rotating Earth, the plant, the closed forms) → advance (per step: deck drive,
+//! damping torquer, `mj_step`; at the observation rate: the spin axis in the level frame) →
+//! summarise (the swing fitted, the heading error over the window) → write (the recording,
+//! the plots and the summary JSON: `compass::record`).
+
+use crate::base::error::RigError;
+use crate::base::units::{deg, rad, wrap_pi};
+use crate::config::resolve::Resolved;
+use crate::estimate::swing::{Swing, fit_swing};
+use crate::instrument::options::RunOptions;
+use crate::instrument::summary::Head;
+use crate::instruments::gyrocompass::config::Compass;
+use crate::instruments::gyrocompass::plant::{CompassPlant, Params};
+use crate::instruments::gyrocompass::record::RunWriter;
+use crate::instruments::gyrocompass::rolling::{rolling_at, with_rolling};
+use crate::instruments::gyrocompass::summary::{CompassMeasured, CompassModel, CompassSummary};
+use crate::instruments::gyrocompass::theory::forms::{CompassAnalytic, Forms, LevelRates};
+use crate::instruments::gyrocompass::torquer::{Electric, Torquer};
+use crate::motion::{DeckMotion, N_DECK, YAW};
+use nalgebra::Vector3;
+use std::time::Instant;
+
+/// The band about the settle point within which the compass counts as settled (deg): the
+/// settle-point accuracy type-approval asks of a marine compass, of the order of 1°.
+pub const SETTLE_WITHIN_DEG: f64 = 1.0;
+
+/// The observed series, one entry per observation.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Samples {
+    pub t_s: Vec<f64>,
+    /// Spin axis' azimuth East of true North and tilt (North end up) in the level frame (rad).
+    pub azimuth_rad: Vec<f64>,
+    pub tilt_rad: Vec<f64>,
+    /// Indication minus true heading (rad).
+    pub heading_error_rad: Vec<f64>,
+}
+
+impl Samples {
+    /// The latest observation: [t (s), azimuth, tilt, heading error (rad)].
+    pub fn last(&self) -> [f64; 4] {
+        let i = self.t_s.len() - 1;
+        [self.t_s[i], self.azimuth_rad[i], self.tilt_rad[i], self.heading_error_rad[i]]
+    }
+}
+
+impl crate::instrument::options::Samples for Samples {
+    fn series(&self) -> Vec<crate::instrument::options::Series> {
+        let one = |name, v: &Vec<f64>| crate::instrument::options::Series {
+            name,
+            columns: 1,
+            values: v.clone(),
+        };
+        vec![
+            one("t_s", &self.t_s),
+            one("azimuth_rad", &self.azimuth_rad),
+            one("tilt_rad", &self.tilt_rad),
+            one("heading_error_rad", &self.heading_error_rad),
+        ]
+    }
+
+    /// The heading error and the spin axis' tilt (deg).
+    fn trace(&self) -> [Vec<(f64, f64)>; 2] {
+        let series = |v: &[f64]| -> Vec<(f64, f64)> {
+            self.t_s.iter().zip(v).map(|(&t, &x)| (t, deg(x))).collect()
+        };
+        [series(&self.heading_error_rad), series(&self.tilt_rad)]
+    }
+
+    fn as_any(&self) -> &dyn std::any::Any {
+        self
+    }
+}
+
+/// A finished compass run.
+#[derive(Debug, Clone)]
+pub struct CompassRun {
+    pub summary: CompassSummary,
+    pub samples: Samples,
+}
+
+/// Runs a gyro-compass scenario, resolved (`inputs`), with its `[compass]` keys, as `out` says
+/// (its outputs, provenance and watch; the compass takes no law of the caller's, which its
+/// `Instrument::run` refuses before).
+pub fn run(inputs: &Resolved, c: &Compass, out: &RunOptions) -> Result<CompassRun, RigError> {
+    let wall = Instant::now();
+    if let Some(dir) = &out.out_dir {
+        let hash = &inputs.written.hash;
+        let overwrite = out.invocation.overwrite;
+        crate::output::provenance::check_overwrite(dir, &inputs.name, hash, overwrite)?;
+        crate::output::files::prepare_dir(dir)?;
+    }
+    crate::physics::messages::take();
+    let motion = DeckMotion::new(&inputs.deck, &inputs.vehicle, inputs.span.duration_s);
+    let mut plant = CompassPlant::new(&inputs.plant, c)?;
+    let start = (rad(c.initial_azimuth_deg), rad(c.initial_tilt_deg));
+    plant.reset(&motion, start);
+    let dt = plant.timestep_s;
+    let n_steps = (inputs.span.duration_s / dt).round() as u64;
+    let obs_every = ((1.0 / (inputs.outputs.record_hz * dt)).round() as u64).max(1);
+    let mut torquer = match c.electric_filter_s() {
+        None => Torquer::Pendulous { damping_n_m_rad: plant.params.design.damping_n_m_rad },
+        Some(filter_s) => Torquer::Electric(Electric {
+            pendulous_n_m: plant.params.design.pendulous_n_m,
+            damping_n_m_rad: plant.params.design.damping_n_m_rad,
+            filter_s,
+            offset_m: inputs.plant.offset_m,
+            filtered_rad: None,
+        }),
+    };
+    let mut smp = Samples::default();
+    let mut track = (0.0f64, 0.0f64);
+    let mut stop: Option<(f64, String)> = None;
+    let mut interrupted = false;
+    let mut warnings = Vec::new();
+    observe(&plant, &motion, 0.0, &mut smp);
+    let sinks = (out.out_dir.as_deref().filter(|_| out.record), out.live.as_ref());
+    let mut writer = RunWriter::open(inputs, &plant, sinks, &level_rates(inputs, &motion, 0.0))?;
+    let params = plant.params;
+    let settle = |t: f64| settle_point_deg(inputs, &params, &motion, t);
+    writer.observe(&plant, &motion, smp.last(), settle(0.0))?;
+    let mut steps = 0u64;
+    let bar = crate::output::progress::progress_bar(
+        inputs.span.duration_s.ceil() as u64,
+        "s simulated",
+        out.progress,
+    );
+    while steps < n_steps {
+        let t = steps as f64 * dt;
+        let (mid, gravity) = motion.joints_and_gravity(t + 0.5 * dt);
+        plant.set_gravity(&gravity);
+        plant.drive_deck(&mid, 0.5 * dt);
+        // The torquer (compass::torquer): from the spin axis' tilt now (the level frame of
+        // the same instant as the state: the frame turns at ω_N, so a half-step apart would
+        // lean the tilt by ω_N·dt/2), held over the step.
+        let up = motion.level(t).r_level * Vector3::z();
+        let tau = torquer.torque(&plant.spin_axis_world(), &up, dt, (&mid, &gravity));
+        plant.set_sphere_torque(&tau);
+        plant.step();
+        steps += 1;
+        if !steps.is_multiple_of(obs_every) && steps != n_steps {
+            continue;
+        }
+        plant.wrap_spin();
+        let t_now = steps as f64 * dt;
+        if !plant.healthy() {
+            stop = Some((t_now, "non-finite state or MuJoCo bad-acceleration warning".into()));
+            break;
+        }
+        observe(&plant, &motion, t_now, &mut smp);
+        writer.observe(&plant, &motion, smp.last(), settle(t_now))?;
+        let want = motion.joints(t_now).q;
+        let got = plant.deck_q();
+        for k in 0..N_DECK {
+            let e = (want[k] - got[k]).abs();
+            if k < YAW { track.1 = track.1.max(e) } else { track.0 = track.0.max(e) }
+        }
+        if crate::base::interrupt::requested().is_some() {
+            interrupted = true;
+            break;
+        }
+        if let Some(why) = out.monitor.as_ref().and_then(|m| m.stop_reason()) {
+            warnings.push(format!("stopped at t = {t_now:.3} s: {why}"));
+            interrupted = true;
+            break;
+        }
+        if let Some(m) = &out.monitor {
+            m.set_progress(t_now as u64);
+        }
+        if let Some(b) = &bar {
+            b.set_position(t_now as u64);
+        }
+    }
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    warnings.extend(crate::physics::messages::take());
+    let end_s = steps as f64 * dt;
+    let mut summary =
+        summarise((inputs, c), &plant, &motion, &smp, (steps, end_s), track, warnings);
+    let h = &mut summary.head;
+    h.diverged = stop.is_some();
+    h.diverged_at_s = stop.as_ref().map(|x| x.0);
+    h.divergence_reason = stop.map(|x| x.1);
+    h.interrupted = interrupted;
+    h.provenance.origin = out.invocation.origin.clone();
+    h.provenance.overrides = out.invocation.overrides.clone();
+    h.wall_time_s = wall.elapsed().as_secs_f64();
+    let series = [&smp.t_s[..], &smp.azimuth_rad, &smp.tilt_rad, &smp.heading_error_rad];
+    let plots_dir = out.out_dir.as_deref().filter(|_| out.plots);
+    writer.finish(inputs, series, &mut summary, plots_dir)?;
+    summary.head.wall_time_s = wall.elapsed().as_secs_f64();
+    if let Some(dir) = &out.out_dir {
+        let json = crate::instrument::summary::InstrumentSummary::json(&summary, true);
+        crate::output::files::write_atomic(
+            &dir.join(format!("{}.json", inputs.name)),
+            json.as_bytes(),
+        )?;
+    }
+    Ok(CompassRun { summary, samples: smp })
+}
+
+/// One observation: the spin axis in the level frame at `t`, and the heading error.
+fn observe(plant: &CompassPlant, motion: &DeckMotion, t: f64, smp: &mut Samples) {
+    let h = motion.level(t).r_level.inverse() * plant.spin_axis_world();
+    let azimuth = h.x.atan2(h.y);
+    smp.t_s.push(t);
+    smp.azimuth_rad.push(azimuth);
+    smp.tilt_rad.push(h.z.clamp(-1.0, 1.0).asin());
+    // The card is fixed to the sphere, its North on the spin axis: the bow reads ψ − α.
+    smp.heading_error_rad.push(wrap_pi(-azimuth));
+}
+
+/// The level frame's rates and North specific force at `t` from the run's resolved motion.
+pub fn level_rates(s: &Resolved, motion: &DeckMotion, t: f64) -> LevelRates {
+    let lat = motion.latitude_rad(t).unwrap_or(rad(s.vehicle.latitude_deg));
+    let (_, speed, _) = motion.speed.eval(t);
+    let (se, ce) = motion.heading_at(t).0.sin_cos();
+    let level = motion.level(t);
+    let f = level.r_level.inverse() * (level.acceleration_m_s2 - level.gravity_m_s2);
+    LevelRates::moving(lat, (speed * ce, speed * se), (f.y, f.x))
+}
+
+/// The series the swing is fitted to on a moving deck: running means over the deck's period
+/// (the samples in each span of `period_s`, at their mean time). The spin axis follows the
+/// sea's accelerations at their own frequencies (the gyro's precession under the pivot's
+/// fore-and-aft acceleration, 0.05° at 0.22 m/s²), which would otherwise make the crossings
+/// that start the fit; an 84-minute swing loses 4e-6 of its amplitude to an 8-s mean.
+fn sea_averaged(t: &[f64], y: &[f64], period_s: f64) -> (Vec<f64>, Vec<f64>) {
+    let dt = if t.len() > 1 { (t[t.len() - 1] - t[0]) / (t.len() - 1) as f64 } else { 0.0 };
+    let n = if dt > 0.0 { ((period_s / dt).round() as usize).max(1) } else { 1 };
+    if n <= 1 || n >= t.len() {
+        return (t.to_vec(), y.to_vec());
+    }
+    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
+    (t.windows(n).map(mean).collect(), y.windows(n).map(mean).collect())
+}
+
+/// The observation times of a run of `s` with timestep `dt_s` (s): the first at 0, then every
+/// `round(1/(record_hz·dt))` steps, and the last step, as [`run`] samples them.
+pub fn sample_times(s: &Resolved, dt_s: f64) -> Vec<f64> {
+    let n_steps = (s.span.duration_s / dt_s).round() as u64;
+    let every = ((1.0 / (s.outputs.record_hz * dt_s)).round() as u64).max(1);
+    let mut steps: Vec<u64> = (0..).map(|i| i * every).take_while(|&k| k < n_steps).collect();
+    steps.push(n_steps);
+    steps.into_iter().map(|k| k as f64 * dt_s).collect()
+}
+
+/// The estimation window [sim.settle_s, end] as a finished run samples it (its first and last
+/// sample times), so that the closed forms can be had without running ([`closed_forms`]);
+/// `None` when no sample is in it.
+pub fn planned_window(s: &Resolved, dt_s: f64) -> Option<[f64; 2]> {
+    let t = sample_times(s, dt_s);
+    let first = t.iter().copied().find(|&x| x >= s.span.settle_s)?;
+    Some([first, *t.last()?])
+}
+
+/// The compass's measured fields from its observed series: the swing fitted over the whole
+/// series, the heading error's and tilt's means over [settle_s, end], the settling time to
+/// [`SETTLE_WITHIN_DEG`]; with the window's first and last sample times. On a moving deck
+/// (`sea_period_s`, the deck motion's common period) the swing is fitted to the sea-averaged
+/// azimuth (`sea_averaged`). `model` is the compass as simulated.
+pub fn measure(
+    smp: &Samples,
+    (settle_s, sea_period_s): (f64, Option<f64>),
+    model: CompassModel,
+) -> (CompassMeasured, Option<[f64; 2]>) {
+    let window: Vec<usize> = (0..smp.t_s.len()).filter(|&i| smp.t_s[i] >= settle_s).collect();
+    let mean = |v: &[f64]| {
+        (!window.is_empty())
+            .then(|| window.iter().map(|&i| v[i]).sum::<f64>() / window.len() as f64)
+    };
+    let swing: Option<Swing> = match sea_period_s {
+        None => fit_swing(&smp.t_s, &smp.azimuth_rad),
+        Some(period) => {
+            let (t, a) = sea_averaged(&smp.t_s, &smp.azimuth_rad, period);
+            fit_swing(&t, &a)
+        }
+    };
+    let within = rad(SETTLE_WITHIN_DEG);
+    let settled_at = swing.filter(|f| f.decay_per_s > 0.0).and_then(|f| {
+        let last_off =
+            (0..smp.t_s.len()).rev().find(|&i| (smp.azimuth_rad[i] - f.settle).abs() > within);
+        match last_off {
+            None => Some(0.0),
+            Some(i) if i + 1 < smp.t_s.len() => Some(smp.t_s[i]),
+            Some(_) => None,
+        }
+    });
+    let measured = CompassMeasured {
+        heading_error_deg: mean(&smp.heading_error_rad).map(deg),
+        settle_heading_error_deg: swing.map(|f| deg(-f.settle)),
+        period_s: swing.map(|f| f.period_s()),
+        damping_ratio: swing.map(|f| f.damping_ratio()),
+        swing_ratio: swing.map(|f| (-std::f64::consts::PI * f.decay_per_s / f.freq_rad_s).exp()),
+        settling_time_s: settled_at,
+        settle_within_deg: SETTLE_WITHIN_DEG,
+        settle_tilt_deg: mean(&smp.tilt_rad).map(deg),
+        swing_fit_rms_deg: swing.map(|f| deg(f.rms)),
+        compass_model: model,
+        manoeuvre: None,
+    };
+    let window_s = window.first().zip(window.last()).map(|(&a, &b)| [smp.t_s[a], smp.t_s[b]]);
+    (measured, window_s)
+}
+
+/// The compass as simulated, for its summary.
+pub fn model_summary(p: &crate::instruments::gyrocompass::plant::Params) -> CompassModel {
+    CompassModel {
+        h_n_m_s: p.design.h_n_m_s,
+        pendulous_moment_n_m: p.design.pendulous_n_m,
+        damping_torque_n_m_per_rad: p.design.damping_n_m_rad,
+        pendulum_length_m: p.pendulum_length_m,
+        nutation_rad_s: p.nutation_rad_s,
+        roll_pendulum_rad_s: p.roll_pendulum_rad_s,
+        design: if p.design.level_filter_s.is_some() { "electric" } else { "pendulous" },
+        level_filter_s: p.design.level_filter_s,
+    }
+}
+
+/// The closed forms of the settle point at `t`: the level frame's rates then and the rolling
+/// error of the deck's harmonics ([`with_rolling`]).
+fn forms_at(s: &Resolved, p: &Params, motion: &DeckMotion, t: f64) -> (Option<f64>, Forms) {
+    let rates = level_rates(s, motion, t);
+    with_rolling(rolling_at(s, p, motion, t), &p.design, (Forms::new(&p.design, &rates), &rates))
+}
+
+/// The settle point's heading error (deg): speed, damping and apparent-vertical errors and the
+/// rolling error (none where it has no closed form).
+fn heading_error_deg(forms: &Forms, rolling_rad: Option<f64>) -> f64 {
+    forms.heading_error_deg() + rolling_rad.map(deg).unwrap_or(0.0)
+}
+
+/// The closed-form settle point at `t` (deg): the heading error and the tilt, as the summary's
+/// `analytic` gives them at the window's middle ([`closed_forms`]); what the recording and the
+/// plots draw beside the measured ones.
+pub fn settle_point_deg(s: &Resolved, p: &Params, motion: &DeckMotion, t: f64) -> (f64, f64) {
+    let (rolling_rad, forms) = forms_at(s, p, motion, t);
+    (heading_error_deg(&forms, rolling_rad), deg(forms.settle_tilt_rad))
+}
+
+/// The closed forms of a run of `s` on the compass `p` as simulated, at the middle of its
+/// estimation window `window_s` (the settling time from the release `compass.initial_*` with
+/// the level frame's rates at t = 0).
+pub fn closed_forms(
+    (s, c): (&Resolved, &Compass),
+    p: &crate::instruments::gyrocompass::plant::Params,
+    motion: &DeckMotion,
+    window_s: Option<[f64; 2]>,
+) -> CompassAnalytic {
+    let t_mid = window_s.map_or(0.0, |[a, b]| 0.5 * (a + b));
+    let (rolling_rad, forms) = forms_at(s, p, motion, t_mid);
+    let rolling_deg = rolling_rad.map(deg);
+    let start = (rad(c.initial_azimuth_deg), rad(c.initial_tilt_deg));
+    CompassAnalytic {
+        heading_error_deg: heading_error_deg(&forms, rolling_rad),
+        rolling_error_deg: rolling_deg,
+        speed_error_deg: deg(forms.speed_error_rad),
+        damping_error_deg: deg(forms.damping_error_rad),
+        vertical_error_deg: deg(forms.vertical_error_rad),
+        period_s: 2.0 * std::f64::consts::PI / forms.damped_rad_s,
+        undamped_period_s: 2.0 * std::f64::consts::PI / forms.omega0_rad_s,
+        damping_ratio: forms.damping_ratio,
+        swing_ratio: forms.swing_ratio(),
+        // The electric design's filter adds a third mode the two-mode envelope leaves out.
+        settling_time_s: p
+            .design
+            .level_filter_s
+            .is_none()
+            .then(|| {
+                forms.settling_time_s(
+                    &p.design,
+                    &level_rates(s, motion, 0.0),
+                    start,
+                    rad(SETTLE_WITHIN_DEG),
+                )
+            })
+            .flatten(),
+        settle_tilt_deg: deg(forms.settle_tilt_rad),
+        manoeuvre: crate::instruments::gyrocompass::manoeuvre::forms(
+            (&s.vehicle, s.span.duration_s),
+            &p.design,
+            motion,
+            &|t| level_rates(s, motion, t),
+        ),
+    }
+}
+
+/// The summary: the swing fitted over the whole run, the heading error over the window
+/// [sim.settle_s, end], and the closed forms at the window's middle.
+fn summarise(
+    (s, c): (&Resolved, &Compass),
+    plant: &CompassPlant,
+    motion: &DeckMotion,
+    smp: &Samples,
+    (steps, end_s): (u64, f64),
+    (track_rad, track_m): (f64, f64),
+    warnings: Vec<String>,
+) -> CompassSummary {
+    let p = &plant.params;
+    let sea_period_s = motion.period_s();
+    let (measured, window_s) = measure(smp, (s.span.settle_s, sea_period_s), model_summary(p));
+    let analytic = closed_forms((s, c), p, motion, window_s);
+    let (mut measured, mut warnings) = (measured, warnings);
+    let after = crate::instruments::gyrocompass::manoeuvre::summarise(
+        (&s.vehicle, s.span.duration_s),
+        &p.design,
+        &|t| level_rates(s, motion, t),
+        (&smp.t_s, &smp.heading_error_rad),
+    );
+    measured.manoeuvre = after.measured;
+    warnings.extend(after.warnings);
+    compass_summary(
+        s,
+        plant,
+        (steps, end_s),
+        (track_rad, track_m),
+        window_s,
+        measured,
+        analytic,
+        warnings,
+    )
+}
+
+/// The compass run's summary: the head (time, steps, deck tracking, the window, warnings,
+/// provenance; how it ended is set by [`run`]) and the compass's own fields and closed forms.
+#[allow(clippy::too_many_arguments)]
+fn compass_summary(
+    s: &Resolved,
+    plant: &CompassPlant,
+    (steps, end_s): (u64, f64),
+    (track_rad, track_m): (f64, f64),
+    window_s: Option<[f64; 2]>,
+    measured: CompassMeasured,
+    analytic: CompassAnalytic,
+    warnings: Vec<String>,
+) -> CompassSummary {
+    let head = Head {
+        scenario: s.name.clone(),
+        instrument: crate::instruments::gyrocompass::part::PART.name.into(),
+        sim_time_s: end_s,
+        steps,
+        wall_time_s: 0.0,
+        timestep_s: plant.timestep_s,
+        true_speed_m_s: s.vehicle.speed_profile().eval(end_s).1,
+        deck_tracking_error_rad: track_rad,
+        deck_tracking_error_m: track_m,
+        estimation_window_s: window_s,
+        warnings,
+        provenance: crate::output::provenance::provenance(&s.written),
+        ..Head::default()
+    };
+    CompassSummary { head, measured, analytic }
+}
