@@ -52,6 +52,15 @@ pub const SCENARIOS: &[(&str, &str)] = &[
         include_str!("../../scenarios/turn-coordinated-positional.toml"),
     ),
     ("two-harmonic-positional", include_str!("../../scenarios/two-harmonic-positional.toml")),
+    ("vertical-acceleration-0-60", include_str!("../../scenarios/vertical-acceleration-0-60.toml")),
+    ("vertical-erection-5deg", include_str!("../../scenarios/vertical-erection-5deg.toml")),
+    ("vertical-marine-rolling", include_str!("../../scenarios/vertical-marine-rolling.toml")),
+    ("vertical-sea-state-rough", include_str!("../../scenarios/vertical-sea-state-rough.toml")),
+    ("vertical-turn-360-3dps", include_str!("../../scenarios/vertical-turn-360-3dps.toml")),
+    (
+        "vertical-turn-360-3dps-cutout",
+        include_str!("../../scenarios/vertical-turn-360-3dps-cutout.toml"),
+    ),
 ];
 
 /// The built-in models, by the name that follows [`PREFIX`].
@@ -59,6 +68,7 @@ pub const MODELS: &[(&str, &str)] = &[
     ("directional_gyro", include_str!("../../models/directional_gyro.xml")),
     ("gyrocompass", include_str!("../../models/gyrocompass.xml")),
     ("marine_dg", include_str!("../../models/marine_dg.xml")),
+    ("vertical_gyro", include_str!("../../models/vertical_gyro.xml")),
 ];
 
 /// Data files the built-in scenarios name (`motion.file`), by file name.

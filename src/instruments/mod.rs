@@ -18,7 +18,7 @@ use std::sync::RwLock;
 
 /// The rig's own instruments; the first is the default (a scenario that names none).
 pub static ALL: &[&dyn Instrument] =
-    &[&directional_gyro::DirectionalGyro, &gyrocompass::Gyrocompass];
+    &[&directional_gyro::DirectionalGyro, &gyrocompass::Gyrocompass, &vertical_gyro::VerticalGyro];
 
 /// Instruments registered by a program built on the rig (its own crate's), after [`ALL`].
 static EXTRA: RwLock<Vec<&'static dyn Instrument>> = RwLock::new(Vec::new());

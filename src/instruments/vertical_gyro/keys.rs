@@ -2,14 +2,19 @@
 //! and what each means (docs/vertical-gyro.md#the-vertical-keys), and the erection system
 //! they resolve to.
 
+use crate::base::error::RigError;
 use crate::base::units::rad;
-use crate::config::messages::num;
+use crate::config::messages::{num, plain_message, value_at};
+use crate::config::scenario::Scenario;
 use crate::instruments::vertical_gyro::erection::{
     DEFAULT_DEAD_BAND_DEG, DEFAULT_ERECTED_WITHIN_DEG, DEFAULT_FAST_RATE_DEG_PER_MIN,
     DEFAULT_FAST_TIME_CONSTANT_S, DEFAULT_LEVEL_TIME_CONSTANT_S, DEFAULT_RATE_DEG_PER_MIN,
     DEFAULT_TIME_CONSTANT_S, Erection, Law, rad_s_from_deg_per_min,
 };
 use serde::{Deserialize, Serialize};
+
+/// The table's name in a scenario.
+pub const TABLE: &str = "vertical";
 
 /// `vertical.erection`.
 #[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default)]
@@ -142,6 +147,45 @@ impl Vertical {
         e.cutout_specific_force_g = self.cutout_specific_force_g;
         e.level_time_constant_s = self.level_time_constant_s;
         e
+    }
+}
+
+impl Vertical {
+    /// `[vertical]` as the scenario gave it, read and checked: bad input names the key
+    /// (`vertical.KEY`), the value and the allowed range.
+    pub fn read(table: &toml::Value) -> Result<Vertical, String> {
+        let v: Vertical = serde_path_to_error::deserialize(table.clone()).map_err(|e| {
+            let path = format!("{TABLE}.{}", e.path());
+            let shown = table
+                .as_table()
+                .and_then(|t| value_at(t, &e.path().to_string()))
+                .map(|v| format!(" = {v}"))
+                .unwrap_or_default();
+            format!("key {path}{shown}: {}", plain_message(&path, e.inner().message().trim()))
+        })?;
+        v.validate()?;
+        Ok(v)
+    }
+
+    /// The table written back: only the keys off their defaults; `None` when none is.
+    pub fn canonical(&self) -> Option<toml::Value> {
+        if self.is_default() {
+            return None;
+        }
+        let mut t = toml::Value::try_from(self).expect("the table serialises");
+        let d = toml::Value::try_from(Vertical::default()).expect("the table serialises");
+        if let (Some(t), Some(d)) = (t.as_table_mut(), d.as_table()) {
+            t.retain(|k, v| d.get(k) != Some(v));
+        }
+        Some(t)
+    }
+
+    /// The scenario's `[vertical]` (defaults where it has none).
+    pub fn of(s: &Scenario) -> Result<Vertical, RigError> {
+        match s.tables.get(TABLE) {
+            None => Ok(Vertical::default()),
+            Some(t) => Vertical::read(t).map_err(RigError::input),
+        }
     }
 }
 

@@ -11,13 +11,14 @@ use crate::motion::{self, DeckMotion, DeckState, N_DECK, PITCH, ROLL, YAW};
 use crate::physics::deck_drive::{
     DECK_DRIVES, DECK_JOINTS, DECK_PD_BANDWIDTH_RAD_S, deck_controls,
 };
-use crate::physics::model::inertia_about;
+use crate::physics::model::{inertia_about, load_model};
 use crate::physics::specific_force::specific_force_at;
 use mujoco_rs::prelude::*;
 use nalgebra::{Complex, Rotation3, Vector3};
 
-/// The built-in model's MJCF.
-pub const MODEL_XML: &str = include_str!("../../../models/vertical_gyro.xml");
+/// The built-in model (`sim.model_path` default): models/vertical_gyro.xml, carried by the
+/// binary (`config::builtin`).
+pub const BUILTIN_MODEL: &str = "builtin:vertical_gyro";
 
 /// How to load and step the model.
 #[derive(Debug, Clone, PartialEq)]
@@ -96,13 +97,9 @@ impl VgPlant {
     /// Loads the model, sets timestep, integrator and the gimbal centre's height, and checks
     /// the timestep against the model's fastest modes (ω·dt ≤ the rig's bound).
     pub fn new(s: &Settings) -> Result<VgPlant, RigError> {
-        let origin = s.model_path.as_deref().unwrap_or("models/vertical_gyro.xml");
-        crate::physics::messages::install();
-        let model = match &s.model_path {
-            None => MjModel::from_xml_string(MODEL_XML),
-            Some(p) => MjModel::from_xml(p),
-        }
-        .map_err(|e| RigError::input(format!("model {origin}: {e}")))?;
+        let origin = s.model_path.as_deref().unwrap_or(BUILTIN_MODEL);
+        let model =
+            load_model(origin).map_err(|e| RigError::input(format!("model {origin}: {e}")))?;
         let mut m = Box::new(model);
         let ids = resolve(&m, origin)?;
         m.opt_mut().timestep = s.timestep_s;
@@ -359,6 +356,28 @@ fn axes(r_deck: &Rotation3<f64>, q_o: f64) -> (Vector3<f64>, Vector3<f64>) {
     (a_o, a_i)
 }
 
+/// Every breach of the model contract in a loaded MJCF (docs/vertical-gyro.md#the-model): the
+/// deck chain, the gimbal and spin joints about their axes, the torquers, the bodies and the
+/// rotor's speed; empty when it meets it.
+pub fn contract_problems(m: &MjModel) -> Vec<String> {
+    let mut out = Vec::new();
+    let plain = |e: RigError| match e {
+        RigError::Input(m) | RigError::Other(m) | RigError::Controller(m) => m,
+    };
+    if let Err(e) = resolve(m, "the model") {
+        out.push(plain(e));
+    }
+    for name in ["instrument", "outer_gimbal", "housing", "rotor"] {
+        if let Err(e) = body(m, name, "the model") {
+            out.push(plain(e));
+        }
+    }
+    if m.name_to_id(MjtObjBase::mjOBJ_NUMERIC, "rotor_speed_rad_s").is_none() {
+        out.push("no <numeric name=\"rotor_speed_rad_s\"> (the vertical gyro needs it)".into());
+    }
+    out
+}
+
 fn body(m: &MjModel, name: &str, origin: &str) -> Result<usize, RigError> {
     m.name_to_id(MjtObjBase::mjOBJ_BODY, name).ok_or_else(|| {
         RigError::input(format!(
@@ -430,9 +449,8 @@ fn params(m: &MjModel, ids: &Ids, origin: &str) -> Result<Params, RigError> {
     let (x, y, z) = (Vector3::x(), Vector3::y(), Vector3::z());
     let j = inertia_about(m, rotor, z) + m.dof_armature()[ids.spin_dof];
     let h = j * omega;
-    let i_inner = inertia_about(m, housing, x)
-        + inertia_about(m, rotor, x)
-        + m.dof_armature()[ids.inner_dof];
+    let i_inner =
+        inertia_about(m, housing, x) + inertia_about(m, rotor, x) + m.dof_armature()[ids.inner_dof];
     let i_outer = inertia_about(m, outer, y)
         + inertia_about(m, housing, y)
         + inertia_about(m, rotor, y)

@@ -10,4 +10,3 @@ pub mod rolling;
 pub mod simplified;
 pub mod straight;
 pub mod turn;
-
