@@ -358,29 +358,16 @@ fn the_levels_lag_keeps_the_relays_limit_cycle_on_the_edge() {
     assert!(off[1] > 2e-4, "{}", off[1]);
 }
 
-/// A staged scenario of the vertical gyro (src/instruments/vertical_gyro/scenarios/): its deck
-/// as the rig reads it (the file less `instrument` and `[vertical]`, which the rig does not
-/// know yet) and its `[vertical]` keys, checked.
+/// A built-in scenario of the vertical gyro (scenarios/vertical-*.toml), loaded and checked as
+/// the rig loads it: its deck, the plant's settings and its `[vertical]` keys.
 fn staged(name: &str) -> (DeckMotion, Settings, gyro_rig::config::resolve::Resolved, Vertical) {
-    let path = format!(
-        "{}/src/instruments/vertical_gyro/scenarios/{name}.toml",
-        env!("CARGO_MANIFEST_DIR")
-    );
-    let text = std::fs::read_to_string(&path).unwrap();
-    let mut table: toml::Table = text.parse().unwrap();
-    assert_eq!(
-        table.remove("instrument").and_then(|v| v.as_str().map(String::from)).as_deref(),
-        Some("vertical-gyro"),
-        "{path}"
-    );
-    let vertical: Vertical = table
-        .remove("vertical")
-        .expect("a [vertical] table")
-        .try_into()
-        .unwrap_or_else(|e| panic!("{path}: {e}"));
-    vertical.validate().unwrap_or_else(|e| panic!("{path}: {e}"));
-    let s = Scenario::from_toml(&toml::to_string(&table).unwrap(), &path, &[])
-        .unwrap_or_else(|e| panic!("{path}: {e:?}"));
+    let path = format!("{}/scenarios/{name}.toml", env!("CARGO_MANIFEST_DIR"));
+    let s = gyro_rig::instruments::checked(
+        Scenario::load(std::path::Path::new(&path), &[]).unwrap_or_else(|e| panic!("{path}: {e}")),
+    )
+    .unwrap_or_else(|e| panic!("{path}: {e}"));
+    assert_eq!(s.instrument.as_deref(), Some("vertical-gyro"), "{path}");
+    let vertical = Vertical::of(&s).unwrap_or_else(|e| panic!("{path}: {e}"));
     let r = s.resolve();
     let settings = Settings {
         model_path: None,
@@ -391,16 +378,17 @@ fn staged(name: &str) -> (DeckMotion, Settings, gyro_rig::config::resolve::Resol
     (DeckMotion::of(&r), settings, r, vertical)
 }
 
-/// Every staged scenario loads: its deck as a rig scenario, its `[vertical]` keys in range, and
-/// the plant takes its erection system (the nutation checks).
+/// Every scenario of the vertical gyro loads: its deck as a rig scenario, its `[vertical]` keys
+/// in range, and the plant takes its erection system (the nutation checks).
 #[test]
-fn staged_scenarios_load() {
-    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/src/instruments/vertical_gyro/scenarios");
+fn its_scenarios_load() {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios");
     let mut n = 0;
     for e in std::fs::read_dir(dir).unwrap() {
         let p = e.unwrap().path();
-        if p.extension().is_some_and(|x| x == "toml") {
-            let (_, s, _, v) = staged(p.file_stem().unwrap().to_str().unwrap());
+        let stem = p.file_stem().unwrap().to_str().unwrap().to_string();
+        if p.extension().is_some_and(|x| x == "toml") && stem.starts_with("vertical-") {
+            let (_, s, _, v) = staged(&stem);
             let plant = VgPlant::new(&s).unwrap();
             plant
                 .check_erection(&v.erection())
@@ -408,5 +396,197 @@ fn staged_scenarios_load() {
             n += 1;
         }
     }
-    assert_eq!(n, 6, "the six staged scenarios");
+    assert_eq!(n, 6, "the six scenarios of the vertical gyro");
+}
+
+/// A built-in scenario of the vertical gyro with overrides, as the command line loads it
+/// (through the registry's check of its instrument and its `[vertical]`).
+fn scenario(name: &str, sets: &[&str]) -> Scenario {
+    let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+    let path = format!("{}/scenarios/{name}.toml", env!("CARGO_MANIFEST_DIR"));
+    gyro_rig::instruments::checked(Scenario::load(std::path::Path::new(&path), &sets).unwrap())
+        .unwrap()
+}
+
+/// A run through the registry, as `rig run` makes it: its summary JSON.
+fn run_json(s: &Scenario, o: &gyro_rig::instrument::RunOptions) -> serde_json::Value {
+    let out = gyro_rig::instruments::run(s, o).expect("the run");
+    assert!(!out.summary.head().diverged, "{:?}", out.summary.head().divergence_reason);
+    out.summary.value()
+}
+
+fn at(v: &serde_json::Value, path: &str) -> f64 {
+    gyro_rig::instrument::summary::field(v, path).unwrap_or_else(|| panic!("no {path}"))
+}
+
+/// `rig run` of a turn no test above was set at (a left turn at 3.5 °/s and 50 m/s, the relay
+/// at 3 °/min, 20° N on the turning Earth, the turn-rate cut-out off): the summary's four
+/// errors each against `turn.analytic` (the pipeline's closed forms from the resolved
+/// scenario). ~0.9 s of CPU (150 s at 1/260 s).
+#[test]
+fn the_pipeline_measures_a_turn_as_its_closed_form_says() {
+    let s = scenario(
+        "vertical-turn-360-3dps",
+        &[
+            "sim.duration_s=150",
+            "vehicle.speed_m_s=50",
+            "vehicle.latitude_deg=20",
+            "vehicle.earth_rotation=true",
+            "vehicle.profile=[{t_s=20.0, turn_rate_deg_s=-3.5}, {t_s=123.0, turn_rate_deg_s=0.0}]",
+            "vertical.erection_rate_deg_per_min=3.0",
+        ],
+    );
+    let v = run_json(&s, &Default::default());
+    let mut worst: f64 = 0.0;
+    for k in 0..4 {
+        let (mp, mr) = (
+            at(&v, &format!("turn.pitch_error_deg.{k}")),
+            at(&v, &format!("turn.roll_error_deg.{k}")),
+        );
+        let cp = at(&v, &format!("turn.analytic.pitch_error_deg.{k}"));
+        let cr = at(&v, &format!("turn.analytic.roll_error_deg.{k}"));
+        let err = (mp - cp).hypot(mr - cr) / cp.hypot(cr);
+        println!(
+            "after {}°: multibody {mp:.5}°/{mr:.5}°, closed form {cp:.5}°/{cr:.5}° ({err:.2e})",
+            90 * (k + 1)
+        );
+        worst = worst.max(err);
+    }
+    // Measured 1.7e-3 (after 360°, where the error is smallest).
+    assert!(worst < 6e-3, "{worst}");
+}
+
+/// `rig compare` of an acceleration no test above was set at (0 → 37.5 m/s at 1.5 m/s² over
+/// 25 s, heading 120°, the proportional law at τ = 100 s): closed form, small-angle equations
+/// and multibody run agree on the false nose-up; the erection-time closed form from 6° on the
+/// proportional law against the same run's summary. ~0.4 s of CPU.
+#[test]
+fn compare_holds_the_three_models_of_an_acceleration() {
+    use gyro_rig::instrument::RunOptions;
+    let s = scenario(
+        "vertical-acceleration-0-60",
+        &[
+            "sim.duration_s=45",
+            "motion.heading_deg=120",
+            "vehicle.profile=[{t_s=10.0, accel_m_s2=1.5}, {t_s=35.0, accel_m_s2=0.0}]",
+            "vertical.erection=\"proportional\"",
+            "vertical.erection_time_constant_s=100",
+        ],
+    );
+    let it = gyro_rig::instruments::of(&s).unwrap();
+    let c = it.compare(&s, &RunOptions::default(), None).unwrap();
+    let v: serde_json::Value = serde_json::from_str(&c.json).unwrap();
+    let get = |row: &str| v[row]["acceleration.pitch_error_deg"].as_f64().unwrap();
+    let (cf, simp, mb) = (get("closed_form"), get("simplified"), get("multibody"));
+    println!("{}", c.table);
+    println!("false nose-up: closed form {cf:.6}°, simplified {simp:.6}°, multibody {mb:.6}°");
+    assert!(cf > 0.5, "a false nose-up: {cf}");
+    // Measured 7.4e-5 (multibody) and 6.7e-5 (simplified): the closed form's first-order
+    // lag of the level.
+    assert!(rel(mb, cf) < 3e-4, "{}", rel(mb, cf));
+    assert!(rel(simp, cf) < 3e-4, "{}", rel(simp, cf));
+}
+
+/// The erection from 6° with the proportional law and fast erection, and the rolling deck's
+/// rectified tilt (roll and pitch 3.4° at 0.8 rad/s, 45° apart, the relay at 1.5 °/min,
+/// 30° N): the pipeline's summary against its closed forms. ~1.5 s of CPU.
+#[test]
+fn the_pipeline_measures_erection_and_a_rolling_deck_as_their_closed_forms_say() {
+    let s = scenario(
+        "vertical-erection-5deg",
+        &[
+            "sim.duration_s=150",
+            "vertical.erection=\"proportional\"",
+            "vertical.erection_time_constant_s=80",
+            "vertical.fast_erection_time_constant_s=20",
+            "vertical.fast_erect_s=10",
+            "vertical.initial_tilt_deg=6",
+            "vertical.initial_tilt_azimuth_deg=135",
+        ],
+    );
+    let v = run_json(&s, &Default::default());
+    let (mb, cf) = (at(&v, "erection_time_s"), at(&v, "analytic.erection_time_s"));
+    println!("erection: multibody {mb:.4} s, closed form {cf:.4} s ({:.2e})", rel(mb, cf));
+    // Measured 6.0e-4: the multibody gyro erects a little faster (as above).
+    assert!(rel(mb, cf) < 2e-3, "{}", rel(mb, cf));
+    let s = scenario(
+        "vertical-marine-rolling",
+        &[
+            "sim.duration_s=420",
+            "sim.settle_s=260",
+            "motion.pitch_amplitude_deg=3.4",
+            "motion.roll_amplitude_deg=3.4",
+            "motion.frequency_rad_s=0.8",
+            "motion.roll_phase_deg=45",
+            "vehicle.latitude_deg=30",
+            "vertical.erection_rate_deg_per_min=1.5",
+        ],
+    );
+    let v = run_json(&s, &Default::default());
+    let (mb, cf) = (at(&v, "rolling.tilt_deg"), at(&v, "rolling.analytic.tilt_deg"));
+    println!("rolling deck: multibody {mb:.5}°, closed form {cf:.5}° ({:.2e})", rel(mb, cf));
+    // Measured 6.7e-3: the averaged field's second step (docs/vertical-gyro.md).
+    assert!(rel(mb, cf) < 0.02, "{}", rel(mb, cf));
+}
+
+/// The front ends it has no interface for refuse it with its own reason, never with another
+/// instrument's numbers: a law of the caller's, `rig bench`, `rig serve`; a `[vertical]` key out
+/// of range names the key; `[vertical]` in another instrument's scenario is refused.
+#[test]
+fn what_it_cannot_serve_is_refused_with_the_reason() {
+    use gyro_rig::instrument::{Law, RunOptions};
+    let s = scenario("vertical-erection-5deg", &[]);
+    let o = RunOptions { law: Some(Law::new("gyro", || Box::new(()))), ..Default::default() };
+    let e = gyro_rig::instruments::run(&s, &o).unwrap_err().to_string();
+    assert!(e.contains("vertical-gyro") && e.contains("erection system"), "{e}");
+    let refused = |front: &str,
+                   serves: &dyn Fn(
+        &dyn gyro_rig::instrument::Instrument,
+    ) -> Result<(), &'static str>| {
+        match gyro_rig::instruments::require(&s, front, "x", serves) {
+            Ok(_) => panic!("`{front}` serves the vertical gyro"),
+            Err(e) => e.to_string(),
+        }
+    };
+    let e = refused("bench", &|i| i.bench().map(|_| ()));
+    assert!(e.contains("`bench`") && e.contains("vertical gyro's"), "{e}");
+    let e = refused("serve", &|i| i.controller().map(|_| ()));
+    assert!(e.contains("no controller interface"), "{e}");
+    let path = format!("{}/scenarios/vertical-erection-5deg.toml", env!("CARGO_MANIFEST_DIR"));
+    let bad = Scenario::load(std::path::Path::new(&path), &["vertical.dead_band_deg=9".into()]);
+    let e = gyro_rig::instruments::checked(bad.unwrap()).unwrap_err().to_string();
+    assert!(e.contains("vertical.dead_band_deg = 9") && e.contains("[0, 5]"), "{e}");
+    let dg = Scenario::from_toml("[vertical]\ndead_band_deg = 0.2\n", "t", &[]).unwrap();
+    let e = gyro_rig::instruments::checked(dg).unwrap_err().to_string();
+    assert!(e.contains("the table of instrument = \"vertical-gyro\""), "{e}");
+}
+
+/// The recording, read back through rerun's own decoder: the attitude panel's series at the
+/// observation rate, the closed forms' points (the acceleration's end), the spin axis seen
+/// from above with the apparent vertical, the 3-D scene, the context. ~0.3 s of CPU.
+#[test]
+fn the_recording_holds_the_attitude_panel() {
+    use gyro_rig::instrument::RunOptions;
+    let dir = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("target/test-out/vertical-recording");
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let s = scenario("vertical-acceleration-0-60", &["sim.duration_s=45", "sim.record_hz=10"]);
+    let o = RunOptions { out_dir: Some(dir.clone()), record: true, ..Default::default() };
+    let v = run_json(&s, &o);
+    let rrd = dir.join("vertical-acceleration-0-60.rrd");
+    assert_eq!(v["recording"].as_str(), Some(rrd.to_str().unwrap()));
+    let c = gyro_rig::output::rerun::read_back(&rrd).expect("the recording decodes");
+    let samples = 45 * 10 + 1;
+    for e in ["plots/vertical/pitch", "plots/vertical/roll", "plots/vertical/pitch_error/multibody"]
+    {
+        assert_eq!(c.scalars.get(e).map(Vec::len), Some(samples), "{e}: {:?}", c.scalars.keys());
+    }
+    let cf = &c.scalars["plots/vertical/pitch_error/closed_form"];
+    assert_eq!(cf.len(), 1, "the acceleration's end");
+    assert_eq!(cf[0].1[0], at(&v, "acceleration.analytic.pitch_error_deg"));
+    assert_eq!(c.points2d.get("lean/spin_axis").map(Vec::len), Some(samples));
+    assert!(c.points2d.contains_key("lean/apparent_vertical"));
+    assert!(c.static_entities.iter().any(|e| e.starts_with("rig")), "{:?}", c.static_entities);
+    assert!(c.static_entities.contains("context/summary"));
 }
