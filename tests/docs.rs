@@ -128,12 +128,21 @@ fn full_key(section: &str, key: &str) -> String {
 
 const ORIGIN: &str = "docs-probe";
 
-/// The scenario of `sets`, checked as the command line checks it; a probe of the
-/// gyro-compass's table puts the gyro-compass on the deck (its table is its own).
+/// The instrument whose own table `section` is (`compass`, `vertical`), if any.
+fn table_owner(section: &str) -> Option<&'static str> {
+    let table = section.split('.').next()?;
+    gyro_rig::instruments::all()
+        .into_iter()
+        .find(|i| i.part().table == Some(table))
+        .map(|i| i.part().name)
+}
+
+/// The scenario of `sets`, checked as the command line checks it; a probe of an instrument's
+/// own table (the gyro-compass's, the vertical gyro's) puts that instrument on the deck.
 fn load(sets: &[String]) -> Result<Scenario, String> {
     let mut all = sets.to_vec();
-    if sets.iter().any(|s| s.starts_with("compass.")) {
-        all.insert(0, "instrument=gyrocompass".into());
+    if let Some(name) = sets.iter().find_map(|s| table_owner(s)) {
+        all.insert(0, format!("instrument={name}"));
     }
     Scenario::from_toml("", ORIGIN, &all)
         .and_then(|s| gyro_rig::instruments::checked(s).map_err(|e| with_origin(ORIGIN, e)))
@@ -166,6 +175,11 @@ fn default_value(section: &str, key: &str) -> Option<toml::Value> {
     // The gyro-compass's table is its own, left out of a scenario at its defaults.
     let compass = gyro_rig::instruments::gyrocompass::config::Compass::default();
     root.as_table_mut().unwrap().insert("compass".into(), toml::Value::try_from(compass).unwrap());
+    // So is the vertical gyro's.
+    let vertical = gyro_rig::instruments::vertical_gyro::keys::Vertical::default();
+    root.as_table_mut()
+        .unwrap()
+        .insert("vertical".into(), toml::Value::try_from(vertical).unwrap());
     let path = section.trim_end_matches("[]");
     let mut v = &root;
     for part in path.split('.').filter(|p| !p.is_empty()) {
@@ -308,7 +322,9 @@ fn probe_base(section: &str) -> Scenario {
     match section {
         "vehicle.profile[]" => load(&sets_for(section, "t_s", "0")).unwrap(),
         "motion.harmonics[]" => load(&sets_for(section, "frequency_rad_s", "1")).unwrap(),
-        "compass" => load(&["instrument=gyrocompass".into()]).unwrap(),
+        t if table_owner(t).is_some() => {
+            load(&[format!("instrument={}", table_owner(t).unwrap())]).unwrap()
+        }
         _ => Scenario::default(),
     }
 }
@@ -374,6 +390,11 @@ fn every_range_is_the_codes() {
             // The level filter belongs to the electric design: the pendulous one refuses it.
             if full == "compass.level_filter_s" {
                 sets.push("compass.design=\"electric\"".into());
+            }
+            // The level's lag bounds the time constants from below (τ ≥ 4·T): at its largest
+            // T, 10 s, they must be at least 40 s.
+            if full == "vertical.level_time_constant_s" {
+                sets.push("vertical.fast_erection_time_constant_s=40".into());
             }
             load(&sets)
         };

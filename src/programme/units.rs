@@ -96,8 +96,15 @@ pub fn parse(text: &str) -> Option<Unit> {
     }
 }
 
-/// The unit a field's name carries, and its written form: `drift_deg_per_h` → deg/h.
+/// The unit a field's name carries, and its written form: `drift_deg_per_h` → deg/h. An
+/// element of an array field (`turn.pitch_error_deg.3`) has its array's unit.
 pub fn of_field(field: &str) -> (Unit, &'static str) {
+    let field = match field.rsplit_once('.') {
+        Some((array, index)) if !index.is_empty() && index.bytes().all(|b| b.is_ascii_digit()) => {
+            array
+        }
+        _ => field,
+    };
     let suffixes: [(&str, &str); 6] = [
         ("_deg_per_h", "deg/h"),
         ("_deg", "deg"),
@@ -145,6 +152,7 @@ mod tests {
         }
         assert_eq!(of_field("drift_deg_per_h").1, "deg/h");
         assert_eq!(of_field("turn.tilt_amplitude_deg").1, "deg");
+        assert_eq!(of_field("turn.pitch_error_deg.3").1, "deg");
         assert_eq!(of_field("velocity_error_m_s").1, "m/s");
         assert_eq!(of_field("deck_tracking_error_rad").1, "rad");
     }

@@ -273,14 +273,14 @@ mod tests {
         assert!(k.validate().is_ok(), "{:?}", k.validate());
     }
 
-    /// The docs' key table (docs/vertical-gyro.md#the-vertical-keys) lists exactly these keys,
-    /// each with this code's default.
+    /// The docs' key table (docs/scenario.md#vertical) lists exactly these keys, each with this
+    /// code's default.
     #[test]
     fn the_docs_table_is_the_code() {
         let text =
-            std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/vertical-gyro.md"))
+            std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/scenario.md"))
                 .unwrap();
-        let start = text.find("## The `[vertical]` keys").expect("the keys' section");
+        let start = text.find("## [vertical]").expect("the keys' section");
         let rows: Vec<(String, String)> = text[start..]
             .lines()
             .skip_while(|l| !l.starts_with("| key"))
