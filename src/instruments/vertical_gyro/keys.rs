@@ -13,7 +13,8 @@ use crate::instruments::vertical_gyro::erection::{
 };
 use serde::{Deserialize, Serialize};
 
-/// The table's name in a scenario.
+/// The instrument's name (`instrument = "vertical-gyro"`) and its table's name in a scenario.
+pub const NAME: &str = "vertical-gyro";
 pub const TABLE: &str = "vertical";
 
 /// `vertical.erection`.

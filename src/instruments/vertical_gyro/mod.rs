@@ -16,6 +16,7 @@ pub mod part;
 pub mod pipeline;
 pub mod plant;
 pub mod record;
+pub mod samples;
 pub mod summary;
 pub mod theory;
 

@@ -110,7 +110,7 @@ const SWEEP_COLUMNS: &[SweepColumn] = &{
 
 /// The vertical gyro.
 pub const PART: Part = Part {
-    name: "vertical-gyro",
+    name: crate::instruments::vertical_gyro::keys::NAME,
     table: Some(TABLE),
     docs: "docs/vertical-gyro.md",
     model: crate::instruments::vertical_gyro::plant::BUILTIN_MODEL,

@@ -15,83 +15,11 @@ use crate::instruments::vertical_gyro::forms::{Inputs, forms};
 use crate::instruments::vertical_gyro::keys::Vertical;
 use crate::instruments::vertical_gyro::plant::{Settings, VgPlant};
 use crate::instruments::vertical_gyro::record::Recorder;
+pub use crate::instruments::vertical_gyro::samples::Samples;
 use crate::instruments::vertical_gyro::summary::{VerticalSummary, measure, model_summary};
 use crate::motion::{DeckMotion, N_DECK, YAW};
 use nalgebra::Complex;
 use std::time::Instant;
-
-/// The observed series, one entry per observation (rad).
-#[derive(Debug, Clone, Default, PartialEq)]
-pub struct Samples {
-    pub t_s: Vec<f64>,
-    /// The indicated pitch and roll: the inner and outer gimbal angles.
-    pub indicated_pitch_rad: Vec<f64>,
-    pub indicated_roll_rad: Vec<f64>,
-    /// The deck's true pitch (bow up) and roll (starboard down) in the level frame.
-    pub true_pitch_rad: Vec<f64>,
-    pub true_roll_rad: Vec<f64>,
-    /// The spin axis' lean from the true vertical in the level frame: East and North (rad).
-    pub lean_east_rad: Vec<f64>,
-    pub lean_north_rad: Vec<f64>,
-}
-
-impl Samples {
-    pub fn pitch_error_rad(&self) -> Vec<f64> {
-        self.indicated_pitch_rad.iter().zip(&self.true_pitch_rad).map(|(a, b)| a - b).collect()
-    }
-
-    pub fn roll_error_rad(&self) -> Vec<f64> {
-        self.indicated_roll_rad.iter().zip(&self.true_roll_rad).map(|(a, b)| a - b).collect()
-    }
-
-    pub fn tilt_rad(&self) -> Vec<f64> {
-        self.lean_east_rad.iter().zip(&self.lean_north_rad).map(|(e, n)| e.hypot(*n)).collect()
-    }
-
-    fn push(&mut self, plant: &VgPlant, motion: &DeckMotion, t: f64) {
-        let (p, r) = plant.indicated();
-        let c = motion.coordinates(t);
-        let lean = plant.lean(&motion.level(t));
-        self.t_s.push(t);
-        self.indicated_pitch_rad.push(p);
-        self.indicated_roll_rad.push(r);
-        self.true_pitch_rad.push(c[0].0);
-        self.true_roll_rad.push(c[1].0);
-        self.lean_east_rad.push(lean.re);
-        self.lean_north_rad.push(lean.im);
-    }
-}
-
-impl crate::instrument::options::Samples for Samples {
-    fn series(&self) -> Vec<crate::instrument::options::Series> {
-        let one = |name, v: &Vec<f64>| crate::instrument::options::Series {
-            name,
-            columns: 1,
-            values: v.clone(),
-        };
-        vec![
-            one("t_s", &self.t_s),
-            one("indicated_pitch_rad", &self.indicated_pitch_rad),
-            one("indicated_roll_rad", &self.indicated_roll_rad),
-            one("true_pitch_rad", &self.true_pitch_rad),
-            one("true_roll_rad", &self.true_roll_rad),
-            one("lean_east_rad", &self.lean_east_rad),
-            one("lean_north_rad", &self.lean_north_rad),
-        ]
-    }
-
-    /// The pitch and roll errors, indicated minus true (deg).
-    fn trace(&self) -> [Vec<(f64, f64)>; 2] {
-        let series = |v: Vec<f64>| -> Vec<(f64, f64)> {
-            self.t_s.iter().zip(v).map(|(&t, x)| (t, x.to_degrees())).collect()
-        };
-        [series(self.pitch_error_rad()), series(self.roll_error_rad())]
-    }
-
-    fn as_any(&self) -> &dyn std::any::Any {
-        self
-    }
-}
 
 /// The plant's settings from the resolved inputs.
 pub fn settings(r: &Resolved) -> Settings {
@@ -212,7 +140,7 @@ pub fn run(r: &Resolved, v: &Vertical, out: &RunOptions) -> Result<VerticalRun, 
     let (measured, window_s) = measure(&smp, r, v, &closed);
     let head = Head {
         scenario: r.name.clone(),
-        instrument: crate::instruments::vertical_gyro::part::PART.name.into(),
+        instrument: crate::instruments::vertical_gyro::keys::NAME.into(),
         sim_time_s: end_s,
         steps,
         wall_time_s: 0.0,
@@ -234,7 +162,8 @@ pub fn run(r: &Resolved, v: &Vertical, out: &RunOptions) -> Result<VerticalRun, 
     summary.head.provenance.origin = out.invocation.origin.clone();
     summary.head.provenance.overrides = out.invocation.overrides.clone();
     if let Some(rec) = recorder {
-        let (path, w) = rec.finish(&summary)?;
+        let table = crate::instrument::summary::InstrumentSummary::table(&summary);
+        let (path, w) = rec.finish(&table)?;
         summary.head.recording = path.map(|p| p.display().to_string());
         summary.head.warnings.extend(w);
     }

@@ -9,9 +9,8 @@ use crate::base::error::RigError;
 use crate::base::units::deg;
 use crate::config::resolve::Resolved;
 use crate::instruments::vertical_gyro::forms::Forms;
-use crate::instruments::vertical_gyro::pipeline::Samples;
 use crate::instruments::vertical_gyro::plant::VgPlant;
-use crate::instruments::vertical_gyro::summary::VerticalSummary;
+use crate::instruments::vertical_gyro::samples::Samples;
 use crate::instruments::vertical_gyro::theory::simplified::drive_at;
 use crate::motion::DeckMotion;
 use crate::output::blueprint::{Layout, container, spatial, text, time_series, world_camera};
@@ -300,14 +299,10 @@ impl Recorder {
         Ok(())
     }
 
-    /// Sends what is buffered and the summary table, closes the sinks; the file's path if one
-    /// was written, and warnings about the live view.
-    pub fn finish(
-        mut self,
-        summary: &VerticalSummary,
-    ) -> Result<(Option<PathBuf>, Vec<String>), RigError> {
+    /// Sends what is buffered and the summary's table, closes the sinks; the file's path if
+    /// one was written, and warnings about the live view.
+    pub fn finish(mut self, table: &str) -> Result<(Option<PathBuf>, Vec<String>), RigError> {
         self.flush()?;
-        let table = crate::instrument::summary::InstrumentSummary::table(summary);
         self.sinks
             .stream
             .log_static(

@@ -10,8 +10,8 @@ use crate::instruments::vertical_gyro::forms::{
     AccelerationForms, Analytic, Forms, RollingForms, TurnForms, bearing_drag,
 };
 use crate::instruments::vertical_gyro::keys::Vertical;
-use crate::instruments::vertical_gyro::pipeline::Samples;
 use crate::instruments::vertical_gyro::plant::Params;
+use crate::instruments::vertical_gyro::samples::Samples;
 use crate::output::table::num;
 use serde::Serialize;
 

@@ -187,7 +187,9 @@ fn turn_case(v: f64, rate_deg_s: f64, lat: f64, rotating: bool) -> (DeckMotion, 
 #[test]
 fn turn_errors_match_the_simplified_model() {
     let mut worst: f64 = 0.0;
-    let cases: [(Law, f64, f64, f64, f64, Option<f64>, Option<f64>); 9] = [
+    // (law, rate or τ, speed, turn rate, latitude, turn-rate cut-out, specific-force cut-out)
+    type Case = (Law, f64, f64, f64, f64, Option<f64>, Option<f64>);
+    let cases: [Case; 9] = [
         (Law::ConstantRate, 2.5, 60.0, 3.0, 0.0, None, None),
         (Law::ConstantRate, 3.1, 40.0, -2.0, 30.0, None, None),
         (Law::ConstantRate, 1.7, 120.0, 1.5, 50.0, None, None),

@@ -107,8 +107,8 @@ mod tests {
             let mut rhs = mul(&m, &zt);
             for g in &f {
                 let e = (g.mu * t).exp();
-                for i in 0..2 {
-                    rhs[i] += (g.a[i] + g.b[i] * t) * e;
+                for (i, r) in rhs.iter_mut().enumerate() {
+                    *r += (g.a[i] + g.b[i] * t) * e;
                 }
             }
             for i in 0..2 {

@@ -174,8 +174,8 @@ fn own_swing(e: &Erection, swing: &Swing, lean: Complex<f64>, seen: &Swing) -> V
     let dt = swing.period_s / n as f64;
     let mut out = Vec::with_capacity(n);
     let mut acc = Complex::new(0.0, 0.0);
-    for k in 0..n {
-        acc += (v[k] - mean) * dt;
+    for x in v.iter().take(n) {
+        acc += (x - mean) * dt;
         out.push(acc);
     }
     let m: Complex<f64> = out.iter().sum::<Complex<f64>>() / n as f64;

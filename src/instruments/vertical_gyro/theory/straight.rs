@@ -218,7 +218,7 @@ fn relay(
             if t_out >= left {
                 return Ok(v + d * left);
             }
-            v = v + d * t_out;
+            v += d * t_out;
             v *= delta / v.norm();
             left -= t_out;
         }
