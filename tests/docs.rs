@@ -355,9 +355,13 @@ fn every_range_is_the_codes() {
             || first_token(&r.default) == "model:";
         let probe = |v: f64| {
             let mut sets = sets_for(&r.section, &r.key, &literal(v, integer));
-            // The level filter belongs to the electric design: the pendulous one refuses it.
+            // The level filter belongs to the electric design, the linkage's keys to the
+            // twin-gyro one (the others refuse them).
             if full == "compass.level_filter_s" {
                 sets.push("compass.design=\"electric\"".into());
+            }
+            if ["compass.linkage_", "compass.initial_scissor"].iter().any(|k| full.starts_with(k)) {
+                sets.push("compass.design=\"twin-gyro\"".into());
             }
             load(&sets)
         };

@@ -5,9 +5,9 @@
 //! recording and plots) · manoeuvre (what a speed or course change does to it, measured and in
 //! closed form) · torquer (the damping torquer, and the electric design's level sensor and
 //! torquers) · ode (its small-angle equations integrated on the run's trajectory: the
-//! simplified model). Its closed forms are
-//! in `theory::compass`, the fit of its swing in `estimate::swing`, its summary fields in
-//! `output::compass_summary`.
+//! simplified model) · twin (the twin-gyro design's linkage and rotors in the plant). Its
+//! closed forms are in `theory::compass` (the twin's own in `theory::compass_twin`), the fit
+//! of its swing in `estimate::swing`, its summary fields in `output::compass_summary`.
 
 pub mod manoeuvre;
 pub mod ode;
@@ -16,3 +16,4 @@ pub mod record;
 pub mod rolling;
 pub mod run;
 pub mod torquer;
+pub mod twin;

@@ -1,9 +1,11 @@
-//! The gyro-compass's plant: its MJCF (models/gyrocompass.xml) loaded and configured from the
-//! scenario's design, the names it must have resolved once, the deck driven by the shared
-//! exact drive, and the damping torquer on the sphere.
+//! The gyro-compass's plant: its MJCF (models/gyrocompass.xml, or models/gyrocompass_twin.xml
+//! for the twin-gyro design) loaded and configured from the scenario's design, the names it
+//! must have resolved once, the deck driven by the shared exact drive, and the damping
+//! torquer on the sphere.
 
 use crate::base::error::RigError;
 use crate::base::units::{G_M_S2, rad};
+use crate::compass::twin::{self, LinkIds};
 use crate::config::instrument::Compass;
 use crate::config::limits::MAX_OMEGA_DT;
 use crate::config::resolve::PlantInputs;
@@ -13,11 +15,14 @@ use crate::physics::deck_drive::{
 };
 use crate::physics::plant::{Plant, load_model};
 use crate::theory::compass::{Design, LevelRates, electric_growth_per_s};
+use crate::theory::compass_twin::{Linkage, RollAxis};
 use mujoco_rs::prelude::*;
 use nalgebra::{Rotation3, UnitQuaternion, Vector3};
 
 /// The built-in compass model's name after `builtin:` (crate::config::builtin::MODELS).
 pub const BUILTIN_MODEL: &str = "builtin:gyrocompass";
+/// The twin-gyro design's built-in model.
+pub const BUILTIN_TWIN_MODEL: &str = "builtin:gyrocompass_twin";
 
 /// Indices into MuJoCo's arrays, resolved by name once.
 #[derive(Debug, Clone)]
@@ -27,9 +32,11 @@ struct Ids {
     deck_act: [usize; N_DECK],
     sphere_qpos: usize,
     sphere_dof: usize,
-    spin_dof: usize,
-    spin_act: usize,
+    /// Each rotor's spin hinge: (qpos address, dof address, servo); one, or the twin's two.
+    rotors: Vec<(usize, usize, usize)>,
     sphere_body: usize,
+    /// The twin-gyro design's linkage.
+    linkage: Option<LinkIds>,
 }
 
 /// The compass as simulated: design, geometry and the modes the timestep must resolve.
@@ -51,6 +58,21 @@ pub struct Params {
     /// The sphere's own pendulous moment m·g·l (N·m): the design's P for the pendulous
     /// sphere, 0 for the electric design's balanced one (its P is the torquer's).
     pub sphere_pendulous_n_m: f64,
+    /// The twin-gyro design's linkage (`theory::compass_twin`): the design's H is its H_eff
+    /// with the scissor at rest at the design latitude. `None`: one rotor.
+    pub linkage: Option<Linkage>,
+}
+
+impl Params {
+    /// The sphere about its North axis (B, the liquid's drag, its own P), as the twin's
+    /// linkage mode sees it.
+    pub fn roll_axis(&self) -> RollAxis {
+        RollAxis {
+            inertia_kg_m2: self.roll_inertia_kg_m2,
+            viscous_n_m_s_rad: self.design.viscous_n_m_s_rad,
+            pendulous_n_m: self.sphere_pendulous_n_m,
+        }
+    }
 }
 
 /// MuJoCo model and data of the compass.
@@ -60,6 +82,8 @@ pub struct CompassPlant {
     pub params: Params,
     deck_ctrl_per_accel: [f64; N_DECK],
     pub timestep_s: f64,
+    /// The model loaded: `sim.model_path`, else the design's built-in one.
+    pub model_path: String,
 }
 
 impl CompassPlant {
@@ -67,18 +91,27 @@ impl CompassPlant {
     /// sets timestep, integrator, the case's height and the design's pendulous moment, and
     /// checks the timestep against the model's fastest modes.
     pub fn new(s: &PlantInputs, c: &Compass) -> Result<CompassPlant, RigError> {
-        let path = s.model_path.as_deref().unwrap_or(BUILTIN_MODEL);
+        let builtin = if c.is_twin() { BUILTIN_TWIN_MODEL } else { BUILTIN_MODEL };
+        let path = s.model_path.as_deref().unwrap_or(builtin);
         let model =
             load_model(Some(path)).map_err(|e| RigError::input(format!("model {path}: {e}")))?;
         let mut m = Box::new(model);
-        let ids = resolve(&m, path)?;
+        let ids = resolve(&m, path, c.is_twin())?;
         let params = configure(&mut m, &ids, (s, c), path)?;
-        let modes = [
+        let mut modes = vec![
             ("compass nutation ω_n", params.nutation_rad_s),
             ("sphere's pendulum about its spin axis", params.roll_pendulum_rad_s),
             ("spin servo's rate kv/J", params.spin_servo_rad_s),
             ("deck drive's PD bandwidth", DECK_PD_BANDWIDTH_RAD_S),
         ];
+        if let Some(l) = &params.linkage {
+            let rest =
+                l.static_scissor_rad(LevelRates::at_rest(rad(c.design_latitude_deg)).north_rad_s);
+            modes.push((
+                "sphere's turn about its North axis against the linkage",
+                l.fastest_rad_s(&params.roll_axis(), rest),
+            ));
+        }
         let dt = s.timestep_s;
         if let Some((name, w)) = modes.iter().find(|(_, w)| w * dt > MAX_OMEGA_DT) {
             return Err(RigError::input(format!(
@@ -100,7 +133,14 @@ impl CompassPlant {
             *c = armature / gear;
         }
         let timestep_s = m.opt().timestep;
-        Ok(CompassPlant { data: MjData::new(m), ids, params, deck_ctrl_per_accel, timestep_s })
+        Ok(CompassPlant {
+            data: MjData::new(m),
+            ids,
+            params,
+            deck_ctrl_per_accel,
+            timestep_s,
+            model_path: path.to_string(),
+        })
     }
 
     /// Places the deck on its trajectory at t = 0 and the sphere with its spin axis at azimuth
@@ -121,6 +161,12 @@ impl CompassPlant {
         let w_rel = r_sphere.inverse()
             * (level.omega_rad_s - motion::deck_angular_velocity(&deck.q, &deck.qd));
         let spin = self.params.rotor_speed_rad_s;
+        // The twin's scissor at its rest under the sphere's turn about its North axis (the
+        // level frame's rate along it), so that the linkage's own mode starts still.
+        let scissor = self
+            .params
+            .linkage
+            .map(|l| l.static_scissor_rad((r_sphere * Vector3::y()).dot(&level.omega_rad_s)));
         {
             let qpos = self.data.qpos_mut();
             for k in 0..N_DECK {
@@ -128,6 +174,10 @@ impl CompassPlant {
             }
             let q = q_ball.quaternion();
             qpos[ids.sphere_qpos..ids.sphere_qpos + 4].copy_from_slice(&[q.w, q.i, q.j, q.k]);
+            if let (Some(link), Some(e)) = (&ids.linkage, scissor) {
+                qpos[link.east.0] = e;
+                qpos[link.west.0] = -e;
+            }
         }
         {
             let qvel = self.data.qvel_mut();
@@ -135,9 +185,13 @@ impl CompassPlant {
                 qvel[ids.deck_dof[k]] = deck.qd[k];
             }
             qvel[ids.sphere_dof..ids.sphere_dof + 3].copy_from_slice(&[w_rel.x, w_rel.y, w_rel.z]);
-            qvel[ids.spin_dof] = spin;
+            for &(_, dof, _) in &ids.rotors {
+                qvel[dof] = spin;
+            }
         }
-        self.data.ctrl_mut()[ids.spin_act] = spin;
+        for &(_, _, act) in &ids.rotors {
+            self.data.ctrl_mut()[act] = spin;
+        }
         self.set_gravity(&level.gravity_m_s2);
         self.data.forward();
     }
@@ -195,19 +249,37 @@ impl CompassPlant {
             && self.data.qpos().iter().chain(self.data.qvel()).all(|v| v.is_finite())
     }
 
-    /// Keeps the rotor's spin angle in (−π, π] (it is axisymmetric).
+    /// Keeps each rotor's spin angle in (−π, π] (it is axisymmetric).
     pub fn wrap_spin(&mut self) {
-        let adr = self.data.model().jnt_qposadr()[self.spin_joint()] as usize;
-        let q = &mut self.data.qpos_mut()[adr];
-        *q = crate::base::units::wrap_pi(*q);
+        for k in 0..self.ids.rotors.len() {
+            let q = &mut self.data.qpos_mut()[self.ids.rotors[k].0];
+            *q = crate::base::units::wrap_pi(*q);
+        }
     }
 
-    fn spin_joint(&self) -> usize {
-        self.data.model().name_to_id(MjtObjBase::mjOBJ_JOINT, "spin").expect("resolved at load")
+    /// The twin-gyro's linkage: the scissor angle ε = (link_east − link_west)/2 and the two
+    /// frames' common turn (link_east + link_west)/2, which the linkage holds at 0 (rad);
+    /// `None` for one rotor.
+    pub fn linkage_rad(&self) -> Option<(f64, f64)> {
+        let l = self.ids.linkage.as_ref()?;
+        let q = self.data.qpos();
+        Some((0.5 * (q[l.east.0] - q[l.west.0]), 0.5 * (q[l.east.0] + q[l.west.0])))
+    }
+
+    /// Sets the twin-gyro's scissor angle (rad), the frames turned equally and oppositely and
+    /// at rest relative to the sphere; for measuring the linkage's own mode from a release.
+    pub fn set_scissor(&mut self, scissor_rad: f64) {
+        if let Some(l) = self.ids.linkage.clone() {
+            self.data.qpos_mut()[l.east.0] = scissor_rad;
+            self.data.qpos_mut()[l.west.0] = -scissor_rad;
+            self.data.qvel_mut()[l.east.1] = 0.0;
+            self.data.qvel_mut()[l.west.1] = 0.0;
+            self.data.forward();
+        }
     }
 }
 
-fn resolve(m: &MjModel, origin: &str) -> Result<Ids, RigError> {
+fn resolve(m: &MjModel, origin: &str, twin: bool) -> Result<Ids, RigError> {
     let find = |kind: MjtObjBase, what: &str, name: &str| {
         m.name_to_id(kind, name).ok_or_else(|| {
             RigError::input(format!(
@@ -230,16 +302,24 @@ fn resolve(m: &MjModel, origin: &str) -> Result<Ids, RigError> {
             "model {origin}: joint \"sphere\" must be a ball joint (the floating gyro-sphere)"
         )));
     }
-    let spin = joint("spin")?;
+    // The twin's linkage first: its message names the design that needs it.
+    let linkage = if twin { Some(twin::resolve(m, origin)?) } else { None };
+    let names: &[(&str, &str, &str)] =
+        if twin { &twin::ROTORS } else { &[("spin", "spin_motor", "rotor")] };
+    let mut rotors = Vec::new();
+    for (spin, servo, _) in names {
+        let j = joint(spin)?;
+        rotors.push((m.jnt_qposadr()[j] as usize, m.jnt_dofadr()[j] as usize, act(servo)?));
+    }
     Ok(Ids {
         deck_qpos: deck.0,
         deck_dof: deck.1,
         deck_act: deck.2,
         sphere_qpos: m.jnt_qposadr()[sphere] as usize,
         sphere_dof: m.jnt_dofadr()[sphere] as usize,
-        spin_dof: m.jnt_dofadr()[spin] as usize,
-        spin_act: act("spin_motor")?,
+        rotors,
         sphere_body: find(MjtObjBase::mjOBJ_BODY, "body", "sphere")?,
+        linkage,
     })
 }
 
@@ -251,6 +331,9 @@ fn configure(
     (s, c): (&PlantInputs, &Compass),
     origin: &str,
 ) -> Result<Params, RigError> {
+    if let Some(link) = &ids.linkage {
+        twin::set_linkage(m, link, c);
+    }
     crate::physics::stages::apply_numerics(m, s);
     let instrument = m.name_to_id(MjtObjBase::mjOBJ_BODY, "instrument").ok_or_else(|| {
         RigError::input(format!(
@@ -263,11 +346,20 @@ fn configure(
             RigError::input(format!("model {origin}: no <numeric name=\"rotor_speed_rad_s\">"))
         })?;
     let rotor_speed = m.numeric_data()[m.numeric_adr()[numeric] as usize];
+    if let Some(v) = c.sphere_damping_n_m_s_rad {
+        for k in 0..3 {
+            m.dof_damping_mut()[ids.sphere_dof + k] = v;
+        }
+    }
+    if let Some(link) = &ids.linkage {
+        return configure_twin(m, ids, link, c, (origin, rotor_speed));
+    }
     let rotor = m.name_to_id(MjtObjBase::mjOBJ_BODY, "rotor").ok_or_else(|| {
         RigError::input(format!("model {origin}: no body named \"rotor\" (the compass's rotor)"))
     })?;
     let (x, y, z) = (Vector3::x(), Vector3::y(), Vector3::z());
-    let j_spin = Plant::inertia_about(m, rotor, y) + m.dof_armature()[ids.spin_dof];
+    let (_, spin_dof, spin_act) = ids.rotors[0];
+    let j_spin = Plant::inertia_about(m, rotor, y) + m.dof_armature()[spin_dof];
     let h = j_spin * rotor_speed;
     let mass = m.body_mass()[ids.sphere_body];
     let sb = ids.sphere_body;
@@ -276,11 +368,6 @@ fn configure(
     };
     // P is the classic formula's (no inertia) and fixes l; D = 2·ζ·ω₀·H takes ω₀ with the
     // inertias about the joint at that l (m·l² about the horizontal axes).
-    if let Some(v) = c.sphere_damping_n_m_s_rad {
-        for k in 0..3 {
-            m.dof_damping_mut()[ids.sphere_dof + k] = v;
-        }
-    }
     let viscous = m.dof_damping()[ids.sphere_dof];
     let tuned = |l: f64| {
         let inertia = (about(m, x) + mass * l * l, about(m, z), viscous);
@@ -314,7 +401,7 @@ fn configure(
     let sphere_p = if l == 0.0 { 0.0 } else { design.pendulous_n_m };
     m.body_ipos_mut()[ids.sphere_body] = [0.0, 0.0, -l];
     let (a, b, cz) = (about(m, x) + mass * l * l, about(m, y) + mass * l * l, about(m, z));
-    let kv = m.actuator_gainprm()[ids.spin_act][0] * m.actuator_gear()[ids.spin_act][0].powi(2);
+    let kv = m.actuator_gainprm()[spin_act][0] * m.actuator_gear()[spin_act][0].powi(2);
     Ok(Params {
         design,
         rotor_speed_rad_s: rotor_speed,
@@ -325,5 +412,52 @@ fn configure(
         spin_servo_rad_s: kv / j_spin,
         roll_inertia_kg_m2: b,
         sphere_pendulous_n_m: sphere_p,
+        linkage: None,
+    })
+}
+
+/// The twin-gyro design (docs/gyrocompass.md#the-twin-gyro-compass): H_eff = 2·H·cos(α − ε_s)
+/// from the rotors as modelled, the scissor at rest ε_s at the design latitude; P from the
+/// classic formula with H_eff fixes l; D = 2·ζ·ω₀·H_eff with the sphere's composite inertias
+/// about the joint (rotor frames and rotors included) at that l.
+fn configure_twin(
+    m: &mut MjModel,
+    ids: &Ids,
+    link: &LinkIds,
+    c: &Compass,
+    (origin, rotor_speed): (&str, f64),
+) -> Result<Params, RigError> {
+    let sb = ids.sphere_body;
+    let geometry = twin::rotors(m, sb, rotor_speed, origin)?;
+    let linkage = twin::linkage(m, link, geometry, origin)?;
+    let latitude = rad(c.design_latitude_deg);
+    let h = linkage
+        .effective_h_n_m_s(linkage.static_scissor_rad(LevelRates::at_rest(latitude).north_rad_s));
+    let (mass, viscous) = (m.body_mass()[sb], m.dof_damping()[ids.sphere_dof]);
+    let mut inertia_at = |l: f64| {
+        m.body_ipos_mut()[sb] = [0.0, 0.0, -l];
+        twin::composite_inertia(m, sb)
+    };
+    let tuned = |i: &nalgebra::Matrix3<f64>| {
+        Design::tuned(h, (i[(0, 0)], i[(2, 2)], viscous), latitude, c.period_s(), c.damping_ratio)
+    };
+    let l = tuned(&inertia_at(0.0)).pendulous_n_m / (mass * G_M_S2);
+    let inertia = inertia_at(l);
+    let design = tuned(&inertia);
+    let (a, b, cz) = (inertia[(0, 0)], inertia[(1, 1)], inertia[(2, 2)]);
+    let act = ids.rotors[0].2;
+    let kv = m.actuator_gainprm()[act][0] * m.actuator_gear()[act][0].powi(2);
+    let p = design.pendulous_n_m;
+    Ok(Params {
+        design,
+        rotor_speed_rad_s: rotor_speed,
+        pendulum_length_m: l,
+        sphere_mass_kg: mass,
+        nutation_rad_s: h / (a * cz).sqrt(),
+        roll_pendulum_rad_s: (p / b).sqrt(),
+        spin_servo_rad_s: kv * rotor_speed / geometry.0,
+        roll_inertia_kg_m2: b,
+        sphere_pendulous_n_m: p,
+        linkage: Some(linkage),
     })
 }

@@ -45,15 +45,17 @@ pub fn tilt_display_gain(forms: &Forms, rates: &LevelRates) -> f64 {
 }
 
 /// The bodies the 3-D scene is built around (ids, the deck, the sphere), when the model names
-/// them (a model without a body "deck" is drawn without its scene).
+/// them (a model without a body "deck" is drawn without its scene); the rotors' spin joints
+/// ("spin", or the twin-gyro's "spin_east" and "spin_west") are not drawn.
 fn scene_ids(m: &MjModel) -> Option<(SceneIds, usize, usize)> {
     let body = |n: &str| m.name_to_id(MjtObjBase::mjOBJ_BODY, n);
-    let spin = m.name_to_id(MjtObjBase::mjOBJ_JOINT, "spin")?;
-    let ids = SceneIds {
-        spin_qpos: m.jnt_qposadr()[spin] as usize,
-        instrument_body: body("instrument")?,
-        housing_body: None,
+    let spin =
+        |n: &str| m.name_to_id(MjtObjBase::mjOBJ_JOINT, n).map(|j| m.jnt_qposadr()[j] as usize);
+    let spin_qpos = match spin("spin") {
+        Some(q) => [Some(q), None],
+        None => [Some(spin("spin_east")?), Some(spin("spin_west")?)],
     };
+    let ids = SceneIds { spin_qpos, instrument_body: body("instrument")?, housing_body: None };
     Some((ids, body("deck")?, body("sphere")?))
 }
 
@@ -62,14 +64,8 @@ fn model_rows(s: &Resolved, plant: &CompassPlant) -> Vec<(String, String)> {
     let p = &plant.params;
     let d = &p.design;
     let row = |k: &str, v: String| (k.to_string(), v);
-    vec![
-        row(
-            "model",
-            s.plant
-                .model_path
-                .clone()
-                .unwrap_or_else(|| crate::compass::plant::BUILTIN_MODEL.to_string()),
-        ),
+    let mut rows = vec![
+        row("model", plant.model_path.clone()),
         row("timestep (s)", format!("{}", plant.timestep_s)),
         row("integrator", format!("{:?}", s.plant.integrator).to_lowercase()),
         row("angular momentum H (N·m·s)", format!("{:.5}", d.h_n_m_s)),
@@ -84,7 +80,17 @@ fn model_rows(s: &Resolved, plant: &CompassPlant) -> Vec<(String, String)> {
             format!("{:.3}", p.roll_pendulum_rad_s),
         ),
         row("case height above the rolling centre (m)", format!("{}", s.plant.offset_m)),
-    ]
+    ];
+    if let Some(l) = &p.linkage {
+        rows.extend([
+            row("twin rotors: H each (N·m·s)", format!("{:.5}", l.rotor_h_n_m_s)),
+            row("twin rotors: ±α from North (deg)", format!("{:.3}", deg(l.half_angle_rad))),
+            row("linkage spring K (N·m/rad)", format!("{}", l.stiffness_n_m_rad)),
+            row("linkage dashpot b (N·m·s/rad)", format!("{}", l.damping_n_m_s_rad)),
+            row("scissor inertia 2·J_f (kg·m²)", format!("{:.5}", l.scissor_inertia_kg_m2)),
+        ]);
+    }
+    rows
 }
 
 impl RunWriter {

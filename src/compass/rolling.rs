@@ -10,8 +10,14 @@ use crate::theory::compass::{Design, Forms, LevelRates};
 use crate::theory::compass_rolling::{Rolling, Sphere, components};
 
 /// The intercardinal rolling model at `t` from the run's resolved deck harmonics and the
-/// sphere as simulated (theory::compass_rolling); `None` for a recorded motion.
-pub fn rolling_at(s: &Resolved, p: &Params, motion: &DeckMotion, t: f64) -> Option<Rolling> {
+/// sphere as simulated (theory::compass_rolling), with the level frame's `rates` then; `None`
+/// for a recorded motion.
+pub fn rolling_at(
+    s: &Resolved,
+    p: &Params,
+    motion: &DeckMotion,
+    (t, rates): (f64, &LevelRates),
+) -> Option<Rolling> {
     Some(Rolling {
         sphere: Sphere {
             h_n_m_s: p.design.h_n_m_s,
@@ -19,6 +25,8 @@ pub fn rolling_at(s: &Resolved, p: &Params, motion: &DeckMotion, t: f64) -> Opti
             roll_inertia_kg_m2: p.roll_inertia_kg_m2,
             azimuth_inertia_kg_m2: p.design.azimuth_inertia_kg_m2,
             viscous_n_m_s_rad: p.design.viscous_n_m_s_rad,
+            // The twin's scissor at rest under the level frame's rate about the North axis.
+            linkage: p.linkage.map(|l| (l, l.static_scissor_rad(rates.north_rad_s))),
         },
         components: components(&s.deck)?,
         offset_m: s.deck.offset_m,

@@ -15,7 +15,9 @@ use crate::config::instrument::Compass;
 use crate::config::resolve::Resolved;
 use crate::estimate::swing::{Swing, fit_swing};
 use crate::motion::{DeckMotion, N_DECK, YAW};
-use crate::output::compass_summary::{CompassMeasured, CompassModel};
+use crate::output::compass_summary::{
+    CompassMeasured, CompassModel, LinkageMeasured, LinkageModel,
+};
 use crate::output::report::{AnalyticSummary, ModelSummary, Summary};
 use crate::theory::compass::{CompassAnalytic, Forms, LevelRates};
 use nalgebra::Vector3;
@@ -56,6 +58,9 @@ pub struct Samples {
     pub tilt_rad: Vec<f64>,
     /// Indication minus true heading (rad).
     pub heading_error_rad: Vec<f64>,
+    /// The twin-gyro's scissor angle and the frames' common turn (rad); empty for one rotor.
+    pub scissor_rad: Vec<f64>,
+    pub common_rad: Vec<f64>,
 }
 
 impl Samples {
@@ -86,6 +91,9 @@ pub fn run(inputs: &Resolved, c: &Compass, out: &Outputs) -> Result<CompassRun, 
     let mut plant = CompassPlant::new(&inputs.plant, c)?;
     let start = (rad(c.initial_azimuth_deg), rad(c.initial_tilt_deg));
     plant.reset(&motion, start);
+    if let Some(e) = c.initial_scissor_deg {
+        plant.set_scissor(rad(e));
+    }
     let dt = plant.timestep_s;
     let n_steps = (inputs.span.duration_s / dt).round() as u64;
     let obs_every = ((1.0 / (inputs.outputs.record_hz * dt)).round() as u64).max(1);
@@ -189,6 +197,10 @@ fn observe(plant: &CompassPlant, motion: &DeckMotion, t: f64, smp: &mut Samples)
     smp.tilt_rad.push(h.z.clamp(-1.0, 1.0).asin());
     // The card is fixed to the sphere, its North on the spin axis: the bow reads ψ − α.
     smp.heading_error_rad.push(wrap_pi(-azimuth));
+    if let Some((scissor, common)) = plant.linkage_rad() {
+        smp.scissor_rad.push(scissor);
+        smp.common_rad.push(common);
+    }
 }
 
 /// The level frame's rates and North specific force at `t` from the run's resolved motion.
@@ -277,12 +289,34 @@ pub fn measure(
         settling_time_s: settled_at,
         settle_within_deg: SETTLE_WITHIN_DEG,
         settle_tilt_deg: mean(&smp.tilt_rad).map(deg),
+        linkage: None,
         swing_fit_rms_deg: swing.map(|f| deg(f.rms)),
         compass_model: model,
         manoeuvre: None,
     };
     let window_s = window.first().zip(window.last()).map(|(&a, &b)| [smp.t_s[a], smp.t_s[b]]);
     (measured, window_s)
+}
+
+/// The twin-gyro's linkage from the observed scissor angle: its window mean over
+/// [settle_s, end], and when the run released it (`released`) its own mode fitted to the
+/// whole series; `None` for one rotor.
+fn measure_linkage(smp: &Samples, settle_s: f64, released: bool) -> Option<LinkageMeasured> {
+    if smp.scissor_rad.is_empty() || smp.scissor_rad.len() != smp.t_s.len() {
+        return None;
+    }
+    let window: Vec<f64> = (0..smp.t_s.len())
+        .filter(|&i| smp.t_s[i] >= settle_s)
+        .map(|i| smp.scissor_rad[i])
+        .collect();
+    let mean = (!window.is_empty()).then(|| deg(window.iter().sum::<f64>() / window.len() as f64));
+    let mode = released.then(|| fit_swing(&smp.t_s, &smp.scissor_rad)).flatten();
+    Some(LinkageMeasured {
+        scissor_deg: mean,
+        common_max_deg: deg(smp.common_rad.iter().fold(0.0, |m: f64, c| m.max(c.abs()))),
+        period_s: mode.map(|f| f.period_s()),
+        damping_ratio: mode.map(|f| f.damping_ratio()),
+    })
 }
 
 /// The compass as simulated, for its summary.
@@ -294,8 +328,19 @@ pub fn model_summary(p: &crate::compass::plant::Params) -> CompassModel {
         pendulum_length_m: p.pendulum_length_m,
         nutation_rad_s: p.nutation_rad_s,
         roll_pendulum_rad_s: p.roll_pendulum_rad_s,
-        design: if p.design.level_filter_s.is_some() { "electric" } else { "pendulous" },
+        design: match (p.design.level_filter_s, &p.linkage) {
+            (Some(_), _) => "electric",
+            (None, Some(_)) => "twin-gyro",
+            (None, None) => "pendulous",
+        },
         level_filter_s: p.design.level_filter_s,
+        linkage: p.linkage.map(|l| LinkageModel {
+            rotor_h_n_m_s: l.rotor_h_n_m_s,
+            half_angle_deg: deg(l.half_angle_rad),
+            scissor_inertia_kg_m2: l.scissor_inertia_kg_m2,
+            stiffness_n_m_rad: l.stiffness_n_m_rad,
+            damping_n_m_s_rad: l.damping_n_m_s_rad,
+        }),
     }
 }
 
@@ -303,7 +348,8 @@ pub fn model_summary(p: &crate::compass::plant::Params) -> CompassModel {
 /// error of the deck's harmonics ([`with_rolling`]).
 fn forms_at(s: &Resolved, p: &Params, motion: &DeckMotion, t: f64) -> (Option<f64>, Forms) {
     let rates = level_rates(s, motion, t);
-    with_rolling(rolling_at(s, p, motion, t), &p.design, (Forms::new(&p.design, &rates), &rates))
+    let rolling = rolling_at(s, p, motion, (t, &rates));
+    with_rolling(rolling, &p.design, (Forms::new(&p.design, &rates), &rates))
 }
 
 /// The settle point's heading error (deg): speed, damping and apparent-vertical errors and the
@@ -364,6 +410,9 @@ pub fn closed_forms(
             motion,
             &|t| level_rates(s, motion, t),
         ),
+        linkage: p
+            .linkage
+            .map(|l| l.forms(&p.roll_axis(), level_rates(s, motion, t_mid).north_rad_s)),
     }
 }
 
@@ -380,7 +429,8 @@ fn summarise(
 ) -> Summary {
     let p = &plant.params;
     let sea_period_s = motion.period_s();
-    let (measured, window_s) = measure(smp, (s.span.settle_s, sea_period_s), model_summary(p));
+    let (mut measured, window_s) = measure(smp, (s.span.settle_s, sea_period_s), model_summary(p));
+    measured.linkage = measure_linkage(smp, s.span.settle_s, c.initial_scissor_deg.is_some());
     let analytic = closed_forms((s, c), p, motion, window_s);
     let (mut measured, mut warnings) = (measured, warnings);
     let after = crate::compass::manoeuvre::summarise(

@@ -28,6 +28,10 @@ pub const SCENARIOS: &[(&str, &str)] = &[
         "gyrocompass-rolling-intercardinal-electric",
         include_str!("../../scenarios/gyrocompass-rolling-intercardinal-electric.toml"),
     ),
+    (
+        "gyrocompass-rolling-intercardinal-twin",
+        include_str!("../../scenarios/gyrocompass-rolling-intercardinal-twin.toml"),
+    ),
     ("gyrocompass-settle-45N", include_str!("../../scenarios/gyrocompass-settle-45N.toml")),
     ("gyrocompass-speed-change", include_str!("../../scenarios/gyrocompass-speed-change.toml")),
     ("gyrocompass-steaming-20kn", include_str!("../../scenarios/gyrocompass-steaming-20kn.toml")),
@@ -58,6 +62,7 @@ pub const SCENARIOS: &[(&str, &str)] = &[
 pub const MODELS: &[(&str, &str)] = &[
     ("directional_gyro", include_str!("../../models/directional_gyro.xml")),
     ("gyrocompass", include_str!("../../models/gyrocompass.xml")),
+    ("gyrocompass_twin", include_str!("../../models/gyrocompass_twin.xml")),
     ("marine_dg", include_str!("../../models/marine_dg.xml")),
 ];
 

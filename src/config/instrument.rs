@@ -72,6 +72,23 @@ pub struct Compass {
     /// The pendulous design has no filter and does not read it.
     #[serde(skip_serializing_if = "is_default_filter")]
     pub level_filter_s: f64,
+    /// The twin-gyro design's linkage spring: its stiffness on the scissor angle ε, each
+    /// rotor's turn about the sphere's vertical from ±α (N·m/rad, default the model's fixed
+    /// tendon "linkage": 0.5 in models/gyrocompass_twin.xml). It sets the linkage's own mode
+    /// (≈ √(P·K)/(2·H·sin α), a 117-s period by default) and the residual rolling error
+    /// (∝ K): docs/gyrocompass.md#the-twin-gyro-compass. The other designs do not read it.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub linkage_stiffness_n_m_rad: Option<f64>,
+    /// The twin-gyro design's linkage dashpot on the scissor angle (N·m·s/rad, default the
+    /// model's tendon damping: 4): it damps the linkage's own mode (ζ 0.22 by default).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub linkage_damping_n_m_s_rad: Option<f64>,
+    /// The twin-gyro design's scissor angle at t = 0 (deg, default its rest under the Earth's
+    /// rate about the sphere's North axis, where the linkage stays still): another angle
+    /// releases the linkage's own mode, which the summary then fits (`linkage.period_s`,
+    /// `linkage.damping_ratio`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub initial_scissor_deg: Option<f64>,
 }
 
 /// The written-back scenario leaves the electric design's keys out at their defaults, so a
@@ -83,6 +100,15 @@ fn is_default_filter(v: &f64) -> bool {
 impl CompassDesign {
     pub fn is_pendulous(&self) -> bool {
         *self == CompassDesign::Pendulous
+    }
+
+    /// The name in a scenario (`compass.design`).
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            CompassDesign::Pendulous => "pendulous",
+            CompassDesign::Electric => "electric",
+            CompassDesign::TwinGyro => "twin-gyro",
+        }
     }
 }
 
@@ -97,6 +123,10 @@ pub enum CompassDesign {
     /// about the horizontal axis across the spin axis and −D·θ_f about the vertical from the
     /// level sensor's apparent tilt θ_f, low-pass filtered.
     Electric,
+    /// The twin-gyro compass (the Anschütz design): the bottom-heavy sphere with two rotors
+    /// at ±α from its North axis, linked to turn equally and oppositely against a spring
+    /// (models/gyrocompass_twin.xml), which makes it stiff about its North–South axis too.
+    TwinGyro,
 }
 
 /// The electric design's level filter by default (s).
@@ -113,6 +143,9 @@ impl Default for Compass {
             initial_tilt_deg: 0.0,
             design: CompassDesign::Pendulous,
             level_filter_s: DEFAULT_LEVEL_FILTER_S,
+            linkage_stiffness_n_m_rad: None,
+            linkage_damping_n_m_s_rad: None,
+            initial_scissor_deg: None,
         }
     }
 }
@@ -144,12 +177,40 @@ impl Compass {
         // filtered) tilt held so lags the nutation by half a step, which pumps it; up to an
         // hour: a longer filter than that is no longer short against the swing.
         within("level_filter_s", self.level_filter_s, 1.0, 3600.0)?;
+        // A spring too weak lets the Earth's rate close the scissor far (ε_s = 2·H·sin α·ω_N/K:
+        // 0.03 rad at 0.01 N·m/rad); one too stiff brings the linkage's own mode up to the sea's
+        // periods, where it no longer holds the sphere (docs/gyrocompass.md#the-twin-gyro-compass).
+        if let Some(k) = self.linkage_stiffness_n_m_rad {
+            within("linkage_stiffness_n_m_rad", k, 0.01, 100.0)?;
+        }
+        if let Some(b) = self.linkage_damping_n_m_s_rad {
+            within("linkage_damping_n_m_s_rad", b, 0.0, 100.0)?;
+        }
+        if let Some(e) = self.initial_scissor_deg {
+            within("initial_scissor_deg", e, -5.0, 5.0)?;
+        }
+        let linkage_keys = [
+            ("linkage_stiffness_n_m_rad", self.linkage_stiffness_n_m_rad),
+            ("linkage_damping_n_m_s_rad", self.linkage_damping_n_m_s_rad),
+            ("initial_scissor_deg", self.initial_scissor_deg),
+        ];
+        if let Some((key, _)) = linkage_keys.iter().find(|(_, v)| v.is_some() && !self.is_twin()) {
+            return Err(format!(
+                "compass.{key} is the twin-gyro linkage's; compass.design = \"{}\" has none (use compass.design = \"twin-gyro\")",
+                self.design.as_str()
+            ));
+        }
         Ok(())
     }
 
     /// The level filter's time constant (s) when the design is electric, else `None`.
     pub fn electric_filter_s(&self) -> Option<f64> {
         (self.design == CompassDesign::Electric).then_some(self.level_filter_s)
+    }
+
+    /// Whether the design is the twin-gyro compass.
+    pub fn is_twin(&self) -> bool {
+        self.design == CompassDesign::TwinGyro
     }
 }
 

@@ -173,6 +173,10 @@ pub fn analytic_report(s: &Scenario) -> Result<serde_json::Value, RigError> {
             "nutation_rad_s": p.plant.params.nutation_rad_s,
         },
     });
+    // The twin-gyro's rotors and linkage as simulated (absent for one rotor).
+    if let Some(l) = run::model_summary(&p.plant.params).linkage {
+        v["design"]["linkage"] = serde_json::to_value(l).expect("the linkage serialises");
+    }
     let f = serde_json::to_value(&forms).expect("closed forms serialise");
     if let (Some(o), Some(f)) = (v.as_object_mut(), f.as_object()) {
         o.extend(f.iter().map(|(k, x)| (k.clone(), x.clone())));

@@ -27,6 +27,9 @@ pub struct CompassMeasured {
     pub settle_tilt_deg: Option<f64>,
     /// RMS of the fit's residual (deg).
     pub swing_fit_rms_deg: Option<f64>,
+    /// The twin-gyro design's linkage; absent for one rotor.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub linkage: Option<LinkageMeasured>,
     /// The compass as simulated.
     pub compass_model: CompassModel,
     /// After the run's manoeuvre (a speed or course change); null without one.
@@ -72,8 +75,39 @@ pub struct CompassModel {
     pub pendulum_length_m: f64,
     pub nutation_rad_s: f64,
     pub roll_pendulum_rad_s: f64,
-    /// `"pendulous"` or `"electric"` (`compass.design`), and the electric design's level
-    /// filter (s; null for the pendulous one).
+    /// `"pendulous"`, `"electric"` or `"twin-gyro"` (`compass.design`), and the electric
+    /// design's level filter (s; null for the others).
     pub design: &'static str,
     pub level_filter_s: Option<f64>,
+    /// The twin-gyro design's rotors and linkage; absent for one rotor.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub linkage: Option<LinkageModel>,
+}
+
+/// The twin-gyro's linkage as measured (docs/gyrocompass.md#the-twin-gyro-compass).
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct LinkageMeasured {
+    /// The scissor angle (each rotor's turn towards the sphere's North axis), its mean over the
+    /// estimation window (deg).
+    pub scissor_deg: Option<f64>,
+    /// The frames' common turn (link_east + link_west)/2, its largest over the run (deg): how
+    /// far the soft equality constraint lets the linkage give.
+    pub common_max_deg: f64,
+    /// The linkage's own mode fitted to the scissor angle over the run (`estimate::swing`): its
+    /// period (s) and damping ratio; null unless `compass.initial_scissor_deg` released it.
+    pub period_s: Option<f64>,
+    pub damping_ratio: Option<f64>,
+}
+
+/// The twin-gyro's rotors and linkage as simulated (docs/gyrocompass.md#the-twin-gyro-compass).
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct LinkageModel {
+    /// Each rotor's H (N·m·s) and the half angle α between the spin axes (deg).
+    pub rotor_h_n_m_s: f64,
+    pub half_angle_deg: f64,
+    /// The two frames' inertia about their hinges, 2·J_f (kg·m²).
+    pub scissor_inertia_kg_m2: f64,
+    /// The spring's stiffness K (N·m/rad) and its dashpot b (N·m·s/rad), on the scissor angle.
+    pub stiffness_n_m_rad: f64,
+    pub damping_n_m_s_rad: f64,
 }

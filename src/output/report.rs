@@ -177,6 +177,16 @@ impl Summary {
         let settle = format!("settling to {}° (s)", c.settle_within_deg);
         s += &row(&settle, c.settling_time_s, a.settling_time_s);
         s += &row("settle tilt (deg)", c.settle_tilt_deg, Some(a.settle_tilt_deg));
+        if let Some(l) = &a.linkage {
+            let m = c.linkage.as_ref();
+            s += &row(
+                "scissor at rest (deg)",
+                m.and_then(|m| m.scissor_deg),
+                Some(l.rest_scissor_deg),
+            );
+            s += &row("linkage period (s)", m.and_then(|m| m.period_s), l.period_s);
+            s += &row("linkage damping ratio", m.and_then(|m| m.damping_ratio), l.damping_ratio);
+        }
         s += &manoeuvre_rows(c.manoeuvre.as_ref(), a.manoeuvre.as_ref());
         for w in &self.warnings {
             s += &format!("warning: {w}\n");

@@ -67,8 +67,9 @@ pub type Data = MjData<Box<MjModel>>;
 /// The bodies an instrument's scene is built around.
 #[derive(Debug, Clone, Copy)]
 pub struct SceneIds {
-    /// qpos address of the rotor's spin joint, which is not drawn.
-    pub spin_qpos: usize,
+    /// qpos addresses of the rotors' spin joints (one, or the twin-gyro compass's two), which
+    /// are not drawn.
+    pub spin_qpos: [Option<usize>; 2],
     /// The instrument's case (origin of the instrument view).
     pub instrument_body: usize,
     /// The body carrying the static H arrow, if any.
@@ -81,7 +82,7 @@ impl Scene {
         Scene::of_model(
             plant.display_model(),
             SceneIds {
-                spin_qpos: plant.ids.spin_qpos,
+                spin_qpos: [Some(plant.ids.spin_qpos), None],
                 instrument_body: plant.ids.instrument_body,
                 housing_body: Some(plant.ids.housing_body),
             },
@@ -95,11 +96,12 @@ impl Scene {
         for &b in m.geom_bodyid() {
             has_geom[b as usize] = true;
         }
-        let spin_joint =
-            (0..m.ffi().njnt as usize).find(|&j| m.jnt_qposadr()[j] as usize == ids.spin_qpos);
+        let spin_joints: Vec<usize> = (0..m.ffi().njnt as usize)
+            .filter(|&j| ids.spin_qpos.contains(&Some(m.jnt_qposadr()[j] as usize)))
+            .collect();
         let moves = |b: usize| {
             let (n, adr) = (m.body_jntnum()[b], m.body_jntadr()[b]);
-            (0..n).any(|k| Some((adr + k) as usize) != spin_joint)
+            (0..n).any(|k| !spin_joints.contains(&((adr + k) as usize)))
         };
         let mut paths: Vec<Option<String>> = vec![None; nbody];
         let mut bodies = Vec::new();

@@ -426,6 +426,9 @@ pub struct CompassAnalytic {
     pub settle_tilt_deg: f64,
     /// After the run's manoeuvre (`theory::compass_ballistic`); null without one.
     pub manoeuvre: Option<crate::theory::compass_manoeuvre::ManoeuvreForms>,
+    /// The twin-gyro design's linkage (`theory::compass_twin`); absent for one rotor.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub linkage: Option<crate::theory::compass_twin::LinkageForms>,
 }
 
 #[cfg(test)]

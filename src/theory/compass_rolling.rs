@@ -9,7 +9,9 @@
 //! ```
 //!
 //! (B the sphere's inertia about its spin axis through the joint, c the liquid's drag, W_y the
-//! case's rotation about the spin axis); leaned by β, the pendulous force of the acceleration
+//! case's rotation about the spin axis; the twin-gyro design's linkage adds its gyroscopic
+//! stiffness −H_s²·ω²/(K − 2·J_f·ω² + i·ω·b) to the denominator, `theory::compass_twin`,
+//! which holds the sphere); leaned by β, the pendulous force of the acceleration
 //! along the spin axis has a torque about the vertical (P/g)·(β·f_y + θ·f_x) whose mean over
 //! the roll does not vanish, ½·Re(β·f̄_y) per harmonic, ∝ sin 2(ψ − α) for pure roll. As the
 //! damping torque does, that steady torque τ̄ about the vertical moves the settle point:
@@ -18,6 +20,7 @@
 use crate::base::units::{G_M_S2, rad};
 use crate::config::resolve::Deck;
 use crate::motion::same_frequency;
+use crate::theory::compass_twin::Linkage;
 use nalgebra::{Complex, Vector2};
 
 /// The sphere as the rolling error sees it.
@@ -33,6 +36,9 @@ pub struct Sphere {
     pub azimuth_inertia_kg_m2: f64,
     /// The liquid's viscous drag between sphere and case (N·m·s/rad).
     pub viscous_n_m_s_rad: f64,
+    /// The twin-gyro design's linkage and its scissor's rest (rad; `theory::compass_twin`):
+    /// its gyroscopic stiffness holds the sphere about its spin axis. `None`: one rotor.
+    pub linkage: Option<(Linkage, f64)>,
 }
 
 /// One frequency of the deck's angular motion: roll and pitch as complex amplitudes
@@ -109,8 +115,12 @@ impl Rolling {
             };
             let (f_x, f_y) = (accel(&x), accel(&y));
             let turn_y = c.pitch * x_s.dot(&y) + c.roll * y_s.dot(&y);
-            let beta = (f_x * (p / G_M_S2) + iw * s.viscous_n_m_s_rad * turn_y)
-                / Complex::new(p - w * w * s.roll_inertia_kg_m2, w * s.viscous_n_m_s_rad);
+            let mut stiffness =
+                Complex::new(p - w * w * s.roll_inertia_kg_m2, w * s.viscous_n_m_s_rad);
+            if let Some((l, rest)) = s.linkage {
+                stiffness += l.roll_stiffness(w, rest);
+            }
+            let beta = (f_x * (p / G_M_S2) + iw * s.viscous_n_m_s_rad * turn_y) / stiffness;
             let pendulous = (beta * f_y.conj() - f_y * f_x.conj() * inertia_tilt).re;
             tau += 0.5 * (p / G_M_S2) * pendulous;
             tau += 0.5 * s.viscous_n_m_s_rad * (iw * c.roll * c.pitch.conj()).re;
@@ -169,6 +179,7 @@ mod tests {
                 roll_inertia_kg_m2: 0.105,
                 azimuth_inertia_kg_m2: 0.098,
                 viscous_n_m_s_rad: 0.0,
+                linkage: None,
             },
             components: vec![Component {
                 freq_rad_s: 0.8,

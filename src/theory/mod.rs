@@ -8,6 +8,7 @@ pub mod compass_ballistic;
 pub mod compass_manoeuvre;
 pub mod compass_rolling;
 pub mod compass_swing;
+pub mod compass_twin;
 pub mod gains;
 pub mod simplified;
 pub mod turn;
