@@ -182,34 +182,49 @@ impl Forms {
     pub fn new(d: &Design, w: &LevelRates) -> Forms {
         let ph = d.pendulous_n_m / d.h_n_m_s;
         let k = ph + w.north_rad_s;
-        let omega0 =
-            slow_root(&Design { damping_n_m_rad: 0.0, viscous_n_m_s_rad: 0.0, ..*d }, w).norm();
-        let slow = slow_root(d, w);
         let damping = d.damping_n_m_rad / d.h_n_m_s;
         let (f_n, f_e) =
             (w.north_specific_force_m_s2 / G_M_S2, w.east_specific_force_m_s2 / G_M_S2);
-        let tilt = (w.up_rad_s - ph * f_n) / k;
-        // Steady state: H·(ω × h) balances the torques. Along the apparent vertical
-        // u = (f_E/g, f_N/g, 1) the pendulous torque has no part, so
-        // (ω × h)·u = −d·θ, linear in α: α·(ω_N − f_N/g·ω_U) = ω_E − f_E/g·(ω_U − ω_N·θ) + d·θ.
-        // The speed error's part is kept exact at any angle, tan α = ω_E/ω_N.
-        let linear = (w.east_rad_s - f_e * (w.up_rad_s - w.north_rad_s * tilt) + damping * tilt)
-            / (w.north_rad_s - f_n * w.up_rad_s);
         let speed_azimuth = w.east_rad_s.atan2(w.north_rad_s);
-        let (damping_azimuth, vertical_azimuth) = if d.level_filter_s.is_some() {
-            // The electric design: its torques follow the apparent tilt θ + f_N/g and the
-            // pendulous one is horizontal, so the balance about the vertical has no
-            // apparent-vertical part: α·ω_N = ω_E + d·(θ + f_N/g).
-            (damping * (tilt + f_n) / w.north_rad_s, 0.0)
-        } else {
-            let damping_azimuth = damping * tilt / w.north_rad_s;
-            (damping_azimuth, linear - w.east_rad_s / w.north_rad_s - damping_azimuth)
-        };
+        // The settle point. The tilt: the pendulum hangs along the specific force, whose part
+        // along the spin axis' horizontal direction, f_∥ = f_N + f_E·α (small in α), tilts the
+        // level it seeks — on a moving ship, the Coriolis force f_E times the speed error's α
+        // (docs/gyrocompass.md#the-apparent-vertical). The tilt takes the azimuth, which takes
+        // the tilt (the damping error): a fixed point from the speed error's azimuth, each
+        // sweep gaining four digits (f_E/g ~ 1e-4).
+        let (mut tilt, mut damping_azimuth, mut vertical_azimuth) = (0.0, 0.0, 0.0);
+        for _ in 0..4 {
+            let f_along = f_n + f_e * (speed_azimuth + damping_azimuth + vertical_azimuth);
+            tilt = (w.up_rad_s - ph * f_along) / k;
+            // Steady state: H·(ω × h) balances the torques. Along the apparent vertical
+            // u = (f_E/g, f_N/g, 1) the pendulous torque has no part, so (ω × h)·u = −d·θ,
+            // linear in α: α·(ω_N − f_N/g·ω_U) = ω_E − f_E/g·(ω_U − ω_N·θ) + d·θ. The speed
+            // error's part is kept exact at any angle, tan α = ω_E/ω_N.
+            (damping_azimuth, vertical_azimuth) = if d.level_filter_s.is_some() {
+                // The electric design: its torques follow the apparent tilt θ + f_∥/g and the
+                // pendulous one is horizontal, so the balance about the vertical has no
+                // apparent-vertical part: α·ω_N = ω_E + d·(θ + f_∥/g).
+                (damping * (tilt + f_along) / w.north_rad_s, 0.0)
+            } else {
+                let linear = (w.east_rad_s - f_e * (w.up_rad_s - w.north_rad_s * tilt)
+                    + damping * tilt)
+                    / (w.north_rad_s - f_n * w.up_rad_s);
+                let damping_azimuth = damping * tilt / w.north_rad_s;
+                (damping_azimuth, linear - w.east_rad_s / w.north_rad_s - damping_azimuth)
+            };
+        }
+        let settle = speed_azimuth + damping_azimuth + vertical_azimuth;
+        // The swing about it: the specific force across the spin axis, f_⊥ = f_E − f_N·α_s,
+        // is the slope of f_∥ in α (the apparent level turns with the azimuth).
+        let across = f_e - f_n * settle;
+        let undamped = Design { damping_n_m_rad: 0.0, viscous_n_m_s_rad: 0.0, ..*d };
+        let omega0 = slow_root(&undamped, w, (w.north_rad_s, across)).norm();
+        let slow = slow_root(d, w, (w.north_rad_s, across));
         Forms {
             omega0_rad_s: omega0,
             damped_rad_s: slow.im.abs(),
             damping_ratio: -slow.re / slow.norm(),
-            settle_azimuth_rad: speed_azimuth + damping_azimuth + vertical_azimuth,
+            settle_azimuth_rad: settle,
             settle_tilt_rad: tilt,
             speed_error_rad: -speed_azimuth,
             damping_error_rad: -damping_azimuth,
@@ -228,9 +243,11 @@ impl Forms {
         settle_azimuth_rad: f64,
     ) -> Forms {
         let undamped = Design { damping_n_m_rad: 0.0, viscous_n_m_s_rad: 0.0, ..*d };
-        let slow = slow_root_restoring(d, w, restoring_rad_s);
+        let (f_n, f_e) = (w.north_specific_force_m_s2, w.east_specific_force_m_s2);
+        let linear = (restoring_rad_s, (f_e - f_n * settle_azimuth_rad) / G_M_S2);
+        let slow = slow_root(d, w, linear);
         Forms {
-            omega0_rad_s: slow_root_restoring(&undamped, w, restoring_rad_s).norm(),
+            omega0_rad_s: slow_root(&undamped, w, linear).norm(),
             damped_rad_s: slow.im.abs(),
             damping_ratio: -slow.re / slow.norm(),
             settle_azimuth_rad,
@@ -291,20 +308,24 @@ impl Forms {
 }
 
 /// The slow pair's root (positive imaginary part) of
-/// A·C·s⁴ + (A + C)·c·s³ + (H² + c² + A·H·ω_N + C·H·k)·s² + H·(D + c·(ω_N + k))·s + H²·k·ω_N = 0
-/// (docs/gyrocompass.md#inertia-and-drag): the companion matrix's eigenvalue of least modulus;
-/// the quadratic of the gyroscopic limit when A·C = 0.
-fn slow_root(d: &Design, w: &LevelRates) -> Complex<f64> {
-    slow_root_restoring(d, w, w.north_rad_s)
-}
-
-/// [`slow_root`] with the restoring rate of the tilt equation, H·(θ̇ − ω_N·α), taken as
-/// `r` (rad/s) in place of ω_N: the rolling torque's slope about the settle point adds to it
-/// (docs/gyrocompass.md#the-intercardinal-rolling-error). ω_N stays in the azimuth equation's
-/// H·ω_N·θ.
-fn slow_root_restoring(d: &Design, w: &LevelRates, r: f64) -> Complex<f64> {
+///
+/// ```text
+/// A·C·s⁴ + (A + C)·c·s³ + (H² + c² + A·H·r + C·H·k)·s² + H·(D + c·(r + k))·s
+///   + H²·k·r + P·ε·(D − P·ε) = 0
+/// ```
+///
+/// (docs/gyrocompass.md#inertia-and-drag): the companion matrix's
+/// eigenvalue of least modulus; the quadratic of the gyroscopic limit when A·C = 0. `r` is the
+/// tilt equation's restoring rate, H·(θ̇ − r·α): ω_N on a still deck, to which the rolling
+/// torque's slope about the settle point adds (docs/gyrocompass.md#the-intercardinal-rolling-error);
+/// ω_N stays in the azimuth equation's H·ω_N·θ. `across` = ε, the specific force across the
+/// spin axis over g at the settle point (f_⊥/g): the pendulum's apparent level turns with the
+/// azimuth by it (a torque −P·ε·x about the horizontal axis, x the azimuth's offset), and its
+/// lean gives the pendulous torque a part +P·ε·θ about the vertical
+/// (docs/gyrocompass.md#the-apparent-vertical).
+fn slow_root(d: &Design, w: &LevelRates, (r, across): (f64, f64)) -> Complex<f64> {
     if let Some(tau) = d.level_filter_s {
-        return slow_root_filtered(d, w, tau, r);
+        return slow_root_filtered(d, w, tau, (r, across));
     }
     let h = d.h_n_m_s;
     let k = d.pendulous_n_m / h + w.north_rad_s;
@@ -312,7 +333,8 @@ fn slow_root_restoring(d: &Design, w: &LevelRates, r: f64) -> Complex<f64> {
     let a3 = (a + c) * v;
     let a2 = h * h + v * v + a * h * r + c * h * k;
     let a1 = h * (d.damping_n_m_rad + v * (r + k));
-    let a0 = h * h * k * r;
+    let p_eps = d.pendulous_n_m * across;
+    let a0 = h * h * k * r + p_eps * (d.damping_n_m_rad - p_eps);
     let roots: Vec<Complex<f64>> = if a * c == 0.0 {
         let disc = Complex::new(a1 * a1 - 4.0 * a2 * a0, 0.0).sqrt();
         vec![(-a1 + disc) / (2.0 * a2), (-a1 - disc) / (2.0 * a2)]
@@ -336,7 +358,7 @@ fn slow_root_restoring(d: &Design, w: &LevelRates, r: f64) -> Complex<f64> {
 pub fn electric_growth_per_s(d: &Design, w: &LevelRates) -> Option<f64> {
     let tau = d.level_filter_s?;
     Some(
-        filtered_roots(d, w, tau, w.north_rad_s)
+        filtered_roots(d, w, tau, (w.north_rad_s, 0.0))
             .iter()
             .map(|r| r.re)
             .fold(f64::NEG_INFINITY, f64::max),
@@ -347,12 +369,20 @@ pub fn electric_growth_per_s(d: &Design, w: &LevelRates) -> Option<f64> {
 /// the quintic (docs/gyrocompass.md#the-compensated-design)
 ///
 /// ```text
-/// (1 + τ·s)·[H²·s² + (A·s² + c·s + H·ω_N)·(C·s² + c·s + H·r)] + H·D·s + P·(C·s² + c·s + H·r) = 0
+/// (1 + τ·s)·[H²·s² + (A·s² + c·s + H·ω_N)·(C·s² + c·s + H·r)] + H·D·s + P·(C·s² + c·s + H·r)
+///   + ε·(P·H·s − D·(A·s² + c·s + H·ω_N)) = 0
 /// ```
 ///
-/// (r the tilt equation's restoring rate, ω_N on a still deck), whose slow pair is the complex
-/// pair of least modulus (the filter's own root is real): the roots of that quintic.
-fn filtered_roots(d: &Design, w: &LevelRates, tau: f64, r: f64) -> Vec<Complex<f64>> {
+/// (r the tilt equation's restoring rate, ω_N on a still deck; ε the specific force across
+/// the spin axis over g, by which the level sensor's apparent tilt θ + ε·x turns with the
+/// azimuth's offset x), whose slow pair is the complex pair of least modulus (the filter's own
+/// root is real): the roots of that quintic.
+fn filtered_roots(
+    d: &Design,
+    w: &LevelRates,
+    tau: f64,
+    (r, across): (f64, f64),
+) -> Vec<Complex<f64>> {
     let h = d.h_n_m_s;
     let (a, c, v, wn) =
         (d.tilt_inertia_kg_m2, d.azimuth_inertia_kg_m2, d.viscous_n_m_s_rad, w.north_rad_s);
@@ -363,12 +393,16 @@ fn filtered_roots(d: &Design, w: &LevelRates, tau: f64, r: f64) -> Vec<Complex<f
         v * h * (r + wn),
         h * h * wn * r,
     ];
-    let p = d.pendulous_n_m;
+    let (p, dd) = (d.pendulous_n_m, d.damping_n_m_rad);
     // Highest power first: s⁵ … s⁰.
-    let mut poly =
-        vec![tau * q[0], q[0] + tau * q[1], q[1] + tau * q[2], q[2] + tau * q[3] + p * c];
-    poly.push(q[3] + tau * q[4] + h * d.damping_n_m_rad + p * v);
-    poly.push(q[4] + p * h * r);
+    let mut poly = vec![
+        tau * q[0],
+        q[0] + tau * q[1],
+        q[1] + tau * q[2],
+        q[2] + tau * q[3] + p * c - across * dd * a,
+    ];
+    poly.push(q[3] + tau * q[4] + h * dd + p * v + across * (p * h - dd * v));
+    poly.push(q[4] + p * h * r - across * dd * h * wn);
     while poly.first().is_some_and(|x| *x == 0.0) {
         poly.remove(0);
     }
@@ -390,8 +424,13 @@ fn filtered_roots(d: &Design, w: &LevelRates, tau: f64, r: f64) -> Vec<Complex<f
     }
 }
 
-fn slow_root_filtered(d: &Design, w: &LevelRates, tau: f64, r: f64) -> Complex<f64> {
-    let roots = filtered_roots(d, w, tau, r);
+fn slow_root_filtered(
+    d: &Design,
+    w: &LevelRates,
+    tau: f64,
+    (r, across): (f64, f64),
+) -> Complex<f64> {
+    let roots = filtered_roots(d, w, tau, (r, across));
     let by_norm = |x: &Complex<f64>, y: &Complex<f64>| x.norm().total_cmp(&y.norm());
     let complex = roots.iter().copied().filter(|r| r.im.abs() > 1e-9 * r.norm()).min_by(by_norm);
     let slow = complex.or_else(|| roots.iter().copied().min_by(by_norm)).expect("roots");
@@ -450,7 +489,7 @@ mod tests {
             level_filter_s: Some(20.0),
         };
         let w = LevelRates::at_rest(1.0);
-        let slow = slow_root(&d, &w);
+        let slow = slow_root(&d, &w, (w.north_rad_s, 0.0));
         let (h, p, dd, a, c, v, tau, wn) =
             (5.0, 10.6, 0.04, 0.098, 0.098, 0.002, 20.0, w.north_rad_s);
         #[rustfmt::skip]
