@@ -1,4 +1,4 @@
-//! The twin-gyro compass (models/gyrocompass_twin.xml, theory::compass_twin,
+//! The twin-gyro compass (models/gyrocompass_twin.xml, theory::twin,
 //! docs/gyrocompass.md#the-twin-gyro-compass) against its closed forms: the linkage holds the
 //! rotors equal and opposite and rings at its own mode; the swing on the type-approval rolling
 //! deck has the quartic's period and damping with H_eff; the heading sweep on that deck shows
@@ -15,12 +15,13 @@ mod common;
 
 use common::{rel, scenario};
 use gyro_rig::config::scenario::Scenario;
-use gyro_rig::output::report::{CompassAnalytic, Summary};
+use gyro_rig::instruments::gyrocompass::summary::CompassSummary as Summary;
+use gyro_rig::instruments::gyrocompass::theory::forms::CompassAnalytic;
 
 const SCENARIO: &str = "gyrocompass-rolling-intercardinal-twin";
 
 fn analytic(s: &Summary) -> &CompassAnalytic {
-    s.analytic.compass.as_ref().expect("compass forms")
+    &s.analytic
 }
 
 fn load(sets: &[String]) -> Scenario {
@@ -43,8 +44,8 @@ fn the_linkage_rings_at_its_own_mode() {
         "sim.settle_s=500".into(),
         "sim.record_hz=1".into(),
     ]);
-    let sum = common::run(&s).summary;
-    let m = sum.compass.as_ref().unwrap().linkage.as_ref().expect("the linkage measured");
+    let sum = common::compass(&s).summary;
+    let m = sum.measured.linkage.as_ref().expect("the linkage measured");
     let a = analytic(&sum).linkage.expect("the linkage's forms");
     println!("linkage: {m:?}\n{a:?}");
     let (period, zeta) = (a.period_s.unwrap(), a.damping_ratio.unwrap());
@@ -70,10 +71,10 @@ fn the_linkage_rings_at_its_own_mode() {
 #[test]
 fn the_twin_swings_and_settles_as_its_closed_forms_on_the_rolling_deck() {
     let s = load(&["sim.duration_s=10800".into(), "sim.settle_s=5400".into()]);
-    let sum = common::run(&s).summary;
-    let (m, a) = (sum.compass.as_ref().unwrap(), analytic(&sum));
+    let sum = common::compass(&s).summary;
+    let (m, a) = (&sum.measured, analytic(&sum));
     println!("twin, damped on 045°: {m:?}\n{a:?}");
-    assert!(!sum.diverged, "{:?}", sum.divergence_reason);
+    assert!(!sum.head.diverged, "{:?}", sum.head.divergence_reason);
     // Measured over 16 200 s: period 5364.8 s against 5364.1 s (+0.012 %), ζ 0.33048 against
     // 0.33044 (+0.011 %); the bar is 1 %, the 10° swing's nonlinearity (α₀²/16, the
     // single gyro's +0.07 % and +0.18 %) sets 3× the single's: 0.25 % and 0.6 %.
@@ -105,7 +106,7 @@ fn heading_sweep_of_the_twin_on_the_standards_rolling_deck() {
         .map(|&h| {
             let mut probe = undamped(h);
             probe.extend(["sim.duration_s=1".into(), "sim.settle_s=0".into()]);
-            let forms = analytic(&common::run(&load(&probe)).summary).clone();
+            let forms = analytic(&common::compass(&load(&probe)).summary).clone();
             let mut sets = undamped(h);
             sets.extend([
                 format!("sim.duration_s={}", forms.period_s),
@@ -116,11 +117,11 @@ fn heading_sweep_of_the_twin_on_the_standards_rolling_deck() {
             load(&sets)
         })
         .collect();
-    let out = common::run_all(&runs);
+    let out = common::compass_all(&runs);
     let r: Vec<(f64, f64)> = out
         .iter()
         .map(|o| {
-            let m = o.summary.compass.as_ref().unwrap().heading_error_deg.unwrap();
+            let m = o.summary.measured.heading_error_deg.unwrap();
             (m, analytic(&o.summary).rolling_error_deg.unwrap())
         })
         .collect();
@@ -151,8 +152,13 @@ fn heading_sweep_of_the_twin_on_the_standards_rolling_deck() {
 #[test]
 fn bad_twin_input_is_named() {
     let load = |sets: &[&str]| {
-        let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
-        Scenario::from_toml("", "t.toml", &sets).map(|_| ()).unwrap_err().to_string()
+        let sets: Vec<String> =
+            ["instrument=gyrocompass"].iter().chain(sets).map(|s| s.to_string()).collect();
+        Scenario::from_toml("", "t.toml", &sets)
+            .and_then(gyro_rig::instruments::checked)
+            .map(|_| ())
+            .unwrap_err()
+            .to_string()
     };
     let e = load(&["compass.linkage_stiffness_n_m_rad=0.5"]);
     assert!(e.contains("compass.linkage_stiffness_n_m_rad") && e.contains("twin-gyro"), "{e}");
@@ -168,6 +174,6 @@ fn bad_twin_input_is_named() {
         SCENARIO,
         &["sim.model_path=builtin:gyrocompass", "sim.duration_s=1", "sim.settle_s=0"],
     );
-    let e = gyro_rig::experiment::run(&s, &Default::default()).unwrap_err().to_string();
+    let e = common::compass_run(&s, &Default::default()).unwrap_err().to_string();
     assert!(e.contains("builtin:gyrocompass") && e.contains("twin-gyro"), "{e}");
 }

@@ -6,9 +6,9 @@
 
 mod common;
 use common::{out_dir, repo, scenario};
-use gyro_rig::experiment::{self, RunOptions, Samples};
+use gyro_rig::instruments::directional_gyro::pipeline::{self, RunOptions, Samples};
 use gyro_rig::output::plot;
-use gyro_rig::output::record::{self, Live};
+use gyro_rig::output::rerun::{self as record, Live};
 use serde_json::Value;
 use std::path::Path;
 use std::process::{Child, Command, Output, Stdio};
@@ -140,7 +140,7 @@ fn silent_viewer_does_not_block_the_run_or_the_file() {
     let s = scenario("paper-positional-phase0", &["sim.duration_s=30", "sim.settle_s=10"]);
     let dir = out_dir("robust-viewer-silent");
     let t = Instant::now();
-    experiment::run(
+    pipeline::run(
         &s,
         &RunOptions { out_dir: Some(dir.clone()), record: true, ..Default::default() },
     )
@@ -153,22 +153,25 @@ fn silent_viewer_does_not_block_the_run_or_the_file() {
         ..Default::default()
     };
     let t = Instant::now();
-    let out = experiment::run(&s, &opts).unwrap();
+    let out = pipeline::run(&s, &opts).unwrap();
     let with = t.elapsed().as_secs_f64();
     println!(
         "without {without:.2} s, with a silent viewer {with:.2} s; warnings {:?}",
-        out.summary.warnings
+        out.summary.head.warnings
     );
     assert!(with - without <= VIEWER_EXTRA_S, "the silent viewer cost {:.2} s", with - without);
     assert!(
-        out.summary.warnings.iter().any(|w| w.contains("did not take all data")),
+        out.summary.head.warnings.iter().any(|w| w.contains("did not take all data")),
         "{:?}",
-        out.summary.warnings
+        out.summary.head.warnings
     );
     let rrd =
         record::read_back(&dir.join("paper-positional-phase0.rrd")).expect("the file is complete");
     // 30 s at 50 Hz plus t = 0.
-    assert_eq!(rrd.temporal_rows.get(gyro_rig::output::paths::ALPHA_PATH).copied(), Some(1501));
+    assert_eq!(
+        rrd.temporal_rows.get(gyro_rig::instruments::directional_gyro::paths::ALPHA_PATH).copied(),
+        Some(1501)
+    );
     drop(listener);
 }
 
@@ -389,7 +392,7 @@ fn pixels_inside_outside(png_path: &Path) -> (usize, usize, Vec<(u32, u32)>) {
 fn long_run_plots_draw_nothing_outside_their_axes() {
     let dir = out_dir("robust-plots");
     let s = scenario("paper-integral", &["sim.duration_s=40", "sim.settle_s=10"]);
-    let short = experiment::run(
+    let short = pipeline::run(
         &s,
         &RunOptions { out_dir: Some(dir.clone()), plots: true, ..Default::default() },
     )
@@ -415,12 +418,12 @@ fn long_run_plots_draw_nothing_outside_their_axes() {
     }
     let long_dir = out_dir("robust-plots-long");
     let r = s.resolve();
-    let ctx = gyro_rig::output::record::Context {
+    let ctx = gyro_rig::instruments::directional_gyro::record::Context {
         alpha0_rad: 0.0,
         analytic_drift_rad_s: short.summary.reference().0 / 3600f64.to_degrees(),
         turn_drift: None,
     };
-    gyro_rig::output::run_plots::write_plots(
+    gyro_rig::instruments::directional_gyro::plots::write_plots(
         &long_dir,
         &r.name,
         &r.deck,
@@ -539,20 +542,20 @@ fn doubtful_estimates_carry_warnings() {
     ))
     .summary;
     assert!(
-        short.warnings.iter().any(|w| w.contains("shorter than two periods of the rolling")),
+        short.head.warnings.iter().any(|w| w.contains("shorter than two periods of the rolling")),
         "{:?}",
-        short.warnings
+        short.head.warnings
     );
     assert!(short.table().contains("warning: estimation window"), "{}", short.table());
     let still =
         common::run(&scenario("acceleration-maneuver-positional", &["sim.duration_s=90"])).summary;
     assert!(
-        still.warnings.iter().any(|w| w.contains("not of an oscillation")),
+        still.head.warnings.iter().any(|w| w.contains("not of an oscillation")),
         "{:?}",
-        still.warnings
+        still.head.warnings
     );
     let paper = common::run(&scenario("paper-positional-phase0", &["sim.duration_s=60"])).summary;
-    assert!(paper.warnings.is_empty(), "{:?}", paper.warnings);
+    assert!(paper.head.warnings.is_empty(), "{:?}", paper.head.warnings);
 }
 
 /// A pendulum-sensor run's table compares with the lag-corrected closed form: its closed-form
@@ -570,10 +573,10 @@ fn pendulum_run_is_compared_with_the_lag_corrected_closed_form() {
     assert!(table.contains("reference: closed form, with the pendulum's lag"), "{table}");
     let drift_line = table.lines().find(|l| l.starts_with("drift (deg/h)")).unwrap();
     let cols: Vec<&str> = drift_line.split_whitespace().collect();
-    assert_eq!(cols[3], gyro_rig::output::report::num(Some(lag)), "{drift_line}");
+    assert_eq!(cols[3], gyro_rig::output::table::num(Some(lag)), "{drift_line}");
     assert_ne!(
         cols[3],
-        gyro_rig::output::report::num(Some(sum.analytic.drift_deg_per_h)),
+        gyro_rig::output::table::num(Some(sum.analytic.drift_deg_per_h)),
         "ideal and lag forms differ here"
     );
 }
@@ -733,21 +736,25 @@ fn a_monitor_stops_its_run_only_and_keeps_the_partial_result() {
             }
             m.stop("asked by the test");
         });
-        let other = scope.spawn(|| experiment::run(&short, &RunOptions::default()).unwrap());
-        let stopped = experiment::run(&long, &opts).unwrap();
+        let other = scope.spawn(|| pipeline::run(&short, &RunOptions::default()).unwrap());
+        let stopped = pipeline::run(&long, &opts).unwrap();
         stopper.join().unwrap();
         (stopped, other.join().unwrap())
     });
     let s = &stopped.summary;
-    println!("stopped at {} s; warnings {:?}", s.sim_time_s, s.warnings);
-    assert!(s.interrupted && !s.diverged);
-    assert!(s.sim_time_s >= 5.0 && s.sim_time_s < 3000.0, "{}", s.sim_time_s);
-    assert!(s.warnings.iter().any(|w| w.contains("asked by the test")), "{:?}", s.warnings);
+    println!("stopped at {} s; warnings {:?}", s.head.sim_time_s, s.head.warnings);
+    assert!(s.head.interrupted && !s.head.diverged);
+    assert!(s.head.sim_time_s >= 5.0 && s.head.sim_time_s < 3000.0, "{}", s.head.sim_time_s);
+    assert!(
+        s.head.warnings.iter().any(|w| w.contains("asked by the test")),
+        "{:?}",
+        s.head.warnings
+    );
     // One sample at t = 0 and one per 1/50 s up to where it stopped.
-    assert_eq!(stopped.samples.t_s.len() as f64, (s.sim_time_s * 50.0).round() + 1.0);
+    assert_eq!(stopped.samples.t_s.len() as f64, (s.head.sim_time_s * 50.0).round() + 1.0);
     assert_eq!(
         read_json(&dir.join("paper-positional-phase0.json"))["interrupted"],
         Value::Bool(true)
     );
-    assert!(!other.summary.interrupted && other.summary.sim_time_s == 40.0);
+    assert!(!other.summary.head.interrupted && other.summary.head.sim_time_s == 40.0);
 }
