@@ -6,8 +6,8 @@
 //! diagram):
 //!
 //! ```text
-//!  cli/          app (the commands' definitions) · args · serve · commands/ (one file per
-//!                command) · main_with (the command line with a program's own instruments)
+//!  cli/          definition (the commands, clap) · app (their dispatch) · args · serve ·
+//!                commands/ (one file per command) · main_with (a program's own instruments)
 //!  programme/    spec · parse · parse_criterion · units · criteria · runner · results · plots ·
 //!                report · html · junit · write · cli — test programmes with limits, and reports
 //!  tools/        sweep/ (value · row · stats · spec · points · resume · csv · plots) · runs ·

@@ -1,6 +1,7 @@
 //! The command line, for `rig` and for programs built on the rig: the flags that choose a
 //! scenario and where a run's results go ([`args`]), `rig serve`'s ([`serve`]), the commands'
-//! definitions ([`app`]) and the commands themselves ([`commands`]).
+//! definitions ([`definition`]), their dispatch ([`app`]) and the commands themselves
+//! ([`commands`]).
 //!
 //! A program with an instrument of its own runs the whole command line with it registered
 //! beside the rig's: `fn main() -> ExitCode { gyro_rig::cli::main_with(&[&MyInstrument]) }`.
@@ -8,6 +9,7 @@
 pub mod app;
 pub mod args;
 pub mod commands;
+pub mod definition;
 pub mod serve;
 
 use crate::instrument::Instrument;

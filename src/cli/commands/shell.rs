@@ -1,7 +1,7 @@
 //! `rig completions SHELL` and `rig man`: generated from the command line's definitions.
 
 use crate::base::error::RigError;
-use crate::cli::app::{Cli, Command};
+use crate::cli::definition::{Cli, Command};
 
 /// `rig completions SHELL` and `rig man`: generated from the definitions above.
 pub fn shell_integration(command: Command) -> Result<i32, RigError> {

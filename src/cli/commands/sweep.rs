@@ -4,7 +4,7 @@
 
 use crate::base::error::{EXIT_DIVERGED, RigError};
 use crate::base::interrupt;
-use crate::cli::app::{SweepArgs, SweepCommand};
+use crate::cli::definition::{SweepArgs, SweepCommand};
 use crate::cli::commands::exit::check_out_dir;
 use crate::config::source::Source;
 use crate::output::table::{NA, num};

@@ -11,6 +11,9 @@ use serde::{Deserialize, Serialize};
 /// The table's name in a scenario.
 pub const TABLE: &str = "compass";
 
+/// The instrument's name: `instrument = "gyrocompass"`, `--instrument gyrocompass`.
+pub const NAME: &str = "gyrocompass";
+
 /// The gyro-compass's design and initial state (`[compass]`). The design fixes the pendulous
 /// moment P and the damping torque D from the model's angular momentum H
 /// (docs/gyrocompass.md#the-design): the undamped period is `design_period_s` at

@@ -98,7 +98,7 @@ const SWEEP_COLUMNS: &[SweepColumn] = &{
 
 /// The marine gyro-compass.
 pub const PART: Part = Part {
-    name: "gyrocompass",
+    name: crate::instruments::gyrocompass::config::NAME,
     table: Some(crate::instruments::gyrocompass::config::TABLE),
     docs: "docs/gyrocompass.md",
     model: crate::instruments::gyrocompass::plant::BUILTIN_MODEL,

@@ -437,7 +437,7 @@ fn compass_summary(
 ) -> CompassSummary {
     let head = Head {
         scenario: s.name.clone(),
-        instrument: crate::instruments::gyrocompass::part::PART.name.into(),
+        instrument: crate::instruments::gyrocompass::config::NAME.into(),
         sim_time_s: end_s,
         steps,
         wall_time_s: 0.0,
