@@ -2,9 +2,9 @@
 //! [`crate::cli::commands`].
 
 use crate::base::error::RigError;
+use crate::cli::commands::{bench, check, compare, history, misc, run, serve, shell, sweep};
 pub use crate::cli::definition::Cli;
 use crate::cli::definition::Command;
-use crate::cli::commands::{bench, check, compare, history, misc, run, serve, shell, sweep};
 
 /// Runs the command; its exit code (docs/cli.md#exit-codes).
 pub fn dispatch(cli: Cli) -> Result<i32, RigError> {

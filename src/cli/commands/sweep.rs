@@ -4,8 +4,8 @@
 
 use crate::base::error::{EXIT_DIVERGED, RigError};
 use crate::base::interrupt;
-use crate::cli::definition::{SweepArgs, SweepCommand};
 use crate::cli::commands::exit::check_out_dir;
+use crate::cli::definition::{SweepArgs, SweepCommand};
 use crate::config::source::Source;
 use crate::output::table::{NA, num};
 use crate::tools::sweep::{self, Param, SweepResult, SweepSpec};

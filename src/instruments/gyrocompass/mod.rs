@@ -5,9 +5,8 @@
 //! recording and plots) · manoeuvre (what a speed or course change does to it, measured and in
 //! closed form) · torquer (the damping torquer, and the electric design's level sensor and
 //! torquers) · ode (its small-angle equations integrated on the run's trajectory: the
-//! simplified model). Its closed forms are
-//! in `theory::compass`, the fit of its swing in `estimate::swing`, its summary fields in
-//! `output::compass_summary`.
+//! simplified model) · quality (when its estimates cannot be trusted). Its closed forms are
+//! in `theory/`, the fit of its swing in `estimate::swing`, its summary fields in `summary`.
 
 pub mod blueprint;
 pub mod compare;
@@ -18,6 +17,7 @@ pub mod part;
 pub mod paths;
 pub mod plant;
 pub mod plots;
+pub mod quality;
 pub mod record;
 pub mod recorder;
 pub mod rolling;

@@ -410,6 +410,24 @@ fn summarise(
     );
     measured.manoeuvre = after.measured;
     warnings.extend(after.warnings);
+    warnings.extend(crate::instruments::gyrocompass::quality::warnings(
+        &crate::instruments::gyrocompass::quality::Inputs {
+            window_s,
+            period_s: analytic.period_s,
+            settling_time_s: analytic.settling_time_s,
+            within_deg: SETTLE_WITHIN_DEG,
+            decay_per_s: {
+                let w_d = 2.0 * std::f64::consts::PI / analytic.period_s;
+                let z = analytic.damping_ratio;
+                z * w_d / (1.0 - z * z).sqrt()
+            },
+            manoeuvre: s
+                .vehicle
+                .profile
+                .iter()
+                .any(|seg| seg.accel_m_s2 != 0.0 || seg.turn_rate_deg_s != 0.0),
+        },
+    ));
     compass_summary(
         s,
         plant,
