@@ -9,14 +9,8 @@ use crate::cli::definition::Command;
 /// Runs the command; its exit code (docs/cli.md#exit-codes).
 pub fn dispatch(cli: Cli) -> Result<i32, RigError> {
     match cli.command {
-        Command::Run { which, instrument, output, json, record_hz, spawn, connect } => {
-            run::run_cmd(
-                which.for_instrument(instrument.as_deref()),
-                output,
-                json,
-                record_hz,
-                (spawn, connect),
-            )
+        Command::Run { which, output, json, record_hz, spawn, connect } => {
+            run::run_cmd(which, output, json, record_hz, (spawn, connect))
         }
         Command::Serve { which, client, output, json } => {
             serve::serve_cmd(which, client, output, json)
@@ -48,13 +42,14 @@ pub fn dispatch(cli: Cli) -> Result<i32, RigError> {
         Command::Compare { which, run, runs_dir, json } => {
             compare::compare_cmd(&which, run.as_deref(), &runs_dir, json)
         }
-        Command::Analytic { which } => compare::analytic_cmd(&which),
+        // `--json` or not, the closed forms are one JSON object.
+        Command::Analytic { which, json: _ } => compare::analytic_cmd(&which),
         Command::Sweep(a) => sweep::sweep_cmd(a),
         Command::Programme(a) => crate::programme::cli::main(a),
         Command::Motion { which, rate_hz, out } => misc::motion_cmd(&which, rate_hz, out),
         c @ (Command::Completions { .. } | Command::Man { .. }) => shell::shell_integration(c),
         Command::Check { file: None, which, model: Some(model), .. }
-            if which.scenario.is_none() && which.mode.is_none() =>
+            if which.scenario.is_none() && which.mode.is_none() && which.instrument.is_none() =>
         {
             check::check_model(&model)
         }

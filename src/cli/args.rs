@@ -1,4 +1,5 @@
-//! Flags every scenario command shares (`--mode`, `--scenario FILE|NAME`, `--set`) and the
+//! Flags every scenario command shares (`--mode`, `--scenario FILE|NAME`, `--instrument`,
+//! `--set`) and the
 //! flags of a run's outputs (`--out`, `--runs-dir`, `--force`, `--no-record`, `--no-plots`),
 //! with what they resolve to: a scenario, and the directory a run writes into (the run
 //! history, or exactly `--out DIR`).
@@ -25,6 +26,10 @@ pub struct ScenarioArgs {
     /// A scenario file (TOML), or the name of a built-in scenario (`rig scenarios` lists them).
     #[arg(long, value_name = "FILE|NAME", value_hint = clap::ValueHint::FilePath)]
     pub scenario: Option<String>,
+    /// An instrument's reference case (`rig scenarios` names each instrument's), as a built-in
+    /// scenario; --set applies to it.
+    #[arg(long, value_name = "INSTRUMENT", conflicts_with_all = ["mode", "scenario"], value_parser = clap::builder::PossibleValuesParser::new(crate::instruments::names()))]
+    pub instrument: Option<String>,
     /// Override a scenario key, e.g. --set motion.roll_phase_deg=90 (repeatable, applied in
     /// order; a path given here is relative to the current directory).
     #[arg(long = "set", value_name = "KEY=VALUE")]
@@ -32,22 +37,18 @@ pub struct ScenarioArgs {
 }
 
 impl ScenarioArgs {
-    /// These arguments with `--instrument NAME`'s reference case as the scenario (a built-in
-    /// one); unchanged without it. NAME is a registered instrument's (clap checks).
-    pub fn for_instrument(self, instrument: Option<&str>) -> ScenarioArgs {
-        match instrument.and_then(crate::instruments::named) {
-            Some(i) => ScenarioArgs {
-                scenario: Some(i.part().reference_scenario.to_string()),
-                mode: None,
-                ..self
-            },
-            None => self,
-        }
-    }
-
-    /// Where the scenario comes from; `default_mode` when neither `--mode` nor `--scenario` is
-    /// given (`None`: one is required).
+    /// Where the scenario comes from: `--instrument`'s reference case, `--mode`, `--scenario`,
+    /// or `default_mode` when none is given (`None`: one is required).
     pub fn source(&self, default_mode: Option<&str>) -> Result<Source, RigError> {
+        if let Some(name) = &self.instrument {
+            let it = crate::instruments::named(name).ok_or_else(|| {
+                RigError::input(format!(
+                    "--instrument {name}: no such instrument (registered: {})",
+                    crate::instruments::names().join(", ")
+                ))
+            })?;
+            return Source::named(it.part().reference_scenario);
+        }
         Source::choose(self.mode.as_deref(), self.scenario.as_deref(), default_mode)
     }
 

@@ -23,10 +23,6 @@ pub enum Command {
     Run {
         #[command(flatten)]
         which: ScenarioArgs,
-        /// Run an instrument's reference case (`Part::reference_scenario`; without arguments
-        /// the default instrument's, paper-integral); --set applies to it.
-        #[arg(long, value_name = "INSTRUMENT", conflicts_with_all = ["mode", "scenario"], value_parser = clap::builder::PossibleValuesParser::new(crate::instruments::names()))]
-        instrument: Option<String>,
         #[command(flatten)]
         output: OutputArgs,
         /// Print the summary as one JSON object on stdout, nothing else.
@@ -118,7 +114,7 @@ pub enum Command {
         which: ScenarioArgs,
         /// Take the multibody column from a finished run instead of running again: its directory, its summary file,
         /// NAME or NAME~K of the run history (the scenario is the run's own).
-        #[arg(long, value_name = "RUN", conflicts_with_all = ["mode", "scenario", "sets"])]
+        #[arg(long, value_name = "RUN", conflicts_with_all = ["mode", "scenario", "instrument", "sets"])]
         run: Option<String>,
         /// Root of the run history (for --run NAME).
         #[arg(long, value_name = "RUNS_DIR", default_value = "out", value_hint = clap::ValueHint::DirPath)]
@@ -127,10 +123,14 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
-    /// The paper's closed forms for a scenario, instantly, as JSON.
+    /// The closed forms of the scenario's instrument, instantly, as one JSON object on stdout.
     Analytic {
         #[command(flatten)]
         which: ScenarioArgs,
+        /// One JSON object on stdout (what `rig analytic` always prints; accepted as every
+        /// command that prints a result accepts it).
+        #[arg(long)]
+        json: bool,
     },
     /// Sweep one or two scenario keys: multibody, simplified and closed form at every point.
     Sweep(SweepArgs),
@@ -151,8 +151,8 @@ pub enum Command {
     /// Validate a scenario without running it, or (--model) an MJCF against its instrument's
     /// contract.
     Check {
-        /// The scenario: a file or a built-in name (or give --scenario / --mode).
-        #[arg(value_name = "FILE|NAME", conflicts_with_all = ["scenario", "mode"], value_hint = clap::ValueHint::FilePath)]
+        /// The scenario: a file or a built-in name (or give --scenario / --mode / --instrument).
+        #[arg(value_name = "FILE|NAME", conflicts_with_all = ["scenario", "mode", "instrument"], value_hint = clap::ValueHint::FilePath)]
         file: Option<String>,
         #[command(flatten)]
         which: ScenarioArgs,

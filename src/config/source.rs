@@ -7,6 +7,10 @@ use crate::config::builtin::{self, names, origin, scenario};
 use crate::config::scenario::Scenario;
 use std::path::{Path, PathBuf};
 
+/// The name of `--mode none`'s scenario (the positional case's deck with the correction off),
+/// also a name `--scenario` takes.
+pub const NONE_NAME: &str = "paper-none-phase0";
+
 /// A scenario before it is parsed: its text, where it came from (for messages and for the
 /// paths in it) and overrides that make it what was asked for (`--mode none`).
 #[derive(Debug, Clone)]
@@ -55,6 +59,10 @@ impl Source {
                 pre_sets: Vec::new(),
             });
         }
+        if s == NONE_NAME {
+            // The name `--mode none` gives its run, so that a run's name is a scenario name.
+            return Source::mode("none");
+        }
         match scenario(s) {
             Some(text) => Ok(Source {
                 text: text.to_string(),
@@ -89,8 +97,7 @@ impl Source {
         };
         let mut s = Source::named(name)?;
         if mode == Mode::None {
-            s.pre_sets =
-                vec!["correction.mode=none".to_string(), "name=paper-none-phase0".to_string()];
+            s.pre_sets = vec!["correction.mode=none".to_string(), format!("name={NONE_NAME}")];
         }
         Ok(s)
     }
