@@ -630,3 +630,57 @@ fn run_in_empty_directory_leaves_only_the_files_it_reports() {
         "summary, recording, four plot files and the latest link: {found:?}"
     );
 }
+
+/// Every command that takes a scenario takes it the same ways (`--mode`, `--scenario`,
+/// `--instrument`, `--set`), and every one that prints a result takes `--json`: read from each
+/// command's own `--help`, so a command added without them fails here.
+#[test]
+fn every_scenario_command_takes_the_same_case_flags() {
+    let scenario_commands =
+        ["run", "compare", "analytic", "sweep", "bench", "serve", "fmu", "motion", "check"];
+    let printing = ["run", "compare", "analytic", "sweep", "bench", "serve"];
+    for cmd in scenario_commands {
+        let o = rig(&[cmd, "--help"]);
+        assert!(o.status.success(), "rig {cmd} --help: {}", stderr(&o));
+        let help = String::from_utf8_lossy(&o.stdout);
+        for flag in ["--mode", "--scenario", "--instrument", "--set"] {
+            assert!(help.contains(flag), "rig {cmd} lacks {flag}:\n{help}");
+        }
+        if printing.contains(&cmd) {
+            assert!(help.contains("--json"), "rig {cmd} lacks --json:\n{help}");
+        }
+    }
+}
+
+/// `--instrument` picks the instrument's reference case on any command (the compass's closed
+/// forms, not the gyro's), a command that cannot serve it says why, and the name `--mode none`
+/// gives its run is a scenario name.
+#[test]
+fn instrument_flag_and_run_names_work_on_every_command() {
+    let by_flag = rig(&["analytic", "--instrument", "gyrocompass", "--json"]);
+    assert!(by_flag.status.success(), "{}", stderr(&by_flag));
+    let by_name = rig(&["analytic", "--scenario", "gyrocompass-settle-45N"]);
+    assert!(by_name.status.success(), "{}", stderr(&by_name));
+    let (a, b): (Value, Value) = (
+        serde_json::from_slice(&by_flag.stdout).unwrap(),
+        serde_json::from_slice(&by_name.stdout).unwrap(),
+    );
+    assert_eq!(a, b, "--instrument gyrocompass is gyrocompass-settle-45N");
+    assert!(
+        a.pointer("/analytic/heading_error_deg").is_some() || a.get("heading_error_deg").is_some(),
+        "{a}"
+    );
+    assert!(a.get("drift_deg_per_h").is_none(), "no gyro key in the compass's closed forms: {a}");
+
+    let bench = rig(&["bench", "--instrument", "gyrocompass"]);
+    assert_eq!(bench.status.code(), Some(2), "{}", stderr(&bench));
+    assert!(stderr(&bench).contains("gyrocompass") && stderr(&bench).contains("rig bench"));
+
+    let check = rig(&["check", "--instrument", "directional-gyro"]);
+    assert!(check.status.success(), "{}", stderr(&check));
+    let none = rig(&["check", "--scenario", "paper-none-phase0", "--print"]);
+    assert!(none.status.success(), "{}", stderr(&none));
+    let text = String::from_utf8_lossy(&none.stdout);
+    assert!(text.contains("name = \"paper-none-phase0\""), "{text}");
+    assert!(text.contains("mode = \"none\""), "{text}");
+}
