@@ -154,9 +154,13 @@ fn bad_compass_input_is_named() {
     };
     let e = load(&["instrument=gyroscope"]);
     assert!(e.contains("instrument") && e.contains("gyrocompass"), "{e}");
-    let e = load(&["compass.damping_ratio=1.5"]);
+    // A [compass] table belongs to instrument = "gyrocompass"; in another's scenario it is
+    // refused before its values are read.
+    let e = load(&["compass.damping_ratio=0.3"]);
+    assert!(e.contains("key compass") && e.contains("directional-gyro"), "{e}");
+    let e = load(&["instrument=gyrocompass", "compass.damping_ratio=1.5"]);
     assert!(e.contains("compass.damping_ratio = 1.5") && e.contains("[0, 0.95]"), "{e}");
-    let e = load(&["compass.design_latitude_deg=85"]);
+    let e = load(&["instrument=gyrocompass", "compass.design_latitude_deg=85"]);
     assert!(e.contains("compass.design_latitude_deg = 85") && e.contains("[-80, 80]"), "{e}");
     // A timestep the compass's nutation or the deck drive cannot take.
     let s = scenario("gyrocompass-settle-45N", &["sim.timestep_s=0.01"]);
