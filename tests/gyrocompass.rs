@@ -2,7 +2,8 @@
 //! design was not tuned on, and the instrument switch.
 //!
 //! What each run costs (5 ms steps, ~11 µs a step on the 2-core VM): the reference settling
-//! 10 800 s (2.16 M steps), the six steaming runs 1 500 s each, the damped short design 3 000 s.
+//! 10 800 s (2.16 M steps), the six steaming runs 1 500 s each, the damped short design
+//! 3 000 s twice (at rest at 60° N, and steaming at 45° N).
 
 mod common;
 
@@ -101,6 +102,38 @@ fn steaming_error_at_three_latitudes_and_two_courses() {
             );
         }
     }
+}
+
+/// The damped short design steaming North at 20 kn from 45° N, released 2° East: the Coriolis
+/// force across its spin axis, f_E·α_s (α_s the settle point, 1.6° off the meridian), tilts
+/// the level its pendulum seeks, which lowers the settle tilt the damping error takes
+/// (docs/gyrocompass.md#the-apparent-vertical). Without that lean the closed form's tilt was
+/// 12.7 % above the multibody's (0.0013951° against 0.0012183°) and its heading error 1.4 %
+/// below (1.6115° against 1.6348°); the same run at rest agrees within 0.015 % (tilt). 3 000 s
+/// (600 000 steps): the window [2 400, 3 000] s, the swing settled to 1e-4°.
+#[test]
+fn damped_settle_point_on_a_moving_ship() {
+    let mut sets = SHORT.to_vec();
+    sets.extend([
+        "sim.duration_s=3000",
+        "sim.settle_s=2400",
+        "sim.record_hz=0.5",
+        "vehicle.speed_m_s=10.289",
+        "compass.initial_azimuth_deg=2",
+    ]);
+    let sum = run(&scenario("gyrocompass-settle-45N", &sets));
+    let (m, a) = compass(&sum);
+    // Measured: the tilt 0.00121829° against 0.00121754° (+0.06 %), the heading error
+    // 1.63480° against 1.63493° (−0.008 %): 0.2 % and 0.03 % are about 3× each.
+    assert!(rel(m.settle_tilt_deg.unwrap(), a.settle_tilt_deg) < 2e-3, "{m:?} {a:?}");
+    assert!(rel(m.heading_error_deg.unwrap(), a.heading_error_deg) < 3e-4, "{m:?} {a:?}");
+    // The swing: the forms are taken at the window's middle, 0.25° of latitude North of
+    // the release, where the period is 0.23 % longer than where the swing is fitted (its
+    // first 1 500 s): measured 660.49 s against 662.76 s (−0.34 %), ζ −0.12 %; the lean's
+    // share of the period (P·ε·D in the quartic's constant term) is +0.86 %, of ζ +0.7 %:
+    // 0.6 % and 0.35 % are below either share and about twice the window's bias.
+    assert!(rel(m.period_s.unwrap(), a.period_s) < 6e-3, "{m:?} {a:?}");
+    assert!(rel(m.damping_ratio.unwrap(), a.damping_ratio) < 3.5e-3, "{m:?} {a:?}");
 }
 
 /// The damped short design at 60° N, tuned at 45° N: period, damping ratio, swing ratio,
