@@ -200,3 +200,82 @@ fn bad_compass_input_is_named() {
     let e = common::compass_run(&s, &Default::default()).unwrap_err().to_string();
     assert!(e.contains("sim.timestep_s = 0.01") && e.contains("exceeds 0.5"), "{e}");
 }
+
+/// The electric design's small-angle equations (`gyrocompass::ode`: its torques on the
+/// filtered apparent tilt) against their closed form, the gyroscopic limit of the quintic
+/// (docs/gyrocompass.md#the-compensated-design: the same design with the sphere's inertias and
+/// the liquid's drag at zero, which the equations leave out), at two points no form was tuned
+/// on: the Schuler-tuned design at 45° N with a 2-s filter, and the 600-s design at 60° N with
+/// a 20-s filter (τ·ω₀ = 0.17), released 2° East. The swing is fitted from 10·τ on: before,
+/// the filter's own mode (a real root near −1/τ, which the two-mode fit does not carry) is
+/// still in the azimuth, and a fit over the whole run (as the run's summary fits it) is off by
+/// +0.99 % in period and +1.16 % in ζ at the 20-s filter — the electric compass's
+/// "+1.2 % with a long filter", which the multibody run shows too and which closes there the
+/// same way (docs/gyrocompass.md#the-compensated-design). No MuJoCo step: the equations
+/// integrate in milliseconds.
+#[test]
+fn electric_small_angle_equations_hold_their_closed_form() {
+    use gyro_rig::estimate::swing::fit_swing;
+    use gyro_rig::instruments::gyrocompass::config::Compass;
+    use gyro_rig::instruments::gyrocompass::ode;
+    use gyro_rig::instruments::gyrocompass::plant::CompassPlant;
+    use gyro_rig::instruments::gyrocompass::theory::forms::{Design, Forms, LevelRates};
+    let cases: [(&[&str], f64, f64); 2] = [
+        (&["compass.level_filter_s=2", "sim.duration_s=16200"], 2.0, 45.0),
+        (
+            &[
+                "compass.level_filter_s=20",
+                "compass.design_period_s=600",
+                "compass.sphere_damping_n_m_s_rad=0.002",
+                "vehicle.latitude_deg=60",
+                "sim.duration_s=3000",
+            ],
+            20.0,
+            60.0,
+        ),
+    ];
+    for (extra, tau, lat) in cases {
+        let mut sets = vec![
+            "compass.design=electric",
+            "compass.initial_azimuth_deg=2",
+            "sim.settle_s=0",
+            "sim.record_hz=0.5",
+        ];
+        sets.extend(extra);
+        let s = scenario("gyrocompass-settle-45N", &sets);
+        let (r, c) = (s.resolve(), Compass::of(&s).unwrap());
+        let plant = CompassPlant::new(&r.plant, &c).unwrap();
+        let smp = ode::run(&r, &c, &plant.params, plant.timestep_s);
+        let fit_from = |t0: f64| {
+            let i = smp.t_s.iter().position(|&t| t >= t0).unwrap();
+            fit_swing(&smp.t_s[i..], &smp.azimuth_rad[i..]).expect("a swing to fit")
+        };
+        let gyroscopic = Design {
+            tilt_inertia_kg_m2: 0.0,
+            azimuth_inertia_kg_m2: 0.0,
+            viscous_n_m_s_rad: 0.0,
+            ..plant.params.design
+        };
+        let f = Forms::new(&gyroscopic, &LevelRates::at_rest(lat.to_radians()));
+        let period = 2.0 * std::f64::consts::PI / f.damped_rad_s;
+        let (settled, whole) = (fit_from(10.0 * tau), fit_from(0.0));
+        let show = |w: &gyro_rig::estimate::swing::Swing| {
+            (w.period_s(), w.damping_ratio(), rel(w.period_s(), period))
+        };
+        println!(
+            "τ {tau} s: from 10·τ {:?}, whole run {:?}; closed form {period} s, ζ {}",
+            show(&settled),
+            show(&whole),
+            f.damping_ratio
+        );
+        // Measured from 10·τ: τ = 2 s 7e-11 in period and ζ; τ = 20 s −1.3e-6 and +6.8e-6
+        // (the filter's mode e^(−8.6) down at 10·τ): about 3× the larger.
+        assert!(rel(settled.period_s(), period) < 4e-6, "{settled:?} vs {f:?}");
+        assert!(rel(settled.damping_ratio(), f.damping_ratio) < 2e-5, "{settled:?} vs {f:?}");
+        if tau > 10.0 {
+            // The whole run's fit carries the filter's mode: +0.99 % and +1.16 % measured.
+            assert!(rel(whole.period_s(), period) > 5e-3, "{whole:?} vs {f:?}");
+            assert!(rel(whole.damping_ratio(), f.damping_ratio) > 5e-3, "{whole:?} vs {f:?}");
+        }
+    }
+}
