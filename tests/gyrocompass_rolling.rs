@@ -163,12 +163,16 @@ fn the_electric_designs_swing_is_the_filtered_quintics() {
 /// Bad electric input names key, value and what to do.
 #[test]
 fn bad_electric_input_is_named() {
-    let e = Scenario::from_toml("", "t.toml", &["compass.level_filter_s=0.5".into()])
+    // The [compass] table is its instrument's: checked with instrument = "gyrocompass".
+    let compass = |set: &str| vec!["instrument=gyrocompass".to_string(), set.to_string()];
+    let e = Scenario::from_toml("", "t.toml", &compass("compass.level_filter_s=0.5"))
+        .and_then(gyro_rig::instruments::checked)
         .map(|_| ())
         .unwrap_err()
         .to_string();
     assert!(e.contains("compass.level_filter_s = 0.5") && e.contains("[1, 3600]"), "{e}");
-    let e = Scenario::from_toml("", "t.toml", &["compass.design=gimballed".into()])
+    let e = Scenario::from_toml("", "t.toml", &compass("compass.design=gimballed"))
+        .and_then(gyro_rig::instruments::checked)
         .map(|_| ())
         .unwrap_err()
         .to_string();
