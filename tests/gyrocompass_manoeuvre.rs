@@ -120,7 +120,9 @@ fn a_long_speed_change_follows_the_linear_response() {
     sets.extend(MISTUNED_AT_REST);
     let sum = common::compass(&scenario("gyrocompass-speed-change", &sets)).summary;
     let (m, a) = manoeuvre(&sum);
-    assert!(rel(a.duration_over_period, 0.377) < 2e-3, "{}", a.duration_over_period);
+    // 1 000 s over the damped period at 20 kn, 2 658.1 s (the apparent level's lean by the
+    // Coriolis force included, docs/gyrocompass.md#the-apparent-vertical: +0.2 % on this design).
+    assert!(rel(a.duration_over_period, 0.3762) < 2e-3, "{}", a.duration_over_period);
     assert!(rel(a.ballistic_deflection_deg, a.deflection_deg) > 0.5, "{a:?}");
     // Measured 4.27122° and 2.47938° against 4.27123° and 2.47938°: 1e-5° apart; the bound
     // is the nutation noise of the samples, 1e-3°, as above.
