@@ -16,6 +16,9 @@ pub struct Cli {
     pub command: Command,
 }
 
+// The help texts' `<time>`, `<hash>` and `<scenario name>` are not HTML: rustdoc, not clap,
+// would read them as tags.
+#[allow(rustdoc::invalid_html_tags)]
 #[derive(Subcommand)]
 pub enum Command {
     /// Run a scenario: the paper's case for --mode, or --scenario FILE|NAME; kept in the run history

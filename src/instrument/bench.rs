@@ -20,9 +20,9 @@ pub struct BenchOptions {
     pub duration_s: f64,
     /// Also time two runs on two threads against two sequential runs.
     pub parallel: bool,
-    /// Also measure the rig loop against duration and timestep ([`scaling`]).
+    /// Also measure the rig loop against duration and timestep (the directional gyro's `bench::scaling`).
     pub scaling: bool,
-    /// Also measure the accuracy/cost frontier ([`frontier`]; about a minute of CPU).
+    /// Also measure the accuracy/cost frontier (the directional gyro's `bench::frontier`; about a minute of CPU).
     pub frontier: bool,
     /// Simulated time of the speed-up runs (s); `None`: `duration_s`. The main job's own
     /// length is 10 200 s.

@@ -1,6 +1,6 @@
 //! A recording's default viewer layout, sent inside it as a rerun blueprint (rerun 0.36), built
-//! by each instrument from the parts here ([`time_series`], [`spatial`], [`text`],
-//! [`container`]) so that the first screen tells the story of the run.
+//! by each instrument from the parts here (`time_series`, `spatial`, `text`,
+//! `container`) so that the first screen tells the story of the run.
 //!
 //! Every time-series view shows the whole run: the x axis spans [0, duration] (a time
 //! series' default view follows the time cursor, about 50 s wide, and hides the drift) and
