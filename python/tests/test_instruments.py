@@ -75,7 +75,9 @@ def test_a_compass_run_has_its_own_summary_and_samples():
     # No key of the gyro's summary but the shared head's: no gyro field, not even null.
     gyro = g.run(short_gyro()).summary
     assert "instrument" not in gyro
-    assert not (set(gyro) - HEAD) & set(s), (set(gyro) - HEAD) & set(s)
+    # Each has its own `analytic` block, whose keys do not meet.
+    own = set(gyro) - HEAD - {"analytic"}
+    assert not own & set(s), own & set(s)
     assert not set(gyro["analytic"]) & set(s["analytic"])
     # Its own series: the spin axis in the level frame and the heading error, every 2 s.
     assert set(run.samples) == {"t_s", "azimuth_rad", "tilt_rad", "heading_error_rad"}
