@@ -5,16 +5,17 @@
 //! `resources/scenario.toml` with the parameters that were set) and sets the run up through
 //! the rig's pipeline with [`InputLaw`] as the correction law — so the torques the master sets
 //! meet the same digital layer (`correction.sample_hz`, `correction.max_torque_n_m`) and sensor
-//! chain as a built-in law's. `fmi2DoStep(t, h)` takes `h / sim.timestep_s` whole rig steps
-//! ([`gyro_rig::experiment::step`]), then takes the coming control instant's sample ahead so
-//! that the outputs show the reading the law gets next. Chosen over running the pipeline on a
-//! worker thread: one thread, no hand-over per step, and a communication step that need not be
-//! a multiple of the control period.
+//! chain as a built-in law's. `fmi2DoStep(t, h)` takes whole rig steps to the one nearest the
+//! target time `t + h` ([`clock`], [`gyro_rig::experiment::step`]), then takes the coming
+//! control instant's sample ahead so that the outputs show the reading the law gets next.
+//! Chosen over running the pipeline on a worker thread: one thread, no hand-over per step, and
+//! a communication step that need not be a multiple of the control period.
 //!
 //! Nothing is written to stdout; errors go through the master's logger.
 
 #![allow(clippy::missing_safety_doc)]
 
+mod clock;
 mod state;
 
 use gyro_rig::config::scenario::Scenario;
@@ -163,27 +164,11 @@ impl Instance {
                 "fmi2DoStep outside the stepping phase (call fmi2ExitInitializationMode first)",
             );
         }
-        let dt = self.timestep_s;
-        let t = self.view.t_s;
-        if (current - t).abs() > 1e-6 * dt {
-            return self.error(&format!(
-                "fmi2DoStep at currentCommunicationPoint {current} s, but the FMU is at {t} s"
-            ));
+        let done = (self.view.t_s / self.timestep_s).round() as u64;
+        match clock::steps_to(current, h, done, self.timestep_s, self.n_steps) {
+            Ok(k) => self.advance(k),
+            Err(why) => self.error(&why),
         }
-        let ratio = h / dt;
-        let k = ratio.round();
-        if !(h.is_finite() && k >= 1.0 && (ratio - k).abs() <= 1e-9 * k) {
-            return self
-                .error(&format!("communication step {h} s is not a whole number of rig steps (sim.timestep_s = {dt} s): {ratio} steps"));
-        }
-        let done = (t / dt).round() as u64;
-        if done + k as u64 > self.n_steps {
-            return self.error(&format!(
-                "fmi2DoStep from {t} s by {h} s goes past the run's end at sim.duration_s = {} s",
-                self.n_steps as f64 * dt
-            ));
-        }
-        self.advance(k as u64)
     }
 
     /// `k` rig steps with the inputs as they are, the coming sample taken ahead, the outputs

@@ -89,9 +89,10 @@ def test_mujoco_is_found_inside_the_unzipped_fmu(fmu):
     assert str(lib.resolve()) in line, out
 
 
-def run_positional(fmu, sets=(), log=None, steps=None):
+def run_positional(fmu, sets=(), log=None, steps=None, points=None):
     """A master loop: the positional law M = -eps*H*s on the FMU's outputs, one rig step per
-    fmi2DoStep (no correction.sample_hz: every step is a control instant)."""
+    fmi2DoStep (no correction.sample_hz: every step is a control instant), or from one
+    communication point to the next of `points(n)` (the master's times, s, from 0)."""
     _, _, md = fmu
     v = vrs(md)
     s = slave(fmu, log=log)
@@ -103,13 +104,12 @@ def run_positional(fmu, sets=(), log=None, steps=None):
     eps = start(md, "correction.epsilon_per_s")
     dt = start(md, "sim.timestep_s")
     n = round(start(md, "sim.duration_s") / dt) if steps is None else steps
+    times = points(n) if points else [i * dt for i in range(n + 1)]
     sensor, h, outer = v["sensor_rad"], v["h_n_m_s"], v["outer_torque_n_m"]
-    t = 0.0
-    for i in range(n):
+    for t, t_next in zip(times, times[1:]):
         reading, hh = s.getReal([sensor, h])
         s.setReal([outer], [-(eps * hh * reading)])
-        s.doStep(currentCommunicationPoint=t, communicationStepSize=dt)
-        t = (i + 1) * dt
+        s.doStep(currentCommunicationPoint=t, communicationStepSize=t_next - t)
     return s, v
 
 
@@ -121,6 +121,70 @@ def test_master_loop_reproduces_rig_run(fmu):
     # The same law on the same readings, computed with the same operations: equal to rounding.
     assert abs(drift - ref) <= 1e-9 * abs(ref), (drift, ref)
     s.terminate()
+    s.freeInstance()
+
+
+def nanoseconds(dt, steps_per_point):
+    """A master whose clock counts whole nanoseconds (as several co-simulation engines do): its
+    communication points are the rig's steps rounded to the nanosecond, and it hands the FMU
+    t and h as the differences of those integers, in seconds."""
+
+    def points(n):
+        ks = [0]
+        while ks[-1] < n:
+            ks.append(min(n, ks[-1] + steps_per_point(len(ks))))
+        return [round(k * dt * 1e9) * 1e-9 for k in ks]
+
+    return points
+
+
+def test_a_whole_nanosecond_master_gets_rig_runs_drift(fmu):
+    """The master's h = 0.003333333 s or 0.003333334 s is 0.9999999 or 1.0000002 rig steps: the
+    FMU takes each call to the step nearest t + h, so over the whole run (18 000 calls) no
+    rounding accumulates and the run is rig run's step for step."""
+    _, _, md = fmu
+    ref = reference()["drift_deg_per_h"]
+    s, v = run_positional(fmu, points=nanoseconds(start(md, "sim.timestep_s"), lambda i: 1))
+    assert s.getBoolean([v["run_complete"]]) == [True]
+    drift = s.getReal([v["drift_deg_per_h"]])[0]
+    # Step for step the same run as rig run's: equal to the bit; 1e-12 relative is the bound asked.
+    assert abs(drift - ref) <= 1e-12 * abs(ref), (drift, ref)
+    s.freeInstance()
+
+
+def test_variable_communication_steps_get_rig_runs_drift(tmp_path):
+    """A 50-Hz controller (6 rig steps a period) and a master whose steps vary from 1 to 6 rig
+    steps, every control instant among its communication points, times in whole nanoseconds:
+    the torques the master sets at each control instant are the positional law's on the reading
+    it gets there, so the run is rig run's with the same controller."""
+    sets = ["correction.sample_hz=50"]
+    path = tmp_path / "sampled.fmu"
+    r = subprocess.run([RIG, "fmu", "--mode", "positional", "--set", SHORT, "--set", sets[0], "--out", path], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    with zipfile.ZipFile(path) as z:
+        z.extractall(tmp_path / "u")
+    f = (path, tmp_path / "u", read_model_description(path))
+    dt = start(f[2], "sim.timestep_s")
+    # Each 6-step period cut into pieces of 1, 2, 3 or 6 steps by a fixed pattern.
+    pattern = [1, 2, 3, 6, 4, 2, 3, 3, 5, 1]
+
+    def steps_per_point(i):
+        return pattern[i % len(pattern)]
+
+    def points(n):
+        ks, k, i = [0], 0, 0
+        while k < n:
+            # Never across a control instant (every 6th step): the master meets each one.
+            k = min(n, k + steps_per_point(i), (k // 6 + 1) * 6)
+            ks.append(k)
+            i += 1
+        return [round(k * dt * 1e9) * 1e-9 for k in ks]
+
+    s, v = run_positional(f, points=points)
+    assert s.getBoolean([v["run_complete"]]) == [True]
+    drift = s.getReal([v["drift_deg_per_h"]])[0]
+    ref = reference(*sets)["drift_deg_per_h"]
+    assert abs(drift - ref) <= 1e-12 * abs(ref), (drift, ref)
     s.freeInstance()
 
 
@@ -153,7 +217,7 @@ def test_the_digital_layer_and_sensor_chain_through_the_fmu(tmp_path):
     s.freeInstance()
 
 
-def test_a_step_that_is_not_whole_rig_steps_is_an_error_naming_both(fmu, capfd):
+def test_a_point_between_rig_steps_is_an_error_naming_it_and_its_neighbours(fmu, capfd):
     _, _, md = fmu
     log = Log()
     s = slave(fmu, log=log)
@@ -164,9 +228,12 @@ def test_a_step_that_is_not_whole_rig_steps_is_an_error_naming_both(fmu, capfd):
     with pytest.raises(Exception):
         s.doStep(currentCommunicationPoint=0.0, communicationStepSize=1.5 * dt)
     text = " ".join(m for _, m in log.messages)
-    assert "1.5" in text and repr(dt) in text, text
+    # What was asked, how many steps that is, the nearest steps and the tolerance.
+    assert repr(1.5 * dt) in text and "1.5 rig steps" in text and repr(dt) in text, text
+    assert f"step 1 ({dt!r} s)" in text and "step 2 (" in text and "0.001 of a step" in text, text
     # Whole steps go on working; two at once advance two steps.
     s.doStep(currentCommunicationPoint=0.0, communicationStepSize=2 * dt)
+    assert s.getRealStatus(2) == 2 * dt  # fmi2LastSuccessfulTime
     assert capfd.readouterr().out == "", "the FMU wrote to stdout"
     s.freeInstance()
 
