@@ -37,7 +37,7 @@ pub fn steps_to(
     let target_s = current_s + h_s;
     let exact = target_s / dt_s;
     let n = exact.round();
-    if !((exact - n).abs() <= tol) {
+    if (exact - n).abs() > tol {
         let (below, above) = (exact.floor(), exact.floor() + 1.0);
         return Err(format!(
             "communication point t + h = {current_s} s + {h_s} s = {target_s} s is {exact} rig \
