@@ -30,7 +30,8 @@
 //!              compass_rolling (the intercardinal rolling error) — no MuJoCo
 //!  estimate/   drift (least-squares fits of observed series) · quality (when not to trust them)
 //!              · swing (the fit of a damped swing about a settle point)
-//!  motion/     the prescribed deck and vehicle trajectory over the Earth
+//!  motion/     deck (the motion law) · signal · bank · track · earth · chain · periods: the
+//!              deck and vehicle trajectory over the Earth
 //!  config/     scenario (the TOML description of one experiment, validated) · instrument
 //!              (which instrument, the compass's keys) · spectrum ·
 //!              motion_file · harmonic · builtin (what the binary carries) · source (which
