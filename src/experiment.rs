@@ -13,9 +13,11 @@
 use crate::base::error::RigError;
 use crate::base::monitor::Monitor;
 use crate::base::units::{deg, deg_per_h, rad};
+use crate::config::resolve::InputsAt;
 use crate::config::resolve::Resolved;
 use crate::config::scenario::{Instrument, Scenario, SensorKind};
 use crate::estimate::drift::{self, Estimates};
+use crate::motion::feed::{MotionFeed, MotionInputs};
 use crate::motion::{DeckMotion, DeckState, N_DECK, YAW};
 use crate::output::files::write_atomic;
 use crate::output::progress::progress_bar;
@@ -71,6 +73,10 @@ pub struct RunOptions {
     /// Watched by the caller: stopped on its request (as on SIGINT, partial results kept), its
     /// progress count set to the whole simulated seconds ([`Monitor`]); `None`: not watched.
     pub monitor: Option<Arc<Monitor>>,
+    /// The deck's motion from outside, for a scenario with `motion.source = "inputs"` (which
+    /// needs it; a prescribed motion refuses it): its feed, asked at the communication points
+    /// ([`motion_point`]).
+    pub motion: Option<MotionInputs>,
 }
 
 impl RunOptions {
@@ -98,6 +104,7 @@ impl std::fmt::Debug for RunOptions {
             .field("law", &self.law.as_ref().map(|_| "caller's law"))
             .field("invocation", &self.invocation)
             .field("monitor", &self.monitor)
+            .field("motion", &self.motion.as_ref().map(|_| "motion from outside"))
             .finish()
     }
 }
@@ -166,6 +173,11 @@ pub struct Rig {
     warnings: Vec<String>,
     /// The caller's watch on the run (`RunOptions::monitor`).
     monitor: Option<Arc<Monitor>>,
+    /// The feed of a motion from outside, whether it is asked at each control instant, and the
+    /// step whose control instant it was last asked at.
+    feed: Option<Box<dyn MotionFeed>>,
+    feed_each_instant: bool,
+    fed_at_step: Option<u64>,
 }
 
 /// How a run was asked for, for its provenance and the overwrite check.
@@ -227,7 +239,8 @@ pub fn set_up(scenario: &Scenario, opts: &RunOptions) -> Result<Rig, RigError> {
 pub fn set_up_resolved(inputs: Resolved, opts: &RunOptions) -> Result<Rig, RigError> {
     messages::take(); // a fresh list: nothing left over from an earlier run on this thread
     let scenario = &inputs;
-    let motion = DeckMotion::of(scenario);
+    let mut motion = DeckMotion::of(scenario);
+    let mut feed = take_feed(scenario, opts, &mut motion)?;
     let mut plant = Plant::with_engine(&scenario.plant, opts.engine)?;
     let sensor = Sensor::new(scenario.sensor.kind, &plant);
     let h = plant.gyro.h_n_m_s;
@@ -239,7 +252,12 @@ pub fn set_up_resolved(inputs: Resolved, opts: &RunOptions) -> Result<Rig, RigEr
     let mut controller = DigitalController::new(law, &scenario.correction, &scenario.sensor, h);
     // The straight run's forms: the closed-form line over the straight legs; the summary's are
     // null over a turning run's whole window (for_whole_window).
-    let straight = closed_forms(scenario, &plant.instrument());
+    // A motion from outside: its closed forms come from what was received, at the end.
+    let straight = if motion.received.is_some() {
+        not_yet_received()
+    } else {
+        closed_forms(scenario, &plant.instrument())
+    };
 
     let dt = plant.timestep_s;
     let n_steps = (scenario.span.duration_s / dt).round() as u64;
@@ -313,6 +331,9 @@ pub fn set_up_resolved(inputs: Resolved, opts: &RunOptions) -> Result<Rig, RigEr
         stop: None,
         warnings: Vec::new(),
         monitor: opts.monitor.clone(),
+        feed_each_instant: opts.motion.as_ref().is_some_and(|m| m.each_control_instant),
+        feed: feed.take(),
+        fed_at_step: None,
         inputs,
     };
     keep(&mut rig, &first, &r_level)?;
@@ -352,6 +373,17 @@ pub fn step(rig: &mut Rig) -> Result<bool, RigError> {
     }
     let dt = rig.dt_s;
     let t = rig.steps as f64 * dt;
+    if rig.feed_each_instant
+        && rig.fed_at_step != Some(rig.steps)
+        && rig.controller.due(t, dt)
+        && let Err(why) = motion_point(rig, t, control_instant_after(rig, t))
+    {
+        rig.stop = Some(Stop::Controller(t, why));
+        if !rig.steps.is_multiple_of(rig.obs_every) {
+            observe_sample(rig)?;
+        }
+        return finish_steps(rig);
+    }
     let (mid, gravity) = rig.motion.joints_and_gravity(t + 0.5 * dt);
     sample_control(rig, t, dt, &mid);
     apply_control(rig);
@@ -373,6 +405,90 @@ pub fn step(rig: &mut Rig) -> Result<bool, RigError> {
         return finish_steps(rig);
     }
     if rig.steps == rig.n_steps { finish_steps(rig) } else { Ok(false) }
+}
+
+/// The motion from outside, for a scenario that takes it: the feed, checked against the
+/// scenario (a motion from outside needs one, a prescribed motion takes none), asked for the
+/// first sample (t = 0, from which the plant starts); with `motion.inputs_at = "start"` the
+/// deck lags the received motion by one control period.
+fn take_feed(
+    r: &Resolved,
+    opts: &RunOptions,
+    motion: &mut DeckMotion,
+) -> Result<Option<Box<dyn MotionFeed>>, RigError> {
+    let Some(received) = motion.received.as_mut() else {
+        if opts.motion.is_some() {
+            return Err(RigError::input(
+                "a motion from outside was given, but the scenario prescribes the deck's motion \
+                 (set motion.source = \"inputs\" to take it)",
+            ));
+        }
+        return Ok(None);
+    };
+    let Some(inputs) = &opts.motion else {
+        return Err(RigError::input(
+            "motion.source = \"inputs\" takes the deck's motion from outside the rig: an FMU's \
+             input variables (rig fmu), a lock-step client (rig serve) or a Python callable \
+             (gyro_rig.run(scenario, motion=…)); this command has none",
+        ));
+    };
+    if received.at == InputsAt::Start {
+        received.delay_s = Some(r.correction.sample_hz.map_or(r.plant.timestep_s, |hz| 1.0 / hz));
+    }
+    let mut feed = (inputs.feed)();
+    let first = feed
+        .sample(0.0)
+        .map_err(|e| RigError::input(format!("the first motion sample (t = 0 s): {e}")))?;
+    motion.receive(first).map_err(|e| RigError::input(format!("the first motion sample: {e}")))?;
+    Ok(Some(feed))
+}
+
+/// The closed forms of a run whose motion comes from outside, before it has come: null, with
+/// the reason; [`summarise`] fits them to what was received.
+fn not_yet_received() -> AnalyticSummary {
+    crate::theory::closed_forms::unknown("the motion comes from outside: its closed forms are fitted to the received motion at the run's end".into())
+}
+
+/// The control instant after the one at `t` (s): the first step at or after the controller's
+/// next sample time, or the next step; the run's end at most.
+fn control_instant_after(rig: &Rig, t: f64) -> f64 {
+    let dt = rig.dt_s;
+    let next = match rig.inputs.correction.sample_hz {
+        None => t + dt,
+        Some(hz) => {
+            // The controller samples when a step starts within half a step of its due time.
+            let due = rig.controller.next_sample_s()
+                + if rig.controller.due(t, dt) { 1.0 / hz } else { 0.0 };
+            ((due - 0.5 * dt) / dt).ceil().max(rig.steps as f64 + 1.0) * dt
+        }
+    };
+    next.min(rig.n_steps as f64 * dt)
+}
+
+/// A communication point of the motion from outside at `t_now_s`, the next at `t_next_s`:
+/// the feed's sample for the time the inputs describe (the step's end, or with
+/// `motion.inputs_at = "start"` its start) joins the received motion that drives the deck
+/// over [t_now, t_next]. An FMU calls it at each `fmi2DoStep`; the rig itself at each control
+/// instant when its feed is a lock-step client or a callable. Nothing for a prescribed motion.
+pub fn motion_point(rig: &mut Rig, t_now_s: f64, t_next_s: f64) -> Result<(), String> {
+    let (Some(feed), Some(r)) = (rig.feed.as_mut(), rig.motion.received.as_ref()) else {
+        return Ok(());
+    };
+    let at_s = match (r.at, r.delay_s) {
+        (InputsAt::Start, Some(d)) => {
+            if t_next_s - t_now_s > d + 1e-9 * d.max(t_next_s) {
+                return Err(format!(
+                    "with motion.inputs_at = \"start\" the deck follows the received motion one control period (d = {d} s) late; a communication step from {t_now_s} s to {t_next_s} s is longer, and would need the ship's motion past its last sample"
+                ));
+            }
+            t_now_s
+        }
+        _ => t_next_s,
+    };
+    let sample = feed.sample(at_s)?;
+    rig.motion.receive(sample)?;
+    rig.fed_at_step = Some(rig.steps);
+    Ok(())
 }
 
 /// The run's end: MuJoCo's warnings into the summary's list.
@@ -581,14 +697,20 @@ pub fn estimate(rig: &Rig) -> Option<Estimates> {
     let s = &rig.samples;
     let end_s = rig.steps as f64 * rig.dt_s;
     let integral = rig.inputs.correction.mode.has_integrator();
+    // A motion from outside: the frequencies fitted to it; not a few harmonics: as a recorded one.
+    let (freqs, recorded) = match received_fit(rig) {
+        None => (rig.motion.frequencies_rad_s(), rig.motion.is_recorded()),
+        Some(Ok(f)) => (f.frequencies_rad_s(), false),
+        Some(Err(_)) => (Vec::new(), true),
+    };
     drift::estimate_run(
         &s.t_s,
         &s.alpha_rad,
         &s.beta_rad,
         rig.inputs.span.settle_s,
         end_s,
-        &rig.motion.frequencies_rad_s(),
-        rig.motion.is_recorded(),
+        &freqs,
+        recorded,
         integral,
     )
 }
@@ -596,6 +718,14 @@ pub fn estimate(rig: &Rig) -> Option<Estimates> {
 /// Stage 4, summarise: the run's summary (wall time and recording path filled in by [`write`]).
 pub fn summarise(rig: &Rig, est: Option<&Estimates>) -> Summary {
     let scenario = &rig.inputs;
+    let fitted = received_fit(rig);
+    let analytic = match &fitted {
+        None => rig.analytic.clone(),
+        Some(Ok(f)) => closed_forms(&f.as_prescribed(scenario), &rig.plant.instrument()),
+        Some(Err(why)) => crate::theory::closed_forms::unknown(format!(
+            "the closed forms of a motion from outside are fitted to it over the estimation window: {why}"
+        )),
+    };
     let sim_time = rig.steps as f64 * rig.dt_s;
     let g = rig.plant.gyro;
     let compensated = rig.latitude_torque_n_m != 0.0;
@@ -635,7 +765,7 @@ pub fn summarise(rig: &Rig, est: Option<&Estimates>) -> Summary {
         deck_tracking_error_rad: rig.track_rad,
         deck_tracking_error_m: rig.track_m,
         estimation_window_s: est.map(|e| [e.window_s.0, e.window_s.1]),
-        analytic: rig.analytic.clone(),
+        analytic,
         model: ModelSummary {
             h_n_m_s: g.h_n_m_s,
             rotor_speed_rad_s: g.rotor_speed_rad_s,
@@ -655,6 +785,7 @@ pub fn summarise(rig: &Rig, est: Option<&Estimates>) -> Summary {
             _ => None,
         },
         controller: rig.controller.law().report(),
+        motion_inputs: motion_inputs_report(rig, fitted.as_ref()),
         recording: None,
         warnings: rig.warnings.iter().cloned().chain(quality_flags(rig, est)).collect(),
         turn: turn_summary(rig),
@@ -663,6 +794,120 @@ pub fn summarise(rig: &Rig, est: Option<&Estimates>) -> Summary {
             ..provenance(&scenario.written)
         },
         compass: None,
+    }
+}
+
+/// The motion received from outside, fitted over the estimation window: its components on a
+/// steady heading with the vehicle at rest (the closed forms' case), or why it is not that.
+/// `None` for a prescribed motion.
+fn received_fit(rig: &Rig) -> Option<Result<FittedMotion, String>> {
+    let r = rig.motion.received.as_ref()?;
+    let end_s = rig.steps as f64 * rig.dt_s;
+    let t: Vec<f64> = rig
+        .samples
+        .t_s
+        .iter()
+        .copied()
+        .filter(|&x| x >= rig.inputs.span.settle_s && x <= end_s)
+        .collect();
+    let at: Vec<_> = t.iter().filter_map(|&x| r.at(x)).collect();
+    if at.len() != t.len() || t.is_empty() {
+        return Some(Err("no motion received over the estimation window".into()));
+    }
+    let heading: Vec<f64> = at.iter().map(|m| m.heading.0).collect();
+    let mean_heading = heading.iter().sum::<f64>() / heading.len() as f64;
+    let turn = heading.iter().map(|h| (h - mean_heading).abs()).fold(0.0, f64::max);
+    if turn > 1e-6 {
+        return Some(Err(format!(
+            "the received heading changes by up to {:.3e}° about its mean over the window: the closed forms hold on a steady heading",
+            deg(turn)
+        )));
+    }
+    let speed = at.iter().map(|m| m.north.1.hypot(m.east.1)).fold(0.0, f64::max);
+    if speed > 1e-6 {
+        return Some(Err(format!(
+            "the received vehicle moves (up to {speed:.3e} m/s over the window): closed forms from a received track are not made yet"
+        )));
+    }
+    let col = |f: &dyn Fn(&crate::motion::received::Received) -> f64| {
+        at.iter().map(f).collect::<Vec<f64>>()
+    };
+    let (p, rl, hv) = (col(&|m| m.pitch.0), col(&|m| m.roll.0), col(&|m| m.heave.0));
+    Some(
+        crate::estimate::harmonics::fit(&t, [&p, &rl, &hv])
+            .map(|components| FittedMotion { components, heading_deg: deg(mean_heading) }),
+    )
+}
+
+/// The harmonic content fitted to a received motion, and its heading.
+struct FittedMotion {
+    components: Vec<crate::config::harmonic::MotionHarmonic>,
+    heading_deg: f64,
+}
+
+impl FittedMotion {
+    fn frequencies_rad_s(&self) -> Vec<f64> {
+        self.components.iter().map(|c| c.frequency_rad_s).collect()
+    }
+
+    /// The run's inputs with the fitted motion prescribed: one harmonic as the single keys
+    /// give it (pitch phase 0, the others relative to it: a shift of time, which no steady
+    /// closed form sees), several as harmonics.
+    fn as_prescribed(&self, r: &Resolved) -> Resolved {
+        use crate::config::resolve::MotionForm;
+        let mut out = r.clone();
+        out.deck.inputs = None;
+        out.deck.recorded = None;
+        out.deck.heading_deg = self.heading_deg;
+        out.deck.harmonics = self.components.clone();
+        out.deck.form = MotionForm::Harmonics;
+        if let [one] = self.components.as_slice() {
+            let shift = if one.pitch_amplitude_deg > 0.0 {
+                one.pitch_phase_deg
+            } else {
+                one.roll_phase_deg
+            };
+            out.deck.form = MotionForm::Single;
+            out.deck.harmonics = vec![crate::config::harmonic::MotionHarmonic {
+                pitch_phase_deg: one.pitch_phase_deg - shift,
+                roll_phase_deg: one.roll_phase_deg - shift,
+                heave_phase_deg: one.heave_phase_deg - shift,
+                ..*one
+            }];
+        }
+        out
+    }
+}
+
+/// The summary's `motion_inputs` of a run driven from outside.
+fn motion_inputs_report(
+    rig: &Rig,
+    fitted: Option<&Result<FittedMotion, String>>,
+) -> Option<serde_json::Value> {
+    let r = rig.motion.received.as_ref()?;
+    let closed_forms = match fitted {
+        Some(Ok(f)) => serde_json::json!({
+            "fitted_over_s": rig.analytic_window(),
+            "heading_deg": f.heading_deg,
+            "components": f.components,
+        }),
+        Some(Err(why)) => serde_json::json!({ "null_because": why }),
+        None => serde_json::Value::Null,
+    };
+    Some(serde_json::json!({
+        "feed": rig.feed.as_ref().map(|f| f.name()),
+        "inputs_at": match r.at { InputsAt::End => "end", InputsAt::Start => "start" },
+        "delay_s": r.delay_s,
+        "interpolation": crate::motion::received::INTERPOLATION,
+        "samples": r.samples().len(),
+        "closed_forms_from": closed_forms,
+    }))
+}
+
+impl Rig {
+    /// The estimation window [settle, end] (s).
+    fn analytic_window(&self) -> [f64; 2] {
+        [self.inputs.span.settle_s, self.steps as f64 * self.dt_s]
     }
 }
 
@@ -743,6 +988,9 @@ pub fn write(
 ) -> Result<RunOutput, RigError> {
     let name = rig.inputs.name.clone();
     if let Some(r) = rig.recorder {
+        if let Some(received) = &rig.motion.received {
+            r.log_received(received.samples())?;
+        }
         summary.wall_time_s = wall.elapsed().as_secs_f64();
         r.log_text("context/summary", &format!("```\n{}```", summary.table()))?;
         let (path, live_warnings) = r.finish()?;

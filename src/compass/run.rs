@@ -481,6 +481,7 @@ fn compass_summary(
         interrupted: false,
         stopped_by_controller: None,
         controller: None,
+        motion_inputs: None,
         recording: None,
         warnings,
         turn: None,

@@ -18,6 +18,28 @@ pub fn check_motion_form(doc: &toml::Table) -> Result<(), String> {
     let Some(motion) = doc.get("motion").and_then(toml::Value::as_table) else {
         return Ok(());
     };
+    let inputs = motion.get("source").and_then(toml::Value::as_str) == Some("inputs");
+    if inputs {
+        let mixed: Vec<String> = SINGLE_HARMONIC_KEYS
+            .iter()
+            .chain(&["harmonics", "file", "spectrum", "seed", "heading_deg"])
+            .filter(|k| motion.contains_key(**k))
+            .map(|k| format!("motion.{k}"))
+            .collect();
+        if !mixed.is_empty() {
+            return Err(format!(
+                "motion.source = \"inputs\" (the deck's motion from outside the rig) cannot be \
+                 combined with {}: the inputs give pitch, roll, heading and heave",
+                mixed.join(", ")
+            ));
+        }
+        return Ok(());
+    }
+    if motion.contains_key("inputs_at") {
+        return Err("motion.inputs_at is read only with motion.source = \"inputs\" (the time \
+                    the motion inputs of a communication step describe)"
+            .into());
+    }
     if motion.contains_key("spectrum") {
         let mut mixed: Vec<String> = SINGLE_HARMONIC_KEYS
             .iter()

@@ -13,7 +13,8 @@ use crate::config::limits::MAX_OMEGA_DT;
 use crate::config::messages::{fixed, num};
 use crate::config::motion_file::RecordedMotion;
 pub use crate::config::scenario::{
-    BankMode, Correction, Gyro, Integrator, Mode, Scenario, Sensor, SensorKind, Vehicle,
+    BankMode, Correction, Gyro, InputsAt, Integrator, Mode, MotionSource, Scenario, Sensor,
+    SensorKind, Vehicle,
 };
 use std::sync::Arc;
 
@@ -73,6 +74,8 @@ pub enum MotionForm {
     Spectrum,
     /// `motion.file`, a recorded motion.
     Recorded,
+    /// `motion.source = "inputs"`: from outside the rig, at its communication points.
+    Inputs,
 }
 
 /// The deck's motion as its components, whatever its source.
@@ -91,6 +94,9 @@ pub struct Deck {
     /// `motion.heading_deg`: ψ (deg, clockwise from North); default 0. A recorded heading
     /// column replaces it.
     pub heading_deg: f64,
+    /// `motion.inputs_at` when the motion comes from outside (`motion.source = "inputs"`);
+    /// `None`: prescribed.
+    pub inputs: Option<InputsAt>,
 }
 
 impl Deck {
@@ -235,7 +241,10 @@ impl Scenario {
     /// to what the stages use.
     pub fn resolve(&self) -> Resolved {
         let m = &self.motion;
-        let form = if m.file.is_some() {
+        let from_outside = m.source == MotionSource::Inputs;
+        let form = if from_outside {
+            MotionForm::Inputs
+        } else if m.file.is_some() {
             MotionForm::Recorded
         } else if m.spectrum.is_some() {
             MotionForm::Spectrum
@@ -262,6 +271,7 @@ impl Scenario {
                 recorded: m.recorded.clone(),
                 offset_m: m.offset_m,
                 heading_deg: m.heading_deg,
+                inputs: from_outside.then_some(m.inputs_at),
             },
             vehicle: self.vehicle.clone(),
             correction: self.correction.clone(),

@@ -168,6 +168,32 @@ pub enum SensorKind {
     Ideal,
 }
 
+/// Where the deck's motion comes from (`motion.source`).
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum MotionSource {
+    /// The scenario's own keys: harmonics, a spectrum or a recorded file (the default).
+    #[default]
+    Prescribed,
+    /// From outside the rig, at its communication points: an FMU's input variables, a
+    /// lock-step client's motion frames, or a Python callable (docs/scenario.md#motion-from-outside).
+    Inputs,
+}
+
+/// The time the motion inputs handed over with a communication step describe
+/// (`motion.inputs_at`; docs/scenario.md#motion-from-outside).
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum InputsAt {
+    /// The step's end, t + h (a Gauss–Seidel master: the ship stepped first): the deck follows
+    /// the cubic Hermite between the step's two ends, without delay (the default).
+    #[default]
+    End,
+    /// The step's start, t (a Jacobi master): the deck follows the received motion one
+    /// communication step late, along the Hermite between the last two samples.
+    Start,
+}
+
 /// The deck's motion: one harmonic given by the single-harmonic keys, or a sum of harmonics
 /// (`[[motion.harmonics]]`). The two forms exclude each other (checked on the TOML document,
 /// see [`SINGLE_HARMONIC_KEYS`]); use [`Motion::components`] rather than the single keys.
@@ -203,13 +229,19 @@ pub struct Motion {
     /// The file's contents, read and checked when the scenario is loaded.
     #[serde(skip)]
     pub recorded: Option<std::sync::Arc<crate::config::motion_file::RecordedMotion>>,
+    /// Where the motion comes from; default prescribed (the keys above).
+    pub source: MotionSource,
+    /// With `source = "inputs"`: the time the inputs of a communication step describe; default
+    /// its end.
+    pub inputs_at: InputsAt,
 }
 
 impl Motion {
     /// The motion as a list of harmonics: `harmonics`, or the one harmonic of the single keys
-    /// (pitch phase 0, roll phase Δ); empty for a recorded motion (`file`).
+    /// (pitch phase 0, roll phase Δ); empty for a recorded motion (`file`) and for one from
+    /// outside (`source = "inputs"`).
     pub fn components(&self) -> Vec<MotionHarmonic> {
-        if self.file.is_some() {
+        if self.file.is_some() || self.source == MotionSource::Inputs {
             return Vec::new();
         }
         if let Some(sp) = &self.spectrum {
@@ -236,7 +268,9 @@ impl Serialize for Motion {
     fn serialize<S: serde::Serializer>(&self, ser: S) -> Result<S::Ok, S::Error> {
         use serde::ser::SerializeStruct;
         let mut st = ser.serialize_struct("Motion", 12)?;
-        let single = self.harmonics.is_empty() && self.file.is_none() && self.spectrum.is_none();
+        let inputs = self.source == MotionSource::Inputs;
+        let single =
+            self.harmonics.is_empty() && self.file.is_none() && self.spectrum.is_none() && !inputs;
         for (key, v) in [
             ("pitch_amplitude_deg", self.pitch_amplitude_deg),
             ("roll_amplitude_deg", self.roll_amplitude_deg),
@@ -246,7 +280,12 @@ impl Serialize for Motion {
             if single { st.serialize_field(key, &v)? } else { st.skip_field(key)? }
         }
         st.serialize_field("offset_m", &self.offset_m)?;
-        st.serialize_field("heading_deg", &self.heading_deg)?;
+        // From outside, the heading is an input; the prescribed motion's keys are left out.
+        if inputs {
+            st.skip_field("heading_deg")?
+        } else {
+            st.serialize_field("heading_deg", &self.heading_deg)?
+        }
         for (key, v) in [
             ("heave_amplitude_m", self.heave_amplitude_m),
             ("heave_phase_deg", self.heave_phase_deg),
@@ -266,7 +305,16 @@ impl Serialize for Motion {
             Some(sp) => st.serialize_field("spectrum", sp)?,
             None => st.skip_field("spectrum")?,
         }
-        st.serialize_field("seed", &self.seed)?;
+        if inputs {
+            st.skip_field("seed")?;
+            st.serialize_field("source", &self.source)?;
+            st.serialize_field("inputs_at", &self.inputs_at)?;
+        } else {
+            // Left out at the prescribed default, so a prescribed scenario's hash is what it was.
+            st.serialize_field("seed", &self.seed)?;
+            st.skip_field("source")?;
+            st.skip_field("inputs_at")?;
+        }
         st.end()
     }
 }
@@ -508,6 +556,8 @@ impl Default for Motion {
             spectrum: None,
             seed: 1,
             recorded: None,
+            source: MotionSource::Prescribed,
+            inputs_at: InputsAt::End,
         }
     }
 }

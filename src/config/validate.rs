@@ -19,8 +19,51 @@ impl Scenario {
         self.vehicle.validate(self.sim.duration_s)?;
         self.gyro.validate()?;
         self.compass.validate()?;
+        self.check_motion_source()?;
         // The physical limits of what the rig models (crate::config::ranges).
         crate::config::ranges::check(self)
+    }
+
+    /// With the deck's motion from outside (`motion.source = "inputs"`): the vehicle's track
+    /// comes from the inputs too, so no `[vehicle]` speed, profile or turn keys; and only the
+    /// directional gyro takes it so far (the gyro-compass's pipeline drives its deck from the
+    /// prescribed motion alone).
+    fn check_motion_source(&self) -> Result<(), String> {
+        use crate::config::scenario::{Instrument, MotionSource};
+        if self.motion.source != MotionSource::Inputs {
+            return Ok(());
+        }
+        if self.instrument == Instrument::Gyrocompass {
+            return Err("motion.source = \"inputs\" drives the directional gyro's deck; the \
+                        gyro-compass's pipeline takes a prescribed motion only so far \
+                        (instrument = \"gyrocompass\")"
+                .into());
+        }
+        let v = &self.vehicle;
+        let defaults = crate::config::scenario::Vehicle::default();
+        let mut set = Vec::new();
+        if v.speed_m_s != 0.0 {
+            set.push(format!("vehicle.speed_m_s = {}", num(v.speed_m_s)));
+        }
+        if !v.profile.is_empty() {
+            set.push("vehicle.profile".to_string());
+        }
+        if v.turn_ramp_s != defaults.turn_ramp_s {
+            set.push("vehicle.turn_ramp_s".to_string());
+        }
+        if v.bank != defaults.bank {
+            set.push("vehicle.bank".to_string());
+        }
+        if set.is_empty() {
+            return Ok(());
+        }
+        Err(format!(
+            "motion.source = \"inputs\" takes the vehicle's track over the Earth from the inputs \
+             too (its North and East position and velocity): {} cannot be given with it \
+             (vehicle.latitude_deg and vehicle.earth_rotation can: the start latitude and the \
+             Earth's rotation)",
+            set.join(", ")
+        ))
     }
 
     /// Checks that the timestep resolves the fastest mode of the loop: `ω·dt ≤ MAX_OMEGA_DT`

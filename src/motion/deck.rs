@@ -6,6 +6,7 @@ use super::bank::Bank;
 use super::chain::{chain_angles, chain_jacobian, chain_jdot_qd, chain_rates, deck_rotation};
 use super::earth::{Earth, Level};
 use super::periods::{common_period_s, same_frequency};
+use super::received::{MotionSample, ReceivedMotion};
 use super::signal::{Column, Harmonic, Signal};
 use super::track::Turn;
 use super::{DeckState, EAST, NORTH, PITCH, ROLL, SpeedProfile, UP, YAW};
@@ -34,6 +35,9 @@ pub struct DeckMotion {
     pub earth: Option<Earth>,
     /// Gimbal centre above the rolling centre, along the deck normal (m).
     pub offset_m: f64,
+    /// The motion from outside (`motion.source = "inputs"`): the samples received so far,
+    /// which replace the signals, the heading and the track; `None`: prescribed.
+    pub received: Option<ReceivedMotion>,
 }
 
 impl DeckMotion {
@@ -76,6 +80,9 @@ impl DeckMotion {
             turn: None,
             offset_m: deck.offset_m,
             earth: None,
+            received: deck
+                .inputs
+                .map(|at| ReceivedMotion::new(at, rad(vehicle.latitude_deg), EARTH_RADIUS_M)),
         }
         .with_earth(vehicle)
         .with_turn(vehicle, duration_s)
@@ -99,6 +106,9 @@ impl DeckMotion {
     /// (value, rate, acceleration) of pitch, roll and heave at `t`. With a coordinated turn the roll includes the bank ([`DeckMotion::bank_at`]).
     #[inline]
     pub fn coordinates(&self, t: f64) -> [(f64, f64, f64); 3] {
+        if let Some(r) = &self.received {
+            return r.at(t).map_or([(0.0, 0.0, 0.0); 3], |m| [m.pitch, m.roll, m.heave]);
+        }
         let mut c = match &self.bank {
             Some(b) => b.eval(t),
             None => [self.pitch.eval(t), self.roll.eval(t), self.heave.eval(t)],
@@ -111,7 +121,8 @@ impl DeckMotion {
     }
 
     fn with_earth(mut self, v: &Vehicle) -> DeckMotion {
-        if self.speed.moves() || v.earth_rotation {
+        // The motion from outside may move the vehicle: its track is on the curved Earth.
+        if self.speed.moves() || v.earth_rotation || self.received.is_some() {
             self.earth = Some(Earth::new(
                 EARTH_RADIUS_M,
                 G_M_S2,
@@ -156,6 +167,15 @@ impl DeckMotion {
         out
     }
 
+    /// A sample of the motion from outside, at its communication point (checked: see
+    /// [`ReceivedMotion::push`]). An error for a prescribed motion.
+    pub fn receive(&mut self, s: MotionSample) -> Result<(), String> {
+        match &mut self.received {
+            Some(r) => r.push(s),
+            None => Err("the deck's motion is prescribed by the scenario: it takes no motion inputs (motion.source = \"inputs\" does)".into()),
+        }
+    }
+
     /// Whether the motion comes from a recorded file (its frequencies are then unknown).
     pub fn is_recorded(&self) -> bool {
         self.pitch.recorded.is_some()
@@ -164,6 +184,9 @@ impl DeckMotion {
     /// Heading ψ, ψ̇, ψ̈ at `t` (rad, rad/s, rad/s²).
     #[inline]
     pub fn heading_at(&self, t: f64) -> (f64, f64, f64) {
+        if let Some(r) = &self.received {
+            return r.at(t).map_or((0.0, 0.0, 0.0), |m| m.heading);
+        }
         if let Some(turn) = &self.turn {
             let [psi, r, rd, _] = turn.profile.eval(t);
             return (self.heading_rad + psi, r, rd);
@@ -199,12 +222,18 @@ impl DeckMotion {
 
     /// True North speed of the rolling centre over the ground at `t` (m/s).
     pub fn north_speed_m_s(&self, t: f64) -> f64 {
+        if let Some(r) = &self.received {
+            return r.at(t).map_or(0.0, |m| m.north.1);
+        }
         self.speed.eval(t).1 * self.heading_at(t).0.cos()
     }
 
     /// North acceleration of the rolling centre along its track at `t` (m/s², flat-Earth
     /// kinematics): d/dt(V cos ψ) = a cos ψ − V ψ̇ sin ψ.
     pub fn north_accel_m_s2(&self, t: f64) -> f64 {
+        if let Some(r) = &self.received {
+            return r.at(t).map_or(0.0, |m| m.north.2);
+        }
         let (v, a, psi) = self.course(t);
         a * psi[0].cos() - v * psi[1] * psi[0].sin()
     }
@@ -274,7 +303,7 @@ impl DeckMotion {
         // The yaw hinge turns without bound as the vehicle turns: keep its angle continuous,
         // next to the heading relative to the level frame (the level frame's own yaw is small).
         // Only then: a straight course keeps the angle atan2 gives, bit for bit.
-        if self.turn.is_some() {
+        if self.turn.is_some() || self.received.is_some() {
             q[0] = psi + crate::base::units::wrap_pi(q[0] - psi);
         }
         let j = chain_jacobian(&q);

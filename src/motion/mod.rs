@@ -8,13 +8,16 @@
 //! One concept per file: [`signal`] (one coordinate against time), [`bank`] (several
 //! harmonics evaluated together), [`deck`] (the motion law, [`DeckMotion`]), [`track`] (the
 //! vehicle's course and track), [`earth`] (the Earth and the level frame), [`chain`] (the
-//! hinge chain's kinematics), [`periods`] (frequencies and the common period).
+//! hinge chain's kinematics), [`periods`] (frequencies and the common period), [`received`]
+//! (the motion from outside, interpolated between its samples), [`feed`] (where it comes from).
 
 pub mod bank;
 pub mod chain;
 pub mod deck;
 pub mod earth;
+pub mod feed;
 pub mod periods;
+pub mod received;
 pub mod signal;
 pub mod track;
 

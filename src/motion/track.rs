@@ -4,6 +4,7 @@
 
 use super::DeckMotion;
 use super::earth::Track;
+use super::received::ReceivedMotion;
 use crate::base::profile::{TurnProfile, coordinated_bank};
 use crate::config::resolve::{BankMode, Vehicle};
 
@@ -188,6 +189,9 @@ impl DeckMotion {
         if let Some(tab) = self.turn.as_ref().and_then(|t| t.table.as_ref()) {
             return self.track_turning(tab, t);
         }
+        if let Some(r) = &self.received {
+            return self.track_received(r, t);
+        }
         let e = self.earth.as_ref().expect("track needs the Earth");
         let (d, v, a) = self.speed.eval(t);
         let (sp, cp) = self.heading_rad.sin_cos();
@@ -208,5 +212,30 @@ impl DeckMotion {
         let lon_d = v * sp / (r * cl);
         let lon_dd = a * sp / (r * cl) + v * sp * lat.sin() * lat_d / (r * cl * cl);
         Track { t, lat, lat_d, lat_dd, lon, lon_d, lon_dd }
+    }
+
+    /// The track at `t` received from outside: λ = λ₀ + n/R, ℓ̇ = ė/(R cos λ) (ℓ integrated
+    /// along the interpolant, [`ReceivedMotion`]), and their rates from n's and e's.
+    fn track_received(&self, r: &ReceivedMotion, t: f64) -> Track {
+        let e = self.earth.as_ref().expect("track needs the Earth");
+        let Some(m) = r.at(t) else {
+            return Track {
+                t,
+                lat: e.lat0_rad,
+                lat_d: 0.0,
+                lat_dd: 0.0,
+                lon: 0.0,
+                lon_d: 0.0,
+                lon_dd: 0.0,
+            };
+        };
+        let rr = e.radius_m;
+        let lat = e.lat0_rad + m.north.0 / rr;
+        let (sl, cl) = lat.sin_cos();
+        let lat_d = m.north.1 / rr;
+        let lat_dd = m.north.2 / rr;
+        let lon_d = m.east.1 / (rr * cl);
+        let lon_dd = m.east.2 / (rr * cl) + m.east.1 * sl * lat_d / (rr * cl * cl);
+        Track { t, lat, lat_d, lat_dd, lon: m.lon_rad, lon_d, lon_dd }
     }
 }

@@ -547,6 +547,30 @@ impl Recorder {
         .map_err(rec_err)
     }
 
+    /// The deck's motion received from outside (`motion.source = "inputs"`), at the times its
+    /// samples describe: `motion/received/{pitch_deg, roll_deg, heading_deg, heave_m}`, beside
+    /// the deck's actual angles.
+    pub fn log_received(
+        &self,
+        samples: &[crate::motion::received::MotionSample],
+    ) -> Result<(), RigError> {
+        use crate::motion::received::{HEADING, HEAVE, PITCH, ROLL};
+        if samples.is_empty() {
+            return Ok(());
+        }
+        let times: Vec<f64> = samples.iter().map(|s| s.t_s).collect();
+        for (name, j, scale) in [
+            ("pitch_deg", PITCH, deg(1.0)),
+            ("roll_deg", ROLL, deg(1.0)),
+            ("heading_deg", HEADING, deg(1.0)),
+            ("heave_m", HEAVE, 1.0),
+        ] {
+            let values = samples.iter().map(|s| s.values[j] * scale).collect();
+            send_scalars(&self.stream, &format!("motion/received/{name}"), &times, values, 1)?;
+        }
+        Ok(())
+    }
+
     /// Buffers one scalar sample; sends a chunk when full.
     pub fn push(&mut self, o: &Observation) -> Result<(), RigError> {
         self.times.push(o.t_s);

@@ -97,6 +97,11 @@ pub struct Summary {
     /// late answers, lateness. Absent for the rig's own laws.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub controller: Option<serde_json::Value>,
+    /// The deck's motion from outside (`motion.source = "inputs"`, docs/scenario.md#motion-from-outside):
+    /// its feed, the time the inputs describe, the interpolation, the samples received, and
+    /// what the closed forms were fitted to (or why they are null). Absent for a prescribed motion.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub motion_inputs: Option<serde_json::Value>,
     pub recording: Option<String>,
     /// Warnings about the run (MuJoCo's own among them), oldest first; empty when all is well.
     pub warnings: Vec<String>,

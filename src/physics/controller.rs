@@ -122,6 +122,12 @@ impl DigitalController {
         self.period_s.is_none() || t_s + 0.5 * dt_s >= self.next_sample_s
     }
 
+    /// The time the next sample is due (s) with a sample rate (`correction.sample_hz`); the
+    /// time of the last one taken plus the period once it is taken.
+    pub fn next_sample_s(&self) -> f64 {
+        self.next_sample_s
+    }
+
     /// The instrument's state for the next sample's [`LawInput::state`].
     pub fn set_state(&mut self, state: LawState) {
         self.state = Some(state);

@@ -302,6 +302,35 @@ fn null_loop_forms(a: &mut AnalyticSummary, why: String) {
     a.null_because = Some(why);
 }
 
+/// Closed forms that do not apply, for the reason given: the loop's forms and the gimbal
+/// error null (NaN), `null_because` the reason.
+pub fn unknown(why: String) -> AnalyticSummary {
+    let nan = f64::NAN;
+    AnalyticSummary {
+        drift_deg_per_h: nan,
+        tilt_amplitude_deg: nan,
+        earth_rate_drift_deg_per_h: nan,
+        drift_with_sensor_lag_deg_per_h: None,
+        tilt_amplitude_with_sensor_lag_deg: None,
+        tilt_rate_deg_per_h: nan,
+        tilt_mean_deg: None,
+        velocity_estimate_m_s: None,
+        velocity_limit_m_s: None,
+        velocity_time_constant_s: None,
+        schuler_tilt_amplitude_deg: None,
+        gimbal_error_mean_deg: nan,
+        gimbal_error_amplitude_deg: nan,
+        gimbal_error_small_angle_mean_deg: nan,
+        gimbal_error_small_angle_amplitude_deg: nan,
+        rotor_offset_drift_deg_per_h: None,
+        outer_friction_dead_band_deg: None,
+        inner_friction_tilt_rate_deg_per_h: None,
+        housing_offset_tilt_rate_deg_per_h: None,
+        compass: None,
+        null_because: Some(why),
+    }
+}
+
 /// The whole window's forms of a run whose vehicle turns: that window mixes straight and
 /// turning legs, which no one closed form covers, so the loop's forms are null (the turn's own
 /// are in `turn`); a straight run's as they are.
