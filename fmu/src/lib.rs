@@ -18,8 +18,11 @@
 mod clock;
 mod state;
 
+use gyro_rig::config::scenario::MotionSource;
 use gyro_rig::config::scenario::Scenario;
 use gyro_rig::experiment::{self, Rig, RunOptions, View};
+use gyro_rig::motion::feed::{MotionFeed, MotionInputs};
+use gyro_rig::motion::received::{MotionSample, N_INPUTS};
 use gyro_rig::outside::fmi::{self, PORTS, Parameter, Value};
 use gyro_rig::physics::correction::{CorrectionLaw, LawInput, Torques};
 use std::ffi::{CStr, CString, c_char, c_int, c_uint, c_void};
@@ -42,6 +45,22 @@ pub struct CallbackFunctions {
     free_memory: Option<unsafe extern "C" fn(*mut c_void)>,
     step_finished: Option<unsafe extern "C" fn(*mut c_void, Status)>,
     component_environment: *mut c_void,
+}
+
+/// The ship's motion the master set (`motion.source = "inputs"`), taken by the rig at each
+/// `fmi2DoStep` as the state at the step's end or start (`motion.inputs_at`).
+struct InputMotion {
+    values: Arc<Mutex<[f64; N_INPUTS]>>,
+    instance: String,
+}
+
+impl MotionFeed for InputMotion {
+    fn sample(&mut self, t_s: f64) -> Result<MotionSample, String> {
+        Ok(MotionSample { t_s, values: *self.values.lock().unwrap_or_else(|e| e.into_inner()) })
+    }
+    fn name(&self) -> String {
+        format!("FMI 2.0 master (FMU instance \"{}\"): the motion_* input variables", self.instance)
+    }
 }
 
 /// The torques the master set, read by the rig's digital layer at its control instants.
@@ -85,6 +104,11 @@ pub(crate) struct Instance {
     values: Vec<Value>,
     stop_time_s: Option<f64>,
     inputs: Arc<Mutex<Torques>>,
+    /// The motion inputs as the master set them, whether the scenario takes them, and their
+    /// values when the run was set up (its first sample).
+    motion: Arc<Mutex<[f64; N_INPUTS]>>,
+    takes_motion: bool,
+    motion_at_start: [f64; N_INPUTS],
     phase: Phase,
     view: View,
     n_steps: u64,
@@ -93,7 +117,7 @@ pub(crate) struct Instance {
     estimates: Option<(f64, f64)>,
     /// The run's communication steps so far: rig steps and the inputs they were taken with
     /// (an FMU state is these, replayed: [`state`]).
-    history: Vec<(u64, Torques)>,
+    history: Vec<(u64, Torques, [f64; N_INPUTS])>,
 }
 
 impl Instance {
@@ -139,8 +163,19 @@ impl Instance {
         let file = self.resources.join("scenario.toml");
         let s = Scenario::load(&file, &sets).map_err(|e| e.to_string())?;
         let (inputs, instance) = (self.inputs.clone(), self.name.to_string_lossy().into_owned());
-        let opts = RunOptions::default()
+        let (motion, name) = (self.motion.clone(), instance.clone());
+        let mut opts = RunOptions::default()
             .with_law(move || InputLaw { inputs: inputs.clone(), instance: instance.clone() });
+        if self.takes_motion {
+            opts.motion = Some(MotionInputs {
+                feed: Arc::new(move || {
+                    Box::new(InputMotion { values: motion.clone(), instance: name.clone() })
+                        as Box<dyn MotionFeed>
+                }),
+                each_control_instant: false,
+            });
+            self.motion_at_start = *self.motion.lock().unwrap_or_else(|e| e.into_inner());
+        }
         let mut rig = experiment::set_up(&s, &opts).map_err(|e| e.to_string())?;
         self.timestep_s = s.sim.timestep_s;
         self.n_steps = (s.sim.duration_s / s.sim.timestep_s).round() as u64;
@@ -175,8 +210,16 @@ impl Instance {
     /// and, at the run's end, the estimates.
     fn advance(&mut self, k: u64) -> Status {
         let inputs = *self.inputs.lock().unwrap_or_else(|e| e.into_inner());
-        self.history.push((k, inputs));
+        let motion = *self.motion.lock().unwrap_or_else(|e| e.into_inner());
         let Some(rig) = self.rig.as_mut() else { return self.error("no run set up") };
+        // The ship's motion over this communication step, from the rig's steps (not the
+        // master's rounded times).
+        let dt = self.timestep_s;
+        let done = (self.view.t_s / dt).round() as u64;
+        if let Err(why) = experiment::motion_point(rig, done as f64 * dt, (done + k) as f64 * dt) {
+            return self.error(&format!("fmi2DoStep: the motion inputs: {why}"));
+        }
+        self.history.push((k, inputs, motion));
         for _ in 0..k {
             match experiment::step(rig) {
                 Ok(false) => {}
@@ -232,6 +275,9 @@ impl Instance {
             20 => (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt(),
             21 => self.estimates.map_or(0.0, |e| e.0),
             22 => self.estimates.map_or(0.0, |e| e.1),
+            r if fmi::motion_input(r).is_some() && self.takes_motion => {
+                self.motion.lock().unwrap_or_else(|e| e.into_inner())[fmi::motion_input(r)?]
+            }
             _ => match self.parameter(vr).map(|i| self.values[i]) {
                 Some(Value::Real(x)) => x,
                 _ => return None,
@@ -327,6 +373,9 @@ pub unsafe extern "C" fn fmi2Instantiate(
             values: Vec::new(),
             stop_time_s: None,
             inputs: Arc::new(Mutex::new(Torques::default())),
+            motion: Arc::new(Mutex::new([0.0; N_INPUTS])),
+            takes_motion: false,
+            motion_at_start: [0.0; N_INPUTS],
             phase: Phase::Instantiated,
             view: View::default(),
             n_steps: 0,
@@ -353,6 +402,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
         }
         match Scenario::load(&dir.join("scenario.toml"), &[]) {
             Ok(s) => {
+                i.takes_motion = s.motion.source == MotionSource::Inputs;
                 i.params = fmi::parameters(&s);
                 i.values = i.params.iter().map(|p| p.start).collect();
             }
@@ -451,6 +501,7 @@ pub unsafe extern "C" fn fmi2Reset(c: *mut c_void) -> Status {
         i.values = i.params.iter().map(|p| p.start).collect();
         i.stop_time_s = None;
         *i.inputs.lock().unwrap_or_else(|e| e.into_inner()) = Torques::default();
+        *i.motion.lock().unwrap_or_else(|e| e.into_inner()) = [0.0; N_INPUTS];
         i.phase = Phase::Instantiated;
         OK
     })
@@ -520,6 +571,11 @@ pub unsafe extern "C" fn fmi2SetReal(
     let (vr, value) = unsafe { (slice(vr, n), slice(value, n)) };
     guard(|| {
         for (&r, &v) in vr.iter().zip(value) {
+            if let Some(k) = fmi::motion_input(r).filter(|_| i.takes_motion) {
+                // Checked when the rig takes it (finite, in range), naming the input.
+                i.motion.lock().unwrap_or_else(|e| e.into_inner())[k] = v;
+                continue;
+            }
             if r == fmi::OUTER_TORQUE_VR || r == fmi::INNER_TORQUE_VR {
                 if !v.is_finite() {
                     return i.error(&format!(

@@ -12,6 +12,7 @@
 //! 300-Hz run, 18 000 steps, in 0.36 s on a loaded 2-core VM).
 
 use crate::{ERROR, Instance, OK, Phase, Status, guard, inst};
+use gyro_rig::motion::received::N_INPUTS;
 use gyro_rig::outside::fmi::Value;
 use gyro_rig::physics::correction::Torques;
 use std::ffi::c_void;
@@ -24,7 +25,10 @@ struct Saved {
     inputs: Torques,
     /// Whether the run was set up, and its communication steps.
     started: bool,
-    history: Vec<(u64, Torques)>,
+    history: Vec<(u64, Torques, [f64; N_INPUTS])>,
+    /// The motion inputs as they are, and as they were when the run was set up.
+    motion: [f64; N_INPUTS],
+    motion_at_start: [f64; N_INPUTS],
 }
 
 impl Instance {
@@ -36,6 +40,8 @@ impl Instance {
             inputs: *self.inputs.lock().unwrap_or_else(|e| e.into_inner()),
             started: self.rig.is_some(),
             history: self.history.clone(),
+            motion: *self.motion.lock().unwrap_or_else(|e| e.into_inner()),
+            motion_at_start: self.motion_at_start,
         }
     }
 
@@ -44,17 +50,20 @@ impl Instance {
         self.values = s.values.clone();
         self.stop_time_s = s.stop_time_s;
         if s.started {
+            *self.motion.lock().unwrap_or_else(|e| e.into_inner()) = s.motion_at_start;
             if let Err(e) = self.start() {
                 return self.error(&format!("fmi2SetFMUstate: setting the run up again: {e}"));
             }
-            for &(k, inputs) in &s.history {
+            for &(k, inputs, motion) in &s.history {
                 *self.inputs.lock().unwrap_or_else(|e| e.into_inner()) = inputs;
+                *self.motion.lock().unwrap_or_else(|e| e.into_inner()) = motion;
                 if self.advance(k) != OK {
                     return self.error("fmi2SetFMUstate: replaying the run to the state failed");
                 }
             }
         }
         *self.inputs.lock().unwrap_or_else(|e| e.into_inner()) = s.inputs;
+        *self.motion.lock().unwrap_or_else(|e| e.into_inner()) = s.motion;
         self.phase = s.phase;
         OK
     }

@@ -8,12 +8,31 @@
 //! parameters are the scenario's numeric and boolean keys, each with the FMU's scenario value
 //! as its start.
 
-use crate::config::scenario::Scenario;
+use crate::config::scenario::{MotionSource, Scenario};
+use crate::motion::received::{INPUT_NAMES, N_INPUTS};
 
 /// Value references of the inputs and outputs; parameters start at [`FIRST_PARAMETER_VR`].
 pub const OUTER_TORQUE_VR: u32 = 0;
 pub const INNER_TORQUE_VR: u32 = 1;
 pub const FIRST_PARAMETER_VR: u32 = 1000;
+/// The motion inputs' value references (`motion.source = "inputs"` only): `motion_` and each
+/// of [`INPUT_NAMES`], from this one on, in its order.
+pub const FIRST_MOTION_VR: u32 = 100;
+
+/// The motion inputs of a scenario whose deck moves as the master says
+/// (docs/fmu.md#the-deck-s-motion-as-inputs): `motion_pitch_rad`, `motion_pitch_rate_rad_s`, …
+pub fn motion_ports() -> Vec<(u32, String, &'static str)> {
+    INPUT_NAMES
+        .iter()
+        .enumerate()
+        .map(|(i, n)| (FIRST_MOTION_VR + i as u32, format!("motion_{n}"), unit_of(n)))
+        .collect()
+}
+
+/// The motion input with value reference `vr`: its index in a sample.
+pub fn motion_input(vr: u32) -> Option<usize> {
+    vr.checked_sub(FIRST_MOTION_VR).map(|i| i as usize).filter(|&i| i < N_INPUTS)
+}
 
 /// An input or output.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -288,6 +307,17 @@ pub fn model_description(
             p.vr,
             xml_escape(p.description)
         );
+    }
+    if s.motion.source == MotionSource::Inputs {
+        for (vr, name, unit) in motion_ports() {
+            index += 1;
+            let unit = if unit.is_empty() { String::new() } else { format!(" unit=\"{unit}\"") };
+            x += &format!(
+                "    <!-- {index} --><ScalarVariable name=\"{name}\" valueReference=\"{vr}\" causality=\"input\" variability=\"continuous\" \
+                 description=\"the ship's motion: {} (motion.inputs_at: at the end or the start of the coming communication step)\"><Real start=\"0\"{unit}/></ScalarVariable>\n",
+                &name["motion_".len()..]
+            );
+        }
     }
     for p in &params {
         index += 1;

@@ -1,0 +1,65 @@
+"""Writes SystemStructure.ssd (SSP 1.0): the coupling of the seakeeping FMU, the positional law's
+FMU and the rig's FMU, as examples/cosim/master.py runs it. Run it after changing a connection
+or a parameter; the file it writes is the repository's."""
+
+import math
+import pathlib
+from xml.sax.saxutils import quoteattr
+
+HERE = pathlib.Path(__file__).resolve().parent
+MOTION = ["pitch_rad", "pitch_rate_rad_s", "roll_rad", "roll_rate_rad_s", "heading_rad", "heading_rate_rad_s",
+          "heave_m", "heave_rate_m_s", "north_m", "north_velocity_m_s", "east_m", "east_velocity_m_s"]
+# The paper's rolling exactly as the rig's built-in scenario gives it in degrees (2.864789 deg is
+# 0.05 rad to 3e-8), so that the coupled run and rig run --mode positional see one motion.
+SHIP = {"p_pitch_amplitude_rad": math.radians(2.864789), "p_roll_amplitude_rad": math.radians(2.864789),
+        "p_frequency_rad_s": 1.0, "p_roll_phase_rad": 0.0, "p_heave_amplitude_m": 0.0, "p_heave_phase_rad": 0.0,
+        "p_heading_rad": 0.0}
+LAW = {"epsilon_per_s": 0.1}
+
+
+def connectors(pairs):
+    return "".join(f'          <ssd:Connector name="{n}" kind="{k}"><ssc:Real/></ssd:Connector>\n' for n, k in pairs)
+
+
+def parameters(values):
+    rows = "".join(f'                  <ssv:Parameter name="{n}"><ssv:Real value={quoteattr(repr(v))}/></ssv:Parameter>\n' for n, v in values.items())
+    return ("        <ssd:ParameterBindings>\n          <ssd:ParameterBinding>\n            <ssd:ParameterValues>\n"
+            '              <ssv:ParameterSet version="1.0" name="values">\n                <ssv:Parameters>\n'
+            + rows + "                </ssv:Parameters>\n              </ssv:ParameterSet>\n            </ssd:ParameterValues>\n"
+            "          </ssd:ParameterBinding>\n        </ssd:ParameterBindings>\n")
+
+
+def component(name, source, pairs, values=None):
+    return (f'      <ssd:Component name="{name}" type="application/x-fmu-sharedlibrary" source="{source}">\n'
+            "        <ssd:Connectors>\n" + connectors(pairs).replace("          <", "          <") + "        </ssd:Connectors>\n"
+            + (parameters(values) if values else "") + "      </ssd:Component>\n")
+
+
+def connection(a, ca, b, cb):
+    return f'      <ssd:Connection startElement="{a}" startConnector="{ca}" endElement="{b}" endConnector="{cb}"/>\n'
+
+
+ssd = ('<?xml version="1.0" encoding="UTF-8"?>\n'
+       '<ssd:SystemStructureDescription version="1.0" name="ship-rig"\n'
+       '    xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"\n'
+       '    xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"\n'
+       '    xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues">\n'
+       '  <!-- The ship (a seakeeping FMU) moves the rig\'s deck; the positional law closes the rig\'s loop.\n'
+       '       examples/cosim/master.py steps the components in this order (Gauss-Seidel): the ship to\n'
+       '       the step\'s end, the law on the rig\'s reading at its start, then the rig. -->\n'
+       '  <ssd:System name="ship-rig">\n    <ssd:Elements>\n'
+       + component("ship", "resources/seakeeping.fmu", [(n, "output") for n in MOTION], SHIP)
+       + component("law", "resources/positional_law.fmu", [("sensor_rad", "input"), ("h_n_m_s", "input"), ("outer_torque_n_m", "output")], LAW)
+       + component("rig", "resources/rig.fmu", [("motion_" + n, "input") for n in MOTION]
+                   + [("outer_torque_n_m", "input"), ("sensor_rad", "output"), ("h_n_m_s", "output"),
+                      ("deck_pitch_rad", "output"), ("deck_roll_rad", "output"),
+                      ("drift_deg_per_h", "output"), ("tilt_amplitude_deg", "output")])
+       + "    </ssd:Elements>\n    <ssd:Connections>\n"
+       + "".join(connection("ship", n, "rig", "motion_" + n) for n in MOTION)
+       + connection("rig", "sensor_rad", "law", "sensor_rad")
+       + connection("rig", "h_n_m_s", "law", "h_n_m_s")
+       + connection("law", "outer_torque_n_m", "rig", "outer_torque_n_m")
+       + "    </ssd:Connections>\n  </ssd:System>\n"
+       '  <ssd:DefaultExperiment startTime="0" stopTime="60"/>\n'
+       "</ssd:SystemStructureDescription>\n")
+(HERE / "SystemStructure.ssd").write_text(ssd)
