@@ -1,0 +1,87 @@
+"""The rig inside a ship simulator: examples/cosim's seakeeping FMU (PythonFMU) rolls the rig's
+deck through the rig's FMU (motion.source = "inputs"), the positional law's FMU (PythonFMU) closes
+the loop, under SystemStructure.ssd (SSP 1.0, validated against fmpy's copy of the SSP 1.0
+schema), stepped by examples/cosim/master.py on fmpy. The coupled run equals `rig run` with the
+same motion prescribed, within the Hermite interpolation's measured error."""
+
+import json
+import math
+import pathlib
+import subprocess
+import sys
+
+import pytest
+from fmpy import read_model_description
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+RIG = ROOT / "target" / "release" / "rig"
+sys.path.insert(0, str(ROOT / "examples" / "cosim"))
+
+import build_ssp  # noqa: E402
+import master  # noqa: E402
+
+STEP = 0.02  # the master's communication step: the scenario's 50-Hz controller
+
+
+def RIG_FMU(tmp_path):
+    path = tmp_path / "rig.fmu"
+    r = subprocess.run([RIG, "fmu", "--scenario", ROOT / "examples" / "cosim" / "ship-inputs-positional.toml", "--out", path], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    return path
+
+
+def reference():
+    args = [RIG, "run", "--mode", "positional", "--set", "sim.duration_s=60", "--set", "correction.sample_hz=50",
+            "--json", "--no-record", "--no-plots", "--force", "--out", ROOT / "target" / "test-out" / "cosim-reference"]
+    r = subprocess.run(args, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    return json.loads(r.stdout)
+
+
+@pytest.mark.parametrize("jacobi", [False, True], ids=["gauss-seidel", "jacobi"])
+def test_the_coupled_run_equals_the_prescribed_run(tmp_path, jacobi):
+    """Gauss-Seidel with the ship's state at the end of each step (motion.inputs_at = "end"):
+    rig run's drift and tilt within the interpolation's error. Jacobi with it at the start
+    (motion.inputs_at = "start"): the deck follows the ship one 20-ms step late."""
+    sets = ["motion.inputs_at=start"] if jacobi else []
+    ssp = build_ssp.build(tmp_path / "ship-rig.ssp", RIG, sets)
+    out, series = master.run(str(ssp), STEP, jacobi=jacobi, record=["rig.deck_roll_rad"])
+    ref = reference()
+    drift, tilt = out["rig"]["drift_deg_per_h"], out["rig"]["tilt_amplitude_deg"]
+    d0, t0 = ref["drift_deg_per_h"], ref["tilt_amplitude_deg"]
+    # The deck follows the ship: its roll after each step is the ship's at that time (or one
+    # step before, Jacobi) to the deck drive's tracking (~1e-9 rad) and the Hermite's value
+    # error h^4*phi_m*sigma^4/384 = 2e-11 rad.
+    a = math.radians(2.864789)
+    lag = STEP if jacobi else 0.0
+    worst = max(abs(r - a * math.sin(t - lag)) for t, r in zip(series["t_s"], series["rig.deck_roll_rad"]) if t > STEP)
+    assert worst < 3e-9, worst
+    if jacobi:
+        # A Jacobi master delays the law in the loop too: its torque, computed on the reading at
+        # t, reaches the rig a step later (measured: the drift 3.3e-3 from rig run's). No rig
+        # run has that loop; the motion's part is the deck's lag above.
+        return
+    # Measured: 4.70e-5 relative in drift and tilt amplitude alike: the cubic Hermite's
+    # acceleration is off by up to h^2*sigma^2/12 = 3.3e-5 of the rolling's at h = 20 ms, and
+    # the ideal sensor reads the deck's acceleration at z_c. About 3x that.
+    assert abs(drift - d0) <= 1.5e-4 * abs(d0), (drift, d0)
+    assert abs(tilt - t0) <= 1.5e-4 * abs(t0), (tilt, t0)
+
+
+def test_the_ssd_is_valid_ssp_1_0_and_names_every_motion_input(tmp_path):
+    """fmpy's read_ssd validates the SSD against the SSP 1.0 schema; every motion input of the
+    rig's FMU is connected to the ship's output of the same name."""
+    from fmpy.ssp.ssd import find_components, read_ssd
+    import zipfile
+
+    ssp = tmp_path / "ssd-only.ssp"
+    with zipfile.ZipFile(ssp, "w") as z:
+        z.write(ROOT / "examples" / "cosim" / "SystemStructure.ssd", "SystemStructure.ssd")
+    ssd = read_ssd(str(ssp))
+    assert ssd.version == "1.0"
+    assert [c.name for c in find_components(ssd.system)] == ["ship", "law", "rig"]
+    links = {(c.startElement, c.startConnector, c.endElement, c.endConnector) for c in ssd.system.connections}
+    names = [v.name[len("motion_"):] for v in read_model_description(str(RIG_FMU(tmp_path))).modelVariables if v.name.startswith("motion_")]
+    assert len(names) == 12, names
+    for n in names:
+        assert ("ship", n, "rig", "motion_" + n) in links, n
