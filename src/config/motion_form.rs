@@ -35,11 +35,6 @@ pub fn check_motion_form(doc: &toml::Table) -> Result<(), String> {
         }
         return Ok(());
     }
-    if motion.contains_key("inputs_at") {
-        return Err("motion.inputs_at is read only with motion.source = \"inputs\" (the time \
-                    the motion inputs of a communication step describe)"
-            .into());
-    }
     if motion.contains_key("spectrum") {
         let mut mixed: Vec<String> = SINGLE_HARMONIC_KEYS
             .iter()

@@ -20,7 +20,7 @@ pub const FIRST_PARAMETER_VR: u32 = 1000;
 pub const FIRST_MOTION_VR: u32 = 100;
 
 /// The motion inputs of a scenario whose deck moves as the master says
-/// (docs/fmu.md#the-deck-s-motion-as-inputs): `motion_pitch_rad`, `motion_pitch_rate_rad_s`, …
+/// (docs/fmu.md#the-decks-motion-as-inputs): `motion_pitch_rad`, `motion_pitch_rate_rad_s`, …
 pub fn motion_ports() -> Vec<(u32, String, &'static str)> {
     INPUT_NAMES
         .iter()

@@ -90,6 +90,13 @@ pub fn serve(
     serve: &ServeOptions,
     opts: &RunOptions,
 ) -> Result<Served, RigError> {
+    if scenario.motion.source == crate::config::scenario::MotionSource::Inputs {
+        return Err(RigError::input(
+            "motion.source = \"inputs\": the lock-step link does not carry the deck's motion yet \
+             (its frames hold the law's torques only); drive such a scenario through its FMU \
+             (rig fmu, docs/fmu.md#the-decks-motion-as-inputs)",
+        ));
+    }
     // H for the hello: the configured plant's (the run builds its own from the same scenario).
     let h = crate::physics::plant::Plant::new(&scenario.resolve().plant)?.gyro.h_n_m_s;
     let hello = hello(scenario, h);
