@@ -108,3 +108,37 @@ fn inputs_without_a_feed_and_a_feed_without_inputs_are_refused() {
     .to_string();
     assert!(e.contains("prescribes the deck's motion"), "{e}");
 }
+
+/// `motion.source = "inputs"` takes none of the prescribed motion's keys, no `[vehicle]` track
+/// keys and not the gyro-compass; each refusal names what was given.
+#[test]
+fn a_motion_from_outside_refuses_the_prescribed_keys() {
+    let base = "[motion]\nsource = \"inputs\"\n";
+    for (extra, named) in [
+        ("roll_amplitude_deg = 3\n", "motion.roll_amplitude_deg"),
+        ("heading_deg = 90\n", "motion.heading_deg"),
+        ("file = \"x.csv\"\n", "motion.file"),
+    ] {
+        let e =
+            Scenario::from_toml(&format!("{base}{extra}"), "probe", &[]).unwrap_err().to_string();
+        assert!(e.contains(named) && e.contains("motion.source = \"inputs\""), "{e}");
+    }
+    let e = Scenario::from_toml(base, "probe", &["vehicle.speed_m_s=5".into()])
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("vehicle.speed_m_s = 5") && e.contains("track over the Earth"), "{e}");
+    let e = Scenario::from_toml(base, "probe", &["instrument=gyrocompass".into()])
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("gyro-compass"), "{e}");
+    // Written back, it parses again with the same keys: no prescribed keys, source and inputs_at.
+    let s = Scenario::from_toml(base, "probe", &["motion.inputs_at=start".into()]).unwrap();
+    let text = toml::to_string(&s).unwrap();
+    assert!(
+        text.contains("source = \"inputs\"")
+            && text.contains("inputs_at = \"start\"")
+            && !text.contains("roll_amplitude_deg"),
+        "{text}"
+    );
+    assert_eq!(Scenario::from_toml(&text, "probe", &[]).unwrap(), s);
+}
