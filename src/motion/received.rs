@@ -19,6 +19,7 @@
 //! sample that comes; a delay instead shifts the whole motion in time, which leaves the
 //! rectified drift of a steady sea unchanged.
 
+use super::track::GAUSS_8;
 use crate::base::units::wrap_pi;
 use crate::config::resolve::InputsAt;
 
@@ -91,18 +92,6 @@ pub struct ReceivedMotion {
     lat0_rad: f64,
     radius_m: f64,
 }
-
-/// Nodes and weights of 8-point Gauss–Legendre quadrature on [−1, 1] (exact to degree 15).
-const GAUSS_8: [(f64, f64); 8] = [
-    (-0.960_289_856_497_536_3, 0.101_228_536_290_376_26),
-    (-0.796_666_477_413_626_7, 0.222_381_034_453_374_47),
-    (-0.525_532_409_916_329, 0.313_706_645_877_887_27),
-    (-0.183_434_642_495_649_8, 0.362_683_783_378_361_96),
-    (0.183_434_642_495_649_8, 0.362_683_783_378_361_96),
-    (0.525_532_409_916_329, 0.313_706_645_877_887_27),
-    (0.796_666_477_413_626_7, 0.222_381_034_453_374_47),
-    (0.960_289_856_497_536_3, 0.101_228_536_290_376_26),
-];
 
 impl ReceivedMotion {
     /// No samples yet, on an Earth of radius `radius_m` from latitude `lat0_rad`.

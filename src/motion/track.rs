@@ -35,7 +35,7 @@ pub(super) struct TrackTable {
 pub const TRACK_NODE_S: f64 = 1.0;
 
 /// Nodes and weights of 8-point Gauss–Legendre quadrature on [−1, 1] (exact to degree 15).
-const GAUSS_8: [(f64, f64); 8] = [
+pub(super) const GAUSS_8: [(f64, f64); 8] = [
     (-0.960_289_856_497_536_3, 0.101_228_536_290_376_26),
     (-0.796_666_477_413_626_7, 0.222_381_034_453_374_47),
     (-0.525_532_409_916_329, 0.313_706_645_877_887_27),
