@@ -1,11 +1,12 @@
 //! The documentation against the code: every key, default and range of docs/scenario.md is the
 //! code's (each range probed at its bounds through `Scenario::from_toml`), every key the code
-//! accepts is documented, and every repository path and `docs/…#anchor` named in README.md,
-//! docs/*.md and the comments of src/ exists.
+//! accepts is documented, every repository path and `docs/…#anchor` named in README.md,
+//! docs/*.md and the comments of src/ exists, and every page is on the documentation site
+//! (mkdocs.yml) and in its contents page (docs/README.md).
 
 mod common;
-use common::repo;
-use gyro_rig::config::scenario::{Mode, Scenario};
+use common::{nav_pages, repo, site_pages};
+use gyro_rig::config::scenario::{Mode, Scenario, with_origin};
 use std::collections::BTreeSet;
 
 /// One row of a key table: its section (`sim`, `motion.harmonics[]`, … or "" at the top
@@ -127,8 +128,16 @@ fn full_key(section: &str, key: &str) -> String {
 
 const ORIGIN: &str = "docs-probe";
 
+/// The scenario of `sets`, checked as the command line checks it; a probe of the
+/// gyro-compass's table puts the gyro-compass on the deck (its table is its own).
 fn load(sets: &[String]) -> Result<Scenario, String> {
-    Scenario::from_toml("", ORIGIN, sets).map_err(|e| e.to_string())
+    let mut all = sets.to_vec();
+    if sets.iter().any(|s| s.starts_with("compass.")) {
+        all.insert(0, "instrument=gyrocompass".into());
+    }
+    Scenario::from_toml("", ORIGIN, &all)
+        .and_then(|s| gyro_rig::instruments::checked(s).map_err(|e| with_origin(ORIGIN, e)))
+        .map_err(|e| e.to_string())
 }
 
 /// Whether a bad-input message is about `full` (the key it names first), not another key's.
@@ -153,7 +162,10 @@ fn default_value(section: &str, key: &str) -> Option<toml::Value> {
         "motion.harmonics[]" | "vehicle.profile[]" => probe_base(section),
         _ => Scenario::default(),
     };
-    let root = toml::Value::try_from(&base).unwrap();
+    let mut root = toml::Value::try_from(&base).unwrap();
+    // The gyro-compass's table is its own, left out of a scenario at its defaults.
+    let compass = gyro_rig::instruments::gyrocompass::config::Compass::default();
+    root.as_table_mut().unwrap().insert("compass".into(), toml::Value::try_from(compass).unwrap());
     let path = section.trim_end_matches("[]");
     let mut v = &root;
     for part in path.split('.').filter(|p| !p.is_empty()) {
@@ -192,7 +204,10 @@ fn first_token(cell: &str) -> &str {
 
 /// The model's value of a `model: X` default: the built-in instrument as the rig builds it.
 fn model_value(key: &str) -> f64 {
-    let plant = gyro_rig::physics::plant::Plant::new(&Scenario::default().resolve().plant).unwrap();
+    let plant = gyro_rig::instruments::directional_gyro::physics::plant::Plant::new(
+        &Scenario::default().resolve().plant,
+    )
+    .unwrap();
     let g = plant.gyro;
     match key {
         "rotor_speed_rad_s" => g.rotor_speed_rad_s,
@@ -293,6 +308,7 @@ fn probe_base(section: &str) -> Scenario {
     match section {
         "vehicle.profile[]" => load(&sets_for(section, "t_s", "0")).unwrap(),
         "motion.harmonics[]" => load(&sets_for(section, "frequency_rad_s", "1")).unwrap(),
+        "compass" => load(&["instrument=gyrocompass".into()]).unwrap(),
         _ => Scenario::default(),
     }
 }
@@ -583,6 +599,11 @@ fn every_named_path_and_anchor_exists() {
                 if target.contains("://") || target.starts_with("mailto:") || target.contains(' ') {
                     continue;
                 }
+                // The Rust API reference exists only on the built site, where `cargo doc`'s
+                // output is copied under rust/; the site's strict build checks those links.
+                if rel == "docs/rust-api.md" && target.starts_with("rust/") {
+                    continue;
+                }
                 checked += 1;
                 let (path, anchor) = target.split_once('#').unwrap_or((target, ""));
                 let linked = if path.is_empty() { file.clone() } else { dir.join(path) };
@@ -631,8 +652,11 @@ fn anchors_as_github_renders_them() {
 #[test]
 fn the_timestep_tables_values_are_the_models() {
     let text = std::fs::read_to_string(repo("docs/scenario.md")).unwrap();
-    let g =
-        gyro_rig::physics::plant::Plant::new(&Scenario::default().resolve().plant).unwrap().gyro;
+    let g = gyro_rig::instruments::directional_gyro::physics::plant::Plant::new(
+        &Scenario::default().resolve().plant,
+    )
+    .unwrap()
+    .gyro;
     let d = Scenario::default();
     let kappa = d.correction.integral_gain.per_s2();
     let modes: [(&str, Option<f64>); 7] = [
@@ -662,4 +686,26 @@ fn the_timestep_tables_values_are_the_models() {
     let dt_ms = 0.5 / g.nutation_rad_s * 1e3;
     let shown = format!("dt ≤ 0.5/{:.1} = {:.3} ms", g.nutation_rad_s, dt_ms);
     assert!(text.contains(&shown), "docs/scenario.md says the bound as {shown:?}");
+}
+
+/// Every page of docs/ and the README is in the site's nav (mkdocs.yml) once, the nav names no
+/// page that does not exist, and the contents page (docs/README.md) links every other page.
+#[test]
+fn every_page_is_on_the_site_and_in_the_contents() {
+    let pages = site_pages();
+    let mut nav = nav_pages();
+    let listed = nav.len();
+    nav.sort();
+    nav.dedup();
+    assert_eq!(nav.len(), listed, "mkdocs.yml's nav names a page twice");
+    assert_eq!(nav, pages, "mkdocs.yml's nav (left) against README.md and docs/*.md (right)");
+    let contents = std::fs::read_to_string(repo("docs/README.md")).unwrap();
+    let missing: Vec<&String> = pages
+        .iter()
+        .filter_map(|p| p.strip_prefix("docs/").map(|name| (p, name)))
+        .filter(|(_, name)| *name != "README.md" && !contents.contains(&format!("]({name})")))
+        .map(|(p, _)| p)
+        .collect();
+    assert!(missing.is_empty(), "docs/README.md does not link {missing:?}");
+    assert!(contents.contains("](../README.md)"), "docs/README.md links the landing page");
 }

@@ -8,7 +8,8 @@ mod common;
 
 use common::{rel, scenario};
 use gyro_rig::config::scenario::Scenario;
-use gyro_rig::experiment::{self, RunOptions};
+use gyro_rig::instrument::RunOptions;
+use gyro_rig::instruments::directional_gyro::pipeline as experiment;
 use gyro_rig::motion::feed::{MotionFeed, MotionInputs};
 use gyro_rig::motion::received::{MotionSample, N_INPUTS};
 use std::sync::Arc;
@@ -65,7 +66,11 @@ fn a_fed_rolling_gives_the_prescribed_run() {
         let out = experiment::run(&inputs_scenario(&[&set]), &feed()).expect("runs").summary;
         eprintln!(
             "{:?} {:?} {:?} {} {:?}",
-            out.warnings, out.diverged_at_s, out.divergence_reason, out.steps, out.motion_inputs
+            out.head.warnings,
+            out.head.diverged_at_s,
+            out.head.divergence_reason,
+            out.head.steps,
+            out.head.motion_inputs
         );
         let (d, t) = (out.drift_deg_per_h.unwrap(), out.tilt_amplitude_deg.unwrap());
         let (d0, t0) =
@@ -79,7 +84,7 @@ fn a_fed_rolling_gives_the_prescribed_run() {
             "analytic {} against {}",
             out.analytic.drift_deg_per_h, prescribed.analytic.drift_deg_per_h
         );
-        let m = out.motion_inputs.as_ref().expect("motion_inputs in the summary");
+        let m = out.head.motion_inputs.as_ref().expect("motion_inputs in the summary");
         assert_eq!(m["inputs_at"], at);
         assert!(m["interpolation"].as_str().unwrap().contains("cubic Hermite"));
         // Measured 4.70e-5 (end) and 4.89e-5 (start) in both: the Hermite's acceleration is off by
@@ -95,7 +100,7 @@ fn a_fed_rolling_gives_the_prescribed_run() {
 }
 
 /// A scenario that takes its motion from outside refuses a run without a feed (rig run has
-/// none), and a prescribed one refuses a feed.
+/// none), a prescribed one refuses a feed, and so does an instrument that takes none.
 #[test]
 fn inputs_without_a_feed_and_a_feed_without_inputs_are_refused() {
     let e = experiment::run(&inputs_scenario(&[]), &RunOptions::default()).unwrap_err().to_string();
@@ -107,6 +112,12 @@ fn inputs_without_a_feed_and_a_feed_without_inputs_are_refused() {
     .unwrap_err()
     .to_string();
     assert!(e.contains("prescribes the deck's motion"), "{e}");
+    // A feed handed to an instrument that takes none (the gyro-compass) through the registry
+    // is refused with its reason before anything runs, never dropped.
+    let e = gyro_rig::instruments::run(&scenario("gyrocompass-settle-45N", &[]), &feed())
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("instrument = \"gyrocompass\" does not take it"), "{e}");
 }
 
 /// `motion.source = "inputs"` takes none of the prescribed motion's keys, no `[vehicle]` track
@@ -127,10 +138,16 @@ fn a_motion_from_outside_refuses_the_prescribed_keys() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("vehicle.speed_m_s = 5") && e.contains("track over the Earth"), "{e}");
+    // The gyro-compass says, through the registry, that it takes no motion from outside.
     let e = Scenario::from_toml(base, "probe", &["instrument=gyrocompass".into()])
+        .and_then(gyro_rig::instruments::checked)
         .unwrap_err()
         .to_string();
-    assert!(e.contains("gyro-compass"), "{e}");
+    assert!(
+        e.contains("instrument = \"gyrocompass\" does not take it")
+            && e.contains("gyro-compass's pipeline"),
+        "{e}"
+    );
     // Written back, it parses again with the same keys: no prescribed keys, source and inputs_at.
     let s = Scenario::from_toml(base, "probe", &["motion.inputs_at=start".into()]).unwrap();
     let text = toml::to_string(&s).unwrap();

@@ -4,7 +4,7 @@
 mod common;
 use common::{rel, run, scenario};
 use gyro_rig::estimate::drift;
-use gyro_rig::theory::analytic;
+use gyro_rig::instruments::directional_gyro::theory::analytic;
 
 /// Paper, Δ = 0: the paper's estimate 5.2 deg/h, given to two digits (±1%), and the closed
 /// form −5.2044 (measured 0.21% off: the multibody model adds bearing damping, gimbal
@@ -38,7 +38,7 @@ fn positional_phase0_drift_matches_paper_and_sign() {
         "tilt amplitude {tilt}° vs {}",
         s.analytic.tilt_amplitude_deg
     );
-    assert!(!s.diverged);
+    assert!(!s.head.diverged);
 }
 
 /// Paper, Δ = 90°: the paper's 0.5 deg/h is one digit (±10%); against the closed form −0.5204
@@ -79,10 +79,10 @@ fn deck_tracks_prescribed_motion_within_1e_9_rad() {
         "paper-positional-phase0",
         &["sim.duration_s=60", "sim.timestep_s=0.002", "sim.record_hz=500", "sim.settle_s=10"],
     ));
-    let e = out.summary.deck_tracking_error_rad;
-    println!("deck tracking error {e:e} rad, {:e} m", out.summary.deck_tracking_error_m);
+    let e = out.summary.head.deck_tracking_error_rad;
+    println!("deck tracking error {e:e} rad, {:e} m", out.summary.head.deck_tracking_error_m);
     assert!(e < 1e-9, "deck hinge tracking error {e:e} rad");
-    assert!(out.summary.deck_tracking_error_m < 1e-9);
+    assert!(out.summary.head.deck_tracking_error_m < 1e-9);
     assert!(out.samples.t_s.len() >= 30_000);
 }
 
@@ -164,7 +164,9 @@ fn nutation_grows_at_half_epsilon_without_damping() {
 fn nutation_decays_with_model_damping() {
     let (rate, w, _) = nutation_rate(&[]);
     let sc = scenario("paper-positional-phase0", &[]);
-    let plant = gyro_rig::physics::plant::Plant::new(&sc.resolve().plant).unwrap();
+    let plant =
+        gyro_rig::instruments::directional_gyro::physics::plant::Plant::new(&sc.resolve().plant)
+            .unwrap();
     let g = plant.gyro;
     let roots = analytic::gimbal_roots(
         g.h_n_m_s,
@@ -202,7 +204,7 @@ fn cli_run_json_prints_one_object_and_a_valid_recording() {
     let cf = v["analytic"]["drift_deg_per_h"].as_f64().unwrap();
     assert!(rel(drift, cf) < 0.005, "{drift} vs closed form {cf}");
     let rrd = std::path::PathBuf::from(v["recording"].as_str().unwrap());
-    let contents = gyro_rig::output::record::read_back(&rrd).expect("valid .rrd");
+    let contents = gyro_rig::output::rerun::read_back(&rrd).expect("valid .rrd");
     let rows = contents.temporal_rows["plots/tilt/beta_deg"];
     assert_eq!(rows, 300 * 50 + 1, "one row per observation at 50 Hz plus t = 0");
 }

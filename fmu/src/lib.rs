@@ -3,10 +3,10 @@
 //!
 //! One instance is one run: `fmi2ExitInitializationMode` builds the scenario (the FMU's
 //! `resources/scenario.toml` with the parameters that were set) and sets the run up through
-//! the rig's pipeline with [`InputLaw`] as the correction law — so the torques the master sets
+//! the rig's pipeline with `InputLaw` as the correction law — so the torques the master sets
 //! meet the same digital layer (`correction.sample_hz`, `correction.max_torque_n_m`) and sensor
 //! chain as a built-in law's. `fmi2DoStep(t, h)` takes whole rig steps to the one nearest the
-//! target time `t + h` ([`clock`], [`gyro_rig::experiment::step`]), then takes the coming
+//! target time `t + h` ([`clock`], [`gyro_rig::instruments::directional_gyro::pipeline::step`]), then takes the coming
 //! control instant's sample ahead so that the outputs show the reading the law gets next.
 //! Chosen over running the pipeline on a worker thread: one thread, no hand-over per step, and
 //! a communication step that need not be a multiple of the control period.
@@ -20,11 +20,14 @@ mod state;
 
 use gyro_rig::config::scenario::MotionSource;
 use gyro_rig::config::scenario::Scenario;
-use gyro_rig::experiment::{self, Rig, RunOptions, View};
+use gyro_rig::instruments::directional_gyro::physics::correction::WithLaw;
+use gyro_rig::instruments::directional_gyro::physics::correction::{
+    CorrectionLaw, LawInput, Torques,
+};
+use gyro_rig::instruments::directional_gyro::pipeline::{self, Rig, RunOptions, View};
 use gyro_rig::motion::feed::{MotionFeed, MotionInputs};
 use gyro_rig::motion::received::{MotionSample, N_INPUTS};
 use gyro_rig::outside::fmi::{self, PORTS, Parameter, Value};
-use gyro_rig::physics::correction::{CorrectionLaw, LawInput, Torques};
 use std::ffi::{CStr, CString, c_char, c_int, c_uint, c_void};
 use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
@@ -161,7 +164,9 @@ impl Instance {
             sets.push(format!("sim.duration_s={t:?}"));
         }
         let file = self.resources.join("scenario.toml");
-        let s = Scenario::load(&file, &sets).map_err(|e| e.to_string())?;
+        let s = Scenario::load(&file, &sets)
+            .and_then(gyro_rig::instruments::checked)
+            .map_err(|e| e.to_string())?;
         let (inputs, instance) = (self.inputs.clone(), self.name.to_string_lossy().into_owned());
         let (motion, name) = (self.motion.clone(), instance.clone());
         let mut opts = RunOptions::default()
@@ -176,11 +181,11 @@ impl Instance {
             });
             self.motion_at_start = *self.motion.lock().unwrap_or_else(|e| e.into_inner());
         }
-        let mut rig = experiment::set_up(&s, &opts).map_err(|e| e.to_string())?;
+        let mut rig = pipeline::set_up(&s, &opts).map_err(|e| e.to_string())?;
         self.timestep_s = s.sim.timestep_s;
         self.n_steps = (s.sim.duration_s / s.sim.timestep_s).round() as u64;
-        experiment::sample_ahead(&mut rig);
-        self.view = experiment::view(&rig);
+        pipeline::sample_ahead(&mut rig);
+        self.view = pipeline::view(&rig);
         self.rig = Some(rig);
         self.history.clear();
         Ok(())
@@ -216,25 +221,25 @@ impl Instance {
         // master's rounded times).
         let dt = self.timestep_s;
         let done = (self.view.t_s / dt).round() as u64;
-        if let Err(why) = experiment::motion_point(rig, done as f64 * dt, (done + k) as f64 * dt) {
+        if let Err(why) = pipeline::motion_point(rig, done as f64 * dt, (done + k) as f64 * dt) {
             return self.error(&format!("fmi2DoStep: the motion inputs: {why}"));
         }
         self.history.push((k, inputs, motion));
         for _ in 0..k {
-            match experiment::step(rig) {
+            match pipeline::step(rig) {
                 Ok(false) => {}
                 Ok(true) => break,
                 Err(e) => return self.error(&e.to_string()),
             }
         }
-        experiment::sample_ahead(rig);
-        self.view = experiment::view(rig);
-        if let Some(why) = experiment::stop_reason(rig) {
+        pipeline::sample_ahead(rig);
+        self.view = pipeline::view(rig);
+        if let Some(why) = pipeline::stop_reason(rig) {
             return self.error(&format!("the run ended early: {why}"));
         }
         if self.view.over && self.estimates.is_none() {
-            let est = experiment::estimate(rig);
-            let sum = experiment::summarise(rig, est.as_ref());
+            let est = pipeline::estimate(rig);
+            let sum = pipeline::summarise(rig, est.as_ref());
             self.estimates = Some((
                 sum.drift_deg_per_h.unwrap_or(f64::NAN),
                 sum.tilt_amplitude_deg.unwrap_or(f64::NAN),

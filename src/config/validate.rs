@@ -18,26 +18,19 @@ impl Scenario {
         self.motion.validate()?;
         self.vehicle.validate(self.sim.duration_s)?;
         self.gyro.validate()?;
-        self.compass.validate()?;
         self.check_motion_source()?;
         // The physical limits of what the rig models (crate::config::ranges).
         crate::config::ranges::check(self)
     }
 
     /// With the deck's motion from outside (`motion.source = "inputs"`): the vehicle's track
-    /// comes from the inputs too, so no `[vehicle]` speed, profile or turn keys; and only the
-    /// directional gyro takes it so far (the gyro-compass's pipeline drives its deck from the
-    /// prescribed motion alone).
+    /// comes from the inputs too, so no `[vehicle]` speed, profile or turn keys. Whether the
+    /// scenario's instrument takes a motion from outside is its own to say
+    /// (`Instrument::motion_inputs`, checked by `crate::instruments::checked`).
     fn check_motion_source(&self) -> Result<(), String> {
-        use crate::config::scenario::{Instrument, MotionSource};
+        use crate::config::scenario::MotionSource;
         if self.motion.source != MotionSource::Inputs {
             return Ok(());
-        }
-        if self.instrument == Instrument::Gyrocompass {
-            return Err("motion.source = \"inputs\" drives the directional gyro's deck; the \
-                        gyro-compass's pipeline takes a prescribed motion only so far \
-                        (instrument = \"gyrocompass\")"
-                .into());
         }
         let v = &self.vehicle;
         let defaults = crate::config::scenario::Vehicle::default();

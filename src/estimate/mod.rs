@@ -3,4 +3,5 @@
 pub mod drift;
 pub mod harmonics;
 pub mod quality;
+pub mod received;
 pub mod swing;

@@ -2,7 +2,9 @@
 #![allow(dead_code)]
 
 use gyro_rig::config::scenario::Scenario;
-use gyro_rig::experiment::{self, RunOptions, RunOutput};
+use gyro_rig::instruments::directional_gyro::pipeline::{self, GyroRun, RunOptions};
+use gyro_rig::instruments::gyrocompass::config::Compass;
+use gyro_rig::instruments::gyrocompass::run::CompassRun;
 use std::path::PathBuf;
 
 pub fn repo(path: &str) -> PathBuf {
@@ -19,9 +21,19 @@ pub fn scenario(name: &str, sets: &[&str]) -> Scenario {
         .expect("scenario loads")
 }
 
-/// Runs without writing anything.
-pub fn run(s: &Scenario) -> RunOutput {
-    experiment::run(s, &RunOptions::default()).expect("run completes")
+/// Runs a directional gyro's scenario without writing anything.
+pub fn run(s: &Scenario) -> GyroRun {
+    pipeline::run(s, &RunOptions::default()).expect("run completes")
+}
+
+/// Runs a gyro-compass scenario without writing anything.
+pub fn compass(s: &Scenario) -> CompassRun {
+    compass_run(s, &RunOptions::default()).expect("run completes")
+}
+
+/// A gyro-compass scenario's run through its own pipeline, as `opts` say.
+pub fn compass_run(s: &Scenario, opts: &RunOptions) -> Result<CompassRun, gyro_rig::RigError> {
+    gyro_rig::instruments::gyrocompass::run::run(&s.resolve(), &Compass::of(s)?, opts)
 }
 
 /// Relative difference |a − b| / |b|.
@@ -37,10 +49,21 @@ pub fn out_dir(name: &str) -> PathBuf {
     d
 }
 
-/// Runs scenarios on up to two threads (this machine has two cores), results in input order.
-pub fn run_all(scenarios: &[Scenario]) -> Vec<RunOutput> {
+/// Runs directional gyro scenarios on up to two threads (this machine has two cores), results
+/// in input order.
+pub fn run_all(scenarios: &[Scenario]) -> Vec<GyroRun> {
+    on_two_threads(scenarios, run)
+}
+
+/// Runs gyro-compass scenarios on up to two threads, results in input order.
+pub fn compass_all(scenarios: &[Scenario]) -> Vec<CompassRun> {
+    on_two_threads(scenarios, compass)
+}
+
+/// `f` of each scenario on up to two threads, results in input order.
+fn on_two_threads<T: Send>(scenarios: &[Scenario], f: fn(&Scenario) -> T) -> Vec<T> {
     let next = std::sync::atomic::AtomicUsize::new(0);
-    let slots: Vec<std::sync::Mutex<Option<RunOutput>>> =
+    let slots: Vec<std::sync::Mutex<Option<T>>> =
         scenarios.iter().map(|_| std::sync::Mutex::new(None)).collect();
     std::thread::scope(|sc| {
         for _ in 0..2 {
@@ -50,7 +73,7 @@ pub fn run_all(scenarios: &[Scenario]) -> Vec<RunOutput> {
                     if i >= scenarios.len() {
                         break;
                     }
-                    *slots[i].lock().unwrap() = Some(run(&scenarios[i]));
+                    *slots[i].lock().unwrap() = Some(f(&scenarios[i]));
                 }
             });
         }
@@ -62,7 +85,7 @@ pub fn run_all(scenarios: &[Scenario]) -> Vec<RunOutput> {
 /// target/; returns the path for `sim.model_path`.
 pub fn model_with_spin_servo(kv: f64) -> String {
     let servo = r#"<velocity name="spin_motor" joint="spin" kv="2e-3"/>"#;
-    let model = gyro_rig::physics::plant::BUILTIN_MODEL;
+    let model = gyro_rig::instruments::directional_gyro::physics::plant::BUILTIN_MODEL;
     assert!(model.contains(servo), "built-in model's spin servo changed");
     let dir = out_dir(&format!("model-kv-{kv}"));
     let path = dir.join("directional_gyro.xml");
@@ -86,7 +109,7 @@ pub fn read_json(path: &std::path::Path) -> serde_json::Value {
 
 /// A recording's static entities include `want`, and nothing is logged outside `trees` (entity
 /// path prefixes).
-pub fn assert_entities(rrd: &gyro_rig::output::record::RrdContents, want: &[&str], trees: &[&str]) {
+pub fn assert_entities(rrd: &gyro_rig::output::rerun::RrdContents, want: &[&str], trees: &[&str]) {
     for e in want {
         assert!(
             rrd.static_entities.contains(*e),
@@ -97,4 +120,32 @@ pub fn assert_entities(rrd: &gyro_rig::output::record::RrdContents, want: &[&str
     for e in rrd.temporal_rows.keys().chain(&rrd.static_entities) {
         assert!(trees.iter().any(|p| e.starts_with(p)), "unexpected entity {e}");
     }
+}
+
+/// The pages of the documentation site (mkdocs.yml): README.md, its home page, and every
+/// Markdown file of docs/, as repository paths, sorted.
+pub fn site_pages() -> Vec<String> {
+    let mut docs: Vec<String> = std::fs::read_dir(repo("docs"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "md"))
+        .map(|p| format!("docs/{}", p.file_name().unwrap().to_string_lossy()))
+        .collect();
+    docs.sort();
+    std::iter::once("README.md".to_string()).chain(docs).collect()
+}
+
+/// The Markdown pages mkdocs.yml's `nav` lists, as repository paths in nav order: `index.md`
+/// (the home page scripts/mkdocs_hooks.py makes of the top-level README.md) as `README.md`,
+/// the others under docs/.
+pub fn nav_pages() -> Vec<String> {
+    let text = std::fs::read_to_string(repo("mkdocs.yml")).unwrap();
+    let nav = text.split_once("\nnav:\n").expect("mkdocs.yml has a nav").1;
+    nav.lines()
+        .take_while(|l| l.starts_with(' ') || l.is_empty())
+        .filter_map(|l| l.trim().strip_prefix("- "))
+        .map(|entry| entry.rsplit_once(": ").map_or(entry, |(_, page)| page).trim())
+        .filter(|page| page.ends_with(".md"))
+        .map(|page| if page == "index.md" { "README.md".into() } else { format!("docs/{page}") })
+        .collect()
 }
