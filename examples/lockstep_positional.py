@@ -13,27 +13,42 @@ rig's exit code. Only the standard library: copy this file anywhere.
 Options: --name NAME (the name the rig's provenance records), --stop-after N (close the
 connection after N answers: a client that goes away mid-run), --realtime (for
 `rig serve --realtime`: SCHED_FIFO, memory locked, no garbage collection in the loop; what was
-refused is said on stderr and the client goes on without it), --quiet.
+refused is said on stderr and the client goes on without it), --rolling [AMPLITUDE_RAD] (answer
+the rig's motion requests, for a scenario whose deck moves as the client says, with the paper's
+rolling: protocol version 2's motion frames), --quiet.
 """
 
 import ctypes
 import ctypes.util
 import gc
 import json
+import math
 import os
 import socket
 import struct
 import sys
 import time
 
-VERSION = 1
-HELLO, CLIENT_HELLO, OBSERVATION, TORQUES, END = 1, 2, 3, 4, 5
+VERSION = 2
+HELLO, CLIENT_HELLO, OBSERVATION, TORQUES, END, MOTION_REQUEST, MOTION = 1, 2, 3, 4, 5, 6, 7
 HEADER = struct.Struct("<IHH")  # length of the rest, version, kind
 HELLO_FIXED = struct.Struct("<7d")  # timestep, control period, duration, H, eps, ki/H, max torque
 # An observation's payload: step, sample, t, dt, reading, raw, H, alpha, beta, outer, inner,
 # pendulum, spin rate, vehicle position[3], velocity[3], deck q[6], qd[6], qdd[6]
 # (struct.Struct("<QQ" + "d" * 35) unpacks it whole; the loop below reads two fields).
 TORQUES_FMT = struct.Struct("<IHHQdd")
+# Version 2: a motion request's payload (request index, t) and the motion answering it (the index,
+# t, then pitch, roll, heading, heave, North and East, each followed by its rate).
+MOTION_REQUEST_FMT = struct.Struct("<Qd")
+MOTION_FMT = struct.Struct("<IHHQd12d")
+
+
+def rolling(amplitude_rad, t):
+    """The paper's rolling as a seakeeping model gives it: pitch = roll = amplitude*sin(t)
+    (sigma = 1 rad/s, Delta = 0), their rates, and a ship on a steady heading holding its
+    position: the motion inputs at t (docs/scenario.md#motion-from-outside)."""
+    p, r = amplitude_rad * math.sin(t), amplitude_rad * 1.0 * math.cos(t)
+    return (p, r, p, r, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
 
 
 def realtime():
@@ -100,6 +115,8 @@ def main(argv):
     p.add_argument("--stop-after", type=int, default=None, metavar="N", help="close the connection after N answers")
     p.add_argument("--quiet", action="store_true")
     p.add_argument("--realtime", action="store_true", help="for rig serve --realtime: SCHED_FIFO and locked memory where permitted")
+    p.add_argument("--rolling", type=float, nargs="?", const=math.radians(2.864789), default=None, metavar="AMPLITUDE_RAD",
+                   help="answer the rig's motion requests (a scenario with motion.source = \"inputs\") with the paper's rolling, pitch = roll = AMPLITUDE_RAD*sin(t) (default 2.864789 deg)")
     a = p.parse_args(argv)
     name, stop_after, quiet, address = a.name, a.stop_after, a.quiet, a.address
     if a.realtime:
@@ -145,6 +162,12 @@ def main(argv):
                 return 0
             sock.sendall(pack(4 + 24, VERSION, TORQUES, sample, -(k * reading), 0.0))
             answers += 1
+        elif kind == MOTION_REQUEST:
+            request, t = MOTION_REQUEST_FMT.unpack_from(buf, 8)
+            del buf[: 4 + length]
+            if a.rolling is None:
+                raise SystemExit("lockstep: the rig asks for the deck's motion (its scenario has motion.source = \"inputs\"): give --rolling")
+            sock.sendall(MOTION_FMT.pack(4 + 16 + 96, VERSION, MOTION, request, t, *rolling(a.rolling, t)))
         elif kind == END:
             (status,) = struct.unpack_from("<I", buf, 8)
             summary = json.loads(bytes(buf[12 : 4 + length]))

@@ -538,3 +538,134 @@ fn sigint_before_the_client_connects_exits_130() {
     assert!(t > 0.0 && t < 10.0, "interrupted at t = {t} s");
     assert_eq!(sum["controller"]["first_answer_t_s"], serde_json::Value::Null);
 }
+
+/// `rig serve` of the scenario whose deck moves as its client says (protocol version 2's
+/// motion frames), with extra arguments; returns it, the address and its drained stderr.
+fn serve_inputs(
+    out: &std::path::Path,
+    extra: &[&str],
+) -> (Child, String, std::thread::JoinHandle<String>) {
+    let mut child = rig_cmd()
+        .arg("serve")
+        .arg("--scenario")
+        .arg(repo("examples/cosim/ship-inputs-positional.toml"))
+        .args(["--listen", "127.0.0.1:0", "--json", "--no-record", "--no-plots", "--out"])
+        .arg(out)
+        .args(extra)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut err = BufReader::new(child.stderr.take().unwrap());
+    let mut line = String::new();
+    err.read_line(&mut line).unwrap();
+    let addr = line
+        .strip_prefix("rig serve: listening on ")
+        .and_then(|r| r.split_whitespace().next())
+        .unwrap_or_else(|| panic!("no address in {line:?}"))
+        .to_string();
+    let rest = std::thread::spawn(move || {
+        let mut s = String::new();
+        let _ = err.read_to_string(&mut s);
+        s
+    });
+    (child, addr, rest)
+}
+
+/// A client of protocol version 1 (its hello's version field 1) is refused before the run
+/// starts: exit 4, nothing written, and stderr says what version 2 changed.
+#[test]
+fn a_version_1_client_is_refused_with_the_reason() {
+    let out = out_dir("lockstep-version-1");
+    let (mut rig, addr, err) = serve(&out, &["--timeout-s", "5"]);
+    let (mut s, _) = {
+        let mut s = TcpStream::connect(&addr).unwrap();
+        let mut buf = Vec::new();
+        let hello = loop {
+            let mut chunk = [0u8; 65536];
+            let n = s.read(&mut chunk).unwrap();
+            buf.extend_from_slice(&chunk[..n]);
+            if let Some((Frame::Hello(h), _)) = wire::decode(&buf).unwrap() {
+                break h;
+            }
+        };
+        (s, hello)
+    };
+    let mut old = wire::encode(&Frame::ClientHello("a version-1 client".into()));
+    old[4..6].copy_from_slice(&1u16.to_le_bytes());
+    s.write_all(&old).unwrap();
+    let status = wait_with_timeout(&mut rig, Duration::from_secs(30));
+    let err = err.join().unwrap();
+    assert_eq!(status.code(), Some(4), "{err}");
+    assert!(
+        err.contains("protocol version 1: an older client")
+            && err.contains("version 2")
+            && err.contains("motion frames"),
+        "{err}"
+    );
+    assert!(!out.join("ship-inputs-positional.json").exists());
+}
+
+/// A motion from the client is exchanged in lock-step only: `--realtime` is refused before
+/// the rig listens (exit 2), naming why.
+#[test]
+fn a_motion_from_the_client_refuses_realtime() {
+    let o = rig_cmd()
+        .arg("serve")
+        .arg("--scenario")
+        .arg(repo("examples/cosim/ship-inputs-positional.toml"))
+        .args(["--listen", "127.0.0.1:0", "--realtime", "--no-record", "--no-plots"])
+        .arg("--out")
+        .arg(out_dir("lockstep-inputs-realtime"))
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("motion.source = \"inputs\" with --realtime"), "{err}");
+}
+
+/// A client that answers the rig's second motion request with torques ends the run as a
+/// protocol error: exit 4, the partial results kept, the summary naming what came instead.
+#[test]
+fn a_wrong_answer_to_a_motion_request_ends_the_run() {
+    let out = out_dir("lockstep-motion-wrong");
+    let (mut rig, addr, err) = serve_inputs(&out, &["--timeout-s", "5"]);
+    let (mut s, hello) = connect(&addr, "wrong motion");
+    assert!(hello.scenario_json.contains("\"inputs\""), "{}", hello.scenario_json);
+    let mut buf = Vec::new();
+    'run: loop {
+        let mut chunk = [0u8; 65536];
+        let n = s.read(&mut chunk).unwrap();
+        if n == 0 {
+            break;
+        }
+        buf.extend_from_slice(&chunk[..n]);
+        while let Ok(Some((f, used))) = wire::decode(&buf) {
+            buf.drain(..used);
+            match f {
+                Frame::MotionRequest(m) if m.request == 0 => {
+                    let values = [0.0; gyro_rig::motion::received::N_INPUTS];
+                    let motion = wire::Motion { request: 0, t_s: m.t_s, values };
+                    s.write_all(&wire::encode(&Frame::Motion(Box::new(motion)))).unwrap();
+                }
+                Frame::MotionRequest(m) => {
+                    let t = wire::Torques { sample: m.request, outer_n_m: 0.0, inner_n_m: 0.0 };
+                    let _ = s.write_all(&wire::encode(&Frame::Torques(t)));
+                }
+                Frame::Observation(o) => {
+                    let t = wire::Torques { sample: o.sample, outer_n_m: 0.0, inner_n_m: 0.0 };
+                    let _ = s.write_all(&wire::encode(&Frame::Torques(t)));
+                }
+                Frame::End(_) => break 'run,
+                _ => {}
+            }
+        }
+    }
+    let status = wait_with_timeout(&mut rig, Duration::from_secs(30));
+    let err = err.join().unwrap();
+    assert_eq!(status.code(), Some(4), "{err}");
+    let sum = read_json(&out.join("ship-inputs-positional.json"));
+    let stopped = sum["stopped_by_controller"].as_str().unwrap_or_default();
+    assert!(stopped.contains("expected the motion for request 1, got torques"), "{sum}");
+    assert_eq!(sum["controller"]["ended"]["cause"], "protocol error");
+}

@@ -19,6 +19,8 @@
 
 use crate::base::interrupt;
 use crate::instruments::directional_gyro::physics::correction::{CorrectionLaw, LawInput, Torques};
+use crate::motion::feed::MotionFeed;
+use crate::motion::received::MotionSample;
 use crate::outside::link::{FrameReader, Greeted, Pending, Read1};
 use crate::outside::realtime::{self, Granted, Series, Usage};
 use crate::outside::wire::{self, Frame};
@@ -158,6 +160,8 @@ pub struct LockStepLaw {
     /// When the law last returned (for the rig's own work between calls).
     returned: Option<Instant>,
     failure: Option<(Cause, String)>,
+    /// Motion requests sent (a scenario whose deck moves as the client says).
+    motion_requests: u64,
     out: Vec<u8>,
     granted: Option<Granted>,
     at_start: Option<AtStart>,
@@ -214,6 +218,7 @@ impl LockStepLaw {
             last_answer: None,
             returned: None,
             failure: None,
+            motion_requests: 0,
             out: Vec::with_capacity(wire::HEADER_BYTES + wire::OBSERVATION_BYTES),
             granted: None,
             at_start: None,
@@ -459,6 +464,130 @@ impl LockStepLaw {
     }
 }
 
+impl LockStepLaw {
+    /// The deck's motion at `t_s` from the client (docs/lockstep.md#the-decks-motion): a motion
+    /// request out, the client's motion for it back, as the rig's own lock-step (no deadline: a
+    /// run whose motion comes from the client is never paced). `Err` (and the run stops, its
+    /// partial results kept) when the client has failed, sends another frame, a motion for
+    /// another request or time, or is silent past the timeout.
+    pub fn motion(&mut self, t_s: f64) -> Result<MotionSample, String> {
+        if let Some((c, why)) = &self.failure {
+            return Err(format!("outside controller {}: {why}", c.as_str()));
+        }
+        let n = self.motion_requests;
+        let Link::Live { stream, .. } = &mut self.link else {
+            return Err("no client connected to send the deck's motion".into());
+        };
+        let req = wire::encode(&Frame::MotionRequest(wire::MotionRequest { request: n, t_s }));
+        if stream.write_all(&req).is_err() {
+            self.fail(Cause::Disconnected, format!("the connection broke at motion request {n}"));
+        }
+        self.motion_requests += 1;
+        while self.failure.is_none() {
+            let read = {
+                let Link::Live { stream, reader } = &mut self.link else { break };
+                let _ = stream.set_read_timeout(Some(Duration::from_millis(50)));
+                reader.next(stream)
+            };
+            match read {
+                Read1::Frame(Frame::Motion(m)) => {
+                    self.last_heard = Instant::now();
+                    if m.request != n || m.t_s.to_bits() != t_s.to_bits() {
+                        self.fail(
+                            Cause::Protocol,
+                            format!(
+                                "a motion for request {} at t = {} s, asked for request {n} at t = {t_s} s",
+                                m.request, m.t_s
+                            ),
+                        );
+                        break;
+                    }
+                    return Ok(MotionSample { t_s, values: m.values });
+                }
+                Read1::Frame(other) => self.fail(
+                    Cause::Protocol,
+                    format!("expected the motion for request {n}, got {}", kind_name(&other)),
+                ),
+                Read1::Bad(why) => self.fail(Cause::Protocol, why),
+                Read1::Closed => {
+                    self.fail(Cause::Disconnected, "the client closed the connection".into())
+                }
+                Read1::Nothing => {
+                    if interrupt::requested().is_some() {
+                        return Err("interrupted while waiting for the deck's motion".into());
+                    }
+                    if self.last_heard.elapsed().as_secs_f64() > self.timeout_s {
+                        self.fail(
+                            Cause::Timeout,
+                            format!("no motion within --timeout-s {} s", self.timeout_s),
+                        );
+                    }
+                }
+            }
+        }
+        let (c, why) = self.failure.as_ref().expect("the loop ends on a failure");
+        Err(format!("outside controller {}: {why}", c.as_str()))
+    }
+}
+
+/// One lock-step connection as both the run's correction law and its motion feed
+/// ([`LinkFeed`]): the two take turns on the link within each control instant (the motion
+/// first, then the observation and the torques).
+pub struct SharedLaw {
+    law: Arc<Mutex<LockStepLaw>>,
+    name: String,
+}
+
+impl SharedLaw {
+    pub fn new(law: Arc<Mutex<LockStepLaw>>) -> SharedLaw {
+        let name = law.lock().unwrap_or_else(|e| e.into_inner()).name.clone();
+        SharedLaw { law, name }
+    }
+
+    fn with<R>(&self, f: impl FnOnce(&mut LockStepLaw) -> R) -> R {
+        f(&mut self.law.lock().unwrap_or_else(|e| e.into_inner()))
+    }
+}
+
+impl CorrectionLaw for SharedLaw {
+    fn name(&self) -> &str {
+        &self.name
+    }
+    fn wants_state(&self) -> bool {
+        true
+    }
+    fn torques(&mut self, input: &LawInput) -> Torques {
+        self.with(|l| l.torques(input))
+    }
+    fn stop_request(&self) -> Option<String> {
+        self.with(|l| l.stop_request())
+    }
+    fn provenance(&self) -> Option<String> {
+        self.with(|l| l.provenance())
+    }
+    fn report(&self) -> Option<serde_json::Value> {
+        self.with(|l| l.report())
+    }
+}
+
+/// The deck's motion from the lock-step client ([`LockStepLaw::motion`]).
+pub struct LinkFeed(pub Arc<Mutex<LockStepLaw>>);
+
+impl MotionFeed for LinkFeed {
+    fn sample(&mut self, t_s: f64) -> Result<MotionSample, String> {
+        self.0.lock().unwrap_or_else(|e| e.into_inner()).motion(t_s)
+    }
+    fn name(&self) -> String {
+        let law = self.0.lock().unwrap_or_else(|e| e.into_inner());
+        match (&law.client, &law.peer) {
+            (Some(c), Some(p)) => {
+                format!("lock-step client \"{c}\" at {p} (protocol {})", wire::VERSION)
+            }
+            _ => format!("lock-step (protocol {})", wire::VERSION),
+        }
+    }
+}
+
 fn kind_name(f: &Frame) -> &'static str {
     match f {
         Frame::Hello(_) => "a hello",
@@ -466,6 +595,8 @@ fn kind_name(f: &Frame) -> &'static str {
         Frame::Observation(_) => "an observation",
         Frame::Torques(_) => "torques",
         Frame::End(_) => "an end frame",
+        Frame::MotionRequest(_) => "a motion request",
+        Frame::Motion(_) => "a motion frame",
     }
 }
 
@@ -535,6 +666,7 @@ impl CorrectionLaw for LockStepLaw {
             "first_answer_t_s": self.first_answer_t_s,
             "control_periods": self.instants,
             "observations": self.sample,
+            "motion_requests": self.motion_requests,
             "answers": self.answers,
             "overruns": self.overruns,
             "overrun_samples": self.overrun_samples,

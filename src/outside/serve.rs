@@ -15,8 +15,9 @@ use crate::config::scenario::Scenario;
 use crate::instrument::summary::Head;
 use crate::instruments::directional_gyro::physics::correction;
 use crate::instruments::directional_gyro::pipeline::{self, GyroRun, RunOptions};
+use crate::motion::feed::{MotionFeed, MotionInputs};
 use crate::outside::link::{self, NoClient, Pending};
-use crate::outside::lockstep::{Connection, LockStepLaw, Pacing, Start};
+use crate::outside::lockstep::{Connection, LinkFeed, LockStepLaw, Pacing, SharedLaw, Start};
 use crate::outside::wire::{self, Frame};
 use std::io::Write;
 use std::net::{TcpListener, TcpStream};
@@ -91,11 +92,13 @@ pub fn serve(
     serve: &ServeOptions,
     opts: &RunOptions,
 ) -> Result<Served, RigError> {
-    if scenario.motion.source == crate::config::scenario::MotionSource::Inputs {
+    let inputs = scenario.motion.source == crate::config::scenario::MotionSource::Inputs;
+    if inputs && let Pacing::Realtime { .. } = serve.pacing {
         return Err(RigError::input(
-            "motion.source = \"inputs\": the lock-step link does not carry the deck's motion yet \
-             (its frames hold the law's torques only); drive such a scenario through its FMU \
-             (rig fmu, docs/fmu.md#the-decks-motion-as-inputs)",
+            "motion.source = \"inputs\" with --realtime: the deck's motion from the client is \
+             exchanged in lock-step (the rig waits for it before each control instant), and a \
+             paced run would need a deadline and a rule for a late motion, which it has not; run \
+             it without --realtime (docs/lockstep.md#the-decks-motion)",
         ));
     }
     // H for the hello: the configured plant's (the run builds its own from the same scenario).
@@ -118,8 +121,11 @@ pub fn serve(
     };
     let end: Arc<Mutex<Option<TcpStream>>> = Arc::default();
     let law = LockStepLaw::new(conn, &hello, serve.pacing, serve.timeout_s, end.clone());
-    // One connection, one run: the law is handed over once.
-    let slot = Mutex::new(Some(law));
+    // One connection, one run: the law (and, when the deck moves as the client says, the
+    // motion feed on the same link) is handed over once.
+    let shared = Arc::new(Mutex::new(law));
+    let slot = Mutex::new(Some(SharedLaw::new(shared.clone())));
+    let feed_slot = Mutex::new(Some(LinkFeed(shared)));
     let opts = RunOptions {
         law: Some(correction::law(move || {
             slot.lock()
@@ -127,6 +133,18 @@ pub fn serve(
                 .take()
                 .expect("a served connection runs once")
         })),
+        motion: inputs.then(|| MotionInputs {
+            feed: Arc::new(move || {
+                Box::new(
+                    feed_slot
+                        .lock()
+                        .unwrap_or_else(|e| e.into_inner())
+                        .take()
+                        .expect("a served connection runs once"),
+                ) as Box<dyn MotionFeed>
+            }),
+            each_control_instant: true,
+        }),
         ..opts.clone()
     };
     let run = pipeline::run(scenario, &opts)?;

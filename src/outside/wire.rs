@@ -11,10 +11,12 @@
 //! [`decode`] never panics: any byte sequence is a frame, "need more bytes", or a [`WireError`].
 
 use crate::instruments::directional_gyro::physics::correction::LawState;
+use crate::motion::received::N_INPUTS;
 use std::fmt;
 
-/// Protocol version; a frame of another version is refused.
-pub const VERSION: u16 = 1;
+/// Protocol version; a frame of another version is refused. Version 2 added the deck's motion
+/// from the client ([`KIND_MOTION_REQUEST`], [`KIND_MOTION`]); its other frames are version 1's.
+pub const VERSION: u16 = 2;
 /// Largest frame accepted (bytes after the length field): a longer length is garbage.
 pub const MAX_FRAME_BYTES: usize = 1 << 20;
 /// `u32` length + `u16` version + `u16` kind.
@@ -26,6 +28,10 @@ pub const KIND_CLIENT_HELLO: u16 = 2;
 pub const KIND_OBSERVATION: u16 = 3;
 pub const KIND_TORQUES: u16 = 4;
 pub const KIND_END: u16 = 5;
+/// Version 2: the rig asks for the deck's motion (a scenario with `motion.source = "inputs"`),
+/// the client answers with it.
+pub const KIND_MOTION_REQUEST: u16 = 6;
+pub const KIND_MOTION: u16 = 7;
 
 /// Rig → client, once after the connection: the run's timing, gains and resolved scenario.
 #[derive(Debug, Clone, PartialEq)]
@@ -92,6 +98,26 @@ pub struct Torques {
     pub inner_n_m: f64,
 }
 
+/// Rig → client, before the observation of each control instant of a scenario whose deck moves
+/// as the client says (`motion.source = "inputs"`): the time the motion is wanted for (the
+/// step's end, or with `motion.inputs_at = "start"` its start). Answered by [`Motion`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MotionRequest {
+    /// Request index, 0, 1, 2, …: the answer carries it back.
+    pub request: u64,
+    pub t_s: f64,
+}
+
+/// Client → rig: the ship's state at the time asked for — pitch, roll, heading, heave, the
+/// vehicle's North and East position, each followed by its rate, in
+/// [`crate::motion::received::INPUT_NAMES`]' order and units.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Motion {
+    pub request: u64,
+    pub t_s: f64,
+    pub values: [f64; N_INPUTS],
+}
+
 /// Rig → client, last: the exit code `rig serve` ends with and the run's summary JSON.
 #[derive(Debug, Clone, PartialEq)]
 pub struct End {
@@ -107,6 +133,8 @@ pub enum Frame {
     Observation(Box<Observation>),
     Torques(Torques),
     End(End),
+    MotionRequest(MotionRequest),
+    Motion(Box<Motion>),
 }
 
 /// Why bytes are not a frame.
@@ -129,6 +157,12 @@ impl fmt::Display for WireError {
             WireError::TooLong(n) => {
                 write!(f, "frame length {n} above the limit {MAX_FRAME_BYTES}")
             }
+            WireError::Version(v) if *v < VERSION => write!(
+                f,
+                "protocol version {v}: an older client; this rig speaks version {VERSION}, which \
+                 adds the deck's motion frames (kinds 6 and 7), its other frames unchanged: \
+                 update the client's version field (docs/lockstep.md#versions)"
+            ),
             WireError::Version(v) => write!(f, "protocol version {v}, this rig speaks {VERSION}"),
             WireError::Kind(k) => write!(f, "unknown frame kind {k}"),
             WireError::Size { kind, bytes } => {
@@ -145,6 +179,8 @@ pub const HELLO_FIXED_BYTES: usize = 7 * 8;
 pub const OBSERVATION_BYTES: usize = 16 + OBS_F64S * 8;
 pub const TORQUES_BYTES: usize = 24;
 pub const END_FIXED_BYTES: usize = 4;
+pub const MOTION_REQUEST_BYTES: usize = 16;
+pub const MOTION_BYTES: usize = 16 + N_INPUTS * 8;
 
 fn put(v: &mut Vec<u8>, xs: &[f64]) {
     for x in xs {
@@ -171,6 +207,8 @@ pub fn encode_into(f: &Frame, v: &mut Vec<u8>) {
         Frame::Observation(_) => KIND_OBSERVATION,
         Frame::Torques(_) => KIND_TORQUES,
         Frame::End(_) => KIND_END,
+        Frame::MotionRequest(_) => KIND_MOTION_REQUEST,
+        Frame::Motion(_) => KIND_MOTION,
     };
     v.extend_from_slice(&kind.to_le_bytes());
     match f {
@@ -187,6 +225,15 @@ pub fn encode_into(f: &Frame, v: &mut Vec<u8>) {
         Frame::End(e) => {
             v.extend_from_slice(&e.status.to_le_bytes());
             v.extend_from_slice(e.summary_json.as_bytes());
+        }
+        Frame::MotionRequest(m) => {
+            v.extend_from_slice(&m.request.to_le_bytes());
+            put(v, &[m.t_s]);
+        }
+        Frame::Motion(m) => {
+            v.extend_from_slice(&m.request.to_le_bytes());
+            put(v, &[m.t_s]);
+            put(v, &m.values);
         }
     }
     let len = (v.len() - 4) as u32;
@@ -326,6 +373,14 @@ pub fn decode(buf: &[u8]) -> Result<Option<(Frame, usize)>, WireError> {
             let status = u32::from_le_bytes(payload[..4].try_into().expect("4 bytes"));
             Frame::End(End { status, summary_json: text(kind, &payload[4..])? })
         }
+        KIND_MOTION_REQUEST => {
+            size(payload.len() == MOTION_REQUEST_BYTES)?;
+            Frame::MotionRequest(MotionRequest { request: r.u64(), t_s: r.f64() })
+        }
+        KIND_MOTION => {
+            size(payload.len() == MOTION_BYTES)?;
+            Frame::Motion(Box::new(Motion { request: r.u64(), t_s: r.f64(), values: r.arr() }))
+        }
         k => return Err(WireError::Kind(k)),
     };
     Ok(Some((f, 4 + len)))
@@ -337,7 +392,7 @@ fn check_header(buf: &[u8]) -> Result<u16, WireError> {
         return Err(WireError::Version(version));
     }
     let kind = u16::from_le_bytes([buf[6], buf[7]]);
-    if !(KIND_HELLO..=KIND_END).contains(&kind) {
+    if !(KIND_HELLO..=KIND_MOTION).contains(&kind) {
         return Err(WireError::Kind(kind));
     }
     Ok(kind)
@@ -384,6 +439,12 @@ mod tests {
             Frame::Observation(Box::new(o)),
             Frame::Torques(Torques { sample: 3, outer_n_m: -2.5e-6, inner_n_m: 0.0 }),
             Frame::End(End { status: 4, summary_json: "{}".into() }),
+            Frame::MotionRequest(MotionRequest { request: 9, t_s: 0.02 }),
+            Frame::Motion(Box::new(Motion {
+                request: 9,
+                t_s: 0.02,
+                values: std::array::from_fn(|i| (i as f64 - 5.5) / 7.0),
+            })),
         ];
         for f in &frames {
             let bytes = encode(f);
@@ -406,6 +467,11 @@ mod tests {
         assert_eq!(at(56), f64::MIN_POSITIVE);
         assert_eq!(at(144), -7.0);
         assert_eq!(at(288), 1.0 / 3.0);
+        // The motion's: request at 0, t at 8, the East velocity (the last input) at 16 + 88.
+        let m = encode(&frames[6]);
+        assert_eq!(m.len(), HEADER_BYTES + MOTION_BYTES);
+        let at = |off: usize| f64::from_le_bytes(m[8 + off..16 + off].try_into().unwrap());
+        assert_eq!((at(8), at(104)), (0.02, 5.5 / 7.0));
     }
 
     /// Bad versions, kinds, sizes and lengths are named errors, found from the header alone.
@@ -414,6 +480,13 @@ mod tests {
         let mut t = encode(&Frame::Torques(Torques { sample: 0, outer_n_m: 0.0, inner_n_m: 0.0 }));
         t[4] = 9;
         assert_eq!(decode(&t[..HEADER_BYTES]), Err(WireError::Version(9)));
+        // A version-1 client is told what changed.
+        t[4] = 1;
+        let old = decode(&t).unwrap_err().to_string();
+        assert!(
+            old.contains("protocol version 1: an older client") && old.contains("kinds 6 and 7"),
+            "{old}"
+        );
         let mut k = encode(&Frame::ClientHello(String::new()));
         k[6] = 77;
         assert_eq!(decode(&k), Err(WireError::Kind(77)));
@@ -437,7 +510,7 @@ mod tests {
             if i % 2 == 0 && n >= HEADER_BYTES {
                 b[..4].copy_from_slice(&((n - 4) as u32).to_le_bytes());
                 b[4..6].copy_from_slice(&VERSION.to_le_bytes());
-                b[6..8].copy_from_slice(&(1 + (g.next_u64() % 5) as u16).to_le_bytes());
+                b[6..8].copy_from_slice(&(1 + (g.next_u64() % 7) as u16).to_le_bytes());
             }
             let _ = decode(&b);
         }

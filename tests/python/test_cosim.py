@@ -38,14 +38,26 @@ def reference():
     return json.loads(r.stdout)
 
 
+def coupled(tmp_path, jacobi):
+    """The coupled run (Gauss-Seidel, or Jacobi with motion.inputs_at = "start"): the end values
+    of every output connector and the rig's deck roll after each step."""
+    sets = ["motion.inputs_at=start"] if jacobi else []
+    ssp = build_ssp.build(tmp_path / "ship-rig.ssp", RIG, sets)
+    return master.run(str(ssp), STEP, jacobi=jacobi, record=["rig.deck_roll_rad"])
+
+
+@pytest.fixture(scope="module")
+def gauss_seidel(tmp_path_factory):
+    """The Gauss-Seidel run, once for the tests that hold other runs against it."""
+    return coupled(tmp_path_factory.mktemp("gauss-seidel"), False)
+
+
 @pytest.mark.parametrize("jacobi", [False, True], ids=["gauss-seidel", "jacobi"])
-def test_the_coupled_run_equals_the_prescribed_run(tmp_path, jacobi):
+def test_the_coupled_run_equals_the_prescribed_run(tmp_path, jacobi, gauss_seidel):
     """Gauss-Seidel with the ship's state at the end of each step (motion.inputs_at = "end"):
     rig run's drift and tilt within the interpolation's error. Jacobi with it at the start
     (motion.inputs_at = "start"): the deck follows the ship one 20-ms step late."""
-    sets = ["motion.inputs_at=start"] if jacobi else []
-    ssp = build_ssp.build(tmp_path / "ship-rig.ssp", RIG, sets)
-    out, series = master.run(str(ssp), STEP, jacobi=jacobi, record=["rig.deck_roll_rad"])
+    out, series = coupled(tmp_path, True) if jacobi else gauss_seidel
     ref = reference()
     drift, tilt = out["rig"]["drift_deg_per_h"], out["rig"]["tilt_amplitude_deg"]
     d0, t0 = ref["drift_deg_per_h"], ref["tilt_amplitude_deg"]
@@ -85,3 +97,38 @@ def test_the_ssd_is_valid_ssp_1_0_and_names_every_motion_input(tmp_path):
     assert len(names) == 12, names
     for n in names:
         assert ("ship", n, "rig", "motion_" + n) in links, n
+
+
+def test_the_lockstep_link_carries_the_motion_as_the_fmu_does(tmp_path, gauss_seidel):
+    """rig serve on the same scenario (protocol version 2): before each control instant the rig
+    asks its client for the ship's state at the step's end, and examples/lockstep_positional.py
+    --rolling answers with the seakeeping model's rolling, then with the positional law's
+    torques for the observation. The same exchange as the FMU path's Gauss-Seidel master: the
+    same motion samples at the same times, the same law on the same readings."""
+    serve = subprocess.Popen(
+        [RIG, "serve", "--scenario", ROOT / "examples" / "cosim" / "ship-inputs-positional.toml", "--listen", "127.0.0.1:0",
+         "--json", "--no-record", "--no-plots", "--out", tmp_path / "served"],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    first = serve.stderr.readline()
+    assert "protocol 2" in first, first
+    address = first.split("listening on ")[1].split()[0]
+    # The amplitude the SSD binds to the seakeeping FMU (make_ssd.py: math.radians(2.864789)).
+    client = subprocess.run([sys.executable, ROOT / "examples" / "lockstep_positional.py", address, "--quiet",
+                             "--rolling", repr(math.radians(2.864789))], capture_output=True, text=True, timeout=120)
+    stdout, stderr = serve.communicate(timeout=120)
+    assert client.returncode == 0 and serve.returncode == 0, (client.stderr, stderr)
+    served = json.loads(stdout)
+    out, _ = gauss_seidel
+    drift, tilt = out["rig"]["drift_deg_per_h"], out["rig"]["tilt_amplitude_deg"]
+    assert float(client.stdout.split()[-1]) == served["drift_deg_per_h"]
+    # Measured: 1.40e-7 relative from the FMU path's in drift. The lock-step run is the rig's
+    # in-process feed path to the last bit (tests/motion_inputs.rs's drift at "end",
+    # -5.2222283321469725); the FMU path differs from that by the same 1.4e-7, by how it takes
+    # its samples between fmi2DoStep calls (not pinned down further yet). About 3x that: far
+    # below the interpolation's error (4.7e-5) and the Jacobi master's delay (3.3e-3).
+    assert abs(served["drift_deg_per_h"] - drift) <= 5e-7 * abs(drift), (served["drift_deg_per_h"], drift)
+    assert abs(served["tilt_amplitude_deg"] - tilt) <= 5e-7 * abs(tilt), (served["tilt_amplitude_deg"], tilt)
+    m = served["motion_inputs"]
+    assert m["feed"].startswith("lock-step client") and m["inputs_at"] == "end" and m["samples"] == 3001, m
+    # One request per sample received, the first at t = 0 before the run starts.
+    assert served["controller"]["motion_requests"] == 3001 and served["controller"]["protocol_version"] == 2
