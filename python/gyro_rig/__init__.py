@@ -13,7 +13,9 @@ The calls are named as the command line's commands and take the same scenario ke
     g.sweep(s, {"motion.roll_phase_deg": [0, 45, 90]}, jobs=2)   # rig sweep
 
 A correction law in Python is a class with ``torques(self, i) -> (outer_n_m, inner_n_m)``,
-passed as ``g.run(s, law=MyLaw())`` (see :class:`LawInput` for ``i``).
+passed as ``g.run(s, law=MyLaw())`` (see :class:`LawInput` for ``i``). A deck that moves as
+another tool says (``motion.source = "inputs"``) takes the ship's state from a callable,
+``g.run(s, motion=lambda t: {"roll_rad": ..., "roll_rate_rad_s": ...})``.
 """
 
 from . import _native
@@ -25,7 +27,7 @@ from ._native import (
     ScenarioError,
     deck_angular_velocity,
 )
-from ._api import Interrupted, LawError, Run, Sweep, analytic, compare, run, sweep
+from ._api import Interrupted, LawError, MotionError, Run, Sweep, analytic, compare, run, sweep
 
 __version__ = _native.rig_version
 
@@ -34,6 +36,7 @@ __all__ = [
     "Interrupted",
     "LawError",
     "LawInput",
+    "MotionError",
     "RigError",
     "Run",
     "Scenario",

@@ -13,7 +13,7 @@ import sys
 import threading
 import warnings
 from os import PathLike
-from typing import Any, Dict, Optional, Sequence, Union
+from typing import Any, Callable, Dict, Optional, Sequence, Union
 
 import numpy as np
 
@@ -40,6 +40,16 @@ class Interrupted(KeyboardInterrupt):
 class LawError(RuntimeError):
     """A Python correction law raised an exception: the run stopped at its next observation.
     The law's exception (with its traceback) is ``__cause__``; the partial run is ``.run``."""
+
+    def __init__(self, message, run):
+        super().__init__(message)
+        self.run = run
+
+
+class MotionError(RuntimeError):
+    """The motion callable of ``run(scenario, motion=…)`` raised, or returned no ship's state:
+    the run stopped at that control instant. The exception (with its traceback) is
+    ``__cause__``; the partial run is ``.run``."""
 
     def __init__(self, message, run):
         super().__init__(message)
@@ -205,6 +215,7 @@ def run(
     out: Optional[Union[str, PathLike]] = None,
     law: Optional[Any] = None,
     *,
+    motion: Optional[Callable[[float], Any]] = None,
     plots: bool = True,
     force: bool = False,
     progress: bool = False,
@@ -221,6 +232,17 @@ def run(
             (see :class:`LawInput`); ``None`` runs the built-in law of ``correction.mode``. An
             instrument without that controller interface (the gyro-compass) refuses it with
             :class:`ScenarioError`.
+        motion: for a scenario whose deck moves as outside inputs say
+            (``motion.source = "inputs"``): a callable ``motion(t)`` returning the ship's state
+            at ``t`` (s), which the rig asks at each control instant for the step's end (or, with
+            ``motion.inputs_at = "start"``, its start) and, first, for t = 0: a dict of the motion
+            inputs by name (``pitch_rad``, ``pitch_rate_rad_s``, ``roll_rad``,
+            ``roll_rate_rad_s``, ``heading_rad``, ``heading_rate_rad_s``, ``heave_m``,
+            ``heave_rate_m_s``, ``north_m``, ``north_velocity_m_s``, ``east_m``,
+            ``east_velocity_m_s``; a key left out is 0) or a sequence of all twelve in that
+            order. The deck follows the piecewise-cubic Hermite of the samples, as from an FMU's
+            inputs. A prescribed motion, or an instrument that takes none (the gyro-compass),
+            refuses it with :class:`ScenarioError`.
         plots: with ``out``, also write ``<name>-azimuth`` and ``<name>-tilt`` PNG/SVG.
         force: replace the results of a different run of the same name in ``out``
             (``--force``); without it that is a :class:`ScenarioError`.
@@ -233,19 +255,25 @@ def run(
         ScenarioError: bad input (the model, ``out``), with the command line's message.
         Interrupted: Ctrl-C; the partial run is ``.run``.
         LawError: the Python law raised; its exception is ``__cause__``, the partial run ``.run``.
+        MotionError: the motion callable raised or returned no state during the run; its
+            exception is ``__cause__``, the partial run ``.run`` (before the run started, at
+            t = 0, its exception is raised as it is).
     """
     if record and out is None:
         out = "out"
     monitor = _native.Monitor()
 
     def work():
-        return _native.run(scenario, record, None if out is None else str(out), plots, force, law, monitor)
+        return _native.run(scenario, record, None if out is None else str(out), plots, force, law, monitor, motion)
 
     raw, interrupted = _call(work, monitor, progress, int(scenario.duration_s + 0.999), "s", scenario.name)
     result = Run(scenario, json.loads(raw["summary"]), _samples(raw["samples"]), tuple(raw["headline"]))
     error = raw["law_error"]
     if error is not None:
         raise LawError(f"the correction law stopped the run at t = {result.summary['sim_time_s']:.3f} s: {error!r}", result) from error
+    error = raw["motion_error"]
+    if error is not None:
+        raise MotionError(f"the motion callable stopped the run at t = {result.summary['sim_time_s']:.3f} s: {error!r}", result) from error
     if interrupted:
         raise Interrupted(f"run {scenario.name} interrupted at t = {result.summary['sim_time_s']:.3f} s; partial results kept", result)
     return result

@@ -2,7 +2,7 @@
 re-exported by gyro_rig."""
 
 from os import PathLike
-from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
+from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple, Union
 
 _Path = Union[str, PathLike]
 _Value = Union[bool, int, float, str, Sequence[Any], Dict[str, Any]]
@@ -133,8 +133,17 @@ def deck_angular_velocity(q: Sequence[float], qd: Sequence[float]) -> Tuple[floa
     joints' positions ``q`` and rates ``qd`` (6 each, DeckState order)."""
 
 def run(
-    scenario: Scenario, record: bool, out: Optional[str], plots: bool, force: bool, law: Optional[Any], monitor: Monitor
-) -> Dict[str, Any]: ...
+    scenario: Scenario,
+    record: bool,
+    out: Optional[str],
+    plots: bool,
+    force: bool,
+    law: Optional[Any],
+    monitor: Monitor,
+    motion: Optional[Callable[[float], Any]] = None,
+) -> Dict[str, Any]:
+    """One run (``gyro_rig.run``): ``summary`` (JSON text), ``samples``, ``headline``,
+    ``law_error`` and ``motion_error`` (the exception that stopped the run, or None)."""
 def compare(scenario: Scenario, monitor: Monitor) -> str: ...
 def analytic(scenario: Scenario) -> str: ...
 def sweep(

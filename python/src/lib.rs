@@ -5,6 +5,7 @@
 mod convert;
 mod errors;
 mod law;
+mod motion;
 mod run;
 mod scenario;
 

@@ -50,10 +50,12 @@ fn samples_dict<'py>(py: Python<'py>, s: &dyn Samples) -> PyResult<Bound<'py, Py
 
 /// One run, as `rig run` makes it (its instrument's pipeline). Returns a dict: `summary` (the
 /// JSON text `rig run --json` prints), `samples` ([`samples_dict`]), `headline` (the
-/// instrument's headline: field, label, unit) and `law_error` (the exception that stopped a
-/// Python law, or None). A law the instrument cannot take is refused (ScenarioError).
+/// instrument's headline: field, label, unit), `law_error` (the exception that stopped a
+/// Python law, or None) and `motion_error` (the exception of the motion callable that stopped
+/// the run, or None). A law or a motion the instrument cannot take is refused (ScenarioError);
+/// the motion callable's exception before the run has started is raised as it is.
 #[pyfunction]
-#[pyo3(signature = (scenario, record, out, plots, force, law, monitor))]
+#[pyo3(signature = (scenario, record, out, plots, force, law, monitor, motion=None))]
 #[allow(clippy::too_many_arguments)] // the keywords of gyro_rig.run(), one to one
 pub fn run<'py>(
     py: Python<'py>,
@@ -64,9 +66,10 @@ pub fn run<'py>(
     force: bool,
     law: Option<&Bound<'py, PyAny>>,
     monitor: &PyMonitor,
+    motion: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let origin = scenario.origin();
-    let opts = RunOptions {
+    let mut opts = RunOptions {
         out_dir: out,
         record,
         plots,
@@ -80,23 +83,43 @@ pub fn run<'py>(
     };
     let s = &scenario.resolved;
     let it = gyro_rig::instruments::of(s).map_err(|e| to_py_err(with_origin(&origin, e)))?;
+    let motion_error = match motion {
+        None => None,
+        Some(obj) => {
+            let (m, error) = crate::motion::motion_for(obj)?;
+            opts.motion = Some(m);
+            Some(error)
+        }
+    };
+    // Through the registry, which refuses a motion the instrument does not take.
+    let run_it = |o: &RunOptions| gyro_rig::instruments::run(s, o);
     let (result, law_error) = match law {
-        None => (py.detach(|| it.run(s, &opts)), None),
+        // The GIL stays held with a Python motion: it needs the interpreter at every instant.
+        None if motion.is_some() => (run_it(&opts), None),
+        None => (py.detach(|| run_it(&opts)), None),
         Some(obj) => {
             // The GIL stays held: the law needs the interpreter at every control instant.
             let (law, error) = law_for(obj, monitor.0.clone(), (it.part().name, it.controller()))?;
-            let r = it.run(s, &RunOptions { law: Some(law), ..opts });
+            let r = run_it(&RunOptions { law: Some(law), ..opts });
             let e = error.lock().ok().and_then(|mut e| e.take());
             (r, e)
         }
     };
-    let run = result.map_err(|e| to_py_err(with_origin(&origin, e)))?;
+    let motion_error = motion_error.and_then(|e| e.lock().ok().and_then(|mut e| e.take()));
+    let run = match (result, motion_error) {
+        (Ok(run), e) => (run, e),
+        // Before the run started (its first sample): the callable's own exception.
+        (Err(_), Some(e)) => return Err(e),
+        (Err(e), None) => return Err(to_py_err(with_origin(&origin, e))),
+    };
+    let (run, motion_error) = run;
     let d = PyDict::new(py);
     d.set_item("summary", run.summary.to_json())?;
     d.set_item("samples", samples_dict(py, run.samples.as_ref())?)?;
     let h = &it.part().headline;
     d.set_item("headline", (h.field, h.label, h.unit))?;
     d.set_item("law_error", law_error.map(|e| e.into_value(py)))?;
+    d.set_item("motion_error", motion_error.map(|e| e.into_value(py)))?;
     Ok(d)
 }
 
