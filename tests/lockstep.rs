@@ -15,25 +15,26 @@ use std::time::{Duration, Instant};
 /// rolling periods, a real drift estimate at a fifth of the default run's cost.
 const SHORT: &str = "sim.duration_s=60";
 
-/// Starts `rig serve` on a free port with extra arguments; returns it and the address it
-/// printed on stderr (the rest of stderr is drained in a thread into the returned handle).
+/// Starts `rig serve` of the short positional case on a free port with extra arguments; returns
+/// it and the address it printed on stderr (the rest of stderr is drained in a thread into the
+/// returned handle).
 fn serve(
     out: &std::path::Path,
     extra: &[&str],
 ) -> (Child, String, std::thread::JoinHandle<String>) {
+    serve_case(&["--mode".into(), "positional".into(), "--set".into(), SHORT.into()], out, extra)
+}
+
+/// [`serve`] of the case `case` (its scenario flags).
+fn serve_case(
+    case: &[std::ffi::OsString],
+    out: &std::path::Path,
+    extra: &[&str],
+) -> (Child, String, std::thread::JoinHandle<String>) {
     let mut child = rig_cmd()
-        .args([
-            "serve",
-            "--mode",
-            "positional",
-            "--set",
-            SHORT,
-            "--listen",
-            "127.0.0.1:0",
-            "--json",
-            "--no-record",
-            "--no-plots",
-        ])
+        .arg("serve")
+        .args(case)
+        .args(["--listen", "127.0.0.1:0", "--json", "--no-record", "--no-plots"])
         .arg("--out")
         .arg(out)
         .args(extra)
@@ -540,36 +541,13 @@ fn sigint_before_the_client_connects_exits_130() {
 }
 
 /// `rig serve` of the scenario whose deck moves as its client says (protocol version 2's
-/// motion frames), with extra arguments; returns it, the address and its drained stderr.
+/// motion frames), with extra arguments.
 fn serve_inputs(
     out: &std::path::Path,
     extra: &[&str],
 ) -> (Child, String, std::thread::JoinHandle<String>) {
-    let mut child = rig_cmd()
-        .arg("serve")
-        .arg("--scenario")
-        .arg(repo("examples/cosim/ship-inputs-positional.toml"))
-        .args(["--listen", "127.0.0.1:0", "--json", "--no-record", "--no-plots", "--out"])
-        .arg(out)
-        .args(extra)
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    let mut err = BufReader::new(child.stderr.take().unwrap());
-    let mut line = String::new();
-    err.read_line(&mut line).unwrap();
-    let addr = line
-        .strip_prefix("rig serve: listening on ")
-        .and_then(|r| r.split_whitespace().next())
-        .unwrap_or_else(|| panic!("no address in {line:?}"))
-        .to_string();
-    let rest = std::thread::spawn(move || {
-        let mut s = String::new();
-        let _ = err.read_to_string(&mut s);
-        s
-    });
-    (child, addr, rest)
+    let file = repo("examples/cosim/ship-inputs-positional.toml");
+    serve_case(&["--scenario".into(), file.into_os_string()], out, extra)
 }
 
 /// A client of protocol version 1 (its hello's version field 1) is refused before the run
