@@ -100,6 +100,17 @@ pub trait Instrument: Send + Sync {
     /// has none, and every front end that would hand it a law refuses with that reason.
     fn controller(&self) -> Result<&'static ControllerInterface, &'static str>;
 
+    /// Whether it takes the deck's motion from outside (`motion.source = "inputs"`,
+    /// docs/scenario.md#motion-from-outside: an FMU's motion inputs, a Python callable,
+    /// [`RunOptions::motion`]): its pipeline takes the feed ([`crate::motion::feed::take`]),
+    /// drives its deck from the received motion and reports it (`Head::motion_inputs`). `Err`
+    /// says why not, and a scenario of it with a motion from outside is refused with that reason
+    /// ([`crate::instruments::checked`]). By default it does not.
+    fn motion_inputs(&self) -> Result<(), &'static str> {
+        Err("its pipeline drives the deck from a prescribed motion only: it takes no feed of a \
+             motion from outside")
+    }
+
     /// Its bench (`rig bench`): its rig loop against the bare MuJoCo step of its own model and its
     /// other variants; `Err` says why it has none.
     fn bench(&self) -> Result<&dyn Bench, &'static str>;

@@ -3,6 +3,7 @@
 
 use crate::base::monitor::Monitor;
 use crate::instrument::summary::RunSummary;
+use crate::motion::feed::MotionInputs;
 use crate::output::rerun::Live;
 use std::any::Any;
 use std::path::PathBuf;
@@ -33,6 +34,11 @@ pub struct RunOptions {
     /// Watched by the caller: stopped on its request (as on SIGINT, partial results kept), its
     /// progress count set to the whole simulated seconds ([`Monitor`]); `None`: not watched.
     pub monitor: Option<Arc<Monitor>>,
+    /// The deck's motion from outside, for a scenario with `motion.source = "inputs"` (which
+    /// needs it; a prescribed motion refuses it, [`crate::motion::feed::take`]): its feed,
+    /// asked at the communication points. Only an instrument that takes a motion from outside
+    /// (`Instrument::motion_inputs`) is handed one.
+    pub motion: Option<MotionInputs>,
 }
 
 impl std::fmt::Debug for RunOptions {
@@ -46,6 +52,7 @@ impl std::fmt::Debug for RunOptions {
             .field("law", &self.law.as_ref().map(|l| l.interface))
             .field("invocation", &self.invocation)
             .field("monitor", &self.monitor)
+            .field("motion", &self.motion.as_ref().map(|_| "motion from outside"))
             .finish()
     }
 }

@@ -41,6 +41,11 @@ pub struct Head {
     pub stopped_by_controller: Option<String>,
     /// An outside controller's own report (docs/lockstep.md#the-summary).
     pub controller: Option<serde_json::Value>,
+    /// The deck's motion from outside (`motion.source = "inputs"`,
+    /// docs/scenario.md#motion-from-outside): its feed, the time the inputs describe, the
+    /// interpolation, the samples received, and what the closed forms were fitted to (or why
+    /// they are null) — `crate::estimate::received::report`. Absent for a prescribed motion.
+    pub motion_inputs: Option<serde_json::Value>,
     /// The recording's file, when one was written.
     pub recording: Option<String>,
     /// Warnings about the run (MuJoCo's own among them), oldest first.
@@ -199,6 +204,8 @@ pub fn standard_json<B: serde::Serialize>(head: &Head, body: &B, pretty: bool) -
         stopped_by_controller: &'a Option<String>,
         #[serde(skip_serializing_if = "Option::is_none")]
         controller: &'a Option<serde_json::Value>,
+        #[serde(skip_serializing_if = "Option::is_none")]
+        motion_inputs: &'a Option<serde_json::Value>,
         recording: &'a Option<String>,
         warnings: &'a [String],
         provenance: &'a Provenance,
@@ -222,6 +229,7 @@ pub fn standard_json<B: serde::Serialize>(head: &Head, body: &B, pretty: bool) -
         interrupted: h.interrupted,
         stopped_by_controller: &h.stopped_by_controller,
         controller: &h.controller,
+        motion_inputs: &h.motion_inputs,
         recording: &h.recording,
         warnings: &h.warnings,
         provenance: &h.provenance,

@@ -98,6 +98,8 @@ struct View<'a> {
     stopped_by_controller: &'a Option<String>,
     #[serde(skip_serializing_if = "Option::is_none")]
     controller: &'a Option<serde_json::Value>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    motion_inputs: &'a Option<serde_json::Value>,
     recording: &'a Option<String>,
     warnings: &'a [String],
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -140,6 +142,7 @@ impl Serialize for Summary {
             interrupted: h.interrupted,
             stopped_by_controller: &h.stopped_by_controller,
             controller: &h.controller,
+            motion_inputs: &h.motion_inputs,
             recording: &h.recording,
             warnings: &h.warnings,
             turn: &self.turn,

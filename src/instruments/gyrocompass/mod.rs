@@ -142,6 +142,10 @@ impl Instrument for Gyrocompass {
     fn bench(&self) -> Result<&dyn Bench, &'static str> {
         Err(part::NO_BENCH)
     }
+
+    fn motion_inputs(&self) -> Result<(), &'static str> {
+        Err(part::NO_MOTION_INPUTS)
+    }
 }
 
 /// A compass summary is a [`RunSummary`]'s body when the run was the compass's.
