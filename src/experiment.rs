@@ -615,12 +615,16 @@ pub fn summarise(rig: &Rig, est: Option<&Estimates>) -> Summary {
         drift_deg_per_h: est.map(|e| deg_per_h(e.drift_rad_s)),
         drift_std_error_deg_per_h: est.map(|e| deg_per_h(e.drift_std_error_rad_s)),
         tilt_amplitude_deg: est.map(|e| deg(e.tilt_amplitude_rad)),
+        tilt_amplitude_std_error_deg: est.and_then(|e| e.tilt_amplitude_std_error_rad.map(deg)),
         azimuth_swing_deg: est.map(|e| deg(e.azimuth_swing_rad)),
         tilt_mean_deg: est.map(|e| deg(e.tilt_mean_rad)),
+        tilt_mean_std_error_deg: est.map(|e| deg(e.tilt_mean_std_error_rad)),
         tilt_rate_deg_per_h: est.map(|e| deg_per_h(e.tilt_rate_rad_s)),
         gimbal_error_mean_deg: gimbal.map(|g| deg(g.0)),
         gimbal_error_amplitude_deg: gimbal.map(|g| deg(g.1)),
         schuler_tilt_amplitude_deg: est.and_then(|e| e.schuler_tilt_amplitude_rad.map(deg)),
+        schuler_tilt_amplitude_std_error_deg: est
+            .and_then(|e| e.schuler_tilt_amplitude_std_error_rad.map(deg)),
         // The compensation torque precesses α at −H·Ω_v/H = −Ω_v; add it back.
         drift_without_compensation_deg_per_h: est.map(|e| {
             deg_per_h(e.drift_rad_s + if compensated { rig.earth_vertical_rate_rad_s } else { 0.0 })

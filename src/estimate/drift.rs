@@ -21,6 +21,10 @@ pub struct TrendFit {
     pub slope_std_error: f64,
     /// (sin, cos) coefficients for each requested frequency.
     pub harmonics: Vec<(f64, f64)>,
+    /// Their standard errors, as `slope_std_error` (same order).
+    pub harmonic_std_errors: Vec<(f64, f64)>,
+    /// RMS of the residuals of the full fit, √(Σr²/(n − p)) (the series' unit).
+    pub residual_rms: f64,
     /// Peak-to-peak of y minus the fitted line (offset + slope·t), over the window.
     pub detrended_p2p: f64,
     pub n: usize,
@@ -31,6 +35,20 @@ impl TrendFit {
     pub fn amplitude(&self, k: usize) -> f64 {
         let (a, b) = self.harmonics[k];
         a.hypot(b)
+    }
+
+    /// Standard error of [`TrendFit::amplitude`] `k`, to first order in the coefficients'
+    /// errors: √((a·σ_a)² + (b·σ_b)²)/√(a² + b²) (the larger σ where the amplitude is 0).
+    pub fn amplitude_std_error(&self, k: usize) -> f64 {
+        let ((a, b), (sa, sb)) = (self.harmonics[k], self.harmonic_std_errors[k]);
+        let amp = a.hypot(b);
+        if amp > 0.0 { (a * sa).hypot(b * sb) / amp } else { sa.max(sb) }
+    }
+
+    /// Standard error of the mean of the fitted samples, `residual_rms/√n`: the resolution of
+    /// a window mean under the same residuals (a lower bound, as `slope_std_error`).
+    pub fn mean_std_error(&self) -> f64 {
+        self.residual_rms / (self.n as f64).sqrt()
     }
 }
 
@@ -102,16 +120,23 @@ pub fn fit_trend(t: &[f64], y: &[f64], t0: f64, t1: f64, freqs_rad_s: &[f64]) ->
         }
         sum_r2 += (yi - full).powi(2);
     }
-    let mut e1 = DVector::<f64>::zeros(p);
-    e1[1] = 1.0;
-    let slope_var_factor = chol.solve(&e1)[1];
     let dof = (n - p).max(1) as f64;
-    let slope_std_error = (sum_r2 / dof * slope_var_factor).max(0.0).sqrt();
+    // √(s²·[(AᵀA)⁻¹]_jj) for the parameter j.
+    let std_error = |j: usize| {
+        let mut e = DVector::<f64>::zeros(p);
+        e[j] = 1.0;
+        (sum_r2 / dof * chol.solve(&e)[j]).max(0.0).sqrt()
+    };
+    let slope_std_error = std_error(1);
     Some(TrendFit {
         offset,
         slope,
         slope_std_error,
         harmonics: (0..freqs_rad_s.len()).map(|k| (x[2 + 2 * k], x[3 + 2 * k])).collect(),
+        harmonic_std_errors: (0..freqs_rad_s.len())
+            .map(|k| (std_error(2 + 2 * k), std_error(3 + 2 * k)))
+            .collect(),
+        residual_rms: (sum_r2 / dof).sqrt(),
         detrended_p2p: hi - lo,
         n,
     })
@@ -139,14 +164,21 @@ pub struct Estimates {
     pub drift_std_error_rad_s: f64,
     /// Amplitude of β at the rolling frequency (rad); half peak-to-peak on a still deck.
     pub tilt_amplitude_rad: f64,
+    /// Standard error of `tilt_amplitude_rad` (rad) from the fit's residuals, where it is a
+    /// fitted amplitude (one or a few fitted frequencies); `None` otherwise.
+    pub tilt_amplitude_std_error_rad: Option<f64>,
     /// Peak-to-peak of α about its fitted trend line (rad).
     pub azimuth_swing_rad: f64,
     /// Mean of β over the window (rad).
     pub tilt_mean_rad: f64,
+    /// Its resolution (rad): the residuals of β's fit over √n ([`TrendFit::mean_std_error`]).
+    pub tilt_mean_std_error_rad: f64,
     /// Slope of β's fitted trend over the window (rad/s), the rolling harmonics fitted alongside.
     pub tilt_rate_rad_s: f64,
     /// Amplitude of β at the Schuler frequency (rad), when the window holds a Schuler period.
     pub schuler_tilt_amplitude_rad: Option<f64>,
+    /// Its standard error (rad).
+    pub schuler_tilt_amplitude_std_error_rad: Option<f64>,
 }
 
 /// Estimates from observed samples of α and β, deck rolling at one frequency (or still).
@@ -249,6 +281,21 @@ pub fn estimate_with(
             .sum::<f64>()
             .sqrt(),
     };
+    // The fitted amplitudes' standard errors, combined like the amplitudes (root-sum-square).
+    let tilt_amplitude_std_error_rad = match motion_rad_s.len() {
+        _ if recorded || many => None,
+        0 => None,
+        1 => Some(fb.amplitude_std_error(0)),
+        _ => {
+            let ks: Vec<usize> = motion_rad_s
+                .iter()
+                .filter_map(|&w| freqs.iter().position(|&f| (f - w).abs() <= 1e-9 * f.max(w)))
+                .collect();
+            let var: f64 =
+                ks.iter().map(|&k| (fb.amplitude(k) * fb.amplitude_std_error(k)).powi(2)).sum();
+            Some(if tilt_amplitude_rad > 0.0 { var.sqrt() / tilt_amplitude_rad } else { 0.0 })
+        }
+    };
     let n = fb.n as f64;
     let tilt_mean_rad =
         t.iter().zip(beta).filter(|(ti, _)| **ti >= t0 && **ti <= t1).map(|(_, b)| *b).sum::<f64>()
@@ -258,10 +305,13 @@ pub fn estimate_with(
         drift_rad_s: fa.slope,
         drift_std_error_rad_s: fa.slope_std_error,
         tilt_amplitude_rad,
+        tilt_amplitude_std_error_rad,
         azimuth_swing_rad: fa.detrended_p2p,
         tilt_mean_rad,
+        tilt_mean_std_error_rad: fb.mean_std_error(),
         tilt_rate_rad_s: fb.slope,
         schuler_tilt_amplitude_rad: schuler_index.map(|k| fb.amplitude(k)),
+        schuler_tilt_amplitude_std_error_rad: schuler_index.map(|k| fb.amplitude_std_error(k)),
     })
 }
 

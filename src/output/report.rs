@@ -5,6 +5,7 @@ use serde::Serialize;
 pub use crate::output::compass_summary::{CompassMeasured, CompassModel};
 pub use crate::theory::closed_forms::{AnalyticSummary, TurnAnalytic};
 pub use crate::theory::compass::CompassAnalytic;
+pub use crate::theory::gimbal_forms::GimbalForms;
 
 /// Instrument parameters as simulated.
 #[derive(Debug, Clone, Serialize, PartialEq)]
@@ -60,8 +61,15 @@ pub struct Summary {
     /// since they are correlated from sample to sample (docs/cli.md#summary-json).
     pub drift_std_error_deg_per_h: Option<f64>,
     pub tilt_amplitude_deg: Option<f64>,
+    /// Standard error of `tilt_amplitude_deg` from the fit's residuals (deg), where it is a
+    /// fitted amplitude: the resolution the run table prints beside it.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tilt_amplitude_std_error_deg: Option<f64>,
     pub azimuth_swing_deg: Option<f64>,
     pub tilt_mean_deg: Option<f64>,
+    /// The resolution of `tilt_mean_deg` (deg): the RMS of β's fit residuals over √n.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tilt_mean_std_error_deg: Option<f64>,
     /// Slope of β over the estimation window (deg/h), rolling harmonics fitted alongside.
     pub tilt_rate_deg_per_h: Option<f64>,
     /// Gimbal (Cardan) error e = outer-gimbal heading minus the heading a level instrument
@@ -70,6 +78,9 @@ pub struct Summary {
     pub gimbal_error_amplitude_deg: Option<f64>,
     /// Amplitude of β's Schuler-period oscillation (deg), integral modes over ≥ 1 period.
     pub schuler_tilt_amplitude_deg: Option<f64>,
+    /// Its standard error from the fit's residuals (deg).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub schuler_tilt_amplitude_std_error_deg: Option<f64>,
     /// Drift with the latitude-compensation torque's precession removed (deg/h): what the
     /// instrument would show without compensation. Equal to the drift when it is off.
     pub drift_without_compensation_deg_per_h: Option<f64>,
@@ -161,7 +172,8 @@ impl Summary {
     fn compass_table(&self, c: &CompassMeasured, a: &CompassAnalytic) -> String {
         let mut s = format!("scenario  {}  (instrument gyrocompass)\n", self.scenario);
         s += &self.timing_line();
-        let row = |name: &str, mb: Option<f64>, cf: Option<f64>| quantity_row(28, name, mb, cf);
+        let row =
+            |name: &str, mb: Option<f64>, cf: Option<f64>| quantity_row(28, name, mb, None, cf);
         s += &table_header(28);
         s += &row("heading error (deg)", c.heading_error_deg, Some(a.heading_error_deg));
         s +=
@@ -192,7 +204,7 @@ fn manoeuvre_rows(
     a: Option<&crate::theory::compass_manoeuvre::ManoeuvreForms>,
 ) -> String {
     let Some(m) = m else { return String::new() };
-    let row = |name: &str, mb: Option<f64>, cf: Option<f64>| quantity_row(28, name, mb, cf);
+    let row = |name: &str, mb: Option<f64>, cf: Option<f64>| quantity_row(28, name, mb, None, cf);
     let f = |g: fn(&crate::theory::compass_manoeuvre::ManoeuvreForms) -> f64| a.map(g);
     let mut s = format!("manoeuvre {} – {} s\n", m.start_s, m.end_s);
     s += &row("  deflection (deg)", m.deflection_deg, f(|a| a.deflection_deg));
@@ -208,16 +220,39 @@ fn manoeuvre_rows(
 
 /// The header of a run's table, its first column `name_width` wide.
 fn table_header(name_width: usize) -> String {
-    let h = ["quantity", "multibody", "closed form", "mb − cf", "(mb − cf)/|cf|"];
-    format!("{:<name_width$} {:>12} {:>12} {:>12} {:>13}\n", h[0], h[1], h[2], h[3], h[4])
+    let h = ["quantity", "multibody", "resolution", "closed form", "mb − cf", "(mb − cf)/|cf|"];
+    format!(
+        "{:<name_width$} {:>12} {:>11} {:>12} {:>12} {:>13}\n",
+        h[0], h[1], h[2], h[3], h[4], h[5]
+    )
 }
 
-/// One row of a run's table under [`table_header`]: multibody, closed form, their difference
-/// and relative difference.
-fn quantity_row(name_width: usize, name: &str, mb: Option<f64>, cf: Option<f64>) -> String {
-    let (m, c, d, p) = (num(mb), num(cf), diff(mb, cf), pct(mb, cf));
-    format!("{name:<name_width$} {m:>12} {c:>12} {d:>12} {p:>13}\n")
+/// One row of a run's table under [`table_header`]: multibody, its resolution (where the run
+/// measures one), closed form, their difference and relative difference — the latter only
+/// where both values stand above the resolution ([`pct_resolved`]).
+fn quantity_row(
+    name_width: usize,
+    name: &str,
+    mb: Option<f64>,
+    resolution: Option<f64>,
+    cf: Option<f64>,
+) -> String {
+    let (m, r, c) = (num(mb), num(resolution), num(cf));
+    let (d, p) = (diff(mb, cf), pct_resolved(mb, cf, resolution));
+    format!("{name:<name_width$} {m:>12} {r:>11} {c:>12} {d:>12} {p:>13}\n")
 }
+
+/// [`pct`], or [`NA`] where either value is below the measurement's `resolution` (both then
+/// sit at what the run can tell apart from zero, and a percentage of them says nothing).
+pub fn pct_resolved(a: Option<f64>, b: Option<f64>, resolution: Option<f64>) -> String {
+    match (a, b, resolution) {
+        (Some(a), Some(b), Some(r)) if a.abs() <= r || b.abs() <= r => NA.into(),
+        _ => pct(a, b),
+    }
+}
+
+/// The legend of the resolution column, printed under every run table.
+pub const RESOLUTION_LEGEND: &str = "resolution: the measurement's standard error from its fit's residuals (a lower bound; — where the run gives none); (mb − cf)/|cf| is — where either value is below it";
 
 /// The one mark of a table cell that does not apply (a quantity the run or model cannot give).
 pub const NA: &str = "—";
@@ -292,27 +327,51 @@ impl Summary {
         }
         let mut s = String::new();
         let (drift_ref, tilt_ref, ref_name) = self.reference();
+        // The forms with the gimbals' dynamics where they apply (one harmonic, straight course),
+        // else the paper's loop with the free gyro's rectification.
+        let g = self.analytic.gimbals.as_ref();
+        let with_g = |f: fn(&GimbalForms) -> Option<f64>, otherwise: Option<f64>| {
+            g.map_or(otherwise, |g| f(g))
+        };
         s +=
             &format!("scenario  {}  (mode {}, sensor {})\n", self.scenario, self.mode, self.sensor);
         s += &self.timing_line();
-        let row = |name: &str, mb: Option<f64>, cf: Option<f64>| quantity_row(26, name, mb, cf);
+        let row = |name: &str, mb: Option<f64>, res: Option<f64>, cf: Option<f64>| {
+            quantity_row(26, name, mb, res, cf)
+        };
         s += &table_header(26);
-        s += &row("drift (deg/h)", self.drift_deg_per_h, Some(drift_ref));
-        s += &row("tilt amplitude (deg)", self.tilt_amplitude_deg, Some(tilt_ref));
-        s += &row("azimuth swing (deg)", self.azimuth_swing_deg, None);
+        s += &row(
+            "drift (deg/h)",
+            self.drift_deg_per_h,
+            self.drift_std_error_deg_per_h,
+            with_g(|g| Some(g.drift_deg_per_h), Some(drift_ref)),
+        );
+        s += &row(
+            "tilt amplitude (deg)",
+            self.tilt_amplitude_deg,
+            self.tilt_amplitude_std_error_deg,
+            with_g(|g| Some(g.tilt_amplitude_deg), Some(tilt_ref)),
+        );
+        s += &row("azimuth swing (deg)", self.azimuth_swing_deg, None, None);
         // The free gyro's tilt rate is the closed form of an uncorrected loop; a corrected one
         // holds a mean tilt instead (its closed form null where it does not hold).
         let corrected =
             self.provenance.scenario.pointer("/correction/mode").and_then(|m| m.as_str())
                 != Some("none");
-        match self.analytic.tilt_mean_deg {
-            Some(a) => s += &row("tilt mean (deg)", self.tilt_mean_deg, Some(a)),
-            None if corrected => s += &row("tilt mean (deg)", self.tilt_mean_deg, None),
+        let tilt_mean = with_g(|g| g.tilt_mean_deg, self.analytic.tilt_mean_deg);
+        let mean_res = self.tilt_mean_std_error_deg;
+        match tilt_mean {
+            Some(a) => s += &row("tilt mean (deg)", self.tilt_mean_deg, mean_res, Some(a)),
+            None if corrected => s += &row("tilt mean (deg)", self.tilt_mean_deg, mean_res, None),
             None => {
                 s += &row(
                     "tilt rate (deg/h)",
                     self.tilt_rate_deg_per_h,
-                    Some(self.analytic.tilt_rate_deg_per_h),
+                    None,
+                    with_g(
+                        |g| Some(g.tilt_rate_deg_per_h),
+                        Some(self.analytic.tilt_rate_deg_per_h),
+                    ),
                 )
             }
         }
@@ -320,23 +379,38 @@ impl Summary {
             s += &row(
                 "Schuler tilt ampl. (deg)",
                 self.schuler_tilt_amplitude_deg,
-                self.analytic.schuler_tilt_amplitude_deg,
+                self.schuler_tilt_amplitude_std_error_deg,
+                with_g(|g| g.schuler_tilt_amplitude_deg, self.analytic.schuler_tilt_amplitude_deg),
             );
         }
         if self.gimbal_error_amplitude_deg.is_some_and(|g| g > 0.0) {
+            let finite = |v: f64| Some(v).filter(|v| v.is_finite());
             s += &row(
                 "gimbal error mean (deg)",
                 self.gimbal_error_mean_deg,
-                Some(self.analytic.gimbal_error_mean_deg).filter(|v| v.is_finite()),
+                None,
+                with_g(
+                    |g| Some(g.gimbal_error_mean_deg),
+                    finite(self.analytic.gimbal_error_mean_deg),
+                ),
             );
             s += &row(
                 "gimbal error ampl. (deg)",
                 self.gimbal_error_amplitude_deg,
-                Some(self.analytic.gimbal_error_amplitude_deg).filter(|v| v.is_finite()),
+                None,
+                with_g(
+                    |g| Some(g.gimbal_error_amplitude_deg),
+                    finite(self.analytic.gimbal_error_amplitude_deg),
+                ),
             );
         }
         if let Some(v) = self.velocity_estimate_m_s {
-            s += &row("velocity V̂_N (m/s)", Some(v), self.analytic.velocity_estimate_m_s);
+            s += &row(
+                "velocity V̂_N (m/s)",
+                Some(v),
+                None,
+                with_g(|g| g.velocity_estimate_m_s, self.analytic.velocity_estimate_m_s),
+            );
             s += &format!("{:<26} {:>12}\n", "true V_N (m/s)", num(Some(self.true_speed_m_s)));
         }
         if let Some(t) = &self.turn {
@@ -351,22 +425,35 @@ impl Summary {
                 ))
             );
             let a = &t.analytic;
-            s += &row("turn drift (deg/h)", t.drift_deg_per_h, a.drift_deg_per_h);
-            s += &row("turn tilt ampl. (deg)", t.tilt_amplitude_deg, a.tilt_amplitude_deg);
+            s += &row("turn drift (deg/h)", t.drift_deg_per_h, None, a.drift_deg_per_h);
+            s += &row("turn tilt ampl. (deg)", t.tilt_amplitude_deg, None, a.tilt_amplitude_deg);
             s += &row(
                 "turn tilt mean (deg)",
                 t.tilt_mean_deg,
+                None,
                 a.tilt_mean_deg.filter(|v| v.is_finite()),
             );
-            s += &row("turn gimbal err. mean", t.gimbal_error_mean_deg, a.gimbal_error_mean_deg);
+            s += &row(
+                "turn gimbal err. mean",
+                t.gimbal_error_mean_deg,
+                None,
+                a.gimbal_error_mean_deg,
+            );
             s += &row(
                 "turn gimbal err. ampl.",
                 t.gimbal_error_amplitude_deg,
+                None,
                 a.gimbal_error_amplitude_deg,
             );
-            s += &row("turn: α change (deg)", t.azimuth_change_deg, None);
+            s += &row("turn: α change (deg)", t.azimuth_change_deg, None, None);
         }
-        s += &format!("reference: closed form, {ref_name}\n{DIFF_LEGEND}; {NA}: not applicable\n");
+        let reference = match g {
+            Some(_) => format!("with the gimbals' dynamics (analytic.gimbals), {ref_name}"),
+            None => ref_name.to_string(),
+        };
+        s += &format!(
+            "reference: closed form, {reference}\n{DIFF_LEGEND}; {NA}: not applicable\n{RESOLUTION_LEGEND}\n"
+        );
         for w in &self.warnings {
             s += &format!("warning: {w}\n");
         }

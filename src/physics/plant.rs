@@ -61,6 +61,8 @@ pub struct GyroParams {
     pub inner_inertia_kg_m2: f64,
     /// Inertia about the outer axis of outer gimbal + housing + rotor + pendulum.
     pub outer_inertia_kg_m2: f64,
+    /// The outer gimbal's own part of it (kg·m²).
+    pub outer_gimbal_inertia_kg_m2: f64,
     /// Nutation frequency H/√(I_inner·I_outer) (rad/s).
     pub nutation_rad_s: f64,
     /// Housing inertia about the spin axis (kg·m²): what the roll swings about H.
@@ -310,6 +312,9 @@ impl Plant {
             pendulum_length_m: g.pendulum_length_m,
             inner_damping_n_m_s_rad: g.inner_damping_n_m_s_rad,
             outer_damping_n_m_s_rad: g.outer_damping_n_m_s_rad,
+            inner_inertia_kg_m2: g.inner_inertia_kg_m2,
+            outer_inertia_kg_m2: g.outer_inertia_kg_m2,
+            outer_gimbal_inertia_kg_m2: g.outer_gimbal_inertia_kg_m2,
             pendulum_freq_rad_s: g.pendulum_freq_rad_s,
             pendulum_damping_ratio: g.pendulum_damping_ratio,
             rotor_mass_kg: mass(self.ids.rotor_body),
@@ -681,17 +686,19 @@ impl Plant {
             + Self::inertia_about(m, ids.rotor_body, x)
             + pend_pivot_inertia
             + m.dof_armature()[ids.inner_dof];
-        let outer_inertia = Self::inertia_about(m, ids.outer_body, z)
+        let outer_gimbal_inertia =
+            Self::inertia_about(m, ids.outer_body, z) + m.dof_armature()[ids.outer_dof];
+        let outer_inertia = outer_gimbal_inertia
             + Self::inertia_about(m, ids.housing_body, z)
             + Self::inertia_about(m, ids.rotor_body, z)
-            + Self::inertia_about(m, pb, z)
-            + m.dof_armature()[ids.outer_dof];
+            + Self::inertia_about(m, pb, z);
         Ok(GyroParams {
             rotor_speed_rad_s: rotor_speed,
             rotor_spin_inertia_kg_m2: j_spin,
             h_n_m_s: h,
             inner_inertia_kg_m2: inner_inertia,
             outer_inertia_kg_m2: outer_inertia,
+            outer_gimbal_inertia_kg_m2: outer_gimbal_inertia,
             nutation_rad_s: h / (inner_inertia * outer_inertia).sqrt(),
             housing_spin_inertia_kg_m2: Self::inertia_about(m, ids.housing_body, Vector3::y()),
             outer_damping_n_m_s_rad: m.dof_damping()[ids.outer_dof],

@@ -76,6 +76,12 @@ pub struct Instrument {
     pub inner_damping_n_m_s_rad: f64,
     /// Outer-bearing viscous damping c_o (N·m·s/rad): the drag of a turning deck.
     pub outer_damping_n_m_s_rad: f64,
+    /// Inertias about the inner axis (housing, rotor, pendulum) and the outer axis (the outer
+    /// gimbal and all it carries), and the outer gimbal's own part of the latter (kg·m²): the
+    /// gimbals' dynamics in the loop (crate::theory::gimbal_loop).
+    pub inner_inertia_kg_m2: f64,
+    pub outer_inertia_kg_m2: f64,
+    pub outer_gimbal_inertia_kg_m2: f64,
     /// The pendulum's natural frequency (rad/s) and damping ratio: its lag as a sensor.
     pub pendulum_freq_rad_s: f64,
     pub pendulum_damping_ratio: f64,
@@ -665,18 +671,20 @@ pub fn bias_response(
     }
 }
 
-/// Cardan (gimbal) error, exact: the heading the outer gimbal indicates minus the heading a
-/// level instrument with the same H indicates (rad), for H level at azimuth α_H and the deck at
-/// heading ψ, pitch θ, roll φ (docs/physics.md#gimbal-error). With h_d = R_deckᵀ·h the housing
-/// axis in deck coordinates, the outer gimbal stands at q_o = atan2(−h_d,x, h_d,y); the level
-/// instrument reads ψ − α_H.
+/// Cardan (gimbal) error, exact: the heading the outer gimbal indicates minus the heading a level
+/// instrument with the same H indicates (rad), for H at azimuth α_H and elevation β_H and the
+/// deck at heading ψ, pitch θ, roll φ (docs/physics.md#gimbal-error). With h_d = R_deckᵀ·h the
+/// housing axis in deck coordinates, the outer gimbal stands at q_o = atan2(−h_d,x, h_d,y)
+/// whatever the inner gimbal's angle; the level instrument reads ψ − α_H.
 pub fn gimbal_error_rad(
     heading_rad: f64,
     pitch_rad: f64,
     roll_rad: f64,
     h_azimuth_rad: f64,
+    h_elevation_rad: f64,
 ) -> f64 {
-    let h = Vector3::new(h_azimuth_rad.sin(), h_azimuth_rad.cos(), 0.0);
+    let (sb, cb) = h_elevation_rad.sin_cos();
+    let h = Vector3::new(h_azimuth_rad.sin() * cb, h_azimuth_rad.cos() * cb, sb);
     let hd = crate::motion::deck_rotation(heading_rad, pitch_rad, roll_rad).inverse() * h;
     crate::base::units::wrap_pi((-hd.x).atan2(hd.y) - (heading_rad - h_azimuth_rad))
 }
@@ -689,6 +697,7 @@ pub fn gimbal_error_exact_rad(r: &Rolling) -> (f64, f64) {
             r.heading_rad,
             r.pitch_amp_rad * ph.sin(),
             r.roll_amp_rad * (ph + r.roll_phase_rad).sin(),
+            0.0,
             0.0,
         )
     })

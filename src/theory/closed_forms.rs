@@ -62,6 +62,10 @@ pub struct AnalyticSummary {
     /// … and a pendulous housing's tilt rate −m_h·d·(g + 2·z_c·σ²)·θ_m·φ_m·cos Δ/(2H).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub housing_offset_tilt_rate_deg_per_h: Option<f64>,
+    /// The run table's forms with the gimbals' dynamics (crate::theory::gimbal_forms): one
+    /// harmonic on a straight course, absent otherwise.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub gimbals: Option<crate::theory::gimbal_forms::GimbalForms>,
     /// A gyro-compass run's closed forms (docs/gyrocompass.md#closed-forms); absent for the
     /// directional gyro.
     #[serde(flatten)]
@@ -186,6 +190,7 @@ pub fn analytic_summary(s: &Resolved, g: &Instrument) -> AnalyticSummary {
         outer_friction_dead_band_deg: None,
         inner_friction_tilt_rate_deg_per_h: None,
         housing_offset_tilt_rate_deg_per_h: None,
+        gimbals: None,
         compass: None,
         null_because: None,
     }
@@ -284,6 +289,7 @@ pub fn closed_forms(scenario: &Resolved, ins: &Instrument) -> AnalyticSummary {
         a.tilt_mean_deg = None;
         a.null_because = Some(why);
     }
+    a.gimbals = crate::theory::gimbal_forms::gimbal_forms(scenario, ins, &a);
     a
 }
 
@@ -299,6 +305,7 @@ fn null_loop_forms(a: &mut AnalyticSummary, why: String) {
     a.velocity_estimate_m_s = None;
     a.velocity_limit_m_s = None;
     a.schuler_tilt_amplitude_deg = None;
+    a.gimbals = None;
     a.null_because = Some(why);
 }
 
@@ -315,6 +322,7 @@ pub fn for_whole_window(mut a: AnalyticSummary, turns: bool) -> AnalyticSummary 
     if turns {
         a.gimbal_error_mean_deg = f64::NAN;
         a.gimbal_error_amplitude_deg = f64::NAN;
+        a.gimbals = None;
     }
     a
 }
