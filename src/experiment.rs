@@ -679,10 +679,15 @@ fn turn_summary(rig: &Rig) -> Option<TurnSummary> {
     let smp = &rig.samples;
     let end_s = rig.steps as f64 * rig.dt_s;
     let window = plan.window_s.filter(|w| w.1 <= end_s + 0.5 * rig.dt_s);
-    let r = plan.turn.rate_rad_s.abs();
-    let fit =
-        |y: &[f64]| window.and_then(|(a, b)| drift::fit_trend(&smp.t_s, y, a, b, &[r, 2.0 * r]));
-    let (alpha, beta) = (fit(&smp.alpha_rad), fit(&smp.beta_rad));
+    let fit = |y: &[f64], r: f64| {
+        window.and_then(|(a, b)| drift::fit_trend(&smp.t_s, y, a, b, &[r, 2.0 * r]))
+    };
+    let alpha = fit(&smp.alpha_rad, plan.turn.rate_rad_s.abs());
+    // The tilt follows the apparent vertical's turn relative to H, at the heading's rate less
+    // H's drift: fitted at the heading's rate alone, a steep turn's swing would leak into its
+    // mean (docs/physics.md#turns).
+    let relative = (plan.turn.rate_rad_s - alpha.as_ref().map_or(0.0, |f| f.slope)).abs();
+    let beta = fit(&smp.beta_rad, relative);
     let gimbal = window.and_then(|w| gimbal_error_stats(smp, w));
     // The sample nearest a time, when the run got there.
     let at = |t: f64| {

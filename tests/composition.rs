@@ -1,10 +1,12 @@
 //! The composition matrix: every closed form the summary prints, on short runs over each motion
 //! form (a still deck, single harmonic, several harmonics, an irregular sea, a recorded file) ×
 //! the ideal and the pendulum sensor × each imperfection (none, a pendulous rotor, a pendulous
-//! housing, a sensor bias, a 20-Hz digital controller) × straight and turning, and the settings
+//! housing, a sensor bias, a 20-Hz digital controller) × straight and turning, the
+//! Schuler-tuned integral-positional and integral loops on the single harmonic, and the settings
 //! that take the loop out of its linear model (a torque limit, a sensor resolution, a slow
-//! digital controller) on either side of their bounds. A closed form given is held against the
-//! multibody value; the forms docs/cli.md#which-closed-forms-hold-where-the-composition-matrix
+//! digital controller) on either side of their bounds. A closed form the run table prints is
+//! held against the multibody value — the forms with the gimbals' dynamics (`analytic.gimbals`)
+//! where the table takes them; the forms docs/cli.md#which-closed-forms-hold-where-the-composition-matrix
 //! says do not hold for a case are checked to be null.
 
 mod common;
@@ -40,6 +42,14 @@ const IMPERFECTIONS: [(&str, &[&str]); 5] = [
     ("20 Hz controller", &["correction.sample_hz=20"]),
 ];
 
+/// The loops beside the positional one, on the single harmonic with the ideal sensor: the
+/// Schuler-tuned integral-positional and pure integral loops (their velocity read-out and the
+/// slow loop's mean tilt).
+const LOOPS: [(&str, &[&str]); 2] = [
+    ("integral-positional", &["correction.mode=\"integral-positional\""]),
+    ("integral", &["correction.mode=\"integral\"", "correction.epsilon_per_s=0"]),
+];
+
 /// The straight runs: 60 s, estimated from 20 s. The turning runs: 4 deg/s at 5 m/s from the
 /// start (bank 2.0°), one whole turn (90 s) after the ramp and five loop time constants (55 s).
 fn legs(turning: bool) -> Vec<&'static str> {
@@ -55,22 +65,39 @@ fn legs(turning: bool) -> Vec<&'static str> {
     }
 }
 
-/// (quantity, multibody, closed form) of every closed-form row the summary's table prints.
+/// (quantity, multibody, closed form) of every closed-form row the summary's table prints: the
+/// forms with the gimbals' dynamics (`analytic.gimbals`) where the table takes them, named
+/// "… (gimbals)", else the paper's loop with the rectification.
 fn rows(s: &Summary) -> Vec<(&'static str, Option<f64>, Option<f64>)> {
     let (drift_ref, tilt_ref, _) = s.reference();
     let a = &s.analytic;
     let finite = |v: f64| Some(v).filter(|x| x.is_finite());
-    let mut v = vec![
-        ("drift", s.drift_deg_per_h, finite(drift_ref)),
-        ("tilt amplitude", s.tilt_amplitude_deg, finite(tilt_ref)),
-        ("tilt mean", s.tilt_mean_deg, a.tilt_mean_deg),
-        ("gimbal error mean", s.gimbal_error_mean_deg, finite(a.gimbal_error_mean_deg)),
-        (
-            "gimbal error amplitude",
-            s.gimbal_error_amplitude_deg,
-            finite(a.gimbal_error_amplitude_deg),
-        ),
-    ];
+    let mut v = match &a.gimbals {
+        Some(g) => vec![
+            ("drift (gimbals)", s.drift_deg_per_h, Some(g.drift_deg_per_h)),
+            ("tilt amplitude (gimbals)", s.tilt_amplitude_deg, Some(g.tilt_amplitude_deg)),
+            ("tilt mean (gimbals)", s.tilt_mean_deg, g.tilt_mean_deg),
+            ("gimbal error mean (gimbals)", s.gimbal_error_mean_deg, Some(g.gimbal_error_mean_deg)),
+            (
+                "gimbal error amplitude (gimbals)",
+                s.gimbal_error_amplitude_deg,
+                Some(g.gimbal_error_amplitude_deg),
+            ),
+            ("velocity (gimbals)", s.velocity_estimate_m_s, g.velocity_estimate_m_s),
+        ],
+        None => vec![
+            ("drift", s.drift_deg_per_h, finite(drift_ref)),
+            ("tilt amplitude", s.tilt_amplitude_deg, finite(tilt_ref)),
+            ("tilt mean", s.tilt_mean_deg, a.tilt_mean_deg),
+            ("gimbal error mean", s.gimbal_error_mean_deg, finite(a.gimbal_error_mean_deg)),
+            (
+                "gimbal error amplitude",
+                s.gimbal_error_amplitude_deg,
+                finite(a.gimbal_error_amplitude_deg),
+            ),
+            ("velocity", s.velocity_estimate_m_s, a.velocity_estimate_m_s),
+        ],
+    };
     if let Some(t) = &s.turn {
         let ta = &t.analytic;
         v.extend([
@@ -92,13 +119,29 @@ fn rows(s: &Summary) -> Vec<(&'static str, Option<f64>, Option<f64>)> {
 /// the quantity's scale (below it a relative error says nothing: the drift in deg/h, the angles
 /// in degrees).
 fn error(q: &str, mb: f64, cf: f64) -> f64 {
-    let floor = if q.contains("drift") { 0.05 } else { 2e-3 };
+    let floor = if q.contains("drift") {
+        0.05
+    } else if q.starts_with("velocity") {
+        0.01
+    } else {
+        2e-3
+    };
     (mb - cf).abs() / cf.abs().max(floor)
 }
 
 /// The bound of each quantity's error: about 3× the largest measured over the matrix (values in
 /// the comments, measured on this machine).
-fn bound(q: &str) -> f64 {
+fn bound(q: &str, c: &Case) -> f64 {
+    // Just within a bound of the linear loop the loop's own model (the hold's delay at ω·T = 1)
+    // sets the error, gimbals or not: the paper's loop's bounds.
+    if c.nonlinear == Some(false) {
+        return bound_paper(q.trim_end_matches(" (gimbals)"));
+    }
+    bound_paper(q)
+}
+
+/// [`bound`] by quantity.
+fn bound_paper(q: &str) -> f64 {
     match q {
         // 0.100 (recorded × pendulum × housing offset): finite-amplitude products of the
         // components and the housing's drift at the loop's mean tilt.
@@ -122,6 +165,19 @@ fn bound(q: &str) -> f64 {
         "turn tilt mean" => 0.01,
         "turn gimbal error mean" => 4e-3,
         "turn gimbal error amplitude" => 6.6e-3,
+        // The forms with the gimbals' dynamics, one harmonic on a straight course (measured
+        // worst): 1.3e-3 (pendulum × 20 Hz controller: the hold's delay to first order),
+        // 1.0e-3 (ideal × 20 Hz), 5.4e-3 (pendulum × 20 Hz: the pendulum's gain for the slow
+        // tilt is the paper's), 9.1e-5, 2.3e-3 (housing offset × integral).
+        "drift (gimbals)" => 4e-3,
+        "tilt amplitude (gimbals)" => 3.2e-3,
+        "tilt mean (gimbals)" => 0.016,
+        "gimbal error mean (gimbals)" => 3e-4,
+        "gimbal error amplitude (gimbals)" => 7e-3,
+        // 1.2e-2 (housing offset × integral-positional, V̂ = 0.014 m/s): the integrator's start
+        // misses the third-order part of the gimbal centre's acceleration, about θ_m²·w/σ
+        // (1e-5 rad·s, 2e-4 m/s in V̂ on these runs, docs/physics.md#the-slow-loop).
+        "velocity (gimbals)" | "velocity" => 0.037,
         _ => 0.0,
     }
 }
@@ -155,6 +211,15 @@ struct Case {
 
 /// Whether docs/cli.md's matrix says the row `q` is null for `c`.
 fn documented_null(c: &Case, q: &str) -> bool {
+    if let Some(base) = q.strip_suffix(" (gimbals)") {
+        // One harmonic on a straight course, the loop linear (docs/cli.md#summary-json).
+        return c.several
+            || c.still
+            || c.turning
+            || c.nonlinear == Some(true)
+            || c.resolution
+            || documented_null(c, base);
+    }
     let loop_row = !q.starts_with("gimbal");
     if c.nonlinear == Some(true) && loop_row && !q.starts_with("turn gimbal") {
         return true;
@@ -169,6 +234,7 @@ fn documented_null(c: &Case, q: &str) -> bool {
     match q {
         "tilt mean" => c.several || c.resolution,
         "gimbal error mean" | "gimbal error amplitude" => c.several,
+        "velocity" => c.several || c.resolution,
         _ => false,
     }
 }
@@ -200,6 +266,24 @@ fn every_printed_closed_form_holds_or_is_null() {
                     });
                 }
             }
+        }
+    }
+    for (lp, lsets) in LOOPS {
+        for (imp, isets) in IMPERFECTIONS {
+            let mut sets = vec!["motion.roll_phase_deg=30"];
+            sets.extend(lsets.iter().copied());
+            sets.extend(isets.iter().copied());
+            sets.extend(legs(false));
+            cases.push(Case {
+                label: format!("single × ideal × {imp} × {lp} × straight"),
+                scenario: common::scenario("paper-positional-phase0", &sets),
+                several: false,
+                still: false,
+                turning: false,
+                housing: imp == "housing offset",
+                nonlinear: None,
+                resolution: false,
+            });
         }
     }
     for (what, set, past) in NONLINEAR {
@@ -236,15 +320,15 @@ fn every_printed_closed_form_holds_or_is_null() {
                 .unwrap_or_else(|| panic!("{label}: {q}: a closed form without a multibody value"));
             let e = error(q, mb, cf);
             println!("{label}: {q}: multibody {mb:.6e}, closed form {cf:.6e}, error {e:.3e}");
-            held.insert((q, c.turning, c.nonlinear));
+            held.insert((q.trim_end_matches(" (gimbals)"), c.turning, c.nonlinear));
             let w = worst.entry(q).or_insert((0.0, String::new()));
             if e > w.0 {
                 *w = (e, label.clone());
             }
-            if e > bound(q) {
+            let b = bound(q, c);
+            if e > b {
                 failures.push(format!(
-                    "{label}: {q}: multibody {mb}, closed form {cf}, error {e:.3e} > {}",
-                    bound(q)
+                    "{label}: {q}: multibody {mb}, closed form {cf}, error {e:.3e} > {b}"
                 ));
             }
         }

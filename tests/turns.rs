@@ -50,9 +50,10 @@ fn turn_numbers(what: &str, out: &RunOutput) -> [(f64, f64); 5] {
 }
 
 /// The shipped scenario through the binary: the summary's `turn` block holds the closed forms
-/// of a 1.02° coordinated turn at 1 deg/s. Measured: drift 0.0145%, tilt amplitude 0.024%,
-/// tilt mean 0.37%, gimbal-error mean 0.032% and amplitude 0.020%; bounds about 3× those:
-/// 0.05%, 0.08%, 1.2%, 0.1%, 0.06%. The drift is positive (with the turn) and the instrument keeps
+/// of a 1.02° coordinated turn at 1 deg/s. Measured: drift 0.0145%, tilt amplitude 0.018%,
+/// tilt mean 0.0055% (0.37% when the tilt was fitted at the heading's rate instead of the rate
+/// relative to H), gimbal-error mean 0.032% and amplitude 0.020%; bounds about 3× those:
+/// 0.05%, 0.06%, 0.02%, 0.1%, 0.06%. The drift is positive (with the turn) and the instrument keeps
 /// the α the turn left after the roll-out.
 #[test]
 fn shipped_turn_scenario_matches_its_closed_forms() {
@@ -72,8 +73,8 @@ fn shipped_turn_scenario_matches_its_closed_forms() {
     let pair = |k: &str| (t[k].as_f64().unwrap(), t["analytic"][k].as_f64().unwrap());
     let bounds = [
         ("drift_deg_per_h", 5e-4),
-        ("tilt_amplitude_deg", 8e-4),
-        ("tilt_mean_deg", 0.012),
+        ("tilt_amplitude_deg", 6e-4),
+        ("tilt_mean_deg", 2e-4),
         ("gimbal_error_mean_deg", 1e-3),
         ("gimbal_error_amplitude_deg", 6e-4),
     ];
@@ -104,8 +105,10 @@ fn shipped_turn_scenario_matches_its_closed_forms() {
 /// (ε = 0.03 1/s, so the loop lags the turn: ε²/(ε² + r²) = 0.21), and a faster coordinated
 /// turn of 8.1° bank (40 m/s at 2 deg/s) where the leading order starts to show.
 /// Measured: left turn drift 0.076%, tilt amplitude 0.040%, tilt mean 0.99%, gimbal mean 0.17%,
-/// amplitude 0.43%; 8° bank: 0.61%, 1.09%, (tilt mean not compared: a higher-order term of
-/// the bank, −0.064°, outweighs the drag's −0.08° there), 1.14%, 0.54%. Bounds about 3× each.
+/// amplitude 0.43%; 8° bank: 0.61%, 0.69%, 0.20%, 1.14%, 0.54%. Bounds about 3× each. The 8°
+/// turn's tilt mean holds only since the tilt is fitted at the heading's rate relative to H,
+/// r − ω: fitted at r, its 7.6° swing leaked −0.064° into the mean (a term "of higher order in
+/// the bank", ∝ ω/r·φ_c), 80% of the drag's −0.080°.
 #[test]
 fn turn_closed_forms_hold_at_other_points() {
     let left = turn(LEFT);
@@ -122,7 +125,7 @@ fn turn_closed_forms_hold_at_other_points() {
         assert!(rel(l[k].0, l[k].1) < bound, "left turn, quantity {k}: {:?}", l[k]);
     }
     let s = turn_numbers("8° bank, positional", &outs[1]);
-    for (k, bound) in [(0, 0.018), (1, 0.033), (3, 0.034), (4, 0.016)] {
+    for (k, bound) in [(0, 0.018), (1, 0.021), (2, 0.006), (3, 0.034), (4, 0.016)] {
         assert!(rel(s[k].0, s[k].1) < bound, "8° bank, quantity {k}: {:?}", s[k]);
     }
 }
@@ -258,8 +261,8 @@ fn a_schuler_tuned_loop_is_not_tilted_by_a_turn() {
 /// Earth's Ω_E·sin(lat), which the instrument shows as drift, and the Earth's rate about North
 /// acting on the drag's mean tilt. Measured: drift −8.2855 vs −8.2900 deg/h, 0.054% (bound
 /// 0.16%; of the turn's own part, −0.765 vs −0.769 beside the Earth's −7.521, 0.58%). The tilt
-/// amplitude and mean move by −0.46% and −5.6% (the Coriolis part of the turn's acceleration,
-/// 2Ω_E·sin(lat)·V, is not in the closed form): printed, not asserted.
+/// amplitude and mean move by −0.36% and −1.4% (the Coriolis part of the turn's acceleration,
+/// 2Ω_E·sin(lat)·V, 0.35% of the centripetal, is not in the closed form): printed, not asserted.
 #[test]
 fn a_turn_on_the_rotating_earth() {
     let out = run(&turn(&[

@@ -330,9 +330,8 @@ impl Summary {
         // The forms with the gimbals' dynamics where they apply (one harmonic, straight course),
         // else the paper's loop with the free gyro's rectification.
         let g = self.analytic.gimbals.as_ref();
-        let with_g = |f: fn(&GimbalForms) -> Option<f64>, otherwise: Option<f64>| {
-            g.map_or(otherwise, |g| f(g))
-        };
+        let with_g =
+            |f: fn(&GimbalForms) -> Option<f64>, otherwise: Option<f64>| g.map_or(otherwise, f);
         s +=
             &format!("scenario  {}  (mode {}, sensor {})\n", self.scenario, self.mode, self.sensor);
         s += &self.timing_line();

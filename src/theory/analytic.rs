@@ -636,7 +636,7 @@ pub fn integral_time_constant_s(m: &LoopModel) -> Option<f64> {
 pub struct BiasResponse {
     /// Mean β over the window (rad).
     pub tilt_mean_rad: f64,
-    /// Integral modes: V̂_N at t1 (m/s), `V_N + R·κ·x(t1)`.
+    /// Integral modes: V̂_N at the run's end (m/s), `V_N + R·κ·x(t_end)`.
     pub velocity_estimate_m_s: Option<f64>,
     /// Integral modes with ε > 0: the limit V̂_N → V_N + R·b.
     pub velocity_limit_m_s: Option<f64>,
@@ -645,13 +645,14 @@ pub struct BiasResponse {
 }
 
 /// With `start` = (β₀, x₀) the free transient's initial state (the initial tilt, less the
-/// forced response's start values, [`forced_response_at`]).
+/// forced response's start values, [`forced_response_at`]); V̂ at the run's end `end_s`.
 pub fn bias_response(
     m: &LoopModel,
     b_rad_s: f64,
     start: (f64, f64),
     north_speed_m_s: f64,
     window_s: (f64, f64),
+    end_s: f64,
     mode: Mode,
 ) -> BiasResponse {
     let beta0_rad = start.0;
@@ -660,10 +661,11 @@ pub fn bias_response(
     let (t0, t1) = window_s;
     let (_, x0) = constant_rate_response_from(m, d, start, t0);
     let (_, x1) = constant_rate_response_from(m, d, start, t1);
+    let (_, x_end) = constant_rate_response_from(m, d, start, end_s);
     BiasResponse {
         tilt_mean_rad: (x1 - x0) / (t1 - t0),
         velocity_estimate_m_s: integral
-            .then_some(north_speed_m_s + EARTH_RADIUS_M * m.kappa_per_s2 * x1),
+            .then_some(north_speed_m_s + EARTH_RADIUS_M * m.kappa_per_s2 * x_end),
         velocity_limit_m_s: (integral && m.eps_per_s > 0.0)
             .then_some(north_speed_m_s + EARTH_RADIUS_M * b_rad_s),
         schuler_tilt_amplitude_rad: (integral && m.eps_per_s == 0.0)

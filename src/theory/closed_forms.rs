@@ -134,7 +134,15 @@ pub fn analytic_summary(s: &Resolved, g: &Instrument) -> AnalyticSummary {
     let corrected = loop_model.eps_per_s > 0.0 || loop_model.kappa_per_s2 > 0.0;
     let null_rad = if corrected { rad(s.sensor.bias_deg) } else { 0.0 };
     let start = (rad(s.plant.gyro.initial_tilt_deg) - null_rad - beta_f0, -x_f0);
-    let bias = analytic::bias_response(&loop_model, b, start, v_north, window, s.correction.mode);
+    let bias = analytic::bias_response(
+        &loop_model,
+        b,
+        start,
+        v_north,
+        window,
+        s.span.duration_s,
+        s.correction.mode,
+    );
     let (_, x_f1) = forced(s.span.duration_s);
     let v_forced = crate::theory::gains::velocity_from_integral_m_s(loop_model.kappa_per_s2, x_f1);
     let (ge_mean, ge_amp) =

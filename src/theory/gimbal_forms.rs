@@ -5,7 +5,7 @@
 //! loop ([`crate::theory::slow_loop`]) started where the gimbals start it. One harmonic of
 //! rolling on a straight course; the formulas are in those modules, this one only feeds them.
 
-use crate::base::units::{EARTH_RADIUS_M, deg, deg_per_h, rad};
+use crate::base::units::{EARTH_RADIUS_M, G_M_S2, deg, deg_per_h, rad};
 use crate::config::resolve::{Resolved, SensorKind};
 use crate::estimate::drift;
 use crate::motion::DeckMotion;
@@ -52,12 +52,14 @@ pub struct GimbalForms {
 /// harmonics or a recorded motion, a still deck, bearing friction (not viscous), or where the
 /// loop's own forms are null.
 pub fn gimbal_forms(s: &Resolved, ins: &Instrument, a: &AnalyticSummary) -> Option<GimbalForms> {
-    let r0 = Rolling::single(&s.deck).filter(|r| r.freq_rad_s > 0.0)?;
+    let r0 = Rolling::single(&s.deck)
+        .filter(|r| r.freq_rad_s > 0.0 && (r.pitch_amp_rad != 0.0 || r.roll_amp_rad != 0.0))?;
     let gy = &s.plant.gyro;
     if a.null_because.is_some() || gy.outer_friction_n_m > 0.0 || gy.inner_friction_n_m > 0.0 {
         return None;
     }
-    let g = Gimbals::of(ins);
+    let housing = ins.housing_mass_kg * G_M_S2 * gy.housing_offset_along_normal_m;
+    let g = Gimbals { housing_pendulosity_n_m: housing, ..Gimbals::of(ins) };
     let lm = summary_loop(&s.correction, s.plant.timestep_s)
         .with_sensor(s.sensor.kind, (ins.pendulum_freq_rad_s, ins.pendulum_damping_ratio));
     let motion = DeckMotion::of(s);
@@ -65,11 +67,17 @@ pub fn gimbal_forms(s: &Resolved, ins: &Instrument, a: &AnalyticSummary) -> Opti
     // The drift at H level (rad/s): the run's closed form (the level frame, the imperfections)
     // with the paper's rolling term replaced by the loop's with the whole first-order tilt and
     // the gimbals' part, for the rolling as seen from H.
+    // A pendulous housing's drift is taken here at the apparent tilt the loop holds (below),
+    // in place of the summary's at its mean tilt.
     let (reference_deg_per_h, _, _) = a.reference();
-    let rest = reference_deg_per_h / deg_per_h(1.0) - analytic::drift_rad_s(&lm, &r0);
+    let housing_at_mean = a.tilt_mean_deg.map_or(0.0, |m| housing * rad(m) / ins.h_n_m_s);
+    let rest =
+        reference_deg_per_h / deg_per_h(1.0) - analytic::drift_rad_s(&lm, &r0) - housing_at_mean;
     let level_drift = |r: &Rolling| {
         let x = gl::response(&g, &lm, r).expect("the deck rolls");
-        rest + gl::correction_drift_rad_s(r, &x) + gl::gimbal_drift_rad_s(&g, r, &x)
+        rest + gl::correction_drift_rad_s(r, &x)
+            + gl::gimbal_drift_rad_s(&g, r, &x)
+            + housing * gl::reading_offset_rad(r, &x) / g.h_n_m_s
     };
     // H drifts in azimuth, so the deck's heading relative to H changes over the window: the
     // forms of its middle (a fit over the window sees the mean of a slow change).
@@ -77,7 +85,12 @@ pub fn gimbal_forms(s: &Resolved, ins: &Instrument, a: &AnalyticSummary) -> Opti
     let r = Rolling { heading_rad: r0.heading_rad - level_drift(&r0) * mid_s, ..r0 };
     let x = gl::response(&g, &lm, &r)?;
     let drift0 = level_drift(&r);
-    let slow = slow_loop(s, &g, &lm, &r, &x, a.tilt_rate_deg_per_h / deg_per_h(1.0), drift0);
+    // The imperfections' tilt rates with a pendulous housing's at any heading and with the
+    // loop's tilt (the summary's is heading North's).
+    let rates = a.tilt_rate_deg_per_h / deg_per_h(1.0)
+        - a.housing_offset_tilt_rate_deg_per_h.map_or(0.0, |d| d / deg_per_h(1.0))
+        + gl::housing_tilt_rate_rad_s(&g, &r, &x);
+    let slow = slow_loop(s, &g, &lm, &r, &x, rates, drift0);
     let start = start_state(s, &g, &r0, &gl::response(&g, &lm, &r0)?);
     let corrected = lm.eps_per_s > 0.0 || lm.kappa_per_s2 > 0.0;
     let integral = s.correction.mode.has_integrator() && lm.kappa_per_s2 > 0.0;

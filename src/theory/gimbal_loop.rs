@@ -41,6 +41,9 @@ pub struct Gimbals {
     pub outer_damping_n_m_s_rad: f64,
     /// m·l of the pendulum bob below the gimbal centre (kg·m).
     pub pendulosity_kg_m: f64,
+    /// m_h·g·d of a housing whose centre of mass sits d along its own z axis (N·m): its weight
+    /// about the inner axis is m_h·g·d·s, s the apparent tilt (docs/physics.md#instrument-imperfections).
+    pub housing_pendulosity_n_m: f64,
 }
 
 impl Gimbals {
@@ -56,6 +59,7 @@ impl Gimbals {
             inner_damping_n_m_s_rad: ins.inner_damping_n_m_s_rad,
             outer_damping_n_m_s_rad: ins.outer_damping_n_m_s_rad,
             pendulosity_kg_m: ins.pendulum_mass_kg * ins.pendulum_length_m,
+            housing_pendulosity_n_m: 0.0,
         }
     }
 
@@ -96,13 +100,15 @@ pub struct Response {
 }
 
 /// The 2×2 system's solution (α̂, β̂) for torques `inner` (about x̂) and `outer` (about n) on
-/// top of the loop's own forcing −H·C·G·û on the outer axis (`u` = û).
+/// top of the loop's own forcing −H·C·G·û on the outer axis (`u` = û); a pendulous housing's
+/// torque m_h·g·d·β about the inner axis is in the matrix (its m_h·g·d·û in `inner`).
 fn solve(g: &Gimbals, m: &LoopModel, sigma: f64, inner: C64, outer: C64, u: C64) -> (C64, C64) {
     let p = C64::new(0.0, sigma);
     let h = g.h_n_m_s;
     let cg = m.c(p) * m.g(p);
     let a11 = p * h;
-    let a12 = (p * g.inner_inertia_kg_m2 + g.inner_damping_n_m_s_rad) * p;
+    let a12 =
+        (p * g.inner_inertia_kg_m2 + g.inner_damping_n_m_s_rad) * p - g.housing_pendulosity_n_m;
     let a21 = -(p * g.outer_inertia_kg_m2 + g.outer_damping_n_m_s_rad) * p;
     let a22 = (p + cg) * h;
     let b2 = outer - cg * u * h;
@@ -118,7 +124,7 @@ pub fn response(g: &Gimbals, m: &LoopModel, r: &Rolling) -> Option<Response> {
     }
     let p = C64::new(0.0, sigma);
     let u = r.u_hat();
-    let inner = r.across_h_hat() * p * g.inner_damping_n_m_s_rad;
+    let inner = r.across_h_hat() * p * g.inner_damping_n_m_s_rad + u * g.housing_pendulosity_n_m;
     let (alpha, beta) = solve(g, m, sigma, inner, C64::new(0.0, 0.0), u);
     let reading = m.g(p) * (beta + u);
     Some(Response { sigma_rad_s: sigma, alpha, beta, reading, torque_per_h: -m.c(p) * reading })
@@ -152,9 +158,30 @@ pub fn gimbal_drift_rad_s(g: &Gimbals, r: &Rolling, x: &Response) -> f64 {
 /// has the part −β̄·φ' about the axis ⟂ H in the vertical plane, which swings the outer gimbal
 /// (and the housing and rotor about H with it) about the deck normal:
 /// `∂ω/∂β̄ = σ²·|φ̂'|²·Re(I_g + I_s + J_eff)/(2H)`.
+///
+/// A pendulous housing adds its weight's torque about the inner axis at the apparent tilt,
+/// m_h·g·d·γ·β̄/H ([`reading_gain`]).
 pub fn drift_per_tilt_per_s(g: &Gimbals, r: &Rolling) -> f64 {
     let s = r.freq_rad_s;
-    s * s * r.about_h_hat().norm_sqr() * g.about_outer_axis_roll(s).re / (2.0 * g.h_n_m_s)
+    let roll = s * s * r.about_h_hat().norm_sqr() * g.about_outer_axis_roll(s).re / 2.0;
+    (roll + g.housing_pendulosity_n_m * reading_gain(r)) / g.h_n_m_s
+}
+
+/// A pendulous housing's constant tilt rate (rad/s), any heading: its weight's torque along
+/// the deck normal less its part through the inner axis (docs/physics.md#instrument-imperfections)
+/// has the mean −m_h·d·(g + 2·z_c σ²)·⟨θ'φ'⟩ and, with the loop's first-order tilt, −m_h·d·⟨β·f_E⟩:
+/// `H·b_h = −(m_h g d)·[(1 + 2 z_c σ²/g)·½Re(θ̂'·φ̂'*) + ½Re(β̂·v̂*)]`.
+pub fn housing_tilt_rate_rad_s(g: &Gimbals, r: &Rolling, x: &Response) -> f64 {
+    let k = g.housing_pendulosity_n_m;
+    let lean = 1.0 + 2.0 * r.offset_m * r.freq_rad_s.powi(2) / G_M_S2;
+    -k * (lean * mean_product(r.across_h_hat(), r.about_h_hat())
+        + mean_product(x.beta, east_lean(r)))
+        / g.h_n_m_s
+}
+
+/// v̂ = f̂_E/g = −z_c σ² φ̂'/g: the specific force's East lean at the gimbal centre.
+fn east_lean(r: &Rolling) -> C64 {
+    r.about_h_hat() * (-r.offset_m * r.freq_rad_s.powi(2) / G_M_S2)
 }
 
 /// The drift from the inner bearing's drag by H's mean tilt rate (rad/s): the housing turns
@@ -217,8 +244,7 @@ pub fn tilt_coupling_per_s(g: &Gimbals, m: &LoopModel, r: &Rolling, x: &Response
 /// East acceleration z_c·φ̈' of the gimbal centre: `s₀ = ⟨α·f_E⟩/g = ½Re(α̂·v̂*)`,
 /// `v̂ = −z_c σ² φ̂'/g`.
 pub fn reading_offset_rad(r: &Rolling, x: &Response) -> f64 {
-    let v = r.about_h_hat() * (-r.offset_m * r.freq_rad_s.powi(2) / G_M_S2);
-    mean_product(x.alpha, v)
+    mean_product(x.alpha, east_lean(r))
 }
 
 /// γ, the ideal sensor's gain for a slow tilt: the elevation of H (North, tilted by β) above
@@ -265,7 +291,8 @@ pub fn second_harmonic_tilt_at_start_rad(g: &Gimbals, r: &Rolling) -> f64 {
     let (theta, phi) = (r.across_h_hat(), r.about_h_hat());
     let cross = theta * phi;
     let chain = r.pitch_hat() * r.roll_hat();
-    let pend = g.pendulosity_kg_m / G_M_S2 * (G_M_S2 + r.offset_m * s * s).powi(2);
+    let pend = g.pendulosity_kg_m / G_M_S2 * (G_M_S2 + r.offset_m * s * s).powi(2)
+        - g.housing_pendulosity_n_m * (1.0 + 2.0 * r.offset_m * s * s / G_M_S2);
     (-0.25 * g.outer_damping_n_m_s_rad * (cross + chain).re
         - 0.5 * (theta * g.about_outer_axis_roll(s) * p * phi).re
         - 0.25 * s * (g.about_h(s) * cross).im
@@ -290,6 +317,7 @@ mod tests {
             inner_damping_n_m_s_rad: 2e-4,
             outer_damping_n_m_s_rad: 2e-4,
             pendulosity_kg_m: 2.5e-6,
+            housing_pendulosity_n_m: 0.0,
         };
         let r = Rolling {
             offset_m: 2.0,
