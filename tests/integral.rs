@@ -35,6 +35,79 @@ fn integral_case(phase_deg: f64) {
         100.0 * (fit - cf) / cf
     );
     assert!(rel(fit, cf) < 0.014, "Schuler tilt amplitude {fit}° vs closed form {cf}°");
+    // The run table's forms with the gimbals' dynamics (docs/physics.md#the-gimbals-in-the-loop):
+    // measured (Δ = 0 / 90°) drift −0.25% / −0.03%, tilt amplitude +0.01% / +0.21%, tilt mean
+    // −1.7% / −0.30%, Schuler amplitude −0.02% / +0.11%, V̂ −0.96% / −1.25%; the gimbal error's
+    // mean and amplitude within 7.5e-6 and 1.1e-4 of the larger of |cf| and 0.01°. Bounds 3×.
+    table_holds(
+        &format!("paper-integral Δ = {phase_deg}"),
+        s,
+        &[(0, 0.0075), (1, 0.0065), (2, 0.052), (3, 0.0035), (4, 3e-5), (5, 3.5e-4), (6, 0.038)],
+    );
+}
+
+/// The integral run table's rows with the gimbals' dynamics, (multibody, closed form):
+/// drift, tilt amplitude, tilt mean, Schuler amplitude, gimbal error mean and amplitude, V̂.
+fn table_rows(s: &gyro_rig::output::report::Summary) -> [(f64, f64); 7] {
+    let g = s.analytic.gimbals.as_ref().expect("the gimbals' forms hold on one harmonic");
+    [
+        (s.drift_deg_per_h.unwrap(), g.drift_deg_per_h),
+        (s.tilt_amplitude_deg.unwrap(), g.tilt_amplitude_deg),
+        (s.tilt_mean_deg.unwrap(), g.tilt_mean_deg.unwrap()),
+        (s.schuler_tilt_amplitude_deg.unwrap(), g.schuler_tilt_amplitude_deg.unwrap()),
+        (s.gimbal_error_mean_deg.unwrap(), g.gimbal_error_mean_deg),
+        (s.gimbal_error_amplitude_deg.unwrap(), g.gimbal_error_amplitude_deg),
+        (s.velocity_estimate_m_s.unwrap(), g.velocity_estimate_m_s.unwrap()),
+    ]
+}
+
+/// Each row `k` of [`table_rows`] within its bound: relative, the gimbal error's (rows 4, 5)
+/// relative to the larger of |cf| and 0.01° (its mean is near 0 at Δ = 90°).
+fn table_holds(what: &str, s: &gyro_rig::output::report::Summary, bounds: &[(usize, f64)]) {
+    let names =
+        ["drift", "tilt amplitude", "tilt mean", "Schuler", "gimbal mean", "gimbal ampl", "V̂"];
+    let rows = table_rows(s);
+    let error = |k: usize| {
+        let (mb, cf) = rows[k];
+        let scale = if k == 4 || k == 5 { cf.abs().max(0.01) } else { cf.abs() };
+        (mb - cf).abs() / scale
+    };
+    for (k, (mb, cf)) in rows.iter().enumerate() {
+        println!(
+            "{what}: {}: multibody {mb:.6e}, closed form {cf:.6e} ({:.2e})",
+            names[k],
+            error(k)
+        );
+    }
+    for &(k, bound) in bounds {
+        assert!(error(k) < bound, "{what}: {}: {:?} (bound {bound})", names[k], rows[k]);
+    }
+}
+
+/// The integral run table at a point no closed form was derived or checked at: σ = 0.85 rad/s,
+/// pitch 4° and roll 2.5° at Δ = −50°, z_c = 2.5 m, heading 120°, 8000 s (1.58 Schuler periods,
+/// so the estimator's Schuler fit and the window mean see an incomplete period). Measured: drift
+/// +0.19%, tilt amplitude +0.31%, tilt mean +0.09%, Schuler amplitude +0.11%, gimbal error mean
+/// 1e-5 (of |cf|) and amplitude 2e-4, V̂ +0.09% (43.02 against 42.99 m/s). Bounds 3×. ~33 s CPU.
+#[test]
+fn integral_table_holds_at_another_point() {
+    let out = run(&scenario(
+        "paper-integral",
+        &[
+            "motion.frequency_rad_s=0.85",
+            "motion.pitch_amplitude_deg=4",
+            "motion.roll_amplitude_deg=2.5",
+            "motion.roll_phase_deg=-50",
+            "motion.offset_m=2.5",
+            "motion.heading_deg=120",
+            "sim.duration_s=8000",
+        ],
+    ));
+    table_holds(
+        "σ = 0.85, 4°/2.5°, Δ = −50°, ψ = 120°",
+        &out.summary,
+        &[(0, 0.006), (1, 0.01), (2, 0.003), (3, 0.0035), (4, 1e-3), (5, 6e-4), (6, 0.003)],
+    );
 }
 
 #[test]
@@ -155,9 +228,21 @@ fn integral_positional_behaves_like_positional() {
     let (d0, d90) = (p0.summary.drift_deg_per_h.unwrap(), p90.summary.drift_deg_per_h.unwrap());
     println!("integral-positional: Δ = 0: {d0}, Δ = 90°: {d90} deg/h");
     // Measured 0.16% (Δ = 0) and 0.61% (Δ = 90°, the small difference of large terms, where the
-    // unmodelled gimbal terms weigh most); bounds about 3× those.
+    // gimbal terms the paper's loop leaves out weigh most); bounds about 3× those. With the
+    // gimbals' dynamics (analytic.gimbals): 6e-5 and 1.2e-4, bounds 2e-4 and 4e-4; their mean
+    // tilt (the outer bearing's drag by the drift included) 0.04% and 0.13%, bound 0.4%.
     assert!(rel(d0, p0.summary.analytic.drift_deg_per_h) < 0.005);
     assert!(rel(d90, p90.summary.analytic.drift_deg_per_h) < 0.02);
+    for (p, bound) in [(&p0, 2e-4), (&p90, 4e-4)] {
+        let g = p.summary.analytic.gimbals.as_ref().unwrap();
+        let (d, m) = (p.summary.drift_deg_per_h.unwrap(), p.summary.tilt_mean_deg.unwrap());
+        println!(
+            "gimbals: drift {d} vs {}, tilt mean {m} vs {:?}",
+            g.drift_deg_per_h, g.tilt_mean_deg
+        );
+        assert!(rel(d, g.drift_deg_per_h) < bound, "drift {d} vs {}", g.drift_deg_per_h);
+        assert!(rel(m, g.tilt_mean_deg.unwrap()) < 0.004, "tilt mean {m} vs {:?}", g.tilt_mean_deg);
+    }
     assert!(rel(d0.abs(), 5.2) < 0.10, "Δ = 0 is the paper's 5.2 deg/h");
     assert!(d90.abs() < 0.2 * 5.2, "Δ = 90° is far below the paper's stated 5.2 deg/h: {d90}");
     // The integrator holds the turning level frame's torque: V̂ measured 0.19% below 100 m/s
