@@ -18,12 +18,12 @@ fn integral_case(phase_deg: f64) {
         "integral Δ = {phase_deg}: drift {drift} deg/h, swing {swing}°, closed form {}",
         s.analytic.drift_deg_per_h
     );
-    assert!(s.sim_time_s >= 2.0 * schuler_period_s(), "needs two Schuler periods");
+    assert!(s.head.sim_time_s >= 2.0 * schuler_period_s(), "needs two Schuler periods");
     // Measured −0.0087 (Δ = 0) and +0.0042 deg/h (Δ = 90°) against a closed form of ≤ 1e-4:
     // 600× below the positional drift; bound 0.027 deg/h, 3× the larger.
     assert!(drift.abs() < 0.027, "integral drift {drift} deg/h");
     assert!(swing <= 0.06, "azimuth swing {swing}°");
-    assert!(!s.diverged);
+    assert!(!s.head.diverged);
     // The Schuler-period tilt oscillation against its closed form |b|/ω_s (the rectification
     // rate b of the complete formula, docs/physics.md#gimbal-rectification): measured +0.36%
     // (Δ = 0, 0.2137° against 0.2129°) and +0.45% (Δ = 90°, 0.2321° against 0.2311°); bound
@@ -48,7 +48,7 @@ fn integral_case(phase_deg: f64) {
 
 /// The integral run table's rows with the gimbals' dynamics, (multibody, closed form):
 /// drift, tilt amplitude, tilt mean, Schuler amplitude, gimbal error mean and amplitude, V̂.
-fn table_rows(s: &gyro_rig::output::report::Summary) -> [(f64, f64); 7] {
+fn table_rows(s: &gyro_rig::instruments::directional_gyro::summary::Summary) -> [(f64, f64); 7] {
     let g = s.analytic.gimbals.as_ref().expect("the gimbals' forms hold on one harmonic");
     [
         (s.drift_deg_per_h.unwrap(), g.drift_deg_per_h),
@@ -63,7 +63,7 @@ fn table_rows(s: &gyro_rig::output::report::Summary) -> [(f64, f64); 7] {
 
 /// Each row `k` of [`table_rows`] within its bound: relative, the gimbal error's (rows 4, 5)
 /// relative to the larger of |cf| and 0.01° (its mean is near 0 at Δ = 90°).
-fn table_holds(what: &str, s: &gyro_rig::output::report::Summary, bounds: &[(usize, f64)]) {
+fn table_holds(what: &str, s: &gyro_rig::instruments::directional_gyro::summary::Summary, bounds: &[(usize, f64)]) {
     let names =
         ["drift", "tilt amplitude", "tilt mean", "Schuler", "gimbal mean", "gimbal ampl", "V̂"];
     let rows = table_rows(s);
@@ -204,7 +204,7 @@ fn maneuver_positional_follows_apparent_vertical_integral_does_not() {
             .min_by(|x, y| (x.t_s - t).abs().total_cmp(&(y.t_s - t).abs()))
             .unwrap()
     };
-    for t in [60.0, int.summary.sim_time_s] {
+    for t in [60.0, int.summary.head.sim_time_s] {
         let o = at(t);
         println!(
             "t = {}: V̂ = {} m/s, V = {} m/s",
@@ -213,7 +213,7 @@ fn maneuver_positional_follows_apparent_vertical_integral_does_not() {
         assert!(rel(o.velocity_estimate_m_s, o.true_speed_m_s) < 0.02);
     }
     let s = &int.summary;
-    assert!(rel(s.velocity_estimate_m_s.unwrap(), s.true_speed_m_s) < 0.02);
+    assert!(rel(s.velocity_estimate_m_s.unwrap(), s.head.true_speed_m_s) < 0.02);
 }
 
 /// Integral-positional at V = 100 m/s. The paper's text claims 5.2 deg/h at Δ = 90°

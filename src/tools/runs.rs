@@ -3,7 +3,7 @@
 //! two runs, in the scenario and in every number of the summary.
 
 use crate::output::history;
-use crate::output::report::{NA, num};
+use crate::output::table::{NA, num};
 use serde_json::Value;
 use std::path::Path;
 
