@@ -11,6 +11,7 @@ use crate::estimate::drift;
 use crate::instruments::directional_gyro::theory::analytic::{
     self, Instrument, LoopModel, Rolling,
 };
+use crate::instruments::directional_gyro::theory::gimbal_forms::{PaperForms, gimbal_forms};
 use crate::instruments::directional_gyro::theory::turn::TurnPlan;
 use crate::instruments::directional_gyro::theory::validity;
 use crate::motion::DeckMotion;
@@ -205,6 +206,17 @@ pub fn analytic_summary(s: &Resolved, g: &Instrument) -> AnalyticSummary {
     }
 }
 
+/// What the forms with the gimbals' dynamics take from the closed forms `a` of scenario `s`.
+fn paper_forms(s: &Resolved, a: &AnalyticSummary) -> PaperForms {
+    PaperForms {
+        drift_deg_per_h: a.reference().0,
+        tilt_mean_deg: a.tilt_mean_deg,
+        tilt_rate_deg_per_h: a.tilt_rate_deg_per_h,
+        housing_offset_tilt_rate_deg_per_h: a.housing_offset_tilt_rate_deg_per_h,
+        loop_model: summary_loop(&s.correction, s.plant.timestep_s),
+    }
+}
+
 /// The linear loop of a scenario as the rig runs it: its gains and, for a digital controller
 /// (`correction.sample_hz`), the hold's extra delay (T − dt)/2 beyond the every-step loop's
 /// mid-step hold (docs/physics.md#the-digital-controller). The pendulum's lag is added where a
@@ -298,7 +310,11 @@ pub fn closed_forms(scenario: &Resolved, ins: &Instrument) -> AnalyticSummary {
         a.tilt_mean_deg = None;
         a.null_because = Some(why);
     }
-    a.gimbals = crate::instruments::directional_gyro::theory::gimbal_forms::gimbal_forms(scenario, ins, &a);
+    a.gimbals = a
+        .null_because
+        .is_none()
+        .then(|| gimbal_forms(scenario, ins, &paper_forms(scenario, &a)))
+        .flatten();
     a
 }
 

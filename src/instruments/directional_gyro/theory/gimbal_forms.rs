@@ -8,11 +8,12 @@
 use crate::base::units::{EARTH_RADIUS_M, G_M_S2, deg, deg_per_h, rad};
 use crate::config::resolve::{Resolved, SensorKind};
 use crate::estimate::drift;
-use crate::motion::DeckMotion;
-use crate::instruments::directional_gyro::theory::analytic::{self, Instrument, LoopModel, Rolling};
-use crate::instruments::directional_gyro::theory::closed_forms::{AnalyticSummary, summary_loop};
+use crate::instruments::directional_gyro::theory::analytic::{
+    self, Instrument, LoopModel, Rolling,
+};
 use crate::instruments::directional_gyro::theory::gimbal_loop::{self as gl, Gimbals, Response};
 use crate::instruments::directional_gyro::theory::slow_loop::SlowLoop;
+use crate::motion::DeckMotion;
 use serde::Serialize;
 
 /// The closed forms of a run's table with the gimbals' dynamics (deg, deg/h, m/s).
@@ -47,20 +48,34 @@ pub struct GimbalForms {
     pub gimbal_error_amplitude_deg: f64,
 }
 
-/// The forms for scenario `s` on instrument `ins`, completing its closed forms `a`
-/// ([`crate::instruments::directional_gyro::theory::closed_forms::closed_forms`]); `None` where they do not apply: several
-/// harmonics or a recorded motion, a still deck, bearing friction (not viscous), or where the
-/// loop's own forms are null.
-pub fn gimbal_forms(s: &Resolved, ins: &Instrument, a: &AnalyticSummary) -> Option<GimbalForms> {
+/// What the forms take from the run's other closed forms
+/// (crate::instruments::directional_gyro::theory::closed_forms): the drift the run table
+/// compares with, the mean tilt, the tilt rate and a pendulous housing's part of it, and the
+/// loop (the correction law with its sample-and-hold).
+#[derive(Debug, Clone)]
+pub struct PaperForms {
+    /// The reference drift (deg/h): with the pendulum's lag for the pendulum sensor.
+    pub drift_deg_per_h: f64,
+    pub tilt_mean_deg: Option<f64>,
+    pub tilt_rate_deg_per_h: f64,
+    pub housing_offset_tilt_rate_deg_per_h: Option<f64>,
+    pub loop_model: LoopModel,
+}
+
+/// The forms for scenario `s` on instrument `ins`, completing its closed forms `a`; `None`
+/// where they do not apply: several harmonics or a recorded motion, a still deck, bearing
+/// friction (not viscous). (The caller leaves them out where the loop's own forms are null.)
+pub fn gimbal_forms(s: &Resolved, ins: &Instrument, a: &PaperForms) -> Option<GimbalForms> {
     let r0 = Rolling::single(&s.deck)
         .filter(|r| r.freq_rad_s > 0.0 && (r.pitch_amp_rad != 0.0 || r.roll_amp_rad != 0.0))?;
     let gy = &s.plant.gyro;
-    if a.null_because.is_some() || gy.outer_friction_n_m > 0.0 || gy.inner_friction_n_m > 0.0 {
+    if gy.outer_friction_n_m > 0.0 || gy.inner_friction_n_m > 0.0 {
         return None;
     }
     let housing = ins.housing_mass_kg * G_M_S2 * gy.housing_offset_along_normal_m;
     let g = Gimbals { housing_pendulosity_n_m: housing, ..Gimbals::of(ins) };
-    let lm = summary_loop(&s.correction, s.plant.timestep_s)
+    let lm = a
+        .loop_model
         .with_sensor(s.sensor.kind, (ins.pendulum_freq_rad_s, ins.pendulum_damping_ratio));
     let motion = DeckMotion::of(s);
     let window = drift::window(s.span.settle_s, s.span.duration_s, motion.period_s());
@@ -69,7 +84,7 @@ pub fn gimbal_forms(s: &Resolved, ins: &Instrument, a: &AnalyticSummary) -> Opti
     // the gimbals' part, for the rolling as seen from H.
     // A pendulous housing's drift is taken here at the apparent tilt the loop holds (below),
     // in place of the summary's at its mean tilt.
-    let (reference_deg_per_h, _, _) = a.reference();
+    let reference_deg_per_h = a.drift_deg_per_h;
     let housing_at_mean = a.tilt_mean_deg.map_or(0.0, |m| housing * rad(m) / ins.h_n_m_s);
     let rest =
         reference_deg_per_h / deg_per_h(1.0) - analytic::drift_rad_s(&lm, &r0) - housing_at_mean;
@@ -105,7 +120,10 @@ pub fn gimbal_forms(s: &Resolved, ins: &Instrument, a: &AnalyticSummary) -> Opti
         let (_, x_end) = slow.state_at(start, end);
         let forced = (x_hat * nalgebra::Complex::from_polar(1.0, r.freq_rad_s * end)).im;
         motion.north_speed_m_s(end)
-            + crate::instruments::directional_gyro::theory::gains::velocity_from_integral_m_s(lm.kappa_per_s2, x_end + forced)
+            + crate::instruments::directional_gyro::theory::gains::velocity_from_integral_m_s(
+                lm.kappa_per_s2,
+                x_end + forced,
+            )
     });
     // The tilt at σ with H at its mean slow tilt over the window.
     let (_, beta_per_tilt) = gl::tilted_response(&g, &lm, &r);
