@@ -347,3 +347,73 @@ fn every_printed_closed_form_holds_or_is_null() {
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+/// The gyro's former discrepancies, each beside the measurement that isolates its mechanism
+/// (docs/physics.md#the-gimbals-in-the-loop). Six 300-s positional runs, about 8 s CPU.
+///
+/// - The positional mean tilt 2.1% beyond the paper's loop's b/ε: the outer bearing's drag by
+///   the drift, c_o·ω/H. With the bearing's damping switched off the paper's loop holds it
+///   (measured 2.9e-4), with it on the gimbals' form does (1.7e-4) while the paper's loop
+///   misses by 2.06%. Bounds 1e-3 of the value: 3× the measured errors is below the mean's
+///   resolution, its standard error 1.1e-3 of it (`tilt_mean_std_error_deg`).
+/// - The pendulous housing's drift at Δ = 90°, 10% off the leading-order form (which takes its
+///   weight with the mean tilt alone): its own torque at σ swings H in azimuth, and that swing
+///   drifts H as the inner bearing's does. The housing's part of the drift (the run with it
+///   less the run without: the term switched on) against the gimbals' form's: measured 0.16% at
+///   d = 1 mm, and 0.17% at a point no form was derived at (d = −2 mm, σ = 0.8 rad/s, 2°/3.5°
+///   at Δ = 60°, heading 30°); bounds 5e-3. The leading-order form's 10% is asserted too.
+#[test]
+fn former_discrepancies_close_with_their_mechanism() {
+    let far = [
+        "motion.frequency_rad_s=0.8",
+        "motion.pitch_amplitude_deg=2",
+        "motion.roll_amplitude_deg=3.5",
+        "motion.roll_phase_deg=60",
+        "motion.heading_deg=30",
+    ];
+    let with = |base: &[&'static str], more: &[&'static str]| {
+        let mut v = base.to_vec();
+        v.extend_from_slice(more);
+        common::scenario("paper-positional-phase0", &v)
+    };
+    let scenarios = vec![
+        with(&[], &[]),
+        with(&[], &["gyro.outer_damping_n_m_s_rad=0"]),
+        with(&["motion.roll_phase_deg=90"], &[]),
+        with(&["motion.roll_phase_deg=90"], &["gyro.housing_offset_along_normal_m=1e-3"]),
+        with(&far, &[]),
+        with(&far, &["gyro.housing_offset_along_normal_m=-2e-3"]),
+    ];
+    let outs: Vec<Summary> = common::run_all(&scenarios).into_iter().map(|o| o.summary).collect();
+    let g = |s: &Summary| s.analytic.gimbals.clone().expect("one harmonic, straight: the forms");
+    let rel = |a: f64, b: f64| (a - b).abs() / b.abs();
+
+    let (on, off) = (&outs[0], &outs[1]);
+    let mean = |s: &Summary| s.tilt_mean_deg.unwrap();
+    let paper = |s: &Summary| s.analytic.tilt_mean_deg.unwrap();
+    println!(
+        "positional mean tilt: c_o on {} (paper's loop {}, gimbals {:?}); c_o = 0 {} (paper's loop {})",
+        mean(on),
+        paper(on),
+        g(on).tilt_mean_deg,
+        mean(off),
+        paper(off)
+    );
+    assert!(rel(mean(on), paper(on)) > 0.01, "the drag's 2.1% is there: {}", mean(on));
+    assert!(rel(mean(on), g(on).tilt_mean_deg.unwrap()) < 1e-3, "gimbals' mean tilt");
+    assert!(rel(mean(off), paper(off)) < 1e-3, "without the outer bearing's drag");
+
+    for (what, plain, housing) in
+        [("d = 1 mm, Δ = 90°", 2, 3), ("d = −2 mm, σ = 0.8, Δ = 60°, ψ = 30°", 4, 5)]
+    {
+        let (p, h) = (&outs[plain], &outs[housing]);
+        let drift = h.drift_deg_per_h.unwrap() - p.drift_deg_per_h.unwrap();
+        let cf = g(h).drift_deg_per_h - g(p).drift_deg_per_h;
+        let leading = h.analytic.drift_deg_per_h - p.analytic.drift_deg_per_h;
+        println!("housing's drift, {what}: {drift} (gimbals {cf}, leading order {leading}) deg/h");
+        assert!(rel(drift, cf) < 5e-3, "{what}: {drift} vs {cf}");
+        if plain == 2 {
+            assert!(rel(drift, leading) > 0.05, "{what}: the leading order's 10%: {leading}");
+        }
+    }
+}

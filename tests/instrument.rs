@@ -224,8 +224,8 @@ fn housing_offset_tilts_and_drifts() {
     assert!(rel(tilt, tilt_cf) < 5e-3, "{tilt} vs {tilt_cf}");
     assert!(rel(drift, drift_cf) < 5e-3, "{drift} vs {drift_cf}");
     // At Δ = 90° the extra tilt measured 0.02% of the Δ = 0 value; bound 1%. (The drift there,
-    // −0.285 deg/h against −0.317 from the mean tilt alone, is left untested: terms of the
-    // housing's azimuth swing at σ, not in the closed form, make up the 10%.)
+    // −0.285 deg/h against −0.317 from the mean tilt alone, is the housing's azimuth swing at σ:
+    // held against the forms with the gimbals' dynamics in tests/composition.rs.)
     let (tilt90, _, _, _) = rates[1];
     assert!(tilt90.abs() < 0.01 * tilt_cf.abs(), "{tilt90}");
 }

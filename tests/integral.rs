@@ -63,7 +63,11 @@ fn table_rows(s: &gyro_rig::instruments::directional_gyro::summary::Summary) -> 
 
 /// Each row `k` of [`table_rows`] within its bound: relative, the gimbal error's (rows 4, 5)
 /// relative to the larger of |cf| and 0.01° (its mean is near 0 at Δ = 90°).
-fn table_holds(what: &str, s: &gyro_rig::instruments::directional_gyro::summary::Summary, bounds: &[(usize, f64)]) {
+fn table_holds(
+    what: &str,
+    s: &gyro_rig::instruments::directional_gyro::summary::Summary,
+    bounds: &[(usize, f64)],
+) {
     let names =
         ["drift", "tilt amplitude", "tilt mean", "Schuler", "gimbal mean", "gimbal ampl", "V̂"];
     let rows = table_rows(s);
@@ -107,6 +111,33 @@ fn integral_table_holds_at_another_point() {
         "σ = 0.85, 4°/2.5°, Δ = −50°, ψ = 120°",
         &out.summary,
         &[(0, 0.006), (1, 0.01), (2, 0.003), (3, 0.0035), (4, 1e-3), (5, 6e-4), (6, 0.003)],
+    );
+}
+
+/// The integral run table at a second point no closed form was derived or checked at: σ = 1.2
+/// rad/s, pitch 2° and roll 3° at Δ = 135°, z_c = 3 m, heading 250°, 6000 s (1.2 Schuler
+/// periods; the loop holds a −0.026° mean tilt there and V̂ reads −27 m/s). Measured: drift
+/// −0.18%, tilt amplitude −0.026%, tilt mean 4.7e-6, Schuler amplitude −0.015%, gimbal error
+/// mean 4.6e-5 (of 0.01°) and amplitude 5.2e-4, V̂ 4.3e-5. Bounds 3×, the tilt mean's 3e-5:
+/// 3× its error is at the mean's resolution (standard error 1.4e-5 of it). ~21 s CPU.
+#[test]
+fn integral_table_holds_at_a_second_point() {
+    let out = run(&scenario(
+        "paper-integral",
+        &[
+            "motion.frequency_rad_s=1.2",
+            "motion.pitch_amplitude_deg=2",
+            "motion.roll_amplitude_deg=3",
+            "motion.roll_phase_deg=135",
+            "motion.offset_m=3",
+            "motion.heading_deg=250",
+            "sim.duration_s=6000",
+        ],
+    ));
+    table_holds(
+        "σ = 1.2, 2°/3°, Δ = 135°, ψ = 250°",
+        &out.summary,
+        &[(0, 0.0055), (1, 8e-4), (2, 3e-5), (3, 4.5e-4), (4, 1.4e-4), (5, 1.6e-3), (6, 1.3e-4)],
     );
 }
 
