@@ -645,12 +645,16 @@ pub fn summarise(rig: &Rig, est: Option<&Estimates>) -> Summary {
         drift_deg_per_h: est.map(|e| deg_per_h(e.drift_rad_s)),
         drift_std_error_deg_per_h: est.map(|e| deg_per_h(e.drift_std_error_rad_s)),
         tilt_amplitude_deg: est.map(|e| deg(e.tilt_amplitude_rad)),
+        tilt_amplitude_std_error_deg: est.and_then(|e| e.tilt_amplitude_std_error_rad.map(deg)),
         azimuth_swing_deg: est.map(|e| deg(e.azimuth_swing_rad)),
         tilt_mean_deg: est.map(|e| deg(e.tilt_mean_rad)),
+        tilt_mean_std_error_deg: est.map(|e| deg(e.tilt_mean_std_error_rad)),
         tilt_rate_deg_per_h: est.map(|e| deg_per_h(e.tilt_rate_rad_s)),
         gimbal_error_mean_deg: gimbal.map(|g| deg(g.0)),
         gimbal_error_amplitude_deg: gimbal.map(|g| deg(g.1)),
         schuler_tilt_amplitude_deg: est.and_then(|e| e.schuler_tilt_amplitude_rad.map(deg)),
+        schuler_tilt_amplitude_std_error_deg: est
+            .and_then(|e| e.schuler_tilt_amplitude_std_error_rad.map(deg)),
         // The compensation torque precesses α at −H·Ω_v/H = −Ω_v; add it back.
         drift_without_compensation_deg_per_h: est.map(|e| {
             deg_per_h(e.drift_rad_s + if compensated { rig.earth_vertical_rate_rad_s } else { 0.0 })
@@ -711,10 +715,15 @@ fn turn_summary(rig: &Rig) -> Option<TurnSummary> {
     let smp = &rig.samples;
     let end_s = rig.steps as f64 * rig.dt_s;
     let window = plan.window_s.filter(|w| w.1 <= end_s + 0.5 * rig.dt_s);
-    let r = plan.turn.rate_rad_s.abs();
-    let fit =
-        |y: &[f64]| window.and_then(|(a, b)| drift::fit_trend(&smp.t_s, y, a, b, &[r, 2.0 * r]));
-    let (alpha, beta) = (fit(&smp.alpha_rad), fit(&smp.beta_rad));
+    let fit = |y: &[f64], r: f64| {
+        window.and_then(|(a, b)| drift::fit_trend(&smp.t_s, y, a, b, &[r, 2.0 * r]))
+    };
+    let alpha = fit(&smp.alpha_rad, plan.turn.rate_rad_s.abs());
+    // The tilt follows the apparent vertical's turn relative to H, at the heading's rate less
+    // H's drift: fitted at the heading's rate alone, a steep turn's swing would leak into its
+    // mean (docs/physics.md#turns).
+    let relative = (plan.turn.rate_rad_s - alpha.as_ref().map_or(0.0, |f| f.slope)).abs();
+    let beta = fit(&smp.beta_rad, relative);
     let gimbal = window.and_then(|w| gimbal_error_stats(smp, w));
     // The sample nearest a time, when the run got there.
     let at = |t: f64| {

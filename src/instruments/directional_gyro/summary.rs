@@ -3,12 +3,13 @@
 
 use crate::instrument::summary::{Head, InstrumentSummary};
 use crate::output::provenance::Provenance;
-use crate::output::table::{DIFF_LEGEND, NA, num, quantity_row, table_header};
+use crate::output::table::{DIFF_LEGEND, NA, RESOLUTION_LEGEND, num, resolved_row, table_header};
 use serde::Serialize;
 
 pub use crate::instruments::directional_gyro::theory::closed_forms::{
     AnalyticSummary, TurnAnalytic,
 };
+pub use crate::instruments::directional_gyro::theory::gimbal_forms::GimbalForms;
 
 /// Instrument parameters as simulated.
 #[derive(Debug, Clone, Serialize, PartialEq)]
@@ -39,8 +40,13 @@ pub struct Summary {
     /// since they are correlated from sample to sample (docs/cli.md#summary-json).
     pub drift_std_error_deg_per_h: Option<f64>,
     pub tilt_amplitude_deg: Option<f64>,
+    /// Standard error of `tilt_amplitude_deg` from the fit's residuals (deg), where it is a
+    /// fitted amplitude: the resolution the run table prints beside it.
+    pub tilt_amplitude_std_error_deg: Option<f64>,
     pub azimuth_swing_deg: Option<f64>,
     pub tilt_mean_deg: Option<f64>,
+    /// The resolution of `tilt_mean_deg` (deg): the RMS of β's fit residuals over √n.
+    pub tilt_mean_std_error_deg: Option<f64>,
     /// Slope of β over the estimation window (deg/h), rolling harmonics fitted alongside.
     pub tilt_rate_deg_per_h: Option<f64>,
     /// Gimbal (Cardan) error e = outer-gimbal heading minus the heading a level instrument
@@ -49,6 +55,8 @@ pub struct Summary {
     pub gimbal_error_amplitude_deg: Option<f64>,
     /// Amplitude of β's Schuler-period oscillation (deg), integral modes over ≥ 1 period.
     pub schuler_tilt_amplitude_deg: Option<f64>,
+    /// Its standard error from the fit's residuals (deg).
+    pub schuler_tilt_amplitude_std_error_deg: Option<f64>,
     /// Drift with the latitude-compensation torque's precession removed (deg/h): what the
     /// instrument would show without compensation. Equal to the drift when it is off.
     pub drift_without_compensation_deg_per_h: Option<f64>,
@@ -75,12 +83,18 @@ struct View<'a> {
     drift_deg_per_h: Option<f64>,
     drift_std_error_deg_per_h: Option<f64>,
     tilt_amplitude_deg: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    tilt_amplitude_std_error_deg: Option<f64>,
     azimuth_swing_deg: Option<f64>,
     tilt_mean_deg: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    tilt_mean_std_error_deg: Option<f64>,
     tilt_rate_deg_per_h: Option<f64>,
     gimbal_error_mean_deg: Option<f64>,
     gimbal_error_amplitude_deg: Option<f64>,
     schuler_tilt_amplitude_deg: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    schuler_tilt_amplitude_std_error_deg: Option<f64>,
     drift_without_compensation_deg_per_h: Option<f64>,
     velocity_error_m_s: Option<f64>,
     velocity_estimate_m_s: Option<f64>,
@@ -121,12 +135,15 @@ impl Serialize for Summary {
             drift_deg_per_h: self.drift_deg_per_h,
             drift_std_error_deg_per_h: self.drift_std_error_deg_per_h,
             tilt_amplitude_deg: self.tilt_amplitude_deg,
+            tilt_amplitude_std_error_deg: self.tilt_amplitude_std_error_deg,
             azimuth_swing_deg: self.azimuth_swing_deg,
             tilt_mean_deg: self.tilt_mean_deg,
+            tilt_mean_std_error_deg: self.tilt_mean_std_error_deg,
             tilt_rate_deg_per_h: self.tilt_rate_deg_per_h,
             gimbal_error_mean_deg: self.gimbal_error_mean_deg,
             gimbal_error_amplitude_deg: self.gimbal_error_amplitude_deg,
             schuler_tilt_amplitude_deg: self.schuler_tilt_amplitude_deg,
+            schuler_tilt_amplitude_std_error_deg: self.schuler_tilt_amplitude_std_error_deg,
             drift_without_compensation_deg_per_h: self.drift_without_compensation_deg_per_h,
             velocity_error_m_s: self.velocity_error_m_s,
             velocity_estimate_m_s: self.velocity_estimate_m_s,
@@ -218,29 +235,52 @@ impl Summary {
     pub fn table(&self) -> String {
         let mut s = String::new();
         let (drift_ref, tilt_ref, ref_name) = self.reference();
+        // The forms with the gimbals' dynamics where they apply (one harmonic, straight course),
+        // else the paper's loop with the free gyro's rectification.
+        let g = self.analytic.gimbals.as_ref();
+        let with_g =
+            |f: fn(&GimbalForms) -> Option<f64>, otherwise: Option<f64>| g.map_or(otherwise, f);
         s += &format!(
             "scenario  {}  (mode {}, sensor {})\n",
             self.head.scenario, self.mode, self.sensor
         );
         s += &self.head.timing_line();
-        let row = |name: &str, mb: Option<f64>, cf: Option<f64>| quantity_row(26, name, mb, cf);
+        let row = |name: &str, mb: Option<f64>, res: Option<f64>, cf: Option<f64>| {
+            resolved_row(26, name, mb, res, cf)
+        };
         s += &table_header(26);
-        s += &row("drift (deg/h)", self.drift_deg_per_h, Some(drift_ref));
-        s += &row("tilt amplitude (deg)", self.tilt_amplitude_deg, Some(tilt_ref));
-        s += &row("azimuth swing (deg)", self.azimuth_swing_deg, None);
+        s += &row(
+            "drift (deg/h)",
+            self.drift_deg_per_h,
+            self.drift_std_error_deg_per_h,
+            with_g(|g| Some(g.drift_deg_per_h), Some(drift_ref)),
+        );
+        s += &row(
+            "tilt amplitude (deg)",
+            self.tilt_amplitude_deg,
+            self.tilt_amplitude_std_error_deg,
+            with_g(|g| Some(g.tilt_amplitude_deg), Some(tilt_ref)),
+        );
+        s += &row("azimuth swing (deg)", self.azimuth_swing_deg, None, None);
         // The free gyro's tilt rate is the closed form of an uncorrected loop; a corrected one
         // holds a mean tilt instead (its closed form null where it does not hold).
         let corrected =
             self.head.provenance.scenario.pointer("/correction/mode").and_then(|m| m.as_str())
                 != Some("none");
-        match self.analytic.tilt_mean_deg {
-            Some(a) => s += &row("tilt mean (deg)", self.tilt_mean_deg, Some(a)),
-            None if corrected => s += &row("tilt mean (deg)", self.tilt_mean_deg, None),
+        let tilt_mean = with_g(|g| g.tilt_mean_deg, self.analytic.tilt_mean_deg);
+        let mean_res = self.tilt_mean_std_error_deg;
+        match tilt_mean {
+            Some(a) => s += &row("tilt mean (deg)", self.tilt_mean_deg, mean_res, Some(a)),
+            None if corrected => s += &row("tilt mean (deg)", self.tilt_mean_deg, mean_res, None),
             None => {
                 s += &row(
                     "tilt rate (deg/h)",
                     self.tilt_rate_deg_per_h,
-                    Some(self.analytic.tilt_rate_deg_per_h),
+                    None,
+                    with_g(
+                        |g| Some(g.tilt_rate_deg_per_h),
+                        Some(self.analytic.tilt_rate_deg_per_h),
+                    ),
                 )
             }
         }
@@ -248,23 +288,38 @@ impl Summary {
             s += &row(
                 "Schuler tilt ampl. (deg)",
                 self.schuler_tilt_amplitude_deg,
-                self.analytic.schuler_tilt_amplitude_deg,
+                self.schuler_tilt_amplitude_std_error_deg,
+                with_g(|g| g.schuler_tilt_amplitude_deg, self.analytic.schuler_tilt_amplitude_deg),
             );
         }
         if self.gimbal_error_amplitude_deg.is_some_and(|g| g > 0.0) {
+            let finite = |v: f64| Some(v).filter(|v| v.is_finite());
             s += &row(
                 "gimbal error mean (deg)",
                 self.gimbal_error_mean_deg,
-                Some(self.analytic.gimbal_error_mean_deg).filter(|v| v.is_finite()),
+                None,
+                with_g(
+                    |g| Some(g.gimbal_error_mean_deg),
+                    finite(self.analytic.gimbal_error_mean_deg),
+                ),
             );
             s += &row(
                 "gimbal error ampl. (deg)",
                 self.gimbal_error_amplitude_deg,
-                Some(self.analytic.gimbal_error_amplitude_deg).filter(|v| v.is_finite()),
+                None,
+                with_g(
+                    |g| Some(g.gimbal_error_amplitude_deg),
+                    finite(self.analytic.gimbal_error_amplitude_deg),
+                ),
             );
         }
         if let Some(v) = self.velocity_estimate_m_s {
-            s += &row("velocity V̂_N (m/s)", Some(v), self.analytic.velocity_estimate_m_s);
+            s += &row(
+                "velocity V̂_N (m/s)",
+                Some(v),
+                None,
+                with_g(|g| g.velocity_estimate_m_s, self.analytic.velocity_estimate_m_s),
+            );
             s += &format!("{:<26} {:>12}\n", "true V_N (m/s)", num(Some(self.head.true_speed_m_s)));
         }
         if let Some(t) = &self.turn {
@@ -279,22 +334,35 @@ impl Summary {
                 ))
             );
             let a = &t.analytic;
-            s += &row("turn drift (deg/h)", t.drift_deg_per_h, a.drift_deg_per_h);
-            s += &row("turn tilt ampl. (deg)", t.tilt_amplitude_deg, a.tilt_amplitude_deg);
+            s += &row("turn drift (deg/h)", t.drift_deg_per_h, None, a.drift_deg_per_h);
+            s += &row("turn tilt ampl. (deg)", t.tilt_amplitude_deg, None, a.tilt_amplitude_deg);
             s += &row(
                 "turn tilt mean (deg)",
                 t.tilt_mean_deg,
+                None,
                 a.tilt_mean_deg.filter(|v| v.is_finite()),
             );
-            s += &row("turn gimbal err. mean", t.gimbal_error_mean_deg, a.gimbal_error_mean_deg);
+            s += &row(
+                "turn gimbal err. mean",
+                t.gimbal_error_mean_deg,
+                None,
+                a.gimbal_error_mean_deg,
+            );
             s += &row(
                 "turn gimbal err. ampl.",
                 t.gimbal_error_amplitude_deg,
+                None,
                 a.gimbal_error_amplitude_deg,
             );
-            s += &row("turn: α change (deg)", t.azimuth_change_deg, None);
+            s += &row("turn: α change (deg)", t.azimuth_change_deg, None, None);
         }
-        s += &format!("reference: closed form, {ref_name}\n{DIFF_LEGEND}; {NA}: not applicable\n");
+        let reference = match g {
+            Some(_) => format!("with the gimbals' dynamics (analytic.gimbals), {ref_name}"),
+            None => ref_name.to_string(),
+        };
+        s += &format!(
+            "reference: closed form, {reference}\n{DIFF_LEGEND}; {NA}: not applicable\n{RESOLUTION_LEGEND}\n"
+        );
         s += &self.head.footer();
         s
     }

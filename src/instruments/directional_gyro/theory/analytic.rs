@@ -76,6 +76,12 @@ pub struct Instrument {
     pub inner_damping_n_m_s_rad: f64,
     /// Outer-bearing viscous damping c_o (N·m·s/rad): the drag of a turning deck.
     pub outer_damping_n_m_s_rad: f64,
+    /// Inertias about the inner axis (housing, rotor, pendulum) and the outer axis (the outer
+    /// gimbal and all it carries), and the outer gimbal's own part of the latter (kg·m²): the
+    /// gimbals' dynamics in the loop (crate::instruments::directional_gyro::theory::gimbal_loop).
+    pub inner_inertia_kg_m2: f64,
+    pub outer_inertia_kg_m2: f64,
+    pub outer_gimbal_inertia_kg_m2: f64,
     /// The pendulum's natural frequency (rad/s) and damping ratio: its lag as a sensor.
     pub pendulum_freq_rad_s: f64,
     pub pendulum_damping_ratio: f64,
@@ -631,7 +637,7 @@ pub fn integral_time_constant_s(m: &LoopModel) -> Option<f64> {
 pub struct BiasResponse {
     /// Mean β over the window (rad).
     pub tilt_mean_rad: f64,
-    /// Integral modes: V̂_N at t1 (m/s), `V_N + R·κ·x(t1)`.
+    /// Integral modes: V̂_N at the run's end (m/s), `V_N + R·κ·x(t_end)`.
     pub velocity_estimate_m_s: Option<f64>,
     /// Integral modes with ε > 0: the limit V̂_N → V_N + R·b.
     pub velocity_limit_m_s: Option<f64>,
@@ -640,13 +646,14 @@ pub struct BiasResponse {
 }
 
 /// With `start` = (β₀, x₀) the free transient's initial state (the initial tilt, less the
-/// forced response's start values, [`forced_response_at`]).
+/// forced response's start values, [`forced_response_at`]); V̂ at the run's end `end_s`.
 pub fn bias_response(
     m: &LoopModel,
     b_rad_s: f64,
     start: (f64, f64),
     north_speed_m_s: f64,
     window_s: (f64, f64),
+    end_s: f64,
     mode: Mode,
 ) -> BiasResponse {
     let beta0_rad = start.0;
@@ -655,10 +662,11 @@ pub fn bias_response(
     let (t0, t1) = window_s;
     let (_, x0) = constant_rate_response_from(m, d, start, t0);
     let (_, x1) = constant_rate_response_from(m, d, start, t1);
+    let (_, x_end) = constant_rate_response_from(m, d, start, end_s);
     BiasResponse {
         tilt_mean_rad: (x1 - x0) / (t1 - t0),
         velocity_estimate_m_s: integral
-            .then_some(north_speed_m_s + EARTH_RADIUS_M * m.kappa_per_s2 * x1),
+            .then_some(north_speed_m_s + EARTH_RADIUS_M * m.kappa_per_s2 * x_end),
         velocity_limit_m_s: (integral && m.eps_per_s > 0.0)
             .then_some(north_speed_m_s + EARTH_RADIUS_M * b_rad_s),
         schuler_tilt_amplitude_rad: (integral && m.eps_per_s == 0.0)
@@ -666,18 +674,20 @@ pub fn bias_response(
     }
 }
 
-/// Cardan (gimbal) error, exact: the heading the outer gimbal indicates minus the heading a
-/// level instrument with the same H indicates (rad), for H level at azimuth α_H and the deck at
-/// heading ψ, pitch θ, roll φ (docs/physics.md#gimbal-error). With h_d = R_deckᵀ·h the housing
-/// axis in deck coordinates, the outer gimbal stands at q_o = atan2(−h_d,x, h_d,y); the level
-/// instrument reads ψ − α_H.
+/// Cardan (gimbal) error, exact: the heading the outer gimbal indicates minus the heading a level
+/// instrument with the same H indicates (rad), for H at azimuth α_H and elevation β_H and the
+/// deck at heading ψ, pitch θ, roll φ (docs/physics.md#gimbal-error). With h_d = R_deckᵀ·h the
+/// housing axis in deck coordinates, the outer gimbal stands at q_o = atan2(−h_d,x, h_d,y)
+/// whatever the inner gimbal's angle; the level instrument reads ψ − α_H.
 pub fn gimbal_error_rad(
     heading_rad: f64,
     pitch_rad: f64,
     roll_rad: f64,
     h_azimuth_rad: f64,
+    h_elevation_rad: f64,
 ) -> f64 {
-    let h = Vector3::new(h_azimuth_rad.sin(), h_azimuth_rad.cos(), 0.0);
+    let (sb, cb) = h_elevation_rad.sin_cos();
+    let h = Vector3::new(h_azimuth_rad.sin() * cb, h_azimuth_rad.cos() * cb, sb);
     let hd = crate::motion::deck_rotation(heading_rad, pitch_rad, roll_rad).inverse() * h;
     crate::base::units::wrap_pi((-hd.x).atan2(hd.y) - (heading_rad - h_azimuth_rad))
 }
@@ -690,6 +700,7 @@ pub fn gimbal_error_exact_rad(r: &Rolling) -> (f64, f64) {
             r.heading_rad,
             r.pitch_amp_rad * ph.sin(),
             r.roll_amp_rad * (ph + r.roll_phase_rad).sin(),
+            0.0,
             0.0,
         )
     })

@@ -4,6 +4,9 @@
 pub mod analytic;
 pub mod closed_forms;
 pub mod gains;
+pub mod gimbal_forms;
+pub mod gimbal_loop;
 pub mod simplified;
+pub mod slow_loop;
 pub mod turn;
 pub mod validity;
