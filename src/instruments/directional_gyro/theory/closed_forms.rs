@@ -358,6 +358,7 @@ pub fn unknown(why: String) -> AnalyticSummary {
         outer_friction_dead_band_deg: None,
         inner_friction_tilt_rate_deg_per_h: None,
         housing_offset_tilt_rate_deg_per_h: None,
+        gimbals: None,
         null_because: Some(why),
     }
 }
