@@ -103,4 +103,13 @@ pub trait Instrument: Send + Sync {
     /// Its bench (`rig bench`): its rig loop against the bare MuJoCo step of its own model and its
     /// other variants; `Err` says why it has none.
     fn bench(&self) -> Result<&dyn Bench, &'static str>;
+
+    /// The scenarios and models it carries besides the rig's (`--scenario NAME`,
+    /// `sim.model_path = "builtin:NAME"`, its `Part::reference_scenario` and `Part::model`):
+    /// an instrument in a crate of its own embeds its files here, as the rig embeds its own
+    /// (`crate::config::builtin`), so that they are found from any directory. Registered with the
+    /// instrument; none by default.
+    fn builtins(&self) -> crate::config::builtin::Builtins {
+        crate::config::builtin::Builtins::default()
+    }
 }

@@ -22,9 +22,10 @@ pub static ALL: &[&dyn Instrument] =
 /// Instruments registered by a program built on the rig (its own crate's), after [`ALL`].
 static EXTRA: RwLock<Vec<&'static dyn Instrument>> = RwLock::new(Vec::new());
 
-/// Registers instruments of the caller's besides [`ALL`], once per process; an instrument whose
-/// name is already registered is refused (a name is the instrument's key in scenarios and
-/// summaries).
+/// Registers instruments of the caller's besides [`ALL`], once per process, with the scenarios
+/// and models each carries ([`Instrument::builtins`]); an instrument whose name is already
+/// registered is refused (a name is the instrument's key in scenarios and summaries), and so is
+/// a built-in file's name the rig already carries.
 pub fn register(extra: &[&'static dyn Instrument]) -> Result<(), RigError> {
     let mut list = EXTRA.write().expect("no panics while holding the lock");
     for &i in extra {
@@ -34,6 +35,7 @@ pub fn register(extra: &[&'static dyn Instrument]) -> Result<(), RigError> {
                 "instrument {name:?} is registered twice (an instrument's name is its key)"
             )));
         }
+        crate::config::builtin::register(i.builtins()).map_err(RigError::input)?;
         list.push(i);
     }
     Ok(())

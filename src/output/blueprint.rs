@@ -15,6 +15,10 @@
 use rerun::external::re_log_types::{BlueprintActivationCommand, LogMsg, RecordingId};
 use rerun::external::re_sdk_types::blueprint::archetypes as bpa;
 use rerun::external::re_sdk_types::blueprint::components as bpc;
+/// How a [`container`] lays out its children, and where a [`time_series`]' legend goes: rerun's
+/// own types, here so that an instrument in a crate of its own lays itself out without naming
+/// rerun.
+pub use rerun::external::re_sdk_types::blueprint::components::{ContainerKind, Corner2D};
 use rerun::external::re_sdk_types::datatypes;
 use rerun::{AsComponents, RecordingStream, RecordingStreamBuilder, RecordingStreamResult};
 
@@ -30,7 +34,7 @@ const TIME_AXIS_MARGIN: f64 = 0.02;
 /// above the rolling centre: from the starboard side, a little aft and above the deck,
 /// looking at a third of the way up the mast, so the whole deck (3 m × 6 m, bow to the
 /// right) and the instrument are in view; moved back in proportion for masts above 3 m.
-pub(crate) fn world_camera(offset_m: f64) -> ([f32; 3], [f32; 3]) {
+pub fn world_camera(offset_m: f64) -> ([f32; 3], [f32; 3]) {
     let scale = (offset_m.abs() / 3.0).max(1.0) as f32;
     let target = [0.0, 0.3, 0.35 * offset_m as f32];
     let eye = [target[0] + 5.4 * scale, target[1] - 1.2 * scale, target[2] + 2.4 * scale];
@@ -38,7 +42,7 @@ pub(crate) fn world_camera(offset_m: f64) -> ([f32; 3], [f32; 3]) {
 }
 
 /// A view or a container of the layout.
-pub(crate) enum Part {
+pub enum Part {
     View {
         class: &'static str,
         name: String,
@@ -54,9 +58,9 @@ pub(crate) enum Part {
 }
 
 /// A view property: its archetype's name (the entity under the view) and its components.
-pub(crate) struct Property(&'static str, Vec<rerun::SerializedComponentBatch>);
+pub struct Property(&'static str, Vec<rerun::SerializedComponentBatch>);
 
-pub(crate) fn property(name: &'static str, archetype: &dyn AsComponents) -> Property {
+pub fn property(name: &'static str, archetype: &dyn AsComponents) -> Property {
     Property(name, archetype.as_serialized_batches())
 }
 
@@ -65,12 +69,7 @@ pub struct Layout {
     pub(crate) root: Part,
 }
 
-pub(crate) fn time_series(
-    title: &str,
-    subtree: &str,
-    duration_s: f64,
-    legend: bpc::Corner2D,
-) -> Part {
+pub fn time_series(title: &str, subtree: &str, duration_s: f64, legend: bpc::Corner2D) -> Part {
     let ns = |s: f64| datatypes::TimeInt((s * 1e9).round() as i64);
     let axis = bpa::TimeAxis::new()
         // Independent: a linked axis ignores its own view range.
@@ -100,7 +99,7 @@ pub(crate) fn time_series(
     }
 }
 
-pub(crate) fn spatial(
+pub fn spatial(
     name: &str,
     origin: &str,
     excludes: &[String],
@@ -123,7 +122,7 @@ pub(crate) fn spatial(
     }
 }
 
-pub(crate) fn text(name: &str, origin: &str) -> Part {
+pub fn text(name: &str, origin: &str) -> Part {
     Part::View {
         class: "TextDocument",
         name: name.into(),
@@ -133,7 +132,7 @@ pub(crate) fn text(name: &str, origin: &str) -> Part {
     }
 }
 
-pub(crate) fn container(kind: bpc::ContainerKind, children: Vec<Part>, shares: &[f32]) -> Part {
+pub fn container(kind: bpc::ContainerKind, children: Vec<Part>, shares: &[f32]) -> Part {
     Part::Container { kind, children, shares: shares.to_vec() }
 }
 
@@ -270,6 +269,11 @@ impl Part {
 }
 
 impl Layout {
+    /// The layout whose root is `root` (a view, or a [`container`] of them).
+    pub fn new(root: Part) -> Layout {
+        Layout { root }
+    }
+
     /// Sends the layout into `stream` (before any data) and makes it the active and default
     /// layout of the application, as the rerun crate's `with_blueprint` does.
     pub fn send(&self, stream: &RecordingStream) -> RecordingStreamResult<()> {
