@@ -32,25 +32,29 @@ pub fn list(root: &Path, name: Option<&str>) -> Result<String, crate::RigError> 
             )));
         }
         let newest = history::latest(&dir);
+        let summaries: Vec<Result<Value, crate::RigError>> =
+            runs.iter().map(|r| history::read_summary(&r.join(format!("{n}.json")))).collect();
+        // The columns are the instrument's of the name's newest readable run (its
+        // `Part::runs_columns`); a run of another instrument under the same name says so.
+        let instrument = summaries.iter().rev().find_map(|v| v.as_ref().ok()).map(instrument_of);
+        let it = instrument.and_then(crate::instruments::named);
+        let columns = it.map_or(&[][..], |i| i.part().runs_columns);
         out += &format!(
             "{n}  ({} run{}, in {})\n",
             runs.len(),
             if runs.len() == 1 { "" } else { "s" },
             dir.display()
         );
-        out += &format!(
-            "  {:<40} {:>9} {:>12} {:>12} {:>12} {:>12}  overrides\n",
-            "run", "status", "drift", "drift cf", "tilt ampl.", "gimbal err."
-        );
-        out += &format!(
-            "  {:<40} {:>9} {:>12} {:>12} {:>12} {:>12}\n",
-            "", "", "(deg/h)", "(deg/h)", "(deg)", "(deg)"
-        );
-        for r in &runs {
+        let (heads, units): (String, String) =
+            columns.iter().map(|(h, u, _)| (format!(" {h:>12}"), format!(" {u:>12}"))).unzip();
+        out += &format!("  {:<40} {:>9}{heads}  overrides\n", "run", "status");
+        out += &format!("  {:<40} {:>9}{units}\n", "", "");
+        for (r, v) in runs.iter().zip(&summaries) {
             let mark = if newest.as_ref() == Some(r) { "*" } else { " " };
             let label = format!("{mark}{}", r.file_name().unwrap_or_default().to_string_lossy());
-            let line = match history::read_summary(&r.join(format!("{n}.json"))) {
-                Ok(v) => headline(&v),
+            let line = match v {
+                Ok(v) if Some(instrument_of(v)) == instrument => headline(v, columns),
+                Ok(v) => format!("a run of instrument {:?}", instrument_of(v)),
                 Err(e) => format!("unreadable: {e}"),
             };
             out += &format!("  {label:<40} {line}\n");
@@ -71,21 +75,30 @@ fn status(v: &Value) -> &'static str {
     }
 }
 
-/// Status, drift (multibody and closed form), tilt amplitude, gimbal error amplitude, overrides.
-fn headline(v: &Value) -> String {
-    let f = |p: &str| num(v.pointer(p).and_then(Value::as_f64));
+/// The instrument a summary names (none: the default).
+fn instrument_of(v: &Value) -> &str {
+    v.get("instrument")
+        .and_then(Value::as_str)
+        .unwrap_or_else(|| crate::instruments::default().part().name)
+}
+
+/// Status, the instrument's headline columns (`Part::runs_columns`), overrides.
+fn headline(v: &Value, columns: &[(&str, &str, &str)]) -> String {
     let sets: Vec<String> = v
         .pointer("/provenance/overrides")
         .and_then(Value::as_array)
         .map(|a| a.iter().map(plain).collect())
         .unwrap_or_default();
+    let cells: String = columns
+        .iter()
+        .map(|(_, _, path)| {
+            let pointer = format!("/{}", path.replace('.', "/"));
+            format!(" {:>12}", num(v.pointer(&pointer).and_then(Value::as_f64)))
+        })
+        .collect();
     format!(
-        "{:>9} {:>12} {:>12} {:>12} {:>12}  {}",
+        "{:>9}{cells}  {}",
         status(v),
-        f("/drift_deg_per_h"),
-        f("/analytic/drift_deg_per_h"),
-        f("/tilt_amplitude_deg"),
-        f("/gimbal_error_amplitude_deg"),
         if sets.is_empty() { NA.to_string() } else { sets.join(" ") }
     )
 }
