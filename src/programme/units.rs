@@ -1,7 +1,7 @@
 //! Units of limits: a limit is written in any unit of the field's dimension (an angle, a rate
 //! as an angle per interval such as `deg/10min`, a speed, a time, a length) and converted to
-//! the field's own unit, which its name carries (`_deg_per_h`, `_deg`, `_rad`, `_m_s`, `_s`,
-//! `_m`).
+//! the field's own unit, which its name carries (`_deg_per_h`, `_rad_s`, `_deg_s`, `_deg`,
+//! `_rad`, `_m_s`, `_s`, `_m`).
 
 /// A unit as its dimension and its size in SI units (angles in rad, times in s).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -98,8 +98,11 @@ pub fn parse(text: &str) -> Option<Unit> {
 
 /// The unit a field's name carries, and its written form: `drift_deg_per_h` → deg/h.
 pub fn of_field(field: &str) -> (Unit, &'static str) {
-    let suffixes: [(&str, &str); 6] = [
+    let suffixes: [(&str, &str); 8] = [
         ("_deg_per_h", "deg/h"),
+        // Before `_s`: a rate per second (`natural_frequency_rad_s`) is not a time.
+        ("_rad_s", "rad/s"),
+        ("_deg_s", "deg/s"),
         ("_deg", "deg"),
         ("_rad", "rad"),
         ("_m_s", "m/s"),
@@ -147,5 +150,7 @@ mod tests {
         assert_eq!(of_field("turn.tilt_amplitude_deg").1, "deg");
         assert_eq!(of_field("velocity_error_m_s").1, "m/s");
         assert_eq!(of_field("deck_tracking_error_rad").1, "rad");
+        assert_eq!(of_field("natural_frequency_rad_s").1, "rad/s");
+        assert_eq!(of_field("input_rate_deg_s").0.dimension, Dimension::AngularRate);
     }
 }
