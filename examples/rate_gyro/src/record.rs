@@ -3,9 +3,9 @@
 //! (`gyro_rig::output::blueprint`), and the deflection plot (`gyro_rig::output::plot`).
 //!
 //! The recording holds, on the `sim_time` timeline, the gimbal's deflection
-//! (`/plots/deflection/multibody`), the closed-form steady deflection at each sample's input
-//! rate (`/plots/deflection/steady_closed_form`) and the input rate
-//! (`/plots/rate/input_deg_s`), in two time-series views.
+//! (`plots/deflection/multibody`), the closed-form steady deflection at each sample's input
+//! rate (`plots/deflection/steady_closed_form`) and the input rate
+//! (`plots/rate/input_deg_s`), in two time-series views.
 
 use gyro_rig::RigError;
 use gyro_rig::output::blueprint::{ContainerKind, Corner2D, Layout, container, time_series};
@@ -15,9 +15,9 @@ use gyro_rig::output::table::num;
 use std::path::{Path, PathBuf};
 
 /// The recording's entities.
-pub const DEFLECTION: &str = "/plots/deflection/multibody";
-pub const STEADY: &str = "/plots/deflection/steady_closed_form";
-pub const RATE: &str = "/plots/rate/input_deg_s";
+pub const DEFLECTION: &str = "plots/deflection/multibody";
+pub const STEADY: &str = "plots/deflection/steady_closed_form";
+pub const RATE: &str = "plots/rate/input_deg_s";
 
 /// The series a run records and plots (deg and deg/s at the sample times).
 pub struct Recorded<'a> {
