@@ -30,7 +30,7 @@ pub struct Measured {
 /// that segment changes the turn rate (from 0: before the first segment there is none).
 pub fn step_time_s(v: &Vehicle) -> Option<f64> {
     let first = v.profile.first()?;
-    (first.turn_rate_deg_s != 0.0).then(|| first.t_s + 0.5 * v.turn_ramp_s)
+    (first.turn_rate_deg_s != 0.0).then_some(first.t_s + 0.5 * v.turn_ramp_s)
 }
 
 /// The vertex of the parabola through three equally spaced samples around a peak: its time
