@@ -7,7 +7,7 @@ use crate::theory::SETTLE_BAND;
 use gyro_rig::config::scenario::Vehicle;
 use serde::Serialize;
 
-/// The measured fields of a run (docs/instruments.md#the-summary).
+/// The measured fields of a run (docs/instruments.md#8-the-summary).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
 pub struct Measured {
     /// The gimbal's deflection, mean over the estimation window (deg; positive about the

@@ -3,7 +3,7 @@
 
 use gyro_rig::instrument::part::{Headline, Part, SweepColumn, TraceLabels};
 
-/// The measured fields a programme may judge (docs/instruments.md#the-summary), and the run's
+/// The measured fields a programme may judge (docs/instruments.md#8-the-summary), and the run's
 /// own that every instrument has.
 pub const FIELDS: &[&str] = &[
     "steady_deflection_deg",
@@ -18,7 +18,7 @@ pub const FIELDS: &[&str] = &[
     "sim_time_s",
 ];
 
-/// The closed forms (docs/instruments.md#the-closed-forms).
+/// The closed forms (docs/instruments.md#5-the-closed-forms).
 pub const REFERENCES: &[&str] = &[
     "analytic.input_rate_deg_s",
     "analytic.fore_aft_rate_deg_s",

@@ -1,4 +1,4 @@
-//! The rate gyro's run summary (docs/instruments.md#the-summary): the rig's shared head, its
+//! The rate gyro's run summary (docs/instruments.md#8-the-summary): the rig's shared head, its
 //! measured fields, the gyro as simulated (`rate_gyro_model`) and its closed forms
 //! (`analytic`), in the rig's standard layout (`gyro_rig::instrument::summary::standard_json`);
 //! and the table `rate-gyro run` prints.
@@ -7,7 +7,7 @@ use crate::measure::Measured;
 use crate::plant::Params;
 use crate::theory::Analytic;
 use gyro_rig::instrument::summary::{Head, InstrumentSummary, standard_json};
-use gyro_rig::output::table::{DIFF_LEGEND, NA, quantity_row, table_header};
+use gyro_rig::output::table::{DIFF_LEGEND, NA, num, quantity_row, table_header};
 use serde::Serialize;
 
 /// A rate-gyro run's summary.
@@ -54,13 +54,14 @@ impl InstrumentSummary for RateGyroSummary {
         let mut s =
             format!("scenario  {}  (instrument {})\n", self.head.scenario, self.head.instrument);
         s += &self.head.timing_line();
+        let p = &self.model;
         s += &format!(
-            "input rate {:.5} deg/s; H = {} N·m·s, k = {} N·m/rad, c = {} N·m·s/rad, I = {} kg·m²\n",
-            a.input_rate_deg_s,
-            self.model.h_n_m_s,
-            self.model.stiffness_n_m_rad,
-            self.model.damping_n_m_s_rad,
-            self.model.inertia_kg_m2
+            "input rate {} deg/s; H = {} N·m·s, k = {} N·m/rad, c = {} N·m·s/rad, I = {} kg·m²\n",
+            num(Some(a.input_rate_deg_s)),
+            num(Some(p.h_n_m_s)),
+            num(Some(p.stiffness_n_m_rad)),
+            num(Some(p.damping_n_m_s_rad)),
+            num(Some(p.inertia_kg_m2))
         );
         let row = |name: &str, mb: Option<f64>, cf: Option<f64>| quantity_row(28, name, mb, cf);
         s += &table_header(28);

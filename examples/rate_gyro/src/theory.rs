@@ -1,4 +1,4 @@
-//! The rate gyro's closed forms (docs/instruments.md#the-closed-forms).
+//! The rate gyro's closed forms (docs/instruments.md#5-the-closed-forms).
 //!
 //! The gimbal (angle θ about the case's lateral axis x) carries the rotor, whose angular
 //! momentum H lies along the gimbal's y (the bow at θ = 0). With the case turning at ω about
