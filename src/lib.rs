@@ -41,6 +41,7 @@ pub mod base;
 pub mod cli;
 pub mod config;
 pub mod estimate;
+#[warn(missing_docs)]
 pub mod instrument;
 pub mod instruments;
 pub mod motion;

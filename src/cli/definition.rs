@@ -1,5 +1,8 @@
 //! The command line's definitions (clap): the commands, their flags and help texts; their
 //! dispatch is [`crate::cli::app`].
+// The doc comments below are the commands' help texts, printed as written (`OUT/NAME/<time>`,
+// `<scenario name>.fmu`), not HTML.
+#![allow(rustdoc::invalid_html_tags)]
 
 use crate::cli::args::{OutputArgs, ScenarioArgs};
 use clap::{Args, Parser, Subcommand};

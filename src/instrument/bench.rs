@@ -15,14 +15,15 @@ pub const DEFAULT_REPS: usize = 5;
 /// How to benchmark.
 #[derive(Debug, Clone)]
 pub struct BenchOptions {
+    /// Repetitions of each timed variant (default [`DEFAULT_REPS`]).
     pub reps: usize,
     /// Simulated time per variant and repetition (s); overrides the scenario's `sim.duration_s`.
     pub duration_s: f64,
     /// Also time two runs on two threads against two sequential runs.
     pub parallel: bool,
-    /// Also measure the rig loop against duration and timestep ([`scaling`]).
+    /// Also measure the rig loop against duration and timestep (`scaling`).
     pub scaling: bool,
-    /// Also measure the accuracy/cost frontier ([`frontier`]; about a minute of CPU).
+    /// Also measure the accuracy/cost frontier (`frontier`; about a minute of CPU).
     pub frontier: bool,
     /// Simulated time of the speed-up runs (s); `None`: `duration_s`. The main job's own
     /// length is 10 200 s.
@@ -58,6 +59,7 @@ pub struct Clock {
 }
 
 impl Clock {
+    /// Starts the clocks now.
     pub fn start() -> Clock {
         Clock { cpu_s: process_cpu_s(), wall: Instant::now() }
     }
@@ -71,8 +73,11 @@ impl Clock {
 /// One timed loop.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Timing {
+    /// Steps taken.
     pub steps: u64,
+    /// Simulated time (s).
     pub sim_s: f64,
+    /// Wall time (s).
     pub wall_s: f64,
     /// Process CPU time over the same interval (s): insensitive to other users of the machine.
     pub cpu_s: f64,

@@ -9,7 +9,9 @@
 pub struct Signal {
     /// Its name, with its unit (`reading_rad`, `outer_torque_n_m`).
     pub name: &'static str,
+    /// Its unit, as written in the interface's descriptions (`rad`, `N·m`).
     pub unit: &'static str,
+    /// What it is, in words.
     pub description: &'static str,
 }
 

@@ -2,7 +2,7 @@
 //! shared rig knows of one: the [`Instrument`] trait, what it is in names and words
 //! ([`part::Part`]), how it is run and what a run gives back ([`options`]), its summary's
 //! shared head ([`summary`]), its controller interface ([`controller`]), and what its
-//! comparison and bench give back ([`report`], [`bench`]).
+//! comparison and bench give back ([`report`], [`bench`](mod@bench)).
 //!
 //! An instrument lives in a folder of its own (`src/instruments/<name>/`, or a crate of its own)
 //! and is registered with one line (`crate::instruments::ALL`, or
@@ -29,7 +29,9 @@ pub use summary::{Head, InstrumentSummary, RunSummary};
 /// (`Part::sweep_columns`, by name; `None` where a model gives none) and the multibody run.
 #[derive(Debug)]
 pub struct SweepPoint {
+    /// Each column's value (`Part::sweep_columns`, by name; `None` where a model gives none).
     pub values: Vec<(&'static str, Option<f64>)>,
+    /// The multibody run's summary, or why it did not run.
     pub run: Result<RunSummary, RigError>,
 }
 

@@ -67,6 +67,7 @@ pub struct Invocation {
 /// returns is that interface's law type, boxed, which the instrument takes back out.
 #[derive(Clone)]
 pub struct Law {
+    /// The controller interface the law is written for.
     pub interface: &'static str,
     make: Arc<dyn Fn() -> Box<dyn Any + Send> + Send + Sync>,
 }
@@ -90,8 +91,11 @@ impl Law {
 /// row and how many columns a row has (1 for a scalar, 3 for a vector).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Series {
+    /// Its name, with its unit.
     pub name: &'static str,
+    /// Values per row: 1 for a scalar, 3 for a vector.
     pub columns: usize,
+    /// The values, row after row.
     pub values: Vec<f64>,
 }
 
@@ -101,13 +105,16 @@ pub trait Samples: std::fmt::Debug + Send + Sync + Any {
     fn series(&self) -> Vec<Series>;
     /// The two series a programme's plots draw (`Part::trace`): (t in s, value in deg).
     fn trace(&self) -> [Vec<(f64, f64)>; 2];
+    /// The samples as `Any`, for [`RunOutput::samples_as`].
     fn as_any(&self) -> &dyn Any;
 }
 
 /// A finished run: its summary and its samples.
 #[derive(Debug)]
 pub struct RunOutput {
+    /// The run's summary.
     pub summary: RunSummary,
+    /// The run's observed samples.
     pub samples: Box<dyn Samples>,
 }
 

@@ -14,9 +14,11 @@ pub struct Part {
     pub docs: &'static str,
     /// The built-in model (`sim.model_path` default) and the names a model must have.
     pub model: &'static str,
+    /// The names (joints, bodies, actuators, …) a model must have.
     pub model_names: &'static [&'static str],
     /// What it reads and the laws that act on it (the loop), in words.
     pub sensor: &'static str,
+    /// The laws that act on it, in words.
     pub laws: &'static str,
     /// What its recording holds.
     pub recording: &'static str,
@@ -25,6 +27,7 @@ pub struct Part {
     /// The summary fields a programme's criterion may judge (dotted paths into the summary
     /// JSON), and the closed forms it may compare them with.
     pub fields: &'static [&'static str],
+    /// The closed forms (dotted paths) a criterion may compare the fields with.
     pub references: &'static [&'static str],
     /// Its headline number: what a sweep plots and prints first.
     pub headline: Headline,
@@ -46,22 +49,29 @@ pub struct Part {
 pub struct Headline {
     /// The summary field and its closed form (dotted paths).
     pub field: &'static str,
+    /// Its closed form (a dotted path into the summary).
     pub reference: &'static str,
     /// Its name and unit in labels (`drift`, `deg/h`), and the file stem of a sweep's plots.
     pub label: &'static str,
+    /// Its unit in labels.
     pub unit: &'static str,
+    /// The file stem of a sweep's plots of it.
     pub stem: &'static str,
     /// The sweep columns of the multibody value, the simplified model's and the closed form's,
     /// and the simplified model's name in a legend.
     pub multibody: &'static str,
+    /// The sweep column of the simplified model's value.
     pub simplified: &'static str,
+    /// The sweep column of the closed form's value.
     pub closed_form: &'static str,
+    /// The simplified model's name in a legend.
     pub simplified_label: &'static str,
 }
 
 /// One column of a sweep.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SweepColumn {
+    /// Its name (the header in `sweep.csv`).
     pub name: &'static str,
     /// Written only when some row has a value for the column named here (the turn's columns,
     /// only for a turning vehicle); `None`: always written. A row without a value leaves a
@@ -81,7 +91,9 @@ impl SweepColumn {
 pub struct TraceLabels {
     /// Each plot's file suffix (`<test>-<suffix>.png`), its title word, and its y-axis label.
     pub files: [&'static str; 2],
+    /// Each plot's title word.
     pub titles: [&'static str; 2],
+    /// Each plot's y-axis label.
     pub y_labels: [&'static str; 2],
     /// What the series are of, in the titles ("H").
     pub of: &'static str,

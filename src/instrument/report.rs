@@ -16,6 +16,7 @@ pub struct Comparison {
     /// The multibody numbers are partial: the run (here or the finished one) diverged, or was
     /// interrupted.
     pub diverged: bool,
+    /// The multibody run was stopped by SIGINT/SIGTERM or its caller.
     pub interrupted: bool,
 }
 

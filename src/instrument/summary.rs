@@ -17,22 +17,27 @@ pub struct Head {
     pub scenario: String,
     /// The instrument's name (`instrument` in the scenario).
     pub instrument: String,
-    /// Simulated time reached (s), steps taken, wall time (s), the timestep (s).
+    /// Simulated time reached (s).
     pub sim_time_s: f64,
+    /// Steps taken.
     pub steps: u64,
+    /// Wall time (s).
     pub wall_time_s: f64,
+    /// The timestep (s).
     pub timestep_s: f64,
     /// True North speed at the end of the run (m/s).
     pub true_speed_m_s: f64,
-    /// Largest |desired − actual| deck hinge angle (rad) and slide position (m) at observation
-    /// times.
+    /// Largest |desired − actual| deck hinge angle (rad) at observation times.
     pub deck_tracking_error_rad: f64,
+    /// Largest |desired − actual| deck slide position (m) at observation times.
     pub deck_tracking_error_m: f64,
     /// The samples the estimates were taken over (s): first and last; `null` when none.
     pub estimation_window_s: Option<[f64; 2]>,
-    /// The run diverged: when and why.
+    /// The run diverged (a non-finite state, a bound passed).
     pub diverged: bool,
+    /// When it diverged (s).
     pub diverged_at_s: Option<f64>,
+    /// Why it diverged.
     pub divergence_reason: Option<String>,
     /// Stopped by SIGINT/SIGTERM or by the caller: partial results.
     pub interrupted: bool,
@@ -95,14 +100,18 @@ impl Head {
 
 /// One instrument's summary: the [`Head`] and its own fields.
 pub trait InstrumentSummary: Debug + Send + Sync + Any {
+    /// The shared head.
     fn head(&self) -> &Head;
+    /// The shared head, to fill in (how the run ended, its provenance).
     fn head_mut(&mut self) -> &mut Head;
     /// The summary JSON (`rig run --json`, `<name>.json`), the head's keys where the
     /// instrument puts them; `pretty`: indented, as the file.
     fn json(&self, pretty: bool) -> String;
     /// The table `rig run` prints.
     fn table(&self) -> String;
+    /// A boxed copy (what [`RunSummary`]'s `Clone` uses).
     fn clone_summary(&self) -> Box<dyn InstrumentSummary>;
+    /// The summary as `Any`, for [`RunSummary::downcast_ref`].
     fn as_any(&self) -> &dyn Any;
 }
 
@@ -117,14 +126,17 @@ impl Clone for RunSummary {
 }
 
 impl RunSummary {
+    /// Holds an instrument's own summary.
     pub fn new(s: impl InstrumentSummary) -> RunSummary {
         RunSummary(Box::new(s))
     }
 
+    /// The shared head.
     pub fn head(&self) -> &Head {
         self.0.head()
     }
 
+    /// The shared head, to fill in.
     pub fn head_mut(&mut self) -> &mut Head {
         self.0.head_mut()
     }
