@@ -15,6 +15,7 @@ pub const DEFAULT_REPS: usize = 5;
 /// How to benchmark.
 #[derive(Debug, Clone)]
 pub struct BenchOptions {
+    /// Repetitions of each timed variant (default [`DEFAULT_REPS`]).
     pub reps: usize,
     /// Simulated time per variant and repetition (s); overrides the scenario's `sim.duration_s`.
     pub duration_s: f64,
@@ -58,6 +59,7 @@ pub struct Clock {
 }
 
 impl Clock {
+    /// Starts the clocks now.
     pub fn start() -> Clock {
         Clock { cpu_s: process_cpu_s(), wall: Instant::now() }
     }
@@ -71,8 +73,11 @@ impl Clock {
 /// One timed loop.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Timing {
+    /// Steps taken.
     pub steps: u64,
+    /// Simulated time (s).
     pub sim_s: f64,
+    /// Wall time (s).
     pub wall_s: f64,
     /// Process CPU time over the same interval (s): insensitive to other users of the machine.
     pub cpu_s: f64,
