@@ -25,8 +25,12 @@
 //!  physics/      deck_drive (the exact deck drive every instrument shares) · model (MuJoCo
 //!                loading) · stages · messages
 //!  estimate/     drift (least-squares fits of observed series) · quality (when not to trust
-//!                them) · swing (the fit of a damped swing about a settle point)
-//!  motion/       the prescribed deck and vehicle trajectory over the Earth
+//!                them) · swing (the fit of a damped swing about a settle point) · harmonics
+//!                (the harmonic content of a received motion) · received (its fit over the
+//!                estimation window, the closed forms' motion and the summary's report)
+//!  motion/       deck (the motion law) · signal · bank · track · earth · chain · periods ·
+//!                received (a motion from outside, interpolated) · feed (where it comes from):
+//!                the deck and vehicle trajectory over the Earth
 //!  config/       scenario (the TOML description of one experiment, validated; an instrument's
 //!                own table kept for it) · spectrum · motion_file · harmonic · builtin (what the
 //!                binary carries) · source (which scenario a command was given)
@@ -41,6 +45,7 @@ pub mod base;
 pub mod cli;
 pub mod config;
 pub mod estimate;
+#[warn(missing_docs)]
 pub mod instrument;
 pub mod instruments;
 pub mod motion;

@@ -16,6 +16,7 @@ use crate::base::units::{deg, deg_per_h, rad};
 use crate::config::resolve::Resolved;
 use crate::config::scenario::{Scenario, SensorKind};
 use crate::estimate::drift::{self, Estimates};
+use crate::estimate::received::FittedMotion;
 use crate::instrument::summary::Head;
 use crate::instruments::directional_gyro::physics::controller::DigitalController;
 use crate::instruments::directional_gyro::physics::correction::LinearLaw;
@@ -34,6 +35,7 @@ use crate::instruments::directional_gyro::theory::closed_forms::{
     closed_forms, for_whole_window, turn_closed_form,
 };
 use crate::instruments::directional_gyro::theory::turn::TurnPlan;
+use crate::motion::feed::MotionFeed;
 use crate::motion::{DeckMotion, DeckState, N_DECK, YAW};
 use crate::output::files::write_atomic;
 use crate::output::progress::progress_bar;
@@ -109,6 +111,11 @@ pub struct Rig {
     warnings: Vec<String>,
     /// The caller's watch on the run (`RunOptions::monitor`).
     monitor: Option<Arc<Monitor>>,
+    /// The feed of a motion from outside, whether it is asked at each control instant, and the
+    /// step whose control instant it was last asked at.
+    feed: Option<Box<dyn MotionFeed>>,
+    feed_each_instant: bool,
+    fed_at_step: Option<u64>,
 }
 
 /// Runs one scenario of the directional gyro: the pipeline of stages, on the rig's engine
@@ -150,7 +157,10 @@ pub fn set_up(scenario: &Scenario, opts: &RunOptions) -> Result<Rig, RigError> {
 pub fn set_up_with(inputs: Resolved, opts: &RunOptions, engine: Engine) -> Result<Rig, RigError> {
     messages::take(); // a fresh list: nothing left over from an earlier run on this thread
     let scenario = &inputs;
-    let motion = DeckMotion::of(scenario);
+    let mut motion = DeckMotion::of(scenario);
+    let control_period_s =
+        scenario.correction.sample_hz.map_or(scenario.plant.timestep_s, |hz| 1.0 / hz);
+    let mut feed = crate::motion::feed::take(&mut motion, opts.motion.as_ref(), control_period_s)?;
     let mut plant = Plant::with_engine(&scenario.plant, engine)?;
     let sensor = Sensor::new(scenario.sensor.kind, &plant);
     let h = plant.gyro.h_n_m_s;
@@ -162,7 +172,12 @@ pub fn set_up_with(inputs: Resolved, opts: &RunOptions, engine: Engine) -> Resul
     let mut controller = DigitalController::new(law, &scenario.correction, &scenario.sensor, h);
     // The straight run's forms: the closed-form line over the straight legs; the summary's are
     // null over a turning run's whole window (for_whole_window).
-    let straight = closed_forms(scenario, &plant.instrument());
+    // A motion from outside: its closed forms come from what was received, at the end.
+    let straight = if motion.received.is_some() {
+        not_yet_received()
+    } else {
+        closed_forms(scenario, &plant.instrument())
+    };
 
     let dt = plant.timestep_s;
     let n_steps = (scenario.span.duration_s / dt).round() as u64;
@@ -236,6 +251,9 @@ pub fn set_up_with(inputs: Resolved, opts: &RunOptions, engine: Engine) -> Resul
         stop: None,
         warnings: Vec::new(),
         monitor: opts.monitor.clone(),
+        feed_each_instant: opts.motion.as_ref().is_some_and(|m| m.each_control_instant),
+        feed: feed.take(),
+        fed_at_step: None,
         inputs,
     };
     keep(&mut rig, &first, &r_level)?;
@@ -275,6 +293,17 @@ pub fn step(rig: &mut Rig) -> Result<bool, RigError> {
     }
     let dt = rig.dt_s;
     let t = rig.steps as f64 * dt;
+    if rig.feed_each_instant
+        && rig.fed_at_step != Some(rig.steps)
+        && rig.controller.due(t, dt)
+        && let Err(why) = motion_point(rig, t, control_instant_after(rig, t))
+    {
+        rig.stop = Some(Stop::Controller(t, why));
+        if !rig.steps.is_multiple_of(rig.obs_every) {
+            observe_sample(rig)?;
+        }
+        return finish_steps(rig);
+    }
     let (mid, gravity) = rig.motion.joints_and_gravity(t + 0.5 * dt);
     sample_control(rig, t, dt, &mid);
     apply_control(rig);
@@ -296,6 +325,41 @@ pub fn step(rig: &mut Rig) -> Result<bool, RigError> {
         return finish_steps(rig);
     }
     if rig.steps == rig.n_steps { finish_steps(rig) } else { Ok(false) }
+}
+
+/// The closed forms of a run whose motion comes from outside, before it has come: null, with
+/// the reason; [`summarise`] fits them to what was received.
+fn not_yet_received() -> AnalyticSummary {
+    crate::instruments::directional_gyro::theory::closed_forms::unknown("the motion comes from outside: its closed forms are fitted to the received motion at the run's end".into())
+}
+
+/// The control instant after the one at `t` (s): the first step at or after the controller's
+/// next sample time, or the next step; the run's end at most.
+fn control_instant_after(rig: &Rig, t: f64) -> f64 {
+    let dt = rig.dt_s;
+    let next = match rig.inputs.correction.sample_hz {
+        None => t + dt,
+        Some(hz) => {
+            // The controller samples when a step starts within half a step of its due time.
+            let due = rig.controller.next_sample_s()
+                + if rig.controller.due(t, dt) { 1.0 / hz } else { 0.0 };
+            ((due - 0.5 * dt) / dt).ceil().max(rig.steps as f64 + 1.0) * dt
+        }
+    };
+    next.min(rig.n_steps as f64 * dt)
+}
+
+/// A communication point of the motion from outside at `t_now_s`, the next at `t_next_s`
+/// ([`crate::motion::feed::point`]): the feed's sample joins the received motion that drives
+/// the deck over [t_now, t_next]. An FMU calls it at each `fmi2DoStep`; the rig itself at each control
+/// instant when its feed is a lock-step client or a callable. Nothing for a prescribed motion.
+pub fn motion_point(rig: &mut Rig, t_now_s: f64, t_next_s: f64) -> Result<(), String> {
+    let Some(feed) = rig.feed.as_mut() else {
+        return Ok(());
+    };
+    crate::motion::feed::point(feed.as_mut(), &mut rig.motion, t_now_s, t_next_s)?;
+    rig.fed_at_step = Some(rig.steps);
+    Ok(())
 }
 
 /// The run's end: MuJoCo's warnings into the summary's list.
@@ -507,14 +571,20 @@ pub fn estimate(rig: &Rig) -> Option<Estimates> {
     let s = &rig.samples;
     let end_s = rig.steps as f64 * rig.dt_s;
     let integral = rig.inputs.correction.mode.has_integrator();
+    // A motion from outside: the frequencies fitted to it; not a few harmonics: as a recorded one.
+    let (freqs, recorded) = match received_fit(rig) {
+        None => (rig.motion.frequencies_rad_s(), rig.motion.is_recorded()),
+        Some(Ok(f)) => (f.frequencies_rad_s(), false),
+        Some(Err(_)) => (Vec::new(), true),
+    };
     drift::estimate_run(
         &s.t_s,
         &s.alpha_rad,
         &s.beta_rad,
         rig.inputs.span.settle_s,
         end_s,
-        &rig.motion.frequencies_rad_s(),
-        rig.motion.is_recorded(),
+        &freqs,
+        recorded,
         integral,
     )
 }
@@ -522,6 +592,16 @@ pub fn estimate(rig: &Rig) -> Option<Estimates> {
 /// Stage 4, summarise: the run's summary (wall time and recording path filled in by [`write()`]).
 pub fn summarise(rig: &Rig, est: Option<&Estimates>) -> Summary {
     let scenario = &rig.inputs;
+    let fitted = received_fit(rig);
+    let analytic = match &fitted {
+        None => rig.analytic.clone(),
+        Some(Ok(f)) => closed_forms(&f.as_prescribed(scenario), &rig.plant.instrument()),
+        Some(Err(why)) => {
+            crate::instruments::directional_gyro::theory::closed_forms::unknown(format!(
+                "the closed forms of a motion from outside are fitted to it over the estimation window: {why}"
+            ))
+        }
+    };
     let sim_time = rig.steps as f64 * rig.dt_s;
     let g = rig.plant.gyro;
     let compensated = rig.latitude_torque_n_m != 0.0;
@@ -550,6 +630,7 @@ pub fn summarise(rig: &Rig, est: Option<&Estimates>) -> Summary {
             _ => None,
         },
         controller: rig.controller.law().report(),
+        motion_inputs: motion_inputs_report(rig, fitted.as_ref()),
         recording: None,
         warnings: rig.warnings.iter().cloned().chain(quality_flags(rig, est)).collect(),
         provenance: crate::output::provenance::Provenance {
@@ -564,12 +645,16 @@ pub fn summarise(rig: &Rig, est: Option<&Estimates>) -> Summary {
         drift_deg_per_h: est.map(|e| deg_per_h(e.drift_rad_s)),
         drift_std_error_deg_per_h: est.map(|e| deg_per_h(e.drift_std_error_rad_s)),
         tilt_amplitude_deg: est.map(|e| deg(e.tilt_amplitude_rad)),
+        tilt_amplitude_std_error_deg: est.and_then(|e| e.tilt_amplitude_std_error_rad.map(deg)),
         azimuth_swing_deg: est.map(|e| deg(e.azimuth_swing_rad)),
         tilt_mean_deg: est.map(|e| deg(e.tilt_mean_rad)),
+        tilt_mean_std_error_deg: est.map(|e| deg(e.tilt_mean_std_error_rad)),
         tilt_rate_deg_per_h: est.map(|e| deg_per_h(e.tilt_rate_rad_s)),
         gimbal_error_mean_deg: gimbal.map(|g| deg(g.0)),
         gimbal_error_amplitude_deg: gimbal.map(|g| deg(g.1)),
         schuler_tilt_amplitude_deg: est.and_then(|e| e.schuler_tilt_amplitude_rad.map(deg)),
+        schuler_tilt_amplitude_std_error_deg: est
+            .and_then(|e| e.schuler_tilt_amplitude_std_error_rad.map(deg)),
         // The compensation torque precesses α at −H·Ω_v/H = −Ω_v; add it back.
         drift_without_compensation_deg_per_h: est.map(|e| {
             deg_per_h(e.drift_rad_s + if compensated { rig.earth_vertical_rate_rad_s } else { 0.0 })
@@ -580,7 +665,7 @@ pub fn summarise(rig: &Rig, est: Option<&Estimates>) -> Summary {
             .velocity_estimate_m_s()
             .map(|v| v - rig.motion.north_speed_m_s(sim_time)),
         velocity_estimate_m_s: rig.controller.law().velocity_estimate_m_s(),
-        analytic: rig.analytic.clone(),
+        analytic,
         model: ModelSummary {
             h_n_m_s: g.h_n_m_s,
             rotor_speed_rad_s: g.rotor_speed_rad_s,
@@ -595,6 +680,32 @@ pub fn summarise(rig: &Rig, est: Option<&Estimates>) -> Summary {
     }
 }
 
+/// The motion received from outside, fitted over the estimation window
+/// ([`crate::estimate::received::fit`]); `None` for a prescribed motion.
+fn received_fit(rig: &Rig) -> Option<Result<FittedMotion, String>> {
+    let r = rig.motion.received.as_ref()?;
+    let [settle_s, end_s] = rig.estimation_window();
+    Some(crate::estimate::received::fit(r, &rig.samples.t_s, settle_s, end_s))
+}
+
+/// The summary's `motion_inputs` of a run driven from outside
+/// ([`crate::estimate::received::report`]).
+fn motion_inputs_report(
+    rig: &Rig,
+    fitted: Option<&Result<FittedMotion, String>>,
+) -> Option<serde_json::Value> {
+    let (r, fitted) = (rig.motion.received.as_ref()?, fitted?);
+    let feed = rig.feed.as_ref().map(|f| f.name());
+    Some(crate::estimate::received::report(r, feed, fitted, rig.estimation_window()))
+}
+
+impl Rig {
+    /// The estimation window [settle, end] (s).
+    fn estimation_window(&self) -> [f64; 2] {
+        [self.inputs.span.settle_s, self.steps as f64 * self.dt_s]
+    }
+}
+
 /// The vehicle's longest turn ([`TurnPlan`]): multibody fits of α and β over its steady part
 /// with the turn's frequency and its second harmonic, the gimbal error's statistics there,
 /// the changes of ψ and α over the whole segment, and the steady turn's closed forms.
@@ -604,10 +715,15 @@ fn turn_summary(rig: &Rig) -> Option<TurnSummary> {
     let smp = &rig.samples;
     let end_s = rig.steps as f64 * rig.dt_s;
     let window = plan.window_s.filter(|w| w.1 <= end_s + 0.5 * rig.dt_s);
-    let r = plan.turn.rate_rad_s.abs();
-    let fit =
-        |y: &[f64]| window.and_then(|(a, b)| drift::fit_trend(&smp.t_s, y, a, b, &[r, 2.0 * r]));
-    let (alpha, beta) = (fit(&smp.alpha_rad), fit(&smp.beta_rad));
+    let fit = |y: &[f64], r: f64| {
+        window.and_then(|(a, b)| drift::fit_trend(&smp.t_s, y, a, b, &[r, 2.0 * r]))
+    };
+    let alpha = fit(&smp.alpha_rad, plan.turn.rate_rad_s.abs());
+    // The tilt follows the apparent vertical's turn relative to H, at the heading's rate less
+    // H's drift: fitted at the heading's rate alone, a steep turn's swing would leak into its
+    // mean (docs/physics.md#turns).
+    let relative = (plan.turn.rate_rad_s - alpha.as_ref().map_or(0.0, |f| f.slope)).abs();
+    let beta = fit(&smp.beta_rad, relative);
     let gimbal = window.and_then(|w| gimbal_error_stats(smp, w));
     // The sample nearest a time, when the run got there.
     let at = |t: f64| {
@@ -672,6 +788,9 @@ pub fn write(
 ) -> Result<GyroRun, RigError> {
     let name = rig.inputs.name.clone();
     if let Some(r) = rig.recorder {
+        if let Some(received) = &rig.motion.received {
+            r.log_received(received.samples())?;
+        }
         summary.head.wall_time_s = wall.elapsed().as_secs_f64();
         r.log_text("context/summary", &format!("```\n{}```", summary.table()))?;
         let (path, live_warnings) = r.finish()?;

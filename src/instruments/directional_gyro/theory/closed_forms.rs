@@ -11,6 +11,7 @@ use crate::estimate::drift;
 use crate::instruments::directional_gyro::theory::analytic::{
     self, Instrument, LoopModel, Rolling,
 };
+use crate::instruments::directional_gyro::theory::gimbal_forms::{PaperForms, gimbal_forms};
 use crate::instruments::directional_gyro::theory::turn::TurnPlan;
 use crate::instruments::directional_gyro::theory::validity;
 use crate::motion::DeckMotion;
@@ -64,6 +65,11 @@ pub struct AnalyticSummary {
     /// … and a pendulous housing's tilt rate −m_h·d·(g + 2·z_c·σ²)·θ_m·φ_m·cos Δ/(2H).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub housing_offset_tilt_rate_deg_per_h: Option<f64>,
+    /// The run table's forms with the gimbals' dynamics
+    /// (crate::instruments::directional_gyro::theory::gimbal_forms): one harmonic on a straight
+    /// course, absent otherwise.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub gimbals: Option<crate::instruments::directional_gyro::theory::gimbal_forms::GimbalForms>,
     /// Why forms that a straight, linear loop has are null here (a turning vehicle's whole
     /// window; a torque limit, resolution or sample rate that takes the loop out of its linear
     /// model, crate::instruments::directional_gyro::theory::validity); absent when none is.
@@ -128,7 +134,15 @@ pub fn analytic_summary(s: &Resolved, g: &Instrument) -> AnalyticSummary {
     let corrected = loop_model.eps_per_s > 0.0 || loop_model.kappa_per_s2 > 0.0;
     let null_rad = if corrected { rad(s.sensor.bias_deg) } else { 0.0 };
     let start = (rad(s.plant.gyro.initial_tilt_deg) - null_rad - beta_f0, -x_f0);
-    let bias = analytic::bias_response(&loop_model, b, start, v_north, window, s.correction.mode);
+    let bias = analytic::bias_response(
+        &loop_model,
+        b,
+        start,
+        v_north,
+        window,
+        s.span.duration_s,
+        s.correction.mode,
+    );
     let (_, x_f1) = forced(s.span.duration_s);
     let v_forced = crate::instruments::directional_gyro::theory::gains::velocity_from_integral_m_s(
         loop_model.kappa_per_s2,
@@ -187,7 +201,19 @@ pub fn analytic_summary(s: &Resolved, g: &Instrument) -> AnalyticSummary {
         outer_friction_dead_band_deg: None,
         inner_friction_tilt_rate_deg_per_h: None,
         housing_offset_tilt_rate_deg_per_h: None,
+        gimbals: None,
         null_because: None,
+    }
+}
+
+/// What the forms with the gimbals' dynamics take from the closed forms `a` of scenario `s`.
+fn paper_forms(s: &Resolved, a: &AnalyticSummary) -> PaperForms {
+    PaperForms {
+        drift_deg_per_h: a.reference().0,
+        tilt_mean_deg: a.tilt_mean_deg,
+        tilt_rate_deg_per_h: a.tilt_rate_deg_per_h,
+        housing_offset_tilt_rate_deg_per_h: a.housing_offset_tilt_rate_deg_per_h,
+        loop_model: summary_loop(&s.correction, s.plant.timestep_s),
     }
 }
 
@@ -284,6 +310,11 @@ pub fn closed_forms(scenario: &Resolved, ins: &Instrument) -> AnalyticSummary {
         a.tilt_mean_deg = None;
         a.null_because = Some(why);
     }
+    a.gimbals = a
+        .null_because
+        .is_none()
+        .then(|| gimbal_forms(scenario, ins, &paper_forms(scenario, &a)))
+        .flatten();
     a
 }
 
@@ -299,7 +330,37 @@ fn null_loop_forms(a: &mut AnalyticSummary, why: String) {
     a.velocity_estimate_m_s = None;
     a.velocity_limit_m_s = None;
     a.schuler_tilt_amplitude_deg = None;
+    a.gimbals = None;
     a.null_because = Some(why);
+}
+
+/// Closed forms that do not apply, for the reason given: the loop's forms and the gimbal
+/// error null (NaN), `null_because` the reason.
+pub fn unknown(why: String) -> AnalyticSummary {
+    let nan = f64::NAN;
+    AnalyticSummary {
+        drift_deg_per_h: nan,
+        tilt_amplitude_deg: nan,
+        earth_rate_drift_deg_per_h: nan,
+        drift_with_sensor_lag_deg_per_h: None,
+        tilt_amplitude_with_sensor_lag_deg: None,
+        tilt_rate_deg_per_h: nan,
+        tilt_mean_deg: None,
+        velocity_estimate_m_s: None,
+        velocity_limit_m_s: None,
+        velocity_time_constant_s: None,
+        schuler_tilt_amplitude_deg: None,
+        gimbal_error_mean_deg: nan,
+        gimbal_error_amplitude_deg: nan,
+        gimbal_error_small_angle_mean_deg: nan,
+        gimbal_error_small_angle_amplitude_deg: nan,
+        rotor_offset_drift_deg_per_h: None,
+        outer_friction_dead_band_deg: None,
+        inner_friction_tilt_rate_deg_per_h: None,
+        housing_offset_tilt_rate_deg_per_h: None,
+        gimbals: None,
+        null_because: Some(why),
+    }
 }
 
 /// The whole window's forms of a run whose vehicle turns: that window mixes straight and
@@ -315,6 +376,7 @@ pub fn for_whole_window(mut a: AnalyticSummary, turns: bool) -> AnalyticSummary 
     if turns {
         a.gimbal_error_mean_deg = f64::NAN;
         a.gimbal_error_amplitude_deg = f64::NAN;
+        a.gimbals = None;
     }
     a
 }
