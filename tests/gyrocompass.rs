@@ -2,7 +2,8 @@
 //! design was not tuned on, and the instrument switch.
 //!
 //! What each run costs (5 ms steps, ~11 µs a step on the 2-core VM): the reference settling
-//! 10 800 s (2.16 M steps), the six steaming runs 1 500 s each, the damped short design 3 000 s.
+//! 10 800 s (2.16 M steps), the six steaming runs 1 500 s each, the damped short design
+//! 3 000 s twice (at rest at 60° N, and steaming at 45° N).
 
 mod common;
 
@@ -103,6 +104,38 @@ fn steaming_error_at_three_latitudes_and_two_courses() {
     }
 }
 
+/// The damped short design steaming North at 20 kn from 45° N, released 2° East: the Coriolis
+/// force across its spin axis, f_E·α_s (α_s the settle point, 1.6° off the meridian), tilts
+/// the level its pendulum seeks, which lowers the settle tilt the damping error takes
+/// (docs/gyrocompass.md#the-apparent-vertical). Without that lean the closed form's tilt was
+/// 12.7 % above the multibody's (0.0013951° against 0.0012183°) and its heading error 1.4 %
+/// below (1.6115° against 1.6348°); the same run at rest agrees within 0.015 % (tilt). 3 000 s
+/// (600 000 steps): the window [2 400, 3 000] s, the swing settled to 1e-4°.
+#[test]
+fn damped_settle_point_on_a_moving_ship() {
+    let mut sets = SHORT.to_vec();
+    sets.extend([
+        "sim.duration_s=3000",
+        "sim.settle_s=2400",
+        "sim.record_hz=0.5",
+        "vehicle.speed_m_s=10.289",
+        "compass.initial_azimuth_deg=2",
+    ]);
+    let sum = run(&scenario("gyrocompass-settle-45N", &sets));
+    let (m, a) = compass(&sum);
+    // Measured: the tilt 0.00121829° against 0.00121754° (+0.06 %), the heading error
+    // 1.63480° against 1.63493° (−0.008 %): 0.2 % and 0.03 % are about 3× each.
+    assert!(rel(m.settle_tilt_deg.unwrap(), a.settle_tilt_deg) < 2e-3, "{m:?} {a:?}");
+    assert!(rel(m.heading_error_deg.unwrap(), a.heading_error_deg) < 3e-4, "{m:?} {a:?}");
+    // The swing: the forms are taken at the window's middle, 0.25° of latitude North of
+    // the release, where the period is 0.23 % longer than where the swing is fitted (its
+    // first 1 500 s): measured 660.49 s against 662.76 s (−0.34 %), ζ −0.12 %; the lean's
+    // share of the period (P·ε·D in the quartic's constant term) is +0.86 %, of ζ +0.7 %:
+    // 0.6 % and 0.35 % are below either share and about twice the window's bias.
+    assert!(rel(m.period_s.unwrap(), a.period_s) < 6e-3, "{m:?} {a:?}");
+    assert!(rel(m.damping_ratio.unwrap(), a.damping_ratio) < 3.5e-3, "{m:?} {a:?}");
+}
+
 /// The damped short design at 60° N, tuned at 45° N: period, damping ratio, swing ratio,
 /// settling time, the settled heading error (the damping error) and tilt all as the closed
 /// forms give them there. 3 000 s: four damped periods (804 s), settled to 1e-6° by the
@@ -154,12 +187,95 @@ fn bad_compass_input_is_named() {
     };
     let e = load(&["instrument=gyroscope"]);
     assert!(e.contains("instrument") && e.contains("gyrocompass"), "{e}");
-    let e = load(&["compass.damping_ratio=1.5"]);
+    // A [compass] table belongs to instrument = "gyrocompass"; in another's scenario it is
+    // refused before its values are read.
+    let e = load(&["compass.damping_ratio=0.3"]);
+    assert!(e.contains("key compass") && e.contains("directional-gyro"), "{e}");
+    let e = load(&["instrument=gyrocompass", "compass.damping_ratio=1.5"]);
     assert!(e.contains("compass.damping_ratio = 1.5") && e.contains("[0, 0.95]"), "{e}");
-    let e = load(&["compass.design_latitude_deg=85"]);
+    let e = load(&["instrument=gyrocompass", "compass.design_latitude_deg=85"]);
     assert!(e.contains("compass.design_latitude_deg = 85") && e.contains("[-80, 80]"), "{e}");
     // A timestep the compass's nutation or the deck drive cannot take.
     let s = scenario("gyrocompass-settle-45N", &["sim.timestep_s=0.01"]);
     let e = common::compass_run(&s, &Default::default()).unwrap_err().to_string();
     assert!(e.contains("sim.timestep_s = 0.01") && e.contains("exceeds 0.5"), "{e}");
+}
+
+/// The electric design's small-angle equations (`gyrocompass::ode`: its torques on the
+/// filtered apparent tilt) against their closed form, the gyroscopic limit of the quintic
+/// (docs/gyrocompass.md#the-compensated-design: the same design with the sphere's inertias and
+/// the liquid's drag at zero, which the equations leave out), at two points no form was tuned
+/// on: the Schuler-tuned design at 45° N with a 2-s filter, and the 600-s design at 60° N with
+/// a 20-s filter (τ·ω₀ = 0.17), released 2° East. The swing is fitted from 10·τ on: before,
+/// the filter's own mode (a real root near −1/τ, which the two-mode fit does not carry) is
+/// still in the azimuth, and a fit over the whole run (as the run's summary fits it) is off by
+/// +0.99 % in period and +1.16 % in ζ at the 20-s filter — the electric compass's
+/// "+1.2 % with a long filter", which the multibody run shows too and which closes there the
+/// same way (docs/gyrocompass.md#the-compensated-design). No MuJoCo step: the equations
+/// integrate in milliseconds.
+#[test]
+fn electric_small_angle_equations_hold_their_closed_form() {
+    use gyro_rig::estimate::swing::fit_swing;
+    use gyro_rig::instruments::gyrocompass::config::Compass;
+    use gyro_rig::instruments::gyrocompass::ode;
+    use gyro_rig::instruments::gyrocompass::plant::CompassPlant;
+    use gyro_rig::instruments::gyrocompass::theory::forms::{Design, Forms, LevelRates};
+    let cases: [(&[&str], f64, f64); 2] = [
+        (&["compass.level_filter_s=2", "sim.duration_s=16200"], 2.0, 45.0),
+        (
+            &[
+                "compass.level_filter_s=20",
+                "compass.design_period_s=600",
+                "compass.sphere_damping_n_m_s_rad=0.002",
+                "vehicle.latitude_deg=60",
+                "sim.duration_s=3000",
+            ],
+            20.0,
+            60.0,
+        ),
+    ];
+    for (extra, tau, lat) in cases {
+        let mut sets = vec![
+            "compass.design=electric",
+            "compass.initial_azimuth_deg=2",
+            "sim.settle_s=0",
+            "sim.record_hz=0.5",
+        ];
+        sets.extend(extra);
+        let s = scenario("gyrocompass-settle-45N", &sets);
+        let (r, c) = (s.resolve(), Compass::of(&s).unwrap());
+        let plant = CompassPlant::new(&r.plant, &c).unwrap();
+        let smp = ode::run(&r, &c, &plant.params, plant.timestep_s);
+        let fit_from = |t0: f64| {
+            let i = smp.t_s.iter().position(|&t| t >= t0).unwrap();
+            fit_swing(&smp.t_s[i..], &smp.azimuth_rad[i..]).expect("a swing to fit")
+        };
+        let gyroscopic = Design {
+            tilt_inertia_kg_m2: 0.0,
+            azimuth_inertia_kg_m2: 0.0,
+            viscous_n_m_s_rad: 0.0,
+            ..plant.params.design
+        };
+        let f = Forms::new(&gyroscopic, &LevelRates::at_rest(lat.to_radians()));
+        let period = 2.0 * std::f64::consts::PI / f.damped_rad_s;
+        let (settled, whole) = (fit_from(10.0 * tau), fit_from(0.0));
+        let show = |w: &gyro_rig::estimate::swing::Swing| {
+            (w.period_s(), w.damping_ratio(), rel(w.period_s(), period))
+        };
+        println!(
+            "τ {tau} s: from 10·τ {:?}, whole run {:?}; closed form {period} s, ζ {}",
+            show(&settled),
+            show(&whole),
+            f.damping_ratio
+        );
+        // Measured from 10·τ: τ = 2 s 7e-11 in period and ζ; τ = 20 s −1.3e-6 and +6.8e-6
+        // (the filter's mode e^(−8.6) down at 10·τ): about 3× the larger.
+        assert!(rel(settled.period_s(), period) < 4e-6, "{settled:?} vs {f:?}");
+        assert!(rel(settled.damping_ratio(), f.damping_ratio) < 2e-5, "{settled:?} vs {f:?}");
+        if tau > 10.0 {
+            // The whole run's fit carries the filter's mode: +0.99 % and +1.16 % measured.
+            assert!(rel(whole.period_s(), period) > 5e-3, "{whole:?} vs {f:?}");
+            assert!(rel(whole.damping_ratio(), f.damping_ratio) > 5e-3, "{whole:?} vs {f:?}");
+        }
+    }
 }

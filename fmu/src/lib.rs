@@ -5,24 +5,28 @@
 //! `resources/scenario.toml` with the parameters that were set) and sets the run up through
 //! the rig's pipeline with `InputLaw` as the correction law — so the torques the master sets
 //! meet the same digital layer (`correction.sample_hz`, `correction.max_torque_n_m`) and sensor
-//! chain as a built-in law's. `fmi2DoStep(t, h)` takes `h / sim.timestep_s` whole rig steps
-//! ([`gyro_rig::instruments::directional_gyro::pipeline::step`]), then takes the coming control instant's sample ahead so
-//! that the outputs show the reading the law gets next. Chosen over running the pipeline on a
-//! worker thread: one thread, no hand-over per step, and a communication step that need not be
-//! a multiple of the control period.
+//! chain as a built-in law's. `fmi2DoStep(t, h)` takes whole rig steps to the one nearest the
+//! target time `t + h` ([`clock`], [`gyro_rig::instruments::directional_gyro::pipeline::step`]), then takes the coming
+//! control instant's sample ahead so that the outputs show the reading the law gets next.
+//! Chosen over running the pipeline on a worker thread: one thread, no hand-over per step, and
+//! a communication step that need not be a multiple of the control period.
 //!
 //! Nothing is written to stdout; errors go through the master's logger.
 
 #![allow(clippy::missing_safety_doc)]
 
+mod clock;
 mod state;
 
+use gyro_rig::config::scenario::MotionSource;
 use gyro_rig::config::scenario::Scenario;
 use gyro_rig::instruments::directional_gyro::physics::correction::WithLaw;
 use gyro_rig::instruments::directional_gyro::physics::correction::{
     CorrectionLaw, LawInput, Torques,
 };
 use gyro_rig::instruments::directional_gyro::pipeline::{self, Rig, RunOptions, View};
+use gyro_rig::motion::feed::{MotionFeed, MotionInputs};
+use gyro_rig::motion::received::{MotionSample, N_INPUTS};
 use gyro_rig::outside::fmi::{self, PORTS, Parameter, Value};
 use std::ffi::{CStr, CString, c_char, c_int, c_uint, c_void};
 use std::path::PathBuf;
@@ -44,6 +48,22 @@ pub struct CallbackFunctions {
     free_memory: Option<unsafe extern "C" fn(*mut c_void)>,
     step_finished: Option<unsafe extern "C" fn(*mut c_void, Status)>,
     component_environment: *mut c_void,
+}
+
+/// The ship's motion the master set (`motion.source = "inputs"`), taken by the rig at each
+/// `fmi2DoStep` as the state at the step's end or start (`motion.inputs_at`).
+struct InputMotion {
+    values: Arc<Mutex<[f64; N_INPUTS]>>,
+    instance: String,
+}
+
+impl MotionFeed for InputMotion {
+    fn sample(&mut self, t_s: f64) -> Result<MotionSample, String> {
+        Ok(MotionSample { t_s, values: *self.values.lock().unwrap_or_else(|e| e.into_inner()) })
+    }
+    fn name(&self) -> String {
+        format!("FMI 2.0 master (FMU instance \"{}\"): the motion_* input variables", self.instance)
+    }
 }
 
 /// The torques the master set, read by the rig's digital layer at its control instants.
@@ -87,6 +107,11 @@ pub(crate) struct Instance {
     values: Vec<Value>,
     stop_time_s: Option<f64>,
     inputs: Arc<Mutex<Torques>>,
+    /// The motion inputs as the master set them, whether the scenario takes them, and their
+    /// values when the run was set up (its first sample).
+    motion: Arc<Mutex<[f64; N_INPUTS]>>,
+    takes_motion: bool,
+    motion_at_start: [f64; N_INPUTS],
     phase: Phase,
     view: View,
     n_steps: u64,
@@ -95,7 +120,7 @@ pub(crate) struct Instance {
     estimates: Option<(f64, f64)>,
     /// The run's communication steps so far: rig steps and the inputs they were taken with
     /// (an FMU state is these, replayed: [`state`]).
-    history: Vec<(u64, Torques)>,
+    history: Vec<(u64, Torques, [f64; N_INPUTS])>,
 }
 
 impl Instance {
@@ -143,8 +168,19 @@ impl Instance {
             .and_then(gyro_rig::instruments::checked)
             .map_err(|e| e.to_string())?;
         let (inputs, instance) = (self.inputs.clone(), self.name.to_string_lossy().into_owned());
-        let opts = RunOptions::default()
+        let (motion, name) = (self.motion.clone(), instance.clone());
+        let mut opts = RunOptions::default()
             .with_law(move || InputLaw { inputs: inputs.clone(), instance: instance.clone() });
+        if self.takes_motion {
+            opts.motion = Some(MotionInputs {
+                feed: Arc::new(move || {
+                    Box::new(InputMotion { values: motion.clone(), instance: name.clone() })
+                        as Box<dyn MotionFeed>
+                }),
+                each_control_instant: false,
+            });
+            self.motion_at_start = *self.motion.lock().unwrap_or_else(|e| e.into_inner());
+        }
         let mut rig = pipeline::set_up(&s, &opts).map_err(|e| e.to_string())?;
         self.timestep_s = s.sim.timestep_s;
         self.n_steps = (s.sim.duration_s / s.sim.timestep_s).round() as u64;
@@ -168,35 +204,27 @@ impl Instance {
                 "fmi2DoStep outside the stepping phase (call fmi2ExitInitializationMode first)",
             );
         }
-        let dt = self.timestep_s;
-        let t = self.view.t_s;
-        if (current - t).abs() > 1e-6 * dt {
-            return self.error(&format!(
-                "fmi2DoStep at currentCommunicationPoint {current} s, but the FMU is at {t} s"
-            ));
+        let done = (self.view.t_s / self.timestep_s).round() as u64;
+        match clock::steps_to(current, h, done, self.timestep_s, self.n_steps) {
+            Ok(k) => self.advance(k),
+            Err(why) => self.error(&why),
         }
-        let ratio = h / dt;
-        let k = ratio.round();
-        if !(h.is_finite() && k >= 1.0 && (ratio - k).abs() <= 1e-9 * k) {
-            return self
-                .error(&format!("communication step {h} s is not a whole number of rig steps (sim.timestep_s = {dt} s): {ratio} steps"));
-        }
-        let done = (t / dt).round() as u64;
-        if done + k as u64 > self.n_steps {
-            return self.error(&format!(
-                "fmi2DoStep from {t} s by {h} s goes past the run's end at sim.duration_s = {} s",
-                self.n_steps as f64 * dt
-            ));
-        }
-        self.advance(k as u64)
     }
 
     /// `k` rig steps with the inputs as they are, the coming sample taken ahead, the outputs
     /// and, at the run's end, the estimates.
     fn advance(&mut self, k: u64) -> Status {
         let inputs = *self.inputs.lock().unwrap_or_else(|e| e.into_inner());
-        self.history.push((k, inputs));
+        let motion = *self.motion.lock().unwrap_or_else(|e| e.into_inner());
         let Some(rig) = self.rig.as_mut() else { return self.error("no run set up") };
+        // The ship's motion over this communication step, from the rig's steps (not the
+        // master's rounded times).
+        let dt = self.timestep_s;
+        let done = (self.view.t_s / dt).round() as u64;
+        if let Err(why) = pipeline::motion_point(rig, done as f64 * dt, (done + k) as f64 * dt) {
+            return self.error(&format!("fmi2DoStep: the motion inputs: {why}"));
+        }
+        self.history.push((k, inputs, motion));
         for _ in 0..k {
             match pipeline::step(rig) {
                 Ok(false) => {}
@@ -252,6 +280,9 @@ impl Instance {
             20 => (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt(),
             21 => self.estimates.map_or(0.0, |e| e.0),
             22 => self.estimates.map_or(0.0, |e| e.1),
+            r if fmi::motion_input(r).is_some() && self.takes_motion => {
+                self.motion.lock().unwrap_or_else(|e| e.into_inner())[fmi::motion_input(r)?]
+            }
             _ => match self.parameter(vr).map(|i| self.values[i]) {
                 Some(Value::Real(x)) => x,
                 _ => return None,
@@ -347,6 +378,9 @@ pub unsafe extern "C" fn fmi2Instantiate(
             values: Vec::new(),
             stop_time_s: None,
             inputs: Arc::new(Mutex::new(Torques::default())),
+            motion: Arc::new(Mutex::new([0.0; N_INPUTS])),
+            takes_motion: false,
+            motion_at_start: [0.0; N_INPUTS],
             phase: Phase::Instantiated,
             view: View::default(),
             n_steps: 0,
@@ -373,6 +407,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
         }
         match Scenario::load(&dir.join("scenario.toml"), &[]) {
             Ok(s) => {
+                i.takes_motion = s.motion.source == MotionSource::Inputs;
                 i.params = fmi::parameters(&s);
                 i.values = i.params.iter().map(|p| p.start).collect();
             }
@@ -471,6 +506,7 @@ pub unsafe extern "C" fn fmi2Reset(c: *mut c_void) -> Status {
         i.values = i.params.iter().map(|p| p.start).collect();
         i.stop_time_s = None;
         *i.inputs.lock().unwrap_or_else(|e| e.into_inner()) = Torques::default();
+        *i.motion.lock().unwrap_or_else(|e| e.into_inner()) = [0.0; N_INPUTS];
         i.phase = Phase::Instantiated;
         OK
     })
@@ -540,6 +576,11 @@ pub unsafe extern "C" fn fmi2SetReal(
     let (vr, value) = unsafe { (slice(vr, n), slice(value, n)) };
     guard(|| {
         for (&r, &v) in vr.iter().zip(value) {
+            if let Some(k) = fmi::motion_input(r).filter(|_| i.takes_motion) {
+                // Checked when the rig takes it (finite, in range), naming the input.
+                i.motion.lock().unwrap_or_else(|e| e.into_inner())[k] = v;
+                continue;
+            }
             if r == fmi::OUTER_TORQUE_VR || r == fmi::INNER_TORQUE_VR {
                 if !v.is_finite() {
                     return i.error(&format!(

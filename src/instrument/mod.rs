@@ -2,7 +2,7 @@
 //! shared rig knows of one: the [`Instrument`] trait, what it is in names and words
 //! ([`part::Part`]), how it is run and what a run gives back ([`options`]), its summary's
 //! shared head ([`summary`]), its controller interface ([`controller`]), and what its
-//! comparison and bench give back ([`report`], [`bench`]).
+//! comparison and bench give back ([`report`], [`mod@bench`]).
 //!
 //! An instrument lives in a folder of its own (`src/instruments/<name>/`, or a crate of its own)
 //! and is registered with one line (`crate::instruments::ALL`, or
@@ -29,7 +29,9 @@ pub use summary::{Head, InstrumentSummary, RunSummary};
 /// (`Part::sweep_columns`, by name; `None` where a model gives none) and the multibody run.
 #[derive(Debug)]
 pub struct SweepPoint {
+    /// Each column's value (`Part::sweep_columns`, by name; `None` where a model gives none).
     pub values: Vec<(&'static str, Option<f64>)>,
+    /// The multibody run's summary, or why it did not run.
     pub run: Result<RunSummary, RigError>,
 }
 
@@ -100,7 +102,27 @@ pub trait Instrument: Send + Sync {
     /// has none, and every front end that would hand it a law refuses with that reason.
     fn controller(&self) -> Result<&'static ControllerInterface, &'static str>;
 
+    /// Whether it takes the deck's motion from outside (`motion.source = "inputs"`,
+    /// docs/scenario.md#motion-from-outside: an FMU's motion inputs, a Python callable,
+    /// [`RunOptions::motion`]): its pipeline takes the feed ([`crate::motion::feed::take`]),
+    /// drives its deck from the received motion and reports it (`Head::motion_inputs`). `Err`
+    /// says why not, and a scenario of it with a motion from outside is refused with that reason
+    /// ([`crate::instruments::checked`]). By default it does not.
+    fn motion_inputs(&self) -> Result<(), &'static str> {
+        Err("its pipeline drives the deck from a prescribed motion only: it takes no feed of a \
+             motion from outside")
+    }
+
     /// Its bench (`rig bench`): its rig loop against the bare MuJoCo step of its own model and its
     /// other variants; `Err` says why it has none.
     fn bench(&self) -> Result<&dyn Bench, &'static str>;
+
+    /// The scenarios and models it carries besides the rig's (`--scenario NAME`,
+    /// `sim.model_path = "builtin:NAME"`, its `Part::reference_scenario` and `Part::model`):
+    /// an instrument in a crate of its own embeds its files here, as the rig embeds its own
+    /// (`crate::config::builtin`), so that they are found from any directory. Registered with the
+    /// instrument; none by default.
+    fn builtins(&self) -> crate::config::builtin::Builtins {
+        crate::config::builtin::Builtins::default()
+    }
 }

@@ -3,6 +3,7 @@
 
 use crate::base::monitor::Monitor;
 use crate::instrument::summary::RunSummary;
+use crate::motion::feed::MotionInputs;
 use crate::output::rerun::Live;
 use std::any::Any;
 use std::path::PathBuf;
@@ -33,6 +34,11 @@ pub struct RunOptions {
     /// Watched by the caller: stopped on its request (as on SIGINT, partial results kept), its
     /// progress count set to the whole simulated seconds ([`Monitor`]); `None`: not watched.
     pub monitor: Option<Arc<Monitor>>,
+    /// The deck's motion from outside, for a scenario with `motion.source = "inputs"` (which
+    /// needs it; a prescribed motion refuses it, [`crate::motion::feed::take`]): its feed,
+    /// asked at the communication points. Only an instrument that takes a motion from outside
+    /// (`Instrument::motion_inputs`) is handed one.
+    pub motion: Option<MotionInputs>,
 }
 
 impl std::fmt::Debug for RunOptions {
@@ -46,6 +52,7 @@ impl std::fmt::Debug for RunOptions {
             .field("law", &self.law.as_ref().map(|l| l.interface))
             .field("invocation", &self.invocation)
             .field("monitor", &self.monitor)
+            .field("motion", &self.motion.as_ref().map(|_| "motion from outside"))
             .finish()
     }
 }
@@ -67,6 +74,7 @@ pub struct Invocation {
 /// returns is that interface's law type, boxed, which the instrument takes back out.
 #[derive(Clone)]
 pub struct Law {
+    /// The controller interface the law is written for.
     pub interface: &'static str,
     make: Arc<dyn Fn() -> Box<dyn Any + Send> + Send + Sync>,
 }
@@ -90,8 +98,11 @@ impl Law {
 /// row and how many columns a row has (1 for a scalar, 3 for a vector).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Series {
+    /// Its name, with its unit.
     pub name: &'static str,
+    /// Values per row: 1 for a scalar, 3 for a vector.
     pub columns: usize,
+    /// The values, row after row.
     pub values: Vec<f64>,
 }
 
@@ -101,13 +112,16 @@ pub trait Samples: std::fmt::Debug + Send + Sync + Any {
     fn series(&self) -> Vec<Series>;
     /// The two series a programme's plots draw (`Part::trace`): (t in s, value in deg).
     fn trace(&self) -> [Vec<(f64, f64)>; 2];
+    /// The samples as `Any`, for [`RunOutput::samples_as`].
     fn as_any(&self) -> &dyn Any;
 }
 
 /// A finished run: its summary and its samples.
 #[derive(Debug)]
 pub struct RunOutput {
+    /// The run's summary.
     pub summary: RunSummary,
+    /// The run's observed samples.
     pub samples: Box<dyn Samples>,
 }
 

@@ -12,7 +12,7 @@ pub mod gyrocompass;
 pub mod vertical_gyro;
 
 use crate::base::error::RigError;
-use crate::config::scenario::Scenario;
+use crate::config::scenario::{MotionSource, Scenario};
 use crate::instrument::{Instrument, RunOptions, RunOutput};
 use std::sync::RwLock;
 
@@ -23,9 +23,10 @@ pub static ALL: &[&dyn Instrument] =
 /// Instruments registered by a program built on the rig (its own crate's), after [`ALL`].
 static EXTRA: RwLock<Vec<&'static dyn Instrument>> = RwLock::new(Vec::new());
 
-/// Registers instruments of the caller's besides [`ALL`], once per process; an instrument whose
-/// name is already registered is refused (a name is the instrument's key in scenarios and
-/// summaries).
+/// Registers instruments of the caller's besides [`ALL`], once per process, with the scenarios
+/// and models each carries ([`Instrument::builtins`]); an instrument whose name is already
+/// registered is refused (a name is the instrument's key in scenarios and summaries), and so is
+/// a built-in file's name the rig already carries.
 pub fn register(extra: &[&'static dyn Instrument]) -> Result<(), RigError> {
     let mut list = EXTRA.write().expect("no panics while holding the lock");
     for &i in extra {
@@ -35,6 +36,7 @@ pub fn register(extra: &[&'static dyn Instrument]) -> Result<(), RigError> {
                 "instrument {name:?} is registered twice (an instrument's name is its key)"
             )));
         }
+        crate::config::builtin::register(i.builtins()).map_err(RigError::input)?;
         list.push(i);
     }
     Ok(())
@@ -77,10 +79,12 @@ pub fn of(s: &Scenario) -> Result<&'static dyn Instrument, RigError> {
 
 /// The scenario with its instrument checked: a known one (its name left out when it is the
 /// default, as a scenario that names none), and its tables its own, each read and written back
-/// in its canonical form by the instrument ([`Instrument::check_table`]). Bad input names the
+/// in its canonical form by the instrument ([`Instrument::check_table`]); a motion from outside
+/// only for an instrument that takes one ([`Instrument::motion_inputs`]). Bad input names the
 /// key (a table that is not the instrument's is an unknown key).
 pub fn checked(mut s: Scenario) -> Result<Scenario, RigError> {
     let it = of(&s)?;
+    takes_motion(it, s.motion.source == MotionSource::Inputs)?;
     if s.instrument.as_deref() == Some(default().part().name) {
         s.instrument = None;
     }
@@ -115,9 +119,24 @@ pub fn checked(mut s: Scenario) -> Result<Scenario, RigError> {
 }
 
 /// Runs a scenario on its instrument: the one entry point of a run for the command line,
-/// Python, sweeps and programmes.
+/// Python, sweeps and programmes. A motion from outside (in the scenario or in `o`) only for
+/// an instrument that takes one: it is never dropped.
 pub fn run(s: &Scenario, o: &RunOptions) -> Result<RunOutput, RigError> {
-    of(s)?.run(s, o)
+    let it = of(s)?;
+    takes_motion(it, s.motion.source == MotionSource::Inputs || o.motion.is_some())?;
+    it.run(s, o)
+}
+
+/// `Ok` unless a motion from outside is asked for (`asked`) of an instrument that takes none;
+/// then bad input with the instrument's reason ([`Instrument::motion_inputs`]).
+fn takes_motion(it: &dyn Instrument, asked: bool) -> Result<(), RigError> {
+    match it.motion_inputs() {
+        Err(why) if asked => Err(RigError::input(format!(
+            "motion.source = \"inputs\" (the deck's motion from outside the rig): instrument = \"{}\" does not take it: {why}",
+            it.part().name
+        ))),
+        _ => Ok(()),
+    }
 }
 
 /// `Ok` when `front` serves the scenario's instrument (`serves` of it is `Ok`); else bad input

@@ -4,16 +4,45 @@
 
 /// The header of a run's table, its first column `name_width` wide.
 pub fn table_header(name_width: usize) -> String {
-    let h = ["quantity", "multibody", "closed form", "mb − cf", "(mb − cf)/|cf|"];
-    format!("{:<name_width$} {:>12} {:>12} {:>12} {:>13}\n", h[0], h[1], h[2], h[3], h[4])
+    let h = ["quantity", "multibody", "resolution", "closed form", "mb − cf", "(mb − cf)/|cf|"];
+    format!(
+        "{:<name_width$} {:>12} {:>11} {:>12} {:>12} {:>13}\n",
+        h[0], h[1], h[2], h[3], h[4], h[5]
+    )
 }
 
-/// One row of a run's table under [`table_header`]: multibody, closed form, their difference
-/// and relative difference.
+/// One row of a run's table under [`table_header`] for a measurement without a resolution:
+/// [`resolved_row`] with [`NA`] in that column.
 pub fn quantity_row(name_width: usize, name: &str, mb: Option<f64>, cf: Option<f64>) -> String {
-    let (m, c, d, p) = (num(mb), num(cf), diff(mb, cf), pct(mb, cf));
-    format!("{name:<name_width$} {m:>12} {c:>12} {d:>12} {p:>13}\n")
+    resolved_row(name_width, name, mb, None, cf)
 }
+
+/// One row of a run's table under [`table_header`]: multibody, its resolution (where the run
+/// measures one), closed form, their difference and relative difference — the latter only
+/// where both values stand above the resolution ([`pct_resolved`]).
+pub fn resolved_row(
+    name_width: usize,
+    name: &str,
+    mb: Option<f64>,
+    resolution: Option<f64>,
+    cf: Option<f64>,
+) -> String {
+    let (m, r, c) = (num(mb), num(resolution), num(cf));
+    let (d, p) = (diff(mb, cf), pct_resolved(mb, cf, resolution));
+    format!("{name:<name_width$} {m:>12} {r:>11} {c:>12} {d:>12} {p:>13}\n")
+}
+
+/// [`pct`], or [`NA`] where either value is below the measurement's `resolution` (both then
+/// sit at what the run can tell apart from zero, and a percentage of them says nothing).
+pub fn pct_resolved(a: Option<f64>, b: Option<f64>, resolution: Option<f64>) -> String {
+    match (a, b, resolution) {
+        (Some(a), Some(b), Some(r)) if a.abs() <= r || b.abs() <= r => NA.into(),
+        _ => pct(a, b),
+    }
+}
+
+/// The legend of the resolution column, printed under a run table that fills it.
+pub const RESOLUTION_LEGEND: &str = "resolution: the measurement's standard error from its fit's residuals (a lower bound; — where the run gives none); (mb − cf)/|cf| is — where either value is below it";
 
 /// The one mark of a table cell that does not apply (a quantity the run or model cannot give).
 pub const NA: &str = "—";
@@ -109,5 +138,15 @@ mod tests {
         assert_eq!(pct(Some(1.0), Some(0.001)), NA);
         assert_eq!(diff(Some(1.5), Some(1.0)), "0.50000");
         assert_eq!(diff(None, Some(1.0)), NA);
+    }
+
+    /// A relative difference is printed only where both values stand above the resolution: two
+    /// numbers at it (or one) give the not-applicable mark, as does a missing value.
+    #[test]
+    fn relative_difference_needs_values_above_the_resolution() {
+        assert_eq!(pct_resolved(Some(1.9e-5), Some(-5.1e-5), Some(2.0e-5)), NA);
+        assert_eq!(pct_resolved(Some(0.2137), Some(0.2129), Some(1e-4)), "+0.4%");
+        assert_eq!(pct_resolved(Some(0.2137), Some(0.2129), None), "+0.4%");
+        assert_eq!(pct_resolved(None, Some(0.2129), Some(1e-4)), NA);
     }
 }

@@ -110,4 +110,9 @@ impl Instrument for DirectionalGyro {
     fn bench(&self) -> Result<&dyn Bench, &'static str> {
         Ok(&bench::GyroBench)
     }
+
+    /// Its pipeline takes the feed and drives the deck from the received motion.
+    fn motion_inputs(&self) -> Result<(), &'static str> {
+        Ok(())
+    }
 }

@@ -21,7 +21,7 @@ pub fn scene(plant: &Plant) -> Scene {
     Scene::of_model(
         plant.display_model(),
         SceneIds {
-            spin_qpos: plant.ids.spin_qpos,
+            spin_qpos: [Some(plant.ids.spin_qpos), None],
             instrument_body: plant.ids.instrument_body,
             housing_body: Some(plant.ids.housing_body),
         },

@@ -1,8 +1,8 @@
 //! `rig compare` for the gyro-compass: its three models of one scenario side by side, as the
 //! directional gyro's — the closed forms from the resolved inputs
-//! (`theory::compass`, the quartic's slow pair with the inertias and the liquid's drag, the
+//! (`theory::forms`, the quartic's slow pair with the inertias and the liquid's drag, the
 //! exact speed error and the apparent vertical), the small-angle equations integrated on the
-//! same trajectory (`compass::ode`, the gyroscopic limit) and the multibody run, each measured
+//! same trajectory (`gyrocompass::ode`, the gyroscopic limit) and the multibody run, each measured
 //! the same way (the swing fitted, the heading error's window mean).
 
 use crate::base::error::RigError;

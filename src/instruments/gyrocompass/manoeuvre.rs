@@ -1,6 +1,6 @@
 //! A compass run's manoeuvre (a speed or course change from `vehicle.profile`): where it is,
 //! what the multibody compass did after it, and the closed forms of
-//! `theory::compass_ballistic` on the same trajectory (docs/gyrocompass.md#after-a-manoeuvre).
+//! `theory::ballistic` on the same trajectory (docs/gyrocompass.md#after-a-manoeuvre).
 
 use crate::base::units::deg;
 use crate::config::scenario::Vehicle;
@@ -50,7 +50,7 @@ pub fn span(v: &Vehicle, duration_s: f64) -> Option<Result<Span, String>> {
     Some(Ok(Span { start_s, end_s, nodes }))
 }
 
-/// The manoeuvre's closed forms (`theory::compass_ballistic`) for the compass `design` on the
+/// The manoeuvre's closed forms (`theory::ballistic`) for the compass `design` on the
 /// trajectory `motion`, the level frame's rates along it `rates`; `None` without a manoeuvre,
 /// or when it has no settled state before it or does not end within the run ([`summarise`]'s
 /// warnings say which).

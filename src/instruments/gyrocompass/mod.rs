@@ -5,9 +5,10 @@
 //! recording and plots) · manoeuvre (what a speed or course change does to it, measured and in
 //! closed form) · torquer (the damping torquer, and the electric design's level sensor and
 //! torquers) · ode (its small-angle equations integrated on the run's trajectory: the
-//! simplified model). Its closed forms are
-//! in `theory::compass`, the fit of its swing in `estimate::swing`, its summary fields in
-//! `output::compass_summary`.
+//! simplified model) · quality (when its estimates cannot be trusted) · twin (the twin-gyro
+//! design's linkage and rotors in the plant). Its closed forms are in `theory/` (the twin's own
+//! in `theory::twin`), the fit of its swing in `estimate::swing`, its summary fields in
+//! `summary`.
 
 pub mod blueprint;
 pub mod compare;
@@ -18,6 +19,7 @@ pub mod part;
 pub mod paths;
 pub mod plant;
 pub mod plots;
+pub mod quality;
 pub mod record;
 pub mod recorder;
 pub mod rolling;
@@ -25,6 +27,7 @@ pub mod run;
 pub mod summary;
 pub mod theory;
 pub mod torquer;
+pub mod twin;
 
 use crate::base::error::RigError;
 use crate::config::scenario::Scenario;
@@ -141,6 +144,10 @@ impl Instrument for Gyrocompass {
 
     fn bench(&self) -> Result<&dyn Bench, &'static str> {
         Err(part::NO_BENCH)
+    }
+
+    fn motion_inputs(&self) -> Result<(), &'static str> {
+        Err(part::NO_MOTION_INPUTS)
     }
 }
 

@@ -8,8 +8,8 @@
 //! (for the electric design, its torques on the filtered apparent tilt θ_f,
 //! τ·θ̇_f = θ + f_N/g − θ_f: α̇ = ω_U − ω_N·θ − (P/H)·θ_f, θ̇ = ω_N·α − ω_E − d·θ_f)
 //! integrated in time on the run's own trajectory (the level frame's rates and the specific
-//! force at each instant, `compass::run::level_rates`), sampled when the multibody run samples,
-//! and measured as it is (`compass::run::measure`): the compass's twin of the directional gyro's
+//! force at each instant, `gyrocompass::run::level_rates`), sampled when the multibody run samples,
+//! and measured as it is (`gyrocompass::run::measure`): the compass's twin of the directional gyro's
 //! simplified equations (`theory::simplified`). What it leaves out, and the multibody model
 //! has: the sphere's inertias and the liquid's drag (the quartic's slow pair, which the closed
 //! forms keep), the apparent vertical's lean (the f_E terms), the swing's nonlinearity, and the

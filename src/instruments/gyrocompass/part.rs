@@ -47,7 +47,7 @@ const REFERENCES: &[&str] = &[
 ];
 
 /// `sweep.csv`'s columns for a compass sweep: each measured field beside its closed form and,
-/// `simplified.NAME`, the small-angle equations' (`compass::ode`).
+/// `simplified.NAME`, the small-angle equations' (`gyrocompass::ode`).
 pub const SWEEP_COLUMN_NAMES: &[&str] = &[
     "heading_error_deg",
     "analytic.heading_error_deg",
@@ -81,6 +81,11 @@ pub const NO_CONTROLLER: &str = "the gyro-compass's damping torquer (and the ele
      torquers) is its own built-in law: it has no controller interface yet for a law from \
      outside (the outside controllers speak the directional gyro's correction torques)";
 
+/// Why the compass takes no motion from outside (`motion.source = "inputs"`).
+pub const NO_MOTION_INPUTS: &str = "the gyro-compass's pipeline drives its deck and its \
+     vehicle's track from the prescribed motion alone so far: it takes no feed of a motion from \
+     outside";
+
 /// Why `rig bench` refuses the compass.
 pub const NO_BENCH: &str = "the bench times the directional gyro's rig loop and its variants; the \
      gyro-compass's (its rig loop against the bare step of its own model) is not built yet";
@@ -98,7 +103,7 @@ const SWEEP_COLUMNS: &[SweepColumn] = &{
 
 /// The marine gyro-compass.
 pub const PART: Part = Part {
-    name: "gyrocompass",
+    name: crate::instruments::gyrocompass::config::NAME,
     table: Some(crate::instruments::gyrocompass::config::TABLE),
     docs: "docs/gyrocompass.md",
     model: crate::instruments::gyrocompass::plant::BUILTIN_MODEL,
@@ -186,7 +191,7 @@ fn prepare(s: &Scenario) -> Result<Prepared, RigError> {
 }
 
 /// The closed forms a run of the scenario gets in its summary, bit for bit: the same function
-/// (`compass::run::closed_forms`) on the compass as simulated (its design from the model's H
+/// (`gyrocompass::run::closed_forms`) on the compass as simulated (its design from the model's H
 /// and inertias) at the same estimation window, planned from the sampling.
 pub fn closed_forms(s: &Scenario) -> Result<CompassAnalytic, RigError> {
     let p = prepare(s)?;
@@ -228,6 +233,10 @@ pub fn analytic_report(s: &Scenario) -> Result<serde_json::Value, RigError> {
             "nutation_rad_s": p.plant.params.nutation_rad_s,
         },
     });
+    // The twin-gyro's rotors and linkage as simulated (absent for one rotor).
+    if let Some(l) = run::model_summary(&p.plant.params).linkage {
+        v["design"]["linkage"] = serde_json::to_value(l).expect("the linkage serialises");
+    }
     let f = serde_json::to_value(&forms).expect("closed forms serialise");
     if let (Some(o), Some(f)) = (v.as_object_mut(), f.as_object()) {
         o.extend(f.iter().map(|(k, x)| (k.clone(), x.clone())));
@@ -236,7 +245,7 @@ pub fn analytic_report(s: &Scenario) -> Result<serde_json::Value, RigError> {
 }
 
 /// The compass's small-angle equations integrated on the scenario's trajectory
-/// (`compass::ode`), measured as the multibody run is: the fields of a run's summary.
+/// (`gyrocompass::ode`), measured as the multibody run is: the fields of a run's summary.
 pub fn simplified(s: &Scenario) -> Result<CompassMeasured, RigError> {
     let r = s.resolve();
     let c = Compass::of(s)?;

@@ -1,5 +1,5 @@
 //! The record of the gyro-compass's closed forms after a manoeuvre (computed by
-//! `theory::compass_ballistic`), as the summary's `analytic.manoeuvre` carries it.
+//! `theory::ballistic`), as the summary's `analytic.manoeuvre` carries it.
 
 use serde::Serialize;
 

@@ -1,6 +1,6 @@
 //! The gyro-compass's free swing about its settle point (docs/gyrocompass.md#closed-forms):
 //! the slow pair's solution from an offset of azimuth and tilt. Used by the settling time and
-//! by the swing a manoeuvre leaves (`theory::compass_ballistic`).
+//! by the swing a manoeuvre leaves (`theory::ballistic`).
 
 use std::f64::consts::PI;
 
