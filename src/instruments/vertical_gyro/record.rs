@@ -75,7 +75,7 @@ impl Recorder {
         let scene = match (spin, body("instrument"), body("deck")) {
             (Some(spin), Some(instrument), Some(deck)) => {
                 let ids = SceneIds {
-                    spin_qpos: m.jnt_qposadr()[spin] as usize,
+                    spin_qpos: [Some(m.jnt_qposadr()[spin] as usize), None],
                     instrument_body: instrument,
                     housing_body: body("housing"),
                 };
