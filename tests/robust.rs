@@ -559,7 +559,8 @@ fn doubtful_estimates_carry_warnings() {
 }
 
 /// A pendulum-sensor run's table compares with the lag-corrected closed form: its closed-form
-/// column holds `drift_with_sensor_lag_deg_per_h`, and says so.
+/// column holds the forms with the gimbals' dynamics taken with the pendulum's lag (or, where
+/// those do not apply, `drift_with_sensor_lag_deg_per_h`), and says so.
 #[test]
 fn pendulum_run_is_compared_with_the_lag_corrected_closed_form() {
     let sum = common::run(&scenario(
@@ -570,12 +571,14 @@ fn pendulum_run_is_compared_with_the_lag_corrected_closed_form() {
     let lag = sum.analytic.drift_with_sensor_lag_deg_per_h.expect("pendulum run has the lag form");
     let table = sum.table();
     println!("{table}");
-    assert!(table.contains("reference: closed form, with the pendulum's lag"), "{table}");
+    assert!(table.contains("with the pendulum's lag"), "{table}");
+    // quantity, unit, multibody, resolution, closed form, …
     let drift_line = table.lines().find(|l| l.starts_with("drift (deg/h)")).unwrap();
     let cols: Vec<&str> = drift_line.split_whitespace().collect();
-    assert_eq!(cols[3], gyro_rig::output::table::num(Some(lag)), "{drift_line}");
+    let cf = sum.analytic.gimbals.as_ref().map_or(lag, |g| g.drift_deg_per_h);
+    assert_eq!(cols[4], gyro_rig::output::table::num(Some(cf)), "{drift_line}");
     assert_ne!(
-        cols[3],
+        cols[4],
         gyro_rig::output::table::num(Some(sum.analytic.drift_deg_per_h)),
         "ideal and lag forms differ here"
     );
