@@ -6,7 +6,7 @@
 //! the rig's pipeline with `InputLaw` as the correction law — so the torques the master sets
 //! meet the same digital layer (`correction.sample_hz`, `correction.max_torque_n_m`) and sensor
 //! chain as a built-in law's. `fmi2DoStep(t, h)` takes whole rig steps to the one nearest the
-//! target time `t + h` ([`clock`], [`gyro_rig::instruments::directional_gyro::pipeline::step`]), then takes the coming
+//! target time `t + h` (its `clock` module, [`gyro_rig::instruments::directional_gyro::pipeline::step`]), then takes the coming
 //! control instant's sample ahead so that the outputs show the reading the law gets next.
 //! Chosen over running the pipeline on a worker thread: one thread, no hand-over per step, and
 //! a communication step that need not be a multiple of the control period.
