@@ -2,7 +2,7 @@
 //! turned off once, when the plant is configured.
 
 use crate::config::resolve::{Integrator, PlantInputs};
-use mujoco_rs::prelude::{MjModel, MjtIntegrator};
+use mujoco_rs::prelude::{MjData, MjModel, MjtIntegrator, MjtWarning};
 
 /// The numerics every instrument's plant sets first: the scenario's timestep and integrator,
 /// then the stages that are no-ops for the model turned off ([`disable_noop_stages`]).
@@ -43,6 +43,13 @@ pub fn disable_noop_stages(m: &mut MjModel) {
 pub fn disable_sensor_stage(m: &mut MjModel) {
     use mujoco_rs::mujoco_c::mjtDisableBit::mjDSBL_SENSOR;
     m.opt_mut().disableflags |= mjDSBL_SENSOR as i32;
+}
+
+/// Whether a plant's state is finite and MuJoCo raised no bad-acceleration warning: the
+/// per-step health check every instrument's run loop makes.
+pub fn healthy(data: &MjData<Box<MjModel>>) -> bool {
+    data.ffi().warning[MjtWarning::mjWARN_BADQACC as usize].number == 0
+        && data.qpos().iter().chain(data.qvel()).all(|v| v.is_finite())
 }
 
 #[cfg(test)]

@@ -171,9 +171,7 @@ impl Plant {
 
     /// Whether the state is finite and MuJoCo raised no bad-acceleration warning.
     pub fn healthy(&self) -> bool {
-        let d = self.data.ffi();
-        d.warning[MjtWarning::mjWARN_BADQACC as usize].number == 0
-            && self.data.qpos().iter().chain(self.data.qvel()).all(|v| v.is_finite())
+        gyro_rig::physics::stages::healthy(&self.data)
     }
 
     /// Keeps the rotor's spin angle in (−π, π] (it is axisymmetric).

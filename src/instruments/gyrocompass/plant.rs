@@ -243,9 +243,7 @@ impl CompassPlant {
 
     /// Whether the state is finite and MuJoCo raised no bad-acceleration warning.
     pub fn healthy(&self) -> bool {
-        let d = self.data.ffi();
-        d.warning[MjtWarning::mjWARN_BADQACC as usize].number == 0
-            && self.data.qpos().iter().chain(self.data.qvel()).all(|v| v.is_finite())
+        crate::physics::stages::healthy(&self.data)
     }
 
     /// Keeps each rotor's spin angle in (−π, π] (it is axisymmetric).
