@@ -14,6 +14,7 @@ pub mod controller;
 pub mod options;
 pub mod part;
 pub mod report;
+pub mod runner;
 pub mod summary;
 
 use crate::base::error::RigError;

@@ -3,6 +3,7 @@
 //! commanded acceleration plus a small PD term, so no reaction of the instrument moves the deck.
 
 use crate::motion::{DeckState, N_DECK};
+use mujoco_rs::prelude::{MjData, MjModel};
 
 /// The deck chain's joints every instrument's model must have, in the order of
 /// `motion::DeckState` (docs/model.md#body-tree), and their drives.
@@ -37,4 +38,83 @@ pub fn deck_controls(
         let ed = mid.qd[k] - (qd[k] + a * h);
         ctrl_per_accel[k] * (a + kp * e + kd * ed)
     })
+}
+
+/// A model's deck chain as MuJoCo holds it, in the order of [`DECK_JOINTS`]: each joint's
+/// position and velocity address, its drive, and the drive's control per unit of commanded
+/// acceleration (armature/gear). Every instrument's plant places, drives and reads its deck
+/// through it.
+#[derive(Debug, Clone)]
+pub struct DeckDrive {
+    /// Each joint's position address (`qpos`).
+    pub qpos: [usize; N_DECK],
+    /// Each joint's velocity address (`qvel`).
+    pub dof: [usize; N_DECK],
+    /// Each joint's drive (actuator).
+    pub act: [usize; N_DECK],
+    ctrl_per_accel: [f64; N_DECK],
+}
+
+impl DeckDrive {
+    /// The deck chain at the joints' addresses `qpos`, `dof` and the drives `act` of the model
+    /// `m`; an error names the joint whose armature (≥ 1e6, so that no reaction of the
+    /// instrument moves the deck) or drive gear (> 0) does not make the exact drive.
+    pub fn new(
+        m: &MjModel,
+        qpos: [usize; N_DECK],
+        dof: [usize; N_DECK],
+        act: [usize; N_DECK],
+    ) -> Result<DeckDrive, String> {
+        let mut ctrl_per_accel = [0.0; N_DECK];
+        for (k, c) in ctrl_per_accel.iter_mut().enumerate() {
+            let armature = m.dof_armature()[dof[k]];
+            let gear = m.actuator_gear()[act[k]][0];
+            if armature < 1e6 || gear <= 0.0 {
+                return Err(format!(
+                    "deck joint \"{}\" needs armature ≥ 1e6 and its drive a positive gear (docs/physics.md#exact-deck-motion)",
+                    DECK_JOINTS[k]
+                ));
+            }
+            *c = armature / gear;
+        }
+        Ok(DeckDrive { qpos, dof, act, ctrl_per_accel })
+    }
+
+    /// Places the deck at the state `deck` (positions and rates), as a plant's reset does.
+    pub fn place(&self, data: &mut MjData<Box<MjModel>>, deck: &DeckState) {
+        let qpos = data.qpos_mut();
+        for k in 0..N_DECK {
+            qpos[self.qpos[k]] = deck.q[k];
+        }
+        let qvel = data.qvel_mut();
+        for k in 0..N_DECK {
+            qvel[self.dof[k]] = deck.qd[k];
+        }
+    }
+
+    /// Writes the deck drive's controls for the coming step from the desired mid-step state
+    /// `mid` ([`deck_controls`]).
+    #[inline]
+    pub fn drive(&self, data: &mut MjData<Box<MjModel>>, mid: &DeckState, half_dt_s: f64) {
+        let (q, qd) = (self.q(data), self.qd(data));
+        let tau = deck_controls(&q, &qd, &self.ctrl_per_accel, mid, half_dt_s);
+        let ctrl = data.ctrl_mut();
+        for k in 0..N_DECK {
+            ctrl[self.act[k]] = tau[k];
+        }
+    }
+
+    /// The deck joints' positions now.
+    #[inline]
+    pub fn q(&self, data: &MjData<Box<MjModel>>) -> [f64; N_DECK] {
+        let qpos = data.qpos();
+        std::array::from_fn(|k| qpos[self.qpos[k]])
+    }
+
+    /// The deck joints' rates now.
+    #[inline]
+    pub fn qd(&self, data: &MjData<Box<MjModel>>) -> [f64; N_DECK] {
+        let qvel = data.qvel();
+        std::array::from_fn(|k| qvel[self.dof[k]])
+    }
 }

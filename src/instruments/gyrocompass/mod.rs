@@ -146,8 +146,10 @@ impl Instrument for Gyrocompass {
         Err(part::NO_BENCH)
     }
 
+    /// Its pipeline steps on the shared runner, which drives the deck from a motion fed from
+    /// outside as from a prescribed one (`crate::instrument::runner`).
     fn motion_inputs(&self) -> Result<(), &'static str> {
-        Err(part::NO_MOTION_INPUTS)
+        Ok(())
     }
 }
 

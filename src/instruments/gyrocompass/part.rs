@@ -81,11 +81,6 @@ pub const NO_CONTROLLER: &str = "the gyro-compass's damping torquer (and the ele
      torquers) is its own built-in law: it has no controller interface yet for a law from \
      outside (the outside controllers speak the directional gyro's correction torques)";
 
-/// Why the compass takes no motion from outside (`motion.source = "inputs"`).
-pub const NO_MOTION_INPUTS: &str = "the gyro-compass's pipeline drives its deck and its \
-     vehicle's track from the prescribed motion alone so far: it takes no feed of a motion from \
-     outside";
-
 /// Why `rig bench` refuses the compass.
 pub const NO_BENCH: &str = "the bench times the directional gyro's rig loop and its variants; the \
      gyro-compass's (its rig loop against the bare step of its own model) is not built yet";

@@ -11,10 +11,8 @@ use crate::instruments::gyrocompass::config::Compass;
 use crate::instruments::gyrocompass::theory::forms::{Design, LevelRates, electric_growth_per_s};
 use crate::instruments::gyrocompass::theory::twin::{Linkage, RollAxis};
 use crate::instruments::gyrocompass::twin::{self, LinkIds};
-use crate::motion::{self, DeckMotion, DeckState, N_DECK};
-use crate::physics::deck_drive::{
-    DECK_DRIVES, DECK_JOINTS, DECK_PD_BANDWIDTH_RAD_S, deck_controls,
-};
+use crate::motion::{self, DeckMotion, N_DECK};
+use crate::physics::deck_drive::{DECK_DRIVES, DECK_JOINTS, DECK_PD_BANDWIDTH_RAD_S, DeckDrive};
 use crate::physics::model::{inertia_about, load_model};
 use mujoco_rs::prelude::*;
 use nalgebra::{Rotation3, UnitQuaternion, Vector3};
@@ -80,7 +78,8 @@ pub struct CompassPlant {
     pub data: MjData<Box<MjModel>>,
     ids: Ids,
     pub params: Params,
-    deck_ctrl_per_accel: [f64; N_DECK],
+    /// The deck chain, driven exactly (`crate::physics::deck_drive`).
+    pub deck: DeckDrive,
     pub timestep_s: f64,
     /// The model loaded: `sim.model_path`, else the design's built-in one.
     pub model_path: String,
@@ -119,24 +118,14 @@ impl CompassPlant {
                 MAX_OMEGA_DT / w
             )));
         }
-        let mut deck_ctrl_per_accel = [0.0; N_DECK];
-        for (k, c) in deck_ctrl_per_accel.iter_mut().enumerate() {
-            let armature = m.dof_armature()[ids.deck_dof[k]];
-            let gear = m.actuator_gear()[ids.deck_act[k]][0];
-            if armature < 1e6 || gear <= 0.0 {
-                return Err(RigError::input(format!(
-                    "model {path}: deck joint \"{}\" needs armature ≥ 1e6 and its drive a positive gear (docs/physics.md#exact-deck-motion)",
-                    DECK_JOINTS[k]
-                )));
-            }
-            *c = armature / gear;
-        }
+        let deck = DeckDrive::new(&m, ids.deck_qpos, ids.deck_dof, ids.deck_act)
+            .map_err(|e| RigError::input(format!("model {path}: {e}")))?;
         let timestep_s = m.opt().timestep;
         Ok(CompassPlant {
             data: MjData::new(m),
             ids,
             params,
-            deck_ctrl_per_accel,
+            deck,
             timestep_s,
             model_path: path.to_string(),
         })
@@ -166,11 +155,9 @@ impl CompassPlant {
             .params
             .linkage
             .map(|l| l.static_scissor_rad((r_sphere * Vector3::y()).dot(&level.omega_rad_s)));
+        self.deck.place(&mut self.data, &deck);
         {
             let qpos = self.data.qpos_mut();
-            for k in 0..N_DECK {
-                qpos[ids.deck_qpos[k]] = deck.q[k];
-            }
             let q = q_ball.quaternion();
             qpos[ids.sphere_qpos..ids.sphere_qpos + 4].copy_from_slice(&[q.w, q.i, q.j, q.k]);
             if let (Some(link), Some(e)) = (&ids.linkage, scissor) {
@@ -180,9 +167,6 @@ impl CompassPlant {
         }
         {
             let qvel = self.data.qvel_mut();
-            for k in 0..N_DECK {
-                qvel[ids.deck_dof[k]] = deck.qd[k];
-            }
             qvel[ids.sphere_dof..ids.sphere_dof + 3].copy_from_slice(&[w_rel.x, w_rel.y, w_rel.z]);
             for &(_, dof, _) in &ids.rotors {
                 qvel[dof] = spin;
@@ -207,18 +191,6 @@ impl CompassPlant {
             * (ball * Vector3::y())
     }
 
-    /// Writes the deck drive for the coming step from the desired mid-step state.
-    pub fn drive_deck(&mut self, mid: &DeckState, half_dt_s: f64) {
-        let (qpos, qvel) = (self.data.qpos(), self.data.qvel());
-        let q: [f64; N_DECK] = std::array::from_fn(|k| qpos[self.ids.deck_qpos[k]]);
-        let qd: [f64; N_DECK] = std::array::from_fn(|k| qvel[self.ids.deck_dof[k]]);
-        let tau = deck_controls(&q, &qd, &self.deck_ctrl_per_accel, mid, half_dt_s);
-        let ctrl = self.data.ctrl_mut();
-        for k in 0..N_DECK {
-            ctrl[self.ids.deck_act[k]] = tau[k];
-        }
-    }
-
     /// The damping torquer for the coming step: a torque `torque_world` (N·m, world axes)
     /// on the sphere, its reaction on the case (which the exact drive keeps on its track).
     pub fn set_sphere_torque(&mut self, torque_world: &Vector3<f64>) {
@@ -229,16 +201,6 @@ impl CompassPlant {
 
     pub fn set_gravity(&mut self, g: &Vector3<f64>) {
         self.data.model_opt_mut().gravity = [g.x, g.y, g.z];
-    }
-
-    pub fn step(&mut self) {
-        self.data.step();
-    }
-
-    /// Deck joint positions.
-    pub fn deck_q(&self) -> [f64; N_DECK] {
-        let qpos = self.data.qpos();
-        std::array::from_fn(|k| qpos[self.ids.deck_qpos[k]])
     }
 
     /// Whether the state is finite and MuJoCo raised no bad-acceleration warning.

@@ -7,8 +7,10 @@
 use crate::base::error::RigError;
 use crate::base::units::{deg, rad, wrap_pi};
 use crate::config::resolve::Resolved;
+use crate::estimate::received::FittedMotion;
 use crate::estimate::swing::{Swing, fit_swing};
 use crate::instrument::options::RunOptions;
+use crate::instrument::runner::{self, Plan, Runner, StepAt};
 use crate::instrument::summary::Head;
 use crate::instruments::gyrocompass::config::Compass;
 use crate::instruments::gyrocompass::plant::{CompassPlant, Params};
@@ -19,7 +21,9 @@ use crate::instruments::gyrocompass::summary::{
 };
 use crate::instruments::gyrocompass::theory::forms::{CompassAnalytic, Forms, LevelRates};
 use crate::instruments::gyrocompass::torquer::{Electric, Torquer};
-use crate::motion::{DeckMotion, N_DECK, YAW};
+use crate::motion::DeckMotion;
+use crate::physics::deck_drive::DeckDrive;
+use mujoco_rs::prelude::{MjData, MjModel};
 use nalgebra::Vector3;
 use std::time::Instant;
 
@@ -98,15 +102,15 @@ pub fn run(inputs: &Resolved, c: &Compass, out: &RunOptions) -> Result<CompassRu
     crate::physics::messages::take();
     let motion = DeckMotion::new(&inputs.deck, &inputs.vehicle, inputs.span.duration_s);
     let mut plant = CompassPlant::new(&inputs.plant, c)?;
+    let plan = Plan::new(inputs.span.duration_s, plant.timestep_s, inputs.outputs.record_hz);
+    let mut runner = Runner::new(motion, plan, out)?;
+    let motion = &runner.motion;
     let start = (rad(c.initial_azimuth_deg), rad(c.initial_tilt_deg));
-    plant.reset(&motion, start);
+    plant.reset(motion, start);
     if let Some(e) = c.initial_scissor_deg {
         plant.set_scissor(rad(e));
     }
-    let dt = plant.timestep_s;
-    let n_steps = (inputs.span.duration_s / dt).round() as u64;
-    let obs_every = ((1.0 / (inputs.outputs.record_hz * dt)).round() as u64).max(1);
-    let mut torquer = match c.electric_filter_s() {
+    let torquer = match c.electric_filter_s() {
         None => Torquer::Pendulous { damping_n_m_rad: plant.params.design.damping_n_m_rad },
         Some(filter_s) => Torquer::Electric(Electric {
             pendulous_n_m: plant.params.design.pendulous_n_m,
@@ -117,80 +121,20 @@ pub fn run(inputs: &Resolved, c: &Compass, out: &RunOptions) -> Result<CompassRu
         }),
     };
     let mut smp = Samples::default();
-    let mut track = (0.0f64, 0.0f64);
-    let mut stop: Option<(f64, String)> = None;
-    let mut interrupted = false;
-    let mut warnings = Vec::new();
-    observe(&plant, &motion, 0.0, &mut smp);
+    observe(&plant, motion, 0.0, &mut smp);
     let sinks = (out.out_dir.as_deref().filter(|_| out.record), out.live.as_ref());
-    let mut writer = RunWriter::open(inputs, &plant, sinks, &level_rates(inputs, &motion, 0.0))?;
+    let mut writer = RunWriter::open(inputs, &plant, sinks, &level_rates(inputs, motion, 0.0))?;
     let params = plant.params;
-    let settle = |t: f64| settle_point_deg(inputs, &params, &motion, t);
-    writer.observe(&plant, &motion, smp.last(), settle(0.0))?;
-    let mut steps = 0u64;
-    let bar = crate::output::progress::progress_bar(
-        inputs.span.duration_s.ceil() as u64,
-        "s simulated",
-        out.progress,
-    );
-    while steps < n_steps {
-        let t = steps as f64 * dt;
-        let (mid, gravity) = motion.joints_and_gravity(t + 0.5 * dt);
-        plant.set_gravity(&gravity);
-        plant.drive_deck(&mid, 0.5 * dt);
-        // The torquer (gyrocompass::torquer): from the spin axis' tilt now (the level frame of
-        // the same instant as the state: the frame turns at ω_N, so a half-step apart would
-        // lean the tilt by ω_N·dt/2), held over the step.
-        let up = motion.level(t).r_level * Vector3::z();
-        let tau = torquer.torque(&plant.spin_axis_world(), &up, dt, (&mid, &gravity));
-        plant.set_sphere_torque(&tau);
-        plant.step();
-        steps += 1;
-        if !steps.is_multiple_of(obs_every) && steps != n_steps {
-            continue;
-        }
-        plant.wrap_spin();
-        let t_now = steps as f64 * dt;
-        if !plant.healthy() {
-            stop = Some((t_now, "non-finite state or MuJoCo bad-acceleration warning".into()));
-            break;
-        }
-        observe(&plant, &motion, t_now, &mut smp);
-        writer.observe(&plant, &motion, smp.last(), settle(t_now))?;
-        let want = motion.joints(t_now).q;
-        let got = plant.deck_q();
-        for k in 0..N_DECK {
-            let e = (want[k] - got[k]).abs();
-            if k < YAW { track.1 = track.1.max(e) } else { track.0 = track.0.max(e) }
-        }
-        if crate::base::interrupt::requested().is_some() {
-            interrupted = true;
-            break;
-        }
-        if let Some(why) = out.monitor.as_ref().and_then(|m| m.stop_reason()) {
-            warnings.push(format!("stopped at t = {t_now:.3} s: {why}"));
-            interrupted = true;
-            break;
-        }
-        if let Some(m) = &out.monitor {
-            m.set_progress(t_now as u64);
-        }
-        if let Some(b) = &bar {
-            b.set_position(t_now as u64);
-        }
-    }
-    if let Some(b) = bar {
-        b.finish_and_clear();
-    }
-    warnings.extend(crate::physics::messages::take());
-    let end_s = steps as f64 * dt;
+    writer.observe(&plant, motion, smp.last(), settle_point_deg(inputs, &params, motion, 0.0))?;
+    let mut stages = Stages { inputs, plant, torquer, smp, writer };
+    runner.run(&mut stages, out.progress)?;
+    let Stages { plant, smp, writer, .. } = stages;
+    let motion = &runner.motion;
     let mut summary =
-        summarise((inputs, c), &plant, &motion, &smp, (steps, end_s), track, warnings);
+        summarise((inputs, c), &plant, motion, &smp, runner.feed_name(), runner.warnings.clone());
     let h = &mut summary.head;
-    h.diverged = stop.is_some();
-    h.diverged_at_s = stop.as_ref().map(|x| x.0);
-    h.divergence_reason = stop.map(|x| x.1);
-    h.interrupted = interrupted;
+    runner.fill(h);
+    h.true_speed_m_s = true_speed_m_s(inputs, motion, h.sim_time_s);
     h.provenance.origin = out.invocation.origin.clone();
     h.provenance.overrides = out.invocation.overrides.clone();
     h.wall_time_s = wall.elapsed().as_secs_f64();
@@ -206,6 +150,39 @@ pub fn run(inputs: &Resolved, c: &Compass, out: &RunOptions) -> Result<CompassRu
         )?;
     }
     Ok(CompassRun { summary, samples: smp })
+}
+
+/// The compass's stages on the shared runner: its plant, its torquer (the law: the pendulous
+/// design's damping or the electric design's level-fed torquers), the samples and the writer.
+struct Stages<'a> {
+    inputs: &'a Resolved,
+    plant: CompassPlant,
+    torquer: Torquer,
+    smp: Samples,
+    writer: RunWriter,
+}
+
+impl runner::Stages for Stages<'_> {
+    fn mujoco(&mut self) -> (&mut MjData<Box<MjModel>>, &DeckDrive) {
+        (&mut self.plant.data, &self.plant.deck)
+    }
+
+    /// The torquer (gyrocompass::torquer): from the spin axis' tilt now (the level frame of the
+    /// same instant as the state: the frame turns at ω_N, so a half-step apart would lean the
+    /// tilt by ω_N·dt/2), held over the step.
+    fn control(&mut self, motion: &DeckMotion, at: &StepAt) {
+        let up = motion.level(at.t_s).r_level * Vector3::z();
+        let axis = self.plant.spin_axis_world();
+        let tau = self.torquer.torque(&axis, &up, at.dt_s, (at.mid, at.gravity));
+        self.plant.set_sphere_torque(&tau);
+    }
+
+    fn observe(&mut self, motion: &DeckMotion, t_s: f64) -> Result<(), RigError> {
+        self.plant.wrap_spin();
+        observe(&self.plant, motion, t_s, &mut self.smp);
+        let settle = settle_point_deg(self.inputs, &self.plant.params, motion, t_s);
+        self.writer.observe(&self.plant, motion, self.smp.last(), settle)
+    }
 }
 
 /// One observation: the spin axis in the level frame at `t`, and the heading error.
@@ -226,11 +203,32 @@ fn observe(plant: &CompassPlant, motion: &DeckMotion, t: f64, smp: &mut Samples)
 /// The level frame's rates and North specific force at `t` from the run's resolved motion.
 pub fn level_rates(s: &Resolved, motion: &DeckMotion, t: f64) -> LevelRates {
     let lat = motion.latitude_rad(t).unwrap_or(rad(s.vehicle.latitude_deg));
-    let (_, speed, _) = motion.speed.eval(t);
-    let (se, ce) = motion.heading_at(t).0.sin_cos();
     let level = motion.level(t);
     let f = level.r_level.inverse() * (level.acceleration_m_s2 - level.gravity_m_s2);
-    LevelRates::moving(lat, (speed * ce, speed * se), (f.y, f.x))
+    LevelRates::moving(lat, north_east_velocity_m_s(motion, t), (f.y, f.x))
+}
+
+/// The vehicle's North and East velocity over the ground at `t` (m/s): the prescribed speed
+/// along the heading, or the received velocity of a motion from outside.
+fn north_east_velocity_m_s(motion: &DeckMotion, t: f64) -> (f64, f64) {
+    if let Some(r) = &motion.received {
+        return r.at(t).map_or((0.0, 0.0), |m| (m.north.1, m.east.1));
+    }
+    let (_, speed, _) = motion.speed.eval(t);
+    let (se, ce) = motion.heading_at(t).0.sin_cos();
+    (speed * ce, speed * se)
+}
+
+/// The vehicle's speed over the ground at the run's end `end_s` (m/s), the summary's
+/// `true_speed_m_s`: the scenario's speed profile, or the received velocity.
+fn true_speed_m_s(s: &Resolved, motion: &DeckMotion, end_s: f64) -> f64 {
+    match &motion.received {
+        None => s.vehicle.speed_profile().eval(end_s).1,
+        Some(_) => {
+            let (n, e) = north_east_velocity_m_s(motion, end_s);
+            n.hypot(e)
+        }
+    }
 }
 
 /// The series the swing is fitted to on a moving deck: running means over the deck's period
@@ -381,6 +379,10 @@ fn heading_error_deg(forms: &Forms, rolling_rad: Option<f64>) -> f64 {
 /// `analytic` gives them at the window's middle ([`closed_forms`]); what the recording and the
 /// plots draw beside the measured ones.
 pub fn settle_point_deg(s: &Resolved, p: &Params, motion: &DeckMotion, t: f64) -> (f64, f64) {
+    if motion.received.is_some() {
+        // The received motion's forms are known only at the end (`forms_from`).
+        return (f64::NAN, f64::NAN);
+    }
     let (rolling_rad, forms) = forms_at(s, p, motion, t);
     (heading_error_deg(&forms, rolling_rad), deg(forms.settle_tilt_rad))
 }
@@ -435,27 +437,95 @@ pub fn closed_forms(
     }
 }
 
+/// What a run's closed forms are computed from.
+enum FormsFrom {
+    /// The scenario's own prescribed motion.
+    Prescribed,
+    /// A motion from outside: its harmonic content fitted over the estimation window (on a
+    /// steady heading with the vehicle at rest, `crate::estimate::received::fit`), prescribed.
+    Fitted(Box<Resolved>, FittedMotion),
+    /// A motion from outside on a still deck (no pitch, roll or heave received): the received
+    /// track itself, whose velocity and latitude give the level frame's rates.
+    StillDeck(Box<Resolved>),
+    /// A motion from outside that is neither: why there are none.
+    Unknown(String),
+}
+
+/// What the closed forms of a run of `s` along `motion`, observed at `t_s`, come from.
+fn forms_from(s: &Resolved, motion: &DeckMotion, t_s: &[f64]) -> FormsFrom {
+    let Some(r) = motion.received.as_ref() else { return FormsFrom::Prescribed };
+    let end_s = t_s.last().copied().unwrap_or(0.0);
+    let still = r.samples().iter().all(|m| {
+        m.values[..8].iter().enumerate().all(|(k, &v)| {
+            // pitch, roll (values and rates), heave and its rate: the deck's own motion.
+            (k == 4 || k == 5) || v == 0.0
+        })
+    });
+    let mut cleared = s.clone();
+    cleared.deck.harmonics.clear();
+    cleared.deck.recorded = None;
+    if still {
+        return FormsFrom::StillDeck(Box::new(cleared));
+    }
+    match crate::estimate::received::fit(r, t_s, s.span.settle_s, end_s) {
+        Ok(f) => FormsFrom::Fitted(Box::new(f.as_prescribed(s)), f),
+        Err(why) => FormsFrom::Unknown(why),
+    }
+}
+
+/// The closed forms where none hold: every number NaN (null, "—"), with no optional part.
+fn no_closed_forms() -> CompassAnalytic {
+    CompassAnalytic {
+        heading_error_deg: f64::NAN,
+        rolling_error_deg: None,
+        speed_error_deg: f64::NAN,
+        damping_error_deg: f64::NAN,
+        vertical_error_deg: f64::NAN,
+        period_s: f64::NAN,
+        undamped_period_s: f64::NAN,
+        damping_ratio: f64::NAN,
+        swing_ratio: f64::NAN,
+        settling_time_s: None,
+        settle_tilt_deg: f64::NAN,
+        manoeuvre: None,
+        linkage: None,
+    }
+}
+
 /// The summary: the swing fitted over the whole run, the heading error over the window
-/// [sim.settle_s, end], and the closed forms at the window's middle.
+/// [sim.settle_s, end], and the closed forms at the window's middle (from the motion
+/// received, for a motion from outside: [`forms_from`]); `feed` names who fed it.
 fn summarise(
     (s, c): (&Resolved, &Compass),
     plant: &CompassPlant,
     motion: &DeckMotion,
     smp: &Samples,
-    (steps, end_s): (u64, f64),
-    (track_rad, track_m): (f64, f64),
+    feed: Option<String>,
     warnings: Vec<String>,
 ) -> CompassSummary {
     let p = &plant.params;
-    let sea_period_s = motion.period_s();
+    let from = forms_from(s, motion, &smp.t_s);
+    let fitted_motion;
+    let (fs, fm): (&Resolved, &DeckMotion) = match &from {
+        FormsFrom::Fitted(r, _) => {
+            fitted_motion = DeckMotion::of(r);
+            (r, &fitted_motion)
+        }
+        FormsFrom::StillDeck(r) => (r, motion),
+        _ => (s, motion),
+    };
+    let sea_period_s = fm.period_s();
     let (mut measured, window_s) = measure(smp, (s.span.settle_s, sea_period_s), model_summary(p));
     measured.linkage = measure_linkage(smp, s.span.settle_s, c.initial_scissor_deg.is_some());
-    let analytic = closed_forms((s, c), p, motion, window_s);
+    let analytic = match &from {
+        FormsFrom::Unknown(_) => no_closed_forms(),
+        _ => closed_forms((fs, c), p, fm, window_s),
+    };
     let (mut measured, mut warnings) = (measured, warnings);
     let after = crate::instruments::gyrocompass::manoeuvre::summarise(
         (&s.vehicle, s.span.duration_s),
         &p.design,
-        &|t| level_rates(s, motion, t),
+        &|t| level_rates(fs, fm, t),
         (&smp.t_s, &smp.heading_error_rad),
     );
     measured.manoeuvre = after.measured;
@@ -478,26 +548,33 @@ fn summarise(
                 .any(|seg| seg.accel_m_s2 != 0.0 || seg.turn_rate_deg_s != 0.0),
         },
     ));
-    compass_summary(
-        s,
-        plant,
-        (steps, end_s),
-        (track_rad, track_m),
-        window_s,
-        measured,
-        analytic,
-        warnings,
-    )
+    let mut summary = compass_summary(s, plant, window_s, measured, analytic, warnings);
+    if let (Some(r), Some(window)) = (motion.received.as_ref(), window_s) {
+        let fitted = match from {
+            FormsFrom::Fitted(_, f) => Ok(f),
+            FormsFrom::StillDeck(_) => {
+                Ok(FittedMotion { components: Vec::new(), heading_deg: f64::NAN })
+            }
+            FormsFrom::Unknown(why) => Err(why),
+            FormsFrom::Prescribed => unreachable!("a received motion is not prescribed"),
+        };
+        let mut report = crate::estimate::received::report(r, feed, &fitted, window);
+        if matches!(fitted, Ok(ref f) if f.components.is_empty()) {
+            // The still deck's forms come from the received track, not from a fit.
+            report["closed_forms_from"] = serde_json::json!({
+                "received_track": "a still deck: the level frame's rates from the received velocity and latitude",
+            });
+        }
+        summary.head.motion_inputs = Some(report);
+    }
+    summary
 }
 
-/// The compass run's summary: the head (time, steps, deck tracking, the window, warnings,
-/// provenance; how it ended is set by [`run`]) and the compass's own fields and closed forms.
-#[allow(clippy::too_many_arguments)]
+/// The compass run's summary: the head (the window, warnings, provenance; the time, steps,
+/// deck tracking, speed and how it ended are set by [`run`]) and the compass's own fields and closed forms.
 fn compass_summary(
     s: &Resolved,
     plant: &CompassPlant,
-    (steps, end_s): (u64, f64),
-    (track_rad, track_m): (f64, f64),
     window_s: Option<[f64; 2]>,
     measured: CompassMeasured,
     analytic: CompassAnalytic,
@@ -506,13 +583,7 @@ fn compass_summary(
     let head = Head {
         scenario: s.name.clone(),
         instrument: crate::instruments::gyrocompass::config::NAME.into(),
-        sim_time_s: end_s,
-        steps,
-        wall_time_s: 0.0,
         timestep_s: plant.timestep_s,
-        true_speed_m_s: s.vehicle.speed_profile().eval(end_s).1,
-        deck_tracking_error_rad: track_rad,
-        deck_tracking_error_m: track_m,
         estimation_window_s: window_s,
         warnings,
         provenance: crate::output::provenance::provenance(&s.written),

@@ -154,6 +154,12 @@ impl Instrument for VerticalGyro {
     fn bench(&self) -> Result<&dyn Bench, &'static str> {
         Err(part::NO_BENCH)
     }
+
+    /// Its pipeline steps on the shared runner, which drives the deck from a motion fed from
+    /// outside as from a prescribed one (`crate::instrument::runner`).
+    fn motion_inputs(&self) -> Result<(), &'static str> {
+        Ok(())
+    }
 }
 
 /// A vertical-gyro summary is a [`RunSummary`]'s body when the run was the vertical gyro's.

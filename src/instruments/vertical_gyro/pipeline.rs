@@ -9,15 +9,18 @@ use crate::base::error::RigError;
 use crate::base::units::rad;
 use crate::config::resolve::Resolved;
 use crate::instrument::options::RunOptions;
+use crate::instrument::runner::{self, Plan, Runner, StepAt};
 use crate::instrument::summary::Head;
 use crate::instruments::vertical_gyro::erection::Erection;
-use crate::instruments::vertical_gyro::forms::{Inputs, forms};
+use crate::instruments::vertical_gyro::forms::{Analytic, Forms, Inputs, forms};
 use crate::instruments::vertical_gyro::keys::Vertical;
 use crate::instruments::vertical_gyro::plant::{Settings, VgPlant};
 use crate::instruments::vertical_gyro::record::Recorder;
 pub use crate::instruments::vertical_gyro::samples::Samples;
 use crate::instruments::vertical_gyro::summary::{VerticalSummary, measure, model_summary};
-use crate::motion::{DeckMotion, N_DECK, YAW};
+use crate::motion::DeckMotion;
+use crate::physics::deck_drive::DeckDrive;
+use mujoco_rs::prelude::{MjData, MjModel};
 use nalgebra::Complex;
 use std::time::Instant;
 
@@ -61,102 +64,55 @@ pub fn run(r: &Resolved, v: &Vertical, out: &RunOptions) -> Result<VerticalRun, 
     }
     crate::physics::messages::take();
     let e = v.erection();
-    let motion = DeckMotion::of(r);
     let mut plant = plant(r, &e)?;
+    let plan = Plan::new(r.span.duration_s, plant.timestep_s, r.outputs.record_hz);
+    let mut runner = Runner::new(DeckMotion::of(r), plan, out)?;
     let params = plant.params;
-    let inputs = Inputs { r, v, e, params: &params, motion: &motion };
-    let closed = forms(&inputs);
-    plant.reset(&motion, inputs.initial_lean_level());
-    let dt = plant.timestep_s;
-    let n_steps = (r.span.duration_s / dt).round() as u64;
-    let obs_every = ((1.0 / (r.outputs.record_hz * dt)).round() as u64).max(1);
+    let motion = &runner.motion;
+    let inputs = Inputs { r, v, e, params: &params, motion };
+    // A motion from outside: its closed forms come from what was received, at the end.
+    let closed =
+        if motion.received.is_some() { unknown_forms(NOT_YET_RECEIVED) } else { forms(&inputs) };
+    plant.reset(motion, inputs.initial_lean_level());
     let mut smp = Samples::default();
-    let mut track = (0.0f64, 0.0f64);
-    let mut stop: Option<(f64, String)> = None;
-    let mut interrupted = false;
-    let mut warnings = Vec::new();
-    smp.push(&plant, &motion, 0.0);
+    smp.push(&plant, motion, 0.0);
     let sinks = (out.out_dir.as_deref().filter(|_| out.record), out.live.as_ref());
     let mut recorder = Recorder::open(r, &plant, sinks, &closed)?;
     if let Some(rec) = recorder.as_mut() {
-        rec.observe(&plant, &motion, &smp)?;
+        rec.observe(&plant, motion, &smp)?;
     }
-    let bar = crate::output::progress::progress_bar(
-        r.span.duration_s.ceil() as u64,
-        "s simulated",
-        out.progress,
-    );
-    let mut steps = 0u64;
-    while steps < n_steps {
-        let t = steps as f64 * dt;
-        let t_mid = t + 0.5 * dt;
-        let (mid, gravity) = motion.joints_and_gravity(t_mid);
-        plant.set_gravity(&gravity);
-        plant.drive_deck(&mid, 0.5 * dt);
-        let turn_rate = motion.heading_at(t_mid).1;
-        plant.erect(&e, t_mid, &mid, &gravity, turn_rate);
-        plant.step();
-        steps += 1;
-        if !steps.is_multiple_of(obs_every) && steps != n_steps {
-            continue;
+    let mut stages = Stages { e, plant, smp, recorder };
+    runner.run(&mut stages, out.progress)?;
+    let Stages { smp, recorder, .. } = stages;
+    let motion = &runner.motion;
+    let fitted = motion
+        .received
+        .as_ref()
+        .map(|rm| crate::estimate::received::fit(rm, &smp.t_s, r.span.settle_s, runner.t_s()));
+    let closed = match &fitted {
+        None => closed,
+        Some(Ok(f)) => {
+            let prescribed = f.as_prescribed(r);
+            let m = DeckMotion::of(&prescribed);
+            forms(&Inputs { r: &prescribed, v, e, params: &params, motion: &m })
         }
-        plant.wrap_spin();
-        let t_now = steps as f64 * dt;
-        if !plant.healthy() {
-            stop = Some((t_now, "non-finite state or MuJoCo bad-acceleration warning".into()));
-            break;
-        }
-        smp.push(&plant, &motion, t_now);
-        if let Some(rec) = recorder.as_mut() {
-            rec.observe(&plant, &motion, &smp)?;
-        }
-        let want = motion.joints(t_now).q;
-        let got = plant.deck_q();
-        for k in 0..N_DECK {
-            let err = (want[k] - got[k]).abs();
-            if k < YAW { track.1 = track.1.max(err) } else { track.0 = track.0.max(err) }
-        }
-        if crate::base::interrupt::requested().is_some() {
-            interrupted = true;
-            break;
-        }
-        if let Some(why) = out.monitor.as_ref().and_then(|m| m.stop_reason()) {
-            warnings.push(format!("stopped at t = {t_now:.3} s: {why}"));
-            interrupted = true;
-            break;
-        }
-        if let Some(m) = &out.monitor {
-            m.set_progress(t_now as u64);
-        }
-        if let Some(b) = &bar {
-            b.set_position(t_now as u64);
-        }
-    }
-    if let Some(b) = bar {
-        b.finish_and_clear();
-    }
-    warnings.extend(crate::physics::messages::take());
-    let end_s = steps as f64 * dt;
+        Some(Err(why)) => unknown_forms(why),
+    };
     let (measured, window_s) = measure(&smp, r, v, &closed);
-    let head = Head {
+    let mut head = Head {
         scenario: r.name.clone(),
         instrument: crate::instruments::vertical_gyro::keys::NAME.into(),
-        sim_time_s: end_s,
-        steps,
-        wall_time_s: 0.0,
-        timestep_s: dt,
-        true_speed_m_s: r.vehicle.speed_profile().eval(end_s).1,
-        deck_tracking_error_rad: track.0,
-        deck_tracking_error_m: track.1,
+        true_speed_m_s: r.vehicle.speed_profile().eval(runner.t_s()).1,
         estimation_window_s: window_s,
-        diverged: stop.is_some(),
-        diverged_at_s: stop.as_ref().map(|x| x.0),
-        divergence_reason: stop.map(|x| x.1),
-        interrupted,
-        warnings,
+        warnings: runner.warnings.clone(),
         provenance: crate::output::provenance::provenance(&r.written),
         ..Head::default()
     };
+    runner.fill(&mut head);
+    if let (Some(rm), Some(fitted), Some(window)) = (&motion.received, &fitted, window_s) {
+        let report = crate::estimate::received::report(rm, runner.feed_name(), fitted, window);
+        head.motion_inputs = Some(report);
+    }
     let mut summary =
         VerticalSummary { head, measured, analytic: closed, model: model_summary(&params, &e) };
     summary.head.provenance.origin = out.invocation.origin.clone();
@@ -173,6 +129,58 @@ pub fn run(r: &Resolved, v: &Vertical, out: &RunOptions) -> Result<VerticalRun, 
         crate::output::files::write_atomic(&dir.join(format!("{}.json", r.name)), json.as_bytes())?;
     }
     Ok(VerticalRun { summary, samples: smp })
+}
+
+/// Why a run driven from outside has no closed forms before its motion has come.
+const NOT_YET_RECEIVED: &str = "the motion comes from outside: its closed forms are fitted to the received motion at the run's end";
+
+/// The closed forms where none hold, each with the reason `why`.
+fn unknown_forms(why: &str) -> Forms {
+    Forms {
+        analytic: Analytic {
+            erection_time_s: None,
+            erection_time_reason: Some(why.into()),
+            steady_tilt_deg: None,
+            steady_tilt_reason: Some(why.into()),
+            steady_pitch_error_deg: None,
+            steady_roll_error_deg: None,
+        },
+        turn: None,
+        acceleration: None,
+        rolling: None,
+    }
+}
+
+/// The vertical gyro's stages on the shared runner: its plant, its erection system (the
+/// law: built in, from the `[vertical]` keys), the samples and the recorder.
+struct Stages {
+    e: Erection,
+    plant: VgPlant,
+    smp: Samples,
+    recorder: Option<Recorder>,
+}
+
+impl runner::Stages for Stages {
+    fn mujoco(&mut self) -> (&mut MjData<Box<MjModel>>, &DeckDrive) {
+        (&mut self.plant.data, &self.plant.deck)
+    }
+
+    /// The erection system at mid-step: its sensor on the deck's desired state, its gates on
+    /// the heading's rate, its law and torquers.
+    fn control(&mut self, motion: &DeckMotion, at: &StepAt) {
+        let t_mid = at.t_s + 0.5 * at.dt_s;
+        let turn_rate = motion.heading_at(t_mid).1;
+        self.plant.erect(&self.e, t_mid, at.mid, at.gravity, turn_rate);
+    }
+
+    fn observe(&mut self, motion: &DeckMotion, t_s: f64) -> Result<(), RigError> {
+        self.plant.wrap_spin();
+        self.smp.push(&self.plant, motion, t_s);
+        match self.recorder.as_mut() {
+            Some(rec) => rec.observe(&self.plant, motion, &self.smp),
+            None => Ok(()),
+        }
+    }
 }
 
 /// The simplified model (`theory::simplified`) run on the scenario's trajectory from the same

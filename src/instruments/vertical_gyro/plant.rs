@@ -8,9 +8,7 @@ use crate::config::limits::MAX_OMEGA_DT;
 use crate::config::resolve::Integrator;
 use crate::instruments::vertical_gyro::erection::{Erection, Gates, Level, sensed_tilt};
 use crate::motion::{self, DeckMotion, DeckState, N_DECK, PITCH, ROLL, YAW};
-use crate::physics::deck_drive::{
-    DECK_DRIVES, DECK_JOINTS, DECK_PD_BANDWIDTH_RAD_S, deck_controls,
-};
+use crate::physics::deck_drive::{DECK_DRIVES, DECK_JOINTS, DECK_PD_BANDWIDTH_RAD_S, DeckDrive};
 use crate::physics::model::{inertia_about, load_model};
 use crate::physics::specific_force::specific_force_at;
 use mujoco_rs::prelude::*;
@@ -72,7 +70,8 @@ pub struct VgPlant {
     pub data: MjData<Box<MjModel>>,
     ids: Ids,
     pub params: Params,
-    deck_ctrl_per_accel: [f64; N_DECK],
+    /// The deck chain, driven exactly (`crate::physics::deck_drive`).
+    pub deck: DeckDrive,
     /// Gear of the outer and inner torquers (torque = gear·ctrl).
     torquer_gear: (f64, f64),
     pub timestep_s: f64,
@@ -125,25 +124,15 @@ impl VgPlant {
                 MAX_OMEGA_DT / w
             )));
         }
-        let mut deck_ctrl_per_accel = [0.0; N_DECK];
-        for (k, c) in deck_ctrl_per_accel.iter_mut().enumerate() {
-            let armature = m.dof_armature()[ids.deck_dof[k]];
-            let gear = m.actuator_gear()[ids.deck_act[k]][0];
-            if armature < 1e6 || gear <= 0.0 {
-                return Err(RigError::input(format!(
-                    "model {origin}: deck joint \"{}\" needs armature ≥ 1e6 and its drive a positive gear (docs/physics.md#exact-deck-motion)",
-                    DECK_JOINTS[k]
-                )));
-            }
-            *c = armature / gear;
-        }
+        let deck = DeckDrive::new(&m, ids.deck_qpos, ids.deck_dof, ids.deck_act)
+            .map_err(|e| RigError::input(format!("model {origin}: {e}")))?;
         let torquer_gear =
             (m.actuator_gear()[ids.outer_act][0], m.actuator_gear()[ids.inner_act][0]);
         Ok(VgPlant {
             data: MjData::new(m),
             ids,
             params,
-            deck_ctrl_per_accel,
+            deck,
             torquer_gear,
             timestep_s: dt,
             offset_m: s.offset_m,
@@ -216,19 +205,14 @@ impl VgPlant {
         let qd_i = -w.dot(&a_i);
         let qd_o = -w.dot(&e2) / a_o.dot(&e2);
         let spin = self.params.rotor_speed_rad_s;
+        self.deck.place(&mut self.data, &deck);
         {
             let qpos = self.data.qpos_mut();
-            for k in 0..N_DECK {
-                qpos[ids.deck_qpos[k]] = deck.q[k];
-            }
             qpos[ids.outer_qpos] = q_o;
             qpos[ids.inner_qpos] = q_i;
         }
         {
             let qvel = self.data.qvel_mut();
-            for k in 0..N_DECK {
-                qvel[ids.deck_dof[k]] = deck.qd[k];
-            }
             qvel[ids.outer_dof] = qd_o;
             qvel[ids.inner_dof] = qd_i;
             qvel[ids.spin_dof] = spin;
@@ -236,18 +220,6 @@ impl VgPlant {
         self.data.ctrl_mut()[ids.spin_act] = spin;
         self.set_gravity(&level.gravity_m_s2);
         self.data.forward();
-    }
-
-    /// Writes the deck drive for the coming step from the desired mid-step state.
-    pub fn drive_deck(&mut self, mid: &DeckState, half_dt_s: f64) {
-        let q = self.deck_q();
-        let qvel = self.data.qvel();
-        let qd: [f64; N_DECK] = std::array::from_fn(|k| qvel[self.ids.deck_dof[k]]);
-        let tau = deck_controls(&q, &qd, &self.deck_ctrl_per_accel, mid, half_dt_s);
-        let ctrl = self.data.ctrl_mut();
-        for k in 0..N_DECK {
-            ctrl[self.ids.deck_act[k]] = tau[k];
-        }
     }
 
     /// The erection system for the coming step: the sensor's reading of the specific force at
@@ -323,19 +295,14 @@ impl VgPlant {
         self.data.model_opt_mut().gravity = [g.x, g.y, g.z];
     }
 
+    /// Writes the deck drive for the coming step from the desired mid-step state (the
+    /// runner's own drive, for a loop of the caller's).
+    pub fn drive_deck(&mut self, mid: &DeckState, half_dt_s: f64) {
+        self.deck.drive(&mut self.data, mid, half_dt_s);
+    }
+
     pub fn step(&mut self) {
         self.data.step();
-    }
-
-    /// Deck joint positions.
-    pub fn deck_q(&self) -> [f64; N_DECK] {
-        let qpos = self.data.qpos();
-        std::array::from_fn(|k| qpos[self.ids.deck_qpos[k]])
-    }
-
-    /// Whether the state is finite and MuJoCo raised no bad-acceleration warning.
-    pub fn healthy(&self) -> bool {
-        crate::physics::stages::healthy(&self.data)
     }
 
     /// Keeps the rotor's spin angle in (−π, π] (it is axisymmetric).
