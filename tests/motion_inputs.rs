@@ -112,16 +112,16 @@ fn inputs_without_a_feed_and_a_feed_without_inputs_are_refused() {
     .unwrap_err()
     .to_string();
     assert!(e.contains("prescribes the deck's motion"), "{e}");
-    // A feed handed to an instrument that takes none (the gyro-compass) through the registry
-    // is refused with its reason before anything runs, never dropped.
-    let e = gyro_rig::instruments::run(&scenario("gyrocompass-settle-45N", &[]), &feed())
-        .unwrap_err()
-        .to_string();
-    assert!(e.contains("instrument = \"gyrocompass\" does not take it"), "{e}");
+    // The gyro-compass and the vertical gyro take a feed, and refuse it the same way on a
+    // prescribed motion, through the registry: never dropped.
+    for name in ["gyrocompass-settle-45N", "vertical-marine-rolling"] {
+        let e = gyro_rig::instruments::run(&scenario(name, &[]), &feed()).unwrap_err().to_string();
+        assert!(e.contains("prescribes the deck's motion"), "{name}: {e}");
+    }
 }
 
 /// `motion.source = "inputs"` takes none of the prescribed motion's keys, no `[vehicle]` track
-/// keys and not the gyro-compass; each refusal names what was given.
+/// keys; each refusal names what was given.
 #[test]
 fn a_motion_from_outside_refuses_the_prescribed_keys() {
     let base = "[motion]\nsource = \"inputs\"\n";
@@ -138,16 +138,11 @@ fn a_motion_from_outside_refuses_the_prescribed_keys() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("vehicle.speed_m_s = 5") && e.contains("track over the Earth"), "{e}");
-    // The gyro-compass says, through the registry, that it takes no motion from outside.
-    let e = Scenario::from_toml(base, "probe", &["instrument=gyrocompass".into()])
-        .and_then(gyro_rig::instruments::checked)
-        .unwrap_err()
-        .to_string();
-    assert!(
-        e.contains("instrument = \"gyrocompass\" does not take it")
-            && e.contains("gyro-compass's pipeline"),
-        "{e}"
-    );
+    // The gyro-compass and the vertical gyro take a motion from outside, through the registry.
+    for it in ["gyrocompass", "vertical-gyro"] {
+        let s = Scenario::from_toml(base, "probe", &[format!("instrument={it}")]).unwrap();
+        assert!(gyro_rig::instruments::checked(s).is_ok(), "{it} takes a motion from outside");
+    }
     // Written back, it parses again with the same keys: no prescribed keys, source and inputs_at.
     let s = Scenario::from_toml(base, "probe", &["motion.inputs_at=start".into()]).unwrap();
     let text = toml::to_string(&s).unwrap();
@@ -158,4 +153,151 @@ fn a_motion_from_outside_refuses_the_prescribed_keys() {
         "{text}"
     );
     assert_eq!(Scenario::from_toml(&text, "probe", &[]).unwrap(), s);
+}
+
+/// The ship of gyrocompass-speed-change as a feed: at rest at 45° N, heading North, then
+/// accelerating North at 0.10289 m/s² over t = 100–200 s to 20 kn (10.289 m/s), on a still sea.
+struct SpeedChange;
+
+impl MotionFeed for SpeedChange {
+    fn sample(&mut self, t: f64) -> Result<MotionSample, String> {
+        let (a, t0, t1) = (0.10289, 100.0, 200.0);
+        let (north, v) = if t <= t0 {
+            (0.0, 0.0)
+        } else if t <= t1 {
+            (0.5 * a * (t - t0) * (t - t0), a * (t - t0))
+        } else {
+            (0.5 * a * (t1 - t0) * (t1 - t0) + a * (t1 - t0) * (t - t1), a * (t1 - t0))
+        };
+        let mut values = [0.0; N_INPUTS];
+        values[8] = north;
+        values[9] = v;
+        Ok(MotionSample { t_s: t, values })
+    }
+    fn name(&self) -> String {
+        "the speed change of gyrocompass-speed-change in closed form (test)".into()
+    }
+}
+
+fn fed(make: fn() -> Box<dyn MotionFeed>) -> RunOptions {
+    RunOptions {
+        motion: Some(MotionInputs { feed: Arc::new(make), each_control_instant: true }),
+        ..RunOptions::default()
+    }
+}
+
+/// A built-in scenario with its `[motion]` and `[vehicle]` tables replaced by a motion from
+/// outside (the start latitude and the Earth's rotation kept, `offset_m` as given).
+fn from_outside(name: &str, offset_m: f64, sets: &[&str]) -> Scenario {
+    let text = std::fs::read_to_string(common::repo(&format!("scenarios/{name}.toml"))).unwrap();
+    let mut out = String::new();
+    let mut skip = false;
+    for line in text.lines() {
+        if line.starts_with('[') {
+            skip = line == "[motion]" || line == "[vehicle]";
+        }
+        if !skip {
+            out += line;
+            out += "\n";
+        }
+    }
+    out += &format!(
+        "[motion]\nsource = \"inputs\"\noffset_m = {offset_m}\n[vehicle]\nlatitude_deg = 45.0\nearth_rotation = true\n"
+    );
+    let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+    Scenario::from_toml(&out, name, &sets).unwrap()
+}
+
+/// The compass steaming through gyrocompass-speed-change's speed change fed from outside (the
+/// ship's track at each 5-ms step) deflects as on the built-in manoeuvre: its heading error at
+/// each sample, and the ballistic deflection over the manoeuvre, equal the prescribed run's
+/// within the interpolation's error; the summary says it was received, its closed forms come
+/// from the received track (a still deck), and there is no manoeuvre block (the scenario
+/// prescribes none).
+#[test]
+fn the_compass_fed_a_speed_change_deflects_as_the_built_in_manoeuvre() {
+    let sets = ["sim.duration_s=400", "sim.settle_s=300"];
+    let prescribed = common::compass(&scenario("gyrocompass-speed-change", &sets));
+    let s = from_outside("gyrocompass-speed-change", 2.0, &sets);
+    let out = common::compass_run(&s, &fed(|| Box::new(SpeedChange))).expect("runs");
+    let (a, b) = (&out.samples, &prescribed.samples);
+    assert_eq!(a.t_s, b.t_s);
+    let worst = a
+        .heading_error_rad
+        .iter()
+        .zip(&b.heading_error_rad)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max);
+    let at = |v: &[f64], t: f64| v[a.t_s.iter().position(|&x| x == t).unwrap()];
+    let deflection = |v: &[f64]| at(v, 200.0) - at(v, 100.0);
+    let (d, d0) = (deflection(&a.heading_error_rad), deflection(&b.heading_error_rad));
+    eprintln!(
+        "fed: deflection {:.6}° against {:.6}° ({:.3e}), worst heading-error gap {:.3e}°",
+        d.to_degrees(),
+        d0.to_degrees(),
+        rel(d, d0),
+        worst.to_degrees()
+    );
+    let h = &out.summary.head;
+    let m = h.motion_inputs.as_ref().expect("motion_inputs in the summary");
+    assert!(m["interpolation"].as_str().unwrap().contains("cubic Hermite"), "{m}");
+    assert!(m["closed_forms_from"]["received_track"].is_string(), "{m}");
+    eprintln!("{m}");
+    let (e, e0) =
+        (out.summary.analytic.heading_error_deg, prescribed.summary.analytic.heading_error_deg);
+    eprintln!("closed-form heading error {e} against {e0} ({:.3e})", rel(e, e0));
+    eprintln!("true speed {} against {}", h.true_speed_m_s, prescribed.summary.head.true_speed_m_s);
+    assert!(d0.to_degrees() > 1.0, "the manoeuvre deflects the compass: {d0}");
+    // Measured 1.2e-10 relative for the deflection and 3.9e-9° at worst along the run: fed at
+    // each step, the Hermite reproduces the piecewise-quadratic track exactly but over the two
+    // steps that hold the acceleration's jumps (t = 100 s, 200 s). About 3× that.
+    assert!(rel(d, d0) < 4e-10, "{d} {d0}");
+    assert!(worst.to_degrees() < 1.2e-8, "{worst}");
+    assert!((h.true_speed_m_s - prescribed.summary.head.true_speed_m_s).abs() < 1e-9);
+    // The closed forms from the received track: measured 2.4e-5 relative from the prescribed
+    // run's (5e-6°, far below the heading error's 0.01° swing after the manoeuvre).
+    assert!(rel(e, e0) < 7e-5, "{e} {e0}");
+    assert!(out.summary.measured.manoeuvre.is_none());
+}
+
+/// The vertical gyro on vertical-marine-rolling's deck (the paper's rolling, 2 m above the
+/// rolling centre, at 45° N) fed from outside at each step equals the prescribed run within the
+/// interpolation's error, and its closed forms are the prescribed run's, fitted to what was
+/// received.
+#[test]
+fn the_vertical_gyro_fed_a_rolling_deck_equals_the_prescribed_run() {
+    use gyro_rig::instruments::vertical_gyro::{samples::Samples, summary_of};
+    let sets = ["sim.duration_s=200", "sim.settle_s=100"];
+    let prescribed = gyro_rig::instruments::run(
+        &scenario("vertical-marine-rolling", &sets),
+        &RunOptions::default(),
+    )
+    .expect("runs");
+    let s = from_outside("vertical-marine-rolling", 2.0, &sets);
+    let out = gyro_rig::instruments::run(&s, &fed(|| Box::new(PaperRolling))).expect("runs");
+    let (a, b) =
+        (out.samples_as::<Samples>().unwrap(), prescribed.samples_as::<Samples>().unwrap());
+    assert_eq!(a.t_s, b.t_s);
+    let gap =
+        |x: &[f64], y: &[f64]| x.iter().zip(y).map(|(p, q)| (p - q).abs()).fold(0.0, f64::max);
+    let pitch = gap(&a.pitch_error_rad(), &b.pitch_error_rad());
+    let roll = gap(&a.roll_error_rad(), &b.roll_error_rad());
+    let (sa, sb) = (summary_of(&out.summary).unwrap(), summary_of(&prescribed.summary).unwrap());
+    let (t, t0) = (sa.measured.steady_tilt_deg.unwrap(), sb.measured.steady_tilt_deg.unwrap());
+    eprintln!(
+        "fed: pitch-error gap {pitch:.3e} rad, roll-error gap {roll:.3e} rad, steady tilt {t} against {t0} ({:.3e})",
+        rel(t, t0)
+    );
+    let (f, f0) = (sa.analytic.analytic.steady_tilt_deg, sb.analytic.analytic.steady_tilt_deg);
+    eprintln!("closed-form steady tilt {f:?} against {f0:?}");
+    let m = sa.head.motion_inputs.as_ref().expect("motion_inputs in the summary");
+    assert!(m["interpolation"].as_str().unwrap().contains("cubic Hermite"), "{m}");
+    assert_eq!(m["closed_forms_from"]["components"].as_array().map(|c| c.len()), Some(1), "{m}");
+    // Measured 4.6e-10 rad (pitch) and 1.1e-9 rad (roll) at worst, 2.0e-7 of the steady tilt:
+    // the Hermite's acceleration is off by up to h²·σ²/12 = 1.2e-6 of the rolling's over a
+    // step h = 1/260 s, and the erection sensor reads the deck's acceleration. About 3× that.
+    assert!(pitch < 1.5e-9 && roll < 3.5e-9, "{pitch} {roll}");
+    assert!(rel(t, t0) < 6e-7, "{t} {t0}");
+    // The fitted motion's closed forms: measured 2e-11 from the prescribed run's.
+    assert!(rel(f.unwrap(), f0.unwrap()) < 1e-9, "{f:?} {f0:?}");
 }
