@@ -92,11 +92,45 @@ def test_what_is_not_a_state_is_named():
 
 
 def test_a_motion_where_none_is_taken_is_refused():
-    # A prescribed motion refuses a feed; an inputs scenario refuses a run without one; the
-    # gyro-compass takes none, with its reason.
+    # A prescribed motion refuses a feed, the compass's as the gyro's; an inputs scenario
+    # refuses a run without one.
     with pytest.raises(g.ScenarioError, match="prescribes the deck's motion"):
         g.run(g.Scenario.builtin("positional").set({"sim.duration_s": 2, "sim.settle_s": 1}), motion=rolling)
     with pytest.raises(g.ScenarioError, match="this command has none"):
         g.run(short())
-    with pytest.raises(g.ScenarioError, match='instrument = "gyrocompass" does not take it'):
+    with pytest.raises(g.ScenarioError, match="prescribes the deck's motion"):
         g.run(g.Scenario.builtin("gyrocompass-settle-45N"), motion=rolling)
+
+
+def test_the_compass_steams_through_a_speed_change_from_a_python_callable(tmp_path):
+    """The compass of gyrocompass-speed-change, its ship's track from a Python callable (the
+    velocity North and its integral), deflects as on the built-in manoeuvre: its heading error
+    at every sample equals the prescribed run's within the interpolation's error, and the
+    summary says the motion was received."""
+    sets = {"sim.duration_s": 300, "sim.settle_s": 250}
+    prescribed = g.run(g.Scenario.builtin("gyrocompass-speed-change").set(sets))
+    text = (ROOT / "scenarios" / "gyrocompass-speed-change.toml").read_text()
+    kept = text.split("[motion]")[0] + "[compass]" + text.split("[compass]")[1]
+    path = tmp_path / "speed-change-inputs.toml"
+    path.write_text(kept + '[motion]\nsource = "inputs"\noffset_m = 2.0\n'
+                    "[vehicle]\nlatitude_deg = 45.0\nearth_rotation = true\n")
+    a, t0, t1 = 0.10289, 100.0, 200.0
+
+    def ship(t):
+        if t <= t0:
+            north, v = 0.0, 0.0
+        elif t <= t1:
+            north, v = 0.5 * a * (t - t0) ** 2, a * (t - t0)
+        else:
+            north, v = 0.5 * a * (t1 - t0) ** 2 + a * (t1 - t0) * (t - t1), a * (t1 - t0)
+        return {"north_m": north, "north_velocity_m_s": v}
+
+    fed = g.run(g.Scenario.load(path).set(sets), motion=ship)
+    assert fed.summary["motion_inputs"]["interpolation"].startswith("piecewise-cubic Hermite")
+    he, he0 = fed.samples["heading_error_rad"], prescribed.samples["heading_error_rad"]
+    assert len(he) == len(he0)
+    worst = max(abs(x - y) for x, y in zip(he, he0))
+    # Measured 3.9e-9° (6.9e-11 rad) in tests/motion_inputs.rs with the same track fed in Rust:
+    # the Hermite is exact on the piecewise-quadratic track but over the steps holding the
+    # acceleration's jumps. About 3× that.
+    assert worst < 2e-10, worst
