@@ -68,6 +68,11 @@ pub trait Stages {
     /// into the plant's controls (the deck's own are the runner's). The law is the
     /// instrument's to choose: built in, or handed in by the caller.
     fn control(&mut self, motion: &DeckMotion, at: &StepAt);
+    /// The instrument's own bound on its state (a gimbal on its stop), checked with the health
+    /// at each observation: why it is passed. None by default.
+    fn out_of_bounds(&self) -> Option<String> {
+        None
+    }
     /// After a step at the observation rate, on a healthy state at `t_s`: the observation kept
     /// (and recorded).
     fn observe(&mut self, motion: &DeckMotion, t_s: f64) -> Result<(), RigError>;
@@ -217,6 +222,10 @@ impl Runner {
         if !crate::physics::stages::healthy(stages.mujoco().0) {
             let why = "non-finite state or MuJoCo bad-acceleration warning";
             self.stop = Some(Stop::Diverged(t_now, why.into()));
+            return Ok(false);
+        }
+        if let Some(why) = stages.out_of_bounds() {
+            self.stop = Some(Stop::Diverged(t_now, why));
             return Ok(false);
         }
         stages.observe(&self.motion, t_now)?;

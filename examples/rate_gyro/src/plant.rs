@@ -7,10 +7,8 @@ use crate::config::Table;
 use gyro_rig::RigError;
 use gyro_rig::config::limits::MAX_OMEGA_DT;
 use gyro_rig::config::resolve::PlantInputs;
-use gyro_rig::motion::{DeckMotion, DeckState, N_DECK};
-use gyro_rig::physics::deck_drive::{
-    DECK_DRIVES, DECK_JOINTS, DECK_PD_BANDWIDTH_RAD_S, deck_controls,
-};
+use gyro_rig::motion::{DeckMotion, N_DECK};
+use gyro_rig::physics::deck_drive::{DECK_DRIVES, DECK_JOINTS, DECK_PD_BANDWIDTH_RAD_S, DeckDrive};
 use gyro_rig::physics::model::{inertia_about, load_model};
 use mujoco_rs::prelude::*;
 use nalgebra::Vector3;
@@ -65,7 +63,8 @@ pub struct Plant {
     pub data: MjData<Box<MjModel>>,
     ids: Ids,
     pub params: Params,
-    deck_ctrl_per_accel: [f64; N_DECK],
+    /// The deck chain, driven exactly (`gyro_rig::physics::deck_drive`).
+    pub deck: DeckDrive,
     pub timestep_s: f64,
 }
 
@@ -98,20 +97,10 @@ impl Plant {
                 MAX_OMEGA_DT / w
             )));
         }
-        let mut deck_ctrl_per_accel = [0.0; N_DECK];
-        for (k, c) in deck_ctrl_per_accel.iter_mut().enumerate() {
-            let armature = m.dof_armature()[ids.deck_dof[k]];
-            let gear = m.actuator_gear()[ids.deck_act[k]][0];
-            if armature < 1e6 || gear <= 0.0 {
-                return Err(RigError::input(format!(
-                    "model {path}: deck joint \"{}\" needs armature ≥ 1e6 and its drive a positive gear (docs/physics.md#exact-deck-motion)",
-                    DECK_JOINTS[k]
-                )));
-            }
-            *c = armature / gear;
-        }
+        let deck = DeckDrive::new(&m, ids.deck_qpos, ids.deck_dof, ids.deck_act)
+            .map_err(|e| RigError::input(format!("model {path}: {e}")))?;
         let timestep_s = m.opt().timestep;
-        Ok(Plant { data: MjData::new(m), ids, params, deck_ctrl_per_accel, timestep_s })
+        Ok(Plant { data: MjData::new(m), ids, params, deck, timestep_s })
     }
 
     /// Places the deck on its trajectory at t = 0, the gimbal at `theta0_rad` at rest relative
@@ -120,58 +109,23 @@ impl Plant {
         self.data.reset();
         let deck = motion.joints(0.0);
         let ids = self.ids.clone();
-        {
-            let qpos = self.data.qpos_mut();
-            for k in 0..N_DECK {
-                qpos[ids.deck_qpos[k]] = deck.q[k];
-            }
-            qpos[ids.gimbal_qpos] = theta0_rad;
-        }
+        self.deck.place(&mut self.data, &deck);
+        self.data.qpos_mut()[ids.gimbal_qpos] = theta0_rad;
         {
             let qvel = self.data.qvel_mut();
-            for k in 0..N_DECK {
-                qvel[ids.deck_dof[k]] = deck.qd[k];
-            }
             qvel[ids.spin_dof] = self.params.rotor_speed_rad_s;
         }
         self.set_gravity(&motion.level(0.0).gravity_m_s2);
         self.data.forward();
     }
 
-    /// Writes the deck drive for the coming step from the desired mid-step state.
-    pub fn drive_deck(&mut self, mid: &DeckState, half_dt_s: f64) {
-        let (qpos, qvel) = (self.data.qpos(), self.data.qvel());
-        let q: [f64; N_DECK] = std::array::from_fn(|k| qpos[self.ids.deck_qpos[k]]);
-        let qd: [f64; N_DECK] = std::array::from_fn(|k| qvel[self.ids.deck_dof[k]]);
-        let tau = deck_controls(&q, &qd, &self.deck_ctrl_per_accel, mid, half_dt_s);
-        let ctrl = self.data.ctrl_mut();
-        for k in 0..N_DECK {
-            ctrl[self.ids.deck_act[k]] = tau[k];
-        }
-    }
-
     pub fn set_gravity(&mut self, g: &Vector3<f64>) {
         self.data.model_opt_mut().gravity = [g.x, g.y, g.z];
-    }
-
-    pub fn step(&mut self) {
-        self.data.step();
     }
 
     /// The gimbal's deflection θ (rad), positive about the case's x (starboard).
     pub fn deflection_rad(&self) -> f64 {
         self.data.qpos()[self.ids.gimbal_qpos]
-    }
-
-    /// Deck joint positions.
-    pub fn deck_q(&self) -> [f64; N_DECK] {
-        let qpos = self.data.qpos();
-        std::array::from_fn(|k| qpos[self.ids.deck_qpos[k]])
-    }
-
-    /// Whether the state is finite and MuJoCo raised no bad-acceleration warning.
-    pub fn healthy(&self) -> bool {
-        gyro_rig::physics::stages::healthy(&self.data)
     }
 
     /// Keeps the rotor's spin angle in (−π, π] (it is axisymmetric).

@@ -13,8 +13,11 @@ use crate::theory::{
 use gyro_rig::RigError;
 use gyro_rig::config::resolve::Resolved;
 use gyro_rig::instrument::options::{RunOptions, Series};
+use gyro_rig::instrument::runner::{self, Plan, Runner, StepAt};
 use gyro_rig::instrument::summary::{Head, InstrumentSummary};
-use gyro_rig::motion::{DeckMotion, N_DECK, YAW};
+use gyro_rig::motion::DeckMotion;
+use gyro_rig::physics::deck_drive::DeckDrive;
+use mujoco_rs::prelude::{MjData, MjModel};
 use std::time::Instant;
 
 /// Beyond this deflection the gimbal would lie on its stop (the instrument's end of scale):
@@ -108,85 +111,35 @@ pub fn run(s: &Resolved, t: &Table, o: &RunOptions) -> Result<Run, RigError> {
         gyro_rig::output::files::prepare_dir(dir)?;
     }
     gyro_rig::physics::messages::take();
-    let motion = DeckMotion::of(s);
     let mut plant = Plant::new(&s.plant, t)?;
-    plant.reset(&motion, steady_deflection_rad(&plant.params, case_rates_rad_s(&motion, 0.0)));
+    let plan = Plan::new(s.span.duration_s, plant.timestep_s, s.outputs.record_hz);
+    let mut runner = Runner::new(DeckMotion::of(s), plan, o)?;
+    let motion = &runner.motion;
+    plant.reset(motion, steady_deflection_rad(&plant.params, case_rates_rad_s(motion, 0.0)));
     let dt = plant.timestep_s;
-    let n_steps = (s.span.duration_s / dt).round() as u64;
-    let obs_every = ((1.0 / (s.outputs.record_hz * dt)).round() as u64).max(1);
-    let mut smp = Samples::default();
-    let observe = |plant: &Plant, t: f64, smp: &mut Samples| {
-        smp.t_s.push(t);
-        smp.deflection_rad.push(plant.deflection_rad());
-        smp.input_rate_rad_s.push(input_rate_rad_s(&motion, t));
-    };
-    observe(&plant, 0.0, &mut smp);
-    let (mut track, mut stop, mut interrupted, mut warnings) =
-        ((0.0f64, 0.0f64), None, false, Vec::new());
-    let mut steps = 0u64;
-    while steps < n_steps {
-        let t_mid = (steps as f64 + 0.5) * dt;
-        let (mid, gravity) = motion.joints_and_gravity(t_mid);
-        plant.set_gravity(&gravity);
-        plant.drive_deck(&mid, 0.5 * dt);
-        plant.step();
-        steps += 1;
-        if !steps.is_multiple_of(obs_every) && steps != n_steps {
-            continue;
-        }
-        plant.wrap_spin();
-        let t_now = steps as f64 * dt;
-        if !plant.healthy() || !(plant.deflection_rad().abs() <= MAX_DEFLECTION_RAD) {
-            stop = Some((t_now, "non-finite state, MuJoCo bad-acceleration warning, or the gimbal past 80° (its stop)".to_string()));
-            break;
-        }
-        observe(&plant, t_now, &mut smp);
-        let (want, got) = (motion.joints(t_now).q, plant.deck_q());
-        for k in 0..N_DECK {
-            let e = (want[k] - got[k]).abs();
-            if k < YAW { track.1 = track.1.max(e) } else { track.0 = track.0.max(e) }
-        }
-        if gyro_rig::base::interrupt::requested().is_some() {
-            interrupted = true;
-            break;
-        }
-        if let Some(why) = o.monitor.as_ref().and_then(|m| m.stop_reason()) {
-            warnings.push(format!("stopped at t = {t_now:.3} s: {why}"));
-            interrupted = true;
-            break;
-        }
-        if let Some(m) = &o.monitor {
-            m.set_progress(t_now as u64);
-        }
-    }
-    warnings.extend(gyro_rig::physics::messages::take());
-    let end_s = steps as f64 * dt;
+    let mut stages = Stages { plant, smp: Samples::default() };
+    runner::Stages::observe(&mut stages, motion, 0.0)?;
+    runner.run(&mut stages, false)?;
+    let Stages { plant, smp } = stages;
+    let motion = &runner.motion;
     let measured = measure(&smp.t_s, &smp.deflection_rad, s.span.settle_s, step_time_s(&s.vehicle));
     let window: Vec<f64> = smp.t_s.iter().copied().filter(|&x| x >= s.span.settle_s).collect();
     let window_s = window.first().zip(window.last()).map(|(&a, &b)| [a, b]);
-    let forms = closed_forms(s, &plant.params, &motion, dt);
-    let head = Head {
+    let forms = closed_forms(s, &plant.params, motion, dt);
+    let mut head = Head {
         scenario: s.name.clone(),
         instrument: crate::config::NAME.into(),
-        sim_time_s: end_s,
-        steps,
-        timestep_s: dt,
-        true_speed_m_s: s.vehicle.speed_profile().eval(end_s).1,
-        deck_tracking_error_rad: track.0,
-        deck_tracking_error_m: track.1,
+        true_speed_m_s: s.vehicle.speed_profile().eval(runner.t_s()).1,
         estimation_window_s: window_s,
-        diverged: stop.is_some(),
-        diverged_at_s: stop.as_ref().map(|x| x.0),
-        divergence_reason: stop.map(|x| x.1),
-        interrupted,
-        warnings,
+        warnings: runner.warnings.clone(),
         provenance: gyro_rig::output::provenance::provenance(&s.written),
         ..Head::default()
     };
+    runner.fill(&mut head);
     let mut summary = RateGyroSummary { head, measured, model: plant.params, analytic: forms };
     summary.head.provenance.origin = o.invocation.origin.clone();
     summary.head.provenance.overrides = o.invocation.overrides.clone();
-    write(s, o, &plant.params, &motion, &smp, &mut summary)?;
+    write(s, o, &plant.params, motion, &smp, &mut summary)?;
     summary.head.wall_time_s = wall.elapsed().as_secs_f64();
     if let Some(dir) = &o.out_dir {
         let json = summary.json(true);
@@ -196,6 +149,35 @@ pub fn run(s: &Resolved, t: &Table, o: &RunOptions) -> Result<Run, RigError> {
         )?;
     }
     Ok(Run { summary, samples: smp })
+}
+
+/// The rate gyro's stages on the shared runner: its plant (no law: the spring holds the
+/// gimbal) and the samples.
+struct Stages {
+    plant: Plant,
+    smp: Samples,
+}
+
+impl runner::Stages for Stages {
+    fn mujoco(&mut self) -> (&mut MjData<Box<MjModel>>, &DeckDrive) {
+        (&mut self.plant.data, &self.plant.deck)
+    }
+
+    fn control(&mut self, _: &DeckMotion, _: &StepAt) {}
+
+    /// The gimbal on its stop ends the run.
+    fn out_of_bounds(&self) -> Option<String> {
+        (!(self.plant.deflection_rad().abs() <= MAX_DEFLECTION_RAD))
+            .then(|| "the gimbal past 80° (its stop)".to_string())
+    }
+
+    fn observe(&mut self, motion: &DeckMotion, t_s: f64) -> Result<(), RigError> {
+        self.plant.wrap_spin();
+        self.smp.t_s.push(t_s);
+        self.smp.deflection_rad.push(self.plant.deflection_rad());
+        self.smp.input_rate_rad_s.push(input_rate_rad_s(motion, t_s));
+        Ok(())
+    }
 }
 
 /// The recording and the plot, as `o` asks.
