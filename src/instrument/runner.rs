@@ -152,10 +152,10 @@ impl Runner {
             progress,
         );
         while !self.over() {
-            if self.step(stages)? {
-                if let Some(b) = &bar {
-                    b.set_position(self.t_s() as u64);
-                }
+            if self.step(stages)?
+                && let Some(b) = &bar
+            {
+                b.set_position(self.t_s() as u64);
             }
         }
         if let Some(b) = bar {

@@ -305,6 +305,11 @@ impl VgPlant {
         self.data.step();
     }
 
+    /// Whether the state is finite and MuJoCo raised no bad-acceleration warning.
+    pub fn healthy(&self) -> bool {
+        crate::physics::stages::healthy(&self.data)
+    }
+
     /// Keeps the rotor's spin angle in (−π, π] (it is axisymmetric).
     pub fn wrap_spin(&mut self) {
         let adr = self.ids.spin_qpos;
