@@ -100,7 +100,7 @@ fn a_fed_rolling_gives_the_prescribed_run() {
 }
 
 /// A scenario that takes its motion from outside refuses a run without a feed (rig run has
-/// none), a prescribed one refuses a feed, and so does an instrument that takes none.
+/// none), and a prescribed one refuses a feed, whichever the instrument.
 #[test]
 fn inputs_without_a_feed_and_a_feed_without_inputs_are_refused() {
     let e = experiment::run(&inputs_scenario(&[]), &RunOptions::default()).unwrap_err().to_string();
@@ -300,4 +300,93 @@ fn the_vertical_gyro_fed_a_rolling_deck_equals_the_prescribed_run() {
     assert!(rel(t, t0) < 6e-7, "{t} {t0}");
     // The fitted motion's closed forms: measured 2e-11 from the prescribed run's.
     assert!(rel(f.unwrap(), f0.unwrap()) < 1e-9, "{f:?} {f0:?}");
+}
+
+/// The feed of [`PaperRolling`] with the times of an FMI master that counts its communication
+/// points as `k·0.02` and steps `h = (k+1)·0.02 − k·0.02` (examples/cosim/master.py): the
+/// ship's state at `t + h`, handed over as the rig's own time `6(k+1)·(1/300)`; the two
+/// differ in their last bits.
+struct MasterTimes;
+
+impl MotionFeed for MasterTimes {
+    fn sample(&mut self, t: f64) -> Result<MotionSample, String> {
+        let step = 0.02f64;
+        let k = (t / step).round() as i64 - 1;
+        let at = if k < 0 {
+            0.0
+        } else {
+            let t0 = k as f64 * step;
+            t0 + ((k + 1) as f64 * step - t0)
+        };
+        Ok(MotionSample { t_s: t, ..PaperRolling.sample(at)? })
+    }
+    fn name(&self) -> String {
+        "the paper's rolling at an FMI master's times (test)".into()
+    }
+}
+
+/// [`PaperRolling`] at its times scaled by `1 + ε` (a last-bit change of every sample at ε = 2.2e-16).
+struct Scaled(f64);
+
+impl MotionFeed for Scaled {
+    fn sample(&mut self, t: f64) -> Result<MotionSample, String> {
+        Ok(MotionSample { t_s: t, ..PaperRolling.sample(t * (1.0 + self.0))? })
+    }
+    fn name(&self) -> String {
+        "the paper's rolling at slightly scaled times (test)".into()
+    }
+}
+
+/// Where the FMU path's gap to the in-process feed (1.4e-7 in drift, tests/python/test_cosim.py)
+/// comes from. The FMU's own sequence — the motion point at each fmi2DoStep, its six rig steps,
+/// the next sample taken ahead — run in-process gives the in-process feed's run bit for bit;
+/// the gap is the master's times: the ship's state at the master's `k·0.02 + h`, a few ulps from
+/// the rig's `6(k+1)·(1/300)`, gives the same 1.4e-7. That is the floor of the run's drift
+/// against last-bit changes of its motion, not a systematic error: scaling every sample's time
+/// by 1 + 2.2e-16 moves the drift by 1.8e-8, by 1 + 1e-11 by 3.9e-8 (not in proportion).
+#[test]
+fn the_fmu_paths_gap_is_the_masters_times_at_the_drifts_rounding_floor() {
+    let s = inputs_scenario(&["motion.inputs_at=end"]);
+    let fed = |feed: Arc<dyn Fn() -> Box<dyn MotionFeed> + Send + Sync>, each| RunOptions {
+        motion: Some(MotionInputs { feed, each_control_instant: each }),
+        ..RunOptions::default()
+    };
+    let inproc = experiment::run(&s, &feed()).unwrap().summary.drift_deg_per_h.unwrap();
+    // The FMU's calls (fmu/src/lib.rs: Instance::advance), at its 20-ms communication step.
+    let mut rig = experiment::set_up(&s, &fed(Arc::new(|| Box::new(PaperRolling)), false)).unwrap();
+    experiment::sample_ahead(&mut rig);
+    let (dt, mut done) = (s.sim.timestep_s, 0u64);
+    while !experiment::view(&rig).over {
+        experiment::motion_point(&mut rig, done as f64 * dt, (done + 6) as f64 * dt).unwrap();
+        for _ in 0..6 {
+            if experiment::step(&mut rig).unwrap() {
+                break;
+            }
+        }
+        done += 6;
+        experiment::sample_ahead(&mut rig);
+    }
+    let est = experiment::estimate(&rig);
+    let fmu_sequence = experiment::summarise(&rig, est.as_ref()).drift_deg_per_h.unwrap();
+    assert_eq!(fmu_sequence, inproc, "the FMU's call sequence is the in-process run's");
+    let master = experiment::run(&s, &fed(Arc::new(|| Box::new(MasterTimes)), true))
+        .unwrap()
+        .summary
+        .drift_deg_per_h
+        .unwrap();
+    let floor: Vec<f64> = [2.2e-16, 1e-11]
+        .map(|e| {
+            let run = experiment::run(&s, &fed(Arc::new(move || Box::new(Scaled(e))), true));
+            rel(run.unwrap().summary.drift_deg_per_h.unwrap(), inproc)
+        })
+        .to_vec();
+    eprintln!(
+        "master's times: {:.3e}; times scaled by 1 + 2.2e-16, 1 + 1e-11: {floor:?}",
+        rel(master, inproc)
+    );
+    // Measured 1.403e-7 (the FMU path's own gap) and 1.8e-8, 3.9e-8. About 3× each.
+    assert!(rel(master, inproc) < 4.5e-7, "{master} {inproc}");
+    assert!(floor.iter().all(|&r| r < 1.2e-7), "{floor:?}");
+    // The floor is no systematic error: a change 5e4 times larger moves the drift about as much.
+    assert!(floor[1] < 10.0 * floor[0].max(1e-9), "{floor:?}");
 }
