@@ -19,7 +19,8 @@
 //!                simplified model, summary, recording, plots, comparison, sweep columns, bench
 //!  instrument/   the contract every instrument implements: the Instrument trait · part (its
 //!                names, words and columns) · options (run options, laws, samples) · summary
-//!                (the shared head) · controller (its interface) · report · bench
+//!                (the shared head) · controller (its interface) · report · bench · runner (the
+//!                deck-drive loop an instrument steps its plant with)
 //!  output/       blueprint (layout parts) · rerun (the transport) · scene · scene_log · plot ·
 //!                table · files · progress · provenance · history (the run directories) · zip
 //!  physics/      deck_drive (the exact deck drive every instrument shares) · model (MuJoCo

@@ -2,7 +2,8 @@
 //! shared rig knows of one: the [`Instrument`] trait, what it is in names and words
 //! ([`part::Part`]), how it is run and what a run gives back ([`options`]), its summary's
 //! shared head ([`summary`]), its controller interface ([`controller`]), and what its
-//! comparison and bench give back ([`report`], [`mod@bench`]).
+//! comparison and bench give back ([`report`], [`mod@bench`]), and the deck-drive loop an
+//! instrument's pipeline steps its plant with ([`runner`]).
 //!
 //! An instrument lives in a folder of its own (`src/instruments/<name>/`, or a crate of its own)
 //! and is registered with one line (`crate::instruments::ALL`, or
