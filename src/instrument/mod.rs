@@ -19,7 +19,7 @@ pub mod summary;
 use crate::base::error::RigError;
 use crate::config::scenario::Scenario;
 pub use bench::{Bench, BenchOptions};
-pub use controller::{ControllerInterface, Signal};
+pub use controller::{ControllerInterface, Driven, Signal, VectorLaw, take_vector, vector_law};
 pub use options::{Invocation, Law, RunOptions, RunOutput, Samples, Series};
 pub use part::{Headline, Part, SweepColumn, TraceLabels};
 pub use report::{BenchReport, Comparison};

@@ -4,7 +4,7 @@
 //! plant (its MJCF on the shared exact deck drive) · run (its pipeline) · record (its
 //! recording and plots) · manoeuvre (what a speed or course change does to it, measured and in
 //! closed form) · torquer (the damping torquer, and the electric design's level sensor and
-//! torquers) · ode (its small-angle equations integrated on the run's trajectory: the
+//! torquers) · controller (the electric design's interface for a law from outside) · ode (its small-angle equations integrated on the run's trajectory: the
 //! simplified model) · quality (when its estimates cannot be trusted) · twin (the twin-gyro
 //! design's linkage and rotors in the plant). Its closed forms are in `theory/` (the twin's own
 //! in `theory::twin`), the fit of its swing in `estimate::swing`, its summary fields in
@@ -13,6 +13,7 @@
 pub mod blueprint;
 pub mod compare;
 pub mod config;
+pub mod controller;
 pub mod manoeuvre;
 pub mod ode;
 pub mod part;
@@ -65,13 +66,6 @@ impl Instrument for Gyrocompass {
     }
 
     fn run(&self, s: &Scenario, o: &RunOptions) -> Result<RunOutput, RigError> {
-        if o.law.is_some() {
-            return Err(RigError::input(format!(
-                "instrument = \"{}\" takes no law of the caller's: {}",
-                part::PART.name,
-                part::NO_CONTROLLER
-            )));
-        }
         let r = run::run(&s.resolve(), &Compass::of(s)?, o)?;
         Ok(RunOutput { summary: RunSummary::new(r.summary), samples: Box::new(r.samples) })
     }
@@ -139,7 +133,7 @@ impl Instrument for Gyrocompass {
     }
 
     fn controller(&self) -> Result<&'static ControllerInterface, &'static str> {
-        Err(part::NO_CONTROLLER)
+        Ok(&controller::INTERFACE)
     }
 
     fn bench(&self) -> Result<&dyn Bench, &'static str> {

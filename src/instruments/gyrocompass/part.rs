@@ -75,12 +75,6 @@ pub const SWEEP_COLUMN_NAMES: &[&str] = &[
     "deck_tracking_error_rad",
 ];
 
-/// Why the compass takes no law from outside (Python, `rig serve`, `rig fmu`): it has no
-/// controller interface yet.
-pub const NO_CONTROLLER: &str = "the gyro-compass's damping torquer (and the electric design's level sensor and \
-     torquers) is its own built-in law: it has no controller interface yet for a law from \
-     outside (the outside controllers speak the directional gyro's correction torques)";
-
 /// Why the compass takes no motion from outside (`motion.source = "inputs"`).
 pub const NO_MOTION_INPUTS: &str = "the gyro-compass's pipeline drives its deck and its \
      vehicle's track from the prescribed motion alone so far: it takes no feed of a motion from \

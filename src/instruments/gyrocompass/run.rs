@@ -18,7 +18,6 @@ use crate::instruments::gyrocompass::summary::{
     CompassMeasured, CompassModel, CompassSummary, LinkageMeasured, LinkageModel,
 };
 use crate::instruments::gyrocompass::theory::forms::{CompassAnalytic, Forms, LevelRates};
-use crate::instruments::gyrocompass::torquer::{Electric, Torquer};
 use crate::motion::{DeckMotion, N_DECK, YAW};
 use nalgebra::Vector3;
 use std::time::Instant;
@@ -85,8 +84,8 @@ pub struct CompassRun {
 }
 
 /// Runs a gyro-compass scenario, resolved (`inputs`), with its `[compass]` keys, as `out` says
-/// (its outputs, provenance and watch; the compass takes no law of the caller's, which its
-/// `Instrument::run` refuses before).
+/// (its outputs, provenance and watch, and the electric design's law of the caller's,
+/// `gyrocompass::controller`).
 pub fn run(inputs: &Resolved, c: &Compass, out: &RunOptions) -> Result<CompassRun, RigError> {
     let wall = Instant::now();
     if let Some(dir) = &out.out_dir {
@@ -106,16 +105,12 @@ pub fn run(inputs: &Resolved, c: &Compass, out: &RunOptions) -> Result<CompassRu
     let dt = plant.timestep_s;
     let n_steps = (inputs.span.duration_s / dt).round() as u64;
     let obs_every = ((1.0 / (inputs.outputs.record_hz * dt)).round() as u64).max(1);
-    let mut torquer = match c.electric_filter_s() {
-        None => Torquer::Pendulous { damping_n_m_rad: plant.params.design.damping_n_m_rad },
-        Some(filter_s) => Torquer::Electric(Electric {
-            pendulous_n_m: plant.params.design.pendulous_n_m,
-            damping_n_m_rad: plant.params.design.damping_n_m_rad,
-            filter_s,
-            offset_m: inputs.plant.offset_m,
-            filtered_rad: None,
-        }),
-    };
+    let mut torquer = crate::instruments::gyrocompass::controller::torquer(
+        c,
+        &plant,
+        inputs.plant.offset_m,
+        out.law.as_ref(),
+    )?;
     let mut smp = Samples::default();
     let mut track = (0.0f64, 0.0f64);
     let mut stop: Option<(f64, String)> = None;
@@ -142,11 +137,12 @@ pub fn run(inputs: &Resolved, c: &Compass, out: &RunOptions) -> Result<CompassRu
         // the same instant as the state: the frame turns at ω_N, so a half-step apart would
         // lean the tilt by ω_N·dt/2), held over the step.
         let up = motion.level(t).r_level * Vector3::z();
-        let tau = torquer.torque(&plant.spin_axis_world(), &up, dt, (&mid, &gravity));
+        let tau = torquer.torque(t, &plant.spin_axis_world(), &up, dt, (&mid, &gravity));
         plant.set_sphere_torque(&tau);
         plant.step();
         steps += 1;
-        if !steps.is_multiple_of(obs_every) && steps != n_steps {
+        let outside_stopped = torquer.outside().is_some_and(|d| d.stopped());
+        if !steps.is_multiple_of(obs_every) && steps != n_steps && !outside_stopped {
             continue;
         }
         plant.wrap_spin();
@@ -162,6 +158,9 @@ pub fn run(inputs: &Resolved, c: &Compass, out: &RunOptions) -> Result<CompassRu
         for k in 0..N_DECK {
             let e = (want[k] - got[k]).abs();
             if k < YAW { track.1 = track.1.max(e) } else { track.0 = track.0.max(e) }
+        }
+        if outside_stopped {
+            break;
         }
         if crate::base::interrupt::requested().is_some() {
             interrupted = true;
@@ -191,6 +190,9 @@ pub fn run(inputs: &Resolved, c: &Compass, out: &RunOptions) -> Result<CompassRu
     h.diverged_at_s = stop.as_ref().map(|x| x.0);
     h.divergence_reason = stop.map(|x| x.1);
     h.interrupted = interrupted;
+    if let Some(d) = torquer.outside() {
+        d.conclude(h);
+    }
     h.provenance.origin = out.invocation.origin.clone();
     h.provenance.overrides = out.invocation.overrides.clone();
     h.wall_time_s = wall.elapsed().as_secs_f64();

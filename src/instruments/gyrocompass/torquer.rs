@@ -10,16 +10,37 @@
 //!   (h × Up, normalised) and −D·θ_f about the vertical. The sphere has no pendulum about its
 //!   spin axis, so the deck's accelerations do not swing it there: no rectified torque about
 //!   the vertical, no intercardinal rolling error.
+//! - **Outside** (the electric design with a law of the caller's, `gyrocompass::controller`):
+//!   the same level sensor and torquer axes, the law between them.
 
+use crate::instrument::controller::Driven;
 use crate::instruments::directional_gyro::physics::sensor::specific_force_at;
+use crate::instruments::gyrocompass::controller as iface;
 use crate::motion::DeckState;
 use nalgebra::Vector3;
 
+/// The level sensor's reading: the spin axis `h`'s tilt θ_a = asin(h·f/|f|) against the
+/// specific force f at the pivot `offset_m` above the rolling centre (rad).
+#[inline]
+pub fn apparent_tilt_rad(
+    h: &Vector3<f64>,
+    deck_mid: &DeckState,
+    gravity: &Vector3<f64>,
+    offset_m: f64,
+) -> f64 {
+    let f = specific_force_at(deck_mid, gravity, offset_m);
+    h.dot(&f.normalize()).clamp(-1.0, 1.0).asin()
+}
+
 /// The torquer of one run.
-#[derive(Debug, Clone, PartialEq)]
 pub enum Torquer {
-    Pendulous { damping_n_m_rad: f64 },
+    Pendulous {
+        damping_n_m_rad: f64,
+    },
     Electric(Electric),
+    /// The electric design's sensor and torquers with a law of the caller's, and the pivot's
+    /// height above the rolling centre (m).
+    Outside(Box<(Driven, f64)>),
 }
 
 /// The electric design's level sensor, filter and torquers.
@@ -36,12 +57,13 @@ pub struct Electric {
 }
 
 impl Torquer {
-    /// The torque on the sphere (world axes, N·m) for the step [t, t + dt], from the spin axis
+    /// The torque on the sphere (world axes, N·m) for the step [t_s, t_s + dt], from the spin axis
     /// `h` (world, unit) at t, the level frame's `up` at t, and the deck's state and gravity at
     /// mid-step (`deck_mid`, the deck drive's: the specific force the level sensor reads,
     /// averaged over the step to O(dt²)).
     pub fn torque(
         &mut self,
+        t_s: f64,
         h: &Vector3<f64>,
         up: &Vector3<f64>,
         dt_s: f64,
@@ -51,8 +73,7 @@ impl Torquer {
         match self {
             Torquer::Pendulous { damping_n_m_rad } => up * (-*damping_n_m_rad * tilt),
             Torquer::Electric(e) => {
-                let f = specific_force_at(deck_mid, gravity, e.offset_m);
-                let apparent = h.dot(&f.normalize()).clamp(-1.0, 1.0).asin();
+                let apparent = apparent_tilt_rad(h, deck_mid, gravity, e.offset_m);
                 // Exact for a reading held over the step: θ_f → θ_a with e^(−dt/τ).
                 let theta = match e.filtered_rad {
                     Some(prev) if e.filter_s > 0.0 => {
@@ -65,6 +86,26 @@ impl Torquer {
                 let across = across / across.norm().max(1e-12);
                 across * (-e.pendulous_n_m * theta) + up * (-e.damping_n_m_rad * theta)
             }
+            Torquer::Outside(o) => {
+                let (d, offset_m) = &mut **o;
+                let o = &mut d.observations;
+                o[iface::T_S] = t_s;
+                o[iface::DT_S] = dt_s;
+                o[iface::APPARENT_TILT_RAD] = apparent_tilt_rad(h, deck_mid, gravity, *offset_m);
+                o[iface::TILT_RAD] = tilt;
+                let a = d.actuate(t_s);
+                let across = h.cross(up);
+                let across = across / across.norm().max(1e-12);
+                across * a[iface::ACROSS_TORQUE_N_M] + up * a[iface::VERTICAL_TORQUE_N_M]
+            }
+        }
+    }
+
+    /// The outside law, when the torquer has one: how it ended the run and its report.
+    pub fn outside(&self) -> Option<&Driven> {
+        match self {
+            Torquer::Outside(o) => Some(&o.0),
+            _ => None,
         }
     }
 }

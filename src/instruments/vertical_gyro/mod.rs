@@ -3,12 +3,14 @@
 //! its case in roll and pitch gimbals on the deck (models/vertical_gyro.xml).
 //!
 //! plant (its MJCF on the shared exact deck drive) · erection (the sensor and the laws) ·
+//! controller (its interface for an erection law from outside) ·
 //! keys (its `[vertical]` table) · pipeline (a run) · forms (a scenario's closed forms, from
 //! `theory`) · summary (what a run measured, beside them) · record (its recording) · compare
 //! (`rig compare`) · part (its names, fields and columns) · theory (the closed forms and the
 //! small-angle equations, pure functions).
 
 pub mod compare;
+pub mod controller;
 pub mod erection;
 pub mod forms;
 pub mod keys;
@@ -57,13 +59,6 @@ impl Instrument for VerticalGyro {
     }
 
     fn run(&self, s: &Scenario, o: &RunOptions) -> Result<RunOutput, RigError> {
-        if o.law.is_some() {
-            return Err(RigError::input(format!(
-                "instrument = \"{}\" takes no law of the caller's: {}",
-                part::PART.name,
-                part::NO_CONTROLLER
-            )));
-        }
         // `o.plots`: it has none (`Part::plots` is empty), so none are announced or written.
         let r = pipeline::run(&s.resolve(), &Vertical::of(s)?, o)?;
         Ok(RunOutput { summary: RunSummary::new(r.summary), samples: Box::new(r.samples) })
@@ -148,7 +143,7 @@ impl Instrument for VerticalGyro {
     }
 
     fn controller(&self) -> Result<&'static ControllerInterface, &'static str> {
-        Err(part::NO_CONTROLLER)
+        Ok(&controller::INTERFACE)
     }
 
     fn bench(&self) -> Result<&dyn Bench, &'static str> {

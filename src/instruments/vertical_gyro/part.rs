@@ -88,12 +88,6 @@ pub const SWEEP_COLUMN_NAMES: &[&str] = &[
     "deck_tracking_error_rad",
 ];
 
-/// Why the vertical gyro takes no law from outside (Python, `rig serve`, `rig fmu`).
-pub const NO_CONTROLLER: &str = "the vertical gyro's erection system (its sensor on the case, the constant-rate or \
-     proportional law, the cut-outs) is its own built-in law: it has no controller interface yet \
-     for a law from outside (the outside controllers speak the directional gyro's correction \
-     torques)";
-
 /// Why `rig bench` refuses it.
 pub const NO_BENCH: &str = "the bench times the directional gyro's rig loop and its variants; the vertical \
      gyro's (its rig loop against the bare step of its own model) is not built yet";

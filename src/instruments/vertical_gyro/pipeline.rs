@@ -10,6 +10,7 @@ use crate::base::units::rad;
 use crate::config::resolve::Resolved;
 use crate::instrument::options::RunOptions;
 use crate::instrument::summary::Head;
+use crate::instruments::vertical_gyro::controller::Erector;
 use crate::instruments::vertical_gyro::erection::Erection;
 use crate::instruments::vertical_gyro::forms::{Inputs, forms};
 use crate::instruments::vertical_gyro::keys::Vertical;
@@ -46,8 +47,8 @@ pub struct VerticalRun {
 }
 
 /// Runs a vertical-gyro scenario, resolved, with its `[vertical]` keys, as `out` says (its
-/// outputs, provenance and watch; a law of the caller's is refused before, by
-/// `Instrument::run`).
+/// outputs, provenance and watch, and an erection law of the caller's,
+/// `vertical_gyro::controller`).
 pub fn run(r: &Resolved, v: &Vertical, out: &RunOptions) -> Result<VerticalRun, RigError> {
     let wall = Instant::now();
     if let Some(dir) = &out.out_dir {
@@ -63,6 +64,7 @@ pub fn run(r: &Resolved, v: &Vertical, out: &RunOptions) -> Result<VerticalRun, 
     let e = v.erection();
     let motion = DeckMotion::of(r);
     let mut plant = plant(r, &e)?;
+    let mut erector = Erector::new(out.law.as_ref())?;
     let params = plant.params;
     let inputs = Inputs { r, v, e, params: &params, motion: &motion };
     let closed = forms(&inputs);
@@ -94,10 +96,11 @@ pub fn run(r: &Resolved, v: &Vertical, out: &RunOptions) -> Result<VerticalRun, 
         plant.set_gravity(&gravity);
         plant.drive_deck(&mid, 0.5 * dt);
         let turn_rate = motion.heading_at(t_mid).1;
-        plant.erect(&e, t_mid, &mid, &gravity, turn_rate);
+        erector.erect(&mut plant, (&e, t_mid, dt), (&mid, &gravity), turn_rate);
         plant.step();
         steps += 1;
-        if !steps.is_multiple_of(obs_every) && steps != n_steps {
+        let outside_stopped = erector.outside().is_some_and(|d| d.stopped());
+        if !steps.is_multiple_of(obs_every) && steps != n_steps && !outside_stopped {
             continue;
         }
         plant.wrap_spin();
@@ -115,6 +118,9 @@ pub fn run(r: &Resolved, v: &Vertical, out: &RunOptions) -> Result<VerticalRun, 
         for k in 0..N_DECK {
             let err = (want[k] - got[k]).abs();
             if k < YAW { track.1 = track.1.max(err) } else { track.0 = track.0.max(err) }
+        }
+        if outside_stopped {
+            break;
         }
         if crate::base::interrupt::requested().is_some() {
             interrupted = true;
@@ -161,6 +167,9 @@ pub fn run(r: &Resolved, v: &Vertical, out: &RunOptions) -> Result<VerticalRun, 
         VerticalSummary { head, measured, analytic: closed, model: model_summary(&params, &e) };
     summary.head.provenance.origin = out.invocation.origin.clone();
     summary.head.provenance.overrides = out.invocation.overrides.clone();
+    if let Some(d) = erector.outside() {
+        d.conclude(&mut summary.head);
+    }
     if let Some(rec) = recorder {
         let table = crate::instrument::summary::InstrumentSummary::table(&summary);
         let (path, w) = rec.finish(&table)?;

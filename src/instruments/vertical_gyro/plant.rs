@@ -262,14 +262,26 @@ impl VgPlant {
         gravity: &Vector3<f64>,
         turn_rate_rad_s: f64,
     ) -> Erecting {
-        let f = specific_force_at(mid, gravity, self.offset_m);
-        let r_case = self.case_rotation();
-        let raw = sensed_tilt(&(r_case.inverse() * f));
-        let tilt = self.level.read(raw, self.timestep_s, e.level_time_constant_s);
-        let gates = Gates::new(turn_rate_rad_s, &f);
+        let (tilt, gates) = self.sense(e.level_time_constant_s, mid, gravity, turn_rate_rad_s);
         let command = e.command(t_s, tilt, &gates);
         let torque_n_m = self.command_rate(command);
         Erecting { tilt, command, torque_n_m, gates }
+    }
+
+    /// The erection sensor for the coming step, as [`VgPlant::erect`] reads it: the sensed tilt
+    /// through the level's lag `level_time_constant_s` (rad, case axes), and the cut-outs'
+    /// gates.
+    pub fn sense(
+        &mut self,
+        level_time_constant_s: f64,
+        mid: &DeckState,
+        gravity: &Vector3<f64>,
+        turn_rate_rad_s: f64,
+    ) -> (Complex<f64>, Gates) {
+        let f = specific_force_at(mid, gravity, self.offset_m);
+        let raw = sensed_tilt(&(self.case_rotation().inverse() * f));
+        let tilt = self.level.read(raw, self.timestep_s, level_time_constant_s);
+        (tilt, Gates::new(turn_rate_rad_s, &f))
     }
 
     /// Torquer controls that precess the spin axis' tip at `rate` (rad/s, case axes): the world
