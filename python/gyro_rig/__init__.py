@@ -13,7 +13,9 @@ The calls are named as the command line's commands and take the same scenario ke
     g.sweep(s, {"motion.roll_phase_deg": [0, 45, 90]}, jobs=2)   # rig sweep
 
 A correction law in Python is a class with ``torques(self, i) -> (outer_n_m, inner_n_m)``,
-passed as ``g.run(s, law=MyLaw())`` (see :class:`LawInput` for ``i``). A deck that moves as
+passed as ``g.run(s, law=MyLaw())`` (see :class:`LawInput` for ``i``); another instrument's law
+(the electric gyro-compass's torquers, the vertical gyro's erection) is a class with
+``actuate(self, o)`` over the signals :func:`interface` lists. A deck that moves as
 another tool says (``motion.source = "inputs"``) takes the ship's state from a callable,
 ``g.run(s, motion=lambda t: {"roll_rad": ..., "roll_rate_rad_s": ...})``.
 """
@@ -26,6 +28,7 @@ from ._native import (
     Scenario,
     ScenarioError,
     deck_angular_velocity,
+    interface,
 )
 from ._api import Interrupted, LawError, MotionError, Run, Sweep, analytic, compare, run, sweep
 
@@ -45,6 +48,7 @@ __all__ = [
     "analytic",
     "compare",
     "deck_angular_velocity",
+    "interface",
     "run",
     "sweep",
 ]

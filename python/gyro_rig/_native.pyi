@@ -132,6 +132,19 @@ def deck_angular_velocity(q: Sequence[float], qd: Sequence[float]) -> Tuple[floa
     """The deck's angular velocity in the level frame (rad/s; east, north, up) from the deck
     joints' positions ``q`` and rates ``qd`` (6 each, DeckState order)."""
 
+def interface(
+    scenario: Scenario,
+) -> Tuple[str, List[Tuple[str, str, str]], List[Tuple[str, str, str]]]:
+    """The controller interface of the scenario's instrument, what a law passed as
+    ``run(s, law=…)`` reads and writes: its name, its observations and its actuations, each a
+    list of (name, unit, description) in the order the law gets and gives them. For the
+    directional gyro's correction torques a law is a class with ``torques(self, i) ->
+    (outer_n_m, inner_n_m)`` (``i`` a :class:`LawInput`); for any other interface (the electric
+    gyro-compass's torquers, the vertical gyro's erection rates) a class with ``actuate(self,
+    o)``: ``o`` is a dict of the observations by name, and it returns the actuations, a
+    sequence of floats in this order or a dict by name (a name left out holds its last value).
+    Raises :class:`ScenarioError` with the reason for an instrument that has none."""
+
 def run(
     scenario: Scenario,
     record: bool,

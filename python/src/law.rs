@@ -1,6 +1,11 @@
-//! Correction laws written in Python: any object with `torques(self, i) -> (outer_n_m,
-//! inner_n_m)`, run as a `CorrectionLaw` of the rig, so it goes through the same pipeline as
-//! the built-in laws (the digital layer, sensor imperfections, recording, estimates, summary).
+//! Laws written in Python, run through the same pipeline as the built-in laws (for the
+//! directional gyro: the digital layer, sensor imperfections, recording, estimates, summary).
+//! The law follows the instrument's controller interface (`Instrument::controller`): for the
+//! directional gyro's correction torques any object with `torques(self, i) -> (outer_n_m,
+//! inner_n_m)`, run as a `CorrectionLaw`; for any other interface (the electric gyro-compass's
+//! torquers, the vertical gyro's erection) an object with `actuate(self, o)`, `o` the
+//! observations by name, returning the actuations in the interface's order ([`PyVectorLaw`]);
+//! [`interface`] lists a scenario's signals.
 //!
 //! `i` is a [`LawInput`] with the Rust `LawInput`'s fields under the same names. Optional
 //! methods, called when the class defines them: `align_velocity(self, north_speed_m_s)`,
@@ -11,7 +16,7 @@
 //! on Ctrl-C) and the exception, with its traceback, is handed back to the caller.
 
 use gyro_rig::base::monitor::Monitor;
-use gyro_rig::instrument::{ControllerInterface, Law};
+use gyro_rig::instrument::{ControllerInterface, Law, VectorLaw, vector_law};
 use gyro_rig::instruments::directional_gyro::physics::correction::{
     self, CorrectionLaw, LawInput as RustInput, Torques,
 };
@@ -266,30 +271,171 @@ fn deck_of(d: &RustDeck) -> DeckState {
     DeckState { q: d.q, qd: d.qd, qdd: d.qdd }
 }
 
-/// A Python law for a run of an instrument with the controller interface `interface`: the law
-/// this module binds speaks the directional gyro's correction torques
-/// (`gyro_rig::instruments::directional_gyro::physics::correction::INTERFACE`); an instrument
-/// with another interface, or none (`why`), refuses it with `ScenarioError`, so a law is never
-/// dropped. Returns the run's law and where the law's exception is kept.
+/// A Python object as a [`VectorLaw`] over an instrument's controller interface: its method
+/// `actuate(self, o)` gets the observations as a dict by signal name (the interface's
+/// `observations`, in order) and returns the actuations, a sequence of floats in the
+/// interface's order or a dict by name (a name left out holds its last value).
+pub struct PyVectorLaw {
+    actuate: Py<PyAny>,
+    name: String,
+    interface: &'static ControllerInterface,
+    error: Arc<Mutex<Option<PyErr>>>,
+    monitor: Arc<Monitor>,
+}
+
+impl PyVectorLaw {
+    fn new(
+        obj: &Bound<'_, PyAny>,
+        interface: &'static ControllerInterface,
+        monitor: Arc<Monitor>,
+    ) -> PyResult<PyVectorLaw> {
+        let names = |s: &[gyro_rig::instrument::Signal]| {
+            s.iter().map(|s| s.name).collect::<Vec<_>>().join(", ")
+        };
+        let actuate = obj.getattr("actuate").map_err(|_| {
+            pyo3::exceptions::PyTypeError::new_err(format!(
+                "a law for the interface {:?} needs a method actuate(self, o) -> ({}), o a dict \
+                 of {}",
+                interface.name,
+                names(interface.actuations),
+                names(interface.observations)
+            ))
+        })?;
+        let name = match obj.getattr("name") {
+            Ok(n) => n.extract::<String>()?,
+            Err(_) => obj.get_type().name()?.to_string(),
+        };
+        Ok(PyVectorLaw {
+            actuate: actuate.unbind(),
+            name,
+            interface,
+            error: Arc::new(Mutex::new(None)),
+            monitor,
+        })
+    }
+
+    fn clone_ref(&self, py: Python<'_>) -> PyVectorLaw {
+        PyVectorLaw {
+            actuate: self.actuate.clone_ref(py),
+            name: self.name.clone(),
+            interface: self.interface,
+            error: self.error.clone(),
+            monitor: self.monitor.clone(),
+        }
+    }
+
+    /// The actuations `r` returned, into `a`.
+    fn read(&self, r: &Bound<'_, PyAny>, a: &mut [f64]) -> PyResult<()> {
+        let acts = self.interface.actuations;
+        if let Ok(d) = r.cast::<pyo3::types::PyDict>() {
+            for (k, v) in d.iter() {
+                let k: String = k.extract()?;
+                let i = self.interface.actuation(&k).ok_or_else(|| {
+                    pyo3::exceptions::PyKeyError::new_err(format!(
+                        "{}.actuate returned {k:?}, which is not an actuation of {:?} ({})",
+                        self.name,
+                        self.interface.name,
+                        acts.iter().map(|s| s.name).collect::<Vec<_>>().join(", ")
+                    ))
+                })?;
+                a[i] = v.extract()?;
+            }
+            return Ok(());
+        }
+        let v: Vec<f64> = r.extract().ok().filter(|v: &Vec<f64>| v.len() == a.len()).ok_or_else(|| {
+            pyo3::exceptions::PyTypeError::new_err(format!(
+                "{}.actuate must return ({}), {} floats, or a dict of them by name; it returned {}",
+                self.name,
+                acts.iter().map(|s| s.name).collect::<Vec<_>>().join(", "),
+                a.len(),
+                r.repr().map(|s| s.to_string()).unwrap_or_default()
+            ))
+        })?;
+        a.copy_from_slice(&v);
+        Ok(())
+    }
+}
+
+impl VectorLaw for PyVectorLaw {
+    fn name(&self) -> &str {
+        &self.name
+    }
+
+    fn actuate(&mut self, o: &[f64], a: &mut [f64]) {
+        if self.error.lock().map(|e| e.is_some()).unwrap_or(true) {
+            return;
+        }
+        Python::attach(|py| {
+            let mut call = || -> PyResult<()> {
+                let d = pyo3::types::PyDict::new(py);
+                for (s, v) in self.interface.observations.iter().zip(o) {
+                    d.set_item(s.name, *v)?;
+                }
+                let r = self.actuate.call1(py, (d,))?;
+                self.read(r.bind(py), a)
+            };
+            if let Err(e) = call() {
+                let what = format!(
+                    "the law {} raised {}",
+                    self.name,
+                    e.value(py).repr().map(|r| r.to_string()).unwrap_or_default()
+                );
+                if let Ok(mut slot) = self.error.lock()
+                    && slot.is_none()
+                {
+                    *slot = Some(e);
+                }
+                self.monitor.stop(&what);
+            }
+        })
+    }
+}
+
+/// A Python law for a run of an instrument with the controller interface `interface`: for the
+/// directional gyro's correction torques (`correction::INTERFACE`) an object with
+/// `torques(self, i)` ([`PyLaw`]); for any other interface an object with `actuate(self, o)`
+/// ([`PyVectorLaw`]). An instrument without an interface (`why`) refuses it with
+/// `ScenarioError`, so a law is never dropped. Returns the run's law and where the law's
+/// exception is kept.
 pub fn law_for(
     obj: &Bound<'_, PyAny>,
     monitor: Arc<Monitor>,
-    (instrument, interface): (&str, Result<&ControllerInterface, &str>),
+    (instrument, interface): (&str, Result<&'static ControllerInterface, &str>),
 ) -> PyResult<(Law, Arc<Mutex<Option<PyErr>>>)> {
-    let refused = |why: String| {
+    let iface = interface.map_err(|why| {
         crate::errors::to_py_err(gyro_rig::RigError::input(format!(
-            "run(law=…): instrument = \"{instrument}\" cannot take a Python correction law: {why}"
+            "run(law=…): instrument = \"{instrument}\" cannot take a Python law: {why}"
         )))
-    };
-    let iface = interface.map_err(|why| refused(why.to_string()))?;
-    if iface.name != correction::INTERFACE.name {
-        return Err(refused(format!(
-            "its controller interface is {:?}, and a Python law here speaks {:?}",
-            iface.name,
-            correction::INTERFACE.name
-        )));
+    })?;
+    if iface.name == correction::INTERFACE.name {
+        let law = PyLaw::new(obj, monitor)?;
+        let error = law.error.clone();
+        return Ok((correction::law(move || Python::attach(|py| law.clone_ref(py))), error));
     }
-    let law = PyLaw::new(obj, monitor)?;
+    let law = PyVectorLaw::new(obj, iface, monitor)?;
     let error = law.error.clone();
-    Ok((correction::law(move || Python::attach(|py| law.clone_ref(py))), error))
+    Ok((vector_law(iface, move || Python::attach(|py| law.clone_ref(py))), error))
+}
+
+/// The controller interface of a scenario's instrument (`gyro_rig.interface`): its name and
+/// its observations and actuations as (name, unit, description), in the order a law gets and
+/// gives them; `ScenarioError` with the reason when it has none.
+#[pyfunction]
+#[allow(clippy::type_complexity)]
+pub fn interface(
+    scenario: &crate::scenario::PyScenario,
+) -> PyResult<(String, Vec<(String, String, String)>, Vec<(String, String, String)>)> {
+    let it = gyro_rig::instruments::of(&scenario.resolved).map_err(crate::errors::to_py_err)?;
+    let iface = it.controller().map_err(|why| {
+        crate::errors::to_py_err(gyro_rig::RigError::input(format!(
+            "instrument = \"{}\" has no controller interface: {why}",
+            it.part().name
+        )))
+    })?;
+    let rows = |s: &[gyro_rig::instrument::Signal]| {
+        s.iter()
+            .map(|s| (s.name.to_string(), s.unit.to_string(), s.description.to_string()))
+            .collect()
+    };
+    Ok((iface.name.to_string(), rows(iface.observations), rows(iface.actuations)))
 }

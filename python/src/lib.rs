@@ -20,6 +20,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<run::PyMonitor>()?;
     m.add_function(wrap_pyfunction!(scenario::_literal, m)?)?;
     m.add_function(wrap_pyfunction!(law::deck_angular_velocity, m)?)?;
+    m.add_function(wrap_pyfunction!(law::interface, m)?)?;
     m.add_function(wrap_pyfunction!(run::run, m)?)?;
     m.add_function(wrap_pyfunction!(run::compare, m)?)?;
     m.add_function(wrap_pyfunction!(run::analytic, m)?)?;

@@ -93,7 +93,16 @@ def test_a_compass_run_has_its_own_summary_and_samples():
 
 
 def test_a_python_law_the_compass_cannot_take_is_refused():
-    with pytest.raises(g.ScenarioError, match="gyrocompass.*cannot take a Python correction law"):
+    # The reference compass is pendulous: no torquers for a law (the electric design's law
+    # in Python is test_outside_laws.py).
+    class Zero:
+        def actuate(self, o):
+            return (0.0, 0.0)
+
+    with pytest.raises(g.ScenarioError, match='compass.design = "pendulous" takes no law'):
+        g.run(short_compass(), law=Zero())
+    # A law of the directional gyro's interface is not one of the compass's.
+    with pytest.raises(TypeError, match="electric gyro-compass torquers.*actuate"):
         g.run(short_compass(), law=Positional())
     # The gyro takes it.
     assert g.run(short_gyro(), law=Positional()).summary["mode"] == "Positional"
