@@ -63,7 +63,7 @@ impl VectorLaw for Electric {
     fn name(&self) -> &str {
         "electric, from outside"
     }
-    fn actuate(&mut self, o: &[f64], a: &mut [f64]) {
+    fn actuate(&mut self, _t_s: f64, o: &[f64], a: &mut [f64]) {
         let i = |n: &str| ELECTRIC.observation(n).unwrap();
         let (apparent, dt, tau) = (o[i("apparent_tilt_rad")], o[i("dt_s")], o[i("filter_s")]);
         let theta = match self.filtered {
@@ -118,7 +118,7 @@ impl VectorLaw for Erecting {
     fn name(&self) -> &str {
         "erection, from outside"
     }
-    fn actuate(&mut self, o: &[f64], a: &mut [f64]) {
+    fn actuate(&mut self, _t_s: f64, o: &[f64], a: &mut [f64]) {
         let i = |n: &str| VERTICAL.observation(n).unwrap();
         let tilt = Complex::new(o[i("tilt_x_rad")], o[i("tilt_y_rad")]);
         let gates = Gates {

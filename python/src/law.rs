@@ -361,7 +361,7 @@ impl VectorLaw for PyVectorLaw {
         &self.name
     }
 
-    fn actuate(&mut self, o: &[f64], a: &mut [f64]) {
+    fn actuate(&mut self, _t_s: f64, o: &[f64], a: &mut [f64]) {
         if self.error.lock().map(|e| e.is_some()).unwrap_or(true) {
             return;
         }

@@ -46,11 +46,11 @@ pub trait VectorLaw: Send {
     /// A short name for messages and the summary.
     fn name(&self) -> &str;
 
-    /// One control instant: `observations` (one value per
+    /// One control instant at `t_s`: `observations` (one value per
     /// [`ControllerInterface::observations`], in its order) in, `actuations` (one per
     /// [`ControllerInterface::actuations`]) out. `actuations` holds the previous instant's
     /// values (zeros at the first), so a law that leaves one alone holds it.
-    fn actuate(&mut self, observations: &[f64], actuations: &mut [f64]);
+    fn actuate(&mut self, t_s: f64, observations: &[f64], actuations: &mut [f64]);
 
     /// Why the law asks the run to stop now (an outside controller went away), if it does; the
     /// run then ends keeping its partial results. Polled after every call; default: never.
@@ -126,7 +126,7 @@ impl Driven {
     /// actuations (held from the last instant once it asked to stop).
     pub fn actuate(&mut self, t_s: f64) -> &[f64] {
         if self.stop.is_none() {
-            self.law.actuate(&self.observations, &mut self.actuations);
+            self.law.actuate(t_s, &self.observations, &mut self.actuations);
             if let Some(why) = self.law.stop_request() {
                 self.stop = Some((t_s, why));
             }

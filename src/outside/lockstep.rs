@@ -1,7 +1,10 @@
-//! The lock-step law: a [`CorrectionLaw`] whose torques come from a client over TCP.
+//! The lock-step law: a law whose actuations come from a client over TCP — a [`CorrectionLaw`]
+//! for the directional gyro's correction torques, a [`VectorLaw`] for any other controller
+//! interface.
 //!
-//! At each control instant it sends the [`wire::Observation`] and blocks until the client's
-//! [`wire::Torques`] for that instant arrive, so the rig steps only when the client has
+//! At each control instant it sends the observation ([`wire::Observation`], or the
+//! interface's [`wire::Values`]) and blocks until the client's answer for that instant
+//! ([`wire::Torques`], or [`wire::Actuations`]) arrives, so the rig steps only when the client has
 //! answered (as the PX4 simulator's lock-step). With [`Pacing::Realtime`] the control instant
 //! `t` is first held back until `t` on the wall clock (from the first instant), and an answer
 //! that misses its deadline leaves the last torques on the motors (counted as an overrun; the
@@ -18,6 +21,7 @@
 //! which keeps the partial results.
 
 use crate::base::interrupt;
+use crate::instrument::controller::VectorLaw;
 use crate::instruments::directional_gyro::physics::correction::{CorrectionLaw, LawInput, Torques};
 use crate::motion::feed::MotionFeed;
 use crate::motion::received::MotionSample;
@@ -121,6 +125,19 @@ struct AtStart {
     load_average: Option<f64>,
 }
 
+/// What is sent at one control instant.
+enum Sending<'a> {
+    Gyro(&'a LawInput<'a>),
+    Values(&'a [f64]),
+}
+
+/// The timing a law's exchange is sized and paced by, from the hello it sent.
+struct Span {
+    timestep_s: f64,
+    control_period_s: f64,
+    duration_s: f64,
+}
+
 /// The lock-step law over one connection.
 pub struct LockStepLaw {
     link: Link,
@@ -135,10 +152,13 @@ pub struct LockStepLaw {
     pacing: Pacing,
     start: Start,
     timeout_s: f64,
+    /// Whether the client answers with actuations (a vector law) rather than torques.
+    vector: bool,
     /// Control instants so far, and observations sent (the wire's sample index).
     instants: u64,
     sample: u64,
-    held: Torques,
+    /// The actuations in force: the torques (outer, inner), or the interface's.
+    held: Vec<f64>,
     /// Wall-clock origin: the instant t = 0 is due (realtime), or the first instant.
     origin: Option<Instant>,
     timing: Timing,
@@ -176,8 +196,44 @@ impl LockStepLaw {
         timeout_s: f64,
         end: Arc<Mutex<Option<TcpStream>>>,
     ) -> LockStepLaw {
+        let timing = Span {
+            timestep_s: hello.timestep_s,
+            control_period_s: hello.control_period_s,
+            duration_s: hello.duration_s,
+        };
+        let bytes = wire::encode(&Frame::Hello(hello.clone()));
+        LockStepLaw::make(conn, bytes, &timing, None, (pacing, timeout_s, end))
+    }
+
+    /// A vector law on `conn` for a run greeted with `hello` (an instrument's controller
+    /// interface); `end` receives the live connection.
+    pub fn new_vector(
+        conn: Connection,
+        hello: &wire::InterfaceHello,
+        pacing: Pacing,
+        timeout_s: f64,
+        end: Arc<Mutex<Option<TcpStream>>>,
+    ) -> LockStepLaw {
+        let timing = Span {
+            timestep_s: hello.timestep_s,
+            control_period_s: hello.control_period_s,
+            duration_s: hello.duration_s,
+        };
+        let bytes = wire::encode(&Frame::InterfaceHello(hello.clone()));
+        let n = hello.actuations as usize;
+        LockStepLaw::make(conn, bytes, &timing, Some(n), (pacing, timeout_s, end))
+    }
+
+    /// The law: `actuations` answered per instant (`None`: the two torques).
+    fn make(
+        conn: Connection,
+        hello: Vec<u8>,
+        timing: &Span,
+        actuations: Option<usize>,
+        (pacing, timeout_s, end): (Pacing, f64, Arc<Mutex<Option<TcpStream>>>),
+    ) -> LockStepLaw {
         // Every series sized for the whole run, so that the paced loop never reallocates.
-        let periods = (hello.duration_s / hello.control_period_s).ceil() as usize + 2;
+        let periods = (timing.duration_s / timing.control_period_s).ceil() as usize + 2;
         let series = || Series::with_capacity(periods);
         let (link, client, start) = match conn {
             Connection::Greeted(g) => {
@@ -187,18 +243,19 @@ impl LockStepLaw {
         };
         let mut law = LockStepLaw {
             link,
-            hello: wire::encode(&Frame::Hello(hello.clone())),
+            hello,
             end,
             name: "lock-step".into(),
             client,
             peer: None,
-            timestep_s: hello.timestep_s,
+            timestep_s: timing.timestep_s,
             pacing,
             start,
             timeout_s,
+            vector: actuations.is_some(),
             instants: 0,
             sample: 0,
-            held: Torques::default(),
+            held: vec![0.0; actuations.unwrap_or(2)],
             origin: None,
             timing: Timing {
                 lateness: series(),
@@ -322,8 +379,30 @@ impl LockStepLaw {
         }
     }
 
-    /// Waits for the answer to sample `n`: its torques, or `None` (deadline, failure, signal).
-    fn await_answer(&mut self, n: u64, deadline: Option<Instant>) -> Option<Torques> {
+    /// A frame as the answer this law expects: its sample and values (the torques, outer then
+    /// inner, or the actuations); `Err` names a frame of another kind or size.
+    fn answer(&self, f: Frame) -> Result<(u64, Vec<f64>), String> {
+        match f {
+            Frame::Torques(t) if !self.vector => Ok((t.sample, vec![t.outer_n_m, t.inner_n_m])),
+            Frame::Actuations(a) if self.vector && a.values.len() == self.held.len() => {
+                Ok((a.sample, a.values))
+            }
+            Frame::Actuations(a) if self.vector => Err(format!(
+                "actuations for sample {} carry {} values, the interface has {}",
+                a.sample,
+                a.values.len(),
+                self.held.len()
+            )),
+            other => Err(format!(
+                "expected {}, got {}",
+                if self.vector { "actuations" } else { "torques" },
+                kind_name(&other)
+            )),
+        }
+    }
+
+    /// Waits for the answer to sample `n`: its values, or `None` (deadline, failure, signal).
+    fn await_answer(&mut self, n: u64, deadline: Option<Instant>) -> Option<Vec<f64>> {
         loop {
             let read = {
                 let Link::Live { stream, reader } = &mut self.link else { return None };
@@ -337,34 +416,39 @@ impl LockStepLaw {
                 reader.next(stream)
             };
             match read {
-                Read1::Frame(Frame::Torques(t)) => {
+                Read1::Frame(f) => {
+                    let (sample, values) = match self.answer(f) {
+                        Ok(a) => a,
+                        Err(why) => {
+                            self.fail(Cause::Protocol, why);
+                            return None;
+                        }
+                    };
                     let now = Instant::now();
                     self.last_heard = now;
-                    if !(t.outer_n_m.is_finite() && t.inner_n_m.is_finite()) {
+                    if !values.iter().all(|v| v.is_finite()) {
                         self.fail(
                             Cause::Protocol,
                             format!(
-                                "torques for sample {} are not finite: {} {}",
-                                t.sample, t.outer_n_m, t.inner_n_m
+                                "{} for sample {sample} are not finite: {}",
+                                if self.vector { "actuations" } else { "torques" },
+                                values.iter().map(|v| v.to_string()).collect::<Vec<_>>().join(" ")
                             ),
                         );
                         return None;
                     }
-                    if t.sample > n {
+                    if sample > n {
                         self.fail(
                             Cause::Protocol,
-                            format!(
-                                "torques for sample {} before sample {} was answered",
-                                t.sample, n
-                            ),
+                            format!("an answer for sample {sample} before sample {n} was answered"),
                         );
                         return None;
                     }
-                    while self.waiting.front().is_some_and(|w| w.sample < t.sample) {
+                    while self.waiting.front().is_some_and(|w| w.sample < sample) {
                         self.waiting.pop_front();
                     }
-                    let sent = self.waiting.front().copied().filter(|w| w.sample == t.sample);
-                    let in_time = t.sample == n && deadline.is_none_or(|d| now <= d);
+                    let sent = self.waiting.front().copied().filter(|w| w.sample == sample);
+                    let in_time = sample == n && deadline.is_none_or(|d| now <= d);
                     if in_time && self.first_answer_t_s.is_none() {
                         self.first_answer_t_s = sent.map(|w| w.t_s);
                     }
@@ -377,23 +461,16 @@ impl LockStepLaw {
                     }
                     self.answers += 1;
                     self.last_answer = Some(now);
-                    if t.sample == n {
+                    if sample == n {
                         self.waiting.pop_front();
                         if !in_time {
-                            // Too late for its control instant: the last torques stay.
+                            // Too late for its control instant: the last actuations stay.
                             self.missed(n);
                             return None;
                         }
-                        return Some(Torques { outer_n_m: t.outer_n_m, inner_n_m: t.inner_n_m });
+                        return Some(values);
                     }
                     // A late answer to an earlier sample: already counted as an overrun.
-                }
-                Read1::Frame(other) => {
-                    self.fail(
-                        Cause::Protocol,
-                        format!("expected torques, got {}", kind_name(&other)),
-                    );
-                    return None;
                 }
                 Read1::Bad(why) => {
                     self.fail(Cause::Protocol, why);
@@ -423,16 +500,16 @@ impl LockStepLaw {
         }
     }
 
-    /// One control instant: paced (realtime), the connection looked at (free start), the
-    /// observation sent and the answer awaited.
-    fn exchange(&mut self, input: &LawInput, origin: Instant) -> Torques {
+    /// One control instant at `t_s`: paced (realtime), the connection looked at (free start),
+    /// the observation sent and the answer awaited; [`LockStepLaw::held`] the actuations then.
+    fn exchange(&mut self, t_s: f64, sending: Sending<'_>, origin: Instant) {
         if self.failure.is_some() {
-            return self.held;
+            return;
         }
         let due = match self.pacing {
             Pacing::LockStep => None,
             Pacing::Realtime { deadline_s } => {
-                let due = origin + Duration::from_secs_f64(input.t_s);
+                let due = origin + Duration::from_secs_f64(t_s);
                 if Instant::now() >= due + Duration::from_secs_f64(deadline_s) {
                     self.rig_behind += 1;
                 }
@@ -440,27 +517,51 @@ impl LockStepLaw {
                 Some((due, due + Duration::from_secs_f64(deadline_s)))
             }
         };
-        if !self.connect(input.t_s) {
-            return self.held;
+        if !self.connect(t_s) {
+            return;
         }
         let n = self.sample;
-        wire::encode_observation_into(&self.observation(input), &mut self.out);
-        let Link::Live { stream, .. } = &mut self.link else { return self.held };
+        match sending {
+            Sending::Gyro(input) => {
+                wire::encode_observation_into(&self.observation(input), &mut self.out)
+            }
+            Sending::Values(v) => {
+                // The step the instant falls in (an instant may be a step's middle).
+                let step = (t_s / self.timestep_s + 1e-6).floor() as u64;
+                wire::encode_values_into(step, n, v, &mut self.out)
+            }
+        }
+        let Link::Live { stream, .. } = &mut self.link else { return };
         let sent = Instant::now();
         if stream.write_all(&self.out).is_err() {
             self.fail(Cause::Disconnected, format!("the connection broke at sample {n}"));
-            return self.held;
+            return;
         }
         self.first_sent.get_or_insert(sent);
         if let Some((d, _)) = due.filter(|_| self.controlling()) {
             self.timing.send_late.push(sent.saturating_duration_since(d));
         }
-        self.waiting.push_back(Sent { sample: n, due: due.map(|d| d.0), at: sent, t_s: input.t_s });
+        self.waiting.push_back(Sent { sample: n, due: due.map(|d| d.0), at: sent, t_s });
         self.sample += 1;
-        if let Some(t) = self.await_answer(n, due.map(|d| d.1)) {
-            self.held = t;
+        if let Some(v) = self.await_answer(n, due.map(|d| d.1)) {
+            self.held = v;
         }
-        self.held
+    }
+
+    /// One control instant as the law's caller sees it: the rig's work since the last one
+    /// timed, the wall-clock origin set at the first, the exchange.
+    fn instant(&mut self, t_s: f64, sending: Sending<'_>) {
+        let entered = Instant::now();
+        if let Some(r) = self.returned {
+            self.timing.rig_work.push(entered.saturating_duration_since(r));
+        }
+        let origin = match self.origin {
+            Some(o) => o,
+            None => self.begin(t_s),
+        };
+        self.instants += 1;
+        self.exchange(t_s, sending, origin);
+        self.returned = Some(Instant::now());
     }
 }
 
@@ -560,13 +661,13 @@ impl CorrectionLaw for SharedLaw {
         self.with(|l| l.torques(input))
     }
     fn stop_request(&self) -> Option<String> {
-        self.with(|l| l.stop_request())
+        self.with(|l| l.failure_text())
     }
     fn provenance(&self) -> Option<String> {
-        self.with(|l| l.provenance())
+        self.with(|l| Some(l.provenance_text()))
     }
     fn report(&self) -> Option<serde_json::Value> {
-        self.with(|l| l.report())
+        self.with(|l| Some(l.report_json()))
     }
 }
 
@@ -597,6 +698,9 @@ fn kind_name(f: &Frame) -> &'static str {
         Frame::End(_) => "an end frame",
         Frame::MotionRequest(_) => "a motion request",
         Frame::Motion(_) => "a motion frame",
+        Frame::InterfaceHello(_) => "an interface hello",
+        Frame::Values(_) => "a values frame",
+        Frame::Actuations(_) => "actuations",
     }
 }
 
@@ -610,34 +714,61 @@ impl CorrectionLaw for LockStepLaw {
     }
 
     fn torques(&mut self, input: &LawInput) -> Torques {
-        let entered = Instant::now();
-        if let Some(r) = self.returned {
-            self.timing.rig_work.push(entered.saturating_duration_since(r));
-        }
-        let origin = match self.origin {
-            Some(o) => o,
-            None => self.begin(input.t_s),
-        };
-        self.instants += 1;
-        let t = self.exchange(input, origin);
-        self.returned = Some(Instant::now());
-        t
+        self.instant(input.t_s, Sending::Gyro(input));
+        Torques { outer_n_m: self.held[0], inner_n_m: self.held[1] }
     }
 
     fn stop_request(&self) -> Option<String> {
-        self.failure.as_ref().map(|(c, why)| format!("outside controller {}: {why}", c.as_str()))
+        self.failure_text()
     }
 
     fn provenance(&self) -> Option<String> {
-        Some(match (&self.client, &self.peer) {
+        Some(self.provenance_text())
+    }
+
+    fn report(&self) -> Option<serde_json::Value> {
+        Some(self.report_json())
+    }
+}
+
+impl VectorLaw for LockStepLaw {
+    fn name(&self) -> &str {
+        &self.name
+    }
+
+    fn actuate(&mut self, t_s: f64, observations: &[f64], actuations: &mut [f64]) {
+        self.instant(t_s, Sending::Values(observations));
+        actuations.copy_from_slice(&self.held);
+    }
+
+    fn stop_request(&self) -> Option<String> {
+        self.failure_text()
+    }
+
+    fn provenance(&self) -> Option<String> {
+        Some(self.provenance_text())
+    }
+
+    fn report(&self) -> Option<serde_json::Value> {
+        Some(self.report_json())
+    }
+}
+
+impl LockStepLaw {
+    fn failure_text(&self) -> Option<String> {
+        self.failure.as_ref().map(|(c, why)| format!("outside controller {}: {why}", c.as_str()))
+    }
+
+    fn provenance_text(&self) -> String {
+        match (&self.client, &self.peer) {
             (Some(c), Some(p)) => {
                 format!("lock-step client \"{c}\" at {p} (protocol {})", wire::VERSION)
             }
             _ => format!("lock-step, no client connected (protocol {})", wire::VERSION),
-        })
+        }
     }
 
-    fn report(&self) -> Option<serde_json::Value> {
+    fn report_json(&self) -> serde_json::Value {
         let (realtime, deadline_ms) = match self.pacing {
             Pacing::LockStep => (false, None),
             Pacing::Realtime { deadline_s } => (true, Some(deadline_s * 1e3)),
@@ -654,7 +785,7 @@ impl CorrectionLaw for LockStepLaw {
             None => ("normal".into(), "not locked (lock-step: not paced)".into()),
         };
         let t = &self.timing;
-        Some(serde_json::json!({
+        serde_json::json!({
             "kind": "lock-step",
             "protocol_version": wire::VERSION,
             "client": self.client,
@@ -685,6 +816,6 @@ impl CorrectionLaw for LockStepLaw {
                 "steal_s": steal,
             },
             "ended": self.failure.as_ref().map(|(c, why)| serde_json::json!({"cause": c.as_str(), "reason": why})),
-        }))
+        })
     }
 }

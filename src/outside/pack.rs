@@ -13,9 +13,24 @@
 
 use crate::base::error::RigError;
 use crate::config::scenario::Scenario;
+use crate::instrument::controller::ControllerInterface;
+use crate::instruments::directional_gyro::physics::correction;
 use crate::output::zip::Zip;
 use crate::outside::fmi;
 use std::path::{Path, PathBuf};
+
+/// Whether an FMU can be packed for an instrument with the controller interface `iface`: its
+/// variables ([`fmi::PORTS`]) and its library's stepping are the directional gyro's
+/// correction interface's so far; `Err` says so for any other.
+pub fn serves(iface: &ControllerInterface) -> Result<(), &'static str> {
+    if iface.name == correction::INTERFACE.name {
+        Ok(())
+    } else {
+        Err("the FMU's variables and its library's stepping are so far those of the directional \
+             gyro's correction torques: an FMU of another controller interface is not built yet \
+             (its law runs from Python, `run(scenario, law=…)`, or over lock-step, `rig serve`)")
+    }
+}
 
 /// The FMU's model identifier: the library is `binaries/linux64/<it>.so`.
 pub const MODEL_IDENTIFIER: &str = "gyro_rig";

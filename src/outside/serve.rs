@@ -1,8 +1,10 @@
-//! `rig serve`: one run whose correction law is a client over TCP (docs/lockstep.md).
+//! `rig serve`: one run whose law is a client over TCP (docs/lockstep.md).
 //!
 //! Listen → the client connects → hello (rig) → hello (client) → every control period an
-//! observation out and torques back ([`LockStepLaw`]) → the end frame with the exit code and
-//! the summary JSON. With [`Start::Wait`] the run starts at t = 0 once the client's hello is
+//! observation out and the answer back ([`LockStepLaw`]) → the end frame with the exit code and
+//! the summary JSON. The directional gyro's correction law exchanges its observation and
+//! torques frames ([`serve`]); any other instrument's law, over its controller interface,
+//! the interface's hello, values and actuations ([`serve_interface`]). With [`Start::Wait`] the run starts at t = 0 once the client's hello is
 //! in; with [`Start::Free`] (`--realtime`'s default) it starts at once, the plant free-running
 //! until the client answers. The run goes through the same pipeline as `rig run`: the digital
 //! layer (`correction.sample_hz` is the control period, `correction.max_torque_n_m` clamps the
@@ -12,9 +14,10 @@
 use crate::base::error::{EXIT_CONTROLLER, EXIT_DIVERGED, RigError};
 use crate::base::interrupt;
 use crate::config::scenario::Scenario;
-use crate::instrument::summary::Head;
+use crate::instrument::controller::{ControllerInterface, Signal, vector_law};
+use crate::instrument::summary::{Head, RunSummary};
 use crate::instruments::directional_gyro::physics::correction;
-use crate::instruments::directional_gyro::pipeline::{self, GyroRun, RunOptions};
+use crate::instruments::directional_gyro::pipeline::{self, RunOptions};
 use crate::motion::feed::{MotionFeed, MotionInputs};
 use crate::outside::link::{self, NoClient, Pending};
 use crate::outside::lockstep::{Connection, LinkFeed, LockStepLaw, Pacing, SharedLaw, Start};
@@ -35,8 +38,8 @@ pub struct ServeOptions {
 
 /// How a served run went.
 pub enum Served {
-    /// The run took place (maybe cut short): its outputs and the exit code it ends with.
-    Ran(Box<GyroRun>, i32),
+    /// The run took place (maybe cut short): its summary and the exit code it ends with.
+    Ran(Box<RunSummary>, i32),
     /// A signal came while the rig waited for its client, before the run started (nothing
     /// written): the signal's number.
     NotStarted(i32),
@@ -84,6 +87,23 @@ pub fn hello(s: &Scenario, h_n_m_s: f64) -> wire::Hello {
     }
 }
 
+/// Serves one run on `listener` of an instrument with the controller interface `iface`: the
+/// directional gyro's correction law exchanges its own frames ([`serve`]), every other
+/// interface's law the interface's values and actuations ([`serve_interface`]).
+pub fn serve_any(
+    scenario: &Scenario,
+    iface: &'static ControllerInterface,
+    listener: TcpListener,
+    serve_options: &ServeOptions,
+    opts: &RunOptions,
+) -> Result<Served, RigError> {
+    if iface.name == correction::INTERFACE.name {
+        serve(scenario, listener, serve_options, opts)
+    } else {
+        serve_interface(scenario, iface, listener, serve_options, opts)
+    }
+}
+
 /// Serves one run on `listener`: the scenario with a client as the correction law, which it
 /// waits for first or which comes during the run (`serve.start`), and the end frame to it.
 pub fn serve(
@@ -108,16 +128,9 @@ pub fn serve(
     .gyro
     .h_n_m_s;
     let hello = hello(scenario, h);
-    let conn = match serve.start {
-        Start::Free => Connection::Pending(Pending::Listening(listener)),
-        Start::Wait => {
-            let bytes = wire::encode(&Frame::Hello(hello.clone()));
-            match link::wait_for_client(listener, &bytes, serve.timeout_s) {
-                Ok(g) => Connection::Greeted(g),
-                Err(NoClient::Signal(sig)) => return Ok(Served::NotStarted(sig)),
-                Err(NoClient::Failed(why)) => return Err(RigError::Controller(why)),
-            }
-        }
+    let conn = match connect(listener, &Frame::Hello(hello.clone()), serve)? {
+        Ok(c) => c,
+        Err(sig) => return Ok(Served::NotStarted(sig)),
     };
     let end: Arc<Mutex<Option<TcpStream>>> = Arc::default();
     let law = LockStepLaw::new(conn, &hello, serve.pacing, serve.timeout_s, end.clone());
@@ -148,12 +161,93 @@ pub fn serve(
         ..opts.clone()
     };
     let run = pipeline::run(scenario, &opts)?;
-    let code = exit_code(&run.summary.head);
+    Ok(ended(RunSummary::new(run.summary), &end))
+}
+
+/// The connection a run starts with: a greeted client ([`Start::Wait`], `Err` with the
+/// signal's number when one came first) or the listener ([`Start::Free`]).
+fn connect(
+    listener: TcpListener,
+    hello: &Frame,
+    serve: &ServeOptions,
+) -> Result<Result<Connection, i32>, RigError> {
+    Ok(Ok(match serve.start {
+        Start::Free => Connection::Pending(Pending::Listening(listener)),
+        Start::Wait => match link::wait_for_client(listener, &wire::encode(hello), serve.timeout_s)
+        {
+            Ok(g) => Connection::Greeted(g),
+            Err(NoClient::Signal(sig)) => return Ok(Err(sig)),
+            Err(NoClient::Failed(why)) => return Err(RigError::Controller(why)),
+        },
+    }))
+}
+
+/// The signals of an interface as the interface hello's JSON lists them.
+fn signals(s: &[Signal]) -> serde_json::Value {
+    s.iter()
+        .map(|s| serde_json::json!({"name": s.name, "unit": s.unit, "description": s.description}))
+        .collect()
+}
+
+/// The interface hello for a scenario of an instrument with the controller interface `iface`:
+/// timing, the signals' counts, the interface and the resolved scenario.
+pub fn interface_hello(s: &Scenario, iface: &ControllerInterface) -> wire::InterfaceHello {
+    let json = serde_json::json!({
+        "interface": {
+            "name": iface.name,
+            "observations": signals(iface.observations),
+            "actuations": signals(iface.actuations),
+        },
+        "scenario": s,
+    });
+    wire::InterfaceHello {
+        timestep_s: s.sim.timestep_s,
+        control_period_s: s.sim.timestep_s,
+        duration_s: s.sim.duration_s,
+        observations: iface.observations.len() as u64,
+        actuations: iface.actuations.len() as u64,
+        json: json.to_string(),
+    }
+}
+
+/// Serves one run of an instrument whose law is a vector law over its controller interface
+/// `iface` (every instrument but the directional gyro, whose law is [`serve`]'s): the client
+/// as that law, through the instrument's own pipeline (`Instrument::run`), and the end frame.
+/// Its law runs every step, so the control period is the timestep.
+pub fn serve_interface(
+    scenario: &Scenario,
+    iface: &'static ControllerInterface,
+    listener: TcpListener,
+    serve: &ServeOptions,
+    opts: &RunOptions,
+) -> Result<Served, RigError> {
+    let hello = interface_hello(scenario, iface);
+    let conn = match connect(listener, &Frame::InterfaceHello(hello.clone()), serve)? {
+        Ok(c) => c,
+        Err(sig) => return Ok(Served::NotStarted(sig)),
+    };
+    let end: Arc<Mutex<Option<TcpStream>>> = Arc::default();
+    let law = LockStepLaw::new_vector(conn, &hello, serve.pacing, serve.timeout_s, end.clone());
+    let slot = Mutex::new(Some(law));
+    let opts = RunOptions {
+        law: Some(vector_law(iface, move || {
+            slot.lock()
+                .unwrap_or_else(|e| e.into_inner())
+                .take()
+                .expect("a served connection runs once")
+        })),
+        ..opts.clone()
+    };
+    let out = crate::instruments::run(scenario, &opts)?;
+    Ok(ended(out.summary, &end))
+}
+
+/// The end of a served run: its exit code, and the end frame with it and the summary to the
+/// client if it is still there.
+fn ended(summary: RunSummary, end: &Mutex<Option<TcpStream>>) -> Served {
+    let code = exit_code(summary.head());
     if let Some(mut stream) = end.lock().unwrap_or_else(|e| e.into_inner()).take() {
-        let end = wire::End {
-            status: code as u32,
-            summary_json: serde_json::to_string(&run.summary).expect("summary serialises"),
-        };
+        let end = wire::End { status: code as u32, summary_json: summary.to_json() };
         // The client may be gone (that may be why the run ended): nothing to do then.
         let _ = stream.write_all(&wire::encode(&Frame::End(end)));
         let _ = stream.shutdown(std::net::Shutdown::Write);
@@ -172,5 +266,5 @@ pub fn serve(
             }
         }
     }
-    Ok(Served::Ran(Box::new(run), code))
+    Served::Ran(Box::new(summary), code)
 }

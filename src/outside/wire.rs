@@ -15,8 +15,10 @@ use crate::motion::received::N_INPUTS;
 use std::fmt;
 
 /// Protocol version; a frame of another version is refused. Version 2 added the deck's motion
-/// from the client ([`KIND_MOTION_REQUEST`], [`KIND_MOTION`]); its other frames are version 1's.
-pub const VERSION: u16 = 2;
+/// from the client ([`KIND_MOTION_REQUEST`], [`KIND_MOTION`]); version 3 the frames of any
+/// instrument's controller interface ([`KIND_INTERFACE_HELLO`], [`KIND_VALUES`],
+/// [`KIND_ACTUATIONS`]); the other frames are version 1's.
+pub const VERSION: u16 = 3;
 /// Largest frame accepted (bytes after the length field): a longer length is garbage.
 pub const MAX_FRAME_BYTES: usize = 1 << 20;
 /// `u32` length + `u16` version + `u16` kind.
@@ -32,6 +34,12 @@ pub const KIND_END: u16 = 5;
 /// the client answers with it.
 pub const KIND_MOTION_REQUEST: u16 = 6;
 pub const KIND_MOTION: u16 = 7;
+/// Version 3: an instrument whose law is a vector law over its controller interface
+/// (`crate::instrument::controller`): the rig's hello with the interface, the observations
+/// each control instant, the client's actuations back.
+pub const KIND_INTERFACE_HELLO: u16 = 8;
+pub const KIND_VALUES: u16 = 9;
+pub const KIND_ACTUATIONS: u16 = 10;
 
 /// Rig → client, once after the connection: the run's timing, gains and resolved scenario.
 #[derive(Debug, Clone, PartialEq)]
@@ -118,6 +126,42 @@ pub struct Motion {
     pub values: [f64; N_INPUTS],
 }
 
+/// Rig → client, once after the connection, for an instrument with a vector law
+/// ([`KIND_INTERFACE_HELLO`], instead of [`Hello`]): the run's timing, how many observations
+/// and actuations a frame carries, and as JSON the interface (its name, its signals' names,
+/// units and descriptions, in order) and the resolved scenario.
+#[derive(Debug, Clone, PartialEq)]
+pub struct InterfaceHello {
+    pub timestep_s: f64,
+    /// The control period (s): the instrument's law runs every step, so its timestep.
+    pub control_period_s: f64,
+    pub duration_s: f64,
+    pub observations: u64,
+    pub actuations: u64,
+    /// `{"interface": {"name", "observations": [{"name", "unit", "description"}],
+    /// "actuations": [...]}, "scenario": {...}}`.
+    pub json: String,
+}
+
+/// Rig → client, once per control period of a vector law: the observations in the interface's
+/// order ([`KIND_VALUES`]). Answered by [`Actuations`].
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Values {
+    /// The rig step the control instant falls in.
+    pub step: u64,
+    /// Control-period index, 0, 1, 2, …: the answer carries it back.
+    pub sample: u64,
+    pub values: Vec<f64>,
+}
+
+/// Client → rig: the actuations for one control period, in the interface's order
+/// ([`KIND_ACTUATIONS`]).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Actuations {
+    pub sample: u64,
+    pub values: Vec<f64>,
+}
+
 /// Rig → client, last: the exit code `rig serve` ends with and the run's summary JSON.
 #[derive(Debug, Clone, PartialEq)]
 pub struct End {
@@ -135,6 +179,9 @@ pub enum Frame {
     End(End),
     MotionRequest(MotionRequest),
     Motion(Box<Motion>),
+    InterfaceHello(InterfaceHello),
+    Values(Values),
+    Actuations(Actuations),
 }
 
 /// Why bytes are not a frame.
@@ -159,9 +206,10 @@ impl fmt::Display for WireError {
             }
             WireError::Version(v) if *v < VERSION => write!(
                 f,
-                "protocol version {v}: an older client; this rig speaks version {VERSION}, which \
-                 adds the deck's motion frames (kinds 6 and 7), its other frames unchanged: \
-                 update the client's version field (docs/lockstep.md#versions)"
+                "protocol version {v}: an older client; this rig speaks version {VERSION}: \
+                 version 2 added the deck's motion frames (kinds 6 and 7), version 3 the frames \
+                 of any instrument's controller interface (kinds 8 to 10), the other frames \
+                 unchanged: update the client's version field (docs/lockstep.md#versions)"
             ),
             WireError::Version(v) => write!(f, "protocol version {v}, this rig speaks {VERSION}"),
             WireError::Kind(k) => write!(f, "unknown frame kind {k}"),
@@ -181,6 +229,10 @@ pub const TORQUES_BYTES: usize = 24;
 pub const END_FIXED_BYTES: usize = 4;
 pub const MOTION_REQUEST_BYTES: usize = 16;
 pub const MOTION_BYTES: usize = 16 + N_INPUTS * 8;
+pub const INTERFACE_HELLO_FIXED_BYTES: usize = 5 * 8;
+/// The fixed part of a values or actuations frame (its counters), before its `f64`s.
+pub const VALUES_FIXED_BYTES: usize = 16;
+pub const ACTUATIONS_FIXED_BYTES: usize = 8;
 
 fn put(v: &mut Vec<u8>, xs: &[f64]) {
     for x in xs {
@@ -209,6 +261,9 @@ pub fn encode_into(f: &Frame, v: &mut Vec<u8>) {
         Frame::End(_) => KIND_END,
         Frame::MotionRequest(_) => KIND_MOTION_REQUEST,
         Frame::Motion(_) => KIND_MOTION,
+        Frame::InterfaceHello(_) => KIND_INTERFACE_HELLO,
+        Frame::Values(_) => KIND_VALUES,
+        Frame::Actuations(_) => KIND_ACTUATIONS,
     };
     v.extend_from_slice(&kind.to_le_bytes());
     match f {
@@ -235,6 +290,17 @@ pub fn encode_into(f: &Frame, v: &mut Vec<u8>) {
             put(v, &[m.t_s]);
             put(v, &m.values);
         }
+        Frame::InterfaceHello(h) => {
+            put(v, &[h.timestep_s, h.control_period_s, h.duration_s]);
+            v.extend_from_slice(&h.observations.to_le_bytes());
+            v.extend_from_slice(&h.actuations.to_le_bytes());
+            v.extend_from_slice(h.json.as_bytes());
+        }
+        Frame::Values(o) => values_payload(o.step, o.sample, &o.values, v),
+        Frame::Actuations(a) => {
+            v.extend_from_slice(&a.sample.to_le_bytes());
+            put(v, &a.values);
+        }
     }
     let len = (v.len() - 4) as u32;
     v[..4].copy_from_slice(&len.to_le_bytes());
@@ -248,6 +314,21 @@ pub fn encode_observation_into(o: &Observation, v: &mut Vec<u8>) {
     v.extend_from_slice(&VERSION.to_le_bytes());
     v.extend_from_slice(&KIND_OBSERVATION.to_le_bytes());
     observation_payload(o, v);
+}
+
+/// A values frame's bytes into `v` (cleared first), from the observations as they are.
+pub fn encode_values_into(step: u64, sample: u64, values: &[f64], v: &mut Vec<u8>) {
+    v.clear();
+    v.extend_from_slice(&((4 + VALUES_FIXED_BYTES + 8 * values.len()) as u32).to_le_bytes());
+    v.extend_from_slice(&VERSION.to_le_bytes());
+    v.extend_from_slice(&KIND_VALUES.to_le_bytes());
+    values_payload(step, sample, values, v);
+}
+
+fn values_payload(step: u64, sample: u64, values: &[f64], v: &mut Vec<u8>) {
+    v.extend_from_slice(&step.to_le_bytes());
+    v.extend_from_slice(&sample.to_le_bytes());
+    put(v, values);
 }
 
 fn observation_payload(o: &Observation, v: &mut Vec<u8>) {
@@ -306,6 +387,10 @@ impl Fields<'_> {
     }
     fn arr<const N: usize>(&mut self) -> [f64; N] {
         std::array::from_fn(|_| self.f64())
+    }
+    /// The rest, as `f64`s (its length a multiple of 8, checked).
+    fn rest(&mut self) -> Vec<f64> {
+        (0..self.0.len() / 8).map(|_| self.f64()).collect()
     }
 }
 
@@ -381,6 +466,30 @@ pub fn decode(buf: &[u8]) -> Result<Option<(Frame, usize)>, WireError> {
             size(payload.len() == MOTION_BYTES)?;
             Frame::Motion(Box::new(Motion { request: r.u64(), t_s: r.f64(), values: r.arr() }))
         }
+        KIND_INTERFACE_HELLO => {
+            size(payload.len() >= INTERFACE_HELLO_FIXED_BYTES)?;
+            let [timestep_s, control_period_s, duration_s] = r.arr::<3>();
+            let (observations, actuations) = (r.u64(), r.u64());
+            let json = text(kind, &payload[INTERFACE_HELLO_FIXED_BYTES..])?;
+            Frame::InterfaceHello(InterfaceHello {
+                timestep_s,
+                control_period_s,
+                duration_s,
+                observations,
+                actuations,
+                json,
+            })
+        }
+        KIND_VALUES => {
+            let n = payload.len().wrapping_sub(VALUES_FIXED_BYTES);
+            size(payload.len() >= VALUES_FIXED_BYTES && n.is_multiple_of(8))?;
+            Frame::Values(Values { step: r.u64(), sample: r.u64(), values: r.rest() })
+        }
+        KIND_ACTUATIONS => {
+            let n = payload.len().wrapping_sub(ACTUATIONS_FIXED_BYTES);
+            size(payload.len() >= ACTUATIONS_FIXED_BYTES && n.is_multiple_of(8))?;
+            Frame::Actuations(Actuations { sample: r.u64(), values: r.rest() })
+        }
         k => return Err(WireError::Kind(k)),
     };
     Ok(Some((f, 4 + len)))
@@ -392,7 +501,7 @@ fn check_header(buf: &[u8]) -> Result<u16, WireError> {
         return Err(WireError::Version(version));
     }
     let kind = u16::from_le_bytes([buf[6], buf[7]]);
-    if !(KIND_HELLO..=KIND_MOTION).contains(&kind) {
+    if !(KIND_HELLO..=KIND_ACTUATIONS).contains(&kind) {
         return Err(WireError::Kind(kind));
     }
     Ok(kind)
@@ -445,6 +554,17 @@ mod tests {
                 t_s: 0.02,
                 values: std::array::from_fn(|i| (i as f64 - 5.5) / 7.0),
             })),
+            Frame::InterfaceHello(InterfaceHello {
+                timestep_s: 0.005,
+                control_period_s: 0.005,
+                duration_s: 120.0,
+                observations: 7,
+                actuations: 2,
+                json: "{\"interface\":{}}".into(),
+            }),
+            Frame::Values(Values { step: 4, sample: 4, values: vec![0.02, -1e-300, f64::NAN] }),
+            Frame::Actuations(Actuations { sample: 4, values: vec![-3.5, 0.0] }),
+            Frame::Actuations(Actuations { sample: 5, values: vec![] }),
         ];
         for f in &frames {
             let bytes = encode(f);
@@ -472,6 +592,25 @@ mod tests {
         assert_eq!(m.len(), HEADER_BYTES + MOTION_BYTES);
         let at = |off: usize| f64::from_le_bytes(m[8 + off..16 + off].try_into().unwrap());
         assert_eq!((at(8), at(104)), (0.02, 5.5 / 7.0));
+        // A values frame: step at 0, sample at 8, the observations from 16; its reused buffer.
+        let mut w = vec![0x55; 9];
+        encode_values_into(4, 4, &[0.02, -1e-300, f64::NAN], &mut w);
+        assert_eq!(w, encode(&frames[8]));
+        assert_eq!(w.len(), HEADER_BYTES + VALUES_FIXED_BYTES + 3 * 8);
+    }
+
+    /// A values or actuations frame whose `f64`s do not come whole is a size error.
+    #[test]
+    fn vector_frames_come_in_whole_numbers() {
+        for (kind, fixed) in [(KIND_VALUES, VALUES_FIXED_BYTES), (KIND_ACTUATIONS, 8)] {
+            for bad in [fixed - 1, fixed + 7, fixed + 9] {
+                assert_eq!(
+                    decode(&frame(kind, &vec![0; bad])),
+                    Err(WireError::Size { kind, bytes: bad })
+                );
+            }
+            assert!(decode(&frame(kind, &vec![0; fixed + 16])).unwrap().is_some());
+        }
     }
 
     /// Bad versions, kinds, sizes and lengths are named errors, found from the header alone.
@@ -484,7 +623,9 @@ mod tests {
         t[4] = 1;
         let old = decode(&t).unwrap_err().to_string();
         assert!(
-            old.contains("protocol version 1: an older client") && old.contains("kinds 6 and 7"),
+            old.contains("protocol version 1: an older client")
+                && old.contains("kinds 6 and 7")
+                && old.contains("kinds 8 to 10"),
             "{old}"
         );
         let mut k = encode(&Frame::ClientHello(String::new()));
@@ -510,7 +651,7 @@ mod tests {
             if i % 2 == 0 && n >= HEADER_BYTES {
                 b[..4].copy_from_slice(&((n - 4) as u32).to_le_bytes());
                 b[4..6].copy_from_slice(&VERSION.to_le_bytes());
-                b[6..8].copy_from_slice(&(1 + (g.next_u64() % 7) as u16).to_le_bytes());
+                b[6..8].copy_from_slice(&(1 + (g.next_u64() % 10) as u16).to_le_bytes());
             }
             let _ = decode(&b);
         }

@@ -10,7 +10,6 @@ use crate::cli::commands::run::conclude;
 use crate::config::scenario::{self, Scenario};
 use crate::instrument::Instrument;
 use crate::instrument::options::{Invocation, RunOptions};
-use crate::instrument::summary::RunSummary;
 use std::path::PathBuf;
 
 /// The scenario's instrument when it has a controller interface; else bad input with its reason.
@@ -32,7 +31,9 @@ pub fn serve_cmd(
 ) -> Result<i32, RigError> {
     use crate::outside::serve::{self, Served};
     let (s, origin) = load(&which, Some("integral"))?;
-    controller_served(&s, "rig serve", &origin)?;
+    let iface = controller_served(&s, "rig serve", &origin)?
+        .controller()
+        .expect("controller_served checked it");
     let options = client.options(&s)?;
     let target = output.target(&s);
     check_out_dir("--out", &target.dir)?;
@@ -61,10 +62,10 @@ pub fn serve_cmd(
         },
         ..RunOptions::default()
     };
-    let run = match serve::serve(&s, listener, &options, &opts)
+    let summary = match serve::serve_any(&s, iface, listener, &options, &opts)
         .map_err(|e| scenario::with_origin(&origin, e))?
     {
-        Served::Ran(run, _) => *run,
+        Served::Ran(summary, _) => *summary,
         Served::NotStarted(sig) => {
             if target.in_history {
                 // The history's new directory (and its scenario's, if new), still empty.
@@ -80,7 +81,7 @@ pub fn serve_cmd(
     };
     if options.start == crate::outside::lockstep::Start::Free {
         let took_over =
-            run.summary.head.controller.as_ref().and_then(|c| c["first_answer_t_s"].as_f64());
+            summary.head().controller.as_ref().and_then(|c| c["first_answer_t_s"].as_f64());
         match took_over {
             Some(t) if t > s.sim.settle_s => eprintln!(
                 "rig serve: free-running start; the client took over at t = {t:.3} s, after sim.settle_s = {} s: the estimates include the time before (set sim.settle_s beyond {t:.3} s)",
@@ -92,8 +93,8 @@ pub fn serve_cmd(
             None => eprintln!("rig serve: free-running start; no client took over"),
         }
     }
-    let head = run.summary.head.clone();
-    let code = conclude(&target, &s.name, &RunSummary::new(run.summary), json, plots)?;
+    let head = summary.head().clone();
+    let code = conclude(&target, &s.name, &summary, json, plots)?;
     if code == 0 && serve::never_taken_over(&head) {
         eprintln!(
             "rig serve: the run ended without the client's control; its results kept in {}",
@@ -108,7 +109,9 @@ pub fn serve_cmd(
 pub fn fmu_cmd(which: &ScenarioArgs, out: Option<PathBuf>) -> Result<i32, RigError> {
     use crate::outside::pack;
     let (s, origin) = load(which, Some("integral"))?;
-    let it = controller_served(&s, "rig fmu", &origin)?;
+    let it = crate::instruments::require(&s, "rig fmu", &origin, |i| {
+        i.controller().and_then(pack::serves)
+    })?;
     // The scenario must set up (model, timestep bound) before it is packed.
     it.check(&s).map_err(|e| scenario::with_origin(&origin, e))?;
     let out = out.unwrap_or_else(|| PathBuf::from(format!("{}.fmu", s.name)));
