@@ -18,7 +18,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
-enum { VERSION = 2, HELLO = 1, CLIENT_HELLO = 2, OBSERVATION = 3, TORQUES = 4, END = 5 };
+enum { VERSION = 3, HELLO = 1, CLIENT_HELLO = 2, OBSERVATION = 3, TORQUES = 4, END = 5 };
 
 static int read_all(int fd, void *buf, size_t n) {
     char *p = buf;

@@ -29,7 +29,7 @@ import struct
 import sys
 import time
 
-VERSION = 2
+VERSION = 3
 HELLO, CLIENT_HELLO, OBSERVATION, TORQUES, END, MOTION_REQUEST, MOTION = 1, 2, 3, 4, 5, 6, 7
 HEADER = struct.Struct("<IHH")  # length of the rest, version, kind
 HELLO_FIXED = struct.Struct("<7d")  # timestep, control period, duration, H, eps, ki/H, max torque

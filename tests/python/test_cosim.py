@@ -100,7 +100,7 @@ def test_the_ssd_is_valid_ssp_1_0_and_names_every_motion_input(tmp_path):
 
 
 def test_the_lockstep_link_carries_the_motion_as_the_fmu_does(tmp_path, gauss_seidel):
-    """rig serve on the same scenario (protocol version 2): before each control instant the rig
+    """rig serve on the same scenario (protocol version 3; its motion frames are version 2's): before each control instant the rig
     asks its client for the ship's state at the step's end, and examples/lockstep_positional.py
     --rolling answers with the seakeeping model's rolling, then with the positional law's
     torques for the observation. The same exchange as the FMU path's Gauss-Seidel master: the
@@ -131,4 +131,4 @@ def test_the_lockstep_link_carries_the_motion_as_the_fmu_does(tmp_path, gauss_se
     m = served["motion_inputs"]
     assert m["feed"].startswith("lock-step client") and m["inputs_at"] == "end" and m["samples"] == 3001, m
     # One request per sample received, the first at t = 0 before the run starts.
-    assert served["controller"]["motion_requests"] == 3001 and served["controller"]["protocol_version"] == 2
+    assert served["controller"]["motion_requests"] == 3001 and served["controller"]["protocol_version"] == 3

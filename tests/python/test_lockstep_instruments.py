@@ -1,0 +1,67 @@
+"""`rig serve` of the electric gyro-compass and of the vertical gyro (protocol version 3):
+examples/lockstep_interface.py, re-implementing each built-in law over the instrument's
+controller interface, gives `rig run`'s summary numbers to 1e-9 relative (the same arithmetic
+on the same observations, which cross the socket bit for bit: the runs agree exactly).
+
+What it costs: three served runs and three reference runs of 60–120 s of simulated time (a
+socket round trip per step: ~24 000 exchanges for the compass), about 15 s of CPU.
+"""
+
+import json
+import pathlib
+import subprocess
+import sys
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+RIG = ROOT / "target" / "release" / "rig"
+CLIENT = ROOT / "examples" / "lockstep_interface.py"
+REL = 1e-9
+
+
+def numbers(a, b, path="summary"):
+    """Every number of two summaries equal to REL relative (wall times, provenance and the
+    controller's report aside)."""
+    if isinstance(a, dict):
+        for k, v in a.items():
+            if k in ("wall_time_s", "provenance", "controller"):
+                continue
+            assert k in b, f"{path}.{k} missing"
+            numbers(v, b[k], f"{path}.{k}")
+    elif isinstance(a, list):
+        assert len(a) == len(b), path
+        for i, (v, w) in enumerate(zip(a, b)):
+            numbers(v, w, f"{path}[{i}]")
+    elif isinstance(a, float) and isinstance(b, float):
+        assert abs(a - b) <= REL * max(abs(a), abs(b)), f"{path}: {a} vs {b}"
+    else:
+        assert a == b, f"{path}: {a!r} vs {b!r}"
+
+
+CASES = {
+    "electric-compass": ("gyrocompass-rolling-intercardinal-electric", ["sim.duration_s=120", "sim.settle_s=60", "sim.record_hz=2"]),
+    "vertical-constant-rate": ("vertical-erection-5deg", ["sim.duration_s=60", "sim.settle_s=40"]),
+    "vertical-proportional-cutout": ("vertical-turn-360-3dps-cutout", ["sim.duration_s=60", 'vertical.erection="proportional"']),
+}
+
+
+@pytest.mark.parametrize("case", CASES)
+def test_a_lockstep_client_runs_the_instruments_law(tmp_path, case):
+    name, sets = CASES[case]
+    args = ["--scenario", name] + [a for s in sets for a in ("--set", s)]
+    common = ["--json", "--no-record", "--no-plots", "--force"]
+    ref = subprocess.run([RIG, "run", *args, *common, "--out", tmp_path / "ref"], capture_output=True, text=True)
+    assert ref.returncode == 0, ref.stderr
+    rig = subprocess.Popen([RIG, "serve", *args, *common, "--out", tmp_path / "served", "--listen", "127.0.0.1:0"],
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    line = rig.stderr.readline()
+    address = line.split("listening on ")[1].split()[0]
+    client = subprocess.run([sys.executable, CLIENT, address, "--quiet"], capture_output=True, text=True, timeout=300)
+    out, err = rig.communicate(timeout=300)
+    assert rig.returncode == 0 and client.returncode == 0, (err, client.stderr)
+    served, via_client = json.loads(out), json.loads(client.stdout.strip().splitlines()[-1])
+    numbers(json.loads(ref.stdout), served)
+    numbers(served, via_client)
+    assert "lockstep_interface.py" in served["provenance"]["controller"]
+    assert served["controller"]["protocol_version"] == 3 and served["controller"]["overruns"] == 0
