@@ -305,24 +305,22 @@ fn invalid_mjcf_passes_mujoco_message_on() {
     assert!(err.contains("s.toml") && err.contains("broken.xml") && err.contains("XML"), "{err}");
 }
 
-/// A gyro-compass scenario given to a command it cannot serve yet (the bench, and the outside
-/// controllers' serve and fmu: it has no controller interface): exit 2, the instrument named
-/// with its own reason (through its trait) and what is allowed, before anything runs. Sweep,
-/// compare and analytic take it (tests/compass_tools.rs).
+/// A gyro-compass scenario given to a command it cannot serve yet (the bench; the FMU, whose
+/// variables are the directional gyro's so far; `rig serve` of the pendulous reference
+/// compass, which has no torquers for a law): exit 2, the instrument named with its own reason
+/// (through its trait) and what is allowed, before anything runs. Sweep, compare and analytic
+/// take it (tests/compass_tools.rs); the electric compass's law over `rig serve` is
+/// tests/python/test_lockstep_instruments.py.
 #[test]
 fn outside_controller_commands_refuse_the_gyrocompass() {
     let compass = phase0().replace("paper-positional-phase0", "gyrocompass-settle-45N");
     let out = std::env::temp_dir().join(format!("rig-gyro-only-{}", std::process::id()));
     let out_s = out.display().to_string();
     let it = gyro_rig::instruments::named("gyrocompass").expect("registered");
-    let (no_bench, no_controller) = (it.bench().err().unwrap(), it.controller().err().unwrap());
-    let cases: [(&[&str], &str); 3] = [
-        (&["bench", "--scenario", &compass], no_bench),
-        (&["fmu", "--scenario", &compass, "--out", &out_s], no_controller),
-        (
-            &["serve", "--scenario", &compass, "--listen", "127.0.0.1:0", "--out", &out_s],
-            no_controller,
-        ),
+    let no_fmu = it.controller().and_then(gyro_rig::outside::pack::serves).unwrap_err();
+    let cases: [(&[&str], &str); 2] = [
+        (&["bench", "--scenario", &compass], it.bench().err().unwrap()),
+        (&["fmu", "--scenario", &compass, "--out", &out_s], no_fmu),
     ];
     for (args, why) in cases {
         let o = rig(args);

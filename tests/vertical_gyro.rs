@@ -529,8 +529,9 @@ fn the_pipeline_measures_erection_and_a_rolling_deck_as_their_closed_forms_say()
     assert!(rel(mb, cf) < 0.02, "{}", rel(mb, cf));
 }
 
-/// The front ends it has no interface for refuse it with its own reason, never with another
-/// instrument's numbers: a law of the caller's, `rig bench`, `rig serve`; a `[vertical]` key out
+/// The front ends that cannot serve it refuse it with the reason, never with another
+/// instrument's numbers: a law written for another interface, `rig bench`, `rig fmu` (its law
+/// from outside runs in Python and over `rig serve`, tests/outside_laws.rs); a `[vertical]` key out
 /// of range names the key; `[vertical]` in another instrument's scenario is refused.
 #[test]
 fn what_it_cannot_serve_is_refused_with_the_reason() {
@@ -538,7 +539,7 @@ fn what_it_cannot_serve_is_refused_with_the_reason() {
     let s = scenario("vertical-erection-5deg", &[]);
     let o = RunOptions { law: Some(Law::new("gyro", || Box::new(()))), ..Default::default() };
     let e = gyro_rig::instruments::run(&s, &o).unwrap_err().to_string();
-    assert!(e.contains("vertical-gyro") && e.contains("erection system"), "{e}");
+    assert!(e.contains("vertical-gyro") && e.contains("erection rates"), "{e}");
     let refused = |front: &str,
                    serves: &dyn Fn(
         &dyn gyro_rig::instrument::Instrument,
@@ -550,8 +551,8 @@ fn what_it_cannot_serve_is_refused_with_the_reason() {
     };
     let e = refused("bench", &|i| i.bench().map(|_| ()));
     assert!(e.contains("`bench`") && e.contains("vertical gyro's"), "{e}");
-    let e = refused("serve", &|i| i.controller().map(|_| ()));
-    assert!(e.contains("no controller interface"), "{e}");
+    let e = refused("fmu", &|i| i.controller().and_then(gyro_rig::outside::pack::serves));
+    assert!(e.contains("`fmu`") && e.contains("not built yet"), "{e}");
     let path = format!("{}/scenarios/vertical-erection-5deg.toml", env!("CARGO_MANIFEST_DIR"));
     let bad = Scenario::load(std::path::Path::new(&path), &["vertical.dead_band_deg=9".into()]);
     let e = gyro_rig::instruments::checked(bad.unwrap()).unwrap_err().to_string();
