@@ -4,15 +4,9 @@
 //!
 //! Only the electric design has one: the pendulous and twin-gyro spheres make their pendulous
 //! torque by their own weight, and a law from outside for them is refused with that reason
-//! ([`torquer`]).
+//! ([`NOT_ELECTRIC`], `torquer::of`).
 
-use crate::base::error::RigError;
-use crate::instrument::controller::{ControllerInterface, Driven, Signal, take_vector};
-use crate::instrument::options::Law;
-use crate::instruments::gyrocompass::config::Compass;
-use crate::instruments::gyrocompass::part::PART;
-use crate::instruments::gyrocompass::plant::CompassPlant;
-use crate::instruments::gyrocompass::torquer::{Electric, Torquer};
+use crate::instrument::controller::{ControllerInterface, Signal};
 
 /// Observation indices ([`INTERFACE`]'s order).
 pub const T_S: usize = 0;
@@ -81,39 +75,3 @@ pub static INTERFACE: ControllerInterface = ControllerInterface {
 pub const NOT_ELECTRIC: &str = "only compass.design = \"electric\" has torquers for a law to \
      drive: the pendulous and twin-gyro spheres make their pendulous torque by their own weight \
      (set compass.design = \"electric\")";
-
-/// The torquer of a run: the design's own, or (`law`, the electric design only) the caller's.
-pub fn torquer(
-    c: &Compass,
-    plant: &CompassPlant,
-    offset_m: f64,
-    law: Option<&Law>,
-) -> Result<Torquer, RigError> {
-    let design = &plant.params.design;
-    let Some(filter_s) = c.electric_filter_s() else {
-        if law.is_some() {
-            return Err(RigError::input(format!(
-                "compass.design = \"{}\" takes no law of the caller's: {NOT_ELECTRIC}",
-                c.design.as_str()
-            )));
-        }
-        return Ok(Torquer::Pendulous { damping_n_m_rad: design.damping_n_m_rad });
-    };
-    let electric = Electric {
-        pendulous_n_m: design.pendulous_n_m,
-        damping_n_m_rad: design.damping_n_m_rad,
-        filter_s,
-        offset_m,
-        filtered_rad: None,
-    };
-    Ok(match law {
-        None => Torquer::Electric(electric),
-        Some(l) => {
-            let mut d = Driven::new(take_vector(l, &INTERFACE, PART.name)?, &INTERFACE);
-            d.observations[PENDULOUS_N_M] = electric.pendulous_n_m;
-            d.observations[DAMPING_N_M_RAD] = electric.damping_n_m_rad;
-            d.observations[FILTER_S] = filter_s;
-            Torquer::Outside(Box::new((d, offset_m)))
-        }
-    })
-}

@@ -105,7 +105,7 @@ pub fn run(inputs: &Resolved, c: &Compass, out: &RunOptions) -> Result<CompassRu
     let dt = plant.timestep_s;
     let n_steps = (inputs.span.duration_s / dt).round() as u64;
     let obs_every = ((1.0 / (inputs.outputs.record_hz * dt)).round() as u64).max(1);
-    let mut torquer = crate::instruments::gyrocompass::controller::torquer(
+    let mut torquer = crate::instruments::gyrocompass::torquer::of(
         c,
         &plant,
         inputs.plant.offset_m,

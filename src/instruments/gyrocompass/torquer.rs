@@ -13,9 +13,13 @@
 //! - **Outside** (the electric design with a law of the caller's, `gyrocompass::controller`):
 //!   the same level sensor and torquer axes, the law between them.
 
-use crate::instrument::controller::Driven;
+use crate::base::error::RigError;
+use crate::instrument::controller::{Driven, take_vector};
+use crate::instrument::options::Law;
 use crate::instruments::directional_gyro::physics::sensor::specific_force_at;
+use crate::instruments::gyrocompass::config::{Compass, NAME};
 use crate::instruments::gyrocompass::controller as iface;
+use crate::instruments::gyrocompass::plant::CompassPlant;
 use crate::motion::DeckState;
 use nalgebra::Vector3;
 
@@ -108,4 +112,41 @@ impl Torquer {
             _ => None,
         }
     }
+}
+
+/// The torquer of a run: the design's own, or (`law`, the electric design only) the caller's.
+pub fn of(
+    c: &Compass,
+    plant: &CompassPlant,
+    offset_m: f64,
+    law: Option<&Law>,
+) -> Result<Torquer, RigError> {
+    let design = &plant.params.design;
+    let Some(filter_s) = c.electric_filter_s() else {
+        if law.is_some() {
+            return Err(RigError::input(format!(
+                "compass.design = \"{}\" takes no law of the caller's: {}",
+                c.design.as_str(),
+                iface::NOT_ELECTRIC
+            )));
+        }
+        return Ok(Torquer::Pendulous { damping_n_m_rad: design.damping_n_m_rad });
+    };
+    let electric = Electric {
+        pendulous_n_m: design.pendulous_n_m,
+        damping_n_m_rad: design.damping_n_m_rad,
+        filter_s,
+        offset_m,
+        filtered_rad: None,
+    };
+    Ok(match law {
+        None => Torquer::Electric(electric),
+        Some(l) => {
+            let mut d = Driven::new(take_vector(l, &iface::INTERFACE, NAME)?, &iface::INTERFACE);
+            d.observations[iface::PENDULOUS_N_M] = electric.pendulous_n_m;
+            d.observations[iface::DAMPING_N_M_RAD] = electric.damping_n_m_rad;
+            d.observations[iface::FILTER_S] = filter_s;
+            Torquer::Outside(Box::new((d, offset_m)))
+        }
+    })
 }

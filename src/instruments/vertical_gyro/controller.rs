@@ -12,7 +12,7 @@ use crate::base::error::RigError;
 use crate::instrument::controller::{ControllerInterface, Driven, Signal, take_vector};
 use crate::instrument::options::Law;
 use crate::instruments::vertical_gyro::erection::Erection;
-use crate::instruments::vertical_gyro::part::PART;
+use crate::instruments::vertical_gyro::keys::NAME;
 use crate::instruments::vertical_gyro::plant::VgPlant;
 use crate::motion::DeckState;
 use nalgebra::{Complex, Vector3};
@@ -85,7 +85,7 @@ impl Erector {
         Ok(match law {
             None => Erector::BuiltIn,
             Some(l) => Erector::Outside(Box::new(Driven::new(
-                take_vector(l, &INTERFACE, PART.name)?,
+                take_vector(l, &INTERFACE, NAME)?,
                 &INTERFACE,
             ))),
         })
