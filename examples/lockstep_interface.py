@@ -27,9 +27,11 @@ HELLO_FIXED = struct.Struct("<3dQQ")  # timestep, control period, duration, obse
 class Electric:
     """The electric compass's built-in law (docs/gyrocompass.md#the-compensated-design): the
     apparent tilt through a first-order filter, −P·θ_f across the spin axis, −D·θ_f about the
-    vertical."""
+    vertical (P, D and τ come with the observations)."""
 
-    def __init__(self, scenario):
+    name = "electric (Python)"
+
+    def __init__(self, scenario=None):
         self.filtered = None
 
     def actuate(self, o):
@@ -43,8 +45,10 @@ class Erection:
     """The vertical gyro's built-in laws (docs/vertical-gyro.md#the-erection-laws) from the
     scenario's [vertical] keys (a key left out of the resolved scenario is at its default)."""
 
+    name = "erection (Python)"
+
     def __init__(self, scenario):
-        v = scenario.get("vertical") or {}
+        v = scenario.get("vertical") or {}  # the resolved scenario as a dict
         self.law = v.get("erection", "constant-rate")
         self.rate = math.radians(v.get("erection_rate_deg_per_min", 2.5)) / 60
         self.tau = v.get("erection_time_constant_s", 120.0)

@@ -10,11 +10,18 @@ the runs agree bit for bit; 1e-9 is the bound the rig promises a re-implemented 
 What it costs: six runs of 60–120 s of simulated time, about 8 s of CPU on the 2-core VM.
 """
 
-import math
+import pathlib
+import sys
 
 import pytest
 
 import gyro_rig as g
+
+# The laws of the shipped lock-step client (its Erection reads the resolved scenario's
+# [vertical] table, as the client gets it in the rig's hello): one re-implementation, run here
+# in-process and in tests/python/test_lockstep_instruments.py over the socket.
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "examples"))
+from lockstep_interface import Electric, Erection  # noqa: E402
 
 REL = 1e-9
 
@@ -42,26 +49,6 @@ def same_as_built_in(s, law):
     built_in, outside = g.run(s), g.run(s, law=law)
     numbers(built_in.summary, outside.summary)
     return outside
-
-
-class Electric:
-    """The electric compass's built-in law: the level sensor's apparent tilt through a
-    first-order filter of time constant τ, then −P·θ_f across the spin axis and −D·θ_f about
-    the vertical (docs/gyrocompass.md#the-compensated-design)."""
-
-    name = "electric (Python)"
-
-    def __init__(self):
-        self.filtered = None
-
-    def actuate(self, o):
-        a, dt, tau = o["apparent_tilt_rad"], o["dt_s"], o["filter_s"]
-        if self.filtered is None or tau <= 0:
-            theta = a
-        else:
-            theta = a + (self.filtered - a) * math.exp(-dt / tau)
-        self.filtered = theta
-        return (-o["pendulous_n_m"] * theta, -o["damping_n_m_rad"] * theta)
 
 
 def electric_compass(**sets):
@@ -103,52 +90,11 @@ def test_an_exception_in_the_law_stops_the_run_and_is_handed_back():
     assert e.value.run.summary["sim_time_s"] < 120
 
 
-class Erection:
-    """The vertical gyro's built-in laws (docs/vertical-gyro.md#the-erection-laws) from the
-    scenario's ``[vertical]`` keys: a relay at ε outside the dead band, or rate = −tilt/τ; the
-    fast stage before ``fast_erect_s``; off while a cut-out holds."""
-
-    def __init__(self, s):
-        def key(k, default):
-            try:
-                return s.get(f"vertical.{k}")
-            except KeyError:
-                return default  # the key's default (docs/vertical-gyro.md#the-vertical-keys)
-
-        self.law = key("erection", "constant-rate")
-        self.rate = math.radians(key("erection_rate_deg_per_min", 2.5)) / 60
-        self.tau = key("erection_time_constant_s", 120.0)
-        self.band = math.radians(key("dead_band_deg", 0.1))
-        self.fast_s = key("fast_erect_s", 0.0)
-        self.fast_rate = math.radians(key("fast_erection_rate_deg_per_min", 20.0)) / 60
-        self.fast_tau = key("fast_erection_time_constant_s", 15.0)
-        turn = key("cutout_turn_rate_deg_s", None)
-        self.turn = None if turn is None else math.radians(turn)
-        self.force = key("cutout_specific_force_g", None)
-
-    def actuate(self, o):
-        x, y = o["tilt_x_rad"], o["tilt_y_rad"]
-        if (self.turn is not None and abs(o["turn_rate_rad_s"]) > self.turn) or (
-            self.force is not None and abs(o["specific_force_g"] - 1.0) > self.force
-        ):
-            return (0.0, 0.0)
-        fast = o["t_s"] < self.fast_s
-        if self.law == "proportional":
-            tau = self.fast_tau if fast else self.tau
-            return (-x / tau, -y / tau)
-        rate = self.fast_rate if fast else self.rate
-        n = math.hypot(x, y)
-        if n > self.band and n > 0.0:
-            k = rate / n
-            return (-x * k, -y * k)
-        return (0.0, 0.0)
-
-
 def test_the_vertical_gyros_erection_laws_run_in_python():
     s = g.Scenario.builtin("vertical-erection-5deg").set({"sim.duration_s": 60, "sim.settle_s": 40})
     name, observations, actuations = g.interface(s)
     assert [a[0] for a in actuations] == ["rate_x_rad_s", "rate_y_rad_s"]
-    same_as_built_in(s, Erection(s))
+    same_as_built_in(s, Erection(s.to_dict()))
     for law in ["constant-rate", "proportional"]:
         s = g.Scenario.builtin("vertical-turn-360-3dps-cutout").set({"sim.duration_s": 60, "vertical.erection": law})
-        same_as_built_in(s, Erection(s))
+        same_as_built_in(s, Erection(s.to_dict()))

@@ -138,6 +138,12 @@ struct Span {
     duration_s: f64,
 }
 
+impl Span {
+    fn of(timestep_s: f64, control_period_s: f64, duration_s: f64) -> Span {
+        Span { timestep_s, control_period_s, duration_s }
+    }
+}
+
 /// The lock-step law over one connection.
 pub struct LockStepLaw {
     link: Link,
@@ -196,13 +202,9 @@ impl LockStepLaw {
         timeout_s: f64,
         end: Arc<Mutex<Option<TcpStream>>>,
     ) -> LockStepLaw {
-        let timing = Span {
-            timestep_s: hello.timestep_s,
-            control_period_s: hello.control_period_s,
-            duration_s: hello.duration_s,
-        };
+        let span = Span::of(hello.timestep_s, hello.control_period_s, hello.duration_s);
         let bytes = wire::encode(&Frame::Hello(hello.clone()));
-        LockStepLaw::make(conn, bytes, &timing, None, (pacing, timeout_s, end))
+        LockStepLaw::make(conn, bytes, &span, None, (pacing, timeout_s, end))
     }
 
     /// A vector law on `conn` for a run greeted with `hello` (an instrument's controller
@@ -214,14 +216,10 @@ impl LockStepLaw {
         timeout_s: f64,
         end: Arc<Mutex<Option<TcpStream>>>,
     ) -> LockStepLaw {
-        let timing = Span {
-            timestep_s: hello.timestep_s,
-            control_period_s: hello.control_period_s,
-            duration_s: hello.duration_s,
-        };
+        let span = Span::of(hello.timestep_s, hello.control_period_s, hello.duration_s);
         let bytes = wire::encode(&Frame::InterfaceHello(hello.clone()));
-        let n = hello.actuations as usize;
-        LockStepLaw::make(conn, bytes, &timing, Some(n), (pacing, timeout_s, end))
+        let n = Some(hello.actuations as usize);
+        LockStepLaw::make(conn, bytes, &span, n, (pacing, timeout_s, end))
     }
 
     /// The law: `actuations` answered per instant (`None`: the two torques).

@@ -15,28 +15,10 @@ import sys
 import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "python" / "tests"))
+from test_outside_laws import numbers  # noqa: E402  (every summary number to 1e-9 relative)
 RIG = ROOT / "target" / "release" / "rig"
 CLIENT = ROOT / "examples" / "lockstep_interface.py"
-REL = 1e-9
-
-
-def numbers(a, b, path="summary"):
-    """Every number of two summaries equal to REL relative (wall times, provenance and the
-    controller's report aside)."""
-    if isinstance(a, dict):
-        for k, v in a.items():
-            if k in ("wall_time_s", "provenance", "controller"):
-                continue
-            assert k in b, f"{path}.{k} missing"
-            numbers(v, b[k], f"{path}.{k}")
-    elif isinstance(a, list):
-        assert len(a) == len(b), path
-        for i, (v, w) in enumerate(zip(a, b)):
-            numbers(v, w, f"{path}[{i}]")
-    elif isinstance(a, float) and isinstance(b, float):
-        assert abs(a - b) <= REL * max(abs(a), abs(b)), f"{path}: {a} vs {b}"
-    else:
-        assert a == b, f"{path}: {a!r} vs {b!r}"
 
 
 CASES = {
