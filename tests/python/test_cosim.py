@@ -110,7 +110,7 @@ def test_the_lockstep_link_carries_the_motion_as_the_fmu_does(tmp_path, gauss_se
          "--json", "--no-record", "--no-plots", "--out", tmp_path / "served"],
         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     first = serve.stderr.readline()
-    assert "protocol 2" in first, first
+    assert "protocol 3" in first, first
     address = first.split("listening on ")[1].split()[0]
     # The amplitude the SSD binds to the seakeeping FMU (make_ssd.py: math.radians(2.864789)).
     client = subprocess.run([sys.executable, ROOT / "examples" / "lockstep_positional.py", address, "--quiet",
