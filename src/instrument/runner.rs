@@ -73,6 +73,12 @@ pub trait Stages {
     fn out_of_bounds(&self) -> Option<String> {
         None
     }
+    /// Whether a law of the caller's ended the run at the step just taken (its client went
+    /// away or asked to stop): the step is observed and the run ends; the instrument reports
+    /// why (`crate::instrument::controller::Driven::conclude`). Never, by default.
+    fn law_stopped(&self) -> bool {
+        false
+    }
     /// After a step at the observation rate, on a healthy state at `t_s`: the observation kept
     /// (and recorded).
     fn observe(&mut self, motion: &DeckMotion, t_s: f64) -> Result<(), RigError>;
@@ -88,6 +94,9 @@ pub enum Stop {
     /// The motion from outside could not go on (its feed went away or sent bad values), at
     /// `t` (s): ended before a step it did not answer for.
     Fed(f64, String),
+    /// The law of the caller's ended the run ([`Stages::law_stopped`]); the instrument's
+    /// summary says why.
+    Law,
 }
 
 /// A run of the plant along the deck's motion: the motion (with what was received from
@@ -190,7 +199,10 @@ impl Runner {
         stages.control(&self.motion, &StepAt { t_s: t, dt_s: dt, mid: &mid, gravity: &gravity });
         stages.mujoco().0.step();
         self.steps += 1;
-        if !self.steps.is_multiple_of(self.plan.obs_every) && self.steps != self.plan.n_steps {
+        if !self.steps.is_multiple_of(self.plan.obs_every)
+            && self.steps != self.plan.n_steps
+            && !stages.law_stopped()
+        {
             return Ok(false);
         }
         self.observation(stages)
@@ -244,6 +256,8 @@ impl Runner {
         }
         if self.stop.is_some() {
             // Observed where the feed stopped it.
+        } else if stages.law_stopped() {
+            self.stop = Some(Stop::Law);
         } else if crate::base::interrupt::requested().is_some() {
             self.stop = Some(Stop::Interrupted);
         } else if let Some(why) = self.monitor.as_ref().and_then(|m| m.stop_reason()) {

@@ -75,12 +75,6 @@ pub const SWEEP_COLUMN_NAMES: &[&str] = &[
     "deck_tracking_error_rad",
 ];
 
-/// Why the compass takes no law from outside (Python, `rig serve`, `rig fmu`): it has no
-/// controller interface yet.
-pub const NO_CONTROLLER: &str = "the gyro-compass's damping torquer (and the electric design's level sensor and \
-     torquers) is its own built-in law: it has no controller interface yet for a law from \
-     outside (the outside controllers speak the directional gyro's correction torques)";
-
 /// Why `rig bench` refuses the compass.
 pub const NO_BENCH: &str = "the bench times the directional gyro's rig loop and its variants; the \
      gyro-compass's (its rig loop against the bare step of its own model) is not built yet";

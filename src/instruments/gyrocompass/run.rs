@@ -20,7 +20,7 @@ use crate::instruments::gyrocompass::summary::{
     CompassMeasured, CompassModel, CompassSummary, LinkageMeasured, LinkageModel,
 };
 use crate::instruments::gyrocompass::theory::forms::{CompassAnalytic, Forms, LevelRates};
-use crate::instruments::gyrocompass::torquer::{Electric, Torquer};
+use crate::instruments::gyrocompass::torquer::Torquer;
 use crate::motion::DeckMotion;
 use crate::physics::deck_drive::DeckDrive;
 use mujoco_rs::prelude::{MjData, MjModel};
@@ -110,16 +110,12 @@ pub fn run(inputs: &Resolved, c: &Compass, out: &RunOptions) -> Result<CompassRu
     if let Some(e) = c.initial_scissor_deg {
         plant.set_scissor(rad(e));
     }
-    let torquer = match c.electric_filter_s() {
-        None => Torquer::Pendulous { damping_n_m_rad: plant.params.design.damping_n_m_rad },
-        Some(filter_s) => Torquer::Electric(Electric {
-            pendulous_n_m: plant.params.design.pendulous_n_m,
-            damping_n_m_rad: plant.params.design.damping_n_m_rad,
-            filter_s,
-            offset_m: inputs.plant.offset_m,
-            filtered_rad: None,
-        }),
-    };
+    let torquer = crate::instruments::gyrocompass::torquer::of(
+        c,
+        &plant,
+        inputs.plant.offset_m,
+        out.law.as_ref(),
+    )?;
     let mut smp = Samples::default();
     observe(&plant, motion, 0.0, &mut smp);
     let sinks = (out.out_dir.as_deref().filter(|_| out.record), out.live.as_ref());
@@ -128,12 +124,16 @@ pub fn run(inputs: &Resolved, c: &Compass, out: &RunOptions) -> Result<CompassRu
     writer.observe(&plant, motion, smp.last(), settle_point_deg(inputs, &params, motion, 0.0))?;
     let mut stages = Stages { inputs, plant, torquer, smp, writer };
     runner.run(&mut stages, out.progress)?;
-    let Stages { plant, smp, writer, .. } = stages;
+    let Stages { plant, smp, writer, torquer, .. } = stages;
+    let stages_law = torquer.outside();
     let motion = &runner.motion;
     let mut summary =
         summarise((inputs, c), &plant, motion, &smp, runner.feed_name(), runner.warnings.clone());
     let h = &mut summary.head;
     runner.fill(h);
+    if let Some(d) = stages_law.as_ref() {
+        d.conclude(h);
+    }
     h.true_speed_m_s = true_speed_m_s(inputs, motion, h.sim_time_s);
     h.provenance.origin = out.invocation.origin.clone();
     h.provenance.overrides = out.invocation.overrides.clone();
@@ -173,8 +173,12 @@ impl runner::Stages for Stages<'_> {
     fn control(&mut self, motion: &DeckMotion, at: &StepAt) {
         let up = motion.level(at.t_s).r_level * Vector3::z();
         let axis = self.plant.spin_axis_world();
-        let tau = self.torquer.torque(&axis, &up, at.dt_s, (at.mid, at.gravity));
+        let tau = self.torquer.torque(at.t_s, &axis, &up, at.dt_s, (at.mid, at.gravity));
         self.plant.set_sphere_torque(&tau);
+    }
+
+    fn law_stopped(&self) -> bool {
+        self.torquer.outside().is_some_and(|d| d.stopped())
     }
 
     fn observe(&mut self, motion: &DeckMotion, t_s: f64) -> Result<(), RigError> {

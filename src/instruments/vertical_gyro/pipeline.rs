@@ -11,6 +11,7 @@ use crate::config::resolve::Resolved;
 use crate::instrument::options::RunOptions;
 use crate::instrument::runner::{self, Plan, Runner, StepAt};
 use crate::instrument::summary::Head;
+use crate::instruments::vertical_gyro::controller::Erector;
 use crate::instruments::vertical_gyro::erection::Erection;
 use crate::instruments::vertical_gyro::forms::{Analytic, Forms, Inputs, forms};
 use crate::instruments::vertical_gyro::keys::Vertical;
@@ -49,8 +50,8 @@ pub struct VerticalRun {
 }
 
 /// Runs a vertical-gyro scenario, resolved, with its `[vertical]` keys, as `out` says (its
-/// outputs, provenance and watch; a law of the caller's is refused before, by
-/// `Instrument::run`).
+/// outputs, provenance and watch, and an erection law of the caller's,
+/// `vertical_gyro::controller`).
 pub fn run(r: &Resolved, v: &Vertical, out: &RunOptions) -> Result<VerticalRun, RigError> {
     let wall = Instant::now();
     if let Some(dir) = &out.out_dir {
@@ -65,6 +66,7 @@ pub fn run(r: &Resolved, v: &Vertical, out: &RunOptions) -> Result<VerticalRun, 
     crate::physics::messages::take();
     let e = v.erection();
     let mut plant = plant(r, &e)?;
+    let erector = Erector::new(out.law.as_ref())?;
     let plan = Plan::new(r.span.duration_s, plant.timestep_s, r.outputs.record_hz);
     let mut runner = Runner::new(DeckMotion::of(r), plan, out)?;
     let params = plant.params;
@@ -81,9 +83,9 @@ pub fn run(r: &Resolved, v: &Vertical, out: &RunOptions) -> Result<VerticalRun, 
     if let Some(rec) = recorder.as_mut() {
         rec.observe(&plant, motion, &smp)?;
     }
-    let mut stages = Stages { e, plant, smp, recorder };
+    let mut stages = Stages { e, erector, plant, smp, recorder };
     runner.run(&mut stages, out.progress)?;
-    let Stages { smp, recorder, .. } = stages;
+    let Stages { smp, recorder, erector, .. } = stages;
     let motion = &runner.motion;
     let fitted = motion
         .received
@@ -109,6 +111,9 @@ pub fn run(r: &Resolved, v: &Vertical, out: &RunOptions) -> Result<VerticalRun, 
         ..Head::default()
     };
     runner.fill(&mut head);
+    if let Some(d) = erector.outside() {
+        d.conclude(&mut head);
+    }
     if let (Some(rm), Some(fitted), Some(window)) = (&motion.received, &fitted, window_s) {
         let report = crate::estimate::received::report(rm, runner.feed_name(), fitted, window);
         head.motion_inputs = Some(report);
@@ -152,9 +157,11 @@ fn unknown_forms(why: &str) -> Forms {
 }
 
 /// The vertical gyro's stages on the shared runner: its plant, its erection system (the
-/// law: built in, from the `[vertical]` keys), the samples and the recorder.
+/// law: built in, from the `[vertical]` keys, or the caller's, `vertical_gyro::controller`), the
+/// samples and the recorder.
 struct Stages {
     e: Erection,
+    erector: Erector,
     plant: VgPlant,
     smp: Samples,
     recorder: Option<Recorder>,
@@ -170,7 +177,16 @@ impl runner::Stages for Stages {
     fn control(&mut self, motion: &DeckMotion, at: &StepAt) {
         let t_mid = at.t_s + 0.5 * at.dt_s;
         let turn_rate = motion.heading_at(t_mid).1;
-        self.plant.erect(&self.e, t_mid, at.mid, at.gravity, turn_rate);
+        self.erector.erect(
+            &mut self.plant,
+            (&self.e, t_mid, at.dt_s),
+            (at.mid, at.gravity),
+            turn_rate,
+        );
+    }
+
+    fn law_stopped(&self) -> bool {
+        self.erector.outside().is_some_and(|d| d.stopped())
     }
 
     fn observe(&mut self, motion: &DeckMotion, t_s: f64) -> Result<(), RigError> {
