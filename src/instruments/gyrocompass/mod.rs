@@ -10,6 +10,7 @@
 //! in `theory::twin`), the fit of its swing in `estimate::swing`, its summary fields in
 //! `summary`.
 
+pub mod bench;
 pub mod blueprint;
 pub mod compare;
 pub mod config;
@@ -143,7 +144,7 @@ impl Instrument for Gyrocompass {
     }
 
     fn bench(&self) -> Result<&dyn Bench, &'static str> {
-        Err(part::NO_BENCH)
+        Ok(&bench::BENCH)
     }
 
     fn motion_inputs(&self) -> Result<(), &'static str> {

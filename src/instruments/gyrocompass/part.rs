@@ -86,10 +86,6 @@ pub const NO_MOTION_INPUTS: &str = "the gyro-compass's pipeline drives its deck 
      vehicle's track from the prescribed motion alone so far: it takes no feed of a motion from \
      outside";
 
-/// Why `rig bench` refuses the compass.
-pub const NO_BENCH: &str = "the bench times the directional gyro's rig loop and its variants; the \
-     gyro-compass's (its rig loop against the bare step of its own model) is not built yet";
-
 /// A sweep's columns (all always written).
 const SWEEP_COLUMNS: &[SweepColumn] = &{
     let mut c = [SweepColumn::always(""); SWEEP_COLUMN_NAMES.len()];

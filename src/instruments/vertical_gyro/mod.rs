@@ -8,6 +8,7 @@
 //! (`rig compare`) · part (its names, fields and columns) · theory (the closed forms and the
 //! small-angle equations, pure functions).
 
+pub mod bench;
 pub mod compare;
 pub mod erection;
 pub mod forms;
@@ -152,7 +153,7 @@ impl Instrument for VerticalGyro {
     }
 
     fn bench(&self) -> Result<&dyn Bench, &'static str> {
-        Err(part::NO_BENCH)
+        Ok(&bench::BENCH)
     }
 }
 

@@ -94,10 +94,6 @@ pub const NO_CONTROLLER: &str = "the vertical gyro's erection system (its sensor
      for a law from outside (the outside controllers speak the directional gyro's correction \
      torques)";
 
-/// Why `rig bench` refuses it.
-pub const NO_BENCH: &str = "the bench times the directional gyro's rig loop and its variants; the vertical \
-     gyro's (its rig loop against the bare step of its own model) is not built yet";
-
 const SWEEP_COLUMNS: &[SweepColumn] = &{
     let mut c = [SweepColumn::always(""); SWEEP_COLUMN_NAMES.len()];
     let mut i = 0;

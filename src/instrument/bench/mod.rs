@@ -1,0 +1,27 @@
+//! An instrument's bench (`rig bench`): its rig loop timed against the bare MuJoCo step of its
+//! own model, with its other variants, in one process and one run; and what every bench
+//! shares, one algorithm per file: the clocks and timings ([`clock`]), the bench's options
+//! ([`options`]), the interleaving of the variants over the repetitions ([`interleave`]), the
+//! medians and paired ratios ([`stats`]), the sweep proxy on N threads ([`parallel`]), the
+//! scenario a bench times ([`scenario`]), the timestep frontier ([`frontier`]), and the bench
+//! any instrument gets from its bare loop alone ([`loops`]).
+
+pub mod clock;
+pub mod contract;
+pub mod frontier;
+pub mod interleave;
+pub mod loops;
+pub mod options;
+pub mod parallel;
+pub mod scenario;
+pub mod stats;
+
+pub use clock::{Clock, Timing, process_cpu_s};
+pub use contract::Bench;
+pub use frontier::{FrontierPoint, FrontierSpec, TimestepFrontier};
+pub use interleave::interleave;
+pub use loops::{LoopBench, LoopReport, RIG_OVER_BARE_MAX};
+pub use options::{BenchOptions, DEFAULT_DURATION_S, DEFAULT_REPS};
+pub use parallel::{ParallelReport, load_average, n_runs, parallel_jobs, parallel_report};
+pub use scenario::{bench_scenario, n_steps};
+pub use stats::{VariantReport, median, ratio_to_bare};

@@ -1,0 +1,149 @@
+//! The directional gyro's bench report as the human table.
+
+use crate::instrument::bench::VariantReport;
+use crate::instruments::directional_gyro::bench::budget::INTEGRAL_RUN_SIM_S;
+use crate::instruments::directional_gyro::bench::report::BenchReport;
+
+impl BenchReport {
+    /// The human table.
+    pub fn table(&self) -> String {
+        let mut out = format!(
+            "bench: {} — {} at dt = {} s (ω_n·dt = {:.3}), {} s simulated per variant, median of {} reps\n\n",
+            self.scenario,
+            self.integrator,
+            self.timestep_s,
+            self.nutation_dt,
+            self.duration_s,
+            self.reps
+        );
+        out += &format!(
+            "{:<30} {:>12} {:>9} {:>12} {:>14} {:>12} {:>12}\n",
+            "variant",
+            "CPU µs/step",
+            "÷ (a)",
+            "wall µs/step",
+            "sim s/wall s",
+            "paired CPU",
+            "paired wall"
+        );
+        // "÷ (a)" is the ratio of the medians shown beside it; "paired" the median of each
+        // repetition's own ratio (the variants interleaved, so both saw the same load), which is
+        // what the budget and the JSON's ratios are. The two differ when the load changes
+        // between repetitions.
+        let bare_cpu = self.bare.cpu_us_per_step;
+        let row = |name: &str, v: &VariantReport, r: f64, rw: f64| {
+            format!(
+                "{name:<30} {:>12.3} {:>9.3} {:>12.3} {:>14.1} {:>12.3} {:>12.3}\n",
+                v.cpu_us_per_step,
+                v.cpu_us_per_step / bare_cpu,
+                v.us_per_step,
+                v.sim_s_per_wall_s,
+                r,
+                rw
+            )
+        };
+        out += &row("(a) bare mj_step", &self.bare, 1.0, 1.0);
+        out += &row(
+            "(b) rig loop, no recording",
+            &self.rig,
+            self.ratio_rig_over_bare,
+            self.ratio_rig_over_bare_wall,
+        );
+        out += &row(
+            "(c) rig loop, recording",
+            &self.recording,
+            self.ratio_recording_over_bare,
+            self.ratio_recording_over_bare_wall,
+        );
+        match (&self.simplified, self.ratio_simplified_over_bare) {
+            (Some(v), Some(r)) => {
+                out += &row(
+                    "(d) simplified ODE (own step)",
+                    v,
+                    r,
+                    self.bare.sim_s_per_wall_s / v.sim_s_per_wall_s,
+                )
+            }
+            _ => {
+                out += &format!(
+                    "{:<34} missing: {}\n",
+                    "(d) simplified ODE",
+                    self.simplified_missing.as_deref().unwrap_or("")
+                )
+            }
+        }
+        out += "÷ (a): ratio of the CPU medians; paired: median over the repetitions of each one's ratio to (a) (the budget's)\n";
+        out += &format!(
+            "\nset-up (model load + reset), once per run: {:.2} ms; load average {:.2} → {:.2} on {} CPUs\n",
+            1e3 * self.setup_s,
+            self.load_average[0],
+            self.load_average[1],
+            std::thread::available_parallelism().map(|n| n.get()).unwrap_or(0)
+        );
+        if let Some(p) = &self.parallel {
+            out += &format!(
+                "{} runs: sequential {:.3} s, on {} threads {:.3} s → speed-up {:.2}× ({:.2} of {}×; load average {:.2} before)\n",
+                p.runs,
+                p.sequential_wall_s,
+                p.threads,
+                p.parallel_wall_s,
+                p.speedup,
+                p.efficiency,
+                p.threads,
+                p.load_average
+            );
+        }
+        out += &format!(
+            "recording over the rig loop (c/b, CPU): {:.3}\n",
+            self.ratio_recording_over_rig
+        );
+        let b = &self.budget;
+        let ok = |x: bool| if x { "ok" } else { "OVER" };
+        out += &format!(
+            "budget: b/a {:.3} (limit {}) {}; c/a {:.3} (limit {}) {}; {} s run (projected, recording) {:.1} s (limit {} s) {}",
+            self.ratio_rig_over_bare,
+            b.rig_over_bare_max,
+            ok(b.rig_ok),
+            self.ratio_recording_over_bare,
+            b.recording_over_bare_max,
+            ok(b.recording_ok),
+            INTEGRAL_RUN_SIM_S,
+            b.integral_run_projected_wall_s,
+            b.integral_run_wall_max_s,
+            ok(b.integral_run_ok)
+        );
+        if let (Some(p), Some(x)) = (&self.parallel, b.two_job_ok) {
+            out += &format!(
+                "; {}-job speed-up {:.2} (at least {:.1}) {}",
+                p.threads,
+                p.speedup,
+                b.two_job_speedup_min * p.threads as f64 / 2.0,
+                ok(x)
+            );
+        }
+        out += "\n";
+        out += &self.speedup.table();
+        if let Some(f) = &self.frontier {
+            out += &f.table();
+        }
+        if let Some(rows) = &self.scaling {
+            out += "\nscaling of the rig loop (b), median wall and CPU time:\n";
+            out += &format!(
+                "{:>12} {:>12} {:>10} {:>10} {:>10} {:>12}\n",
+                "sim s", "dt s", "steps", "wall s", "CPU s", "CPU µs/step"
+            );
+            for r in rows {
+                out += &format!(
+                    "{:>12} {:>12} {:>10} {:>10.3} {:>10.3} {:>12.3}\n",
+                    r.duration_s, r.timestep_s, r.steps, r.wall_s, r.cpu_s, r.cpu_us_per_step
+                );
+            }
+        }
+        out
+    }
+}
+
+/// "−5.2124" or "—".
+pub fn opt(x: Option<f64>, prec: usize) -> String {
+    x.map(|v| format!("{v:.prec$}")).unwrap_or_else(|| "—".to_string())
+}
