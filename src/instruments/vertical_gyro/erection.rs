@@ -168,6 +168,9 @@ impl Gates {
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct Level {
     reading: Option<Complex<f64>>,
+    /// The lag's gain over one step, `1 − exp(−dt/T)`, with the (dt, T) it is for: the same
+    /// every step, so computed once.
+    gain: Option<(f64, f64, f64)>,
 }
 
 impl Level {
@@ -176,13 +179,23 @@ impl Level {
     #[inline]
     pub fn read(&mut self, tilt: Complex<f64>, dt_s: f64, time_constant_s: f64) -> Complex<f64> {
         let y = match self.reading {
-            Some(y) if time_constant_s > 0.0 => {
-                y + (tilt - y) * -(-dt_s / time_constant_s).exp_m1()
-            }
+            Some(y) if time_constant_s > 0.0 => y + (tilt - y) * self.gain(dt_s, time_constant_s),
             _ => tilt,
         };
         self.reading = Some(y);
         y
+    }
+
+    /// `1 − exp(−dt/T)`, kept for the (dt, T) of the last call.
+    fn gain(&mut self, dt_s: f64, time_constant_s: f64) -> f64 {
+        match self.gain {
+            Some((d, t, g)) if d == dt_s && t == time_constant_s => g,
+            _ => {
+                let g = -(-dt_s / time_constant_s).exp_m1();
+                self.gain = Some((dt_s, time_constant_s, g));
+                g
+            }
+        }
     }
 }
 

@@ -263,12 +263,14 @@ impl VgPlant {
         turn_rate_rad_s: f64,
     ) -> Erecting {
         let f = specific_force_at(mid, gravity, self.offset_m);
-        let r_case = self.case_rotation();
+        // The joint angles' rotations once per step: the sensor and the torquers share them.
+        let g = self.gimbals();
+        let r_case = g.case();
         let raw = sensed_tilt(&(r_case.inverse() * f));
         let tilt = self.level.read(raw, self.timestep_s, e.level_time_constant_s);
         let gates = Gates::new(turn_rate_rad_s, &f);
         let command = e.command(t_s, tilt, &gates);
-        let torque_n_m = self.command_rate(command);
+        let torque_n_m = self.torquers(command, &g, &r_case);
         Erecting { tilt, command, torque_n_m, gates }
     }
 
@@ -278,15 +280,16 @@ impl VgPlant {
     /// rotation: the outer one carries H·rate_y·cos q_i, since the roll axis leans by the
     /// pitch gimbal's angle from the case's y axis). Returns their torques (N·m).
     pub fn command_rate(&mut self, rate: Complex<f64>) -> (f64, f64) {
-        let q = self.data.qpos();
-        let r_deck = motion::deck_rotation(
-            q[self.ids.deck_qpos[YAW]],
-            q[self.ids.deck_qpos[PITCH]],
-            q[self.ids.deck_qpos[ROLL]],
-        );
-        let (a_o, a_i) = axes(&r_deck, q[self.ids.outer_qpos]);
-        let tau =
-            (self.case_rotation() * Vector3::new(rate.re, rate.im, 0.0)) * self.params.h_n_m_s;
+        let g = self.gimbals();
+        let r_case = g.case();
+        self.torquers(rate, &g, &r_case)
+    }
+
+    /// [`VgPlant::command_rate`] from the joint angles' rotations `g` and the case's attitude
+    /// `r_case` (`g.case()`) of the current state.
+    fn torquers(&mut self, rate: Complex<f64>, g: &Gimbals, r_case: &Rotation3<f64>) -> (f64, f64) {
+        let (a_o, a_i) = g.axes();
+        let tau = (r_case * Vector3::new(rate.re, rate.im, 0.0)) * self.params.h_n_m_s;
         let (t_o, t_i) = (tau.dot(&a_o), tau.dot(&a_i));
         let ctrl = self.data.ctrl_mut();
         ctrl[self.ids.outer_act] = t_o / self.torquer_gear.0;
@@ -297,11 +300,18 @@ impl VgPlant {
     /// The case's attitude in the world from the current joint angles:
     /// `R_deck·Ry(−q_o)·Rx(−q_i)` (the joints' axes −bow and −starboard).
     pub fn case_rotation(&self) -> Rotation3<f64> {
+        self.gimbals().case()
+    }
+
+    /// The rotations of the current joint angles: the deck's, the outer and the inner gimbal's.
+    fn gimbals(&self) -> Gimbals {
         let q = self.data.qpos();
         let d = |k: usize| q[self.ids.deck_qpos[k]];
-        motion::deck_rotation(d(YAW), d(PITCH), d(ROLL))
-            * Rotation3::from_axis_angle(&Vector3::y_axis(), -q[self.ids.outer_qpos])
-            * Rotation3::from_axis_angle(&Vector3::x_axis(), -q[self.ids.inner_qpos])
+        Gimbals {
+            r_deck: motion::deck_rotation(d(YAW), d(PITCH), d(ROLL)),
+            r_outer: Rotation3::from_axis_angle(&Vector3::y_axis(), -q[self.ids.outer_qpos]),
+            r_inner: Rotation3::from_axis_angle(&Vector3::x_axis(), -q[self.ids.inner_qpos]),
+        }
     }
 
     /// The indicated pitch and roll (rad): the inner and outer gimbal angles.
@@ -349,9 +359,35 @@ impl VgPlant {
 /// The outer (roll) and inner (pitch) joint axes in the world for the deck's attitude and the
 /// outer angle: `R_deck·(−ŷ)` and `R_deck·Ry(−q_o)·(−x̂)`.
 fn axes(r_deck: &Rotation3<f64>, q_o: f64) -> (Vector3<f64>, Vector3<f64>) {
-    let a_o = r_deck * -Vector3::y();
-    let a_i = r_deck * (Rotation3::from_axis_angle(&Vector3::y_axis(), -q_o) * -Vector3::x());
-    (a_o, a_i)
+    outer_inner_axes(r_deck, &Rotation3::from_axis_angle(&Vector3::y_axis(), -q_o))
+}
+
+/// [`axes`] from the outer gimbal's rotation `r_outer = Ry(−q_o)`.
+fn outer_inner_axes(
+    r_deck: &Rotation3<f64>,
+    r_outer: &Rotation3<f64>,
+) -> (Vector3<f64>, Vector3<f64>) {
+    (r_deck * -Vector3::y(), r_deck * (r_outer * -Vector3::x()))
+}
+
+/// The rotations of the joint angles of one state: `R_deck`, `Ry(−q_o)` and `Rx(−q_i)` (the
+/// joints' axes −bow and −starboard).
+struct Gimbals {
+    r_deck: Rotation3<f64>,
+    r_outer: Rotation3<f64>,
+    r_inner: Rotation3<f64>,
+}
+
+impl Gimbals {
+    /// The case's attitude in the world, `R_deck·Ry(−q_o)·Rx(−q_i)`.
+    fn case(&self) -> Rotation3<f64> {
+        self.r_deck * self.r_outer * self.r_inner
+    }
+
+    /// The outer and inner joint axes in the world ([`axes`]).
+    fn axes(&self) -> (Vector3<f64>, Vector3<f64>) {
+        outer_inner_axes(&self.r_deck, &self.r_outer)
+    }
 }
 
 /// Every breach of the model contract in a loaded MJCF (docs/vertical-gyro.md#the-model): the
