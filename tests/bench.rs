@@ -222,3 +222,90 @@ fn bench_table_ratios_match_its_columns() {
     let budget = table.lines().find(|l| l.starts_with("budget:")).unwrap();
     assert!(!budget.contains(" < ") && budget.contains("(limit"), "{budget}");
 }
+
+/// `rig bench --instrument NAME --json` for the instruments that bench through the shared bench:
+/// one JSON object, the instrument's own scenario and name, its three variants each stepping
+/// `round(duration / dt)` steps of its own timestep, and positive finite ratios.
+#[test]
+fn every_instrument_benches_its_rig_loop_against_its_bare_step() {
+    // (instrument, its reference scenario, steps of 10 s at its shipped timestep: 5 ms, 1/260 s)
+    for (name, scn, steps) in [
+        ("gyrocompass", "gyrocompass-settle-45N", 2_000u64),
+        ("vertical-gyro", "vertical-erection-5deg", 2_600),
+    ] {
+        let out = common::rig_cmd()
+            .args(["bench", "--instrument", name, "--json", "--reps", "1", "--duration-s", "10"])
+            .args(["--no-parallel"])
+            .output()
+            .expect("rig runs");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(out.status.success(), "rig bench --instrument {name} failed: {err}");
+        let text = String::from_utf8(out.stdout).unwrap();
+        assert_eq!(text.trim().lines().count(), 1, "stdout is not exactly one line: {text}");
+        let j: Value = serde_json::from_str(text.trim()).expect("stdout is one JSON object");
+        assert_eq!(j["instrument"], name);
+        assert_eq!(j["scenario"], scn);
+        for v in ["bare", "rig", "recording"] {
+            assert_eq!(j[v]["steps"].as_u64(), Some(steps), "{name} {v}: 10 s of its timestep");
+            positive_finite(&j[v]["cpu_us_per_step"], &format!("{name} {v}.cpu_us_per_step"));
+        }
+        for k in ["ratio_rig_over_bare", "ratio_recording_over_bare", "fastest_omega_dt"] {
+            positive_finite(&j[k], &format!("{name} {k}"));
+        }
+        // The scenario's window starts after 10 s; the bench moves it to half the duration.
+        assert_eq!(j["settle_s"].as_f64(), Some(5.0), "{name}");
+        assert!(j["fastest_omega_dt"].as_f64().unwrap() <= 0.5, "{name}: inside the bound");
+        assert!(j["frontier"].is_null() && j["parallel"].is_null(), "{name}: not asked for");
+    }
+}
+
+/// The compass's and the vertical gyro's bare loops step the same steps over the same simulated
+/// time as their rig loops (their `Instrument::run`).
+#[test]
+fn each_instruments_bare_and_rig_loops_step_the_same_steps() {
+    use gyro_rig::instrument::bench::{LoopBench, bench_scenario, n_steps};
+    use gyro_rig::instruments::{gyrocompass, vertical_gyro};
+    let cases: [(&LoopBench, &str); 2] = [
+        (&gyrocompass::bench::BENCH, "gyrocompass-settle-45N"),
+        (&vertical_gyro::bench::BENCH, "vertical-erection-5deg"),
+    ];
+    for (b, name) in cases {
+        let s = bench_scenario(&scenario(name, &[]), 4.0, true).unwrap();
+        let bare = (b.bare)(&s).unwrap();
+        let rig = b.rig_loop(&s, false).unwrap();
+        assert_eq!(bare.steps, n_steps(&s), "{name}");
+        assert_eq!(bare.steps, rig.steps, "{name}");
+        // Both accumulate the same steps of the same dt: equal to rounding (1e-12 s), where one
+        // step more or less would differ by dt ≥ 3.8e-3 s.
+        assert!((bare.sim_s - rig.sim_s).abs() < 1e-9, "{name}: {} {}", bare.sim_s, rig.sim_s);
+    }
+}
+
+/// The shared timestep frontier on a tiny grid of the vertical gyro: one timestep inside the
+/// bound, with finite errors and cost, and one past it, refused by the instrument's own check;
+/// the chosen timestep is the one inside, limited by the bound.
+#[test]
+fn the_shared_frontier_reports_errors_costs_and_the_bound() {
+    use gyro_rig::instrument::bench::{FrontierSpec, frontier};
+    use gyro_rig::instruments::vertical_gyro::VerticalGyro;
+    let s = scenario("vertical-erection-5deg", &["sim.duration_s=20", "sim.settle_s=15"]);
+    let spec = FrontierSpec {
+        fields: &["erection_time_s"],
+        timesteps_s: &[1.0 / 260.0, 0.0045],
+        reference_dt_s: 0.002,
+        duration_s: None,
+        tolerance_rel: 1e-3,
+    };
+    let f = frontier(&VerticalGyro, &s, &spec).expect("frontier");
+    assert_eq!(f.points.len(), 2);
+    assert!(f.reference_values[0] > 1.0 && f.reference_values[0] < 20.0, "{f:?}");
+    let (inside, past) = (&f.points[0], &f.points[1]);
+    assert!(inside.within_bound && !past.within_bound, "{f:?}");
+    assert!(inside.cpu_s_per_sim_s.is_some_and(|c| c > 0.0 && c.is_finite()));
+    assert!(inside.error_rel[0].is_some_and(|e| e.is_finite() && e >= 0.0), "{f:?}");
+    assert!(past.values[0].is_none() && past.status.contains("ω·dt"), "{}", past.status);
+    if let Some(dt) = f.chosen_timestep_s {
+        assert_eq!(dt, 1.0 / 260.0, "the chosen timestep must lie inside the bound");
+        assert!(f.limited_by.contains("bound"), "{}", f.limited_by);
+    }
+}

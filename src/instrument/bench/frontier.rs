@@ -158,7 +158,7 @@ pub fn frontier(
         (None, _) => "the accuracy: no timestep of the grid meets the tolerance".to_string(),
         (Some(_), None) => "the grid: its largest timestep meets the tolerance".to_string(),
         (Some(_), Some(p)) if !p.within_bound => {
-            format!("the ω·dt ≤ 0.5 bound: {} ms is refused ({})", 1e3 * p.timestep_s, p.status)
+            format!("the ω·dt ≤ 0.5 bound: {} ms is {}", 1e3 * p.timestep_s, p.status)
         }
         (Some(_), Some(p)) => {
             format!("the accuracy: {} ms misses the tolerance ({})", 1e3 * p.timestep_s, p.status)

@@ -18,7 +18,7 @@ pub mod stats;
 
 pub use clock::{Clock, Timing, process_cpu_s};
 pub use contract::Bench;
-pub use frontier::{FrontierPoint, FrontierSpec, TimestepFrontier};
+pub use frontier::{FrontierPoint, FrontierSpec, TimestepFrontier, frontier};
 pub use interleave::interleave;
 pub use loops::{LoopBench, LoopReport, RIG_OVER_BARE_MAX};
 pub use options::{BenchOptions, DEFAULT_DURATION_S, DEFAULT_REPS};
