@@ -19,6 +19,7 @@ use crate::instrument::bench::parallel::{
 };
 use crate::instrument::bench::scenario::bench_scenario;
 use crate::instrument::bench::stats::{VariantReport, median, ratio_to_bare};
+use crate::instrument::bench::table::{RATIOS_NOTE, variant_heading, variant_row};
 use crate::instrument::options::RunOptions;
 use crate::instrument::report::BenchReport;
 use serde::Serialize;
@@ -227,42 +228,22 @@ impl LoopReport {
             self.settle_s,
             self.reps
         );
-        out += &format!(
-            "{:<30} {:>12} {:>9} {:>12} {:>14} {:>12} {:>12}\n",
-            "variant",
-            "CPU µs/step",
-            "÷ (a)",
-            "wall µs/step",
-            "sim s/wall s",
-            "paired CPU",
-            "paired wall"
-        );
         let bare_cpu = self.bare.cpu_us_per_step;
-        let row = |name: &str, v: &VariantReport, r: f64, rw: f64| {
-            format!(
-                "{name:<30} {:>12.3} {:>9.3} {:>12.3} {:>14.1} {:>12.3} {:>12.3}\n",
-                v.cpu_us_per_step,
-                v.cpu_us_per_step / bare_cpu,
-                v.us_per_step,
-                v.sim_s_per_wall_s,
-                r,
-                rw
-            )
-        };
-        out += &row("(a) bare mj_step", &self.bare, 1.0, 1.0);
-        out += &row(
+        out += &variant_heading();
+        out += &variant_row("(a) bare mj_step", &self.bare, bare_cpu, (1.0, 1.0));
+        out += &variant_row(
             "(b) rig loop, no recording",
             &self.rig,
-            self.ratio_rig_over_bare,
-            self.ratio_rig_over_bare_wall,
+            bare_cpu,
+            (self.ratio_rig_over_bare, self.ratio_rig_over_bare_wall),
         );
-        out += &row(
+        out += &variant_row(
             "(c) rig loop, recording",
             &self.recording,
-            self.ratio_recording_over_bare,
-            self.ratio_recording_over_bare_wall,
+            bare_cpu,
+            (self.ratio_recording_over_bare, self.ratio_recording_over_bare_wall),
         );
-        out += "÷ (a): ratio of the CPU medians; paired: median over the repetitions of each one's ratio to (a) (the budget's)\n";
+        out += RATIOS_NOTE;
         out += &format!(
             "\nset-up (model load + reset), once per run, in (b) and (c) and not in (a): {:.2} ms CPU; load average {:.2} → {:.2} on {} CPUs\n",
             1e3 * self.setup_cpu_s,
@@ -271,17 +252,7 @@ impl LoopReport {
             std::thread::available_parallelism().map(|n| n.get()).unwrap_or(0)
         );
         if let Some(p) = &self.parallel {
-            out += &format!(
-                "{} runs: sequential {:.3} s, on {} threads {:.3} s → speed-up {:.2}× ({:.2} of {}×; load average {:.2} before)\n",
-                p.runs,
-                p.sequential_wall_s,
-                p.threads,
-                p.parallel_wall_s,
-                p.speedup,
-                p.efficiency,
-                p.threads,
-                p.load_average
-            );
+            out += &p.line();
         }
         out += &format!(
             "recording over the rig loop (c/b, CPU): {:.3}\nbudget: b/a {:.3} (limit {}) {}\n",

@@ -3,9 +3,11 @@
 //! shares, one algorithm per file: the clocks and timings ([`clock`]), the bench's options
 //! ([`options`]), the interleaving of the variants over the repetitions ([`interleave`]), the
 //! medians and paired ratios ([`stats`]), the sweep proxy on N threads ([`parallel`]), the
-//! scenario a bench times ([`scenario`]), the timestep frontier ([`frontier`]), and the bench
-//! any instrument gets from its bare loop alone ([`loops`]).
+//! scenario a bench times ([`scenario`]), the bare loop's timing ([`bare`]), the variants' rows
+//! of the human table ([`table`]), the timestep frontier ([`frontier`]), and the bench any
+//! instrument gets from its bare loop alone ([`loops`]).
 
+pub mod bare;
 pub mod clock;
 pub mod contract;
 pub mod frontier;
@@ -15,7 +17,9 @@ pub mod options;
 pub mod parallel;
 pub mod scenario;
 pub mod stats;
+pub mod table;
 
+pub use bare::{bare_loop_of, time_steps};
 pub use clock::{Clock, Timing, process_cpu_s};
 pub use contract::Bench;
 pub use frontier::{FrontierPoint, FrontierSpec, TimestepFrontier, frontier};

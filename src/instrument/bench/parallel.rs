@@ -62,6 +62,23 @@ pub struct ParallelReport {
     pub load_average: f64,
 }
 
+impl ParallelReport {
+    /// Its line of a bench's human table.
+    pub fn line(&self) -> String {
+        format!(
+            "{} runs: sequential {:.3} s, on {} threads {:.3} s → speed-up {:.2}× ({:.2} of {}×; load average {:.2} before)\n",
+            self.runs,
+            self.sequential_wall_s,
+            self.threads,
+            self.parallel_wall_s,
+            self.speedup,
+            self.efficiency,
+            self.threads,
+            self.load_average
+        )
+    }
+}
+
 /// The report of the (sequential, parallel) wall times of each repetition ([`n_runs`] with
 /// [`parallel_jobs`] runs); `None` when none was measured.
 pub fn parallel_report(par: &[(f64, f64)], load: f64) -> Option<ParallelReport> {

@@ -6,7 +6,7 @@
 use crate::base::error::RigError;
 use crate::base::units::rad;
 use crate::config::scenario::Scenario;
-use crate::instrument::bench::{Clock, FrontierSpec, LoopBench, Timing, n_steps};
+use crate::instrument::bench::{FrontierSpec, LoopBench, Timing, bare_loop_of};
 use crate::instruments::gyrocompass::Gyrocompass;
 use crate::instruments::gyrocompass::config::Compass;
 use crate::instruments::gyrocompass::plant::CompassPlant;
@@ -27,17 +27,9 @@ fn reset_plant(s: &Scenario) -> Result<CompassPlant, RigError> {
 
 /// (a) `mj_step` only, `n_steps(s)` times, on the compass's plant after reset.
 pub fn bare_loop(s: &Scenario) -> Result<Timing, RigError> {
-    let mut plant = reset_plant(s)?;
-    let n = n_steps(s);
-    let clock = Clock::start();
-    for _ in 0..n {
-        plant.step();
-    }
-    let (wall_s, cpu_s) = clock.stop();
-    if !plant.healthy() {
-        return Err(RigError::other(format!("bench: the bare loop of {} diverged", s.name)));
-    }
-    Ok(Timing { steps: n, sim_s: n as f64 * plant.timestep_s, wall_s, cpu_s })
+    let plant = reset_plant(s)?;
+    let dt = plant.timestep_s;
+    bare_loop_of(s, plant, dt, CompassPlant::step, CompassPlant::healthy)
 }
 
 /// ω·dt of the compass model's fastest mode (its nutation, the sphere's pendulum, the spin

@@ -5,7 +5,7 @@
 
 use crate::base::error::RigError;
 use crate::config::scenario::Scenario;
-use crate::instrument::bench::{Clock, FrontierSpec, LoopBench, Timing, n_steps};
+use crate::instrument::bench::{FrontierSpec, LoopBench, Timing, bare_loop_of};
 use crate::instruments::vertical_gyro::VerticalGyro;
 use crate::instruments::vertical_gyro::forms::Inputs;
 use crate::instruments::vertical_gyro::keys::Vertical;
@@ -28,17 +28,9 @@ fn reset_plant(s: &Scenario) -> Result<VgPlant, RigError> {
 
 /// (a) `mj_step` only, `n_steps(s)` times, on the vertical gyro's plant after reset.
 pub fn bare_loop(s: &Scenario) -> Result<Timing, RigError> {
-    let mut plant = reset_plant(s)?;
-    let n = n_steps(s);
-    let clock = Clock::start();
-    for _ in 0..n {
-        plant.step();
-    }
-    let (wall_s, cpu_s) = clock.stop();
-    if !plant.healthy() {
-        return Err(RigError::other(format!("bench: the bare loop of {} diverged", s.name)));
-    }
-    Ok(Timing { steps: n, sim_s: n as f64 * plant.timestep_s, wall_s, cpu_s })
+    let plant = reset_plant(s)?;
+    let dt = plant.timestep_s;
+    bare_loop_of(s, plant, dt, VgPlant::step, VgPlant::healthy)
 }
 
 /// ω·dt of the model's fastest mode (its nutation, the spin servo, the deck drive's PD).

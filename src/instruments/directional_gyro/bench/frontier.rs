@@ -3,9 +3,9 @@
 
 use crate::base::error::RigError;
 use crate::config::scenario::{Integrator, Scenario};
+use crate::instruments::directional_gyro::bench::cells::opt;
 use crate::instruments::directional_gyro::bench::loops::timed_run;
 use crate::instruments::directional_gyro::bench::speedup::DRIFT_TOLERANCE_REL;
-use crate::instruments::directional_gyro::bench::table::opt;
 use crate::instruments::directional_gyro::physics::plant::{Engine, Plant};
 use serde::Serialize;
 

@@ -3,7 +3,7 @@
 
 use crate::base::error::RigError;
 use crate::config::scenario::Scenario;
-use crate::instrument::bench::{Clock, Timing, bench_scenario, n_steps};
+use crate::instrument::bench::{Clock, Timing, bench_scenario, n_steps, time_steps};
 use crate::instruments::directional_gyro::physics::plant::{Engine, Plant};
 use crate::instruments::directional_gyro::pipeline::{self, RunOptions};
 use crate::motion::DeckMotion;
@@ -33,15 +33,12 @@ pub fn bare_loop(s: &Scenario) -> Result<Timing, RigError> {
     let mut plant = reset_plant(s)?;
     let n = n_steps(s);
     let t0 = plant.time_s();
-    let clock = Clock::start();
-    for _ in 0..n {
-        plant.step();
-    }
-    let (wall_s, cpu_s) = clock.stop();
+    let mut t = time_steps(n, s.sim.timestep_s, || plant.step());
     if !plant.healthy() {
         return Err(RigError::other(format!("bench: the bare loop of {} diverged", s.name)));
     }
-    Ok(Timing { steps: n, sim_s: plant.time_s() - t0, wall_s, cpu_s })
+    t.sim_s = plant.time_s() - t0;
+    Ok(t)
 }
 
 /// A fresh temporary output directory for one recording run.

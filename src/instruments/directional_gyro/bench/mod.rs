@@ -32,11 +32,13 @@
 //! One concept per file: [`loops`] (the timed variants), [`report`] (their interleaving over
 //! the repetitions and the report), [`budget`] (the speed budget), [`speedup`] (the main job
 //! against its reference configuration), [`frontier`] (the accuracy/cost frontier),
-//! [`scaling`] (the rig loop against duration and timestep) and [`table`] (the human table).
+//! [`scaling`] (the rig loop against duration and timestep), [`table`] (the human table) and
+//! [`cells`] (what its tables share).
 //! The clocks, medians, paired ratios and the parallel line are the shared bench's
 //! (`crate::instrument::bench`).
 
 pub mod budget;
+pub mod cells;
 pub mod frontier;
 pub mod loops;
 pub mod report;

@@ -4,8 +4,8 @@
 use crate::base::error::RigError;
 use crate::config::scenario::{Integrator, Scenario};
 use crate::instrument::bench::{Timing, median};
+use crate::instruments::directional_gyro::bench::cells::opt;
 use crate::instruments::directional_gyro::bench::loops::{timed_run, with_duration};
-use crate::instruments::directional_gyro::bench::table::opt;
 use crate::instruments::directional_gyro::physics::plant::Engine;
 use serde::Serialize;
 

@@ -1,6 +1,7 @@
 //! The directional gyro's bench report as the human table.
 
 use crate::instrument::bench::VariantReport;
+use crate::instrument::bench::table::{RATIOS_NOTE, variant_heading, variant_row};
 use crate::instruments::directional_gyro::bench::budget::INTEGRAL_RUN_SIM_S;
 use crate::instruments::directional_gyro::bench::report::BenchReport;
 
@@ -16,32 +17,11 @@ impl BenchReport {
             self.duration_s,
             self.reps
         );
-        out += &format!(
-            "{:<30} {:>12} {:>9} {:>12} {:>14} {:>12} {:>12}\n",
-            "variant",
-            "CPU µs/step",
-            "÷ (a)",
-            "wall µs/step",
-            "sim s/wall s",
-            "paired CPU",
-            "paired wall"
-        );
-        // "÷ (a)" is the ratio of the medians shown beside it; "paired" the median of each
-        // repetition's own ratio (the variants interleaved, so both saw the same load), which is
-        // what the budget and the JSON's ratios are. The two differ when the load changes
-        // between repetitions.
         let bare_cpu = self.bare.cpu_us_per_step;
         let row = |name: &str, v: &VariantReport, r: f64, rw: f64| {
-            format!(
-                "{name:<30} {:>12.3} {:>9.3} {:>12.3} {:>14.1} {:>12.3} {:>12.3}\n",
-                v.cpu_us_per_step,
-                v.cpu_us_per_step / bare_cpu,
-                v.us_per_step,
-                v.sim_s_per_wall_s,
-                r,
-                rw
-            )
+            variant_row(name, v, bare_cpu, (r, rw))
         };
+        out += &variant_heading();
         out += &row("(a) bare mj_step", &self.bare, 1.0, 1.0);
         out += &row(
             "(b) rig loop, no recording",
@@ -72,7 +52,7 @@ impl BenchReport {
                 )
             }
         }
-        out += "÷ (a): ratio of the CPU medians; paired: median over the repetitions of each one's ratio to (a) (the budget's)\n";
+        out += RATIOS_NOTE;
         out += &format!(
             "\nset-up (model load + reset), once per run: {:.2} ms; load average {:.2} → {:.2} on {} CPUs\n",
             1e3 * self.setup_s,
@@ -81,17 +61,7 @@ impl BenchReport {
             std::thread::available_parallelism().map(|n| n.get()).unwrap_or(0)
         );
         if let Some(p) = &self.parallel {
-            out += &format!(
-                "{} runs: sequential {:.3} s, on {} threads {:.3} s → speed-up {:.2}× ({:.2} of {}×; load average {:.2} before)\n",
-                p.runs,
-                p.sequential_wall_s,
-                p.threads,
-                p.parallel_wall_s,
-                p.speedup,
-                p.efficiency,
-                p.threads,
-                p.load_average
-            );
+            out += &p.line();
         }
         out += &format!(
             "recording over the rig loop (c/b, CPU): {:.3}\n",
@@ -141,9 +111,4 @@ impl BenchReport {
         }
         out
     }
-}
-
-/// "−5.2124" or "—".
-pub fn opt(x: Option<f64>, prec: usize) -> String {
-    x.map(|v| format!("{v:.prec$}")).unwrap_or_else(|| "—".to_string())
 }
