@@ -2,6 +2,8 @@
 //! correction laws and digital controller (physics/), its closed forms and simplified model
 //! (theory/), its pipeline, summary, recording, plots, comparison and benchmark.
 
+#[cfg(test)]
+mod analytic_tests;
 pub mod bench;
 pub mod compare;
 pub mod layout;

@@ -34,8 +34,6 @@ mod nutation;
 mod positional;
 mod recorded;
 mod response;
-#[cfg(test)]
-mod tests;
 
 pub use bias::*;
 pub use cardan::*;

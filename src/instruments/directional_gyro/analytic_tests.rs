@@ -1,9 +1,10 @@
-//! The closed forms against each other and against their limits.
+//! The directional gyro's closed forms (`theory::analytic`) against each other and against
+//! their limits.
 
-use super::*;
 use crate::base::units::{EARTH_RADIUS_M, G_M_S2, rad};
 use crate::config::resolve::Resolved;
 use crate::config::scenario::Scenario;
+use crate::instruments::directional_gyro::theory::analytic::*;
 
 fn scenario(motion: &str) -> Resolved {
     Scenario::from_toml(&format!("[motion]\n{motion}"), "test", &[]).unwrap().resolve()
@@ -62,7 +63,7 @@ fn rel(a: f64, b: f64) -> f64 {
 
 /// The paper's positional case, Δ = 0, as shipped.
 fn paper_positional() -> Resolved {
-    let text = include_str!("../../../../../scenarios/paper-positional-phase0.toml");
+    let text = include_str!("../../../scenarios/paper-positional-phase0.toml");
     Scenario::from_toml(text, "paper-positional-phase0", &[]).unwrap().resolve()
 }
 
