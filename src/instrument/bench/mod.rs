@@ -23,7 +23,7 @@ pub use bare::{bare_loop_of, time_steps};
 pub use clock::{Clock, Timing, process_cpu_s};
 pub use contract::Bench;
 pub use frontier::{FrontierPoint, FrontierSpec, TimestepFrontier, frontier};
-pub use interleave::interleave;
+pub use interleave::order;
 pub use loops::{LoopBench, LoopReport, RIG_OVER_BARE_MAX};
 pub use options::{BenchOptions, DEFAULT_DURATION_S, DEFAULT_REPS};
 pub use parallel::{ParallelReport, load_average, n_runs, parallel_jobs, parallel_report};
