@@ -10,6 +10,7 @@
 //! in `theory::twin`), the fit of its swing in `estimate::swing`, its summary fields in
 //! `summary`.
 
+pub mod bench;
 pub mod blueprint;
 pub mod compare;
 pub mod config;
@@ -137,7 +138,7 @@ impl Instrument for Gyrocompass {
     }
 
     fn bench(&self) -> Result<&dyn Bench, &'static str> {
-        Err(part::NO_BENCH)
+        Ok(&bench::BENCH)
     }
 
     /// Its pipeline steps on the shared runner, which drives the deck from a motion fed from

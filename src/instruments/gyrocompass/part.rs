@@ -75,10 +75,6 @@ pub const SWEEP_COLUMN_NAMES: &[&str] = &[
     "deck_tracking_error_rad",
 ];
 
-/// Why `rig bench` refuses the compass.
-pub const NO_BENCH: &str = "the bench times the directional gyro's rig loop and its variants; the \
-     gyro-compass's (its rig loop against the bare step of its own model) is not built yet";
-
 /// A sweep's columns (all always written).
 const SWEEP_COLUMNS: &[SweepColumn] = &{
     let mut c = [SweepColumn::always(""); SWEEP_COLUMN_NAMES.len()];

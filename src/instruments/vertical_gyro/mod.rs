@@ -9,6 +9,7 @@
 //! (`rig compare`) · part (its names, fields and columns) · theory (the closed forms and the
 //! small-angle equations, pure functions).
 
+pub mod bench;
 pub mod compare;
 pub mod controller;
 pub mod erection;
@@ -147,7 +148,7 @@ impl Instrument for VerticalGyro {
     }
 
     fn bench(&self) -> Result<&dyn Bench, &'static str> {
-        Err(part::NO_BENCH)
+        Ok(&bench::BENCH)
     }
 
     /// Its pipeline steps on the shared runner, which drives the deck from a motion fed from

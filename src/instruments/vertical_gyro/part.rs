@@ -88,10 +88,6 @@ pub const SWEEP_COLUMN_NAMES: &[&str] = &[
     "deck_tracking_error_rad",
 ];
 
-/// Why `rig bench` refuses it.
-pub const NO_BENCH: &str = "the bench times the directional gyro's rig loop and its variants; the vertical \
-     gyro's (its rig loop against the bare step of its own model) is not built yet";
-
 const SWEEP_COLUMNS: &[SweepColumn] = &{
     let mut c = [SweepColumn::always(""); SWEEP_COLUMN_NAMES.len()];
     let mut i = 0;
