@@ -305,8 +305,8 @@ fn invalid_mjcf_passes_mujoco_message_on() {
     assert!(err.contains("s.toml") && err.contains("broken.xml") && err.contains("XML"), "{err}");
 }
 
-/// A gyro-compass scenario given to a command it cannot serve yet (the bench; the FMU, whose
-/// variables are the directional gyro's so far; `rig serve` of the pendulous reference
+/// A gyro-compass scenario given to a command it cannot serve yet (the FMU, whose variables are
+/// the directional gyro's so far; `rig serve` of the pendulous reference
 /// compass, which has no torquers for a law): exit 2, the instrument named with its own reason
 /// (through its trait) and what is allowed, before anything runs. Sweep, compare and analytic
 /// take it (tests/compass_tools.rs); the electric compass's law over `rig serve` is
@@ -318,10 +318,7 @@ fn outside_controller_commands_refuse_the_gyrocompass() {
     let out_s = out.display().to_string();
     let it = gyro_rig::instruments::named("gyrocompass").expect("registered");
     let no_fmu = it.controller().and_then(gyro_rig::outside::pack::serves).unwrap_err();
-    let cases: [(&[&str], &str); 2] = [
-        (&["bench", "--scenario", &compass], it.bench().err().unwrap()),
-        (&["fmu", "--scenario", &compass, "--out", &out_s], no_fmu),
-    ];
+    let cases: [(&[&str], &str); 1] = [(&["fmu", "--scenario", &compass, "--out", &out_s], no_fmu)];
     for (args, why) in cases {
         let o = rig(args);
         let err = stderr(&o);
@@ -669,10 +666,6 @@ fn instrument_flag_and_run_names_work_on_every_command() {
         "{a}"
     );
     assert!(a.get("drift_deg_per_h").is_none(), "no gyro key in the compass's closed forms: {a}");
-
-    let bench = rig(&["bench", "--instrument", "gyrocompass"]);
-    assert_eq!(bench.status.code(), Some(2), "{}", stderr(&bench));
-    assert!(stderr(&bench).contains("gyrocompass") && stderr(&bench).contains("rig bench"));
 
     let check = rig(&["check", "--instrument", "directional-gyro"]);
     assert!(check.status.success(), "{}", stderr(&check));

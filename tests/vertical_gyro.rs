@@ -530,7 +530,7 @@ fn the_pipeline_measures_erection_and_a_rolling_deck_as_their_closed_forms_say()
 }
 
 /// The front ends that cannot serve it refuse it with the reason, never with another
-/// instrument's numbers: a law written for another interface, `rig bench`, `rig fmu` (its law
+/// instrument's numbers: a law written for another interface, `rig fmu` (its law
 /// from outside runs in Python and over `rig serve`, tests/outside_laws.rs); a `[vertical]` key out
 /// of range names the key; `[vertical]` in another instrument's scenario is refused.
 #[test]
@@ -549,8 +549,6 @@ fn what_it_cannot_serve_is_refused_with_the_reason() {
             Err(e) => e.to_string(),
         }
     };
-    let e = refused("bench", &|i| i.bench().map(|_| ()));
-    assert!(e.contains("`bench`") && e.contains("vertical gyro's"), "{e}");
     let e = refused("fmu", &|i| i.controller().and_then(gyro_rig::outside::pack::serves));
     assert!(e.contains("`fmu`") && e.contains("not built yet"), "{e}");
     let path = format!("{}/scenarios/vertical-erection-5deg.toml", env!("CARGO_MANIFEST_DIR"));
