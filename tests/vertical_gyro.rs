@@ -590,3 +590,121 @@ fn the_recording_holds_the_attitude_panel() {
     assert!(c.static_entities.iter().any(|e| e.starts_with("rig")), "{:?}", c.static_entities);
     assert!(c.static_entities.contains("context/summary"));
 }
+
+/// The steady tilt on a steaming deck, at a speed, heading, latitude and erection rate no test
+/// above was set at (22 m/s on 130° at 30° N on the turning Earth; the proportional law at
+/// τ = 50 s, the relay at 3.5 °/min): the Earth's rate and the transport rate hold the spin axis
+/// off the vertical, the multibody lean at the end against the closed form X + D′/a and the
+/// dead band's edge. ~3 s of CPU (700 s at 1/260 s).
+#[test]
+fn steady_tilt_on_a_steaming_deck_matches_its_closed_form() {
+    let (v, heading, lat) = (22.0, 130.0, 30.0);
+    let (m, s) = deck(&format!(
+        "[motion]\npitch_amplitude_deg = 0.0\nroll_amplitude_deg = 0.0\nheading_deg = {heading}\n[vehicle]\nspeed_m_s = {v}\nlatitude_deg = {lat}\nearth_rotation = true\n"
+    ));
+    let mut worst: f64 = 0.0;
+    for (l, dur) in [(Law::Proportional, 450.0), (Law::ConstantRate, 250.0)] {
+        let e = law(l, 3.5, 50.0);
+        // At the latitude the run ends at (the ship moves 0.03–0.05° South over the run).
+        let lat_end = lat
+            + (v * dur * rad(heading).cos() / gyro_rig::base::units::EARTH_RADIUS_M).to_degrees();
+        let leg = Leg::straight(v, rad(heading), rad(lat_end), EARTH_RATE_RAD_S);
+        let cf = steady_lean(&e, Complex::new(0.0, 0.0), &leg).unwrap();
+        let (tr, _) = multibody(&m, &s, &e, Complex::new(0.0, 0.0), dur, 0.05);
+        // The mean over the last 50 s: the relay chatters on the dead band's edge.
+        let (p, r) = tr.mean_from(dur - 50.0);
+        // The closed form's lean is in the heading frame (pitch error North of the bow).
+        let mb = Complex::new(-r, p);
+        let err = (mb - cf).norm() / cf.norm();
+        println!("{l:?} steaming: multibody lean {mb:.6e}, closed form {cf:.6e} ({err:.2e})");
+        worst = worst.max(err);
+    }
+    // Measured: 3.6e-4 (proportional), 3.1e-3 (the relay's mean on its edge).
+    assert!(worst < 1e-2, "{worst}");
+}
+
+/// The cut-out against its closed form at a turn no test above was set at (a right turn at
+/// 4 °/s and 70 m/s, bank 26.5°): the relay at 2.8 °/min with the turn-rate cut-out at 1 °/s,
+/// the proportional law at τ = 90 s with the specific-force cut-out at 0.03 g. After each of
+/// 90°, 180°, 270° and 360° the multibody run's reduction of the error (without minus with
+/// the cut-out, pitch and roll) against the closed forms', relative to the error without it.
+/// ~2.5 s of CPU (4 runs of 110 s).
+#[test]
+fn the_cutout_reduces_the_turn_error_as_its_closed_form_says() {
+    let mut worst: f64 = 0.0;
+    for (l, p, cut_r, cut_g) in
+        [(Law::ConstantRate, 2.8, Some(1.0), None), (Law::Proportional, 90.0, None, Some(0.03))]
+    {
+        let (m, s, turn) = turn_case(70.0, 4.0, "");
+        let mut both = Vec::new();
+        for cut in [false, true] {
+            let mut e = law(l, p, p);
+            if cut {
+                e.cutout_turn_rate_rad_s = cut_r.map(rad);
+                e.cutout_specific_force_g = cut_g;
+            }
+            let cf = turn_errors(&turn, &e, Complex::new(0.0, 0.0));
+            let last = cf.last().unwrap().as_ref().unwrap().t_s;
+            let (tr, _) = multibody(&m, &s, &e, Complex::new(0.0, 0.0), last + 0.5, DT);
+            let pairs: Vec<(Complex<f64>, Complex<f64>)> = cf
+                .iter()
+                .map(|c| {
+                    let c = c.as_ref().unwrap();
+                    let j = tr.at(c.t_s);
+                    (
+                        Complex::new(tr.pitch_error_rad[j], tr.roll_error_rad[j]),
+                        Complex::new(c.pitch_error_rad, c.roll_error_rad),
+                    )
+                })
+                .collect();
+            both.push(pairs);
+        }
+        for k in 0..4 {
+            let ((mb0, cf0), (mb1, cf1)) = (both[0][k], both[1][k]);
+            let err = ((mb0 - mb1) - (cf0 - cf1)).norm() / cf0.norm();
+            println!(
+                "{l:?} after {}°: without the cut-out multibody {:.4}°, closed form {:.4}°; with it {:.4}°, {:.4}° (reduction off by {err:.2e} of the error)",
+                TURN_ANGLES_DEG[k],
+                mb0.norm().to_degrees(),
+                cf0.norm().to_degrees(),
+                mb1.norm().to_degrees(),
+                cf1.norm().to_degrees()
+            );
+            // Where the closed form says the cut-out helps, the multibody gyro agrees.
+            if cf1.norm() < 0.5 * cf0.norm() {
+                assert!(mb1.norm() < 0.5 * mb0.norm(), "{l:?} after {}°", TURN_ANGLES_DEG[k]);
+            }
+            worst = worst.max(err);
+        }
+    }
+    // Measured: at most 4.0e-3 (relay) and 8.1e-3 (proportional, after 360°) of the error
+    // without the cut-out; the cut-out leaves 2–13% of it (the relay after 360°: 73%).
+    assert!(worst < 0.025, "{worst}");
+}
+
+/// Past its validity the rolling deck's closed form is "—" with the reason, the multibody
+/// value still measured: a fast relay (20 °/min) on a small roll (1° at 1 rad/s) swings the spin
+/// axis as much as the apparent vertical, ε/(σ·A) above 0.2. ~0.2 s of CPU.
+#[test]
+fn the_rolling_closed_form_says_where_it_does_not_hold() {
+    let s = scenario(
+        "vertical-marine-rolling",
+        &[
+            "sim.duration_s=30",
+            "sim.settle_s=10",
+            "motion.pitch_amplitude_deg=1.0",
+            "motion.roll_amplitude_deg=1.0",
+            "vertical.erection_rate_deg_per_min=20",
+        ],
+    );
+    let out = gyro_rig::instruments::run(&s, &Default::default()).expect("the run");
+    let v = out.summary.value();
+    assert!(v["rolling"]["tilt_deg"].as_f64().is_some(), "measured: {}", v["rolling"]);
+    let a = &v["rolling"]["analytic"];
+    assert!(a["tilt_deg"].is_null(), "{a}");
+    let why = a["reason"].as_str().unwrap_or_default();
+    assert!(why.contains("averaged field does not hold"), "{why}");
+    let table = out.summary.table();
+    println!("{table}");
+    assert!(table.contains('—') && table.contains("averaged field"), "{table}");
+}
