@@ -563,7 +563,8 @@ fn what_it_cannot_serve_is_refused_with_the_reason() {
 
 /// The recording, read back through rerun's own decoder: the attitude panel's series at the
 /// observation rate, the closed forms' points (the acceleration's end), the spin axis seen
-/// from above with the apparent vertical, the 3-D scene, the context. ~0.3 s of CPU.
+/// from above with the apparent vertical, the 3-D scene, the context; and the run's plots.
+/// ~0.5 s of CPU.
 #[test]
 fn the_recording_holds_the_attitude_panel() {
     use gyro_rig::instrument::RunOptions;
@@ -572,7 +573,8 @@ fn the_recording_holds_the_attitude_panel() {
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     let s = scenario("vertical-acceleration-0-60", &["sim.duration_s=45", "sim.record_hz=10"]);
-    let o = RunOptions { out_dir: Some(dir.clone()), record: true, ..Default::default() };
+    let o =
+        RunOptions { out_dir: Some(dir.clone()), record: true, plots: true, ..Default::default() };
     let v = run_json(&s, &o);
     let rrd = dir.join("vertical-acceleration-0-60.rrd");
     assert_eq!(v["recording"].as_str(), Some(rrd.to_str().unwrap()));
@@ -589,6 +591,25 @@ fn the_recording_holds_the_attitude_panel() {
     assert!(c.points2d.contains_key("lean/apparent_vertical"));
     assert!(c.static_entities.iter().any(|e| e.starts_with("rig")), "{:?}", c.static_entities);
     assert!(c.static_entities.contains("context/summary"));
+    // The plots: attitude, error, lean, PNG and SVG; the error plot's header carries the
+    // summary's false nose-up and its closed form, and draws the closed form's point.
+    for f in gyro_rig::instruments::vertical_gyro::plots::KINDS {
+        for ext in ["png", "svg"] {
+            let path = dir.join(format!("vertical-acceleration-0-60-{f}.{ext}"));
+            let len = std::fs::metadata(&path).map(|m| m.len()).unwrap_or(0);
+            assert!(len > 10_000, "{}: {len} bytes", path.display());
+        }
+    }
+    let svg = std::fs::read_to_string(dir.join("vertical-acceleration-0-60-error.svg")).unwrap();
+    let num = |p: &str| gyro_rig::output::table::num(Some(at(&v, p)));
+    let nose_up = format!(
+        "false nose-up {}° (closed form {}°",
+        num("acceleration.pitch_error_deg"),
+        num("acceleration.analytic.pitch_error_deg")
+    );
+    assert!(svg.contains(&nose_up) && svg.contains("pitch error, closed form"), "{nose_up}");
+    let svg = std::fs::read_to_string(dir.join("vertical-acceleration-0-60-lean.svg")).unwrap();
+    assert!(svg.contains("apparent vertical") && svg.contains("seen from above"));
 }
 
 /// The steady tilt on a steaming deck, at a speed, heading, latitude and erection rate no test

@@ -193,6 +193,39 @@ pub struct Forms {
     pub rolling: Option<RollingForms>,
 }
 
+impl Forms {
+    /// The closed forms as (t, deg) points on the pitch and roll error plots: the turn's four,
+    /// the acceleration's end (pitch only), the steady errors at the estimation window's ends
+    /// `settle_s` and `end_s` (each where it holds).
+    pub fn error_points(&self, settle_s: f64, end_s: f64) -> [Vec<(f64, f64)>; 2] {
+        let (mut pitch, mut roll) = (Vec::new(), Vec::new());
+        if let Some(t) = &self.turn {
+            for k in 0..4 {
+                if let (Some(at), Some(p), Some(q)) =
+                    (t.t_s[k], t.pitch_error_deg[k], t.roll_error_deg[k])
+                {
+                    pitch.push((at, p));
+                    roll.push((at, q));
+                }
+            }
+        }
+        if let Some(a) = &self.acceleration
+            && let Some(p) = a.pitch_error_deg
+        {
+            pitch.push((a.t_s, p));
+        }
+        if let (Some(p), Some(q)) =
+            (self.analytic.steady_pitch_error_deg, self.analytic.steady_roll_error_deg)
+        {
+            for at in [settle_s, end_s] {
+                pitch.push((at, p));
+                roll.push((at, q));
+            }
+        }
+        [pitch, roll]
+    }
+}
+
 /// The closed forms of the scenario.
 pub fn forms(i: &Inputs) -> Forms {
     let manoeuvre = Manoeuvre::of(i.r);

@@ -4,7 +4,7 @@
 //!
 //! plant (its MJCF on the shared exact deck drive) · erection (the sensor and the laws) ·
 //! keys (its `[vertical]` table) · pipeline (a run) · forms (a scenario's closed forms, from
-//! `theory`) · summary (what a run measured, beside them) · record (its recording) · compare
+//! `theory`) · summary (what a run measured, beside them) · record (its recording) · plots (its run plots) · compare
 //! (`rig compare`) · part (its names, fields and columns) · theory (the closed forms and the
 //! small-angle equations, pure functions).
 
@@ -15,6 +15,7 @@ pub mod keys;
 pub mod part;
 pub mod pipeline;
 pub mod plant;
+pub mod plots;
 pub mod record;
 pub mod samples;
 pub mod summary;
@@ -64,8 +65,12 @@ impl Instrument for VerticalGyro {
                 part::NO_CONTROLLER
             )));
         }
-        // `o.plots`: it has none (`Part::plots` is empty), so none are announced or written.
-        let r = pipeline::run(&s.resolve(), &Vertical::of(s)?, o)?;
+        let resolved = s.resolve();
+        let r = pipeline::run(&resolved, &Vertical::of(s)?, o)?;
+        if let Some(dir) = o.out_dir.as_deref().filter(|_| o.plots) {
+            let motion = crate::motion::DeckMotion::of(&resolved);
+            plots::write_plots(dir, &resolved, &motion, &r.samples, &r.summary)?;
+        }
         Ok(RunOutput { summary: RunSummary::new(r.summary), samples: Box::new(r.samples) })
     }
 

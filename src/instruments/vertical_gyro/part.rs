@@ -136,7 +136,7 @@ pub const PART: Part = Part {
     ],
     sensor: "the erection sensor on the rotor's case: the apparent vertical at the gimbal centre in the case's axes, through a level's first-order lag",
     laws: "constant-rate (a relay outside a dead band) or proportional erection, fast erection, the turn-rate and specific-force cut-outs; the rotor's speed servo",
-    recording: "the vertical gyro's rerun recording (docs/vertical-gyro.md#recording): indicated against true pitch and roll, the errors beside their closed forms, the spin axis' lean seen from above, the rig in 3-D",
+    recording: "the vertical gyro's rerun recording (docs/vertical-gyro.md#recording): indicated against true pitch and roll, the errors beside their closed forms, the spin axis' lean seen from above, the rig in 3-D; attitude, error and lean plots",
     reference_scenario: "vertical-erection-5deg",
     fields: FIELDS,
     references: REFERENCES,
@@ -157,7 +157,7 @@ pub const PART: Part = Part {
         ("steady tilt", "(deg)", "steady_tilt_deg"),
         ("s. tilt cf", "(deg)", "analytic.steady_tilt_deg"),
     ],
-    plots: &[],
+    plots: crate::instruments::vertical_gyro::plots::KINDS,
     trace: TraceLabels {
         files: ["pitch-error", "roll-error"],
         titles: ["pitch error", "roll error"],

@@ -10,8 +10,7 @@ use crate::base::units::deg;
 use crate::config::resolve::Resolved;
 use crate::instruments::vertical_gyro::forms::Forms;
 use crate::instruments::vertical_gyro::plant::VgPlant;
-use crate::instruments::vertical_gyro::samples::Samples;
-use crate::instruments::vertical_gyro::theory::simplified::drive_at;
+use crate::instruments::vertical_gyro::samples::{Samples, apparent_lean_level};
 use crate::motion::DeckMotion;
 use crate::output::blueprint::{Layout, container, spatial, text, time_series, world_camera};
 use crate::output::rerun::{CHUNK, Live, Opened, open_stream, rec_err, send_scalars};
@@ -173,31 +172,7 @@ impl Recorder {
     /// The closed forms as points on the error plots: the turn's four, the acceleration's end,
     /// the steady errors at the estimation window's ends (each where it holds).
     fn log_closed_forms(&self, r: &Resolved, f: &Forms) -> Result<(), RigError> {
-        let mut pitch: Vec<(f64, f64)> = Vec::new();
-        let mut roll: Vec<(f64, f64)> = Vec::new();
-        if let Some(t) = &f.turn {
-            for k in 0..4 {
-                if let (Some(at), Some(p), Some(q)) =
-                    (t.t_s[k], t.pitch_error_deg[k], t.roll_error_deg[k])
-                {
-                    pitch.push((at, p));
-                    roll.push((at, q));
-                }
-            }
-        }
-        if let Some(a) = &f.acceleration
-            && let Some(p) = a.pitch_error_deg
-        {
-            pitch.push((a.t_s, p));
-        }
-        if let (Some(p), Some(q)) =
-            (f.analytic.steady_pitch_error_deg, f.analytic.steady_roll_error_deg)
-        {
-            for at in [r.span.settle_s, r.span.duration_s] {
-                pitch.push((at, p));
-                roll.push((at, q));
-            }
-        }
+        let [pitch, roll] = f.error_points(r.span.settle_s, r.span.duration_s);
         let c = CLOSED_FORM_RGB;
         for (path, pts) in [(PITCH_ERROR, pitch), (ROLL_ERROR, roll)] {
             if pts.is_empty() {
@@ -241,9 +216,7 @@ impl Recorder {
             s.values.extend(v);
         }
         self.lean.push([deg(smp.lean_east_rad[k]) as f32, deg(smp.lean_north_rad[k]) as f32]);
-        // The apparent vertical's lean, level frame: the heading frame's turned back by ψ.
-        let d = drive_at(motion, t);
-        let x = d.apparent * d.to_heading().conj();
+        let x = apparent_lean_level(motion, t);
         self.apparent.push([deg(x.re) as f32, deg(x.im) as f32]);
         if let Some((tracks, deck, seen, times)) = self.frames.as_mut() {
             if (*seen).is_multiple_of(self.every) {

@@ -3,7 +3,16 @@
 //! lean.
 
 use crate::instruments::vertical_gyro::plant::VgPlant;
+use crate::instruments::vertical_gyro::theory::simplified::drive_at;
 use crate::motion::DeckMotion;
+use nalgebra::Complex;
+
+/// The apparent vertical's lean at `t` in the level frame (East, North; rad): the heading
+/// frame's turned back by the heading ψ.
+pub fn apparent_lean_level(motion: &DeckMotion, t: f64) -> Complex<f64> {
+    let d = drive_at(motion, t);
+    d.apparent * d.to_heading().conj()
+}
 
 /// The observed series, one entry per observation (rad).
 #[derive(Debug, Clone, Default, PartialEq)]
