@@ -587,8 +587,8 @@ fn the_recording_holds_the_attitude_panel() {
     let cf = &c.scalars["plots/vertical/pitch_error/closed_form"];
     assert_eq!(cf.len(), 1, "the acceleration's end");
     assert_eq!(cf[0].1[0], at(&v, "acceleration.analytic.pitch_error_deg"));
-    assert_eq!(c.points2d.get("lean/spin_axis").map(Vec::len), Some(samples));
-    assert!(c.points2d.contains_key("lean/apparent_vertical"));
+    assert_eq!(c.points2d.get("lean/plane/spin_axis").map(Vec::len), Some(samples));
+    assert_eq!(c.points2d.get("lean/plane/apparent_vertical").map(Vec::len), Some(samples));
     assert!(c.static_entities.iter().any(|e| e.starts_with("rig")), "{:?}", c.static_entities);
     assert!(c.static_entities.contains("context/summary"));
     // The plots: attitude, error, lean, PNG and SVG; the error plot's header carries the

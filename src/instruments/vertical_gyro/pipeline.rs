@@ -77,7 +77,7 @@ pub fn run(r: &Resolved, v: &Vertical, out: &RunOptions) -> Result<VerticalRun, 
     let mut warnings = Vec::new();
     smp.push(&plant, &motion, 0.0);
     let sinks = (out.out_dir.as_deref().filter(|_| out.record), out.live.as_ref());
-    let mut recorder = Recorder::open(r, &plant, sinks, &closed)?;
+    let mut recorder = Recorder::open(r, &plant, sinks, &closed, v.erected_within_deg)?;
     if let Some(rec) = recorder.as_mut() {
         rec.observe(&plant, &motion, &smp)?;
     }
@@ -161,13 +161,15 @@ pub fn run(r: &Resolved, v: &Vertical, out: &RunOptions) -> Result<VerticalRun, 
         VerticalSummary { head, measured, analytic: closed, model: model_summary(&params, &e) };
     summary.head.provenance.origin = out.invocation.origin.clone();
     summary.head.provenance.overrides = out.invocation.overrides.clone();
+    // The recording's summary table says the wall time (the recording's closing not in it).
+    summary.head.wall_time_s = wall.elapsed().as_secs_f64();
     if let Some(rec) = recorder {
         let table = crate::instrument::summary::InstrumentSummary::table(&summary);
         let (path, w) = rec.finish(&table)?;
         summary.head.recording = path.map(|p| p.display().to_string());
         summary.head.warnings.extend(w);
+        summary.head.wall_time_s = wall.elapsed().as_secs_f64();
     }
-    summary.head.wall_time_s = wall.elapsed().as_secs_f64();
     if let Some(dir) = &out.out_dir {
         let json = crate::instrument::summary::InstrumentSummary::json(&summary, true);
         crate::output::files::write_atomic(&dir.join(format!("{}.json", r.name)), json.as_bytes())?;

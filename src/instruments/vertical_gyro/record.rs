@@ -12,12 +12,16 @@ use crate::instruments::vertical_gyro::forms::Forms;
 use crate::instruments::vertical_gyro::plant::VgPlant;
 use crate::instruments::vertical_gyro::samples::{Samples, apparent_lean_level};
 use crate::motion::DeckMotion;
-use crate::output::blueprint::{Layout, container, spatial, text, time_series, world_camera};
+use crate::output::blueprint::{
+    Layout, container, property, spatial, text, time_series, world_camera,
+};
 use crate::output::rerun::{CHUNK, Live, Opened, open_stream, rec_err, send_scalars};
 use crate::output::scene::{DisplayFrame, Scene, SceneIds};
 use crate::output::scene_log::{BodyTracks, log_geometry};
 use mujoco_rs::prelude::*;
+use rerun::external::re_sdk_types::blueprint::archetypes as bpa;
 use rerun::external::re_sdk_types::blueprint::components as bpc;
+use rerun::external::re_sdk_types::datatypes;
 use std::path::{Path, PathBuf};
 
 /// The entities (under `plots/`, as the shared layout's time series want them).
@@ -25,8 +29,12 @@ const PITCH: &str = "vertical/pitch";
 const ROLL: &str = "vertical/roll";
 const PITCH_ERROR: &str = "vertical/pitch_error";
 const ROLL_ERROR: &str = "vertical/roll_error";
-/// The spin axis' lean seen from above (2-D, East right, North up, deg).
+/// The spin axis' lean seen from above (2-D, East right, North up, deg): the view's origin;
+/// its plane turns rerun's 2-D y (down) to North (up).
 const LEAN: &str = "lean";
+const LEAN_PLANE: &str = "lean/plane";
+/// Segments drawn on the plane around the circle of `vertical.erected_within_deg`.
+const CIRCLE_SEGMENTS: usize = 72;
 
 /// Light grey for the closed forms, as the other instruments draw them.
 const CLOSED_FORM_RGB: [u8; 3] = [220, 220, 220];
@@ -64,6 +72,7 @@ impl Recorder {
         plant: &VgPlant,
         (dir, live): (Option<&Path>, Option<&Live>),
         forms: &Forms,
+        erected_within_deg: f64,
     ) -> Result<Option<Recorder>, RigError> {
         if dir.is_none() && live.is_none() {
             return Ok(None);
@@ -161,6 +170,7 @@ impl Recorder {
                 .map_err(rec_err)?;
         }
         rec.log_closed_forms(r, forms)?;
+        rec.log_lean_plane(erected_within_deg)?;
         if let Some((scene, deck)) = scene {
             let disp = DisplayFrame::at(&plant.data, deck, &nalgebra::Rotation3::<f64>::identity());
             log_geometry(&rec.sinks.stream, m, &plant.data, &disp, &scene)?;
@@ -192,6 +202,41 @@ impl Recorder {
             let times: Vec<f64> = pts.iter().map(|x| x.0).collect();
             send_scalars(stream, &path, &times, pts.iter().map(|x| x.1).collect(), 1)?;
         }
+        Ok(())
+    }
+
+    /// The lean's plane (North up), its points' sizes, and the circle of `erected_within_deg`
+    /// about the true vertical (dark grey).
+    fn log_lean_plane(&self, erected_within_deg: f64) -> Result<(), RigError> {
+        let stream = &self.sinks.stream;
+        stream
+            .log_static(LEAN_PLANE, &rerun::Transform3D::from_scale([1.0, -1.0, 1.0]))
+            .map_err(rec_err)?;
+        for (path, radius) in [("spin_axis", 2.0), ("apparent_vertical", 1.5)] {
+            stream
+                .log_static(
+                    format!("{LEAN_PLANE}/{path}"),
+                    &rerun::Points2D::update_fields()
+                        .with_radii([rerun::Radius::new_ui_points(radius)]),
+                )
+                .map_err(rec_err)?;
+        }
+        let r = erected_within_deg as f32;
+        let circle: Vec<[f32; 2]> = (0..=CIRCLE_SEGMENTS)
+            .map(|k| {
+                let a = std::f32::consts::TAU * k as f32 / CIRCLE_SEGMENTS as f32;
+                [r * a.cos(), r * a.sin()]
+            })
+            .collect();
+        let c = CLOSED_FORM_RGB;
+        stream
+            .log_static(
+                format!("{LEAN_PLANE}/erected_within"),
+                &rerun::LineStrips2D::new([circle])
+                    .with_colors([rerun::Color::from_rgb(c[0] / 2, c[1] / 2, c[2] / 2)])
+                    .with_labels([format!("erected: within {erected_within_deg}°")]),
+            )
+            .map_err(rec_err)?;
         Ok(())
     }
 
@@ -245,9 +290,13 @@ impl Recorder {
                 )?;
             }
             for (path, pts, rgb) in [
-                (format!("{LEAN}/spin_axis"), std::mem::take(&mut self.lean), [100u8, 160, 255]),
                 (
-                    format!("{LEAN}/apparent_vertical"),
+                    format!("{LEAN_PLANE}/spin_axis"),
+                    std::mem::take(&mut self.lean),
+                    [100u8, 160, 255],
+                ),
+                (
+                    format!("{LEAN_PLANE}/apparent_vertical"),
                     std::mem::take(&mut self.apparent),
                     CLOSED_FORM_RGB,
                 ),
@@ -294,12 +343,21 @@ fn layout(r: &Resolved, instrument_path: Option<String>) -> Layout {
     use bpc::ContainerKind::{Horizontal, Tabs, Vertical};
     use bpc::Corner2D::{LeftBottom, RightTop};
     let d = r.span.duration_s;
+    // The whole run's path whatever the time cursor (the viewer opens a file at its start).
+    let ranges =
+        bpa::VisibleTimeRanges::new([bpc::VisibleTimeRange(datatypes::VisibleTimeRange {
+            timeline: crate::output::blueprint::TIMELINE.into(),
+            range: datatypes::TimeRange {
+                start: datatypes::TimeRangeBoundary::Infinite,
+                end: datatypes::TimeRangeBoundary::Infinite,
+            },
+        })]);
     let lean = crate::output::blueprint::Part::View {
         class: "2D",
         name: "spin axis' lean seen from above (blue) and the apparent vertical's (grey): East right, North up (deg)".into(),
         origin: format!("/{LEAN}"),
         contents: vec!["$origin/**".into()],
-        properties: vec![],
+        properties: vec![property("VisibleTimeRanges", &ranges)],
     };
     let left = container(Vertical, vec![text("summary", "/context/summary"), lean], &[4.0, 6.0]);
     let mut tabs = vec![
