@@ -729,3 +729,116 @@ fn the_rolling_closed_form_says_where_it_does_not_hold() {
     println!("{table}");
     assert!(table.contains('—') && table.contains("averaged field"), "{table}");
 }
+
+/// `rig sweep` of a vertical scenario as a user runs it, into its CSV, JSON and plots: over two
+/// keys (the relay's rate 3 and 5 °/min × latitude 0 and 60° N, erection from 5° without fast
+/// erection, the window 80–100 s) and over one (the turn's speed, 50 and 70 m/s). Each point's
+/// multibody erection time and turn errors against their closed forms; where the window
+/// starts before the gyro has erected (3 °/min: 80.3 s) the steady tilt's closed form is
+/// absent, elsewhere within the relay's chatter of it. ~3.5 s of CPU (4 × 100 s and 2 × 160 s).
+#[test]
+fn sweeps_tabulate_multibody_simplified_and_closed_form() {
+    use gyro_rig::tools::sweep::SweepResult;
+    let dir =
+        std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/test-out/vertical-sweep");
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let sweep = |out: &str, args: &[&str]| -> SweepResult {
+        let o = std::process::Command::new(env!("CARGO_BIN_EXE_rig"))
+            .current_dir(&dir)
+            .args(["sweep", "--jobs", "1", "--out", out])
+            .args(args)
+            .output()
+            .expect("rig starts");
+        assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stderr));
+        let text = String::from_utf8_lossy(&o.stdout);
+        println!("{text}");
+        assert!(text.contains("steady tilt (deg)") && text.contains("closed form"), "{text}");
+        for f in ["sweep.csv", "sweep.json"] {
+            assert!(dir.join(out).join(f).exists(), "{out}/{f}");
+        }
+        SweepResult::read(&dir.join(out)).unwrap()
+    };
+    let two = sweep(
+        "two",
+        &[
+            "--scenario",
+            "vertical-erection-5deg",
+            "--set",
+            "vertical.fast_erect_s=0",
+            "--set",
+            "sim.duration_s=100",
+            "--set",
+            "sim.settle_s=80",
+            "--set",
+            "vehicle.earth_rotation=true",
+            "--param",
+            "vertical.erection_rate_deg_per_min",
+            "--values",
+            "3,5",
+            "--param",
+            "vehicle.latitude_deg",
+            "--values",
+            "0,60",
+        ],
+    );
+    for ext in ["png", "svg"] {
+        let f = dir.join(format!("two/sweep-steady-tilt-multibody.{ext}"));
+        assert!(std::fs::metadata(&f).map(|m| m.len()).unwrap_or(0) > 10_000, "{}", f.display());
+    }
+    let header = two.csv().lines().next().unwrap().to_string();
+    for c in gyro_rig::instruments::vertical_gyro::part::SWEEP_COLUMN_NAMES {
+        assert!(header.contains(c), "{c} in {header}");
+    }
+    assert_eq!(two.rows.len(), 4);
+    let (mut worst_erection, mut worst_tilt): (f64, f64) = (0.0, 0.0);
+    for row in &two.rows {
+        assert_eq!(row.status, "ok", "{row:?}");
+        let get = |c: &str| row.get(c).unwrap_or_else(|| panic!("point {}: no {c}", row.index));
+        let (mb, cf) = (get("erection_time_s"), get("analytic.erection_time_s"));
+        worst_erection = worst_erection.max(rel(mb, cf));
+        assert!(row.get("simplified.steady_tilt_deg").is_some());
+        // Rows 0 and 1 erect at 3 °/min: 80.3 s, after the window's start.
+        match (row.index < 2, row.get("analytic.steady_tilt_deg")) {
+            (true, None) => {}
+            (false, Some(cf)) => worst_tilt = worst_tilt.max(rel(get("steady_tilt_deg"), cf)),
+            (early, cf) => panic!("point {}: erects late {early}, closed form {cf:?}", row.index),
+        }
+    }
+    println!("erection {worst_erection:.2e}, steady tilt {worst_tilt:.2e}");
+    // Measured 1.3e-4 (the summary's 20-Hz samples, linear between them).
+    assert!(worst_erection < 4e-4, "{worst_erection}");
+    // Measured 8.6e-3: the relay's chatter about the dead band's edge over a 20-s window.
+    assert!(worst_tilt < 0.025, "{worst_tilt}");
+
+    let one = sweep(
+        "one",
+        &[
+            "--scenario",
+            "vertical-turn-360-3dps",
+            "--set",
+            "sim.duration_s=160",
+            "--param",
+            "vehicle.speed_m_s",
+            "--values",
+            "50,70",
+        ],
+    );
+    let mut worst: f64 = 0.0;
+    for row in &one.rows {
+        assert_eq!(row.status, "ok", "{row:?}");
+        for c in ["turn.pitch_error_deg.1", "turn.roll_error_deg.0"] {
+            let (mb, cf) =
+                (row.get(c).unwrap(), row.get(&c.replace("turn.", "turn.analytic.")).unwrap());
+            let simp = row.get(&format!("simplified.{c}")).unwrap();
+            println!(
+                "point {} {c}: multibody {mb:.5}, simplified {simp:.5}, closed form {cf:.5}",
+                row.index
+            );
+            worst = worst.max(rel(mb, cf));
+        }
+    }
+    // Measured 2.3e-4 (the bank's under-read at 70 m/s); the small-angle equations, without the
+    // bearings' drag, 1–2% off.
+    assert!(worst < 7e-4, "{worst}");
+}

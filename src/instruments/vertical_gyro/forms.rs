@@ -252,7 +252,13 @@ pub fn forms(i: &Inputs) -> Forms {
     let rolling = i.deck_moves().then(|| rolling(i, &leg));
     // The steady tilt: the still deck's straight leg, or the rolling deck's averaged field;
     // only on a straight course.
+    let settle_s = i.r.span.settle_s;
     let steady: Result<(f64, f64), String> = match (&manoeuvre, &rolling) {
+        // The window's mean is the steady tilt's only once the gyro has erected.
+        (_, None) if erection.as_ref().is_ok_and(|&t| t > settle_s) => Err(format!(
+            "the estimation window starts at {settle_s} s, before the gyro has erected ({:.1} s)",
+            erection.as_ref().copied().unwrap_or_default()
+        )),
         (Manoeuvre::Straight, Some(r)) => match (r.pitch_error_deg, r.roll_error_deg) {
             (Some(p), Some(q)) => Ok((p, q)),
             _ => Err(r.reason.clone().unwrap_or_default()),
