@@ -64,6 +64,19 @@ pub fn property(name: &'static str, archetype: &dyn AsComponents) -> Property {
     Property(name, archetype.as_serialized_batches())
 }
 
+/// A view's visible time range: the whole run, whatever the time cursor.
+pub fn whole_run() -> Property {
+    let ranges =
+        bpa::VisibleTimeRanges::new([bpc::VisibleTimeRange(datatypes::VisibleTimeRange {
+            timeline: TIMELINE.into(),
+            range: datatypes::TimeRange {
+                start: datatypes::TimeRangeBoundary::Infinite,
+                end: datatypes::TimeRangeBoundary::Infinite,
+            },
+        })]);
+    property("VisibleTimeRanges", &ranges)
+}
+
 /// The layout of one recording.
 pub struct Layout {
     pub(crate) root: Part,
@@ -78,14 +91,6 @@ pub fn time_series(title: &str, subtree: &str, duration_s: f64, legend: bpc::Cor
             start: datatypes::TimeRangeBoundary::Absolute(ns(0.0)),
             end: datatypes::TimeRangeBoundary::Absolute(ns(duration_s * (1.0 + TIME_AXIS_MARGIN))),
         }));
-    let ranges =
-        bpa::VisibleTimeRanges::new([bpc::VisibleTimeRange(datatypes::VisibleTimeRange {
-            timeline: TIMELINE.into(),
-            range: datatypes::TimeRange {
-                start: datatypes::TimeRangeBoundary::Infinite,
-                end: datatypes::TimeRangeBoundary::Infinite,
-            },
-        })]);
     Part::View {
         class: "TimeSeries",
         name: title.to_string(),
@@ -93,7 +98,7 @@ pub fn time_series(title: &str, subtree: &str, duration_s: f64, legend: bpc::Cor
         contents: vec!["$origin/**".into()],
         properties: vec![
             property("TimeAxis", &axis),
-            property("VisibleTimeRanges", &ranges),
+            whole_run(),
             property("PlotLegend", &bpa::PlotLegend::new().with_corner(legend)),
         ],
     }

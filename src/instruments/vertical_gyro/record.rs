@@ -13,15 +13,13 @@ use crate::instruments::vertical_gyro::plant::VgPlant;
 use crate::instruments::vertical_gyro::samples::{Samples, apparent_lean_level};
 use crate::motion::DeckMotion;
 use crate::output::blueprint::{
-    Layout, container, property, spatial, text, time_series, world_camera,
+    Layout, container, spatial, text, time_series, whole_run, world_camera,
 };
 use crate::output::rerun::{CHUNK, Live, Opened, open_stream, rec_err, send_scalars};
 use crate::output::scene::{DisplayFrame, Scene, SceneIds};
 use crate::output::scene_log::{BodyTracks, log_geometry};
 use mujoco_rs::prelude::*;
-use rerun::external::re_sdk_types::blueprint::archetypes as bpa;
 use rerun::external::re_sdk_types::blueprint::components as bpc;
-use rerun::external::re_sdk_types::datatypes;
 use std::path::{Path, PathBuf};
 
 /// The entities (under `plots/`, as the shared layout's time series want them).
@@ -344,20 +342,12 @@ fn layout(r: &Resolved, instrument_path: Option<String>) -> Layout {
     use bpc::Corner2D::{LeftBottom, RightTop};
     let d = r.span.duration_s;
     // The whole run's path whatever the time cursor (the viewer opens a file at its start).
-    let ranges =
-        bpa::VisibleTimeRanges::new([bpc::VisibleTimeRange(datatypes::VisibleTimeRange {
-            timeline: crate::output::blueprint::TIMELINE.into(),
-            range: datatypes::TimeRange {
-                start: datatypes::TimeRangeBoundary::Infinite,
-                end: datatypes::TimeRangeBoundary::Infinite,
-            },
-        })]);
     let lean = crate::output::blueprint::Part::View {
         class: "2D",
         name: "spin axis' lean seen from above (blue) and the apparent vertical's (grey): East right, North up (deg)".into(),
         origin: format!("/{LEAN}"),
         contents: vec!["$origin/**".into()],
-        properties: vec![property("VisibleTimeRanges", &ranges)],
+        properties: vec![whole_run()],
     };
     let left = container(Vertical, vec![text("summary", "/context/summary"), lean], &[4.0, 6.0]);
     let mut tabs = vec![
