@@ -562,7 +562,8 @@ fn what_it_cannot_serve_is_refused_with_the_reason() {
 
 /// The recording, read back through rerun's own decoder: the attitude panel's series at the
 /// observation rate, the closed forms' points (the acceleration's end), the spin axis seen
-/// from above with the apparent vertical, the 3-D scene, the context. ~0.3 s of CPU.
+/// from above with the apparent vertical, the 3-D scene, the context; and the run's plots.
+/// ~0.5 s of CPU.
 #[test]
 fn the_recording_holds_the_attitude_panel() {
     use gyro_rig::instrument::RunOptions;
@@ -571,7 +572,8 @@ fn the_recording_holds_the_attitude_panel() {
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     let s = scenario("vertical-acceleration-0-60", &["sim.duration_s=45", "sim.record_hz=10"]);
-    let o = RunOptions { out_dir: Some(dir.clone()), record: true, ..Default::default() };
+    let o =
+        RunOptions { out_dir: Some(dir.clone()), record: true, plots: true, ..Default::default() };
     let v = run_json(&s, &o);
     let rrd = dir.join("vertical-acceleration-0-60.rrd");
     assert_eq!(v["recording"].as_str(), Some(rrd.to_str().unwrap()));
@@ -584,8 +586,258 @@ fn the_recording_holds_the_attitude_panel() {
     let cf = &c.scalars["plots/vertical/pitch_error/closed_form"];
     assert_eq!(cf.len(), 1, "the acceleration's end");
     assert_eq!(cf[0].1[0], at(&v, "acceleration.analytic.pitch_error_deg"));
-    assert_eq!(c.points2d.get("lean/spin_axis").map(Vec::len), Some(samples));
-    assert!(c.points2d.contains_key("lean/apparent_vertical"));
+    assert_eq!(c.points2d.get("lean/plane/spin_axis").map(Vec::len), Some(samples));
+    assert_eq!(c.points2d.get("lean/plane/apparent_vertical").map(Vec::len), Some(samples));
     assert!(c.static_entities.iter().any(|e| e.starts_with("rig")), "{:?}", c.static_entities);
     assert!(c.static_entities.contains("context/summary"));
+    // The plots: attitude, error, lean, PNG and SVG; the error plot's header carries the
+    // summary's false nose-up and its closed form, and draws the closed form's point.
+    for f in gyro_rig::instruments::vertical_gyro::plots::KINDS {
+        for ext in ["png", "svg"] {
+            let path = dir.join(format!("vertical-acceleration-0-60-{f}.{ext}"));
+            let len = std::fs::metadata(&path).map(|m| m.len()).unwrap_or(0);
+            assert!(len > 10_000, "{}: {len} bytes", path.display());
+        }
+    }
+    let svg = std::fs::read_to_string(dir.join("vertical-acceleration-0-60-error.svg")).unwrap();
+    let num = |p: &str| gyro_rig::output::table::num(Some(at(&v, p)));
+    let nose_up = format!(
+        "false nose-up {}° (closed form {}°",
+        num("acceleration.pitch_error_deg"),
+        num("acceleration.analytic.pitch_error_deg")
+    );
+    assert!(svg.contains(&nose_up) && svg.contains("pitch error, closed form"), "{nose_up}");
+    let svg = std::fs::read_to_string(dir.join("vertical-acceleration-0-60-lean.svg")).unwrap();
+    assert!(svg.contains("apparent vertical") && svg.contains("seen from above"));
+}
+
+/// The steady tilt on a steaming deck, at a speed, heading, latitude and erection rate no test
+/// above was set at (22 m/s on 130° at 30° N on the turning Earth; the proportional law at
+/// τ = 50 s, the relay at 3.5 °/min): the Earth's rate and the transport rate hold the spin axis
+/// off the vertical, the multibody lean at the end against the closed form X + D′/a and the
+/// dead band's edge. ~3 s of CPU (700 s at 1/260 s).
+#[test]
+fn steady_tilt_on_a_steaming_deck_matches_its_closed_form() {
+    let (v, heading, lat) = (22.0, 130.0, 30.0);
+    let (m, s) = deck(&format!(
+        "[motion]\npitch_amplitude_deg = 0.0\nroll_amplitude_deg = 0.0\nheading_deg = {heading}\n[vehicle]\nspeed_m_s = {v}\nlatitude_deg = {lat}\nearth_rotation = true\n"
+    ));
+    let mut worst: f64 = 0.0;
+    for (l, dur) in [(Law::Proportional, 450.0), (Law::ConstantRate, 250.0)] {
+        let e = law(l, 3.5, 50.0);
+        // At the latitude the run ends at (the ship moves 0.03–0.05° South over the run).
+        let lat_end = lat
+            + (v * dur * rad(heading).cos() / gyro_rig::base::units::EARTH_RADIUS_M).to_degrees();
+        let leg = Leg::straight(v, rad(heading), rad(lat_end), EARTH_RATE_RAD_S);
+        let cf = steady_lean(&e, Complex::new(0.0, 0.0), &leg).unwrap();
+        let (tr, _) = multibody(&m, &s, &e, Complex::new(0.0, 0.0), dur, 0.05);
+        // The mean over the last 50 s: the relay chatters on the dead band's edge.
+        let (p, r) = tr.mean_from(dur - 50.0);
+        // The closed form's lean is in the heading frame (pitch error North of the bow).
+        let mb = Complex::new(-r, p);
+        let err = (mb - cf).norm() / cf.norm();
+        println!("{l:?} steaming: multibody lean {mb:.6e}, closed form {cf:.6e} ({err:.2e})");
+        worst = worst.max(err);
+    }
+    // Measured: 3.6e-4 (proportional), 3.1e-3 (the relay's mean on its edge).
+    assert!(worst < 1e-2, "{worst}");
+}
+
+/// The cut-out against its closed form at a turn no test above was set at (a right turn at
+/// 4 °/s and 70 m/s, bank 26.5°): the relay at 2.8 °/min with the turn-rate cut-out at 1 °/s,
+/// the proportional law at τ = 90 s with the specific-force cut-out at 0.03 g. After each of
+/// 90°, 180°, 270° and 360° the multibody run's reduction of the error (without minus with
+/// the cut-out, pitch and roll) against the closed forms', relative to the error without it.
+/// ~2.5 s of CPU (4 runs of 110 s).
+#[test]
+fn the_cutout_reduces_the_turn_error_as_its_closed_form_says() {
+    let mut worst: f64 = 0.0;
+    for (l, p, cut_r, cut_g) in
+        [(Law::ConstantRate, 2.8, Some(1.0), None), (Law::Proportional, 90.0, None, Some(0.03))]
+    {
+        let (m, s, turn) = turn_case(70.0, 4.0, "");
+        let mut both = Vec::new();
+        for cut in [false, true] {
+            let mut e = law(l, p, p);
+            if cut {
+                e.cutout_turn_rate_rad_s = cut_r.map(rad);
+                e.cutout_specific_force_g = cut_g;
+            }
+            let cf = turn_errors(&turn, &e, Complex::new(0.0, 0.0));
+            let last = cf.last().unwrap().as_ref().unwrap().t_s;
+            let (tr, _) = multibody(&m, &s, &e, Complex::new(0.0, 0.0), last + 0.5, DT);
+            let pairs: Vec<(Complex<f64>, Complex<f64>)> = cf
+                .iter()
+                .map(|c| {
+                    let c = c.as_ref().unwrap();
+                    let j = tr.at(c.t_s);
+                    (
+                        Complex::new(tr.pitch_error_rad[j], tr.roll_error_rad[j]),
+                        Complex::new(c.pitch_error_rad, c.roll_error_rad),
+                    )
+                })
+                .collect();
+            both.push(pairs);
+        }
+        for k in 0..4 {
+            let ((mb0, cf0), (mb1, cf1)) = (both[0][k], both[1][k]);
+            let err = ((mb0 - mb1) - (cf0 - cf1)).norm() / cf0.norm();
+            println!(
+                "{l:?} after {}°: without the cut-out multibody {:.4}°, closed form {:.4}°; with it {:.4}°, {:.4}° (reduction off by {err:.2e} of the error)",
+                TURN_ANGLES_DEG[k],
+                mb0.norm().to_degrees(),
+                cf0.norm().to_degrees(),
+                mb1.norm().to_degrees(),
+                cf1.norm().to_degrees()
+            );
+            // Where the closed form says the cut-out helps, the multibody gyro agrees.
+            if cf1.norm() < 0.5 * cf0.norm() {
+                assert!(mb1.norm() < 0.5 * mb0.norm(), "{l:?} after {}°", TURN_ANGLES_DEG[k]);
+            }
+            worst = worst.max(err);
+        }
+    }
+    // Measured: at most 4.0e-3 (relay) and 8.1e-3 (proportional, after 360°) of the error
+    // without the cut-out; the cut-out leaves 2–13% of it (the relay after 360°: 73%).
+    assert!(worst < 0.025, "{worst}");
+}
+
+/// Past its validity the rolling deck's closed form is "—" with the reason, the multibody
+/// value still measured: a fast relay (20 °/min) on a small roll (1° at 1 rad/s) swings the spin
+/// axis as much as the apparent vertical, ε/(σ·A) above 0.2. ~0.2 s of CPU.
+#[test]
+fn the_rolling_closed_form_says_where_it_does_not_hold() {
+    let s = scenario(
+        "vertical-marine-rolling",
+        &[
+            "sim.duration_s=30",
+            "sim.settle_s=10",
+            "motion.pitch_amplitude_deg=1.0",
+            "motion.roll_amplitude_deg=1.0",
+            "vertical.erection_rate_deg_per_min=20",
+        ],
+    );
+    let out = gyro_rig::instruments::run(&s, &Default::default()).expect("the run");
+    let v = out.summary.value();
+    assert!(v["rolling"]["tilt_deg"].as_f64().is_some(), "measured: {}", v["rolling"]);
+    let a = &v["rolling"]["analytic"];
+    assert!(a["tilt_deg"].is_null(), "{a}");
+    let why = a["reason"].as_str().unwrap_or_default();
+    assert!(why.contains("averaged field does not hold"), "{why}");
+    let table = out.summary.table();
+    println!("{table}");
+    assert!(table.contains('—') && table.contains("averaged field"), "{table}");
+}
+
+/// `rig sweep` of a vertical scenario as a user runs it, into its CSV, JSON and plots: over two
+/// keys (the relay's rate 3 and 5 °/min × latitude 0 and 60° N, erection from 5° without fast
+/// erection, the window 80–100 s) and over one (the turn's speed, 50 and 70 m/s). Each point's
+/// multibody erection time and turn errors against their closed forms; where the window
+/// starts before the gyro has erected (3 °/min: 80.3 s) the steady tilt's closed form is
+/// absent, elsewhere within the relay's chatter of it. ~3.5 s of CPU (4 × 100 s and 2 × 160 s).
+#[test]
+fn sweeps_tabulate_multibody_simplified_and_closed_form() {
+    use gyro_rig::tools::sweep::SweepResult;
+    let dir =
+        std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/test-out/vertical-sweep");
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let sweep = |out: &str, args: &[&str]| -> SweepResult {
+        let o = std::process::Command::new(env!("CARGO_BIN_EXE_rig"))
+            .current_dir(&dir)
+            .args(["sweep", "--jobs", "1", "--out", out])
+            .args(args)
+            .output()
+            .expect("rig starts");
+        assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stderr));
+        let text = String::from_utf8_lossy(&o.stdout);
+        println!("{text}");
+        assert!(text.contains("steady tilt (deg)") && text.contains("closed form"), "{text}");
+        for f in ["sweep.csv", "sweep.json"] {
+            assert!(dir.join(out).join(f).exists(), "{out}/{f}");
+        }
+        SweepResult::read(&dir.join(out)).unwrap()
+    };
+    let two = sweep(
+        "two",
+        &[
+            "--scenario",
+            "vertical-erection-5deg",
+            "--set",
+            "vertical.fast_erect_s=0",
+            "--set",
+            "sim.duration_s=100",
+            "--set",
+            "sim.settle_s=80",
+            "--set",
+            "vehicle.earth_rotation=true",
+            "--param",
+            "vertical.erection_rate_deg_per_min",
+            "--values",
+            "3,5",
+            "--param",
+            "vehicle.latitude_deg",
+            "--values",
+            "0,60",
+        ],
+    );
+    for ext in ["png", "svg"] {
+        let f = dir.join(format!("two/sweep-steady-tilt-multibody.{ext}"));
+        assert!(std::fs::metadata(&f).map(|m| m.len()).unwrap_or(0) > 10_000, "{}", f.display());
+    }
+    let header = two.csv().lines().next().unwrap().to_string();
+    for c in gyro_rig::instruments::vertical_gyro::part::SWEEP_COLUMN_NAMES {
+        assert!(header.contains(c), "{c} in {header}");
+    }
+    assert_eq!(two.rows.len(), 4);
+    let (mut worst_erection, mut worst_tilt): (f64, f64) = (0.0, 0.0);
+    for row in &two.rows {
+        assert_eq!(row.status, "ok", "{row:?}");
+        let get = |c: &str| row.get(c).unwrap_or_else(|| panic!("point {}: no {c}", row.index));
+        let (mb, cf) = (get("erection_time_s"), get("analytic.erection_time_s"));
+        worst_erection = worst_erection.max(rel(mb, cf));
+        assert!(row.get("simplified.steady_tilt_deg").is_some());
+        // Rows 0 and 1 erect at 3 °/min: 80.3 s, after the window's start.
+        match (row.index < 2, row.get("analytic.steady_tilt_deg")) {
+            (true, None) => {}
+            (false, Some(cf)) => worst_tilt = worst_tilt.max(rel(get("steady_tilt_deg"), cf)),
+            (early, cf) => panic!("point {}: erects late {early}, closed form {cf:?}", row.index),
+        }
+    }
+    println!("erection {worst_erection:.2e}, steady tilt {worst_tilt:.2e}");
+    // Measured 1.3e-4 (the summary's 20-Hz samples, linear between them).
+    assert!(worst_erection < 4e-4, "{worst_erection}");
+    // Measured 8.6e-3: the relay's chatter about the dead band's edge over a 20-s window.
+    assert!(worst_tilt < 0.025, "{worst_tilt}");
+
+    let one = sweep(
+        "one",
+        &[
+            "--scenario",
+            "vertical-turn-360-3dps",
+            "--set",
+            "sim.duration_s=160",
+            "--param",
+            "vehicle.speed_m_s",
+            "--values",
+            "50,70",
+        ],
+    );
+    let mut worst: f64 = 0.0;
+    for row in &one.rows {
+        assert_eq!(row.status, "ok", "{row:?}");
+        for c in ["turn.pitch_error_deg.1", "turn.roll_error_deg.0"] {
+            let (mb, cf) =
+                (row.get(c).unwrap(), row.get(&c.replace("turn.", "turn.analytic.")).unwrap());
+            let simp = row.get(&format!("simplified.{c}")).unwrap();
+            println!(
+                "point {} {c}: multibody {mb:.5}, simplified {simp:.5}, closed form {cf:.5}",
+                row.index
+            );
+            worst = worst.max(rel(mb, cf));
+        }
+    }
+    // Measured 2.3e-4 (the bank's under-read at 70 m/s); the small-angle equations, without the
+    // bearings' drag, 1–2% off.
+    assert!(worst < 7e-4, "{worst}");
 }

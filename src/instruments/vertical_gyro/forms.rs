@@ -193,6 +193,39 @@ pub struct Forms {
     pub rolling: Option<RollingForms>,
 }
 
+impl Forms {
+    /// The closed forms as (t, deg) points on the pitch and roll error plots: the turn's four,
+    /// the acceleration's end (pitch only), the steady errors at the estimation window's ends
+    /// `settle_s` and `end_s` (each where it holds).
+    pub fn error_points(&self, settle_s: f64, end_s: f64) -> [Vec<(f64, f64)>; 2] {
+        let (mut pitch, mut roll) = (Vec::new(), Vec::new());
+        if let Some(t) = &self.turn {
+            for k in 0..4 {
+                if let (Some(at), Some(p), Some(q)) =
+                    (t.t_s[k], t.pitch_error_deg[k], t.roll_error_deg[k])
+                {
+                    pitch.push((at, p));
+                    roll.push((at, q));
+                }
+            }
+        }
+        if let Some(a) = &self.acceleration
+            && let Some(p) = a.pitch_error_deg
+        {
+            pitch.push((a.t_s, p));
+        }
+        if let (Some(p), Some(q)) =
+            (self.analytic.steady_pitch_error_deg, self.analytic.steady_roll_error_deg)
+        {
+            for at in [settle_s, end_s] {
+                pitch.push((at, p));
+                roll.push((at, q));
+            }
+        }
+        [pitch, roll]
+    }
+}
+
 /// The closed forms of the scenario.
 pub fn forms(i: &Inputs) -> Forms {
     let manoeuvre = Manoeuvre::of(i.r);
@@ -219,7 +252,13 @@ pub fn forms(i: &Inputs) -> Forms {
     let rolling = i.deck_moves().then(|| rolling(i, &leg));
     // The steady tilt: the still deck's straight leg, or the rolling deck's averaged field;
     // only on a straight course.
+    let settle_s = i.r.span.settle_s;
     let steady: Result<(f64, f64), String> = match (&manoeuvre, &rolling) {
+        // The window's mean is the steady tilt's only once the gyro has erected.
+        (_, None) if erection.as_ref().is_ok_and(|&t| t > settle_s) => Err(format!(
+            "the estimation window starts at {settle_s} s, before the gyro has erected ({:.1} s)",
+            erection.as_ref().copied().unwrap_or_default()
+        )),
         (Manoeuvre::Straight, Some(r)) => match (r.pitch_error_deg, r.roll_error_deg) {
             (Some(p), Some(q)) => Ok((p, q)),
             _ => Err(r.reason.clone().unwrap_or_default()),

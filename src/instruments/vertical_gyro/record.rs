@@ -10,10 +10,11 @@ use crate::base::units::deg;
 use crate::config::resolve::Resolved;
 use crate::instruments::vertical_gyro::forms::Forms;
 use crate::instruments::vertical_gyro::plant::VgPlant;
-use crate::instruments::vertical_gyro::samples::Samples;
-use crate::instruments::vertical_gyro::theory::simplified::drive_at;
+use crate::instruments::vertical_gyro::samples::{Samples, apparent_lean_level};
 use crate::motion::DeckMotion;
-use crate::output::blueprint::{Layout, container, spatial, text, time_series, world_camera};
+use crate::output::blueprint::{
+    Layout, container, spatial, text, time_series, whole_run, world_camera,
+};
 use crate::output::rerun::{CHUNK, Live, Opened, open_stream, rec_err, send_scalars};
 use crate::output::scene::{DisplayFrame, Scene, SceneIds};
 use crate::output::scene_log::{BodyTracks, log_geometry};
@@ -26,8 +27,12 @@ const PITCH: &str = "vertical/pitch";
 const ROLL: &str = "vertical/roll";
 const PITCH_ERROR: &str = "vertical/pitch_error";
 const ROLL_ERROR: &str = "vertical/roll_error";
-/// The spin axis' lean seen from above (2-D, East right, North up, deg).
+/// The spin axis' lean seen from above (2-D, East right, North up, deg): the view's origin;
+/// its plane turns rerun's 2-D y (down) to North (up).
 const LEAN: &str = "lean";
+const LEAN_PLANE: &str = "lean/plane";
+/// Segments drawn on the plane around the circle of `vertical.erected_within_deg`.
+const CIRCLE_SEGMENTS: usize = 72;
 
 /// Light grey for the closed forms, as the other instruments draw them.
 const CLOSED_FORM_RGB: [u8; 3] = [220, 220, 220];
@@ -65,6 +70,7 @@ impl Recorder {
         plant: &VgPlant,
         (dir, live): (Option<&Path>, Option<&Live>),
         forms: &Forms,
+        erected_within_deg: f64,
     ) -> Result<Option<Recorder>, RigError> {
         if dir.is_none() && live.is_none() {
             return Ok(None);
@@ -162,6 +168,7 @@ impl Recorder {
                 .map_err(rec_err)?;
         }
         rec.log_closed_forms(r, forms)?;
+        rec.log_lean_plane(erected_within_deg)?;
         if let Some((scene, deck)) = scene {
             let disp = DisplayFrame::at(&plant.data, deck, &nalgebra::Rotation3::<f64>::identity());
             log_geometry(&rec.sinks.stream, m, &plant.data, &disp, &scene)?;
@@ -173,31 +180,7 @@ impl Recorder {
     /// The closed forms as points on the error plots: the turn's four, the acceleration's end,
     /// the steady errors at the estimation window's ends (each where it holds).
     fn log_closed_forms(&self, r: &Resolved, f: &Forms) -> Result<(), RigError> {
-        let mut pitch: Vec<(f64, f64)> = Vec::new();
-        let mut roll: Vec<(f64, f64)> = Vec::new();
-        if let Some(t) = &f.turn {
-            for k in 0..4 {
-                if let (Some(at), Some(p), Some(q)) =
-                    (t.t_s[k], t.pitch_error_deg[k], t.roll_error_deg[k])
-                {
-                    pitch.push((at, p));
-                    roll.push((at, q));
-                }
-            }
-        }
-        if let Some(a) = &f.acceleration
-            && let Some(p) = a.pitch_error_deg
-        {
-            pitch.push((a.t_s, p));
-        }
-        if let (Some(p), Some(q)) =
-            (f.analytic.steady_pitch_error_deg, f.analytic.steady_roll_error_deg)
-        {
-            for at in [r.span.settle_s, r.span.duration_s] {
-                pitch.push((at, p));
-                roll.push((at, q));
-            }
-        }
+        let [pitch, roll] = f.error_points(r.span.settle_s, r.span.duration_s);
         let c = CLOSED_FORM_RGB;
         for (path, pts) in [(PITCH_ERROR, pitch), (ROLL_ERROR, roll)] {
             if pts.is_empty() {
@@ -217,6 +200,41 @@ impl Recorder {
             let times: Vec<f64> = pts.iter().map(|x| x.0).collect();
             send_scalars(stream, &path, &times, pts.iter().map(|x| x.1).collect(), 1)?;
         }
+        Ok(())
+    }
+
+    /// The lean's plane (North up), its points' sizes, and the circle of `erected_within_deg`
+    /// about the true vertical (dark grey).
+    fn log_lean_plane(&self, erected_within_deg: f64) -> Result<(), RigError> {
+        let stream = &self.sinks.stream;
+        stream
+            .log_static(LEAN_PLANE, &rerun::Transform3D::from_scale([1.0, -1.0, 1.0]))
+            .map_err(rec_err)?;
+        for (path, radius) in [("spin_axis", 2.0), ("apparent_vertical", 1.5)] {
+            stream
+                .log_static(
+                    format!("{LEAN_PLANE}/{path}"),
+                    &rerun::Points2D::update_fields()
+                        .with_radii([rerun::Radius::new_ui_points(radius)]),
+                )
+                .map_err(rec_err)?;
+        }
+        let r = erected_within_deg as f32;
+        let circle: Vec<[f32; 2]> = (0..=CIRCLE_SEGMENTS)
+            .map(|k| {
+                let a = std::f32::consts::TAU * k as f32 / CIRCLE_SEGMENTS as f32;
+                [r * a.cos(), r * a.sin()]
+            })
+            .collect();
+        let c = CLOSED_FORM_RGB;
+        stream
+            .log_static(
+                format!("{LEAN_PLANE}/erected_within"),
+                &rerun::LineStrips2D::new([circle])
+                    .with_colors([rerun::Color::from_rgb(c[0] / 2, c[1] / 2, c[2] / 2)])
+                    .with_labels([format!("erected: within {erected_within_deg}°")]),
+            )
+            .map_err(rec_err)?;
         Ok(())
     }
 
@@ -241,9 +259,7 @@ impl Recorder {
             s.values.extend(v);
         }
         self.lean.push([deg(smp.lean_east_rad[k]) as f32, deg(smp.lean_north_rad[k]) as f32]);
-        // The apparent vertical's lean, level frame: the heading frame's turned back by ψ.
-        let d = drive_at(motion, t);
-        let x = d.apparent * d.to_heading().conj();
+        let x = apparent_lean_level(motion, t);
         self.apparent.push([deg(x.re) as f32, deg(x.im) as f32]);
         if let Some((tracks, deck, seen, times)) = self.frames.as_mut() {
             if (*seen).is_multiple_of(self.every) {
@@ -272,9 +288,13 @@ impl Recorder {
                 )?;
             }
             for (path, pts, rgb) in [
-                (format!("{LEAN}/spin_axis"), std::mem::take(&mut self.lean), [100u8, 160, 255]),
                 (
-                    format!("{LEAN}/apparent_vertical"),
+                    format!("{LEAN_PLANE}/spin_axis"),
+                    std::mem::take(&mut self.lean),
+                    [100u8, 160, 255],
+                ),
+                (
+                    format!("{LEAN_PLANE}/apparent_vertical"),
                     std::mem::take(&mut self.apparent),
                     CLOSED_FORM_RGB,
                 ),
@@ -321,12 +341,13 @@ fn layout(r: &Resolved, instrument_path: Option<String>) -> Layout {
     use bpc::ContainerKind::{Horizontal, Tabs, Vertical};
     use bpc::Corner2D::{LeftBottom, RightTop};
     let d = r.span.duration_s;
+    // The whole run's path whatever the time cursor (the viewer opens a file at its start).
     let lean = crate::output::blueprint::Part::View {
         class: "2D",
         name: "spin axis' lean seen from above (blue) and the apparent vertical's (grey): East right, North up (deg)".into(),
         origin: format!("/{LEAN}"),
         contents: vec!["$origin/**".into()],
-        properties: vec![],
+        properties: vec![whole_run()],
     };
     let left = container(Vertical, vec![text("summary", "/context/summary"), lean], &[4.0, 6.0]);
     let mut tabs = vec![
