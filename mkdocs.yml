@@ -73,6 +73,7 @@ nav:
       - conventions.md
       - scenario.md
       - cli.md
+      - export.md
       - model.md
       - instruments.md
       - programme.md

@@ -11,6 +11,7 @@ The calls are named as the command line's commands and take the same scenario ke
     run.samples["beta_rad"]                       # NumPy arrays of the observed series
     g.compare(s); g.analytic(s)                   # rig compare --json, rig analytic
     g.sweep(s, {"motion.roll_phase_deg": [0, 45, 90]}, jobs=2)   # rig sweep
+    g.load("out/paper-integral/latest").samples   # a finished run read back (rig export)
 
 A correction law in Python is a class with ``torques(self, i) -> (outer_n_m, inner_n_m)``,
 passed as ``g.run(s, law=MyLaw())`` (see :class:`LawInput` for ``i``). A deck that moves as
@@ -27,7 +28,7 @@ from ._native import (
     ScenarioError,
     deck_angular_velocity,
 )
-from ._api import Interrupted, LawError, MotionError, Run, Sweep, analytic, compare, run, sweep
+from ._api import Interrupted, LawError, Loaded, MotionError, Run, Sweep, analytic, compare, load, run, sweep
 
 __version__ = _native.rig_version
 
@@ -36,6 +37,7 @@ __all__ = [
     "Interrupted",
     "LawError",
     "LawInput",
+    "Loaded",
     "MotionError",
     "RigError",
     "Run",
@@ -45,6 +47,7 @@ __all__ = [
     "analytic",
     "compare",
     "deck_angular_velocity",
+    "load",
     "run",
     "sweep",
 ]

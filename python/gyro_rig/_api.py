@@ -279,6 +279,66 @@ def run(
     return result
 
 
+class Loaded:
+    """A finished run read back from its directory by :func:`load`.
+
+    Attributes:
+        summary: its summary as a dict, as the run wrote it (``<name>.json``).
+        samples: its observed series, as :attr:`Run.samples` gives them: NumPy float64 arrays
+            per series name (N×k for a vector), the instrument's own, bit for bit the run's.
+        units: the unit of each column (``{"alpha_rad": "rad", "deck_q[3]": "rad", ...}``), the
+            columns named as ``rig export`` names them (``h_level.x``, ``deck_q[0]``).
+        table: one column per value of a row, as ``rig export`` writes them: a pandas
+            DataFrame when pandas is installed, else a dict of NumPy arrays.
+        directory: the run's directory.
+        recording: the ``.rrd`` file's path when the run recorded one, else ``None``.
+    """
+
+    def __init__(self, raw):
+        self.summary = json.loads(raw["summary"])
+        self.samples = _samples(raw["samples"])
+        self.units = {name: unit for name, _, unit in raw["columns"]}
+        self.directory = raw["directory"]
+        self.recording = self.summary.get("recording")
+        columns = {}
+        for series, array in self.samples.items():
+            names = [c for c, s, _ in raw["columns"] if s == series]
+            for k, name in enumerate(names):
+                columns[name] = array[:, k] if array.ndim > 1 else array
+        try:
+            import pandas as pd
+        except ImportError:
+            self.table = columns
+        else:
+            self.table = pd.DataFrame(columns)
+
+    def __repr__(self):
+        s = self.summary
+        n = len(next(iter(self.samples.values()), ()))
+        return f"Loaded({s.get('scenario')!r}, {s.get('instrument')!r}, {n} samples, {self.directory!r})"
+
+
+def load(run: Union[str, PathLike], runs_dir: Union[str, PathLike] = "out") -> Loaded:
+    """A finished run's summary and samples, for any instrument, read back from its directory
+    (its ``<name>.json`` and ``<name>.samples.arrow``, which every run with an output folder
+    writes), as ``rig export`` reads it.
+
+    Args:
+        run: the run as ``rig export`` and ``rig diff`` name it: its directory, its summary file,
+            ``NAME`` (the newest run of that scenario under ``runs_dir``) or ``NAME~K`` (the
+            K-th before it).
+        runs_dir: the root of the run history (for ``NAME`` and ``NAME~K``).
+
+    Returns:
+        a :class:`Loaded`.
+
+    Raises:
+        ScenarioError: no such run, or a run that kept no samples (made without an output
+            folder, or by a rig before the samples file), with the command line's message.
+    """
+    return Loaded(_native.load(str(run), str(runs_dir)))
+
+
 def compare(scenario: "_native.Scenario", *, progress: bool = False) -> Dict[str, Any]:
     """Closed form, simplified model and the multibody run side by side, the scenario's
     instrument's: the JSON object ``rig compare --json`` prints, as a dict (``closed_form``,

@@ -1,10 +1,11 @@
 //! `gyro_rig._native`: the Rust side of the `gyro_rig` Python package (python/gyro_rig/ wraps
 //! it): scenarios with the command line's keys and checks, runs with built-in or Python
-//! correction laws, comparisons, closed forms and sweeps, all through the rig's library.
+//! correction laws, comparisons, closed forms, sweeps and finished runs read back, all through the rig's library.
 
 mod convert;
 mod errors;
 mod law;
+mod load;
 mod motion;
 mod run;
 mod scenario;
@@ -25,6 +26,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(run::analytic, m)?)?;
     m.add_function(wrap_pyfunction!(run::sweep, m)?)?;
     m.add_function(wrap_pyfunction!(run::parse_values, m)?)?;
+    m.add_function(wrap_pyfunction!(load::load, m)?)?;
     m.add("ScenarioError", py.get_type::<errors::ScenarioError>())?;
     m.add("RigError", py.get_type::<errors::RigRunError>())?;
     m.add("rig_version", env!("CARGO_PKG_VERSION"))?;

@@ -2,7 +2,9 @@
 //! [`crate::cli::commands`].
 
 use crate::base::error::RigError;
-use crate::cli::commands::{bench, check, compare, history, misc, run, serve, shell, sweep};
+use crate::cli::commands::{
+    bench, check, compare, export, history, misc, run, serve, shell, sweep,
+};
 pub use crate::cli::definition::Cli;
 use crate::cli::definition::Command;
 
@@ -18,6 +20,9 @@ pub fn dispatch(cli: Cli) -> Result<i32, RigError> {
         Command::Fmu { which, out } => serve::fmu_cmd(&which, out),
         Command::Runs { name, runs_dir } => history::runs_cmd(name.as_deref(), &runs_dir),
         Command::Diff { run_a, run_b, runs_dir } => history::diff_cmd(&run_a, &run_b, &runs_dir),
+        Command::Export { run, format, out, runs_dir } => {
+            export::export_cmd(&run, format, out.as_deref(), &runs_dir)
+        }
         Command::Scenarios => misc::scenarios_cmd(),
         Command::Bench {
             which,

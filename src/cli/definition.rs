@@ -59,6 +59,22 @@ pub enum Command {
         #[arg(long, value_name = "RUNS_DIR", default_value = "out", value_hint = clap::ValueHint::DirPath)]
         runs_dir: PathBuf,
     },
+    /// Write a finished run's samples (every series, one column each, with units) as CSV or Parquet,
+    /// its summary beside them, for any instrument (docs/export.md).
+    Export {
+        /// The run: its directory, its summary file, NAME (the newest run of NAME), NAME~K (the K-th before it).
+        run: String,
+        /// csv: names, a row of units, the values, the summary JSON beside; parquet: units in the
+        /// fields' metadata, the summary in the file's.
+        #[arg(long, value_enum)]
+        format: ExportFormat,
+        /// The file to write; by default NAME.csv or NAME.parquet in the run's directory.
+        #[arg(long, value_name = "PATH", value_hint = clap::ValueHint::FilePath)]
+        out: Option<PathBuf>,
+        /// Root of the run history (for NAME and NAME~K).
+        #[arg(long, value_name = "RUNS_DIR", default_value = "out", value_hint = clap::ValueHint::DirPath)]
+        runs_dir: PathBuf,
+    },
     /// List the built-in scenarios (usable as --scenario NAME anywhere, also by an installed rig).
     Scenarios,
     /// Run a scenario with an outside controller: lock-step over TCP (docs/lockstep.md); kept in the run
@@ -233,4 +249,13 @@ pub enum SweepCommand {
         #[arg(long)]
         allow_partial: bool,
     },
+}
+
+/// `rig export --format`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum ExportFormat {
+    /// Comma-separated values: column names, a row of units, then the values.
+    Csv,
+    /// Apache Parquet: units in the fields' metadata, the summary in the file's.
+    Parquet,
 }

@@ -114,6 +114,37 @@ pub trait Samples: std::fmt::Debug + Send + Sync + Any {
     fn trace(&self) -> [Vec<(f64, f64)>; 2];
     /// The samples as `Any`, for [`RunOutput::samples_as`].
     fn as_any(&self) -> &dyn Any;
+    /// The unit of each column of `series` (`series.columns` of them, UCUM's ASCII form: `rad`,
+    /// `m/s2`, `N.m`, `1` for a dimensionless value), for the run's samples file and `rig
+    /// export`: by default the unit its name ends in
+    /// ([`crate::output::export::columns::unit_of`]), none (empty) where it ends in none. An
+    /// instrument gives here its vectors' units and those of names whose ending means something
+    /// else.
+    fn units(&self, series: &Series) -> Vec<&'static str> {
+        let unit = crate::output::export::columns::unit_of(series.name).unwrap_or("");
+        vec![unit; series.columns]
+    }
+}
+
+/// The samples as the columns of their file (`<name>.samples.arrow`, `rig export`): each
+/// series' values split into one column per value of a row
+/// ([`crate::output::export::columns::column_names`]), with their units ([`Samples::units`]).
+pub fn columns(s: &dyn Samples) -> Vec<crate::output::export::Column> {
+    let mut out = Vec::new();
+    for series in s.series() {
+        let n = series.columns.max(1);
+        let names = crate::output::export::column_names(series.name, n);
+        let units = s.units(&series);
+        for (k, name) in names.into_iter().enumerate() {
+            out.push(crate::output::export::Column {
+                name,
+                series: series.name.to_string(),
+                unit: units.get(k).copied().unwrap_or("").to_string(),
+                values: series.values.iter().skip(k).step_by(n).copied().collect(),
+            });
+        }
+    }
+    out
 }
 
 /// A finished run: its summary and its samples.

@@ -121,10 +121,19 @@ pub fn checked(mut s: Scenario) -> Result<Scenario, RigError> {
 /// Runs a scenario on its instrument: the one entry point of a run for the command line,
 /// Python, sweeps and programmes. A motion from outside (in the scenario or in `o`) only for
 /// an instrument that takes one: it is never dropped.
+/// A run with an output directory keeps its samples there beside its summary, whole or partial
+/// as it ended (`<name>.samples.arrow`, crate::output::export::record), for `rig export` and
+/// `gyro_rig.load`.
 pub fn run(s: &Scenario, o: &RunOptions) -> Result<RunOutput, RigError> {
+    use crate::output::export::record;
     let it = of(s)?;
     takes_motion(it, s.motion.source == MotionSource::Inputs || o.motion.is_some())?;
-    it.run(s, o)
+    let out = it.run(s, o)?;
+    if let Some(dir) = &o.out_dir {
+        let columns = crate::instrument::options::columns(out.samples.as_ref());
+        record::write(&record::samples_file(dir, &s.name), &columns)?;
+    }
+    Ok(out)
 }
 
 /// `Ok` unless a motion from outside is asked for (`asked`) of an instrument that takes none;

@@ -13,10 +13,14 @@ use std::time::{SystemTime, UNIX_EPOCH};
 pub const LATEST: &str = "latest";
 
 /// The files a run named `name` may write into its output directory: summary, recording,
-/// and the plots of every kind in `plot_kinds` (all instruments' together: a run's directory
+/// samples, and the plots of every kind in `plot_kinds` (all instruments' together: a run's directory
 /// may hold another instrument's run of that name before).
 pub fn run_files(name: &str, plot_kinds: &[&str]) -> Vec<String> {
-    let mut files = vec![format!("{name}.json"), format!("{name}.rrd")];
+    let mut files = vec![
+        format!("{name}.json"),
+        format!("{name}.rrd"),
+        format!("{name}{}", crate::output::export::record::SUFFIX),
+    ];
     files.extend(plot_files(name, plot_kinds));
     files
 }

@@ -3,6 +3,7 @@
 //! the progress bar.
 
 pub mod blueprint;
+pub mod export;
 pub mod files;
 pub mod history;
 pub mod plot;

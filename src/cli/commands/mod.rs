@@ -6,6 +6,7 @@ pub mod bench;
 pub mod check;
 pub mod compare;
 pub mod exit;
+pub mod export;
 pub mod history;
 pub mod misc;
 pub mod run;

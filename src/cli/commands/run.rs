@@ -105,7 +105,10 @@ pub fn finish_run(
         // Everything else the run wrote, so that nothing appears that the user was not told of.
         let written: Vec<String> = history::run_files(name, &all_plot_kinds())
             .iter()
-            .filter(|f| !f.ends_with(".rrd") && (plots || f.ends_with(".json")))
+            .filter(|f| {
+                let plot = f.ends_with(".png") || f.ends_with(".svg");
+                !f.ends_with(".rrd") && (plots || !plot)
+            })
             .map(|f| out.join(f))
             .filter(|p| p.exists())
             .map(|p| p.display().to_string())

@@ -63,4 +63,20 @@ impl RunSamples for Samples {
     fn as_any(&self) -> &dyn std::any::Any {
         self
     }
+
+    /// The deck's coordinates and rates (east, north, up in m and m/s; yaw, pitch, roll in rad
+    /// and rad/s), H's unit vector, the specific force, and the integral of the sensor angle
+    /// over time (rad·s, though its name ends as a rate's does); the rest by their names.
+    fn units(&self, series: &Series) -> Vec<&'static str> {
+        match series.name {
+            "deck_q" => vec!["m", "m", "m", "rad", "rad", "rad"],
+            "deck_qd" => vec!["m/s", "m/s", "m/s", "rad/s", "rad/s", "rad/s"],
+            "h_level" => vec!["1"; 3],
+            "specific_force_world" => vec!["m/s2"; 3],
+            "integral_rad_s" => vec!["rad.s"],
+            name => {
+                vec![crate::output::export::columns::unit_of(name).unwrap_or(""); series.columns]
+            }
+        }
+    }
 }
