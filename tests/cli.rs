@@ -32,12 +32,12 @@ fn listing(dir: &Path) -> Vec<String> {
     v
 }
 
-/// What a finished run leaves in its output directory: summary, recording and the plots.
+/// What a finished run leaves in its output directory: summary, recording, samples and the
+/// plots.
 fn run_outputs(name: &str) -> Vec<String> {
-    let mut v: Vec<String> = ["json", "rrd", "azimuth.png", "azimuth.svg", "tilt.png", "tilt.svg"]
-        .iter()
-        .map(|e| if e.contains('.') { format!("{name}-{e}") } else { format!("{name}.{e}") })
-        .collect();
+    let mut v: Vec<String> =
+        ["json", "rrd", "samples.arrow"].map(|e| format!("{name}.{e}")).to_vec();
+    v.extend(["azimuth.png", "azimuth.svg", "tilt.png", "tilt.svg"].map(|e| format!("{name}-{e}")));
     v.sort();
     v
 }
@@ -626,8 +626,8 @@ fn run_in_empty_directory_leaves_only_the_files_it_reports() {
     assert_eq!(found, reported, "files in the working directory vs files reported:\n{stdout}");
     assert_eq!(
         found.len(),
-        7,
-        "summary, recording, four plot files and the latest link: {found:?}"
+        8,
+        "summary, recording, samples, four plot files and the latest link: {found:?}"
     );
 }
 

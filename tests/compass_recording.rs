@@ -305,15 +305,25 @@ fn rig_run_records_the_compass_by_default() {
         .map(|e| e.unwrap().file_name().into_string().unwrap())
         .collect();
     files.sort();
-    let want = ["-azimuth.png", "-azimuth.svg", "-tilt.png", "-tilt.svg", ".json", ".rrd"]
-        .map(|f| format!("gyrocompass-settle-45N{f}"));
+    let want = [
+        "-azimuth.png",
+        "-azimuth.svg",
+        "-tilt.png",
+        "-tilt.svg",
+        ".json",
+        ".rrd",
+        ".samples.arrow",
+    ]
+    .map(|f| format!("gyrocompass-settle-45N{f}"));
     assert_eq!(files, want, "{files:?}");
     let off =
         rig_cmd().args(args(&dir.join("off"), &["--no-record", "--no-plots"])).output().unwrap();
     assert!(off.status.success(), "{}", String::from_utf8_lossy(&off.stderr));
     let sum: serde_json::Value = serde_json::from_slice(&off.stdout).unwrap();
     assert!(sum["recording"].is_null(), "{}", sum["recording"]);
-    let files: Vec<_> =
+    let mut files: Vec<_> =
         std::fs::read_dir(dir.join("off")).unwrap().map(|e| e.unwrap().file_name()).collect();
-    assert_eq!(files, ["gyrocompass-settle-45N.json"], "{files:?}");
+    files.sort();
+    let want = ["gyrocompass-settle-45N.json", "gyrocompass-settle-45N.samples.arrow"];
+    assert_eq!(files, want, "{files:?}");
 }

@@ -138,14 +138,16 @@ fn a_rerun_into_out_leaves_no_file_of_the_earlier_run() {
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
         .collect();
     files.sort();
-    assert_eq!(files.len(), 6, "summary, recording, four plot files: {files:?}");
+    assert_eq!(files.len(), 7, "summary, recording, samples, four plot files: {files:?}");
     let o = run(&["--no-record", "--no-plots", "--force", "--set", "motion.roll_phase_deg=90"]);
     assert!(o.status.success(), "{}", text(&o.stderr));
-    let left: Vec<String> = std::fs::read_dir(&dir)
+    let mut left: Vec<String> = std::fs::read_dir(&dir)
         .unwrap()
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
         .collect();
-    assert_eq!(left, ["paper-positional-phase0.json"], "only the new run's summary");
+    left.sort();
+    let want = ["paper-positional-phase0.json", "paper-positional-phase0.samples.arrow"];
+    assert_eq!(left, want, "only the new run's summary and samples");
     assert_eq!(
         read_json(&dir.join("paper-positional-phase0.json"))["provenance"]["scenario"]["motion"]["roll_phase_deg"],
         90.0
