@@ -102,10 +102,10 @@ fn sweep_json_has_statistics_and_histogram() {
         .as_array()
         .unwrap()
         .iter()
-        .map(|r| r["drift_multibody_deg_per_h"].as_f64().unwrap())
+        .map(|r| r["drift_deg_per_h"].as_f64().unwrap())
         .collect();
     assert_eq!(drift.len(), 5);
-    let s = &v["statistics"]["drift_multibody_deg_per_h"];
+    let s = &v["statistics"]["drift_deg_per_h"];
     let n = drift.len() as f64;
     let mean = drift.iter().sum::<f64>() / n;
     let std = (drift.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt();
@@ -121,12 +121,12 @@ fn sweep_json_has_statistics_and_histogram() {
             && (ci[1].as_f64().unwrap() - (mean + half)).abs() < 1e-8
     );
     for key in [
-        "drift_simplified_deg_per_h",
-        "drift_closed_form_deg_per_h",
-        "tilt_multibody_deg",
-        "tilt_simplified_deg",
-        "tilt_closed_form_deg",
-        "azimuth_swing_multibody_deg",
+        "simplified.drift_deg_per_h",
+        "analytic.drift_deg_per_h",
+        "tilt_amplitude_deg",
+        "simplified.tilt_amplitude_deg",
+        "analytic.tilt_amplitude_deg",
+        "azimuth_swing_deg",
     ] {
         assert_eq!(v["statistics"][key]["n"].as_u64(), Some(5), "{key}");
     }

@@ -126,22 +126,31 @@ fn printed(shown: &str) -> (f64, f64) {
     (v, 0.5 * 10f64.powi(exp - decimals))
 }
 
-/// The value at `a.b[0].c` of a JSON document.
+/// The value at `a.b[0].c` of a JSON document. A key may hold dots itself (a sweep's column
+/// `analytic.drift_deg_per_h` in `statistics`): the longest key that leads to a value wins.
 fn at<'a>(v: &'a serde_json::Value, path: &str) -> Option<&'a serde_json::Value> {
-    let mut v = v;
-    for part in path.split('.') {
-        let (key, index) = match part.split_once('[') {
+    walk(v, &path.split('.').collect::<Vec<_>>())
+}
+
+fn walk<'a>(v: &'a serde_json::Value, parts: &[&str]) -> Option<&'a serde_json::Value> {
+    if parts.is_empty() {
+        return Some(v);
+    }
+    (1..=parts.len()).rev().find_map(|n| {
+        let joined = parts[..n].join(".");
+        let (key, index) = match joined.split_once('[') {
             Some((k, i)) => (k, Some(i.trim_end_matches(']').parse::<usize>().ok()?)),
-            None => (part, None),
+            None => (joined.as_str(), None),
         };
+        let mut here = v;
         if !key.is_empty() {
-            v = v.get(key)?;
+            here = here.get(key)?;
         }
         if let Some(i) = index {
-            v = v.get(i)?;
+            here = here.get(i)?;
         }
-    }
-    Some(v)
+        walk(here, &parts[n..])
+    })
 }
 
 struct Done {

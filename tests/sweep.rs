@@ -74,7 +74,7 @@ fn failing_points_are_reported_not_fatal() {
     let r = sweep::run(&s, 1, None, None, false);
     assert_eq!(r.rows[0].status, "ok");
     assert!(r.rows[1].status.contains("motion.pitch_amplitude_deg"), "{}", r.rows[1].status);
-    assert!(r.rows[0].get("drift_multibody_deg_per_h").is_some());
+    assert!(r.rows[0].get("drift_deg_per_h").is_some());
 }
 
 fn assert_png(path: &std::path::Path) {
@@ -116,7 +116,7 @@ fn cli_writes_csv_json_and_plots() {
     assert!(st.success());
     let csv = std::fs::read_to_string(d1.join("sweep.csv")).unwrap();
     assert_eq!(csv.lines().count(), 3);
-    assert!(csv.starts_with("index,motion.roll_phase_deg,status,drift_multibody_deg_per_h"));
+    assert!(csv.starts_with("index,motion.roll_phase_deg,status,drift_deg_per_h"));
     assert_png(&d1.join("sweep-drift.png"));
     assert_svg(&d1.join("sweep-drift.svg"));
 
@@ -203,17 +203,17 @@ fn rows_carry_warnings_and_the_headline_numbers_of_the_run() {
     for (row, v) in r.rows.iter().zip(["1", "0.02"]) {
         let alone = common::run(&s.scenario(&[v.to_string()]).unwrap()).summary;
         assert_eq!(row.warnings, alone.head.warnings);
-        assert_eq!(row.get("tilt_mean_multibody_deg"), alone.tilt_mean_deg);
-        assert_eq!(row.get("tilt_mean_closed_form_deg"), alone.analytic.tilt_mean_deg);
-        assert_eq!(row.get("gimbal_error_mean_multibody_deg"), alone.gimbal_error_mean_deg);
+        assert_eq!(row.get("tilt_mean_deg"), alone.tilt_mean_deg);
+        assert_eq!(row.get("analytic.tilt_mean_deg"), alone.analytic.tilt_mean_deg);
+        assert_eq!(row.get("gimbal_error_mean_deg"), alone.gimbal_error_mean_deg);
         assert_eq!(
-            row.get("gimbal_error_amplitude_multibody_deg"),
+            row.get("gimbal_error_amplitude_deg"),
             alone.gimbal_error_amplitude_deg
         );
-        assert_eq!(row.get("velocity_estimate_multibody_m_s"), alone.velocity_estimate_m_s);
+        assert_eq!(row.get("velocity_estimate_m_s"), alone.velocity_estimate_m_s);
         assert!(
-            row.get("tilt_mean_multibody_deg").is_some()
-                && row.get("gimbal_error_mean_multibody_deg").is_some()
+            row.get("tilt_mean_deg").is_some()
+                && row.get("gimbal_error_mean_deg").is_some()
         );
     }
     let csv = r.csv();
@@ -221,14 +221,14 @@ fn rows_carry_warnings_and_the_headline_numbers_of_the_run() {
     assert_eq!(header.last(), Some(&"wall_time_s"), "wall time stays last");
     for col in [
         "warnings",
-        "tilt_mean_multibody_deg",
-        "gimbal_error_amplitude_closed_form_deg",
-        "velocity_estimate_multibody_m_s",
+        "tilt_mean_deg",
+        "analytic.gimbal_error_amplitude_deg",
+        "velocity_estimate_m_s",
     ] {
         assert!(header.contains(&col), "{col} in {header:?}");
     }
     assert!(csv.lines().nth(2).unwrap().contains("period"), "{csv}");
-    assert!(r.statistics.contains_key("tilt_mean_multibody_deg"));
+    assert!(r.statistics.contains_key("tilt_mean_deg"));
 }
 
 /// `rig` through the binary in `dir`.
@@ -278,8 +278,8 @@ fn resume_extends_a_sweep_keeping_finished_points() {
     for v in ["0", "90", "180"] {
         let (a, b) = (find(&more, v), find(&down, v));
         assert_eq!(
-            (a.wall_time_s, a.get("drift_multibody_deg_per_h")),
-            (b.wall_time_s, b.get("drift_multibody_deg_per_h")),
+            (a.wall_time_s, a.get("drift_deg_per_h")),
+            (b.wall_time_s, b.get("drift_deg_per_h")),
             "{v} ran again"
         );
     }

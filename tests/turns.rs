@@ -211,7 +211,7 @@ fn a_turn_sweep_reports_the_turn_drift() {
             .position(|h| *h == name)
             .unwrap_or_else(|| panic!("no column {name}: {header:?}"))
     };
-    let (mb, cf) = (col("turn_drift_multibody_deg_per_h"), col("turn_drift_closed_form_deg_per_h"));
+    let (mb, cf) = (col("turn.drift_deg_per_h"), col("turn.analytic.drift_deg_per_h"));
     let rows: Vec<Vec<f64>> = csv
         .lines()
         .skip(1)
@@ -235,7 +235,7 @@ fn a_turn_sweep_reports_the_turn_drift() {
         rows[1][1] / rows[0][1]
     );
     let j = read_json(&dir.join("sweep.json"));
-    assert_eq!(j["statistics"]["turn_drift_multibody_deg_per_h"]["n"], 2);
+    assert_eq!(j["statistics"]["turn.drift_deg_per_h"]["n"], 2);
 }
 
 /// The Schuler-tuned loop (integral, ε = 0) is not tilted by a turn: û = −Vr/g and the level

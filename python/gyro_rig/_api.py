@@ -100,31 +100,57 @@ class Sweep:
     Attributes:
         columns: dict of NumPy arrays, one per column of ``sweep.csv``: ``index``, the swept
             keys (floats when every value is a number, else strings), ``status``, the
-            instrument's outputs (the directional gyro's ``drift_multibody_deg_per_h``,
-            ``drift_simplified_deg_per_h``, ``drift_closed_form_deg_per_h``, …; the
-            gyro-compass's ``heading_error_deg``, ``analytic.heading_error_deg``, …; NaN where a
-            model gives none), ``steps`` and ``wall_time_s``.
+            instrument's outputs, named as its summary's fields: ``X`` multibody, ``analytic.X``
+            closed form, ``simplified.X`` simplified model (the directional gyro's
+            ``drift_deg_per_h``, ``simplified.drift_deg_per_h``, ``analytic.drift_deg_per_h``,
+            …; the gyro-compass's ``heading_error_deg``, ``analytic.heading_error_deg``, …; NaN
+            where a model gives none), ``steps`` and ``wall_time_s``. A column's old name
+            (the directional gyro's ``drift_multibody_deg_per_h``, …, docs/results.md) still
+            indexes it for one release, with a ``FutureWarning``; the DataFrame has the new
+            names only.
         table: the same columns as a pandas DataFrame when pandas is installed, else the dict.
-        statistics: per output over the ``ok`` points: ``mean``, ``std``, ``ci95``, ``n``.
+        statistics: per output over the ``ok`` points: ``mean``, ``std``, ``ci95``, ``n`` (an
+            old column name indexes it too, as ``columns``).
         partial: not every point finished (interrupted).
         result: the whole ``sweep.json`` object.
     """
 
     def __init__(self, result, outputs):
         self.result = result
-        self.statistics = result["statistics"]
+        renamed = dict(_native.renamed_columns(result.get("instrument")))
+        self.statistics = _Renamed(result["statistics"], renamed)
         self.partial = result["partial"]
-        self.columns = _columns(result, outputs)
+        self.columns = _Renamed(_columns(result, outputs), renamed)
         try:
             import pandas
         except ImportError:
             self.table = self.columns
         else:
-            self.table = pandas.DataFrame(self.columns)
+            self.table = pandas.DataFrame(dict(self.columns))
 
     def __repr__(self):
         keys = " × ".join(p["key"] for p in self.result["params"])
         return f"Sweep({self.result['scenario']!r} over {keys}, {len(self.result['rows'])} of {self.result['total_points']} points)"
+
+
+class _Renamed(dict):
+    """A dict of sweep columns (or their statistics) that answers a column's old name
+    (``_native.renamed_columns``) with the column, and a ``FutureWarning`` naming the new one."""
+
+    def __init__(self, items, renamed):
+        super().__init__(items)
+        self._renamed = renamed
+
+    def __missing__(self, key):
+        new = self._renamed.get(key)
+        if new is None or new not in self:
+            raise KeyError(key)
+        warnings.warn(
+            f"sweep column {key!r} is now {new!r}; the old name is read for one release only (docs/results.md#renamed-fields)",
+            FutureWarning,
+            stacklevel=2,
+        )
+        return self[new]
 
 
 def scenario_instrument(scenario):

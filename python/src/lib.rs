@@ -25,6 +25,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(run::analytic, m)?)?;
     m.add_function(wrap_pyfunction!(run::sweep, m)?)?;
     m.add_function(wrap_pyfunction!(run::parse_values, m)?)?;
+    m.add_function(wrap_pyfunction!(run::renamed_columns, m)?)?;
     m.add("ScenarioError", py.get_type::<errors::ScenarioError>())?;
     m.add("RigError", py.get_type::<errors::RigRunError>())?;
     m.add("rig_version", env!("CARGO_PKG_VERSION"))?;

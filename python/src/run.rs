@@ -200,6 +200,19 @@ pub fn sweep(
     Ok((serde_json::to_string(&r).expect("sweep serialises"), columns.join(",")))
 }
 
+/// The sweep columns an instrument renamed, (old, new) (`Part::renamed_columns`): what
+/// `gyro_rig.Sweep` still answers under the old name for one release. `instrument`: its name,
+/// `None` for the default one; an unknown name has none.
+#[pyfunction]
+#[pyo3(signature = (instrument))]
+pub fn renamed_columns(instrument: Option<&str>) -> Vec<(&'static str, &'static str)> {
+    let it = match instrument {
+        None => Some(gyro_rig::instruments::default()),
+        Some(name) => gyro_rig::instruments::named(name),
+    };
+    it.map_or_else(Vec::new, |it| it.part().renamed_columns.to_vec())
+}
+
 /// `tools::sweep::parse_values`: `start:stop:step` or a comma list, as `rig sweep --values`.
 #[pyfunction]
 pub fn parse_values(key: &str, spec: &str) -> PyResult<Vec<String>> {

@@ -105,8 +105,8 @@ def test_a_sweep_has_its_instruments_columns(tmp_path, instrument):
     sw = g.sweep(s, {key: [0, 90]}, jobs=2, out=tmp_path)
     header = (tmp_path / "sweep.csv").read_text().splitlines()[0].split(",")
     assert list(sw.columns) == [c for c in header if c != "warnings"]
-    measured = "heading_error_deg" if instrument == "gyrocompass" else "drift_multibody_deg_per_h"
-    other = "drift_multibody_deg_per_h" if instrument == "gyrocompass" else "heading_error_deg"
+    measured = "heading_error_deg" if instrument == "gyrocompass" else "drift_deg_per_h"
+    other = "drift_deg_per_h" if instrument == "gyrocompass" else "heading_error_deg"
     assert measured in sw.columns and other not in sw.columns
     rows = sw.result["rows"]
     assert all(r["status"] == "ok" for r in rows), rows

@@ -34,10 +34,18 @@ def test_sweep_equals_rig_sweep(tmp_path):
     assert sw.statistics == cli["statistics"]
     c = sw.columns
     assert np.array_equal(c["motion.roll_phase_deg"], [0.0, 90.0])
-    assert np.array_equal(c["drift_multibody_deg_per_h"], [r["drift_multibody_deg_per_h"] for r in cli["rows"]])
+    assert np.array_equal(c["drift_deg_per_h"], [r["drift_deg_per_h"] for r in cli["rows"]])
     assert list(c["status"]) == ["ok", "ok"]
     # pandas is installed in the test environment: a DataFrame of the same columns.
-    assert list(sw.table.columns) == list(c) and sw.table["drift_closed_form_deg_per_h"].tolist() == c["drift_closed_form_deg_per_h"].tolist()
+    assert list(sw.table.columns) == list(c) and sw.table["analytic.drift_deg_per_h"].tolist() == c["analytic.drift_deg_per_h"].tolist()
+    # The gyro's old column names still index the same arrays and statistics for one release,
+    # each with a FutureWarning naming the new name; an unknown name is still a KeyError.
+    with pytest.warns(FutureWarning, match="'drift_multibody_deg_per_h' is now 'drift_deg_per_h'"):
+        assert c["drift_multibody_deg_per_h"] is c["drift_deg_per_h"]
+    with pytest.warns(FutureWarning, match="analytic.tilt_amplitude_deg"):
+        assert sw.statistics["tilt_closed_form_deg"] == cli["statistics"]["analytic.tilt_amplitude_deg"]
+    with pytest.raises(KeyError):
+        c["drift_deg_per_hour"]
 
 
 def test_sweep_without_pandas_and_with_cli_values(monkeypatch):
@@ -46,7 +54,7 @@ def test_sweep_without_pandas_and_with_cli_values(monkeypatch):
     assert isinstance(sw.table, dict) and sw.table is sw.columns
     assert list(sw.columns["sensor.kind"]) == ["ideal", "pendulum", "ideal", "pendulum"]
     assert np.array_equal(sw.columns["motion.roll_phase_deg"], [0, 0, 90, 90])
-    assert sw.statistics["drift_multibody_deg_per_h"]["n"] == 4
+    assert sw.statistics["drift_deg_per_h"]["n"] == 4
 
 
 def test_a_bad_sweep_value_is_named_before_any_point_runs():

@@ -42,6 +42,19 @@ pub struct Part {
     /// What `rig sweep` prints per point: the title of its numbers and (header, column, width)
     /// of each.
     pub sweep_table: (&'static str, &'static [(&'static str, &'static str, usize)]),
+    /// Sweep columns renamed, (old, new): still read under the old name for one release — an
+    /// old `sweep.json` loads (`--resume`, `--merge`) with its columns renamed, Python's
+    /// `Sweep.columns` and `Sweep.statistics` answer the old key — each with a deprecation note
+    /// on stderr (docs/results.md#renamed-fields). Empty for an instrument that renamed none.
+    pub renamed_columns: &'static [(&'static str, &'static str)],
+}
+
+impl Part {
+    /// The current name of a sweep column given by its old name ([`Part::renamed_columns`]),
+    /// `None` when `name` is no old name.
+    pub fn renamed_column(&self, name: &str) -> Option<&'static str> {
+        self.renamed_columns.iter().find(|(old, _)| *old == name).map(|(_, new)| *new)
+    }
 }
 
 /// The headline number of an instrument.

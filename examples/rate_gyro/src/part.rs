@@ -149,4 +149,5 @@ pub const PART: Part = Part {
             ("ov. cf", "analytic.overshoot", 10),
         ],
     ),
+    renamed_columns: &[],
 };

@@ -94,9 +94,9 @@ pub const PART: Part = Part {
         label: "drift",
         unit: "deg/h",
         stem: "sweep-drift",
-        multibody: "drift_multibody_deg_per_h",
-        simplified: "drift_simplified_deg_per_h",
-        closed_form: "drift_closed_form_deg_per_h",
+        multibody: "drift_deg_per_h",
+        simplified: "simplified.drift_deg_per_h",
+        closed_form: "analytic.drift_deg_per_h",
         simplified_label: "simplified ODE",
     },
     runs_columns: &[
@@ -124,34 +124,58 @@ pub const PART: Part = Part {
     sweep_table: (
         "drift (deg/h)",
         &[
-            ("multibody", "drift_multibody_deg_per_h", 12),
-            ("simplified", "drift_simplified_deg_per_h", 12),
-            ("closed form", "drift_closed_form_deg_per_h", 12),
+            ("multibody", "drift_deg_per_h", 12),
+            ("simplified", "simplified.drift_deg_per_h", 12),
+            ("closed form", "analytic.drift_deg_per_h", 12),
         ],
     ),
+    renamed_columns: RENAMED_COLUMNS,
 };
 
 /// The columns of a sweep of the directional gyro: multibody, simplified and closed form of
 /// each quantity; the turn's only for a sweep of a turning vehicle.
 pub const SWEEP_COLUMNS: &[SweepColumn] = &[
-    SweepColumn::always("drift_multibody_deg_per_h"),
-    SweepColumn::always("drift_simplified_deg_per_h"),
-    SweepColumn::always("drift_closed_form_deg_per_h"),
-    SweepColumn::always("tilt_multibody_deg"),
-    SweepColumn::always("tilt_simplified_deg"),
-    SweepColumn::always("tilt_closed_form_deg"),
-    SweepColumn::always("azimuth_swing_multibody_deg"),
-    SweepColumn { name: "turn_drift_multibody_deg_per_h", when: Some(TURN) },
-    SweepColumn { name: "turn_drift_closed_form_deg_per_h", when: Some(TURN) },
-    SweepColumn::always("tilt_mean_multibody_deg"),
-    SweepColumn::always("tilt_mean_closed_form_deg"),
-    SweepColumn::always("gimbal_error_mean_multibody_deg"),
-    SweepColumn::always("gimbal_error_mean_closed_form_deg"),
-    SweepColumn::always("gimbal_error_amplitude_multibody_deg"),
-    SweepColumn::always("gimbal_error_amplitude_closed_form_deg"),
-    SweepColumn::always("velocity_estimate_multibody_m_s"),
-    SweepColumn::always("velocity_estimate_closed_form_m_s"),
+    SweepColumn::always("drift_deg_per_h"),
+    SweepColumn::always("simplified.drift_deg_per_h"),
+    SweepColumn::always("analytic.drift_deg_per_h"),
+    SweepColumn::always("tilt_amplitude_deg"),
+    SweepColumn::always("simplified.tilt_amplitude_deg"),
+    SweepColumn::always("analytic.tilt_amplitude_deg"),
+    SweepColumn::always("azimuth_swing_deg"),
+    SweepColumn { name: "turn.drift_deg_per_h", when: Some(TURN) },
+    SweepColumn { name: "turn.analytic.drift_deg_per_h", when: Some(TURN) },
+    SweepColumn::always("tilt_mean_deg"),
+    SweepColumn::always("analytic.tilt_mean_deg"),
+    SweepColumn::always("gimbal_error_mean_deg"),
+    SweepColumn::always("analytic.gimbal_error_mean_deg"),
+    SweepColumn::always("gimbal_error_amplitude_deg"),
+    SweepColumn::always("analytic.gimbal_error_amplitude_deg"),
+    SweepColumn::always("velocity_estimate_m_s"),
+    SweepColumn::always("analytic.velocity_estimate_m_s"),
 ];
 
 /// The column whose presence says that a sweep's vehicle turns.
-const TURN: &str = "turn_drift_closed_form_deg_per_h";
+const TURN: &str = "turn.analytic.drift_deg_per_h";
+
+/// The sweep columns as they were named before the one naming scheme (`X` multibody,
+/// `analytic.X` closed form, `simplified.X` simplified model, each `X` the summary's field):
+/// (old, new), read under the old name for one release (docs/results.md#renamed-fields).
+pub const RENAMED_COLUMNS: &[(&str, &str)] = &[
+    ("drift_multibody_deg_per_h", "drift_deg_per_h"),
+    ("drift_simplified_deg_per_h", "simplified.drift_deg_per_h"),
+    ("drift_closed_form_deg_per_h", "analytic.drift_deg_per_h"),
+    ("tilt_multibody_deg", "tilt_amplitude_deg"),
+    ("tilt_simplified_deg", "simplified.tilt_amplitude_deg"),
+    ("tilt_closed_form_deg", "analytic.tilt_amplitude_deg"),
+    ("azimuth_swing_multibody_deg", "azimuth_swing_deg"),
+    ("turn_drift_multibody_deg_per_h", "turn.drift_deg_per_h"),
+    ("turn_drift_closed_form_deg_per_h", "turn.analytic.drift_deg_per_h"),
+    ("tilt_mean_multibody_deg", "tilt_mean_deg"),
+    ("tilt_mean_closed_form_deg", "analytic.tilt_mean_deg"),
+    ("gimbal_error_mean_multibody_deg", "gimbal_error_mean_deg"),
+    ("gimbal_error_mean_closed_form_deg", "analytic.gimbal_error_mean_deg"),
+    ("gimbal_error_amplitude_multibody_deg", "gimbal_error_amplitude_deg"),
+    ("gimbal_error_amplitude_closed_form_deg", "analytic.gimbal_error_amplitude_deg"),
+    ("velocity_estimate_multibody_m_s", "velocity_estimate_m_s"),
+    ("velocity_estimate_closed_form_m_s", "analytic.velocity_estimate_m_s"),
+];

@@ -11,31 +11,31 @@ pub fn point(sc: &Scenario, o: &RunOptions) -> SweepPoint {
     let cf = compare::closed_form(sc);
     let ode = compare::simplified_row(sc);
     let mut values = vec![
-        ("drift_closed_form_deg_per_h", cf.drift_deg_per_h),
-        ("tilt_closed_form_deg", cf.tilt_amplitude_deg),
-        ("drift_simplified_deg_per_h", ode.drift_deg_per_h),
-        ("tilt_simplified_deg", ode.tilt_amplitude_deg),
+        ("analytic.drift_deg_per_h", cf.drift_deg_per_h),
+        ("analytic.tilt_amplitude_deg", cf.tilt_amplitude_deg),
+        ("simplified.drift_deg_per_h", ode.drift_deg_per_h),
+        ("simplified.tilt_amplitude_deg", ode.tilt_amplitude_deg),
     ];
     let run = pipeline::run(sc, o).map(|out| {
         let s = &out.summary;
         let a = &s.analytic;
         let finite = |x: f64| x.is_finite().then_some(x);
         values.extend([
-            ("drift_multibody_deg_per_h", s.drift_deg_per_h),
-            ("tilt_multibody_deg", s.tilt_amplitude_deg),
-            ("azimuth_swing_multibody_deg", s.azimuth_swing_deg),
-            ("tilt_mean_multibody_deg", s.tilt_mean_deg),
-            ("tilt_mean_closed_form_deg", a.tilt_mean_deg),
-            ("gimbal_error_mean_multibody_deg", s.gimbal_error_mean_deg),
-            ("gimbal_error_mean_closed_form_deg", finite(a.gimbal_error_mean_deg)),
-            ("gimbal_error_amplitude_multibody_deg", s.gimbal_error_amplitude_deg),
-            ("gimbal_error_amplitude_closed_form_deg", finite(a.gimbal_error_amplitude_deg)),
-            ("velocity_estimate_multibody_m_s", s.velocity_estimate_m_s),
-            ("velocity_estimate_closed_form_m_s", a.velocity_estimate_m_s),
+            ("drift_deg_per_h", s.drift_deg_per_h),
+            ("tilt_amplitude_deg", s.tilt_amplitude_deg),
+            ("azimuth_swing_deg", s.azimuth_swing_deg),
+            ("tilt_mean_deg", s.tilt_mean_deg),
+            ("analytic.tilt_mean_deg", a.tilt_mean_deg),
+            ("gimbal_error_mean_deg", s.gimbal_error_mean_deg),
+            ("analytic.gimbal_error_mean_deg", finite(a.gimbal_error_mean_deg)),
+            ("gimbal_error_amplitude_deg", s.gimbal_error_amplitude_deg),
+            ("analytic.gimbal_error_amplitude_deg", finite(a.gimbal_error_amplitude_deg)),
+            ("velocity_estimate_m_s", s.velocity_estimate_m_s),
+            ("analytic.velocity_estimate_m_s", a.velocity_estimate_m_s),
         ]);
         if let Some(t) = &s.turn {
-            values.push(("turn_drift_multibody_deg_per_h", t.drift_deg_per_h));
-            values.push(("turn_drift_closed_form_deg_per_h", t.analytic.drift_deg_per_h));
+            values.push(("turn.drift_deg_per_h", t.drift_deg_per_h));
+            values.push(("turn.analytic.drift_deg_per_h", t.analytic.drift_deg_per_h));
         }
         RunSummary::new(out.summary)
     });

@@ -169,6 +169,7 @@ pub const PART: Part = Part {
             ("period cf", "analytic.period_s", 10),
         ],
     ),
+    renamed_columns: &[],
 };
 
 /// A compass scenario set up for its closed forms: resolved, its plant (not stepped), its

@@ -179,6 +179,7 @@ pub const PART: Part = Part {
             ("erection cf", "analytic.erection_time_s", 12),
         ],
     ),
+    renamed_columns: &[],
 };
 
 /// The closed forms of a scenario, as a run of it gets them in its summary.

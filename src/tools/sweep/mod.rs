@@ -48,7 +48,7 @@ pub struct SweepResult {
     /// `--allow-partial`): rows with status `ok` or `diverged …` are done, the rest are not.
     #[serde(default)]
     pub partial: bool,
-    /// Per output over the rows with status `ok` (e.g. `drift_multibody_deg_per_h`): mean,
+    /// Per output over the rows with status `ok` (e.g. the directional gyro's `drift_deg_per_h`): mean,
     /// sample standard deviation and the Student-t 95% interval of the mean. Recomputed from
     /// the rows by [`SweepResult::merge`], in index order, so a merged sweep carries the same
     /// bits as one run in a single process.
@@ -90,8 +90,46 @@ impl SweepResult {
         let path = dir.join("sweep.json");
         let text = std::fs::read_to_string(&path)
             .map_err(|e| RigError::input(format!("{}: {e}", path.display())))?;
-        serde_json::from_str(&text)
-            .map_err(|e| RigError::input(format!("{}: not a sweep result: {e}", path.display())))
+        let sweep: SweepResult = serde_json::from_str(&text)
+            .map_err(|e| RigError::input(format!("{}: not a sweep result: {e}", path.display())))?;
+        Ok(sweep.with_current_names(&path))
+    }
+
+    /// The sweep with columns written under an old name ([`crate::instrument::Part::renamed_columns`])
+    /// renamed, in its rows and its statistics, and a deprecation note on stderr naming `path`
+    /// and the names; unchanged when it has none (values untouched: a renamed sweep carries the
+    /// same bits).
+    pub fn with_current_names(mut self, path: &Path) -> SweepResult {
+        let Some(part) = self.instrument().map(|it| it.part()) else { return self };
+        let mut renamed = std::collections::BTreeSet::new();
+        for row in &mut self.rows {
+            for (name, _) in &mut row.columns.0 {
+                if let Some(new) = part.renamed_column(name) {
+                    renamed.insert(format!("{name} → {new}"));
+                    *name = new.to_string();
+                }
+            }
+        }
+        let statistics = std::mem::take(&mut self.statistics);
+        self.statistics = statistics
+            .into_iter()
+            .map(|(name, s)| match part.renamed_column(&name) {
+                Some(new) => {
+                    renamed.insert(format!("{name} → {new}"));
+                    (new.to_string(), s)
+                }
+                None => (name, s),
+            })
+            .collect();
+        if !renamed.is_empty() {
+            eprintln!(
+                "note: {}: read its columns under their new names ({}); the old names are read \
+                 for one release only (docs/results.md#renamed-fields)",
+                path.display(),
+                renamed.into_iter().collect::<Vec<_>>().join(", ")
+            );
+        }
+        self
     }
 
     /// The spec that produced this result (for plots after a merge).
@@ -111,13 +149,13 @@ mod tests {
 
     fn row(index: usize, drift: Option<f64>, status: &str) -> Row {
         let cols = [
-            ("drift_multibody_deg_per_h", drift),
-            ("drift_simplified_deg_per_h", drift.map(|d| d * 1.01)),
-            ("drift_closed_form_deg_per_h", Some(-5.2)),
-            ("tilt_multibody_deg", drift.map(|d| d.abs().sqrt())),
-            ("tilt_simplified_deg", None),
-            ("tilt_closed_form_deg", Some(0.058)),
-            ("azimuth_swing_multibody_deg", drift.map(|d| d / 3.0)),
+            ("drift_deg_per_h", drift),
+            ("simplified.drift_deg_per_h", drift.map(|d| d * 1.01)),
+            ("analytic.drift_deg_per_h", Some(-5.2)),
+            ("tilt_amplitude_deg", drift.map(|d| d.abs().sqrt())),
+            ("simplified.tilt_amplitude_deg", None),
+            ("analytic.tilt_amplitude_deg", Some(0.058)),
+            ("azimuth_swing_deg", drift.map(|d| d / 3.0)),
         ];
         Row {
             index,
@@ -151,10 +189,10 @@ mod tests {
         let rows: Vec<Row> = (0..2000)
             .map(|i| {
                 let mut r = row(i, Some(20.0 * u(next()) - 10.0), "ok");
-                set(&mut r, "drift_simplified_deg_per_h", 20.0 * u(next()) - 10.0);
-                set(&mut r, "drift_closed_form_deg_per_h", -u(next()) * 1e-3);
-                set(&mut r, "tilt_multibody_deg", u(next()) * 1e-5);
-                set(&mut r, "azimuth_swing_multibody_deg", u(next()) * 0.1);
+                set(&mut r, "simplified.drift_deg_per_h", 20.0 * u(next()) - 10.0);
+                set(&mut r, "analytic.drift_deg_per_h", -u(next()) * 1e-3);
+                set(&mut r, "tilt_amplitude_deg", u(next()) * 1e-5);
+                set(&mut r, "azimuth_swing_deg", u(next()) * 0.1);
                 let w = f64::from_bits(next()).abs();
                 r.wall_time_s = if w.is_finite() { w } else { 0.5 };
                 r
@@ -175,7 +213,7 @@ mod tests {
             serde_json::from_str(&serde_json::to_string_pretty(&sweep).unwrap()).unwrap();
         assert_eq!(back.csv(), sweep.csv());
         for (a, b) in back.rows.iter().zip(&sweep.rows) {
-            for c in ["drift_multibody_deg_per_h", "tilt_multibody_deg"] {
+            for c in ["drift_deg_per_h", "tilt_amplitude_deg"] {
                 assert_eq!(a.get(c).map(f64::to_bits), b.get(c).map(f64::to_bits));
             }
         }
@@ -183,5 +221,50 @@ mod tests {
             serde_json::to_string(&back.statistics).unwrap(),
             serde_json::to_string(&sweep.statistics).unwrap()
         );
+    }
+
+    /// A sweep written under the directional gyro's old column names reads back under the new
+    /// ones, every value and statistic the same bits, and a sweep under the new names as it is.
+    #[test]
+    fn an_old_sweep_reads_under_the_new_names() {
+        let rows: Vec<Row> = (0..3).map(|i| row(i, Some(-5.0 - 0.1 * i as f64), "ok")).collect();
+        let new = SweepResult {
+            scenario: "s".into(),
+            base_toml: String::new(),
+            base_sets: Vec::new(),
+            params: vec![Param { key: "k".into(), values: Vec::new() }],
+            total_points: rows.len(),
+            statistics: statistics(&rows),
+            rows,
+            partial: false,
+            instrument: None,
+        };
+        let part = new.instrument().expect("the default instrument").part();
+        let mut old = new.clone();
+        for r in &mut old.rows {
+            for (name, _) in &mut r.columns.0 {
+                let was = part.renamed_columns.iter().find(|(_, n)| n == name).expect("renamed");
+                *name = was.0.to_string();
+            }
+        }
+        old.statistics = old
+            .statistics
+            .into_iter()
+            .map(|(k, s)| {
+                (part.renamed_columns.iter().find(|(_, n)| *n == k).expect("renamed").0.into(), s)
+            })
+            .collect();
+        assert!(old.rows[0].get("drift_multibody_deg_per_h").is_some());
+        let dir = std::env::temp_dir().join(format!("rig-old-sweep-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::write(dir.join("sweep.json"), serde_json::to_string(&old).unwrap()).unwrap();
+        let back = SweepResult::read(&dir).unwrap();
+        std::fs::remove_dir_all(&dir).unwrap();
+        assert_eq!(back.csv(), new.csv());
+        assert_eq!(
+            serde_json::to_string(&back.statistics).unwrap(),
+            serde_json::to_string(&new.statistics).unwrap()
+        );
+        assert_eq!(new.clone().with_current_names(Path::new("new")), new);
     }
 }

@@ -181,11 +181,11 @@ mod tests {
 
     fn row(index: usize, drift: Option<f64>, status: &str) -> Row {
         let cols = [
-            ("drift_multibody_deg_per_h", drift),
-            ("drift_simplified_deg_per_h", drift.map(|d| d * 1.01)),
-            ("drift_closed_form_deg_per_h", Some(-5.2)),
-            ("tilt_multibody_deg", drift.map(|d| d.abs().sqrt())),
-            ("tilt_simplified_deg", None),
+            ("drift_deg_per_h", drift),
+            ("simplified.drift_deg_per_h", drift.map(|d| d * 1.01)),
+            ("analytic.drift_deg_per_h", Some(-5.2)),
+            ("tilt_amplitude_deg", drift.map(|d| d.abs().sqrt())),
+            ("simplified.tilt_amplitude_deg", None),
         ];
         Row {
             index,
@@ -207,8 +207,8 @@ mod tests {
             row(2, Some(-5.5), "ok"),
         ];
         let st = statistics(&rows);
-        assert_eq!(st["drift_multibody_deg_per_h"].n, 2);
-        assert_eq!(st["drift_multibody_deg_per_h"].mean, -5.25);
-        assert!(!st.contains_key("tilt_simplified_deg"));
+        assert_eq!(st["drift_deg_per_h"].n, 2);
+        assert_eq!(st["drift_deg_per_h"].mean, -5.25);
+        assert!(!st.contains_key("simplified.tilt_amplitude_deg"));
     }
 }
