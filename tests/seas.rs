@@ -271,8 +271,7 @@ fn sea_state_seeds_give_statistics_next_to_the_cross_spectrum() {
     let cf = &r.statistics["analytic.drift_deg_per_h"];
     assert_eq!((mb.n, cf.n), (3, 3));
     assert_eq!(cf.std, Some(0.0), "closed form independent of the phases");
-    let drifts: Vec<f64> =
-        r.rows.iter().map(|row| row.get("drift_deg_per_h").unwrap()).collect();
+    let drifts: Vec<f64> = r.rows.iter().map(|row| row.get("drift_deg_per_h").unwrap()).collect();
     assert!(drifts.windows(2).any(|w| w[0] != w[1]), "seeds give different seas: {drifts:?}");
     println!("seeds: {drifts:?}, mean {:.4} ± {:?}, closed form {:.4}", mb.mean, mb.ci95, cf.mean);
     assert!(rel(mb.mean, cf.mean) < 5e-3, "multibody mean {} against {}", mb.mean, cf.mean);

@@ -206,15 +206,9 @@ fn rows_carry_warnings_and_the_headline_numbers_of_the_run() {
         assert_eq!(row.get("tilt_mean_deg"), alone.tilt_mean_deg);
         assert_eq!(row.get("analytic.tilt_mean_deg"), alone.analytic.tilt_mean_deg);
         assert_eq!(row.get("gimbal_error_mean_deg"), alone.gimbal_error_mean_deg);
-        assert_eq!(
-            row.get("gimbal_error_amplitude_deg"),
-            alone.gimbal_error_amplitude_deg
-        );
+        assert_eq!(row.get("gimbal_error_amplitude_deg"), alone.gimbal_error_amplitude_deg);
         assert_eq!(row.get("velocity_estimate_m_s"), alone.velocity_estimate_m_s);
-        assert!(
-            row.get("tilt_mean_deg").is_some()
-                && row.get("gimbal_error_mean_deg").is_some()
-        );
+        assert!(row.get("tilt_mean_deg").is_some() && row.get("gimbal_error_mean_deg").is_some());
     }
     let csv = r.csv();
     let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();

@@ -21,8 +21,9 @@ pub struct Cli {
 #[allow(rustdoc::invalid_html_tags)]
 #[derive(Subcommand)]
 pub enum Command {
-    /// Run a scenario: the paper's case for --mode, or --scenario FILE|NAME; kept in the run history
-    /// (OUT/NAME/<time>-<hash>/, OUT/NAME/latest) unless --out.
+    /// Run a scenario of any instrument: --scenario FILE|NAME, --instrument NAME (its reference case), or
+    /// the directional gyro's paper case for --mode; kept in the run history (OUT/NAME/<time>-<hash>/,
+    /// OUT/NAME/latest) unless --out.
     Run {
         #[command(flatten)]
         which: ScenarioArgs,
@@ -62,7 +63,7 @@ pub enum Command {
     /// List the built-in scenarios (usable as --scenario NAME anywhere, also by an installed rig).
     Scenarios,
     /// Run a scenario with an outside controller: lock-step over TCP (docs/lockstep.md); kept in the run
-    /// history as `rig run` does, unless --out.
+    /// history as `rig run` does, unless --out. An instrument without a controller interface refuses, saying why.
     Serve {
         #[command(flatten)]
         which: ScenarioArgs,
@@ -74,7 +75,8 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
-    /// Pack a scenario as an FMI 2.0 co-simulation FMU (docs/fmu.md).
+    /// Pack a scenario as an FMI 2.0 co-simulation FMU (docs/fmu.md); an instrument without a controller
+    /// interface refuses, saying why.
     Fmu {
         #[command(flatten)]
         which: ScenarioArgs,
@@ -82,7 +84,8 @@ pub enum Command {
         #[arg(long, value_name = "NAME.fmu")]
         out: Option<PathBuf>,
     },
-    /// Benchmark the rig against the bare MuJoCo step.
+    /// Benchmark an instrument's rig loop against the bare MuJoCo step of its model; an instrument without a
+    /// bench refuses, saying why.
     Bench {
         /// Scenario to time (default: the built-in paper-positional-phase0).
         #[command(flatten)]
@@ -111,7 +114,8 @@ pub enum Command {
         #[arg(long, value_name = "S")]
         speedup_duration_s: Option<f64>,
     },
-    /// Closed form, simplified equations and multibody side by side (--run: a finished run's multibody numbers).
+    /// The scenario instrument's closed form, simplified equations and multibody side by side (--run: a
+    /// finished run's multibody numbers).
     Compare {
         #[command(flatten)]
         which: ScenarioArgs,
@@ -122,7 +126,8 @@ pub enum Command {
         /// Root of the run history (for --run NAME).
         #[arg(long, value_name = "RUNS_DIR", default_value = "out", value_hint = clap::ValueHint::DirPath)]
         runs_dir: PathBuf,
-        /// One JSON object with keys closed_form, simplified, multibody.
+        /// One JSON object with keys closed_form, simplified, multibody (each the instrument's quantities by its
+        /// summary's names).
         #[arg(long)]
         json: bool,
     },
@@ -135,7 +140,8 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
-    /// Sweep one or two scenario keys: multibody, simplified and closed form at every point.
+    /// Sweep one or two scenario keys of any instrument: its multibody, simplified and closed-form numbers at
+    /// every point (columns X, simplified.X, analytic.X).
     Sweep(SweepArgs),
     /// Test programmes: named tests with limits, run over the cores, and a report.
     Programme(crate::programme::cli::ProgrammeArgs),

@@ -43,7 +43,7 @@ pub struct Part {
     /// of each.
     pub sweep_table: (&'static str, &'static [(&'static str, &'static str, usize)]),
     /// Sweep columns renamed, (old, new): still read under the old name for one release — an
-    /// old `sweep.json` loads (`--resume`, `--merge`) with its columns renamed, Python's
+    /// old `sweep.json` loads (`rig sweep --resume`, `rig sweep merge`) with its columns renamed, Python's
     /// `Sweep.columns` and `Sweep.statistics` answer the old key — each with a deprecation note
     /// on stderr (docs/results.md#renamed-fields). Empty for an instrument that renamed none.
     pub renamed_columns: &'static [(&'static str, &'static str)],
