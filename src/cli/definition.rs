@@ -207,9 +207,13 @@ pub struct SweepArgs {
     /// Run only every N-th point, starting at the I-th (1-based): I/N.
     #[arg(long)]
     pub shard: Option<String>,
-    /// Output directory for sweep.csv, sweep.json and the plots.
-    #[arg(long, default_value = "out/sweep", value_hint = clap::ValueHint::DirPath)]
-    pub out: PathBuf,
+    /// Output directory for sweep.csv, sweep.json and the plots (default: a new directory of the
+    /// history, RUNS_DIR/sweep-NAME/<time>-<hash>/, NAME the base scenario's; with --resume its latest).
+    #[arg(long, value_hint = clap::ValueHint::DirPath)]
+    pub out: Option<PathBuf>,
+    /// Root of the history a sweep without --out is kept in.
+    #[arg(long, value_name = "RUNS_DIR", default_value = "out", conflicts_with = "out", value_hint = clap::ValueHint::DirPath)]
+    pub runs_dir: PathBuf,
     /// Also write a rerun recording for every point (in OUT/points/).
     #[arg(long)]
     pub record: bool,
@@ -221,7 +225,7 @@ pub struct SweepArgs {
     #[arg(long)]
     pub resume: bool,
     /// Replace a different sweep's results in --out.
-    #[arg(long)]
+    #[arg(long, requires = "out")]
     pub force: bool,
 }
 
@@ -232,9 +236,13 @@ pub enum SweepCommand {
         /// Shard directories, each holding a sweep.json of the same sweep.
         #[arg(required = true, value_hint = clap::ValueHint::DirPath)]
         dirs: Vec<PathBuf>,
-        /// Output directory for the merged sweep.csv, sweep.json and plots.
-        #[arg(long, default_value = "out/sweep", value_hint = clap::ValueHint::DirPath)]
-        out: PathBuf,
+        /// Output directory for the merged sweep.csv, sweep.json and plots (default: a new directory of
+        /// the history, RUNS_DIR/sweep-NAME/<time>-<hash>/).
+        #[arg(long, value_hint = clap::ValueHint::DirPath)]
+        out: Option<PathBuf>,
+        /// Root of the history the merged sweep is kept in without --out.
+        #[arg(long, value_name = "RUNS_DIR", default_value = "out", conflicts_with = "out", value_hint = clap::ValueHint::DirPath)]
+        runs_dir: PathBuf,
         /// Write the merged result even when points are missing (it is marked partial).
         #[arg(long)]
         allow_partial: bool,

@@ -125,8 +125,64 @@ pub fn latest(name_dir: &Path) -> Option<PathBuf> {
     dir.is_dir().then_some(dir)
 }
 
+/// What a directory of the history holds: a run (its summary `<name>.json`), a sweep
+/// (`sweep.json`) or a programme run (`results.json`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    Run,
+    Sweep,
+    Programme,
+}
+
+impl Kind {
+    /// Its name in `rig runs`' kind column.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Kind::Run => "run",
+            Kind::Sweep => "sweep",
+            Kind::Programme => "programme",
+        }
+    }
+
+    /// The file that says what a directory of this kind holds, for entries named `name`.
+    pub fn record(self, name: &str) -> String {
+        match self {
+            Kind::Run => format!("{name}.json"),
+            Kind::Sweep => "sweep.json".into(),
+            Kind::Programme => "results.json".into(),
+        }
+    }
+}
+
+/// What `dir` (an entry of `<root>/<name>/`) holds, if it is one of the history's.
+pub fn kind_of(dir: &Path, name: &str) -> Option<Kind> {
+    [Kind::Run, Kind::Sweep, Kind::Programme]
+        .into_iter()
+        .find(|k| dir.join(k.record(name)).is_file())
+}
+
+/// The name a sweep of scenario `scenario` has in the history (`sweep-<scenario>`): its own
+/// entry, so that its `latest` is never a run's.
+pub fn sweep_name(scenario: &str) -> String {
+    format!("sweep-{scenario}")
+}
+
+/// The name a run of programme `programme` has in the history (`programme-<programme>`).
+pub fn programme_name(programme: &str) -> String {
+    format!("programme-{programme}")
+}
+
+/// The directory a sweep or a programme run named `name` writes into when given no `--out`:
+/// with `resume`, the newest of `<root>/<name>/` when there is one (its `latest`), else a new
+/// one, `<root>/<name>/<stamp>-<hash>` ([`new_run_dir`]); `hash` is of what it runs.
+pub fn job_dir(root: &Path, name: &str, hash: &str, resume: bool) -> PathBuf {
+    let newest = if resume { latest(&root.join(name)) } else { None };
+    newest.unwrap_or_else(|| new_run_dir(root, name, hash))
+}
+
 /// The run directories of `<name_dir>`, oldest first (their names start with the UTC time);
-/// only directories that hold the summary `<name>.json`.
+/// only directories that hold a run's summary `<name>.json`, a sweep's or a programme's record
+/// ([`kind_of`]).
 pub fn runs_of(name_dir: &Path) -> Vec<PathBuf> {
     let Some(name) = name_dir.file_name().map(|n| n.to_string_lossy().into_owned()) else {
         return Vec::new();
@@ -138,7 +194,7 @@ pub fn runs_of(name_dir: &Path) -> Vec<PathBuf> {
         .flatten()
         .filter(|e| e.file_name() != LATEST && e.file_type().is_ok_and(|t| t.is_dir()))
         .map(|e| e.path())
-        .filter(|p| p.join(format!("{name}.json")).is_file())
+        .filter(|p| kind_of(p, &name).is_some())
         .collect();
     dirs.sort();
     dirs
@@ -189,7 +245,8 @@ pub fn remove_stale(
 
 /// The summary file a run reference names, for `rig diff` and `rig compare --run`:
 /// - a summary file (`DIR/NAME.json`);
-/// - a run directory (the one `NAME.json` in it that holds a run summary);
+/// - a run directory (the one `NAME.json` in it that holds a run summary; a sweep's
+///   `sweep.json`, a programme's `results.json`);
 /// - `NAME` (the newest run of that scenario under `root`) or `NAME~K` (the K-th before it);
 /// - `NAME/RUN` (a run directory under `root/NAME`).
 pub fn resolve(reference: &str, root: &Path) -> Result<PathBuf, RigError> {
@@ -231,8 +288,15 @@ pub fn resolve(reference: &str, root: &Path) -> Result<PathBuf, RigError> {
     )))
 }
 
-/// The one run summary in a directory (a `*.json` file with a `provenance` block).
+/// The one run summary in a directory (a `*.json` file with a `provenance` block), or a
+/// sweep's `sweep.json` or a programme's `results.json` when the directory holds one.
 fn summary_in(dir: &Path) -> Result<PathBuf, RigError> {
+    for k in [Kind::Sweep, Kind::Programme] {
+        let record = dir.join(k.record(""));
+        if record.is_file() {
+            return Ok(record);
+        }
+    }
     let bad = |m: String| RigError::input(format!("{}: {m}", dir.display()));
     let mut found: Vec<PathBuf> = std::fs::read_dir(dir)
         .map_err(|e| bad(e.to_string()))?

@@ -2,6 +2,7 @@
 //! dispatches here).
 
 use super::criteria::Outcome;
+use super::estimate::duration_text;
 use super::report::{criterion_limit, limit_text, margin_text, value_text};
 use super::results::{self, ProgrammeResult};
 use super::runner::{self, Plan, Settings};
@@ -36,9 +37,16 @@ pub enum ProgrammeCommand {
         /// Replace a different programme's results in --out.
         #[arg(long)]
         force: bool,
-        /// Output directory (default: out/programme-NAME).
+        /// Output directory (default: a new directory of the history, RUNS_DIR/programme-NAME/<time>-<hash>/,
+        /// the hash of the programme file; with --resume its latest).
         #[arg(long)]
         out: Option<PathBuf>,
+        /// Root of the history a programme run without --out is kept in.
+        #[arg(long, value_name = "RUNS_DIR", default_value = "out", conflicts_with = "out")]
+        runs_dir: PathBuf,
+        /// Print each test's estimated CPU and wall time and run nothing.
+        #[arg(long)]
+        dry_run: bool,
     },
     /// Join shard directories of one programme into one report.
     Merge {
@@ -51,22 +59,43 @@ pub enum ProgrammeCommand {
         #[arg(long)]
         allow_partial: bool,
     },
-    /// Print a programme's tests, their runs and their limits, and check the file.
+    /// Print a programme's tests, their runs, their limits and each test's estimated CPU and wall
+    /// time, and check the file.
     List {
         /// The programme file (TOML).
         file: PathBuf,
+        /// Worker threads the wall-time estimate assumes (default: all cores).
+        #[arg(long)]
+        jobs: Option<usize>,
     },
 }
 
 /// Runs the subcommand; the exit code (docs/cli.md#exit-codes).
 pub fn main(a: ProgrammeArgs) -> Result<i32, RigError> {
     match a.command {
-        ProgrammeCommand::Run { file, jobs, shard, resume, force, out } => {
-            run(&file, jobs, shard.as_deref(), resume, force, out)
+        ProgrammeCommand::Run { file, jobs, shard, resume, force, out, runs_dir, dry_run } => {
+            if dry_run {
+                return list(&file, jobs);
+            }
+            run(
+                &file,
+                jobs,
+                shard.as_deref(),
+                resume,
+                force,
+                out.map_or_else(|| Target::History(runs_dir), Target::Dir),
+            )
         }
         ProgrammeCommand::Merge { dirs, out, allow_partial } => merge(&dirs, &out, allow_partial),
-        ProgrammeCommand::List { file } => list(&file),
+        ProgrammeCommand::List { file, jobs } => list(&file, jobs),
     }
+}
+
+/// Where a programme run writes: exactly `--out DIR`, or a directory of the history under
+/// RUNS_DIR.
+enum Target {
+    Dir(PathBuf),
+    History(PathBuf),
 }
 
 fn run(
@@ -75,7 +104,7 @@ fn run(
     shard: Option<&str>,
     resume: bool,
     force: bool,
-    out: Option<PathBuf>,
+    target: Target,
 ) -> Result<i32, RigError> {
     let programme = Programme::load(file)?;
     let shard = shard.map(crate::tools::sweep::parse_shard).transpose()?;
@@ -84,7 +113,15 @@ fn run(
     if jobs == 0 {
         return Err(RigError::input("--jobs 0: need at least one worker thread"));
     }
-    let out = out.unwrap_or_else(|| PathBuf::from(format!("out/programme-{}", programme.name)));
+    let (out, kept) = match target {
+        Target::Dir(dir) => (dir, false),
+        Target::History(root) => {
+            let text = std::fs::read(file).unwrap_or_default();
+            let hash = format!("{:016x}", crate::base::hash::fnv1a64(&text));
+            let name = crate::output::history::programme_name(&programme.name);
+            (crate::output::history::job_dir(&root, &name, &hash, resume), true)
+        }
+    };
     let plan = Plan::new(programme)?;
     crate::output::files::prepare_dir(&out).map_err(|e| match e {
         RigError::Input(m) => RigError::input(format!("--out: {m}")),
@@ -95,6 +132,9 @@ fn run(
     let (runs, session) = runner::run(&plan, &out, &settings)?;
     let result = results::evaluate(&plan, &runs, shard, Some(session));
     super::write::all(&out, &plan, &runs, &result)?;
+    if kept && let Some(note) = crate::output::history::set_latest(&out)? {
+        eprintln!("rig: {note}");
+    }
     print(&result, &out);
     if let Some(sig) = interrupt::requested() {
         eprintln!(
@@ -132,8 +172,14 @@ fn merge(dirs: &[PathBuf], out: &Path, allow_partial: bool) -> Result<i32, RigEr
     Ok(result.exit_code)
 }
 
-fn list(file: &Path) -> Result<i32, RigError> {
+fn list(file: &Path, jobs: Option<usize>) -> Result<i32, RigError> {
     let p = Programme::load(file)?;
+    let jobs =
+        jobs.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1));
+    if jobs == 0 {
+        return Err(RigError::input("--jobs 0: need at least one worker thread"));
+    }
+    let mut total = (0.0, 0.0f64);
     println!(
         "programme {} ({}): {} tests, {} runs",
         p.name,
@@ -160,6 +206,16 @@ fn list(file: &Path) -> Result<i32, RigError> {
         for par in &t.params {
             println!("    over {}: {}", par.key, par.values.join(", "));
         }
+        let e = super::estimate::test(t)?;
+        println!(
+            "    estimated: {:.3e} steps at {:.0} steps per CPU second measured now: CPU {}, wall {} on {jobs} thread{}",
+            e.steps,
+            e.steps_per_s,
+            duration_text(e.cpu_s),
+            duration_text(e.wall_s(jobs)),
+            if jobs == 1 { "" } else { "s" }
+        );
+        total = (total.0 + e.cpu_s, total.1.max(e.longest_s));
         for c in &t.criteria {
             let src = c.source.map(|s| s.as_str()).unwrap_or("source not stated");
             println!(
@@ -173,6 +229,14 @@ fn list(file: &Path) -> Result<i32, RigError> {
             }
         }
     }
+    // The runs of all tests share one work queue over the threads.
+    println!(
+        "\nestimated in all: CPU {}, wall {} on {jobs} thread{} (each test's step rate measured by a calibration run of its first scenario, {} s of CPU; a thread a core)",
+        duration_text(total.0),
+        duration_text((total.0 / jobs as f64).max(total.1)),
+        if jobs == 1 { "" } else { "s" },
+        super::estimate::CALIBRATION_CPU_S
+    );
     Ok(0)
 }
 

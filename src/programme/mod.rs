@@ -4,6 +4,7 @@
 
 pub mod cli;
 pub mod criteria;
+pub mod estimate;
 pub mod html;
 pub mod junit;
 pub mod parse;

@@ -12,7 +12,8 @@ pub fn runs_cmd(name: Option<&str>, runs_dir: &std::path::Path) -> Result<i32, R
 /// `rig diff RUN_A RUN_B`.
 pub fn diff_cmd(a: &str, b: &str, runs_dir: &std::path::Path) -> Result<i32, RigError> {
     let (pa, pb) = (history::resolve(a, runs_dir)?, history::resolve(b, runs_dir)?);
-    let (va, vb) = (history::read_summary(&pa)?, history::read_summary(&pb)?);
+    let read = |p: &std::path::Path| history::read_summary(p).map(crate::tools::runs::comparable);
+    let (va, vb) = (read(&pa)?, read(&pb)?);
     print!(
         "{}",
         crate::tools::runs::diff(&pa.display().to_string(), &va, &pb.display().to_string(), &vb)

@@ -7,19 +7,23 @@ use crate::base::interrupt;
 use crate::cli::commands::exit::check_out_dir;
 use crate::cli::definition::{SweepArgs, SweepCommand};
 use crate::config::source::Source;
+use crate::output::history;
 use crate::output::table::{NA, num};
 use crate::tools::sweep::{self, Param, SweepResult, SweepSpec};
 
 pub fn sweep_cmd(a: SweepArgs) -> Result<i32, RigError> {
-    if let Some(SweepCommand::Merge { dirs, out, allow_partial }) = a.command {
+    if let Some(SweepCommand::Merge { dirs, out, runs_dir, allow_partial }) = a.command {
         let parts = dirs
             .iter()
             .map(|d| Ok((d.display().to_string(), SweepResult::read(d)?)))
             .collect::<Result<Vec<_>, RigError>>()?;
         let merged = sweep::merge_named(parts, allow_partial)?;
+        let spec = merged.spec();
+        let (out, kept) = target(out.as_deref(), &runs_dir, &merged.scenario, &spec, false);
         check_out_dir("sweep merge --out", &out)?;
-        merged.write(&out, &merged.spec())?;
+        merged.write(&out, &spec)?;
         print_sweep(&merged, a.json);
+        written(&out, kept, a.json)?;
         return Ok(0);
     }
     let src = Source::choose(a.which.mode.as_deref(), a.which.scenario.as_deref(), None)?;
@@ -43,7 +47,8 @@ pub fn sweep_cmd(a: SweepArgs) -> Result<i32, RigError> {
         .map(|s| crate::config::source::resolved_set(s))
         .collect();
     let spec = SweepSpec { base_toml: src.resolved_text()?, origin: src.origin, base_sets, params };
-    spec.check()?;
+    let base = spec.check()?;
+    let (out, kept) = target(a.out.as_deref(), &a.runs_dir, &base.name, &spec, a.resume);
     let shard = a.shard.as_deref().map(sweep::parse_shard).transpose()?;
     let jobs = a
         .jobs
@@ -52,26 +57,79 @@ pub fn sweep_cmd(a: SweepArgs) -> Result<i32, RigError> {
         return Err(RigError::input("--jobs 0: need at least one worker thread"));
     }
     let done = if a.resume {
-        resumable(&a.out, &spec)?
+        resumable(&out, &spec)?
     } else {
-        not_a_different_sweep(&a.out, &spec, a.force)?
+        not_a_different_sweep(&out, &spec, a.force)?
     };
-    check_out_dir("--out", &a.out)?;
+    check_out_dir("--out", &out)?;
     interrupt::install()?;
-    let points_dir = a.out.join("points");
+    let points_dir = out.join("points");
     let settings = sweep::Settings {
         jobs,
         shard,
         record_dir: a.record.then_some(points_dir.as_path()),
         progress: !a.json,
         done,
-        checkpoint: Some(&a.out),
+        checkpoint: Some(&out),
         monitor: None,
     };
     let result = sweep::run_with(&spec, &settings);
-    result.write(&a.out, &spec)?;
+    result.write(&out, &spec)?;
     print_sweep(&result, a.json);
-    Ok(sweep_exit(&result, &a.out))
+    written(&out, kept, a.json)?;
+    Ok(sweep_exit(&result, &out))
+}
+
+/// Where a sweep of scenario `name` writes: `--out DIR`, else a directory of the history under
+/// `runs_dir` (`sweep-NAME/<time>-<hash>/`, the hash of what it sweeps; with `resume` the
+/// newest), and whether it is the history's.
+fn target(
+    out: Option<&std::path::Path>,
+    runs_dir: &std::path::Path,
+    name: &str,
+    spec: &SweepSpec,
+    resume: bool,
+) -> (std::path::PathBuf, bool) {
+    if let Some(dir) = out {
+        return (dir.to_path_buf(), false);
+    }
+    let what = serde_json::to_string(&(&spec.base_toml, &spec.base_sets, &spec.params))
+        .expect("a sweep's spec serialises");
+    let hash = format!("{:016x}", crate::base::hash::fnv1a64(what.as_bytes()));
+    (history::job_dir(runs_dir, &history::sweep_name(name), &hash, resume), true)
+}
+
+/// After a sweep wrote into `out`: the history's `latest` pointed at it (when `kept` there),
+/// and (without `--json`) where everything is, on stdout.
+fn written(out: &std::path::Path, kept: bool, json: bool) -> Result<(), RigError> {
+    if kept && let Some(note) = history::set_latest(out)? {
+        eprintln!("rig: {note}");
+    }
+    if json {
+        return Ok(());
+    }
+    let files: Vec<String> = std::fs::read_dir(out)
+        .map(|d| {
+            let mut f: Vec<String> = d
+                .flatten()
+                .map(|e| e.path())
+                .filter(|p| p.is_file() || p.ends_with("points"))
+                .filter(|p| !p.file_name().is_some_and(|n| n.to_string_lossy().starts_with('.')))
+                .map(|p| p.display().to_string())
+                .collect();
+            f.sort();
+            f
+        })
+        .unwrap_or_default();
+    println!("files {}", files.join(", "));
+    if kept {
+        println!(
+            "sweep {} (latest: {})",
+            out.display(),
+            out.with_file_name(history::LATEST).display()
+        );
+    }
+    Ok(())
 }
 
 /// Exit code and stderr lines of a sweep that ran: 130/143 when interrupted, 3 when points
