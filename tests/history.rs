@@ -155,3 +155,75 @@ fn a_rerun_into_out_leaves_no_file_of_the_earlier_run() {
     let o = rig_in(&dir, &["run", "--mode", "positional", "--force"]);
     assert_eq!(o.status.code(), Some(2), "{}", text(&o.stderr));
 }
+
+/// Sweeps and programme runs are kept in the history as runs are: two different sweeps of one
+/// scenario without --out both kept (each says where it wrote), `rig runs` lists them as
+/// sweeps beside a programme run, `rig diff` of the two names the swept values that differ,
+/// and `--resume` without --out finishes the newest. About 2 s of CPU (six 20-s runs).
+#[test]
+fn sweeps_and_programmes_are_kept_in_the_history() {
+    let cwd = out_dir("history-sweeps");
+    let scen = repo("scenarios/paper-positional-phase0.toml").display().to_string();
+    let sweep = |values: &str, extra: &[&str]| {
+        let mut args = vec!["sweep", "--scenario", &scen, "--set", "sim.duration_s=20"];
+        args.extend(["--set", "sim.settle_s=5", "--param", "motion.roll_phase_deg"]);
+        args.extend(["--values", values, "--jobs", "1"]);
+        args.extend(extra);
+        rig_in(&cwd, &args)
+    };
+    let (a, b) = (sweep("0,90", &[]), sweep("0,45", &[]));
+    for o in [&a, &b] {
+        assert!(o.status.success(), "{}", text(&o.stderr));
+        let stdout = text(&o.stdout);
+        assert!(stdout.contains("files out/sweep-paper-positional-phase0/"), "{stdout}");
+    }
+    let name_dir = cwd.join("out/sweep-paper-positional-phase0");
+    let dirs: Vec<_> = std::fs::read_dir(&name_dir)
+        .unwrap()
+        .flatten()
+        .filter(|e| e.file_type().unwrap().is_dir())
+        .map(|e| e.path())
+        .collect();
+    assert_eq!(dirs.len(), 2, "two sweeps, two directories: {dirs:?}");
+    assert!(dirs.iter().all(|d| d.join("sweep.json").is_file() && d.join("sweep.csv").is_file()));
+    let newest = name_dir.join("latest").join("sweep.json");
+    assert_eq!(read_json(&newest)["params"][0]["values"][1], "45", "latest is the newest");
+
+    let programme = cwd.join("p.toml");
+    std::fs::write(
+        &programme,
+        format!(
+            "name = \"p\"\n[[test]]\nname = \"t\"\nscenario = \"{scen}\"\nset = {{ \"sim.duration_s\" = 20.0, \"sim.settle_s\" = 5.0 }}\n\
+             [[test.criterion]]\nfield = \"drift_deg_per_h\"\ncomparison = \"abs<=\"\nlimit = 100.0\nsource = \"rig\"\nnote = \"any drift: the history is tested\"\n"
+        ),
+    )
+    .unwrap();
+    let p = rig_in(&cwd, &["programme", "run", "p.toml", "--jobs", "1"]);
+    assert_eq!(p.status.code(), Some(0), "{}{}", text(&p.stdout), text(&p.stderr));
+    assert!(cwd.join("out/programme-p/latest/results.json").is_file());
+
+    let o = rig_in(&cwd, &["runs"]);
+    let list = text(&o.stdout);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let kinds = |k: &str| list.lines().filter(|l| l.split_whitespace().nth(1) == Some(k)).count();
+    assert_eq!((kinds("sweep"), kinds("programme")), (2, 1), "{list}");
+
+    let o =
+        rig_in(&cwd, &["diff", "sweep-paper-positional-phase0~1", "sweep-paper-positional-phase0"]);
+    let d = text(&o.stdout);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    assert!(
+        d.contains("params[0].values[1]: a 90 · b 45") && d.contains("rows[1].drift_deg_per_h"),
+        "{d}"
+    );
+
+    // --resume without --out: the newest sweep, its points all finished, runs nothing again.
+    let r = sweep("0,45", &["--resume", "--json"]);
+    assert!(r.status.success(), "{}", text(&r.stderr));
+    let dirs_after = std::fs::read_dir(&name_dir)
+        .unwrap()
+        .flatten()
+        .filter(|e| e.file_type().unwrap().is_dir())
+        .count();
+    assert_eq!(dirs_after, 2, "resumed into the newest, not a new directory");
+}
