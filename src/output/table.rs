@@ -44,6 +44,18 @@ pub fn pct_resolved(a: Option<f64>, b: Option<f64>, resolution: Option<f64>) -> 
 /// The legend of the resolution column, printed under a run table that fills it.
 pub const RESOLUTION_LEGEND: &str = "resolution: the measurement's standard error from its fit's residuals (a lower bound; — where the run gives none); (mb − cf)/|cf| is — where either value is below it";
 
+/// The relative rounding of a number the rig computes (a closed form from a few dozen
+/// operations, a fit): what is left of a quantity that is zero by construction is below this
+/// part of the numbers of its unit it is computed with (a still deck's apparent-vertical
+/// error, 5e-15 deg beside a heading error of 1.6 deg, is 3e-15 of it).
+pub const ROUNDING: f64 = 1e-12;
+
+/// `v`, or 0 where it is rounding beside `scale`, the largest of the numbers of its unit it is
+/// computed with or added to ([`ROUNDING`]): a value zero by construction prints as 0.
+pub fn at_resolution(v: f64, scale: f64) -> f64 {
+    if v.abs() <= ROUNDING * scale.abs() { 0.0 } else { v }
+}
+
 /// The one mark of a table cell that does not apply (a quantity the run or model cannot give).
 pub const NA: &str = "—";
 
@@ -138,6 +150,14 @@ mod tests {
         assert_eq!(pct(Some(1.0), Some(0.001)), NA);
         assert_eq!(diff(Some(1.5), Some(1.0)), "0.50000");
         assert_eq!(diff(None, Some(1.0)), NA);
+    }
+
+    /// Rounding beside its scale is 0; a small number that is no rounding is kept.
+    #[test]
+    fn rounding_prints_as_zero() {
+        assert_eq!(num(Some(at_resolution(5.168e-15, 1.57))), "0");
+        assert_eq!(at_resolution(-2.0e-18, 0.5), 0.0);
+        assert_eq!(at_resolution(3.0e-9, 1.57), 3.0e-9);
     }
 
     /// A relative difference is printed only where both values stand above the resolution: two

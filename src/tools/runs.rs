@@ -3,7 +3,7 @@
 //! two runs, in the scenario and in every number of the summary.
 
 use crate::output::history;
-use crate::output::table::{NA, num};
+use crate::output::table::{NA, ROUNDING, num};
 use serde_json::Value;
 use std::path::Path;
 
@@ -225,12 +225,6 @@ pub fn comparable(v: Value) -> Value {
     }
     v
 }
-
-/// The relative rounding of a number the rig computes (a closed form from a few dozen
-/// operations, a fit): what is left of a quantity that is zero by construction is below this
-/// part of the numbers of its unit (a still deck's apparent-vertical error, 5e-15 deg beside a
-/// heading error of 1.6 deg, is 3e-15 of it).
-pub const ROUNDING: f64 = 1e-12;
 
 /// The units a summary field's name may end in, longest first.
 const UNITS: &[&str] =

@@ -5,7 +5,7 @@
 use crate::instrument::summary::{Head, InstrumentSummary, standard_json};
 use crate::instruments::gyrocompass::theory::forms::CompassAnalytic;
 use crate::instruments::gyrocompass::theory::manoeuvre::ManoeuvreForms;
-use crate::output::table::{DIFF_LEGEND, NA, quantity_row, table_header};
+use crate::output::table::{DIFF_LEGEND, NA, at_resolution, quantity_row, table_header};
 use serde::Serialize;
 
 /// A gyro-compass run's summary.
@@ -39,10 +39,15 @@ impl CompassSummary {
         s += &row("heading error (deg)", c.heading_error_deg, Some(a.heading_error_deg));
         s +=
             &row("settle point error (deg)", c.settle_heading_error_deg, Some(a.heading_error_deg));
-        s += &row("  speed error (deg)", None, Some(a.speed_error_deg));
-        s += &row("  damping error (deg)", None, Some(a.damping_error_deg));
-        s += &row("  app. vertical error (deg)", None, Some(a.vertical_error_deg));
-        s += &row("  rolling error (deg)", None, a.rolling_error_deg);
+        // The heading error's parts: rounding beside their sum's largest term is 0 (a still
+        // deck's apparent-vertical error is zero by construction).
+        let parts = [a.speed_error_deg, a.damping_error_deg, a.vertical_error_deg];
+        let scale = parts.iter().chain(a.rolling_error_deg.iter()).fold(0.0, |m, x| x.abs().max(m));
+        let part = |v: f64| Some(at_resolution(v, scale));
+        s += &row("  speed error (deg)", None, part(a.speed_error_deg));
+        s += &row("  damping error (deg)", None, part(a.damping_error_deg));
+        s += &row("  app. vertical error (deg)", None, part(a.vertical_error_deg));
+        s += &row("  rolling error (deg)", None, a.rolling_error_deg.and_then(part));
         s += &row("period (s)", c.period_s, Some(a.period_s));
         s += &row("undamped period (s)", None, Some(a.undamped_period_s));
         s += &row("damping ratio", c.damping_ratio, Some(a.damping_ratio));
