@@ -168,6 +168,21 @@ mod tests {
         }
     }
 
+    /// A whole sweep of the default instrument over one key with these rows.
+    fn sweep_of(rows: Vec<Row>) -> SweepResult {
+        SweepResult {
+            scenario: "s".into(),
+            base_toml: String::new(),
+            base_sets: Vec::new(),
+            params: vec![Param { key: "k".into(), values: Vec::new() }],
+            total_points: rows.len(),
+            statistics: statistics(&rows),
+            rows,
+            partial: false,
+            instrument: None,
+        }
+    }
+
     fn set(r: &mut Row, name: &str, v: f64) {
         r.columns.0.iter_mut().find(|(n, _)| n == name).expect("a column").1 = Some(v);
     }
@@ -198,17 +213,7 @@ mod tests {
                 r
             })
             .collect();
-        let sweep = SweepResult {
-            scenario: "s".into(),
-            base_toml: String::new(),
-            base_sets: Vec::new(),
-            params: vec![Param { key: "k".into(), values: Vec::new() }],
-            total_points: rows.len(),
-            statistics: statistics(&rows),
-            rows,
-            partial: false,
-            instrument: None,
-        };
+        let sweep = sweep_of(rows);
         let back: SweepResult =
             serde_json::from_str(&serde_json::to_string_pretty(&sweep).unwrap()).unwrap();
         assert_eq!(back.csv(), sweep.csv());
@@ -228,17 +233,7 @@ mod tests {
     #[test]
     fn an_old_sweep_reads_under_the_new_names() {
         let rows: Vec<Row> = (0..3).map(|i| row(i, Some(-5.0 - 0.1 * i as f64), "ok")).collect();
-        let new = SweepResult {
-            scenario: "s".into(),
-            base_toml: String::new(),
-            base_sets: Vec::new(),
-            params: vec![Param { key: "k".into(), values: Vec::new() }],
-            total_points: rows.len(),
-            statistics: statistics(&rows),
-            rows,
-            partial: false,
-            instrument: None,
-        };
+        let new = sweep_of(rows);
         let part = new.instrument().expect("the default instrument").part();
         let mut old = new.clone();
         for r in &mut old.rows {
