@@ -21,8 +21,9 @@ pub struct Cli {
 #[allow(rustdoc::invalid_html_tags)]
 #[derive(Subcommand)]
 pub enum Command {
-    /// Run a scenario: the paper's case for --mode, or --scenario FILE|NAME; kept in the run history
-    /// (OUT/NAME/<time>-<hash>/, OUT/NAME/latest) unless --out.
+    /// Run a scenario of any instrument: --scenario FILE|NAME, --instrument NAME (its reference case), or
+    /// the directional gyro's paper case for --mode; kept in the run history (OUT/NAME/<time>-<hash>/,
+    /// OUT/NAME/latest) unless --out.
     Run {
         #[command(flatten)]
         which: ScenarioArgs,
@@ -78,7 +79,7 @@ pub enum Command {
     /// List the built-in scenarios (usable as --scenario NAME anywhere, also by an installed rig).
     Scenarios,
     /// Run a scenario with an outside controller: lock-step over TCP (docs/lockstep.md); kept in the run
-    /// history as `rig run` does, unless --out.
+    /// history as `rig run` does, unless --out. An instrument without a controller interface refuses, saying why.
     Serve {
         #[command(flatten)]
         which: ScenarioArgs,
@@ -90,7 +91,8 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
-    /// Pack a scenario as an FMI 2.0 co-simulation FMU (docs/fmu.md).
+    /// Pack a scenario as an FMI 2.0 co-simulation FMU (docs/fmu.md); an instrument without a controller
+    /// interface refuses, saying why.
     Fmu {
         #[command(flatten)]
         which: ScenarioArgs,
@@ -98,7 +100,8 @@ pub enum Command {
         #[arg(long, value_name = "NAME.fmu")]
         out: Option<PathBuf>,
     },
-    /// Benchmark the rig against the bare MuJoCo step.
+    /// Benchmark an instrument's rig loop against the bare MuJoCo step of its model; an instrument without a
+    /// bench refuses, saying why.
     Bench {
         /// Scenario to time (default: the built-in paper-positional-phase0).
         #[command(flatten)]
@@ -127,7 +130,8 @@ pub enum Command {
         #[arg(long, value_name = "S")]
         speedup_duration_s: Option<f64>,
     },
-    /// Closed form, simplified equations and multibody side by side (--run: a finished run's multibody numbers).
+    /// The scenario instrument's closed form, simplified equations and multibody side by side (--run: a
+    /// finished run's multibody numbers).
     Compare {
         #[command(flatten)]
         which: ScenarioArgs,
@@ -138,7 +142,8 @@ pub enum Command {
         /// Root of the run history (for --run NAME).
         #[arg(long, value_name = "RUNS_DIR", default_value = "out", value_hint = clap::ValueHint::DirPath)]
         runs_dir: PathBuf,
-        /// One JSON object with keys closed_form, simplified, multibody.
+        /// One JSON object with keys closed_form, simplified, multibody (each the instrument's quantities by its
+        /// summary's names).
         #[arg(long)]
         json: bool,
     },
@@ -151,7 +156,8 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
-    /// Sweep one or two scenario keys: multibody, simplified and closed form at every point.
+    /// Sweep one or two scenario keys of any instrument: its multibody, simplified and closed-form numbers at
+    /// every point (columns X, simplified.X, analytic.X).
     Sweep(SweepArgs),
     /// Test programmes: named tests with limits, run over the cores, and a report.
     Programme(crate::programme::cli::ProgrammeArgs),
@@ -217,9 +223,13 @@ pub struct SweepArgs {
     /// Run only every N-th point, starting at the I-th (1-based): I/N.
     #[arg(long)]
     pub shard: Option<String>,
-    /// Output directory for sweep.csv, sweep.json and the plots.
-    #[arg(long, default_value = "out/sweep", value_hint = clap::ValueHint::DirPath)]
-    pub out: PathBuf,
+    /// Output directory for sweep.csv, sweep.json and the plots (default: a new directory of the
+    /// history, RUNS_DIR/sweep-NAME/<time>-<hash>/, NAME the base scenario's; with --resume its latest).
+    #[arg(long, value_hint = clap::ValueHint::DirPath)]
+    pub out: Option<PathBuf>,
+    /// Root of the history a sweep without --out is kept in.
+    #[arg(long, value_name = "RUNS_DIR", default_value = "out", conflicts_with = "out", value_hint = clap::ValueHint::DirPath)]
+    pub runs_dir: PathBuf,
     /// Also write a rerun recording for every point (in OUT/points/).
     #[arg(long)]
     pub record: bool,
@@ -231,7 +241,7 @@ pub struct SweepArgs {
     #[arg(long)]
     pub resume: bool,
     /// Replace a different sweep's results in --out.
-    #[arg(long)]
+    #[arg(long, requires = "out")]
     pub force: bool,
 }
 
@@ -242,9 +252,13 @@ pub enum SweepCommand {
         /// Shard directories, each holding a sweep.json of the same sweep.
         #[arg(required = true, value_hint = clap::ValueHint::DirPath)]
         dirs: Vec<PathBuf>,
-        /// Output directory for the merged sweep.csv, sweep.json and plots.
-        #[arg(long, default_value = "out/sweep", value_hint = clap::ValueHint::DirPath)]
-        out: PathBuf,
+        /// Output directory for the merged sweep.csv, sweep.json and plots (default: a new directory of
+        /// the history, RUNS_DIR/sweep-NAME/<time>-<hash>/).
+        #[arg(long, value_hint = clap::ValueHint::DirPath)]
+        out: Option<PathBuf>,
+        /// Root of the history the merged sweep is kept in without --out.
+        #[arg(long, value_name = "RUNS_DIR", default_value = "out", conflicts_with = "out", value_hint = clap::ValueHint::DirPath)]
+        runs_dir: PathBuf,
         /// Write the merged result even when points are missing (it is marked partial).
         #[arg(long)]
         allow_partial: bool,
