@@ -75,7 +75,7 @@ fn a_run_writes_its_summary_recording_and_plot_and_the_history_lists_it() {
     }
     let (code, out, err) = rg(&d, &["runs"]);
     assert_eq!(code, 0, "{out}{err}");
-    assert!(out.contains("rate-gyro-turn  (2 runs"), "{out}");
+    assert!(out.contains("rate-gyro-turn  (2 entries"), "{out}");
     assert!(out.contains("deflection") && out.contains("defl. cf") && out.contains("ω_n"), "{out}");
     assert!(!out.contains("drift"), "the gyro's columns on a rate-gyro run:\n{out}");
 }
