@@ -11,15 +11,20 @@
 //! Chosen over running the pipeline on a worker thread: one thread, no hand-over per step, and
 //! a communication step that need not be a multiple of the control period.
 //!
+//! Every other instrument's FMU — its law a vector law over its controller interface — runs
+//! the instrument's own pipeline on a worker thread that meets `fmi2DoStep` at each
+//! communication point ([`vector`]): that pipeline owns its loop.
+//!
 //! Nothing is written to stdout; errors go through the master's logger.
 
 #![allow(clippy::missing_safety_doc)]
 
 mod clock;
 mod state;
+mod vector;
 
-use gyro_rig::config::scenario::MotionSource;
-use gyro_rig::config::scenario::Scenario;
+use gyro_rig::config::scenario::{InputsAt, MotionSource, Scenario};
+use gyro_rig::instruments::directional_gyro::physics::correction;
 use gyro_rig::instruments::directional_gyro::physics::correction::WithLaw;
 use gyro_rig::instruments::directional_gyro::physics::correction::{
     CorrectionLaw, LawInput, Torques,
@@ -28,6 +33,7 @@ use gyro_rig::instruments::directional_gyro::pipeline::{self, Rig, RunOptions, V
 use gyro_rig::motion::feed::{MotionFeed, MotionInputs};
 use gyro_rig::motion::received::{MotionSample, N_INPUTS};
 use gyro_rig::outside::fmi::{self, PORTS, Parameter, Value};
+use gyro_rig::outside::fmi_vector;
 use std::ffi::{CStr, CString, c_char, c_int, c_uint, c_void};
 use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
@@ -121,6 +127,8 @@ pub(crate) struct Instance {
     /// The run's communication steps so far: rig steps and the inputs they were taken with
     /// (an FMU state is these, replayed: [`state`]).
     history: Vec<(u64, Torques, [f64; N_INPUTS])>,
+    /// An instrument other than the directional gyro: its run on a worker thread.
+    vector: Option<vector::Vector>,
 }
 
 impl Instance {
@@ -148,11 +156,13 @@ impl Instance {
             .filter(|&i| i < self.params.len())
     }
 
-    /// Builds the scenario and sets the run up (once per run).
-    fn start(&mut self) -> Result<(), String> {
-        if self.rig.is_some() {
-            return Ok(());
-        }
+    /// Whether the run is set up.
+    fn set_up(&self) -> bool {
+        self.rig.is_some() || self.vector.as_ref().is_some_and(|v| v.worker.is_some())
+    }
+
+    /// The scenario of the run: the FMU's with the parameters that were set.
+    fn scenario(&self) -> Result<Scenario, String> {
         let mut sets: Vec<String> = self
             .params
             .iter()
@@ -164,10 +174,28 @@ impl Instance {
             sets.push(format!("sim.duration_s={t:?}"));
         }
         let file = self.resources.join("scenario.toml");
-        let s = Scenario::load(&file, &sets)
+        Scenario::load(&file, &sets)
             .and_then(gyro_rig::instruments::checked)
-            .map_err(|e| e.to_string())?;
-        let (inputs, instance) = (self.inputs.clone(), self.name.to_string_lossy().into_owned());
+            .map_err(|e| e.to_string())
+    }
+
+    /// Builds the scenario and sets the run up (once per run).
+    fn start(&mut self) -> Result<(), String> {
+        if self.set_up() {
+            return Ok(());
+        }
+        let s = self.scenario()?;
+        let instance = self.name.to_string_lossy().into_owned();
+        if let Some(v) = self.vector.as_mut() {
+            let motion = *self.motion.lock().unwrap_or_else(|e| e.into_inner());
+            self.timestep_s = s.sim.timestep_s;
+            self.n_steps = (s.sim.duration_s / s.sim.timestep_s).round() as u64;
+            self.motion_at_start = motion;
+            let w = vector::Worker::start(s, v.iface, v.fields, v.takes, motion, instance)?;
+            v.worker = Some(w);
+            return Ok(());
+        }
+        let inputs = self.inputs.clone();
         let (motion, name) = (self.motion.clone(), instance.clone());
         let mut opts = RunOptions::default()
             .with_law(move || InputLaw { inputs: inputs.clone(), instance: instance.clone() });
@@ -192,6 +220,9 @@ impl Instance {
     }
 
     fn stop(&mut self) {
+        if let Some(v) = self.vector.as_mut() {
+            v.worker = None;
+        }
         self.rig = None;
         self.estimates = None;
         self.view = View::default();
@@ -204,10 +235,48 @@ impl Instance {
                 "fmi2DoStep outside the stepping phase (call fmi2ExitInitializationMode first)",
             );
         }
+        if self.vector.is_some() {
+            return self.vector_step(current, h);
+        }
         let done = (self.view.t_s / self.timestep_s).round() as u64;
         match clock::steps_to(current, h, done, self.timestep_s, self.n_steps) {
             Ok(k) => self.advance(k),
             Err(why) => self.error(&why),
+        }
+    }
+
+    /// `fmi2DoStep` of an instrument whose run is on its worker thread: the step to the rig
+    /// step nearest `current + h`, with the actuations and the motion as the master set them.
+    fn vector_step(&mut self, current: f64, h: f64) -> Status {
+        let motion = *self.motion.lock().unwrap_or_else(|e| e.into_inner());
+        let (dt, n) = (self.timestep_s, self.n_steps);
+        let done = self.vector.as_ref().map_or(0, |v| v.steps());
+        let k = match clock::steps_to(current, h, done, dt, n) {
+            Ok(k) => k,
+            Err(why) => return self.error(&why),
+        };
+        let late = self.takes_motion
+            && k > 1
+            && self.scenario().is_ok_and(|s| s.motion.inputs_at == InputsAt::Start);
+        if late {
+            return self.error(&format!(
+                "fmi2DoStep of {k} rig steps with motion.inputs_at = \"start\": the deck follows the received motion one rig step late, so a communication step longer than one step (sim.timestep_s = {dt} s) would need the ship's motion past its last sample"
+            ));
+        }
+        let Some(v) = self.vector.as_mut() else { return ERROR };
+        let result = match v.worker.as_mut() {
+            Some(w) => w.step(done + k, &v.actuations, motion),
+            None => Err("no run set up".into()),
+        };
+        let complete = v.complete();
+        match result {
+            Err(why) => self.error(&format!("fmi2DoStep: {why}")),
+            Ok(()) => {
+                if complete {
+                    self.log(OK, "logAll", "run complete: its summary fields are set");
+                }
+                OK
+            }
         }
     }
 
@@ -250,6 +319,12 @@ impl Instance {
     }
 
     fn real(&self, vr: c_uint) -> Option<f64> {
+        if let Some(x) = self.vector.as_ref().and_then(|v| v.real(vr)) {
+            return Some(x);
+        }
+        if self.vector.is_some() {
+            return self.input_or_parameter(vr);
+        }
         let v = &self.view;
         let s = &v.state;
         let inputs = *self.inputs.lock().unwrap_or_else(|e| e.into_inner());
@@ -280,14 +355,46 @@ impl Instance {
             20 => (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt(),
             21 => self.estimates.map_or(0.0, |e| e.0),
             22 => self.estimates.map_or(0.0, |e| e.1),
-            r if fmi::motion_input(r).is_some() && self.takes_motion => {
-                self.motion.lock().unwrap_or_else(|e| e.into_inner())[fmi::motion_input(r)?]
-            }
-            _ => match self.parameter(vr).map(|i| self.values[i]) {
-                Some(Value::Real(x)) => x,
-                _ => return None,
-            },
+            _ => return self.input_or_parameter(vr),
         })
+    }
+
+    /// A motion input (when the scenario takes them) or a Real parameter at `vr`.
+    fn input_or_parameter(&self, vr: c_uint) -> Option<f64> {
+        if let Some(k) = fmi::motion_input(vr).filter(|_| self.takes_motion) {
+            return Some(self.motion.lock().unwrap_or_else(|e| e.into_inner())[k]);
+        }
+        match self.parameter(vr).map(|i| self.values[i]) {
+            Some(Value::Real(x)) => Some(x),
+            _ => None,
+        }
+    }
+
+    /// Whether reading `vr` needs the run set up (an output).
+    fn is_output(&self, vr: c_uint) -> bool {
+        match &self.vector {
+            Some(v) => matches!(
+                v.port(vr),
+                Some(fmi_vector::Port::Observation(_) | fmi_vector::Port::Summary(_))
+            ),
+            None => (2..=22).contains(&vr),
+        }
+    }
+
+    /// Simulated time now (s).
+    fn t_s(&self) -> f64 {
+        match &self.vector {
+            Some(v) => v.steps() as f64 * self.timestep_s,
+            None => self.view.t_s,
+        }
+    }
+
+    /// Whether the run has reached its end.
+    fn over(&self) -> bool {
+        match &self.vector {
+            Some(v) => v.complete(),
+            None => self.view.over,
+        }
     }
 }
 
@@ -387,6 +494,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             timestep_s: 0.0,
             estimates: None,
             history: Vec::new(),
+            vector: None,
         });
         if fmu_type != 1 {
             i.error("this FMU is for co-simulation only (fmuType fmi2CoSimulation)");
@@ -408,6 +516,24 @@ pub unsafe extern "C" fn fmi2Instantiate(
         match Scenario::load(&dir.join("scenario.toml"), &[]) {
             Ok(s) => {
                 i.takes_motion = s.motion.source == MotionSource::Inputs;
+                match gyro_rig::instruments::of(&s).map(|it| (it, it.controller())) {
+                    Ok((_, Ok(iface))) if iface.name == correction::INTERFACE.name => {}
+                    Ok((it, Ok(iface))) => {
+                        let takes = fmi_vector::takes(&s);
+                        i.vector = Some(vector::Vector::new(iface, it.part().fields, takes));
+                    }
+                    Ok((it, Err(why))) => {
+                        i.error(&format!(
+                            "the FMU's scenario: instrument = \"{}\" takes no law from outside: {why}",
+                            it.part().name
+                        ));
+                        return std::ptr::null_mut();
+                    }
+                    Err(e) => {
+                        i.error(&format!("the FMU's scenario: {e}"));
+                        return std::ptr::null_mut();
+                    }
+                }
                 i.params = fmi::parameters(&s);
                 i.values = i.params.iter().map(|p| p.start).collect();
             }
@@ -506,6 +632,9 @@ pub unsafe extern "C" fn fmi2Reset(c: *mut c_void) -> Status {
         i.values = i.params.iter().map(|p| p.start).collect();
         i.stop_time_s = None;
         *i.inputs.lock().unwrap_or_else(|e| e.into_inner()) = Torques::default();
+        if let Some(v) = i.vector.as_mut() {
+            v.actuations.iter_mut().for_each(|a| *a = 0.0);
+        }
         *i.motion.lock().unwrap_or_else(|e| e.into_inner()) = [0.0; N_INPUTS];
         i.phase = Phase::Instantiated;
         OK
@@ -531,7 +660,7 @@ pub unsafe extern "C" fn fmi2CancelStep(c: *mut c_void) -> Status {
 
 /// Outputs asked for in initialization mode need the run set up (the parameters are then fixed).
 fn ready(i: &mut Instance) -> Result<(), Status> {
-    if i.phase == Phase::Initialization && i.rig.is_none() {
+    if i.phase == Phase::Initialization && !i.set_up() {
         i.start().map_err(|e| i.error(&e))?;
     }
     Ok(())
@@ -547,7 +676,7 @@ pub unsafe extern "C" fn fmi2GetReal(
     let Some(i) = (unsafe { inst(c) }) else { return ERROR };
     let (vr, value) = unsafe { (slice(vr, n), slice_mut(value, n)) };
     guard(|| {
-        if vr.iter().any(|&r| (2..=22).contains(&r))
+        if vr.iter().any(|&r| i.is_output(r))
             && let Err(s) = ready(i)
         {
             return s;
@@ -581,7 +710,16 @@ pub unsafe extern "C" fn fmi2SetReal(
                 i.motion.lock().unwrap_or_else(|e| e.into_inner())[k] = v;
                 continue;
             }
-            if r == fmi::OUTER_TORQUE_VR || r == fmi::INNER_TORQUE_VR {
+            if let Some(a) = i.vector.as_mut() {
+                if let Some(fmi_vector::Port::Actuation(j)) = a.port(r) {
+                    if v.is_finite() {
+                        a.actuations[j] = v;
+                        continue;
+                    }
+                    let name = a.iface.actuations[j].name;
+                    return i.error(&format!("fmi2SetReal: {name} = {v} is not finite"));
+                }
+            } else if r == fmi::OUTER_TORQUE_VR || r == fmi::INNER_TORQUE_VR {
                 if !v.is_finite() {
                     return i.error(&format!(
                         "fmi2SetReal: torque {v} N.m (value reference {r}) is not finite"
@@ -631,7 +769,7 @@ fn parameter_value(i: &Instance, call: &str, r: c_uint, like: Value) -> Result<V
 
 /// A parameter may change until the run is set up.
 fn settable(i: &Instance, k: usize) -> Result<(), Status> {
-    if i.rig.is_some() || !matches!(i.phase, Phase::Instantiated | Phase::Initialization) {
+    if i.set_up() || !matches!(i.phase, Phase::Instantiated | Phase::Initialization) {
         return Err(i.error(&format!(
             "parameter {} is fixed once the run is set up: set it before fmi2ExitInitializationMode (or after fmi2Reset)",
             i.params[k].key
@@ -668,10 +806,13 @@ pub unsafe extern "C" fn fmi2GetBoolean(
 ) -> Status {
     let Some(i) = (unsafe { inst(c) }) else { return ERROR };
     let (vr, value) = unsafe { (slice(vr, n), slice_mut(value, n)) };
-    let run_complete = PORTS.iter().find(|p| p.boolean).map(|p| p.vr);
+    let run_complete = match i.vector {
+        Some(_) => Some(fmi_vector::RUN_COMPLETE_VR),
+        None => PORTS.iter().find(|p| p.boolean).map(|p| p.vr),
+    };
     for (&r, v) in vr.iter().zip(value.iter_mut()) {
         *v = if Some(r) == run_complete {
-            i.estimates.is_some() as c_int
+            (i.estimates.is_some() || i.vector.as_ref().is_some_and(|v| v.complete())) as c_int
         } else {
             match parameter_value(i, "fmi2GetBoolean", r, Value::Boolean(false)) {
                 Ok(Value::Boolean(b)) => b as c_int,
@@ -772,7 +913,7 @@ pub unsafe extern "C" fn fmi2GetRealStatus(c: *mut c_void, kind: c_int, value: *
     let Some(i) = (unsafe { inst(c) }) else { return ERROR };
     // fmi2LastSuccessfulTime = 2
     if kind == 2 && !value.is_null() {
-        unsafe { *value = i.view.t_s };
+        unsafe { *value = i.t_s() };
         return OK;
     }
     ERROR
@@ -796,7 +937,7 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     // fmi2Terminated = 3: true once the run has reached its end.
     let Some(i) = (unsafe { inst(c) }) else { return ERROR };
     if kind == 3 && !value.is_null() {
-        unsafe { *value = i.view.over as c_int };
+        unsafe { *value = i.over() as c_int };
         return OK;
     }
     ERROR

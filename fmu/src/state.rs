@@ -17,6 +17,12 @@ use gyro_rig::motion::received::N_INPUTS;
 use gyro_rig::outside::fmi::Value;
 use std::ffi::c_void;
 
+/// Why an FMU of another instrument than the directional gyro has no states (its model
+/// description says canGetAndSetFMUstate="false").
+const NO_STATES: &str = "FMU states are the directional gyro's only: this instrument's run \
+     owns its loop on a worker thread, and a state would need that run replayed to a point \
+     (canGetAndSetFMUstate=\"false\")";
+
 /// One saved state.
 struct Saved {
     values: Vec<Value>,
@@ -75,6 +81,9 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: *mut c_void, state: *mut *mut c_void
     if state.is_null() {
         return i.error("fmi2GetFMUstate: no place for the state (FMUstate is NULL)");
     }
+    if i.vector.is_some() {
+        return i.error(NO_STATES);
+    }
     guard(|| {
         let saved = Box::new(i.save());
         // SAFETY: `state` points at the master's FMUstate variable: a state of ours, or NULL.
@@ -95,6 +104,9 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: *mut c_void, state: *mut *mut c_void
 pub unsafe extern "C" fn fmi2SetFMUstate(c: *mut c_void, state: *mut c_void) -> Status {
     let Some(i) = (unsafe { inst(c) }) else { return ERROR };
     // SAFETY: a state fmi2GetFMUstate made and fmi2FreeFMUstate has not freed, or NULL.
+    if i.vector.is_some() {
+        return i.error(NO_STATES);
+    }
     let Some(saved) = (unsafe { (state as *const Saved).as_ref() }) else {
         return i.error("fmi2SetFMUstate: the state is NULL");
     };

@@ -232,7 +232,9 @@ pub fn xml_escape(s: &str) -> String {
         .replace('\'', "&apos;")
 }
 
-/// `modelDescription.xml` for a scenario, with the model identifier of the library and a GUID.
+/// `modelDescription.xml` for a scenario of the directional gyro, with the model identifier of
+/// the library and a GUID: its [`PORTS`], the motion inputs when the deck moves as the master
+/// says, and the scenario's parameters.
 pub fn model_description(
     s: &Scenario,
     model_identifier: &str,
@@ -240,55 +242,16 @@ pub fn model_description(
     generation_tool: &str,
 ) -> String {
     let params = parameters(s);
-    let mut units: Vec<&str> = PORTS
-        .iter()
-        .map(|p| p.unit)
-        .chain(params.iter().map(|p| p.unit))
-        .filter(|u| !u.is_empty())
-        .collect();
-    units.sort();
-    units.dedup();
-    let mut x = String::new();
-    x += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-    x += &format!(
-        "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"{}\" guid=\"{}\" description=\"{}\" generationTool=\"{}\" \
-         variableNamingConvention=\"flat\" numberOfEventIndicators=\"0\">\n",
-        xml_escape(&s.name),
-        guid,
-        xml_escape(&format!(
-            "gyro-rig: directional gyroscope with horizontal correction on a rolling deck (MuJoCo); scenario {}",
-            s.name
-        )),
-        xml_escape(generation_tool)
-    );
-    x += &format!(
-        "  <CoSimulation modelIdentifier=\"{model_identifier}\" canHandleVariableCommunicationStepSize=\"true\" \
-         canBeInstantiatedOnlyOncePerProcess=\"false\" canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"true\" \
-         canSerializeFMUstate=\"false\" providesDirectionalDerivative=\"false\"/>\n"
-    );
-    x += "  <UnitDefinitions>\n";
-    for u in &units {
-        x += &format!("    <Unit name=\"{}\"/>\n", xml_escape(u));
-    }
-    x += "  </UnitDefinitions>\n";
-    x += "  <LogCategories>\n    <Category name=\"logStatusError\" description=\"errors, always logged\"/>\n    \
-          <Category name=\"logStatusWarning\" description=\"warnings\"/>\n    \
-          <Category name=\"logAll\" description=\"progress, with loggingOn\"/>\n  </LogCategories>\n";
-    x += &format!(
-        "  <DefaultExperiment startTime=\"0\" stopTime=\"{:?}\" stepSize=\"{:?}\"/>\n",
-        s.sim.duration_s,
-        s.correction.sample_hz.map_or(s.sim.timestep_s, |hz| 1.0 / hz)
-    );
-    x += "  <ModelVariables>\n";
+    let units = PORTS.iter().map(|p| p.unit).chain(params.iter().map(|p| p.unit)).collect();
+    let what = "directional gyroscope with horizontal correction on a rolling deck";
+    let step_s = s.correction.sample_hz.map_or(s.sim.timestep_s, |hz| 1.0 / hz);
+    let head = Head { model_identifier, guid, generation_tool, what, step_s, states: true };
+    let mut x = header(s, &head, units);
     let mut index = 0;
     let mut outputs = Vec::new();
     for p in PORTS {
         index += 1;
-        let unit = if p.unit.is_empty() {
-            String::new()
-        } else {
-            format!(" unit=\"{}\"", xml_escape(p.unit))
-        };
+        let unit = unit_attribute(p.unit);
         let (causality, variability, initial, ty) = match (p.input, p.boolean) {
             (true, _) => ("input", "continuous", "", format!("<Real start=\"0\"{unit}/>")),
             (false, true) => {
@@ -301,35 +264,110 @@ pub fn model_description(
         if !p.input {
             outputs.push(index);
         }
-        x += &format!(
-            "    <!-- {index} --><ScalarVariable name=\"{}\" valueReference=\"{}\" causality=\"{causality}\" variability=\"{variability}\"{initial} description=\"{}\">{ty}</ScalarVariable>\n",
-            p.name,
-            p.vr,
-            xml_escape(p.description)
-        );
+        x += &variable(index, p.name, p.vr, (causality, variability, initial), p.description, &ty);
     }
     if s.motion.source == MotionSource::Inputs {
-        for (vr, name, unit) in motion_ports() {
-            index += 1;
-            let unit = if unit.is_empty() { String::new() } else { format!(" unit=\"{unit}\"") };
-            x += &format!(
-                "    <!-- {index} --><ScalarVariable name=\"{name}\" valueReference=\"{vr}\" causality=\"input\" variability=\"continuous\" \
-                 description=\"the ship's motion: {} (motion.inputs_at: at the end or the start of the coming communication step)\"><Real start=\"0\"{unit}/></ScalarVariable>\n",
-                &name["motion_".len()..]
-            );
-        }
+        x += &motion_variables(&mut index);
     }
-    for p in &params {
-        index += 1;
+    x += &parameter_variables(&params, &mut index);
+    x += &structure(&outputs);
+    x
+}
+
+/// What the head of a model description says besides the scenario: the library's model
+/// identifier, the GUID, the tool, the instrument in words, the default communication step
+/// and whether the FMU can get and set its state.
+pub struct Head<'a> {
+    pub model_identifier: &'a str,
+    pub guid: &'a str,
+    pub generation_tool: &'a str,
+    pub what: &'a str,
+    pub step_s: f64,
+    pub states: bool,
+}
+
+/// ` unit="…"`, or nothing for a unitless variable.
+pub fn unit_attribute(unit: &str) -> String {
+    if unit.is_empty() { String::new() } else { format!(" unit=\"{}\"", xml_escape(unit)) }
+}
+
+/// One `ScalarVariable` line: its index, name, value reference, causality, variability and
+/// initial attribute, description and type element.
+pub fn variable(
+    index: usize,
+    name: &str,
+    vr: u32,
+    (causality, variability, initial): (&str, &str, &str),
+    description: &str,
+    ty: &str,
+) -> String {
+    format!(
+        "    <!-- {index} --><ScalarVariable name=\"{}\" valueReference=\"{vr}\" causality=\"{causality}\" variability=\"{variability}\"{initial} description=\"{}\">{ty}</ScalarVariable>\n",
+        xml_escape(name),
+        xml_escape(description)
+    )
+}
+
+/// The model description up to its variables: the head, the capability flags, the units
+/// (`units`, the empty one left out), the log categories and the default experiment.
+pub fn header(s: &Scenario, h: &Head, units: Vec<&str>) -> String {
+    let mut units: Vec<&str> = units.into_iter().filter(|u| !u.is_empty()).collect();
+    units.sort();
+    units.dedup();
+    let mut x = String::new();
+    x += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+    x += &format!(
+        "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"{}\" guid=\"{}\" description=\"{}\" generationTool=\"{}\" \
+         variableNamingConvention=\"flat\" numberOfEventIndicators=\"0\">\n",
+        xml_escape(&s.name),
+        h.guid,
+        xml_escape(&format!("gyro-rig: {} (MuJoCo); scenario {}", h.what, s.name)),
+        xml_escape(h.generation_tool)
+    );
+    x += &format!(
+        "  <CoSimulation modelIdentifier=\"{}\" canHandleVariableCommunicationStepSize=\"true\" \
+         canBeInstantiatedOnlyOncePerProcess=\"false\" canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"{}\" \
+         canSerializeFMUstate=\"false\" providesDirectionalDerivative=\"false\"/>\n",
+        h.model_identifier, h.states
+    );
+    x += "  <UnitDefinitions>\n";
+    for u in &units {
+        x += &format!("    <Unit name=\"{}\"/>\n", xml_escape(u));
+    }
+    x += "  </UnitDefinitions>\n";
+    x += "  <LogCategories>\n    <Category name=\"logStatusError\" description=\"errors, always logged\"/>\n    \
+          <Category name=\"logStatusWarning\" description=\"warnings\"/>\n    \
+          <Category name=\"logAll\" description=\"progress, with loggingOn\"/>\n  </LogCategories>\n";
+    x += &format!(
+        "  <DefaultExperiment startTime=\"0\" stopTime=\"{:?}\" stepSize=\"{:?}\"/>\n",
+        s.sim.duration_s, h.step_s
+    );
+    x += "  <ModelVariables>\n";
+    x
+}
+
+/// The motion inputs' variables (`motion.source = "inputs"`), numbered on from `index`.
+pub fn motion_variables(index: &mut usize) -> String {
+    let mut x = String::new();
+    for (vr, name, unit) in motion_ports() {
+        *index += 1;
+        let unit = if unit.is_empty() { String::new() } else { format!(" unit=\"{unit}\"") };
+        x += &format!(
+            "    <!-- {index} --><ScalarVariable name=\"{name}\" valueReference=\"{vr}\" causality=\"input\" variability=\"continuous\" \
+             description=\"the ship's motion: {} (motion.inputs_at: at the end or the start of the coming communication step)\"><Real start=\"0\"{unit}/></ScalarVariable>\n",
+            &name["motion_".len()..]
+        );
+    }
+    x
+}
+
+/// The parameters' variables, numbered on from `index`.
+pub fn parameter_variables(params: &[Parameter], index: &mut usize) -> String {
+    let mut x = String::new();
+    for p in params {
+        *index += 1;
         let ty = match p.start {
-            Value::Real(v) => {
-                let unit = if p.unit.is_empty() {
-                    String::new()
-                } else {
-                    format!(" unit=\"{}\"", xml_escape(p.unit))
-                };
-                format!("<Real start=\"{v:?}\"{unit}/>")
-            }
+            Value::Real(v) => format!("<Real start=\"{v:?}\"{}/>", unit_attribute(p.unit)),
             Value::Integer(i) => format!("<Integer start=\"{i}\"/>"),
             Value::Boolean(b) => format!("<Boolean start=\"{b}\"/>"),
         };
@@ -341,12 +379,17 @@ pub fn model_description(
             xml_escape(&p.key)
         );
     }
-    x += "  </ModelVariables>\n  <ModelStructure>\n    <Outputs>\n";
-    for i in &outputs {
+    x
+}
+
+/// The model structure: the outputs (by index), each also an initial unknown; the end.
+pub fn structure(outputs: &[usize]) -> String {
+    let mut x = String::from("  </ModelVariables>\n  <ModelStructure>\n    <Outputs>\n");
+    for i in outputs {
         x += &format!("      <Unknown index=\"{i}\"/>\n");
     }
     x += "    </Outputs>\n    <InitialUnknowns>\n";
-    for i in &outputs {
+    for i in outputs {
         x += &format!("      <Unknown index=\"{i}\"/>\n");
     }
     x += "    </InitialUnknowns>\n  </ModelStructure>\n</fmiModelDescription>\n";

@@ -7,29 +7,58 @@
 //! ├── binaries/linux64/libmujoco.so.3.17.0
 //! └── resources/
 //!     ├── scenario.toml             the resolved scenario, sim.model_path = "model.xml"
-//!     ├── model.xml                 the MJCF the FMU loads
+//!     ├── model.xml                 the MJCF the FMU loads (an instrument's built-in model
+//!     │                             other than the directional gyro's: none, the library
+//!     │                             carries it)
 //!     └── guid                      the GUID of modelDescription.xml, checked at fmi2Instantiate
 //! ```
 
 use crate::base::error::RigError;
 use crate::config::scenario::Scenario;
-use crate::instrument::controller::ControllerInterface;
+use crate::instrument::controller::{VectorLaw, vector_law};
+use crate::instrument::{Instrument, RunOptions};
 use crate::instruments::directional_gyro::physics::correction;
 use crate::output::zip::Zip;
-use crate::outside::fmi;
+use crate::outside::{fmi, fmi_vector};
 use std::path::{Path, PathBuf};
 
-/// Whether an FMU can be packed for an instrument with the controller interface `iface`: its
-/// variables ([`fmi::PORTS`]) and its library's stepping are the directional gyro's
-/// correction interface's so far; `Err` says so for any other.
-pub fn serves(iface: &ControllerInterface) -> Result<(), &'static str> {
-    if iface.name == correction::INTERFACE.name {
-        Ok(())
-    } else {
-        Err("the FMU's variables and its library's stepping are so far those of the directional \
-             gyro's correction torques: an FMU of another controller interface is not built yet \
-             (its law runs from Python, `run(scenario, law=…)`, or over lock-step, `rig serve`)")
+/// Whether an FMU can be packed for the instrument `it`: the directional gyro's (its
+/// correction interface, [`fmi::PORTS`]) and every other of the rig's own instruments with a
+/// controller interface ([`fmi_vector`]); `Err` says why not for an instrument without one, or
+/// one registered by a program's own crate, which the FMU library does not carry.
+pub fn serves(it: &dyn Instrument) -> Result<(), &'static str> {
+    it.controller()?;
+    if !crate::instruments::ALL.iter().any(|i| i.part().name == it.part().name) {
+        return Err("the FMU library carries the rig's own instruments only: an instrument \
+             registered by a program's own crate is not in it (its law runs from Python, \
+             `run(scenario, law=…)`, or over lock-step, `rig serve`)");
     }
+    Ok(())
+}
+
+/// Checks before packing that the scenario's FMU can run as its instrument takes it: a law
+/// from the master ([`fmi_vector::Takes::Law`]) is handed to one step of the scenario, which the
+/// instrument refuses with its reason when it takes none (a compass whose design has no
+/// torquers); a motion from the master needs an instrument that takes one.
+pub fn check_takes(s: &Scenario, it: &dyn Instrument) -> Result<(), RigError> {
+    let iface = it.controller().map_err(RigError::input)?;
+    if iface.name == correction::INTERFACE.name {
+        return Ok(());
+    }
+    if fmi_vector::takes(s) == fmi_vector::Takes::Motion {
+        return it.motion_inputs().map_err(RigError::input);
+    }
+    struct Zero;
+    impl VectorLaw for Zero {
+        fn name(&self) -> &str {
+            "zero"
+        }
+        fn actuate(&mut self, _: f64, _: &[f64], _: &mut [f64]) {}
+    }
+    let mut one = s.clone();
+    one.sim.duration_s = s.sim.timestep_s;
+    let opts = RunOptions { law: Some(vector_law(iface, || Zero)), ..RunOptions::default() };
+    crate::instruments::run(&one, &opts).map(|_| ())
 }
 
 /// The FMU's model identifier: the library is `binaries/linux64/<it>.so`.
@@ -79,22 +108,43 @@ pub fn pack(s: &Scenario, out: &Path, library: &Path, mujoco: &Path) -> Result<(
     }
     let read =
         |p: &Path| std::fs::read(p).map_err(|e| RigError::other(format!("{}: {e}", p.display())));
+    let it = crate::instruments::of(s)?;
+    let iface = it.controller().map_err(RigError::input)?;
+    let gyro = iface.name == correction::INTERFACE.name;
     let model = match &s.sim.model_path {
-        Some(p) => std::fs::read_to_string(p)
-            .map_err(|e| RigError::input(format!("sim.model_path {p}: {e}")))?,
-        None => crate::instruments::directional_gyro::physics::plant::BUILTIN_MODEL.to_string(),
+        Some(p) => Some(
+            std::fs::read_to_string(p)
+                .map_err(|e| RigError::input(format!("sim.model_path {p}: {e}")))?,
+        ),
+        None if gyro => {
+            Some(crate::instruments::directional_gyro::physics::plant::BUILTIN_MODEL.to_string())
+        }
+        // The library carries the other instruments' built-in models.
+        None => None,
     };
-    if model.contains("<include") {
+    if model.as_ref().is_some_and(|m| m.contains("<include")) {
         return Err(RigError::input(
             "the model includes other files (<include>): rig fmu packs one MJCF file; inline them first",
         ));
     }
     let mut packed = s.clone();
-    packed.sim.model_path = Some("model.xml".into());
+    if model.is_some() {
+        packed.sim.model_path = Some("model.xml".into());
+    }
     let toml = toml::to_string(&packed).expect("a scenario serialises");
     let tool = format!("gyro-rig {} (rig fmu)", env!("CARGO_PKG_VERSION"));
-    let guid = guid_of(&(fmi::model_description(&packed, MODEL_IDENTIFIER, "", &tool) + &toml));
-    let description = fmi::model_description(&packed, MODEL_IDENTIFIER, &guid, &tool);
+    let describe = |guid: &str| {
+        if gyro {
+            fmi::model_description(&packed, MODEL_IDENTIFIER, guid, &tool)
+        } else {
+            let part = it.part();
+            let what = format!("{} ({})", part.name, iface.name);
+            let ids = (MODEL_IDENTIFIER, guid, tool.as_str());
+            fmi_vector::model_description(&packed, iface, part.fields, &what, ids)
+        }
+    };
+    let guid = guid_of(&(describe("") + &toml));
+    let description = describe(&guid);
     let mujoco_name =
         mujoco.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
     let mut z = Zip::default();
@@ -102,7 +152,9 @@ pub fn pack(s: &Scenario, out: &Path, library: &Path, mujoco: &Path) -> Result<(
     z.add(&format!("binaries/linux64/{MODEL_IDENTIFIER}.so"), &read(library)?, 0o755)?;
     z.add(&format!("binaries/linux64/{mujoco_name}"), &read(mujoco)?, 0o755)?;
     z.add("resources/scenario.toml", toml.as_bytes(), 0o644)?;
-    z.add("resources/model.xml", model.as_bytes(), 0o644)?;
+    if let Some(model) = &model {
+        z.add("resources/model.xml", model.as_bytes(), 0o644)?;
+    }
     z.add("resources/guid", guid.as_bytes(), 0o644)?;
     if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir)

@@ -109,11 +109,11 @@ pub fn serve_cmd(
 pub fn fmu_cmd(which: &ScenarioArgs, out: Option<PathBuf>) -> Result<i32, RigError> {
     use crate::outside::pack;
     let (s, origin) = load(which, Some("integral"))?;
-    let it = crate::instruments::require(&s, "rig fmu", &origin, |i| {
-        i.controller().and_then(pack::serves)
-    })?;
-    // The scenario must set up (model, timestep bound) before it is packed.
+    let it = crate::instruments::require(&s, "rig fmu", &origin, pack::serves)?;
+    // The scenario must set up (model, timestep bound) and its FMU run as its instrument takes
+    // it before it is packed.
     it.check(&s).map_err(|e| scenario::with_origin(&origin, e))?;
+    pack::check_takes(&s, it).map_err(|e| scenario::with_origin(&origin, e))?;
     let out = out.unwrap_or_else(|| PathBuf::from(format!("{}.fmu", s.name)));
     let (library, mujoco) = (pack::find_library()?, pack::find_mujoco()?);
     pack::pack(&s, &out, &library, &mujoco)?;

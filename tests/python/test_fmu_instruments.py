@@ -1,0 +1,141 @@
+"""`rig fmu` of the electric gyro-compass and of the vertical gyro, loaded by fmpy: a master
+loop with examples/lockstep_interface.py's Python laws (each re-implements the instrument's
+built-in law over its controller interface) gives `rig run`'s summary fields to 1e-9 relative
+(the same arithmetic on the same observations, which cross the FMU as doubles: the runs agree
+exactly); the model description lists the interface's signals; a pendulous compass is refused.
+
+What it costs: three FMU runs and three reference runs of 60–120 s of simulated time (one
+fmi2DoStep per rig step: ~24 000 for the compass), about 20 s of CPU.
+"""
+
+import importlib.util
+import json
+import math
+import pathlib
+import subprocess
+import tomllib
+import zipfile
+
+import pytest
+from fmpy import read_model_description
+from fmpy.fmi2 import FMU2Slave
+from fmpy.validation import validate_fmu
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+RIG = ROOT / "target" / "release" / "rig"
+spec = importlib.util.spec_from_file_location("lockstep_interface", ROOT / "examples" / "lockstep_interface.py")
+laws = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(laws)
+
+CASES = {
+    "electric-compass": ("gyrocompass-rolling-intercardinal-electric", ["sim.duration_s=120", "sim.settle_s=60", "sim.record_hz=2"]),
+    "vertical-constant-rate": ("vertical-erection-5deg", ["sim.duration_s=60", "sim.settle_s=40"]),
+    "vertical-proportional-cutout": ("vertical-turn-360-3dps-cutout", ["sim.duration_s=60", 'vertical.erection="proportional"']),
+}
+REL = 1e-9
+
+
+def pack(tmp_path, name, sets):
+    path = tmp_path / f"{name}.fmu"
+    args = [RIG, "fmu", "--scenario", name, "--out", path] + [a for s in sets for a in ("--set", s)]
+    r = subprocess.run(args, capture_output=True, text=True)
+    return path, r
+
+
+def reference(tmp_path, name, sets):
+    args = [RIG, "run", "--scenario", name, "--json", "--no-record", "--no-plots", "--force", "--out", tmp_path / "ref"]
+    r = subprocess.run(args + [a for s in sets for a in ("--set", s)], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    return json.loads(r.stdout)
+
+
+def field(summary, path):
+    v = summary
+    for k in path.split("."):
+        if not isinstance(v, dict) or k not in v:
+            return math.nan
+        v = v[k]
+    return v if isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) else math.nan
+
+
+def simulate(path, law=None, motion=None):
+    """A master loop over the FMU at its default step: the law's actuations from the outputs
+    (or the motion inputs from `motion(t)`), one fmi2DoStep per rig step; its summary fields."""
+    md = read_model_description(path)
+    unzipped = path.with_suffix("")
+    with zipfile.ZipFile(path) as z:
+        z.extractall(unzipped)
+    var = {v.name: v for v in md.modelVariables}
+    dt, stop = float(md.defaultExperiment.stepSize), float(md.defaultExperiment.stopTime)
+    obs = [v for v in md.modelVariables if v.causality == "output" and v.valueReference < 50]
+    act = [v for v in md.modelVariables if v.causality == "input" and 50 <= v.valueReference < 100]
+    mot = [v for v in md.modelVariables if v.name.startswith("motion_")]
+    summary = [v for v in md.modelVariables if v.name.startswith("summary.")]
+    fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier=md.coSimulation.modelIdentifier, instanceName="m")
+    fmu.instantiate()
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    if motion:
+        fmu.setReal([v.valueReference for v in mot], motion(0.0))
+    fmu.exitInitializationMode()
+    n = round(stop / dt)
+    ovr, avr, mvr = [v.valueReference for v in obs], [v.valueReference for v in act], [v.valueReference for v in mot]
+    for k in range(n):
+        t = k * dt
+        if law:
+            o = dict(zip((v.name for v in obs), fmu.getReal(ovr)))
+            fmu.setReal(avr, list(law.actuate(o)))
+        if motion:
+            fmu.setReal(mvr, motion((k + 1) * dt))
+        fmu.doStep(currentCommunicationPoint=t, communicationStepSize=dt)  # raises on an error
+    complete = fmu.getBoolean([var["run_complete"].valueReference])[0]
+    values = dict(zip((v.name[len("summary."):] for v in summary), fmu.getReal([v.valueReference for v in summary])))
+    fmu.terminate()
+    fmu.freeInstance()
+    return complete, values, md
+
+
+@pytest.mark.parametrize("case", CASES)
+def test_the_fmu_runs_the_instruments_law_from_the_master(tmp_path, case):
+    name, sets = CASES[case]
+    path, r = pack(tmp_path, name, sets)
+    assert r.returncode == 0, r.stderr
+    assert validate_fmu(str(path)) == []
+    scenario = tomllib.loads(zipfile.ZipFile(path).read("resources/scenario.toml").decode())
+    md = read_model_description(path)
+    # The interface's name is in the FMU's description: the Python law written for it.
+    law = next(L for iface, L in laws.LAWS.items() if f"({iface})" in md.description)(scenario)
+    complete, values, md = simulate(path, law=law)
+    assert complete
+    ref = reference(tmp_path, name, sets)
+    finite = 0
+    for f, v in values.items():
+        want = field(ref, f)
+        if math.isnan(want):
+            assert math.isnan(v), f"{f}: {v} where rig run has none"
+            continue
+        finite += 1
+        assert abs(v - want) <= REL * max(abs(v), abs(want)), f"{f}: FMU {v} vs rig run {want}"
+    assert finite >= 3, values
+
+
+
+def test_the_compass_interface_variables(tmp_path):
+    path, r = pack(tmp_path, "gyrocompass-rolling-intercardinal-electric", ["sim.duration_s=10", "sim.settle_s=5"])
+    assert r.returncode == 0, r.stderr
+    md = read_model_description(path)
+    v = {x.name: x for x in md.modelVariables}
+    assert v["apparent_tilt_rad"].causality == "output" and v["apparent_tilt_rad"].unit == "rad"
+    assert v["across_torque_n_m"].causality == "input" and v["across_torque_n_m"].unit == "N·m"
+    assert "level sensor" in v["apparent_tilt_rad"].description
+    assert v["summary.heading_error_deg"].causality == "output"
+    assert v["run_complete"].type == "Boolean"
+    assert not any(n.startswith("motion_") for n in v)
+    assert md.coSimulation.canGetAndSetFMUstate is False
+    assert float(md.defaultExperiment.stepSize) == 0.005
+
+
+def test_a_pendulous_compass_is_refused(tmp_path):
+    path, r = pack(tmp_path, "gyrocompass-rolling-intercardinal-electric", ['compass.design="pendulous"', "sim.duration_s=10", "sim.settle_s=5"])
+    assert r.returncode == 2, r.stderr
+    assert "compass.design" in r.stderr and not path.exists(), r.stderr
