@@ -58,13 +58,15 @@ def field(summary, path):
     return v if isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) else math.nan
 
 
-def simulate(path, law=None, motion=None):
-    """A master loop over the FMU at its default step: the law's actuations from the outputs
-    (or the motion inputs from `motion(t)`), one fmi2DoStep per rig step; its summary fields."""
+def simulate(path, law=None, motion=None, every=1):
+    """A master loop over the FMU at `every` times its default step (the timestep): the law's
+    actuations from the outputs, or the motion inputs from `motion(t)` at each step's end; its
+    summary fields."""
     md = read_model_description(path)
     unzipped = path.with_suffix("")
-    with zipfile.ZipFile(path) as z:
-        z.extractall(unzipped)
+    if not unzipped.exists():  # never over a library this process has loaded
+        with zipfile.ZipFile(path) as z:
+            z.extractall(unzipped)
     var = {v.name: v for v in md.modelVariables}
     dt, stop = float(md.defaultExperiment.stepSize), float(md.defaultExperiment.stopTime)
     obs = [v for v in md.modelVariables if v.causality == "output" and v.valueReference < 50]
@@ -78,6 +80,7 @@ def simulate(path, law=None, motion=None):
     if motion:
         fmu.setReal([v.valueReference for v in mot], motion(0.0))
     fmu.exitInitializationMode()
+    dt *= every
     n = round(stop / dt)
     ovr, avr, mvr = [v.valueReference for v in obs], [v.valueReference for v in act], [v.valueReference for v in mot]
     for k in range(n):
@@ -139,3 +142,44 @@ def test_a_pendulous_compass_is_refused(tmp_path):
     path, r = pack(tmp_path, "gyrocompass-rolling-intercardinal-electric", ['compass.design="pendulous"', "sim.duration_s=10", "sim.settle_s=5"])
     assert r.returncode == 2, r.stderr
     assert "compass.design" in r.stderr and not path.exists(), r.stderr
+
+
+def test_the_compass_fmu_follows_the_ships_motion_from_the_master(tmp_path):
+    """The electric compass's FMU with motion.source = "inputs" (its built-in law), the ship's
+    rolling set by the master at each 50-ms communication step's end (ten rig steps), equals
+    `rig run` with the same rolling prescribed within the interpolation's measured error."""
+    name, sets = CASES["electric-compass"]
+    packed, r = pack(tmp_path, name, sets)
+    assert r.returncode == 0, r.stderr
+    text = zipfile.ZipFile(packed).read("resources/scenario.toml").decode()
+    m = tomllib.loads(text)["motion"]
+    a, w, phase = math.radians(m["roll_amplitude_deg"]), m["frequency_rad_s"], math.radians(m["roll_phase_deg"])
+    heading = math.radians(m["heading_deg"])
+    assert m["pitch_amplitude_deg"] == 0 and m["heave_amplitude_m"] == 0
+    # The same scenario with its motion from outside: the prescribed motion's keys out.
+    prescribed = ("pitch_amplitude_deg", "roll_amplitude_deg", "frequency_rad_s", "roll_phase_deg", "heading_deg",
+                  "heave_amplitude_m", "heave_phase_deg", "seed", "model_path")
+    lines = [l for l in text.splitlines() if not any(l.startswith(k + " ") for k in prescribed)]
+    lines = [l + '\nsource = "inputs"' if l == "[motion]" else l for l in lines]
+    (tmp_path / "inputs.toml").write_text("\n".join(lines) + "\n")
+    path = tmp_path / "inputs.fmu"
+    r = subprocess.run([RIG, "fmu", "--scenario", tmp_path / "inputs.toml", "--out", path], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    names = [v.name for v in read_model_description(path).modelVariables]
+    assert "motion_roll_rad" in names and "across_torque_n_m" not in names
+
+    def motion(t):  # pitch, roll, heading, heave, north, east: values and rates
+        roll = (a * math.sin(w * t + phase), a * w * math.cos(w * t + phase))
+        return [0.0, 0.0, *roll, heading, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+
+    complete, values, _ = simulate(path, motion=motion, every=10)
+    assert complete
+    ref = reference(tmp_path, name, sets)
+    # Measured at 50-ms steps: heading error 8.0e-6 and settle tilt 2.6e-4 relative (7.7e-8 and
+    # 2.5e-6 at the 5-ms timestep, 6.3e-4 and 2.1e-2 at 200 ms): the cubic Hermite's
+    # acceleration is off by up to h^2*w^2/12 = 1.3e-4 of the rolling's, which the level sensor
+    # reads in its specific force; the mean heading error averages most of it out. About 3x.
+    for f, rel in (("heading_error_deg", 2.5e-5), ("settle_tilt_deg", 8e-4)):
+        got, want = values[f], field(ref, f)
+        assert abs(got - want) <= rel * abs(want), (f, got, want)
+    assert values["sim_time_s"] == ref["sim_time_s"]
