@@ -305,23 +305,26 @@ fn invalid_mjcf_passes_mujoco_message_on() {
     assert!(err.contains("s.toml") && err.contains("broken.xml") && err.contains("XML"), "{err}");
 }
 
-/// A gyro-compass scenario given to a command it cannot serve yet (the bench; the FMU, whose
-/// variables are the directional gyro's so far; `rig serve` of the pendulous reference
-/// compass, which has no torquers for a law): exit 2, the instrument named with its own reason
-/// (through its trait) and what is allowed, before anything runs. Sweep, compare and analytic
-/// take it (tests/compass_tools.rs); the electric compass's law over `rig serve` is
-/// tests/python/test_lockstep_instruments.py.
+/// A gyro-compass scenario given to a command it cannot serve (the bench; the FMU and
+/// `rig serve` of the pendulous reference compass, which has no torquers for a law): exit 2,
+/// the instrument named with its own reason (through its trait; the bench's with what is
+/// allowed), before anything runs or is written. Sweep, compare and analytic take it
+/// (tests/compass_tools.rs); the electric compass's law over `rig serve` is
+/// tests/python/test_lockstep_instruments.py, in its FMU tests/python/test_fmu_instruments.py.
 #[test]
 fn outside_controller_commands_refuse_the_gyrocompass() {
     let compass = phase0().replace("paper-positional-phase0", "gyrocompass-settle-45N");
     let out = std::env::temp_dir().join(format!("rig-gyro-only-{}", std::process::id()));
     let out_s = out.display().to_string();
     let it = gyro_rig::instruments::named("gyrocompass").expect("registered");
-    let no_fmu = it.controller().and_then(gyro_rig::outside::pack::serves).unwrap_err();
-    let cases: [(&[&str], &str); 2] = [
-        (&["bench", "--scenario", &compass], it.bench().err().unwrap()),
-        (&["fmu", "--scenario", &compass, "--out", &out_s], no_fmu),
-    ];
+    let o = rig(&["fmu", "--scenario", &compass, "--out", &out_s]);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(2), "fmu: {err}");
+    let pendulous = gyro_rig::instruments::gyrocompass::controller::NOT_ELECTRIC;
+    assert!(err.contains("gyrocompass-settle-45N") && err.contains(pendulous), "fmu: {err}");
+    assert!(!out.exists(), "fmu wrote {out_s}");
+    let cases: [(&[&str], &str); 1] =
+        [(&["bench", "--scenario", &compass], it.bench().err().unwrap())];
     for (args, why) in cases {
         let o = rig(args);
         let err = stderr(&o);

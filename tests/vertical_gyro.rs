@@ -530,8 +530,8 @@ fn the_pipeline_measures_erection_and_a_rolling_deck_as_their_closed_forms_say()
 }
 
 /// The front ends that cannot serve it refuse it with the reason, never with another
-/// instrument's numbers: a law written for another interface, `rig bench`, `rig fmu` (its law
-/// from outside runs in Python and over `rig serve`, tests/outside_laws.rs); a `[vertical]` key out
+/// instrument's numbers: a law written for another interface, `rig bench` (its law from
+/// outside runs in Python, over `rig serve` and in `rig fmu`'s FMU); a `[vertical]` key out
 /// of range names the key; `[vertical]` in another instrument's scenario is refused.
 #[test]
 fn what_it_cannot_serve_is_refused_with_the_reason() {
@@ -551,8 +551,10 @@ fn what_it_cannot_serve_is_refused_with_the_reason() {
     };
     let e = refused("bench", &|i| i.bench().map(|_| ()));
     assert!(e.contains("`bench`") && e.contains("vertical gyro's"), "{e}");
-    let e = refused("fmu", &|i| i.controller().and_then(gyro_rig::outside::pack::serves));
-    assert!(e.contains("`fmu`") && e.contains("not built yet"), "{e}");
+    // `rig fmu` serves it (tests/python/test_fmu_instruments.py runs its FMU).
+    assert!(
+        gyro_rig::instruments::require(&s, "fmu", "x", gyro_rig::outside::pack::serves).is_ok()
+    );
     let path = format!("{}/scenarios/vertical-erection-5deg.toml", env!("CARGO_MANIFEST_DIR"));
     let bad = Scenario::load(std::path::Path::new(&path), &["vertical.dead_band_deg=9".into()]);
     let e = gyro_rig::instruments::checked(bad.unwrap()).unwrap_err().to_string();

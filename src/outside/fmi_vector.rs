@@ -147,16 +147,42 @@ pub fn model_description(
     x
 }
 
+// The ranges do not overlap: 50 observations, 50 actuations, the motion inputs, 99 summary
+// fields, then the parameters.
+const _: () = assert!(
+    FIRST_ACTUATION_VR + 50 <= fmi::FIRST_MOTION_VR
+        && fmi::FIRST_MOTION_VR + crate::motion::received::N_INPUTS as u32 <= FIRST_SUMMARY_VR
+        && FIRST_SUMMARY_VR + 99 <= RUN_COMPLETE_VR
+        && RUN_COMPLETE_VR < fmi::FIRST_PARAMETER_VR
+);
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    /// The value references of the ports do not overlap the motion inputs' or the parameters'.
+    /// Every instrument's interface and summary fields fit their ranges, and each port's value
+    /// reference maps back to it.
     #[test]
-    fn ports_apart() {
-        let n = crate::motion::received::N_INPUTS as u32;
-        assert!(FIRST_ACTUATION_VR + 50 <= fmi::FIRST_MOTION_VR);
-        assert!(fmi::FIRST_MOTION_VR + n <= FIRST_SUMMARY_VR);
-        assert!(RUN_COMPLETE_VR < fmi::FIRST_PARAMETER_VR);
+    fn every_interface_fits() {
+        for it in crate::instruments::ALL {
+            let (Ok(iface), fields) = (it.controller(), it.part().fields) else { continue };
+            assert!(iface.observations.len() <= 50 && iface.actuations.len() <= 50);
+            assert!(fields.len() <= 99, "{}", it.part().name);
+            let n = fields.len();
+            for i in 0..iface.observations.len() {
+                let vr = FIRST_OBSERVATION_VR + i as u32;
+                assert_eq!(port(vr, iface, n, Takes::Law), Some(Port::Observation(i)));
+                assert_eq!(port(vr, iface, n, Takes::Motion), None);
+            }
+            for j in 0..iface.actuations.len() {
+                let vr = FIRST_ACTUATION_VR + j as u32;
+                assert_eq!(port(vr, iface, n, Takes::Law), Some(Port::Actuation(j)));
+            }
+            assert_eq!(
+                port(FIRST_SUMMARY_VR + n as u32 - 1, iface, n, Takes::Motion),
+                Some(Port::Summary(n - 1))
+            );
+            assert_eq!(port(FIRST_SUMMARY_VR + n as u32, iface, n, Takes::Law), None);
+        }
     }
 }
