@@ -2,10 +2,12 @@
 loop with examples/lockstep_interface.py's Python laws (each re-implements the instrument's
 built-in law over its controller interface) gives `rig run`'s summary fields to 1e-9 relative
 (the same arithmetic on the same observations, which cross the FMU as doubles: the runs agree
-exactly); the model description lists the interface's signals; a pendulous compass is refused.
+exactly); the compass's FMU with the ship's motion from the master follows the prescribed run
+within the interpolation's error; the model description lists the interface's signals; reset
+and free in the middle of a run; a pendulous compass is refused.
 
-What it costs: three FMU runs and three reference runs of 60–120 s of simulated time (one
-fmi2DoStep per rig step: ~24 000 for the compass), about 20 s of CPU.
+What it costs: four FMU runs and four reference runs of 60–120 s of simulated time (one
+fmi2DoStep per rig step: ~24 000 for the compass), 14 s of CPU (measured, 2-core VM).
 """
 
 import importlib.util
@@ -183,3 +185,37 @@ def test_the_compass_fmu_follows_the_ships_motion_from_the_master(tmp_path):
         got, want = values[f], field(ref, f)
         assert abs(got - want) <= rel * abs(want), (f, got, want)
     assert values["sim_time_s"] == ref["sim_time_s"]
+
+
+def test_reset_and_free_in_the_middle_of_a_run(tmp_path):
+    """fmi2Reset in the middle of a run ends its worker and starts the next run afresh (the
+    same outputs at the same step), fmi2FreeInstance mid-run returns (the worker joined), and
+    FMU states are refused with the reason."""
+    from fmpy.fmi1 import FMICallException
+
+    path, r = pack(tmp_path, "gyrocompass-rolling-intercardinal-electric", ["sim.duration_s=10", "sim.settle_s=5"])
+    assert r.returncode == 0, r.stderr
+    md = read_model_description(path)
+    unzipped = tmp_path / "unzipped"
+    with zipfile.ZipFile(path) as z:
+        z.extractall(unzipped)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier=md.coSimulation.modelIdentifier, instanceName="r")
+    fmu.instantiate()
+
+    def forty_steps():
+        fmu.setupExperiment(startTime=0.0)
+        fmu.enterInitializationMode()
+        fmu.exitInitializationMode()
+        for k in range(40):
+            fmu.setReal([vr["across_torque_n_m"]], [1e-3 * math.sin(k)])
+            fmu.doStep(currentCommunicationPoint=k * 0.005, communicationStepSize=0.005)
+        return fmu.getReal([vr["t_s"], vr["apparent_tilt_rad"], vr["tilt_rad"]])
+
+    first = forty_steps()
+    assert first[0] == pytest.approx(0.2) and first[1] != 0.0
+    fmu.reset()
+    assert forty_steps() == first
+    with pytest.raises(FMICallException):
+        fmu.getFMUstate()
+    fmu.freeInstance()
