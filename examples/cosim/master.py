@@ -16,6 +16,7 @@ import argparse
 import json
 import shutil
 import sys
+from xml.etree import ElementTree
 
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
@@ -50,6 +51,15 @@ class Component:
             self.values[n] = v
 
 
+def default_stop_s(root):
+    """The SSD's DefaultExperiment stopTime (fmpy's read_ssd leaves defaultExperiment unset)."""
+    ns = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription"}
+    e = ElementTree.parse(f"{root}/SystemStructure.ssd").getroot().find("ssd:DefaultExperiment", ns)
+    if e is None or e.get("stopTime") is None:
+        raise SystemExit("SystemStructure.ssd: no DefaultExperiment stopTime; give --stop")
+    return float(e.get("stopTime"))
+
+
 def run(ssp, step_s, stop_s=None, jacobi=False, record=(), each_step=None):
     """Runs the system of `ssp` to `stop_s` (default: the SSD's DefaultExperiment) at the
     communication step `step_s`. `record`: "component.variable" names read after every step
@@ -62,7 +72,7 @@ def run(ssp, step_s, stop_s=None, jacobi=False, record=(), each_step=None):
         by_name = {c.name: c for c in comps}
         links = [(by_name[c.startElement], c.startConnector, by_name[c.endElement], c.endConnector) for c in ssd.system.connections]
         if stop_s is None:
-            stop_s = float(getattr(ssd, "defaultExperiment", None).stopTime) if getattr(ssd, "defaultExperiment", None) else 60.0
+            stop_s = default_stop_s(root)
         n = round(stop_s / step_s)
         for c in comps:
             c.slave.instantiate()

@@ -2,7 +2,9 @@
 deck through the rig's FMU (motion.source = "inputs"), the positional law's FMU (PythonFMU) closes
 the loop, under SystemStructure.ssd (SSP 1.0, validated against fmpy's copy of the SSP 1.0
 schema), stepped by examples/cosim/master.py on fmpy. The coupled run equals `rig run` with the
-same motion prescribed, within the Hermite interpolation's measured error."""
+same motion prescribed, within the Hermite interpolation's measured error. The electric
+gyro-compass (its built-in law) in the same coupling under SystemStructure-compass.ssd, without a
+law FMU, equals `rig run` of its prescribed rolling scenario the same way."""
 
 import json
 import math
@@ -135,3 +137,53 @@ def test_the_lockstep_link_carries_the_motion_as_the_fmu_does(tmp_path, gauss_se
     assert m["feed"].startswith("lock-step client") and m["inputs_at"] == "end" and m["samples"] == 3001, m
     # One request per sample received, the first at t = 0 before the run starts.
     assert served["controller"]["motion_requests"] == 3001 and served["controller"]["protocol_version"] == 3
+
+
+COMPASS = "gyrocompass-rolling-intercardinal-electric"
+COMPASS_SETS = ["sim.duration_s=120", "sim.settle_s=60", "sim.record_hz=2"]
+COMPASS_STEP = 0.05  # ten of the compass's 5-ms rig steps per communication step
+
+
+def test_the_coupled_compass_equals_the_prescribed_run(tmp_path):
+    """The electric gyro-compass (its built-in law) under SystemStructure-compass.ssd: the
+    seakeeping FMU rolls the deck of the rig's FMU of ship-inputs-compass.toml, Gauss-Seidel at
+    50 ms; its summary outputs equal `rig run` of gyrocompass-rolling-intercardinal-electric,
+    the same rolling prescribed, within the interpolation's measured error."""
+    import tomllib
+
+    import make_ssd
+
+    prescribed = tomllib.loads((ROOT / "scenarios" / f"{COMPASS}.toml").read_text())
+    inputs = tomllib.loads((ROOT / "examples" / "cosim" / "ship-inputs-compass.toml").read_text())
+    # One compass, one deck: the inputs scenario is the prescribed one but for its motion's
+    # source, and the SSD binds the ship to the prescribed rolling.
+    for section in ("vehicle", "compass"):
+        assert inputs[section] == prescribed[section], section
+    for key in ("timestep_s", "integrator", "max_tilt_deg"):
+        assert inputs["sim"][key] == prescribed["sim"][key], key
+    m = prescribed["motion"]
+    assert inputs["motion"]["offset_m"] == m["offset_m"] and m["pitch_amplitude_deg"] == 0.0
+    ship = make_ssd.COMPASS_SHIP
+    assert ship["p_roll_amplitude_rad"] == math.radians(m["roll_amplitude_deg"])
+    assert ship["p_frequency_rad_s"] == m["frequency_rad_s"] and ship["p_heading_rad"] == math.radians(m["heading_deg"])
+    assert ship["p_pitch_amplitude_rad"] == 0.0 and ship["p_heave_amplitude_m"] == 0.0 and ship["p_roll_phase_rad"] == 0.0
+    sets = dict(s.split("=") for s in COMPASS_SETS)
+    assert {k: inputs["sim"][k.split(".")[1]] for k in sets} == {k: float(v) for k, v in sets.items()}
+
+    ssp = build_ssp.build(tmp_path / "ship-compass.ssp", RIG, variant="compass")
+    out, _ = master.run(str(ssp), COMPASS_STEP)
+    rig = out["rig"]
+    args = [RIG, "run", "--scenario", COMPASS, "--json", "--no-record", "--no-plots", "--force", "--out", tmp_path / "ref"]
+    r = subprocess.run(args + [a for s in COMPASS_SETS for a in ("--set", s)], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    ref = json.loads(r.stdout)
+    assert rig["summary.sim_time_s"] == ref["sim_time_s"] == 120.0
+    # Measured at 50-ms communication steps: heading error 8.0e-6 and settle tilt 2.6e-4
+    # relative (7.7e-8 and 2.5e-6 at 5 ms, the rig's step) — what fmpy driving the FMU directly
+    # gives (tests/python/test_fmu_instruments.py): the cubic Hermite's acceleration between the
+    # ship's samples is off by up to h^2*w^2/12 = 1.3e-4 of the rolling's, which the compass's
+    # level sensor reads in its specific force; the mean heading error averages most of it out.
+    # About 3x.
+    for f, rel in (("heading_error_deg", 2.5e-5), ("settle_tilt_deg", 8e-4)):
+        got, want = rig["summary." + f], ref[f]
+        assert abs(got - want) <= rel * abs(want), (f, got, want)
