@@ -61,18 +61,30 @@ def system(comment, elements, connections, stop_s):
             "</ssd:SystemStructureDescription>\n")
 
 
+def ship(values):
+    """The seakeeping FMU bound to `values`: its twelve motion outputs."""
+    return component("ship", "resources/seakeeping.fmu", [(n, "output") for n in MOTION], values)
+
+
+def rig(connectors):
+    """The rig's FMU: its twelve motion inputs and `connectors`."""
+    return component("rig", "resources/rig.fmu", [("motion_" + n, "input") for n in MOTION] + connectors)
+
+
+MOTION_LINKS = "".join(connection("ship", n, "rig", "motion_" + n) for n in MOTION)
+
+
 def directional():
     return system(
         '  <!-- The ship (a seakeeping FMU) moves the rig\'s deck; the positional law closes the rig\'s loop.\n'
         '       examples/cosim/master.py steps the components in this order (Gauss-Seidel): the ship to\n'
         '       the step\'s end, the law on the rig\'s reading at its start, then the rig. -->\n',
-        component("ship", "resources/seakeeping.fmu", [(n, "output") for n in MOTION], SHIP)
+        ship(SHIP)
         + component("law", "resources/positional_law.fmu", [("sensor_rad", "input"), ("h_n_m_s", "input"), ("outer_torque_n_m", "output")], LAW)
-        + component("rig", "resources/rig.fmu", [("motion_" + n, "input") for n in MOTION]
-                    + [("outer_torque_n_m", "input"), ("sensor_rad", "output"), ("h_n_m_s", "output"),
-                       ("deck_pitch_rad", "output"), ("deck_roll_rad", "output"),
-                       ("drift_deg_per_h", "output"), ("tilt_amplitude_deg", "output")]),
-        "".join(connection("ship", n, "rig", "motion_" + n) for n in MOTION)
+        + rig([("outer_torque_n_m", "input"), ("sensor_rad", "output"), ("h_n_m_s", "output"),
+               ("deck_pitch_rad", "output"), ("deck_roll_rad", "output"),
+               ("drift_deg_per_h", "output"), ("tilt_amplitude_deg", "output")]),
+        MOTION_LINKS
         + connection("rig", "sensor_rad", "law", "sensor_rad")
         + connection("rig", "h_n_m_s", "law", "h_n_m_s")
         + connection("law", "outer_torque_n_m", "rig", "outer_torque_n_m"),
@@ -84,10 +96,8 @@ def compass():
         '  <!-- The ship (a seakeeping FMU) rolls the deck of the rig\'s electric gyro-compass, whose\n'
         '       built-in law closes its own loop inside the rig\'s FMU. examples/cosim/master.py steps\n'
         '       the ship to the step\'s end first (Gauss-Seidel), then the rig. -->\n',
-        component("ship", "resources/seakeeping.fmu", [(n, "output") for n in MOTION], COMPASS_SHIP)
-        + component("rig", "resources/rig.fmu", [("motion_" + n, "input") for n in MOTION]
-                    + [(n, "output") for n in COMPASS_SUMMARY]),
-        "".join(connection("ship", n, "rig", "motion_" + n) for n in MOTION),
+        ship(COMPASS_SHIP) + rig([(n, "output") for n in COMPASS_SUMMARY]),
+        MOTION_LINKS,
         120)
 
 
