@@ -13,7 +13,7 @@
 //!
 //! Every other instrument's FMU — its law a vector law over its controller interface — runs
 //! the instrument's own pipeline on a worker thread that meets `fmi2DoStep` at each
-//! communication point ([`vector`]): that pipeline owns its loop.
+//! communication point (its `vector` module): that pipeline owns its loop.
 //!
 //! Nothing is written to stdout; errors go through the master's logger.
 

@@ -203,6 +203,7 @@ pub enum Command {
     },
 }
 
+#[allow(rustdoc::invalid_html_tags)] // `<time>-<hash>` in help texts, not HTML
 #[derive(Args)]
 #[command(args_conflicts_with_subcommands = true)]
 pub struct SweepArgs {
@@ -245,6 +246,7 @@ pub struct SweepArgs {
     pub force: bool,
 }
 
+#[allow(rustdoc::invalid_html_tags)] // `<time>-<hash>` in help texts, not HTML
 #[derive(Subcommand)]
 pub enum SweepCommand {
     /// Join shard outputs (directories with sweep.json) into one result with the plots.

@@ -11,12 +11,14 @@ use crate::base::error::RigError;
 use crate::base::interrupt;
 use std::path::{Path, PathBuf};
 
+#[allow(rustdoc::invalid_html_tags)] // `<time>-<hash>` in help texts, not HTML
 #[derive(clap::Args)]
 pub struct ProgrammeArgs {
     #[command(subcommand)]
     pub command: ProgrammeCommand,
 }
 
+#[allow(rustdoc::invalid_html_tags)] // `<time>-<hash>` in help texts, not HTML
 #[derive(clap::Subcommand)]
 pub enum ProgrammeCommand {
     /// Run every test of a programme file and write the report (report.html, report.md,

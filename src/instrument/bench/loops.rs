@@ -4,7 +4,7 @@
 //! included, so the ratios are upper bounds of the rig's overhead) — interleaved over the
 //! repetitions with a rotating order; the medians, the paired CPU ratios b/a and c/a, the
 //! set-up the run pays once and (a) does not, the sweep proxy on N threads, and with
-//! `--frontier` the instrument's timestep frontier ([`crate::instrument::bench::frontier`]).
+//! `--frontier` the instrument's timestep frontier ([`mod@crate::instrument::bench::frontier`]).
 
 use crate::base::error::RigError;
 use crate::config::scenario::Scenario;

@@ -4,7 +4,7 @@
 //! ([`options`]), the interleaving of the variants over the repetitions ([`interleave`]), the
 //! medians and paired ratios ([`stats`]), the sweep proxy on N threads ([`parallel`]), the
 //! scenario a bench times ([`scenario`]), the bare loop's timing ([`bare`]), the variants' rows
-//! of the human table ([`table`]), the timestep frontier ([`frontier`]), and the bench any
+//! of the human table ([`table`]), the timestep frontier ([`mod@frontier`]), and the bench any
 //! instrument gets from its bare loop alone ([`loops`]).
 
 pub mod bare;

@@ -4,8 +4,8 @@
 //! Variants, each over the same scenario and the same number of steps:
 //! - (a) **bare**: `mj_step` only, on a `Plant` built from the scenario and reset, with no
 //!   controller, no deck drive, no observation and no logging — MuJoCo's floor for this model;
-//! - (b) **rig**: [`pipeline::run`] without recording and without an output directory;
-//! - (c) **recording**: [`pipeline::run`] writing the `.rrd` and summary at the scenario's
+//! - (b) **rig**: [`crate::instruments::directional_gyro::pipeline::run`] without recording and without an output directory;
+//! - (c) **recording**: [`crate::instruments::directional_gyro::pipeline::run`] writing the `.rrd` and summary at the scenario's
 //!   `record_hz` into a temporary directory (removed afterwards);
 //! - (d) **simplified**: the simplified-ODE model of the same scenario ([`simplified_loop`]),
 //!   compared per simulated second (its step is its own).
@@ -19,20 +19,20 @@
 //! then on two threads, for the sweep speed-up.
 //!
 //! Two comparisons with other configurations, in the same run:
-//! - **speed-up against the reference** ([`speedup`]): the main job's scenario (`paper-integral`)
-//!   in the earlier configuration ([`Engine::REFERENCE`]: the whole MJCF with geoms and sensor
+//! - **speed-up against the reference** ([`mod@speedup`]): the main job's scenario (`paper-integral`)
+//!   in the earlier configuration ([`crate::instruments::directional_gyro::physics::engine::Engine::REFERENCE`]: the whole MJCF with geoms and sensor
 //!   stage, RK4 at 2.5 ms, the controller reading last step's `sensordata`) against the rig's
-//!   default ([`Engine::LEAN`] at the scenario's shipped timestep), both recording, with both
+//!   default ([`crate::instruments::directional_gyro::physics::engine::Engine::LEAN`] at the scenario's shipped timestep), both recording, with both
 //!   drifts;
-//! - **the accuracy/cost frontier** (`--frontier`, [`frontier`]): the drift at Δ = 0 and 90°
+//! - **the accuracy/cost frontier** (`--frontier`, [`mod@frontier`]): the drift at Δ = 0 and 90°
 //!   against a converged reference (RK4, dt = 0.5 ms) for RK4 and the implicit integrator at
 //!   several timesteps, with the CPU cost per simulated second; the shipped timesteps are the
 //!   largest that keep both errors ≤ 0.3% inside the ω·dt bound.
 //!
 //! One concept per file: [`loops`] (the timed variants), [`report`] (their interleaving over
-//! the repetitions and the report), [`budget`] (the speed budget), [`speedup`] (the main job
-//! against its reference configuration), [`frontier`] (the accuracy/cost frontier),
-//! [`scaling`] (the rig loop against duration and timestep), [`table`] (the human table) and
+//! the repetitions and the report), [`budget`] (the speed budget), [`mod@speedup`] (the main job
+//! against its reference configuration), [`mod@frontier`] (the accuracy/cost frontier),
+//! [`mod@scaling`] (the rig loop against duration and timestep), [`table`] (the human table) and
 //! [`cells`] (what its tables share).
 //! The clocks, medians, paired ratios and the parallel line are the shared bench's
 //! (`crate::instrument::bench`).

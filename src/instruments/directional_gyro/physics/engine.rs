@@ -9,7 +9,7 @@ pub struct Engine {
     /// Step the whole MJCF, display geoms included. Off: the model is compiled without its
     /// display-only elements (`mjs_discardVisual`: every geom here is contact-free and every
     /// body has an explicit inertial, so the dynamics are the same); the recording still draws
-    /// the whole model ([`Plant::display_model`]).
+    /// the whole model ([`crate::instruments::directional_gyro::physics::plant::Plant::display_model`]).
     pub display_geoms: bool,
     /// Run MuJoCo's sensor stage in every `mj_step`. Off: the controller computes its reading
     /// from the current state (`physics::sensor`) and the MJCF sensors serve validation only.

@@ -95,7 +95,7 @@ pub struct BiasResponse {
 }
 
 /// With `start` = (β₀, x₀) the free transient's initial state (the initial tilt, less the
-/// forced response's start values, [`forced_response_at`]); V̂ at the run's end `end_s`.
+/// forced response's start values, [`super::response::forced_response_at`]); V̂ at the run's end `end_s`.
 pub fn bias_response(
     m: &LoopModel,
     b_rad_s: f64,

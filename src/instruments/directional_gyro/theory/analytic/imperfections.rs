@@ -54,7 +54,7 @@ pub fn housing_offset_drift_rad_s(
 /// Mean tilt rate (rad/s) from Coulomb friction `M_f` in the inner bearing on the rolling deck:
 /// the bearing turns at ≈ θ̇, so its torque is the square wave M_f·sign(θ̇), whose first
 /// harmonic (4/π)·M_f replaces c_i·σ·θ_m in the damping term of
-/// [`rectification_tilt_rate_rad_s`]: `β̇ = −(2/π)·M_f·φ_m·sin Δ/H`.
+/// [`super::bias::rectification_tilt_rate_rad_s`]: `β̇ = −(2/π)·M_f·φ_m·sin Δ/H`.
 pub fn inner_friction_tilt_rate_rad_s(friction_n_m: f64, h_n_m_s: f64, r: &Rolling) -> f64 {
     -(2.0 / std::f64::consts::PI) * friction_n_m * r.roll_amp_rad * r.roll_phase_rad.sin() / h_n_m_s
 }
@@ -62,7 +62,7 @@ pub fn inner_friction_tilt_rate_rad_s(friction_n_m: f64, h_n_m_s: f64, r: &Rolli
 /// The spin drive's part of the gimbal rectification (rad/s): the roll turns the housing about
 /// H at φ̇, and a drive of stiffness kv (rate a = kv/J) makes the rotor follow with
 /// J·a/(a + p): the torque along H the outer gimbal supplies becomes (I_s + J·a/(a + p))·φ̈.
-/// Its in-phase part adds J·a²/(a² + σ²) to I_s in [`rectification_tilt_rate_rad_s`]'s inertia
+/// Its in-phase part adds J·a²/(a² + σ²) to I_s in [`super::bias::rectification_tilt_rate_rad_s`]'s inertia
 /// term, its quadrature part acts as a damping J·a·σ²/(a² + σ²) along H in the damping term:
 /// `β̇ = −(θ_m φ_m σ/2H)·J·(a²·σ·cos Δ + a·σ²·sin Δ)/(a² + σ²)`.
 pub fn spin_drive_rectification_rate_rad_s(

@@ -22,7 +22,7 @@ pub struct LoopModel {
 
 /// One harmonic of the rolling law: pitch θ_m·sin σt, roll φ_m·sin(σt + Δ), at heading ψ.
 /// A deck moving at several frequencies is a sum of these: products of different frequencies
-/// have no constant part, so its drift is the sum of [`drift_rad_s`] over its harmonics.
+/// have no constant part, so its drift is the sum of [`super::response::drift_rad_s`] over its harmonics.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Rolling {
     /// z_c, gimbal centre above the rolling centre (m).
