@@ -32,6 +32,52 @@ fn main() {
     println!("cargo::rustc-link-arg=-Wl,-rpath,{}", dir.display());
     println!("cargo::rerun-if-changed=build.rs");
     source_revision();
+    builtin_files();
+}
+
+/// `$OUT_DIR/builtin_files.rs`, which `src/config/builtin.rs` includes: every shipped scenario
+/// (`scenarios/*.toml`, by file stem), the data files they name (`scenarios/*.csv`, by file
+/// name) and every self-contained model (`models/*.xml` without an `<include`, by file stem; a
+/// model that includes others needs its files beside it, as `models/scene.xml` does), each
+/// embedded with `include_str!`, sorted by name. Generated from the folders, so a scenario or a
+/// model an instrument adds is built in without a line in the shared code.
+fn builtin_files() {
+    let root = manifest_dir();
+    let list = |dir: &str, ext: &str, keep: &dyn Fn(&str) -> bool, by_stem: bool| {
+        let mut entries: Vec<(String, String)> = std::fs::read_dir(root.join(dir))
+            .unwrap_or_else(|e| panic!("{dir}/: {e}"))
+            .flatten()
+            .map(|e| e.path())
+            .filter(|p| p.extension().is_some_and(|x| x == ext))
+            .filter(|p| keep(&std::fs::read_to_string(p).unwrap_or_default()))
+            .map(|p| {
+                let name = if by_stem { p.file_stem() } else { p.file_name() };
+                (name.unwrap().to_string_lossy().into_owned(), p.display().to_string())
+            })
+            .collect();
+        entries.sort();
+        entries
+            .iter()
+            .map(|(n, p)| format!("    ({n:?}, include_str!({p:?})),\n"))
+            .collect::<String>()
+    };
+    let all = |_: &str| true;
+    let self_contained = |text: &str| !text.contains("<include");
+    let code = format!(
+        "/// The shipped scenarios, by name (the file stem), embedded.\n\
+         pub const SCENARIOS: &[(&str, &str)] = &[\n{}];\n\n\
+         /// The built-in models, by the name that follows [`PREFIX`].\n\
+         pub const MODELS: &[(&str, &str)] = &[\n{}];\n\n\
+         /// Data files the built-in scenarios name (`motion.file`), by file name.\n\
+         pub const DATA: &[(&str, &str)] = &[\n{}];\n",
+        list("scenarios", "toml", &all, true),
+        list("models", "xml", &self_contained, true),
+        list("scenarios", "csv", &all, false),
+    );
+    let out = std::path::PathBuf::from(std::env::var_os("OUT_DIR").expect("cargo sets OUT_DIR"));
+    std::fs::write(out.join("builtin_files.rs"), code).expect("OUT_DIR is writable");
+    println!("cargo::rerun-if-changed=scenarios");
+    println!("cargo::rerun-if-changed=models");
 }
 
 /// `RIG_SOURCE_REVISION`: `git rev-parse HEAD`, the commit the build was made from (changes not

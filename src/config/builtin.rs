@@ -9,80 +9,9 @@ use std::sync::RwLock;
 /// The prefix of a built-in file's name in a scenario (`builtin:marine_dg`).
 pub const PREFIX: &str = "builtin:";
 
-/// The shipped scenarios, by name (the file stem), embedded.
-pub const SCENARIOS: &[(&str, &str)] = &[
-    (
-        "acceleration-maneuver-integral",
-        include_str!("../../scenarios/acceleration-maneuver-integral.toml"),
-    ),
-    (
-        "acceleration-maneuver-positional",
-        include_str!("../../scenarios/acceleration-maneuver-positional.toml"),
-    ),
-    ("earth-rate-45N", include_str!("../../scenarios/earth-rate-45N.toml")),
-    (
-        "gyrocompass-course-change-180",
-        include_str!("../../scenarios/gyrocompass-course-change-180.toml"),
-    ),
-    (
-        "gyrocompass-rolling-intercardinal",
-        include_str!("../../scenarios/gyrocompass-rolling-intercardinal.toml"),
-    ),
-    (
-        "gyrocompass-rolling-intercardinal-electric",
-        include_str!("../../scenarios/gyrocompass-rolling-intercardinal-electric.toml"),
-    ),
-    (
-        "gyrocompass-rolling-intercardinal-twin",
-        include_str!("../../scenarios/gyrocompass-rolling-intercardinal-twin.toml"),
-    ),
-    ("gyrocompass-settle-45N", include_str!("../../scenarios/gyrocompass-settle-45N.toml")),
-    ("gyrocompass-speed-change", include_str!("../../scenarios/gyrocompass-speed-change.toml")),
-    ("gyrocompass-steaming-20kn", include_str!("../../scenarios/gyrocompass-steaming-20kn.toml")),
-    ("marine-positional-phase0", include_str!("../../scenarios/marine-positional-phase0.toml")),
-    ("paper-integral", include_str!("../../scenarios/paper-integral.toml")),
-    (
-        "paper-integral-positional-phase0",
-        include_str!("../../scenarios/paper-integral-positional-phase0.toml"),
-    ),
-    (
-        "paper-integral-positional-phase90",
-        include_str!("../../scenarios/paper-integral-positional-phase90.toml"),
-    ),
-    ("paper-positional-phase0", include_str!("../../scenarios/paper-positional-phase0.toml")),
-    ("paper-positional-phase90", include_str!("../../scenarios/paper-positional-phase90.toml")),
-    ("recorded-two-harmonic", include_str!("../../scenarios/recorded-two-harmonic.toml")),
-    ("relay-erection", include_str!("../../scenarios/relay-erection.toml")),
-    ("sea-state-moderate", include_str!("../../scenarios/sea-state-moderate.toml")),
-    ("sea-state-rough", include_str!("../../scenarios/sea-state-rough.toml")),
-    (
-        "turn-coordinated-positional",
-        include_str!("../../scenarios/turn-coordinated-positional.toml"),
-    ),
-    ("two-harmonic-positional", include_str!("../../scenarios/two-harmonic-positional.toml")),
-    ("vertical-acceleration-0-60", include_str!("../../scenarios/vertical-acceleration-0-60.toml")),
-    ("vertical-erection-5deg", include_str!("../../scenarios/vertical-erection-5deg.toml")),
-    ("vertical-marine-rolling", include_str!("../../scenarios/vertical-marine-rolling.toml")),
-    ("vertical-sea-state-rough", include_str!("../../scenarios/vertical-sea-state-rough.toml")),
-    ("vertical-turn-360-3dps", include_str!("../../scenarios/vertical-turn-360-3dps.toml")),
-    (
-        "vertical-turn-360-3dps-cutout",
-        include_str!("../../scenarios/vertical-turn-360-3dps-cutout.toml"),
-    ),
-];
-
-/// The built-in models, by the name that follows [`PREFIX`].
-pub const MODELS: &[(&str, &str)] = &[
-    ("directional_gyro", include_str!("../../models/directional_gyro.xml")),
-    ("gyrocompass", include_str!("../../models/gyrocompass.xml")),
-    ("gyrocompass_twin", include_str!("../../models/gyrocompass_twin.xml")),
-    ("marine_dg", include_str!("../../models/marine_dg.xml")),
-    ("vertical_gyro", include_str!("../../models/vertical_gyro.xml")),
-];
-
-/// Data files the built-in scenarios name (`motion.file`), by file name.
-pub const DATA: &[(&str, &str)] =
-    &[("recorded-two-harmonic.csv", include_str!("../../scenarios/recorded-two-harmonic.csv"))];
+// SCENARIOS, MODELS and DATA: every file of scenarios/ and models/, listed by build.rs
+// (`builtin_files`), so that the shared code names no instrument's scenario or model.
+include!(concat!(env!("OUT_DIR"), "/builtin_files.rs"));
 
 /// Files a program built on the rig carries for its own instruments: scenarios and models, by
 /// name, after the rig's own ([`register`]).
