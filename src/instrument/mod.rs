@@ -37,6 +37,36 @@ pub struct SweepPoint {
     pub run: Result<RunSummary, RigError>,
 }
 
+impl SweepPoint {
+    /// A point whose columns are read by name: `simplified.NAME` from the simplified model's
+    /// fields (`simplified`, by the summary's names), every other column from the run's summary
+    /// JSON; no values when the run failed (the run says why).
+    pub fn from_summary(
+        columns: &[&'static str],
+        simplified: &serde_json::Value,
+        run: Result<RunSummary, RigError>,
+    ) -> SweepPoint {
+        use crate::instrument::summary::field;
+        let values = match &run {
+            Ok(sum) => {
+                let json = sum.value();
+                columns
+                    .iter()
+                    .map(|name| {
+                        let v = match name.strip_prefix("simplified.") {
+                            Some(f) => field(simplified, f),
+                            None => field(&json, name),
+                        };
+                        (*name, v)
+                    })
+                    .collect()
+            }
+            Err(_) => Vec::new(),
+        };
+        SweepPoint { values, run }
+    }
+}
+
 /// An instrument: what differs between the instruments the rig tests, as behaviour. The
 /// scenario handed to each method has been checked by the registry
 /// (`crate::instruments::checked`): its instrument is this one and its tables are its own.

@@ -24,7 +24,6 @@ use config::Table;
 use gyro_rig::RigError;
 use gyro_rig::config::builtin::Builtins;
 use gyro_rig::config::scenario::Scenario;
-use gyro_rig::instrument::summary::field;
 use gyro_rig::instrument::{
     Bench, Comparison, ControllerInterface, Instrument, Part, RunOptions, RunOutput, RunSummary,
     SweepPoint,
@@ -141,23 +140,7 @@ impl Instrument for RateGyro {
     fn sweep_point(&self, s: &Scenario, o: &RunOptions) -> SweepPoint {
         let simplified = self.simplified(s).unwrap_or_default();
         let run = self.run(s, o).map(|out| out.summary);
-        let values = match &run {
-            Ok(sum) => {
-                let json = sum.value();
-                part::SWEEP_COLUMN_NAMES
-                    .iter()
-                    .map(|name| {
-                        let v = match name.strip_prefix("simplified.") {
-                            Some(f) => field(&simplified, f),
-                            None => field(&json, name),
-                        };
-                        (*name, v)
-                    })
-                    .collect()
-            }
-            Err(_) => Vec::new(),
-        };
-        SweepPoint { values, run }
+        SweepPoint::from_summary(part::SWEEP_COLUMN_NAMES, &simplified, run)
     }
 
     fn headline_closed_form(&self, s: &Scenario) -> Option<f64> {

@@ -105,28 +105,11 @@ impl Instrument for Gyrocompass {
     /// The run's summary fields the part names, the closed forms from the same summary, and
     /// `simplified.NAME` from its small-angle equations integrated on the same trajectory.
     fn sweep_point(&self, s: &Scenario, o: &RunOptions) -> SweepPoint {
-        use crate::instrument::summary::field;
         // The simplified model's fields by the summary's names (none when it cannot be set up:
         // the run says why).
         let simplified = self.simplified(s).unwrap_or_default();
         let run = self.run(s, o).map(|out| out.summary);
-        let values = match &run {
-            Ok(sum) => {
-                let json = sum.value();
-                part::SWEEP_COLUMN_NAMES
-                    .iter()
-                    .map(|name| {
-                        let v = match name.strip_prefix("simplified.") {
-                            Some(f) => field(&simplified, f),
-                            None => field(&json, name),
-                        };
-                        (*name, v)
-                    })
-                    .collect()
-            }
-            Err(_) => Vec::new(),
-        };
-        SweepPoint { values, run }
+        SweepPoint::from_summary(part::SWEEP_COLUMN_NAMES, &simplified, run)
     }
 
     fn headline_closed_form(&self, s: &Scenario) -> Option<f64> {

@@ -110,26 +110,9 @@ impl Instrument for VerticalGyro {
     /// The run's summary fields the part names, and `simplified.NAME` from the small-angle
     /// equations on the same trajectory.
     fn sweep_point(&self, s: &Scenario, o: &RunOptions) -> SweepPoint {
-        use crate::instrument::summary::field;
         let simplified = self.simplified(s).unwrap_or_default();
         let run = self.run(s, o).map(|out| out.summary);
-        let values = match &run {
-            Ok(sum) => {
-                let json = sum.value();
-                part::SWEEP_COLUMN_NAMES
-                    .iter()
-                    .map(|name| {
-                        let v = match name.strip_prefix("simplified.") {
-                            Some(f) => field(&simplified, f),
-                            None => field(&json, name),
-                        };
-                        (*name, v)
-                    })
-                    .collect()
-            }
-            Err(_) => Vec::new(),
-        };
-        SweepPoint { values, run }
+        SweepPoint::from_summary(part::SWEEP_COLUMN_NAMES, &simplified, run)
     }
 
     fn headline_closed_form(&self, s: &Scenario) -> Option<f64> {
