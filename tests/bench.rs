@@ -85,16 +85,19 @@ fn bench_json_has_required_keys_with_positive_finite_values() {
 
 /// The bare loop and the rig loops (with and without recording) step the same number of steps
 /// over the same simulated time, on the same timestep: their µs per step compare like with like.
+/// Each rig loop is timed twice, its stepping loop (as the run times it) inside its whole run
+/// call: the loop steps every step of the run and takes less time than the call around it.
 #[test]
 fn bare_and_rig_loops_step_the_same_steps() {
     let s = bench::with_duration(&scenario("paper-positional-phase0", &[]), SHORT_S).unwrap();
     let a = bench::bare_loop(&s).unwrap();
-    let b = bench::rig_loop(&s, false).unwrap();
-    let c = bench::rig_loop(&s, true).unwrap();
+    let (b, b_run) = bench::rig_loop(&s, false).unwrap();
+    let (c, c_run) = bench::rig_loop(&s, true).unwrap();
     let run = pipeline::run(&s, &RunOptions::default()).unwrap();
     assert_eq!(a.steps, SHORT_STEPS);
-    assert_eq!(a.steps, b.steps);
-    assert_eq!(a.steps, c.steps);
+    for x in [&b, &b_run, &c, &c_run] {
+        assert_eq!(a.steps, x.steps);
+    }
     assert_eq!(a.steps, run.summary.head.steps);
     // Same sim time: all accumulate the same 9 300 MuJoCo steps of 1/300 s, so they agree to
     // rounding (≈ 1e-12 s); a single step more or less would differ by 3.3e-3 s.
@@ -106,6 +109,11 @@ fn bare_and_rig_loops_step_the_same_steps() {
         c.sim_s
     );
     assert!((a.sim_s - SHORT_S).abs() < 1e-9, "sim time {}", a.sim_s);
+    // The call adds at least the plant's set-up (a model compile, ~1 ms) to its loop.
+    for (stepping, call) in [(&b, &b_run), (&c, &c_run)] {
+        assert!(stepping.cpu_s > 0.0 && stepping.wall_s > 0.0, "{stepping:?}");
+        assert!(stepping.wall_s < call.wall_s, "loop {stepping:?} inside the call {call:?}");
+    }
 }
 
 /// The bench honours --duration-s and refuses a duration the scenario cannot run (exit 2).
@@ -260,7 +268,8 @@ fn every_instrument_benches_its_rig_loop_against_its_bare_step() {
 }
 
 /// The compass's and the vertical gyro's bare loops step the same steps over the same simulated
-/// time as their rig loops (their `Instrument::run`).
+/// time as their rig loops (their `Instrument::run`'s stepping loop, as the shared runner times
+/// it, inside the whole call).
 #[test]
 fn each_instruments_bare_and_rig_loops_step_the_same_steps() {
     use gyro_rig::instrument::bench::{LoopBench, bench_scenario, n_steps};
@@ -272,9 +281,11 @@ fn each_instruments_bare_and_rig_loops_step_the_same_steps() {
     for (b, name) in cases {
         let s = bench_scenario(&scenario(name, &[]), 4.0, true).unwrap();
         let bare = (b.bare)(&s).unwrap();
-        let rig = b.rig_loop(&s, false).unwrap();
+        let (rig, call) = b.rig_loop(&s, false).unwrap();
         assert_eq!(bare.steps, n_steps(&s), "{name}");
         assert_eq!(bare.steps, rig.steps, "{name}");
+        assert_eq!(rig.steps, call.steps, "{name}");
+        assert!(rig.wall_s > 0.0 && rig.wall_s < call.wall_s, "{name}: {rig:?} in {call:?}");
         // Both accumulate the same steps of the same dt: equal to rounding (1e-12 s), where one
         // step more or less would differ by dt ≥ 3.8e-3 s.
         assert!((bare.sim_s - rig.sim_s).abs() < 1e-9, "{name}: {} {}", bare.sim_s, rig.sim_s);

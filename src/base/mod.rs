@@ -1,7 +1,8 @@
-//! The bottom layer: physical constants and unit conversions, errors and exit codes, and the
-//! interrupt flag and the run monitor, the seeded generator and the vehicle's speed and turn profile. Imports nothing
+//! The bottom layer: physical constants and unit conversions, errors and exit codes, the
+//! process's clocks, the interrupt flag and the run monitor, the seeded generator and the vehicle's speed and turn profile. Imports nothing
 //! from the crate above it.
 
+pub mod clock;
 pub mod error;
 pub mod hash;
 pub mod interrupt;

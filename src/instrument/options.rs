@@ -1,6 +1,7 @@
 //! How to run (not what to simulate: that is the scenario), and what a run gives back, for any
 //! instrument: [`RunOptions`] in, [`RunOutput`] out.
 
+use crate::base::clock::LoopTime;
 use crate::base::monitor::Monitor;
 use crate::instrument::summary::RunSummary;
 use crate::motion::feed::MotionInputs;
@@ -39,6 +40,9 @@ pub struct RunOptions {
     /// asked at the communication points. Only an instrument that takes a motion from outside
     /// (`Instrument::motion_inputs`) is handed one.
     pub motion: Option<MotionInputs>,
+    /// Where the run leaves the time of its stepping loop alone ([`LoopTime`]: the bench's
+    /// rig loop, without the run's set-up, closed forms and summary); `None`: not timed.
+    pub loop_time: Option<Arc<LoopTime>>,
 }
 
 impl std::fmt::Debug for RunOptions {
@@ -53,6 +57,7 @@ impl std::fmt::Debug for RunOptions {
             .field("invocation", &self.invocation)
             .field("monitor", &self.monitor)
             .field("motion", &self.motion.as_ref().map(|_| "motion from outside"))
+            .field("loop_time", &self.loop_time)
             .finish()
     }
 }

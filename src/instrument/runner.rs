@@ -7,18 +7,20 @@
 //! — sensor, law, torquers — and what it observes at the observation rate).
 //!
 //! Per step [t, t + dt]: (a motion from outside asked for its next sample, when the feed is
-//! asked at each step) → the deck's desired state and gravity at mid-step t + dt/2 → gravity
+//! asked at each step) → the deck's desired state, the level frame and gravity at mid-step
+//! t + dt/2 → gravity
 //! set and the deck driven → the instrument's [`Stages::control`] → `mj_step`. After a step at
 //! the observation rate (every `Plan::obs_every` steps, and the last): the health check, the
 //! instrument's [`Stages::observe`], the deck's tracking error, the interrupt and the
 //! caller's watch.
 
+use crate::base::clock::{Clock, LoopTime};
 use crate::base::error::RigError;
 use crate::base::monitor::Monitor;
 use crate::instrument::options::RunOptions;
 use crate::instrument::summary::Head;
 use crate::motion::feed::MotionFeed;
-use crate::motion::{DeckMotion, DeckState, N_DECK, YAW};
+use crate::motion::{DeckMotion, DeckState, Level, N_DECK, YAW};
 use crate::physics::deck_drive::DeckDrive;
 use mujoco_rs::prelude::{MjData, MjModel};
 use nalgebra::Vector3;
@@ -48,7 +50,8 @@ impl Plan {
 }
 
 /// The coming step as the instrument's [`Stages::control`] sees it: its start `t_s`, its
-/// length `dt_s`, the deck's desired state `mid` and MuJoCo's gravity at its middle.
+/// length `dt_s`, the deck's desired state `mid`, the level frame and MuJoCo's gravity at its
+/// middle (one evaluation of the trajectory per step, shared by the deck drive and the law).
 pub struct StepAt<'a> {
     /// The step's start (s).
     pub t_s: f64,
@@ -56,7 +59,9 @@ pub struct StepAt<'a> {
     pub dt_s: f64,
     /// The deck's desired state at its middle.
     pub mid: &'a DeckState,
-    /// MuJoCo's gravity over it (m/s², world).
+    /// The level frame at its middle.
+    pub level: &'a Level,
+    /// MuJoCo's gravity over it (m/s², world): the level frame's.
     pub gravity: &'a Vector3<f64>,
 }
 
@@ -119,6 +124,7 @@ pub struct Runner {
     feed: Option<Box<dyn MotionFeed>>,
     feed_each_step: bool,
     monitor: Option<Arc<Monitor>>,
+    loop_time: Option<Arc<LoopTime>>,
 }
 
 impl Runner {
@@ -138,6 +144,7 @@ impl Runner {
             feed,
             feed_each_step: out.motion.as_ref().is_some_and(|m| m.each_control_instant),
             monitor: out.monitor.clone(),
+            loop_time: out.loop_time.clone(),
         })
     }
 
@@ -152,7 +159,8 @@ impl Runner {
     }
 
     /// Steps to the end or the stop, with a progress bar on stderr when `progress`; MuJoCo's
-    /// warnings into [`Runner::warnings`] at the end.
+    /// warnings into [`Runner::warnings`] at the end; the loop's time into the caller's
+    /// [`LoopTime`], when it handed one in.
     pub fn run(&mut self, stages: &mut dyn Stages, progress: bool) -> Result<(), RigError> {
         let duration_s = self.plan.n_steps as f64 * self.plan.dt_s;
         let bar = crate::output::progress::progress_bar(
@@ -160,12 +168,16 @@ impl Runner {
             "s simulated",
             progress,
         );
+        let (clock, steps0) = (Clock::start(), self.steps);
         while !self.over() {
             if self.step(stages)?
                 && let Some(b) = &bar
             {
                 b.set_position(self.t_s() as u64);
             }
+        }
+        if let Some(lt) = &self.loop_time {
+            lt.record(&clock, self.steps - steps0, self.plan.dt_s);
         }
         if let Some(b) = bar {
             b.finish_and_clear();
@@ -190,13 +202,15 @@ impl Runner {
             let observed_now = self.steps.is_multiple_of(self.plan.obs_every);
             return if observed_now { Ok(false) } else { self.observation(stages) };
         }
-        let (mid, gravity) = self.motion.joints_and_gravity(t + 0.5 * dt);
+        let (mid, level) = self.motion.joints_and_level(t + 0.5 * dt);
+        let gravity = &level.gravity_m_s2;
         {
             let (data, deck) = stages.mujoco();
             data.model_opt_mut().gravity = [gravity.x, gravity.y, gravity.z];
             deck.drive(data, &mid, 0.5 * dt);
         }
-        stages.control(&self.motion, &StepAt { t_s: t, dt_s: dt, mid: &mid, gravity: &gravity });
+        let at = StepAt { t_s: t, dt_s: dt, mid: &mid, level: &level, gravity };
+        stages.control(&self.motion, &at);
         stages.mujoco().0.step();
         self.steps += 1;
         if !self.steps.is_multiple_of(self.plan.obs_every)

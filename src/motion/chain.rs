@@ -6,9 +6,28 @@ use nalgebra::{Matrix3, Rotation3, Vector3};
 
 /// Deck attitude `Rz(−ψ)·Rx(θ)·Ry(φ)` from the three hinge angles of the chain.
 pub fn deck_rotation(yaw: f64, pitch: f64, roll: f64) -> Rotation3<f64> {
-    let (sa, ca) = yaw.sin_cos();
-    let (sb, cb) = pitch.sin_cos();
-    let (sc, cc) = roll.sin_cos();
+    deck_rotation_sc(&SinCos::of(&[yaw, pitch, roll]))
+}
+
+/// The sines and cosines of the chain's three angles (yaw, pitch, roll), taken once for the
+/// functions of the chain that need them.
+#[derive(Debug, Clone, Copy)]
+pub struct SinCos {
+    /// (sin, cos) of yaw, pitch and roll.
+    pub sc: [(f64, f64); 3],
+}
+
+impl SinCos {
+    /// Of the angles `q` = (yaw, pitch, roll).
+    #[inline]
+    pub fn of(q: &[f64; 3]) -> SinCos {
+        SinCos { sc: [q[0].sin_cos(), q[1].sin_cos(), q[2].sin_cos()] }
+    }
+}
+
+/// [`deck_rotation`] from the angles' sines and cosines.
+pub fn deck_rotation_sc(t: &SinCos) -> Rotation3<f64> {
+    let [(sa, ca), (sb, cb), (sc, cc)] = t.sc;
     let rz = Matrix3::new(ca, sa, 0.0, -sa, ca, 0.0, 0.0, 0.0, 1.0);
     let rx = Matrix3::new(1.0, 0.0, 0.0, 0.0, cb, -sb, 0.0, sb, cb);
     let ry = Matrix3::new(cc, 0.0, sc, 0.0, 1.0, 0.0, -sc, 0.0, cc);
@@ -32,9 +51,12 @@ pub fn gimbal_centre_position(q: &[f64; N_DECK], offset_m: f64) -> Vector3<f64> 
 /// The chain's joint axes in the world for angles q = (yaw, pitch, roll): columns
 /// `−ẑ`, `Rz(−a)·x̂`, `Rz(−a)·Rx(b)·ŷ` (ω = J·q̇).
 pub fn chain_jacobian(q: &[f64; 3]) -> Matrix3<f64> {
+    chain_jacobian_sc(q[0].sin_cos(), q[1].sin_cos())
+}
+
+/// [`chain_jacobian`] from the sines and cosines of yaw `(sa, ca)` and pitch `(sb, cb)`.
+pub fn chain_jacobian_sc((sa, ca): (f64, f64), (sb, cb): (f64, f64)) -> Matrix3<f64> {
     // Rz(−a)·x̂ = (cos a, −sin a, 0); Rz(−a)·Rx(b)·ŷ = (sin a cos b, cos a cos b, sin b).
-    let (sa, ca) = q[0].sin_cos();
-    let (sb, cb) = q[1].sin_cos();
     Matrix3::from_columns(&[
         -Vector3::z(),
         Vector3::new(ca, -sa, 0.0),
@@ -52,9 +74,25 @@ pub fn chain_jdot_qd(j: &Matrix3<f64>, qd: &[f64; 3]) -> Vector3<f64> {
     w_yaw.cross(&j2) * qd[1] + w_pitch.cross(&j3) * qd[2]
 }
 
+/// The chain's rates q̇ for an angular velocity ω = J·q̇ (world), J = [`chain_jacobian`] at yaw
+/// `(sa, ca)` and pitch `(sb, cb)`: with J's columns −ẑ, u = (ca, −sa, 0) and
+/// v = (sa·cb, ca·cb, sb), `ca·ωx − sa·ωy = q̇_pitch`, `sa·ωx + ca·ωy = cb·q̇_roll` and
+/// `ωz = −q̇_yaw + sb·q̇_roll` (away from pitch = ±90°, where cb = 0).
+#[inline]
+pub fn chain_solve((sa, ca): (f64, f64), (sb, cb): (f64, f64), w: &Vector3<f64>) -> Vector3<f64> {
+    let pitch = ca * w.x - sa * w.y;
+    let roll = (sa * w.x + ca * w.y) / cb;
+    Vector3::new(sb * roll - w.z, pitch, roll)
+}
+
 /// Angular velocity and acceleration (world) of the chain's last body.
 pub fn chain_rates(q: &[f64; 3], qd: &[f64; 3], qdd: &[f64; 3]) -> (Vector3<f64>, Vector3<f64>) {
-    let j = chain_jacobian(q);
+    chain_rates_sc(&SinCos::of(q), qd, qdd)
+}
+
+/// [`chain_rates`] from the angles' sines and cosines.
+pub fn chain_rates_sc(t: &SinCos, qd: &[f64; 3], qdd: &[f64; 3]) -> (Vector3<f64>, Vector3<f64>) {
+    let j = chain_jacobian_sc(t.sc[0], t.sc[1]);
     let qd_v = Vector3::new(qd[0], qd[1], qd[2]);
     let qdd_v = Vector3::new(qdd[0], qdd[1], qdd[2]);
     (j * qd_v, j * qdd_v + chain_jdot_qd(&j, qd))

@@ -3,7 +3,10 @@
 //! curved, rotating Earth), its frequencies and its CSV form.
 
 use super::bank::Bank;
-use super::chain::{chain_angles, chain_jacobian, chain_jdot_qd, chain_rates, deck_rotation};
+use super::chain::{
+    SinCos, chain_angles, chain_jacobian_sc, chain_jdot_qd, chain_rates_sc, chain_solve,
+    deck_rotation, deck_rotation_sc,
+};
 use super::earth::{Earth, Level};
 use super::periods::{common_period_s, same_frequency};
 use super::received::{MotionSample, ReceivedMotion};
@@ -38,6 +41,8 @@ pub struct DeckMotion {
     /// The motion from outside (`motion.source = "inputs"`): the samples received so far,
     /// which replace the signals, the heading and the track; `None`: prescribed.
     pub received: Option<ReceivedMotion>,
+    /// (sin, cos) of `heading_rad`, taken once (the track's and the flat world's per-step path).
+    heading_sin_cos: (f64, f64),
 }
 
 impl DeckMotion {
@@ -61,6 +66,7 @@ impl DeckMotion {
             harmonics: Vec::new(),
             recorded: Signal::recorded_column(&deck.recorded, Column::Heading, rad(1.0)),
         });
+        let heading_rad = heading.as_ref().map_or(rad(deck.heading_deg), |h| h.eval(0.0).0);
         DeckMotion {
             pitch: signal(
                 &|h| (rad(h.pitch_amplitude_deg), rad(h.pitch_phase_deg)),
@@ -73,7 +79,8 @@ impl DeckMotion {
                 rad(1.0),
             ),
             heave: signal(&|h| (h.heave_amplitude_m, rad(h.heave_phase_deg)), Column::Heave, 1.0),
-            heading_rad: heading.as_ref().map_or(rad(deck.heading_deg), |h| h.eval(0.0).0),
+            heading_rad,
+            heading_sin_cos: heading_rad.sin_cos(),
             heading,
             bank: None,
             speed: vehicle.speed_profile(),
@@ -181,6 +188,12 @@ impl DeckMotion {
         self.pitch.recorded.is_some()
     }
 
+    /// (sin, cos) of the constant heading `heading_rad`, as taken when the motion was made.
+    #[inline]
+    pub(super) fn heading_sin_cos(&self) -> (f64, f64) {
+        self.heading_sin_cos
+    }
+
     /// Heading ψ, ψ̇, ψ̈ at `t` (rad, rad/s, rad/s²).
     #[inline]
     pub fn heading_at(&self, t: f64) -> (f64, f64, f64) {
@@ -245,11 +258,18 @@ impl DeckMotion {
 
     /// Desired deck joint state and MuJoCo's gravity vector at `t`, sharing the level frame.
     pub fn joints_and_gravity(&self, t: f64) -> (DeckState, Vector3<f64>) {
+        let (s, level) = self.joints_and_level(t);
+        (s, level.gravity_m_s2)
+    }
+
+    /// The deck joints' desired state and the level frame at `t`, from one evaluation of the
+    /// track (what the deck drive and an instrument's law share over a step).
+    pub fn joints_and_level(&self, t: f64) -> (DeckState, Level) {
         match &self.earth {
-            None => (self.joints_flat(t), Level::default().gravity_m_s2),
+            None => (self.joints_flat(t), Level::default()),
             Some(e) => {
                 let level = e.level(&self.track(t));
-                (self.joints_earth(&level, t), level.gravity_m_s2)
+                (self.joints_earth(&level, t), level)
             }
         }
     }
@@ -291,9 +311,9 @@ impl DeckMotion {
             s.qdd[EAST + k] = a[k];
         }
         let (psi, psid, psidd) = self.heading_at(t);
-        let q_rel = [psi, th, ph];
-        let (w_rel, wd_rel) = chain_rates(&q_rel, &[psid, thd, phd], &[psidd, thdd, phdd]);
-        let r_rel = deck_rotation(q_rel[0], q_rel[1], q_rel[2]);
+        let sc_rel = SinCos::of(&[psi, th, ph]);
+        let (w_rel, wd_rel) = chain_rates_sc(&sc_rel, &[psid, thd, phd], &[psidd, thdd, phdd]);
+        let r_rel = deck_rotation_sc(&sc_rel);
         let r = level.r_level * r_rel;
         let w_rel_w = level.r_level * w_rel;
         let w = level.omega_rad_s + w_rel_w;
@@ -306,10 +326,10 @@ impl DeckMotion {
         if self.turn.is_some() || self.received.is_some() {
             q[0] = psi + crate::base::units::wrap_pi(q[0] - psi);
         }
-        let j = chain_jacobian(&q);
-        let j_inv = j.try_inverse().expect("hinge chain away from pitch = ±90°");
-        let qd = j_inv * w;
-        let qdd = j_inv * (wd - chain_jdot_qd(&j, &[qd.x, qd.y, qd.z]));
+        let (yaw, pitch) = (q[0].sin_cos(), q[1].sin_cos());
+        let j = chain_jacobian_sc(yaw, pitch);
+        let qd = chain_solve(yaw, pitch, &w);
+        let qdd = chain_solve(yaw, pitch, &(wd - chain_jdot_qd(&j, &[qd.x, qd.y, qd.z])));
         for k in 0..3 {
             s.q[YAW + k] = q[k];
             s.qd[YAW + k] = qd[k];
@@ -325,7 +345,7 @@ impl DeckMotion {
         // The flat world holds only vehicles that stay in place (a moving one is on the
         // curved Earth), so the track is the start point; the heading may still turn.
         let (d, v, a) = self.speed.eval(t);
-        let (se, ce) = self.heading_rad.sin_cos();
+        let (se, ce) = self.heading_sin_cos;
         s.q[EAST] = d * se;
         s.qd[EAST] = v * se;
         s.qdd[EAST] = a * se;

@@ -86,10 +86,14 @@ impl Earth {
 
     pub(super) fn level(&self, k: &Track) -> Level {
         let r = self.radius_m;
-        let (e, n, u) = Self::enu(k.lat, k.lon);
-        let cl = k.lat.cos();
-        let sl = k.lat.sin();
+        // enu() inlined: each sine and cosine once.
+        let (sl, cl) = k.lat.sin_cos();
         let (so, co) = k.lon.sin_cos();
+        let (e, n, u) = (
+            Vector3::new(-so, co, 0.0),
+            Vector3::new(-sl * co, -sl * so, cl),
+            Vector3::new(cl * co, cl * so, sl),
+        );
         // P_E = R·u(λ, ℓ); u_λ = n, u_ℓ = cos λ·e, u_λλ = −u, u_λℓ = −sin λ·e,
         // u_ℓℓ = −cos λ·(cos ℓ, sin ℓ, 0).
         let p_e = u * r;
@@ -102,20 +106,18 @@ impl Earth {
             * r;
         let w = Vector3::new(0.0, 0.0, self.omega_rad_s);
         let (sw, cw) = (self.omega_rad_s * k.t).sin_cos();
-        let rot = Rotation3::from_matrix_unchecked(Matrix3::new(
-            cw, -sw, 0.0, sw, cw, 0.0, 0.0, 0.0, 1.0,
-        ));
-        let m0 = self.m0;
-        let to_world = |v: Vector3<f64>| m0 * (rot * v);
+        let rot = Matrix3::new(cw, -sw, 0.0, sw, cw, 0.0, 0.0, 0.0, 1.0);
+        // Earth frame → world now: the start's frame after the Earth's turn Ω·t.
+        let m = self.m0 * rot;
+        let to_world = |v: Vector3<f64>| m * v;
         let p0_e = self.p0_e;
         let centripetal = w.cross(&w.cross(&p_e));
-        let r_level =
-            Rotation3::from_matrix_unchecked(m0 * rot.matrix() * Matrix3::from_columns(&[e, n, u]));
+        let r_level = Rotation3::from_matrix_unchecked(m * Matrix3::from_columns(&[e, n, u]));
         Level {
             r_level,
             gravity_m_s2: to_world(-u * self.g_m_s2 + centripetal),
             // Difference taken in the Earth frame (rotated) to keep it small and exact at t = 0.
-            position_m: m0 * (rot * p_e - p0_e),
+            position_m: self.m0 * (rot * p_e - p0_e),
             velocity_m_s: to_world(w.cross(&p_e) + pd_e),
             acceleration_m_s2: to_world(centripetal + w.cross(&pd_e) * 2.0 + pdd_e),
             up_rate: to_world(w.cross(&u) + n * k.lat_d + e * (cl * k.lon_d)),

@@ -24,7 +24,8 @@ pub mod track;
 pub use crate::base::profile::SpeedProfile;
 pub use bank::Bank;
 pub use chain::{
-    chain_angles, chain_jacobian, chain_jdot_qd, chain_rates, deck_angular_velocity, deck_rotation,
+    SinCos, chain_angles, chain_jacobian, chain_jacobian_sc, chain_jdot_qd, chain_rates,
+    chain_rates_sc, chain_solve, deck_angular_velocity, deck_rotation, deck_rotation_sc,
     gimbal_centre_position,
 };
 pub use deck::DeckMotion;

@@ -63,11 +63,13 @@ impl Recorded {
 
 impl Signal {
     /// (value, first derivative, second derivative) at `t`: the sum over the harmonics and
-    /// the recorded spline's value and derivatives.
+    /// the recorded spline's value and derivatives. A harmonic of zero amplitude adds +0.0 or
+    /// −0.0 to a sum that starts at +0.0, which leaves it as it is: it is skipped, and with it
+    /// its sine and cosine (a still deck's coordinates cost nothing).
     #[inline]
     pub fn eval(&self, t: f64) -> (f64, f64, f64) {
         let mut out = (0.0, 0.0, 0.0);
-        for h in &self.harmonics {
+        for h in self.harmonics.iter().filter(|h| h.amplitude != 0.0) {
             let (x, v, a) = h.eval(t);
             out = (out.0 + x, out.1 + v, out.2 + a);
         }

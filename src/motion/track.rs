@@ -194,7 +194,7 @@ impl DeckMotion {
         }
         let e = self.earth.as_ref().expect("track needs the Earth");
         let (d, v, a) = self.speed.eval(t);
-        let (sp, cp) = self.heading_rad.sin_cos();
+        let (sp, cp) = self.heading_sin_cos();
         let r = e.radius_m;
         let lat = e.lat0_rad + d * cp / r;
         let lat_d = v * cp / r;

@@ -13,8 +13,9 @@ use nalgebra::{Rotation3, Vector3};
 pub fn specific_force_at(deck: &DeckState, gravity: &Vector3<f64>, offset_m: f64) -> Vector3<f64> {
     let hinge = |v: &[f64; motion::N_DECK]| [v[YAW], v[PITCH], v[ROLL]];
     let (q, qd, qdd) = (hinge(&deck.q), hinge(&deck.qd), hinge(&deck.qdd));
-    let (w, wd) = motion::chain_rates(&q, &qd, &qdd);
-    let r: Rotation3<f64> = motion::deck_rotation(q[0], q[1], q[2]);
+    let sc = motion::SinCos::of(&q);
+    let (w, wd) = motion::chain_rates_sc(&sc, &qd, &qdd);
+    let r: Rotation3<f64> = motion::deck_rotation_sc(&sc);
     let c = r * Vector3::new(0.0, 0.0, offset_m);
     let a_rc = Vector3::new(deck.qdd[motion::EAST], deck.qdd[motion::NORTH], deck.qdd[motion::UP]);
     a_rc + wd.cross(&c) + w.cross(&w.cross(&c)) - gravity

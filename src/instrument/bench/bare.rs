@@ -1,8 +1,8 @@
 //! The bare loop (a) of a bench: `mj_step` only, `n` times, on the process's clocks.
 
+use crate::base::clock::{Clock, Timing};
 use crate::base::error::RigError;
 use crate::config::scenario::Scenario;
-use crate::instrument::bench::clock::{Clock, Timing};
 use crate::instrument::bench::scenario::n_steps;
 
 /// Times `n` calls of `step` (one `mj_step` of an instrument's plant); the simulated time is

@@ -5,10 +5,10 @@
 //! — the accuracy, or the rig's ω·dt bound (a timestep past it is refused by the instrument's
 //! own check, with its reason).
 
+use crate::base::clock::Clock;
 use crate::base::error::RigError;
 use crate::config::scenario::Scenario;
 use crate::instrument::Instrument;
-use crate::instrument::bench::clock::Clock;
 use crate::instrument::bench::scenario::bench_scenario;
 use crate::instrument::options::RunOptions;
 use crate::instrument::summary::field;

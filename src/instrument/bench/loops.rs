@@ -1,15 +1,15 @@
 //! The bench any instrument gets from its bare loop alone: (a) the bare `mj_step` of its own
-//! model, (b) its rig loop without recording and (c) with recording — (b) and (c) being its
-//! `Instrument::run`, timed around the whole call (model loading, closed forms and summary
-//! included, so the ratios are upper bounds of the rig's overhead) — interleaved over the
-//! repetitions with a rotating order; the medians, the paired CPU ratios b/a and c/a, the
+//! model, (b) its rig loop without recording and (c) with recording — (b) and (c) being the
+//! stepping loop of its `Instrument::run`, as the run times it (`RunOptions::loop_time`), and
+//! also timed around the whole call (model loading, closed forms, summary and files included)
+//! — interleaved over the repetitions with a rotating order; the medians, the paired CPU ratios b/a and c/a, the
 //! set-up the run pays once and (a) does not, the sweep proxy on N threads, and with
 //! `--frontier` the instrument's timestep frontier ([`mod@crate::instrument::bench::frontier`]).
 
+use crate::base::clock::{Clock, LoopTime, Timing};
 use crate::base::error::RigError;
 use crate::config::scenario::Scenario;
 use crate::instrument::Instrument;
-use crate::instrument::bench::clock::{Clock, Timing};
 use crate::instrument::bench::contract::Bench;
 use crate::instrument::bench::frontier::{FrontierSpec, TimestepFrontier, frontier};
 use crate::instrument::bench::interleave::order;
@@ -19,11 +19,12 @@ use crate::instrument::bench::parallel::{
 };
 use crate::instrument::bench::scenario::bench_scenario;
 use crate::instrument::bench::stats::{VariantReport, median, ratio_to_bare};
-use crate::instrument::bench::table::{RATIOS_NOTE, variant_heading, variant_row};
+use crate::instrument::bench::table::{RATIOS_NOTE, variant_heading, variant_row, whole_run_line};
 use crate::instrument::options::RunOptions;
 use crate::instrument::report::BenchReport;
 use serde::Serialize;
 use std::path::PathBuf;
+use std::sync::Arc;
 
 /// The rig loop's budget against the bare step: within 3% (paired CPU ratio b/a).
 pub const RIG_OVER_BARE_MAX: f64 = 1.03;
@@ -78,6 +79,11 @@ pub struct LoopReport {
     pub ratio_recording_over_bare: f64,
     /// c/b.
     pub ratio_recording_over_rig: f64,
+    /// b/a and c/a with (b) and (c) timed around their whole run call (set-up, closed forms,
+    /// summary and files included): what a short run pays on top of its loop.
+    pub ratio_run_over_bare: f64,
+    /// c/a of the whole run call, likewise.
+    pub ratio_recording_run_over_bare: f64,
     /// b/a from wall time (sensitive to the machine's other load).
     pub ratio_rig_over_bare_wall: f64,
     /// c/a from wall time.
@@ -110,10 +116,16 @@ fn temp_out_dir() -> Result<PathBuf, RigError> {
 impl LoopBench {
     /// (b) with `record = false`: the instrument's run with no output at all; (c) with `record =
     /// true`: recording and summary at the scenario's rates into a temporary directory (removed
-    /// after). The whole `Instrument::run` call is timed.
-    pub fn rig_loop(&self, s: &Scenario, record: bool) -> Result<Timing, RigError> {
+    /// after). Its stepping loop as the run times it, and the whole `Instrument::run` call.
+    pub fn rig_loop(&self, s: &Scenario, record: bool) -> Result<(Timing, Timing), RigError> {
         let dir = if record { Some(temp_out_dir()?) } else { None };
-        let opts = RunOptions { out_dir: dir.clone(), record, ..RunOptions::default() };
+        let lt = Arc::new(LoopTime::default());
+        let opts = RunOptions {
+            out_dir: dir.clone(),
+            record,
+            loop_time: Some(lt.clone()),
+            ..RunOptions::default()
+        };
         let clock = Clock::start();
         let out = self.instrument.run(s, &opts);
         let (wall_s, cpu_s) = clock.stop();
@@ -128,7 +140,13 @@ impl LoopBench {
                 s.name, h.diverged_at_s
             )));
         }
-        Ok(Timing { steps: h.steps, sim_s: h.sim_time_s, wall_s, cpu_s })
+        let stepping = lt.get().ok_or_else(|| {
+            RigError::other(format!(
+                "bench: {}'s run timed no stepping loop (RunOptions::loop_time)",
+                self.instrument.part().name
+            ))
+        })?;
+        Ok((stepping, Timing { steps: h.steps, sim_s: h.sim_time_s, wall_s, cpu_s }))
     }
 
     /// (a) with the CPU time of its whole call (set-up included).
@@ -150,20 +168,21 @@ impl LoopBench {
         warm.sim.duration_s = (warm.sim.timestep_s * 1000.0).min(warm.sim.duration_s);
         (self.bare)(&warm)?;
         let mut t: Vec<Vec<Timing>> = vec![Vec::new(); VARIANTS];
+        let mut runs: Vec<Vec<Timing>> = vec![Vec::new(); VARIANTS];
         let (mut setup, mut par) = (Vec::new(), Vec::new());
         let par_load = load_average();
         for rep in 0..opts.reps {
             for v in order(rep, VARIANTS) {
-                let x = match v {
+                let (x, run) = match v {
                     0 => {
                         let (x, set_up) = self.bare_with_setup(&s)?;
                         setup.push(set_up);
-                        x
+                        (x, x)
                     }
-                    1 => self.rig_loop(&s, false)?,
-                    _ => self.rig_loop(&s, true)?,
+                    _ => self.rig_loop(&s, v == 2)?,
                 };
                 t[v].push(x);
+                runs[v].push(run);
             }
             if opts.parallel {
                 par.push(n_runs(parallel_jobs(), || self.rig_loop(&s, false))?);
@@ -192,6 +211,8 @@ impl LoopBench {
             ratio_rig_over_bare: rb,
             ratio_recording_over_bare: cb,
             ratio_recording_over_rig: cb / rb,
+            ratio_run_over_bare: ratio_to_bare(&runs, 1, reps, false),
+            ratio_recording_run_over_bare: ratio_to_bare(&runs, 2, reps, false),
             ratio_rig_over_bare_wall: ratio_to_bare(&t, 1, reps, true),
             ratio_recording_over_bare_wall: ratio_to_bare(&t, 2, reps, true),
             rig_over_bare_max: RIG_OVER_BARE_MAX,
@@ -244,8 +265,9 @@ impl LoopReport {
             (self.ratio_recording_over_bare, self.ratio_recording_over_bare_wall),
         );
         out += RATIOS_NOTE;
+        out += &whole_run_line(self.ratio_run_over_bare, self.ratio_recording_run_over_bare);
         out += &format!(
-            "\nset-up (model load + reset), once per run, in (b) and (c) and not in (a): {:.2} ms CPU; load average {:.2} → {:.2} on {} CPUs\n",
+            "\nset-up (model load + reset), once per run, in the whole runs of (b) and (c) and not in (a): {:.2} ms CPU; load average {:.2} → {:.2} on {} CPUs\n",
             1e3 * self.setup_cpu_s,
             self.load_average[0],
             self.load_average[1],

@@ -1,6 +1,6 @@
 //! An instrument's bench (`rig bench`): its rig loop timed against the bare MuJoCo step of its
 //! own model, with its other variants, in one process and one run; and what every bench
-//! shares, one algorithm per file: the clocks and timings ([`clock`]), the bench's options
+//! shares, one algorithm per file: the clocks and timings (`crate::base::clock`, re-exported), the bench's options
 //! ([`options`]), the interleaving of the variants over the repetitions ([`interleave`]), the
 //! medians and paired ratios ([`stats`]), the sweep proxy on N threads ([`parallel`]), the
 //! scenario a bench times ([`scenario`]), the bare loop's timing ([`bare`]), the variants' rows
@@ -8,7 +8,6 @@
 //! instrument gets from its bare loop alone ([`loops`]).
 
 pub mod bare;
-pub mod clock;
 pub mod contract;
 pub mod frontier;
 pub mod interleave;
@@ -19,8 +18,8 @@ pub mod scenario;
 pub mod stats;
 pub mod table;
 
+pub use crate::base::clock::{Clock, LoopTime, Timing, process_cpu_s};
 pub use bare::{bare_loop_of, time_steps};
-pub use clock::{Clock, Timing, process_cpu_s};
 pub use contract::Bench;
 pub use frontier::{FrontierPoint, FrontierSpec, TimestepFrontier, frontier};
 pub use interleave::order;

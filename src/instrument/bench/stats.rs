@@ -2,7 +2,7 @@
 //! to the bare loop (each repetition's own ratio, its variants having run back to back under
 //! the same load, then the median of those).
 
-use crate::instrument::bench::clock::Timing;
+use crate::base::clock::Timing;
 use serde::Serialize;
 
 /// Median of a non-empty list (mean of the middle two for an even count).

@@ -40,5 +40,13 @@ pub fn variant_row(
     )
 }
 
-/// The line under the rows that says what the ratios are.
-pub const RATIOS_NOTE: &str = "÷ (a): ratio of the CPU medians; paired: median over the repetitions of each one's ratio to (a) (the budget's)\n";
+/// The lines under the rows that say what the variants and the ratios are.
+pub const RATIOS_NOTE: &str = "(b), (c): the run's stepping loop (deck drive, law, observation, samples; recording in (c)), as the run times it\n÷ (a): ratio of the CPU medians; paired: median over the repetitions of each one's ratio to (a) (the budget's)\n";
+
+/// The line of the whole run calls: (b) and (c) timed around the run, set-up, closed forms,
+/// summary and files included (paired CPU ratios to (a)).
+pub fn whole_run_line(rig: f64, recording: f64) -> String {
+    format!(
+        "whole run (set-up, closed forms, summary and files included) ÷ (a), paired CPU: (b) {rig:.3}, (c) {recording:.3}\n"
+    )
+}

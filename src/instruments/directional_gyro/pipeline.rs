@@ -10,6 +10,7 @@
 //! lives in [`Rig`] (with MuJoCo's `MjData` inside the plant). Observation work never changes the
 //! dynamics, so `--no-record` gives identical numbers.
 
+use crate::base::clock::{Clock, LoopTime};
 use crate::base::error::RigError;
 use crate::base::monitor::Monitor;
 use crate::base::units::{deg, deg_per_h, rad};
@@ -111,6 +112,8 @@ pub struct Rig {
     warnings: Vec<String>,
     /// The caller's watch on the run (`RunOptions::monitor`).
     monitor: Option<Arc<Monitor>>,
+    /// Where [`advance`] leaves its loop's time (`RunOptions::loop_time`).
+    loop_time: Option<Arc<LoopTime>>,
     /// The feed of a motion from outside, whether it is asked at each control instant, and the
     /// step whose control instant it was last asked at.
     feed: Option<Box<dyn MotionFeed>>,
@@ -251,6 +254,7 @@ pub fn set_up_with(inputs: Resolved, opts: &RunOptions, engine: Engine) -> Resul
         stop: None,
         warnings: Vec::new(),
         monitor: opts.monitor.clone(),
+        loop_time: opts.loop_time.clone(),
         feed_each_instant: opts.motion.as_ref().is_some_and(|m| m.each_control_instant),
         feed: feed.take(),
         fed_at_step: None,
@@ -261,10 +265,12 @@ pub fn set_up_with(inputs: Resolved, opts: &RunOptions, engine: Engine) -> Resul
 }
 
 /// Stage 2, advance: steps the plant to the end of the run, observing at the observation
-/// rate, until the end, a divergence, an interrupt or the law's stop.
+/// rate, until the end, a divergence, an interrupt or the law's stop; the loop's time into the
+/// caller's [`LoopTime`], when it handed one in.
 pub fn advance(rig: &mut Rig, progress: bool) -> Result<(), RigError> {
     let bar = progress_bar(rig.inputs.span.duration_s.ceil() as u64, "s simulated", progress);
     let bar_every = ((1.0 / rig.dt_s).round() as u64).max(1);
+    let (clock, steps0) = (Clock::start(), rig.steps);
     while !step(rig)? {
         if let Some(b) = &bar
             && rig.steps.is_multiple_of(bar_every)
@@ -276,6 +282,9 @@ pub fn advance(rig: &mut Rig, progress: bool) -> Result<(), RigError> {
         {
             m.set_progress(rig.steps / bar_every);
         }
+    }
+    if let Some(lt) = &rig.loop_time {
+        lt.record(&clock, rig.steps - steps0, rig.dt_s);
     }
     if let Some(b) = bar {
         b.finish_and_clear();

@@ -15,7 +15,7 @@ use crate::motion::{self, DeckMotion, N_DECK};
 use crate::physics::deck_drive::{DECK_DRIVES, DECK_JOINTS, DECK_PD_BANDWIDTH_RAD_S, DeckDrive};
 use crate::physics::model::{inertia_about, load_model};
 use mujoco_rs::prelude::*;
-use nalgebra::{Rotation3, UnitQuaternion, Vector3};
+use nalgebra::{Matrix3, Rotation3, UnitQuaternion, Vector3};
 
 /// The built-in compass model's name after `builtin:` (crate::config::builtin::MODELS).
 pub const BUILTIN_MODEL: &str = "builtin:gyrocompass";
@@ -179,24 +179,41 @@ impl CompassPlant {
         self.data.forward();
     }
 
-    /// The spin axis (the sphere's y axis) in world coordinates from the current joint state:
-    /// the deck's attitude times the ball joint's rotation (the case is fixed on the deck).
-    pub fn spin_axis_world(&self) -> Vector3<f64> {
+    /// The sphere's attitude in world coordinates from the current joint state: the deck's
+    /// attitude times the ball joint's rotation (the case is fixed on the deck).
+    pub fn sphere_rotation(&self) -> Matrix3<f64> {
         let qpos = self.data.qpos();
         let q = &qpos[self.ids.sphere_qpos..self.ids.sphere_qpos + 4];
         let ball =
             UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(q[0], q[1], q[2], q[3]));
         let d = |k: usize| qpos[self.ids.deck_qpos[k]];
-        motion::deck_rotation(d(motion::YAW), d(motion::PITCH), d(motion::ROLL))
-            * (ball * Vector3::y())
+        motion::deck_rotation(d(motion::YAW), d(motion::PITCH), d(motion::ROLL)).matrix()
+            * ball.to_rotation_matrix().matrix()
     }
 
-    /// The damping torquer for the coming step: a torque `torque_world` (N·m, world axes)
-    /// on the sphere, its reaction on the case (which the exact drive keeps on its track).
-    pub fn set_sphere_torque(&mut self, torque_world: &Vector3<f64>) {
-        let b = self.ids.sphere_body;
-        self.data.xfrc_applied_mut()[b] =
-            [0.0, 0.0, 0.0, torque_world.x, torque_world.y, torque_world.z];
+    /// The spin axis (the sphere's y axis) in world coordinates from the current joint state.
+    pub fn spin_axis_world(&self) -> Vector3<f64> {
+        self.sphere_rotation().column(1).into_owned()
+    }
+
+    /// The torquers for the coming step of `dt_s`: a torque `torque_world` (N·m, world axes)
+    /// between the case and the sphere (on the ball joint: the reaction is on the case, which
+    /// the exact drive keeps on its track), given the sphere's attitude `r_sphere` now. The
+    /// ball joint takes it in the sphere's frame and holds it there over the step: it is
+    /// taken at the sphere's attitude at mid-step, `R(t + dt/2)ᵀ·τ = R(t)ᵀ·(τ − (dt/2)·ω × τ)`
+    /// to first order, ω the sphere's angular velocity (world), so that it equals the torque
+    /// held fixed in the world over the step to O((ω·dt)²) (docs/gyrocompass.md#the-torquers).
+    pub fn set_sphere_torque(
+        &mut self,
+        r_sphere: &Matrix3<f64>,
+        torque_world: &Vector3<f64>,
+        dt_s: f64,
+    ) {
+        let c = self.data.cvel()[self.ids.sphere_body];
+        let w = Vector3::new(c[0], c[1], c[2]);
+        let tau = r_sphere.transpose() * (torque_world - w.cross(torque_world) * (0.5 * dt_s));
+        let dof = self.ids.sphere_dof;
+        self.data.qfrc_applied_mut()[dof..dof + 3].copy_from_slice(tau.as_slice());
     }
 
     pub fn set_gravity(&mut self, g: &Vector3<f64>) {

@@ -169,12 +169,16 @@ impl runner::Stages for Stages<'_> {
 
     /// The torquer (gyrocompass::torquer): from the spin axis' tilt now (the level frame of the
     /// same instant as the state: the frame turns at ω_N, so a half-step apart would lean the
-    /// tilt by ω_N·dt/2), held over the step.
-    fn control(&mut self, motion: &DeckMotion, at: &StepAt) {
-        let up = motion.level(at.t_s).r_level * Vector3::z();
-        let axis = self.plant.spin_axis_world();
+    /// tilt by ω_N·dt/2; its vertical now from the mid-step frame's, turned back by its rate
+    /// over half a step, `Up(t) = Up(t + h) − h·ω × Up(t + h)`, exact to O((ω·h)²) ~ 1e-14),
+    /// held over the step.
+    fn control(&mut self, _: &DeckMotion, at: &StepAt) {
+        let up_mid = at.level.r_level * Vector3::z();
+        let up = up_mid - at.level.omega_rad_s.cross(&up_mid) * (0.5 * at.dt_s);
+        let r_sphere = self.plant.sphere_rotation();
+        let axis = r_sphere.column(1).into_owned();
         let tau = self.torquer.torque(at.t_s, &axis, &up, at.dt_s, (at.mid, at.gravity));
-        self.plant.set_sphere_torque(&tau);
+        self.plant.set_sphere_torque(&r_sphere, &tau, at.dt_s);
     }
 
     fn law_stopped(&self) -> bool {

@@ -3,11 +3,12 @@
 
 use crate::base::error::RigError;
 use crate::config::scenario::Scenario;
-use crate::instrument::bench::{Clock, Timing, bench_scenario, n_steps, time_steps};
+use crate::instrument::bench::{Clock, LoopTime, Timing, bench_scenario, n_steps, time_steps};
 use crate::instruments::directional_gyro::physics::plant::{Engine, Plant};
 use crate::instruments::directional_gyro::pipeline::{self, RunOptions};
 use crate::motion::DeckMotion;
 use std::path::PathBuf;
+use std::sync::Arc;
 use std::time::Instant;
 
 /// Plant built from the scenario and reset onto its deck trajectory at t = 0.
@@ -51,15 +52,19 @@ fn temp_out_dir(tag: &str) -> Result<PathBuf, RigError> {
 
 /// (b) with `record = false`: the rig loop with no output at all; (c) with `record = true`:
 /// recording and summary at the scenario's rates into a temporary directory (removed after).
-pub fn rig_loop(s: &Scenario, record: bool) -> Result<Timing, RigError> {
-    let (t, sum) = timed_run(s, record, Engine::LEAN)?;
+/// (the stepping loop alone, as the run times it, `RunOptions::loop_time`; the whole run call,
+/// set-up, closed forms and summary included).
+pub fn rig_loop(s: &Scenario, record: bool) -> Result<(Timing, Timing), RigError> {
+    let lt = Arc::new(LoopTime::default());
+    let (t, sum) = timed_run_with(s, record, Engine::LEAN, Some(lt.clone()))?;
     if sum.head.diverged {
         return Err(RigError::other(format!(
             "bench: the rig loop of {} diverged at {:?} s",
             s.name, sum.head.diverged_at_s
         )));
     }
-    Ok(t)
+    let stepping = lt.get().ok_or_else(|| RigError::other("bench: the run timed no loop"))?;
+    Ok((stepping, t))
 }
 
 /// One timed `pipeline::run` on an engine configuration, with its summary (recording, when
@@ -69,8 +74,18 @@ pub fn timed_run(
     record: bool,
     engine: Engine,
 ) -> Result<(Timing, crate::instruments::directional_gyro::summary::Summary), RigError> {
+    timed_run_with(s, record, engine, None)
+}
+
+/// [`timed_run`], its loop's time left in `loop_time`.
+fn timed_run_with(
+    s: &Scenario,
+    record: bool,
+    engine: Engine,
+    loop_time: Option<Arc<LoopTime>>,
+) -> Result<(Timing, crate::instruments::directional_gyro::summary::Summary), RigError> {
     let dir = if record { Some(temp_out_dir("rec")?) } else { None };
-    let opts = RunOptions { out_dir: dir.clone(), record, ..RunOptions::default() };
+    let opts = RunOptions { out_dir: dir.clone(), record, loop_time, ..RunOptions::default() };
     let clock = Clock::start();
     let out = pipeline::run_with_engine(s, &opts, engine);
     let (wall_s, cpu_s) = clock.stop();

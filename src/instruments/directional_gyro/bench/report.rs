@@ -50,6 +50,10 @@ pub struct BenchReport {
     pub ratio_rig_over_bare: f64,
     /// c/a, likewise.
     pub ratio_recording_over_bare: f64,
+    /// b/a and c/a with (b) and (c) timed around their whole run call (set-up, closed forms,
+    /// summary and files included): what a short run pays on top of its loop.
+    pub ratio_run_over_bare: f64,
+    pub ratio_recording_run_over_bare: f64,
     /// d/a per simulated second (`null` while d is missing).
     pub ratio_simplified_over_bare: Option<f64>,
     /// b/a and c/a from wall time (sensitive to the machine's other load).
@@ -75,8 +79,11 @@ const VARIANTS: usize = 4;
 
 /// The raw timings of every repetition.
 struct Measured {
-    /// Per variant, one timing per repetition (the simplified one may be missing).
+    /// Per variant, one timing per repetition (the simplified one may be missing); (b) and
+    /// (c) their stepping loops.
     t: [Vec<Timing>; VARIANTS],
+    /// (a), and (b) and (c) timed around their whole run call, per repetition.
+    runs: [Vec<Timing>; 3],
     /// Set-up time per repetition (s).
     setup: Vec<f64>,
     /// (sequential, parallel) wall time of N runs per repetition (s).
@@ -88,15 +95,23 @@ struct Measured {
 /// Times the variants, interleaved inside every repetition with a rotating order.
 fn measure(s: &Scenario, opts: &BenchOptions) -> Result<Measured, RigError> {
     let mut t: [Vec<Timing>; VARIANTS] = Default::default();
+    let mut runs: [Vec<Timing>; 3] = Default::default();
     let mut setup = Vec::new();
     let mut par: Vec<(f64, f64)> = Vec::new();
     let par_load = load_average();
     for rep in 0..opts.reps {
         for v in order(rep, VARIANTS) {
             match v {
-                0 => t[0].push(bare_loop(s)?),
-                1 => t[1].push(rig_loop(s, false)?),
-                2 => t[2].push(rig_loop(s, true)?),
+                0 => {
+                    let a = bare_loop(s)?;
+                    t[0].push(a);
+                    runs[0].push(a);
+                }
+                1 | 2 => {
+                    let (stepping, run) = rig_loop(s, v == 2)?;
+                    t[v].push(stepping);
+                    runs[v].push(run);
+                }
                 _ => {
                     if let Some(r) = simplified_loop(s) {
                         t[3].push(r?);
@@ -109,7 +124,7 @@ fn measure(s: &Scenario, opts: &BenchOptions) -> Result<Measured, RigError> {
             par.push(n_runs(s, parallel_jobs())?);
         }
     }
-    Ok(Measured { t, setup, par, par_load })
+    Ok(Measured { t, runs, setup, par, par_load })
 }
 
 /// Runs the benchmark on a scenario (its duration replaced by `opts.duration_s`).
@@ -177,6 +192,8 @@ fn report(
         recording,
         ratio_rig_over_bare: rb,
         ratio_recording_over_bare: cb,
+        ratio_run_over_bare: ratio_to_bare(&m.runs, 1, reps, false),
+        ratio_recording_run_over_bare: ratio_to_bare(&m.runs, 2, reps, false),
         ratio_recording_over_rig: cb / rb,
         ratio_simplified_over_bare: have_simplified.then(|| ratio_to_bare(t, 3, reps, false)),
         ratio_rig_over_bare_wall: ratio_to_bare(t, 1, reps, true),

@@ -35,7 +35,7 @@ pub fn scaling(s: &Scenario, reps: usize) -> Result<Vec<ScalingRow>, RigError> {
     let mut t: Vec<Vec<Timing>> = vec![Vec::new(); cases.len()];
     for _ in 0..reps.max(1) {
         for (k, c) in cases.iter().enumerate() {
-            t[k].push(rig_loop(c, false)?);
+            t[k].push(rig_loop(c, false)?.0);
         }
     }
     Ok(cases

@@ -1,7 +1,7 @@
 //! The directional gyro's bench report as the human table.
 
 use crate::instrument::bench::VariantReport;
-use crate::instrument::bench::table::{RATIOS_NOTE, variant_heading, variant_row};
+use crate::instrument::bench::table::{RATIOS_NOTE, variant_heading, variant_row, whole_run_line};
 use crate::instruments::directional_gyro::bench::budget::INTEGRAL_RUN_SIM_S;
 use crate::instruments::directional_gyro::bench::report::BenchReport;
 
@@ -53,6 +53,7 @@ impl BenchReport {
             }
         }
         out += RATIOS_NOTE;
+        out += &whole_run_line(self.ratio_run_over_bare, self.ratio_recording_run_over_bare);
         out += &format!(
             "\nset-up (model load + reset), once per run: {:.2} ms; load average {:.2} → {:.2} on {} CPUs\n",
             1e3 * self.setup_s,

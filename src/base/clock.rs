@@ -1,6 +1,8 @@
 //! The clocks of a bench: process CPU time (insensitive to the machine's other users) and wall
-//! time, started together, and one timed loop.
+//! time, started together; one timed loop; and the slot in which a run leaves the time of its
+//! stepping loop for the caller that asked for it ([`LoopTime`]).
 
+use std::sync::Mutex;
 use std::time::Instant;
 
 /// CPU time of the whole process, all its threads (rerun's included), in seconds.
@@ -55,5 +57,25 @@ impl Timing {
     /// Simulated seconds per wall second.
     pub fn sim_per_wall(&self) -> f64 {
         self.sim_s / self.wall_s
+    }
+}
+
+/// Where a run leaves the wall and CPU time of its stepping loop alone (from its first step to
+/// its last: no model loading, closed forms, summary or files), for a caller that hands one in
+/// (`RunOptions::loop_time`; the bench, which compares that loop with the bare `mj_step`).
+#[derive(Debug, Default)]
+pub struct LoopTime(Mutex<Option<Timing>>);
+
+impl LoopTime {
+    /// Records the loop `clock` timed over `steps` steps of `dt_s`.
+    pub fn record(&self, clock: &Clock, steps: u64, dt_s: f64) {
+        let (wall_s, cpu_s) = clock.stop();
+        let t = Timing { steps, sim_s: steps as f64 * dt_s, wall_s, cpu_s };
+        *self.0.lock().unwrap_or_else(|e| e.into_inner()) = Some(t);
+    }
+
+    /// The last loop recorded, if any.
+    pub fn get(&self) -> Option<Timing> {
+        *self.0.lock().unwrap_or_else(|e| e.into_inner())
     }
 }
