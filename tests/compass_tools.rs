@@ -243,7 +243,8 @@ fn compare_puts_the_compass_models_side_by_side() {
 /// A compass programme: its fields and closed forms judged, a limit on the deviation from a
 /// closed form (the settle point less the damping error), and a limit the compass fails (its
 /// uncorrected damping error) failing the programme (exit 4) until marked expected to fail;
-/// the changed limits are judged again with `--resume` without running anything. The shipped
+/// the changed limits are judged again with `--resume` without running anything; the report
+/// shows the compass as simulated. The shipped
 /// type-approval programme reads, and a gyro field on a compass test is refused by name.
 #[test]
 fn a_compass_programme_judges_its_fields_and_can_fail() {
@@ -309,6 +310,17 @@ note = "the damping error at 60° N is −0.316°: this fails"
     let (v, cf) = (dev["value"].as_f64().unwrap(), dev["reference"].as_f64().unwrap());
     assert!(cf < -0.3 && (v - cf).abs() < 0.01, "{dev}");
     assert!(dir.join("out/plots/settle-azimuth.png").exists());
+    // The report's instrument is the compass as simulated: its built-in model and its own rows
+    // (H = 5 N·m·s, the pendulous design), never the directional gyro's.
+    let md = std::fs::read_to_string(dir.join("out/report.md")).unwrap();
+    assert!(
+        md.contains("| model | built-in models/gyrocompass.xml |")
+            && md.contains("| design | pendulous |")
+            && md.contains("| H (N·m·s) | 5.0000 |")
+            && !md.contains("directional_gyro")
+            && !md.contains("correction mode"),
+        "{md}"
+    );
 
     // Marked expected to fail: the same runs, judged again, pass.
     let marked = text.replace(

@@ -47,6 +47,10 @@ pub struct Part {
     /// `Sweep.columns` and `Sweep.statistics` answer the old key — each with a deprecation note
     /// on stderr (docs/results.md#renamed-fields). Empty for an instrument that renamed none.
     pub renamed_columns: &'static [(&'static str, &'static str)],
+    /// The rows a programme's report shows of each run's instrument as simulated, after its
+    /// model and before the timestep: (label, summary path), the path a JSON pointer to a text
+    /// when it starts with `/`, else a dotted path to a number; "—" where a run has none.
+    pub report_rows: &'static [(&'static str, &'static str)],
 }
 
 impl Part {

@@ -104,7 +104,9 @@ pub fn outcome_text(c: &CriterionResult) -> String {
     }
 }
 
-/// The instrument as simulated (the summary's `model`, mode and sensor) as (name, value) rows.
+/// The instrument as simulated as (name, value) rows: its model (the scenario's, or the
+/// instrument's built-in one), the rows the run's instrument names (`Part::report_rows`), the
+/// timestep and the simulated time.
 pub fn instrument_rows(run: &RunRecord) -> Vec<(String, String)> {
     let Some(s) = &run.summary else {
         return Vec::new();
@@ -112,26 +114,33 @@ pub fn instrument_rows(run: &RunRecord) -> Vec<(String, String)> {
     let f =
         |p: &str| super::criteria::field(s, p).map(|v| num(Some(v))).unwrap_or_else(|| "—".into());
     let text = |p: &str| s.pointer(p).and_then(|v| v.as_str()).unwrap_or("—").to_string();
+    let it = s
+        .pointer("/instrument")
+        .and_then(|v| v.as_str())
+        .map_or(Some(crate::instruments::default()), crate::instruments::named);
     let model = s
         .pointer("/provenance/scenario/sim/model_path")
         .and_then(|v| v.as_str())
-        .unwrap_or("built-in models/directional_gyro.xml")
-        .to_string();
-    vec![
-        ("model".into(), model),
-        ("correction mode".into(), text("/mode")),
-        ("sensor".into(), text("/sensor")),
-        ("H (N·m·s)".into(), f("model.h_n_m_s")),
-        ("rotor speed Ω (rad/s)".into(), f("model.rotor_speed_rad_s")),
-        ("nutation ω_n (rad/s)".into(), f("model.nutation_rad_s")),
-        ("ω_n·dt".into(), f("model.nutation_dt")),
-        ("pendulum ω_p (rad/s)".into(), f("model.pendulum_freq_rad_s")),
-        ("pendulum ζ".into(), f("model.pendulum_damping_ratio")),
-        ("outer bearing damping (N·m·s/rad)".into(), f("model.outer_damping_n_m_s_rad")),
-        ("inner bearing damping (N·m·s/rad)".into(), f("model.inner_damping_n_m_s_rad")),
-        ("timestep (s)".into(), f("timestep_s")),
-        ("simulated (s)".into(), f("sim_time_s")),
-    ]
+        .map(str::to_string)
+        .or_else(|| it.map(|i| builtin_model_text(i.part().model)))
+        .unwrap_or_else(|| "—".into());
+    let mut rows = vec![("model".to_string(), model)];
+    for (label, path) in it.map_or(&[][..], |i| i.part().report_rows) {
+        let value = if path.starts_with('/') { text(path) } else { f(path) };
+        rows.push((label.to_string(), value));
+    }
+    rows.push(("timestep (s)".into(), f("timestep_s")));
+    rows.push(("simulated (s)".into(), f("sim_time_s")));
+    rows
+}
+
+/// A built-in model as a report names it: `builtin:NAME` is the file `models/NAME.xml` the
+/// binary carries (the rig's own, or those of the program's crate that registered it).
+fn builtin_model_text(model: &str) -> String {
+    match model.strip_prefix(crate::config::builtin::PREFIX) {
+        Some(name) => format!("built-in models/{name}.xml"),
+        None => model.to_string(),
+    }
 }
 
 /// The scenario of a run as run (every key, after overrides and defaults), as TOML.

@@ -150,4 +150,10 @@ pub const PART: Part = Part {
         ],
     ),
     renamed_columns: &[],
+    report_rows: &[
+        ("H (N·m·s)", "rate_gyro_model.h_n_m_s"),
+        ("spring k (N·m/rad)", "rate_gyro_model.stiffness_n_m_rad"),
+        ("damper c (N·m·s/rad)", "rate_gyro_model.damping_n_m_s_rad"),
+        ("inertia about the gimbal axis I (kg·m²)", "rate_gyro_model.inertia_kg_m2"),
+    ],
 };

@@ -130,6 +130,18 @@ pub const PART: Part = Part {
         ],
     ),
     renamed_columns: RENAMED_COLUMNS,
+    report_rows: &[
+        ("correction mode", "/mode"),
+        ("sensor", "/sensor"),
+        ("H (N·m·s)", "model.h_n_m_s"),
+        ("rotor speed Ω (rad/s)", "model.rotor_speed_rad_s"),
+        ("nutation ω_n (rad/s)", "model.nutation_rad_s"),
+        ("ω_n·dt", "model.nutation_dt"),
+        ("pendulum ω_p (rad/s)", "model.pendulum_freq_rad_s"),
+        ("pendulum ζ", "model.pendulum_damping_ratio"),
+        ("outer bearing damping (N·m·s/rad)", "model.outer_damping_n_m_s_rad"),
+        ("inner bearing damping (N·m·s/rad)", "model.inner_damping_n_m_s_rad"),
+    ],
 };
 
 /// The columns of a sweep of the directional gyro: multibody, simplified and closed form of

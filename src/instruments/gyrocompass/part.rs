@@ -155,6 +155,16 @@ pub const PART: Part = Part {
         ],
     ),
     renamed_columns: &[],
+    report_rows: &[
+        ("design", "/compass_model/design"),
+        ("H (N·m·s)", "compass_model.h_n_m_s"),
+        ("pendulous moment P (N·m)", "compass_model.pendulous_moment_n_m"),
+        ("damping torque D (N·m/rad)", "compass_model.damping_torque_n_m_per_rad"),
+        ("pendulum length l (m)", "compass_model.pendulum_length_m"),
+        ("nutation ω_n (rad/s)", "compass_model.nutation_rad_s"),
+        ("pendulum about the spin axis (rad/s)", "compass_model.roll_pendulum_rad_s"),
+        ("level filter τ (s)", "compass_model.level_filter_s"),
+    ],
 };
 
 /// A compass scenario set up for its closed forms: resolved, its plant (not stepped), its

@@ -170,6 +170,14 @@ pub const PART: Part = Part {
         ],
     ),
     renamed_columns: &[],
+    report_rows: &[
+        ("erection law", "/vertical_model/erection"),
+        ("H (N·m·s)", "vertical_model.h_n_m_s"),
+        ("nutation ω_n (rad/s)", "vertical_model.nutation_rad_s"),
+        ("bearing drag", "vertical_model.bearing_drag"),
+        ("erection rate (deg/min)", "vertical_model.erection_rate_deg_per_min"),
+        ("erection time constant (s)", "vertical_model.erection_time_constant_s"),
+    ],
 };
 
 /// The closed forms of a scenario, as a run of it gets them in its summary.
