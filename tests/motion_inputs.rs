@@ -343,7 +343,8 @@ impl MotionFeed for Scaled {
 /// the gap is the master's times: the ship's state at the master's `k·0.02 + h`, a few ulps from
 /// the rig's `6(k+1)·(1/300)`, gives the same 1.4e-7. That is the floor of the run's drift
 /// against last-bit changes of its motion, not a systematic error: scaling every sample's time
-/// by 1 + 2.2e-16 moves the drift by 1.8e-8, by 1 + 1e-11 by 3.9e-8 (not in proportion).
+/// by 1 + 2.2e-16 moves the drift by 1e-8 to 1.4e-7, by 1 + 1e-11 by as much (not in
+/// proportion).
 #[test]
 fn the_fmu_paths_gap_is_the_masters_times_at_the_drifts_rounding_floor() {
     let s = inputs_scenario(&["motion.inputs_at=end"]);
@@ -384,9 +385,12 @@ fn the_fmu_paths_gap_is_the_masters_times_at_the_drifts_rounding_floor() {
         "master's times: {:.3e}; times scaled by 1 + 2.2e-16, 1 + 1e-11: {floor:?}",
         rel(master, inproc)
     );
-    // Measured 1.403e-7 (the FMU path's own gap) and 1.8e-8, 3.9e-8. About 3× each.
+    // A floor, not a value: which last bits change decides where in 1e-8–1e-7 each lands.
+    // Measured 1.403e-7 (the FMU path's own gap) and 1.8e-8, 3.9e-8; and after the level
+    // frame's and the deck chain's rounding changed (each sine once, the chain solved in
+    // closed form), 4.2e-8 and 1.39e-7, 9.0e-9. About 3× the largest, 1.4e-7, for each.
     assert!(rel(master, inproc) < 4.5e-7, "{master} {inproc}");
-    assert!(floor.iter().all(|&r| r < 1.2e-7), "{floor:?}");
+    assert!(floor.iter().all(|&r| r < 4.5e-7), "{floor:?}");
     // The floor is no systematic error: a change 5e4 times larger moves the drift about as much.
     assert!(floor[1] < 10.0 * floor[0].max(1e-9), "{floor:?}");
 }

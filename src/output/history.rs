@@ -365,9 +365,9 @@ mod tests {
         // that name left (its heading error and spiral; its tilt plot has the first's name).
         std::fs::write(dir.join("a.json"), br#"{"scenario": "a"}"#).unwrap();
         let removed = remove_stale(&dir, "a", false, (&one, &all)).unwrap();
-        let compass_only = ["heading-error.png", "heading-error.svg", "spiral.png", "spiral.svg"];
+        let other_only = ["heading-error.png", "heading-error.svg", "spiral.png", "spiral.svg"];
         let want: Vec<_> = std::iter::once("a.rrd".to_string())
-            .chain(compass_only.map(|f| format!("a-{f}")))
+            .chain(other_only.map(|f| format!("a-{f}")))
             .map(|f| dir.join(f))
             .collect();
         assert_eq!(removed, want);

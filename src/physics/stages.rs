@@ -56,38 +56,27 @@ pub fn healthy(data: &MjData<Box<MjModel>>) -> bool {
 mod tests {
     use super::*;
 
+    /// A hinge with a damper and a motor without a control range: no spring, no control limit.
+    const MODEL: &str = r#"<mujoco><worldbody><body>
+        <joint name="j" type="hinge" axis="0 0 1" damping="2e-4"/>
+        <geom type="sphere" size="0.1" mass="1"/>
+    </body></worldbody><actuator><motor joint="j"/></actuator></mujoco>"#;
+
     /// The speed flags are set only where they are exact no-ops: springs off when nothing has
-    /// stiffness (the built-in model), kept on as soon as a joint has a spring.
+    /// stiffness, clamping off when no control has a range; the spring stage kept on as soon as
+    /// a joint has a spring.
     #[test]
     fn noop_stages_are_disabled_only_when_they_are_noops() {
         use mujoco_rs::mujoco_c::mjtDisableBit::{mjDSBL_CLAMPCTRL, mjDSBL_SPRING};
         let spring = mjDSBL_SPRING as i32;
         let clamp = mjDSBL_CLAMPCTRL as i32;
-        let mut m = MjModel::from_xml_string(
-            crate::instruments::directional_gyro::physics::plant::BUILTIN_MODEL,
-        )
-        .unwrap();
+        let mut m = MjModel::from_xml_string(MODEL).unwrap();
         disable_noop_stages(&mut m);
-        assert_ne!(
-            m.opt().disableflags & spring,
-            0,
-            "built-in model has no springs: spring stage should be off"
-        );
-        assert_ne!(
-            m.opt().disableflags & clamp,
-            0,
-            "built-in model has no ctrl limits: clamping should be off"
-        );
+        assert_ne!(m.opt().disableflags & spring, 0, "no springs: the spring stage should be off");
+        assert_ne!(m.opt().disableflags & clamp, 0, "no ctrl limits: clamping should be off");
 
-        let with_spring = crate::instruments::directional_gyro::physics::plant::BUILTIN_MODEL.replace(
-            r#"<joint name="outer" type="hinge" axis="0 0 1" damping="2e-4"/>"#,
-            r#"<joint name="outer" type="hinge" axis="0 0 1" damping="2e-4" stiffness="1e-3"/>"#,
-        );
-        assert_ne!(
-            with_spring,
-            crate::instruments::directional_gyro::physics::plant::BUILTIN_MODEL,
-            "the test's edit must hit the model"
-        );
+        let with_spring = MODEL.replace(r#"damping="2e-4""#, r#"damping="2e-4" stiffness="1e-3""#);
+        assert_ne!(with_spring, MODEL, "the test's edit must hit the model");
         let mut m = MjModel::from_xml_string(&with_spring).unwrap();
         disable_noop_stages(&mut m);
         assert_eq!(

@@ -134,8 +134,8 @@ pub fn instrument_rows(run: &RunRecord) -> Vec<(String, String)> {
     rows
 }
 
-/// A built-in model as a report names it: `builtin:NAME` is the file `models/NAME.xml` the
-/// binary carries (the rig's own, or those of the program's crate that registered it).
+/// A built-in model as a report names it: `builtin:NAME` is the file NAME.xml of the models
+/// folder the binary carries (the rig's own, or that of the program's crate that registered it).
 fn builtin_model_text(model: &str) -> String {
     match model.strip_prefix(crate::config::builtin::PREFIX) {
         Some(name) => format!("built-in models/{name}.xml"),
