@@ -337,11 +337,11 @@ impl MotionFeed for Scaled {
     }
 }
 
-/// Where the FMU path's gap to the in-process feed (1.4e-7 in drift, tests/python/test_cosim.py)
+/// Where the FMU path's gap to the in-process feed (4.2e-8 in drift, tests/python/test_cosim.py)
 /// comes from. The FMU's own sequence — the motion point at each fmi2DoStep, its six rig steps,
 /// the next sample taken ahead — run in-process gives the in-process feed's run bit for bit;
 /// the gap is the master's times: the ship's state at the master's `k·0.02 + h`, a few ulps from
-/// the rig's `6(k+1)·(1/300)`, gives the same 1.4e-7. That is the floor of the run's drift
+/// the rig's `6(k+1)·(1/300)`, gives the same 4.2e-8. That is the floor of the run's drift
 /// against last-bit changes of its motion, not a systematic error: scaling every sample's time
 /// by 1 + 2.2e-16 moves the drift by 1e-8 to 1.4e-7, by 1 + 1e-11 by as much (not in
 /// proportion).

@@ -40,6 +40,30 @@ pub fn deck_controls(
     })
 }
 
+/// Each deck joint's position address, velocity address and drive, in the order of
+/// [`DECK_JOINTS`].
+pub type DeckAddresses = ([usize; N_DECK], [usize; N_DECK], [usize; N_DECK]);
+
+/// The deck chain's addresses in `m`, found by their names ([`DECK_JOINTS`], [`DECK_DRIVES`]),
+/// in the order of `motion::DeckState`: each joint's position (`qpos`) and velocity address and
+/// its drive. `Err((what, name))` names the first joint or actuator the model lacks, for the
+/// instrument's own message.
+pub fn deck_addresses(m: &MjModel) -> Result<DeckAddresses, (&'static str, &'static str)> {
+    use mujoco_rs::prelude::MjtObjBase;
+    let mut deck = ([0; N_DECK], [0; N_DECK], [0; N_DECK]);
+    for k in 0..N_DECK {
+        let j = m
+            .name_to_id(MjtObjBase::mjOBJ_JOINT, DECK_JOINTS[k])
+            .ok_or(("joint", DECK_JOINTS[k]))?;
+        deck.0[k] = m.jnt_qposadr()[j] as usize;
+        deck.1[k] = m.jnt_dofadr()[j] as usize;
+        deck.2[k] = m
+            .name_to_id(MjtObjBase::mjOBJ_ACTUATOR, DECK_DRIVES[k])
+            .ok_or(("actuator", DECK_DRIVES[k]))?;
+    }
+    Ok(deck)
+}
+
 /// A model's deck chain as MuJoCo holds it, in the order of [`DECK_JOINTS`]: each joint's
 /// position and velocity address, its drive, and the drive's control per unit of commanded
 /// acceleration (armature/gear). Every instrument's plant places, drives and reads its deck

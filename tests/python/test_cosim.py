@@ -123,13 +123,14 @@ def test_the_lockstep_link_carries_the_motion_as_the_fmu_does(tmp_path, gauss_se
     out, _ = gauss_seidel
     drift, tilt = out["rig"]["drift_deg_per_h"], out["rig"]["tilt_amplitude_deg"]
     assert float(client.stdout.split()[-1]) == served["drift_deg_per_h"]
-    # Measured: 1.40e-7 relative from the FMU path's in drift. The lock-step run is the rig's
-    # in-process feed path to the last bit (tests/motion_inputs.rs's drift at "end",
-    # -5.2222283321469725); the FMU path differs from that by the same 1.4e-7: the master's
+    # Measured: 4.2e-8 relative from the FMU path's in drift (1.40e-7 before the level frame's
+    # and the deck chain's rounding changed). The lock-step run is the rig's in-process feed
+    # path to the last bit (tests/motion_inputs.rs's drift at "end", -5.22222869496763); the
+    # FMU path differs from that by the same 4.2e-8: the master's
     # times (k*0.02 + h, a few ulps from the rig's 6(k+1)/300) at which the ship's state is
-    # computed, at the drift's floor against last-bit changes of the motion (1.8e-8 to 3.9e-8;
+    # computed, at the drift's floor against last-bit changes of the motion (1e-8 to 1.4e-7;
     # the FMU's call sequence in-process is the in-process run bit for bit: tests/motion_inputs.rs).
-    # About 3x that: far below the interpolation's error (4.7e-5) and the Jacobi master's delay
+    # About 3x the largest seen, 1.4e-7: far below the interpolation's error (4.7e-5) and the Jacobi master's delay
     # (3.3e-3).
     assert abs(served["drift_deg_per_h"] - drift) <= 5e-7 * abs(drift), (served["drift_deg_per_h"], drift)
     assert abs(served["tilt_amplitude_deg"] - tilt) <= 5e-7 * abs(tilt), (served["tilt_amplitude_deg"], tilt)

@@ -12,7 +12,9 @@ use crate::instruments::gyrocompass::theory::forms::{Design, LevelRates, electri
 use crate::instruments::gyrocompass::theory::twin::{Linkage, RollAxis};
 use crate::instruments::gyrocompass::twin::{self, LinkIds};
 use crate::motion::{self, DeckMotion, N_DECK};
-use crate::physics::deck_drive::{DECK_DRIVES, DECK_JOINTS, DECK_PD_BANDWIDTH_RAD_S, DeckDrive};
+use crate::physics::deck_drive::{
+    DECK_DRIVES, DECK_JOINTS, DECK_PD_BANDWIDTH_RAD_S, DeckDrive, deck_addresses,
+};
 use crate::physics::model::{inertia_about, load_model};
 use mujoco_rs::prelude::*;
 use nalgebra::{Matrix3, Rotation3, UnitQuaternion, Vector3};
@@ -310,13 +312,11 @@ fn resolve(m: &MjModel, origin: &str, twin: bool) -> Result<Ids, RigError> {
     };
     let joint = |n: &str| find(MjtObjBase::mjOBJ_JOINT, "joint", n);
     let act = |n: &str| find(MjtObjBase::mjOBJ_ACTUATOR, "actuator", n);
-    let mut deck = ([0; N_DECK], [0; N_DECK], [0; N_DECK]);
-    for k in 0..N_DECK {
-        let j = joint(DECK_JOINTS[k])?;
-        deck.0[k] = m.jnt_qposadr()[j] as usize;
-        deck.1[k] = m.jnt_dofadr()[j] as usize;
-        deck.2[k] = act(DECK_DRIVES[k])?;
-    }
+    let deck = deck_addresses(m).map_err(|(what, name)| {
+        RigError::input(format!(
+            "model {origin}: no {what} named \"{name}\" (the compass needs it)"
+        ))
+    })?;
     let sphere = joint("sphere")?;
     if m.jnt_type()[sphere] != MjtJoint::mjJNT_BALL {
         return Err(RigError::input(format!(

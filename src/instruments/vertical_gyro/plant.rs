@@ -8,7 +8,7 @@ use crate::config::limits::MAX_OMEGA_DT;
 use crate::config::resolve::Integrator;
 use crate::instruments::vertical_gyro::erection::{Erection, Gates, Level, sensed_tilt};
 use crate::motion::{self, DeckMotion, DeckState, N_DECK, PITCH, ROLL, YAW};
-use crate::physics::deck_drive::{DECK_DRIVES, DECK_JOINTS, DECK_PD_BANDWIDTH_RAD_S, DeckDrive};
+use crate::physics::deck_drive::{DECK_PD_BANDWIDTH_RAD_S, DeckDrive, deck_addresses};
 use crate::physics::model::{inertia_about, load_model};
 use crate::physics::specific_force::specific_force_at;
 use mujoco_rs::prelude::*;
@@ -429,13 +429,11 @@ fn resolve(m: &MjModel, origin: &str) -> Result<Ids, RigError> {
     };
     let joint = |n: &str| find(MjtObjBase::mjOBJ_JOINT, "joint", n);
     let act = |n: &str| find(MjtObjBase::mjOBJ_ACTUATOR, "actuator", n);
-    let mut deck = ([0; N_DECK], [0; N_DECK], [0; N_DECK]);
-    for k in 0..N_DECK {
-        let j = joint(DECK_JOINTS[k])?;
-        deck.0[k] = m.jnt_qposadr()[j] as usize;
-        deck.1[k] = m.jnt_dofadr()[j] as usize;
-        deck.2[k] = act(DECK_DRIVES[k])?;
-    }
+    let deck = deck_addresses(m).map_err(|(what, name)| {
+        RigError::input(format!(
+            "model {origin}: no {what} named \"{name}\" (the vertical gyro needs it)"
+        ))
+    })?;
     let (outer, inner, spin) = (joint("outer")?, joint("inner")?, joint("spin")?);
     let expect = [
         (outer, [0.0, -1.0, 0.0], "outer"),

@@ -3,7 +3,7 @@
 
 use crate::base::error::RigError;
 use crate::motion::N_DECK;
-use crate::physics::deck_drive::{DECK_DRIVES, DECK_JOINTS};
+use crate::physics::deck_drive::deck_addresses;
 use mujoco_rs::prelude::*;
 
 /// Indices into MuJoCo's arrays, resolved by name once.
@@ -56,15 +56,9 @@ pub fn resolve(m: &MjModel, origin: &str) -> Result<Ids, RigError> {
     let sensor = |n: &str| find(m, mjOBJ_SENSOR, "sensor", n, origin);
     let qadr = |j: usize| m.jnt_qposadr()[j] as usize;
     let dadr = |j: usize| m.jnt_dofadr()[j] as usize;
-    let mut deck_qpos = [0; N_DECK];
-    let mut deck_dof = [0; N_DECK];
-    let mut deck_act = [0; N_DECK];
-    for k in 0..N_DECK {
-        let j = joint(DECK_JOINTS[k])?;
-        deck_qpos[k] = qadr(j);
-        deck_dof[k] = dadr(j);
-        deck_act[k] = act(DECK_DRIVES[k])?;
-    }
+    let (deck_qpos, deck_dof, deck_act) = deck_addresses(m).map_err(|(what, name)| {
+        RigError::input(format!("model {origin}: no {what} named \"{name}\" (the rig needs it)"))
+    })?;
     let outer = joint("outer")?;
     let inner = joint("inner")?;
     let spin = joint("spin")?;
