@@ -82,7 +82,8 @@ pub struct OutputArgs {
     /// Do not write the rerun recording.
     #[arg(long)]
     pub no_record: bool,
-    /// Do not write the azimuth/tilt PNG and SVG plots.
+    /// Do not write the instrument's PNG and SVG plots (each instrument's own, which its page
+    /// of the documentation names).
     #[arg(long)]
     pub no_plots: bool,
 }

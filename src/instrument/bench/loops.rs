@@ -19,7 +19,9 @@ use crate::instrument::bench::parallel::{
 };
 use crate::instrument::bench::scenario::bench_scenario;
 use crate::instrument::bench::stats::{VariantReport, median, ratio_to_bare};
-use crate::instrument::bench::table::{RATIOS_NOTE, variant_heading, variant_row, whole_run_line};
+use crate::instrument::bench::table::{
+    RATIOS_NOTE, setup_line, variant_heading, variant_row, whole_run_line,
+};
 use crate::instrument::options::RunOptions;
 use crate::instrument::report::BenchReport;
 use serde::Serialize;
@@ -266,13 +268,7 @@ impl LoopReport {
         );
         out += RATIOS_NOTE;
         out += &whole_run_line(self.ratio_run_over_bare, self.ratio_recording_run_over_bare);
-        out += &format!(
-            "\nset-up (model load + reset), once per run, in the whole runs of (b) and (c) and not in (a): {:.2} ms CPU; load average {:.2} → {:.2} on {} CPUs\n",
-            1e3 * self.setup_cpu_s,
-            self.load_average[0],
-            self.load_average[1],
-            std::thread::available_parallelism().map(|n| n.get()).unwrap_or(0)
-        );
+        out += &setup_line(1e3 * self.setup_cpu_s, "CPU", self.load_average);
         if let Some(p) = &self.parallel {
             out += &p.line();
         }

@@ -43,6 +43,17 @@ pub fn variant_row(
 /// The lines under the rows that say what the variants and the ratios are.
 pub const RATIOS_NOTE: &str = "(b), (c): the run's stepping loop (deck drive, law, observation, samples; recording in (c)), as the run times it\n÷ (a): ratio of the CPU medians; paired: median over the repetitions of each one's ratio to (a) (the budget's)\n";
 
+/// The line of the set-up the whole runs of (b) and (c) pay once and (a) does not (`setup_ms`,
+/// CPU or wall as `clock` says), and the machine's load average before and after.
+pub fn setup_line(setup_ms: f64, clock: &str, load: [f64; 2]) -> String {
+    format!(
+        "\nset-up (model load + reset), once per run, in the whole runs of (b) and (c) and not in (a): {setup_ms:.2} ms {clock}; load average {:.2} → {:.2} on {} CPUs\n",
+        load[0],
+        load[1],
+        std::thread::available_parallelism().map(|n| n.get()).unwrap_or(0)
+    )
+}
+
 /// The line of the whole run calls: (b) and (c) timed around the run, set-up, closed forms,
 /// summary and files included (paired CPU ratios to (a)).
 pub fn whole_run_line(rig: f64, recording: f64) -> String {

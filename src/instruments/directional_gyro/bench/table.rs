@@ -1,7 +1,9 @@
 //! The directional gyro's bench report as the human table.
 
 use crate::instrument::bench::VariantReport;
-use crate::instrument::bench::table::{RATIOS_NOTE, variant_heading, variant_row, whole_run_line};
+use crate::instrument::bench::table::{
+    RATIOS_NOTE, setup_line, variant_heading, variant_row, whole_run_line,
+};
 use crate::instruments::directional_gyro::bench::budget::INTEGRAL_RUN_SIM_S;
 use crate::instruments::directional_gyro::bench::report::BenchReport;
 
@@ -54,13 +56,7 @@ impl BenchReport {
         }
         out += RATIOS_NOTE;
         out += &whole_run_line(self.ratio_run_over_bare, self.ratio_recording_run_over_bare);
-        out += &format!(
-            "\nset-up (model load + reset), once per run: {:.2} ms; load average {:.2} → {:.2} on {} CPUs\n",
-            1e3 * self.setup_s,
-            self.load_average[0],
-            self.load_average[1],
-            std::thread::available_parallelism().map(|n| n.get()).unwrap_or(0)
-        );
+        out += &setup_line(1e3 * self.setup_s, "wall", self.load_average);
         if let Some(p) = &self.parallel {
             out += &p.line();
         }
