@@ -100,6 +100,31 @@ fn the_gyrocompass_round_trips() {
     round_trip(&s, &scratch("compass"));
 }
 
+/// The twin-gyro compass: its linkage's scissor angle and common turn are columns too.
+#[test]
+fn the_twin_gyro_compass_round_trips_with_its_linkage() {
+    let s = scenario(
+        "gyrocompass-rolling-intercardinal-twin",
+        &["sim.duration_s=20", "sim.settle_s=10", "sim.record_hz=5"],
+    );
+    let dir = scratch("twin");
+    round_trip(&s, &dir);
+    let (cols, _) = to_parquet::read(&dir.join("elsewhere/samples.parquet")).unwrap();
+    let names: Vec<&str> = cols.iter().map(|c| c.name.as_str()).collect();
+    assert_eq!(
+        names,
+        ["t_s", "azimuth_rad", "tilt_rad", "heading_error_rad", "scissor_rad", "common_rad"]
+    );
+    let (scissor, common) = (&cols[4], &cols[5]);
+    assert_eq!((scissor.unit.as_str(), common.unit.as_str()), ("rad", "rad"));
+    // The rolling works the scissor against its spring: up to 8.75e-4 rad measured over these
+    // 20 s (bound 3×, and a tenth of it: the column is the linkage's, not zeros); the linkage
+    // holds the two frames' common turn at 1.45e-7 rad (bound 3×).
+    let max = |c: &Column| c.values.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    assert!(max(scissor) < 2.6e-3 && max(scissor) > 8.75e-5, "scissor {}", max(scissor));
+    assert!(max(common) < 4.5e-7, "common {}", max(common));
+}
+
 #[test]
 fn the_vertical_gyro_round_trips() {
     let s = scenario("vertical-acceleration-0-60", &["sim.duration_s=10", "sim.record_hz=10"]);

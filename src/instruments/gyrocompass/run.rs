@@ -60,12 +60,18 @@ impl crate::instrument::options::Samples for Samples {
             columns: 1,
             values: v.clone(),
         };
-        vec![
+        let mut out = vec![
             one("t_s", &self.t_s),
             one("azimuth_rad", &self.azimuth_rad),
             one("tilt_rad", &self.tilt_rad),
             one("heading_error_rad", &self.heading_error_rad),
-        ]
+        ];
+        // The twin-gyro compass's linkage, observed with the rest (empty for one rotor).
+        if !self.scissor_rad.is_empty() {
+            out.push(one("scissor_rad", &self.scissor_rad));
+            out.push(one("common_rad", &self.common_rad));
+        }
+        out
     }
 
     /// The heading error and the spin axis' tilt (deg).
