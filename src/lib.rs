@@ -24,7 +24,8 @@
 //!  output/       blueprint (layout parts) · rerun (the transport) · scene · scene_log · plot ·
 //!                table · files · progress · provenance · history (the run directories) · zip
 //!  physics/      deck_drive (the exact deck drive every instrument shares) · model (MuJoCo
-//!                loading) · specific_force (at a point on the deck) · stages · messages
+//!                loading) · specific_force (at a point on the deck) · stages · messages ·
+//!                positions_ahead (an observation's position stage, reused by the next step)
 //!  estimate/     drift (least-squares fits of observed series) · quality (when not to trust
 //!                them) · swing (the fit of a damped swing about a settle point) · harmonics
 //!                (the harmonic content of a received motion) · received (its fit over the

@@ -34,7 +34,7 @@ pub fn bare_loop(s: &Scenario) -> Result<Timing, RigError> {
     let mut plant = reset_plant(s)?;
     let n = n_steps(s);
     let t0 = plant.time_s();
-    let mut t = time_steps(n, s.sim.timestep_s, || plant.step());
+    let mut t = time_steps(n, s.sim.timestep_s, || plant.data.step());
     if !plant.healthy() {
         return Err(RigError::other(format!("bench: the bare loop of {} diverged", s.name)));
     }

@@ -1,8 +1,8 @@
 //! Observation: the direction of H and the gimbal angles, expressed in the level frame.
 //!
 //! α = azimuth of H, clockwise from North (atan2(h_E, h_N)), unwrapped; β = elevation of H
-//! above the level plane (asin h_U). Computed from MuJoCo's body poses after `mj_kinematics`,
-//! so they belong to the current state, not to the start of the last step.
+//! above the level plane (asin h_U). Computed from MuJoCo's body poses of the current state
+//! (its position stage, which the next step reuses), not those the last step's final stage left.
 
 use crate::base::units::wrap_pi;
 use crate::instruments::directional_gyro::physics::plant::Plant;
@@ -83,14 +83,15 @@ impl Observer {
     }
 
     /// Observes the plant; `r_level` is the level frame's attitude in the world.
-    /// Calls `mj_kinematics` (positions only), which leaves sensors and dynamics untouched.
+    /// Takes MuJoCo's position stage of the current state ([`Plant::current_poses`]), which
+    /// leaves dynamics untouched and which the next step reuses.
     pub fn observe(
         &mut self,
         plant: &mut Plant,
         r_level: &Rotation3<f64>,
         heading_rad: f64,
     ) -> Observation {
-        plant.data.kinematics();
+        plant.current_poses();
         let h = r_level.inverse() * Self::h_world(plant);
         let (az, el) = Self::azimuth_elevation(&h);
         let alpha = self.unwrap_near(az);

@@ -16,6 +16,7 @@ use crate::instruments::directional_gyro::theory::analytic::Instrument;
 use crate::motion::{self, DeckMotion, DeckState, N_DECK};
 use crate::physics::deck_drive::{DECK_PD_BANDWIDTH_RAD_S, DeckDrive};
 use crate::physics::model::load_model;
+use crate::physics::positions_ahead::PositionsAhead;
 use mujoco_rs::prelude::*;
 use nalgebra::{Rotation3, Vector3};
 
@@ -76,6 +77,8 @@ pub struct Plant {
     nutation_kick_rad_s: f64,
     /// Initial elevation of H (rad), from the scenario.
     initial_tilt_rad: f64,
+    /// The position stage an observation took at the current state, for the next step.
+    positions: PositionsAhead,
 }
 
 impl Plant {
@@ -147,6 +150,7 @@ impl Plant {
             timestep_s,
             nutation_kick_rad_s: inputs.gyro.nutation_kick_rad_s,
             initial_tilt_rad: crate::base::units::rad(inputs.gyro.initial_tilt_deg),
+            positions: PositionsAhead::new(),
         })
     }
 
@@ -272,10 +276,19 @@ impl Plant {
         self.data.model_opt_mut().gravity = [g.x, g.y, g.z];
     }
 
-    /// One MuJoCo step.
+    /// One MuJoCo step (`mj_step`), reusing the position stage of this state when
+    /// [`Plant::current_poses`] took it (the same state bit for bit,
+    /// `crate::physics::positions_ahead`).
     #[inline]
     pub fn step(&mut self) {
-        self.data.step();
+        self.positions.step(&mut self.data);
+    }
+
+    /// The bodies' poses (`xpos`, `xmat`) at the current state: MuJoCo's position stage, which
+    /// the next [`Plant::step`] then need not compute again. Sensors and dynamics are left as
+    /// they were.
+    pub fn current_poses(&mut self) {
+        self.positions.compute(&mut self.data);
     }
 
     /// Whether the state is finite and MuJoCo raised no bad-acceleration warning.
