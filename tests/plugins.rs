@@ -361,3 +361,45 @@ fn a_programs_own_instrument_is_registered_and_reads_its_table() {
     let e = load(&["instrument=no-such"]).unwrap_err().to_string();
     assert!(e.contains("no such instrument") && e.contains("toy"), "{e}");
 }
+
+/// What one instrument's folder reaches into of another's, as `line: text` (the instruments'
+/// module names: `gyrocompass`, `directional_gyro`, …).
+fn reaches_another(code: &[String], own: &str, modules: &[String]) -> Vec<String> {
+    let others: Vec<&String> = modules.iter().filter(|m| *m != own).collect();
+    code.iter()
+        .enumerate()
+        .filter(|(_, l)| others.iter().any(|m| l.contains(&format!("instruments::{m}"))))
+        .map(|(i, l)| format!("{}: {}", i + 1, l.trim()))
+        .collect()
+}
+
+/// No instrument's folder uses another's code: what two instruments share (the specific force
+/// on the deck, the level frame's rate) lives in the shared rig below them, so an instrument
+/// can be removed or changed without touching another. The scan flags a planted import.
+#[test]
+fn no_instrument_reaches_into_another() {
+    let modules: Vec<String> =
+        gyro_rig::instruments::ALL.iter().map(|i| i.part().name.replace('-', "_")).collect();
+    let planted = "use crate::instruments::directional_gyro::physics::sensor::specific_force_at;\n";
+    assert_eq!(
+        reaches_another(&shipped_code(planted, false), "gyrocompass", &modules).len(),
+        1,
+        "the scan must flag a planted import"
+    );
+    assert!(
+        reaches_another(&shipped_code(planted, false), "directional_gyro", &modules).is_empty()
+    );
+    let mut found = Vec::new();
+    for own in &modules {
+        let mut scanned = Vec::new();
+        files(&repo(&format!("src/instruments/{own}")), "rs", &mut scanned);
+        assert!(!scanned.is_empty(), "src/instruments/{own} has no source");
+        for f in scanned {
+            let text = std::fs::read_to_string(&f).unwrap();
+            for hit in reaches_another(&shipped_code(&text, false), own, &modules) {
+                found.push(format!("{}:{hit}", f.strip_prefix(repo("")).unwrap().display()));
+            }
+        }
+    }
+    assert!(found.is_empty(), "an instrument reaches into another's folder:\n{}", found.join("\n"));
+}

@@ -1,7 +1,7 @@
 //! The spherical, rotating Earth the vehicle moves on, and the level frame (ENU) at a point of
 //! its track: attitude, gravity, the rolling centre's inertial motion, the frame's rotation.
 
-use crate::base::units::G_M_S2;
+use crate::base::units::{EARTH_RADIUS_M, EARTH_RATE_RAD_S, G_M_S2};
 use nalgebra::{Matrix3, Rotation3, Vector3};
 
 /// The spherical Earth the vehicle moves on, in MuJoCo's inertial world. At t = 0 the world
@@ -131,4 +131,18 @@ impl Earth {
             ),
         }
     }
+}
+
+/// Turn of the level frame about the local vertical (rad/s), the apparent drift of a DG that
+/// keeps its azimuth in space (docs/physics.md#earth-rate): the Earth's rate
+/// `Ω_E·sin(lat)` (when it turns) plus the transport rate of a vehicle moving East at V_E over
+/// the sphere, `V_E·tan(lat)/R`. Anticlockwise seen from above in the north, so α, clockwise
+/// from North, grows at this rate.
+pub fn level_vertical_rate_rad_s(
+    earth_rotation: bool,
+    latitude_rad: f64,
+    east_speed_m_s: f64,
+) -> f64 {
+    let earth = if earth_rotation { EARTH_RATE_RAD_S * latitude_rad.sin() } else { 0.0 };
+    earth + east_speed_m_s * latitude_rad.tan() / EARTH_RADIUS_M
 }

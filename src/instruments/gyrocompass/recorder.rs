@@ -2,7 +2,7 @@
 //! settle spiral on the `sim_time` timeline, the rig in 3-D, the static context (scenario,
 //! model, summary) and its layout ([`crate::instruments::gyrocompass::blueprint`]). The sinks (the
 //! `.rrd` file written as `.rrd.partial` and renamed when closed, a live viewer), the columnar
-//! chunks and the 3-D scene are the directional gyro's ([`crate::instruments::directional_gyro::record`],
+//! chunks and the 3-D scene are the shared output layer's ([`crate::output::rerun`],
 //! [`crate::output::scene_log`]).
 //!
 //! A closed form that does not hold at an instant is logged as NaN there, which the viewer

@@ -16,11 +16,11 @@
 use crate::base::error::RigError;
 use crate::instrument::controller::{Driven, take_vector};
 use crate::instrument::options::Law;
-use crate::instruments::directional_gyro::physics::sensor::specific_force_at;
 use crate::instruments::gyrocompass::config::{Compass, NAME};
 use crate::instruments::gyrocompass::controller as iface;
 use crate::instruments::gyrocompass::plant::CompassPlant;
 use crate::motion::DeckState;
+use crate::physics::specific_force::specific_force_at;
 use nalgebra::Vector3;
 
 /// The level sensor's reading: the spin axis `h`'s tilt θ_a = asin(h·f/|f|) against the

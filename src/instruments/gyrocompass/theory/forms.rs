@@ -21,8 +21,8 @@
 //! damping, settle point and settling time. No MuJoCo here.
 
 use crate::base::units::{EARTH_RADIUS_M, EARTH_RATE_RAD_S, G_M_S2, deg};
-use crate::instruments::directional_gyro::theory::analytic::level_vertical_rate_rad_s;
 use crate::instruments::gyrocompass::theory::swing::FreeSwing;
+use crate::motion::earth::level_vertical_rate_rad_s;
 use nalgebra::Complex;
 use serde::Serialize;
 use std::f64::consts::PI;

@@ -5,20 +5,7 @@ use super::model::{LoopModel, Rolling};
 use super::response::superposed_drift_rad_s;
 use crate::base::units::{EARTH_RADIUS_M, EARTH_RATE_RAD_S, G_M_S2, rad};
 use crate::config::resolve::{Correction, Resolved, Vehicle};
-
-/// Turn of the level frame about the local vertical (rad/s), the apparent drift of a DG that
-/// keeps its azimuth in space (docs/physics.md#earth-rate): the Earth's rate
-/// `Ω_E·sin(lat)` (when it turns) plus the transport rate of a vehicle moving East at V_E over
-/// the sphere, `V_E·tan(lat)/R`. Anticlockwise seen from above in the north, so α, clockwise
-/// from North, grows at this rate.
-pub fn level_vertical_rate_rad_s(
-    earth_rotation: bool,
-    latitude_rad: f64,
-    east_speed_m_s: f64,
-) -> f64 {
-    let earth = if earth_rotation { EARTH_RATE_RAD_S * latitude_rad.sin() } else { 0.0 };
-    earth + east_speed_m_s * latitude_rad.tan() / EARTH_RADIUS_M
-}
+pub use crate::motion::earth::level_vertical_rate_rad_s;
 
 /// The Earth's part alone, `Ω_E·sin(latitude)` (rad/s), zero when the Earth does not turn.
 pub fn earth_rate_drift_rad_s(earth_rotation: bool, latitude_rad: f64) -> f64 {
