@@ -73,6 +73,12 @@ pub trait Stages {
     /// into the plant's controls (the deck's own are the runner's). The law is the
     /// instrument's to choose: built in, or handed in by the caller.
     fn control(&mut self, motion: &DeckMotion, at: &StepAt);
+    /// The step itself: `mj_step` on the plant's data by default; an instrument whose control
+    /// took MuJoCo's position stage of this state ahead (`crate::physics::positions_ahead`)
+    /// steps through it, so that the stage is not computed twice.
+    fn step(&mut self) {
+        self.mujoco().0.step();
+    }
     /// The instrument's own bound on its state (a gimbal on its stop), checked with the health
     /// at each observation: why it is passed. None by default.
     fn out_of_bounds(&self) -> Option<String> {
@@ -211,7 +217,7 @@ impl Runner {
         }
         let at = StepAt { t_s: t, dt_s: dt, mid: &mid, level: &level, gravity };
         stages.control(&self.motion, &at);
-        stages.mujoco().0.step();
+        stages.step();
         self.steps += 1;
         if !self.steps.is_multiple_of(self.plan.obs_every)
             && self.steps != self.plan.n_steps

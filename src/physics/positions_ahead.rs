@@ -30,8 +30,12 @@ impl PositionsAhead {
 
     /// Computes MuJoCo's position stage at the current state (`mj_fwdPosition`, then
     /// `mj_sensorPos`, as `mj_forward` does): every body's, geom's and site's pose current. The
-    /// next [`PositionsAhead::step`] reuses it when the model allows ([`reusable`]).
+    /// next [`PositionsAhead::step`] reuses it when the model allows ([`reusable`]); a second
+    /// call at the same `qpos` before that step computes nothing again.
     pub fn compute(&mut self, data: &mut MjData<Box<MjModel>>) {
+        if self.is_current(data) {
+            return;
+        }
         data.fwd_position();
         data.sensor_pos();
         self.qpos_bits.clear();
@@ -50,12 +54,20 @@ impl PositionsAhead {
         }
         data.check_pos();
         data.check_vel();
-        let same = data.qpos().iter().map(|q| q.to_bits()).eq(self.qpos_bits.iter().copied());
+        let same = self.is_current(data);
         self.qpos_bits.clear();
         let skip = if same { MjtStage::mjSTAGE_POS } else { MjtStage::mjSTAGE_NONE };
         data.forward_skip(skip, false);
         data.check_acc();
         integrate(data);
+    }
+}
+
+impl PositionsAhead {
+    /// Whether a stage is pending and was computed at this very `qpos` (bit for bit).
+    fn is_current(&self, data: &MjData<Box<MjModel>>) -> bool {
+        !self.qpos_bits.is_empty()
+            && data.qpos().iter().map(|q| q.to_bits()).eq(self.qpos_bits.iter().copied())
     }
 }
 
@@ -126,7 +138,21 @@ mod tests {
                 stage.step(&mut ahead);
                 assert_eq!(state(&plain), state(&ahead), "{integrator}, step {k}");
             }
-            // A state moved after the stage was taken: the step must not use the old poses.
+            // Taken twice at one state: the second computes nothing, the step is the same.
+            stage.compute(&mut ahead);
+            stage.compute(&mut ahead);
+            plain.step();
+            stage.step(&mut ahead);
+            assert_eq!(state(&plain), state(&ahead), "{integrator}, the stage taken twice");
+            // A state moved after the stage was taken: the step must not use the old poses, nor
+            // a second take return them.
+            stage.compute(&mut ahead);
+            ahead.qpos_mut()[0] -= 0.2;
+            stage.compute(&mut ahead);
+            let xpos_now = ahead.xpos().to_vec();
+            plain.qpos_mut().copy_from_slice(ahead.qpos());
+            plain.kinematics();
+            assert_eq!(xpos_now, plain.xpos().to_vec(), "{integrator}, a take after qpos moved");
             stage.compute(&mut ahead);
             ahead.qpos_mut()[1] += 0.3;
             plain.qpos_mut().copy_from_slice(ahead.qpos());

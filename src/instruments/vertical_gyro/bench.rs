@@ -30,7 +30,7 @@ fn reset_plant(s: &Scenario) -> Result<VgPlant, RigError> {
 pub fn bare_loop(s: &Scenario) -> Result<Timing, RigError> {
     let plant = reset_plant(s)?;
     let dt = plant.timestep_s;
-    bare_loop_of(s, plant, dt, VgPlant::step, VgPlant::healthy)
+    bare_loop_of(s, plant, dt, |p| p.data.step(), VgPlant::healthy)
 }
 
 /// ω·dt of the model's fastest mode (its nutation, the spin servo, the deck drive's PD).

@@ -174,6 +174,11 @@ impl runner::Stages for Stages {
         (&mut self.plant.data, &self.plant.deck)
     }
 
+    /// The plant's step, which reuses the position stage the erection system took.
+    fn step(&mut self) {
+        self.plant.step();
+    }
+
     /// The erection system at mid-step: its sensor on the deck's desired state, its gates on
     /// the heading's rate, its law and torquers.
     fn control(&mut self, motion: &DeckMotion, at: &StepAt) {

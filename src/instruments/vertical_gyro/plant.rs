@@ -10,6 +10,7 @@ use crate::instruments::vertical_gyro::erection::{Erection, Gates, Level, sensed
 use crate::motion::{self, DeckMotion, DeckState, N_DECK, PITCH, ROLL, YAW};
 use crate::physics::deck_drive::{DECK_PD_BANDWIDTH_RAD_S, DeckDrive, deck_addresses};
 use crate::physics::model::{inertia_about, load_model};
+use crate::physics::positions_ahead::PositionsAhead;
 use crate::physics::specific_force::specific_force_at;
 use mujoco_rs::prelude::*;
 use nalgebra::{Complex, Rotation3, Vector3};
@@ -44,6 +45,10 @@ struct Ids {
     spin_act: usize,
     outer_act: usize,
     inner_act: usize,
+    /// The gimbal joints (their axes in the world) and the case's body (its attitude).
+    outer_jnt: usize,
+    inner_jnt: usize,
+    housing_body: usize,
 }
 
 /// The instrument as simulated.
@@ -78,6 +83,9 @@ pub struct VgPlant {
     pub offset_m: f64,
     /// The erection sensor's level (its lag's state).
     level: Level,
+    /// MuJoCo's position stage of the current state, taken by the erection system for the
+    /// case's attitude and reused by the next step.
+    positions: PositionsAhead,
 }
 
 /// What the erection system saw and did in one step.
@@ -137,6 +145,7 @@ impl VgPlant {
             timestep_s: dt,
             offset_m: s.offset_m,
             level: Level::default(),
+            positions: PositionsAhead::new(),
         })
     }
 
@@ -234,13 +243,13 @@ impl VgPlant {
         gravity: &Vector3<f64>,
         turn_rate_rad_s: f64,
     ) -> Erecting {
-        // The joint angles' rotations once per step: the sensor and the torquers share them.
-        let g = self.gimbals();
-        let r_case = g.case();
+        // The case's attitude and the gimbal axes once per step, from MuJoCo's position stage
+        // of this state (which the step then reuses): the sensor and the torquers share them.
+        let p = self.poses();
         let (tilt, gates) =
-            self.sense_in(&r_case, e.level_time_constant_s, mid, gravity, turn_rate_rad_s);
+            self.sense_in(&p.r_case, e.level_time_constant_s, mid, gravity, turn_rate_rad_s);
         let command = e.command(t_s, tilt, &gates);
-        let torque_n_m = self.torquers(command, &g, &r_case);
+        let torque_n_m = self.torquers(command, &p);
         Erecting { tilt, command, torque_n_m, gates }
     }
 
@@ -279,21 +288,39 @@ impl VgPlant {
     /// rotation: the outer one carries H·rate_y·cos q_i, since the roll axis leans by the
     /// pitch gimbal's angle from the case's y axis). Returns their torques (N·m).
     pub fn command_rate(&mut self, rate: Complex<f64>) -> (f64, f64) {
-        let g = self.gimbals();
-        let r_case = g.case();
-        self.torquers(rate, &g, &r_case)
+        let p = self.poses();
+        self.torquers(rate, &p)
     }
 
-    /// [`VgPlant::command_rate`] from the joint angles' rotations `g` and the case's attitude
-    /// `r_case` (`g.case()`) of the current state.
-    fn torquers(&mut self, rate: Complex<f64>, g: &Gimbals, r_case: &Rotation3<f64>) -> (f64, f64) {
-        let (a_o, a_i) = g.axes();
-        let tau = (r_case * Vector3::new(rate.re, rate.im, 0.0)) * self.params.h_n_m_s;
+    /// [`VgPlant::command_rate`] from the case's attitude and the gimbal axes `p` of the
+    /// current state.
+    fn torquers(&mut self, rate: Complex<f64>, p: &Poses) -> (f64, f64) {
+        let (a_o, a_i) = (p.outer_axis, p.inner_axis);
+        let tau = (p.r_case * Vector3::new(rate.re, rate.im, 0.0)) * self.params.h_n_m_s;
         let (t_o, t_i) = (tau.dot(&a_o), tau.dot(&a_i));
         let ctrl = self.data.ctrl_mut();
         ctrl[self.ids.outer_act] = t_o / self.torquer_gear.0;
         ctrl[self.ids.inner_act] = t_i / self.torquer_gear.1;
         (t_o, t_i)
+    }
+
+    /// The case's attitude and the gimbal joints' axes in the world at the current state, from
+    /// MuJoCo's position stage (`crate::physics::positions_ahead`: the step that follows reuses
+    /// it, so it costs no more than the step's own). The same as [`VgPlant::case_rotation`] and
+    /// [`axes`] from the joint angles, to rounding.
+    fn poses(&mut self) -> Poses {
+        self.positions.compute(&mut self.data);
+        let m = self.data.xmat()[self.ids.housing_body];
+        let axis = |j: usize| {
+            let a = self.data.xaxis()[j];
+            Vector3::new(a[0], a[1], a[2])
+        };
+        Poses {
+            // xmat is row-major.
+            r_case: Rotation3::from_matrix_unchecked(nalgebra::Matrix3::from_row_slice(&m)),
+            outer_axis: axis(self.ids.outer_jnt),
+            inner_axis: axis(self.ids.inner_jnt),
+        }
     }
 
     /// The case's attitude in the world from the current joint angles:
@@ -338,8 +365,9 @@ impl VgPlant {
         self.deck.drive(&mut self.data, mid, half_dt_s);
     }
 
+    /// One `mj_step`, reusing the position stage [`VgPlant::erect`] took of this state.
     pub fn step(&mut self) {
-        self.data.step();
+        self.positions.step(&mut self.data);
     }
 
     /// Whether the state is finite and MuJoCo raised no bad-acceleration warning.
@@ -369,6 +397,14 @@ fn outer_inner_axes(
     (r_deck * -Vector3::y(), r_deck * (r_outer * -Vector3::x()))
 }
 
+/// The case's attitude and the outer (roll) and inner (pitch) joint axes in the world, as
+/// MuJoCo's position stage has them ([`VgPlant::poses`]).
+struct Poses {
+    r_case: Rotation3<f64>,
+    outer_axis: Vector3<f64>,
+    inner_axis: Vector3<f64>,
+}
+
 /// The rotations of the joint angles of one state: `R_deck`, `Ry(−q_o)` and `Rx(−q_i)` (the
 /// joints' axes −bow and −starboard).
 struct Gimbals {
@@ -381,11 +417,6 @@ impl Gimbals {
     /// The case's attitude in the world, `R_deck·Ry(−q_o)·Rx(−q_i)`.
     fn case(&self) -> Rotation3<f64> {
         self.r_deck * self.r_outer * self.r_inner
-    }
-
-    /// The outer and inner joint axes in the world ([`axes`]).
-    fn axes(&self) -> (Vector3<f64>, Vector3<f64>) {
-        outer_inner_axes(&self.r_deck, &self.r_outer)
     }
 }
 
@@ -458,6 +489,9 @@ fn resolve(m: &MjModel, origin: &str) -> Result<Ids, RigError> {
         outer_qpos: m.jnt_qposadr()[outer] as usize,
         inner_qpos: m.jnt_qposadr()[inner] as usize,
         spin_qpos: m.jnt_qposadr()[spin] as usize,
+        outer_jnt: outer,
+        inner_jnt: inner,
+        housing_body: body(m, "housing", origin)?,
         outer_dof: m.jnt_dofadr()[outer] as usize,
         inner_dof: m.jnt_dofadr()[inner] as usize,
         spin_dof: m.jnt_dofadr()[spin] as usize,
@@ -498,4 +532,57 @@ fn params(m: &MjModel, ids: &Ids, origin: &str) -> Result<Params, RigError> {
         inner_damping_n_m_s_rad: m.dof_damping()[ids.inner_dof],
         spin_servo_rad_s: kv / j,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The case's attitude and the gimbal axes from MuJoCo's position stage are those of the
+    /// joint angles (`R_deck·Ry(−q_o)·Rx(−q_i)`, [`axes`]) to rounding, over deck and gimbal
+    /// angles up to ±1 rad; and the step after them is `mj_step`'s, bit for bit.
+    #[test]
+    fn the_poses_from_mujoco_are_the_joint_angles_rotations() {
+        let settings = Settings {
+            model_path: None,
+            timestep_s: 1.0 / 260.0,
+            integrator: Integrator::Rk4,
+            offset_m: 0.3,
+        };
+        let mut p = VgPlant::new(&settings).unwrap();
+        let mut plain = VgPlant::new(&settings).unwrap();
+        let mut x = 0.37_f64;
+        let mut worst = 0.0_f64;
+        for _ in 0..200 {
+            let mut next = || {
+                x = (x * 9.73 + 0.311).fract();
+                2.0 * x - 1.0
+            };
+            let ids = p.ids.clone();
+            let angles = [next(), next(), next(), next(), next()];
+            for d in [&mut p, &mut plain] {
+                let q = d.data.qpos_mut();
+                q[ids.deck_qpos[YAW]] = angles[0];
+                q[ids.deck_qpos[PITCH]] = angles[1];
+                q[ids.deck_qpos[ROLL]] = angles[2];
+                q[ids.outer_qpos] = angles[3];
+                q[ids.inner_qpos] = angles[4];
+            }
+            let poses = p.poses();
+            let r_deck = motion::deck_rotation(angles[0], angles[1], angles[2]);
+            let (a_o, a_i) = axes(&r_deck, angles[3]);
+            worst = worst
+                .max((poses.r_case.matrix() - p.case_rotation().matrix()).abs().max())
+                .max((poses.outer_axis - a_o).abs().max())
+                .max((poses.inner_axis - a_i).abs().max());
+            p.step();
+            plain.data.step();
+            let bits = |d: &VgPlant| -> Vec<u64> {
+                d.data.qpos().iter().chain(d.data.qvel()).map(|v| v.to_bits()).collect()
+            };
+            assert_eq!(bits(&p), bits(&plain), "the step after the poses is mj_step's");
+        }
+        // Rounding of two routes through three rotations: measured 6.7e-16 (3 ulp of 1); 3×.
+        assert!(worst < 2e-15, "largest difference {worst:e}");
+    }
 }
