@@ -12,15 +12,18 @@
 //!                report · html · junit · write · cli — test programmes with limits, and reports
 //!  tools/        sweep/ (value · row · stats · spec · points · resume · csv · plots) · runs ·
 //!                pool   commands built on whole runs of any instrument
-//!  outside/      wire · link · lockstep · realtime · serve · fmi · pack   a law from outside the
-//!                rig: today the transports speak the directional gyro's controller interface
+//!  outside/      serve · pack · fmi_vector   a law from outside the rig (`rig serve`, `rig fmu`)
+//!                for any instrument: its own dialect (Instrument::dialect) or its interface's
 //!  instruments/  the registry (ALL, register, checked, run) · directional_gyro/ · gyrocompass/
 //!                one folder per instrument: its model contract, plant, pipeline, closed forms,
 //!                simplified model, summary, recording, plots, comparison, sweep columns, bench
 //!  instrument/   the contract every instrument implements: the Instrument trait · part (its
 //!                names, words and columns) · options (run options, laws, samples) · summary
 //!                (the shared head) · controller (its interface) · report · bench · runner (the
-//!                deck-drive loop an instrument steps its plant with)
+//!                deck-drive loop an instrument steps its plant with) · dialect (its own frames
+//!                and FMU variables for a law from outside, if it has them)
+//!  transport/    wire (the lock-step frames' codec) · link · realtime · lockstep (the exchange)
+//!                · fmi (what every FMU's description shares): no instrument's frames
 //!  output/       blueprint (layout parts) · rerun (the transport) · scene · scene_log · plot ·
 //!                table · files · progress · provenance · history (the run directories) · zip
 //!  physics/      deck_drive (the exact deck drive every instrument shares) · model (MuJoCo
@@ -56,5 +59,6 @@ pub mod outside;
 pub mod physics;
 pub mod programme;
 pub mod tools;
+pub mod transport;
 
 pub use base::error::RigError;

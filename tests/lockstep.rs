@@ -5,7 +5,8 @@
 mod common;
 
 use common::{out_dir, read_json, repo, rig_cmd};
-use gyro_rig::outside::wire::{self, Frame};
+use gyro_rig::instruments::directional_gyro::outside::wire::{self as gyro, FRAMES, GyroFrame};
+use gyro_rig::transport::wire::{self, Frame};
 use std::io::{BufRead, BufReader, Read, Write};
 use std::net::TcpStream;
 use std::process::{Child, Command, Stdio};
@@ -254,8 +255,23 @@ fn client_leaving_after_n_answers_stops_the_run_there() {
     assert_eq!(sum["controller"]["answers"].as_u64(), Some(3000));
 }
 
+/// A frame as a test client reads it: the directional gyro's own, or a shared one.
+#[derive(Debug)]
+enum Got {
+    Gyro(GyroFrame),
+    Shared(Frame),
+}
+
+/// The first frame of `buf` (the shared codec with the gyro's dialect), the gyro's decoded.
+fn decode(buf: &[u8]) -> Result<Option<(Got, usize)>, wire::WireError> {
+    Ok(wire::decode(buf, Some(&FRAMES))?.map(|(f, used)| match gyro::of(&f) {
+        Some(g) => (Got::Gyro(g), used),
+        None => (Got::Shared(f), used),
+    }))
+}
+
 /// A test client: connects, takes the hello, gives its own.
-fn connect(addr: &str, name: &str) -> (TcpStream, wire::Hello) {
+fn connect(addr: &str, name: &str) -> (TcpStream, gyro::Hello) {
     let mut s = TcpStream::connect(addr).unwrap();
     let mut buf = Vec::new();
     let hello = loop {
@@ -263,7 +279,7 @@ fn connect(addr: &str, name: &str) -> (TcpStream, wire::Hello) {
         let n = s.read(&mut chunk).unwrap();
         assert!(n > 0);
         buf.extend_from_slice(&chunk[..n]);
-        if let Some((Frame::Hello(h), _)) = wire::decode(&buf).unwrap() {
+        if let Some((Got::Gyro(GyroFrame::Hello(h)), _)) = decode(&buf).unwrap() {
             break h;
         }
     };
@@ -378,8 +394,8 @@ fn realtime_counts_overruns_and_lateness() {
 /// returns the first observation's time (s) and the end frame.
 fn answer_all(
     s: &mut TcpStream,
-    hello: &wire::Hello,
-    mut before: impl FnMut(&wire::Observation),
+    hello: &gyro::Hello,
+    mut before: impl FnMut(&gyro::Observation),
 ) -> (f64, wire::End) {
     let k = hello.epsilon_per_s * hello.h_n_m_s;
     let mut buf = Vec::new();
@@ -389,22 +405,24 @@ fn answer_all(
         let n = s.read(&mut chunk).unwrap();
         assert!(n > 0, "rig closed without an end frame");
         buf.extend_from_slice(&chunk[..n]);
-        while let Some((f, used)) = wire::decode(&buf).unwrap() {
+        while let Some((f, used)) = decode(&buf).unwrap() {
             buf.drain(..used);
             match f {
-                Frame::Observation(o) => {
+                Got::Gyro(GyroFrame::Observation(o)) => {
                     first_t_s.get_or_insert(o.t_s);
                     before(&o);
-                    let t = wire::Torques {
+                    let t = gyro::Torques {
                         sample: o.sample,
                         outer_n_m: -(k * o.reading_rad),
                         inner_n_m: 0.0,
                     };
                     // The rig may have ended the run already (a late answer to its last
                     // instant): its end frame is still to be read.
-                    let _ = s.write_all(&wire::encode(&Frame::Torques(t)));
+                    let _ = s.write_all(&gyro::encode(&GyroFrame::Torques(t)));
                 }
-                Frame::End(e) => return (first_t_s.expect("observations before the end"), e),
+                Got::Shared(Frame::End(e)) => {
+                    return (first_t_s.expect("observations before the end"), e);
+                }
                 other => panic!("unexpected {other:?}"),
             }
         }
@@ -563,7 +581,7 @@ fn a_version_1_client_is_refused_with_the_reason() {
             let mut chunk = [0u8; 65536];
             let n = s.read(&mut chunk).unwrap();
             buf.extend_from_slice(&chunk[..n]);
-            if let Some((Frame::Hello(h), _)) = wire::decode(&buf).unwrap() {
+            if let Some((Got::Gyro(GyroFrame::Hello(h)), _)) = decode(&buf).unwrap() {
                 break h;
             }
         };
@@ -618,23 +636,23 @@ fn a_wrong_answer_to_a_motion_request_ends_the_run() {
             break;
         }
         buf.extend_from_slice(&chunk[..n]);
-        while let Ok(Some((f, used))) = wire::decode(&buf) {
+        while let Ok(Some((f, used))) = decode(&buf) {
             buf.drain(..used);
             match f {
-                Frame::MotionRequest(m) if m.request == 0 => {
+                Got::Shared(Frame::MotionRequest(m)) if m.request == 0 => {
                     let values = [0.0; gyro_rig::motion::received::N_INPUTS];
                     let motion = wire::Motion { request: 0, t_s: m.t_s, values };
                     s.write_all(&wire::encode(&Frame::Motion(Box::new(motion)))).unwrap();
                 }
-                Frame::MotionRequest(m) => {
-                    let t = wire::Torques { sample: m.request, outer_n_m: 0.0, inner_n_m: 0.0 };
-                    let _ = s.write_all(&wire::encode(&Frame::Torques(t)));
+                Got::Shared(Frame::MotionRequest(m)) => {
+                    let t = gyro::Torques { sample: m.request, outer_n_m: 0.0, inner_n_m: 0.0 };
+                    let _ = s.write_all(&gyro::encode(&GyroFrame::Torques(t)));
                 }
-                Frame::Observation(o) => {
-                    let t = wire::Torques { sample: o.sample, outer_n_m: 0.0, inner_n_m: 0.0 };
-                    let _ = s.write_all(&wire::encode(&Frame::Torques(t)));
+                Got::Gyro(GyroFrame::Observation(o)) => {
+                    let t = gyro::Torques { sample: o.sample, outer_n_m: 0.0, inner_n_m: 0.0 };
+                    let _ = s.write_all(&gyro::encode(&GyroFrame::Torques(t)));
                 }
-                Frame::End(_) => break 'run,
+                Got::Shared(Frame::End(_)) => break 'run,
                 _ => {}
             }
         }

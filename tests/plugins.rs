@@ -11,11 +11,13 @@ fn repo(path: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(path)
 }
 
-/// Where the outside-controller transports and the Python law binding reach into the
-/// directional gyro, and why: they speak its controller interface (its correction torques),
-/// the one interface an outside law has today; an instrument without it is refused through
-/// `Instrument::controller` before any of them runs. Nothing here branches on an instrument.
-const SPEAKS_THE_GYRO_INTERFACE: &[&str] = &["src/outside/", "fmu/src/", "python/src/law.rs"];
+/// Where the FMU library and the Python law binding reach into the directional gyro, and why:
+/// the FMU library steps the gyro's pipeline itself in the gyro's own dialect (its FMU
+/// variables), chosen by `Instrument::dialect`, and the Python binding speaks the gyro's
+/// correction law; every other instrument goes through its controller interface. Nothing here
+/// branches on an instrument's name. (`rig serve` and `rig fmu`, `src/outside/`, reach no
+/// instrument at all: [`the_front_ends_from_outside_know_no_instrument`].)
+const SPEAKS_THE_GYRO_INTERFACE: &[&str] = &["fmu/src/", "python/src/law.rs"];
 
 /// The names that say which instrument: each registered instrument's name, its module's
 /// spelling, and its table's name.
@@ -165,6 +167,73 @@ fn no_branch_on_the_instrument_outside_its_folder() {
     assert!(
         found.is_empty(),
         "outside an instrument's folder, ask the registry and the Instrument trait instead:\n{}",
+        found.join("\n")
+    );
+}
+
+/// Where shipped code picks an instrument's dialect by which instrument it is, as `line: text`:
+/// a path into an instrument's module, a particular instrument's interface (`…::INTERFACE`), or
+/// a comparison of an interface's name.
+fn picks_an_instrument(code: &[String], names: &[String]) -> Vec<String> {
+    let mut found = Vec::new();
+    for (i, l) in code.iter().enumerate() {
+        let reached = names.iter().any(|n| l.contains(&format!("instruments::{n}")));
+        let interface = l.contains("::INTERFACE");
+        let compared = (l.contains("==") || l.contains("!="))
+            && ["iface.name", "interface.name", ".interface"].iter().any(|s| l.contains(s));
+        if reached || interface || compared {
+            found.push(format!("{}: {}", i + 1, l.trim()));
+        }
+    }
+    found
+}
+
+/// The scan of the front ends from outside flags a planted choice of the gyro's dialect (the
+/// comparison of interface names `rig serve` once made, a path into the gyro's folder, its
+/// interface by name) and passes what picks none: the hook, a comment, the registry's check.
+#[test]
+fn the_scan_flags_a_planted_choice_of_dialect() {
+    let names = identities();
+    let planted = r#"
+    if iface.name == correction::INTERFACE.name {
+use crate::instruments::directional_gyro::physics::correction;
+    let gyro = law.interface != "x";
+    let i = crate::instruments::directional_gyro::physics::correction::INTERFACE;
+"#;
+    let found = picks_an_instrument(&shipped_code(planted, false), &names);
+    assert_eq!(found.len(), 4, "{found:?}");
+    let innocent = r#"
+    match it.dialect() {
+    // not iface.name == correction::INTERFACE.name
+    if !crate::instruments::ALL.iter().any(|i| i.part().name == it.part().name) {
+    let what = format!("{} ({})", part.name, iface.name);
+"#;
+    let found = picks_an_instrument(&shipped_code(innocent, false), &names);
+    assert!(found.is_empty(), "{found:?}");
+}
+
+/// `rig serve` and `rig fmu` (`src/outside/`) and the transport under them (`src/transport/`)
+/// name no instrument's folder and compare no interface's name: an instrument's own dialect
+/// is reached through `Instrument::dialect` only.
+#[test]
+fn the_front_ends_from_outside_know_no_instrument() {
+    let names = identities();
+    let mut scanned = Vec::new();
+    for dir in ["src/outside", "src/transport"] {
+        files(&repo(dir), "rs", &mut scanned);
+    }
+    assert!(scanned.len() >= 8, "only {} files scanned", scanned.len());
+    let mut found = Vec::new();
+    for f in &scanned {
+        let rel = f.strip_prefix(repo("")).unwrap_or(f).display().to_string();
+        let text = std::fs::read_to_string(f).unwrap();
+        for hit in picks_an_instrument(&shipped_code(&text, false), &names) {
+            found.push(format!("{rel}:{hit}"));
+        }
+    }
+    assert!(
+        found.is_empty(),
+        "the front ends from outside ask Instrument::dialect instead:\n{}",
         found.join("\n")
     );
 }

@@ -24,7 +24,9 @@ mod state;
 mod vector;
 
 use gyro_rig::config::scenario::{InputsAt, MotionSource, Scenario};
-use gyro_rig::instruments::directional_gyro::physics::correction;
+use gyro_rig::instruments::directional_gyro::outside::fmu_ports::{
+    INNER_TORQUE_VR, OUTER_TORQUE_VR, PORTS,
+};
 use gyro_rig::instruments::directional_gyro::physics::correction::WithLaw;
 use gyro_rig::instruments::directional_gyro::physics::correction::{
     CorrectionLaw, LawInput, Torques,
@@ -32,8 +34,8 @@ use gyro_rig::instruments::directional_gyro::physics::correction::{
 use gyro_rig::instruments::directional_gyro::pipeline::{self, Rig, RunOptions, View};
 use gyro_rig::motion::feed::{MotionFeed, MotionInputs};
 use gyro_rig::motion::received::{MotionSample, N_INPUTS};
-use gyro_rig::outside::fmi::{self, PORTS, Parameter, Value};
 use gyro_rig::outside::fmi_vector;
+use gyro_rig::transport::fmi::{self, Parameter, Value};
 use std::ffi::{CStr, CString, c_char, c_int, c_uint, c_void};
 use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
@@ -517,7 +519,9 @@ pub unsafe extern "C" fn fmi2Instantiate(
             Ok(s) => {
                 i.takes_motion = s.motion.source == MotionSource::Inputs;
                 match gyro_rig::instruments::of(&s).map(|it| (it, it.controller())) {
-                    Ok((_, Ok(iface))) if iface.name == correction::INTERFACE.name => {}
+                    // An instrument of its own dialect: the directional gyro's FMU below (the
+                    // only dialect this library speaks: its variables are the gyro's).
+                    Ok((it, Ok(_))) if it.dialect().is_some() => {}
                     Ok((it, Ok(iface))) => {
                         let takes = fmi_vector::takes(&s);
                         i.vector = Some(vector::Vector::new(iface, it.part().fields, takes));
@@ -719,14 +723,14 @@ pub unsafe extern "C" fn fmi2SetReal(
                     let name = a.iface.actuations[j].name;
                     return i.error(&format!("fmi2SetReal: {name} = {v} is not finite"));
                 }
-            } else if r == fmi::OUTER_TORQUE_VR || r == fmi::INNER_TORQUE_VR {
+            } else if r == OUTER_TORQUE_VR || r == INNER_TORQUE_VR {
                 if !v.is_finite() {
                     return i.error(&format!(
                         "fmi2SetReal: torque {v} N.m (value reference {r}) is not finite"
                     ));
                 }
                 let mut t = i.inputs.lock().unwrap_or_else(|e| e.into_inner());
-                if r == fmi::OUTER_TORQUE_VR {
+                if r == OUTER_TORQUE_VR {
                     t.outer_n_m = v
                 } else {
                     t.inner_n_m = v

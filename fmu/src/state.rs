@@ -14,7 +14,7 @@
 use crate::{ERROR, Instance, OK, Phase, Status, guard, inst};
 use gyro_rig::instruments::directional_gyro::physics::correction::Torques;
 use gyro_rig::motion::received::N_INPUTS;
-use gyro_rig::outside::fmi::Value;
+use gyro_rig::transport::fmi::Value;
 use std::ffi::c_void;
 
 /// Why an FMU of another instrument than the directional gyro has no states (its model

@@ -3,8 +3,8 @@
 
 use crate::base::error::RigError;
 use crate::config::scenario::Scenario;
-use crate::outside::lockstep::{Pacing, Start};
 use crate::outside::serve::ServeOptions;
+use crate::transport::lockstep::{Pacing, Start};
 use clap::{Args, ValueEnum};
 
 /// `--start`'s values.

@@ -1,9 +1,10 @@
 //! The contract every instrument on the deck implements (docs/instruments.md), and all the
 //! shared rig knows of one: the [`Instrument`] trait, what it is in names and words
 //! ([`part::Part`]), how it is run and what a run gives back ([`options`]), its summary's
-//! shared head ([`summary`]), its controller interface ([`controller`]), and what its
-//! comparison and bench give back ([`report`], [`mod@bench`]), and the deck-drive loop an
-//! instrument's pipeline steps its plant with ([`runner`]).
+//! shared head ([`summary`]), its controller interface ([`controller`]) and its own dialect for
+//! the front ends from outside, if it has one ([`dialect`]), what its comparison and bench give
+//! back ([`report`], [`mod@bench`]), and the deck-drive loop an instrument's pipeline steps its
+//! plant with ([`runner`]).
 //!
 //! An instrument lives in a folder of its own (`src/instruments/<name>/`, or a crate of its own)
 //! and is registered with one line (`crate::instruments::ALL`, or
@@ -12,6 +13,7 @@
 
 pub mod bench;
 pub mod controller;
+pub mod dialect;
 pub mod options;
 pub mod part;
 pub mod report;
@@ -133,6 +135,13 @@ pub trait Instrument: Send + Sync {
     /// (a Rust or Python law, `rig serve`'s lock-step client, an FMU's master); `Err` says why it
     /// has none, and every front end that would hand it a law refuses with that reason.
     fn controller(&self) -> Result<&'static ControllerInterface, &'static str>;
+
+    /// Its own dialect for a law from outside (`rig serve`'s frames, `rig fmu`'s variables), which
+    /// those front ends speak in place of its controller interface's generic frames and
+    /// variables; `None` (the default): they speak the interface's.
+    fn dialect(&self) -> Option<&'static dyn dialect::Dialect> {
+        None
+    }
 
     /// Whether it takes the deck's motion from outside (`motion.source = "inputs"`,
     /// docs/scenario.md#motion-from-outside: an FMU's motion inputs, a Python callable,

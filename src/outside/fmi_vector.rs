@@ -1,22 +1,23 @@
 //! The FMU of an instrument whose law from outside is a vector law over its controller
-//! interface (every instrument but the directional gyro, whose FMU is [`super::fmi`]'s): its
+//! interface (an instrument without a dialect of its own, `Instrument::dialect`): its
 //! variables, generated from the interface's signals (docs/fmu.md#any-instruments-interface).
 //!
 //! Two kinds, by the scenario's motion:
 //! - **the law from the master** (the deck's motion prescribed): the interface's observations
 //!   are outputs, its actuations inputs, held over each communication step;
 //! - **the deck's motion from the master** (`motion.source = "inputs"`): the motion inputs of
-//!   [`super::fmi::motion_ports`], the instrument's own built-in law. Not both at once: the
+//!   [`crate::transport::fmi::motion_ports`], the instrument's own built-in law. Not both at once: the
 //!   instrument's observations at a control instant read the deck's motion over the coming
 //!   step (the compass's level sensor, the specific force at mid-step), which a master gives
 //!   only with the `fmi2DoStep` that follows those observations.
 //!
 //! Both have the summary fields a programme may judge (`Part::fields`) as outputs once the run
-//! is complete, `run_complete`, and the scenario's parameters ([`super::fmi::parameters`]).
+//! is complete, `run_complete`, and the scenario's parameters
+//! ([`crate::transport::fmi::parameters`]).
 
-use super::fmi::{self, Head};
 use crate::config::scenario::{MotionSource, Scenario};
 use crate::instrument::controller::ControllerInterface;
+use crate::transport::fmi::{self, Head};
 
 /// The first observation's value reference (observation i is `FIRST_OBSERVATION_VR + i`).
 pub const FIRST_OBSERVATION_VR: u32 = 0;
@@ -89,6 +90,8 @@ pub fn model_description(
         .collect();
     // The law runs at every step: the default communication step is the timestep.
     let head = Head {
+        model_name: &s.name,
+        stop_time_s: s.sim.duration_s,
         model_identifier,
         guid,
         generation_tool,
@@ -96,7 +99,7 @@ pub fn model_description(
         step_s: s.sim.timestep_s,
         states: false,
     };
-    let mut x = fmi::header(s, &head, units);
+    let mut x = fmi::header(&head, units);
     let mut index = 0;
     let mut outputs = Vec::new();
     let calculated = ("output", "continuous", " initial=\"calculated\"");

@@ -1,14 +1,9 @@
-//! Controllers from outside the rig: the lock-step wire format ([`wire`]), the client's
-//! connection ([`link`]), the law that talks it over TCP ([`lockstep`]) with its real-time
-//! pacing ([`realtime`]) and `rig serve` ([`serve`]); the FMI 2.0 FMU's variables ([`fmi`])
-//! and any other instrument's ([`fmi_vector`]), and `rig fmu` ([`pack`]), whose library is the
-//! `fmu/` crate.
+//! Controllers from outside the rig, for any instrument with a controller interface: `rig serve`
+//! ([`serve`]: a lock-step client over TCP) and `rig fmu` ([`pack`]: an FMI 2.0 FMU, whose
+//! library is the `fmu/` crate), with the FMU variables of a controller interface
+//! ([`fmi_vector`]). An instrument with a dialect of its own (`Instrument::dialect`) is served
+//! in it; the transport they share is `crate::transport`.
 
-pub mod fmi;
 pub mod fmi_vector;
-pub mod link;
-pub mod lockstep;
 pub mod pack;
-pub mod realtime;
 pub mod serve;
-pub mod wire;

@@ -7,25 +7,25 @@
 //! ├── binaries/linux64/libmujoco.so.3.17.0
 //! └── resources/
 //!     ├── scenario.toml             the resolved scenario, sim.model_path = "model.xml"
-//!     ├── model.xml                 the MJCF the FMU loads (an instrument's built-in model
-//!     │                             other than the directional gyro's: none, the library
-//!     │                             carries it)
+//!     ├── model.xml                 the MJCF the FMU loads (an instrument's built-in model:
+//!     │                             only if its dialect packs it, `Dialect::packed_model`,
+//!     │                             else none, the library carries it)
 //!     └── guid                      the GUID of modelDescription.xml, checked at fmi2Instantiate
 //! ```
 
 use crate::base::error::RigError;
 use crate::config::scenario::Scenario;
 use crate::instrument::controller::{VectorLaw, vector_law};
+use crate::instrument::dialect::FmuIds;
 use crate::instrument::{Instrument, RunOptions};
-use crate::instruments::directional_gyro::physics::correction;
 use crate::output::zip::Zip;
-use crate::outside::{fmi, fmi_vector};
+use crate::outside::fmi_vector;
 use std::path::{Path, PathBuf};
 
-/// Whether an FMU can be packed for the instrument `it`: the directional gyro's (its
-/// correction interface, [`fmi::PORTS`]) and every other of the rig's own instruments with a
-/// controller interface ([`fmi_vector`]); `Err` says why not for an instrument without one, or
-/// one registered by a program's own crate, which the FMU library does not carry.
+/// Whether an FMU can be packed for the instrument `it`: every one of the rig's own instruments
+/// with a controller interface (its FMU in its own dialect, `Instrument::dialect`, or the
+/// interface's, [`fmi_vector`]); `Err` says why not for an instrument without one, or one
+/// registered by a program's own crate, which the FMU library does not carry.
 pub fn serves(it: &dyn Instrument) -> Result<(), &'static str> {
     it.controller()?;
     if !crate::instruments::ALL.iter().any(|i| i.part().name == it.part().name) {
@@ -39,10 +39,11 @@ pub fn serves(it: &dyn Instrument) -> Result<(), &'static str> {
 /// Checks before packing that the scenario's FMU can run as its instrument takes it: a law
 /// from the master ([`fmi_vector::Takes::Law`]) is handed to one step of the scenario, which the
 /// instrument refuses with its reason when it takes none (a compass whose design has no
-/// torquers); a motion from the master needs an instrument that takes one.
+/// torquers); a motion from the master needs an instrument that takes one. An FMU in an
+/// instrument's own dialect takes what its description says, nothing to check here.
 pub fn check_takes(s: &Scenario, it: &dyn Instrument) -> Result<(), RigError> {
     let iface = it.controller().map_err(RigError::input)?;
-    if iface.name == correction::INTERFACE.name {
+    if it.dialect().is_some() {
         return Ok(());
     }
     if fmi_vector::takes(s) == fmi_vector::Takes::Motion {
@@ -110,17 +111,14 @@ pub fn pack(s: &Scenario, out: &Path, library: &Path, mujoco: &Path) -> Result<(
         |p: &Path| std::fs::read(p).map_err(|e| RigError::other(format!("{}: {e}", p.display())));
     let it = crate::instruments::of(s)?;
     let iface = it.controller().map_err(RigError::input)?;
-    let gyro = iface.name == correction::INTERFACE.name;
+    let dialect = it.dialect();
     let model = match &s.sim.model_path {
         Some(p) => Some(
             std::fs::read_to_string(p)
                 .map_err(|e| RigError::input(format!("sim.model_path {p}: {e}")))?,
         ),
-        None if gyro => {
-            Some(crate::instruments::directional_gyro::physics::plant::BUILTIN_MODEL.to_string())
-        }
-        // The library carries the other instruments' built-in models.
-        None => None,
+        // The library carries the built-in models but those a dialect packs.
+        None => dialect.and_then(|d| d.packed_model()).map(String::from),
     };
     if model.as_ref().is_some_and(|m| m.contains("<include")) {
         return Err(RigError::input(
@@ -133,10 +131,12 @@ pub fn pack(s: &Scenario, out: &Path, library: &Path, mujoco: &Path) -> Result<(
     }
     let toml = toml::to_string(&packed).expect("a scenario serialises");
     let tool = format!("gyro-rig {} (rig fmu)", env!("CARGO_PKG_VERSION"));
-    let describe = |guid: &str| {
-        if gyro {
-            fmi::model_description(&packed, MODEL_IDENTIFIER, guid, &tool)
-        } else {
+    let describe = |guid: &str| match dialect {
+        Some(d) => {
+            let ids = FmuIds { model_identifier: MODEL_IDENTIFIER, guid, generation_tool: &tool };
+            d.model_description(&packed, ids)
+        }
+        None => {
             let part = it.part();
             let what = format!("{} ({})", part.name, iface.name);
             let ids = (MODEL_IDENTIFIER, guid, tool.as_str());

@@ -2,26 +2,27 @@
 //!
 //! Listen → the client connects → hello (rig) → hello (client) → every control period an
 //! observation out and the answer back ([`LockStepLaw`]) → the end frame with the exit code and
-//! the summary JSON. The directional gyro's correction law exchanges its observation and
-//! torques frames ([`serve`]); any other instrument's law, over its controller interface,
-//! the interface's hello, values and actuations ([`serve_interface`]). With [`Start::Wait`] the run starts at t = 0 once the client's hello is
-//! in; with [`Start::Free`] (`--realtime`'s default) it starts at once, the plant free-running
-//! until the client answers. The run goes through the same pipeline as `rig run`: the digital
-//! layer (`correction.sample_hz` is the control period, `correction.max_torque_n_m` clamps the
-//! client's torques, the sensor's bias, noise and resolution come before the reading is sent),
-//! the recording, the plots, the estimates and the summary, whose provenance names the client.
+//! the summary JSON. An instrument with a dialect of its own (`Instrument::dialect`) exchanges
+//! its own hello, observation and answer frames, its run made by the dialect ([`serve_own`]);
+//! any other instrument's law, over its controller interface, the interface's hello, values
+//! and actuations ([`serve_interface`]). With [`Start::Wait`] the run starts at t = 0 once the
+//! client's hello is in; with [`Start::Free`] (`--realtime`'s default) it starts at once, the
+//! plant free-running until the client answers. The run goes through the same pipeline as
+//! `rig run`: the instrument's digital layer and sensor chain, the recording, the plots, the
+//! estimates and the summary, whose provenance names the client.
 
 use crate::base::error::{EXIT_CONTROLLER, EXIT_DIVERGED, RigError};
 use crate::base::interrupt;
 use crate::config::scenario::Scenario;
-use crate::instrument::controller::{ControllerInterface, Signal, vector_law};
+use crate::instrument::controller::{ControllerInterface, Signal, VectorLaw, vector_law};
+use crate::instrument::dialect::Dialect;
 use crate::instrument::summary::{Head, RunSummary};
-use crate::instruments::directional_gyro::physics::correction;
-use crate::instruments::directional_gyro::pipeline::{self, RunOptions};
-use crate::motion::feed::{MotionFeed, MotionInputs};
-use crate::outside::link::{self, NoClient, Pending};
-use crate::outside::lockstep::{Connection, LinkFeed, LockStepLaw, Pacing, SharedLaw, Start};
-use crate::outside::wire::{self, Frame};
+use crate::instrument::{Instrument, RunOptions};
+use crate::transport::link::{self, NoClient, Pending};
+use crate::transport::lockstep::{
+    Answers, Connection, Greeting, LockStepLaw, Pacing, Sending, Start,
+};
+use crate::transport::wire::{self, Frame, OwnFrames};
 use std::io::Write;
 use std::net::{TcpListener, TcpStream};
 use std::sync::{Arc, Mutex};
@@ -72,109 +73,62 @@ pub fn bind(listen: &str) -> Result<TcpListener, RigError> {
         .map_err(|e| RigError::input(format!("--listen {listen}: cannot listen there: {e}")))
 }
 
-/// The hello for a scenario: timing, gains, torque limit and the resolved scenario.
-pub fn hello(s: &Scenario, h_n_m_s: f64) -> wire::Hello {
-    let (eps, kih) = s.correction.specific_gains();
-    wire::Hello {
-        timestep_s: s.sim.timestep_s,
-        control_period_s: s.correction.sample_hz.map_or(s.sim.timestep_s, |hz| 1.0 / hz),
-        duration_s: s.sim.duration_s,
-        h_n_m_s,
-        epsilon_per_s: eps,
-        integral_gain_per_s2: kih,
-        max_torque_n_m: s.correction.max_torque_n_m.unwrap_or(f64::NAN),
-        scenario_json: serde_json::to_string(s).expect("a scenario serialises"),
-    }
-}
-
-/// Serves one run on `listener` of an instrument with the controller interface `iface`: the
-/// directional gyro's correction law exchanges its own frames ([`serve`]), every other
-/// interface's law the interface's values and actuations ([`serve_interface`]).
+/// Serves one run on `listener` of the instrument `it` with the controller interface `iface`:
+/// in its own dialect when it has one ([`serve_own`]), else the interface's values and
+/// actuations ([`serve_interface`]).
 pub fn serve_any(
     scenario: &Scenario,
+    it: &dyn Instrument,
     iface: &'static ControllerInterface,
     listener: TcpListener,
     serve_options: &ServeOptions,
     opts: &RunOptions,
 ) -> Result<Served, RigError> {
-    if iface.name == correction::INTERFACE.name {
-        serve(scenario, listener, serve_options, opts)
-    } else {
-        serve_interface(scenario, iface, listener, serve_options, opts)
+    match it.dialect() {
+        Some(dialect) => serve_own(scenario, dialect, listener, serve_options, opts),
+        None => serve_interface(scenario, iface, listener, serve_options, opts),
     }
 }
 
-/// Serves one run on `listener`: the scenario with a client as the correction law, which it
-/// waits for first or which comes during the run (`serve.start`), and the end frame to it.
-pub fn serve(
+/// Serves one run on `listener` in an instrument's own dialect: the scenario with a client as
+/// its law, which it waits for first or which comes during the run (`serve.start`), and the
+/// end frame to it.
+pub fn serve_own(
     scenario: &Scenario,
+    dialect: &dyn Dialect,
     listener: TcpListener,
     serve: &ServeOptions,
     opts: &RunOptions,
 ) -> Result<Served, RigError> {
-    let inputs = scenario.motion.source == crate::config::scenario::MotionSource::Inputs;
-    if inputs && let Pacing::Realtime { .. } = serve.pacing {
-        return Err(RigError::input(
-            "motion.source = \"inputs\" with --realtime: the deck's motion from the client is \
-             exchanged in lock-step (the rig waits for it before each control instant), and a \
-             paced run would need a deadline and a rule for a late motion, which it has not; run \
-             it without --realtime (docs/lockstep.md#the-decks-motion)",
-        ));
-    }
-    // H for the hello: the configured plant's (the run builds its own from the same scenario).
-    let h = crate::instruments::directional_gyro::physics::plant::Plant::new(
-        &scenario.resolve().plant,
-    )?
-    .gyro
-    .h_n_m_s;
-    let hello = hello(scenario, h);
-    let conn = match connect(listener, &Frame::Hello(hello.clone()), serve)? {
+    let greeting = dialect.hello(scenario, serve.pacing)?;
+    let own = dialect.frames();
+    let conn = match connect(listener, &greeting.frame, Some(own), serve)? {
         Ok(c) => c,
         Err(sig) => return Ok(Served::NotStarted(sig)),
     };
     let end: Arc<Mutex<Option<TcpStream>>> = Arc::default();
-    let law = LockStepLaw::new(conn, &hello, serve.pacing, serve.timeout_s, end.clone());
-    // One connection, one run: the law (and, when the deck moves as the client says, the
-    // motion feed on the same link) is handed over once.
-    let shared = Arc::new(Mutex::new(law));
-    let slot = Mutex::new(Some(SharedLaw::new(shared.clone())));
-    let feed_slot = Mutex::new(Some(LinkFeed(shared)));
-    let opts = RunOptions {
-        law: Some(correction::law(move || {
-            slot.lock()
-                .unwrap_or_else(|e| e.into_inner())
-                .take()
-                .expect("a served connection runs once")
-        })),
-        motion: inputs.then(|| MotionInputs {
-            feed: Arc::new(move || {
-                Box::new(
-                    feed_slot
-                        .lock()
-                        .unwrap_or_else(|e| e.into_inner())
-                        .take()
-                        .expect("a served connection runs once"),
-                ) as Box<dyn MotionFeed>
-            }),
-            each_control_instant: true,
-        }),
-        ..opts.clone()
-    };
-    let run = pipeline::run(scenario, &opts)?;
-    Ok(ended(RunSummary::new(run.summary), &end))
+    let law = LockStepLaw::new(
+        conn,
+        greeting,
+        Answers::Own(own),
+        (serve.pacing, serve.timeout_s),
+        end.clone(),
+    );
+    let summary = dialect.serve(scenario, law, opts)?;
+    Ok(ended(summary, &end))
 }
 
 /// The connection a run starts with: a greeted client ([`Start::Wait`], `Err` with the
 /// signal's number when one came first) or the listener ([`Start::Free`]).
 fn connect(
     listener: TcpListener,
-    hello: &Frame,
+    hello: &[u8],
+    own: Option<&'static dyn OwnFrames>,
     serve: &ServeOptions,
 ) -> Result<Result<Connection, i32>, RigError> {
     Ok(Ok(match serve.start {
         Start::Free => Connection::Pending(Pending::Listening(listener)),
-        Start::Wait => match link::wait_for_client(listener, &wire::encode(hello), serve.timeout_s)
-        {
+        Start::Wait => match link::wait_for_client(listener, hello, own, serve.timeout_s) {
             Ok(g) => Connection::Greeted(g),
             Err(NoClient::Signal(sig)) => return Ok(Err(sig)),
             Err(NoClient::Failed(why)) => return Err(RigError::Controller(why)),
@@ -211,9 +165,9 @@ pub fn interface_hello(s: &Scenario, iface: &ControllerInterface) -> wire::Inter
 }
 
 /// Serves one run of an instrument whose law is a vector law over its controller interface
-/// `iface` (every instrument but the directional gyro, whose law is [`serve`]'s): the client
-/// as that law, through the instrument's own pipeline (`Instrument::run`), and the end frame.
-/// Its law runs every step, so the control period is the timestep.
+/// `iface` (an instrument without a dialect of its own): the client as that law, through the
+/// instrument's own pipeline (`Instrument::run`), and the end frame. Its law runs every step,
+/// so the control period is the timestep.
 pub fn serve_interface(
     scenario: &Scenario,
     iface: &'static ControllerInterface,
@@ -222,13 +176,21 @@ pub fn serve_interface(
     opts: &RunOptions,
 ) -> Result<Served, RigError> {
     let hello = interface_hello(scenario, iface);
-    let conn = match connect(listener, &Frame::InterfaceHello(hello.clone()), serve)? {
+    let greeting = Greeting {
+        timestep_s: hello.timestep_s,
+        control_period_s: hello.control_period_s,
+        duration_s: hello.duration_s,
+        frame: wire::encode(&Frame::InterfaceHello(hello.clone())),
+    };
+    let conn = match connect(listener, &greeting.frame, None, serve)? {
         Ok(c) => c,
         Err(sig) => return Ok(Served::NotStarted(sig)),
     };
     let end: Arc<Mutex<Option<TcpStream>>> = Arc::default();
-    let law = LockStepLaw::new_vector(conn, &hello, serve.pacing, serve.timeout_s, end.clone());
-    let slot = Mutex::new(Some(law));
+    let expects = Answers::Actuations(hello.actuations as usize);
+    let law =
+        LockStepLaw::new(conn, greeting, expects, (serve.pacing, serve.timeout_s), end.clone());
+    let slot = Mutex::new(Some(InterfaceLaw(law)));
     let opts = RunOptions {
         law: Some(vector_law(iface, move || {
             slot.lock()
@@ -240,6 +202,33 @@ pub fn serve_interface(
     };
     let out = crate::instruments::run(scenario, &opts)?;
     Ok(ended(out.summary, &end))
+}
+
+/// The lock-step law as a vector law over a controller interface: the observations out as a
+/// values frame, the client's actuations back.
+struct InterfaceLaw(LockStepLaw);
+
+impl VectorLaw for InterfaceLaw {
+    fn name(&self) -> &str {
+        self.0.name()
+    }
+
+    fn actuate(&mut self, t_s: f64, observations: &[f64], actuations: &mut [f64]) {
+        self.0.instant(t_s, Sending::Values(observations));
+        actuations.copy_from_slice(self.0.held());
+    }
+
+    fn stop_request(&self) -> Option<String> {
+        self.0.failure_text()
+    }
+
+    fn provenance(&self) -> Option<String> {
+        Some(self.0.provenance_text())
+    }
+
+    fn report(&self) -> Option<serde_json::Value> {
+        Some(self.0.report_json())
+    }
 }
 
 /// The end of a served run: its exit code, and the end frame with it and the summary to the

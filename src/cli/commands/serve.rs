@@ -31,9 +31,8 @@ pub fn serve_cmd(
 ) -> Result<i32, RigError> {
     use crate::outside::serve::{self, Served};
     let (s, origin) = load(&which, Some("integral"))?;
-    let iface = controller_served(&s, "rig serve", &origin)?
-        .controller()
-        .expect("controller_served checked it");
+    let it = controller_served(&s, "rig serve", &origin)?;
+    let iface = it.controller().expect("controller_served checked it");
     let options = client.options(&s)?;
     let target = output.target(&s);
     check_out_dir("--out", &target.dir)?;
@@ -44,7 +43,7 @@ pub fn serve_cmd(
     eprintln!(
         "rig serve: listening on {at} ({}, protocol {}, start {})",
         s.name,
-        crate::outside::wire::VERSION,
+        crate::transport::wire::VERSION,
         options.start.as_str()
     );
     let plots = !output.no_plots;
@@ -62,7 +61,7 @@ pub fn serve_cmd(
         },
         ..RunOptions::default()
     };
-    let summary = match serve::serve_any(&s, iface, listener, &options, &opts)
+    let summary = match serve::serve_any(&s, it, iface, listener, &options, &opts)
         .map_err(|e| scenario::with_origin(&origin, e))?
     {
         Served::Ran(summary, _) => *summary,
@@ -79,7 +78,7 @@ pub fn serve_cmd(
             return Ok(128 + sig);
         }
     };
-    if options.start == crate::outside::lockstep::Start::Free {
+    if options.start == crate::transport::lockstep::Start::Free {
         let took_over =
             summary.head().controller.as_ref().and_then(|c| c["first_answer_t_s"].as_f64());
         match took_over {

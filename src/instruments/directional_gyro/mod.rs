@@ -1,12 +1,14 @@
 //! The directional gyroscope with horizontal correction (docs/physics.md): its plant, sensor,
 //! correction laws and digital controller (physics/), its closed forms and simplified model
-//! (theory/), its pipeline, summary, recording, plots, comparison and benchmark.
+//! (theory/), its pipeline, summary, recording, plots, comparison and benchmark, and its own
+//! dialect over `rig serve` and in `rig fmu` (outside/).
 
 #[cfg(test)]
 mod analytic_tests;
 pub mod bench;
 pub mod compare;
 pub mod layout;
+pub mod outside;
 pub mod part;
 pub mod paths;
 pub mod physics;
@@ -107,6 +109,11 @@ impl Instrument for DirectionalGyro {
 
     fn controller(&self) -> Result<&'static ControllerInterface, &'static str> {
         Ok(&physics::correction::INTERFACE)
+    }
+
+    /// Its own frames over `rig serve` and variables in `rig fmu` (outside/).
+    fn dialect(&self) -> Option<&'static dyn crate::instrument::dialect::Dialect> {
+        Some(&outside::DIALECT)
     }
 
     fn bench(&self) -> Result<&dyn Bench, &'static str> {

@@ -1,19 +1,14 @@
-//! The FMI 2.0 co-simulation FMU's interface, shared by `rig fmu` (which writes
+//! What every FMI 2.0 co-simulation FMU of the rig shares, used by `rig fmu` (which writes
 //! `modelDescription.xml` and packs the FMU) and the FMU library (`fmu/`, which maps value
-//! references to the rig's state): the variables, their value references, units and defaults
-//! (docs/fmu.md).
-//!
-//! Inputs are the correction torques, read by the rig's digital layer at its control instants;
-//! outputs are the instrument's state after each `fmi2DoStep` and the reading the law gets next;
-//! parameters are the scenario's numeric and boolean keys, each with the FMU's scenario value
-//! as its start.
+//! references to the rig's state): the parameters (the scenario's numeric and boolean keys,
+//! each with the FMU's scenario value as its start) and their value references, the motion
+//! inputs, units from key names, and the model description's head, variables and structure
+//! (docs/fmu.md). The inputs and outputs are an instrument's: its controller interface's
+//! (`crate::outside::fmi_vector`) or its own dialect's (`crate::instrument::dialect`).
 
-use crate::config::scenario::{MotionSource, Scenario};
 use crate::motion::received::{INPUT_NAMES, N_INPUTS};
 
-/// Value references of the inputs and outputs; parameters start at [`FIRST_PARAMETER_VR`].
-pub const OUTER_TORQUE_VR: u32 = 0;
-pub const INNER_TORQUE_VR: u32 = 1;
+/// The parameters' value references start here; an FMU's inputs and outputs lie below.
 pub const FIRST_PARAMETER_VR: u32 = 1000;
 /// The motion inputs' value references (`motion.source = "inputs"` only): `motion_` and each
 /// of [`INPUT_NAMES`], from this one on, in its order.
@@ -33,95 +28,6 @@ pub fn motion_ports() -> Vec<(u32, String, &'static str)> {
 pub fn motion_input(vr: u32) -> Option<usize> {
     vr.checked_sub(FIRST_MOTION_VR).map(|i| i as usize).filter(|&i| i < N_INPUTS)
 }
-
-/// An input or output.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Port {
-    pub vr: u32,
-    pub name: &'static str,
-    pub unit: &'static str,
-    pub description: &'static str,
-    pub input: bool,
-    /// Boolean (else Real).
-    pub boolean: bool,
-}
-
-const fn real(vr: u32, name: &'static str, unit: &'static str, description: &'static str) -> Port {
-    Port { vr, name, unit, description, input: false, boolean: false }
-}
-
-/// Inputs and outputs, in value-reference order. Names that scripts rely on:
-/// `outer_torque_n_m`, `inner_torque_n_m`, `sensor_rad`, `alpha_rad`, `beta_rad`, `h_n_m_s`.
-pub const PORTS: &[Port] = &[
-    Port {
-        input: true,
-        ..real(
-            OUTER_TORQUE_VR,
-            "outer_torque_n_m",
-            "N.m",
-            "correction torque about the outer axis; positive raises H",
-        )
-    },
-    Port {
-        input: true,
-        ..real(
-            INNER_TORQUE_VR,
-            "inner_torque_n_m",
-            "N.m",
-            "torque about the inner axis; positive turns H clockwise",
-        )
-    },
-    real(
-        2,
-        "sensor_rad",
-        "rad",
-        "the reading the law gets at the next control instant (after bias, noise, resolution); between instants the last one",
-    ),
-    real(
-        3,
-        "raw_sensor_rad",
-        "rad",
-        "the same sensor before its imperfections, at the current state",
-    ),
-    real(4, "alpha_rad", "rad", "azimuth of H, clockwise from North in the level frame, unwrapped"),
-    real(5, "beta_rad", "rad", "elevation of H above the level plane"),
-    real(6, "h_n_m_s", "N.m.s", "angular momentum H = J*Omega of the instrument"),
-    real(7, "outer_gimbal_rad", "rad", "outer gimbal joint angle (the heading indication)"),
-    real(8, "inner_gimbal_rad", "rad", "inner gimbal joint angle"),
-    real(9, "pendulum_rad", "rad", "pendulum joint angle"),
-    real(10, "spin_rate_rad_s", "rad/s", "rotor spin rate relative to the housing"),
-    real(11, "deck_yaw_rad", "rad", "deck heading hinge"),
-    real(12, "deck_pitch_rad", "rad", "deck pitch hinge, bow up positive"),
-    real(13, "deck_roll_rad", "rad", "deck roll hinge, starboard down positive"),
-    real(14, "deck_yaw_rate_rad_s", "rad/s", "deck heading hinge rate"),
-    real(15, "deck_pitch_rate_rad_s", "rad/s", "deck pitch hinge rate"),
-    real(16, "deck_roll_rate_rad_s", "rad/s", "deck roll hinge rate"),
-    real(17, "vehicle_east_m", "m", "rolling centre East of its start, inertial"),
-    real(18, "vehicle_north_m", "m", "rolling centre North of its start, inertial"),
-    real(19, "vehicle_up_m", "m", "rolling centre above its start, inertial"),
-    real(20, "vehicle_speed_m_s", "m/s", "speed of the rolling centre, inertial"),
-    real(
-        21,
-        "drift_deg_per_h",
-        "deg/h",
-        "the rig's drift estimate over the estimation window, once the run is complete (0 before)",
-    ),
-    real(
-        22,
-        "tilt_amplitude_deg",
-        "deg",
-        "the rig's tilt amplitude estimate, once the run is complete (0 before)",
-    ),
-    Port {
-        boolean: true,
-        ..real(
-            23,
-            "run_complete",
-            "",
-            "true once the run has reached sim.duration_s and its estimates are set",
-        )
-    },
-];
 
 /// The type of a parameter.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -185,10 +91,10 @@ pub fn unit_of(key: &str) -> &'static str {
 }
 
 /// The scenario's keys that may change between runs of the FMU: every number and boolean of
-/// the resolved scenario (lists, strings and unset optional keys are left out: they stay as
-/// packed), in the scenario's key order.
-pub fn parameters(s: &Scenario) -> Vec<Parameter> {
-    let v = serde_json::to_value(s).expect("a scenario serialises");
+/// the resolved scenario (`scenario`, as it serialises; lists, strings and unset optional keys
+/// are left out: they stay as packed), in the scenario's key order.
+pub fn parameters(scenario: &impl serde::Serialize) -> Vec<Parameter> {
+    let v = serde_json::to_value(scenario).expect("a scenario serialises");
     let mut out = Vec::new();
     walk("", &v, &mut out);
     out.into_iter()
@@ -232,52 +138,12 @@ pub fn xml_escape(s: &str) -> String {
         .replace('\'', "&apos;")
 }
 
-/// `modelDescription.xml` for a scenario of the directional gyro, with the model identifier of
-/// the library and a GUID: its [`PORTS`], the motion inputs when the deck moves as the master
-/// says, and the scenario's parameters.
-pub fn model_description(
-    s: &Scenario,
-    model_identifier: &str,
-    guid: &str,
-    generation_tool: &str,
-) -> String {
-    let params = parameters(s);
-    let units = PORTS.iter().map(|p| p.unit).chain(params.iter().map(|p| p.unit)).collect();
-    let what = "directional gyroscope with horizontal correction on a rolling deck";
-    let step_s = s.correction.sample_hz.map_or(s.sim.timestep_s, |hz| 1.0 / hz);
-    let head = Head { model_identifier, guid, generation_tool, what, step_s, states: true };
-    let mut x = header(s, &head, units);
-    let mut index = 0;
-    let mut outputs = Vec::new();
-    for p in PORTS {
-        index += 1;
-        let unit = unit_attribute(p.unit);
-        let (causality, variability, initial, ty) = match (p.input, p.boolean) {
-            (true, _) => ("input", "continuous", "", format!("<Real start=\"0\"{unit}/>")),
-            (false, true) => {
-                ("output", "discrete", " initial=\"calculated\"", "<Boolean/>".to_string())
-            }
-            (false, false) => {
-                ("output", "continuous", " initial=\"calculated\"", format!("<Real{unit}/>"))
-            }
-        };
-        if !p.input {
-            outputs.push(index);
-        }
-        x += &variable(index, p.name, p.vr, (causality, variability, initial), p.description, &ty);
-    }
-    if s.motion.source == MotionSource::Inputs {
-        x += &motion_variables(&mut index);
-    }
-    x += &parameter_variables(&params, &mut index);
-    x += &structure(&outputs);
-    x
-}
-
-/// What the head of a model description says besides the scenario: the library's model
-/// identifier, the GUID, the tool, the instrument in words, the default communication step
-/// and whether the FMU can get and set its state.
+/// What the head of a model description says: the model's name (the scenario's) and its run's
+/// stop time, the library's model identifier, the GUID, the tool, the instrument in words, the
+/// default communication step and whether the FMU can get and set its state.
 pub struct Head<'a> {
+    pub model_name: &'a str,
+    pub stop_time_s: f64,
     pub model_identifier: &'a str,
     pub guid: &'a str,
     pub generation_tool: &'a str,
@@ -310,7 +176,7 @@ pub fn variable(
 
 /// The model description up to its variables: the head, the capability flags, the units
 /// (`units`, the empty one left out), the log categories and the default experiment.
-pub fn header(s: &Scenario, h: &Head, units: Vec<&str>) -> String {
+pub fn header(h: &Head, units: Vec<&str>) -> String {
     let mut units: Vec<&str> = units.into_iter().filter(|u| !u.is_empty()).collect();
     units.sort();
     units.dedup();
@@ -319,9 +185,9 @@ pub fn header(s: &Scenario, h: &Head, units: Vec<&str>) -> String {
     x += &format!(
         "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"{}\" guid=\"{}\" description=\"{}\" generationTool=\"{}\" \
          variableNamingConvention=\"flat\" numberOfEventIndicators=\"0\">\n",
-        xml_escape(&s.name),
+        xml_escape(h.model_name),
         h.guid,
-        xml_escape(&format!("gyro-rig: {} (MuJoCo); scenario {}", h.what, s.name)),
+        xml_escape(&format!("gyro-rig: {} (MuJoCo); scenario {}", h.what, h.model_name)),
         xml_escape(h.generation_tool)
     );
     x += &format!(
@@ -340,7 +206,7 @@ pub fn header(s: &Scenario, h: &Head, units: Vec<&str>) -> String {
           <Category name=\"logAll\" description=\"progress, with loggingOn\"/>\n  </LogCategories>\n";
     x += &format!(
         "  <DefaultExperiment startTime=\"0\" stopTime=\"{:?}\" stepSize=\"{:?}\"/>\n",
-        s.sim.duration_s, h.step_s
+        h.stop_time_s, h.step_s
     );
     x += "  <ModelVariables>\n";
     x
@@ -415,7 +281,12 @@ mod tests {
     /// after the ports', and no list or string among them.
     #[test]
     fn parameters_of_a_scenario() {
-        let s = Scenario::from_toml("", "test", &["motion.roll_phase_deg=90".into()]).unwrap();
+        let s = crate::config::scenario::Scenario::from_toml(
+            "",
+            "test",
+            &["motion.roll_phase_deg=90".into()],
+        )
+        .unwrap();
         let p = parameters(&s);
         let phase = p.iter().find(|p| p.key == "motion.roll_phase_deg").unwrap();
         assert_eq!(phase.start, Value::Real(90.0));
@@ -426,6 +297,5 @@ mod tests {
         );
         assert!(!p.iter().any(|p| p.key == "name" || p.key.starts_with("vehicle.profile")));
         assert!(p.iter().all(|q| q.vr >= FIRST_PARAMETER_VR));
-        assert!(PORTS.iter().all(|q| q.vr < FIRST_PARAMETER_VR));
     }
 }

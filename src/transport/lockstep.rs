@@ -1,10 +1,12 @@
-//! The lock-step law: a law whose actuations come from a client over TCP — a [`CorrectionLaw`]
-//! for the directional gyro's correction torques, a [`VectorLaw`] for any other controller
-//! interface.
+//! The lock-step law: a law whose actuations come from a client over TCP, the exchange every
+//! instrument's law over `rig serve` is made of — a vector law over its controller interface
+//! (`crate::outside::serve`), or the law of an instrument's own dialect
+//! (`crate::instrument::dialect`), which sends its own observation frame and is answered by its
+//! own frame ([`Answers`]).
 //!
-//! At each control instant it sends the observation ([`wire::Observation`], or the
-//! interface's [`wire::Values`]) and blocks until the client's answer for that instant
-//! ([`wire::Torques`], or [`wire::Actuations`]) arrives, so the rig steps only when the client has
+//! At each control instant it sends the observation (the interface's [`wire::Values`], or the
+//! dialect's frame, [`Sending`]) and blocks until the client's answer for that instant
+//! ([`wire::Actuations`], or the dialect's) arrives, so the rig steps only when the client has
 //! answered (as the PX4 simulator's lock-step). With [`Pacing::Realtime`] the control instant
 //! `t` is first held back until `t` on the wall clock (from the first instant), and an answer
 //! that misses its deadline leaves the last torques on the motors (counted as an overrun; the
@@ -17,17 +19,15 @@
 //! is an overrun.
 //!
 //! The law never panics on what the client sends: a closed connection, a malformed frame or
-//! silence past the timeout make it ask the run to stop ([`CorrectionLaw::stop_request`]),
-//! which keeps the partial results.
+//! silence past the timeout make it ask the run to stop ([`LockStepLaw::failure_text`], which the
+//! run's law polls), which keeps the partial results.
 
 use crate::base::interrupt;
-use crate::instrument::controller::VectorLaw;
-use crate::instruments::directional_gyro::physics::correction::{CorrectionLaw, LawInput, Torques};
 use crate::motion::feed::MotionFeed;
 use crate::motion::received::MotionSample;
-use crate::outside::link::{FrameReader, Greeted, Pending, Read1};
-use crate::outside::realtime::{self, Granted, Series, Usage};
-use crate::outside::wire::{self, Frame};
+use crate::transport::link::{FrameReader, Greeted, Pending, Read1};
+use crate::transport::realtime::{self, Granted, Series, Usage};
+use crate::transport::wire::{self, Frame, OwnFrames};
 use std::collections::VecDeque;
 use std::io::Write;
 use std::net::TcpStream;
@@ -103,6 +103,10 @@ struct Sent {
     t_s: f64,
 }
 
+/// Room for an observation frame in the buffer it is sent from, allocated once: 16 + 8·n bytes
+/// of a controller interface's values (n ≤ 50, the FMU's bound too), or an instrument's own.
+const OUT_BYTES: usize = 1024;
+
 /// Overruns listed by sample index in the report, at most.
 const LISTED_OVERRUNS: usize = 32;
 
@@ -126,22 +130,31 @@ struct AtStart {
 }
 
 /// What is sent at one control instant.
-enum Sending<'a> {
-    Gyro(&'a LawInput<'a>),
+pub enum Sending<'a> {
+    /// The observations of a controller interface, as a values frame.
     Values(&'a [f64]),
+    /// A frame of the instrument's own dialect, written by it into the buffer (cleared) for the
+    /// sample index given.
+    Own(&'a mut dyn FnMut(u64, &mut Vec<u8>)),
 }
 
-/// The timing a law's exchange is sized and paced by, from the hello it sent.
-struct Span {
-    timestep_s: f64,
-    control_period_s: f64,
-    duration_s: f64,
+/// What the client answers each control instant with.
+#[derive(Clone, Copy)]
+pub enum Answers {
+    /// Actuations frames of this many values (a controller interface's).
+    Actuations(usize),
+    /// The answer frame of an instrument's own dialect.
+    Own(&'static dyn OwnFrames),
 }
 
-impl Span {
-    fn of(timestep_s: f64, control_period_s: f64, duration_s: f64) -> Span {
-        Span { timestep_s, control_period_s, duration_s }
-    }
+/// The rig's hello as a law's exchange is set up with it: the frame's bytes, and the timing the
+/// exchange is sized and paced by.
+#[derive(Debug, Clone)]
+pub struct Greeting {
+    pub frame: Vec<u8>,
+    pub timestep_s: f64,
+    pub control_period_s: f64,
+    pub duration_s: f64,
 }
 
 /// The lock-step law over one connection.
@@ -158,12 +171,12 @@ pub struct LockStepLaw {
     pacing: Pacing,
     start: Start,
     timeout_s: f64,
-    /// Whether the client answers with actuations (a vector law) rather than torques.
-    vector: bool,
+    /// What the client answers with.
+    expects: Answers,
     /// Control instants so far, and observations sent (the wire's sample index).
     instants: u64,
     sample: u64,
-    /// The actuations in force: the torques (outer, inner), or the interface's.
+    /// The actuations in force (the answer's values).
     held: Vec<f64>,
     /// Wall-clock origin: the instant t = 0 is due (realtime), or the first instant.
     origin: Option<Instant>,
@@ -194,45 +207,22 @@ pub struct LockStepLaw {
 }
 
 impl LockStepLaw {
-    /// A law on `conn` for a run greeted with `hello`; `end` receives the live connection.
+    /// A law on `conn` for a run greeted with `greeting`, answered as `expects` says; `end`
+    /// receives the live connection.
     pub fn new(
         conn: Connection,
-        hello: &wire::Hello,
-        pacing: Pacing,
-        timeout_s: f64,
+        greeting: Greeting,
+        expects: Answers,
+        (pacing, timeout_s): (Pacing, f64),
         end: Arc<Mutex<Option<TcpStream>>>,
-    ) -> LockStepLaw {
-        let span = Span::of(hello.timestep_s, hello.control_period_s, hello.duration_s);
-        let bytes = wire::encode(&Frame::Hello(hello.clone()));
-        LockStepLaw::make(conn, bytes, &span, None, (pacing, timeout_s, end))
-    }
-
-    /// A vector law on `conn` for a run greeted with `hello` (an instrument's controller
-    /// interface); `end` receives the live connection.
-    pub fn new_vector(
-        conn: Connection,
-        hello: &wire::InterfaceHello,
-        pacing: Pacing,
-        timeout_s: f64,
-        end: Arc<Mutex<Option<TcpStream>>>,
-    ) -> LockStepLaw {
-        let span = Span::of(hello.timestep_s, hello.control_period_s, hello.duration_s);
-        let bytes = wire::encode(&Frame::InterfaceHello(hello.clone()));
-        let n = Some(hello.actuations as usize);
-        LockStepLaw::make(conn, bytes, &span, n, (pacing, timeout_s, end))
-    }
-
-    /// The law: `actuations` answered per instant (`None`: the two torques).
-    fn make(
-        conn: Connection,
-        hello: Vec<u8>,
-        timing: &Span,
-        actuations: Option<usize>,
-        (pacing, timeout_s, end): (Pacing, f64, Arc<Mutex<Option<TcpStream>>>),
     ) -> LockStepLaw {
         // Every series sized for the whole run, so that the paced loop never reallocates.
-        let periods = (timing.duration_s / timing.control_period_s).ceil() as usize + 2;
+        let periods = (greeting.duration_s / greeting.control_period_s).ceil() as usize + 2;
         let series = || Series::with_capacity(periods);
+        let values = match expects {
+            Answers::Actuations(n) => n,
+            Answers::Own(own) => own.answer_values(),
+        };
         let (link, client, start) = match conn {
             Connection::Greeted(g) => {
                 (Link::Live { stream: g.stream, reader: g.reader }, Some(g.client), Start::Wait)
@@ -241,19 +231,19 @@ impl LockStepLaw {
         };
         let mut law = LockStepLaw {
             link,
-            hello,
+            hello: greeting.frame,
             end,
             name: "lock-step".into(),
             client,
             peer: None,
-            timestep_s: timing.timestep_s,
+            timestep_s: greeting.timestep_s,
             pacing,
             start,
             timeout_s,
-            vector: actuations.is_some(),
+            expects,
             instants: 0,
             sample: 0,
-            held: vec![0.0; actuations.unwrap_or(2)],
+            held: vec![0.0; values],
             origin: None,
             timing: Timing {
                 lateness: series(),
@@ -274,7 +264,7 @@ impl LockStepLaw {
             returned: None,
             failure: None,
             motion_requests: 0,
-            out: Vec::with_capacity(wire::HEADER_BYTES + wire::OBSERVATION_BYTES),
+            out: Vec::with_capacity(OUT_BYTES),
             granted: None,
             at_start: None,
         };
@@ -319,8 +309,9 @@ impl LockStepLaw {
 
     /// One look at a starting connection (free start). Whether the client is live.
     fn connect(&mut self, t_s: f64) -> bool {
+        let own = self.own();
         let Link::Starting(pending) = &mut self.link else { return true };
-        match pending.poll(&self.hello, self.timeout_s) {
+        match pending.poll(&self.hello, own, self.timeout_s) {
             Ok(Some(g)) => {
                 let clone = g.stream.try_clone().ok();
                 self.client = Some(g.client);
@@ -345,20 +336,40 @@ impl LockStepLaw {
         }
     }
 
-    fn observation(&self, i: &LawInput) -> wire::Observation {
-        wire::Observation {
-            step: (i.t_s / self.timestep_s).round() as u64,
-            sample: self.sample,
-            t_s: i.t_s,
-            dt_s: i.dt_s,
-            reading_rad: i.reading_rad,
-            raw_rad: i.raw_rad,
-            h_n_m_s: i.h_n_m_s,
-            state: i.state.copied().unwrap_or_default(),
-            deck_q: i.deck.q,
-            deck_qd: i.deck.qd,
-            deck_qdd: i.deck.qdd,
+    /// The instrument's own frames, if it speaks a dialect of its own.
+    fn own(&self) -> Option<&'static dyn OwnFrames> {
+        match self.expects {
+            Answers::Own(own) => Some(own),
+            Answers::Actuations(_) => None,
         }
+    }
+
+    /// What the client answers with, in messages.
+    fn answer_name(&self) -> &'static str {
+        match self.expects {
+            Answers::Own(own) => own.answer_name(),
+            Answers::Actuations(_) => "actuations",
+        }
+    }
+
+    /// A frame's kind in messages.
+    fn kind_name(&self, f: &Frame) -> String {
+        match f {
+            Frame::ClientHello(_) => "a client hello",
+            Frame::End(_) => "an end frame",
+            Frame::MotionRequest(_) => "a motion request",
+            Frame::Motion(_) => "a motion frame",
+            Frame::InterfaceHello(_) => "an interface hello",
+            Frame::Values(_) => "a values frame",
+            Frame::Actuations(_) => "actuations",
+            Frame::Own { kind, .. } => {
+                return match self.own().and_then(|o| o.name(*kind)) {
+                    Some(name) => name.to_string(),
+                    None => format!("a frame of kind {kind}"),
+                };
+            }
+        }
+        .to_string()
     }
 
     /// Whether the client is in control: from the start when the run waited for it, else from
@@ -377,26 +388,29 @@ impl LockStepLaw {
         }
     }
 
-    /// A frame as the answer this law expects: its sample and values (the torques, outer then
-    /// inner, or the actuations); `Err` names a frame of another kind or size.
+    /// A frame as the answer this law expects: its sample and values (the actuations, or the
+    /// dialect's answer's); `Err` names a frame of another kind or size.
     fn answer(&self, f: Frame) -> Result<(u64, Vec<f64>), String> {
-        match f {
-            Frame::Torques(t) if !self.vector => Ok((t.sample, vec![t.outer_n_m, t.inner_n_m])),
-            Frame::Actuations(a) if self.vector && a.values.len() == self.held.len() => {
-                Ok((a.sample, a.values))
+        match (self.expects, &f) {
+            (Answers::Own(own), Frame::Own { kind, payload }) => {
+                if let Some(a) = own.answer(*kind, payload) {
+                    return Ok(a);
+                }
             }
-            Frame::Actuations(a) if self.vector => Err(format!(
-                "actuations for sample {} carry {} values, the interface has {}",
-                a.sample,
-                a.values.len(),
-                self.held.len()
-            )),
-            other => Err(format!(
-                "expected {}, got {}",
-                if self.vector { "actuations" } else { "torques" },
-                kind_name(&other)
-            )),
+            (Answers::Actuations(n), Frame::Actuations(a)) => {
+                if a.values.len() == n {
+                    let Frame::Actuations(a) = f else { unreachable!("actuations") };
+                    return Ok((a.sample, a.values));
+                }
+                return Err(format!(
+                    "actuations for sample {} carry {} values, the interface has {n}",
+                    a.sample,
+                    a.values.len(),
+                ));
+            }
+            _ => {}
         }
+        Err(format!("expected {}, got {}", self.answer_name(), self.kind_name(&f)))
     }
 
     /// Waits for the answer to sample `n`: its values, or `None` (deadline, failure, signal).
@@ -429,7 +443,7 @@ impl LockStepLaw {
                             Cause::Protocol,
                             format!(
                                 "{} for sample {sample} are not finite: {}",
-                                if self.vector { "actuations" } else { "torques" },
+                                self.answer_name(),
                                 values.iter().map(|v| v.to_string()).collect::<Vec<_>>().join(" ")
                             ),
                         );
@@ -520,9 +534,7 @@ impl LockStepLaw {
         }
         let n = self.sample;
         match sending {
-            Sending::Gyro(input) => {
-                wire::encode_observation_into(&self.observation(input), &mut self.out)
-            }
+            Sending::Own(write) => write(n, &mut self.out),
             Sending::Values(v) => {
                 // The step the instant falls in (an instant may be a step's middle).
                 let step = (t_s / self.timestep_s + 1e-6).floor() as u64;
@@ -547,8 +559,9 @@ impl LockStepLaw {
     }
 
     /// One control instant as the law's caller sees it: the rig's work since the last one
-    /// timed, the wall-clock origin set at the first, the exchange.
-    fn instant(&mut self, t_s: f64, sending: Sending<'_>) {
+    /// timed, the wall-clock origin set at the first, the exchange; [`LockStepLaw::held`] the
+    /// actuations then.
+    pub fn instant(&mut self, t_s: f64, sending: Sending<'_>) {
         let entered = Instant::now();
         if let Some(r) = self.returned {
             self.timing.rig_work.push(entered.saturating_duration_since(r));
@@ -560,6 +573,16 @@ impl LockStepLaw {
         self.instants += 1;
         self.exchange(t_s, sending, origin);
         self.returned = Some(Instant::now());
+    }
+
+    /// The actuations in force: the last answer's values in time (zeros before the first).
+    pub fn held(&self) -> &[f64] {
+        &self.held
+    }
+
+    /// A short name for messages and the summary.
+    pub fn name(&self) -> &str {
+        &self.name
     }
 }
 
@@ -603,10 +626,13 @@ impl LockStepLaw {
                     }
                     return Ok(MotionSample { t_s, values: m.values });
                 }
-                Read1::Frame(other) => self.fail(
-                    Cause::Protocol,
-                    format!("expected the motion for request {n}, got {}", kind_name(&other)),
-                ),
+                Read1::Frame(other) => {
+                    let got = self.kind_name(&other);
+                    self.fail(
+                        Cause::Protocol,
+                        format!("expected the motion for request {n}, got {got}"),
+                    )
+                }
                 Read1::Bad(why) => self.fail(Cause::Protocol, why),
                 Read1::Closed => {
                     self.fail(Cause::Disconnected, "the client closed the connection".into())
@@ -629,46 +655,6 @@ impl LockStepLaw {
     }
 }
 
-/// One lock-step connection as both the run's correction law and its motion feed
-/// ([`LinkFeed`]): the two take turns on the link within each control instant (the motion
-/// first, then the observation and the torques).
-pub struct SharedLaw {
-    law: Arc<Mutex<LockStepLaw>>,
-    name: String,
-}
-
-impl SharedLaw {
-    pub fn new(law: Arc<Mutex<LockStepLaw>>) -> SharedLaw {
-        let name = law.lock().unwrap_or_else(|e| e.into_inner()).name.clone();
-        SharedLaw { law, name }
-    }
-
-    fn with<R>(&self, f: impl FnOnce(&mut LockStepLaw) -> R) -> R {
-        f(&mut self.law.lock().unwrap_or_else(|e| e.into_inner()))
-    }
-}
-
-impl CorrectionLaw for SharedLaw {
-    fn name(&self) -> &str {
-        &self.name
-    }
-    fn wants_state(&self) -> bool {
-        true
-    }
-    fn torques(&mut self, input: &LawInput) -> Torques {
-        self.with(|l| l.torques(input))
-    }
-    fn stop_request(&self) -> Option<String> {
-        self.with(|l| l.failure_text())
-    }
-    fn provenance(&self) -> Option<String> {
-        self.with(|l| Some(l.provenance_text()))
-    }
-    fn report(&self) -> Option<serde_json::Value> {
-        self.with(|l| Some(l.report_json()))
-    }
-}
-
 /// The deck's motion from the lock-step client ([`LockStepLaw::motion`]).
 pub struct LinkFeed(pub Arc<Mutex<LockStepLaw>>);
 
@@ -687,77 +673,14 @@ impl MotionFeed for LinkFeed {
     }
 }
 
-fn kind_name(f: &Frame) -> &'static str {
-    match f {
-        Frame::Hello(_) => "a hello",
-        Frame::ClientHello(_) => "a client hello",
-        Frame::Observation(_) => "an observation",
-        Frame::Torques(_) => "torques",
-        Frame::End(_) => "an end frame",
-        Frame::MotionRequest(_) => "a motion request",
-        Frame::Motion(_) => "a motion frame",
-        Frame::InterfaceHello(_) => "an interface hello",
-        Frame::Values(_) => "a values frame",
-        Frame::Actuations(_) => "actuations",
-    }
-}
-
-impl CorrectionLaw for LockStepLaw {
-    fn name(&self) -> &str {
-        &self.name
-    }
-
-    fn wants_state(&self) -> bool {
-        true
-    }
-
-    fn torques(&mut self, input: &LawInput) -> Torques {
-        self.instant(input.t_s, Sending::Gyro(input));
-        Torques { outer_n_m: self.held[0], inner_n_m: self.held[1] }
-    }
-
-    fn stop_request(&self) -> Option<String> {
-        self.failure_text()
-    }
-
-    fn provenance(&self) -> Option<String> {
-        Some(self.provenance_text())
-    }
-
-    fn report(&self) -> Option<serde_json::Value> {
-        Some(self.report_json())
-    }
-}
-
-impl VectorLaw for LockStepLaw {
-    fn name(&self) -> &str {
-        &self.name
-    }
-
-    fn actuate(&mut self, t_s: f64, observations: &[f64], actuations: &mut [f64]) {
-        self.instant(t_s, Sending::Values(observations));
-        actuations.copy_from_slice(&self.held);
-    }
-
-    fn stop_request(&self) -> Option<String> {
-        self.failure_text()
-    }
-
-    fn provenance(&self) -> Option<String> {
-        Some(self.provenance_text())
-    }
-
-    fn report(&self) -> Option<serde_json::Value> {
-        Some(self.report_json())
-    }
-}
-
 impl LockStepLaw {
-    fn failure_text(&self) -> Option<String> {
+    /// Why the run should stop now (the exchange failed), if it should.
+    pub fn failure_text(&self) -> Option<String> {
         self.failure.as_ref().map(|(c, why)| format!("outside controller {}: {why}", c.as_str()))
     }
 
-    fn provenance_text(&self) -> String {
+    /// Who computes the actuations, for the summary's provenance.
+    pub fn provenance_text(&self) -> String {
         match (&self.client, &self.peer) {
             (Some(c), Some(p)) => {
                 format!("lock-step client \"{c}\" at {p} (protocol {})", wire::VERSION)
@@ -766,7 +689,8 @@ impl LockStepLaw {
         }
     }
 
-    fn report_json(&self) -> serde_json::Value {
+    /// The exchange's report for the summary (`controller` in the summary JSON).
+    pub fn report_json(&self) -> serde_json::Value {
         let (realtime, deadline_ms) = match self.pacing {
             Pacing::LockStep => (false, None),
             Pacing::Realtime { deadline_s } => (true, Some(deadline_s * 1e3)),

@@ -8,9 +8,13 @@
 //! parser on both sides), the frames have fixed offsets a C client reads with `memcpy`, and a
 //! malformed frame is found by its length and kind alone.
 //!
+//! This codec knows the frames every instrument shares (the client's hello, the end, the deck's
+//! motion, a controller interface's hello, values and actuations). The kinds [`OWN_KINDS`] are
+//! an instrument's own dialect's (`crate::instrument::dialect`): passed on as they came
+//! ([`Frame::Own`]), their payloads checked and named by the dialect's [`OwnFrames`].
+//!
 //! [`decode`] never panics: any byte sequence is a frame, "need more bytes", or a [`WireError`].
 
-use crate::instruments::directional_gyro::physics::correction::LawState;
 use crate::motion::received::N_INPUTS;
 use std::fmt;
 
@@ -25,10 +29,7 @@ pub const MAX_FRAME_BYTES: usize = 1 << 20;
 pub const HEADER_BYTES: usize = 8;
 
 /// Frame kinds.
-pub const KIND_HELLO: u16 = 1;
 pub const KIND_CLIENT_HELLO: u16 = 2;
-pub const KIND_OBSERVATION: u16 = 3;
-pub const KIND_TORQUES: u16 = 4;
 pub const KIND_END: u16 = 5;
 /// Version 2: the rig asks for the deck's motion (a scenario with `motion.source = "inputs"`),
 /// the client answers with it.
@@ -40,70 +41,26 @@ pub const KIND_MOTION: u16 = 7;
 pub const KIND_INTERFACE_HELLO: u16 = 8;
 pub const KIND_VALUES: u16 = 9;
 pub const KIND_ACTUATIONS: u16 = 10;
+/// Version 1's kinds of an instrument's own dialect: its hello (rig → client), its observation
+/// (rig → client, each control instant) and its answer (client → rig).
+pub const OWN_KINDS: [u16; 3] = [1, 3, 4];
+/// The kinds of this version, lowest and highest.
+const KINDS: std::ops::RangeInclusive<u16> = 1..=KIND_ACTUATIONS;
 
-/// Rig → client, once after the connection: the run's timing, gains and resolved scenario.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Hello {
-    pub timestep_s: f64,
-    /// The control period (s): `1/correction.sample_hz`, or the timestep.
-    pub control_period_s: f64,
-    pub duration_s: f64,
-    pub h_n_m_s: f64,
-    /// The scenario's ε = k/H (1/s) and k_i/H (1/s²), for a client that applies its law.
-    pub epsilon_per_s: f64,
-    pub integral_gain_per_s2: f64,
-    /// Torque limit per axis (N·m), NaN: none.
-    pub max_torque_n_m: f64,
-    /// The resolved scenario as JSON.
-    pub scenario_json: String,
-}
-
-/// Rig → client, once per control period: what the law sees. Answered by [`Torques`].
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct Observation {
-    /// Rig step index of the control instant (t = step·timestep).
-    pub step: u64,
-    /// Control-period index, 0, 1, 2, …: the answer carries it back.
-    pub sample: u64,
-    pub t_s: f64,
-    /// Time since the previous control instant (s).
-    pub dt_s: f64,
-    /// The sensor reading after bias, noise and resolution, and before them (rad).
-    pub reading_rad: f64,
-    pub raw_rad: f64,
-    pub h_n_m_s: f64,
-    /// α, β, the gimbals, the pendulum, the spin and the vehicle, on the wire in the order of
-    /// [`LawState`]'s fields ([`STATE_F64S`] numbers).
-    pub state: LawState,
-    /// The six deck joints (East, North, Up slides; yaw, pitch, roll hinges) at mid-step:
-    /// positions, rates, accelerations.
-    pub deck_q: [f64; 6],
-    pub deck_qd: [f64; 6],
-    pub deck_qdd: [f64; 6],
-}
-
-/// [`LawState`] as it crosses the wire, field by field in declaration order.
-pub const STATE_F64S: usize = 12;
-
-fn state_of(v: [f64; STATE_F64S]) -> LawState {
-    LawState {
-        alpha_rad: v[0],
-        beta_rad: v[1],
-        outer_rad: v[2],
-        inner_rad: v[3],
-        pendulum_rad: v[4],
-        spin_rate_rad_s: v[5],
-        vehicle_position_m: [v[6], v[7], v[8]],
-        vehicle_velocity_m_s: [v[9], v[10], v[11]],
-    }
-}
-
-/// Client → rig: the torques for one control period (N·m).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Torques {
-    pub sample: u64,
-    pub outer_n_m: f64,
-    pub inner_n_m: f64,
+/// An instrument's own frames (its dialect's, `crate::instrument::dialect`): the kinds of
+/// [`OWN_KINDS`] it speaks, checked as they are read and named in messages.
+pub trait OwnFrames: Sync {
+    /// Whether `payload` is a frame of `kind` of the dialect: `Err` says why not (its size, its
+    /// text).
+    fn check(&self, kind: u16, payload: &[u8]) -> Result<(), WireError>;
+    /// A kind's name in messages ("an observation"); `None` for a kind it does not speak.
+    fn name(&self, kind: u16) -> Option<&'static str>;
+    /// What the client answers each control instant, in messages ("torques"), and how many
+    /// values an answer carries.
+    fn answer_name(&self) -> &'static str;
+    fn answer_values(&self) -> usize;
+    /// A frame as the answer: its sample and values; `None` for a frame of another kind.
+    fn answer(&self, kind: u16, payload: &[u8]) -> Option<(u64, Vec<f64>)>;
 }
 
 /// Rig → client, before the observation of each control instant of a scenario whose deck moves
@@ -127,9 +84,9 @@ pub struct Motion {
 }
 
 /// Rig → client, once after the connection, for an instrument with a vector law
-/// ([`KIND_INTERFACE_HELLO`], instead of [`Hello`]): the run's timing, how many observations
-/// and actuations a frame carries, and as JSON the interface (its name, its signals' names,
-/// units and descriptions, in order) and the resolved scenario.
+/// ([`KIND_INTERFACE_HELLO`]): the run's timing, how many observations and actuations a frame
+/// carries, and as JSON the interface (its name, its signals' names, units and descriptions, in
+/// order) and the resolved scenario.
 #[derive(Debug, Clone, PartialEq)]
 pub struct InterfaceHello {
     pub timestep_s: f64,
@@ -171,17 +128,19 @@ pub struct End {
 
 #[derive(Debug, Clone, PartialEq)]
 pub enum Frame {
-    Hello(Hello),
     /// The client's name (for the provenance).
     ClientHello(String),
-    Observation(Box<Observation>),
-    Torques(Torques),
     End(End),
     MotionRequest(MotionRequest),
     Motion(Box<Motion>),
     InterfaceHello(InterfaceHello),
     Values(Values),
     Actuations(Actuations),
+    /// A frame of an instrument's own dialect ([`OWN_KINDS`]): its kind and payload as they came.
+    Own {
+        kind: u16,
+        payload: Vec<u8>,
+    },
 }
 
 /// Why bytes are not a frame.
@@ -221,11 +180,7 @@ impl fmt::Display for WireError {
     }
 }
 
-const OBS_F64S: usize = 5 + STATE_F64S + 18;
 /// Payload bytes of each fixed-size kind.
-pub const HELLO_FIXED_BYTES: usize = 7 * 8;
-pub const OBSERVATION_BYTES: usize = 16 + OBS_F64S * 8;
-pub const TORQUES_BYTES: usize = 24;
 pub const END_FIXED_BYTES: usize = 4;
 pub const MOTION_REQUEST_BYTES: usize = 16;
 pub const MOTION_BYTES: usize = 16 + N_INPUTS * 8;
@@ -234,10 +189,25 @@ pub const INTERFACE_HELLO_FIXED_BYTES: usize = 5 * 8;
 pub const VALUES_FIXED_BYTES: usize = 16;
 pub const ACTUATIONS_FIXED_BYTES: usize = 8;
 
-fn put(v: &mut Vec<u8>, xs: &[f64]) {
+/// `xs` appended to `v`, little-endian.
+pub fn put(v: &mut Vec<u8>, xs: &[f64]) {
     for x in xs {
         v.extend_from_slice(&x.to_le_bytes());
     }
+}
+
+/// The head of a frame of `kind` into `v` (cleared first), its length left for [`finish`].
+pub fn begin(kind: u16, v: &mut Vec<u8>) {
+    v.clear();
+    v.extend_from_slice(&[0; 4]);
+    v.extend_from_slice(&VERSION.to_le_bytes());
+    v.extend_from_slice(&kind.to_le_bytes());
+}
+
+/// The frame begun in `v` ([`begin`]) with its payload written: its length set.
+pub fn finish(v: &mut [u8]) {
+    let len = (v.len() - 4) as u32;
+    v[..4].copy_from_slice(&len.to_le_bytes());
 }
 
 /// The bytes of a frame.
@@ -250,33 +220,19 @@ pub fn encode(f: &Frame) -> Vec<u8> {
 /// The bytes of a frame, into `v` (cleared first): no allocation once `v` has room, so that
 /// the paced loop sends every observation from one buffer.
 pub fn encode_into(f: &Frame, v: &mut Vec<u8>) {
-    v.clear();
-    v.extend_from_slice(&[0; 4]);
-    v.extend_from_slice(&VERSION.to_le_bytes());
     let kind = match f {
-        Frame::Hello(_) => KIND_HELLO,
         Frame::ClientHello(_) => KIND_CLIENT_HELLO,
-        Frame::Observation(_) => KIND_OBSERVATION,
-        Frame::Torques(_) => KIND_TORQUES,
         Frame::End(_) => KIND_END,
         Frame::MotionRequest(_) => KIND_MOTION_REQUEST,
         Frame::Motion(_) => KIND_MOTION,
         Frame::InterfaceHello(_) => KIND_INTERFACE_HELLO,
         Frame::Values(_) => KIND_VALUES,
         Frame::Actuations(_) => KIND_ACTUATIONS,
+        Frame::Own { kind, .. } => *kind,
     };
-    v.extend_from_slice(&kind.to_le_bytes());
+    begin(kind, v);
     match f {
-        Frame::Hello(h) => {
-            put(v, &h.fixed());
-            v.extend_from_slice(h.scenario_json.as_bytes());
-        }
         Frame::ClientHello(name) => v.extend_from_slice(name.as_bytes()),
-        Frame::Observation(o) => observation_payload(o, v),
-        Frame::Torques(t) => {
-            v.extend_from_slice(&t.sample.to_le_bytes());
-            put(v, &[t.outer_n_m, t.inner_n_m]);
-        }
         Frame::End(e) => {
             v.extend_from_slice(&e.status.to_le_bytes());
             v.extend_from_slice(e.summary_json.as_bytes());
@@ -301,19 +257,9 @@ pub fn encode_into(f: &Frame, v: &mut Vec<u8>) {
             v.extend_from_slice(&a.sample.to_le_bytes());
             put(v, &a.values);
         }
+        Frame::Own { payload, .. } => v.extend_from_slice(payload),
     }
-    let len = (v.len() - 4) as u32;
-    v[..4].copy_from_slice(&len.to_le_bytes());
-}
-
-/// An observation frame's bytes into `v` (cleared first), without the allocation of a
-/// [`Frame::Observation`]'s box.
-pub fn encode_observation_into(o: &Observation, v: &mut Vec<u8>) {
-    v.clear();
-    v.extend_from_slice(&((4 + OBSERVATION_BYTES) as u32).to_le_bytes());
-    v.extend_from_slice(&VERSION.to_le_bytes());
-    v.extend_from_slice(&KIND_OBSERVATION.to_le_bytes());
-    observation_payload(o, v);
+    finish(v);
 }
 
 /// A values frame's bytes into `v` (cleared first), from the observations as they are.
@@ -331,76 +277,39 @@ fn values_payload(step: u64, sample: u64, values: &[f64], v: &mut Vec<u8>) {
     put(v, values);
 }
 
-fn observation_payload(o: &Observation, v: &mut Vec<u8>) {
-    v.extend_from_slice(&o.step.to_le_bytes());
-    v.extend_from_slice(&o.sample.to_le_bytes());
-    put(v, &[o.t_s, o.dt_s, o.reading_rad, o.raw_rad, o.h_n_m_s]);
-    let st = &o.state;
-    put(v, &[st.alpha_rad, st.beta_rad, st.outer_rad, st.inner_rad, st.pendulum_rad]);
-    put(v, &[st.spin_rate_rad_s]);
-    put(v, &st.vehicle_position_m);
-    put(v, &st.vehicle_velocity_m_s);
-    put(v, &o.deck_q);
-    put(v, &o.deck_qd);
-    put(v, &o.deck_qdd);
-}
-
-impl Hello {
-    /// The fixed-size fields in their order on the wire.
-    fn fixed(&self) -> [f64; 7] {
-        [
-            self.timestep_s,
-            self.control_period_s,
-            self.duration_s,
-            self.h_n_m_s,
-            self.epsilon_per_s,
-            self.integral_gain_per_s2,
-            self.max_torque_n_m,
-        ]
-    }
-
-    fn of_fixed(f: [f64; 7], scenario_json: String) -> Hello {
-        Hello {
-            timestep_s: f[0],
-            control_period_s: f[1],
-            duration_s: f[2],
-            h_n_m_s: f[3],
-            epsilon_per_s: f[4],
-            integral_gain_per_s2: f[5],
-            max_torque_n_m: f[6],
-            scenario_json,
-        }
-    }
-}
-
 /// Reads little-endian fields in order from a payload whose size was checked.
-struct Fields<'a>(&'a [u8]);
+pub struct Fields<'a>(pub &'a [u8]);
 
 impl Fields<'_> {
-    fn u64(&mut self) -> u64 {
+    pub fn u64(&mut self) -> u64 {
         let (a, b) = self.0.split_at(8);
         self.0 = b;
         u64::from_le_bytes(a.try_into().expect("8 bytes"))
     }
-    fn f64(&mut self) -> f64 {
+    pub fn f64(&mut self) -> f64 {
         f64::from_bits(self.u64())
     }
-    fn arr<const N: usize>(&mut self) -> [f64; N] {
+    pub fn arr<const N: usize>(&mut self) -> [f64; N] {
         std::array::from_fn(|_| self.f64())
     }
     /// The rest, as `f64`s (its length a multiple of 8, checked).
-    fn rest(&mut self) -> Vec<f64> {
+    pub fn rest(&mut self) -> Vec<f64> {
         (0..self.0.len() / 8).map(|_| self.f64()).collect()
     }
 }
 
-fn text(kind: u16, b: &[u8]) -> Result<String, WireError> {
+/// The text of a frame of `kind`: `Err` when it is not UTF-8.
+pub fn text(kind: u16, b: &[u8]) -> Result<String, WireError> {
     String::from_utf8(b.to_vec()).map_err(|_| WireError::Utf8(kind))
 }
 
 /// The first frame of `buf`: `Ok(Some((frame, bytes used)))`, `Ok(None)` when more bytes are
-/// needed, or why the bytes are not a frame of this version.
-pub fn decode(buf: &[u8]) -> Result<Option<(Frame, usize)>, WireError> {
+/// needed, or why the bytes are not a frame of this version. A frame of [`OWN_KINDS`] is
+/// checked by `own`, the dialect spoken (unchecked without one).
+pub fn decode(
+    buf: &[u8],
+    own: Option<&dyn OwnFrames>,
+) -> Result<Option<(Frame, usize)>, WireError> {
     if buf.len() < 4 {
         return Ok(None);
     }
@@ -425,34 +334,7 @@ pub fn decode(buf: &[u8]) -> Result<Option<(Frame, usize)>, WireError> {
     };
     let mut r = Fields(payload);
     let f = match kind {
-        KIND_HELLO => {
-            size(payload.len() >= HELLO_FIXED_BYTES)?;
-            let scenario_json = text(kind, &payload[HELLO_FIXED_BYTES..])?;
-            Frame::Hello(Hello::of_fixed(r.arr(), scenario_json))
-        }
         KIND_CLIENT_HELLO => Frame::ClientHello(text(kind, payload)?),
-        KIND_OBSERVATION => {
-            size(payload.len() == OBSERVATION_BYTES)?;
-            let (step, sample) = (r.u64(), r.u64());
-            let [t_s, dt_s, reading_rad, raw_rad, h_n_m_s] = r.arr::<5>();
-            Frame::Observation(Box::new(Observation {
-                step,
-                sample,
-                t_s,
-                dt_s,
-                reading_rad,
-                raw_rad,
-                h_n_m_s,
-                state: state_of(r.arr()),
-                deck_q: r.arr(),
-                deck_qd: r.arr(),
-                deck_qdd: r.arr(),
-            }))
-        }
-        KIND_TORQUES => {
-            size(payload.len() == TORQUES_BYTES)?;
-            Frame::Torques(Torques { sample: r.u64(), outer_n_m: r.f64(), inner_n_m: r.f64() })
-        }
         KIND_END => {
             size(payload.len() >= END_FIXED_BYTES)?;
             let status = u32::from_le_bytes(payload[..4].try_into().expect("4 bytes"));
@@ -490,6 +372,12 @@ pub fn decode(buf: &[u8]) -> Result<Option<(Frame, usize)>, WireError> {
             size(payload.len() >= ACTUATIONS_FIXED_BYTES && n.is_multiple_of(8))?;
             Frame::Actuations(Actuations { sample: r.u64(), values: r.rest() })
         }
+        k if OWN_KINDS.contains(&k) => {
+            if let Some(own) = own {
+                own.check(k, payload)?;
+            }
+            Frame::Own { kind: k, payload: payload.to_vec() }
+        }
         k => return Err(WireError::Kind(k)),
     };
     Ok(Some((f, 4 + len)))
@@ -501,7 +389,7 @@ fn check_header(buf: &[u8]) -> Result<u16, WireError> {
         return Err(WireError::Version(version));
     }
     let kind = u16::from_le_bytes([buf[6], buf[7]]);
-    if !(KIND_HELLO..=KIND_ACTUATIONS).contains(&kind) {
+    if !KINDS.contains(&kind) {
         return Err(WireError::Kind(kind));
     }
     Ok(kind)
@@ -523,30 +411,8 @@ mod tests {
     /// Every kind survives encode → decode bit for bit, also split byte by byte.
     #[test]
     fn frames_round_trip() {
-        let mut o = Observation {
-            step: 7,
-            sample: 3,
-            t_s: 0.1,
-            reading_rad: -1.5e-300,
-            ..Observation::default()
-        };
-        o.state.alpha_rad = f64::MIN_POSITIVE;
-        o.state.vehicle_velocity_m_s[2] = -7.0;
-        o.deck_qdd[5] = 1.0 / 3.0;
         let frames = [
-            Frame::Hello(Hello {
-                timestep_s: 1.0 / 300.0,
-                control_period_s: 0.1,
-                duration_s: 300.0,
-                h_n_m_s: 0.05,
-                epsilon_per_s: 0.1,
-                integral_gain_per_s2: 0.0,
-                max_torque_n_m: f64::NAN,
-                scenario_json: "{\"name\":\"π\"}".into(),
-            }),
             Frame::ClientHello("client ü".into()),
-            Frame::Observation(Box::new(o)),
-            Frame::Torques(Torques { sample: 3, outer_n_m: -2.5e-6, inner_n_m: 0.0 }),
             Frame::End(End { status: 4, summary_json: "{}".into() }),
             Frame::MotionRequest(MotionRequest { request: 9, t_s: 0.02 }),
             Frame::Motion(Box::new(Motion {
@@ -565,37 +431,27 @@ mod tests {
             Frame::Values(Values { step: 4, sample: 4, values: vec![0.02, -1e-300, f64::NAN] }),
             Frame::Actuations(Actuations { sample: 4, values: vec![-3.5, 0.0] }),
             Frame::Actuations(Actuations { sample: 5, values: vec![] }),
+            Frame::Own { kind: OWN_KINDS[2], payload: vec![1, 2, 3] },
         ];
         for f in &frames {
             let bytes = encode(f);
             for cut in 0..bytes.len() {
-                assert_eq!(decode(&bytes[..cut]), Ok(None), "{f:?} cut at {cut}");
+                assert_eq!(decode(&bytes[..cut], None), Ok(None), "{f:?} cut at {cut}");
             }
-            let (g, used) = decode(&bytes).unwrap().unwrap();
+            let (g, used) = decode(&bytes, None).unwrap().unwrap();
             assert_eq!(used, bytes.len());
             // NaN != NaN: compare the encodings.
             assert_eq!(encode(&g), bytes);
         }
-        assert_eq!(encode(&frames[3]).len(), HEADER_BYTES + TORQUES_BYTES);
-        // The paced loop's encoder writes the same bytes into a buffer it reuses.
-        let mut v = vec![0xaa; 3];
-        encode_observation_into(&o, &mut v);
-        assert_eq!(v, encode(&frames[2]));
-        // Offsets of docs/lockstep.md's table (payload offset + the 8-byte header): α at 56,
-        // the vehicle's Up velocity at 128 + 16, the deck's last acceleration at 248 + 40.
-        let at = |off: usize| f64::from_le_bytes(v[8 + off..16 + off].try_into().unwrap());
-        assert_eq!(at(56), f64::MIN_POSITIVE);
-        assert_eq!(at(144), -7.0);
-        assert_eq!(at(288), 1.0 / 3.0);
         // The motion's: request at 0, t at 8, the East velocity (the last input) at 16 + 88.
-        let m = encode(&frames[6]);
+        let m = encode(&frames[3]);
         assert_eq!(m.len(), HEADER_BYTES + MOTION_BYTES);
         let at = |off: usize| f64::from_le_bytes(m[8 + off..16 + off].try_into().unwrap());
         assert_eq!((at(8), at(104)), (0.02, 5.5 / 7.0));
         // A values frame: step at 0, sample at 8, the observations from 16; its reused buffer.
         let mut w = vec![0x55; 9];
         encode_values_into(4, 4, &[0.02, -1e-300, f64::NAN], &mut w);
-        assert_eq!(w, encode(&frames[8]));
+        assert_eq!(w, encode(&frames[5]));
         assert_eq!(w.len(), HEADER_BYTES + VALUES_FIXED_BYTES + 3 * 8);
     }
 
@@ -605,23 +461,51 @@ mod tests {
         for (kind, fixed) in [(KIND_VALUES, VALUES_FIXED_BYTES), (KIND_ACTUATIONS, 8)] {
             for bad in [fixed - 1, fixed + 7, fixed + 9] {
                 assert_eq!(
-                    decode(&frame(kind, &vec![0; bad])),
+                    decode(&frame(kind, &vec![0; bad]), None),
                     Err(WireError::Size { kind, bytes: bad })
                 );
             }
-            assert!(decode(&frame(kind, &vec![0; fixed + 16])).unwrap().is_some());
+            assert!(decode(&frame(kind, &vec![0; fixed + 16]), None).unwrap().is_some());
         }
+    }
+
+    /// A dialect's frame is checked by the dialect spoken, and passed on unchecked without one.
+    #[test]
+    fn own_frames_are_the_dialects_to_check() {
+        struct Sixteen;
+        impl OwnFrames for Sixteen {
+            fn check(&self, kind: u16, payload: &[u8]) -> Result<(), WireError> {
+                let bytes = payload.len();
+                if bytes == 16 { Ok(()) } else { Err(WireError::Size { kind, bytes }) }
+            }
+            fn name(&self, _: u16) -> Option<&'static str> {
+                None
+            }
+            fn answer_name(&self) -> &'static str {
+                "sixteen"
+            }
+            fn answer_values(&self) -> usize {
+                0
+            }
+            fn answer(&self, _: u16, _: &[u8]) -> Option<(u64, Vec<f64>)> {
+                None
+            }
+        }
+        let short = frame(OWN_KINDS[1], &[0; 15]);
+        assert_eq!(decode(&short, Some(&Sixteen)), Err(WireError::Size { kind: 3, bytes: 15 }));
+        assert!(matches!(decode(&short, None), Ok(Some((Frame::Own { kind: 3, .. }, 23)))));
+        assert!(decode(&frame(OWN_KINDS[1], &[0; 16]), Some(&Sixteen)).unwrap().is_some());
     }
 
     /// Bad versions, kinds, sizes and lengths are named errors, found from the header alone.
     #[test]
     fn garbage_is_refused() {
-        let mut t = encode(&Frame::Torques(Torques { sample: 0, outer_n_m: 0.0, inner_n_m: 0.0 }));
+        let mut t = encode(&Frame::MotionRequest(MotionRequest { request: 0, t_s: 0.0 }));
         t[4] = 9;
-        assert_eq!(decode(&t[..HEADER_BYTES]), Err(WireError::Version(9)));
+        assert_eq!(decode(&t[..HEADER_BYTES], None), Err(WireError::Version(9)));
         // A version-1 client is told what changed.
         t[4] = 1;
-        let old = decode(&t).unwrap_err().to_string();
+        let old = decode(&t, None).unwrap_err().to_string();
         assert!(
             old.contains("protocol version 1: an older client")
                 && old.contains("kinds 6 and 7")
@@ -630,12 +514,17 @@ mod tests {
         );
         let mut k = encode(&Frame::ClientHello(String::new()));
         k[6] = 77;
-        assert_eq!(decode(&k), Err(WireError::Kind(77)));
-        assert!(matches!(decode(&[0xff, 0xff, 0xff, 0xff]), Err(WireError::TooLong(_))));
-        let short = frame(KIND_TORQUES, &[0; 23]);
-        assert_eq!(decode(&short), Err(WireError::Size { kind: KIND_TORQUES, bytes: 23 }));
+        assert_eq!(decode(&k, None), Err(WireError::Kind(77)));
+        k[6] = 0;
+        assert_eq!(decode(&k, None), Err(WireError::Kind(0)));
+        assert!(matches!(decode(&[0xff, 0xff, 0xff, 0xff], None), Err(WireError::TooLong(_))));
+        let short = frame(KIND_MOTION_REQUEST, &[0; 15]);
         assert_eq!(
-            decode(&frame(KIND_CLIENT_HELLO, &[0xff])),
+            decode(&short, None),
+            Err(WireError::Size { kind: KIND_MOTION_REQUEST, bytes: 15 })
+        );
+        assert_eq!(
+            decode(&frame(KIND_CLIENT_HELLO, &[0xff]), None),
             Err(WireError::Utf8(KIND_CLIENT_HELLO))
         );
     }
@@ -653,7 +542,7 @@ mod tests {
                 b[4..6].copy_from_slice(&VERSION.to_le_bytes());
                 b[6..8].copy_from_slice(&(1 + (g.next_u64() % 10) as u16).to_le_bytes());
             }
-            let _ = decode(&b);
+            let _ = decode(&b, None);
         }
     }
 }

@@ -4,20 +4,22 @@
 //! free-runs) or waited for ([`wait_for_client`]: before a run that starts with its client).
 
 use crate::base::interrupt;
-use crate::outside::wire::{self, Frame};
+use crate::transport::wire::{self, Frame, OwnFrames};
 use std::io::{ErrorKind, Read, Write};
 use std::net::{TcpListener, TcpStream};
 use std::time::{Duration, Instant};
 
-/// Reads frames from a socket through a buffer, so that a read timeout never splits a frame.
+/// Reads frames from a socket through a buffer, so that a read timeout never splits a frame;
+/// an instrument's own frames checked by its dialect's [`OwnFrames`], if it speaks one.
 pub struct FrameReader {
     buf: Vec<u8>,
     start: usize,
+    own: Option<&'static dyn OwnFrames>,
 }
 
-impl Default for FrameReader {
-    fn default() -> Self {
-        FrameReader { buf: Vec::with_capacity(4096), start: 0 }
+impl FrameReader {
+    pub fn new(own: Option<&'static dyn OwnFrames>) -> FrameReader {
+        FrameReader { buf: Vec::with_capacity(4096), start: 0, own }
     }
 }
 
@@ -35,7 +37,7 @@ impl FrameReader {
     /// (which waits at most its read timeout).
     pub fn next(&mut self, s: &mut TcpStream) -> Read1 {
         loop {
-            match wire::decode(&self.buf[self.start..]) {
+            match wire::decode(&self.buf[self.start..], self.own) {
                 Ok(Some((f, used))) => {
                     self.start += used;
                     if self.start == self.buf.len() {
@@ -89,8 +91,14 @@ pub enum Pending {
 impl Pending {
     /// One look at the connection, without waiting: the client once its hello is in, `None`
     /// while there is none yet, or why the client failed (a connection that broke, a first
-    /// frame that is not its hello, no hello within `hello_timeout_s` of connecting).
-    pub fn poll(&mut self, hello: &[u8], hello_timeout_s: f64) -> Result<Option<Greeted>, String> {
+    /// frame that is not its hello, no hello within `hello_timeout_s` of connecting). `own`:
+    /// the instrument's own frames, if it speaks a dialect of its own.
+    pub fn poll(
+        &mut self,
+        hello: &[u8],
+        own: Option<&'static dyn OwnFrames>,
+        hello_timeout_s: f64,
+    ) -> Result<Option<Greeted>, String> {
         if let Pending::Listening(listener) = self {
             let _ = listener.set_nonblocking(true);
             match listener.accept() {
@@ -102,7 +110,7 @@ impl Pending {
                         .map_err(|e| format!("the client's connection, before the hellos: {e}"))?;
                     *self = Pending::Greeting {
                         stream,
-                        reader: FrameReader::default(),
+                        reader: FrameReader::new(own),
                         since: Instant::now(),
                     };
                 }
@@ -154,15 +162,16 @@ pub enum NoClient {
 }
 
 /// Waits for one client and its hello (as long as it takes to connect, `hello_timeout_s` for
-/// the hello), looking at the interrupt flag in between.
+/// the hello), looking at the interrupt flag in between; `own` as [`Pending::poll`].
 pub fn wait_for_client(
     listener: TcpListener,
     hello: &[u8],
+    own: Option<&'static dyn OwnFrames>,
     hello_timeout_s: f64,
 ) -> Result<Greeted, NoClient> {
     let mut pending = Pending::Listening(listener);
     loop {
-        match pending.poll(hello, hello_timeout_s) {
+        match pending.poll(hello, own, hello_timeout_s) {
             Ok(Some(g)) => return Ok(g),
             Ok(None) => {}
             Err(why) => return Err(NoClient::Failed(why)),
