@@ -1,7 +1,10 @@
 //! The gyro-rig as an FMI 2.0 co-simulation FMU (docs/fmu.md): the C functions an FMI importer
 //! calls, over the rig's own stepping interface.
 //!
-//! One instance is one run: `fmi2ExitInitializationMode` builds the scenario (the FMU's
+//! The directional gyro's FMU — the one instrument with a dialect of its own
+//! (`Instrument::dialect`), its variables those of
+//! `gyro_rig::instruments::directional_gyro::outside::fmu_ports` — steps the gyro's pipeline
+//! itself. One instance is one run: `fmi2ExitInitializationMode` builds the scenario (the FMU's
 //! `resources/scenario.toml` with the parameters that were set) and sets the run up through
 //! the rig's pipeline with `InputLaw` as the correction law — so the torques the master sets
 //! meet the same digital layer (`correction.sample_hz`, `correction.max_torque_n_m`) and sensor
