@@ -90,8 +90,6 @@ pub fn model_description(
         .collect();
     // The law runs at every step: the default communication step is the timestep.
     let head = Head {
-        model_name: &s.name,
-        stop_time_s: s.sim.duration_s,
         model_identifier,
         guid,
         generation_tool,
@@ -99,7 +97,7 @@ pub fn model_description(
         step_s: s.sim.timestep_s,
         states: false,
     };
-    let mut x = fmi::header(&head, units);
+    let mut x = fmi::header(&s.name, s.sim.duration_s, &head, units);
     let mut index = 0;
     let mut outputs = Vec::new();
     let calculated = ("output", "continuous", " initial=\"calculated\"");

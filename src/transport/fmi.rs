@@ -138,12 +138,10 @@ pub fn xml_escape(s: &str) -> String {
         .replace('\'', "&apos;")
 }
 
-/// What the head of a model description says: the model's name (the scenario's) and its run's
-/// stop time, the library's model identifier, the GUID, the tool, the instrument in words, the
-/// default communication step and whether the FMU can get and set its state.
+/// What the head of a model description says besides the scenario: the library's model
+/// identifier, the GUID, the tool, the instrument in words, the default communication step
+/// and whether the FMU can get and set its state.
 pub struct Head<'a> {
-    pub model_name: &'a str,
-    pub stop_time_s: f64,
     pub model_identifier: &'a str,
     pub guid: &'a str,
     pub generation_tool: &'a str,
@@ -174,9 +172,10 @@ pub fn variable(
     )
 }
 
-/// The model description up to its variables: the head, the capability flags, the units
-/// (`units`, the empty one left out), the log categories and the default experiment.
-pub fn header(h: &Head, units: Vec<&str>) -> String {
+/// The model description of the scenario named `model_name`, run to `stop_time_s`, up to its
+/// variables: the head, the capability flags, the units (`units`, the empty one left out), the
+/// log categories and the default experiment.
+pub fn header(model_name: &str, stop_time_s: f64, h: &Head, units: Vec<&str>) -> String {
     let mut units: Vec<&str> = units.into_iter().filter(|u| !u.is_empty()).collect();
     units.sort();
     units.dedup();
@@ -185,9 +184,9 @@ pub fn header(h: &Head, units: Vec<&str>) -> String {
     x += &format!(
         "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"{}\" guid=\"{}\" description=\"{}\" generationTool=\"{}\" \
          variableNamingConvention=\"flat\" numberOfEventIndicators=\"0\">\n",
-        xml_escape(h.model_name),
+        xml_escape(model_name),
         h.guid,
-        xml_escape(&format!("gyro-rig: {} (MuJoCo); scenario {}", h.what, h.model_name)),
+        xml_escape(&format!("gyro-rig: {} (MuJoCo); scenario {}", h.what, model_name)),
         xml_escape(h.generation_tool)
     );
     x += &format!(
@@ -206,7 +205,7 @@ pub fn header(h: &Head, units: Vec<&str>) -> String {
           <Category name=\"logAll\" description=\"progress, with loggingOn\"/>\n  </LogCategories>\n";
     x += &format!(
         "  <DefaultExperiment startTime=\"0\" stopTime=\"{:?}\" stepSize=\"{:?}\"/>\n",
-        h.stop_time_s, h.step_s
+        stop_time_s, h.step_s
     );
     x += "  <ModelVariables>\n";
     x

@@ -116,17 +116,8 @@ pub fn model_description(
     let units = PORTS.iter().map(|p| p.unit).chain(params.iter().map(|p| p.unit)).collect();
     let what = "directional gyroscope with horizontal correction on a rolling deck";
     let step_s = s.correction.sample_hz.map_or(s.sim.timestep_s, |hz| 1.0 / hz);
-    let head = Head {
-        model_name: &s.name,
-        stop_time_s: s.sim.duration_s,
-        model_identifier,
-        guid,
-        generation_tool,
-        what,
-        step_s,
-        states: true,
-    };
-    let mut x = fmi::header(&head, units);
+    let head = Head { model_identifier, guid, generation_tool, what, step_s, states: true };
+    let mut x = fmi::header(&s.name, s.sim.duration_s, &head, units);
     let mut index = 0;
     let mut outputs = Vec::new();
     for p in PORTS {

@@ -246,13 +246,9 @@ mod tests {
     use super::*;
     use crate::transport::wire::{HEADER_BYTES, VERSION};
 
-    /// A frame of `kind` around any payload.
+    /// A frame of `kind` around any payload, as the shared codec writes one.
     fn frame(kind: u16, payload: &[u8]) -> Vec<u8> {
-        let mut v = ((4 + payload.len()) as u32).to_le_bytes().to_vec();
-        v.extend_from_slice(&VERSION.to_le_bytes());
-        v.extend_from_slice(&kind.to_le_bytes());
-        v.extend_from_slice(payload);
-        v
+        wire::encode(&Frame::Own { kind, payload: payload.to_vec() })
     }
 
     /// Every kind survives encode → the shared decode → decode bit for bit, also split byte by
