@@ -9,11 +9,11 @@
 //! ([`wire::Actuations`], or the dialect's) arrives, so the rig steps only when the client has
 //! answered (as the PX4 simulator's lock-step). With [`Pacing::Realtime`] the control instant
 //! `t` is first held back until `t` on the wall clock (from the first instant), and an answer
-//! that misses its deadline leaves the last torques on the motors (counted as an overrun; the
+//! that misses its deadline leaves the last actuations in force (counted as an overrun; the
 //! late answer is dropped when it arrives).
 //!
 //! With [`Start::Free`] the run starts before there is a client: the plant runs with zero
-//! correction torques, paced to the wall clock, while the law looks for a connection and the
+//! actuations, paced to the wall clock, while the law looks for a connection and the
 //! client's hello once per control instant; the client takes over with its first answer that
 //! comes within its deadline (`first_answer_t_s` in the report), and from then on every miss
 //! is an overrun.
@@ -40,7 +40,7 @@ pub enum Pacing {
     /// As fast as the client answers.
     LockStep,
     /// Simulated time held to the wall clock; an answer later than `deadline_s` after its
-    /// control instant is an overrun (the last torques held).
+    /// control instant is an overrun (the last actuations held).
     Realtime { deadline_s: f64 },
 }
 
@@ -49,7 +49,7 @@ pub enum Pacing {
 pub enum Start {
     /// At t = 0 with its client, connected and greeted before the first step.
     Wait,
-    /// At once, free-running with zero correction torques until the client answers in time.
+    /// At once, free-running with zero actuations until the client answers in time.
     Free,
 }
 
@@ -190,7 +190,7 @@ pub struct LockStepLaw {
     waiting: VecDeque<Sent>,
     last_heard: Instant,
     /// When the client connected (simulated time), and the control instant of its first answer
-    /// in time (from then on the torques are the client's).
+    /// in time (from then on the actuations are the client's).
     connected_t_s: Option<f64>,
     first_answer_t_s: Option<f64>,
     /// When the first observation went out and the last answer came (the exchange's span).
