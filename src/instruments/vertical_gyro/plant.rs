@@ -263,7 +263,9 @@ impl VgPlant {
         gravity: &Vector3<f64>,
         turn_rate_rad_s: f64,
     ) -> (Complex<f64>, Gates) {
-        let r_case = self.case_rotation();
+        // The case's attitude as the built-in erection takes it (MuJoCo's position stage), so a
+        // law from outside reads the same tilt bit for bit.
+        let r_case = self.poses().r_case;
         self.sense_in(&r_case, level_time_constant_s, mid, gravity, turn_rate_rad_s)
     }
 
