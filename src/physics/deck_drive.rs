@@ -66,6 +66,24 @@ pub fn deck_addresses(m: &MjModel) -> Result<DeckAddresses, (&'static str, &'sta
     Ok(deck)
 }
 
+/// The deck drives of `m` (those it has, by [`DECK_DRIVES`]' names) that are not plain motors,
+/// each as a model-contract line: what `rig check --model` lists with the instrument's own
+/// contract, and what [`DeckDrive::new`] refuses.
+pub fn drive_kind_problems(m: &MjModel) -> Vec<String> {
+    use mujoco_rs::prelude::MjtObjBase;
+    DECK_DRIVES
+        .iter()
+        .filter_map(|name| {
+            let a = m.name_to_id(MjtObjBase::mjOBJ_ACTUATOR, name)?;
+            (!plain_motor(m, a)).then(|| {
+                format!(
+                    "deck drive \"{name}\" must be a plain <motor> (gain 1, no bias, no ctrlrange or forcerange, no dynamics): the rig applies its force, gear × control, directly"
+                )
+            })
+        })
+        .collect()
+}
+
 /// Whether actuator `a` of `m` is a plain motor: force = 1 × control, no bias, no control or
 /// force limit, no activation dynamics — the drive whose force [`DeckDrive::drive`] applies
 /// directly.
@@ -257,6 +275,10 @@ mod tests {
                 e.contains("deck drive \"drive_east\" must be a plain <motor>"),
                 "{drive}: {e}"
             );
+            // The model contract lists all six (the class sets every drive).
+            let listed = drive_kind_problems(&model(drive));
+            assert_eq!(listed.len(), 6, "{drive}: {listed:?}");
         }
+        assert!(drive_kind_problems(&model("")).is_empty());
     }
 }

@@ -168,6 +168,8 @@ pub fn contract_problems(m: &MjModel) -> Vec<String> {
         hinge_about(j, GIMBAL, [1.0, 0.0, 0.0], "the case's x, the vehicle's lateral axis")
     }));
     out.extend(spin.and_then(|j| hinge_about(j, SPIN, [0.0, 1.0, 0.0], "the gimbal's y, the bow")));
+    // The deck drives as the shared drive needs them (plain motors).
+    out.extend(gyro_rig::physics::deck_drive::drive_kind_problems(m));
     out
 }
 

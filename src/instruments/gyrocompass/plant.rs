@@ -299,6 +299,7 @@ pub fn contract_problems(m: &MjModel) -> Vec<String> {
     {
         out.push("joint \"sphere\" must be a ball joint (the floating gyro-sphere)".into());
     }
+    out.extend(crate::physics::deck_drive::drive_kind_problems(m));
     out
 }
 

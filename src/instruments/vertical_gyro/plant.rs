@@ -441,6 +441,7 @@ pub fn contract_problems(m: &MjModel) -> Vec<String> {
     if m.name_to_id(MjtObjBase::mjOBJ_NUMERIC, "rotor_speed_rad_s").is_none() {
         out.push("no <numeric name=\"rotor_speed_rad_s\"> (the vertical gyro needs it)".into());
     }
+    out.extend(crate::physics::deck_drive::drive_kind_problems(m));
     out
 }
 

@@ -97,6 +97,7 @@ impl Plant {
             out.push("no sensor named \"pendulum_angle\"".into());
         }
         out.extend(Self::wiring_problems(m));
+        out.extend(crate::physics::deck_drive::drive_kind_problems(m));
         out
     }
 
