@@ -328,18 +328,11 @@ impl VgPlant {
     /// The case's attitude in the world from the current joint angles:
     /// `R_deck·Ry(−q_o)·Rx(−q_i)` (the joints' axes −bow and −starboard).
     pub fn case_rotation(&self) -> Rotation3<f64> {
-        self.gimbals().case()
-    }
-
-    /// The rotations of the current joint angles: the deck's, the outer and the inner gimbal's.
-    fn gimbals(&self) -> Gimbals {
         let q = self.data.qpos();
         let d = |k: usize| q[self.ids.deck_qpos[k]];
-        Gimbals {
-            r_deck: motion::deck_rotation(d(YAW), d(PITCH), d(ROLL)),
-            r_outer: Rotation3::from_axis_angle(&Vector3::y_axis(), -q[self.ids.outer_qpos]),
-            r_inner: Rotation3::from_axis_angle(&Vector3::x_axis(), -q[self.ids.inner_qpos]),
-        }
+        motion::deck_rotation(d(YAW), d(PITCH), d(ROLL))
+            * Rotation3::from_axis_angle(&Vector3::y_axis(), -q[self.ids.outer_qpos])
+            * Rotation3::from_axis_angle(&Vector3::x_axis(), -q[self.ids.inner_qpos])
     }
 
     /// The indicated pitch and roll (rad): the inner and outer gimbal angles.
@@ -388,14 +381,7 @@ impl VgPlant {
 /// The outer (roll) and inner (pitch) joint axes in the world for the deck's attitude and the
 /// outer angle: `R_deck·(−ŷ)` and `R_deck·Ry(−q_o)·(−x̂)`.
 fn axes(r_deck: &Rotation3<f64>, q_o: f64) -> (Vector3<f64>, Vector3<f64>) {
-    outer_inner_axes(r_deck, &Rotation3::from_axis_angle(&Vector3::y_axis(), -q_o))
-}
-
-/// [`axes`] from the outer gimbal's rotation `r_outer = Ry(−q_o)`.
-fn outer_inner_axes(
-    r_deck: &Rotation3<f64>,
-    r_outer: &Rotation3<f64>,
-) -> (Vector3<f64>, Vector3<f64>) {
+    let r_outer = Rotation3::from_axis_angle(&Vector3::y_axis(), -q_o);
     (r_deck * -Vector3::y(), r_deck * (r_outer * -Vector3::x()))
 }
 
@@ -405,21 +391,6 @@ struct Poses {
     r_case: Rotation3<f64>,
     outer_axis: Vector3<f64>,
     inner_axis: Vector3<f64>,
-}
-
-/// The rotations of the joint angles of one state: `R_deck`, `Ry(−q_o)` and `Rx(−q_i)` (the
-/// joints' axes −bow and −starboard).
-struct Gimbals {
-    r_deck: Rotation3<f64>,
-    r_outer: Rotation3<f64>,
-    r_inner: Rotation3<f64>,
-}
-
-impl Gimbals {
-    /// The case's attitude in the world, `R_deck·Ry(−q_o)·Rx(−q_i)`.
-    fn case(&self) -> Rotation3<f64> {
-        self.r_deck * self.r_outer * self.r_inner
-    }
 }
 
 /// Every breach of the model contract in a loaded MJCF (docs/vertical-gyro.md#the-model): the
