@@ -7,7 +7,7 @@ use super::chain::{
     SinCos, chain_angles, chain_jacobian_sc, chain_jdot_qd, chain_rates_sc, chain_solve,
     deck_rotation, deck_rotation_sc,
 };
-use super::earth::{Earth, Level};
+use super::earth::{Earth, EarthFrame, Level};
 use super::periods::{common_period_s, same_frequency};
 use super::received::{MotionSample, ReceivedMotion};
 use super::signal::{Column, Harmonic, Signal};
@@ -43,6 +43,9 @@ pub struct DeckMotion {
     pub received: Option<ReceivedMotion>,
     /// (sin, cos) of `heading_rad`, taken once (the track's and the flat world's per-step path).
     heading_sin_cos: (f64, f64),
+    /// On the curved Earth, a vehicle that stays in place (no speed, no turn): the level frame in
+    /// the Earth's frame, which only the Earth's turn moves, taken once ([`Earth::frame`]).
+    pub(super) at_rest: Option<EarthFrame>,
 }
 
 impl DeckMotion {
@@ -81,6 +84,7 @@ impl DeckMotion {
             heave: signal(&|h| (h.heave_amplitude_m, rad(h.heave_phase_deg)), Column::Heave, 1.0),
             heading_rad,
             heading_sin_cos: heading_rad.sin_cos(),
+            at_rest: None,
             heading,
             bank: None,
             speed: vehicle.speed_profile(),
@@ -94,6 +98,7 @@ impl DeckMotion {
         .with_earth(vehicle)
         .with_turn(vehicle, duration_s)
         .with_bank()
+        .with_rest()
     }
 
     /// The deck motion of a resolved scenario: [`DeckMotion::new`] of its deck, vehicle and
@@ -125,6 +130,27 @@ impl DeckMotion {
             c[1] = (c[1].0 + b, c[1].1 + bd, c[1].2 + bdd);
         }
         c
+    }
+
+    /// The level frame of a vehicle at rest on the curved Earth, in the Earth's frame: its track
+    /// is the start point at every instant ([`DeckMotion::track`] of a speed that is zero
+    /// throughout), so the frame at t = 0 is the frame at every t, bit for bit.
+    fn with_rest(mut self) -> DeckMotion {
+        let at_rest = self.turn.is_none() && self.received.is_none() && !self.speed.moves();
+        if let Some(e) = self.earth.as_ref().filter(|_| at_rest) {
+            self.at_rest = Some(e.frame(&self.track(0.0)));
+        }
+        self
+    }
+
+    /// The level frame at `t` on the curved Earth `e`: the vehicle's at rest turned to `t`, or
+    /// the frame at the track's point at `t`.
+    #[inline]
+    fn level_on(&self, e: &Earth, t: f64) -> Level {
+        match (&self.at_rest, &self.received) {
+            (Some(f), None) => e.turned(t, f),
+            _ => e.level(&self.track(t)),
+        }
     }
 
     fn with_earth(mut self, v: &Vehicle) -> DeckMotion {
@@ -268,7 +294,7 @@ impl DeckMotion {
         match &self.earth {
             None => (self.joints_flat(t), Level::default()),
             Some(e) => {
-                let level = e.level(&self.track(t));
+                let level = self.level_on(e, t);
                 (self.joints_earth(&level, t), level)
             }
         }
@@ -284,7 +310,7 @@ impl DeckMotion {
     pub fn level(&self, t: f64) -> Level {
         match &self.earth {
             None => Level::default(),
-            Some(e) => e.level(&self.track(t)),
+            Some(e) => self.level_on(e, t),
         }
     }
 

@@ -84,7 +84,15 @@ impl Earth {
         Earth { radius_m, g_m_s2, omega_rad_s, lat0_rad, m0, p0_e: u * radius_m }
     }
 
+    /// The level frame at a point of the track: [`Earth::frame`] turned by the Earth's
+    /// rotation to `k.t` ([`Earth::turned`]).
     pub(super) fn level(&self, k: &Track) -> Level {
+        self.turned(k.t, &self.frame(k))
+    }
+
+    /// What the level frame at a point of the track is in the Earth's own (rotating) frame:
+    /// independent of time for a vehicle that stays in place, so computed once for it.
+    pub(super) fn frame(&self, k: &Track) -> EarthFrame {
         let r = self.radius_m;
         // enu() inlined: each sine and cosine once.
         let (sl, cl) = k.lat.sin_cos();
@@ -105,32 +113,57 @@ impl Earth {
             + e * (cl * k.lon_dd))
             * r;
         let w = Vector3::new(0.0, 0.0, self.omega_rad_s);
-        let (sw, cw) = (self.omega_rad_s * k.t).sin_cos();
+        let centripetal = w.cross(&w.cross(&p_e));
+        EarthFrame {
+            enu: Matrix3::from_columns(&[e, n, u]),
+            p_e,
+            gravity: -u * self.g_m_s2 + centripetal,
+            velocity: w.cross(&p_e) + pd_e,
+            acceleration: centripetal + w.cross(&pd_e) * 2.0 + pdd_e,
+            up_rate: w.cross(&u) + n * k.lat_d + e * (cl * k.lon_d),
+            // Level frame relative to the Earth turns at ℓ̇ about the pole and −λ̇ about East:
+            // ω_L = Ω + ℓ̇·ẑ − λ̇·e; d/dt in the world adds Ω × (·), and ė = −(cos ℓ, sin ℓ, 0)·ℓ̇.
+            omega: w + Vector3::z() * k.lon_d - e * k.lat_d,
+            omega_dot: w.cross(&(Vector3::z() * k.lon_d - e * k.lat_d)) + Vector3::z() * k.lon_dd
+                - e * k.lat_dd
+                + Vector3::new(co, so, 0.0) * (k.lat_d * k.lon_d),
+        }
+    }
+
+    /// The level frame in the world at `t`: `f` turned by the Earth's rotation Ω·t.
+    pub(super) fn turned(&self, t: f64, f: &EarthFrame) -> Level {
+        let (sw, cw) = (self.omega_rad_s * t).sin_cos();
         let rot = Matrix3::new(cw, -sw, 0.0, sw, cw, 0.0, 0.0, 0.0, 1.0);
         // Earth frame → world now: the start's frame after the Earth's turn Ω·t.
         let m = self.m0 * rot;
-        let to_world = |v: Vector3<f64>| m * v;
-        let p0_e = self.p0_e;
-        let centripetal = w.cross(&w.cross(&p_e));
-        let r_level = Rotation3::from_matrix_unchecked(m * Matrix3::from_columns(&[e, n, u]));
         Level {
-            r_level,
-            gravity_m_s2: to_world(-u * self.g_m_s2 + centripetal),
+            r_level: Rotation3::from_matrix_unchecked(m * f.enu),
+            gravity_m_s2: m * f.gravity,
             // Difference taken in the Earth frame (rotated) to keep it small and exact at t = 0.
-            position_m: self.m0 * (rot * p_e - p0_e),
-            velocity_m_s: to_world(w.cross(&p_e) + pd_e),
-            acceleration_m_s2: to_world(centripetal + w.cross(&pd_e) * 2.0 + pdd_e),
-            up_rate: to_world(w.cross(&u) + n * k.lat_d + e * (cl * k.lon_d)),
-            // Level frame relative to the Earth turns at ℓ̇ about the pole and −λ̇ about East:
-            // ω_L = Ω + ℓ̇·ẑ − λ̇·e; d/dt in the world adds Ω × (·), and ė = −(cos ℓ, sin ℓ, 0)·ℓ̇.
-            omega_rad_s: to_world(w + Vector3::z() * k.lon_d - e * k.lat_d),
-            omega_dot_rad_s2: to_world(
-                w.cross(&(Vector3::z() * k.lon_d - e * k.lat_d)) + Vector3::z() * k.lon_dd
-                    - e * k.lat_dd
-                    + Vector3::new(co, so, 0.0) * (k.lat_d * k.lon_d),
-            ),
+            position_m: self.m0 * (rot * f.p_e - self.p0_e),
+            velocity_m_s: m * f.velocity,
+            acceleration_m_s2: m * f.acceleration,
+            up_rate: m * f.up_rate,
+            omega_rad_s: m * f.omega,
+            omega_dot_rad_s2: m * f.omega_dot,
         }
     }
+}
+
+/// The level frame at a point of the track in the Earth's frame (what [`Earth::turned`] turns
+/// into the world): its axes, the point, and the vectors of [`Level`] before the turn.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct EarthFrame {
+    /// Columns: East, North, Up.
+    enu: Matrix3<f64>,
+    /// The point (m).
+    p_e: Vector3<f64>,
+    gravity: Vector3<f64>,
+    velocity: Vector3<f64>,
+    acceleration: Vector3<f64>,
+    up_rate: Vector3<f64>,
+    omega: Vector3<f64>,
+    omega_dot: Vector3<f64>,
 }
 
 /// Turn of the level frame about the local vertical (rad/s), the apparent drift of a DG that

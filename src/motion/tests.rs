@@ -205,3 +205,28 @@ fn coordinated_bank_aligns_the_deck_with_the_specific_force() {
         assert!(m.bank_at(t).0 > 0.017, "bank {}", m.bank_at(t).0);
     }
 }
+
+/// A vehicle at rest on the rotating Earth takes its level frame from the frame computed once
+/// (`DeckMotion::with_rest`): the same bits as the frame computed afresh from its track at
+/// each instant, for a heading whose cosine is negative too (the signs of the track's zero
+/// rates follow it). A path that skipped the Earth's turn or took the frame at another
+/// latitude fails at the first t > 0.
+#[test]
+fn a_vehicle_at_rest_takes_its_level_frame_once_bit_for_bit() {
+    for sets in [&["motion.heading_deg=0"][..], &["motion.heading_deg=200"][..]] {
+        let m = DeckMotion::of(&scenario("gyrocompass-settle-45N", sets));
+        assert!(m.at_rest.is_some(), "{sets:?}: the settle case's vehicle is at rest");
+        let e = m.earth.expect("the rotating Earth");
+        for t in [0.0, 0.0025, 1.3, 77.0, 3600.0] {
+            // Debug prints every bit that matters, the sign of a zero included (== does not).
+            let fresh = format!("{:?}", e.level(&m.track(t)));
+            let (joints, level) = m.joints_and_level(t);
+            assert_eq!(format!("{level:?}"), fresh, "{sets:?}: level frame at t = {t}");
+            assert_eq!(format!("{:?}", m.level(t)), fresh, "{sets:?}: level(t) at t = {t}");
+            let mut afresh = m.clone();
+            afresh.at_rest = None;
+            let want = format!("{:?}", afresh.joints_and_level(t).0);
+            assert_eq!(format!("{joints:?}"), want, "{sets:?}: joints at t = {t}");
+        }
+    }
+}
