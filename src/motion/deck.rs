@@ -222,6 +222,14 @@ impl DeckMotion {
 
     /// Heading ψ, ψ̇, ψ̈ at `t` (rad, rad/s, rad/s²).
     #[inline]
+    /// (sin, cos) of the heading ψ that [`DeckMotion::heading_at`] gave: taken once when the
+    /// heading is constant (ψ is then `heading_rad`, bit for bit).
+    #[inline]
+    fn heading_sin_cos_of(&self, psi: f64) -> (f64, f64) {
+        let constant = self.received.is_none() && self.turn.is_none() && self.heading.is_none();
+        if constant { self.heading_sin_cos } else { psi.sin_cos() }
+    }
+
     pub fn heading_at(&self, t: f64) -> (f64, f64, f64) {
         if let Some(r) = &self.received {
             return r.at(t).map_or((0.0, 0.0, 0.0), |m| m.heading);
@@ -337,7 +345,7 @@ impl DeckMotion {
             s.qdd[EAST + k] = a[k];
         }
         let (psi, psid, psidd) = self.heading_at(t);
-        let sc_rel = SinCos::of(&[psi, th, ph]);
+        let sc_rel = SinCos { sc: [self.heading_sin_cos_of(psi), th.sin_cos(), ph.sin_cos()] };
         let (w_rel, wd_rel) = chain_rates_sc(&sc_rel, &[psid, thd, phd], &[psidd, thdd, phdd]);
         let r_rel = deck_rotation_sc(&sc_rel);
         let r = level.r_level * r_rel;
