@@ -220,8 +220,6 @@ impl DeckMotion {
         self.heading_sin_cos
     }
 
-    /// Heading ψ, ψ̇, ψ̈ at `t` (rad, rad/s, rad/s²).
-    #[inline]
     /// (sin, cos) of the heading ψ that [`DeckMotion::heading_at`] gave: taken once when the
     /// heading is constant (ψ is then `heading_rad`, bit for bit).
     #[inline]
@@ -230,6 +228,8 @@ impl DeckMotion {
         if constant { self.heading_sin_cos } else { psi.sin_cos() }
     }
 
+    /// Heading ψ, ψ̇, ψ̈ at `t` (rad, rad/s, rad/s²).
+    #[inline]
     pub fn heading_at(&self, t: f64) -> (f64, f64, f64) {
         if let Some(r) = &self.received {
             return r.at(t).map_or((0.0, 0.0, 0.0), |m| m.heading);

@@ -86,6 +86,8 @@ pub struct Rig {
     sensor: Sensor,
     /// The reading held over each step (mid-step extrapolation).
     hold: MidStepHold,
+    /// The ideal sensor's reading an observation took, for the step that starts there.
+    ahead: ReadingAhead,
     controller: DigitalController,
     /// The slip-type spin motor, when the scenario has one (else the model's servo).
     spin_motor: Option<InductionMotor>,
@@ -235,6 +237,7 @@ pub fn set_up_with(inputs: Resolved, opts: &RunOptions, engine: Engine) -> Resul
         plant,
         sensor,
         hold: MidStepHold::default(),
+        ahead: ReadingAhead::default(),
         controller,
         spin_motor: InductionMotor::from_scenario(&scenario.plant.gyro, plant_rotor_speed),
         observer,
@@ -367,6 +370,8 @@ pub fn motion_point(rig: &mut Rig, t_now_s: f64, t_next_s: f64) -> Result<(), St
         return Ok(());
     };
     crate::motion::feed::point(feed.as_mut(), &mut rig.motion, t_now_s, t_next_s)?;
+    // The received motion may now run differently through t_now: read the deck afresh.
+    rig.ahead = ReadingAhead::default();
     rig.fed_at_step = Some(rig.steps);
     Ok(())
 }
@@ -454,8 +459,14 @@ fn sample_control(rig: &mut Rig, t: f64, dt: f64, mid: &DeckState) {
     let s = if rig.plant.engine.stale_sensor {
         rig.sensor.stale_reading(&rig.plant)
     } else {
-        let (now, gravity) = rig.motion.joints_and_gravity(t);
-        rig.hold.hold(rig.sensor.read(&rig.plant, &now, &gravity))
+        let raw = match rig.ahead.take(t, rig.plant.data.qpos()) {
+            Some(reading) => reading,
+            None => {
+                let (now, gravity) = rig.motion.joints_and_gravity(t);
+                rig.sensor.read(&rig.plant, &now, &gravity)
+            }
+        };
+        rig.hold.hold(raw)
     };
     if rig.controller.wants_state() && rig.controller.due(t, dt) {
         let state = law_state(rig, t);
@@ -507,6 +518,35 @@ fn drive(rig: &mut Rig, mid: &DeckState, gravity: &nalgebra::Vector3<f64>, dt: f
     rig.plant.drive_deck(mid, 0.5 * dt);
 }
 
+/// The ideal sensor's reading at an observation, `tilt_above_normal_plane` of the spin axis
+/// from the joint angles and the specific force of the deck's state then: exactly what the
+/// sensor reads at the start of the next step, for the same time and joint angles. That step
+/// takes it instead of reading again (the deck's state, the spin axis and the specific force:
+/// about 2 000 instructions an observation); a different time or any change of `qpos` in
+/// between (a reset, a state set from outside) reads afresh, as does a motion received after
+/// the observation.
+#[derive(Debug, Default)]
+struct ReadingAhead {
+    /// (t (s), the reading (rad)), with the joint positions it was read at.
+    at: Option<(f64, f64)>,
+    qpos: Vec<f64>,
+}
+
+impl ReadingAhead {
+    fn keep(&mut self, t_s: f64, qpos: &[f64], reading_rad: f64) {
+        self.qpos.clear();
+        self.qpos.extend_from_slice(qpos);
+        self.at = Some((t_s, reading_rad));
+    }
+
+    /// The reading kept for `t_s` at these joint positions (bit for bit), once.
+    fn take(&mut self, t_s: f64, qpos: &[f64]) -> Option<f64> {
+        let (t, reading) = self.at.take()?;
+        let same = t == t_s && self.qpos.iter().zip(qpos).all(|(a, b)| a.to_bits() == b.to_bits());
+        same.then_some(reading)
+    }
+}
+
 /// At the observation rate: health check, observation, deck tracking, the sample kept and
 /// recorded, the tilt bound and the interrupt flag. Returns why the run stops, if it does.
 fn observe_sample(rig: &mut Rig) -> Result<Option<Stop>, RigError> {
@@ -534,6 +574,9 @@ fn observe_sample(rig: &mut Rig) -> Result<Option<Stop>, RigError> {
         &rig.controller,
     );
     o.t_s = t_now;
+    if rig.sensor.kind == SensorKind::Ideal {
+        rig.ahead.keep(t_now, rig.plant.data.qpos(), o.ideal_rad);
+    }
     o.true_speed_m_s = rig.motion.north_speed_m_s(t_now);
     let got = rig.plant.deck_q();
     for (k, (w, g)) in want.q.iter().zip(got.iter()).enumerate().take(N_DECK) {
@@ -852,4 +895,45 @@ fn observe(
     o.integral_rad_s = controller.law().integral_rad_s().unwrap_or(0.0);
     o.velocity_estimate_m_s = controller.law().velocity_estimate_m_s().unwrap_or(f64::NAN);
     o
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The paper's positional case with its ideal sensor, set up for a short run.
+    fn rig() -> Rig {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("scenarios/paper-positional-phase0.toml");
+        let sets = ["sim.duration_s=2".to_string(), "sim.settle_s=1".to_string()];
+        let s = Scenario::load(&path, &sets).unwrap();
+        let rig = set_up(&s, &RunOptions::default()).unwrap();
+        assert_eq!(rig.sensor.kind, SensorKind::Ideal);
+        rig
+    }
+
+    /// The reading an observation keeps is the one the sensor reads afresh at the start of the
+    /// next step, bit for bit; the step takes it once, and a change of the joint positions in
+    /// between (one ulp of one joint) makes it read afresh.
+    #[test]
+    fn the_reading_taken_ahead_is_the_reading_read_afresh() {
+        let mut rig = rig();
+        while !(rig.steps > 0 && rig.steps.is_multiple_of(rig.obs_every)) {
+            step(&mut rig).unwrap();
+        }
+        let t = rig.steps as f64 * rig.dt_s;
+        let (now, gravity) = rig.motion.joints_and_gravity(t);
+        let fresh = rig.sensor.read(&rig.plant, &now, &gravity);
+        let q = rig.plant.data.qpos().to_vec();
+        let kept = rig.ahead.take(t, &q).expect("the observation kept its reading");
+        assert_eq!(kept.to_bits(), fresh.to_bits());
+        assert!(rig.ahead.take(t, &q).is_none(), "taken once");
+        rig.ahead.keep(t, &q, kept);
+        let mut moved = q.clone();
+        moved[rig.plant.ids.outer_qpos] =
+            f64::from_bits(moved[rig.plant.ids.outer_qpos].to_bits() + 1);
+        assert!(rig.ahead.take(t, &moved).is_none(), "joint moved: read afresh");
+        rig.ahead.keep(t, &q, kept);
+        assert!(rig.ahead.take(t + rig.dt_s, &q).is_none(), "another time: read afresh");
+    }
 }
