@@ -12,16 +12,18 @@
 //!                report · html · junit · write · cli — test programmes with limits, and reports
 //!  tools/        sweep/ (value · row · stats · spec · points · resume · csv · plots) · runs ·
 //!                pool   commands built on whole runs of any instrument
-//!  outside/      serve · pack · fmi_vector   a law from outside the rig (`rig serve`, `rig fmu`)
-//!                for any instrument: its own dialect (Instrument::dialect) or its interface's
+//!  outside/      serve · pack · fmi_vector · fmu_vector_run   a law from outside the rig (`rig
+//!                serve`, `rig fmu` and the run behind an FMU) for any instrument: its own
+//!                dialect (Instrument::dialect) or its interface's
 //!  instruments/  the registry (ALL, register, checked, run) · directional_gyro/ · gyrocompass/
 //!                one folder per instrument: its model contract, plant, pipeline, closed forms,
 //!                simplified model, summary, recording, plots, comparison, sweep columns, bench
 //!  instrument/   the contract every instrument implements: the Instrument trait · part (its
 //!                names, words and columns) · options (run options, laws, samples) · summary
 //!                (the shared head) · controller (its interface) · report · bench · runner (the
-//!                deck-drive loop an instrument steps its plant with) · dialect (its own frames
-//!                and FMU variables for a law from outside, if it has them)
+//!                deck-drive loop an instrument steps its plant with) · dialect (its own frames,
+//!                FMU variables and FMU run for a law from outside, if it has them) · fmu_run
+//!                (what the FMU library needs of the run behind an instance)
 //!  transport/    wire (the lock-step frames' codec) · link · realtime · lockstep (the exchange)
 //!                · fmi (what every FMU's description shares): no instrument's frames
 //!  output/       blueprint (layout parts) · rerun (the transport) · scene · scene_log · plot ·

@@ -11,13 +11,12 @@ fn repo(path: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(path)
 }
 
-/// Where the FMU library and the Python law binding reach into the directional gyro, and why:
-/// the FMU library steps the gyro's pipeline itself in the gyro's own dialect (its FMU
-/// variables), chosen by `Instrument::dialect`, and the Python binding speaks the gyro's
-/// correction law; every other instrument goes through its controller interface. Nothing here
-/// branches on an instrument's name. (`rig serve` and `rig fmu`, `src/outside/`, reach no
+/// Where the Python law binding reaches into the directional gyro, and why: it speaks the
+/// gyro's correction law; every other instrument goes through its controller interface.
+/// Nothing here branches on an instrument's name. (`rig serve` and `rig fmu`, `src/outside/`,
+/// and the FMU library, `fmu/src/`, which reaches an instance's run through `FmuRun`, reach no
 /// instrument at all: [`the_front_ends_from_outside_know_no_instrument`].)
-const SPEAKS_THE_GYRO_INTERFACE: &[&str] = &["fmu/src/", "python/src/law.rs"];
+const SPEAKS_THE_GYRO_INTERFACE: &[&str] = &["python/src/law.rs"];
 
 /// The names that say which instrument: each registered instrument's name, its module's
 /// spelling, and its table's name.
@@ -125,9 +124,8 @@ mod tests { const N: &str = "gyrocompass"; }
 }
 
 /// Outside the instruments' own folders, no shipped code branches on the instrument or reaches
-/// into one (the registry's own file declares them and lists them, one line each; the
-/// outside-controller transports speak the directional gyro's interface:
-/// [`SPEAKS_THE_GYRO_INTERFACE`]).
+/// into one (the registry's own file declares them and lists them, one line each; the Python
+/// law binding speaks the directional gyro's interface: [`SPEAKS_THE_GYRO_INTERFACE`]).
 #[test]
 fn no_branch_on_the_instrument_outside_its_folder() {
     let names = identities();
@@ -212,14 +210,14 @@ use crate::instruments::directional_gyro::physics::correction;
     assert!(found.is_empty(), "{found:?}");
 }
 
-/// `rig serve` and `rig fmu` (`src/outside/`) and the transport under them (`src/transport/`)
-/// name no instrument's folder and compare no interface's name: an instrument's own dialect
-/// is reached through `Instrument::dialect` only.
+/// `rig serve` and `rig fmu` (`src/outside/`), the transport under them (`src/transport/`) and
+/// the FMU library (`fmu/src/`) name no instrument's folder and compare no interface's name:
+/// an instrument's own dialect is reached through `Instrument::dialect` only.
 #[test]
 fn the_front_ends_from_outside_know_no_instrument() {
     let names = identities();
     let mut scanned = Vec::new();
-    for dir in ["src/outside", "src/transport"] {
+    for dir in ["src/outside", "src/transport", "fmu/src"] {
         files(&repo(dir), "rs", &mut scanned);
     }
     assert!(scanned.len() >= 8, "only {} files scanned", scanned.len());

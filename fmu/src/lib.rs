@@ -1,22 +1,16 @@
 //! The gyro-rig as an FMI 2.0 co-simulation FMU (docs/fmu.md): the C functions an FMI importer
 //! calls, over the rig's own stepping interface.
 //!
-//! The directional gyro's FMU — the one instrument with a dialect of its own
-//! (`Instrument::dialect`), its variables those of
-//! `gyro_rig::instruments::directional_gyro::outside::fmu_ports` — steps the gyro's pipeline
-//! itself. One instance is one run: `fmi2ExitInitializationMode` builds the scenario (the FMU's
-//! `resources/scenario.toml` with the parameters that were set) and sets the run up through
-//! the rig's pipeline with `InputLaw` as the correction law — so the torques the master sets
-//! meet the same digital layer (`correction.sample_hz`, `correction.max_torque_n_m`) and sensor
-//! chain as a built-in law's. `fmi2DoStep(t, h)` takes whole rig steps to the one nearest the
-//! target time `t + h` (its `clock` module, [`gyro_rig::instruments::directional_gyro::pipeline::step`]), then takes the coming
-//! control instant's sample ahead so that the outputs show the reading the law gets next.
-//! Chosen over running the pipeline on a worker thread: one thread, no hand-over per step, and
-//! a communication step that need not be a multiple of the control period.
-//!
-//! Every other instrument's FMU — its law a vector law over its controller interface — runs
-//! the instrument's own pipeline on a worker thread that meets `fmi2DoStep` at each
-//! communication point (its `vector` module): that pipeline owns its loop.
+//! One instance is one run, behind the instrument-agnostic `FmuRun`
+//! (`gyro_rig::instrument::fmu_run`) that `fmi2Instantiate` gets for the scenario's instrument
+//! (`gyro_rig::outside::fmu_vector_run::fmu_run`): an instrument's own when it has a dialect
+//! (`Instrument::dialect`), the vector run over its controller interface otherwise. This
+//! library keeps the instance's phase, its logging, the parameters, the motion inputs as the
+//! master set them, and the master's clock against the rig's steps (its `clock` module):
+//! `fmi2ExitInitializationMode` builds the scenario (the FMU's `resources/scenario.toml` with
+//! the parameters that were set) and sets the run up; `fmi2DoStep(t, h)` takes the run to the
+//! rig step nearest the target time `t + h`; FMU states (its `state` module) are the run's
+//! when it has them.
 //!
 //! Nothing is written to stdout; errors go through the master's logger.
 
@@ -24,24 +18,14 @@
 
 mod clock;
 mod state;
-mod vector;
 
-use gyro_rig::config::scenario::{InputsAt, MotionSource, Scenario};
-use gyro_rig::instruments::directional_gyro::outside::fmu_ports::{
-    INNER_TORQUE_VR, OUTER_TORQUE_VR, PORTS,
-};
-use gyro_rig::instruments::directional_gyro::physics::correction::WithLaw;
-use gyro_rig::instruments::directional_gyro::physics::correction::{
-    CorrectionLaw, LawInput, Torques,
-};
-use gyro_rig::instruments::directional_gyro::pipeline::{self, Rig, RunOptions, View};
-use gyro_rig::motion::feed::{MotionFeed, MotionInputs};
-use gyro_rig::motion::received::{MotionSample, N_INPUTS};
-use gyro_rig::outside::fmi_vector;
+use gyro_rig::config::scenario::{MotionSource, Scenario};
+use gyro_rig::instrument::fmu_run::{FmuRun, MotionValues};
+use gyro_rig::motion::received::N_INPUTS;
+use gyro_rig::outside::fmu_vector_run::fmu_run;
 use gyro_rig::transport::fmi::{self, Parameter, Value};
 use std::ffi::{CStr, CString, c_char, c_int, c_uint, c_void};
 use std::path::PathBuf;
-use std::sync::{Arc, Mutex};
 
 type Status = c_int;
 const OK: Status = 0;
@@ -61,43 +45,6 @@ pub struct CallbackFunctions {
     component_environment: *mut c_void,
 }
 
-/// The ship's motion the master set (`motion.source = "inputs"`), taken by the rig at each
-/// `fmi2DoStep` as the state at the step's end or start (`motion.inputs_at`).
-struct InputMotion {
-    values: Arc<Mutex<[f64; N_INPUTS]>>,
-    instance: String,
-}
-
-impl MotionFeed for InputMotion {
-    fn sample(&mut self, t_s: f64) -> Result<MotionSample, String> {
-        Ok(MotionSample { t_s, values: *self.values.lock().unwrap_or_else(|e| e.into_inner()) })
-    }
-    fn name(&self) -> String {
-        format!("FMI 2.0 master (FMU instance \"{}\"): the motion_* input variables", self.instance)
-    }
-}
-
-/// The torques the master set, read by the rig's digital layer at its control instants.
-struct InputLaw {
-    inputs: Arc<Mutex<Torques>>,
-    instance: String,
-}
-
-impl CorrectionLaw for InputLaw {
-    fn name(&self) -> &str {
-        "fmu-input"
-    }
-    fn torques(&mut self, _: &LawInput) -> Torques {
-        *self.inputs.lock().unwrap_or_else(|e| e.into_inner())
-    }
-    fn wants_state(&self) -> bool {
-        true
-    }
-    fn provenance(&self) -> Option<String> {
-        Some(format!("FMI 2.0 co-simulation master (FMU instance \"{}\")", self.instance))
-    }
-}
-
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) enum Phase {
     Instantiated,
@@ -106,39 +53,17 @@ pub(crate) enum Phase {
     Terminated,
 }
 
-pub(crate) struct Instance {
-    /// The run (it owns its resolved inputs), from `fmi2ExitInitializationMode` to reset.
-    rig: Option<Rig>,
+/// An instance's messages to the master's logger.
+pub(crate) struct Logging {
     name: CString,
     logger: Option<Logger>,
     env: *mut c_void,
-    logging_on: bool,
-    resources: PathBuf,
-    params: Vec<Parameter>,
-    values: Vec<Value>,
-    stop_time_s: Option<f64>,
-    inputs: Arc<Mutex<Torques>>,
-    /// The motion inputs as the master set them, whether the scenario takes them, and their
-    /// values when the run was set up (its first sample).
-    motion: Arc<Mutex<[f64; N_INPUTS]>>,
-    takes_motion: bool,
-    motion_at_start: [f64; N_INPUTS],
-    phase: Phase,
-    view: View,
-    n_steps: u64,
-    timestep_s: f64,
-    /// Drift (deg/h) and tilt amplitude (deg) once the run is complete.
-    estimates: Option<(f64, f64)>,
-    /// The run's communication steps so far: rig steps and the inputs they were taken with
-    /// (an FMU state is these, replayed: [`state`]).
-    history: Vec<(u64, Torques, [f64; N_INPUTS])>,
-    /// An instrument other than the directional gyro: its run on a worker thread.
-    vector: Option<vector::Vector>,
+    on: bool,
 }
 
-impl Instance {
+impl Logging {
     fn log(&self, status: Status, category: &str, msg: &str) {
-        if status == OK && !self.logging_on {
+        if status == OK && !self.on {
             return;
         }
         let Some(logger) = self.logger else { return };
@@ -150,9 +75,42 @@ impl Instance {
         unsafe { logger(self.env, self.name.as_ptr(), status, cat.as_ptr(), text.as_ptr()) };
     }
 
+    /// An OK message of the run (`logAll`).
+    fn info(&self, msg: &str) {
+        self.log(OK, "logAll", msg);
+    }
+
     fn error(&self, msg: &str) -> Status {
         self.log(ERROR, "logStatusError", msg);
         ERROR
+    }
+}
+
+pub(crate) struct Instance {
+    /// The run: set up from `fmi2ExitInitializationMode` to reset.
+    run: Box<dyn FmuRun>,
+    logging: Logging,
+    resources: PathBuf,
+    params: Vec<Parameter>,
+    values: Vec<Value>,
+    stop_time_s: Option<f64>,
+    /// The motion inputs as the master set them, whether the scenario takes them, and their
+    /// values when the run was set up (its first sample).
+    motion: MotionValues,
+    takes_motion: bool,
+    motion_at_start: MotionValues,
+    phase: Phase,
+    n_steps: u64,
+    timestep_s: f64,
+}
+
+impl Instance {
+    fn log(&self, status: Status, category: &str, msg: &str) {
+        self.logging.log(status, category, msg);
+    }
+
+    fn error(&self, msg: &str) -> Status {
+        self.logging.error(msg)
     }
 
     fn parameter(&self, vr: c_uint) -> Option<usize> {
@@ -163,7 +121,7 @@ impl Instance {
 
     /// Whether the run is set up.
     fn set_up(&self) -> bool {
-        self.rig.is_some() || self.vector.as_ref().is_some_and(|v| v.worker.is_some())
+        self.run.is_set_up()
     }
 
     /// The scenario of the run: the FMU's with the parameters that were set.
@@ -190,48 +148,13 @@ impl Instance {
             return Ok(());
         }
         let s = self.scenario()?;
-        let instance = self.name.to_string_lossy().into_owned();
-        if let Some(v) = self.vector.as_mut() {
-            let motion = *self.motion.lock().unwrap_or_else(|e| e.into_inner());
-            self.timestep_s = s.sim.timestep_s;
-            self.n_steps = (s.sim.duration_s / s.sim.timestep_s).round() as u64;
-            self.motion_at_start = motion;
-            let w = vector::Worker::start(s, v.iface, v.fields, v.takes, motion, instance)?;
-            v.worker = Some(w);
-            return Ok(());
-        }
-        let inputs = self.inputs.clone();
-        let (motion, name) = (self.motion.clone(), instance.clone());
-        let mut opts = RunOptions::default()
-            .with_law(move || InputLaw { inputs: inputs.clone(), instance: instance.clone() });
-        if self.takes_motion {
-            opts.motion = Some(MotionInputs {
-                feed: Arc::new(move || {
-                    Box::new(InputMotion { values: motion.clone(), instance: name.clone() })
-                        as Box<dyn MotionFeed>
-                }),
-                each_control_instant: false,
-            });
-            self.motion_at_start = *self.motion.lock().unwrap_or_else(|e| e.into_inner());
-        }
-        let mut rig = pipeline::set_up(&s, &opts).map_err(|e| e.to_string())?;
-        self.timestep_s = s.sim.timestep_s;
-        self.n_steps = (s.sim.duration_s / s.sim.timestep_s).round() as u64;
-        pipeline::sample_ahead(&mut rig);
-        self.view = pipeline::view(&rig);
-        self.rig = Some(rig);
-        self.history.clear();
+        let (dt, n_steps) = (s.sim.timestep_s, (s.sim.duration_s / s.sim.timestep_s).round());
+        let instance = self.logging.name.to_string_lossy().into_owned();
+        self.run.set_up(s, self.motion, &instance)?;
+        self.timestep_s = dt;
+        self.n_steps = n_steps as u64;
+        self.motion_at_start = self.motion;
         Ok(())
-    }
-
-    fn stop(&mut self) {
-        if let Some(v) = self.vector.as_mut() {
-            v.worker = None;
-        }
-        self.rig = None;
-        self.estimates = None;
-        self.view = View::default();
-        self.history.clear();
     }
 
     fn do_step(&mut self, current: f64, h: f64) -> Status {
@@ -240,165 +163,34 @@ impl Instance {
                 "fmi2DoStep outside the stepping phase (call fmi2ExitInitializationMode first)",
             );
         }
-        if self.vector.is_some() {
-            return self.vector_step(current, h);
-        }
-        let done = (self.view.t_s / self.timestep_s).round() as u64;
+        let done = self.run.steps();
         match clock::steps_to(current, h, done, self.timestep_s, self.n_steps) {
             Ok(k) => self.advance(k),
             Err(why) => self.error(&why),
         }
     }
 
-    /// `fmi2DoStep` of an instrument whose run is on its worker thread: the step to the rig
-    /// step nearest `current + h`, with the actuations and the motion as the master set them.
-    fn vector_step(&mut self, current: f64, h: f64) -> Status {
-        let motion = *self.motion.lock().unwrap_or_else(|e| e.into_inner());
-        let (dt, n) = (self.timestep_s, self.n_steps);
-        let done = self.vector.as_ref().map_or(0, |v| v.steps());
-        let k = match clock::steps_to(current, h, done, dt, n) {
-            Ok(k) => k,
-            Err(why) => return self.error(&why),
-        };
-        let late = self.takes_motion
-            && k > 1
-            && self.scenario().is_ok_and(|s| s.motion.inputs_at == InputsAt::Start);
-        if late {
-            return self.error(&format!(
-                "fmi2DoStep of {k} rig steps with motion.inputs_at = \"start\": the deck follows the received motion one rig step late, so a communication step longer than one step (sim.timestep_s = {dt} s) would need the ship's motion past its last sample"
-            ));
-        }
-        let Some(v) = self.vector.as_mut() else { return ERROR };
-        let result = match v.worker.as_mut() {
-            Some(w) => w.step(done + k, &v.actuations, motion),
-            None => Err("no run set up".into()),
-        };
-        let complete = v.complete();
-        match result {
-            Err(why) => self.error(&format!("fmi2DoStep: {why}")),
-            Ok(()) => {
-                if complete {
-                    self.log(OK, "logAll", "run complete: its summary fields are set");
-                }
-                OK
-            }
-        }
-    }
-
-    /// `k` rig steps with the inputs as they are, the coming sample taken ahead, the outputs
-    /// and, at the run's end, the estimates.
+    /// `k` rig steps with the inputs as they are.
     fn advance(&mut self, k: u64) -> Status {
-        let inputs = *self.inputs.lock().unwrap_or_else(|e| e.into_inner());
-        let motion = *self.motion.lock().unwrap_or_else(|e| e.into_inner());
-        let Some(rig) = self.rig.as_mut() else { return self.error("no run set up") };
-        // The ship's motion over this communication step, from the rig's steps (not the
-        // master's rounded times).
-        let dt = self.timestep_s;
-        let done = (self.view.t_s / dt).round() as u64;
-        if let Err(why) = pipeline::motion_point(rig, done as f64 * dt, (done + k) as f64 * dt) {
-            return self.error(&format!("fmi2DoStep: the motion inputs: {why}"));
+        let logging = &self.logging;
+        match self.run.advance(k, self.motion, &|m| logging.info(m)) {
+            Ok(()) => OK,
+            Err(why) => self.error(&why),
         }
-        self.history.push((k, inputs, motion));
-        for _ in 0..k {
-            match pipeline::step(rig) {
-                Ok(false) => {}
-                Ok(true) => break,
-                Err(e) => return self.error(&e.to_string()),
-            }
-        }
-        pipeline::sample_ahead(rig);
-        self.view = pipeline::view(rig);
-        if let Some(why) = pipeline::stop_reason(rig) {
-            return self.error(&format!("the run ended early: {why}"));
-        }
-        if self.view.over && self.estimates.is_none() {
-            let est = pipeline::estimate(rig);
-            let sum = pipeline::summarise(rig, est.as_ref());
-            self.estimates = Some((
-                sum.drift_deg_per_h.unwrap_or(f64::NAN),
-                sum.tilt_amplitude_deg.unwrap_or(f64::NAN),
-            ));
-            self.log(OK, "logAll", &format!("run complete: drift {:?} deg/h", sum.drift_deg_per_h));
-        }
-        OK
     }
 
     fn real(&self, vr: c_uint) -> Option<f64> {
-        if let Some(x) = self.vector.as_ref().and_then(|v| v.real(vr)) {
-            return Some(x);
-        }
-        if self.vector.is_some() {
-            return self.input_or_parameter(vr);
-        }
-        let v = &self.view;
-        let s = &v.state;
-        let inputs = *self.inputs.lock().unwrap_or_else(|e| e.into_inner());
-        let (yaw, pitch, roll) =
-            (gyro_rig::motion::YAW, gyro_rig::motion::PITCH, gyro_rig::motion::ROLL);
-        let p = s.vehicle_velocity_m_s;
-        Some(match vr {
-            0 => inputs.outer_n_m,
-            1 => inputs.inner_n_m,
-            2 => v.reading_rad,
-            3 => v.raw_rad,
-            4 => s.alpha_rad,
-            5 => s.beta_rad,
-            6 => v.h_n_m_s,
-            7 => s.outer_rad,
-            8 => s.inner_rad,
-            9 => s.pendulum_rad,
-            10 => s.spin_rate_rad_s,
-            11 => v.deck_q[yaw],
-            12 => v.deck_q[pitch],
-            13 => v.deck_q[roll],
-            14 => v.deck_qd[yaw],
-            15 => v.deck_qd[pitch],
-            16 => v.deck_qd[roll],
-            17 => s.vehicle_position_m[0],
-            18 => s.vehicle_position_m[1],
-            19 => s.vehicle_position_m[2],
-            20 => (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt(),
-            21 => self.estimates.map_or(0.0, |e| e.0),
-            22 => self.estimates.map_or(0.0, |e| e.1),
-            _ => return self.input_or_parameter(vr),
-        })
+        self.run.real(vr).or_else(|| self.input_or_parameter(vr))
     }
 
     /// A motion input (when the scenario takes them) or a Real parameter at `vr`.
     fn input_or_parameter(&self, vr: c_uint) -> Option<f64> {
         if let Some(k) = fmi::motion_input(vr).filter(|_| self.takes_motion) {
-            return Some(self.motion.lock().unwrap_or_else(|e| e.into_inner())[k]);
+            return Some(self.motion[k]);
         }
         match self.parameter(vr).map(|i| self.values[i]) {
             Some(Value::Real(x)) => Some(x),
             _ => None,
-        }
-    }
-
-    /// Whether reading `vr` needs the run set up (an output).
-    fn is_output(&self, vr: c_uint) -> bool {
-        match &self.vector {
-            Some(v) => matches!(
-                v.port(vr),
-                Some(fmi_vector::Port::Observation(_) | fmi_vector::Port::Summary(_))
-            ),
-            None => (2..=22).contains(&vr),
-        }
-    }
-
-    /// Simulated time now (s).
-    fn t_s(&self) -> f64 {
-        match &self.vector {
-            Some(v) => v.steps() as f64 * self.timestep_s,
-            None => self.view.t_s,
-        }
-    }
-
-    /// Whether the run has reached its end.
-    fn over(&self) -> bool {
-        match &self.vector {
-            Some(v) => v.complete(),
-            None => self.view.over,
         }
     }
 }
@@ -479,77 +271,57 @@ pub unsafe extern "C" fn fmi2Instantiate(
         // SAFETY: the master's arguments, as FMI 2.0 defines them.
         let (name, guid, location) = unsafe { (cstr(name), cstr(guid), cstr(resource_location)) };
         let f = unsafe { functions.as_ref() };
-        let mut i = Box::new(Instance {
-            rig: None,
+        let logging = Logging {
             name: CString::new(name.replace('\0', " ")).unwrap_or_default(),
             logger: f.and_then(|f| f.logger),
             env: f.map_or(std::ptr::null_mut(), |f| f.component_environment),
-            logging_on: logging_on != 0,
-            resources: PathBuf::new(),
-            params: Vec::new(),
-            values: Vec::new(),
-            stop_time_s: None,
-            inputs: Arc::new(Mutex::new(Torques::default())),
-            motion: Arc::new(Mutex::new([0.0; N_INPUTS])),
-            takes_motion: false,
-            motion_at_start: [0.0; N_INPUTS],
-            phase: Phase::Instantiated,
-            view: View::default(),
-            n_steps: 0,
-            timestep_s: 0.0,
-            estimates: None,
-            history: Vec::new(),
-            vector: None,
-        });
+            on: logging_on != 0,
+        };
         if fmu_type != 1 {
-            i.error("this FMU is for co-simulation only (fmuType fmi2CoSimulation)");
+            logging.error("this FMU is for co-simulation only (fmuType fmi2CoSimulation)");
             return std::ptr::null_mut();
         }
         let Some(dir) = path_of_uri(&location) else {
-            i.error(&format!("fmuResourceLocation {location:?} is not a file:// URI"));
+            logging.error(&format!("fmuResourceLocation {location:?} is not a file:// URI"));
             return std::ptr::null_mut();
         };
         let packed = std::fs::read_to_string(dir.join("guid")).unwrap_or_default();
         if packed.trim() != guid {
-            i.error(&format!(
+            logging.error(&format!(
                 "GUID {guid:?} is not this FMU's ({:?}, in {})",
                 packed.trim(),
                 dir.display()
             ));
             return std::ptr::null_mut();
         }
-        match Scenario::load(&dir.join("scenario.toml"), &[]) {
-            Ok(s) => {
-                i.takes_motion = s.motion.source == MotionSource::Inputs;
-                match gyro_rig::instruments::of(&s).map(|it| (it, it.controller())) {
-                    // An instrument of its own dialect: the directional gyro's FMU below (the
-                    // only dialect this library speaks: its variables are the gyro's).
-                    Ok((it, Ok(_))) if it.dialect().is_some() => {}
-                    Ok((it, Ok(iface))) => {
-                        let takes = fmi_vector::takes(&s);
-                        i.vector = Some(vector::Vector::new(iface, it.part().fields, takes));
-                    }
-                    Ok((it, Err(why))) => {
-                        i.error(&format!(
-                            "the FMU's scenario: instrument = \"{}\" takes no law from outside: {why}",
-                            it.part().name
-                        ));
-                        return std::ptr::null_mut();
-                    }
-                    Err(e) => {
-                        i.error(&format!("the FMU's scenario: {e}"));
-                        return std::ptr::null_mut();
-                    }
-                }
-                i.params = fmi::parameters(&s);
-                i.values = i.params.iter().map(|p| p.start).collect();
-            }
+        let run = Scenario::load(&dir.join("scenario.toml"), &[])
+            .map_err(|e| e.to_string())
+            .and_then(|s| {
+                let it = gyro_rig::instruments::of(&s).map_err(|e| e.to_string())?;
+                Ok((fmu_run(it, &s)?, s))
+            });
+        let (run, s) = match run {
+            Ok(r) => r,
             Err(e) => {
-                i.error(&format!("the FMU's scenario: {e}"));
+                logging.error(&format!("the FMU's scenario: {e}"));
                 return std::ptr::null_mut();
             }
-        }
-        i.resources = dir;
+        };
+        let params = fmi::parameters(&s);
+        let i = Box::new(Instance {
+            run,
+            logging,
+            resources: dir,
+            values: params.iter().map(|p| p.start).collect(),
+            params,
+            stop_time_s: None,
+            motion: [0.0; N_INPUTS],
+            takes_motion: s.motion.source == MotionSource::Inputs,
+            motion_at_start: [0.0; N_INPUTS],
+            phase: Phase::Instantiated,
+            n_steps: 0,
+            timestep_s: 0.0,
+        });
         Box::into_raw(i) as *mut c_void
     });
     r.unwrap_or(std::ptr::null_mut())
@@ -571,7 +343,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     _cats: *const *const c_char,
 ) -> Status {
     let Some(i) = (unsafe { inst(c) }) else { return ERROR };
-    i.logging_on = on != 0;
+    i.logging.on = on != 0;
     OK
 }
 
@@ -635,14 +407,11 @@ pub unsafe extern "C" fn fmi2Terminate(c: *mut c_void) -> Status {
 pub unsafe extern "C" fn fmi2Reset(c: *mut c_void) -> Status {
     let Some(i) = (unsafe { inst(c) }) else { return ERROR };
     guard(|| {
-        i.stop();
+        i.run.stop();
         i.values = i.params.iter().map(|p| p.start).collect();
         i.stop_time_s = None;
-        *i.inputs.lock().unwrap_or_else(|e| e.into_inner()) = Torques::default();
-        if let Some(v) = i.vector.as_mut() {
-            v.actuations.iter_mut().for_each(|a| *a = 0.0);
-        }
-        *i.motion.lock().unwrap_or_else(|e| e.into_inner()) = [0.0; N_INPUTS];
+        i.run.clear_inputs();
+        i.motion = [0.0; N_INPUTS];
         i.phase = Phase::Instantiated;
         OK
     })
@@ -683,7 +452,7 @@ pub unsafe extern "C" fn fmi2GetReal(
     let Some(i) = (unsafe { inst(c) }) else { return ERROR };
     let (vr, value) = unsafe { (slice(vr, n), slice_mut(value, n)) };
     guard(|| {
-        if vr.iter().any(|&r| i.is_output(r))
+        if vr.iter().any(|&r| i.run.is_output(r))
             && let Err(s) = ready(i)
         {
             return s;
@@ -714,31 +483,13 @@ pub unsafe extern "C" fn fmi2SetReal(
         for (&r, &v) in vr.iter().zip(value) {
             if let Some(k) = fmi::motion_input(r).filter(|_| i.takes_motion) {
                 // Checked when the rig takes it (finite, in range), naming the input.
-                i.motion.lock().unwrap_or_else(|e| e.into_inner())[k] = v;
+                i.motion[k] = v;
                 continue;
             }
-            if let Some(a) = i.vector.as_mut() {
-                if let Some(fmi_vector::Port::Actuation(j)) = a.port(r) {
-                    if v.is_finite() {
-                        a.actuations[j] = v;
-                        continue;
-                    }
-                    let name = a.iface.actuations[j].name;
-                    return i.error(&format!("fmi2SetReal: {name} = {v} is not finite"));
-                }
-            } else if r == OUTER_TORQUE_VR || r == INNER_TORQUE_VR {
-                if !v.is_finite() {
-                    return i.error(&format!(
-                        "fmi2SetReal: torque {v} N.m (value reference {r}) is not finite"
-                    ));
-                }
-                let mut t = i.inputs.lock().unwrap_or_else(|e| e.into_inner());
-                if r == OUTER_TORQUE_VR {
-                    t.outer_n_m = v
-                } else {
-                    t.inner_n_m = v
-                }
-                continue;
+            match i.run.set_real(r, v) {
+                Some(Ok(())) => continue,
+                Some(Err(why)) => return i.error(&why),
+                None => {}
             }
             if let Err(s) = set_parameter(i, "fmi2SetReal", r, Value::Real(v)) {
                 return s;
@@ -813,13 +564,9 @@ pub unsafe extern "C" fn fmi2GetBoolean(
 ) -> Status {
     let Some(i) = (unsafe { inst(c) }) else { return ERROR };
     let (vr, value) = unsafe { (slice(vr, n), slice_mut(value, n)) };
-    let run_complete = match i.vector {
-        Some(_) => Some(fmi_vector::RUN_COMPLETE_VR),
-        None => PORTS.iter().find(|p| p.boolean).map(|p| p.vr),
-    };
     for (&r, v) in vr.iter().zip(value.iter_mut()) {
-        *v = if Some(r) == run_complete {
-            (i.estimates.is_some() || i.vector.as_ref().is_some_and(|v| v.complete())) as c_int
+        *v = if let Some(b) = i.run.boolean(r) {
+            b as c_int
         } else {
             match parameter_value(i, "fmi2GetBoolean", r, Value::Boolean(false)) {
                 Ok(Value::Boolean(b)) => b as c_int,
@@ -920,7 +667,7 @@ pub unsafe extern "C" fn fmi2GetRealStatus(c: *mut c_void, kind: c_int, value: *
     let Some(i) = (unsafe { inst(c) }) else { return ERROR };
     // fmi2LastSuccessfulTime = 2
     if kind == 2 && !value.is_null() {
-        unsafe { *value = i.t_s() };
+        unsafe { *value = i.run.t_s() };
         return OK;
     }
     ERROR
@@ -944,7 +691,7 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     // fmi2Terminated = 3: true once the run has reached its end.
     let Some(i) = (unsafe { inst(c) }) else { return ERROR };
     if kind == 3 && !value.is_null() {
-        unsafe { *value = i.over() as c_int };
+        unsafe { *value = i.run.over() as c_int };
         return OK;
     }
     ERROR

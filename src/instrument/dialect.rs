@@ -1,12 +1,14 @@
 //! An instrument's own dialect for a law from outside the rig: the lock-step frames and FMU
 //! variables it speaks in place of its controller interface's generic ones (the interface's
 //! hello, values and actuations over `rig serve`, docs/lockstep.md; its observations and
-//! actuations as an FMU's outputs and inputs, docs/fmu.md). `rig serve` and `rig fmu` ask
-//! [`crate::instrument::Instrument::dialect`] and speak the instrument's own when it has one,
-//! the interface's otherwise; neither knows which instrument it is.
+//! actuations as an FMU's outputs and inputs, and the run behind them, docs/fmu.md). `rig
+//! serve`, `rig fmu` and the FMU library ask [`crate::instrument::Instrument::dialect`] and
+//! speak the instrument's own when it has one, the interface's otherwise; none of them knows
+//! which instrument it is.
 
 use crate::base::error::RigError;
 use crate::config::scenario::Scenario;
+use crate::instrument::fmu_run::FmuRun;
 use crate::instrument::options::RunOptions;
 use crate::instrument::summary::RunSummary;
 use crate::transport::lockstep::{Greeting, LockStepLaw, Pacing};
@@ -32,6 +34,10 @@ pub trait Dialect: Sync {
     /// motion inputs (`crate::transport::fmi`), with the library's model identifier, the GUID
     /// and the tool that wrote it.
     fn model_description(&self, s: &Scenario, ids: FmuIds) -> String;
+
+    /// The run behind an FMU of `s` in these variables (the FMU library's, one per instance),
+    /// not yet set up: `s` is the FMU's scenario as packed, before the parameters are set.
+    fn fmu_run(&self, s: &Scenario) -> Box<dyn FmuRun>;
 
     /// The MJCF `rig fmu` packs when the scenario names no model: its built-in one, or `None`
     /// when the FMU library carries it.

@@ -2,7 +2,8 @@
 //! shared rig knows of one: the [`Instrument`] trait, what it is in names and words
 //! ([`part::Part`]), how it is run and what a run gives back ([`options`]), its summary's
 //! shared head ([`summary`]), its controller interface ([`controller`]) and its own dialect for
-//! the front ends from outside, if it has one ([`dialect`]), what its comparison and bench give
+//! the front ends from outside, if it has one ([`dialect`]), the run behind an FMU of it
+//! ([`fmu_run`]), what its comparison and bench give
 //! back ([`report`], [`mod@bench`]), and the deck-drive loop an instrument's pipeline steps its
 //! plant with ([`runner`]).
 //!
@@ -14,6 +15,7 @@
 pub mod bench;
 pub mod controller;
 pub mod dialect;
+pub mod fmu_run;
 pub mod options;
 pub mod part;
 pub mod report;

@@ -1,6 +1,6 @@
 //! The directional gyro's FMU variables (docs/fmu.md), shared by `rig fmu` (its
-//! `modelDescription.xml`, through the gyro's dialect) and the FMU library (`fmu/`, which maps
-//! value references to the rig's state): its inputs and outputs, their value references, units
+//! `modelDescription.xml`, through the gyro's dialect) and the run behind its FMU
+//! ([`super::fmu_run`], which maps value references to the rig's state): its inputs and outputs, their value references, units
 //! and descriptions; the parameters and the motion inputs are every FMU's
 //! (`crate::transport::fmi`).
 //!
