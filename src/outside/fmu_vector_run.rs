@@ -39,10 +39,10 @@ pub fn fmu_run(it: &dyn Instrument, s: &Scenario) -> Result<Box<dyn FmuRun>, Str
     })
 }
 
-/// Why an FMU of another instrument than the directional gyro has no states (its model
-/// description says canGetAndSetFMUstate="false").
-const NO_STATES: &str = "FMU states are the directional gyro's only: this instrument's run \
-     owns its loop on a worker thread, and a state would need that run replayed to a point \
+/// Why the FMU of an instrument whose law runs over its controller interface has no states
+/// (its model description says canGetAndSetFMUstate="false").
+const NO_STATES: &str = "this instrument's FMU keeps no FMU states: its run owns its loop on \
+     a worker thread, and a state would need that run replayed to a point \
      (canGetAndSetFMUstate=\"false\")";
 
 /// What the master set for a communication step: the rig steps it goes to (from the start),
