@@ -10,6 +10,11 @@ instrument's built-in law from the observations the rig sends.
 It reads the rig's interface hello (the interface's signals and the resolved scenario as
 JSON), answers every values frame with an actuations frame, and at the end prints the
 summary's JSON line (with --quiet, only that) and exits with the rig's exit code.
+
+With --roll AMPLITUDE_RAD,FREQUENCY_RAD_S,HEADING_RAD it also answers the rig's motion requests
+(a scenario with motion.source = "inputs", as examples/cosim/ship-inputs-compass.toml): a ship
+on a steady heading holding its position, rolling by AMPLITUDE_RAD*sin(FREQUENCY_RAD_S*t), as a
+seakeeping model gives it (protocol version 2's motion frames, docs/lockstep.md#the-decks-motion).
 """
 
 import json
@@ -19,9 +24,21 @@ import struct
 import sys
 
 VERSION = 3
-CLIENT_HELLO, END, INTERFACE_HELLO, VALUES, ACTUATIONS = 2, 5, 8, 9, 10
+CLIENT_HELLO, END, MOTION_REQUEST, MOTION, INTERFACE_HELLO, VALUES, ACTUATIONS = 2, 5, 6, 7, 8, 9, 10
 HEADER = struct.Struct("<IHH")  # length of the rest, version, kind
 HELLO_FIXED = struct.Struct("<3dQQ")  # timestep, control period, duration, observations, actuations
+# A motion request's payload (request index, t) and the motion answering it (the index, t, then
+# pitch, roll, heading, heave, North and East, each followed by its rate).
+MOTION_REQUEST_FMT = struct.Struct("<Qd")
+MOTION_FMT = struct.Struct("<Qd12d")
+
+
+def rolling(roll, t):
+    """The motion inputs at t of a ship on a steady heading holding its position and rolling by
+    amplitude*sin(frequency*t), `roll` = (amplitude (rad), frequency (rad/s), heading (rad))
+    (docs/scenario.md#motion-from-outside)."""
+    a, w, psi = roll
+    return (0.0, 0.0, a * math.sin(w * t), a * w * math.cos(w * t), psi, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
 
 
 class Electric:
@@ -103,6 +120,11 @@ def send(sock, kind, payload):
 def main():
     host, port = sys.argv[1].rsplit(":", 1)
     quiet = "--quiet" in sys.argv
+    roll = None
+    if "--roll" in sys.argv:
+        roll = tuple(float(x) for x in sys.argv[sys.argv.index("--roll") + 1].split(","))
+        if len(roll) != 3:
+            sys.exit("--roll AMPLITUDE_RAD,FREQUENCY_RAD_S,HEADING_RAD: three numbers")
     sock = socket.create_connection((host, int(port)))
     sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
     rx = frames(sock)
@@ -121,6 +143,11 @@ def main():
         if kind == VALUES:
             _, sample, *o = values.unpack(payload)
             send(sock, ACTUATIONS, actuations.pack(sample, *law.actuate(dict(zip(names, o)))))
+        elif kind == MOTION_REQUEST:
+            request, t = MOTION_REQUEST_FMT.unpack(payload)
+            if roll is None:
+                sys.exit("the rig asks for the deck's motion (its scenario has motion.source = \"inputs\"): give --roll")
+            send(sock, MOTION, MOTION_FMT.pack(request, t, *rolling(roll, t)))
         elif kind == END:
             (status,) = struct.unpack_from("<I", payload)
             summary = payload[4:].decode()

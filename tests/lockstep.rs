@@ -603,21 +603,28 @@ fn a_version_1_client_is_refused_with_the_reason() {
 }
 
 /// A motion from the client is exchanged in lock-step only: `--realtime` is refused before
-/// the rig listens (exit 2), naming why.
+/// the rig listens (exit 2), naming why and the file, for the directional gyro (its own
+/// dialect) and the gyro-compass (its controller interface) alike.
 #[test]
 fn a_motion_from_the_client_refuses_realtime() {
-    let o = rig_cmd()
-        .arg("serve")
-        .arg("--scenario")
-        .arg(repo("examples/cosim/ship-inputs-positional.toml"))
-        .args(["--listen", "127.0.0.1:0", "--realtime", "--no-record", "--no-plots"])
-        .arg("--out")
-        .arg(out_dir("lockstep-inputs-realtime"))
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(2), "{err}");
-    assert!(err.contains("motion.source = \"inputs\" with --realtime"), "{err}");
+    for file in ["ship-inputs-positional.toml", "ship-inputs-compass.toml"] {
+        let o = rig_cmd()
+            .arg("serve")
+            .arg("--scenario")
+            .arg(repo(&format!("examples/cosim/{file}")))
+            .args(["--listen", "127.0.0.1:0", "--realtime", "--no-record", "--no-plots"])
+            .arg("--out")
+            .arg(out_dir("lockstep-inputs-realtime"))
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{file}: {err}");
+        assert!(
+            err.contains(&format!("{file}: motion.source = \"inputs\" with --realtime")),
+            "{err}"
+        );
+        assert!(!err.contains("listening on"), "{file}: refused after listening: {err}");
+    }
 }
 
 /// A client that answers the rig's second motion request with torques ends the run as a

@@ -13,14 +13,16 @@
 
 use crate::base::error::{EXIT_CONTROLLER, EXIT_DIVERGED, RigError};
 use crate::base::interrupt;
+use crate::config::scenario::MotionSource;
 use crate::config::scenario::Scenario;
 use crate::instrument::controller::{ControllerInterface, Signal, VectorLaw, vector_law};
 use crate::instrument::dialect::Dialect;
 use crate::instrument::summary::{Head, RunSummary};
 use crate::instrument::{Instrument, RunOptions};
+use crate::motion::feed::{MotionFeed, MotionInputs};
 use crate::transport::link::{self, NoClient, Pending};
 use crate::transport::lockstep::{
-    Answers, Connection, Greeting, LockStepLaw, Pacing, Sending, Start,
+    Answers, Connection, Greeting, LinkFeed, LockStepLaw, Pacing, Sending, Start,
 };
 use crate::transport::wire::{self, Frame, OwnFrames};
 use std::io::Write;
@@ -175,6 +177,10 @@ pub fn serve_interface(
     serve: &ServeOptions,
     opts: &RunOptions,
 ) -> Result<Served, RigError> {
+    let client_moves_deck = scenario.motion.source == MotionSource::Inputs;
+    if let Some(why) = serve.pacing.refuses_client_motion(client_moves_deck) {
+        return Err(RigError::input(why));
+    }
     let hello = interface_hello(scenario, iface);
     let greeting = Greeting {
         timestep_s: hello.timestep_s,
@@ -190,14 +196,24 @@ pub fn serve_interface(
     let expects = Answers::Actuations(hello.actuations as usize);
     let law =
         LockStepLaw::new(conn, greeting, expects, (serve.pacing, serve.timeout_s), end.clone());
-    let slot = Mutex::new(Some(InterfaceLaw(law)));
+    // One connection, one run: the law and, when the deck moves as the client says, the motion
+    // feed on the same link (the motion asked first at each step, then the values), each
+    // handed over once.
+    let shared = Arc::new(Mutex::new(law));
+    let slot = Mutex::new(Some(InterfaceLaw::new(shared.clone())));
+    let feed_slot = Mutex::new(Some(LinkFeed(shared)));
+    let once = "a served connection runs once";
     let opts = RunOptions {
         law: Some(vector_law(iface, move || {
-            slot.lock()
-                .unwrap_or_else(|e| e.into_inner())
-                .take()
-                .expect("a served connection runs once")
+            slot.lock().unwrap_or_else(|e| e.into_inner()).take().expect(once)
         })),
+        motion: client_moves_deck.then(|| MotionInputs {
+            feed: Arc::new(move || {
+                Box::new(feed_slot.lock().unwrap_or_else(|e| e.into_inner()).take().expect(once))
+                    as Box<dyn MotionFeed>
+            }),
+            each_control_instant: true,
+        }),
         ..opts.clone()
     };
     let out = crate::instruments::run(scenario, &opts)?;
@@ -205,29 +221,46 @@ pub fn serve_interface(
 }
 
 /// The lock-step law as a vector law over a controller interface: the observations out as a
-/// values frame, the client's actuations back.
-struct InterfaceLaw(LockStepLaw);
+/// values frame, the client's actuations back. Shared with the motion feed ([`LinkFeed`]) of a
+/// deck the client moves.
+struct InterfaceLaw {
+    law: Arc<Mutex<LockStepLaw>>,
+    name: String,
+}
+
+impl InterfaceLaw {
+    fn new(law: Arc<Mutex<LockStepLaw>>) -> InterfaceLaw {
+        let name = law.lock().unwrap_or_else(|e| e.into_inner()).name().to_string();
+        InterfaceLaw { law, name }
+    }
+
+    fn with<R>(&self, f: impl FnOnce(&mut LockStepLaw) -> R) -> R {
+        f(&mut self.law.lock().unwrap_or_else(|e| e.into_inner()))
+    }
+}
 
 impl VectorLaw for InterfaceLaw {
     fn name(&self) -> &str {
-        self.0.name()
+        &self.name
     }
 
     fn actuate(&mut self, t_s: f64, observations: &[f64], actuations: &mut [f64]) {
-        self.0.instant(t_s, Sending::Values(observations));
-        actuations.copy_from_slice(self.0.held());
+        self.with(|l| {
+            l.instant(t_s, Sending::Values(observations));
+            actuations.copy_from_slice(l.held());
+        })
     }
 
     fn stop_request(&self) -> Option<String> {
-        self.0.failure_text()
+        self.with(|l| l.failure_text())
     }
 
     fn provenance(&self) -> Option<String> {
-        Some(self.0.provenance_text())
+        self.with(|l| Some(l.provenance_text()))
     }
 
     fn report(&self) -> Option<serde_json::Value> {
-        Some(self.0.report_json())
+        self.with(|l| Some(l.report_json()))
     }
 }
 

@@ -44,6 +44,22 @@ pub enum Pacing {
     Realtime { deadline_s: f64 },
 }
 
+impl Pacing {
+    /// Why a run whose deck moves as the client says (`client_moves_deck`) cannot be paced this
+    /// way, if it cannot: the motion is exchanged in lock-step before each control instant.
+    pub fn refuses_client_motion(self, client_moves_deck: bool) -> Option<&'static str> {
+        match self {
+            Pacing::Realtime { .. } if client_moves_deck => Some(
+                "motion.source = \"inputs\" with --realtime: the deck's motion from the client is \
+                 exchanged in lock-step (the rig waits for it before each control instant), and a \
+                 paced run would need a deadline and a rule for a late motion, which it has not; \
+                 run it without --realtime (docs/lockstep.md#the-decks-motion)",
+            ),
+            _ => None,
+        }
+    }
+}
+
 /// How a served run starts.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Start {

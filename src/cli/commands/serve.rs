@@ -34,6 +34,11 @@ pub fn serve_cmd(
     let it = controller_served(&s, "rig serve", &origin)?;
     let iface = it.controller().expect("controller_served checked it");
     let options = client.options(&s)?;
+    // Before the rig listens: a client would connect only to be told.
+    let client_moves_deck = s.motion.source == scenario::MotionSource::Inputs;
+    if let Some(why) = options.pacing.refuses_client_motion(client_moves_deck) {
+        return Err(scenario::with_origin(&origin, RigError::input(why)));
+    }
     let target = output.target(&s);
     check_out_dir("--out", &target.dir)?;
     let listener = serve::bind(&client.listen)?;

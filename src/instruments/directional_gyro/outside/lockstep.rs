@@ -38,14 +38,8 @@ pub fn hello(s: &Scenario, h_n_m_s: f64) -> Hello {
 /// The greeting of a served run of `s` paced as `pacing` says: bad input for a deck moved by the
 /// client under real-time pacing.
 pub fn greeting(s: &Scenario, pacing: Pacing) -> Result<Greeting, RigError> {
-    let inputs = s.motion.source == MotionSource::Inputs;
-    if inputs && let Pacing::Realtime { .. } = pacing {
-        return Err(RigError::input(
-            "motion.source = \"inputs\" with --realtime: the deck's motion from the client is \
-             exchanged in lock-step (the rig waits for it before each control instant), and a \
-             paced run would need a deadline and a rule for a late motion, which it has not; run \
-             it without --realtime (docs/lockstep.md#the-decks-motion)",
-        ));
+    if let Some(why) = pacing.refuses_client_motion(s.motion.source == MotionSource::Inputs) {
+        return Err(RigError::input(why));
     }
     // H for the hello: the configured plant's (the run builds its own from the same scenario).
     let h = Plant::new(&s.resolve().plant)?.gyro.h_n_m_s;
