@@ -2,11 +2,11 @@
 loop with examples/lockstep_interface.py's Python laws (each re-implements the instrument's
 built-in law over its controller interface) gives `rig run`'s summary fields to 1e-9 relative
 (the same arithmetic on the same observations, which cross the FMU as doubles: the runs agree
-exactly); the compass's FMU with the ship's motion from the master follows the prescribed run
-within the interpolation's error; the model description lists the interface's signals; reset
+exactly); the compass's and the vertical gyro's FMUs with the ship's motion from the master
+follow the prescribed runs within the interpolation's error; the model description lists the interface's signals; reset
 and free in the middle of a run; a pendulous compass is refused.
 
-What it costs: four FMU runs and four reference runs of 60–120 s of simulated time (one
+What it costs: five FMU runs and five reference runs of 60–120 s of simulated time (one
 fmi2DoStep per rig step: ~24 000 for the compass), 14 s of CPU (measured, 2-core VM).
 """
 
@@ -146,34 +146,47 @@ def test_a_pendulous_compass_is_refused(tmp_path):
     assert "compass.design" in r.stderr and not path.exists(), r.stderr
 
 
-def test_the_compass_fmu_follows_the_ships_motion_from_the_master(tmp_path):
-    """The electric compass's FMU with motion.source = "inputs" (its built-in law), the ship's
-    rolling set by the master at each 50-ms communication step's end (ten rig steps), equals
-    `rig run` with the same rolling prescribed within the interpolation's measured error."""
-    name, sets = CASES["electric-compass"]
+def inputs_fmu(tmp_path, name, sets):
+    """The FMU of built-in scenario `name` with its motion from outside (motion.source =
+    "inputs", the prescribed motion's keys out), and the master's motion: the prescribed
+    harmonic pitch and roll on a steady heading, values and rates at t, in the order of the
+    motion_* inputs (pitch, roll, heading, heave, north, east)."""
     packed, r = pack(tmp_path, name, sets)
     assert r.returncode == 0, r.stderr
     text = zipfile.ZipFile(packed).read("resources/scenario.toml").decode()
     m = tomllib.loads(text)["motion"]
-    a, w, phase = math.radians(m["roll_amplitude_deg"]), m["frequency_rad_s"], math.radians(m["roll_phase_deg"])
-    heading = math.radians(m["heading_deg"])
-    assert m["pitch_amplitude_deg"] == 0 and m["heave_amplitude_m"] == 0
+    assert m["heave_amplitude_m"] == 0
+    w, heading = m["frequency_rad_s"], math.radians(m["heading_deg"])
+    pitch = (math.radians(m["pitch_amplitude_deg"]), math.radians(m.get("pitch_phase_deg", 0.0)))
+    roll = (math.radians(m["roll_amplitude_deg"]), math.radians(m["roll_phase_deg"]))
     # The same scenario with its motion from outside: the prescribed motion's keys out.
-    prescribed = ("pitch_amplitude_deg", "roll_amplitude_deg", "frequency_rad_s", "roll_phase_deg", "heading_deg",
-                  "heave_amplitude_m", "heave_phase_deg", "seed", "model_path")
+    prescribed = ("pitch_amplitude_deg", "pitch_phase_deg", "roll_amplitude_deg", "frequency_rad_s", "roll_phase_deg",
+                  "heading_deg", "heave_amplitude_m", "heave_phase_deg", "seed", "model_path")
     lines = [l for l in text.splitlines() if not any(l.startswith(k + " ") for k in prescribed)]
     lines = [l + '\nsource = "inputs"' if l == "[motion]" else l for l in lines]
     (tmp_path / "inputs.toml").write_text("\n".join(lines) + "\n")
     path = tmp_path / "inputs.fmu"
     r = subprocess.run([RIG, "fmu", "--scenario", tmp_path / "inputs.toml", "--out", path], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
+
+    def harmonic(amplitude_phase, t):
+        a, phase = amplitude_phase
+        return a * math.sin(w * t + phase), a * w * math.cos(w * t + phase)
+
+    def motion(t):
+        return [*harmonic(pitch, t), *harmonic(roll, t), heading, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+
+    return path, motion
+
+
+def test_the_compass_fmu_follows_the_ships_motion_from_the_master(tmp_path):
+    """The electric compass's FMU with motion.source = "inputs" (its built-in law), the ship's
+    rolling set by the master at each 50-ms communication step's end (ten rig steps), equals
+    `rig run` with the same rolling prescribed within the interpolation's measured error."""
+    name, sets = CASES["electric-compass"]
+    path, motion = inputs_fmu(tmp_path, name, sets)
     names = [v.name for v in read_model_description(path).modelVariables]
     assert "motion_roll_rad" in names and "across_torque_n_m" not in names
-
-    def motion(t):  # pitch, roll, heading, heave, north, east: values and rates
-        roll = (a * math.sin(w * t + phase), a * w * math.cos(w * t + phase))
-        return [0.0, 0.0, *roll, heading, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-
     complete, values, _ = simulate(path, motion=motion, every=10)
     assert complete
     ref = reference(tmp_path, name, sets)
@@ -182,6 +195,28 @@ def test_the_compass_fmu_follows_the_ships_motion_from_the_master(tmp_path):
     # acceleration is off by up to h^2*w^2/12 = 1.3e-4 of the rolling's, which the level sensor
     # reads in its specific force; the mean heading error averages most of it out. About 3x.
     for f, rel in (("heading_error_deg", 2.5e-5), ("settle_tilt_deg", 8e-4)):
+        got, want = values[f], field(ref, f)
+        assert abs(got - want) <= rel * abs(want), (f, got, want)
+    assert values["sim_time_s"] == ref["sim_time_s"]
+
+
+def test_the_vertical_gyro_fmu_follows_the_ships_motion_from_the_master(tmp_path):
+    """The vertical gyro's FMU with motion.source = "inputs" (its built-in relay erection), the
+    paper's rolling (pitch and roll 2.86° in phase at 1 rad/s) set by the master at each 50-ms
+    communication step's end (thirteen rig steps), equals `rig run` of vertical-marine-rolling,
+    the same rolling prescribed, within the interpolation's measured error."""
+    name, sets = "vertical-marine-rolling", ["sim.duration_s=60", "sim.settle_s=30"]
+    path, motion = inputs_fmu(tmp_path, name, sets)
+    names = [v.name for v in read_model_description(path).modelVariables]
+    assert "motion_pitch_rad" in names and "motion_roll_rad" in names
+    complete, values, _ = simulate(path, motion=motion, every=13)
+    assert complete
+    ref = reference(tmp_path, name, sets)
+    # Measured at 50-ms steps: steady tilt 4.4e-8, pitch error 1.5e-7, roll error 5.6e-8
+    # relative; at the 1/260-s timestep 1.5e-8, 5.0e-7 and 4.6e-8: the relay's switching
+    # instants move with the cubic Hermite's last digits, not with the step (the pitch error,
+    # the smallest field, 0.024°, shows it most). About 3x the larger of the two.
+    for f, rel in (("steady_tilt_deg", 1.5e-7), ("steady_pitch_error_deg", 1.5e-6), ("steady_roll_error_deg", 2e-7)):
         got, want = values[f], field(ref, f)
         assert abs(got - want) <= rel * abs(want), (f, got, want)
     assert values["sim_time_s"] == ref["sim_time_s"]
