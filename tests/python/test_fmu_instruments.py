@@ -7,7 +7,8 @@ follow the prescribed runs within the interpolation's error; the model descripti
 and free in the middle of a run; a pendulous compass is refused.
 
 What it costs: five FMU runs and five reference runs of 60–120 s of simulated time (one
-fmi2DoStep per rig step: ~24 000 for the compass), 14 s of CPU (measured, 2-core VM).
+fmi2DoStep per rig step: ~24 000 for the compass), 33 s wall for the file (measured, 2-core VM,
+while a build ran beside it).
 """
 
 import importlib.util
