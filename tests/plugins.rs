@@ -11,12 +11,22 @@ fn repo(path: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(path)
 }
 
-/// Where the Python law binding reaches into the directional gyro, and why: it speaks the
-/// gyro's correction law; every other instrument goes through its controller interface.
-/// Nothing here branches on an instrument's name. (`rig serve` and `rig fmu`, `src/outside/`,
-/// and the FMU library, `fmu/src/`, which reaches an instance's run through `FmuRun`, reach no
-/// instrument at all: [`the_front_ends_from_outside_know_no_instrument`].)
-const SPEAKS_THE_GYRO_INTERFACE: &[&str] = &["python/src/law.rs"];
+/// The instruments' own folders: `src/instruments/<name>/` for every registered instrument,
+/// and `python/src/instruments/<name>/` for those that take a Python law in their own terms.
+fn instrument_folders() -> Vec<PathBuf> {
+    let mut out = Vec::new();
+    for i in gyro_rig::instruments::ALL {
+        let module = i.part().name.replace('-', "_");
+        let core = repo(&format!("src/instruments/{module}"));
+        assert!(core.is_dir(), "{} is not a folder", core.display());
+        out.push(core);
+        let python = repo(&format!("python/src/instruments/{module}"));
+        if python.is_dir() {
+            out.push(python);
+        }
+    }
+    out
+}
 
 /// The names that say which instrument: each registered instrument's name, its module's
 /// spelling, and its table's name.
@@ -123,19 +133,13 @@ mod tests { const N: &str = "gyrocompass"; }
     assert!(branches(&shipped_code(innocent, false), &names, true).is_empty());
 }
 
-/// Outside the instruments' own folders, no shipped code branches on the instrument or reaches
-/// into one (the registry's own file declares them and lists them, one line each; the Python
-/// law binding speaks the directional gyro's interface: [`SPEAKS_THE_GYRO_INTERFACE`]).
+/// Outside the instruments' own folders ([`instrument_folders`]), no shipped code branches on
+/// the instrument or reaches into one (the registries' own files, the library's and the Python
+/// extension's, declare them and list them, one line each).
 #[test]
 fn no_branch_on_the_instrument_outside_its_folder() {
     let names = identities();
-    let folders: Vec<PathBuf> = gyro_rig::instruments::ALL
-        .iter()
-        .map(|i| repo(&format!("src/instruments/{}", i.part().name.replace('-', "_"))))
-        .collect();
-    for f in &folders {
-        assert!(f.is_dir(), "{} is not a folder", f.display());
-    }
+    let folders = instrument_folders();
     let mut scanned = Vec::new();
     for dir in ["src", "python/src", "fmu/src"] {
         files(&repo(dir), "rs", &mut scanned);
@@ -149,16 +153,18 @@ fn no_branch_on_the_instrument_outside_its_folder() {
         let text = std::fs::read_to_string(f).unwrap();
         let python = rel.ends_with(".py");
         let mut code = shipped_code(&text, python);
-        if rel == "src/instruments/mod.rs" {
-            // The registry: its `pub mod` lines and `ALL`, one line per instrument.
+        if rel == "src/instruments/mod.rs" || rel == "python/src/instruments/mod.rs" {
+            // The registries: their `pub mod` lines and lists, one line per instrument.
             for l in code.iter_mut() {
-                if l.starts_with("pub mod ") || l.starts_with("pub static ALL") {
+                if l.starts_with("pub mod ")
+                    || l.starts_with("pub static ALL")
+                    || l.starts_with("pub static OWN_LAWS")
+                {
                     l.clear();
                 }
             }
         }
-        let reaches = !SPEAKS_THE_GYRO_INTERFACE.iter().any(|p| rel.starts_with(p));
-        for hit in branches(&code, &names, reaches) {
+        for hit in branches(&code, &names, true) {
             found.push(format!("{rel}:{hit}"));
         }
     }
@@ -210,17 +216,21 @@ use crate::instruments::directional_gyro::physics::correction;
     assert!(found.is_empty(), "{found:?}");
 }
 
-/// `rig serve` and `rig fmu` (`src/outside/`), the transport under them (`src/transport/`) and
-/// the FMU library (`fmu/src/`) name no instrument's folder and compare no interface's name:
-/// an instrument's own dialect is reached through `Instrument::dialect` only.
+/// `rig serve` and `rig fmu` (`src/outside/`), the transport under them (`src/transport/`), the
+/// FMU library (`fmu/src/`) and the Python extension (`python/src/`, but for the instruments'
+/// own folders) name no instrument's folder and compare no interface's name: an instrument's
+/// own dialect is reached through `Instrument::dialect` only, its own Python law by its
+/// interface itself.
 #[test]
 fn the_front_ends_from_outside_know_no_instrument() {
     let names = identities();
     let mut scanned = Vec::new();
-    for dir in ["src/outside", "src/transport", "fmu/src"] {
+    for dir in ["src/outside", "src/transport", "fmu/src", "python/src"] {
         files(&repo(dir), "rs", &mut scanned);
     }
-    assert!(scanned.len() >= 8, "only {} files scanned", scanned.len());
+    let folders = instrument_folders();
+    scanned.retain(|f| !folders.iter().any(|d| f.starts_with(d)));
+    assert!(scanned.len() >= 18, "only {} files scanned", scanned.len());
     let mut found = Vec::new();
     for f in &scanned {
         let rel = f.strip_prefix(repo("")).unwrap_or(f).display().to_string();

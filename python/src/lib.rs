@@ -4,6 +4,7 @@
 
 mod convert;
 mod errors;
+mod instruments;
 mod law;
 mod load;
 mod motion;
@@ -16,7 +17,9 @@ use pyo3::prelude::*;
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();
     m.add_class::<scenario::PyScenario>()?;
-    m.add_class::<law::LawInput>()?;
+    for own in instruments::OWN_LAWS {
+        (own.register)(m)?;
+    }
     m.add_class::<law::DeckState>()?;
     m.add_class::<run::PyMonitor>()?;
     m.add_function(wrap_pyfunction!(scenario::_literal, m)?)?;
