@@ -4,6 +4,7 @@
 
 use gyro_rig::RigError;
 use pyo3::prelude::*;
+use std::sync::Mutex;
 
 pyo3::create_exception!(
     gyro_rig,
@@ -26,4 +27,26 @@ pub fn to_py_err(e: RigError) -> PyErr {
         // the package's calls, mapped as any other error that stopped the rig.
         RigError::Controller(m) => RigRunError::new_err(m),
     }
+}
+
+/// A user's Python callable (`who`, e.g. "the law relay") raised `e`: the first exception is
+/// kept in `slot` for the caller, and what happened is returned as a sentence ("… raised
+/// ValueError(…)", then `at`), for the run's stop.
+pub fn keep_first(
+    py: Python<'_>,
+    slot: &Mutex<Option<PyErr>>,
+    who: &str,
+    at: &str,
+    e: PyErr,
+) -> String {
+    let what = format!(
+        "{who} raised {}{at}",
+        e.value(py).repr().map(|r| r.to_string()).unwrap_or_default()
+    );
+    if let Ok(mut slot) = slot.lock()
+        && slot.is_none()
+    {
+        *slot = Some(e);
+    }
+    what
 }

@@ -173,17 +173,8 @@ impl VectorLaw for PyVectorLaw {
                 self.read(r.bind(py), a)
             };
             if let Err(e) = call() {
-                let what = format!(
-                    "the law {} raised {}",
-                    self.name,
-                    e.value(py).repr().map(|r| r.to_string()).unwrap_or_default()
-                );
-                if let Ok(mut slot) = self.error.lock()
-                    && slot.is_none()
-                {
-                    *slot = Some(e);
-                }
-                self.monitor.stop(&what);
+                let who = format!("the law {}", self.name);
+                self.monitor.stop(&crate::errors::keep_first(py, &self.error, &who, "", e));
             }
         })
     }

@@ -77,17 +77,14 @@ impl MotionFeed for PyMotion {
             match r {
                 Ok(values) => Ok(MotionSample { t_s, values }),
                 Err(e) => {
-                    let what = format!(
-                        "the motion callable {} raised {} at t = {t_s} s",
-                        self.name,
-                        e.value(py).repr().map(|r| r.to_string()).unwrap_or_default()
-                    );
-                    if let Ok(mut slot) = self.error.lock()
-                        && slot.is_none()
-                    {
-                        *slot = Some(e);
-                    }
-                    Err(what)
+                    let who = format!("the motion callable {}", self.name);
+                    Err(crate::errors::keep_first(
+                        py,
+                        &self.error,
+                        &who,
+                        &format!(" at t = {t_s} s"),
+                        e,
+                    ))
                 }
             }
         })

@@ -148,17 +148,8 @@ impl PyLaw {
 
     /// Keeps the first exception and asks the run to stop.
     fn fail(&self, py: Python<'_>, e: PyErr) {
-        let what = format!(
-            "the correction law {} raised {}",
-            self.name,
-            e.value(py).repr().map(|r| r.to_string()).unwrap_or_default()
-        );
-        if let Ok(mut slot) = self.error.lock()
-            && slot.is_none()
-        {
-            *slot = Some(e);
-        }
-        self.monitor.stop(&what);
+        let who = format!("the correction law {}", self.name);
+        self.monitor.stop(&crate::errors::keep_first(py, &self.error, &who, "", e));
     }
 
     /// Calls an optional method returning a float or None; an exception stops the run.
