@@ -214,8 +214,8 @@ fn coordinated_bank_aligns_the_deck_with_the_specific_force() {
 #[test]
 fn a_vehicle_at_rest_takes_its_level_frame_once_bit_for_bit() {
     for sets in [&["motion.heading_deg=0"][..], &["motion.heading_deg=200"][..]] {
-        let m = DeckMotion::of(&scenario("gyrocompass-settle-45N", sets));
-        assert!(m.at_rest.is_some(), "{sets:?}: the settle case's vehicle is at rest");
+        let m = DeckMotion::of(&scenario("earth-rate-45N", sets));
+        assert!(m.at_rest.is_some(), "{sets:?}: the vehicle is at rest");
         let e = m.earth.expect("the rotating Earth");
         for t in [0.0, 0.0025, 1.3, 77.0, 3600.0] {
             // Debug prints every bit that matters, the sign of a zero included (== does not).
